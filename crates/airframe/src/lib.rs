@@ -1,0 +1,1 @@
+//! rotorproof-airframe (in progress).

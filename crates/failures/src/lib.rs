@@ -1,0 +1,1 @@
+//! rotorproof-failures (in progress).

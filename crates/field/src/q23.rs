@@ -1,0 +1,266 @@
+//! The real field Q(√2, √3) in the basis 1, √2, √3, √6.
+
+use crate::{Field, OrderedField, Q, Sign};
+use std::cmp::Ordering;
+use std::fmt;
+use std::ops::{Add, Div, Mul, Neg, Sub};
+
+/// `a + b√2 + c√3 + d√6` with rational a, b, c, d.
+///
+/// The basis is linearly independent over Q, so the coordinates are unique:
+/// equality and the zero test are coordinate-wise and exact.
+#[derive(Clone, PartialEq, Eq, Hash, Default)]
+pub struct Q23 {
+    c: [Q; 4],
+}
+
+/// `u + v√2`, the subfield Q(√2) used to decide signs and inverses.
+type Q2 = (Q, Q);
+
+fn q2_sign((u, v): &Q2) -> Sign {
+    let (su, sv) = (u.sign(), v.sign());
+    if su == sv || sv == Sign::Zero {
+        return su;
+    }
+    if su == Sign::Zero {
+        return sv;
+    }
+    // Opposite signs: the larger of u² and 2v² wins (they are never equal, √2 ∉ Q).
+    let t = u * u - Q::from(2) * v * v;
+    su.times(t.sign())
+}
+
+fn q2_mul((a, b): &Q2, (c, d): &Q2) -> Q2 {
+    (a * c + Q::from(2) * b * d, a * d + b * c)
+}
+
+impl Q23 {
+    pub fn new(a: Q, b: Q, c: Q, d: Q) -> Q23 {
+        Q23 { c: [a, b, c, d] }
+    }
+
+    pub fn sqrt2() -> Q23 {
+        Q23::new(Q::zero(), Q::one(), Q::zero(), Q::zero())
+    }
+
+    pub fn sqrt3() -> Q23 {
+        Q23::new(Q::zero(), Q::zero(), Q::one(), Q::zero())
+    }
+
+    pub fn sqrt6() -> Q23 {
+        Q23::new(Q::zero(), Q::zero(), Q::zero(), Q::one())
+    }
+
+    /// The coordinates (a, b, c, d) of `a + b√2 + c√3 + d√6`.
+    pub fn coords(&self) -> &[Q; 4] {
+        &self.c
+    }
+
+    /// `Some(q)` when the value is rational.
+    pub fn to_q(&self) -> Option<Q> {
+        self.c[1..].iter().all(Q::is_zero).then(|| self.c[0].clone())
+    }
+
+    pub fn scale(&self, k: &Q) -> Q23 {
+        Q23 { c: self.c.clone().map(|x| x * k.clone()) }
+    }
+
+    /// The image under the automorphism √2 ↦ s2·√2, √3 ↦ s3·√3.
+    fn conjugate(&self, flip2: bool, flip3: bool) -> Q23 {
+        let [a, b, c, d] = self.c.clone();
+        let b = if flip2 { -b } else { b };
+        let c = if flip3 { -c } else { c };
+        let d = if flip2 != flip3 { -d } else { d };
+        Q23::new(a, b, c, d)
+    }
+
+    /// Split as `P + Q·√3` with P, Q in Q(√2).
+    fn split3(&self) -> (Q2, Q2) {
+        let [a, b, c, d] = self.c.clone();
+        ((a, b), (c, d))
+    }
+
+    fn terms_f64(&self) -> [f64; 4] {
+        let r = [1.0, std::f64::consts::SQRT_2, 3f64.sqrt(), 6f64.sqrt()];
+        std::array::from_fn(|i| self.c[i].to_f64() * r[i])
+    }
+}
+
+impl From<Q> for Q23 {
+    fn from(q: Q) -> Q23 {
+        Q23::new(q, Q::zero(), Q::zero(), Q::zero())
+    }
+}
+
+impl From<i64> for Q23 {
+    fn from(n: i64) -> Q23 {
+        Q23::from(Q::from(n))
+    }
+}
+
+impl Add for Q23 {
+    type Output = Q23;
+    fn add(self, rhs: Q23) -> Q23 {
+        let [a, b, c, d] = self.c;
+        let [e, f, g, h] = rhs.c;
+        Q23::new(a + e, b + f, c + g, d + h)
+    }
+}
+
+impl Sub for Q23 {
+    type Output = Q23;
+    fn sub(self, rhs: Q23) -> Q23 {
+        self + (-rhs)
+    }
+}
+
+impl Neg for Q23 {
+    type Output = Q23;
+    fn neg(self) -> Q23 {
+        Q23 { c: self.c.map(|x| -x) }
+    }
+}
+
+impl Mul for Q23 {
+    type Output = Q23;
+    fn mul(self, rhs: Q23) -> Q23 {
+        self.mul_ref(&rhs)
+    }
+}
+
+impl Div for Q23 {
+    type Output = Q23;
+    fn div(self, rhs: Q23) -> Q23 {
+        self * rhs.inv().expect("Q23: division by zero")
+    }
+}
+
+impl Field for Q23 {
+    fn zero() -> Q23 {
+        Q23::default()
+    }
+    fn one() -> Q23 {
+        Q23::from(Q::one())
+    }
+    fn is_zero(&self) -> bool {
+        self.c.iter().all(Q::is_zero)
+    }
+    fn from_q(q: &Q) -> Q23 {
+        Q23::from(q.clone())
+    }
+    fn mul_ref(&self, rhs: &Q23) -> Q23 {
+        let [a1, b1, c1, d1] = &self.c;
+        let [a2, b2, c2, d2] = &rhs.c;
+        let (two, three, six) = (Q::from(2), Q::from(3), Q::from(6));
+        Q23::new(
+            a1 * a2 + &two * &(b1 * b2) + &three * &(c1 * c2) + &six * &(d1 * d2),
+            a1 * b2 + b1 * a2 + &three * &(c1 * d2 + d1 * c2),
+            a1 * c2 + c1 * a2 + &two * &(b1 * d2 + d1 * b2),
+            a1 * d2 + d1 * a2 + b1 * c2 + c1 * b2,
+        )
+    }
+    /// (P + Q√3)⁻¹ = (P − Q√3) / (P² − 3Q²), then the same step in Q(√2).
+    fn inv(&self) -> Option<Q23> {
+        if self.is_zero() {
+            return None;
+        }
+        let (p, q) = self.split3();
+        let (p2, q2) = (q2_mul(&p, &p), q2_mul(&q, &q));
+        let n: Q2 = (&p2.0 - &(Q::from(3) * q2.0.clone()), &p2.1 - &(Q::from(3) * q2.1));
+        let norm = &n.0 * &n.0 - &(Q::from(2) * (&n.1 * &n.1));
+        let n_inv = Q23::new(&n.0 / &norm, -(&n.1 / &norm), Q::zero(), Q::zero());
+        Some(self.conjugate(false, true) * n_inv)
+    }
+}
+
+impl OrderedField for Q23 {
+    /// Exact: sign(P + Q√3) from the signs of P, Q and of P² − 3Q², all in Q(√2).
+    fn sign(&self) -> Sign {
+        let (p, q) = self.split3();
+        let (sp, sq) = (q2_sign(&p), q2_sign(&q));
+        if sp == sq || sq == Sign::Zero {
+            return sp;
+        }
+        if sp == Sign::Zero {
+            return sq;
+        }
+        let (p2, q2) = (q2_mul(&p, &p), q2_mul(&q, &q));
+        let three = Q::from(3);
+        let t: Q2 = (p2.0 - three.clone() * q2.0, p2.1 - three * q2.1);
+        sp.times(q2_sign(&t))
+    }
+
+    /// Sums the terms in f64; when they cancel, divides the exact rational norm
+    /// by the three conjugates instead, so tiny values keep their digits.
+    fn to_f64(&self) -> f64 {
+        let t = self.terms_f64();
+        let direct: f64 = t.iter().sum();
+        let scale: f64 = t.iter().map(|x| x.abs()).sum();
+        if self.is_zero() {
+            return 0.0;
+        }
+        if direct.abs() > 1e-6 * scale {
+            return direct;
+        }
+        let conj = [self.conjugate(true, false), self.conjugate(false, true), self.conjugate(true, true)];
+        let norm = conj.iter().fold(self.clone(), |acc, c| acc * c.clone());
+        let others: f64 = conj.iter().map(|c| c.terms_f64().iter().sum::<f64>()).product();
+        let v = norm.c[0].to_f64() / others;
+        match self.sign() {
+            Sign::Negative => -v.abs(),
+            _ => v.abs(),
+        }
+    }
+}
+
+impl Ord for Q23 {
+    fn cmp(&self, other: &Q23) -> Ordering {
+        match (self.clone() - other.clone()).sign() {
+            Sign::Negative => Ordering::Less,
+            Sign::Zero => Ordering::Equal,
+            Sign::Positive => Ordering::Greater,
+        }
+    }
+}
+
+impl PartialOrd for Q23 {
+    fn partial_cmp(&self, other: &Q23) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+/// `1/2 + 3/4√2 - √6`: rational coefficients before the radicals.
+impl fmt::Display for Q23 {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        const ROOT: [&str; 4] = ["", "√2", "√3", "√6"];
+        let mut first = true;
+        for (i, c) in self.c.iter().enumerate() {
+            if c.is_zero() {
+                continue;
+            }
+            let neg = c.is_negative();
+            let mag = c.abs();
+            match (first, neg) {
+                (true, true) => write!(f, "-")?,
+                (true, false) => {}
+                (false, true) => write!(f, " - ")?,
+                (false, false) => write!(f, " + ")?,
+            }
+            if i == 0 || !mag.is_one() {
+                write!(f, "{mag}")?;
+            }
+            write!(f, "{}", ROOT[i])?;
+            first = false;
+        }
+        if first {
+            write!(f, "0")?;
+        }
+        Ok(())
+    }
+}
+
+impl fmt::Debug for Q23 {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Display::fmt(self, f)
+    }
+}

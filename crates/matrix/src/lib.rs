@@ -1,0 +1,1 @@
+//! rotorproof-matrix (in progress).

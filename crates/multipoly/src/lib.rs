@@ -1,0 +1,1 @@
+//! rotorproof-multipoly (in progress).

@@ -1,0 +1,1 @@
+//! rotorproof-poly (in progress).
