@@ -190,26 +190,41 @@ impl OrderedField for Q23 {
         sp.times(q2_sign(&t))
     }
 
-    /// Sums the terms in f64; when they cancel, divides the exact rational norm
-    /// by the three conjugates instead, so tiny values keep their digits.
+    /// Sums the terms in f64; when they cancel, re-evaluates with integer
+    /// square roots at growing precision until the error bound is negligible.
     fn to_f64(&self) -> f64 {
-        let t = self.terms_f64();
-        let direct: f64 = t.iter().sum();
-        let scale: f64 = t.iter().map(|x| x.abs()).sum();
         if self.is_zero() {
             return 0.0;
         }
+        let t = self.terms_f64();
+        let direct: f64 = t.iter().sum();
+        let scale: f64 = t.iter().map(|x| x.abs()).sum();
         if direct.abs() > 1e-6 * scale {
             return direct;
         }
-        let conj = [self.conjugate(true, false), self.conjugate(false, true), self.conjugate(true, true)];
-        let norm = conj.iter().fold(self.clone(), |acc, c| acc * c.clone());
-        let others: f64 = conj.iter().map(|c| c.terms_f64().iter().sum::<f64>()).product();
-        let v = norm.c[0].to_f64() / others;
-        match self.sign() {
-            Sign::Negative => -v.abs(),
-            _ => v.abs(),
+        let mut bits = 128u32;
+        loop {
+            let (approx, err) = self.approx_at(bits);
+            if approx.abs() > Q::from(1 << 20) * err.clone() || bits > 1 << 16 {
+                return approx.to_f64();
+            }
+            bits *= 2;
         }
+    }
+}
+
+impl Q23 {
+    /// A rational approximation and a bound on its error, from √k ≈ ⌊√(k·4^bits)⌋/2^bits.
+    fn approx_at(&self, bits: u32) -> (Q, Q) {
+        use num_bigint::BigInt;
+        use num_integer::Roots;
+        let one = BigInt::from(1);
+        let denom = Q::from(one.clone() << bits);
+        let root = |k: u32| Q::from((BigInt::from(k) << (2 * bits)).sqrt()) / denom.clone();
+        let roots = [Q::one(), root(2), root(3), root(6)];
+        let approx = (0..4).fold(Q::zero(), |acc, i| acc + &self.c[i] * &roots[i]);
+        let err = self.c[1..].iter().fold(Q::zero(), |acc, x| acc + x.abs()) / denom;
+        (approx, err)
     }
 }
 

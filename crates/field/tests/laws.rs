@@ -1,0 +1,129 @@
+//! Field laws for Q and Q(√2,√3), exact signs, and the 15° trigonometry table.
+
+use proptest::prelude::*;
+use rotorproof_field::testing::{small_q, small_q23};
+use rotorproof_field::trig::{cos_15, sin_15};
+use rotorproof_field::{Field, OrderedField, Q, Q23, Sign};
+
+fn check_field_laws<F: Field>(a: F, b: F, c: F) {
+    assert_eq!(a.clone() + b.clone(), b.clone() + a.clone());
+    assert_eq!(a.clone() * b.clone(), b.clone() * a.clone());
+    assert_eq!((a.clone() + b.clone()) + c.clone(), a.clone() + (b.clone() + c.clone()));
+    assert_eq!((a.clone() * b.clone()) * c.clone(), a.clone() * (b.clone() * c.clone()));
+    assert_eq!(a.clone() * (b.clone() + c.clone()), a.clone() * b.clone() + a.clone() * c.clone());
+    assert_eq!(a.clone() + F::zero(), a);
+    assert_eq!(a.clone() * F::one(), a);
+    assert!((a.clone() - a.clone()).is_zero());
+    match a.inv() {
+        Some(ai) => assert!((a.clone() * ai).is_one()),
+        None => assert!(a.is_zero()),
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(128))]
+
+    #[test]
+    fn q_is_a_field(a in small_q(), b in small_q(), c in small_q()) {
+        check_field_laws(a, b, c);
+    }
+
+    #[test]
+    fn q23_is_a_field(a in small_q23(), b in small_q23(), c in small_q23()) {
+        check_field_laws(a, b, c);
+    }
+
+    /// The exact sign agrees with f64 whenever the value is far from zero.
+    #[test]
+    fn q23_sign_matches_float_away_from_zero(a in small_q23()) {
+        let x = a.to_f64();
+        prop_assume!(x.abs() > 1e-9);
+        let expect = if x > 0.0 { Sign::Positive } else { Sign::Negative };
+        prop_assert_eq!(a.sign(), expect);
+    }
+
+    /// Sign is multiplicative and order is compatible with addition.
+    #[test]
+    fn q23_order_is_a_field_order(a in small_q23(), b in small_q23(), c in small_q23()) {
+        prop_assert_eq!((a.clone() * b.clone()).sign(), a.sign().times(b.sign()));
+        prop_assert_eq!(a < b, a.clone() + c.clone() < b.clone() + c);
+        prop_assert_eq!((a.clone() * a.clone()).sign() == Sign::Positive, !a.is_zero());
+    }
+}
+
+#[test]
+fn sqrt2_plus_sqrt3_squared_is_five_plus_two_sqrt6() {
+    let s = Q23::sqrt2() + Q23::sqrt3();
+    let rhs = Q23::from(5) + Q23::sqrt6() * Q23::from(2);
+    let d = s.clone() * s - rhs;
+    assert!(d.is_zero());
+    assert_eq!(d.sign(), Sign::Zero);
+    assert_eq!(d.to_f64(), 0.0);
+}
+
+/// (√2+√3)^(2n) = N − (√3−√2)^(2n) for an integer N: the difference from the
+/// nearest integer is below 1e-20 and negative, which f64 cannot see.
+#[test]
+fn tiny_differences_of_algebraic_numbers_have_exact_signs() {
+    let big = Q23::sqrt2() + Q23::sqrt3();
+    let small = Q23::sqrt3() - Q23::sqrt2();
+    for n in [24u32, 32, 40] {
+        let p = big.pow(2 * n);
+        let tiny = small.pow(2 * n);
+        let n_int = p.clone() + tiny.clone();
+        let n_int = n_int.to_q().expect("conjugate sum is rational");
+        assert!(n_int.is_integer());
+        let diff = p.clone() - Q23::from(n_int.clone());
+        assert!(tiny.to_f64() < 1e-20, "n = {n}");
+        assert_eq!(diff.sign(), Sign::Negative);
+        assert!(p < Q23::from(n_int.clone()));
+        // f64 rounds the difference to 0 (or a random sign): the exact sign is not visible to it.
+        let float_diff = p.to_f64() - n_int.to_f64();
+        assert!(float_diff.abs() > tiny.to_f64() * 1e6 || float_diff == 0.0);
+        // to_f64 keeps the digits of tiny values via the norm.
+        let rel = (diff.to_f64() + tiny.to_f64()).abs() / tiny.to_f64();
+        assert!(rel < 1e-6, "relative error {rel}");
+    }
+}
+
+#[test]
+fn inverse_of_a_mixed_element() {
+    let x = Q23::new(Q::from(1), Q::from(1), Q::from(1), Q::from(1));
+    let y = x.inv().unwrap();
+    assert!((x * y).is_one());
+    assert!(Q23::zero().inv().is_none());
+}
+
+#[test]
+fn trig_table_satisfies_identities() {
+    for k in -30..30 {
+        let (s, c) = (sin_15(k), cos_15(k));
+        assert!((s.clone() * s.clone() + c.clone() * c.clone()).is_one(), "k = {k}");
+        let angle = (k as f64 * 15.0).to_radians();
+        assert!((s.to_f64() - angle.sin()).abs() < 1e-12, "sin k = {k}");
+        assert!((c.to_f64() - angle.cos()).abs() < 1e-12, "cos k = {k}");
+        // addition theorem with 15°
+        let next = cos_15(k + 1);
+        let expect = c.clone() * cos_15(1) - s.clone() * sin_15(1);
+        assert_eq!(next, expect, "k = {k}");
+    }
+}
+
+#[test]
+fn rationals_parse_exactly() {
+    assert_eq!(Q::parse("0.1").unwrap(), Q::new(1, 10));
+    assert_eq!(Q::parse("-1.25e-2").unwrap(), Q::new(-1, 80));
+    assert_eq!(Q::parse("9/40").unwrap(), Q::new(9, 40));
+    assert_eq!(Q::parse("3").unwrap(), Q::from(3));
+    for bad in ["", "abc", "1/0", "1.2.3", "--1", "1e99999"] {
+        assert!(Q::parse(bad).is_err(), "{bad}");
+    }
+}
+
+#[test]
+fn display_is_readable() {
+    let x = Q23::new(Q::new(1, 2), Q::from(0), Q::new(-3, 4), Q::from(1));
+    assert_eq!(x.to_string(), "1/2 - 3/4√3 + √6");
+    assert_eq!(Q23::zero().to_string(), "0");
+    assert_eq!((-Q23::sqrt2()).to_string(), "-√2");
+}
