@@ -1,1 +1,64 @@
-fn main() {}
+//! rotorproof: exact design verification for adaptive multirotor control.
+//! The command line is the only place that parses arguments and prints.
+
+mod cli;
+mod report;
+mod verify;
+
+use std::process::ExitCode;
+
+/// Exit codes: 0 verified, 1 a stated expectation or proof failed, 2 bad input.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Exit {
+    Ok = 0,
+    Failed = 1,
+    BadInput = 2,
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let code = match cli::parse(&args) {
+        Err(e) => {
+            eprintln!("error: {e}");
+            eprintln!("run 'rotorproof help' for usage");
+            Exit::BadInput
+        }
+        Ok(cmd) => run(cmd),
+    };
+    ExitCode::from(code as u8)
+}
+
+/// Writes to stdout; a closed pipe (`| head`) is not an error worth a panic.
+fn print_out(text: &str) {
+    use std::io::Write;
+    let _ = std::io::stdout().lock().write_all(text.as_bytes());
+}
+
+fn run(cmd: cli::Command) -> Exit {
+    match cmd {
+        cli::Command::Help => {
+            print_out(&format!("{}\n", cli::USAGE));
+            Exit::Ok
+        }
+        cli::Command::Audit => {
+            println!("audit: not yet available");
+            Exit::Ok
+        }
+        cli::Command::Verify(args) => match verify::run(&args) {
+            Err(e) => {
+                eprintln!("error: {e}");
+                Exit::BadInput
+            }
+            Ok((v, exit)) => {
+                let text = if args.json {
+                    let json = serde_json::to_string_pretty(&report::to_json(&v, args.allocations));
+                    json.expect("JSON values serialize") + "\n"
+                } else {
+                    report::to_tables(&v, args.allocations)
+                };
+                print_out(&text);
+                exit
+            }
+        },
+    }
+}

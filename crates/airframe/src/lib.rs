@@ -1,1 +1,27 @@
-//! rotorproof-airframe (in progress).
+//! Airframe models: what a multirotor is (rotor geometry and spins, mass,
+//! inertia, drag, thrust limit, the designer's stated expectations), read from
+//! model files (JSON) or built from a named family (`quad`, `hexa`, `octo`,
+//! `dodeca` and an arrangement string), and the exact effectiveness matrix C_a
+//! derived from that geometry.
+//!
+//! Invariants: every physical number is an exact rational (decimals in a model
+//! file are read exactly, never through a double); rotor positions and thrust
+//! directions are exact in Q(√2,√3); a constructed [`Airframe`] has been
+//! validated (4..=16 rotors, distinct positions, positive mass, inertia, c_m,
+//! g and thrust limit), so later stages never re-check it. A bad model yields a
+//! [`ModelError`] naming the JSON path and the problem. Names the dissertation
+//! uses for arrangements resolve to the real arrangement with a visible
+//! [`Alias`] note; nothing the user wrote is changed silently.
+//!
+//! This crate deliberately knows nothing of failures, control laws, printing or
+//! the command line; serde_json appears only at the model-file boundary.
+
+mod effectiveness;
+mod family;
+mod model;
+mod parse;
+
+pub use effectiveness::{wrench_rows, WRENCH_ROWS_4, WRENCH_ROWS_6};
+pub use family::{builtin, family_rotor_count, resolve_arrangement, FAMILIES};
+pub use model::{Airframe, Alias, Expectations, Rotor, Spin, MAX_ROTORS, MIN_ROTORS};
+pub use parse::{parse_model, ModelError};

@@ -1,1 +1,28 @@
-//! rotorproof-failures (in progress).
+//! Rotor failures: which failure patterns σ a multirotor can compensate, how
+//! much control authority remains (ACAI), how large the motors must be for a
+//! pattern to become compensable, the allocation Λ_σ for each compensable
+//! pattern, the fixed distributor C_d of Ch. 9 checked against all of them,
+//! and the failure lattice (minimal non-compensable sets, DOT export).
+//!
+//! Invariants: every decision (rank, compensable or not, a threshold, a sign)
+//! is made exactly in Q(√2,√3); "compensable" means the hover wrench
+//! (m·g, 0, 0, 0) lies strictly inside the set of wrenches the working rotors
+//! can produce with thrusts in [0, f_max] (or [0, ∞)). The ACAI is the only
+//! floating-point output, and it is exactly 0.0 when the exact distance is zero.
+//! Patterns number rotors from 1, as the dissertation does.
+//!
+//! This crate deliberately knows nothing of file formats, printing, the command
+//! line or the linearized dynamics (the hover K_p it uses is the documented
+//! special-hover gain until the interactor analysis provides it).
+
+mod allocation;
+mod analysis;
+mod lattice;
+pub mod wrench_set;
+
+pub use allocation::{
+    allocation, check_distributor, distributor, hover_high_frequency_gain, masked_effectiveness, sign_pattern,
+    DistributorCheck, DistributorRow,
+};
+pub use analysis::{analyze, default_max_failures, patterns_of_size, AnalysisError, FailureAnalysis, Pattern, PatternVerdict};
+pub use lattice::Lattice;

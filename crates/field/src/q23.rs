@@ -217,7 +217,6 @@ impl Q23 {
     /// A rational approximation and a bound on its error, from √k ≈ ⌊√(k·4^bits)⌋/2^bits.
     fn approx_at(&self, bits: u32) -> (Q, Q) {
         use num_bigint::BigInt;
-        use num_integer::Roots;
         let one = BigInt::from(1);
         let denom = Q::from(one.clone() << bits);
         let root = |k: u32| Q::from((BigInt::from(k) << (2 * bits)).sqrt()) / denom.clone();

@@ -113,6 +113,35 @@ impl Q {
     }
 }
 
+impl Q {
+    /// The exact decimal expansion ("9.8", "-0.0025") when the denominator
+    /// has no prime factors but 2 and 5; otherwise the fraction ("1/3").
+    pub fn to_decimal_string(&self) -> String {
+        let den = self.0.denom().clone();
+        let (mut rest, mut digits) = (den.clone(), 0u32);
+        let (two, five) = (BigInt::from(2), BigInt::from(5));
+        let zero = BigInt::zero();
+        for p in [&two, &five] {
+            let mut count = 0;
+            while (&rest % p) == zero {
+                rest /= p;
+                count += 1;
+            }
+            digits = digits.max(count);
+        }
+        if !rest.is_one() || digits == 0 {
+            return self.to_string();
+        }
+        let scaled = (self.0.clone() * BigRational::from_integer(num_traits::pow(BigInt::from(10), digits as usize))).to_integer();
+        let neg = scaled.is_negative();
+        let text = scaled.abs().to_string();
+        let width = digits as usize + 1;
+        let padded = format!("{text:0>width$}");
+        let (int, frac) = padded.split_at(padded.len() - digits as usize);
+        format!("{}{int}.{frac}", if neg { "-" } else { "" })
+    }
+}
+
 impl FromStr for Q {
     type Err = ParseRationalError;
     fn from_str(s: &str) -> Result<Q, ParseRationalError> {

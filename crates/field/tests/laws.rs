@@ -115,6 +115,9 @@ fn rationals_parse_exactly() {
     assert_eq!(Q::parse("-1.25e-2").unwrap(), Q::new(-1, 80));
     assert_eq!(Q::parse("9/40").unwrap(), Q::new(9, 40));
     assert_eq!(Q::parse("3").unwrap(), Q::from(3));
+    for (s, d) in [("9.8", "9.8"), ("-0.0025", "-0.0025"), ("1/3", "1/3"), ("7", "7"), ("1/8", "0.125")] {
+        assert_eq!(Q::parse(s).unwrap().to_decimal_string(), d);
+    }
     for bad in ["", "abc", "1/0", "1.2.3", "--1", "1e99999"] {
         assert!(Q::parse(bad).is_err(), "{bad}");
     }

@@ -1,0 +1,415 @@
+//! Model files (JSON) → validated [`Airframe`], with errors that name the field.
+//!
+//! Numbers may be JSON numbers or strings ("0.225", "9/40"); either way their
+//! text is read exactly (serde_json keeps number text: `arbitrary_precision`).
+//! Unknown keys are errors, so a misspelt field is never silently ignored.
+
+use crate::family::{known_alias_note, regular_rotors};
+use crate::model::{Airframe, Alias, Expectations, Rotor, Spin, MAX_ROTORS, MIN_ROTORS};
+use rotorproof_field::trig::{cos_15, multiple_of_15, sin_15};
+use rotorproof_field::{Field, OrderedField, Q, Q23};
+use rotorproof_matrix::Matrix;
+use serde_json::{Map, Value};
+use std::cell::RefCell;
+use std::collections::BTreeSet;
+use std::fmt;
+
+/// A problem with a model, at a JSON path such as `frame.regular.arm_length`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ModelError {
+    pub path: String,
+    pub problem: String,
+}
+
+impl ModelError {
+    pub fn new(path: impl Into<String>, problem: impl Into<String>) -> ModelError {
+        ModelError { path: path.into(), problem: problem.into() }
+    }
+}
+
+impl fmt::Display for ModelError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.path.is_empty() {
+            write!(f, "{}", self.problem)
+        } else {
+            write!(f, "{}: {}", self.path, self.problem)
+        }
+    }
+}
+
+impl std::error::Error for ModelError {}
+
+type Res<T> = Result<T, ModelError>;
+
+/// A JSON value and where it sits.
+#[derive(Clone, Copy)]
+struct Node<'a> {
+    path: &'a str,
+    v: &'a Value,
+}
+
+fn join(path: &str, key: &str) -> String {
+    if path.is_empty() { key.to_string() } else { format!("{path}.{key}") }
+}
+
+fn kind(v: &Value) -> &'static str {
+    match v {
+        Value::Null => "null",
+        Value::Bool(_) => "a boolean",
+        Value::Number(_) => "a number",
+        Value::String(_) => "a string",
+        Value::Array(_) => "an array",
+        Value::Object(_) => "an object",
+    }
+}
+
+impl<'a> Node<'a> {
+    fn err<T>(&self, problem: impl Into<String>) -> Res<T> {
+        Err(ModelError::new(self.path, problem))
+    }
+
+    fn number(&self) -> Res<Q> {
+        let text = match self.v {
+            Value::Number(n) => n.to_string(),
+            Value::String(s) => s.clone(),
+            other => return self.err(format!("expected a number, found {}", kind(other))),
+        };
+        Q::parse(&text).or_else(|e| self.err(e.to_string()))
+    }
+
+    fn positive(&self) -> Res<Q> {
+        let q = self.number()?;
+        if q.is_positive() { Ok(q) } else { self.err(format!("must be positive (got {q})")) }
+    }
+
+    fn nonnegative(&self) -> Res<Q> {
+        let q = self.number()?;
+        if q.is_negative() { self.err(format!("must not be negative (got {q})")) } else { Ok(q) }
+    }
+
+    fn count(&self) -> Res<usize> {
+        let q = self.number()?;
+        match q.is_integer().then(|| usize::try_from(q.floor())).and_then(Result::ok) {
+            Some(n) => Ok(n),
+            None => self.err(format!("expected a whole number, got {q}")),
+        }
+    }
+
+    fn string(&self) -> Res<&'a str> {
+        match self.v {
+            Value::String(s) => Ok(s),
+            other => self.err(format!("expected a string, found {}", kind(other))),
+        }
+    }
+
+    fn array(&self) -> Res<&'a Vec<Value>> {
+        match self.v {
+            Value::Array(a) => Ok(a),
+            other => self.err(format!("expected an array, found {}", kind(other))),
+        }
+    }
+
+    fn object(&self) -> Res<&'a Map<String, Value>> {
+        match self.v {
+            Value::Object(m) => Ok(m),
+            other => self.err(format!("expected an object, found {}", kind(other))),
+        }
+    }
+
+    /// An angle in degrees that must be a multiple of 15° (exact in Q(√2,√3)).
+    fn angle_15(&self) -> Res<i64> {
+        let deg = self.number()?;
+        multiple_of_15(&deg).map_or_else(
+            || self.err(format!("{deg}° is not a multiple of 15°, so its sine is not exact in Q(√2,√3)")),
+            Ok,
+        )
+    }
+}
+
+/// An object whose keys are checked off as they are read; leftovers are errors.
+struct Obj<'a> {
+    path: String,
+    map: &'a Map<String, Value>,
+    used: RefCell<BTreeSet<&'a str>>,
+}
+
+impl<'a> Obj<'a> {
+    fn new(node: Node<'a>) -> Res<Obj<'a>> {
+        Ok(Obj { path: node.path.to_string(), map: node.object()?, used: RefCell::new(BTreeSet::new()) })
+    }
+
+    fn opt<T>(&self, key: &'a str, f: impl FnOnce(Node<'_>) -> Res<T>) -> Res<Option<T>> {
+        self.used.borrow_mut().insert(key);
+        let path = join(&self.path, key);
+        match self.map.get(key) {
+            None | Some(Value::Null) => Ok(None),
+            Some(v) => f(Node { path: &path, v }).map(Some),
+        }
+    }
+
+    fn req<T>(&self, key: &'a str, f: impl FnOnce(Node<'_>) -> Res<T>) -> Res<T> {
+        self.opt(key, f)?.ok_or_else(|| ModelError::new(join(&self.path, key), "missing"))
+    }
+
+    fn finish(self) -> Res<()> {
+        let used = self.used.borrow();
+        match self.map.keys().find(|k| !used.contains(k.as_str())) {
+            None => Ok(()),
+            Some(k) => {
+                let known: Vec<&str> = used.iter().copied().collect();
+                Err(ModelError::new(join(&self.path, k), format!("unknown field (known here: {})", known.join(", "))))
+            }
+        }
+    }
+}
+
+/// Parses and validates a model file's text.
+pub fn parse_model(text: &str) -> Res<Airframe> {
+    let value: Value = serde_json::from_str(text).map_err(|e| ModelError::new("", format!("not valid JSON: {e}")))?;
+    let top = Obj::new(Node { path: "", v: &value })?;
+    let name = top.req("name", |n| n.string().map(str::to_string))?;
+    let description = top.opt("description", |n| n.string().map(str::to_string))?.unwrap_or_default();
+    let spins = top.req("spins", parse_spins)?;
+    let (positions, arm_length) = top.req("frame", |n| parse_frame(n, spins.len()))?;
+    let tilts = top.opt("tilt_deg", |n| parse_tilts(n, spins.len()))?;
+    let resolved_from = top.opt("arrangement_name", |n| {
+        let written = n.string()?;
+        let note = known_alias_note(spins.len(), written).map_or_else(
+            || format!("{written} is the name this model file gives the arrangement"),
+            str::to_string,
+        );
+        Ok(Alias { written: written.to_string(), note })
+    })?;
+    let rotors = build_rotors(&spins, positions, tilts.as_deref())?;
+    let c_m = top.req("c_m", |n| n.positive())?;
+    let f_max = top.opt("f_max", |n| n.positive())?;
+    let mass = top.req("mass", |n| n.positive())?;
+    let inertia = top.req("inertia", parse_inertia)?;
+    let (c_t, c_r) = top.req("drag", parse_drag)?;
+    let g = top.req("g", |n| n.positive())?;
+    let distributor = top.opt("distributor", |n| parse_distributor(n, spins.len()))?;
+    let expect = top.opt("expect", |n| parse_expect(n, spins.len()))?.unwrap_or_default();
+    top.finish()?;
+    Ok(Airframe {
+        name,
+        description,
+        rotors,
+        arm_length,
+        c_m,
+        f_max,
+        mass,
+        inertia,
+        c_t,
+        c_r,
+        g,
+        distributor,
+        expect,
+        resolved_from,
+    })
+}
+
+fn parse_spins(n: Node) -> Res<Vec<Spin>> {
+    let s = n.string()?;
+    let spins: Option<Vec<Spin>> = s.chars().map(Spin::from_letter).collect();
+    let spins = spins.map_or_else(|| n.err(format!("'{s}' must consist of the letters N and P")), Ok)?;
+    if !(MIN_ROTORS..=MAX_ROTORS).contains(&spins.len()) {
+        return n.err(format!("{} rotors: rotorproof handles {MIN_ROTORS} to {MAX_ROTORS}", spins.len()));
+    }
+    Ok(spins)
+}
+
+/// A rotor position; `angle_15` is known when the arm angle is exact.
+struct Position {
+    x: Q23,
+    y: Q23,
+    angle_15: Option<i64>,
+}
+
+fn parse_frame(n: Node, count: usize) -> Res<(Vec<Position>, Option<Q>)> {
+    let frame = Obj::new(n)?;
+    let regular = frame.opt("regular", |n| parse_regular(n, count))?;
+    let explicit = frame.opt("explicit", |n| parse_explicit(n, count))?;
+    frame.finish()?;
+    match (regular, explicit) {
+        (Some(r), None) => Ok(r),
+        (None, Some(e)) => Ok((e, None)),
+        _ => n.err("give exactly one of 'regular' or 'explicit'"),
+    }
+}
+
+fn parse_regular(n: Node, count: usize) -> Res<(Vec<Position>, Option<Q>)> {
+    let o = Obj::new(n)?;
+    let rotors = o.req("rotors", |n| n.count())?;
+    let arm = o.req("arm_length", |n| n.positive())?;
+    let first = o.opt("first_arm_deg", |n| n.angle_15())?.unwrap_or(0);
+    let ccw = o
+        .opt("numbering", |n| match n.string()? {
+            "ccw" => Ok(true),
+            "cw" => Ok(false),
+            other => n.err(format!("'{other}' is not a numbering direction (ccw or cw)")),
+        })?
+        .unwrap_or(true);
+    o.finish()?;
+    let path = join(n.path, "rotors");
+    if rotors != count {
+        return Err(ModelError::new(path, format!("{rotors} rotors but 'spins' has {count} letters")));
+    }
+    let placeholder = vec![Spin::P; count];
+    let step = if ccw { 1 } else { -1 } * 24 / count as i64;
+    let rotors = regular_rotors(&placeholder, &arm, first, ccw).ok_or_else(|| {
+        ModelError::new(&path, format!("a regular {count}-gon is not exact in Q(√2,√3); give explicit coordinates"))
+    })?;
+    let positions = rotors
+        .into_iter()
+        .enumerate()
+        .map(|(i, r)| Position { x: r.x, y: r.y, angle_15: Some(first + step * i as i64) })
+        .collect();
+    Ok((positions, Some(arm)))
+}
+
+fn parse_explicit(n: Node, count: usize) -> Res<Vec<Position>> {
+    let items = n.array()?;
+    if items.len() != count {
+        return n.err(format!("{} positions but 'spins' has {count} letters", items.len()));
+    }
+    items
+        .iter()
+        .enumerate()
+        .map(|(i, v)| {
+            let path = format!("{}[{i}]", n.path);
+            let o = Obj::new(Node { path: &path, v })?;
+            let cart = (o.opt("x", |n| n.number())?, o.opt("y", |n| n.number())?);
+            let polar = (o.opt("r", |n| n.positive())?, o.opt("deg", |n| n.angle_15())?);
+            o.finish()?;
+            match (cart, polar) {
+                ((Some(x), Some(y)), (None, None)) => Ok(Position { x: x.into(), y: y.into(), angle_15: None }),
+                ((None, None), (Some(r), Some(k))) => {
+                    let r = Q23::from(r);
+                    Ok(Position { x: r.clone() * cos_15(k), y: r * sin_15(k), angle_15: Some(k) })
+                }
+                _ => Err(ModelError::new(path, "give either x and y, or r and deg")),
+            }
+        })
+        .collect()
+}
+
+fn parse_tilts(n: Node, count: usize) -> Res<Vec<i64>> {
+    let items = n.array()?;
+    if items.len() != count {
+        return n.err(format!("{} tilts but 'spins' has {count} letters", items.len()));
+    }
+    items
+        .iter()
+        .enumerate()
+        .map(|(i, v)| Node { path: &format!("{}[{i}]", n.path), v }.angle_15())
+        .collect()
+}
+
+/// Tilt β about the arm axis e_r turns e_z into cos β·e_z − sin β·e_t, with
+/// e_t = (−sin α, cos α, 0) the tangential direction of arm angle α.
+fn build_rotors(spins: &[Spin], pos: Vec<Position>, tilts: Option<&[i64]>) -> Res<Vec<Rotor>> {
+    for i in 0..pos.len() {
+        if let Some(j) = (0..i).find(|&j| pos[j].x == pos[i].x && pos[j].y == pos[i].y) {
+            return Err(ModelError::new("frame", format!("rotors {} and {} share a position", j + 1, i + 1)));
+        }
+    }
+    pos.into_iter()
+        .zip(spins)
+        .enumerate()
+        .map(|(i, (p, &spin))| {
+            let beta = tilts.map_or(0, |t| t[i]);
+            let thrust_dir = match (beta, p.angle_15) {
+                (0, _) => [Q23::zero(), Q23::zero(), Q23::one()],
+                (b, Some(a)) => {
+                    let s = sin_15(b);
+                    [s.clone() * sin_15(a), -(s * cos_15(a)), cos_15(b)]
+                }
+                (_, None) => {
+                    return Err(ModelError::new(
+                        format!("tilt_deg[{i}]"),
+                        "a tilted rotor needs an exact arm angle: use a regular frame or r/deg positions",
+                    ));
+                }
+            };
+            Ok(Rotor { x: p.x, y: p.y, thrust_dir, spin })
+        })
+        .collect()
+}
+
+fn parse_inertia(n: Node) -> Res<[Q; 3]> {
+    let o = Obj::new(n)?;
+    let j = [o.req("J_x", |n| n.positive())?, o.req("J_y", |n| n.positive())?, o.req("J_z", |n| n.positive())?];
+    o.finish()?;
+    Ok(j)
+}
+
+fn parse_drag(n: Node) -> Res<(Q, Q)> {
+    let o = Obj::new(n)?;
+    let d = (o.req("c_t", |n| n.nonnegative())?, o.req("c_r", |n| n.nonnegative())?);
+    o.finish()?;
+    Ok(d)
+}
+
+fn parse_distributor(n: Node, count: usize) -> Res<Matrix<Q23>> {
+    let rows = n.array()?;
+    if rows.len() != count {
+        return n.err(format!("{} rows but the airframe has {count} rotors (C_d is n × 4)", rows.len()));
+    }
+    let parsed: Res<Vec<Vec<Q23>>> = rows
+        .iter()
+        .enumerate()
+        .map(|(i, v)| {
+            let path = format!("{}[{i}]", n.path);
+            let node = Node { path: &path, v };
+            let cells = node.array()?;
+            if cells.len() != 4 {
+                return node.err(format!("{} entries, expected 4 (F_z, T_x, T_y, T_z)", cells.len()));
+            }
+            cells.iter().enumerate().map(|(j, c)| Node { path: &format!("{path}[{j}]"), v: c }.number().map(Q23::from)).collect()
+        })
+        .collect();
+    Matrix::from_rows(parsed?).map_err(|e| ModelError::new(n.path, e.to_string()))
+}
+
+fn parse_expect(n: Node, count: usize) -> Res<Expectations> {
+    let o = Obj::new(n)?;
+    let counts = o.opt("compensable_counts", |n| {
+        let m = n.object()?;
+        m.iter()
+            .map(|(k, v)| {
+                let path = join(n.path, k);
+                let failed: usize = k
+                    .parse()
+                    .ok()
+                    .filter(|&f| f <= count)
+                    .ok_or_else(|| ModelError::new(&path, format!("key must be a number of failed rotors 0..={count}")))?;
+                Ok((failed, Node { path: &path, v }.count()?))
+            })
+            .collect()
+    })?;
+    let minimal = o.opt("minimal_uncompensable", |n| {
+        n.array()?
+            .iter()
+            .enumerate()
+            .map(|(i, v)| parse_rotor_set(Node { path: &format!("{}[{i}]", n.path), v }, count))
+            .collect()
+    })?;
+    o.finish()?;
+    Ok(Expectations { compensable_counts: counts.unwrap_or_default(), minimal_uncompensable: minimal })
+}
+
+/// A set of rotor numbers (from 1), sorted.
+fn parse_rotor_set(n: Node, count: usize) -> Res<Vec<usize>> {
+    let mut set = Vec::new();
+    for (i, v) in n.array()?.iter().enumerate() {
+        let path = format!("{}[{i}]", n.path);
+        let r = Node { path: &path, v }.count()?;
+        if r == 0 || r > count {
+            return Err(ModelError::new(path, format!("rotor {r} does not exist (rotors are 1..={count})")));
+        }
+        set.push(r);
+    }
+    set.sort_unstable();
+    set.dedup();
+    Ok(set)
+}

@@ -1,0 +1,165 @@
+//! Failure patterns σ and their exact compensability.
+
+use crate::wrench_set::{acai, cone_interior, min_thrust_limit, FacetTable};
+use rotorproof_airframe::Airframe;
+use rotorproof_field::{Sign, Q23};
+use rotorproof_matrix::Matrix;
+use std::fmt;
+
+/// A failure pattern as the set of failed rotors; bit j is rotor j + 1.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Pattern(pub u32);
+
+impl Pattern {
+    pub fn failed(self) -> Vec<usize> {
+        (0..32).filter(|j| self.0 >> j & 1 == 1).map(|j| j + 1).collect()
+    }
+
+    pub fn len(self) -> usize {
+        self.0.count_ones() as usize
+    }
+
+    pub fn is_empty(self) -> bool {
+        self.0 == 0
+    }
+
+    pub fn from_failed(rotors: &[usize]) -> Pattern {
+        Pattern(rotors.iter().fold(0, |m, r| m | 1 << (r - 1)))
+    }
+
+    fn working(self, n: usize) -> Vec<bool> {
+        (0..n).map(|j| self.0 >> j & 1 == 0).collect()
+    }
+}
+
+/// `{1,4}` as the dissertation writes patterns.
+impl fmt::Display for Pattern {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let r: Vec<String> = self.failed().iter().map(usize::to_string).collect();
+        write!(f, "{{{}}}", r.join(","))
+    }
+}
+
+/// What the analysis decided about one pattern.
+#[derive(Clone, Debug)]
+pub struct PatternVerdict {
+    pub pattern: Pattern,
+    /// rank of C_a(I − σ).
+    pub rank: usize,
+    /// Hover wrench strictly inside the working rotors' attainable set, with the
+    /// model's thrust limit (or none).
+    pub compensable: bool,
+    /// The same with thrusts in [0, ∞).
+    pub compensable_unlimited: bool,
+    /// Signed distance to the boundary of the attainable set (N and N·m mixed, as
+    /// in Du et al.); exactly 0.0 when the exact distance is zero.
+    pub acai: f64,
+    /// Infimum of n·f_max/(m·g) above which the pattern is compensable.
+    pub min_thrust_to_weight: Option<Q23>,
+}
+
+/// Every pattern with up to `max_failures` failed rotors.
+#[derive(Clone, Debug)]
+pub struct FailureAnalysis {
+    pub rotors: usize,
+    pub max_failures: usize,
+    pub verdicts: Vec<PatternVerdict>,
+}
+
+/// Bad analysis parameters (the model itself was validated when it was read).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct AnalysisError(pub String);
+
+impl fmt::Display for AnalysisError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", self.0)
+    }
+}
+
+impl std::error::Error for AnalysisError {}
+
+/// The default of `--max-failures`: n − 4, the most rotors that can fail while
+/// four could still span the four wrench directions.
+pub fn default_max_failures(a: &Airframe) -> usize {
+    a.rotor_count().saturating_sub(4)
+}
+
+/// All patterns of `k` failed rotors out of `n`, in lexicographic order of the failed sets.
+pub fn patterns_of_size(n: usize, k: usize) -> Vec<Pattern> {
+    let mut out = Vec::new();
+    let mut set: Vec<usize> = (0..k).collect();
+    loop {
+        out.push(Pattern(set.iter().fold(0, |m, j| m | 1 << j)));
+        let Some(i) = (0..k).rev().find(|&i| set[i] < n - k + i) else { return out };
+        set[i] += 1;
+        for t in i + 1..k {
+            set[t] = set[t - 1] + 1;
+        }
+    }
+}
+
+/// Decides every pattern with at most `max_failures` failed rotors.
+pub fn analyze(a: &Airframe, max_failures: usize) -> Result<FailureAnalysis, AnalysisError> {
+    let n = a.rotor_count();
+    if max_failures > n {
+        return Err(AnalysisError(format!("--max-failures {max_failures} exceeds the {n} rotors of {}", a.name)));
+    }
+    let ca = a.effectiveness();
+    let table = FacetTable::new(&ca, &a.hover_wrench());
+    let verdicts = (0..=max_failures)
+        .flat_map(|k| patterns_of_size(n, k))
+        .map(|p| verdict(a, &ca, &table, p))
+        .collect();
+    Ok(FailureAnalysis { rotors: n, max_failures, verdicts })
+}
+
+/// Rank 4 iff some facet spanned by working rotors is not orthogonal to every
+/// working column; otherwise the rank is computed by elimination.
+fn rank(ca: &Matrix<Q23>, table: &FacetTable, p: Pattern, working: &[bool]) -> usize {
+    let full = table
+        .spanned_by(working)
+        .any(|f| f.dot_signs.iter().zip(working).any(|(s, w)| *w && *s != Sign::Zero));
+    if full {
+        return 4;
+    }
+    let cols: Vec<usize> = (0..ca.cols()).filter(|&j| p.0 >> j & 1 == 0).collect();
+    if cols.is_empty() { 0 } else { ca.select_columns(&cols).rank() }
+}
+
+fn verdict(a: &Airframe, ca: &Matrix<Q23>, table: &FacetTable, p: Pattern) -> PatternVerdict {
+    let n = a.rotor_count();
+    let working = p.working(n);
+    let rank = rank(ca, table, p, &working);
+    let unlimited = rank == 4 && cone_interior(table, &working);
+    let f_max = a.f_max.clone().map(Q23::from);
+    let threshold = unlimited.then(|| min_thrust_limit(table, &working));
+    let compensable = match (&threshold, &f_max) {
+        (Some(t), Some(limit)) => limit > t,
+        (Some(_), None) => true,
+        (None, _) => false,
+    };
+    let weight = Q23::from(a.mass.clone() * a.g.clone());
+    PatternVerdict {
+        pattern: p,
+        rank,
+        compensable,
+        compensable_unlimited: unlimited,
+        acai: if rank == 4 { acai(table, &working, f_max.as_ref()) } else { 0.0 },
+        min_thrust_to_weight: threshold.map(|t| t * Q23::from(n as i64) / weight.clone()),
+    }
+}
+
+impl FailureAnalysis {
+    pub fn compensable(&self) -> impl Iterator<Item = &PatternVerdict> {
+        self.verdicts.iter().filter(|v| v.compensable)
+    }
+
+    /// Number of failed rotors → number of compensable patterns.
+    pub fn counts(&self) -> Vec<(usize, usize)> {
+        (0..=self.max_failures).map(|k| (k, self.compensable().filter(|v| v.pattern.len() == k).count())).collect()
+    }
+
+    pub fn get(&self, p: Pattern) -> Option<&PatternVerdict> {
+        self.verdicts.iter().find(|v| v.pattern == p)
+    }
+}
