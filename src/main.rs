@@ -19,8 +19,7 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let code = match cli::parse(&args) {
         Err(e) => {
-            eprintln!("error: {e}");
-            eprintln!("run 'rotorproof help' for usage");
+            eprintln!("error: {e} (run 'rotorproof help' for usage)");
             Exit::BadInput
         }
         Ok(cmd) => run(cmd),

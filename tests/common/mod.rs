@@ -1,0 +1,44 @@
+//! Shared helpers for the integration tests.
+#![allow(dead_code)]
+
+pub mod cone;
+
+use std::process::{Command, Output};
+
+/// Runs the rotorproof binary with `args`.
+pub fn rotorproof(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_rotorproof"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("the rotorproof binary runs")
+}
+
+pub fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+pub fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// `verify … --json`, parsed.
+pub fn verify_json(args: &[&str]) -> serde_json::Value {
+    let mut all = vec!["verify"];
+    all.extend_from_slice(args);
+    all.push("--json");
+    let o = rotorproof(&all);
+    assert!(o.status.code().is_some_and(|c| c <= 1), "verify {args:?} failed: {}", stderr(&o));
+    serde_json::from_slice(&o.stdout).expect("verify --json prints JSON")
+}
+
+/// The compensable patterns of a `verify --json` report, as sorted rotor lists.
+pub fn compensable_sets(report: &serde_json::Value) -> Vec<Vec<usize>> {
+    report["failures"]["patterns"]
+        .as_array()
+        .expect("patterns array")
+        .iter()
+        .filter(|p| p["compensable"] == true)
+        .map(|p| p["failed"].as_array().unwrap().iter().map(|r| r.as_u64().unwrap() as usize).collect())
+        .collect()
+}
