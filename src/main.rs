@@ -39,10 +39,16 @@ fn run(cmd: cli::Command) -> Exit {
             print_out(&format!("{}\n", cli::USAGE));
             Exit::Ok
         }
-        cli::Command::Audit => {
-            println!("audit: not yet available");
-            Exit::Ok
-        }
+        cli::Command::Audit => match rotorproof_audit::audit() {
+            Ok(findings) => {
+                print_out(&report::audit_text(&findings));
+                Exit::Ok
+            }
+            Err(e) => {
+                eprintln!("error: {e}");
+                Exit::BadInput
+            }
+        },
         cli::Command::Verify(args) => match verify::run(&args) {
             Err(e) => {
                 eprintln!("error: {e}");

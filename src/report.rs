@@ -144,3 +144,17 @@ fn allocation_tables(s: &mut String, v: &Verification) {
         }
     }
 }
+
+/// The seed audit, one block per claim.
+pub fn audit_text(findings: &[rotorproof_audit::Finding]) -> String {
+    let mut s = String::new();
+    let differ = findings.iter().filter(|f| !f.agrees).count();
+    let _ = writeln!(s, "seed audit: {} claims checked, {differ} differ from the derivation\n", findings.len());
+    for f in findings {
+        let _ = writeln!(s, "{} {} — {}", if f.agrees { "agrees " } else { "DIFFERS" }, f.equation, f.what);
+        for d in &f.details {
+            let _ = writeln!(s, "        {d}");
+        }
+    }
+    s
+}

@@ -14,9 +14,9 @@ use serde_json::Value;
 use std::collections::BTreeSet;
 
 fn claims() -> Vec<Value> {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/dissertation_ch5.json")).unwrap();
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/models/dissertation/claims.json")).unwrap();
     let v: Value = serde_json::from_str(&text).unwrap();
-    v["airframes"].as_array().unwrap().clone()
+    v["compensable_lists"].as_array().unwrap().clone()
 }
 
 fn sets(v: &Value) -> BTreeSet<Vec<usize>> {

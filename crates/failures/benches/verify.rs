@@ -1,1 +1,26 @@
-fn main() {}
+//! `verify octo NNPPNNPP`: every pattern up to 4 failed rotors, exact, with the
+//! lattice and the distributor table (what the CLI computes, without printing).
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use rotorproof_airframe::builtin;
+use rotorproof_failures::{analyze, check_distributor, default_max_failures, Lattice};
+use std::hint::black_box;
+
+fn verify(frame: &str, arrangement: &str) -> usize {
+    let a = builtin(frame, arrangement).expect("built-in airframe");
+    let analysis = analyze(&a, default_max_failures(&a)).expect("valid max failures");
+    let lattice = Lattice::new(&analysis);
+    let dist = check_distributor(&a, &analysis).map_or(0, |d| d.rows.len());
+    analysis.compensable().count() + lattice.minimal_uncompensable.len() + dist
+}
+
+fn bench(c: &mut Criterion) {
+    let mut g = c.benchmark_group("verify");
+    g.sample_size(20);
+    g.bench_function("octo NNPPNNPP, up to 4 failures", |b| b.iter(|| verify(black_box("octo"), "NNPPNNPP")));
+    g.bench_function("hexa NNPPNP, up to 2 failures", |b| b.iter(|| verify(black_box("hexa"), "NNPPNP")));
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

@@ -11,6 +11,7 @@
 //!
 //! This crate deliberately knows nothing of polynomials, matrices or aircraft.
 
+mod expr;
 mod q23;
 mod rational;
 pub mod trig;

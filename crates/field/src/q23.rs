@@ -243,7 +243,8 @@ impl PartialOrd for Q23 {
     }
 }
 
-/// `1/2 + 3/4√2 - √6`: rational coefficients before the radicals.
+/// `1/2 + 3√2/4 - √6`: a radical's rational coefficient is split around it,
+/// so `√3/2` never reads as 1/(2√3).
 impl fmt::Display for Q23 {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         const ROOT: [&str; 4] = ["", "√2", "√3", "√6"];
@@ -252,18 +253,17 @@ impl fmt::Display for Q23 {
             if c.is_zero() {
                 continue;
             }
-            let neg = c.is_negative();
+            let sep = match (first, c.is_negative()) {
+                (true, true) => "-",
+                (true, false) => "",
+                (false, true) => " - ",
+                (false, false) => " + ",
+            };
             let mag = c.abs();
-            match (first, neg) {
-                (true, true) => write!(f, "-")?,
-                (true, false) => {}
-                (false, true) => write!(f, " - ")?,
-                (false, false) => write!(f, " + ")?,
-            }
-            if i == 0 || !mag.is_one() {
-                write!(f, "{mag}")?;
-            }
-            write!(f, "{}", ROOT[i])?;
+            let (num, den) = (mag.numer().clone(), mag.denom().clone());
+            let num = if i > 0 && num == 1.into() { String::new() } else { num.to_string() };
+            let den = if den == 1.into() { String::new() } else { format!("/{den}") };
+            write!(f, "{sep}{num}{}{den}", ROOT[i])?;
             first = false;
         }
         if first {

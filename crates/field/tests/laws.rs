@@ -126,7 +126,21 @@ fn rationals_parse_exactly() {
 #[test]
 fn display_is_readable() {
     let x = Q23::new(Q::new(1, 2), Q::from(0), Q::new(-3, 4), Q::from(1));
-    assert_eq!(x.to_string(), "1/2 - 3/4√3 + √6");
+    assert_eq!(x.to_string(), "1/2 - 3√3/4 + √6");
+    assert_eq!(Q23::parse("sqrt2/2").unwrap().to_string(), "√2/2");
     assert_eq!(Q23::zero().to_string(), "0");
     assert_eq!((-Q23::sqrt2()).to_string(), "-√2");
+}
+
+#[test]
+fn expressions_parse_exactly() {
+    let e = |s: &str| Q23::parse(s).unwrap();
+    assert_eq!(e("(8 + sqrt3)/44"), (Q23::from(8) + Q23::sqrt3()) / Q23::from(44));
+    assert_eq!(e("-3*√3/26 - 1/13"), -(Q23::sqrt3() * Q23::from(3)) / Q23::from(26) - Q23::from(Q::new(1, 13)));
+    assert_eq!(e("sqrt2*sqrt3"), Q23::sqrt6());
+    assert_eq!(e("0.2 * (sqrt6 + sqrt2) / 4"), rotorproof_field::trig::cos_15(1) * Q23::from(Q::new(1, 5)));
+    assert_eq!(e("--1"), Q23::one());
+    for bad in ["", "1/0", "sqrt5", "(1", "1 2", "2*"] {
+        assert!(Q23::parse(bad).is_err(), "{bad}");
+    }
 }

@@ -1,0 +1,198 @@
+//! Each kind of claim and its check.
+
+use rotorproof_airframe::{builtin, Airframe, WRENCH_ROWS_4};
+use rotorproof_failures::{allocation, analyze, Pattern};
+use rotorproof_field::Q23;
+use rotorproof_matrix::Matrix;
+use serde_json::Value;
+use std::collections::BTreeSet;
+
+/// The transcribed claims, built into the binary.
+pub const CLAIMS: &str = include_str!("../../../models/dissertation/claims.json");
+
+/// One checked claim.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Finding {
+    pub equation: String,
+    pub what: String,
+    pub agrees: bool,
+    /// One line per disagreement (or a one-line confirmation).
+    pub details: Vec<String>,
+}
+
+/// Audits the built-in claims.
+pub fn audit() -> Result<Vec<Finding>, String> {
+    audit_claims(CLAIMS)
+}
+
+/// Audits claims given as JSON text.
+pub fn audit_claims(text: &str) -> Result<Vec<Finding>, String> {
+    let v: Value = serde_json::from_str(text).map_err(|e| format!("claims: {e}"))?;
+    let list = |key: &str| v[key].as_array().cloned().unwrap_or_default();
+    let text_matrices: Vec<(String, Matrix<Q23>)> =
+        list("effectiveness").iter().map(|c| Ok((str_of(c, "equation")?, matrix_of(&c["matrix"])?))).collect::<Result<_, String>>()?;
+    let mut out = Vec::new();
+    for c in list("effectiveness") {
+        out.push(effectiveness(&c)?);
+    }
+    out.extend(consistency(&text_matrices));
+    for c in list("determinants") {
+        out.push(determinant(&c)?);
+    }
+    for c in list("right_inverses") {
+        out.push(right_inverse(&c, &text_matrices)?);
+    }
+    for c in list("compensable_lists") {
+        out.push(compensable_list(&c)?);
+    }
+    Ok(out)
+}
+
+fn str_of(c: &Value, key: &str) -> Result<String, String> {
+    c[key].as_str().map(str::to_string).ok_or_else(|| format!("claims: '{key}' missing in {c}"))
+}
+
+fn matrix_of(v: &Value) -> Result<Matrix<Q23>, String> {
+    let rows = v.as_array().ok_or("claims: matrix must be an array of rows")?;
+    let parsed: Result<Vec<Vec<Q23>>, String> = rows
+        .iter()
+        .map(|r| {
+            r.as_array()
+                .ok_or("claims: a matrix row must be an array")?
+                .iter()
+                .map(|x| Q23::parse(x.as_str().unwrap_or("?")).map_err(|e| e.to_string()))
+                .collect()
+        })
+        .collect();
+    Matrix::from_rows(parsed?).map_err(|e| format!("claims: {e}"))
+}
+
+fn airframe(c: &Value) -> Result<Airframe, String> {
+    builtin(&str_of(c, "frame")?, &str_of(c, "arrangement")?).map_err(|e| e.to_string())
+}
+
+/// Entry-by-entry differences of two 4 × n wrench matrices.
+fn differences(text: &Matrix<Q23>, derived: &Matrix<Q23>) -> Vec<String> {
+    if text.shape() != derived.shape() {
+        return vec![format!("shape {:?} in the text, {:?} derived", text.shape(), derived.shape())];
+    }
+    let mut d = Vec::new();
+    for i in 0..text.rows() {
+        for j in 0..text.cols() {
+            if text[(i, j)] != derived[(i, j)] {
+                d.push(format!("row {}, rotor {}: text {}, derived {}", WRENCH_ROWS_4[i], j + 1, text[(i, j)], derived[(i, j)]));
+            }
+        }
+    }
+    d
+}
+
+fn finding(c: &Value, details: Vec<String>, ok_line: &str) -> Result<Finding, String> {
+    let agrees = details.is_empty();
+    Ok(Finding {
+        equation: str_of(c, "equation")?,
+        what: str_of(c, "what")?,
+        agrees,
+        details: if agrees { vec![ok_line.to_string()] } else { details },
+    })
+}
+
+/// A printed C_a against the one derived from the geometry (d = c_m = 1).
+fn effectiveness(c: &Value) -> Result<Finding, String> {
+    let a = airframe(c)?;
+    let derived = a.normalized_effectiveness().ok_or("claims: audit airframes are regular")?;
+    let text = matrix_of(&c["matrix"])?;
+    let mut d = differences(&text, &derived);
+    if !d.is_empty() {
+        d.insert(0, format!("derived for {} (spins {} from rotor 1, regular polygon):", a.name, a.arrangement()));
+    }
+    finding(c, d, "agrees with the geometry")
+}
+
+/// Printed matrices of the same airframe that disagree with each other.
+fn consistency(ms: &[(String, Matrix<Q23>)]) -> Vec<Finding> {
+    let mut out = Vec::new();
+    for (i, (ei, mi)) in ms.iter().enumerate() {
+        for (ej, mj) in &ms[i + 1..] {
+            if mi.shape() != mj.shape() {
+                continue;
+            }
+            let rows: Vec<&str> =
+                (0..mi.rows()).filter(|&r| (0..mi.cols()).any(|k| mi[(r, k)] != mj[(r, k)])).map(|r| WRENCH_ROWS_4[r]).collect();
+            if !rows.is_empty() {
+                out.push(Finding {
+                    equation: ej.clone(),
+                    what: format!("the same airframe's C_a printed twice, {ei} and {ej}"),
+                    agrees: false,
+                    details: vec![format!("{ej} contradicts {ei} in row(s) {}", rows.join(", "))],
+                });
+            }
+        }
+    }
+    out
+}
+
+fn determinant(c: &Value) -> Result<Finding, String> {
+    let a = airframe(c)?;
+    let det = a.normalized_effectiveness().ok_or("claims: regular airframe")?.determinant();
+    let stated = Q23::parse(&str_of(c, "normalised_value")?).map_err(|e| e.to_string())?;
+    let d = if det == stated { vec![] } else { vec![format!("text {stated}, derived {det} (d = c_m = 1)")] };
+    finding(c, d, &format!("agrees: {det} at d = c_m = 1"))
+}
+
+/// A printed right inverse: is it one, for the text's own C_a and for the derived C_a?
+fn right_inverse(c: &Value, text_matrices: &[(String, Matrix<Q23>)]) -> Result<Finding, String> {
+    let a = airframe(c)?;
+    let lambda = matrix_of(&c["matrix"])?;
+    let derived = a.normalized_effectiveness().ok_or("claims: regular airframe")?;
+    let own_eq = str_of(c, "text_effectiveness")?;
+    let own = text_matrices.iter().find(|(e, _)| *e == own_eq).map(|(_, m)| m);
+    let id = Matrix::<Q23>::identity(4);
+    let mut d = Vec::new();
+    if let Some(own) = own {
+        if own.checked_mul(&lambda).map_err(|e| e.to_string())? != id {
+            d.push(format!("C_a of {own_eq} times it is not I"));
+        }
+    }
+    let with_derived = derived.checked_mul(&lambda).map_err(|e| e.to_string())?;
+    if with_derived != id {
+        d.push(format!("the derived C_a times it is not I: {}", one_line(&with_derived)));
+    }
+    let min_norm = allocation(&derived, Pattern(0));
+    let is_min_norm = min_norm.as_ref() == Some(&lambda);
+    let note = if is_min_norm { "; it is the minimum-norm right inverse" } else { "" };
+    finding(c, d, &format!("a right inverse of the text's C_a and of the derived C_a{note}"))
+}
+
+fn one_line(m: &Matrix<Q23>) -> String {
+    let rows: Vec<String> = (0..m.rows()).map(|i| (0..m.cols()).map(|j| m[(i, j)].to_string()).collect::<Vec<_>>().join(", ")).collect();
+    format!("[{}]", rows.join("; "))
+}
+
+fn sets_of(v: &Value) -> BTreeSet<Vec<usize>> {
+    v.as_array()
+        .into_iter()
+        .flatten()
+        .map(|s| s.as_array().into_iter().flatten().filter_map(Value::as_u64).map(|r| r as usize).collect())
+        .collect()
+}
+
+/// A Ch. 5 list of compensable patterns against the exact analysis.
+fn compensable_list(c: &Value) -> Result<Finding, String> {
+    let a = airframe(c)?;
+    let k = c["max_failures"].as_u64().ok_or("claims: max_failures")? as usize;
+    let analysis = analyze(&a, k).map_err(|e| e.to_string())?;
+    let proved: BTreeSet<Vec<usize>> = analysis.compensable().map(|v| v.pattern.failed()).collect();
+    let mut stated = sets_of(&c["compensable"]);
+    let all_up_to = c["all_compensable_up_to"].as_u64().unwrap_or(0) as usize;
+    stated.extend(analysis.verdicts.iter().filter(|v| v.pattern.len() <= all_up_to).map(|v| v.pattern.failed()));
+    let mut d: Vec<String> =
+        stated.difference(&proved).map(|s| format!("{} is listed as compensable; it is not", Pattern::from_failed(s))).collect();
+    d.extend(proved.difference(&stated).map(|s| format!("{} is compensable but not listed", Pattern::from_failed(s))));
+    let what = format!("compensable patterns of {} {} as listed in Ch. 5", str_of(c, "frame")?, str_of(c, "arrangement")?);
+    let mut f = Finding { equation: str_of(c, "section")?, what, agrees: d.is_empty(), details: d };
+    if f.agrees {
+        f.details = vec![format!("agrees: {} patterns up to {k} failures", proved.len())];
+    }
+    Ok(f)
+}
