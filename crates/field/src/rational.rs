@@ -1,16 +1,33 @@
-//! Arbitrary-precision rationals.
+//! Arbitrary-precision rationals with a small-integer fast path.
+//!
+//! A value whose reduced numerator and denominator fit in i64 is always stored
+//! as `Small` (arithmetic in i128, no allocation); any other as `Big`. The
+//! representation is canonical, so derived equality and hashing are equality
+//! and hashing of values. The bench `crates/field/benches/rational.rs` measures
+//! what this buys over plain `BigRational`.
 
 use crate::{Field, OrderedField, Sign};
 use num_bigint::BigInt;
+use num_integer::Integer;
 use num_rational::BigRational;
 use num_traits::{One, Signed, ToPrimitive, Zero};
+use std::cmp::Ordering;
 use std::fmt;
+use std::hash::{Hash, Hasher};
 use std::ops::{Add, Div, Mul, Neg, Sub};
 use std::str::FromStr;
 
+#[derive(Clone)]
+enum Repr {
+    /// numerator, denominator > 0, coprime.
+    Small(i64, i64),
+    /// Never a value that fits `Small`.
+    Big(BigRational),
+}
+
 /// A rational number, always reduced with a positive denominator.
-#[derive(Clone, PartialEq, Eq, Hash, PartialOrd, Ord, Default)]
-pub struct Q(BigRational);
+#[derive(Clone)]
+pub struct Q(Repr);
 
 /// Why a string is not an exact rational.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -24,41 +41,95 @@ impl fmt::Display for ParseRationalError {
 
 impl std::error::Error for ParseRationalError {}
 
+fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
+    if a == 0 {
+        return b;
+    }
+    if b == 0 {
+        return a;
+    }
+    let shift = (a | b).trailing_zeros();
+    a >>= a.trailing_zeros();
+    loop {
+        b >>= b.trailing_zeros();
+        if a > b {
+            std::mem::swap(&mut a, &mut b);
+        }
+        b -= a;
+        if b == 0 {
+            return a << shift;
+        }
+    }
+}
+
 impl Q {
+    /// n/d from i128 parts (d ≠ 0), reduced, small when it fits.
+    fn from_i128(n: i128, d: i128) -> Q {
+        debug_assert!(d != 0);
+        let g = gcd_u128(n.unsigned_abs(), d.unsigned_abs()) as i128;
+        let (mut n, mut d) = (n / g, d / g);
+        if d < 0 {
+            (n, d) = (-n, -d);
+        }
+        match (i64::try_from(n), i64::try_from(d)) {
+            (Ok(n), Ok(d)) => Q(Repr::Small(n, d)),
+            _ => Q(Repr::Big(BigRational::new_raw(n.into(), d.into()))),
+        }
+    }
+
+    /// The canonical form of a reduced big rational.
+    pub fn from_big(r: BigRational) -> Q {
+        match (r.numer().to_i64(), r.denom().to_i64()) {
+            (Some(n), Some(d)) => Q(Repr::Small(n, d)),
+            _ => Q(Repr::Big(r)),
+        }
+    }
+
     pub fn new(num: impl Into<BigInt>, den: impl Into<BigInt>) -> Q {
         let den = den.into();
         assert!(!den.is_zero(), "Q::new: zero denominator");
-        Q(BigRational::new(num.into(), den))
+        Q::from_big(BigRational::new(num.into(), den))
     }
 
-    pub fn from_big(r: BigRational) -> Q {
-        Q(r)
+    pub fn to_big(&self) -> BigRational {
+        match &self.0 {
+            Repr::Small(n, d) => BigRational::new_raw((*n).into(), (*d).into()),
+            Repr::Big(r) => r.clone(),
+        }
     }
 
-    pub fn as_big(&self) -> &BigRational {
-        &self.0
+    pub fn numer(&self) -> BigInt {
+        match &self.0 {
+            Repr::Small(n, _) => (*n).into(),
+            Repr::Big(r) => r.numer().clone(),
+        }
     }
 
-    pub fn numer(&self) -> &BigInt {
-        self.0.numer()
-    }
-
-    pub fn denom(&self) -> &BigInt {
-        self.0.denom()
+    pub fn denom(&self) -> BigInt {
+        match &self.0 {
+            Repr::Small(_, d) => (*d).into(),
+            Repr::Big(r) => r.denom().clone(),
+        }
     }
 
     pub fn is_integer(&self) -> bool {
-        self.0.is_integer()
+        match &self.0 {
+            Repr::Small(_, d) => *d == 1,
+            Repr::Big(r) => r.is_integer(),
+        }
     }
 
     /// The largest integer not above `self`.
     pub fn floor(&self) -> BigInt {
-        self.0.floor().to_integer()
+        match &self.0 {
+            Repr::Small(n, d) => n.div_floor(d).into(),
+            Repr::Big(r) => r.floor().to_integer(),
+        }
     }
 
     /// The exact value of a finite double (every finite double is a dyadic rational).
     pub fn from_f64_exact(x: f64) -> Option<Q> {
-        BigRational::from_float(x).map(Q)
+        BigRational::from_float(x).map(Q::from_big)
     }
 
     /// Parses an exact decimal or fraction: "3", "-0.225", "1.5e-3", "9/40".
@@ -99,8 +170,7 @@ impl Q {
             return Err(bad("unexpected character"));
         }
         let all: String = format!("{int_part}{frac_part}");
-        let n = BigInt::from_str(if all.is_empty() { "0" } else { &all })
-            .map_err(|_| bad("bad digits"))?;
+        let n = BigInt::from_str(if all.is_empty() { "0" } else { &all }).map_err(|_| bad("bad digits"))?;
         let scale = exp - frac_part.len() as i32;
         let ten = BigInt::from(10);
         let mut q = BigRational::from_integer(n);
@@ -109,22 +179,18 @@ impl Q {
         } else {
             q /= BigRational::from_integer(num_traits::pow(ten, (-scale) as usize));
         }
-        Ok(Q(if neg { -q } else { q }))
+        Ok(Q::from_big(if neg { -q } else { q }))
     }
-}
 
-impl Q {
     /// The exact decimal expansion ("9.8", "-0.0025") when the denominator
     /// has no prime factors but 2 and 5; otherwise the fraction ("1/3").
     pub fn to_decimal_string(&self) -> String {
-        let den = self.0.denom().clone();
-        let (mut rest, mut digits) = (den.clone(), 0u32);
-        let (two, five) = (BigInt::from(2), BigInt::from(5));
-        let zero = BigInt::zero();
-        for p in [&two, &five] {
+        let mut rest = self.denom();
+        let mut digits = 0u32;
+        for p in [BigInt::from(2), BigInt::from(5)] {
             let mut count = 0;
-            while (&rest % p) == zero {
-                rest /= p;
+            while (&rest % &p).is_zero() {
+                rest /= &p;
                 count += 1;
             }
             digits = digits.max(count);
@@ -132,13 +198,82 @@ impl Q {
         if !rest.is_one() || digits == 0 {
             return self.to_string();
         }
-        let scaled = (self.0.clone() * BigRational::from_integer(num_traits::pow(BigInt::from(10), digits as usize))).to_integer();
-        let neg = scaled.is_negative();
+        let scaled = (self.to_big() * BigRational::from_integer(num_traits::pow(BigInt::from(10), digits as usize))).to_integer();
         let text = scaled.abs().to_string();
         let width = digits as usize + 1;
         let padded = format!("{text:0>width$}");
         let (int, frac) = padded.split_at(padded.len() - digits as usize);
-        format!("{}{int}.{frac}", if neg { "-" } else { "" })
+        format!("{}{int}.{frac}", if scaled.is_negative() { "-" } else { "" })
+    }
+
+    fn add_impl(&self, rhs: &Q) -> Q {
+        match (&self.0, &rhs.0) {
+            (Repr::Small(a, b), Repr::Small(c, d)) => {
+                if b == d {
+                    Q::from_i128(*a as i128 + *c as i128, *b as i128)
+                } else {
+                    Q::from_i128(*a as i128 * *d as i128 + *c as i128 * *b as i128, *b as i128 * *d as i128)
+                }
+            }
+            _ => Q::from_big(self.to_big() + rhs.to_big()),
+        }
+    }
+
+    fn mul_impl(&self, rhs: &Q) -> Q {
+        match (&self.0, &rhs.0) {
+            (Repr::Small(a, b), Repr::Small(c, d)) => Q::from_i128(*a as i128 * *c as i128, *b as i128 * *d as i128),
+            _ => Q::from_big(self.to_big() * rhs.to_big()),
+        }
+    }
+
+    fn div_impl(&self, rhs: &Q) -> Q {
+        assert!(!rhs.is_zero(), "Q: division by zero");
+        match (&self.0, &rhs.0) {
+            (Repr::Small(a, b), Repr::Small(c, d)) => Q::from_i128(*a as i128 * *d as i128, *b as i128 * *c as i128),
+            _ => Q::from_big(self.to_big() / rhs.to_big()),
+        }
+    }
+}
+
+impl PartialEq for Q {
+    fn eq(&self, other: &Q) -> bool {
+        match (&self.0, &other.0) {
+            (Repr::Small(a, b), Repr::Small(c, d)) => a == c && b == d,
+            (Repr::Big(x), Repr::Big(y)) => x == y,
+            _ => false,
+        }
+    }
+}
+
+impl Eq for Q {}
+
+impl Hash for Q {
+    fn hash<H: Hasher>(&self, h: &mut H) {
+        match &self.0 {
+            Repr::Small(n, d) => (0u8, n, d).hash(h),
+            Repr::Big(r) => (1u8, r).hash(h),
+        }
+    }
+}
+
+impl Ord for Q {
+    fn cmp(&self, other: &Q) -> Ordering {
+        match (&self.0, &other.0) {
+            (Repr::Small(a, b), Repr::Small(c, d)) => (*a as i128 * *d as i128).cmp(&(*c as i128 * *b as i128)),
+            _ => self.to_big().cmp(&other.to_big()),
+        }
+    }
+}
+
+impl PartialOrd for Q {
+    fn partial_cmp(&self, other: &Q) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Default for Q {
+    fn default() -> Q {
+        Q(Repr::Small(0, 1))
     }
 }
 
@@ -151,7 +286,7 @@ impl FromStr for Q {
 
 impl From<i64> for Q {
     fn from(n: i64) -> Q {
-        Q(BigRational::from_integer(n.into()))
+        Q(Repr::Small(n, 1))
     }
 }
 
@@ -163,16 +298,23 @@ impl From<i32> for Q {
 
 impl From<BigInt> for Q {
     fn from(n: BigInt) -> Q {
-        Q(BigRational::from_integer(n))
+        Q::from_big(BigRational::from_integer(n))
+    }
+}
+
+impl From<BigRational> for Q {
+    fn from(r: BigRational) -> Q {
+        Q::from_big(r)
     }
 }
 
 impl fmt::Display for Q {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if self.0.is_integer() {
-            write!(f, "{}", self.0.numer())
-        } else {
-            write!(f, "{}/{}", self.0.numer(), self.0.denom())
+        match &self.0 {
+            Repr::Small(n, 1) => write!(f, "{n}"),
+            Repr::Small(n, d) => write!(f, "{n}/{d}"),
+            Repr::Big(r) if r.is_integer() => write!(f, "{}", r.numer()),
+            Repr::Big(r) => write!(f, "{}/{}", r.numer(), r.denom()),
         }
     }
 }
@@ -184,86 +326,121 @@ impl fmt::Debug for Q {
 }
 
 macro_rules! forward_binop {
-    ($tr:ident, $m:ident) => {
+    ($tr:ident, $m:ident, $imp:ident) => {
         impl $tr for Q {
             type Output = Q;
             fn $m(self, rhs: Q) -> Q {
-                Q(self.0.$m(rhs.0))
+                self.$imp(&rhs)
             }
         }
         impl<'a> $tr<&'a Q> for &'a Q {
             type Output = Q;
             fn $m(self, rhs: &'a Q) -> Q {
-                Q((&self.0).$m(&rhs.0))
+                self.$imp(rhs)
             }
         }
         impl<'a> $tr<&'a Q> for Q {
             type Output = Q;
             fn $m(self, rhs: &'a Q) -> Q {
-                Q(self.0.$m(&rhs.0))
+                self.$imp(rhs)
             }
         }
         impl<'a> $tr<Q> for &'a Q {
             type Output = Q;
             fn $m(self, rhs: Q) -> Q {
-                Q((&self.0).$m(rhs.0))
+                self.$imp(&rhs)
             }
         }
     };
 }
-forward_binop!(Add, add);
-forward_binop!(Sub, sub);
-forward_binop!(Mul, mul);
-forward_binop!(Div, div);
+forward_binop!(Add, add, add_impl);
+forward_binop!(Mul, mul, mul_impl);
+forward_binop!(Div, div, div_impl);
+
+impl Sub for Q {
+    type Output = Q;
+    fn sub(self, rhs: Q) -> Q {
+        self.add_impl(&-rhs)
+    }
+}
+
+impl<'a> Sub<&'a Q> for &'a Q {
+    type Output = Q;
+    fn sub(self, rhs: &'a Q) -> Q {
+        self.add_impl(&-rhs.clone())
+    }
+}
+
+impl<'a> Sub<&'a Q> for Q {
+    type Output = Q;
+    fn sub(self, rhs: &'a Q) -> Q {
+        self.add_impl(&-rhs.clone())
+    }
+}
+
+impl<'a> Sub<Q> for &'a Q {
+    type Output = Q;
+    fn sub(self, rhs: Q) -> Q {
+        self.add_impl(&-rhs)
+    }
+}
 
 impl Neg for Q {
     type Output = Q;
     fn neg(self) -> Q {
-        Q(-self.0)
+        match self.0 {
+            Repr::Small(n, d) => match n.checked_neg() {
+                Some(m) => Q(Repr::Small(m, d)),
+                None => Q::from_big(-BigRational::new_raw(n.into(), d.into())),
+            },
+            Repr::Big(r) => Q::from_big(-r),
+        }
     }
 }
 
 impl Field for Q {
     fn zero() -> Q {
-        Q(BigRational::zero())
+        Q::default()
     }
     fn one() -> Q {
-        Q(BigRational::one())
+        Q(Repr::Small(1, 1))
     }
     fn is_zero(&self) -> bool {
-        self.0.is_zero()
+        matches!(self.0, Repr::Small(0, _))
     }
     fn is_one(&self) -> bool {
-        self.0.is_one()
+        matches!(self.0, Repr::Small(1, 1))
     }
     fn from_q(q: &Q) -> Q {
         q.clone()
     }
     fn inv(&self) -> Option<Q> {
-        (!self.is_zero()).then(|| Q(self.0.recip()))
+        (!self.is_zero()).then(|| Q::one().div_impl(self))
     }
     fn add_ref(&self, rhs: &Q) -> Q {
-        self + rhs
+        self.add_impl(rhs)
     }
     fn sub_ref(&self, rhs: &Q) -> Q {
         self - rhs
     }
     fn mul_ref(&self, rhs: &Q) -> Q {
-        self * rhs
+        self.mul_impl(rhs)
     }
 }
 
 impl OrderedField for Q {
     fn sign(&self) -> Sign {
-        if self.0.is_zero() {
-            Sign::Zero
-        } else if self.0.is_positive() {
-            Sign::Positive
-        } else {
-            Sign::Negative
+        match &self.0 {
+            Repr::Small(n, _) => Sign::from_ordering(n.cmp(&0)),
+            Repr::Big(r) if r.is_positive() => Sign::Positive,
+            Repr::Big(r) if r.is_negative() => Sign::Negative,
+            Repr::Big(_) => Sign::Zero,
         }
     }
     fn to_f64(&self) -> f64 {
-        self.0.to_f64().unwrap_or(f64::NAN)
+        match &self.0 {
+            Repr::Small(n, d) if n.unsigned_abs() < 1 << 53 && *d < 1 << 53 => *n as f64 / *d as f64,
+            _ => self.to_big().to_f64().unwrap_or(f64::NAN),
+        }
     }
 }

@@ -34,39 +34,21 @@ impl Coef for Q {
     fn is_zero(&self) -> bool {
         Field::is_zero(self)
     }
-    // Integer operands are the common case (normal forms are integral);
-    // skipping BigRational's normalising gcds there is a large saving.
     fn add(&self, o: &Q) -> Q {
-        if self.is_integer() && o.is_integer() {
-            Q::from(self.numer() + o.numer())
-        } else {
-            self + o
-        }
+        self + o
     }
     fn sub(&self, o: &Q) -> Q {
-        if self.is_integer() && o.is_integer() {
-            Q::from(self.numer() - o.numer())
-        } else {
-            self - o
-        }
+        self - o
     }
     fn mul(&self, o: &Q) -> Q {
-        if self.is_integer() && o.is_integer() {
-            Q::from(self.numer() * o.numer())
-        } else {
-            self * o
-        }
+        self * o
     }
     fn neg(&self) -> Q {
         -self.clone()
     }
+    /// Over Q every nonzero coefficient divides; Q's small-integer fast path
+    /// keeps this cheap.
     fn div_exact(&self, o: &Q) -> Option<Q> {
-        if self.is_integer() && o.is_integer() && !Zero::is_zero(o.numer()) {
-            let (q, r) = self.numer().div_rem(o.numer());
-            if Zero::is_zero(&r) {
-                return Some(Q::from(q));
-            }
-        }
         self.checked_div(o)
     }
 }
@@ -529,10 +511,10 @@ fn content_parts(p: &Sparse<Q>) -> (BigInt, BigInt) {
     let mut den = <BigInt as One>::one();
     for (_, c) in &p.terms {
         if !num.is_one() {
-            num = num.gcd(c.numer());
+            num = num.gcd(&c.numer());
         }
         if !c.denom().is_one() {
-            den = den.lcm(c.denom());
+            den = den.lcm(&c.denom());
         }
     }
     (num, den)
