@@ -115,20 +115,26 @@ pub trait Field:
     fn checked_div(&self, rhs: &Self) -> Option<Self> {
         rhs.inv().map(|r| self.clone() * r)
     }
-    fn pow(&self, mut e: u32) -> Self {
-        let mut base = self.clone();
-        let mut acc = Self::one();
-        while e > 0 {
-            if e & 1 == 1 {
-                acc = acc.mul_ref(&base);
-            }
-            e >>= 1;
-            if e > 0 {
-                base = base.mul_ref(&base);
-            }
-        }
-        acc
+    fn pow(&self, e: u32) -> Self {
+        pow_by_squaring(self, e, Self::one(), Self::mul_ref)
     }
+}
+
+/// `base^e` by repeated squaring, for any associative `mul` with identity `one`
+/// (field elements, polynomials, matrices).
+pub fn pow_by_squaring<T: Clone>(base: &T, mut e: u32, one: T, mul: impl Fn(&T, &T) -> T) -> T {
+    let mut base = base.clone();
+    let mut acc = one;
+    while e > 0 {
+        if e & 1 == 1 {
+            acc = mul(&acc, &base);
+        }
+        e >>= 1;
+        if e > 0 {
+            base = mul(&base, &base);
+        }
+    }
+    acc
 }
 
 /// A subfield of the reals with an exact sign and order.

@@ -62,20 +62,9 @@ impl<F: Field> Matrix<F> {
     ///
     /// # Panics
     /// If the matrix is not square.
-    pub fn pow(&self, mut e: u32) -> Self {
+    pub fn pow(&self, e: u32) -> Self {
         self.assert_square("pow");
-        let mut base = self.clone();
-        let mut acc = Matrix::identity(self.rows());
-        while e > 0 {
-            if e & 1 == 1 {
-                acc = &acc * &base;
-            }
-            e >>= 1;
-            if e > 0 {
-                base = &base * &base;
-            }
-        }
-        acc
+        rotorproof_field::pow_by_squaring(self, e, Matrix::identity(self.rows()), |a, b| a * b)
     }
 
     /// The matrix polynomial `Σ c_k · self^k` (coefficients low to high) by

@@ -260,19 +260,8 @@ impl<C: Coef> Sparse<C> {
         }
     }
 
-    pub fn pow(&self, mut e: u32) -> Self {
-        let mut base = self.clone();
-        let mut acc = Self::constant(C::one());
-        while e > 0 {
-            if e & 1 == 1 {
-                acc = acc.mul(&base);
-            }
-            e >>= 1;
-            if e > 0 {
-                base = base.mul(&base);
-            }
-        }
-        acc
+    pub fn pow(&self, e: u32) -> Self {
+        rotorproof_field::pow_by_squaring(self, e, Self::constant(C::one()), |a, b| a.mul(b))
     }
 
     pub fn degree_in(&self, v: &Var) -> u32 {

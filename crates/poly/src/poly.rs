@@ -170,19 +170,8 @@ impl<F: Field> Poly<F> {
     }
 
     /// `selfᵉ` by repeated squaring (`self⁰ = 1`, also for zero).
-    pub fn pow(&self, mut e: u32) -> Self {
-        let mut base = self.clone();
-        let mut acc = Poly::one();
-        while e > 0 {
-            if e & 1 == 1 {
-                acc = acc.mul_ref(&base);
-            }
-            e >>= 1;
-            if e > 0 {
-                base = base.mul_ref(&base);
-            }
-        }
-        acc
+    pub fn pow(&self, e: u32) -> Self {
+        rotorproof_field::pow_by_squaring(self, e, Poly::one(), Self::mul_ref)
     }
 
     /// The formal derivative (exact: the field has characteristic zero).
