@@ -1,7 +1,8 @@
 //! Renders a [`Verification`] as tables for a terminal or as one JSON object.
 
 use crate::verify::Verification;
-use rotorproof_field::{OrderedField, Q23};
+use rotorproof_design::{Compensation, ConditionReport, ResolvedAngle};
+use rotorproof_field::{OrderedField, Q, Q23};
 use rotorproof_failures::{allocation, sign_pattern, Pattern, PatternVerdict};
 use rotorproof_matrix::Matrix;
 use serde_json::{json, Value};
@@ -74,6 +75,8 @@ pub fn to_json(v: &Verification, allocations: bool) -> Value {
                 "minor_signs": sign_pattern(&r.minor_signs),
             })).collect::<Vec<_>>(),
         })),
+        "conditions": v.conditions.iter().map(condition_json).collect::<Vec<_>>(),
+        "compensation": v.compensation.as_ref().map(compensation_json),
         "expectations": { "broken": v.broken_expectations },
         "notes": v.notes,
     })
@@ -119,6 +122,9 @@ pub fn to_tables(v: &Verification, allocations: bool) -> String {
     if allocations {
         allocation_tables(&mut s, v);
     }
+    if !v.conditions.is_empty() {
+        conditions_section(&mut s, &v.conditions, v.compensation.as_ref());
+    }
     for b in &v.broken_expectations {
         let _ = writeln!(s, "EXPECTATION FAILED: {b}");
     }
@@ -142,6 +148,151 @@ fn allocation_tables(s: &mut String, v: &Verification) {
         if let Some(l) = allocation(&ca, p.pattern) {
             let _ = writeln!(s, "\nΛ for {} (columns F_z, T_x, T_y, T_z):\n{l}", p.pattern);
         }
+    }
+}
+
+fn exact_list(xs: &[Q]) -> Value {
+    json!({ "exact": xs.iter().map(Q::to_string).collect::<Vec<_>>(), "value": xs.iter().map(Q::to_f64).collect::<Vec<_>>() })
+}
+
+fn angle_json(a: &ResolvedAngle) -> Value {
+    json!({ "radians": a.radians(), "degrees": a.degrees(), "half_tan": a.half_tan.to_string(), "exact": a.exact })
+}
+
+fn condition_json(c: &ConditionReport) -> Value {
+    let [phi, theta, psi] = &c.attitude;
+    let assumptions: serde_json::Map<String, Value> = c.assumptions.named().iter().map(|(k, b)| (k.to_string(), json!(b))).collect();
+    json!({
+        "name": c.name,
+        "kind": c.kind,
+        "operating_point": {
+            "angles": { "phi": angle_json(phi), "theta": angle_json(theta), "psi": angle_json(psi) },
+            "velocity": exact_list(&c.velocity),
+        },
+        "trim": { "inputs": c.input_names, "u": exact_list(&c.trim_inputs) },
+        "outputs": c.output_names,
+        "notes": c.notes,
+        "interactor_diagonal": c.diagonal(),
+        "interactor": c.interactor_strings,
+        "interactor_row_degrees": c.row_degrees(),
+        "interactor_error": c.interactor_error,
+        "kp": { "exact": c.kp_exact, "value": c.kp_value },
+        "kp_minors": exact_list(&c.minors),
+        "kp_minor_signs": c.minor_signs,
+        "zero_polynomial": c.zero_polynomial.to_string(),
+        "assumptions": assumptions,
+        "all_assumptions_hold": c.assumptions.all_hold(),
+        "distributor": c.distributor.as_ref().map(|d| json!({
+            "right_inverse": d.right_inverse,
+            "same_interactor": d.same_interactor,
+            "interactor_diagonal": d.diagonal,
+            "kp_minor_signs": d.kp_minor_signs,
+        })),
+    })
+}
+
+fn compensation_json(c: &Compensation) -> Value {
+    json!({
+        "compensator": c.compensator,
+        "uniform_diagonal": c.uniform_diagonal,
+        "conditions": c.conditions.iter().map(|k| json!({
+            "name": k.name,
+            "interactor_diagonal": k.diagonal,
+            "interactor": k.interactor_strings,
+            "kpc": { "exact": k.kpc_exact },
+            "kpc_minor_signs": k.kpc_minor_signs,
+        })).collect::<Vec<_>>(),
+    })
+}
+
+fn yes(b: bool) -> &'static str {
+    if b { "yes" } else { "NO" }
+}
+
+/// Rows of strings as an aligned block, one line per row.
+fn grid(s: &mut String, indent: &str, rows: &[Vec<String>]) {
+    let cols = rows.iter().map(Vec::len).max().unwrap_or(0);
+    let width: Vec<usize> = (0..cols).map(|j| rows.iter().filter_map(|r| r.get(j)).map(|x| x.chars().count()).max().unwrap_or(0)).collect();
+    for r in rows {
+        let cells: Vec<String> = r.iter().zip(&width).map(|(x, w)| format!("{x:>w$}")).collect();
+        let _ = writeln!(s, "{indent}[ {} ]", cells.join("  "));
+    }
+}
+
+/// "diag((s+1)^2, (s+1)^4, …)" for a diagonal interactor.
+fn diagonal_text(rows: &[Vec<String>]) -> String {
+    let d: Vec<&str> = rows.iter().enumerate().filter_map(|(i, r)| r.get(i).map(String::as_str)).collect();
+    format!("diag({})", d.join(", "))
+}
+
+fn conditions_section(s: &mut String, conds: &[ConditionReport], comp: Option<&Compensation>) {
+    let _ = writeln!(s, "
+MRAC design conditions at the envelope's operating conditions");
+    let _ = writeln!(s, "(model (3.1)-(3.9), drag -c_t·v; inputs F_z, T_x, T_y, T_z; outputs z_E, y_E, x_E, ψ; d_i(s) = (s+1)^k)");
+    for (i, c) in conds.iter().enumerate() {
+        condition_block(s, i + 1, c);
+    }
+    let patterns: std::collections::BTreeSet<&str> = conds.iter().map(|c| c.minor_signs.as_str()).collect();
+    let all: Vec<&str> = patterns.into_iter().collect();
+    let _ = writeln!(s, "
+K_p minor signs at every condition: {}", all.join(", "));
+    let _ = writeln!(s, "(A1)-(A4) hold at every condition: {}", yes(conds.iter().all(|c| c.assumptions.all_hold())));
+    if let Some(k) = comp {
+        let signs: std::collections::BTreeSet<&str> = k.conditions.iter().map(|c| c.kpc_minor_signs.as_str()).collect();
+        let xi = k.conditions.first().map_or(String::new(), |c| diagonal_text(&c.interactor_strings));
+        let _ = writeln!(
+            s,
+            "with W_c(s) = diag({}): one diagonal ξ_m at every condition: {}{}; K_pc minor signs: {}",
+            k.compensator.join(", "),
+            yes(k.uniform_diagonal),
+            if k.uniform_diagonal { format!(" ({xi})") } else { String::new() },
+            signs.into_iter().collect::<Vec<_>>().join(", ")
+        );
+    }
+}
+
+fn condition_block(s: &mut String, n: usize, c: &ConditionReport) {
+    let _ = writeln!(s, "
+[{n}] {} ({})", c.name, c.kind);
+    let [phi, theta, psi] = &c.attitude;
+    let ang = |a: &ResolvedAngle| format!("{:.4}° (t = {})", a.degrees(), a.half_tan);
+    let _ = writeln!(s, "    φ = {}, θ = {}, ψ = {}", ang(phi), ang(theta), ang(psi));
+    let v: Vec<String> = c.velocity.iter().map(Q::to_string).collect();
+    let u: Vec<String> = c.input_names.iter().zip(&c.trim_inputs).map(|(n, x)| format!("{n} = {x}")).collect();
+    let _ = writeln!(s, "    trim: velocity ({}) m/s; {}", v.join(", "), u.join(", "));
+    for note in &c.notes {
+        let _ = writeln!(s, "    note: {note}");
+    }
+    match &c.interactor_error {
+        Some(e) => {
+            let _ = writeln!(s, "    no interactor: {e}");
+        }
+        None if c.diagonal() => {
+            let _ = writeln!(s, "    ξ_m = {} (diagonal)", diagonal_text(&c.interactor_strings));
+        }
+        None => {
+            let _ = writeln!(s, "    ξ_m (not diagonal) =");
+            grid(s, "      ", &c.interactor_strings);
+        }
+    }
+    if !c.kp_exact.is_empty() {
+        let _ = writeln!(s, "    K_p =");
+        grid(s, "      ", &c.kp_exact);
+    }
+    let a = &c.assumptions;
+    let _ = writeln!(
+        s,
+        "    minor signs {}; (A1) minimum phase {}; (A2) stabilizable {}, detectable {}; (A3) full rank {}; (A4) minors nonzero {}",
+        if c.minor_signs.is_empty() { "-" } else { &c.minor_signs },
+        yes(a.minimum_phase),
+        yes(a.stabilizable),
+        yes(a.detectable),
+        yes(a.full_rank),
+        yes(a.minors_nonzero)
+    );
+    if let Some(d) = &c.distributor {
+        let same = if d.same_interactor { "the same ξ_m and K_p".to_string() } else { format!("a different plant, K_p minor signs {}", d.kp_minor_signs) };
+        let _ = writeln!(s, "    through C_a·C_d (C_a·C_d = I: {}): {same}", yes(d.right_inverse));
     }
 }
 

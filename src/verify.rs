@@ -4,6 +4,7 @@ use crate::cli::{Source, VerifyArgs};
 use crate::report;
 use crate::Exit;
 use rotorproof_airframe::{builtin, parse_model, Airframe};
+use rotorproof_design::{analyze_envelope, compensate_envelope, thrust_lag_compensator, Compensation, ConditionReport};
 use rotorproof_failures::{analyze, check_distributor, default_max_failures, DistributorCheck, FailureAnalysis, Lattice};
 
 /// Everything `verify` found, for the table and JSON renderers.
@@ -13,6 +14,10 @@ pub struct Verification {
     pub analysis: FailureAnalysis,
     pub lattice: Lattice,
     pub distributor: Option<DistributorCheck>,
+    /// The MRAC design conditions at every condition of the envelope.
+    pub conditions: Vec<ConditionReport>,
+    /// W_c = diag(1/(s+2)², 1, 1, 1) across the envelope; `None` without conditions.
+    pub compensation: Option<Compensation>,
     /// Stated expectations the mathematics contradicts.
     pub broken_expectations: Vec<String>,
     pub notes: Vec<String>,
@@ -45,13 +50,51 @@ pub fn run(args: &VerifyArgs) -> Result<(Verification, Exit), String> {
     let analysis = analyze(&airframe, max_failures).map_err(|e| e.to_string())?;
     let lattice = Lattice::new(&analysis);
     let distributor = check_distributor(&airframe, &analysis);
-    let broken_expectations = check_expectations(&airframe, &analysis, &lattice);
+    let conditions = analyze_envelope(&airframe).map_err(|e| format!("{source}: {e}"))?;
+    let compensation = if conditions.is_empty() {
+        None
+    } else {
+        Some(compensate_envelope(&conditions, &thrust_lag_compensator()).map_err(|e| format!("{source}: {e}"))?)
+    };
+    let mut broken_expectations = check_expectations(&airframe, &analysis, &lattice);
+    broken_expectations.extend(check_envelope_expectations(&airframe, &conditions));
     let exit = if broken_expectations.is_empty() { Exit::Ok } else { Exit::Failed };
-    let v = Verification { airframe, source, analysis, lattice, distributor, broken_expectations, notes };
+    let v = Verification {
+        airframe,
+        source,
+        analysis,
+        lattice,
+        distributor,
+        conditions,
+        compensation,
+        broken_expectations,
+        notes,
+    };
     if let Some(path) = &args.dot {
         std::fs::write(path, v.lattice.to_dot()).map_err(|e| format!("--dot {}: cannot write: {e}", path.display()))?;
     }
     Ok((v, exit))
+}
+
+/// The envelope's stated signs and verdicts against every condition.
+fn check_envelope_expectations(a: &Airframe, conditions: &[ConditionReport]) -> Vec<String> {
+    let want = &a.envelope.expect;
+    let mut broken = Vec::new();
+    for c in conditions {
+        if let Some(signs) = &want.kp_minor_signs
+            && c.minor_signs != *signs
+        {
+            broken.push(format!("expected K_p minor signs {signs} at '{}', found {}", c.name, c.minor_signs));
+        }
+        if let Some(hold) = want.assumptions_hold
+            && c.assumptions.all_hold() != hold
+        {
+            let failing: Vec<&str> = c.assumptions.named().iter().filter(|(_, v)| !v).map(|(k, _)| *k).collect();
+            let found = if failing.is_empty() { "all hold".to_string() } else { format!("{} fail", failing.join(", ")) };
+            broken.push(format!("expected (A1)-(A4) {} at '{}', found {found}", if hold { "to hold" } else { "to fail" }, c.name));
+        }
+    }
+    broken
 }
 
 /// The model's stated counts and minimal sets against what was proved.

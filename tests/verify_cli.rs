@@ -26,6 +26,94 @@ fn is_pattern(p: &Value, n: u64) -> bool {
             || (p["min_thrust_to_weight"]["exact"].is_string() && p["min_thrust_to_weight"]["value"].is_f64()))
 }
 
+fn is_exact_string_matrix(m: &Value, rows: usize) -> bool {
+    m.as_array().is_some_and(|r| r.len() == rows && r.iter().all(|row| row.as_array().is_some_and(|c| c.len() == rows && c.iter().all(Value::is_string))))
+}
+
+fn is_float_matrix(m: &Value, rows: usize) -> bool {
+    m.as_array().is_some_and(|r| r.len() == rows && r.iter().all(|row| row.as_array().is_some_and(|c| c.len() == rows && c.iter().all(Value::is_f64))))
+}
+
+fn is_angle(a: &Value) -> bool {
+    a["radians"].is_f64()
+        && a["half_tan"].as_str().is_some_and(|t| t.parse::<f64>().is_ok() || t.contains('/'))
+        && a["exact"].is_boolean()
+}
+
+/// One entry of the `conditions` array (README schema).
+fn is_condition(c: &Value) -> bool {
+    let names = ["A1_minimum_phase", "A2_stabilizable", "A2_detectable", "A3_full_rank", "A4_minors_nonzero"];
+    let signs = c["kp_minor_signs"].as_str().unwrap_or("");
+    c["name"].is_string()
+        && ["hover", "vertical_climb", "cruise_x", "cruise_y", "fixed_attitude"].contains(&c["kind"].as_str().unwrap_or(""))
+        && ["phi", "theta", "psi"].iter().all(|k| is_angle(&c["operating_point"]["angles"][k]))
+        && c["operating_point"]["velocity"]["exact"].as_array().is_some_and(|v| v.len() == 3)
+        && c["interactor_diagonal"].is_boolean()
+        && is_exact_string_matrix(&c["interactor"], 4)
+        && is_exact_string_matrix(&c["kp"]["exact"], 4)
+        && is_float_matrix(&c["kp"]["value"], 4)
+        && signs.len() == 4
+        && signs.chars().all(|x| "+-0".contains(x))
+        && c["assumptions"].as_object().is_some_and(|a| a.len() == names.len() && names.iter().all(|n| a[*n].is_boolean()))
+}
+
+/// The envelope the issue asks every shipped model to carry.
+fn covers_the_issue_envelope(conds: &[Value]) -> bool {
+    let kind = |k: &str| conds.iter().filter(|c| c["kind"] == k).collect::<Vec<_>>();
+    let psi = |c: &&Value| c["operating_point"]["angles"]["psi"]["radians"].as_f64().unwrap_or(0.0).to_degrees();
+    let speed = |c: &&Value| c["operating_point"]["velocity"]["value"][0].as_f64().unwrap_or(0.0);
+    let hovers = kind("hover");
+    let cruise = kind("cruise_x");
+    hovers.iter().any(|c| psi(c) == 0.0)
+        && hovers.iter().any(|c| (psi(c) - 30.0).abs() < 0.1)
+        && !kind("vertical_climb").is_empty()
+        && cruise.iter().any(|c| (speed(c) - 4.0).abs() < 0.1)
+        && cruise.iter().any(|c| (speed(c) - 12.0).abs() < 0.1)
+        && !kind("cruise_y").is_empty()
+        && !kind("fixed_attitude").is_empty()
+}
+
+#[test]
+fn json_conditions_follow_the_schema_for_every_shipped_model() {
+    for m in models() {
+        let r = common::verify_json(&[&m]);
+        let conds = r["conditions"].as_array().unwrap_or_else(|| panic!("{m}: conditions array"));
+        assert!(conds.iter().all(is_condition), "{m}: {}", serde_json::to_string_pretty(&r["conditions"]).unwrap());
+        assert!(covers_the_issue_envelope(conds), "{m}: envelope");
+        for c in conds {
+            let name = c["name"].as_str().unwrap();
+            // Every shipped airframe meets the design conditions with the dissertation's signs.
+            assert_eq!(c["kp_minor_signs"], "+---", "{m} {name}");
+            assert!(c["assumptions"].as_object().unwrap().values().all(|v| v == true), "{m} {name}");
+            // Hover and climb have the diagonal interactor (4.10); tilted conditions do not.
+            let level = c["kind"] == "hover" || c["kind"] == "vertical_climb";
+            assert_eq!(c["interactor_diagonal"], level, "{m} {name}");
+            // Through C_a and the distributor the plant is the same: C_a·C_d = I.
+            let d = &c["distributor"];
+            assert!(d["right_inverse"] == true && d["same_interactor"] == true && d["kp_minor_signs"] == "+---", "{m} {name}");
+        }
+        let comp = &r["compensation"];
+        assert_eq!(comp["uniform_diagonal"], true, "{m}");
+        assert_eq!(comp["conditions"].as_array().map(Vec::len), Some(conds.len()), "{m}");
+        assert!(comp["conditions"].as_array().unwrap().iter().all(|c| c["kpc_minor_signs"] == "+---"), "{m}");
+    }
+}
+
+#[test]
+fn verify_prints_each_condition_with_its_verdicts() {
+    let out = common::rotorproof(&["verify", "models/quad-x.json"]);
+    let text = common::stdout(&out);
+    assert_eq!(out.status.code(), Some(0));
+    assert!(text.contains("MRAC design conditions at the envelope's operating conditions"));
+    assert!(text.contains("ξ_m = diag((s+1)^2, (s+1)^4, (s+1)^4, (s+1)^2) (diagonal)"));
+    assert!(text.contains("ξ_m (not diagonal) ="));
+    assert!(text.contains("minor signs +---; (A1) minimum phase yes; (A2) stabilizable yes, detectable yes; (A3) full rank yes; (A4) minors nonzero yes"));
+    assert!(text.contains("note: psi = 30° taken as 2·atan("));
+    assert!(text.contains("one diagonal ξ_m at every condition: yes (diag((s+1)^4, (s+1)^4, (s+1)^4, (s+1)^2))"));
+    // The failure analysis above it is unchanged.
+    assert!(text.contains("compensable patterns by number of failed rotors:"));
+}
+
 #[test]
 fn json_report_follows_the_schema_for_every_shipped_model() {
     let all = models();
@@ -64,6 +152,23 @@ fn exit_codes_follow_stated_expectations() {
     let _ = std::fs::remove_file(&path);
     assert_eq!(out.status.code(), Some(1));
     assert!(common::stdout(&out).contains("EXPECTATION FAILED: expected 28 compensable patterns with 2 failed rotors, found 24"));
+}
+
+#[test]
+fn envelope_expectations_set_the_exit_code() {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/models/quad-x.json")).unwrap();
+    let mut model: Value = serde_json::from_str(&text).unwrap();
+    model["envelope"]["conditions"] = serde_json::json!([{ "kind": "hover" }, { "kind": "hover", "psi_deg": 90 }]);
+    model["envelope"]["expect"] = serde_json::json!({ "kp_minor_signs": "+---", "assumptions_hold": true });
+    let path = std::env::temp_dir().join(format!("rotorproof-envelope-expect-{}.json", std::process::id()));
+    std::fs::write(&path, model.to_string()).unwrap();
+    let out = common::rotorproof(&["verify", path.to_str().unwrap()]);
+    let _ = std::fs::remove_file(&path);
+    assert_eq!(out.status.code(), Some(1));
+    let text = common::stdout(&out);
+    assert!(text.contains("EXPECTATION FAILED: expected K_p minor signs +--- at 'hover psi=90°', found +0--"), "{text}");
+    assert!(text.contains("EXPECTATION FAILED: expected (A1)-(A4) to hold at 'hover psi=90°', found A4_minors_nonzero fail"));
+    assert!(!text.contains("at 'hover',"));
 }
 
 #[test]

@@ -1,6 +1,6 @@
 //! Built-in frame families and the dissertation's arrangement names.
 
-use crate::model::{Airframe, Alias, Expectations, Rotor, Spin};
+use crate::model::{Airframe, Alias, Envelope, Expectations, Rotor, Spin};
 use crate::parse::ModelError;
 use rotorproof_field::trig::{cos_15, sin_15};
 use rotorproof_field::{Field, Q, Q23};
@@ -146,5 +146,6 @@ pub fn builtin(family: &str, arrangement: &str) -> Result<Airframe, ModelError> 
         distributor: None,
         expect: Expectations::default(),
         resolved_from,
+        envelope: Envelope::standard(),
     })
 }

@@ -1,5 +1,6 @@
 //! Airframe models: what a multirotor is (rotor geometry and spins, mass,
-//! inertia, drag, thrust limit, the designer's stated expectations), read from
+//! inertia, drag, thrust limit, the operating envelope its controller must
+//! cover, the designer's stated expectations), read from
 //! model files (JSON) or built from a named family (`quad`, `hexa`, `octo`,
 //! `dodeca` and an arrangement string), and the exact effectiveness matrix C_a
 //! derived from that geometry.
@@ -11,7 +12,9 @@
 //! g and thrust limit), so later stages never re-check it. A bad model yields a
 //! [`ModelError`] naming the JSON path and the problem. Names the dissertation
 //! uses for arrangements resolve to the real arrangement with a visible
-//! [`Alias`] note; nothing the user wrote is changed silently.
+//! [`Alias`] note; nothing the user wrote is changed silently. Envelope
+//! conditions are kept exactly as written (degrees, half-angle tangents,
+//! speeds); turning them into exact operating points is the design stage's job.
 //!
 //! This crate deliberately knows nothing of failures, control laws, printing or
 //! the command line; serde_json appears only at the model-file boundary.
@@ -23,5 +26,9 @@ mod parse;
 
 pub use effectiveness::{wrench_rows, WRENCH_ROWS_4, WRENCH_ROWS_6};
 pub use family::{builtin, family_rotor_count, resolve_arrangement, FAMILIES};
-pub use model::{Airframe, Alias, Expectations, Rotor, Spin, MAX_ROTORS, MIN_ROTORS};
+pub use model::{
+    Airframe, Alias, AngleSpec, ConditionKind, CruiseSpec, Envelope, EnvelopeExpectations, Expectations, OperatingCondition,
+    Rotor, Spin,
+    DEFAULT_MAX_DENOMINATOR, MAX_DENOMINATOR_LIMIT, MAX_ROTORS, MIN_ROTORS,
+};
 pub use parse::{parse_model, ModelError};

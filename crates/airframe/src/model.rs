@@ -96,6 +96,8 @@ pub struct Airframe {
     pub expect: Expectations,
     /// Set when the arrangement was reached through a dissertation name.
     pub resolved_from: Option<Alias>,
+    /// The operating conditions the MRAC design conditions are checked at.
+    pub envelope: Envelope,
 }
 
 impl Airframe {
@@ -117,5 +119,129 @@ impl Airframe {
     /// Whether any rotor is tilted (thrust not along z_B).
     pub fn is_tilted(&self) -> bool {
         self.rotors.iter().any(|r| !(r.thrust_dir[0] == Q23::from(0) && r.thrust_dir[1] == Q23::from(0)))
+    }
+}
+
+/// An operating angle as the model file gives it, exactly as written.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum AngleSpec {
+    /// Degrees (`*_deg`). Only 0° and ±90° have a rational half-angle
+    /// tangent, so the design stage replaces any other value by a documented
+    /// rational t (see `Envelope::max_denominator`).
+    Degrees(Q),
+    /// The half-angle tangent t = tan(α/2) itself (`*_half_tan`), exact.
+    HalfTan(Q),
+}
+
+impl AngleSpec {
+    pub fn zero() -> AngleSpec {
+        AngleSpec::HalfTan(Q::from(0))
+    }
+
+    pub fn is_zero(&self) -> bool {
+        match self {
+            AngleSpec::Degrees(q) | AngleSpec::HalfTan(q) => *q == Q::from(0),
+        }
+    }
+}
+
+/// How a cruise is specified: by its attitude or by its speed (m/s, signed
+/// along the axis), from which the design stage finds the attitude through
+/// the trim relation.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum CruiseSpec {
+    Angle(AngleSpec),
+    Speed(Q),
+}
+
+/// The operating conditions of Ch. 4 (under-actuated model, at rest in the
+/// body rates; the trim is computed later, never given).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum ConditionKind {
+    /// General hover (4.1) at yaw ψ.
+    Hover { psi: AngleSpec },
+    /// Vertical motion (4.13) at climb rate ż (m/s, z_E up).
+    VerticalClimb { zdot: Q },
+    /// Uniform motion along x_E (4.25) at pitch θ or speed ẋ.
+    CruiseX(CruiseSpec),
+    /// Uniform motion along y_E (4.40) at roll φ or speed ẏ.
+    CruiseY(CruiseSpec),
+    /// General fixed attitude (4.54) with ż = 0.
+    FixedAttitude { phi: AngleSpec, theta: AngleSpec, psi: AngleSpec },
+}
+
+impl ConditionKind {
+    /// The `kind` string of the model file.
+    pub fn name(&self) -> &'static str {
+        match self {
+            ConditionKind::Hover { .. } => "hover",
+            ConditionKind::VerticalClimb { .. } => "vertical_climb",
+            ConditionKind::CruiseX(_) => "cruise_x",
+            ConditionKind::CruiseY(_) => "cruise_y",
+            ConditionKind::FixedAttitude { .. } => "fixed_attitude",
+        }
+    }
+}
+
+/// One named operating condition of the envelope.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct OperatingCondition {
+    /// Unique within the envelope.
+    pub name: String,
+    pub kind: ConditionKind,
+}
+
+/// What the model's author states must hold at every condition of the
+/// envelope; `verify` exits 1 when the mathematics disagrees.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct EnvelopeExpectations {
+    /// The signs of the leading principal minors of K_p, e.g. "+---".
+    pub kp_minor_signs: Option<String>,
+    /// Whether (A1)–(A4) all hold.
+    pub assumptions_hold: Option<bool>,
+}
+
+/// The operating envelope: where the design conditions must hold.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Envelope {
+    pub conditions: Vec<OperatingCondition>,
+    /// Bound on the denominator of the rational half-angle tangent chosen for
+    /// an angle given in degrees (or found from a speed).
+    pub max_denominator: u64,
+    pub expect: EnvelopeExpectations,
+}
+
+/// The default bound on the denominators of chosen half-angle tangents.
+pub const DEFAULT_MAX_DENOMINATOR: u64 = 100;
+
+/// The largest bound a model file may ask for.
+pub const MAX_DENOMINATOR_LIMIT: u64 = 1_000_000;
+
+impl Default for Envelope {
+    fn default() -> Envelope {
+        Envelope { conditions: Vec::new(), max_denominator: DEFAULT_MAX_DENOMINATOR, expect: EnvelopeExpectations::default() }
+    }
+}
+
+impl Envelope {
+    /// The envelope of the issue for a vehicle with drag (c_t > 0): hover,
+    /// hover at ψ = 30°, climb at 1 m/s, cruise along x_E at about 4 and
+    /// 12 m/s, cruise along y_E at about 4 m/s, and one fixed attitude.
+    pub fn standard() -> Envelope {
+        let deg = |n: i64| AngleSpec::Degrees(Q::from(n));
+        let cond = |name: &str, kind| OperatingCondition { name: name.to_string(), kind };
+        let conditions = vec![
+            cond("hover", ConditionKind::Hover { psi: AngleSpec::zero() }),
+            cond("hover psi=30°", ConditionKind::Hover { psi: deg(30) }),
+            cond("vertical_climb zdot=1", ConditionKind::VerticalClimb { zdot: Q::from(1) }),
+            cond("cruise_x speed=4", ConditionKind::CruiseX(CruiseSpec::Speed(Q::from(4)))),
+            cond("cruise_x speed=12", ConditionKind::CruiseX(CruiseSpec::Speed(Q::from(12)))),
+            cond("cruise_y speed=4", ConditionKind::CruiseY(CruiseSpec::Speed(Q::from(4)))),
+            cond(
+                "fixed_attitude phi=5° theta=10° psi=30°",
+                ConditionKind::FixedAttitude { phi: deg(5), theta: deg(10), psi: deg(30) },
+            ),
+        ];
+        Envelope { conditions, max_denominator: DEFAULT_MAX_DENOMINATOR, expect: EnvelopeExpectations::default() }
     }
 }

@@ -5,7 +5,11 @@
 //! Unknown keys are errors, so a misspelt field is never silently ignored.
 
 use crate::family::{known_alias_note, regular_rotors};
-use crate::model::{Airframe, Alias, Expectations, Rotor, Spin, MAX_ROTORS, MIN_ROTORS};
+use crate::model::{
+    Airframe, Alias, AngleSpec, ConditionKind, CruiseSpec, Envelope, EnvelopeExpectations, Expectations, OperatingCondition,
+    Rotor, Spin,
+    DEFAULT_MAX_DENOMINATOR, MAX_DENOMINATOR_LIMIT, MAX_ROTORS, MIN_ROTORS,
+};
 use rotorproof_field::trig::{cos_15, multiple_of_15, sin_15};
 use rotorproof_field::{Field, OrderedField, Q, Q23};
 use rotorproof_matrix::Matrix;
@@ -189,6 +193,7 @@ pub fn parse_model(text: &str) -> Res<Airframe> {
     let g = top.req("g", |n| n.positive())?;
     let distributor = top.opt("distributor", |n| parse_distributor(n, spins.len()))?;
     let expect = top.opt("expect", |n| parse_expect(n, spins.len()))?.unwrap_or_default();
+    let envelope = top.opt("envelope", |n| parse_envelope(n, &c_t))?.unwrap_or_default();
     top.finish()?;
     Ok(Airframe {
         name,
@@ -205,6 +210,7 @@ pub fn parse_model(text: &str) -> Res<Airframe> {
         distributor,
         expect,
         resolved_from,
+        envelope,
     })
 }
 
@@ -412,4 +418,171 @@ fn parse_rotor_set(n: Node, count: usize) -> Res<Vec<usize>> {
     set.sort_unstable();
     set.dedup();
     Ok(set)
+}
+
+/// `envelope`: {`max_denominator`?, `conditions`: [...]}.
+fn parse_envelope(n: Node, c_t: &Q) -> Res<Envelope> {
+    let o = Obj::new(n)?;
+    let max_denominator = o
+        .opt("max_denominator", |n| {
+            let k = n.count()?;
+            match u64::try_from(k).ok().filter(|k| (1..=MAX_DENOMINATOR_LIMIT).contains(k)) {
+                Some(k) => Ok(k),
+                None => n.err(format!("must be in 1..={MAX_DENOMINATOR_LIMIT} (got {k})")),
+            }
+        })?
+        .unwrap_or(DEFAULT_MAX_DENOMINATOR);
+    let conditions = o.req("conditions", |n| {
+        n.array()?
+            .iter()
+            .enumerate()
+            .map(|(i, v)| parse_condition(Node { path: &format!("{}[{i}]", n.path), v }, c_t))
+            .collect::<Res<Vec<_>>>()
+    })?;
+    let expect = o.opt("expect", parse_envelope_expect)?.unwrap_or_default();
+    o.finish()?;
+    let path = join(n.path, "conditions");
+    for (i, c) in conditions.iter().enumerate() {
+        if let Some(j) = conditions[..i].iter().position(|d| d.name == c.name) {
+            return Err(ModelError::new(
+                format!("{path}[{i}].name"),
+                format!("duplicate condition name '{}' (also {path}[{j}])", c.name),
+            ));
+        }
+    }
+    Ok(Envelope { conditions, max_denominator, expect })
+}
+
+/// `envelope.expect`: {`kp_minor_signs`: "+---", `assumptions_hold`: true}.
+fn parse_envelope_expect(n: Node) -> Res<EnvelopeExpectations> {
+    let o = Obj::new(n)?;
+    let kp_minor_signs = o.opt("kp_minor_signs", |n| {
+        let s = n.string()?;
+        if s.len() == 4 && s.chars().all(|c| "+-0".contains(c)) {
+            Ok(s.to_string())
+        } else {
+            n.err(format!("'{s}' is not a sign pattern of four minors (letters +, -, 0)"))
+        }
+    })?;
+    let assumptions_hold = o.opt("assumptions_hold", |n| match n.v {
+        Value::Bool(b) => Ok(*b),
+        other => n.err(format!("expected a boolean, found {}", kind(other))),
+    })?;
+    o.finish()?;
+    Ok(EnvelopeExpectations { kp_minor_signs, assumptions_hold })
+}
+
+/// The range an angle may take: yaw anywhere but ±180° (where t = tan(ψ/2)
+/// is infinite), roll and pitch strictly inside ±90° (where cos vanishes and
+/// the under-actuated trim does not exist).
+#[derive(Clone, Copy)]
+enum AngleRange {
+    Yaw,
+    Tilt,
+}
+
+/// One condition: `kind`, optional `name`, and the keys of that kind.
+fn parse_condition(n: Node, c_t: &Q) -> Res<OperatingCondition> {
+    let o = Obj::new(n)?;
+    let kind_name = o.req("kind", |n| n.string().map(str::to_string))?;
+    let name = o.opt("name", |n| match n.string()? {
+        "" => n.err("must not be empty"),
+        s => Ok(s.to_string()),
+    })?;
+    let kind = match kind_name.as_str() {
+        "hover" => ConditionKind::Hover { psi: angle(&o, "psi", AngleRange::Yaw)?.unwrap_or_else(AngleSpec::zero) },
+        "vertical_climb" => ConditionKind::VerticalClimb { zdot: o.req("zdot", |n| n.number())? },
+        "cruise_x" => ConditionKind::CruiseX(cruise(&o, n.path, "theta")?),
+        "cruise_y" => ConditionKind::CruiseY(cruise(&o, n.path, "phi")?),
+        "fixed_attitude" => ConditionKind::FixedAttitude {
+            phi: angle(&o, "phi", AngleRange::Tilt)?.unwrap_or_else(AngleSpec::zero),
+            theta: angle(&o, "theta", AngleRange::Tilt)?.unwrap_or_else(AngleSpec::zero),
+            psi: angle(&o, "psi", AngleRange::Yaw)?.unwrap_or_else(AngleSpec::zero),
+        },
+        other => {
+            return Err(ModelError::new(
+                join(n.path, "kind"),
+                format!("'{other}' is not a condition kind (hover, vertical_climb, cruise_x, cruise_y, fixed_attitude)"),
+            ));
+        }
+    };
+    o.finish()?;
+    // A tilted thrust, or any steady horizontal speed, is balanced only by drag.
+    let moves = matches!(kind, ConditionKind::CruiseX(_) | ConditionKind::CruiseY(_) | ConditionKind::FixedAttitude { .. });
+    if moves && !c_t.is_positive() {
+        return n.err(format!("a {kind_name} trim needs translational drag (drag.c_t > 0) to balance the thrust"));
+    }
+    let name = name.unwrap_or_else(|| default_name(&kind));
+    Ok(OperatingCondition { name, kind })
+}
+
+/// `<axis>_deg` or `<axis>_half_tan` (at most one), validated for `range`.
+fn angle(o: &Obj, axis: &'static str, range: AngleRange) -> Res<Option<AngleSpec>> {
+    let (deg_key, t_key) = angle_keys(axis);
+    let deg = o.opt(deg_key, |n| {
+        let d = n.number()?;
+        let limit = Q::from(match range {
+            AngleRange::Yaw => 180,
+            AngleRange::Tilt => 90,
+        });
+        if d.clone().abs() < limit { Ok(d) } else { n.err(format!("{d}° is not in the open interval (-{limit}°, {limit}°)")) }
+    })?;
+    let t = o.opt(t_key, |n| {
+        let t = n.number()?;
+        match range {
+            AngleRange::Tilt if t.clone().abs() >= Q::from(1) => {
+                n.err(format!("tan(angle/2) = {t} is not in (-1, 1), i.e. the angle is not in (-90°, 90°)"))
+            }
+            _ => Ok(t),
+        }
+    })?;
+    match (deg, t) {
+        (Some(_), Some(_)) => Err(ModelError::new(join(&o.path, t_key), format!("give {deg_key} or {t_key}, not both"))),
+        (Some(d), None) => Ok(Some(AngleSpec::Degrees(d))),
+        (None, t) => Ok(t.map(AngleSpec::HalfTan)),
+    }
+}
+
+fn angle_keys(axis: &'static str) -> (&'static str, &'static str) {
+    match axis {
+        "phi" => ("phi_deg", "phi_half_tan"),
+        "theta" => ("theta_deg", "theta_half_tan"),
+        _ => ("psi_deg", "psi_half_tan"),
+    }
+}
+
+/// A cruise: exactly one of `speed`, `<axis>_deg`, `<axis>_half_tan`.
+fn cruise(o: &Obj, path: &str, axis: &'static str) -> Res<CruiseSpec> {
+    let speed = o.opt("speed", |n| n.number())?;
+    let tilt = angle(o, axis, AngleRange::Tilt)?;
+    let (deg_key, t_key) = angle_keys(axis);
+    match (speed, tilt) {
+        (Some(v), None) => Ok(CruiseSpec::Speed(v)),
+        (None, Some(a)) => Ok(CruiseSpec::Angle(a)),
+        (Some(_), Some(_)) => Err(ModelError::new(join(path, "speed"), format!("give speed or the angle ({deg_key}/{t_key}), not both"))),
+        (None, None) => Err(ModelError::new(path, format!("a cruise needs speed, {deg_key} or {t_key}"))),
+    }
+}
+
+/// "hover psi=30°", "cruise_x speed=4", ...: the kind and what was written.
+fn default_name(kind: &ConditionKind) -> String {
+    let ang = |axis: &str, a: &AngleSpec| match a {
+        AngleSpec::Degrees(d) => format!(" {axis}={}°", d.to_decimal_string()),
+        AngleSpec::HalfTan(t) => format!(" tan({axis}/2)={t}"),
+    };
+    let opt_ang = |axis: &str, a: &AngleSpec| if a.is_zero() { String::new() } else { ang(axis, a) };
+    let cruise = |axis: &str, c: &CruiseSpec| match c {
+        CruiseSpec::Speed(v) => format!(" speed={}", v.to_decimal_string()),
+        CruiseSpec::Angle(a) => ang(axis, a),
+    };
+    let detail = match kind {
+        ConditionKind::Hover { psi } => opt_ang("psi", psi),
+        ConditionKind::VerticalClimb { zdot } => format!(" zdot={}", zdot.to_decimal_string()),
+        ConditionKind::CruiseX(c) => cruise("theta", c),
+        ConditionKind::CruiseY(c) => cruise("phi", c),
+        ConditionKind::FixedAttitude { phi, theta, psi } => {
+            format!("{}{}{}", opt_ang("phi", phi), opt_ang("theta", theta), opt_ang("psi", psi))
+        }
+    };
+    format!("{}{detail}", kind.name())
 }

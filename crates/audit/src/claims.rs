@@ -45,10 +45,13 @@ pub fn audit_claims(text: &str) -> Result<Vec<Finding>, String> {
     for c in list("compensable_lists") {
         out.push(compensable_list(&c)?);
     }
+    for c in list("interactors") {
+        out.push(crate::interactors::interactor_claim(&c)?);
+    }
     Ok(out)
 }
 
-fn str_of(c: &Value, key: &str) -> Result<String, String> {
+pub(crate) fn str_of(c: &Value, key: &str) -> Result<String, String> {
     c[key].as_str().map(str::to_string).ok_or_else(|| format!("claims: '{key}' missing in {c}"))
 }
 
@@ -87,7 +90,7 @@ fn differences(text: &Matrix<Q23>, derived: &Matrix<Q23>) -> Vec<String> {
     d
 }
 
-fn finding(c: &Value, details: Vec<String>, ok_line: &str) -> Result<Finding, String> {
+pub(crate) fn finding(c: &Value, details: Vec<String>, ok_line: &str) -> Result<Finding, String> {
     let agrees = details.is_empty();
     Ok(Finding {
         equation: str_of(c, "equation")?,

@@ -7,9 +7,12 @@
 //! "agrees" or lists each differing entry.
 //!
 //! This crate deliberately knows nothing of printing or the command line, and
-//! nothing of how the derivations are made: it asks the airframe and failure
-//! crates for them.
+//! nothing of how the derivations are made: it asks the airframe, failure and
+//! design crates for them (the interactor claims of Ch. 4 and §7.2 are
+//! compared with the symbolic derivation of [`rotorproof_design`]).
 
 mod claims;
+mod expr;
+mod interactors;
 
 pub use claims::{audit, audit_claims, Finding, CLAIMS};

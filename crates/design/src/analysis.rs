@@ -1,0 +1,262 @@
+//! The design conditions of one airframe at every condition of its envelope.
+
+use crate::display::{matrix_strings, poly_matrix_strings};
+use crate::error::condition_path;
+use crate::params::airframe_model;
+use crate::point::{resolve, ResolvedAngle, ResolvedCondition};
+use crate::DesignError;
+use rotorproof_airframe::Airframe;
+use rotorproof_dynamics::{linearize, Model, RatFunc};
+use rotorproof_field::{Field, OrderedField, Q, Q23};
+use rotorproof_interactor::{design_conditions, left_interactor_with_shift, sign_pattern, DesignReport, Interactor, StateSpace};
+use rotorproof_matrix::Matrix;
+use rotorproof_poly::Poly;
+use std::collections::BTreeMap;
+
+/// The a of d_i(s) = (s + a)^{k_i}, as the dissertation's (4.10) uses.
+pub fn default_shift() -> Q {
+    Q::one()
+}
+
+/// The verdicts of (A1)–(A4) (dissertation §2.3), each from an exact computation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Assumptions {
+    /// (A1): every root of z(s) = det[[sI − A, −B], [C, 0]] in the open left
+    /// half plane (Routh–Hurwitz; a nonzero constant z has no finite zeros).
+    pub minimum_phase: bool,
+    /// (A2): (A, B) stabilizable ...
+    pub stabilizable: bool,
+    /// ... and (A, C) detectable.
+    pub detectable: bool,
+    /// (A3): G(s) full rank with a modified left interactor.
+    pub full_rank: bool,
+    /// (A4): every leading principal minor of K_p nonzero.
+    pub minors_nonzero: bool,
+}
+
+impl Assumptions {
+    /// The verdicts under their report names.
+    pub fn named(&self) -> [(&'static str, bool); 5] {
+        [
+            ("A1_minimum_phase", self.minimum_phase),
+            ("A2_stabilizable", self.stabilizable),
+            ("A2_detectable", self.detectable),
+            ("A3_full_rank", self.full_rank),
+            ("A4_minors_nonzero", self.minors_nonzero),
+        ]
+    }
+
+    pub fn all_hold(&self) -> bool {
+        self.named().iter().all(|(_, v)| *v)
+    }
+
+    fn of(r: &DesignReport<Q>) -> Assumptions {
+        Assumptions {
+            minimum_phase: r.minimum_phase,
+            stabilizable: r.stabilizable,
+            detectable: r.detectable,
+            full_rank: r.interactor.is_ok(),
+            minors_nonzero: r.minors_nonzero,
+        }
+    }
+}
+
+/// The plant driven through the rotors, u = C_a·C_d·v: what the adaptive
+/// controller of Ch. 9 sees with the distributor C_d in front of C_a.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DistributorPlant {
+    /// C_a·C_d = I: then B·C_a·C_d = B and nothing changes.
+    pub right_inverse: bool,
+    /// The interactor of (A, B·C_a·C_d, C) equals the wrench plant's, K_p included.
+    pub same_interactor: bool,
+    pub diagonal: bool,
+    /// Signs of the leading principal minors of its K_p ("" without an interactor).
+    pub kp_minor_signs: String,
+}
+
+/// Everything derived at one operating condition. Exact values are kept
+/// typed and also rendered as strings; doubles are for display.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ConditionReport {
+    pub name: String,
+    /// The model file's `kind`.
+    pub kind: &'static str,
+    /// (φ, θ, ψ) as analysed.
+    pub attitude: [ResolvedAngle; 3],
+    /// Trim velocity (ẋ_E, ẏ_E, ż_E), m/s.
+    pub velocity: [Q; 3],
+    /// Input names (F_z, T_x, T_y, T_z) and their trim values.
+    pub input_names: Vec<String>,
+    pub trim_inputs: Vec<Q>,
+    pub output_names: Vec<String>,
+    /// Approximations made to reach an exact point.
+    pub notes: Vec<String>,
+    /// The linearized plant (A, B, C) over Q, inputs (F_z, T_x, T_y, T_z).
+    pub plant: StateSpace<Q>,
+    /// ξ_m and K_p; `None` when G(s) is not full rank.
+    pub interactor: Option<Interactor<Q>>,
+    /// Why there is no interactor.
+    pub interactor_error: Option<String>,
+    /// ξ_m entries as exact strings ("(s+1)^4", "-177/868*(s+1)^4").
+    pub interactor_strings: Vec<Vec<String>>,
+    pub kp_exact: Vec<Vec<String>>,
+    pub kp_value: Vec<Vec<f64>>,
+    /// Δ_1..Δ_M of K_p, exact, and their signs ("+---").
+    pub minors: Vec<Q>,
+    pub minor_signs: String,
+    /// z(s) of (A1), exact.
+    pub zero_polynomial: Poly<Q>,
+    pub assumptions: Assumptions,
+    /// The same plant through C_a and the distributor; `None` when C_a has
+    /// no right inverse (fewer than four independent wrench directions).
+    pub distributor: Option<DistributorPlant>,
+}
+
+impl ConditionReport {
+    pub fn diagonal(&self) -> bool {
+        self.interactor.as_ref().is_some_and(|x| x.diagonal)
+    }
+
+    pub fn row_degrees(&self) -> Vec<usize> {
+        self.interactor.as_ref().map(|x| x.row_degrees.clone()).unwrap_or_default()
+    }
+
+    pub fn kp(&self) -> Option<&Matrix<Q>> {
+        self.interactor.as_ref().map(|x| &x.kp)
+    }
+
+    /// (φ, θ, ψ) in radians, for display.
+    pub fn angles_rad(&self) -> [f64; 3] {
+        self.attitude.clone().map(|a| a.radians())
+    }
+
+    /// The exact half-angle tangents of (φ, θ, ψ) as strings ("3/59").
+    pub fn half_tans(&self) -> [String; 3] {
+        self.attitude.clone().map(|a| a.half_tan.to_string())
+    }
+
+    /// Assumption name → verdict.
+    pub fn assumptions_map(&self) -> BTreeMap<&'static str, bool> {
+        self.assumptions.named().into_iter().collect()
+    }
+}
+
+/// Analyses every condition of `a`'s envelope, in order.
+pub fn analyze_envelope(a: &Airframe) -> Result<Vec<ConditionReport>, DesignError> {
+    if a.envelope.conditions.is_empty() {
+        return Ok(Vec::new());
+    }
+    let model = airframe_model(a).map_err(|e| DesignError::new("", format!("model parameters: {e}")))?;
+    let through = distributor_map(a);
+    (0..a.envelope.conditions.len()).map(|i| analyze_condition(&model, a, i, through.as_ref())).collect()
+}
+
+/// C_a·C_d over Q(√2, √3) with the distributor `verify` uses (the model's,
+/// else the minimum-norm right inverse of C_a).
+fn distributor_map(a: &Airframe) -> Option<Matrix<Q23>> {
+    let cd = rotorproof_failures::distributor(a)?;
+    a.effectiveness().checked_mul(&cd).ok()
+}
+
+fn analyze_condition(
+    model: &Model,
+    a: &Airframe,
+    index: usize,
+    through: Option<&Matrix<Q23>>,
+) -> Result<ConditionReport, DesignError> {
+    let path = condition_path(index);
+    let resolved = resolve(a, index)?;
+    let trimmed = trimmed_plant(model, &resolved, &path)?;
+    let report =
+        design_conditions(&trimmed.plant, &default_shift()).map_err(|e| DesignError::new(&path, e.to_string()))?;
+    let distributor = through.map(|p| through_distributor(&trimmed.plant, report.interactor.as_ref().ok(), p));
+    Ok(assemble(resolved, trimmed, report, distributor))
+}
+
+/// The trim and the linearized plant over Q at one resolved condition.
+struct Trimmed {
+    plant: StateSpace<Q>,
+    velocity: [Q; 3],
+    trim_inputs: Vec<Q>,
+    input_names: Vec<String>,
+    output_names: Vec<String>,
+}
+
+fn trimmed_plant(model: &Model, resolved: &ResolvedCondition, path: &str) -> Result<Trimmed, DesignError> {
+    let lin = linearize(model, &resolved.condition).map_err(|e| DesignError::new(path, e.to_string()))?;
+    let rational = |m: &Matrix<RatFunc>| to_q(m, path);
+    let plant = StateSpace::new(rational(&lin.a)?, rational(&lin.b)?, rational(&lin.c)?)
+        .map_err(|e| DesignError::new(path, format!("internal: {e}")))?;
+    let value = |r: &RatFunc| constant(r, path);
+    let v = &lin.x_o.velocity;
+    Ok(Trimmed {
+        plant,
+        velocity: [value(&v[0])?, value(&v[1])?, value(&v[2])?],
+        trim_inputs: lin.u_o.iter().map(value).collect::<Result<Vec<_>, _>>()?,
+        input_names: lin.input_names,
+        output_names: lin.output_names,
+    })
+}
+
+fn assemble(
+    resolved: ResolvedCondition,
+    trimmed: Trimmed,
+    report: DesignReport<Q>,
+    distributor: Option<DistributorPlant>,
+) -> ConditionReport {
+    let ResolvedCondition { name, kind, attitude, notes, .. } = resolved;
+    let x = report.interactor.as_ref();
+    ConditionReport {
+        name,
+        kind,
+        attitude,
+        velocity: trimmed.velocity,
+        input_names: trimmed.input_names,
+        trim_inputs: trimmed.trim_inputs,
+        output_names: trimmed.output_names,
+        notes,
+        interactor_strings: x.map(|x| poly_matrix_strings(&x.xi, &x.shift)).unwrap_or_default(),
+        kp_exact: x.map(|x| matrix_strings(&x.kp)).unwrap_or_default(),
+        kp_value: x.map(|x| values(&x.kp)).unwrap_or_default(),
+        interactor_error: x.err().map(ToString::to_string),
+        assumptions: Assumptions::of(&report),
+        minor_signs: report.sign_pattern,
+        minors: report.minors,
+        zero_polynomial: report.zero_polynomial,
+        interactor: report.interactor.ok(),
+        distributor,
+        plant: trimmed.plant,
+    }
+}
+
+fn values(m: &Matrix<Q>) -> Vec<Vec<f64>> {
+    (0..m.rows()).map(|i| m.row(i).iter().map(OrderedField::to_f64).collect()).collect()
+}
+
+/// A numeric model evaluates to constants; anything else is a bug upstream.
+fn constant(r: &RatFunc, path: &str) -> Result<Q, DesignError> {
+    r.as_constant().ok_or_else(|| DesignError::new(path, format!("internal: '{r}' is not a number")))
+}
+
+fn to_q(m: &Matrix<RatFunc>, path: &str) -> Result<Matrix<Q>, DesignError> {
+    let data = m.as_slice().iter().map(|r| constant(r, path)).collect::<Result<Vec<_>, _>>()?;
+    Matrix::from_row_major(m.rows(), m.cols(), data).map_err(|e| DesignError::new(path, format!("internal: {e}")))
+}
+
+/// (A, B·P, C) with P = C_a·C_d, over Q(√2, √3), against the wrench plant.
+fn through_distributor(plant: &StateSpace<Q>, own: Option<&Interactor<Q>>, p: &Matrix<Q23>) -> DistributorPlant {
+    let lift = |m: &Matrix<Q>| m.map(|x| Q23::from(x.clone()));
+    let right_inverse = *p == Matrix::identity(p.rows());
+    let b = lift(plant.b()).checked_mul(p).unwrap_or_else(|_| lift(plant.b()));
+    let x = left_interactor_with_shift(&lift(plant.a()), &b, &lift(plant.c()), &default_shift()).ok();
+    let same_interactor = match (own, &x) {
+        (Some(own), Some(x)) => x.kp == lift(&own.kp) && x.xi == own.xi.map(|e| e.map(|c| Q23::from(c.clone()))),
+        _ => false,
+    };
+    DistributorPlant {
+        right_inverse,
+        same_interactor,
+        diagonal: x.as_ref().is_some_and(|x| x.diagonal),
+        kp_minor_signs: x.as_ref().map(|x| sign_pattern(&x.minors())).unwrap_or_default(),
+    }
+}
