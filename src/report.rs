@@ -188,6 +188,12 @@ fn condition_json(c: &ConditionReport) -> Value {
             "interactor_diagonal": d.diagonal,
             "kp_minor_signs": d.kp_minor_signs,
         })),
+        "nominal": c.nominal.as_ref().map(|n| json!({
+            "kr": n.kr_exact,
+            "kf": n.kf_exact,
+            "closed_loop_is_reference_model": n.closed_loop_is_reference_model,
+            "ds_signs": n.ds_signs,
+        })),
     })
 }
 
@@ -293,6 +299,15 @@ fn condition_block(s: &mut String, n: usize, c: &ConditionReport) {
     if let Some(d) = &c.distributor {
         let same = if d.same_interactor { "the same ξ_m and K_p".to_string() } else { format!("a different plant, K_p minor signs {}", d.kp_minor_signs) };
         let _ = writeln!(s, "    through C_a·C_d (C_a·C_d = I: {}): {same}", yes(d.right_inverse));
+    }
+    if let Some(n) = &c.nominal {
+        let kf = n.kf_exact.as_ref().map_or("none (pole at 0)".to_string(), |k| format!("({})", k.join(", ")));
+        let _ = writeln!(
+            s,
+            "    nominal controller: K_r* = K_p⁻¹, K_x* from ξ_m; closed loop = ξ_m⁻¹: {}; k_f* = {kf}; D_s signs {}",
+            yes(n.closed_loop_is_reference_model),
+            n.ds_signs
+        );
     }
 }
 

@@ -91,6 +91,12 @@ fn json_conditions_follow_the_schema_for_every_shipped_model() {
             // Through C_a and the distributor the plant is the same: C_a·C_d = I.
             let d = &c["distributor"];
             assert!(d["right_inverse"] == true && d["same_interactor"] == true && d["kp_minor_signs"] == "+---", "{m} {name}");
+            // The nominal controller (6.13) makes the closed loop exactly ξ_m⁻¹; D_s carries
+            // the signs of Δ_k/Δ_{k-1}, and k_f* is zero at a trim (no offset to reject).
+            let n = &c["nominal"];
+            assert_eq!(n["closed_loop_is_reference_model"], true, "{m} {name}");
+            assert_eq!(n["ds_signs"], "+-++", "{m} {name}");
+            assert!(n["kf"].as_array().unwrap().iter().all(|k| k == "0"), "{m} {name}");
         }
         let comp = &r["compensation"];
         assert_eq!(comp["uniform_diagonal"], true, "{m}");

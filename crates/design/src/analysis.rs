@@ -8,7 +8,10 @@ use crate::DesignError;
 use rotorproof_airframe::Airframe;
 use rotorproof_dynamics::{linearize, Model, RatFunc};
 use rotorproof_field::{Field, OrderedField, Q, Q23};
-use rotorproof_interactor::{design_conditions, left_interactor_with_shift, sign_pattern, DesignReport, Interactor, StateSpace};
+use rotorproof_interactor::{
+    closed_loop_matches, design_conditions, lds, left_interactor_with_shift, nominal_matching, sign_pattern, DesignReport,
+    Interactor, StateSpace,
+};
 use rotorproof_matrix::Matrix;
 use rotorproof_poly::Poly;
 use std::collections::BTreeMap;
@@ -110,6 +113,34 @@ pub struct ConditionReport {
     /// The same plant through C_a and the distributor; `None` when C_a has
     /// no right inverse (fewer than four independent wrench directions).
     pub distributor: Option<DistributorPlant>,
+    /// The nominal controller (6.12)–(6.18); `None` without an interactor.
+    pub nominal: Option<NominalReport>,
+}
+
+/// The nominal matching parameters of (6.13), (6.18) and the LDS signs of (7.43).
+#[derive(Clone, Debug, PartialEq)]
+pub struct NominalReport {
+    /// K_r* = K_p⁻¹, exact.
+    pub kr_exact: Vec<Vec<String>>,
+    /// k_f* of (6.18) for the offset f(x_o, u_o) (zero at a trim).
+    pub kf_exact: Option<Vec<String>>,
+    /// C(sI − A − B·K_x*ᵀ)⁻¹·B·K_r* = ξ_m(s)⁻¹, checked over Q(s).
+    pub closed_loop_is_reference_model: bool,
+    /// Signs of D_s in K_p = L_s·D_s·S (γ_k = 1): the signs the adaptive laws use.
+    pub ds_signs: String,
+}
+
+/// K_x*, K_r*, k_f* at the point, and the exact check that they match W_m = ξ_m⁻¹.
+fn nominal(plant: &StateSpace<Q>, x: &Interactor<Q>, offset: &Matrix<Q>) -> Option<NominalReport> {
+    let m = nominal_matching(plant, x, offset)?;
+    let ones = vec![Q::from(1); x.kp.rows()];
+    let ds_signs = lds(&x.kp, &ones).map(|l| l.ds_signs().iter().map(|s| s.symbol()).collect()).unwrap_or_default();
+    Some(NominalReport {
+        kr_exact: matrix_strings(&m.kr),
+        kf_exact: m.kf.as_ref().map(|k| k.as_slice().iter().map(ToString::to_string).collect()),
+        closed_loop_is_reference_model: closed_loop_matches(plant, x, &m),
+        ds_signs,
+    })
 }
 
 impl ConditionReport {
@@ -180,6 +211,8 @@ struct Trimmed {
     trim_inputs: Vec<Q>,
     input_names: Vec<String>,
     output_names: Vec<String>,
+    /// f(x_o, u_o) as a column.
+    offset: Matrix<Q>,
 }
 
 fn trimmed_plant(model: &Model, resolved: &ResolvedCondition, path: &str) -> Result<Trimmed, DesignError> {
@@ -195,6 +228,7 @@ fn trimmed_plant(model: &Model, resolved: &ResolvedCondition, path: &str) -> Res
         trim_inputs: lin.u_o.iter().map(value).collect::<Result<Vec<_>, _>>()?,
         input_names: lin.input_names,
         output_names: lin.output_names,
+        offset: to_q(&Matrix::column(lin.offset.clone()), path)?,
     })
 }
 
@@ -223,6 +257,7 @@ fn assemble(
         minor_signs: report.sign_pattern,
         minors: report.minors,
         zero_polynomial: report.zero_polynomial,
+        nominal: x.ok().and_then(|x| nominal(&trimmed.plant, x, &trimmed.offset)),
         interactor: report.interactor.ok(),
         distributor,
         plant: trimmed.plant,

@@ -42,7 +42,7 @@ mod params;
 pub mod point;
 mod symbolic;
 
-pub use analysis::{analyze_envelope, default_shift, Assumptions, ConditionReport, DistributorPlant};
+pub use analysis::{analyze_envelope, default_shift, Assumptions, ConditionReport, DistributorPlant, NominalReport};
 pub use certificate::{certified_pattern, certify_sign};
 pub use compensation::{compensate_envelope, thrust_lag_compensator, CompensatedCondition, Compensation};
 pub use display::{matrix_strings, poly_matrix_strings, poly_string};

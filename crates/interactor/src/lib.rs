@@ -51,6 +51,7 @@ mod conditions;
 mod error;
 mod gain;
 mod interactor;
+mod matching;
 mod system;
 mod transfer;
 
@@ -64,5 +65,6 @@ pub use gain::{Lds, lds, lds_with_scale, leading_minors, minors_nonzero, sign_pa
 pub use interactor::{
     Interactor, InteractorCheck, left_interactor, left_interactor_with_shift, limit_at_infinity, verify_interactor,
 };
+pub use matching::{closed_loop_matches, nominal_matching, Matching};
 pub use system::{RelativeDegrees, StateSpace, markov_parameters, relative_degrees};
 pub use transfer::{transfer_matrix, transfer_matrix_by_elimination};
