@@ -6,10 +6,9 @@ use common::*;
 use proptest::prelude::*;
 use rotorproof_field::{Field, Q};
 use rotorproof_interactor::{
-    StateSpace, ZeroError, controllability_split, design_conditions, is_detectable, is_minimum_phase, is_stabilizable,
+    ZeroError, controllability_split, design_conditions, is_detectable, is_minimum_phase, is_stabilizable,
     uncontrollable_polynomial, unobservable_polynomial, zero_polynomial,
 };
-use rotorproof_matrix::Matrix;
 use rotorproof_poly::{Poly, RatFn};
 
 fn poly(c: &[i64]) -> Poly<Q> {
@@ -124,33 +123,12 @@ fn skewed_hidden_mode() {
     assert!(!is_detectable(&a.transpose(), &c).unwrap());
 }
 
-fn small_int() -> impl Strategy<Value = i64> {
-    prop_oneof![3 => Just(0i64), 4 => -2i64..=2]
-}
-
-fn system(n: usize, m: usize) -> impl Strategy<Value = StateSpace<Q>> {
-    (
-        proptest::collection::vec(small_int(), n * n),
-        proptest::collection::vec(small_int(), n * m),
-        proptest::collection::vec(small_int(), m * n),
-    )
-        .prop_map(move |(a, b, c)| {
-            let f = |v: Vec<i64>| v.into_iter().map(Q::from).collect::<Vec<_>>();
-            StateSpace::new(
-                Matrix::from_row_major(n, n, f(a)).unwrap(),
-                Matrix::from_row_major(n, m, f(b)).unwrap(),
-                Matrix::from_row_major(m, n, f(c)).unwrap(),
-            )
-            .unwrap()
-        })
-}
-
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(32))]
 
     /// Interpolated z(s) equals det(sI − A)·det G(s) computed over Q(s).
     #[test]
-    fn zero_polynomial_is_chi_times_det_g(sys in system(4, 2)) {
+    fn zero_polynomial_is_chi_times_det_g(sys in common::random_system(4, 2, 2)) {
         let z = zero_polynomial(sys.a(), sys.b(), sys.c()).unwrap();
         let chi = Poly::from_coeffs(sys.a().characteristic_polynomial_coeffs());
         let via_g = RatFn::from_poly(chi) * sys.transfer_matrix().determinant();
@@ -160,7 +138,7 @@ proptest! {
     /// The change of basis is block triangular, its blocks' characteristic
     /// polynomials multiply to A's, and the hidden block has size n − rank.
     #[test]
-    fn controllability_split_is_exact(sys in system(4, 1)) {
+    fn controllability_split_is_exact(sys in common::random_system(4, 1, 1)) {
         let split = controllability_split(sys.a(), sys.b()).unwrap();
         let n = 4;
         let r = split.rank;

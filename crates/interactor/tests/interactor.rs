@@ -126,15 +126,11 @@ fn invalid_requests() {
     assert_eq!(left_interactor(sys.a(), sys.b(), &c1), Err(InteractorError::NotSquare { outputs: 1, inputs: 2 }));
 }
 
-fn small_int() -> impl Strategy<Value = i64> {
-    prop_oneof![3 => Just(0i64), 4 => -2i64..=2]
-}
-
 fn system(n: usize, m: usize) -> impl Strategy<Value = StateSpace<Q>> {
     (
-        proptest::collection::vec(small_int(), n * n),
-        proptest::collection::vec(small_int(), n * m),
-        proptest::collection::vec(small_int(), m * n),
+        proptest::collection::vec(common::small_int(), n * n),
+        proptest::collection::vec(common::small_int(), n * m),
+        proptest::collection::vec(common::small_int(), m * n),
         // Sometimes make C·B rank one so that coupling rows appear.
         any::<bool>(),
     )
@@ -146,13 +142,7 @@ fn system(n: usize, m: usize) -> impl Strategy<Value = StateSpace<Q>> {
                 }
                 c[2 * n - 1] += 1;
             }
-            let f = |v: Vec<i64>| v.into_iter().map(Q::from).collect::<Vec<_>>();
-            StateSpace::new(
-                Matrix::from_row_major(n, n, f(a)).unwrap(),
-                Matrix::from_row_major(n, m, f(b)).unwrap(),
-                Matrix::from_row_major(m, n, f(c)).unwrap(),
-            )
-            .unwrap()
+            common::system_from(n, m, m, a, b, c)
         })
 }
 

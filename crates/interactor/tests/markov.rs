@@ -68,35 +68,13 @@ fn empty_state_space() {
     assert_eq!(relative_degrees(&a, &b, &c).unwrap().rows, vec![None, None]);
 }
 
-fn small_int() -> impl Strategy<Value = i64> {
-    prop_oneof![3 => Just(0i64), 4 => -2i64..=2]
-}
-
-/// A random (A, B, C) with n states, m inputs, p outputs and small integer entries.
-pub fn system(n: usize, m: usize, p: usize) -> impl Strategy<Value = StateSpace<Q>> {
-    (
-        proptest::collection::vec(small_int(), n * n),
-        proptest::collection::vec(small_int(), n * m),
-        proptest::collection::vec(small_int(), p * n),
-    )
-        .prop_map(move |(a, b, c)| {
-            let f = |v: Vec<i64>| v.into_iter().map(Q::from).collect::<Vec<_>>();
-            StateSpace::new(
-                Matrix::from_row_major(n, n, f(a)).unwrap(),
-                Matrix::from_row_major(n, m, f(b)).unwrap(),
-                Matrix::from_row_major(p, n, f(c)).unwrap(),
-            )
-            .unwrap()
-        })
-}
-
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(24))]
 
     /// Faddeev–LeVerrier/Markov and elimination over Q(s) agree exactly, and
     /// the leading behaviour of every entry matches the Markov parameters.
     #[test]
-    fn transfer_routes_agree(sys in system(4, 2, 2)) {
+    fn transfer_routes_agree(sys in common::random_system(4, 2, 2)) {
         let g = sys.transfer_matrix();
         let g2 = transfer_matrix_by_elimination(sys.a(), sys.b(), sys.c()).unwrap();
         prop_assert_eq!(&g, &g2);

@@ -3,6 +3,7 @@
 //! toy inputs (the dynamics crate owns the real linearisation).
 #![allow(dead_code)]
 
+use proptest::prelude::*;
 use rotorproof_field::{Field, Q};
 use rotorproof_interactor::{StateSpace, realize_diagonal};
 use rotorproof_matrix::Matrix;
@@ -189,4 +190,30 @@ pub fn hover_kp<F: Field>(p: &QuadParams<F>, sin: &F, cos: &F) -> Matrix<F> {
         vec![z(), z(), z(), F::one() / p.jz.clone()],
     ])
     .expect("4x4")
+}
+
+/// Small integers, zero-heavy, for random systems.
+pub fn small_int() -> impl Strategy<Value = i64> {
+    prop_oneof![3 => Just(0i64), 4 => -2i64..=2]
+}
+
+/// (A, B, C) from row-major integer entries: n states, m inputs, p outputs.
+pub fn system_from(n: usize, m: usize, p: usize, a: Vec<i64>, b: Vec<i64>, c: Vec<i64>) -> StateSpace<Q> {
+    let f = |v: Vec<i64>| v.into_iter().map(Q::from).collect::<Vec<_>>();
+    StateSpace::new(
+        Matrix::from_row_major(n, n, f(a)).unwrap(),
+        Matrix::from_row_major(n, m, f(b)).unwrap(),
+        Matrix::from_row_major(p, n, f(c)).unwrap(),
+    )
+    .unwrap()
+}
+
+/// A random (A, B, C) with n states, m inputs, p outputs and small integer entries.
+pub fn random_system(n: usize, m: usize, p: usize) -> impl Strategy<Value = StateSpace<Q>> {
+    (
+        proptest::collection::vec(small_int(), n * n),
+        proptest::collection::vec(small_int(), n * m),
+        proptest::collection::vec(small_int(), p * n),
+    )
+        .prop_map(move |(a, b, c)| system_from(n, m, p, a, b, c))
 }
