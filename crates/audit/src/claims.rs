@@ -2,7 +2,7 @@
 
 use rotorproof_airframe::{builtin, Airframe, WRENCH_ROWS_4};
 use rotorproof_failures::{allocation, analyze, Pattern};
-use rotorproof_field::Q23;
+use rotorproof_field::{OrderedField, Q23};
 use rotorproof_matrix::Matrix;
 use serde_json::Value;
 use std::collections::BTreeSet;
@@ -41,6 +41,11 @@ pub fn audit_claims(text: &str) -> Result<Vec<Finding>, String> {
     }
     for c in list("right_inverses") {
         out.push(right_inverse(&c, &text_matrices)?);
+    }
+    let distributors: Vec<(String, Matrix<Q23>)> =
+        list("right_inverses").iter().map(|c| Ok((str_of(c, "equation")?, matrix_of(&c["matrix"])?))).collect::<Result<_, String>>()?;
+    for c in list("determinant_tables") {
+        out.push(determinant_table(&c, &text_matrices, &distributors)?);
     }
     for c in list("compensable_lists") {
         out.push(compensable_list(&c)?);
@@ -198,4 +203,45 @@ fn compensable_list(c: &Value) -> Result<Finding, String> {
         f.details = vec![format!("agrees: {} patterns up to {k} failures", proved.len())];
     }
     Ok(f)
+}
+
+/// A printed table of det(C_a(I − σ)C_d): recomputed exactly from the text's
+/// own matrices (to the printed digits) and from the derived C_a with its
+/// minimum-norm distributor.
+fn determinant_table(
+    c: &Value,
+    effectiveness: &[(String, Matrix<Q23>)],
+    distributors: &[(String, Matrix<Q23>)],
+) -> Result<Finding, String> {
+    let find = |list: &[(String, Matrix<Q23>)], key: &str| -> Result<Matrix<Q23>, String> {
+        let eq = str_of(c, key)?;
+        list.iter().find(|(e, _)| *e == eq).map(|(_, m)| m.clone()).ok_or(format!("claims: no matrix {eq}"))
+    };
+    let (ca_text, cd_text) = (find(effectiveness, "effectiveness")?, find(distributors, "distributor")?);
+    let a = airframe(c)?;
+    let ca = a.normalized_effectiveness().ok_or("claims: regular airframe")?;
+    let cd = allocation(&ca, Pattern(0)).ok_or("claims: C_a has full rank")?;
+    // In the printed order, paired with the printed values (not a sorted set).
+    let patterns: Vec<Vec<usize>> = c["patterns"]
+        .as_array()
+        .into_iter()
+        .flatten()
+        .map(|s| s.as_array().into_iter().flatten().filter_map(Value::as_u64).map(|r| r as usize).collect())
+        .collect();
+    let values = c["values"].as_array().ok_or("claims: values")?;
+    let det = |ca: &Matrix<Q23>, cd: &Matrix<Q23>, p: Pattern| {
+        (&rotorproof_failures::masked_effectiveness(ca, p) * cd).determinant()
+    };
+    let mut d = Vec::new();
+    for (set, printed) in patterns.iter().zip(values) {
+        let p = Pattern::from_failed(set);
+        let printed: f64 = printed.as_str().and_then(|s| s.parse().ok()).ok_or("claims: a printed value")?;
+        let own = det(&ca_text, &cd_text, p);
+        let derived = det(&ca, &cd, p);
+        if (own.to_f64() - printed).abs() > 5e-5 {
+            d.push(format!("{p}: printed {printed}, the text's own matrices give {} = {:.4}; the derived airframe gives {} = {:.4}",
+                own, own.to_f64(), derived, derived.to_f64()));
+        }
+    }
+    finding(c, d, "agrees with the text's own matrices to the printed digits")
 }
