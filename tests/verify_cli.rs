@@ -205,3 +205,28 @@ fn dot_export_writes_the_lattice() {
     assert!(dot.contains("label=\"{1,4}\", fillcolor=palegreen"));
     assert!(dot.contains("label=\"{2}\", fillcolor=lightpink"));
 }
+
+/// The drag law is a model option: per mass, the same cruise speed needs a
+/// different tilt (tan θ = c_t·v/(m·g) instead of c_t·v/g), and the trim speed
+/// analysed still matches the request to the stated approximation.
+#[test]
+fn drag_law_is_a_model_option() {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/models/quad-x.json")).unwrap();
+    let cruise = |law: &str| {
+        let mut model: Value = serde_json::from_str(&text).unwrap();
+        model["drag"]["law"] = law.into();
+        let path = std::env::temp_dir().join(format!("rotorproof-drag-{law}-{}.json", std::process::id()));
+        std::fs::write(&path, model.to_string()).unwrap();
+        let r = common::verify_json(&[path.to_str().unwrap()]);
+        let _ = std::fs::remove_file(&path);
+        let c = r["conditions"].as_array().unwrap().iter().find(|c| c["name"] == "cruise_x speed=4").cloned().unwrap();
+        let theta = c["operating_point"]["angles"]["theta"]["radians"].as_f64().unwrap();
+        let speed = c["operating_point"]["velocity"]["value"][0].as_f64().unwrap();
+        (theta, speed)
+    };
+    let (abs_theta, abs_speed) = cruise("absolute");
+    let (pm_theta, pm_speed) = cruise("per_mass");
+    assert!((abs_speed - 4.0).abs() < 0.05 && (pm_speed - 4.0).abs() < 0.05, "{abs_speed} {pm_speed}");
+    // m = 2: per mass the drag is half as strong, so the tilt is about half.
+    assert!((pm_theta.tan() * 2.0 - abs_theta.tan()).abs() < 0.01, "{abs_theta} {pm_theta}");
+}

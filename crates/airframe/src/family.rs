@@ -142,6 +142,7 @@ pub fn builtin(family: &str, arrangement: &str) -> Result<Airframe, ModelError> 
         inertia: [p["J_x"].clone(), p["J_y"].clone(), p["J_z"].clone()],
         c_t: p["c_t"].clone(),
         c_r: p["c_r"].clone(),
+        drag_per_mass: false,
         g: p["g"].clone(),
         distributor: None,
         expect: Expectations::default(),

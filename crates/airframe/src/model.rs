@@ -90,6 +90,9 @@ pub struct Airframe {
     /// Translational drag c_t and rotational drag c_r.
     pub c_t: Q,
     pub c_r: Q,
+    /// The translational drag law: −c_t·ξ̇ (false, the default: the dissertation's
+    /// linear models and numbers) or −(c_t/m)·ξ̇ (true: (3.1) as printed).
+    pub drag_per_mass: bool,
     pub g: Q,
     /// A designer-given distributor C_d (n × 4); `None` = minimum-norm right inverse of C_a.
     pub distributor: Option<Matrix<Q23>>,

@@ -189,7 +189,7 @@ pub fn parse_model(text: &str) -> Res<Airframe> {
     let f_max = top.opt("f_max", |n| n.positive())?;
     let mass = top.req("mass", |n| n.positive())?;
     let inertia = top.req("inertia", parse_inertia)?;
-    let (c_t, c_r) = top.req("drag", parse_drag)?;
+    let (c_t, c_r, drag_per_mass) = top.req("drag", parse_drag)?;
     let g = top.req("g", |n| n.positive())?;
     let distributor = top.opt("distributor", |n| parse_distributor(n, spins.len()))?;
     let expect = top.opt("expect", |n| parse_expect(n, spins.len()))?.unwrap_or_default();
@@ -206,6 +206,7 @@ pub fn parse_model(text: &str) -> Res<Airframe> {
         inertia,
         c_t,
         c_r,
+        drag_per_mass,
         g,
         distributor,
         expect,
@@ -349,11 +350,18 @@ fn parse_inertia(n: Node) -> Res<[Q; 3]> {
     Ok(j)
 }
 
-fn parse_drag(n: Node) -> Res<(Q, Q)> {
+fn parse_drag(n: Node) -> Res<(Q, Q, bool)> {
     let o = Obj::new(n)?;
-    let d = (o.req("c_t", |n| n.nonnegative())?, o.req("c_r", |n| n.nonnegative())?);
+    let (c_t, c_r) = (o.req("c_t", |n| n.nonnegative())?, o.req("c_r", |n| n.nonnegative())?);
+    let per_mass = o
+        .opt("law", |n| match n.string()? {
+            "absolute" => Ok(false),
+            "per_mass" => Ok(true),
+            other => n.err(format!("'{other}' is not a drag law (absolute: −c_t·v, per_mass: −(c_t/m)·v)")),
+        })?
+        .unwrap_or(false);
     o.finish()?;
-    Ok(d)
+    Ok((c_t, c_r, per_mass))
 }
 
 fn parse_distributor(n: Node, count: usize) -> Res<Matrix<Q23>> {

@@ -47,6 +47,6 @@ pub use certificate::{certified_pattern, certify_sign};
 pub use compensation::{compensate_envelope, thrust_lag_compensator, CompensatedCondition, Compensation};
 pub use display::{matrix_strings, poly_matrix_strings, poly_string};
 pub use error::DesignError;
-pub use params::{airframe_model, airframe_params, DRAG};
+pub use params::{airframe_drag, airframe_model, airframe_params, drag_coefficient, DRAG};
 pub use point::{resolve, tan_of_half, ResolvedAngle, ResolvedCondition};
 pub use symbolic::{symbolic_interactor, symbolic_plant};

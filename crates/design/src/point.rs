@@ -198,7 +198,7 @@ impl Resolver<'_> {
     /// The tilt whose trim speed is `v`: tan = ±c_t·v/g (see module docs).
     fn speed(&mut self, v: &Q, axis: Axis) -> Result<ResolvedAngle, DesignError> {
         let path = self.key_path("speed");
-        let (c_t, g) = (&self.a.c_t, &self.a.g);
+        let (c_t, g) = (&crate::params::drag_coefficient(self.a), &self.a.g);
         if !c_t.is_positive() {
             return Err(DesignError::new(path, "a cruise needs translational drag (drag.c_t > 0)"));
         }
