@@ -183,11 +183,9 @@ fn aliases_are_announced_and_literal_names_are_not() {
     assert!(common::stdout(&out).contains("note: 'NNPPNPP' resolved to NNPPNNPP"));
     let out = common::rotorproof(&["verify", "octo", "NNPPNNPP"]);
     assert!(!common::stdout(&out).contains("resolved"));
-    for (arr, to) in [("NPNNPNNP", "NPNPNPNP")] {
-        let r = common::verify_json(&["octo", arr]);
-        assert_eq!(r["airframe"]["arrangement"], to);
-        assert_eq!(r["airframe"]["resolved_from"], arr);
-    }
+    let r = common::verify_json(&["octo", "NPNNPNNP"]);
+    assert_eq!(r["airframe"]["arrangement"], "NPNPNPNP");
+    assert_eq!(r["airframe"]["resolved_from"], "NPNNPNNP");
     let r = common::verify_json(&["hexa", "NPNNP"]);
     assert_eq!(r["airframe"]["arrangement"], "NPNPNP");
 }

@@ -157,10 +157,10 @@ fn right_inverse(c: &Value, text_matrices: &[(String, Matrix<Q23>)]) -> Result<F
     let own = text_matrices.iter().find(|(e, _)| *e == own_eq).map(|(_, m)| m);
     let id = Matrix::<Q23>::identity(4);
     let mut d = Vec::new();
-    if let Some(own) = own {
-        if own.checked_mul(&lambda).map_err(|e| e.to_string())? != id {
-            d.push(format!("C_a of {own_eq} times it is not I"));
-        }
+    if let Some(own) = own
+        && own.checked_mul(&lambda).map_err(|e| e.to_string())? != id
+    {
+        d.push(format!("C_a of {own_eq} times it is not I"));
     }
     let with_derived = derived.checked_mul(&lambda).map_err(|e| e.to_string())?;
     if with_derived != id {

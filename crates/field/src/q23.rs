@@ -131,7 +131,7 @@ impl Mul for Q23 {
 impl Div for Q23 {
     type Output = Q23;
     fn div(self, rhs: Q23) -> Q23 {
-        self * rhs.inv().expect("Q23: division by zero")
+        self.mul_ref(&rhs.inv().expect("Q23: division by zero"))
     }
 }
 

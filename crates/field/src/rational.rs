@@ -378,7 +378,7 @@ impl<'a> Sub<&'a Q> for Q {
     }
 }
 
-impl<'a> Sub<Q> for &'a Q {
+impl Sub<Q> for &Q {
     type Output = Q;
     fn sub(self, rhs: Q) -> Q {
         self.add_impl(&-rhs)
