@@ -8,6 +8,9 @@ pub const USAGE: &str = "\
 usage:
   rotorproof verify <FRAME> <ARRANGEMENT> [options]   built-in frame: quad, hexa, octo, dodeca
   rotorproof verify <MODEL.json> [options]            a model file (see models/)
+  rotorproof prove <MODEL.json | FRAME ARRANGEMENT> [prove options]
+                                                      prove the K_p minor signs over condition families
+  rotorproof check-cert <CERT.json>                   re-verify a certificate independently
   rotorproof audit                                    where the dissertation's matrices differ from the derivation
   rotorproof help
 
@@ -16,7 +19,13 @@ verify options:
   --f-max F          per-rotor thrust limit in N, overriding the model's (exact decimal or fraction)
   --json             print one JSON object instead of tables
   --dot FILE         write the failure lattice as Graphviz DOT to FILE
-  --allocations      also print the allocation matrix of every compensable pattern";
+  --allocations      also print the allocation matrix of every compensable pattern
+
+prove (families: hover with psi in (-90, 90) deg; cruise along x_E with theta in (-90, 90) deg):
+  --out FILE         write the certificate (only when every family is proved)
+  --theta-deg LO,HI  cruise theta over the closed [LO, HI] degrees instead (-180 < LO <= HI < 180)
+  --attitude-box     also: fixed attitude, phi, theta, psi in [-60, 60] deg, m in [1.5, 3],
+                     J_x, J_y in [0.004, 0.008], J_z in [0.007, 0.012] (Bernstein)";
 
 /// A bad command line: printed as one line, exit code 2.
 #[derive(Debug)]
@@ -46,8 +55,19 @@ pub struct VerifyArgs {
 }
 
 #[derive(Debug, Clone, PartialEq)]
+pub struct ProveArgs {
+    pub source: Source,
+    pub out: Option<PathBuf>,
+    /// Closed cruise θ bounds in degrees; `None`: the open (−90°, 90°).
+    pub theta_deg: Option<(Q, Q)>,
+    pub attitude_box: bool,
+}
+
+#[derive(Debug, Clone, PartialEq)]
 pub enum Command {
     Verify(VerifyArgs),
+    Prove(ProveArgs),
+    CheckCert(PathBuf),
     Audit,
     Help,
 }
@@ -56,9 +76,14 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
     match args.first().map(String::as_str) {
         None | Some("help" | "--help" | "-h") => Ok(Command::Help),
         Some("verify") => parse_verify(&args[1..]).map(Command::Verify),
+        Some("prove") => parse_prove(&args[1..]).map(Command::Prove),
+        Some("check-cert") => match &args[1..] {
+            [file] => Ok(Command::CheckCert(PathBuf::from(file))),
+            _ => Err(UsageError("check-cert: give exactly one certificate file".into())),
+        },
         Some("audit") if args.len() == 1 => Ok(Command::Audit),
         Some("audit") => Err(UsageError(format!("audit takes no arguments (got '{}')", args[1]))),
-        Some(other) => Err(UsageError(format!("unknown command '{other}' (commands: verify, audit, help)"))),
+        Some(other) => Err(UsageError(format!("unknown command '{other}' (commands: verify, prove, check-cert, audit, help)"))),
     }
 }
 
@@ -106,4 +131,37 @@ fn parse_verify(args: &[String]) -> Result<VerifyArgs, UsageError> {
         more => return Err(UsageError(format!("verify: too many arguments ({})", more.join(" ")))),
     };
     Ok(v)
+}
+
+fn parse_theta(s: &str) -> Result<(Q, Q), UsageError> {
+    let bad = || UsageError(format!("--theta-deg: '{s}' is not LO,HI in degrees"));
+    let (lo, hi) = s.split_once(',').ok_or_else(bad)?;
+    let lo = Q::parse(lo.trim()).map_err(|_| bad())?;
+    let hi = Q::parse(hi.trim()).map_err(|_| bad())?;
+    if lo > hi || lo <= Q::from(-180) || hi >= Q::from(180) {
+        return Err(UsageError(format!("--theta-deg: need -180 < LO <= HI < 180 (got {s})")));
+    }
+    Ok((lo, hi))
+}
+
+fn parse_prove(args: &[String]) -> Result<ProveArgs, UsageError> {
+    let mut positional = Vec::new();
+    let mut p = ProveArgs { source: Source::File(PathBuf::new()), out: None, theta_deg: None, attitude_box: false };
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--out" => p.out = Some(PathBuf::from(value(a, &mut it)?)),
+            "--attitude-box" => p.attitude_box = true,
+            "--theta-deg" => p.theta_deg = Some(parse_theta(value(a, &mut it)?)?),
+            flag if flag.starts_with("--") => return Err(UsageError(format!("prove: unknown option '{flag}'"))),
+            _ => positional.push(a.clone()),
+        }
+    }
+    p.source = match positional.as_slice() {
+        [file] => Source::File(PathBuf::from(file)),
+        [frame, arrangement] => Source::Builtin { frame: frame.clone(), arrangement: arrangement.clone() },
+        [] => return Err(UsageError("prove: give a model file or a frame and an arrangement".into())),
+        more => return Err(UsageError(format!("prove: too many arguments ({})", more.join(" ")))),
+    };
+    Ok(p)
 }

@@ -2,6 +2,7 @@
 //! The command line is the only place that parses arguments and prints.
 
 mod cli;
+mod prove;
 mod report;
 mod verify;
 
@@ -39,6 +40,8 @@ fn run(cmd: cli::Command) -> Exit {
             print_out(&format!("{}\n", cli::USAGE));
             Exit::Ok
         }
+        cli::Command::Prove(args) => prove::run(&args),
+        cli::Command::CheckCert(path) => prove::check_cert(&path),
         cli::Command::Audit => match rotorproof_audit::audit() {
             Ok(findings) => {
                 print_out(&report::audit_text(&findings));

@@ -1,0 +1,162 @@
+//! Genuine certificates pass; tampered ones are rejected with a reason.
+
+use rotorproof_airframe::parse_model;
+use rotorproof_certcheck::check;
+use rotorproof_proof::certificate::{to_json, FamilyEntry};
+use rotorproof_proof::families::{hover, open_quarter};
+use rotorproof_proof::{prove_pattern, Limits};
+use serde_json::{json, Value};
+
+fn hover_cert() -> Value {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/quad-x.json")).expect("model");
+    let a = parse_model(&text).expect("valid");
+    let f = hover(&a, open_quarter()).expect("family");
+    let p = prove_pattern(&f.minors, &f.vars, &Limits::default()).expect("proof");
+    let e = FamilyEntry { name: &f.name, condition: &f.condition, angle: &f.angle, degrees: &f.degrees, proof: &p };
+    to_json(&a.name, &[e]).expect("proved")
+}
+
+/// The first Sturm proof of the certificate.
+fn sturm_proof(c: &mut Value) -> &mut Value {
+    let proofs = c["families"][0]["proofs"].as_array_mut().expect("proofs");
+    proofs.iter_mut().find(|p| p["method"] == "sturm").expect("a Sturm proof")
+}
+
+#[test]
+fn genuine_hover_certificate_checks() {
+    let s = check(&hover_cert()).expect("valid");
+    assert_eq!(s.families, vec![("hover".to_string(), "+---".to_string())]);
+}
+
+#[test]
+fn flipped_sign_is_rejected() {
+    let mut c = hover_cert();
+    let p = sturm_proof(&mut c);
+    let flipped = if p["sign"] == "+" { "-" } else { "+" };
+    p["sign"] = json!(flipped);
+    assert!(check(&c).is_err());
+}
+
+#[test]
+fn flipped_pattern_is_rejected() {
+    let mut c = hover_cert();
+    c["families"][0]["pattern"] = json!("++--");
+    assert!(check(&c).unwrap_err().contains("pattern") || check(&c).is_err());
+}
+
+#[test]
+fn changed_coefficient_is_rejected() {
+    let mut c = hover_cert();
+    let p = sturm_proof(&mut c);
+    p["numerator"]["coeffs"][0] = json!("12345/7");
+    let e = check(&c).unwrap_err();
+    assert!(e.contains("minor"), "{e}");
+}
+
+#[test]
+fn changed_interval_with_a_root_is_rejected() {
+    // Widening t_psi to [−2, 2] takes in ψ = ±90°, where cos ψ vanishes.
+    let mut c = hover_cert();
+    c["families"][0]["variables"][0]["lo"] = json!({ "closed": "-2" });
+    c["families"][0]["variables"][0]["hi"] = json!({ "closed": "2" });
+    let e = check(&c).unwrap_err();
+    assert!(e.contains("real roots"), "{e}");
+}
+
+#[test]
+fn dropped_proof_is_rejected() {
+    let mut c = hover_cert();
+    c["families"][0]["proofs"].as_array_mut().expect("proofs").pop();
+    assert!(check(&c).is_err());
+}
+
+#[test]
+fn garbage_is_rejected_without_panic() {
+    for v in [json!(null), json!({"format": "x"}), json!({"format": "rotorproof-certificate/1", "families": [{}]})] {
+        assert!(check(&v).is_err());
+    }
+}
+
+fn committed() -> Value {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../tests/data/certs/quad-x.json");
+    serde_json::from_str(&std::fs::read_to_string(path).expect("committed certificate")).expect("JSON")
+}
+
+/// A two-variable certificate whose tree subdivides: x² + y² − x·y + 1/10
+/// on [−1, 1]² (mixed coefficients, positive everywhere).
+fn split_cert() -> Value {
+    use rotorproof_multipoly::RatFunc;
+    use rotorproof_proof::{Interval, VarBound, Q};
+    let (x, y) = (RatFunc::var("x"), RatFunc::var("y"));
+    let f = x.clone() * x.clone() + y.clone() * y.clone() - x * y + RatFunc::constant(Q::new(1, 10));
+    let bx: Vec<VarBound> =
+        ["x", "y"].iter().map(|n| VarBound { name: n.to_string(), interval: Interval::closed(Q::from(-1), Q::from(1)) }).collect();
+    let p = prove_pattern(&[f], &bx, &Limits::default()).expect("proof");
+    let deg = (Q::from(-1), false, Q::from(1), false);
+    let e = FamilyEntry { name: "test", condition: "x, y", angle: "none", degrees: &deg, proof: &p };
+    to_json("test", &[e]).expect("proved")
+}
+
+fn tree(c: &mut Value) -> &mut Value {
+    &mut c["families"][0]["proofs"][0]["numerator"]["tree"]
+}
+
+/// The first split node of a tree.
+fn first_split(n: &mut Value) -> Option<&mut Value> {
+    n.get("split").is_some().then_some(n)
+}
+
+#[test]
+fn subdivided_certificate_checks() {
+    let mut c = split_cert();
+    assert!(first_split(tree(&mut c)).is_some(), "the example must subdivide");
+    check(&c).expect("valid");
+}
+
+#[test]
+fn committed_box_certificate_checks() {
+    // Every minor is decided on the whole box: the trees are single leaves.
+    let s = check(&committed()).expect("valid");
+    assert!(s.families.iter().any(|(n, p)| n == "fixed_attitude" && p == "+---"));
+}
+
+#[test]
+fn dropped_leaf_is_rejected() {
+    let mut c = split_cert();
+    let split = first_split(tree(&mut c)).expect("the tree subdivides");
+    split.as_object_mut().expect("object").remove("hi");
+    let e = check(&c).unwrap_err();
+    assert!(e.contains("lacks 'hi'"), "{e}");
+}
+
+#[test]
+fn flipped_leaf_sign_is_rejected() {
+    let mut c = split_cert();
+    let split = first_split(tree(&mut c)).expect("the tree subdivides");
+    let mut leaf = &mut split["lo"];
+    while leaf.get("split").is_some() {
+        leaf = &mut leaf["lo"];
+    }
+    let flipped = if leaf["leaf"] == "+" { "-" } else { "+" };
+    leaf["leaf"] = json!(flipped);
+    assert!(check(&c).is_err());
+}
+
+#[test]
+fn merged_leaves_are_rejected() {
+    // Replacing a subdivided tree by one leaf claims a sign the Bernstein
+    // coefficients of the whole box do not show.
+    let mut c = split_cert();
+    let side = &mut c["families"][0]["proofs"][0]["numerator"];
+    let s = side["sign"].clone();
+    side["tree"] = json!({ "leaf": s });
+    let e = check(&c).unwrap_err();
+    assert!(e.contains("Bernstein coefficients"), "{e}");
+}
+
+#[test]
+fn changed_bernstein_coefficient_is_rejected() {
+    let mut c = split_cert();
+    c["families"][0]["proofs"][0]["numerator"]["terms"][0]["c"] = json!("-1000000");
+    assert!(check(&c).is_err());
+}

@@ -1,0 +1,62 @@
+//! The Done-when families on the shipped quadrotor, against the mathematics.
+
+use rotorproof_airframe::parse_model;
+use rotorproof_proof::families::{cruise_x, done_when_params, fixed_attitude_box, hover, open_quarter};
+use rotorproof_proof::{degrees_of_half_tan, prove_pattern, Limits, MinorOutcome, Q, RootInterval};
+
+fn quad() -> rotorproof_airframe::Airframe {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/quad-x.json")).expect("model");
+    parse_model(&text).expect("valid model")
+}
+
+#[test]
+fn hover_pattern_is_proved_on_the_open_quarter() {
+    let f = hover(&quad(), open_quarter()).expect("family");
+    let p = prove_pattern(&f.minors, &f.vars, &Limits::default()).expect("proof");
+    assert_eq!(p.pattern().as_deref(), Some("+---"));
+}
+
+#[test]
+fn cruise_x_changes_sign_exactly_at_plus_minus_90() {
+    let deg = (Q::from(-170), false, Q::from(170), false);
+    let f = cruise_x(&quad(), deg).expect("family");
+    let p = prove_pattern(&f.minors, &f.vars, &Limits::default()).expect("proof");
+    assert_eq!(p.pattern(), None);
+    let pm = vec![RootInterval::Exact(Q::from(-1)), RootInterval::Exact(Q::from(1))];
+    // Δ1 = cos θ/m and Δ4 change sign at ±90° and nowhere else; Δ2 = −g/(m·J_x)
+    // is constant; Δ3 keeps its sign but has double poles at ±90° (K_p undefined).
+    assert!(matches!(p.outcomes[1], MinorOutcome::Proved { .. }));
+    for k in [0, 3] {
+        let MinorOutcome::Counterexample(c) = &p.outcomes[k] else { panic!("minor {} must fail", k + 1) };
+        assert_eq!(c.sign_changes, pm, "minor {}", k + 1);
+        let (pt, s) = c.witness.clone().expect("witness");
+        assert_ne!(s, c.reference_sign);
+        assert!(degrees_of_half_tan(&pt[0].1).abs() > 90.0);
+    }
+    let MinorOutcome::Counterexample(c) = &p.outcomes[2] else { panic!("minor 3 has poles") };
+    assert!(c.sign_changes.is_empty() && c.witness.is_none());
+    assert_eq!(c.zeros, pm);
+}
+
+#[test]
+fn general_fixed_attitude_box_is_proved_by_bernstein() {
+    let deg = (Q::from(-60), false, Q::from(60), false);
+    let f = fixed_attitude_box(&quad(), deg, &done_when_params()).expect("family");
+    assert_eq!(f.vars.len(), 7);
+    let p = prove_pattern(&f.minors, &f.vars, &Limits::default()).expect("proof");
+    assert_eq!(p.pattern().as_deref(), Some("+---"));
+}
+
+#[test]
+fn attitude_box_past_90_degrees_is_caught_with_a_witness() {
+    // φ, θ ∈ [−120°, 120°] takes in cos φ·cos θ < 0: Δ1 = cos φ·cos θ/m crosses zero.
+    let deg = (Q::from(-120), false, Q::from(120), false);
+    let f = fixed_attitude_box(&quad(), deg, &done_when_params()).expect("family");
+    let p = prove_pattern(&f.minors[..1], &f.vars, &Limits::default()).expect("proof");
+    let MinorOutcome::Counterexample(c) = &p.outcomes[0] else { panic!("Δ1 must fail: {:?}", p.outcomes[0]) };
+    let (pt, s) = c.witness.clone().expect("witness");
+    assert_ne!(s, c.reference_sign);
+    let point = pt.iter().map(|(n, x)| (rotorproof_multipoly::Var::new(n), x.clone())).collect();
+    let v = f.minors[0].eval(&point).expect("defined");
+    assert_eq!(rotorproof_field::OrderedField::sign(&v), s);
+}
