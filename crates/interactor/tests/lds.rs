@@ -71,15 +71,7 @@ fn wrong_signs_give_an_indefinite_s() {
 #[test]
 fn symbolic_hover_lds() {
     let v = RatFunc::var;
-    let p = QuadParams {
-        m: v("m"),
-        jx: v("J_x"),
-        jy: v("J_y"),
-        jz: v("J_z"),
-        g: RatFunc::from(q(981, 100)),
-        ct: v("c_t"),
-        cr: v("c_r"),
-    };
+    let p = QuadParams::symbolic();
     let (sin, cos) = half_angle(&v("t"));
     let kp = hover_kp(&p, &sin, &cos);
     let ds = [RatFunc::one(), -RatFunc::one(), RatFunc::one(), RatFunc::one()];

@@ -85,24 +85,12 @@ fn hover_over_q23() {
     assert_eq!(x.sign_pattern(), "++--");
 }
 
-fn symbolic_params() -> QuadParams<RatFunc> {
-    let v = RatFunc::var;
-    QuadParams {
-        m: v("m"),
-        jx: v("J_x"),
-        jy: v("J_y"),
-        jz: v("J_z"),
-        g: RatFunc::from(q(981, 100)),
-        ct: v("c_t"),
-        cr: v("c_r"),
-    }
-}
 
 /// Symbolically in m, J_x, J_y, J_z, c_t, c_r and t = tan(ψ/2): the same
 /// diagonal ξ_m for every parameter value, and the minors of the derivation.
 #[test]
 fn hover_symbolic() {
-    let p = symbolic_params();
+    let p = QuadParams::symbolic();
     let t = RatFunc::var("t");
     let (sin, cos) = half_angle(&t);
     let sys = quad_hover(&p, &sin, &cos);
@@ -140,7 +128,7 @@ fn hover_symbolic() {
 /// The RatFn-based audit of the symbolic interactor, over Q(m, J, c, t)(s).
 #[test]
 fn hover_symbolic_limit_check() {
-    let p = symbolic_params();
+    let p = QuadParams::symbolic();
     let (sin, cos) = half_angle(&RatFunc::var("t"));
     let sys = quad_hover(&p, &sin, &cos);
     let x = interactor(&sys);
@@ -193,7 +181,7 @@ fn pitch_needs_a_non_diagonal_interactor() {
 
 #[test]
 fn pitch_symbolic() {
-    let p = symbolic_params();
+    let p = QuadParams::symbolic();
     let (sin, cos) = half_angle(&RatFunc::var("t"));
     let x = interactor(&quad_pitch(&p, &sin, &cos));
     let (xi, kp) = pitch_expected(&p, &sin, &cos);

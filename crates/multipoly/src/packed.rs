@@ -182,19 +182,7 @@ pub(crate) fn div_exact<C: Coef>(a: &Sparse<C>, d: &Sparse<C>, pk: &Packing, cap
         let qc = c.div_exact(dc)?;
         for (kd, cd) in rest {
             let sub = cd.mul(&qc);
-            match rem.entry(qk + kd) {
-                std::collections::btree_map::Entry::Occupied(mut e) => {
-                    let nc = e.get().sub(&sub);
-                    if nc.is_zero() {
-                        e.remove();
-                    } else {
-                        *e.get_mut() = nc;
-                    }
-                }
-                std::collections::btree_map::Entry::Vacant(e) => {
-                    e.insert(sub.neg());
-                }
-            }
+            crate::sparse::subtract_term(&mut rem, qk + kd, &sub);
         }
         quot.push((qk, qc));
     }

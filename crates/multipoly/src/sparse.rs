@@ -388,19 +388,7 @@ impl<C: Coef> Sparse<C> {
             for (dm, dc) in &d.terms[1..] {
                 let key = dm.mul(&qm);
                 let sub = dc.mul(&qc);
-                match rem.entry(key) {
-                    std::collections::btree_map::Entry::Occupied(mut e) => {
-                        let nc = e.get().sub(&sub);
-                        if nc.is_zero() {
-                            e.remove();
-                        } else {
-                            *e.get_mut() = nc;
-                        }
-                    }
-                    std::collections::btree_map::Entry::Vacant(e) => {
-                        e.insert(sub.neg());
-                    }
-                }
+                subtract_term(&mut rem, key, &sub);
             }
             quot.push((qm, qc));
         }
@@ -507,4 +495,23 @@ fn content_parts(p: &Sparse<Q>) -> (BigInt, BigInt) {
         }
     }
     (num, den)
+}
+
+/// `rem[key] -= sub`, dropping the term when it cancels (the remainder of a
+/// division stays free of zero coefficients).
+pub(crate) fn subtract_term<K: Ord, C: Coef>(rem: &mut std::collections::BTreeMap<K, C>, key: K, sub: &C) {
+    use std::collections::btree_map::Entry;
+    match rem.entry(key) {
+        Entry::Occupied(mut e) => {
+            let nc = e.get().sub(sub);
+            if nc.is_zero() {
+                e.remove();
+            } else {
+                *e.get_mut() = nc;
+            }
+        }
+        Entry::Vacant(e) => {
+            e.insert(sub.neg());
+        }
+    }
 }

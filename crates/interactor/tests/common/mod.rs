@@ -87,6 +87,22 @@ impl QuadParams<Q> {
     }
 }
 
+impl QuadParams<rotorproof_multipoly::RatFunc> {
+    /// m, J, c_t, c_r symbolic; g = 9.81.
+    pub fn symbolic() -> Self {
+        let v = rotorproof_multipoly::RatFunc::var;
+        QuadParams {
+            m: v("m"),
+            jx: v("J_x"),
+            jy: v("J_y"),
+            jz: v("J_z"),
+            g: rotorproof_multipoly::RatFunc::from(q(981, 100)),
+            ct: v("c_t"),
+            cr: v("c_r"),
+        }
+    }
+}
+
 impl<F: Field> QuadParams<F> {
     pub fn map<G: Field>(&self, f: impl Fn(&F) -> G) -> QuadParams<G> {
         QuadParams {
