@@ -21,11 +21,16 @@ verify options:
   --dot FILE         write the failure lattice as Graphviz DOT to FILE
   --allocations      also print the allocation matrix of every compensable pattern
 
-prove (families: hover with psi in (-90, 90) deg; cruise along x_E with theta in (-90, 90) deg):
+prove (families: hover with psi in (-90, 90) deg; cruise along x_E with theta in (-90, 90) deg;
+       every range: a flag, else the model's \"proof\" object, else the default shown):
   --out FILE         write the certificate (only when every family is proved)
   --theta-deg LO,HI  cruise theta over the closed [LO, HI] degrees instead (-180 < LO <= HI < 180)
   --attitude-box     also: fixed attitude, phi, theta, psi in [-60, 60] deg, m in [1.5, 3],
-                     J_x, J_y in [0.004, 0.008], J_z in [0.007, 0.012] (Bernstein)";
+                     J_x, J_y in [0.004, 0.008], J_z in [0.007, 0.012] (Bernstein)
+  --failures         also: K_p*C_a(I-sigma)*C_d for every compensable failure pattern with the
+                     distributor, at hover (psi = 0) and cruise x over theta in [-30, 30] deg
+                     (or --theta-deg), sqrt 2 and sqrt 3 as variables in enclosing intervals (Bernstein)
+  --max-failures K   failure patterns of up to K failed rotors (default n - 4; implies --failures)";
 
 /// A bad command line: printed as one line, exit code 2.
 #[derive(Debug)]
@@ -61,6 +66,10 @@ pub struct ProveArgs {
     /// Closed cruise θ bounds in degrees; `None`: the open (−90°, 90°).
     pub theta_deg: Option<(Q, Q)>,
     pub attitude_box: bool,
+    /// Also every compensable failure pattern (K_p·C_a(I−σ)·C_d).
+    pub failures: bool,
+    /// Failure patterns of up to K failed rotors (default n − 4).
+    pub max_failures: Option<usize>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -146,12 +155,25 @@ fn parse_theta(s: &str) -> Result<(Q, Q), UsageError> {
 
 fn parse_prove(args: &[String]) -> Result<ProveArgs, UsageError> {
     let mut positional = Vec::new();
-    let mut p = ProveArgs { source: Source::File(PathBuf::new()), out: None, theta_deg: None, attitude_box: false };
+    let mut p = ProveArgs {
+        source: Source::File(PathBuf::new()),
+        out: None,
+        theta_deg: None,
+        attitude_box: false,
+        failures: false,
+        max_failures: None,
+    };
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
             "--out" => p.out = Some(PathBuf::from(value(a, &mut it)?)),
             "--attitude-box" => p.attitude_box = true,
+            "--failures" => p.failures = true,
+            "--max-failures" => {
+                let s = value(a, &mut it)?;
+                let k = s.parse().map_err(|_| UsageError(format!("--max-failures: '{s}' is not a whole number")))?;
+                (p.failures, p.max_failures) = (true, Some(k));
+            }
             "--theta-deg" => p.theta_deg = Some(parse_theta(value(a, &mut it)?)?),
             flag if flag.starts_with("--") => return Err(UsageError(format!("prove: unknown option '{flag}'"))),
             _ => positional.push(a.clone()),

@@ -57,7 +57,19 @@ fn run(cmd: cli::Command) -> Exit {
                 eprintln!("error: {e}");
                 Exit::BadInput
             }
-            Ok((v, exit)) => {
+            Ok((mut v, mut exit)) => {
+                // A stated sign pattern must also be proved over the families of `prove`.
+                match prove::proof_expectations(&v.airframe) {
+                    Ok(broken) if broken.is_empty() => {}
+                    Ok(broken) => {
+                        v.broken_expectations.extend(broken);
+                        exit = Exit::Failed;
+                    }
+                    Err(e) => {
+                        eprintln!("error: {e}");
+                        return Exit::BadInput;
+                    }
+                }
                 let text = if args.json {
                     let json = serde_json::to_string_pretty(&report::to_json(&v, args.allocations));
                     json.expect("JSON values serialize") + "\n"

@@ -6,6 +6,9 @@ use crate::{print_out, Exit};
 use rotorproof_field::Q;
 use rotorproof_proof::certificate::{to_json, FamilyEntry};
 use rotorproof_proof::families::{cruise_x, done_when_params, fixed_attitude_box, hover, open_quarter, Family};
+use rotorproof_airframe::{Airframe, DegreeRange};
+use rotorproof_failures::default_max_failures;
+use rotorproof_proof::failure::failure_families;
 use rotorproof_proof::{degrees_of_half_tan, prove_pattern, Limits, MinorOutcome, PatternProof, RootInterval};
 use std::io::IsTerminal;
 use std::path::Path;
@@ -28,13 +31,18 @@ fn root_text(r: &RootInterval) -> String {
     }
 }
 
+/// A coordinate of a point; half-angle tangents also in degrees.
+fn point_text(v: &str, x: &Q) -> String {
+    if v.starts_with("t_") { format!("{v} = {x} ({})", deg(x)) } else { format!("{v} = {x}") }
+}
+
 /// The lines describing a minor that was not proved.
 fn failure_text(k: usize, minor: &str, o: &MinorOutcome) -> String {
     let mut s = format!("  Δ{k} = {minor}: NOT proved\n");
     match o {
         MinorOutcome::Undecided { subdivisions } => s += &format!("    undecided after {subdivisions} subdivisions\n"),
         MinorOutcome::Counterexample(c) => {
-            let at = |p: &[(String, Q)]| p.iter().map(|(v, x)| format!("{v} = {x} ({})", deg(x))).collect::<Vec<_>>().join(", ");
+            let at = |p: &[(String, Q)]| p.iter().map(|(v, x)| point_text(v, x)).collect::<Vec<_>>().join(", ");
             s += &format!("    sign {} at {}\n", c.reference_sign.symbol(), at(&c.reference));
             match &c.witness {
                 Some((p, sign)) => s += &format!("    witness: sign {} at {}\n", sign.symbol(), at(p)),
@@ -67,11 +75,24 @@ fn interval_text(iv: &rotorproof_proof::Interval) -> String {
     format!("{lo}, {hi}")
 }
 
+fn failed_text(r: &[usize]) -> String {
+    if r.is_empty() {
+        "[no failure]".into()
+    } else {
+        format!("[failed {}]", r.iter().map(usize::to_string).collect::<Vec<_>>().join(","))
+    }
+}
+
 fn family_text(f: &Family, p: &PatternProof, expected: &str) -> String {
     let (lo, lo_open, hi, hi_open) = &f.degrees;
     let (l, r) = (if *lo_open { "(" } else { "[" }, if *hi_open { ")" } else { "]" });
     let box_text: Vec<String> = f.vars.iter().map(|v| format!("{} ∈ {}", v.name, interval_text(&v.interval))).collect();
-    let mut s = format!("{}: {} ∈ {l}{lo}°, {hi}°{r}; {}\n", f.name, f.angle, box_text.join(", "));
+    let head = match &f.failed {
+        Some(r) => format!("{} {}", f.name, failed_text(r)),
+        None => f.name.clone(),
+    };
+    let range = if lo == hi && !lo_open && !hi_open { format!("{} = {lo}°", f.angle) } else { format!("{} ∈ {l}{lo}°, {hi}°{r}", f.angle) };
+    let mut s = format!("{head}: {range}; {}\n", box_text.join(", "));
     match p.pattern() {
         Some(pat) if pat == expected => s += &format!("  pattern {pat} PROVED\n"),
         Some(pat) => s += &format!("  pattern {pat} proved, but {expected} was expected\n"),
@@ -80,6 +101,10 @@ fn family_text(f: &Family, p: &PatternProof, expected: &str) -> String {
                 if !matches!(o, MinorOutcome::Proved { .. }) {
                     s += &failure_text(k + 1, &m.to_string(), o);
                 }
+            }
+            if !f.radicals.is_empty() {
+                // The box holds rational stand-ins for the roots, not the roots themselves.
+                s += "  note: r2, r3 range over rational enclosures of √2, √3: a witness with r2 or r3 is a point of the box, not necessarily a counterexample at the true roots\n";
             }
         }
     }
@@ -96,17 +121,49 @@ pub fn run(args: &ProveArgs) -> Exit {
     }
 }
 
+type Degrees = (Q, bool, Q, bool);
+
+fn degrees(r: &DegreeRange) -> Degrees {
+    (r.lo.clone(), r.lo_open, r.hi.clone(), r.hi_open)
+}
+
+fn closed(lo: i64, hi: i64) -> Degrees {
+    (Q::from(lo), false, Q::from(hi), false)
+}
+
+/// The families to prove. Ranges: a CLI flag, else the model's `proof`
+/// object, else the built-in range.
+fn families(args: &ProveArgs, a: &Airframe) -> Result<Vec<Family>, String> {
+    let pe = a.envelope.proof.clone().unwrap_or_default();
+    let cli_theta = args.theta_deg.clone().map(|(lo, hi)| (lo, false, hi, false));
+    let psi = pe.hover_psi_deg.as_ref().map_or_else(open_quarter, degrees);
+    let theta = cli_theta.clone().or_else(|| pe.cruise_theta_deg.as_ref().map(degrees)).unwrap_or_else(open_quarter);
+    let mut fams = vec![hover(a, psi), cruise_x(a, theta)];
+    if args.attitude_box || pe.wants_attitude() {
+        let att = pe.attitude_deg.as_ref().map_or_else(|| closed(-60, 60), degrees);
+        let params: Vec<(&str, Q, Q)> = if pe.param_box.is_empty() {
+            done_when_params()
+        } else {
+            pe.param_box.iter().map(|(n, lo, hi)| (n.as_str(), lo.clone(), hi.clone())).collect()
+        };
+        fams.push(fixed_attitude_box(a, att, &params));
+    }
+    let mut fams: Vec<Family> = fams.into_iter().collect::<Result<_, _>>().map_err(|e| e.to_string())?;
+    if args.failures {
+        progress("deriving K_p·C_a(I−σ)·C_d for every compensable pattern");
+        let k = args.max_failures.unwrap_or_else(|| default_max_failures(a));
+        let theta = cli_theta.or_else(|| pe.failure_theta_deg.as_ref().map(degrees)).unwrap_or_else(|| closed(-30, 30));
+        fams.extend(failure_families(a, k, theta).map_err(|e| e.to_string())?);
+    }
+    Ok(fams)
+}
+
 fn prove_all(args: &ProveArgs) -> Result<Exit, String> {
     let start = Instant::now();
     let (a, _) = crate::verify::load(&args.source)?;
     let expected = a.envelope.expect.kp_minor_signs.clone().unwrap_or_else(|| "+---".into());
-    let theta = args.theta_deg.clone().map_or_else(open_quarter, |(lo, hi)| (lo, false, hi, false));
     progress("deriving the symbolic K_p of each family");
-    let mut fams = vec![hover(&a, open_quarter()), cruise_x(&a, theta)];
-    if args.attitude_box {
-        fams.push(fixed_attitude_box(&a, (Q::from(-60), false, Q::from(60), false), &done_when_params()));
-    }
-    let fams: Vec<Family> = fams.into_iter().collect::<Result<_, _>>().map_err(|e| e.to_string())?;
+    let fams = families(args, &a)?;
     let mut proofs = Vec::new();
     let mut text = format!("prove {}: expected pattern {expected}\n", a.name);
     let mut ok = true;
@@ -120,7 +177,15 @@ fn prove_all(args: &ProveArgs) -> Result<Exit, String> {
     let entries: Vec<FamilyEntry> = fams
         .iter()
         .zip(&proofs)
-        .map(|(f, p)| FamilyEntry { name: &f.name, condition: &f.condition, angle: &f.angle, degrees: &f.degrees, proof: p })
+        .map(|(f, p)| FamilyEntry {
+            name: &f.name,
+            condition: &f.condition,
+            angle: &f.angle,
+            degrees: &f.degrees,
+            proof: p,
+            failed: f.failed.as_deref(),
+            radicals: &f.radicals,
+        })
         .collect();
     if let Some(out) = &args.out {
         match to_json(&a.name, &entries).filter(|_| ok) {
@@ -136,6 +201,51 @@ fn prove_all(args: &ProveArgs) -> Result<Exit, String> {
         fams.iter().map(|f| f.minors.len()).sum::<usize>());
     print_out(&text);
     Ok(if ok { Exit::Ok } else { Exit::Failed })
+}
+
+/// For `verify`: when the model states the K_p sign pattern, prove it over
+/// the families `prove` uses without options (hover, cruise x, and the
+/// fixed-attitude box when the model's `proof` object asks for it); one line
+/// per family that does not prove it, with the witness when there is one.
+pub fn proof_expectations(a: &Airframe) -> Result<Vec<String>, String> {
+    let Some(expected) = a.envelope.expect.kp_minor_signs.clone() else { return Ok(vec![]) };
+    let args = ProveArgs {
+        source: crate::cli::Source::File(std::path::PathBuf::new()),
+        out: None,
+        theta_deg: None,
+        attitude_box: false,
+        failures: false,
+        max_failures: None,
+    };
+    let mut broken = Vec::new();
+    for f in families(&args, a)? {
+        let p = prove_pattern(&f.minors, &f.vars, &Limits::default()).map_err(|e| e.to_string())?;
+        let found = match (p.pattern(), p.failing()) {
+            (Some(pat), _) if pat == expected => continue,
+            (Some(pat), _) => format!("pattern {pat}"),
+            (None, Some((k, o))) => format!("Δ{k} not proved{}", witness_text(o)),
+            (None, None) => "no pattern".into(),
+        };
+        let (lo, lo_open, hi, hi_open) = &f.degrees;
+        let (l, r) = (if *lo_open { "(" } else { "[" }, if *hi_open { ")" } else { "]" });
+        broken.push(format!("expected K_p minor signs {expected} proved over {} ({} ∈ {l}{lo}°, {hi}°{r}), found {found} (rotorproof prove)", f.name, f.angle));
+    }
+    Ok(broken)
+}
+
+/// ": witness sign - at t = …" for a counterexample, "" otherwise.
+fn witness_text(o: &MinorOutcome) -> String {
+    match o {
+        MinorOutcome::Counterexample(c) => match &c.witness {
+            Some((p, sign)) => {
+                let at: Vec<String> = p.iter().map(|(v, x)| point_text(v, x)).collect();
+                format!(": witness sign {} at {}", sign.symbol(), at.join(", "))
+            }
+            None => ": it vanishes or is undefined inside the range".into(),
+        },
+        MinorOutcome::Undecided { subdivisions } => format!(": undecided after {subdivisions} subdivisions"),
+        MinorOutcome::Proved { .. } => String::new(),
+    }
 }
 
 pub fn check_cert(path: &Path) -> Exit {

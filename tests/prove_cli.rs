@@ -28,6 +28,21 @@ fn certs() -> Vec<PathBuf> {
     v
 }
 
+/// The `prove` options a committed certificate was made with, read from its
+/// families (the defaults otherwise): `--attitude-box` when it holds the
+/// fixed-attitude box, `--failures` when it holds failure families.
+fn flags_of(cert: &serde_json::Value) -> Vec<&'static str> {
+    let fams = cert["families"].as_array().expect("families");
+    let mut flags = Vec::new();
+    if fams.iter().any(|f| f["name"] == "fixed_attitude") {
+        flags.push("--attitude-box");
+    }
+    if fams.iter().any(|f| f.get("failed").is_some()) {
+        flags.push("--failures");
+    }
+    flags
+}
+
 #[test]
 fn hover_and_cruise_are_proved_and_the_certificate_checks() {
     let out = std::env::temp_dir().join(format!("rotorproof-cert-{}.json", std::process::id()));
@@ -61,12 +76,16 @@ fn committed_certificates_recheck_and_match_a_fresh_proof() {
         let stem = cert.file_stem().and_then(|s| s.to_str()).expect("name");
         let fresh = std::env::temp_dir().join(format!("rotorproof-{stem}-{}.json", std::process::id()));
         let model = format!("models/{stem}.json");
-        let o = run(&["prove", &model, "--attitude-box", "--out", fresh.to_str().expect("utf-8 path")]);
-        assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
         let read = |p: &PathBuf| -> serde_json::Value {
             serde_json::from_str(&std::fs::read_to_string(p).expect("readable")).expect("JSON")
         };
-        assert_eq!(read(&cert), read(&fresh), "{} is stale: regenerate it with `rotorproof prove {model} --attitude-box --out …`", cert.display());
+        let flags = flags_of(&read(&cert));
+        let mut args = vec!["prove", model.as_str()];
+        args.extend(flags.iter().copied());
+        args.extend(["--out", fresh.to_str().expect("utf-8 path")]);
+        let o = run(&args);
+        assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+        assert_eq!(read(&cert), read(&fresh), "{} is stale: regenerate it with `rotorproof prove {model} {} --out …`", cert.display(), flags.join(" "));
         let _ = std::fs::remove_file(&fresh);
     }
 }
@@ -80,6 +99,8 @@ fn bad_input_exits_2_with_one_line() {
         vec!["prove", "models/quad-x.json", "--theta-deg", "-190,10"],
         vec!["check-cert", "no-such-cert.json"],
         vec!["check-cert"],
+        vec!["prove", "models/hexa-nnppnp.json", "--max-failures", "7"],
+        vec!["prove", "models/hexa-nnppnp.json", "--max-failures", "two"],
     ] {
         let o = run(&args);
         assert_eq!(o.status.code(), Some(2), "{args:?}");
@@ -97,5 +118,63 @@ fn tampered_certificate_file_exits_1() {
     let o = run(&["check-cert", path.to_str().expect("utf-8 path")]);
     assert_eq!(o.status.code(), Some(1));
     assert!(stdout(&o).contains("INVALID"));
+    let _ = std::fs::remove_file(&path);
+}
+
+#[test]
+fn failure_patterns_are_proved_and_printed_per_pattern() {
+    let o = run(&["prove", "models/hexa-nnppnp.json", "--failures"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+    let s = stdout(&o);
+    // 1 + 4 + 3 compensable patterns, at hover and over cruise θ ∈ [−30°, 30°].
+    assert_eq!(s.matches("pattern +--- PROVED").count(), 2 + 2 * 8, "{s}");
+    assert!(s.contains("hover [failed 1,4]: psi = 0°; r2 ∈ [1414213/1000000, 707107/500000], r3 ∈ [34641/20000, 1732051/1000000]\n  pattern +--- PROVED"), "{s}");
+    assert!(s.contains("cruise_x [failed 4,6]: theta ∈ [-30°, 30°]; t_theta ∈ [-5359/20000, 5359/20000]"), "{s}");
+    let one = run(&["prove", "models/hexa-nnppnp.json", "--max-failures", "1"]);
+    assert_eq!(stdout(&one).matches("PROVED").count(), 2 + 2 * 5, "{}", stdout(&one));
+}
+
+/// models/hexa-nnppnp.json with a `proof` object, written to a temporary file.
+fn hexa_with_proof(tag: &str, proof: serde_json::Value) -> PathBuf {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/models/hexa-nnppnp.json")).expect("model");
+    let mut model: serde_json::Value = serde_json::from_str(&text).expect("JSON");
+    model["proof"] = proof;
+    let path = std::env::temp_dir().join(format!("rotorproof-{tag}-{}.json", std::process::id()));
+    std::fs::write(&path, serde_json::to_string(&model).expect("JSON")).expect("writable");
+    path
+}
+
+#[test]
+fn model_proof_ranges_are_used_and_flags_override_them() {
+    let proof = serde_json::json!({
+        "hover_psi_deg": { "open": ["-45", "45"] }, "cruise_theta_deg": ["-20", "20"],
+        "failure_theta_deg": ["-10", "10"], "attitude_deg": ["-30", "30"], "box": { "m": ["1.8", "2.2"] } });
+    let path = hexa_with_proof("proof-ranges", proof);
+    let o = run(&["prove", path.to_str().expect("utf-8 path"), "--max-failures", "1"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+    let s = stdout(&o);
+    assert!(s.contains("hover: psi ∈ (-45°, 45°); t_psi ∈ [-207107/500000, 207107/500000]"), "{s}");
+    assert!(s.contains("cruise_x: theta ∈ [-20°, 20°]"), "{s}");
+    // The attitude box is proved because the model asks for it (no flag).
+    assert!(s.contains("fixed_attitude: phi, theta, psi ∈ [-30°, 30°]") && s.contains("m ∈ [9/5, 11/5]\n"), "{s}");
+    assert!(s.contains("cruise_x [failed 1]: theta ∈ [-10°, 10°]"), "{s}");
+    let o = run(&["prove", path.to_str().expect("utf-8 path"), "--theta-deg", "-5,5", "--max-failures", "0"]);
+    let s = stdout(&o);
+    assert!(s.contains("cruise_x: theta ∈ [-5°, 5°]") && s.contains("cruise_x [no failure]: theta ∈ [-5°, 5°]"), "{s}");
+    let _ = std::fs::remove_file(&path);
+}
+
+#[test]
+fn verify_exits_1_when_the_stated_pattern_is_not_proved_over_the_proof_range() {
+    let path = hexa_with_proof("proof-fails", serde_json::json!({ "cruise_theta_deg": ["-170", "170"] }));
+    let p = path.to_str().expect("utf-8 path");
+    let o = run(&["verify", p]);
+    assert_eq!(o.status.code(), Some(1), "{}", stdout(&o));
+    let s = stdout(&o);
+    assert!(s.contains("EXPECTATION FAILED: expected K_p minor signs +--- proved over cruise_x (theta ∈ [-170°, 170°]), found Δ1 not proved: witness sign - at t_theta"), "{s}");
+    let j = run(&["verify", p, "--json"]);
+    assert_eq!(j.status.code(), Some(1));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&j)).expect("JSON");
+    assert_eq!(v["expectations"]["broken"].as_array().map(Vec::len), Some(1), "{v}");
     let _ = std::fs::remove_file(&path);
 }

@@ -27,8 +27,8 @@ mod parse;
 pub use effectiveness::{wrench_rows, WRENCH_ROWS_4, WRENCH_ROWS_6};
 pub use family::{builtin, family_rotor_count, resolve_arrangement, FAMILIES};
 pub use model::{
-    Airframe, Alias, AngleSpec, ConditionKind, CruiseSpec, Envelope, EnvelopeExpectations, Expectations, OperatingCondition,
-    Rotor, Spin,
+    Airframe, Alias, AngleSpec, ConditionKind, CruiseSpec, DegreeRange, Envelope, EnvelopeExpectations, Expectations,
+    OperatingCondition, ProofEnvelope, Rotor, Spin,
     DEFAULT_MAX_DENOMINATOR, MAX_DENOMINATOR_LIMIT, MAX_ROTORS, MIN_ROTORS,
 };
 pub use parse::{parse_model, ModelError};

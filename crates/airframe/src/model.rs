@@ -212,6 +212,42 @@ pub struct Envelope {
     /// an angle given in degrees (or found from a speed).
     pub max_denominator: u64,
     pub expect: EnvelopeExpectations,
+    /// The model file's top-level `proof` object: the ranges `prove` uses.
+    pub proof: Option<ProofEnvelope>,
+}
+
+/// An angle range in degrees with the openness of each end.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct DegreeRange {
+    pub lo: Q,
+    pub lo_open: bool,
+    pub hi: Q,
+    pub hi_open: bool,
+}
+
+/// The ranges `prove` uses instead of its built-in ones (each `None`: the
+/// built-in range; CLI flags override both).
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct ProofEnvelope {
+    /// Hover, ψ symbolic (built-in (−90°, 90°)).
+    pub hover_psi_deg: Option<DegreeRange>,
+    /// Cruise along x_E, θ symbolic (built-in (−90°, 90°)).
+    pub cruise_theta_deg: Option<DegreeRange>,
+    /// Cruise θ of the failure families (built-in [−30°, 30°]).
+    pub failure_theta_deg: Option<DegreeRange>,
+    /// Fixed attitude: φ, θ, ψ each over this range (built-in [−60°, 60°]).
+    pub attitude_deg: Option<DegreeRange>,
+    /// Fixed attitude: the symbolic parameters (`m`, `J_x`, `J_y`, `J_z`)
+    /// and their closed ranges, in that order; the others keep the model's
+    /// values. Empty: the built-in box.
+    pub param_box: Vec<(String, Q, Q)>,
+}
+
+impl ProofEnvelope {
+    /// Whether the model asks for the fixed-attitude family.
+    pub fn wants_attitude(&self) -> bool {
+        self.attitude_deg.is_some() || !self.param_box.is_empty()
+    }
 }
 
 /// The default bound on the denominators of chosen half-angle tangents.
@@ -222,7 +258,7 @@ pub const MAX_DENOMINATOR_LIMIT: u64 = 1_000_000;
 
 impl Default for Envelope {
     fn default() -> Envelope {
-        Envelope { conditions: Vec::new(), max_denominator: DEFAULT_MAX_DENOMINATOR, expect: EnvelopeExpectations::default() }
+        Envelope { conditions: Vec::new(), max_denominator: DEFAULT_MAX_DENOMINATOR, expect: EnvelopeExpectations::default(), proof: None }
     }
 }
 
@@ -245,6 +281,6 @@ impl Envelope {
                 ConditionKind::FixedAttitude { phi: deg(5), theta: deg(10), psi: deg(30) },
             ),
         ];
-        Envelope { conditions, max_denominator: DEFAULT_MAX_DENOMINATOR, expect: EnvelopeExpectations::default() }
+        Envelope { conditions, max_denominator: DEFAULT_MAX_DENOMINATOR, expect: EnvelopeExpectations::default(), proof: None }
     }
 }

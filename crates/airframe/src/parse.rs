@@ -6,8 +6,8 @@
 
 use crate::family::{known_alias_note, regular_rotors};
 use crate::model::{
-    Airframe, Alias, AngleSpec, ConditionKind, CruiseSpec, Envelope, EnvelopeExpectations, Expectations, OperatingCondition,
-    Rotor, Spin,
+    Airframe, Alias, AngleSpec, ConditionKind, CruiseSpec, DegreeRange, Envelope, EnvelopeExpectations, Expectations,
+    OperatingCondition, ProofEnvelope, Rotor, Spin,
     DEFAULT_MAX_DENOMINATOR, MAX_DENOMINATOR_LIMIT, MAX_ROTORS, MIN_ROTORS,
 };
 use rotorproof_field::trig::{cos_15, multiple_of_15, sin_15};
@@ -193,7 +193,9 @@ pub fn parse_model(text: &str) -> Res<Airframe> {
     let g = top.req("g", |n| n.positive())?;
     let distributor = top.opt("distributor", |n| parse_distributor(n, spins.len()))?;
     let expect = top.opt("expect", |n| parse_expect(n, spins.len()))?.unwrap_or_default();
-    let envelope = top.opt("envelope", |n| parse_envelope(n, &c_t))?.unwrap_or_default();
+    let mut envelope = top.opt("envelope", |n| parse_envelope(n, &c_t))?.unwrap_or_default();
+    // Kept with the envelope so every other constructor of Airframe stays valid.
+    envelope.proof = top.opt("proof", parse_proof)?;
     top.finish()?;
     Ok(Airframe {
         name,
@@ -458,7 +460,81 @@ fn parse_envelope(n: Node, c_t: &Q) -> Res<Envelope> {
             ));
         }
     }
-    Ok(Envelope { conditions, max_denominator, expect })
+    Ok(Envelope { conditions, max_denominator, expect, proof: None })
+}
+
+/// `proof`: {`hover_psi_deg`, `cruise_theta_deg`, `failure_theta_deg`,
+/// `attitude_deg`: range; `box`: {`m`, `J_x`, `J_y`, `J_z`: [lo, hi]}}, all optional.
+fn parse_proof(n: Node) -> Res<ProofEnvelope> {
+    let o = Obj::new(n)?;
+    let p = ProofEnvelope {
+        hover_psi_deg: o.opt("hover_psi_deg", parse_degree_range)?,
+        cruise_theta_deg: o.opt("cruise_theta_deg", parse_degree_range)?,
+        failure_theta_deg: o.opt("failure_theta_deg", parse_degree_range)?,
+        attitude_deg: o.opt("attitude_deg", parse_degree_range)?,
+        param_box: o.opt("box", parse_param_box)?.unwrap_or_default(),
+    };
+    o.finish()?;
+    Ok(p)
+}
+
+/// Two numbers [lo, hi].
+fn pair(n: Node) -> Res<(Q, Q)> {
+    let a = n.array()?;
+    if a.len() != 2 {
+        return n.err(format!("expected [lo, hi], found {} entries", a.len()));
+    }
+    let at = |i: usize| Node { path: &format!("{}[{i}]", n.path), v: &a[i] }.number();
+    Ok((at(0)?, at(1)?))
+}
+
+/// A range of degrees: [lo, hi] is closed, {"open": [lo, hi]} open at both
+/// ends; −180 < lo, hi < 180 (half-angle tangents exist), lo ≤ hi (lo < hi
+/// when open).
+fn parse_degree_range(n: Node) -> Res<DegreeRange> {
+    let (lo, hi, open) = match n.v {
+        Value::Object(_) => {
+            let o = Obj::new(n)?;
+            let (lo, hi) = o.req("open", pair)?;
+            o.finish()?;
+            (lo, hi, true)
+        }
+        _ => {
+            let (lo, hi) = pair(n)?;
+            (lo, hi, false)
+        }
+    };
+    let limit = Q::from(180);
+    if lo <= -limit.clone() || hi >= limit {
+        return n.err(format!("degrees must lie in (-180, 180) (got {lo}, {hi})"));
+    }
+    if lo > hi || (open && lo == hi) {
+        return n.err(format!("the range from {lo} to {hi} is empty"));
+    }
+    Ok(DegreeRange { lo, lo_open: open, hi, hi_open: open })
+}
+
+/// `box`: closed positive ranges for any of m, J_x, J_y, J_z.
+fn parse_param_box(n: Node) -> Res<Vec<(String, Q, Q)>> {
+    let o = Obj::new(n)?;
+    let mut out = Vec::new();
+    for key in ["m", "J_x", "J_y", "J_z"] {
+        let range = o.opt(key, |n| {
+            let (lo, hi) = pair(n)?;
+            if !lo.is_positive() || lo >= hi {
+                return n.err(format!("need 0 < lo < hi (got [{lo}, {hi}])"));
+            }
+            Ok((lo, hi))
+        })?;
+        if let Some((lo, hi)) = range {
+            out.push((key.to_string(), lo, hi));
+        }
+    }
+    o.finish()?;
+    if out.is_empty() {
+        return n.err("give at least one of m, J_x, J_y, J_z");
+    }
+    Ok(out)
 }
 
 /// `envelope.expect`: {`kp_minor_signs`: "+---", `assumptions_hold`: true}.

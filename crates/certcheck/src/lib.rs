@@ -7,7 +7,9 @@
 //! the Sturm sequence and compares them with the stored ones, recounts the
 //! distinct roots in the stated interval (must be 0), re-evaluates the signs
 //! at the sample point (which must lie in the interval) and checks that the
-//! signs spell the stated pattern.
+//! signs spell the stated pattern. A family may name radical variables
+//! (r2 standing for √2): their bounds must be closed and enclose the root
+//! (0 < lo, lo² < 2 < hi²), so a sign proved on the box holds at the root.
 //!
 //! Invariants: `Ok` only when every claim re-verifies; any malformed or
 //! inconsistent field is a one-line reason naming where it is. It never
@@ -42,7 +44,14 @@ pub fn check(cert: &Value) -> Check<Summary> {
     let mut summary = Summary::default();
     for (i, f) in fams.iter().enumerate() {
         let pattern = check_family(f).map_err(|e| format!("families[{i}]: {e}"))?;
-        summary.families.push((str_at(f, "name").unwrap_or_default(), pattern));
+        let failed = failed_rotors(f).map_err(|e| format!("families[{i}]: {e}"))?;
+        let name = str_at(f, "name").unwrap_or_default();
+        let name = match failed {
+            Some(r) if r.is_empty() => format!("{name} [no failure]"),
+            Some(r) => format!("{name} [failed {}]", r.iter().map(u64::to_string).collect::<Vec<_>>().join(",")),
+            None => name,
+        };
+        summary.families.push((name, pattern));
     }
     Ok(summary)
 }
@@ -107,6 +116,7 @@ fn check_family(f: &Value) -> Check<String> {
     if proofs.len() != minors.len() || pattern.chars().count() != minors.len() {
         return Err(format!("{} minors, {} proofs, pattern '{pattern}'", minors.len(), proofs.len()));
     }
+    check_radicals(f, vars)?;
     let mut proved = String::new();
     for (k, (m, p)) in minors.iter().zip(proofs).enumerate() {
         let m = m.as_str().ok_or("a minor is not a string")?;
@@ -117,6 +127,35 @@ fn check_family(f: &Value) -> Check<String> {
         return Err(format!("the proofs give '{proved}', the certificate states '{pattern}'"));
     }
     Ok(pattern)
+}
+
+/// "failed" (optional): the failed rotors, numbered from 1.
+fn failed_rotors(f: &Value) -> Check<Option<Vec<u64>>> {
+    let Some(v) = f.get("failed") else { return Ok(None) };
+    let arr = v.as_array().ok_or("'failed' is not an array")?;
+    let r: Option<Vec<u64>> = arr.iter().map(|x| x.as_u64().filter(|&j| j >= 1)).collect();
+    r.map(Some).ok_or_else(|| "'failed' must hold rotor numbers from 1".into())
+}
+
+/// Each radical variable (optional "radicals": [{ "var", "square" }]) must
+/// have closed bounds 0 < lo, lo² < square < hi²: then its square root lies in
+/// the box and every sign proved on the box holds there.
+fn check_radicals(f: &Value, vars: &[Value]) -> Check<()> {
+    let Some(rs) = f.get("radicals") else { return Ok(()) };
+    let rs = rs.as_array().ok_or("'radicals' is not an array")?;
+    for r in rs {
+        let name = str_at(r, "var")?;
+        let sq = rational(r.get("square").ok_or("a radical lacks 'square'")?, "square")?;
+        let iv = variable(vars, &name)?;
+        let (Bound::Closed(lo), Bound::Closed(hi)) = (&iv.lo, &iv.hi) else {
+            return Err(format!("radical '{name}' needs closed bounds"));
+        };
+        let inside = lo.is_positive() && (lo * lo) < sq && sq < (hi * hi);
+        if !inside {
+            return Err(format!("the bounds [{lo}, {hi}] of '{name}' do not enclose the square root of {sq}"));
+        }
+    }
+    Ok(())
 }
 
 fn check_proof(minor: &str, p: &Value, vars: &[Value]) -> Check<Sign> {

@@ -12,7 +12,7 @@ fn hover_cert() -> Value {
     let a = parse_model(&text).expect("valid");
     let f = hover(&a, open_quarter()).expect("family");
     let p = prove_pattern(&f.minors, &f.vars, &Limits::default()).expect("proof");
-    let e = FamilyEntry { name: &f.name, condition: &f.condition, angle: &f.angle, degrees: &f.degrees, proof: &p };
+    let e = FamilyEntry { name: &f.name, condition: &f.condition, angle: &f.angle, degrees: &f.degrees, proof: &p, failed: None, radicals: &[] };
     to_json(&a.name, &[e]).expect("proved")
 }
 
@@ -93,7 +93,7 @@ fn split_cert() -> Value {
         ["x", "y"].iter().map(|n| VarBound { name: n.to_string(), interval: Interval::closed(Q::from(-1), Q::from(1)) }).collect();
     let p = prove_pattern(&[f], &bx, &Limits::default()).expect("proof");
     let deg = (Q::from(-1), false, Q::from(1), false);
-    let e = FamilyEntry { name: "test", condition: "x, y", angle: "none", degrees: &deg, proof: &p };
+    let e = FamilyEntry { name: "test", condition: "x, y", angle: "none", degrees: &deg, proof: &p, failed: None, radicals: &[] };
     to_json("test", &[e]).expect("proved")
 }
 
@@ -159,4 +159,62 @@ fn changed_bernstein_coefficient_is_rejected() {
     let mut c = split_cert();
     c["families"][0]["proofs"][0]["numerator"]["terms"][0]["c"] = json!("-1000000");
     assert!(check(&c).is_err());
+}
+
+/// A certificate of the hexarotor's failure families (√2, √3 as r2, r3).
+fn failure_cert() -> Value {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/hexa-nnppnp.json")).expect("model");
+    let a = parse_model(&text).expect("valid");
+    let deg = (rotorproof_proof::Q::from(-30), false, rotorproof_proof::Q::from(30), false);
+    let fams = rotorproof_proof::failure::failure_families(&a, 1, deg).expect("families");
+    let proofs: Vec<_> = fams.iter().map(|f| prove_pattern(&f.minors, &f.vars, &Limits::default()).expect("proof")).collect();
+    let entries: Vec<FamilyEntry> = fams
+        .iter()
+        .zip(&proofs)
+        .map(|(f, p)| FamilyEntry {
+            name: &f.name,
+            condition: &f.condition,
+            angle: &f.angle,
+            degrees: &f.degrees,
+            proof: p,
+            failed: f.failed.as_deref(),
+            radicals: &f.radicals,
+        })
+        .collect();
+    to_json(&a.name, &entries).expect("proved")
+}
+
+#[test]
+fn genuine_failure_certificate_checks() {
+    let s = check(&failure_cert()).expect("valid");
+    assert!(s.families.iter().any(|(n, p)| n == "cruise_x [failed 1]" && p == "+---"), "{s:?}");
+    assert!(s.families.iter().any(|(n, _)| n == "hover [no failure]"), "{s:?}");
+}
+
+#[test]
+fn radical_bounds_missing_the_root_are_rejected() {
+    let mut c = failure_cert();
+    let vars = c["families"][0]["variables"].as_array_mut().expect("variables");
+    let r3 = vars.iter_mut().find(|v| v["name"] == "r3").expect("r3");
+    // [1.7321, 1.7322] lies above √3 ≈ 1.7320508.
+    r3["lo"] = json!({ "closed": "17321/10000" });
+    r3["hi"] = json!({ "closed": "17322/10000" });
+    let e = check(&c).unwrap_err();
+    assert!(e.contains("r3") && e.contains("square root"), "{e}");
+}
+
+#[test]
+fn open_radical_bounds_are_rejected() {
+    let mut c = failure_cert();
+    let vars = c["families"][0]["variables"].as_array_mut().expect("variables");
+    let r2 = vars.iter_mut().find(|v| v["name"] == "r2").expect("r2");
+    r2["lo"] = json!({ "open": "1414213/1000000" });
+    assert!(check(&c).unwrap_err().contains("closed"));
+}
+
+#[test]
+fn bad_failed_rotors_are_rejected() {
+    let mut c = failure_cert();
+    c["families"][0]["failed"] = json!([0]);
+    assert!(check(&c).unwrap_err().contains("failed"));
 }

@@ -19,7 +19,9 @@
 //!         | { "minor": k, "sign": "+"|"-", "method": "sturm", "var": name, "sample": q,
 //!             "numerator": sturm, "denominator": sturm }
 //!         | { "minor": k, "sign": "+"|"-", "method": "bernstein", "vars": [name],
-//!             "numerator": bern, "denominator": bern } ] } ] }
+//!             "numerator": bern, "denominator": bern } ],
+//!       "failed"?: [int] (failure families: the failed rotors, from 1; [] for none),
+//!       "radicals"?: [ { "var": name, "square": q } ] } ] }
 //! bound: { "open": q } | { "closed": q } | "-inf" | "+inf"
 //! sturm: { "coeffs": [q], "square_free": [q], "sturm": [[q]], "roots": 0, "sign": "+"|"-" }
 //! bern:  { "terms": [ { "c": q, "e": [int] (exponent of each of "vars") } ], "sign": "+"|"-",
@@ -39,6 +41,9 @@
 //! interval (recounted) is 0 for both; the signs at the sample (inside the
 //! interval) multiply to the claimed sign; the signs spell the pattern. The
 //! t-interval is an exact or outer image of the degree bounds ([`crate::angle`]).
+//! A radical variable (r2 with square 2) must have closed bounds lo > 0 with
+//! lo² < square < hi², so the proved sign holds at its square root
+//! ([`crate::failure`]).
 
 use crate::{
     BernsteinNode, BernsteinProof, BernsteinTree, Bound, Interval, MinorOutcome, PatternProof, PolySturm, SignProof,
@@ -58,6 +63,11 @@ pub struct FamilyEntry<'a> {
     pub angle: &'a str,
     pub degrees: &'a (Q, bool, Q, bool),
     pub proof: &'a PatternProof,
+    /// Failure families: the failed rotors (from 1), written as "failed".
+    pub failed: Option<&'a [usize]>,
+    /// Variables standing for square roots and their squares, written as
+    /// "radicals" when non-empty.
+    pub radicals: &'a [(String, Q)],
 }
 
 fn q(x: &Q) -> Value {
@@ -142,7 +152,7 @@ fn family(f: &FamilyEntry) -> Option<Value> {
     let proofs: Option<Vec<Value>> =
         p.minors.iter().zip(&p.outcomes).enumerate().map(|(i, (m, o))| minor_proof(i + 1, m, o)).collect();
     let (lo, lo_open, hi, hi_open) = f.degrees;
-    Some(json!({
+    let mut v = json!({
         "name": f.name,
         "condition": f.condition,
         "angle": f.angle,
@@ -151,7 +161,15 @@ fn family(f: &FamilyEntry) -> Option<Value> {
         "minors": p.minors.iter().map(|m| m.to_string()).collect::<Vec<_>>(),
         "pattern": p.pattern()?,
         "proofs": proofs?,
-    }))
+    });
+    if let Some(failed) = f.failed {
+        v["failed"] = json!(failed);
+    }
+    if !f.radicals.is_empty() {
+        let r: Vec<Value> = f.radicals.iter().map(|(n, sq)| json!({ "var": n, "square": q(sq) })).collect();
+        v["radicals"] = Value::Array(r);
+    }
+    Some(v)
 }
 
 /// The certificate for `families`, or `None` if any of them is not fully

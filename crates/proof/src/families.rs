@@ -21,6 +21,10 @@ pub struct Family {
     pub degrees: (Q, bool, Q, bool),
     pub vars: Vec<VarBound>,
     pub minors: Vec<RatFunc>,
+    /// Failure families ([`crate::failure`]): the failed rotors (from 1).
+    pub failed: Option<Vec<usize>>,
+    /// Variables standing for square roots, with their squares (r2 ↦ 2).
+    pub radicals: Vec<(String, Q)>,
 }
 
 fn err(e: impl std::fmt::Display) -> ProofError {
@@ -45,6 +49,8 @@ fn build(a: &Airframe, name: &str, angle_name: &str, var: &str, deg: (Q, bool, Q
         degrees: deg,
         vars: vec![VarBound { name: var.to_string(), interval }],
         minors,
+        failed: None,
+        radicals: vec![],
     })
 }
 
@@ -98,6 +104,8 @@ pub fn fixed_attitude_box(a: &Airframe, deg: (Q, bool, Q, bool), params: &[(&str
         degrees: deg,
         vars,
         minors,
+        failed: None,
+        radicals: vec![],
     })
 }
 

@@ -11,7 +11,9 @@
 //! [`prove_pattern`] proves a whole sign pattern ("+---") of a list of minors.
 //! Angle bounds in degrees become half-angle-tangent bounds ([`angle`]):
 //! exact at 0° and ±90°, else a sound rational outer bound. [`families`]
-//! builds the symbolic K_p minors of the CLI's condition families, and
+//! builds the symbolic K_p minors of the CLI's condition families,
+//! [`failure`] the minors of K_p·C_a(I−σ)·C_d for every compensable failure
+//! pattern (√2, √3 as variables r2, r3 over rational enclosures), and
 //! [`certificate`] writes the JSON certificate the independent checker
 //! (`rotorproof-certcheck`) re-verifies.
 //!
@@ -27,6 +29,7 @@ mod bernstein;
 mod tensor;
 pub mod certificate;
 pub mod families;
+pub mod failure;
 mod pattern;
 mod univariate;
 

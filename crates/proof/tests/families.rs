@@ -60,3 +60,49 @@ fn attitude_box_past_90_degrees_is_caught_with_a_witness() {
     let v = f.minors[0].eval(&point).expect("defined");
     assert_eq!(rotorproof_field::OrderedField::sign(&v), s);
 }
+
+fn model(name: &str) -> rotorproof_airframe::Airframe {
+    let path = format!("{}/../../models/{name}.json", env!("CARGO_MANIFEST_DIR"));
+    parse_model(&std::fs::read_to_string(path).expect("model")).expect("valid model")
+}
+
+#[test]
+fn radical_boxes_enclose_the_roots() {
+    for (b, sq) in rotorproof_proof::failure::radical_box() {
+        let (rotorproof_proof::Bound::Closed(lo), rotorproof_proof::Bound::Closed(hi)) = (&b.interval.lo, &b.interval.hi) else {
+            panic!("closed bounds")
+        };
+        assert!(lo * lo < sq && sq < hi * hi, "{}", b.name);
+    }
+}
+
+#[test]
+fn hexa_failure_families_are_proved_plus_minus_minus_minus() {
+    let deg = (Q::from(-30), false, Q::from(30), false);
+    let fams = rotorproof_proof::failure::failure_families(&model("hexa-nnppnp"), 2, deg).expect("families");
+    // 1 + 4 + 3 compensable patterns, at hover and in cruise.
+    assert_eq!(fams.len(), 16);
+    for f in &fams {
+        let p = prove_pattern(&f.minors, &f.vars, &Limits::default()).expect("proof");
+        assert_eq!(p.pattern().as_deref(), Some("+---"), "{} {:?}", f.name, f.failed);
+    }
+}
+
+#[test]
+fn failure_signs_at_hover_match_the_exact_q23_minors() {
+    // Hover, ψ = 0: the signs proved on the radical box must be the signs of
+    // the exact Q(√2, √3) minors the failures crate computes (its own K_p).
+    use rotorproof_failures::{analyze, check_distributor};
+    let a = model("octo-npnpnpnp");
+    let rows = check_distributor(&a, &analyze(&a, 2).expect("analysis")).expect("distributor").rows;
+    let deg = (Q::from(-30), false, Q::from(30), false);
+    let fams = rotorproof_proof::failure::failure_families(&a, 2, deg).expect("families");
+    let hover: Vec<_> = fams.iter().filter(|f| f.name == "hover").collect();
+    assert_eq!(hover.len(), rows.len());
+    for (f, r) in hover.iter().zip(&rows) {
+        assert_eq!(f.failed.as_deref(), Some(r.pattern.failed().as_slice()));
+        let p = prove_pattern(&f.minors, &f.vars, &Limits::default()).expect("proof");
+        let signs: Vec<_> = p.outcomes.iter().map(|o| match o { MinorOutcome::Proved { sign, .. } => *sign, _ => panic!("proved") }).collect();
+        assert_eq!(signs, r.minor_signs, "{:?}", f.failed);
+    }
+}
