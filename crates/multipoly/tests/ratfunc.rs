@@ -240,3 +240,15 @@ proptest! {
         prop_assert_eq!(twice, Some(a.clone()));
     }
 }
+
+/// A sum whose common factor sits in the gcd of the denominators must still
+/// come out reduced (reported once by the interactor work).
+#[test]
+fn sums_are_reduced_through_the_denominator_gcd() {
+    let (jx, jy, t) = (RatFunc::var("J_x"), RatFunc::var("J_y"), RatFunc::var("t"));
+    let one = RatFunc::one();
+    let a = (&jx * &t + &jy * &t) / (&jx * &jy * (&t * &t + &one));
+    let b = -(t.clone()) / (&jy * (&t * &t + &one));
+    let expect = &t / &(&jx * (&t * &t + &one));
+    assert_eq!(a + b, expect);
+}
