@@ -11,6 +11,8 @@ usage:
   rotorproof prove <MODEL.json | FRAME ARRANGEMENT> [prove options]
                                                       prove the K_p minor signs over condition families
   rotorproof check-cert <CERT.json>                   re-verify a certificate independently
+  rotorproof generate <MODEL.json> --scheme mrac --out <DIR> [--condition NAME] [--sample-time T]
+                                                      write a no_std controller crate (default: hover, T = 0.001 s)
   rotorproof audit                                    where the dissertation's matrices differ from the derivation
   rotorproof help
 
@@ -73,7 +75,19 @@ pub struct ProveArgs {
 }
 
 #[derive(Debug, Clone, PartialEq)]
+pub struct GenerateArgs {
+    pub model: PathBuf,
+    pub scheme: rotorproof_codegen::Scheme,
+    pub out: PathBuf,
+    /// An envelope condition by name; default "hover".
+    pub condition: Option<String>,
+    /// Seconds; default 0.001.
+    pub sample_time: Option<f64>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
 pub enum Command {
+    Generate(GenerateArgs),
     Verify(VerifyArgs),
     Prove(ProveArgs),
     CheckCert(PathBuf),
@@ -86,13 +100,14 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
         None | Some("help" | "--help" | "-h") => Ok(Command::Help),
         Some("verify") => parse_verify(&args[1..]).map(Command::Verify),
         Some("prove") => parse_prove(&args[1..]).map(Command::Prove),
+        Some("generate") => parse_generate(&args[1..]).map(Command::Generate),
         Some("check-cert") => match &args[1..] {
             [file] => Ok(Command::CheckCert(PathBuf::from(file))),
             _ => Err(UsageError("check-cert: give exactly one certificate file".into())),
         },
         Some("audit") if args.len() == 1 => Ok(Command::Audit),
         Some("audit") => Err(UsageError(format!("audit takes no arguments (got '{}')", args[1]))),
-        Some(other) => Err(UsageError(format!("unknown command '{other}' (commands: verify, prove, check-cert, audit, help)"))),
+        Some(other) => Err(UsageError(format!("unknown command '{other}' (commands: verify, prove, check-cert, generate, audit, help)"))),
     }
 }
 
@@ -186,4 +201,37 @@ fn parse_prove(args: &[String]) -> Result<ProveArgs, UsageError> {
         more => return Err(UsageError(format!("prove: too many arguments ({})", more.join(" ")))),
     };
     Ok(p)
+}
+
+fn parse_generate(args: &[String]) -> Result<GenerateArgs, UsageError> {
+    let (mut positional, mut scheme, mut out, mut condition, mut sample_time) = (Vec::new(), None, None, None, None);
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--scheme" => {
+                let s = value(a, &mut it)?;
+                scheme = Some(rotorproof_codegen::Scheme::parse(s).map_err(|e| UsageError(format!("--scheme: {e}")))?);
+            }
+            "--out" => out = Some(PathBuf::from(value(a, &mut it)?)),
+            "--condition" => condition = Some(value(a, &mut it)?.clone()),
+            "--sample-time" => {
+                let s = value(a, &mut it)?;
+                let t: f64 = s.parse().map_err(|_| UsageError(format!("--sample-time: '{s}' is not a number")))?;
+                if !(t.is_finite() && t > 0.0) {
+                    return Err(UsageError(format!("--sample-time: must be positive (got {s})")));
+                }
+                sample_time = Some(t);
+            }
+            flag if flag.starts_with("--") => return Err(UsageError(format!("generate: unknown option '{flag}'"))),
+            _ => positional.push(a.clone()),
+        }
+    }
+    let model = match positional.as_slice() {
+        [file] => PathBuf::from(file),
+        [] => return Err(UsageError("generate: give a model file".into())),
+        more => return Err(UsageError(format!("generate: too many arguments ({})", more.join(" ")))),
+    };
+    let scheme = scheme.ok_or_else(|| UsageError("generate: --scheme is required (schemes: mrac)".into()))?;
+    let out = out.ok_or_else(|| UsageError("generate: --out DIR is required".into()))?;
+    Ok(GenerateArgs { model, scheme, out, condition, sample_time })
 }

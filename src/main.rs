@@ -2,6 +2,7 @@
 //! The command line is the only place that parses arguments and prints.
 
 mod cli;
+mod generate;
 mod prove;
 mod report;
 mod verify;
@@ -42,6 +43,16 @@ fn run(cmd: cli::Command) -> Exit {
         }
         cli::Command::Prove(args) => prove::run(&args),
         cli::Command::CheckCert(path) => prove::check_cert(&path),
+        cli::Command::Generate(args) => match generate::run(&args) {
+            Ok(written) => {
+                print_out(&written.iter().map(|p| format!("wrote {p}\n")).collect::<String>());
+                Exit::Ok
+            }
+            Err(e) => {
+                eprintln!("error: {e}");
+                Exit::BadInput
+            }
+        },
         cli::Command::Audit => match rotorproof_audit::audit() {
             Ok(findings) => {
                 print_out(&report::audit_text(&findings));

@@ -1,0 +1,123 @@
+//! The exact MRAC design at one operating condition: everything the generated
+//! controller bakes in, before any rounding.
+
+use crate::CodegenError;
+use rotorproof_airframe::Airframe;
+use rotorproof_design::{ConditionReport, analyze_envelope};
+use rotorproof_field::{Field, OrderedField, Q};
+use rotorproof_interactor::{Interactor, StateSpace, closed_loop_matches, lds, nominal_matching};
+use rotorproof_matrix::Matrix;
+
+/// The design the `mrac` crate is generated from, exact.
+#[derive(Clone, Debug)]
+pub struct MracDesign {
+    /// The condition's name in the envelope ("hover").
+    pub condition: String,
+    pub input_names: Vec<String>,
+    pub output_names: Vec<String>,
+    /// Linearized plant (6.9): x' = A x + B u, y = C x (deviations from the trim).
+    pub plant: StateSpace<Q>,
+    /// ξ_m(s) = diag((s + a)^{k_i}) (diagonal: required), W_m = ξ_m⁻¹ (6.11).
+    pub shift: Q,
+    pub row_degrees: Vec<usize>,
+    pub kp: Matrix<Q>,
+    /// K_x*ᵀ (M × N), K_r* = K_p⁻¹, k_f* (6.12)–(6.18).
+    pub kx_t: Matrix<Q>,
+    pub kr: Matrix<Q>,
+    pub kf: Matrix<Q>,
+    /// K_p = L_s·D_s·S (7.42), γ_k = 1.
+    pub ls: Matrix<Q>,
+    pub ds: Vec<Q>,
+    pub s: Matrix<Q>,
+}
+
+impl MracDesign {
+    pub fn states(&self) -> usize {
+        self.plant.states()
+    }
+    pub fn outputs(&self) -> usize {
+        self.kp.rows()
+    }
+    /// max_i k_i: the degree of f_h(s) = (s + a)^{k_max}, h = 1/f_h (7.47).
+    pub fn kmax(&self) -> usize {
+        self.row_degrees.iter().copied().max().unwrap_or(0)
+    }
+    /// Θ_0* = L_s⁻¹ − I (7.45): the initial estimate of the θ_i of (7.55).
+    pub fn theta0(&self) -> Matrix<Q> {
+        let inv = self.ls.inverse().expect("L_s is unit lower triangular");
+        &inv - &Matrix::identity(self.outputs())
+    }
+    /// Ψ* = D_s·S: the initial estimate of Ψ of (7.57).
+    pub fn psi0(&self) -> Matrix<Q> {
+        &Matrix::diag(self.ds.clone()) * &self.s
+    }
+    /// Θᵀ(0) = [K_x*ᵀ | K_r* | k_f*] (M × (N + M + 1)), ω = [x; r; 1].
+    pub fn theta_t0(&self) -> Matrix<Q> {
+        let (n, m) = (self.states(), self.outputs());
+        Matrix::from_fn(m, n + m + 1, |i, j| match j {
+            j if j < n => self.kx_t[(i, j)].clone(),
+            j if j < n + m => self.kr[(i, j - n)].clone(),
+            _ => self.kf[(i, 0)].clone(),
+        })
+    }
+}
+
+/// The design at the envelope condition `condition` (by name).
+pub fn mrac_design(a: &Airframe, condition: &str) -> Result<MracDesign, CodegenError> {
+    let reports = analyze_envelope(a).map_err(|e| CodegenError(format!("design: {e}")))?;
+    let names: Vec<&str> = reports.iter().map(|r| r.name.as_str()).collect();
+    let r = reports
+        .iter()
+        .find(|r| r.name == condition)
+        .ok_or_else(|| CodegenError(format!("no operating condition '{condition}' in the envelope (have: {})", names.join(", "))))?;
+    let x = r.interactor.as_ref().ok_or_else(|| {
+        CodegenError(format!("condition '{condition}': no interactor ({})", r.interactor_error.clone().unwrap_or_default()))
+    })?;
+    check_conditions(r, x, condition)?;
+    design_from(r, x, condition)
+}
+
+/// The MRAC of Ch. 6 needs (A1)–(A4) and, in this first slice, a diagonal ξ_m.
+fn check_conditions(r: &ConditionReport, x: &Interactor<Q>, condition: &str) -> Result<(), CodegenError> {
+    if !r.assumptions.all_hold() {
+        return Err(CodegenError(format!("condition '{condition}': the MRAC assumptions (A1)-(A4) do not all hold")));
+    }
+    if !x.diagonal {
+        return Err(CodegenError(format!("condition '{condition}': xi_m is not diagonal (only diagonal interactors are generated so far)")));
+    }
+    Ok(())
+}
+
+fn design_from(r: &ConditionReport, x: &Interactor<Q>, condition: &str) -> Result<MracDesign, CodegenError> {
+    let n = r.plant.states();
+    let fail = |what: &str| CodegenError(format!("condition '{condition}': {what}"));
+    let m = nominal_matching(&r.plant, x, &Matrix::zeros(n, 1)).ok_or_else(|| fail("K_p is singular"))?;
+    if !closed_loop_matches(&r.plant, x, &m) {
+        return Err(fail("the nominal closed loop is not xi_m^-1"));
+    }
+    let kf = m.kf.clone().ok_or_else(|| fail("k_f* of (6.18) does not exist"))?;
+    let ones = vec![Q::one(); x.kp.rows()];
+    let l = lds(&x.kp, &ones).map_err(|e| fail(&format!("LDS decomposition: {e}")))?;
+    let monic = (0..x.kp.rows()).all(|i| x.xi[(i, i)] == crate::discrete::chain_denominator(&x.shift, x.row_degrees[i]));
+    if !monic {
+        return Err(fail("a diagonal entry of xi_m is not (s + a)^k"));
+    }
+    if !x.shift.is_positive() {
+        return Err(fail("the interactor's shift is not positive (W_m would be unstable)"));
+    }
+    Ok(MracDesign {
+        condition: condition.to_string(),
+        input_names: r.input_names.clone(),
+        output_names: r.output_names.clone(),
+        plant: r.plant.clone(),
+        shift: x.shift.clone(),
+        row_degrees: x.row_degrees.clone(),
+        kp: x.kp.clone(),
+        kx_t: m.kx_t,
+        kr: m.kr,
+        kf,
+        ls: l.ls,
+        ds: l.ds,
+        s: l.s,
+    })
+}

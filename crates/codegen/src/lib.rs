@@ -1,0 +1,56 @@
+//! Controller crates generated from the exact design. Owns: turning an airframe's
+//! analysed operating condition into the source files of a `#![no_std]` controller
+//! crate (the `mrac` scheme of Ch. 6–7), every constant computed exactly first and
+//! only then rounded to the nearest f64 (the matrix exponentials of the zero-order
+//! hold, computed in f64 by nalgebra, are the one documented exception).
+//! Invariants: output is a pure function of (model text, model file name, scheme):
+//! deterministic, byte for byte; every file opens with the `@generated` banner.
+//! Does not know: the file system or the command line (the CLI writes the files),
+//! the failure schemes of Ch. 8–9 (not built yet).
+
+mod design;
+mod discrete;
+mod literal;
+mod render;
+
+pub use design::{MracDesign, mrac_design};
+pub use discrete::{Realization, lag_chain, zoh};
+pub use literal::{fnv1a64, rust_f64};
+pub use render::{Constant, Options, Source, Value, generate, generated_banner, mrac_constants};
+
+use std::fmt;
+
+/// The adaptive schemes `generate` knows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Scheme {
+    /// State-feedback output-tracking MRAC with D_s (Ch. 6–7).
+    Mrac,
+}
+
+impl Scheme {
+    pub fn parse(s: &str) -> Result<Scheme, CodegenError> {
+        match s {
+            "mrac" => Ok(Scheme::Mrac),
+            "failure" | "distributed" => Err(CodegenError(format!("scheme '{s}' is not implemented yet (implemented: mrac)"))),
+            _ => Err(CodegenError(format!("unknown scheme '{s}' (schemes: mrac)"))),
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Scheme::Mrac => "mrac",
+        }
+    }
+}
+
+/// Why a controller cannot be generated: one line, for the CLI.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct CodegenError(pub String);
+
+impl fmt::Display for CodegenError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for CodegenError {}

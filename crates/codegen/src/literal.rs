@@ -1,0 +1,22 @@
+//! f64 literals and the model-text hash.
+
+use rotorproof_field::{OrderedField, Q};
+
+/// The nearest double to `q` as a Rust literal that reads back to the same
+/// double (`{:?}` is the shortest round-trip form).
+pub fn rust_f64(q: &Q) -> String {
+    float(q.to_f64())
+}
+
+/// A double as a round-trip Rust literal; `-0.0` is written `0.0` (same value
+/// in every product the controller forms, and stable text).
+pub fn float(x: f64) -> String {
+    let x = if x == 0.0 { 0.0 } else { x };
+    format!("{x:?}")
+}
+
+/// FNV-1a, 64 bit: a dependency-free fingerprint of the model text, so a
+/// generated constant names the exact text it came from.
+pub fn fnv1a64(text: &str) -> u64 {
+    text.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3))
+}
