@@ -177,15 +177,7 @@ fn prove_all(args: &ProveArgs) -> Result<Exit, String> {
     let entries: Vec<FamilyEntry> = fams
         .iter()
         .zip(&proofs)
-        .map(|(f, p)| FamilyEntry {
-            name: &f.name,
-            condition: &f.condition,
-            angle: &f.angle,
-            degrees: &f.degrees,
-            proof: p,
-            failed: f.failed.as_deref(),
-            radicals: &f.radicals,
-        })
+        .map(|(f, p)| FamilyEntry::of(f, p))
         .collect();
     if let Some(out) = &args.out {
         match to_json(&a.name, &entries).filter(|_| ok) {

@@ -12,7 +12,7 @@ fn hover_cert() -> Value {
     let a = parse_model(&text).expect("valid");
     let f = hover(&a, open_quarter()).expect("family");
     let p = prove_pattern(&f.minors, &f.vars, &Limits::default()).expect("proof");
-    let e = FamilyEntry { name: &f.name, condition: &f.condition, angle: &f.angle, degrees: &f.degrees, proof: &p, failed: None, radicals: &[] };
+    let e = FamilyEntry::of(&f, &p);
     to_json(&a.name, &[e]).expect("proved")
 }
 
@@ -171,15 +171,7 @@ fn failure_cert() -> Value {
     let entries: Vec<FamilyEntry> = fams
         .iter()
         .zip(&proofs)
-        .map(|(f, p)| FamilyEntry {
-            name: &f.name,
-            condition: &f.condition,
-            angle: &f.angle,
-            degrees: &f.degrees,
-            proof: p,
-            failed: f.failed.as_deref(),
-            radicals: &f.radicals,
-        })
+        .map(|(f, p)| FamilyEntry::of(f, p))
         .collect();
     to_json(&a.name, &entries).expect("proved")
 }

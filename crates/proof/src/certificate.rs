@@ -70,6 +70,21 @@ pub struct FamilyEntry<'a> {
     pub radicals: &'a [(String, Q)],
 }
 
+impl<'a> FamilyEntry<'a> {
+    /// The certificate entry of a family and its proof.
+    pub fn of(f: &'a crate::families::Family, proof: &'a PatternProof) -> FamilyEntry<'a> {
+        FamilyEntry {
+            name: &f.name,
+            condition: &f.condition,
+            angle: &f.angle,
+            degrees: &f.degrees,
+            proof,
+            failed: f.failed.as_deref(),
+            radicals: &f.radicals,
+        }
+    }
+}
+
 fn q(x: &Q) -> Value {
     Value::String(x.to_string())
 }
