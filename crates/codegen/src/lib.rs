@@ -10,6 +10,8 @@
 
 mod design;
 mod discrete;
+mod distributed;
+mod failure;
 mod literal;
 mod render;
 
@@ -25,20 +27,28 @@ use std::fmt;
 pub enum Scheme {
     /// State-feedback output-tracking MRAC with D_s (Ch. 6–7).
     Mrac,
+    /// Adaptive failure compensation for a known plant: Λ_i, χ_i, λ, Υ (Ch. 8).
+    Failure,
+    /// Distributor C_d and MRAC with the failure signal basis β(t) (Ch. 9).
+    Distributed,
 }
+
+/// Every scheme, in the order help texts list them.
+pub const SCHEMES: [Scheme; 3] = [Scheme::Mrac, Scheme::Failure, Scheme::Distributed];
 
 impl Scheme {
     pub fn parse(s: &str) -> Result<Scheme, CodegenError> {
-        match s {
-            "mrac" => Ok(Scheme::Mrac),
-            "failure" | "distributed" => Err(CodegenError(format!("scheme '{s}' is not implemented yet (implemented: mrac)"))),
-            _ => Err(CodegenError(format!("unknown scheme '{s}' (schemes: mrac)"))),
-        }
+        SCHEMES.into_iter().find(|k| k.name() == s).ok_or_else(|| {
+            let names: Vec<&str> = SCHEMES.iter().map(|k| k.name()).collect();
+            CodegenError(format!("unknown scheme '{s}' (schemes: {})", names.join(", ")))
+        })
     }
 
     pub fn name(self) -> &'static str {
         match self {
             Scheme::Mrac => "mrac",
+            Scheme::Failure => "failure",
+            Scheme::Distributed => "distributed",
         }
     }
 }

@@ -25,12 +25,20 @@ pub struct Options<'a> {
     /// 100 Hz the sampling mismatch feeds the Θ law (7.56) enough to destabilise
     /// the quadrotor loop (its W_m has fourfold poles), at 1 kHz it does not.
     pub sample_time: f64,
+    /// Failure patterns (rotor numbers from 1) the `failure` scheme compensates;
+    /// `None`: every compensable pattern the analysis finds. A listed pattern the
+    /// analysis calls non-compensable is refused.
+    pub patterns: Option<&'a [Vec<usize>]>,
+    /// Angular frequencies (rad/s) of the known failure-signal basis: each ω adds
+    /// sin(ω t) and cos(ω t) to θ(t) of (3.48) / β(t) of (3.51); constants are in
+    /// the regressor already.
+    pub basis_frequencies: &'a [f64],
 }
 
 impl<'a> Options<'a> {
     /// The defaults of `rotorproof generate`: condition "hover", 1 kHz.
     pub fn new(model_path: &'a str, model_text: &'a str, scheme: Scheme, crate_name: &'a str) -> Self {
-        Options { model_path, model_text, scheme, crate_name, condition: "hover", sample_time: 0.001 }
+        Options { model_path, model_text, scheme, crate_name, condition: "hover", sample_time: 0.001, patterns: None, basis_frequencies: &[1.0] }
     }
 }
 
@@ -101,23 +109,23 @@ fn layout(v: &Value, indent: usize) -> String {
     format!("[\n{body}{}]", " ".repeat(indent))
 }
 
-fn leaf_q(q: &Q) -> Value {
+pub(crate) fn leaf_q(q: &Q) -> Value {
     Value::Leaf(rust_f64(q))
 }
 
-fn matrix_value(m: &Matrix<Q>) -> Value {
+pub(crate) fn matrix_value(m: &Matrix<Q>) -> Value {
     Value::List((0..m.rows()).map(|i| Value::List((0..m.cols()).map(|j| leaf_q(&m[(i, j)])).collect())).collect())
 }
 
-fn row_value(v: &[Q]) -> Value {
+pub(crate) fn row_value(v: &[Q]) -> Value {
     Value::List(v.iter().map(leaf_q).collect())
 }
 
-fn f64_matrix_value(m: &DMatrix<f64>) -> Value {
+pub(crate) fn f64_matrix_value(m: &DMatrix<f64>) -> Value {
     Value::List((0..m.nrows()).map(|i| Value::List((0..m.ncols()).map(|j| Value::Leaf(float(m[(i, j)]))).collect())).collect())
 }
 
-fn exact_matrix(name: &str, doc: Vec<String>, m: &Matrix<Q>) -> Constant {
+pub(crate) fn exact_matrix(name: &str, doc: Vec<String>, m: &Matrix<Q>) -> Constant {
     let ty = format!("[[f64; {}]; {}]", m.cols(), m.rows());
     Constant { name: name.into(), doc, ty, value: matrix_value(m), exact: Some(m.as_slice().to_vec()) }
 }
@@ -127,6 +135,11 @@ pub fn generate(o: &Options<'_>) -> Result<Vec<(String, String)>, CodegenError> 
     let airframe = parse_model(o.model_text).map_err(|e| CodegenError(format!("{}: {e}", o.model_path)))?;
     if !(o.sample_time.is_finite() && o.sample_time > 0.0) {
         return Err(CodegenError(format!("sample time must be positive (got {})", o.sample_time)));
+    }
+    match o.scheme {
+        Scheme::Mrac => {}
+        Scheme::Failure => return crate::failure::generate(o, &airframe),
+        Scheme::Distributed => return crate::distributed::generate(o, &airframe),
     }
     let design = mrac_design(&airframe, o.condition)?;
     let source = Source { path: o.model_path, hash: fnv1a64(o.model_text), condition: o.condition };
@@ -143,7 +156,7 @@ pub struct Source<'a> {
 }
 
 impl Source<'_> {
-    fn line(&self, eq: &str) -> String {
+    pub(crate) fn line(&self, eq: &str) -> String {
         format!("Source: {} (fnv1a64 {:016x}), condition \"{}\", {eq}.", self.path, self.hash, self.condition)
     }
 }
@@ -173,16 +186,16 @@ pub fn mrac_constants(d: &MracDesign, src: &Source<'_>, t: f64) -> Vec<Constant>
     c
 }
 
-fn usize_const(name: &str, doc: &str, v: usize, src: &Source<'_>) -> Constant {
+pub(crate) fn usize_const(name: &str, doc: &str, v: usize, src: &Source<'_>) -> Constant {
     let doc = vec![doc.to_string(), src.line("derived dimension")];
     Constant { name: name.into(), doc, ty: "usize".into(), value: Value::Leaf(v.to_string()), exact: None }
 }
 
-fn scalar(name: &str, doc: Vec<String>, lit: String, exact: Option<Vec<Q>>) -> Constant {
+pub(crate) fn scalar(name: &str, doc: Vec<String>, lit: String, exact: Option<Vec<Q>>) -> Constant {
     Constant { name: name.into(), doc, ty: "f64".into(), value: Value::Leaf(lit), exact }
 }
 
-fn plant_constants(d: &MracDesign, src: &Source<'_>, t: f64) -> Vec<Constant> {
+pub(crate) fn plant_constants(d: &MracDesign, src: &Source<'_>, t: f64) -> Vec<Constant> {
     let (ad, bd) = zoh(d.plant.a(), d.plant.b(), t);
     let zoh_doc = |what: &str| {
         vec![
@@ -202,14 +215,14 @@ fn plant_constants(d: &MracDesign, src: &Source<'_>, t: f64) -> Vec<Constant> {
 
 /// A bank of SISO filters 1/(s + a)^{k_i}, each padded to order K (padding
 /// states have zero rows and columns, so they stay at zero).
-struct Bank {
-    ad: Vec<DMatrix<f64>>,
-    bd: Vec<Vec<f64>>,
-    cd: Vec<Vec<f64>>,
-    dd: Vec<Q>,
+pub(crate) struct Bank {
+    pub(crate) ad: Vec<DMatrix<f64>>,
+    pub(crate) bd: Vec<Vec<f64>>,
+    pub(crate) cd: Vec<Vec<f64>>,
+    pub(crate) dd: Vec<Q>,
 }
 
-fn bank(shift: &Q, orders: &[usize], kmax: usize, t: f64) -> Bank {
+pub(crate) fn bank(shift: &Q, orders: &[usize], kmax: usize, t: f64) -> Bank {
     let mut b = Bank { ad: Vec::new(), bd: Vec::new(), cd: Vec::new(), dd: Vec::new() };
     for &k in orders {
         let r = lag_chain(shift, k);
@@ -225,7 +238,7 @@ fn bank(shift: &Q, orders: &[usize], kmax: usize, t: f64) -> Bank {
     b
 }
 
-fn bank_constants(prefix: &str, what: &str, eq: &str, b: &Bank, src: &Source<'_>) -> Vec<Constant> {
+pub(crate) fn bank_constants(prefix: &str, what: &str, eq: &str, b: &Bank, src: &Source<'_>) -> Vec<Constant> {
     let (m, k) = (b.ad.len(), b.ad.first().map_or(0, DMatrix::nrows));
     let doc = |part: &str| {
         vec![
@@ -243,7 +256,7 @@ fn bank_constants(prefix: &str, what: &str, eq: &str, b: &Bank, src: &Source<'_>
     ]
 }
 
-fn filter_constants(d: &MracDesign, src: &Source<'_>, t: f64) -> Vec<Constant> {
+pub(crate) fn filter_constants(d: &MracDesign, src: &Source<'_>, t: f64) -> Vec<Constant> {
     let k = d.kmax();
     let refm = bank(&d.shift, &d.row_degrees, k, t);
     let ebar_orders: Vec<usize> = d.row_degrees.iter().map(|ki| k - ki).collect();
@@ -256,7 +269,7 @@ fn filter_constants(d: &MracDesign, src: &Source<'_>, t: f64) -> Vec<Constant> {
 }
 
 /// A one-channel bank as the channel itself: `[T; 1]` → `T`.
-fn unbank(mut c: Constant) -> Constant {
+pub(crate) fn unbank(mut c: Constant) -> Constant {
     if let Value::List(mut items) = c.value {
         c.value = if items.len() == 1 { items.remove(0) } else { Value::List(items) };
     }
@@ -266,7 +279,7 @@ fn unbank(mut c: Constant) -> Constant {
     c
 }
 
-fn estimate_constants(d: &MracDesign, src: &Source<'_>) -> Vec<Constant> {
+pub(crate) fn estimate_constants(d: &MracDesign, src: &Source<'_>) -> Vec<Constant> {
     let ds_doc = vec!["D_s of K_p = L_s D_s S with gamma_k = 1: sign(Delta_k / Delta_(k-1)).".into(), src.line("eq. (7.43)")];
     vec![
         exact_matrix("KP", vec!["K_p, the high-frequency gain of xi_m(s) G(s), exact, rounded.".into(), src.line("eq. (6.13)")], &d.kp),
@@ -285,7 +298,7 @@ fn estimate_constants(d: &MracDesign, src: &Source<'_>) -> Vec<Constant> {
     ]
 }
 
-fn gain_constants(src: &Source<'_>) -> Vec<Constant> {
+pub(crate) fn gain_constants(src: &Source<'_>) -> Vec<Constant> {
     let g = |name: &str, what: &str, eq: &str| {
         let doc = vec![format!("{what}: a documented default (the text leaves it free), 1.0."), src.line(eq)];
         scalar(name, doc, "1.0".into(), None)

@@ -1,0 +1,93 @@
+fn all_finite<const L: usize>(v: &[f64; L]) -> bool {
+    v.iter().all(|x| x.is_finite())
+}
+
+/// ω = [x; r; 1].
+fn regressor(x: &[f64; N], r: &[f64; M]) -> [f64; P] {
+    let mut omega = [1.0; P];
+    for (o, v) in omega.iter_mut().zip(x.iter().chain(r)) {
+        *o = *v;
+    }
+    omega
+}
+
+fn dot<const L: usize>(a: &[f64; L], b: &[f64; L]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+fn mat_vec<const R: usize, const C: usize>(a: &[[f64; C]; R], v: &[f64; C]) -> [f64; R] {
+    let mut out = [0.0; R];
+    for (o, row) in out.iter_mut().zip(a) {
+        *o = dot(row, v);
+    }
+    out
+}
+
+fn add<const L: usize>(a: &[f64; L], b: &[f64; L]) -> [f64; L] {
+    let mut out = *a;
+    for (o, v) in out.iter_mut().zip(b) {
+        *o += v;
+    }
+    out
+}
+
+fn sub<const L: usize>(a: &[f64; L], b: &[f64; L]) -> [f64; L] {
+    let mut out = *a;
+    for (o, v) in out.iter_mut().zip(b) {
+        *o -= v;
+    }
+    out
+}
+
+/// Σ_{i=2..M} η_iᵀη_i: ē_j (0-based) appears in η_i for the M − 1 − j rows below it.
+fn eta_norm2(e_bar: &[f64; M]) -> f64 {
+    e_bar
+        .iter()
+        .enumerate()
+        .map(|(j, v)| (M - 1 - j) as f64 * v * v)
+        .sum()
+}
+
+/// One sample of a discrete SISO system: returns y = C z + D u, then z ← Ad z + Bd u.
+fn lag_step(
+    ad: &[[f64; K]; K],
+    bd: &[f64; K],
+    cd: &[f64; K],
+    dd: f64,
+    z: &mut [f64; K],
+    u: f64,
+) -> f64 {
+    let y = dot(cd, z) + dd * u;
+    let mut next = [0.0; K];
+    for ((n, row), b) in next.iter_mut().zip(ad).zip(bd) {
+        *n = dot(row, z) + b * u;
+    }
+    *z = next;
+    y
+}
+
+/// A bank of SISO filters, channel c driven by u[c].
+fn bank_step<const C: usize>(
+    ad: &[[[f64; K]; K]; C],
+    bd: &[[f64; K]; C],
+    cd: &[[f64; K]; C],
+    dd: &[f64; C],
+    z: &mut [[f64; K]; C],
+    u: &[f64; C],
+) -> [f64; C] {
+    let mut y = [0.0; C];
+    let channels = ad.iter().zip(bd).zip(cd).zip(dd);
+    for ((((((a, b), c), d), zc), uc), yc) in channels.zip(z.iter_mut()).zip(u).zip(y.iter_mut()) {
+        *yc = lag_step(a, b, c, *d, zc, *uc);
+    }
+    y
+}
+
+/// h(s) applied to every component of u.
+fn h_step<const C: usize>(z: &mut [[f64; K]; C], u: &[f64; C]) -> [f64; C] {
+    let mut y = [0.0; C];
+    for ((zc, uc), yc) in z.iter_mut().zip(u).zip(y.iter_mut()) {
+        *yc = lag_step(&H_AD, &H_BD, &H_CD, H_DD, zc, *uc);
+    }
+    y
+}
