@@ -29,6 +29,11 @@ pub struct MracDesign {
     pub ls: Matrix<Q>,
     pub ds: Vec<Q>,
     pub s: Matrix<Q>,
+    /// The trim input u_o (exact) and the trim state x_o (velocity exact,
+    /// attitude 2·atan(t) in radians, for the simulator): x, u of the controller
+    /// are deviations from them.
+    pub trim_inputs: Vec<Q>,
+    pub trim_state: Vec<f64>,
 }
 
 impl MracDesign {
@@ -119,5 +124,17 @@ fn design_from(r: &ConditionReport, x: &Interactor<Q>, condition: &str) -> Resul
         ls: l.ls,
         ds: l.ds,
         s: l.s,
+        trim_inputs: r.trim_inputs.clone(),
+        trim_state: trim_state(r),
     })
+}
+
+/// x_o = (position 0, trim velocity, attitude, rates 0) in the state order of (3.10).
+fn trim_state(r: &ConditionReport) -> Vec<f64> {
+    let mut x = vec![0.0; 12];
+    for k in 0..3 {
+        x[3 + k] = r.velocity[k].to_f64();
+        x[6 + k] = r.attitude[k].radians();
+    }
+    x
 }

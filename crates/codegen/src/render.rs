@@ -179,6 +179,7 @@ pub fn mrac_constants(d: &MracDesign, src: &Source<'_>, t: f64) -> Vec<Constant>
         value: Value::List(d.row_degrees.iter().map(|k| Value::Leaf(k.to_string())).collect()),
         exact: None,
     });
+    c.extend(trim_constants(d, src));
     c.extend(plant_constants(d, src, t));
     c.extend(filter_constants(d, src, t));
     c.extend(estimate_constants(d, src));
@@ -193,6 +194,26 @@ pub(crate) fn usize_const(name: &str, doc: &str, v: usize, src: &Source<'_>) -> 
 
 pub(crate) fn scalar(name: &str, doc: Vec<String>, lit: String, exact: Option<Vec<Q>>) -> Constant {
     Constant { name: name.into(), doc, ty: "f64".into(), value: Value::Leaf(lit), exact }
+}
+
+pub(crate) fn trim_constants(d: &MracDesign, src: &Source<'_>) -> Vec<Constant> {
+    let m = d.trim_inputs.len();
+    let state_doc = vec![
+        "Trim state x_o (3.10): position 0, trim velocity (exact, rounded), attitude 2 atan(t) in".into(),
+        "radians (the only inexact entries), rates 0. The controller's x is x_p - x_o.".into(),
+        src.line("the trim solve of Ch. 4"),
+    ];
+    let state = Value::List(d.trim_state.iter().map(|v| Value::Leaf(float(*v))).collect());
+    vec![
+        Constant { name: "TRIM_STATE".into(), doc: state_doc, ty: format!("[f64; {}]", d.trim_state.len()), value: state, exact: None },
+        Constant {
+            name: "TRIM_INPUT".into(),
+            doc: vec!["Trim input u_o (F_z, T_x, T_y, T_z), exact, rounded: the controller's u is a deviation from it.".into(), src.line("the trim solve of Ch. 4")],
+            ty: format!("[f64; {m}]"),
+            value: row_value(&d.trim_inputs),
+            exact: Some(d.trim_inputs.clone()),
+        },
+    ]
 }
 
 pub(crate) fn plant_constants(d: &MracDesign, src: &Source<'_>, t: f64) -> Vec<Constant> {

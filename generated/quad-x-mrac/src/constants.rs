@@ -33,6 +33,17 @@ pub const SHIFT: f64 = 1.0;
 #[rustfmt::skip]
 pub const ROW_DEGREES: [usize; 4] = [2, 4, 4, 2];
 
+/// Trim state x_o (3.10): position 0, trim velocity (exact, rounded), attitude 2 atan(t) in
+/// radians (the only inexact entries), rates 0. The controller's x is x_p - x_o.
+/// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", the trim solve of Ch. 4.
+#[rustfmt::skip]
+pub const TRIM_STATE: [f64; 12] = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+
+/// Trim input u_o (F_z, T_x, T_y, T_z), exact, rounded: the controller's u is a deviation from it.
+/// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", the trim solve of Ch. 4.
+#[rustfmt::skip]
+pub const TRIM_INPUT: [f64; 4] = [19.6, 0.0, 0.0, 0.0];
+
 /// A of the linearized plant (6.9), exact, rounded.
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", eq. (6.9).
 #[rustfmt::skip]
