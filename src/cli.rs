@@ -11,8 +11,11 @@ usage:
   rotorproof prove <MODEL.json | FRAME ARRANGEMENT> [prove options]
                                                       prove the K_p minor signs over condition families
   rotorproof check-cert <CERT.json>                   re-verify a certificate independently
-  rotorproof generate <MODEL.json> --scheme mrac --out <DIR> [--condition NAME] [--sample-time T]
-                                                      write a no_std controller crate (default: hover, T = 0.001 s)
+  rotorproof generate <MODEL.json> --scheme SCHEME --out <DIR> [generate options]
+                                                      write a no_std controller crate; SCHEME: mrac (Ch. 6-7),
+                                                      failure (Ch. 8), distributed (Ch. 9)
+  rotorproof simulate <MODEL.json> <SCENARIO.json> --out <DIR> [--horizon T] [--allow-noncompensable]
+                                                      nonlinear closed loop with a generated controller and its baseline
   rotorproof audit                                    where the dissertation's matrices differ from the derivation
   rotorproof help
 
@@ -32,7 +35,17 @@ prove (families: hover with psi in (-90, 90) deg; cruise along x_E with theta in
   --failures         also: K_p*C_a(I-sigma)*C_d for every compensable failure pattern with the
                      distributor, at hover (psi = 0) and cruise x over theta in [-30, 30] deg
                      (or --theta-deg), sqrt 2 and sqrt 3 as variables in enclosing intervals (Bernstein)
-  --max-failures K   failure patterns of up to K failed rotors (default n - 4; implies --failures)";
+  --max-failures K   failure patterns of up to K failed rotors (default n - 4; implies --failures)
+
+generate options:
+  --condition NAME   the envelope condition to design at (default hover)
+  --sample-time T    seconds (default 0.001; the filters are discretised exactly by ZOH at T)
+  --patterns P       failure: the patterns to compensate, e.g. \"{},{1},{1,4}\" (default: every
+                     compensable one); a non-compensable pattern is refused
+  --basis W1,W2      failure, distributed: failure-signal basis sin(W t), cos(W t) (default 1 rad/s)
+  --pole A           reference model W_m = diag(1/(s + A)^k) (exact, default 1)
+  --compensator      mrac, distributed: design for G(s) W_c(s), W_c = diag(1/(s + 2)^2, 1, 1, 1) (7.11)
+  --gamma G          the default adaptation gains (default 1)";
 
 /// A bad command line: printed as one line, exit code 2.
 #[derive(Debug)]
@@ -83,11 +96,33 @@ pub struct GenerateArgs {
     pub condition: Option<String>,
     /// Seconds; default 0.001.
     pub sample_time: Option<f64>,
+    /// `--patterns "{},{1},{1,4}"`: the failure scheme's patterns (rotors from 1).
+    pub patterns: Option<Vec<Vec<usize>>>,
+    /// `--basis 1,2.5`: angular frequencies of the failure-signal basis.
+    pub basis: Option<Vec<f64>>,
+    /// `--pole A`: ξ_m = diag((s + A)^k), exact, positive.
+    pub pole: Option<Q>,
+    /// `--compensator`: design for G·W_c with the thrust lag of (7.11).
+    pub compensator: bool,
+    /// `--gamma G`: the default adaptation gains.
+    pub gamma: Option<f64>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimulateArgs {
+    pub model: PathBuf,
+    pub scenario: PathBuf,
+    pub out: PathBuf,
+    /// Seconds; shortens (or lengthens) the scenario's horizon.
+    pub horizon: Option<f64>,
+    /// Simulate even when a failed set is not compensable.
+    pub allow_noncompensable: bool,
 }
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum Command {
     Generate(GenerateArgs),
+    Simulate(SimulateArgs),
     Verify(VerifyArgs),
     Prove(ProveArgs),
     CheckCert(PathBuf),
@@ -101,13 +136,14 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
         Some("verify") => parse_verify(&args[1..]).map(Command::Verify),
         Some("prove") => parse_prove(&args[1..]).map(Command::Prove),
         Some("generate") => parse_generate(&args[1..]).map(Command::Generate),
+        Some("simulate") => parse_simulate(&args[1..]).map(Command::Simulate),
         Some("check-cert") => match &args[1..] {
             [file] => Ok(Command::CheckCert(PathBuf::from(file))),
             _ => Err(UsageError("check-cert: give exactly one certificate file".into())),
         },
         Some("audit") if args.len() == 1 => Ok(Command::Audit),
         Some("audit") => Err(UsageError(format!("audit takes no arguments (got '{}')", args[1]))),
-        Some(other) => Err(UsageError(format!("unknown command '{other}' (commands: verify, prove, check-cert, generate, audit, help)"))),
+        Some(other) => Err(UsageError(format!("unknown command '{other}' (commands: verify, prove, check-cert, generate, simulate, audit, help)"))),
     }
 }
 
@@ -205,6 +241,7 @@ fn parse_prove(args: &[String]) -> Result<ProveArgs, UsageError> {
 
 fn parse_generate(args: &[String]) -> Result<GenerateArgs, UsageError> {
     let (mut positional, mut scheme, mut out, mut condition, mut sample_time) = (Vec::new(), None, None, None, None);
+    let (mut patterns, mut basis, mut pole, mut compensator, mut gamma) = (None, None, None, false, None);
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
@@ -222,6 +259,22 @@ fn parse_generate(args: &[String]) -> Result<GenerateArgs, UsageError> {
                 }
                 sample_time = Some(t);
             }
+            "--patterns" => {
+                let p = rotorproof_codegen::parse_patterns(value(a, &mut it)?).map_err(|e| UsageError(format!("--patterns: {e}")))?;
+                patterns = Some(p);
+            }
+            "--basis" => basis = Some(parse_basis(value(a, &mut it)?)?),
+            "--compensator" => compensator = true,
+            "--gamma" => {
+                let s = value(a, &mut it)?;
+                let g = s.parse::<f64>().ok().filter(|g| g.is_finite() && *g >= 0.0);
+                gamma = Some(g.ok_or_else(|| UsageError(format!("--gamma: '{s}' is not a non-negative number")))?);
+            }
+            "--pole" => {
+                let s = value(a, &mut it)?;
+                let q = Q::parse(s).ok().filter(|q| q.is_positive());
+                pole = Some(q.ok_or_else(|| UsageError(format!("--pole: '{s}' is not a positive exact number (e.g. 3 or 5/2)")))?);
+            }
             flag if flag.starts_with("--") => return Err(UsageError(format!("generate: unknown option '{flag}'"))),
             _ => positional.push(a.clone()),
         }
@@ -231,7 +284,42 @@ fn parse_generate(args: &[String]) -> Result<GenerateArgs, UsageError> {
         [] => return Err(UsageError("generate: give a model file".into())),
         more => return Err(UsageError(format!("generate: too many arguments ({})", more.join(" ")))),
     };
-    let scheme = scheme.ok_or_else(|| UsageError("generate: --scheme is required (schemes: mrac)".into()))?;
+    let scheme = scheme.ok_or_else(|| UsageError("generate: --scheme is required (schemes: mrac, failure, distributed)".into()))?;
     let out = out.ok_or_else(|| UsageError("generate: --out DIR is required".into()))?;
-    Ok(GenerateArgs { model, scheme, out, condition, sample_time })
+    Ok(GenerateArgs { model, scheme, out, condition, sample_time, patterns, basis, pole, compensator, gamma })
+}
+
+/// "1,2.5" → [1.0, 2.5]; each a positive finite rad/s (empty: no basis).
+fn parse_basis(s: &str) -> Result<Vec<f64>, UsageError> {
+    s.split(',').map(str::trim).filter(|t| !t.is_empty()).map(|t| {
+        t.parse::<f64>().ok().filter(|w| w.is_finite() && *w > 0.0).ok_or_else(|| UsageError(format!("--basis: '{t}' is not a positive frequency in rad/s")))
+    }).collect()
+}
+
+fn parse_simulate(args: &[String]) -> Result<SimulateArgs, UsageError> {
+    let (mut positional, mut out, mut horizon, mut allow) = (Vec::new(), None, None, false);
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--out" => out = Some(PathBuf::from(value(a, &mut it)?)),
+            "--allow-noncompensable" => allow = true,
+            "--horizon" => {
+                let s = value(a, &mut it)?;
+                let t: f64 = s.parse().map_err(|_| UsageError(format!("--horizon: '{s}' is not a number")))?;
+                if !(t.is_finite() && t > 0.0) {
+                    return Err(UsageError(format!("--horizon: must be positive (got {s})")));
+                }
+                horizon = Some(t);
+            }
+            flag if flag.starts_with("--") => return Err(UsageError(format!("simulate: unknown option '{flag}'"))),
+            _ => positional.push(a.clone()),
+        }
+    }
+    let (model, scenario) = match positional.as_slice() {
+        [m, s] => (PathBuf::from(m), PathBuf::from(s)),
+        [] | [_] => return Err(UsageError("simulate: give a model file and a scenario file".into())),
+        more => return Err(UsageError(format!("simulate: too many arguments ({})", more.join(" ")))),
+    };
+    let out = out.ok_or_else(|| UsageError("simulate: --out DIR is required".into()))?;
+    Ok(SimulateArgs { model, scenario, out, horizon, allow_noncompensable: allow })
 }

@@ -16,6 +16,17 @@ pub fn run(args: &GenerateArgs) -> Result<Vec<String>, String> {
     if let Some(t) = args.sample_time {
         o.sample_time = t;
     }
+    o.patterns = args.patterns.as_deref();
+    if let Some(b) = &args.basis {
+        o.basis_frequencies = b;
+    }
+    if let Some(a) = &args.pole {
+        o.shift = a.clone();
+    }
+    o.compensator = args.compensator;
+    if let Some(g) = args.gamma {
+        o.gamma = g;
+    }
     let files = generate(&o).map_err(|e| e.to_string())?;
     files.iter().map(|(rel, contents)| write(&args.out, rel, contents)).collect()
 }

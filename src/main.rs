@@ -5,6 +5,7 @@ mod cli;
 mod generate;
 mod prove;
 mod report;
+mod simulate;
 mod verify;
 
 use std::process::ExitCode;
@@ -43,6 +44,7 @@ fn run(cmd: cli::Command) -> Exit {
         }
         cli::Command::Prove(args) => prove::run(&args),
         cli::Command::CheckCert(path) => prove::check_cert(&path),
+        cli::Command::Simulate(args) => simulate::run(&args),
         cli::Command::Generate(args) => match generate::run(&args) {
             Ok(written) => {
                 print_out(&written.iter().map(|p| format!("wrote {p}\n")).collect::<String>());

@@ -29,7 +29,17 @@ fn bad_generate_input_is_one_line_and_exit_2() {
         &["generate", "models/quad-x.json", "--out", "/tmp/x"],
         &["generate", "models/quad-x.json", "--scheme", "mrac"],
         &["generate", "models/quad-x.json", "--scheme", "bogus", "--out", "/tmp/x"],
-        &["generate", "models/quad-x.json", "--scheme", "failure", "--out", "/tmp/x"],
+        &["generate", "models/hexa-nnppnp.json", "--scheme", "failure", "--out", "/tmp/x", "--patterns", "{2}"],
+        &["generate", "models/hexa-nnppnp.json", "--scheme", "failure", "--out", "/tmp/x", "--patterns", "{1,6}"],
+        &["generate", "models/hexa-nnppnp.json", "--scheme", "failure", "--out", "/tmp/x", "--patterns", "{1"],
+        &["generate", "models/hexa-nnppnp.json", "--scheme", "failure", "--out", "/tmp/x", "--patterns", "{0}"],
+        &["generate", "models/hexa-nnppnp.json", "--scheme", "failure", "--out", "/tmp/x", "--compensator"],
+        &["generate", "models/hexa-nnppnp.json", "--scheme", "failure", "--out", "/tmp/x", "--gamma", "5"],
+        &["generate", "models/quad-x.json", "--scheme", "mrac", "--out", "/tmp/x", "--condition", "cruise_x speed=12"],
+        &["generate", "models/quad-x.json", "--scheme", "mrac", "--out", "/tmp/x", "--pole", "0"],
+        &["generate", "models/quad-x.json", "--scheme", "mrac", "--out", "/tmp/x", "--pole", "fast"],
+        &["generate", "models/quad-x.json", "--scheme", "mrac", "--out", "/tmp/x", "--basis", "-1"],
+        &["generate", "models/quad-x.json", "--scheme", "mrac", "--out", "/tmp/x", "--gamma", "-1"],
         &["generate", "models/no-such.json", "--scheme", "mrac", "--out", "/tmp/x"],
         &["generate", "models/quad-x.json", "--scheme", "mrac", "--out", "/tmp/x", "--condition", "nowhere"],
         &["generate", "models/quad-x.json", "--scheme", "mrac", "--out", "/tmp/x", "--sample-time", "-1"],
@@ -43,4 +53,13 @@ fn bad_generate_input_is_one_line_and_exit_2() {
         assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
         assert!(err.starts_with("error: "), "{args:?}: {err}");
     }
+}
+
+/// Property (e): a pattern the analysis calls non-compensable is refused by name.
+#[test]
+fn non_compensable_pattern_is_refused_by_name() {
+    let o = run(&["generate", "models/hexa-nnppnp.json", "--scheme", "failure", "--out", "/tmp/x", "--patterns", "{1},{2}"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("{2}") && err.contains("not compensable"), "{err}");
 }

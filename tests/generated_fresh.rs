@@ -2,15 +2,8 @@
 //! today from its model: a template, model or generator edit that is not
 //! regenerated fails here, naming the file.
 
-use rotorproof_codegen::{Options, Scheme, generate};
+use rotorproof_codegen::{Recorded, generate};
 use std::path::{Path, PathBuf};
-
-/// `key = "value"` or `key = value` from the crate's `[package.metadata.rotorproof]`.
-fn metadata(cargo_toml: &str, key: &str) -> Option<String> {
-    let section = cargo_toml.split("[package.metadata.rotorproof]").nth(1)?;
-    let line = section.lines().find(|l| l.split('=').next().map(str::trim) == Some(key))?;
-    Some(line.split_once('=')?.1.trim().trim_matches('"').to_string())
-}
 
 fn generated_crates(root: &Path) -> Vec<PathBuf> {
     let mut dirs: Vec<PathBuf> = std::fs::read_dir(root.join("generated"))
@@ -45,14 +38,9 @@ fn stray_files(dir: &Path, expected: &[String]) -> Vec<String> {
 fn check_crate(root: &Path, dir: &Path) -> Vec<String> {
     let name = dir.file_name().and_then(|n| n.to_str()).expect("utf-8 name").to_string();
     let cargo = std::fs::read_to_string(dir.join("Cargo.toml")).expect("Cargo.toml");
-    let field = |k: &str| metadata(&cargo, k).unwrap_or_else(|| panic!("{name}/Cargo.toml: no metadata '{k}'"));
-    let model = field("model");
-    let text = std::fs::read_to_string(root.join(&model)).unwrap_or_else(|e| panic!("{name}: {model}: {e}"));
-    let scheme = Scheme::parse(&field("scheme")).expect("known scheme");
-    let mut o = Options::new(&model, &text, scheme, &name);
-    let condition = field("condition");
-    o.condition = &condition;
-    o.sample_time = field("sample_time").parse().expect("sample_time is a number");
+    let recorded = Recorded::parse(&cargo).unwrap_or_else(|e| panic!("{name}/Cargo.toml: {e}"));
+    let text = std::fs::read_to_string(root.join(&recorded.model)).unwrap_or_else(|e| panic!("{name}: {}: {e}", recorded.model));
+    let o = recorded.options(&text, &name);
     let files = generate(&o).unwrap_or_else(|e| panic!("{name}: generate failed: {e}"));
     let mut stale: Vec<String> = files
         .iter()

@@ -2,15 +2,6 @@ fn all_finite<const L: usize>(v: &[f64; L]) -> bool {
     v.iter().all(|x| x.is_finite())
 }
 
-/// ω = [x; r; 1].
-fn regressor(x: &[f64; N], r: &[f64; M]) -> [f64; P] {
-    let mut omega = [1.0; P];
-    for (o, v) in omega.iter_mut().zip(x.iter().chain(r)) {
-        *o = *v;
-    }
-    omega
-}
-
 fn dot<const L: usize>(a: &[f64; L], b: &[f64; L]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
@@ -37,15 +28,6 @@ fn sub<const L: usize>(a: &[f64; L], b: &[f64; L]) -> [f64; L] {
         *o -= v;
     }
     out
-}
-
-/// Σ_{i=2..M} η_iᵀη_i: ē_j (0-based) appears in η_i for the M − 1 − j rows below it.
-fn eta_norm2(e_bar: &[f64; M]) -> f64 {
-    e_bar
-        .iter()
-        .enumerate()
-        .map(|(j, v)| (M - 1 - j) as f64 * v * v)
-        .sum()
 }
 
 /// One sample of a discrete SISO system: returns y = C z + D u, then z ← Ad z + Bd u.

@@ -7,7 +7,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use {{ lib }}::constants::*;
-use {{ lib }}::{Controller, Gains};
+use {{ lib }}::{Controller, Gains, OUT};
 
 /// xorshift64*: reproducible randomness without dependencies.
 struct Rng(u64);
@@ -37,6 +37,25 @@ impl Rng {
         }
     }
 }
+
+{%- if rotors %}
+/// The wrench the rotors produce: C_a (I − σ) v (3.43) with a healthy set `working`,
+/// plus C_a σ ū for the failed rotors' values `stuck`.
+fn wrench(v: &[f64; OUT], working: &[bool; OUT], stuck: &[f64; OUT]) -> [f64; M] {
+    let mut w = [0.0; M];
+    for i in 0..M {
+        w[i] = (0..OUT)
+            .map(|j| CA[i][j] * if working[j] { v[j] } else { stuck[j] })
+            .sum();
+    }
+    w
+}
+{%- else %}
+/// The wrench is the command itself.
+fn wrench(v: &[f64; OUT], _working: &[bool; OUT], _stuck: &[f64; OUT]) -> [f64; M] {
+    *v
+}
+{%- endif %}
 
 fn plant_step(x: &[f64; N], u: &[f64; M]) -> [f64; N] {
     let mut next = [0.0; N];
@@ -69,6 +88,32 @@ impl Reference {
                     (0..K).map(|j| REF_AD[c][i][j] * z[j]).sum::<f64>() + REF_BD[c][i] * r[c];
             }
         }
+        y
+    }
+}
+
+/// W_c from the baked realisation (the identity without a compensator).
+struct Compensator(Vec<f64>);
+
+impl Compensator {
+    fn new() -> Self {
+        Compensator(vec![0.0; NC])
+    }
+
+    #[allow(unused_mut)]
+    fn step(&mut self, u: &[f64; M]) -> [f64; M] {
+        let mut y = *u;
+{%- if compensator %}
+        let z = self.0.clone();
+        for i in 0..M {
+            y[i] = (0..NC).map(|j| COMP_C[i][j] * z[j]).sum::<f64>()
+                + (0..M).map(|j| COMP_D[i][j] * u[j]).sum::<f64>();
+        }
+        for i in 0..NC {
+            self.0[i] = (0..NC).map(|j| COMP_AD[i][j] * z[j]).sum::<f64>()
+                + (0..M).map(|j| COMP_BD[i][j] * u[j]).sum::<f64>();
+        }
+{%- endif %}
         y
     }
 }
@@ -119,18 +164,30 @@ fn reset_restores_the_initial_state() {
 fn frozen_controller_is_the_nominal_law() {
     let mut rng = Rng(7);
     let mut c = Controller::with_gains(Gains::ZERO);
+    let mut reference_compensator = Compensator::new();
     for _ in 0..100 {
         let x: [f64; N] = core::array::from_fn(|_| rng.unit());
         let r: [f64; M] = core::array::from_fn(|_| rng.unit());
-        let u = c.step(&x, &r);
+        let v = c.step(&x, &r);
+        let (u, omega) = (c.signals().u, c.signals().omega);
+        assert_eq!(&omega[..N], &x[..], "omega starts with x");
+        assert_eq!(&omega[N + NC..N + NC + M], &r[..], "then x_c, then r");
+        assert_eq!(omega[P - 1], 1.0, "and ends with 1");
         for i in 0..M {
-            let expect: f64 = (0..N).map(|j| THETA_T0[i][j] * x[j]).sum::<f64>()
-                + (0..M).map(|j| THETA_T0[i][N + j] * r[j]).sum::<f64>()
-                + THETA_T0[i][N + M];
+            let expect: f64 = (0..P).map(|j| THETA_T0[i][j] * omega[j]).sum();
             assert!(
                 (u[i] - expect).abs() <= 1e-9 * (1.0 + expect.abs()),
                 "u[{i}] = {} vs {expect}",
                 u[i]
+            );
+        }
+        // The command delivers W_c[u] exactly through the healthy rotors.
+        let w = wrench(&v, &[true; OUT], &[0.0; OUT]);
+        let applied = reference_compensator.step(&u);
+        for i in 0..M {
+            assert!(
+                (w[i] - applied[i]).abs() <= 1e-9 * (1.0 + applied[i].abs()),
+                "wrench {w:?} vs {applied:?}"
             );
         }
         assert_eq!(
@@ -156,7 +213,7 @@ fn tracking_error(gains: Gains, seed: u64, seconds: f64) -> f64 {
         let u = c.step(&x, &r);
         assert!(!c.fault());
         worst = (0..M).map(|i| (y[i] - y_m[i]).abs()).fold(worst, f64::max);
-        x = plant_step(&x, &u);
+        x = plant_step(&x, &wrench(&u, &[true; OUT], &[0.0; OUT]));
     }
     worst
 }
@@ -199,6 +256,8 @@ struct ReferenceLaw {
     ebar_z: Vec<Vec<f64>>,
     zeta_z: Vec<Vec<f64>>,
     hu_z: Vec<Vec<f64>>,
+    steps: u64,
+    compensator: Compensator,
 }
 
 fn rows<const R: usize, const C: usize>(a: &[[f64; C]; R]) -> Vec<Vec<f64>> {
@@ -238,11 +297,26 @@ impl ReferenceLaw {
             ebar_z: vec![vec![0.0; K]; M],
             zeta_z: vec![vec![0.0; K]; P],
             hu_z: vec![vec![0.0; K]; M],
+            steps: 0,
+            compensator: Compensator::new(),
         }
     }
 
     fn step(&mut self, x: &[f64; N], r: &[f64; M]) -> Vec<f64> {
-        let omega: Vec<f64> = x.iter().chain(r).copied().chain([1.0]).collect();
+        let t = self.steps as f64 * SAMPLE_TIME;
+        self.steps += 1;
+        let beta = BASIS_FREQ
+            .iter()
+            .flat_map(|w| [(w * t).sin(), (w * t).cos()]);
+        let xc = self.compensator.0.clone();
+        let omega: Vec<f64> = x
+            .iter()
+            .chain(&xc)
+            .chain(r)
+            .copied()
+            .chain(beta)
+            .chain([1.0])
+            .collect();
         let y = mv(&rows(&PLANT_C), x);
         let mut e = [0.0; M];
         let mut e_bar = [0.0; M];
@@ -293,7 +367,9 @@ impl ReferenceLaw {
                 self.psi[i][j] -= t * self.gains.psi * eps[i] * xi[j];
             }
         }
-        u
+        let u: [f64; M] = core::array::from_fn(|i| u[i]);
+        self.compensator.step(&u);
+        u.to_vec()
     }
 }
 
@@ -312,6 +388,7 @@ fn step_equals_the_reference_law() {
             theta: g,
             l: g * (rng.unit() + 1.0),
             psi: g * (rng.unit() + 1.0),
+            bound: f64::INFINITY,
         };
         let mut c = Controller::with_gains(gains);
         let mut reference = ReferenceLaw::new(gains);
@@ -319,7 +396,8 @@ fn step_equals_the_reference_law() {
         for k in 0..steps {
             let x: [f64; N] = core::array::from_fn(|_| rng.unit());
             let r: [f64; M] = core::array::from_fn(|_| rng.unit());
-            let (u, v) = (c.step(&x, &r), reference.step(&x, &r));
+            c.step(&x, &r);
+            let (u, v) = (c.signals().u, reference.step(&x, &r));
             assert!(
                 (0..M).all(|i| close(u[i], v[i])),
                 "case {case}, step {k}: {u:?} vs {v:?}"
@@ -346,3 +424,127 @@ fn step_equals_the_reference_law() {
         assert!(c.theta_t() != &THETA_T0, "case {case}: the law must adapt");
     }
 }
+
+/// Projection keeps every estimate within `bound` of its initial value, however
+/// hard the law is driven.
+#[test]
+fn projection_bounds_the_estimates() {
+    let mut rng = Rng(99);
+    let bound = 0.05;
+    let mut c = Controller::with_gains(Gains {
+        bound,
+        ..Gains::DEFAULT
+    });
+    for _ in 0..2000 {
+        let x: [f64; N] = core::array::from_fn(|_| 5.0 * rng.unit());
+        let r: [f64; M] = core::array::from_fn(|_| 5.0 * rng.unit());
+        c.step(&x, &r);
+    }
+    let moved = c.theta_t().iter().flatten().zip(THETA_T0.iter().flatten());
+    let worst = moved.map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    assert!(worst <= bound, "an estimate left the box: {worst}");
+    assert!(worst > 0.0, "the law must still adapt");
+}
+{%- if rotors %}
+
+/// C_a (I − σ) C_d is invertible for every baked pattern (Prop. 4, (9.14)), here
+/// re-checked in f64 by Gaussian elimination with partial pivoting.
+#[test]
+fn distributor_serves_every_compensable_pattern() {
+    for (k, failed) in COMPENSABLE.iter().enumerate() {
+        let mut a = [[0.0; M]; M];
+        for i in 0..M {
+            for j in 0..M {
+                a[i][j] = (0..OUT)
+                    .filter(|&r| !failed[r])
+                    .map(|r| CA[i][r] * CD[r][j])
+                    .sum();
+            }
+        }
+        let mut det = 1.0;
+        for col in 0..M {
+            let p = (col..M)
+                .max_by(|&x, &y| a[x][col].abs().total_cmp(&a[y][col].abs()))
+                .unwrap();
+            a.swap(col, p);
+            det *= a[col][col];
+            assert!(a[col][col].abs() > 1e-9, "pattern {k}: singular");
+            for row in col + 1..M {
+                let f = a[row][col] / a[col][col];
+                for j in col..M {
+                    a[row][j] -= f * a[col][j];
+                }
+            }
+        }
+        assert!(
+            det.is_finite() && det.abs() > 1e-9,
+            "pattern {k}: det {det}"
+        );
+    }
+}
+
+/// Largest |y − y_m| over the last `tail` seconds of a run in which a random
+/// compensable pattern fails at a random time, each failed rotor stuck at a
+/// random thrust deviation (lock-in-place, (3.50)).
+fn error_after_failure(gains: Gains, failures: usize, seed: u64, seconds: f64, tail: f64) -> f64 {
+    let mut rng = Rng(seed);
+    let steps = (seconds / SAMPLE_TIME) as usize;
+    let singles: Vec<&[bool; OUT]> = COMPENSABLE
+        .iter()
+        .filter(|p| p.iter().filter(|f| **f).count() == failures)
+        .collect();
+    let failed = *singles[(rng.next() as usize) % singles.len()];
+    let at = ((2.0 + 3.0 * (rng.unit() + 1.0)) / SAMPLE_TIME) as usize;
+    let stuck: [f64; OUT] = core::array::from_fn(|_| STUCK * rng.unit());
+    let mut working = [true; OUT];
+    let mut c = Controller::with_gains(gains);
+    let mut model = Reference([[0.0; K]; M]);
+    let mut x = [0.0; N];
+    let mut worst: f64 = 0.0;
+    let r = [0.2, -0.2, 0.3, 0.1];
+    for k in 0..steps {
+        if k == at {
+            for j in 0..OUT {
+                working[j] = !failed[j];
+            }
+        }
+        let y = output(&x);
+        let y_m = model.step(&r);
+        let v = c.step(&x, &r);
+        assert!(!c.fault(), "seed {seed}: the controller rejected a step");
+        if k as f64 * SAMPLE_TIME >= seconds - tail {
+            worst = (0..M).map(|i| (y[i] - y_m[i]).abs()).fold(worst, f64::max);
+        }
+        x = plant_step(&x, &wrench(&v, &working, &stuck));
+        assert!(
+            x.iter().all(|v| v.abs() < 1e3),
+            "seed {seed}: the state left |x| < 1e3"
+        );
+    }
+    worst
+}
+
+/// Under a random single-rotor compensable failure the adaptive loop keeps the
+/// signals bounded and takes out most of the offset the frozen nominal controller
+/// is left with. Measured at 1 kHz over 1000 s (seeds 1–4, last 20 s): with the
+/// shipped `--pole 8 --gamma 10` the frozen loop ends 0.2–8.5 mm off and the adaptive
+/// one at 0.26–0.27 of that (hexa NNPPNP and octo NNPPNNPP alike); with the text's
+/// poles at −1 and gains 1, 25–41 m and 0.005–0.18 of that after transients of tens
+/// of metres. Not asserted, because measured otherwise: at poles −1, gains of 3
+/// diverge (hexa) and some double failures diverge (octo NNPPNNPP) — the law has no
+/// robustness modification beyond the optional projection.
+#[test]
+fn adaptive_loop_recovers_from_a_compensable_failure() {
+    for seed in 1..=4 {
+        let adaptive = error_after_failure(Gains::DEFAULT, 1, seed, 1000.0, 20.0);
+        let frozen = error_after_failure(Gains::ZERO, 1, seed, 1000.0, 20.0);
+        assert!(
+            adaptive < 0.5 * frozen,
+            "seed {seed}: adaptive {adaptive} vs frozen {frozen}"
+        );
+    }
+}
+
+/// Lock-in-place values: up to STUCK newtons from the rotor's trim thrust.
+const STUCK: f64 = 0.05;
+{%- endif %}

@@ -1,4 +1,16 @@
 {{ banner }}
+{%- if rotors %}
+//! Adaptive MRAC with the control distributor C_d (dissertation Ch. 9) for {{ model }}
+//! at the operating condition "{{ condition }}", in discrete time: the rotor commands
+//! are v = C_d·u_c (9.8) with u_c = Θᵀω (9.27), ω = [x; r; β; 1] (9.28), and the
+//! adaptive laws (9.45)–(9.48) update Θ, θ_i, Ψ without knowing which rotor failed,
+//! when, or how. Owns: the controller state (estimates, filter states, the basis
+//! oscillators) and one step of the law. Invariants: `#![no_std]`, no allocation,
+//! fixed-size arrays, no panics; a non-finite input or result leaves the state
+//! untouched, holds the last command and raises the fault flag. Does not know: the
+//! nonlinear plant, which rotors have failed, the trim (x, r, u_c, v and y are
+//! deviations from the trim; rotor thrusts are `TRIM_ROTOR` + v).
+{%- else %}
 //! State-feedback output-tracking MRAC (dissertation Ch. 6–7) for {{ model }} at the
 //! operating condition "{{ condition }}", in discrete time. Owns: the controller state
 //! (estimates Θ, θ_i, Ψ and the filter states) and one step of the law. Invariants:
@@ -6,20 +18,31 @@
 //! result leaves the state untouched, holds the last command and raises the fault
 //! flag. Does not know: the nonlinear plant, failures, the trim (x, r, u and y are
 //! deviations from the trim of the condition).
+{%- endif %}
 //!
-//! Per step, with ω = [x; r; 1] and T = `SAMPLE_TIME`:
-//! - u = Θᵀω = K_xᵀx + K_r r + k_f (6.20), with the estimates before this step's update;
+//! Per step, with ω = [x; r; β; 1] (β(t) = (sin ω_k t, cos ω_k t)_k, `NB` = 0 in
+//! Ch. 7) and T = `SAMPLE_TIME`:
+//! - u = Θᵀω = K_xᵀx + K_r r + K_β β + k_f (6.20), (9.27), with the estimates before
+//!   this step's update;
 //! - y = C x, y_m = W_m[r] (6.11), e = y − y_m (7.41);
 //! - ē = ξ_m h[e] (7.48), ζ = h[ω] (7.53), ξ = Θᵀζ − h[Θᵀω] (7.52), η_i = (ē_1 … ē_{i−1}) (7.49);
 //! - ε = ē + [0, θ_iᵀη_i] + Ψξ (7.51), m² = 1 + ζᵀζ + ξᵀξ + Σ η_iᵀη_i (7.58);
-//! - explicit Euler for (7.55)–(7.57): θ_i ← θ_i − T·γ_l·ε_i·η_i/m²,
-//!   Θᵀ ← Θᵀ − T·γ_θ·D_s·ε·ζᵀ/m², Ψ ← Ψ − T·γ_ψ·ε·ξᵀ/m².
+//! - explicit Euler for (7.55)–(7.57) = (9.45)–(9.47): θ_i ← θ_i − T·γ_l·ε_i·η_i/m²,
+//!   Θᵀ ← Θᵀ − T·γ_θ·D_s·ε·ζᵀ/m², Ψ ← Ψ − T·γ_ψ·ε·ξᵀ/m²;
+//! - projection (off by default, `Gains::bound` = ∞, which reproduces the laws above):
+//!   every estimate is clamped to within `bound` of its initial value.
 //!
 //! Simplified (documented): f_h(s) = (s + a)^K with the interactor's own a, so
 //! ξ_m(s)h(s) = diag(1/(s + a)^(K − k_i)); every filter (W_m, ξ_m h, h) is a chain
 //! of first-order lags discretised by zero-order hold, which treats its input as
-//! constant over a sample; Γ_θi = γ_l·I and Γ = γ_ψ·I are scalar; no projection;
-//! the input compensator W_c of Ch. 7 is not included (ξ_m is diagonal here).
+//! constant over a sample; Γ_θi = γ_l·I and Γ = γ_ψ·I are scalar.
+{%- if compensator %}
+//! The input compensator W_c(s) = diag(1/(s + 2)², 1, 1, 1) of (7.11) runs inside the
+//! controller on its own command, u = W_c[u_c]; its states x_c are in ω, and the
+//! design is for G(s)·W_c(s), whose ξ_m is diagonal and the same at hover and cruise.
+{%- else %}
+//! No input compensator W_c (the design's ξ_m is diagonal without one).
+{%- endif %}
 
 #![no_std]
 #![forbid(unsafe_code)]
@@ -27,17 +50,33 @@
 pub mod constants;
 
 use constants::{
-    DS, EBAR_AD, EBAR_BD, EBAR_CD, EBAR_DD, GAMMA_L, GAMMA_PSI, GAMMA_THETA, H_AD, H_BD, H_CD,
-    H_DD, K, M, N, P, PLANT_C, PSI0, REF_AD, REF_BD, REF_CD, REF_DD, SAMPLE_TIME, THETA_L0,
-    THETA_T0,
+    BASIS_COS_T, BASIS_SIN_T, DS, EBAR_AD, EBAR_BD, EBAR_CD, EBAR_DD, GAMMA_L, GAMMA_PSI,
+    GAMMA_THETA, H_AD, H_BD, H_CD, H_DD, K, M, N, NC, NF, P, PLANT_C, PSI0, REF_AD, REF_BD, REF_CD,
+    REF_DD, SAMPLE_TIME, THETA_L0, THETA_T0,
 };
+{%- if compensator %}
+use constants::{COMP_AD, COMP_BD, COMP_C, COMP_D};
+{%- endif %}
+{%- if rotors %}
+use constants::{CD, NR};
+
+/// Commands `step` returns: one thrust deviation per rotor, v = C_d·u_c (9.8).
+pub const OUT: usize = NR;
+{%- else %}
+
+/// Commands `step` returns: the wrench deviation (F_z, T_x, T_y, T_z).
+pub const OUT: usize = M;
+{%- endif %}
 
 /// Adaptation gains γ_θ, γ_l, γ_ψ of (7.55)–(7.57); all zero freezes the estimates.
+/// `bound` is the projection: every estimate stays within `bound` of its initial
+/// value (∞, the default, is the dissertation's law without projection).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Gains {
     pub theta: f64,
     pub l: f64,
     pub psi: f64,
+    pub bound: f64,
 }
 
 impl Gains {
@@ -46,18 +85,24 @@ impl Gains {
         theta: GAMMA_THETA,
         l: GAMMA_L,
         psi: GAMMA_PSI,
+        bound: f64::INFINITY,
     };
     /// No adaptation: the nominal controller (6.12) with Θ(0).
     pub const ZERO: Gains = Gains {
         theta: 0.0,
         l: 0.0,
         psi: 0.0,
+        bound: f64::INFINITY,
     };
 }
 
 /// The signals of the last accepted step.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Signals {
+    /// The regressor ω = [x; x_c; r; β; 1] of this step.
+    pub omega: [f64; P],
+    /// The virtual command u = Θᵀω (before any compensator or distributor).
+    pub u: [f64; M],
     pub y: [f64; M],
     pub y_m: [f64; M],
     pub e: [f64; M],
@@ -70,6 +115,8 @@ pub struct Signals {
 
 impl Signals {
     const ZERO: Signals = Signals {
+        omega: [0.0; P],
+        u: [0.0; M],
         y: [0.0; M],
         y_m: [0.0; M],
         e: [0.0; M],
@@ -92,8 +139,12 @@ pub struct Controller {
     ebar_z: [[f64; K]; M],
     zeta_z: [[f64; K]; P],
     hu_z: [[f64; K]; M],
+    /// (sin ω_k t, cos ω_k t) at the next sample.
+    basis: [[f64; 2]; NF],
+    /// The compensator's state x_c (empty without W_c).
+    comp_z: [f64; NC],
     signals: Signals,
-    u_last: [f64; M],
+    u_last: [f64; OUT],
     fault: bool,
     faults: u32,
 }
@@ -120,8 +171,10 @@ impl Controller {
             ebar_z: [[0.0; K]; M],
             zeta_z: [[0.0; K]; P],
             hu_z: [[0.0; K]; M],
+            basis: [[0.0, 1.0]; NF],
+            comp_z: [0.0; NC],
             signals: Signals::ZERO,
-            u_last: [0.0; M],
+            u_last: [0.0; OUT],
             fault: false,
             faults: 0,
         }
@@ -135,7 +188,7 @@ impl Controller {
     /// One sample: the command u for state x and reference r. A non-finite x or r,
     /// or a step whose result would not be finite, changes nothing but the fault
     /// flag and returns the last command.
-    pub fn step(&mut self, x: &[f64; N], r: &[f64; M]) -> [f64; M] {
+    pub fn step(&mut self, x: &[f64; N], r: &[f64; M]) -> [f64; OUT] {
         if all_finite(x) && all_finite(r) {
             let mut next = *self;
             let u = next.advance(x, r);
@@ -175,7 +228,7 @@ impl Controller {
     }
 
     /// The last command returned.
-    pub fn last_command(&self) -> [f64; M] {
+    pub fn last_command(&self) -> [f64; OUT] {
         self.u_last
     }
 
@@ -189,8 +242,9 @@ impl Controller {
         self.faults
     }
 
-    fn advance(&mut self, x: &[f64; N], r: &[f64; M]) -> [f64; M] {
-        let omega = regressor(x, r);
+    fn advance(&mut self, x: &[f64; N], r: &[f64; M]) -> [f64; OUT] {
+        let omega = regressor(x, &self.comp_z, r, &self.basis);
+        self.basis = rotate(&self.basis);
         let y = mat_vec(&PLANT_C, x);
         let y_m = bank_step(&REF_AD, &REF_BD, &REF_CD, &REF_DD, &mut self.ref_z, r);
         let e = sub(&y, &y_m);
@@ -205,7 +259,10 @@ impl Controller {
         );
         let m2 = 1.0 + dot(&zeta, &zeta) + dot(&xi, &xi) + eta_norm2(&e_bar);
         self.adapt(&epsilon, &e_bar, &zeta, &xi, m2);
+        let applied = compensate(&mut self.comp_z, &u);
         self.signals = Signals {
+            omega,
+            u,
             y,
             y_m,
             e,
@@ -215,7 +272,7 @@ impl Controller {
             zeta,
             m2,
         };
-        u
+        command(&applied)
     }
 
     /// Explicit Euler steps of (7.55)–(7.57).
@@ -227,23 +284,22 @@ impl Controller {
         xi: &[f64; M],
         m2: f64,
     ) {
-        let step = SAMPLE_TIME / m2;
-        for (i, ((l_row, (t_row, p_row)), (eps, ds))) in self
-            .theta_l
-            .iter_mut()
-            .zip(self.theta_t.iter_mut().zip(self.psi.iter_mut()))
-            .zip(epsilon.iter().zip(&DS))
-            .enumerate()
+        let (step, g) = (SAMPLE_TIME / m2, self.gains);
+        let rows = (self.theta_l.iter_mut().zip(&THETA_L0))
+            .zip(self.theta_t.iter_mut().zip(&THETA_T0))
+            .zip(self.psi.iter_mut().zip(&PSI0));
+        for (i, ((((l_row, l0), (t_row, t0)), (p_row, p0)), (eps, ds))) in
+            rows.zip(epsilon.iter().zip(&DS)).enumerate()
         {
             // η_i holds ē_j for j < i only: θ_i stays strictly lower triangular.
-            for (l, eb) in l_row.iter_mut().zip(e_bar).take(i) {
-                *l -= step * self.gains.l * eps * eb;
+            for ((l, l0), eb) in l_row.iter_mut().zip(l0).zip(e_bar).take(i) {
+                *l = project(*l - step * g.l * eps * eb, *l0, g.bound);
             }
-            for (t, z) in t_row.iter_mut().zip(zeta) {
-                *t -= step * self.gains.theta * ds * eps * z;
+            for ((t, t0), z) in t_row.iter_mut().zip(t0).zip(zeta) {
+                *t = project(*t - step * g.theta * ds * eps * z, *t0, g.bound);
             }
-            for (p, x) in p_row.iter_mut().zip(xi) {
-                *p -= step * self.gains.psi * eps * x;
+            for ((p, p0), x) in p_row.iter_mut().zip(p0).zip(xi) {
+                *p = project(*p - step * g.psi * eps * x, *p0, g.bound);
             }
         }
     }
@@ -256,9 +312,75 @@ impl Controller {
             && self.ebar_z.iter().all(all_finite)
             && self.zeta_z.iter().all(all_finite)
             && self.hu_z.iter().all(all_finite)
+            && all_finite(&self.comp_z)
             && self.signals.m2.is_finite()
             && all_finite(&self.signals.epsilon)
     }
+}
+
+/// ω = [x; x_c; r; β; 1] (6.20), (9.28).
+fn regressor(x: &[f64; N], xc: &[f64; NC], r: &[f64; M], basis: &[[f64; 2]; NF]) -> [f64; P] {
+    let mut omega = [1.0; P];
+    let beta = basis.iter().flatten();
+    for (o, v) in omega
+        .iter_mut()
+        .zip(x.iter().chain(xc).chain(r).chain(beta))
+    {
+        *o = *v;
+    }
+    omega
+}
+
+/// (sin, cos) of ω_k(t + T) from those of ω_k t: the rotation through ω_k T.
+fn rotate(basis: &[[f64; 2]; NF]) -> [[f64; 2]; NF] {
+    let mut next = *basis;
+    for ((b, c), s) in next.iter_mut().zip(&BASIS_COS_T).zip(&BASIS_SIN_T) {
+        *b = [b[0] * c + b[1] * s, b[1] * c - b[0] * s];
+    }
+    next
+}
+
+{%- if compensator %}
+/// u = W_c[u_c] (7.11): y = C_c x_c + D_c u_c, then x_c ← Ad x_c + Bd u_c.
+fn compensate(z: &mut [f64; NC], u_c: &[f64; M]) -> [f64; M] {
+    let y = add(&mat_vec(&COMP_C, z), &mat_vec(&COMP_D, u_c));
+    *z = add(&mat_vec(&COMP_AD, z), &mat_vec(&COMP_BD, u_c));
+    y
+}
+{%- else %}
+/// No input compensator: the command is u itself.
+fn compensate(_z: &mut [f64; NC], u_c: &[f64; M]) -> [f64; M] {
+    *u_c
+}
+{%- endif %}
+{%- if rotors %}
+/// v = C_d·u_c (9.8): the distributor shares the virtual command among the rotors.
+fn command(u: &[f64; M]) -> [f64; OUT] {
+    mat_vec(&CD, u)
+}
+{%- else %}
+/// The virtual command is the wrench deviation itself.
+fn command(u: &[f64; M]) -> [f64; OUT] {
+    *u
+}
+{%- endif %}
+
+/// Projection: `v` clamped to [v0 − bound, v0 + bound] (`bound` = ∞: unchanged).
+fn project(v: f64, v0: f64, bound: f64) -> f64 {
+    if bound.is_finite() {
+        v.clamp(v0 - bound, v0 + bound)
+    } else {
+        v
+    }
+}
+
+/// Σ_{i=2..M} η_iᵀη_i: ē_j (0-based) appears in η_i for the M − 1 − j rows below it.
+fn eta_norm2(e_bar: &[f64; M]) -> f64 {
+    e_bar
+        .iter()
+        .enumerate()
+        .map(|(j, v)| (M - 1 - j) as f64 * v * v)
+        .sum()
 }
 
 {% include "common/filters.rs" %}

@@ -5,7 +5,12 @@ use crate::CodegenError;
 use rotorproof_airframe::Airframe;
 use rotorproof_design::{ConditionReport, analyze_envelope};
 use rotorproof_field::{Field, OrderedField, Q};
-use rotorproof_interactor::{Interactor, StateSpace, closed_loop_matches, lds, nominal_matching};
+use rotorproof_design::default_shift;
+use rotorproof_interactor::{
+    Interactor, Realization, StateSpace, closed_loop_matches, lds, left_interactor_with_shift, nominal_matching, realize_diagonal,
+    series_with_compensator,
+};
+use rotorproof_poly::RatFn;
 use rotorproof_matrix::Matrix;
 
 /// The design the `mrac` crate is generated from, exact.
@@ -17,6 +22,10 @@ pub struct MracDesign {
     pub output_names: Vec<String>,
     /// Linearized plant (6.9): x' = A x + B u, y = C x (deviations from the trim).
     pub plant: StateSpace<Q>,
+    /// The input compensator W_c(s) of (7.11), realised exactly, when the design
+    /// is for G(s)·W_c(s): the controller runs it on its own command, so its
+    /// states x_c are known and join the regressor, ω = [x; x_c; r; β; 1].
+    pub compensator: Option<Realization<Q>>,
     /// ξ_m(s) = diag((s + a)^{k_i}) (diagonal: required), W_m = ξ_m⁻¹ (6.11).
     pub shift: Q,
     pub row_degrees: Vec<usize>,
@@ -40,6 +49,14 @@ impl MracDesign {
     pub fn states(&self) -> usize {
         self.plant.states()
     }
+    /// States of W_c's realisation (0 without a compensator).
+    pub fn compensator_states(&self) -> usize {
+        self.compensator.as_ref().map_or(0, |r| r.a.rows())
+    }
+    /// States in the regressor: the plant's and the compensator's.
+    pub fn regressor_states(&self) -> usize {
+        self.states() + self.compensator_states()
+    }
     pub fn outputs(&self) -> usize {
         self.kp.rows()
     }
@@ -56,12 +73,14 @@ impl MracDesign {
     pub fn psi0(&self) -> Matrix<Q> {
         &Matrix::diag(self.ds.clone()) * &self.s
     }
-    /// Θᵀ(0) = [K_x*ᵀ | K_r* | k_f*] (M × (N + M + 1)), ω = [x; r; 1].
-    pub fn theta_t0(&self) -> Matrix<Q> {
-        let (n, m) = (self.states(), self.outputs());
-        Matrix::from_fn(m, n + m + 1, |i, j| match j {
+    /// Θᵀ(0) = [K_x*ᵀ | K_r* | K_β(0) | k_f*] (M × (N + M + nb + 1)) for
+    /// ω = [x; r; β; 1] (6.20), (9.28): K_β(0) = 0, no failure is assumed known.
+    pub fn theta_t0(&self, nb: usize) -> Matrix<Q> {
+        let (n, m) = (self.regressor_states(), self.outputs());
+        Matrix::from_fn(m, n + m + nb + 1, |i, j| match j {
             j if j < n => self.kx_t[(i, j)].clone(),
             j if j < n + m => self.kr[(i, j - n)].clone(),
+            j if j < n + m + nb => Q::zero(),
             _ => self.kf[(i, 0)].clone(),
         })
     }
@@ -69,17 +88,41 @@ impl MracDesign {
 
 /// The design at the envelope condition `condition` (by name).
 pub fn mrac_design(a: &Airframe, condition: &str) -> Result<MracDesign, CodegenError> {
+    mrac_design_with(a, condition, None, &default_shift())
+}
+
+/// The design for G(s)·W_c(s) with W_c = diag(`w`) (7.11), or for G(s) alone,
+/// with ξ_m = diag((s + `shift`)^k_i): the reference model's poles are at −shift.
+pub fn mrac_design_with(a: &Airframe, condition: &str, w: Option<&[RatFn<Q>]>, shift: &Q) -> Result<MracDesign, CodegenError> {
     let reports = analyze_envelope(a).map_err(|e| CodegenError(format!("design: {e}")))?;
     let names: Vec<&str> = reports.iter().map(|r| r.name.as_str()).collect();
     let r = reports
         .iter()
         .find(|r| r.name == condition)
         .ok_or_else(|| CodegenError(format!("no operating condition '{condition}' in the envelope (have: {})", names.join(", "))))?;
-    let x = r.interactor.as_ref().ok_or_else(|| {
-        CodegenError(format!("condition '{condition}': no interactor ({})", r.interactor_error.clone().unwrap_or_default()))
-    })?;
-    check_conditions(r, x, condition)?;
-    design_from(r, x, condition)
+    if !shift.is_positive() {
+        return Err(CodegenError(format!("the reference-model pole -{shift} is not stable (the shift must be positive)")));
+    }
+    let Some(w) = w else {
+        r.interactor.as_ref().ok_or_else(|| {
+            CodegenError(format!("condition '{condition}': no interactor ({})", r.interactor_error.clone().unwrap_or_default()))
+        })?;
+        let p = &r.plant;
+        let x = left_interactor_with_shift(p.a(), p.b(), p.c(), shift).map_err(|e| CodegenError(format!("condition '{condition}': {e}")))?;
+        check_conditions(r, &x, condition)?;
+        return design_from(r, &r.plant, &x, None, condition);
+    };
+    let fail = |what: String| CodegenError(format!("condition '{condition}', compensated plant: {what}"));
+    let realization = realize_diagonal(w).map_err(|e| fail(e.to_string()))?;
+    let compensated = series_with_compensator(&r.plant, w).map_err(|e| fail(e.to_string()))?;
+    let x = left_interactor_with_shift(compensated.a(), compensated.b(), compensated.c(), shift).map_err(|e| fail(e.to_string()))?;
+    if !r.assumptions.all_hold() || !x.minors().iter().all(|d| !d.is_zero()) {
+        return Err(fail("the MRAC assumptions (A1)-(A4) do not all hold".into()));
+    }
+    if !x.diagonal {
+        return Err(fail("xi_m of G(s) W_c(s) is not diagonal".into()));
+    }
+    design_from(r, &compensated, &x, Some(realization), condition)
 }
 
 /// The MRAC of Ch. 6 needs (A1)–(A4) and, in this first slice, a diagonal ξ_m.
@@ -93,11 +136,12 @@ fn check_conditions(r: &ConditionReport, x: &Interactor<Q>, condition: &str) -> 
     Ok(())
 }
 
-fn design_from(r: &ConditionReport, x: &Interactor<Q>, condition: &str) -> Result<MracDesign, CodegenError> {
-    let n = r.plant.states();
+/// `sys` is the plant the controller is matched to: G, or G·W_c.
+fn design_from(r: &ConditionReport, sys: &StateSpace<Q>, x: &Interactor<Q>, compensator: Option<Realization<Q>>, condition: &str) -> Result<MracDesign, CodegenError> {
+    let n = sys.states();
     let fail = |what: &str| CodegenError(format!("condition '{condition}': {what}"));
-    let m = nominal_matching(&r.plant, x, &Matrix::zeros(n, 1)).ok_or_else(|| fail("K_p is singular"))?;
-    if !closed_loop_matches(&r.plant, x, &m) {
+    let m = nominal_matching(sys, x, &Matrix::zeros(n, 1)).ok_or_else(|| fail("K_p is singular"))?;
+    if !closed_loop_matches(sys, x, &m) {
         return Err(fail("the nominal closed loop is not xi_m^-1"));
     }
     let kf = m.kf.clone().ok_or_else(|| fail("k_f* of (6.18) does not exist"))?;
@@ -115,6 +159,7 @@ fn design_from(r: &ConditionReport, x: &Interactor<Q>, condition: &str) -> Resul
         input_names: r.input_names.clone(),
         output_names: r.output_names.clone(),
         plant: r.plant.clone(),
+        compensator,
         shift: x.shift.clone(),
         row_degrees: x.row_degrees.clone(),
         kp: x.kp.clone(),

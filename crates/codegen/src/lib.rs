@@ -1,23 +1,34 @@
 //! Controller crates generated from the exact design. Owns: turning an airframe's
 //! analysed operating condition into the source files of a `#![no_std]` controller
-//! crate (the `mrac` scheme of Ch. 6–7), every constant computed exactly first and
-//! only then rounded to the nearest f64 (the matrix exponentials of the zero-order
-//! hold, computed in f64 by nalgebra, are the one documented exception).
-//! Invariants: output is a pure function of (model text, model file name, scheme):
-//! deterministic, byte for byte; every file opens with the `@generated` banner.
+//! crate — the `mrac` scheme of Ch. 6–7, the `failure` scheme of Ch. 8 (Λ_i, χ_i,
+//! λ, Υ) and the `distributed` scheme of Ch. 9 (C_d and β(t)) — every constant
+//! computed exactly first and only then rounded to the nearest f64 (the matrix
+//! exponentials of the zero-order hold, computed in f64 by nalgebra, are the one
+//! documented exception), and the same laws once more with dynamic matrices
+//! ([`MracReference`]) for the property tests and benchmarks.
+//! Invariants: output is a pure function of the [`Options`] (model text and file
+//! name, scheme, condition, sample time, patterns, basis): deterministic, byte for
+//! byte; every file opens with the `@generated` banner; a pattern the failure
+//! analysis calls non-compensable is refused, never generated.
 //! Does not know: the file system or the command line (the CLI writes the files),
-//! the failure schemes of Ch. 8–9 (not built yet).
+//! the nonlinear plant and the simulator.
 
 mod design;
 mod discrete;
 mod distributed;
 mod failure;
 mod literal;
+mod metadata;
+mod reference;
 mod render;
 
 pub use design::{MracDesign, mrac_design};
 pub use discrete::{Realization, lag_chain, zoh};
-pub use literal::{fnv1a64, rust_f64};
+pub use distributed::{DistributedDesign, distributed_constants, distributed_design};
+pub use failure::{FailureDesign, failure_design};
+pub use reference::{MracReference, ReferenceGains, ReferenceStep};
+pub use literal::{fnv1a64, nearest_f64, rust_f64};
+pub use metadata::{Recorded, parse_patterns};
 pub use render::{Constant, Options, Source, Value, generate, generated_banner, mrac_constants};
 
 use std::fmt;

@@ -1,6 +1,6 @@
 //! Constants → Rust text, and the askama templates of the generated crate.
 
-use crate::design::{MracDesign, mrac_design};
+use crate::design::MracDesign;
 use crate::discrete::{lag_chain, zoh};
 use crate::literal::{float, fnv1a64, rust_f64};
 use crate::{CodegenError, Scheme};
@@ -31,14 +31,29 @@ pub struct Options<'a> {
     pub patterns: Option<&'a [Vec<usize>]>,
     /// Angular frequencies (rad/s) of the known failure-signal basis: each ω adds
     /// sin(ω t) and cos(ω t) to θ(t) of (3.48) / β(t) of (3.51); constants are in
-    /// the regressor already.
+    /// the regressor already. Default: none for `mrac` (Ch. 7's ω = [x; r; 1]),
+    /// 1 rad/s for the failure schemes.
     pub basis_frequencies: &'a [f64],
+    /// The reference model's poles: ξ_m = diag((s + a)^k_i), W_m = ξ_m⁻¹ (default 1,
+    /// the dissertation's (s + 1)^k).
+    pub shift: Q,
+    /// Design for G(s)·W_c(s) with the thrust-lag compensator W_c of (7.11).
+    pub compensator: bool,
+    /// The default adaptation gains γ baked into `Gains::DEFAULT` (the text leaves
+    /// them free; 1 unless `--gamma`).
+    pub gamma: f64,
 }
 
 impl<'a> Options<'a> {
+    /// The MRAC design these options ask for: condition, shift, compensator.
+    pub fn mrac_design(&self, a: &rotorproof_airframe::Airframe) -> Result<MracDesign, CodegenError> {
+        let w = self.compensator.then(rotorproof_design::thrust_lag_compensator);
+        crate::design::mrac_design_with(a, self.condition, w.as_deref(), &self.shift)
+    }
+
     /// The defaults of `rotorproof generate`: condition "hover", 1 kHz.
     pub fn new(model_path: &'a str, model_text: &'a str, scheme: Scheme, crate_name: &'a str) -> Self {
-        Options { model_path, model_text, scheme, crate_name, condition: "hover", sample_time: 0.001, patterns: None, basis_frequencies: &[1.0] }
+        Options { model_path, model_text, scheme, crate_name, condition: "hover", sample_time: 0.001, patterns: None, basis_frequencies: if scheme == Scheme::Mrac { &[] } else { &[1.0] }, shift: Q::from(1), compensator: false, gamma: 1.0 }
     }
 }
 
@@ -141,10 +156,11 @@ pub fn generate(o: &Options<'_>) -> Result<Vec<(String, String)>, CodegenError> 
         Scheme::Failure => return crate::failure::generate(o, &airframe),
         Scheme::Distributed => return crate::distributed::generate(o, &airframe),
     }
-    let design = mrac_design(&airframe, o.condition)?;
+    let design = o.mrac_design(&airframe)?;
     let source = Source { path: o.model_path, hash: fnv1a64(o.model_text), condition: o.condition };
-    let constants = mrac_constants(&design, &source, o.sample_time);
-    render_mrac(o, &design, &constants, &source)
+    let constants = mrac_constants(&design, &source, o.sample_time, o.basis_frequencies, o.gamma);
+    let lib = LibRs { banner: "", model: o.model_path, condition: o.condition, rotors: false, compensator: design.compensator.is_some() };
+    render_scheme(o, &constants, &source, lib)
 }
 
 /// What every doc comment names.
@@ -162,12 +178,14 @@ impl Source<'_> {
 }
 
 /// Every constant of the `mrac` crate, computed from the exact design.
-pub fn mrac_constants(d: &MracDesign, src: &Source<'_>, t: f64) -> Vec<Constant> {
-    let (n, m, k) = (d.states(), d.outputs(), d.kmax());
+pub fn mrac_constants(d: &MracDesign, src: &Source<'_>, t: f64, basis: &[f64], gamma: f64) -> Vec<Constant> {
+    let (n, m, k, nb, nc) = (d.states(), d.outputs(), d.kmax(), 2 * basis.len(), d.compensator_states());
     let mut c = vec![
         usize_const("N", "Plant states (deviations from the trim).", n, src),
+        usize_const("NC", "States of the input compensator W_c run inside the controller (0: none).", nc, src),
         usize_const("M", "Inputs = outputs (square plant, (6.9)).", m, src),
-        usize_const("P", "Regressor length N + M + 1: omega = [x; r; 1] of (6.20).", n + m + 1, src),
+        usize_const("NB", "Length of the failure-signal basis beta(t) = (sin w_k t, cos w_k t)_k of (3.51); 0 for Ch. 7.", nb, src),
+        usize_const("P", "Regressor length N + NC + M + NB + 1: omega = [x; x_c; r; beta; 1] of (6.20), (9.28).", n + nc + m + nb + 1, src),
         usize_const("K", "Filter order: k_max = max_i deg xi_m,ii, the degree of f_h (7.47).", k, src),
         scalar("SAMPLE_TIME", vec!["Sample time in seconds (generator option `--sample-time`; default 1 kHz).".into()], float(t), None),
         scalar("SHIFT", vec!["The a of xi_m,ii(s) = (s + a)^k_i (exact, rounded).".into(), src.line("eq. (6.11)")], rust_f64(&d.shift), Some(vec![d.shift.clone()])),
@@ -179,11 +197,13 @@ pub fn mrac_constants(d: &MracDesign, src: &Source<'_>, t: f64) -> Vec<Constant>
         value: Value::List(d.row_degrees.iter().map(|k| Value::Leaf(k.to_string())).collect()),
         exact: None,
     });
+    c.extend(basis_constants(basis, t, src));
     c.extend(trim_constants(d, src));
     c.extend(plant_constants(d, src, t));
+    c.extend(compensator_constants(d, src, t));
     c.extend(filter_constants(d, src, t));
-    c.extend(estimate_constants(d, src));
-    c.extend(gain_constants(src));
+    c.extend(estimate_constants(d, src, nb));
+    c.extend(gain_constants(src, gamma));
     c
 }
 
@@ -194,6 +214,20 @@ pub(crate) fn usize_const(name: &str, doc: &str, v: usize, src: &Source<'_>) -> 
 
 pub(crate) fn scalar(name: &str, doc: Vec<String>, lit: String, exact: Option<Vec<Q>>) -> Constant {
     Constant { name: name.into(), doc, ty: "f64".into(), value: Value::Leaf(lit), exact }
+}
+
+/// β(t) without libm: (sin, cos) of ω_k t advance by the rotation through ω_k T
+/// each sample, whose cos and sin are baked in.
+pub(crate) fn basis_constants(basis: &[f64], t: f64, src: &Source<'_>) -> Vec<Constant> {
+    let nf = basis.len();
+    let list = |f: &dyn Fn(f64) -> f64| Value::List(basis.iter().map(|w| Value::Leaf(float(f(*w)))).collect());
+    let doc = |what: &str| vec![what.to_string(), src.line("eq. (3.51)")];
+    vec![
+        usize_const("NF", "Basis frequencies: beta = (sin w_1 t, cos w_1 t, ..., sin w_NF t, cos w_NF t).", nf, src),
+        Constant { name: "BASIS_FREQ".into(), doc: doc("w_k in rad/s (generator option `--basis`)."), ty: format!("[f64; {nf}]"), value: list(&|w| w), exact: None },
+        Constant { name: "BASIS_COS_T".into(), doc: doc("cos(w_k T): the basis rotates by w_k T per sample."), ty: format!("[f64; {nf}]"), value: list(&|w| (w * t).cos()), exact: None },
+        Constant { name: "BASIS_SIN_T".into(), doc: doc("sin(w_k T)."), ty: format!("[f64; {nf}]"), value: list(&|w| (w * t).sin()), exact: None },
+    ]
 }
 
 pub(crate) fn trim_constants(d: &MracDesign, src: &Source<'_>) -> Vec<Constant> {
@@ -231,6 +265,21 @@ pub(crate) fn plant_constants(d: &MracDesign, src: &Source<'_>, t: f64) -> Vec<C
         exact_matrix("PLANT_C", vec!["C of (6.9), outputs (z_E, y_E, x_E, psi), exact, rounded.".into(), src.line("eq. (6.10)")], d.plant.c()),
         Constant { name: "PLANT_AD".into(), doc: zoh_doc("Ad"), ty: format!("[[f64; {n}]; {n}]", n = ad.nrows()), value: f64_matrix_value(&ad), exact: None },
         Constant { name: "PLANT_BD".into(), doc: zoh_doc("Bd"), ty: format!("[[f64; {}]; {}]", bd.ncols(), bd.nrows()), value: f64_matrix_value(&bd), exact: None },
+    ]
+}
+
+/// W_c's realisation: A_c, B_c discretised by zero-order hold (the controller
+/// holds its own u_c over the sample, so this is exact), C_c and D_c exact.
+pub(crate) fn compensator_constants(d: &MracDesign, src: &Source<'_>, t: f64) -> Vec<Constant> {
+    let Some(r) = &d.compensator else { return Vec::new() };
+    let (ad, bd) = zoh(&r.a, &r.b, t);
+    let doc = |what: &str| vec![format!("{what} of the input compensator W_c(s) = diag(1/(s + 2)^2, 1, 1, 1), u = W_c[u_c]."), src.line("eq. (7.11)")];
+    let (q, m) = (ad.nrows(), bd.ncols());
+    vec![
+        Constant { name: "COMP_AD".into(), doc: doc("Ad (zero-order hold at SAMPLE_TIME, nalgebra f64)"), ty: format!("[[f64; {q}]; {q}]"), value: f64_matrix_value(&ad), exact: None },
+        Constant { name: "COMP_BD".into(), doc: doc("Bd (zero-order hold at SAMPLE_TIME, nalgebra f64)"), ty: format!("[[f64; {m}]; {q}]"), value: f64_matrix_value(&bd), exact: None },
+        exact_matrix("COMP_C", doc("C_c (exact)"), &r.c),
+        exact_matrix("COMP_D", doc("D_c (exact)"), &r.d),
     ]
 }
 
@@ -300,7 +349,7 @@ pub(crate) fn unbank(mut c: Constant) -> Constant {
     c
 }
 
-pub(crate) fn estimate_constants(d: &MracDesign, src: &Source<'_>) -> Vec<Constant> {
+pub(crate) fn estimate_constants(d: &MracDesign, src: &Source<'_>, nb: usize) -> Vec<Constant> {
     let ds_doc = vec!["D_s of K_p = L_s D_s S with gamma_k = 1: sign(Delta_k / Delta_(k-1)).".into(), src.line("eq. (7.43)")];
     vec![
         exact_matrix("KP", vec!["K_p, the high-frequency gain of xi_m(s) G(s), exact, rounded.".into(), src.line("eq. (6.13)")], &d.kp),
@@ -311,7 +360,7 @@ pub(crate) fn estimate_constants(d: &MracDesign, src: &Source<'_>) -> Vec<Consta
                 "K_x*^T = -K_p^-1 sum_k Xi_k C A^k, k_f* of (6.18) (zero at a trim); exact, rounded.".into(),
                 src.line("eqs. (6.12)-(6.18)"),
             ],
-            &d.theta_t0(),
+            &d.theta_t0(nb),
         ),
         exact_matrix("THETA_L0", vec!["theta_i(0): Theta_0* = L_s^-1 - I (strictly lower triangular), exact, rounded.".into(), src.line("eq. (7.45)")], &d.theta0()),
         exact_matrix("PSI0", vec!["Psi(0) = Psi* = D_s S, exact, rounded.".into(), src.line("eqs. (7.51), (7.57)")], &d.psi0()),
@@ -319,10 +368,10 @@ pub(crate) fn estimate_constants(d: &MracDesign, src: &Source<'_>) -> Vec<Consta
     ]
 }
 
-pub(crate) fn gain_constants(src: &Source<'_>) -> Vec<Constant> {
+pub(crate) fn gain_constants(src: &Source<'_>, gamma: f64) -> Vec<Constant> {
     let g = |name: &str, what: &str, eq: &str| {
-        let doc = vec![format!("{what}: a documented default (the text leaves it free), 1.0."), src.line(eq)];
-        scalar(name, doc, "1.0".into(), None)
+        let doc = vec![format!("{what}: the text leaves it free; generator option `--gamma` (default 1)."), src.line(eq)];
+        scalar(name, doc, float(gamma), None)
     };
     vec![
         g("GAMMA_THETA", "Scalar gain multiplying D_s in the Theta law", "eq. (7.56)"),
@@ -341,10 +390,14 @@ struct ConstantsRs<'a> {
 
 #[derive(Template)]
 #[template(path = "mrac/lib.rs", escape = "none")]
-struct LibRs<'a> {
-    banner: &'a str,
-    model: &'a str,
-    condition: &'a str,
+pub(crate) struct LibRs<'a> {
+    pub(crate) banner: &'a str,
+    pub(crate) model: &'a str,
+    pub(crate) condition: &'a str,
+    /// The distributed scheme: rotor commands through C_d (Ch. 9).
+    pub(crate) rotors: bool,
+    /// The design includes the input compensator W_c (7.11).
+    pub(crate) compensator: bool,
 }
 
 #[derive(Template)]
@@ -352,12 +405,20 @@ struct LibRs<'a> {
 struct ClosedLoopRs<'a> {
     banner: &'a str,
     lib: &'a str,
+    rotors: bool,
+    compensator: bool,
 }
 
 #[derive(Template)]
 #[template(path = "mrac/Cargo.toml", escape = "none")]
 struct CargoToml<'a> {
     banner: &'a str,
+    gamma: String,
+    pole: String,
+    compensator: bool,
+    scheme: &'a str,
+    description: &'a str,
+    basis: &'a str,
     crate_name: &'a str,
     model: &'a str,
     condition: &'a str,
@@ -368,25 +429,36 @@ struct CargoToml<'a> {
 #[template(path = "mrac/README.md", escape = "none")]
 struct Readme<'a> {
     banner: &'a str,
+    what: &'a str,
     crate_name: &'a str,
     model: &'a str,
     condition: &'a str,
     hash: &'a str,
 }
 
-fn render_mrac(o: &Options<'_>, _d: &MracDesign, constants: &[Constant], src: &Source<'_>) -> Result<Vec<(String, String)>, CodegenError> {
+fn description(s: Scheme) -> &'static str {
+    match s {
+        Scheme::Mrac => "Adaptive (MRAC) controller generated by rotorproof: no_std, no allocation, no dependencies",
+        Scheme::Failure => "Adaptive failure-compensation controller generated by rotorproof: no_std, no allocation, no dependencies",
+        Scheme::Distributed => "Adaptive controller with a control distributor generated by rotorproof: no_std, no allocation, no dependencies",
+    }
+}
+
+/// The files of an MRAC-family crate (`mrac`, `distributed`: templates/mrac/).
+pub(crate) fn render_scheme(o: &Options<'_>, constants: &[Constant], src: &Source<'_>, lib_rs: LibRs<'_>) -> Result<Vec<(String, String)>, CodegenError> {
     let rs = generated_banner(o.model_path, "//");
     let hashline = generated_banner(o.model_path, "#");
     let lib = o.crate_name.replace('-', "_");
     let hash = format!("{:016x}", src.hash);
     let err = |e: askama::Error| CodegenError(format!("template: {e}"));
     let codes = constants.iter().map(|c| (c.doc.clone(), c.code())).collect();
+    let basis = format!("[{}]", o.basis_frequencies.iter().map(|w| float(*w)).collect::<Vec<_>>().join(", "));
     let files = vec![
-        ("Cargo.toml", CargoToml { banner: &hashline, crate_name: o.crate_name, model: o.model_path, condition: o.condition, sample_time: &float(o.sample_time) }.render().map_err(err)?),
-        ("README.md", Readme { banner: &hashline, crate_name: o.crate_name, model: o.model_path, condition: o.condition, hash: &hash }.render().map_err(err)?),
+        ("Cargo.toml", CargoToml { banner: &hashline, gamma: float(o.gamma), pole: o.shift.to_string(), compensator: o.compensator, scheme: o.scheme.name(), description: description(o.scheme), basis: &basis, crate_name: o.crate_name, model: o.model_path, condition: o.condition, sample_time: &float(o.sample_time) }.render().map_err(err)?),
+        ("README.md", Readme { banner: &hashline, what: if lib_rs.rotors { "The MRAC of Ch. 9 behind the control distributor C_d, with the failure-signal basis in the regressor," } else { "The state-feedback output-tracking MRAC of Ch. 6–7" }, crate_name: o.crate_name, model: o.model_path, condition: o.condition, hash: &hash }.render().map_err(err)?),
         ("src/constants.rs", ConstantsRs { banner: &rs, crate_name: o.crate_name, codes }.render().map_err(err)?),
-        ("src/lib.rs", LibRs { banner: &rs, model: o.model_path, condition: o.condition }.render().map_err(err)?),
-        ("tests/closed_loop.rs", ClosedLoopRs { banner: &rs, lib: &lib }.render().map_err(err)?),
+        ("src/lib.rs", LibRs { banner: &rs, ..lib_rs }.render().map_err(err)?),
+        ("tests/closed_loop.rs", ClosedLoopRs { banner: &rs, lib: &lib, rotors: lib_rs.rotors, compensator: lib_rs.compensator }.render().map_err(err)?),
     ];
     Ok(files.into_iter().map(|(p, mut text)| {
         if !text.ends_with('\n') {

@@ -27,7 +27,7 @@ fn constants() -> &'static [Constant] {
         let a = parse_model(model_text()).expect("model parses");
         let d = mrac_design(&a, "hover").expect("hover design");
         let src = Source { path: MODEL, hash: fnv1a64(model_text()), condition: "hover" };
-        mrac_constants(&d, &src, 0.001)
+        mrac_constants(&d, &src, 0.001, &[], 1.0)
     })
 }
 
@@ -78,6 +78,35 @@ fn constants_file_holds_every_constant() {
     }
 }
 
+/// One output of every template configuration: mrac plain and with W_c at
+/// cruise, distributed (hexa), failure (hexa).
+fn scheme_outputs() -> Vec<Vec<(String, String)>> {
+    let hexa = std::fs::read_to_string(format!("{}/../../models/hexa-nnppnp.json", env!("CARGO_MANIFEST_DIR"))).expect("model");
+    let mut compensated = Options::new(MODEL, model_text(), Scheme::Mrac, "c");
+    compensated.condition = "cruise_x speed=12";
+    compensated.compensator = true;
+    let runs = [
+        Options::new(MODEL, model_text(), Scheme::Mrac, "a"),
+        compensated,
+        Options::new("models/hexa-nnppnp.json", &hexa, Scheme::Distributed, "d"),
+        Options::new("models/hexa-nnppnp.json", &hexa, Scheme::Failure, "f"),
+    ];
+    runs.iter().map(|o| generate(o).unwrap_or_else(|e| panic!("{:?}: {e}", o.scheme))).collect()
+}
+
+/// The non-diagonal ξ_m at cruise is refused without W_c and generated with it.
+#[test]
+fn cruise_needs_the_compensator() {
+    let mut o = Options::new(MODEL, model_text(), Scheme::Mrac, "c");
+    o.condition = "cruise_x speed=12";
+    let e = generate(&o).expect_err("non-diagonal");
+    assert!(e.0.contains("not diagonal"), "{e}");
+    o.compensator = true;
+    let files = generate(&o).expect("with W_c");
+    let c = &files.iter().find(|(p, _)| p == "src/constants.rs").expect("constants").1;
+    assert!(c.contains("pub const NC: usize = 2;") && c.contains("COMP_AD"), "W_c realised in the crate");
+}
+
 #[test]
 fn output_is_rustfmt_clean() {
     // Skipped when rustfmt is not installed (it is part of the usual toolchain).
@@ -87,7 +116,8 @@ fn output_is_rustfmt_clean() {
     }
     let dir = std::env::temp_dir().join(format!("rotorproof-codegen-fmt-{}", std::process::id()));
     let mut rs = Vec::new();
-    for (path, text) in files(0.001) {
+    let every_scheme = scheme_outputs().into_iter().enumerate();
+    for (path, text) in every_scheme.flat_map(|(k, files)| files.into_iter().map(move |(p, t)| (format!("{k}/{p}"), t))) {
         let p = dir.join(&path);
         std::fs::create_dir_all(p.parent().expect("has a parent")).expect("temp dir");
         std::fs::write(&p, text).expect("write");
@@ -106,8 +136,10 @@ fn bad_requests_are_refused_with_a_reason() {
     o.condition = "no-such-condition";
     let e = generate(&o).expect_err("unknown condition");
     assert!(e.0.contains("no operating condition 'no-such-condition'"), "{e}");
-    assert!(Scheme::parse("failure").expect_err("not built").0.contains("not implemented"));
-    assert!(Scheme::parse("bogus").is_err());
+    assert_eq!(Scheme::parse("failure"), Ok(Scheme::Failure));
+    assert_eq!(Scheme::parse("distributed"), Ok(Scheme::Distributed));
+    let e = Scheme::parse("bogus").expect_err("unknown");
+    assert!(e.0.contains("mrac, failure, distributed"), "{e}");
     o.condition = "hover";
     o.sample_time = -1.0;
     assert!(generate(&o).is_err());

@@ -9,11 +9,19 @@
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", derived dimension.
 pub const N: usize = 12;
 
+/// States of the input compensator W_c run inside the controller (0: none).
+/// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", derived dimension.
+pub const NC: usize = 0;
+
 /// Inputs = outputs (square plant, (6.9)).
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", derived dimension.
 pub const M: usize = 4;
 
-/// Regressor length N + M + 1: omega = [x; r; 1] of (6.20).
+/// Length of the failure-signal basis beta(t) = (sin w_k t, cos w_k t)_k of (3.51); 0 for Ch. 7.
+/// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", derived dimension.
+pub const NB: usize = 0;
+
+/// Regressor length N + NC + M + NB + 1: omega = [x; x_c; r; beta; 1] of (6.20), (9.28).
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", derived dimension.
 pub const P: usize = 17;
 
@@ -32,6 +40,25 @@ pub const SHIFT: f64 = 1.0;
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", eq. (6.11).
 #[rustfmt::skip]
 pub const ROW_DEGREES: [usize; 4] = [2, 4, 4, 2];
+
+/// Basis frequencies: beta = (sin w_1 t, cos w_1 t, ..., sin w_NF t, cos w_NF t).
+/// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", derived dimension.
+pub const NF: usize = 0;
+
+/// w_k in rad/s (generator option `--basis`).
+/// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", eq. (3.51).
+#[rustfmt::skip]
+pub const BASIS_FREQ: [f64; 0] = [];
+
+/// cos(w_k T): the basis rotates by w_k T per sample.
+/// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", eq. (3.51).
+#[rustfmt::skip]
+pub const BASIS_COS_T: [f64; 0] = [];
+
+/// sin(w_k T).
+/// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", eq. (3.51).
+#[rustfmt::skip]
+pub const BASIS_SIN_T: [f64; 0] = [];
 
 /// Trim state x_o (3.10): position 0, trim velocity (exact, rounded), attitude 2 atan(t) in
 /// radians (the only inexact entries), rates 0. The controller's x is x_p - x_o.
@@ -320,14 +347,14 @@ pub const PSI0: [[f64; 4]; 4] = [
 #[rustfmt::skip]
 pub const DS: [f64; 4] = [1.0, -1.0, 1.0, 1.0];
 
-/// Scalar gain multiplying D_s in the Theta law: a documented default (the text leaves it free), 1.0.
+/// Scalar gain multiplying D_s in the Theta law: the text leaves it free; generator option `--gamma` (default 1).
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", eq. (7.56).
 pub const GAMMA_THETA: f64 = 1.0;
 
-/// Gamma_theta_i = GAMMA_L I, gain of the theta_i laws: a documented default (the text leaves it free), 1.0.
+/// Gamma_theta_i = GAMMA_L I, gain of the theta_i laws: the text leaves it free; generator option `--gamma` (default 1).
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", eq. (7.55).
 pub const GAMMA_L: f64 = 1.0;
 
-/// Gamma = GAMMA_PSI I, gain of the Psi law: a documented default (the text leaves it free), 1.0.
+/// Gamma = GAMMA_PSI I, gain of the Psi law: the text leaves it free; generator option `--gamma` (default 1).
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", eq. (7.57).
 pub const GAMMA_PSI: f64 = 1.0;

@@ -7,7 +7,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use quad_x_mrac::constants::*;
-use quad_x_mrac::{Controller, Gains};
+use quad_x_mrac::{Controller, Gains, OUT};
 
 /// xorshift64*: reproducible randomness without dependencies.
 struct Rng(u64);
@@ -36,6 +36,10 @@ impl Rng {
             _ => 10.0 * self.unit(),
         }
     }
+}
+/// The wrench is the command itself.
+fn wrench(v: &[f64; OUT], _working: &[bool; OUT], _stuck: &[f64; OUT]) -> [f64; M] {
+    *v
 }
 
 fn plant_step(x: &[f64; N], u: &[f64; M]) -> [f64; N] {
@@ -69,6 +73,21 @@ impl Reference {
                     (0..K).map(|j| REF_AD[c][i][j] * z[j]).sum::<f64>() + REF_BD[c][i] * r[c];
             }
         }
+        y
+    }
+}
+
+/// W_c from the baked realisation (the identity without a compensator).
+struct Compensator(Vec<f64>);
+
+impl Compensator {
+    fn new() -> Self {
+        Compensator(vec![0.0; NC])
+    }
+
+    #[allow(unused_mut)]
+    fn step(&mut self, u: &[f64; M]) -> [f64; M] {
+        let mut y = *u;
         y
     }
 }
@@ -119,18 +138,30 @@ fn reset_restores_the_initial_state() {
 fn frozen_controller_is_the_nominal_law() {
     let mut rng = Rng(7);
     let mut c = Controller::with_gains(Gains::ZERO);
+    let mut reference_compensator = Compensator::new();
     for _ in 0..100 {
         let x: [f64; N] = core::array::from_fn(|_| rng.unit());
         let r: [f64; M] = core::array::from_fn(|_| rng.unit());
-        let u = c.step(&x, &r);
+        let v = c.step(&x, &r);
+        let (u, omega) = (c.signals().u, c.signals().omega);
+        assert_eq!(&omega[..N], &x[..], "omega starts with x");
+        assert_eq!(&omega[N + NC..N + NC + M], &r[..], "then x_c, then r");
+        assert_eq!(omega[P - 1], 1.0, "and ends with 1");
         for i in 0..M {
-            let expect: f64 = (0..N).map(|j| THETA_T0[i][j] * x[j]).sum::<f64>()
-                + (0..M).map(|j| THETA_T0[i][N + j] * r[j]).sum::<f64>()
-                + THETA_T0[i][N + M];
+            let expect: f64 = (0..P).map(|j| THETA_T0[i][j] * omega[j]).sum();
             assert!(
                 (u[i] - expect).abs() <= 1e-9 * (1.0 + expect.abs()),
                 "u[{i}] = {} vs {expect}",
                 u[i]
+            );
+        }
+        // The command delivers W_c[u] exactly through the healthy rotors.
+        let w = wrench(&v, &[true; OUT], &[0.0; OUT]);
+        let applied = reference_compensator.step(&u);
+        for i in 0..M {
+            assert!(
+                (w[i] - applied[i]).abs() <= 1e-9 * (1.0 + applied[i].abs()),
+                "wrench {w:?} vs {applied:?}"
             );
         }
         assert_eq!(
@@ -156,7 +187,7 @@ fn tracking_error(gains: Gains, seed: u64, seconds: f64) -> f64 {
         let u = c.step(&x, &r);
         assert!(!c.fault());
         worst = (0..M).map(|i| (y[i] - y_m[i]).abs()).fold(worst, f64::max);
-        x = plant_step(&x, &u);
+        x = plant_step(&x, &wrench(&u, &[true; OUT], &[0.0; OUT]));
     }
     worst
 }
@@ -199,6 +230,8 @@ struct ReferenceLaw {
     ebar_z: Vec<Vec<f64>>,
     zeta_z: Vec<Vec<f64>>,
     hu_z: Vec<Vec<f64>>,
+    steps: u64,
+    compensator: Compensator,
 }
 
 fn rows<const R: usize, const C: usize>(a: &[[f64; C]; R]) -> Vec<Vec<f64>> {
@@ -238,11 +271,26 @@ impl ReferenceLaw {
             ebar_z: vec![vec![0.0; K]; M],
             zeta_z: vec![vec![0.0; K]; P],
             hu_z: vec![vec![0.0; K]; M],
+            steps: 0,
+            compensator: Compensator::new(),
         }
     }
 
     fn step(&mut self, x: &[f64; N], r: &[f64; M]) -> Vec<f64> {
-        let omega: Vec<f64> = x.iter().chain(r).copied().chain([1.0]).collect();
+        let t = self.steps as f64 * SAMPLE_TIME;
+        self.steps += 1;
+        let beta = BASIS_FREQ
+            .iter()
+            .flat_map(|w| [(w * t).sin(), (w * t).cos()]);
+        let xc = self.compensator.0.clone();
+        let omega: Vec<f64> = x
+            .iter()
+            .chain(&xc)
+            .chain(r)
+            .copied()
+            .chain(beta)
+            .chain([1.0])
+            .collect();
         let y = mv(&rows(&PLANT_C), x);
         let mut e = [0.0; M];
         let mut e_bar = [0.0; M];
@@ -293,7 +341,9 @@ impl ReferenceLaw {
                 self.psi[i][j] -= t * self.gains.psi * eps[i] * xi[j];
             }
         }
-        u
+        let u: [f64; M] = core::array::from_fn(|i| u[i]);
+        self.compensator.step(&u);
+        u.to_vec()
     }
 }
 
@@ -312,6 +362,7 @@ fn step_equals_the_reference_law() {
             theta: g,
             l: g * (rng.unit() + 1.0),
             psi: g * (rng.unit() + 1.0),
+            bound: f64::INFINITY,
         };
         let mut c = Controller::with_gains(gains);
         let mut reference = ReferenceLaw::new(gains);
@@ -319,7 +370,8 @@ fn step_equals_the_reference_law() {
         for k in 0..steps {
             let x: [f64; N] = core::array::from_fn(|_| rng.unit());
             let r: [f64; M] = core::array::from_fn(|_| rng.unit());
-            let (u, v) = (c.step(&x, &r), reference.step(&x, &r));
+            c.step(&x, &r);
+            let (u, v) = (c.signals().u, reference.step(&x, &r));
             assert!(
                 (0..M).all(|i| close(u[i], v[i])),
                 "case {case}, step {k}: {u:?} vs {v:?}"
@@ -345,4 +397,25 @@ fn step_equals_the_reference_law() {
         );
         assert!(c.theta_t() != &THETA_T0, "case {case}: the law must adapt");
     }
+}
+
+/// Projection keeps every estimate within `bound` of its initial value, however
+/// hard the law is driven.
+#[test]
+fn projection_bounds_the_estimates() {
+    let mut rng = Rng(99);
+    let bound = 0.05;
+    let mut c = Controller::with_gains(Gains {
+        bound,
+        ..Gains::DEFAULT
+    });
+    for _ in 0..2000 {
+        let x: [f64; N] = core::array::from_fn(|_| 5.0 * rng.unit());
+        let r: [f64; M] = core::array::from_fn(|_| 5.0 * rng.unit());
+        c.step(&x, &r);
+    }
+    let moved = c.theta_t().iter().flatten().zip(THETA_T0.iter().flatten());
+    let worst = moved.map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    assert!(worst <= bound, "an estimate left the box: {worst}");
+    assert!(worst > 0.0, "the law must still adapt");
 }

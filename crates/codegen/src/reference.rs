@@ -1,0 +1,198 @@
+//! The adaptive law of the `mrac` and `distributed` crates written once more,
+//! straight from (7.48)–(7.58) / (9.27)–(9.48) with dynamic matrices: what the
+//! generated fixed-size code is checked against (property (a) of the issue) and
+//! benchmarked against. It shares the design and the zero-order-hold matrices
+//! with the generator and nothing else: no fixed-size arrays, no iterator code,
+//! β(t) from sin and cos of ω·k·T instead of the crate's rotation recurrence.
+
+use crate::design::MracDesign;
+use crate::distributed::distributed_design;
+use crate::render::{Bank, bank};
+use crate::{CodegenError, Options, Scheme};
+use nalgebra::{DMatrix, DVector};
+use rotorproof_airframe::parse_model;
+use rotorproof_field::{OrderedField, Q};
+use rotorproof_matrix::Matrix;
+
+/// One SISO filter y = c·z + d·u, z ← A z + b u.
+#[derive(Clone, Debug)]
+struct Filter {
+    a: DMatrix<f64>,
+    b: DVector<f64>,
+    c: DVector<f64>,
+    d: f64,
+}
+
+impl Filter {
+    fn step(&self, z: &mut DVector<f64>, u: f64) -> f64 {
+        let y = self.c.dot(z) + self.d * u;
+        *z = &self.a * &*z + &self.b * u;
+        y
+    }
+}
+
+fn filters(b: &Bank) -> Vec<Filter> {
+    (0..b.ad.len())
+        .map(|i| Filter { a: b.ad[i].clone(), b: DVector::from_vec(b.bd[i].clone()), c: DVector::from_vec(b.cd[i].clone()), d: b.dd[i].to_f64() })
+        .collect()
+}
+
+fn dense(m: &Matrix<Q>) -> DMatrix<f64> {
+    DMatrix::from_fn(m.rows(), m.cols(), |i, j| m[(i, j)].to_f64())
+}
+
+/// Adaptation gains γ_θ, γ_l, γ_ψ (the generated crate's `Gains`, without projection).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ReferenceGains {
+    pub theta: f64,
+    pub l: f64,
+    pub psi: f64,
+}
+
+/// The law with its state, in dynamic matrices.
+#[derive(Clone, Debug)]
+pub struct MracReference {
+    gains: ReferenceGains,
+    c: DMatrix<f64>,
+    ds: DVector<f64>,
+    distributor: Option<DMatrix<f64>>,
+    basis: Vec<f64>,
+    t: f64,
+    steps: u64,
+    theta_t: DMatrix<f64>,
+    theta_l: DMatrix<f64>,
+    psi: DMatrix<f64>,
+    reference: Vec<Filter>,
+    ebar: Vec<Filter>,
+    h: Filter,
+    ref_z: Vec<DVector<f64>>,
+    ebar_z: Vec<DVector<f64>>,
+    zeta_z: Vec<DVector<f64>>,
+    hu_z: Vec<DVector<f64>>,
+    /// W_c: (Ad, Bd, C, D) and its state, when the design has one.
+    compensator: Option<(DMatrix<f64>, DMatrix<f64>, DMatrix<f64>, DMatrix<f64>)>,
+    comp_z: DVector<f64>,
+}
+
+/// What one step produced: the command the crate returns and the virtual u.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ReferenceStep {
+    pub command: Vec<f64>,
+    pub u: Vec<f64>,
+}
+
+impl MracReference {
+    /// The law for a design at sample time `t`, basis frequencies `basis`, and
+    /// the distributor when the crate commands rotors.
+    pub fn new(d: &MracDesign, t: f64, basis: &[f64], distributor: Option<DMatrix<f64>>, gains: ReferenceGains) -> MracReference {
+        let (k, m) = (d.kmax(), d.outputs());
+        let p = d.regressor_states() + m + 2 * basis.len() + 1;
+        let compensator = d.compensator.as_ref().map(|r| {
+            let (ad, bd) = crate::discrete::zoh(&r.a, &r.b, t);
+            (ad, bd, dense(&r.c), dense(&r.d))
+        });
+        let ebar_orders: Vec<usize> = d.row_degrees.iter().map(|ki| k - ki).collect();
+        let zeros = |count: usize| vec![DVector::zeros(k); count];
+        MracReference {
+            gains,
+            c: dense(d.plant.c()),
+            ds: DVector::from_iterator(m, d.ds.iter().map(Q::to_f64)),
+            distributor,
+            basis: basis.to_vec(),
+            t,
+            steps: 0,
+            theta_t: dense(&d.theta_t0(2 * basis.len())),
+            theta_l: dense(&d.theta0()),
+            psi: dense(&d.psi0()),
+            reference: filters(&bank(&d.shift, &d.row_degrees, k, t)),
+            ebar: filters(&bank(&d.shift, &ebar_orders, k, t)),
+            h: filters(&bank(&d.shift, &[k], k, t)).remove(0),
+            ref_z: zeros(m),
+            ebar_z: zeros(m),
+            zeta_z: zeros(p),
+            hu_z: zeros(m),
+            compensator,
+            comp_z: DVector::zeros(d.compensator_states()),
+        }
+    }
+
+    /// The law the generator would bake for these options (schemes `mrac` and
+    /// `distributed`; the `failure` scheme has its own law).
+    pub fn for_options(o: &Options<'_>, gains: ReferenceGains) -> Result<MracReference, CodegenError> {
+        let a = parse_model(o.model_text).map_err(|e| CodegenError(format!("{}: {e}", o.model_path)))?;
+        match o.scheme {
+            Scheme::Mrac => Ok(MracReference::new(&o.mrac_design(&a)?, o.sample_time, o.basis_frequencies, None, gains)),
+            Scheme::Distributed => {
+                let d = distributed_design(&a, o)?;
+                let cd = DMatrix::from_fn(d.cd.rows(), d.cd.cols(), |i, j| d.cd[(i, j)].to_f64());
+                Ok(MracReference::new(&d.mrac, o.sample_time, o.basis_frequencies, Some(cd), gains))
+            }
+            Scheme::Failure => Err(CodegenError("the reference law covers the mrac and distributed schemes".into())),
+        }
+    }
+
+    pub fn theta_t(&self) -> &DMatrix<f64> {
+        &self.theta_t
+    }
+    pub fn theta_l(&self) -> &DMatrix<f64> {
+        &self.theta_l
+    }
+    pub fn psi(&self) -> &DMatrix<f64> {
+        &self.psi
+    }
+
+    /// ω = [x; r; β(kT); 1] (6.20), (9.28).
+    fn regressor(&mut self, x: &[f64], r: &[f64]) -> DVector<f64> {
+        let time = self.steps as f64 * self.t;
+        self.steps += 1;
+        let beta = self.basis.iter().flat_map(|w| [(w * time).sin(), (w * time).cos()]);
+        let xc = self.comp_z.iter().copied();
+        let len = x.len() + self.comp_z.len() + r.len() + 2 * self.basis.len() + 1;
+        DVector::from_iterator(len, x.iter().copied().chain(xc).chain(r.iter().copied()).chain(beta).chain([1.0]))
+    }
+
+    /// One sample of (7.48)–(7.58), explicit Euler for the laws.
+    pub fn step(&mut self, x: &[f64], r: &[f64]) -> ReferenceStep {
+        let m = self.ds.len();
+        let omega = self.regressor(x, r);
+        let y = &self.c * DVector::from_column_slice(x);
+        let mut e_bar = DVector::zeros(m);
+        for i in 0..m {
+            let y_m = self.reference[i].step(&mut self.ref_z[i], r[i]);
+            e_bar[i] = self.ebar[i].step(&mut self.ebar_z[i], y[i] - y_m);
+        }
+        let zeta = DVector::from_iterator(omega.len(), (0..omega.len()).map(|j| self.h.step(&mut self.zeta_z[j], omega[j])));
+        let u = &self.theta_t * &omega;
+        let h_u = DVector::from_iterator(m, (0..m).map(|i| self.h.step(&mut self.hu_z[i], u[i])));
+        let xi = &self.theta_t * &zeta - h_u;
+        let eps = &e_bar + &self.theta_l * &e_bar + &self.psi * &xi;
+        let eta2: f64 = (1..m).map(|i| (0..i).map(|j| e_bar[j] * e_bar[j]).sum::<f64>()).sum();
+        let m2 = 1.0 + zeta.norm_squared() + xi.norm_squared() + eta2;
+        self.adapt(&eps, &e_bar, &zeta, &xi, m2);
+        let applied = match &self.compensator {
+            Some((ad, bd, c, d)) => {
+                let y = c * &self.comp_z + d * &u;
+                self.comp_z = ad * &self.comp_z + bd * &u;
+                y
+            }
+            None => u.clone(),
+        };
+        let command = match &self.distributor {
+            Some(cd) => (cd * &applied).as_slice().to_vec(),
+            None => applied.as_slice().to_vec(),
+        };
+        ReferenceStep { command, u: u.as_slice().to_vec() }
+    }
+
+    /// (7.55): θ_i ← θ_i − T γ_l ε_i η_i / m² (strictly lower triangle);
+    /// (7.56): Θᵀ ← Θᵀ − T γ_θ D_s ε ζᵀ / m²; (7.57): Ψ ← Ψ − T γ_ψ ε ξᵀ / m².
+    fn adapt(&mut self, eps: &DVector<f64>, e_bar: &DVector<f64>, zeta: &DVector<f64>, xi: &DVector<f64>, m2: f64) {
+        let (s, g) = (self.t / m2, self.gains);
+        let mut lower = eps * e_bar.transpose();
+        lower.fill_upper_triangle(0.0, 0);
+        self.theta_l -= lower * (s * g.l);
+        let ds_eps = DVector::from_iterator(eps.len(), eps.iter().zip(self.ds.iter()).map(|(e, d)| e * d));
+        self.theta_t -= ds_eps * zeta.transpose() * (s * g.theta);
+        self.psi -= eps * xi.transpose() * (s * g.psi);
+    }
+}

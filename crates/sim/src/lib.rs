@@ -1,0 +1,32 @@
+//! Nonlinear closed-loop simulation of a multirotor (issue 7). Owns: a compiled
+//! f64 evaluator of the project's symbolic under-actuated model (3.1)–(3.9)
+//! (crates/dynamics, with the airframe's numbers from crates/design; nothing is
+//! re-transcribed), rotor-level actuation w = C_a·u with thrust saturation
+//! u_j ∈ [0, f_max], the failure model (3.43)–(3.51), fixed-step RK4, the
+//! zero-order hold of a sampled controller, scenario files and the measurements
+//! of a run (RMS and final tracking error, peak thrust, time in saturation,
+//! boundedness). Invariants: deterministic (fixed steps, no randomness); the
+//! controller's sample time is a whole number of plant steps; bad scenario input
+//! is a [`SimError`] naming the JSON path, never a panic. Does not know: any
+//! particular controller (it drives the [`Controller`] trait; the binary wires
+//! the generated crates in), files, plots, printing or command-line arguments.
+
+mod compensable;
+mod error;
+mod eval;
+pub mod failure;
+mod plant;
+pub mod reference;
+mod rk4;
+mod run;
+mod scenario;
+
+pub use compensable::{compensable_patterns, first_noncompensable};
+pub use error::SimError;
+pub use eval::Compiled;
+pub use failure::{Failure, FailureKind, FailureState, Sine};
+pub use plant::{Plant, PlantOverrides, INPUTS, STATES};
+pub use reference::{Reference, Segment, Signal};
+pub use rk4::rk4_step;
+pub use run::{simulate, Command, Controller, Metrics, Run, Sample};
+pub use scenario::{Acceptance, Scenario, OUTPUT_NAMES};

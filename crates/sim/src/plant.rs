@@ -1,0 +1,171 @@
+//! The nonlinear plant: the project's symbolic under-actuated model (3.1)–(3.9)
+//! with the airframe's numbers, compiled to f64, driven through the airframe's
+//! effectiveness matrix C_a (w = C_a·u, u the rotor thrusts).
+
+use crate::eval::Compiled;
+use crate::SimError;
+use rotorproof_airframe::Airframe;
+use rotorproof_design::{airframe_drag, airframe_params};
+use rotorproof_dynamics::{Model, Param};
+use rotorproof_field::{OrderedField, Q};
+
+/// States of x_p (3.10), then inputs, then the sine/cosine variables of the angles.
+pub const STATES: usize = 12;
+pub const INPUTS: usize = 4;
+const TRIG: [&str; 6] = ["S_phi", "C_phi", "S_theta", "C_theta", "S_psi", "C_psi"];
+/// Index of φ in x_p; θ and ψ follow.
+const ATTITUDE: usize = 6;
+
+/// Scale factors applied to the airframe's parameters for the simulated plant
+/// only (the controller keeps its design values): a parameter mismatch.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlantOverrides {
+    pub mass_scale: Q,
+    pub inertia_scale: Q,
+}
+
+impl Default for PlantOverrides {
+    fn default() -> Self {
+        PlantOverrides { mass_scale: Q::from(1), inertia_scale: Q::from(1) }
+    }
+}
+
+/// ẋ_p = f(x_p, w) compiled, with the rotor-level actuation of the airframe.
+#[derive(Clone, Debug)]
+pub struct Plant {
+    f: Vec<Compiled>,
+    h: Vec<Compiled>,
+    /// C_a in f64, 4 rows (F_z, T_x, T_y, T_z) × n rotors.
+    pub ca: Vec<Vec<f64>>,
+    /// A right inverse of C_a (n × 4): the airframe's distributor or the
+    /// minimum-norm one; maps a wrench command to rotor thrusts.
+    pub cd: Vec<Vec<f64>>,
+    /// Per-rotor thrust limit; `None`: [0, ∞).
+    pub f_max: Option<f64>,
+    pub mass: f64,
+    pub g: f64,
+}
+
+impl Plant {
+    pub fn new(a: &Airframe, o: &PlantOverrides) -> Result<Plant, SimError> {
+        let model_err = |e: &dyn std::fmt::Display| SimError::new("", format!("model: {e}"));
+        let mass = a.mass.clone() * o.mass_scale.clone();
+        let [jx, jy, jz] = a.inertia.clone().map(|j| j * o.inertia_scale.clone());
+        let params = airframe_params(a).with(Param::Mass, mass.clone()).with(Param::Jx, jx).with(Param::Jy, jy).with(Param::Jz, jz);
+        let model = Model::under_actuated(airframe_drag(a)).with_params(&params).map_err(|e| model_err(&e))?;
+        let slots = slot_names(&model);
+        let compile = |rs: &[rotorproof_multipoly::RatFunc], name: &str| {
+            rs.iter().enumerate().map(|(i, r)| Compiled::new(r, &slots, &format!("{name}[{i}]"))).collect::<Result<Vec<_>, _>>()
+        };
+        let ca = a.effectiveness();
+        let cd = rotorproof_failures::distributor(a)
+            .ok_or_else(|| SimError::new("", "C_a has no right inverse: a wrench command cannot be distributed"))?;
+        Ok(Plant {
+            f: compile(model.f(), "f")?,
+            h: compile(model.h(), "h")?,
+            ca: to_rows(&ca),
+            cd: to_rows(&cd),
+            f_max: a.f_max.as_ref().map(OrderedField::to_f64),
+            mass: mass.to_f64(),
+            g: a.g.to_f64(),
+        })
+    }
+
+    pub fn rotors(&self) -> usize {
+        self.ca[0].len()
+    }
+
+    /// w = C_a·u.
+    pub fn wrench(&self, u: &[f64]) -> [f64; INPUTS] {
+        let mut w = [0.0; INPUTS];
+        for (wi, row) in w.iter_mut().zip(&self.ca) {
+            *wi = row.iter().zip(u).map(|(a, b)| a * b).sum();
+        }
+        w
+    }
+
+    /// u = C_d·w: the rotor thrusts a wrench controller asks for.
+    pub fn distribute(&self, w: &[f64]) -> Vec<f64> {
+        self.cd.iter().map(|row| row.iter().zip(w).map(|(a, b)| a * b).sum()).collect()
+    }
+
+    /// f(x_p, w).
+    pub fn derivative(&self, x: &[f64; STATES], w: &[f64; INPUTS]) -> [f64; STATES] {
+        let values = slot_values(x, w);
+        let mut dx = [0.0; STATES];
+        for (d, f) in dx.iter_mut().zip(&self.f) {
+            *d = f.eval(&values);
+        }
+        dx
+    }
+
+    /// y = h(x_p) = (z_E, y_E, x_E, ψ).
+    pub fn output(&self, x: &[f64; STATES]) -> [f64; INPUTS] {
+        let values = slot_values(x, &[0.0; INPUTS]);
+        let mut y = [0.0; INPUTS];
+        for (yi, h) in y.iter_mut().zip(&self.h) {
+            *yi = h.eval(&values);
+        }
+        y
+    }
+}
+
+fn slot_names(model: &Model) -> Vec<String> {
+    let mut s = model.state_names();
+    s.extend(model.input_names());
+    s.extend(TRIG.iter().map(|t| t.to_string()));
+    s
+}
+
+fn slot_values(x: &[f64; STATES], w: &[f64; INPUTS]) -> Vec<f64> {
+    let mut v = Vec::with_capacity(STATES + INPUTS + TRIG.len());
+    v.extend_from_slice(x);
+    v.extend_from_slice(w);
+    for a in &x[ATTITUDE..ATTITUDE + 3] {
+        v.extend([a.sin(), a.cos()]);
+    }
+    v
+}
+
+fn to_rows<F: OrderedField>(m: &rotorproof_matrix::Matrix<F>) -> Vec<Vec<f64>> {
+    (0..m.rows()).map(|i| (0..m.cols()).map(|j| m[(i, j)].to_f64()).collect()).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn quad() -> Airframe {
+        rotorproof_airframe::parse_model(include_str!("../../../models/quad-x.json")).unwrap()
+    }
+
+    #[test]
+    fn hover_trim_has_zero_derivative() {
+        let p = Plant::new(&quad(), &PlantOverrides::default()).unwrap();
+        // Trim rotor thrusts through the distributor, so the check goes through C_a too.
+        let u = p.distribute(&[p.mass * p.g, 0.0, 0.0, 0.0]);
+        let w = p.wrench(&u);
+        let mut x = [0.0; STATES];
+        x[8] = 0.7; // hover holds at any heading
+        let dx = p.derivative(&x, &w);
+        assert!(dx.iter().all(|d| d.abs() < 1e-12), "{dx:?}");
+        assert!((u[0] - 4.9).abs() < 1e-12, "{u:?}");
+    }
+
+    #[test]
+    fn free_fall_and_drag() {
+        let p = Plant::new(&quad(), &PlantOverrides::default()).unwrap();
+        let mut x = [0.0; STATES];
+        x[3] = 2.0; // ẋ_E = 2 m/s, no thrust
+        let dx = p.derivative(&x, &[0.0; INPUTS]);
+        assert!((dx[5] + 9.8).abs() < 1e-12 && (dx[3] + 0.25 * 2.0).abs() < 1e-12 && (dx[0] - 2.0).abs() < 1e-12, "{dx:?}");
+    }
+
+    #[test]
+    fn mass_override_changes_the_plant() {
+        let o = PlantOverrides { mass_scale: Q::parse("1.2").unwrap(), ..PlantOverrides::default() };
+        let p = Plant::new(&quad(), &o).unwrap();
+        let dx = p.derivative(&[0.0; STATES], &[19.6, 0.0, 0.0, 0.0]);
+        assert!((dx[5] - (19.6 / 2.4 - 9.8)).abs() < 1e-12, "{dx:?}");
+    }
+}

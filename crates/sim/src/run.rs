@@ -1,0 +1,196 @@
+//! The closed loop: fixed-step RK4 on the nonlinear plant, the controller
+//! sampled every T = its sample time with its command held between samples
+//! (zero-order hold), the failure model and saturation between command and
+//! plant, and the measurements of the run.
+
+use crate::failure::{clip, FailureState};
+use crate::plant::{Plant, STATES};
+use crate::rk4::rk4_step;
+use crate::scenario::Scenario;
+use crate::SimError;
+
+/// What a controller asks for, in absolute units (trims already added).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Command {
+    /// (F_z, T_x, T_y, T_z): distributed to the rotors by the plant's C_d.
+    Wrench(Vec<f64>),
+    /// One thrust per rotor.
+    Rotors(Vec<f64>),
+}
+
+/// A sampled controller in the loop. Implementations translate to and from
+/// their own coordinates (deviations from a trim); the simulator sees only
+/// absolute states, references and commands.
+pub trait Controller {
+    /// Seconds between samples.
+    fn sample_time(&self) -> f64;
+    /// One sample at state x_p and reference r = (z_E, y_E, x_E, ψ).
+    fn step(&mut self, x: &[f64; STATES], r: &[f64; 4]) -> Command;
+    /// The reference model output y_m of the last sample (absolute); the
+    /// tracking error measured is e = y − y_m, the error the MRAC drives to zero.
+    fn model_output(&self) -> [f64; 4];
+    /// Parameter estimates worth plotting (names from `estimate_names`).
+    fn estimates(&self) -> Vec<f64>;
+    fn estimate_names(&self) -> Vec<String>;
+    /// Samples the controller rejected (non-finite input or result).
+    fn faults(&self) -> u32;
+}
+
+/// One recorded instant.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sample {
+    pub t: f64,
+    /// The plant state x_p.
+    pub x: [f64; STATES],
+    pub y: [f64; 4],
+    pub y_m: [f64; 4],
+    pub r: [f64; 4],
+    /// Delivered rotor thrusts.
+    pub u: Vec<f64>,
+    pub estimates: Vec<f64>,
+}
+
+/// What was measured over a run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Metrics {
+    /// RMS of e = y − y_m per output over the run.
+    pub rms_error: [f64; 4],
+    /// RMS of y − r per output (reference, not reference model).
+    pub rms_reference_error: [f64; 4],
+    /// max |e_i| over the acceptance window at the end.
+    pub final_error: [f64; 4],
+    pub peak_thrust: f64,
+    /// Seconds during which some rotor command lay outside [0, f_max].
+    pub saturation_time: f64,
+    /// Every state stayed finite and within ± the acceptance bound.
+    pub bounded: bool,
+    /// When the bound was first exceeded (the run stops there).
+    pub diverged_at: Option<f64>,
+    pub controller_faults: u32,
+    /// Simulated time actually covered.
+    pub simulated: f64,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Run {
+    pub samples: Vec<Sample>,
+    pub metrics: Metrics,
+    pub estimate_names: Vec<String>,
+}
+
+impl Metrics {
+    /// Bounded and, when the scenario states them, every final error within its bound.
+    pub fn accepts(&self, s: &Scenario) -> bool {
+        let within = s.acceptance.final_error.is_none_or(|b| self.final_error.iter().zip(b).all(|(e, b)| *e <= b));
+        self.bounded && within
+    }
+}
+
+/// Whole number of plant steps per `period`, or an error naming `field`.
+fn steps_per(period: f64, h: f64, field: &str, what: &str) -> Result<usize, SimError> {
+    let n = (period / h).round();
+    if n < 1.0 || (n * h - period).abs() > 1e-9 * period.max(1.0) {
+        return Err(SimError::new(field, format!("{what} {period} s is not a whole multiple of the plant step {h} s")));
+    }
+    Ok(n as usize)
+}
+
+/// Accumulates the per-step measurements.
+struct Meter {
+    sum_e2: [f64; 4],
+    sum_r2: [f64; 4],
+    count: usize,
+    final_error: [f64; 4],
+    peak: f64,
+    saturated: f64,
+    window_start: f64,
+}
+
+impl Meter {
+    fn add(&mut self, t: f64, y: &[f64; 4], y_m: &[f64; 4], r: &[f64; 4], u: &[f64]) {
+        for i in 0..4 {
+            let e = y[i] - y_m[i];
+            self.sum_e2[i] += e * e;
+            self.sum_r2[i] += (y[i] - r[i]).powi(2);
+            if t >= self.window_start {
+                self.final_error[i] = self.final_error[i].max(e.abs());
+            }
+        }
+        self.count += 1;
+        self.peak = u.iter().fold(self.peak, |m, x| m.max(*x));
+    }
+
+    fn rms(sum: &[f64; 4], n: usize) -> [f64; 4] {
+        sum.map(|s| (s / n.max(1) as f64).sqrt())
+    }
+}
+
+/// Runs `scenario` on `plant` with `ctrl`; `progress` gets the fraction done now and then.
+pub fn simulate(plant: &Plant, s: &Scenario, ctrl: &mut dyn Controller, progress: &mut dyn FnMut(f64)) -> Result<Run, SimError> {
+    let h = s.plant_step;
+    let per_sample = steps_per(ctrl.sample_time(), h, "plant_step", "the controller's sample time")?;
+    let per_record = steps_per(s.record_every, h, "record_every", "record_every")?;
+    let steps = (s.horizon / h).round() as usize;
+    let mut failures = FailureState::new(&s.failures);
+    let mut x = s.initial_state;
+    let mut m = Meter { sum_e2: [0.0; 4], sum_r2: [0.0; 4], count: 0, final_error: [0.0; 4], peak: 0.0, saturated: 0.0, window_start: s.horizon - s.acceptance.window };
+    let (mut v, mut y_m) = (vec![0.0; plant.rotors()], [0.0; 4]);
+    let mut samples = Vec::new();
+    let mut diverged_at = None;
+    for k in 0..=steps {
+        let t = k as f64 * h;
+        let (y, r) = (plant.output(&x), s.reference.at(t));
+        if k % per_sample == 0 {
+            v = rotor_commands(plant, ctrl.step(&x, &r))?;
+            y_m = ctrl.model_output();
+        }
+        if v.iter().any(|c| clip(*c, plant.f_max) != *c) {
+            m.saturated += h;
+        }
+        let u = failures.apply(t, &v, plant.f_max);
+        m.add(t, &y, &y_m, &r, &u);
+        if k % per_record == 0 || k == steps {
+            samples.push(Sample { t, x, y, y_m, r, u: u.clone(), estimates: ctrl.estimates() });
+        }
+        if !within(&x, s.acceptance.bound) {
+            diverged_at = Some(t);
+            break;
+        }
+        if k == steps {
+            break;
+        }
+        let w = plant.wrench(&u);
+        x = rk4_step(&|_t, x: &[f64; STATES]| plant.derivative(x, &w), t, &x, h);
+        if k % (steps / 100).max(1) == 0 {
+            progress(k as f64 / steps as f64);
+        }
+    }
+    let metrics = Metrics {
+        rms_error: Meter::rms(&m.sum_e2, m.count),
+        rms_reference_error: Meter::rms(&m.sum_r2, m.count),
+        final_error: if diverged_at.is_some() { [f64::INFINITY; 4] } else { m.final_error },
+        peak_thrust: m.peak,
+        saturation_time: m.saturated,
+        bounded: diverged_at.is_none(),
+        diverged_at,
+        controller_faults: ctrl.faults(),
+        simulated: samples.last().map_or(0.0, |s| s.t),
+    };
+    Ok(Run { samples, metrics, estimate_names: ctrl.estimate_names() })
+}
+
+fn within(x: &[f64; STATES], bound: f64) -> bool {
+    x.iter().all(|v| v.is_finite() && v.abs() <= bound)
+}
+
+fn rotor_commands(plant: &Plant, c: Command) -> Result<Vec<f64>, SimError> {
+    let v = match c {
+        Command::Wrench(w) if w.len() == 4 => plant.distribute(&w),
+        Command::Rotors(u) if u.len() == plant.rotors() => u,
+        Command::Wrench(w) => return Err(SimError::new("controller", format!("returned a wrench of {} components, not 4", w.len()))),
+        Command::Rotors(u) => {
+            return Err(SimError::new("controller", format!("commands {} rotors, the airframe has {}", u.len(), plant.rotors())))
+        }
+    };
+    Ok(v)
+}
