@@ -69,8 +69,8 @@ fn adaptation_removes_the_mass_mismatch_offset_the_baseline_keeps() {
 }
 
 /// Ch. 9 Case I (rotor 1 at 80 % from 20 s): the adaptive controller takes out
-/// part of the drift the frozen baseline keeps. Measured (120 s): y_E final
-/// 0.0405 m adaptive, 0.0698 m baseline.
+/// the drift the frozen baseline keeps. Measured (120 s): y_E final below 1e-4 m
+/// adaptive, 0.0698 m baseline.
 #[test]
 fn after_a_rotor_failure_adaptation_beats_the_baseline() {
     let out = out_dir("case1-hexa");
@@ -78,7 +78,7 @@ fn after_a_rotor_failure_adaptation_beats_the_baseline() {
     assert_eq!(o.status.code(), Some(0), "{}", common::stderr(&o));
     let s = summary(&out);
     let (a, b) = (final_error(&s, "adaptive", "y_E"), final_error(&s, "baseline", "y_E"));
-    assert!(a < 0.75 * b, "adaptive {a}, baseline {b}");
+    assert!(b > 0.03 && a < 0.1 * b, "adaptive {a}, baseline {b}");
     let _ = std::fs::remove_dir_all(&out);
 }
 

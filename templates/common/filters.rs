@@ -1,3 +1,13 @@
+/// diag(a^k_i)·r (`R_SCALE`): W_m = ξ_m⁻¹ has DC gain a^−k_i, so y_m → r at steady
+/// state; all ones for a = 1.
+fn scale_reference(r: &[f64; M]) -> [f64; M] {
+    let mut s = *r;
+    for (v, k) in s.iter_mut().zip(&R_SCALE) {
+        *v *= k;
+    }
+    s
+}
+
 fn all_finite<const L: usize>(v: &[f64; L]) -> bool {
     v.iter().all(|x| x.is_finite())
 }
@@ -72,4 +82,17 @@ fn h_step<const C: usize>(z: &mut [[f64; K]; C], u: &[f64; C]) -> [f64; C] {
         *yc = lag_step(&H_AD, &H_BD, &H_CD, H_DD, zc, *uc);
     }
     y
+}
+
+/// (sin, cos) of ω_k(t + T) from those of ω_k t: the rotation through ω_k T,
+/// then one Newton step for 1/|·| back to the unit circle, so rounding does not
+/// grow or shrink the amplitude over long runs.
+fn rotate(basis: &[[f64; 2]; NF]) -> [[f64; 2]; NF] {
+    let mut next = *basis;
+    for ((sc, c), s) in next.iter_mut().zip(&BASIS_COS_T).zip(&BASIS_SIN_T) {
+        let (sn, cs) = (sc[0] * c + sc[1] * s, sc[1] * c - sc[0] * s);
+        let g = 0.5 * (3.0 - (sn * sn + cs * cs));
+        *sc = [g * sn, g * cs];
+    }
+    next
 }

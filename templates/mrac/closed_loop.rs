@@ -9,34 +9,7 @@
 use {{ lib }}::constants::*;
 use {{ lib }}::{Controller, Gains, OUT};
 
-/// xorshift64*: reproducible randomness without dependencies.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
-    }
-
-    /// Uniform in [-1, 1).
-    fn unit(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-    }
-
-    /// Mostly ordinary values, sometimes huge, NaN or infinite.
-    fn wild(&mut self) -> f64 {
-        match self.next() % 16 {
-            0 => f64::NAN,
-            1 => f64::INFINITY,
-            2 => f64::NEG_INFINITY,
-            3 => 1e300 * self.unit(),
-            4 => f64::MIN_POSITIVE * self.unit(),
-            _ => 10.0 * self.unit(),
-        }
-    }
-}
+{% include "common/rng.rs" %}
 
 {%- if rotors %}
 /// The wrench the rotors produce: C_a (I − σ) v (3.43) with a healthy set `working`,
@@ -78,7 +51,9 @@ fn output(x: &[f64; N]) -> [f64; M] {
 struct Reference([[f64; K]; M]);
 
 impl Reference {
+    /// W_m[diag(a^k_i) r]: the scaled reference, whose model output tends to r.
     fn step(&mut self, r: &[f64; M]) -> [f64; M] {
+        let r: [f64; M] = core::array::from_fn(|c| r[c] * R_SCALE[c]);
         let mut y = [0.0; M];
         for c in 0..M {
             let z = self.0[c];
@@ -171,7 +146,12 @@ fn frozen_controller_is_the_nominal_law() {
         let v = c.step(&x, &r);
         let (u, omega) = (c.signals().u, c.signals().omega);
         assert_eq!(&omega[..N], &x[..], "omega starts with x");
-        assert_eq!(&omega[N + NC..N + NC + M], &r[..], "then x_c, then r");
+        let scaled: [f64; M] = core::array::from_fn(|i| r[i] * R_SCALE[i]);
+        assert_eq!(
+            &omega[N + NC..N + NC + M],
+            &scaled[..],
+            "then x_c, then diag(a^k) r"
+        );
         assert_eq!(omega[P - 1], 1.0, "and ends with 1");
         for i in 0..M {
             let expect: f64 = (0..P).map(|j| THETA_T0[i][j] * omega[j]).sum();
@@ -219,27 +199,34 @@ fn tracking_error(gains: Gains, seed: u64, seconds: f64) -> f64 {
 }
 
 /// The continuous loop equals W_m exactly (checked by the generator); sampling the
-/// state feedback and the reference model separately leaves an O(T) mismatch, here
-/// bounded by 2·T for references of size ≤ 1 (observed about 0.1·T at 1 kHz).
+/// state feedback and the reference model separately leaves a mismatch of order
+/// a·T (the reference model's bandwidth times the sample time), here bounded by
+/// 5·a·T for references of size ≤ 1. Measured at 1 kHz: about 0.1·T at a = 1 (quad),
+/// 0.2–0.35·a·T at a = 8 (hexa, octo).
 #[test]
 fn nominal_loop_tracks_the_reference_model() {
     for seed in 1..=5 {
         let worst = tracking_error(Gains::ZERO, seed, 30.0);
         assert!(
-            worst < 2.0 * SAMPLE_TIME,
+            worst < TRACKING_BOUND,
             "seed {seed}: |y - y_m| reached {worst}"
         );
     }
 }
 
-/// With adaptation on and Θ(0) = Θ*, the estimates stay near Θ* and tracking stays
-/// within the same bound; at 1 kHz the sampling mismatch does not destabilise the law.
+/// 5·a·T (see above).
+const TRACKING_BOUND: f64 = 5.0 * SHIFT * SAMPLE_TIME;
+
+/// With adaptation on and Θ(0) = Θ*, the law reacts to the sampling mismatch but
+/// tracking stays within the same 5·a·T: at 1 kHz, gains 1, the mismatch does not
+/// destabilise it. Measured: under 2·T at a = 1 (quad); 0.3–0.5·a·T at a = 8 (hexa,
+/// octo). Not so at gains 3 and 10 with a = 8: 19·a·T, and a divergence (hexa).
 #[test]
 fn adaptive_loop_tracks_the_reference_model() {
     for seed in 1..=3 {
         let worst = tracking_error(Gains::DEFAULT, seed, 30.0);
         assert!(
-            worst < 2.0 * SAMPLE_TIME,
+            worst < TRACKING_BOUND,
             "seed {seed}: |y - y_m| reached {worst}"
         );
     }
@@ -303,6 +290,7 @@ impl ReferenceLaw {
     }
 
     fn step(&mut self, x: &[f64; N], r: &[f64; M]) -> Vec<f64> {
+        let r = &core::array::from_fn::<f64, M, _>(|i| r[i] * R_SCALE[i]);
         let t = self.steps as f64 * SAMPLE_TIME;
         self.steps += 1;
         let beta = BASIS_FREQ
@@ -527,10 +515,10 @@ fn error_after_failure(gains: Gains, failures: usize, seed: u64, seconds: f64, t
 /// Under a random single-rotor compensable failure the adaptive loop keeps the
 /// signals bounded and takes out most of the offset the frozen nominal controller
 /// is left with. Measured at 1 kHz over 1000 s (seeds 1–4, last 20 s): with the
-/// shipped `--pole 8 --gamma 10` the frozen loop ends 0.2–8.5 mm off and the adaptive
-/// one at 0.26–0.27 of that (hexa NNPPNP and octo NNPPNNPP alike); with the text's
-/// poles at −1 and gains 1, 25–41 m and 0.005–0.18 of that after transients of tens
-/// of metres. Not asserted, because measured otherwise: at poles −1, gains of 3
+/// shipped `--pole 8` and gains 1 the frozen loop ends 0.2–8.5 mm off and the
+/// adaptive one at 2e-7 of that (hexa NNPPNP and octo NNPPNNPP alike); with the
+/// text's poles at −1, 25–41 m and 0.005–0.18 of that after transients of tens of
+/// metres. Not asserted, because measured otherwise: at poles −1, gains of 3
 /// diverge (hexa) and some double failures diverge (octo NNPPNNPP) — the law has no
 /// robustness modification beyond the optional projection.
 #[test]

@@ -51,8 +51,8 @@ pub mod constants;
 
 use constants::{
     BASIS_COS_T, BASIS_SIN_T, DS, EBAR_AD, EBAR_BD, EBAR_CD, EBAR_DD, GAMMA_L, GAMMA_PSI,
-    GAMMA_THETA, H_AD, H_BD, H_CD, H_DD, K, M, N, NC, NF, P, PLANT_C, PSI0, REF_AD, REF_BD, REF_CD,
-    REF_DD, SAMPLE_TIME, THETA_L0, THETA_T0,
+    GAMMA_THETA, H_AD, H_BD, H_CD, H_DD, K, M, N, NC, NF, P, PLANT_C, PSI0, R_SCALE, REF_AD,
+    REF_BD, REF_CD, REF_DD, SAMPLE_TIME, THETA_L0, THETA_T0,
 };
 {%- if compensator %}
 use constants::{COMP_AD, COMP_BD, COMP_C, COMP_D};
@@ -180,30 +180,7 @@ impl Controller {
         }
     }
 
-    /// Back to [`Controller::with_gains`] with the current gains.
-    pub fn reset(&mut self) {
-        *self = Self::with_gains(self.gains);
-    }
-
-    /// One sample: the command u for state x and reference r. A non-finite x or r,
-    /// or a step whose result would not be finite, changes nothing but the fault
-    /// flag and returns the last command.
-    pub fn step(&mut self, x: &[f64; N], r: &[f64; M]) -> [f64; OUT] {
-        if all_finite(x) && all_finite(r) {
-            let mut next = *self;
-            let u = next.advance(x, r);
-            if all_finite(&u) && next.is_finite() {
-                next.u_last = u;
-                next.fault = false;
-                *self = next;
-                return u;
-            }
-        }
-        self.fault = true;
-        self.faults = self.faults.saturating_add(1);
-        self.u_last
-    }
-
+{% include "common/guard.rs" %}
     /// Θᵀ = [K_xᵀ | K_r | k_f] (M × P).
     pub fn theta_t(&self) -> &[[f64; P]; M] {
         &self.theta_t
@@ -219,30 +196,8 @@ impl Controller {
         &self.psi
     }
 
-    pub fn signals(&self) -> &Signals {
-        &self.signals
-    }
-
-    pub fn gains(&self) -> Gains {
-        self.gains
-    }
-
-    /// The last command returned.
-    pub fn last_command(&self) -> [f64; OUT] {
-        self.u_last
-    }
-
-    /// The last step was rejected (non-finite input or result).
-    pub fn fault(&self) -> bool {
-        self.fault
-    }
-
-    /// Rejected steps since `new` or `reset` (saturating).
-    pub fn fault_count(&self) -> u32 {
-        self.faults
-    }
-
     fn advance(&mut self, x: &[f64; N], r: &[f64; M]) -> [f64; OUT] {
+        let r = &scale_reference(r);
         let omega = regressor(x, &self.comp_z, r, &self.basis);
         self.basis = rotate(&self.basis);
         let y = mat_vec(&PLANT_C, x);
@@ -329,15 +284,6 @@ fn regressor(x: &[f64; N], xc: &[f64; NC], r: &[f64; M], basis: &[[f64; 2]; NF])
         *o = *v;
     }
     omega
-}
-
-/// (sin, cos) of ω_k(t + T) from those of ω_k t: the rotation through ω_k T.
-fn rotate(basis: &[[f64; 2]; NF]) -> [[f64; 2]; NF] {
-    let mut next = *basis;
-    for ((b, c), s) in next.iter_mut().zip(&BASIS_COS_T).zip(&BASIS_SIN_T) {
-        *b = [b[0] * c + b[1] * s, b[1] * c - b[0] * s];
-    }
-    next
 }
 
 {%- if compensator %}

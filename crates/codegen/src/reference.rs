@@ -55,6 +55,8 @@ pub struct MracReference {
     gains: ReferenceGains,
     c: DMatrix<f64>,
     ds: DVector<f64>,
+    /// a^k_i: the reference enters scaled so that y_m → r.
+    r_scale: Vec<f64>,
     distributor: Option<DMatrix<f64>>,
     basis: Vec<f64>,
     t: f64,
@@ -97,6 +99,7 @@ impl MracReference {
             gains,
             c: dense(d.plant.c()),
             ds: DVector::from_iterator(m, d.ds.iter().map(Q::to_f64)),
+            r_scale: d.row_degrees.iter().map(|&k| d.shift.to_f64().powi(k as i32)).collect(),
             distributor,
             basis: basis.to_vec(),
             t,
@@ -154,6 +157,8 @@ impl MracReference {
     /// One sample of (7.48)–(7.58), explicit Euler for the laws.
     pub fn step(&mut self, x: &[f64], r: &[f64]) -> ReferenceStep {
         let m = self.ds.len();
+        let r: Vec<f64> = r.iter().zip(&self.r_scale).map(|(v, k)| v * k).collect();
+        let r = &r[..];
         let omega = self.regressor(x, r);
         let y = &self.c * DVector::from_column_slice(x);
         let mut e_bar = DVector::zeros(m);

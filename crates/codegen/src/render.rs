@@ -197,6 +197,7 @@ pub fn mrac_constants(d: &MracDesign, src: &Source<'_>, t: f64, basis: &[f64], g
         value: Value::List(d.row_degrees.iter().map(|k| Value::Leaf(k.to_string())).collect()),
         exact: None,
     });
+    c.push(reference_scale(d, src));
     c.extend(basis_constants(basis, t, src));
     c.extend(trim_constants(d, src));
     c.extend(plant_constants(d, src, t));
@@ -214,6 +215,24 @@ pub(crate) fn usize_const(name: &str, doc: &str, v: usize, src: &Source<'_>) -> 
 
 pub(crate) fn scalar(name: &str, doc: Vec<String>, lit: String, exact: Option<Vec<Q>>) -> Constant {
     Constant { name: name.into(), doc, ty: "f64".into(), value: Value::Leaf(lit), exact }
+}
+
+/// R_SCALE_i = a^k_i: W_m = ξ_m⁻¹ = diag(1/(s + a)^k_i) has DC gain a^−k_i, so the
+/// controller feeds W_m and K_r with diag(a^k_i)·r and y_m → r at steady state
+/// (all ones for the dissertation's a = 1, where nothing changes).
+pub(crate) fn reference_scale(d: &MracDesign, src: &Source<'_>) -> Constant {
+    let scale: Vec<Q> = d.row_degrees.iter().map(|&k| (0..k).fold(Q::from(1), |p, _| p * d.shift.clone())).collect();
+    Constant {
+        name: "R_SCALE".into(),
+        doc: vec![
+            "a^k_i, exact, rounded: the reference enters as diag(a^k_i) r, so that y_m = W_m[diag(a^k_i) r] -> r".into(),
+            "at steady state (W_m = xi_m^-1 has DC gain a^-k_i; all ones for a = 1).".into(),
+            src.line("eq. (6.11)"),
+        ],
+        ty: format!("[f64; {}]", scale.len()),
+        value: row_value(&scale),
+        exact: Some(scale),
+    }
 }
 
 /// β(t) without libm: (sin, cos) of ω_k t advance by the rotation through ω_k T
@@ -380,12 +399,13 @@ pub(crate) fn gain_constants(src: &Source<'_>, gamma: f64) -> Vec<Constant> {
     ]
 }
 
+/// src/constants.rs of every scheme.
 #[derive(Template)]
-#[template(path = "mrac/constants.rs", escape = "none")]
-struct ConstantsRs<'a> {
-    banner: &'a str,
-    crate_name: &'a str,
-    codes: Vec<(Vec<String>, String)>,
+#[template(path = "common/constants.rs", escape = "none")]
+pub(crate) struct ConstantsRs<'a> {
+    pub(crate) banner: &'a str,
+    pub(crate) crate_name: &'a str,
+    pub(crate) codes: Vec<(Vec<String>, String)>,
 }
 
 #[derive(Template)]
@@ -444,26 +464,62 @@ fn description(s: Scheme) -> &'static str {
     }
 }
 
+/// What every scheme's files share: banners, the library name, the model hash,
+/// the constants file, the basis as TOML.
+pub(crate) struct Common {
+    /// `// @generated …` and `# @generated …`.
+    pub(crate) rs: String,
+    pub(crate) hashline: String,
+    pub(crate) lib: String,
+    pub(crate) hash: String,
+    pub(crate) basis: String,
+    pub(crate) constants_rs: String,
+}
+
+pub(crate) fn template_error(e: askama::Error) -> CodegenError {
+    CodegenError(format!("template: {e}"))
+}
+
+impl Common {
+    pub(crate) fn new(o: &Options<'_>, constants: &[Constant], src: &Source<'_>) -> Result<Common, CodegenError> {
+        let rs = generated_banner(o.model_path, "//");
+        let codes = constants.iter().map(|c| (c.doc.clone(), c.code())).collect();
+        let constants_rs = ConstantsRs { banner: &rs, crate_name: o.crate_name, codes }.render().map_err(template_error)?;
+        Ok(Common {
+            hashline: generated_banner(o.model_path, "#"),
+            lib: o.crate_name.replace('-', "_"),
+            hash: format!("{:016x}", src.hash),
+            basis: format!("[{}]", o.basis_frequencies.iter().map(|w| float(*w)).collect::<Vec<_>>().join(", ")),
+            constants_rs,
+            rs,
+        })
+    }
+}
+
+/// Every file ends in exactly one newline as written (askama trims the last).
+pub(crate) fn finish(files: Vec<(&str, String)>) -> Vec<(String, String)> {
+    files
+        .into_iter()
+        .map(|(p, mut text)| {
+            if !text.ends_with('\n') {
+                text.push('\n');
+            }
+            (p.to_string(), text)
+        })
+        .collect()
+}
+
 /// The files of an MRAC-family crate (`mrac`, `distributed`: templates/mrac/).
 pub(crate) fn render_scheme(o: &Options<'_>, constants: &[Constant], src: &Source<'_>, lib_rs: LibRs<'_>) -> Result<Vec<(String, String)>, CodegenError> {
-    let rs = generated_banner(o.model_path, "//");
-    let hashline = generated_banner(o.model_path, "#");
-    let lib = o.crate_name.replace('-', "_");
-    let hash = format!("{:016x}", src.hash);
-    let err = |e: askama::Error| CodegenError(format!("template: {e}"));
-    let codes = constants.iter().map(|c| (c.doc.clone(), c.code())).collect();
-    let basis = format!("[{}]", o.basis_frequencies.iter().map(|w| float(*w)).collect::<Vec<_>>().join(", "));
+    let c = Common::new(o, constants, src)?;
+    let (rs, hashline, lib, hash, basis) = (&c.rs, &c.hashline, &c.lib, &c.hash, &c.basis);
+    let err = template_error;
     let files = vec![
-        ("Cargo.toml", CargoToml { banner: &hashline, gamma: float(o.gamma), pole: o.shift.to_string(), compensator: o.compensator, scheme: o.scheme.name(), description: description(o.scheme), basis: &basis, crate_name: o.crate_name, model: o.model_path, condition: o.condition, sample_time: &float(o.sample_time) }.render().map_err(err)?),
-        ("README.md", Readme { banner: &hashline, what: if lib_rs.rotors { "The MRAC of Ch. 9 behind the control distributor C_d, with the failure-signal basis in the regressor," } else { "The state-feedback output-tracking MRAC of Ch. 6–7" }, crate_name: o.crate_name, model: o.model_path, condition: o.condition, hash: &hash }.render().map_err(err)?),
-        ("src/constants.rs", ConstantsRs { banner: &rs, crate_name: o.crate_name, codes }.render().map_err(err)?),
-        ("src/lib.rs", LibRs { banner: &rs, ..lib_rs }.render().map_err(err)?),
-        ("tests/closed_loop.rs", ClosedLoopRs { banner: &rs, lib: &lib, rotors: lib_rs.rotors, compensator: lib_rs.compensator }.render().map_err(err)?),
+        ("Cargo.toml", CargoToml { banner: hashline, gamma: float(o.gamma), pole: o.shift.to_string(), compensator: o.compensator, scheme: o.scheme.name(), description: description(o.scheme), basis, crate_name: o.crate_name, model: o.model_path, condition: o.condition, sample_time: &float(o.sample_time) }.render().map_err(err)?),
+        ("README.md", Readme { banner: hashline, what: if lib_rs.rotors { "The MRAC of Ch. 9 behind the control distributor C_d, with the failure-signal basis in the regressor," } else { "The state-feedback output-tracking MRAC of Ch. 6–7" }, crate_name: o.crate_name, model: o.model_path, condition: o.condition, hash }.render().map_err(err)?),
+        ("src/constants.rs", c.constants_rs.clone()),
+        ("src/lib.rs", LibRs { banner: rs, ..lib_rs }.render().map_err(err)?),
+        ("tests/closed_loop.rs", ClosedLoopRs { banner: rs, lib, rotors: lib_rs.rotors, compensator: lib_rs.compensator }.render().map_err(err)?),
     ];
-    Ok(files.into_iter().map(|(p, mut text)| {
-        if !text.ends_with('\n') {
-            text.push('\n');
-        }
-        (p.to_string(), text)
-    }).collect())
+    Ok(finish(files))
 }

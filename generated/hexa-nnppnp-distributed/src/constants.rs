@@ -41,6 +41,12 @@ pub const SHIFT: f64 = 8.0;
 #[rustfmt::skip]
 pub const ROW_DEGREES: [usize; 4] = [2, 4, 4, 2];
 
+/// a^k_i, exact, rounded: the reference enters as diag(a^k_i) r, so that y_m = W_m[diag(a^k_i) r] -> r
+/// at steady state (W_m = xi_m^-1 has DC gain a^-k_i; all ones for a = 1).
+/// Source: models/hexa-nnppnp.json (fnv1a64 38f2f7ff4bf5fab4), condition "hover", eq. (6.11).
+#[rustfmt::skip]
+pub const R_SCALE: [f64; 4] = [64.0, 4096.0, 4096.0, 64.0];
+
 /// Basis frequencies: beta = (sin w_1 t, cos w_1 t, ..., sin w_NF t, cos w_NF t).
 /// Source: models/hexa-nnppnp.json (fnv1a64 38f2f7ff4bf5fab4), condition "hover", derived dimension.
 pub const NF: usize = 1;
@@ -349,15 +355,15 @@ pub const DS: [f64; 4] = [1.0, -1.0, 1.0, 1.0];
 
 /// Scalar gain multiplying D_s in the Theta law: the text leaves it free; generator option `--gamma` (default 1).
 /// Source: models/hexa-nnppnp.json (fnv1a64 38f2f7ff4bf5fab4), condition "hover", eq. (7.56).
-pub const GAMMA_THETA: f64 = 10.0;
+pub const GAMMA_THETA: f64 = 1.0;
 
 /// Gamma_theta_i = GAMMA_L I, gain of the theta_i laws: the text leaves it free; generator option `--gamma` (default 1).
 /// Source: models/hexa-nnppnp.json (fnv1a64 38f2f7ff4bf5fab4), condition "hover", eq. (7.55).
-pub const GAMMA_L: f64 = 10.0;
+pub const GAMMA_L: f64 = 1.0;
 
 /// Gamma = GAMMA_PSI I, gain of the Psi law: the text leaves it free; generator option `--gamma` (default 1).
 /// Source: models/hexa-nnppnp.json (fnv1a64 38f2f7ff4bf5fab4), condition "hover", eq. (7.57).
-pub const GAMMA_PSI: f64 = 10.0;
+pub const GAMMA_PSI: f64 = 1.0;
 
 /// Rotors: the length of the command v = C_d u_c.
 /// Source: models/hexa-nnppnp.json (fnv1a64 38f2f7ff4bf5fab4), condition "hover", derived dimension.

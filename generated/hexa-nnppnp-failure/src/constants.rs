@@ -40,6 +40,12 @@ pub const SAMPLE_TIME: f64 = 0.001;
 /// Source: models/hexa-nnppnp.json (fnv1a64 38f2f7ff4bf5fab4), condition "hover", eq. (8.7).
 pub const SHIFT: f64 = 8.0;
 
+/// a^k_i, exact, rounded: the reference enters as diag(a^k_i) r, so that y_m = W_m[diag(a^k_i) r] -> r
+/// at steady state (W_m = xi_m^-1 has DC gain a^-k_i; all ones for a = 1).
+/// Source: models/hexa-nnppnp.json (fnv1a64 38f2f7ff4bf5fab4), condition "hover", eq. (6.11).
+#[rustfmt::skip]
+pub const R_SCALE: [f64; 4] = [64.0, 4096.0, 4096.0, 64.0];
+
 /// Basis frequencies: beta = (sin w_1 t, cos w_1 t, ..., sin w_NF t, cos w_NF t).
 /// Source: models/hexa-nnppnp.json (fnv1a64 38f2f7ff4bf5fab4), condition "hover", derived dimension.
 pub const NF: usize = 1;

@@ -38,8 +38,11 @@ pub mod constants;
 use constants::{
     BASIS_COS_T, BASIS_SIN_T, CA, EBAR_AD, EBAR_BD, EBAR_CD, EBAR_DD, GAMMA_CHI, GAMMA_LAMBDA,
     GAMMA_UPSILON, H_AD, H_BD, H_CD, H_DD, K, KP_INV, LAMBDAS, M, N, NF, NPAT, NR, P, PLANT_C, Q,
-    REF_AD, REF_BD, REF_CD, REF_DD, SAMPLE_TIME, THETA_STAR_T,
+    R_SCALE, REF_AD, REF_BD, REF_CD, REF_DD, SAMPLE_TIME, THETA_STAR_T,
 };
+
+/// Commands `step` returns: one thrust deviation per rotor (from `TRIM_ROTOR`).
+pub const OUT: usize = NR;
 
 /// Adaptation gains γ_λ, γ_χ, γ_Υ of (8.48)–(8.50); all zero freezes the estimates.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -111,7 +114,7 @@ pub struct Controller {
     zeta_z: [[f64; K]; Q],
     hv_z: [[f64; K]; NR],
     signals: Signals,
-    v_last: [f64; NR],
+    u_last: [f64; NR],
     fault: bool,
     faults: u32,
 }
@@ -148,7 +151,7 @@ impl Controller {
             zeta_z: [[0.0; K]; Q],
             hv_z: [[0.0; K]; NR],
             signals: Signals::ZERO,
-            v_last: [0.0; NR],
+            u_last: [0.0; NR],
             fault: false,
             faults: 0,
         }
@@ -159,23 +162,46 @@ impl Controller {
         *self = Self::with_gains(self.gains);
     }
 
-    /// One sample: the rotor thrust deviations v (from `TRIM_ROTOR`) for state x and
-    /// reference r. A non-finite x or r, or a step whose result would not be finite,
-    /// changes nothing but the fault flag and returns the last command.
-    pub fn step(&mut self, x: &[f64; N], r: &[f64; M]) -> [f64; NR] {
+    /// One sample: the command (`OUT` values) for state x and reference r. A
+    /// non-finite x or r, or a step whose result would not be finite, changes
+    /// nothing but the fault flag and returns the last command.
+    pub fn step(&mut self, x: &[f64; N], r: &[f64; M]) -> [f64; OUT] {
         if all_finite(x) && all_finite(r) {
             let mut next = *self;
-            let v = next.advance(x, r);
-            if all_finite(&v) && next.is_finite() {
-                next.v_last = v;
+            let u = next.advance(x, r);
+            if all_finite(&u) && next.is_finite() {
+                next.u_last = u;
                 next.fault = false;
                 *self = next;
-                return v;
+                return u;
             }
         }
         self.fault = true;
         self.faults = self.faults.saturating_add(1);
-        self.v_last
+        self.u_last
+    }
+
+    pub fn signals(&self) -> &Signals {
+        &self.signals
+    }
+
+    pub fn gains(&self) -> Gains {
+        self.gains
+    }
+
+    /// The last command returned.
+    pub fn last_command(&self) -> [f64; OUT] {
+        self.u_last
+    }
+
+    /// The last step was rejected (non-finite input or result).
+    pub fn fault(&self) -> bool {
+        self.fault
+    }
+
+    /// Rejected steps since `new` or `reset` (saturating).
+    pub fn fault_count(&self) -> u32 {
+        self.faults
     }
 
     /// χ_i, the estimated indicators of (8.28).
@@ -211,29 +237,6 @@ impl Controller {
         true
     }
 
-    pub fn signals(&self) -> &Signals {
-        &self.signals
-    }
-
-    pub fn gains(&self) -> Gains {
-        self.gains
-    }
-
-    /// The last command returned.
-    pub fn last_command(&self) -> [f64; NR] {
-        self.v_last
-    }
-
-    /// The last step was rejected (non-finite input or result).
-    pub fn fault(&self) -> bool {
-        self.fault
-    }
-
-    /// Rejected steps since `new` or `reset` (saturating).
-    pub fn fault_count(&self) -> u32 {
-        self.faults
-    }
-
     /// θ(t) = (1, sin ω_1 t, cos ω_1 t, …) at the current sample.
     fn theta(&self) -> [f64; Q] {
         let mut theta = [1.0; Q];
@@ -244,14 +247,9 @@ impl Controller {
         theta
     }
 
-    /// t ← t + T: rotate each (sin, cos) by ω_k T, then pull it back to the unit
-    /// circle (one Newton step for 1/|·|), so rounding does not grow the amplitude.
+    /// t ← t + T for the basis (see `rotate`).
     fn rotate_basis(&mut self) {
-        for ((sc, c), s) in self.basis.iter_mut().zip(&BASIS_COS_T).zip(&BASIS_SIN_T) {
-            let (sn, cs) = (sc[0] * c + sc[1] * s, sc[1] * c - sc[0] * s);
-            let g = 0.5 * (3.0 - (sn * sn + cs * cs));
-            *sc = [g * sn, g * cs];
-        }
+        self.basis = rotate(&self.basis);
     }
 
     /// Σ_i χ_i Λ_i a for a wrench-space vector a (length M).
@@ -266,6 +264,7 @@ impl Controller {
     }
 
     fn advance(&mut self, x: &[f64; N], r: &[f64; M]) -> [f64; NR] {
+        let r = &scale_reference(r);
         let omega = regressor(x, r);
         let theta = self.theta();
         let v = add(
@@ -365,6 +364,16 @@ fn regressor(x: &[f64; N], r: &[f64; M]) -> [f64; P] {
     omega
 }
 
+/// diag(a^k_i)·r (`R_SCALE`): W_m = ξ_m⁻¹ has DC gain a^−k_i, so y_m → r at steady
+/// state; all ones for a = 1.
+fn scale_reference(r: &[f64; M]) -> [f64; M] {
+    let mut s = *r;
+    for (v, k) in s.iter_mut().zip(&R_SCALE) {
+        *v *= k;
+    }
+    s
+}
+
 fn all_finite<const L: usize>(v: &[f64; L]) -> bool {
     v.iter().all(|x| x.is_finite())
 }
@@ -439,4 +448,17 @@ fn h_step<const C: usize>(z: &mut [[f64; K]; C], u: &[f64; C]) -> [f64; C] {
         *yc = lag_step(&H_AD, &H_BD, &H_CD, H_DD, zc, *uc);
     }
     y
+}
+
+/// (sin, cos) of ω_k(t + T) from those of ω_k t: the rotation through ω_k T,
+/// then one Newton step for 1/|·| back to the unit circle, so rounding does not
+/// grow or shrink the amplitude over long runs.
+fn rotate(basis: &[[f64; 2]; NF]) -> [[f64; 2]; NF] {
+    let mut next = *basis;
+    for ((sc, c), s) in next.iter_mut().zip(&BASIS_COS_T).zip(&BASIS_SIN_T) {
+        let (sn, cs) = (sc[0] * c + sc[1] * s, sc[1] * c - sc[0] * s);
+        let g = 0.5 * (3.0 - (sn * sn + cs * cs));
+        *sc = [g * sn, g * cs];
+    }
+    next
 }

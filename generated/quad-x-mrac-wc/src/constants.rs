@@ -41,6 +41,12 @@ pub const SHIFT: f64 = 1.0;
 #[rustfmt::skip]
 pub const ROW_DEGREES: [usize; 4] = [4, 4, 4, 2];
 
+/// a^k_i, exact, rounded: the reference enters as diag(a^k_i) r, so that y_m = W_m[diag(a^k_i) r] -> r
+/// at steady state (W_m = xi_m^-1 has DC gain a^-k_i; all ones for a = 1).
+/// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", eq. (6.11).
+#[rustfmt::skip]
+pub const R_SCALE: [f64; 4] = [1.0, 1.0, 1.0, 1.0];
+
 /// Basis frequencies: beta = (sin w_1 t, cos w_1 t, ..., sin w_NF t, cos w_NF t).
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", derived dimension.
 pub const NF: usize = 0;

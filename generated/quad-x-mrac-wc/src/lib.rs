@@ -34,8 +34,8 @@ pub mod constants;
 
 use constants::{
     BASIS_COS_T, BASIS_SIN_T, DS, EBAR_AD, EBAR_BD, EBAR_CD, EBAR_DD, GAMMA_L, GAMMA_PSI,
-    GAMMA_THETA, H_AD, H_BD, H_CD, H_DD, K, M, N, NC, NF, P, PLANT_C, PSI0, REF_AD, REF_BD, REF_CD,
-    REF_DD, SAMPLE_TIME, THETA_L0, THETA_T0,
+    GAMMA_THETA, H_AD, H_BD, H_CD, H_DD, K, M, N, NC, NF, P, PLANT_C, PSI0, R_SCALE, REF_AD,
+    REF_BD, REF_CD, REF_DD, SAMPLE_TIME, THETA_L0, THETA_T0,
 };
 use constants::{COMP_AD, COMP_BD, COMP_C, COMP_D};
 
@@ -159,9 +159,9 @@ impl Controller {
         *self = Self::with_gains(self.gains);
     }
 
-    /// One sample: the command u for state x and reference r. A non-finite x or r,
-    /// or a step whose result would not be finite, changes nothing but the fault
-    /// flag and returns the last command.
+    /// One sample: the command (`OUT` values) for state x and reference r. A
+    /// non-finite x or r, or a step whose result would not be finite, changes
+    /// nothing but the fault flag and returns the last command.
     pub fn step(&mut self, x: &[f64; N], r: &[f64; M]) -> [f64; OUT] {
         if all_finite(x) && all_finite(r) {
             let mut next = *self;
@@ -176,21 +176,6 @@ impl Controller {
         self.fault = true;
         self.faults = self.faults.saturating_add(1);
         self.u_last
-    }
-
-    /// Θᵀ = [K_xᵀ | K_r | k_f] (M × P).
-    pub fn theta_t(&self) -> &[[f64; P]; M] {
-        &self.theta_t
-    }
-
-    /// θ_i of (7.55) as the strictly lower triangle of an M × M matrix.
-    pub fn theta_l(&self) -> &[[f64; M]; M] {
-        &self.theta_l
-    }
-
-    /// Ψ of (7.57).
-    pub fn psi(&self) -> &[[f64; M]; M] {
-        &self.psi
     }
 
     pub fn signals(&self) -> &Signals {
@@ -216,7 +201,23 @@ impl Controller {
         self.faults
     }
 
+    /// Θᵀ = [K_xᵀ | K_r | k_f] (M × P).
+    pub fn theta_t(&self) -> &[[f64; P]; M] {
+        &self.theta_t
+    }
+
+    /// θ_i of (7.55) as the strictly lower triangle of an M × M matrix.
+    pub fn theta_l(&self) -> &[[f64; M]; M] {
+        &self.theta_l
+    }
+
+    /// Ψ of (7.57).
+    pub fn psi(&self) -> &[[f64; M]; M] {
+        &self.psi
+    }
+
     fn advance(&mut self, x: &[f64; N], r: &[f64; M]) -> [f64; OUT] {
+        let r = &scale_reference(r);
         let omega = regressor(x, &self.comp_z, r, &self.basis);
         self.basis = rotate(&self.basis);
         let y = mat_vec(&PLANT_C, x);
@@ -304,15 +305,6 @@ fn regressor(x: &[f64; N], xc: &[f64; NC], r: &[f64; M], basis: &[[f64; 2]; NF])
     }
     omega
 }
-
-/// (sin, cos) of ω_k(t + T) from those of ω_k t: the rotation through ω_k T.
-fn rotate(basis: &[[f64; 2]; NF]) -> [[f64; 2]; NF] {
-    let mut next = *basis;
-    for ((b, c), s) in next.iter_mut().zip(&BASIS_COS_T).zip(&BASIS_SIN_T) {
-        *b = [b[0] * c + b[1] * s, b[1] * c - b[0] * s];
-    }
-    next
-}
 /// u = W_c[u_c] (7.11): y = C_c x_c + D_c u_c, then x_c ← Ad x_c + Bd u_c.
 fn compensate(z: &mut [f64; NC], u_c: &[f64; M]) -> [f64; M] {
     let y = add(&mat_vec(&COMP_C, z), &mat_vec(&COMP_D, u_c));
@@ -340,6 +332,16 @@ fn eta_norm2(e_bar: &[f64; M]) -> f64 {
         .enumerate()
         .map(|(j, v)| (M - 1 - j) as f64 * v * v)
         .sum()
+}
+
+/// diag(a^k_i)·r (`R_SCALE`): W_m = ξ_m⁻¹ has DC gain a^−k_i, so y_m → r at steady
+/// state; all ones for a = 1.
+fn scale_reference(r: &[f64; M]) -> [f64; M] {
+    let mut s = *r;
+    for (v, k) in s.iter_mut().zip(&R_SCALE) {
+        *v *= k;
+    }
+    s
 }
 
 fn all_finite<const L: usize>(v: &[f64; L]) -> bool {
@@ -416,4 +418,17 @@ fn h_step<const C: usize>(z: &mut [[f64; K]; C], u: &[f64; C]) -> [f64; C] {
         *yc = lag_step(&H_AD, &H_BD, &H_CD, H_DD, zc, *uc);
     }
     y
+}
+
+/// (sin, cos) of ω_k(t + T) from those of ω_k t: the rotation through ω_k T,
+/// then one Newton step for 1/|·| back to the unit circle, so rounding does not
+/// grow or shrink the amplitude over long runs.
+fn rotate(basis: &[[f64; 2]; NF]) -> [[f64; 2]; NF] {
+    let mut next = *basis;
+    for ((sc, c), s) in next.iter_mut().zip(&BASIS_COS_T).zip(&BASIS_SIN_T) {
+        let (sn, cs) = (sc[0] * c + sc[1] * s, sc[1] * c - sc[0] * s);
+        let g = 0.5 * (3.0 - (sn * sn + cs * cs));
+        *sc = [g * sn, g * cs];
+    }
+    next
 }

@@ -9,7 +9,7 @@ pub use design::{FailureDesign, failure_design};
 
 use crate::literal::{float, fnv1a64};
 use crate::render::{
-    Constant, Source, Value, basis_constants, exact_matrix, filter_constants, generated_banner, plant_constants, scalar,
+    Common, Constant, Source, Value, finish, template_error, basis_constants, exact_matrix, filter_constants, plant_constants, scalar,
     trim_constants, usize_const,
 };
 use crate::{CodegenError, Options};
@@ -58,6 +58,7 @@ pub fn failure_constants(d: &FailureDesign, src: &Source<'_>, t: f64, basis: &[f
         scalar("SAMPLE_TIME", vec!["Sample time in seconds (generator option `--sample-time`; default 1 kHz).".into()], float(t), None),
         scalar("SHIFT", vec!["The a of xi_m,ii(s) = (s + a)^k_i (exact, rounded).".into(), src.line("eq. (8.7)")], crate::literal::rust_f64(&m.shift), Some(vec![m.shift.clone()])),
     ];
+    c.push(crate::render::reference_scale(m, src));
     c.extend(basis_constants(basis, t, src));
     c.extend(trim_constants(m, src));
     let trim = d.trim_rotor();
@@ -142,14 +143,6 @@ const GAMMA_CHI: f64 = 100.0;
 const GAMMA_UPSILON: f64 = 1000.0;
 
 #[derive(Template)]
-#[template(path = "failure/constants.rs", escape = "none")]
-struct ConstantsRs<'a> {
-    banner: &'a str,
-    crate_name: &'a str,
-    codes: Vec<(Vec<String>, String)>,
-}
-
-#[derive(Template)]
 #[template(path = "failure/lib.rs", escape = "none")]
 struct LibRs<'a> {
     banner: &'a str,
@@ -189,12 +182,9 @@ struct Readme<'a> {
 }
 
 fn render(o: &Options<'_>, d: &FailureDesign, constants: &[Constant], src: &Source<'_>) -> Result<Vec<(String, String)>, CodegenError> {
-    let rs = generated_banner(o.model_path, "//");
-    let hashline = generated_banner(o.model_path, "#");
-    let lib = o.crate_name.replace('-', "_");
-    let hash = format!("{:016x}", src.hash);
-    let err = |e: askama::Error| CodegenError(format!("template: {e}"));
-    let codes = constants.iter().map(|c| (c.doc.clone(), c.code())).collect();
+    let c = Common::new(o, constants, src)?;
+    let (rs, hashline, lib, hash, basis) = (&c.rs, &c.hashline, &c.lib, &c.hash, &c.basis);
+    let err = template_error;
     // TOML: `--patterns` as the CLI takes it, only when given (absent: every
     // compensable pattern), and `--basis`.
     let patterns = match o.patterns {
@@ -202,22 +192,13 @@ fn render(o: &Options<'_>, d: &FailureDesign, constants: &[Constant], src: &Sour
         Some(_) => format!("\npatterns = \"{}\"", d.patterns.iter().map(ToString::to_string).collect::<Vec<_>>().join(",")),
     };
     let shown = d.patterns.iter().map(ToString::to_string).collect::<Vec<_>>().join(" ");
-    let basis = format!("[{}]", o.basis_frequencies.iter().map(|w| float(*w)).collect::<Vec<_>>().join(", "));
     let st = float(o.sample_time);
     let files = vec![
-        ("Cargo.toml", CargoToml { banner: &hashline, crate_name: o.crate_name, model: o.model_path, condition: o.condition, sample_time: &st, patterns: &patterns, basis: &basis, pole: o.shift.to_string() }.render().map_err(err)?),
-        ("README.md", Readme { banner: &hashline, crate_name: o.crate_name, model: o.model_path, condition: o.condition, hash: &hash, patterns: &shown }.render().map_err(err)?),
-        ("src/constants.rs", ConstantsRs { banner: &rs, crate_name: o.crate_name, codes }.render().map_err(err)?),
-        ("src/lib.rs", LibRs { banner: &rs, model: o.model_path, condition: o.condition }.render().map_err(err)?),
-        ("tests/closed_loop.rs", ClosedLoopRs { banner: &rs, lib: &lib }.render().map_err(err)?),
+        ("Cargo.toml", CargoToml { banner: hashline, crate_name: o.crate_name, model: o.model_path, condition: o.condition, sample_time: &st, patterns: &patterns, basis, pole: o.shift.to_string() }.render().map_err(err)?),
+        ("README.md", Readme { banner: hashline, crate_name: o.crate_name, model: o.model_path, condition: o.condition, hash, patterns: &shown }.render().map_err(err)?),
+        ("src/constants.rs", c.constants_rs.clone()),
+        ("src/lib.rs", LibRs { banner: rs, model: o.model_path, condition: o.condition }.render().map_err(err)?),
+        ("tests/closed_loop.rs", ClosedLoopRs { banner: rs, lib }.render().map_err(err)?),
     ];
-    Ok(files
-        .into_iter()
-        .map(|(p, mut text)| {
-            if !text.ends_with('\n') {
-                text.push('\n');
-            }
-            (p.to_string(), text)
-        })
-        .collect())
+    Ok(finish(files))
 }
