@@ -10,7 +10,7 @@
 use {{ lib }}::constants::*;
 use {{ lib }}::{Controller, Gains};
 
-{% include "common/rng.rs" %}
+{% include "common/test_support.rs" %}
 
 /// The wrench deviation C_a u of rotor thrust deviations u (8.1).
 fn wrench(u: &[f64; NR]) -> [f64; M] {
@@ -29,47 +29,6 @@ fn plant_step(x: &[f64; N], u: &[f64; NR]) -> [f64; N] {
             + (0..M).map(|j| PLANT_BD[i][j] * w[j]).sum::<f64>();
     }
     next
-}
-
-fn output(x: &[f64; N]) -> [f64; M] {
-    let mut y = [0.0; M];
-    for i in 0..M {
-        y[i] = (0..N).map(|j| PLANT_C[i][j] * x[j]).sum();
-    }
-    y
-}
-
-/// W_m[r] from the baked realisation, written independently of the controller.
-struct Reference([[f64; K]; M]);
-
-impl Reference {
-    /// W_m[diag(a^k_i) r]: the scaled reference, whose model output tends to r.
-    fn step(&mut self, r: &[f64; M]) -> [f64; M] {
-        let r: [f64; M] = core::array::from_fn(|c| r[c] * R_SCALE[c]);
-        let mut y = [0.0; M];
-        for c in 0..M {
-            let z = self.0[c];
-            y[c] = (0..K).map(|j| REF_CD[c][j] * z[j]).sum::<f64>() + REF_DD[c] * r[c];
-            for i in 0..K {
-                self.0[c][i] =
-                    (0..K).map(|j| REF_AD[c][i][j] * z[j]).sum::<f64>() + REF_BD[c][i] * r[c];
-            }
-        }
-        y
-    }
-}
-
-/// A piecewise-constant random reference, held for `hold` samples.
-fn references(rng: &mut Rng, steps: usize, hold: usize) -> Vec<[f64; M]> {
-    let mut r = [0.0; M];
-    (0..steps)
-        .map(|k| {
-            if k % hold == 0 {
-                r = core::array::from_fn(|_| rng.unit());
-            }
-            r
-        })
-        .collect()
 }
 
 #[test]

@@ -189,15 +189,42 @@ impl MracReference {
         ReferenceStep { command, u: u.as_slice().to_vec() }
     }
 
-    /// (7.55): θ_i ← θ_i − T γ_l ε_i η_i / m² (strictly lower triangle);
-    /// (7.56): Θᵀ ← Θᵀ − T γ_θ D_s ε ζᵀ / m²; (7.57): Ψ ← Ψ − T γ_ψ ε ξᵀ / m².
+    /// One explicit Euler step of the continuous-time law [`law_rates`].
     fn adapt(&mut self, eps: &DVector<f64>, e_bar: &DVector<f64>, zeta: &DVector<f64>, xi: &DVector<f64>, m2: f64) {
-        let (s, g) = (self.t / m2, self.gains);
-        let mut lower = eps * e_bar.transpose();
-        lower.fill_upper_triangle(0.0, 0);
-        self.theta_l -= lower * (s * g.l);
-        let ds_eps = DVector::from_iterator(eps.len(), eps.iter().zip(self.ds.iter()).map(|(e, d)| e * d));
-        self.theta_t -= ds_eps * zeta.transpose() * (s * g.theta);
-        self.psi -= eps * xi.transpose() * (s * g.psi);
+        let r = law_rates(&self.ds, self.gains, &LawSignals { eps, e_bar, zeta, xi, m2 });
+        self.theta_l += r.theta_l * self.t;
+        self.theta_t += r.theta_t * self.t;
+        self.psi += r.psi * self.t;
+    }
+}
+
+/// The signals the adaptive law reads at one instant.
+#[derive(Clone, Copy, Debug)]
+pub struct LawSignals<'a> {
+    pub eps: &'a DVector<f64>,
+    pub e_bar: &'a DVector<f64>,
+    pub zeta: &'a DVector<f64>,
+    pub xi: &'a DVector<f64>,
+    pub m2: f64,
+}
+
+/// d/dt of the estimates, the continuous-time law the crates integrate:
+/// (7.55) θ̇_i = −γ_l ε_i η_i / m² (the strictly lower triangle, η_i = (ē_1 … ē_{i−1}));
+/// (7.56) Θ̇ᵀ = −γ_θ D_s ε ζᵀ / m²; (7.57) Ψ̇ = −γ_ψ ε ξᵀ / m² (= (9.45)–(9.47)).
+#[derive(Clone, Debug, PartialEq)]
+pub struct LawRates {
+    pub theta_l: DMatrix<f64>,
+    pub theta_t: DMatrix<f64>,
+    pub psi: DMatrix<f64>,
+}
+
+pub fn law_rates(ds: &DVector<f64>, g: ReferenceGains, s: &LawSignals<'_>) -> LawRates {
+    let mut lower = s.eps * s.e_bar.transpose();
+    lower.fill_upper_triangle(0.0, 0);
+    let ds_eps = DVector::from_iterator(s.eps.len(), s.eps.iter().zip(ds.iter()).map(|(e, d)| e * d));
+    LawRates {
+        theta_l: lower * (-g.l / s.m2),
+        theta_t: ds_eps * s.zeta.transpose() * (-g.theta / s.m2),
+        psi: s.eps * s.xi.transpose() * (-g.psi / s.m2),
     }
 }

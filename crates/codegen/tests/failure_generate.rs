@@ -130,3 +130,26 @@ fn baked_constants_are_the_nearest_doubles() {
     }
     assert!(checked > 300, "{checked}");
 }
+
+/// Property (b) in the generator: every Λ_i the crate bakes satisfies
+/// C_a(I − σ_i)Λ_i = I exactly in Q(√2, √3), for every shipped airframe with
+/// compensable failures, and vanishes on the failed rotors.
+#[test]
+fn every_allocation_inverts_its_masked_effectiveness_exactly() {
+    use rotorproof_failures::masked_effectiveness;
+    use rotorproof_field::{Field, Q23};
+    use rotorproof_matrix::Matrix;
+    for model in ["models/hexa-nnppnp.json", "models/octo-nnppnnpp.json", "models/octo-npnpnpnp.json"] {
+        let text = std::fs::read_to_string(root().join(model)).expect("model");
+        let o = Options::new(model, &text, Scheme::Failure, "x");
+        let a = rotorproof_airframe::parse_model(&text).expect("model parses");
+        let d = rotorproof_codegen::failure_design(&a, &o).expect("design");
+        assert!(d.patterns.len() > 1, "{model}: compensable failures expected");
+        for (p, l) in d.patterns.iter().zip(&d.lambdas) {
+            assert_eq!(&masked_effectiveness(&d.ca, *p) * l, Matrix::identity(4), "{model} {p}");
+            for j in p.failed() {
+                assert!((0..4).all(|i| l[(j - 1, i)] == Q23::zero()), "{model} {p}: row {j} of Λ is not zero");
+            }
+        }
+    }
+}

@@ -10,6 +10,9 @@
 use hexa_nnppnp_failure::constants::*;
 use hexa_nnppnp_failure::{Controller, Gains};
 
+// What every generated crate's tests share: random numbers, the output map, the
+// reference model and piecewise-constant references.
+
 /// xorshift64*: reproducible randomness without dependencies.
 struct Rng(u64);
 
@@ -37,25 +40,6 @@ impl Rng {
             _ => 10.0 * self.unit(),
         }
     }
-}
-
-/// The wrench deviation C_a u of rotor thrust deviations u (8.1).
-fn wrench(u: &[f64; NR]) -> [f64; M] {
-    let mut w = [0.0; M];
-    for i in 0..M {
-        w[i] = (0..NR).map(|j| CA[i][j] * u[j]).sum();
-    }
-    w
-}
-
-fn plant_step(x: &[f64; N], u: &[f64; NR]) -> [f64; N] {
-    let w = wrench(u);
-    let mut next = [0.0; N];
-    for i in 0..N {
-        next[i] = (0..N).map(|j| PLANT_AD[i][j] * x[j]).sum::<f64>()
-            + (0..M).map(|j| PLANT_BD[i][j] * w[j]).sum::<f64>();
-    }
-    next
 }
 
 fn output(x: &[f64; N]) -> [f64; M] {
@@ -97,6 +81,25 @@ fn references(rng: &mut Rng, steps: usize, hold: usize) -> Vec<[f64; M]> {
             r
         })
         .collect()
+}
+
+/// The wrench deviation C_a u of rotor thrust deviations u (8.1).
+fn wrench(u: &[f64; NR]) -> [f64; M] {
+    let mut w = [0.0; M];
+    for i in 0..M {
+        w[i] = (0..NR).map(|j| CA[i][j] * u[j]).sum();
+    }
+    w
+}
+
+fn plant_step(x: &[f64; N], u: &[f64; NR]) -> [f64; N] {
+    let w = wrench(u);
+    let mut next = [0.0; N];
+    for i in 0..N {
+        next[i] = (0..N).map(|j| PLANT_AD[i][j] * x[j]).sum::<f64>()
+            + (0..M).map(|j| PLANT_BD[i][j] * w[j]).sum::<f64>();
+    }
+    next
 }
 
 #[test]

@@ -9,6 +9,9 @@
 use octo_nnppnnpp_distributed::constants::*;
 use octo_nnppnnpp_distributed::{Controller, Gains, OUT};
 
+// What every generated crate's tests share: random numbers, the output map, the
+// reference model and piecewise-constant references.
+
 /// xorshift64*: reproducible randomness without dependencies.
 struct Rng(u64);
 
@@ -36,26 +39,6 @@ impl Rng {
             _ => 10.0 * self.unit(),
         }
     }
-}
-/// The wrench the rotors produce: C_a (I − σ) v (3.43) with a healthy set `working`,
-/// plus C_a σ ū for the failed rotors' values `stuck`.
-fn wrench(v: &[f64; OUT], working: &[bool; OUT], stuck: &[f64; OUT]) -> [f64; M] {
-    let mut w = [0.0; M];
-    for i in 0..M {
-        w[i] = (0..OUT)
-            .map(|j| CA[i][j] * if working[j] { v[j] } else { stuck[j] })
-            .sum();
-    }
-    w
-}
-
-fn plant_step(x: &[f64; N], u: &[f64; M]) -> [f64; N] {
-    let mut next = [0.0; N];
-    for i in 0..N {
-        next[i] = (0..N).map(|j| PLANT_AD[i][j] * x[j]).sum::<f64>()
-            + (0..M).map(|j| PLANT_BD[i][j] * u[j]).sum::<f64>();
-    }
-    next
 }
 
 fn output(x: &[f64; N]) -> [f64; M] {
@@ -86,6 +69,39 @@ impl Reference {
     }
 }
 
+/// A piecewise-constant random reference, held for `hold` samples.
+fn references(rng: &mut Rng, steps: usize, hold: usize) -> Vec<[f64; M]> {
+    let mut r = [0.0; M];
+    (0..steps)
+        .map(|k| {
+            if k % hold == 0 {
+                r = core::array::from_fn(|_| rng.unit());
+            }
+            r
+        })
+        .collect()
+}
+/// The wrench the rotors produce: C_a (I − σ) v (3.43) with a healthy set `working`,
+/// plus C_a σ ū for the failed rotors' values `stuck`.
+fn wrench(v: &[f64; OUT], working: &[bool; OUT], stuck: &[f64; OUT]) -> [f64; M] {
+    let mut w = [0.0; M];
+    for i in 0..M {
+        w[i] = (0..OUT)
+            .map(|j| CA[i][j] * if working[j] { v[j] } else { stuck[j] })
+            .sum();
+    }
+    w
+}
+
+fn plant_step(x: &[f64; N], u: &[f64; M]) -> [f64; N] {
+    let mut next = [0.0; N];
+    for i in 0..N {
+        next[i] = (0..N).map(|j| PLANT_AD[i][j] * x[j]).sum::<f64>()
+            + (0..M).map(|j| PLANT_BD[i][j] * u[j]).sum::<f64>();
+    }
+    next
+}
+
 /// W_c from the baked realisation (the identity without a compensator).
 struct Compensator(Vec<f64>);
 
@@ -99,19 +115,6 @@ impl Compensator {
         let mut y = *u;
         y
     }
-}
-
-/// A piecewise-constant random reference, held for `hold` samples.
-fn references(rng: &mut Rng, steps: usize, hold: usize) -> Vec<[f64; M]> {
-    let mut r = [0.0; M];
-    (0..steps)
-        .map(|k| {
-            if k % hold == 0 {
-                r = core::array::from_fn(|_| rng.unit());
-            }
-            r
-        })
-        .collect()
 }
 
 #[test]

@@ -9,6 +9,9 @@
 use quad_x_mrac::constants::*;
 use quad_x_mrac::{Controller, Gains, OUT};
 
+// What every generated crate's tests share: random numbers, the output map, the
+// reference model and piecewise-constant references.
+
 /// xorshift64*: reproducible randomness without dependencies.
 struct Rng(u64);
 
@@ -36,19 +39,6 @@ impl Rng {
             _ => 10.0 * self.unit(),
         }
     }
-}
-/// The wrench is the command itself.
-fn wrench(v: &[f64; OUT], _working: &[bool; OUT], _stuck: &[f64; OUT]) -> [f64; M] {
-    *v
-}
-
-fn plant_step(x: &[f64; N], u: &[f64; M]) -> [f64; N] {
-    let mut next = [0.0; N];
-    for i in 0..N {
-        next[i] = (0..N).map(|j| PLANT_AD[i][j] * x[j]).sum::<f64>()
-            + (0..M).map(|j| PLANT_BD[i][j] * u[j]).sum::<f64>();
-    }
-    next
 }
 
 fn output(x: &[f64; N]) -> [f64; M] {
@@ -79,6 +69,32 @@ impl Reference {
     }
 }
 
+/// A piecewise-constant random reference, held for `hold` samples.
+fn references(rng: &mut Rng, steps: usize, hold: usize) -> Vec<[f64; M]> {
+    let mut r = [0.0; M];
+    (0..steps)
+        .map(|k| {
+            if k % hold == 0 {
+                r = core::array::from_fn(|_| rng.unit());
+            }
+            r
+        })
+        .collect()
+}
+/// The wrench is the command itself.
+fn wrench(v: &[f64; OUT], _working: &[bool; OUT], _stuck: &[f64; OUT]) -> [f64; M] {
+    *v
+}
+
+fn plant_step(x: &[f64; N], u: &[f64; M]) -> [f64; N] {
+    let mut next = [0.0; N];
+    for i in 0..N {
+        next[i] = (0..N).map(|j| PLANT_AD[i][j] * x[j]).sum::<f64>()
+            + (0..M).map(|j| PLANT_BD[i][j] * u[j]).sum::<f64>();
+    }
+    next
+}
+
 /// W_c from the baked realisation (the identity without a compensator).
 struct Compensator(Vec<f64>);
 
@@ -92,19 +108,6 @@ impl Compensator {
         let mut y = *u;
         y
     }
-}
-
-/// A piecewise-constant random reference, held for `hold` samples.
-fn references(rng: &mut Rng, steps: usize, hold: usize) -> Vec<[f64; M]> {
-    let mut r = [0.0; M];
-    (0..steps)
-        .map(|k| {
-            if k % hold == 0 {
-                r = core::array::from_fn(|_| rng.unit());
-            }
-            r
-        })
-        .collect()
 }
 
 #[test]
