@@ -41,6 +41,9 @@ fn dense(m: &Matrix<Q>) -> DMatrix<f64> {
     DMatrix::from_fn(m.rows(), m.cols(), |i, j| m[(i, j)].to_f64())
 }
 
+/// A discrete MIMO system (Ad, Bd, C, D): W_c after the zero-order hold.
+type Discrete = (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>, DMatrix<f64>);
+
 /// Adaptation gains γ_θ, γ_l, γ_ψ (the generated crate's `Gains`, without projection).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ReferenceGains {
@@ -71,8 +74,8 @@ pub struct MracReference {
     ebar_z: Vec<DVector<f64>>,
     zeta_z: Vec<DVector<f64>>,
     hu_z: Vec<DVector<f64>>,
-    /// W_c: (Ad, Bd, C, D) and its state, when the design has one.
-    compensator: Option<(DMatrix<f64>, DMatrix<f64>, DMatrix<f64>, DMatrix<f64>)>,
+    /// W_c and its state, when the design has one.
+    compensator: Option<Discrete>,
     comp_z: DVector<f64>,
 }
 

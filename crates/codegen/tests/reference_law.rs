@@ -28,8 +28,11 @@ fn all_close<'a>(a: impl IntoIterator<Item = &'a f64>, b: impl IntoIterator<Item
     a.into_iter().zip(b).all(|(x, y)| close(*x, *y))
 }
 
+/// Gains (γ_θ, γ_l, γ_ψ), then per step a state and a reference.
+type Run = ((f64, f64, f64), Vec<(Vec<f64>, Vec<f64>)>);
+
 /// Inputs for one run: gains, then per step a state and a reference in [-1, 1].
-fn runs(n: usize, m: usize) -> impl Strategy<Value = ((f64, f64, f64), Vec<(Vec<f64>, Vec<f64>)>)> {
+fn runs(n: usize, m: usize) -> impl Strategy<Value = Run> {
     let gains = (0.0..50.0f64, 0.0..50.0f64, 0.0..50.0f64);
     let step = (prop::collection::vec(-1.0..1.0f64, n), prop::collection::vec(-1.0..1.0f64, m));
     (gains, prop::collection::vec(step, 1..200))
