@@ -1,9 +1,9 @@
-//! `step` of every generated MRAC-family controller against the engine's reference
-//! law (dynamic matrices). A counting allocator asserts that the generated `step`
+//! `step` of every generated controller against the engine's reference law
+//! (dynamic matrices: `MracReference`, `FailureReference`). A counting allocator asserts that the generated `step`
 //! allocates nothing; the reference's allocations per step are printed beside it.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use rotorproof_codegen::{MracReference, Recorded, ReferenceGains};
+use rotorproof_codegen::{FAILURE_DEFAULT_GAINS, FailureReference, MracReference, Recorded, ReferenceGains};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::hint::black_box;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -73,8 +73,7 @@ fn bench(c: &mut Criterion) {
     bench_generated(c);
 }
 
-/// The failure crate (Ch. 8) has no engine reference law (its own crate's tests
-/// carry one); its step is timed and its allocations counted alone.
+/// The failure crate (Ch. 8) against `FailureReference`.
 fn bench_generated(c: &mut Criterion) {
     use hexa_nnppnp_failure::constants::{M, N};
     let (x, r) = ([0.01; N], [0.1; M]);
@@ -84,6 +83,18 @@ fn bench_generated(c: &mut Criterion) {
     });
     assert_eq!(n, 0, "hexa-nnppnp-failure: the generated step allocated");
     c.bench_function("hexa-nnppnp-failure generated step", |b| b.iter(|| ctl.step(black_box(&x), black_box(&r))));
+    let root = format!("{}/../..", env!("CARGO_MANIFEST_DIR"));
+    let cargo = std::fs::read_to_string(format!("{root}/generated/hexa-nnppnp-failure/Cargo.toml")).expect("Cargo.toml");
+    let recorded = Recorded::parse(&cargo).expect("metadata");
+    let text = std::fs::read_to_string(format!("{root}/{}", recorded.model)).expect("model file");
+    let o = recorded.options(&text, "hexa-nnppnp-failure");
+    let mut law = FailureReference::for_options(&o, FAILURE_DEFAULT_GAINS).expect("reference law");
+    let per_step = allocations(1000, || {
+        black_box(law.step(black_box(&x), black_box(&r)));
+    }) as f64
+        / 1000.0;
+    eprintln!("hexa-nnppnp-failure: reference law allocates {per_step} times per step; generated 0");
+    c.bench_function("hexa-nnppnp-failure reference step", |b| b.iter(|| law.step(black_box(&x), black_box(&r))));
 }
 
 criterion_group!(benches, bench);

@@ -25,7 +25,7 @@ mod render;
 pub use design::{MracDesign, mrac_design};
 pub use discrete::{Realization, lag_chain, zoh};
 pub use distributed::{DistributedDesign, distributed_constants, distributed_design};
-pub use failure::{FailureDesign, failure_design};
+pub use failure::{DEFAULT_GAINS as FAILURE_DEFAULT_GAINS, FailureDesign, FailureGains, FailureReference, failure_design};
 pub use reference::{LawRates, LawSignals, MracReference, ReferenceGains, ReferenceStep, law_rates};
 pub use literal::{fnv1a64, nearest_f64, rust_f64};
 pub use metadata::{Recorded, parse_patterns};

@@ -16,7 +16,7 @@ use rotorproof_matrix::Matrix;
 
 /// One SISO filter y = c·z + d·u, z ← A z + b u.
 #[derive(Clone, Debug)]
-struct Filter {
+pub(crate) struct Filter {
     a: DMatrix<f64>,
     b: DVector<f64>,
     c: DVector<f64>,
@@ -24,20 +24,20 @@ struct Filter {
 }
 
 impl Filter {
-    fn step(&self, z: &mut DVector<f64>, u: f64) -> f64 {
+    pub(crate) fn step(&self, z: &mut DVector<f64>, u: f64) -> f64 {
         let y = self.c.dot(z) + self.d * u;
         *z = &self.a * &*z + &self.b * u;
         y
     }
 }
 
-fn filters(b: &Bank) -> Vec<Filter> {
+pub(crate) fn filters(b: &Bank) -> Vec<Filter> {
     (0..b.ad.len())
         .map(|i| Filter { a: b.ad[i].clone(), b: DVector::from_vec(b.bd[i].clone()), c: DVector::from_vec(b.cd[i].clone()), d: b.dd[i].to_f64() })
         .collect()
 }
 
-fn dense(m: &Matrix<Q>) -> DMatrix<f64> {
+pub(crate) fn dense(m: &Matrix<Q>) -> DMatrix<f64> {
     DMatrix::from_fn(m.rows(), m.cols(), |i, j| m[(i, j)].to_f64())
 }
 

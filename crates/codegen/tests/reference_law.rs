@@ -80,3 +80,37 @@ fn reference_adapts() {
     }
     assert!(r.theta_t() != &before);
 }
+
+/// The same for the `failure` scheme (Ch. 8) against `FailureReference`:
+/// the rotor commands and χ, λ, Υ afterwards.
+mod failure {
+    use super::*;
+    use rotorproof_codegen::{FailureGains, FailureReference};
+
+    fn reference(gains: FailureGains) -> FailureReference {
+        let cargo = std::fs::read_to_string(root().join("generated/hexa-nnppnp-failure/Cargo.toml")).expect("Cargo.toml");
+        let recorded = Recorded::parse(&cargo).expect("metadata");
+        let text = std::fs::read_to_string(root().join(&recorded.model)).expect("model file");
+        FailureReference::for_options(&recorded.options(&text, "hexa-nnppnp-failure"), gains).expect("reference law")
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(24))]
+        #[test]
+        fn hexa_failure_agrees(((gl, gc, gu), steps) in runs(hexa_nnppnp_failure::constants::N, hexa_nnppnp_failure::constants::M)) {
+            use hexa_nnppnp_failure::constants::{M, N};
+            let (gl, gc, gu) = (gl * 4.0, gc * 4.0, gu * 40.0);
+            let mut c = hexa_nnppnp_failure::Controller::with_gains(hexa_nnppnp_failure::Gains { lambda: gl, chi: gc, upsilon: gu });
+            let mut r = reference(FailureGains { lambda: gl, chi: gc, upsilon: gu });
+            for (k, (x, y)) in steps.iter().enumerate() {
+                let (x, y): ([f64; N], [f64; M]) = (x.clone().try_into().unwrap(), y.clone().try_into().unwrap());
+                let got = c.step(&x, &y);
+                let want = r.step(&x, &y);
+                prop_assert!(all_close(&got, &want), "step {}: {:?} vs {:?}", k, got, want);
+            }
+            prop_assert!(all_close(c.chi(), r.chi().iter()), "chi");
+            prop_assert!(all_close(c.lambda(), r.lambda().iter()), "lambda");
+            prop_assert!(all_close(c.upsilon().iter().flatten(), r.upsilon().transpose().iter()), "Upsilon");
+        }
+    }
+}

@@ -4,8 +4,10 @@
 //! crate's files. Does not know: files or the command line.
 
 mod design;
+mod reference;
 
 pub use design::{FailureDesign, failure_design};
+pub use reference::{FailureGains, FailureReference};
 
 use crate::literal::{float, fnv1a64};
 use crate::render::{
@@ -138,6 +140,9 @@ fn gain_constants(src: &Source<'_>) -> Vec<Constant> {
 // 1e3, 1.2e-3 m at 2e3, 8.6e-3 m at 3e3, ~10 m at 1e4: the explicit Euler step of the
 // normalised gradient loses stability); γ_χ = 1e3 diverged on some failure seeds.
 // After a failure m² grows with |η|² ≈ |x|², so larger gains would adapt faster.
+/// The gains the crate bakes as `Gains::DEFAULT`.
+pub const DEFAULT_GAINS: FailureGains = FailureGains { lambda: GAMMA_LAMBDA, chi: GAMMA_CHI, upsilon: GAMMA_UPSILON };
+
 const GAMMA_LAMBDA: f64 = 100.0;
 const GAMMA_CHI: f64 = 100.0;
 const GAMMA_UPSILON: f64 = 1000.0;
