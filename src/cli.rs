@@ -42,7 +42,8 @@ generate options:
   --sample-time T    seconds (default 0.001; the filters are discretised exactly by ZOH at T)
   --patterns P       failure: the patterns to compensate, e.g. \"{},{1},{1,4}\" (default: every
                      compensable one); a non-compensable pattern is refused
-  --basis W1,W2      failure, distributed: failure-signal basis sin(W t), cos(W t) (default 1 rad/s)
+  --basis W1,W2      failure-signal basis sin(W t), cos(W t) in the regressor (default 1 rad/s for
+                     failure and distributed, none for mrac)
   --pole A           reference model W_m = diag(1/(s + A)^k) (exact, default 1)
   --compensator      mrac, distributed: design for G(s) W_c(s), W_c = diag(1/(s + 2)^2, 1, 1, 1) (7.11)
   --gamma G          the default adaptation gains (default 1)";

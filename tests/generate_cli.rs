@@ -40,6 +40,7 @@ fn bad_generate_input_is_one_line_and_exit_2() {
         &["generate", "models/quad-x.json", "--scheme", "mrac", "--out", "/tmp/x", "--pole", "fast"],
         &["generate", "models/quad-x.json", "--scheme", "mrac", "--out", "/tmp/x", "--basis", "-1"],
         &["generate", "models/quad-x.json", "--scheme", "mrac", "--out", "/tmp/x", "--gamma", "-1"],
+        &["generate", "models/hexa-nnppnp.json", "--scheme", "distributed", "--out", "/tmp/x", "--patterns", "{1}"],
         &["generate", "models/no-such.json", "--scheme", "mrac", "--out", "/tmp/x"],
         &["generate", "models/quad-x.json", "--scheme", "mrac", "--out", "/tmp/x", "--condition", "nowhere"],
         &["generate", "models/quad-x.json", "--scheme", "mrac", "--out", "/tmp/x", "--sample-time", "-1"],

@@ -151,6 +151,9 @@ pub fn generate(o: &Options<'_>) -> Result<Vec<(String, String)>, CodegenError> 
     if !(o.sample_time.is_finite() && o.sample_time > 0.0) {
         return Err(CodegenError(format!("sample time must be positive (got {})", o.sample_time)));
     }
+    if o.patterns.is_some() && o.scheme != Scheme::Failure {
+        return Err(CodegenError(format!("--patterns: only the failure scheme takes patterns (the {} scheme serves every compensable one)", o.scheme.name())));
+    }
     match o.scheme {
         Scheme::Mrac => {}
         Scheme::Failure => return crate::failure::generate(o, &airframe),
