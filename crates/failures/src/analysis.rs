@@ -115,7 +115,7 @@ pub fn analyze(a: &Airframe, max_failures: usize) -> Result<FailureAnalysis, Ana
 
 /// Rank 4 iff some facet spanned by working rotors is not orthogonal to every
 /// working column; otherwise the rank is computed by elimination.
-fn rank(ca: &Matrix<Q23>, table: &FacetTable, p: Pattern, working: &[bool]) -> usize {
+pub(crate) fn rank(ca: &Matrix<Q23>, table: &FacetTable, p: Pattern, working: &[bool]) -> usize {
     let full = table
         .spanned_by(working)
         .any(|f| f.dot_signs.iter().zip(working).any(|(s, w)| *w && *s != Sign::Zero));

@@ -12,13 +12,17 @@ pub struct Lattice {
     pub graph: DiGraph<(Pattern, bool), usize>,
     /// Non-compensable patterns all of whose one-smaller subsets are compensable.
     pub minimal_uncompensable: Vec<Pattern>,
+    /// The aircraft hovers with every rotor working (the empty pattern is
+    /// compensable). Without it no failure analysis applies, and the three
+    /// facts below are `None` instead of vacuous.
+    pub hovers: bool,
     /// Every subset of a compensable pattern is compensable (within the analysed range).
-    pub closed_under_subsets: bool,
+    pub closed_under_subsets: Option<bool>,
     /// The largest k such that any k failures are compensable.
-    pub tolerates_any: usize,
+    pub tolerates_any: Option<usize>,
     /// A largest rotor set whose every subset is compensable: these rotors may
     /// fail one at a time in any order and the aircraft stays controllable.
-    pub longest_safe_sequence: Pattern,
+    pub longest_safe_sequence: Option<Pattern>,
 }
 
 impl Lattice {
@@ -37,13 +41,13 @@ impl Lattice {
         let parents_ok = |n: NodeIndex| graph.neighbors_directed(n, petgraph::Incoming).all(|p| graph[p].1);
         let minimal_uncompensable =
             graph.node_indices().filter(|&n| !graph[n].1 && parents_ok(n)).map(|n| graph[n].0).collect();
-        let closed_under_subsets = graph.node_indices().filter(|&n| graph[n].1).all(parents_ok);
+        let hovers = analysis.get(Pattern(0)).is_some_and(|v| v.compensable);
+        let closed_under_subsets = hovers.then(|| graph.node_indices().filter(|&n| graph[n].1).all(parents_ok));
         let tolerates_any = (0..=analysis.max_failures)
             .take_while(|&k| analysis.verdicts.iter().filter(|v| v.pattern.len() == k).all(|v| v.compensable))
-            .last()
-            .unwrap_or(0);
-        let longest_safe_sequence = longest_safe(&graph);
-        Lattice { graph, minimal_uncompensable, closed_under_subsets, tolerates_any, longest_safe_sequence }
+            .last();
+        let longest_safe_sequence = hovers.then(|| longest_safe(&graph));
+        Lattice { graph, minimal_uncompensable, hovers, closed_under_subsets, tolerates_any, longest_safe_sequence }
     }
 
     /// Graphviz DOT: compensable patterns green, others red.

@@ -17,6 +17,7 @@
 
 mod allocation;
 mod analysis;
+mod attainable;
 mod lattice;
 pub mod wrench_set;
 
@@ -25,4 +26,5 @@ pub use allocation::{
     DistributorCheck, DistributorRow,
 };
 pub use analysis::{analyze, default_max_failures, patterns_of_size, AnalysisError, FailureAnalysis, Pattern, PatternVerdict};
+pub use attainable::{hover_failure, unreachable, Unreachable};
 pub use lattice::Lattice;

@@ -90,7 +90,7 @@ impl FacetTable {
 }
 
 /// How the working rotors' products with ξ split: any positive, any negative.
-fn sides(f: &Facet, working: &[bool]) -> (bool, bool) {
+pub(crate) fn sides(f: &Facet, working: &[bool]) -> (bool, bool) {
     let mut pos = false;
     let mut neg = false;
     for (s, _) in f.dot_signs.iter().zip(working).filter(|(_, w)| **w) {
@@ -101,7 +101,7 @@ fn sides(f: &Facet, working: &[bool]) -> (bool, bool) {
 }
 
 /// P and N of the facet over the working rotors, exactly.
-fn extents(f: &Facet, working: &[bool]) -> (Q23, Q23) {
+pub(crate) fn extents(f: &Facet, working: &[bool]) -> (Q23, Q23) {
     let mut p = Q23::zero();
     let mut n = Q23::zero();
     for ((d, s), _) in f.dots.iter().zip(&f.dot_signs).zip(working).filter(|(_, w)| **w) {
@@ -117,14 +117,17 @@ fn extents(f: &Facet, working: &[bool]) -> (Q23, Q23) {
 /// The hover wrench is interior to the cone of the working rotors (no thrust limit).
 /// Requires rank 4, which the caller establishes.
 pub fn cone_interior(table: &FacetTable, working: &[bool]) -> bool {
-    table.spanned_by(working).all(|f| {
-        let (pos, neg) = sides(f, working);
-        match f.at_hover.sign() {
-            Sign::Positive => pos,
-            Sign::Negative => neg,
-            Sign::Zero => pos && neg,
-        }
-    })
+    table.spanned_by(working).all(|f| cone_side_ok(f, working))
+}
+
+/// The plane of `f` does not separate the wrench from the working columns.
+pub(crate) fn cone_side_ok(f: &Facet, working: &[bool]) -> bool {
+    let (pos, neg) = sides(f, working);
+    match f.at_hover.sign() {
+        Sign::Positive => pos,
+        Sign::Negative => neg,
+        Sign::Zero => pos && neg,
+    }
 }
 
 /// A positive fraction num/den with both parts positive, compared exactly.

@@ -85,12 +85,13 @@ fn lattice_facts_agree_with_the_verdicts() {
             assert_eq!(lattice.minimal_uncompensable.contains(&v.pattern), minimal, "{frame} {arr} {}", v.pattern);
         }
         let closed = analysis.compensable().all(|v| subsets(v.pattern).all(ok));
-        assert_eq!(lattice.closed_under_subsets, closed);
-        let safe = lattice.longest_safe_sequence;
+        assert!(lattice.hovers);
+        assert_eq!(lattice.closed_under_subsets, Some(closed));
+        let safe = lattice.longest_safe_sequence.unwrap();
         let all_subsets_ok = (0..1u32 << a.rotor_count()).filter(|m| m & !safe.0 == 0).all(|m| ok(Pattern(m)));
         assert!(all_subsets_ok, "{frame} {arr}: every subset of {safe} is compensable");
         let any_k = (0..=k).take_while(|&i| analysis.verdicts.iter().filter(|v| v.pattern.len() == i).all(|v| v.compensable)).last();
-        assert_eq!(Some(lattice.tolerates_any), any_k);
+        assert_eq!(lattice.tolerates_any, any_k);
         assert_eq!(lattice.graph.node_count(), analysis.verdicts.len());
     }
 }
