@@ -5,8 +5,9 @@ use crate::error::condition_path;
 use crate::params::airframe_model;
 use crate::point::{resolve, ResolvedAngle, ResolvedCondition};
 use crate::DesignError;
-use rotorproof_airframe::Airframe;
-use rotorproof_dynamics::{linearize, Model, RatFunc};
+use rotorproof_airframe::{Airframe, WRENCH_ROWS_4};
+use rotorproof_dynamics::{linearize, residual, Model, RatFunc};
+use rotorproof_failures::{unreachable, Pattern, Unreachable};
 use rotorproof_field::{Field, OrderedField, Q, Q23};
 use rotorproof_interactor::{
     closed_loop_matches, design_conditions, lds, left_interactor_with_shift, nominal_matching, sign_pattern, DesignReport,
@@ -35,10 +36,16 @@ pub struct Assumptions {
     pub full_rank: bool,
     /// (A4): every leading principal minor of K_p nonzero.
     pub minors_nonzero: bool,
+    /// The trim wrench lies strictly inside what the rotors can produce
+    /// ([`ConditionReport::infeasible`]). (A1)–(A4) are facts about the
+    /// linearization at the point; at a point the aircraft cannot be in they
+    /// do not hold for it, whatever the linear model says.
+    pub trim_feasible: bool,
 }
 
 impl Assumptions {
-    /// The verdicts under their report names.
+    /// The verdicts of (A1)–(A4) on the linearization, under their report
+    /// names (the trim's feasibility is separate: [`Assumptions::all_hold`]).
     pub fn named(&self) -> [(&'static str, bool); 5] {
         [
             ("A1_minimum_phase", self.minimum_phase),
@@ -49,17 +56,19 @@ impl Assumptions {
         ]
     }
 
+    /// The trim is feasible and (A1)–(A4) hold.
     pub fn all_hold(&self) -> bool {
-        self.named().iter().all(|(_, v)| *v)
+        self.trim_feasible && self.named().iter().all(|(_, v)| *v)
     }
 
-    fn of(r: &DesignReport<Q>) -> Assumptions {
+    fn of(r: &DesignReport<Q>, trim_feasible: bool) -> Assumptions {
         Assumptions {
             minimum_phase: r.minimum_phase,
             stabilizable: r.stabilizable,
             detectable: r.detectable,
             full_rank: r.interactor.is_ok(),
             minors_nonzero: r.minors_nonzero,
+            trim_feasible,
         }
     }
 }
@@ -91,6 +100,14 @@ pub struct ConditionReport {
     /// Input names (F_z, T_x, T_y, T_z) and their trim values.
     pub input_names: Vec<String>,
     pub trim_inputs: Vec<Q>,
+    /// Why the trim wrench is not strictly inside the set the rotors can
+    /// produce with thrusts in [0, f_max] (negative total thrust, more than
+    /// the rotors give, …); `None`: the condition is feasible.
+    pub infeasible: Option<Unreachable>,
+    /// Rotor thrusts C_d·u_o the distributor assigns to the trim (rotor 1
+    /// first); `None` without a distributor. A feasible trim may still put a
+    /// rotor outside [0, f_max] through a fixed C_d.
+    pub rotor_thrusts: Option<Vec<Q23>>,
     pub output_names: Vec<String>,
     /// Approximations made to reach an exact point.
     pub notes: Vec<String>,
@@ -122,22 +139,32 @@ pub struct ConditionReport {
 pub struct NominalReport {
     /// K_r* = K_p⁻¹, exact.
     pub kr_exact: Vec<Vec<String>>,
-    /// k_f* of (6.18) for the offset f(x_o, u_o) (zero at a trim).
+    /// k_f* of (6.18) in the moving-nominal convention: the offset is
+    /// f(x_o, u_o) − (ξ̇_o, 0, …, 0), the deviation from the nominal motion
+    /// x_o + ξ̇_o·t, which is exactly zero at a trim, so k_f* = 0.
     pub kf_exact: Option<Vec<String>>,
+    /// k_f* with the text's f_o = f(x_o, u_o) of (3.14), (6.9): the deviation
+    /// from the fixed point x_o, whose position rows are ξ̇_o; k_f* then
+    /// holds the linear model's output at y_o, against the nominal motion.
+    pub kf_text_exact: Option<Vec<String>>,
     /// C(sI − A − B·K_x*ᵀ)⁻¹·B·K_r* = ξ_m(s)⁻¹, checked over Q(s).
     pub closed_loop_is_reference_model: bool,
     /// Signs of D_s in K_p = L_s·D_s·S (γ_k = 1): the signs the adaptive laws use.
     pub ds_signs: String,
 }
 
-/// K_x*, K_r*, k_f* at the point, and the exact check that they match W_m = ξ_m⁻¹.
-fn nominal(plant: &StateSpace<Q>, x: &Interactor<Q>, offset: &Matrix<Q>) -> Option<NominalReport> {
+/// K_x*, K_r*, k_f* (both conventions) at the point, and the exact check
+/// that they match W_m = ξ_m⁻¹.
+fn nominal(plant: &StateSpace<Q>, x: &Interactor<Q>, offset: &Matrix<Q>, text_offset: &Matrix<Q>) -> Option<NominalReport> {
     let m = nominal_matching(plant, x, offset)?;
+    let kf_text = nominal_matching(plant, x, text_offset).and_then(|t| t.kf);
+    let strings = |k: &Matrix<Q>| k.as_slice().iter().map(ToString::to_string).collect();
     let ones = vec![Q::from(1); x.kp.rows()];
     let ds_signs = lds(&x.kp, &ones).map(|l| l.ds_signs().iter().map(|s| s.symbol()).collect()).unwrap_or_default();
     Some(NominalReport {
         kr_exact: matrix_strings(&m.kr),
-        kf_exact: m.kf.as_ref().map(|k| k.as_slice().iter().map(ToString::to_string).collect()),
+        kf_exact: m.kf.as_ref().map(strings),
+        kf_text_exact: kf_text.as_ref().map(strings),
         closed_loop_is_reference_model: closed_loop_matches(plant, x, &m),
         ds_signs,
     })
@@ -170,6 +197,11 @@ impl ConditionReport {
     pub fn assumptions_map(&self) -> BTreeMap<&'static str, bool> {
         self.assumptions.named().into_iter().collect()
     }
+
+    /// The trim wrench is strictly inside what the rotors can produce.
+    pub fn feasible(&self) -> bool {
+        self.infeasible.is_none()
+    }
 }
 
 /// Analyses every condition of `a`'s envelope, in order.
@@ -178,30 +210,67 @@ pub fn analyze_envelope(a: &Airframe) -> Result<Vec<ConditionReport>, DesignErro
         return Ok(Vec::new());
     }
     let model = airframe_model(a).map_err(|e| DesignError::new("", format!("model parameters: {e}")))?;
-    let through = distributor_map(a);
-    (0..a.envelope.conditions.len()).map(|i| analyze_condition(&model, a, i, through.as_ref())).collect()
+    let rotors = Rotors::of(a);
+    (0..a.envelope.conditions.len()).map(|i| analyze_condition(&model, a, i, &rotors)).collect()
 }
 
-/// C_a·C_d over Q(√2, √3) with the distributor `verify` uses (the model's,
-/// else the minimum-norm right inverse of C_a).
-fn distributor_map(a: &Airframe) -> Option<Matrix<Q23>> {
-    let cd = rotorproof_failures::distributor(a)?;
-    a.effectiveness().checked_mul(&cd).ok()
+/// What the rotors can do, shared by every condition: C_a, the limit, C_d.
+struct Rotors {
+    ca: Matrix<Q23>,
+    f_max: Option<Q23>,
+    distributor: Option<Matrix<Q23>>,
+    /// C_a·C_d.
+    through: Option<Matrix<Q23>>,
+}
+
+impl Rotors {
+    fn of(a: &Airframe) -> Rotors {
+        let ca = a.effectiveness();
+        let distributor = rotorproof_failures::distributor(a);
+        let through = distributor.as_ref().and_then(|cd| ca.checked_mul(cd).ok());
+        Rotors { ca, f_max: a.f_max.clone().map(Q23::from), distributor, through }
+    }
+
+    /// The trim inputs as a wrench in C_a's row order (F_z, T_x, T_y, T_z).
+    fn wrench(names: &[String], u: &[Q], path: &str) -> Result<[Q23; 4], DesignError> {
+        let at = |row: &str| {
+            names.iter().position(|n| n == row).map(|i| Q23::from(u[i].clone())).ok_or_else(|| {
+                DesignError::new(path, format!("internal: trim has no input {row} (has {})", names.join(", ")))
+            })
+        };
+        Ok([at(WRENCH_ROWS_4[0])?, at(WRENCH_ROWS_4[1])?, at(WRENCH_ROWS_4[2])?, at(WRENCH_ROWS_4[3])?])
+    }
+
+    fn thrusts(&self, w: &[Q23; 4]) -> Option<Vec<Q23>> {
+        let cd = self.distributor.as_ref()?;
+        let f = cd.checked_mul(&Matrix::column(w.to_vec())).ok()?;
+        Some(f.as_slice().to_vec())
+    }
 }
 
 fn analyze_condition(
     model: &Model,
     a: &Airframe,
     index: usize,
-    through: Option<&Matrix<Q23>>,
+    rotors: &Rotors,
 ) -> Result<ConditionReport, DesignError> {
     let path = condition_path(index);
     let resolved = resolve(a, index)?;
     let trimmed = trimmed_plant(model, &resolved, &path)?;
     let report =
         design_conditions(&trimmed.plant, &default_shift()).map_err(|e| DesignError::new(&path, e.to_string()))?;
-    let distributor = through.map(|p| through_distributor(&trimmed.plant, report.interactor.as_ref().ok(), p));
-    Ok(assemble(resolved, trimmed, report, distributor))
+    let distributor =
+        rotors.through.as_ref().map(|p| through_distributor(&trimmed.plant, report.interactor.as_ref().ok(), p));
+    let w = Rotors::wrench(&trimmed.input_names, &trimmed.trim_inputs, &path)?;
+    // The rotors (C_a, [0, f_max]) decide whether the aircraft can be at the point at all.
+    let reach = Reach { infeasible: unreachable(&rotors.ca, Pattern(0), &w, rotors.f_max.as_ref()), thrusts: rotors.thrusts(&w) };
+    Ok(assemble(resolved, trimmed, report, distributor, reach))
+}
+
+/// The trim against the rotors.
+struct Reach {
+    infeasible: Option<Unreachable>,
+    thrusts: Option<Vec<Q23>>,
 }
 
 /// The trim and the linearized plant over Q at one resolved condition.
@@ -211,8 +280,10 @@ struct Trimmed {
     trim_inputs: Vec<Q>,
     input_names: Vec<String>,
     output_names: Vec<String>,
-    /// f(x_o, u_o) as a column.
+    /// f(x_o, u_o) − (ξ̇_o, 0, …, 0) as a column (the moving nominal).
     offset: Matrix<Q>,
+    /// f(x_o, u_o) itself, the text's f_o.
+    text_offset: Matrix<Q>,
 }
 
 fn trimmed_plant(model: &Model, resolved: &ResolvedCondition, path: &str) -> Result<Trimmed, DesignError> {
@@ -221,6 +292,7 @@ fn trimmed_plant(model: &Model, resolved: &ResolvedCondition, path: &str) -> Res
     let plant = StateSpace::new(rational(&lin.a)?, rational(&lin.b)?, rational(&lin.c)?)
         .map_err(|e| DesignError::new(path, format!("internal: {e}")))?;
     let value = |r: &RatFunc| constant(r, path);
+    let text = residual(model, &lin.x_o, &lin.u_o).map_err(|e| DesignError::new(path, e.to_string()))?;
     let v = &lin.x_o.velocity;
     Ok(Trimmed {
         plant,
@@ -229,6 +301,7 @@ fn trimmed_plant(model: &Model, resolved: &ResolvedCondition, path: &str) -> Res
         input_names: lin.input_names,
         output_names: lin.output_names,
         offset: to_q(&Matrix::column(lin.offset.clone()), path)?,
+        text_offset: to_q(&Matrix::column(text), path)?,
     })
 }
 
@@ -237,9 +310,11 @@ fn assemble(
     trimmed: Trimmed,
     report: DesignReport<Q>,
     distributor: Option<DistributorPlant>,
+    reach: Reach,
 ) -> ConditionReport {
     let ResolvedCondition { name, kind, attitude, notes, .. } = resolved;
     let x = report.interactor.as_ref();
+    let outputs = &trimmed.output_names;
     ConditionReport {
         name,
         kind,
@@ -247,17 +322,19 @@ fn assemble(
         velocity: trimmed.velocity,
         input_names: trimmed.input_names,
         trim_inputs: trimmed.trim_inputs,
-        output_names: trimmed.output_names,
+        assumptions: Assumptions::of(&report, reach.infeasible.is_none()),
+        infeasible: reach.infeasible,
+        rotor_thrusts: reach.thrusts,
         notes,
         interactor_strings: x.map(|x| poly_matrix_strings(&x.xi, &x.shift)).unwrap_or_default(),
         kp_exact: x.map(|x| matrix_strings(&x.kp)).unwrap_or_default(),
         kp_value: x.map(|x| values(&x.kp)).unwrap_or_default(),
-        interactor_error: x.err().map(ToString::to_string),
-        assumptions: Assumptions::of(&report),
+        interactor_error: x.err().map(|e| e.describe(outputs)),
         minor_signs: report.sign_pattern,
         minors: report.minors,
         zero_polynomial: report.zero_polynomial,
-        nominal: x.ok().and_then(|x| nominal(&trimmed.plant, x, &trimmed.offset)),
+        nominal: x.ok().and_then(|x| nominal(&trimmed.plant, x, &trimmed.offset, &trimmed.text_offset)),
+        output_names: trimmed.output_names,
         interactor: report.interactor.ok(),
         distributor,
         plant: trimmed.plant,

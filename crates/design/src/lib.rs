@@ -19,6 +19,20 @@
 //! One input compensator W_c(s) (7.11) can be applied across the envelope
 //! ([`compensate_envelope`], [`thrust_lag_compensator`]).
 //!
+//! A condition is feasible when its trim wrench (F_z, T_x, T_y, T_z) lies
+//! strictly inside what the rotors produce with thrusts in [0, f_max]
+//! (decided exactly by [`rotorproof_failures::unreachable`], the test that
+//! decides compensability); otherwise the report carries the reason
+//! (`ConditionReport::infeasible`: negative trim thrust, more than the
+//! rotors give, …) and [`Assumptions::all_hold`] is false, since (A1)–(A4)
+//! describe the linearization at a point the aircraft cannot be in.
+//!
+//! k_f* of (6.18) is reported in two conventions ([`NominalReport`]): the
+//! moving nominal (offset f(x_o, u_o) − (ξ̇_o, 0, …, 0), exactly zero at a
+//! trim, so k_f* = 0: the controller tracks deviations from the nominal
+//! motion x_o + ξ̇_o·t) and the text's f_o = f(x_o, u_o) of (3.14), whose
+//! position rows are the cruise velocity (deviations from the fixed point x_o).
+//!
 //! Invariants: every verdict is exact. Each operating angle is an exact
 //! rational half-angle tangent t; an angle given in degrees (or a cruise
 //! given by speed) is replaced by a documented rational t whose angle is

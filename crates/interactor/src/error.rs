@@ -57,13 +57,33 @@ impl fmt::Display for InteractorError {
             }
             InteractorError::ShiftNotPositive => write!(f, "the interactor shift a in (s+a)^k must be positive"),
             InteractorError::NotFullRank { row } => {
-                write!(f, "G(s) is not full rank: row {row} depends on the rows above it, no interactor exists")
+                write!(f, "{}", not_full_rank(&format!("output {}", row + 1), "the outputs above it"))
             }
         }
     }
 }
 
 impl std::error::Error for InteractorError {}
+
+fn not_full_rank(output: &str, above: &str) -> String {
+    format!("G(s) is not full rank: {output} depends on {above} (or is identically zero), no interactor exists")
+}
+
+impl InteractorError {
+    /// The message with the plant's output names (`z_E`, `ψ`, …) instead of
+    /// indices; `outputs[i]` names output i (0-based, as `row`). Without a
+    /// name for the row it is the Display text (outputs counted from 1).
+    pub fn describe<S: AsRef<str>>(&self, outputs: &[S]) -> String {
+        match self {
+            InteractorError::NotFullRank { row } if *row < outputs.len() => {
+                let above: Vec<&str> = outputs[..*row].iter().map(AsRef::as_ref).collect();
+                let above = if above.is_empty() { "nothing above it".to_string() } else { above.join(", ") };
+                not_full_rank(&format!("output {}", outputs[*row].as_ref()), &above)
+            }
+            other => other.to_string(),
+        }
+    }
+}
 
 impl From<SystemError> for InteractorError {
     fn from(e: SystemError) -> Self {

@@ -182,3 +182,15 @@ proptest! {
         prop_assert_eq!(x.kp, Matrix::diag(vec![k1, k2]));
     }
 }
+
+/// The rank error names the output (not a 0-based row) and the outputs it depends on.
+#[test]
+fn rank_error_names_the_output() {
+    let g = vec![vec![ratfn(&[1], &[1, 1]), ratfn(&[1], &[2, 1])], vec![ratfn(&[2], &[1, 1]), ratfn(&[2], &[2, 1])]];
+    let sys = realize_entries(&g);
+    let e = left_interactor(sys.a(), sys.b(), sys.c()).unwrap_err();
+    assert_eq!(e.describe(&["z_E", "ψ"]), "G(s) is not full rank: output ψ depends on z_E (or is identically zero), no interactor exists");
+    assert!(e.to_string().contains("output 2 depends on the outputs above it"), "{e}");
+    // Without a name for the row the message counts outputs from 1.
+    assert_eq!(e.describe(&["z_E"]), e.to_string());
+}
