@@ -25,6 +25,8 @@ verify options:
   --json             print one JSON object instead of tables
   --dot FILE         write the failure lattice as Graphviz DOT to FILE
   --allocations      also print the allocation matrix of every compensable pattern
+  --kf-convention C  k_f* of (6.18): moving (default; offset from the nominal motion, 0 at a trim)
+                     or text (the dissertation's f_o = f(x_o, u_o), position rows = velocity)
 
 prove (families: hover with psi in (-90, 90) deg; cruise along x_E with theta in (-90, 90) deg;
        every range: a flag, else the model's \"proof\" object, else the default shown):
@@ -73,6 +75,26 @@ pub struct VerifyArgs {
     pub json: bool,
     pub dot: Option<PathBuf>,
     pub allocations: bool,
+    pub kf_convention: KfConvention,
+}
+
+/// Which offset k_f* of (6.18) rejects (README, "Definitions used").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum KfConvention {
+    /// f(x_o, u_o) − (ξ̇_o, 0, …, 0): deviations from the nominal motion.
+    #[default]
+    Moving,
+    /// The text's f_o = f(x_o, u_o): deviations from the fixed point x_o.
+    Text,
+}
+
+impl KfConvention {
+    pub fn name(self) -> &'static str {
+        match self {
+            KfConvention::Moving => "moving",
+            KfConvention::Text => "text",
+        }
+    }
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -161,11 +183,22 @@ fn parse_verify(args: &[String]) -> Result<VerifyArgs, UsageError> {
         json: false,
         dot: None,
         allocations: false,
+        kf_convention: KfConvention::Moving,
     };
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
             "--json" => v.json = true,
+            "--kf-convention" => {
+                v.kf_convention = match value(a, &mut it)?.as_str() {
+                    "moving" => KfConvention::Moving,
+                    "text" => KfConvention::Text,
+                    other => {
+                        let shown: String = other.chars().take(40).collect();
+                        return Err(UsageError(format!("--kf-convention: '{shown}' is not 'moving' or 'text'")));
+                    }
+                };
+            }
             "--allocations" => v.allocations = true,
             "--dot" => v.dot = Some(PathBuf::from(value(a, &mut it)?)),
             "--max-failures" => {

@@ -71,8 +71,11 @@ fn run(cmd: cli::Command) -> Exit {
                 Exit::BadInput
             }
             Ok((mut v, mut exit)) => {
-                // A stated sign pattern must also be proved over the families of `prove`.
-                match prove::proof_expectations(&v.airframe) {
+                // A stated sign pattern must also be proved over the families of `prove`
+                // (which are operating conditions only of an aircraft that hovers).
+                let proved =
+                    if v.lattice.hovers { prove::proof_expectations(&v.airframe) } else { Ok(verify::unflyable_proof(&v.airframe)) };
+                match proved {
                     Ok(broken) if broken.is_empty() => {}
                     Ok(broken) => {
                         v.broken_expectations.extend(broken);

@@ -1,5 +1,6 @@
 //! Renders a [`Verification`] as tables for a terminal or as one JSON object.
 
+use crate::cli::KfConvention;
 use crate::verify::Verification;
 use rotorproof_design::{Compensation, ConditionReport, ResolvedAngle};
 use rotorproof_field::{OrderedField, Q, Q23};
@@ -62,20 +63,23 @@ pub fn to_json(v: &Verification, allocations: bool) -> Value {
             "minimal_uncompensable": minimal,
             "closed_under_subsets": v.lattice.closed_under_subsets,
             "tolerates_any": v.lattice.tolerates_any,
-            "longest_safe_sequence": v.lattice.longest_safe_sequence.failed(),
+            "longest_safe_sequence": v.lattice.longest_safe_sequence.map(|p| p.failed()),
         },
+        "hovers": v.lattice.hovers,
+        "hover_failure": hover_line(v),
         "distributor": v.distributor.as_ref().map(|d| json!({
             "source": if a.distributor.is_some() { "model" } else { "minimum-norm right inverse of C_a" },
             "matrix": matrix_json(&d.distributor),
             "right_inverse": d.right_inverse,
-            "uniform_signs": d.uniform_signs,
+            // Vacuous without a compensable pattern: null, not true.
+            "uniform_signs": (!d.rows.is_empty()).then_some(d.uniform_signs),
             "rows": d.rows.iter().map(|r| json!({
                 "failed": r.pattern.failed(),
                 "det": exact(&r.det),
                 "minor_signs": sign_pattern(&r.minor_signs),
             })).collect::<Vec<_>>(),
         })),
-        "conditions": v.conditions.iter().map(condition_json).collect::<Vec<_>>(),
+        "conditions": v.conditions.iter().map(|c| condition_json(c, v.kf_convention)).collect::<Vec<_>>(),
         "compensation": v.compensation.as_ref().map(compensation_json),
         "expectations": { "broken": v.broken_expectations },
         "notes": v.notes,
@@ -86,9 +90,21 @@ fn ttw(v: &PatternVerdict) -> String {
     v.min_thrust_to_weight.as_ref().map_or("-".into(), |t| format!("{:.4}  ({t})", t.to_f64()))
 }
 
+/// "cannot hover: …" for an aircraft that cannot hover with every rotor working.
+fn hover_line(v: &Verification) -> Option<String> {
+    if v.lattice.hovers {
+        return None;
+    }
+    let why = v.hover_failure.as_ref().map_or("the hover wrench is not inside what the rotors can produce".into(), ToString::to_string);
+    Some(format!("cannot hover: {why}; no failure analysis applies"))
+}
+
 pub fn to_tables(v: &Verification, allocations: bool) -> String {
     let a = &v.airframe;
     let mut s = String::new();
+    if let Some(line) = hover_line(v) {
+        let _ = writeln!(s, "{line}");
+    }
     for n in &v.notes {
         let _ = writeln!(s, "{n}");
     }
@@ -109,13 +125,18 @@ pub fn to_tables(v: &Verification, allocations: bool) -> String {
     }
     let minimal: Vec<Vec<usize>> = v.lattice.minimal_uncompensable.iter().map(|p| p.failed()).collect();
     let _ = writeln!(s, "\nminimal non-compensable sets: {}", sets(&minimal));
-    let _ = writeln!(
-        s,
-        "compensability closed under subsets: {}; any {} failure(s) tolerated; longest safe failure sequence: {}",
-        if v.lattice.closed_under_subsets { "yes" } else { "no" },
-        v.lattice.tolerates_any,
-        v.lattice.longest_safe_sequence
-    );
+    match (v.lattice.closed_under_subsets, v.lattice.tolerates_any, v.lattice.longest_safe_sequence) {
+        (Some(closed), Some(any), Some(seq)) => {
+            let _ = writeln!(
+                s,
+                "compensability closed under subsets: {}; any {any} failure(s) tolerated; longest safe failure sequence: {seq}",
+                if closed { "yes" } else { "no" },
+            );
+        }
+        _ => {
+            let _ = writeln!(s, "no failure is tolerated: without failures the aircraft cannot hover (see the first line)");
+        }
+    }
     if let Some(d) = &v.distributor {
         distributor_table(&mut s, d, a.distributor.is_some());
     }
@@ -123,7 +144,15 @@ pub fn to_tables(v: &Verification, allocations: bool) -> String {
         allocation_tables(&mut s, v);
     }
     if !v.conditions.is_empty() {
-        conditions_section(&mut s, &v.conditions, v.compensation.as_ref());
+        let view = CondView { f_max: a.f_max.clone().map(Q23::from), kf: v.kf_convention };
+        conditions_section(&mut s, &v.conditions, v.compensation.as_ref(), &view);
+    }
+    for c in v.conditions.iter().filter(|c| !c.feasible()) {
+        let why = c.infeasible.as_ref().map(ToString::to_string).unwrap_or_default();
+        let _ = writeln!(s, "INFEASIBLE: condition '{}': {why}", c.name);
+    }
+    if let Some(line) = hover_line(v) {
+        let _ = writeln!(s, "{}", line.replacen("cannot hover", "CANNOT HOVER", 1));
     }
     for b in &v.broken_expectations {
         let _ = writeln!(s, "EXPECTATION FAILED: {b}");
@@ -139,7 +168,11 @@ fn distributor_table(s: &mut String, d: &rotorproof_failures::DistributorCheck, 
     for r in &d.rows {
         let _ = writeln!(s, "{:<14} {:>10.5}  {:<6} {}", r.pattern.to_string(), r.det.to_f64(), sign_pattern(&r.minor_signs), r.det);
     }
-    let _ = writeln!(s, "leading principal minor signs equal for every compensable pattern: {}", if d.uniform_signs { "yes" } else { "no" });
+    if d.rows.is_empty() {
+        let _ = writeln!(s, "no compensable pattern to check the distributor against");
+    } else {
+        let _ = writeln!(s, "leading principal minor signs equal for every compensable pattern: {}", if d.uniform_signs { "yes" } else { "no" });
+    }
 }
 
 fn allocation_tables(s: &mut String, v: &Verification) {
@@ -159,7 +192,15 @@ fn angle_json(a: &ResolvedAngle) -> Value {
     json!({ "radians": a.radians(), "degrees": a.degrees(), "half_tan": a.half_tan.to_string(), "exact": a.exact })
 }
 
-fn condition_json(c: &ConditionReport) -> Value {
+/// The k_f* of the chosen convention.
+fn kf_of(n: &rotorproof_design::NominalReport, convention: KfConvention) -> &Option<Vec<String>> {
+    match convention {
+        KfConvention::Moving => &n.kf_exact,
+        KfConvention::Text => &n.kf_text_exact,
+    }
+}
+
+fn condition_json(c: &ConditionReport, kf: KfConvention) -> Value {
     let [phi, theta, psi] = &c.attitude;
     let assumptions: serde_json::Map<String, Value> = c.assumptions.named().iter().map(|(k, b)| (k.to_string(), json!(b))).collect();
     json!({
@@ -169,7 +210,13 @@ fn condition_json(c: &ConditionReport) -> Value {
             "angles": { "phi": angle_json(phi), "theta": angle_json(theta), "psi": angle_json(psi) },
             "velocity": exact_list(&c.velocity),
         },
-        "trim": { "inputs": c.input_names, "u": exact_list(&c.trim_inputs) },
+        "trim": {
+            "inputs": c.input_names,
+            "u": exact_list(&c.trim_inputs),
+            "rotor_thrusts": c.rotor_thrusts.as_ref().map(|f| f.iter().map(ToString::to_string).collect::<Vec<_>>()),
+        },
+        "feasible": c.feasible(),
+        "infeasible_reason": c.infeasible.as_ref().map(ToString::to_string),
         "outputs": c.output_names,
         "notes": c.notes,
         "interactor_diagonal": c.diagonal(),
@@ -190,7 +237,8 @@ fn condition_json(c: &ConditionReport) -> Value {
         })),
         "nominal": c.nominal.as_ref().map(|n| json!({
             "kr": n.kr_exact,
-            "kf": n.kf_exact,
+            "kf": kf_of(n, kf),
+            "kf_convention": kf.name(),
             "closed_loop_is_reference_model": n.closed_loop_is_reference_model,
             "ds_signs": n.ds_signs,
         })),
@@ -209,6 +257,16 @@ fn compensation_json(c: &Compensation) -> Value {
             "kpc_minor_signs": k.kpc_minor_signs,
         })).collect::<Vec<_>>(),
     })
+}
+
+/// A sign pattern, or "none" where there is no interactor.
+fn none_if_empty(p: &str) -> &str {
+    if p.is_empty() { "none" } else { p }
+}
+
+/// An exact value as a short decimal when it is one ("-0.1"), else exact.
+fn short(x: &Q23) -> String {
+    x.to_q().map_or_else(|| x.to_string(), |q| q.to_decimal_string())
 }
 
 fn yes(b: bool) -> &'static str {
@@ -231,20 +289,26 @@ fn diagonal_text(rows: &[Vec<String>]) -> String {
     format!("diag({})", d.join(", "))
 }
 
-fn conditions_section(s: &mut String, conds: &[ConditionReport], comp: Option<&Compensation>) {
+fn conditions_section(s: &mut String, conds: &[ConditionReport], comp: Option<&Compensation>, view: &CondView) {
     let _ = writeln!(s, "
 MRAC design conditions at the envelope's operating conditions");
     let _ = writeln!(s, "(model (3.1)-(3.9), drag -c_t·v; inputs F_z, T_x, T_y, T_z; outputs z_E, y_E, x_E, ψ; d_i(s) = (s+1)^k)");
     for (i, c) in conds.iter().enumerate() {
-        condition_block(s, i + 1, c);
+        condition_block(s, i + 1, c, view);
     }
-    let patterns: std::collections::BTreeSet<&str> = conds.iter().map(|c| c.minor_signs.as_str()).collect();
+    let patterns: std::collections::BTreeSet<&str> = conds.iter().map(|c| none_if_empty(&c.minor_signs)).collect();
     let all: Vec<&str> = patterns.into_iter().collect();
     let _ = writeln!(s, "
 K_p minor signs at every condition: {}", all.join(", "));
-    let _ = writeln!(s, "(A1)-(A4) hold at every condition: {}", yes(conds.iter().all(|c| c.assumptions.all_hold())));
+    let infeasible = conds.iter().filter(|c| !c.feasible()).count();
+    let _ = writeln!(
+        s,
+        "(A1)-(A4) hold at every condition: {}{}",
+        yes(conds.iter().all(|c| c.assumptions.all_hold())),
+        if infeasible > 0 { format!(" ({infeasible} condition(s) infeasible: the rotors cannot hold the trim)") } else { String::new() }
+    );
     if let Some(k) = comp {
-        let signs: std::collections::BTreeSet<&str> = k.conditions.iter().map(|c| c.kpc_minor_signs.as_str()).collect();
+        let signs: std::collections::BTreeSet<&str> = k.conditions.iter().map(|c| none_if_empty(&c.kpc_minor_signs)).collect();
         let xi = k.conditions.first().map_or(String::new(), |c| diagonal_text(&c.interactor_strings));
         let _ = writeln!(
             s,
@@ -257,7 +321,25 @@ K_p minor signs at every condition: {}", all.join(", "));
     }
 }
 
-fn condition_block(s: &mut String, n: usize, c: &ConditionReport) {
+/// What the condition blocks need beyond the report: the rotors' limit and the k_f* convention.
+struct CondView {
+    f_max: Option<Q23>,
+    kf: KfConvention,
+}
+
+/// A note when the distributor puts a rotor outside [0, f_max] at the trim.
+fn thrust_note(c: &ConditionReport, f_max: Option<&Q23>) -> Option<String> {
+    let f = c.rotor_thrusts.as_ref()?;
+    let out: Vec<String> = f
+        .iter()
+        .enumerate()
+        .filter(|(_, x)| x.is_negative() || f_max.is_some_and(|t| *x > t))
+        .map(|(j, x)| format!("rotor {} at {} N", j + 1, short(x)))
+        .collect();
+    (!out.is_empty()).then(|| format!("the distributor's trim thrusts C_d·u_o put {} outside [0, f_max]", out.join(", ")))
+}
+
+fn condition_block(s: &mut String, n: usize, c: &ConditionReport, view: &CondView) {
     let _ = writeln!(s, "
 [{n}] {} ({})", c.name, c.kind);
     let [phi, theta, psi] = &c.attitude;
@@ -266,7 +348,10 @@ fn condition_block(s: &mut String, n: usize, c: &ConditionReport) {
     let v: Vec<String> = c.velocity.iter().map(Q::to_string).collect();
     let u: Vec<String> = c.input_names.iter().zip(&c.trim_inputs).map(|(n, x)| format!("{n} = {x}")).collect();
     let _ = writeln!(s, "    trim: velocity ({}) m/s; {}", v.join(", "), u.join(", "));
-    for note in &c.notes {
+    if let Some(why) = &c.infeasible {
+        let _ = writeln!(s, "    INFEASIBLE: {why}; the verdicts below describe the linearization only, (A1)-(A4) do not hold here");
+    }
+    for note in c.notes.iter().cloned().chain(thrust_note(c, view.f_max.as_ref())) {
         let _ = writeln!(s, "    note: {note}");
     }
     match &c.interactor_error {
@@ -301,7 +386,11 @@ fn condition_block(s: &mut String, n: usize, c: &ConditionReport) {
         let _ = writeln!(s, "    through C_a·C_d (C_a·C_d = I: {}): {same}", yes(d.right_inverse));
     }
     if let Some(n) = &c.nominal {
-        let kf = n.kf_exact.as_ref().map_or("none (pole at 0)".to_string(), |k| format!("({})", k.join(", ")));
+        let kf = kf_of(n, view.kf).as_ref().map_or("none (pole at 0)".to_string(), |k| format!("({})", k.join(", ")));
+        let kf = match view.kf {
+            KfConvention::Moving => kf,
+            KfConvention::Text => format!("{kf} for the text's f_o = f(x_o, u_o)"),
+        };
         let _ = writeln!(
             s,
             "    nominal controller: K_r* = K_p⁻¹, K_x* from ξ_m; closed loop = ξ_m⁻¹: {}; k_f* = {kf}; D_s signs {}",

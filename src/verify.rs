@@ -1,11 +1,13 @@
 //! `rotorproof verify`: load an airframe, decide every failure pattern, report.
 
-use crate::cli::{Source, VerifyArgs};
+use crate::cli::{KfConvention, Source, VerifyArgs};
 use crate::report;
 use crate::Exit;
 use rotorproof_airframe::{builtin, parse_model, Airframe};
 use rotorproof_design::{analyze_envelope, compensate_envelope, thrust_lag_compensator, Compensation, ConditionReport};
-use rotorproof_failures::{analyze, check_distributor, default_max_failures, DistributorCheck, FailureAnalysis, Lattice};
+use rotorproof_failures::{
+    analyze, check_distributor, default_max_failures, hover_failure, DistributorCheck, FailureAnalysis, Lattice, Unreachable,
+};
 
 /// Everything `verify` found, for the table and JSON renderers.
 pub struct Verification {
@@ -13,6 +15,9 @@ pub struct Verification {
     pub source: String,
     pub analysis: FailureAnalysis,
     pub lattice: Lattice,
+    /// Why the aircraft cannot hover with every rotor working (`lattice.hovers`
+    /// is false then; the reason may be missing only if no test names one).
+    pub hover_failure: Option<Unreachable>,
     pub distributor: Option<DistributorCheck>,
     /// The MRAC design conditions at every condition of the envelope.
     pub conditions: Vec<ConditionReport>,
@@ -21,6 +26,15 @@ pub struct Verification {
     /// Stated expectations the mathematics contradicts.
     pub broken_expectations: Vec<String>,
     pub notes: Vec<String>,
+    pub kf_convention: KfConvention,
+}
+
+impl Verification {
+    /// The verdict is honest only for an aircraft that hovers and can be at
+    /// every envelope condition; otherwise `verify` exits 1.
+    pub fn flyable(&self) -> bool {
+        self.lattice.hovers && self.conditions.iter().all(ConditionReport::feasible)
+    }
 }
 
 pub fn load(source: &Source) -> Result<(Airframe, String), String> {
@@ -49,6 +63,7 @@ pub fn run(args: &VerifyArgs) -> Result<(Verification, Exit), String> {
     let max_failures = args.max_failures.unwrap_or_else(|| default_max_failures(&airframe));
     let analysis = analyze(&airframe, max_failures).map_err(|e| e.to_string())?;
     let lattice = Lattice::new(&analysis);
+    let hover_failure = hover_failure(&airframe, &analysis);
     let distributor = check_distributor(&airframe, &analysis);
     let conditions = analyze_envelope(&airframe).map_err(|e| format!("{source}: {e}"))?;
     let compensation = if conditions.is_empty() {
@@ -58,18 +73,20 @@ pub fn run(args: &VerifyArgs) -> Result<(Verification, Exit), String> {
     };
     let mut broken_expectations = check_expectations(&airframe, &analysis, &lattice);
     broken_expectations.extend(check_envelope_expectations(&airframe, &conditions));
-    let exit = if broken_expectations.is_empty() { Exit::Ok } else { Exit::Failed };
     let v = Verification {
         airframe,
         source,
         analysis,
         lattice,
+        hover_failure,
         distributor,
         conditions,
         compensation,
         broken_expectations,
         notes,
+        kf_convention: args.kf_convention,
     };
+    let exit = if v.broken_expectations.is_empty() && v.flyable() { Exit::Ok } else { Exit::Failed };
     if let Some(path) = &args.dot {
         std::fs::write(path, v.lattice.to_dot()).map_err(|e| format!("--dot {}: cannot write: {e}", path.display()))?;
     }
@@ -90,7 +107,13 @@ fn check_envelope_expectations(a: &Airframe, conditions: &[ConditionReport]) -> 
             && c.assumptions.all_hold() != hold
         {
             let failing: Vec<&str> = c.assumptions.named().iter().filter(|(_, v)| !v).map(|(k, _)| *k).collect();
-            let found = if failing.is_empty() { "all hold".to_string() } else { format!("{} fail", failing.join(", ")) };
+            let failing = if failing.is_empty() { None } else { Some(format!("{} fail", failing.join(", "))) };
+            let found = match (&c.infeasible, failing) {
+                (None, None) => "all hold".to_string(),
+                (None, Some(f)) => f,
+                (Some(why), None) => format!("the trim infeasible ({why})"),
+                (Some(why), Some(f)) => format!("the trim infeasible ({why}) and {f}"),
+            };
             broken.push(format!("expected (A1)-(A4) {} at '{}', found {found}", if hold { "to hold" } else { "to fail" }, c.name));
         }
     }
@@ -121,4 +144,13 @@ fn check_expectations(a: &Airframe, analysis: &FailureAnalysis, lattice: &Lattic
         }
     }
     broken
+}
+
+/// For a model stating `envelope.expect.kp_minor_signs` whose aircraft cannot
+/// hover: the proof over the hover and cruise families is not attempted, since
+/// those are no operating conditions of it; the expectation is not met.
+pub fn unflyable_proof(a: &Airframe) -> Vec<String> {
+    a.envelope.expect.kp_minor_signs.iter().map(|signs| {
+        format!("expected K_p minor signs {signs} not proved over the hover and cruise families: the aircraft cannot hover, so they are not operating conditions (rotorproof prove)")
+    }).collect()
 }

@@ -30,7 +30,7 @@ fn check(c: &Value, want: &Value) -> Vec<String> {
             bad.push(what);
         }
     };
-    for key in ["kp_minor_signs", "interactor_diagonal"] {
+    for key in ["kp_minor_signs", "interactor_diagonal", "feasible"] {
         if !want[key].is_null() {
             expect(c[key] == want[key], format!("{key}: {} (wanted {})", c[key], want[key]));
         }
@@ -58,6 +58,13 @@ fn check(c: &Value, want: &Value) -> Vec<String> {
     let failing: Vec<&str> = want["failing"].as_array().into_iter().flatten().filter_map(Value::as_str).collect();
     for (name, verdict) in c["assumptions"].as_object().into_iter().flatten() {
         expect(verdict.as_bool() == Some(!failing.contains(&name.as_str())), format!("assumption {name} = {verdict}"));
+    }
+    // A condition is feasible unless stated; infeasible ones never "hold" and say why.
+    let feasible = want["feasible"].as_bool().unwrap_or(true);
+    expect(c["feasible"] == feasible, format!("feasible = {}", c["feasible"]));
+    expect(c["infeasible_reason"].is_null() == feasible, format!("infeasible_reason {}", c["infeasible_reason"]));
+    if !feasible {
+        expect(c["all_assumptions_hold"] == false, "all_assumptions_hold at an infeasible trim".into());
     }
     for (k, v) in want["distributor"].as_object().into_iter().flatten() {
         expect(c["distributor"][k] == *v, format!("distributor.{k} = {}", c["distributor"][k]));

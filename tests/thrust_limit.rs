@@ -48,3 +48,25 @@ fn thresholds_are_exact_and_limits_remove_double_failures() {
     assert_eq!(doubles_left, 0);
     assert!(common::compensable_sets(&r).contains(&vec![]), "no failure is still compensable");
 }
+
+/// The hover threshold is where `verify` stops claiming anything: at it the
+/// aircraft cannot hover (exit 1, the "cannot hover" line, no lattice facts);
+/// just above it hovers and the failure analysis applies.
+#[test]
+fn below_the_hover_threshold_no_failure_analysis_is_claimed() {
+    let free = common::verify_json(&["hexa", "NNPPNP"]);
+    let ttw = Q::parse(pattern(&free, &serde_json::json!([]))["min_thrust_to_weight"]["exact"].as_str().unwrap()).unwrap();
+    let limit = ttw * Q::parse("2").unwrap() * Q::parse("9.8").unwrap() / Q::from(6);
+    for (scale, hovers) in [(Q::from(1), false), (Q::new(999, 1000), false), (Q::new(1001, 1000), true)] {
+        let f = (limit.clone() * scale).to_string();
+        let out = common::rotorproof(&["verify", "hexa", "NNPPNP", "--f-max", &f]);
+        let first = common::stdout(&out).lines().next().unwrap_or("").to_string();
+        let r = common::verify_json(&["hexa", "NNPPNP", "--f-max", &f]);
+        assert_eq!(r["hovers"], hovers, "f_max = {f}");
+        assert_eq!(first.starts_with("cannot hover: thrust-to-weight"), !hovers, "f_max = {f}: {first}");
+        assert_eq!(r["failures"]["tolerates_any"].is_null(), !hovers, "f_max = {f}");
+        if !hovers {
+            assert_eq!(out.status.code(), Some(1), "f_max = {f}");
+        }
+    }
+}

@@ -2,6 +2,7 @@
 
 mod common;
 
+use rotorproof_field::{Field, OrderedField, Q, Q23};
 use serde_json::Value;
 
 fn models() -> Vec<String> {
@@ -97,6 +98,11 @@ fn json_conditions_follow_the_schema_for_every_shipped_model() {
             assert_eq!(n["closed_loop_is_reference_model"], true, "{m} {name}");
             assert_eq!(n["ds_signs"], "+-++", "{m} {name}");
             assert!(n["kf"].as_array().unwrap().iter().all(|k| k == "0"), "{m} {name}");
+            assert_eq!(n["kf_convention"], "moving", "{m} {name}");
+            // Every shipped envelope is flyable: the rotors hold each trim.
+            assert!(c["feasible"] == true && c["infeasible_reason"].is_null() && c["all_assumptions_hold"] == true, "{m} {name}");
+            let rotors = r["airframe"]["rotors"].as_u64().unwrap() as usize;
+            assert_eq!(c["trim"]["rotor_thrusts"].as_array().map(Vec::len), Some(rotors), "{m} {name}");
         }
         let comp = &r["compensation"];
         assert_eq!(comp["uniform_diagonal"], true, "{m}");
@@ -138,6 +144,8 @@ fn json_report_follows_the_schema_for_every_shipped_model() {
         let total: u64 = (0..=k).map(|i| f["counts"][i.to_string()].as_u64().unwrap()).sum();
         assert_eq!(total as usize, patterns.iter().filter(|p| p["compensable"] == true).count(), "{m}: counts");
         assert!(f["minimal_uncompensable"].as_array().unwrap().iter().all(|s| s.is_array()), "{m}");
+        assert!(r["hovers"] == true && r["hover_failure"].is_null(), "{m}");
+        assert!(f["tolerates_any"].is_u64() && f["closed_under_subsets"].is_boolean() && f["longest_safe_sequence"].is_array(), "{m}");
         // a pattern is compensable exactly when its ACAI is positive
         for p in patterns {
             assert_eq!(p["compensable"].as_bool().unwrap(), p["acai"].as_f64().unwrap() > 0.0, "{m} {}", p["failed"]);
@@ -227,4 +235,214 @@ fn drag_law_is_a_model_option() {
     assert!((abs_speed - 4.0).abs() < 0.05 && (pm_speed - 4.0).abs() < 0.05, "{abs_speed} {pm_speed}");
     // m = 2: per mass the drag is half as strong, so the tilt is about half.
     assert!((pm_theta.tan() * 2.0 - abs_theta.tan()).abs() < 0.01, "{abs_theta} {pm_theta}");
+}
+
+/// A case of tests/data/verdicts.json: its command line and its airframe as `verify` reads it.
+struct VerdictCase {
+    args: Vec<String>,
+    airframe: rotorproof_airframe::Airframe,
+}
+
+fn verdict_case(case: &Value, dir: &std::path::Path, i: usize) -> VerdictCase {
+    let flags: Vec<String> = case["flags"].as_array().into_iter().flatten().map(|f| f.as_str().unwrap().to_string()).collect();
+    let (mut args, mut airframe) = match case["model"].as_str() {
+        None => {
+            let a: Vec<&str> = case["args"].as_array().unwrap().iter().map(|x| x.as_str().unwrap()).collect();
+            (a.iter().map(|x| x.to_string()).collect::<Vec<_>>(), rotorproof_airframe::builtin(a[0], a[1]).unwrap())
+        }
+        Some(base) => {
+            let text = std::fs::read_to_string(format!("{}/{base}", env!("CARGO_MANIFEST_DIR"))).unwrap();
+            let mut model: Value = serde_json::from_str(&text).unwrap();
+            for (k, v) in case["set"].as_object().into_iter().flatten() {
+                model[k] = v.clone();
+            }
+            if !case["conditions"].is_null() {
+                model["envelope"] = serde_json::json!({ "conditions": case["conditions"] });
+            }
+            let file = dir.join(format!("verdict{i}.json"));
+            std::fs::write(&file, model.to_string()).unwrap();
+            (vec![file.display().to_string()], rotorproof_airframe::parse_model(&model.to_string()).unwrap())
+        }
+    };
+    if let Some(k) = flags.iter().position(|f| f == "--f-max") {
+        airframe.f_max = Some(Q::parse(&flags[k + 1]).unwrap());
+    }
+    args.extend(flags);
+    VerdictCase { args, airframe }
+}
+
+/// The independent decision: is the wrench w strictly inside what the rotors
+/// produce? With rank C_a < 4 the set has no interior. For an untilted frame
+/// whose uniform thrusts give a level wrench (C_a·1 = (n, 0, 0, 0)), a level
+/// w = (F_z, 0, 0, 0) is the image of the uniform thrust F_z/n, inside the
+/// open box (0, f_max)ⁿ iff 0 < F_z < n·f_max, and F_z = Σ f_j allows no more.
+fn reachable(a: &rotorproof_airframe::Airframe, w: &[Q; 4]) -> bool {
+    let ca = a.effectiveness();
+    if ca.rank() < 4 {
+        return false;
+    }
+    let n = ca.cols();
+    let sums: Vec<Q23> = (0..4).map(|i| (0..n).fold(Q23::zero(), |s, j| s + ca[(i, j)].clone())).collect();
+    let level = sums == [Q23::from(n as i64), Q23::zero(), Q23::zero(), Q23::zero()] && (0..n).all(|j| ca[(0, j)] == Q23::one());
+    assert!(level && w[1..].iter().all(Q::is_zero), "{}: outside what the test oracle decides", a.name);
+    w[0].is_positive() && a.f_max.as_ref().is_none_or(|t| w[0] < Q::from(n as i64) * t.clone())
+}
+
+fn trim_wrench(c: &Value) -> [Q; 4] {
+    let u: Vec<Q> = c["trim"]["u"]["exact"].as_array().unwrap().iter().map(|x| Q::parse(x.as_str().unwrap()).unwrap()).collect();
+    assert_eq!(c["trim"]["inputs"], serde_json::json!(["F_z", "T_x", "T_y", "T_z"]));
+    [u[0].clone(), u[1].clone(), u[2].clone(), u[3].clone()]
+}
+
+/// Every mismatch between one case's report and the derived verdicts.
+fn verdict_mismatches(case: &Value, vc: &VerdictCase) -> Vec<String> {
+    let args: Vec<&str> = vc.args.iter().map(String::as_str).collect();
+    let text_out = common::rotorproof(&[&["verify"], &args[..]].concat());
+    let text = common::stdout(&text_out);
+    let r = common::verify_json(&args);
+    let a = &vc.airframe;
+    let mut bad = Vec::new();
+    let mut expect = |ok: bool, what: String| if !ok { bad.push(what) };
+    let weight = a.mass.clone() * a.g.clone();
+    let hovers = reachable(a, &[weight, Q::zero(), Q::zero(), Q::zero()]);
+    let reasons = &case["reasons"];
+    expect(r["hovers"] == hovers, format!("hovers = {} (derived {hovers})", r["hovers"]));
+    let failures = &r["failures"];
+    if hovers {
+        expect(r["hover_failure"].is_null(), format!("hover_failure {}", r["hover_failure"]));
+        expect(failures["tolerates_any"].is_u64() && failures["longest_safe_sequence"].is_array(), "lattice facts missing".into());
+        expect(failures["closed_under_subsets"].is_boolean(), "closed_under_subsets missing".into());
+    } else {
+        let line = r["hover_failure"].as_str().unwrap_or("");
+        expect(line.starts_with("cannot hover: ") && line.ends_with("no failure analysis applies"), format!("hover_failure '{line}'"));
+        expect(text.lines().next() == Some(line), format!("first line {:?}", text.lines().next()));
+        let want = reasons["hover_failure"].as_str().unwrap_or("");
+        expect(line.contains(want), format!("hover_failure '{line}' lacks '{want}'"));
+        for k in ["tolerates_any", "longest_safe_sequence", "closed_under_subsets"] {
+            expect(failures[k].is_null(), format!("failures.{k} = {} for a frame that cannot hover", failures[k]));
+        }
+        expect(!text.contains("closed under subsets"), "a vacuous lattice claim in the text".into());
+        // Fewer rotors produce a subset of the wrenches: nothing is compensable.
+        expect(failures["counts"].as_object().unwrap().values().all(|c| c == 0), format!("counts {}", failures["counts"]));
+    }
+    let mut all_feasible = true;
+    for c in r["conditions"].as_array().unwrap() {
+        let name = c["name"].as_str().unwrap();
+        let w = trim_wrench(c);
+        if c["kind"] == "vertical_climb" {
+            // A steady climb: thrust balances weight and drag, F_z = m(g + c_t·ż).
+            let zdot = Q::parse(c["operating_point"]["velocity"]["exact"][2].as_str().unwrap()).unwrap();
+            expect(w[0] == a.mass.clone() * (a.g.clone() + a.c_t.clone() * zdot), format!("{name}: climb trim {}", w[0]));
+        }
+        let feasible = reachable(a, &w);
+        all_feasible &= feasible;
+        expect(c["feasible"] == feasible, format!("{name}: feasible = {} (derived {feasible})", c["feasible"]));
+        let reason = c["infeasible_reason"].as_str();
+        expect(reason.is_none() == feasible, format!("{name}: infeasible_reason {:?}", reason));
+        if let Some(reason) = reason {
+            expect(c["all_assumptions_hold"] == false, format!("{name}: assumptions hold at an infeasible point"));
+            expect(text.contains(&format!("INFEASIBLE: condition '{name}': {reason}")), format!("{name}: text lacks the INFEASIBLE line"));
+            let want = reasons[name].as_str().unwrap_or("");
+            expect(reason.contains(want), format!("{name}: reason '{reason}' lacks '{want}'"));
+        }
+    }
+    // Every reason the case names belongs to a condition found infeasible.
+    let infeasible: Vec<&str> =
+        r["conditions"].as_array().unwrap().iter().filter(|c| c["feasible"] == false).filter_map(|c| c["name"].as_str()).collect();
+    for key in reasons.as_object().into_iter().flatten().map(|(k, _)| k.as_str()).filter(|k| *k != "hover_failure") {
+        expect(infeasible.contains(&key), format!("reason given for '{key}', which is not an infeasible condition"));
+    }
+    let code = if hovers && all_feasible { 0 } else { 1 };
+    expect(text_out.status.code() == Some(code), format!("exit {:?} (derived {code})", text_out.status.code()));
+    bad
+}
+
+#[test]
+fn verdicts_are_honest_about_what_cannot_fly() {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/verdicts.json")).unwrap();
+    let table: Value = serde_json::from_str(&text).unwrap();
+    let dir = std::env::temp_dir().join(format!("rotorproof-verdicts-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut failures = Vec::new();
+    for (i, case) in table["cases"].as_array().unwrap().iter().enumerate() {
+        let bad = verdict_mismatches(case, &verdict_case(case, &dir, i));
+        if !bad.is_empty() {
+            failures.push(format!("{}: {}", case["name"].as_str().unwrap(), bad.join("; ")));
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(failures.is_empty(), "{} case(s) failed:\n{}", failures.len(), failures.join("\n"));
+}
+
+/// quad-x with top-level fields replaced, written to a temporary file.
+fn quad_x_with(tag: &str, set: Value) -> std::path::PathBuf {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/models/quad-x.json")).unwrap();
+    let mut model: Value = serde_json::from_str(&text).unwrap();
+    for (k, v) in set.as_object().unwrap() {
+        model[k] = v.clone();
+    }
+    let path = std::env::temp_dir().join(format!("rotorproof-{tag}-{}.json", std::process::id()));
+    std::fs::write(&path, model.to_string()).unwrap();
+    path
+}
+
+/// The model states K_p signs +--- (which `verify` also proves over the hover
+/// and cruise families) and (A1)-(A4): neither may pass for conditions the
+/// aircraft cannot be in.
+#[test]
+fn stated_signs_and_proofs_are_not_fooled_by_what_cannot_fly() {
+    // Cannot hover: the proof families are no operating conditions, so the stated pattern is not met.
+    let path = quad_x_with("weak", serde_json::json!({ "f_max": "4.5" }));
+    let out = common::rotorproof(&["verify", path.to_str().unwrap()]);
+    let text = common::stdout(&out);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(text.starts_with("cannot hover: thrust-to-weight n·f_max/(m·g) = 45/49"), "{text}");
+    assert!(text.contains("EXPECTATION FAILED: expected K_p minor signs +--- not proved over the hover and cruise families: the aircraft cannot hover"), "{text}");
+    assert!(text.contains("EXPECTATION FAILED: expected (A1)-(A4) to hold at 'hover', found the trim infeasible (trim thrust F_z = 19.6 N exceeds the 18 N"), "{text}");
+    // Hovers, but f_max = 5 cannot hold the 12 m/s cruise: its K_p signs are +--- and the
+    // family proof succeeds, yet the condition is infeasible and the run fails.
+    let path2 = quad_x_with("cruise-limit", serde_json::json!({ "f_max": "5" }));
+    let r = common::verify_json(&[path2.to_str().unwrap()]);
+    let out = common::rotorproof(&["verify", path2.to_str().unwrap()]);
+    let _ = (std::fs::remove_file(&path), std::fs::remove_file(&path2));
+    assert_eq!(out.status.code(), Some(1));
+    let cruise = r["conditions"].as_array().unwrap().iter().find(|c| c["name"] == "cruise_x speed=12").unwrap();
+    assert!(cruise["kp_minor_signs"] == "+---" && cruise["feasible"] == false, "{cruise}");
+    let broken: Vec<&str> = r["expectations"]["broken"].as_array().unwrap().iter().filter_map(Value::as_str).collect();
+    assert!(!broken.iter().any(|b| b.contains("rotorproof prove")), "the proof itself holds: {broken:?}");
+    let want = "expected (A1)-(A4) to hold at 'cruise_x speed=12', found the trim infeasible (trim thrust F_z = ";
+    assert!(broken.iter().any(|b| b.starts_with(want) && b.ends_with("exceeds the 20 N the rotors can give at f_max)")), "{broken:?}");
+    assert!(common::stdout(&out).contains("(A1)-(A4) hold at every condition: NO"));
+}
+
+/// `--kf-convention text` reports k_f* for the text's f_o = f(x_o, u_o): the
+/// same as the moving nominal where the trim is at rest, not where it moves.
+#[test]
+fn kf_convention_is_an_option() {
+    let moving = common::verify_json(&["models/quad-x.json"]);
+    let text = common::verify_json(&["models/quad-x.json", "--kf-convention", "text"]);
+    let (m, t) = (moving["conditions"].as_array().unwrap(), text["conditions"].as_array().unwrap());
+    for (a, b) in m.iter().zip(t) {
+        assert_eq!(b["nominal"]["kf_convention"], "text");
+        let at_rest = a["operating_point"]["velocity"]["exact"].as_array().unwrap().iter().all(|v| v == "0");
+        assert_eq!(a["nominal"]["kf"] == b["nominal"]["kf"], at_rest, "{}: {} vs {}", a["name"], a["nominal"]["kf"], b["nominal"]["kf"]);
+    }
+    let out = common::rotorproof(&["verify", "models/quad-x.json", "--kf-convention", "fixed"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert_eq!(common::stderr(&out).lines().count(), 1);
+    assert!(common::stderr(&out).contains("--kf-convention: 'fixed' is not 'moving' or 'text'"));
+}
+
+/// Where G(s) loses rank (the descent whose trim thrust is exactly 0: tilting
+/// gives no lateral force), the error names the output, not a 0-based row.
+#[test]
+fn rank_error_names_the_output() {
+    let path = quad_x_with("rank", serde_json::json!({ "envelope": { "conditions": [{ "kind": "vertical_climb", "zdot": "-39.2" }] } }));
+    let r = common::verify_json(&[path.to_str().unwrap()]);
+    let _ = std::fs::remove_file(&path);
+    let c = &r["conditions"][0];
+    let e = c["interactor_error"].as_str().unwrap();
+    assert!(e.starts_with("G(s) is not full rank: output y_E depends on z_E"), "{e}");
+    assert!(!e.contains("row"), "{e}");
+    assert_eq!(c["feasible"], false);
 }

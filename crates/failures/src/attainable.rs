@@ -35,7 +35,7 @@ pub enum Unreachable {
 
 /// Exact value with a decimal approximation when it is not a short decimal.
 fn shown(x: &Q23) -> String {
-    let s = x.to_string();
+    let s = x.to_q().map_or_else(|| x.to_string(), |q| q.to_decimal_string());
     if s.contains(['/', '√']) { format!("{s} (≈ {:.4})", x.to_f64()) } else { s }
 }
 
@@ -44,7 +44,7 @@ impl fmt::Display for Unreachable {
         match self {
             Unreachable::RankDeficient { rank, in_span: false } => write!(
                 f,
-                "the rotors span only {rank} of the 4 wrench directions (rank of C_a {rank} < 4) and this wrench is not among them"
+                "the rotors span only {rank} of the 4 wrench directions (rank of C_a {rank} < 4) and the required wrench is not among them"
             ),
             Unreachable::RankDeficient { rank, .. } => write!(
                 f,
