@@ -16,7 +16,7 @@ pub struct Verification {
     pub analysis: FailureAnalysis,
     pub lattice: Lattice,
     /// Why the aircraft cannot hover with every rotor working (`lattice.hovers`
-    /// is false then; the reason may be missing only if no test names one).
+    /// false); `None` when it hovers.
     pub hover_failure: Option<Unreachable>,
     pub distributor: Option<DistributorCheck>,
     /// The MRAC design conditions at every condition of the envelope.
