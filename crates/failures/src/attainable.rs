@@ -8,9 +8,9 @@
 //! because a point on the boundary leaves the controller no authority in some
 //! direction: at F_z = 0 every rotor is off and none can pull.
 
-use crate::analysis::{rank, FailureAnalysis, Pattern};
+use crate::analysis::{FailureAnalysis, Pattern, rank};
+use crate::wrench_set::{FacetTable, cone_side_ok, extents};
 use rotorproof_airframe::Airframe;
-use crate::wrench_set::{cone_side_ok, extents, FacetTable};
 use rotorproof_field::{Field, OrderedField, Q23, Sign};
 use rotorproof_matrix::Matrix;
 use std::fmt;
@@ -27,7 +27,10 @@ pub enum Unreachable {
     ThrustExceeds { thrust: Q23, most: Q23 },
     /// The facet normal spanned by these rotors separates the wrench from
     /// the set (`boundary`: the wrench lies on that facet's plane).
-    Facet { spanned_by: [usize; 3], boundary: bool },
+    Facet {
+        spanned_by: [usize; 3],
+        boundary: bool,
+    },
     /// For the hover wrench with a thrust limit: n·f_max/(m·g) = `have` does
     /// not exceed the least ratio `need` for the pattern.
     ThrustToWeight { have: Q23, need: Q23 },
@@ -35,14 +38,23 @@ pub enum Unreachable {
 
 /// Exact value with a decimal approximation when it is not a short decimal.
 fn shown(x: &Q23) -> String {
-    let s = x.to_q().map_or_else(|| x.to_string(), |q| q.to_decimal_string());
-    if s.contains(['/', '√']) { format!("{s} (≈ {:.4})", x.to_f64()) } else { s }
+    let s = x
+        .to_q()
+        .map_or_else(|| x.to_string(), |q| q.to_decimal_string());
+    if s.contains(['/', '√']) {
+        format!("{s} (≈ {:.4})", x.to_f64())
+    } else {
+        s
+    }
 }
 
 impl fmt::Display for Unreachable {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Unreachable::RankDeficient { rank, in_span: false } => write!(
+            Unreachable::RankDeficient {
+                rank,
+                in_span: false,
+            } => write!(
                 f,
                 "the rotors span only {rank} of the 4 wrench directions (rank of C_a {rank} < 4) and the required wrench is not among them"
             ),
@@ -51,9 +63,16 @@ impl fmt::Display for Unreachable {
                 "the rotors span only {rank} of the 4 wrench directions (rank of C_a {rank} < 4): no control authority in the others"
             ),
             Unreachable::CannotPull { thrust } if thrust.is_zero() => {
-                write!(f, "trim thrust F_z = 0 N: every rotor off, none can pull to control it")
+                write!(
+                    f,
+                    "trim thrust F_z = 0 N: every rotor off, none can pull to control it"
+                )
             }
-            Unreachable::CannotPull { thrust } => write!(f, "trim thrust F_z = {} N < 0: rotors cannot pull", shown(thrust)),
+            Unreachable::CannotPull { thrust } => write!(
+                f,
+                "trim thrust F_z = {} N < 0: rotors cannot pull",
+                shown(thrust)
+            ),
             Unreachable::ThrustExceeds { thrust, most } => write!(
                 f,
                 "trim thrust F_z = {} N {} the {} N the rotors can give at f_max",
@@ -61,12 +80,19 @@ impl fmt::Display for Unreachable {
                 if thrust == most { "equals" } else { "exceeds" },
                 shown(most)
             ),
-            Unreachable::Facet { spanned_by, boundary } => {
+            Unreachable::Facet {
+                spanned_by,
+                boundary,
+            } => {
                 let r: Vec<String> = spanned_by.iter().map(|j| (j + 1).to_string()).collect();
                 write!(
                     f,
                     "the wrench lies {} the set the rotors can produce (the face parallel to rotors {}'s wrenches)",
-                    if *boundary { "on the boundary of" } else { "outside" },
+                    if *boundary {
+                        "on the boundary of"
+                    } else {
+                        "outside"
+                    },
                     r.join(", ")
                 )
             }
@@ -82,15 +108,26 @@ impl fmt::Display for Unreachable {
 
 /// `None` when `w` is strictly inside the wrenches the rotors working in `p`
 /// produce with thrusts in [0, f_max] (or [0, ∞)); otherwise the reason.
-pub fn unreachable(ca: &Matrix<Q23>, p: Pattern, w: &[Q23; 4], f_max: Option<&Q23>) -> Option<Unreachable> {
+pub fn unreachable(
+    ca: &Matrix<Q23>,
+    p: Pattern,
+    w: &[Q23; 4],
+    f_max: Option<&Q23>,
+) -> Option<Unreachable> {
     let working: Vec<bool> = (0..ca.cols()).map(|j| p.0 >> j & 1 == 0).collect();
     // The table's `at_hover` is ξ·w for this w.
     let table = FacetTable::new(ca, w);
     let r = rank(ca, &table, p, &working);
     if r < 4 {
         let cols: Vec<usize> = (0..ca.cols()).filter(|&j| working[j]).collect();
-        let with_w = ca.select_columns(&cols).hstack(&Matrix::column(w.to_vec())).map_or(r + 1, |m| m.rank());
-        return Some(Unreachable::RankDeficient { rank: r, in_span: with_w == r });
+        let with_w = ca
+            .select_columns(&cols)
+            .hstack(&Matrix::column(w.to_vec()))
+            .map_or(r + 1, |m| m.rank());
+        return Some(Unreachable::RankDeficient {
+            rank: r,
+            in_span: with_w == r,
+        });
     }
     if let Some(reason) = thrust_reason(ca, &working, &w[0], f_max) {
         return Some(reason);
@@ -109,18 +146,35 @@ pub fn unreachable(ca: &Matrix<Q23>, p: Pattern, w: &[Q23; 4], f_max: Option<&Q2
         }
         None => separating.at_hover.is_zero(),
     };
-    Some(Unreachable::Facet { spanned_by: separating.spanned_by, boundary })
+    Some(Unreachable::Facet {
+        spanned_by: separating.spanned_by,
+        boundary,
+    })
 }
 
 /// The two F_z reasons a pilot recognises, checked before the facets.
-fn thrust_reason(ca: &Matrix<Q23>, working: &[bool], fz: &Q23, f_max: Option<&Q23>) -> Option<Unreachable> {
-    let lifts: Vec<&Q23> = (0..ca.cols()).filter(|&j| working[j]).map(|j| &ca[(0, j)]).collect();
+fn thrust_reason(
+    ca: &Matrix<Q23>,
+    working: &[bool],
+    fz: &Q23,
+    f_max: Option<&Q23>,
+) -> Option<Unreachable> {
+    let lifts: Vec<&Q23> = (0..ca.cols())
+        .filter(|&j| working[j])
+        .map(|j| &ca[(0, j)])
+        .collect();
     if fz.sign() != Sign::Positive && lifts.iter().all(|x| !x.is_negative()) {
         return Some(Unreachable::CannotPull { thrust: fz.clone() });
     }
     let t = f_max?;
-    let most = lifts.iter().filter(|x| x.is_positive()).fold(Q23::zero(), |acc, x| acc + t.mul_ref(x));
-    (*fz >= most).then(|| Unreachable::ThrustExceeds { thrust: fz.clone(), most })
+    let most = lifts
+        .iter()
+        .filter(|x| x.is_positive())
+        .fold(Q23::zero(), |acc, x| acc + t.mul_ref(x));
+    (*fz >= most).then(|| Unreachable::ThrustExceeds {
+        thrust: fz.clone(),
+        most,
+    })
 }
 
 /// Why the aircraft cannot hover with every rotor working (the empty pattern
@@ -131,9 +185,17 @@ pub fn hover_failure(a: &Airframe, analysis: &FailureAnalysis) -> Option<Unreach
     if v.compensable {
         return None;
     }
-    if let (true, Some(need), Some(t)) = (v.compensable_unlimited, &v.min_thrust_to_weight, &a.f_max) {
-        let have = Q23::from(t.clone() * rotorproof_field::Q::from(a.rotor_count() as i64) / (a.mass.clone() * a.g.clone()));
-        return Some(Unreachable::ThrustToWeight { have, need: need.clone() });
+    if let (true, Some(need), Some(t)) =
+        (v.compensable_unlimited, &v.min_thrust_to_weight, &a.f_max)
+    {
+        let have = Q23::from(
+            t.clone() * rotorproof_field::Q::from(a.rotor_count() as i64)
+                / (a.mass.clone() * a.g.clone()),
+        );
+        return Some(Unreachable::ThrustToWeight {
+            have,
+            need: need.clone(),
+        });
     }
     // Not compensable even without a limit: the cone (or the rank) says why.
     unreachable(&a.effectiveness(), Pattern(0), &a.hover_wrench(), None)

@@ -2,12 +2,17 @@
 //! the frames that cannot hover: every decision the same as compensability,
 //! the reasons the ones the geometry forces.
 
-use rotorproof_airframe::{builtin, Airframe};
-use rotorproof_failures::{analyze, hover_failure, unreachable, Lattice, Pattern, Unreachable};
+use rotorproof_airframe::{Airframe, builtin};
+use rotorproof_failures::{Lattice, Pattern, Unreachable, analyze, hover_failure, unreachable};
 use rotorproof_field::{Field, OrderedField, Q, Q23};
 
-const AIRFRAMES: [(&str, &str, usize); 5] =
-    [("quad", "X", 1), ("quad", "+", 1), ("hexa", "NNPPNP", 2), ("hexa", "NPNPNP", 3), ("octo", "NNPPNNPP", 3)];
+const AIRFRAMES: [(&str, &str, usize); 5] = [
+    ("quad", "X", 1),
+    ("quad", "+", 1),
+    ("hexa", "NNPPNP", 2),
+    ("hexa", "NPNPNP", 3),
+    ("octo", "NNPPNNPP", 3),
+];
 
 fn with_limit(a: &Airframe, f_max: Option<Q>) -> Airframe {
     let mut a = a.clone();
@@ -19,7 +24,9 @@ fn with_limit(a: &Airframe, f_max: Option<Q>) -> Airframe {
 fn limits(a: &Airframe) -> Vec<Option<Q>> {
     let share = a.mass.clone() * a.g.clone() / Q::from(a.rotor_count() as i64);
     let mut v = vec![None];
-    v.extend([(1, 2), (1, 1), (3, 2), (2, 1), (3, 1)].map(|(p, q)| Some(share.clone() * Q::new(p, q))));
+    v.extend(
+        [(1, 2), (1, 1), (3, 2), (2, 1), (3, 1)].map(|(p, q)| Some(share.clone() * Q::new(p, q))),
+    );
     v
 }
 
@@ -32,8 +39,18 @@ fn the_hover_wrench_is_reachable_exactly_when_the_pattern_is_compensable() {
             let limit = a.f_max.clone().map(Q23::from);
             let analysis = analyze(&a, k).unwrap();
             for v in &analysis.verdicts {
-                let why = unreachable(&a.effectiveness(), v.pattern, &a.hover_wrench(), limit.as_ref());
-                assert_eq!(why.is_none(), v.compensable, "{frame} {arr} {} f_max {f_max:?}: {why:?}", v.pattern);
+                let why = unreachable(
+                    &a.effectiveness(),
+                    v.pattern,
+                    &a.hover_wrench(),
+                    limit.as_ref(),
+                );
+                assert_eq!(
+                    why.is_none(),
+                    v.compensable,
+                    "{frame} {arr} {} f_max {f_max:?}: {why:?}",
+                    v.pattern
+                );
             }
         }
     }
@@ -50,18 +67,44 @@ fn level_wrenches_scale_with_the_hover_threshold() {
     let n = Q::from(a.rotor_count() as i64);
     for f_max in limits(&a) {
         let limit = f_max.clone().map(Q23::from);
-        for lambda in [Q::new(-1, 5), Q::zero(), Q::new(1, 3), Q::one(), Q::new(3, 2), Q::from(2), Q::from(4)] {
+        for lambda in [
+            Q::new(-1, 5),
+            Q::zero(),
+            Q::new(1, 3),
+            Q::one(),
+            Q::new(3, 2),
+            Q::from(2),
+            Q::from(4),
+        ] {
             let fz = lambda.clone() * weight.clone();
             let w = [Q23::from(fz.clone()), Q23::zero(), Q23::zero(), Q23::zero()];
             let why = unreachable(&ca, Pattern(0), &w, limit.as_ref());
             // n·f_max/(m·g) = 1 is the hover threshold of this symmetric, balanced frame.
-            let want = lambda.is_positive() && f_max.as_ref().is_none_or(|t| n.clone() * t.clone() > fz.clone());
-            assert_eq!(why.is_none(), want, "λ = {lambda}, f_max {f_max:?}: {why:?}");
+            let want = lambda.is_positive()
+                && f_max
+                    .as_ref()
+                    .is_none_or(|t| n.clone() * t.clone() > fz.clone());
+            assert_eq!(
+                why.is_none(),
+                want,
+                "λ = {lambda}, f_max {f_max:?}: {why:?}"
+            );
             if !lambda.is_positive() {
-                assert_eq!(why, Some(Unreachable::CannotPull { thrust: Q23::from(fz.clone()) }));
+                assert_eq!(
+                    why,
+                    Some(Unreachable::CannotPull {
+                        thrust: Q23::from(fz.clone())
+                    })
+                );
             } else if !want {
                 let most = Q23::from(n.clone() * f_max.clone().unwrap());
-                assert_eq!(why, Some(Unreachable::ThrustExceeds { thrust: Q23::from(fz.clone()), most }));
+                assert_eq!(
+                    why,
+                    Some(Unreachable::ThrustExceeds {
+                        thrust: Q23::from(fz.clone()),
+                        most
+                    })
+                );
             }
         }
     }
@@ -74,11 +117,29 @@ fn one_spin_direction_cannot_hover_and_claims_nothing() {
         let analysis = analyze(&a, a.rotor_count() - 4).unwrap();
         // The yaw row is ±c_m times the thrust row: rank 3, and T_z = 0 needs F_z = 0.
         assert_eq!(a.effectiveness().rank(), 3);
-        assert_eq!(hover_failure(&a, &analysis), Some(Unreachable::RankDeficient { rank: 3, in_span: false }), "{arr}");
+        assert_eq!(
+            hover_failure(&a, &analysis),
+            Some(Unreachable::RankDeficient {
+                rank: 3,
+                in_span: false
+            }),
+            "{arr}"
+        );
         let l = Lattice::new(&analysis);
         assert!(!l.hovers);
-        assert_eq!((l.tolerates_any, l.longest_safe_sequence, l.closed_under_subsets), (None, None, None));
-        assert_eq!(l.minimal_uncompensable, vec![Pattern(0)], "the empty set is the minimal non-compensable set");
+        assert_eq!(
+            (
+                l.tolerates_any,
+                l.longest_safe_sequence,
+                l.closed_under_subsets
+            ),
+            (None, None, None)
+        );
+        assert_eq!(
+            l.minimal_uncompensable,
+            vec![Pattern(0)],
+            "the empty set is the minimal non-compensable set"
+        );
     }
 }
 
@@ -89,15 +150,27 @@ fn too_weak_motors_cannot_hover_and_say_by_how_much() {
         for f_max in limits(&base).into_iter().flatten() {
             let a = with_limit(&base, Some(f_max.clone()));
             let analysis = analyze(&a, k).unwrap();
-            let need = analysis.get(Pattern(0)).unwrap().min_thrust_to_weight.clone().unwrap();
-            let have = Q23::from(f_max * Q::from(a.rotor_count() as i64) / (a.mass.clone() * a.g.clone()));
+            let need = analysis
+                .get(Pattern(0))
+                .unwrap()
+                .min_thrust_to_weight
+                .clone()
+                .unwrap();
+            let have =
+                Q23::from(f_max * Q::from(a.rotor_count() as i64) / (a.mass.clone() * a.g.clone()));
             let l = Lattice::new(&analysis);
             assert_eq!(l.hovers, have > need, "{frame} {arr}");
             match hover_failure(&a, &analysis) {
-                None => assert!(l.hovers && l.tolerates_any.is_some() && l.longest_safe_sequence.is_some()),
+                None => assert!(
+                    l.hovers && l.tolerates_any.is_some() && l.longest_safe_sequence.is_some()
+                ),
                 Some(why) => {
                     assert_eq!(why, Unreachable::ThrustToWeight { have, need });
-                    assert!(why.to_string().starts_with("thrust-to-weight n·f_max/(m·g) = "), "{why}");
+                    assert!(
+                        why.to_string()
+                            .starts_with("thrust-to-weight n·f_max/(m·g) = "),
+                        "{why}"
+                    );
                     assert_eq!(l.tolerates_any, None);
                 }
             }
