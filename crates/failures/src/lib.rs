@@ -2,7 +2,11 @@
 //! much control authority remains (ACAI), how large the motors must be for a
 //! pattern to become compensable, the allocation Λ_σ for each compensable
 //! pattern, the fixed distributor C_d of Ch. 9 checked against all of them,
-//! and the failure lattice (minimal non-compensable sets, DOT export).
+//! and the failure lattice (minimal non-compensable sets, DOT export). The
+//! same exact test decides whether any wrench (a trim) is strictly inside what
+//! the rotors produce, with the reason when it is not ([`unreachable`]); an
+//! aircraft whose empty pattern is not compensable cannot hover
+//! ([`hover_failure`]), and its lattice then claims nothing ([`Lattice::hovers`]).
 //!
 //! Invariants: every decision (rank, compensable or not, a threshold, a sign)
 //! is made exactly in Q(√2,√3); "compensable" means the hover wrench

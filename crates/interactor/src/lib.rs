@@ -19,7 +19,8 @@
 //! [`Interactor::check`] re-derives the limit independently by
 //! rational-function arithmetic on G(s). Shapes are checked once
 //! ([`SystemError`]); failures of the mathematics (G not full rank, a zero
-//! minor) are typed errors that say which row or minor, never panics.
+//! minor) are typed errors that say which row or minor, never panics;
+//! [`InteractorError::describe`] names the output instead of its index.
 //!
 //! This crate deliberately knows nothing of the aircraft, the nonlinear
 //! model or its linearisation (the dynamics crate supplies A, B, C), the
