@@ -311,13 +311,22 @@ fn condition_block(s: &mut String, n: usize, c: &ConditionReport) {
     }
 }
 
+fn verdict_word(v: rotorproof_audit::Verdict) -> &'static str {
+    match v {
+        rotorproof_audit::Verdict::Agrees => "agrees ",
+        rotorproof_audit::Verdict::Differs => "DIFFERS",
+        rotorproof_audit::Verdict::NotCheckable => "NOT YET",
+    }
+}
+
 /// The seed audit, one block per claim.
 pub fn audit_text(findings: &[rotorproof_audit::Finding]) -> String {
     let mut s = String::new();
-    let differ = findings.iter().filter(|f| !f.agrees).count();
-    let _ = writeln!(s, "seed audit: {} claims checked, {differ} differ from the derivation\n", findings.len());
+    let count = |v| findings.iter().filter(|f| f.verdict == v).count();
+    let (differ, open) = (count(rotorproof_audit::Verdict::Differs), count(rotorproof_audit::Verdict::NotCheckable));
+    let _ = writeln!(s, "seed audit: {} claims, {differ} differ from the derivation, {open} not checkable yet\n", findings.len());
     for f in findings {
-        let _ = writeln!(s, "{} {} — {}", if f.agrees { "agrees " } else { "DIFFERS" }, f.equation, f.what);
+        let _ = writeln!(s, "{} {} — {}", verdict_word(f.verdict), f.equation, f.what);
         for d in &f.details {
             let _ = writeln!(s, "        {d}");
         }

@@ -10,14 +10,29 @@ use std::collections::BTreeSet;
 /// The transcribed claims, built into the binary.
 pub const CLAIMS: &str = include_str!("../../../models/dissertation/claims.json");
 
+/// What the computation says about a claim.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Verdict {
+    Agrees,
+    Differs,
+    /// No computation decides it yet; the details say what is missing.
+    NotCheckable,
+}
+
 /// One checked claim.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Finding {
     pub equation: String,
     pub what: String,
-    pub agrees: bool,
+    pub verdict: Verdict,
     /// One line per disagreement (or a one-line confirmation).
     pub details: Vec<String>,
+}
+
+impl Finding {
+    pub fn agrees(&self) -> bool {
+        self.verdict == Verdict::Agrees
+    }
 }
 
 /// Audits the built-in claims.
@@ -52,6 +67,9 @@ pub fn audit_claims(text: &str) -> Result<Vec<Finding>, String> {
     }
     for c in list("interactors") {
         out.push(crate::interactors::interactor_claim(&c)?);
+    }
+    for c in list("sign_ranges") {
+        out.push(crate::ranges::sign_range_claim(&c)?);
     }
     Ok(out)
 }
@@ -100,7 +118,7 @@ pub(crate) fn finding(c: &Value, details: Vec<String>, ok_line: &str) -> Result<
     Ok(Finding {
         equation: str_of(c, "equation")?,
         what: str_of(c, "what")?,
-        agrees,
+        verdict: if agrees { Verdict::Agrees } else { Verdict::Differs },
         details: if agrees { vec![ok_line.to_string()] } else { details },
     })
 }
@@ -131,7 +149,7 @@ fn consistency(ms: &[(String, Matrix<Q23>)]) -> Vec<Finding> {
                 out.push(Finding {
                     equation: ej.clone(),
                     what: format!("the same airframe's C_a printed twice, {ei} and {ej}"),
-                    agrees: false,
+                    verdict: Verdict::Differs,
                     details: vec![format!("{ej} contradicts {ei} in row(s) {}", rows.join(", "))],
                 });
             }
@@ -198,8 +216,9 @@ fn compensable_list(c: &Value) -> Result<Finding, String> {
         stated.difference(&proved).map(|s| format!("{} is listed as compensable; it is not", Pattern::from_failed(s))).collect();
     d.extend(proved.difference(&stated).map(|s| format!("{} is compensable but not listed", Pattern::from_failed(s))));
     let what = format!("compensable patterns of {} {} as listed in Ch. 5", str_of(c, "frame")?, str_of(c, "arrangement")?);
-    let mut f = Finding { equation: str_of(c, "section")?, what, agrees: d.is_empty(), details: d };
-    if f.agrees {
+    let verdict = if d.is_empty() { Verdict::Agrees } else { Verdict::Differs };
+    let mut f = Finding { equation: str_of(c, "section")?, what, verdict, details: d };
+    if f.agrees() {
         f.details = vec![format!("agrees: {} patterns up to {k} failures", proved.len())];
     }
     Ok(f)

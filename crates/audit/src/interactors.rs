@@ -15,56 +15,74 @@ use rotorproof_poly::RatFn;
 use serde_json::Value;
 
 /// Parameters a sign certificate may assume positive.
-const POSITIVE: [&str; 5] = ["m", "J_x", "J_y", "J_z", "g"];
+pub(crate) const POSITIVE: [&str; 5] = ["m", "J_x", "J_y", "J_z", "g"];
 /// Parameter symbols a claim may use (s only inside ξ_m).
 const PARAMS: [&str; 9] = ["m", "g", "J_x", "J_y", "J_z", "c_t", "c_r", "zdot_o", "s"];
 
 /// The condition of a claim with its symbolic angles.
-struct Setup {
-    model: Model,
-    cond: Condition,
+pub(crate) struct Setup {
+    pub(crate) model: Model,
+    pub(crate) cond: Condition,
     /// The attitude angles the condition leaves symbolic ("psi", ...).
-    angles: Vec<&'static str>,
-    compensated: bool,
+    pub(crate) angles: Vec<&'static str>,
+    pub(crate) compensated: bool,
 }
 
-fn t_var(angle: &str) -> String {
+pub(crate) fn t_var(angle: &str) -> String {
     format!("t_{angle}")
 }
 
-fn sym(angle: &str) -> Result<Angle, String> {
+pub(crate) fn sym(angle: &str) -> Result<Angle, String> {
     Angle::symbol(&t_var(angle)).map_err(|e| e.to_string())
 }
 
-fn setup(c: &Value) -> Result<Setup, String> {
-    let model = match str_of(c, "model")?.as_str() {
-        "under" => Model::under_actuated(DRAG),
-        "full" => Model::fully_actuated(DRAG),
-        other => return Err(format!("claims: unknown model '{other}'")),
-    };
-    let (cond, angles) = match str_of(c, "condition")?.as_str() {
-        "hover" => (Condition::hover(sym("psi")?), vec!["psi"]),
+/// The named condition with each symbolic angle given by `angle` (its
+/// half-angle tangent may be any expression, e.g. 1/u for angles near 180°).
+pub(crate) fn condition(
+    name: &str,
+    angle: &dyn Fn(&str) -> Result<Angle, String>,
+) -> Result<(Condition, Vec<&'static str>), String> {
+    Ok(match name {
+        "hover" => (Condition::hover(angle("psi")?), vec!["psi"]),
         "vertical_climb" => (Condition::vertical_climb(RatFunc::var("zdot_o")), vec![]),
-        "cruise_x" => (Condition::cruise_x(sym("theta")?), vec!["theta"]),
-        "cruise_y" => (Condition::cruise_y(sym("phi")?), vec!["phi"]),
-        "fixed_attitude" => (Condition::fixed_attitude(sym("phi")?, sym("theta")?, sym("psi")?), vec!["phi", "theta", "psi"]),
+        "cruise_x" => (Condition::cruise_x(angle("theta")?), vec!["theta"]),
+        "cruise_y" => (Condition::cruise_y(angle("phi")?), vec!["phi"]),
+        "fixed_attitude" => {
+            (Condition::fixed_attitude(angle("phi")?, angle("theta")?, angle("psi")?), vec!["phi", "theta", "psi"])
+        }
         "full_hover" => (Condition::full_hover(), vec![]),
-        "full_yaw" => (Condition::full_yaw(sym("psi")?), vec!["psi"]),
-        "full_pitch" => (Condition::full_pitch(sym("theta")?), vec!["theta"]),
-        "full_roll" => (Condition::full_roll(sym("phi")?), vec!["phi"]),
+        "full_yaw" => (Condition::full_yaw(angle("psi")?), vec!["psi"]),
+        "full_pitch" => (Condition::full_pitch(angle("theta")?), vec!["theta"]),
+        "full_roll" => (Condition::full_roll(angle("phi")?), vec!["phi"]),
         other => return Err(format!("claims: unknown condition '{other}'")),
-    };
-    let compensated = match c["compensator"].as_str() {
-        None => false,
-        Some("thrust_lag") => true,
-        Some(other) => return Err(format!("claims: unknown compensator '{other}'")),
-    };
-    Ok(Setup { model, cond, angles, compensated })
+    })
+}
+
+pub(crate) fn model_of(name: &str) -> Result<Model, String> {
+    match name {
+        "under" => Ok(Model::under_actuated(DRAG)),
+        "full" => Ok(Model::fully_actuated(DRAG)),
+        other => Err(format!("claims: unknown model '{other}'")),
+    }
+}
+
+pub(crate) fn compensated(c: &Value) -> Result<bool, String> {
+    match c["compensator"].as_str() {
+        None => Ok(false),
+        Some("thrust_lag") => Ok(true),
+        Some(other) => Err(format!("claims: unknown compensator '{other}'")),
+    }
+}
+
+fn setup(c: &Value) -> Result<Setup, String> {
+    let model = model_of(&str_of(c, "model")?)?;
+    let (cond, angles) = condition(&str_of(c, "condition")?, &|a| sym(a))?;
+    Ok(Setup { model, cond, angles, compensated: compensated(c)? })
 }
 
 /// ξ_m and K_p (K_pc of G·W_c with W_c = diag(1/(s+2)², 1, 1, 1) when
 /// compensated; K_pc does not depend on the b of (7.11)).
-fn derive(s: &Setup) -> Result<Interactor<RatFunc>, String> {
+pub(crate) fn derive(s: &Setup) -> Result<Interactor<RatFunc>, String> {
     let plant = symbolic_plant(&s.model, &s.cond).map_err(|e| e.to_string())?;
     let shift = default_shift();
     if !s.compensated {
@@ -76,7 +94,7 @@ fn derive(s: &Setup) -> Result<Interactor<RatFunc>, String> {
 }
 
 /// S_a, C_a, T_a of the condition's angles in t_a; the parameters as symbols.
-fn symbol(angles: &[&str], name: &str) -> Option<RatFunc> {
+pub(crate) fn symbol(angles: &[&str], name: &str) -> Option<RatFunc> {
     if PARAMS.contains(&name) {
         return Some(RatFunc::var(name));
     }
@@ -95,7 +113,7 @@ fn symbol(angles: &[&str], name: &str) -> Option<RatFunc> {
     }
 }
 
-fn text_matrix(c: &Value, key: &str, angles: &[&str]) -> Result<Vec<Vec<(String, RatFunc)>>, String> {
+pub(crate) fn text_matrix(c: &Value, key: &str, angles: &[&str]) -> Result<Vec<Vec<(String, RatFunc)>>, String> {
     let rows = c[key].as_array().ok_or_else(|| format!("claims: '{key}' must be an array of rows"))?;
     rows.iter()
         .map(|r| {

@@ -14,5 +14,6 @@
 mod claims;
 mod expr;
 mod interactors;
+mod ranges;
 
-pub use claims::{audit, audit_claims, Finding, CLAIMS};
+pub use claims::{audit, audit_claims, Finding, Verdict, CLAIMS};
