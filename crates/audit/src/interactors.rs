@@ -204,7 +204,7 @@ fn trig_form(derived: &RatFunc, angles: &[&str]) -> Option<String> {
     None
 }
 
-fn compare_matrix(text: &[Vec<(String, RatFunc)>], derived: &Matrix<RatFunc>, angles: &[&str]) -> Vec<String> {
+pub(crate) fn compare_matrix(text: &[Vec<(String, RatFunc)>], derived: &Matrix<RatFunc>, angles: &[&str]) -> Vec<String> {
     let (rows, cols) = derived.shape();
     if text.len() != rows || text.iter().any(|r| r.len() != cols) {
         return vec![format!("shape differs: derived {rows}×{cols}")];
@@ -222,7 +222,7 @@ fn compare_matrix(text: &[Vec<(String, RatFunc)>], derived: &Matrix<RatFunc>, an
 }
 
 /// ξ_m as rational functions of s.
-fn xi_in_s(x: &Interactor<RatFunc>) -> Matrix<RatFunc> {
+pub(crate) fn xi_in_s(x: &Interactor<RatFunc>) -> Matrix<RatFunc> {
     let s = RatFunc::var("s");
     x.xi.map(|p| p.eval(&s))
 }

@@ -14,6 +14,7 @@
 mod claims;
 mod expr;
 mod interactors;
+mod propositions;
 mod ranges;
 
 pub use claims::{audit, audit_claims, Finding, Verdict, CLAIMS};

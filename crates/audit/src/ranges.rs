@@ -13,13 +13,14 @@ use rotorproof_airframe::builtin;
 use rotorproof_design::{airframe_model, certified_pattern};
 use rotorproof_dynamics::{Angle, Model, RatFunc};
 use rotorproof_field::{Field, OrderedField, Q};
-use rotorproof_interactor::leading_minors;
+use rotorproof_interactor::{leading_minors, Interactor};
 use rotorproof_poly::{Interval, RootInterval};
 use rotorproof_proof::angle::half_tan_interval;
 use rotorproof_proof::{prove_pattern, Limits, MinorOutcome, VarBound};
 use serde_json::Value;
 
 /// One printed range as a box in one variable.
+#[derive(Clone)]
 pub(crate) struct Piece {
     /// The range as printed, e.g. "θ_o ∈ (0.77π, 1.23π)".
     pub(crate) label: String,
@@ -29,17 +30,28 @@ pub(crate) struct Piece {
     pub(crate) interval: Interval,
     /// t = 1/u: α = 180° − 2·atan(u).
     flipped: bool,
+    /// False for a plain parameter such as ż_o (its value is shown as is).
+    is_angle: bool,
 }
 
 impl Piece {
     /// The angle in degrees of a value of the variable (display only).
-    fn degrees(&self, v: &Q) -> f64 {
+    fn show(&self, v: &Q) -> String {
+        if !self.is_angle {
+            return format!("{:.3}", v.to_f64());
+        }
         let a = 2.0 * v.to_f64().atan().to_degrees();
-        if self.flipped { 180.0 - a } else { a }
+        format!("{:.1}°", if self.flipped { 180.0 - a } else { a })
+    }
+
+    /// A parameter over the whole real line (e.g. "zdot_o").
+    pub(crate) fn real_line(var: &str, label: &str) -> Piece {
+        let t = RatFunc::zero();
+        Piece { label: label.to_string(), var: var.to_string(), t, interval: Interval::all(), flipped: false, is_angle: false }
     }
 
     /// The range is exactly a half-angle tangent in (−1, 1).
-    fn unit(&self) -> bool {
+    pub(crate) fn unit(&self) -> bool {
         self.interval == Interval::open(-Q::one(), Q::one())
     }
 }
@@ -84,16 +96,31 @@ pub(crate) fn piece(angle: &str, lo: &str, hi: &str) -> Result<Piece, String> {
         let (lo, hi) = (Q::from(180) - b, Q::from(180) - a);
         (var, t, half_tan_interval(&lo, true, &hi, true)?)
     };
-    Ok(Piece { label, var, t, interval, flipped: !direct })
+    Ok(Piece { label, var, t, interval, flipped: !direct, is_angle: true })
 }
 
 /// The leading principal minors of K_p (K_pc when compensated) of `model`
 /// at `cond` with `angle` given by the piece and every other angle zero.
 pub(crate) fn minors_at(model: Model, cond: &str, angle: &str, p: &Piece, comp: bool) -> Result<Vec<RatFunc>, String> {
-    let at = Angle::from_half_tan_expr(p.t.clone()).map_err(|e| e.to_string())?;
-    let (cond, _) = condition(cond, &|a| Ok(if a == angle { at.clone() } else { Angle::zero() }))?;
-    let x = derive(&Setup { model, cond, angles: vec![], compensated: comp })?;
+    let x = interactor_at(model, cond, Some((angle, p)), comp)?;
     leading_minors(&x.kp).map_err(|e| e.to_string())
+}
+
+/// ξ_m and K_p (K_pc) at `cond` with the given angle symbolic as in the piece
+/// and every other angle zero.
+pub(crate) fn interactor_at(
+    model: Model,
+    cond: &str,
+    angle: Option<(&str, &Piece)>,
+    comp: bool,
+) -> Result<Interactor<RatFunc>, String> {
+    let at = match angle {
+        Some((_, p)) => Angle::from_half_tan_expr(p.t.clone()).map_err(|e| e.to_string())?,
+        None => Angle::zero(),
+    };
+    let name = angle.map(|(a, _)| a);
+    let (cond, _) = condition(cond, &|a| Ok(if Some(a) == name { at.clone() } else { Angle::zero() }))?;
+    derive(&Setup { model, cond, angles: vec![], compensated: comp })
 }
 
 /// The built-in quadrotor's model (the under-actuated K_p does not depend on
@@ -104,13 +131,13 @@ pub(crate) fn quad_model() -> Result<Model, String> {
 }
 
 fn where_it_changes(p: &Piece, roots: &[RootInterval]) -> String {
-    let at: Vec<String> = roots.iter().map(|r| format!("{:.1}°", p.degrees(&((r.lo() + r.hi()) / Q::from(2))))).collect();
+    let at: Vec<String> = roots.iter().map(|r| p.show(&((r.lo() + r.hi()) / Q::from(2)))).collect();
     at.join(", ")
 }
 
 /// The prover's verdict on each minor over one piece for the quadrotor:
 /// (disagreements, undecided minors, the line to print).
-fn prove_piece(minors: &[RatFunc], p: &Piece, stated: &[char]) -> Result<(Vec<String>, usize, String), String> {
+pub(crate) fn prove_piece(minors: &[RatFunc], p: &Piece, stated: &[char]) -> Result<(Vec<String>, usize, String), String> {
     let bx = [VarBound { name: p.var.clone(), interval: p.interval.clone() }];
     let proof = prove_pattern(minors, &bx, &Limits::default()).map_err(|e| e.to_string())?;
     let (mut differ, mut undecided, mut got) = (Vec::new(), 0, String::new());
