@@ -14,6 +14,7 @@
 mod claims;
 mod expr;
 mod interactors;
+mod numeric;
 mod propositions;
 mod ranges;
 

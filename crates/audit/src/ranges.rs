@@ -44,6 +44,12 @@ impl Piece {
         format!("{:.1}°", if self.flipped { 180.0 - a } else { a })
     }
 
+    /// An angle whose half-angle tangent is the variable itself, unbounded.
+    pub(crate) fn half_tangent(var: &str) -> Piece {
+        let t = RatFunc::var(var);
+        Piece { label: var.to_string(), var: var.to_string(), t, interval: Interval::all(), flipped: false, is_angle: true }
+    }
+
     /// A parameter over the whole real line (e.g. "zdot_o").
     pub(crate) fn real_line(var: &str, label: &str) -> Piece {
         let t = RatFunc::zero();
