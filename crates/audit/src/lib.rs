@@ -13,6 +13,7 @@
 
 mod claims;
 mod expr;
+mod failure8;
 mod interactors;
 mod numeric;
 mod propositions;
