@@ -80,6 +80,10 @@ pub fn audit_claims(text: &str) -> Result<Vec<Finding>, String> {
     for c in list("propositions") {
         out.push(crate::propositions::proposition_claim(&c)?);
     }
+    for c in list("pending") {
+        let details = vec![format!("not checkable yet: {}", str_of(&c, "reason")?)];
+        out.push(Finding { equation: str_of(&c, "equation")?, what: str_of(&c, "what")?, verdict: Verdict::NotCheckable, details });
+    }
     Ok(out)
 }
 
