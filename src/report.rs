@@ -326,10 +326,38 @@ pub fn audit_text(findings: &[rotorproof_audit::Finding]) -> String {
     let (differ, open) = (count(rotorproof_audit::Verdict::Differs), count(rotorproof_audit::Verdict::NotCheckable));
     let _ = writeln!(s, "seed audit: {} claims, {differ} differ from the derivation, {open} not checkable yet\n", findings.len());
     for f in findings {
-        let _ = writeln!(s, "{} {} — {}", verdict_word(f.verdict), f.equation, f.what);
+        wrap_into(&mut s, &format!("{} {} — {}", verdict_word(f.verdict), f.equation, f.what), "", "          ");
         for d in &f.details {
-            let _ = writeln!(s, "        {d}");
+            wrap_into(&mut s, d, "        ", "            ");
         }
     }
     s
+}
+
+/// `text` after `first`, broken at spaces into lines of at most 100 columns,
+/// continuation lines after `rest`.
+fn wrap_into(s: &mut String, text: &str, first: &str, rest: &str) {
+    let mut line = first.to_string();
+    let mut fresh = true;
+    for word in text.split(' ') {
+        let width = line.chars().count() + usize::from(!fresh) + word.chars().count();
+        if !fresh && width > 100 {
+            let _ = writeln!(s, "{line}");
+            line = rest.to_string();
+            fresh = true;
+        }
+        if !fresh {
+            line.push(' ');
+        }
+        // A word longer than a line (a long expression) is cut at the margin.
+        for c in word.chars() {
+            if line.chars().count() >= 100 {
+                let _ = writeln!(s, "{line}");
+                line = rest.to_string();
+            }
+            line.push(c);
+        }
+        fresh = false;
+    }
+    let _ = writeln!(s, "{line}");
 }
