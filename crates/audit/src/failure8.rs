@@ -15,9 +15,9 @@
 //!   with χ̃_i in place of λ̃_i and λ* = I − σ.
 //! - `patterns`: patterns the chapter uses (its simulation) must be compensable.
 
-use crate::claims::{str_of, Finding, Verdict};
-use rotorproof_airframe::{builtin, Airframe};
-use rotorproof_failures::{allocation, analyze, Pattern};
+use crate::claims::{Finding, Verdict, str_of};
+use rotorproof_airframe::{Airframe, builtin};
+use rotorproof_failures::{Pattern, allocation, analyze};
 use rotorproof_field::{Field, OrderedField, Q, Q23};
 use rotorproof_matrix::Matrix;
 use serde_json::Value;
@@ -32,12 +32,24 @@ struct Hexa {
 
 fn hexa(c: &Value) -> Result<(Airframe, Hexa), String> {
     let a = builtin(&str_of(c, "frame")?, &str_of(c, "arrangement")?).map_err(|e| e.to_string())?;
-    let ca = a.normalized_effectiveness().ok_or("claims: regular airframe")?;
+    let ca = a
+        .normalized_effectiveness()
+        .ok_or("claims: regular airframe")?;
     let k = c["max_failures"].as_u64().unwrap_or(2) as usize;
     let analysis = analyze(&a, k).map_err(|e| e.to_string())?;
     let patterns: Vec<Pattern> = analysis.compensable().map(|v| v.pattern).collect();
-    let lambdas = patterns.iter().map(|p| allocation(&ca, *p).ok_or("compensable pattern without Λ")).collect::<Result<_, _>>()?;
-    Ok((a, Hexa { ca, patterns, lambdas }))
+    let lambdas = patterns
+        .iter()
+        .map(|p| allocation(&ca, *p).ok_or("compensable pattern without Λ"))
+        .collect::<Result<_, _>>()?;
+    Ok((
+        a,
+        Hexa {
+            ca,
+            patterns,
+            lambdas,
+        },
+    ))
 }
 
 fn mul(a: &M, b: &M) -> M {
@@ -45,7 +57,17 @@ fn mul(a: &M, b: &M) -> M {
 }
 
 fn sigma(n: usize, p: Pattern) -> M {
-    M::diag((0..n).map(|j| if p.0 >> j & 1 == 1 { Q23::one() } else { Q23::zero() }).collect())
+    M::diag(
+        (0..n)
+            .map(|j| {
+                if p.0 >> j & 1 == 1 {
+                    Q23::one()
+                } else {
+                    Q23::zero()
+                }
+            })
+            .collect(),
+    )
 }
 
 fn col(v: Vec<Q23>) -> M {
@@ -53,11 +75,15 @@ fn col(v: Vec<Q23>) -> M {
 }
 
 fn dot(a: &M, b: &M) -> Q23 {
-    (0..a.rows()).map(|i| a[(i, 0)].clone() * b[(i, 0)].clone()).fold(Q23::zero(), |s, x| s + x)
+    (0..a.rows())
+        .map(|i| a[(i, 0)].clone() * b[(i, 0)].clone())
+        .fold(Q23::zero(), |s, x| s + x)
 }
 
 fn elementwise(a: &M, b: &M) -> M {
-    col((0..a.rows()).map(|i| a[(i, 0)].clone() * b[(i, 0)].clone()).collect())
+    col((0..a.rows())
+        .map(|i| a[(i, 0)].clone() * b[(i, 0)].clone())
+        .collect())
 }
 
 /// (8.49)'s regressors C_aΛ_i: all equal means the law cannot tell the patterns apart.
@@ -81,14 +107,18 @@ fn v_dot(h: &Hexa, p: Pattern, c: &Q23, g: &M) -> (Q23, Q23) {
     let keep = M::identity(nr) - s.clone();
     let l0 = &h.lambdas[h.patterns.iter().position(|p| p.0 == 0).unwrap_or(0)];
     let a = mul(l0, g);
-    let k = mul(&h.ca, &(M::identity(nr).scale(&(c.clone() - Q23::one())) + s));
+    let k = mul(
+        &h.ca,
+        &(M::identity(nr).scale(&(c.clone() - Q23::one())) + s),
+    );
     let v = mul(l0, &mul(&k, &a)).scale(&Q23::from(Q::new(-1, 2)));
     let xi = col(vec![Q23::one(); nr]);
     let lt = v.clone();
     let ups = a.scale(&-Q23::one()); // Υ̃ (NR × 1), ζ = 1
     let zeta = Q23::one();
     // ε of (8.46) with λ* = I − σ: C_a λ̃ ξ + C_a (I − σ)[a + Υ̃ζ]
-    let eps = mul(&h.ca, &elementwise(&lt, &xi)) + mul(&h.ca, &mul(&keep, &(a.clone() + ups.scale(&zeta))));
+    let eps = mul(&h.ca, &elementwise(&lt, &xi))
+        + mul(&h.ca, &mul(&keep, &(a.clone() + ups.scale(&zeta))));
     let cte = mul(&h.ca.transpose(), &eps);
     // (8.48): λ̇_j = −(C_ajᵀε)ξ_j; (8.49): χ̇_i = −(Λ_i g)ᵀC_aᵀε (only χ̃_0 = 1 ≠ 0);
     // (8.50): Υ̇ = −C_aᵀεζᵀ, d/dt ½tr(Υ̃ᵀ(I − σ)Υ̃) = tr(Υ̃ᵀ(I − σ)Υ̇).
@@ -103,14 +133,25 @@ fn lyapunov(h: &Hexa) -> Vec<String> {
     let mut d = Vec::new();
     for p in &h.patterns {
         let printed_c = Q23::from((nr - p.len()) as i64);
-        for (name, c) in [("c = tr(I − σ) as printed", printed_c), ("c = 1", Q23::one())] {
+        for (name, c) in [
+            ("c = tr(I − σ) as printed", printed_c),
+            ("c = 1", Q23::one()),
+        ] {
             // g: the first unit vector for which the witness is nonzero.
             let best = (0..h.ca.rows())
-                .map(|j| col((0..h.ca.rows()).map(|i| if i == j { Q23::one() } else { Q23::zero() }).collect()))
+                .map(|j| {
+                    col((0..h.ca.rows())
+                        .map(|i| if i == j { Q23::one() } else { Q23::zero() })
+                        .collect())
+                })
                 .map(|g| v_dot(h, *p, &c, &g))
                 .find(|(vd, _)| vd.is_positive());
             if let Some((vd, ee)) = best {
-                d.push(format!("{p}, {name}: V̇·m² = {:.4} > 0 at an explicit state, where (8.54) says {:.4}", vd.to_f64(), ee.to_f64()));
+                d.push(format!(
+                    "{p}, {name}: V̇·m² = {:.4} > 0 at an explicit state, where (8.54) says {:.4}",
+                    vd.to_f64(),
+                    ee.to_f64()
+                ));
             }
         }
     }
@@ -134,21 +175,37 @@ fn error_model(h: &Hexa) -> Vec<String> {
         let keep = M::identity(nr) - sigma(nr, *p);
         let g = col((0..m).map(|i| q(i as i64 + 1, 3)).collect());
         let chi_t: Vec<Q23> = (0..n_pat).map(|i| q((i as i64 % 3) - 1, 2)).collect();
-        let chi: Vec<Q23> = chi_t.iter().enumerate().map(|(i, x)| x.clone() + if i == pi { Q23::one() } else { Q23::zero() }).collect();
-        let sum = |w: &[Q23]| w.iter().zip(&h.lambdas).fold(M::zeros(nr, 1), |s, (x, l)| s + mul(l, &g).scale(x));
+        let chi: Vec<Q23> = chi_t
+            .iter()
+            .enumerate()
+            .map(|(i, x)| x.clone() + if i == pi { Q23::one() } else { Q23::zero() })
+            .collect();
+        let sum = |w: &[Q23]| {
+            w.iter()
+                .zip(&h.lambdas)
+                .fold(M::zeros(nr, 1), |s, (x, l)| s + mul(l, &g).scale(x))
+        };
         let ups_star = col((0..nr).map(|j| q(j as i64 - 2, 5)).collect());
         let ups_t = col((0..nr).map(|j| q(3 - j as i64, 7)).collect());
         let hv = col((0..nr).map(|j| q(2 * j as i64 + 1, 4)).collect());
         let lambda_t = col((0..nr).map(|j| q(j as i64 % 2 + 1, 9)).collect());
-        let chi_star: Vec<Q23> = (0..n_pat).map(|i| if i == pi { Q23::one() } else { Q23::zero() }).collect();
+        let chi_star: Vec<Q23> = (0..n_pat)
+            .map(|i| if i == pi { Q23::one() } else { Q23::zero() })
+            .collect();
         // ē = C_a(I − σ)(h[v] − h[v*]); ξ = Σχ_iΛ_ig + Υζ − h[v] (ζ = 1); ε = ē + C_aλξ
-        let e_bar = mul(&h.ca, &mul(&keep, &(hv.clone() - (sum(&chi_star) + ups_star.clone()))));
+        let e_bar = mul(
+            &h.ca,
+            &mul(&keep, &(hv.clone() - (sum(&chi_star) + ups_star.clone()))),
+        );
         let xi = sum(&chi) + ups_star.clone() + ups_t.clone() - hv;
         let lambda = mul(&keep, &col(vec![Q23::one(); nr])) + lambda_t.clone();
         let eps_def = e_bar + mul(&h.ca, &elementwise(&lambda, &xi));
-        let eps_846 = mul(&h.ca, &elementwise(&lambda_t, &xi)) + mul(&h.ca, &mul(&keep, &(sum(&chi_t) + ups_t)));
+        let eps_846 = mul(&h.ca, &elementwise(&lambda_t, &xi))
+            + mul(&h.ca, &mul(&keep, &(sum(&chi_t) + ups_t)));
         if eps_def != eps_846 {
-            d.push(format!("{p}: ε from (8.40), (8.41), (8.43) is not (8.46) with χ̃_i, λ* = I − σ"));
+            d.push(format!(
+                "{p}: ε from (8.40), (8.41), (8.43) is not (8.46) with χ̃_i, λ* = I − σ"
+            ));
         }
     }
     if d.len() == typo && typo > 0 {
@@ -161,11 +218,23 @@ fn patterns(c: &Value, a: &Airframe) -> Result<Vec<String>, String> {
     let analysis = analyze(a, 3).map_err(|e| e.to_string())?;
     let mut d = Vec::new();
     for s in c["patterns"].as_array().into_iter().flatten() {
-        let set: Vec<usize> = s.as_array().into_iter().flatten().filter_map(Value::as_u64).map(|r| r as usize).collect();
+        let set: Vec<usize> = s
+            .as_array()
+            .into_iter()
+            .flatten()
+            .filter_map(Value::as_u64)
+            .map(|r| r as usize)
+            .collect();
         let p = Pattern::from_failed(&set);
-        let ok = analysis.verdicts.iter().any(|v| v.pattern == p && v.compensable);
+        let ok = analysis
+            .verdicts
+            .iter()
+            .any(|v| v.pattern == p && v.compensable);
         if !ok {
-            d.push(format!("{p} is used as a compensable failure; it is not compensable for {}", a.name));
+            d.push(format!(
+                "{p} is used as a compensable failure; it is not compensable for {}",
+                a.name
+            ));
         }
     }
     Ok(d)
@@ -175,13 +244,32 @@ fn patterns(c: &Value, a: &Airframe) -> Result<Vec<String>, String> {
 pub(crate) fn failure_claim(c: &Value) -> Result<Finding, String> {
     let (a, h) = hexa(c)?;
     let (d, ok) = match str_of(c, "claim")?.as_str() {
-        "chi_regressors" => (chi_regressors(&h), "the regressors C_aΛ_i differ between patterns"),
+        "chi_regressors" => (
+            chi_regressors(&h),
+            "the regressors C_aΛ_i differ between patterns",
+        ),
         "lyapunov" => (lyapunov(&h), "V̇ ≤ 0 at every exhibited state"),
-        "error_model" => (error_model(&h), "(8.46) is well formed and follows from its definitions"),
+        "error_model" => (
+            error_model(&h),
+            "(8.46) is well formed and follows from its definitions",
+        ),
         "patterns" => (patterns(c, &a)?, "every pattern used is compensable"),
         other => return Err(format!("claims: unknown failure claim '{other}'")),
     };
-    let verdict = if d.is_empty() { Verdict::Agrees } else { Verdict::Differs };
-    let details = if d.is_empty() { vec![format!("agrees: {ok}")] } else { d };
-    Ok(Finding { equation: str_of(c, "equation")?, what: str_of(c, "what")?, verdict, details })
+    let verdict = if d.is_empty() {
+        Verdict::Agrees
+    } else {
+        Verdict::Differs
+    };
+    let details = if d.is_empty() {
+        vec![format!("agrees: {ok}")]
+    } else {
+        d
+    };
+    Ok(Finding {
+        equation: str_of(c, "equation")?,
+        what: str_of(c, "what")?,
+        verdict,
+        details,
+    })
 }

@@ -9,14 +9,14 @@
 //! prover on the whole enclosure. The printed matrix's own minors are also
 //! computed, exactly from the printed decimals.
 
-use crate::claims::{str_of, Finding, Verdict};
-use crate::ranges::{interactor_at, quad_model, Piece};
+use crate::claims::{Finding, Verdict, str_of};
+use crate::ranges::{Piece, interactor_at, quad_model};
 use rotorproof_field::{Field, OrderedField, Q};
 use rotorproof_interactor::{leading_minors, sign_pattern};
 use rotorproof_matrix::Matrix;
 use rotorproof_multipoly::Var;
 use rotorproof_poly::Interval;
-use rotorproof_proof::{prove_pattern, Limits, MinorOutcome, VarBound};
+use rotorproof_proof::{Limits, MinorOutcome, VarBound, prove_pattern};
 use serde_json::Value;
 use std::collections::BTreeMap;
 
@@ -47,7 +47,9 @@ fn half_unit(printed: &str) -> Q {
 }
 
 fn printed_matrix(c: &Value) -> Result<Vec<Vec<(String, Q)>>, String> {
-    let rows = c["matrix"].as_array().ok_or("claims: 'matrix' must be an array of rows")?;
+    let rows = c["matrix"]
+        .as_array()
+        .ok_or("claims: 'matrix' must be an array of rows")?;
     rows.iter()
         .map(|r| {
             r.as_array()
@@ -55,7 +57,10 @@ fn printed_matrix(c: &Value) -> Result<Vec<Vec<(String, Q)>>, String> {
                 .iter()
                 .map(|x| {
                     let s = x.as_str().ok_or("claims: matrix entries are strings")?;
-                    Ok((s.to_string(), Q::parse(s).map_err(|e| format!("claims: '{s}': {e}"))?))
+                    Ok((
+                        s.to_string(),
+                        Q::parse(s).map_err(|e| format!("claims: '{s}': {e}"))?,
+                    ))
                 })
                 .collect()
         })
@@ -73,41 +78,75 @@ pub(crate) fn numeric_gain_claim(c: &Value) -> Result<Finding, String> {
     let var = format!("t_{angle}");
     let p = Piece::half_tangent(&var);
     let comp = crate::interactors::compensated(c)?;
-    let kp = interactor_at(quad_model()?, &str_of(c, "condition")?, Some((&angle, &p)), comp)?.kp;
+    let kp = interactor_at(
+        quad_model()?,
+        &str_of(c, "condition")?,
+        Some((&angle, &p)),
+        comp,
+    )?
+    .kp;
     let mid = (lo.clone() + hi.clone()) / Q::from(2);
     let at: BTreeMap<Var, Q> = [(Var::new(&var), mid)].into_iter().collect();
     let printed = printed_matrix(c)?;
     let mut d = Vec::new();
     if printed.len() != kp.rows() || printed.iter().any(|r| r.len() != kp.cols()) {
-        return Ok(fin(c, Verdict::Differs, vec![format!("shape differs: derived {:?}", kp.shape())]));
+        return Ok(fin(
+            c,
+            Verdict::Differs,
+            vec![format!("shape differs: derived {:?}", kp.shape())],
+        ));
     }
     for (i, row) in printed.iter().enumerate() {
         for (j, (s, v)) in row.iter().enumerate() {
             let got = kp[(i, j)].eval(&at).ok_or("K_pc has a pole at the angle")?;
             if (got.clone() - v.clone()).abs() > half_unit(s) {
-                d.push(format!("entry ({}, {}): printed {s}, derived {:.4}", i + 1, j + 1, got.to_f64()));
+                d.push(format!(
+                    "entry ({}, {}): printed {s}, derived {:.4}",
+                    i + 1,
+                    j + 1,
+                    got.to_f64()
+                ));
             }
         }
     }
     let minors = leading_minors(&kp).map_err(|e| e.to_string())?;
-    let bx = [VarBound { name: var.clone(), interval: Interval::closed(lo, hi) }];
+    let bx = [VarBound {
+        name: var.clone(),
+        interval: Interval::closed(lo, hi),
+    }];
     let proof = prove_pattern(&minors, &bx, &Limits::default()).map_err(|e| e.to_string())?;
     let derived = proof.pattern();
     let stated = str_of(c, "signs")?;
-    let own = Matrix::from_rows(printed.iter().map(|r| r.iter().map(|(_, v)| v.clone()).collect()).collect())
-        .map_err(|e| e.to_string())?;
+    let own = Matrix::from_rows(
+        printed
+            .iter()
+            .map(|r| r.iter().map(|(_, v)| v.clone()).collect())
+            .collect(),
+    )
+    .map_err(|e| e.to_string())?;
     let own_pattern = sign_pattern(&own.leading_principal_minors());
     let mut details = vec![format!(
         "derived minor signs {} (proved on tan(α/2) ∈ [t⁻, t⁺]); the printed matrix's own: {own_pattern}",
         derived.clone().unwrap_or_else(|| "undecided".into())
     )];
     if derived.as_deref() != Some(stated.as_str()) {
-        d.push(format!("printed signs {stated}, derived {}", derived.unwrap_or_else(|| "undecided".into())));
+        d.push(format!(
+            "printed signs {stated}, derived {}",
+            derived.unwrap_or_else(|| "undecided".into())
+        ));
     }
-    if proof.outcomes.iter().any(|o| !matches!(o, MinorOutcome::Proved { .. })) {
+    if proof
+        .outcomes
+        .iter()
+        .any(|o| !matches!(o, MinorOutcome::Proved { .. }))
+    {
         details.push("a minor is not of one sign on the enclosure".into());
     }
-    let verdict = if d.is_empty() { Verdict::Agrees } else { Verdict::Differs };
+    let verdict = if d.is_empty() {
+        Verdict::Agrees
+    } else {
+        Verdict::Differs
+    };
     if d.is_empty() {
         details.insert(0, "every entry agrees to the printed digits".into());
     }
@@ -117,5 +156,10 @@ pub(crate) fn numeric_gain_claim(c: &Value) -> Result<Finding, String> {
 
 fn fin(c: &Value, verdict: Verdict, details: Vec<String>) -> Finding {
     let s = |k: &str| c[k].as_str().unwrap_or("?").to_string();
-    Finding { equation: s("equation"), what: s("what"), verdict, details }
+    Finding {
+        equation: s("equation"),
+        what: s("what"),
+        verdict,
+        details,
+    }
 }

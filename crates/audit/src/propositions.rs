@@ -7,13 +7,13 @@
 //! prover decides it for the built-in quadrotor over the stated range (or over
 //! the whole real line for an unrestricted ż_o).
 
-use crate::claims::{str_of, Finding, Verdict};
-use crate::interactors::{compare_matrix, compensated, model_of, text_matrix, xi_in_s, POSITIVE};
-use crate::ranges::{greek, interactor_at, minors_at, piece, prove_piece, quad_model, Piece};
+use crate::claims::{Finding, Verdict, str_of};
+use crate::interactors::{POSITIVE, compare_matrix, compensated, model_of, text_matrix, xi_in_s};
+use crate::ranges::{Piece, greek, interactor_at, minors_at, piece, prove_piece, quad_model};
 use rotorproof_design::certify_sign;
 use rotorproof_dynamics::RatFunc;
 use rotorproof_field::Field;
-use rotorproof_interactor::{leading_minors, Interactor};
+use rotorproof_interactor::{Interactor, leading_minors};
 use rotorproof_multipoly::Var;
 use serde_json::Value;
 
@@ -31,12 +31,23 @@ fn case(v: &Value) -> Result<Case, String> {
     let angle = match v["angle"].as_str() {
         None => None,
         Some(a) => {
-            let r: Vec<&str> = v["range_pi"].as_array().into_iter().flatten().filter_map(Value::as_str).collect();
-            let [lo, hi] = r[..] else { return Err("claims: 'range_pi' is [lo, hi] in units of π".into()) };
+            let r: Vec<&str> = v["range_pi"]
+                .as_array()
+                .into_iter()
+                .flatten()
+                .filter_map(Value::as_str)
+                .collect();
+            let [lo, hi] = r[..] else {
+                return Err("claims: 'range_pi' is [lo, hi] in units of π".into());
+            };
             Some((a.to_string(), piece(a, lo, hi)?))
         }
     };
-    Ok(Case { cond, angle, nonzero: v["angle_nonzero"].as_bool().unwrap_or(false) })
+    Ok(Case {
+        cond,
+        angle,
+        nonzero: v["angle_nonzero"].as_bool().unwrap_or(false),
+    })
 }
 
 impl Case {
@@ -48,8 +59,17 @@ impl Case {
     }
 
     fn derive(&self, symbolic: bool, comp: bool) -> Result<Interactor<RatFunc>, String> {
-        let model = if symbolic { model_of("under")? } else { quad_model()? };
-        interactor_at(model, &self.cond, self.angle.as_ref().map(|(a, p)| (a.as_str(), p)), comp)
+        let model = if symbolic {
+            model_of("under")?
+        } else {
+            quad_model()?
+        };
+        interactor_at(
+            model,
+            &self.cond,
+            self.angle.as_ref().map(|(a, p)| (a.as_str(), p)),
+            comp,
+        )
     }
 
     /// The half-angle tangents the certificate may take in (−1, 1).
@@ -81,23 +101,47 @@ fn structure(x: &Interactor<RatFunc>, c: &Case) -> (bool, String) {
         }
         if let Some((a, p)) = &c.angle {
             let v = RatFunc::var(p.var.as_str());
-            if f.substitute(&Var::new(&p.var), &rotorproof_field::Q::zero()).is_some_and(|z| z.is_zero())
-                && f.checked_div(&v).and_then(|g| certify_sign(&g, &POSITIVE, &units)).is_some_and(|s| s.symbol() != '0')
+            if f.substitute(&Var::new(&p.var), &rotorproof_field::Q::zero())
+                .is_some_and(|z| z.is_zero())
+                && f.checked_div(&v)
+                    .and_then(|g| certify_sign(&g, &POSITIVE, &units))
+                    .is_some_and(|s| s.symbol() != '0')
             {
-                return (false, format!("non-diagonal for {} ≠ 0, diagonal at {} = 0", greek(a), greek(a)));
+                return (
+                    false,
+                    format!(
+                        "non-diagonal for {} ≠ 0, diagonal at {} = 0",
+                        greek(a),
+                        greek(a)
+                    ),
+                );
             }
         }
     }
-    (false, "non-diagonal somewhere in the range (its zero set not certified)".into())
+    (
+        false,
+        "non-diagonal somewhere in the range (its zero set not certified)".into(),
+    )
 }
 
 /// The signs of the minors: certified symbolically, else by the prover for
 /// the quadrotor; disagreement lines and whether anything stayed undecided.
-fn signs(c: &Case, comp: bool, stated: &str, out: &mut Vec<String>) -> Result<(bool, bool), String> {
+fn signs(
+    c: &Case,
+    comp: bool,
+    stated: &str,
+    out: &mut Vec<String>,
+) -> Result<(bool, bool), String> {
     let x = c.derive(true, comp)?;
     let minors = leading_minors(&x.kp).map_err(|e| e.to_string())?;
-    let pat: String = minors.iter().map(|m| certify_sign(m, &POSITIVE, &c.units()).map_or('?', |s| s.symbol())).collect();
-    out.push(format!("{}: minor signs for every m, J, g > 0: {pat}", c.name()));
+    let pat: String = minors
+        .iter()
+        .map(|m| certify_sign(m, &POSITIVE, &c.units()).map_or('?', |s| s.symbol()))
+        .collect();
+    out.push(format!(
+        "{}: minor signs for every m, J, g > 0: {pat}",
+        c.name()
+    ));
     if pat == stated {
         return Ok((false, false));
     }
@@ -124,7 +168,12 @@ fn signs(c: &Case, comp: bool, stated: &str, out: &mut Vec<String>) -> Result<(b
 /// One claim of the `propositions` list.
 pub(crate) fn proposition_claim(c: &Value) -> Result<Finding, String> {
     let comp = compensated(c)?;
-    let cases: Vec<Case> = c["conditions"].as_array().ok_or("claims: 'conditions'")?.iter().map(case).collect::<Result<_, _>>()?;
+    let cases: Vec<Case> = c["conditions"]
+        .as_array()
+        .ok_or("claims: 'conditions'")?
+        .iter()
+        .map(case)
+        .collect::<Result<_, _>>()?;
     let (mut details, mut differ, mut undecided) = (Vec::new(), false, false);
     for k in &cases {
         let x = k.derive(true, comp)?;
@@ -135,20 +184,44 @@ pub(crate) fn proposition_claim(c: &Value) -> Result<Finding, String> {
                 "non_diagonal" => !diagonal && (k.nonzero || !how.contains("diagonal at")),
                 other => return Err(format!("claims: unknown xi structure '{other}'")),
             };
-            let note = if ok { String::new() } else { format!(" (text: {want})") };
+            let note = if ok {
+                String::new()
+            } else {
+                format!(" (text: {want})")
+            };
             details.push(format!("{}: ξ_m {how}{note}", k.name()));
             differ |= !ok;
         }
         if c.get("xi_matrix").is_some() {
-            let angles: Vec<&str> = k.angle.as_ref().map(|(a, _)| vec![a.as_str()]).unwrap_or_default();
-            let d = compare_matrix(&text_matrix(c, "xi_matrix", &angles)?, &xi_in_s(&x), &angles);
-            details.push(format!("{}: ξ_m {} the printed one", k.name(), if d.is_empty() { "equals" } else { "differs from" }));
+            let angles: Vec<&str> = k
+                .angle
+                .as_ref()
+                .map(|(a, _)| vec![a.as_str()])
+                .unwrap_or_default();
+            let d = compare_matrix(
+                &text_matrix(c, "xi_matrix", &angles)?,
+                &xi_in_s(&x),
+                &angles,
+            );
+            details.push(format!(
+                "{}: ξ_m {} the printed one",
+                k.name(),
+                if d.is_empty() {
+                    "equals"
+                } else {
+                    "differs from"
+                }
+            ));
             differ |= !d.is_empty();
             details.extend(d.into_iter().map(|l| format!("  {l}")));
         }
         if c["kpc_equals_kp"].as_bool() == Some(true) {
             let same = k.derive(true, false)?.kp == x.kp;
-            details.push(format!("{}: K_pc {} K_p", k.name(), if same { "=" } else { "≠" }));
+            details.push(format!(
+                "{}: K_pc {} K_p",
+                k.name(),
+                if same { "=" } else { "≠" }
+            ));
             differ |= !same;
         }
         if let Some(stated) = c["signs"].as_str() {
@@ -164,5 +237,10 @@ pub(crate) fn proposition_claim(c: &Value) -> Result<Finding, String> {
     } else {
         Verdict::Agrees
     };
-    Ok(Finding { equation: str_of(c, "equation")?, what: str_of(c, "what")?, verdict, details })
+    Ok(Finding {
+        equation: str_of(c, "equation")?,
+        what: str_of(c, "what")?,
+        verdict,
+        details,
+    })
 }

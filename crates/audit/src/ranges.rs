@@ -7,16 +7,16 @@
 //! (0°, 360°) around 180° uses u = cot(α/2), i.e. t = 1/u, and u ∈ (−1, 1) is
 //! exactly α ∈ (90°, 270°).
 
-use crate::claims::{str_of, Finding, Verdict};
-use crate::interactors::{condition, derive, model_of, Setup, POSITIVE};
+use crate::claims::{Finding, Verdict, str_of};
+use crate::interactors::{POSITIVE, Setup, condition, derive, model_of};
 use rotorproof_airframe::builtin;
 use rotorproof_design::{airframe_model, certified_pattern};
 use rotorproof_dynamics::{Angle, Model, RatFunc};
 use rotorproof_field::{Field, OrderedField, Q};
-use rotorproof_interactor::{leading_minors, Interactor};
+use rotorproof_interactor::{Interactor, leading_minors};
 use rotorproof_poly::{Interval, RootInterval};
 use rotorproof_proof::angle::half_tan_interval;
-use rotorproof_proof::{prove_pattern, Limits, MinorOutcome, VarBound};
+use rotorproof_proof::{Limits, MinorOutcome, VarBound, prove_pattern};
 use serde_json::Value;
 
 /// One printed range as a box in one variable.
@@ -47,13 +47,27 @@ impl Piece {
     /// An angle whose half-angle tangent is the variable itself, unbounded.
     pub(crate) fn half_tangent(var: &str) -> Piece {
         let t = RatFunc::var(var);
-        Piece { label: var.to_string(), var: var.to_string(), t, interval: Interval::all(), flipped: false, is_angle: true }
+        Piece {
+            label: var.to_string(),
+            var: var.to_string(),
+            t,
+            interval: Interval::all(),
+            flipped: false,
+            is_angle: true,
+        }
     }
 
     /// A parameter over the whole real line (e.g. "zdot_o").
     pub(crate) fn real_line(var: &str, label: &str) -> Piece {
         let t = RatFunc::zero();
-        Piece { label: label.to_string(), var: var.to_string(), t, interval: Interval::all(), flipped: false, is_angle: false }
+        Piece {
+            label: label.to_string(),
+            var: var.to_string(),
+            t,
+            interval: Interval::all(),
+            flipped: false,
+            is_angle: false,
+        }
     }
 
     /// The range is exactly a half-angle tangent in (−1, 1).
@@ -91,23 +105,44 @@ pub(crate) fn piece(angle: &str, lo: &str, hi: &str) -> Result<Piece, String> {
     }
     let direct = b < Q::from(180);
     if !direct && (b >= turn || a <= Q::zero()) {
-        return Err(format!("claims: {label} is not inside (−180°, 180°) or (0°, 360°)"));
+        return Err(format!(
+            "claims: {label} is not inside (−180°, 180°) or (0°, 360°)"
+        ));
     }
     let (var, t, interval) = if direct {
         let var = format!("t_{angle}");
-        (var.clone(), RatFunc::var(var.as_str()), half_tan_interval(&a, true, &b, true)?)
+        (
+            var.clone(),
+            RatFunc::var(var.as_str()),
+            half_tan_interval(&a, true, &b, true)?,
+        )
     } else {
         let var = format!("u_{angle}");
-        let t = RatFunc::one().checked_div(&RatFunc::var(var.as_str())).ok_or("1/u")?;
+        let t = RatFunc::one()
+            .checked_div(&RatFunc::var(var.as_str()))
+            .ok_or("1/u")?;
         let (lo, hi) = (Q::from(180) - b, Q::from(180) - a);
         (var, t, half_tan_interval(&lo, true, &hi, true)?)
     };
-    Ok(Piece { label, var, t, interval, flipped: !direct, is_angle: true })
+    Ok(Piece {
+        label,
+        var,
+        t,
+        interval,
+        flipped: !direct,
+        is_angle: true,
+    })
 }
 
 /// The leading principal minors of K_p (K_pc when compensated) of `model`
 /// at `cond` with `angle` given by the piece and every other angle zero.
-pub(crate) fn minors_at(model: Model, cond: &str, angle: &str, p: &Piece, comp: bool) -> Result<Vec<RatFunc>, String> {
+pub(crate) fn minors_at(
+    model: Model,
+    cond: &str,
+    angle: &str,
+    p: &Piece,
+    comp: bool,
+) -> Result<Vec<RatFunc>, String> {
     let x = interactor_at(model, cond, Some((angle, p)), comp)?;
     leading_minors(&x.kp).map_err(|e| e.to_string())
 }
@@ -125,8 +160,19 @@ pub(crate) fn interactor_at(
         None => Angle::zero(),
     };
     let name = angle.map(|(a, _)| a);
-    let (cond, _) = condition(cond, &|a| Ok(if Some(a) == name { at.clone() } else { Angle::zero() }))?;
-    derive(&Setup { model, cond, angles: vec![], compensated: comp })
+    let (cond, _) = condition(cond, &|a| {
+        Ok(if Some(a) == name {
+            at.clone()
+        } else {
+            Angle::zero()
+        })
+    })?;
+    derive(&Setup {
+        model,
+        cond,
+        angles: vec![],
+        compensated: comp,
+    })
 }
 
 /// The built-in quadrotor's model (the under-actuated K_p does not depend on
@@ -137,14 +183,24 @@ pub(crate) fn quad_model() -> Result<Model, String> {
 }
 
 fn where_it_changes(p: &Piece, roots: &[RootInterval]) -> String {
-    let at: Vec<String> = roots.iter().map(|r| p.show(&((r.lo() + r.hi()) / Q::from(2)))).collect();
+    let at: Vec<String> = roots
+        .iter()
+        .map(|r| p.show(&((r.lo() + r.hi()) / Q::from(2))))
+        .collect();
     at.join(", ")
 }
 
 /// The prover's verdict on each minor over one piece for the quadrotor:
 /// (disagreements, undecided minors, the line to print).
-pub(crate) fn prove_piece(minors: &[RatFunc], p: &Piece, stated: &[char]) -> Result<(Vec<String>, usize, String), String> {
-    let bx = [VarBound { name: p.var.clone(), interval: p.interval.clone() }];
+pub(crate) fn prove_piece(
+    minors: &[RatFunc],
+    p: &Piece,
+    stated: &[char],
+) -> Result<(Vec<String>, usize, String), String> {
+    let bx = [VarBound {
+        name: p.var.clone(),
+        interval: p.interval.clone(),
+    }];
     let proof = prove_pattern(minors, &bx, &Limits::default()).map_err(|e| e.to_string())?;
     let (mut differ, mut undecided, mut got) = (Vec::new(), 0, String::new());
     for (k, (o, want)) in proof.outcomes.iter().zip(stated).enumerate() {
@@ -152,14 +208,31 @@ pub(crate) fn prove_piece(minors: &[RatFunc], p: &Piece, stated: &[char]) -> Res
             MinorOutcome::Proved { sign, .. } => {
                 got.push(sign.symbol());
                 if sign.symbol() != *want {
-                    differ.push(format!("  Δ_{}: text {want}, proved {} on the whole range", k + 1, sign.symbol()));
+                    differ.push(format!(
+                        "  Δ_{}: text {want}, proved {} on the whole range",
+                        k + 1,
+                        sign.symbol()
+                    ));
                 }
             }
             MinorOutcome::Counterexample(c) => {
                 got.push('±');
-                let roots = if c.sign_changes.is_empty() { &c.zeros } else { &c.sign_changes };
-                let what = if c.sign_changes.is_empty() { "vanishes" } else { "changes sign" };
-                differ.push(format!("  Δ_{}: text {want}, but it {what} at {} ≈ {}", k + 1, p.label.split(' ').next().unwrap_or(""), where_it_changes(p, roots)));
+                let roots = if c.sign_changes.is_empty() {
+                    &c.zeros
+                } else {
+                    &c.sign_changes
+                };
+                let what = if c.sign_changes.is_empty() {
+                    "vanishes"
+                } else {
+                    "changes sign"
+                };
+                differ.push(format!(
+                    "  Δ_{}: text {want}, but it {what} at {} ≈ {}",
+                    k + 1,
+                    p.label.split(' ').next().unwrap_or(""),
+                    where_it_changes(p, roots)
+                ));
             }
             MinorOutcome::Undecided { .. } => {
                 got.push('?');
@@ -167,7 +240,11 @@ pub(crate) fn prove_piece(minors: &[RatFunc], p: &Piece, stated: &[char]) -> Res
             }
         }
     }
-    Ok((differ, undecided, format!("{}, quad (Table 6.1), prover: {got}", p.label)))
+    Ok((
+        differ,
+        undecided,
+        format!("{}, quad (Table 6.1), prover: {got}", p.label),
+    ))
 }
 
 /// One claim of the `sign_ranges` list.
@@ -176,15 +253,28 @@ pub(crate) fn sign_range_claim(c: &Value) -> Result<Finding, String> {
     let angle = str_of(c, "angle")?;
     let stated: Vec<char> = str_of(c, "signs")?.chars().collect();
     let comp = crate::interactors::compensated(c)?;
-    let ranges = c["ranges_pi"].as_array().ok_or("claims: 'ranges_pi' must be a list of [lo, hi]")?;
+    let ranges = c["ranges_pi"]
+        .as_array()
+        .ok_or("claims: 'ranges_pi' must be a list of [lo, hi]")?;
     let (mut details, mut differ, mut undecided) = (Vec::new(), false, false);
     for r in ranges {
-        let ends: Vec<&str> = r.as_array().into_iter().flatten().filter_map(Value::as_str).collect();
-        let [lo, hi] = ends[..] else { return Err("claims: a range is [lo, hi] in units of π".into()) };
+        let ends: Vec<&str> = r
+            .as_array()
+            .into_iter()
+            .flatten()
+            .filter_map(Value::as_str)
+            .collect();
+        let [lo, hi] = ends[..] else {
+            return Err("claims: a range is [lo, hi] in units of π".into());
+        };
         let p = piece(&angle, lo, hi)?;
         let minors = minors_at(quad_model()?, &cond, &angle, &p, comp)?;
         if minors.len() != stated.len() {
-            return Err(format!("claims: {} signs printed, {} minors", stated.len(), minors.len()));
+            return Err(format!(
+                "claims: {} signs printed, {} minors",
+                stated.len(),
+                minors.len()
+            ));
         }
         let (d, u, line) = prove_piece(&minors, &p, &stated)?;
         details.push(line);
@@ -194,7 +284,10 @@ pub(crate) fn sign_range_claim(c: &Value) -> Result<Finding, String> {
         if p.unit() {
             let symbolic = minors_at(model_of("under")?, &cond, &angle, &p, comp)?;
             let pat = certified_pattern(&symbolic, &POSITIVE, &[p.var.as_str()]);
-            details.push(format!("{}, every m, J, g > 0: {pat} (coefficient signs; ? = not certified)", p.label));
+            details.push(format!(
+                "{}, every m, J, g > 0: {pat} (coefficient signs; ? = not certified)",
+                p.label
+            ));
         }
     }
     let verdict = if differ {
@@ -204,5 +297,10 @@ pub(crate) fn sign_range_claim(c: &Value) -> Result<Finding, String> {
     } else {
         Verdict::Agrees
     };
-    Ok(Finding { equation: str_of(c, "equation")?, what: str_of(c, "what")?, verdict, details })
+    Ok(Finding {
+        equation: str_of(c, "equation")?,
+        what: str_of(c, "what")?,
+        verdict,
+        details,
+    })
 }
