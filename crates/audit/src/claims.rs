@@ -59,6 +59,9 @@ pub fn audit_claims(text: &str) -> Result<Vec<Finding>, String> {
     }
     let distributors: Vec<(String, Matrix<Q23>)> =
         list("right_inverses").iter().map(|c| Ok((str_of(c, "equation")?, matrix_of(&c["matrix"])?))).collect::<Result<_, String>>()?;
+    for c in list("allocations") {
+        out.push(crate::allocations::allocation_claim(&c, &text_matrices)?);
+    }
     for c in list("determinant_tables") {
         out.push(determinant_table(&c, &text_matrices, &distributors)?);
     }
@@ -67,6 +70,9 @@ pub fn audit_claims(text: &str) -> Result<Vec<Finding>, String> {
     }
     for c in list("interactors") {
         out.push(crate::interactors::interactor_claim(&c)?);
+    }
+    for c in list("linearizations") {
+        out.push(crate::linearization::linearization_claim(&c)?);
     }
     for c in list("sign_ranges") {
         out.push(crate::ranges::sign_range_claim(&c)?);
@@ -91,7 +97,7 @@ pub(crate) fn str_of(c: &Value, key: &str) -> Result<String, String> {
     c[key].as_str().map(str::to_string).ok_or_else(|| format!("claims: '{key}' missing in {c}"))
 }
 
-fn matrix_of(v: &Value) -> Result<Matrix<Q23>, String> {
+pub(crate) fn matrix_of(v: &Value) -> Result<Matrix<Q23>, String> {
     let rows = v.as_array().ok_or("claims: matrix must be an array of rows")?;
     let parsed: Result<Vec<Vec<Q23>>, String> = rows
         .iter()

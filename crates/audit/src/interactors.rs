@@ -74,7 +74,7 @@ pub(crate) fn compensated(c: &Value) -> Result<bool, String> {
     }
 }
 
-fn setup(c: &Value) -> Result<Setup, String> {
+pub(crate) fn setup(c: &Value) -> Result<Setup, String> {
     let model = model_of(&str_of(c, "model")?)?;
     let (cond, angles) = condition(&str_of(c, "condition")?, &|a| sym(a))?;
     Ok(Setup { model, cond, angles, compensated: compensated(c)? })

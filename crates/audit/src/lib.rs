@@ -11,10 +11,12 @@
 //! design crates for them (the interactor claims of Ch. 4 and §7.2 are
 //! compared with the symbolic derivation of [`rotorproof_design`]).
 
+mod allocations;
 mod claims;
 mod expr;
 mod failure8;
 mod interactors;
+mod linearization;
 mod numeric;
 mod propositions;
 mod ranges;
