@@ -240,6 +240,27 @@ fn patterns(c: &Value, a: &Airframe) -> Result<Vec<String>, String> {
     Ok(d)
 }
 
+/// §9's signs: the minors of K_p·C_a(I − σ)·C_d, proved over the prover's
+/// failure families (hover, and θ_o over the claim's closed degree range
+/// along x_E: the box needs bounds away from the pole at ±90°), one pattern for
+/// every compensable σ. A minor the box (√2, √3 enclosed) does not decide is
+/// "not checkable", never a disagreement.
+fn signs_with_distributor(a: &Airframe, k: usize, deg: (Q, Q)) -> Result<(Vec<String>, bool), String> {
+    use rotorproof_proof::{failure::failure_families, prove_pattern, Limits};
+    let fams = failure_families(a, k, (deg.0, false, deg.1, false)).map_err(|e| e.to_string())?;
+    let (mut seen, mut open) = (std::collections::BTreeMap::<String, Vec<String>>::new(), false);
+    for f in &fams {
+        let proof = prove_pattern(&f.minors, &f.vars, &Limits::default()).map_err(|e| e.to_string())?;
+        let failed = Pattern::from_failed(f.failed.as_deref().unwrap_or(&[])).to_string();
+        match proof.pattern() {
+            Some(p) => seen.entry(p).or_default().push(format!("{} {failed}", f.name)),
+            None => open = true,
+        }
+    }
+    let lines = seen.iter().map(|(p, at)| format!("{p} at {} of {} families: {}", at.len(), fams.len(), at.join(", "))).collect();
+    Ok((if seen.len() > 1 { lines } else { vec![] }, open || seen.is_empty()))
+}
+
 /// One claim of the `failure_compensation` list.
 pub(crate) fn failure_claim(c: &Value) -> Result<Finding, String> {
     let (a, h) = hexa(c)?;
@@ -254,6 +275,17 @@ pub(crate) fn failure_claim(c: &Value) -> Result<Finding, String> {
             "(8.46) is well formed and follows from its definitions",
         ),
         "patterns" => (patterns(c, &a)?, "every pattern used is compensable"),
+        "signs_with_distributor" => {
+            let k = c["max_failures"].as_u64().unwrap_or(2) as usize;
+            let r: Vec<Q> = c["theta_deg"].as_array().into_iter().flatten().filter_map(Value::as_str).filter_map(|x| Q::parse(x).ok()).collect();
+            let [lo, hi] = &r[..] else { return Err("claims: 'theta_deg' is [lo, hi] in degrees".into()) };
+            let (d, open) = signs_with_distributor(&a, k, (lo.clone(), hi.clone()))?;
+            if open && d.is_empty() {
+                let details = vec!["not checkable yet: the prover left a minor undecided on the √2, √3 box".to_string()];
+                return Ok(Finding { equation: str_of(c, "equation")?, what: str_of(c, "what")?, verdict: Verdict::NotCheckable, details });
+            }
+            (d, "one sign pattern for every compensable pattern, hover and θ_o ∈ theta_deg along x_E (prover)")
+        }
         other => return Err(format!("claims: unknown failure claim '{other}'")),
     };
     let verdict = if d.is_empty() {

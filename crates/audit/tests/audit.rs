@@ -241,3 +241,57 @@ fn chapter_8_claims_follow_the_failure_analysis() {
     assert_eq!(used(json!([[1], [1, 3]])) == Verdict::Agrees, compensable(&[1]) && compensable(&[1, 3]));
     assert_eq!(find("§8.4").verdict == Verdict::Agrees, compensable(&[1]) && compensable(&[1, 3]));
 }
+
+/// Linearization claims: the built-in (4.3) agrees; the same claim with one
+/// entry negated differs at exactly that entry; the vertical-motion trim
+/// carries the drag term the text drops.
+#[test]
+fn linearization_claims_are_compared_entry_by_entry() {
+    let claims = builtin_claims();
+    let lin = claims["linearizations"].as_array().unwrap();
+    let a_t = lin.iter().find(|c| c["equation"] == "(4.3)").unwrap().clone();
+    let mut bad = a_t.clone();
+    let cell = bad["matrix"][1][0].as_str().unwrap().to_string();
+    bad["matrix"][1][0] = Value::String(format!("-({cell})"));
+    let f = audit_claims(&json!({ "linearizations": [a_t, bad] }).to_string()).unwrap();
+    assert!(f[0].agrees(), "{:?}", f[0]);
+    assert_eq!(f[1].details.len(), 1, "{:?}", f[1].details);
+    assert!(f[1].details[0].starts_with("entry (2, 1): text -("), "{:?}", f[1].details);
+    let all = audit().unwrap();
+    let trim = all.iter().find(|x| x.equation == "(4.14)").unwrap();
+    assert!(!trim.agrees() && trim.details.iter().any(|d| d.contains("c_t*m*zdot_o")), "{:?}", trim.details);
+}
+
+/// Allocation claims: the derived minimum-norm Λ of a pattern agrees with the
+/// derived C_a, exactly and rounded to the declared places; rounded more
+/// coarsely than declared it does not.
+#[test]
+fn allocation_claims_allow_exactly_the_printed_rounding() {
+    use rotorproof_failures::{allocation, Pattern};
+    let a = builtin("hexa", "NNPPNP").unwrap();
+    let ca = a.normalized_effectiveness().unwrap();
+    let l = allocation(&ca, Pattern::from_failed(&[1])).unwrap();
+    let cells = |f: &dyn Fn(f64) -> String| -> Vec<Vec<String>> {
+        (0..l.rows()).map(|i| (0..l.cols()).map(|j| f(l[(i, j)].to_f64())).collect()).collect()
+    };
+    let exact: Vec<Vec<String>> =
+        (0..l.rows()).map(|i| (0..l.cols()).map(|j| l[(i, j)].to_string().replace('√', "sqrt")).collect()).collect();
+    let claim = |m: Vec<Vec<String>>, places: Option<u64>| {
+        let mut c = json!({ "equation": "(L)", "what": "l", "frame": "hexa", "arrangement": "NNPPNP",
+            "text_effectiveness": "(E)", "failed": [1], "matrix": m });
+        if let Some(k) = places {
+            c["decimal_places"] = json!(k);
+        }
+        c
+    };
+    let text_ca = derived_strings("hexa", "NNPPNP");
+    let claims = json!({
+        "effectiveness": [{ "equation": "(E)", "what": "e", "frame": "hexa", "arrangement": "NNPPNP", "matrix": text_ca }],
+        "allocations": [claim(exact, None), claim(cells(&|x| format!("{x:.4}")), Some(4)), claim(cells(&|x| format!("{x:.2}")), Some(4))],
+    });
+    let f = audit_claims(&claims.to_string()).unwrap();
+    let alloc: Vec<_> = f.iter().filter(|x| x.equation == "(L)").collect();
+    assert!(alloc[0].agrees() && alloc[0].details[0].ends_with("it is the minimum-norm one"), "{:?}", alloc[0]);
+    assert!(alloc[1].agrees(), "{:?}", alloc[1]);
+    assert_eq!(alloc[2].verdict, Verdict::Differs, "{:?}", alloc[2]);
+}
