@@ -245,20 +245,98 @@ fn patterns(c: &Value, a: &Airframe) -> Result<Vec<String>, String> {
 /// along x_E: the box needs bounds away from the pole at ±90°), one pattern for
 /// every compensable σ. A minor the box (√2, √3 enclosed) does not decide is
 /// "not checkable", never a disagreement.
-fn signs_with_distributor(a: &Airframe, k: usize, deg: (Q, Q)) -> Result<(Vec<String>, bool), String> {
-    use rotorproof_proof::{failure::failure_families, prove_pattern, Limits};
+fn signs_with_distributor(
+    a: &Airframe,
+    k: usize,
+    deg: (Q, Q),
+) -> Result<(Vec<String>, bool), String> {
+    use rotorproof_proof::{Limits, failure::failure_families, prove_pattern};
     let fams = failure_families(a, k, (deg.0, false, deg.1, false)).map_err(|e| e.to_string())?;
-    let (mut seen, mut open) = (std::collections::BTreeMap::<String, Vec<String>>::new(), false);
+    let (mut seen, mut open) = (
+        std::collections::BTreeMap::<String, Vec<String>>::new(),
+        false,
+    );
     for f in &fams {
-        let proof = prove_pattern(&f.minors, &f.vars, &Limits::default()).map_err(|e| e.to_string())?;
+        let proof =
+            prove_pattern(&f.minors, &f.vars, &Limits::default()).map_err(|e| e.to_string())?;
         let failed = Pattern::from_failed(f.failed.as_deref().unwrap_or(&[])).to_string();
         match proof.pattern() {
-            Some(p) => seen.entry(p).or_default().push(format!("{} {failed}", f.name)),
+            Some(p) => seen
+                .entry(p)
+                .or_default()
+                .push(format!("{} {failed}", f.name)),
             None => open = true,
         }
     }
-    let lines = seen.iter().map(|(p, at)| format!("{p} at {} of {} families: {}", at.len(), fams.len(), at.join(", "))).collect();
-    Ok((if seen.len() > 1 { lines } else { vec![] }, open || seen.is_empty()))
+    let lines = seen
+        .iter()
+        .map(|(p, at)| {
+            format!(
+                "{p} at {} of {} families: {}",
+                at.len(),
+                fams.len(),
+                at.join(", ")
+            )
+        })
+        .collect();
+    Ok((
+        if seen.len() > 1 { lines } else { vec![] },
+        open || seen.is_empty(),
+    ))
+}
+
+/// (9.15)–(9.16): the printed ξ_m is that of G_0 (symbolic derivation), and it
+/// is also that of G_0·M_σ, M_σ = C_a(I − σ)C_d, for every compensable σ: each
+/// M_σ is nonsingular (exact determinant), which makes lim ξ_m·G_0·M_σ =
+/// K_p·M_σ nonsingular, so ξ_m is G_0·M_σ's interactor (it is unique);
+/// confirmed by computing that interactor over Q(√2, √3) for the airframe at
+/// one exact angle (t = 1/7).
+fn xi_with_distributor(c: &Value, a: &Airframe, h: &Hexa) -> Result<Vec<String>, String> {
+    use crate::interactors::{Setup, compare_matrix, derive, model_of, sym, text_matrix, xi_in_s};
+    use rotorproof_design::{airframe_model, default_shift, symbolic_plant};
+    use rotorproof_dynamics::Angle;
+    use rotorproof_interactor::left_interactor_with_shift;
+    let name = str_of(c, "condition")?;
+    let (cond, angles) = crate::interactors::condition(&name, &|x| sym(x))?;
+    let x = derive(&Setup {
+        model: model_of("under")?,
+        cond,
+        angles: angles.clone(),
+        compensated: false,
+    })?;
+    let mut d = compare_matrix(&text_matrix(c, "matrix", &angles)?, &xi_in_s(&x), &angles);
+    let cd = allocation(&h.ca, Pattern(0)).ok_or("C_a has full rank")?;
+    let at = Angle::from_half_tan(Q::new(1, 7));
+    let (cond, _) = crate::interactors::condition(&name, &|_| Ok(at.clone()))?;
+    let plant = symbolic_plant(&airframe_model(a).map_err(|e| e.to_string())?, &cond)
+        .map_err(|e| e.to_string())?;
+    let lift = |m: &Matrix<rotorproof_dynamics::RatFunc>| -> Result<M, String> {
+        let v: Option<Vec<Q23>> = m
+            .as_slice()
+            .iter()
+            .map(|r| r.as_constant().map(Q23::from))
+            .collect();
+        M::from_row_major(m.rows(), m.cols(), v.ok_or("a numeric plant")?)
+            .map_err(|e| e.to_string())
+    };
+    let (pa, pb, pc) = (lift(plant.a())?, lift(plant.b())?, lift(plant.c())?);
+    let own =
+        left_interactor_with_shift(&pa, &pb, &pc, &default_shift()).map_err(|e| e.to_string())?;
+    for p in &h.patterns {
+        let m = mul(&rotorproof_failures::masked_effectiveness(&h.ca, *p), &cd);
+        if m.determinant().is_zero() {
+            d.push(format!("{p}: C_a(I − σ)C_d is singular"));
+            continue;
+        }
+        let through = left_interactor_with_shift(&pa, &mul(&pb, &m), &pc, &default_shift())
+            .map_err(|e| e.to_string())?;
+        if through.xi != own.xi {
+            d.push(format!(
+                "{p}: the interactor of G_0·C_a(I − σ)C_d differs at t = 1/7"
+            ));
+        }
+    }
+    Ok(d)
 }
 
 /// One claim of the `failure_compensation` list.
@@ -275,16 +353,39 @@ pub(crate) fn failure_claim(c: &Value) -> Result<Finding, String> {
             "(8.46) is well formed and follows from its definitions",
         ),
         "patterns" => (patterns(c, &a)?, "every pattern used is compensable"),
+        "xi_with_distributor" => (
+            xi_with_distributor(c, &a, &h)?,
+            "ξ_m of G_0 (symbolic), and of G_0·C_a(I − σ)C_d for every compensable σ (det ≠ 0; confirmed at t = 1/7)",
+        ),
         "signs_with_distributor" => {
             let k = c["max_failures"].as_u64().unwrap_or(2) as usize;
-            let r: Vec<Q> = c["theta_deg"].as_array().into_iter().flatten().filter_map(Value::as_str).filter_map(|x| Q::parse(x).ok()).collect();
-            let [lo, hi] = &r[..] else { return Err("claims: 'theta_deg' is [lo, hi] in degrees".into()) };
+            let r: Vec<Q> = c["theta_deg"]
+                .as_array()
+                .into_iter()
+                .flatten()
+                .filter_map(Value::as_str)
+                .filter_map(|x| Q::parse(x).ok())
+                .collect();
+            let [lo, hi] = &r[..] else {
+                return Err("claims: 'theta_deg' is [lo, hi] in degrees".into());
+            };
             let (d, open) = signs_with_distributor(&a, k, (lo.clone(), hi.clone()))?;
             if open && d.is_empty() {
-                let details = vec!["not checkable yet: the prover left a minor undecided on the √2, √3 box".to_string()];
-                return Ok(Finding { equation: str_of(c, "equation")?, what: str_of(c, "what")?, verdict: Verdict::NotCheckable, details });
+                let details = vec![
+                    "not checkable yet: the prover left a minor undecided on the √2, √3 box"
+                        .to_string(),
+                ];
+                return Ok(Finding {
+                    equation: str_of(c, "equation")?,
+                    what: str_of(c, "what")?,
+                    verdict: Verdict::NotCheckable,
+                    details,
+                });
             }
-            (d, "one sign pattern for every compensable pattern, hover and θ_o ∈ theta_deg along x_E (prover)")
+            (
+                d,
+                "one sign pattern for every compensable pattern, hover and θ_o ∈ theta_deg along x_E (prover)",
+            )
         }
         other => return Err(format!("claims: unknown failure claim '{other}'")),
     };

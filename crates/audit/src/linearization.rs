@@ -3,15 +3,19 @@
 //! matrices G(s) = C_p(sI − A_p)⁻¹B_p, against the exact linearization of the
 //! nonlinear model with every parameter and angle symbolic.
 
-use crate::claims::{finding, str_of, Finding};
+use crate::claims::{Finding, finding, str_of};
 use crate::interactors::{compare_matrix, setup, text_matrix};
-use rotorproof_dynamics::{linearize, Linearization, RatFunc};
+use rotorproof_dynamics::{Linearization, RatFunc, linearize};
 use rotorproof_field::Field;
 use rotorproof_interactor::transfer_matrix;
 use rotorproof_matrix::Matrix;
 use serde_json::Value;
 
-fn sub(m: &Matrix<RatFunc>, rows: std::ops::Range<usize>, cols: std::ops::Range<usize>) -> Matrix<RatFunc> {
+fn sub(
+    m: &Matrix<RatFunc>,
+    rows: std::ops::Range<usize>,
+    cols: std::ops::Range<usize>,
+) -> Matrix<RatFunc> {
     m.submatrix(&rows.collect::<Vec<_>>(), &cols.collect::<Vec<_>>())
 }
 
@@ -34,7 +38,11 @@ fn block(lin: &Linearization, name: &str) -> Result<Matrix<RatFunc>, String> {
             for i in 0..g.rows() {
                 for j in 0..g.cols() {
                     let e = &g[(i, j)];
-                    out[(i, j)] = e.numer().eval(&s).checked_div(&e.denom().eval(&s)).ok_or("G(s) has a zero denominator")?;
+                    out[(i, j)] = e
+                        .numer()
+                        .eval(&s)
+                        .checked_div(&e.denom().eval(&s))
+                        .ok_or("G(s) has a zero denominator")?;
                 }
             }
             out
@@ -50,5 +58,11 @@ pub(crate) fn linearization_claim(c: &Value) -> Result<Finding, String> {
     let name = str_of(c, "block")?;
     let derived = block(&lin, &name)?;
     let d = compare_matrix(&text_matrix(c, "matrix", &s.angles)?, &derived, &s.angles);
-    finding(c, d, &format!("agrees: {name} derived from the nonlinear model, every parameter and angle symbolic"))
+    finding(
+        c,
+        d,
+        &format!(
+            "agrees: {name} derived from the nonlinear model, every parameter and angle symbolic"
+        ),
+    )
 }

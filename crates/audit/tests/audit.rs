@@ -295,3 +295,23 @@ fn allocation_claims_allow_exactly_the_printed_rounding() {
     assert!(alloc[1].agrees(), "{:?}", alloc[1]);
     assert_eq!(alloc[2].verdict, Verdict::Differs, "{:?}", alloc[2]);
 }
+
+/// (9.16) transcribed with the hover interactor instead is caught at the
+/// coupling entry (3, 1); the built-in (9.15), (9.16) and the §9 sign claim
+/// are decided (not left open).
+#[test]
+fn chapter_9_interactor_claims_are_checked() {
+    let claims = builtin_claims();
+    let fc = claims["failure_compensation"].as_array().unwrap();
+    let hover = fc.iter().find(|c| c["equation"] == "(9.15)").unwrap();
+    let mut wrong = fc.iter().find(|c| c["equation"] == "(9.16)").unwrap().clone();
+    wrong["matrix"] = hover["matrix"].clone();
+    let f = audit_claims(&json!({ "failure_compensation": [wrong] }).to_string()).unwrap();
+    assert_eq!(f[0].verdict, Verdict::Differs);
+    assert!(f[0].details.iter().any(|d| d.starts_with("entry (3, 1): text 0, derived")), "{:?}", f[0].details);
+    let all = audit().unwrap();
+    for eq in ["(9.15)", "(9.16)", "§9 (contributions), §9.2.2 (A4)"] {
+        let x = all.iter().find(|x| x.equation == eq).unwrap();
+        assert_ne!(x.verdict, Verdict::NotCheckable, "{eq}: {:?}", x.details);
+    }
+}
