@@ -83,6 +83,9 @@ pub fn audit_claims(text: &str) -> Result<Vec<Finding>, String> {
     for c in list("failure_compensation") {
         out.push(crate::failure8::failure_claim(&c)?);
     }
+    for c in list("numeric_states") {
+        out.push(crate::numeric::numeric_state_claim(&c)?);
+    }
     for c in list("propositions") {
         out.push(crate::propositions::proposition_claim(&c)?);
     }

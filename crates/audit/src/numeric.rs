@@ -11,6 +11,7 @@
 
 use crate::claims::{Finding, Verdict, str_of};
 use crate::ranges::{Piece, interactor_at, quad_model};
+use rotorproof_dynamics::Angle;
 use rotorproof_field::{Field, OrderedField, Q};
 use rotorproof_interactor::{leading_minors, sign_pattern};
 use rotorproof_matrix::Matrix;
@@ -162,4 +163,114 @@ fn fin(c: &Value, verdict: Verdict, details: Vec<String>) -> Finding {
         verdict,
         details,
     }
+}
+
+/// The printed entries that differ from `derived` at `at` beyond their
+/// rounding, as lines.
+fn entry_diffs(
+    printed: &[Vec<(String, Q)>],
+    derived: &Matrix<rotorproof_multipoly::RatFunc>,
+    at: &BTreeMap<Var, Q>,
+) -> Result<Vec<String>, String> {
+    let mut d = Vec::new();
+    for (i, row) in printed.iter().enumerate() {
+        for (j, (s, v)) in row.iter().enumerate() {
+            let got = derived[(i, j)].eval(at).ok_or("a pole at the angle")?;
+            if (got.clone() - v.clone()).abs() > half_unit(s) {
+                d.push(format!(
+                    "entry ({}, {}): printed {s}, derived {:.4}",
+                    i + 1,
+                    j + 1,
+                    got.to_f64()
+                ));
+            }
+        }
+    }
+    Ok(d)
+}
+
+/// One claim of the `numeric_states` list: a printed A or B of the plant
+/// with W_c (7.61) in series (state (Δx_p, Δu_1, Δu̇_1) as (7.22)–(7.23)).
+pub(crate) fn numeric_state_claim(c: &Value) -> Result<Finding, String> {
+    use rotorproof_design::symbolic_plant;
+    use rotorproof_interactor::{lag, series_with_compensator};
+    use rotorproof_poly::RatFn;
+    let angle = str_of(c, "angle")?;
+    let x = Q::parse(&str_of(c, "radians")?).map_err(|e| e.to_string())?;
+    if x.is_negative() || x > Q::one() {
+        return Err("claims: 'radians' must be in [0, 1]".into());
+    }
+    let (lo, hi) = tan_enclosure(&(x / Q::from(2)));
+    let var = format!("t_{angle}");
+    let t = Angle::from_half_tan_expr(rotorproof_multipoly::RatFunc::var(var.as_str()))
+        .map_err(|e| e.to_string())?;
+    let (cond, _) = crate::interactors::condition(&str_of(c, "condition")?, &|a| {
+        Ok(if a == angle { t.clone() } else { Angle::zero() })
+    })?;
+    let plant = symbolic_plant(&quad_model()?, &cond).map_err(|e| e.to_string())?;
+    let one = RatFn::one();
+    let w = vec![
+        lag(&rotorproof_multipoly::RatFunc::from(2), 2),
+        one.clone(),
+        one.clone(),
+        one,
+    ];
+    let series = series_with_compensator(&plant, &w).map_err(|e| e.to_string())?;
+    let derived = match str_of(c, "matrix_name")?.as_str() {
+        "A" => series.a().clone(),
+        "B" => series.b().clone(),
+        other => return Err(format!("claims: unknown matrix '{other}'")),
+    };
+    let at: BTreeMap<Var, Q> = [(Var::new(&var), (lo + hi) / Q::from(2))]
+        .into_iter()
+        .collect();
+    let printed = printed_matrix(c)?;
+    let (rows, cols) = (printed.len(), printed.first().map_or(0, Vec::len));
+    if printed.iter().any(|r| r.len() != cols) {
+        return Err("claims: rows of different lengths".into());
+    }
+    if (rows, cols) == derived.shape() {
+        let d = entry_diffs(&printed, &derived, &at)?;
+        let verdict = if d.is_empty() {
+            Verdict::Agrees
+        } else {
+            Verdict::Differs
+        };
+        let d = if d.is_empty() {
+            vec!["every entry agrees to the printed digits".into()]
+        } else {
+            d
+        };
+        return Ok(fin(c, verdict, d));
+    }
+    let mut d = vec![format!(
+        "printed {rows}×{cols}, derived {}×{}",
+        derived.rows(),
+        derived.cols()
+    )];
+    // One surplus printed column: which one, if any, leaves the rest in agreement.
+    if rows == derived.rows() && cols == derived.cols() + 1 {
+        for k in 0..cols {
+            let kept: Vec<Vec<(String, Q)>> = printed
+                .iter()
+                .map(|r| {
+                    r.iter()
+                        .enumerate()
+                        .filter(|(j, _)| *j != k)
+                        .map(|(_, e)| e.clone())
+                        .collect()
+                })
+                .collect();
+            let diffs = entry_diffs(&kept, &derived, &at)?;
+            if diffs.len() <= 2 {
+                d.push(format!(
+                    "without printed column {}: {} entries differ",
+                    k + 1,
+                    diffs.len()
+                ));
+                d.extend(diffs.into_iter().map(|l| format!("  {l}")));
+            }
+        }
+    }
+    Ok(fin(c, Verdict::Differs, d))
 }
