@@ -315,3 +315,21 @@ fn chapter_9_interactor_claims_are_checked() {
         assert_ne!(x.verdict, Verdict::NotCheckable, "{eq}: {:?}", x.details);
     }
 }
+
+/// §7.4.1: the built-in printed B agrees; one changed entry is reported there;
+/// a printed A with a surplus column is reported by its shape.
+#[test]
+fn numeric_state_claims_are_checked_entry_by_entry() {
+    let claims = builtin_claims();
+    let ns = claims["numeric_states"].as_array().unwrap();
+    let b = ns.iter().find(|c| c["matrix_name"] == "B" && c["radians"] == "0").unwrap().clone();
+    let mut bad = b.clone();
+    bad["matrix"][13][0] = json!("2");
+    let f = audit_claims(&json!({ "numeric_states": [b, bad] }).to_string()).unwrap();
+    assert!(f[0].agrees(), "{:?}", f[0]);
+    assert_eq!(f[1].details, ["entry (14, 1): printed 2, derived 1.0000"]);
+    let all = audit().unwrap();
+    let a = all.iter().find(|x| x.equation == "§7.4.1 before (7.64)").unwrap();
+    let cols = ns.iter().find(|c| c["equation"] == "§7.4.1 before (7.64)").unwrap()["matrix"][0].as_array().unwrap().len();
+    assert_eq!(a.verdict == Verdict::Differs, cols != 14);
+}
