@@ -74,6 +74,9 @@ pub fn audit_claims(text: &str) -> Result<Vec<Finding>, String> {
     for c in list("linearizations") {
         out.push(crate::linearization::linearization_claim(&c)?);
     }
+    for c in list("layouts") {
+        out.push(crate::linearization::layout_claim(&c)?);
+    }
     for c in list("sign_ranges") {
         out.push(crate::ranges::sign_range_claim(&c)?);
     }

@@ -17,7 +17,7 @@ use serde_json::Value;
 /// Parameters a sign certificate may assume positive.
 pub(crate) const POSITIVE: [&str; 5] = ["m", "J_x", "J_y", "J_z", "g"];
 /// Parameter symbols a claim may use (s only inside ξ_m).
-const PARAMS: [&str; 9] = ["m", "g", "J_x", "J_y", "J_z", "c_t", "c_r", "zdot_o", "s"];
+const PARAMS: [&str; 10] = ["m", "g", "J_x", "J_y", "J_z", "c_t", "c_r", "zdot_o", "s", "b"];
 
 /// The condition of a claim with its symbolic angles.
 pub(crate) struct Setup {

@@ -333,3 +333,21 @@ fn numeric_state_claims_are_checked_entry_by_entry() {
     let cols = ns.iter().find(|c| c["equation"] == "§7.4.1 before (7.64)").unwrap()["matrix"][0].as_array().unwrap().len();
     assert_eq!(a.verdict == Verdict::Differs, cols != 14);
 }
+
+/// (7.26) with B_t moved to the Δu̇_1 column is caught; a pending claim is
+/// reported as not checkable with its reason.
+#[test]
+fn layout_claims_can_fail_and_pending_claims_stay_open() {
+    let claims = builtin_claims();
+    let good = claims["layouts"].as_array().unwrap().iter().find(|c| c["matrix_name"] == "A").unwrap().clone();
+    let mut bad = good.clone();
+    bad["blocks"][1][4] = json!("0");
+    bad["blocks"][1][5] = json!("B_t");
+    let pending = json!({ "equation": "(X)", "what": "x", "reason": "needs a kind" });
+    let f = audit_claims(&json!({ "layouts": [good, bad], "pending": [pending] }).to_string()).unwrap();
+    assert!(f[0].agrees(), "{:?}", f[0]);
+    assert_eq!(f[1].verdict, Verdict::Differs);
+    assert!(f[1].details.iter().all(|d| d.starts_with("entry (") && (d.contains(", 13):") || d.contains(", 14):"))), "{:?}", f[1].details);
+    assert_eq!(f[2].verdict, Verdict::NotCheckable);
+    assert_eq!(f[2].details, ["not checkable yet: needs a kind"]);
+}
