@@ -4,8 +4,9 @@
 //!
 //! Invariants: a claim is only ever compared with a derivation, never used as
 //! an expected value; every comparison is exact (Q(√2,√3), rational
-//! functions), but for printed decimals, which are compared to half a unit of
-//! their last digit (an exact bound); a finding is `Agrees`, `Differs` (each
+//! functions), but for printed decimals, which are compared with half a unit
+//! of their last digit (at a rational point of a rigorous enclosure of a
+//! printed angle, far narrower than the digits); a finding is `Agrees`, `Differs` (each
 //! differing entry listed) or `NotCheckable` (the reason), never a guess.
 //!
 //! Kinds (one module each): C_a, determinants, right inverses and
