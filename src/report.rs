@@ -400,16 +400,53 @@ fn condition_block(s: &mut String, n: usize, c: &ConditionReport, view: &CondVie
     }
 }
 
+fn verdict_word(v: rotorproof_audit::Verdict) -> &'static str {
+    match v {
+        rotorproof_audit::Verdict::Agrees => "agrees ",
+        rotorproof_audit::Verdict::Differs => "DIFFERS",
+        rotorproof_audit::Verdict::NotCheckable => "NOT YET",
+    }
+}
+
 /// The seed audit, one block per claim.
 pub fn audit_text(findings: &[rotorproof_audit::Finding]) -> String {
     let mut s = String::new();
-    let differ = findings.iter().filter(|f| !f.agrees).count();
-    let _ = writeln!(s, "seed audit: {} claims checked, {differ} differ from the derivation\n", findings.len());
+    let count = |v| findings.iter().filter(|f| f.verdict == v).count();
+    let (differ, open) = (count(rotorproof_audit::Verdict::Differs), count(rotorproof_audit::Verdict::NotCheckable));
+    let _ = writeln!(s, "seed audit: {} claims, {differ} differ from the derivation, {open} not checkable yet\n", findings.len());
     for f in findings {
-        let _ = writeln!(s, "{} {} — {}", if f.agrees { "agrees " } else { "DIFFERS" }, f.equation, f.what);
+        wrap_into(&mut s, &format!("{} {} — {}", verdict_word(f.verdict), f.equation, f.what), "", "          ");
         for d in &f.details {
-            let _ = writeln!(s, "        {d}");
+            wrap_into(&mut s, d, "        ", "            ");
         }
     }
     s
+}
+
+/// `text` after `first`, broken at spaces into lines of at most 100 columns,
+/// continuation lines after `rest`.
+fn wrap_into(s: &mut String, text: &str, first: &str, rest: &str) {
+    let mut line = first.to_string();
+    let mut fresh = true;
+    for word in text.split(' ') {
+        let width = line.chars().count() + usize::from(!fresh) + word.chars().count();
+        if !fresh && width > 100 {
+            let _ = writeln!(s, "{line}");
+            line = rest.to_string();
+            fresh = true;
+        }
+        if !fresh {
+            line.push(' ');
+        }
+        // A word longer than a line (a long expression) is cut at the margin.
+        for c in word.chars() {
+            if line.chars().count() >= 100 {
+                let _ = writeln!(s, "{line}");
+                line = rest.to_string();
+            }
+            line.push(c);
+        }
+        fresh = false;
+    }
+    let _ = writeln!(s, "{line}");
 }

@@ -10,14 +10,29 @@ use std::collections::BTreeSet;
 /// The transcribed claims, built into the binary.
 pub const CLAIMS: &str = include_str!("../../../models/dissertation/claims.json");
 
+/// What the computation says about a claim.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Verdict {
+    Agrees,
+    Differs,
+    /// No computation decides it yet; the details say what is missing.
+    NotCheckable,
+}
+
 /// One checked claim.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Finding {
     pub equation: String,
     pub what: String,
-    pub agrees: bool,
+    pub verdict: Verdict,
     /// One line per disagreement (or a one-line confirmation).
     pub details: Vec<String>,
+}
+
+impl Finding {
+    pub fn agrees(&self) -> bool {
+        self.verdict == Verdict::Agrees
+    }
 }
 
 /// Audits the built-in claims.
@@ -44,6 +59,9 @@ pub fn audit_claims(text: &str) -> Result<Vec<Finding>, String> {
     }
     let distributors: Vec<(String, Matrix<Q23>)> =
         list("right_inverses").iter().map(|c| Ok((str_of(c, "equation")?, matrix_of(&c["matrix"])?))).collect::<Result<_, String>>()?;
+    for c in list("allocations") {
+        out.push(crate::allocations::allocation_claim(&c, &text_matrices)?);
+    }
     for c in list("determinant_tables") {
         out.push(determinant_table(&c, &text_matrices, &distributors)?);
     }
@@ -53,6 +71,31 @@ pub fn audit_claims(text: &str) -> Result<Vec<Finding>, String> {
     for c in list("interactors") {
         out.push(crate::interactors::interactor_claim(&c)?);
     }
+    for c in list("linearizations") {
+        out.push(crate::linearization::linearization_claim(&c)?);
+    }
+    for c in list("layouts") {
+        out.push(crate::linearization::layout_claim(&c)?);
+    }
+    for c in list("sign_ranges") {
+        out.push(crate::ranges::sign_range_claim(&c)?);
+    }
+    for c in list("numeric_gains") {
+        out.push(crate::numeric::numeric_gain_claim(&c)?);
+    }
+    for c in list("failure_compensation") {
+        out.push(crate::failure8::failure_claim(&c)?);
+    }
+    for c in list("numeric_states") {
+        out.push(crate::numeric::numeric_state_claim(&c)?);
+    }
+    for c in list("propositions") {
+        out.push(crate::propositions::proposition_claim(&c)?);
+    }
+    for c in list("pending") {
+        let details = vec![format!("not checkable yet: {}", str_of(&c, "reason")?)];
+        out.push(Finding { equation: str_of(&c, "equation")?, what: str_of(&c, "what")?, verdict: Verdict::NotCheckable, details });
+    }
     Ok(out)
 }
 
@@ -60,7 +103,7 @@ pub(crate) fn str_of(c: &Value, key: &str) -> Result<String, String> {
     c[key].as_str().map(str::to_string).ok_or_else(|| format!("claims: '{key}' missing in {c}"))
 }
 
-fn matrix_of(v: &Value) -> Result<Matrix<Q23>, String> {
+pub(crate) fn matrix_of(v: &Value) -> Result<Matrix<Q23>, String> {
     let rows = v.as_array().ok_or("claims: matrix must be an array of rows")?;
     let parsed: Result<Vec<Vec<Q23>>, String> = rows
         .iter()
@@ -100,7 +143,7 @@ pub(crate) fn finding(c: &Value, details: Vec<String>, ok_line: &str) -> Result<
     Ok(Finding {
         equation: str_of(c, "equation")?,
         what: str_of(c, "what")?,
-        agrees,
+        verdict: if agrees { Verdict::Agrees } else { Verdict::Differs },
         details: if agrees { vec![ok_line.to_string()] } else { details },
     })
 }
@@ -131,7 +174,7 @@ fn consistency(ms: &[(String, Matrix<Q23>)]) -> Vec<Finding> {
                 out.push(Finding {
                     equation: ej.clone(),
                     what: format!("the same airframe's C_a printed twice, {ei} and {ej}"),
-                    agrees: false,
+                    verdict: Verdict::Differs,
                     details: vec![format!("{ej} contradicts {ei} in row(s) {}", rows.join(", "))],
                 });
             }
@@ -198,8 +241,9 @@ fn compensable_list(c: &Value) -> Result<Finding, String> {
         stated.difference(&proved).map(|s| format!("{} is listed as compensable; it is not", Pattern::from_failed(s))).collect();
     d.extend(proved.difference(&stated).map(|s| format!("{} is compensable but not listed", Pattern::from_failed(s))));
     let what = format!("compensable patterns of {} {} as listed in Ch. 5", str_of(c, "frame")?, str_of(c, "arrangement")?);
-    let mut f = Finding { equation: str_of(c, "section")?, what, agrees: d.is_empty(), details: d };
-    if f.agrees {
+    let verdict = if d.is_empty() { Verdict::Agrees } else { Verdict::Differs };
+    let mut f = Finding { equation: str_of(c, "section")?, what, verdict, details: d };
+    if f.agrees() {
         f.details = vec![format!("agrees: {} patterns up to {k} failures", proved.len())];
     }
     Ok(f)
