@@ -20,6 +20,7 @@
 //! them to a model is the job of re-proving in CI.
 
 mod bernstein;
+mod factored;
 
 use rotorproof_field::{OrderedField, Q, Sign};
 use rotorproof_multipoly::{MPoly, Monomial, RatFunc, Var};
@@ -164,6 +165,7 @@ fn check_proof(minor: &str, p: &Value, vars: &[Value]) -> Check<Sign> {
         "constant" => check_constant(minor, p)?,
         "sturm" => check_sturm(minor, p, vars)?,
         "bernstein" => check_bernstein(minor, p, vars)?,
+        "factored" => factored::check_factored(minor, p, vars)?,
         other => return Err(format!("unknown method '{other}'")),
     };
     if got != claimed {

@@ -52,7 +52,7 @@ pub struct BernsteinProof {
     pub denom: BernsteinTree,
 }
 
-enum PolyOutcome {
+pub(crate) enum PolyOutcome {
     Proved(BernsteinTree),
     Witness(Vec<Q>),
     Undecided,
@@ -148,6 +148,13 @@ fn prove_poly(p: &MPoly, vars: &[Var], lo: &[Q], hi: &[Q], budget: usize) -> (Po
     (out, s.used)
 }
 
+/// One polynomial on the closure of `bx` (the residual of a factored proof).
+pub(crate) fn prove_poly_on(p: &MPoly, bx: &[VarBound], budget: usize) -> Result<(PolyOutcome, usize), ProofError> {
+    let (lo, hi) = closed_box(bx)?;
+    let vars: Vec<Var> = bx.iter().map(|b| Var::new(&b.name)).collect();
+    Ok(prove_poly(p, &vars, &lo, &hi, budget))
+}
+
 fn sign_of_f(f: &RatFunc, vars: &[Var], x: &[Q]) -> Sign {
     eval_at(f.numer(), vars, x).times(eval_at(f.denom(), vars, x))
 }
@@ -169,6 +176,7 @@ pub(crate) fn prove(f: &RatFunc, bx: &[VarBound], limits: &Limits) -> Result<Sig
             reference: named(&c),
             reference_sign,
             witness: Some((named(&x), sign_of_f(f, &vars, &x))),
+            var: String::new(),
             sign_changes: vec![],
             zeros: vec![],
         };

@@ -19,7 +19,9 @@
 //!         | { "minor": k, "sign": "+"|"-", "method": "sturm", "var": name, "sample": q,
 //!             "numerator": sturm, "denominator": sturm }
 //!         | { "minor": k, "sign": "+"|"-", "method": "bernstein", "vars": [name],
-//!             "numerator": bern, "denominator": bern } ],
+//!             "numerator": bern, "denominator": bern }
+//!         | { "minor": k, "sign": "+"|"-", "method": "factored", "vars": [name],
+//!             "numerator": fside, "denominator": fside } ],
 //!       "failed"?: [int] (failure families: the failed rotors, from 1; [] for none),
 //!       "radicals"?: [ { "var": name, "square": q } ] } ] }
 //! bound: { "open": q } | { "closed": q } | "-inf" | "+inf"
@@ -27,7 +29,18 @@
 //! bern:  { "terms": [ { "c": q, "e": [int] (exponent of each of "vars") } ], "sign": "+"|"-",
 //!          "tree": node }
 //! node:  { "leaf": "+"|"-" } | { "split": int (index into "vars"), "at": q, "lo": node, "hi": node }
+//! fside: { "terms": [ { "c": q, "e": [int] (exponent of each of "vars") } ], "unit": q,
+//!          "factors": [factor], "sign": "+"|"-" }
+//! factor: { "method": "sturm", "var": name, "sample": q, "poly": sturm }
+//!       | { "method": "bernstein", "vars": [name], "poly": bern }
 //! ```
+//!
+//! A factored side claims terms = unit · Π factors (the checker multiplies
+//! out and compares exactly) and sign = sign(unit) · Π factor signs. A Sturm
+//! factor is a polynomial in its one variable with no root in that
+//! variable's interval as stated (open or infinite bounds included), its
+//! sample inside; a Bernstein factor is proved on the closed box of its
+//! variables ([`crate::factored`]).
 //!
 //! A Bernstein tree's root box is the closure of the variables' bounds; a
 //! split at `at` (strictly inside the current range of that variable) gives
@@ -149,6 +162,33 @@ fn bernstein_proof(b: &BernsteinProof) -> Value {
             "numerator": bern_tree(&b.numer, &vars), "denominator": bern_tree(&b.denom, &vars) })
 }
 
+fn factor_json(f: &crate::Factor) -> Value {
+    match f {
+        crate::Factor::Sturm(s) => json!({ "method": "sturm", "var": s.var, "sample": q(&s.sample), "poly": sturm_json(&s.data) }),
+        crate::Factor::Bernstein { vars, tree } => {
+            let vs: Vec<Var> = vars.iter().map(|v| Var::new(&v.name)).collect();
+            json!({ "method": "bernstein", "vars": vars.iter().map(|v| v.name.clone()).collect::<Vec<_>>(),
+                    "poly": bern_tree(tree, &vs) })
+        }
+    }
+}
+
+fn factored_side(s: &crate::FactoredSide, vars: &[Var]) -> Value {
+    let terms: Vec<Value> = s
+        .poly
+        .terms()
+        .map(|(m, c)| json!({ "c": q(c), "e": vars.iter().map(|v| m.exponent(v)).collect::<Vec<_>>() }))
+        .collect();
+    json!({ "terms": terms, "unit": q(&s.unit), "factors": s.factors.iter().map(factor_json).collect::<Vec<_>>(),
+            "sign": sign(s.sign) })
+}
+
+fn factored_proof(f: &crate::FactoredProof) -> Value {
+    let vars: Vec<Var> = f.vars.iter().map(|v| Var::new(&v.name)).collect();
+    json!({ "method": "factored", "vars": f.vars.iter().map(|v| v.name.clone()).collect::<Vec<_>>(),
+            "numerator": factored_side(&f.numer, &vars), "denominator": factored_side(&f.denom, &vars) })
+}
+
 /// The proof of minor `k` (from 1), or `None` when it was not proved.
 fn minor_proof(k: usize, minor: &rotorproof_multipoly::RatFunc, o: &MinorOutcome) -> Option<Value> {
     let MinorOutcome::Proved { sign: s, proof } = o else { return None };
@@ -156,6 +196,7 @@ fn minor_proof(k: usize, minor: &rotorproof_multipoly::RatFunc, o: &MinorOutcome
         SignProof::Constant => json!({ "method": "constant", "value": q(&minor.as_constant()?) }),
         SignProof::Sturm(p) => sturm_proof(p),
         SignProof::Bernstein(b) => bernstein_proof(b),
+        SignProof::Factored(f) => factored_proof(f),
     };
     v["minor"] = json!(k);
     v["sign"] = sign(*s);

@@ -26,14 +26,18 @@
 
 pub mod angle;
 mod bernstein;
+pub mod factored;
 mod tensor;
 pub mod certificate;
+pub mod climb;
+pub mod compensated;
 pub mod families;
 pub mod failure;
 mod pattern;
 mod univariate;
 
 pub use bernstein::{BernsteinNode, BernsteinProof, BernsteinTree};
+pub use factored::{Factor, FactoredProof, FactoredSide, SturmFactor};
 pub use pattern::{prove_pattern, MinorOutcome, PatternProof};
 pub use rotorproof_field::{Q, Sign};
 pub use rotorproof_multipoly::RatFunc;
@@ -69,6 +73,9 @@ pub enum SignProof {
     Constant,
     Sturm(SturmProof),
     Bernstein(BernsteinProof),
+    /// Several variables, each side a product of factors with their own
+    /// proofs ([`factored`]).
+    Factored(FactoredProof),
 }
 
 /// A point of the box where the sign differs from the reference point's.
@@ -80,6 +87,9 @@ pub struct Counterexample {
     /// A rational point with another sign (`None` when the only other sign
     /// is a zero at an irrational point, isolated in `zeros`).
     pub witness: Option<(Vec<(String, Q)>, Sign)>,
+    /// The variable `sign_changes` and `zeros` lie in (empty when none are
+    /// located, e.g. a Bernstein witness).
+    pub var: String,
     /// One variable: every location where the sign changes (odd-multiplicity
     /// roots of numerator or denominator), isolated.
     pub sign_changes: Vec<RootInterval>,
@@ -125,7 +135,26 @@ pub fn prove_sign(f: &RatFunc, bx: &[VarBound], limits: &Limits) -> Result<SignO
     match used.len() {
         0 => Ok(constant_outcome(f)),
         1 => univariate::prove(f, &used[0], limits),
-        _ => bernstein::prove(f, &used, limits),
+        _ => several(f, &used, limits),
+    }
+}
+
+/// Several variables. A closed box goes to Bernstein first (its proofs are
+/// the stable certificates); an open or unbounded one, where Bernstein only
+/// sees the closure, to the factored method first. Each falls back on the
+/// other when it does not decide.
+fn several(f: &RatFunc, bx: &[VarBound], limits: &Limits) -> Result<SignOutcome, ProofError> {
+    let closed = |b: &Bound| matches!(b, Bound::Closed(_));
+    if bx.iter().all(|b| closed(&b.interval.lo) && closed(&b.interval.hi)) {
+        let out = bernstein::prove(f, bx, limits)?;
+        if matches!(out, SignOutcome::Undecided { .. }) {
+            return Ok(factored::prove(f, bx, limits).unwrap_or(out));
+        }
+        return Ok(out);
+    }
+    match factored::prove(f, bx, limits) {
+        Some(out) => Ok(out),
+        None => bernstein::prove(f, bx, limits),
     }
 }
 
@@ -137,6 +166,7 @@ fn constant_outcome(f: &RatFunc) -> SignOutcome {
             reference: vec![],
             reference_sign: Sign::Zero,
             witness: None,
+            var: String::new(),
             sign_changes: vec![],
             zeros: vec![],
         };

@@ -36,7 +36,7 @@ pub fn to_univariate(p: &MPoly, v: &Var) -> Option<Poly<Q>> {
     Some(Poly::from_coeffs(coeffs?))
 }
 
-fn sturm_data(p: &Poly<Q>, iv: &Interval, sample: &Q) -> Option<PolySturm> {
+pub(crate) fn sturm_data(p: &Poly<Q>, iv: &Interval, sample: &Q) -> Option<PolySturm> {
     let square_free = p.square_free_part();
     Some(PolySturm {
         poly: p.clone(),
@@ -124,6 +124,6 @@ fn counterexample(n: &Poly<Q>, d: &Poly<Q>, b: &VarBound, sample: &Q, width: &Q)
         .map(|x| (x, sign_of(n, d, x)))
         .find(|(x, s)| *s != reference_sign && d.eval(x) != Q::zero())
         .map(|(x, s)| (at(x), s));
-    Counterexample { reference: at(sample), reference_sign, witness, sign_changes, zeros }
+    Counterexample { reference: at(sample), reference_sign, witness, var: b.name.clone(), sign_changes, zeros }
 }
 
