@@ -36,6 +36,17 @@ prove (families: hover with psi in (-90, 90) deg; cruise along x_E with theta in
                      distributor, at hover (psi = 0) and cruise x over theta in [-30, 30] deg
                      (or --theta-deg), sqrt 2 and sqrt 3 as variables in enclosing intervals (Bernstein)
   --max-failures K   failure patterns of up to K failed rotors (default n - 4; implies --failures)
+  --failures-psi R   failure families at hover with psi symbolic over R instead of psi = 0 (implies
+                     --failures; factored proofs, exact sign-change locations at sqrt 2, sqrt 3)
+  --cruise-y         also: cruise along y_E, phi in (-90, 90) deg (Sturm)
+  --phi-deg R        cruise y over R instead (implies --cruise-y)
+  --climb LO,HI      also: vertical climb, zdot in [LO, HI] m/s; the rates where the trim thrust would
+                     be <= 0 or above n*f_max are reported and excluded (Sturm)
+  --compensated      also: K_pc of G*W_c, W_c = diag(1/(s+2)^2, 1, 1, 1) (7.11), at hover and cruise x
+                     over the hover and cruise ranges (Sturm)
+  --attitude-box over an open range (the model's \"proof\" \"attitude_deg\": {\"open\": [-90, 90]}) is
+  proved by factors (one-signed cosines and parameters, Sturm each)
+  R: LO,HI closed or (LO,HI) open, degrees, -180 < LO <= HI < 180
 
 generate options:
   --condition NAME   the envelope condition to design at (default hover)
@@ -86,7 +97,19 @@ pub struct ProveArgs {
     pub failures: bool,
     /// Failure patterns of up to K failed rotors (default n − 4).
     pub max_failures: Option<usize>,
+    /// `--failures-psi R`: the failure hover families over ψ ∈ R.
+    pub failures_psi: Option<DegRange>,
+    /// `--cruise-y`, `--phi-deg R`: cruise along y_E (default φ ∈ (−90°, 90°)).
+    pub cruise_y: bool,
+    pub phi_deg: Option<DegRange>,
+    /// `--climb LO,HI`: vertical climb over ż ∈ [LO, HI] m/s.
+    pub climb: Option<(Q, Q)>,
+    /// `--compensated`: K_pc of G·W_c (7.11) at hover and cruise x.
+    pub compensated: bool,
 }
+
+/// Degrees (lo, lo open, hi, hi open).
+pub type DegRange = (Q, bool, Q, bool);
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct GenerateArgs {
@@ -194,6 +217,34 @@ fn parse_verify(args: &[String]) -> Result<VerifyArgs, UsageError> {
     Ok(v)
 }
 
+/// At most 80 characters of a bad value.
+fn shown(s: &str) -> String {
+    if s.chars().count() > 80 { s.chars().take(77).collect::<String>() + "..." } else { s.to_string() }
+}
+
+/// "LO,HI" with LO ≤ HI, exact decimals or fractions.
+fn parse_pair(flag: &str, s: &str) -> Result<(Q, Q), UsageError> {
+    let bad = || UsageError(format!("{flag}: '{}' is not LO,HI", shown(s)));
+    let (lo, hi) = s.split_once(',').ok_or_else(bad)?;
+    let (lo, hi) = (Q::parse(lo.trim()).map_err(|_| bad())?, Q::parse(hi.trim()).map_err(|_| bad())?);
+    if lo > hi {
+        return Err(UsageError(format!("{flag}: need LO <= HI (got {})", shown(s))));
+    }
+    Ok((lo, hi))
+}
+
+/// "LO,HI" (closed) or "(LO,HI)" (open, LO < HI), degrees in (−180, 180).
+fn parse_range(flag: &str, s: &str) -> Result<DegRange, UsageError> {
+    let t = s.trim();
+    let inner = t.strip_prefix('(').and_then(|x| x.strip_suffix(')'));
+    let (lo, hi) = parse_pair(flag, inner.unwrap_or(t))?;
+    let open = inner.is_some();
+    if lo <= Q::from(-180) || hi >= Q::from(180) || (open && lo == hi) {
+        return Err(UsageError(format!("{flag}: need -180 < LO <= HI < 180, LO < HI when open (got {})", shown(s))));
+    }
+    Ok((lo, open, hi, open))
+}
+
 fn parse_theta(s: &str) -> Result<(Q, Q), UsageError> {
     let bad = || UsageError(format!("--theta-deg: '{s}' is not LO,HI in degrees"));
     let (lo, hi) = s.split_once(',').ok_or_else(bad)?;
@@ -214,6 +265,11 @@ fn parse_prove(args: &[String]) -> Result<ProveArgs, UsageError> {
         attitude_box: false,
         failures: false,
         max_failures: None,
+        failures_psi: None,
+        cruise_y: false,
+        phi_deg: None,
+        climb: None,
+        compensated: false,
     };
     let mut it = args.iter();
     while let Some(a) = it.next() {
@@ -227,6 +283,11 @@ fn parse_prove(args: &[String]) -> Result<ProveArgs, UsageError> {
                 (p.failures, p.max_failures) = (true, Some(k));
             }
             "--theta-deg" => p.theta_deg = Some(parse_theta(value(a, &mut it)?)?),
+            "--failures-psi" => (p.failures, p.failures_psi) = (true, Some(parse_range(a, value(a, &mut it)?)?)),
+            "--cruise-y" => p.cruise_y = true,
+            "--phi-deg" => (p.cruise_y, p.phi_deg) = (true, Some(parse_range(a, value(a, &mut it)?)?)),
+            "--climb" => p.climb = Some(parse_pair(a, value(a, &mut it)?)?),
+            "--compensated" => p.compensated = true,
             flag if flag.starts_with("--") => return Err(UsageError(format!("prove: unknown option '{flag}'"))),
             _ => positional.push(a.clone()),
         }

@@ -8,8 +8,14 @@ use rotorproof_proof::certificate::{to_json, FamilyEntry};
 use rotorproof_proof::families::{cruise_x, done_when_params, fixed_attitude_box, hover, open_quarter, Family};
 use rotorproof_airframe::{Airframe, DegreeRange};
 use rotorproof_failures::default_max_failures;
-use rotorproof_proof::failure::failure_families;
-use rotorproof_proof::{degrees_of_half_tan, prove_pattern, Limits, MinorOutcome, PatternProof, RootInterval};
+use rotorproof_proof::climb::{climb_range, vertical_climb};
+use rotorproof_proof::compensated::compensated;
+use rotorproof_proof::failure::{exact_outcome, failure_families_with_psi};
+use rotorproof_proof::families::{cruise_y, interval_text as range_text};
+use rotorproof_proof::{
+    degrees_of_half_tan, prove_pattern, Counterexample, Interval, Limits, MinorOutcome, PatternProof, RootInterval,
+    SignOutcome,
+};
 use std::io::IsTerminal;
 use std::path::Path;
 use std::time::Instant;
@@ -24,10 +30,14 @@ fn deg(x: &Q) -> String {
     format!("{:.4}°", degrees_of_half_tan(x))
 }
 
-fn root_text(r: &RootInterval) -> String {
+/// A sign-change location in `var`; half-angle tangents also in degrees.
+fn root_text(var: &str, r: &RootInterval) -> String {
+    let angle = var.is_empty() || var.starts_with("t_");
     match r {
-        RootInterval::Exact(x) => format!("t = {x} ({})", deg(x)),
-        RootInterval::Open { lo, hi } => format!("t ∈ ({lo}, {hi}) ({} … {})", deg(lo), deg(hi)),
+        RootInterval::Exact(x) if angle => format!("t = {x} ({})", deg(x)),
+        RootInterval::Open { lo, hi } if angle => format!("t ∈ ({lo}, {hi}) ({} … {})", deg(lo), deg(hi)),
+        RootInterval::Exact(x) => format!("{var} = {x}"),
+        RootInterval::Open { lo, hi } => format!("{var} ∈ ({lo}, {hi}) ({:.6} … {:.6})", rotorproof_field::OrderedField::to_f64(lo), rotorproof_field::OrderedField::to_f64(hi)),
     }
 }
 
@@ -41,23 +51,39 @@ fn failure_text(k: usize, minor: &str, o: &MinorOutcome) -> String {
     let mut s = format!("  Δ{k} = {minor}: NOT proved\n");
     match o {
         MinorOutcome::Undecided { subdivisions } => s += &format!("    undecided after {subdivisions} subdivisions\n"),
-        MinorOutcome::Counterexample(c) => {
-            let at = |p: &[(String, Q)]| p.iter().map(|(v, x)| point_text(v, x)).collect::<Vec<_>>().join(", ");
-            s += &format!("    sign {} at {}\n", c.reference_sign.symbol(), at(&c.reference));
-            match &c.witness {
-                Some((p, sign)) => s += &format!("    witness: sign {} at {}\n", sign.symbol(), at(p)),
-                None => s += "    no rational point with another sign: it vanishes or is undefined at the points below\n",
-            }
-            for r in &c.sign_changes {
-                s += &format!("    sign change at {}\n", root_text(r));
-            }
-            for r in c.zeros.iter().filter(|r| !c.sign_changes.contains(r)) {
-                s += &format!("    zero or pole (no sign change) at {}\n", root_text(r));
-            }
-        }
+        MinorOutcome::Counterexample(c) => s += &counterexample_text(c, "    "),
         MinorOutcome::Proved { .. } => {}
     }
     s
+}
+
+fn counterexample_text(c: &Counterexample, indent: &str) -> String {
+    let at = |p: &[(String, Q)]| p.iter().map(|(v, x)| point_text(v, x)).collect::<Vec<_>>().join(", ");
+    let mut s = format!("{indent}sign {} at {}\n", c.reference_sign.symbol(), at(&c.reference));
+    match &c.witness {
+        Some((p, sign)) => s += &format!("{indent}witness: sign {} at {}\n", sign.symbol(), at(p)),
+        None => s += &format!("{indent}no rational point with another sign: it vanishes or is undefined at the points below\n"),
+    }
+    for r in &c.sign_changes {
+        s += &format!("{indent}sign change at {}\n", root_text(&c.var, r));
+    }
+    for r in c.zeros.iter().filter(|r| !c.sign_changes.contains(r)) {
+        s += &format!("{indent}zero or pole (no sign change) at {}\n", root_text(&c.var, r));
+    }
+    s
+}
+
+/// A failure minor not proved on the radical box, decided at √2, √3 exactly.
+fn exact_text(f: &Family, k: usize) -> String {
+    match exact_outcome(f, k, &Limits::default()) {
+        Some(SignOutcome::Counterexample(c)) => {
+            "    at r2 = √2, r3 = √3 exactly (a counterexample of the true minor):\n".to_string() + &counterexample_text(&c, "      ")
+        }
+        Some(SignOutcome::Proved { sign, .. }) => {
+            format!("    at r2 = √2, r3 = √3 exactly the sign is {} throughout (not certified: the enclosure is too wide)\n", sign.symbol())
+        }
+        _ => String::new(),
+    }
 }
 
 fn interval_text(iv: &rotorproof_proof::Interval) -> String {
@@ -100,6 +126,9 @@ fn family_text(f: &Family, p: &PatternProof, expected: &str) -> String {
             for (k, (m, o)) in p.minors.iter().zip(&p.outcomes).enumerate() {
                 if !matches!(o, MinorOutcome::Proved { .. }) {
                     s += &failure_text(k + 1, &m.to_string(), o);
+                    if !f.radicals.is_empty() {
+                        s += &exact_text(f, k);
+                    }
                 }
             }
             if !f.radicals.is_empty() {
@@ -131,14 +160,36 @@ fn closed(lo: i64, hi: i64) -> Degrees {
     (Q::from(lo), false, Q::from(hi), false)
 }
 
-/// The families to prove. Ranges: a CLI flag, else the model's `proof`
-/// object, else the built-in range.
+/// The climb family over the feasible part of `[lo, hi]`, with a line per
+/// excluded part (`None` when no rate is feasible: nothing to prove).
+fn climb_family(a: &Airframe, (lo, hi): &(Q, Q)) -> Result<(Option<Family>, String), String> {
+    let r = climb_range(a, &Interval::closed(lo.clone(), hi.clone())).map_err(|e| e.to_string())?;
+    let (alpha, beta) = &r.thrust;
+    let limit = r.thrust_limit.as_ref().map_or(String::new(), |u| format!(", n·f_max = {u} N"));
+    let mut text = format!("vertical_climb: trim thrust F_z = {alpha}·zdot + {beta} N{limit}\n");
+    for (iv, why) in &r.excluded {
+        text += &format!("  zdot ∈ {} excluded: {why} (no physical trim)\n", range_text(iv));
+    }
+    let Some(feasible) = r.feasible else {
+        text += &format!("  no feasible climb rate in [{lo}, {hi}] m/s: NOT proved\n");
+        return Ok((None, text));
+    };
+    Ok((Some(vertical_climb(a, feasible).map_err(|e| e.to_string())?), text))
+}
+
+/// The families to prove, and notes to print first (the climb's excluded
+/// rates; `false` when a requested family has nothing to prove). Ranges: a
+/// CLI flag, else the model's `proof` object, else the built-in range.
 fn families(args: &ProveArgs, a: &Airframe) -> Result<Vec<Family>, String> {
+    Ok(families_and_notes(args, a)?.0)
+}
+
+fn families_and_notes(args: &ProveArgs, a: &Airframe) -> Result<(Vec<Family>, String, bool), String> {
     let pe = a.envelope.proof.clone().unwrap_or_default();
     let cli_theta = args.theta_deg.clone().map(|(lo, hi)| (lo, false, hi, false));
     let psi = pe.hover_psi_deg.as_ref().map_or_else(open_quarter, degrees);
     let theta = cli_theta.clone().or_else(|| pe.cruise_theta_deg.as_ref().map(degrees)).unwrap_or_else(open_quarter);
-    let mut fams = vec![hover(a, psi), cruise_x(a, theta)];
+    let mut fams = vec![hover(a, psi.clone()), cruise_x(a, theta.clone())];
     if args.attitude_box || pe.wants_attitude() {
         let att = pe.attitude_deg.as_ref().map_or_else(|| closed(-60, 60), degrees);
         let params: Vec<(&str, Q, Q)> = if pe.param_box.is_empty() {
@@ -148,14 +199,28 @@ fn families(args: &ProveArgs, a: &Airframe) -> Result<Vec<Family>, String> {
         };
         fams.push(fixed_attitude_box(a, att, &params));
     }
+    if args.cruise_y {
+        fams.push(cruise_y(a, args.phi_deg.clone().unwrap_or_else(open_quarter)));
+    }
+    if args.compensated {
+        fams.push(compensated(a, "hover", psi));
+        fams.push(compensated(a, "cruise_x", theta));
+    }
     let mut fams: Vec<Family> = fams.into_iter().collect::<Result<_, _>>().map_err(|e| e.to_string())?;
+    let (mut notes, mut complete) = (String::new(), true);
+    if let Some(range) = &args.climb {
+        let (f, text) = climb_family(a, range)?;
+        notes += &text;
+        complete &= f.is_some();
+        fams.extend(f);
+    }
     if args.failures {
         progress("deriving K_p·C_a(I−σ)·C_d for every compensable pattern");
         let k = args.max_failures.unwrap_or_else(|| default_max_failures(a));
         let theta = cli_theta.or_else(|| pe.failure_theta_deg.as_ref().map(degrees)).unwrap_or_else(|| closed(-30, 30));
-        fams.extend(failure_families(a, k, theta).map_err(|e| e.to_string())?);
+        fams.extend(failure_families_with_psi(a, k, args.failures_psi.clone(), theta).map_err(|e| e.to_string())?);
     }
-    Ok(fams)
+    Ok((fams, notes, complete))
 }
 
 fn prove_all(args: &ProveArgs) -> Result<Exit, String> {
@@ -163,17 +228,21 @@ fn prove_all(args: &ProveArgs) -> Result<Exit, String> {
     let (a, _) = crate::verify::load(&args.source)?;
     let expected = a.envelope.expect.kp_minor_signs.clone().unwrap_or_else(|| "+---".into());
     progress("deriving the symbolic K_p of each family");
-    let fams = families(args, &a)?;
+    let (fams, mut notes, complete) = families_and_notes(args, &a)?;
     let mut proofs = Vec::new();
     let mut text = format!("prove {}: expected pattern {expected}\n", a.name);
-    let mut ok = true;
+    let mut ok = complete;
     for f in &fams {
         progress(&format!("proving {}", f.name));
+        if f.name == "vertical_climb" {
+            text += &std::mem::take(&mut notes);
+        }
         let p = prove_pattern(&f.minors, &f.vars, &Limits::default()).map_err(|e| e.to_string())?;
         text += &family_text(f, &p, &expected);
         ok &= p.pattern().as_deref() == Some(expected.as_str());
         proofs.push(p);
     }
+    text += &notes;
     let entries: Vec<FamilyEntry> = fams
         .iter()
         .zip(&proofs)
@@ -208,6 +277,11 @@ pub fn proof_expectations(a: &Airframe) -> Result<Vec<String>, String> {
         attitude_box: false,
         failures: false,
         max_failures: None,
+        failures_psi: None,
+        cruise_y: false,
+        phi_deg: None,
+        climb: None,
+        compensated: false,
     };
     let mut broken = Vec::new();
     for f in families(&args, a)? {
