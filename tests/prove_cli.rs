@@ -178,3 +178,94 @@ fn verify_exits_1_when_the_stated_pattern_is_not_proved_over_the_proof_range() {
     assert_eq!(v["expectations"]["broken"].as_array().map(Vec::len), Some(1), "{v}");
     let _ = std::fs::remove_file(&path);
 }
+
+/// models/quad-x.json with a `proof` object, written to a temporary file.
+fn quad_with_proof(tag: &str, proof: serde_json::Value) -> PathBuf {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/models/quad-x.json")).expect("model");
+    let mut model: serde_json::Value = serde_json::from_str(&text).expect("JSON");
+    model["proof"] = proof;
+    let path = std::env::temp_dir().join(format!("rotorproof-{tag}-{}.json", std::process::id()));
+    std::fs::write(&path, serde_json::to_string(&model).expect("JSON")).expect("writable");
+    path
+}
+
+/// `prove … --out` and `check-cert` on the result: the checker's summary line.
+fn prove_and_check(tag: &str, args: &[&str]) -> (String, String) {
+    let cert = std::env::temp_dir().join(format!("rotorproof-{tag}-cert-{}.json", std::process::id()));
+    let mut all = args.to_vec();
+    all.extend(["--out", cert.to_str().expect("utf-8 path")]);
+    let o = run(&all);
+    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+    let c = run(&["check-cert", cert.to_str().expect("utf-8 path")]);
+    assert_eq!(c.status.code(), Some(0), "{}", stdout(&c));
+    let _ = std::fs::remove_file(&cert);
+    (stdout(&o), stdout(&c))
+}
+
+#[test]
+fn fixed_attitude_on_the_open_cube_is_proved_and_checked() {
+    let path = quad_with_proof("open-cube", serde_json::json!({ "attitude_deg": { "open": ["-90", "90"] } }));
+    let (s, check) = prove_and_check("open-cube", &["prove", path.to_str().expect("utf-8 path")]);
+    assert!(s.contains("fixed_attitude: phi, theta, psi ∈ (-90°, 90°); t_phi ∈ (-1, 1), t_theta ∈ (-1, 1), t_psi ∈ (-1, 1), m ∈ [3/2, 3]"), "{s}");
+    assert_eq!(s.matches("pattern +--- PROVED").count(), 3, "{s}");
+    assert!(check.contains("fixed_attitude +---"), "{check}");
+    let _ = std::fs::remove_file(&path);
+}
+
+#[test]
+fn climb_cruise_y_compensated_and_failures_over_psi_are_proved_and_checked() {
+    let args = ["prove", "models/hexa-nnppnp.json", "--climb", "-50,10", "--cruise-y", "--compensated", "--failures-psi", "(-60,60)", "--max-failures", "1"];
+    let (s, check) = prove_and_check("new-families", &args);
+    // 2 + cruise y + 2 compensated + climb + (1 + 4 patterns) × (hover, cruise x).
+    assert_eq!(s.matches("pattern +--- PROVED").count(), 2 + 1 + 2 + 1 + 2 * 5, "{s}");
+    for name in ["cruise_y +---", "hover_compensated +---", "cruise_x_compensated +---", "vertical_climb +---", "hover [failed 6] +---"] {
+        assert!(check.contains(name), "{name}: {check}");
+    }
+    // The rates below zero trim thrust, ż ≤ −g/k (z̈ = F/m − g − k·ż), are excluded, the rest proved.
+    let a = rotorproof_airframe::parse_model(&std::fs::read_to_string("models/hexa-nnppnp.json").expect("model")).expect("model");
+    let z0 = -a.g.clone() / rotorproof_design::drag_coefficient(&a);
+    assert!(s.contains(&format!("  zdot ∈ [-50, {z0}] excluded: trim thrust ≤ 0 (no physical trim)\n")), "{s}");
+    assert!(s.contains(&format!("vertical_climb: psi = 0°; zdot ∈ ({z0}, 10]\n  pattern +--- PROVED")), "{s}");
+    assert!(s.contains("hover [failed 5]: psi ∈ (-60°, 60°)"), "{s}");
+}
+
+#[test]
+fn false_ranges_of_the_new_families_come_back_with_witnesses() {
+    let o = run(&["prove", "models/quad-x.json", "--phi-deg", "-120,120"]);
+    assert_eq!(o.status.code(), Some(1));
+    let s = stdout(&o);
+    assert!(s.contains("cruise_y: phi ∈ [-120°, 120°]") && s.contains("witness: sign - at t_phi"), "{s}");
+    // Δ1 = cos φ/m, Δ2 and Δ4 (poles) change sign at ±90° and nowhere else.
+    assert_eq!(s.matches("sign change at t ∈").count(), 6, "{s}");
+    assert_eq!(s.matches("(90.0000° … 90.0000°)").count(), 4, "{s}");
+    // Octo NPNPNPNP, rotor 2 failed: Δ2 changes sign near ψ = 80.5° at the true √2.
+    let o = run(&["prove", "models/octo-npnpnpnp.json", "--failures-psi", "(-90,90)", "--max-failures", "1"]);
+    assert_eq!(o.status.code(), Some(1));
+    let s = stdout(&o);
+    let block = s.split("hover [failed 2]").nth(1).expect("pattern {2}");
+    assert!(block.contains("at r2 = √2, r3 = √3 exactly (a counterexample of the true minor):"), "{s}");
+    assert!(block.contains("sign change at t ∈ (") && block.contains("(80.5377° … 80.5377°)"), "{s}");
+    // A climb range with no physical trim: reported, nothing proved, exit 1, no certificate.
+    let cert = std::env::temp_dir().join(format!("rotorproof-no-climb-{}.json", std::process::id()));
+    let o = run(&["prove", "models/quad-x.json", "--climb", "-100,-50", "--out", cert.to_str().expect("utf-8 path")]);
+    assert_eq!(o.status.code(), Some(1));
+    let s = stdout(&o);
+    assert!(s.contains("no feasible climb rate in [-100, -50] m/s: NOT proved") && s.contains("no certificate written"), "{s}");
+    assert!(!cert.exists());
+}
+
+#[test]
+fn bad_new_prove_options_exit_2_with_one_line() {
+    for args in [
+        vec!["prove", "models/quad-x.json", "--climb", "5"],
+        vec!["prove", "models/quad-x.json", "--climb", "5,1"],
+        vec!["prove", "models/quad-x.json", "--climb"],
+        vec!["prove", "models/quad-x.json", "--failures-psi", "(10,10)"],
+        vec!["prove", "models/quad-x.json", "--phi-deg", "-190,0"],
+        vec!["prove", "models/quad-x.json", "--phi-deg", "(0,x)"],
+    ] {
+        let o = run(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert_eq!(String::from_utf8_lossy(&o.stderr).lines().count(), 1, "{args:?}");
+    }
+}
