@@ -236,8 +236,8 @@ fn false_ranges_of_the_new_families_come_back_with_witnesses() {
     let s = stdout(&o);
     assert!(s.contains("cruise_y: phi ∈ [-120°, 120°]") && s.contains("witness: sign - at t_phi"), "{s}");
     // Δ1 = cos φ/m, Δ2 and Δ4 (poles) change sign at ±90° and nowhere else.
-    assert_eq!(s.matches("sign change at t ∈").count(), 6, "{s}");
-    assert_eq!(s.matches("(90.0000° … 90.0000°)").count(), 4, "{s}");
+    assert_eq!(s.matches("sign change at").count(), 6, "{s}");
+    assert_eq!(s.matches("sign change at t = 1 (90.0000°)").count(), 3, "{s}");
     // Octo NPNPNPNP, rotor 2 failed: Δ2 changes sign near ψ = 80.5° at the true √2.
     let o = run(&["prove", "models/octo-npnpnpnp.json", "--failures-psi", "(-90,90)", "--max-failures", "1"]);
     assert_eq!(o.status.code(), Some(1));

@@ -234,7 +234,7 @@ fn norm_counterexample(
         _ => None,
     };
     let (lo, hi) = (end(&t.interval.lo)?, end(&t.interval.hi)?);
-    let roots = if p.is_constant() { vec![] } else { rotorproof_poly::isolate_real_roots(p, &t.interval, width)? };
+    let roots = if p.is_constant() { vec![] } else { crate::univariate::snap(p, rotorproof_poly::isolate_real_roots(p, &t.interval, width)?) };
     let mut cuts = vec![lo];
     for r in &roots {
         cuts.push(r.lo().clone());

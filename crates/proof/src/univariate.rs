@@ -4,7 +4,7 @@
 //! probed exactly between them.
 
 use crate::{interior_point, Counterexample, Limits, ProofError, SignOutcome, SignProof, VarBound};
-use rotorproof_field::{Field, Q, Sign};
+use rotorproof_field::{Field, OrderedField, Q, Sign};
 use rotorproof_multipoly::{MPoly, RatFunc, Var};
 use rotorproof_poly::{count_real_roots, isolate_real_roots, sign_at, sturm_sequence, Bound, Interval, Poly, RootInterval};
 
@@ -75,7 +75,45 @@ fn isolate(p: &Poly<Q>, iv: &Interval, width: &Q) -> Vec<RootInterval> {
     if p.is_constant() {
         return vec![];
     }
-    isolate_real_roots(p, iv, width).unwrap_or_default()
+    snap(p, isolate_real_roots(p, iv, width).unwrap_or_default())
+}
+
+/// The rational with the smallest denominator in (a, b) (`None`: b = +∞),
+/// a < b, by continued fractions.
+fn simplest(a: &Q, b: Option<&Q>) -> Q {
+    if a.is_negative() {
+        return match b {
+            Some(b) if b.is_positive() => Q::zero(),
+            Some(b) => -simplest(&-b.clone(), Some(&-a.clone())),
+            None => Q::zero(),
+        };
+    }
+    let next = Q::from(a.floor()) + Q::one();
+    if b.is_none_or(|b| &next < b) {
+        return next;
+    }
+    let fl = Q::from(a.floor());
+    let inv = |x: &Q| Q::one() / (x.clone() - fl.clone());
+    // a, b lie in [fl, fl + 1); 1/(x − fl) reverses the order.
+    let b = b.map(inv).unwrap_or_else(Q::one);
+    let hi = (a != &fl).then(|| inv(a));
+    fl + Q::one() / simplest(&b, hi.as_ref())
+}
+
+/// An isolating interval whose simplest rational is a root of the
+/// square-free `p` becomes that exact root (the interval holds one root).
+pub(crate) fn snap(p: &Poly<Q>, roots: Vec<RootInterval>) -> Vec<RootInterval> {
+    let sq = p.square_free_part();
+    roots
+        .into_iter()
+        .map(|r| match &r {
+            RootInterval::Open { lo, hi } => {
+                let c = simplest(lo, Some(hi));
+                if lo < &c && &c < hi && sq.eval(&c).is_zero() { RootInterval::Exact(c) } else { r }
+            }
+            RootInterval::Exact(_) => r,
+        })
+        .collect()
 }
 
 fn sign_of(n: &Poly<Q>, d: &Poly<Q>, x: &Q) -> Sign {

@@ -32,9 +32,9 @@ fn proved_by(p: &PatternProof, method: fn(&SignProof) -> bool) -> bool {
     p.outcomes.iter().all(|o| matches!(o, MinorOutcome::Proved { proof, .. } if method(proof)))
 }
 
-/// Exactly two isolated sign changes, at t = −1 and t = 1 (±90°).
+/// Exactly two sign changes, at t = −1 and t = 1 (±90°), found exactly.
 fn at_plus_minus_one(r: &[RootInterval]) -> bool {
-    r.len() == 2 && r[0].contains(&Q::from(-1)) && r[1].contains(&Q::from(1))
+    r == [RootInterval::Exact(Q::from(-1)), RootInterval::Exact(Q::from(1))]
 }
 
 fn open(lo: i64, hi: i64) -> (Q, bool, Q, bool) {
@@ -121,7 +121,7 @@ fn climb_into_negative_thrust_is_a_counterexample_at_zero_thrust() {
     let (k, MinorOutcome::Counterexample(c)) = p.failing().expect("a failing minor") else { panic!("counterexample") };
     assert_eq!(k, 2);
     assert_eq!(c.var, "zdot");
-    assert!(c.sign_changes.len() == 1 && c.sign_changes[0].contains(&z0), "{:?}", c.sign_changes);
+    assert_eq!(c.sign_changes, vec![RootInterval::Exact(z0.clone())]);
     let (pt, s) = c.witness.clone().expect("witness");
     assert!(pt[0].1 < z0 && s != c.reference_sign);
 }
