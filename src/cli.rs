@@ -143,6 +143,8 @@ pub struct SimulateArgs {
     pub allow_noncompensable: bool,
 }
 
+// Parsed once per run: the size of the largest variant does not matter.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, PartialEq)]
 pub enum Command {
     Generate(GenerateArgs),

@@ -180,7 +180,7 @@ pub fn at_radicals(f: &RatFunc, radicals: &[(String, Q)]) -> Option<RatFunc> {
 /// family's angle, when it can be had. Free of radicals after [`at_radicals`]:
 /// decided over Q as usual. One radical r = √s left, one angle variable t:
 /// the numerator is a(t) + b(t)·√s, whose zeros are among the real roots of
-/// the norm a² − s·b² ∈ Q[t]; between consecutive roots (of the norm and the
+/// the norm a² − s·b² ∈ Q\[t\]; between consecutive roots (of the norm and the
 /// denominator) the sign is constant, and at a rational probe it is decided
 /// exactly (a + b√s against 0 by comparing a² with s·b²). A counterexample
 /// here is one of the true minor, its sign changes isolated exactly.

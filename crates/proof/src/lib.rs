@@ -8,12 +8,20 @@
 //! Several variables are decided by Bernstein expansion with de Casteljau
 //! subdivision in exact rational arithmetic ([`BernsteinProof`]), ending in
 //! "undecided after N subdivisions" under [`Limits`] rather than guessing.
+//! Open or unbounded boxes, where Bernstein only sees the closure, go to the
+//! [`factored`] method: each side a product of one-variable factors (Sturm
+//! on the interval as stated) and a residual (Bernstein); a root of a factor
+//! inside its interval is turned into a counterexample on a line of the box.
 //! [`prove_pattern`] proves a whole sign pattern ("+---") of a list of minors.
 //! Angle bounds in degrees become half-angle-tangent bounds ([`angle`]):
 //! exact at 0° and ±90°, else a sound rational outer bound. [`families`]
-//! builds the symbolic K_p minors of the CLI's condition families,
+//! builds the symbolic K_p minors of the CLI's condition families (hover,
+//! cruise x and y, the fixed attitude over any parameter intervals),
+//! [`climb`] the vertical climb over a ż range with its infeasible rates,
+//! [`compensated`] the K_pc of G·W_c (7.11),
 //! [`failure`] the minors of K_p·C_a(I−σ)·C_d for every compensable failure
-//! pattern (√2, √3 as variables r2, r3 over rational enclosures), and
+//! pattern (√2, √3 as variables r2, r3 over rational enclosures; a minor the
+//! enclosure does not prove is decided at √2, √3 exactly), and
 //! [`certificate`] writes the JSON certificate the independent checker
 //! (`rotorproof-certcheck`) re-verifies.
 //!
