@@ -227,6 +227,18 @@ fn climb_cruise_y_compensated_and_failures_over_psi_are_proved_and_checked() {
     assert!(s.contains(&format!("  zdot ∈ [-50, {z0}] excluded: trim thrust ≤ 0 (no physical trim)\n")), "{s}");
     assert!(s.contains(&format!("vertical_climb: psi = 0°; zdot ∈ ({z0}, 10]\n  pattern +--- PROVED")), "{s}");
     assert!(s.contains("hover [failed 5]: psi ∈ (-60°, 60°)"), "{s}");
+    // With f_max = 10 N on six rotors: m·(g + k·ż) ≤ 60 N, so ż ≤ (60/m − g)/k is the top.
+    let path = hexa_with_proof("climb-fmax", serde_json::json!({ "cruise_theta_deg": ["-10", "10"] }));
+    let mut model: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path).expect("model")).expect("JSON");
+    model["f_max"] = serde_json::json!("10");
+    std::fs::write(&path, model.to_string()).expect("writable");
+    let top = (rotorproof_field::Q::from(60) / a.mass.clone() - a.g.clone()) / rotorproof_design::drag_coefficient(&a);
+    let o = run(&["prove", path.to_str().expect("utf-8 path"), "--climb", "0,100"]);
+    let s = stdout(&o);
+    assert_eq!(o.status.code(), Some(0), "{s}");
+    assert!(s.contains(&format!("  zdot ∈ ({top}, 100] excluded: trim thrust > n·f_max (no physical trim)\n")), "{s}");
+    assert!(s.contains(&format!("vertical_climb: psi = 0°; zdot ∈ [0, {top}]\n  pattern +--- PROVED")), "{s}");
+    let _ = std::fs::remove_file(&path);
 }
 
 #[test]

@@ -55,7 +55,22 @@ fn fixed_attitude_on_the_open_cube_is_proved_by_factors() {
     // A Sturm factor claimed on an interval where it has a root is refused.
     let mut wide = cert.clone();
     wide["families"][0]["variables"][0]["hi"] = serde_json::json!({ "open": "2" });
-    assert!(rotorproof_certcheck::check(&wide).is_err());
+    assert!(rotorproof_certcheck::check(&wide).unwrap_err().contains("real roots in the interval"));
+    let side = |c: &mut serde_json::Value| c["families"][0]["proofs"][3]["denominator"].clone();
+    // Dropping a factor, flipping the side's sign, or an unknown key: each refused.
+    let mut fewer = cert.clone();
+    let mut d = side(&mut fewer);
+    d["factors"].as_array_mut().expect("factors").pop();
+    fewer["families"][0]["proofs"][3]["denominator"] = d;
+    assert!(rotorproof_certcheck::check(&fewer).unwrap_err().contains("is not the stored polynomial"));
+    let mut flipped = cert.clone();
+    let mut d = side(&mut flipped);
+    d["sign"] = serde_json::json!(if d["sign"] == "+" { "-" } else { "+" });
+    flipped["families"][0]["proofs"][3]["denominator"] = d;
+    assert!(rotorproof_certcheck::check(&flipped).unwrap_err().contains("stored sign differs"));
+    let mut extra = cert.clone();
+    extra["families"][0]["proofs"][3]["denominator"]["factors"][0]["trust_me"] = serde_json::json!(true);
+    assert!(rotorproof_certcheck::check(&extra).unwrap_err().contains("unknown key 'trust_me'"));
 }
 
 #[test]
