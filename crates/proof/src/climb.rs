@@ -11,11 +11,11 @@
 //! of the pattern, which [`vertical_climb`] alone (without the exclusion)
 //! shows.
 
-use crate::families::{interval_text, Family};
-use crate::{interior_point, ProofError, VarBound};
+use crate::families::{Family, interval_text};
+use crate::{ProofError, VarBound, interior_point};
 use rotorproof_airframe::Airframe;
 use rotorproof_design::{airframe_model, symbolic_interactor};
-use rotorproof_dynamics::{trim, Condition};
+use rotorproof_dynamics::{Condition, trim};
 use rotorproof_field::{Field, OrderedField, Q};
 use rotorproof_interactor::leading_minors;
 use rotorproof_multipoly::{RatFunc, Var};
@@ -36,12 +36,21 @@ fn condition() -> Condition {
 pub fn trim_thrust(a: &Airframe) -> Result<(Q, Q), ProofError> {
     let model = airframe_model(a).map_err(err)?;
     let t = trim(&model, &condition()).map_err(err)?;
-    let f = t.u_o.first().ok_or_else(|| ProofError("the model has no thrust input".into()))?;
+    let f = t
+        .u_o
+        .first()
+        .ok_or_else(|| ProofError("the model has no thrust input".into()))?;
     let v = Var::new(ZDOT);
-    let p = f.as_polynomial().filter(|p| p.degree_in(&v) <= 1 && p.variables().iter().all(|w| *w == v));
+    let p = f
+        .as_polynomial()
+        .filter(|p| p.degree_in(&v) <= 1 && p.variables().iter().all(|w| *w == v));
     let p = p.ok_or_else(|| ProofError(format!("the trim thrust {f} is not affine in {ZDOT}")))?;
     let c = p.coeffs_in(&v);
-    let at = |i: usize| c.get(i).and_then(|x| x.as_constant()).unwrap_or_else(Q::zero);
+    let at = |i: usize| {
+        c.get(i)
+            .and_then(|x| x.as_constant())
+            .unwrap_or_else(Q::zero)
+    };
     Ok((at(1), at(0)))
 }
 
@@ -73,7 +82,13 @@ fn max_lo(a: &Bound, b: &Bound) -> Bound {
     match (a, b) {
         (NegInf, x) | (x, NegInf) => x.clone(),
         (PosInf, _) | (_, PosInf) => PosInf,
-        (Open(x) | Closed(x), Open(y) | Closed(y)) if x != y => if x > y { a.clone() } else { b.clone() },
+        (Open(x) | Closed(x), Open(y) | Closed(y)) if x != y => {
+            if x > y {
+                a.clone()
+            } else {
+                b.clone()
+            }
+        }
         (Open(_), _) => a.clone(),
         _ => b.clone(),
     }
@@ -114,7 +129,10 @@ fn feasible_set(alpha: &Q, beta: &Q, limit: Option<&Q>) -> Interval {
 /// The feasible part of `requested` and what is excluded.
 pub fn climb_range(a: &Airframe, requested: &Interval) -> Result<ClimbRange, ProofError> {
     if requested.is_empty() {
-        return Err(ProofError(format!("the climb range {} is empty", interval_text(requested))));
+        return Err(ProofError(format!(
+            "the climb range {} is empty",
+            interval_text(requested)
+        )));
     }
     let (alpha, beta) = trim_thrust(a)?;
     let limit = a.f_max.clone().map(|f| f * Q::from(a.rotor_count() as i64));
@@ -124,15 +142,28 @@ pub fn climb_range(a: &Airframe, requested: &Interval) -> Result<ClimbRange, Pro
     if fset.is_empty() {
         parts.push(requested.clone());
     } else {
-        parts.push(Interval::new(requested.lo.clone(), min_hi(&requested.hi, &flip(&fset.lo))));
-        parts.push(Interval::new(max_lo(&requested.lo, &flip(&fset.hi)), requested.hi.clone()));
+        parts.push(Interval::new(
+            requested.lo.clone(),
+            min_hi(&requested.hi, &flip(&fset.lo)),
+        ));
+        parts.push(Interval::new(
+            max_lo(&requested.lo, &flip(&fset.hi)),
+            requested.hi.clone(),
+        ));
     }
     let excluded = parts
         .into_iter()
         .filter(|p| !p.is_empty())
         .map(|p| {
             let f = alpha.clone() * interior_point(&p) + beta.clone();
-            (p, if f.is_positive() { "trim thrust > n·f_max" } else { "trim thrust ≤ 0" })
+            (
+                p,
+                if f.is_positive() {
+                    "trim thrust > n·f_max"
+                } else {
+                    "trim thrust ≤ 0"
+                },
+            )
         })
         .collect();
     Ok(ClimbRange {
@@ -148,17 +179,26 @@ pub fn climb_range(a: &Airframe, requested: &Interval) -> Result<ClimbRange, Pro
 /// feasible part of [`climb_range`] to prove only where the trim exists).
 pub fn vertical_climb(a: &Airframe, zdot: Interval) -> Result<Family, ProofError> {
     if zdot.is_empty() {
-        return Err(ProofError(format!("the climb range {} is empty", interval_text(&zdot))));
+        return Err(ProofError(format!(
+            "the climb range {} is empty",
+            interval_text(&zdot)
+        )));
     }
     let model = airframe_model(a).map_err(err)?;
     let inter = symbolic_interactor(&model, &condition()).map_err(err)?;
     let minors = leading_minors(&inter.kp).map_err(err)?;
     Ok(Family {
         name: "vertical_climb".into(),
-        condition: format!("vertical_climb({ZDOT} symbolic in m/s, {ZDOT} ∈ {}; level, psi = 0)", interval_text(&zdot)),
+        condition: format!(
+            "vertical_climb({ZDOT} symbolic in m/s, {ZDOT} ∈ {}; level, psi = 0)",
+            interval_text(&zdot)
+        ),
         angle: "psi".into(),
         degrees: (Q::zero(), false, Q::zero(), false),
-        vars: vec![VarBound { name: ZDOT.into(), interval: zdot }],
+        vars: vec![VarBound {
+            name: ZDOT.into(),
+            interval: zdot,
+        }],
         minors,
         failed: None,
         radicals: vec![],

@@ -6,7 +6,7 @@
 //! numeric conditions.
 
 use crate::families::Family;
-use crate::{angle, ProofError, VarBound};
+use crate::{ProofError, VarBound, angle};
 use rotorproof_airframe::Airframe;
 use rotorproof_design::{airframe_model, default_shift, symbolic_plant, thrust_lag_compensator};
 use rotorproof_dynamics::{Angle, Condition};
@@ -25,32 +25,55 @@ fn compensator() -> Result<Vec<RatFn<RatFunc>>, ProofError> {
         .iter()
         .map(|w| {
             let up = |p: &rotorproof_poly::Poly<Q>| p.map(|c| RatFunc::constant(c.clone()));
-            RatFn::new(up(w.numer()), up(w.denom())).ok_or_else(|| ProofError("W_c has a zero denominator".into()))
+            RatFn::new(up(w.numer()), up(w.denom()))
+                .ok_or_else(|| ProofError("W_c has a zero denominator".into()))
         })
         .collect()
 }
 
 /// K_pc's minors at `base` ("hover": ψ symbolic; "cruise_x": θ symbolic)
 /// over the degree bounds `deg`.
-pub fn compensated(a: &Airframe, base: &str, deg: (Q, bool, Q, bool)) -> Result<Family, ProofError> {
+pub fn compensated(
+    a: &Airframe,
+    base: &str,
+    deg: (Q, bool, Q, bool),
+) -> Result<Family, ProofError> {
     let (angle_name, var) = match base {
         "hover" => ("psi", "t_psi"),
         "cruise_x" => ("theta", "t_theta"),
-        other => return Err(ProofError(format!("no compensated family '{other}' (hover, cruise_x)"))),
+        other => {
+            return Err(ProofError(format!(
+                "no compensated family '{other}' (hover, cruise_x)"
+            )));
+        }
     };
     let t = Angle::symbol(var).map_err(err)?;
-    let cond = if base == "hover" { Condition::hover(t) } else { Condition::cruise_x(t) };
+    let cond = if base == "hover" {
+        Condition::hover(t)
+    } else {
+        Condition::cruise_x(t)
+    };
     let plant = symbolic_plant(&airframe_model(a).map_err(err)?, &cond).map_err(err)?;
     let report = compensate(&[plant], &compensator()?, &default_shift()).map_err(err)?;
-    let inter = report.interactors.into_iter().next().ok_or_else(|| ProofError("no interactor".into()))?.map_err(err)?;
+    let inter = report
+        .interactors
+        .into_iter()
+        .next()
+        .ok_or_else(|| ProofError("no interactor".into()))?
+        .map_err(err)?;
     let minors = leading_minors(&inter.kp).map_err(err)?;
     let interval = angle::half_tan_interval(&deg.0, deg.1, &deg.2, deg.3).map_err(ProofError)?;
     Ok(Family {
         name: format!("{base}_compensated"),
-        condition: format!("{base}({angle_name} symbolic, {var} = tan({angle_name}/2)), K_pc of G·W_c, W_c = diag(1/(s+2)^2, 1, 1, 1)"),
+        condition: format!(
+            "{base}({angle_name} symbolic, {var} = tan({angle_name}/2)), K_pc of G·W_c, W_c = diag(1/(s+2)^2, 1, 1, 1)"
+        ),
         angle: angle_name.into(),
         degrees: deg,
-        vars: vec![VarBound { name: var.into(), interval }],
+        vars: vec![VarBound {
+            name: var.into(),
+            interval,
+        }],
         minors,
         failed: None,
         radicals: vec![],

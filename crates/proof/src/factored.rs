@@ -17,10 +17,11 @@
 //! variable and decided by Sturm there: a sign change on the line is a
 //! counterexample of the minor, with its exact locations.
 
-use crate::bernstein::{prove_poly_on, PolyOutcome};
+use crate::bernstein::{PolyOutcome, prove_poly_on};
 use crate::univariate::{self, sturm_data};
 use crate::{
-    interior_point, BernsteinTree, Counterexample, Limits, PolySturm, SignOutcome, SignProof, VarBound,
+    BernsteinTree, Counterexample, Limits, PolySturm, SignOutcome, SignProof, VarBound,
+    interior_point,
 };
 use rotorproof_field::{Field, OrderedField, Q, Sign};
 use rotorproof_multipoly::{MPoly, Monomial, RatFunc, Var};
@@ -40,7 +41,10 @@ pub struct SturmFactor {
 pub enum Factor {
     Sturm(SturmFactor),
     /// The residual: its variables and its subdivision tree on their closed box.
-    Bernstein { vars: Vec<VarBound>, tree: BernsteinTree },
+    Bernstein {
+        vars: Vec<VarBound>,
+        tree: BernsteinTree,
+    },
 }
 
 impl Factor {
@@ -79,7 +83,12 @@ pub struct FactoredProof {
 
 /// Σ c_i v^i as a polynomial in v.
 fn lift(p: &Poly<Q>, v: &Var) -> MPoly {
-    MPoly::from_terms(p.coeffs().iter().enumerate().map(|(i, c)| (Monomial::power(v.clone(), i as u32), c.clone())))
+    MPoly::from_terms(
+        p.coeffs()
+            .iter()
+            .enumerate()
+            .map(|(i, c)| (Monomial::power(v.clone(), i as u32), c.clone())),
+    )
 }
 
 /// The monic gcd of p's coefficients as polynomials in v alone (one per
@@ -157,56 +166,100 @@ fn bound_of<'a>(bx: &'a [VarBound], v: &Var) -> &'a VarBound {
     bx.iter().find(|b| b.name == v.name()).unwrap_or(&bx[0])
 }
 
-fn prove_piece(piece: Piece, bx: &[VarBound], limits: &Limits, used: &mut usize) -> Result<Factor, Failed> {
+fn prove_piece(
+    piece: Piece,
+    bx: &[VarBound],
+    limits: &Limits,
+    used: &mut usize,
+) -> Result<Factor, Failed> {
     match piece {
         Piece::One(v, g) => {
             let b = bound_of(bx, &v);
             let sample = interior_point(&b.interval);
-            let data = sturm_data(&g, &b.interval, &sample).ok_or_else(|| Failed::Root(b.name.clone()))?;
+            let data =
+                sturm_data(&g, &b.interval, &sample).ok_or_else(|| Failed::Root(b.name.clone()))?;
             if data.roots > 0 {
                 return Err(Failed::Root(b.name.clone()));
             }
-            Ok(Factor::Sturm(SturmFactor { var: b.name.clone(), sample, data }))
+            Ok(Factor::Sturm(SturmFactor {
+                var: b.name.clone(),
+                sample,
+                data,
+            }))
         }
         Piece::Residual(r) => {
-            let sub: Vec<VarBound> = bx.iter().filter(|b| r.degree_in(&Var::new(&b.name)) > 0).cloned().collect();
+            let sub: Vec<VarBound> = bx
+                .iter()
+                .filter(|b| r.degree_in(&Var::new(&b.name)) > 0)
+                .cloned()
+                .collect();
             let budget = limits.max_subdivisions.saturating_sub(*used);
             let (out, n) = prove_poly_on(&r, &sub, budget).map_err(|_| Failed::Undecided)?;
             *used += n;
             match out {
                 PolyOutcome::Proved(tree) => Ok(Factor::Bernstein { vars: sub, tree }),
-                PolyOutcome::Witness(x) => Err(Failed::Witness(sub.iter().map(|b| b.name.clone()).zip(x).collect())),
+                PolyOutcome::Witness(x) => Err(Failed::Witness(
+                    sub.iter().map(|b| b.name.clone()).zip(x).collect(),
+                )),
                 PolyOutcome::Undecided => Err(Failed::Undecided),
             }
         }
     }
 }
 
-fn prove_side(p: &MPoly, bx: &[VarBound], limits: &Limits, used: &mut usize) -> Result<FactoredSide, Failed> {
+fn prove_side(
+    p: &MPoly,
+    bx: &[VarBound],
+    limits: &Limits,
+    used: &mut usize,
+) -> Result<FactoredSide, Failed> {
     let (unit, pieces) = split(p, bx);
-    let factors = pieces.into_iter().map(|x| prove_piece(x, bx, limits, used)).collect::<Result<Vec<_>, _>>()?;
+    let factors = pieces
+        .into_iter()
+        .map(|x| prove_piece(x, bx, limits, used))
+        .collect::<Result<Vec<_>, _>>()?;
     let sign = factors.iter().fold(unit.sign(), |s, f| s.times(f.sign()));
-    Ok(FactoredSide { poly: p.clone(), unit, factors, sign })
+    Ok(FactoredSide {
+        poly: p.clone(),
+        unit,
+        factors,
+        sign,
+    })
 }
 
 /// The box's reference point (interior points of every bound).
 fn reference(bx: &[VarBound]) -> Vec<(String, Q)> {
-    bx.iter().map(|b| (b.name.clone(), interior_point(&b.interval))).collect()
+    bx.iter()
+        .map(|b| (b.name.clone(), interior_point(&b.interval)))
+        .collect()
 }
 
 fn sign_at(f: &RatFunc, point: &[(String, Q)]) -> Option<Sign> {
-    let at: BTreeMap<Var, Q> = point.iter().map(|(n, x)| (Var::new(n), x.clone())).collect();
+    let at: BTreeMap<Var, Q> = point
+        .iter()
+        .map(|(n, x)| (Var::new(n), x.clone()))
+        .collect();
     f.eval(&at).map(|v| v.sign())
 }
 
 /// f on the line through the reference point along `var`: a Sturm
 /// counterexample there is one of f (the other coordinates attached).
-fn line_counterexample(f: &RatFunc, bx: &[VarBound], var: &str, limits: &Limits) -> Option<SignOutcome> {
-    let rest: Vec<(String, Q)> = reference(bx).into_iter().filter(|(n, _)| n != var).collect();
+fn line_counterexample(
+    f: &RatFunc,
+    bx: &[VarBound],
+    var: &str,
+    limits: &Limits,
+) -> Option<SignOutcome> {
+    let rest: Vec<(String, Q)> = reference(bx)
+        .into_iter()
+        .filter(|(n, _)| n != var)
+        .collect();
     let fixed: BTreeMap<Var, Q> = rest.iter().map(|(n, x)| (Var::new(n), x.clone())).collect();
     let line = f.substitute_all(&fixed)?;
     let b = bx.iter().find(|b| b.name == var)?;
-    let SignOutcome::Counterexample(mut c) = univariate::prove(&line, b, limits).ok()? else { return None };
+    let SignOutcome::Counterexample(mut c) = univariate::prove(&line, b, limits).ok()? else {
+        return None;
+    };
     let full = |p: &mut Vec<(String, Q)>| {
         p.extend(rest.iter().cloned());
         p.sort_by_key(|(n, _)| bx.iter().position(|b| &b.name == n));
@@ -220,7 +273,11 @@ fn line_counterexample(f: &RatFunc, bx: &[VarBound], var: &str, limits: &Limits)
 
 /// A residual witness moved into the full box: a counterexample when f's
 /// sign there differs from its sign at the reference point.
-fn residual_counterexample(f: &RatFunc, bx: &[VarBound], at: &[(String, Q)]) -> Option<SignOutcome> {
+fn residual_counterexample(
+    f: &RatFunc,
+    bx: &[VarBound],
+    at: &[(String, Q)],
+) -> Option<SignOutcome> {
     let refp = reference(bx);
     let mut w = refp.clone();
     for (n, x) in at {
@@ -250,8 +307,15 @@ pub(crate) fn prove(f: &RatFunc, bx: &[VarBound], limits: &Limits) -> Option<Sig
         Ok(numer) => match prove_side(f.denom(), bx, limits, &mut used) {
             Ok(denom) => {
                 let sign = numer.sign.times(denom.sign);
-                let proof = FactoredProof { vars: bx.to_vec(), numer, denom };
-                return Some(SignOutcome::Proved { sign, proof: SignProof::Factored(proof) });
+                let proof = FactoredProof {
+                    vars: bx.to_vec(),
+                    numer,
+                    denom,
+                };
+                return Some(SignOutcome::Proved {
+                    sign,
+                    proof: SignProof::Factored(proof),
+                });
             }
             Err(e) => e,
         },
