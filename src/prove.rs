@@ -64,8 +64,10 @@ fn counterexample_text(c: &Counterexample, indent: &str) -> String {
         Some((p, sign)) => s += &format!("{indent}witness: sign {} at {}\n", sign.symbol(), at(p)),
         None => s += &format!("{indent}no rational point with another sign: it vanishes or is undefined at the points below\n"),
     }
+    // Several coordinates: say along which one the changes were located.
+    let along = if c.reference.len() > 1 { format!(" (along {}, the others as above)", c.var) } else { String::new() };
     for r in &c.sign_changes {
-        s += &format!("{indent}sign change at {}\n", root_text(&c.var, r));
+        s += &format!("{indent}sign change at {}{along}\n", root_text(&c.var, r));
     }
     for r in c.zeros.iter().filter(|r| !c.sign_changes.contains(r)) {
         s += &format!("{indent}zero or pole (no sign change) at {}\n", root_text(&c.var, r));

@@ -155,10 +155,15 @@ fn several(f: &RatFunc, bx: &[VarBound], limits: &Limits) -> Result<SignOutcome,
     let closed = |b: &Bound| matches!(b, Bound::Closed(_));
     if bx.iter().all(|b| closed(&b.interval.lo) && closed(&b.interval.hi)) {
         let out = bernstein::prove(f, bx, limits)?;
-        if matches!(out, SignOutcome::Undecided { .. }) {
-            return Ok(factored::prove(f, bx, limits).unwrap_or(out));
-        }
-        return Ok(out);
+        return Ok(match out {
+            SignOutcome::Undecided { .. } => factored::prove(f, bx, limits).unwrap_or(out),
+            // A Bernstein witness locates nothing: a factor's root, when there is one, does.
+            SignOutcome::Counterexample(_) => match factored::prove(f, bx, limits) {
+                Some(SignOutcome::Counterexample(c)) if !c.sign_changes.is_empty() => SignOutcome::Counterexample(c),
+                _ => out,
+            },
+            proved => proved,
+        });
     }
     match factored::prove(f, bx, limits) {
         Some(out) => Ok(out),

@@ -56,6 +56,9 @@ fn attitude_box_past_90_degrees_is_caught_with_a_witness() {
     let MinorOutcome::Counterexample(c) = &p.outcomes[0] else { panic!("Δ1 must fail: {:?}", p.outcomes[0]) };
     let (pt, s) = c.witness.clone().expect("witness");
     assert_ne!(s, c.reference_sign);
+    // Located along one angle through the box's centre, exactly at ±90°.
+    assert!(c.var == "t_phi" || c.var == "t_theta", "{}", c.var);
+    assert_eq!(c.sign_changes, vec![RootInterval::Exact(Q::from(-1)), RootInterval::Exact(Q::from(1))]);
     let point = pt.iter().map(|(n, x)| (rotorproof_multipoly::Var::new(n), x.clone())).collect();
     let v = f.minors[0].eval(&point).expect("defined");
     assert_eq!(rotorproof_field::OrderedField::sign(&v), s);
