@@ -8,12 +8,20 @@
 //! Several variables are decided by Bernstein expansion with de Casteljau
 //! subdivision in exact rational arithmetic ([`BernsteinProof`]), ending in
 //! "undecided after N subdivisions" under [`Limits`] rather than guessing.
+//! Open or unbounded boxes, where Bernstein only sees the closure, go to the
+//! [`factored`] method: each side a product of one-variable factors (Sturm
+//! on the interval as stated) and a residual (Bernstein); a root of a factor
+//! inside its interval is turned into a counterexample on a line of the box.
 //! [`prove_pattern`] proves a whole sign pattern ("+---") of a list of minors.
 //! Angle bounds in degrees become half-angle-tangent bounds ([`angle`]):
 //! exact at 0° and ±90°, else a sound rational outer bound. [`families`]
-//! builds the symbolic K_p minors of the CLI's condition families,
+//! builds the symbolic K_p minors of the CLI's condition families (hover,
+//! cruise x and y, the fixed attitude over any parameter intervals),
+//! [`climb`] the vertical climb over a ż range with its infeasible rates,
+//! [`compensated`] the K_pc of G·W_c (7.11),
 //! [`failure`] the minors of K_p·C_a(I−σ)·C_d for every compensable failure
-//! pattern (√2, √3 as variables r2, r3 over rational enclosures), and
+//! pattern (√2, √3 as variables r2, r3 over rational enclosures; a minor the
+//! enclosure does not prove is decided at √2, √3 exactly), and
 //! [`certificate`] writes the JSON certificate the independent checker
 //! (`rotorproof-certcheck`) re-verifies.
 //!
@@ -26,14 +34,18 @@
 
 pub mod angle;
 mod bernstein;
+pub mod factored;
 mod tensor;
 pub mod certificate;
+pub mod climb;
+pub mod compensated;
 pub mod families;
 pub mod failure;
 mod pattern;
 mod univariate;
 
 pub use bernstein::{BernsteinNode, BernsteinProof, BernsteinTree};
+pub use factored::{Factor, FactoredProof, FactoredSide, SturmFactor};
 pub use pattern::{prove_pattern, MinorOutcome, PatternProof};
 pub use rotorproof_field::{Q, Sign};
 pub use rotorproof_multipoly::RatFunc;
@@ -69,6 +81,9 @@ pub enum SignProof {
     Constant,
     Sturm(SturmProof),
     Bernstein(BernsteinProof),
+    /// Several variables, each side a product of factors with their own
+    /// proofs ([`factored`]).
+    Factored(FactoredProof),
 }
 
 /// A point of the box where the sign differs from the reference point's.
@@ -80,6 +95,9 @@ pub struct Counterexample {
     /// A rational point with another sign (`None` when the only other sign
     /// is a zero at an irrational point, isolated in `zeros`).
     pub witness: Option<(Vec<(String, Q)>, Sign)>,
+    /// The variable `sign_changes` and `zeros` lie in (empty when none are
+    /// located, e.g. a Bernstein witness).
+    pub var: String,
     /// One variable: every location where the sign changes (odd-multiplicity
     /// roots of numerator or denominator), isolated.
     pub sign_changes: Vec<RootInterval>,
@@ -125,7 +143,31 @@ pub fn prove_sign(f: &RatFunc, bx: &[VarBound], limits: &Limits) -> Result<SignO
     match used.len() {
         0 => Ok(constant_outcome(f)),
         1 => univariate::prove(f, &used[0], limits),
-        _ => bernstein::prove(f, &used, limits),
+        _ => several(f, &used, limits),
+    }
+}
+
+/// Several variables. A closed box goes to Bernstein first (its proofs are
+/// the stable certificates); an open or unbounded one, where Bernstein only
+/// sees the closure, to the factored method first. Each falls back on the
+/// other when it does not decide.
+fn several(f: &RatFunc, bx: &[VarBound], limits: &Limits) -> Result<SignOutcome, ProofError> {
+    let closed = |b: &Bound| matches!(b, Bound::Closed(_));
+    if bx.iter().all(|b| closed(&b.interval.lo) && closed(&b.interval.hi)) {
+        let out = bernstein::prove(f, bx, limits)?;
+        return Ok(match out {
+            SignOutcome::Undecided { .. } => factored::prove(f, bx, limits).unwrap_or(out),
+            // A Bernstein witness locates nothing: a factor's root, when there is one, does.
+            SignOutcome::Counterexample(_) => match factored::prove(f, bx, limits) {
+                Some(SignOutcome::Counterexample(c)) if !c.sign_changes.is_empty() => SignOutcome::Counterexample(c),
+                _ => out,
+            },
+            proved => proved,
+        });
+    }
+    match factored::prove(f, bx, limits) {
+        Some(out) => Ok(out),
+        None => bernstein::prove(f, bx, limits),
     }
 }
 
@@ -137,6 +179,7 @@ fn constant_outcome(f: &RatFunc) -> SignOutcome {
             reference: vec![],
             reference_sign: Sign::Zero,
             witness: None,
+            var: String::new(),
             sign_changes: vec![],
             zeros: vec![],
         };
