@@ -115,6 +115,10 @@ fn output_is_rustfmt_clean() {
         return;
     }
     let dir = std::env::temp_dir().join(format!("rotorproof-codegen-fmt-{}", std::process::id()));
+    // An empty config here shadows any rustfmt.toml in the temp dir's parents:
+    // the generated crates are checked against rustfmt's defaults.
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    std::fs::write(dir.join("rustfmt.toml"), "").expect("write rustfmt.toml");
     let mut rs = Vec::new();
     let every_scheme = scheme_outputs().into_iter().enumerate();
     for (path, text) in every_scheme.flat_map(|(k, files)| files.into_iter().map(move |(p, t)| (format!("{k}/{p}"), t))) {
