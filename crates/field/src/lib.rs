@@ -13,6 +13,7 @@
 
 mod expr;
 mod q23;
+mod quote;
 mod rational;
 pub mod trig;
 
@@ -20,7 +21,8 @@ pub mod trig;
 pub mod testing;
 
 pub use q23::Q23;
-pub use rational::{ParseRationalError, Q};
+pub use quote::{QUOTE_CHARS, quote, shorten};
+pub use rational::{NumberLimits, ParseRationalError, Q};
 
 use std::fmt;
 use std::ops::{Add, Div, Mul, Neg, Sub};

@@ -33,6 +33,66 @@ pub struct Q(Repr);
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ParseRationalError(pub String);
 
+/// Bounds on the text of one exact number, so that reading it (and every
+/// computation with it) stays cheap: the total length, the significant digits
+/// of a mantissa (numerator and denominator each), and the decimal exponent.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct NumberLimits {
+    pub max_len: usize,
+    pub max_digits: usize,
+    pub max_exponent: u32,
+}
+
+impl NumberLimits {
+    /// Every number a user writes (model files, scenarios, command-line flags):
+    /// generous for real airframes (masses, inertias and coefficients written
+    /// to 40 significant digits, scaled by up to 10^±30).
+    pub const INPUT: NumberLimits = NumberLimits { max_len: 60, max_digits: 40, max_exponent: 30 };
+    /// The default of [`Q::parse`] (certificates, claims, internal text): large
+    /// but finite, so no text can ask for an unbounded power of ten.
+    pub const DEFAULT: NumberLimits = NumberLimits { max_len: 4096, max_digits: 4096, max_exponent: 4096 };
+}
+
+/// An unsigned-or-signed decimal "-12.5e3" (no '/') within `limits`.
+fn decimal(t: &str, limits: &NumberLimits) -> Result<BigRational, String> {
+    if t.is_empty() {
+        return Err("empty".into());
+    }
+    let (mantissa, exp) = match t.find(['e', 'E']) {
+        Some(i) => {
+            let e: i32 = t[i + 1..].parse().map_err(|_| "bad exponent".to_string())?;
+            if e.unsigned_abs() > limits.max_exponent {
+                return Err(format!("exponent beyond ±{}", limits.max_exponent));
+            }
+            (&t[..i], e)
+        }
+        None => (t, 0),
+    };
+    let (neg, digits) = match mantissa.strip_prefix('-') {
+        Some(rest) => (true, rest),
+        None => (false, mantissa.strip_prefix('+').unwrap_or(mantissa)),
+    };
+    let (int_part, frac_part) = digits.split_once('.').unwrap_or((digits, ""));
+    if int_part.is_empty() && frac_part.is_empty() {
+        return Err("no digits".into());
+    }
+    if !int_part.bytes().chain(frac_part.bytes()).all(|c| c.is_ascii_digit()) {
+        return Err("unexpected character".into());
+    }
+    let all = format!("{int_part}{frac_part}");
+    let significant = all.trim_start_matches('0');
+    if significant.len() > limits.max_digits {
+        return Err(format!("more than {} significant digits", limits.max_digits));
+    }
+    let n = BigInt::from_str(if significant.is_empty() { "0" } else { significant }).map_err(|_| "bad digits".to_string())?;
+    // |scale| ≤ max_exponent + max_len: bounded by the checks above.
+    let scale = exp as i64 - frac_part.len() as i64;
+    let power = BigRational::from_integer(num_traits::pow(BigInt::from(10), scale.unsigned_abs() as usize));
+    let q = BigRational::from_integer(n);
+    let q = if scale >= 0 { q * power } else { q / power };
+    Ok(if neg { -q } else { q })
+}
+
 impl fmt::Display for ParseRationalError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{}", self.0)
@@ -132,54 +192,33 @@ impl Q {
         BigRational::from_float(x).map(Q::from_big)
     }
 
-    /// Parses an exact decimal or fraction: "3", "-0.225", "1.5e-3", "9/40".
-    /// Decimals are read exactly ("0.1" is 1/10), never through a double.
+    /// Parses an exact decimal or fraction: "3", "-0.225", "1.5e-3", "9/40",
+    /// within the generous [`NumberLimits::DEFAULT`]. Decimals are read exactly
+    /// ("0.1" is 1/10), never through a double.
     pub fn parse(s: &str) -> Result<Q, ParseRationalError> {
+        Q::parse_within(s, &NumberLimits::DEFAULT)
+    }
+
+    /// [`Q::parse`] with the text bounded by `limits`, checked before any
+    /// arithmetic, so no accepted text costs more than a few hundred digits.
+    pub fn parse_within(s: &str, limits: &NumberLimits) -> Result<Q, ParseRationalError> {
+        let bad = |why: String| ParseRationalError(format!("{} is not an exact number: {why}", crate::quote(s)));
         let t = s.trim();
-        let bad = |why: &str| ParseRationalError(format!("'{s}' is not an exact number: {why}"));
-        if t.is_empty() {
-            return Err(bad("empty"));
+        if t.len() > limits.max_len {
+            return Err(bad(format!("longer than {} characters", limits.max_len)));
         }
-        if let Some((n, d)) = t.split_once('/') {
-            let n = Q::parse(n)?;
-            let d = Q::parse(d)?;
-            if d.is_zero() {
-                return Err(bad("zero denominator"));
-            }
-            return Ok(n / d);
+        let mut halves = t.split('/');
+        let (n, d) = (halves.next().unwrap_or(""), halves.next());
+        if halves.next().is_some() {
+            return Err(bad("more than one '/'".into()));
         }
-        let (mantissa, exp) = match t.find(['e', 'E']) {
-            Some(i) => {
-                let e: i32 = t[i + 1..].parse().map_err(|_| bad("bad exponent"))?;
-                if e.unsigned_abs() > 4096 {
-                    return Err(bad("exponent out of range"));
-                }
-                (&t[..i], e)
-            }
-            None => (t, 0),
-        };
-        let (neg, digits) = match mantissa.strip_prefix('-') {
-            Some(rest) => (true, rest),
-            None => (false, mantissa.strip_prefix('+').unwrap_or(mantissa)),
-        };
-        let (int_part, frac_part) = digits.split_once('.').unwrap_or((digits, ""));
-        if int_part.is_empty() && frac_part.is_empty() {
-            return Err(bad("no digits"));
+        let n = decimal(n.trim(), limits).map_err(bad)?;
+        let Some(d) = d else { return Ok(Q::from_big(n)) };
+        let d = decimal(d.trim(), limits).map_err(|why| bad(format!("denominator: {why}")))?;
+        if d.is_zero() {
+            return Err(bad("zero denominator".into()));
         }
-        if !int_part.chars().chain(frac_part.chars()).all(|c| c.is_ascii_digit()) {
-            return Err(bad("unexpected character"));
-        }
-        let all: String = format!("{int_part}{frac_part}");
-        let n = BigInt::from_str(if all.is_empty() { "0" } else { &all }).map_err(|_| bad("bad digits"))?;
-        let scale = exp - frac_part.len() as i32;
-        let ten = BigInt::from(10);
-        let mut q = BigRational::from_integer(n);
-        if scale >= 0 {
-            q *= BigRational::from_integer(num_traits::pow(ten, scale as usize));
-        } else {
-            q /= BigRational::from_integer(num_traits::pow(ten, (-scale) as usize));
-        }
-        Ok(Q::from_big(if neg { -q } else { q }))
+        Ok(Q::from_big(n / d))
     }
 
     /// The exact decimal expansion ("9.8", "-0.0025") when the denominator

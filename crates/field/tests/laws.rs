@@ -144,3 +144,33 @@ fn expressions_parse_exactly() {
         assert!(Q23::parse(bad).is_err(), "{bad}");
     }
 }
+
+#[test]
+fn input_numbers_are_bounded_before_arithmetic() {
+    let lim = rotorproof_field::NumberLimits::INPUT;
+    let ok = |s: &str| Q::parse_within(s, &lim).unwrap_or_else(|e| panic!("{s}: {e}"));
+    let err = |s: &str| Q::parse_within(s, &lim).expect_err(s).to_string();
+    let forty = "1234567890".repeat(4);
+    assert_eq!(ok(&forty), Q::parse(&forty).unwrap());
+    assert_eq!(ok("1e30") * ok("1e-30"), Q::from(1));
+    assert_eq!(ok(&format!("0.{forty}")), Q::parse(&forty).unwrap() / Q::parse("1e40").unwrap());
+    assert!(err(&format!("{forty}1")).contains("more than 40 significant digits"));
+    assert!(err(&format!("1/{forty}1")).contains("denominator: more than 40"));
+    assert!(err("1e31").contains("exponent beyond ±30"));
+    assert!(err(&format!("0.{}1", "0".repeat(20_000))).contains("longer than 60"));
+    assert!(err("1/2/3").contains("more than one '/'"));
+    // The default bound is generous but finite.
+    assert!(Q::parse(&format!("0.{}1", "0".repeat(20_000))).is_err());
+    assert!(Q::parse("1e4097").is_err());
+}
+
+#[test]
+fn errors_quote_at_most_80_characters() {
+    let huge = "9".repeat(10_000_000);
+    let e = Q::parse(&huge).unwrap_err().to_string();
+    assert!(e.len() < 200, "{e}");
+    assert!(e.contains("… (10000000 bytes in all)"), "{e}");
+    assert_eq!(rotorproof_field::quote("a\nb"), "'a\\nb'");
+    assert_eq!(rotorproof_field::shorten(&"x".repeat(80)), "x".repeat(80));
+    assert_eq!(rotorproof_field::shorten(&"x".repeat(81)).chars().filter(|&c| c == 'x').count(), 79);
+}
