@@ -249,7 +249,7 @@ pub fn check_cert(path: &Path) -> Exit {
             return Exit::BadInput;
         }
     };
-    let value: serde_json::Value = match serde_json::from_str(&text) {
+    let value: serde_json::Value = match rotorproof_json::parse(&text, &rotorproof_json::Limits::CERTIFICATE) {
         Ok(v) => v,
         Err(e) => {
             eprintln!("error: {shown}: not JSON: {e}");

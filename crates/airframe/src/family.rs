@@ -56,7 +56,7 @@ fn first_arm_15(family: &str, written: &str) -> i64 {
 pub fn resolve_arrangement(family: &str, written: &str) -> Result<(Vec<Spin>, Option<Alias>), ModelError> {
     let n = family_rotor_count(family).ok_or_else(|| {
         let known: Vec<&str> = FAMILIES.iter().map(|(f, _)| *f).collect();
-        ModelError::new("frame", format!("unknown frame '{family}' (known: {})", known.join(", ")))
+        ModelError::new("frame", format!("unknown frame {} (known: {})", rotorproof_field::quote(family), known.join(", ")))
     })?;
     let alias = ALIASES
         .iter()
@@ -76,7 +76,8 @@ pub fn resolve_arrangement(family: &str, written: &str) -> Result<(Vec<Spin>, Op
         _ => Err(ModelError::new(
             "arrangement",
             format!(
-                "'{written}' is not an arrangement of {family}: expected {n} letters, each N or P{}",
+                "{} is not an arrangement of {family}: expected {n} letters, each N or P{}",
+                rotorproof_field::quote(written),
                 if family == "quad" { " (or X, +)" } else { "" }
             ),
         )),

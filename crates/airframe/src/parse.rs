@@ -11,7 +11,8 @@ use crate::model::{
     DEFAULT_MAX_DENOMINATOR, MAX_DENOMINATOR_LIMIT, MAX_ROTORS, MIN_ROTORS,
 };
 use rotorproof_field::trig::{cos_15, multiple_of_15, sin_15};
-use rotorproof_field::{Field, OrderedField, Q, Q23};
+use rotorproof_field::{Field, NumberLimits, OrderedField, Q, Q23, quote, shorten};
+use rotorproof_json::Limits;
 use rotorproof_matrix::Matrix;
 use serde_json::{Map, Value};
 use std::cell::RefCell;
@@ -78,7 +79,7 @@ impl<'a> Node<'a> {
             Value::String(s) => s.clone(),
             other => return self.err(format!("expected a number, found {}", kind(other))),
         };
-        Q::parse(&text).or_else(|e| self.err(e.to_string()))
+        Q::parse_within(&text, &NumberLimits::INPUT).or_else(|e| self.err(e.to_string()))
     }
 
     fn positive(&self) -> Res<Q> {
@@ -161,7 +162,7 @@ impl<'a> Obj<'a> {
             None => Ok(()),
             Some(k) => {
                 let known: Vec<&str> = used.iter().copied().collect();
-                Err(ModelError::new(join(&self.path, k), format!("unknown field (known here: {})", known.join(", "))))
+                Err(ModelError::new(join(&self.path, &shorten(k)), format!("unknown field (known here: {})", known.join(", "))))
             }
         }
     }
@@ -169,7 +170,7 @@ impl<'a> Obj<'a> {
 
 /// Parses and validates a model file's text.
 pub fn parse_model(text: &str) -> Res<Airframe> {
-    let value: Value = serde_json::from_str(text).map_err(|e| ModelError::new("", format!("not valid JSON: {e}")))?;
+    let value = rotorproof_json::parse(text, &Limits::INPUT).map_err(|e| ModelError::new(e.path, e.problem))?;
     let top = Obj::new(Node { path: "", v: &value })?;
     let name = top.req("name", |n| n.string().map(str::to_string))?;
     let description = top.opt("description", |n| n.string().map(str::to_string))?.unwrap_or_default();
@@ -179,7 +180,7 @@ pub fn parse_model(text: &str) -> Res<Airframe> {
     let resolved_from = top.opt("arrangement_name", |n| {
         let written = n.string()?;
         let note = known_alias_note(spins.len(), written).map_or_else(
-            || format!("{written} is the name this model file gives the arrangement"),
+            || format!("{} is the name this model file gives the arrangement", quote(written)),
             str::to_string,
         );
         Ok(Alias { written: written.to_string(), note })
@@ -220,7 +221,7 @@ pub fn parse_model(text: &str) -> Res<Airframe> {
 fn parse_spins(n: Node) -> Res<Vec<Spin>> {
     let s = n.string()?;
     let spins: Option<Vec<Spin>> = s.chars().map(Spin::from_letter).collect();
-    let spins = spins.map_or_else(|| n.err(format!("'{s}' must consist of the letters N and P")), Ok)?;
+    let spins = spins.map_or_else(|| n.err(format!("{} must consist of the letters N and P", quote(s))), Ok)?;
     if !(MIN_ROTORS..=MAX_ROTORS).contains(&spins.len()) {
         return n.err(format!("{} rotors: rotorproof handles {MIN_ROTORS} to {MAX_ROTORS}", spins.len()));
     }
@@ -255,7 +256,7 @@ fn parse_regular(n: Node, count: usize) -> Res<(Vec<Position>, Option<Q>)> {
         .opt("numbering", |n| match n.string()? {
             "ccw" => Ok(true),
             "cw" => Ok(false),
-            other => n.err(format!("'{other}' is not a numbering direction (ccw or cw)")),
+            other => n.err(format!("{} is not a numbering direction (ccw or cw)", quote(other))),
         })?
         .unwrap_or(true);
     o.finish()?;
@@ -359,7 +360,7 @@ fn parse_drag(n: Node) -> Res<(Q, Q, bool)> {
         .opt("law", |n| match n.string()? {
             "absolute" => Ok(false),
             "per_mass" => Ok(true),
-            other => n.err(format!("'{other}' is not a drag law (absolute: −c_t·v, per_mass: −(c_t/m)·v)")),
+            other => n.err(format!("{} is not a drag law (absolute: −c_t·v, per_mass: −(c_t/m)·v)", quote(other))),
         })?
         .unwrap_or(false);
     o.finish()?;
@@ -393,7 +394,7 @@ fn parse_expect(n: Node, count: usize) -> Res<Expectations> {
         let m = n.object()?;
         m.iter()
             .map(|(k, v)| {
-                let path = join(n.path, k);
+                let path = join(n.path, &shorten(k));
                 let failed: usize = k
                     .parse()
                     .ok()
@@ -456,7 +457,7 @@ fn parse_envelope(n: Node, c_t: &Q) -> Res<Envelope> {
         if let Some(j) = conditions[..i].iter().position(|d| d.name == c.name) {
             return Err(ModelError::new(
                 format!("{path}[{i}].name"),
-                format!("duplicate condition name '{}' (also {path}[{j}])", c.name),
+                format!("duplicate condition name {} (also {path}[{j}])", quote(&c.name)),
             ));
         }
     }
@@ -545,7 +546,7 @@ fn parse_envelope_expect(n: Node) -> Res<EnvelopeExpectations> {
         if s.len() == 4 && s.chars().all(|c| "+-0".contains(c)) {
             Ok(s.to_string())
         } else {
-            n.err(format!("'{s}' is not a sign pattern of four minors (letters +, -, 0)"))
+            n.err(format!("{} is not a sign pattern of four minors (letters +, -, 0)", quote(s)))
         }
     })?;
     let assumptions_hold = o.opt("assumptions_hold", |n| match n.v {
@@ -586,7 +587,7 @@ fn parse_condition(n: Node, c_t: &Q) -> Res<OperatingCondition> {
         other => {
             return Err(ModelError::new(
                 join(n.path, "kind"),
-                format!("'{other}' is not a condition kind (hover, vertical_climb, cruise_x, cruise_y, fixed_attitude)"),
+                format!("{} is not a condition kind (hover, vertical_climb, cruise_x, cruise_y, fixed_attitude)", quote(other)),
             ));
         }
     };

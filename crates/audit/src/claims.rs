@@ -27,7 +27,7 @@ pub fn audit() -> Result<Vec<Finding>, String> {
 
 /// Audits claims given as JSON text.
 pub fn audit_claims(text: &str) -> Result<Vec<Finding>, String> {
-    let v: Value = serde_json::from_str(text).map_err(|e| format!("claims: {e}"))?;
+    let v: Value = rotorproof_json::parse(text, &rotorproof_json::Limits::INPUT).map_err(|e| format!("claims: {e}"))?;
     let list = |key: &str| v[key].as_array().cloned().unwrap_or_default();
     let text_matrices: Vec<(String, Matrix<Q23>)> =
         list("effectiveness").iter().map(|c| Ok((str_of(c, "equation")?, matrix_of(&c["matrix"])?))).collect::<Result<_, String>>()?;

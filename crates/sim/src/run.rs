@@ -79,10 +79,16 @@ pub struct Run {
 }
 
 impl Metrics {
-    /// Bounded and, when the scenario states them, every final error within its bound.
+    /// Bounded, covering the whole acceptance window and, when the scenario
+    /// states them, every final error within its bound.
     pub fn accepts(&self, s: &Scenario) -> bool {
         let within = s.acceptance.final_error.is_none_or(|b| self.final_error.iter().zip(b).all(|(e, b)| *e <= b));
-        self.bounded && within
+        self.bounded && self.covers_window(s) && within
+    }
+
+    /// Whether the run simulated at least the acceptance window (a shorter run judges nothing).
+    pub fn covers_window(&self, s: &Scenario) -> bool {
+        self.simulated >= s.acceptance.window * (1.0 - 1e-9)
     }
 }
 

@@ -7,8 +7,18 @@ use crate::failure::{Failure, FailureKind, Sine};
 use crate::plant::PlantOverrides;
 use crate::reference::{Reference, Segment, Signal};
 use crate::SimError;
-use rotorproof_field::{OrderedField, Q};
+use rotorproof_field::{NumberLimits, OrderedField, Q, quote, shorten};
+use rotorproof_json::Limits;
 use serde_json::{Map, Value};
+
+/// The longest horizon a scenario (or `--horizon`) may ask for, seconds.
+pub const MAX_HORIZON: f64 = 1000.0;
+/// The plant step's range, seconds.
+pub const PLANT_STEP_RANGE: (f64, f64) = (1e-6, 0.1);
+/// At most this many plant steps per run (horizon / plant_step): bounds the time of a run.
+pub const MAX_STEPS: f64 = 2_000_000.0;
+/// At most this many recorded samples per run (horizon / record_every): bounds its memory.
+pub const MAX_RECORDS: f64 = 100_000.0;
 
 /// Names of the reference outputs, in the order of y = (z_E, y_E, x_E, ψ).
 pub const OUTPUT_NAMES: [&str; 4] = ["z_E", "y_E", "x_E", "psi"];
@@ -55,18 +65,34 @@ fn object<'a>(v: &'a Value, path: &str) -> Res<&'a Map<String, Value>> {
 /// Rejects keys outside `allowed`.
 fn known_keys(m: &Map<String, Value>, path: &str, allowed: &[&str]) -> Res<()> {
     match m.keys().find(|k| !allowed.contains(&k.as_str())) {
-        Some(k) => Err(SimError::new(join(path, k), format!("unknown field (expected one of: {})", allowed.join(", ")))),
+        Some(k) => Err(SimError::new(join(path, &shorten(k)), format!("unknown field (expected one of: {})", allowed.join(", ")))),
         None => Ok(()),
     }
 }
 
-fn number(v: &Value, path: &str) -> Res<f64> {
-    let x = match v {
-        Value::Number(n) => n.as_f64(),
-        Value::String(s) => Q::parse(s).ok().map(|q| q.to_f64()),
-        _ => None,
+/// A value as an error shows it: scalars quoted (shortened), containers by kind.
+fn shown(v: &Value) -> String {
+    match v {
+        Value::String(s) => quote(s),
+        Value::Array(_) => "an array".into(),
+        Value::Object(_) => "an object".into(),
+        other => quote(&other.to_string()),
+    }
+}
+
+/// The exact value of a number or numeric string, its text within [`NumberLimits::INPUT`].
+fn exact(v: &Value, path: &str) -> Res<Q> {
+    let text = match v {
+        Value::Number(n) => n.to_string(),
+        Value::String(s) => s.clone(),
+        _ => return Err(SimError::new(path, format!("expected a number, got {}", shown(v)))),
     };
-    x.filter(|x| x.is_finite()).ok_or_else(|| SimError::new(path, format!("expected a number, got {v}")))
+    Q::parse_within(&text, &NumberLimits::INPUT).map_err(|e| SimError::new(path, e.to_string()))
+}
+
+fn number(v: &Value, path: &str) -> Res<f64> {
+    let x = exact(v, path)?.to_f64();
+    if x.is_finite() { Ok(x) } else { Err(SimError::new(path, format!("{} is out of the floating-point range", shown(v)))) }
 }
 
 fn opt_number(m: &Map<String, Value>, path: &str, key: &str) -> Res<Option<f64>> {
@@ -82,7 +108,7 @@ fn positive(x: f64, path: &str) -> Res<f64> {
 }
 
 fn string(v: &Value, path: &str) -> Res<String> {
-    v.as_str().map(str::to_string).ok_or_else(|| SimError::new(path, format!("expected a string, got {v}")))
+    v.as_str().map(str::to_string).ok_or_else(|| SimError::new(path, format!("expected a string, got {}", shown(v))))
 }
 
 fn array<'a>(v: &'a Value, path: &str) -> Res<&'a Vec<Value>> {
@@ -93,13 +119,8 @@ fn array<'a>(v: &'a Value, path: &str) -> Res<&'a Vec<Value>> {
 fn scale(m: &Map<String, Value>, path: &str, key: &str) -> Res<Q> {
     let p = join(path, key);
     let Some(v) = m.get(key) else { return Ok(Q::from(1)) };
-    let text = match v {
-        Value::Number(n) => n.to_string(),
-        Value::String(s) => s.clone(),
-        _ => return Err(SimError::new(p, format!("expected a number, got {v}"))),
-    };
-    let q = Q::parse(&text).map_err(|e| SimError::new(&p, e.to_string()))?;
-    if q.is_positive() { Ok(q) } else { Err(SimError::new(p, format!("must be positive (got {text})"))) }
+    let q = exact(v, &p)?;
+    if q.is_positive() { Ok(q) } else { Err(SimError::new(p, format!("must be positive (got {})", shown(v)))) }
 }
 
 fn parse_overrides(v: Option<&Value>, path: &str) -> Res<PlantOverrides> {
@@ -194,7 +215,7 @@ fn parse_failure(v: &Value, path: &str, horizon: f64) -> Res<Failure> {
         other => {
             return Err(SimError::new(
                 join(path, "type"),
-                format!("unknown failure type '{other}' (loss_of_effectiveness, lock_in_place, loss_of_control)"),
+                format!("unknown failure type {} (loss_of_effectiveness, lock_in_place, loss_of_control)", quote(other)),
             ))
         }
     };
@@ -274,6 +295,35 @@ fn parse_initial(v: Option<&Value>, path: &str) -> Res<[f64; 12]> {
     Ok(x)
 }
 
+fn check_horizon(h: f64, path: &str) -> Res<f64> {
+    if h > 0.0 && h <= MAX_HORIZON {
+        return Ok(h);
+    }
+    Err(SimError::new(path, format!("must lie in (0, {MAX_HORIZON}] seconds (got {h})")))
+}
+
+fn check_plant_step(h: f64) -> Res<f64> {
+    let (lo, hi) = PLANT_STEP_RANGE;
+    if (lo..=hi).contains(&h) {
+        return Ok(h);
+    }
+    Err(SimError::new("plant_step", format!("must lie in [{lo}, {hi}] seconds (got {h})")))
+}
+
+/// The run covers at least one plant step and stays within the step and record budgets.
+fn check_run_length(horizon: f64, plant_step: f64, record_every: f64, path: &str) -> Res<()> {
+    let problem = if horizon < plant_step {
+        format!("{horizon} s is shorter than one plant step ({plant_step} s)")
+    } else if horizon / plant_step > MAX_STEPS {
+        format!("{horizon} s at plant_step {plant_step} s is more than {MAX_STEPS} steps")
+    } else if horizon / record_every > MAX_RECORDS {
+        format!("{horizon} s at record_every {record_every} s is more than {MAX_RECORDS} samples")
+    } else {
+        return Ok(());
+    };
+    Err(SimError::new(path, problem))
+}
+
 const KEYS: [&str; 13] = [
     "name", "note", "model", "controller", "horizon", "plant_step", "record_every", "plant_overrides", "initial_state",
     "reference", "failures", "acceptance", "$schema",
@@ -281,22 +331,20 @@ const KEYS: [&str; 13] = [
 
 impl Scenario {
     pub fn parse(text: &str) -> Res<Scenario> {
-        let v: Value = serde_json::from_str(text).map_err(|e| SimError::new("", format!("not valid JSON: {e}")))?;
+        let v = rotorproof_json::parse(text, &Limits::INPUT).map_err(|e| SimError::new(e.path, e.problem))?;
         let m = object(&v, "")?;
         known_keys(m, "", &KEYS)?;
         let name = string(req(m, "", "name")?, "name")?;
         let note = m.get("note").map_or(Ok(String::new()), |n| string(n, "note"))?;
         let model = m.get("model").map(|s| string(s, "model")).transpose()?;
         let controller = string(req(m, "", "controller")?, "controller")?;
-        let horizon = positive(number(req(m, "", "horizon")?, "horizon")?, "horizon")?;
-        let plant_step = opt_number(m, "", "plant_step")?.map_or(Ok(0.0005), |h| positive(h, "plant_step"))?;
-        if plant_step > horizon {
-            return Err(SimError::new("plant_step", format!("exceeds the horizon {horizon}")));
-        }
+        let horizon = check_horizon(number(req(m, "", "horizon")?, "horizon")?, "horizon")?;
+        let plant_step = opt_number(m, "", "plant_step")?.map_or(Ok(0.0005), check_plant_step)?;
         let record_every = opt_number(m, "", "record_every")?.map_or(Ok(0.01), |r| positive(r, "record_every"))?;
         if record_every < plant_step {
             return Err(SimError::new("record_every", format!("must be at least plant_step = {plant_step}")));
         }
+        check_run_length(horizon, plant_step, record_every, "horizon")?;
         let failures = match m.get("failures") {
             None => Vec::new(),
             Some(v) => array(v, "failures")?
@@ -319,6 +367,17 @@ impl Scenario {
             failures,
             acceptance: parse_acceptance(m.get("acceptance"), "acceptance", horizon)?,
         })
+    }
+
+    /// Replaces the horizon (`--horizon`), validated like the file's: in
+    /// (0, [`MAX_HORIZON`]], at least one plant step, within the step and
+    /// record budgets. The acceptance window shrinks to fit a shorter horizon.
+    pub fn set_horizon(&mut self, horizon: f64, path: &str) -> Res<()> {
+        let horizon = check_horizon(horizon, path)?;
+        check_run_length(horizon, self.plant_step, self.record_every, path)?;
+        self.horizon = horizon;
+        self.acceptance.window = self.acceptance.window.min(horizon);
+        Ok(())
     }
 
     /// Checks that need the airframe: every failed rotor exists.

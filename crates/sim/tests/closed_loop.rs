@@ -10,7 +10,9 @@ fn airframe(file: &str) -> rotorproof_airframe::Airframe {
 }
 
 fn scenario(extra: &str) -> Scenario {
-    let text = format!(r#"{{"name": "t", "controller": "test", "horizon": 2, "plant_step": 0.001, "record_every": 0.001,
+    // `extra` may set its own horizon: keys are unique in strict JSON.
+    let horizon = if extra.contains("\"horizon\"") { "" } else { r#""horizon": 2, "# };
+    let text = format!(r#"{{"name": "t", "controller": "test", {horizon}"plant_step": 0.001, "record_every": 0.001,
         "reference": [{{"from": 0, "z_E": 1}}] {extra}}}"#);
     Scenario::parse(&text).unwrap()
 }
