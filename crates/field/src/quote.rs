@@ -11,13 +11,7 @@ pub fn shorten(s: &str) -> String {
     // Escape lazily: only the first QUOTE_CHARS + 1 characters are ever looked at.
     let escaped: Vec<char> = s
         .chars()
-        .flat_map(|c| {
-            if c.is_control() {
-                c.escape_default().collect()
-            } else {
-                vec![c]
-            }
-        })
+        .flat_map(|c| if c.is_control() { c.escape_default().collect() } else { vec![c] })
         .take(QUOTE_CHARS + 1)
         .collect();
     if escaped.len() <= QUOTE_CHARS {
