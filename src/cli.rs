@@ -1,6 +1,6 @@
 //! Command-line arguments → a [`Command`]; every mistake is a one-line [`UsageError`].
 
-use rotorproof_field::{OrderedField, Q};
+use rotorproof_field::{NumberLimits, OrderedField, Q, quote};
 use std::fmt;
 use std::path::PathBuf;
 
@@ -143,9 +143,24 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
             _ => Err(UsageError("check-cert: give exactly one certificate file".into())),
         },
         Some("audit") if args.len() == 1 => Ok(Command::Audit),
-        Some("audit") => Err(UsageError(format!("audit takes no arguments (got '{}')", args[1]))),
-        Some(other) => Err(UsageError(format!("unknown command '{other}' (commands: verify, prove, check-cert, generate, simulate, audit, help)"))),
+        Some("audit") => Err(UsageError(format!("audit takes no arguments (got {})", quote(&args[1])))),
+        Some(other) => Err(UsageError(format!("unknown command {} (commands: verify, prove, check-cert, generate, simulate, audit, help)", quote(other)))),
     }
+}
+
+/// A number flag's exact value, its text within [`NumberLimits::INPUT`].
+fn exact(flag: &str, s: &str) -> Result<Q, UsageError> {
+    Q::parse_within(s, &NumberLimits::INPUT).map_err(|e| UsageError(format!("{flag}: {e}")))
+}
+
+/// A number flag as a double (exact text first, so "1e400" is refused, not infinite).
+fn real(flag: &str, s: &str) -> Result<f64, UsageError> {
+    Ok(exact(flag, s)?.to_f64())
+}
+
+/// A whole-number flag (`--max-failures`).
+fn whole(flag: &str, s: &str) -> Result<usize, UsageError> {
+    s.trim().parse().map_err(|_| UsageError(format!("{flag}: {} is not a whole number", quote(s))))
 }
 
 fn value<'a>(flag: &str, it: &mut impl Iterator<Item = &'a String>) -> Result<&'a String, UsageError> {
@@ -170,18 +185,17 @@ fn parse_verify(args: &[String]) -> Result<VerifyArgs, UsageError> {
             "--dot" => v.dot = Some(PathBuf::from(value(a, &mut it)?)),
             "--max-failures" => {
                 let s = value(a, &mut it)?;
-                let k = s.parse().map_err(|_| UsageError(format!("--max-failures: '{s}' is not a whole number")))?;
-                v.max_failures = Some(k);
+                v.max_failures = Some(whole(a, s)?);
             }
             "--f-max" => {
                 let s = value(a, &mut it)?;
-                let q = Q::parse(s).map_err(|e| UsageError(format!("--f-max: {e}")))?;
+                let q = exact(a, s)?;
                 if !q.is_positive() {
                     return Err(UsageError(format!("--f-max: must be positive (got {q})")));
                 }
                 v.f_max = Some(q);
             }
-            flag if flag.starts_with("--") => return Err(UsageError(format!("verify: unknown option '{flag}'"))),
+            flag if flag.starts_with("--") => return Err(UsageError(format!("verify: unknown option {}", quote(flag)))),
             _ => positional.push(a.clone()),
         }
     }
@@ -189,18 +203,17 @@ fn parse_verify(args: &[String]) -> Result<VerifyArgs, UsageError> {
         [file] => Source::File(PathBuf::from(file)),
         [frame, arrangement] => Source::Builtin { frame: frame.clone(), arrangement: arrangement.clone() },
         [] => return Err(UsageError("verify: give a frame and an arrangement (e.g. octo NNPPNNPP) or a model file".into())),
-        more => return Err(UsageError(format!("verify: too many arguments ({})", more.join(" ")))),
+        more => return Err(UsageError(format!("verify: too many arguments ({})", quote(&more.join(" "))))),
     };
     Ok(v)
 }
 
 fn parse_theta(s: &str) -> Result<(Q, Q), UsageError> {
-    let bad = || UsageError(format!("--theta-deg: '{s}' is not LO,HI in degrees"));
+    let bad = || UsageError(format!("--theta-deg: {} is not LO,HI in degrees", quote(s)));
     let (lo, hi) = s.split_once(',').ok_or_else(bad)?;
-    let lo = Q::parse(lo.trim()).map_err(|_| bad())?;
-    let hi = Q::parse(hi.trim()).map_err(|_| bad())?;
+    let (lo, hi) = (exact("--theta-deg", lo.trim())?, exact("--theta-deg", hi.trim())?);
     if lo > hi || lo <= Q::from(-180) || hi >= Q::from(180) {
-        return Err(UsageError(format!("--theta-deg: need -180 < LO <= HI < 180 (got {s})")));
+        return Err(UsageError(format!("--theta-deg: need -180 < LO <= HI < 180 (got {})", quote(s))));
     }
     Ok((lo, hi))
 }
@@ -223,11 +236,10 @@ fn parse_prove(args: &[String]) -> Result<ProveArgs, UsageError> {
             "--failures" => p.failures = true,
             "--max-failures" => {
                 let s = value(a, &mut it)?;
-                let k = s.parse().map_err(|_| UsageError(format!("--max-failures: '{s}' is not a whole number")))?;
-                (p.failures, p.max_failures) = (true, Some(k));
+                (p.failures, p.max_failures) = (true, Some(whole(a, s)?));
             }
             "--theta-deg" => p.theta_deg = Some(parse_theta(value(a, &mut it)?)?),
-            flag if flag.starts_with("--") => return Err(UsageError(format!("prove: unknown option '{flag}'"))),
+            flag if flag.starts_with("--") => return Err(UsageError(format!("prove: unknown option {}", quote(flag)))),
             _ => positional.push(a.clone()),
         }
     }
@@ -235,7 +247,7 @@ fn parse_prove(args: &[String]) -> Result<ProveArgs, UsageError> {
         [file] => Source::File(PathBuf::from(file)),
         [frame, arrangement] => Source::Builtin { frame: frame.clone(), arrangement: arrangement.clone() },
         [] => return Err(UsageError("prove: give a model file or a frame and an arrangement".into())),
-        more => return Err(UsageError(format!("prove: too many arguments ({})", more.join(" ")))),
+        more => return Err(UsageError(format!("prove: too many arguments ({})", quote(&more.join(" "))))),
     };
     Ok(p)
 }
@@ -254,9 +266,9 @@ fn parse_generate(args: &[String]) -> Result<GenerateArgs, UsageError> {
             "--condition" => condition = Some(value(a, &mut it)?.clone()),
             "--sample-time" => {
                 let s = value(a, &mut it)?;
-                let t: f64 = s.parse().map_err(|_| UsageError(format!("--sample-time: '{s}' is not a number")))?;
-                if !(t.is_finite() && t > 0.0) {
-                    return Err(UsageError(format!("--sample-time: must be positive (got {s})")));
+                let t = real(a, s)?;
+                if t <= 0.0 {
+                    return Err(UsageError(format!("--sample-time: must be positive (got {})", quote(s))));
                 }
                 sample_time = Some(t);
             }
@@ -268,22 +280,28 @@ fn parse_generate(args: &[String]) -> Result<GenerateArgs, UsageError> {
             "--compensator" => compensator = true,
             "--gamma" => {
                 let s = value(a, &mut it)?;
-                let g = s.parse::<f64>().ok().filter(|g| g.is_finite() && *g >= 0.0);
-                gamma = Some(g.ok_or_else(|| UsageError(format!("--gamma: '{s}' is not a non-negative number")))?);
+                let g = real(a, s)?;
+                if g < 0.0 {
+                    return Err(UsageError(format!("--gamma: {} is not a non-negative number", quote(s))));
+                }
+                gamma = Some(g);
             }
             "--pole" => {
                 let s = value(a, &mut it)?;
-                let q = Q::parse(s).ok().filter(|q| q.is_positive());
-                pole = Some(q.ok_or_else(|| UsageError(format!("--pole: '{s}' is not a positive exact number (e.g. 3 or 5/2)")))?);
+                let q = exact(a, s)?;
+                if !q.is_positive() {
+                    return Err(UsageError(format!("--pole: {} is not a positive exact number (e.g. 3 or 5/2)", quote(s))));
+                }
+                pole = Some(q);
             }
-            flag if flag.starts_with("--") => return Err(UsageError(format!("generate: unknown option '{flag}'"))),
+            flag if flag.starts_with("--") => return Err(UsageError(format!("generate: unknown option {}", quote(flag)))),
             _ => positional.push(a.clone()),
         }
     }
     let model = match positional.as_slice() {
         [file] => PathBuf::from(file),
         [] => return Err(UsageError("generate: give a model file".into())),
-        more => return Err(UsageError(format!("generate: too many arguments ({})", more.join(" ")))),
+        more => return Err(UsageError(format!("generate: too many arguments ({})", quote(&more.join(" "))))),
     };
     let scheme = scheme.ok_or_else(|| UsageError("generate: --scheme is required (schemes: mrac, failure, distributed)".into()))?;
     let out = out.ok_or_else(|| UsageError("generate: --out DIR is required".into()))?;
@@ -293,7 +311,8 @@ fn parse_generate(args: &[String]) -> Result<GenerateArgs, UsageError> {
 /// "1,2.5" → [1.0, 2.5]; each a positive finite rad/s (empty: no basis).
 fn parse_basis(s: &str) -> Result<Vec<f64>, UsageError> {
     s.split(',').map(str::trim).filter(|t| !t.is_empty()).map(|t| {
-        t.parse::<f64>().ok().filter(|w| w.is_finite() && *w > 0.0).ok_or_else(|| UsageError(format!("--basis: '{t}' is not a positive frequency in rad/s")))
+        let w = real("--basis", t)?;
+        if w > 0.0 { Ok(w) } else { Err(UsageError(format!("--basis: {} is not a positive frequency in rad/s", quote(t)))) }
     }).collect()
 }
 
@@ -306,20 +325,20 @@ fn parse_simulate(args: &[String]) -> Result<SimulateArgs, UsageError> {
             "--allow-noncompensable" => allow = true,
             "--horizon" => {
                 let s = value(a, &mut it)?;
-                let t: f64 = s.parse().map_err(|_| UsageError(format!("--horizon: '{s}' is not a number")))?;
-                if !(t.is_finite() && t > 0.0) {
-                    return Err(UsageError(format!("--horizon: must be positive (got {s})")));
+                let t = real(a, s)?;
+                if t <= 0.0 {
+                    return Err(UsageError(format!("--horizon: must be positive (got {})", quote(s))));
                 }
                 horizon = Some(t);
             }
-            flag if flag.starts_with("--") => return Err(UsageError(format!("simulate: unknown option '{flag}'"))),
+            flag if flag.starts_with("--") => return Err(UsageError(format!("simulate: unknown option {}", quote(flag)))),
             _ => positional.push(a.clone()),
         }
     }
     let (model, scenario) = match positional.as_slice() {
         [m, s] => (PathBuf::from(m), PathBuf::from(s)),
         [] | [_] => return Err(UsageError("simulate: give a model file and a scenario file".into())),
-        more => return Err(UsageError(format!("simulate: too many arguments ({})", more.join(" ")))),
+        more => return Err(UsageError(format!("simulate: too many arguments ({})", quote(&more.join(" "))))),
     };
     let out = out.ok_or_else(|| UsageError("simulate: --out DIR is required".into()))?;
     Ok(SimulateArgs { model, scenario, out, horizon, allow_noncompensable: allow })

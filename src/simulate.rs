@@ -35,8 +35,7 @@ fn load(args: &SimulateArgs) -> Result<(rotorproof_airframe::Airframe, Scenario)
     let airframe = rotorproof_airframe::parse_model(&read(&args.model)?).map_err(|e| format!("{}: {e}", args.model.display()))?;
     let mut scenario = Scenario::parse(&read(&args.scenario)?).map_err(|e| format!("{}: {e}", args.scenario.display()))?;
     if let Some(t) = args.horizon {
-        scenario.horizon = t;
-        scenario.acceptance.window = scenario.acceptance.window.min(t);
+        scenario.set_horizon(t, "--horizon").map_err(|e| e.to_string())?;
     }
     let in_scenario = |e: rotorproof_sim::SimError| format!("{}: {e}", args.scenario.display());
     scenario.check_against(airframe.rotor_count()).map_err(in_scenario)?;
@@ -92,6 +91,10 @@ fn execute(args: &SimulateArgs) -> Result<Exit, String> {
     let b = simulate(&plant, &scenario, baseline.as_mut(), &mut progress("baseline")).map_err(in_scenario)?;
     write_outputs(args, &scenario, &plant, &a, &b)?;
     let accepted = a.metrics.accepts(&scenario);
+    if !a.metrics.covers_window(&scenario) {
+        let (ran, window) = (a.metrics.simulated, scenario.acceptance.window);
+        eprintln!("acceptance: the adaptive run simulated {ran} s, less than the acceptance window of {window} s: not accepted");
+    }
     print_out(&table(&scenario, &a.metrics, &b.metrics, accepted, &args.out));
     Ok(if accepted { Exit::Ok } else { Exit::Failed })
 }

@@ -29,7 +29,10 @@ pub use failure::{DEFAULT_GAINS as FAILURE_DEFAULT_GAINS, FailureDesign, Failure
 pub use reference::{LawRates, LawSignals, MracReference, ReferenceGains, ReferenceStep, law_rates};
 pub use literal::{fnv1a64, nearest_f64, rust_f64};
 pub use metadata::{Recorded, parse_patterns};
-pub use render::{Constant, Options, Source, Value, generate, generated_banner, mrac_constants};
+pub use render::{
+    BASIS_MAX_LEN, BASIS_RANGE, Constant, GAMMA_MAX, Options, POLE_LIMIT, SAMPLE_TIME_RANGE, Source, Value, generate, generated_banner,
+    mrac_constants,
+};
 
 use std::fmt;
 
