@@ -1,9 +1,45 @@
 //! Every bad input of tests/data/bad_input.json: exit code 2, one line naming
-//! the field and the problem, never a panic.
+//! the field and the problem, never a panic, never a hang.
 
 mod common;
 
 use serde_json::Value;
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+/// Longest acceptable error line (the value it quotes is at most ~80 characters).
+const MAX_LINE: usize = 200;
+/// Every case must finish within this (generous: a hang guard, not a speed target).
+const MAX_SECONDS: f64 = 5.0;
+
+/// A line's length without the temporary directory it names (not part of the message).
+fn line_length(line: &str, dir: &std::path::Path) -> usize {
+    line.replace(&dir.display().to_string(), "").chars().count()
+}
+
+/// `[before, unit, times, after]` → before + unit×times + after (long values are built, not committed).
+fn long_text(spec: &Value) -> String {
+    let part = |i: usize| spec[i].as_str().unwrap_or_default();
+    format!("{}{}{}", part(0), part(1).repeat(spec[2].as_u64().unwrap() as usize), part(3))
+}
+
+/// Runs the binary, killing it after 60 s so that a hang fails the test instead of stalling it.
+fn run_guarded(args: &[&str]) -> (Output, f64) {
+    let start = Instant::now();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_rotorproof"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the rotorproof binary runs");
+    while child.try_wait().unwrap().is_none() && start.elapsed() < Duration::from_secs(60) {
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    let _ = child.kill();
+    let out = child.wait_with_output().unwrap();
+    (out, start.elapsed().as_secs_f64())
+}
 
 fn patch(base: &mut Value, case: &Value) {
     for path in case["remove"].as_array().into_iter().flatten() {
@@ -16,21 +52,34 @@ fn patch(base: &mut Value, case: &Value) {
         let target = path.split('.').fold(&mut *base, |v, k| &mut v[k]);
         *target = value.clone();
     }
+    // [before, unit, times, after(, "number")]: a long string, or a JSON number when marked so.
+    for (path, spec) in case["set_long"].as_object().into_iter().flatten() {
+        let target = path.split('.').fold(&mut *base, |v, k| &mut v[k]);
+        let text = long_text(spec);
+        *target = if spec[4] == "number" { Value::Number(text.parse().unwrap()) } else { Value::String(text) };
+    }
 }
 
 fn args_for(case: &Value, dir: &std::path::Path, i: usize) -> Vec<String> {
     if let Some(args) = case["args"].as_array() {
         return args.iter().map(|a| a.as_str().unwrap().to_string()).collect();
     }
-    let text = match case["text"].as_str() {
-        Some(t) => t.to_string(),
-        None => {
+    let mut text = match (case["text"].as_str(), case.get("text_long")) {
+        (Some(t), _) => t.to_string(),
+        (None, Some(spec)) => long_text(spec),
+        (None, None) => {
             let base = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/models/hexa-nnppnp.json")).unwrap();
             let mut model: Value = serde_json::from_str(&base).unwrap();
             patch(&mut model, case);
             serde_json::to_string_pretty(&model).unwrap()
         }
     };
+    // Text edits a Value cannot express (a key given twice).
+    for pair in case["replace"].as_array().into_iter().flatten() {
+        let (from, to) = (pair[0].as_str().unwrap(), pair[1].as_str().unwrap());
+        assert!(text.contains(from), "replace: {from:?} not in the model text");
+        text = text.replacen(from, to, 1);
+    }
     let file = dir.join(format!("case{i}.json"));
     std::fs::write(&file, text).unwrap();
     vec!["verify".into(), file.display().to_string()]
@@ -47,18 +96,40 @@ fn bad_input_is_a_one_line_error_with_exit_code_2() {
         let name = case["name"].as_str().unwrap();
         let args = args_for(case, &dir, i);
         let argv: Vec<&str> = args.iter().map(String::as_str).collect();
-        let out = common::rotorproof(&argv);
+        let (out, seconds) = run_guarded(&argv);
         let err = common::stderr(&out);
         let lines: Vec<&str> = err.lines().collect();
         let wanted: Vec<&str> = case["error"].as_array().unwrap().iter().map(|s| s.as_str().unwrap()).collect();
         let ok = out.status.code() == Some(2)
             && lines.len() == 1
+            && line_length(lines[0], &dir) <= MAX_LINE
+            && seconds < MAX_SECONDS
             && !err.contains("panicked")
             && wanted.iter().all(|w| err.contains(w));
         if !ok {
-            failures.push(format!("{name}: exit {:?}, stderr {err:?}, wanted {wanted:?}", out.status.code()));
+            let shown: String = err.chars().take(400).collect();
+            failures.push(format!("{name}: exit {:?} after {seconds:.2} s, stderr {shown:?}, wanted {wanted:?}", out.status.code()));
         }
     }
     let _ = std::fs::remove_dir_all(&dir);
     assert!(failures.is_empty(), "{} case(s) failed:\n{}", failures.len(), failures.join("\n"));
+}
+
+/// A 10 MB number is refused by the file-size bound, a 3 MB one by the number
+/// bound; either way the error is one short line, at once.
+#[test]
+fn huge_numbers_are_refused_quickly_in_one_short_line() {
+    let dir = std::env::temp_dir().join(format!("rotorproof-huge-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let base = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/models/hexa-nnppnp.json")).unwrap();
+    for (digits, wanted) in [(10_000_000, "the limit is 4194304 bytes"), (3_000_000, "mass: '99999999")] {
+        let file = dir.join(format!("huge{digits}.json"));
+        std::fs::write(&file, base.replacen("\"mass\": \"2\"", &format!("\"mass\": {}", "9".repeat(digits)), 1)).unwrap();
+        let (out, seconds) = run_guarded(&["verify", file.to_str().unwrap()]);
+        let err = common::stderr(&out);
+        assert_eq!(out.status.code(), Some(2), "{digits}: {err:.300}");
+        assert!(err.lines().count() == 1 && line_length(&err, &dir) <= MAX_LINE && err.contains(wanted), "{digits}: {err:.300}");
+        assert!(seconds < MAX_SECONDS, "{digits} digits took {seconds:.1} s");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
 }

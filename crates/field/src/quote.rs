@@ -5,8 +5,9 @@
 /// The most characters of user text an error message quotes.
 pub const QUOTE_CHARS: usize = 80;
 
-/// `s` shortened to at most [`QUOTE_CHARS`] characters (an ending "…" marks a
-/// cut, followed by the full length), control characters escaped.
+/// `s` in at most [`QUOTE_CHARS`] characters: whole when it fits, else its
+/// start, "…" and its full length ("1234… (10000000 bytes)"); control
+/// characters escaped so that the message stays one line.
 pub fn shorten(s: &str) -> String {
     // Escape lazily: only the first QUOTE_CHARS + 1 characters are ever looked at.
     let escaped: Vec<char> = s
@@ -17,8 +18,9 @@ pub fn shorten(s: &str) -> String {
     if escaped.len() <= QUOTE_CHARS {
         return escaped.into_iter().collect();
     }
-    let head: String = escaped[..QUOTE_CHARS - 1].iter().collect();
-    format!("{head}… ({} bytes in all)", s.len())
+    let tail = format!("… ({} bytes)", s.len());
+    let head: String = escaped[..QUOTE_CHARS - tail.chars().count()].iter().collect();
+    head + &tail
 }
 
 /// `'s'` shortened as by [`shorten`]; every error that quotes user input uses this.

@@ -169,8 +169,9 @@ fn errors_quote_at_most_80_characters() {
     let huge = "9".repeat(10_000_000);
     let e = Q::parse(&huge).unwrap_err().to_string();
     assert!(e.len() < 200, "{e}");
-    assert!(e.contains("… (10000000 bytes in all)"), "{e}");
+    assert!(e.contains("… (10000000 bytes)'"), "{e}");
     assert_eq!(rotorproof_field::quote("a\nb"), "'a\\nb'");
     assert_eq!(rotorproof_field::shorten(&"x".repeat(80)), "x".repeat(80));
-    assert_eq!(rotorproof_field::shorten(&"x".repeat(81)).chars().filter(|&c| c == 'x').count(), 79);
+    let cut = rotorproof_field::shorten(&"x".repeat(81));
+    assert_eq!(cut, format!("{}… (81 bytes)", "x".repeat(80 - 12)));
 }
