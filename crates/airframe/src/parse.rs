@@ -11,7 +11,7 @@ use crate::model::{
     DEFAULT_MAX_DENOMINATOR, MAX_DENOMINATOR_LIMIT, MAX_ROTORS, MIN_ROTORS,
 };
 use rotorproof_field::trig::{cos_15, multiple_of_15, sin_15};
-use rotorproof_field::{Field, NumberLimits, OrderedField, Q, Q23, quote, shorten};
+use rotorproof_field::{Field, NumberLimits, OrderedField, Q, Q23, quote, shorten_key};
 use rotorproof_json::Limits;
 use rotorproof_matrix::Matrix;
 use serde_json::{Map, Value};
@@ -162,7 +162,7 @@ impl<'a> Obj<'a> {
             None => Ok(()),
             Some(k) => {
                 let known: Vec<&str> = used.iter().copied().collect();
-                Err(ModelError::new(join(&self.path, &shorten(k)), format!("unknown field (known here: {})", known.join(", "))))
+                Err(ModelError::new(join(&self.path, &shorten_key(k)), format!("unknown field (known here: {})", known.join(", "))))
             }
         }
     }
@@ -394,7 +394,7 @@ fn parse_expect(n: Node, count: usize) -> Res<Expectations> {
         let m = n.object()?;
         m.iter()
             .map(|(k, v)| {
-                let path = join(n.path, &shorten(k));
+                let path = join(n.path, &shorten_key(k));
                 let failed: usize = k
                     .parse()
                     .ok()

@@ -21,7 +21,7 @@ pub mod trig;
 pub mod testing;
 
 pub use q23::Q23;
-pub use quote::{QUOTE_CHARS, quote, shorten};
+pub use quote::{KEY_CHARS, QUOTE_CHARS, quote, shorten, shorten_key};
 pub use rational::{NumberLimits, ParseRationalError, Q};
 
 use std::fmt;

@@ -9,7 +9,7 @@
 //! naming the JSON path (`frame.regular.arm_length`, `failures[1]`). Quoted
 //! input in errors is shortened by [`rotorproof_field::quote`].
 
-use rotorproof_field::{quote, shorten};
+use rotorproof_field::{quote, shorten, shorten_key};
 use serde_json::{Map, Number, Value};
 use std::fmt;
 use std::str::FromStr;
@@ -79,10 +79,10 @@ impl Parser<'_> {
         let mut out = String::new();
         for seg in &self.path {
             match seg {
-                Seg::Key(k) if out.is_empty() => out.push_str(&shorten(k)),
+                Seg::Key(k) if out.is_empty() => out.push_str(&shorten_key(k)),
                 Seg::Key(k) => {
                     out.push('.');
-                    out.push_str(&shorten(k));
+                    out.push_str(&shorten_key(k));
                 }
                 Seg::Index(i) => out.push_str(&format!("[{i}]")),
             }

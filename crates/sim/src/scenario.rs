@@ -7,7 +7,7 @@ use crate::failure::{Failure, FailureKind, Sine};
 use crate::plant::PlantOverrides;
 use crate::reference::{Reference, Segment, Signal};
 use crate::SimError;
-use rotorproof_field::{NumberLimits, OrderedField, Q, quote, shorten};
+use rotorproof_field::{NumberLimits, OrderedField, Q, quote, shorten_key};
 use rotorproof_json::Limits;
 use serde_json::{Map, Value};
 
@@ -65,7 +65,7 @@ fn object<'a>(v: &'a Value, path: &str) -> Res<&'a Map<String, Value>> {
 /// Rejects keys outside `allowed`.
 fn known_keys(m: &Map<String, Value>, path: &str, allowed: &[&str]) -> Res<()> {
     match m.keys().find(|k| !allowed.contains(&k.as_str())) {
-        Some(k) => Err(SimError::new(join(path, &shorten(k)), format!("unknown field (expected one of: {})", allowed.join(", ")))),
+        Some(k) => Err(SimError::new(join(path, &shorten_key(k)), format!("unknown field (known: {})", allowed.join(", ")))),
         None => Ok(()),
     }
 }

@@ -17,9 +17,33 @@ fn bad_scenarios_name_their_path() {
     assert!(cases.len() >= 20);
     for c in cases {
         let why = c["why"].as_str().unwrap();
-        let err = Scenario::parse(&c["scenario"].to_string()).expect_err(why);
+        let text = c["text"].as_str().map_or_else(|| c["scenario"].to_string(), str::to_string);
+        let start = std::time::Instant::now();
+        let err = Scenario::parse(&text).expect_err(why);
+        assert!(start.elapsed().as_secs_f64() < 5.0, "{why}: took {:?}", start.elapsed());
         assert_eq!(err.path, c["path"].as_str().unwrap(), "{why}: {err}");
-        assert!(!err.problem.is_empty() && !err.to_string().contains('\n'), "{why}: {err}");
+        let line = err.to_string();
+        assert!(!err.problem.is_empty() && !line.contains('\n') && line.chars().count() <= 200, "{why}: {err}");
+    }
+}
+
+/// Large inputs are built here, not committed: a 10 MB number (over the file
+/// bound), a 1 MB one (over the number bound), a 1 MB key. One short line each.
+#[test]
+fn huge_values_are_one_short_line() {
+    let scenario = |horizon: &str| format!(r#"{{"name": "t", "controller": "c", "horizon": {horizon}, "reference": [{{"from": 0}}]}}"#);
+    let cases = [
+        (scenario(&"9".repeat(10_000_000)), "", "the limit is 4194304 bytes"),
+        (scenario(&"9".repeat(1_000_000)), "horizon", "longer than 60 characters"),
+        (scenario(&format!("\"0.{}1\"", "0".repeat(20_000))), "horizon", "longer than 60 characters"),
+        (format!(r#"{{"{}": 1}}"#, "k".repeat(1_000_000)), "kkkkkkkkkk", "unknown field"),
+    ];
+    for (text, path, problem) in cases {
+        let start = std::time::Instant::now();
+        let e = Scenario::parse(&text).unwrap_err();
+        assert!(start.elapsed().as_secs_f64() < 5.0, "{e}");
+        assert!(e.path.starts_with(path) && e.problem.contains(problem), "{e}");
+        assert!(e.to_string().chars().count() <= 200, "{e}");
     }
 }
 
