@@ -173,3 +173,51 @@ fn bad_input_is_one_line_and_exit_two() {
     assert!(o.status.code() == Some(2) && err.contains("failures[0].rotor: rotor 7 does not exist"), "{err}");
     let _ = std::fs::remove_file(&scenario);
 }
+
+/// Horizon and plant step are bounded, in the file and on the command line
+/// (`--horizon` is validated like the file's): exit 2 at once, one line.
+#[test]
+fn unbounded_runs_are_refused_at_once() {
+    let out = out_dir("unbounded");
+    let base = std::fs::read_to_string("models/scenarios/quad-x-case1.json").unwrap();
+    let edited = |from: &str, to: &str, name: &str| {
+        let path = out_dir(name).with_extension("json");
+        assert!(base.contains(from));
+        std::fs::write(&path, base.replacen(from, to, 1)).unwrap();
+        path
+    };
+    let long = edited("\"horizon\": 40", "\"horizon\": 1e300", "h1e300");
+    let fine = edited("\"plant_step\": 0.0005", "\"plant_step\": 1e-300", "p1e-300");
+    let case1 = "models/scenarios/quad-x-case1.json";
+    let cases: [(&str, &[&str], &str); 6] = [
+        (long.to_str().unwrap(), &[], "horizon: '1e+300' is not an exact number: exponent beyond ±30"),
+        (fine.to_str().unwrap(), &[], "plant_step: '1e-300' is not an exact number: exponent beyond ±30"),
+        (case1, &["--horizon", "1e300"], "--horizon: '1e300' is not an exact number"),
+        (case1, &["--horizon", "1001"], "--horizon: must lie in (0, 1000] seconds"),
+        (case1, &["--horizon", "0.0001"], "--horizon: 0.0001 s is shorter than one plant step (0.0005 s)"),
+        (case1, &["--horizon", "NaN"], "--horizon: 'NaN' is not an exact number"),
+    ];
+    for (scenario, extra, wanted) in cases {
+        let start = std::time::Instant::now();
+        let o = simulate("models/quad-x.json", scenario, &out, extra);
+        let err = common::stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{extra:?}: {err}");
+        assert!(err.lines().count() == 1 && err.contains(wanted), "{extra:?}: {err}");
+        assert!(start.elapsed().as_secs_f64() < 5.0, "{extra:?} took {:?}", start.elapsed());
+    }
+    for p in [long, fine] {
+        let _ = std::fs::remove_file(p);
+    }
+}
+
+/// A run shorter than its acceptance window judges nothing, so it is not
+/// accepted: 0.0007 s rounds to one plant step of 0.0005 s (exit 1, one line why).
+#[test]
+fn a_run_shorter_than_its_window_is_not_accepted() {
+    let out = out_dir("short");
+    let o = simulate("models/quad-x.json", "models/scenarios/quad-x-case1.json", &out, &["--horizon", "0.0007"]);
+    let err = common::stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("simulated 0.0005 s, less than the acceptance window of 0.0007 s: not accepted"), "{err}");
+    let _ = std::fs::remove_dir_all(&out);
+}
