@@ -39,14 +39,14 @@ prove (families: hover with psi in (-90, 90) deg; cruise along x_E with theta in
 
 generate options:
   --condition NAME   the envelope condition to design at (default hover)
-  --sample-time T    seconds (default 0.001; the filters are discretised exactly by ZOH at T)
+  --sample-time T    seconds in [1e-6, 1] (default 0.001; the filters are discretised exactly by ZOH at T)
   --patterns P       failure: the patterns to compensate, e.g. \"{},{1},{1,4}\" (default: every
                      compensable one); a non-compensable pattern is refused
   --basis W1,W2      failure-signal basis sin(W t), cos(W t) in the regressor (default 1 rad/s for
-                     failure and distributed, none for mrac)
-  --pole A           reference model W_m = diag(1/(s + A)^k) (exact, default 1)
+                     failure and distributed, none for mrac); at most 8, each in [1e-3, 1e4] rad/s
+  --pole A           reference model W_m = diag(1/(s + A)^k) (exact in [1/1000, 1000], default 1)
   --compensator      mrac, distributed: design for G(s) W_c(s), W_c = diag(1/(s + 2)^2, 1, 1, 1) (7.11)
-  --gamma G          the default adaptation gains (default 1)";
+  --gamma G          the default adaptation gains in [0, 1e6] (default 1)";
 
 /// A bad command line: printed as one line, exit code 2.
 #[derive(Debug)]

@@ -99,7 +99,7 @@ pub fn mrac_design_with(a: &Airframe, condition: &str, w: Option<&[RatFn<Q>]>, s
     let r = reports
         .iter()
         .find(|r| r.name == condition)
-        .ok_or_else(|| CodegenError(format!("no operating condition '{condition}' in the envelope (have: {})", names.join(", "))))?;
+        .ok_or_else(|| CodegenError(format!("no operating condition {} in the envelope (have: {})", rotorproof_field::quote(condition), names.join(", "))))?;
     if !shift.is_positive() {
         return Err(CodegenError(format!("the reference-model pole -{shift} is not stable (the shift must be positive)")));
     }

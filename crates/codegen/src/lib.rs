@@ -54,7 +54,7 @@ impl Scheme {
     pub fn parse(s: &str) -> Result<Scheme, CodegenError> {
         SCHEMES.into_iter().find(|k| k.name() == s).ok_or_else(|| {
             let names: Vec<&str> = SCHEMES.iter().map(|k| k.name()).collect();
-            CodegenError(format!("unknown scheme '{s}' (schemes: {})", names.join(", ")))
+            CodegenError(format!("unknown scheme {} (schemes: {})", rotorproof_field::quote(s), names.join(", ")))
         })
     }
 

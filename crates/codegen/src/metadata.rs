@@ -32,11 +32,11 @@ pub fn parse_patterns(s: &str) -> Result<Vec<Vec<usize>>, String> {
     let mut out = Vec::new();
     let mut rest = s.trim();
     while !rest.is_empty() {
-        let body = rest.strip_prefix('{').ok_or_else(|| bad(format!("'{rest}' does not start with '{{'")))?;
+        let body = rest.strip_prefix('{').ok_or_else(|| bad(format!("{} does not start with '{{'", rotorproof_field::quote(rest))))?;
         let (inner, after) = body.split_once('}').ok_or_else(|| bad("a '{' is not closed".into()))?;
         let rotors = inner.split(',').map(str::trim).filter(|t| !t.is_empty());
         let pattern = rotors
-            .map(|t| t.parse::<usize>().ok().filter(|&r| r >= 1).ok_or_else(|| bad(format!("'{t}' is not a rotor number (from 1)"))))
+            .map(|t| t.parse::<usize>().ok().filter(|&r| r >= 1).ok_or_else(|| bad(format!("{} is not a rotor number (from 1)", rotorproof_field::quote(t)))))
             .collect::<Result<Vec<_>, _>>()?;
         out.push(pattern);
         rest = after.trim_start().strip_prefix(',').unwrap_or(after).trim_start();
