@@ -29,7 +29,10 @@ pub use failure::{DEFAULT_GAINS as FAILURE_DEFAULT_GAINS, FailureDesign, Failure
 pub use reference::{LawRates, LawSignals, MracReference, ReferenceGains, ReferenceStep, law_rates};
 pub use literal::{fnv1a64, nearest_f64, rust_f64};
 pub use metadata::{Recorded, parse_patterns};
-pub use render::{Constant, Options, Source, Value, generate, generated_banner, mrac_constants};
+pub use render::{
+    BASIS_MAX_LEN, BASIS_RANGE, Constant, GAMMA_MAX, Options, POLE_LIMIT, SAMPLE_TIME_RANGE, Source, Value, generate, generated_banner,
+    mrac_constants,
+};
 
 use std::fmt;
 
@@ -51,7 +54,7 @@ impl Scheme {
     pub fn parse(s: &str) -> Result<Scheme, CodegenError> {
         SCHEMES.into_iter().find(|k| k.name() == s).ok_or_else(|| {
             let names: Vec<&str> = SCHEMES.iter().map(|k| k.name()).collect();
-            CodegenError(format!("unknown scheme '{s}' (schemes: {})", names.join(", ")))
+            CodegenError(format!("unknown scheme {} (schemes: {})", rotorproof_field::quote(s), names.join(", ")))
         })
     }
 
