@@ -10,7 +10,9 @@ usage:
   rotorproof verify <MODEL.json> [options]            a model file (see models/)
   rotorproof prove <MODEL.json | FRAME ARRANGEMENT> [prove options]
                                                       prove the K_p minor signs over condition families
-  rotorproof check-cert <CERT.json>                   re-verify a certificate independently
+  rotorproof check-cert <CERT.json> [--model MODEL.json]
+                                                      re-verify a certificate independently; with --model
+                                                      also rebuild its minors from the model and compare
   rotorproof generate <MODEL.json> --scheme SCHEME --out <DIR> [generate options]
                                                       write a no_std controller crate; SCHEME: mrac (Ch. 6-7),
                                                       failure (Ch. 8), distributed (Ch. 9)
@@ -126,7 +128,8 @@ pub enum Command {
     Simulate(SimulateArgs),
     Verify(VerifyArgs),
     Prove(ProveArgs),
-    CheckCert(PathBuf),
+    /// The certificate and the model to bind it to (`--model`).
+    CheckCert(PathBuf, Option<PathBuf>),
     Audit,
     Help,
 }
@@ -139,8 +142,11 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
         Some("generate") => parse_generate(&args[1..]).map(Command::Generate),
         Some("simulate") => parse_simulate(&args[1..]).map(Command::Simulate),
         Some("check-cert") => match &args[1..] {
-            [file] => Ok(Command::CheckCert(PathBuf::from(file))),
-            _ => Err(UsageError("check-cert: give exactly one certificate file".into())),
+            [file] if !file.starts_with("--") => Ok(Command::CheckCert(PathBuf::from(file), None)),
+            [file, flag, model] | [flag, model, file] if flag == "--model" && !file.starts_with("--") => {
+                Ok(Command::CheckCert(PathBuf::from(file), Some(PathBuf::from(model))))
+            }
+            _ => Err(UsageError("check-cert: give one certificate file, optionally with --model MODEL.json".into())),
         },
         Some("audit") if args.len() == 1 => Ok(Command::Audit),
         Some("audit") => Err(UsageError(format!("audit takes no arguments (got '{}')", args[1]))),

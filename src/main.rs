@@ -4,6 +4,7 @@
 mod cli;
 mod generate;
 mod prove;
+mod rebind;
 mod report;
 mod simulate;
 mod verify;
@@ -43,7 +44,7 @@ fn run(cmd: cli::Command) -> Exit {
             Exit::Ok
         }
         cli::Command::Prove(args) => prove::run(&args),
-        cli::Command::CheckCert(path) => prove::check_cert(&path),
+        cli::Command::CheckCert(path, model) => prove::check_cert(&path, model.as_deref()),
         cli::Command::Simulate(args) => simulate::run(&args),
         cli::Command::Generate(args) => match generate::run(&args) {
             Ok(written) => {

@@ -181,7 +181,10 @@ fn prove_all(args: &ProveArgs) -> Result<Exit, String> {
         .collect();
     if let Some(out) = &args.out {
         match to_json(&a.name, &entries).filter(|_| ok) {
-            Some(cert) => {
+            Some(mut cert) => {
+                if fams.iter().any(|f| f.failed.is_some()) {
+                    cert["failure_geometry"] = rotorproof_proof::certificate::failure_geometry(&a);
+                }
                 let body = serde_json::to_string_pretty(&cert).map_err(|e| e.to_string())? + "\n";
                 std::fs::write(out, &body).map_err(|e| format!("{}: cannot write: {e}", out.display()))?;
                 text += &format!("certificate: {} ({} bytes)\n", out.display(), body.len());
@@ -240,31 +243,50 @@ fn witness_text(o: &MinorOutcome) -> String {
     }
 }
 
-pub fn check_cert(path: &Path) -> Exit {
+/// One line of stderr and exit 2 for an unreadable certificate or model.
+fn read_json(path: &Path) -> Result<serde_json::Value, String> {
     let shown = path.display();
-    let text = match std::fs::read_to_string(path) {
-        Ok(t) => t,
-        Err(e) => {
-            eprintln!("error: {shown}: cannot read: {e}");
-            return Exit::BadInput;
-        }
-    };
-    let value: serde_json::Value = match serde_json::from_str(&text) {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{shown}: cannot read: {e}"))?;
+    serde_json::from_str(&text).map_err(|e| format!("{shown}: not JSON: {e}"))
+}
+
+/// `check-cert CERT.json [--model MODEL.json]`: re-verify, say what was and
+/// was not verified, and with a model rebuild the minors and compare.
+pub fn check_cert(path: &Path, model: Option<&Path>) -> Exit {
+    let shown = path.display();
+    let value = match read_json(path) {
         Ok(v) => v,
         Err(e) => {
-            eprintln!("error: {shown}: not JSON: {e}");
+            eprintln!("error: {e}");
             return Exit::BadInput;
         }
     };
-    match rotorproof_certcheck::check(&value) {
-        Ok(s) => {
-            let fams: Vec<String> = s.families.iter().map(|(n, p)| format!("{n} {p}")).collect();
-            print_out(&format!("{shown}: valid ({})\n", fams.join(", ")));
-            Exit::Ok
+    let airframe = match model.map(|m| crate::verify::load(&crate::cli::Source::File(m.to_path_buf()))).transpose() {
+        Ok(a) => a.map(|(a, _)| a),
+        Err(e) => {
+            eprintln!("error: {e}");
+            return Exit::BadInput;
         }
+    };
+    let s = match rotorproof_certcheck::check(&value) {
+        Ok(s) => s,
         Err(reason) => {
             print_out(&format!("{shown}: INVALID: {reason}\n"));
-            Exit::Failed
+            return Exit::Failed;
         }
+    };
+    let fams: Vec<String> = s.families.iter().map(|f| format!("{} {}", f.label(), f.pattern)).collect();
+    let mut text = format!("{shown}: valid ({})\n  verified: {}\n", fams.join(", "), rotorproof_certcheck::VERIFIED);
+    match &airframe {
+        None => text += &format!("  not verified: {}\n", rotorproof_certcheck::NOT_VERIFIED),
+        Some(a) => match crate::rebind::bind(a, &s) {
+            Ok(lines) => text += &(lines.join("\n") + "\n"),
+            Err(reason) => {
+                print_out(&format!("{shown}: INVALID for model {}: {reason}\n", a.name));
+                return Exit::Failed;
+            }
+        },
     }
+    print_out(&text);
+    Exit::Ok
 }

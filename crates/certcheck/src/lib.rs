@@ -1,65 +1,130 @@
-//! The independent certificate checker (issue #5): reads a
+//! The independent certificate checker (issues #5, #11): reads a
 //! `rotorproof-certificate/1` JSON value and re-verifies every claim from
 //! the stored data alone, recomputing with the exact arithmetic crates
-//! (field, poly, multipoly) and nothing else of rotorproof. For each Sturm
-//! proof it rebuilds the minor from the stored numerator and denominator and
-//! compares it with the stated minor, recomputes the square-free part and
-//! the Sturm sequence and compares them with the stored ones, recounts the
-//! distinct roots in the stated interval (must be 0), re-evaluates the signs
-//! at the sample point (which must lie in the interval) and checks that the
-//! signs spell the stated pattern. A family may name radical variables
-//! (r2 standing for √2): their bounds must be closed and enclose the root
-//! (0 < lo, lo² < 2 < hi²), so a sign proved on the box holds at the root.
+//! (field, poly, multipoly) and nothing else of rotorproof.
+//!
+//! What `Ok` means (see [`VERIFIED`] and [`NOT_VERIFIED`]):
+//! - proofs: each Sturm proof's minor is the stored numerator/denominator,
+//!   its square-free parts and Sturm sequences are recomputed, its roots in
+//!   the interval recounted (0) and its signs re-evaluated at the sample
+//!   (inside the interval); each Bernstein proof names distinct variables of
+//!   the family, its leaves' coefficients are recomputed from the definition
+//!   and the leaves cover the box; the signs spell the pattern; each proof's
+//!   `minor` index is its position;
+//! - the claim: the family kind (name, "failed") fixes the angle, the
+//!   variables and the condition text, rebuilt and compared; the stated
+//!   degree range maps into the angle variables' bounds by the checker's own
+//!   exact angle map ([`angle`]); r2/r3 stand for √2/√3 with boxes that
+//!   contain them; a failure family's pattern is compensable by the
+//!   checker's own exact test on the certificate's failure geometry
+//!   ([`geometry`]); no family is listed twice; no key outside the format;
+//! - bounded work: sizes beyond [`Limits`] are "too large", never a crash.
+//!
+//! It does not know how the minors were derived (dynamics, interactor):
+//! binding the minors and the geometry to a model is `check-cert --model`
+//! (the binary), which rebuilds them from the model.
 //!
 //! Invariants: `Ok` only when every claim re-verifies; any malformed or
 //! inconsistent field is a one-line reason naming where it is. It never
 //! panics on input.
-//!
-//! It deliberately does not know how the minors were derived (dynamics,
-//! interactor): it certifies claims about the stored polynomials; binding
-//! them to a model is the job of re-proving in CI.
 
+mod angle;
 mod bernstein;
+mod claim;
+pub mod geometry;
+mod minor;
+mod strict;
+
+pub use angle::Degrees;
+pub use claim::Variable;
+pub use geometry::Geometry;
+pub use strict::Limits;
 
 use rotorproof_field::{OrderedField, Q, Sign};
 use rotorproof_multipoly::{MPoly, Monomial, RatFunc, Var};
 use rotorproof_poly::{count_real_roots, sign_at, sturm_sequence, Bound, Interval, Poly};
 use serde_json::Value;
+use std::cell::Cell;
+use strict::{array, boolean, field, object, small_uint, string};
 
 /// The only format this checker knows.
 pub const FORMAT: &str = "rotorproof-certificate/1";
 
+/// What a valid certificate establishes, for the report.
+pub const VERIFIED: &str = "every sign proof re-verified; the signs spell each pattern; the condition text, angle, \
+variables and degree range of each family are consistent (t-bounds contain tan(α/2) of the stated degrees); \
+r2, r3 boxes contain √2, √3; every failed pattern is compensable for the certificate's failure geometry";
+
+/// What it does not establish without `--model`.
+pub const NOT_VERIFIED: &str = "minors, model name and failure geometry are taken as given; bind them to a model \
+with `check-cert CERT.json --model MODEL.json`";
+
 type Check<T> = Result<T, String>;
+
+/// One family that re-verified.
+#[derive(Debug, Clone)]
+pub struct Family {
+    pub name: String,
+    pub condition: String,
+    pub failed: Option<Vec<usize>>,
+    pub degrees: Degrees,
+    pub variables: Vec<Variable>,
+    /// The stated minors Δ_1 … Δ_k, read as rational functions.
+    pub minors: Vec<RatFunc>,
+    pub pattern: String,
+}
+
+impl Family {
+    /// "hover", "hover [no failure]", "cruise_x [failed 1,4]".
+    pub fn label(&self) -> String {
+        match &self.failed {
+            Some(r) if r.is_empty() => format!("{} [no failure]", self.name),
+            Some(r) => format!("{} [failed {}]", self.name, r.iter().map(usize::to_string).collect::<Vec<_>>().join(",")),
+            None => self.name.clone(),
+        }
+    }
+}
+
+/// The families that re-verified, the model name and the failure geometry.
+#[derive(Debug, Clone)]
+pub struct Summary {
+    pub model: String,
+    pub families: Vec<Family>,
+    pub geometry: Option<Geometry>,
+}
 
 /// Re-verifies `cert`; `Err` carries the first reason it is invalid.
 pub fn check(cert: &Value) -> Check<Summary> {
-    let format = cert.get("format").and_then(Value::as_str).ok_or("missing 'format'")?;
+    let top = object(cert, "certificate", &["format", "model", "families", "failure_geometry"])?;
+    let format = string(top, "format", "certificate")?;
     if format != FORMAT {
-        return Err(format!("unknown format '{format}' (expected {FORMAT})"));
+        return Err(format!("unknown format '{}' (expected {FORMAT})", strict::clip(format)));
     }
-    let fams = cert.get("families").and_then(Value::as_array).ok_or("missing 'families' array")?;
+    let model = string(top, "model", "certificate")?;
+    if model.len() > 200 {
+        return Err("model: name too long".into());
+    }
+    let geometry = top.get("failure_geometry").map(geometry::parse).transpose()?;
+    let fams = array(top, "families", "certificate")?;
     if fams.is_empty() {
         return Err("'families' is empty: nothing is certified".into());
     }
-    let mut summary = Summary::default();
-    for (i, f) in fams.iter().enumerate() {
-        let pattern = check_family(f).map_err(|e| format!("families[{i}]: {e}"))?;
-        let failed = failed_rotors(f).map_err(|e| format!("families[{i}]: {e}"))?;
-        let name = str_at(f, "name").unwrap_or_default();
-        let name = match failed {
-            Some(r) if r.is_empty() => format!("{name} [no failure]"),
-            Some(r) => format!("{name} [failed {}]", r.iter().map(u64::to_string).collect::<Vec<_>>().join(",")),
-            None => name,
-        };
-        summary.families.push((name, pattern));
+    if fams.len() > Limits::FAMILIES {
+        return Err(format!("families: too many ({}, limit {})", fams.len(), Limits::FAMILIES));
     }
-    Ok(summary)
-}
-
-/// The families and the patterns that re-verified.
-#[derive(Debug, Default, Clone, PartialEq)]
-pub struct Summary {
-    pub families: Vec<(String, String)>,
+    let budget = Cell::new(Limits::WORK);
+    let mut families: Vec<Family> = Vec::new();
+    for (i, f) in fams.iter().enumerate() {
+        let fam = check_family(f, geometry.as_ref(), &budget).map_err(|e| format!("families[{i}]: {e}"))?;
+        if let Some(j) = families.iter().position(|g| g.name == fam.name && g.failed == fam.failed) {
+            return Err(format!("families[{i}]: '{}' is listed twice (also families[{j}])", fam.label()));
+        }
+        families.push(fam);
+    }
+    if geometry.is_some() && families.iter().all(|f| f.failed.is_none()) {
+        return Err("failure_geometry: present but no family has 'failed'".into());
+    }
+    Ok(Summary { model: model.to_string(), families, geometry })
 }
 
 fn str_at(v: &Value, key: &str) -> Check<String> {
@@ -67,12 +132,14 @@ fn str_at(v: &Value, key: &str) -> Check<String> {
 }
 
 fn rational(v: &Value, what: &str) -> Check<Q> {
-    let s = v.as_str().ok_or_else(|| format!("{what}: not a string"))?;
-    Q::parse(s).map_err(|e| format!("{what}: {e}"))
+    strict::rational(v, what)
 }
 
 fn poly(v: Option<&Value>, what: &str) -> Check<Poly<Q>> {
     let arr = v.and_then(Value::as_array).ok_or_else(|| format!("{what}: not an array"))?;
+    if arr.len() as u64 > Limits::DEGREE + 1 {
+        return Err(format!("{what}: degree too large ({}, limit {})", arr.len() - 1, Limits::DEGREE));
+    }
     let cs: Check<Vec<Q>> = arr.iter().map(|c| rational(c, what)).collect();
     Ok(Poly::from_coeffs(cs?))
 }
@@ -84,87 +151,167 @@ fn bound(v: Option<&Value>, what: &str) -> Check<Bound> {
         Some("+inf") => return Ok(Bound::PosInf),
         _ => {}
     }
-    if let Some(x) = v.get("open") {
-        return Ok(Bound::Open(rational(x, what)?));
+    let m = object(v, what, &["open", "closed"])?;
+    match (m.get("open"), m.get("closed")) {
+        (Some(x), None) => Ok(Bound::Open(rational(x, what)?)),
+        (None, Some(x)) => Ok(Bound::Closed(rational(x, what)?)),
+        _ => Err(format!("{what}: not a bound")),
     }
-    if let Some(x) = v.get("closed") {
-        return Ok(Bound::Closed(rational(x, what)?));
-    }
-    Err(format!("{what}: not a bound"))
 }
 
+/// The bounds of the family variable `name` (the raw "variables" array).
 fn variable(vars: &[Value], name: &str) -> Check<Interval> {
     let v = vars.iter().find(|v| v.get("name").and_then(Value::as_str) == Some(name));
-    let v = v.ok_or_else(|| format!("variable '{name}' has no bounds"))?;
+    let v = v.ok_or_else(|| format!("variable '{}' has no bounds", strict::clip(name)))?;
     Ok(Interval::new(bound(v.get("lo"), "lo")?, bound(v.get("hi"), "hi")?))
+}
+
+fn variables(raw: &[Value]) -> Check<Vec<Variable>> {
+    if raw.len() > Limits::VARS {
+        return Err(format!("variables: too many ({}, limit {})", raw.len(), Limits::VARS));
+    }
+    let mut out = Vec::new();
+    for (i, v) in raw.iter().enumerate() {
+        let what = format!("variables[{i}]");
+        let m = object(v, &what, &["name", "lo", "hi"])?;
+        let name = string(m, "name", &what)?.to_string();
+        let (lo, hi) = (bound(m.get("lo"), &format!("{what}.lo"))?, bound(m.get("hi"), &format!("{what}.hi"))?);
+        let nonempty = match (&lo, &hi) {
+            (Bound::PosInf, _) | (_, Bound::NegInf) => false,
+            (Bound::Open(a) | Bound::Closed(a), Bound::Open(b) | Bound::Closed(b)) => a < b,
+            _ => true,
+        };
+        if !nonempty {
+            return Err(format!("{what}: '{}' needs lo < hi", strict::clip(&name)));
+        }
+        out.push(Variable { name, interval: Interval::new(lo, hi) });
+    }
+    Ok(out)
+}
+
+fn degrees(v: &Value) -> Check<Degrees> {
+    let m = object(v, "degrees", &["lo", "lo_open", "hi", "hi_open"])?;
+    Ok(Degrees {
+        lo: rational(field(m, "lo", "degrees")?, "degrees.lo")?,
+        lo_open: boolean(m, "lo_open", "degrees")?,
+        hi: rational(field(m, "hi", "degrees")?, "degrees.hi")?,
+        hi_open: boolean(m, "hi_open", "degrees")?,
+    })
 }
 
 fn sign_of(s: &str) -> Check<Sign> {
     match s {
         "+" => Ok(Sign::Positive),
         "-" => Ok(Sign::Negative),
-        other => Err(format!("sign '{other}' is not + or -")),
+        other => Err(format!("sign '{}' is not + or -", strict::clip(other))),
     }
 }
 
-/// Returns the pattern that re-verified.
-fn check_family(f: &Value) -> Check<String> {
-    let vars = f.get("variables").and_then(Value::as_array).ok_or("missing 'variables'")?;
-    let minors = f.get("minors").and_then(Value::as_array).ok_or("missing 'minors'")?;
-    let proofs = f.get("proofs").and_then(Value::as_array).ok_or("missing 'proofs'")?;
-    let pattern = str_at(f, "pattern")?;
-    if proofs.len() != minors.len() || pattern.chars().count() != minors.len() {
-        return Err(format!("{} minors, {} proofs, pattern '{pattern}'", minors.len(), proofs.len()));
-    }
-    check_radicals(f, vars)?;
-    let mut proved = String::new();
-    for (k, (m, p)) in minors.iter().zip(proofs).enumerate() {
-        let m = m.as_str().ok_or("a minor is not a string")?;
-        let s = check_proof(m, p, vars).map_err(|e| format!("minor {}: {e}", k + 1))?;
-        proved.push(s.symbol());
-    }
-    if proved != pattern {
-        return Err(format!("the proofs give '{proved}', the certificate states '{pattern}'"));
-    }
-    Ok(pattern)
-}
-
-/// "failed" (optional): the failed rotors, numbered from 1.
-fn failed_rotors(f: &Value) -> Check<Option<Vec<u64>>> {
+/// "failed" (optional): the failed rotors, from 1, increasing.
+fn failed_rotors(f: &serde_json::Map<String, Value>, geometry: Option<&Geometry>) -> Check<Option<Vec<usize>>> {
     let Some(v) = f.get("failed") else { return Ok(None) };
+    let g = geometry.ok_or("'failed' needs the certificate's 'failure_geometry'")?;
+    let n = g.columns.len();
     let arr = v.as_array().ok_or("'failed' is not an array")?;
-    let r: Option<Vec<u64>> = arr.iter().map(|x| x.as_u64().filter(|&j| j >= 1)).collect();
-    r.map(Some).ok_or_else(|| "'failed' must hold rotor numbers from 1".into())
+    let r: Option<Vec<usize>> = arr.iter().map(|x| x.as_u64().filter(|&j| j >= 1 && j as usize <= n).map(|j| j as usize)).collect();
+    let r = r.ok_or_else(|| format!("'failed' must hold rotor numbers from 1 to {n}"))?;
+    if r.windows(2).any(|w| w[0] >= w[1]) {
+        return Err("'failed' must be increasing without repeats".into());
+    }
+    if !g.compensable(&r) {
+        return Err(format!("failed {r:?} is not compensable for the failure geometry (hover wrench not strictly inside)"));
+    }
+    Ok(Some(r))
 }
 
-/// Each radical variable (optional "radicals": [{ "var", "square" }]) must
-/// have closed bounds 0 < lo, lo² < square < hi²: then its square root lies in
-/// the box and every sign proved on the box holds there.
-fn check_radicals(f: &Value, vars: &[Value]) -> Check<()> {
-    let Some(rs) = f.get("radicals") else { return Ok(()) };
-    let rs = rs.as_array().ok_or("'radicals' is not an array")?;
-    for r in rs {
-        let name = str_at(r, "var")?;
-        let sq = rational(r.get("square").ok_or("a radical lacks 'square'")?, "square")?;
-        let iv = variable(vars, &name)?;
-        let (Bound::Closed(lo), Bound::Closed(hi)) = (&iv.lo, &iv.hi) else {
-            return Err(format!("radical '{name}' needs closed bounds"));
-        };
-        let inside = lo.is_positive() && (lo * lo) < sq && sq < (hi * hi);
-        if !inside {
-            return Err(format!("the bounds [{lo}, {hi}] of '{name}' do not enclose the square root of {sq}"));
+/// The "radicals" entries are exactly the family's r2/r3 variables, each
+/// with its square and a box that contains the root.
+fn check_radicals(f: &serde_json::Map<String, Value>, vars: &[Variable]) -> Check<()> {
+    let needed: Vec<&str> = vars.iter().map(|v| v.name.as_str()).filter(|n| claim::radical_square(n).is_some()).collect();
+    let rs = match f.get("radicals") {
+        None => &Vec::new(),
+        Some(v) => v.as_array().ok_or("'radicals' is not an array")?,
+    };
+    let mut seen: Vec<String> = Vec::new();
+    for (i, r) in rs.iter().enumerate() {
+        let what = format!("radicals[{i}]");
+        let m = object(r, &what, &["var", "square"])?;
+        let name = string(m, "var", &what)?;
+        let sq = rational(field(m, "square", &what)?, &format!("{what}.square"))?;
+        if seen.iter().any(|s| s == name) {
+            return Err(format!("{what}: '{name}' is listed twice"));
         }
+        claim::check_radical(name, &sq, vars).map_err(|e| format!("{what}: {e}"))?;
+        seen.push(name.to_string());
+    }
+    if let Some(missing) = needed.iter().find(|n| !seen.iter().any(|s| s == *n)) {
+        return Err(format!("variable '{missing}' stands for a root but has no 'radicals' entry"));
     }
     Ok(())
 }
 
-fn check_proof(minor: &str, p: &Value, vars: &[Value]) -> Check<Sign> {
+/// Re-verifies one family and returns it.
+fn check_family(f: &Value, geometry: Option<&Geometry>, budget: &Cell<u64>) -> Check<Family> {
+    let keys = ["name", "condition", "angle", "degrees", "variables", "minors", "pattern", "proofs", "failed", "radicals"];
+    let m = object(f, "family", &keys)?;
+    let name = string(m, "name", "family")?;
+    let failed = failed_rotors(m, geometry)?;
+    let kind = claim::kind(name, failed.is_some())?;
+    let angle = string(m, "angle", "family")?;
+    if angle != kind.angle {
+        return Err(format!("angle '{}' is not '{}' for this family", strict::clip(angle), kind.angle));
+    }
+    let raw_vars = array(m, "variables", "family")?;
+    let vars = variables(raw_vars)?;
+    claim::check_variables(&kind, &vars)?;
+    let deg = degrees(field(m, "degrees", "family")?)?;
+    claim::check_degrees(&kind, &deg, &vars)?;
+    let condition = string(m, "condition", "family")?;
+    let want = claim::condition(name, &vars, failed.as_deref());
+    if condition != want {
+        return Err(format!("condition '{}' is not '{}'", strict::clip(condition), strict::clip(&want)));
+    }
+    check_radicals(m, &vars)?;
+    let minors = array(m, "minors", "family")?;
+    let proofs = array(m, "proofs", "family")?;
+    let pattern = string(m, "pattern", "family")?;
+    if minors.is_empty() || proofs.len() != minors.len() || pattern.chars().count() != minors.len() {
+        return Err(format!("{} minors, {} proofs, pattern '{}'", minors.len(), proofs.len(), strict::clip(pattern)));
+    }
+    let mut proved = String::new();
+    let mut read = Vec::new();
+    for (k, (mi, p)) in minors.iter().zip(proofs).enumerate() {
+        let mi = mi.as_str().ok_or("a minor is not a string")?;
+        let at = |e: String| format!("minor {}: {e}", k + 1);
+        let index = p.get("minor").ok_or_else(|| at("proof lacks 'minor'".into()))?;
+        if index.as_u64() != Some(k as u64 + 1) {
+            return Err(at(format!("proof says minor {index}, it is at position {}", k + 1)));
+        }
+        let s = check_proof(mi, p, raw_vars, budget).map_err(at)?;
+        read.push(minor::parse(mi).map_err(at)?);
+        proved.push(s.symbol());
+    }
+    if proved != pattern {
+        return Err(format!("the proofs give '{proved}', the certificate states '{}'", strict::clip(pattern)));
+    }
+    Ok(Family {
+        name: name.to_string(),
+        condition: condition.to_string(),
+        failed,
+        degrees: deg,
+        variables: vars,
+        minors: read,
+        pattern: pattern.to_string(),
+    })
+}
+
+fn check_proof(minor: &str, p: &Value, vars: &[Value], budget: &Cell<u64>) -> Check<Sign> {
     let claimed = sign_of(&str_at(p, "sign")?)?;
     let got = match str_at(p, "method")?.as_str() {
         "constant" => check_constant(minor, p)?,
         "sturm" => check_sturm(minor, p, vars)?,
-        "bernstein" => check_bernstein(minor, p, vars)?,
-        other => return Err(format!("unknown method '{other}'")),
+        "bernstein" => check_bernstein(minor, p, vars, budget)?,
+        other => return Err(format!("unknown method '{}'", strict::clip(other))),
     };
     if got != claimed {
         return Err(format!("claimed sign {} but the data give {}", claimed.symbol(), got.symbol()));
@@ -173,9 +320,10 @@ fn check_proof(minor: &str, p: &Value, vars: &[Value]) -> Check<Sign> {
 }
 
 fn check_constant(minor: &str, p: &Value) -> Check<Sign> {
+    object(p, "proof", &["minor", "sign", "method", "value"])?;
     let c = rational(p.get("value").ok_or("missing 'value'")?, "value")?;
     if RatFunc::constant(c.clone()).to_string() != minor {
-        return Err(format!("value {c} is not the minor '{minor}'"));
+        return Err(format!("value {c} is not the minor '{}'", strict::clip(minor)));
     }
     Ok(c.sign())
 }
@@ -186,6 +334,7 @@ fn lift(p: &Poly<Q>, v: &str) -> MPoly {
 }
 
 fn check_sturm(minor: &str, p: &Value, vars: &[Value]) -> Check<Sign> {
+    object(p, "proof", &["minor", "sign", "method", "var", "sample", "numerator", "denominator"])?;
     let var = str_at(p, "var")?;
     let iv = variable(vars, &var)?;
     let sample = rational(p.get("sample").ok_or("missing 'sample'")?, "sample")?;
@@ -196,7 +345,7 @@ fn check_sturm(minor: &str, p: &Value, vars: &[Value]) -> Check<Sign> {
     let d = check_side(p.get("denominator"), "denominator", &iv, &sample)?;
     let rebuilt = RatFunc::new(lift(&n.0, &var), lift(&d.0, &var)).ok_or("zero denominator")?;
     if rebuilt.to_string() != minor {
-        return Err(format!("the stored polynomials give '{rebuilt}', not the minor '{minor}'"));
+        return Err(format!("the stored polynomials give '{}', not the minor '{}'", strict::clip(&rebuilt.to_string()), strict::clip(minor)));
     }
     Ok(n.1.times(d.1))
 }
@@ -204,6 +353,7 @@ fn check_sturm(minor: &str, p: &Value, vars: &[Value]) -> Check<Sign> {
 /// One side's polynomial and its verified sign on the interval.
 fn check_side(v: Option<&Value>, what: &str, iv: &Interval, sample: &Q) -> Check<(Poly<Q>, Sign)> {
     let v = v.ok_or_else(|| format!("missing '{what}'"))?;
+    object(v, what, &["coeffs", "square_free", "sturm", "roots", "sign"])?;
     let p = poly(v.get("coeffs"), what)?;
     if p.is_zero() {
         return Err(format!("{what} is zero"));
@@ -213,12 +363,15 @@ fn check_side(v: Option<&Value>, what: &str, iv: &Interval, sample: &Q) -> Check
         return Err(format!("{what}: stored square-free part is not the square-free part of the polynomial"));
     }
     let arr = v.get("sturm").and_then(Value::as_array).ok_or_else(|| format!("{what}: missing 'sturm'"))?;
+    if arr.len() as u64 > Limits::DEGREE + 1 {
+        return Err(format!("{what}: Sturm sequence too long"));
+    }
     let stored: Check<Vec<Poly<Q>>> = arr.iter().map(|x| poly(Some(x), what)).collect();
     if stored? != sturm_sequence(&sq) {
         return Err(format!("{what}: stored Sturm sequence is not the Sturm sequence of the square-free part"));
     }
     let roots = count_real_roots(&p, iv).ok_or_else(|| format!("{what} is zero"))?;
-    let stored_roots = v.get("roots").and_then(Value::as_u64).ok_or_else(|| format!("{what}: missing 'roots'"))?;
+    let stored_roots = small_uint(v.get("roots").ok_or_else(|| format!("{what}: missing 'roots'"))?, Limits::DEGREE, what)?;
     if roots != 0 || stored_roots != 0 {
         return Err(format!("{what}: {roots} real roots in the interval (certificate says {stored_roots})"));
     }
@@ -228,7 +381,6 @@ fn check_side(v: Option<&Value>, what: &str, iv: &Interval, sample: &Q) -> Check
     }
     Ok((p, s))
 }
-
 
 /// The closed box of the named variables (finite bounds only).
 fn closed_box(vars: &[Value], names: &[String]) -> Check<(Vec<Q>, Vec<Q>)> {
@@ -246,17 +398,32 @@ fn closed_box(vars: &[Value], names: &[String]) -> Check<(Vec<Q>, Vec<Q>)> {
     Ok((lo, hi))
 }
 
-fn check_bernstein(minor: &str, p: &Value, vars: &[Value]) -> Check<Sign> {
+/// The proof's variables: distinct names of family variables.
+fn proof_vars(p: &Value) -> Check<Vec<String>> {
     let names = p.get("vars").and_then(Value::as_array).ok_or("missing 'vars'")?;
+    if names.is_empty() || names.len() > Limits::VARS {
+        return Err(format!("'vars': {} variables (need 1 to {})", names.len(), Limits::VARS));
+    }
     let names: Option<Vec<String>> = names.iter().map(|n| n.as_str().map(str::to_string)).collect();
     let names = names.ok_or("'vars' must be strings")?;
+    for (i, n) in names.iter().enumerate() {
+        if names[..i].contains(n) {
+            return Err(format!("'vars' lists '{}' twice", strict::clip(n)));
+        }
+    }
+    Ok(names)
+}
+
+fn check_bernstein(minor: &str, p: &Value, vars: &[Value], budget: &Cell<u64>) -> Check<Sign> {
+    object(p, "proof", &["minor", "sign", "method", "vars", "numerator", "denominator"])?;
+    let names = proof_vars(p)?;
     let (lo, hi) = closed_box(vars, &names)?;
     let vs: Vec<Var> = names.iter().map(|n| Var::new(n)).collect();
-    let (n, sn) = bernstein::check_side(p.get("numerator"), "numerator", &vs, &lo, &hi)?;
-    let (d, sd) = bernstein::check_side(p.get("denominator"), "denominator", &vs, &lo, &hi)?;
+    let (n, sn) = bernstein::check_side(p.get("numerator"), "numerator", &vs, &lo, &hi, budget)?;
+    let (d, sd) = bernstein::check_side(p.get("denominator"), "denominator", &vs, &lo, &hi, budget)?;
     let rebuilt = RatFunc::new(n, d).ok_or("zero denominator")?;
     if rebuilt.to_string() != minor {
-        return Err(format!("the stored polynomials give '{rebuilt}', not the minor '{minor}'"));
+        return Err(format!("the stored polynomials give '{}', not the minor '{}'", strict::clip(&rebuilt.to_string()), strict::clip(minor)));
     }
     Ok(sn.times(sd))
 }

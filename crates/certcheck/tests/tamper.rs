@@ -2,7 +2,7 @@
 
 use rotorproof_airframe::parse_model;
 use rotorproof_certcheck::check;
-use rotorproof_proof::certificate::{to_json, FamilyEntry};
+use rotorproof_proof::certificate::{failure_geometry, to_json, FamilyEntry};
 use rotorproof_proof::families::{hover, open_quarter};
 use rotorproof_proof::{prove_pattern, Limits};
 use serde_json::{json, Value};
@@ -16,6 +16,10 @@ fn hover_cert() -> Value {
     to_json(&a.name, &[e]).expect("proved")
 }
 
+fn labels(s: &rotorproof_certcheck::Summary) -> Vec<(String, String)> {
+    s.families.iter().map(|f| (f.label(), f.pattern.clone())).collect()
+}
+
 /// The first Sturm proof of the certificate.
 fn sturm_proof(c: &mut Value) -> &mut Value {
     let proofs = c["families"][0]["proofs"].as_array_mut().expect("proofs");
@@ -25,7 +29,7 @@ fn sturm_proof(c: &mut Value) -> &mut Value {
 #[test]
 fn genuine_hover_certificate_checks() {
     let s = check(&hover_cert()).expect("valid");
-    assert_eq!(s.families, vec![("hover".to_string(), "+---".to_string())]);
+    assert_eq!(labels(&s), vec![("hover".to_string(), "+---".to_string())]);
 }
 
 #[test]
@@ -82,18 +86,23 @@ fn committed() -> Value {
     serde_json::from_str(&std::fs::read_to_string(path).expect("committed certificate")).expect("JSON")
 }
 
-/// A two-variable certificate whose tree subdivides: x² + y² − x·y + 1/10
-/// on [−1, 1]² (mixed coefficients, positive everywhere).
+/// A certificate whose tree subdivides: x² + y² − x·y + 1/10 in
+/// x = t_phi, y = t_theta on [−1, 1]² (mixed coefficients, positive
+/// everywhere), stated as a fixed-attitude family over [−90°, 90°] (the
+/// checker takes the minor as given).
 fn split_cert() -> Value {
     use rotorproof_multipoly::RatFunc;
     use rotorproof_proof::{Interval, VarBound, Q};
-    let (x, y) = (RatFunc::var("x"), RatFunc::var("y"));
+    let (x, y) = (RatFunc::var("t_phi"), RatFunc::var("t_theta"));
     let f = x.clone() * x.clone() + y.clone() * y.clone() - x * y + RatFunc::constant(Q::new(1, 10));
-    let bx: Vec<VarBound> =
-        ["x", "y"].iter().map(|n| VarBound { name: n.to_string(), interval: Interval::closed(Q::from(-1), Q::from(1)) }).collect();
+    let bx: Vec<VarBound> = ["t_phi", "t_theta", "t_psi"]
+        .iter()
+        .map(|n| VarBound { name: n.to_string(), interval: Interval::closed(Q::from(-1), Q::from(1)) })
+        .collect();
     let p = prove_pattern(&[f], &bx, &Limits::default()).expect("proof");
-    let deg = (Q::from(-1), false, Q::from(1), false);
-    let e = FamilyEntry { name: "test", condition: "x, y", angle: "none", degrees: &deg, proof: &p, failed: None, radicals: &[] };
+    let deg = (Q::from(-90), false, Q::from(90), false);
+    let condition = "fixed_attitude(phi, theta, psi symbolic, t_* = tan(*/2); )";
+    let e = FamilyEntry { name: "fixed_attitude", condition, angle: "phi, theta, psi", degrees: &deg, proof: &p, failed: None, radicals: &[] };
     to_json("test", &[e]).expect("proved")
 }
 
@@ -117,7 +126,7 @@ fn subdivided_certificate_checks() {
 fn committed_box_certificate_checks() {
     // Every minor is decided on the whole box: the trees are single leaves.
     let s = check(&committed()).expect("valid");
-    assert!(s.families.iter().any(|(n, p)| n == "fixed_attitude" && p == "+---"));
+    assert!(labels(&s).iter().any(|(n, p)| n == "fixed_attitude" && p == "+---"));
 }
 
 #[test]
@@ -173,14 +182,16 @@ fn failure_cert() -> Value {
         .zip(&proofs)
         .map(|(f, p)| FamilyEntry::of(f, p))
         .collect();
-    to_json(&a.name, &entries).expect("proved")
+    let mut c = to_json(&a.name, &entries).expect("proved");
+    c["failure_geometry"] = failure_geometry(&a);
+    c
 }
 
 #[test]
 fn genuine_failure_certificate_checks() {
-    let s = check(&failure_cert()).expect("valid");
-    assert!(s.families.iter().any(|(n, p)| n == "cruise_x [failed 1]" && p == "+---"), "{s:?}");
-    assert!(s.families.iter().any(|(n, _)| n == "hover [no failure]"), "{s:?}");
+    let s = labels(&check(&failure_cert()).expect("valid"));
+    assert!(s.iter().any(|(n, p)| n == "cruise_x [failed 1]" && p == "+---"), "{s:?}");
+    assert!(s.iter().any(|(n, _)| n == "hover [no failure]"), "{s:?}");
 }
 
 #[test]

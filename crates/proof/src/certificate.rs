@@ -6,6 +6,9 @@
 //! ```text
 //! { "format": "rotorproof-certificate/1",
 //!   "model": string,
+//!   "failure_geometry"?: { "columns": [[q23; 4]] (C_a, one column per rotor),
+//!                          "weight": q (m·g), "f_max": q | null }
+//!                        (present exactly when some family has "failed"),
 //!   "families": [ {
 //!       "name": "hover" | "cruise_x",
 //!       "condition": string (e.g. "hover(psi symbolic, t_psi = tan(psi/2))"),
@@ -23,6 +26,7 @@
 //!       "failed"?: [int] (failure families: the failed rotors, from 1; [] for none),
 //!       "radicals"?: [ { "var": name, "square": q } ] } ] }
 //! bound: { "open": q } | { "closed": q } | "-inf" | "+inf"
+//! q23:   [q, q, q, q] (a + b√2 + c√3 + d√6)
 //! sturm: { "coeffs": [q], "square_free": [q], "sturm": [[q]], "roots": 0, "sign": "+"|"-" }
 //! bern:  { "terms": [ { "c": q, "e": [int] (exponent of each of "vars") } ], "sign": "+"|"-",
 //!          "tree": node }
@@ -49,8 +53,9 @@ use crate::{
     BernsteinNode, BernsteinProof, BernsteinTree, Bound, Interval, MinorOutcome, PatternProof, PolySturm, SignProof,
     SturmProof,
 };
+use rotorproof_airframe::Airframe;
 use rotorproof_multipoly::Var;
-use rotorproof_field::{Q, Sign};
+use rotorproof_field::{Q, Q23, Sign};
 use rotorproof_poly::Poly;
 use serde_json::{json, Value};
 
@@ -185,6 +190,24 @@ fn family(f: &FamilyEntry) -> Option<Value> {
         v["radicals"] = Value::Array(r);
     }
     Some(v)
+}
+
+fn q23(x: &Q23) -> Value {
+    Value::Array(x.coords().iter().map(q).collect())
+}
+
+/// "failure_geometry" for the failure families of `a`: C_a's columns (one
+/// per rotor, each [a, b, c, d] = a + b√2 + c√3 + d√6 per row thrust, roll,
+/// pitch, yaw), the weight m·g and the thrust limit (null = none), from
+/// which the checker decides each pattern's compensability itself.
+pub fn failure_geometry(a: &Airframe) -> Value {
+    let ca = a.effectiveness();
+    let columns: Vec<Value> = (0..ca.cols()).map(|j| Value::Array((0..4).map(|i| q23(&ca[(i, j)])).collect())).collect();
+    json!({
+        "columns": columns,
+        "weight": q(&(a.mass.clone() * a.g.clone())),
+        "f_max": a.f_max.as_ref().map_or(Value::Null, q),
+    })
 }
 
 /// The certificate for `families`, or `None` if any of them is not fully
