@@ -166,7 +166,11 @@ pub fn bind(a: &Airframe, s: &Summary) -> Result<Vec<String>, String> {
                 ));
             }
             Ok(rebuilt) => {
-                if let Some(k) = rebuilt.iter().zip(&fam.minors).position(|(r, m)| r != m) {
+                if let Some(k) = rebuilt
+                    .iter()
+                    .zip(&fam.minors)
+                    .position(|(r, m)| !m.equals_ratfunc(r))
+                {
                     return Err(format!(
                         "families[{i}] ({}): Δ{} differs from the model's {}",
                         fam.label(),

@@ -17,9 +17,10 @@
 use rotorproof_field::{Field, OrderedField, Q};
 use rotorproof_poly::Bound;
 use std::cmp::Ordering;
+use std::sync::Mutex;
 
 /// (series terms, decimal digits of the outward rounding) per refinement.
-const LEVELS: [(i64, u32); 3] = [(16, 24), (32, 48), (64, 96)];
+const LEVELS: [(i64, u32); 4] = [(8, 12), (16, 24), (32, 48), (64, 96)];
 
 /// Σ_{k ≤ n} (−1)^k x^{2k+1}/(2k+1), the atan series (0 < x < 1: an upper
 /// bound for even n, a lower one for odd n).
@@ -100,9 +101,26 @@ fn exact(alpha: &Q) -> Option<Q> {
     }
 }
 
+/// Comparisons already decided (certificates repeat the same few bounds).
+static DECIDED: Mutex<Vec<((Q, Q), Option<Ordering>)>> = Mutex::new(Vec::new());
+
 /// How the rational `t` compares with tan(α/2), for |α| < 180; `None` when
 /// the enclosures do not separate them.
 pub(crate) fn compare(t: &Q, alpha: &Q) -> Option<Ordering> {
+    let key = (t.clone(), alpha.clone());
+    if let Some((_, o)) = DECIDED.lock().ok()?.iter().find(|(k, _)| *k == key) {
+        return *o;
+    }
+    let o = compare_uncached(t, alpha);
+    if let Ok(mut d) = DECIDED.lock() {
+        if d.len() < 256 {
+            d.push((key, o));
+        }
+    }
+    o
+}
+
+fn compare_uncached(t: &Q, alpha: &Q) -> Option<Ordering> {
     if let Some(e) = exact(alpha) {
         return Some(t.cmp(&e));
     }

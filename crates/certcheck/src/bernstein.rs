@@ -54,10 +54,14 @@ fn leaf_ok(p: &MPoly, vars: &[Var], lo: &[Q], hi: &[Q], want: Sign) -> bool {
     }
     let n: Vec<u32> = vars.iter().map(|v| p.degree_in(v)).collect();
     let power: Vec<(Vec<u32>, Q)> = q.terms().map(|(m, c)| (vars.iter().map(|v| m.exponent(v)).collect(), c.clone())).collect();
+    // weight[k][i][j] = C(i, j)/C(n_k, j), computed once per leaf.
+    let weight: Vec<Vec<Vec<Q>>> =
+        n.iter().map(|&nk| (0..=nk).map(|i| (0..=i).map(|j| choose(i, j) / choose(nk, j)).collect()).collect()).collect();
     let mut index = vec![0u32; vars.len()];
     loop {
         let b = power.iter().filter(|(j, _)| j.iter().zip(&index).all(|(j, i)| j <= i)).fold(Q::from(0), |acc, (j, a)| {
-            let w = (0..vars.len()).fold(Q::from(1), |w, k| w * choose(index[k], j[k]) / choose(n[k], j[k]));
+            // The small weights first, then one product with the (large) coefficient.
+            let w = (0..vars.len()).fold(Q::from(1), |w, k| w * weight[k][index[k] as usize][j[k] as usize].clone());
             acc + w * a.clone()
         });
         if b.sign() != want {

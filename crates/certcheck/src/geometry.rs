@@ -17,13 +17,26 @@ use crate::Check;
 use crate::strict::{Limits, array, field, object, rational};
 use rotorproof_field::{Field, OrderedField, Q, Q23, Sign};
 use serde_json::Value;
+use std::sync::{Arc, Mutex, OnceLock};
 
 /// C_a's columns (one per rotor), m·g and the optional thrust limit.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct Geometry {
     pub columns: Vec<[Q23; 4]>,
     pub weight: Q,
     pub f_max: Option<Q>,
+    table: OnceLock<Arc<Vec<Facet>>>,
+}
+
+impl Geometry {
+    pub fn new(columns: Vec<[Q23; 4]>, weight: Q, f_max: Option<Q>) -> Geometry {
+        Geometry {
+            columns,
+            weight,
+            f_max,
+            table: OnceLock::new(),
+        }
+    }
 }
 
 fn q23(v: &Value, what: &str) -> Check<Q23> {
@@ -75,11 +88,7 @@ pub(crate) fn parse(v: &Value) -> Check<Geometry> {
     if f_max.is_none() && !m["f_max"].is_null() {
         return Err(format!("{what}.f_max: must be positive or null"));
     }
-    Ok(Geometry {
-        columns,
-        weight,
-        f_max,
-    })
+    Ok(Geometry::new(columns, weight, f_max))
 }
 
 fn det3(m: [[&Q23; 3]; 3]) -> Q23 {
@@ -102,38 +111,92 @@ fn dot(x: &[Q23; 4], y: &[Q23; 4]) -> Q23 {
     (0..4).fold(Q23::zero(), |s, i| s + x[i].clone() * y[i].clone())
 }
 
+/// One facet candidate: the rotors spanning it, ξ·a_j for every rotor (and
+/// its sign), and ξ·w. Pattern-independent, so computed once per geometry.
+#[derive(Clone, Debug, PartialEq)]
+struct Facet {
+    rotors: [usize; 3],
+    dots: Vec<(Q23, Sign)>,
+    at_hover: Q23,
+}
+
+fn facets(g: &Geometry) -> Vec<Facet> {
+    let c = &g.columns;
+    let w = [
+        Q23::from(g.weight.clone()),
+        Q23::zero(),
+        Q23::zero(),
+        Q23::zero(),
+    ];
+    let mut out = Vec::new();
+    for i in 0..c.len() {
+        for j in i + 1..c.len() {
+            for l in j + 1..c.len() {
+                let xi = normal(&c[i], &c[j], &c[l]);
+                if xi.iter().all(Field::is_zero) {
+                    continue;
+                }
+                let dots = c.iter().map(|a| dot(&xi, a)).map(|d| {
+                    let s = d.sign();
+                    (d, s)
+                });
+                out.push(Facet {
+                    rotors: [i, j, l],
+                    dots: dots.collect(),
+                    at_hover: dot(&xi, &w),
+                });
+            }
+        }
+    }
+    out
+}
+
+/// Facet tables already built, by geometry (a certificate's families, and
+/// repeated checks of one model's certificates, share one).
+type Cached = (Vec<[Q23; 4]>, Q, Arc<Vec<Facet>>);
+static TABLES: Mutex<Vec<Cached>> = Mutex::new(Vec::new());
+
+fn cached_facets(g: &Geometry) -> Arc<Vec<Facet>> {
+    let hit = TABLES.lock().ok().and_then(|t| {
+        t.iter()
+            .find(|(c, w, _)| *c == g.columns && *w == g.weight)
+            .map(|e| e.2.clone())
+    });
+    hit.unwrap_or_else(|| {
+        let t = Arc::new(facets(g));
+        if let Ok(mut all) = TABLES.lock() {
+            if all.len() >= 32 {
+                all.remove(0);
+            }
+            all.push((g.columns.clone(), g.weight.clone(), t.clone()));
+        }
+        t
+    })
+}
+
 impl Geometry {
     /// Whether the pattern (failed rotors from 1) is compensable.
     pub fn compensable(&self, failed: &[usize]) -> bool {
-        let work: Vec<&[Q23; 4]> = self
-            .columns
-            .iter()
-            .enumerate()
-            .filter(|(j, _)| !failed.contains(&(j + 1)))
-            .map(|(_, c)| c)
+        let table = self.table.get_or_init(|| cached_facets(self));
+        let working: Vec<bool> = (0..self.columns.len())
+            .map(|j| !failed.contains(&(j + 1)))
             .collect();
-        let w = [
-            Q23::from(self.weight.clone()),
-            Q23::zero(),
-            Q23::zero(),
-            Q23::zero(),
-        ];
         let t = self.f_max.clone().map(Q23::from);
         let mut rank4 = false;
-        let k = work.len();
-        for i in 0..k {
-            for j in i + 1..k {
-                for l in j + 1..k {
-                    let xi = normal(work[i], work[j], work[l]);
-                    if xi.iter().all(Field::is_zero) {
-                        continue;
-                    }
-                    let dots: Vec<Q23> = work.iter().map(|a| dot(&xi, a)).collect();
-                    rank4 |= dots.iter().any(|d| !d.is_zero());
-                    if !inside_slab(&dots, &dot(&xi, &w), t.as_ref()) {
-                        return false;
-                    }
-                }
+        for f in table
+            .iter()
+            .filter(|f| f.rotors.iter().all(|&r| working[r]))
+        {
+            let dots: Vec<&(Q23, Sign)> = f
+                .dots
+                .iter()
+                .zip(&working)
+                .filter(|(_, w)| **w)
+                .map(|(d, _)| d)
+                .collect();
+            rank4 |= dots.iter().any(|(_, s)| *s != Sign::Zero);
+            if !inside_slab(&dots, &f.at_hover, t.as_ref()) {
+                return false;
             }
         }
         rank4
@@ -141,11 +204,11 @@ impl Geometry {
 }
 
 /// −T·N < h < T·P (T finite), or its limit for T = ∞.
-fn inside_slab(dots: &[Q23], h: &Q23, t: Option<&Q23>) -> bool {
+fn inside_slab(dots: &[&(Q23, Sign)], h: &Q23, t: Option<&Q23>) -> bool {
     let sum = |s: Sign| {
         dots.iter()
-            .filter(|d| d.sign() == s)
-            .fold(Q23::zero(), |acc, d| acc + d.abs())
+            .filter(|(_, ds)| *ds == s)
+            .fold(Q23::zero(), |acc, (d, _)| acc + d.abs())
     };
     let (p, n) = (sum(Sign::Positive), sum(Sign::Negative));
     match t {

@@ -38,10 +38,11 @@ mod strict;
 pub use angle::Degrees;
 pub use claim::Variable;
 pub use geometry::Geometry;
+pub use minor::Minor;
 pub use strict::Limits;
 
 use rotorproof_field::{OrderedField, Q, Sign};
-use rotorproof_multipoly::{MPoly, Monomial, RatFunc, Var};
+use rotorproof_multipoly::{MPoly, Monomial, Var};
 use rotorproof_poly::{count_real_roots, sign_at, sturm_sequence, Bound, Interval, Poly};
 use serde_json::Value;
 use std::cell::Cell;
@@ -69,8 +70,8 @@ pub struct Family {
     pub failed: Option<Vec<usize>>,
     pub degrees: Degrees,
     pub variables: Vec<Variable>,
-    /// The stated minors Δ_1 … Δ_k, read as rational functions.
-    pub minors: Vec<RatFunc>,
+    /// The stated minors Δ_1 … Δ_k, read as numerator / denominator.
+    pub minors: Vec<Minor>,
     pub pattern: String,
 }
 
@@ -322,7 +323,7 @@ fn check_proof(minor: &str, p: &Value, vars: &[Value], budget: &Cell<u64>) -> Ch
 fn check_constant(minor: &str, p: &Value) -> Check<Sign> {
     object(p, "proof", &["minor", "sign", "method", "value"])?;
     let c = rational(p.get("value").ok_or("missing 'value'")?, "value")?;
-    if RatFunc::constant(c.clone()).to_string() != minor {
+    if !minor::parse(minor)?.equals(&MPoly::constant(c.clone()), &MPoly::one()) {
         return Err(format!("value {c} is not the minor '{}'", strict::clip(minor)));
     }
     Ok(c.sign())
@@ -343,10 +344,7 @@ fn check_sturm(minor: &str, p: &Value, vars: &[Value]) -> Check<Sign> {
     }
     let n = check_side(p.get("numerator"), "numerator", &iv, &sample)?;
     let d = check_side(p.get("denominator"), "denominator", &iv, &sample)?;
-    let rebuilt = RatFunc::new(lift(&n.0, &var), lift(&d.0, &var)).ok_or("zero denominator")?;
-    if rebuilt.to_string() != minor {
-        return Err(format!("the stored polynomials give '{}', not the minor '{}'", strict::clip(&rebuilt.to_string()), strict::clip(minor)));
-    }
+    minor::check_is(minor, &lift(&n.0, &var), &lift(&d.0, &var))?;
     Ok(n.1.times(d.1))
 }
 
@@ -421,9 +419,6 @@ fn check_bernstein(minor: &str, p: &Value, vars: &[Value], budget: &Cell<u64>) -
     let vs: Vec<Var> = names.iter().map(|n| Var::new(n)).collect();
     let (n, sn) = bernstein::check_side(p.get("numerator"), "numerator", &vs, &lo, &hi, budget)?;
     let (d, sd) = bernstein::check_side(p.get("denominator"), "denominator", &vs, &lo, &hi, budget)?;
-    let rebuilt = RatFunc::new(n, d).ok_or("zero denominator")?;
-    if rebuilt.to_string() != minor {
-        return Err(format!("the stored polynomials give '{}', not the minor '{}'", strict::clip(&rebuilt.to_string()), strict::clip(minor)));
-    }
+    minor::check_is(minor, &n, &d)?;
     Ok(sn.times(sd))
 }

@@ -1,6 +1,7 @@
 //! Reads a stated minor ("(980*t_psi^2 - 980)/(t_psi^2 + 1)", the multipoly
-//! crate's printed form) back into a rational function, so that a minor can
-//! be compared with another by exact equality of functions (`--model`).
+//! crate's printed form) back into a numerator and a denominator, so that a
+//! minor is compared with the proof's polynomials, or with a model's minor,
+//! by exact equality of rational functions: N·d = n·D (no gcd, no printing).
 //!
 //! Grammar: minor := side ("/" side)?; side := "(" poly ")" | poly;
 //! poly := "-"? term ((" + " | " - ") term)*; term := q | q "*" mono | mono;
@@ -141,8 +142,27 @@ impl Parser<'_> {
     }
 }
 
-/// The rational function a stated minor names.
-pub(crate) fn parse(s: &str) -> Check<RatFunc> {
+/// A stated minor as numerator / denominator (not reduced).
+#[derive(Clone, Debug)]
+pub struct Minor {
+    pub numer: MPoly,
+    pub denom: MPoly,
+}
+
+impl Minor {
+    /// Equality of rational functions: N·d = n·D.
+    pub fn equals(&self, n: &MPoly, d: &MPoly) -> bool {
+        &self.numer * d == n * &self.denom
+    }
+
+    /// Equality with a rational function.
+    pub fn equals_ratfunc(&self, r: &RatFunc) -> bool {
+        self.equals(r.numer(), r.denom())
+    }
+}
+
+/// The minor a string states.
+pub(crate) fn parse(s: &str) -> Check<Minor> {
     if s.len() > MINOR_CHARS {
         return Err(format!(
             "minor too large ({} characters, limit {MINOR_CHARS})",
@@ -158,7 +178,27 @@ pub(crate) fn parse(s: &str) -> Check<RatFunc> {
     if p.at != s.len() {
         return p.fail("unexpected text");
     }
-    RatFunc::new(num, den).ok_or_else(|| "not a minor: zero denominator".into())
+    if den.is_zero() {
+        return Err("not a minor: zero denominator".into());
+    }
+    Ok(Minor {
+        numer: num,
+        denom: den,
+    })
+}
+
+/// The stated `minor` is the function `n / d`.
+pub(crate) fn check_is(minor: &str, n: &MPoly, d: &MPoly) -> Check<()> {
+    if parse(minor)?.equals(n, d) {
+        return Ok(());
+    }
+    let rebuilt =
+        RatFunc::new(n.clone(), d.clone()).map_or_else(|| "?".to_string(), |r| r.to_string());
+    Err(format!(
+        "the stored polynomials give '{}', not the minor '{}'",
+        crate::strict::clip(&rebuilt),
+        crate::strict::clip(minor)
+    ))
 }
 
 #[cfg(test)]
@@ -178,7 +218,13 @@ mod tests {
         ];
         for r in samples {
             let text = r.to_string();
-            assert_eq!(parse(&text).expect(&text), r, "{text}");
+            assert!(parse(&text).expect(&text).equals_ratfunc(&r), "{text}");
+            assert!(
+                !parse(&text)
+                    .expect(&text)
+                    .equals_ratfunc(&(r.clone() + c(1, 1))),
+                "{text}"
+            );
         }
     }
 
