@@ -39,15 +39,12 @@
 //! checker recomputes each leaf's Bernstein coefficients from the stored
 //! terms and the leaf box and checks they all have the leaf's sign.
 //!
-//! Claims the checker re-verifies: each minor string is the stored
-//! numerator/denominator; the square-free part and the Sturm sequence are the
-//! ones the stored polynomial gives; the number of distinct roots in the
-//! interval (recounted) is 0 for both; the signs at the sample (inside the
-//! interval) multiply to the claimed sign; the signs spell the pattern. The
-//! t-interval is an exact or outer image of the degree bounds ([`crate::angle`]).
-//! A radical variable (r2 with square 2) must have closed bounds lo > 0 with
-//! lo² < square < hi², so the proved sign holds at its square root
-//! ([`crate::failure`]).
+//! What the checker (crates/certcheck) re-verifies, and its limits, are in
+//! the README's certificate section: the proofs, and that the stated claim
+//! (family kind, condition, angle, variables, degrees → t-bounds, radicals,
+//! compensable failure pattern from "failure_geometry") is what they prove.
+//! The t-interval is an exact or outer image of the degree bounds
+//! ([`crate::angle`]); radical boxes come from [`crate::failure`].
 
 use crate::{
     BernsteinNode, BernsteinProof, BernsteinTree, Bound, Interval, MinorOutcome, PatternProof, PolySturm, SignProof,
