@@ -102,7 +102,8 @@ fn exact(alpha: &Q) -> Option<Q> {
 }
 
 /// Comparisons already decided (certificates repeat the same few bounds).
-static DECIDED: Mutex<Vec<((Q, Q), Option<Ordering>)>> = Mutex::new(Vec::new());
+type Decided = ((Q, Q), Option<Ordering>);
+static DECIDED: Mutex<Vec<Decided>> = Mutex::new(Vec::new());
 
 /// How the rational `t` compares with tan(α/2), for |α| < 180; `None` when
 /// the enclosures do not separate them.
@@ -112,10 +113,10 @@ pub(crate) fn compare(t: &Q, alpha: &Q) -> Option<Ordering> {
         return *o;
     }
     let o = compare_uncached(t, alpha);
-    if let Ok(mut d) = DECIDED.lock() {
-        if d.len() < 256 {
-            d.push((key, o));
-        }
+    if let Ok(mut d) = DECIDED.lock()
+        && d.len() < 256
+    {
+        d.push((key, o));
     }
     o
 }

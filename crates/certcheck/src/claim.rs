@@ -150,12 +150,10 @@ fn closed_range(v: &Variable) -> Check<(Q, Q)> {
 /// The stated degrees map into every angle variable's bounds.
 pub(crate) fn check_degrees(k: &Kind, d: &Degrees, vars: &[Variable]) -> Check<()> {
     d.validate()?;
-    if let Some(p) = k.point {
-        if !d.is_point(&Q::from(p)) {
-            return Err(format!(
-                "degrees must be the point [{p}, {p}] for this condition"
-            ));
-        }
+    if let Some(p) = k.point
+        && !d.is_point(&Q::from(p))
+    {
+        return Err(format!("degrees must be the point [{p}, {p}] for this condition"));
     }
     for name in k.angle_vars {
         let v = vars

@@ -77,10 +77,10 @@ fn narrowed_t_bounds_under_the_full_degree_range_are_rejected() {
     rejected(&c, "degrees vs 't_psi'");
 }
 
-fn hexa_failure_family<'a>(c: &'a mut Value, failed: &str) -> &'a mut Value {
+fn hexa_failure_family<'a>(c: &'a mut Value, failed: &Value) -> &'a mut Value {
     let fams = c["families"].as_array_mut().expect("families");
     fams.iter_mut()
-        .find(|f| f["name"] == "hover" && f["failed"].to_string() == failed)
+        .find(|f| f["name"] == "hover" && f["failed"] == *failed)
         .expect("family")
 }
 
@@ -88,7 +88,7 @@ fn hexa_failure_family<'a>(c: &'a mut Value, failed: &str) -> &'a mut Value {
 fn a_non_compensable_pattern_is_rejected() {
     // {2} is not compensable on hexa NNPPNP; the condition text follows the edit.
     let mut c = committed("hexa-nnppnp");
-    let f = hexa_failure_family(&mut c, "[1]");
+    let f = hexa_failure_family(&mut c, &json!([1]));
     f["failed"] = json!([2]);
     f["condition"] = json!("hover(psi = 0) with K_p·C_a(I−σ)·C_d, failed [2], r2 = √2, r3 = √3");
     rejected(&c, "not compensable");
@@ -98,7 +98,7 @@ fn a_non_compensable_pattern_is_rejected() {
 fn radical_edits_are_rejected() {
     let base = committed("hexa-nnppnp");
     let r3 = |c: &mut Value| -> Value {
-        let f = hexa_failure_family(c, "[1]");
+        let f = hexa_failure_family(c, &json!([1]));
         f["variables"]
             .as_array()
             .expect("vars")
@@ -110,20 +110,20 @@ fn radical_edits_are_rejected() {
     // Dropped radicals, and an r3 box [1.7, 1.71] that excludes √3.
     let mut c = base.clone();
     let i = r3(&mut c).as_u64().expect("index") as usize;
-    let f = hexa_failure_family(&mut c, "[1]");
+    let f = hexa_failure_family(&mut c, &json!([1]));
     f.as_object_mut().expect("object").remove("radicals");
     f["variables"][i]["lo"] = json!({ "closed": "17/10" });
     f["variables"][i]["hi"] = json!({ "closed": "171/100" });
     rejected(&c, "no 'radicals' entry");
-    hexa_failure_family(&mut c, "[1]")["radicals"] = base["families"][3]["radicals"].clone();
+    hexa_failure_family(&mut c, &json!([1]))["radicals"] = base["families"][3]["radicals"].clone();
     rejected(&c, "bounds [17/10, 171/100] of 'r3' do not enclose");
     // A wrong square.
     let mut c = base.clone();
-    hexa_failure_family(&mut c, "[1]")["radicals"][1]["square"] = json!("29/10");
+    hexa_failure_family(&mut c, &json!([1]))["radicals"][1]["square"] = json!("29/10");
     rejected(&c, "square");
     // A box below zero.
     let mut c = base;
-    let f = hexa_failure_family(&mut c, "[1]");
+    let f = hexa_failure_family(&mut c, &json!([1]));
     f["variables"][0]["lo"] = json!({ "closed": "-2" });
     f["variables"][0]["hi"] = json!({ "closed": "-1" });
     rejected(&c, "r2");
