@@ -287,6 +287,7 @@ pub fn check_cert(path: &Path, model: Option<&Path>) -> Exit {
             }
         },
     }
+    text += &format!("  not claimed: {}\n", rotorproof_certcheck::NOT_CLAIMED);
     print_out(&text);
     Exit::Ok
 }

@@ -103,10 +103,23 @@ fn minors(m: &Matrix<RatFunc>) -> Vec<RatFunc> {
 }
 
 /// The family's minors rebuilt from the model.
-pub fn rebuild(a: &Airframe, fam: &Family) -> Result<Vec<RatFunc>, String> {
-    let k = kp(a, fam)?;
+/// `base` keeps the K_p of the failure families' conditions (one per name,
+/// shared by all their patterns).
+pub fn rebuild(
+    a: &Airframe,
+    fam: &Family,
+    base: &mut Vec<(String, Matrix<RatFunc>)>,
+) -> Result<Vec<RatFunc>, String> {
     let Some(failed) = &fam.failed else {
-        return Ok(minors(&k));
+        return Ok(minors(&kp(a, fam)?));
+    };
+    let k = match base.iter().find(|(n, _)| *n == fam.name) {
+        Some((_, k)) => k.clone(),
+        None => {
+            let k = kp(a, fam)?;
+            base.push((fam.name.clone(), k.clone()));
+            k
+        }
     };
     let ca = a.effectiveness();
     let masked = Matrix::from_fn(ca.rows(), ca.cols(), |i, j| {
@@ -155,8 +168,9 @@ pub fn bind(a: &Airframe, s: &Summary) -> Result<Vec<String>, String> {
     }
     let mut lines = Vec::new();
     let mut bound = 0;
+    let mut base = Vec::new();
     for (i, fam) in s.families.iter().enumerate() {
-        match rebuild(a, fam) {
+        match rebuild(a, fam, &mut base) {
             Ok(rebuilt) if rebuilt.len() != fam.minors.len() => {
                 return Err(format!(
                     "families[{i}] ({}): the model gives {} minors, the certificate {}",

@@ -56,6 +56,10 @@ pub const VERIFIED: &str = "every sign proof re-verified; the signs spell each p
 variables and degree range of each family are consistent (t-bounds contain tan(α/2) of the stated degrees); \
 r2, r3 boxes contain √2, √3; every failed pattern is compensable for the certificate's failure geometry";
 
+/// What no check establishes: each listed family is a claim on its own.
+pub const NOT_CLAIMED: &str = "that the certificate lists every family or failure pattern a model would call for \
+(each listed family is checked on its own)";
+
 /// What it does not establish without `--model`.
 pub const NOT_VERIFIED: &str = "minors, model name and failure geometry are taken as given; bind them to a model \
 with `check-cert CERT.json --model MODEL.json`";
