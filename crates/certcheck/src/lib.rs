@@ -314,7 +314,7 @@ fn check_proof(minor: &str, p: &Value, vars: &[Value], budget: &Cell<u64>) -> Ch
     let claimed = sign_of(&str_at(p, "sign")?)?;
     let got = match str_at(p, "method")?.as_str() {
         "constant" => check_constant(minor, p)?,
-        "sturm" => check_sturm(minor, p, vars)?,
+        "sturm" => check_sturm(minor, p, vars, budget)?,
         "bernstein" => check_bernstein(minor, p, vars, budget)?,
         other => return Err(format!("unknown method '{}'", strict::clip(other))),
     };
@@ -338,7 +338,7 @@ fn lift(p: &Poly<Q>, v: &str) -> MPoly {
     MPoly::from_terms(p.coeffs().iter().enumerate().map(|(i, c)| (Monomial::power(Var::new(v), i as u32), c.clone())))
 }
 
-fn check_sturm(minor: &str, p: &Value, vars: &[Value]) -> Check<Sign> {
+fn check_sturm(minor: &str, p: &Value, vars: &[Value], budget: &Cell<u64>) -> Check<Sign> {
     object(p, "proof", &["minor", "sign", "method", "var", "sample", "numerator", "denominator"])?;
     let var = str_at(p, "var")?;
     let iv = variable(vars, &var)?;
@@ -346,20 +346,22 @@ fn check_sturm(minor: &str, p: &Value, vars: &[Value]) -> Check<Sign> {
     if !iv.contains(&sample) {
         return Err(format!("sample {sample} is outside the interval"));
     }
-    let n = check_side(p.get("numerator"), "numerator", &iv, &sample)?;
-    let d = check_side(p.get("denominator"), "denominator", &iv, &sample)?;
+    let n = check_side(p.get("numerator"), "numerator", &iv, &sample, budget)?;
+    let d = check_side(p.get("denominator"), "denominator", &iv, &sample, budget)?;
     minor::check_is(minor, &lift(&n.0, &var), &lift(&d.0, &var))?;
     Ok(n.1.times(d.1))
 }
 
 /// One side's polynomial and its verified sign on the interval.
-fn check_side(v: Option<&Value>, what: &str, iv: &Interval, sample: &Q) -> Check<(Poly<Q>, Sign)> {
+fn check_side(v: Option<&Value>, what: &str, iv: &Interval, sample: &Q, budget: &Cell<u64>) -> Check<(Poly<Q>, Sign)> {
     let v = v.ok_or_else(|| format!("missing '{what}'"))?;
     object(v, what, &["coeffs", "square_free", "sturm", "roots", "sign"])?;
     let p = poly(v.get("coeffs"), what)?;
     if p.is_zero() {
         return Err(format!("{what} is zero"));
     }
+    let cost = (p.coeffs().len() as u64).pow(2);
+    budget.set(budget.get().checked_sub(cost).ok_or("certificate too large: the work limit is exhausted")?);
     let sq = p.square_free_part();
     if poly(v.get("square_free"), what)? != sq {
         return Err(format!("{what}: stored square-free part is not the square-free part of the polynomial"));

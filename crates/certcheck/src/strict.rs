@@ -26,8 +26,11 @@ impl Limits {
     /// Depth of a Bernstein tree and its number of leaves.
     pub const DEPTH: usize = 40;
     pub const LEAVES: usize = 4096;
-    /// Work units (coefficients × terms, summed over every leaf) for the whole certificate.
-    pub const WORK: u64 = 200_000_000;
+    /// Work units for the whole certificate: a Bernstein leaf costs its
+    /// coefficients × terms, a Sturm side (degree + 1)². The largest shipped
+    /// certificate uses about a tenth of it; at the limit a check takes
+    /// seconds (a degree-48 leaf costs ~2400 units, ~40 ms).
+    pub const WORK: u64 = 300_000;
     /// Families of one certificate, and rotors of the failure geometry.
     pub const FAMILIES: usize = 4096;
     pub const ROTORS: usize = 16;

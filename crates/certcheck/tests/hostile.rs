@@ -158,3 +158,40 @@ fn claim_text_edits_are_rejected() {
     c["families"].as_array_mut().expect("families").push(dup);
     rejected(&c, "listed twice");
 }
+
+/// A full split tree of `depth` over t_psi ∈ [lo, hi] with leaves `sign`.
+fn full_tree(depth: u32, lo: f64, hi: f64, sign: &str) -> Value {
+    if depth == 0 {
+        return json!({ "leaf": sign });
+    }
+    let mid = (lo + hi) / 2.0;
+    // Dyadic midpoints of [−1, 1] are exact as p/2^k.
+    let k = 1u64 << 20;
+    let at = format!("{}/{k}", (mid * k as f64) as i64);
+    json!({ "split": 0, "at": at, "lo": full_tree(depth - 1, lo, mid, sign), "hi": full_tree(depth - 1, mid, hi, sign) })
+}
+
+#[test]
+fn the_work_limit_stops_a_huge_tree_in_bounded_time() {
+    // 1 + Σ t^i/10⁶ (i ≤ 48) is positive on [−1, 1]: every leaf verifies, but
+    // 256 leaves of 49 × 49 units exceed the certificate's work limit.
+    let mut terms = vec![json!({ "c": "1", "e": [0] })];
+    terms.extend((1..=48).map(|i| json!({ "c": "1/1000000", "e": [i] })));
+    let minor = (1..=48)
+        .rev()
+        .map(|i| format!("1/1000000*t_psi^{i}"))
+        .chain(["1".to_string()])
+        .collect::<Vec<_>>()
+        .join(" + ");
+    let minor = minor.replace("t_psi^1 ", "t_psi ");
+    let mut c = bernstein_hover(&minor, json!(["t_psi"]), json!(terms), "+");
+    let start = Instant::now();
+    check(&c).expect("one leaf is fine");
+    c["families"][0]["proofs"][0]["numerator"]["tree"] = full_tree(8, -1.0, 1.0, "+");
+    rejected(&c, "work limit");
+    assert!(
+        start.elapsed().as_secs_f64() < 30.0,
+        "{:?}",
+        start.elapsed()
+    );
+}
