@@ -11,7 +11,9 @@
 
 use rotorproof_airframe::Airframe;
 use rotorproof_certcheck::{Family, Summary};
-use rotorproof_design::{airframe_drag, airframe_model, symbolic_interactor};
+use rotorproof_design::{airframe_drag, airframe_model, default_shift, symbolic_interactor, symbolic_plant, thrust_lag_compensator};
+use rotorproof_interactor::compensate;
+use rotorproof_poly::RatFn;
 use rotorproof_dynamics::{Angle, Condition, Model, Param, Params};
 use rotorproof_field::{Field, Q23};
 use rotorproof_matrix::Matrix;
@@ -31,13 +33,13 @@ fn box_model(a: &Airframe, fam: &Family) -> Result<Model, String> {
     let [jx, jy, jz] = a.inertia.clone();
     let mut p = Params::symbolic()
         .with(Param::Ct, a.c_t.clone())
-        .with(Param::Cr, a.c_r.clone())
-        .with(Param::Gravity, a.g.clone());
+        .with(Param::Cr, a.c_r.clone());
     for (param, name, value) in [
         (Param::Mass, "m", a.mass.clone()),
         (Param::Jx, "J_x", jx),
         (Param::Jy, "J_y", jy),
         (Param::Jz, "J_z", jz),
+        (Param::Gravity, "g", a.g.clone()),
     ] {
         if !symbolic(name) {
             p = p.with(param, value);
@@ -48,29 +50,39 @@ fn box_model(a: &Airframe, fam: &Family) -> Result<Model, String> {
         .map_err(err)
 }
 
-/// The symbolic K_p of the family's condition.
+/// The symbolic K_p of the family's condition (K_pc of G·W_c for the
+/// compensated families).
 fn kp(a: &Airframe, fam: &Family) -> Result<Matrix<RatFunc>, String> {
-    let failure = fam.failed.is_some();
+    let psi_symbolic = fam.variables.iter().any(|v| v.name == "t_psi");
     let (model, cond) = match fam.name.as_str() {
-        "hover" if failure => (
-            airframe_model(a).map_err(err)?,
-            Condition::hover(Angle::zero()),
-        ),
-        "hover" => (
-            airframe_model(a).map_err(err)?,
-            Condition::hover(angle("t_psi")?),
-        ),
-        "cruise_x" => (
-            airframe_model(a).map_err(err)?,
-            Condition::cruise_x(angle("t_theta")?),
-        ),
+        "hover" | "hover_compensated" if psi_symbolic => (airframe_model(a).map_err(err)?, Condition::hover(angle("t_psi")?)),
+        "hover" => (airframe_model(a).map_err(err)?, Condition::hover(Angle::zero())),
+        "cruise_x" | "cruise_x_compensated" => (airframe_model(a).map_err(err)?, Condition::cruise_x(angle("t_theta")?)),
+        "cruise_y" => (airframe_model(a).map_err(err)?, Condition::cruise_y(angle("t_phi")?)),
+        "vertical_climb" => (airframe_model(a).map_err(err)?, Condition::vertical_climb(RatFunc::var("zdot"))),
         "fixed_attitude" => (
             box_model(a, fam)?,
             Condition::fixed_attitude(angle("t_phi")?, angle("t_theta")?, angle("t_psi")?),
         ),
         other => return Err(format!("no rebuild for family '{other}'")),
     };
+    if fam.name.ends_with("_compensated") {
+        return compensated_kp(&model, &cond);
+    }
     Ok(symbolic_interactor(&model, &cond).map_err(err)?.kp)
+}
+
+/// K_pc of G·W_c, W_c the design crate's thrust lag (7.11), from the
+/// symbolic plant at `cond`.
+fn compensated_kp(model: &Model, cond: &Condition) -> Result<Matrix<RatFunc>, String> {
+    let lift = |p: &rotorproof_poly::Poly<rotorproof_field::Q>| p.map(|c| RatFunc::constant(c.clone()));
+    let wc: Option<Vec<RatFn<RatFunc>>> =
+        thrust_lag_compensator().iter().map(|w| RatFn::new(lift(w.numer()), lift(w.denom()))).collect();
+    let wc = wc.ok_or("W_c has a zero denominator")?;
+    let plant = symbolic_plant(model, cond).map_err(err)?;
+    let report = compensate(&[plant], &wc, &default_shift()).map_err(err)?;
+    let inter = report.interactors.into_iter().next().ok_or("no interactor")?.map_err(err)?;
+    Ok(inter.kp)
 }
 
 /// a + b√2 + c√3 + d√6 ↦ a + b·r2 + c·r3 + d·r2·r3.

@@ -5,7 +5,7 @@
 //! map into the angle variables' bounds ([`crate::angle`]); radicals stand
 //! exactly for √2 (r2) and √3 (r3) with boxes that contain them.
 //!
-//! A new condition family is a new arm in [`kind`].
+//! A new condition family is a new arm in [`kinds`] and in [`condition`].
 
 use crate::Check;
 use crate::angle::{Degrees, covers};
@@ -35,27 +35,25 @@ pub(crate) struct Kind {
 
 const RADICALS: &[&str] = &["r2", "r3"];
 
-/// The kind of family `name`, with "failed" present or not.
-pub(crate) fn kind(name: &str, failure: bool) -> Check<Kind> {
-    let k = |angle, angle_vars, params, tail, point| Kind {
-        angle,
-        angle_vars,
-        params,
-        tail,
-        point,
-    };
+const ATTITUDE: &[&str] = &["t_phi", "t_theta", "t_psi"];
+/// Parameters a fixed-attitude family may make symbolic.
+const BOX: &[&str] = &["m", "J_x", "J_y", "J_z", "g"];
+const COMPENSATOR: &str = ", K_pc of G·W_c, W_c = diag(1/(s+2)^2, 1, 1, 1)";
+
+/// The kinds family `name` may be, with "failed" present or not; the
+/// variables pick one ([`pick`]).
+pub(crate) fn kinds(name: &str, failure: bool) -> Check<Vec<Kind>> {
+    let k = |angle, angle_vars, params, tail, point| Kind { angle, angle_vars, params, tail, point };
     Ok(match (name, failure) {
-        ("hover", false) => k("psi", &["t_psi"], &[], &[], None),
-        ("cruise_x", false) => k("theta", &["t_theta"], &[], &[], None),
-        ("fixed_attitude", false) => k(
-            "phi, theta, psi",
-            &["t_phi", "t_theta", "t_psi"],
-            &["m", "J_x", "J_y", "J_z"],
-            &[],
-            None,
-        ),
-        ("hover", true) => k("psi", &[], &[], RADICALS, Some(0)),
-        ("cruise_x", true) => k("theta", &["t_theta"], &[], RADICALS, None),
+        ("hover" | "hover_compensated", false) => vec![k("psi", &["t_psi"], &[], &[], None)],
+        ("cruise_x" | "cruise_x_compensated", false) => vec![k("theta", &["t_theta"], &[], &[], None)],
+        ("cruise_y", false) => vec![k("phi", &["t_phi"], &[], &[], None)],
+        ("vertical_climb", false) => vec![k("psi", &[], &["zdot"], &[], Some(0))],
+        ("fixed_attitude", false) => vec![k("phi, theta, psi", ATTITUDE, BOX, &[], None)],
+        ("hover", true) => {
+            vec![k("psi", &[], &[], RADICALS, Some(0)), k("psi", &["t_psi"], &[], RADICALS, None)]
+        }
+        ("cruise_x", true) => vec![k("theta", &["t_theta"], &[], RADICALS, None)],
         (other, f) => {
             return Err(format!(
                 "unknown family '{}'{}",
@@ -66,42 +64,67 @@ pub(crate) fn kind(name: &str, failure: bool) -> Check<Kind> {
     })
 }
 
+/// The first of `kinds` whose variables these are, or why none fits.
+pub(crate) fn pick(kinds: Vec<Kind>, vars: &[Variable]) -> Check<Kind> {
+    let mut why = String::new();
+    for k in kinds {
+        match check_variables(&k, vars) {
+            Ok(()) => return Ok(k),
+            Err(e) => why = e,
+        }
+    }
+    Err(why)
+}
+
 fn list(r: &[usize]) -> String {
-    format!(
-        "[{}]",
-        r.iter()
-            .map(usize::to_string)
-            .collect::<Vec<_>>()
-            .join(", ")
-    )
+    format!("[{}]", r.iter().map(usize::to_string).collect::<Vec<_>>().join(", "))
+}
+
+/// "[a, b)", "(-∞, b]": the prover's interval text.
+fn interval_text(iv: &Interval) -> String {
+    let lo = match &iv.lo {
+        Bound::Open(x) => format!("({x}"),
+        Bound::Closed(x) => format!("[{x}"),
+        _ => "(-∞".into(),
+    };
+    let hi = match &iv.hi {
+        Bound::Open(x) => format!("{x})"),
+        Bound::Closed(x) => format!("{x}]"),
+        _ => "∞)".into(),
+    };
+    format!("{lo}, {hi}")
+}
+
+/// "name(angle symbolic, t_angle = tan(angle/2))".
+fn symbolic(name: &str, angle: &str) -> String {
+    format!("{name}({angle} symbolic, t_{angle} = tan({angle}/2))")
 }
 
 /// The condition text the prover writes for this kind and these variables.
 pub(crate) fn condition(name: &str, vars: &[Variable], failed: Option<&[usize]>) -> String {
-    let base = match (name, failed.is_some()) {
-        ("hover", true) => "hover(psi = 0)".to_string(),
-        ("hover", false) => "hover(psi symbolic, t_psi = tan(psi/2))".to_string(),
-        ("cruise_x", _) => "cruise_x(theta symbolic, t_theta = tan(theta/2))".to_string(),
+    let has = |n: &str| vars.iter().any(|v| v.name == n);
+    let base = match name {
+        "hover" if failed.is_some() && !has("t_psi") => "hover(psi = 0)".to_string(),
+        "hover" => symbolic("hover", "psi"),
+        "cruise_x" => symbolic("cruise_x", "theta"),
+        "cruise_y" => symbolic("cruise_y", "phi"),
+        "hover_compensated" => symbolic("hover", "psi") + COMPENSATOR,
+        "cruise_x_compensated" => symbolic("cruise_x", "theta") + COMPENSATOR,
+        "vertical_climb" => {
+            let z = vars.iter().find(|v| v.name == "zdot").map(|v| interval_text(&v.interval));
+            format!("vertical_climb(zdot symbolic in m/s, zdot ∈ {}; level, psi = 0)", z.unwrap_or_default())
+        }
         _ => {
             let ranges: Vec<String> = vars
                 .iter()
                 .filter(|v| !v.name.starts_with("t_"))
-                .map(|v| match (&v.interval.lo, &v.interval.hi) {
-                    (Bound::Closed(a), Bound::Closed(b)) => format!("{} ∈ [{a}, {b}]", v.name),
-                    _ => format!("{} ∈ ?", v.name),
-                })
+                .map(|v| format!("{} ∈ {}", v.name, interval_text(&v.interval)))
                 .collect();
-            format!(
-                "fixed_attitude(phi, theta, psi symbolic, t_* = tan(*/2); {})",
-                ranges.join(", ")
-            )
+            format!("fixed_attitude(phi, theta, psi symbolic, t_* = tan(*/2); {})", ranges.join(", "))
         }
     };
     match failed {
-        Some(r) => format!(
-            "{base} with K_p·C_a(I−σ)·C_d, failed {}, r2 = √2, r3 = √3",
-            list(r)
-        ),
+        Some(r) => format!("{base} with K_p·C_a(I−σ)·C_d, failed {}, r2 = √2, r3 = √3", list(r)),
         None => base,
     }
 }
@@ -133,18 +156,7 @@ pub(crate) fn check_variables(k: &Kind, vars: &[Variable]) -> Check<()> {
             want.join(", ")
         ));
     }
-    for v in &vars[head..vars.len() - k.tail.len()] {
-        closed_range(v)?;
-    }
     Ok(())
-}
-
-/// A parameter's range: closed, finite, lo < hi.
-fn closed_range(v: &Variable) -> Check<(Q, Q)> {
-    match (&v.interval.lo, &v.interval.hi) {
-        (Bound::Closed(a), Bound::Closed(b)) if a < b => Ok((a.clone(), b.clone())),
-        _ => Err(format!("variable '{}' needs closed bounds lo < hi", v.name)),
-    }
 }
 
 /// The stated degrees map into every angle variable's bounds.

@@ -262,14 +262,14 @@ fn check_family(f: &Value, geometry: Option<&Geometry>, budget: &Cell<u64>) -> C
     let m = object(f, "family", &keys)?;
     let name = string(m, "name", "family")?;
     let failed = failed_rotors(m, geometry)?;
-    let kind = claim::kind(name, failed.is_some())?;
+    let kinds = claim::kinds(name, failed.is_some())?;
+    let raw_vars = array(m, "variables", "family")?;
+    let vars = variables(raw_vars)?;
+    let kind = claim::pick(kinds, &vars)?;
     let angle = string(m, "angle", "family")?;
     if angle != kind.angle {
         return Err(format!("angle '{}' is not '{}' for this family", strict::clip(angle), kind.angle));
     }
-    let raw_vars = array(m, "variables", "family")?;
-    let vars = variables(raw_vars)?;
-    claim::check_variables(&kind, &vars)?;
     let deg = degrees(field(m, "degrees", "family")?)?;
     claim::check_degrees(&kind, &deg, &vars)?;
     let condition = string(m, "condition", "family")?;
