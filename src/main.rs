@@ -20,7 +20,16 @@ pub enum Exit {
 }
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
+    // A non-UTF-8 argument is a usage error, not a panic (std::env::args panics).
+    let args: Result<Vec<String>, _> = std::env::args_os().skip(1).map(|a| a.into_string()).collect();
+    let args = match args {
+        Ok(a) => a,
+        Err(bad) => {
+            let shown = rotorproof_field::quote(&bad.to_string_lossy());
+            eprintln!("error: argument {shown} is not valid UTF-8 (run 'rotorproof help' for usage)");
+            return ExitCode::from(Exit::BadInput as u8);
+        }
+    };
     let code = match cli::parse(&args) {
         Err(e) => {
             eprintln!("error: {e} (run 'rotorproof help' for usage)");

@@ -446,3 +446,15 @@ fn rank_error_names_the_output() {
     assert!(!e.contains("row"), "{e}");
     assert_eq!(c["feasible"], false);
 }
+
+#[cfg(unix)]
+#[test]
+fn a_non_utf8_argument_is_a_usage_error_not_a_panic() {
+    use std::os::unix::ffi::OsStrExt;
+    let bad = std::ffi::OsStr::from_bytes(b"\xff");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_rotorproof")).arg("verify").arg(bad).output().expect("runs");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("not valid UTF-8") && !err.contains("panicked"), "{err}");
+}

@@ -85,12 +85,12 @@ fn interval_text(iv: &Interval) -> String {
     let lo = match &iv.lo {
         Bound::Open(x) => format!("({x}"),
         Bound::Closed(x) => format!("[{x}"),
-        _ => "(-∞".into(),
+        _ => "(-inf".into(),
     };
     let hi = match &iv.hi {
         Bound::Open(x) => format!("{x})"),
         Bound::Closed(x) => format!("{x}]"),
-        _ => "∞)".into(),
+        _ => "+inf)".into(),
     };
     format!("{lo}, {hi}")
 }

@@ -263,13 +263,14 @@ fn check_family(f: &Value, geometry: Option<&Geometry>, budget: &Cell<u64>) -> C
     let name = string(m, "name", "family")?;
     let failed = failed_rotors(m, geometry)?;
     let kinds = claim::kinds(name, failed.is_some())?;
+    // Every kind of one name has the same angle.
+    let angle = string(m, "angle", "family")?;
+    if angle != kinds[0].angle {
+        return Err(format!("angle '{}' is not '{}' for this family", strict::clip(angle), kinds[0].angle));
+    }
     let raw_vars = array(m, "variables", "family")?;
     let vars = variables(raw_vars)?;
     let kind = claim::pick(kinds, &vars)?;
-    let angle = string(m, "angle", "family")?;
-    if angle != kind.angle {
-        return Err(format!("angle '{}' is not '{}' for this family", strict::clip(angle), kind.angle));
-    }
     let deg = degrees(field(m, "degrees", "family")?)?;
     claim::check_degrees(&kind, &deg, &vars)?;
     let condition = string(m, "condition", "family")?;

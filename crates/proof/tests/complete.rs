@@ -3,7 +3,7 @@
 //! and its exact sign-change locations.
 
 use rotorproof_airframe::{Airframe, parse_model};
-use rotorproof_proof::certificate::{FamilyEntry, to_json};
+use rotorproof_proof::certificate::{FamilyEntry, failure_geometry, to_json};
 use rotorproof_proof::climb::{climb_range, vertical_climb};
 use rotorproof_proof::compensated::compensated;
 use rotorproof_proof::failure::failure_families_with_psi;
@@ -25,12 +25,20 @@ fn prove(f: &Family) -> PatternProof {
 
 /// The certificate of proved families, re-checked by rotorproof-certcheck.
 fn certificate(fams: &[Family], proofs: &[PatternProof]) -> serde_json::Value {
+    certificate_of(None, fams, proofs)
+}
+
+/// The same with the failure geometry of `a`, which failure families need.
+fn certificate_of(a: Option<&Airframe>, fams: &[Family], proofs: &[PatternProof]) -> serde_json::Value {
     let entries: Vec<FamilyEntry> = fams
         .iter()
         .zip(proofs)
         .map(|(f, p)| FamilyEntry::of(f, p))
         .collect();
-    let cert = to_json("test", &entries).expect("every family proved");
+    let mut cert = to_json("test", &entries).expect("every family proved");
+    if let Some(a) = a {
+        cert["failure_geometry"] = failure_geometry(a);
+    }
     let summary = rotorproof_certcheck::check(&cert).unwrap_or_else(|e| panic!("checker: {e}"));
     assert_eq!(summary.families.len(), fams.len());
     cert
@@ -237,7 +245,7 @@ fn cruise_y_compensated_and_failures_over_psi_are_proved_on_open_ranges() {
             f.failed
         );
     }
-    certificate(&fams, &proofs);
+    certificate_of(Some(&a), &fams, &proofs);
 }
 
 #[test]
