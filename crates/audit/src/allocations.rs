@@ -57,13 +57,7 @@ pub(crate) fn allocation_claim(
     let derived = a
         .normalized_effectiveness()
         .ok_or("claims: regular airframe")?;
-    let failed: Vec<usize> = c["failed"]
-        .as_array()
-        .into_iter()
-        .flatten()
-        .filter_map(Value::as_u64)
-        .map(|r| r as usize)
-        .collect();
+    let failed = crate::claims::rotors(&c["failed"]);
     let p = Pattern::from_failed(&failed);
     let lambda = crate::claims::matrix_of(&c["matrix"])?;
     let places = c["decimal_places"].as_u64().map(|k| k as u32);

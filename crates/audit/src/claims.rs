@@ -99,6 +99,30 @@ pub fn audit_claims(text: &str) -> Result<Vec<Finding>, String> {
     Ok(out)
 }
 
+impl Verdict {
+    /// Differs when any check differs, else not checkable when any was
+    /// undecided, else agrees.
+    pub fn of(differ: bool, undecided: bool) -> Verdict {
+        match (differ, undecided) {
+            (true, _) => Verdict::Differs,
+            (false, true) => Verdict::NotCheckable,
+            (false, false) => Verdict::Agrees,
+        }
+    }
+}
+
+impl Finding {
+    /// The finding of claim `c` (its "equation" and "what").
+    pub(crate) fn of(c: &Value, verdict: Verdict, details: Vec<String>) -> Result<Finding, String> {
+        Ok(Finding { equation: str_of(c, "equation")?, what: str_of(c, "what")?, verdict, details })
+    }
+}
+
+/// Rotor numbers of a JSON array of numbers.
+pub(crate) fn rotors(v: &Value) -> Vec<usize> {
+    v.as_array().into_iter().flatten().filter_map(Value::as_u64).map(|r| r as usize).collect()
+}
+
 pub(crate) fn str_of(c: &Value, key: &str) -> Result<String, String> {
     c[key].as_str().map(str::to_string).ok_or_else(|| format!("claims: '{key}' missing in {c}"))
 }
@@ -224,7 +248,7 @@ fn sets_of(v: &Value) -> BTreeSet<Vec<usize>> {
     v.as_array()
         .into_iter()
         .flatten()
-        .map(|s| s.as_array().into_iter().flatten().filter_map(Value::as_u64).map(|r| r as usize).collect())
+        .map(rotors)
         .collect()
 }
 
@@ -270,7 +294,7 @@ fn determinant_table(
         .as_array()
         .into_iter()
         .flatten()
-        .map(|s| s.as_array().into_iter().flatten().filter_map(Value::as_u64).map(|r| r as usize).collect())
+        .map(rotors)
         .collect();
     let values = c["values"].as_array().ok_or("claims: values")?;
     let det = |ca: &Matrix<Q23>, cd: &Matrix<Q23>, p: Pattern| {

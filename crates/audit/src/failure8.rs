@@ -218,13 +218,7 @@ fn patterns(c: &Value, a: &Airframe) -> Result<Vec<String>, String> {
     let analysis = analyze(a, 3).map_err(|e| e.to_string())?;
     let mut d = Vec::new();
     for s in c["patterns"].as_array().into_iter().flatten() {
-        let set: Vec<usize> = s
-            .as_array()
-            .into_iter()
-            .flatten()
-            .filter_map(Value::as_u64)
-            .map(|r| r as usize)
-            .collect();
+        let set = crate::claims::rotors(s);
         let p = Pattern::from_failed(&set);
         let ok = analysis
             .verdicts
@@ -375,12 +369,7 @@ pub(crate) fn failure_claim(c: &Value) -> Result<Finding, String> {
                     "not checkable yet: the prover left a minor undecided on the √2, √3 box"
                         .to_string(),
                 ];
-                return Ok(Finding {
-                    equation: str_of(c, "equation")?,
-                    what: str_of(c, "what")?,
-                    verdict: Verdict::NotCheckable,
-                    details,
-                });
+                return Finding::of(c, Verdict::NotCheckable, details);
             }
             (
                 d,
@@ -399,10 +388,5 @@ pub(crate) fn failure_claim(c: &Value) -> Result<Finding, String> {
     } else {
         d
     };
-    Ok(Finding {
-        equation: str_of(c, "equation")?,
-        what: str_of(c, "what")?,
-        verdict,
-        details,
-    })
+    Finding::of(c, verdict, details)
 }

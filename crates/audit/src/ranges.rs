@@ -290,17 +290,5 @@ pub(crate) fn sign_range_claim(c: &Value) -> Result<Finding, String> {
             ));
         }
     }
-    let verdict = if differ {
-        Verdict::Differs
-    } else if undecided {
-        Verdict::NotCheckable
-    } else {
-        Verdict::Agrees
-    };
-    Ok(Finding {
-        equation: str_of(c, "equation")?,
-        what: str_of(c, "what")?,
-        verdict,
-        details,
-    })
+    Finding::of(c, Verdict::of(differ, undecided), details)
 }
