@@ -40,6 +40,15 @@ fn flags_of(cert: &serde_json::Value) -> Vec<&'static str> {
     if fams.iter().any(|f| f.get("failed").is_some()) {
         flags.push("--failures");
     }
+    if fams.iter().any(|f| f["name"] == "cruise_y") {
+        flags.push("--cruise-y");
+    }
+    if fams.iter().any(|f| f["name"] == "vertical_climb") {
+        flags.extend(["--climb", "-30,10"]);
+    }
+    if fams.iter().any(|f| f["name"] == "hover_compensated") {
+        flags.push("--compensated");
+    }
     flags
 }
 
