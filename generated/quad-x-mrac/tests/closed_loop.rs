@@ -103,7 +103,7 @@ impl Compensator {
         Compensator(vec![0.0; NC])
     }
 
-    #[allow(unused_mut)]
+    #[allow(unused_mut, clippy::let_and_return)]
     fn step(&mut self, u: &[f64; M]) -> [f64; M] {
         let mut y = *u;
         y
