@@ -68,15 +68,22 @@ fn printed_matrix(c: &Value) -> Result<Vec<Vec<(String, Q)>>, String> {
         .collect()
 }
 
-/// One claim of the `numeric_gains` list.
-pub(crate) fn numeric_gain_claim(c: &Value) -> Result<Finding, String> {
+/// The claim's angle variable `t_<angle>` and a rational enclosure [lo, hi]
+/// of tan(x/2) for its "radians" x ∈ [0, 1].
+fn half_tangent_of(c: &Value) -> Result<(String, Q, Q), String> {
     let angle = str_of(c, "angle")?;
     let x = Q::parse(&str_of(c, "radians")?).map_err(|e| e.to_string())?;
     if x.is_negative() || x > Q::one() {
         return Err("claims: 'radians' must be in [0, 1]".into());
     }
     let (lo, hi) = tan_enclosure(&(x / Q::from(2)));
-    let var = format!("t_{angle}");
+    Ok((format!("t_{angle}"), lo, hi))
+}
+
+/// One claim of the `numeric_gains` list.
+pub(crate) fn numeric_gain_claim(c: &Value) -> Result<Finding, String> {
+    let angle = str_of(c, "angle")?;
+    let (var, lo, hi) = half_tangent_of(c)?;
     let p = Piece::half_tangent(&var);
     let comp = crate::interactors::compensated(c)?;
     let kp = interactor_at(
@@ -196,12 +203,7 @@ pub(crate) fn numeric_state_claim(c: &Value) -> Result<Finding, String> {
     use rotorproof_interactor::{lag, series_with_compensator};
     use rotorproof_poly::RatFn;
     let angle = str_of(c, "angle")?;
-    let x = Q::parse(&str_of(c, "radians")?).map_err(|e| e.to_string())?;
-    if x.is_negative() || x > Q::one() {
-        return Err("claims: 'radians' must be in [0, 1]".into());
-    }
-    let (lo, hi) = tan_enclosure(&(x / Q::from(2)));
-    let var = format!("t_{angle}");
+    let (var, lo, hi) = half_tangent_of(c)?;
     let t = Angle::from_half_tan_expr(rotorproof_multipoly::RatFunc::var(var.as_str()))
         .map_err(|e| e.to_string())?;
     let (cond, _) = crate::interactors::condition(&str_of(c, "condition")?, &|a| {
