@@ -96,7 +96,6 @@ pub(crate) fn numeric_gain_claim(c: &Value) -> Result<Finding, String> {
     let mid = (lo.clone() + hi.clone()) / Q::from(2);
     let at: BTreeMap<Var, Q> = [(Var::new(&var), mid)].into_iter().collect();
     let printed = printed_matrix(c)?;
-    let mut d = Vec::new();
     if printed.len() != kp.rows() || printed.iter().any(|r| r.len() != kp.cols()) {
         return Ok(fin(
             c,
@@ -104,19 +103,7 @@ pub(crate) fn numeric_gain_claim(c: &Value) -> Result<Finding, String> {
             vec![format!("shape differs: derived {:?}", kp.shape())],
         ));
     }
-    for (i, row) in printed.iter().enumerate() {
-        for (j, (s, v)) in row.iter().enumerate() {
-            let got = kp[(i, j)].eval(&at).ok_or("K_pc has a pole at the angle")?;
-            if (got.clone() - v.clone()).abs() > half_unit(s) {
-                d.push(format!(
-                    "entry ({}, {}): printed {s}, derived {:.4}",
-                    i + 1,
-                    j + 1,
-                    got.to_f64()
-                ));
-            }
-        }
-    }
+    let mut d = entry_diffs(&printed, &kp, &at)?;
     let minors = leading_minors(&kp).map_err(|e| e.to_string())?;
     let bx = [VarBound {
         name: var.clone(),
