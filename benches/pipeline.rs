@@ -4,8 +4,8 @@
 //! symbolic (c_t, c_r, g from Table 6.1): trim and Jacobians, G(s), the
 //! modified left interactor from the Markov parameters, K_p and its minors.
 
-use criterion::{criterion_group, criterion_main, Criterion};
-use rotorproof_dynamics::{linearize, Angle, Condition, Drag, Model, Param, Params};
+use criterion::{Criterion, criterion_group, criterion_main};
+use rotorproof_dynamics::{Angle, Condition, Drag, Model, Param, Params, linearize};
 use rotorproof_field::Q;
 use rotorproof_interactor::{leading_minors, left_interactor, transfer_matrix};
 use std::hint::black_box;
@@ -15,7 +15,9 @@ fn model() -> Model {
         .with(Param::Ct, Q::new(1, 4))
         .with(Param::Cr, Q::new(1, 1000))
         .with(Param::Gravity, Q::new(49, 5));
-    Model::under_actuated(Drag::Absolute).with_params(&params).expect("valid parameters")
+    Model::under_actuated(Drag::Absolute)
+        .with_params(&params)
+        .expect("valid parameters")
 }
 
 fn condition() -> Condition {
@@ -43,7 +45,9 @@ fn bench(c: &mut Criterion) {
     g.bench_function("trim + Jacobians + interactor + K_p + minors", |b| {
         b.iter(|| interactor_pipeline(black_box(&m), black_box(&cond)))
     });
-    g.bench_function("the same + G(s)", |b| b.iter(|| with_transfer_matrix(black_box(&m), black_box(&cond))));
+    g.bench_function("the same + G(s)", |b| {
+        b.iter(|| with_transfer_matrix(black_box(&m), black_box(&cond)))
+    });
     g.finish();
 }
 

@@ -190,14 +190,27 @@ pub fn parse(args: &[String]) -> Result<Command, UsageError> {
         Some("simulate") => parse_simulate(&args[1..]).map(Command::Simulate),
         Some("check-cert") => match &args[1..] {
             [file] if !file.starts_with("--") => Ok(Command::CheckCert(PathBuf::from(file), None)),
-            [file, flag, model] | [flag, model, file] if flag == "--model" && !file.starts_with("--") => {
-                Ok(Command::CheckCert(PathBuf::from(file), Some(PathBuf::from(model))))
+            [file, flag, model] | [flag, model, file]
+                if flag == "--model" && !file.starts_with("--") =>
+            {
+                Ok(Command::CheckCert(
+                    PathBuf::from(file),
+                    Some(PathBuf::from(model)),
+                ))
             }
-            _ => Err(UsageError("check-cert: give one certificate file, optionally with --model MODEL.json".into())),
+            _ => Err(UsageError(
+                "check-cert: give one certificate file, optionally with --model MODEL.json".into(),
+            )),
         },
         Some("audit") if args.len() == 1 => Ok(Command::Audit),
-        Some("audit") => Err(UsageError(format!("audit takes no arguments (got {})", quote(&args[1])))),
-        Some(other) => Err(UsageError(format!("unknown command {} (commands: verify, prove, check-cert, generate, simulate, audit, help)", quote(other)))),
+        Some("audit") => Err(UsageError(format!(
+            "audit takes no arguments (got {})",
+            quote(&args[1])
+        ))),
+        Some(other) => Err(UsageError(format!(
+            "unknown command {} (commands: verify, prove, check-cert, generate, simulate, audit, help)",
+            quote(other)
+        ))),
     }
 }
 
@@ -213,11 +226,17 @@ fn real(flag: &str, s: &str) -> Result<f64, UsageError> {
 
 /// A whole-number flag (`--max-failures`).
 fn whole(flag: &str, s: &str) -> Result<usize, UsageError> {
-    s.trim().parse().map_err(|_| UsageError(format!("{flag}: {} is not a whole number", quote(s))))
+    s.trim()
+        .parse()
+        .map_err(|_| UsageError(format!("{flag}: {} is not a whole number", quote(s))))
 }
 
-fn value<'a>(flag: &str, it: &mut impl Iterator<Item = &'a String>) -> Result<&'a String, UsageError> {
-    it.next().ok_or_else(|| UsageError(format!("{flag} needs a value")))
+fn value<'a>(
+    flag: &str,
+    it: &mut impl Iterator<Item = &'a String>,
+) -> Result<&'a String, UsageError> {
+    it.next()
+        .ok_or_else(|| UsageError(format!("{flag} needs a value")))
 }
 
 fn parse_verify(args: &[String]) -> Result<VerifyArgs, UsageError> {
@@ -241,7 +260,9 @@ fn parse_verify(args: &[String]) -> Result<VerifyArgs, UsageError> {
                     "text" => KfConvention::Text,
                     other => {
                         let shown: String = other.chars().take(40).collect();
-                        return Err(UsageError(format!("--kf-convention: '{shown}' is not 'moving' or 'text'")));
+                        return Err(UsageError(format!(
+                            "--kf-convention: '{shown}' is not 'moving' or 'text'"
+                        )));
                     }
                 };
             }
@@ -259,15 +280,33 @@ fn parse_verify(args: &[String]) -> Result<VerifyArgs, UsageError> {
                 }
                 v.f_max = Some(q);
             }
-            flag if flag.starts_with("--") => return Err(UsageError(format!("verify: unknown option {}", quote(flag)))),
+            flag if flag.starts_with("--") => {
+                return Err(UsageError(format!(
+                    "verify: unknown option {}",
+                    quote(flag)
+                )));
+            }
             _ => positional.push(a.clone()),
         }
     }
     v.source = match positional.as_slice() {
         [file] => Source::File(PathBuf::from(file)),
-        [frame, arrangement] => Source::Builtin { frame: frame.clone(), arrangement: arrangement.clone() },
-        [] => return Err(UsageError("verify: give a frame and an arrangement (e.g. octo NNPPNNPP) or a model file".into())),
-        more => return Err(UsageError(format!("verify: too many arguments ({})", quote(&more.join(" "))))),
+        [frame, arrangement] => Source::Builtin {
+            frame: frame.clone(),
+            arrangement: arrangement.clone(),
+        },
+        [] => {
+            return Err(UsageError(
+                "verify: give a frame and an arrangement (e.g. octo NNPPNNPP) or a model file"
+                    .into(),
+            ));
+        }
+        more => {
+            return Err(UsageError(format!(
+                "verify: too many arguments ({})",
+                quote(&more.join(" "))
+            )));
+        }
     };
     Ok(v)
 }
@@ -278,7 +317,10 @@ fn parse_pair(flag: &str, s: &str) -> Result<(Q, Q), UsageError> {
     let (lo, hi) = s.split_once(',').ok_or_else(bad)?;
     let (lo, hi) = (exact(flag, lo.trim())?, exact(flag, hi.trim())?);
     if lo > hi {
-        return Err(UsageError(format!("{flag}: need LO <= HI (got {})", quote(s))));
+        return Err(UsageError(format!(
+            "{flag}: need LO <= HI (got {})",
+            quote(s)
+        )));
     }
     Ok((lo, hi))
 }
@@ -290,7 +332,10 @@ fn parse_range(flag: &str, s: &str) -> Result<DegRange, UsageError> {
     let (lo, hi) = parse_pair(flag, inner.unwrap_or(t))?;
     let open = inner.is_some();
     if lo <= Q::from(-180) || hi >= Q::from(180) || (open && lo == hi) {
-        return Err(UsageError(format!("{flag}: need -180 < LO <= HI < 180, LO < HI when open (got {})", quote(s))));
+        return Err(UsageError(format!(
+            "{flag}: need -180 < LO <= HI < 180, LO < HI when open (got {})",
+            quote(s)
+        )));
     }
     Ok((lo, open, hi, open))
 }
@@ -298,9 +343,15 @@ fn parse_range(flag: &str, s: &str) -> Result<DegRange, UsageError> {
 fn parse_theta(s: &str) -> Result<(Q, Q), UsageError> {
     let bad = || UsageError(format!("--theta-deg: {} is not LO,HI in degrees", quote(s)));
     let (lo, hi) = s.split_once(',').ok_or_else(bad)?;
-    let (lo, hi) = (exact("--theta-deg", lo.trim())?, exact("--theta-deg", hi.trim())?);
+    let (lo, hi) = (
+        exact("--theta-deg", lo.trim())?,
+        exact("--theta-deg", hi.trim())?,
+    );
     if lo > hi || lo <= Q::from(-180) || hi >= Q::from(180) {
-        return Err(UsageError(format!("--theta-deg: need -180 < LO <= HI < 180 (got {})", quote(s))));
+        return Err(UsageError(format!(
+            "--theta-deg: need -180 < LO <= HI < 180 (got {})",
+            quote(s)
+        )));
     }
     Ok((lo, hi))
 }
@@ -331,33 +382,56 @@ fn parse_prove(args: &[String]) -> Result<ProveArgs, UsageError> {
                 (p.failures, p.max_failures) = (true, Some(whole(a, s)?));
             }
             "--theta-deg" => p.theta_deg = Some(parse_theta(value(a, &mut it)?)?),
-            "--failures-psi" => (p.failures, p.failures_psi) = (true, Some(parse_range(a, value(a, &mut it)?)?)),
+            "--failures-psi" => {
+                (p.failures, p.failures_psi) = (true, Some(parse_range(a, value(a, &mut it)?)?))
+            }
             "--cruise-y" => p.cruise_y = true,
-            "--phi-deg" => (p.cruise_y, p.phi_deg) = (true, Some(parse_range(a, value(a, &mut it)?)?)),
+            "--phi-deg" => {
+                (p.cruise_y, p.phi_deg) = (true, Some(parse_range(a, value(a, &mut it)?)?))
+            }
             "--climb" => p.climb = Some(parse_pair(a, value(a, &mut it)?)?),
             "--compensated" => p.compensated = true,
-            flag if flag.starts_with("--") => return Err(UsageError(format!("prove: unknown option {}", quote(flag)))),
+            flag if flag.starts_with("--") => {
+                return Err(UsageError(format!("prove: unknown option {}", quote(flag))));
+            }
             _ => positional.push(a.clone()),
         }
     }
     p.source = match positional.as_slice() {
         [file] => Source::File(PathBuf::from(file)),
-        [frame, arrangement] => Source::Builtin { frame: frame.clone(), arrangement: arrangement.clone() },
-        [] => return Err(UsageError("prove: give a model file or a frame and an arrangement".into())),
-        more => return Err(UsageError(format!("prove: too many arguments ({})", quote(&more.join(" "))))),
+        [frame, arrangement] => Source::Builtin {
+            frame: frame.clone(),
+            arrangement: arrangement.clone(),
+        },
+        [] => {
+            return Err(UsageError(
+                "prove: give a model file or a frame and an arrangement".into(),
+            ));
+        }
+        more => {
+            return Err(UsageError(format!(
+                "prove: too many arguments ({})",
+                quote(&more.join(" "))
+            )));
+        }
     };
     Ok(p)
 }
 
 fn parse_generate(args: &[String]) -> Result<GenerateArgs, UsageError> {
-    let (mut positional, mut scheme, mut out, mut condition, mut sample_time) = (Vec::new(), None, None, None, None);
-    let (mut patterns, mut basis, mut pole, mut compensator, mut gamma) = (None, None, None, false, None);
+    let (mut positional, mut scheme, mut out, mut condition, mut sample_time) =
+        (Vec::new(), None, None, None, None);
+    let (mut patterns, mut basis, mut pole, mut compensator, mut gamma) =
+        (None, None, None, false, None);
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
             "--scheme" => {
                 let s = value(a, &mut it)?;
-                scheme = Some(rotorproof_codegen::Scheme::parse(s).map_err(|e| UsageError(format!("--scheme: {e}")))?);
+                scheme = Some(
+                    rotorproof_codegen::Scheme::parse(s)
+                        .map_err(|e| UsageError(format!("--scheme: {e}")))?,
+                );
             }
             "--out" => out = Some(PathBuf::from(value(a, &mut it)?)),
             "--condition" => condition = Some(value(a, &mut it)?.clone()),
@@ -365,12 +439,16 @@ fn parse_generate(args: &[String]) -> Result<GenerateArgs, UsageError> {
                 let s = value(a, &mut it)?;
                 let t = real(a, s)?;
                 if t <= 0.0 {
-                    return Err(UsageError(format!("--sample-time: must be positive (got {})", quote(s))));
+                    return Err(UsageError(format!(
+                        "--sample-time: must be positive (got {})",
+                        quote(s)
+                    )));
                 }
                 sample_time = Some(t);
             }
             "--patterns" => {
-                let p = rotorproof_codegen::parse_patterns(value(a, &mut it)?).map_err(|e| UsageError(format!("--patterns: {e}")))?;
+                let p = rotorproof_codegen::parse_patterns(value(a, &mut it)?)
+                    .map_err(|e| UsageError(format!("--patterns: {e}")))?;
                 patterns = Some(p);
             }
             "--basis" => basis = Some(parse_basis(value(a, &mut it)?)?),
@@ -379,7 +457,10 @@ fn parse_generate(args: &[String]) -> Result<GenerateArgs, UsageError> {
                 let s = value(a, &mut it)?;
                 let g = real(a, s)?;
                 if g < 0.0 {
-                    return Err(UsageError(format!("--gamma: {} is not a non-negative number", quote(s))));
+                    return Err(UsageError(format!(
+                        "--gamma: {} is not a non-negative number",
+                        quote(s)
+                    )));
                 }
                 gamma = Some(g);
             }
@@ -387,30 +468,67 @@ fn parse_generate(args: &[String]) -> Result<GenerateArgs, UsageError> {
                 let s = value(a, &mut it)?;
                 let q = exact(a, s)?;
                 if !q.is_positive() {
-                    return Err(UsageError(format!("--pole: {} is not a positive exact number (e.g. 3 or 5/2)", quote(s))));
+                    return Err(UsageError(format!(
+                        "--pole: {} is not a positive exact number (e.g. 3 or 5/2)",
+                        quote(s)
+                    )));
                 }
                 pole = Some(q);
             }
-            flag if flag.starts_with("--") => return Err(UsageError(format!("generate: unknown option {}", quote(flag)))),
+            flag if flag.starts_with("--") => {
+                return Err(UsageError(format!(
+                    "generate: unknown option {}",
+                    quote(flag)
+                )));
+            }
             _ => positional.push(a.clone()),
         }
     }
     let model = match positional.as_slice() {
         [file] => PathBuf::from(file),
         [] => return Err(UsageError("generate: give a model file".into())),
-        more => return Err(UsageError(format!("generate: too many arguments ({})", quote(&more.join(" "))))),
+        more => {
+            return Err(UsageError(format!(
+                "generate: too many arguments ({})",
+                quote(&more.join(" "))
+            )));
+        }
     };
-    let scheme = scheme.ok_or_else(|| UsageError("generate: --scheme is required (schemes: mrac, failure, distributed)".into()))?;
+    let scheme = scheme.ok_or_else(|| {
+        UsageError("generate: --scheme is required (schemes: mrac, failure, distributed)".into())
+    })?;
     let out = out.ok_or_else(|| UsageError("generate: --out DIR is required".into()))?;
-    Ok(GenerateArgs { model, scheme, out, condition, sample_time, patterns, basis, pole, compensator, gamma })
+    Ok(GenerateArgs {
+        model,
+        scheme,
+        out,
+        condition,
+        sample_time,
+        patterns,
+        basis,
+        pole,
+        compensator,
+        gamma,
+    })
 }
 
 /// "1,2.5" → [1.0, 2.5]; each a positive finite rad/s (empty: no basis).
 fn parse_basis(s: &str) -> Result<Vec<f64>, UsageError> {
-    s.split(',').map(str::trim).filter(|t| !t.is_empty()).map(|t| {
-        let w = real("--basis", t)?;
-        if w > 0.0 { Ok(w) } else { Err(UsageError(format!("--basis: {} is not a positive frequency in rad/s", quote(t)))) }
-    }).collect()
+    s.split(',')
+        .map(str::trim)
+        .filter(|t| !t.is_empty())
+        .map(|t| {
+            let w = real("--basis", t)?;
+            if w > 0.0 {
+                Ok(w)
+            } else {
+                Err(UsageError(format!(
+                    "--basis: {} is not a positive frequency in rad/s",
+                    quote(t)
+                )))
+            }
+        })
+        .collect()
 }
 
 fn parse_simulate(args: &[String]) -> Result<SimulateArgs, UsageError> {
@@ -424,19 +542,42 @@ fn parse_simulate(args: &[String]) -> Result<SimulateArgs, UsageError> {
                 let s = value(a, &mut it)?;
                 let t = real(a, s)?;
                 if t <= 0.0 {
-                    return Err(UsageError(format!("--horizon: must be positive (got {})", quote(s))));
+                    return Err(UsageError(format!(
+                        "--horizon: must be positive (got {})",
+                        quote(s)
+                    )));
                 }
                 horizon = Some(t);
             }
-            flag if flag.starts_with("--") => return Err(UsageError(format!("simulate: unknown option {}", quote(flag)))),
+            flag if flag.starts_with("--") => {
+                return Err(UsageError(format!(
+                    "simulate: unknown option {}",
+                    quote(flag)
+                )));
+            }
             _ => positional.push(a.clone()),
         }
     }
     let (model, scenario) = match positional.as_slice() {
         [m, s] => (PathBuf::from(m), PathBuf::from(s)),
-        [] | [_] => return Err(UsageError("simulate: give a model file and a scenario file".into())),
-        more => return Err(UsageError(format!("simulate: too many arguments ({})", quote(&more.join(" "))))),
+        [] | [_] => {
+            return Err(UsageError(
+                "simulate: give a model file and a scenario file".into(),
+            ));
+        }
+        more => {
+            return Err(UsageError(format!(
+                "simulate: too many arguments ({})",
+                quote(&more.join(" "))
+            )));
+        }
     };
     let out = out.ok_or_else(|| UsageError("simulate: --out DIR is required".into()))?;
-    Ok(SimulateArgs { model, scenario, out, horizon, allow_noncompensable: allow })
+    Ok(SimulateArgs {
+        model,
+        scenario,
+        out,
+        horizon,
+        allow_noncompensable: allow,
+    })
 }

@@ -8,7 +8,8 @@ use std::path::Path;
 
 /// Renders the crate and writes its files; the error is one line for stderr.
 pub fn run(args: &GenerateArgs) -> Result<Vec<String>, String> {
-    let text = std::fs::read_to_string(&args.model).map_err(|e| format!("{}: {e}", args.model.display()))?;
+    let text = std::fs::read_to_string(&args.model)
+        .map_err(|e| format!("{}: {e}", args.model.display()))?;
     let name = crate_name(&args.out)?;
     let model_path = banner_path(&args.model);
     let mut o = Options::new(&model_path, &text, args.scheme, &name);
@@ -31,16 +32,28 @@ pub fn run(args: &GenerateArgs) -> Result<Vec<String>, String> {
     }
     let files = generate(&o).map_err(|e| e.to_string())?;
     prepare_out(&args.out)?;
-    files.iter().map(|(rel, contents)| write(&args.out, rel, contents)).collect()
+    files
+        .iter()
+        .map(|(rel, contents)| write(&args.out, rel, contents))
+        .collect()
 }
 
 /// The last component of `--out`, which must be a valid package name.
 fn crate_name(out: &Path) -> Result<String, String> {
     let name = out.file_name().and_then(|n| n.to_str()).unwrap_or_default();
     let valid = !name.is_empty()
-        && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_')
+        && name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_')
         && name.starts_with(|c: char| c.is_ascii_alphabetic());
-    if valid { Ok(name.to_string()) } else { Err(format!("--out: {} does not end in a valid crate name", quote(&out.display().to_string()))) }
+    if valid {
+        Ok(name.to_string())
+    } else {
+        Err(format!(
+            "--out: {} does not end in a valid crate name",
+            quote(&out.display().to_string())
+        ))
+    }
 }
 
 /// `--out` must be new, empty, or a previous output of `generate`: its Cargo.toml
@@ -52,12 +65,16 @@ fn prepare_out(out: &Path) -> Result<(), String> {
     if out.exists() && !out.is_dir() {
         return Err(format!("--out: {} is a file, not a directory", shown()));
     }
-    let Ok(mut entries) = std::fs::read_dir(out) else { return Ok(()) };
+    let Ok(mut entries) = std::fs::read_dir(out) else {
+        return Ok(());
+    };
     if entries.next().is_none() {
         return Ok(());
     }
     let cargo = std::fs::read_to_string(out.join("Cargo.toml")).unwrap_or_default();
-    if !(opens_with_banner(&out.join("Cargo.toml")) && cargo.contains("[package.metadata.rotorproof]")) {
+    if !(opens_with_banner(&out.join("Cargo.toml"))
+        && cargo.contains("[package.metadata.rotorproof]"))
+    {
         return Err(format!(
             "--out: {} is not empty and is not a previous output of generate (no [package.metadata.rotorproof] in its Cargo.toml); give a new or empty directory",
             shown()
@@ -68,7 +85,9 @@ fn prepare_out(out: &Path) -> Result<(), String> {
 
 /// Whether the file's first line is the @generated banner of rotorproof.
 fn opens_with_banner(path: &Path) -> bool {
-    let Ok(file) = std::fs::File::open(path) else { return false };
+    let Ok(file) = std::fs::File::open(path) else {
+        return false;
+    };
     let mut first = String::new();
     // At most one short line is read, whatever the file's size.
     let _ = BufReader::new(file.take(512)).read_line(&mut first);

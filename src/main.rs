@@ -21,12 +21,17 @@ pub enum Exit {
 
 fn main() -> ExitCode {
     // A non-UTF-8 argument is a usage error, not a panic (std::env::args panics).
-    let args: Result<Vec<String>, _> = std::env::args_os().skip(1).map(|a| a.into_string()).collect();
+    let args: Result<Vec<String>, _> = std::env::args_os()
+        .skip(1)
+        .map(|a| a.into_string())
+        .collect();
     let args = match args {
         Ok(a) => a,
         Err(bad) => {
             let shown = rotorproof_field::quote(&bad.to_string_lossy());
-            eprintln!("error: argument {shown} is not valid UTF-8 (run 'rotorproof help' for usage)");
+            eprintln!(
+                "error: argument {shown} is not valid UTF-8 (run 'rotorproof help' for usage)"
+            );
             return ExitCode::from(Exit::BadInput as u8);
         }
     };
@@ -57,7 +62,12 @@ fn run(cmd: cli::Command) -> Exit {
         cli::Command::Simulate(args) => simulate::run(&args),
         cli::Command::Generate(args) => match generate::run(&args) {
             Ok(written) => {
-                print_out(&written.iter().map(|p| format!("wrote {p}\n")).collect::<String>());
+                print_out(
+                    &written
+                        .iter()
+                        .map(|p| format!("wrote {p}\n"))
+                        .collect::<String>(),
+                );
                 Exit::Ok
             }
             Err(e) => {
@@ -83,8 +93,11 @@ fn run(cmd: cli::Command) -> Exit {
             Ok((mut v, mut exit)) => {
                 // A stated sign pattern must also be proved over the families of `prove`
                 // (which are operating conditions only of an aircraft that hovers).
-                let proved =
-                    if v.lattice.hovers { prove::proof_expectations(&v.airframe) } else { Ok(verify::unflyable_proof(&v.airframe)) };
+                let proved = if v.lattice.hovers {
+                    prove::proof_expectations(&v.airframe)
+                } else {
+                    Ok(verify::unflyable_proof(&v.airframe))
+                };
                 match proved {
                     Ok(broken) if broken.is_empty() => {}
                     Ok(broken) => {

@@ -11,13 +11,16 @@
 
 use rotorproof_airframe::Airframe;
 use rotorproof_certcheck::{Family, Summary};
-use rotorproof_design::{airframe_drag, airframe_model, default_shift, symbolic_interactor, symbolic_plant, thrust_lag_compensator};
-use rotorproof_interactor::compensate;
-use rotorproof_poly::RatFn;
+use rotorproof_design::{
+    airframe_drag, airframe_model, default_shift, symbolic_interactor, symbolic_plant,
+    thrust_lag_compensator,
+};
 use rotorproof_dynamics::{Angle, Condition, Model, Param, Params};
 use rotorproof_field::{Field, Q23};
+use rotorproof_interactor::compensate;
 use rotorproof_matrix::Matrix;
 use rotorproof_multipoly::RatFunc;
+use rotorproof_poly::RatFn;
 
 fn err(e: impl std::fmt::Display) -> String {
     e.to_string()
@@ -55,11 +58,26 @@ fn box_model(a: &Airframe, fam: &Family) -> Result<Model, String> {
 fn kp(a: &Airframe, fam: &Family) -> Result<Matrix<RatFunc>, String> {
     let psi_symbolic = fam.variables.iter().any(|v| v.name == "t_psi");
     let (model, cond) = match fam.name.as_str() {
-        "hover" | "hover_compensated" if psi_symbolic => (airframe_model(a).map_err(err)?, Condition::hover(angle("t_psi")?)),
-        "hover" => (airframe_model(a).map_err(err)?, Condition::hover(Angle::zero())),
-        "cruise_x" | "cruise_x_compensated" => (airframe_model(a).map_err(err)?, Condition::cruise_x(angle("t_theta")?)),
-        "cruise_y" => (airframe_model(a).map_err(err)?, Condition::cruise_y(angle("t_phi")?)),
-        "vertical_climb" => (airframe_model(a).map_err(err)?, Condition::vertical_climb(RatFunc::var("zdot"))),
+        "hover" | "hover_compensated" if psi_symbolic => (
+            airframe_model(a).map_err(err)?,
+            Condition::hover(angle("t_psi")?),
+        ),
+        "hover" => (
+            airframe_model(a).map_err(err)?,
+            Condition::hover(Angle::zero()),
+        ),
+        "cruise_x" | "cruise_x_compensated" => (
+            airframe_model(a).map_err(err)?,
+            Condition::cruise_x(angle("t_theta")?),
+        ),
+        "cruise_y" => (
+            airframe_model(a).map_err(err)?,
+            Condition::cruise_y(angle("t_phi")?),
+        ),
+        "vertical_climb" => (
+            airframe_model(a).map_err(err)?,
+            Condition::vertical_climb(RatFunc::var("zdot")),
+        ),
         "fixed_attitude" => (
             box_model(a, fam)?,
             Condition::fixed_attitude(angle("t_phi")?, angle("t_theta")?, angle("t_psi")?),
@@ -75,13 +93,21 @@ fn kp(a: &Airframe, fam: &Family) -> Result<Matrix<RatFunc>, String> {
 /// K_pc of G·W_c, W_c the design crate's thrust lag (7.11), from the
 /// symbolic plant at `cond`.
 fn compensated_kp(model: &Model, cond: &Condition) -> Result<Matrix<RatFunc>, String> {
-    let lift = |p: &rotorproof_poly::Poly<rotorproof_field::Q>| p.map(|c| RatFunc::constant(c.clone()));
-    let wc: Option<Vec<RatFn<RatFunc>>> =
-        thrust_lag_compensator().iter().map(|w| RatFn::new(lift(w.numer()), lift(w.denom()))).collect();
+    let lift =
+        |p: &rotorproof_poly::Poly<rotorproof_field::Q>| p.map(|c| RatFunc::constant(c.clone()));
+    let wc: Option<Vec<RatFn<RatFunc>>> = thrust_lag_compensator()
+        .iter()
+        .map(|w| RatFn::new(lift(w.numer()), lift(w.denom())))
+        .collect();
     let wc = wc.ok_or("W_c has a zero denominator")?;
     let plant = symbolic_plant(model, cond).map_err(err)?;
     let report = compensate(&[plant], &wc, &default_shift()).map_err(err)?;
-    let inter = report.interactors.into_iter().next().ok_or("no interactor")?.map_err(err)?;
+    let inter = report
+        .interactors
+        .into_iter()
+        .next()
+        .ok_or("no interactor")?
+        .map_err(err)?;
     Ok(inter.kp)
 }
 

@@ -3,16 +3,23 @@
 use crate::cli::KfConvention;
 use crate::verify::Verification;
 use rotorproof_design::{Compensation, ConditionReport, ResolvedAngle};
+use rotorproof_failures::{Pattern, PatternVerdict, allocation, sign_pattern};
 use rotorproof_field::{OrderedField, Q, Q23};
-use rotorproof_failures::{allocation, sign_pattern, Pattern, PatternVerdict};
 use rotorproof_matrix::Matrix;
-use serde_json::{json, Value};
+use serde_json::{Value, json};
 use std::fmt::Write;
 
 /// `{1,4} {2,5}`.
 pub fn sets(sets: &[Vec<usize>]) -> String {
-    let s: Vec<String> = sets.iter().map(|r| Pattern::from_failed(r).to_string()).collect();
-    if s.is_empty() { "none".into() } else { s.join(" ") }
+    let s: Vec<String> = sets
+        .iter()
+        .map(|r| Pattern::from_failed(r).to_string())
+        .collect();
+    if s.is_empty() {
+        "none".into()
+    } else {
+        s.join(" ")
+    }
 }
 
 fn exact(x: &Q23) -> Value {
@@ -20,7 +27,17 @@ fn exact(x: &Q23) -> Value {
 }
 
 fn matrix_json(m: &Matrix<Q23>) -> Value {
-    Value::Array((0..m.rows()).map(|i| Value::Array((0..m.cols()).map(|j| json!(m[(i, j)].to_string())).collect())).collect())
+    Value::Array(
+        (0..m.rows())
+            .map(|i| {
+                Value::Array(
+                    (0..m.cols())
+                        .map(|j| json!(m[(i, j)].to_string()))
+                        .collect(),
+                )
+            })
+            .collect(),
+    )
 }
 
 fn pattern_json(v: &PatternVerdict, ca: &Matrix<Q23>, allocations: bool) -> Value {
@@ -41,8 +58,18 @@ fn pattern_json(v: &PatternVerdict, ca: &Matrix<Q23>, allocations: bool) -> Valu
 pub fn to_json(v: &Verification, allocations: bool) -> Value {
     let a = &v.airframe;
     let ca = a.effectiveness();
-    let counts: serde_json::Map<String, Value> = v.analysis.counts().into_iter().map(|(k, c)| (k.to_string(), json!(c))).collect();
-    let minimal: Vec<Vec<usize>> = v.lattice.minimal_uncompensable.iter().map(|p| p.failed()).collect();
+    let counts: serde_json::Map<String, Value> = v
+        .analysis
+        .counts()
+        .into_iter()
+        .map(|(k, c)| (k.to_string(), json!(c)))
+        .collect();
+    let minimal: Vec<Vec<usize>> = v
+        .lattice
+        .minimal_uncompensable
+        .iter()
+        .map(|p| p.failed())
+        .collect();
     json!({
         "airframe": {
             "name": a.name,
@@ -87,7 +114,9 @@ pub fn to_json(v: &Verification, allocations: bool) -> Value {
 }
 
 fn ttw(v: &PatternVerdict) -> String {
-    v.min_thrust_to_weight.as_ref().map_or("-".into(), |t| format!("{:.4}  ({t})", t.to_f64()))
+    v.min_thrust_to_weight
+        .as_ref()
+        .map_or("-".into(), |t| format!("{:.4}  ({t})", t.to_f64()))
 }
 
 /// "cannot hover: …" for an aircraft that cannot hover with every rotor working.
@@ -95,7 +124,10 @@ fn hover_line(v: &Verification) -> Option<String> {
     if v.lattice.hovers {
         return None;
     }
-    let why = v.hover_failure.as_ref().map_or("the hover wrench is not inside what the rotors can produce".into(), ToString::to_string);
+    let why = v.hover_failure.as_ref().map_or(
+        "the hover wrench is not inside what the rotors can produce".into(),
+        ToString::to_string,
+    );
     Some(format!("cannot hover: {why}; no failure analysis applies"))
 }
 
@@ -108,24 +140,69 @@ pub fn to_tables(v: &Verification, allocations: bool) -> String {
     for n in &v.notes {
         let _ = writeln!(s, "{n}");
     }
-    let limit = a.f_max.as_ref().map_or("none (thrusts in [0, ∞))".into(), |f| format!("{} N per rotor", f.to_decimal_string()));
-    let _ = writeln!(s, "airframe  {} ({}), {} rotors, spins {} from rotor 1", a.name, v.source, a.rotor_count(), a.arrangement());
-    let _ = writeln!(s, "          m = {} kg, g = {} m/s², thrust limit {limit}\n", a.mass.to_decimal_string(), a.g.to_decimal_string());
+    let limit = a
+        .f_max
+        .as_ref()
+        .map_or("none (thrusts in [0, ∞))".into(), |f| {
+            format!("{} N per rotor", f.to_decimal_string())
+        });
+    let _ = writeln!(
+        s,
+        "airframe  {} ({}), {} rotors, spins {} from rotor 1",
+        a.name,
+        v.source,
+        a.rotor_count(),
+        a.arrangement()
+    );
+    let _ = writeln!(
+        s,
+        "          m = {} kg, g = {} m/s², thrust limit {limit}\n",
+        a.mass.to_decimal_string(),
+        a.g.to_decimal_string()
+    );
     let _ = writeln!(s, "compensable patterns by number of failed rotors:");
-    let total: std::collections::BTreeMap<usize, usize> = v.analysis.verdicts.iter().fold(Default::default(), |mut m, p| {
-        *m.entry(p.pattern.len()).or_default() += 1;
-        m
-    });
+    let total: std::collections::BTreeMap<usize, usize> =
+        v.analysis
+            .verdicts
+            .iter()
+            .fold(Default::default(), |mut m, p| {
+                *m.entry(p.pattern.len()).or_default() += 1;
+                m
+            });
     for (k, c) in v.analysis.counts() {
-        let _ = writeln!(s, "  {k} failed: {c:>3} of {:>3}", total.get(&k).copied().unwrap_or(0));
+        let _ = writeln!(
+            s,
+            "  {k} failed: {c:>3} of {:>3}",
+            total.get(&k).copied().unwrap_or(0)
+        );
     }
-    let _ = writeln!(s, "\n{:<14} {:>4} {:>10}  min thrust-to-weight n·f_max/(m·g)", "pattern", "rank", "ACAI");
+    let _ = writeln!(
+        s,
+        "\n{:<14} {:>4} {:>10}  min thrust-to-weight n·f_max/(m·g)",
+        "pattern", "rank", "ACAI"
+    );
     for p in v.analysis.compensable() {
-        let _ = writeln!(s, "{:<14} {:>4} {:>10.4}  {}", p.pattern.to_string(), p.rank, p.acai, ttw(p));
+        let _ = writeln!(
+            s,
+            "{:<14} {:>4} {:>10.4}  {}",
+            p.pattern.to_string(),
+            p.rank,
+            p.acai,
+            ttw(p)
+        );
     }
-    let minimal: Vec<Vec<usize>> = v.lattice.minimal_uncompensable.iter().map(|p| p.failed()).collect();
+    let minimal: Vec<Vec<usize>> = v
+        .lattice
+        .minimal_uncompensable
+        .iter()
+        .map(|p| p.failed())
+        .collect();
     let _ = writeln!(s, "\nminimal non-compensable sets: {}", sets(&minimal));
-    match (v.lattice.closed_under_subsets, v.lattice.tolerates_any, v.lattice.longest_safe_sequence) {
+    match (
+        v.lattice.closed_under_subsets,
+        v.lattice.tolerates_any,
+        v.lattice.longest_safe_sequence,
+    ) {
         (Some(closed), Some(any), Some(seq)) => {
             let _ = writeln!(
                 s,
@@ -134,7 +211,10 @@ pub fn to_tables(v: &Verification, allocations: bool) -> String {
             );
         }
         _ => {
-            let _ = writeln!(s, "no failure is tolerated: without failures the aircraft cannot hover (see the first line)");
+            let _ = writeln!(
+                s,
+                "no failure is tolerated: without failures the aircraft cannot hover (see the first line)"
+            );
         }
     }
     if let Some(d) = &v.distributor {
@@ -144,11 +224,18 @@ pub fn to_tables(v: &Verification, allocations: bool) -> String {
         allocation_tables(&mut s, v);
     }
     if !v.conditions.is_empty() {
-        let view = CondView { f_max: a.f_max.clone().map(Q23::from), kf: v.kf_convention };
+        let view = CondView {
+            f_max: a.f_max.clone().map(Q23::from),
+            kf: v.kf_convention,
+        };
         conditions_section(&mut s, &v.conditions, v.compensation.as_ref(), &view);
     }
     for c in v.conditions.iter().filter(|c| !c.feasible()) {
-        let why = c.infeasible.as_ref().map(ToString::to_string).unwrap_or_default();
+        let why = c
+            .infeasible
+            .as_ref()
+            .map(ToString::to_string)
+            .unwrap_or_default();
         let _ = writeln!(s, "INFEASIBLE: condition '{}': {why}", c.name);
     }
     if let Some(line) = hover_line(v) {
@@ -161,17 +248,43 @@ pub fn to_tables(v: &Verification, allocations: bool) -> String {
 }
 
 fn distributor_table(s: &mut String, d: &rotorproof_failures::DistributorCheck, from_model: bool) {
-    let src = if from_model { "the model's C_d" } else { "C_d = minimum-norm right inverse of C_a" };
-    let _ = writeln!(s, "\ndistributor: {src}; C_a·C_d = I: {}", if d.right_inverse { "yes" } else { "NO" });
-    let _ = writeln!(s, "(det = det(C_a(I-σ)C_d); signs = leading principal minors of K_p·C_a(I-σ)·C_d at hover, ψ = 0)");
-    let _ = writeln!(s, "{:<14} {:>10}  {:<6} exact det", "pattern", "det", "signs");
+    let src = if from_model {
+        "the model's C_d"
+    } else {
+        "C_d = minimum-norm right inverse of C_a"
+    };
+    let _ = writeln!(
+        s,
+        "\ndistributor: {src}; C_a·C_d = I: {}",
+        if d.right_inverse { "yes" } else { "NO" }
+    );
+    let _ = writeln!(
+        s,
+        "(det = det(C_a(I-σ)C_d); signs = leading principal minors of K_p·C_a(I-σ)·C_d at hover, ψ = 0)"
+    );
+    let _ = writeln!(
+        s,
+        "{:<14} {:>10}  {:<6} exact det",
+        "pattern", "det", "signs"
+    );
     for r in &d.rows {
-        let _ = writeln!(s, "{:<14} {:>10.5}  {:<6} {}", r.pattern.to_string(), r.det.to_f64(), sign_pattern(&r.minor_signs), r.det);
+        let _ = writeln!(
+            s,
+            "{:<14} {:>10.5}  {:<6} {}",
+            r.pattern.to_string(),
+            r.det.to_f64(),
+            sign_pattern(&r.minor_signs),
+            r.det
+        );
     }
     if d.rows.is_empty() {
         let _ = writeln!(s, "no compensable pattern to check the distributor against");
     } else {
-        let _ = writeln!(s, "leading principal minor signs equal for every compensable pattern: {}", if d.uniform_signs { "yes" } else { "no" });
+        let _ = writeln!(
+            s,
+            "leading principal minor signs equal for every compensable pattern: {}",
+            if d.uniform_signs { "yes" } else { "no" }
+        );
     }
 }
 
@@ -179,7 +292,11 @@ fn allocation_tables(s: &mut String, v: &Verification) {
     let ca = v.airframe.effectiveness();
     for p in v.analysis.compensable() {
         if let Some(l) = allocation(&ca, p.pattern) {
-            let _ = writeln!(s, "\nΛ for {} (columns F_z, T_x, T_y, T_z):\n{l}", p.pattern);
+            let _ = writeln!(
+                s,
+                "\nΛ for {} (columns F_z, T_x, T_y, T_z):\n{l}",
+                p.pattern
+            );
         }
     }
 }
@@ -202,7 +319,12 @@ fn kf_of(n: &rotorproof_design::NominalReport, convention: KfConvention) -> &Opt
 
 fn condition_json(c: &ConditionReport, kf: KfConvention) -> Value {
     let [phi, theta, psi] = &c.attitude;
-    let assumptions: serde_json::Map<String, Value> = c.assumptions.named().iter().map(|(k, b)| (k.to_string(), json!(b))).collect();
+    let assumptions: serde_json::Map<String, Value> = c
+        .assumptions
+        .named()
+        .iter()
+        .map(|(k, b)| (k.to_string(), json!(b)))
+        .collect();
     json!({
         "name": c.name,
         "kind": c.kind,
@@ -266,7 +388,8 @@ fn none_if_empty(p: &str) -> &str {
 
 /// An exact value as a short decimal when it is one ("-0.1"), else exact.
 fn short(x: &Q23) -> String {
-    x.to_q().map_or_else(|| x.to_string(), |q| q.to_decimal_string())
+    x.to_q()
+        .map_or_else(|| x.to_string(), |q| q.to_decimal_string())
 }
 
 fn yes(b: bool) -> &'static str {
@@ -276,46 +399,95 @@ fn yes(b: bool) -> &'static str {
 /// Rows of strings as an aligned block, one line per row.
 fn grid(s: &mut String, indent: &str, rows: &[Vec<String>]) {
     let cols = rows.iter().map(Vec::len).max().unwrap_or(0);
-    let width: Vec<usize> = (0..cols).map(|j| rows.iter().filter_map(|r| r.get(j)).map(|x| x.chars().count()).max().unwrap_or(0)).collect();
+    let width: Vec<usize> = (0..cols)
+        .map(|j| {
+            rows.iter()
+                .filter_map(|r| r.get(j))
+                .map(|x| x.chars().count())
+                .max()
+                .unwrap_or(0)
+        })
+        .collect();
     for r in rows {
-        let cells: Vec<String> = r.iter().zip(&width).map(|(x, w)| format!("{x:>w$}")).collect();
+        let cells: Vec<String> = r
+            .iter()
+            .zip(&width)
+            .map(|(x, w)| format!("{x:>w$}"))
+            .collect();
         let _ = writeln!(s, "{indent}[ {} ]", cells.join("  "));
     }
 }
 
 /// "diag((s+1)^2, (s+1)^4, …)" for a diagonal interactor.
 fn diagonal_text(rows: &[Vec<String>]) -> String {
-    let d: Vec<&str> = rows.iter().enumerate().filter_map(|(i, r)| r.get(i).map(String::as_str)).collect();
+    let d: Vec<&str> = rows
+        .iter()
+        .enumerate()
+        .filter_map(|(i, r)| r.get(i).map(String::as_str))
+        .collect();
     format!("diag({})", d.join(", "))
 }
 
-fn conditions_section(s: &mut String, conds: &[ConditionReport], comp: Option<&Compensation>, view: &CondView) {
-    let _ = writeln!(s, "
-MRAC design conditions at the envelope's operating conditions");
-    let _ = writeln!(s, "(model (3.1)-(3.9), drag -c_t·v; inputs F_z, T_x, T_y, T_z; outputs z_E, y_E, x_E, ψ; d_i(s) = (s+1)^k)");
+fn conditions_section(
+    s: &mut String,
+    conds: &[ConditionReport],
+    comp: Option<&Compensation>,
+    view: &CondView,
+) {
+    let _ = writeln!(
+        s,
+        "
+MRAC design conditions at the envelope's operating conditions"
+    );
+    let _ = writeln!(
+        s,
+        "(model (3.1)-(3.9), drag -c_t·v; inputs F_z, T_x, T_y, T_z; outputs z_E, y_E, x_E, ψ; d_i(s) = (s+1)^k)"
+    );
     for (i, c) in conds.iter().enumerate() {
         condition_block(s, i + 1, c, view);
     }
-    let patterns: std::collections::BTreeSet<&str> = conds.iter().map(|c| none_if_empty(&c.minor_signs)).collect();
+    let patterns: std::collections::BTreeSet<&str> = conds
+        .iter()
+        .map(|c| none_if_empty(&c.minor_signs))
+        .collect();
     let all: Vec<&str> = patterns.into_iter().collect();
-    let _ = writeln!(s, "
-K_p minor signs at every condition: {}", all.join(", "));
+    let _ = writeln!(
+        s,
+        "
+K_p minor signs at every condition: {}",
+        all.join(", ")
+    );
     let infeasible = conds.iter().filter(|c| !c.feasible()).count();
     let _ = writeln!(
         s,
         "(A1)-(A4) hold at every condition: {}{}",
         yes(conds.iter().all(|c| c.assumptions.all_hold())),
-        if infeasible > 0 { format!(" ({infeasible} condition(s) infeasible: the rotors cannot hold the trim)") } else { String::new() }
+        if infeasible > 0 {
+            format!(" ({infeasible} condition(s) infeasible: the rotors cannot hold the trim)")
+        } else {
+            String::new()
+        }
     );
     if let Some(k) = comp {
-        let signs: std::collections::BTreeSet<&str> = k.conditions.iter().map(|c| none_if_empty(&c.kpc_minor_signs)).collect();
-        let xi = k.conditions.first().map_or(String::new(), |c| diagonal_text(&c.interactor_strings));
+        let signs: std::collections::BTreeSet<&str> = k
+            .conditions
+            .iter()
+            .map(|c| none_if_empty(&c.kpc_minor_signs))
+            .collect();
+        let xi = k
+            .conditions
+            .first()
+            .map_or(String::new(), |c| diagonal_text(&c.interactor_strings));
         let _ = writeln!(
             s,
             "with W_c(s) = diag({}): one diagonal ξ_m at every condition: {}{}; K_pc minor signs: {}",
             k.compensator.join(", "),
             yes(k.uniform_diagonal),
-            if k.uniform_diagonal { format!(" ({xi})") } else { String::new() },
+            if k.uniform_diagonal {
+                format!(" ({xi})")
+            } else {
+                String::new()
+            },
             signs.into_iter().collect::<Vec<_>>().join(", ")
         );
     }
@@ -336,22 +508,55 @@ fn thrust_note(c: &ConditionReport, f_max: Option<&Q23>) -> Option<String> {
         .filter(|(_, x)| x.is_negative() || f_max.is_some_and(|t| *x > t))
         .map(|(j, x)| format!("rotor {} at {} N", j + 1, short(x)))
         .collect();
-    (!out.is_empty()).then(|| format!("the distributor's trim thrusts C_d·u_o put {} outside [0, f_max]", out.join(", ")))
+    (!out.is_empty()).then(|| {
+        format!(
+            "the distributor's trim thrusts C_d·u_o put {} outside [0, f_max]",
+            out.join(", ")
+        )
+    })
 }
 
 fn condition_block(s: &mut String, n: usize, c: &ConditionReport, view: &CondView) {
-    let _ = writeln!(s, "
-[{n}] {} ({})", c.name, c.kind);
+    let _ = writeln!(
+        s,
+        "
+[{n}] {} ({})",
+        c.name, c.kind
+    );
     let [phi, theta, psi] = &c.attitude;
     let ang = |a: &ResolvedAngle| format!("{:.4}° (t = {})", a.degrees(), a.half_tan);
-    let _ = writeln!(s, "    φ = {}, θ = {}, ψ = {}", ang(phi), ang(theta), ang(psi));
+    let _ = writeln!(
+        s,
+        "    φ = {}, θ = {}, ψ = {}",
+        ang(phi),
+        ang(theta),
+        ang(psi)
+    );
     let v: Vec<String> = c.velocity.iter().map(Q::to_string).collect();
-    let u: Vec<String> = c.input_names.iter().zip(&c.trim_inputs).map(|(n, x)| format!("{n} = {x}")).collect();
-    let _ = writeln!(s, "    trim: velocity ({}) m/s; {}", v.join(", "), u.join(", "));
+    let u: Vec<String> = c
+        .input_names
+        .iter()
+        .zip(&c.trim_inputs)
+        .map(|(n, x)| format!("{n} = {x}"))
+        .collect();
+    let _ = writeln!(
+        s,
+        "    trim: velocity ({}) m/s; {}",
+        v.join(", "),
+        u.join(", ")
+    );
     if let Some(why) = &c.infeasible {
-        let _ = writeln!(s, "    INFEASIBLE: {why}; the verdicts below describe the linearization only, (A1)-(A4) do not hold here");
+        let _ = writeln!(
+            s,
+            "    INFEASIBLE: {why}; the verdicts below describe the linearization only, (A1)-(A4) do not hold here"
+        );
     }
-    for note in c.notes.iter().cloned().chain(thrust_note(c, view.f_max.as_ref())) {
+    for note in c
+        .notes
+        .iter()
+        .cloned()
+        .chain(thrust_note(c, view.f_max.as_ref()))
+    {
         let _ = writeln!(s, "    note: {note}");
     }
     match &c.interactor_error {
@@ -359,7 +564,11 @@ fn condition_block(s: &mut String, n: usize, c: &ConditionReport, view: &CondVie
             let _ = writeln!(s, "    no interactor: {e}");
         }
         None if c.diagonal() => {
-            let _ = writeln!(s, "    ξ_m = {} (diagonal)", diagonal_text(&c.interactor_strings));
+            let _ = writeln!(
+                s,
+                "    ξ_m = {} (diagonal)",
+                diagonal_text(&c.interactor_strings)
+            );
         }
         None => {
             let _ = writeln!(s, "    ξ_m (not diagonal) =");
@@ -374,7 +583,11 @@ fn condition_block(s: &mut String, n: usize, c: &ConditionReport, view: &CondVie
     let _ = writeln!(
         s,
         "    minor signs {}; (A1) minimum phase {}; (A2) stabilizable {}, detectable {}; (A3) full rank {}; (A4) minors nonzero {}",
-        if c.minor_signs.is_empty() { "-" } else { &c.minor_signs },
+        if c.minor_signs.is_empty() {
+            "-"
+        } else {
+            &c.minor_signs
+        },
         yes(a.minimum_phase),
         yes(a.stabilizable),
         yes(a.detectable),
@@ -382,11 +595,23 @@ fn condition_block(s: &mut String, n: usize, c: &ConditionReport, view: &CondVie
         yes(a.minors_nonzero)
     );
     if let Some(d) = &c.distributor {
-        let same = if d.same_interactor { "the same ξ_m and K_p".to_string() } else { format!("a different plant, K_p minor signs {}", d.kp_minor_signs) };
-        let _ = writeln!(s, "    through C_a·C_d (C_a·C_d = I: {}): {same}", yes(d.right_inverse));
+        let same = if d.same_interactor {
+            "the same ξ_m and K_p".to_string()
+        } else {
+            format!("a different plant, K_p minor signs {}", d.kp_minor_signs)
+        };
+        let _ = writeln!(
+            s,
+            "    through C_a·C_d (C_a·C_d = I: {}): {same}",
+            yes(d.right_inverse)
+        );
     }
     if let Some(n) = &c.nominal {
-        let kf = kf_of(n, view.kf).as_ref().map_or("none (pole at 0)".to_string(), |k| format!("({})", k.join(", ")));
+        let kf = kf_of(n, view.kf)
+            .as_ref()
+            .map_or("none (pole at 0)".to_string(), |k| {
+                format!("({})", k.join(", "))
+            });
         let kf = match view.kf {
             KfConvention::Moving => kf,
             KfConvention::Text => format!("{kf} for the text's f_o = f(x_o, u_o)"),
@@ -412,10 +637,22 @@ fn verdict_word(v: rotorproof_audit::Verdict) -> &'static str {
 pub fn audit_text(findings: &[rotorproof_audit::Finding]) -> String {
     let mut s = String::new();
     let count = |v| findings.iter().filter(|f| f.verdict == v).count();
-    let (differ, open) = (count(rotorproof_audit::Verdict::Differs), count(rotorproof_audit::Verdict::NotCheckable));
-    let _ = writeln!(s, "seed audit: {} claims, {differ} differ from the derivation, {open} not checkable yet\n", findings.len());
+    let (differ, open) = (
+        count(rotorproof_audit::Verdict::Differs),
+        count(rotorproof_audit::Verdict::NotCheckable),
+    );
+    let _ = writeln!(
+        s,
+        "seed audit: {} claims, {differ} differ from the derivation, {open} not checkable yet\n",
+        findings.len()
+    );
     for f in findings {
-        wrap_into(&mut s, &format!("{} {} — {}", verdict_word(f.verdict), f.equation, f.what), "", "          ");
+        wrap_into(
+            &mut s,
+            &format!("{} {} — {}", verdict_word(f.verdict), f.equation, f.what),
+            "",
+            "          ",
+        );
         for d in &f.details {
             wrap_into(&mut s, d, "        ", "            ");
         }

@@ -1,12 +1,15 @@
 //! `rotorproof verify`: load an airframe, decide every failure pattern, report.
 
+use crate::Exit;
 use crate::cli::{KfConvention, Source, VerifyArgs};
 use crate::report;
-use crate::Exit;
-use rotorproof_airframe::{builtin, parse_model, Airframe};
-use rotorproof_design::{analyze_envelope, compensate_envelope, thrust_lag_compensator, Compensation, ConditionReport};
+use rotorproof_airframe::{Airframe, builtin, parse_model};
+use rotorproof_design::{
+    Compensation, ConditionReport, analyze_envelope, compensate_envelope, thrust_lag_compensator,
+};
 use rotorproof_failures::{
-    analyze, check_distributor, default_max_failures, hover_failure, DistributorCheck, FailureAnalysis, Lattice, Unreachable,
+    DistributorCheck, FailureAnalysis, Lattice, Unreachable, analyze, check_distributor,
+    default_max_failures, hover_failure,
 };
 
 /// Everything `verify` found, for the table and JSON renderers.
@@ -39,13 +42,16 @@ impl Verification {
 
 pub fn load(source: &Source) -> Result<(Airframe, String), String> {
     match source {
-        Source::Builtin { frame, arrangement } => {
-            builtin(frame, arrangement).map(|a| (a, "built-in".to_string())).map_err(|e| e.to_string())
-        }
+        Source::Builtin { frame, arrangement } => builtin(frame, arrangement)
+            .map(|a| (a, "built-in".to_string()))
+            .map_err(|e| e.to_string()),
         Source::File(path) => {
             let shown = path.display().to_string();
-            let text = std::fs::read_to_string(path).map_err(|e| format!("{shown}: cannot read: {e}"))?;
-            parse_model(&text).map(|a| (a, shown.clone())).map_err(|e| format!("{shown}: {e}"))
+            let text =
+                std::fs::read_to_string(path).map_err(|e| format!("{shown}: cannot read: {e}"))?;
+            parse_model(&text)
+                .map(|a| (a, shown.clone()))
+                .map_err(|e| format!("{shown}: {e}"))
         }
     }
 }
@@ -54,13 +60,22 @@ pub fn run(args: &VerifyArgs) -> Result<(Verification, Exit), String> {
     let (mut airframe, source) = load(&args.source)?;
     let mut notes = Vec::new();
     if let Some(alias) = &airframe.resolved_from {
-        notes.push(format!("note: '{}' resolved to {}: {}", alias.written, airframe.arrangement(), alias.note));
+        notes.push(format!(
+            "note: '{}' resolved to {}: {}",
+            alias.written,
+            airframe.arrangement(),
+            alias.note
+        ));
     }
     if let Some(f) = &args.f_max {
-        notes.push(format!("note: thrust limit f_max = {f} N per rotor from --f-max"));
+        notes.push(format!(
+            "note: thrust limit f_max = {f} N per rotor from --f-max"
+        ));
         airframe.f_max = Some(f.clone());
     }
-    let max_failures = args.max_failures.unwrap_or_else(|| default_max_failures(&airframe));
+    let max_failures = args
+        .max_failures
+        .unwrap_or_else(|| default_max_failures(&airframe));
     let analysis = analyze(&airframe, max_failures).map_err(|e| e.to_string())?;
     let lattice = Lattice::new(&analysis);
     let hover_failure = hover_failure(&airframe, &analysis);
@@ -69,7 +84,10 @@ pub fn run(args: &VerifyArgs) -> Result<(Verification, Exit), String> {
     let compensation = if conditions.is_empty() {
         None
     } else {
-        Some(compensate_envelope(&conditions, &thrust_lag_compensator()).map_err(|e| format!("{source}: {e}"))?)
+        Some(
+            compensate_envelope(&conditions, &thrust_lag_compensator())
+                .map_err(|e| format!("{source}: {e}"))?,
+        )
     };
     let mut broken_expectations = check_expectations(&airframe, &analysis, &lattice);
     broken_expectations.extend(check_envelope_expectations(&airframe, &conditions));
@@ -86,9 +104,14 @@ pub fn run(args: &VerifyArgs) -> Result<(Verification, Exit), String> {
         notes,
         kf_convention: args.kf_convention,
     };
-    let exit = if v.broken_expectations.is_empty() && v.flyable() { Exit::Ok } else { Exit::Failed };
+    let exit = if v.broken_expectations.is_empty() && v.flyable() {
+        Exit::Ok
+    } else {
+        Exit::Failed
+    };
     if let Some(path) = &args.dot {
-        std::fs::write(path, v.lattice.to_dot()).map_err(|e| format!("--dot {}: cannot write: {e}", path.display()))?;
+        std::fs::write(path, v.lattice.to_dot())
+            .map_err(|e| format!("--dot {}: cannot write: {e}", path.display()))?;
     }
     Ok((v, exit))
 }
@@ -101,20 +124,37 @@ fn check_envelope_expectations(a: &Airframe, conditions: &[ConditionReport]) -> 
         if let Some(signs) = &want.kp_minor_signs
             && c.minor_signs != *signs
         {
-            broken.push(format!("expected K_p minor signs {signs} at '{}', found {}", c.name, c.minor_signs));
+            broken.push(format!(
+                "expected K_p minor signs {signs} at '{}', found {}",
+                c.name, c.minor_signs
+            ));
         }
         if let Some(hold) = want.assumptions_hold
             && c.assumptions.all_hold() != hold
         {
-            let failing: Vec<&str> = c.assumptions.named().iter().filter(|(_, v)| !v).map(|(k, _)| *k).collect();
-            let failing = if failing.is_empty() { None } else { Some(format!("{} fail", failing.join(", "))) };
+            let failing: Vec<&str> = c
+                .assumptions
+                .named()
+                .iter()
+                .filter(|(_, v)| !v)
+                .map(|(k, _)| *k)
+                .collect();
+            let failing = if failing.is_empty() {
+                None
+            } else {
+                Some(format!("{} fail", failing.join(", ")))
+            };
             let found = match (&c.infeasible, failing) {
                 (None, None) => "all hold".to_string(),
                 (None, Some(f)) => f,
                 (Some(why), None) => format!("the trim infeasible ({why})"),
                 (Some(why), Some(f)) => format!("the trim infeasible ({why}) and {f}"),
             };
-            broken.push(format!("expected (A1)-(A4) {} at '{}', found {found}", if hold { "to hold" } else { "to fail" }, c.name));
+            broken.push(format!(
+                "expected (A1)-(A4) {} at '{}', found {found}",
+                if hold { "to hold" } else { "to fail" },
+                c.name
+            ));
         }
     }
     broken
@@ -135,12 +175,20 @@ fn check_expectations(a: &Airframe, analysis: &FailureAnalysis, lattice: &Lattic
         }
     }
     if let Some(want) = &a.expect.minimal_uncompensable {
-        let mut got: Vec<Vec<usize>> = lattice.minimal_uncompensable.iter().map(|p| p.failed()).collect();
+        let mut got: Vec<Vec<usize>> = lattice
+            .minimal_uncompensable
+            .iter()
+            .map(|p| p.failed())
+            .collect();
         let mut want = want.clone();
         got.sort();
         want.sort();
         if got != want {
-            broken.push(format!("expected minimal non-compensable sets {}, found {}", report::sets(&want), report::sets(&got)));
+            broken.push(format!(
+                "expected minimal non-compensable sets {}, found {}",
+                report::sets(&want),
+                report::sets(&got)
+            ));
         }
     }
     broken

@@ -21,9 +21,20 @@ fn audit_runs_and_reports_each_claim() {
     }
     // Every line fits 100 columns, and each §6.1.1 sign-range claim is listed with a verdict.
     assert!(text.lines().all(|l| l.chars().count() <= 100));
-    let s611: Vec<&str> = text.lines().filter(|l| l.contains("§6.1.1 after")).collect();
+    let s611: Vec<&str> = text
+        .lines()
+        .filter(|l| l.contains("§6.1.1 after"))
+        .collect();
     assert_eq!(s611.len(), 5, "{s611:?}");
-    assert!(s611.iter().all(|l| l.starts_with("agrees  ") || l.starts_with("DIFFERS ")), "{s611:?}");
+    assert!(
+        s611.iter()
+            .all(|l| l.starts_with("agrees  ") || l.starts_with("DIFFERS ")),
+        "{s611:?}"
+    );
     let summary = text.lines().next().unwrap_or("");
-    assert!(summary.contains(" differ from the derivation, ") && summary.ends_with(" not checkable yet"), "{summary}");
+    assert!(
+        summary.contains(" differ from the derivation, ")
+            && summary.ends_with(" not checkable yet"),
+        "{summary}"
+    );
 }

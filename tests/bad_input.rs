@@ -20,7 +20,12 @@ fn line_length(line: &str, dir: &std::path::Path) -> usize {
 /// `[before, unit, times, after]` → before + unit×times + after (long values are built, not committed).
 fn long_text(spec: &Value) -> String {
     let part = |i: usize| spec[i].as_str().unwrap_or_default();
-    format!("{}{}{}", part(0), part(1).repeat(spec[2].as_u64().unwrap() as usize), part(3))
+    format!(
+        "{}{}{}",
+        part(0),
+        part(1).repeat(spec[2].as_u64().unwrap() as usize),
+        part(3)
+    )
 }
 
 /// Runs the binary, killing it after 60 s so that a hang fails the test instead of stalling it.
@@ -56,19 +61,30 @@ fn patch(base: &mut Value, case: &Value) {
     for (path, spec) in case["set_long"].as_object().into_iter().flatten() {
         let target = path.split('.').fold(&mut *base, |v, k| &mut v[k]);
         let text = long_text(spec);
-        *target = if spec[4] == "number" { Value::Number(text.parse().unwrap()) } else { Value::String(text) };
+        *target = if spec[4] == "number" {
+            Value::Number(text.parse().unwrap())
+        } else {
+            Value::String(text)
+        };
     }
 }
 
 fn args_for(case: &Value, dir: &std::path::Path, i: usize) -> Vec<String> {
     if let Some(args) = case["args"].as_array() {
-        return args.iter().map(|a| a.as_str().unwrap().to_string()).collect();
+        return args
+            .iter()
+            .map(|a| a.as_str().unwrap().to_string())
+            .collect();
     }
     let mut text = match (case["text"].as_str(), case.get("text_long")) {
         (Some(t), _) => t.to_string(),
         (None, Some(spec)) => long_text(spec),
         (None, None) => {
-            let base = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/models/hexa-nnppnp.json")).unwrap();
+            let base = std::fs::read_to_string(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/models/hexa-nnppnp.json"
+            ))
+            .unwrap();
             let mut model: Value = serde_json::from_str(&base).unwrap();
             patch(&mut model, case);
             serde_json::to_string_pretty(&model).unwrap()
@@ -77,7 +93,10 @@ fn args_for(case: &Value, dir: &std::path::Path, i: usize) -> Vec<String> {
     // Text edits a Value cannot express (a key given twice).
     for pair in case["replace"].as_array().into_iter().flatten() {
         let (from, to) = (pair[0].as_str().unwrap(), pair[1].as_str().unwrap());
-        assert!(text.contains(from), "replace: {from:?} not in the model text");
+        assert!(
+            text.contains(from),
+            "replace: {from:?} not in the model text"
+        );
         text = text.replacen(from, to, 1);
     }
     let file = dir.join(format!("case{i}.json"));
@@ -87,7 +106,11 @@ fn args_for(case: &Value, dir: &std::path::Path, i: usize) -> Vec<String> {
 
 #[test]
 fn bad_input_is_a_one_line_error_with_exit_code_2() {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/bad_input.json")).unwrap();
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/bad_input.json"
+    ))
+    .unwrap();
     let table: Value = serde_json::from_str(&text).unwrap();
     let dir = std::env::temp_dir().join(format!("rotorproof-bad-input-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -99,7 +122,12 @@ fn bad_input_is_a_one_line_error_with_exit_code_2() {
         let (out, seconds) = run_guarded(&argv);
         let err = common::stderr(&out);
         let lines: Vec<&str> = err.lines().collect();
-        let wanted: Vec<&str> = case["error"].as_array().unwrap().iter().map(|s| s.as_str().unwrap()).collect();
+        let wanted: Vec<&str> = case["error"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| s.as_str().unwrap())
+            .collect();
         let ok = out.status.code() == Some(2)
             && lines.len() == 1
             && line_length(lines[0], &dir) <= MAX_LINE
@@ -108,11 +136,19 @@ fn bad_input_is_a_one_line_error_with_exit_code_2() {
             && wanted.iter().all(|w| err.contains(w));
         if !ok {
             let shown: String = err.chars().take(400).collect();
-            failures.push(format!("{name}: exit {:?} after {seconds:.2} s, stderr {shown:?}, wanted {wanted:?}", out.status.code()));
+            failures.push(format!(
+                "{name}: exit {:?} after {seconds:.2} s, stderr {shown:?}, wanted {wanted:?}",
+                out.status.code()
+            ));
         }
     }
     let _ = std::fs::remove_dir_all(&dir);
-    assert!(failures.is_empty(), "{} case(s) failed:\n{}", failures.len(), failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} case(s) failed:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
 }
 
 /// A 10 MB number is refused by the file-size bound, a 3 MB one by the number
@@ -121,14 +157,32 @@ fn bad_input_is_a_one_line_error_with_exit_code_2() {
 fn huge_numbers_are_refused_quickly_in_one_short_line() {
     let dir = std::env::temp_dir().join(format!("rotorproof-huge-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let base = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/models/hexa-nnppnp.json")).unwrap();
-    for (digits, wanted) in [(10_000_000, "the limit is 4194304 bytes"), (3_000_000, "mass: '99999999")] {
+    let base = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/models/hexa-nnppnp.json"
+    ))
+    .unwrap();
+    for (digits, wanted) in [
+        (10_000_000, "the limit is 4194304 bytes"),
+        (3_000_000, "mass: '99999999"),
+    ] {
         let file = dir.join(format!("huge{digits}.json"));
-        std::fs::write(&file, base.replacen("\"mass\": \"2\"", &format!("\"mass\": {}", "9".repeat(digits)), 1)).unwrap();
+        std::fs::write(
+            &file,
+            base.replacen(
+                "\"mass\": \"2\"",
+                &format!("\"mass\": {}", "9".repeat(digits)),
+                1,
+            ),
+        )
+        .unwrap();
         let (out, seconds) = run_guarded(&["verify", file.to_str().unwrap()]);
         let err = common::stderr(&out);
         assert_eq!(out.status.code(), Some(2), "{digits}: {err:.300}");
-        assert!(err.lines().count() == 1 && line_length(&err, &dir) <= MAX_LINE && err.contains(wanted), "{digits}: {err:.300}");
+        assert!(
+            err.lines().count() == 1 && line_length(&err, &dir) <= MAX_LINE && err.contains(wanted),
+            "{digits}: {err:.300}"
+        );
         assert!(seconds < MAX_SECONDS, "{digits} digits took {seconds:.1} s");
     }
     let _ = std::fs::remove_dir_all(&dir);

@@ -8,23 +8,40 @@
 mod common;
 
 use rotorproof_airframe::builtin;
-use rotorproof_failures::{analyze, masked_effectiveness, Pattern};
+use rotorproof_failures::{Pattern, analyze, masked_effectiveness};
 use rotorproof_matrix::Matrix;
 use serde_json::Value;
 use std::collections::BTreeSet;
 
 fn claims() -> Vec<Value> {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/models/dissertation/claims.json")).unwrap();
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/models/dissertation/claims.json"
+    ))
+    .unwrap();
     let v: Value = serde_json::from_str(&text).unwrap();
     v["compensable_lists"].as_array().unwrap().clone()
 }
 
 fn sets(v: &Value) -> BTreeSet<Vec<usize>> {
-    v.as_array().unwrap().iter().map(|s| s.as_array().unwrap().iter().map(|r| r.as_u64().unwrap() as usize).collect()).collect()
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|s| {
+            s.as_array()
+                .unwrap()
+                .iter()
+                .map(|r| r.as_u64().unwrap() as usize)
+                .collect()
+        })
+        .collect()
 }
 
 /// The working columns of C_a for a pattern (the independent check takes only those).
-fn working_columns(ca: &Matrix<rotorproof_field::Q23>, p: Pattern) -> Matrix<rotorproof_field::Q23> {
+fn working_columns(
+    ca: &Matrix<rotorproof_field::Q23>,
+    p: Pattern,
+) -> Matrix<rotorproof_field::Q23> {
     let cols: Vec<usize> = (0..ca.cols()).filter(|j| p.0 >> j & 1 == 0).collect();
     masked_effectiveness(ca, p).select_columns(&cols)
 }
@@ -33,28 +50,49 @@ fn working_columns(ca: &Matrix<rotorproof_field::Q23>, p: Pattern) -> Matrix<rot
 fn chapter_5_lists_against_the_mathematics() {
     let mut disagreements = 0;
     for claim in claims() {
-        let (frame, arr) = (claim["frame"].as_str().unwrap(), claim["arrangement"].as_str().unwrap());
+        let (frame, arr) = (
+            claim["frame"].as_str().unwrap(),
+            claim["arrangement"].as_str().unwrap(),
+        );
         let a = builtin(frame, arr).unwrap();
         let k = claim["max_failures"].as_u64().unwrap() as usize;
         let analysis = analyze(&a, k).unwrap();
         let ca = a.effectiveness();
         let hover = a.hover_wrench();
         for v in &analysis.verdicts {
-            let independent = common::cone::interior_of_cone(&working_columns(&ca, v.pattern), &hover);
-            assert_eq!(v.compensable, independent, "{frame} {arr} {}: prover and independent check disagree", v.pattern);
+            let independent =
+                common::cone::interior_of_cone(&working_columns(&ca, v.pattern), &hover);
+            assert_eq!(
+                v.compensable, independent,
+                "{frame} {arr} {}: prover and independent check disagree",
+                v.pattern
+            );
         }
-        let proved: BTreeSet<Vec<usize>> = analysis.compensable().map(|v| v.pattern.failed()).collect();
+        let proved: BTreeSet<Vec<usize>> =
+            analysis.compensable().map(|v| v.pattern.failed()).collect();
         let mut stated = sets(&claim["compensable"]);
         let all_up_to = claim["all_compensable_up_to"].as_u64().unwrap_or(0) as usize;
-        stated.extend(analysis.verdicts.iter().filter(|v| v.pattern.len() <= all_up_to).map(|v| v.pattern.failed()));
+        stated.extend(
+            analysis
+                .verdicts
+                .iter()
+                .filter(|v| v.pattern.len() <= all_up_to)
+                .map(|v| v.pattern.failed()),
+        );
         let section = claim["section"].as_str().unwrap();
         for s in stated.difference(&proved) {
             disagreements += 1;
-            println!("{section} {frame} {arr}: the text lists {} as compensable; it is not", Pattern::from_failed(s));
+            println!(
+                "{section} {frame} {arr}: the text lists {} as compensable; it is not",
+                Pattern::from_failed(s)
+            );
         }
         for s in proved.difference(&stated) {
             disagreements += 1;
-            println!("{section} {frame} {arr}: {} is compensable but the text omits it", Pattern::from_failed(s));
+            println!(
+                "{section} {frame} {arr}: {} is compensable but the text omits it",
+                Pattern::from_failed(s)
+            );
         }
     }
     println!("{disagreements} disagreement(s) between Ch. 5 and the mathematics");
@@ -64,11 +102,25 @@ fn chapter_5_lists_against_the_mathematics() {
 #[test]
 fn hexa_nnppnp_and_octo_nnppnnpp_sets() {
     let hexa = common::verify_json(&["hexa", "NNPPNP"]);
-    let expect: Vec<Vec<usize>> = vec![vec![], vec![1], vec![4], vec![5], vec![6], vec![1, 4], vec![1, 5], vec![4, 6]];
+    let expect: Vec<Vec<usize>> = vec![
+        vec![],
+        vec![1],
+        vec![4],
+        vec![5],
+        vec![6],
+        vec![1, 4],
+        vec![1, 5],
+        vec![4, 6],
+    ];
     assert_eq!(common::compensable_sets(&hexa), expect);
-    assert_eq!(common::compensable_sets(&common::verify_json(&["hexa", "NPNPNP"])), vec![Vec::<usize>::new()]);
+    assert_eq!(
+        common::compensable_sets(&common::verify_json(&["hexa", "NPNPNP"])),
+        vec![Vec::<usize>::new()]
+    );
     let octo = common::verify_json(&["octo", "NNPPNPP"]);
-    let counts: Vec<u64> = (0..=4).map(|k| octo["failures"]["counts"][k.to_string()].as_u64().unwrap()).collect();
+    let counts: Vec<u64> = (0..=4)
+        .map(|k| octo["failures"]["counts"][k.to_string()].as_u64().unwrap())
+        .collect();
     assert_eq!(counts, [1, 8, 24, 32, 16]);
     assert_eq!(octo["airframe"]["resolved_from"], "NNPPNPP");
 }

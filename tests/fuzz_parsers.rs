@@ -23,11 +23,18 @@ fn root() -> &'static Path {
 fn seeds(dirs: &[&str]) -> Vec<String> {
     let mut paths: Vec<_> = dirs
         .iter()
-        .flat_map(|d| std::fs::read_dir(root().join(d)).unwrap().map(|e| e.unwrap().path()))
+        .flat_map(|d| {
+            std::fs::read_dir(root().join(d))
+                .unwrap()
+                .map(|e| e.unwrap().path())
+        })
         .filter(|p| p.extension().is_some_and(|e| e == "json"))
         .collect();
     paths.sort();
-    paths.iter().map(|p| std::fs::read_to_string(p).unwrap()).collect()
+    paths
+        .iter()
+        .map(|p| std::fs::read_to_string(p).unwrap())
+        .collect()
 }
 
 /// One edit of the text; positions and choices come from proptest.
@@ -49,7 +56,20 @@ enum Mutation {
     Nest(usize),
 }
 
-const FRAGMENTS: [&str; 12] = ["{", "}", "[", "]", "\"", ",", ":", "null", "-", "1e", "\\u", "\"k\": 1, "];
+const FRAGMENTS: [&str; 12] = [
+    "{",
+    "}",
+    "[",
+    "]",
+    "\"",
+    ",",
+    ":",
+    "null",
+    "-",
+    "1e",
+    "\\u",
+    "\"k\": 1, ",
+];
 
 fn hostile_number(kind: usize) -> String {
     match kind % 7 {
@@ -87,7 +107,9 @@ fn key_starts(s: &str) -> Vec<usize> {
     let mut out = Vec::new();
     let mut i = 0;
     while let Some(j) = s[i..].find('"').map(|j| i + j) {
-        let Some(end) = s[j + 1..].find('"').map(|e| j + 1 + e) else { break };
+        let Some(end) = s[j + 1..].find('"').map(|e| j + 1 + e) else {
+            break;
+        };
         if s[end + 1..].trim_start().starts_with(':') {
             out.push(j);
         }
@@ -105,9 +127,12 @@ fn number_spans(s: &str) -> Vec<(usize, usize)> {
     let mut out = Vec::new();
     let mut i = 0;
     while i < b.len() {
-        let starts = (b[i] == b'-' || b[i].is_ascii_digit()) && (i == 0 || b" :[,".contains(&b[i - 1]));
+        let starts =
+            (b[i] == b'-' || b[i].is_ascii_digit()) && (i == 0 || b" :[,".contains(&b[i - 1]));
         if starts {
-            let end = (i..b.len()).find(|&j| !b"0123456789.eE+-".contains(&b[j])).unwrap_or(b.len());
+            let end = (i..b.len())
+                .find(|&j| !b"0123456789.eE+-".contains(&b[j]))
+                .unwrap_or(b.len());
             out.push((i, end));
             i = end;
         } else {
@@ -166,7 +191,10 @@ fn mutate(seed: &str, mutations: &[Mutation]) -> String {
 }
 
 /// Runs `parse`, requiring a prompt return and a one-line error.
-fn check<T>(text: &str, parse: impl FnOnce(&str) -> Result<T, String>) -> Result<(), TestCaseError> {
+fn check<T>(
+    text: &str,
+    parse: impl FnOnce(&str) -> Result<T, String>,
+) -> Result<(), TestCaseError> {
     check_within(text, MAX_PARSE, parse)
 }
 
@@ -181,28 +209,45 @@ fn check_within<T>(
     prop_assert!(took < limit, "took {took:?} on {} bytes", text.len());
     if let Err(e) = result {
         prop_assert!(!e.is_empty() && !e.contains('\n'), "not one line: {e:?}");
-        prop_assert!(e.chars().count() <= MAX_ERROR, "{} characters: {e:.400}", e.chars().count());
+        prop_assert!(
+            e.chars().count() <= MAX_ERROR,
+            "{} characters: {e:.400}",
+            e.chars().count()
+        );
     }
     Ok(())
 }
 
-static MODELS: LazyLock<Vec<String>> = LazyLock::new(|| seeds(&["models", "tests/data/fuzz/model"]));
-static SCENARIOS: LazyLock<Vec<String>> = LazyLock::new(|| seeds(&["models/scenarios", "tests/data/fuzz/scenario"]));
+static MODELS: LazyLock<Vec<String>> =
+    LazyLock::new(|| seeds(&["models", "tests/data/fuzz/model"]));
+static SCENARIOS: LazyLock<Vec<String>> =
+    LazyLock::new(|| seeds(&["models/scenarios", "tests/data/fuzz/scenario"]));
 /// The smallest certificate (quad) and the reproducers: hexa and octo take seconds to re-verify.
 static CERTIFICATES: LazyLock<Vec<String>> = LazyLock::new(|| {
-    seeds(&["tests/data/certs", "tests/data/fuzz/certificate"]).into_iter().filter(|t| t.len() < 50_000).collect()
+    seeds(&["tests/data/certs", "tests/data/fuzz/certificate"])
+        .into_iter()
+        .filter(|t| t.len() < 50_000)
+        .collect()
 });
 
 fn config(cases: u32) -> Config {
-    Config { cases, failure_persistence: Some(Box::new(FileFailurePersistence::Off)), ..Config::default() }
+    Config {
+        cases,
+        failure_persistence: Some(Box::new(FileFailurePersistence::Off)),
+        ..Config::default()
+    }
 }
 
 fn model(text: &str) -> Result<(), String> {
-    rotorproof_airframe::parse_model(text).map(drop).map_err(|e| e.to_string())
+    rotorproof_airframe::parse_model(text)
+        .map(drop)
+        .map_err(|e| e.to_string())
 }
 
 fn scenario(text: &str) -> Result<(), String> {
-    rotorproof_sim::Scenario::parse(text).map(drop).map_err(|e| e.to_string())
+    rotorproof_sim::Scenario::parse(text)
+        .map(drop)
+        .map_err(|e| e.to_string())
 }
 
 /// Reading and re-verifying a certificate, as `check-cert` does. A reading
@@ -210,9 +255,13 @@ fn scenario(text: &str) -> Result<(), String> {
 /// not an input error) must be one line, but its length is not asserted: it
 /// quotes stated values in full (crates/certcheck, another part of issue 11).
 fn certificate(text: &str) -> Result<(), String> {
-    let v = rotorproof_json::parse(text, &rotorproof_json::Limits::CERTIFICATE).map_err(|e| e.to_string())?;
+    let v = rotorproof_json::parse(text, &rotorproof_json::Limits::CERTIFICATE)
+        .map_err(|e| e.to_string())?;
     if let Err(reason) = rotorproof_certcheck::check(&v) {
-        assert!(!reason.is_empty() && !reason.contains('\n'), "certcheck: not one line: {reason:.400}");
+        assert!(
+            !reason.is_empty() && !reason.contains('\n'),
+            "certcheck: not one line: {reason:.400}"
+        );
     }
     Ok(())
 }
@@ -220,9 +269,18 @@ fn certificate(text: &str) -> Result<(), String> {
 #[test]
 fn every_seed_is_handled() {
     let all = [
-        (seeds(&["models", "tests/data/fuzz/model"]), model as fn(&str) -> Result<(), String>),
-        (seeds(&["models/scenarios", "tests/data/fuzz/scenario"]), scenario),
-        (seeds(&["tests/data/certs", "tests/data/fuzz/certificate"]), certificate),
+        (
+            seeds(&["models", "tests/data/fuzz/model"]),
+            model as fn(&str) -> Result<(), String>,
+        ),
+        (
+            seeds(&["models/scenarios", "tests/data/fuzz/scenario"]),
+            scenario,
+        ),
+        (
+            seeds(&["tests/data/certs", "tests/data/fuzz/certificate"]),
+            certificate,
+        ),
     ];
     for (texts, parse) in all {
         assert!(texts.len() >= 4);
@@ -276,7 +334,10 @@ fn mutations_reach_the_checks_they_target() {
     let quad = std::fs::read_to_string(root().join("models/quad-x.json")).unwrap();
     let e = model(&apply(&quad, &Mutation::DuplicateKey(3))).unwrap_err();
     assert!(e.contains("duplicate key"), "{e}");
-    let rotors = number_spans(&quad).iter().position(|&(s, _)| quad[..s].ends_with("\"rotors\": ")).unwrap();
+    let rotors = number_spans(&quad)
+        .iter()
+        .position(|&(s, _)| quad[..s].ends_with("\"rotors\": "))
+        .unwrap();
     for kind in 0..7 {
         let e = model(&apply(&quad, &Mutation::HugeNumber(rotors, kind))).unwrap_err();
         assert!(e.starts_with("frame.regular.rotors: "), "{kind}: {e}");

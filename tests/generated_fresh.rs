@@ -26,7 +26,11 @@ fn stray_files(dir: &Path, expected: &[String]) -> Vec<String> {
                 stack.push(p);
                 continue;
             }
-            let rel = p.strip_prefix(dir).expect("inside").to_string_lossy().replace('\\', "/");
+            let rel = p
+                .strip_prefix(dir)
+                .expect("inside")
+                .to_string_lossy()
+                .replace('\\', "/");
             if !expected.contains(&rel) {
                 stray.push(rel);
             }
@@ -36,19 +40,30 @@ fn stray_files(dir: &Path, expected: &[String]) -> Vec<String> {
 }
 
 fn check_crate(root: &Path, dir: &Path) -> Vec<String> {
-    let name = dir.file_name().and_then(|n| n.to_str()).expect("utf-8 name").to_string();
+    let name = dir
+        .file_name()
+        .and_then(|n| n.to_str())
+        .expect("utf-8 name")
+        .to_string();
     let cargo = std::fs::read_to_string(dir.join("Cargo.toml")).expect("Cargo.toml");
     let recorded = Recorded::parse(&cargo).unwrap_or_else(|e| panic!("{name}/Cargo.toml: {e}"));
-    let text = std::fs::read_to_string(root.join(&recorded.model)).unwrap_or_else(|e| panic!("{name}: {}: {e}", recorded.model));
+    let text = std::fs::read_to_string(root.join(&recorded.model))
+        .unwrap_or_else(|e| panic!("{name}: {}: {e}", recorded.model));
     let o = recorded.options(&text, &name);
     let files = generate(&o).unwrap_or_else(|e| panic!("{name}: generate failed: {e}"));
     let mut stale: Vec<String> = files
         .iter()
-        .filter(|(rel, contents)| std::fs::read(dir.join(rel)).ok().as_deref() != Some(contents.as_bytes()))
+        .filter(|(rel, contents)| {
+            std::fs::read(dir.join(rel)).ok().as_deref() != Some(contents.as_bytes())
+        })
         .map(|(rel, _)| format!("generated/{name}/{rel} differs"))
         .collect();
     let expected: Vec<String> = files.into_iter().map(|(rel, _)| rel).collect();
-    stale.extend(stray_files(dir, &expected).into_iter().map(|rel| format!("generated/{name}/{rel} is not generated")));
+    stale.extend(
+        stray_files(dir, &expected)
+            .into_iter()
+            .map(|rel| format!("generated/{name}/{rel} is not generated")),
+    );
     stale
 }
 

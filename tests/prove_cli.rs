@@ -55,10 +55,18 @@ fn flags_of(cert: &serde_json::Value) -> Vec<&'static str> {
 #[test]
 fn hover_and_cruise_are_proved_and_the_certificate_checks() {
     let out = std::env::temp_dir().join(format!("rotorproof-cert-{}.json", std::process::id()));
-    let o = run(&["prove", "models/quad-x.json", "--out", out.to_str().expect("utf-8 path")]);
+    let o = run(&[
+        "prove",
+        "models/quad-x.json",
+        "--out",
+        out.to_str().expect("utf-8 path"),
+    ]);
     assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
     let s = stdout(&o);
-    assert!(s.contains("hover: psi ∈ (-90°, 90°); t_psi ∈ (-1, 1)\n  pattern +--- PROVED"), "{s}");
+    assert!(
+        s.contains("hover: psi ∈ (-90°, 90°); t_psi ∈ (-1, 1)\n  pattern +--- PROVED"),
+        "{s}"
+    );
     let c = run(&["check-cert", out.to_str().expect("utf-8 path")]);
     assert_eq!(c.status.code(), Some(0), "{}", stdout(&c));
     let _ = std::fs::remove_file(&out);
@@ -70,8 +78,16 @@ fn cruise_over_170_degrees_fails_with_sign_changes_at_90() {
     assert_eq!(o.status.code(), Some(1));
     let s = stdout(&o);
     assert!(s.contains("witness: sign - at t_theta"), "{s}");
-    assert_eq!(s.matches("sign change at t = -1 (-90.0000°)").count(), 2, "{s}");
-    assert_eq!(s.matches("sign change at t = 1 (90.0000°)").count(), 2, "{s}");
+    assert_eq!(
+        s.matches("sign change at t = -1 (-90.0000°)").count(),
+        2,
+        "{s}"
+    );
+    assert_eq!(
+        s.matches("sign change at t = 1 (90.0000°)").count(),
+        2,
+        "{s}"
+    );
     assert_eq!(s.matches("sign change at").count(), 4, "{s}");
 }
 
@@ -81,9 +97,16 @@ fn committed_certificates_recheck_and_match_a_fresh_proof() {
     assert!(!certs.is_empty());
     for cert in certs {
         let c = run(&["check-cert", cert.to_str().expect("utf-8 path")]);
-        assert_eq!(c.status.code(), Some(0), "{}: {}", cert.display(), stdout(&c));
+        assert_eq!(
+            c.status.code(),
+            Some(0),
+            "{}: {}",
+            cert.display(),
+            stdout(&c)
+        );
         let stem = cert.file_stem().and_then(|s| s.to_str()).expect("name");
-        let fresh = std::env::temp_dir().join(format!("rotorproof-{stem}-{}.json", std::process::id()));
+        let fresh =
+            std::env::temp_dir().join(format!("rotorproof-{stem}-{}.json", std::process::id()));
         let model = format!("models/{stem}.json");
         let read = |p: &PathBuf| -> serde_json::Value {
             serde_json::from_str(&std::fs::read_to_string(p).expect("readable")).expect("JSON")
@@ -94,7 +117,13 @@ fn committed_certificates_recheck_and_match_a_fresh_proof() {
         args.extend(["--out", fresh.to_str().expect("utf-8 path")]);
         let o = run(&args);
         assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
-        assert_eq!(read(&cert), read(&fresh), "{} is stale: regenerate it with `rotorproof prove {model} {} --out …`", cert.display(), flags.join(" "));
+        assert_eq!(
+            read(&cert),
+            read(&fresh),
+            "{} is stale: regenerate it with `rotorproof prove {model} {} --out …`",
+            cert.display(),
+            flags.join(" ")
+        );
         let _ = std::fs::remove_file(&fresh);
     }
 }
@@ -113,16 +142,25 @@ fn bad_input_exits_2_with_one_line() {
     ] {
         let o = run(&args);
         assert_eq!(o.status.code(), Some(2), "{args:?}");
-        assert_eq!(String::from_utf8_lossy(&o.stderr).lines().count(), 1, "{args:?}");
+        assert_eq!(
+            String::from_utf8_lossy(&o.stderr).lines().count(),
+            1,
+            "{args:?}"
+        );
     }
 }
 
 #[test]
 fn tampered_certificate_file_exits_1() {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/certs/quad-x.json")).expect("cert");
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/certs/quad-x.json"
+    ))
+    .expect("cert");
     let tampered = text.replacen("\"pattern\": \"+---\"", "\"pattern\": \"++--\"", 1);
     assert_ne!(text, tampered);
-    let path = std::env::temp_dir().join(format!("rotorproof-tampered-{}.json", std::process::id()));
+    let path =
+        std::env::temp_dir().join(format!("rotorproof-tampered-{}.json", std::process::id()));
     std::fs::write(&path, tampered).expect("writable");
     let o = run(&["check-cert", path.to_str().expect("utf-8 path")]);
     assert_eq!(o.status.code(), Some(1));
@@ -138,14 +176,28 @@ fn failure_patterns_are_proved_and_printed_per_pattern() {
     // 1 + 4 + 3 compensable patterns, at hover and over cruise θ ∈ [−30°, 30°].
     assert_eq!(s.matches("pattern +--- PROVED").count(), 2 + 2 * 8, "{s}");
     assert!(s.contains("hover [failed 1,4]: psi = 0°; r2 ∈ [1414213/1000000, 707107/500000], r3 ∈ [34641/20000, 1732051/1000000]\n  pattern +--- PROVED"), "{s}");
-    assert!(s.contains("cruise_x [failed 4,6]: theta ∈ [-30°, 30°]; t_theta ∈ [-5359/20000, 5359/20000]"), "{s}");
+    assert!(
+        s.contains(
+            "cruise_x [failed 4,6]: theta ∈ [-30°, 30°]; t_theta ∈ [-5359/20000, 5359/20000]"
+        ),
+        "{s}"
+    );
     let one = run(&["prove", "models/hexa-nnppnp.json", "--max-failures", "1"]);
-    assert_eq!(stdout(&one).matches("PROVED").count(), 2 + 2 * 5, "{}", stdout(&one));
+    assert_eq!(
+        stdout(&one).matches("PROVED").count(),
+        2 + 2 * 5,
+        "{}",
+        stdout(&one)
+    );
 }
 
 /// models/hexa-nnppnp.json with a `proof` object, written to a temporary file.
 fn hexa_with_proof(tag: &str, proof: serde_json::Value) -> PathBuf {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/models/hexa-nnppnp.json")).expect("model");
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/models/hexa-nnppnp.json"
+    ))
+    .expect("model");
     let mut model: serde_json::Value = serde_json::from_str(&text).expect("JSON");
     model["proof"] = proof;
     let path = std::env::temp_dir().join(format!("rotorproof-{tag}-{}.json", std::process::id()));
@@ -159,23 +211,52 @@ fn model_proof_ranges_are_used_and_flags_override_them() {
         "hover_psi_deg": { "open": ["-45", "45"] }, "cruise_theta_deg": ["-20", "20"],
         "failure_theta_deg": ["-10", "10"], "attitude_deg": ["-30", "30"], "box": { "m": ["1.8", "2.2"] } });
     let path = hexa_with_proof("proof-ranges", proof);
-    let o = run(&["prove", path.to_str().expect("utf-8 path"), "--max-failures", "1"]);
+    let o = run(&[
+        "prove",
+        path.to_str().expect("utf-8 path"),
+        "--max-failures",
+        "1",
+    ]);
     assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
     let s = stdout(&o);
-    assert!(s.contains("hover: psi ∈ (-45°, 45°); t_psi ∈ [-207107/500000, 207107/500000]"), "{s}");
+    assert!(
+        s.contains("hover: psi ∈ (-45°, 45°); t_psi ∈ [-207107/500000, 207107/500000]"),
+        "{s}"
+    );
     assert!(s.contains("cruise_x: theta ∈ [-20°, 20°]"), "{s}");
     // The attitude box is proved because the model asks for it (no flag).
-    assert!(s.contains("fixed_attitude: phi, theta, psi ∈ [-30°, 30°]") && s.contains("m ∈ [9/5, 11/5]\n"), "{s}");
-    assert!(s.contains("cruise_x [failed 1]: theta ∈ [-10°, 10°]"), "{s}");
-    let o = run(&["prove", path.to_str().expect("utf-8 path"), "--theta-deg", "-5,5", "--max-failures", "0"]);
+    assert!(
+        s.contains("fixed_attitude: phi, theta, psi ∈ [-30°, 30°]")
+            && s.contains("m ∈ [9/5, 11/5]\n"),
+        "{s}"
+    );
+    assert!(
+        s.contains("cruise_x [failed 1]: theta ∈ [-10°, 10°]"),
+        "{s}"
+    );
+    let o = run(&[
+        "prove",
+        path.to_str().expect("utf-8 path"),
+        "--theta-deg",
+        "-5,5",
+        "--max-failures",
+        "0",
+    ]);
     let s = stdout(&o);
-    assert!(s.contains("cruise_x: theta ∈ [-5°, 5°]") && s.contains("cruise_x [no failure]: theta ∈ [-5°, 5°]"), "{s}");
+    assert!(
+        s.contains("cruise_x: theta ∈ [-5°, 5°]")
+            && s.contains("cruise_x [no failure]: theta ∈ [-5°, 5°]"),
+        "{s}"
+    );
     let _ = std::fs::remove_file(&path);
 }
 
 #[test]
 fn verify_exits_1_when_the_stated_pattern_is_not_proved_over_the_proof_range() {
-    let path = hexa_with_proof("proof-fails", serde_json::json!({ "cruise_theta_deg": ["-170", "170"] }));
+    let path = hexa_with_proof(
+        "proof-fails",
+        serde_json::json!({ "cruise_theta_deg": ["-170", "170"] }),
+    );
     let p = path.to_str().expect("utf-8 path");
     let o = run(&["verify", p]);
     assert_eq!(o.status.code(), Some(1), "{}", stdout(&o));
@@ -184,13 +265,18 @@ fn verify_exits_1_when_the_stated_pattern_is_not_proved_over_the_proof_range() {
     let j = run(&["verify", p, "--json"]);
     assert_eq!(j.status.code(), Some(1));
     let v: serde_json::Value = serde_json::from_str(&stdout(&j)).expect("JSON");
-    assert_eq!(v["expectations"]["broken"].as_array().map(Vec::len), Some(1), "{v}");
+    assert_eq!(
+        v["expectations"]["broken"].as_array().map(Vec::len),
+        Some(1),
+        "{v}"
+    );
     let _ = std::fs::remove_file(&path);
 }
 
 /// models/quad-x.json with a `proof` object, written to a temporary file.
 fn quad_with_proof(tag: &str, proof: serde_json::Value) -> PathBuf {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/models/quad-x.json")).expect("model");
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/models/quad-x.json"))
+        .expect("model");
     let mut model: serde_json::Value = serde_json::from_str(&text).expect("JSON");
     model["proof"] = proof;
     let path = std::env::temp_dir().join(format!("rotorproof-{tag}-{}.json", std::process::id()));
@@ -200,7 +286,8 @@ fn quad_with_proof(tag: &str, proof: serde_json::Value) -> PathBuf {
 
 /// `prove … --out` and `check-cert` on the result: the checker's summary line.
 fn prove_and_check(tag: &str, args: &[&str]) -> (String, String) {
-    let cert = std::env::temp_dir().join(format!("rotorproof-{tag}-cert-{}.json", std::process::id()));
+    let cert =
+        std::env::temp_dir().join(format!("rotorproof-{tag}-cert-{}.json", std::process::id()));
     let mut all = args.to_vec();
     all.extend(["--out", cert.to_str().expect("utf-8 path")]);
     let o = run(&all);
@@ -213,7 +300,10 @@ fn prove_and_check(tag: &str, args: &[&str]) -> (String, String) {
 
 #[test]
 fn fixed_attitude_on_the_open_cube_is_proved_and_checked() {
-    let path = quad_with_proof("open-cube", serde_json::json!({ "attitude_deg": { "open": ["-90", "90"] } }));
+    let path = quad_with_proof(
+        "open-cube",
+        serde_json::json!({ "attitude_deg": { "open": ["-90", "90"] } }),
+    );
     let (s, check) = prove_and_check("open-cube", &["prove", path.to_str().expect("utf-8 path")]);
     assert!(s.contains("fixed_attitude: phi, theta, psi ∈ (-90°, 90°); t_phi ∈ (-1, 1), t_theta ∈ (-1, 1), t_psi ∈ (-1, 1), m ∈ [3/2, 3]"), "{s}");
     assert_eq!(s.matches("pattern +--- PROVED").count(), 3, "{s}");
@@ -223,30 +313,84 @@ fn fixed_attitude_on_the_open_cube_is_proved_and_checked() {
 
 #[test]
 fn climb_cruise_y_compensated_and_failures_over_psi_are_proved_and_checked() {
-    let args = ["prove", "models/hexa-nnppnp.json", "--climb", "-50,10", "--cruise-y", "--compensated", "--failures-psi", "(-60,60)", "--max-failures", "1"];
+    let args = [
+        "prove",
+        "models/hexa-nnppnp.json",
+        "--climb",
+        "-50,10",
+        "--cruise-y",
+        "--compensated",
+        "--failures-psi",
+        "(-60,60)",
+        "--max-failures",
+        "1",
+    ];
     let (s, check) = prove_and_check("new-families", &args);
     // 2 + cruise y + 2 compensated + climb + (1 + 4 patterns) × (hover, cruise x).
-    assert_eq!(s.matches("pattern +--- PROVED").count(), 2 + 1 + 2 + 1 + 2 * 5, "{s}");
-    for name in ["cruise_y +---", "hover_compensated +---", "cruise_x_compensated +---", "vertical_climb +---", "hover [failed 6] +---"] {
+    assert_eq!(
+        s.matches("pattern +--- PROVED").count(),
+        2 + 1 + 2 + 1 + 2 * 5,
+        "{s}"
+    );
+    for name in [
+        "cruise_y +---",
+        "hover_compensated +---",
+        "cruise_x_compensated +---",
+        "vertical_climb +---",
+        "hover [failed 6] +---",
+    ] {
         assert!(check.contains(name), "{name}: {check}");
     }
     // The rates below zero trim thrust, ż ≤ −g/k (z̈ = F/m − g − k·ż), are excluded, the rest proved.
-    let a = rotorproof_airframe::parse_model(&std::fs::read_to_string("models/hexa-nnppnp.json").expect("model")).expect("model");
+    let a = rotorproof_airframe::parse_model(
+        &std::fs::read_to_string("models/hexa-nnppnp.json").expect("model"),
+    )
+    .expect("model");
     let z0 = -a.g.clone() / rotorproof_design::drag_coefficient(&a);
-    assert!(s.contains(&format!("  zdot ∈ [-50, {z0}] excluded: trim thrust ≤ 0 (no physical trim)\n")), "{s}");
-    assert!(s.contains(&format!("vertical_climb: psi = 0°; zdot ∈ ({z0}, 10]\n  pattern +--- PROVED")), "{s}");
+    assert!(
+        s.contains(&format!(
+            "  zdot ∈ [-50, {z0}] excluded: trim thrust ≤ 0 (no physical trim)\n"
+        )),
+        "{s}"
+    );
+    assert!(
+        s.contains(&format!(
+            "vertical_climb: psi = 0°; zdot ∈ ({z0}, 10]\n  pattern +--- PROVED"
+        )),
+        "{s}"
+    );
     assert!(s.contains("hover [failed 5]: psi ∈ (-60°, 60°)"), "{s}");
     // With f_max = 10 N on six rotors: m·(g + k·ż) ≤ 60 N, so ż ≤ (60/m − g)/k is the top.
-    let path = hexa_with_proof("climb-fmax", serde_json::json!({ "cruise_theta_deg": ["-10", "10"] }));
-    let mut model: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path).expect("model")).expect("JSON");
+    let path = hexa_with_proof(
+        "climb-fmax",
+        serde_json::json!({ "cruise_theta_deg": ["-10", "10"] }),
+    );
+    let mut model: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&path).expect("model")).expect("JSON");
     model["f_max"] = serde_json::json!("10");
     std::fs::write(&path, model.to_string()).expect("writable");
-    let top = (rotorproof_field::Q::from(60) / a.mass.clone() - a.g.clone()) / rotorproof_design::drag_coefficient(&a);
-    let o = run(&["prove", path.to_str().expect("utf-8 path"), "--climb", "0,100"]);
+    let top = (rotorproof_field::Q::from(60) / a.mass.clone() - a.g.clone())
+        / rotorproof_design::drag_coefficient(&a);
+    let o = run(&[
+        "prove",
+        path.to_str().expect("utf-8 path"),
+        "--climb",
+        "0,100",
+    ]);
     let s = stdout(&o);
     assert_eq!(o.status.code(), Some(0), "{s}");
-    assert!(s.contains(&format!("  zdot ∈ ({top}, 100] excluded: trim thrust > n·f_max (no physical trim)\n")), "{s}");
-    assert!(s.contains(&format!("vertical_climb: psi = 0°; zdot ∈ [0, {top}]\n  pattern +--- PROVED")), "{s}");
+    assert!(
+        s.contains(&format!(
+            "  zdot ∈ ({top}, 100] excluded: trim thrust > n·f_max (no physical trim)\n"
+        )),
+        "{s}"
+    );
+    assert!(
+        s.contains(&format!(
+            "vertical_climb: psi = 0°; zdot ∈ [0, {top}]\n  pattern +--- PROVED"
+        )),
+        "{s}"
+    );
     let _ = std::fs::remove_file(&path);
 }
 
@@ -255,23 +399,55 @@ fn false_ranges_of_the_new_families_come_back_with_witnesses() {
     let o = run(&["prove", "models/quad-x.json", "--phi-deg", "-120,120"]);
     assert_eq!(o.status.code(), Some(1));
     let s = stdout(&o);
-    assert!(s.contains("cruise_y: phi ∈ [-120°, 120°]") && s.contains("witness: sign - at t_phi"), "{s}");
+    assert!(
+        s.contains("cruise_y: phi ∈ [-120°, 120°]") && s.contains("witness: sign - at t_phi"),
+        "{s}"
+    );
     // Δ1 = cos φ/m, Δ2 and Δ4 (poles) change sign at ±90° and nowhere else.
     assert_eq!(s.matches("sign change at").count(), 6, "{s}");
-    assert_eq!(s.matches("sign change at t = 1 (90.0000°)").count(), 3, "{s}");
+    assert_eq!(
+        s.matches("sign change at t = 1 (90.0000°)").count(),
+        3,
+        "{s}"
+    );
     // Octo NPNPNPNP, rotor 2 failed: Δ2 changes sign near ψ = 80.5° at the true √2.
-    let o = run(&["prove", "models/octo-npnpnpnp.json", "--failures-psi", "(-90,90)", "--max-failures", "1"]);
+    let o = run(&[
+        "prove",
+        "models/octo-npnpnpnp.json",
+        "--failures-psi",
+        "(-90,90)",
+        "--max-failures",
+        "1",
+    ]);
     assert_eq!(o.status.code(), Some(1));
     let s = stdout(&o);
     let block = s.split("hover [failed 2]").nth(1).expect("pattern {2}");
-    assert!(block.contains("at r2 = √2, r3 = √3 exactly (a counterexample of the true minor):"), "{s}");
-    assert!(block.contains("sign change at t ∈ (") && block.contains("(80.5377° … 80.5377°)"), "{s}");
+    assert!(
+        block.contains("at r2 = √2, r3 = √3 exactly (a counterexample of the true minor):"),
+        "{s}"
+    );
+    assert!(
+        block.contains("sign change at t ∈ (") && block.contains("(80.5377° … 80.5377°)"),
+        "{s}"
+    );
     // A climb range with no physical trim: reported, nothing proved, exit 1, no certificate.
-    let cert = std::env::temp_dir().join(format!("rotorproof-no-climb-{}.json", std::process::id()));
-    let o = run(&["prove", "models/quad-x.json", "--climb", "-100,-50", "--out", cert.to_str().expect("utf-8 path")]);
+    let cert =
+        std::env::temp_dir().join(format!("rotorproof-no-climb-{}.json", std::process::id()));
+    let o = run(&[
+        "prove",
+        "models/quad-x.json",
+        "--climb",
+        "-100,-50",
+        "--out",
+        cert.to_str().expect("utf-8 path"),
+    ]);
     assert_eq!(o.status.code(), Some(1));
     let s = stdout(&o);
-    assert!(s.contains("no feasible climb rate in [-100, -50] m/s: NOT proved") && s.contains("no certificate written"), "{s}");
+    assert!(
+        s.contains("no feasible climb rate in [-100, -50] m/s: NOT proved")
+            && s.contains("no certificate written"),
+        "{s}"
+    );
     assert!(!cert.exists());
 }
 
@@ -287,6 +463,10 @@ fn bad_new_prove_options_exit_2_with_one_line() {
     ] {
         let o = run(&args);
         assert_eq!(o.status.code(), Some(2), "{args:?}");
-        assert_eq!(String::from_utf8_lossy(&o.stderr).lines().count(), 1, "{args:?}");
+        assert_eq!(
+            String::from_utf8_lossy(&o.stderr).lines().count(),
+            1,
+            "{args:?}"
+        );
     }
 }

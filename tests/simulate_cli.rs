@@ -24,13 +24,20 @@ fn summary(out: &Path) -> Value {
 }
 
 fn final_error(s: &Value, run: &str, output: &str) -> f64 {
-    s[run]["final_error"][output].as_f64().unwrap_or(f64::INFINITY)
+    s[run]["final_error"][output]
+        .as_f64()
+        .unwrap_or(f64::INFINITY)
 }
 
 #[test]
 fn case_one_short_tracks_within_its_bound_and_writes_every_file() {
     let out = out_dir("case1");
-    let o = simulate("models/quad-x.json", "models/scenarios/quad-x-case1.json", &out, &["--horizon", "20"]);
+    let o = simulate(
+        "models/quad-x.json",
+        "models/scenarios/quad-x-case1.json",
+        &out,
+        &["--horizon", "20"],
+    );
     assert_eq!(o.status.code(), Some(0), "{}", common::stderr(&o));
     let s = summary(&out);
     assert_eq!(s["accepted"], Value::Bool(true));
@@ -47,23 +54,43 @@ fn case_one_short_tracks_within_its_bound_and_writes_every_file() {
         assert!(len > 1000, "{f}: {len} bytes");
     }
     let csv = std::fs::read_to_string(out.join("adaptive.csv")).unwrap();
-    assert!(csv.starts_with("t,x_E,y_E,z_E,xdot_E,ydot_E,zdot_E,phi,theta,psi,p,q,r,y_z_E,y_y_E,y_x_E,y_psi,y_m_z_E"), "{}", &csv[..80]);
+    assert!(
+        csv.starts_with(
+            "t,x_E,y_E,z_E,xdot_E,ydot_E,zdot_E,phi,theta,psi,p,q,r,y_z_E,y_y_E,y_x_E,y_psi,y_m_z_E"
+        ),
+        "{}",
+        &csv[..80]
+    );
     // Every 10 ms over 20 s, plus the header: 2002 lines.
     assert_eq!(csv.lines().count(), 2002);
     let table = common::stdout(&o);
-    assert!(table.contains("acceptance (adaptive): passed") && table.contains("baseline final"), "{table}");
+    assert!(
+        table.contains("acceptance (adaptive): passed") && table.contains("baseline final"),
+        "{table}"
+    );
     let _ = std::fs::remove_dir_all(&out);
 }
 
 #[test]
 fn adaptation_removes_the_mass_mismatch_offset_the_baseline_keeps() {
     let out = out_dir("mass");
-    let o = simulate("models/quad-x.json", "models/scenarios/quad-x-mass-mismatch.json", &out, &[]);
+    let o = simulate(
+        "models/quad-x.json",
+        "models/scenarios/quad-x-mass-mismatch.json",
+        &out,
+        &[],
+    );
     assert_eq!(o.status.code(), Some(0), "{}", common::stderr(&o));
     let s = summary(&out);
-    let (a, b) = (final_error(&s, "adaptive", "z_E"), final_error(&s, "baseline", "z_E"));
+    let (a, b) = (
+        final_error(&s, "adaptive", "z_E"),
+        final_error(&s, "baseline", "z_E"),
+    );
     // Measured: adaptive 0.021 m, baseline 1.96 m (its fixed k_f* cannot carry 20 % more weight).
-    assert!(b > 1.5 && a < 0.05 && a < b / 20.0, "adaptive {a}, baseline {b}");
+    assert!(
+        b > 1.5 && a < 0.05 && a < b / 20.0,
+        "adaptive {a}, baseline {b}"
+    );
     assert_eq!(s["baseline"]["bounded"], Value::Bool(true));
     let _ = std::fs::remove_dir_all(&out);
 }
@@ -74,10 +101,18 @@ fn adaptation_removes_the_mass_mismatch_offset_the_baseline_keeps() {
 #[test]
 fn after_a_rotor_failure_adaptation_beats_the_baseline() {
     let out = out_dir("case1-hexa");
-    let o = simulate("models/hexa-nnppnp.json", "models/scenarios/hexa-ch9-case1.json", &out, &[]);
+    let o = simulate(
+        "models/hexa-nnppnp.json",
+        "models/scenarios/hexa-ch9-case1.json",
+        &out,
+        &[],
+    );
     assert_eq!(o.status.code(), Some(0), "{}", common::stderr(&o));
     let s = summary(&out);
-    let (a, b) = (final_error(&s, "adaptive", "y_E"), final_error(&s, "baseline", "y_E"));
+    let (a, b) = (
+        final_error(&s, "adaptive", "y_E"),
+        final_error(&s, "baseline", "y_E"),
+    );
     assert!(b > 0.03 && a < 0.1 * b, "adaptive {a}, baseline {b}");
     let _ = std::fs::remove_dir_all(&out);
 }
@@ -95,10 +130,27 @@ fn every_failure_scenario_stays_bounded_and_meets_its_bound() {
         if v["failures"].as_array().is_none_or(|f| f.is_empty()) {
             continue;
         }
-        let o = simulate(v["model"].as_str().unwrap(), path.to_str().unwrap(), &out, &[]);
-        assert_eq!(o.status.code(), Some(0), "{}: {}{}", path.display(), common::stdout(&o), common::stderr(&o));
+        let o = simulate(
+            v["model"].as_str().unwrap(),
+            path.to_str().unwrap(),
+            &out,
+            &[],
+        );
+        assert_eq!(
+            o.status.code(),
+            Some(0),
+            "{}: {}{}",
+            path.display(),
+            common::stdout(&o),
+            common::stderr(&o)
+        );
         let s = summary(&out);
-        assert_eq!(s["adaptive"]["bounded"], Value::Bool(true), "{}", path.display());
+        assert_eq!(
+            s["adaptive"]["bounded"],
+            Value::Bool(true),
+            "{}",
+            path.display()
+        );
         assert_eq!(s["accepted"], Value::Bool(true), "{}", path.display());
         flown += 1;
     }
@@ -109,20 +161,42 @@ fn every_failure_scenario_stays_bounded_and_meets_its_bound() {
 #[test]
 fn a_noncompensable_failure_is_refused_unless_allowed() {
     let out = out_dir("refuse");
-    let o = simulate("models/quad-x.json", "tests/data/scenarios_quad_rotor_loss.json", &out, &[]);
+    let o = simulate(
+        "models/quad-x.json",
+        "tests/data/scenarios_quad_rotor_loss.json",
+        &out,
+        &[],
+    );
     assert_eq!(o.status.code(), Some(2));
     let err = common::stderr(&o);
-    assert!(err.contains("failures: the failed rotors {1} (from t = 2 s) are not compensable") && err.contains("--allow-noncompensable"), "{err}");
+    assert!(
+        err.contains("failures: the failed rotors {1} (from t = 2 s) are not compensable")
+            && err.contains("--allow-noncompensable"),
+        "{err}"
+    );
     assert_eq!(err.lines().count(), 1, "{err}");
     assert!(!out.join("summary.json").exists());
-    let o = simulate("models/quad-x.json", "tests/data/scenarios_quad_rotor_loss.json", &out, &["--allow-noncompensable"]);
+    let o = simulate(
+        "models/quad-x.json",
+        "tests/data/scenarios_quad_rotor_loss.json",
+        &out,
+        &["--allow-noncompensable"],
+    );
     assert_ne!(o.status.code(), Some(2), "{}", common::stderr(&o));
     assert!(out.join("summary.json").exists());
     // The hexa pattern of §8.4 is refused before any controller is looked up.
-    let o = simulate("models/hexa-nnppnp.json", "tests/data/scenarios_hexa_1_3.json", &out, &[]);
+    let o = simulate(
+        "models/hexa-nnppnp.json",
+        "tests/data/scenarios_hexa_1_3.json",
+        &out,
+        &[],
+    );
     let err = common::stderr(&o);
     assert_eq!(o.status.code(), Some(2));
-    assert!(err.contains("{1,3} (from t = 30 s) are not compensable") && err.contains("{1,4}"), "{err}");
+    assert!(
+        err.contains("{1,3} (from t = 30 s) are not compensable") && err.contains("{1,4}"),
+        "{err}"
+    );
     let _ = std::fs::remove_dir_all(&out);
 }
 
@@ -134,14 +208,25 @@ fn every_shipped_scenario_runs_or_names_its_missing_controller() {
         let path = entry.unwrap().path();
         let text = std::fs::read_to_string(&path).unwrap();
         let v: Value = serde_json::from_str(&text).unwrap();
-        let (model, controller) = (v["model"].as_str().unwrap(), v["controller"].as_str().unwrap());
+        let (model, controller) = (
+            v["model"].as_str().unwrap(),
+            v["controller"].as_str().unwrap(),
+        );
         let o = simulate(model, path.to_str().unwrap(), &out, &["--horizon", "1"]);
         let err = common::stderr(&o);
         if o.status.code() == Some(2) {
             let expected = format!("controller: controller crate {controller} is not linked");
-            assert!(err.contains(&expected) && err.lines().count() == 1, "{}: {err}", path.display());
+            assert!(
+                err.contains(&expected) && err.lines().count() == 1,
+                "{}: {err}",
+                path.display()
+            );
         } else {
-            assert!(out.join("summary.json").exists(), "{}: {err}", path.display());
+            assert!(
+                out.join("summary.json").exists(),
+                "{}: {err}",
+                path.display()
+            );
         }
     }
     let _ = std::fs::remove_dir_all(&out);
@@ -151,26 +236,82 @@ fn every_shipped_scenario_runs_or_names_its_missing_controller() {
 fn bad_input_is_one_line_and_exit_two() {
     let out = out_dir("bad");
     let cases: [(&[&str], &str); 6] = [
-        (&["simulate", "models/quad-x.json"], "give a model file and a scenario file"),
-        (&["simulate", "models/quad-x.json", "models/scenarios/quad-x-case1.json"], "--out DIR is required"),
-        (&["simulate", "models/quad-x.json", "models/scenarios/quad-x-case1.json", "--out", "x", "--horizon", "-3"], "--horizon: must be positive"),
-        (&["simulate", "models/quad-x.json", "tests/data/scenarios_bad.json", "--out", "x"], "unknown field"),
-        (&["simulate", "models/hexa-nnppnp.json", "models/scenarios/quad-x-case1.json", "--out", "x"], "model: the scenario is written for models/quad-x.json"),
-        (&["simulate", "models/quad-x.json", "models/nope.json", "--out", "x"], "models/nope.json"),
+        (
+            &["simulate", "models/quad-x.json"],
+            "give a model file and a scenario file",
+        ),
+        (
+            &[
+                "simulate",
+                "models/quad-x.json",
+                "models/scenarios/quad-x-case1.json",
+            ],
+            "--out DIR is required",
+        ),
+        (
+            &[
+                "simulate",
+                "models/quad-x.json",
+                "models/scenarios/quad-x-case1.json",
+                "--out",
+                "x",
+                "--horizon",
+                "-3",
+            ],
+            "--horizon: must be positive",
+        ),
+        (
+            &[
+                "simulate",
+                "models/quad-x.json",
+                "tests/data/scenarios_bad.json",
+                "--out",
+                "x",
+            ],
+            "unknown field",
+        ),
+        (
+            &[
+                "simulate",
+                "models/hexa-nnppnp.json",
+                "models/scenarios/quad-x-case1.json",
+                "--out",
+                "x",
+            ],
+            "model: the scenario is written for models/quad-x.json",
+        ),
+        (
+            &[
+                "simulate",
+                "models/quad-x.json",
+                "models/nope.json",
+                "--out",
+                "x",
+            ],
+            "models/nope.json",
+        ),
     ];
     for (args, expected) in cases {
         let o = common::rotorproof(args);
         let err = common::stderr(&o);
         assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
-        assert!(err.contains(expected) && err.lines().count() == 1, "{args:?}: {err}");
+        assert!(
+            err.contains(expected) && err.lines().count() == 1,
+            "{args:?}: {err}"
+        );
     }
     // A failure on a rotor the airframe does not have names its JSON path.
     let scenario = out_dir("bad-rotor").with_extension("json");
-    let text = std::fs::read_to_string("tests/data/scenarios_quad_rotor_loss.json").unwrap().replace("\"rotor\": 1", "\"rotor\": 7");
+    let text = std::fs::read_to_string("tests/data/scenarios_quad_rotor_loss.json")
+        .unwrap()
+        .replace("\"rotor\": 1", "\"rotor\": 7");
     std::fs::write(&scenario, text).unwrap();
     let o = simulate("models/quad-x.json", scenario.to_str().unwrap(), &out, &[]);
     let err = common::stderr(&o);
-    assert!(o.status.code() == Some(2) && err.contains("failures[0].rotor: rotor 7 does not exist"), "{err}");
+    assert!(
+        o.status.code() == Some(2) && err.contains("failures[0].rotor: rotor 7 does not exist"),
+        "{err}"
+    );
     let _ = std::fs::remove_file(&scenario);
 }
 
@@ -187,23 +328,58 @@ fn unbounded_runs_are_refused_at_once() {
         path
     };
     let long = edited("\"horizon\": 40", "\"horizon\": 1e300", "h1e300");
-    let fine = edited("\"plant_step\": 0.0005", "\"plant_step\": 1e-300", "p1e-300");
+    let fine = edited(
+        "\"plant_step\": 0.0005",
+        "\"plant_step\": 1e-300",
+        "p1e-300",
+    );
     let case1 = "models/scenarios/quad-x-case1.json";
     let cases: [(&str, &[&str], &str); 6] = [
-        (long.to_str().unwrap(), &[], "horizon: '1e+300' is not an exact number: exponent beyond ±30"),
-        (fine.to_str().unwrap(), &[], "plant_step: '1e-300' is not an exact number: exponent beyond ±30"),
-        (case1, &["--horizon", "1e300"], "--horizon: '1e300' is not an exact number"),
-        (case1, &["--horizon", "1001"], "--horizon: must lie in (0, 1000] seconds"),
-        (case1, &["--horizon", "0.0001"], "--horizon: 0.0001 s is shorter than one plant step (0.0005 s)"),
-        (case1, &["--horizon", "NaN"], "--horizon: 'NaN' is not an exact number"),
+        (
+            long.to_str().unwrap(),
+            &[],
+            "horizon: '1e+300' is not an exact number: exponent beyond ±30",
+        ),
+        (
+            fine.to_str().unwrap(),
+            &[],
+            "plant_step: '1e-300' is not an exact number: exponent beyond ±30",
+        ),
+        (
+            case1,
+            &["--horizon", "1e300"],
+            "--horizon: '1e300' is not an exact number",
+        ),
+        (
+            case1,
+            &["--horizon", "1001"],
+            "--horizon: must lie in (0, 1000] seconds",
+        ),
+        (
+            case1,
+            &["--horizon", "0.0001"],
+            "--horizon: 0.0001 s is shorter than one plant step (0.0005 s)",
+        ),
+        (
+            case1,
+            &["--horizon", "NaN"],
+            "--horizon: 'NaN' is not an exact number",
+        ),
     ];
     for (scenario, extra, wanted) in cases {
         let start = std::time::Instant::now();
         let o = simulate("models/quad-x.json", scenario, &out, extra);
         let err = common::stderr(&o);
         assert_eq!(o.status.code(), Some(2), "{extra:?}: {err}");
-        assert!(err.lines().count() == 1 && err.contains(wanted), "{extra:?}: {err}");
-        assert!(start.elapsed().as_secs_f64() < 5.0, "{extra:?} took {:?}", start.elapsed());
+        assert!(
+            err.lines().count() == 1 && err.contains(wanted),
+            "{extra:?}: {err}"
+        );
+        assert!(
+            start.elapsed().as_secs_f64() < 5.0,
+            "{extra:?} took {:?}",
+            start.elapsed()
+        );
     }
     for p in [long, fine] {
         let _ = std::fs::remove_file(p);
@@ -215,9 +391,19 @@ fn unbounded_runs_are_refused_at_once() {
 #[test]
 fn a_run_shorter_than_its_window_is_not_accepted() {
     let out = out_dir("short");
-    let o = simulate("models/quad-x.json", "models/scenarios/quad-x-case1.json", &out, &["--horizon", "0.0007"]);
+    let o = simulate(
+        "models/quad-x.json",
+        "models/scenarios/quad-x-case1.json",
+        &out,
+        &["--horizon", "0.0007"],
+    );
     let err = common::stderr(&o);
     assert_eq!(o.status.code(), Some(1), "{err}");
-    assert!(err.contains("simulated 0.0005 s, less than the acceptance window of 0.0007 s: not accepted"), "{err}");
+    assert!(
+        err.contains(
+            "simulated 0.0005 s, less than the acceptance window of 0.0007 s: not accepted"
+        ),
+        "{err}"
+    );
     let _ = std::fs::remove_dir_all(&out);
 }

@@ -7,7 +7,7 @@
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use rotorproof_sim::{Run, OUTPUT_NAMES};
+use rotorproof_sim::{OUTPUT_NAMES, Run};
 use std::path::Path;
 use std::sync::OnceLock;
 
@@ -22,7 +22,12 @@ fn fonts() -> bool {
     static OK: OnceLock<bool> = OnceLock::new();
     *OK.get_or_init(|| {
         FONTS.iter().any(|p| match std::fs::read(p) {
-            Ok(bytes) => plotters::style::register_font("sans-serif", FontStyle::Normal, Box::leak(bytes.into_boxed_slice())).is_ok(),
+            Ok(bytes) => plotters::style::register_font(
+                "sans-serif",
+                FontStyle::Normal,
+                Box::leak(bytes.into_boxed_slice()),
+            )
+            .is_ok(),
             Err(_) => false,
         })
     })
@@ -46,8 +51,22 @@ struct Curve {
     points: Vec<(f64, f64)>,
 }
 
-fn curve(run: &Run, name: String, color: RGBColor, f: impl Fn(&rotorproof_sim::Sample) -> f64) -> Curve {
-    Curve { name, color, points: run.samples.iter().map(|s| (s.t, f(s))).filter(|p| p.1.is_finite()).collect() }
+fn curve(
+    run: &Run,
+    name: String,
+    color: RGBColor,
+    f: impl Fn(&rotorproof_sim::Sample) -> f64,
+) -> Curve {
+    Curve {
+        name,
+        color,
+        points: run
+            .samples
+            .iter()
+            .map(|s| (s.t, f(s)))
+            .filter(|p| p.1.is_finite())
+            .collect(),
+    }
 }
 
 fn range(curves: &[Curve]) -> (f64, f64, f64, f64) {
@@ -60,31 +79,49 @@ fn range(curves: &[Curve]) -> (f64, f64, f64, f64) {
         return (0.0, 1.0, -1.0, 1.0);
     }
     // A flat signal still gets a visible band.
-    let pad = ((y1 - y0) * 0.05).max(1e-3 * y0.abs().max(y1.abs())).max(1e-6);
+    let pad = ((y1 - y0) * 0.05)
+        .max(1e-3 * y0.abs().max(y1.abs()))
+        .max(1e-6);
     (x0, x1.max(x0 + 1e-9), y0 - pad, y1 + pad)
 }
 
-fn panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, title: &str, curves: &[Curve], text: bool) -> Result<(), String> {
+fn panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    title: &str,
+    curves: &[Curve],
+    text: bool,
+) -> Result<(), String> {
     let err = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
     let (x0, x1, y0, y1) = range(curves);
     let mut b = ChartBuilder::on(area);
-    b.margin(6).x_label_area_size(if text { 22 } else { 0 }).y_label_area_size(if text { 48 } else { 0 });
+    b.margin(6)
+        .x_label_area_size(if text { 22 } else { 0 })
+        .y_label_area_size(if text { 48 } else { 0 });
     if text {
         b.caption(title, ("sans-serif", 14));
     }
     let mut chart = b.build_cartesian_2d(x0..x1, y0..y1).map_err(err)?;
     let mut mesh = chart.configure_mesh();
     // No minor grid: it doubles the PNG size and adds nothing to the curves.
-    mesh.x_labels(5).y_labels(5).label_style(("sans-serif", 11)).light_line_style(WHITE);
+    mesh.x_labels(5)
+        .y_labels(5)
+        .label_style(("sans-serif", 11))
+        .light_line_style(WHITE);
     if !text {
         mesh.disable_x_axis().disable_y_axis();
     }
     mesh.draw().map_err(err)?;
     for c in curves {
-        let s = chart.draw_series(LineSeries::new(c.points.iter().copied(), c.color.stroke_width(1))).map_err(err)?;
+        let s = chart
+            .draw_series(LineSeries::new(
+                c.points.iter().copied(),
+                c.color.stroke_width(1),
+            ))
+            .map_err(err)?;
         if text {
             let color = c.color;
-            s.label(c.name.clone()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 14, y)], color));
+            s.label(c.name.clone())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 14, y)], color));
         }
     }
     if text && curves.len() > 1 {
@@ -113,11 +150,21 @@ fn estimate_groups(names: &[String]) -> Vec<(String, Vec<usize>)> {
     groups
 }
 
-fn draw_on<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, title: &str, rotors: usize, a: &Run, b: &Run) -> Result<(), String> {
+fn draw_on<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    title: &str,
+    rotors: usize,
+    a: &Run,
+    b: &Run,
+) -> Result<(), String> {
     let err = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
     let text = fonts();
     root.fill(&WHITE).map_err(err)?;
-    let root = if text { root.titled(title, ("sans-serif", 18)).map_err(err)? } else { root };
+    let root = if text {
+        root.titled(title, ("sans-serif", 18)).map_err(err)?
+    } else {
+        root
+    };
     let areas = root.split_evenly((3, 4));
     let (blue, red, black) = (PALETTE[0], PALETTE[1], RGBColor(0, 0, 0));
     for (i, name) in OUTPUT_NAMES.iter().enumerate() {
@@ -126,16 +173,46 @@ fn draw_on<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, title: &str, rotors
             curve(b, "baseline".into(), red, |s| s.y[i]),
             curve(a, "adaptive".into(), blue, |s| s.y[i]),
         ];
-        panel(&areas[i], &format!("{name} (m or rad) vs t (s)"), &outputs, text)?;
-        let errors = [curve(b, "baseline".into(), red, |s| s.y[i] - s.y_m[i]), curve(a, "adaptive".into(), blue, |s| s.y[i] - s.y_m[i])];
-        panel(&areas[4 + i], &format!("e = y - y_m, {name}"), &errors, text)?;
+        panel(
+            &areas[i],
+            &format!("{name} (m or rad) vs t (s)"),
+            &outputs,
+            text,
+        )?;
+        let errors = [
+            curve(b, "baseline".into(), red, |s| s.y[i] - s.y_m[i]),
+            curve(a, "adaptive".into(), blue, |s| s.y[i] - s.y_m[i]),
+        ];
+        panel(
+            &areas[4 + i],
+            &format!("e = y - y_m, {name}"),
+            &errors,
+            text,
+        )?;
     }
-    let thrusts = |run: &Run| (0..rotors).map(|j| curve(run, format!("u{}", j + 1), PALETTE[j % 8], |s| s.u[j])).collect::<Vec<_>>();
+    let thrusts = |run: &Run| {
+        (0..rotors)
+            .map(|j| curve(run, format!("u{}", j + 1), PALETTE[j % 8], |s| s.u[j]))
+            .collect::<Vec<_>>()
+    };
     panel(&areas[8], "rotor thrusts (N), adaptive", &thrusts(a), text)?;
     panel(&areas[9], "rotor thrusts (N), baseline", &thrusts(b), text)?;
     for (area, (group, ks)) in areas[10..].iter().zip(estimate_groups(&a.estimate_names)) {
-        let curves: Vec<Curve> = ks.iter().enumerate().map(|(i, &k)| curve(a, a.estimate_names[k].clone(), PALETTE[i % 8], |s| s.estimates[k])).collect();
-        panel(area, &format!("estimates {group} (adaptive)"), &curves, text)?;
+        let curves: Vec<Curve> = ks
+            .iter()
+            .enumerate()
+            .map(|(i, &k)| {
+                curve(a, a.estimate_names[k].clone(), PALETTE[i % 8], |s| {
+                    s.estimates[k]
+                })
+            })
+            .collect();
+        panel(
+            area,
+            &format!("estimates {group} (adaptive)"),
+            &curves,
+            text,
+        )?;
     }
     root.present().map_err(err)
 }
@@ -144,7 +221,21 @@ fn draw_on<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, title: &str, rotors
 pub fn draw(dir: &Path, title: &str, rotors: usize, a: &Run, b: &Run) -> Result<(), String> {
     let size = (1400, 840);
     let svg = dir.join("plot.svg");
-    draw_on(SVGBackend::new(&svg, size).into_drawing_area(), title, rotors, a, b).map_err(|e| format!("{}: {e}", svg.display()))?;
+    draw_on(
+        SVGBackend::new(&svg, size).into_drawing_area(),
+        title,
+        rotors,
+        a,
+        b,
+    )
+    .map_err(|e| format!("{}: {e}", svg.display()))?;
     let png = dir.join("plot.png");
-    draw_on(BitMapBackend::new(&png, size).into_drawing_area(), title, rotors, a, b).map_err(|e| format!("{}: {e}", png.display()))
+    draw_on(
+        BitMapBackend::new(&png, size).into_drawing_area(),
+        title,
+        rotors,
+        a,
+        b,
+    )
+    .map_err(|e| format!("{}: {e}", png.display()))
 }

@@ -15,7 +15,13 @@ fn subsets(n: usize, k: usize) -> Vec<Vec<usize>> {
     if n < k {
         return vec![];
     }
-    let mut with: Vec<Vec<usize>> = subsets(n - 1, k - 1).into_iter().map(|mut s| { s.push(n - 1); s }).collect();
+    let mut with: Vec<Vec<usize>> = subsets(n - 1, k - 1)
+        .into_iter()
+        .map(|mut s| {
+            s.push(n - 1);
+            s
+        })
+        .collect();
     with.extend(subsets(n - 1, k));
     with
 }
@@ -29,7 +35,9 @@ pub fn interior_of_cone(a: &Matrix<Q23>, w: &[Q23; 4]) -> bool {
     let wcol = Matrix::column(w.to_vec());
     let mut feasible = false;
     for basis in subsets(k, 4) {
-        let Some(inv) = a.select_columns(&basis).inverse() else { continue };
+        let Some(inv) = a.select_columns(&basis).inverse() else {
+            continue;
+        };
         let u = &inv * &wcol;
         if (0..4).all(|i| !u[(i, 0)].is_negative()) {
             feasible = true;
@@ -48,7 +56,10 @@ pub fn interior_of_cone(a: &Matrix<Q23>, w: &[Q23; 4]) -> bool {
                 continue;
             }
             let d: Vec<Q23> = (0..size).map(|i| null[(i, 0)].clone()).collect();
-            let flip = d.iter().find(|x| !x.is_zero()).is_some_and(|x| x.is_negative());
+            let flip = d
+                .iter()
+                .find(|x| !x.is_zero())
+                .is_some_and(|x| x.is_negative());
             let d: Vec<Q23> = d.into_iter().map(|x| if flip { -x } else { x }).collect();
             if d.iter().all(|x| x.is_positive()) {
                 for &j in &s {

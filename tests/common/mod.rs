@@ -28,7 +28,11 @@ pub fn verify_json(args: &[&str]) -> serde_json::Value {
     all.extend_from_slice(args);
     all.push("--json");
     let o = rotorproof(&all);
-    assert!(o.status.code().is_some_and(|c| c <= 1), "verify {args:?} failed: {}", stderr(&o));
+    assert!(
+        o.status.code().is_some_and(|c| c <= 1),
+        "verify {args:?} failed: {}",
+        stderr(&o)
+    );
     serde_json::from_slice(&o.stdout).expect("verify --json prints JSON")
 }
 
@@ -39,6 +43,13 @@ pub fn compensable_sets(report: &serde_json::Value) -> Vec<Vec<usize>> {
         .expect("patterns array")
         .iter()
         .filter(|p| p["compensable"] == true)
-        .map(|p| p["failed"].as_array().unwrap().iter().map(|r| r.as_u64().unwrap() as usize).collect())
+        .map(|p| {
+            p["failed"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|r| r.as_u64().unwrap() as usize)
+                .collect()
+        })
         .collect()
 }

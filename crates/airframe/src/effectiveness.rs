@@ -59,6 +59,8 @@ impl Airframe {
         let d = Q23::from(self.arm_length.clone()?);
         let scale = [Q23::one(), d.clone(), d, Q23::from(self.c_m.clone())];
         let ca = self.effectiveness();
-        Some(Matrix::from_fn(4, ca.cols(), |i, j| ca[(i, j)].clone() / scale[i].clone()))
+        Some(Matrix::from_fn(4, ca.cols(), |i, j| {
+            ca[(i, j)].clone() / scale[i].clone()
+        }))
     }
 }

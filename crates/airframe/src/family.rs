@@ -11,21 +11,44 @@ pub const FAMILIES: [(&str, usize); 4] = [("quad", 4), ("hexa", 6), ("octo", 8),
 /// Names the dissertation uses that are not literal spin strings:
 /// (family, written, resolved spins from rotor 1, why).
 const ALIASES: [(&str, &str, &str, &str); 5] = [
-    ("quad", "X", "PNPN", "quad X: arms at 45°, 135°, …; rotors 1 and 3 spin P as in Fig. 3.1"),
-    ("quad", "+", "PNPN", "quad +: arms on the body axes; rotors 1 and 3 spin P as in Fig. 3.1"),
+    (
+        "quad",
+        "X",
+        "PNPN",
+        "quad X: arms at 45°, 135°, …; rotors 1 and 3 spin P as in Fig. 3.1",
+    ),
+    (
+        "quad",
+        "+",
+        "PNPN",
+        "quad +: arms on the body axes; rotors 1 and 3 spin P as in Fig. 3.1",
+    ),
     (
         "hexa",
         "NNPPNP",
         "PNPNNP",
         "NNPPNP is the dissertation's name for the hexarotor of Fig. 3.2, whose spins from rotor 1 are PNPNNP (Remark 2); rotors are numbered as in Fig. 3.2",
     ),
-    ("hexa", "NPNNP", "NPNPNP", "NPNNP (five letters, §3.1.2) is read as the alternating hexarotor NPNPNP of Fig. 3.3"),
-    ("octo", "NNPPNPP", "NNPPNNPP", "NNPPNPP (seven letters, Fig. 5.4) is read as NNPPNNPP, the octorotor of §5.2.2"),
+    (
+        "hexa",
+        "NPNNP",
+        "NPNPNP",
+        "NPNNP (five letters, §3.1.2) is read as the alternating hexarotor NPNPNP of Fig. 3.3",
+    ),
+    (
+        "octo",
+        "NNPPNPP",
+        "NNPPNNPP",
+        "NNPPNPP (seven letters, Fig. 5.4) is read as NNPPNNPP, the octorotor of §5.2.2",
+    ),
 ];
 
 /// The octorotor heading of §5.2.1 is a typo for the alternating arrangement.
-const OCTO_HEADING_ALIAS: (&str, &str, &str) =
-    ("NPNNPNNP", "NPNPNPNP", "NPNNPNNP (heading of §5.2.1) is read as NPNPNPNP, the octorotor of Fig. 5.3");
+const OCTO_HEADING_ALIAS: (&str, &str, &str) = (
+    "NPNNPNNP",
+    "NPNPNPNP",
+    "NPNNPNNP (heading of §5.2.1) is read as NPNPNPNP, the octorotor of Fig. 5.3",
+);
 
 /// The note for a dissertation name of an `n`-rotor arrangement, if it is one.
 pub(crate) fn known_alias_note(n: usize, written: &str) -> Option<&'static str> {
@@ -53,10 +76,20 @@ fn first_arm_15(family: &str, written: &str) -> i64 {
 }
 
 /// Spins from rotor 1 for `written`, with the alias note when it is a dissertation name.
-pub fn resolve_arrangement(family: &str, written: &str) -> Result<(Vec<Spin>, Option<Alias>), ModelError> {
+pub fn resolve_arrangement(
+    family: &str,
+    written: &str,
+) -> Result<(Vec<Spin>, Option<Alias>), ModelError> {
     let n = family_rotor_count(family).ok_or_else(|| {
         let known: Vec<&str> = FAMILIES.iter().map(|(f, _)| *f).collect();
-        ModelError::new("frame", format!("unknown frame {} (known: {})", rotorproof_field::quote(family), known.join(", ")))
+        ModelError::new(
+            "frame",
+            format!(
+                "unknown frame {} (known: {})",
+                rotorproof_field::quote(family),
+                known.join(", ")
+            ),
+        )
     })?;
     let alias = ALIASES
         .iter()
@@ -67,7 +100,13 @@ pub fn resolve_arrangement(family: &str, written: &str) -> Result<(Vec<Spin>, Op
             (family == "octo" && written == w).then_some((to, w, why))
         });
     let (spins, note) = match alias {
-        Some((to, w, why)) => (to, Some(Alias { written: w.to_string(), note: why.to_string() })),
+        Some((to, w, why)) => (
+            to,
+            Some(Alias {
+                written: w.to_string(),
+                note: why.to_string(),
+            }),
+        ),
         None => (written, None),
     };
     let letters: Option<Vec<Spin>> = spins.chars().map(Spin::from_letter).collect();
@@ -86,7 +125,12 @@ pub fn resolve_arrangement(family: &str, written: &str) -> Result<(Vec<Spin>, Op
 
 /// Rotors on a regular polygon: arm 1 at `first_15`·15°, spaced 360°/n in the
 /// numbering direction, exact when 360/n is a multiple of 15.
-pub(crate) fn regular_rotors(spins: &[Spin], arm: &Q, first_15: i64, ccw: bool) -> Option<Vec<Rotor>> {
+pub(crate) fn regular_rotors(
+    spins: &[Spin],
+    arm: &Q,
+    first_15: i64,
+    ccw: bool,
+) -> Option<Vec<Rotor>> {
     let n = spins.len() as i64;
     if n == 0 || 24 % n != 0 {
         return None;

@@ -24,11 +24,11 @@ mod family;
 mod model;
 mod parse;
 
-pub use effectiveness::{wrench_rows, WRENCH_ROWS_4, WRENCH_ROWS_6};
-pub use family::{builtin, family_rotor_count, resolve_arrangement, FAMILIES};
+pub use effectiveness::{WRENCH_ROWS_4, WRENCH_ROWS_6, wrench_rows};
+pub use family::{FAMILIES, builtin, family_rotor_count, resolve_arrangement};
 pub use model::{
-    Airframe, Alias, AngleSpec, ConditionKind, CruiseSpec, DegreeRange, Envelope, EnvelopeExpectations, Expectations,
+    Airframe, Alias, AngleSpec, ConditionKind, CruiseSpec, DEFAULT_MAX_DENOMINATOR, DegreeRange,
+    Envelope, EnvelopeExpectations, Expectations, MAX_DENOMINATOR_LIMIT, MAX_ROTORS, MIN_ROTORS,
     OperatingCondition, ProofEnvelope, Rotor, Spin,
-    DEFAULT_MAX_DENOMINATOR, MAX_DENOMINATOR_LIMIT, MAX_ROTORS, MIN_ROTORS,
 };
-pub use parse::{parse_model, ModelError};
+pub use parse::{ModelError, parse_model};

@@ -121,7 +121,9 @@ impl Airframe {
 
     /// Whether any rotor is tilted (thrust not along z_B).
     pub fn is_tilted(&self) -> bool {
-        self.rotors.iter().any(|r| !(r.thrust_dir[0] == Q23::from(0) && r.thrust_dir[1] == Q23::from(0)))
+        self.rotors
+            .iter()
+            .any(|r| !(r.thrust_dir[0] == Q23::from(0) && r.thrust_dir[1] == Q23::from(0)))
     }
 }
 
@@ -170,7 +172,11 @@ pub enum ConditionKind {
     /// Uniform motion along y_E (4.40) at roll φ or speed ẏ.
     CruiseY(CruiseSpec),
     /// General fixed attitude (4.54) with ż = 0.
-    FixedAttitude { phi: AngleSpec, theta: AngleSpec, psi: AngleSpec },
+    FixedAttitude {
+        phi: AngleSpec,
+        theta: AngleSpec,
+        psi: AngleSpec,
+    },
 }
 
 impl ConditionKind {
@@ -258,7 +264,12 @@ pub const MAX_DENOMINATOR_LIMIT: u64 = 1_000_000;
 
 impl Default for Envelope {
     fn default() -> Envelope {
-        Envelope { conditions: Vec::new(), max_denominator: DEFAULT_MAX_DENOMINATOR, expect: EnvelopeExpectations::default(), proof: None }
+        Envelope {
+            conditions: Vec::new(),
+            max_denominator: DEFAULT_MAX_DENOMINATOR,
+            expect: EnvelopeExpectations::default(),
+            proof: None,
+        }
     }
 }
 
@@ -268,19 +279,48 @@ impl Envelope {
     /// 12 m/s, cruise along y_E at about 4 m/s, and one fixed attitude.
     pub fn standard() -> Envelope {
         let deg = |n: i64| AngleSpec::Degrees(Q::from(n));
-        let cond = |name: &str, kind| OperatingCondition { name: name.to_string(), kind };
+        let cond = |name: &str, kind| OperatingCondition {
+            name: name.to_string(),
+            kind,
+        };
         let conditions = vec![
-            cond("hover", ConditionKind::Hover { psi: AngleSpec::zero() }),
+            cond(
+                "hover",
+                ConditionKind::Hover {
+                    psi: AngleSpec::zero(),
+                },
+            ),
             cond("hover psi=30°", ConditionKind::Hover { psi: deg(30) }),
-            cond("vertical_climb zdot=1", ConditionKind::VerticalClimb { zdot: Q::from(1) }),
-            cond("cruise_x speed=4", ConditionKind::CruiseX(CruiseSpec::Speed(Q::from(4)))),
-            cond("cruise_x speed=12", ConditionKind::CruiseX(CruiseSpec::Speed(Q::from(12)))),
-            cond("cruise_y speed=4", ConditionKind::CruiseY(CruiseSpec::Speed(Q::from(4)))),
+            cond(
+                "vertical_climb zdot=1",
+                ConditionKind::VerticalClimb { zdot: Q::from(1) },
+            ),
+            cond(
+                "cruise_x speed=4",
+                ConditionKind::CruiseX(CruiseSpec::Speed(Q::from(4))),
+            ),
+            cond(
+                "cruise_x speed=12",
+                ConditionKind::CruiseX(CruiseSpec::Speed(Q::from(12))),
+            ),
+            cond(
+                "cruise_y speed=4",
+                ConditionKind::CruiseY(CruiseSpec::Speed(Q::from(4))),
+            ),
             cond(
                 "fixed_attitude phi=5° theta=10° psi=30°",
-                ConditionKind::FixedAttitude { phi: deg(5), theta: deg(10), psi: deg(30) },
+                ConditionKind::FixedAttitude {
+                    phi: deg(5),
+                    theta: deg(10),
+                    psi: deg(30),
+                },
             ),
         ];
-        Envelope { conditions, max_denominator: DEFAULT_MAX_DENOMINATOR, expect: EnvelopeExpectations::default(), proof: None }
+        Envelope {
+            conditions,
+            max_denominator: DEFAULT_MAX_DENOMINATOR,
+            expect: EnvelopeExpectations::default(),
+            proof: None,
+        }
     }
 }

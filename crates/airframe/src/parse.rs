@@ -6,9 +6,9 @@
 
 use crate::family::{known_alias_note, regular_rotors};
 use crate::model::{
-    Airframe, Alias, AngleSpec, ConditionKind, CruiseSpec, DegreeRange, Envelope, EnvelopeExpectations, Expectations,
+    Airframe, Alias, AngleSpec, ConditionKind, CruiseSpec, DEFAULT_MAX_DENOMINATOR, DegreeRange,
+    Envelope, EnvelopeExpectations, Expectations, MAX_DENOMINATOR_LIMIT, MAX_ROTORS, MIN_ROTORS,
     OperatingCondition, ProofEnvelope, Rotor, Spin,
-    DEFAULT_MAX_DENOMINATOR, MAX_DENOMINATOR_LIMIT, MAX_ROTORS, MIN_ROTORS,
 };
 use rotorproof_field::trig::{cos_15, multiple_of_15, sin_15};
 use rotorproof_field::{Field, NumberLimits, OrderedField, Q, Q23, quote, shorten_key};
@@ -28,7 +28,10 @@ pub struct ModelError {
 
 impl ModelError {
     pub fn new(path: impl Into<String>, problem: impl Into<String>) -> ModelError {
-        ModelError { path: path.into(), problem: problem.into() }
+        ModelError {
+            path: path.into(),
+            problem: problem.into(),
+        }
     }
 }
 
@@ -54,7 +57,11 @@ struct Node<'a> {
 }
 
 fn join(path: &str, key: &str) -> String {
-    if path.is_empty() { key.to_string() } else { format!("{path}.{key}") }
+    if path.is_empty() {
+        key.to_string()
+    } else {
+        format!("{path}.{key}")
+    }
 }
 
 fn kind(v: &Value) -> &'static str {
@@ -84,17 +91,29 @@ impl<'a> Node<'a> {
 
     fn positive(&self) -> Res<Q> {
         let q = self.number()?;
-        if q.is_positive() { Ok(q) } else { self.err(format!("must be positive (got {q})")) }
+        if q.is_positive() {
+            Ok(q)
+        } else {
+            self.err(format!("must be positive (got {q})"))
+        }
     }
 
     fn nonnegative(&self) -> Res<Q> {
         let q = self.number()?;
-        if q.is_negative() { self.err(format!("must not be negative (got {q})")) } else { Ok(q) }
+        if q.is_negative() {
+            self.err(format!("must not be negative (got {q})"))
+        } else {
+            Ok(q)
+        }
     }
 
     fn count(&self) -> Res<usize> {
         let q = self.number()?;
-        match q.is_integer().then(|| usize::try_from(q.floor())).and_then(Result::ok) {
+        match q
+            .is_integer()
+            .then(|| usize::try_from(q.floor()))
+            .and_then(Result::ok)
+        {
             Some(n) => Ok(n),
             None => self.err(format!("expected a whole number, got {q}")),
         }
@@ -125,7 +144,11 @@ impl<'a> Node<'a> {
     fn angle_15(&self) -> Res<i64> {
         let deg = self.number()?;
         multiple_of_15(&deg).map_or_else(
-            || self.err(format!("{deg}° is not a multiple of 15°, so its sine is not exact in Q(√2,√3)")),
+            || {
+                self.err(format!(
+                    "{deg}° is not a multiple of 15°, so its sine is not exact in Q(√2,√3)"
+                ))
+            },
             Ok,
         )
     }
@@ -140,7 +163,11 @@ struct Obj<'a> {
 
 impl<'a> Obj<'a> {
     fn new(node: Node<'a>) -> Res<Obj<'a>> {
-        Ok(Obj { path: node.path.to_string(), map: node.object()?, used: RefCell::new(BTreeSet::new()) })
+        Ok(Obj {
+            path: node.path.to_string(),
+            map: node.object()?,
+            used: RefCell::new(BTreeSet::new()),
+        })
     }
 
     fn opt<T>(&self, key: &'a str, f: impl FnOnce(Node<'_>) -> Res<T>) -> Res<Option<T>> {
@@ -153,7 +180,8 @@ impl<'a> Obj<'a> {
     }
 
     fn req<T>(&self, key: &'a str, f: impl FnOnce(Node<'_>) -> Res<T>) -> Res<T> {
-        self.opt(key, f)?.ok_or_else(|| ModelError::new(join(&self.path, key), "missing"))
+        self.opt(key, f)?
+            .ok_or_else(|| ModelError::new(join(&self.path, key), "missing"))
     }
 
     fn finish(self) -> Res<()> {
@@ -162,7 +190,10 @@ impl<'a> Obj<'a> {
             None => Ok(()),
             Some(k) => {
                 let known: Vec<&str> = used.iter().copied().collect();
-                Err(ModelError::new(join(&self.path, &shorten_key(k)), format!("unknown field (known here: {})", known.join(", "))))
+                Err(ModelError::new(
+                    join(&self.path, &shorten_key(k)),
+                    format!("unknown field (known here: {})", known.join(", ")),
+                ))
             }
         }
     }
@@ -170,20 +201,34 @@ impl<'a> Obj<'a> {
 
 /// Parses and validates a model file's text.
 pub fn parse_model(text: &str) -> Res<Airframe> {
-    let value = rotorproof_json::parse(text, &Limits::INPUT).map_err(|e| ModelError::new(e.path, e.problem))?;
-    let top = Obj::new(Node { path: "", v: &value })?;
+    let value = rotorproof_json::parse(text, &Limits::INPUT)
+        .map_err(|e| ModelError::new(e.path, e.problem))?;
+    let top = Obj::new(Node {
+        path: "",
+        v: &value,
+    })?;
     let name = top.req("name", |n| n.string().map(str::to_string))?;
-    let description = top.opt("description", |n| n.string().map(str::to_string))?.unwrap_or_default();
+    let description = top
+        .opt("description", |n| n.string().map(str::to_string))?
+        .unwrap_or_default();
     let spins = top.req("spins", parse_spins)?;
     let (positions, arm_length) = top.req("frame", |n| parse_frame(n, spins.len()))?;
     let tilts = top.opt("tilt_deg", |n| parse_tilts(n, spins.len()))?;
     let resolved_from = top.opt("arrangement_name", |n| {
         let written = n.string()?;
         let note = known_alias_note(spins.len(), written).map_or_else(
-            || format!("{} is the name this model file gives the arrangement", quote(written)),
+            || {
+                format!(
+                    "{} is the name this model file gives the arrangement",
+                    quote(written)
+                )
+            },
             str::to_string,
         );
-        Ok(Alias { written: written.to_string(), note })
+        Ok(Alias {
+            written: written.to_string(),
+            note,
+        })
     })?;
     let rotors = build_rotors(&spins, positions, tilts.as_deref())?;
     let c_m = top.req("c_m", |n| n.positive())?;
@@ -193,8 +238,12 @@ pub fn parse_model(text: &str) -> Res<Airframe> {
     let (c_t, c_r, drag_per_mass) = top.req("drag", parse_drag)?;
     let g = top.req("g", |n| n.positive())?;
     let distributor = top.opt("distributor", |n| parse_distributor(n, spins.len()))?;
-    let expect = top.opt("expect", |n| parse_expect(n, spins.len()))?.unwrap_or_default();
-    let mut envelope = top.opt("envelope", |n| parse_envelope(n, &c_t))?.unwrap_or_default();
+    let expect = top
+        .opt("expect", |n| parse_expect(n, spins.len()))?
+        .unwrap_or_default();
+    let mut envelope = top
+        .opt("envelope", |n| parse_envelope(n, &c_t))?
+        .unwrap_or_default();
     // Kept with the envelope so every other constructor of Airframe stays valid.
     envelope.proof = top.opt("proof", parse_proof)?;
     top.finish()?;
@@ -221,9 +270,15 @@ pub fn parse_model(text: &str) -> Res<Airframe> {
 fn parse_spins(n: Node) -> Res<Vec<Spin>> {
     let s = n.string()?;
     let spins: Option<Vec<Spin>> = s.chars().map(Spin::from_letter).collect();
-    let spins = spins.map_or_else(|| n.err(format!("{} must consist of the letters N and P", quote(s))), Ok)?;
+    let spins = spins.map_or_else(
+        || n.err(format!("{} must consist of the letters N and P", quote(s))),
+        Ok,
+    )?;
     if !(MIN_ROTORS..=MAX_ROTORS).contains(&spins.len()) {
-        return n.err(format!("{} rotors: rotorproof handles {MIN_ROTORS} to {MAX_ROTORS}", spins.len()));
+        return n.err(format!(
+            "{} rotors: rotorproof handles {MIN_ROTORS} to {MAX_ROTORS}",
+            spins.len()
+        ));
     }
     Ok(spins)
 }
@@ -256,23 +311,36 @@ fn parse_regular(n: Node, count: usize) -> Res<(Vec<Position>, Option<Q>)> {
         .opt("numbering", |n| match n.string()? {
             "ccw" => Ok(true),
             "cw" => Ok(false),
-            other => n.err(format!("{} is not a numbering direction (ccw or cw)", quote(other))),
+            other => n.err(format!(
+                "{} is not a numbering direction (ccw or cw)",
+                quote(other)
+            )),
         })?
         .unwrap_or(true);
     o.finish()?;
     let path = join(n.path, "rotors");
     if rotors != count {
-        return Err(ModelError::new(path, format!("{rotors} rotors but 'spins' has {count} letters")));
+        return Err(ModelError::new(
+            path,
+            format!("{rotors} rotors but 'spins' has {count} letters"),
+        ));
     }
     let placeholder = vec![Spin::P; count];
     let step = if ccw { 1 } else { -1 } * 24 / count as i64;
     let rotors = regular_rotors(&placeholder, &arm, first, ccw).ok_or_else(|| {
-        ModelError::new(&path, format!("a regular {count}-gon is not exact in Q(√2,√3); give explicit coordinates"))
+        ModelError::new(
+            &path,
+            format!("a regular {count}-gon is not exact in Q(√2,√3); give explicit coordinates"),
+        )
     })?;
     let positions = rotors
         .into_iter()
         .enumerate()
-        .map(|(i, r)| Position { x: r.x, y: r.y, angle_15: Some(first + step * i as i64) })
+        .map(|(i, r)| Position {
+            x: r.x,
+            y: r.y,
+            angle_15: Some(first + step * i as i64),
+        })
         .collect();
     Ok((positions, Some(arm)))
 }
@@ -280,7 +348,10 @@ fn parse_regular(n: Node, count: usize) -> Res<(Vec<Position>, Option<Q>)> {
 fn parse_explicit(n: Node, count: usize) -> Res<Vec<Position>> {
     let items = n.array()?;
     if items.len() != count {
-        return n.err(format!("{} positions but 'spins' has {count} letters", items.len()));
+        return n.err(format!(
+            "{} positions but 'spins' has {count} letters",
+            items.len()
+        ));
     }
     items
         .iter()
@@ -289,13 +360,24 @@ fn parse_explicit(n: Node, count: usize) -> Res<Vec<Position>> {
             let path = format!("{}[{i}]", n.path);
             let o = Obj::new(Node { path: &path, v })?;
             let cart = (o.opt("x", |n| n.number())?, o.opt("y", |n| n.number())?);
-            let polar = (o.opt("r", |n| n.positive())?, o.opt("deg", |n| n.angle_15())?);
+            let polar = (
+                o.opt("r", |n| n.positive())?,
+                o.opt("deg", |n| n.angle_15())?,
+            );
             o.finish()?;
             match (cart, polar) {
-                ((Some(x), Some(y)), (None, None)) => Ok(Position { x: x.into(), y: y.into(), angle_15: None }),
+                ((Some(x), Some(y)), (None, None)) => Ok(Position {
+                    x: x.into(),
+                    y: y.into(),
+                    angle_15: None,
+                }),
                 ((None, None), (Some(r), Some(k))) => {
                     let r = Q23::from(r);
-                    Ok(Position { x: r.clone() * cos_15(k), y: r * sin_15(k), angle_15: Some(k) })
+                    Ok(Position {
+                        x: r.clone() * cos_15(k),
+                        y: r * sin_15(k),
+                        angle_15: Some(k),
+                    })
                 }
                 _ => Err(ModelError::new(path, "give either x and y, or r and deg")),
             }
@@ -306,12 +388,21 @@ fn parse_explicit(n: Node, count: usize) -> Res<Vec<Position>> {
 fn parse_tilts(n: Node, count: usize) -> Res<Vec<i64>> {
     let items = n.array()?;
     if items.len() != count {
-        return n.err(format!("{} tilts but 'spins' has {count} letters", items.len()));
+        return n.err(format!(
+            "{} tilts but 'spins' has {count} letters",
+            items.len()
+        ));
     }
     items
         .iter()
         .enumerate()
-        .map(|(i, v)| Node { path: &format!("{}[{i}]", n.path), v }.angle_15())
+        .map(|(i, v)| {
+            Node {
+                path: &format!("{}[{i}]", n.path),
+                v,
+            }
+            .angle_15()
+        })
         .collect()
 }
 
@@ -320,7 +411,10 @@ fn parse_tilts(n: Node, count: usize) -> Res<Vec<i64>> {
 fn build_rotors(spins: &[Spin], pos: Vec<Position>, tilts: Option<&[i64]>) -> Res<Vec<Rotor>> {
     for i in 0..pos.len() {
         if let Some(j) = (0..i).find(|&j| pos[j].x == pos[i].x && pos[j].y == pos[i].y) {
-            return Err(ModelError::new("frame", format!("rotors {} and {} share a position", j + 1, i + 1)));
+            return Err(ModelError::new(
+                "frame",
+                format!("rotors {} and {} share a position", j + 1, i + 1),
+            ));
         }
     }
     pos.into_iter()
@@ -348,19 +442,29 @@ fn build_rotors(spins: &[Spin], pos: Vec<Position>, tilts: Option<&[i64]>) -> Re
 
 fn parse_inertia(n: Node) -> Res<[Q; 3]> {
     let o = Obj::new(n)?;
-    let j = [o.req("J_x", |n| n.positive())?, o.req("J_y", |n| n.positive())?, o.req("J_z", |n| n.positive())?];
+    let j = [
+        o.req("J_x", |n| n.positive())?,
+        o.req("J_y", |n| n.positive())?,
+        o.req("J_z", |n| n.positive())?,
+    ];
     o.finish()?;
     Ok(j)
 }
 
 fn parse_drag(n: Node) -> Res<(Q, Q, bool)> {
     let o = Obj::new(n)?;
-    let (c_t, c_r) = (o.req("c_t", |n| n.nonnegative())?, o.req("c_r", |n| n.nonnegative())?);
+    let (c_t, c_r) = (
+        o.req("c_t", |n| n.nonnegative())?,
+        o.req("c_r", |n| n.nonnegative())?,
+    );
     let per_mass = o
         .opt("law", |n| match n.string()? {
             "absolute" => Ok(false),
             "per_mass" => Ok(true),
-            other => n.err(format!("{} is not a drag law (absolute: −c_t·v, per_mass: −(c_t/m)·v)", quote(other))),
+            other => n.err(format!(
+                "{} is not a drag law (absolute: −c_t·v, per_mass: −(c_t/m)·v)",
+                quote(other)
+            )),
         })?
         .unwrap_or(false);
     o.finish()?;
@@ -370,7 +474,10 @@ fn parse_drag(n: Node) -> Res<(Q, Q, bool)> {
 fn parse_distributor(n: Node, count: usize) -> Res<Matrix<Q23>> {
     let rows = n.array()?;
     if rows.len() != count {
-        return n.err(format!("{} rows but the airframe has {count} rotors (C_d is n × 4)", rows.len()));
+        return n.err(format!(
+            "{} rows but the airframe has {count} rotors (C_d is n × 4)",
+            rows.len()
+        ));
     }
     let parsed: Res<Vec<Vec<Q23>>> = rows
         .iter()
@@ -380,9 +487,23 @@ fn parse_distributor(n: Node, count: usize) -> Res<Matrix<Q23>> {
             let node = Node { path: &path, v };
             let cells = node.array()?;
             if cells.len() != 4 {
-                return node.err(format!("{} entries, expected 4 (F_z, T_x, T_y, T_z)", cells.len()));
+                return node.err(format!(
+                    "{} entries, expected 4 (F_z, T_x, T_y, T_z)",
+                    cells.len()
+                ));
             }
-            cells.iter().enumerate().map(|(j, c)| Node { path: &format!("{path}[{j}]"), v: c }.number().map(Q23::from)).collect()
+            cells
+                .iter()
+                .enumerate()
+                .map(|(j, c)| {
+                    Node {
+                        path: &format!("{path}[{j}]"),
+                        v: c,
+                    }
+                    .number()
+                    .map(Q23::from)
+                })
+                .collect()
         })
         .collect();
     Matrix::from_rows(parsed?).map_err(|e| ModelError::new(n.path, e.to_string()))
@@ -395,11 +516,12 @@ fn parse_expect(n: Node, count: usize) -> Res<Expectations> {
         m.iter()
             .map(|(k, v)| {
                 let path = join(n.path, &shorten_key(k));
-                let failed: usize = k
-                    .parse()
-                    .ok()
-                    .filter(|&f| f <= count)
-                    .ok_or_else(|| ModelError::new(&path, format!("key must be a number of failed rotors 0..={count}")))?;
+                let failed: usize = k.parse().ok().filter(|&f| f <= count).ok_or_else(|| {
+                    ModelError::new(
+                        &path,
+                        format!("key must be a number of failed rotors 0..={count}"),
+                    )
+                })?;
                 Ok((failed, Node { path: &path, v }.count()?))
             })
             .collect()
@@ -408,11 +530,22 @@ fn parse_expect(n: Node, count: usize) -> Res<Expectations> {
         n.array()?
             .iter()
             .enumerate()
-            .map(|(i, v)| parse_rotor_set(Node { path: &format!("{}[{i}]", n.path), v }, count))
+            .map(|(i, v)| {
+                parse_rotor_set(
+                    Node {
+                        path: &format!("{}[{i}]", n.path),
+                        v,
+                    },
+                    count,
+                )
+            })
             .collect()
     })?;
     o.finish()?;
-    Ok(Expectations { compensable_counts: counts.unwrap_or_default(), minimal_uncompensable: minimal })
+    Ok(Expectations {
+        compensable_counts: counts.unwrap_or_default(),
+        minimal_uncompensable: minimal,
+    })
 }
 
 /// A set of rotor numbers (from 1), sorted.
@@ -422,7 +555,10 @@ fn parse_rotor_set(n: Node, count: usize) -> Res<Vec<usize>> {
         let path = format!("{}[{i}]", n.path);
         let r = Node { path: &path, v }.count()?;
         if r == 0 || r > count {
-            return Err(ModelError::new(path, format!("rotor {r} does not exist (rotors are 1..={count})")));
+            return Err(ModelError::new(
+                path,
+                format!("rotor {r} does not exist (rotors are 1..={count})"),
+            ));
         }
         set.push(r);
     }
@@ -437,7 +573,10 @@ fn parse_envelope(n: Node, c_t: &Q) -> Res<Envelope> {
     let max_denominator = o
         .opt("max_denominator", |n| {
             let k = n.count()?;
-            match u64::try_from(k).ok().filter(|k| (1..=MAX_DENOMINATOR_LIMIT).contains(k)) {
+            match u64::try_from(k)
+                .ok()
+                .filter(|k| (1..=MAX_DENOMINATOR_LIMIT).contains(k))
+            {
                 Some(k) => Ok(k),
                 None => n.err(format!("must be in 1..={MAX_DENOMINATOR_LIMIT} (got {k})")),
             }
@@ -447,7 +586,15 @@ fn parse_envelope(n: Node, c_t: &Q) -> Res<Envelope> {
         n.array()?
             .iter()
             .enumerate()
-            .map(|(i, v)| parse_condition(Node { path: &format!("{}[{i}]", n.path), v }, c_t))
+            .map(|(i, v)| {
+                parse_condition(
+                    Node {
+                        path: &format!("{}[{i}]", n.path),
+                        v,
+                    },
+                    c_t,
+                )
+            })
             .collect::<Res<Vec<_>>>()
     })?;
     let expect = o.opt("expect", parse_envelope_expect)?.unwrap_or_default();
@@ -457,11 +604,19 @@ fn parse_envelope(n: Node, c_t: &Q) -> Res<Envelope> {
         if let Some(j) = conditions[..i].iter().position(|d| d.name == c.name) {
             return Err(ModelError::new(
                 format!("{path}[{i}].name"),
-                format!("duplicate condition name {} (also {path}[{j}])", quote(&c.name)),
+                format!(
+                    "duplicate condition name {} (also {path}[{j}])",
+                    quote(&c.name)
+                ),
             ));
         }
     }
-    Ok(Envelope { conditions, max_denominator, expect, proof: None })
+    Ok(Envelope {
+        conditions,
+        max_denominator,
+        expect,
+        proof: None,
+    })
 }
 
 /// `proof`: {`hover_psi_deg`, `cruise_theta_deg`, `failure_theta_deg`,
@@ -485,7 +640,13 @@ fn pair(n: Node) -> Res<(Q, Q)> {
     if a.len() != 2 {
         return n.err(format!("expected [lo, hi], found {} entries", a.len()));
     }
-    let at = |i: usize| Node { path: &format!("{}[{i}]", n.path), v: &a[i] }.number();
+    let at = |i: usize| {
+        Node {
+            path: &format!("{}[{i}]", n.path),
+            v: &a[i],
+        }
+        .number()
+    };
     Ok((at(0)?, at(1)?))
 }
 
@@ -512,7 +673,12 @@ fn parse_degree_range(n: Node) -> Res<DegreeRange> {
     if lo > hi || (open && lo == hi) {
         return n.err(format!("the range from {lo} to {hi} is empty"));
     }
-    Ok(DegreeRange { lo, lo_open: open, hi, hi_open: open })
+    Ok(DegreeRange {
+        lo,
+        lo_open: open,
+        hi,
+        hi_open: open,
+    })
 }
 
 /// `box`: closed positive ranges for any of m, J_x, J_y, J_z.
@@ -546,7 +712,10 @@ fn parse_envelope_expect(n: Node) -> Res<EnvelopeExpectations> {
         if s.len() == 4 && s.chars().all(|c| "+-0".contains(c)) {
             Ok(s.to_string())
         } else {
-            n.err(format!("{} is not a sign pattern of four minors (letters +, -, 0)", quote(s)))
+            n.err(format!(
+                "{} is not a sign pattern of four minors (letters +, -, 0)",
+                quote(s)
+            ))
         }
     })?;
     let assumptions_hold = o.opt("assumptions_hold", |n| match n.v {
@@ -554,7 +723,10 @@ fn parse_envelope_expect(n: Node) -> Res<EnvelopeExpectations> {
         other => n.err(format!("expected a boolean, found {}", kind(other))),
     })?;
     o.finish()?;
-    Ok(EnvelopeExpectations { kp_minor_signs, assumptions_hold })
+    Ok(EnvelopeExpectations {
+        kp_minor_signs,
+        assumptions_hold,
+    })
 }
 
 /// The range an angle may take: yaw anywhere but ±180° (where t = tan(ψ/2)
@@ -575,8 +747,12 @@ fn parse_condition(n: Node, c_t: &Q) -> Res<OperatingCondition> {
         s => Ok(s.to_string()),
     })?;
     let kind = match kind_name.as_str() {
-        "hover" => ConditionKind::Hover { psi: angle(&o, "psi", AngleRange::Yaw)?.unwrap_or_else(AngleSpec::zero) },
-        "vertical_climb" => ConditionKind::VerticalClimb { zdot: o.req("zdot", |n| n.number())? },
+        "hover" => ConditionKind::Hover {
+            psi: angle(&o, "psi", AngleRange::Yaw)?.unwrap_or_else(AngleSpec::zero),
+        },
+        "vertical_climb" => ConditionKind::VerticalClimb {
+            zdot: o.req("zdot", |n| n.number())?,
+        },
         "cruise_x" => ConditionKind::CruiseX(cruise(&o, n.path, "theta")?),
         "cruise_y" => ConditionKind::CruiseY(cruise(&o, n.path, "phi")?),
         "fixed_attitude" => ConditionKind::FixedAttitude {
@@ -587,15 +763,23 @@ fn parse_condition(n: Node, c_t: &Q) -> Res<OperatingCondition> {
         other => {
             return Err(ModelError::new(
                 join(n.path, "kind"),
-                format!("{} is not a condition kind (hover, vertical_climb, cruise_x, cruise_y, fixed_attitude)", quote(other)),
+                format!(
+                    "{} is not a condition kind (hover, vertical_climb, cruise_x, cruise_y, fixed_attitude)",
+                    quote(other)
+                ),
             ));
         }
     };
     o.finish()?;
     // A tilted thrust, or any steady horizontal speed, is balanced only by drag.
-    let moves = matches!(kind, ConditionKind::CruiseX(_) | ConditionKind::CruiseY(_) | ConditionKind::FixedAttitude { .. });
+    let moves = matches!(
+        kind,
+        ConditionKind::CruiseX(_) | ConditionKind::CruiseY(_) | ConditionKind::FixedAttitude { .. }
+    );
     if moves && !c_t.is_positive() {
-        return n.err(format!("a {kind_name} trim needs translational drag (drag.c_t > 0) to balance the thrust"));
+        return n.err(format!(
+            "a {kind_name} trim needs translational drag (drag.c_t > 0) to balance the thrust"
+        ));
     }
     let name = name.unwrap_or_else(|| default_name(&kind));
     Ok(OperatingCondition { name, kind })
@@ -610,19 +794,28 @@ fn angle(o: &Obj, axis: &'static str, range: AngleRange) -> Res<Option<AngleSpec
             AngleRange::Yaw => 180,
             AngleRange::Tilt => 90,
         });
-        if d.clone().abs() < limit { Ok(d) } else { n.err(format!("{d}° is not in the open interval (-{limit}°, {limit}°)")) }
+        if d.clone().abs() < limit {
+            Ok(d)
+        } else {
+            n.err(format!(
+                "{d}° is not in the open interval (-{limit}°, {limit}°)"
+            ))
+        }
     })?;
     let t = o.opt(t_key, |n| {
         let t = n.number()?;
         match range {
-            AngleRange::Tilt if t.clone().abs() >= Q::from(1) => {
-                n.err(format!("tan(angle/2) = {t} is not in (-1, 1), i.e. the angle is not in (-90°, 90°)"))
-            }
+            AngleRange::Tilt if t.clone().abs() >= Q::from(1) => n.err(format!(
+                "tan(angle/2) = {t} is not in (-1, 1), i.e. the angle is not in (-90°, 90°)"
+            )),
             _ => Ok(t),
         }
     })?;
     match (deg, t) {
-        (Some(_), Some(_)) => Err(ModelError::new(join(&o.path, t_key), format!("give {deg_key} or {t_key}, not both"))),
+        (Some(_), Some(_)) => Err(ModelError::new(
+            join(&o.path, t_key),
+            format!("give {deg_key} or {t_key}, not both"),
+        )),
         (Some(d), None) => Ok(Some(AngleSpec::Degrees(d))),
         (None, t) => Ok(t.map(AngleSpec::HalfTan)),
     }
@@ -644,8 +837,14 @@ fn cruise(o: &Obj, path: &str, axis: &'static str) -> Res<CruiseSpec> {
     match (speed, tilt) {
         (Some(v), None) => Ok(CruiseSpec::Speed(v)),
         (None, Some(a)) => Ok(CruiseSpec::Angle(a)),
-        (Some(_), Some(_)) => Err(ModelError::new(join(path, "speed"), format!("give speed or the angle ({deg_key}/{t_key}), not both"))),
-        (None, None) => Err(ModelError::new(path, format!("a cruise needs speed, {deg_key} or {t_key}"))),
+        (Some(_), Some(_)) => Err(ModelError::new(
+            join(path, "speed"),
+            format!("give speed or the angle ({deg_key}/{t_key}), not both"),
+        )),
+        (None, None) => Err(ModelError::new(
+            path,
+            format!("a cruise needs speed, {deg_key} or {t_key}"),
+        )),
     }
 }
 
@@ -655,7 +854,13 @@ fn default_name(kind: &ConditionKind) -> String {
         AngleSpec::Degrees(d) => format!(" {axis}={}°", d.to_decimal_string()),
         AngleSpec::HalfTan(t) => format!(" tan({axis}/2)={t}"),
     };
-    let opt_ang = |axis: &str, a: &AngleSpec| if a.is_zero() { String::new() } else { ang(axis, a) };
+    let opt_ang = |axis: &str, a: &AngleSpec| {
+        if a.is_zero() {
+            String::new()
+        } else {
+            ang(axis, a)
+        }
+    };
     let cruise = |axis: &str, c: &CruiseSpec| match c {
         CruiseSpec::Speed(v) => format!(" speed={}", v.to_decimal_string()),
         CruiseSpec::Angle(a) => ang(axis, a),
@@ -666,7 +871,12 @@ fn default_name(kind: &ConditionKind) -> String {
         ConditionKind::CruiseX(c) => cruise("theta", c),
         ConditionKind::CruiseY(c) => cruise("phi", c),
         ConditionKind::FixedAttitude { phi, theta, psi } => {
-            format!("{}{}{}", opt_ang("phi", phi), opt_ang("theta", theta), opt_ang("psi", psi))
+            format!(
+                "{}{}{}",
+                opt_ang("phi", phi),
+                opt_ang("theta", theta),
+                opt_ang("psi", psi)
+            )
         }
     };
     format!("{}{detail}", kind.name())

@@ -1,7 +1,10 @@
 //! The optional `envelope` of a model file: every condition kind, defaults,
 //! generated names, exact numbers, and errors that name the JSON path.
 
-use rotorproof_airframe::{builtin, parse_model, AngleSpec, ConditionKind, CruiseSpec, Envelope, ModelError, DEFAULT_MAX_DENOMINATOR};
+use rotorproof_airframe::{
+    AngleSpec, ConditionKind, CruiseSpec, DEFAULT_MAX_DENOMINATOR, Envelope, ModelError, builtin,
+    parse_model,
+};
 use rotorproof_field::Q;
 
 const BASE: &str = r#""name": "t", "frame": {"regular": {"rotors": 4, "arm_length": "0.2"}}, "spins": "PNPN",
@@ -13,7 +16,9 @@ fn with_envelope(envelope: &str) -> Result<Envelope, ModelError> {
 }
 
 fn err(envelope: &str) -> String {
-    with_envelope(envelope).expect_err("must be rejected").to_string()
+    with_envelope(envelope)
+        .expect_err("must be rejected")
+        .to_string()
 }
 
 fn q(s: &str) -> Q {
@@ -44,50 +49,109 @@ fn every_kind_parses_exactly() {
     let names: Vec<&str> = e.conditions.iter().map(|c| c.name.as_str()).collect();
     assert_eq!(
         names,
-        ["hover", "yawed", "vertical_climb zdot=-0.5", "cruise_x speed=4", "cruise_x tan(theta/2)=1/3", "cruise_y phi=-10°", "fixed_attitude theta=2.5° tan(psi/2)=-7/2"]
+        [
+            "hover",
+            "yawed",
+            "vertical_climb zdot=-0.5",
+            "cruise_x speed=4",
+            "cruise_x tan(theta/2)=1/3",
+            "cruise_y phi=-10°",
+            "fixed_attitude theta=2.5° tan(psi/2)=-7/2"
+        ]
     );
     let kinds: Vec<&ConditionKind> = e.conditions.iter().map(|c| &c.kind).collect();
-    assert_eq!(*kinds[1], ConditionKind::Hover { psi: AngleSpec::Degrees(q("30")) });
+    assert_eq!(
+        *kinds[1],
+        ConditionKind::Hover {
+            psi: AngleSpec::Degrees(q("30"))
+        }
+    );
     assert_eq!(*kinds[2], ConditionKind::VerticalClimb { zdot: q("-1/2") });
     assert_eq!(*kinds[3], ConditionKind::CruiseX(CruiseSpec::Speed(q("4"))));
-    assert_eq!(*kinds[4], ConditionKind::CruiseX(CruiseSpec::Angle(AngleSpec::HalfTan(q("1/3")))));
-    assert_eq!(*kinds[5], ConditionKind::CruiseY(CruiseSpec::Angle(AngleSpec::Degrees(q("-10")))));
+    assert_eq!(
+        *kinds[4],
+        ConditionKind::CruiseX(CruiseSpec::Angle(AngleSpec::HalfTan(q("1/3"))))
+    );
+    assert_eq!(
+        *kinds[5],
+        ConditionKind::CruiseY(CruiseSpec::Angle(AngleSpec::Degrees(q("-10"))))
+    );
     assert_eq!(
         *kinds[6],
-        ConditionKind::FixedAttitude { phi: AngleSpec::zero(), theta: AngleSpec::Degrees(q("5/2")), psi: AngleSpec::HalfTan(q("-7/2")) }
+        ConditionKind::FixedAttitude {
+            phi: AngleSpec::zero(),
+            theta: AngleSpec::Degrees(q("5/2")),
+            psi: AngleSpec::HalfTan(q("-7/2"))
+        }
     );
 }
 
 #[test]
 fn bad_envelopes_name_the_path() {
     let cases = [
-        (r#"{"conditions": [{"kind": "spin"}]}"#, "envelope.conditions[0].kind: 'spin' is not a condition kind"),
-        (r#"{"conditions": [{"kind": "hover", "speed": 3}]}"#, "envelope.conditions[0].speed: unknown field"),
-        (r#"{"conditions": [{"kind": "cruise_y"}]}"#, "envelope.conditions[0]: a cruise needs speed, phi_deg or phi_half_tan"),
-        (r#"{"conditions": [{"kind": "cruise_x", "theta_deg": "-90"}]}"#, "envelope.conditions[0].theta_deg: -90° is not in the open interval"),
-        (r#"{"conditions": [{"kind": "cruise_x", "theta_half_tan": "-1"}]}"#, "envelope.conditions[0].theta_half_tan: tan(angle/2) = -1 is not in (-1, 1)"),
-        (r#"{"conditions": [{"kind": "hover"}, {"kind": "hover"}]}"#, "envelope.conditions[1].name: duplicate condition name 'hover' (also envelope.conditions[0])"),
-        (r#"{"conditions": [], "max_denominator": 2000000}"#, "envelope.max_denominator: must be in 1..=1000000"),
-        (r#"{"conditions": {}}"#, "envelope.conditions: expected an array"),
+        (
+            r#"{"conditions": [{"kind": "spin"}]}"#,
+            "envelope.conditions[0].kind: 'spin' is not a condition kind",
+        ),
+        (
+            r#"{"conditions": [{"kind": "hover", "speed": 3}]}"#,
+            "envelope.conditions[0].speed: unknown field",
+        ),
+        (
+            r#"{"conditions": [{"kind": "cruise_y"}]}"#,
+            "envelope.conditions[0]: a cruise needs speed, phi_deg or phi_half_tan",
+        ),
+        (
+            r#"{"conditions": [{"kind": "cruise_x", "theta_deg": "-90"}]}"#,
+            "envelope.conditions[0].theta_deg: -90° is not in the open interval",
+        ),
+        (
+            r#"{"conditions": [{"kind": "cruise_x", "theta_half_tan": "-1"}]}"#,
+            "envelope.conditions[0].theta_half_tan: tan(angle/2) = -1 is not in (-1, 1)",
+        ),
+        (
+            r#"{"conditions": [{"kind": "hover"}, {"kind": "hover"}]}"#,
+            "envelope.conditions[1].name: duplicate condition name 'hover' (also envelope.conditions[0])",
+        ),
+        (
+            r#"{"conditions": [], "max_denominator": 2000000}"#,
+            "envelope.max_denominator: must be in 1..=1000000",
+        ),
+        (
+            r#"{"conditions": {}}"#,
+            "envelope.conditions: expected an array",
+        ),
         (r#"[]"#, "envelope: expected an object"),
     ];
     for (envelope, want) in cases {
         let got = err(envelope);
-        assert!(got.starts_with(want), "{envelope}: got '{got}', wanted '{want}'");
+        assert!(
+            got.starts_with(want),
+            "{envelope}: got '{got}', wanted '{want}'"
+        );
     }
 }
 
 #[test]
 fn envelope_expectations_parse() {
-    let e = with_envelope(r#"{"conditions": [], "expect": {"kp_minor_signs": "+---", "assumptions_hold": true}}"#).unwrap();
+    let e = with_envelope(
+        r#"{"conditions": [], "expect": {"kp_minor_signs": "+---", "assumptions_hold": true}}"#,
+    )
+    .unwrap();
     assert_eq!(e.expect.kp_minor_signs.as_deref(), Some("+---"));
     assert_eq!(e.expect.assumptions_hold, Some(true));
-    assert!(err(r#"{"conditions": [], "expect": {"kp_minor_signs": "+-x-"}}"#).starts_with("envelope.expect.kp_minor_signs: '+-x-' is not a sign pattern"));
+    assert!(
+        err(r#"{"conditions": [], "expect": {"kp_minor_signs": "+-x-"}}"#)
+            .starts_with("envelope.expect.kp_minor_signs: '+-x-' is not a sign pattern")
+    );
 }
 
 #[test]
 fn moving_conditions_need_drag() {
-    let text = format!("{{{}, \"envelope\": {{\"conditions\": [{{\"kind\": \"hover\"}}, {{\"kind\": \"cruise_x\", \"speed\": 1}}]}}}}", BASE.replace("\"c_t\": \"0.25\"", "\"c_t\": \"0\""));
+    let text = format!(
+        "{{{}, \"envelope\": {{\"conditions\": [{{\"kind\": \"hover\"}}, {{\"kind\": \"cruise_x\", \"speed\": 1}}]}}}}",
+        BASE.replace("\"c_t\": \"0.25\"", "\"c_t\": \"0\"")
+    );
     let e = parse_model(&text).unwrap_err();
     assert_eq!(e.path, "envelope.conditions[1]");
     assert!(e.problem.contains("drag.c_t > 0"), "{e}");
@@ -97,6 +161,22 @@ fn moving_conditions_need_drag() {
 fn built_in_frames_carry_the_standard_envelope() {
     let a = builtin("octo", "NNPPNNPP").unwrap();
     assert_eq!(a.envelope, Envelope::standard());
-    let kinds: Vec<&str> = a.envelope.conditions.iter().map(|c| c.kind.name()).collect();
-    assert_eq!(kinds, ["hover", "hover", "vertical_climb", "cruise_x", "cruise_x", "cruise_y", "fixed_attitude"]);
+    let kinds: Vec<&str> = a
+        .envelope
+        .conditions
+        .iter()
+        .map(|c| c.kind.name())
+        .collect();
+    assert_eq!(
+        kinds,
+        [
+            "hover",
+            "hover",
+            "vertical_climb",
+            "cruise_x",
+            "cruise_x",
+            "cruise_y",
+            "fixed_attitude"
+        ]
+    );
 }

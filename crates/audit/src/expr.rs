@@ -9,7 +9,12 @@ use rotorproof_multipoly::RatFunc;
 /// Parses `text`; `symbol` maps each identifier to its value.
 pub fn parse_expr(text: &str, symbol: &dyn Fn(&str) -> Option<RatFunc>) -> Result<RatFunc, String> {
     let tokens = tokenize(text)?;
-    let mut p = Parser { tokens, pos: 0, symbol, text };
+    let mut p = Parser {
+        tokens,
+        pos: 0,
+        symbol,
+        text,
+    };
     let value = p.sum()?;
     match p.tokens.get(p.pos) {
         None => Ok(value),
@@ -127,20 +132,29 @@ impl Parser<'_> {
             self.pos += 1;
         }
         let e: u32 = match self.tokens.get(self.pos) {
-            Some(Token::Number(n)) => n.parse().or_else(|_| self.err("exponent must be a whole number"))?,
+            Some(Token::Number(n)) => n
+                .parse()
+                .or_else(|_| self.err("exponent must be a whole number"))?,
             _ => return self.err("exponent must be a whole number"),
         };
         self.pos += 1;
         let p = Field::pow(&base, e);
-        if negative { p.inv().map_or_else(|| self.err("division by zero"), Ok) } else { Ok(p) }
+        if negative {
+            p.inv().map_or_else(|| self.err("division by zero"), Ok)
+        } else {
+            Ok(p)
+        }
     }
 
     fn atom(&mut self) -> Result<RatFunc, String> {
         let token = self.tokens.get(self.pos).cloned();
         self.pos += 1;
         match token {
-            Some(Token::Number(n)) => Q::parse(&n).map(RatFunc::constant).map_err(|e| format!("'{}': {e}", self.text)),
-            Some(Token::Ident(name)) => (self.symbol)(&name).map_or_else(|| self.err(&format!("unknown symbol '{name}'")), Ok),
+            Some(Token::Number(n)) => Q::parse(&n)
+                .map(RatFunc::constant)
+                .map_err(|e| format!("'{}': {e}", self.text)),
+            Some(Token::Ident(name)) => (self.symbol)(&name)
+                .map_or_else(|| self.err(&format!("unknown symbol '{name}'")), Ok),
             Some(Token::Op('(')) => {
                 let inner = self.sum()?;
                 if self.peek_op() != Some(')') {

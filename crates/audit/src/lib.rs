@@ -32,4 +32,4 @@ mod numeric;
 mod propositions;
 mod ranges;
 
-pub use claims::{audit, audit_claims, Finding, Verdict, CLAIMS};
+pub use claims::{CLAIMS, Finding, Verdict, audit, audit_claims};

@@ -7,25 +7,43 @@
 //! leaf, depth and leaves are limited ([`Limits`]), and every leaf draws
 //! (coefficients × terms) from the certificate's work budget.
 
-use crate::strict::{object, small_uint, Limits};
-use crate::{rational, sign_of, str_at, Check};
+use crate::strict::{Limits, object, small_uint};
+use crate::{Check, rational, sign_of, str_at};
 use rotorproof_field::{OrderedField, Q, Sign};
 use rotorproof_multipoly::{MPoly, Monomial, Var};
 use serde_json::Value;
 use std::cell::Cell;
 
 pub(crate) fn terms(v: &Value, vars: &[Var], what: &str) -> Check<MPoly> {
-    let arr = v.get("terms").and_then(Value::as_array).ok_or_else(|| format!("{what}: missing 'terms'"))?;
+    let arr = v
+        .get("terms")
+        .and_then(Value::as_array)
+        .ok_or_else(|| format!("{what}: missing 'terms'"))?;
     if arr.len() > Limits::TERMS {
-        return Err(format!("{what}: too many terms ({}, limit {})", arr.len(), Limits::TERMS));
+        return Err(format!(
+            "{what}: too many terms ({}, limit {})",
+            arr.len(),
+            Limits::TERMS
+        ));
     }
     let mut out = Vec::new();
     for t in arr {
         object(t, &format!("{what}: term"), &["c", "e"])?;
-        let c = rational(t.get("c").ok_or_else(|| format!("{what}: a term lacks 'c'"))?, what)?;
-        let e = t.get("e").and_then(Value::as_array).ok_or_else(|| format!("{what}: a term lacks 'e'"))?;
+        let c = rational(
+            t.get("c")
+                .ok_or_else(|| format!("{what}: a term lacks 'c'"))?,
+            what,
+        )?;
+        let e = t
+            .get("e")
+            .and_then(Value::as_array)
+            .ok_or_else(|| format!("{what}: a term lacks 'e'"))?;
         if e.len() != vars.len() {
-            return Err(format!("{what}: a term has {} exponents for {} variables", e.len(), vars.len()));
+            return Err(format!(
+                "{what}: a term has {} exponents for {} variables",
+                e.len(),
+                vars.len()
+            ));
         }
         let exps: Check<Vec<u32>> = e.iter().map(|x| exponent(x, what)).collect();
         out.push((Monomial::new(vars.iter().cloned().zip(exps?)), c));
@@ -36,13 +54,18 @@ pub(crate) fn terms(v: &Value, vars: &[Var], what: &str) -> Check<MPoly> {
 /// An exponent within [`Limits::DEGREE`]: "invalid: degree too large" otherwise.
 fn exponent(x: &Value, what: &str) -> Check<u32> {
     match x.as_u64() {
-        Some(e) if e > Limits::DEGREE => Err(format!("{what}: degree too large ({e}, limit {})", Limits::DEGREE)),
+        Some(e) if e > Limits::DEGREE => Err(format!(
+            "{what}: degree too large ({e}, limit {})",
+            Limits::DEGREE
+        )),
         _ => small_uint(x, Limits::DEGREE, &format!("{what}: exponent")).map(|e| e as u32),
     }
 }
 
 fn choose(n: u32, k: u32) -> Q {
-    (0..k).fold(Q::from(1), |acc, i| acc * Q::from(i64::from(n - i)) / Q::from(i64::from(i + 1)))
+    (0..k).fold(Q::from(1), |acc, i| {
+        acc * Q::from(i64::from(n - i)) / Q::from(i64::from(i + 1))
+    })
 }
 
 /// Every Bernstein coefficient of `p` on the box [lo, hi] has sign `want`.
@@ -53,17 +76,31 @@ fn leaf_ok(p: &MPoly, vars: &[Var], lo: &[Q], hi: &[Q], want: Sign) -> bool {
         q = q.substitute_poly(v, &x);
     }
     let n: Vec<u32> = vars.iter().map(|v| p.degree_in(v)).collect();
-    let power: Vec<(Vec<u32>, Q)> = q.terms().map(|(m, c)| (vars.iter().map(|v| m.exponent(v)).collect(), c.clone())).collect();
+    let power: Vec<(Vec<u32>, Q)> = q
+        .terms()
+        .map(|(m, c)| (vars.iter().map(|v| m.exponent(v)).collect(), c.clone()))
+        .collect();
     // weight[k][i][j] = C(i, j)/C(n_k, j), computed once per leaf.
-    let weight: Vec<Vec<Vec<Q>>> =
-        n.iter().map(|&nk| (0..=nk).map(|i| (0..=i).map(|j| choose(i, j) / choose(nk, j)).collect()).collect()).collect();
+    let weight: Vec<Vec<Vec<Q>>> = n
+        .iter()
+        .map(|&nk| {
+            (0..=nk)
+                .map(|i| (0..=i).map(|j| choose(i, j) / choose(nk, j)).collect())
+                .collect()
+        })
+        .collect();
     let mut index = vec![0u32; vars.len()];
     loop {
-        let b = power.iter().filter(|(j, _)| j.iter().zip(&index).all(|(j, i)| j <= i)).fold(Q::from(0), |acc, (j, a)| {
-            // The small weights first, then one product with the (large) coefficient.
-            let w = (0..vars.len()).fold(Q::from(1), |w, k| w * weight[k][index[k] as usize][j[k] as usize].clone());
-            acc + w * a.clone()
-        });
+        let b = power
+            .iter()
+            .filter(|(j, _)| j.iter().zip(&index).all(|(j, i)| j <= i))
+            .fold(Q::from(0), |acc, (j, a)| {
+                // The small weights first, then one product with the (large) coefficient.
+                let w = (0..vars.len()).fold(Q::from(1), |w, k| {
+                    w * weight[k][index[k] as usize][j[k] as usize].clone()
+                });
+                acc + w * a.clone()
+            });
         if b.sign() != want {
             return false;
         }
@@ -107,11 +144,19 @@ fn check_tree(w: &Walk, node: &Value, depth: usize, lo: Vec<Q>, hi: Vec<Q>) -> C
         if w.leaves.get() > Limits::LEAVES {
             return Err(format!("too many leaves (limit {})", Limits::LEAVES));
         }
-        let left = w.budget.get().checked_sub(w.leaf_cost).ok_or("certificate too large: the work limit is exhausted")?;
+        let left = w
+            .budget
+            .get()
+            .checked_sub(w.leaf_cost)
+            .ok_or("certificate too large: the work limit is exhausted")?;
         w.budget.set(left);
         let s = sign_of(s.as_str().ok_or("leaf sign is not a string")?)?;
         if s != want {
-            return Err(format!("a leaf claims {} in a tree of sign {}", s.symbol(), want.symbol()));
+            return Err(format!(
+                "a leaf claims {} in a tree of sign {}",
+                s.symbol(),
+                want.symbol()
+            ));
         }
         return if leaf_ok(p, vars, &lo, &hi, want) {
             Ok(1)
@@ -120,7 +165,10 @@ fn check_tree(w: &Walk, node: &Value, depth: usize, lo: Vec<Q>, hi: Vec<Q>) -> C
         };
     }
     object(node, "split", &["split", "at", "lo", "hi"])?;
-    let var = node.get("split").and_then(Value::as_u64).ok_or("a node is neither a leaf nor a split")? as usize;
+    let var = node
+        .get("split")
+        .and_then(Value::as_u64)
+        .ok_or("a node is neither a leaf nor a split")? as usize;
     if var >= vars.len() {
         return Err(format!("split variable index {var} out of range"));
     }
@@ -128,7 +176,10 @@ fn check_tree(w: &Walk, node: &Value, depth: usize, lo: Vec<Q>, hi: Vec<Q>) -> C
     if !(lo[var] < at && at < hi[var]) {
         return Err(format!("split point {at} is not inside the box"));
     }
-    let (low, high) = (node.get("lo").ok_or("a split lacks 'lo'")?, node.get("hi").ok_or("a split lacks 'hi'")?);
+    let (low, high) = (
+        node.get("lo").ok_or("a split lacks 'lo'")?,
+        node.get("hi").ok_or("a split lacks 'hi'")?,
+    );
     let (mut hi_l, mut lo_h) = (hi.clone(), lo.clone());
     hi_l[var] = at.clone();
     lo_h[var] = at;
@@ -147,12 +198,29 @@ pub(crate) fn check_side(
     let v = v.ok_or_else(|| format!("missing '{what}'"))?;
     object(v, what, &["terms", "sign", "tree"])?;
     let p = terms(v, vars, what)?;
-    let coeffs = vars.iter().map(|x| u64::from(p.degree_in(x)) + 1).try_fold(1u64, |acc, n| acc.checked_mul(n));
+    let coeffs = vars
+        .iter()
+        .map(|x| u64::from(p.degree_in(x)) + 1)
+        .try_fold(1u64, |acc, n| acc.checked_mul(n));
     let coeffs = coeffs.filter(|&c| c <= Limits::COEFFS);
-    let coeffs = coeffs.ok_or_else(|| format!("{what}: too many Bernstein coefficients per leaf (limit {})", Limits::COEFFS))?;
+    let coeffs = coeffs.ok_or_else(|| {
+        format!(
+            "{what}: too many Bernstein coefficients per leaf (limit {})",
+            Limits::COEFFS
+        )
+    })?;
     let want = sign_of(&str_at(v, "sign")?)?;
-    let tree = v.get("tree").ok_or_else(|| format!("{what}: missing 'tree'"))?;
-    let walk = Walk { p: &p, vars, want, leaf_cost: coeffs * (p.terms().len() as u64).max(1), budget, leaves: Cell::new(0) };
+    let tree = v
+        .get("tree")
+        .ok_or_else(|| format!("{what}: missing 'tree'"))?;
+    let walk = Walk {
+        p: &p,
+        vars,
+        want,
+        leaf_cost: coeffs * (p.terms().len() as u64).max(1),
+        budget,
+        leaves: Cell::new(0),
+    };
     check_tree(&walk, tree, 0, lo.to_vec(), hi.to_vec()).map_err(|e| format!("{what}: {e}"))?;
     Ok((p, want))
 }

@@ -43,15 +43,26 @@ const COMPENSATOR: &str = ", K_pc of G·W_c, W_c = diag(1/(s+2)^2, 1, 1, 1)";
 /// The kinds family `name` may be, with "failed" present or not; the
 /// variables pick one ([`pick`]).
 pub(crate) fn kinds(name: &str, failure: bool) -> Check<Vec<Kind>> {
-    let k = |angle, angle_vars, params, tail, point| Kind { angle, angle_vars, params, tail, point };
+    let k = |angle, angle_vars, params, tail, point| Kind {
+        angle,
+        angle_vars,
+        params,
+        tail,
+        point,
+    };
     Ok(match (name, failure) {
         ("hover" | "hover_compensated", false) => vec![k("psi", &["t_psi"], &[], &[], None)],
-        ("cruise_x" | "cruise_x_compensated", false) => vec![k("theta", &["t_theta"], &[], &[], None)],
+        ("cruise_x" | "cruise_x_compensated", false) => {
+            vec![k("theta", &["t_theta"], &[], &[], None)]
+        }
         ("cruise_y", false) => vec![k("phi", &["t_phi"], &[], &[], None)],
         ("vertical_climb", false) => vec![k("psi", &[], &["zdot"], &[], Some(0))],
         ("fixed_attitude", false) => vec![k("phi, theta, psi", ATTITUDE, BOX, &[], None)],
         ("hover", true) => {
-            vec![k("psi", &[], &[], RADICALS, Some(0)), k("psi", &["t_psi"], &[], RADICALS, None)]
+            vec![
+                k("psi", &[], &[], RADICALS, Some(0)),
+                k("psi", &["t_psi"], &[], RADICALS, None),
+            ]
         }
         ("cruise_x", true) => vec![k("theta", &["t_theta"], &[], RADICALS, None)],
         (other, f) => {
@@ -77,7 +88,13 @@ pub(crate) fn pick(kinds: Vec<Kind>, vars: &[Variable]) -> Check<Kind> {
 }
 
 fn list(r: &[usize]) -> String {
-    format!("[{}]", r.iter().map(usize::to_string).collect::<Vec<_>>().join(", "))
+    format!(
+        "[{}]",
+        r.iter()
+            .map(usize::to_string)
+            .collect::<Vec<_>>()
+            .join(", ")
+    )
 }
 
 /// "[a, b)", "(-∞, b]": the prover's interval text.
@@ -111,8 +128,14 @@ pub(crate) fn condition(name: &str, vars: &[Variable], failed: Option<&[usize]>)
         "hover_compensated" => symbolic("hover", "psi") + COMPENSATOR,
         "cruise_x_compensated" => symbolic("cruise_x", "theta") + COMPENSATOR,
         "vertical_climb" => {
-            let z = vars.iter().find(|v| v.name == "zdot").map(|v| interval_text(&v.interval));
-            format!("vertical_climb(zdot symbolic in m/s, zdot ∈ {}; level, psi = 0)", z.unwrap_or_default())
+            let z = vars
+                .iter()
+                .find(|v| v.name == "zdot")
+                .map(|v| interval_text(&v.interval));
+            format!(
+                "vertical_climb(zdot symbolic in m/s, zdot ∈ {}; level, psi = 0)",
+                z.unwrap_or_default()
+            )
         }
         _ => {
             let ranges: Vec<String> = vars
@@ -120,11 +143,17 @@ pub(crate) fn condition(name: &str, vars: &[Variable], failed: Option<&[usize]>)
                 .filter(|v| !v.name.starts_with("t_"))
                 .map(|v| format!("{} ∈ {}", v.name, interval_text(&v.interval)))
                 .collect();
-            format!("fixed_attitude(phi, theta, psi symbolic, t_* = tan(*/2); {})", ranges.join(", "))
+            format!(
+                "fixed_attitude(phi, theta, psi symbolic, t_* = tan(*/2); {})",
+                ranges.join(", ")
+            )
         }
     };
     match failed {
-        Some(r) => format!("{base} with K_p·C_a(I−σ)·C_d, failed {}, r2 = √2, r3 = √3", list(r)),
+        Some(r) => format!(
+            "{base} with K_p·C_a(I−σ)·C_d, failed {}, r2 = √2, r3 = √3",
+            list(r)
+        ),
         None => base,
     }
 }
@@ -165,7 +194,9 @@ pub(crate) fn check_degrees(k: &Kind, d: &Degrees, vars: &[Variable]) -> Check<(
     if let Some(p) = k.point
         && !d.is_point(&Q::from(p))
     {
-        return Err(format!("degrees must be the point [{p}, {p}] for this condition"));
+        return Err(format!(
+            "degrees must be the point [{p}, {p}] for this condition"
+        ));
     }
     for name in k.angle_vars {
         let v = vars

@@ -9,7 +9,10 @@
 //! ends as "too large", not as a long multiplication.
 
 use crate::strict::{Limits, clip, object};
-use crate::{Check, bernstein, check_side, closed_box, lift, minor, proof_vars, rational, sign_of, str_at, variable};
+use crate::{
+    Check, bernstein, check_side, closed_box, lift, minor, proof_vars, rational, sign_of, str_at,
+    variable,
+};
 use rotorproof_field::{OrderedField, Sign};
 use rotorproof_multipoly::{MPoly, Var};
 use serde_json::Value;
@@ -19,19 +22,34 @@ use std::cell::Cell;
 const FACTORS: usize = 64;
 
 /// One factor: its polynomial and its verified sign on the box.
-fn factor(f: &Value, scope: &[String], vars: &[Value], what: &str, budget: &Cell<u64>) -> Check<(MPoly, Sign)> {
+fn factor(
+    f: &Value,
+    scope: &[String],
+    vars: &[Value],
+    what: &str,
+    budget: &Cell<u64>,
+) -> Check<(MPoly, Sign)> {
     let method = str_at(f, "method").map_err(|e| format!("{what}: {e}"))?;
     match method.as_str() {
         "sturm" => {
             object(f, what, &["method", "var", "sample", "poly"])?;
             let var = str_at(f, "var").map_err(|e| format!("{what}: {e}"))?;
             if !scope.contains(&var) {
-                return Err(format!("{what}: variable '{}' is not among the proof's 'vars'", clip(&var)));
+                return Err(format!(
+                    "{what}: variable '{}' is not among the proof's 'vars'",
+                    clip(&var)
+                ));
             }
             let iv = variable(vars, &var)?;
-            let sample = rational(f.get("sample").ok_or_else(|| format!("{what}: missing 'sample'"))?, "sample")?;
+            let sample = rational(
+                f.get("sample")
+                    .ok_or_else(|| format!("{what}: missing 'sample'"))?,
+                "sample",
+            )?;
             if !iv.contains(&sample) {
-                return Err(format!("{what}: sample {sample} is outside the interval of '{var}'"));
+                return Err(format!(
+                    "{what}: sample {sample} is outside the interval of '{var}'"
+                ));
             }
             let (p, s) = check_side(f.get("poly"), what, &iv, &sample, budget)?;
             Ok((lift(&p, &var), s))
@@ -40,7 +58,10 @@ fn factor(f: &Value, scope: &[String], vars: &[Value], what: &str, budget: &Cell
             object(f, what, &["method", "vars", "poly"])?;
             let ns = proof_vars(f).map_err(|e| format!("{what}: {e}"))?;
             if let Some(n) = ns.iter().find(|n| !scope.contains(n)) {
-                return Err(format!("{what}: variable '{}' is not among the proof's 'vars'", clip(n)));
+                return Err(format!(
+                    "{what}: variable '{}' is not among the proof's 'vars'",
+                    clip(n)
+                ));
             }
             let (lo, hi) = closed_box(vars, &ns)?;
             let vs: Vec<Var> = ns.iter().map(|n| Var::new(n)).collect();
@@ -53,28 +74,52 @@ fn factor(f: &Value, scope: &[String], vars: &[Value], what: &str, budget: &Cell
 /// `a · b`, charged terms(a) · terms(b) work units.
 fn times(a: &MPoly, b: &MPoly, budget: &Cell<u64>) -> Check<MPoly> {
     let cost = (a.terms().len() as u64).max(1) * (b.terms().len() as u64).max(1);
-    budget.set(budget.get().checked_sub(cost).ok_or("certificate too large: the work limit is exhausted")?);
+    budget.set(
+        budget
+            .get()
+            .checked_sub(cost)
+            .ok_or("certificate too large: the work limit is exhausted")?,
+    );
     let p = a * b;
     if p.terms().len() > Limits::TERMS {
-        return Err(format!("product of factors too large (more than {} terms)", Limits::TERMS));
+        return Err(format!(
+            "product of factors too large (more than {} terms)",
+            Limits::TERMS
+        ));
     }
     Ok(p)
 }
 
 /// One side: the stored polynomial, after checking it is the product of its
 /// verified factors, and its sign.
-fn side(v: Option<&Value>, what: &str, scope: &[String], vars: &[Value], budget: &Cell<u64>) -> Check<(MPoly, Sign)> {
+fn side(
+    v: Option<&Value>,
+    what: &str,
+    scope: &[String],
+    vars: &[Value],
+    budget: &Cell<u64>,
+) -> Check<(MPoly, Sign)> {
     let v = v.ok_or_else(|| format!("missing '{what}'"))?;
     object(v, what, &["terms", "unit", "factors", "sign"])?;
     let vs: Vec<Var> = scope.iter().map(|n| Var::new(n)).collect();
     let p = bernstein::terms(v, &vs, what)?;
-    let unit = rational(v.get("unit").ok_or_else(|| format!("{what}: missing 'unit'"))?, what)?;
+    let unit = rational(
+        v.get("unit")
+            .ok_or_else(|| format!("{what}: missing 'unit'"))?,
+        what,
+    )?;
     if unit.sign() == Sign::Zero {
         return Err(format!("{what}: the unit is zero"));
     }
-    let fs = v.get("factors").and_then(Value::as_array).ok_or_else(|| format!("{what}: missing 'factors'"))?;
+    let fs = v
+        .get("factors")
+        .and_then(Value::as_array)
+        .ok_or_else(|| format!("{what}: missing 'factors'"))?;
     if fs.len() > FACTORS {
-        return Err(format!("{what}: too many factors ({}, limit {FACTORS})", fs.len()));
+        return Err(format!(
+            "{what}: too many factors ({}, limit {FACTORS})",
+            fs.len()
+        ));
     }
     let (mut product, mut sign) = (MPoly::constant(unit.clone()), unit.sign());
     for (i, f) in fs.iter().enumerate() {
@@ -83,17 +128,37 @@ fn side(v: Option<&Value>, what: &str, scope: &[String], vars: &[Value], budget:
         sign = sign.times(s);
     }
     if product != p {
-        return Err(format!("{what}: unit · Π factors is not the stored polynomial"));
+        return Err(format!(
+            "{what}: unit · Π factors is not the stored polynomial"
+        ));
     }
     if sign_of(&str_at(v, "sign")?)? != sign {
-        return Err(format!("{what}: stored sign differs from sign(unit) · Π factor signs"));
+        return Err(format!(
+            "{what}: stored sign differs from sign(unit) · Π factor signs"
+        ));
     }
     Ok((p, sign))
 }
 
 /// Checks a `factored` proof of `minor`; returns the verified sign.
-pub(crate) fn check_factored(minor: &str, p: &Value, vars: &[Value], budget: &Cell<u64>) -> Check<Sign> {
-    object(p, "factored proof", &["minor", "sign", "method", "vars", "numerator", "denominator"])?;
+pub(crate) fn check_factored(
+    minor: &str,
+    p: &Value,
+    vars: &[Value],
+    budget: &Cell<u64>,
+) -> Check<Sign> {
+    object(
+        p,
+        "factored proof",
+        &[
+            "minor",
+            "sign",
+            "method",
+            "vars",
+            "numerator",
+            "denominator",
+        ],
+    )?;
     let scope = proof_vars(p).map_err(|e| format!("factored proof: {e}"))?;
     let (n, sn) = side(p.get("numerator"), "numerator", &scope, vars, budget)?;
     let (d, sd) = side(p.get("denominator"), "denominator", &scope, vars, budget)?;

@@ -228,7 +228,12 @@ mod tests {
     /// A quadrotor-like plus frame: thrust, roll, pitch and yaw-reaction rows.
     fn plus(f_max: Option<Q>) -> Geometry {
         let e = |x: [i64; 4]| x.map(Q23::from);
-        let columns = vec![e([1, 0, 1, 1]), e([1, -1, 0, -1]), e([1, 0, -1, 1]), e([1, 1, 0, -1])];
+        let columns = vec![
+            e([1, 0, 1, 1]),
+            e([1, -1, 0, -1]),
+            e([1, 0, -1, 1]),
+            e([1, 1, 0, -1]),
+        ];
         Geometry::new(columns, Q::from(2), f_max)
     }
 

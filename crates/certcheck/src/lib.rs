@@ -44,7 +44,7 @@ pub use strict::Limits;
 
 use rotorproof_field::{OrderedField, Q, Sign};
 use rotorproof_multipoly::{MPoly, Monomial, Var};
-use rotorproof_poly::{count_real_roots, sign_at, sturm_sequence, Bound, Interval, Poly};
+use rotorproof_poly::{Bound, Interval, Poly, count_real_roots, sign_at, sturm_sequence};
 use serde_json::Value;
 use std::cell::Cell;
 use strict::{array, boolean, field, object, small_uint, string};
@@ -85,7 +85,11 @@ impl Family {
     pub fn label(&self) -> String {
         match &self.failed {
             Some(r) if r.is_empty() => format!("{} [no failure]", self.name),
-            Some(r) => format!("{} [failed {}]", self.name, r.iter().map(usize::to_string).collect::<Vec<_>>().join(",")),
+            Some(r) => format!(
+                "{} [failed {}]",
+                self.name,
+                r.iter().map(usize::to_string).collect::<Vec<_>>().join(",")
+            ),
             None => self.name.clone(),
         }
     }
@@ -101,40 +105,68 @@ pub struct Summary {
 
 /// Re-verifies `cert`; `Err` carries the first reason it is invalid.
 pub fn check(cert: &Value) -> Check<Summary> {
-    let top = object(cert, "certificate", &["format", "model", "families", "failure_geometry"])?;
+    let top = object(
+        cert,
+        "certificate",
+        &["format", "model", "families", "failure_geometry"],
+    )?;
     let format = string(top, "format", "certificate")?;
     if format != FORMAT {
-        return Err(format!("unknown format '{}' (expected {FORMAT})", strict::clip(format)));
+        return Err(format!(
+            "unknown format '{}' (expected {FORMAT})",
+            strict::clip(format)
+        ));
     }
     let model = string(top, "model", "certificate")?;
     if model.len() > 200 {
         return Err("model: name too long".into());
     }
-    let geometry = top.get("failure_geometry").map(geometry::parse).transpose()?;
+    let geometry = top
+        .get("failure_geometry")
+        .map(geometry::parse)
+        .transpose()?;
     let fams = array(top, "families", "certificate")?;
     if fams.is_empty() {
         return Err("'families' is empty: nothing is certified".into());
     }
     if fams.len() > Limits::FAMILIES {
-        return Err(format!("families: too many ({}, limit {})", fams.len(), Limits::FAMILIES));
+        return Err(format!(
+            "families: too many ({}, limit {})",
+            fams.len(),
+            Limits::FAMILIES
+        ));
     }
     let budget = Cell::new(Limits::WORK);
     let mut families: Vec<Family> = Vec::new();
     for (i, f) in fams.iter().enumerate() {
-        let fam = check_family(f, geometry.as_ref(), &budget).map_err(|e| format!("families[{i}]: {e}"))?;
-        if let Some(j) = families.iter().position(|g| g.name == fam.name && g.failed == fam.failed) {
-            return Err(format!("families[{i}]: '{}' is listed twice (also families[{j}])", fam.label()));
+        let fam = check_family(f, geometry.as_ref(), &budget)
+            .map_err(|e| format!("families[{i}]: {e}"))?;
+        if let Some(j) = families
+            .iter()
+            .position(|g| g.name == fam.name && g.failed == fam.failed)
+        {
+            return Err(format!(
+                "families[{i}]: '{}' is listed twice (also families[{j}])",
+                fam.label()
+            ));
         }
         families.push(fam);
     }
     if geometry.is_some() && families.iter().all(|f| f.failed.is_none()) {
         return Err("failure_geometry: present but no family has 'failed'".into());
     }
-    Ok(Summary { model: model.to_string(), families, geometry })
+    Ok(Summary {
+        model: model.to_string(),
+        families,
+        geometry,
+    })
 }
 
 fn str_at(v: &Value, key: &str) -> Check<String> {
-    v.get(key).and_then(Value::as_str).map(str::to_string).ok_or_else(|| format!("missing string '{key}'"))
+    v.get(key)
+        .and_then(Value::as_str)
+        .map(str::to_string)
+        .ok_or_else(|| format!("missing string '{key}'"))
 }
 
 fn rational(v: &Value, what: &str) -> Check<Q> {
@@ -142,9 +174,15 @@ fn rational(v: &Value, what: &str) -> Check<Q> {
 }
 
 fn poly(v: Option<&Value>, what: &str) -> Check<Poly<Q>> {
-    let arr = v.and_then(Value::as_array).ok_or_else(|| format!("{what}: not an array"))?;
+    let arr = v
+        .and_then(Value::as_array)
+        .ok_or_else(|| format!("{what}: not an array"))?;
     if arr.len() as u64 > Limits::DEGREE + 1 {
-        return Err(format!("{what}: degree too large ({}, limit {})", arr.len() - 1, Limits::DEGREE));
+        return Err(format!(
+            "{what}: degree too large ({}, limit {})",
+            arr.len() - 1,
+            Limits::DEGREE
+        ));
     }
     let cs: Check<Vec<Q>> = arr.iter().map(|c| rational(c, what)).collect();
     Ok(Poly::from_coeffs(cs?))
@@ -167,21 +205,33 @@ fn bound(v: Option<&Value>, what: &str) -> Check<Bound> {
 
 /// The bounds of the family variable `name` (the raw "variables" array).
 fn variable(vars: &[Value], name: &str) -> Check<Interval> {
-    let v = vars.iter().find(|v| v.get("name").and_then(Value::as_str) == Some(name));
+    let v = vars
+        .iter()
+        .find(|v| v.get("name").and_then(Value::as_str) == Some(name));
     let v = v.ok_or_else(|| format!("variable '{}' has no bounds", strict::clip(name)))?;
-    Ok(Interval::new(bound(v.get("lo"), "lo")?, bound(v.get("hi"), "hi")?))
+    Ok(Interval::new(
+        bound(v.get("lo"), "lo")?,
+        bound(v.get("hi"), "hi")?,
+    ))
 }
 
 fn variables(raw: &[Value]) -> Check<Vec<Variable>> {
     if raw.len() > Limits::VARS {
-        return Err(format!("variables: too many ({}, limit {})", raw.len(), Limits::VARS));
+        return Err(format!(
+            "variables: too many ({}, limit {})",
+            raw.len(),
+            Limits::VARS
+        ));
     }
     let mut out = Vec::new();
     for (i, v) in raw.iter().enumerate() {
         let what = format!("variables[{i}]");
         let m = object(v, &what, &["name", "lo", "hi"])?;
         let name = string(m, "name", &what)?.to_string();
-        let (lo, hi) = (bound(m.get("lo"), &format!("{what}.lo"))?, bound(m.get("hi"), &format!("{what}.hi"))?);
+        let (lo, hi) = (
+            bound(m.get("lo"), &format!("{what}.lo"))?,
+            bound(m.get("hi"), &format!("{what}.hi"))?,
+        );
         let nonempty = match (&lo, &hi) {
             (Bound::PosInf, _) | (_, Bound::NegInf) => false,
             (Bound::Open(a) | Bound::Closed(a), Bound::Open(b) | Bound::Closed(b)) => a < b,
@@ -190,7 +240,10 @@ fn variables(raw: &[Value]) -> Check<Vec<Variable>> {
         if !nonempty {
             return Err(format!("{what}: '{}' needs lo < hi", strict::clip(&name)));
         }
-        out.push(Variable { name, interval: Interval::new(lo, hi) });
+        out.push(Variable {
+            name,
+            interval: Interval::new(lo, hi),
+        });
     }
     Ok(out)
 }
@@ -214,18 +267,32 @@ fn sign_of(s: &str) -> Check<Sign> {
 }
 
 /// "failed" (optional): the failed rotors, from 1, increasing.
-fn failed_rotors(f: &serde_json::Map<String, Value>, geometry: Option<&Geometry>) -> Check<Option<Vec<usize>>> {
-    let Some(v) = f.get("failed") else { return Ok(None) };
+fn failed_rotors(
+    f: &serde_json::Map<String, Value>,
+    geometry: Option<&Geometry>,
+) -> Check<Option<Vec<usize>>> {
+    let Some(v) = f.get("failed") else {
+        return Ok(None);
+    };
     let g = geometry.ok_or("'failed' needs the certificate's 'failure_geometry'")?;
     let n = g.columns.len();
     let arr = v.as_array().ok_or("'failed' is not an array")?;
-    let r: Option<Vec<usize>> = arr.iter().map(|x| x.as_u64().filter(|&j| j >= 1 && j as usize <= n).map(|j| j as usize)).collect();
+    let r: Option<Vec<usize>> = arr
+        .iter()
+        .map(|x| {
+            x.as_u64()
+                .filter(|&j| j >= 1 && j as usize <= n)
+                .map(|j| j as usize)
+        })
+        .collect();
     let r = r.ok_or_else(|| format!("'failed' must hold rotor numbers from 1 to {n}"))?;
     if r.windows(2).any(|w| w[0] >= w[1]) {
         return Err("'failed' must be increasing without repeats".into());
     }
     if !g.compensable(&r) {
-        return Err(format!("failed {r:?} is not compensable for the failure geometry (hover wrench not strictly inside)"));
+        return Err(format!(
+            "failed {r:?} is not compensable for the failure geometry (hover wrench not strictly inside)"
+        ));
     }
     Ok(Some(r))
 }
@@ -233,7 +300,11 @@ fn failed_rotors(f: &serde_json::Map<String, Value>, geometry: Option<&Geometry>
 /// The "radicals" entries are exactly the family's r2/r3 variables, each
 /// with its square and a box that contains the root.
 fn check_radicals(f: &serde_json::Map<String, Value>, vars: &[Variable]) -> Check<()> {
-    let needed: Vec<&str> = vars.iter().map(|v| v.name.as_str()).filter(|n| claim::radical_square(n).is_some()).collect();
+    let needed: Vec<&str> = vars
+        .iter()
+        .map(|v| v.name.as_str())
+        .filter(|n| claim::radical_square(n).is_some())
+        .collect();
     let rs = match f.get("radicals") {
         None => &Vec::new(),
         Some(v) => v.as_array().ok_or("'radicals' is not an array")?,
@@ -251,14 +322,27 @@ fn check_radicals(f: &serde_json::Map<String, Value>, vars: &[Variable]) -> Chec
         seen.push(name.to_string());
     }
     if let Some(missing) = needed.iter().find(|n| !seen.iter().any(|s| s == *n)) {
-        return Err(format!("variable '{missing}' stands for a root but has no 'radicals' entry"));
+        return Err(format!(
+            "variable '{missing}' stands for a root but has no 'radicals' entry"
+        ));
     }
     Ok(())
 }
 
 /// Re-verifies one family and returns it.
 fn check_family(f: &Value, geometry: Option<&Geometry>, budget: &Cell<u64>) -> Check<Family> {
-    let keys = ["name", "condition", "angle", "degrees", "variables", "minors", "pattern", "proofs", "failed", "radicals"];
+    let keys = [
+        "name",
+        "condition",
+        "angle",
+        "degrees",
+        "variables",
+        "minors",
+        "pattern",
+        "proofs",
+        "failed",
+        "radicals",
+    ];
     let m = object(f, "family", &keys)?;
     let name = string(m, "name", "family")?;
     let failed = failed_rotors(m, geometry)?;
@@ -266,7 +350,11 @@ fn check_family(f: &Value, geometry: Option<&Geometry>, budget: &Cell<u64>) -> C
     // Every kind of one name has the same angle.
     let angle = string(m, "angle", "family")?;
     if angle != kinds[0].angle {
-        return Err(format!("angle '{}' is not '{}' for this family", strict::clip(angle), kinds[0].angle));
+        return Err(format!(
+            "angle '{}' is not '{}' for this family",
+            strict::clip(angle),
+            kinds[0].angle
+        ));
     }
     let raw_vars = array(m, "variables", "family")?;
     let vars = variables(raw_vars)?;
@@ -276,30 +364,48 @@ fn check_family(f: &Value, geometry: Option<&Geometry>, budget: &Cell<u64>) -> C
     let condition = string(m, "condition", "family")?;
     let want = claim::condition(name, &vars, failed.as_deref());
     if condition != want {
-        return Err(format!("condition '{}' is not '{}'", strict::clip(condition), strict::clip(&want)));
+        return Err(format!(
+            "condition '{}' is not '{}'",
+            strict::clip(condition),
+            strict::clip(&want)
+        ));
     }
     check_radicals(m, &vars)?;
     let minors = array(m, "minors", "family")?;
     let proofs = array(m, "proofs", "family")?;
     let pattern = string(m, "pattern", "family")?;
-    if minors.is_empty() || proofs.len() != minors.len() || pattern.chars().count() != minors.len() {
-        return Err(format!("{} minors, {} proofs, pattern '{}'", minors.len(), proofs.len(), strict::clip(pattern)));
+    if minors.is_empty() || proofs.len() != minors.len() || pattern.chars().count() != minors.len()
+    {
+        return Err(format!(
+            "{} minors, {} proofs, pattern '{}'",
+            minors.len(),
+            proofs.len(),
+            strict::clip(pattern)
+        ));
     }
     let mut proved = String::new();
     let mut read = Vec::new();
     for (k, (mi, p)) in minors.iter().zip(proofs).enumerate() {
         let mi = mi.as_str().ok_or("a minor is not a string")?;
         let at = |e: String| format!("minor {}: {e}", k + 1);
-        let index = p.get("minor").ok_or_else(|| at("proof lacks 'minor'".into()))?;
+        let index = p
+            .get("minor")
+            .ok_or_else(|| at("proof lacks 'minor'".into()))?;
         if index.as_u64() != Some(k as u64 + 1) {
-            return Err(at(format!("proof says minor {index}, it is at position {}", k + 1)));
+            return Err(at(format!(
+                "proof says minor {index}, it is at position {}",
+                k + 1
+            )));
         }
         let s = check_proof(mi, p, raw_vars, budget).map_err(at)?;
         read.push(minor::parse(mi).map_err(at)?);
         proved.push(s.symbol());
     }
     if proved != pattern {
-        return Err(format!("the proofs give '{proved}', the certificate states '{}'", strict::clip(pattern)));
+        return Err(format!(
+            "the proofs give '{proved}', the certificate states '{}'",
+            strict::clip(pattern)
+        ));
     }
     Ok(Family {
         name: name.to_string(),
@@ -322,7 +428,11 @@ fn check_proof(minor: &str, p: &Value, vars: &[Value], budget: &Cell<u64>) -> Ch
         other => return Err(format!("unknown method '{}'", strict::clip(other))),
     };
     if got != claimed {
-        return Err(format!("claimed sign {} but the data give {}", claimed.symbol(), got.symbol()));
+        return Err(format!(
+            "claimed sign {} but the data give {}",
+            claimed.symbol(),
+            got.symbol()
+        ));
     }
     Ok(got)
 }
@@ -331,18 +441,38 @@ fn check_constant(minor: &str, p: &Value) -> Check<Sign> {
     object(p, "proof", &["minor", "sign", "method", "value"])?;
     let c = rational(p.get("value").ok_or("missing 'value'")?, "value")?;
     if !minor::parse(minor)?.equals(&MPoly::constant(c.clone()), &MPoly::one()) {
-        return Err(format!("value {c} is not the minor '{}'", strict::clip(minor)));
+        return Err(format!(
+            "value {c} is not the minor '{}'",
+            strict::clip(minor)
+        ));
     }
     Ok(c.sign())
 }
 
 /// `Σ c_i v^i` as a multivariate polynomial.
 fn lift(p: &Poly<Q>, v: &str) -> MPoly {
-    MPoly::from_terms(p.coeffs().iter().enumerate().map(|(i, c)| (Monomial::power(Var::new(v), i as u32), c.clone())))
+    MPoly::from_terms(
+        p.coeffs()
+            .iter()
+            .enumerate()
+            .map(|(i, c)| (Monomial::power(Var::new(v), i as u32), c.clone())),
+    )
 }
 
 fn check_sturm(minor: &str, p: &Value, vars: &[Value], budget: &Cell<u64>) -> Check<Sign> {
-    object(p, "proof", &["minor", "sign", "method", "var", "sample", "numerator", "denominator"])?;
+    object(
+        p,
+        "proof",
+        &[
+            "minor",
+            "sign",
+            "method",
+            "var",
+            "sample",
+            "numerator",
+            "denominator",
+        ],
+    )?;
     let var = str_at(p, "var")?;
     let iv = variable(vars, &var)?;
     let sample = rational(p.get("sample").ok_or("missing 'sample'")?, "sample")?;
@@ -356,35 +486,66 @@ fn check_sturm(minor: &str, p: &Value, vars: &[Value], budget: &Cell<u64>) -> Ch
 }
 
 /// One side's polynomial and its verified sign on the interval.
-fn check_side(v: Option<&Value>, what: &str, iv: &Interval, sample: &Q, budget: &Cell<u64>) -> Check<(Poly<Q>, Sign)> {
+fn check_side(
+    v: Option<&Value>,
+    what: &str,
+    iv: &Interval,
+    sample: &Q,
+    budget: &Cell<u64>,
+) -> Check<(Poly<Q>, Sign)> {
     let v = v.ok_or_else(|| format!("missing '{what}'"))?;
-    object(v, what, &["coeffs", "square_free", "sturm", "roots", "sign"])?;
+    object(
+        v,
+        what,
+        &["coeffs", "square_free", "sturm", "roots", "sign"],
+    )?;
     let p = poly(v.get("coeffs"), what)?;
     if p.is_zero() {
         return Err(format!("{what} is zero"));
     }
     let cost = (p.coeffs().len() as u64).pow(2);
-    budget.set(budget.get().checked_sub(cost).ok_or("certificate too large: the work limit is exhausted")?);
+    budget.set(
+        budget
+            .get()
+            .checked_sub(cost)
+            .ok_or("certificate too large: the work limit is exhausted")?,
+    );
     let sq = p.square_free_part();
     if poly(v.get("square_free"), what)? != sq {
-        return Err(format!("{what}: stored square-free part is not the square-free part of the polynomial"));
+        return Err(format!(
+            "{what}: stored square-free part is not the square-free part of the polynomial"
+        ));
     }
-    let arr = v.get("sturm").and_then(Value::as_array).ok_or_else(|| format!("{what}: missing 'sturm'"))?;
+    let arr = v
+        .get("sturm")
+        .and_then(Value::as_array)
+        .ok_or_else(|| format!("{what}: missing 'sturm'"))?;
     if arr.len() as u64 > Limits::DEGREE + 1 {
         return Err(format!("{what}: Sturm sequence too long"));
     }
     let stored: Check<Vec<Poly<Q>>> = arr.iter().map(|x| poly(Some(x), what)).collect();
     if stored? != sturm_sequence(&sq) {
-        return Err(format!("{what}: stored Sturm sequence is not the Sturm sequence of the square-free part"));
+        return Err(format!(
+            "{what}: stored Sturm sequence is not the Sturm sequence of the square-free part"
+        ));
     }
     let roots = count_real_roots(&p, iv).ok_or_else(|| format!("{what} is zero"))?;
-    let stored_roots = small_uint(v.get("roots").ok_or_else(|| format!("{what}: missing 'roots'"))?, Limits::DEGREE, what)?;
+    let stored_roots = small_uint(
+        v.get("roots")
+            .ok_or_else(|| format!("{what}: missing 'roots'"))?,
+        Limits::DEGREE,
+        what,
+    )?;
     if roots != 0 || stored_roots != 0 {
-        return Err(format!("{what}: {roots} real roots in the interval (certificate says {stored_roots})"));
+        return Err(format!(
+            "{what}: {roots} real roots in the interval (certificate says {stored_roots})"
+        ));
     }
     let s = sign_at(&p, sample);
     if sign_of(&str_at(v, "sign")?)? != s {
-        return Err(format!("{what}: stored sign differs from the sign at the sample"));
+        return Err(format!(
+            "{what}: stored sign differs from the sign at the sample"
+        ));
     }
     Ok((p, s))
 }
@@ -407,11 +568,21 @@ fn closed_box(vars: &[Value], names: &[String]) -> Check<(Vec<Q>, Vec<Q>)> {
 
 /// The proof's variables: distinct names of family variables.
 fn proof_vars(p: &Value) -> Check<Vec<String>> {
-    let names = p.get("vars").and_then(Value::as_array).ok_or("missing 'vars'")?;
+    let names = p
+        .get("vars")
+        .and_then(Value::as_array)
+        .ok_or("missing 'vars'")?;
     if names.is_empty() || names.len() > Limits::VARS {
-        return Err(format!("'vars': {} variables (need 1 to {})", names.len(), Limits::VARS));
+        return Err(format!(
+            "'vars': {} variables (need 1 to {})",
+            names.len(),
+            Limits::VARS
+        ));
     }
-    let names: Option<Vec<String>> = names.iter().map(|n| n.as_str().map(str::to_string)).collect();
+    let names: Option<Vec<String>> = names
+        .iter()
+        .map(|n| n.as_str().map(str::to_string))
+        .collect();
     let names = names.ok_or("'vars' must be strings")?;
     for (i, n) in names.iter().enumerate() {
         if names[..i].contains(n) {
@@ -422,12 +593,24 @@ fn proof_vars(p: &Value) -> Check<Vec<String>> {
 }
 
 fn check_bernstein(minor: &str, p: &Value, vars: &[Value], budget: &Cell<u64>) -> Check<Sign> {
-    object(p, "proof", &["minor", "sign", "method", "vars", "numerator", "denominator"])?;
+    object(
+        p,
+        "proof",
+        &[
+            "minor",
+            "sign",
+            "method",
+            "vars",
+            "numerator",
+            "denominator",
+        ],
+    )?;
     let names = proof_vars(p)?;
     let (lo, hi) = closed_box(vars, &names)?;
     let vs: Vec<Var> = names.iter().map(|n| Var::new(n)).collect();
     let (n, sn) = bernstein::check_side(p.get("numerator"), "numerator", &vs, &lo, &hi, budget)?;
-    let (d, sd) = bernstein::check_side(p.get("denominator"), "denominator", &vs, &lo, &hi, budget)?;
+    let (d, sd) =
+        bernstein::check_side(p.get("denominator"), "denominator", &vs, &lo, &hi, budget)?;
     minor::check_is(minor, &n, &d)?;
     Ok(sn.times(sd))
 }

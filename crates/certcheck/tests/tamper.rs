@@ -2,13 +2,17 @@
 
 use rotorproof_airframe::parse_model;
 use rotorproof_certcheck::check;
-use rotorproof_proof::certificate::{failure_geometry, to_json, FamilyEntry};
+use rotorproof_proof::certificate::{FamilyEntry, failure_geometry, to_json};
 use rotorproof_proof::families::{hover, open_quarter};
-use rotorproof_proof::{prove_pattern, Limits};
-use serde_json::{json, Value};
+use rotorproof_proof::{Limits, prove_pattern};
+use serde_json::{Value, json};
 
 fn hover_cert() -> Value {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/quad-x.json")).expect("model");
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../models/quad-x.json"
+    ))
+    .expect("model");
     let a = parse_model(&text).expect("valid");
     let f = hover(&a, open_quarter()).expect("family");
     let p = prove_pattern(&f.minors, &f.vars, &Limits::default()).expect("proof");
@@ -17,13 +21,19 @@ fn hover_cert() -> Value {
 }
 
 fn labels(s: &rotorproof_certcheck::Summary) -> Vec<(String, String)> {
-    s.families.iter().map(|f| (f.label(), f.pattern.clone())).collect()
+    s.families
+        .iter()
+        .map(|f| (f.label(), f.pattern.clone()))
+        .collect()
 }
 
 /// The first Sturm proof of the certificate.
 fn sturm_proof(c: &mut Value) -> &mut Value {
     let proofs = c["families"][0]["proofs"].as_array_mut().expect("proofs");
-    proofs.iter_mut().find(|p| p["method"] == "sturm").expect("a Sturm proof")
+    proofs
+        .iter_mut()
+        .find(|p| p["method"] == "sturm")
+        .expect("a Sturm proof")
 }
 
 #[test]
@@ -70,20 +80,31 @@ fn changed_interval_with_a_root_is_rejected() {
 #[test]
 fn dropped_proof_is_rejected() {
     let mut c = hover_cert();
-    c["families"][0]["proofs"].as_array_mut().expect("proofs").pop();
+    c["families"][0]["proofs"]
+        .as_array_mut()
+        .expect("proofs")
+        .pop();
     assert!(check(&c).is_err());
 }
 
 #[test]
 fn garbage_is_rejected_without_panic() {
-    for v in [json!(null), json!({"format": "x"}), json!({"format": "rotorproof-certificate/1", "families": [{}]})] {
+    for v in [
+        json!(null),
+        json!({"format": "x"}),
+        json!({"format": "rotorproof-certificate/1", "families": [{}]}),
+    ] {
         assert!(check(&v).is_err());
     }
 }
 
 fn committed() -> Value {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../tests/data/certs/quad-x.json");
-    serde_json::from_str(&std::fs::read_to_string(path).expect("committed certificate")).expect("JSON")
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../tests/data/certs/quad-x.json"
+    );
+    serde_json::from_str(&std::fs::read_to_string(path).expect("committed certificate"))
+        .expect("JSON")
 }
 
 /// A certificate whose tree subdivides: x² + y² − x·y + 1/10 in
@@ -92,17 +113,29 @@ fn committed() -> Value {
 /// checker takes the minor as given).
 fn split_cert() -> Value {
     use rotorproof_multipoly::RatFunc;
-    use rotorproof_proof::{Interval, VarBound, Q};
+    use rotorproof_proof::{Interval, Q, VarBound};
     let (x, y) = (RatFunc::var("t_phi"), RatFunc::var("t_theta"));
-    let f = x.clone() * x.clone() + y.clone() * y.clone() - x * y + RatFunc::constant(Q::new(1, 10));
+    let f =
+        x.clone() * x.clone() + y.clone() * y.clone() - x * y + RatFunc::constant(Q::new(1, 10));
     let bx: Vec<VarBound> = ["t_phi", "t_theta", "t_psi"]
         .iter()
-        .map(|n| VarBound { name: n.to_string(), interval: Interval::closed(Q::from(-1), Q::from(1)) })
+        .map(|n| VarBound {
+            name: n.to_string(),
+            interval: Interval::closed(Q::from(-1), Q::from(1)),
+        })
         .collect();
     let p = prove_pattern(&[f], &bx, &Limits::default()).expect("proof");
     let deg = (Q::from(-90), false, Q::from(90), false);
     let condition = "fixed_attitude(phi, theta, psi symbolic, t_* = tan(*/2); )";
-    let e = FamilyEntry { name: "fixed_attitude", condition, angle: "phi, theta, psi", degrees: &deg, proof: &p, failed: None, radicals: &[] };
+    let e = FamilyEntry {
+        name: "fixed_attitude",
+        condition,
+        angle: "phi, theta, psi",
+        degrees: &deg,
+        proof: &p,
+        failed: None,
+        radicals: &[],
+    };
     to_json("test", &[e]).expect("proved")
 }
 
@@ -118,7 +151,10 @@ fn first_split(n: &mut Value) -> Option<&mut Value> {
 #[test]
 fn subdivided_certificate_checks() {
     let mut c = split_cert();
-    assert!(first_split(tree(&mut c)).is_some(), "the example must subdivide");
+    assert!(
+        first_split(tree(&mut c)).is_some(),
+        "the example must subdivide"
+    );
     check(&c).expect("valid");
 }
 
@@ -126,7 +162,11 @@ fn subdivided_certificate_checks() {
 fn committed_box_certificate_checks() {
     // Every minor is decided on the whole box: the trees are single leaves.
     let s = check(&committed()).expect("valid");
-    assert!(labels(&s).iter().any(|(n, p)| n == "fixed_attitude" && p == "+---"));
+    assert!(
+        labels(&s)
+            .iter()
+            .any(|(n, p)| n == "fixed_attitude" && p == "+---")
+    );
 }
 
 #[test]
@@ -172,11 +212,23 @@ fn changed_bernstein_coefficient_is_rejected() {
 
 /// A certificate of the hexarotor's failure families (√2, √3 as r2, r3).
 fn failure_cert() -> Value {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/hexa-nnppnp.json")).expect("model");
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../models/hexa-nnppnp.json"
+    ))
+    .expect("model");
     let a = parse_model(&text).expect("valid");
-    let deg = (rotorproof_proof::Q::from(-30), false, rotorproof_proof::Q::from(30), false);
+    let deg = (
+        rotorproof_proof::Q::from(-30),
+        false,
+        rotorproof_proof::Q::from(30),
+        false,
+    );
     let fams = rotorproof_proof::failure::failure_families(&a, 1, deg).expect("families");
-    let proofs: Vec<_> = fams.iter().map(|f| prove_pattern(&f.minors, &f.vars, &Limits::default()).expect("proof")).collect();
+    let proofs: Vec<_> = fams
+        .iter()
+        .map(|f| prove_pattern(&f.minors, &f.vars, &Limits::default()).expect("proof"))
+        .collect();
     let entries: Vec<FamilyEntry> = fams
         .iter()
         .zip(&proofs)
@@ -190,14 +242,20 @@ fn failure_cert() -> Value {
 #[test]
 fn genuine_failure_certificate_checks() {
     let s = labels(&check(&failure_cert()).expect("valid"));
-    assert!(s.iter().any(|(n, p)| n == "cruise_x [failed 1]" && p == "+---"), "{s:?}");
+    assert!(
+        s.iter()
+            .any(|(n, p)| n == "cruise_x [failed 1]" && p == "+---"),
+        "{s:?}"
+    );
     assert!(s.iter().any(|(n, _)| n == "hover [no failure]"), "{s:?}");
 }
 
 #[test]
 fn radical_bounds_missing_the_root_are_rejected() {
     let mut c = failure_cert();
-    let vars = c["families"][0]["variables"].as_array_mut().expect("variables");
+    let vars = c["families"][0]["variables"]
+        .as_array_mut()
+        .expect("variables");
     let r3 = vars.iter_mut().find(|v| v["name"] == "r3").expect("r3");
     // [1.7321, 1.7322] lies above √3 ≈ 1.7320508.
     r3["lo"] = json!({ "closed": "17321/10000" });
@@ -209,7 +267,9 @@ fn radical_bounds_missing_the_root_are_rejected() {
 #[test]
 fn open_radical_bounds_are_rejected() {
     let mut c = failure_cert();
-    let vars = c["families"][0]["variables"].as_array_mut().expect("variables");
+    let vars = c["families"][0]["variables"]
+        .as_array_mut()
+        .expect("variables");
     let r2 = vars.iter_mut().find(|v| v["name"] == "r2").expect("r2");
     r2["lo"] = json!({ "open": "1414213/1000000" });
     assert!(check(&c).unwrap_err().contains("closed"));

@@ -3,7 +3,9 @@
 //! allocates nothing; the reference's allocations per step are printed beside it.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use rotorproof_codegen::{FAILURE_DEFAULT_GAINS, FailureReference, MracReference, Recorded, ReferenceGains};
+use rotorproof_codegen::{
+    FAILURE_DEFAULT_GAINS, FailureReference, MracReference, Recorded, ReferenceGains,
+};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::hint::black_box;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -38,10 +40,15 @@ fn allocations(times: usize, mut f: impl FnMut()) -> usize {
 /// The reference law with the options the crate records in its Cargo.toml.
 fn reference(name: &str) -> MracReference {
     let root = format!("{}/../..", env!("CARGO_MANIFEST_DIR"));
-    let cargo = std::fs::read_to_string(format!("{root}/generated/{name}/Cargo.toml")).expect("Cargo.toml");
+    let cargo =
+        std::fs::read_to_string(format!("{root}/generated/{name}/Cargo.toml")).expect("Cargo.toml");
     let recorded = Recorded::parse(&cargo).expect("metadata");
     let text = std::fs::read_to_string(format!("{root}/{}", recorded.model)).expect("model file");
-    let g = ReferenceGains { theta: recorded.gamma, l: recorded.gamma, psi: recorded.gamma };
+    let g = ReferenceGains {
+        theta: recorded.gamma,
+        l: recorded.gamma,
+        psi: recorded.gamma,
+    };
     MracReference::for_options(&recorded.options(&text, name), g).expect("reference law")
 }
 
@@ -54,14 +61,21 @@ macro_rules! bench_crate {
             black_box(ctl.step(black_box(&x), black_box(&r)));
         });
         assert_eq!(generated, 0, "{}: the generated step allocated", $name);
-        $c.bench_function(concat!($name, " generated step"), |b| b.iter(|| ctl.step(black_box(&x), black_box(&r))));
+        $c.bench_function(concat!($name, " generated step"), |b| {
+            b.iter(|| ctl.step(black_box(&x), black_box(&r)))
+        });
         let mut law = reference($name);
         let per_step = allocations(1000, || {
             black_box(law.step(black_box(&x), black_box(&r)));
         }) as f64
             / 1000.0;
-        eprintln!("{}: reference law allocates {per_step} times per step; generated 0", $name);
-        $c.bench_function(concat!($name, " reference step"), |b| b.iter(|| law.step(black_box(&x), black_box(&r))));
+        eprintln!(
+            "{}: reference law allocates {per_step} times per step; generated 0",
+            $name
+        );
+        $c.bench_function(concat!($name, " reference step"), |b| {
+            b.iter(|| law.step(black_box(&x), black_box(&r)))
+        });
     }};
 }
 
@@ -82,9 +96,12 @@ fn bench_generated(c: &mut Criterion) {
         black_box(ctl.step(black_box(&x), black_box(&r)));
     });
     assert_eq!(n, 0, "hexa-nnppnp-failure: the generated step allocated");
-    c.bench_function("hexa-nnppnp-failure generated step", |b| b.iter(|| ctl.step(black_box(&x), black_box(&r))));
+    c.bench_function("hexa-nnppnp-failure generated step", |b| {
+        b.iter(|| ctl.step(black_box(&x), black_box(&r)))
+    });
     let root = format!("{}/../..", env!("CARGO_MANIFEST_DIR"));
-    let cargo = std::fs::read_to_string(format!("{root}/generated/hexa-nnppnp-failure/Cargo.toml")).expect("Cargo.toml");
+    let cargo = std::fs::read_to_string(format!("{root}/generated/hexa-nnppnp-failure/Cargo.toml"))
+        .expect("Cargo.toml");
     let recorded = Recorded::parse(&cargo).expect("metadata");
     let text = std::fs::read_to_string(format!("{root}/{}", recorded.model)).expect("model file");
     let o = recorded.options(&text, "hexa-nnppnp-failure");
@@ -93,8 +110,12 @@ fn bench_generated(c: &mut Criterion) {
         black_box(law.step(black_box(&x), black_box(&r)));
     }) as f64
         / 1000.0;
-    eprintln!("hexa-nnppnp-failure: reference law allocates {per_step} times per step; generated 0");
-    c.bench_function("hexa-nnppnp-failure reference step", |b| b.iter(|| law.step(black_box(&x), black_box(&r))));
+    eprintln!(
+        "hexa-nnppnp-failure: reference law allocates {per_step} times per step; generated 0"
+    );
+    c.bench_function("hexa-nnppnp-failure reference step", |b| {
+        b.iter(|| law.step(black_box(&x), black_box(&r)))
+    });
 }
 
 criterion_group!(benches, bench);

@@ -3,15 +3,15 @@
 
 use crate::CodegenError;
 use rotorproof_airframe::Airframe;
+use rotorproof_design::default_shift;
 use rotorproof_design::{ConditionReport, analyze_envelope};
 use rotorproof_field::{Field, OrderedField, Q};
-use rotorproof_design::default_shift;
 use rotorproof_interactor::{
-    Interactor, Realization, StateSpace, closed_loop_matches, lds, left_interactor_with_shift, nominal_matching, realize_diagonal,
-    series_with_compensator,
+    Interactor, Realization, StateSpace, closed_loop_matches, lds, left_interactor_with_shift,
+    nominal_matching, realize_diagonal, series_with_compensator,
 };
-use rotorproof_poly::RatFn;
 use rotorproof_matrix::Matrix;
+use rotorproof_poly::RatFn;
 
 /// The design the `mrac` crate is generated from, exact.
 #[derive(Clone, Debug)]
@@ -93,31 +93,55 @@ pub fn mrac_design(a: &Airframe, condition: &str) -> Result<MracDesign, CodegenE
 
 /// The design for G(s)·W_c(s) with W_c = diag(`w`) (7.11), or for G(s) alone,
 /// with ξ_m = diag((s + `shift`)^k_i): the reference model's poles are at −shift.
-pub fn mrac_design_with(a: &Airframe, condition: &str, w: Option<&[RatFn<Q>]>, shift: &Q) -> Result<MracDesign, CodegenError> {
+pub fn mrac_design_with(
+    a: &Airframe,
+    condition: &str,
+    w: Option<&[RatFn<Q>]>,
+    shift: &Q,
+) -> Result<MracDesign, CodegenError> {
     let reports = analyze_envelope(a).map_err(|e| CodegenError(format!("design: {e}")))?;
     let names: Vec<&str> = reports.iter().map(|r| r.name.as_str()).collect();
     let r = reports
         .iter()
         .find(|r| r.name == condition)
-        .ok_or_else(|| CodegenError(format!("no operating condition {} in the envelope (have: {})", rotorproof_field::quote(condition), names.join(", "))))?;
+        .ok_or_else(|| {
+            CodegenError(format!(
+                "no operating condition {} in the envelope (have: {})",
+                rotorproof_field::quote(condition),
+                names.join(", ")
+            ))
+        })?;
     if !shift.is_positive() {
-        return Err(CodegenError(format!("the reference-model pole -{shift} is not stable (the shift must be positive)")));
+        return Err(CodegenError(format!(
+            "the reference-model pole -{shift} is not stable (the shift must be positive)"
+        )));
     }
     let Some(w) = w else {
         r.interactor.as_ref().ok_or_else(|| {
-            CodegenError(format!("condition '{condition}': no interactor ({})", r.interactor_error.clone().unwrap_or_default()))
+            CodegenError(format!(
+                "condition '{condition}': no interactor ({})",
+                r.interactor_error.clone().unwrap_or_default()
+            ))
         })?;
         let p = &r.plant;
-        let x = left_interactor_with_shift(p.a(), p.b(), p.c(), shift).map_err(|e| CodegenError(format!("condition '{condition}': {e}")))?;
+        let x = left_interactor_with_shift(p.a(), p.b(), p.c(), shift)
+            .map_err(|e| CodegenError(format!("condition '{condition}': {e}")))?;
         check_conditions(r, &x, condition)?;
         return design_from(r, &r.plant, &x, None, condition);
     };
-    let fail = |what: String| CodegenError(format!("condition '{condition}', compensated plant: {what}"));
+    let fail = |what: String| {
+        CodegenError(format!(
+            "condition '{condition}', compensated plant: {what}"
+        ))
+    };
     let realization = realize_diagonal(w).map_err(|e| fail(e.to_string()))?;
     let compensated = series_with_compensator(&r.plant, w).map_err(|e| fail(e.to_string()))?;
-    let x = left_interactor_with_shift(compensated.a(), compensated.b(), compensated.c(), shift).map_err(|e| fail(e.to_string()))?;
+    let x = left_interactor_with_shift(compensated.a(), compensated.b(), compensated.c(), shift)
+        .map_err(|e| fail(e.to_string()))?;
     if !r.assumptions.all_hold() || !x.minors().iter().all(|d| !d.is_zero()) {
-        return Err(fail("the MRAC assumptions (A1)-(A4) do not all hold".into()));
+        return Err(fail(
+            "the MRAC assumptions (A1)-(A4) do not all hold".into(),
+        ));
     }
     if !x.diagonal {
         return Err(fail("xi_m of G(s) W_c(s) is not diagonal".into()));
@@ -126,33 +150,53 @@ pub fn mrac_design_with(a: &Airframe, condition: &str, w: Option<&[RatFn<Q>]>, s
 }
 
 /// The MRAC of Ch. 6 needs (A1)–(A4) and, in this first slice, a diagonal ξ_m.
-fn check_conditions(r: &ConditionReport, x: &Interactor<Q>, condition: &str) -> Result<(), CodegenError> {
+fn check_conditions(
+    r: &ConditionReport,
+    x: &Interactor<Q>,
+    condition: &str,
+) -> Result<(), CodegenError> {
     if !r.assumptions.all_hold() {
-        return Err(CodegenError(format!("condition '{condition}': the MRAC assumptions (A1)-(A4) do not all hold")));
+        return Err(CodegenError(format!(
+            "condition '{condition}': the MRAC assumptions (A1)-(A4) do not all hold"
+        )));
     }
     if !x.diagonal {
-        return Err(CodegenError(format!("condition '{condition}': xi_m is not diagonal (only diagonal interactors are generated so far)")));
+        return Err(CodegenError(format!(
+            "condition '{condition}': xi_m is not diagonal (only diagonal interactors are generated so far)"
+        )));
     }
     Ok(())
 }
 
 /// `sys` is the plant the controller is matched to: G, or G·W_c.
-fn design_from(r: &ConditionReport, sys: &StateSpace<Q>, x: &Interactor<Q>, compensator: Option<Realization<Q>>, condition: &str) -> Result<MracDesign, CodegenError> {
+fn design_from(
+    r: &ConditionReport,
+    sys: &StateSpace<Q>,
+    x: &Interactor<Q>,
+    compensator: Option<Realization<Q>>,
+    condition: &str,
+) -> Result<MracDesign, CodegenError> {
     let n = sys.states();
     let fail = |what: &str| CodegenError(format!("condition '{condition}': {what}"));
-    let m = nominal_matching(sys, x, &Matrix::zeros(n, 1)).ok_or_else(|| fail("K_p is singular"))?;
+    let m =
+        nominal_matching(sys, x, &Matrix::zeros(n, 1)).ok_or_else(|| fail("K_p is singular"))?;
     if !closed_loop_matches(sys, x, &m) {
         return Err(fail("the nominal closed loop is not xi_m^-1"));
     }
-    let kf = m.kf.clone().ok_or_else(|| fail("k_f* of (6.18) does not exist"))?;
+    let kf =
+        m.kf.clone()
+            .ok_or_else(|| fail("k_f* of (6.18) does not exist"))?;
     let ones = vec![Q::one(); x.kp.rows()];
     let l = lds(&x.kp, &ones).map_err(|e| fail(&format!("LDS decomposition: {e}")))?;
-    let monic = (0..x.kp.rows()).all(|i| x.xi[(i, i)] == crate::discrete::chain_denominator(&x.shift, x.row_degrees[i]));
+    let monic = (0..x.kp.rows())
+        .all(|i| x.xi[(i, i)] == crate::discrete::chain_denominator(&x.shift, x.row_degrees[i]));
     if !monic {
         return Err(fail("a diagonal entry of xi_m is not (s + a)^k"));
     }
     if !x.shift.is_positive() {
-        return Err(fail("the interactor's shift is not positive (W_m would be unstable)"));
+        return Err(fail(
+            "the interactor's shift is not positive (W_m would be unstable)",
+        ));
     }
     Ok(MracDesign {
         condition: condition.to_string(),

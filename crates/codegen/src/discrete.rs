@@ -31,13 +31,20 @@ pub fn lag_chain(shift: &Q, k: usize) -> Realization {
         b[(0, 0)] = Q::one();
         c[(0, k - 1)] = Q::one();
     }
-    Realization { a, b, c, d: if k == 0 { Q::one() } else { Q::zero() } }
+    Realization {
+        a,
+        b,
+        c,
+        d: if k == 0 { Q::one() } else { Q::zero() },
+    }
 }
 
 /// The transfer function of a realisation, c·adj(sI − A)·b / det(sI − A) + d,
 /// checked by the tests against (s + a)^−k; here: its denominator.
 pub fn chain_denominator(shift: &Q, k: usize) -> Poly<Q> {
-    (0..k).fold(Poly::one(), |p, _| &p * &Poly::from_coeffs(vec![shift.clone(), Q::one()]))
+    (0..k).fold(Poly::one(), |p, _| {
+        &p * &Poly::from_coeffs(vec![shift.clone(), Q::one()])
+    })
 }
 
 /// Zero-order hold at sample time `t`: [Ad Bd; 0 I] = exp([A B; 0 0]·t),
@@ -46,10 +53,15 @@ pub fn chain_denominator(shift: &Q, k: usize) -> Poly<Q> {
 pub fn zoh(a: &Matrix<Q>, b: &Matrix<Q>, t: f64) -> (DMatrix<f64>, DMatrix<f64>) {
     let (n, m) = (a.rows(), b.cols());
     let mut big = DMatrix::zeros(n + m, n + m);
-    big.view_mut((0, 0), (n, n)).copy_from(&(a.to_nalgebra() * t));
-    big.view_mut((0, n), (n, m)).copy_from(&(b.to_nalgebra() * t));
+    big.view_mut((0, 0), (n, n))
+        .copy_from(&(a.to_nalgebra() * t));
+    big.view_mut((0, n), (n, m))
+        .copy_from(&(b.to_nalgebra() * t));
     let e = big.exp();
-    (e.view((0, 0), (n, n)).into_owned(), e.view((0, n), (n, m)).into_owned())
+    (
+        e.view((0, 0), (n, n)).into_owned(),
+        e.view((0, n), (n, m)).into_owned(),
+    )
 }
 
 #[cfg(test)]
@@ -64,11 +76,19 @@ mod tests {
         let a = Q::from(3) / Q::from(2);
         for k in 0..5 {
             let r = lag_chain(&a, k);
-            assert_eq!(Poly::from_coeffs(r.a.characteristic_polynomial_coeffs()), chain_denominator(&a, k), "k = {k}");
+            assert_eq!(
+                Poly::from_coeffs(r.a.characteristic_polynomial_coeffs()),
+                chain_denominator(&a, k),
+                "k = {k}"
+            );
             let mut ajb = r.b.clone();
             for j in 0..k {
                 let markov = &r.c * &ajb;
-                assert_eq!(markov[(0, 0)], if j + 1 == k { Q::one() } else { Q::zero() }, "k = {k}, j = {j}");
+                assert_eq!(
+                    markov[(0, 0)],
+                    if j + 1 == k { Q::one() } else { Q::zero() },
+                    "k = {k}, j = {j}"
+                );
                 ajb = &r.a * &ajb;
             }
         }

@@ -4,7 +4,7 @@
 
 use crate::design::MracDesign;
 use crate::literal::{float, fnv1a64, nearest_f64};
-use crate::render::{Constant, LibRs, Source, Value, render_scheme, mrac_constants, usize_const};
+use crate::render::{Constant, LibRs, Source, Value, mrac_constants, render_scheme, usize_const};
 use crate::{CodegenError, Options};
 use rotorproof_airframe::Airframe;
 use rotorproof_failures::{Pattern, analyze, default_max_failures, distributor};
@@ -31,42 +31,101 @@ impl DistributedDesign {
 
     /// TRIM_ROTOR = C_d·u_o: the rotor thrusts that produce the trim wrench.
     pub fn trim_rotor(&self) -> Vec<Q23> {
-        let u: Vec<Q23> = self.mrac.trim_inputs.iter().cloned().map(Q23::from).collect();
-        (0..self.rotors()).map(|j| (0..u.len()).fold(Q23::zero(), |s, i| s + self.cd[(j, i)].clone() * u[i].clone())).collect()
+        let u: Vec<Q23> = self
+            .mrac
+            .trim_inputs
+            .iter()
+            .cloned()
+            .map(Q23::from)
+            .collect();
+        (0..self.rotors())
+            .map(|j| {
+                (0..u.len()).fold(Q23::zero(), |s, i| {
+                    s + self.cd[(j, i)].clone() * u[i].clone()
+                })
+            })
+            .collect()
     }
 }
 
 /// The design at `condition`: the MRAC design of the wrench plant, which is the
 /// plant through C_a·C_d = I, and the distributor checked exactly.
-pub fn distributed_design(a: &Airframe, o: &Options<'_>) -> Result<DistributedDesign, CodegenError> {
+pub fn distributed_design(
+    a: &Airframe,
+    o: &Options<'_>,
+) -> Result<DistributedDesign, CodegenError> {
     let mrac = o.mrac_design(a)?;
     let ca = a.effectiveness();
     let cd = distributor(a).ok_or_else(|| CodegenError("C_a has no right inverse: no distributor C_d exists (fewer than four independent wrench directions)".into()))?;
     let product = &ca * &cd;
     if product != Matrix::identity(ca.rows()) {
-        return Err(CodegenError("the model's distributor does not satisfy C_a C_d = I (9.10)".into()));
+        return Err(CodegenError(
+            "the model's distributor does not satisfy C_a C_d = I (9.10)".into(),
+        ));
     }
-    let analysis = analyze(a, default_max_failures(a)).map_err(|e| CodegenError(format!("failure analysis: {}", e.0)))?;
+    let analysis = analyze(a, default_max_failures(a))
+        .map_err(|e| CodegenError(format!("failure analysis: {}", e.0)))?;
     let (mut covered, mut uncovered) = (Vec::new(), Vec::new());
     for v in analysis.compensable() {
         let masked = rotorproof_failures::masked_effectiveness(&ca, v.pattern);
         let det = (&masked * &cd).determinant();
-        if det.is_zero() { uncovered.push(v.pattern) } else { covered.push(v.pattern) }
+        if det.is_zero() {
+            uncovered.push(v.pattern)
+        } else {
+            covered.push(v.pattern)
+        }
     }
-    Ok(DistributedDesign { mrac, ca, cd, covered, uncovered })
+    Ok(DistributedDesign {
+        mrac,
+        ca,
+        cd,
+        covered,
+        uncovered,
+    })
 }
 
 fn q23_matrix(name: &str, doc: Vec<String>, m: &Matrix<Q23>) -> Constant {
-    let rows = (0..m.rows()).map(|i| Value::List((0..m.cols()).map(|j| Value::Leaf(float(nearest_f64(&m[(i, j)])))).collect()));
-    Constant { name: name.into(), doc, ty: format!("[[f64; {}]; {}]", m.cols(), m.rows()), value: Value::List(rows.collect()), exact: None }
+    let rows = (0..m.rows()).map(|i| {
+        Value::List(
+            (0..m.cols())
+                .map(|j| Value::Leaf(float(nearest_f64(&m[(i, j)]))))
+                .collect(),
+        )
+    });
+    Constant {
+        name: name.into(),
+        doc,
+        ty: format!("[[f64; {}]; {}]", m.cols(), m.rows()),
+        value: Value::List(rows.collect()),
+        exact: None,
+    }
 }
 
 /// The MRAC constants (with β) and C_a, C_d, TRIM_ROTOR.
-pub fn distributed_constants(d: &DistributedDesign, src: &Source<'_>, t: f64, basis: &[f64], gamma: f64) -> Vec<Constant> {
+pub fn distributed_constants(
+    d: &DistributedDesign,
+    src: &Source<'_>,
+    t: f64,
+    basis: &[f64],
+    gamma: f64,
+) -> Vec<Constant> {
     let nr = d.rotors();
     let mut c = mrac_constants(&d.mrac, src, t, basis, gamma);
-    c.push(usize_const("NR", "Rotors: the length of the command v = C_d u_c.", nr, src));
-    c.push(q23_matrix("CA", vec!["C_a: rotor thrusts -> wrench (F_z, T_x, T_y, T_z), exact in Q(sqrt2, sqrt3), rounded.".into(), src.line("eq. (3.39), derived from the geometry")], &d.ca));
+    c.push(usize_const(
+        "NR",
+        "Rotors: the length of the command v = C_d u_c.",
+        nr,
+        src,
+    ));
+    c.push(q23_matrix(
+        "CA",
+        vec![
+            "C_a: rotor thrusts -> wrench (F_z, T_x, T_y, T_z), exact in Q(sqrt2, sqrt3), rounded."
+                .into(),
+            src.line("eq. (3.39), derived from the geometry"),
+        ],
+        &d.ca,
+    ));
     let cd_doc = vec![
         "C_d: the distributor v = C_d u_c with C_a C_d = I, the model's own or the minimum-norm right".into(),
         "inverse of C_a; C_a(I - sigma)C_d is nonsingular for every compensable pattern it covers (Prop. 4).".into(),
@@ -76,9 +135,17 @@ pub fn distributed_constants(d: &DistributedDesign, src: &Source<'_>, t: f64, ba
     let trim = d.trim_rotor();
     c.push(Constant {
         name: "TRIM_ROTOR".into(),
-        doc: vec!["Rotor thrusts at the trim, C_d u_o (exact, rounded): thrust_j = TRIM_ROTOR[j] + v[j].".into(), src.line("eq. (9.8)")],
+        doc: vec![
+            "Rotor thrusts at the trim, C_d u_o (exact, rounded): thrust_j = TRIM_ROTOR[j] + v[j]."
+                .into(),
+            src.line("eq. (9.8)"),
+        ],
         ty: format!("[f64; {nr}]"),
-        value: Value::List(trim.iter().map(|q| Value::Leaf(float(nearest_f64(q)))).collect()),
+        value: Value::List(
+            trim.iter()
+                .map(|q| Value::Leaf(float(nearest_f64(q))))
+                .collect(),
+        ),
         exact: None,
     });
     c.push(patterns_constant(d, src));
@@ -88,11 +155,18 @@ pub fn distributed_constants(d: &DistributedDesign, src: &Source<'_>, t: f64, ba
 /// The compensable patterns C_d serves, as rotor masks: what the tests fail.
 fn patterns_constant(d: &DistributedDesign, src: &Source<'_>) -> Constant {
     let nr = d.rotors();
-    let masks = d.covered.iter().map(|p| Value::List((0..nr).map(|j| Value::Leaf((p.0 >> j & 1 == 1).to_string())).collect()));
+    let masks = d.covered.iter().map(|p| {
+        Value::List(
+            (0..nr)
+                .map(|j| Value::Leaf((p.0 >> j & 1 == 1).to_string()))
+                .collect(),
+        )
+    });
     Constant {
         name: "COMPENSABLE".into(),
         doc: vec![
-            "Failure patterns (true = failed rotor) the analysis calls compensable and for which".into(),
+            "Failure patterns (true = failed rotor) the analysis calls compensable and for which"
+                .into(),
             "C_a(I - sigma)C_d is nonsingular, decided exactly.".into(),
             src.line("Ch. 5 and eq. (9.14)"),
         ],
@@ -102,14 +176,34 @@ fn patterns_constant(d: &DistributedDesign, src: &Source<'_>) -> Constant {
     }
 }
 
-pub(crate) fn generate(o: &Options<'_>, a: &Airframe) -> Result<Vec<(String, String)>, CodegenError> {
+pub(crate) fn generate(
+    o: &Options<'_>,
+    a: &Airframe,
+) -> Result<Vec<(String, String)>, CodegenError> {
     let d = distributed_design(a, o)?;
     if !d.uncovered.is_empty() {
-        let list: Vec<String> = d.uncovered.iter().map(|p| format!("{:?}", p.failed())).collect();
-        return Err(CodegenError(format!("C_a(I - sigma)C_d is singular for the compensable pattern(s) {}: this distributor cannot serve them (9.14)", list.join(", "))));
+        let list: Vec<String> = d
+            .uncovered
+            .iter()
+            .map(|p| format!("{:?}", p.failed()))
+            .collect();
+        return Err(CodegenError(format!(
+            "C_a(I - sigma)C_d is singular for the compensable pattern(s) {}: this distributor cannot serve them (9.14)",
+            list.join(", ")
+        )));
     }
-    let source = Source { path: o.model_path, hash: fnv1a64(o.model_text), condition: o.condition };
+    let source = Source {
+        path: o.model_path,
+        hash: fnv1a64(o.model_text),
+        condition: o.condition,
+    };
     let constants = distributed_constants(&d, &source, o.sample_time, o.basis_frequencies, o.gamma);
-    let lib = LibRs { banner: "", model: o.model_path, condition: o.condition, rotors: true, compensator: d.mrac.compensator.is_some() };
+    let lib = LibRs {
+        banner: "",
+        model: o.model_path,
+        condition: o.condition,
+        rotors: true,
+        compensator: d.mrac.compensator.is_some(),
+    };
     render_scheme(o, &constants, &source, lib)
 }

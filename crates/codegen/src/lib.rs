@@ -25,13 +25,18 @@ mod render;
 pub use design::{MracDesign, mrac_design};
 pub use discrete::{Realization, lag_chain, zoh};
 pub use distributed::{DistributedDesign, distributed_constants, distributed_design};
-pub use failure::{DEFAULT_GAINS as FAILURE_DEFAULT_GAINS, FailureDesign, FailureGains, FailureReference, failure_design};
-pub use reference::{LawRates, LawSignals, MracReference, ReferenceGains, ReferenceStep, law_rates};
+pub use failure::{
+    DEFAULT_GAINS as FAILURE_DEFAULT_GAINS, FailureDesign, FailureGains, FailureReference,
+    failure_design,
+};
 pub use literal::{fnv1a64, nearest_f64, rust_f64};
 pub use metadata::{Recorded, parse_patterns};
+pub use reference::{
+    LawRates, LawSignals, MracReference, ReferenceGains, ReferenceStep, law_rates,
+};
 pub use render::{
-    BASIS_MAX_LEN, BASIS_RANGE, Constant, GAMMA_MAX, Options, POLE_LIMIT, SAMPLE_TIME_RANGE, Source, Value, generate, generated_banner,
-    mrac_constants,
+    BASIS_MAX_LEN, BASIS_RANGE, Constant, GAMMA_MAX, Options, POLE_LIMIT, SAMPLE_TIME_RANGE,
+    Source, Value, generate, generated_banner, mrac_constants,
 };
 
 use std::fmt;
@@ -54,7 +59,11 @@ impl Scheme {
     pub fn parse(s: &str) -> Result<Scheme, CodegenError> {
         SCHEMES.into_iter().find(|k| k.name() == s).ok_or_else(|| {
             let names: Vec<&str> = SCHEMES.iter().map(|k| k.name()).collect();
-            CodegenError(format!("unknown scheme {} (schemes: {})", rotorproof_field::quote(s), names.join(", ")))
+            CodegenError(format!(
+                "unknown scheme {} (schemes: {})",
+                rotorproof_field::quote(s),
+                names.join(", ")
+            ))
         })
     }
 

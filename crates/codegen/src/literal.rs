@@ -19,14 +19,20 @@ pub fn float(x: f64) -> String {
 /// FNV-1a, 64 bit: a dependency-free fingerprint of the model text, so a
 /// generated constant names the exact text it came from.
 pub fn fnv1a64(text: &str) -> u64 {
-    text.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3))
+    text.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+    })
 }
 
 /// The double nearest to q (ties: either), decided exactly: `Q23::to_f64` is only a
 /// nearby double (5√3/51 comes out one ulp off), so step to a neighbour while it is
 /// strictly closer.
 pub fn nearest_f64(q: &Q23) -> f64 {
-    let exact = |y: f64| Matrix::from_f64_exact(1, 1, &[y]).ok().map(|m| Q23::from(m[(0, 0)].clone()));
+    let exact = |y: f64| {
+        Matrix::from_f64_exact(1, 1, &[y])
+            .ok()
+            .map(|m| Q23::from(m[(0, 0)].clone()))
+    };
     let dist = |y: f64| exact(y).map(|e| (e - q.clone()).abs());
     let mut x = q.to_f64();
     for step in [f64::next_up, f64::next_down] {
@@ -40,4 +46,3 @@ pub fn nearest_f64(q: &Q23) -> f64 {
     }
     x
 }
-

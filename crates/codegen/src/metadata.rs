@@ -22,7 +22,9 @@ pub struct Recorded {
 /// `key = "value"` or `key = value` in the metadata table.
 fn field(cargo_toml: &str, key: &str) -> Option<String> {
     let section = cargo_toml.split("[package.metadata.rotorproof]").nth(1)?;
-    let line = section.lines().find(|l| l.split('=').next().map(str::trim) == Some(key))?;
+    let line = section
+        .lines()
+        .find(|l| l.split('=').next().map(str::trim) == Some(key))?;
     Some(line.split_once('=')?.1.trim().trim_matches('"').to_string())
 }
 
@@ -32,14 +34,32 @@ pub fn parse_patterns(s: &str) -> Result<Vec<Vec<usize>>, String> {
     let mut out = Vec::new();
     let mut rest = s.trim();
     while !rest.is_empty() {
-        let body = rest.strip_prefix('{').ok_or_else(|| bad(format!("{} does not start with '{{'", rotorproof_field::quote(rest))))?;
-        let (inner, after) = body.split_once('}').ok_or_else(|| bad("a '{' is not closed".into()))?;
+        let body = rest.strip_prefix('{').ok_or_else(|| {
+            bad(format!(
+                "{} does not start with '{{'",
+                rotorproof_field::quote(rest)
+            ))
+        })?;
+        let (inner, after) = body
+            .split_once('}')
+            .ok_or_else(|| bad("a '{' is not closed".into()))?;
         let rotors = inner.split(',').map(str::trim).filter(|t| !t.is_empty());
         let pattern = rotors
-            .map(|t| t.parse::<usize>().ok().filter(|&r| r >= 1).ok_or_else(|| bad(format!("{} is not a rotor number (from 1)", rotorproof_field::quote(t)))))
+            .map(|t| {
+                t.parse::<usize>().ok().filter(|&r| r >= 1).ok_or_else(|| {
+                    bad(format!(
+                        "{} is not a rotor number (from 1)",
+                        rotorproof_field::quote(t)
+                    ))
+                })
+            })
             .collect::<Result<Vec<_>, _>>()?;
         out.push(pattern);
-        rest = after.trim_start().strip_prefix(',').unwrap_or(after).trim_start();
+        rest = after
+            .trim_start()
+            .strip_prefix(',')
+            .unwrap_or(after)
+            .trim_start();
     }
     if out.is_empty() {
         return Err(bad("no pattern given".into()));
@@ -50,18 +70,34 @@ pub fn parse_patterns(s: &str) -> Result<Vec<Vec<usize>>, String> {
 impl Recorded {
     /// Reads the table; keys added after a crate was generated take their defaults.
     pub fn parse(cargo_toml: &str) -> Result<Recorded, CodegenError> {
-        let need = |k: &str| field(cargo_toml, k).ok_or_else(|| CodegenError(format!("metadata: no '{k}'")));
-        let number = |k: &str, v: String| v.parse::<f64>().map_err(|_| CodegenError(format!("metadata: '{k}' is not a number")));
+        let need = |k: &str| {
+            field(cargo_toml, k).ok_or_else(|| CodegenError(format!("metadata: no '{k}'")))
+        };
+        let number = |k: &str, v: String| {
+            v.parse::<f64>()
+                .map_err(|_| CodegenError(format!("metadata: '{k}' is not a number")))
+        };
         let basis = field(cargo_toml, "basis").unwrap_or_else(|| "[]".into());
-        let basis = basis.trim_matches(|c| c == '[' || c == ']').split(',').map(str::trim).filter(|t| !t.is_empty());
+        let basis = basis
+            .trim_matches(|c| c == '[' || c == ']')
+            .split(',')
+            .map(str::trim)
+            .filter(|t| !t.is_empty());
         Ok(Recorded {
             model: need("model")?,
             scheme: Scheme::parse(&need("scheme")?)?,
             condition: need("condition")?,
             sample_time: number("sample_time", need("sample_time")?)?,
-            basis: basis.map(|t| number("basis", t.to_string())).collect::<Result<_, _>>()?,
-            patterns: field(cargo_toml, "patterns").map(|p| parse_patterns(&p)).transpose().map_err(|e| CodegenError(format!("metadata: patterns: {e}")))?,
-            shift: field(cargo_toml, "pole").map_or(Ok(Q::from(1)), |p| Q::parse(&p)).map_err(|_| CodegenError("metadata: 'pole' is not exact".into()))?,
+            basis: basis
+                .map(|t| number("basis", t.to_string()))
+                .collect::<Result<_, _>>()?,
+            patterns: field(cargo_toml, "patterns")
+                .map(|p| parse_patterns(&p))
+                .transpose()
+                .map_err(|e| CodegenError(format!("metadata: patterns: {e}")))?,
+            shift: field(cargo_toml, "pole")
+                .map_or(Ok(Q::from(1)), |p| Q::parse(&p))
+                .map_err(|_| CodegenError("metadata: 'pole' is not exact".into()))?,
             compensator: field(cargo_toml, "compensator").as_deref() == Some("true"),
             gamma: field(cargo_toml, "gamma").map_or(Ok(1.0), |g| number("gamma", g))?,
         })

@@ -33,7 +33,12 @@ impl Filter {
 
 pub(crate) fn filters(b: &Bank) -> Vec<Filter> {
     (0..b.ad.len())
-        .map(|i| Filter { a: b.ad[i].clone(), b: DVector::from_vec(b.bd[i].clone()), c: DVector::from_vec(b.cd[i].clone()), d: b.dd[i].to_f64() })
+        .map(|i| Filter {
+            a: b.ad[i].clone(),
+            b: DVector::from_vec(b.bd[i].clone()),
+            c: DVector::from_vec(b.cd[i].clone()),
+            d: b.dd[i].to_f64(),
+        })
         .collect()
 }
 
@@ -89,7 +94,13 @@ pub struct ReferenceStep {
 impl MracReference {
     /// The law for a design at sample time `t`, basis frequencies `basis`, and
     /// the distributor when the crate commands rotors.
-    pub fn new(d: &MracDesign, t: f64, basis: &[f64], distributor: Option<DMatrix<f64>>, gains: ReferenceGains) -> MracReference {
+    pub fn new(
+        d: &MracDesign,
+        t: f64,
+        basis: &[f64],
+        distributor: Option<DMatrix<f64>>,
+        gains: ReferenceGains,
+    ) -> MracReference {
         let (k, m) = (d.kmax(), d.outputs());
         let p = d.regressor_states() + m + 2 * basis.len() + 1;
         let compensator = d.compensator.as_ref().map(|r| {
@@ -102,7 +113,11 @@ impl MracReference {
             gains,
             c: dense(d.plant.c()),
             ds: DVector::from_iterator(m, d.ds.iter().map(Q::to_f64)),
-            r_scale: d.row_degrees.iter().map(|&k| d.shift.to_f64().powi(k as i32)).collect(),
+            r_scale: d
+                .row_degrees
+                .iter()
+                .map(|&k| d.shift.to_f64().powi(k as i32))
+                .collect(),
             distributor,
             basis: basis.to_vec(),
             t,
@@ -124,16 +139,34 @@ impl MracReference {
 
     /// The law the generator would bake for these options (schemes `mrac` and
     /// `distributed`; the `failure` scheme has its own law).
-    pub fn for_options(o: &Options<'_>, gains: ReferenceGains) -> Result<MracReference, CodegenError> {
-        let a = parse_model(o.model_text).map_err(|e| CodegenError(format!("{}: {e}", o.model_path)))?;
+    pub fn for_options(
+        o: &Options<'_>,
+        gains: ReferenceGains,
+    ) -> Result<MracReference, CodegenError> {
+        let a = parse_model(o.model_text)
+            .map_err(|e| CodegenError(format!("{}: {e}", o.model_path)))?;
         match o.scheme {
-            Scheme::Mrac => Ok(MracReference::new(&o.mrac_design(&a)?, o.sample_time, o.basis_frequencies, None, gains)),
+            Scheme::Mrac => Ok(MracReference::new(
+                &o.mrac_design(&a)?,
+                o.sample_time,
+                o.basis_frequencies,
+                None,
+                gains,
+            )),
             Scheme::Distributed => {
                 let d = distributed_design(&a, o)?;
                 let cd = DMatrix::from_fn(d.cd.rows(), d.cd.cols(), |i, j| d.cd[(i, j)].to_f64());
-                Ok(MracReference::new(&d.mrac, o.sample_time, o.basis_frequencies, Some(cd), gains))
+                Ok(MracReference::new(
+                    &d.mrac,
+                    o.sample_time,
+                    o.basis_frequencies,
+                    Some(cd),
+                    gains,
+                ))
             }
-            Scheme::Failure => Err(CodegenError("the reference law covers the mrac and distributed schemes".into())),
+            Scheme::Failure => Err(CodegenError(
+                "the reference law covers the mrac and distributed schemes".into(),
+            )),
         }
     }
 
@@ -151,10 +184,21 @@ impl MracReference {
     fn regressor(&mut self, x: &[f64], r: &[f64]) -> DVector<f64> {
         let time = self.steps as f64 * self.t;
         self.steps += 1;
-        let beta = self.basis.iter().flat_map(|w| [(w * time).sin(), (w * time).cos()]);
+        let beta = self
+            .basis
+            .iter()
+            .flat_map(|w| [(w * time).sin(), (w * time).cos()]);
         let xc = self.comp_z.iter().copied();
         let len = x.len() + self.comp_z.len() + r.len() + 2 * self.basis.len() + 1;
-        DVector::from_iterator(len, x.iter().copied().chain(xc).chain(r.iter().copied()).chain(beta).chain([1.0]))
+        DVector::from_iterator(
+            len,
+            x.iter()
+                .copied()
+                .chain(xc)
+                .chain(r.iter().copied())
+                .chain(beta)
+                .chain([1.0]),
+        )
     }
 
     /// One sample of (7.48)–(7.58), explicit Euler for the laws.
@@ -169,12 +213,17 @@ impl MracReference {
             let y_m = self.reference[i].step(&mut self.ref_z[i], r[i]);
             e_bar[i] = self.ebar[i].step(&mut self.ebar_z[i], y[i] - y_m);
         }
-        let zeta = DVector::from_iterator(omega.len(), (0..omega.len()).map(|j| self.h.step(&mut self.zeta_z[j], omega[j])));
+        let zeta = DVector::from_iterator(
+            omega.len(),
+            (0..omega.len()).map(|j| self.h.step(&mut self.zeta_z[j], omega[j])),
+        );
         let u = &self.theta_t * &omega;
         let h_u = DVector::from_iterator(m, (0..m).map(|i| self.h.step(&mut self.hu_z[i], u[i])));
         let xi = &self.theta_t * &zeta - h_u;
         let eps = &e_bar + &self.theta_l * &e_bar + &self.psi * &xi;
-        let eta2: f64 = (1..m).map(|i| (0..i).map(|j| e_bar[j] * e_bar[j]).sum::<f64>()).sum();
+        let eta2: f64 = (1..m)
+            .map(|i| (0..i).map(|j| e_bar[j] * e_bar[j]).sum::<f64>())
+            .sum();
         let m2 = 1.0 + zeta.norm_squared() + xi.norm_squared() + eta2;
         self.adapt(&eps, &e_bar, &zeta, &xi, m2);
         let applied = match &self.compensator {
@@ -189,12 +238,32 @@ impl MracReference {
             Some(cd) => (cd * &applied).as_slice().to_vec(),
             None => applied.as_slice().to_vec(),
         };
-        ReferenceStep { command, u: u.as_slice().to_vec() }
+        ReferenceStep {
+            command,
+            u: u.as_slice().to_vec(),
+        }
     }
 
     /// One explicit Euler step of the continuous-time law [`law_rates`].
-    fn adapt(&mut self, eps: &DVector<f64>, e_bar: &DVector<f64>, zeta: &DVector<f64>, xi: &DVector<f64>, m2: f64) {
-        let r = law_rates(&self.ds, self.gains, &LawSignals { eps, e_bar, zeta, xi, m2 });
+    fn adapt(
+        &mut self,
+        eps: &DVector<f64>,
+        e_bar: &DVector<f64>,
+        zeta: &DVector<f64>,
+        xi: &DVector<f64>,
+        m2: f64,
+    ) {
+        let r = law_rates(
+            &self.ds,
+            self.gains,
+            &LawSignals {
+                eps,
+                e_bar,
+                zeta,
+                xi,
+                m2,
+            },
+        );
         self.theta_l += r.theta_l * self.t;
         self.theta_t += r.theta_t * self.t;
         self.psi += r.psi * self.t;
@@ -224,7 +293,8 @@ pub struct LawRates {
 pub fn law_rates(ds: &DVector<f64>, g: ReferenceGains, s: &LawSignals<'_>) -> LawRates {
     let mut lower = s.eps * s.e_bar.transpose();
     lower.fill_upper_triangle(0.0, 0);
-    let ds_eps = DVector::from_iterator(s.eps.len(), s.eps.iter().zip(ds.iter()).map(|(e, d)| e * d));
+    let ds_eps =
+        DVector::from_iterator(s.eps.len(), s.eps.iter().zip(ds.iter()).map(|(e, d)| e * d));
     LawRates {
         theta_l: lower * (-g.l / s.m2),
         theta_t: ds_eps * s.zeta.transpose() * (-g.theta / s.m2),

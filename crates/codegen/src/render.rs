@@ -46,14 +46,36 @@ pub struct Options<'a> {
 
 impl<'a> Options<'a> {
     /// The MRAC design these options ask for: condition, shift, compensator.
-    pub fn mrac_design(&self, a: &rotorproof_airframe::Airframe) -> Result<MracDesign, CodegenError> {
-        let w = self.compensator.then(rotorproof_design::thrust_lag_compensator);
+    pub fn mrac_design(
+        &self,
+        a: &rotorproof_airframe::Airframe,
+    ) -> Result<MracDesign, CodegenError> {
+        let w = self
+            .compensator
+            .then(rotorproof_design::thrust_lag_compensator);
         crate::design::mrac_design_with(a, self.condition, w.as_deref(), &self.shift)
     }
 
     /// The defaults of `rotorproof generate`: condition "hover", 1 kHz.
-    pub fn new(model_path: &'a str, model_text: &'a str, scheme: Scheme, crate_name: &'a str) -> Self {
-        Options { model_path, model_text, scheme, crate_name, condition: "hover", sample_time: 0.001, patterns: None, basis_frequencies: if scheme == Scheme::Mrac { &[] } else { &[1.0] }, shift: Q::from(1), compensator: false, gamma: 1.0 }
+    pub fn new(
+        model_path: &'a str,
+        model_text: &'a str,
+        scheme: Scheme,
+        crate_name: &'a str,
+    ) -> Self {
+        Options {
+            model_path,
+            model_text,
+            scheme,
+            crate_name,
+            condition: "hover",
+            sample_time: 0.001,
+            patterns: None,
+            basis_frequencies: if scheme == Scheme::Mrac { &[] } else { &[1.0] },
+            shift: Q::from(1),
+            compensator: false,
+            gamma: 1.0,
+        }
     }
 }
 
@@ -71,24 +93,43 @@ pub const BASIS_MAX_LEN: usize = 8;
 
 /// The options within their documented ranges; the error names the option.
 fn check_options(o: &Options<'_>) -> Result<(), CodegenError> {
-    let bad = |flag: &str, range: String, got: String| Err(CodegenError(format!("{flag}: must lie in {range} (got {got})")));
+    let bad = |flag: &str, range: String, got: String| {
+        Err(CodegenError(format!(
+            "{flag}: must lie in {range} (got {got})"
+        )))
+    };
     let (t_lo, t_hi) = SAMPLE_TIME_RANGE;
     if !(t_lo..=t_hi).contains(&o.sample_time) {
-        return bad("--sample-time", format!("[{t_lo:e}, {t_hi}] s"), float(o.sample_time));
+        return bad(
+            "--sample-time",
+            format!("[{t_lo:e}, {t_hi}] s"),
+            float(o.sample_time),
+        );
     }
     let a_hi = Q::from(POLE_LIMIT);
     if o.shift > a_hi || o.shift < Q::from(1) / a_hi.clone() {
-        return bad("--pole", format!("[1/{POLE_LIMIT}, {POLE_LIMIT}]"), rotorproof_field::quote(&o.shift.to_string()));
+        return bad(
+            "--pole",
+            format!("[1/{POLE_LIMIT}, {POLE_LIMIT}]"),
+            rotorproof_field::quote(&o.shift.to_string()),
+        );
     }
     if !(0.0..=GAMMA_MAX).contains(&o.gamma) {
         return bad("--gamma", format!("[0, {GAMMA_MAX:e}]"), float(o.gamma));
     }
     let (w_lo, w_hi) = BASIS_RANGE;
-    if let Some(w) = o.basis_frequencies.iter().find(|w| !(w_lo..=w_hi).contains(*w)) {
+    if let Some(w) = o
+        .basis_frequencies
+        .iter()
+        .find(|w| !(w_lo..=w_hi).contains(*w))
+    {
         return bad("--basis", format!("[{w_lo:e}, {w_hi:e}] rad/s"), float(*w));
     }
     if o.basis_frequencies.len() > BASIS_MAX_LEN {
-        return Err(CodegenError(format!("--basis: at most {BASIS_MAX_LEN} frequencies (got {})", o.basis_frequencies.len())));
+        return Err(CodegenError(format!(
+            "--basis: at most {BASIS_MAX_LEN} frequencies (got {})",
+            o.basis_frequencies.len()
+        )));
     }
     Ok(())
 }
@@ -97,8 +138,15 @@ fn check_options(o: &Options<'_>) -> Result<(), CodegenError> {
 /// (and a controller with one would be meaningless), so refuse to write it.
 fn check_finite(constants: &[Constant]) -> Result<(), CodegenError> {
     for c in constants.iter().filter(|c| c.ty.contains("f64")) {
-        if let Some(l) = c.literals().into_iter().find(|l| !l.parse::<f64>().is_ok_and(f64::is_finite)) {
-            return Err(CodegenError(format!("constant {} would be {l}, not a finite f64: the options are beyond what the design can represent", c.name)));
+        if let Some(l) = c
+            .literals()
+            .into_iter()
+            .find(|l| !l.parse::<f64>().is_ok_and(f64::is_finite))
+        {
+            return Err(CodegenError(format!(
+                "constant {} would be {l}, not a finite f64: the options are beyond what the design can represent",
+                c.name
+            )));
         }
     }
     Ok(())
@@ -156,18 +204,26 @@ impl Constant {
 fn one_line(v: &Value) -> String {
     match v {
         Value::Leaf(s) => s.clone(),
-        Value::List(items) => format!("[{}]", items.iter().map(one_line).collect::<Vec<_>>().join(", ")),
+        Value::List(items) => format!(
+            "[{}]",
+            items.iter().map(one_line).collect::<Vec<_>>().join(", ")
+        ),
     }
 }
 
 /// A list of leaves on one line; a list of lists one element a line.
 fn layout(v: &Value, indent: usize) -> String {
-    let Value::List(items) = v else { return one_line(v) };
+    let Value::List(items) = v else {
+        return one_line(v);
+    };
     if items.iter().all(|i| matches!(i, Value::Leaf(_))) {
         return one_line(v);
     }
     let pad = " ".repeat(indent + 4);
-    let body: String = items.iter().map(|i| format!("{pad}{},\n", layout(i, indent + 4))).collect();
+    let body: String = items
+        .iter()
+        .map(|i| format!("{pad}{},\n", layout(i, indent + 4)))
+        .collect();
     format!("[\n{body}{}]", " ".repeat(indent))
 }
 
@@ -176,7 +232,11 @@ pub(crate) fn leaf_q(q: &Q) -> Value {
 }
 
 pub(crate) fn matrix_value(m: &Matrix<Q>) -> Value {
-    Value::List((0..m.rows()).map(|i| Value::List((0..m.cols()).map(|j| leaf_q(&m[(i, j)])).collect())).collect())
+    Value::List(
+        (0..m.rows())
+            .map(|i| Value::List((0..m.cols()).map(|j| leaf_q(&m[(i, j)])).collect()))
+            .collect(),
+    )
 }
 
 pub(crate) fn row_value(v: &[Q]) -> Value {
@@ -184,20 +244,40 @@ pub(crate) fn row_value(v: &[Q]) -> Value {
 }
 
 pub(crate) fn f64_matrix_value(m: &DMatrix<f64>) -> Value {
-    Value::List((0..m.nrows()).map(|i| Value::List((0..m.ncols()).map(|j| Value::Leaf(float(m[(i, j)]))).collect())).collect())
+    Value::List(
+        (0..m.nrows())
+            .map(|i| {
+                Value::List(
+                    (0..m.ncols())
+                        .map(|j| Value::Leaf(float(m[(i, j)])))
+                        .collect(),
+                )
+            })
+            .collect(),
+    )
 }
 
 pub(crate) fn exact_matrix(name: &str, doc: Vec<String>, m: &Matrix<Q>) -> Constant {
     let ty = format!("[[f64; {}]; {}]", m.cols(), m.rows());
-    Constant { name: name.into(), doc, ty, value: matrix_value(m), exact: Some(m.as_slice().to_vec()) }
+    Constant {
+        name: name.into(),
+        doc,
+        ty,
+        value: matrix_value(m),
+        exact: Some(m.as_slice().to_vec()),
+    }
 }
 
 /// The generated crate's files, in a fixed order.
 pub fn generate(o: &Options<'_>) -> Result<Vec<(String, String)>, CodegenError> {
-    let airframe = parse_model(o.model_text).map_err(|e| CodegenError(format!("{}: {e}", o.model_path)))?;
+    let airframe =
+        parse_model(o.model_text).map_err(|e| CodegenError(format!("{}: {e}", o.model_path)))?;
     check_options(o)?;
     if o.patterns.is_some() && o.scheme != Scheme::Failure {
-        return Err(CodegenError(format!("--patterns: only the failure scheme takes patterns (the {} scheme serves every compensable one)", o.scheme.name())));
+        return Err(CodegenError(format!(
+            "--patterns: only the failure scheme takes patterns (the {} scheme serves every compensable one)",
+            o.scheme.name()
+        )));
     }
     match o.scheme {
         Scheme::Mrac => {}
@@ -205,9 +285,25 @@ pub fn generate(o: &Options<'_>) -> Result<Vec<(String, String)>, CodegenError> 
         Scheme::Distributed => return crate::distributed::generate(o, &airframe),
     }
     let design = o.mrac_design(&airframe)?;
-    let source = Source { path: o.model_path, hash: fnv1a64(o.model_text), condition: o.condition };
-    let constants = mrac_constants(&design, &source, o.sample_time, o.basis_frequencies, o.gamma);
-    let lib = LibRs { banner: "", model: o.model_path, condition: o.condition, rotors: false, compensator: design.compensator.is_some() };
+    let source = Source {
+        path: o.model_path,
+        hash: fnv1a64(o.model_text),
+        condition: o.condition,
+    };
+    let constants = mrac_constants(
+        &design,
+        &source,
+        o.sample_time,
+        o.basis_frequencies,
+        o.gamma,
+    );
+    let lib = LibRs {
+        banner: "",
+        model: o.model_path,
+        condition: o.condition,
+        rotors: false,
+        compensator: design.compensator.is_some(),
+    };
     render_scheme(o, &constants, &source, lib)
 }
 
@@ -221,28 +317,86 @@ pub struct Source<'a> {
 
 impl Source<'_> {
     pub(crate) fn line(&self, eq: &str) -> String {
-        format!("Source: {} (fnv1a64 {:016x}), condition \"{}\", {eq}.", self.path, self.hash, self.condition)
+        format!(
+            "Source: {} (fnv1a64 {:016x}), condition \"{}\", {eq}.",
+            self.path, self.hash, self.condition
+        )
     }
 }
 
 /// Every constant of the `mrac` crate, computed from the exact design.
-pub fn mrac_constants(d: &MracDesign, src: &Source<'_>, t: f64, basis: &[f64], gamma: f64) -> Vec<Constant> {
-    let (n, m, k, nb, nc) = (d.states(), d.outputs(), d.kmax(), 2 * basis.len(), d.compensator_states());
+pub fn mrac_constants(
+    d: &MracDesign,
+    src: &Source<'_>,
+    t: f64,
+    basis: &[f64],
+    gamma: f64,
+) -> Vec<Constant> {
+    let (n, m, k, nb, nc) = (
+        d.states(),
+        d.outputs(),
+        d.kmax(),
+        2 * basis.len(),
+        d.compensator_states(),
+    );
     let mut c = vec![
         usize_const("N", "Plant states (deviations from the trim).", n, src),
-        usize_const("NC", "States of the input compensator W_c run inside the controller (0: none).", nc, src),
+        usize_const(
+            "NC",
+            "States of the input compensator W_c run inside the controller (0: none).",
+            nc,
+            src,
+        ),
         usize_const("M", "Inputs = outputs (square plant, (6.9)).", m, src),
-        usize_const("NB", "Length of the failure-signal basis beta(t) = (sin w_k t, cos w_k t)_k of (3.51); 0 for Ch. 7.", nb, src),
-        usize_const("P", "Regressor length N + NC + M + NB + 1: omega = [x; x_c; r; beta; 1] of (6.20), (9.28).", n + nc + m + nb + 1, src),
-        usize_const("K", "Filter order: k_max = max_i deg xi_m,ii, the degree of f_h (7.47).", k, src),
-        scalar("SAMPLE_TIME", vec!["Sample time in seconds (generator option `--sample-time`; default 1 kHz).".into()], float(t), None),
-        scalar("SHIFT", vec!["The a of xi_m,ii(s) = (s + a)^k_i (exact, rounded).".into(), src.line("eq. (6.11)")], rust_f64(&d.shift), Some(vec![d.shift.clone()])),
+        usize_const(
+            "NB",
+            "Length of the failure-signal basis beta(t) = (sin w_k t, cos w_k t)_k of (3.51); 0 for Ch. 7.",
+            nb,
+            src,
+        ),
+        usize_const(
+            "P",
+            "Regressor length N + NC + M + NB + 1: omega = [x; x_c; r; beta; 1] of (6.20), (9.28).",
+            n + nc + m + nb + 1,
+            src,
+        ),
+        usize_const(
+            "K",
+            "Filter order: k_max = max_i deg xi_m,ii, the degree of f_h (7.47).",
+            k,
+            src,
+        ),
+        scalar(
+            "SAMPLE_TIME",
+            vec![
+                "Sample time in seconds (generator option `--sample-time`; default 1 kHz).".into(),
+            ],
+            float(t),
+            None,
+        ),
+        scalar(
+            "SHIFT",
+            vec![
+                "The a of xi_m,ii(s) = (s + a)^k_i (exact, rounded).".into(),
+                src.line("eq. (6.11)"),
+            ],
+            rust_f64(&d.shift),
+            Some(vec![d.shift.clone()]),
+        ),
     ];
     c.push(Constant {
         name: "ROW_DEGREES".into(),
-        doc: vec!["k_i = deg xi_m,ii(s): W_m = xi_m^-1 = diag(1/(s + a)^k_i).".into(), src.line("eq. (6.11)")],
+        doc: vec![
+            "k_i = deg xi_m,ii(s): W_m = xi_m^-1 = diag(1/(s + a)^k_i).".into(),
+            src.line("eq. (6.11)"),
+        ],
         ty: format!("[usize; {m}]"),
-        value: Value::List(d.row_degrees.iter().map(|k| Value::Leaf(k.to_string())).collect()),
+        value: Value::List(
+            d.row_degrees
+                .iter()
+                .map(|k| Value::Leaf(k.to_string()))
+                .collect(),
+        ),
         exact: None,
     });
     c.push(reference_scale(d, src));
@@ -258,18 +412,34 @@ pub fn mrac_constants(d: &MracDesign, src: &Source<'_>, t: f64, basis: &[f64], g
 
 pub(crate) fn usize_const(name: &str, doc: &str, v: usize, src: &Source<'_>) -> Constant {
     let doc = vec![doc.to_string(), src.line("derived dimension")];
-    Constant { name: name.into(), doc, ty: "usize".into(), value: Value::Leaf(v.to_string()), exact: None }
+    Constant {
+        name: name.into(),
+        doc,
+        ty: "usize".into(),
+        value: Value::Leaf(v.to_string()),
+        exact: None,
+    }
 }
 
 pub(crate) fn scalar(name: &str, doc: Vec<String>, lit: String, exact: Option<Vec<Q>>) -> Constant {
-    Constant { name: name.into(), doc, ty: "f64".into(), value: Value::Leaf(lit), exact }
+    Constant {
+        name: name.into(),
+        doc,
+        ty: "f64".into(),
+        value: Value::Leaf(lit),
+        exact,
+    }
 }
 
 /// R_SCALE_i = a^k_i: W_m = ξ_m⁻¹ = diag(1/(s + a)^k_i) has DC gain a^−k_i, so the
 /// controller feeds W_m and K_r with diag(a^k_i)·r and y_m → r at steady state
 /// (all ones for the dissertation's a = 1, where nothing changes).
 pub(crate) fn reference_scale(d: &MracDesign, src: &Source<'_>) -> Constant {
-    let scale: Vec<Q> = d.row_degrees.iter().map(|&k| (0..k).fold(Q::from(1), |p, _| p * d.shift.clone())).collect();
+    let scale: Vec<Q> = d
+        .row_degrees
+        .iter()
+        .map(|&k| (0..k).fold(Q::from(1), |p, _| p * d.shift.clone()))
+        .collect();
     Constant {
         name: "R_SCALE".into(),
         doc: vec![
@@ -287,24 +457,55 @@ pub(crate) fn reference_scale(d: &MracDesign, src: &Source<'_>) -> Constant {
 /// each sample, whose cos and sin are baked in.
 pub(crate) fn basis_constants(basis: &[f64], t: f64, src: &Source<'_>) -> Vec<Constant> {
     let nf = basis.len();
-    let list = |f: &dyn Fn(f64) -> f64| Value::List(basis.iter().map(|w| Value::Leaf(float(f(*w)))).collect());
+    let list = |f: &dyn Fn(f64) -> f64| {
+        Value::List(basis.iter().map(|w| Value::Leaf(float(f(*w)))).collect())
+    };
     let doc = |what: &str| vec![what.to_string(), src.line("eq. (3.51)")];
     vec![
-        usize_const("NF", "Basis frequencies: beta = (sin w_1 t, cos w_1 t, ..., sin w_NF t, cos w_NF t).", nf, src),
-        Constant { name: "BASIS_FREQ".into(), doc: doc("w_k in rad/s (generator option `--basis`)."), ty: format!("[f64; {nf}]"), value: list(&|w| w), exact: None },
-        Constant { name: "BASIS_COS_T".into(), doc: doc("cos(w_k T): the basis rotates by w_k T per sample."), ty: format!("[f64; {nf}]"), value: list(&|w| (w * t).cos()), exact: None },
-        Constant { name: "BASIS_SIN_T".into(), doc: doc("sin(w_k T)."), ty: format!("[f64; {nf}]"), value: list(&|w| (w * t).sin()), exact: None },
+        usize_const(
+            "NF",
+            "Basis frequencies: beta = (sin w_1 t, cos w_1 t, ..., sin w_NF t, cos w_NF t).",
+            nf,
+            src,
+        ),
+        Constant {
+            name: "BASIS_FREQ".into(),
+            doc: doc("w_k in rad/s (generator option `--basis`)."),
+            ty: format!("[f64; {nf}]"),
+            value: list(&|w| w),
+            exact: None,
+        },
+        Constant {
+            name: "BASIS_COS_T".into(),
+            doc: doc("cos(w_k T): the basis rotates by w_k T per sample."),
+            ty: format!("[f64; {nf}]"),
+            value: list(&|w| (w * t).cos()),
+            exact: None,
+        },
+        Constant {
+            name: "BASIS_SIN_T".into(),
+            doc: doc("sin(w_k T)."),
+            ty: format!("[f64; {nf}]"),
+            value: list(&|w| (w * t).sin()),
+            exact: None,
+        },
     ]
 }
 
 pub(crate) fn trim_constants(d: &MracDesign, src: &Source<'_>) -> Vec<Constant> {
     let m = d.trim_inputs.len();
     let state_doc = vec![
-        "Trim state x_o (3.10): position 0, trim velocity (exact, rounded), attitude 2 atan(t) in".into(),
+        "Trim state x_o (3.10): position 0, trim velocity (exact, rounded), attitude 2 atan(t) in"
+            .into(),
         "radians (the only inexact entries), rates 0. The controller's x is x_p - x_o.".into(),
         src.line("the trim solve of Ch. 4"),
     ];
-    let state = Value::List(d.trim_state.iter().map(|v| Value::Leaf(float(*v))).collect());
+    let state = Value::List(
+        d.trim_state
+            .iter()
+            .map(|v| Value::Leaf(float(*v)))
+            .collect(),
+    );
     vec![
         Constant { name: "TRIM_STATE".into(), doc: state_doc, ty: format!("[f64; {}]", d.trim_state.len()), value: state, exact: None },
         Constant {
@@ -327,24 +528,78 @@ pub(crate) fn plant_constants(d: &MracDesign, src: &Source<'_>, t: f64) -> Vec<C
         ]
     };
     vec![
-        exact_matrix("PLANT_A", vec!["A of the linearized plant (6.9), exact, rounded.".into(), src.line("eq. (6.9)")], d.plant.a()),
-        exact_matrix("PLANT_B", vec!["B of (6.9), inputs (F_z, T_x, T_y, T_z), exact, rounded.".into(), src.line("eq. (6.9)")], d.plant.b()),
-        exact_matrix("PLANT_C", vec!["C of (6.9), outputs (z_E, y_E, x_E, psi), exact, rounded.".into(), src.line("eq. (6.10)")], d.plant.c()),
-        Constant { name: "PLANT_AD".into(), doc: zoh_doc("Ad"), ty: format!("[[f64; {n}]; {n}]", n = ad.nrows()), value: f64_matrix_value(&ad), exact: None },
-        Constant { name: "PLANT_BD".into(), doc: zoh_doc("Bd"), ty: format!("[[f64; {}]; {}]", bd.ncols(), bd.nrows()), value: f64_matrix_value(&bd), exact: None },
+        exact_matrix(
+            "PLANT_A",
+            vec![
+                "A of the linearized plant (6.9), exact, rounded.".into(),
+                src.line("eq. (6.9)"),
+            ],
+            d.plant.a(),
+        ),
+        exact_matrix(
+            "PLANT_B",
+            vec![
+                "B of (6.9), inputs (F_z, T_x, T_y, T_z), exact, rounded.".into(),
+                src.line("eq. (6.9)"),
+            ],
+            d.plant.b(),
+        ),
+        exact_matrix(
+            "PLANT_C",
+            vec![
+                "C of (6.9), outputs (z_E, y_E, x_E, psi), exact, rounded.".into(),
+                src.line("eq. (6.10)"),
+            ],
+            d.plant.c(),
+        ),
+        Constant {
+            name: "PLANT_AD".into(),
+            doc: zoh_doc("Ad"),
+            ty: format!("[[f64; {n}]; {n}]", n = ad.nrows()),
+            value: f64_matrix_value(&ad),
+            exact: None,
+        },
+        Constant {
+            name: "PLANT_BD".into(),
+            doc: zoh_doc("Bd"),
+            ty: format!("[[f64; {}]; {}]", bd.ncols(), bd.nrows()),
+            value: f64_matrix_value(&bd),
+            exact: None,
+        },
     ]
 }
 
 /// W_c's realisation: A_c, B_c discretised by zero-order hold (the controller
 /// holds its own u_c over the sample, so this is exact), C_c and D_c exact.
 pub(crate) fn compensator_constants(d: &MracDesign, src: &Source<'_>, t: f64) -> Vec<Constant> {
-    let Some(r) = &d.compensator else { return Vec::new() };
+    let Some(r) = &d.compensator else {
+        return Vec::new();
+    };
     let (ad, bd) = zoh(&r.a, &r.b, t);
-    let doc = |what: &str| vec![format!("{what} of the input compensator W_c(s) = diag(1/(s + 2)^2, 1, 1, 1), u = W_c[u_c]."), src.line("eq. (7.11)")];
+    let doc = |what: &str| {
+        vec![
+            format!(
+                "{what} of the input compensator W_c(s) = diag(1/(s + 2)^2, 1, 1, 1), u = W_c[u_c]."
+            ),
+            src.line("eq. (7.11)"),
+        ]
+    };
     let (q, m) = (ad.nrows(), bd.ncols());
     vec![
-        Constant { name: "COMP_AD".into(), doc: doc("Ad (zero-order hold at SAMPLE_TIME, nalgebra f64)"), ty: format!("[[f64; {q}]; {q}]"), value: f64_matrix_value(&ad), exact: None },
-        Constant { name: "COMP_BD".into(), doc: doc("Bd (zero-order hold at SAMPLE_TIME, nalgebra f64)"), ty: format!("[[f64; {m}]; {q}]"), value: f64_matrix_value(&bd), exact: None },
+        Constant {
+            name: "COMP_AD".into(),
+            doc: doc("Ad (zero-order hold at SAMPLE_TIME, nalgebra f64)"),
+            ty: format!("[[f64; {q}]; {q}]"),
+            value: f64_matrix_value(&ad),
+            exact: None,
+        },
+        Constant {
+            name: "COMP_BD".into(),
+            doc: doc("Bd (zero-order hold at SAMPLE_TIME, nalgebra f64)"),
+            ty: format!("[[f64; {m}]; {q}]"),
+            value: f64_matrix_value(&bd),
+            exact: None,
+        },
         exact_matrix("COMP_C", doc("C_c (exact)"), &r.c),
         exact_matrix("COMP_D", doc("D_c (exact)"), &r.d),
     ]
@@ -360,22 +615,41 @@ pub(crate) struct Bank {
 }
 
 pub(crate) fn bank(shift: &Q, orders: &[usize], kmax: usize, t: f64) -> Bank {
-    let mut b = Bank { ad: Vec::new(), bd: Vec::new(), cd: Vec::new(), dd: Vec::new() };
+    let mut b = Bank {
+        ad: Vec::new(),
+        bd: Vec::new(),
+        cd: Vec::new(),
+        dd: Vec::new(),
+    };
     for &k in orders {
         let r = lag_chain(shift, k);
         let (ad, bd) = zoh(&r.a, &r.b, t);
         let mut pad = DMatrix::zeros(kmax, kmax);
         pad.view_mut((0, 0), (k, k)).copy_from(&ad);
         b.ad.push(pad);
-        b.bd.push((0..kmax).map(|i| if i < k { bd[(i, 0)] } else { 0.0 }).collect());
+        b.bd.push(
+            (0..kmax)
+                .map(|i| if i < k { bd[(i, 0)] } else { 0.0 })
+                .collect(),
+        );
         // C of the chain is exact (0 or 1): rounding is the identity.
-        b.cd.push((0..kmax).map(|i| if i < k { r.c[(0, i)].to_f64() } else { 0.0 }).collect());
+        b.cd.push(
+            (0..kmax)
+                .map(|i| if i < k { r.c[(0, i)].to_f64() } else { 0.0 })
+                .collect(),
+        );
         b.dd.push(r.d);
     }
     b
 }
 
-pub(crate) fn bank_constants(prefix: &str, what: &str, eq: &str, b: &Bank, src: &Source<'_>) -> Vec<Constant> {
+pub(crate) fn bank_constants(
+    prefix: &str,
+    what: &str,
+    eq: &str,
+    b: &Bank,
+    src: &Source<'_>,
+) -> Vec<Constant> {
     let (m, k) = (b.ad.len(), b.ad.first().map_or(0, DMatrix::nrows));
     let doc = |part: &str| {
         vec![
@@ -384,12 +658,42 @@ pub(crate) fn bank_constants(prefix: &str, what: &str, eq: &str, b: &Bank, src: 
             src.line(eq),
         ]
     };
-    let vecs = |v: &[Vec<f64>]| Value::List(v.iter().map(|r| Value::List(r.iter().map(|x| Value::Leaf(float(*x))).collect())).collect());
+    let vecs = |v: &[Vec<f64>]| {
+        Value::List(
+            v.iter()
+                .map(|r| Value::List(r.iter().map(|x| Value::Leaf(float(*x))).collect()))
+                .collect(),
+        )
+    };
     vec![
-        Constant { name: format!("{prefix}_AD"), doc: doc("Ad"), ty: format!("[[[f64; {k}]; {k}]; {m}]"), value: Value::List(b.ad.iter().map(f64_matrix_value).collect()), exact: None },
-        Constant { name: format!("{prefix}_BD"), doc: doc("Bd"), ty: format!("[[f64; {k}]; {m}]"), value: vecs(&b.bd), exact: None },
-        Constant { name: format!("{prefix}_CD"), doc: doc("C (exact)"), ty: format!("[[f64; {k}]; {m}]"), value: vecs(&b.cd), exact: None },
-        Constant { name: format!("{prefix}_DD"), doc: doc("D (exact)"), ty: format!("[f64; {m}]"), value: row_value(&b.dd), exact: Some(b.dd.clone()) },
+        Constant {
+            name: format!("{prefix}_AD"),
+            doc: doc("Ad"),
+            ty: format!("[[[f64; {k}]; {k}]; {m}]"),
+            value: Value::List(b.ad.iter().map(f64_matrix_value).collect()),
+            exact: None,
+        },
+        Constant {
+            name: format!("{prefix}_BD"),
+            doc: doc("Bd"),
+            ty: format!("[[f64; {k}]; {m}]"),
+            value: vecs(&b.bd),
+            exact: None,
+        },
+        Constant {
+            name: format!("{prefix}_CD"),
+            doc: doc("C (exact)"),
+            ty: format!("[[f64; {k}]; {m}]"),
+            value: vecs(&b.cd),
+            exact: None,
+        },
+        Constant {
+            name: format!("{prefix}_DD"),
+            doc: doc("D (exact)"),
+            ty: format!("[f64; {m}]"),
+            value: row_value(&b.dd),
+            exact: Some(b.dd.clone()),
+        },
     ]
 }
 
@@ -399,16 +703,42 @@ pub(crate) fn filter_constants(d: &MracDesign, src: &Source<'_>, t: f64) -> Vec<
     let ebar_orders: Vec<usize> = d.row_degrees.iter().map(|ki| k - ki).collect();
     let ebar = bank(&d.shift, &ebar_orders, k, t);
     let h = bank(&d.shift, &[k], k, t);
-    let mut c = bank_constants("REF", "the reference model W_m = xi_m^-1 = diag(1/(s + a)^k_i)", "eq. (6.11)", &refm, src);
-    c.extend(bank_constants("EBAR", "xi_m(s) h(s) = diag(1/(s + a)^(K - k_i)), f_h = (s + a)^K", "eqs. (7.47)-(7.48)", &ebar, src));
-    c.extend(bank_constants("H", "the filter h(s) = 1/f_h(s) = 1/(s + a)^K", "eqs. (7.52)-(7.53)", &h, src).into_iter().map(unbank));
+    let mut c = bank_constants(
+        "REF",
+        "the reference model W_m = xi_m^-1 = diag(1/(s + a)^k_i)",
+        "eq. (6.11)",
+        &refm,
+        src,
+    );
+    c.extend(bank_constants(
+        "EBAR",
+        "xi_m(s) h(s) = diag(1/(s + a)^(K - k_i)), f_h = (s + a)^K",
+        "eqs. (7.47)-(7.48)",
+        &ebar,
+        src,
+    ));
+    c.extend(
+        bank_constants(
+            "H",
+            "the filter h(s) = 1/f_h(s) = 1/(s + a)^K",
+            "eqs. (7.52)-(7.53)",
+            &h,
+            src,
+        )
+        .into_iter()
+        .map(unbank),
+    );
     c
 }
 
 /// A one-channel bank as the channel itself: `[T; 1]` → `T`.
 pub(crate) fn unbank(mut c: Constant) -> Constant {
     if let Value::List(mut items) = c.value {
-        c.value = if items.len() == 1 { items.remove(0) } else { Value::List(items) };
+        c.value = if items.len() == 1 {
+            items.remove(0)
+        } else {
+            Value::List(items)
+        };
     }
     if let Some(rest) = c.ty.strip_prefix('[').and_then(|t| t.strip_suffix("; 1]")) {
         c.ty = rest.to_string();
@@ -417,7 +747,10 @@ pub(crate) fn unbank(mut c: Constant) -> Constant {
 }
 
 pub(crate) fn estimate_constants(d: &MracDesign, src: &Source<'_>, nb: usize) -> Vec<Constant> {
-    let ds_doc = vec!["D_s of K_p = L_s D_s S with gamma_k = 1: sign(Delta_k / Delta_(k-1)).".into(), src.line("eq. (7.43)")];
+    let ds_doc = vec![
+        "D_s of K_p = L_s D_s S with gamma_k = 1: sign(Delta_k / Delta_(k-1)).".into(),
+        src.line("eq. (7.43)"),
+    ];
     vec![
         exact_matrix("KP", vec!["K_p, the high-frequency gain of xi_m(s) G(s), exact, rounded.".into(), src.line("eq. (6.13)")], &d.kp),
         exact_matrix(
@@ -437,13 +770,28 @@ pub(crate) fn estimate_constants(d: &MracDesign, src: &Source<'_>, nb: usize) ->
 
 pub(crate) fn gain_constants(src: &Source<'_>, gamma: f64) -> Vec<Constant> {
     let g = |name: &str, what: &str, eq: &str| {
-        let doc = vec![format!("{what}: the text leaves it free; generator option `--gamma` (default 1)."), src.line(eq)];
+        let doc = vec![
+            format!("{what}: the text leaves it free; generator option `--gamma` (default 1)."),
+            src.line(eq),
+        ];
         scalar(name, doc, float(gamma), None)
     };
     vec![
-        g("GAMMA_THETA", "Scalar gain multiplying D_s in the Theta law", "eq. (7.56)"),
-        g("GAMMA_L", "Gamma_theta_i = GAMMA_L I, gain of the theta_i laws", "eq. (7.55)"),
-        g("GAMMA_PSI", "Gamma = GAMMA_PSI I, gain of the Psi law", "eq. (7.57)"),
+        g(
+            "GAMMA_THETA",
+            "Scalar gain multiplying D_s in the Theta law",
+            "eq. (7.56)",
+        ),
+        g(
+            "GAMMA_L",
+            "Gamma_theta_i = GAMMA_L I, gain of the theta_i laws",
+            "eq. (7.55)",
+        ),
+        g(
+            "GAMMA_PSI",
+            "Gamma = GAMMA_PSI I, gain of the Psi law",
+            "eq. (7.57)",
+        ),
     ]
 }
 
@@ -506,9 +854,15 @@ struct Readme<'a> {
 
 fn description(s: Scheme) -> &'static str {
     match s {
-        Scheme::Mrac => "Adaptive (MRAC) controller generated by rotorproof: no_std, no allocation, no dependencies",
-        Scheme::Failure => "Adaptive failure-compensation controller generated by rotorproof: no_std, no allocation, no dependencies",
-        Scheme::Distributed => "Adaptive controller with a control distributor generated by rotorproof: no_std, no allocation, no dependencies",
+        Scheme::Mrac => {
+            "Adaptive (MRAC) controller generated by rotorproof: no_std, no allocation, no dependencies"
+        }
+        Scheme::Failure => {
+            "Adaptive failure-compensation controller generated by rotorproof: no_std, no allocation, no dependencies"
+        }
+        Scheme::Distributed => {
+            "Adaptive controller with a control distributor generated by rotorproof: no_std, no allocation, no dependencies"
+        }
     }
 }
 
@@ -529,16 +883,36 @@ pub(crate) fn template_error(e: askama::Error) -> CodegenError {
 }
 
 impl Common {
-    pub(crate) fn new(o: &Options<'_>, constants: &[Constant], src: &Source<'_>) -> Result<Common, CodegenError> {
+    pub(crate) fn new(
+        o: &Options<'_>,
+        constants: &[Constant],
+        src: &Source<'_>,
+    ) -> Result<Common, CodegenError> {
         check_finite(constants)?;
         let rs = generated_banner(o.model_path, "//");
-        let codes = constants.iter().map(|c| (c.doc.clone(), c.code())).collect();
-        let constants_rs = ConstantsRs { banner: &rs, crate_name: o.crate_name, codes }.render().map_err(template_error)?;
+        let codes = constants
+            .iter()
+            .map(|c| (c.doc.clone(), c.code()))
+            .collect();
+        let constants_rs = ConstantsRs {
+            banner: &rs,
+            crate_name: o.crate_name,
+            codes,
+        }
+        .render()
+        .map_err(template_error)?;
         Ok(Common {
             hashline: generated_banner(o.model_path, "#"),
             lib: o.crate_name.replace('-', "_"),
             hash: format!("{:016x}", src.hash),
-            basis: format!("[{}]", o.basis_frequencies.iter().map(|w| float(*w)).collect::<Vec<_>>().join(", ")),
+            basis: format!(
+                "[{}]",
+                o.basis_frequencies
+                    .iter()
+                    .map(|w| float(*w))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
             constants_rs,
             rs,
         })
@@ -559,7 +933,12 @@ pub(crate) fn finish(files: Vec<(&str, String)>) -> Vec<(String, String)> {
 }
 
 /// The files of an MRAC-family crate (`mrac`, `distributed`: templates/mrac/).
-pub(crate) fn render_scheme(o: &Options<'_>, constants: &[Constant], src: &Source<'_>, lib_rs: LibRs<'_>) -> Result<Vec<(String, String)>, CodegenError> {
+pub(crate) fn render_scheme(
+    o: &Options<'_>,
+    constants: &[Constant],
+    src: &Source<'_>,
+    lib_rs: LibRs<'_>,
+) -> Result<Vec<(String, String)>, CodegenError> {
     let c = Common::new(o, constants, src)?;
     let (rs, hashline, lib, hash, basis) = (&c.rs, &c.hashline, &c.lib, &c.hash, &c.basis);
     let err = template_error;
@@ -580,12 +959,27 @@ mod tests {
     #[test]
     fn a_non_finite_literal_is_refused_by_constant_name() {
         let ok = scalar("A", vec![], "1e300".into(), None);
-        let flags = Constant { name: "F".into(), doc: vec![], ty: "[bool; 1]".into(), value: Value::List(vec![Value::Leaf("false".into())]), exact: None };
+        let flags = Constant {
+            name: "F".into(),
+            doc: vec![],
+            ty: "[bool; 1]".into(),
+            value: Value::List(vec![Value::Leaf("false".into())]),
+            exact: None,
+        };
         assert!(check_finite(&[ok.clone(), flags]).is_ok());
         for lit in ["inf", "-inf", "NaN"] {
-            let c = Constant { name: "B".into(), doc: vec![], ty: "[f64; 2]".into(), value: Value::List(vec![Value::Leaf("1.0".into()), Value::Leaf(lit.into())]), exact: None };
+            let c = Constant {
+                name: "B".into(),
+                doc: vec![],
+                ty: "[f64; 2]".into(),
+                value: Value::List(vec![Value::Leaf("1.0".into()), Value::Leaf(lit.into())]),
+                exact: None,
+            };
             let e = check_finite(&[ok.clone(), c]).expect_err(lit);
-            assert!(e.0.starts_with(&format!("constant B would be {lit}, not a finite f64")), "{e}");
+            assert!(
+                e.0.starts_with(&format!("constant B would be {lit}, not a finite f64")),
+                "{e}"
+            );
         }
     }
 }

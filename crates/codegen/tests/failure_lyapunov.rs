@@ -36,14 +36,15 @@ use rotorproof_field::OrderedField;
 const MODEL: &str = "models/hexa-nnppnp.json";
 
 struct Design {
-    ca: Vec<Vec<f64>>,             // M × NR
-    lambdas: Vec<Vec<Vec<f64>>>,   // per pattern, NR × M
+    ca: Vec<Vec<f64>>,           // M × NR
+    lambdas: Vec<Vec<Vec<f64>>>, // per pattern, NR × M
     patterns: Vec<Pattern>,
-    theta_t: Vec<Vec<f64>>,        // M × P
+    theta_t: Vec<Vec<f64>>, // M × P
 }
 
 fn design() -> Design {
-    let text = std::fs::read_to_string(format!("{}/../../{MODEL}", env!("CARGO_MANIFEST_DIR"))).expect("model");
+    let text = std::fs::read_to_string(format!("{}/../../{MODEL}", env!("CARGO_MANIFEST_DIR")))
+        .expect("model");
     let a = parse_model(&text).expect("model parses");
     let d = mrac_design(&a, "hover").expect("hover design");
     let ca = a.effectiveness();
@@ -53,14 +54,33 @@ fn design() -> Design {
         .iter()
         .map(|p| {
             let l = allocation(&ca, *p).expect("compensable");
-            (0..l.rows()).map(|i| (0..l.cols()).map(|j| l[(i, j)].to_f64()).collect()).collect()
+            (0..l.rows())
+                .map(|i| (0..l.cols()).map(|j| l[(i, j)].to_f64()).collect())
+                .collect()
         })
         .collect();
     let (n, m) = (d.states(), d.outputs());
     let theta_t = (0..m)
-        .map(|i| (0..n + m).map(|j| if j < n { d.kx_t[(i, j)].to_f64() } else { d.kr[(i, j - n)].to_f64() }).collect())
+        .map(|i| {
+            (0..n + m)
+                .map(|j| {
+                    if j < n {
+                        d.kx_t[(i, j)].to_f64()
+                    } else {
+                        d.kr[(i, j - n)].to_f64()
+                    }
+                })
+                .collect()
+        })
         .collect();
-    Design { ca: (0..ca.rows()).map(|i| (0..ca.cols()).map(|j| ca[(i, j)].to_f64()).collect()).collect(), lambdas, patterns, theta_t }
+    Design {
+        ca: (0..ca.rows())
+            .map(|i| (0..ca.cols()).map(|j| ca[(i, j)].to_f64()).collect())
+            .collect(),
+        lambdas,
+        patterns,
+        theta_t,
+    }
 }
 
 struct Rng(u64);
@@ -81,10 +101,14 @@ impl Rng {
 }
 
 fn mv(a: &[Vec<f64>], v: &[f64]) -> Vec<f64> {
-    a.iter().map(|r| r.iter().zip(v).map(|(x, y)| x * y).sum()).collect()
+    a.iter()
+        .map(|r| r.iter().zip(v).map(|(x, y)| x * y).sum())
+        .collect()
 }
 fn mtv(a: &[Vec<f64>], v: &[f64]) -> Vec<f64> {
-    (0..a[0].len()).map(|j| a.iter().zip(v).map(|(r, x)| r[j] * x).sum()).collect()
+    (0..a[0].len())
+        .map(|j| a.iter().zip(v).map(|(r, x)| r[j] * x).sum())
+        .collect()
 }
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
@@ -95,12 +119,12 @@ fn addv(a: &[f64], b: &[f64]) -> Vec<f64> {
 
 /// One state of the error system: parameter errors and filtered signals.
 struct State {
-    lt: Vec<f64>,       // λ̃ (NR)
-    ct: Vec<f64>,       // χ̃ (NPAT)
-    ut: Vec<Vec<f64>>,  // Υ̃ (NR × Q)
-    xi: Vec<f64>,       // ξ (NR)
-    eta: Vec<f64>,      // η (P)
-    zeta: Vec<f64>,     // ζ (Q)
+    lt: Vec<f64>,      // λ̃ (NR)
+    ct: Vec<f64>,      // χ̃ (NPAT)
+    ut: Vec<Vec<f64>>, // Υ̃ (NR × Q)
+    xi: Vec<f64>,      // ξ (NR)
+    eta: Vec<f64>,     // η (P)
+    zeta: Vec<f64>,    // ζ (Q)
 }
 
 const Q: usize = 3;
@@ -131,7 +155,12 @@ fn alloc(d: &Design, ct: &[f64], eta: &[f64]) -> Vec<f64> {
 
 /// ε of (8.46) for failure mask `failed`, and m².
 fn epsilon(d: &Design, s: &State, failed: &[bool]) -> (Vec<f64>, f64) {
-    let keep = |v: &[f64]| -> Vec<f64> { v.iter().zip(failed).map(|(x, f)| if *f { 0.0 } else { *x }).collect() };
+    let keep = |v: &[f64]| -> Vec<f64> {
+        v.iter()
+            .zip(failed)
+            .map(|(x, f)| if *f { 0.0 } else { *x })
+            .collect()
+    };
     let lxi: Vec<f64> = s.lt.iter().zip(&s.xi).map(|(l, x)| l * x).collect();
     let inner = addv(&alloc(d, &s.ct, &s.eta), &mv(&s.ut, &s.zeta));
     let eps = addv(&mv(&d.ca, &lxi), &mv(&d.ca, &keep(&inner)));
@@ -145,13 +174,25 @@ fn v_dot(d: &Design, s: &State, failed: &[bool], c: f64) -> (f64, f64) {
     let cte = mtv(&d.ca, &eps); // C_aᵀ ε
     let te = mv(&d.theta_t, &s.eta);
     // (8.48): λ̇_j = −(C_aᵀε)_j ξ_j / m²
-    let lam: f64 = s.lt.iter().zip(cte.iter().zip(&s.xi)).map(|(l, (c, x))| -l * c * x / m2).sum();
+    let lam: f64 =
+        s.lt.iter()
+            .zip(cte.iter().zip(&s.xi))
+            .map(|(l, (c, x))| -l * c * x / m2)
+            .sum();
     // (8.49) with χ̇_i: −ηᵀΘ*Λ_iᵀC_aᵀε / m²
-    let chi: f64 = s.ct.iter().zip(&d.lambdas).map(|(ct, l)| -ct * dot(&mv(l, &te), &cte) / m2).sum();
+    let chi: f64 =
+        s.ct.iter()
+            .zip(&d.lambdas)
+            .map(|(ct, l)| -ct * dot(&mv(l, &te), &cte) / m2)
+            .sum();
     // (8.50): Υ̇ = −C_aᵀ ε ζᵀ / m²; d/dt ½ tr(Υ̃ᵀ(I − σ)Υ̃) = tr(Υ̃ᵀ(I − σ)Υ̇)
     let ups: f64 = (0..s.ut.len())
         .filter(|&j| !failed[j])
-        .map(|j| (0..Q).map(|k| -s.ut[j][k] * cte[j] * s.zeta[k] / m2).sum::<f64>())
+        .map(|j| {
+            (0..Q)
+                .map(|k| -s.ut[j][k] * cte[j] * s.zeta[k] / m2)
+                .sum::<f64>()
+        })
         .sum();
     (lam + c * chi + ups, dot(&eps, &eps) / m2)
 }
@@ -170,14 +211,23 @@ fn error_model_is_8_46_with_lambda_star_i_minus_sigma() {
     let nr = d.ca[0].len();
     for (pi, p) in d.patterns.iter().enumerate() {
         let failed = mask(&d, *p);
-        let keep = |v: &[f64]| -> Vec<f64> { v.iter().zip(&failed).map(|(x, f)| if *f { 0.0 } else { *x }).collect() };
+        let keep = |v: &[f64]| -> Vec<f64> {
+            v.iter()
+                .zip(&failed)
+                .map(|(x, f)| if *f { 0.0 } else { *x })
+                .collect()
+        };
         for _ in 0..50 {
             let s = random_state(&d, &mut rng, [1.0, 1.0, 1.0]);
             let mut chi_star = vec![0.0; d.patterns.len()];
             chi_star[pi] = 1.0;
             let chi: Vec<f64> = addv(&chi_star, &s.ct);
             let ups_star: Vec<Vec<f64>> = (0..nr).map(|_| rng.vec(Q, 1.0)).collect();
-            let ups: Vec<Vec<f64>> = ups_star.iter().zip(&s.ut).map(|(a, b)| addv(a, b)).collect();
+            let ups: Vec<Vec<f64>> = ups_star
+                .iter()
+                .zip(&s.ut)
+                .map(|(a, b)| addv(a, b))
+                .collect();
             let lambda_star: Vec<f64> = failed.iter().map(|f| if *f { 0.0 } else { 1.0 }).collect();
             let lambda = addv(&lambda_star, &s.lt);
             let hv = rng.vec(nr, 5.0);
@@ -186,19 +236,34 @@ fn error_model_is_8_46_with_lambda_star_i_minus_sigma() {
             let diff: Vec<f64> = hv.iter().zip(&hv_star).map(|(a, b)| a - b).collect();
             let e_bar = mv(&d.ca, &keep(&diff));
             // ξ = Σ χ_i Λ_i Θ*ᵀη + Υζ − h[v]
-            let xi: Vec<f64> = addv(&alloc(&d, &chi, &s.eta), &mv(&ups, &s.zeta)).iter().zip(&hv).map(|(a, b)| a - b).collect();
+            let xi: Vec<f64> = addv(&alloc(&d, &chi, &s.eta), &mv(&ups, &s.zeta))
+                .iter()
+                .zip(&hv)
+                .map(|(a, b)| a - b)
+                .collect();
             let lxi: Vec<f64> = lambda.iter().zip(&xi).map(|(l, x)| l * x).collect();
             let eps_def = addv(&e_bar, &mv(&d.ca, &lxi));
-            let st = State { xi: xi.clone(), ..s };
+            let st = State {
+                xi: xi.clone(),
+                ..s
+            };
             let (eps_46, _) = epsilon(&d, &st, &failed);
-            let err = eps_def.iter().zip(&eps_46).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+            let err = eps_def
+                .iter()
+                .zip(&eps_46)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
             let size = eps_def.iter().fold(1.0f64, |a, v| a.max(v.abs()));
             assert!(err < 1e-9 * size, "pattern {p}: (8.46) off by {err}");
             // λ* = I instead: ε_def − (8.46 with λ̃ = λ − I) = C_a σ ξ ≠ 0 when σ ≠ 0
             let wrong: Vec<f64> = lambda.iter().map(|l| l - 1.0).collect();
             let st2 = State { lt: wrong, ..st };
             let (eps_wrong, _) = epsilon(&d, &st2, &failed);
-            let off = eps_def.iter().zip(&eps_wrong).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+            let off = eps_def
+                .iter()
+                .zip(&eps_wrong)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
             if p.is_empty() {
                 assert!(off < 1e-9 * size);
             } else {
@@ -216,7 +281,10 @@ fn every_chi_has_the_same_regressor() {
         for i in 0..4 {
             for k in 0..4 {
                 let s: f64 = (0..l.len()).map(|j| d.ca[i][j] * l[j][k]).sum();
-                assert!((s - if i == k { 1.0 } else { 0.0 }).abs() < 1e-12, "pattern {p}");
+                assert!(
+                    (s - if i == k { 1.0 } else { 0.0 }).abs() < 1e-12,
+                    "pattern {p}"
+                );
             }
         }
     }
@@ -233,12 +301,19 @@ fn without_failure_and_unit_weight_v_dot_is_minus_eps_squared() {
     for _ in 0..2000 {
         let s = random_state(&d, &mut rng, [1.0, 1.0, 1.0]);
         let (vd, e2) = v_dot(&d, &s, &none, 1.0);
-        assert!((vd + e2).abs() <= 1e-9 * (1.0 + e2), "V' = {vd}, -eps'eps/m2 = {}", -e2);
+        assert!(
+            (vd + e2).abs() <= 1e-9 * (1.0 + e2),
+            "V' = {vd}, -eps'eps/m2 = {}",
+            -e2
+        );
         assert!(vd <= 1e-9 * (1.0 + e2));
         let (vd6, _) = v_dot(&d, &s, &none, 6.0);
         printed_weight_worst = printed_weight_worst.max((vd6 + e2).abs() / (1.0 + e2));
     }
-    assert!(printed_weight_worst > 1e-3, "tr(I) = 6 as weight should break (8.54): {printed_weight_worst}");
+    assert!(
+        printed_weight_worst > 1e-3,
+        "tr(I) = 6 as weight should break (8.54): {printed_weight_worst}"
+    );
 }
 
 /// With σ = 0 and the printed weight c = tr(I) = 6, V̇ can even be positive: take
@@ -284,13 +359,26 @@ fn with_a_failure_v_dot_can_be_positive() {
                 // the identity
                 let (eps, m2) = epsilon(&d, &s, &failed);
                 let a = alloc(&d, &s.ct, &s.eta);
-                let ga: Vec<f64> = a.iter().zip(&failed).map(|(x, f)| (c - 1.0) * x + if *f { *x } else { 0.0 }).collect();
+                let ga: Vec<f64> = a
+                    .iter()
+                    .zip(&failed)
+                    .map(|(x, f)| (c - 1.0) * x + if *f { *x } else { 0.0 })
+                    .collect();
                 let pred = -e2 - dot(&eps, &mv(&d.ca, &ga)) / m2;
-                assert!((vd - pred).abs() <= 1e-9 * (1.0 + vd.abs()), "pattern {p}: identity {vd} vs {pred}");
+                assert!(
+                    (vd - pred).abs() <= 1e-9 * (1.0 + vd.abs()),
+                    "pattern {p}: identity {vd} vs {pred}"
+                );
                 best[w] = best[w].max(vd / (1.0 + e2));
             }
         }
-        eprintln!("pattern {p}: max V'/(1 + eps'eps/m2) over 4000 states: weight tr(I - sigma) = {working}: {:.4e}, weight 1: {:.4e}", best[0], best[1]);
-        assert!(best[0] > 0.0 && best[1] > 0.0, "pattern {p}: no positive V' found: {best:?}");
+        eprintln!(
+            "pattern {p}: max V'/(1 + eps'eps/m2) over 4000 states: weight tr(I - sigma) = {working}: {:.4e}, weight 1: {:.4e}",
+            best[0], best[1]
+        );
+        assert!(
+            best[0] > 0.0 && best[1] > 0.0,
+            "pattern {p}: no positive V' found: {best:?}"
+        );
     }
 }

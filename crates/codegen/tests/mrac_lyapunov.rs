@@ -16,10 +16,12 @@ use rotorproof_matrix::Matrix;
 use std::sync::OnceLock;
 
 fn design(model: &str, pole: i64) -> MracDesign {
-    let text = std::fs::read_to_string(format!("{}/../../{model}", env!("CARGO_MANIFEST_DIR"))).expect("model");
+    let text = std::fs::read_to_string(format!("{}/../../{model}", env!("CARGO_MANIFEST_DIR")))
+        .expect("model");
     let mut o = Options::new(model, &text, Scheme::Mrac, "x");
     o.shift = Q::from(pole);
-    o.mrac_design(&parse_model(&text).expect("model parses")).expect("design")
+    o.mrac_design(&parse_model(&text).expect("model parses"))
+        .expect("design")
 }
 
 fn quad_design() -> &'static MracDesign {
@@ -36,7 +38,12 @@ fn hexa_design() -> &'static MracDesign {
 fn positive_definite(s: &Matrix<Q>) -> bool {
     let n = s.rows();
     let symmetric = (0..n).all(|i| (0..n).all(|j| s[(i, j)] == s[(j, i)]));
-    symmetric && (1..=n).all(|k| Matrix::from_fn(k, k, |i, j| s[(i, j)].clone()).determinant().is_positive())
+    symmetric
+        && (1..=n).all(|k| {
+            Matrix::from_fn(k, k, |i, j| s[(i, j)].clone())
+                .determinant()
+                .is_positive()
+        })
 }
 
 fn dense(m: &Matrix<Q>) -> DMatrix<f64> {
@@ -45,9 +52,18 @@ fn dense(m: &Matrix<Q>) -> DMatrix<f64> {
 
 /// V̇ along the law and −εᵀε/m², for the given errors and signals; `law_sign`
 /// multiplies the D_s the law uses (1: the design's).
-fn v_dot(d: &MracDesign, g: ReferenceGains, errs: &[f64], sig: &[f64], law_sign: f64) -> (f64, f64) {
+fn v_dot(
+    d: &MracDesign,
+    g: ReferenceGains,
+    errs: &[f64],
+    sig: &[f64],
+    law_sign: f64,
+) -> (f64, f64) {
     let (m, p) = (d.outputs(), d.regressor_states() + d.outputs() + 1);
-    let (s, ds) = (dense(&d.s), DVector::from_iterator(m, d.ds.iter().map(Q::to_f64)));
+    let (s, ds) = (
+        dense(&d.s),
+        DVector::from_iterator(m, d.ds.iter().map(Q::to_f64)),
+    );
     let mut it = errs.iter().copied();
     let mut lower = DMatrix::from_fn(m, m, |_, _| it.next().unwrap_or(0.0));
     lower.fill_upper_triangle(0.0, 0);
@@ -59,9 +75,21 @@ fn v_dot(d: &MracDesign, g: ReferenceGains, errs: &[f64], sig: &[f64], law_sign:
     let xi = DVector::from_fn(m, |_, _| it.next().unwrap_or(0.0));
     // θ̃_iᵀη_i = (θ̃_l ē)_i: the strictly lower triangle sees ē_j for j < i only.
     let eps = &lower * &e_bar + &psi_t * &xi + DMatrix::from_diagonal(&ds) * &s * &theta_t * &zeta;
-    let eta2: f64 = (1..m).map(|i| (0..i).map(|j| e_bar[j] * e_bar[j]).sum::<f64>()).sum();
+    let eta2: f64 = (1..m)
+        .map(|i| (0..i).map(|j| e_bar[j] * e_bar[j]).sum::<f64>())
+        .sum();
     let m2 = 1.0 + zeta.norm_squared() + xi.norm_squared() + eta2;
-    let r = law_rates(&(&ds * law_sign), g, &LawSignals { eps: &eps, e_bar: &e_bar, zeta: &zeta, xi: &xi, m2 });
+    let r = law_rates(
+        &(&ds * law_sign),
+        g,
+        &LawSignals {
+            eps: &eps,
+            e_bar: &e_bar,
+            zeta: &zeta,
+            xi: &xi,
+            m2,
+        },
+    );
     // The true parameters are constant, so d/dt of an error is the estimate's rate.
     let v = (lower.component_mul(&r.theta_l)).sum() / g.l
         + (psi_t.component_mul(&r.psi)).sum() / g.psi
@@ -71,9 +99,16 @@ fn v_dot(d: &MracDesign, g: ReferenceGains, errs: &[f64], sig: &[f64], law_sign:
 
 #[test]
 fn shipped_designs_have_a_positive_definite_s() {
-    for (model, pole) in [("models/quad-x.json", 1), ("models/hexa-nnppnp.json", 8), ("models/octo-nnppnnpp.json", 8)] {
+    for (model, pole) in [
+        ("models/quad-x.json", 1),
+        ("models/hexa-nnppnp.json", 8),
+        ("models/octo-nnppnnpp.json", 8),
+    ] {
         let d = design(model, pole);
-        assert!(positive_definite(&d.s), "{model}: S is not symmetric positive definite");
+        assert!(
+            positive_definite(&d.s),
+            "{model}: S is not symmetric positive definite"
+        );
     }
 }
 
@@ -99,8 +134,20 @@ proptest! {
 #[test]
 fn a_wrong_sign_of_ds_is_caught() {
     let d = design("models/quad-x.json", 1);
-    let g = ReferenceGains { theta: 1.0, l: 1.0, psi: 1.0 };
-    let errs: Vec<f64> = (0..4 * 4 * 2 + 4 * 17).map(|k| if k >= 32 { 0.3 * ((k % 7) as f64 - 3.0) } else { 0.0 }).collect();
+    let g = ReferenceGains {
+        theta: 1.0,
+        l: 1.0,
+        psi: 1.0,
+    };
+    let errs: Vec<f64> = (0..4 * 4 * 2 + 4 * 17)
+        .map(|k| {
+            if k >= 32 {
+                0.3 * ((k % 7) as f64 - 3.0)
+            } else {
+                0.0
+            }
+        })
+        .collect();
     let sig: Vec<f64> = (0..25).map(|k| ((k % 5) as f64 - 2.0) * 0.7).collect();
     let (v, _) = v_dot(&d, g, &errs, &sig, -1.0);
     assert!(v > 0.0, "V̇ = {v} should be positive with a flipped D_s");

@@ -9,12 +9,17 @@ use rotorproof_codegen::{MracReference, Recorded, ReferenceGains};
 use std::path::Path;
 
 fn root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().and_then(Path::parent).expect("workspace root")
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .and_then(Path::parent)
+        .expect("workspace root")
 }
 
 /// The reference law built with the options the crate records in its Cargo.toml.
 fn reference(crate_name: &str, gains: ReferenceGains) -> MracReference {
-    let cargo = std::fs::read_to_string(root().join("generated").join(crate_name).join("Cargo.toml")).expect("Cargo.toml");
+    let cargo =
+        std::fs::read_to_string(root().join("generated").join(crate_name).join("Cargo.toml"))
+            .expect("Cargo.toml");
     let recorded = Recorded::parse(&cargo).expect("metadata");
     let text = std::fs::read_to_string(root().join(&recorded.model)).expect("model file");
     MracReference::for_options(&recorded.options(&text, crate_name), gains).expect("reference law")
@@ -24,7 +29,10 @@ fn close(a: f64, b: f64) -> bool {
     (a - b).abs() <= 1e-9 * (1.0 + a.abs().max(b.abs()))
 }
 
-fn all_close<'a>(a: impl IntoIterator<Item = &'a f64>, b: impl IntoIterator<Item = &'a f64>) -> bool {
+fn all_close<'a>(
+    a: impl IntoIterator<Item = &'a f64>,
+    b: impl IntoIterator<Item = &'a f64>,
+) -> bool {
     a.into_iter().zip(b).all(|(x, y)| close(*x, *y))
 }
 
@@ -34,7 +42,10 @@ type Run = ((f64, f64, f64), Vec<(Vec<f64>, Vec<f64>)>);
 /// Inputs for one run: gains, then per step a state and a reference in [-1, 1].
 fn runs(n: usize, m: usize) -> impl Strategy<Value = Run> {
     let gains = (0.0..50.0f64, 0.0..50.0f64, 0.0..50.0f64);
-    let step = (prop::collection::vec(-1.0..1.0f64, n), prop::collection::vec(-1.0..1.0f64, m));
+    let step = (
+        prop::collection::vec(-1.0..1.0f64, n),
+        prop::collection::vec(-1.0..1.0f64, m),
+    );
     (gains, prop::collection::vec(step, 1..200))
 }
 
@@ -66,13 +77,25 @@ macro_rules! agrees_with_reference {
 
 agrees_with_reference!(quad_x_mrac_agrees, quad_x_mrac, "quad-x-mrac");
 agrees_with_reference!(quad_x_mrac_wc_agrees, quad_x_mrac_wc, "quad-x-mrac-wc");
-agrees_with_reference!(hexa_distributed_agrees, hexa_nnppnp_distributed, "hexa-nnppnp-distributed");
-agrees_with_reference!(octo_distributed_agrees, octo_nnppnnpp_distributed, "octo-nnppnnpp-distributed");
+agrees_with_reference!(
+    hexa_distributed_agrees,
+    hexa_nnppnp_distributed,
+    "hexa-nnppnp-distributed"
+);
+agrees_with_reference!(
+    octo_distributed_agrees,
+    octo_nnppnnpp_distributed,
+    "octo-nnppnnpp-distributed"
+);
 
 /// The reference is not trivially equal: a different gain gives different estimates.
 #[test]
 fn reference_adapts() {
-    let g = ReferenceGains { theta: 10.0, l: 10.0, psi: 10.0 };
+    let g = ReferenceGains {
+        theta: 10.0,
+        l: 10.0,
+        psi: 10.0,
+    };
     let mut r = reference("quad-x-mrac", g);
     let before = r.theta_t().clone();
     for _ in 0..50 {
@@ -88,10 +111,13 @@ mod failure {
     use rotorproof_codegen::{FailureGains, FailureReference};
 
     fn reference(gains: FailureGains) -> FailureReference {
-        let cargo = std::fs::read_to_string(root().join("generated/hexa-nnppnp-failure/Cargo.toml")).expect("Cargo.toml");
+        let cargo =
+            std::fs::read_to_string(root().join("generated/hexa-nnppnp-failure/Cargo.toml"))
+                .expect("Cargo.toml");
         let recorded = Recorded::parse(&cargo).expect("metadata");
         let text = std::fs::read_to_string(root().join(&recorded.model)).expect("model file");
-        FailureReference::for_options(&recorded.options(&text, "hexa-nnppnp-failure"), gains).expect("reference law")
+        FailureReference::for_options(&recorded.options(&text, "hexa-nnppnp-failure"), gains)
+            .expect("reference law")
     }
 
     proptest! {

@@ -1,17 +1,17 @@
 //! The design conditions of one airframe at every condition of its envelope.
 
+use crate::DesignError;
 use crate::display::{matrix_strings, poly_matrix_strings};
 use crate::error::condition_path;
 use crate::params::airframe_model;
-use crate::point::{resolve, ResolvedAngle, ResolvedCondition};
-use crate::DesignError;
+use crate::point::{ResolvedAngle, ResolvedCondition, resolve};
 use rotorproof_airframe::{Airframe, WRENCH_ROWS_4};
-use rotorproof_dynamics::{linearize, residual, Model, RatFunc};
-use rotorproof_failures::{unreachable, Pattern, Unreachable};
+use rotorproof_dynamics::{Model, RatFunc, linearize, residual};
+use rotorproof_failures::{Pattern, Unreachable, unreachable};
 use rotorproof_field::{Field, OrderedField, Q, Q23};
 use rotorproof_interactor::{
-    closed_loop_matches, design_conditions, lds, left_interactor_with_shift, nominal_matching, sign_pattern, DesignReport,
-    Interactor, StateSpace,
+    DesignReport, Interactor, StateSpace, closed_loop_matches, design_conditions, lds,
+    left_interactor_with_shift, nominal_matching, sign_pattern,
 };
 use rotorproof_matrix::Matrix;
 use rotorproof_poly::Poly;
@@ -155,12 +155,19 @@ pub struct NominalReport {
 
 /// K_x*, K_r*, k_f* (both conventions) at the point, and the exact check
 /// that they match W_m = ξ_m⁻¹.
-fn nominal(plant: &StateSpace<Q>, x: &Interactor<Q>, offset: &Matrix<Q>, text_offset: &Matrix<Q>) -> Option<NominalReport> {
+fn nominal(
+    plant: &StateSpace<Q>,
+    x: &Interactor<Q>,
+    offset: &Matrix<Q>,
+    text_offset: &Matrix<Q>,
+) -> Option<NominalReport> {
     let m = nominal_matching(plant, x, offset)?;
     let kf_text = nominal_matching(plant, x, text_offset).and_then(|t| t.kf);
     let strings = |k: &Matrix<Q>| k.as_slice().iter().map(ToString::to_string).collect();
     let ones = vec![Q::from(1); x.kp.rows()];
-    let ds_signs = lds(&x.kp, &ones).map(|l| l.ds_signs().iter().map(|s| s.symbol()).collect()).unwrap_or_default();
+    let ds_signs = lds(&x.kp, &ones)
+        .map(|l| l.ds_signs().iter().map(|s| s.symbol()).collect())
+        .unwrap_or_default();
     Some(NominalReport {
         kr_exact: matrix_strings(&m.kr),
         kf_exact: m.kf.as_ref().map(strings),
@@ -176,7 +183,10 @@ impl ConditionReport {
     }
 
     pub fn row_degrees(&self) -> Vec<usize> {
-        self.interactor.as_ref().map(|x| x.row_degrees.clone()).unwrap_or_default()
+        self.interactor
+            .as_ref()
+            .map(|x| x.row_degrees.clone())
+            .unwrap_or_default()
     }
 
     pub fn kp(&self) -> Option<&Matrix<Q>> {
@@ -209,9 +219,12 @@ pub fn analyze_envelope(a: &Airframe) -> Result<Vec<ConditionReport>, DesignErro
     if a.envelope.conditions.is_empty() {
         return Ok(Vec::new());
     }
-    let model = airframe_model(a).map_err(|e| DesignError::new("", format!("model parameters: {e}")))?;
+    let model =
+        airframe_model(a).map_err(|e| DesignError::new("", format!("model parameters: {e}")))?;
     let rotors = Rotors::of(a);
-    (0..a.envelope.conditions.len()).map(|i| analyze_condition(&model, a, i, &rotors)).collect()
+    (0..a.envelope.conditions.len())
+        .map(|i| analyze_condition(&model, a, i, &rotors))
+        .collect()
 }
 
 /// What the rotors can do, shared by every condition: C_a, the limit, C_d.
@@ -228,17 +241,37 @@ impl Rotors {
         let ca = a.effectiveness();
         let distributor = rotorproof_failures::distributor(a);
         let through = distributor.as_ref().and_then(|cd| ca.checked_mul(cd).ok());
-        Rotors { ca, f_max: a.f_max.clone().map(Q23::from), distributor, through }
+        Rotors {
+            ca,
+            f_max: a.f_max.clone().map(Q23::from),
+            distributor,
+            through,
+        }
     }
 
     /// The trim inputs as a wrench in C_a's row order (F_z, T_x, T_y, T_z).
     fn wrench(names: &[String], u: &[Q], path: &str) -> Result<[Q23; 4], DesignError> {
         let at = |row: &str| {
-            names.iter().position(|n| n == row).map(|i| Q23::from(u[i].clone())).ok_or_else(|| {
-                DesignError::new(path, format!("internal: trim has no input {row} (has {})", names.join(", ")))
-            })
+            names
+                .iter()
+                .position(|n| n == row)
+                .map(|i| Q23::from(u[i].clone()))
+                .ok_or_else(|| {
+                    DesignError::new(
+                        path,
+                        format!(
+                            "internal: trim has no input {row} (has {})",
+                            names.join(", ")
+                        ),
+                    )
+                })
         };
-        Ok([at(WRENCH_ROWS_4[0])?, at(WRENCH_ROWS_4[1])?, at(WRENCH_ROWS_4[2])?, at(WRENCH_ROWS_4[3])?])
+        Ok([
+            at(WRENCH_ROWS_4[0])?,
+            at(WRENCH_ROWS_4[1])?,
+            at(WRENCH_ROWS_4[2])?,
+            at(WRENCH_ROWS_4[3])?,
+        ])
     }
 
     fn thrusts(&self, w: &[Q23; 4]) -> Option<Vec<Q23>> {
@@ -257,13 +290,18 @@ fn analyze_condition(
     let path = condition_path(index);
     let resolved = resolve(a, index)?;
     let trimmed = trimmed_plant(model, &resolved, &path)?;
-    let report =
-        design_conditions(&trimmed.plant, &default_shift()).map_err(|e| DesignError::new(&path, e.to_string()))?;
-    let distributor =
-        rotors.through.as_ref().map(|p| through_distributor(&trimmed.plant, report.interactor.as_ref().ok(), p));
+    let report = design_conditions(&trimmed.plant, &default_shift())
+        .map_err(|e| DesignError::new(&path, e.to_string()))?;
+    let distributor = rotors
+        .through
+        .as_ref()
+        .map(|p| through_distributor(&trimmed.plant, report.interactor.as_ref().ok(), p));
     let w = Rotors::wrench(&trimmed.input_names, &trimmed.trim_inputs, &path)?;
     // The rotors (C_a, [0, f_max]) decide whether the aircraft can be at the point at all.
-    let reach = Reach { infeasible: unreachable(&rotors.ca, Pattern(0), &w, rotors.f_max.as_ref()), thrusts: rotors.thrusts(&w) };
+    let reach = Reach {
+        infeasible: unreachable(&rotors.ca, Pattern(0), &w, rotors.f_max.as_ref()),
+        thrusts: rotors.thrusts(&w),
+    };
     Ok(assemble(resolved, trimmed, report, distributor, reach))
 }
 
@@ -286,13 +324,19 @@ struct Trimmed {
     text_offset: Matrix<Q>,
 }
 
-fn trimmed_plant(model: &Model, resolved: &ResolvedCondition, path: &str) -> Result<Trimmed, DesignError> {
-    let lin = linearize(model, &resolved.condition).map_err(|e| DesignError::new(path, e.to_string()))?;
+fn trimmed_plant(
+    model: &Model,
+    resolved: &ResolvedCondition,
+    path: &str,
+) -> Result<Trimmed, DesignError> {
+    let lin =
+        linearize(model, &resolved.condition).map_err(|e| DesignError::new(path, e.to_string()))?;
     let rational = |m: &Matrix<RatFunc>| to_q(m, path);
     let plant = StateSpace::new(rational(&lin.a)?, rational(&lin.b)?, rational(&lin.c)?)
         .map_err(|e| DesignError::new(path, format!("internal: {e}")))?;
     let value = |r: &RatFunc| constant(r, path);
-    let text = residual(model, &lin.x_o, &lin.u_o).map_err(|e| DesignError::new(path, e.to_string()))?;
+    let text =
+        residual(model, &lin.x_o, &lin.u_o).map_err(|e| DesignError::new(path, e.to_string()))?;
     let v = &lin.x_o.velocity;
     Ok(Trimmed {
         plant,
@@ -312,7 +356,13 @@ fn assemble(
     distributor: Option<DistributorPlant>,
     reach: Reach,
 ) -> ConditionReport {
-    let ResolvedCondition { name, kind, attitude, notes, .. } = resolved;
+    let ResolvedCondition {
+        name,
+        kind,
+        attitude,
+        notes,
+        ..
+    } = resolved;
     let x = report.interactor.as_ref();
     let outputs = &trimmed.output_names;
     ConditionReport {
@@ -326,14 +376,18 @@ fn assemble(
         infeasible: reach.infeasible,
         rotor_thrusts: reach.thrusts,
         notes,
-        interactor_strings: x.map(|x| poly_matrix_strings(&x.xi, &x.shift)).unwrap_or_default(),
+        interactor_strings: x
+            .map(|x| poly_matrix_strings(&x.xi, &x.shift))
+            .unwrap_or_default(),
         kp_exact: x.map(|x| matrix_strings(&x.kp)).unwrap_or_default(),
         kp_value: x.map(|x| values(&x.kp)).unwrap_or_default(),
         interactor_error: x.err().map(|e| e.describe(outputs)),
         minor_signs: report.sign_pattern,
         minors: report.minors,
         zero_polynomial: report.zero_polynomial,
-        nominal: x.ok().and_then(|x| nominal(&trimmed.plant, x, &trimmed.offset, &trimmed.text_offset)),
+        nominal: x
+            .ok()
+            .and_then(|x| nominal(&trimmed.plant, x, &trimmed.offset, &trimmed.text_offset)),
         output_names: trimmed.output_names,
         interactor: report.interactor.ok(),
         distributor,
@@ -342,33 +396,53 @@ fn assemble(
 }
 
 fn values(m: &Matrix<Q>) -> Vec<Vec<f64>> {
-    (0..m.rows()).map(|i| m.row(i).iter().map(OrderedField::to_f64).collect()).collect()
+    (0..m.rows())
+        .map(|i| m.row(i).iter().map(OrderedField::to_f64).collect())
+        .collect()
 }
 
 /// A numeric model evaluates to constants; anything else is a bug upstream.
 fn constant(r: &RatFunc, path: &str) -> Result<Q, DesignError> {
-    r.as_constant().ok_or_else(|| DesignError::new(path, format!("internal: '{r}' is not a number")))
+    r.as_constant()
+        .ok_or_else(|| DesignError::new(path, format!("internal: '{r}' is not a number")))
 }
 
 fn to_q(m: &Matrix<RatFunc>, path: &str) -> Result<Matrix<Q>, DesignError> {
-    let data = m.as_slice().iter().map(|r| constant(r, path)).collect::<Result<Vec<_>, _>>()?;
-    Matrix::from_row_major(m.rows(), m.cols(), data).map_err(|e| DesignError::new(path, format!("internal: {e}")))
+    let data = m
+        .as_slice()
+        .iter()
+        .map(|r| constant(r, path))
+        .collect::<Result<Vec<_>, _>>()?;
+    Matrix::from_row_major(m.rows(), m.cols(), data)
+        .map_err(|e| DesignError::new(path, format!("internal: {e}")))
 }
 
 /// (A, B·P, C) with P = C_a·C_d, over Q(√2, √3), against the wrench plant.
-fn through_distributor(plant: &StateSpace<Q>, own: Option<&Interactor<Q>>, p: &Matrix<Q23>) -> DistributorPlant {
+fn through_distributor(
+    plant: &StateSpace<Q>,
+    own: Option<&Interactor<Q>>,
+    p: &Matrix<Q23>,
+) -> DistributorPlant {
     let lift = |m: &Matrix<Q>| m.map(|x| Q23::from(x.clone()));
     let right_inverse = *p == Matrix::identity(p.rows());
-    let b = lift(plant.b()).checked_mul(p).unwrap_or_else(|_| lift(plant.b()));
-    let x = left_interactor_with_shift(&lift(plant.a()), &b, &lift(plant.c()), &default_shift()).ok();
+    let b = lift(plant.b())
+        .checked_mul(p)
+        .unwrap_or_else(|_| lift(plant.b()));
+    let x =
+        left_interactor_with_shift(&lift(plant.a()), &b, &lift(plant.c()), &default_shift()).ok();
     let same_interactor = match (own, &x) {
-        (Some(own), Some(x)) => x.kp == lift(&own.kp) && x.xi == own.xi.map(|e| e.map(|c| Q23::from(c.clone()))),
+        (Some(own), Some(x)) => {
+            x.kp == lift(&own.kp) && x.xi == own.xi.map(|e| e.map(|c| Q23::from(c.clone())))
+        }
         _ => false,
     };
     DistributorPlant {
         right_inverse,
         same_interactor,
         diagonal: x.as_ref().is_some_and(|x| x.diagonal),
-        kp_minor_signs: x.as_ref().map(|x| sign_pattern(&x.minors())).unwrap_or_default(),
+        kp_minor_signs: x
+            .as_ref()
+            .map(|x| sign_pattern(&x.minors()))
+            .unwrap_or_default(),
     }
 }

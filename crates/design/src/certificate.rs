@@ -43,5 +43,8 @@ fn poly_sign(p: &MPoly, allowed: &BTreeSet<Var>) -> Option<Sign> {
 
 /// The certified signs of `values` as a pattern, '?' where undecided.
 pub fn certified_pattern(values: &[RatFunc], positive: &[&str], unit_half_tans: &[&str]) -> String {
-    values.iter().map(|v| certify_sign(v, positive, unit_half_tans).map_or('?', Sign::symbol)).collect()
+    values
+        .iter()
+        .map(|v| certify_sign(v, positive, unit_half_tans).map_or('?', Sign::symbol))
+        .collect()
 }

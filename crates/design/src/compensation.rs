@@ -1,9 +1,9 @@
 //! One input compensator W_c(s) (7.11) for the whole envelope: whether it
 //! makes every ξ_m the same diagonal matrix, and the compensated gains K_pc.
 
-use crate::analysis::{default_shift, ConditionReport};
-use crate::display::{matrix_strings, poly_matrix_strings};
 use crate::DesignError;
+use crate::analysis::{ConditionReport, default_shift};
+use crate::display::{matrix_strings, poly_matrix_strings};
 use rotorproof_field::{Field, Q};
 use rotorproof_interactor::{compensate, lag, sign_pattern};
 use rotorproof_poly::RatFn;
@@ -12,7 +12,12 @@ use rotorproof_poly::RatFn;
 /// the relative degree 4 of the translational rows, so the F_z coupling of a
 /// tilted thrust no longer needs an off-diagonal interactor entry.
 pub fn thrust_lag_compensator() -> Vec<RatFn<Q>> {
-    vec![lag(&Q::from(2), 2), RatFn::one(), RatFn::one(), RatFn::one()]
+    vec![
+        lag(&Q::from(2), 2),
+        RatFn::one(),
+        RatFn::one(),
+        RatFn::one(),
+    ]
 }
 
 /// The compensated plant at one condition.
@@ -37,9 +42,13 @@ pub struct Compensation {
 }
 
 /// Compensates every condition of `reports` with the same W_c = diag(`w`).
-pub fn compensate_envelope(reports: &[ConditionReport], w: &[RatFn<Q>]) -> Result<Compensation, DesignError> {
+pub fn compensate_envelope(
+    reports: &[ConditionReport],
+    w: &[RatFn<Q>],
+) -> Result<Compensation, DesignError> {
     let plants: Vec<_> = reports.iter().map(|r| r.plant.clone()).collect();
-    let c = compensate(&plants, w, &default_shift()).map_err(|e| DesignError::new("compensator", e.to_string()))?;
+    let c = compensate(&plants, w, &default_shift())
+        .map_err(|e| DesignError::new("compensator", e.to_string()))?;
     let conditions = reports
         .iter()
         .zip(&c.interactors)
@@ -60,5 +69,9 @@ pub fn compensate_envelope(reports: &[ConditionReport], w: &[RatFn<Q>]) -> Resul
             },
         })
         .collect();
-    Ok(Compensation { compensator: w.iter().map(ToString::to_string).collect(), uniform_diagonal: c.uniform_diagonal, conditions })
+    Ok(Compensation {
+        compensator: w.iter().map(ToString::to_string).collect(),
+        uniform_diagonal: c.uniform_diagonal,
+        conditions,
+    })
 }

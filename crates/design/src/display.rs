@@ -19,7 +19,11 @@ pub fn poly_string<F: Field>(p: &Poly<F>, shift: &F) -> String {
     if !p.sub_ref(&lin.pow(k as u32).scale(c)).is_zero() {
         return p.to_string();
     }
-    let power = if k == 1 { format!("(s+{shift})") } else { format!("(s+{shift})^{k}") };
+    let power = if k == 1 {
+        format!("(s+{shift})")
+    } else {
+        format!("(s+{shift})^{k}")
+    };
     format!("{}{power}", coefficient_prefix(c))
 }
 
@@ -32,15 +36,27 @@ fn coefficient_prefix<F: Field>(c: &F) -> String {
         return "-".to_string();
     }
     let text = c.to_string();
-    if text.contains(' ') { format!("({text})*") } else { format!("{text}*") }
+    if text.contains(' ') {
+        format!("({text})*")
+    } else {
+        format!("{text}*")
+    }
 }
 
 /// Every entry of a polynomial matrix by [`poly_string`].
 pub fn poly_matrix_strings<F: Field>(m: &Matrix<Poly<F>>, shift: &F) -> Vec<Vec<String>> {
-    (0..m.rows()).map(|i| (0..m.cols()).map(|j| poly_string(&m[(i, j)], shift)).collect()).collect()
+    (0..m.rows())
+        .map(|i| {
+            (0..m.cols())
+                .map(|j| poly_string(&m[(i, j)], shift))
+                .collect()
+        })
+        .collect()
 }
 
 /// Every entry's `Display`.
 pub fn matrix_strings<F: std::fmt::Display>(m: &Matrix<F>) -> Vec<Vec<String>> {
-    (0..m.rows()).map(|i| m.row(i).iter().map(ToString::to_string).collect()).collect()
+    (0..m.rows())
+        .map(|i| m.row(i).iter().map(ToString::to_string).collect())
+        .collect()
 }

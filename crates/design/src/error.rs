@@ -13,13 +13,20 @@ pub struct DesignError {
 
 impl DesignError {
     pub fn new(path: impl Into<String>, problem: impl Into<String>) -> DesignError {
-        DesignError { path: path.into(), problem: problem.into() }
+        DesignError {
+            path: path.into(),
+            problem: problem.into(),
+        }
     }
 }
 
 impl fmt::Display for DesignError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if self.path.is_empty() { write!(f, "{}", self.problem) } else { write!(f, "{}: {}", self.path, self.problem) }
+        if self.path.is_empty() {
+            write!(f, "{}", self.problem)
+        } else {
+            write!(f, "{}: {}", self.path, self.problem)
+        }
     }
 }
 

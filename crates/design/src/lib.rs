@@ -56,11 +56,15 @@ mod params;
 pub mod point;
 mod symbolic;
 
-pub use analysis::{analyze_envelope, default_shift, Assumptions, ConditionReport, DistributorPlant, NominalReport};
+pub use analysis::{
+    Assumptions, ConditionReport, DistributorPlant, NominalReport, analyze_envelope, default_shift,
+};
 pub use certificate::{certified_pattern, certify_sign};
-pub use compensation::{compensate_envelope, thrust_lag_compensator, CompensatedCondition, Compensation};
+pub use compensation::{
+    CompensatedCondition, Compensation, compensate_envelope, thrust_lag_compensator,
+};
 pub use display::{matrix_strings, poly_matrix_strings, poly_string};
 pub use error::DesignError;
-pub use params::{airframe_drag, airframe_model, airframe_params, drag_coefficient, DRAG};
-pub use point::{resolve, tan_of_half, ResolvedAngle, ResolvedCondition};
+pub use params::{DRAG, airframe_drag, airframe_model, airframe_params, drag_coefficient};
+pub use point::{ResolvedAngle, ResolvedCondition, resolve, tan_of_half};
 pub use symbolic::{symbolic_interactor, symbolic_plant};

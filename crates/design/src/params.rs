@@ -16,7 +16,11 @@ pub fn airframe_drag(a: &Airframe) -> Drag {
 
 /// The coefficient k of the translational drag −k·ξ̇: c_t, or c_t/m per mass.
 pub fn drag_coefficient(a: &Airframe) -> rotorproof_field::Q {
-    if a.drag_per_mass { a.c_t.clone() / a.mass.clone() } else { a.c_t.clone() }
+    if a.drag_per_mass {
+        a.c_t.clone() / a.mass.clone()
+    } else {
+        a.c_t.clone()
+    }
 }
 
 /// m, J_x, J_y, J_z, c_t, c_r and g of `a`, every one an exact rational.

@@ -14,8 +14,8 @@
 //! as above, and the trim speed actually analysed, g·tanθ/c_t with
 //! tan θ = 2t/(1 − t²), is exact and reported.
 
-use crate::error::condition_path;
 use crate::DesignError;
+use crate::error::condition_path;
 use rotorproof_airframe::{Airframe, AngleSpec, ConditionKind, CruiseSpec, OperatingCondition};
 use rotorproof_dynamics::{Angle, Condition, RatFunc};
 use rotorproof_field::{Field, OrderedField, Q};
@@ -31,7 +31,10 @@ pub struct ResolvedAngle {
 
 impl ResolvedAngle {
     pub fn zero() -> ResolvedAngle {
-        ResolvedAngle { half_tan: Q::zero(), exact: true }
+        ResolvedAngle {
+            half_tan: Q::zero(),
+            exact: true,
+        }
     }
 
     /// 2·atan(t), for display.
@@ -101,7 +104,13 @@ pub fn resolve(a: &Airframe, index: usize) -> Result<ResolvedCondition, DesignEr
         .conditions
         .get(index)
         .ok_or_else(|| DesignError::new(condition_path(index), "no such condition"))?;
-    Resolver { a, path: condition_path(index), bound: a.envelope.max_denominator, notes: Vec::new() }.run(spec)
+    Resolver {
+        a,
+        path: condition_path(index),
+        bound: a.envelope.max_denominator,
+        notes: Vec::new(),
+    }
+    .run(spec)
 }
 
 struct Resolver<'a> {
@@ -120,9 +129,10 @@ impl Resolver<'_> {
                 let c = Condition::hover(psi.angle());
                 ([zero(), zero(), psi], c)
             }
-            ConditionKind::VerticalClimb { zdot } => {
-                ([zero(), zero(), zero()], Condition::vertical_climb(RatFunc::constant(zdot.clone())))
-            }
+            ConditionKind::VerticalClimb { zdot } => (
+                [zero(), zero(), zero()],
+                Condition::vertical_climb(RatFunc::constant(zdot.clone())),
+            ),
             ConditionKind::CruiseX(c) => {
                 let theta = self.cruise(c, Axis::Theta)?;
                 let cond = Condition::cruise_x(theta.angle());
@@ -134,14 +144,24 @@ impl Resolver<'_> {
                 ([phi, zero(), zero()], cond)
             }
             ConditionKind::FixedAttitude { phi, theta, psi } => {
-                let [f, t, p] = [self.angle(phi, Axis::Phi)?, self.angle(theta, Axis::Theta)?, self.angle(psi, Axis::Psi)?];
+                let [f, t, p] = [
+                    self.angle(phi, Axis::Phi)?,
+                    self.angle(theta, Axis::Theta)?,
+                    self.angle(psi, Axis::Psi)?,
+                ];
                 let cond = Condition::fixed_attitude(f.angle(), t.angle(), p.angle());
                 ([f, t, p], cond)
             }
         };
         let mut condition = condition;
         condition.name = spec.name.clone();
-        Ok(ResolvedCondition { name: spec.name.clone(), kind: spec.kind.name(), attitude, condition, notes: self.notes })
+        Ok(ResolvedCondition {
+            name: spec.name.clone(),
+            kind: spec.kind.name(),
+            attitude,
+            condition,
+            notes: self.notes,
+        })
     }
 
     fn key_path(&self, key: &str) -> String {
@@ -150,7 +170,10 @@ impl Resolver<'_> {
 
     fn angle(&mut self, spec: &AngleSpec, axis: Axis) -> Result<ResolvedAngle, DesignError> {
         match spec {
-            AngleSpec::HalfTan(t) => Ok(ResolvedAngle { half_tan: t.clone(), exact: true }),
+            AngleSpec::HalfTan(t) => Ok(ResolvedAngle {
+                half_tan: t.clone(),
+                exact: true,
+            }),
             AngleSpec::Degrees(d) => self.degrees(d, axis),
         }
     }
@@ -161,7 +184,10 @@ impl Resolver<'_> {
         let right = Q::from(90);
         for (deg, t) in [(Q::zero(), 0), (right.clone(), 1), (-right, -1)] {
             if *d == deg {
-                return Ok(ResolvedAngle { half_tan: Q::from(t), exact: true });
+                return Ok(ResolvedAngle {
+                    half_tan: Q::from(t),
+                    exact: true,
+                });
             }
         }
         let r = self.approximate(d.to_f64(), axis, &path)?;
@@ -176,16 +202,31 @@ impl Resolver<'_> {
         Ok(r)
     }
 
-    fn approximate(&self, degrees: f64, axis: Axis, path: &str) -> Result<ResolvedAngle, DesignError> {
-        let angle = Angle::from_degrees_approx(degrees, self.bound).map_err(|e| DesignError::new(path, e.to_string()))?;
-        let t = angle.half_tan().as_constant().ok_or_else(|| DesignError::new(path, "internal: symbolic angle"))?;
+    fn approximate(
+        &self,
+        degrees: f64,
+        axis: Axis,
+        path: &str,
+    ) -> Result<ResolvedAngle, DesignError> {
+        let angle = Angle::from_degrees_approx(degrees, self.bound)
+            .map_err(|e| DesignError::new(path, e.to_string()))?;
+        let t = angle
+            .half_tan()
+            .as_constant()
+            .ok_or_else(|| DesignError::new(path, "internal: symbolic angle"))?;
         if axis.tilt() && t.clone().abs() >= Q::one() {
             return Err(DesignError::new(
                 path,
-                format!("too close to ±90° for a half-angle tangent with denominator ≤ {}", self.bound),
+                format!(
+                    "too close to ±90° for a half-angle tangent with denominator ≤ {}",
+                    self.bound
+                ),
             ));
         }
-        Ok(ResolvedAngle { half_tan: t, exact: false })
+        Ok(ResolvedAngle {
+            half_tan: t,
+            exact: false,
+        })
     }
 
     fn cruise(&mut self, spec: &CruiseSpec, axis: Axis) -> Result<ResolvedAngle, DesignError> {
@@ -200,7 +241,10 @@ impl Resolver<'_> {
         let path = self.key_path("speed");
         let (c_t, g) = (&crate::params::drag_coefficient(self.a), &self.a.g);
         if !c_t.is_positive() {
-            return Err(DesignError::new(path, "a cruise needs translational drag (drag.c_t > 0)"));
+            return Err(DesignError::new(
+                path,
+                "a cruise needs translational drag (drag.c_t > 0)",
+            ));
         }
         let along_x = matches!(axis, Axis::Theta);
         let k = c_t.clone() * v.clone() / g.clone();

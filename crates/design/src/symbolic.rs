@@ -4,19 +4,23 @@
 //! condition only; K_p and its minors are decided here, with signs by
 //! [`crate::certify_sign`].
 
-use crate::analysis::default_shift;
 use crate::DesignError;
-use rotorproof_dynamics::{linearize, Condition, Model, RatFunc};
-use rotorproof_interactor::{left_interactor_with_shift, Interactor, StateSpace};
+use crate::analysis::default_shift;
+use rotorproof_dynamics::{Condition, Model, RatFunc, linearize};
+use rotorproof_interactor::{Interactor, StateSpace, left_interactor_with_shift};
 
 /// (A, B, C) of `model` linearized at `cond`, entries in Q(symbols).
 pub fn symbolic_plant(model: &Model, cond: &Condition) -> Result<StateSpace<RatFunc>, DesignError> {
     let lin = linearize(model, cond).map_err(|e| DesignError::new(&cond.name, e.to_string()))?;
-    StateSpace::new(lin.a, lin.b, lin.c).map_err(|e| DesignError::new(&cond.name, format!("internal: {e}")))
+    StateSpace::new(lin.a, lin.b, lin.c)
+        .map_err(|e| DesignError::new(&cond.name, format!("internal: {e}")))
 }
 
 /// ξ_m and K_p of `model` at `cond`, with d_i(s) = (s + 1)^{k_i}.
-pub fn symbolic_interactor(model: &Model, cond: &Condition) -> Result<Interactor<RatFunc>, DesignError> {
+pub fn symbolic_interactor(
+    model: &Model,
+    cond: &Condition,
+) -> Result<Interactor<RatFunc>, DesignError> {
     let sys = symbolic_plant(model, cond)?;
     left_interactor_with_shift(sys.a(), sys.b(), sys.c(), &default_shift())
         .map_err(|e| DesignError::new(&cond.name, e.to_string()))

@@ -9,9 +9,9 @@ mod common;
 
 use common::*;
 use rotorproof_design::{certified_pattern, default_shift};
-use rotorproof_dynamics::{linearize, Angle, Condition, Drag, Model, Param, Params, RatFunc};
+use rotorproof_dynamics::{Angle, Condition, Drag, Model, Param, Params, RatFunc, linearize};
 use rotorproof_field::Q;
-use rotorproof_interactor::{design_conditions, StateSpace};
+use rotorproof_interactor::{StateSpace, design_conditions};
 use rotorproof_matrix::Matrix;
 
 fn numeric_model() -> Model {
@@ -23,11 +23,18 @@ fn numeric_model() -> Model {
         .with(Param::Ct, q(1, 4))
         .with(Param::Cr, q(1, 1000))
         .with(Param::Gravity, q(49, 5));
-    Model::fully_actuated(Drag::Absolute).with_params(&p).expect("valid parameters")
+    Model::fully_actuated(Drag::Absolute)
+        .with_params(&p)
+        .expect("valid parameters")
 }
 
 fn conditions(t: impl Fn(usize) -> Angle) -> Vec<Condition> {
-    vec![Condition::full_hover(), Condition::full_yaw(t(0)), Condition::full_pitch(t(1)), Condition::full_roll(t(2))]
+    vec![
+        Condition::full_hover(),
+        Condition::full_yaw(t(0)),
+        Condition::full_pitch(t(1)),
+        Condition::full_roll(t(2)),
+    ]
 }
 
 fn to_q(m: &Matrix<RatFunc>) -> Matrix<Q> {
@@ -44,7 +51,11 @@ fn numeric_hover_yaw_pitch_roll() {
             let r = design_conditions(&sys, &default_shift()).expect("square");
             let x = r.interactor.as_ref().expect("full rank");
             assert!(x.diagonal, "{}", cond.name);
-            assert!(same_poly_matrix(&x.xi, &diag_xi::<Q>(&[2; 6])), "{}", cond.name);
+            assert!(
+                same_poly_matrix(&x.xi, &diag_xi::<Q>(&[2; 6])),
+                "{}",
+                cond.name
+            );
             assert_eq!(r.sign_pattern, "++++++", "{} at {ts:?}", cond.name);
             assert!(r.all_hold(), "{}: {r:?}", cond.name);
         }
@@ -58,7 +69,16 @@ fn symbolic_hover_yaw_pitch_roll() {
     for cond in conditions(|i| Angle::symbol(names[i]).expect("free")) {
         let x = interactor(&model, &cond);
         assert!(x.diagonal, "{}", cond.name);
-        assert!(same_poly_matrix(&x.xi, &diag_xi::<RatFunc>(&[2; 6])), "{}", cond.name);
-        assert_eq!(certified_pattern(&x.minors(), &POSITIVE, &names), "++++++", "{}", cond.name);
+        assert!(
+            same_poly_matrix(&x.xi, &diag_xi::<RatFunc>(&[2; 6])),
+            "{}",
+            cond.name
+        );
+        assert_eq!(
+            certified_pattern(&x.minors(), &POSITIVE, &names),
+            "++++++",
+            "{}",
+            cond.name
+        );
     }
 }

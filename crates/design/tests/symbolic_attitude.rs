@@ -11,7 +11,10 @@ use rotorproof_dynamics::{Angle, Condition, RatFunc};
 #[test]
 fn fixed_attitude_fully_symbolic() {
     let a = |n: &str| Angle::symbol(n).expect("free name");
-    let x = interactor(&under(), &Condition::fixed_attitude(a("tf"), a("tt"), a("tp")));
+    let x = interactor(
+        &under(),
+        &Condition::fixed_attitude(a("tf"), a("tt"), a("tp")),
+    );
     assert!(!x.diagonal);
     assert_eq!(x.row_degrees, vec![2, 4, 4, 2]);
     let (_, cf, tf) = trig(&v("tf"));
@@ -25,5 +28,8 @@ fn fixed_attitude_fully_symbolic() {
     assert!(same_poly_matrix(&x.xi, &xi), "ξ_m = {}", x.xi);
     let m = v("m");
     assert!(same(&x.kp[(0, 0)], &(cf * ct / m)));
-    assert_eq!(certified_pattern(&x.minors(), &POSITIVE, &["tf", "tt", "tp"]), "+---");
+    assert_eq!(
+        certified_pattern(&x.minors(), &POSITIVE, &["tf", "tt", "tp"]),
+        "+---"
+    );
 }

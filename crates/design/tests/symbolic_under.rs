@@ -7,8 +7,8 @@ mod common;
 
 use common::*;
 use rotorproof_design::{certified_pattern, certify_sign};
-use rotorproof_dynamics::{Angle, Condition};
 use rotorproof_dynamics::RatFunc;
+use rotorproof_dynamics::{Angle, Condition};
 use rotorproof_field::{Field, Sign};
 
 fn t_sym(name: &str) -> Angle {
@@ -28,8 +28,18 @@ fn hover_with_symbolic_yaw() {
     // (4.11), entry by entry.
     let kp = matrix(vec![
         vec![r(1) / m.clone(), z(), z(), z()],
-        vec![z(), -(g.clone() * c.clone() / jx.clone()), g.clone() * s.clone() / jy.clone(), z()],
-        vec![z(), g.clone() * s / jx.clone(), g.clone() * c.clone() / jy.clone(), z()],
+        vec![
+            z(),
+            -(g.clone() * c.clone() / jx.clone()),
+            g.clone() * s.clone() / jy.clone(),
+            z(),
+        ],
+        vec![
+            z(),
+            g.clone() * s / jx.clone(),
+            g.clone() * c.clone() / jy.clone(),
+            z(),
+        ],
         vec![z(), z(), z(), r(1) / jz.clone()],
     ]);
     assert!(same_matrix(&x.kp, &kp), "K_p = {}", x.kp);
@@ -131,5 +141,8 @@ fn certificates_are_sufficient_never_guesses() {
     // A variable not known positive: undecided.
     assert_eq!(certify_sign(&v("c_t"), &["m"], &[]), None);
     assert_eq!(certify_sign(&RatFunc::zero(), &[], &[]), Some(Sign::Zero));
-    assert_eq!(certify_sign(&(v("m") * v("g") + r(3)), &["m", "g"], &[]), Some(Sign::Positive));
+    assert_eq!(
+        certify_sign(&(v("m") * v("g") + r(3)), &["m", "g"], &[]),
+        Some(Sign::Positive)
+    );
 }

@@ -4,8 +4,8 @@
 //! sin² + cos² = 1 holds identically. The angle α = 2·atan(t) itself is
 //! generally irrational and never enters an expression.
 
-use crate::vars::check_free_of_model_vars;
 use crate::DynamicsError;
+use crate::vars::check_free_of_model_vars;
 use rotorproof_field::{Field, Q};
 use rotorproof_multipoly::RatFunc;
 use std::fmt;
@@ -23,7 +23,9 @@ impl Angle {
 
     /// The angle 2·atan(t) for an exact rational t.
     pub fn from_half_tan(t: Q) -> Angle {
-        Angle { t: RatFunc::constant(t) }
+        Angle {
+            t: RatFunc::constant(t),
+        }
     }
 
     /// A symbolic angle whose half-angle tangent is the variable `name`
@@ -88,7 +90,9 @@ impl Angle {
     /// 2·atan(t) in degrees when t is a constant, for display only.
     pub fn degrees_f64(&self) -> Option<f64> {
         use rotorproof_field::OrderedField;
-        self.t.as_constant().map(|t| 2.0 * t.to_f64().atan().to_degrees())
+        self.t
+            .as_constant()
+            .map(|t| 2.0 * t.to_f64().atan().to_degrees())
     }
 
     /// The same angle with a symbol of t replaced (e.g. t_psi := 1/3).
@@ -121,7 +125,9 @@ fn best_rational(x: f64, bound: i128) -> (i128, i128) {
     for _ in 0..64 {
         let a = r.floor();
         let ai = a as i128;
-        let (Some(h2), Some(k2)) = (step(ai, h1, h0), step(ai, k1, k0)) else { break };
+        let (Some(h2), Some(k2)) = (step(ai, h1, h0), step(ai, k1, k0)) else {
+            break;
+        };
         if k2 > bound {
             // Largest semiconvergent within the bound, kept if it is closer.
             let s = (bound - k0) / k1.max(1);

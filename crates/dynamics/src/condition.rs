@@ -9,11 +9,11 @@
 //! so the trim is one exact linear solve over the field of rational functions
 //! in the symbols.
 
+use crate::DynamicsError;
 use crate::angle::Angle;
 use crate::model::Model;
-use crate::point::{eval, state_substitution, State};
-use crate::vars::{check_free_of_model_vars, subst, STATE_NAMES};
-use crate::DynamicsError;
+use crate::point::{State, eval, state_substitution};
+use crate::vars::{STATE_NAMES, check_free_of_model_vars, subst};
 use rotorproof_field::Field;
 use rotorproof_matrix::Matrix;
 use rotorproof_multipoly::{RatFunc, Var};
@@ -47,12 +47,20 @@ pub struct Trim {
 }
 
 fn still() -> [Velocity; 3] {
-    [Velocity::Fixed(RatFunc::zero()), Velocity::Fixed(RatFunc::zero()), Velocity::Fixed(RatFunc::zero())]
+    [
+        Velocity::Fixed(RatFunc::zero()),
+        Velocity::Fixed(RatFunc::zero()),
+        Velocity::Fixed(RatFunc::zero()),
+    ]
 }
 
 impl Condition {
     pub fn new(name: &str, attitude: [Angle; 3], velocity: [Velocity; 3]) -> Condition {
-        Condition { name: name.to_string(), attitude, velocity }
+        Condition {
+            name: name.to_string(),
+            attitude,
+            velocity,
+        }
     }
 
     /// General hover (4.1): yaw ψ_e, at rest.
@@ -62,31 +70,55 @@ impl Condition {
 
     /// Vertical motion along z_E (4.13) at the given climb rate ż_o.
     pub fn vertical_climb(zdot: RatFunc) -> Condition {
-        let v = [Velocity::Fixed(RatFunc::zero()), Velocity::Fixed(RatFunc::zero()), Velocity::Fixed(zdot)];
-        Condition::new("vertical_climb", [Angle::zero(), Angle::zero(), Angle::zero()], v)
+        let v = [
+            Velocity::Fixed(RatFunc::zero()),
+            Velocity::Fixed(RatFunc::zero()),
+            Velocity::Fixed(zdot),
+        ];
+        Condition::new(
+            "vertical_climb",
+            [Angle::zero(), Angle::zero(), Angle::zero()],
+            v,
+        )
     }
 
     /// Uniform motion along x_E (4.25) at pitch θ_o; ẋ_o from the trim.
     pub fn cruise_x(theta: Angle) -> Condition {
-        let v = [Velocity::Free, Velocity::Fixed(RatFunc::zero()), Velocity::Fixed(RatFunc::zero())];
+        let v = [
+            Velocity::Free,
+            Velocity::Fixed(RatFunc::zero()),
+            Velocity::Fixed(RatFunc::zero()),
+        ];
         Condition::new("cruise_x", [Angle::zero(), theta, Angle::zero()], v)
     }
 
     /// Uniform motion along y_E (4.40) at roll φ_o; ẏ_o from the trim.
     pub fn cruise_y(phi: Angle) -> Condition {
-        let v = [Velocity::Fixed(RatFunc::zero()), Velocity::Free, Velocity::Fixed(RatFunc::zero())];
+        let v = [
+            Velocity::Fixed(RatFunc::zero()),
+            Velocity::Free,
+            Velocity::Fixed(RatFunc::zero()),
+        ];
         Condition::new("cruise_y", [phi, Angle::zero(), Angle::zero()], v)
     }
 
     /// General fixed attitude (4.54) with ż = 0; ẋ, ẏ from the trim.
     pub fn fixed_attitude(phi: Angle, theta: Angle, psi: Angle) -> Condition {
-        let v = [Velocity::Free, Velocity::Free, Velocity::Fixed(RatFunc::zero())];
+        let v = [
+            Velocity::Free,
+            Velocity::Free,
+            Velocity::Fixed(RatFunc::zero()),
+        ];
         Condition::new("fixed_attitude", [phi, theta, psi], v)
     }
 
     /// Fully actuated special hover (§4.2.1): level, at rest.
     pub fn full_hover() -> Condition {
-        Condition::new("full_hover", [Angle::zero(), Angle::zero(), Angle::zero()], still())
+        Condition::new(
+            "full_hover",
+            [Angle::zero(), Angle::zero(), Angle::zero()],
+            still(),
+        )
     }
 
     /// Fully actuated hover at yaw ψ (§4.2.2).
@@ -115,7 +147,9 @@ impl Condition {
                 check_free_of_model_vars(r)?;
             }
         }
-        self.attitude.iter().try_for_each(|a| check_free_of_model_vars(a.half_tan()))
+        self.attitude
+            .iter()
+            .try_for_each(|a| check_free_of_model_vars(a.half_tan()))
     }
 
     /// The state with free velocities left as their own variables.
@@ -124,11 +158,18 @@ impl Condition {
             Velocity::Fixed(r) => r.clone(),
             Velocity::Free => RatFunc::var(STATE_NAMES[3 + i]),
         };
-        State { velocity: [vel(0), vel(1), vel(2)], attitude: self.attitude.clone(), ..State::default() }
+        State {
+            velocity: [vel(0), vel(1), vel(2)],
+            attitude: self.attitude.clone(),
+            ..State::default()
+        }
     }
 
     fn free_velocity_vars(&self) -> Vec<Var> {
-        (0..3).filter(|i| self.velocity[*i] == Velocity::Free).map(|i| Var::new(STATE_NAMES[3 + i])).collect()
+        (0..3)
+            .filter(|i| self.velocity[*i] == Velocity::Free)
+            .map(|i| Var::new(STATE_NAMES[3 + i]))
+            .collect()
     }
 }
 
@@ -140,9 +181,15 @@ pub fn trim(model: &Model, cond: &Condition) -> Result<Trim, DynamicsError> {
     for x in cond.free_velocity_vars() {
         map.remove(&x);
     }
-    let unknowns: Vec<Var> = model.input_vars().into_iter().chain(cond.free_velocity_vars()).collect();
-    let residual: Vec<RatFunc> =
-        model.f()[3..].iter().map(|r| eval(r, &map, &cond.name)).collect::<Result<_, _>>()?;
+    let unknowns: Vec<Var> = model
+        .input_vars()
+        .into_iter()
+        .chain(cond.free_velocity_vars())
+        .collect();
+    let residual: Vec<RatFunc> = model.f()[3..]
+        .iter()
+        .map(|r| eval(r, &map, &cond.name))
+        .collect::<Result<_, _>>()?;
     let solution = solve_affine(&residual, &unknowns, &cond.name)?;
     let value = |x: &Var| solution.get(x).cloned().unwrap_or_else(RatFunc::zero);
     let mut x_o = cond.partial_state();
@@ -164,8 +211,13 @@ fn solve_affine(
     name: &str,
 ) -> Result<BTreeMap<Var, RatFunc>, DynamicsError> {
     let n = unknowns.len();
-    let at_zero: BTreeMap<Var, RatFunc> = unknowns.iter().map(|x| (x.clone(), RatFunc::zero())).collect();
-    let not_affine = || DynamicsError::NotAffine { condition: name.to_string() };
+    let at_zero: BTreeMap<Var, RatFunc> = unknowns
+        .iter()
+        .map(|x| (x.clone(), RatFunc::zero()))
+        .collect();
+    let not_affine = || DynamicsError::NotAffine {
+        condition: name.to_string(),
+    };
     let mut aug = Matrix::zeros(residual.len(), n + 1);
     for (i, r) in residual.iter().enumerate() {
         for (k, x) in unknowns.iter().enumerate() {
@@ -179,12 +231,22 @@ fn solve_affine(
     }
     let (rref, pivots) = aug.rref();
     if pivots.contains(&n) {
-        return Err(DynamicsError::NoTrim { condition: name.to_string() });
+        return Err(DynamicsError::NoTrim {
+            condition: name.to_string(),
+        });
     }
     if pivots.len() < n {
-        return Err(DynamicsError::TrimUnderdetermined { condition: name.to_string(), unknowns: n, rank: pivots.len() });
+        return Err(DynamicsError::TrimUnderdetermined {
+            condition: name.to_string(),
+            unknowns: n,
+            rank: pivots.len(),
+        });
     }
-    Ok(unknowns.iter().enumerate().map(|(k, x)| (x.clone(), rref[(k, n)].clone())).collect())
+    Ok(unknowns
+        .iter()
+        .enumerate()
+        .map(|(k, x)| (x.clone(), rref[(k, n)].clone()))
+        .collect())
 }
 
 /// The invariant of every trim: f − (ξ̇_o, 0, …) vanishes identically at it.
@@ -193,6 +255,8 @@ fn verify(model: &Model, trim: &Trim, name: &str) -> Result<(), DynamicsError> {
     if offset.iter().all(Field::is_zero) {
         Ok(())
     } else {
-        Err(DynamicsError::NotAffine { condition: name.to_string() })
+        Err(DynamicsError::NotAffine {
+            condition: name.to_string(),
+        })
     }
 }

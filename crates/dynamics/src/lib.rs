@@ -53,9 +53,11 @@ mod point;
 mod vars;
 
 pub use angle::Angle;
-pub use condition::{trim, Condition, Trim, Velocity};
+pub use condition::{Condition, Trim, Velocity, trim};
 pub use error::DynamicsError;
-pub use linearize::{linearize, linearize_at, residual, steady_residual, with_effectiveness, Linearization};
+pub use linearize::{
+    Linearization, linearize, linearize_at, residual, steady_residual, with_effectiveness,
+};
 pub use model::{Actuation, Drag, Model};
 pub use params::{Param, Params};
 pub use point::State;

@@ -3,11 +3,11 @@
 //! evaluated at the operating point, so every entry is what the derivative
 //! gives there.
 
-use crate::condition::{trim, Condition};
-use crate::model::Model;
-use crate::point::{eval, state_substitution, State};
-use crate::vars::check_free_of_model_vars;
 use crate::DynamicsError;
+use crate::condition::{Condition, trim};
+use crate::model::Model;
+use crate::point::{State, eval, state_substitution};
+use crate::vars::check_free_of_model_vars;
 use rotorproof_field::{Field, Q};
 use rotorproof_matrix::Matrix;
 use rotorproof_multipoly::{RatFunc, Var};
@@ -50,11 +50,17 @@ impl Linearization {
         let map: BTreeMap<Var, RatFunc> = [(Var::new(name), value.clone())].into_iter().collect();
         let one = |r: &RatFunc| eval(r, &map, name);
         let mat = |m: &Matrix<RatFunc>| -> Result<Matrix<RatFunc>, DynamicsError> {
-            let data = m.as_slice().iter().map(one).collect::<Result<Vec<_>, _>>()?;
+            let data = m
+                .as_slice()
+                .iter()
+                .map(one)
+                .collect::<Result<Vec<_>, _>>()?;
             Matrix::from_row_major(m.rows(), m.cols(), data).map_err(|_| shape_error("matrix", m))
         };
         let vec = |v: &[RatFunc]| v.iter().map(one).collect::<Result<Vec<_>, _>>();
-        let singular = || DynamicsError::Singular { what: name.to_string() };
+        let singular = || DynamicsError::Singular {
+            what: name.to_string(),
+        };
         Ok(Linearization {
             condition: self.condition.clone(),
             a: mat(&self.a)?,
@@ -76,7 +82,11 @@ impl Linearization {
 }
 
 fn shape_error(what: &'static str, m: &Matrix<RatFunc>) -> DynamicsError {
-    DynamicsError::Shape { what, expected: m.shape(), found: m.shape() }
+    DynamicsError::Shape {
+        what,
+        expected: m.shape(),
+        found: m.shape(),
+    }
 }
 
 /// Trims `model` at `cond` and linearizes there (offset zero by construction).
@@ -88,10 +98,18 @@ pub fn linearize(model: &Model, cond: &Condition) -> Result<Linearization, Dynam
 }
 
 /// The linearization at an arbitrary point, equilibrium or not.
-pub fn linearize_at(model: &Model, x_o: &State, u_o: &[RatFunc]) -> Result<Linearization, DynamicsError> {
+pub fn linearize_at(
+    model: &Model,
+    x_o: &State,
+    u_o: &[RatFunc],
+) -> Result<Linearization, DynamicsError> {
     let map = point_substitution(model, x_o, u_o)?;
     let at = |m: Matrix<RatFunc>, what: &str| -> Result<Matrix<RatFunc>, DynamicsError> {
-        let data = m.as_slice().iter().map(|r| eval(r, &map, what)).collect::<Result<Vec<_>, _>>()?;
+        let data = m
+            .as_slice()
+            .iter()
+            .map(|r| eval(r, &map, what))
+            .collect::<Result<Vec<_>, _>>()?;
         Matrix::from_row_major(m.rows(), m.cols(), data).map_err(|_| shape_error("jacobian", &m))
     };
     Ok(Linearization {
@@ -109,14 +127,26 @@ pub fn linearize_at(model: &Model, x_o: &State, u_o: &[RatFunc]) -> Result<Linea
 }
 
 /// f(x_o, u_o) itself (position rows included).
-pub fn residual(model: &Model, x_o: &State, u_o: &[RatFunc]) -> Result<Vec<RatFunc>, DynamicsError> {
+pub fn residual(
+    model: &Model,
+    x_o: &State,
+    u_o: &[RatFunc],
+) -> Result<Vec<RatFunc>, DynamicsError> {
     let map = point_substitution(model, x_o, u_o)?;
-    model.f().iter().map(|r| eval(r, &map, "f(x_o, u_o)")).collect()
+    model
+        .f()
+        .iter()
+        .map(|r| eval(r, &map, "f(x_o, u_o)"))
+        .collect()
 }
 
 /// f(x_o, u_o) − (ξ̇_o, 0, …, 0): zero exactly when (x_o, u_o) is a steady
 /// motion (every derivative but the position rates vanishes).
-pub fn steady_residual(model: &Model, x_o: &State, u_o: &[RatFunc]) -> Result<Vec<RatFunc>, DynamicsError> {
+pub fn steady_residual(
+    model: &Model,
+    x_o: &State,
+    u_o: &[RatFunc],
+) -> Result<Vec<RatFunc>, DynamicsError> {
     let mut f = residual(model, x_o, u_o)?;
     for (fi, vi) in f.iter_mut().zip(&x_o.velocity) {
         *fi = fi.sub_ref(vi);
@@ -131,7 +161,11 @@ fn point_substitution(
 ) -> Result<BTreeMap<Var, RatFunc>, DynamicsError> {
     let inputs = model.input_vars();
     if u_o.len() != inputs.len() {
-        return Err(DynamicsError::Shape { what: "u_o", expected: (inputs.len(), 1), found: (u_o.len(), 1) });
+        return Err(DynamicsError::Shape {
+            what: "u_o",
+            expected: (inputs.len(), 1),
+            found: (u_o.len(), 1),
+        });
     }
     x_o.check()?;
     u_o.iter().try_for_each(check_free_of_model_vars)?;
@@ -144,10 +178,17 @@ fn point_substitution(
 /// effectiveness matrix C_a (u_p = C_a·f): B becomes B·C_a and u_o the
 /// minimum-norm thrusts producing the trim inputs (any exact preimage when
 /// C_a lacks full row rank).
-pub fn with_effectiveness(lin: &Linearization, ca: &Matrix<RatFunc>) -> Result<Linearization, DynamicsError> {
+pub fn with_effectiveness(
+    lin: &Linearization,
+    ca: &Matrix<RatFunc>,
+) -> Result<Linearization, DynamicsError> {
     let m = lin.b.cols();
     if ca.rows() != m {
-        return Err(DynamicsError::Shape { what: "C_a", expected: (m, ca.cols()), found: ca.shape() });
+        return Err(DynamicsError::Shape {
+            what: "C_a",
+            expected: (m, ca.cols()),
+            found: ca.shape(),
+        });
     }
     let b = lin.b.checked_mul(ca).map_err(|_| shape_error("C_a", ca))?;
     let w_o = Matrix::column(lin.u_o.clone());

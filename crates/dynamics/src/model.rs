@@ -3,9 +3,9 @@
 //! fully-actuated one differ only in the body-frame force (0, 0, F_z) versus
 //! (F_x, F_y, F_z), so both come from [`rigid_body`].
 
-use crate::params::{Param, Params};
-use crate::vars::{q, state_derivative, subst, v, INPUT_NAMES, STATE_NAMES};
 use crate::DynamicsError;
+use crate::params::{Param, Params};
+use crate::vars::{INPUT_NAMES, STATE_NAMES, q, state_derivative, subst, v};
 use rotorproof_matrix::Matrix;
 use rotorproof_multipoly::{RatFunc, Var};
 
@@ -54,12 +54,21 @@ impl Model {
         let inputs: Vec<RatFunc> = input_names(actuation).iter().map(|n| v(n)).collect();
         let (force, torque) = match actuation {
             Actuation::Under => ([q(0), q(0), inputs[0].clone()], &inputs[1..4]),
-            Actuation::Full => ([inputs[0].clone(), inputs[1].clone(), inputs[2].clone()], &inputs[3..6]),
+            Actuation::Full => (
+                [inputs[0].clone(), inputs[1].clone(), inputs[2].clone()],
+                &inputs[3..6],
+            ),
         };
         let torque = [torque[0].clone(), torque[1].clone(), torque[2].clone()];
         let f = rigid_body(&force, &torque, drag);
         let h = output_names(actuation).iter().map(|n| v(n)).collect();
-        Model { actuation, drag, params: Params::symbolic(), f, h }
+        Model {
+            actuation,
+            drag,
+            params: Params::symbolic(),
+            f,
+            h,
+        }
     }
 
     pub fn under_actuated(drag: Drag) -> Model {
@@ -79,11 +88,20 @@ impl Model {
         let map = params.substitution();
         let apply = |rs: &[RatFunc]| -> Result<Vec<RatFunc>, DynamicsError> {
             rs.iter()
-                .map(|r| subst(r, &map).ok_or_else(|| DynamicsError::Singular { what: "parameter values".into() }))
+                .map(|r| {
+                    subst(r, &map).ok_or_else(|| DynamicsError::Singular {
+                        what: "parameter values".into(),
+                    })
+                })
                 .collect()
         };
         let base = Model::new(self.actuation, self.drag);
-        Ok(Model { f: apply(&base.f)?, h: apply(&base.h)?, params: params.clone(), ..base })
+        Ok(Model {
+            f: apply(&base.f)?,
+            h: apply(&base.h)?,
+            params: params.clone(),
+            ..base
+        })
     }
 
     pub fn actuation(&self) -> Actuation {
@@ -113,15 +131,24 @@ impl Model {
     }
 
     pub fn input_names(&self) -> Vec<String> {
-        input_names(self.actuation).iter().map(|s| s.to_string()).collect()
+        input_names(self.actuation)
+            .iter()
+            .map(|s| s.to_string())
+            .collect()
     }
 
     pub fn output_names(&self) -> Vec<String> {
-        output_names(self.actuation).iter().map(|s| s.to_string()).collect()
+        output_names(self.actuation)
+            .iter()
+            .map(|s| s.to_string())
+            .collect()
     }
 
     pub(crate) fn input_vars(&self) -> Vec<Var> {
-        input_names(self.actuation).iter().map(|n| Var::new(n)).collect()
+        input_names(self.actuation)
+            .iter()
+            .map(|n| Var::new(n))
+            .collect()
     }
 
     /// ∂f/∂x_p at a general point, in the trigonometric variables (angle
@@ -195,7 +222,12 @@ fn euler_rate_map() -> [[RatFunc; 3]; 3] {
 /// ξ̈ = R·F_B/m − g·e_z − drag, J·ν̇ = T − c_r·ν − ν × Jν (2.9), η̇ = W⁻¹·ν (2.12).
 fn rigid_body(force: &[RatFunc; 3], torque: &[RatFunc; 3], drag: Drag) -> Vec<RatFunc> {
     let par = |p: Param| v(p.name());
-    let (m, g, c_t, c_r) = (par(Param::Mass), par(Param::Gravity), par(Param::Ct), par(Param::Cr));
+    let (m, g, c_t, c_r) = (
+        par(Param::Mass),
+        par(Param::Gravity),
+        par(Param::Ct),
+        par(Param::Cr),
+    );
     let inertia = [par(Param::Jx), par(Param::Jy), par(Param::Jz)];
     let vel = [v("xdot_E"), v("ydot_E"), v("zdot_E")];
     let nu = [v("p"), v("q"), v("r")];
@@ -214,7 +246,11 @@ fn rigid_body(force: &[RatFunc; 3], torque: &[RatFunc; 3], drag: Drag) -> Vec<Ra
     for row in &w {
         f.push((0..3).map(|k| &row[k] * &nu[k]).sum());
     }
-    let j_nu = [&inertia[0] * &nu[0], &inertia[1] * &nu[1], &inertia[2] * &nu[2]];
+    let j_nu = [
+        &inertia[0] * &nu[0],
+        &inertia[1] * &nu[1],
+        &inertia[2] * &nu[2],
+    ];
     for i in 0..3 {
         let (a, b) = ((i + 1) % 3, (i + 2) % 3);
         let gyro = &nu[a] * &j_nu[b] - &nu[b] * &j_nu[a];

@@ -1,8 +1,8 @@
 //! Physical parameters: each is an exact rational, its own symbol, or a
 //! rational function of caller symbols.
 
-use crate::vars::check_free_of_model_vars;
 use crate::DynamicsError;
+use crate::vars::check_free_of_model_vars;
 use rotorproof_field::{Field, Q};
 use rotorproof_multipoly::{RatFunc, Var};
 use std::collections::BTreeMap;
@@ -22,8 +22,15 @@ pub enum Param {
 }
 
 impl Param {
-    pub const ALL: [Param; 7] =
-        [Param::Mass, Param::Jx, Param::Jy, Param::Jz, Param::Ct, Param::Cr, Param::Gravity];
+    pub const ALL: [Param; 7] = [
+        Param::Mass,
+        Param::Jx,
+        Param::Jy,
+        Param::Jz,
+        Param::Ct,
+        Param::Cr,
+        Param::Gravity,
+    ];
 
     /// The symbol the model equations are written in.
     pub fn name(self) -> &'static str {
@@ -63,7 +70,12 @@ impl Default for Params {
 impl Params {
     /// Every parameter kept as its symbol (m, J_x, ..., g).
     pub fn symbolic() -> Params {
-        Params { values: Param::ALL.iter().map(|p| (*p, RatFunc::var(p.name()))).collect() }
+        Params {
+            values: Param::ALL
+                .iter()
+                .map(|p| (*p, RatFunc::var(p.name())))
+                .collect(),
+        }
     }
 
     /// `self` with `p` set to an exact rational.
@@ -78,7 +90,10 @@ impl Params {
     }
 
     pub fn get(&self, p: Param) -> RatFunc {
-        self.values.get(&p).cloned().unwrap_or_else(|| RatFunc::var(p.name()))
+        self.values
+            .get(&p)
+            .cloned()
+            .unwrap_or_else(|| RatFunc::var(p.name()))
     }
 
     pub fn is_symbolic(&self, p: Param) -> bool {
@@ -93,11 +108,19 @@ impl Params {
             let value = self.get(p);
             check_free_of_model_vars(&value)?;
             if p.is_divisor() && value.is_zero() {
-                return Err(DynamicsError::InvalidParameter { param: p.name(), reason: "must be nonzero".into() });
+                return Err(DynamicsError::InvalidParameter {
+                    param: p.name(),
+                    reason: "must be nonzero".into(),
+                });
             }
-            let referenced = Param::ALL.into_iter().filter(|o| *o != p && value.variables().contains(&o.var()));
+            let referenced = Param::ALL
+                .into_iter()
+                .filter(|o| *o != p && value.variables().contains(&o.var()));
             if let Some(o) = referenced.into_iter().find(|o| !self.is_symbolic(*o)) {
-                return Err(DynamicsError::ParameterCycle { param: p.name(), refers_to: o.name() });
+                return Err(DynamicsError::ParameterCycle {
+                    param: p.name(),
+                    refers_to: o.name(),
+                });
             }
         }
         Ok(())

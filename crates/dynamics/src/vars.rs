@@ -7,15 +7,19 @@ use rotorproof_multipoly::{MPoly, RatFunc, Var};
 use std::collections::BTreeMap;
 
 /// State names in the order of the dissertation's x_p, (3.10) and (3.26).
-pub const STATE_NAMES: [&str; 12] =
-    ["x_E", "y_E", "z_E", "xdot_E", "ydot_E", "zdot_E", "phi", "theta", "psi", "p", "q", "r"];
+pub const STATE_NAMES: [&str; 12] = [
+    "x_E", "y_E", "z_E", "xdot_E", "ydot_E", "zdot_E", "phi", "theta", "psi", "p", "q", "r",
+];
 
 /// Every input either model can have; the under-actuated model uses the last four.
 pub const INPUT_NAMES: [&str; 6] = ["F_x", "F_y", "F_z", "T_x", "T_y", "T_z"];
 
 /// The variables standing for sin and cos of each attitude angle.
-pub const TRIG_NAMES: [(&str, &str, &str); 3] =
-    [("phi", "S_phi", "C_phi"), ("theta", "S_theta", "C_theta"), ("psi", "S_psi", "C_psi")];
+pub const TRIG_NAMES: [(&str, &str, &str); 3] = [
+    ("phi", "S_phi", "C_phi"),
+    ("theta", "S_theta", "C_theta"),
+    ("psi", "S_psi", "C_psi"),
+];
 
 /// Index of φ in the state vector; θ and ψ follow it.
 pub const ATTITUDE_START: usize = 6;
@@ -39,7 +43,9 @@ pub fn is_reserved(name: &str) -> bool {
 /// Rejects a caller-supplied expression that mentions a model variable.
 pub fn check_free_of_model_vars(r: &RatFunc) -> Result<(), DynamicsError> {
     match r.variables().into_iter().find(|x| is_reserved(x.name())) {
-        Some(bad) => Err(DynamicsError::ReservedName { name: bad.name().to_string() }),
+        Some(bad) => Err(DynamicsError::ReservedName {
+            name: bad.name().to_string(),
+        }),
         None => Ok(()),
     }
 }
@@ -56,10 +62,12 @@ pub fn subst(r: &RatFunc, map: &BTreeMap<Var, RatFunc>) -> Option<RatFunc> {
 fn subst_poly(p: &MPoly, map: &BTreeMap<Var, RatFunc>) -> RatFunc {
     p.terms()
         .map(|(mono, c)| {
-            mono.factors().iter().fold(RatFunc::constant(c.clone()), |acc, (x, e)| {
-                let image = map.get(x).cloned().unwrap_or_else(|| RatFunc::var(x));
-                acc * Field::pow(&image, *e)
-            })
+            mono.factors()
+                .iter()
+                .fold(RatFunc::constant(c.clone()), |acc, (x, e)| {
+                    let image = map.get(x).cloned().unwrap_or_else(|| RatFunc::var(x));
+                    acc * Field::pow(&image, *e)
+                })
         })
         .sum()
 }

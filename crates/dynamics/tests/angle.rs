@@ -4,13 +4,18 @@
 mod common;
 
 use common::*;
-use rotorproof_dynamics::{linearize, Angle, Condition, Drag, DynamicsError, Model};
+use rotorproof_dynamics::{Angle, Condition, Drag, DynamicsError, Model, linearize};
 use rotorproof_field::{Field, Q};
 use rotorproof_multipoly::RatFunc;
 
 #[test]
 fn sine_and_cosine_lie_on_the_unit_circle() {
-    for a in [Angle::symbol("t_a").expect("free"), t(3, 7), t(-5, 2), Angle::zero()] {
+    for a in [
+        Angle::symbol("t_a").expect("free"),
+        t(3, 7),
+        t(-5, 2),
+        Angle::zero(),
+    ] {
         let (s, c) = (a.sin(), a.cos());
         assert!(same(&(&s * &s + &c * &c), &RatFunc::one()), "{a}");
     }
@@ -25,7 +30,9 @@ fn sine_and_cosine_lie_on_the_unit_circle() {
 
 /// The denominator of a rational as printed ("n/d" or "n").
 fn denominator(q: &Q) -> u64 {
-    q.to_string().split_once('/').map_or(1, |(_, d)| d.parse().expect("digits"))
+    q.to_string()
+        .split_once('/')
+        .map_or(1, |(_, d)| d.parse().expect("digits"))
 }
 
 #[test]
@@ -33,7 +40,10 @@ fn degrees_are_approximated_by_bounded_rationals() {
     // Exact where tan(α/2) is rational.
     assert_eq!(Angle::from_degrees_approx(90.0, 10).expect("ok"), t(1, 1));
     assert_eq!(Angle::from_degrees_approx(-90.0, 10).expect("ok"), t(-1, 1));
-    assert_eq!(Angle::from_degrees_approx(0.0, 10).expect("ok"), Angle::zero());
+    assert_eq!(
+        Angle::from_degrees_approx(0.0, 10).expect("ok"),
+        Angle::zero()
+    );
     // 30°: t = 2 − √3 = 0.2679..., irrational; the approximation improves with the bound.
     let mut last_err = f64::INFINITY;
     for bound in [10u64, 100, 1000, 100_000] {
@@ -48,14 +58,23 @@ fn degrees_are_approximated_by_bounded_rationals() {
     // The best approximation of 2 − √3 with denominator ≤ 100 is the
     // semiconvergent 26/97 (error 9.2045e-5), just ahead of the convergent
     // 15/56 (9.2050e-5); brute force over all n/d agrees.
-    assert_eq!(Angle::from_degrees_approx(30.0, 100).expect("ok"), t(26, 97));
+    assert_eq!(
+        Angle::from_degrees_approx(30.0, 100).expect("ok"),
+        t(26, 97)
+    );
     // Near ±180° t is huge; large bounds must not overflow.
     for deg in [179.999_999, -179.999_999, 1e-9, 89.999_999_9] {
         let a = Angle::from_degrees_approx(deg, 1 << 40).expect("in range");
-        assert!((a.degrees_f64().expect("rational") - deg).abs() < 1e-3, "{deg}");
+        assert!(
+            (a.degrees_f64().expect("rational") - deg).abs() < 1e-3,
+            "{deg}"
+        );
     }
     for (deg, bound) in [(180.0, 10), (-200.0, 10), (f64::NAN, 10), (30.0, 0)] {
-        assert!(matches!(Angle::from_degrees_approx(deg, bound), Err(DynamicsError::InvalidAngle { .. })));
+        assert!(matches!(
+            Angle::from_degrees_approx(deg, bound),
+            Err(DynamicsError::InvalidAngle { .. })
+        ));
     }
 }
 
@@ -64,11 +83,17 @@ fn degrees_are_approximated_by_bounded_rationals() {
 /// stand-in directly, and both match finite differences.
 #[test]
 fn hover_at_thirty_degrees_two_ways() {
-    let model = Model::under_actuated(Drag::Absolute).with_params(&numeric_params()).expect("valid");
+    let model = Model::under_actuated(Drag::Absolute)
+        .with_params(&numeric_params())
+        .expect("valid");
     let approx = Angle::from_degrees_approx(30.0, 1000).expect("ok");
     let tq = approx.half_tan().as_constant().expect("rational");
     let direct = linearize(&model, &Condition::hover(approx)).expect("ok");
-    let symbolic = linearize(&model, &Condition::hover(Angle::symbol("t_psi").expect("free"))).expect("ok");
+    let symbolic = linearize(
+        &model,
+        &Condition::hover(Angle::symbol("t_psi").expect("free")),
+    )
+    .expect("ok");
     let substituted = symbolic.substitute_q("t_psi", &tq).expect("no pole");
     assert_eq!(substituted.x_o, direct.x_o);
     for (x, y) in substituted.a.as_slice().iter().zip(direct.a.as_slice()) {
@@ -76,16 +101,29 @@ fn hover_at_thirty_degrees_two_ways() {
     }
     assert_matches_fd(&direct, false, Drag::Absolute);
     let g = numeric_p().g;
-    assert!((num(&direct.a[(3, 6)]) - g * 0.5).abs() < 1e-5, "g·sin 30° within the approximation");
+    assert!(
+        (num(&direct.a[(3, 6)]) - g * 0.5).abs() < 1e-5,
+        "g·sin 30° within the approximation"
+    );
 }
 
 /// Substituting a symbol where a denominator vanishes is an error, not a panic.
 #[test]
 fn substituting_into_a_pole_is_an_error() {
-    let lin = linearize(&Model::under_actuated(Drag::Absolute), &Condition::cruise_x(Angle::symbol("t_theta").expect("free")))
-        .expect("ok");
+    let lin = linearize(
+        &Model::under_actuated(Drag::Absolute),
+        &Condition::cruise_x(Angle::symbol("t_theta").expect("free")),
+    )
+    .expect("ok");
     let e = lin.substitute_q("t_theta", &Q::from(1)).unwrap_err();
     assert!(matches!(e, DynamicsError::Singular { .. }), "{e}");
-    assert!(lin.substitute_q("t_theta", &Q::new(1, 2)).expect("no pole").is_trim());
-    assert!(matches!(lin.substitute("t_theta", &var("theta")), Err(DynamicsError::ReservedName { .. })));
+    assert!(
+        lin.substitute_q("t_theta", &Q::new(1, 2))
+            .expect("no pole")
+            .is_trim()
+    );
+    assert!(matches!(
+        lin.substitute("t_theta", &var("theta")),
+        Err(DynamicsError::ReservedName { .. })
+    ));
 }

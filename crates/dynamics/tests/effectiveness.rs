@@ -3,7 +3,9 @@
 mod common;
 
 use common::*;
-use rotorproof_dynamics::{linearize, with_effectiveness, Angle, Condition, Drag, DynamicsError, Model};
+use rotorproof_dynamics::{
+    Angle, Condition, Drag, DynamicsError, Model, linearize, with_effectiveness,
+};
 use rotorproof_field::Field;
 use rotorproof_matrix::Matrix;
 use rotorproof_multipoly::RatFunc;
@@ -22,8 +24,11 @@ fn quad_ca() -> Matrix<RatFunc> {
 
 #[test]
 fn quad_hover_through_effectiveness() {
-    let lin = linearize(&Model::under_actuated(Drag::Absolute), &Condition::hover(Angle::symbol("t_psi").expect("free")))
-        .expect("ok");
+    let lin = linearize(
+        &Model::under_actuated(Drag::Absolute),
+        &Condition::hover(Angle::symbol("t_psi").expect("free")),
+    )
+    .expect("ok");
     let ca = quad_ca();
     let act = with_effectiveness(&lin, &ca).expect("shapes agree");
     assert_eq!(act.input_names, ["f_1", "f_2", "f_3", "f_4"]);
@@ -33,19 +38,40 @@ fn quad_hover_through_effectiveness() {
     }
     // Equal thrusts m·g/4 carry the hover, and they map back to u_o.
     let quarter = var("m") * var("g") / RatFunc::from(4);
-    assert_same(&act.u_o, &[quarter.clone(), quarter.clone(), quarter.clone(), quarter]);
+    assert_same(
+        &act.u_o,
+        &[quarter.clone(), quarter.clone(), quarter.clone(), quarter],
+    );
     assert_same(&(&ca * &Matrix::column(act.u_o.clone())).col(0), &lin.u_o);
     assert_eq!(act.b.rank(), 4);
 }
 
 #[test]
 fn six_rotor_map_uses_the_minimum_norm_thrusts() {
-    let lin = linearize(&Model::under_actuated(Drag::Absolute), &Condition::hover(Angle::zero())).expect("ok");
+    let lin = linearize(
+        &Model::under_actuated(Drag::Absolute),
+        &Condition::hover(Angle::zero()),
+    )
+    .expect("ok");
     let (o, z, d, c) = (RatFunc::one(), RatFunc::zero(), var("d"), var("c_m"));
     let ca = Matrix::from_rows(vec![
         vec![o.clone(); 6],
-        vec![d.clone(), d.clone(), z.clone(), -d.clone(), -d.clone(), z.clone()],
-        vec![z.clone(), d.clone(), d.clone(), z.clone(), -d.clone(), -d.clone()],
+        vec![
+            d.clone(),
+            d.clone(),
+            z.clone(),
+            -d.clone(),
+            -d.clone(),
+            z.clone(),
+        ],
+        vec![
+            z.clone(),
+            d.clone(),
+            d.clone(),
+            z.clone(),
+            -d.clone(),
+            -d.clone(),
+        ],
         vec![-c.clone(), c.clone(), -c.clone(), c.clone(), -c.clone(), c],
     ])
     .expect("rectangular");
@@ -57,11 +83,21 @@ fn six_rotor_map_uses_the_minimum_norm_thrusts() {
 
 #[test]
 fn wrong_shape_is_an_error() {
-    let lin = linearize(&Model::under_actuated(Drag::Absolute), &Condition::hover(Angle::zero())).expect("ok");
+    let lin = linearize(
+        &Model::under_actuated(Drag::Absolute),
+        &Condition::hover(Angle::zero()),
+    )
+    .expect("ok");
     let ca: Matrix<RatFunc> = Matrix::identity(6);
-    assert!(matches!(with_effectiveness(&lin, &ca), Err(DynamicsError::Shape { .. })));
+    assert!(matches!(
+        with_effectiveness(&lin, &ca),
+        Err(DynamicsError::Shape { .. })
+    ));
     // A rank-deficient map that cannot produce the hover thrust.
     let mut dead = Matrix::identity(4);
     dead[(0, 0)] = RatFunc::zero();
-    assert!(matches!(with_effectiveness(&lin, &dead), Err(DynamicsError::TrimUnreachable)));
+    assert!(matches!(
+        with_effectiveness(&lin, &dead),
+        Err(DynamicsError::TrimUnreachable)
+    ));
 }

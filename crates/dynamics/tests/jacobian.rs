@@ -5,7 +5,9 @@
 mod common;
 
 use common::*;
-use rotorproof_dynamics::{linearize, linearize_at, Angle, Condition, Drag, Linearization, Model, State};
+use rotorproof_dynamics::{
+    Angle, Condition, Drag, Linearization, Model, State, linearize, linearize_at,
+};
 use rotorproof_field::{Field, Q};
 use rotorproof_multipoly::RatFunc;
 
@@ -21,13 +23,19 @@ fn sin_cos(t: &str) -> (RatFunc, RatFunc) {
 }
 
 fn numeric(drag: Drag, full: bool) -> Model {
-    let m = if full { Model::fully_actuated(drag) } else { Model::under_actuated(drag) };
+    let m = if full {
+        Model::fully_actuated(drag)
+    } else {
+        Model::under_actuated(drag)
+    };
     m.with_params(&numeric_params()).expect("valid")
 }
 
 /// The 3×3 block A[rows][cols].
 fn block(lin: &Linearization, r0: usize, c0: usize) -> Vec<Vec<RatFunc>> {
-    (0..3).map(|i| (0..3).map(|j| lin.a[(r0 + i, c0 + j)].clone()).collect()).collect()
+    (0..3)
+        .map(|i| (0..3).map(|j| lin.a[(r0 + i, c0 + j)].clone()).collect())
+        .collect()
 }
 
 #[track_caller]
@@ -75,12 +83,27 @@ fn jacobians_match_finite_differences_off_trim() {
         rates: [rq(1, 2), rq(-1, 3), rq(2, 7)],
     };
     for drag in [Drag::Absolute, Drag::PerMass] {
-        let lin = linearize_at(&numeric(drag, false), &state, &[rq(16, 1), rq(1, 10), rq(-1, 20), rq(1, 30)])
-            .expect("linearizes");
+        let lin = linearize_at(
+            &numeric(drag, false),
+            &state,
+            &[rq(16, 1), rq(1, 10), rq(-1, 20), rq(1, 30)],
+        )
+        .expect("linearizes");
         assert!(!lin.is_trim());
         assert_matches_fd(&lin, false, drag);
-        let u = [rq(1, 2), rq(-1, 3), rq(15, 1), rq(1, 10), rq(-1, 20), rq(1, 30)];
-        assert_matches_fd(&linearize_at(&numeric(drag, true), &state, &u).expect("linearizes"), true, drag);
+        let u = [
+            rq(1, 2),
+            rq(-1, 3),
+            rq(15, 1),
+            rq(1, 10),
+            rq(-1, 20),
+            rq(1, 30),
+        ];
+        assert_matches_fd(
+            &linearize_at(&numeric(drag, true), &state, &u).expect("linearizes"),
+            true,
+            drag,
+        );
     }
 }
 
@@ -90,23 +113,40 @@ fn jacobians_match_finite_differences_off_trim() {
 /// by finite differences at several ψ.
 #[test]
 fn hover_with_symbolic_yaw() {
-    let lin = linearize(&Model::under_actuated(Drag::Absolute), &Condition::hover(sym("t_psi"))).expect("ok");
+    let lin = linearize(
+        &Model::under_actuated(Drag::Absolute),
+        &Condition::hover(sym("t_psi")),
+    )
+    .expect("ok");
     let (s, c) = sin_cos("t_psi");
     let g = var("g");
     let att = block(&lin, 3, 6);
     assert_same(&att[0], &[&g * &s, &g * &c, RatFunc::zero()]);
     assert_same(&att[1], &[-(&g * &c), &g * &s, RatFunc::zero()]);
-    assert_same(&att[2], &[RatFunc::zero(), RatFunc::zero(), RatFunc::zero()]);
+    assert_same(
+        &att[2],
+        &[RatFunc::zero(), RatFunc::zero(), RatFunc::zero()],
+    );
     assert_same(&lin.u_o[..1], &[var("m") * &g]);
     for (n, d) in [(1, 3), (-2, 5), (7, 8), (0, 1)] {
         let mut at = lin.substitute_q("t_psi", &Q::new(n, d)).expect("no pole");
-        for (name, value) in [("m", M), ("J_x", JX), ("J_y", JY), ("J_z", JZ), ("c_t", CT), ("c_r", CR), ("g", G)] {
+        for (name, value) in [
+            ("m", M),
+            ("J_x", JX),
+            ("J_y", JY),
+            ("J_z", JZ),
+            ("c_t", CT),
+            ("c_r", CR),
+            ("g", G),
+        ] {
             at = at.substitute_q(name, &qq(value)).expect("no pole");
         }
         assert_matches_fd(&at, false, Drag::Absolute);
         let psi = 2.0 * (n as f64 / d as f64).atan();
         let gf = numeric_p().g;
-        assert!(close(gf * psi.sin(), num(&at.a[(3, 6)])) && close(-gf * psi.cos(), num(&at.a[(4, 6)])));
+        assert!(
+            close(gf * psi.sin(), num(&at.a[(3, 6)])) && close(-gf * psi.cos(), num(&at.a[(4, 6)]))
+        );
     }
 }
 
@@ -132,7 +172,11 @@ fn fixed_attitude_phi_column_has_c_phi_not_c_theta() {
     assert!((6..12).all(|i| lin.a[(i, 6)].is_zero()));
     // Numerically at φ = 2·atan(1/7), θ = 2·atan(−1/5), ψ = 2·atan(2/9).
     let (a, b, c) = (t(1, 7), t(-1, 5), t(2, 9));
-    let num_lin = linearize(&numeric(Drag::Absolute, false), &Condition::fixed_attitude(a, b, c)).expect("ok");
+    let num_lin = linearize(
+        &numeric(Drag::Absolute, false),
+        &Condition::fixed_attitude(a, b, c),
+    )
+    .expect("ok");
     assert_matches_fd(&num_lin, false, Drag::Absolute);
 }
 
@@ -141,11 +185,19 @@ fn fixed_attitude_phi_column_has_c_phi_not_c_theta() {
 #[test]
 fn cruise_phi_entries_follow_the_derivative() {
     let g = var("g");
-    let lin = linearize(&Model::under_actuated(Drag::Absolute), &Condition::cruise_x(sym("t_theta"))).expect("ok");
+    let lin = linearize(
+        &Model::under_actuated(Drag::Absolute),
+        &Condition::cruise_x(sym("t_theta")),
+    )
+    .expect("ok");
     let (_, ct) = sin_cos("t_theta");
     assert!(same(&lin.a[(4, 6)], &-(&g / &ct)));
     assert!(!same(&lin.a[(4, 6)], &-g.clone()));
-    let lin = linearize(&Model::under_actuated(Drag::Absolute), &Condition::cruise_y(sym("t_phi"))).expect("ok");
+    let lin = linearize(
+        &Model::under_actuated(Drag::Absolute),
+        &Condition::cruise_y(sym("t_phi")),
+    )
+    .expect("ok");
     let (_, cf) = sin_cos("t_phi");
     assert!(same(&lin.a[(4, 6)], &-g.clone()));
     assert!(!same(&lin.a[(4, 6)], &-(&g / &cf)));
@@ -156,10 +208,21 @@ fn cruise_phi_entries_follow_the_derivative() {
 #[test]
 fn vertical_climb_attitude_block_scales_with_thrust() {
     let zd = var("zdot_o");
-    let lin = linearize(&Model::under_actuated(Drag::Absolute), &Condition::vertical_climb(zd.clone())).expect("ok");
+    let lin = linearize(
+        &Model::under_actuated(Drag::Absolute),
+        &Condition::vertical_climb(zd.clone()),
+    )
+    .expect("ok");
     let k = var("g") + var("c_t") * &zd;
     let z = RatFunc::zero;
-    assert_block(&block(&lin, 3, 6), [[z(), k.clone(), z()], [-k.clone(), z(), z()], [z(), z(), z()]]);
+    assert_block(
+        &block(&lin, 3, 6),
+        [
+            [z(), k.clone(), z()],
+            [-k.clone(), z(), z()],
+            [z(), z(), z()],
+        ],
+    );
 }
 
 /// (vi) Fully actuated hovers: f = 0 (checked in trim.rs) and B has rank 6,
@@ -188,23 +251,47 @@ fn fully_actuated_hovers() {
     }
     let pitch = linearize(&model, &Condition::full_pitch(sym("t_theta"))).expect("ok");
     let (_, ct) = sin_cos("t_theta");
-    assert_block(&block(&pitch, 3, 6), [[z(), g.clone(), z()], [-(&g * &ct), z(), z()], [z(), z(), z()]]);
+    assert_block(
+        &block(&pitch, 3, 6),
+        [
+            [z(), g.clone(), z()],
+            [-(&g * &ct), z(), z()],
+            [z(), z(), z()],
+        ],
+    );
     let roll = linearize(&model, &Condition::full_roll(sym("t_phi"))).expect("ok");
-    assert_block(&block(&roll, 3, 6), [[z(), g.clone(), z()], [-g.clone(), z(), z()], [z(), z(), z()]]);
+    assert_block(
+        &block(&roll, 3, 6),
+        [
+            [z(), g.clone(), z()],
+            [-g.clone(), z(), z()],
+            [z(), z(), z()],
+        ],
+    );
     // B_t = R/m is a full 3×3 block (not the 3×1 column printed in (4.111)).
     let (st, ct) = sin_cos("t_theta");
     let m = var("m");
-    assert_same(&[pitch.b[(3, 0)].clone(), pitch.b[(3, 2)].clone(), pitch.b[(5, 0)].clone()], &[
-        &ct / &m,
-        &st / &m,
-        -(&st / &m),
-    ]);
+    assert_same(
+        &[
+            pitch.b[(3, 0)].clone(),
+            pitch.b[(3, 2)].clone(),
+            pitch.b[(5, 0)].clone(),
+        ],
+        &[&ct / &m, &st / &m, -(&st / &m)],
+    );
 }
 
 #[test]
 fn drag_option_sets_the_velocity_block() {
-    for (drag, expected) in [(Drag::Absolute, -var("c_t")), (Drag::PerMass, -(var("c_t") / var("m")))] {
-        let lin = linearize(&Model::under_actuated(drag), &Condition::hover(Angle::zero())).expect("ok");
+    for (drag, expected) in [
+        (Drag::Absolute, -var("c_t")),
+        (Drag::PerMass, -(var("c_t") / var("m"))),
+    ] {
+        let lin = linearize(
+            &Model::under_actuated(drag),
+            &Condition::hover(Angle::zero()),
+        )
+        .expect("ok");
         for i in 0..3 {
             assert!(same(&lin.a[(3 + i, 3 + i)], &expected));
             assert!(same(&lin.a[(i, 3 + i)], &RatFunc::one()));
@@ -220,7 +307,14 @@ fn outputs_are_the_chosen_states() {
         assert_eq!(lin.c.shape(), (picks.len(), 12));
         for (i, &k) in picks.iter().enumerate() {
             for j in 0..12 {
-                assert!(same(&lin.c[(i, j)], &if j == k { RatFunc::one() } else { RatFunc::zero() }));
+                assert!(same(
+                    &lin.c[(i, j)],
+                    &if j == k {
+                        RatFunc::one()
+                    } else {
+                        RatFunc::zero()
+                    }
+                ));
             }
             assert_eq!(lin.output_names[i], lin.state_names[k]);
         }

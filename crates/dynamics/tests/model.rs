@@ -6,7 +6,7 @@
 mod common;
 
 use common::*;
-use rotorproof_dynamics::{Drag, Model, INPUT_NAMES, STATE_NAMES};
+use rotorproof_dynamics::{Drag, INPUT_NAMES, Model, STATE_NAMES};
 use rotorproof_field::Field;
 use rotorproof_multipoly::{RatFunc, Var};
 
@@ -14,7 +14,8 @@ use rotorproof_multipoly::{RatFunc, Var};
 #[test]
 fn under_actuated_model_is_the_printed_one() {
     let m = Model::under_actuated(Drag::PerMass);
-    let [sf, cf, st, ct, sp, cp] = ["S_phi", "C_phi", "S_theta", "C_theta", "S_psi", "C_psi"].map(var);
+    let [sf, cf, st, ct, sp, cp] =
+        ["S_phi", "C_phi", "S_theta", "C_theta", "S_psi", "C_psi"].map(var);
     let [xd, yd, zd, p, q, r] = ["xdot_E", "ydot_E", "zdot_E", "p", "q", "r"].map(var);
     let [mass, jx, jy, jz, c_t, c_r, g] = ["m", "J_x", "J_y", "J_z", "c_t", "c_r", "g"].map(var);
     let [fz, tx, ty, tz] = ["F_z", "T_x", "T_y", "T_z"].map(var);
@@ -39,22 +40,28 @@ fn under_actuated_model_is_the_printed_one() {
     assert_eq!(m.output_names(), ["z_E", "y_E", "x_E", "psi"]);
     // Absolute drag differs only in the drag terms.
     let a = Model::under_actuated(Drag::Absolute);
-    assert!(same(&(&a.f()[3] - &m.f()[3]), &(&c_t / &mass * &xd - &c_t * &xd)));
+    assert!(same(
+        &(&a.f()[3] - &m.f()[3]),
+        &(&c_t / &mass * &xd - &c_t * &xd)
+    ));
 }
 
 /// (3.17)–(3.19): the full rotation (2.7) applied to (F_x, F_y, F_z).
 #[test]
 fn fully_actuated_translation_is_the_printed_one() {
     let m = Model::fully_actuated(Drag::PerMass);
-    let [sf, cf, st, ct, sp, cp] = ["S_phi", "C_phi", "S_theta", "C_theta", "S_psi", "C_psi"].map(var);
+    let [sf, cf, st, ct, sp, cp] =
+        ["S_phi", "C_phi", "S_theta", "C_theta", "S_psi", "C_psi"].map(var);
     let [fx, fy, fz, mass, c_t, g] = ["F_x", "F_y", "F_z", "m", "c_t", "g"].map(var);
     let [xd, yd, zd] = ["xdot_E", "ydot_E", "zdot_E"].map(var);
     let k = |v: &RatFunc| &c_t / &mass * v;
     let expected = [
-        &ct * &cp * &fx / &mass + (&sf * &st * &cp - &cf * &sp) * &fy / &mass
+        &ct * &cp * &fx / &mass
+            + (&sf * &st * &cp - &cf * &sp) * &fy / &mass
             + (&sf * &sp + &cf * &st * &cp) * &fz / &mass
             - k(&xd),
-        &ct * &sp * &fx / &mass + (&cf * &cp + &sf * &st * &sp) * &fy / &mass
+        &ct * &sp * &fx / &mass
+            + (&cf * &cp + &sf * &st * &sp) * &fy / &mass
             + (&cf * &st * &sp - &sf * &cp) * &fz / &mass
             - k(&yd),
         -(&st * &fx / &mass) + &sf * &ct * &fy / &mass + &cf * &ct * &fz / &mass - &g - k(&zd),
@@ -62,13 +69,20 @@ fn fully_actuated_translation_is_the_printed_one() {
     assert_same(&m.f()[3..6], &expected);
     let under = Model::under_actuated(Drag::PerMass);
     assert_same(&m.f()[6..], &under.f()[6..]);
-    assert_eq!(m.output_names(), ["x_E", "y_E", "z_E", "phi", "theta", "psi"]);
+    assert_eq!(
+        m.output_names(),
+        ["x_E", "y_E", "z_E", "phi", "theta", "psi"]
+    );
 }
 
 /// Replaces every trig variable by the half-angle forms of symbols t_*.
 fn on_circle(r: &RatFunc) -> RatFunc {
     let mut out = r.clone();
-    for (s, c, tn) in [("S_phi", "C_phi", "t_phi"), ("S_theta", "C_theta", "t_theta"), ("S_psi", "C_psi", "t_psi")] {
+    for (s, c, tn) in [
+        ("S_phi", "C_phi", "t_phi"),
+        ("S_theta", "C_theta", "t_theta"),
+        ("S_psi", "C_psi", "t_psi"),
+    ] {
         let t = var(tn);
         let d = RatFunc::one() + &t * &t;
         let sin = rq(2, 1) * &t / &d;
@@ -101,11 +115,19 @@ fn euler_rate_map_inverts_w_eta() {
     let jac = Model::under_actuated(Drag::Absolute).state_jacobian();
     let [sf, cf, st, ct] = ["S_phi", "C_phi", "S_theta", "C_theta"].map(var);
     let (o, z) = (RatFunc::one(), RatFunc::zero());
-    let w = [[o.clone(), z.clone(), -st.clone()], [z.clone(), cf.clone(), &sf * &ct], [z, -sf.clone(), &cf * &ct]];
+    let w = [
+        [o.clone(), z.clone(), -st.clone()],
+        [z.clone(), cf.clone(), &sf * &ct],
+        [z, -sf.clone(), &cf * &ct],
+    ];
     for i in 0..3 {
         for j in 0..3 {
             let entry: RatFunc = (0..3).map(|k| &w[i][k] * &jac[(6 + k, 9 + j)]).sum();
-            let expected = if i == j { RatFunc::one() } else { RatFunc::zero() };
+            let expected = if i == j {
+                RatFunc::one()
+            } else {
+                RatFunc::zero()
+            };
             assert!(same(&on_circle(&entry), &expected), "({i},{j}): {entry}");
         }
     }

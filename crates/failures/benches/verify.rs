@@ -1,9 +1,9 @@
 //! `verify octo NNPPNNPP`: every pattern up to 4 failed rotors, exact, with the
 //! lattice and the distributor table (what the CLI computes, without printing).
 
-use criterion::{criterion_group, criterion_main, Criterion};
+use criterion::{Criterion, criterion_group, criterion_main};
 use rotorproof_airframe::builtin;
-use rotorproof_failures::{analyze, check_distributor, default_max_failures, Lattice};
+use rotorproof_failures::{Lattice, analyze, check_distributor, default_max_failures};
 use std::hint::black_box;
 
 fn verify(frame: &str, arrangement: &str) -> usize {
@@ -17,8 +17,12 @@ fn verify(frame: &str, arrangement: &str) -> usize {
 fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("verify");
     g.sample_size(20);
-    g.bench_function("octo NNPPNNPP, up to 4 failures", |b| b.iter(|| verify(black_box("octo"), "NNPPNNPP")));
-    g.bench_function("hexa NNPPNP, up to 2 failures", |b| b.iter(|| verify(black_box("hexa"), "NNPPNP")));
+    g.bench_function("octo NNPPNNPP, up to 4 failures", |b| {
+        b.iter(|| verify(black_box("octo"), "NNPPNNPP"))
+    });
+    g.bench_function("hexa NNPPNP, up to 2 failures", |b| {
+        b.iter(|| verify(black_box("hexa"), "NNPPNP"))
+    });
     g.finish();
 }
 

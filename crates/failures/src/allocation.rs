@@ -8,7 +8,13 @@ use rotorproof_matrix::Matrix;
 
 /// C_a(I − σ): the effectiveness matrix with the failed rotors' columns zeroed.
 pub fn masked_effectiveness(ca: &Matrix<Q23>, p: Pattern) -> Matrix<Q23> {
-    Matrix::from_fn(ca.rows(), ca.cols(), |i, j| if p.0 >> j & 1 == 1 { Q23::zero() } else { ca[(i, j)].clone() })
+    Matrix::from_fn(ca.rows(), ca.cols(), |i, j| {
+        if p.0 >> j & 1 == 1 {
+            Q23::zero()
+        } else {
+            ca[(i, j)].clone()
+        }
+    })
 }
 
 /// The minimum-norm Λ_σ with C_a(I − σ)·Λ_σ = I: Λ = Bᵀ(BBᵀ)⁻¹ for B = C_a(I − σ),
@@ -20,7 +26,9 @@ pub fn allocation(ca: &Matrix<Q23>, p: Pattern) -> Option<Matrix<Q23>> {
 
 /// The distributor: the model's own C_d, or the minimum-norm right inverse of C_a.
 pub fn distributor(a: &Airframe) -> Option<Matrix<Q23>> {
-    a.distributor.clone().or_else(|| allocation(&a.effectiveness(), Pattern(0)))
+    a.distributor
+        .clone()
+        .or_else(|| allocation(&a.effectiveness(), Pattern(0)))
 }
 
 /// The high-frequency gain at the special hover condition (ψ = 0), input
@@ -75,10 +83,21 @@ pub fn check_distributor(a: &Airframe, analysis: &FailureAnalysis) -> Option<Dis
         .map(|v| {
             let m = &masked_effectiveness(&ca, v.pattern) * &cd;
             let minors = (&kp * &m).leading_principal_minors();
-            DistributorRow { pattern: v.pattern, det: m.determinant(), minor_signs: minors.iter().map(Q23::sign).collect() }
+            DistributorRow {
+                pattern: v.pattern,
+                det: m.determinant(),
+                minor_signs: minors.iter().map(Q23::sign).collect(),
+            }
         })
         .collect();
-    let uniform_signs = rows.windows(2).all(|w| w[0].minor_signs == w[1].minor_signs);
+    let uniform_signs = rows
+        .windows(2)
+        .all(|w| w[0].minor_signs == w[1].minor_signs);
     let right_inverse = (&ca * &cd) == Matrix::identity(4);
-    Some(DistributorCheck { distributor: cd, right_inverse, rows, uniform_signs })
+    Some(DistributorCheck {
+        distributor: cd,
+        right_inverse,
+        rows,
+        uniform_signs,
+    })
 }

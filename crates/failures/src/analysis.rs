@@ -1,8 +1,8 @@
 //! Failure patterns σ and their exact compensability.
 
-use crate::wrench_set::{acai, cone_interior, min_thrust_limit, FacetTable};
+use crate::wrench_set::{FacetTable, acai, cone_interior, min_thrust_limit};
 use rotorproof_airframe::Airframe;
-use rotorproof_field::{Sign, Q23};
+use rotorproof_field::{Q23, Sign};
 use rotorproof_matrix::Matrix;
 use std::fmt;
 
@@ -12,7 +12,10 @@ pub struct Pattern(pub u32);
 
 impl Pattern {
     pub fn failed(self) -> Vec<usize> {
-        (0..32).filter(|j| self.0 >> j & 1 == 1).map(|j| j + 1).collect()
+        (0..32)
+            .filter(|j| self.0 >> j & 1 == 1)
+            .map(|j| j + 1)
+            .collect()
     }
 
     pub fn len(self) -> usize {
@@ -90,7 +93,9 @@ pub fn patterns_of_size(n: usize, k: usize) -> Vec<Pattern> {
     let mut set: Vec<usize> = (0..k).collect();
     loop {
         out.push(Pattern(set.iter().fold(0, |m, j| m | 1 << j)));
-        let Some(i) = (0..k).rev().find(|&i| set[i] < n - k + i) else { return out };
+        let Some(i) = (0..k).rev().find(|&i| set[i] < n - k + i) else {
+            return out;
+        };
         set[i] += 1;
         for t in i + 1..k {
             set[t] = set[t - 1] + 1;
@@ -102,7 +107,10 @@ pub fn patterns_of_size(n: usize, k: usize) -> Vec<Pattern> {
 pub fn analyze(a: &Airframe, max_failures: usize) -> Result<FailureAnalysis, AnalysisError> {
     let n = a.rotor_count();
     if max_failures > n {
-        return Err(AnalysisError(format!("--max-failures {max_failures} exceeds the {n} rotors of {}", a.name)));
+        return Err(AnalysisError(format!(
+            "--max-failures {max_failures} exceeds the {n} rotors of {}",
+            a.name
+        )));
     }
     let ca = a.effectiveness();
     let table = FacetTable::new(&ca, &a.hover_wrench());
@@ -110,20 +118,31 @@ pub fn analyze(a: &Airframe, max_failures: usize) -> Result<FailureAnalysis, Ana
         .flat_map(|k| patterns_of_size(n, k))
         .map(|p| verdict(a, &ca, &table, p))
         .collect();
-    Ok(FailureAnalysis { rotors: n, max_failures, verdicts })
+    Ok(FailureAnalysis {
+        rotors: n,
+        max_failures,
+        verdicts,
+    })
 }
 
 /// Rank 4 iff some facet spanned by working rotors is not orthogonal to every
 /// working column; otherwise the rank is computed by elimination.
 pub(crate) fn rank(ca: &Matrix<Q23>, table: &FacetTable, p: Pattern, working: &[bool]) -> usize {
-    let full = table
-        .spanned_by(working)
-        .any(|f| f.dot_signs.iter().zip(working).any(|(s, w)| *w && *s != Sign::Zero));
+    let full = table.spanned_by(working).any(|f| {
+        f.dot_signs
+            .iter()
+            .zip(working)
+            .any(|(s, w)| *w && *s != Sign::Zero)
+    });
     if full {
         return 4;
     }
     let cols: Vec<usize> = (0..ca.cols()).filter(|&j| p.0 >> j & 1 == 0).collect();
-    if cols.is_empty() { 0 } else { ca.select_columns(&cols).rank() }
+    if cols.is_empty() {
+        0
+    } else {
+        ca.select_columns(&cols).rank()
+    }
 }
 
 fn verdict(a: &Airframe, ca: &Matrix<Q23>, table: &FacetTable, p: Pattern) -> PatternVerdict {
@@ -144,7 +163,11 @@ fn verdict(a: &Airframe, ca: &Matrix<Q23>, table: &FacetTable, p: Pattern) -> Pa
         rank,
         compensable,
         compensable_unlimited: unlimited,
-        acai: if rank == 4 { acai(table, &working, f_max.as_ref()) } else { 0.0 },
+        acai: if rank == 4 {
+            acai(table, &working, f_max.as_ref())
+        } else {
+            0.0
+        },
         min_thrust_to_weight: threshold.map(|t| t * Q23::from(n as i64) / weight.clone()),
     }
 }
@@ -156,7 +179,14 @@ impl FailureAnalysis {
 
     /// Number of failed rotors → number of compensable patterns.
     pub fn counts(&self) -> Vec<(usize, usize)> {
-        (0..=self.max_failures).map(|k| (k, self.compensable().filter(|v| v.pattern.len() == k).count())).collect()
+        (0..=self.max_failures)
+            .map(|k| {
+                (
+                    k,
+                    self.compensable().filter(|v| v.pattern.len() == k).count(),
+                )
+            })
+            .collect()
     }
 
     pub fn get(&self, p: Pattern) -> Option<&PatternVerdict> {

@@ -28,8 +28,11 @@ pub struct Lattice {
 impl Lattice {
     pub fn new(analysis: &FailureAnalysis) -> Lattice {
         let mut graph = DiGraph::new();
-        let index: HashMap<Pattern, NodeIndex> =
-            analysis.verdicts.iter().map(|v| (v.pattern, graph.add_node((v.pattern, v.compensable)))).collect();
+        let index: HashMap<Pattern, NodeIndex> = analysis
+            .verdicts
+            .iter()
+            .map(|v| (v.pattern, graph.add_node((v.pattern, v.compensable))))
+            .collect();
         for v in &analysis.verdicts {
             for r in 0..analysis.rotors {
                 let bigger = Pattern(v.pattern.0 | 1 << r);
@@ -38,21 +41,43 @@ impl Lattice {
                 }
             }
         }
-        let parents_ok = |n: NodeIndex| graph.neighbors_directed(n, petgraph::Incoming).all(|p| graph[p].1);
-        let minimal_uncompensable =
-            graph.node_indices().filter(|&n| !graph[n].1 && parents_ok(n)).map(|n| graph[n].0).collect();
+        let parents_ok = |n: NodeIndex| {
+            graph
+                .neighbors_directed(n, petgraph::Incoming)
+                .all(|p| graph[p].1)
+        };
+        let minimal_uncompensable = graph
+            .node_indices()
+            .filter(|&n| !graph[n].1 && parents_ok(n))
+            .map(|n| graph[n].0)
+            .collect();
         let hovers = analysis.get(Pattern(0)).is_some_and(|v| v.compensable);
-        let closed_under_subsets = hovers.then(|| graph.node_indices().filter(|&n| graph[n].1).all(parents_ok));
+        let closed_under_subsets =
+            hovers.then(|| graph.node_indices().filter(|&n| graph[n].1).all(parents_ok));
         let tolerates_any = (0..=analysis.max_failures)
-            .take_while(|&k| analysis.verdicts.iter().filter(|v| v.pattern.len() == k).all(|v| v.compensable))
+            .take_while(|&k| {
+                analysis
+                    .verdicts
+                    .iter()
+                    .filter(|v| v.pattern.len() == k)
+                    .all(|v| v.compensable)
+            })
             .last();
         let longest_safe_sequence = hovers.then(|| longest_safe(&graph));
-        Lattice { graph, minimal_uncompensable, hovers, closed_under_subsets, tolerates_any, longest_safe_sequence }
+        Lattice {
+            graph,
+            minimal_uncompensable,
+            hovers,
+            closed_under_subsets,
+            tolerates_any,
+            longest_safe_sequence,
+        }
     }
 
     /// Graphviz DOT: compensable patterns green, others red.
     pub fn to_dot(&self) -> String {
-        let mut s = String::from("digraph failures {\n  rankdir=TB;\n  node [shape=box, style=filled];\n");
+        let mut s =
+            String::from("digraph failures {\n  rankdir=TB;\n  node [shape=box, style=filled];\n");
         for n in self.graph.node_indices() {
             let (p, ok) = self.graph[n];
             let color = if ok { "palegreen" } else { "lightpink" };
@@ -60,7 +85,11 @@ impl Lattice {
         }
         for e in self.graph.edge_indices() {
             let (a, b) = self.graph.edge_endpoints(e).expect("edge of this graph");
-            let _ = writeln!(s, "  n{} -> n{} [label=\"{}\"];", self.graph[a].0 .0, self.graph[b].0 .0, self.graph[e]);
+            let _ = writeln!(
+                s,
+                "  n{} -> n{} [label=\"{}\"];",
+                self.graph[a].0.0, self.graph[b].0.0, self.graph[e]
+            );
         }
         s.push_str("}\n");
         s
@@ -75,7 +104,10 @@ fn longest_safe(graph: &DiGraph<(Pattern, bool), usize>) -> Pattern {
     let mut safe = vec![false; graph.node_count()];
     let mut best = Pattern(0);
     for n in order {
-        let ok = graph[n].1 && graph.neighbors_directed(n, petgraph::Incoming).all(|p| safe[p.index()]);
+        let ok = graph[n].1
+            && graph
+                .neighbors_directed(n, petgraph::Incoming)
+                .all(|p| safe[p.index()]);
         safe[n.index()] = ok;
         if ok && graph[n].0.len() > best.len() {
             best = graph[n].0;

@@ -26,9 +26,12 @@ mod lattice;
 pub mod wrench_set;
 
 pub use allocation::{
-    allocation, check_distributor, distributor, hover_high_frequency_gain, masked_effectiveness, sign_pattern,
-    DistributorCheck, DistributorRow,
+    DistributorCheck, DistributorRow, allocation, check_distributor, distributor,
+    hover_high_frequency_gain, masked_effectiveness, sign_pattern,
 };
-pub use analysis::{analyze, default_max_failures, patterns_of_size, AnalysisError, FailureAnalysis, Pattern, PatternVerdict};
-pub use attainable::{hover_failure, unreachable, Unreachable};
+pub use analysis::{
+    AnalysisError, FailureAnalysis, Pattern, PatternVerdict, analyze, default_max_failures,
+    patterns_of_size,
+};
+pub use attainable::{Unreachable, hover_failure, unreachable};
 pub use lattice::Lattice;

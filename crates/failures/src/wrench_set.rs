@@ -37,7 +37,8 @@ pub struct FacetTable {
 
 fn det3(m: [[&Q23; 3]; 3]) -> Q23 {
     let minor = |a: &Q23, b: &Q23, c: &Q23, d: &Q23| a.mul_ref(d) - b.mul_ref(c);
-    m[0][0].mul_ref(&minor(m[1][1], m[1][2], m[2][1], m[2][2])) - m[0][1].mul_ref(&minor(m[1][0], m[1][2], m[2][0], m[2][2]))
+    m[0][0].mul_ref(&minor(m[1][1], m[1][2], m[2][1], m[2][2]))
+        - m[0][1].mul_ref(&minor(m[1][0], m[1][2], m[2][0], m[2][2]))
         + m[0][2].mul_ref(&minor(m[1][0], m[1][1], m[2][0], m[2][1]))
 }
 
@@ -59,7 +60,9 @@ impl FacetTable {
     /// All triples of rotors with independent columns of `ca` (4 × n).
     pub fn new(ca: &Matrix<Q23>, hover: &[Q23; 4]) -> FacetTable {
         let n = ca.cols();
-        let cols: Vec<[Q23; 4]> = (0..n).map(|j| std::array::from_fn(|i| ca[(i, j)].clone())).collect();
+        let cols: Vec<[Q23; 4]> = (0..n)
+            .map(|j| std::array::from_fn(|i| ca[(i, j)].clone()))
+            .collect();
         let mut facets = Vec::new();
         for i in 0..n {
             for j in i + 1..n {
@@ -85,7 +88,9 @@ impl FacetTable {
 
     /// The facets whose spanning rotors all work (`working[j]` for rotor j).
     pub fn spanned_by<'a>(&'a self, working: &'a [bool]) -> impl Iterator<Item = &'a Facet> + 'a {
-        self.facets.iter().filter(move |f| f.spanned_by.iter().all(|&r| working[r]))
+        self.facets
+            .iter()
+            .filter(move |f| f.spanned_by.iter().all(|&r| working[r]))
     }
 }
 
@@ -104,7 +109,13 @@ pub(crate) fn sides(f: &Facet, working: &[bool]) -> (bool, bool) {
 pub(crate) fn extents(f: &Facet, working: &[bool]) -> (Q23, Q23) {
     let mut p = Q23::zero();
     let mut n = Q23::zero();
-    for ((d, s), _) in f.dots.iter().zip(&f.dot_signs).zip(working).filter(|(_, w)| **w) {
+    for ((d, s), _) in f
+        .dots
+        .iter()
+        .zip(&f.dot_signs)
+        .zip(working)
+        .filter(|(_, w)| **w)
+    {
         match s {
             Sign::Positive => p = p + d.clone(),
             Sign::Negative => n = n - d.clone(),
@@ -152,8 +163,14 @@ pub fn min_thrust_limit(table: &FacetTable, working: &[bool]) -> Q23 {
         let b = &f.at_hover;
         let r = match b.sign() {
             Sign::Zero => continue,
-            Sign::Positive => Ratio { num: b.clone(), den: extents(f, working).0 },
-            Sign::Negative => Ratio { num: -b.clone(), den: extents(f, working).1 },
+            Sign::Positive => Ratio {
+                num: b.clone(),
+                den: extents(f, working).0,
+            },
+            Sign::Negative => Ratio {
+                num: -b.clone(),
+                den: extents(f, working).1,
+            },
         };
         if best.as_ref().is_none_or(|cur| r.exceeds(cur)) {
             best = Some(r);

@@ -13,7 +13,10 @@ struct Parser<'a> {
 
 impl Parser<'_> {
     fn err(&self, why: &str) -> ParseRationalError {
-        ParseRationalError(format!("'{}' is not an exact expression: {why} at position {}", self.s, self.pos))
+        ParseRationalError(format!(
+            "'{}' is not an exact expression: {why} at position {}",
+            self.s, self.pos
+        ))
     }
 
     fn skip_ws(&mut self) {
@@ -52,7 +55,9 @@ impl Parser<'_> {
                 acc = acc * self.unary()?;
             } else if self.eat("/") {
                 let d = self.unary()?;
-                acc = acc.checked_div(&d).ok_or_else(|| self.err("division by zero"))?;
+                acc = acc
+                    .checked_div(&d)
+                    .ok_or_else(|| self.err("division by zero"))?;
             } else {
                 return Ok(acc);
             }
@@ -69,16 +74,26 @@ impl Parser<'_> {
     fn atom(&mut self) -> Result<Q23, ParseRationalError> {
         if self.eat("(") {
             let v = self.sum()?;
-            return if self.eat(")") { Ok(v) } else { Err(self.err("missing ')'")) };
+            return if self.eat(")") {
+                Ok(v)
+            } else {
+                Err(self.err("missing ')'"))
+            };
         }
-        for (names, value) in [(["sqrt2", "√2"], Q23::sqrt2()), (["sqrt3", "√3"], Q23::sqrt3()), (["sqrt6", "√6"], Q23::sqrt6())] {
+        for (names, value) in [
+            (["sqrt2", "√2"], Q23::sqrt2()),
+            (["sqrt3", "√3"], Q23::sqrt3()),
+            (["sqrt6", "√6"], Q23::sqrt6()),
+        ] {
             if names.iter().any(|n| self.eat(n)) {
                 return Ok(value);
             }
         }
         self.skip_ws();
         let rest = &self.s[self.pos..];
-        let len = rest.find(|c: char| !(c.is_ascii_digit() || c == '.')).unwrap_or(rest.len());
+        let len = rest
+            .find(|c: char| !(c.is_ascii_digit() || c == '.'))
+            .unwrap_or(rest.len());
         if len == 0 {
             return Err(self.err("expected a number, sqrt2, sqrt3, sqrt6 or '('"));
         }
@@ -94,6 +109,10 @@ impl Q23 {
         let mut p = Parser { s, pos: 0 };
         let v = p.sum()?;
         p.skip_ws();
-        if p.pos == s.len() { Ok(v) } else { Err(p.err("unexpected text")) }
+        if p.pos == s.len() {
+            Ok(v)
+        } else {
+            Err(p.err("unexpected text"))
+        }
     }
 }

@@ -58,11 +58,16 @@ impl Q23 {
 
     /// `Some(q)` when the value is rational.
     pub fn to_q(&self) -> Option<Q> {
-        self.c[1..].iter().all(Q::is_zero).then(|| self.c[0].clone())
+        self.c[1..]
+            .iter()
+            .all(Q::is_zero)
+            .then(|| self.c[0].clone())
     }
 
     pub fn scale(&self, k: &Q) -> Q23 {
-        Q23 { c: self.c.clone().map(|x| x * k.clone()) }
+        Q23 {
+            c: self.c.clone().map(|x| x * k.clone()),
+        }
     }
 
     /// The image under the automorphism √2 ↦ s2·√2, √3 ↦ s3·√3.
@@ -117,7 +122,9 @@ impl Sub for Q23 {
 impl Neg for Q23 {
     type Output = Q23;
     fn neg(self) -> Q23 {
-        Q23 { c: self.c.map(|x| -x) }
+        Q23 {
+            c: self.c.map(|x| -x),
+        }
     }
 }
 
@@ -166,7 +173,10 @@ impl Field for Q23 {
         }
         let (p, q) = self.split3();
         let (p2, q2) = (q2_mul(&p, &p), q2_mul(&q, &q));
-        let n: Q2 = (&p2.0 - &(Q::from(3) * q2.0.clone()), &p2.1 - &(Q::from(3) * q2.1));
+        let n: Q2 = (
+            &p2.0 - &(Q::from(3) * q2.0.clone()),
+            &p2.1 - &(Q::from(3) * q2.1),
+        );
         let norm = &n.0 * &n.0 - &(Q::from(2) * (&n.1 * &n.1));
         let n_inv = Q23::new(&n.0 / &norm, -(&n.1 / &norm), Q::zero(), Q::zero());
         Some(self.conjugate(false, true) * n_inv)
@@ -261,8 +271,16 @@ impl fmt::Display for Q23 {
             };
             let mag = c.abs();
             let (num, den) = (mag.numer().clone(), mag.denom().clone());
-            let num = if i > 0 && num == 1.into() { String::new() } else { num.to_string() };
-            let den = if den == 1.into() { String::new() } else { format!("/{den}") };
+            let num = if i > 0 && num == 1.into() {
+                String::new()
+            } else {
+                num.to_string()
+            };
+            let den = if den == 1.into() {
+                String::new()
+            } else {
+                format!("/{den}")
+            };
             write!(f, "{sep}{num}{}{den}", ROOT[i])?;
             first = false;
         }

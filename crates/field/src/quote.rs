@@ -24,14 +24,22 @@ fn cut(s: &str, max: usize) -> String {
     // Escape lazily: only the first max + 1 characters are ever looked at.
     let escaped: Vec<char> = s
         .chars()
-        .flat_map(|c| if c.is_control() { c.escape_default().collect() } else { vec![c] })
+        .flat_map(|c| {
+            if c.is_control() {
+                c.escape_default().collect()
+            } else {
+                vec![c]
+            }
+        })
         .take(max + 1)
         .collect();
     if escaped.len() <= max {
         return escaped.into_iter().collect();
     }
     let tail = format!("… ({} bytes)", s.len());
-    let head: String = escaped[..max.saturating_sub(tail.chars().count())].iter().collect();
+    let head: String = escaped[..max.saturating_sub(tail.chars().count())]
+        .iter()
+        .collect();
     head + &tail
 }
 

@@ -47,10 +47,18 @@ impl NumberLimits {
     /// Every number a user writes (model files, scenarios, command-line flags):
     /// generous for real airframes (masses, inertias and coefficients written
     /// to 40 significant digits, scaled by up to 10^±30).
-    pub const INPUT: NumberLimits = NumberLimits { max_len: 60, max_digits: 40, max_exponent: 30 };
+    pub const INPUT: NumberLimits = NumberLimits {
+        max_len: 60,
+        max_digits: 40,
+        max_exponent: 30,
+    };
     /// The default of [`Q::parse`] (certificates, claims, internal text): large
     /// but finite, so no text can ask for an unbounded power of ten.
-    pub const DEFAULT: NumberLimits = NumberLimits { max_len: 4096, max_digits: 4096, max_exponent: 4096 };
+    pub const DEFAULT: NumberLimits = NumberLimits {
+        max_len: 4096,
+        max_digits: 4096,
+        max_exponent: 4096,
+    };
 }
 
 /// An unsigned-or-signed decimal "-12.5e3" (no '/') within `limits`.
@@ -76,18 +84,33 @@ fn decimal(t: &str, limits: &NumberLimits) -> Result<BigRational, String> {
     if int_part.is_empty() && frac_part.is_empty() {
         return Err("no digits".into());
     }
-    if !int_part.bytes().chain(frac_part.bytes()).all(|c| c.is_ascii_digit()) {
+    if !int_part
+        .bytes()
+        .chain(frac_part.bytes())
+        .all(|c| c.is_ascii_digit())
+    {
         return Err("unexpected character".into());
     }
     let all = format!("{int_part}{frac_part}");
     let significant = all.trim_start_matches('0');
     if significant.len() > limits.max_digits {
-        return Err(format!("more than {} significant digits", limits.max_digits));
+        return Err(format!(
+            "more than {} significant digits",
+            limits.max_digits
+        ));
     }
-    let n = BigInt::from_str(if significant.is_empty() { "0" } else { significant }).map_err(|_| "bad digits".to_string())?;
+    let n = BigInt::from_str(if significant.is_empty() {
+        "0"
+    } else {
+        significant
+    })
+    .map_err(|_| "bad digits".to_string())?;
     // |scale| ≤ max_exponent + max_len: bounded by the checks above.
     let scale = exp as i64 - frac_part.len() as i64;
-    let power = BigRational::from_integer(num_traits::pow(BigInt::from(10), scale.unsigned_abs() as usize));
+    let power = BigRational::from_integer(num_traits::pow(
+        BigInt::from(10),
+        scale.unsigned_abs() as usize,
+    ));
     let q = BigRational::from_integer(n);
     let q = if scale >= 0 { q * power } else { q / power };
     Ok(if neg { -q } else { q })
@@ -202,7 +225,9 @@ impl Q {
     /// [`Q::parse`] with the text bounded by `limits`, checked before any
     /// arithmetic, so no accepted text costs more than a few hundred digits.
     pub fn parse_within(s: &str, limits: &NumberLimits) -> Result<Q, ParseRationalError> {
-        let bad = |why: String| ParseRationalError(format!("{} is not an exact number: {why}", crate::quote(s)));
+        let bad = |why: String| {
+            ParseRationalError(format!("{} is not an exact number: {why}", crate::quote(s)))
+        };
         let t = s.trim();
         if t.len() > limits.max_len {
             return Err(bad(format!("longer than {} characters", limits.max_len)));
@@ -213,7 +238,9 @@ impl Q {
             return Err(bad("more than one '/'".into()));
         }
         let n = decimal(n.trim(), limits).map_err(bad)?;
-        let Some(d) = d else { return Ok(Q::from_big(n)) };
+        let Some(d) = d else {
+            return Ok(Q::from_big(n));
+        };
         let d = decimal(d.trim(), limits).map_err(|why| bad(format!("denominator: {why}")))?;
         if d.is_zero() {
             return Err(bad("zero denominator".into()));
@@ -237,12 +264,17 @@ impl Q {
         if !rest.is_one() || digits == 0 {
             return self.to_string();
         }
-        let scaled = (self.to_big() * BigRational::from_integer(num_traits::pow(BigInt::from(10), digits as usize))).to_integer();
+        let scaled = (self.to_big()
+            * BigRational::from_integer(num_traits::pow(BigInt::from(10), digits as usize)))
+        .to_integer();
         let text = scaled.abs().to_string();
         let width = digits as usize + 1;
         let padded = format!("{text:0>width$}");
         let (int, frac) = padded.split_at(padded.len() - digits as usize);
-        format!("{}{int}.{frac}", if scaled.is_negative() { "-" } else { "" })
+        format!(
+            "{}{int}.{frac}",
+            if scaled.is_negative() { "-" } else { "" }
+        )
     }
 
     fn add_impl(&self, rhs: &Q) -> Q {
@@ -251,7 +283,10 @@ impl Q {
                 if b == d {
                     Q::from_i128(*a as i128 + *c as i128, *b as i128)
                 } else {
-                    Q::from_i128(*a as i128 * *d as i128 + *c as i128 * *b as i128, *b as i128 * *d as i128)
+                    Q::from_i128(
+                        *a as i128 * *d as i128 + *c as i128 * *b as i128,
+                        *b as i128 * *d as i128,
+                    )
                 }
             }
             _ => Q::from_big(self.to_big() + rhs.to_big()),
@@ -260,7 +295,9 @@ impl Q {
 
     fn mul_impl(&self, rhs: &Q) -> Q {
         match (&self.0, &rhs.0) {
-            (Repr::Small(a, b), Repr::Small(c, d)) => Q::from_i128(*a as i128 * *c as i128, *b as i128 * *d as i128),
+            (Repr::Small(a, b), Repr::Small(c, d)) => {
+                Q::from_i128(*a as i128 * *c as i128, *b as i128 * *d as i128)
+            }
             _ => Q::from_big(self.to_big() * rhs.to_big()),
         }
     }
@@ -268,7 +305,9 @@ impl Q {
     fn div_impl(&self, rhs: &Q) -> Q {
         assert!(!rhs.is_zero(), "Q: division by zero");
         match (&self.0, &rhs.0) {
-            (Repr::Small(a, b), Repr::Small(c, d)) => Q::from_i128(*a as i128 * *d as i128, *b as i128 * *c as i128),
+            (Repr::Small(a, b), Repr::Small(c, d)) => {
+                Q::from_i128(*a as i128 * *d as i128, *b as i128 * *c as i128)
+            }
             _ => Q::from_big(self.to_big() / rhs.to_big()),
         }
     }
@@ -298,7 +337,9 @@ impl Hash for Q {
 impl Ord for Q {
     fn cmp(&self, other: &Q) -> Ordering {
         match (&self.0, &other.0) {
-            (Repr::Small(a, b), Repr::Small(c, d)) => (*a as i128 * *d as i128).cmp(&(*c as i128 * *b as i128)),
+            (Repr::Small(a, b), Repr::Small(c, d)) => {
+                (*a as i128 * *d as i128).cmp(&(*c as i128 * *b as i128))
+            }
             _ => self.to_big().cmp(&other.to_big()),
         }
     }
@@ -478,7 +519,9 @@ impl OrderedField for Q {
     }
     fn to_f64(&self) -> f64 {
         match &self.0 {
-            Repr::Small(n, d) if n.unsigned_abs() < 1 << 53 && *d < 1 << 53 => *n as f64 / *d as f64,
+            Repr::Small(n, d) if n.unsigned_abs() < 1 << 53 && *d < 1 << 53 => {
+                *n as f64 / *d as f64
+            }
             _ => self.to_big().to_f64().unwrap_or(f64::NAN),
         }
     }

@@ -8,9 +8,18 @@ use rotorproof_field::{Field, OrderedField, Q, Q23, Sign};
 fn check_field_laws<F: Field>(a: F, b: F, c: F) {
     assert_eq!(a.clone() + b.clone(), b.clone() + a.clone());
     assert_eq!(a.clone() * b.clone(), b.clone() * a.clone());
-    assert_eq!((a.clone() + b.clone()) + c.clone(), a.clone() + (b.clone() + c.clone()));
-    assert_eq!((a.clone() * b.clone()) * c.clone(), a.clone() * (b.clone() * c.clone()));
-    assert_eq!(a.clone() * (b.clone() + c.clone()), a.clone() * b.clone() + a.clone() * c.clone());
+    assert_eq!(
+        (a.clone() + b.clone()) + c.clone(),
+        a.clone() + (b.clone() + c.clone())
+    );
+    assert_eq!(
+        (a.clone() * b.clone()) * c.clone(),
+        a.clone() * (b.clone() * c.clone())
+    );
+    assert_eq!(
+        a.clone() * (b.clone() + c.clone()),
+        a.clone() * b.clone() + a.clone() * c.clone()
+    );
     assert_eq!(a.clone() + F::zero(), a);
     assert_eq!(a.clone() * F::one(), a);
     assert!((a.clone() - a.clone()).is_zero());
@@ -98,7 +107,10 @@ fn inverse_of_a_mixed_element() {
 fn trig_table_satisfies_identities() {
     for k in -30..30 {
         let (s, c) = (sin_15(k), cos_15(k));
-        assert!((s.clone() * s.clone() + c.clone() * c.clone()).is_one(), "k = {k}");
+        assert!(
+            (s.clone() * s.clone() + c.clone() * c.clone()).is_one(),
+            "k = {k}"
+        );
         let angle = (k as f64 * 15.0).to_radians();
         assert!((s.to_f64() - angle.sin()).abs() < 1e-12, "sin k = {k}");
         assert!((c.to_f64() - angle.cos()).abs() < 1e-12, "cos k = {k}");
@@ -115,7 +127,13 @@ fn rationals_parse_exactly() {
     assert_eq!(Q::parse("-1.25e-2").unwrap(), Q::new(-1, 80));
     assert_eq!(Q::parse("9/40").unwrap(), Q::new(9, 40));
     assert_eq!(Q::parse("3").unwrap(), Q::from(3));
-    for (s, d) in [("9.8", "9.8"), ("-0.0025", "-0.0025"), ("1/3", "1/3"), ("7", "7"), ("1/8", "0.125")] {
+    for (s, d) in [
+        ("9.8", "9.8"),
+        ("-0.0025", "-0.0025"),
+        ("1/3", "1/3"),
+        ("7", "7"),
+        ("1/8", "0.125"),
+    ] {
         assert_eq!(Q::parse(s).unwrap().to_decimal_string(), d);
     }
     for bad in ["", "abc", "1/0", "1.2.3", "--1", "1e99999"] {
@@ -135,10 +153,19 @@ fn display_is_readable() {
 #[test]
 fn expressions_parse_exactly() {
     let e = |s: &str| Q23::parse(s).unwrap();
-    assert_eq!(e("(8 + sqrt3)/44"), (Q23::from(8) + Q23::sqrt3()) / Q23::from(44));
-    assert_eq!(e("-3*√3/26 - 1/13"), -(Q23::sqrt3() * Q23::from(3)) / Q23::from(26) - Q23::from(Q::new(1, 13)));
+    assert_eq!(
+        e("(8 + sqrt3)/44"),
+        (Q23::from(8) + Q23::sqrt3()) / Q23::from(44)
+    );
+    assert_eq!(
+        e("-3*√3/26 - 1/13"),
+        -(Q23::sqrt3() * Q23::from(3)) / Q23::from(26) - Q23::from(Q::new(1, 13))
+    );
     assert_eq!(e("sqrt2*sqrt3"), Q23::sqrt6());
-    assert_eq!(e("0.2 * (sqrt6 + sqrt2) / 4"), rotorproof_field::trig::cos_15(1) * Q23::from(Q::new(1, 5)));
+    assert_eq!(
+        e("0.2 * (sqrt6 + sqrt2) / 4"),
+        rotorproof_field::trig::cos_15(1) * Q23::from(Q::new(1, 5))
+    );
     assert_eq!(e("--1"), Q23::one());
     for bad in ["", "1/0", "sqrt5", "(1", "1 2", "2*"] {
         assert!(Q23::parse(bad).is_err(), "{bad}");
@@ -153,7 +180,10 @@ fn input_numbers_are_bounded_before_arithmetic() {
     let forty = "1234567890".repeat(4);
     assert_eq!(ok(&forty), Q::parse(&forty).unwrap());
     assert_eq!(ok("1e30") * ok("1e-30"), Q::from(1));
-    assert_eq!(ok(&format!("0.{forty}")), Q::parse(&forty).unwrap() / Q::parse("1e40").unwrap());
+    assert_eq!(
+        ok(&format!("0.{forty}")),
+        Q::parse(&forty).unwrap() / Q::parse("1e40").unwrap()
+    );
     assert!(err(&format!("{forty}1")).contains("more than 40 significant digits"));
     assert!(err(&format!("1/{forty}1")).contains("denominator: more than 40"));
     assert!(err("1e31").contains("exponent beyond ±30"));

@@ -27,7 +27,11 @@ pub struct Realization<F> {
 /// B_c = e_q, C_c = (ñ_0..ñ_{q−1}). Being in lowest terms makes each block
 /// minimal, so the compensator adds no hidden modes beyond the poles of w.
 pub fn realize_diagonal<F: Field>(w: &[RatFn<F>]) -> Result<Realization<F>, CompensatorError> {
-    let blocks: Vec<Block<F>> = w.iter().enumerate().map(|(j, wj)| realize_one(j, wj)).collect::<Result<_, _>>()?;
+    let blocks: Vec<Block<F>> = w
+        .iter()
+        .enumerate()
+        .map(|(j, wj)| realize_one(j, wj))
+        .collect::<Result<_, _>>()?;
     let q: usize = blocks.iter().map(|b| b.den.len()).sum();
     let m = w.len();
     let mut a = Matrix::zeros(q, q);
@@ -72,7 +76,11 @@ fn realize_one<F: Field>(j: usize, w: &RatFn<F>) -> Result<Block<F>, Compensator
     let feedthrough = num.coeff(q);
     // ñ = n − D·d has degree < q; d is monic (RatFn's canonical form).
     let rest = num.sub_ref(&den.scale(&feedthrough));
-    Ok(Block { den: (0..q).map(|k| den.coeff(k)).collect(), num: (0..q).map(|k| rest.coeff(k)).collect(), feedthrough })
+    Ok(Block {
+        den: (0..q).map(|k| den.coeff(k)).collect(),
+        num: (0..q).map(|k| rest.coeff(k)).collect(),
+        feedthrough,
+    })
 }
 
 /// The series connection u = W_c(s)·v into the plant: state (x, x_c),
@@ -87,7 +95,10 @@ pub fn series_with_compensator<F: Field>(
     w: &[RatFn<F>],
 ) -> Result<StateSpace<F>, CompensatorError> {
     if w.len() != plant.inputs() {
-        return Err(CompensatorError::WrongLength { inputs: plant.inputs(), found: w.len() });
+        return Err(CompensatorError::WrongLength {
+            inputs: plant.inputs(),
+            found: w.len(),
+        });
     }
     let r = realize_diagonal(w)?;
     let (n, q) = (plant.states(), r.a.rows());
@@ -99,8 +110,20 @@ pub fn series_with_compensator<F: Field>(
         (false, true) => F::zero(),
         (false, false) => r.a[(i - n, j - n)].clone(),
     });
-    let b = Matrix::from_fn(n + q, w.len(), |i, j| if i < n { bd[(i, j)].clone() } else { r.b[(i - n, j)].clone() });
-    let c = Matrix::from_fn(plant.outputs(), n + q, |i, j| if j < n { plant.c()[(i, j)].clone() } else { F::zero() });
+    let b = Matrix::from_fn(n + q, w.len(), |i, j| {
+        if i < n {
+            bd[(i, j)].clone()
+        } else {
+            r.b[(i - n, j)].clone()
+        }
+    });
+    let c = Matrix::from_fn(plant.outputs(), n + q, |i, j| {
+        if j < n {
+            plant.c()[(i, j)].clone()
+        } else {
+            F::zero()
+        }
+    });
     // Shapes agree by construction; map the impossible error rather than panic.
     StateSpace::new(a, b, c).map_err(|error| CompensatorError::System { index: 0, error })
 }
@@ -145,17 +168,25 @@ pub fn compensate<F: Field>(
             })
         })
         .collect::<Result<_, _>>()?;
-    let interactors: Vec<Result<Interactor<F>, InteractorError>> =
-        compensated.iter().map(|p| left_interactor_with_shift(p.a(), p.b(), p.c(), shift)).collect();
+    let interactors: Vec<Result<Interactor<F>, InteractorError>> = compensated
+        .iter()
+        .map(|p| left_interactor_with_shift(p.a(), p.b(), p.c(), shift))
+        .collect();
     let uniform_diagonal = uniform_diagonal(&interactors);
-    Ok(CompensationReport { compensated, interactors, uniform_diagonal })
+    Ok(CompensationReport {
+        compensated,
+        interactors,
+        uniform_diagonal,
+    })
 }
 
 fn uniform_diagonal<F: Field>(interactors: &[Result<Interactor<F>, InteractorError>]) -> bool {
     let Some(Ok(first)) = interactors.first() else {
         return false;
     };
-    interactors.iter().all(|x| x.as_ref().is_ok_and(|x| x.diagonal && x.same_xi(first)))
+    interactors
+        .iter()
+        .all(|x| x.as_ref().is_ok_and(|x| x.diagonal && x.same_xi(first)))
 }
 
 /// w(s) = 1/(s + b)^k, the building block of (7.11).

@@ -9,7 +9,9 @@
 //!   with known signs, via [`crate::left_interactor_with_shift`].
 
 use crate::system::{StateSpace, check_shapes};
-use crate::{Interactor, InteractorError, SystemError, ZeroError, left_interactor_with_shift, sign_pattern};
+use crate::{
+    Interactor, InteractorError, SystemError, ZeroError, left_interactor_with_shift, sign_pattern,
+};
 use rotorproof_field::{Field, OrderedField, Q};
 use rotorproof_matrix::Matrix;
 use rotorproof_poly::{Poly, routh_hurwitz};
@@ -23,14 +25,24 @@ use rotorproof_poly::{Poly, routh_hurwitz};
 /// agree for a minimal realisation. A nonzero constant z means no finite
 /// zeros. Only n rows contain s, so deg z ≤ n: z is interpolated exactly
 /// from its values at s = 0, 1, …, n (Newton divided differences).
-pub fn zero_polynomial<F: Field>(a: &Matrix<F>, b: &Matrix<F>, c: &Matrix<F>) -> Result<Poly<F>, ZeroError> {
+pub fn zero_polynomial<F: Field>(
+    a: &Matrix<F>,
+    b: &Matrix<F>,
+    c: &Matrix<F>,
+) -> Result<Poly<F>, ZeroError> {
     check_shapes(a, b, c)?;
     if c.rows() != b.cols() {
-        return Err(ZeroError::NotSquare { outputs: c.rows(), inputs: b.cols() });
+        return Err(ZeroError::NotSquare {
+            outputs: c.rows(),
+            inputs: b.cols(),
+        });
     }
     let n = a.rows();
     let xs: Vec<F> = (0..=n).map(|k| F::from_i64(k as i64)).collect();
-    let ys: Vec<F> = xs.iter().map(|x| system_matrix_at(a, b, c, x).determinant()).collect();
+    let ys: Vec<F> = xs
+        .iter()
+        .map(|x| system_matrix_at(a, b, c, x).determinant())
+        .collect();
     Ok(newton_interpolate(&xs, &ys))
 }
 
@@ -53,13 +65,20 @@ fn newton_interpolate<F: Field>(xs: &[F], ys: &[F]) -> Poly<F> {
         for k in (level..xs.len()).rev() {
             let dx = xs[k].sub_ref(&xs[k - level]);
             // Distinct nodes: dx ≠ 0 in characteristic zero.
-            coef[k] = coef[k].sub_ref(&coef[k - 1]).checked_div(&dx).unwrap_or_else(F::zero);
+            coef[k] = coef[k]
+                .sub_ref(&coef[k - 1])
+                .checked_div(&dx)
+                .unwrap_or_else(F::zero);
         }
     }
     // Horner on the Newton basis: p = c_0 + (s − x_0)(c_1 + (s − x_1)(…)).
-    coef.iter().zip(xs).rev().fold(Poly::zero(), |acc, (ck, xk)| {
-        acc.mul_ref(&Poly::from_coeffs(vec![-xk.clone(), F::one()])).add_ref(&Poly::constant(ck.clone()))
-    })
+    coef.iter()
+        .zip(xs)
+        .rev()
+        .fold(Poly::zero(), |acc, (ck, xk)| {
+            acc.mul_ref(&Poly::from_coeffs(vec![-xk.clone(), F::one()]))
+                .add_ref(&Poly::constant(ck.clone()))
+        })
 }
 
 /// The controllable/uncontrollable split of (A, B).
@@ -82,7 +101,10 @@ pub struct ControllabilitySplit<F: Field> {
 /// that follow in rref([V | I]) completes it to a basis T. The subspace is
 /// A-invariant, so T⁻¹AT is block upper triangular and the eigenvalues of
 /// A22 are exactly the uncontrollable modes.
-pub fn controllability_split<F: Field>(a: &Matrix<F>, b: &Matrix<F>) -> Result<ControllabilitySplit<F>, SystemError> {
+pub fn controllability_split<F: Field>(
+    a: &Matrix<F>,
+    b: &Matrix<F>,
+) -> Result<ControllabilitySplit<F>, SystemError> {
     let c = Matrix::zeros(0, a.cols());
     check_shapes(a, b, &c)?;
     let n = a.rows();
@@ -95,7 +117,12 @@ pub fn controllability_split<F: Field>(a: &Matrix<F>, b: &Matrix<F>) -> Result<C
     let rest: Vec<usize> = (r..n).collect();
     let a22 = transformed.submatrix(&rest, &rest);
     let uncontrollable_polynomial = Poly::from_coeffs(a22.characteristic_polynomial_coeffs());
-    Ok(ControllabilitySplit { rank: r, basis: t, transformed, uncontrollable_polynomial })
+    Ok(ControllabilitySplit {
+        rank: r,
+        basis: t,
+        transformed,
+        uncontrollable_polynomial,
+    })
 }
 
 /// Independent columns of [B, AB, …, A^{n−1}B] spanning the controllable subspace.
@@ -113,20 +140,31 @@ fn krylov_basis<F: Field>(a: &Matrix<F>, b: &Matrix<F>) -> Matrix<F> {
 
 /// [V W] with W chosen among the unit vectors.
 fn complete_basis<F: Field>(v: &Matrix<F>, n: usize) -> Matrix<F> {
-    let aug = v.hstack(&Matrix::identity(n)).unwrap_or_else(|_| Matrix::identity(n));
+    let aug = v
+        .hstack(&Matrix::identity(n))
+        .unwrap_or_else(|_| Matrix::identity(n));
     let (_, pivots) = aug.rref();
     aug.select_columns(&pivots)
 }
 
 /// det(sI − A22) of the uncontrollable block of (A, B) (1 if controllable).
-pub fn uncontrollable_polynomial<F: Field>(a: &Matrix<F>, b: &Matrix<F>) -> Result<Poly<F>, SystemError> {
+pub fn uncontrollable_polynomial<F: Field>(
+    a: &Matrix<F>,
+    b: &Matrix<F>,
+) -> Result<Poly<F>, SystemError> {
     Ok(controllability_split(a, b)?.uncontrollable_polynomial)
 }
 
 /// The polynomial of the unobservable modes of (A, C), by duality with (Aᵀ, Cᵀ).
-pub fn unobservable_polynomial<F: Field>(a: &Matrix<F>, c: &Matrix<F>) -> Result<Poly<F>, SystemError> {
+pub fn unobservable_polynomial<F: Field>(
+    a: &Matrix<F>,
+    c: &Matrix<F>,
+) -> Result<Poly<F>, SystemError> {
     if c.cols() != a.rows() {
-        return Err(SystemError::OutputMatrixCols { states: a.rows(), found: c.cols() });
+        return Err(SystemError::OutputMatrixCols {
+            states: a.rows(),
+            found: c.cols(),
+        });
     }
     uncontrollable_polynomial(&a.transpose(), &c.transpose())
 }
@@ -171,18 +209,28 @@ pub struct DesignReport<F: Field> {
 impl<F: Field> DesignReport<F> {
     /// All of (A1)–(A4) hold.
     pub fn all_hold(&self) -> bool {
-        self.minimum_phase && self.stabilizable && self.detectable && self.interactor.is_ok() && self.minors_nonzero
+        self.minimum_phase
+            && self.stabilizable
+            && self.detectable
+            && self.interactor.is_ok()
+            && self.minors_nonzero
     }
 }
 
 /// Checks (A1)–(A4) for a square system; d_i = (s + shift)^{k_i}.
-pub fn design_conditions<F: OrderedField>(sys: &StateSpace<F>, shift: &Q) -> Result<DesignReport<F>, ZeroError> {
+pub fn design_conditions<F: OrderedField>(
+    sys: &StateSpace<F>,
+    shift: &Q,
+) -> Result<DesignReport<F>, ZeroError> {
     let (a, b, c) = (sys.a(), sys.b(), sys.c());
     let zero_polynomial = zero_polynomial(a, b, c)?;
     let uncontrollable_polynomial = uncontrollable_polynomial(a, b)?;
     let unobservable_polynomial = unobservable_polynomial(a, c)?;
     let interactor = left_interactor_with_shift(a, b, c, shift);
-    let minors = interactor.as_ref().map(Interactor::minors).unwrap_or_default();
+    let minors = interactor
+        .as_ref()
+        .map(Interactor::minors)
+        .unwrap_or_default();
     Ok(DesignReport {
         minimum_phase: is_minimum_phase(&zero_polynomial),
         stabilizable: routh_hurwitz(&uncontrollable_polynomial).is_hurwitz(),

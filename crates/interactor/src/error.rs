@@ -53,11 +53,20 @@ impl fmt::Display for InteractorError {
         match self {
             InteractorError::System(e) => e.fmt(f),
             InteractorError::NotSquare { outputs, inputs } => {
-                write!(f, "G(s) is {outputs}x{inputs}; the interactor needs a square transfer matrix")
+                write!(
+                    f,
+                    "G(s) is {outputs}x{inputs}; the interactor needs a square transfer matrix"
+                )
             }
-            InteractorError::ShiftNotPositive => write!(f, "the interactor shift a in (s+a)^k must be positive"),
+            InteractorError::ShiftNotPositive => {
+                write!(f, "the interactor shift a in (s+a)^k must be positive")
+            }
             InteractorError::NotFullRank { row } => {
-                write!(f, "{}", not_full_rank(&format!("output {}", row + 1), "the outputs above it"))
+                write!(
+                    f,
+                    "{}",
+                    not_full_rank(&format!("output {}", row + 1), "the outputs above it")
+                )
             }
         }
     }
@@ -66,7 +75,9 @@ impl fmt::Display for InteractorError {
 impl std::error::Error for InteractorError {}
 
 fn not_full_rank(output: &str, above: &str) -> String {
-    format!("G(s) is not full rank: {output} depends on {above} (or is identically zero), no interactor exists")
+    format!(
+        "G(s) is not full rank: {output} depends on {above} (or is identically zero), no interactor exists"
+    )
 }
 
 impl InteractorError {
@@ -77,7 +88,11 @@ impl InteractorError {
         match self {
             InteractorError::NotFullRank { row } if *row < outputs.len() => {
                 let above: Vec<&str> = outputs[..*row].iter().map(AsRef::as_ref).collect();
-                let above = if above.is_empty() { "nothing above it".to_string() } else { above.join(", ") };
+                let above = if above.is_empty() {
+                    "nothing above it".to_string()
+                } else {
+                    above.join(", ")
+                };
                 not_full_rank(&format!("output {}", outputs[*row].as_ref()), &above)
             }
             other => other.to_string(),
@@ -95,7 +110,10 @@ impl From<SystemError> for InteractorError {
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum LimitError {
     /// ξ is `rows`x`inner`, G is `g_rows`x`cols`.
-    Shape { xi: (usize, usize), g: (usize, usize) },
+    Shape {
+        xi: (usize, usize),
+        g: (usize, usize),
+    },
     /// Entry (row, col) of ξ(s)G(s) is improper, so the limit is infinite.
     Diverges { row: usize, col: usize },
 }
@@ -104,9 +122,15 @@ impl fmt::Display for LimitError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             LimitError::Shape { xi, g } => {
-                write!(f, "xi is {}x{}, G is {}x{}: cannot multiply", xi.0, xi.1, g.0, g.1)
+                write!(
+                    f,
+                    "xi is {}x{}, G is {}x{}: cannot multiply",
+                    xi.0, xi.1, g.0, g.1
+                )
             }
-            LimitError::Diverges { row, col } => write!(f, "entry ({row}, {col}) of xi(s)G(s) diverges as s -> oo"),
+            LimitError::Diverges { row, col } => {
+                write!(f, "entry ({row}, {col}) of xi(s)G(s) diverges as s -> oo")
+            }
         }
     }
 }
@@ -146,7 +170,9 @@ impl fmt::Display for LdsError {
         match self {
             LdsError::NotSquare { rows, cols } => write!(f, "K_p is {rows}x{cols}, not square"),
             LdsError::ZeroMinor { k } => write!(f, "leading principal minor Delta_{k} is zero"),
-            LdsError::WrongLength { expected, found } => write!(f, "{found} diagonal entries given, {expected} needed"),
+            LdsError::WrongLength { expected, found } => {
+                write!(f, "{found} diagonal entries given, {expected} needed")
+            }
             LdsError::NonPositiveGamma { k } => write!(f, "gamma_{k} must be positive"),
             LdsError::ZeroScale { k } => write!(f, "D_s entry {k} is zero"),
         }
@@ -174,12 +200,19 @@ impl fmt::Display for CompensatorError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             CompensatorError::WrongLength { inputs, found } => {
-                write!(f, "compensator has {found} diagonal entries, plant has {inputs} inputs")
+                write!(
+                    f,
+                    "compensator has {found} diagonal entries, plant has {inputs} inputs"
+                )
             }
-            CompensatorError::Improper { index } => write!(f, "compensator entry {index} is improper"),
+            CompensatorError::Improper { index } => {
+                write!(f, "compensator entry {index} is improper")
+            }
             CompensatorError::Zero { index } => write!(f, "compensator entry {index} is zero"),
             CompensatorError::NoConditions => write!(f, "no operating conditions given"),
-            CompensatorError::System { index, error } => write!(f, "operating condition {index}: {error}"),
+            CompensatorError::System { index, error } => {
+                write!(f, "operating condition {index}: {error}")
+            }
         }
     }
 }
@@ -202,7 +235,10 @@ impl fmt::Display for ZeroError {
         match self {
             ZeroError::System(e) => e.fmt(f),
             ZeroError::NotSquare { outputs, inputs } => {
-                write!(f, "zero polynomial needs a square system, got {outputs} outputs and {inputs} inputs")
+                write!(
+                    f,
+                    "zero polynomial needs a square system, got {outputs} outputs and {inputs} inputs"
+                )
             }
         }
     }

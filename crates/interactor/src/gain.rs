@@ -30,7 +30,10 @@ use rotorproof_matrix::{Ldu, Matrix};
 /// Δ_1..Δ_M of K_p.
 pub fn leading_minors<F: Field>(kp: &Matrix<F>) -> Result<Vec<F>, LdsError> {
     if !kp.is_square() {
-        return Err(LdsError::NotSquare { rows: kp.rows(), cols: kp.cols() });
+        return Err(LdsError::NotSquare {
+            rows: kp.rows(),
+            cols: kp.cols(),
+        });
     }
     Ok(kp.leading_principal_minors())
 }
@@ -81,10 +84,16 @@ impl<F: OrderedField> Lds<F> {
 pub fn lds_with_scale<F: Field>(kp: &Matrix<F>, ds: &[F]) -> Result<Lds<F>, LdsError> {
     let n = kp.rows();
     if !kp.is_square() {
-        return Err(LdsError::NotSquare { rows: n, cols: kp.cols() });
+        return Err(LdsError::NotSquare {
+            rows: n,
+            cols: kp.cols(),
+        });
     }
     if ds.len() != n {
-        return Err(LdsError::WrongLength { expected: n, found: ds.len() });
+        return Err(LdsError::WrongLength {
+            expected: n,
+            found: ds.len(),
+        });
     }
     let inv_ds: Vec<F> = ds
         .iter()
@@ -92,28 +101,52 @@ pub fn lds_with_scale<F: Field>(kp: &Matrix<F>, ds: &[F]) -> Result<Lds<F>, LdsE
         .map(|(k, x)| x.inv().ok_or(LdsError::ZeroScale { k: k + 1 }))
         .collect::<Result<_, _>>()?;
     let (l, d, u) = ldu_all_minors_nonzero(kp)?.into_parts();
-    let d_plus: Vec<F> = d.iter().zip(&inv_ds).map(|(dk, ik)| dk.mul_ref(ik)).collect();
+    let d_plus: Vec<F> = d
+        .iter()
+        .zip(&inv_ds)
+        .map(|(dk, ik)| dk.mul_ref(ik))
+        .collect();
     let s = &(&u.transpose() * &Matrix::diag(d_plus)) * &u;
     let w = unit_lower_inverse(&u.transpose());
     let conj = Matrix::from_fn(n, n, |i, j| ds[i].mul_ref(&w[(i, j)]).mul_ref(&inv_ds[j]));
-    Ok(Lds { ls: &l * &conj, ds: ds.to_vec(), s })
+    Ok(Lds {
+        ls: &l * &conj,
+        ds: ds.to_vec(),
+        s,
+    })
 }
 
 /// The LDS decomposition of (7.43): D_s = diag(sign(Δ_k/Δ_{k−1})·γ_k) with
 /// every γ_k > 0, so S = Sᵀ > 0.
 pub fn lds<F: OrderedField>(kp: &Matrix<F>, gammas: &[F]) -> Result<Lds<F>, LdsError> {
     if !kp.is_square() {
-        return Err(LdsError::NotSquare { rows: kp.rows(), cols: kp.cols() });
+        return Err(LdsError::NotSquare {
+            rows: kp.rows(),
+            cols: kp.cols(),
+        });
     }
     if gammas.len() != kp.rows() {
-        return Err(LdsError::WrongLength { expected: kp.rows(), found: gammas.len() });
+        return Err(LdsError::WrongLength {
+            expected: kp.rows(),
+            found: gammas.len(),
+        });
     }
     if let Some(k) = gammas.iter().position(|g| !g.is_positive()) {
         return Err(LdsError::NonPositiveGamma { k: k + 1 });
     }
     let ldu = ldu_all_minors_nonzero(kp)?;
-    let ds: Vec<F> =
-        ldu.d().iter().zip(gammas).map(|(dk, g)| if dk.is_negative() { -g.clone() } else { g.clone() }).collect();
+    let ds: Vec<F> = ldu
+        .d()
+        .iter()
+        .zip(gammas)
+        .map(|(dk, g)| {
+            if dk.is_negative() {
+                -g.clone()
+            } else {
+                g.clone()
+            }
+        })
+        .collect();
     lds_with_scale(kp, &ds)
 }
 
@@ -135,7 +168,9 @@ fn unit_lower_inverse<F: Field>(x: &Matrix<F>) -> Matrix<F> {
     let mut y = Matrix::identity(n);
     for i in 0..n {
         for j in 0..i {
-            let acc = (j..i).fold(F::zero(), |acc, k| acc.add_ref(&x[(i, k)].mul_ref(&y[(k, j)])));
+            let acc = (j..i).fold(F::zero(), |acc, k| {
+                acc.add_ref(&x[(i, k)].mul_ref(&y[(k, j)]))
+            });
             y[(i, j)] = -acc;
         }
     }

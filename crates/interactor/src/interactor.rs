@@ -61,7 +61,10 @@ pub fn left_interactor_with_shift<F: Field>(
 ) -> Result<Interactor<F>, InteractorError> {
     check_shapes(a, b, c)?;
     if c.rows() != b.cols() {
-        return Err(InteractorError::NotSquare { outputs: c.rows(), inputs: b.cols() });
+        return Err(InteractorError::NotSquare {
+            outputs: c.rows(),
+            inputs: b.cols(),
+        });
     }
     if !shift.is_positive() {
         return Err(InteractorError::ShiftNotPositive);
@@ -83,7 +86,14 @@ struct Builder<'a, F> {
 impl<'a, F: Field> Builder<'a, F> {
     fn new(seq: MarkovSeq<'a, F>, shift: F) -> Self {
         let lin = Poly::from_coeffs(vec![shift.clone(), F::one()]);
-        Builder { seq, lin, shift, rows: Vec::new(), kp_rows: Vec::new(), degrees: Vec::new() }
+        Builder {
+            seq,
+            lin,
+            shift,
+            rows: Vec::new(),
+            kp_rows: Vec::new(),
+            degrees: Vec::new(),
+        }
     }
 
     fn run(mut self) -> Result<Interactor<F>, InteractorError> {
@@ -107,10 +117,18 @@ impl<'a, F: Field> Builder<'a, F> {
         // Σ_{j≤i} k_j = reldeg det G_J = n − deg z_J(s) ≤ n. Exceeding that
         // proves row i depends on the rows above, and stops the loop when the
         // dependence has no finite expansion in 1/(s + a).
-        let budget =
-            n.checked_sub(self.degrees.iter().sum::<usize>()).ok_or(InteractorError::NotFullRank { row: i })?;
-        let mut row: Vec<Poly<F>> =
-            (0..m).map(|j| if j == i { self.lin.pow(k as u32) } else { Poly::zero() }).collect();
+        let budget = n
+            .checked_sub(self.degrees.iter().sum::<usize>())
+            .ok_or(InteractorError::NotFullRank { row: i })?;
+        let mut row: Vec<Poly<F>> = (0..m)
+            .map(|j| {
+                if j == i {
+                    self.lin.pow(k as u32)
+                } else {
+                    Poly::zero()
+                }
+            })
+            .collect();
         let mut deg = k;
         loop {
             if deg > budget {
@@ -125,7 +143,11 @@ impl<'a, F: Field> Builder<'a, F> {
             };
             row = self.cancel(row, &alpha);
             let r = (1..=n)
-                .find(|&r| self.coefficient(&row, r as i64).iter().any(|x| !x.is_zero()))
+                .find(|&r| {
+                    self.coefficient(&row, r as i64)
+                        .iter()
+                        .any(|x| !x.is_zero())
+                })
                 .ok_or(InteractorError::NotFullRank { row: i })?;
             let raise = self.lin.pow(r as u32);
             row = row.iter().map(|p| p.mul_ref(&raise)).collect();
@@ -142,7 +164,12 @@ impl<'a, F: Field> Builder<'a, F> {
     fn cancel(&self, row: Vec<Poly<F>>, alpha: &[F]) -> Vec<Poly<F>> {
         row.into_iter()
             .enumerate()
-            .map(|(col, p)| alpha.iter().zip(&self.rows).fold(p, |acc, (aj, xj)| acc.sub_ref(&xj[col].scale(aj))))
+            .map(|(col, p)| {
+                alpha
+                    .iter()
+                    .zip(&self.rows)
+                    .fold(p, |acc, (aj, xj)| acc.sub_ref(&xj[col].scale(aj)))
+            })
             .collect()
     }
 
@@ -152,7 +179,9 @@ impl<'a, F: Field> Builder<'a, F> {
         let top = row.iter().filter_map(Poly::degree).max().unwrap_or(0);
         let mut out = vec![F::zero(); cols];
         for j in 0..=top {
-            let Ok(l) = usize::try_from(j as i64 + m - 1) else { continue };
+            let Ok(l) = usize::try_from(j as i64 + m - 1) else {
+                continue;
+            };
             let pj: Vec<F> = row.iter().map(|p| p.coeff(j)).collect();
             if pj.iter().all(F::is_zero) {
                 continue;
@@ -169,11 +198,20 @@ impl<'a, F: Field> Builder<'a, F> {
 
     fn finish(self) -> Interactor<F> {
         let m = self.rows.len();
-        let diagonal =
-            self.rows.iter().enumerate().all(|(i, r)| r.iter().enumerate().all(|(j, p)| i == j || p.is_zero()));
+        let diagonal = self
+            .rows
+            .iter()
+            .enumerate()
+            .all(|(i, r)| r.iter().enumerate().all(|(j, p)| i == j || p.is_zero()));
         let xi = Matrix::from_fn(m, m, |i, j| self.rows[i][j].clone());
         let kp = Matrix::from_fn(m, m, |i, j| self.kp_rows[i][j].clone());
-        Interactor { xi, kp, diagonal, row_degrees: self.degrees, shift: self.shift }
+        Interactor {
+            xi,
+            kp,
+            diagonal,
+            row_degrees: self.degrees,
+            shift: self.shift,
+        }
     }
 }
 
@@ -192,15 +230,23 @@ fn express<F: Field>(eta: &[F], basis: &[Vec<F>]) -> Option<Vec<F>> {
 /// lim_{s→∞} ξ(s)·G(s), computed by rational-function arithmetic on G(s)
 /// (independently of the Markov-parameter construction); an error if ξG has
 /// an improper entry.
-pub fn limit_at_infinity<F: Field>(xi: &Matrix<Poly<F>>, g: &Matrix<RatFn<F>>) -> Result<Matrix<F>, LimitError> {
+pub fn limit_at_infinity<F: Field>(
+    xi: &Matrix<Poly<F>>,
+    g: &Matrix<RatFn<F>>,
+) -> Result<Matrix<F>, LimitError> {
     if xi.cols() != g.rows() {
-        return Err(LimitError::Shape { xi: xi.shape(), g: g.shape() });
+        return Err(LimitError::Shape {
+            xi: xi.shape(),
+            g: g.shape(),
+        });
     }
     let prod = &xi.map(|p| RatFn::from_poly(p.clone())) * g;
     let mut out = Matrix::zeros(prod.rows(), prod.cols());
     for i in 0..prod.rows() {
         for j in 0..prod.cols() {
-            out[(i, j)] = prod[(i, j)].limit_at_infinity(0).ok_or(LimitError::Diverges { row: i, col: j })?;
+            out[(i, j)] = prod[(i, j)]
+                .limit_at_infinity(0)
+                .ok_or(LimitError::Diverges { row: i, col: j })?;
         }
     }
     Ok(out)
@@ -234,7 +280,11 @@ pub struct InteractorCheck<F> {
 
 impl<F> InteractorCheck<F> {
     pub fn is_valid(&self) -> bool {
-        self.lower_triangular && self.diagonal_powers && self.limit.is_ok() && self.agrees && self.nonsingular
+        self.lower_triangular
+            && self.diagonal_powers
+            && self.limit.is_ok()
+            && self.agrees
+            && self.nonsingular
     }
 }
 
@@ -243,22 +293,40 @@ impl<F: Field> Interactor<F> {
     /// [`crate::transfer_matrix_by_elimination`].
     pub fn check(&self, g: &Matrix<RatFn<F>>) -> InteractorCheck<F> {
         let m = self.xi.rows();
-        let lower_triangular = self.xi.is_square() && (0..m).all(|i| (i + 1..m).all(|j| self.xi[(i, j)].is_zero()));
+        let lower_triangular =
+            self.xi.is_square() && (0..m).all(|i| (i + 1..m).all(|j| self.xi[(i, j)].is_zero()));
         let lin = Poly::from_coeffs(vec![self.shift.clone(), F::one()]);
         let diagonal_powers = self.row_degrees.len() == m
-            && (0..m).all(|i| self.xi[(i, i)].sub_ref(&lin.pow(self.row_degrees[i] as u32)).is_zero());
+            && (0..m).all(|i| {
+                self.xi[(i, i)]
+                    .sub_ref(&lin.pow(self.row_degrees[i] as u32))
+                    .is_zero()
+            });
         let limit = limit_at_infinity(&self.xi, g);
         // Compared by difference, so a coefficient field whose canonical
         // form is imperfect cannot cause a false mismatch.
-        let agrees = limit.as_ref().is_ok_and(|l| l.shape() == self.kp.shape() && (l - &self.kp).is_zero());
+        let agrees = limit
+            .as_ref()
+            .is_ok_and(|l| l.shape() == self.kp.shape() && (l - &self.kp).is_zero());
         let nonsingular = self.kp.is_square() && !self.kp.determinant().is_zero();
-        InteractorCheck { lower_triangular, diagonal_powers, limit, agrees, nonsingular }
+        InteractorCheck {
+            lower_triangular,
+            diagonal_powers,
+            limit,
+            agrees,
+            nonsingular,
+        }
     }
 
     /// Same ξ_m (entrywise difference zero) as `other`.
     pub fn same_xi(&self, other: &Interactor<F>) -> bool {
         self.xi.shape() == other.xi.shape()
-            && self.xi.as_slice().iter().zip(other.xi.as_slice()).all(|(p, q)| p.sub_ref(q).is_zero())
+            && self
+                .xi
+                .as_slice()
+                .iter()
+                .zip(other.xi.as_slice())
+                .all(|(p, q)| p.sub_ref(q).is_zero())
     }
 
     /// (A3): G(s) has full rank, witnessed by det K_p ≠ 0.

@@ -56,16 +56,20 @@ mod matching;
 mod system;
 mod transfer;
 
-pub use compensator::{CompensationReport, Realization, compensate, lag, realize_diagonal, series_with_compensator};
+pub use compensator::{
+    CompensationReport, Realization, compensate, lag, realize_diagonal, series_with_compensator,
+};
 pub use conditions::{
-    ControllabilitySplit, DesignReport, controllability_split, design_conditions, is_detectable, is_minimum_phase,
-    is_stabilizable, uncontrollable_polynomial, unobservable_polynomial, zero_polynomial,
+    ControllabilitySplit, DesignReport, controllability_split, design_conditions, is_detectable,
+    is_minimum_phase, is_stabilizable, uncontrollable_polynomial, unobservable_polynomial,
+    zero_polynomial,
 };
 pub use error::{CompensatorError, InteractorError, LdsError, LimitError, SystemError, ZeroError};
 pub use gain::{Lds, lds, lds_with_scale, leading_minors, minors_nonzero, sign_pattern};
 pub use interactor::{
-    Interactor, InteractorCheck, left_interactor, left_interactor_with_shift, limit_at_infinity, verify_interactor,
+    Interactor, InteractorCheck, left_interactor, left_interactor_with_shift, limit_at_infinity,
+    verify_interactor,
 };
-pub use matching::{closed_loop_matches, nominal_matching, Matching};
+pub use matching::{Matching, closed_loop_matches, nominal_matching};
 pub use system::{RelativeDegrees, StateSpace, markov_parameters, relative_degrees};
 pub use transfer::{transfer_matrix, transfer_matrix_by_elimination};

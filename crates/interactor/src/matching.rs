@@ -26,7 +26,11 @@ pub struct Matching<F> {
 /// Φ = Σ_k Ξ_k·C·A^k, the state part of ξ_m(s)·y.
 fn state_part<F: Field>(sys: &StateSpace<F>, x: &Interactor<F>) -> Matrix<F> {
     let m = x.xi.rows();
-    let degree = (0..m).flat_map(|i| (0..m).map(move |j| (i, j))).filter_map(|(i, j)| x.xi[(i, j)].degree()).max().unwrap_or(0);
+    let degree = (0..m)
+        .flat_map(|i| (0..m).map(move |j| (i, j)))
+        .filter_map(|(i, j)| x.xi[(i, j)].degree())
+        .max()
+        .unwrap_or(0);
     let mut c_ak = sys.c().clone();
     let mut phi = Matrix::zeros(m, sys.states());
     for k in 0..=degree {
@@ -39,7 +43,11 @@ fn state_part<F: Field>(sys: &StateSpace<F>, x: &Interactor<F>) -> Matrix<F> {
 
 /// The nominal matching parameters; `None` when K_p is singular (no interactor
 /// then exists, so callers have already failed (A3)). `offset` is f(x_o, u_o).
-pub fn nominal_matching<F: Field>(sys: &StateSpace<F>, x: &Interactor<F>, offset: &Matrix<F>) -> Option<Matching<F>> {
+pub fn nominal_matching<F: Field>(
+    sys: &StateSpace<F>,
+    x: &Interactor<F>,
+    offset: &Matrix<F>,
+) -> Option<Matching<F>> {
     let kr = x.kp.inverse()?;
     let kx_t = -(&kr * &state_part(sys, x));
     let a_cl = sys.a() + &(sys.b() * &kx_t);
@@ -53,14 +61,22 @@ pub fn nominal_matching<F: Field>(sys: &StateSpace<F>, x: &Interactor<F>, offset
 
 /// C(sI − A − B·K_x*ᵀ)⁻¹·B·K_r* equals ξ_m(s)⁻¹, checked as ξ_m(s)·G_cl(s) = I
 /// over F(s).
-pub fn closed_loop_matches<F: Field>(sys: &StateSpace<F>, x: &Interactor<F>, m: &Matching<F>) -> bool {
+pub fn closed_loop_matches<F: Field>(
+    sys: &StateSpace<F>,
+    x: &Interactor<F>,
+    m: &Matching<F>,
+) -> bool {
     let a_cl = sys.a() + &(sys.b() * &m.kx_t);
-    let Ok(g_cl) = transfer_matrix(&a_cl, &(sys.b() * &m.kr), sys.c()) else { return false };
+    let Ok(g_cl) = transfer_matrix(&a_cl, &(sys.b() * &m.kr), sys.c()) else {
+        return false;
+    };
     let xi = x.xi.map(|p| RatFn::from_poly(p.clone()));
     let product = &xi * &g_cl;
     let n = product.rows();
-    (0..n).all(|i| (0..n).all(|j| {
-        let want = if i == j { RatFn::one() } else { RatFn::zero() };
-        (product[(i, j)].clone() - want).is_zero()
-    }))
+    (0..n).all(|i| {
+        (0..n).all(|j| {
+            let want = if i == j { RatFn::one() } else { RatFn::zero() };
+            (product[(i, j)].clone() - want).is_zero()
+        })
+    })
 }

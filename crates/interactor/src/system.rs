@@ -15,16 +15,26 @@ pub struct StateSpace<F> {
 }
 
 /// The shape check shared by [`StateSpace::new`] and the free functions.
-pub(crate) fn check_shapes<F>(a: &Matrix<F>, b: &Matrix<F>, c: &Matrix<F>) -> Result<(), SystemError> {
+pub(crate) fn check_shapes<F>(
+    a: &Matrix<F>,
+    b: &Matrix<F>,
+    c: &Matrix<F>,
+) -> Result<(), SystemError> {
     let (n, cols) = a.shape();
     if n != cols {
         return Err(SystemError::NonSquareA { rows: n, cols });
     }
     if b.rows() != n {
-        return Err(SystemError::InputMatrixRows { states: n, found: b.rows() });
+        return Err(SystemError::InputMatrixRows {
+            states: n,
+            found: b.rows(),
+        });
     }
     if c.cols() != n {
-        return Err(SystemError::OutputMatrixCols { states: n, found: c.cols() });
+        return Err(SystemError::OutputMatrixCols {
+            states: n,
+            found: c.cols(),
+        });
     }
     Ok(())
 }
@@ -79,7 +89,11 @@ impl<F: Field> StateSpace<F> {
     /// The system with inputs and outputs swapped by transposition,
     /// (Aᵀ, Cᵀ, Bᵀ): detectability of (A, C) is stabilizability of (Aᵀ, Cᵀ).
     pub fn dual(&self) -> StateSpace<F> {
-        StateSpace { a: self.a.transpose(), b: self.c.transpose(), c: self.b.transpose() }
+        StateSpace {
+            a: self.a.transpose(),
+            b: self.c.transpose(),
+            c: self.b.transpose(),
+        }
     }
 }
 
@@ -97,10 +111,19 @@ pub fn markov_parameters<F: Field>(
 }
 
 /// The relative degrees of the entries and rows of G(s) = C(sI − A)⁻¹B.
-pub fn relative_degrees<F: Field>(a: &Matrix<F>, b: &Matrix<F>, c: &Matrix<F>) -> Result<RelativeDegrees, SystemError> {
+pub fn relative_degrees<F: Field>(
+    a: &Matrix<F>,
+    b: &Matrix<F>,
+    c: &Matrix<F>,
+) -> Result<RelativeDegrees, SystemError> {
     check_shapes(a, b, c)?;
     let n = a.rows();
-    Ok(RelativeDegrees::from_markov(&markov_parameters(a, b, c, n.max(1) - 1)?))
+    Ok(RelativeDegrees::from_markov(&markov_parameters(
+        a,
+        b,
+        c,
+        n.max(1) - 1,
+    )?))
 }
 
 /// Markov parameters generated on demand and cached: the interactor needs a
@@ -116,7 +139,12 @@ pub(crate) struct MarkovSeq<'a, F> {
 impl<'a, F: Field> MarkovSeq<'a, F> {
     pub(crate) fn new(a: &'a Matrix<F>, b: &'a Matrix<F>, c: &'a Matrix<F>) -> Self {
         let first = c * b;
-        MarkovSeq { a, c, akb: b.clone(), params: vec![first] }
+        MarkovSeq {
+            a,
+            c,
+            akb: b.clone(),
+            params: vec![first],
+        }
     }
 
     /// C·A^k·B.
@@ -154,9 +182,19 @@ impl RelativeDegrees {
     /// which is identical zero when the list covers k < n (Cayley–Hamilton).
     pub fn from_markov<F: Field>(markov: &[Matrix<F>]) -> RelativeDegrees {
         let (p, m) = markov.first().map_or((0, 0), Matrix::shape);
-        let first_nonzero = |i: usize, j: usize| markov.iter().position(|mk| !mk[(i, j)].is_zero()).map(|k| k + 1);
-        let entries: Vec<Vec<Option<usize>>> = (0..p).map(|i| (0..m).map(|j| first_nonzero(i, j)).collect()).collect();
-        let rows = entries.iter().map(|row| row.iter().flatten().min().copied()).collect();
+        let first_nonzero = |i: usize, j: usize| {
+            markov
+                .iter()
+                .position(|mk| !mk[(i, j)].is_zero())
+                .map(|k| k + 1)
+        };
+        let entries: Vec<Vec<Option<usize>>> = (0..p)
+            .map(|i| (0..m).map(|j| first_nonzero(i, j)).collect())
+            .collect();
+        let rows = entries
+            .iter()
+            .map(|row| row.iter().flatten().min().copied())
+            .collect();
         RelativeDegrees { entries, rows }
     }
 }

@@ -16,7 +16,11 @@ use rotorproof_poly::{Poly, RatFn};
 /// C·adj(sI − A)·B = Σ_k s^k Σ_l c_{k+1+l} C·A^l·B. Only the n Markov
 /// parameters and χ are needed; no division happens until each entry is
 /// reduced against χ.
-pub fn transfer_matrix<F: Field>(a: &Matrix<F>, b: &Matrix<F>, c: &Matrix<F>) -> Result<Matrix<RatFn<F>>, SystemError> {
+pub fn transfer_matrix<F: Field>(
+    a: &Matrix<F>,
+    b: &Matrix<F>,
+    c: &Matrix<F>,
+) -> Result<Matrix<RatFn<F>>, SystemError> {
     check_shapes(a, b, c)?;
     Ok(transfer_unchecked(a, b, c))
 }
@@ -37,9 +41,9 @@ pub fn transfer_matrix_by_elimination<F: Field>(
         if i == j { RatFn::x() - e } else { -e }
     });
     // det(sI − A) = χ(s) is monic of degree n, never the zero function.
-    let x = si_a
-        .solve(&lift(b))
-        .expect("sI - A is nonsingular over F(s): its determinant is the monic characteristic polynomial");
+    let x = si_a.solve(&lift(b)).expect(
+        "sI - A is nonsingular over F(s): its determinant is the monic characteristic polynomial",
+    );
     Ok(&lift(c) * &x)
 }
 
@@ -58,7 +62,11 @@ fn transfer_unchecked<F: Field>(a: &Matrix<F>, b: &Matrix<F>, c: &Matrix<F>) -> 
     let markov: Vec<Matrix<F>> = (0..n).map(|l| seq.get(l).clone()).collect();
     // numer[k] is the matrix coefficient of s^k in C·adj(sI − A)·B.
     let numer: Vec<Matrix<F>> = (0..n)
-        .map(|k| (0..n - k).fold(Matrix::zeros(p, m), |acc, l| &acc + &markov[l].scale(&chi[k + 1 + l])))
+        .map(|k| {
+            (0..n - k).fold(Matrix::zeros(p, m), |acc, l| {
+                &acc + &markov[l].scale(&chi[k + 1 + l])
+            })
+        })
         .collect();
     let den = Poly::from_coeffs(chi);
     Matrix::from_fn(p, m, |i, j| {

@@ -5,8 +5,8 @@ mod common;
 use common::*;
 use rotorproof_field::{Field, Q};
 use rotorproof_interactor::{
-    CompensatorError, compensate, design_conditions, lag, left_interactor, realize_diagonal, series_with_compensator,
-    sign_pattern,
+    CompensatorError, compensate, design_conditions, lag, left_interactor, realize_diagonal,
+    series_with_compensator, sign_pattern,
 };
 use rotorproof_matrix::Matrix;
 use rotorproof_poly::{Poly, RatFn};
@@ -26,18 +26,36 @@ fn realisation_of_the_lag() {
     assert_eq!(r.d, Matrix::diag(vec![qi(0), qi(1), qi(1), qi(1)]));
     // Biproper entries get a feedthrough: (s+3)/(s+1) = 1 + 2/(s+1).
     let r = realize_diagonal(&[ratfn(&[3, 1], &[1, 1])]).unwrap();
-    assert_eq!((r.a, r.b, r.c, r.d), (mat(&[&[-1]]), mat(&[&[1]]), mat(&[&[2]]), mat(&[&[1]])));
+    assert_eq!(
+        (r.a, r.b, r.c, r.d),
+        (mat(&[&[-1]]), mat(&[&[1]]), mat(&[&[2]]), mat(&[&[1]]))
+    );
 }
 
 #[test]
 fn compensator_errors() {
-    assert_eq!(realize_diagonal(&[ratfn(&[0, 0, 1], &[1, 1])]), Err(CompensatorError::Improper { index: 0 }));
-    assert_eq!(realize_diagonal(&[RatFn::one(), RatFn::<Q>::zero()]), Err(CompensatorError::Zero { index: 1 }));
+    assert_eq!(
+        realize_diagonal(&[ratfn(&[0, 0, 1], &[1, 1])]),
+        Err(CompensatorError::Improper { index: 0 })
+    );
+    assert_eq!(
+        realize_diagonal(&[RatFn::one(), RatFn::<Q>::zero()]),
+        Err(CompensatorError::Zero { index: 1 })
+    );
     let p = QuadParams::numeric();
     let (sin, cos) = half_angle(&q(1, 2));
     let sys = quad_hover(&p, &sin, &cos);
-    assert_eq!(series_with_compensator(&sys, &wc()[..3]), Err(CompensatorError::WrongLength { inputs: 4, found: 3 }));
-    assert_eq!(compensate::<Q>(&[], &wc(), &qi(1)), Err(CompensatorError::NoConditions));
+    assert_eq!(
+        series_with_compensator(&sys, &wc()[..3]),
+        Err(CompensatorError::WrongLength {
+            inputs: 4,
+            found: 3
+        })
+    );
+    assert_eq!(
+        compensate::<Q>(&[], &wc(), &qi(1)),
+        Err(CompensatorError::NoConditions)
+    );
 }
 
 /// The series connection's transfer matrix is G(s)·W_c(s).
@@ -73,7 +91,13 @@ fn compensation_makes_the_interactor_uniform_and_diagonal() {
     let report = compensate(&[hover.clone(), pitch.clone()], &wc(), &qi(1)).unwrap();
     assert!(report.uniform_diagonal);
     let l = lin(&qi(1));
-    let xi = Matrix::from_fn(4, 4, |i, j| if i != j { Poly::zero() } else { l.pow(if i == 3 { 2 } else { 4 }) });
+    let xi = Matrix::from_fn(4, 4, |i, j| {
+        if i != j {
+            Poly::zero()
+        } else {
+            l.pow(if i == 3 { 2 } else { 4 })
+        }
+    });
     for x in &report.interactors {
         let x = x.as_ref().unwrap();
         assert_eq!(x.xi, xi);
@@ -84,7 +108,12 @@ fn compensation_makes_the_interactor_uniform_and_diagonal() {
     let tan = st.clone() / ct.clone();
     let z = Q::zero;
     let kpc_pitch = Matrix::from_rows(vec![
-        vec![ct.clone() / p.m.clone(), z(), -(p.g.clone() * tan) / p.jy.clone(), z()],
+        vec![
+            ct.clone() / p.m.clone(),
+            z(),
+            -(p.g.clone() * tan) / p.jy.clone(),
+            z(),
+        ],
         vec![z(), -(p.g.clone() / (ct.clone() * p.jx.clone())), z(), z()],
         vec![st / p.m.clone(), z(), p.g.clone() / p.jy.clone(), z()],
         vec![z(), z(), z(), Q::one() / (ct.clone() * p.jz.clone())],
@@ -96,7 +125,10 @@ fn compensation_makes_the_interactor_uniform_and_diagonal() {
         let r = design_conditions(sys, &qi(1)).unwrap();
         assert!(r.all_hold(), "condition {i}: {r:?}");
         assert_eq!(sign_pattern(&r.minors), "+---");
-        let check = report.interactors[i].as_ref().unwrap().check(&sys.transfer_matrix());
+        let check = report.interactors[i]
+            .as_ref()
+            .unwrap()
+            .check(&sys.transfer_matrix());
         assert!(check.is_valid(), "{check:?}");
     }
 }
@@ -108,7 +140,12 @@ fn identity_compensator_keeps_the_mismatch() {
     let (sy, cy) = half_angle(&q(1, 2));
     let (st, ct) = half_angle(&q(1, 3));
     let set = [quad_hover(&p, &sy, &cy), quad_pitch(&p, &st, &ct)];
-    let report = compensate(&set, &[RatFn::one(), RatFn::one(), RatFn::one(), RatFn::one()], &qi(1)).unwrap();
+    let report = compensate(
+        &set,
+        &[RatFn::one(), RatFn::one(), RatFn::one(), RatFn::one()],
+        &qi(1),
+    )
+    .unwrap();
     assert!(!report.uniform_diagonal);
     assert_eq!(report.compensated[0], set[0]);
 }

@@ -6,8 +6,8 @@ use common::*;
 use proptest::prelude::*;
 use rotorproof_field::{Field, Q};
 use rotorproof_interactor::{
-    ZeroError, controllability_split, design_conditions, is_detectable, is_minimum_phase, is_stabilizable,
-    uncontrollable_polynomial, unobservable_polynomial, zero_polynomial,
+    ZeroError, controllability_split, design_conditions, is_detectable, is_minimum_phase,
+    is_stabilizable, uncontrollable_polynomial, unobservable_polynomial, zero_polynomial,
 };
 use rotorproof_poly::{Poly, RatFn};
 
@@ -33,9 +33,15 @@ fn siso_zero() {
 /// det G = 1/(s+1)³, so z = s + 2 — a MIMO zero at a pole of another entry.
 #[test]
 fn mimo_zero() {
-    let g = vec![vec![ratfn(&[1], &[1, 1]), RatFn::zero()], vec![ratfn(&[1], &[2, 1]), ratfn(&[1], &[1, 2, 1])]];
+    let g = vec![
+        vec![ratfn(&[1], &[1, 1]), RatFn::zero()],
+        vec![ratfn(&[1], &[2, 1]), ratfn(&[1], &[1, 2, 1])],
+    ];
     let sys = realize_entries(&g);
-    assert_eq!(zero_polynomial(sys.a(), sys.b(), sys.c()).unwrap(), poly(&[2, 1]));
+    assert_eq!(
+        zero_polynomial(sys.a(), sys.b(), sys.c()).unwrap(),
+        poly(&[2, 1])
+    );
     let report = design_conditions(&sys, &qi(1)).unwrap();
     assert!(report.all_hold(), "{report:?}");
     assert_eq!(report.sign_pattern, "++");
@@ -44,7 +50,10 @@ fn mimo_zero() {
 /// A singular G has z ≡ 0, which is not minimum phase (no (A1)).
 #[test]
 fn singular_g_has_zero_polynomial_zero() {
-    let g = vec![vec![ratfn(&[1], &[1, 1]), ratfn(&[1], &[2, 1])], vec![ratfn(&[2], &[1, 1]), ratfn(&[2], &[2, 1])]];
+    let g = vec![
+        vec![ratfn(&[1], &[1, 1]), ratfn(&[1], &[2, 1])],
+        vec![ratfn(&[2], &[1, 1]), ratfn(&[2], &[2, 1])],
+    ];
     let sys = realize_entries(&g);
     let z = zero_polynomial(sys.a(), sys.b(), sys.c()).unwrap();
     assert!(z.is_zero());
@@ -58,7 +67,13 @@ fn zero_polynomial_needs_a_square_system() {
     let a = mat::<Q>(&[&[0, 1], &[0, 0]]);
     let b = mat::<Q>(&[&[0], &[1]]);
     let c = mat::<Q>(&[&[1, 0], &[0, 1]]);
-    assert_eq!(zero_polynomial(&a, &b, &c), Err(ZeroError::NotSquare { outputs: 2, inputs: 1 }));
+    assert_eq!(
+        zero_polynomial(&a, &b, &c),
+        Err(ZeroError::NotSquare {
+            outputs: 2,
+            inputs: 1
+        })
+    );
 }
 
 /// The hover quadrotor: Σ k_i = 12 = n, so deg z = n − Σ k_i = 0 and
@@ -70,7 +85,8 @@ fn hover_design_conditions() {
     let (sin, cos) = half_angle(&q(1, 2));
     let sys = quad_hover(&p, &sin, &cos);
     let r = design_conditions(&sys, &qi(1)).unwrap();
-    let det = -(p.g.clone() * p.g.clone()) / (p.m.clone() * p.jx.clone() * p.jy.clone() * p.jz.clone());
+    let det =
+        -(p.g.clone() * p.g.clone()) / (p.m.clone() * p.jx.clone() * p.jy.clone() * p.jz.clone());
     assert_eq!(r.zero_polynomial, Poly::constant(det));
     assert!(r.minimum_phase);
     assert_eq!(r.uncontrollable_polynomial, Poly::one());

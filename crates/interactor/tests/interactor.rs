@@ -31,7 +31,8 @@ fn chains(g: &[Q; 6]) -> StateSpace<Q> {
 }
 
 fn audit(sys: &StateSpace<Q>, shift: &Q) -> rotorproof_interactor::Interactor<Q> {
-    let x = left_interactor_with_shift(sys.a(), sys.b(), sys.c(), shift).expect("interactor exists");
+    let x =
+        left_interactor_with_shift(sys.a(), sys.b(), sys.c(), shift).expect("interactor exists");
     let g = transfer_matrix_by_elimination(sys.a(), sys.b(), sys.c()).unwrap();
     let check = x.check(&g);
     assert!(check.is_valid(), "{check:?}");
@@ -60,18 +61,28 @@ fn integrator_chains_give_a_diagonal_interactor() {
 /// ξ_2 = (s+a)²·(e2 − e1) with limit (−1, 1).
 #[test]
 fn coupled_row_forces_a_lower_triangular_interactor() {
-    let g = vec![vec![ratfn(&[1], &[1, 1]), RatFn::zero()], vec![ratfn(&[1], &[2, 1]), ratfn(&[1], &[1, 2, 1])]];
+    let g = vec![
+        vec![ratfn(&[1], &[1, 1]), RatFn::zero()],
+        vec![ratfn(&[1], &[2, 1]), ratfn(&[1], &[1, 2, 1])],
+    ];
     let sys = realize_entries(&g);
     for shift in [qi(1), qi(3)] {
         let x = audit(&sys, &shift);
         let l = lin(&shift);
         assert!(!x.diagonal);
         assert_eq!(x.row_degrees, vec![1, 2]);
-        let expected = Matrix::from_rows(vec![vec![l.clone(), Poly::zero()], vec![-l.pow(2), l.pow(2)]]).unwrap();
+        let expected = Matrix::from_rows(vec![
+            vec![l.clone(), Poly::zero()],
+            vec![-l.pow(2), l.pow(2)],
+        ])
+        .unwrap();
         assert_eq!(x.xi, expected);
         assert_eq!(x.kp, mat(&[&[1, 0], &[-1, 1]]));
         // The independent limit agrees with the one stored.
-        assert_eq!(limit_at_infinity(&x.xi, &sys.transfer_matrix()).unwrap(), x.kp);
+        assert_eq!(
+            limit_at_infinity(&x.xi, &sys.transfer_matrix()).unwrap(),
+            x.kp
+        );
     }
 }
 
@@ -83,7 +94,11 @@ fn repeated_cancellation() {
     let g = vec![
         vec![ratfn(&[1], &[1, 1]), RatFn::zero(), RatFn::zero()],
         vec![RatFn::zero(), ratfn(&[1], &[1, 1]), RatFn::zero()],
-        vec![ratfn(&[1], &[2, 1]), ratfn(&[1], &[1, 2, 1]), ratfn(&[1], &[1, 3, 3, 1])],
+        vec![
+            ratfn(&[1], &[2, 1]),
+            ratfn(&[1], &[1, 2, 1]),
+            ratfn(&[1], &[1, 3, 3, 1]),
+        ],
     ];
     let sys = realize_entries(&g);
     let x = audit(&sys, &qi(1));
@@ -95,35 +110,61 @@ fn repeated_cancellation() {
 /// Row 2 = 2·row 1 identically: the remainder vanishes, no interactor.
 #[test]
 fn rank_deficient_transfer_matrix_is_reported_with_its_row() {
-    let g = vec![vec![ratfn(&[1], &[1, 1]), ratfn(&[1], &[2, 1])], vec![ratfn(&[2], &[1, 1]), ratfn(&[2], &[2, 1])]];
+    let g = vec![
+        vec![ratfn(&[1], &[1, 1]), ratfn(&[1], &[2, 1])],
+        vec![ratfn(&[2], &[1, 1]), ratfn(&[2], &[2, 1])],
+    ];
     let sys = realize_entries(&g);
-    assert_eq!(left_interactor(sys.a(), sys.b(), sys.c()), Err(InteractorError::NotFullRank { row: 1 }));
+    assert_eq!(
+        left_interactor(sys.a(), sys.b(), sys.c()),
+        Err(InteractorError::NotFullRank { row: 1 })
+    );
     // A zero row is rank deficient too.
-    let g = vec![vec![ratfn(&[1], &[1, 1]), RatFn::zero()], vec![RatFn::zero(), RatFn::zero()]];
+    let g = vec![
+        vec![ratfn(&[1], &[1, 1]), RatFn::zero()],
+        vec![RatFn::zero(), RatFn::zero()],
+    ];
     let sys = realize_entries(&g);
-    assert_eq!(left_interactor(sys.a(), sys.b(), sys.c()), Err(InteractorError::NotFullRank { row: 1 }));
+    assert_eq!(
+        left_interactor(sys.a(), sys.b(), sys.c()),
+        Err(InteractorError::NotFullRank { row: 1 })
+    );
 }
 
 /// Row 2 = row 1 · 1/(s+3): a rational (not constant) dependence whose
 /// expansion in 1/(s+a) never terminates; the degree bound stops it.
 #[test]
 fn rational_dependence_is_caught_by_the_degree_bound() {
-    let g =
-        vec![vec![ratfn(&[1], &[1, 1]), ratfn(&[1], &[2, 1])], vec![ratfn(&[1], &[3, 4, 1]), ratfn(&[1], &[6, 5, 1])]];
+    let g = vec![
+        vec![ratfn(&[1], &[1, 1]), ratfn(&[1], &[2, 1])],
+        vec![ratfn(&[1], &[3, 4, 1]), ratfn(&[1], &[6, 5, 1])],
+    ];
     let sys = realize_entries(&g);
-    assert_eq!(left_interactor(sys.a(), sys.b(), sys.c()), Err(InteractorError::NotFullRank { row: 1 }));
+    assert_eq!(
+        left_interactor(sys.a(), sys.b(), sys.c()),
+        Err(InteractorError::NotFullRank { row: 1 })
+    );
 }
 
 #[test]
 fn invalid_requests() {
     let sys = chains(&[qi(1), qi(1), qi(1), qi(1), qi(1), qi(1)]);
-    assert_eq!(left_interactor_with_shift(sys.a(), sys.b(), sys.c(), &qi(0)), Err(InteractorError::ShiftNotPositive));
+    assert_eq!(
+        left_interactor_with_shift(sys.a(), sys.b(), sys.c(), &qi(0)),
+        Err(InteractorError::ShiftNotPositive)
+    );
     assert_eq!(
         left_interactor_with_shift(sys.a(), sys.b(), sys.c(), &q(-1, 2)),
         Err(InteractorError::ShiftNotPositive)
     );
     let c1 = sys.c().select_rows(&[0]);
-    assert_eq!(left_interactor(sys.a(), sys.b(), &c1), Err(InteractorError::NotSquare { outputs: 1, inputs: 2 }));
+    assert_eq!(
+        left_interactor(sys.a(), sys.b(), &c1),
+        Err(InteractorError::NotSquare {
+            outputs: 1,
+            inputs: 2
+        })
+    );
 }
 
 fn system(n: usize, m: usize) -> impl Strategy<Value = StateSpace<Q>> {
@@ -186,11 +227,21 @@ proptest! {
 /// The rank error names the output (not a 0-based row) and the outputs it depends on.
 #[test]
 fn rank_error_names_the_output() {
-    let g = vec![vec![ratfn(&[1], &[1, 1]), ratfn(&[1], &[2, 1])], vec![ratfn(&[2], &[1, 1]), ratfn(&[2], &[2, 1])]];
+    let g = vec![
+        vec![ratfn(&[1], &[1, 1]), ratfn(&[1], &[2, 1])],
+        vec![ratfn(&[2], &[1, 1]), ratfn(&[2], &[2, 1])],
+    ];
     let sys = realize_entries(&g);
     let e = left_interactor(sys.a(), sys.b(), sys.c()).unwrap_err();
-    assert_eq!(e.describe(&["z_E", "ψ"]), "G(s) is not full rank: output ψ depends on z_E (or is identically zero), no interactor exists");
-    assert!(e.to_string().contains("output 2 depends on the outputs above it"), "{e}");
+    assert_eq!(
+        e.describe(&["z_E", "ψ"]),
+        "G(s) is not full rank: output ψ depends on z_E (or is identically zero), no interactor exists"
+    );
+    assert!(
+        e.to_string()
+            .contains("output 2 depends on the outputs above it"),
+        "{e}"
+    );
     // Without a name for the row the message counts outputs from 1.
     assert_eq!(e.describe(&["z_E"]), e.to_string());
 }

@@ -6,7 +6,9 @@ use common::*;
 use proptest::prelude::*;
 use rotorproof_field::testing::small_q;
 use rotorproof_field::{Field, OrderedField, Q, Sign};
-use rotorproof_interactor::{LdsError, lds, lds_with_scale, leading_minors, left_interactor, sign_pattern};
+use rotorproof_interactor::{
+    LdsError, lds, lds_with_scale, leading_minors, left_interactor, sign_pattern,
+};
 use rotorproof_matrix::Matrix;
 use rotorproof_multipoly::RatFunc;
 
@@ -19,7 +21,11 @@ fn assert_lds_q(kp: &Matrix<Q>, gammas: &[Q]) {
     // D_s = diag(sign(Δ_k/Δ_{k−1})·γ_k).
     let minors = kp.leading_principal_minors();
     for k in 0..minors.len() {
-        let prev = if k == 0 { Q::one() } else { minors[k - 1].clone() };
+        let prev = if k == 0 {
+            Q::one()
+        } else {
+            minors[k - 1].clone()
+        };
         let sign = (minors[k].clone() / prev).sign();
         assert_eq!(d.ds[k].sign(), sign);
         assert_eq!(d.ds[k].abs(), gammas[k]);
@@ -37,7 +43,15 @@ fn hover_kp_lds() {
     assert_lds_q(&x.kp, &[qi(1), qi(1), qi(1), qi(1)]);
     assert_lds_q(&x.kp, &[q(1, 3), qi(5), q(7, 2), qi(2)]);
     let d = lds(&x.kp, &vec![qi(1); 4]).unwrap();
-    assert_eq!(d.ds_signs(), vec![Sign::Positive, Sign::Negative, Sign::Positive, Sign::Positive]);
+    assert_eq!(
+        d.ds_signs(),
+        vec![
+            Sign::Positive,
+            Sign::Negative,
+            Sign::Positive,
+            Sign::Positive
+        ]
+    );
     assert_eq!(sign_pattern(&leading_minors(&x.kp).unwrap()), "+---");
 }
 
@@ -46,13 +60,31 @@ fn lds_errors() {
     let k = mat::<Q>(&[&[0, 1], &[1, 0]]);
     assert_eq!(lds(&k, &[qi(1), qi(1)]), Err(LdsError::ZeroMinor { k: 1 }));
     let singular = mat::<Q>(&[&[1, 2], &[2, 4]]);
-    assert_eq!(lds(&singular, &[qi(1), qi(1)]), Err(LdsError::ZeroMinor { k: 2 }));
+    assert_eq!(
+        lds(&singular, &[qi(1), qi(1)]),
+        Err(LdsError::ZeroMinor { k: 2 })
+    );
     let k = mat::<Q>(&[&[2, 1], &[1, -3]]);
-    assert_eq!(lds(&k, &[qi(1), qi(0)]), Err(LdsError::NonPositiveGamma { k: 2 }));
-    assert_eq!(lds(&k, &[qi(1)]), Err(LdsError::WrongLength { expected: 2, found: 1 }));
-    assert_eq!(lds_with_scale(&k, &[qi(0), qi(1)]), Err(LdsError::ZeroScale { k: 1 }));
+    assert_eq!(
+        lds(&k, &[qi(1), qi(0)]),
+        Err(LdsError::NonPositiveGamma { k: 2 })
+    );
+    assert_eq!(
+        lds(&k, &[qi(1)]),
+        Err(LdsError::WrongLength {
+            expected: 2,
+            found: 1
+        })
+    );
+    assert_eq!(
+        lds_with_scale(&k, &[qi(0), qi(1)]),
+        Err(LdsError::ZeroScale { k: 1 })
+    );
     let rect = mat::<Q>(&[&[1, 2]]);
-    assert_eq!(lds(&rect, &[qi(1)]), Err(LdsError::NotSquare { rows: 1, cols: 2 }));
+    assert_eq!(
+        lds(&rect, &[qi(1)]),
+        Err(LdsError::NotSquare { rows: 1, cols: 2 })
+    );
 }
 
 /// With a prescribed D_s of the wrong signs S is still symmetric and the
@@ -74,7 +106,12 @@ fn symbolic_hover_lds() {
     let p = QuadParams::symbolic();
     let (sin, cos) = half_angle(&v("t"));
     let kp = hover_kp(&p, &sin, &cos);
-    let ds = [RatFunc::one(), -RatFunc::one(), RatFunc::one(), RatFunc::one()];
+    let ds = [
+        RatFunc::one(),
+        -RatFunc::one(),
+        RatFunc::one(),
+        RatFunc::one(),
+    ];
     let d = lds_with_scale(&kp, &ds).unwrap();
     // Compared through differences: equality of functions does not depend
     // on both sides being fully reduced (RatFunc addition can currently
@@ -86,7 +123,8 @@ fn symbolic_hover_lds() {
 }
 
 fn kp_strategy(n: usize) -> impl Strategy<Value = Matrix<Q>> {
-    proptest::collection::vec(small_q(), n * n).prop_map(move |v| Matrix::from_row_major(n, n, v).unwrap())
+    proptest::collection::vec(small_q(), n * n)
+        .prop_map(move |v| Matrix::from_row_major(n, n, v).unwrap())
 }
 
 fn positive_q() -> impl Strategy<Value = Q> {

@@ -6,7 +6,8 @@ use common::*;
 use proptest::prelude::*;
 use rotorproof_field::{Field, Q};
 use rotorproof_interactor::{
-    StateSpace, SystemError, markov_parameters, relative_degrees, transfer_matrix, transfer_matrix_by_elimination,
+    StateSpace, SystemError, markov_parameters, relative_degrees, transfer_matrix,
+    transfer_matrix_by_elimination,
 };
 use rotorproof_matrix::Matrix;
 use rotorproof_poly::RatFn;
@@ -32,22 +33,42 @@ fn shapes_are_checked() {
     let a = mat::<Q>(&[&[0, 1], &[0, 0]]);
     let b = mat::<Q>(&[&[1]]);
     let c = mat::<Q>(&[&[1, 0]]);
-    assert_eq!(markov_parameters(&a, &b, &c, 2), Err(SystemError::InputMatrixRows { states: 2, found: 1 }));
+    assert_eq!(
+        markov_parameters(&a, &b, &c, 2),
+        Err(SystemError::InputMatrixRows {
+            states: 2,
+            found: 1
+        })
+    );
     let a3 = mat::<Q>(&[&[0, 1]]);
-    assert!(matches!(transfer_matrix(&a3, &b, &c), Err(SystemError::NonSquareA { .. })));
+    assert!(matches!(
+        transfer_matrix(&a3, &b, &c),
+        Err(SystemError::NonSquareA { .. })
+    ));
     let b2 = mat::<Q>(&[&[1], &[0]]);
     let c3 = mat::<Q>(&[&[1, 0, 0]]);
-    assert!(matches!(StateSpace::new(a, b2, c3), Err(SystemError::OutputMatrixCols { states: 2, found: 3 })));
+    assert!(matches!(
+        StateSpace::new(a, b2, c3),
+        Err(SystemError::OutputMatrixCols {
+            states: 2,
+            found: 3
+        })
+    ));
 }
 
 /// A zero entry stays None (identically zero), a nonzero one gets its degree.
 #[test]
 fn relative_degrees_of_realised_entries() {
-    let g =
-        vec![vec![ratfn(&[1], &[1, 1]), RatFn::zero()], vec![ratfn(&[1, 1], &[2, 3, 1]), ratfn(&[5], &[1, 3, 3, 1])]];
+    let g = vec![
+        vec![ratfn(&[1], &[1, 1]), RatFn::zero()],
+        vec![ratfn(&[1, 1], &[2, 3, 1]), ratfn(&[5], &[1, 3, 3, 1])],
+    ];
     let sys = realize_entries(&g);
     let rd = sys.relative_degrees();
-    assert_eq!(rd.entries, vec![vec![Some(1), None], vec![Some(1), Some(3)]]);
+    assert_eq!(
+        rd.entries,
+        vec![vec![Some(1), None], vec![Some(1), Some(3)]]
+    );
     assert_eq!(rd.rows, vec![Some(1), Some(1)]);
     let tm = sys.transfer_matrix();
     for i in 0..2 {

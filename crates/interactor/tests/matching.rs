@@ -4,16 +4,19 @@
 
 mod common;
 
-use common::{half_angle, q, quad_hover, quad_pitch, QuadParams};
+use common::{QuadParams, half_angle, q, quad_hover, quad_pitch};
 use rotorproof_field::{Field, Q};
-use rotorproof_interactor::{closed_loop_matches, left_interactor, nominal_matching, StateSpace};
+use rotorproof_interactor::{StateSpace, closed_loop_matches, left_interactor, nominal_matching};
 use rotorproof_matrix::Matrix;
 
 fn check(sys: &StateSpace<Q>, offset: &Matrix<Q>) {
     let x = left_interactor(sys.a(), sys.b(), sys.c()).expect("full rank");
     let m = nominal_matching(sys, &x, offset).expect("K_p nonsingular");
     assert_eq!(m.kr, x.kp.inverse().unwrap());
-    assert!(closed_loop_matches(sys, &x, &m), "C(sI − A − BK_xᵀ)⁻¹BK_r = ξ_m⁻¹");
+    assert!(
+        closed_loop_matches(sys, &x, &m),
+        "C(sI − A − BK_xᵀ)⁻¹BK_r = ξ_m⁻¹"
+    );
     // a perturbed gain must not match: the check can fail
     let mut bad = m.clone();
     bad.kx_t[(0, 0)] = bad.kx_t[(0, 0)].clone() + Q::one();
@@ -23,7 +26,10 @@ fn check(sys: &StateSpace<Q>, offset: &Matrix<Q>) {
     let a_cl = sys.a() + &(sys.b() * &m.kx_t);
     let rhs = -(&(sys.b() * &kf) + offset);
     let x_ss = a_cl.solve(&rhs).expect("A_cl nonsingular");
-    assert!((sys.c() * &x_ss).is_zero(), "offset rejected at steady state");
+    assert!(
+        (sys.c() * &x_ss).is_zero(),
+        "offset rejected at steady state"
+    );
 }
 
 #[test]

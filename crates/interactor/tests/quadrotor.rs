@@ -21,7 +21,8 @@ mod common;
 use common::*;
 use rotorproof_field::{Field, Q, Q23};
 use rotorproof_interactor::{
-    Interactor, StateSpace, left_interactor, minors_nonzero, transfer_matrix_by_elimination, verify_interactor,
+    Interactor, StateSpace, left_interactor, minors_nonzero, transfer_matrix_by_elimination,
+    verify_interactor,
 };
 use rotorproof_matrix::Matrix;
 use rotorproof_multipoly::{RatFunc, Var};
@@ -30,7 +31,13 @@ use std::collections::BTreeMap;
 
 fn hover_xi<F: Field>() -> Matrix<Poly<F>> {
     let l = lin(&F::one());
-    Matrix::from_fn(4, 4, |i, j| if i != j { Poly::zero() } else { l.pow(if i == 0 || i == 3 { 2 } else { 4 }) })
+    Matrix::from_fn(4, 4, |i, j| {
+        if i != j {
+            Poly::zero()
+        } else {
+            l.pow(if i == 0 || i == 3 { 2 } else { 4 })
+        }
+    })
 }
 
 fn interactor<F: Field>(sys: &StateSpace<F>) -> Interactor<F> {
@@ -67,7 +74,8 @@ fn hover_sign_pattern_depends_on_cos_psi() {
     assert_eq!(x.sign_pattern(), "+0--");
     assert!(x.full_rank());
     assert!(!minors_nonzero(&x.kp));
-    let det = -(p.g.clone() * p.g.clone()) / (p.m.clone() * p.jx.clone() * p.jy.clone() * p.jz.clone());
+    let det =
+        -(p.g.clone() * p.g.clone()) / (p.m.clone() * p.jx.clone() * p.jy.clone() * p.jz.clone());
     assert_eq!(x.kp.determinant(), det);
 }
 
@@ -84,7 +92,6 @@ fn hover_over_q23() {
     let x = interactor(&quad_hover(&p, &half, &-cos));
     assert_eq!(x.sign_pattern(), "++--");
 }
-
 
 /// Symbolically in m, J_x, J_y, J_z, c_t, c_r and t = tan(ψ/2): the same
 /// diagonal ξ_m for every parameter value, and the minors of the derivation.

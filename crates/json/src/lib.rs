@@ -25,9 +25,15 @@ pub struct Limits {
 
 impl Limits {
     /// Model files, scenarios and the claims file: real ones are a few kB.
-    pub const INPUT: Limits = Limits { max_bytes: 4 << 20, max_depth: 32 };
+    pub const INPUT: Limits = Limits {
+        max_bytes: 4 << 20,
+        max_depth: 32,
+    };
     /// Certificates: the octocopter ones are about 1 MB; 16 rotors more.
-    pub const CERTIFICATE: Limits = Limits { max_bytes: 256 << 20, max_depth: 64 };
+    pub const CERTIFICATE: Limits = Limits {
+        max_bytes: 256 << 20,
+        max_depth: 64,
+    };
 }
 
 /// A problem at a JSON path (empty for the whole document).
@@ -39,7 +45,11 @@ pub struct JsonError {
 
 impl fmt::Display for JsonError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if self.path.is_empty() { write!(f, "{}", self.problem) } else { write!(f, "{}: {}", self.path, self.problem) }
+        if self.path.is_empty() {
+            write!(f, "{}", self.problem)
+        } else {
+            write!(f, "{}: {}", self.path, self.problem)
+        }
     }
 }
 
@@ -48,10 +58,23 @@ impl std::error::Error for JsonError {}
 /// Parses `text` strictly; see the crate documentation.
 pub fn parse(text: &str, limits: &Limits) -> Result<Value, JsonError> {
     if text.len() > limits.max_bytes {
-        let problem = format!("the input is {} bytes; the limit is {} bytes", text.len(), limits.max_bytes);
-        return Err(JsonError { path: String::new(), problem });
+        let problem = format!(
+            "the input is {} bytes; the limit is {} bytes",
+            text.len(),
+            limits.max_bytes
+        );
+        return Err(JsonError {
+            path: String::new(),
+            problem,
+        });
     }
-    let mut p = Parser { s: text.as_bytes(), text, i: 0, limits: *limits, path: Vec::new() };
+    let mut p = Parser {
+        s: text.as_bytes(),
+        text,
+        i: 0,
+        limits: *limits,
+        path: Vec::new(),
+    };
     let v = p.value()?;
     p.ws();
     if p.i < p.s.len() {
@@ -87,7 +110,11 @@ impl Parser<'_> {
                 Seg::Index(i) => out.push_str(&format!("[{i}]")),
             }
         }
-        if out.chars().count() > 120 { shorten(&out) } else { out }
+        if out.chars().count() > 120 {
+            shorten(&out)
+        } else {
+            out
+        }
     }
 
     fn last_key(&self) -> &str {
@@ -98,10 +125,20 @@ impl Parser<'_> {
     }
 
     fn fail(&self, problem: &str) -> JsonError {
-        let line = 1 + self.s[..self.i.min(self.s.len())].iter().filter(|&&b| b == b'\n').count();
-        let col =
-            self.i - self.s[..self.i.min(self.s.len())].iter().rposition(|&b| b == b'\n').map_or(0, |p| p + 1) + 1;
-        JsonError { path: self.path(), problem: format!("not valid JSON: {problem} at line {line} column {col}") }
+        let line = 1 + self.s[..self.i.min(self.s.len())]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count();
+        let col = self.i
+            - self.s[..self.i.min(self.s.len())]
+                .iter()
+                .rposition(|&b| b == b'\n')
+                .map_or(0, |p| p + 1)
+            + 1;
+        JsonError {
+            path: self.path(),
+            problem: format!("not valid JSON: {problem} at line {line} column {col}"),
+        }
     }
 
     fn ws(&mut self) {
@@ -160,14 +197,22 @@ impl Parser<'_> {
             let key = self.string()?;
             self.path.push(Seg::Key(key));
             if map.contains_key(self.last_key()) {
-                let problem = format!("duplicate key {} (each key may appear once per object)", quote(self.last_key()));
-                return Err(JsonError { path: self.path(), problem });
+                let problem = format!(
+                    "duplicate key {} (each key may appear once per object)",
+                    quote(self.last_key())
+                );
+                return Err(JsonError {
+                    path: self.path(),
+                    problem,
+                });
             }
             if !self.eat(b':') {
                 return Err(self.fail("expected ':'"));
             }
             let v = self.value()?;
-            let Some(Seg::Key(key)) = self.path.pop() else { unreachable!("pushed a key") };
+            let Some(Seg::Key(key)) = self.path.pop() else {
+                unreachable!("pushed a key")
+            };
             map.insert(key, v);
             if self.eat(b'}') {
                 return Ok(Value::Object(map));
@@ -197,7 +242,11 @@ impl Parser<'_> {
     }
 
     fn literal(&mut self) -> Result<Value, JsonError> {
-        for (word, v) in [("true", Value::Bool(true)), ("false", Value::Bool(false)), ("null", Value::Null)] {
+        for (word, v) in [
+            ("true", Value::Bool(true)),
+            ("false", Value::Bool(false)),
+            ("null", Value::Null),
+        ] {
             if self.s[self.i..].starts_with(word.as_bytes()) {
                 self.i += word.len();
                 return Ok(v);
@@ -224,7 +273,9 @@ impl Parser<'_> {
             }
         }
         let text = &self.text[start..self.i];
-        Number::from_str(text).map(Value::Number).map_err(|_| self.fail(&format!("malformed number {}", quote(text))))
+        Number::from_str(text)
+            .map(Value::Number)
+            .map_err(|_| self.fail(&format!("malformed number {}", quote(text))))
     }
 
     fn skip(&mut self, any_of: &[u8]) -> bool {
@@ -249,7 +300,10 @@ impl Parser<'_> {
         let mut out = String::new();
         loop {
             let run = self.i;
-            while self.peek().is_some_and(|b| b != b'"' && b != b'\\' && b >= 0x20) {
+            while self
+                .peek()
+                .is_some_and(|b| b != b'"' && b != b'\\' && b >= 0x20)
+            {
                 self.i += 1;
             }
             // Only ASCII bytes stop the run, so it ends on a character boundary.
@@ -307,9 +361,15 @@ impl Parser<'_> {
     }
 
     fn hex4(&mut self) -> Result<u32, JsonError> {
-        let digits = self.s.get(self.i..self.i + 4).and_then(|h| std::str::from_utf8(h).ok());
-        let v =
-            digits.and_then(|h| u32::from_str_radix(h, 16).ok().filter(|_| h.bytes().all(|b| b.is_ascii_hexdigit())));
+        let digits = self
+            .s
+            .get(self.i..self.i + 4)
+            .and_then(|h| std::str::from_utf8(h).ok());
+        let v = digits.and_then(|h| {
+            u32::from_str_radix(h, 16)
+                .ok()
+                .filter(|_| h.bytes().all(|b| b.is_ascii_hexdigit()))
+        });
         let v = v.ok_or_else(|| self.fail("bad \\u escape"))?;
         self.i += 4;
         Ok(v)

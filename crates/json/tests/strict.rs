@@ -12,12 +12,18 @@ fn err(text: &str) -> String {
 fn agrees_with_serde_json_on_every_shipped_file() {
     let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
     let mut seen = 0;
-    for dir in ["models", "models/scenarios", "models/dissertation", "tests/data/certs"] {
+    for dir in [
+        "models",
+        "models/scenarios",
+        "models/dissertation",
+        "tests/data/certs",
+    ] {
         for entry in std::fs::read_dir(format!("{root}/{dir}")).unwrap() {
             let path = entry.unwrap().path();
             if path.extension().is_some_and(|e| e == "json") {
                 let text = std::fs::read_to_string(&path).unwrap();
-                let ours = parse(&text, &Limits::CERTIFICATE).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+                let ours = parse(&text, &Limits::CERTIFICATE)
+                    .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
                 let theirs: Value = serde_json::from_str(&text).unwrap();
                 assert_eq!(ours, theirs, "{}", path.display());
                 seen += 1;
@@ -29,7 +35,11 @@ fn agrees_with_serde_json_on_every_shipped_file() {
 
 #[test]
 fn number_text_is_kept_exactly() {
-    let v = parse(r#"{"a": 0.10, "b": -1.5e-3, "c": 123456789012345678901234567890}"#, &Limits::INPUT).unwrap();
+    let v = parse(
+        r#"{"a": 0.10, "b": -1.5e-3, "c": 123456789012345678901234567890}"#,
+        &Limits::INPUT,
+    )
+    .unwrap();
     assert_eq!(v["a"].to_string(), "0.10");
     assert_eq!(v["b"].to_string(), "-1.5e-3");
     assert_eq!(v["c"].to_string(), "123456789012345678901234567890");
@@ -47,16 +57,29 @@ fn strings_decode_escapes() {
 #[test]
 fn duplicate_keys_name_the_path_and_the_key() {
     let dup = "duplicate key 'mass' (each key may appear once per object)";
-    assert_eq!(err(r#"{"mass": "-5", "mass": "2"}"#), format!("mass: {dup}"));
-    assert_eq!(err(r#"{"a": [{}, {"b": {"mass": 1, "mass": 2}}]}"#), format!("a[1].b.mass: {dup}"));
+    assert_eq!(
+        err(r#"{"mass": "-5", "mass": "2"}"#),
+        format!("mass: {dup}")
+    );
+    assert_eq!(
+        err(r#"{"a": [{}, {"b": {"mass": 1, "mass": 2}}]}"#),
+        format!("a[1].b.mass: {dup}")
+    );
     // Keys equal after decoding escapes are the same key.
-    assert_eq!(err(r#"{"mass": 1, "\u006dass": 2}"#), format!("mass: {dup}"));
+    assert_eq!(
+        err(r#"{"mass": 1, "\u006dass": 2}"#),
+        format!("mass: {dup}")
+    );
 }
 
 #[test]
 fn size_and_depth_are_bounded() {
     let deep = "[".repeat(10_000) + &"]".repeat(10_000);
-    assert!(err(&deep).contains("nested deeper than 32 levels"), "{}", err(&deep));
+    assert!(
+        err(&deep).contains("nested deeper than 32 levels"),
+        "{}",
+        err(&deep)
+    );
     let ok = "[".repeat(32) + &"]".repeat(32);
     assert!(parse(&ok, &Limits::INPUT).is_ok());
     let big = format!("[\"{}\"]", "x".repeat(Limits::INPUT.max_bytes));
@@ -70,13 +93,34 @@ fn syntax_errors_are_one_short_line_with_a_path() {
             r#"{"frame": {"regular": [1, 2,]}}"#,
             "frame.regular[2]: not valid JSON: expected a value at line 1 column 29",
         ),
-        ("{\"name\": ", "name: not valid JSON: unexpected end of input at line 1 column 10"),
-        ("[1] 2", "not valid JSON: unexpected text after the JSON value at line 1 column 5"),
-        ("[01]", "[0]: not valid JSON: malformed number at line 1 column 4"),
-        ("[1.]", "[0]: not valid JSON: malformed number at line 1 column 4"),
-        ("{1: 2}", "not valid JSON: expected a key (a string) at line 1 column 2"),
-        (r#"{"a" 1}"#, "a: not valid JSON: expected ':' at line 1 column 6"),
-        ("[NaN]", "[0]: not valid JSON: expected a value at line 1 column 2"),
+        (
+            "{\"name\": ",
+            "name: not valid JSON: unexpected end of input at line 1 column 10",
+        ),
+        (
+            "[1] 2",
+            "not valid JSON: unexpected text after the JSON value at line 1 column 5",
+        ),
+        (
+            "[01]",
+            "[0]: not valid JSON: malformed number at line 1 column 4",
+        ),
+        (
+            "[1.]",
+            "[0]: not valid JSON: malformed number at line 1 column 4",
+        ),
+        (
+            "{1: 2}",
+            "not valid JSON: expected a key (a string) at line 1 column 2",
+        ),
+        (
+            r#"{"a" 1}"#,
+            "a: not valid JSON: expected ':' at line 1 column 6",
+        ),
+        (
+            "[NaN]",
+            "[0]: not valid JSON: expected a value at line 1 column 2",
+        ),
     ] {
         assert_eq!(err(text), want, "{text}");
     }

@@ -3,7 +3,7 @@
 //! ψ = 2·atan(t) (A_t of (4.3) with sin ψ = 2t/(1+t²), cos ψ = (1−t²)/(1+t²)),
 //! the matrix whose inverse yields the transfer matrix G(s) = C(sI − A)⁻¹B.
 
-use criterion::{criterion_group, criterion_main, Criterion};
+use criterion::{Criterion, criterion_group, criterion_main};
 use rotorproof_field::{Field, Q};
 use rotorproof_matrix::Matrix;
 use rotorproof_multipoly::RatFunc;
@@ -16,7 +16,10 @@ fn s_minus_a<F: Field>(m: F, j: F, t: F) -> Matrix<RatFn<F>> {
     let q = |n: i64, d: i64| F::from_q(&Q::new(n, d));
     let (g, c_t, c_r) = (q(49, 5), q(1, 4), q(1, 1000));
     let one_t2 = F::one() + t.clone() * t.clone();
-    let (sin, cos) = (q(2, 1) * t.clone() / one_t2.clone(), (F::one() - t.clone() * t) / one_t2);
+    let (sin, cos) = (
+        q(2, 1) * t.clone() / one_t2.clone(),
+        (F::one() - t.clone() * t) / one_t2,
+    );
     let mut a = Matrix::<F>::zeros(12, 12);
     for i in 0..3 {
         a[(i, i + 3)] = F::one();
@@ -43,10 +46,18 @@ fn bench(c: &mut Criterion) {
     let symbolic = s_minus_a(RatFunc::var("m"), RatFunc::var("J"), RatFunc::var("t"));
     let mut g = c.benchmark_group("12x12 sI-A");
     g.sample_size(10);
-    g.bench_function("det over Q(s)", |b| b.iter(|| black_box(&numeric).determinant()));
-    g.bench_function("inverse over Q(s)", |b| b.iter(|| black_box(&numeric).inverse()));
-    g.bench_function("det over Q(m,J,t)(s)", |b| b.iter(|| black_box(&symbolic).determinant()));
-    g.bench_function("inverse over Q(m,J,t)(s)", |b| b.iter(|| black_box(&symbolic).inverse()));
+    g.bench_function("det over Q(s)", |b| {
+        b.iter(|| black_box(&numeric).determinant())
+    });
+    g.bench_function("inverse over Q(s)", |b| {
+        b.iter(|| black_box(&numeric).inverse())
+    });
+    g.bench_function("det over Q(m,J,t)(s)", |b| {
+        b.iter(|| black_box(&symbolic).determinant())
+    });
+    g.bench_function("inverse over Q(m,J,t)(s)", |b| {
+        b.iter(|| black_box(&symbolic).inverse())
+    });
     g.finish();
 }
 

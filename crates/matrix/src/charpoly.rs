@@ -45,7 +45,9 @@ impl<F: Field> Matrix<F> {
 }
 
 fn dot<F: Field>(a: &[F], b: &[F]) -> F {
-    a.iter().zip(b).fold(F::zero(), |s, (x, y)| s + x.mul_ref(y))
+    a.iter()
+        .zip(b)
+        .fold(F::zero(), |s, (x, y)| s + x.mul_ref(y))
 }
 
 /// T·p for the lower-triangular Toeplitz matrix T (len(t) × len(p)) with

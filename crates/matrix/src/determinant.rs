@@ -44,7 +44,10 @@ pub(crate) struct Echelon {
 
 pub(crate) fn bareiss_echelon<F: Field>(m: &mut Matrix<F>) -> Echelon {
     let (rows, cols) = m.shape();
-    let mut out = Echelon { pivots: Vec::new(), odd_swaps: false };
+    let mut out = Echelon {
+        pivots: Vec::new(),
+        odd_swaps: false,
+    };
     let mut prev = F::one();
     for c in 0..cols {
         let r = out.pivots.len();

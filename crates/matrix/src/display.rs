@@ -11,7 +11,12 @@ impl<F: fmt::Display> fmt::Display for Matrix<F> {
         }
         let cells: Vec<String> = self.as_slice().iter().map(ToString::to_string).collect();
         let widths: Vec<usize> = (0..cols)
-            .map(|j| (0..rows).map(|i| cells[i * cols + j].chars().count()).max().unwrap_or(0))
+            .map(|j| {
+                (0..rows)
+                    .map(|i| cells[i * cols + j].chars().count())
+                    .max()
+                    .unwrap_or(0)
+            })
             .collect();
         for i in 0..rows {
             if i > 0 {

@@ -72,11 +72,15 @@ impl<F: Field> Matrix<F> {
     pub fn solve(&self, b: &Matrix<F>) -> Result<Matrix<F>, SolveError> {
         let n = self.rows();
         if !self.is_square() {
-            return Err(SolveError::NotSquare { rows: n, cols: self.cols() });
+            return Err(SolveError::NotSquare {
+                rows: n,
+                cols: self.cols(),
+            });
         }
-        let mut aug = self
-            .hstack(b)
-            .map_err(|_| SolveError::DimensionMismatch { rows: n, rhs_rows: b.rows() })?;
+        let mut aug = self.hstack(b).map_err(|_| SolveError::DimensionMismatch {
+            rows: n,
+            rhs_rows: b.rows(),
+        })?;
         if gauss_jordan(&mut aug, n).len() < n {
             return Err(SolveError::Singular);
         }
@@ -96,7 +100,8 @@ impl<F: Field> Matrix<F> {
         };
         let pivots = gauss_jordan(&mut aug, n);
         // Rows without a pivot read 0 = b'; any nonzero b' is a contradiction.
-        let consistent = (pivots.len()..rows).all(|i| (n..aug.cols()).all(|j| aug[(i, j)].is_zero()));
+        let consistent =
+            (pivots.len()..rows).all(|i| (n..aug.cols()).all(|j| aug[(i, j)].is_zero()));
         if !consistent {
             return None;
         }

@@ -7,21 +7,44 @@ use std::fmt;
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum ShapeError {
     /// `from_rows`: row `row` has `found` entries where row 0 has `expected`.
-    Ragged { row: usize, expected: usize, found: usize },
+    Ragged {
+        row: usize,
+        expected: usize,
+        found: usize,
+    },
     /// `from_row_major`: the data length is not rows·cols.
-    DataLength { rows: usize, cols: usize, found: usize },
+    DataLength {
+        rows: usize,
+        cols: usize,
+        found: usize,
+    },
     /// A binary operation got operands of incompatible shapes.
-    Mismatch { op: &'static str, left: (usize, usize), right: (usize, usize) },
+    Mismatch {
+        op: &'static str,
+        left: (usize, usize),
+        right: (usize, usize),
+    },
 }
 
 impl fmt::Display for ShapeError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            ShapeError::Ragged { row, expected, found } => {
-                write!(f, "ragged rows: row {row} has {found} entries, row 0 has {expected}")
+            ShapeError::Ragged {
+                row,
+                expected,
+                found,
+            } => {
+                write!(
+                    f,
+                    "ragged rows: row {row} has {found} entries, row 0 has {expected}"
+                )
             }
             ShapeError::DataLength { rows, cols, found } => {
-                write!(f, "{rows}x{cols} matrix needs {} entries, got {found}", rows * cols)
+                write!(
+                    f,
+                    "{rows}x{cols} matrix needs {} entries, got {found}",
+                    rows * cols
+                )
             }
             ShapeError::Mismatch { op, left, right } => write!(
                 f,
@@ -65,7 +88,11 @@ impl std::error::Error for SolveError {}
 #[derive(Clone, Debug, PartialEq)]
 pub enum FromF64Error {
     /// NaN or ±∞ at (row, col): not a real number.
-    NonFinite { row: usize, col: usize, value: f64 },
+    NonFinite {
+        row: usize,
+        col: usize,
+        value: f64,
+    },
     Shape(ShapeError),
 }
 

@@ -19,7 +19,11 @@ impl<F> Matrix<F> {
     /// Builds from row-major data, checking its length.
     pub fn from_row_major(rows: usize, cols: usize, data: Vec<F>) -> Result<Self, ShapeError> {
         if rows.checked_mul(cols) != Some(data.len()) {
-            return Err(ShapeError::DataLength { rows, cols, found: data.len() });
+            return Err(ShapeError::DataLength {
+                rows,
+                cols,
+                found: data.len(),
+            });
         }
         Ok(Matrix { rows, cols, data })
     }
@@ -32,28 +36,46 @@ impl<F> Matrix<F> {
         let mut data = Vec::with_capacity(n * cols);
         for (row, r) in rows.into_iter().enumerate() {
             if r.len() != cols {
-                return Err(ShapeError::Ragged { row, expected: cols, found: r.len() });
+                return Err(ShapeError::Ragged {
+                    row,
+                    expected: cols,
+                    found: r.len(),
+                });
             }
             data.extend(r);
         }
-        Ok(Matrix { rows: n, cols, data })
+        Ok(Matrix {
+            rows: n,
+            cols,
+            data,
+        })
     }
 
     /// Entry (i, j) is `f(i, j)`.
     pub fn from_fn(rows: usize, cols: usize, mut f: impl FnMut(usize, usize) -> F) -> Self {
         // With cols == 0 the range is empty, so the divisor is never used at zero.
-        let data = (0..rows * cols).map(|k| f(k / cols.max(1), k % cols.max(1))).collect();
+        let data = (0..rows * cols)
+            .map(|k| f(k / cols.max(1), k % cols.max(1)))
+            .collect();
         Matrix { rows, cols, data }
     }
 
     /// The `n × 1` column vector with the given entries.
     pub fn column(entries: Vec<F>) -> Self {
-        Matrix { rows: entries.len(), cols: 1, data: entries }
+        Matrix {
+            rows: entries.len(),
+            cols: 1,
+            data: entries,
+        }
     }
 
     /// The `1 × n` row vector with the given entries.
     pub fn row_vector(entries: Vec<F>) -> Self {
-        Matrix { rows: 1, cols: entries.len(), data: entries }
+        Matrix {
+            rows: 1,
+            cols: entries.len(),
+            data: entries,
+        }
     }
 
     pub fn rows(&self) -> usize {
@@ -87,7 +109,12 @@ impl<F> Matrix<F> {
     /// # Panics
     /// If `i >= rows`.
     pub fn row(&self, i: usize) -> &[F] {
-        assert!(i < self.rows, "row {i} out of range for {}x{} matrix", self.rows, self.cols);
+        assert!(
+            i < self.rows,
+            "row {i} out of range for {}x{} matrix",
+            self.rows,
+            self.cols
+        );
         &self.data[i * self.cols..(i + 1) * self.cols]
     }
 
@@ -107,7 +134,11 @@ impl<F> Matrix<F> {
 
     /// Applies `f` entrywise, e.g. to change the field or to evaluate parameters.
     pub fn map<G>(&self, f: impl FnMut(&F) -> G) -> Matrix<G> {
-        Matrix { rows: self.rows, cols: self.cols, data: self.data.iter().map(f).collect() }
+        Matrix {
+            rows: self.rows,
+            cols: self.cols,
+            data: self.data.iter().map(f).collect(),
+        }
     }
 
     /// Swaps rows `a` and `b` in place.
@@ -115,7 +146,11 @@ impl<F> Matrix<F> {
     /// # Panics
     /// If either index is out of range.
     pub fn swap_rows(&mut self, a: usize, b: usize) {
-        assert!(a < self.rows && b < self.rows, "swap_rows({a}, {b}) on {} rows", self.rows);
+        assert!(
+            a < self.rows && b < self.rows,
+            "swap_rows({a}, {b}) on {} rows",
+            self.rows
+        );
         if a != b {
             let (lo, hi) = (a.min(b), a.max(b));
             let (head, tail) = self.data.split_at_mut(hi * self.cols);
@@ -153,8 +188,15 @@ impl<F: Clone> Matrix<F> {
     /// # Panics
     /// If `j >= cols`.
     pub fn col(&self, j: usize) -> Vec<F> {
-        assert!(j < self.cols, "column {j} out of range for {}x{} matrix", self.rows, self.cols);
-        (0..self.rows).map(|i| self.data[i * self.cols + j].clone()).collect()
+        assert!(
+            j < self.cols,
+            "column {j} out of range for {}x{} matrix",
+            self.rows,
+            self.cols
+        );
+        (0..self.rows)
+            .map(|i| self.data[i * self.cols + j].clone())
+            .collect()
     }
 
     pub fn transpose(&self) -> Self {
@@ -168,12 +210,22 @@ impl<F: Clone> Matrix<F> {
     /// If an index is out of range.
     pub fn submatrix(&self, rows: &[usize], cols: &[usize]) -> Self {
         for &i in rows {
-            assert!(i < self.rows, "submatrix: row {i} out of range ({} rows)", self.rows);
+            assert!(
+                i < self.rows,
+                "submatrix: row {i} out of range ({} rows)",
+                self.rows
+            );
         }
         for &j in cols {
-            assert!(j < self.cols, "submatrix: column {j} out of range ({} cols)", self.cols);
+            assert!(
+                j < self.cols,
+                "submatrix: column {j} out of range ({} cols)",
+                self.cols
+            );
         }
-        Matrix::from_fn(rows.len(), cols.len(), |a, b| self[(rows[a], cols[b])].clone())
+        Matrix::from_fn(rows.len(), cols.len(), |a, b| {
+            self[(rows[a], cols[b])].clone()
+        })
     }
 
     /// All rows, the selected columns in the order given.
@@ -199,14 +251,23 @@ impl<F: Clone> Matrix<F> {
     /// # Panics
     /// If `k` exceeds either dimension.
     pub fn leading_block(&self, k: usize) -> Self {
-        assert!(k <= self.rows && k <= self.cols, "leading_block({k}) of {}x{}", self.rows, self.cols);
+        assert!(
+            k <= self.rows && k <= self.cols,
+            "leading_block({k}) of {}x{}",
+            self.rows,
+            self.cols
+        );
         Matrix::from_fn(k, k, |i, j| self[(i, j)].clone())
     }
 
     /// `[self other]`, side by side; the row counts must agree.
     pub fn hstack(&self, other: &Self) -> Result<Self, ShapeError> {
         if self.rows != other.rows {
-            return Err(ShapeError::Mismatch { op: "hstack", left: self.shape(), right: other.shape() });
+            return Err(ShapeError::Mismatch {
+                op: "hstack",
+                left: self.shape(),
+                right: other.shape(),
+            });
         }
         let cols = self.cols + other.cols;
         let mut data = Vec::with_capacity(self.rows * cols);
@@ -214,23 +275,39 @@ impl<F: Clone> Matrix<F> {
             data.extend_from_slice(self.row(i));
             data.extend_from_slice(other.row(i));
         }
-        Ok(Matrix { rows: self.rows, cols, data })
+        Ok(Matrix {
+            rows: self.rows,
+            cols,
+            data,
+        })
     }
 
     /// `[self; other]`, one above the other; the column counts must agree.
     pub fn vstack(&self, other: &Self) -> Result<Self, ShapeError> {
         if self.cols != other.cols {
-            return Err(ShapeError::Mismatch { op: "vstack", left: self.shape(), right: other.shape() });
+            return Err(ShapeError::Mismatch {
+                op: "vstack",
+                left: self.shape(),
+                right: other.shape(),
+            });
         }
         let mut data = self.data.clone();
         data.extend_from_slice(&other.data);
-        Ok(Matrix { rows: self.rows + other.rows, cols: self.cols, data })
+        Ok(Matrix {
+            rows: self.rows + other.rows,
+            cols: self.cols,
+            data,
+        })
     }
 }
 
 impl<F: Field> Matrix<F> {
     pub fn zeros(rows: usize, cols: usize) -> Self {
-        Matrix { rows, cols, data: vec![F::zero(); rows * cols] }
+        Matrix {
+            rows,
+            cols,
+            data: vec![F::zero(); rows * cols],
+        }
     }
 
     pub fn identity(n: usize) -> Self {
@@ -249,7 +326,9 @@ impl<F: Field> Matrix<F> {
 
     /// The main diagonal (length min(rows, cols)).
     pub fn diagonal(&self) -> Vec<F> {
-        (0..self.rows.min(self.cols)).map(|i| self[(i, i)].clone()).collect()
+        (0..self.rows.min(self.cols))
+            .map(|i| self[(i, i)].clone())
+            .collect()
     }
 
     pub fn is_zero(&self) -> bool {

@@ -19,7 +19,11 @@ impl<F: OrderedField> Matrix<F> {
 impl Matrix<Q> {
     /// Reads row-major doubles exactly: every finite double is a dyadic
     /// rational, so no rounding happens here (0.1 becomes 3602879701896397/2^55).
-    pub fn from_f64_exact(rows: usize, cols: usize, row_major: &[f64]) -> Result<Self, FromF64Error> {
+    pub fn from_f64_exact(
+        rows: usize,
+        cols: usize,
+        row_major: &[f64],
+    ) -> Result<Self, FromF64Error> {
         let m = Matrix::from_row_major(rows, cols, row_major.to_vec())?;
         exact(&m)
     }
@@ -40,7 +44,11 @@ fn exact(m: &Matrix<f64>) -> Result<Matrix<Q>, FromF64Error> {
     for i in 0..m.rows() {
         for j in 0..m.cols() {
             let value = m[(i, j)];
-            data.push(Q::from_f64_exact(value).ok_or(FromF64Error::NonFinite { row: i, col: j, value })?);
+            data.push(Q::from_f64_exact(value).ok_or(FromF64Error::NonFinite {
+                row: i,
+                col: j,
+                value,
+            })?);
         }
     }
     Ok(Matrix::from_parts(m.rows(), m.cols(), data))

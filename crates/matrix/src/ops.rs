@@ -21,7 +21,11 @@ impl<F: Field> Matrix<F> {
     /// `self · other`, or the mismatch when `self.cols() != other.rows()`.
     pub fn checked_mul(&self, other: &Self) -> Result<Self, ShapeError> {
         if self.cols() != other.rows() {
-            return Err(ShapeError::Mismatch { op: "mul", left: self.shape(), right: other.shape() });
+            return Err(ShapeError::Mismatch {
+                op: "mul",
+                left: self.shape(),
+                right: other.shape(),
+            });
         }
         let (n, m) = (self.rows(), other.cols());
         let mut out = Vec::with_capacity(n * m);
@@ -87,14 +91,33 @@ impl<F: Field> Matrix<F> {
     }
 
     pub(crate) fn assert_square(&self, what: &str) {
-        assert!(self.is_square(), "{what} needs a square matrix, got {}x{}", self.rows(), self.cols());
+        assert!(
+            self.is_square(),
+            "{what} needs a square matrix, got {}x{}",
+            self.rows(),
+            self.cols()
+        );
     }
 
-    fn zip_with(&self, op: &'static str, other: &Self, f: impl Fn(&F, &F) -> F) -> Result<Self, ShapeError> {
+    fn zip_with(
+        &self,
+        op: &'static str,
+        other: &Self,
+        f: impl Fn(&F, &F) -> F,
+    ) -> Result<Self, ShapeError> {
         if self.shape() != other.shape() {
-            return Err(ShapeError::Mismatch { op, left: self.shape(), right: other.shape() });
+            return Err(ShapeError::Mismatch {
+                op,
+                left: self.shape(),
+                right: other.shape(),
+            });
         }
-        let data = self.as_slice().iter().zip(other.as_slice()).map(|(a, b)| f(a, b)).collect();
+        let data = self
+            .as_slice()
+            .iter()
+            .zip(other.as_slice())
+            .map(|(a, b)| f(a, b))
+            .collect();
         Ok(Matrix::from_parts(self.rows(), self.cols(), data))
     }
 }

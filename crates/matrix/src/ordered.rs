@@ -10,7 +10,10 @@ impl<F: OrderedField> Matrix<F> {
     /// # Panics
     /// If the matrix is not square.
     pub fn leading_principal_minor_signs(&self) -> Vec<Sign> {
-        self.leading_principal_minors().iter().map(F::sign).collect()
+        self.leading_principal_minors()
+            .iter()
+            .map(F::sign)
+            .collect()
     }
 
     /// Sylvester's criterion: symmetric with every leading principal minor

@@ -8,13 +8,25 @@ use rotorproof_field::{Field, Q};
 use rotorproof_matrix::{Matrix, ShapeError};
 
 fn m(rows: &[&[i64]]) -> Matrix<Q> {
-    Matrix::from_rows(rows.iter().map(|r| r.iter().map(|&x| q(x)).collect()).collect()).expect("rectangular")
+    Matrix::from_rows(
+        rows.iter()
+            .map(|r| r.iter().map(|&x| q(x)).collect())
+            .collect(),
+    )
+    .expect("rectangular")
 }
 
 #[test]
 fn from_rows_rejects_ragged_input() {
     let err = Matrix::from_rows(vec![vec![q(1), q(2)], vec![q(3)]]).unwrap_err();
-    assert_eq!(err, ShapeError::Ragged { row: 1, expected: 2, found: 1 });
+    assert_eq!(
+        err,
+        ShapeError::Ragged {
+            row: 1,
+            expected: 2,
+            found: 1
+        }
+    );
     assert!(err.to_string().contains("row 1"));
 }
 
@@ -79,8 +91,14 @@ fn stacking() {
     let a = m(&[&[1, 2], &[3, 4]]);
     let b = m(&[&[5], &[6]]);
     assert_eq!(a.hstack(&b).unwrap(), m(&[&[1, 2, 5], &[3, 4, 6]]));
-    assert_eq!(a.vstack(&b.transpose()).unwrap(), m(&[&[1, 2], &[3, 4], &[5, 6]]));
-    assert!(matches!(a.vstack(&b), Err(ShapeError::Mismatch { op: "vstack", .. })));
+    assert_eq!(
+        a.vstack(&b.transpose()).unwrap(),
+        m(&[&[1, 2], &[3, 4], &[5, 6]])
+    );
+    assert!(matches!(
+        a.vstack(&b),
+        Err(ShapeError::Mismatch { op: "vstack", .. })
+    ));
     assert!(a.hstack(&m(&[&[1]])).is_err());
 }
 
@@ -92,7 +110,10 @@ fn predicates() {
     assert!(lower.transpose().is_unit_upper_triangular());
     assert!(m(&[&[2, 0], &[0, 3]]).is_diagonal());
     assert!(!m(&[&[2, 0], &[0, 3]]).is_unit_lower_triangular());
-    assert!(!m(&[&[1, 0, 0], &[0, 1, 0]]).is_diagonal(), "non-square is not diagonal");
+    assert!(
+        !m(&[&[1, 0, 0], &[0, 1, 0]]).is_diagonal(),
+        "non-square is not diagonal"
+    );
     assert!(Matrix::<Q>::zeros(2, 3).is_zero());
     assert!(!lower.is_zero());
     assert!(m(&[&[1, 2], &[2, 1]]).is_symmetric());
@@ -110,7 +131,14 @@ fn display_aligns_columns() {
 fn checked_operations_report_shapes() {
     let a = m(&[&[1, 2, 3]]);
     let err = a.checked_mul(&a).unwrap_err();
-    assert_eq!(err, ShapeError::Mismatch { op: "mul", left: (1, 3), right: (1, 3) });
+    assert_eq!(
+        err,
+        ShapeError::Mismatch {
+            op: "mul",
+            left: (1, 3),
+            right: (1, 3)
+        }
+    );
     assert!(a.checked_add(&a.transpose()).is_err());
     assert!(a.checked_sub(&a.transpose()).is_err());
     assert_eq!(a.checked_mul(&a.transpose()).unwrap(), m(&[&[14]]));

@@ -9,7 +9,10 @@ use rotorproof_field::{Field, Q};
 use rotorproof_matrix::Matrix;
 
 fn eval<F: Field>(coeffs: &[F], x: &F) -> F {
-    coeffs.iter().rev().fold(F::zero(), |acc, c| acc * x.clone() + c.clone())
+    coeffs
+        .iter()
+        .rev()
+        .fold(F::zero(), |acc, c| acc * x.clone() + c.clone())
 }
 
 fn check_charpoly<F: Field>(a: &Matrix<F>) -> Result<(), TestCaseError> {
@@ -39,9 +42,15 @@ fn companion_matrix_has_its_polynomial() {
         vec![q(0), q(1), q(2)],
     ])
     .unwrap();
-    assert_eq!(c.characteristic_polynomial_coeffs(), vec![q(-5), q(3), q(-2), q(1)]);
+    assert_eq!(
+        c.characteristic_polynomial_coeffs(),
+        vec![q(-5), q(3), q(-2), q(1)]
+    );
     let two = Matrix::from_rows(vec![vec![q(1), q(2)], vec![q(3), q(4)]]).unwrap();
-    assert_eq!(two.characteristic_polynomial_coeffs(), vec![q(-2), q(-5), q(1)]);
+    assert_eq!(
+        two.characteristic_polynomial_coeffs(),
+        vec![q(-2), q(-5), q(1)]
+    );
 }
 
 #[test]

@@ -10,7 +10,12 @@ use rotorproof_matrix::Matrix;
 
 #[test]
 fn known_determinants() {
-    let a = Matrix::from_rows(vec![vec![q(2), q(-1), q(0)], vec![q(-1), q(2), q(-1)], vec![q(0), q(-1), q(2)]]).unwrap();
+    let a = Matrix::from_rows(vec![
+        vec![q(2), q(-1), q(0)],
+        vec![q(-1), q(2), q(-1)],
+        vec![q(0), q(-1), q(2)],
+    ])
+    .unwrap();
     assert_eq!(a.determinant(), q(4));
     assert_eq!(a.leading_principal_minors(), vec![q(2), q(3), q(4)]);
     assert!(a.is_positive_definite());
@@ -18,10 +23,17 @@ fn known_determinants() {
     let p = Matrix::from_rows(vec![vec![q(0), q(1)], vec![q(1), q(0)]]).unwrap();
     assert_eq!(p.determinant(), q(-1));
     assert_eq!(p.leading_principal_minors(), vec![q(0), q(-1)]);
-    assert_eq!(p.leading_principal_minor_signs(), vec![Sign::Zero, Sign::Negative]);
+    assert_eq!(
+        p.leading_principal_minor_signs(),
+        vec![Sign::Zero, Sign::Negative]
+    );
     assert!(!p.is_positive_definite());
     // Over Q(√2, √3): det [[√2, √3], [√3, √2]] = 2 − 3.
-    let r = Matrix::from_rows(vec![vec![Q23::sqrt2(), Q23::sqrt3()], vec![Q23::sqrt3(), Q23::sqrt2()]]).unwrap();
+    let r = Matrix::from_rows(vec![
+        vec![Q23::sqrt2(), Q23::sqrt3()],
+        vec![Q23::sqrt3(), Q23::sqrt2()],
+    ])
+    .unwrap();
     assert_eq!(r.determinant(), Q23::from(-1));
 }
 

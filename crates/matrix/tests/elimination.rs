@@ -13,7 +13,10 @@ fn is_rref(r: &Matrix<Q>, pivots: &[usize]) -> bool {
     let pivot_columns_are_unit = pivots.iter().enumerate().all(|(i, &p)| {
         (0..r.rows()).all(|k| r[(k, p)] == if k == i { Q::one() } else { Q::zero() })
     });
-    let left_of_pivot_zero = pivots.iter().enumerate().all(|(i, &p)| (0..p).all(|j| r[(i, j)].is_zero()));
+    let left_of_pivot_zero = pivots
+        .iter()
+        .enumerate()
+        .all(|(i, &p)| (0..p).all(|j| r[(i, j)].is_zero()));
     let rest_zero = (pivots.len()..r.rows()).all(|i| r.row(i).iter().all(Q::is_zero));
     ordered && pivot_columns_are_unit && left_of_pivot_zero && rest_zero
 }
@@ -23,16 +26,28 @@ fn known_rref_and_nullspace() {
     let a = Matrix::from_rows(vec![vec![q(1), q(2), q(3)], vec![q(2), q(4), q(7)]]).unwrap();
     let (r, piv) = a.rref();
     assert_eq!(piv, vec![0, 2]);
-    assert_eq!(r, Matrix::from_rows(vec![vec![q(1), q(2), q(0)], vec![q(0), q(0), q(1)]]).unwrap());
+    assert_eq!(
+        r,
+        Matrix::from_rows(vec![vec![q(1), q(2), q(0)], vec![q(0), q(0), q(1)]]).unwrap()
+    );
     assert_eq!(a.nullspace(), Matrix::column(vec![q(-2), q(1), q(0)]));
 }
 
 #[test]
 fn solve_reports_shape_errors() {
     let a: Matrix<Q> = Matrix::identity(2);
-    assert_eq!(a.solve(&Matrix::zeros(3, 1)), Err(SolveError::DimensionMismatch { rows: 2, rhs_rows: 3 }));
+    assert_eq!(
+        a.solve(&Matrix::zeros(3, 1)),
+        Err(SolveError::DimensionMismatch {
+            rows: 2,
+            rhs_rows: 3
+        })
+    );
     let wide: Matrix<Q> = Matrix::zeros(2, 3);
-    assert_eq!(wide.solve(&Matrix::zeros(2, 1)), Err(SolveError::NotSquare { rows: 2, cols: 3 }));
+    assert_eq!(
+        wide.solve(&Matrix::zeros(2, 1)),
+        Err(SolveError::NotSquare { rows: 2, cols: 3 })
+    );
     assert!(wide.inverse().is_none());
 }
 
@@ -41,7 +56,9 @@ fn inconsistent_system_has_no_solution() {
     // Rows 0 and 1 agree on the left and disagree on the right.
     let a = Matrix::from_rows(vec![vec![q(1), q(1)], vec![q(1), q(1)], vec![q(0), q(1)]]).unwrap();
     assert_eq!(a.solve_any(&Matrix::column(vec![q(1), q(2), q(0)])), None);
-    let x = a.solve_any(&Matrix::column(vec![q(3), q(3), q(1)])).unwrap();
+    let x = a
+        .solve_any(&Matrix::column(vec![q(3), q(3), q(1)]))
+        .unwrap();
     assert_eq!(x, Matrix::column(vec![q(2), q(1)]));
 }
 
@@ -49,10 +66,14 @@ fn inconsistent_system_has_no_solution() {
 fn right_inverse_rejects_tall_and_rank_deficient() {
     let tall = Matrix::from_rows(vec![vec![q(1)], vec![q(2)]]).unwrap();
     assert!(tall.right_inverse_min_norm().is_none());
-    let deficient = Matrix::from_rows(vec![vec![q(1), q(2), q(3)], vec![q(2), q(4), q(6)]]).unwrap();
+    let deficient =
+        Matrix::from_rows(vec![vec![q(1), q(2), q(3)], vec![q(2), q(4), q(6)]]).unwrap();
     assert!(deficient.right_inverse_min_norm().is_none());
     let a = Matrix::from_rows(vec![vec![q(1), q(1)]]).unwrap();
-    assert_eq!(a.right_inverse_min_norm().unwrap(), Matrix::column(vec![Q::new(1, 2), Q::new(1, 2)]));
+    assert_eq!(
+        a.right_inverse_min_norm().unwrap(),
+        Matrix::column(vec![Q::new(1, 2), Q::new(1, 2)])
+    );
 }
 
 proptest! {

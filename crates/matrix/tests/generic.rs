@@ -36,7 +36,10 @@ impl Sub for Qi {
 impl Mul for Qi {
     type Output = Qi;
     fn mul(self, o: Qi) -> Qi {
-        Qi(&self.0 * &o.0 - &self.1 * &o.1, &self.0 * &o.1 + &self.1 * &o.0)
+        Qi(
+            &self.0 * &o.0 - &self.1 * &o.1,
+            &self.0 * &o.1 + &self.1 * &o.0,
+        )
     }
 }
 impl Div for Qi {
@@ -44,7 +47,10 @@ impl Div for Qi {
     fn div(self, o: Qi) -> Qi {
         let n = &o.0 * &o.0 + &o.1 * &o.1;
         assert!(!n.is_zero(), "Qi: division by zero");
-        Qi((&self.0 * &o.0 + &self.1 * &o.1) / n.clone(), (&self.1 * &o.0 - &self.0 * &o.1) / n)
+        Qi(
+            (&self.0 * &o.0 + &self.1 * &o.1) / n.clone(),
+            (&self.1 * &o.0 - &self.0 * &o.1) / n,
+        )
     }
 }
 impl Neg for Qi {
@@ -77,7 +83,8 @@ fn qi() -> impl Strategy<Value = Qi> {
 }
 
 fn mat_qi(n: usize) -> impl Strategy<Value = Matrix<Qi>> {
-    proptest::collection::vec(qi(), n * n).prop_map(move |v| Matrix::from_row_major(n, n, v).unwrap())
+    proptest::collection::vec(qi(), n * n)
+        .prop_map(move |v| Matrix::from_row_major(n, n, v).unwrap())
 }
 
 #[test]

@@ -11,7 +11,11 @@ use rotorproof_matrix::{Ldu, Matrix};
 fn check_ldu<F: Field>(k: &Matrix<F>, f: &Ldu<F>) -> Result<(), TestCaseError> {
     let n = k.rows();
     prop_assert_eq!(f.reconstruct(), k.clone());
-    prop_assert_eq!(&(f.l() * &f.d_matrix()) * f.u(), k.clone(), "plain product agrees");
+    prop_assert_eq!(
+        &(f.l() * &f.d_matrix()) * f.u(),
+        k.clone(),
+        "plain product agrees"
+    );
     prop_assert!(f.l().is_unit_lower_triangular());
     prop_assert!(f.u().is_unit_upper_triangular());
     prop_assert!(f.d_matrix().is_diagonal());
@@ -40,7 +44,12 @@ fn known_ldu() {
     let (l, d, u) = f.clone().into_parts();
     assert_eq!((&l, &d, &u), (f.l(), &f.d().to_vec(), f.u()));
     // Δ_1 = 0 with n = 2: no unique LDU.
-    assert!(Matrix::from_rows(vec![vec![q(0), q(1)], vec![q(1), q(0)]]).unwrap().ldu().is_none());
+    assert!(
+        Matrix::from_rows(vec![vec![q(0), q(1)], vec![q(1), q(0)]])
+            .unwrap()
+            .ldu()
+            .is_none()
+    );
     // Only Δ_n = 0: fine, D_n = 0.
     let s = Matrix::from_rows(vec![vec![q(1), q(2)], vec![q(2), q(4)]]).unwrap();
     assert_eq!(s.ldu().unwrap().d(), &[q(1), q(0)]);

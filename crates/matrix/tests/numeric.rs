@@ -21,7 +21,10 @@ fn from_f64_is_exact_and_round_trips() {
     // 0.1 is not 1/10 as a double; the exact value has a power-of-two denominator.
     assert_ne!(a[(1, 0)], Q::new(1, 10));
     assert!(a[(1, 0)].denom().bits() > 50);
-    assert_eq!(a.to_nalgebra(), nalgebra::DMatrix::from_row_slice(2, 2, &[0.5, -3.0, 0.1, 1e-300]));
+    assert_eq!(
+        a.to_nalgebra(),
+        nalgebra::DMatrix::from_row_slice(2, 2, &[0.5, -3.0, 0.1, 1e-300])
+    );
     assert_eq!(Matrix::from_nalgebra_exact(&a.to_nalgebra()).unwrap(), a);
     assert_eq!(Matrix::from_faer_exact(a.to_faer().as_ref()).unwrap(), a);
 }
@@ -29,8 +32,14 @@ fn from_f64_is_exact_and_round_trips() {
 #[test]
 fn from_f64_rejects_non_finite_and_bad_lengths() {
     let err = Matrix::from_f64_exact(1, 2, &[1.0, f64::NAN]).unwrap_err();
-    assert!(matches!(err, FromF64Error::NonFinite { row: 0, col: 1, .. }));
-    assert!(matches!(Matrix::from_f64_exact(1, 2, &[1.0]), Err(FromF64Error::Shape(_))));
+    assert!(matches!(
+        err,
+        FromF64Error::NonFinite { row: 0, col: 1, .. }
+    ));
+    assert!(matches!(
+        Matrix::from_f64_exact(1, 2, &[1.0]),
+        Err(FromF64Error::Shape(_))
+    ));
 }
 
 #[test]

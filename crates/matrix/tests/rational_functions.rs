@@ -22,7 +22,8 @@ fn entry() -> impl Strategy<Value = Qs> {
 }
 
 fn matrix(n: usize) -> impl Strategy<Value = Matrix<Qs>> {
-    proptest::collection::vec(entry(), n * n).prop_map(move |v| Matrix::from_row_major(n, n, v).unwrap())
+    proptest::collection::vec(entry(), n * n)
+        .prop_map(move |v| Matrix::from_row_major(n, n, v).unwrap())
 }
 
 proptest! {
@@ -48,18 +49,44 @@ fn symbolic_determinant_specialises() {
     let m = RatFunc::var("m");
     let s = RatFn::<RatFunc>::from_poly(Poly::x());
     let c = |x: RatFunc| RatFn::constant(x);
-    let entries = [[m.clone(), RatFunc::one(), RatFunc::zero()], [RatFunc::zero(), -m.inv().unwrap(), RatFunc::one()], [m.clone() * m.clone(), RatFunc::zero(), RatFunc::from_i64(-2)]];
-    let sym = Matrix::from_fn(3, 3, |i, j| if i == j { s.clone() - c(entries[i][j].clone()) } else { -c(entries[i][j].clone()) });
+    let entries = [
+        [m.clone(), RatFunc::one(), RatFunc::zero()],
+        [RatFunc::zero(), -m.inv().unwrap(), RatFunc::one()],
+        [
+            m.clone() * m.clone(),
+            RatFunc::zero(),
+            RatFunc::from_i64(-2),
+        ],
+    ];
+    let sym = Matrix::from_fn(3, 3, |i, j| {
+        if i == j {
+            s.clone() - c(entries[i][j].clone())
+        } else {
+            -c(entries[i][j].clone())
+        }
+    });
     let det = sym.determinant();
-    let at3 = |r: &RatFunc| r.substitute(&"m".into(), &Q::from(3)).and_then(|x| x.as_constant()).unwrap();
+    let at3 = |r: &RatFunc| {
+        r.substitute(&"m".into(), &Q::from(3))
+            .and_then(|x| x.as_constant())
+            .unwrap()
+    };
     let num: Vec<Q> = det.numer().coeffs().iter().map(at3).collect();
     let den: Vec<Q> = det.denom().coeffs().iter().map(at3).collect();
     let specialised = RatFn::new(Poly::from_coeffs(num), Poly::from_coeffs(den)).unwrap();
     let numeric = Matrix::from_fn(3, 3, |i, j| {
         let e = RatFn::constant(at3(&entries[i][j]));
-        if i == j { RatFn::from_poly(Poly::x()) - e } else { -e }
+        if i == j {
+            RatFn::from_poly(Poly::x()) - e
+        } else {
+            -e
+        }
     });
     assert_eq!(specialised, numeric.determinant());
-    assert_eq!(det.denom().degree(), Some(0), "det(sI − A) is a polynomial in s");
+    assert_eq!(
+        det.denom().degree(),
+        Some(0),
+        "det(sI − A) is a polynomial in s"
+    );
     assert_eq!(det.numer().degree(), Some(3));
 }

@@ -87,7 +87,8 @@ fn core(a: &Z, b: &Z) -> Z {
     if !absent.is_empty() {
         return gcd_of_coeffs(a, &absent, b, &absent);
     }
-    let reaches = |h: &Z, bounds: &[u32]| vars.iter().zip(bounds).all(|(v, d)| h.degree_in(v) == *d);
+    let reaches =
+        |h: &Z, bounds: &[u32]| vars.iter().zip(bounds).all(|(v, d)| h.degree_in(v) == *d);
     // One operand may be the gcd itself (common when reducing fractions).
     for (x, y) in [(b, a), (a, b)] {
         if reaches(x, &bounds) && y.div_exact(x).is_some() {
@@ -125,7 +126,10 @@ fn core(a: &Z, b: &Z) -> Z {
         if !refined {
             refined = true;
             let fresh = degree_bounds(a, b, &vars, 1);
-            bounds.iter_mut().zip(fresh).for_each(|(d, f)| *d = (*d).min(f));
+            bounds
+                .iter_mut()
+                .zip(fresh)
+                .for_each(|(d, f)| *d = (*d).min(f));
             if reaches(&h, &bounds) {
                 return h;
             }
@@ -156,7 +160,9 @@ pub(crate) fn gcd_many(mut parts: Vec<Z>) -> Z {
     parts.retain(|p| !p.is_zero());
     parts.sort_by_key(|p| p.terms.len());
     let mut it = parts.into_iter();
-    let Some(first) = it.next() else { return Z::zero() };
+    let Some(first) = it.next() else {
+        return Z::zero();
+    };
     let mut g = first.normalized();
     for p in it {
         if g.is_constant() {
@@ -199,15 +205,23 @@ fn mod_p(c: &BigInt, p: u64) -> u64 {
 /// the bound; `attempt` picks fresh ones so that a caller can retry.
 fn degree_bounds(a: &Z, b: &Z, vars: &[Var], attempt: usize) -> Vec<u32> {
     let (ea, eb) = (Exps::new(a, vars), Exps::new(b, vars));
-    let mut bounds: Vec<u32> = ea.degs.iter().zip(&eb.degs).map(|(x, y)| *x.min(y)).collect();
+    let mut bounds: Vec<u32> = ea
+        .degs
+        .iter()
+        .zip(&eb.degs)
+        .map(|(x, y)| *x.min(y))
+        .collect();
     let p = PRIMES[attempt % PRIMES.len()];
-    let mut rng = SplitMix(SEEDS[attempt % SEEDS.len()] ^ ((a.terms.len() as u64) << 20) ^ b.terms.len() as u64);
+    let mut rng = SplitMix(
+        SEEDS[attempt % SEEDS.len()] ^ ((a.terms.len() as u64) << 20) ^ b.terms.len() as u64,
+    );
     let point: Vec<u64> = vars.iter().map(|_| 1 + rng.next() % (p - 1)).collect();
     let (va, vb) = (ea.values(&point, p), eb.values(&point, p));
     for (k, bound) in bounds.iter_mut().enumerate() {
         let ia = ea.image(&va, &point, k, p);
         let ib = eb.image(&vb, &point, k, p);
-        let lucky = degree(&ia) == Some(ea.degs[k] as usize) && degree(&ib) == Some(eb.degs[k] as usize);
+        let lucky =
+            degree(&ia) == Some(ea.degs[k] as usize) && degree(&ib) == Some(eb.degs[k] as usize);
         if lucky {
             let d = degree(&gcd_mod(ia, ib, p)).unwrap_or(0) as u32;
             *bound = (*bound).min(d);
@@ -433,7 +447,11 @@ pub(crate) fn prs(a: &Z, b: &Z) -> Z {
     let (ua, ca) = primitive_x(a.coeffs_in(&x));
     let (ub, cb) = primitive_x(b.coeffs_in(&x));
     let c = zgcd(&ca, &cb);
-    let (u, v) = if ua.len() >= ub.len() { (ua, ub) } else { (ub, ua) };
+    let (u, v) = if ua.len() >= ub.len() {
+        (ua, ub)
+    } else {
+        (ub, ua)
+    };
     let last = subresultant_last(u, v);
     let g = if last.len() <= 1 {
         one()
@@ -508,14 +526,20 @@ fn subresultant_last(mut u: UPoly, mut v: UPoly) -> UPoly {
             return v;
         }
         let divisor = g.mul(&h.pow(delta));
-        let next = r.iter().map(|c| c.div_exact(&divisor)).collect::<Option<UPoly>>();
+        let next = r
+            .iter()
+            .map(|c| c.div_exact(&divisor))
+            .collect::<Option<UPoly>>();
         u = v;
         v = next.unwrap_or_else(|| primitive_x(r).0);
         g = u[u.len() - 1].clone();
         h = match delta {
             0 => h,
             1 => g.clone(),
-            d => g.pow(d).div_exact(&h.pow(d - 1)).unwrap_or_else(|| g.pow(d)),
+            d => g
+                .pow(d)
+                .div_exact(&h.pow(d - 1))
+                .unwrap_or_else(|| g.pow(d)),
         };
     }
 }
@@ -546,7 +570,10 @@ mod tests {
         let b = f.mul(&z(&[(&[("x", 1), ("y", 1)], 1), (&[], 3)]));
         assert_eq!(prs(&a, &b), f);
         let mut budget = HEU_BUDGET;
-        assert_eq!(heu(&a, &b, &mut budget).map(|h| h.normalized()), Some(f.clone()));
+        assert_eq!(
+            heu(&a, &b, &mut budget).map(|h| h.normalized()),
+            Some(f.clone())
+        );
         assert_eq!(zgcd(&a, &b), f);
     }
 

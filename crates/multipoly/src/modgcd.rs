@@ -143,7 +143,9 @@ pub(crate) fn modular_gcd(a: &Z, b: &Z, vars: &[Var]) -> Option<Z> {
         let gm = to_u64(&gamma, p);
         let g: PPoly = g.into_iter().map(|(key, c)| (key, c * gm % p)).collect();
         let lead = |t: &[(Key, BigInt)]| t.first().map(|x| x.0);
-        let Some(&(glead, _)) = g.first() else { continue };
+        let Some(&(glead, _)) = g.first() else {
+            continue;
+        };
         acc = match acc {
             Some((ref cur, ref m)) if lead(cur) == Some(glead) => Some(crt(cur, m, &g, p)),
             // A larger leading monomial means p is unlucky: ignore it.
@@ -198,7 +200,11 @@ fn unpack(terms: &[(Key, BigInt)], vars: &[Var]) -> Z {
         .iter()
         .filter(|(_, c)| !c.is_zero())
         .map(|(key, c)| {
-            let m = Monomial::new(vars.iter().enumerate().map(|(i, v)| (v.clone(), exp_of(*key, i, k))));
+            let m = Monomial::new(
+                vars.iter()
+                    .enumerate()
+                    .map(|(i, v)| (v.clone(), exp_of(*key, i, k))),
+            );
             (m, c.clone())
         })
         .collect();
@@ -207,7 +213,13 @@ fn unpack(terms: &[(Key, BigInt)], vars: &[Var]) -> Z {
 
 fn degrees<C>(terms: &[(Key, C)], k: usize) -> Vec<u32> {
     (0..k)
-        .map(|i| terms.iter().map(|(key, _)| exp_of(*key, i, k)).max().unwrap_or(0))
+        .map(|i| {
+            terms
+                .iter()
+                .map(|(key, _)| exp_of(*key, i, k))
+                .max()
+                .unwrap_or(0)
+        })
         .collect()
 }
 
@@ -223,7 +235,12 @@ fn reduce(a: &[(Key, BigInt)], p: u64) -> PPoly {
 }
 
 /// Combines images mod `m` and mod `p` (same leading monomial) into one mod `m·p`.
-fn crt(cur: &[(Key, BigInt)], m: &BigInt, g: &[(Key, u64)], p: u64) -> (Vec<(Key, BigInt)>, BigInt) {
+fn crt(
+    cur: &[(Key, BigInt)],
+    m: &BigInt,
+    g: &[(Key, u64)],
+    p: u64,
+) -> (Vec<(Key, BigInt)>, BigInt) {
     let minv = inv_mod(to_u64(m, p), p);
     let lift = |c_m: &BigInt, c_p: u64| -> BigInt {
         let diff = (c_p + p - to_u64(c_m, p)) % p;
@@ -440,7 +457,9 @@ fn is_unit(a: &[(Key, u64)]) -> bool {
 fn pdiv_exact(a: &[(Key, u64)], h: &[(Key, u64)], k: usize, p: u64) -> Option<PPoly> {
     let (&(hl, hc), rest_h) = h.split_first()?;
     let (da, dh) = (degrees(a, k), degrees(h, k));
-    let cap: Vec<u32> = (0..k).map(|i| da[i].checked_sub(dh[i])).collect::<Option<_>>()?;
+    let cap: Vec<u32> = (0..k)
+        .map(|i| da[i].checked_sub(dh[i]))
+        .collect::<Option<_>>()?;
     let inv = inv_mod(hc, p);
     let mut rem: std::collections::BTreeMap<Key, u64> = a.iter().copied().collect();
     let mut quot = Vec::new();
@@ -487,7 +506,12 @@ fn pgcd(a: &[(Key, u64)], b: &[(Key, u64)], k: usize, p: u64, pts: &mut Points) 
         return Some(join_last(&[(0, c)]));
     }
     let gamma = ugcd(&ppa.first()?.1, &ppb.first()?.1, p);
-    let dy = |g: &[(Key, UPoly)]| g.iter().map(|(_, u)| u.len().saturating_sub(1)).max().unwrap_or(0);
+    let dy = |g: &[(Key, UPoly)]| {
+        g.iter()
+            .map(|(_, u)| u.len().saturating_sub(1))
+            .max()
+            .unwrap_or(0)
+    };
     let limit = gamma.len().saturating_sub(1) + dy(&ppa).min(dy(&ppb));
     let (pa, pb) = (join_last(&ppa), join_last(&ppb));
 
@@ -537,11 +561,16 @@ fn pgcd(a: &[(Key, u64)], b: &[(Key, u64)], k: usize, p: u64, pts: &mut Points) 
         if !changed || count > limit {
             let Some(cur) = &interp else { continue };
             let cont = ucontent(cur.iter().map(|(_, u)| u), p);
-            let h: Vec<(Key, UPoly)> = cur.iter().map(|(r, u)| (*r, udivrem(u, &cont, p).0)).collect();
+            let h: Vec<(Key, UPoly)> = cur
+                .iter()
+                .map(|(r, u)| (*r, udivrem(u, &cont, p).0))
+                .collect();
             let h = join_last(&h);
             if pdiv_exact(&pa, &h, k, p).is_some() && pdiv_exact(&pb, &h, k, p).is_some() {
-                let with_content: Vec<(Key, UPoly)> =
-                    split_last(&h).into_iter().map(|(r, u)| (r, umul(&u, &c, p))).collect();
+                let with_content: Vec<(Key, UPoly)> = split_last(&h)
+                    .into_iter()
+                    .map(|(r, u)| (r, umul(&u, &c, p)))
+                    .collect();
                 return Some(monic(&join_last(&with_content), p));
             }
         }
@@ -563,7 +592,13 @@ fn dense_univariate(a: &[(Key, u64)]) -> UPoly {
 
 /// One Newton step: the interpolant through the old points and `(α, img)`.
 /// Returns whether anything changed (no change hints that it is complete).
-fn newton_step(cur: &[(Key, UPoly)], q: &[u64], alpha: u64, img: &[(Key, u64)], p: u64) -> (Vec<(Key, UPoly)>, bool) {
+fn newton_step(
+    cur: &[(Key, UPoly)],
+    q: &[u64],
+    alpha: u64,
+    img: &[(Key, u64)],
+    p: u64,
+) -> (Vec<(Key, UPoly)>, bool) {
     let qinv = inv_mod(ueval(q, alpha, p), p);
     let mut out = Vec::with_capacity(cur.len().max(img.len()));
     let mut changed = false;
@@ -621,7 +656,12 @@ mod tests {
     fn signed_leading_coefficients_are_handled() {
         let x = Var::new("x");
         let y = Var::new("y");
-        let t = |ex: u32, ey: u32, c: i64| (Monomial::new([(x.clone(), ex), (y.clone(), ey)]), BigInt::from(c));
+        let t = |ex: u32, ey: u32, c: i64| {
+            (
+                Monomial::new([(x.clone(), ex), (y.clone(), ey)]),
+                BigInt::from(c),
+            )
+        };
         // (-3x + 2y)(x y + 1) and (-3x + 2y)(x - 5)
         let f = Sparse::from_terms(vec![t(1, 0, -3), t(0, 1, 2)]);
         let a = f.mul(&Sparse::from_terms(vec![t(1, 1, 1), t(0, 0, 1)]));

@@ -160,7 +160,10 @@ impl MPoly {
     /// `sum coeffs[i] * v^i`; coefficients may contain `v`.
     pub fn from_coeffs_in(v: &Var, coeffs: &[MPoly]) -> MPoly {
         let x = MPoly::var(v.clone());
-        coeffs.iter().rev().fold(MPoly::zero(), |acc, c| acc * &x + c)
+        coeffs
+            .iter()
+            .rev()
+            .fold(MPoly::zero(), |acc, c| acc * &x + c)
     }
 
     pub fn scale(&self, c: &Q) -> MPoly {
@@ -208,14 +211,22 @@ impl MPoly {
     /// `self` with `v := p` (Horner in `v`; `p` may itself contain `v`).
     pub fn substitute_poly(&self, v: &Var, p: &MPoly) -> MPoly {
         let coeffs = self.coeffs_in(v);
-        coeffs.iter().rev().fold(MPoly::zero(), |acc, c| acc * p + c)
+        coeffs
+            .iter()
+            .rev()
+            .fold(MPoly::zero(), |acc, c| acc * p + c)
     }
 
     /// The partial derivative with respect to `v`.
     pub fn derivative(&self, v: &Var) -> MPoly {
         let terms = self.0.terms.iter().filter_map(|(m, c)| {
             let (e, rest) = m.split(v);
-            (e > 0).then(|| (rest.mul(&Monomial::power(v.clone(), e - 1)), c * &Q::from(e as i64)))
+            (e > 0).then(|| {
+                (
+                    rest.mul(&Monomial::power(v.clone(), e - 1)),
+                    c * &Q::from(e as i64),
+                )
+            })
         });
         MPoly(Sparse::from_terms(terms.collect()))
     }

@@ -63,10 +63,9 @@ impl Packing {
             return DivPlan::General;
         }
         let n = t.len();
-        let cap = t
-            .values()
-            .enumerate()
-            .fold(0, |k, (i, [x, y])| k | (((x - y) as Key) << (8 * (n - 1 - i))));
+        let cap = t.values().enumerate().fold(0, |k, (i, [x, y])| {
+            k | (((x - y) as Key) << (8 * (n - 1 - i)))
+        });
         DivPlan::Packed(
             Packing {
                 vars: t.into_keys().collect(),
@@ -99,15 +98,24 @@ impl Packing {
     }
 
     fn pack<C: Coef>(&self, p: &Sparse<C>) -> Vec<(Key, C)> {
-        p.terms.iter().map(|(m, c)| (self.key(m), c.clone())).collect()
+        p.terms
+            .iter()
+            .map(|(m, c)| (self.key(m), c.clone()))
+            .collect()
     }
 
     /// Back to canonical graded-lex order: total degree, then the key.
     fn unpack<C: Coef>(&self, mut terms: Vec<(Key, C)>) -> Sparse<C> {
-        let mut keyed: Vec<(u32, Key, C)> = terms.drain(..).map(|(k, c)| (key_degree(k), k, c)).collect();
+        let mut keyed: Vec<(u32, Key, C)> = terms
+            .drain(..)
+            .map(|(k, c)| (key_degree(k), k, c))
+            .collect();
         keyed.sort_unstable_by_key(|t| std::cmp::Reverse((t.0, t.1)));
         Sparse {
-            terms: keyed.into_iter().map(|(_, k, c)| (self.monomial(k), c)).collect(),
+            terms: keyed
+                .into_iter()
+                .map(|(_, k, c)| (self.monomial(k), c))
+                .collect(),
         }
     }
 }
@@ -153,7 +161,9 @@ pub(crate) fn mul<C: Coef>(a: &Sparse<C>, b: &Sparse<C>, pk: &Packing) -> Sparse
     for (ka, ca) in &pa {
         for (kb, cb) in &pb {
             let prod = ca.mul(cb);
-            acc.entry(ka + kb).and_modify(|c| *c = c.add(&prod)).or_insert(prod);
+            acc.entry(ka + kb)
+                .and_modify(|c| *c = c.add(&prod))
+                .or_insert(prod);
         }
     }
     pk.unpack(acc.into_iter().filter(|(_, c)| !c.is_zero()).collect())
@@ -161,7 +171,12 @@ pub(crate) fn mul<C: Coef>(a: &Sparse<C>, b: &Sparse<C>, pk: &Packing) -> Sparse
 
 /// Exact division by lex-leading terms on packed keys; see
 /// [`Sparse::div_exact`] for why the first failure proves non-divisibility.
-pub(crate) fn div_exact<C: Coef>(a: &Sparse<C>, d: &Sparse<C>, pk: &Packing, cap: Key) -> Option<Sparse<C>> {
+pub(crate) fn div_exact<C: Coef>(
+    a: &Sparse<C>,
+    d: &Sparse<C>,
+    pk: &Packing,
+    cap: Key,
+) -> Option<Sparse<C>> {
     let pd = {
         let mut t = pk.pack(d);
         t.sort_unstable_by_key(|t| std::cmp::Reverse(t.0));

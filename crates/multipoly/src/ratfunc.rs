@@ -158,7 +158,10 @@ impl RatFunc {
     /// `self` with every variable of `point` replaced by its value (others
     /// kept); `None` if the denominator vanishes identically.
     pub fn substitute_all(&self, point: &BTreeMap<Var, Q>) -> Option<RatFunc> {
-        RatFunc::new(self.num.substitute_all(point), self.den.substitute_all(point))
+        RatFunc::new(
+            self.num.substitute_all(point),
+            self.den.substitute_all(point),
+        )
     }
 
     /// `self` with `v := r`; `None` if the denominator becomes zero.
@@ -230,7 +233,9 @@ impl RatFunc {
         match (self.den.is_one(), o.den.is_one()) {
             (true, true) => return RatFunc::raw(&self.num + &o.num, MPoly::one()),
             // gcd(a + c·b, b) = gcd(a, b) = 1: no cancellation possible.
-            (false, true) => return RatFunc::raw(&self.num + &(&o.num * &self.den), self.den.clone()),
+            (false, true) => {
+                return RatFunc::raw(&self.num + &(&o.num * &self.den), self.den.clone());
+            }
             (true, false) => return RatFunc::raw(&o.num + &(&self.num * &o.den), o.den.clone()),
             (false, false) => {}
         }

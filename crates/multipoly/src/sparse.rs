@@ -106,7 +106,9 @@ impl<C: Coef> Sparse<C> {
         if c.is_zero() {
             Self::zero()
         } else {
-            Sparse { terms: vec![(m, c)] }
+            Sparse {
+                terms: vec![(m, c)],
+            }
         }
     }
 
@@ -157,7 +159,11 @@ impl<C: Coef> Sparse<C> {
 
     pub fn neg(&self) -> Self {
         Sparse {
-            terms: self.terms.iter().map(|(m, c)| (m.clone(), c.neg())).collect(),
+            terms: self
+                .terms
+                .iter()
+                .map(|(m, c)| (m.clone(), c.neg()))
+                .collect(),
         }
     }
 
@@ -265,15 +271,26 @@ impl<C: Coef> Sparse<C> {
     }
 
     pub fn degree_in(&self, v: &Var) -> u32 {
-        self.terms.iter().map(|(m, _)| m.exponent(v)).max().unwrap_or(0)
+        self.terms
+            .iter()
+            .map(|(m, _)| m.exponent(v))
+            .max()
+            .unwrap_or(0)
     }
 
     pub fn total_degree(&self) -> u32 {
-        self.terms.iter().map(|(m, _)| m.degree()).max().unwrap_or(0)
+        self.terms
+            .iter()
+            .map(|(m, _)| m.degree())
+            .max()
+            .unwrap_or(0)
     }
 
     pub fn variables(&self) -> BTreeSet<Var> {
-        self.terms.iter().flat_map(|(m, _)| m.variables().cloned()).collect()
+        self.terms
+            .iter()
+            .flat_map(|(m, _)| m.variables().cloned())
+            .collect()
     }
 
     /// The largest power of each variable dividing every term.
@@ -282,7 +299,10 @@ impl<C: Coef> Sparse<C> {
         let Some((first, _)) = it.next() else {
             return Monomial::one();
         };
-        it.fold(first.clone(), |g, (m, _)| if g.is_one() { g } else { g.gcd(m) })
+        it.fold(
+            first.clone(),
+            |g, (m, _)| if g.is_one() { g } else { g.gcd(m) },
+        )
     }
 
     /// Divides every term by a monomial known to divide all of them.
@@ -416,7 +436,11 @@ impl Sparse<BigInt> {
             return self.clone();
         }
         Sparse {
-            terms: self.terms.iter().map(|(m, c)| (m.clone(), c / &g)).collect(),
+            terms: self
+                .terms
+                .iter()
+                .map(|(m, c)| (m.clone(), c / &g))
+                .collect(),
         }
     }
 
@@ -430,7 +454,11 @@ impl Sparse<BigInt> {
     }
 
     pub fn max_norm(&self) -> BigInt {
-        self.terms.iter().map(|(_, c)| c.abs()).max().unwrap_or_default()
+        self.terms
+            .iter()
+            .map(|(_, c)| c.abs())
+            .max()
+            .unwrap_or_default()
     }
 }
 
@@ -457,7 +485,11 @@ pub(crate) fn to_integer(p: &Sparse<Q>) -> (Q, Sparse<BigInt>) {
 
 pub(crate) fn from_integer(z: &Sparse<BigInt>) -> Sparse<Q> {
     Sparse {
-        terms: z.terms.iter().map(|(m, c)| (m.clone(), Q::from(c.clone()))).collect(),
+        terms: z
+            .terms
+            .iter()
+            .map(|(m, c)| (m.clone(), Q::from(c.clone())))
+            .collect(),
     }
 }
 
@@ -499,7 +531,11 @@ fn content_parts(p: &Sparse<Q>) -> (BigInt, BigInt) {
 
 /// `rem[key] -= sub`, dropping the term when it cancels (the remainder of a
 /// division stays free of zero coefficients).
-pub(crate) fn subtract_term<K: Ord, C: Coef>(rem: &mut std::collections::BTreeMap<K, C>, key: K, sub: &C) {
+pub(crate) fn subtract_term<K: Ord, C: Coef>(
+    rem: &mut std::collections::BTreeMap<K, C>,
+    key: K,
+    sub: &C,
+) {
     use std::collections::btree_map::Entry;
     match rem.entry(key) {
         Entry::Occupied(mut e) => {

@@ -256,8 +256,15 @@ impl Monomial {
 
     /// Splits into the part over the variables in `set` and the rest.
     pub(crate) fn split_set(&self, set: &BTreeSet<Var>) -> (Monomial, Monomial) {
-        let (inside, outside): (Vec<_>, Vec<_>) = self.factors.iter().cloned().partition(|(v, _)| set.contains(v));
-        (Monomial::from_sorted(inside), Monomial::from_sorted(outside))
+        let (inside, outside): (Vec<_>, Vec<_>) = self
+            .factors
+            .iter()
+            .cloned()
+            .partition(|(v, _)| set.contains(v));
+        (
+            Monomial::from_sorted(inside),
+            Monomial::from_sorted(outside),
+        )
     }
 }
 

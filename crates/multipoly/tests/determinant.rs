@@ -20,7 +20,9 @@ fn det_q(a: &M3<Q>) -> Q {
         &a[(i + 1) % 3][(j + 1) % 3] * &a[(i + 2) % 3][(j + 2) % 3]
             - &a[(i + 1) % 3][(j + 2) % 3] * &a[(i + 2) % 3][(j + 1) % 3]
     };
-    (0..3).map(|j| &a[0][j] * &minor(0, j)).fold(Q::zero(), |s, t| s + t)
+    (0..3)
+        .map(|j| &a[0][j] * &minor(0, j))
+        .fold(Q::zero(), |s, t| s + t)
 }
 
 /// Cofactor expansion along row `r`.
@@ -36,7 +38,8 @@ fn det_col(a: &M3<RatFunc>, c: usize) -> RatFunc {
 fn cofactor_term(a: &M3<RatFunc>, i: usize, j: usize) -> RatFunc {
     let rows: Vec<usize> = (0..3).filter(|&k| k != i).collect();
     let cols: Vec<usize> = (0..3).filter(|&k| k != j).collect();
-    let minor = &a[rows[0]][cols[0]] * &a[rows[1]][cols[1]] - &a[rows[0]][cols[1]] * &a[rows[1]][cols[0]];
+    let minor =
+        &a[rows[0]][cols[0]] * &a[rows[1]][cols[1]] - &a[rows[0]][cols[1]] * &a[rows[1]][cols[0]];
     let sign = if (i + j).is_multiple_of(2) {
         RatFunc::one()
     } else {
@@ -91,9 +94,17 @@ fn structured_airframe_like_matrix() {
     let one = RatFunc::one();
     // sI - A for an A with parameter-dependent rational entries.
     let a: M3<RatFunc> = [
-        [&s - &ct / &m, -(&one + &t * &t) / &jx, &ct * &t / (&m * &jx)],
+        [
+            &s - &ct / &m,
+            -(&one + &t * &t) / &jx,
+            &ct * &t / (&m * &jx),
+        ],
         [&m / (&jx - &m), s.clone(), -&one / &t],
-        [&t / &m, &ct * RatFunc::from_i64(2) / (&one - &t * &t), &s + &ct / &jx],
+        [
+            &t / &m,
+            &ct * RatFunc::from_i64(2) / (&one - &t * &t),
+            &s + &ct / &jx,
+        ],
     ];
     check(&a, &airframe_points());
     let d = det_row(&a, 0);
@@ -217,9 +228,16 @@ fn dense_airframe_matrix_by_elimination_and_expansion() {
             .collect();
         let num: Vec<Vec<RatFunc>> = a
             .iter()
-            .map(|row| row.iter().map(|e| RatFunc::constant(e.eval(&p).unwrap())).collect())
+            .map(|row| {
+                row.iter()
+                    .map(|e| RatFunc::constant(e.eval(&p).unwrap()))
+                    .collect()
+            })
             .collect();
-        assert_eq!(Some(det_gauss(num).as_constant().unwrap()), by_gauss.eval(&p));
+        assert_eq!(
+            Some(det_gauss(num).as_constant().unwrap()),
+            by_gauss.eval(&p)
+        );
     }
     let dens: MPoly = a.iter().flatten().map(|e| e.denom().clone()).product();
     assert!(dens.div_exact(by_gauss.denom()).is_some());

@@ -89,7 +89,9 @@ proptest! {
 }
 
 fn five_vars() -> Vec<rotorproof_multipoly::Var> {
-    ["u", "w", "x", "y", "z"].map(rotorproof_multipoly::Var::new).to_vec()
+    ["u", "w", "x", "y", "z"]
+        .map(rotorproof_multipoly::Var::new)
+        .to_vec()
 }
 
 proptest! {
@@ -130,7 +132,10 @@ fn trivial_cases() {
     assert_eq!(gcd(&MPoly::constant(q(1, 2)), &c(3)), MPoly::one());
     // Monomial factors.
     let xy2 = v("x") * v("y").pow(2);
-    assert_eq!(gcd(&(&xy2 * &v("z")), &(v("y").pow(3) * c(-2))), v("y").pow(2));
+    assert_eq!(
+        gcd(&(&xy2 * &v("z")), &(v("y").pow(3) * c(-2))),
+        v("y").pow(2)
+    );
     assert_eq!(gcd(&(&xy2 + &v("y")), &(v("y") * v("z") - v("y"))), v("y"));
 }
 
@@ -146,7 +151,16 @@ fn multiplicities() {
 #[test]
 fn airframe_sized_planted_factor() {
     // Six parameters, a shared factor and coprime cofactors of moderate degree.
-    let (m, g, ct, cr, jx, jy, jz, t) = (v("m"), v("g"), v("c_t"), v("c_r"), v("J_x"), v("J_y"), v("J_z"), v("t"));
+    let (m, g, ct, cr, jx, jy, jz, t) = (
+        v("m"),
+        v("g"),
+        v("c_t"),
+        v("c_r"),
+        v("J_x"),
+        v("J_y"),
+        v("J_z"),
+        v("t"),
+    );
     let f = &m * &g + &ct * &jx - t.pow(2) + c(3);
     let u = (&jy + &jz * &m + c(1)).pow(2) * (&t - &cr);
     let w = (&jx - &jy * &t + &cr) * (&m * &m - &jz * &ct + c(2));

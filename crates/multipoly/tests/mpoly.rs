@@ -141,7 +141,10 @@ fn monomial_order_is_graded_lex() {
     assert!(m(&[("x", 1)]) > m(&[("y", 1)]));
     assert!(m(&[("y", 1)]) > Monomial::one());
     assert_eq!(m(&[("y", 1), ("x", 2), ("y", 2)]), m(&[("x", 2), ("y", 3)]));
-    assert_eq!(m(&[("x", 2), ("y", 3)]).div(&m(&[("y", 3)])), Some(m(&[("x", 2)])));
+    assert_eq!(
+        m(&[("x", 2), ("y", 3)]).div(&m(&[("y", 3)])),
+        Some(m(&[("x", 2)]))
+    );
     assert_eq!(m(&[("x", 2)]).div(&m(&[("y", 1)])), None);
     assert!(Var::new("J_x") < Var::new("c_t") && Var::new("c_t") < Var::new("m"));
 }
@@ -152,7 +155,10 @@ fn basic_queries() {
     assert_eq!(p.degree_in(&x()), 3);
     assert_eq!(p.degree_in(&z()), 0);
     assert_eq!(p.total_degree(), 4);
-    assert_eq!(p.variables().into_iter().collect::<Vec<_>>(), vec![x(), y()]);
+    assert_eq!(
+        p.variables().into_iter().collect::<Vec<_>>(),
+        vec![x(), y()]
+    );
     assert!(!p.is_constant());
     assert_eq!(p.as_constant(), None);
     assert_eq!(c(7).as_constant(), Some(Q::from(7)));
@@ -203,7 +209,10 @@ fn exponents_and_variable_counts_beyond_the_packing() {
             .sum::<MPoly>()
     );
     let many: MPoly = (0..20).map(|i| v(&format!("p{i:02}")) * c(i + 1)).sum();
-    let other: MPoly = (0..20).map(|i| v(&format!("p{i:02}")).pow(2)).sum::<MPoly>() + c(1);
+    let other: MPoly = (0..20)
+        .map(|i| v(&format!("p{i:02}")).pow(2))
+        .sum::<MPoly>()
+        + c(1);
     let prod = &many * &other;
     assert_eq!(prod.div_exact(&other), Some(many.clone()));
     assert_eq!(prod.div_exact(&many), Some(other.clone()));

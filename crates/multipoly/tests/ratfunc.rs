@@ -193,15 +193,23 @@ fn display_examples() {
 fn poles_and_queries() {
     let (x, y) = (v("x"), v("y"));
     let f = frac(x.clone(), &y - c(1));
-    let at = |a: i64, b: i64| -> BTreeMap<Var, Q> { [(common::x(), Q::from(a)), (common::y(), Q::from(b))].into() };
+    let at = |a: i64, b: i64| -> BTreeMap<Var, Q> {
+        [(common::x(), Q::from(a)), (common::y(), Q::from(b))].into()
+    };
     assert_eq!(f.eval(&at(3, 1)), None);
     assert_eq!(f.eval(&at(3, 2)), Some(Q::from(3)));
     assert_eq!(f.substitute(&common::y(), &Q::from(1)), None);
-    assert_eq!(f.substitute(&common::y(), &Q::from(3)), Some(frac(x.clone(), c(2))));
+    assert_eq!(
+        f.substitute(&common::y(), &Q::from(3)),
+        Some(frac(x.clone(), c(2)))
+    );
     // The numerator's image can cancel against a denominator free of the variable.
     let h = frac(&x + &y, y.clone());
     assert_eq!(h.substitute(&common::x(), &Q::zero()), Some(RatFunc::one()));
-    assert_eq!(frac(&x * &y + c(1), y.clone()).derivative(&common::x()), RatFunc::one());
+    assert_eq!(
+        frac(&x * &y + c(1), y.clone()).derivative(&common::x()),
+        RatFunc::one()
+    );
     assert_eq!(
         r(x.clone()).substitute_ratfunc(&common::x(), &frac(c(1), y.clone())),
         Some(frac(c(1), y.clone()))

@@ -89,7 +89,9 @@ impl<F: Field> Poly<F> {
             return Poly::zero();
         }
         let g = self.gcd(&self.derivative());
-        self.div_exact(&g).expect("the gcd divides its operand").monic()
+        self.div_exact(&g)
+            .expect("the gcd divides its operand")
+            .monic()
     }
 
     /// True when no root is repeated (`gcd(p, p') = 1`); false for zero.

@@ -45,10 +45,11 @@ pub use display::PolyDisplay;
 pub use poly::Poly;
 pub use ratfn::{RatFn, RatFnDisplay};
 pub use real_roots::{
-    Bound, Interval, RootInterval, cauchy_root_bound, count_real_roots, count_real_roots_with_multiplicity,
-    isolate_real_roots, sign_at, sign_variations, sturm_sequence,
+    Bound, Interval, RootInterval, cauchy_root_bound, count_real_roots,
+    count_real_roots_with_multiplicity, isolate_real_roots, sign_at, sign_variations,
+    sturm_sequence,
 };
 pub use routh::{
-    HalfPlaneRoots, HurwitzVerdict, NotHurwitz, RouthArray, column_signs, count_rhp_roots, half_plane_roots,
-    routh_array, routh_hurwitz,
+    HalfPlaneRoots, HurwitzVerdict, NotHurwitz, RouthArray, column_signs, count_rhp_roots,
+    half_plane_roots, routh_array, routh_hurwitz,
 };

@@ -137,12 +137,20 @@ impl<F: Field> Poly<F> {
 
     pub fn add_ref(&self, rhs: &Self) -> Self {
         let n = self.c.len().max(rhs.c.len());
-        Poly::from_coeffs((0..n).map(|i| self.coeff(i).add_ref(&rhs.coeff(i))).collect())
+        Poly::from_coeffs(
+            (0..n)
+                .map(|i| self.coeff(i).add_ref(&rhs.coeff(i)))
+                .collect(),
+        )
     }
 
     pub fn sub_ref(&self, rhs: &Self) -> Self {
         let n = self.c.len().max(rhs.c.len());
-        Poly::from_coeffs((0..n).map(|i| self.coeff(i).sub_ref(&rhs.coeff(i))).collect())
+        Poly::from_coeffs(
+            (0..n)
+                .map(|i| self.coeff(i).sub_ref(&rhs.coeff(i)))
+                .collect(),
+        )
     }
 
     /// Schoolbook product; degrees here are small, so no Karatsuba.
@@ -188,7 +196,10 @@ impl<F: Field> Poly<F> {
 
     /// `self(x)` by Horner's rule.
     pub fn eval(&self, x: &F) -> F {
-        self.c.iter().rev().fold(F::zero(), |acc, a| acc.mul_ref(x).add_ref(a))
+        self.c
+            .iter()
+            .rev()
+            .fold(F::zero(), |acc, a| acc.mul_ref(x).add_ref(a))
     }
 
     /// `self(q(s))`, Horner's rule over polynomials.

@@ -84,7 +84,10 @@ impl<F: Field> RatFn<F> {
 
     /// `lc(num)/lc(den)` (= `lc(num)`, the denominator being monic); `None` for zero.
     pub fn leading_ratio(&self) -> Option<F> {
-        let d = self.den.leading_coeff().expect("the denominator is nonzero");
+        let d = self
+            .den
+            .leading_coeff()
+            .expect("the denominator is nonzero");
         self.num.leading_coeff()?.checked_div(d)
     }
 

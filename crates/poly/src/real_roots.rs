@@ -160,7 +160,9 @@ pub(crate) fn signed_remainder_sequence<F: OrderedField>(a: &Poly<F>, b: &Poly<F
     while !next.is_zero() {
         seq.push(next);
         let n = seq.len();
-        let (_, r) = seq[n - 2].div_rem(&seq[n - 1]).expect("sequence members are nonzero");
+        let (_, r) = seq[n - 2]
+            .div_rem(&seq[n - 1])
+            .expect("sequence members are nonzero");
         next = match r.leading_coeff().map(|c| c.abs().inv().expect("nonzero")) {
             Some(k) => r.scale(&-k),
             None => Poly::zero(),
@@ -256,7 +258,10 @@ pub fn count_real_roots<F: OrderedField>(p: &Poly<F>, iv: &Interval) -> Option<u
 
 /// The number of real roots of `p` in `iv` counted with multiplicity, from
 /// the square-free decomposition. `None` for the zero polynomial.
-pub fn count_real_roots_with_multiplicity<F: OrderedField>(p: &Poly<F>, iv: &Interval) -> Option<usize> {
+pub fn count_real_roots_with_multiplicity<F: OrderedField>(
+    p: &Poly<F>,
+    iv: &Interval,
+) -> Option<usize> {
     if p.is_zero() {
         return None;
     }
@@ -319,7 +324,11 @@ enum Task {
 /// sorted left to right, each of width ≤ `width`. Rational roots met exactly
 /// (at a closed end of `iv` or at a bisection point) come back as
 /// [`RootInterval::Exact`]. `None` for the zero polynomial or `width ≤ 0`.
-pub fn isolate_real_roots<F: OrderedField>(p: &Poly<F>, iv: &Interval, width: &Q) -> Option<Vec<RootInterval>> {
+pub fn isolate_real_roots<F: OrderedField>(
+    p: &Poly<F>,
+    iv: &Interval,
+    width: &Q,
+) -> Option<Vec<RootInterval>> {
     if p.is_zero() || *width <= Q::zero() {
         return None;
     }
@@ -328,7 +337,8 @@ pub fn isolate_real_roots<F: OrderedField>(p: &Poly<F>, iv: &Interval, width: &Q
         return Some(out);
     }
     let st = Sturm::new(p);
-    let bound = cauchy_root_bound(&st.q).expect("the square-free part of a nonzero polynomial is nonzero");
+    let bound =
+        cauchy_root_bound(&st.q).expect("the square-free part of a nonzero polynomial is nonzero");
     if let Bound::Closed(a) = &iv.lo
         && st.is_root(a)
     {
@@ -381,7 +391,10 @@ fn bisect<F: OrderedField>(st: &Sturm<F>, first: Pending, width: &Q, out: &mut V
             continue;
         }
         if n == 1 && &seg.b - &seg.a <= *width {
-            out.push(RootInterval::Open { lo: seg.a, hi: seg.b });
+            out.push(RootInterval::Open {
+                lo: seg.a,
+                hi: seg.b,
+            });
             continue;
         }
         let m = (&seg.a + &seg.b) * half.clone();

@@ -65,7 +65,10 @@ pub fn routh_array<F: Field>(p: &Poly<F>) -> RouthArray<F> {
             .collect();
         rows.push(next);
     }
-    RouthArray { rows, degree: Some(n) }
+    RouthArray {
+        rows,
+        degree: Some(n),
+    }
 }
 
 /// Why a polynomial is not Hurwitz.
@@ -136,7 +139,10 @@ pub fn routh_hurwitz<F: OrderedField>(p: &Poly<F>) -> HurwitzVerdict<F> {
 }
 
 fn sign_changes<F: OrderedField>(column: &[F]) -> usize {
-    column.windows(2).filter(|w| w[0].sign() != w[1].sign()).count()
+    column
+        .windows(2)
+        .filter(|w| w[0].sign() != w[1].sign())
+        .count()
 }
 
 /// How the roots of a polynomial split around the imaginary axis, counted
@@ -170,11 +176,15 @@ pub fn half_plane_roots<F: OrderedField>(p: &Poly<F>) -> Option<HalfPlaneRoots> 
     let n = p.degree()?;
     let h = p.gcd(&p.reflect());
     let g = p.div_exact(&h).expect("the gcd divides p");
-    let imaginary_axis =
-        count_real_roots_with_multiplicity(&on_axis(&h), &Interval::all()).expect("h is a nonzero divisor of p");
-    let hd = h.degree().expect("the monic gcd of nonzero polynomials is nonzero");
+    let imaginary_axis = count_real_roots_with_multiplicity(&on_axis(&h), &Interval::all())
+        .expect("h is a nonzero divisor of p");
+    let hd = h
+        .degree()
+        .expect("the monic gcd of nonzero polynomials is nonzero");
     let pairs = (hd - imaginary_axis) / 2;
-    let m = g.degree().expect("a quotient of nonzero polynomials is nonzero");
+    let m = g
+        .degree()
+        .expect("a quotient of nonzero polynomials is nonzero");
     let k = rhp_count_without_axis_roots(&g, m);
     let right = k + pairs;
     Some(HalfPlaneRoots {
@@ -197,7 +207,13 @@ fn on_axis<F: Field>(h: &Poly<F>) -> Poly<F> {
         h.coeffs()
             .iter()
             .enumerate()
-            .map(|(j, c)| if (j / 2) % 2 == 1 { -c.clone() } else { c.clone() })
+            .map(|(j, c)| {
+                if (j / 2) % 2 == 1 {
+                    -c.clone()
+                } else {
+                    c.clone()
+                }
+            })
             .collect(),
     )
 }

@@ -226,9 +226,15 @@ fn division_by_zero_is_none() {
     assert!(pq(&[1, 2]).div_exact(&Poly::zero()).is_none());
     assert_eq!(pq(&[1, 0, 1]).div_exact(&pq(&[1, 1])), None);
     // (s³ − 1) = (s − 1)(s² + s + 1)
-    assert_eq!(pq(&[-1, 0, 0, 1]).div_exact(&pq(&[-1, 1])), Some(pq(&[1, 1, 1])));
+    assert_eq!(
+        pq(&[-1, 0, 0, 1]).div_exact(&pq(&[-1, 1])),
+        Some(pq(&[1, 1, 1]))
+    );
     let (q0, r0) = pq(&[1, 0, 1]).div_rem(&pq(&[0, 2])).expect("nonzero");
-    assert_eq!((q0, r0), (Poly::from_coeffs(vec![qi(0), q(1, 2)]), pq(&[1])));
+    assert_eq!(
+        (q0, r0),
+        (Poly::from_coeffs(vec![qi(0), q(1, 2)]), pq(&[1]))
+    );
 }
 
 #[test]
@@ -239,7 +245,10 @@ fn gcd_examples() {
     assert_eq!(a.gcd(&b), pq(&[-1, 1]));
     assert_eq!(pq(&[1, 1]).gcd(&pq(&[2, 1])), Poly::one());
     assert!(Poly::<Q>::zero().gcd(&Poly::zero()).is_zero());
-    assert_eq!(Poly::zero().gcd(&pq(&[3, 6])), Poly::from_coeffs(vec![q(1, 2), qi(1)]));
+    assert_eq!(
+        Poly::zero().gcd(&pq(&[3, 6])),
+        Poly::from_coeffs(vec![q(1, 2), qi(1)])
+    );
     let (g, u, v) = Poly::<Q>::zero().extended_gcd(&Poly::zero());
     assert!(g.is_zero() && u.is_zero() && v.is_zero());
 }
@@ -249,7 +258,10 @@ fn square_free_examples() {
     // (s − 1)²(s + 2)³ → (s − 1)(s + 2)
     let p = pq(&[-1, 1]).pow(2) * pq(&[2, 1]).pow(3);
     assert_eq!(p.square_free_part(), pq(&[-2, 1, 1]));
-    assert_eq!(p.square_free_decomposition(), vec![(pq(&[-1, 1]), 2), (pq(&[2, 1]), 3)]);
+    assert_eq!(
+        p.square_free_decomposition(),
+        vec![(pq(&[-1, 1]), 2), (pq(&[2, 1]), 3)]
+    );
     assert!(Poly::<Q>::zero().square_free_part().is_zero());
     assert_eq!(pq(&[7]).square_free_part(), Poly::one());
     assert!(pq(&[7]).square_free_decomposition().is_empty());
@@ -264,10 +276,16 @@ fn q23_products_are_exact() {
     let r3 = Q23::sqrt3();
     // (s + √2)(s − √2) = s² − 2
     let p = lin(&-r2.clone()) * lin(&r2);
-    assert_eq!(p, Poly::from_coeffs(vec![Q23::from(-2), Q23::zero(), Q23::one()]));
+    assert_eq!(
+        p,
+        Poly::from_coeffs(vec![Q23::from(-2), Q23::zero(), Q23::one()])
+    );
     // (s + √2)(s + √3) = s² + (√2 + √3)s + √6
     let p = lin(&-r2.clone()) * lin(&-r3.clone());
-    assert_eq!(p.coeffs(), &[Q23::sqrt6(), r2.clone() + r3.clone(), Q23::one()]);
+    assert_eq!(
+        p.coeffs(),
+        &[Q23::sqrt6(), r2.clone() + r3.clone(), Q23::one()]
+    );
     assert!(p.eval(&-r3.clone()).is_zero());
     assert_eq!(p.gcd(&(lin(&-r2.clone()) * lin(&r3))), lin(&-r2));
 }
@@ -283,7 +301,10 @@ fn display() {
         Poly::from_coeffs(vec![q(3, 4), q(-1, 2), qi(1)]).to_string(),
         "s^2 - (1/2)s + 3/4"
     );
-    assert_eq!(pq(&[1, 2, 0, 5]).display_with("z").to_string(), "5z^3 + 2z + 1");
+    assert_eq!(
+        pq(&[1, 2, 0, 5]).display_with("z").to_string(),
+        "5z^3 + 2z + 1"
+    );
     let p = Poly::from_coeffs(vec![Q23::one() + Q23::sqrt3(), Q23::sqrt2()]);
     assert_eq!(p.to_string(), "(√2)s + (1 + √3)");
     assert_eq!(

@@ -24,7 +24,11 @@ fn rf(num: &[i64], den: &[i64]) -> RatFn<Q> {
 
 fn check_canonical(r: &RatFn<Q>) {
     assert!(r.denom().is_monic());
-    assert_eq!(r.numer().gcd(r.denom()).degree(), Some(0), "not in lowest terms: {r}");
+    assert_eq!(
+        r.numer().gcd(r.denom()).degree(),
+        Some(0),
+        "not in lowest terms: {r}"
+    );
     if r.is_zero() {
         assert_eq!(r.denom(), &Poly::one());
     }
@@ -132,7 +136,10 @@ fn canonical_examples() {
     assert_eq!(z.denom(), &Poly::one());
     assert_eq!(RatFn::<Q>::from_q(&q(3, 7)), RatFn::constant(q(3, 7)));
     // 1/(s − 1) − 1/(s + 1) = 2/(s² − 1)
-    assert_eq!(rf(&[1], &[-1, 1]) - rf(&[1], &[1, 1]), rf(&[2], &[-1, 0, 1]));
+    assert_eq!(
+        rf(&[1], &[-1, 1]) - rf(&[1], &[1, 1]),
+        rf(&[2], &[-1, 0, 1])
+    );
 }
 
 #[test]
@@ -175,11 +182,17 @@ fn derivative_example() {
 
 #[test]
 fn display() {
-    assert_eq!(rf(&[2, 1], &[1, 3, 1]).to_string(), "(s + 2)/(s^2 + 3s + 1)");
+    assert_eq!(
+        rf(&[2, 1], &[1, 3, 1]).to_string(),
+        "(s + 2)/(s^2 + 3s + 1)"
+    );
     assert_eq!(rf(&[1], &[1, 1]).to_string(), "1/(s + 1)");
     assert_eq!(rf(&[-1], &[0, 1]).to_string(), "-1/s");
     assert_eq!(rf(&[1, 1], &[1]).to_string(), "s + 1");
-    assert_eq!(rf(&[0, 1], &[0, 0, 0, 1]).display_with("p").to_string(), "1/(p^2)");
+    assert_eq!(
+        rf(&[0, 1], &[0, 0, 0, 1]).display_with("p").to_string(),
+        "1/(p^2)"
+    );
     assert_eq!(RatFn::<Q>::zero().to_string(), "0");
 }
 

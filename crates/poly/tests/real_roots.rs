@@ -7,8 +7,8 @@ use proptest::prelude::*;
 use rotorproof_field::testing::{small_nonzero_q, small_q};
 use rotorproof_field::{Field, OrderedField, Q, Q23, Sign};
 use rotorproof_poly::{
-    Bound, Interval, Poly, RootInterval, cauchy_root_bound, count_real_roots, count_real_roots_with_multiplicity,
-    isolate_real_roots, sign_at, sturm_sequence,
+    Bound, Interval, Poly, RootInterval, cauchy_root_bound, count_real_roots,
+    count_real_roots_with_multiplicity, isolate_real_roots, sign_at, sturm_sequence,
 };
 
 /// Does `iv` contain the real number `x` (given in Q(√2, √3))?
@@ -66,13 +66,18 @@ fn check_isolation(out: &[RootInterval], roots_in: &[Q23], width: &Q) {
         assert!(ri.lo() <= ri.hi());
         assert!(ri.width() <= *width, "interval {ri:?} wider than {width}");
         let inside = roots_in.iter().filter(|r| ri_contains23(ri, r)).count();
-        assert_eq!(inside, 1, "interval {ri:?} must hold exactly one root of {roots_in:?}");
+        assert_eq!(
+            inside, 1,
+            "interval {ri:?} must hold exactly one root of {roots_in:?}"
+        );
     }
     for w in out.windows(2) {
         // Sorted and disjoint: touching is allowed only where an open end meets.
         assert!(w[0].hi() <= w[1].lo(), "overlap/unsorted: {w:?}");
         if w[0].hi() == w[1].lo() {
-            assert!(!(matches!(w[0], RootInterval::Exact(_)) && matches!(w[1], RootInterval::Exact(_))));
+            assert!(
+                !(matches!(w[0], RootInterval::Exact(_)) && matches!(w[1], RootInterval::Exact(_)))
+            );
         }
     }
 }
@@ -219,13 +224,22 @@ fn hand_examples() {
     // s² − 2: ±√2
     let p = pq(&[-2, 0, 1]);
     assert_eq!(count_real_roots(&p, &all), Some(2));
-    assert_eq!(count_real_roots(&p, &Interval::closed(qi(1), qi(2))), Some(1));
+    assert_eq!(
+        count_real_roots(&p, &Interval::closed(qi(1), qi(2))),
+        Some(1)
+    );
     assert_eq!(count_real_roots(&p, &Interval::positive()), Some(1));
     assert_eq!(count_real_roots(&p, &Interval::negative()), Some(1));
-    assert_eq!(count_real_roots(&p, &Interval::open(q(-7, 5), q(7, 5))), Some(0));
+    assert_eq!(
+        count_real_roots(&p, &Interval::open(q(-7, 5), q(7, 5))),
+        Some(0)
+    );
     // (s − 1)²(s − 2): roots at both ends of [1, 2].
     let p = pq(&[-1, 1]).pow(2) * pq(&[-2, 1]);
-    assert_eq!(count_real_roots(&p, &Interval::closed(qi(1), qi(2))), Some(2));
+    assert_eq!(
+        count_real_roots(&p, &Interval::closed(qi(1), qi(2))),
+        Some(2)
+    );
     assert_eq!(count_real_roots(&p, &Interval::open(qi(1), qi(2))), Some(0));
     assert_eq!(
         count_real_roots(&p, &Interval::new(Bound::Open(qi(1)), Bound::Closed(qi(2)))),
@@ -235,12 +249,18 @@ fn hand_examples() {
         count_real_roots(&p, &Interval::new(Bound::Closed(qi(1)), Bound::Open(qi(2)))),
         Some(1)
     );
-    assert_eq!(count_real_roots(&p, &Interval::closed(qi(1), qi(1))), Some(1));
+    assert_eq!(
+        count_real_roots(&p, &Interval::closed(qi(1), qi(1))),
+        Some(1)
+    );
     assert_eq!(
         count_real_roots(&p, &Interval::new(Bound::Open(qi(1)), Bound::Closed(qi(1)))),
         Some(0)
     );
-    assert_eq!(count_real_roots(&p, &Interval::closed(qi(2), qi(1))), Some(0));
+    assert_eq!(
+        count_real_roots(&p, &Interval::closed(qi(2), qi(1))),
+        Some(0)
+    );
     assert_eq!(count_real_roots_with_multiplicity(&p, &all), Some(3));
     // s² + 1: none; constants: none; zero: undefined.
     assert_eq!(count_real_roots(&pq(&[1, 0, 1]), &all), Some(0));
@@ -255,7 +275,10 @@ fn isolation_examples() {
     // s(s − 1)(s + 1) on [0, 1]: both ends are roots and are reported exactly.
     let p = Poly::from_roots(&[qi(0), qi(1), qi(-1)]);
     let out = isolate_real_roots(&p, &Interval::closed(qi(0), qi(1)), &q(1, 10)).expect("ok");
-    assert_eq!(out, vec![RootInterval::Exact(qi(0)), RootInterval::Exact(qi(1))]);
+    assert_eq!(
+        out,
+        vec![RootInterval::Exact(qi(0)), RootInterval::Exact(qi(1))]
+    );
     let out = isolate_real_roots(&p, &Interval::open(qi(0), qi(1)), &q(1, 10)).expect("ok");
     assert!(out.is_empty());
     // A closed upper end that is a root, with another root just inside.
@@ -279,10 +302,23 @@ fn q23_roots_example() {
     let p = lin(&-Q23::sqrt2()) * lin(&-Q23::sqrt3()) * lin(&Q23::from(q(1, 2)));
     assert_eq!(count_real_roots(&p, &Interval::negative()), Some(2));
     assert_eq!(count_real_roots(&p, &Interval::positive()), Some(1));
-    assert_eq!(count_real_roots(&p, &Interval::open(q(-9, 5), q(-3, 2))), Some(1)); // −√3 ≈ −1.732
-    assert_eq!(count_real_roots(&p, &Interval::open(q(-17, 10), q(-3, 2))), Some(0));
-    assert_eq!(count_real_roots(&p, &Interval::open(q(-3, 2), q(-7, 5))), Some(1)); // −√2 ≈ −1.414
+    assert_eq!(
+        count_real_roots(&p, &Interval::open(q(-9, 5), q(-3, 2))),
+        Some(1)
+    ); // −√3 ≈ −1.732
+    assert_eq!(
+        count_real_roots(&p, &Interval::open(q(-17, 10), q(-3, 2))),
+        Some(0)
+    );
+    assert_eq!(
+        count_real_roots(&p, &Interval::open(q(-3, 2), q(-7, 5))),
+        Some(1)
+    ); // −√2 ≈ −1.414
     let out = isolate_real_roots(&p, &Interval::all(), &q(1, 100)).expect("ok");
-    check_isolation(&out, &[-Q23::sqrt3(), -Q23::sqrt2(), Q23::from(q(1, 2))], &q(1, 100));
+    check_isolation(
+        &out,
+        &[-Q23::sqrt3(), -Q23::sqrt2(), Q23::from(q(1, 2))],
+        &q(1, 100),
+    );
     assert_eq!(sign_at(&p, &qi(0)), Sign::Negative); // √2·√3·(−1/2) < 0
 }

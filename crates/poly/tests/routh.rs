@@ -8,7 +8,8 @@ use proptest::prelude::*;
 use rotorproof_field::testing::small_nonzero_q;
 use rotorproof_field::{Field, OrderedField, Q, Q23};
 use rotorproof_poly::{
-    HalfPlaneRoots, NotHurwitz, Poly, RatFn, count_rhp_roots, half_plane_roots, routh_array, routh_hurwitz,
+    HalfPlaneRoots, NotHurwitz, Poly, RatFn, count_rhp_roots, half_plane_roots, routh_array,
+    routh_hurwitz,
 };
 
 fn pos_q() -> impl Strategy<Value = Q> {
@@ -94,7 +95,11 @@ fn bad_factor() -> impl Strategy<Value = Factor> {
 }
 
 fn build(factors: &[Factor], k: &Q) -> Poly<Q> {
-    factors.iter().map(Factor::poly).product::<Poly<Q>>().scale(k)
+    factors
+        .iter()
+        .map(Factor::poly)
+        .product::<Poly<Q>>()
+        .scale(k)
 }
 
 fn expected_split(factors: &[Factor]) -> HalfPlaneRoots {
@@ -113,7 +118,10 @@ fn assert_certificate<F: OrderedField>(p: &Poly<F>, column: &[F]) {
     let n = p.degree().expect("nonzero");
     assert_eq!(column.len(), n + 1);
     let lead = p.leading_coeff().expect("nonzero").sign();
-    assert!(column.iter().all(|c| c.sign() == lead), "column {column:?} for {p}");
+    assert!(
+        column.iter().all(|c| c.sign() == lead),
+        "column {column:?} for {p}"
+    );
 }
 
 proptest! {
@@ -243,7 +251,10 @@ fn hand_computed_arrays() {
     let p = pq(&[1, 1, 2, 1, 1]);
     let v = routh_hurwitz(&p);
     assert_eq!(v.first_column, vec![qi(1), qi(1), qi(1), qi(0)]);
-    assert_eq!(v.obstruction, Some(NotHurwitz::ZeroInFirstColumn { row: 3 }));
+    assert_eq!(
+        v.obstruction,
+        Some(NotHurwitz::ZeroInFirstColumn { row: 3 })
+    );
     assert_eq!(
         half_plane_roots(&p),
         Some(HalfPlaneRoots {
@@ -257,7 +268,10 @@ fn hand_computed_arrays() {
         routh_hurwitz(&pq(&[1, 0, 1])).obstruction,
         Some(NotHurwitz::CoefficientSign { index: 1 })
     );
-    assert_eq!(routh_array(&pq(&[1, 0, 1])).rows, vec![vec![qi(1), qi(1)], vec![qi(0)]]);
+    assert_eq!(
+        routh_array(&pq(&[1, 0, 1])).rows,
+        vec![vec![qi(1), qi(1)], vec![qi(0)]]
+    );
     assert!(!routh_array(&pq(&[1, 0, 1])).is_complete());
     assert!(routh_array(&pq(&[4, 3, 2, 1])).is_complete());
 }
@@ -269,7 +283,10 @@ fn q23_example() {
     let p = lin(&-r2.clone()) * lin(&-r3.clone());
     let v = routh_hurwitz(&p);
     assert!(v.is_hurwitz());
-    assert_eq!(v.first_column, vec![Q23::one(), r2.clone() + r3.clone(), Q23::sqrt6()]);
+    assert_eq!(
+        v.first_column,
+        vec![Q23::one(), r2.clone() + r3.clone(), Q23::sqrt6()]
+    );
     let q = lin(&r2) * lin(&-r3.clone());
     assert!(!routh_hurwitz(&q).is_hurwitz());
     assert_eq!(
@@ -281,7 +298,9 @@ fn q23_example() {
         })
     );
     // s² + √2 s + √3 (complex pair, Re = −√2/2).
-    assert!(routh_hurwitz(&Poly::from_coeffs(vec![r3.clone(), r2.clone(), Q23::one()])).is_hurwitz());
+    assert!(
+        routh_hurwitz(&Poly::from_coeffs(vec![r3.clone(), r2.clone(), Q23::one()])).is_hurwitz()
+    );
     // s² − (√3 − √2)s + 1: complex pair with Re = (√3 − √2)/2 > 0.
     let bad = Poly::from_coeffs(vec![Q23::one(), r2 - r3, Q23::one()]);
     assert_eq!(count_rhp_roots(&bad), Some(2));

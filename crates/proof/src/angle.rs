@@ -61,25 +61,49 @@ pub fn half_tan_bounds(deg: &Q) -> Result<(Q, Q), String> {
         return Err(format!("angle {deg}° is outside (−180°, 180°)"));
     }
     if abs.is_zero() || abs == Q::from(90) {
-        let t = if abs.is_zero() { Q::zero() } else { deg.clone() / Q::from(90) };
+        let t = if abs.is_zero() {
+            Q::zero()
+        } else {
+            deg.clone() / Q::from(90)
+        };
         return Ok((t.clone(), t));
     }
     // The half angle |α|/2 in radians lies in [|α|·π⁻/360, |α|·π⁺/360] ⊂ [0, π/2).
     let x_lo = abs.clone() * pi_lo() / Q::from(360);
     let x_hi = abs.clone() * pi_hi() / Q::from(360);
-    let (lo, hi) = (round_down(&tan_bounds(&x_lo).0), round_up(&tan_bounds(&x_hi).1));
-    Ok(if deg.is_negative() { (-hi, -lo) } else { (lo, hi) })
+    let (lo, hi) = (
+        round_down(&tan_bounds(&x_lo).0),
+        round_up(&tan_bounds(&x_hi).1),
+    );
+    Ok(if deg.is_negative() {
+        (-hi, -lo)
+    } else {
+        (lo, hi)
+    })
 }
 
 /// The t-interval for an angle interval in degrees: exact ends keep their
 /// openness, outer-bounded ends become closed.
-pub fn half_tan_interval(lo_deg: &Q, lo_open: bool, hi_deg: &Q, hi_open: bool) -> Result<Interval, String> {
+pub fn half_tan_interval(
+    lo_deg: &Q,
+    lo_open: bool,
+    hi_deg: &Q,
+    hi_open: bool,
+) -> Result<Interval, String> {
     if lo_deg > hi_deg {
         return Err(format!("angle interval [{lo_deg}°, {hi_deg}°] is empty"));
     }
     let (lo_a, lo_b) = half_tan_bounds(lo_deg)?;
     let (hi_a, hi_b) = half_tan_bounds(hi_deg)?;
-    let lo = if lo_a == lo_b && lo_open { Bound::Open(lo_a) } else { Bound::Closed(lo_a) };
-    let hi = if hi_a == hi_b && hi_open { Bound::Open(hi_b) } else { Bound::Closed(hi_b) };
+    let lo = if lo_a == lo_b && lo_open {
+        Bound::Open(lo_a)
+    } else {
+        Bound::Closed(lo_a)
+    };
+    let hi = if hi_a == hi_b && hi_open {
+        Bound::Open(hi_b)
+    } else {
+        Bound::Closed(hi_b)
+    };
     Ok(Interval::new(lo, hi))
 }

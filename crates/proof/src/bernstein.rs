@@ -11,7 +11,7 @@
 //! open bounds are respected). Open bounds are proved on their closure,
 //! which is stronger.
 
-use crate::tensor::{split, to_bernstein, unit_power_tensor, Tensor};
+use crate::tensor::{Tensor, split, to_bernstein, unit_power_tensor};
 use crate::{Counterexample, Limits, ProofError, SignOutcome, SignProof, VarBound};
 use rotorproof_field::{OrderedField, Q, Sign};
 use rotorproof_multipoly::{MPoly, RatFunc, Var};
@@ -23,8 +23,14 @@ use std::collections::BTreeMap;
 /// then high.
 #[derive(Clone, Debug)]
 pub enum BernsteinNode {
-    Leaf { sign: Sign },
-    Split { var: usize, at: Q, children: Box<[BernsteinNode; 2]> },
+    Leaf {
+        sign: Sign,
+    },
+    Split {
+        var: usize,
+        at: Q,
+        children: Box<[BernsteinNode; 2]>,
+    },
 }
 
 impl BernsteinNode {
@@ -69,15 +75,26 @@ struct Search<'a> {
 fn closed_box(bx: &[VarBound]) -> Result<(Vec<Q>, Vec<Q>), ProofError> {
     let end = |b: &Bound, name: &str| match b {
         Bound::Open(x) | Bound::Closed(x) => Ok(x.clone()),
-        _ => Err(ProofError(format!("'{name}' needs finite bounds for a Bernstein proof"))),
+        _ => Err(ProofError(format!(
+            "'{name}' needs finite bounds for a Bernstein proof"
+        ))),
     };
-    let lo = bx.iter().map(|b| end(&b.interval.lo, &b.name)).collect::<Result<Vec<_>, _>>()?;
-    let hi = bx.iter().map(|b| end(&b.interval.hi, &b.name)).collect::<Result<Vec<_>, _>>()?;
+    let lo = bx
+        .iter()
+        .map(|b| end(&b.interval.lo, &b.name))
+        .collect::<Result<Vec<_>, _>>()?;
+    let hi = bx
+        .iter()
+        .map(|b| end(&b.interval.hi, &b.name))
+        .collect::<Result<Vec<_>, _>>()?;
     Ok((lo, hi))
 }
 
 fn centre(lo: &[Q], hi: &[Q]) -> Vec<Q> {
-    lo.iter().zip(hi).map(|(a, b)| (a + b) * Q::new(1, 2)).collect()
+    lo.iter()
+        .zip(hi)
+        .map(|(a, b)| (a + b) * Q::new(1, 2))
+        .collect()
 }
 
 fn eval_at(p: &MPoly, vars: &[Var], x: &[Q]) -> Sign {
@@ -126,7 +143,11 @@ impl Search<'_> {
             Step::Node(n) => n,
             other => return other,
         };
-        Step::Node(BernsteinNode::Split { var: axis, at: c[axis].clone(), children: Box::new([low, high]) })
+        Step::Node(BernsteinNode::Split {
+            var: axis,
+            at: c[axis].clone(),
+            children: Box::new([low, high]),
+        })
     }
 }
 
@@ -137,11 +158,28 @@ fn prove_poly(p: &MPoly, vars: &[Var], lo: &[Q], hi: &[Q], budget: usize) -> (Po
     }
     let t = to_bernstein(unit_power_tensor(p, vars, lo, hi));
     if p.is_constant() {
-        return (PolyOutcome::Proved(BernsteinTree { poly: p.clone(), sign, root: BernsteinNode::Leaf { sign } }), 0);
+        return (
+            PolyOutcome::Proved(BernsteinTree {
+                poly: p.clone(),
+                sign,
+                root: BernsteinNode::Leaf { sign },
+            }),
+            0,
+        );
     }
-    let mut s = Search { p, vars: vars.to_vec(), sign, budget, used: 0 };
+    let mut s = Search {
+        p,
+        vars: vars.to_vec(),
+        sign,
+        budget,
+        used: 0,
+    };
     let out = match s.node(t, lo.to_vec(), hi.to_vec(), 0) {
-        Step::Node(root) => PolyOutcome::Proved(BernsteinTree { poly: p.clone(), sign, root }),
+        Step::Node(root) => PolyOutcome::Proved(BernsteinTree {
+            poly: p.clone(),
+            sign,
+            root,
+        }),
         Step::Witness(x) => PolyOutcome::Witness(x),
         Step::OutOfBudget => PolyOutcome::Undecided,
     };
@@ -149,7 +187,11 @@ fn prove_poly(p: &MPoly, vars: &[Var], lo: &[Q], hi: &[Q], budget: usize) -> (Po
 }
 
 /// One polynomial on the closure of `bx` (the residual of a factored proof).
-pub(crate) fn prove_poly_on(p: &MPoly, bx: &[VarBound], budget: usize) -> Result<(PolyOutcome, usize), ProofError> {
+pub(crate) fn prove_poly_on(
+    p: &MPoly,
+    bx: &[VarBound],
+    budget: usize,
+) -> Result<(PolyOutcome, usize), ProofError> {
     let (lo, hi) = closed_box(bx)?;
     let vars: Vec<Var> = bx.iter().map(|b| Var::new(&b.name)).collect();
     Ok(prove_poly(p, &vars, &lo, &hi, budget))
@@ -159,12 +201,27 @@ fn sign_of_f(f: &RatFunc, vars: &[Var], x: &[Q]) -> Sign {
     eval_at(f.numer(), vars, x).times(eval_at(f.denom(), vars, x))
 }
 
-pub(crate) fn prove(f: &RatFunc, bx: &[VarBound], limits: &Limits) -> Result<SignOutcome, ProofError> {
+pub(crate) fn prove(
+    f: &RatFunc,
+    bx: &[VarBound],
+    limits: &Limits,
+) -> Result<SignOutcome, ProofError> {
     let (lo, hi) = closed_box(bx)?;
     let vars: Vec<Var> = bx.iter().map(|b| Var::new(&b.name)).collect();
     let (n, used_n) = prove_poly(f.numer(), &vars, &lo, &hi, limits.max_subdivisions);
-    let (d, used_d) = prove_poly(f.denom(), &vars, &lo, &hi, limits.max_subdivisions.saturating_sub(used_n));
-    let named = |x: &[Q]| bx.iter().map(|b| b.name.clone()).zip(x.iter().cloned()).collect::<Vec<_>>();
+    let (d, used_d) = prove_poly(
+        f.denom(),
+        &vars,
+        &lo,
+        &hi,
+        limits.max_subdivisions.saturating_sub(used_n),
+    );
+    let named = |x: &[Q]| {
+        bx.iter()
+            .map(|b| b.name.clone())
+            .zip(x.iter().cloned())
+            .collect::<Vec<_>>()
+    };
     let c = centre(&lo, &hi);
     let reference_sign = sign_of_f(f, &vars, &c);
     let witness = |x: Vec<Q>, used: usize| {
@@ -185,9 +242,15 @@ pub(crate) fn prove(f: &RatFunc, bx: &[VarBound], limits: &Limits) -> Result<Sig
     Ok(match (n, d) {
         (PolyOutcome::Proved(numer), PolyOutcome::Proved(denom)) => SignOutcome::Proved {
             sign: numer.sign.times(denom.sign),
-            proof: SignProof::Bernstein(BernsteinProof { vars: bx.to_vec(), numer, denom }),
+            proof: SignProof::Bernstein(BernsteinProof {
+                vars: bx.to_vec(),
+                numer,
+                denom,
+            }),
         },
         (PolyOutcome::Witness(x), _) | (_, PolyOutcome::Witness(x)) => witness(x, used_n + used_d),
-        _ => SignOutcome::Undecided { subdivisions: used_n + used_d },
+        _ => SignOutcome::Undecided {
+            subdivisions: used_n + used_d,
+        },
     })
 }

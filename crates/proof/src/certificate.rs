@@ -60,14 +60,14 @@
 //! ([`crate::angle`]); radical boxes come from [`crate::failure`].
 
 use crate::{
-    BernsteinNode, BernsteinProof, BernsteinTree, Bound, Interval, MinorOutcome, PatternProof, PolySturm, SignProof,
-    SturmProof,
+    BernsteinNode, BernsteinProof, BernsteinTree, Bound, Interval, MinorOutcome, PatternProof,
+    PolySturm, SignProof, SturmProof,
 };
 use rotorproof_airframe::Airframe;
-use rotorproof_multipoly::Var;
 use rotorproof_field::{Q, Q23, Sign};
+use rotorproof_multipoly::Var;
 use rotorproof_poly::Poly;
-use serde_json::{json, Value};
+use serde_json::{Value, json};
 
 pub const FORMAT: &str = "rotorproof-certificate/1";
 
@@ -166,7 +166,9 @@ fn bernstein_proof(b: &BernsteinProof) -> Value {
 
 fn factor_json(f: &crate::Factor) -> Value {
     match f {
-        crate::Factor::Sturm(s) => json!({ "method": "sturm", "var": s.var, "sample": q(&s.sample), "poly": sturm_json(&s.data) }),
+        crate::Factor::Sturm(s) => {
+            json!({ "method": "sturm", "var": s.var, "sample": q(&s.sample), "poly": sturm_json(&s.data) })
+        }
         crate::Factor::Bernstein { vars, tree } => {
             let vs: Vec<Var> = vars.iter().map(|v| Var::new(&v.name)).collect();
             json!({ "method": "bernstein", "vars": vars.iter().map(|v| v.name.clone()).collect::<Vec<_>>(),
@@ -193,7 +195,9 @@ fn factored_proof(f: &crate::FactoredProof) -> Value {
 
 /// The proof of minor `k` (from 1), or `None` when it was not proved.
 fn minor_proof(k: usize, minor: &rotorproof_multipoly::RatFunc, o: &MinorOutcome) -> Option<Value> {
-    let MinorOutcome::Proved { sign: s, proof } = o else { return None };
+    let MinorOutcome::Proved { sign: s, proof } = o else {
+        return None;
+    };
     let mut v = match proof {
         SignProof::Constant => json!({ "method": "constant", "value": q(&minor.as_constant()?) }),
         SignProof::Sturm(p) => sturm_proof(p),
@@ -207,8 +211,13 @@ fn minor_proof(k: usize, minor: &rotorproof_multipoly::RatFunc, o: &MinorOutcome
 
 fn family(f: &FamilyEntry) -> Option<Value> {
     let p = f.proof;
-    let proofs: Option<Vec<Value>> =
-        p.minors.iter().zip(&p.outcomes).enumerate().map(|(i, (m, o))| minor_proof(i + 1, m, o)).collect();
+    let proofs: Option<Vec<Value>> = p
+        .minors
+        .iter()
+        .zip(&p.outcomes)
+        .enumerate()
+        .map(|(i, (m, o))| minor_proof(i + 1, m, o))
+        .collect();
     let (lo, lo_open, hi, hi_open) = f.degrees;
     let mut v = json!({
         "name": f.name,
@@ -224,7 +233,11 @@ fn family(f: &FamilyEntry) -> Option<Value> {
         v["failed"] = json!(failed);
     }
     if !f.radicals.is_empty() {
-        let r: Vec<Value> = f.radicals.iter().map(|(n, sq)| json!({ "var": n, "square": q(sq) })).collect();
+        let r: Vec<Value> = f
+            .radicals
+            .iter()
+            .map(|(n, sq)| json!({ "var": n, "square": q(sq) }))
+            .collect();
         v["radicals"] = Value::Array(r);
     }
     Some(v)
@@ -240,7 +253,9 @@ fn q23(x: &Q23) -> Value {
 /// which the checker decides each pattern's compensability itself.
 pub fn failure_geometry(a: &Airframe) -> Value {
     let ca = a.effectiveness();
-    let columns: Vec<Value> = (0..ca.cols()).map(|j| Value::Array((0..4).map(|i| q23(&ca[(i, j)])).collect())).collect();
+    let columns: Vec<Value> = (0..ca.cols())
+        .map(|j| Value::Array((0..4).map(|i| q23(&ca[(i, j)])).collect()))
+        .collect();
     json!({
         "columns": columns,
         "weight": q(&(a.mass.clone() * a.g.clone())),

@@ -16,7 +16,7 @@
 //! pessimistic), never as a counterexample of the true minor.
 
 use crate::families::Family;
-use crate::{angle, ProofError, VarBound};
+use crate::{ProofError, VarBound, angle};
 use rotorproof_airframe::Airframe;
 use rotorproof_design::{airframe_model, symbolic_interactor};
 use rotorproof_dynamics::{Angle, Condition};
@@ -31,8 +31,20 @@ use rotorproof_poly::Interval;
 pub fn radical_box() -> Vec<(VarBound, Q)> {
     let iv = |lo: i64, hi: i64| Interval::closed(Q::new(lo, 1_000_000), Q::new(hi, 1_000_000));
     vec![
-        (VarBound { name: "r2".into(), interval: iv(1_414_213, 1_414_214) }, Q::from(2)),
-        (VarBound { name: "r3".into(), interval: iv(1_732_050, 1_732_051) }, Q::from(3)),
+        (
+            VarBound {
+                name: "r2".into(),
+                interval: iv(1_414_213, 1_414_214),
+            },
+            Q::from(2),
+        ),
+        (
+            VarBound {
+                name: "r3".into(),
+                interval: iv(1_732_050, 1_732_051),
+            },
+            Q::from(3),
+        ),
     ]
 }
 
@@ -82,12 +94,19 @@ fn hover_base(a: &Airframe, psi_deg: Option<(Q, bool, Q, bool)>) -> Result<Base,
         condition: "hover(psi symbolic, t_psi = tan(psi/2))".into(),
         angle: "psi",
         degrees: deg,
-        angle_vars: vec![VarBound { name: "t_psi".into(), interval: iv }],
+        angle_vars: vec![VarBound {
+            name: "t_psi".into(),
+            interval: iv,
+        }],
         kp: kp(a, &Condition::hover(Angle::symbol("t_psi").map_err(err)?))?,
     })
 }
 
-fn bases(a: &Airframe, psi_deg: Option<(Q, bool, Q, bool)>, theta_deg: (Q, bool, Q, bool)) -> Result<Vec<Base>, ProofError> {
+fn bases(
+    a: &Airframe,
+    psi_deg: Option<(Q, bool, Q, bool)>,
+    theta_deg: (Q, bool, Q, bool),
+) -> Result<Vec<Base>, ProofError> {
     let t = Angle::symbol("t_theta").map_err(err)?;
     let (lo, lo_open, hi, hi_open) = &theta_deg;
     let t_iv = angle::half_tan_interval(lo, *lo_open, hi, *hi_open).map_err(ProofError)?;
@@ -98,7 +117,10 @@ fn bases(a: &Airframe, psi_deg: Option<(Q, bool, Q, bool)>, theta_deg: (Q, bool,
             condition: "cruise_x(theta symbolic, t_theta = tan(theta/2))".into(),
             angle: "theta",
             degrees: theta_deg,
-            angle_vars: vec![VarBound { name: "t_theta".into(), interval: t_iv }],
+            angle_vars: vec![VarBound {
+                name: "t_theta".into(),
+                interval: t_iv,
+            }],
             kp: kp(a, &Condition::cruise_x(t))?,
         },
     ])
@@ -107,7 +129,11 @@ fn bases(a: &Airframe, psi_deg: Option<(Q, bool, Q, bool)>, theta_deg: (Q, bool,
 /// The families for every compensable pattern with up to `max_failures`
 /// failed rotors (the empty pattern included), hover first, then cruise x
 /// over `theta_deg`, patterns in the order of the failure analysis.
-pub fn failure_families(a: &Airframe, max_failures: usize, theta_deg: (Q, bool, Q, bool)) -> Result<Vec<Family>, ProofError> {
+pub fn failure_families(
+    a: &Airframe,
+    max_failures: usize,
+    theta_deg: (Q, bool, Q, bool),
+) -> Result<Vec<Family>, ProofError> {
     failure_families_with_psi(a, max_failures, None, theta_deg)
 }
 
@@ -134,13 +160,19 @@ pub fn failure_families_with_psi(
             vars.extend(radicals.iter().map(|(b, _)| b.clone()));
             out.push(Family {
                 name: base.name.to_string(),
-                condition: format!("{} with K_p·C_a(I−σ)·C_d, failed {failed:?}, r2 = √2, r3 = √3", base.condition),
+                condition: format!(
+                    "{} with K_p·C_a(I−σ)·C_d, failed {failed:?}, r2 = √2, r3 = √3",
+                    base.condition
+                ),
                 angle: base.angle.to_string(),
                 degrees: base.degrees.clone(),
                 vars,
                 minors: product.leading_principal_minors(),
                 failed: Some(failed),
-                radicals: radicals.iter().map(|(b, sq)| (b.name.clone(), sq.clone())).collect(),
+                radicals: radicals
+                    .iter()
+                    .map(|(b, sq)| (b.name.clone(), sq.clone()))
+                    .collect(),
             });
         }
     }
@@ -150,17 +182,23 @@ pub fn failure_families_with_psi(
 /// `p` reduced modulo r² − square for every radical variable r: each r^e
 /// becomes square^⌊e/2⌋·r^(e mod 2), so the result agrees with `p` at the
 /// roots and has degree ≤ 1 in each radical variable.
-fn reduce(p: &rotorproof_multipoly::MPoly, radicals: &[(String, Q)]) -> rotorproof_multipoly::MPoly {
+fn reduce(
+    p: &rotorproof_multipoly::MPoly,
+    radicals: &[(String, Q)],
+) -> rotorproof_multipoly::MPoly {
     use rotorproof_multipoly::{MPoly, Monomial};
     MPoly::from_terms(p.terms().map(|(m, c)| {
         let mut c = c.clone();
-        let factors = m.factors().iter().map(|(v, e)| match radicals.iter().find(|(n, _)| n == v.name()) {
-            Some((_, sq)) => {
-                (0..e / 2).for_each(|_| c = c.clone() * sq.clone());
-                (v.clone(), e % 2)
-            }
-            None => (v.clone(), *e),
-        });
+        let factors =
+            m.factors().iter().map(
+                |(v, e)| match radicals.iter().find(|(n, _)| n == v.name()) {
+                    Some((_, sq)) => {
+                        (0..e / 2).for_each(|_| c = c.clone() * sq.clone());
+                        (v.clone(), e % 2)
+                    }
+                    None => (v.clone(), *e),
+                },
+            );
         let m = Monomial::new(factors.collect::<Vec<_>>());
         (m, c)
     }))
@@ -171,7 +209,10 @@ fn reduce(p: &rotorproof_multipoly::MPoly, radicals: &[(String, Q)]) -> rotorpro
 /// still does (an odd power of √2 or √3 remains).
 pub fn at_radicals(f: &RatFunc, radicals: &[(String, Q)]) -> Option<RatFunc> {
     let r = RatFunc::new(reduce(f.numer(), radicals), reduce(f.denom(), radicals))?;
-    let free = r.variables().iter().all(|v| !radicals.iter().any(|(n, _)| n == v.name()));
+    let free = r
+        .variables()
+        .iter()
+        .all(|v| !radicals.iter().any(|(n, _)| n == v.name()));
     free.then_some(r)
 }
 
@@ -186,24 +227,51 @@ pub fn at_radicals(f: &RatFunc, radicals: &[(String, Q)]) -> Option<RatFunc> {
 /// here is one of the true minor, its sign changes isolated exactly.
 pub fn exact_outcome(fam: &Family, k: usize, limits: &crate::Limits) -> Option<crate::SignOutcome> {
     let minor = fam.minors.get(k)?;
-    let bx: Vec<VarBound> = fam.vars.iter().filter(|b| !fam.radicals.iter().any(|(n, _)| *n == b.name)).cloned().collect();
+    let bx: Vec<VarBound> = fam
+        .vars
+        .iter()
+        .filter(|b| !fam.radicals.iter().any(|(n, _)| *n == b.name))
+        .cloned()
+        .collect();
     if let Some(f) = at_radicals(minor, &fam.radicals) {
         return crate::prove_sign(&f, &bx, limits).ok();
     }
-    let (n, d) = (reduce(minor.numer(), &fam.radicals), reduce(minor.denom(), &fam.radicals));
-    let left: Vec<&(String, Q)> = fam.radicals.iter().filter(|(r, _)| n.variables().iter().any(|v| v.name() == r)).collect();
-    let ([(r, sq)], [t]) = (left.as_slice(), bx.as_slice()) else { return None };
-    let (rv, tv) = (rotorproof_multipoly::Var::new(r), rotorproof_multipoly::Var::new(&t.name));
+    let (n, d) = (
+        reduce(minor.numer(), &fam.radicals),
+        reduce(minor.denom(), &fam.radicals),
+    );
+    let left: Vec<&(String, Q)> = fam
+        .radicals
+        .iter()
+        .filter(|(r, _)| n.variables().iter().any(|v| v.name() == r))
+        .collect();
+    let ([(r, sq)], [t]) = (left.as_slice(), bx.as_slice()) else {
+        return None;
+    };
+    let (rv, tv) = (
+        rotorproof_multipoly::Var::new(r),
+        rotorproof_multipoly::Var::new(&t.name),
+    );
     let uni = |p: &rotorproof_multipoly::MPoly| crate::univariate::to_univariate(p, &tv);
     let c = n.coeffs_in(&rv);
     let zero = rotorproof_multipoly::MPoly::zero();
-    let (a, b, den) = (uni(c.first().unwrap_or(&zero))?, uni(c.get(1).unwrap_or(&zero))?, uni(&d)?);
+    let (a, b, den) = (
+        uni(c.first().unwrap_or(&zero))?,
+        uni(c.get(1).unwrap_or(&zero))?,
+        uni(&d)?,
+    );
     let norm = a.mul_ref(&a).sub_ref(&b.mul_ref(&b).scale(sq));
     if norm.is_zero() || c.len() > 2 {
         return None;
     }
-    let sign = |x: &Q| sign_with_root(&a.eval(x), &b.eval(x), sq).times(rotorproof_poly::sign_at(&den, x));
-    norm_counterexample(&norm.mul_ref(&den).square_free_part(), t, sign, &limits.root_width)
+    let sign =
+        |x: &Q| sign_with_root(&a.eval(x), &b.eval(x), sq).times(rotorproof_poly::sign_at(&den, x));
+    norm_counterexample(
+        &norm.mul_ref(&den).square_free_part(),
+        t,
+        sign,
+        &limits.root_width,
+    )
 }
 
 /// sign(a + b·√s) for rationals a, b and a non-square s > 0.
@@ -234,17 +302,29 @@ fn norm_counterexample(
         _ => None,
     };
     let (lo, hi) = (end(&t.interval.lo)?, end(&t.interval.hi)?);
-    let roots = if p.is_constant() { vec![] } else { crate::univariate::snap(p, rotorproof_poly::isolate_real_roots(p, &t.interval, width)?) };
+    let roots = if p.is_constant() {
+        vec![]
+    } else {
+        crate::univariate::snap(
+            p,
+            rotorproof_poly::isolate_real_roots(p, &t.interval, width)?,
+        )
+    };
     let mut cuts = vec![lo];
     for r in &roots {
         cuts.push(r.lo().clone());
         cuts.push(r.hi().clone());
     }
     cuts.push(hi);
-    let probes: Vec<Q> = cuts.chunks(2).map(|w| (w[0].clone() + w[1].clone()) * Q::new(1, 2)).collect();
+    let probes: Vec<Q> = cuts
+        .chunks(2)
+        .map(|w| (w[0].clone() + w[1].clone()) * Q::new(1, 2))
+        .collect();
     // A probe on an open end (a root isolated against it) says nothing.
-    let signs: Vec<Option<rotorproof_field::Sign>> =
-        probes.iter().map(|x| t.interval.contains(x).then(|| sign(x))).collect();
+    let signs: Vec<Option<rotorproof_field::Sign>> = probes
+        .iter()
+        .map(|x| t.interval.contains(x).then(|| sign(x)))
+        .collect();
     let reference = crate::interior_point(&t.interval);
     let reference_sign = sign(&reference);
     let changes: Vec<crate::RootInterval> = roots
@@ -253,14 +333,19 @@ fn norm_counterexample(
         .filter(|(i, _)| matches!((signs[*i], signs[i + 1]), (Some(a), Some(b)) if a != b))
         .map(|(_, r)| r.clone())
         .collect();
-    let (x, s) = probes.iter().zip(&signs).find_map(|(x, s)| s.filter(|s| *s != reference_sign).map(|s| (x, s)))?;
+    let (x, s) = probes
+        .iter()
+        .zip(&signs)
+        .find_map(|(x, s)| s.filter(|s| *s != reference_sign).map(|s| (x, s)))?;
     let at = |x: &Q| vec![(t.name.clone(), x.clone())];
-    Some(crate::SignOutcome::Counterexample(Box::new(crate::Counterexample {
-        reference: at(&reference),
-        reference_sign,
-        witness: Some((at(x), s)),
-        var: t.name.clone(),
-        zeros: changes.clone(),
-        sign_changes: changes,
-    })))
+    Some(crate::SignOutcome::Counterexample(Box::new(
+        crate::Counterexample {
+            reference: at(&reference),
+            reference_sign,
+            witness: Some((at(x), s)),
+            var: t.name.clone(),
+            zeros: changes.clone(),
+            sign_changes: changes,
+        },
+    )))
 }

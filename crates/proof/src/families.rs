@@ -2,7 +2,7 @@
 //! numeric parameters, one attitude angle symbolic (its half-angle tangent a
 //! variable), and the leading principal minors of the symbolic K_p.
 
-use crate::{angle, ProofError, VarBound};
+use crate::{ProofError, VarBound, angle};
 use rotorproof_airframe::Airframe;
 use rotorproof_design::{airframe_model, symbolic_interactor};
 use rotorproof_dynamics::{Angle, Condition};
@@ -31,7 +31,13 @@ fn err(e: impl std::fmt::Display) -> ProofError {
     ProofError(e.to_string())
 }
 
-fn build(a: &Airframe, name: &str, angle_name: &str, var: &str, deg: (Q, bool, Q, bool)) -> Result<Family, ProofError> {
+fn build(
+    a: &Airframe,
+    name: &str,
+    angle_name: &str,
+    var: &str,
+    deg: (Q, bool, Q, bool),
+) -> Result<Family, ProofError> {
     let model = airframe_model(a).map_err(err)?;
     let t = Angle::symbol(var).map_err(err)?;
     let cond = match name {
@@ -48,7 +54,10 @@ fn build(a: &Airframe, name: &str, angle_name: &str, var: &str, deg: (Q, bool, Q
         condition: format!("{name}({angle_name} symbolic, {var} = tan({angle_name}/2))"),
         angle: angle_name.to_string(),
         degrees: deg,
-        vars: vec![VarBound { name: var.to_string(), interval }],
+        vars: vec![VarBound {
+            name: var.to_string(),
+            interval,
+        }],
         minors,
         failed: None,
         radicals: vec![],
@@ -78,12 +87,19 @@ pub fn open_quarter() -> (Q, bool, Q, bool) {
 /// The quadrotor at the general fixed attitude with φ, θ, ψ symbolic over
 /// `deg` each and each named parameter (m, J_x, J_y, J_z) symbolic over its
 /// closed range (the others, c_t, c_r, g, are the airframe's).
-pub fn fixed_attitude_box(a: &Airframe, deg: (Q, bool, Q, bool), params: &[(&str, Q, Q)]) -> Result<Family, ProofError> {
+pub fn fixed_attitude_box(
+    a: &Airframe,
+    deg: (Q, bool, Q, bool),
+    params: &[(&str, Q, Q)],
+) -> Result<Family, ProofError> {
     use rotorproof_poly::Interval;
     if let Some((n, _, _)) = params.iter().find(|(_, lo, hi)| lo >= hi) {
         return Err(ProofError(format!("the range of {n} is empty")));
     }
-    let ranges: Vec<(&str, Interval)> = params.iter().map(|(n, lo, hi)| (*n, Interval::closed(lo.clone(), hi.clone()))).collect();
+    let ranges: Vec<(&str, Interval)> = params
+        .iter()
+        .map(|(n, lo, hi)| (*n, Interval::closed(lo.clone(), hi.clone())))
+        .collect();
     fixed_attitude(a, deg, &ranges)
 }
 
@@ -93,37 +109,75 @@ pub fn fixed_attitude_box(a: &Airframe, deg: (Q, bool, Q, bool), params: &[(&str
 /// the airframe's. On the open cube (−90°, 90°)³ every minor is a product of
 /// one-signed factors (cosines 1 − t², 1 + t², the parameters), which the
 /// factored method proves for every positive m, J, g.
-pub fn fixed_attitude(a: &Airframe, deg: (Q, bool, Q, bool), params: &[(&str, rotorproof_poly::Interval)]) -> Result<Family, ProofError> {
+pub fn fixed_attitude(
+    a: &Airframe,
+    deg: (Q, bool, Q, bool),
+    params: &[(&str, rotorproof_poly::Interval)],
+) -> Result<Family, ProofError> {
     use rotorproof_dynamics::{Model, Param, Params};
-    let mut p = Params::symbolic().with(Param::Ct, a.c_t.clone()).with(Param::Cr, a.c_r.clone());
+    let mut p = Params::symbolic()
+        .with(Param::Ct, a.c_t.clone())
+        .with(Param::Cr, a.c_r.clone());
     let [jx, jy, jz] = a.inertia.clone();
-    let numeric = [(Param::Mass, "m", a.mass.clone()), (Param::Jx, "J_x", jx), (Param::Jy, "J_y", jy), (Param::Jz, "J_z", jz), (Param::Gravity, "g", a.g.clone())];
-    if let Some((n, _)) = params.iter().find(|(n, _)| !numeric.iter().any(|(_, m, _)| m == n)) {
-        return Err(ProofError(format!("'{n}' is not one of m, J_x, J_y, J_z, g")));
+    let numeric = [
+        (Param::Mass, "m", a.mass.clone()),
+        (Param::Jx, "J_x", jx),
+        (Param::Jy, "J_y", jy),
+        (Param::Jz, "J_z", jz),
+        (Param::Gravity, "g", a.g.clone()),
+    ];
+    if let Some((n, _)) = params
+        .iter()
+        .find(|(n, _)| !numeric.iter().any(|(_, m, _)| m == n))
+    {
+        return Err(ProofError(format!(
+            "'{n}' is not one of m, J_x, J_y, J_z, g"
+        )));
     }
     for (param, name, value) in numeric {
         if !params.iter().any(|(n, _)| *n == name) {
             p = p.with(param, value);
         }
     }
-    let model = Model::under_actuated(rotorproof_design::airframe_drag(a)).with_params(&p).map_err(err)?;
+    let model = Model::under_actuated(rotorproof_design::airframe_drag(a))
+        .with_params(&p)
+        .map_err(err)?;
     let names = ["t_phi", "t_theta", "t_psi"];
-    let angles: Vec<Angle> = names.iter().map(|n| Angle::symbol(n)).collect::<Result<_, _>>().map_err(err)?;
+    let angles: Vec<Angle> = names
+        .iter()
+        .map(|n| Angle::symbol(n))
+        .collect::<Result<_, _>>()
+        .map_err(err)?;
     let cond = Condition::fixed_attitude(angles[0].clone(), angles[1].clone(), angles[2].clone());
     let inter = symbolic_interactor(&model, &cond).map_err(err)?;
     let minors = leading_minors(&inter.kp).map_err(err)?;
     let t = angle::half_tan_interval(&deg.0, deg.1, &deg.2, deg.3).map_err(ProofError)?;
-    let mut vars: Vec<VarBound> = names.iter().map(|n| VarBound { name: n.to_string(), interval: t.clone() }).collect();
+    let mut vars: Vec<VarBound> = names
+        .iter()
+        .map(|n| VarBound {
+            name: n.to_string(),
+            interval: t.clone(),
+        })
+        .collect();
     for (n, iv) in params {
         if iv.is_empty() {
             return Err(ProofError(format!("the range of {n} is empty")));
         }
-        vars.push(VarBound { name: n.to_string(), interval: iv.clone() });
+        vars.push(VarBound {
+            name: n.to_string(),
+            interval: iv.clone(),
+        });
     }
-    let ranges: Vec<String> = params.iter().map(|(n, iv)| format!("{n} ∈ {}", interval_text(iv))).collect();
+    let ranges: Vec<String> = params
+        .iter()
+        .map(|(n, iv)| format!("{n} ∈ {}", interval_text(iv)))
+        .collect();
     Ok(Family {
         name: "fixed_attitude".into(),
-        condition: format!("fixed_attitude(phi, theta, psi symbolic, t_* = tan(*/2); {})", ranges.join(", ")),
+        condition: format!(
+            "fixed_attitude(phi, theta, psi symbolic, t_* = tan(*/2); {})",
+            ranges.join(", ")
+        ),
         angle: "phi, theta, psi".into(),
         degrees: deg,
         vars,

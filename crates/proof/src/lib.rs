@@ -34,19 +34,19 @@
 
 pub mod angle;
 mod bernstein;
-pub mod factored;
-mod tensor;
 pub mod certificate;
 pub mod climb;
 pub mod compensated;
-pub mod families;
+pub mod factored;
 pub mod failure;
+pub mod families;
 mod pattern;
+mod tensor;
 mod univariate;
 
 pub use bernstein::{BernsteinNode, BernsteinProof, BernsteinTree};
 pub use factored::{Factor, FactoredProof, FactoredSide, SturmFactor};
-pub use pattern::{prove_pattern, MinorOutcome, PatternProof};
+pub use pattern::{MinorOutcome, PatternProof, prove_pattern};
 pub use rotorproof_field::{Q, Sign};
 pub use rotorproof_multipoly::RatFunc;
 pub use rotorproof_poly::{Bound, Interval, RootInterval};
@@ -70,7 +70,10 @@ pub struct Limits {
 
 impl Default for Limits {
     fn default() -> Limits {
-        Limits { max_subdivisions: 20_000, root_width: Q::new(1, 1_000_000) }
+        Limits {
+            max_subdivisions: 20_000,
+            root_width: Q::new(1, 1_000_000),
+        }
     }
 }
 
@@ -130,16 +133,27 @@ impl std::error::Error for ProofError {}
 
 /// Decides whether `f` has one nonzero sign on `bx`: Sturm for one
 /// variable, Bernstein subdivision for several.
-pub fn prove_sign(f: &RatFunc, bx: &[VarBound], limits: &Limits) -> Result<SignOutcome, ProofError> {
+pub fn prove_sign(
+    f: &RatFunc,
+    bx: &[VarBound],
+    limits: &Limits,
+) -> Result<SignOutcome, ProofError> {
     for v in f.variables() {
         if !bx.iter().any(|b| b.name == v.name()) {
-            return Err(ProofError(format!("variable '{}' has no bounds in the box", v.name())));
+            return Err(ProofError(format!(
+                "variable '{}' has no bounds in the box",
+                v.name()
+            )));
         }
     }
     if let Some(b) = bx.iter().find(|b| b.interval.is_empty()) {
         return Err(ProofError(format!("the bounds of '{}' are empty", b.name)));
     }
-    let used: Vec<VarBound> = bx.iter().filter(|b| f.variables().iter().any(|v| v.name() == b.name)).cloned().collect();
+    let used: Vec<VarBound> = bx
+        .iter()
+        .filter(|b| f.variables().iter().any(|v| v.name() == b.name))
+        .cloned()
+        .collect();
     match used.len() {
         0 => Ok(constant_outcome(f)),
         1 => univariate::prove(f, &used[0], limits),
@@ -153,13 +167,18 @@ pub fn prove_sign(f: &RatFunc, bx: &[VarBound], limits: &Limits) -> Result<SignO
 /// other when it does not decide.
 fn several(f: &RatFunc, bx: &[VarBound], limits: &Limits) -> Result<SignOutcome, ProofError> {
     let closed = |b: &Bound| matches!(b, Bound::Closed(_));
-    if bx.iter().all(|b| closed(&b.interval.lo) && closed(&b.interval.hi)) {
+    if bx
+        .iter()
+        .all(|b| closed(&b.interval.lo) && closed(&b.interval.hi))
+    {
         let out = bernstein::prove(f, bx, limits)?;
         return Ok(match out {
             SignOutcome::Undecided { .. } => factored::prove(f, bx, limits).unwrap_or(out),
             // A Bernstein witness locates nothing: a factor's root, when there is one, does.
             SignOutcome::Counterexample(_) => match factored::prove(f, bx, limits) {
-                Some(SignOutcome::Counterexample(c)) if !c.sign_changes.is_empty() => SignOutcome::Counterexample(c),
+                Some(SignOutcome::Counterexample(c)) if !c.sign_changes.is_empty() => {
+                    SignOutcome::Counterexample(c)
+                }
                 _ => out,
             },
             proved => proved,
@@ -185,7 +204,10 @@ fn constant_outcome(f: &RatFunc) -> SignOutcome {
         };
         return SignOutcome::Counterexample(Box::new(cx));
     }
-    SignOutcome::Proved { sign, proof: SignProof::Constant }
+    SignOutcome::Proved {
+        sign,
+        proof: SignProof::Constant,
+    }
 }
 
 /// A rational point strictly inside `iv` (bounded or not).

@@ -1,6 +1,6 @@
 //! A whole sign pattern: every minor proved, or the first one that is not.
 
-use crate::{prove_sign, Limits, ProofError, SignOutcome, SignProof, VarBound, Counterexample};
+use crate::{Counterexample, Limits, ProofError, SignOutcome, SignProof, VarBound, prove_sign};
 use rotorproof_field::Sign;
 use rotorproof_multipoly::RatFunc;
 
@@ -47,7 +47,11 @@ impl PatternProof {
 
 /// Proves the sign of every minor over `bx` (each minor is attempted, so a
 /// failure report shows all of them).
-pub fn prove_pattern(minors: &[RatFunc], bx: &[VarBound], limits: &Limits) -> Result<PatternProof, ProofError> {
+pub fn prove_pattern(
+    minors: &[RatFunc],
+    bx: &[VarBound],
+    limits: &Limits,
+) -> Result<PatternProof, ProofError> {
     let outcomes = minors
         .iter()
         .map(|m| {
@@ -58,5 +62,9 @@ pub fn prove_pattern(minors: &[RatFunc], bx: &[VarBound], limits: &Limits) -> Re
             })
         })
         .collect::<Result<Vec<_>, ProofError>>()?;
-    Ok(PatternProof { vars: bx.to_vec(), minors: minors.to_vec(), outcomes })
+    Ok(PatternProof {
+        vars: bx.to_vec(),
+        minors: minors.to_vec(),
+        outcomes,
+    })
 }

@@ -3,10 +3,13 @@
 //! has a real root in I; otherwise the roots are isolated and the sign is
 //! probed exactly between them.
 
-use crate::{interior_point, Counterexample, Limits, ProofError, SignOutcome, SignProof, VarBound};
+use crate::{Counterexample, Limits, ProofError, SignOutcome, SignProof, VarBound, interior_point};
 use rotorproof_field::{Field, OrderedField, Q, Sign};
 use rotorproof_multipoly::{MPoly, RatFunc, Var};
-use rotorproof_poly::{count_real_roots, isolate_real_roots, sign_at, sturm_sequence, Bound, Interval, Poly, RootInterval};
+use rotorproof_poly::{
+    Bound, Interval, Poly, RootInterval, count_real_roots, isolate_real_roots, sign_at,
+    sturm_sequence,
+};
 
 /// Sturm data of one polynomial on the interval.
 #[derive(Clone, Debug)]
@@ -53,14 +56,31 @@ pub(crate) fn prove(f: &RatFunc, b: &VarBound, limits: &Limits) -> Result<SignOu
     let n = to_univariate(f.numer(), &v).ok_or_else(bad)?;
     let d = to_univariate(f.denom(), &v).ok_or_else(bad)?;
     let sample = interior_point(&b.interval);
-    let numer = sturm_data(&n, &b.interval, &sample).ok_or_else(|| ProofError("zero numerator".into()))?;
-    let denom = sturm_data(&d, &b.interval, &sample).ok_or_else(|| ProofError("zero denominator".into()))?;
+    let numer =
+        sturm_data(&n, &b.interval, &sample).ok_or_else(|| ProofError("zero numerator".into()))?;
+    let denom = sturm_data(&d, &b.interval, &sample)
+        .ok_or_else(|| ProofError("zero denominator".into()))?;
     if numer.roots == 0 && denom.roots == 0 {
         let sign = numer.sign.times(denom.sign);
-        let proof = SturmProof { var: b.name.clone(), interval: b.interval.clone(), sample, numer, denom };
-        return Ok(SignOutcome::Proved { sign, proof: SignProof::Sturm(proof) });
+        let proof = SturmProof {
+            var: b.name.clone(),
+            interval: b.interval.clone(),
+            sample,
+            numer,
+            denom,
+        };
+        return Ok(SignOutcome::Proved {
+            sign,
+            proof: SignProof::Sturm(proof),
+        });
     }
-    Ok(SignOutcome::Counterexample(Box::new(counterexample(&n, &d, b, &sample, &limits.root_width))))
+    Ok(SignOutcome::Counterexample(Box::new(counterexample(
+        &n,
+        &d,
+        b,
+        &sample,
+        &limits.root_width,
+    ))))
 }
 
 /// Odd-multiplicity part of `p`: where it changes sign.
@@ -109,7 +129,11 @@ pub(crate) fn snap(p: &Poly<Q>, roots: Vec<RootInterval>) -> Vec<RootInterval> {
         .map(|r| match &r {
             RootInterval::Open { lo, hi } => {
                 let c = simplest(lo, Some(hi));
-                if lo < &c && &c < hi && sq.eval(&c).is_zero() { RootInterval::Exact(c) } else { r }
+                if lo < &c && &c < hi && sq.eval(&c).is_zero() {
+                    RootInterval::Exact(c)
+                } else {
+                    r
+                }
             }
             RootInterval::Exact(_) => r,
         })
@@ -132,7 +156,9 @@ fn probes(roots: &[RootInterval], iv: &Interval) -> Vec<Q> {
         Bound::Open(b) | Bound::Closed(b) => Some(b.clone()),
         _ => None,
     };
-    let mut prev = lo.clone().unwrap_or_else(|| roots.first().map_or(Q::zero(), |r| r.lo() - &Q::one()));
+    let mut prev = lo
+        .clone()
+        .unwrap_or_else(|| roots.first().map_or(Q::zero(), |r| r.lo() - &Q::one()));
     for r in roots {
         ends.push((prev.clone(), r.lo().clone()));
         prev = r.hi().clone();
@@ -162,6 +188,12 @@ fn counterexample(n: &Poly<Q>, d: &Poly<Q>, b: &VarBound, sample: &Q, width: &Q)
         .map(|x| (x, sign_of(n, d, x)))
         .find(|(x, s)| *s != reference_sign && d.eval(x) != Q::zero())
         .map(|(x, s)| (at(x), s));
-    Counterexample { reference: at(sample), reference_sign, witness, var: b.name.clone(), sign_changes, zeros }
+    Counterexample {
+        reference: at(sample),
+        reference_sign,
+        witness,
+        var: b.name.clone(),
+        sign_changes,
+        zeros,
+    }
 }
-

@@ -29,7 +29,11 @@ fn certificate(fams: &[Family], proofs: &[PatternProof]) -> serde_json::Value {
 }
 
 /// The same with the failure geometry of `a`, which failure families need.
-fn certificate_of(a: Option<&Airframe>, fams: &[Family], proofs: &[PatternProof]) -> serde_json::Value {
+fn certificate_of(
+    a: Option<&Airframe>,
+    fams: &[Family],
+    proofs: &[PatternProof],
+) -> serde_json::Value {
     let entries: Vec<FamilyEntry> = fams
         .iter()
         .zip(proofs)

@@ -4,21 +4,31 @@
 //! failed rotor (σ_j = 1 in (3.43)), since the design must cope with the rotor's
 //! column being lost whatever the failed rotor then does.
 
-use crate::failure::{Failure, FailureState};
 use crate::SimError;
+use crate::failure::{Failure, FailureState};
 use rotorproof_airframe::Airframe;
-use rotorproof_failures::{analyze, Pattern};
+use rotorproof_failures::{Pattern, analyze};
 
 /// The first failed set that is not compensable, as rotors from 1 and the time it is reached.
-pub fn first_noncompensable(a: &Airframe, failures: &[Failure]) -> Result<Option<(Vec<usize>, f64)>, SimError> {
+pub fn first_noncompensable(
+    a: &Airframe,
+    failures: &[Failure],
+) -> Result<Option<(Vec<usize>, f64)>, SimError> {
     let mut times: Vec<f64> = failures.iter().map(|f| f.time).collect();
     times.sort_by(f64::total_cmp);
     let largest = FailureState::failed_by(failures, f64::INFINITY).len();
-    let analysis = analyze(a, largest.min(a.rotor_count())).map_err(|e| SimError::new("failures", e.to_string()))?;
+    let analysis = analyze(a, largest.min(a.rotor_count()))
+        .map_err(|e| SimError::new("failures", e.to_string()))?;
     for t in times {
-        let failed: Vec<usize> = FailureState::failed_by(failures, t).iter().map(|r| r + 1).collect();
+        let failed: Vec<usize> = FailureState::failed_by(failures, t)
+            .iter()
+            .map(|r| r + 1)
+            .collect();
         let p = Pattern::from_failed(&failed);
-        let ok = analysis.verdicts.iter().any(|v| v.pattern == p && v.compensable);
+        let ok = analysis
+            .verdicts
+            .iter()
+            .any(|v| v.pattern == p && v.compensable);
         if !ok {
             let mut sorted = failed.clone();
             sorted.sort();
@@ -31,6 +41,12 @@ pub fn first_noncompensable(a: &Airframe, failures: &[Failure]) -> Result<Option
 /// The compensable patterns (rotors from 1), for the error message.
 pub fn compensable_patterns(a: &Airframe, max: usize) -> Vec<Vec<usize>> {
     analyze(a, max.min(a.rotor_count()))
-        .map(|an| an.verdicts.iter().filter(|v| v.compensable).map(|v| v.pattern.failed()).collect())
+        .map(|an| {
+            an.verdicts
+                .iter()
+                .filter(|v| v.compensable)
+                .map(|v| v.pattern.failed())
+                .collect()
+        })
         .unwrap_or_default()
 }

@@ -10,13 +10,20 @@ pub struct SimError {
 
 impl SimError {
     pub fn new(path: impl Into<String>, problem: impl Into<String>) -> SimError {
-        SimError { path: path.into(), problem: problem.into() }
+        SimError {
+            path: path.into(),
+            problem: problem.into(),
+        }
     }
 }
 
 impl fmt::Display for SimError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if self.path.is_empty() { write!(f, "{}", self.problem) } else { write!(f, "{}: {}", self.path, self.problem) }
+        if self.path.is_empty() {
+            write!(f, "{}", self.problem)
+        } else {
+            write!(f, "{}: {}", self.path, self.problem)
+        }
     }
 }
 

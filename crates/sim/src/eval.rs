@@ -29,7 +29,10 @@ impl Poly {
                     .iter()
                     .map(|(v, e)| slot_of(slots, v.name(), what).map(|s| (s, *e as i32)))
                     .collect::<Result<Vec<_>, _>>()?;
-                Ok(Term { coeff: c.to_f64(), powers })
+                Ok(Term {
+                    coeff: c.to_f64(),
+                    powers,
+                })
             })
             .collect::<Result<Vec<_>, SimError>>()?;
         Ok(Poly { terms })
@@ -38,14 +41,23 @@ impl Poly {
     fn eval(&self, values: &[f64]) -> f64 {
         self.terms
             .iter()
-            .map(|t| t.powers.iter().fold(t.coeff, |acc, &(s, e)| acc * values[s].powi(e)))
+            .map(|t| {
+                t.powers
+                    .iter()
+                    .fold(t.coeff, |acc, &(s, e)| acc * values[s].powi(e))
+            })
             .sum()
     }
 }
 
 fn slot_of(slots: &[String], name: &str, what: &str) -> Result<usize, SimError> {
     slots.iter().position(|s| s == name).ok_or_else(|| {
-        SimError::new("", format!("{what} mentions '{name}', which has no numeric value (a parameter left symbolic?)"))
+        SimError::new(
+            "",
+            format!(
+                "{what} mentions '{name}', which has no numeric value (a parameter left symbolic?)"
+            ),
+        )
     })
 }
 
@@ -59,7 +71,10 @@ pub struct Compiled {
 impl Compiled {
     /// Every variable of `r` must be one of `slots`.
     pub fn new(r: &RatFunc, slots: &[String], what: &str) -> Result<Compiled, SimError> {
-        Ok(Compiled { num: Poly::compile(r.numer(), slots, what)?, den: Poly::compile(r.denom(), slots, what)? })
+        Ok(Compiled {
+            num: Poly::compile(r.numer(), slots, what)?,
+            den: Poly::compile(r.denom(), slots, what)?,
+        })
     }
 
     /// The value at `values` (indexed by slot); a zero denominator gives ±inf or NaN,

@@ -67,7 +67,11 @@ pub fn clip(v: f64, f_max: Option<f64>) -> f64 {
 
 impl FailureState {
     pub fn new(failures: &[Failure]) -> FailureState {
-        FailureState { failures: failures.to_vec(), locked: vec![None; failures.len()], active: vec![false; failures.len()] }
+        FailureState {
+            failures: failures.to_vec(),
+            locked: vec![None; failures.len()],
+            active: vec![false; failures.len()],
+        }
     }
 
     /// Activates the failures due at `t` (a later failure of the same rotor
@@ -98,7 +102,9 @@ impl FailureState {
             u[f.rotor] = match &f.kind {
                 FailureKind::LossOfEffectiveness { k } => k * v[f.rotor],
                 FailureKind::LockInPlace { .. } => self.locked[i].unwrap_or(v[f.rotor]),
-                FailureKind::LossOfControl { u0, terms } => u0 + terms.iter().map(|s| s.at(t)).sum::<f64>(),
+                FailureKind::LossOfControl { u0, terms } => {
+                    u0 + terms.iter().map(|s| s.at(t)).sum::<f64>()
+                }
             };
             u[f.rotor] = clip(u[f.rotor], f_max);
         }
@@ -124,18 +130,29 @@ mod tests {
     use super::*;
 
     fn run(kind: FailureKind, f_max: Option<f64>) -> Vec<Vec<f64>> {
-        let mut s = FailureState::new(&[Failure { rotor: 1, time: 1.0, kind }]);
-        [(0.5, [3.0, 4.0, 5.0]), (1.0, [3.0, 6.0, 5.0]), (2.0, [3.0, 9.0, 5.0])]
-            .iter()
-            .map(|(t, v)| s.apply(*t, v, f_max))
-            .collect()
+        let mut s = FailureState::new(&[Failure {
+            rotor: 1,
+            time: 1.0,
+            kind,
+        }]);
+        [
+            (0.5, [3.0, 4.0, 5.0]),
+            (1.0, [3.0, 6.0, 5.0]),
+            (2.0, [3.0, 9.0, 5.0]),
+        ]
+        .iter()
+        .map(|(t, v)| s.apply(*t, v, f_max))
+        .collect()
     }
 
     #[test]
     fn loss_of_effectiveness_delivers_k_v() {
         let u = run(FailureKind::LossOfEffectiveness { k: 0.8 }, None);
         assert_eq!(u[0], vec![3.0, 4.0, 5.0]);
-        assert!((u[1][1] - 4.8).abs() < 1e-12 && (u[2][1] - 7.2).abs() < 1e-12, "{u:?}");
+        assert!(
+            (u[1][1] - 4.8).abs() < 1e-12 && (u[2][1] - 7.2).abs() < 1e-12,
+            "{u:?}"
+        );
         assert_eq!((u[2][0], u[2][2]), (3.0, 5.0));
     }
 
@@ -150,10 +167,20 @@ mod tests {
 
     #[test]
     fn loss_of_control_follows_its_signal() {
-        let terms = vec![Sine { amplitude: 1.0, omega: 1.0, phase: 0.0 }];
+        let terms = vec![Sine {
+            amplitude: 1.0,
+            omega: 1.0,
+            phase: 0.0,
+        }];
         let u = run(FailureKind::LossOfControl { u0: 2.0, terms }, None);
         assert!((u[2][1] - (2.0 + 2f64.sin())).abs() < 1e-12, "{u:?}");
-        let u = run(FailureKind::LossOfControl { u0: 0.0, terms: vec![] }, None);
+        let u = run(
+            FailureKind::LossOfControl {
+                u0: 0.0,
+                terms: vec![],
+            },
+            None,
+        );
         assert_eq!((u[0][1], u[1][1], u[2][1]), (4.0, 0.0, 0.0));
     }
 
@@ -164,13 +191,23 @@ mod tests {
         assert_eq!(u[2], vec![3.0, 2.5, 5.0]);
         assert_eq!(clip(-1.0, None), 0.0);
         assert_eq!(clip(1e9, None), 1e9);
-        let u = run(FailureKind::LossOfControl { u0: 7.0, terms: vec![] }, Some(5.0));
+        let u = run(
+            FailureKind::LossOfControl {
+                u0: 7.0,
+                terms: vec![],
+            },
+            Some(5.0),
+        );
         assert_eq!(u[2][1], 5.0);
     }
 
     #[test]
     fn failed_sets_in_time_order() {
-        let f = |r, t| Failure { rotor: r, time: t, kind: FailureKind::LockInPlace { value: None } };
+        let f = |r, t| Failure {
+            rotor: r,
+            time: t,
+            kind: FailureKind::LockInPlace { value: None },
+        };
         let fs = [f(3, 30.0), f(0, 10.0)];
         assert_eq!(FailureState::failed_by(&fs, 5.0), Vec::<usize>::new());
         assert_eq!(FailureState::failed_by(&fs, 10.0), vec![0]);

@@ -2,8 +2,8 @@
 //! with the airframe's numbers, compiled to f64, driven through the airframe's
 //! effectiveness matrix C_a (w = C_a·u, u the rotor thrusts).
 
-use crate::eval::Compiled;
 use crate::SimError;
+use crate::eval::Compiled;
 use rotorproof_airframe::Airframe;
 use rotorproof_design::{airframe_drag, airframe_params};
 use rotorproof_dynamics::{Model, Param};
@@ -26,7 +26,10 @@ pub struct PlantOverrides {
 
 impl Default for PlantOverrides {
     fn default() -> Self {
-        PlantOverrides { mass_scale: Q::from(1), inertia_scale: Q::from(1) }
+        PlantOverrides {
+            mass_scale: Q::from(1),
+            inertia_scale: Q::from(1),
+        }
     }
 }
 
@@ -51,15 +54,28 @@ impl Plant {
         let model_err = |e: &dyn std::fmt::Display| SimError::new("", format!("model: {e}"));
         let mass = a.mass.clone() * o.mass_scale.clone();
         let [jx, jy, jz] = a.inertia.clone().map(|j| j * o.inertia_scale.clone());
-        let params = airframe_params(a).with(Param::Mass, mass.clone()).with(Param::Jx, jx).with(Param::Jy, jy).with(Param::Jz, jz);
-        let model = Model::under_actuated(airframe_drag(a)).with_params(&params).map_err(|e| model_err(&e))?;
+        let params = airframe_params(a)
+            .with(Param::Mass, mass.clone())
+            .with(Param::Jx, jx)
+            .with(Param::Jy, jy)
+            .with(Param::Jz, jz);
+        let model = Model::under_actuated(airframe_drag(a))
+            .with_params(&params)
+            .map_err(|e| model_err(&e))?;
         let slots = slot_names(&model);
         let compile = |rs: &[rotorproof_multipoly::RatFunc], name: &str| {
-            rs.iter().enumerate().map(|(i, r)| Compiled::new(r, &slots, &format!("{name}[{i}]"))).collect::<Result<Vec<_>, _>>()
+            rs.iter()
+                .enumerate()
+                .map(|(i, r)| Compiled::new(r, &slots, &format!("{name}[{i}]")))
+                .collect::<Result<Vec<_>, _>>()
         };
         let ca = a.effectiveness();
-        let cd = rotorproof_failures::distributor(a)
-            .ok_or_else(|| SimError::new("", "C_a has no right inverse: a wrench command cannot be distributed"))?;
+        let cd = rotorproof_failures::distributor(a).ok_or_else(|| {
+            SimError::new(
+                "",
+                "C_a has no right inverse: a wrench command cannot be distributed",
+            )
+        })?;
         Ok(Plant {
             f: compile(model.f(), "f")?,
             h: compile(model.h(), "h")?,
@@ -86,7 +102,10 @@ impl Plant {
 
     /// u = C_d·w: the rotor thrusts a wrench controller asks for.
     pub fn distribute(&self, w: &[f64]) -> Vec<f64> {
-        self.cd.iter().map(|row| row.iter().zip(w).map(|(a, b)| a * b).sum()).collect()
+        self.cd
+            .iter()
+            .map(|row| row.iter().zip(w).map(|(a, b)| a * b).sum())
+            .collect()
     }
 
     /// f(x_p, w).
@@ -128,7 +147,9 @@ fn slot_values(x: &[f64; STATES], w: &[f64; INPUTS]) -> Vec<f64> {
 }
 
 fn to_rows<F: OrderedField>(m: &rotorproof_matrix::Matrix<F>) -> Vec<Vec<f64>> {
-    (0..m.rows()).map(|i| (0..m.cols()).map(|j| m[(i, j)].to_f64()).collect()).collect()
+    (0..m.rows())
+        .map(|i| (0..m.cols()).map(|j| m[(i, j)].to_f64()).collect())
+        .collect()
 }
 
 #[cfg(test)]
@@ -158,12 +179,20 @@ mod tests {
         let mut x = [0.0; STATES];
         x[3] = 2.0; // ẋ_E = 2 m/s, no thrust
         let dx = p.derivative(&x, &[0.0; INPUTS]);
-        assert!((dx[5] + 9.8).abs() < 1e-12 && (dx[3] + 0.25 * 2.0).abs() < 1e-12 && (dx[0] - 2.0).abs() < 1e-12, "{dx:?}");
+        assert!(
+            (dx[5] + 9.8).abs() < 1e-12
+                && (dx[3] + 0.25 * 2.0).abs() < 1e-12
+                && (dx[0] - 2.0).abs() < 1e-12,
+            "{dx:?}"
+        );
     }
 
     #[test]
     fn mass_override_changes_the_plant() {
-        let o = PlantOverrides { mass_scale: Q::parse("1.2").unwrap(), ..PlantOverrides::default() };
+        let o = PlantOverrides {
+            mass_scale: Q::parse("1.2").unwrap(),
+            ..PlantOverrides::default()
+        };
         let p = Plant::new(&quad(), &o).unwrap();
         let dx = p.derivative(&[0.0; STATES], &[19.6, 0.0, 0.0, 0.0]);
         assert!((dx[5] - (19.6 / 2.4 - 9.8)).abs() < 1e-12, "{dx:?}");

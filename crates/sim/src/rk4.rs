@@ -1,7 +1,12 @@
 //! Classical fixed-step fourth-order Runge–Kutta: deterministic, no step control.
 
 /// One step of size h from (t, x) for ẋ = f(t, x).
-pub fn rk4_step<const S: usize>(f: &impl Fn(f64, &[f64; S]) -> [f64; S], t: f64, x: &[f64; S], h: f64) -> [f64; S] {
+pub fn rk4_step<const S: usize>(
+    f: &impl Fn(f64, &[f64; S]) -> [f64; S],
+    t: f64,
+    x: &[f64; S],
+    h: f64,
+) -> [f64; S] {
     let k1 = f(t, x);
     let k2 = f(t + h / 2.0, &axpy(x, h / 2.0, &k1));
     let k3 = f(t + h / 2.0, &axpy(x, h / 2.0, &k2));
@@ -41,7 +46,10 @@ mod tests {
     fn converges_with_order_four() {
         let (e1, e2) = (error_at_one(10), error_at_one(20));
         let order = (e1 / e2).log2();
-        assert!((order - 4.0).abs() < 0.15, "observed order {order} ({e1:e}, {e2:e})");
+        assert!(
+            (order - 4.0).abs() < 0.15,
+            "observed order {order} ({e1:e}, {e2:e})"
+        );
     }
 
     #[test]

@@ -3,11 +3,11 @@
 //! (zero-order hold), the failure model and saturation between command and
 //! plant, and the measurements of the run.
 
-use crate::failure::{clip, FailureState};
+use crate::SimError;
+use crate::failure::{FailureState, clip};
 use crate::plant::{Plant, STATES};
 use crate::rk4::rk4_step;
 use crate::scenario::Scenario;
-use crate::SimError;
 
 /// What a controller asks for, in absolute units (trims already added).
 #[derive(Clone, Debug, PartialEq)]
@@ -82,7 +82,10 @@ impl Metrics {
     /// Bounded, covering the whole acceptance window and, when the scenario
     /// states them, every final error within its bound.
     pub fn accepts(&self, s: &Scenario) -> bool {
-        let within = s.acceptance.final_error.is_none_or(|b| self.final_error.iter().zip(b).all(|(e, b)| *e <= b));
+        let within = s
+            .acceptance
+            .final_error
+            .is_none_or(|b| self.final_error.iter().zip(b).all(|(e, b)| *e <= b));
         self.bounded && self.covers_window(s) && within
     }
 
@@ -96,7 +99,10 @@ impl Metrics {
 fn steps_per(period: f64, h: f64, field: &str, what: &str) -> Result<usize, SimError> {
     let n = (period / h).round();
     if n < 1.0 || (n * h - period).abs() > 1e-9 * period.max(1.0) {
-        return Err(SimError::new(field, format!("{what} {period} s is not a whole multiple of the plant step {h} s")));
+        return Err(SimError::new(
+            field,
+            format!("{what} {period} s is not a whole multiple of the plant step {h} s"),
+        ));
     }
     Ok(n as usize)
 }
@@ -132,14 +138,32 @@ impl Meter {
 }
 
 /// Runs `scenario` on `plant` with `ctrl`; `progress` gets the fraction done now and then.
-pub fn simulate(plant: &Plant, s: &Scenario, ctrl: &mut dyn Controller, progress: &mut dyn FnMut(f64)) -> Result<Run, SimError> {
+pub fn simulate(
+    plant: &Plant,
+    s: &Scenario,
+    ctrl: &mut dyn Controller,
+    progress: &mut dyn FnMut(f64),
+) -> Result<Run, SimError> {
     let h = s.plant_step;
-    let per_sample = steps_per(ctrl.sample_time(), h, "plant_step", "the controller's sample time")?;
+    let per_sample = steps_per(
+        ctrl.sample_time(),
+        h,
+        "plant_step",
+        "the controller's sample time",
+    )?;
     let per_record = steps_per(s.record_every, h, "record_every", "record_every")?;
     let steps = (s.horizon / h).round() as usize;
     let mut failures = FailureState::new(&s.failures);
     let mut x = s.initial_state;
-    let mut m = Meter { sum_e2: [0.0; 4], sum_r2: [0.0; 4], count: 0, final_error: [0.0; 4], peak: 0.0, saturated: 0.0, window_start: s.horizon - s.acceptance.window };
+    let mut m = Meter {
+        sum_e2: [0.0; 4],
+        sum_r2: [0.0; 4],
+        count: 0,
+        final_error: [0.0; 4],
+        peak: 0.0,
+        saturated: 0.0,
+        window_start: s.horizon - s.acceptance.window,
+    };
     let (mut v, mut y_m) = (vec![0.0; plant.rotors()], [0.0; 4]);
     let mut samples = Vec::new();
     let mut diverged_at = None;
@@ -156,7 +180,15 @@ pub fn simulate(plant: &Plant, s: &Scenario, ctrl: &mut dyn Controller, progress
         let u = failures.apply(t, &v, plant.f_max);
         m.add(t, &y, &y_m, &r, &u);
         if k % per_record == 0 || k == steps {
-            samples.push(Sample { t, x, y, y_m, r, u: u.clone(), estimates: ctrl.estimates() });
+            samples.push(Sample {
+                t,
+                x,
+                y,
+                y_m,
+                r,
+                u: u.clone(),
+                estimates: ctrl.estimates(),
+            });
         }
         if !within(&x, s.acceptance.bound) {
             diverged_at = Some(t);
@@ -174,7 +206,11 @@ pub fn simulate(plant: &Plant, s: &Scenario, ctrl: &mut dyn Controller, progress
     let metrics = Metrics {
         rms_error: Meter::rms(&m.sum_e2, m.count),
         rms_reference_error: Meter::rms(&m.sum_r2, m.count),
-        final_error: if diverged_at.is_some() { [f64::INFINITY; 4] } else { m.final_error },
+        final_error: if diverged_at.is_some() {
+            [f64::INFINITY; 4]
+        } else {
+            m.final_error
+        },
         peak_thrust: m.peak,
         saturation_time: m.saturated,
         bounded: diverged_at.is_none(),
@@ -182,7 +218,11 @@ pub fn simulate(plant: &Plant, s: &Scenario, ctrl: &mut dyn Controller, progress
         controller_faults: ctrl.faults(),
         simulated: samples.last().map_or(0.0, |s| s.t),
     };
-    Ok(Run { samples, metrics, estimate_names: ctrl.estimate_names() })
+    Ok(Run {
+        samples,
+        metrics,
+        estimate_names: ctrl.estimate_names(),
+    })
 }
 
 fn within(x: &[f64; STATES], bound: f64) -> bool {
@@ -193,9 +233,21 @@ fn rotor_commands(plant: &Plant, c: Command) -> Result<Vec<f64>, SimError> {
     let v = match c {
         Command::Wrench(w) if w.len() == 4 => plant.distribute(&w),
         Command::Rotors(u) if u.len() == plant.rotors() => u,
-        Command::Wrench(w) => return Err(SimError::new("controller", format!("returned a wrench of {} components, not 4", w.len()))),
+        Command::Wrench(w) => {
+            return Err(SimError::new(
+                "controller",
+                format!("returned a wrench of {} components, not 4", w.len()),
+            ));
+        }
         Command::Rotors(u) => {
-            return Err(SimError::new("controller", format!("commands {} rotors, the airframe has {}", u.len(), plant.rotors())))
+            return Err(SimError::new(
+                "controller",
+                format!(
+                    "commands {} rotors, the airframe has {}",
+                    u.len(),
+                    plant.rotors()
+                ),
+            ));
         }
     };
     Ok(v)

@@ -3,10 +3,10 @@
 //! field is never silently ignored. Checks that need the airframe (a rotor number
 //! beyond the frame) are made by [`Scenario::check_against`].
 
+use crate::SimError;
 use crate::failure::{Failure, FailureKind, Sine};
 use crate::plant::PlantOverrides;
 use crate::reference::{Reference, Segment, Signal};
-use crate::SimError;
 use rotorproof_field::{NumberLimits, OrderedField, Q, quote, shorten_key};
 use rotorproof_json::Limits;
 use serde_json::{Map, Value};
@@ -55,17 +55,25 @@ pub struct Scenario {
 type Res<T> = Result<T, SimError>;
 
 fn join(path: &str, key: &str) -> String {
-    if path.is_empty() { key.to_string() } else { format!("{path}.{key}") }
+    if path.is_empty() {
+        key.to_string()
+    } else {
+        format!("{path}.{key}")
+    }
 }
 
 fn object<'a>(v: &'a Value, path: &str) -> Res<&'a Map<String, Value>> {
-    v.as_object().ok_or_else(|| SimError::new(path, "expected an object"))
+    v.as_object()
+        .ok_or_else(|| SimError::new(path, "expected an object"))
 }
 
 /// Rejects keys outside `allowed`.
 fn known_keys(m: &Map<String, Value>, path: &str, allowed: &[&str]) -> Res<()> {
     match m.keys().find(|k| !allowed.contains(&k.as_str())) {
-        Some(k) => Err(SimError::new(join(path, &shorten_key(k)), format!("unknown field (known: {})", allowed.join(", ")))),
+        Some(k) => Err(SimError::new(
+            join(path, &shorten_key(k)),
+            format!("unknown field (known: {})", allowed.join(", ")),
+        )),
         None => Ok(()),
     }
 }
@@ -85,14 +93,26 @@ fn exact(v: &Value, path: &str) -> Res<Q> {
     let text = match v {
         Value::Number(n) => n.to_string(),
         Value::String(s) => s.clone(),
-        _ => return Err(SimError::new(path, format!("expected a number, got {}", shown(v)))),
+        _ => {
+            return Err(SimError::new(
+                path,
+                format!("expected a number, got {}", shown(v)),
+            ));
+        }
     };
     Q::parse_within(&text, &NumberLimits::INPUT).map_err(|e| SimError::new(path, e.to_string()))
 }
 
 fn number(v: &Value, path: &str) -> Res<f64> {
     let x = exact(v, path)?.to_f64();
-    if x.is_finite() { Ok(x) } else { Err(SimError::new(path, format!("{} is out of the floating-point range", shown(v)))) }
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(SimError::new(
+            path,
+            format!("{} is out of the floating-point range", shown(v)),
+        ))
+    }
 }
 
 fn opt_number(m: &Map<String, Value>, path: &str, key: &str) -> Res<Option<f64>> {
@@ -100,34 +120,56 @@ fn opt_number(m: &Map<String, Value>, path: &str, key: &str) -> Res<Option<f64>>
 }
 
 fn req<'a>(m: &'a Map<String, Value>, path: &str, key: &str) -> Res<&'a Value> {
-    m.get(key).ok_or_else(|| SimError::new(join(path, key), "missing"))
+    m.get(key)
+        .ok_or_else(|| SimError::new(join(path, key), "missing"))
 }
 
 fn positive(x: f64, path: &str) -> Res<f64> {
-    if x > 0.0 { Ok(x) } else { Err(SimError::new(path, format!("must be positive (got {x})"))) }
+    if x > 0.0 {
+        Ok(x)
+    } else {
+        Err(SimError::new(path, format!("must be positive (got {x})")))
+    }
 }
 
 fn string(v: &Value, path: &str) -> Res<String> {
-    v.as_str().map(str::to_string).ok_or_else(|| SimError::new(path, format!("expected a string, got {}", shown(v))))
+    v.as_str()
+        .map(str::to_string)
+        .ok_or_else(|| SimError::new(path, format!("expected a string, got {}", shown(v))))
 }
 
 fn array<'a>(v: &'a Value, path: &str) -> Res<&'a Vec<Value>> {
-    v.as_array().ok_or_else(|| SimError::new(path, "expected an array"))
+    v.as_array()
+        .ok_or_else(|| SimError::new(path, "expected an array"))
 }
 
 /// A scale factor read exactly (its text), positive.
 fn scale(m: &Map<String, Value>, path: &str, key: &str) -> Res<Q> {
     let p = join(path, key);
-    let Some(v) = m.get(key) else { return Ok(Q::from(1)) };
+    let Some(v) = m.get(key) else {
+        return Ok(Q::from(1));
+    };
     let q = exact(v, &p)?;
-    if q.is_positive() { Ok(q) } else { Err(SimError::new(p, format!("must be positive (got {})", shown(v)))) }
+    if q.is_positive() {
+        Ok(q)
+    } else {
+        Err(SimError::new(
+            p,
+            format!("must be positive (got {})", shown(v)),
+        ))
+    }
 }
 
 fn parse_overrides(v: Option<&Value>, path: &str) -> Res<PlantOverrides> {
-    let Some(v) = v else { return Ok(PlantOverrides::default()) };
+    let Some(v) = v else {
+        return Ok(PlantOverrides::default());
+    };
     let m = object(v, path)?;
     known_keys(m, path, &["mass_scale", "inertia_scale"])?;
-    Ok(PlantOverrides { mass_scale: scale(m, path, "mass_scale")?, inertia_scale: scale(m, path, "inertia_scale")? })
+    Ok(PlantOverrides {
+        mass_scale: scale(m, path, "mass_scale")?,
+        inertia_scale: scale(m, path, "inertia_scale")?,
+    })
 }
 
 fn parse_signal(v: &Value, path: &str) -> Res<Signal> {
@@ -140,7 +182,10 @@ fn parse_signal(v: &Value, path: &str) -> Res<Signal> {
             let p = join(path, "ramp");
             let rm = object(r, &p)?;
             known_keys(rm, &p, &["value", "slope"])?;
-            Ok(Signal::Ramp { value: opt_number(rm, &p, "value")?.unwrap_or(0.0), slope: number(req(rm, &p, "slope")?, &join(&p, "slope"))? })
+            Ok(Signal::Ramp {
+                value: opt_number(rm, &p, "value")?.unwrap_or(0.0),
+                slope: number(req(rm, &p, "slope")?, &join(&p, "slope"))?,
+            })
         }
         (None, Some(s), 1) => {
             let p = join(path, "sine");
@@ -153,7 +198,10 @@ fn parse_signal(v: &Value, path: &str) -> Res<Signal> {
                 phase: opt_number(sm, &p, "phase")?.unwrap_or(0.0),
             })
         }
-        _ => Err(SimError::new(path, "expected a number, {\"ramp\": {...}} or {\"sine\": {...}}")),
+        _ => Err(SimError::new(
+            path,
+            "expected a number, {\"ramp\": {...}} or {\"sine\": {...}}",
+        )),
     }
 }
 
@@ -172,16 +220,36 @@ fn parse_reference(v: &Value, path: &str, horizon: f64) -> Res<Reference> {
         let from = number(req(m, &p, "from")?, &join(&p, "from"))?;
         let expected_first = i == 0 && from != 0.0;
         if expected_first {
-            return Err(SimError::new(join(&p, "from"), format!("the first segment must start at 0 (got {from})")));
+            return Err(SimError::new(
+                join(&p, "from"),
+                format!("the first segment must start at 0 (got {from})"),
+            ));
         }
         if let Some(prev) = segments.last().filter(|s| from <= s.from) {
-            return Err(SimError::new(join(&p, "from"), format!("segments must start in increasing order ({from} after {})", prev.from)));
+            return Err(SimError::new(
+                join(&p, "from"),
+                format!(
+                    "segments must start in increasing order ({from} after {})",
+                    prev.from
+                ),
+            ));
         }
         if from >= horizon {
-            return Err(SimError::new(join(&p, "from"), format!("starts at or after the horizon {horizon}")));
+            return Err(SimError::new(
+                join(&p, "from"),
+                format!("starts at or after the horizon {horizon}"),
+            ));
         }
-        let signal = |k: &str| m.get(k).map_or(Ok(Signal::Const(0.0)), |s| parse_signal(s, &join(&p, k)));
-        let outputs = [signal("z_E")?, signal("y_E")?, signal("x_E")?, signal("psi")?];
+        let signal = |k: &str| {
+            m.get(k)
+                .map_or(Ok(Signal::Const(0.0)), |s| parse_signal(s, &join(&p, k)))
+        };
+        let outputs = [
+            signal("z_E")?,
+            signal("y_E")?,
+            signal("x_E")?,
+            signal("psi")?,
+        ];
         segments.push(Segment { from, outputs });
     }
     Ok(Reference { segments })
@@ -215,33 +283,48 @@ fn parse_failure(v: &Value, path: &str, horizon: f64) -> Res<Failure> {
         other => {
             return Err(SimError::new(
                 join(path, "type"),
-                format!("unknown failure type {} (loss_of_effectiveness, lock_in_place, loss_of_control)", quote(other)),
-            ))
+                format!(
+                    "unknown failure type {} (loss_of_effectiveness, lock_in_place, loss_of_control)",
+                    quote(other)
+                ),
+            ));
         }
     };
     let mut allowed = vec!["rotor", "time", "type"];
     allowed.extend(extra);
     known_keys(m, path, &allowed)?;
     let rp = join(path, "rotor");
-    let rotor = req(m, path, "rotor")?.as_u64().filter(|r| *r >= 1).ok_or_else(|| SimError::new(&rp, "expected a rotor number from 1"))?;
+    let rotor = req(m, path, "rotor")?
+        .as_u64()
+        .filter(|r| *r >= 1)
+        .ok_or_else(|| SimError::new(&rp, "expected a rotor number from 1"))?;
     let tp = join(path, "time");
     let time = number(req(m, path, "time")?, &tp)?;
     if !(0.0..=horizon).contains(&time) {
-        return Err(SimError::new(tp, format!("must lie in [0, horizon = {horizon}] (got {time})")));
+        return Err(SimError::new(
+            tp,
+            format!("must lie in [0, horizon = {horizon}] (got {time})"),
+        ));
     }
     let kind = match kind_name.as_str() {
         "loss_of_effectiveness" => {
             let kp = join(path, "k");
             let k = number(req(m, path, "k")?, &kp)?;
             if !(k > 0.0 && k < 1.0) {
-                return Err(SimError::new(kp, format!("the delivered fraction k must lie in (0, 1) (got {k})")));
+                return Err(SimError::new(
+                    kp,
+                    format!("the delivered fraction k must lie in (0, 1) (got {k})"),
+                ));
             }
             FailureKind::LossOfEffectiveness { k }
         }
         "lock_in_place" => {
             let value = opt_number(m, path, "value")?;
             if let Some(x) = value.filter(|x| *x < 0.0) {
-                return Err(SimError::new(join(path, "value"), format!("a thrust cannot be negative (got {x})")));
+                return Err(SimError::new(
+                    join(path, "value"),
+                    format!("a thrust cannot be negative (got {x})"),
+                ));
             }
             FailureKind::LockInPlace { value }
         }
@@ -250,11 +333,19 @@ fn parse_failure(v: &Value, path: &str, horizon: f64) -> Res<Failure> {
             terms: parse_sines(m.get("terms"), &join(path, "terms"))?,
         },
     };
-    Ok(Failure { rotor: rotor as usize - 1, time, kind })
+    Ok(Failure {
+        rotor: rotor as usize - 1,
+        time,
+        kind,
+    })
 }
 
 fn parse_acceptance(v: Option<&Value>, path: &str, horizon: f64) -> Res<Acceptance> {
-    let default = Acceptance { window: horizon.min(5.0), final_error: None, bound: 1000.0 };
+    let default = Acceptance {
+        window: horizon.min(5.0),
+        final_error: None,
+        bound: 1000.0,
+    };
     let Some(v) = v else { return Ok(default) };
     let m = object(v, path)?;
     known_keys(m, path, &["window", "final_error", "bound"])?;
@@ -263,14 +354,18 @@ fn parse_acceptance(v: Option<&Value>, path: &str, horizon: f64) -> Res<Acceptan
     if window > horizon {
         return Err(SimError::new(wp, format!("exceeds the horizon {horizon}")));
     }
-    let bound = opt_number(m, path, "bound")?.map_or(Ok(default.bound), |b| positive(b, &join(path, "bound")))?;
+    let bound = opt_number(m, path, "bound")?
+        .map_or(Ok(default.bound), |b| positive(b, &join(path, "bound")))?;
     let final_error = match m.get("final_error") {
         None => None,
         Some(v) => {
             let p = join(path, "final_error");
             let a = array(v, &p)?;
             if a.len() != 4 {
-                return Err(SimError::new(p, format!("expected 4 bounds (z_E, y_E, x_E, psi), got {}", a.len())));
+                return Err(SimError::new(
+                    p,
+                    format!("expected 4 bounds (z_E, y_E, x_E, psi), got {}", a.len()),
+                ));
             }
             let mut out = [0.0; 4];
             for (i, (o, x)) in out.iter_mut().zip(a).enumerate() {
@@ -279,14 +374,21 @@ fn parse_acceptance(v: Option<&Value>, path: &str, horizon: f64) -> Res<Acceptan
             Some(out)
         }
     };
-    Ok(Acceptance { window, final_error, bound })
+    Ok(Acceptance {
+        window,
+        final_error,
+        bound,
+    })
 }
 
 fn parse_initial(v: Option<&Value>, path: &str) -> Res<[f64; 12]> {
     let Some(v) = v else { return Ok([0.0; 12]) };
     let a = array(v, path)?;
     if a.len() != 12 {
-        return Err(SimError::new(path, format!("expected the 12 states of x_p, got {}", a.len())));
+        return Err(SimError::new(
+            path,
+            format!("expected the 12 states of x_p, got {}", a.len()),
+        ));
     }
     let mut x = [0.0; 12];
     for (i, (xi, e)) in x.iter_mut().zip(a).enumerate() {
@@ -299,7 +401,10 @@ fn check_horizon(h: f64, path: &str) -> Res<f64> {
     if h > 0.0 && h <= MAX_HORIZON {
         return Ok(h);
     }
-    Err(SimError::new(path, format!("must lie in (0, {MAX_HORIZON}] seconds (got {h})")))
+    Err(SimError::new(
+        path,
+        format!("must lie in (0, {MAX_HORIZON}] seconds (got {h})"),
+    ))
 }
 
 fn check_plant_step(h: f64) -> Res<f64> {
@@ -307,7 +412,10 @@ fn check_plant_step(h: f64) -> Res<f64> {
     if (lo..=hi).contains(&h) {
         return Ok(h);
     }
-    Err(SimError::new("plant_step", format!("must lie in [{lo}, {hi}] seconds (got {h})")))
+    Err(SimError::new(
+        "plant_step",
+        format!("must lie in [{lo}, {hi}] seconds (got {h})"),
+    ))
 }
 
 /// The run covers at least one plant step and stays within the step and record budgets.
@@ -325,24 +433,42 @@ fn check_run_length(horizon: f64, plant_step: f64, record_every: f64, path: &str
 }
 
 const KEYS: [&str; 13] = [
-    "name", "note", "model", "controller", "horizon", "plant_step", "record_every", "plant_overrides", "initial_state",
-    "reference", "failures", "acceptance", "$schema",
+    "name",
+    "note",
+    "model",
+    "controller",
+    "horizon",
+    "plant_step",
+    "record_every",
+    "plant_overrides",
+    "initial_state",
+    "reference",
+    "failures",
+    "acceptance",
+    "$schema",
 ];
 
 impl Scenario {
     pub fn parse(text: &str) -> Res<Scenario> {
-        let v = rotorproof_json::parse(text, &Limits::INPUT).map_err(|e| SimError::new(e.path, e.problem))?;
+        let v = rotorproof_json::parse(text, &Limits::INPUT)
+            .map_err(|e| SimError::new(e.path, e.problem))?;
         let m = object(&v, "")?;
         known_keys(m, "", &KEYS)?;
         let name = string(req(m, "", "name")?, "name")?;
-        let note = m.get("note").map_or(Ok(String::new()), |n| string(n, "note"))?;
+        let note = m
+            .get("note")
+            .map_or(Ok(String::new()), |n| string(n, "note"))?;
         let model = m.get("model").map(|s| string(s, "model")).transpose()?;
         let controller = string(req(m, "", "controller")?, "controller")?;
         let horizon = check_horizon(number(req(m, "", "horizon")?, "horizon")?, "horizon")?;
         let plant_step = opt_number(m, "", "plant_step")?.map_or(Ok(0.0005), check_plant_step)?;
-        let record_every = opt_number(m, "", "record_every")?.map_or(Ok(0.01), |r| positive(r, "record_every"))?;
+        let record_every =
+            opt_number(m, "", "record_every")?.map_or(Ok(0.01), |r| positive(r, "record_every"))?;
         if record_every < plant_step {
-            return Err(SimError::new("record_every", format!("must be at least plant_step = {plant_step}")));
+            return Err(SimError::new(
+                "record_every",
+                format!("must be at least plant_step = {plant_step}"),
+            ));
         }
         check_run_length(horizon, plant_step, record_every, "horizon")?;
         let failures = match m.get("failures") {
@@ -385,7 +511,10 @@ impl Scenario {
         match self.failures.iter().position(|f| f.rotor >= rotors) {
             Some(i) => Err(SimError::new(
                 format!("failures[{i}].rotor"),
-                format!("rotor {} does not exist (the airframe has {rotors})", self.failures[i].rotor + 1),
+                format!(
+                    "rotor {} does not exist (the airframe has {rotors})",
+                    self.failures[i].rotor + 1
+                ),
             )),
             None => Ok(()),
         }

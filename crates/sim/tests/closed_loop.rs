@@ -2,7 +2,10 @@
 //! generated crate): sampling and zero-order hold, divergence detection,
 //! failures between command and plant, and the compensability gate.
 
-use rotorproof_sim::{first_noncompensable, simulate, Command, Controller, Failure, FailureKind, Plant, PlantOverrides, Scenario, STATES};
+use rotorproof_sim::{
+    Command, Controller, Failure, FailureKind, Plant, PlantOverrides, STATES, Scenario,
+    first_noncompensable, simulate,
+};
 
 fn airframe(file: &str) -> rotorproof_airframe::Airframe {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/").to_string() + file;
@@ -11,9 +14,15 @@ fn airframe(file: &str) -> rotorproof_airframe::Airframe {
 
 fn scenario(extra: &str) -> Scenario {
     // `extra` may set its own horizon: keys are unique in strict JSON.
-    let horizon = if extra.contains("\"horizon\"") { "" } else { r#""horizon": 2, "# };
-    let text = format!(r#"{{"name": "t", "controller": "test", {horizon}"plant_step": 0.001, "record_every": 0.001,
-        "reference": [{{"from": 0, "z_E": 1}}] {extra}}}"#);
+    let horizon = if extra.contains("\"horizon\"") {
+        ""
+    } else {
+        r#""horizon": 2, "#
+    };
+    let text = format!(
+        r#"{{"name": "t", "controller": "test", {horizon}"plant_step": 0.001, "record_every": 0.001,
+        "reference": [{{"from": 0, "z_E": 1}}] {extra}}}"#
+    );
     Scenario::parse(&text).unwrap()
 }
 
@@ -33,7 +42,12 @@ impl Controller for Pd {
         self.samples += 1;
         let fz = self.m * (9.8 + 4.0 * (r[0] - x[2]) - 4.0 * x[5]);
         let att = |a: f64, rate: f64| -0.05 * a - 0.01 * rate;
-        Command::Wrench(vec![fz, att(x[6], x[9]), att(x[7], x[10]), 1e-4 * self.m * self.samples as f64])
+        Command::Wrench(vec![
+            fz,
+            att(x[6], x[9]),
+            att(x[7], x[10]),
+            1e-4 * self.m * self.samples as f64,
+        ])
     }
     fn model_output(&self) -> [f64; 4] {
         [1.0, 0.0, 0.0, 0.0]
@@ -52,13 +66,27 @@ impl Controller for Pd {
 #[test]
 fn controller_is_sampled_at_its_rate_and_held_between_samples() {
     let plant = Plant::new(&airframe("quad-x.json"), &PlantOverrides::default()).unwrap();
-    let mut c = Pd { t_s: 0.01, samples: 0, m: 2.0 };
+    let mut c = Pd {
+        t_s: 0.01,
+        samples: 0,
+        m: 2.0,
+    };
     let run = simulate(&plant, &scenario(""), &mut c, &mut |_| {}).unwrap();
     // t = 0, 0.01, ..., 2.0: 201 samples.
     assert_eq!(c.samples, 201);
     // The recorded thrusts change only at sample instants (every 10 plant steps).
-    let changes: Vec<usize> = run.samples.windows(2).enumerate().filter(|(_, w)| w[0].u != w[1].u).map(|(k, _)| k + 1).collect();
-    assert!(!changes.is_empty() && changes.iter().all(|k| k % 10 == 0), "{:?}", &changes[..changes.len().min(10)]);
+    let changes: Vec<usize> = run
+        .samples
+        .windows(2)
+        .enumerate()
+        .filter(|(_, w)| w[0].u != w[1].u)
+        .map(|(k, _)| k + 1)
+        .collect();
+    assert!(
+        !changes.is_empty() && changes.iter().all(|k| k % 10 == 0),
+        "{:?}",
+        &changes[..changes.len().min(10)]
+    );
     assert!(run.metrics.bounded);
     // The PD loop (double pole at −2, plus drag) lifts the quad to 1 − 5e⁻⁴ ≈ 0.91 m by 2 s
     // without drag; 0.886 measured with it.
@@ -69,7 +97,11 @@ fn controller_is_sampled_at_its_rate_and_held_between_samples() {
 #[test]
 fn a_sample_time_that_is_not_a_multiple_of_the_step_is_refused() {
     let plant = Plant::new(&airframe("quad-x.json"), &PlantOverrides::default()).unwrap();
-    let mut c = Pd { t_s: 0.0015, samples: 0, m: 2.0 };
+    let mut c = Pd {
+        t_s: 0.0015,
+        samples: 0,
+        m: 2.0,
+    };
     let e = simulate(&plant, &scenario(""), &mut c, &mut |_| {}).unwrap_err();
     assert_eq!(e.path, "plant_step", "{e}");
 }
@@ -78,22 +110,35 @@ fn a_sample_time_that_is_not_a_multiple_of_the_step_is_refused() {
 fn free_fall_is_detected_as_unbounded() {
     let plant = Plant::new(&airframe("quad-x.json"), &PlantOverrides::default()).unwrap();
     // m = 0: no thrust at all, and a bound of 10 m.
-    let mut c = Pd { t_s: 0.001, samples: 0, m: 0.0 };
+    let mut c = Pd {
+        t_s: 0.001,
+        samples: 0,
+        m: 0.0,
+    };
     let s = scenario(r#", "horizon": 5, "acceptance": {"bound": 10, "window": 1}"#);
     let run = simulate(&plant, &s, &mut c, &mut |_| {}).unwrap();
     let t = run.metrics.diverged_at.expect("leaves the bound");
     // The bound is on every state: the sink rate reaches 10 m/s first. With drag −0.25·ż,
     // ż = −39.2(1 − e^(−t/4)), so |ż| = 10 at t = −4 ln(1 − 10/39.2) = 1.1775 s.
     let expected = -4.0 * (1.0f64 - 10.0 / 39.2).ln();
-    assert!(!run.metrics.bounded && (t - expected).abs() < 2e-3, "{t} vs {expected}");
+    assert!(
+        !run.metrics.bounded && (t - expected).abs() < 2e-3,
+        "{t} vs {expected}"
+    );
     assert!(!run.metrics.accepts(&s));
 }
 
 #[test]
 fn a_locked_rotor_delivers_its_lock_value_in_the_loop() {
     let plant = Plant::new(&airframe("quad-x.json"), &PlantOverrides::default()).unwrap();
-    let mut c = Pd { t_s: 0.001, samples: 0, m: 2.0 };
-    let s = scenario(r#", "failures": [{"rotor": 2, "time": 1, "type": "lock_in_place", "value": 3.5}]"#);
+    let mut c = Pd {
+        t_s: 0.001,
+        samples: 0,
+        m: 2.0,
+    };
+    let s = scenario(
+        r#", "failures": [{"rotor": 2, "time": 1, "type": "lock_in_place", "value": 3.5}]"#,
+    );
     let run = simulate(&plant, &s, &mut c, &mut |_| {}).unwrap();
     for smp in &run.samples {
         let locked = smp.u[1] == 3.5;
@@ -103,13 +148,32 @@ fn a_locked_rotor_delivers_its_lock_value_in_the_loop() {
 
 #[test]
 fn compensability_gate_follows_the_exact_analysis() {
-    let fail = |rotor: usize, time: f64| Failure { rotor: rotor - 1, time, kind: FailureKind::LossOfControl { u0: 0.0, terms: vec![] } };
+    let fail = |rotor: usize, time: f64| Failure {
+        rotor: rotor - 1,
+        time,
+        kind: FailureKind::LossOfControl {
+            u0: 0.0,
+            terms: vec![],
+        },
+    };
     let quad = airframe("quad-x.json");
-    assert_eq!(first_noncompensable(&quad, &[fail(1, 5.0)]).unwrap(), Some((vec![1], 5.0)));
+    assert_eq!(
+        first_noncompensable(&quad, &[fail(1, 5.0)]).unwrap(),
+        Some((vec![1], 5.0))
+    );
     assert_eq!(first_noncompensable(&quad, &[]).unwrap(), None);
     let hexa = airframe("hexa-nnppnp.json");
-    assert_eq!(first_noncompensable(&hexa, &[fail(1, 10.0), fail(4, 30.0)]).unwrap(), None);
-    assert_eq!(first_noncompensable(&hexa, &[fail(1, 10.0), fail(3, 30.0)]).unwrap(), Some((vec![1, 3], 30.0)));
+    assert_eq!(
+        first_noncompensable(&hexa, &[fail(1, 10.0), fail(4, 30.0)]).unwrap(),
+        None
+    );
+    assert_eq!(
+        first_noncompensable(&hexa, &[fail(1, 10.0), fail(3, 30.0)]).unwrap(),
+        Some((vec![1, 3], 30.0))
+    );
     // {2} alone is not compensable on NNPPNP (Fig. 3.2 numbering), whatever comes later.
-    assert_eq!(first_noncompensable(&hexa, &[fail(2, 1.0), fail(5, 3.0)]).unwrap(), Some((vec![2], 1.0)));
+    assert_eq!(
+        first_noncompensable(&hexa, &[fail(2, 1.0), fail(5, 3.0)]).unwrap(),
+        Some((vec![2], 1.0))
+    );
 }

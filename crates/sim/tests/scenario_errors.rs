@@ -17,13 +17,22 @@ fn bad_scenarios_name_their_path() {
     assert!(cases.len() >= 20);
     for c in cases {
         let why = c["why"].as_str().unwrap();
-        let text = c["text"].as_str().map_or_else(|| c["scenario"].to_string(), str::to_string);
+        let text = c["text"]
+            .as_str()
+            .map_or_else(|| c["scenario"].to_string(), str::to_string);
         let start = std::time::Instant::now();
         let err = Scenario::parse(&text).expect_err(why);
-        assert!(start.elapsed().as_secs_f64() < 5.0, "{why}: took {:?}", start.elapsed());
+        assert!(
+            start.elapsed().as_secs_f64() < 5.0,
+            "{why}: took {:?}",
+            start.elapsed()
+        );
         assert_eq!(err.path, c["path"].as_str().unwrap(), "{why}: {err}");
         let line = err.to_string();
-        assert!(!err.problem.is_empty() && !line.contains('\n') && line.chars().count() <= 200, "{why}: {err}");
+        assert!(
+            !err.problem.is_empty() && !line.contains('\n') && line.chars().count() <= 200,
+            "{why}: {err}"
+        );
     }
 }
 
@@ -31,18 +40,41 @@ fn bad_scenarios_name_their_path() {
 /// bound), a 1 MB one (over the number bound), a 1 MB key. One short line each.
 #[test]
 fn huge_values_are_one_short_line() {
-    let scenario = |horizon: &str| format!(r#"{{"name": "t", "controller": "c", "horizon": {horizon}, "reference": [{{"from": 0}}]}}"#);
+    let scenario = |horizon: &str| {
+        format!(
+            r#"{{"name": "t", "controller": "c", "horizon": {horizon}, "reference": [{{"from": 0}}]}}"#
+        )
+    };
     let cases = [
-        (scenario(&"9".repeat(10_000_000)), "", "the limit is 4194304 bytes"),
-        (scenario(&"9".repeat(1_000_000)), "horizon", "longer than 60 characters"),
-        (scenario(&format!("\"0.{}1\"", "0".repeat(20_000))), "horizon", "longer than 60 characters"),
-        (format!(r#"{{"{}": 1}}"#, "k".repeat(1_000_000)), "kkkkkkkkkk", "unknown field"),
+        (
+            scenario(&"9".repeat(10_000_000)),
+            "",
+            "the limit is 4194304 bytes",
+        ),
+        (
+            scenario(&"9".repeat(1_000_000)),
+            "horizon",
+            "longer than 60 characters",
+        ),
+        (
+            scenario(&format!("\"0.{}1\"", "0".repeat(20_000))),
+            "horizon",
+            "longer than 60 characters",
+        ),
+        (
+            format!(r#"{{"{}": 1}}"#, "k".repeat(1_000_000)),
+            "kkkkkkkkkk",
+            "unknown field",
+        ),
     ];
     for (text, path, problem) in cases {
         let start = std::time::Instant::now();
         let e = Scenario::parse(&text).unwrap_err();
         assert!(start.elapsed().as_secs_f64() < 5.0, "{e}");
-        assert!(e.path.starts_with(path) && e.problem.contains(problem), "{e}");
+        assert!(
+            e.path.starts_with(path) && e.problem.contains(problem),
+            "{e}"
+        );
         assert!(e.to_string().chars().count() <= 200, "{e}");
     }
 }
@@ -61,8 +93,13 @@ fn shipped_scenarios_parse() {
     let mut n = 0;
     for entry in std::fs::read_dir(&dir).unwrap() {
         let path = entry.unwrap().path();
-        let s = Scenario::parse(&std::fs::read_to_string(&path).unwrap()).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-        assert!(!s.note.is_empty(), "{}: every shipped scenario explains itself", path.display());
+        let s = Scenario::parse(&std::fs::read_to_string(&path).unwrap())
+            .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        assert!(
+            !s.note.is_empty(),
+            "{}: every shipped scenario explains itself",
+            path.display()
+        );
         n += 1;
     }
     assert!(n >= 9, "{n} scenarios");

@@ -6,7 +6,9 @@ use crate::CodegenError;
 use crate::Options;
 use crate::design::MracDesign;
 use rotorproof_airframe::Airframe;
-use rotorproof_failures::{Pattern, allocation, analyze, default_max_failures, masked_effectiveness};
+use rotorproof_failures::{
+    Pattern, allocation, analyze, default_max_failures, masked_effectiveness,
+};
 use rotorproof_field::{Q, Q23};
 use rotorproof_matrix::Matrix;
 
@@ -30,11 +32,19 @@ impl FailureDesign {
     /// Θ*ᵀ = [K_x*ᵀ | K_r*] (M × (N + M)), ω = [x; r] (8.31).
     pub fn theta_star_t(&self) -> Matrix<Q> {
         let (n, m) = (self.mrac.states(), self.mrac.outputs());
-        Matrix::from_fn(m, n + m, |i, j| if j < n { self.mrac.kx_t[(i, j)].clone() } else { self.mrac.kr[(i, j - n)].clone() })
+        Matrix::from_fn(m, n + m, |i, j| {
+            if j < n {
+                self.mrac.kx_t[(i, j)].clone()
+            } else {
+                self.mrac.kr[(i, j - n)].clone()
+            }
+        })
     }
     /// The rotor thrusts at trim, Λ_0 w_o: C_a Λ_0 w_o = w_o.
     pub fn trim_rotor(&self) -> Vec<Q23> {
-        let w = Matrix::from_fn(self.mrac.trim_inputs.len(), 1, |i, _| Q23::from(self.mrac.trim_inputs[i].clone()));
+        let w = Matrix::from_fn(self.mrac.trim_inputs.len(), 1, |i, _| {
+            Q23::from(self.mrac.trim_inputs[i].clone())
+        });
         let t = &self.lambdas[0] * &w;
         (0..t.rows()).map(|i| t[(i, 0)].clone()).collect()
     }
@@ -44,7 +54,10 @@ impl FailureDesign {
 const WRENCH: [&str; 4] = ["F_z", "T_x", "T_y", "T_z"];
 
 fn show(p: &[usize]) -> String {
-    format!("{{{}}}", p.iter().map(usize::to_string).collect::<Vec<_>>().join(","))
+    format!(
+        "{{{}}}",
+        p.iter().map(usize::to_string).collect::<Vec<_>>().join(",")
+    )
 }
 
 /// The design at `condition` for the listed patterns (rotors from 1), or every
@@ -64,30 +77,42 @@ pub fn failure_design(a: &Airframe, o: &Options<'_>) -> Result<FailureDesign, Co
     let ca = a.effectiveness();
     let wanted: Vec<Pattern> = match patterns {
         None => {
-            let analysis = analyze(a, default_max_failures(a)).map_err(|e| CodegenError(format!("failures: {}", e.0)))?;
+            let analysis = analyze(a, default_max_failures(a))
+                .map_err(|e| CodegenError(format!("failures: {}", e.0)))?;
             analysis.compensable().map(|v| v.pattern).collect()
         }
         Some(list) => {
             let mut out = vec![Pattern(0)];
             for p in list {
                 if let Some(bad) = p.iter().find(|&&r| r == 0 || r > n) {
-                    return Err(CodegenError(format!("pattern {}: rotor {bad} does not exist ({} has rotors 1 to {n})", show(p), a.name)));
+                    return Err(CodegenError(format!(
+                        "pattern {}: rotor {bad} does not exist ({} has rotors 1 to {n})",
+                        show(p),
+                        a.name
+                    )));
                 }
                 let mut sorted = p.clone();
                 sorted.sort_unstable();
                 if sorted.windows(2).any(|w| w[0] == w[1]) {
-                    return Err(CodegenError(format!("pattern {}: a rotor is listed twice", show(p))));
+                    return Err(CodegenError(format!(
+                        "pattern {}: a rotor is listed twice",
+                        show(p)
+                    )));
                 }
                 let q = Pattern::from_failed(&sorted);
                 if !q.is_empty() && out.contains(&q) {
-                    return Err(CodegenError(format!("pattern {} is listed twice", show(&sorted))));
+                    return Err(CodegenError(format!(
+                        "pattern {} is listed twice",
+                        show(&sorted)
+                    )));
                 }
                 if !q.is_empty() {
                     out.push(q);
                 }
             }
             let most = out.iter().map(|p| p.len()).max().unwrap_or(0);
-            let analysis = analyze(a, most).map_err(|e| CodegenError(format!("failures: {}", e.0)))?;
+            let analysis =
+                analyze(a, most).map_err(|e| CodegenError(format!("failures: {}", e.0)))?;
             for q in &out {
                 let compensable = analysis.get(*q).is_some_and(|v| v.compensable);
                 if !compensable {
@@ -101,16 +126,27 @@ pub fn failure_design(a: &Airframe, o: &Options<'_>) -> Result<FailureDesign, Co
         }
     };
     if wanted.first() != Some(&Pattern(0)) {
-        return Err(CodegenError(format!("{}: the no-failure pattern is not compensable", a.name)));
+        return Err(CodegenError(format!(
+            "{}: the no-failure pattern is not compensable",
+            a.name
+        )));
     }
     let eye = Matrix::<Q23>::identity(4);
     let mut lambdas = Vec::with_capacity(wanted.len());
     for p in &wanted {
-        let l = allocation(&ca, *p).ok_or_else(|| CodegenError(format!("pattern {p}: C_a(I - sigma) has rank < 4")))?;
+        let l = allocation(&ca, *p)
+            .ok_or_else(|| CodegenError(format!("pattern {p}: C_a(I - sigma) has rank < 4")))?;
         if &masked_effectiveness(&ca, *p) * &l != eye {
-            return Err(CodegenError(format!("pattern {p}: C_a(I - sigma) Lambda != I (8.13)")));
+            return Err(CodegenError(format!(
+                "pattern {p}: C_a(I - sigma) Lambda != I (8.13)"
+            )));
         }
         lambdas.push(l);
     }
-    Ok(FailureDesign { mrac, ca, patterns: wanted, lambdas })
+    Ok(FailureDesign {
+        mrac,
+        ca,
+        patterns: wanted,
+        lambdas,
+    })
 }

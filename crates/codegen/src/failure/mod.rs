@@ -11,8 +11,8 @@ pub use reference::{FailureGains, FailureReference};
 
 use crate::literal::{float, fnv1a64};
 use crate::render::{
-    Common, Constant, Source, Value, finish, template_error, basis_constants, exact_matrix, filter_constants, plant_constants, scalar,
-    trim_constants, usize_const,
+    Common, Constant, Source, Value, basis_constants, exact_matrix, filter_constants, finish,
+    plant_constants, scalar, template_error, trim_constants, usize_const,
 };
 use crate::{CodegenError, Options};
 use askama::Template;
@@ -20,18 +20,34 @@ use rotorproof_airframe::Airframe;
 use rotorproof_field::{Q, Q23};
 use rotorproof_matrix::Matrix;
 
-pub(crate) fn generate(o: &Options<'_>, a: &Airframe) -> Result<Vec<(String, String)>, CodegenError> {
-    if let Some(w) = o.basis_frequencies.iter().find(|w| !(w.is_finite() && **w > 0.0)) {
-        return Err(CodegenError(format!("basis frequency {w}: must be positive and finite (rad/s)")));
+pub(crate) fn generate(
+    o: &Options<'_>,
+    a: &Airframe,
+) -> Result<Vec<(String, String)>, CodegenError> {
+    if let Some(w) = o
+        .basis_frequencies
+        .iter()
+        .find(|w| !(w.is_finite() && **w > 0.0))
+    {
+        return Err(CodegenError(format!(
+            "basis frequency {w}: must be positive and finite (rad/s)"
+        )));
     }
     if o.compensator {
-        return Err(CodegenError("--compensator: the failure scheme is designed for the plant without W_c (Ch. 8)".into()));
+        return Err(CodegenError(
+            "--compensator: the failure scheme is designed for the plant without W_c (Ch. 8)"
+                .into(),
+        ));
     }
     if o.gamma != 1.0 {
         return Err(CodegenError("--gamma: the failure scheme bakes its own measured gains (GAMMA_LAMBDA, GAMMA_CHI, GAMMA_UPSILON)".into()));
     }
     let d = failure_design(a, o)?;
-    let src = Source { path: o.model_path, hash: fnv1a64(o.model_text), condition: o.condition };
+    let src = Source {
+        path: o.model_path,
+        hash: fnv1a64(o.model_text),
+        condition: o.condition,
+    };
     let constants = failure_constants(&d, &src, o.sample_time, o.basis_frequencies);
     render(o, &d, &constants, &src)
 }
@@ -41,24 +57,89 @@ fn leaf23(q: &Q23) -> Value {
 }
 
 fn matrix23(m: &Matrix<Q23>) -> Value {
-    Value::List((0..m.rows()).map(|i| Value::List((0..m.cols()).map(|j| leaf23(&m[(i, j)])).collect())).collect())
+    Value::List(
+        (0..m.rows())
+            .map(|i| Value::List((0..m.cols()).map(|j| leaf23(&m[(i, j)])).collect()))
+            .collect(),
+    )
 }
 
 /// Every constant of the `failure` crate, computed from the exact design.
-pub fn failure_constants(d: &FailureDesign, src: &Source<'_>, t: f64, basis: &[f64]) -> Vec<Constant> {
+pub fn failure_constants(
+    d: &FailureDesign,
+    src: &Source<'_>,
+    t: f64,
+    basis: &[f64],
+) -> Vec<Constant> {
     let m = &d.mrac;
-    let (n, mo, nr, npat, k) = (m.states(), m.outputs(), d.rotors(), d.patterns.len(), m.kmax());
+    let (n, mo, nr, npat, k) = (
+        m.states(),
+        m.outputs(),
+        d.rotors(),
+        d.patterns.len(),
+        m.kmax(),
+    );
     let q = 1 + 2 * basis.len();
     let mut c = vec![
-        usize_const("N", "Plant states (deviations from the trim), x of (8.1).", n, src),
-        usize_const("M", "Wrench inputs w = C_a u = outputs y of (8.1) (F_z, T_x, T_y, T_z).", mo, src),
-        usize_const("NR", "Rotors: u of (8.1) holds the rotor thrust deviations.", nr, src),
-        usize_const("NPAT", "Patterns N + 1 in (8.31): sigma_0 = no failure, then the compensable patterns compensated.", npat, src),
-        usize_const("P", "Regressor length N + M: omega = [x; r] of (8.31).", n + mo, src),
-        usize_const("Q", "Basis length 1 + 2 NF: theta(t) = (1, sin w_1 t, cos w_1 t, ...) of (8.11), (8.31).", q, src),
-        usize_const("K", "Filter order: k_max = max_i deg xi_m,ii, the degree of f_h (8.40).", k, src),
-        scalar("SAMPLE_TIME", vec!["Sample time in seconds (generator option `--sample-time`; default 1 kHz).".into()], float(t), None),
-        scalar("SHIFT", vec!["The a of xi_m,ii(s) = (s + a)^k_i (exact, rounded).".into(), src.line("eq. (8.7)")], crate::literal::rust_f64(&m.shift), Some(vec![m.shift.clone()])),
+        usize_const(
+            "N",
+            "Plant states (deviations from the trim), x of (8.1).",
+            n,
+            src,
+        ),
+        usize_const(
+            "M",
+            "Wrench inputs w = C_a u = outputs y of (8.1) (F_z, T_x, T_y, T_z).",
+            mo,
+            src,
+        ),
+        usize_const(
+            "NR",
+            "Rotors: u of (8.1) holds the rotor thrust deviations.",
+            nr,
+            src,
+        ),
+        usize_const(
+            "NPAT",
+            "Patterns N + 1 in (8.31): sigma_0 = no failure, then the compensable patterns compensated.",
+            npat,
+            src,
+        ),
+        usize_const(
+            "P",
+            "Regressor length N + M: omega = [x; r] of (8.31).",
+            n + mo,
+            src,
+        ),
+        usize_const(
+            "Q",
+            "Basis length 1 + 2 NF: theta(t) = (1, sin w_1 t, cos w_1 t, ...) of (8.11), (8.31).",
+            q,
+            src,
+        ),
+        usize_const(
+            "K",
+            "Filter order: k_max = max_i deg xi_m,ii, the degree of f_h (8.40).",
+            k,
+            src,
+        ),
+        scalar(
+            "SAMPLE_TIME",
+            vec![
+                "Sample time in seconds (generator option `--sample-time`; default 1 kHz).".into(),
+            ],
+            float(t),
+            None,
+        ),
+        scalar(
+            "SHIFT",
+            vec![
+                "The a of xi_m,ii(s) = (s + a)^k_i (exact, rounded).".into(),
+                src.line("eq. (8.7)"),
+            ],
+            crate::literal::rust_f64(&m.shift),
+            Some(vec![m.shift.clone()]),
+        ),
     ];
     c.push(crate::render::reference_scale(m, src));
     c.extend(basis_constants(basis, t, src));
@@ -78,23 +159,50 @@ pub fn failure_constants(d: &FailureDesign, src: &Source<'_>, t: f64, basis: &[f
     c.extend(plant_constants(m, src, t));
     c.push(Constant {
         name: "CA".into(),
-        doc: vec!["C_a (M x NR): wrench (F_z, T_x, T_y, T_z) per unit rotor thrust, exact, rounded.".into(), src.line("eqs. (3.34), (8.1)")],
+        doc: vec![
+            "C_a (M x NR): wrench (F_z, T_x, T_y, T_z) per unit rotor thrust, exact, rounded."
+                .into(),
+            src.line("eqs. (3.34), (8.1)"),
+        ],
         ty: format!("[[f64; {nr}]; {mo}]"),
         value: matrix23(&d.ca),
         exact: d.ca.as_slice().iter().map(Q23::to_q).collect(),
     });
-    let pat_doc = d.patterns.iter().enumerate().map(|(i, p)| format!("  pattern {i}: failed rotors {p}")).collect::<Vec<_>>();
-    let mut doc = vec!["Failed rotors of each pattern sigma_i (true = failed), rotors from 1 in the comments:".to_string()];
+    let pat_doc = d
+        .patterns
+        .iter()
+        .enumerate()
+        .map(|(i, p)| format!("  pattern {i}: failed rotors {p}"))
+        .collect::<Vec<_>>();
+    let mut doc = vec![
+        "Failed rotors of each pattern sigma_i (true = failed), rotors from 1 in the comments:"
+            .to_string(),
+    ];
     doc.extend(pat_doc);
     doc.push(src.line("the exact compensability analysis of Ch. 5, eq. (8.10)"));
     c.push(Constant {
         name: "PATTERNS".into(),
         doc,
         ty: format!("[[bool; {nr}]; {npat}]"),
-        value: Value::List(d.patterns.iter().map(|p| Value::List((0..nr).map(|j| Value::Leaf((p.0 >> j & 1 == 1).to_string())).collect())).collect()),
+        value: Value::List(
+            d.patterns
+                .iter()
+                .map(|p| {
+                    Value::List(
+                        (0..nr)
+                            .map(|j| Value::Leaf((p.0 >> j & 1 == 1).to_string()))
+                            .collect(),
+                    )
+                })
+                .collect(),
+        ),
         exact: None,
     });
-    let all: Option<Vec<Q>> = d.lambdas.iter().flat_map(|l| l.as_slice().iter().map(Q23::to_q)).collect();
+    let all: Option<Vec<Q>> = d
+        .lambdas
+        .iter()
+        .flat_map(|l| l.as_slice().iter().map(Q23::to_q))
+        .collect();
     c.push(Constant {
         name: "LAMBDAS".into(),
         doc: vec![
@@ -107,8 +215,22 @@ pub fn failure_constants(d: &FailureDesign, src: &Source<'_>, t: f64, basis: &[f
         exact: all,
     });
     let kp_inv = m.kr.clone();
-    c.push(exact_matrix("KP", vec!["K_p, the high-frequency gain of xi_m(s) C (sI - A)^-1 B, exact, rounded.".into(), src.line("eq. (8.6)")], &m.kp));
-    c.push(exact_matrix("KP_INV", vec!["K_p^-1 = K_r*: scales the filtered error e_bar.".into(), src.line("eqs. (8.5), (8.40)")], &kp_inv));
+    c.push(exact_matrix(
+        "KP",
+        vec![
+            "K_p, the high-frequency gain of xi_m(s) C (sI - A)^-1 B, exact, rounded.".into(),
+            src.line("eq. (8.6)"),
+        ],
+        &m.kp,
+    ));
+    c.push(exact_matrix(
+        "KP_INV",
+        vec![
+            "K_p^-1 = K_r*: scales the filtered error e_bar.".into(),
+            src.line("eqs. (8.5), (8.40)"),
+        ],
+        &kp_inv,
+    ));
     c.push(exact_matrix(
         "THETA_STAR_T",
         vec![
@@ -125,13 +247,33 @@ pub fn failure_constants(d: &FailureDesign, src: &Source<'_>, t: f64, basis: &[f
 
 fn gain_constants(src: &Source<'_>) -> Vec<Constant> {
     let g = |name: &str, v: f64, what: &str, eq: &str| {
-        let doc = vec![format!("{what}: the text leaves it free; chosen by measurement (tests/closed_loop.rs)."), src.line(eq)];
+        let doc = vec![
+            format!(
+                "{what}: the text leaves it free; chosen by measurement (tests/closed_loop.rs)."
+            ),
+            src.line(eq),
+        ];
         scalar(name, doc, float(v), None)
     };
     vec![
-        g("GAMMA_LAMBDA", GAMMA_LAMBDA, "gamma_lambda_j (equal for every j), gain of the lambda law", "eq. (8.48)"),
-        g("GAMMA_CHI", GAMMA_CHI, "gamma_chi_i (equal for every i), gain of the chi law", "eq. (8.49)"),
-        g("GAMMA_UPSILON", GAMMA_UPSILON, "gamma_Upsilon, scalar gain of the Upsilon law (the text has 1)", "eq. (8.50)"),
+        g(
+            "GAMMA_LAMBDA",
+            GAMMA_LAMBDA,
+            "gamma_lambda_j (equal for every j), gain of the lambda law",
+            "eq. (8.48)",
+        ),
+        g(
+            "GAMMA_CHI",
+            GAMMA_CHI,
+            "gamma_chi_i (equal for every i), gain of the chi law",
+            "eq. (8.49)",
+        ),
+        g(
+            "GAMMA_UPSILON",
+            GAMMA_UPSILON,
+            "gamma_Upsilon, scalar gain of the Upsilon law (the text has 1)",
+            "eq. (8.50)",
+        ),
     ]
 }
 
@@ -141,7 +283,11 @@ fn gain_constants(src: &Source<'_>) -> Vec<Constant> {
 // normalised gradient loses stability); γ_χ = 1e3 diverged on some failure seeds.
 // After a failure m² grows with |η|² ≈ |x|², so larger gains would adapt faster.
 /// The gains the crate bakes as `Gains::DEFAULT`.
-pub const DEFAULT_GAINS: FailureGains = FailureGains { lambda: GAMMA_LAMBDA, chi: GAMMA_CHI, upsilon: GAMMA_UPSILON };
+pub const DEFAULT_GAINS: FailureGains = FailureGains {
+    lambda: GAMMA_LAMBDA,
+    chi: GAMMA_CHI,
+    upsilon: GAMMA_UPSILON,
+};
 
 const GAMMA_LAMBDA: f64 = 100.0;
 const GAMMA_CHI: f64 = 100.0;
@@ -186,7 +332,12 @@ struct Readme<'a> {
     patterns: &'a str,
 }
 
-fn render(o: &Options<'_>, d: &FailureDesign, constants: &[Constant], src: &Source<'_>) -> Result<Vec<(String, String)>, CodegenError> {
+fn render(
+    o: &Options<'_>,
+    d: &FailureDesign,
+    constants: &[Constant],
+    src: &Source<'_>,
+) -> Result<Vec<(String, String)>, CodegenError> {
     let c = Common::new(o, constants, src)?;
     let (rs, hashline, lib, hash, basis) = (&c.rs, &c.hashline, &c.lib, &c.hash, &c.basis);
     let err = template_error;
@@ -194,16 +345,66 @@ fn render(o: &Options<'_>, d: &FailureDesign, constants: &[Constant], src: &Sour
     // compensable pattern), and `--basis`.
     let patterns = match o.patterns {
         None => String::new(),
-        Some(_) => format!("\npatterns = \"{}\"", d.patterns.iter().map(ToString::to_string).collect::<Vec<_>>().join(",")),
+        Some(_) => format!(
+            "\npatterns = \"{}\"",
+            d.patterns
+                .iter()
+                .map(ToString::to_string)
+                .collect::<Vec<_>>()
+                .join(",")
+        ),
     };
-    let shown = d.patterns.iter().map(ToString::to_string).collect::<Vec<_>>().join(" ");
+    let shown = d
+        .patterns
+        .iter()
+        .map(ToString::to_string)
+        .collect::<Vec<_>>()
+        .join(" ");
     let st = float(o.sample_time);
     let files = vec![
-        ("Cargo.toml", CargoToml { banner: hashline, crate_name: o.crate_name, model: o.model_path, condition: o.condition, sample_time: &st, patterns: &patterns, basis, pole: o.shift.to_string() }.render().map_err(err)?),
-        ("README.md", Readme { banner: hashline, crate_name: o.crate_name, model: o.model_path, condition: o.condition, hash, patterns: &shown }.render().map_err(err)?),
+        (
+            "Cargo.toml",
+            CargoToml {
+                banner: hashline,
+                crate_name: o.crate_name,
+                model: o.model_path,
+                condition: o.condition,
+                sample_time: &st,
+                patterns: &patterns,
+                basis,
+                pole: o.shift.to_string(),
+            }
+            .render()
+            .map_err(err)?,
+        ),
+        (
+            "README.md",
+            Readme {
+                banner: hashline,
+                crate_name: o.crate_name,
+                model: o.model_path,
+                condition: o.condition,
+                hash,
+                patterns: &shown,
+            }
+            .render()
+            .map_err(err)?,
+        ),
         ("src/constants.rs", c.constants_rs.clone()),
-        ("src/lib.rs", LibRs { banner: rs, model: o.model_path, condition: o.condition }.render().map_err(err)?),
-        ("tests/closed_loop.rs", ClosedLoopRs { banner: rs, lib }.render().map_err(err)?),
+        (
+            "src/lib.rs",
+            LibRs {
+                banner: rs,
+                model: o.model_path,
+                condition: o.condition,
+            }
+            .render()
+            .map_err(err)?,
+        ),
+        (
+            "tests/closed_loop.rs",
+            ClosedLoopRs { banner: rs, lib }.render().map_err(err)?,
+        ),
     ];
     Ok(finish(files))
 }

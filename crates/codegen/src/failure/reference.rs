@@ -59,7 +59,11 @@ impl FailureReference {
             t,
             steps: 0,
             basis: basis.to_vec(),
-            r_scale: m.row_degrees.iter().map(|&ki| m.shift.to_f64().powi(ki as i32)).collect(),
+            r_scale: m
+                .row_degrees
+                .iter()
+                .map(|&ki| m.shift.to_f64().powi(ki as i32))
+                .collect(),
             c: dense(m.plant.c()),
             ca: dense23(&d.ca),
             kp_inv: dense(&m.kr),
@@ -77,10 +81,19 @@ impl FailureReference {
     }
 
     /// The law the generator would bake for these options (scheme `failure`).
-    pub fn for_options(o: &crate::Options<'_>, gains: FailureGains) -> Result<FailureReference, crate::CodegenError> {
-        let a = rotorproof_airframe::parse_model(o.model_text).map_err(|e| crate::CodegenError(format!("{}: {e}", o.model_path)))?;
+    pub fn for_options(
+        o: &crate::Options<'_>,
+        gains: FailureGains,
+    ) -> Result<FailureReference, crate::CodegenError> {
+        let a = rotorproof_airframe::parse_model(o.model_text)
+            .map_err(|e| crate::CodegenError(format!("{}: {e}", o.model_path)))?;
         let d = super::design::failure_design(&a, o)?;
-        Ok(FailureReference::new(&d, o.sample_time, o.basis_frequencies, gains))
+        Ok(FailureReference::new(
+            &d,
+            o.sample_time,
+            o.basis_frequencies,
+            gains,
+        ))
     }
 
     pub fn chi(&self) -> &DVector<f64> {
@@ -96,13 +109,21 @@ impl FailureReference {
     /// Σ_i χ_i Λ_i Θ*ᵀ s.
     fn allocated(&self, s: &DVector<f64>) -> DVector<f64> {
         let ts = &self.theta_star_t * s;
-        self.lambdas.iter().zip(self.chi.iter()).fold(DVector::zeros(self.ca.ncols()), |acc, (l, c)| acc + l * &ts * *c)
+        self.lambdas
+            .iter()
+            .zip(self.chi.iter())
+            .fold(DVector::zeros(self.ca.ncols()), |acc, (l, c)| {
+                acc + l * &ts * *c
+            })
     }
 
     /// h(s) on every component of `u`, with the state bank `bank`.
     fn h_all(&mut self, bank: usize, u: &DVector<f64>) -> DVector<f64> {
         let states = &mut self.states[bank];
-        DVector::from_iterator(u.len(), (0..u.len()).map(|j| self.h.step(&mut states[j], u[j])))
+        DVector::from_iterator(
+            u.len(),
+            (0..u.len()).map(|j| self.h.step(&mut states[j], u[j])),
+        )
     }
 
     /// One sample of (8.31)–(8.51), explicit Euler for the laws; the rotor commands v.
@@ -111,7 +132,14 @@ impl FailureReference {
         let omega = DVector::from_iterator(x.len() + r.len(), x.iter().chain(&r).copied());
         let time = self.steps as f64 * self.t;
         self.steps += 1;
-        let theta = DVector::from_iterator(1 + 2 * self.basis.len(), std::iter::once(1.0).chain(self.basis.iter().flat_map(|w| [(w * time).sin(), (w * time).cos()])));
+        let theta = DVector::from_iterator(
+            1 + 2 * self.basis.len(),
+            std::iter::once(1.0).chain(
+                self.basis
+                    .iter()
+                    .flat_map(|w| [(w * time).sin(), (w * time).cos()]),
+            ),
+        );
         let v = self.allocated(&omega) + &self.upsilon * &theta;
         let y = &self.c * DVector::from_column_slice(x);
         let mo = y.len();
@@ -133,7 +161,14 @@ impl FailureReference {
 
     /// (8.48) λ̇_j = −γ_λ C_ajᵀε ξ_j/m²; (8.49) χ̇_i = −γ_χ ηᵀΘ*Λ_iᵀC_aᵀε/m²;
     /// (8.50) Υ̇ = −γ_Υ C_aᵀε ζᵀ/m².
-    fn adapt(&mut self, eps: &DVector<f64>, eta: &DVector<f64>, zeta: &DVector<f64>, xi: &DVector<f64>, m2: f64) {
+    fn adapt(
+        &mut self,
+        eps: &DVector<f64>,
+        eta: &DVector<f64>,
+        zeta: &DVector<f64>,
+        xi: &DVector<f64>,
+        m2: f64,
+    ) {
         let (s, g) = (self.t / m2, self.gains);
         let ca_eps = self.ca.transpose() * eps;
         let theta_eta = &self.theta_star_t * eta;

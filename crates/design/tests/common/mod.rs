@@ -36,11 +36,19 @@ pub fn same(a: &RatFunc, b: &RatFunc) -> bool {
 }
 
 pub fn same_matrix(a: &Matrix<RatFunc>, b: &Matrix<RatFunc>) -> bool {
-    a.shape() == b.shape() && a.as_slice().iter().zip(b.as_slice()).all(|(x, y)| same(x, y))
+    a.shape() == b.shape()
+        && a.as_slice()
+            .iter()
+            .zip(b.as_slice())
+            .all(|(x, y)| same(x, y))
 }
 
 pub fn same_poly_matrix<F: Field>(a: &Matrix<Poly<F>>, b: &Matrix<Poly<F>>) -> bool {
-    a.shape() == b.shape() && a.as_slice().iter().zip(b.as_slice()).all(|(x, y)| x.sub_ref(y).is_zero())
+    a.shape() == b.shape()
+        && a.as_slice()
+            .iter()
+            .zip(b.as_slice())
+            .all(|(x, y)| x.sub_ref(y).is_zero())
 }
 
 /// (s + 1)^k over any field.
@@ -51,7 +59,11 @@ pub fn lin_pow<F: Field>(k: u32) -> Poly<F> {
 /// diag((s+1)^{k_1}, …).
 pub fn diag_xi<F: Field>(ks: &[u32]) -> Matrix<Poly<F>> {
     let n = ks.len();
-    Matrix::from_fn(n, n, |i, j| if i == j { lin_pow(ks[i]) } else { Poly::zero() })
+    Matrix::from_fn(
+        n,
+        n,
+        |i, j| if i == j { lin_pow(ks[i]) } else { Poly::zero() },
+    )
 }
 
 pub fn matrix(rows: Vec<Vec<RatFunc>>) -> Matrix<RatFunc> {

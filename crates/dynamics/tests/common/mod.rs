@@ -49,7 +49,15 @@ fn fr((n, d): (i64, i64)) -> f64 {
 }
 
 pub fn numeric_p() -> P {
-    P { m: fr(M), jx: fr(JX), jy: fr(JY), jz: fr(JZ), ct: fr(CT), cr: fr(CR), g: fr(G) }
+    P {
+        m: fr(M),
+        jx: fr(JX),
+        jy: fr(JY),
+        jz: fr(JZ),
+        ct: fr(CT),
+        cr: fr(CR),
+        g: fr(G),
+    }
 }
 
 /// (3.1)–(3.9) (`full = false`, u = (F_z, T_x, T_y, T_z)) or (3.17)–(3.25)
@@ -57,16 +65,32 @@ pub fn numeric_p() -> P {
 /// the printed equations with real trigonometry.
 pub fn f_nl(x: &[f64; 12], u: &[f64], p: &P, full: bool, drag: Drag) -> [f64; 12] {
     let [_, _, _, xd, yd, zd, phi, th, psi, pr, qr, rr] = *x;
-    let (fx, fy, fz, tx, ty, tz) =
-        if full { (u[0], u[1], u[2], u[3], u[4], u[5]) } else { (0.0, 0.0, u[0], u[1], u[2], u[3]) };
-    let (sf, cf, st, ct, sp, cp) = (phi.sin(), phi.cos(), th.sin(), th.cos(), psi.sin(), psi.cos());
+    let (fx, fy, fz, tx, ty, tz) = if full {
+        (u[0], u[1], u[2], u[3], u[4], u[5])
+    } else {
+        (0.0, 0.0, u[0], u[1], u[2], u[3])
+    };
+    let (sf, cf, st, ct, sp, cp) = (
+        phi.sin(),
+        phi.cos(),
+        th.sin(),
+        th.cos(),
+        psi.sin(),
+        psi.cos(),
+    );
     let tt = st / ct;
     let k = match drag {
         Drag::Absolute => p.ct,
         Drag::PerMass => p.ct / p.m,
     };
-    let xdd = ct * cp * fx / p.m + (sf * st * cp - cf * sp) * fy / p.m + (sf * sp + cf * st * cp) * fz / p.m - k * xd;
-    let ydd = ct * sp * fx / p.m + (cf * cp + sf * st * sp) * fy / p.m + (cf * st * sp - sf * cp) * fz / p.m - k * yd;
+    let xdd = ct * cp * fx / p.m
+        + (sf * st * cp - cf * sp) * fy / p.m
+        + (sf * sp + cf * st * cp) * fz / p.m
+        - k * xd;
+    let ydd = ct * sp * fx / p.m
+        + (cf * cp + sf * st * sp) * fy / p.m
+        + (cf * st * sp - sf * cp) * fz / p.m
+        - k * yd;
     let zdd = -st * fx / p.m + sf * ct * fy / p.m + cf * ct * fz / p.m - p.g - k * zd;
     let pd = qr * rr * (p.jy - p.jz) / p.jx - p.cr * pr / p.jx + tx / p.jx;
     let qd = pr * rr * (p.jz - p.jx) / p.jy - p.cr * qr / p.jy + ty / p.jy;
@@ -78,7 +102,13 @@ pub fn f_nl(x: &[f64; 12], u: &[f64], p: &P, full: bool, drag: Drag) -> [f64; 12
 }
 
 /// Central-difference Jacobians (∂f/∂x, ∂f/∂u) of [`f_nl`].
-pub fn fd_jacobians(x: &[f64; 12], u: &[f64], p: &P, full: bool, drag: Drag) -> (Vec<Vec<f64>>, Vec<Vec<f64>>) {
+pub fn fd_jacobians(
+    x: &[f64; 12],
+    u: &[f64],
+    p: &P,
+    full: bool,
+    drag: Drag,
+) -> (Vec<Vec<f64>>, Vec<Vec<f64>>) {
     let h = 1e-5;
     let mut a = vec![vec![0.0; 12]; 12];
     for j in 0..12 {
@@ -107,7 +137,9 @@ pub fn fd_jacobians(x: &[f64; 12], u: &[f64], p: &P, full: bool, drag: Drag) -> 
 
 /// The double of a constant rational function (panics otherwise: a test bug).
 pub fn num(r: &RatFunc) -> f64 {
-    r.as_constant().unwrap_or_else(|| panic!("not a constant: {r}")).to_f64()
+    r.as_constant()
+        .unwrap_or_else(|| panic!("not a constant: {r}"))
+        .to_f64()
 }
 
 pub fn angle_f64(a: &Angle) -> f64 {
@@ -139,11 +171,21 @@ pub fn assert_matches_fd(lin: &Linearization, full: bool, drag: Drag) {
     for i in 0..12 {
         for j in 0..12 {
             let e = num(&lin.a[(i, j)]);
-            assert!(close(e, a_fd[i][j]), "{}: A[{i}][{j}] exact {e} vs fd {}", lin.condition, a_fd[i][j]);
+            assert!(
+                close(e, a_fd[i][j]),
+                "{}: A[{i}][{j}] exact {e} vs fd {}",
+                lin.condition,
+                a_fd[i][j]
+            );
         }
         for j in 0..u.len() {
             let e = num(&lin.b[(i, j)]);
-            assert!(close(e, b_fd[i][j]), "{}: B[{i}][{j}] exact {e} vs fd {}", lin.condition, b_fd[i][j]);
+            assert!(
+                close(e, b_fd[i][j]),
+                "{}: B[{i}][{j}] exact {e} vs fd {}",
+                lin.condition,
+                b_fd[i][j]
+            );
         }
     }
     // The offset is f(x_o, u_o) less the nominal drift ξ̇_o in the position rows.
@@ -153,7 +195,12 @@ pub fn assert_matches_fd(lin: &Linearization, full: bool, drag: Drag) {
     }
     for i in 0..12 {
         let e = num(&lin.offset[i]);
-        assert!(close(e, f[i]), "{}: offset[{i}] exact {e} vs f64 {}", lin.condition, f[i]);
+        assert!(
+            close(e, f[i]),
+            "{}: offset[{i}] exact {e} vs f64 {}",
+            lin.condition,
+            f[i]
+        );
     }
 }
 

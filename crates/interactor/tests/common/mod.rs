@@ -19,8 +19,12 @@ pub fn qi(n: i64) -> Q {
 
 /// A matrix over F from integer rows.
 pub fn mat<F: Field>(rows: &[&[i64]]) -> Matrix<F> {
-    Matrix::from_rows(rows.iter().map(|r| r.iter().map(|&x| F::from_i64(x)).collect()).collect())
-        .expect("rectangular literal")
+    Matrix::from_rows(
+        rows.iter()
+            .map(|r| r.iter().map(|&x| F::from_i64(x)).collect())
+            .collect(),
+    )
+    .expect("rectangular literal")
 }
 
 /// s + a as a polynomial.
@@ -83,7 +87,15 @@ pub struct QuadParams<F> {
 
 impl QuadParams<Q> {
     pub fn numeric() -> Self {
-        QuadParams { m: q(3, 2), jx: q(1, 50), jy: q(1, 40), jz: q(1, 25), g: q(981, 100), ct: q(1, 10), cr: q(1, 100) }
+        QuadParams {
+            m: q(3, 2),
+            jx: q(1, 50),
+            jy: q(1, 40),
+            jz: q(1, 25),
+            g: q(981, 100),
+            ct: q(1, 10),
+            cr: q(1, 100),
+        }
     }
 }
 
@@ -129,7 +141,12 @@ impl<F: Field> QuadParams<F> {
 ///
 /// (the gyroscopic products qr, pr, pq of (3.4)–(3.6) have zero derivative
 /// at zero rates).
-pub fn quad_linear<F: Field>(p: &QuadParams<F>, at: [[F; 3]; 3], bt: [F; 3], aw: [[F; 3]; 3]) -> StateSpace<F> {
+pub fn quad_linear<F: Field>(
+    p: &QuadParams<F>,
+    at: [[F; 3]; 3],
+    bt: [F; 3],
+    aw: [[F; 3]; 3],
+) -> StateSpace<F> {
     let mut a = Matrix::zeros(12, 12);
     let mut b = Matrix::zeros(12, 4);
     let drag = p.ct.clone() / p.m.clone();
@@ -162,7 +179,11 @@ pub fn quad_linear<F: Field>(p: &QuadParams<F>, at: [[F; 3]; 3], bt: [F; 3], aw:
 pub fn quad_hover<F: Field>(p: &QuadParams<F>, sin: &F, cos: &F) -> StateSpace<F> {
     let g = &p.g;
     let z = F::zero;
-    let at = [[g.mul_ref(sin), g.mul_ref(cos), z()], [-g.mul_ref(cos), g.mul_ref(sin), z()], [z(), z(), z()]];
+    let at = [
+        [g.mul_ref(sin), g.mul_ref(cos), z()],
+        [-g.mul_ref(cos), g.mul_ref(sin), z()],
+        [z(), z(), z()],
+    ];
     let bt = [z(), z(), F::one() / p.m.clone()];
     quad_linear(p, at, bt, identity3())
 }
@@ -177,22 +198,37 @@ pub fn quad_pitch<F: Field>(p: &QuadParams<F>, sin: &F, cos: &F) -> StateSpace<F
     let g = &p.g;
     let z = F::zero;
     let tan = sin.clone() / cos.clone();
-    let at = [[z(), g.clone(), z()], [-(g.clone() / cos.clone()), z(), g.mul_ref(&tan)], [z(), -g.mul_ref(&tan), z()]];
+    let at = [
+        [z(), g.clone(), z()],
+        [-(g.clone() / cos.clone()), z(), g.mul_ref(&tan)],
+        [z(), -g.mul_ref(&tan), z()],
+    ];
     let bt = [sin.clone() / p.m.clone(), z(), cos.clone() / p.m.clone()];
-    let aw = [[F::one(), z(), tan], [z(), F::one(), z()], [z(), z(), F::one() / cos.clone()]];
+    let aw = [
+        [F::one(), z(), tan],
+        [z(), F::one(), z()],
+        [z(), z(), F::one() / cos.clone()],
+    ];
     quad_linear(p, at, bt, aw)
 }
 
 fn identity3<F: Field>() -> [[F; 3]; 3] {
     let e = |i: usize, j: usize| if i == j { F::one() } else { F::zero() };
-    [[e(0, 0), e(0, 1), e(0, 2)], [e(1, 0), e(1, 1), e(1, 2)], [e(2, 0), e(2, 1), e(2, 2)]]
+    [
+        [e(0, 0), e(0, 1), e(0, 2)],
+        [e(1, 0), e(1, 1), e(1, 2)],
+        [e(2, 0), e(2, 1), e(2, 2)],
+    ]
 }
 
 /// (sin, cos) = (2t/(1+t²), (1−t²)/(1+t²)): rational points on the circle.
 pub fn half_angle<F: Field>(t: &F) -> (F, F) {
     let one = F::one();
     let d = one.add_ref(&t.mul_ref(t));
-    (F::from_i64(2).mul_ref(t) / d.clone(), one.sub_ref(&t.mul_ref(t)) / d)
+    (
+        F::from_i64(2).mul_ref(t) / d.clone(),
+        one.sub_ref(&t.mul_ref(t)) / d,
+    )
 }
 
 /// Expected hover K_p (derived in `interactor.rs` tests): rows z, y, x, ψ.
@@ -201,8 +237,18 @@ pub fn hover_kp<F: Field>(p: &QuadParams<F>, sin: &F, cos: &F) -> Matrix<F> {
     let g = &p.g;
     Matrix::from_rows(vec![
         vec![F::one() / p.m.clone(), z(), z(), z()],
-        vec![z(), -(g.mul_ref(cos) / p.jx.clone()), g.mul_ref(sin) / p.jy.clone(), z()],
-        vec![z(), g.mul_ref(sin) / p.jx.clone(), g.mul_ref(cos) / p.jy.clone(), z()],
+        vec![
+            z(),
+            -(g.mul_ref(cos) / p.jx.clone()),
+            g.mul_ref(sin) / p.jy.clone(),
+            z(),
+        ],
+        vec![
+            z(),
+            g.mul_ref(sin) / p.jx.clone(),
+            g.mul_ref(cos) / p.jy.clone(),
+            z(),
+        ],
         vec![z(), z(), z(), F::one() / p.jz.clone()],
     ])
     .expect("4x4")
@@ -214,7 +260,14 @@ pub fn small_int() -> impl Strategy<Value = i64> {
 }
 
 /// (A, B, C) from row-major integer entries: n states, m inputs, p outputs.
-pub fn system_from(n: usize, m: usize, p: usize, a: Vec<i64>, b: Vec<i64>, c: Vec<i64>) -> StateSpace<Q> {
+pub fn system_from(
+    n: usize,
+    m: usize,
+    p: usize,
+    a: Vec<i64>,
+    b: Vec<i64>,
+    c: Vec<i64>,
+) -> StateSpace<Q> {
     let f = |v: Vec<i64>| v.into_iter().map(Q::from).collect::<Vec<_>>();
     StateSpace::new(
         Matrix::from_row_major(n, n, f(a)).unwrap(),

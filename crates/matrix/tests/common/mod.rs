@@ -74,9 +74,16 @@ pub fn leibniz_det<F: Field>(a: &Matrix<F>) -> F {
     let mut perm: Vec<usize> = (0..n).collect();
     let mut total = F::zero();
     permute(&mut perm, 0, &mut |p| {
-        let inversions = (0..n).flat_map(|i| (i + 1..n).map(move |j| (i, j))).filter(|&(i, j)| p[i] > p[j]).count();
+        let inversions = (0..n)
+            .flat_map(|i| (i + 1..n).map(move |j| (i, j)))
+            .filter(|&(i, j)| p[i] > p[j])
+            .count();
         let term = (0..n).fold(F::one(), |acc, i| acc * a[(i, p[i])].clone());
-        total = if inversions % 2 == 0 { total.clone() + term } else { total.clone() - term };
+        total = if inversions % 2 == 0 {
+            total.clone() + term
+        } else {
+            total.clone() - term
+        };
     });
     total
 }

@@ -36,7 +36,11 @@ pub fn c(n: i64) -> MPoly {
 /// Polynomials in the given variables, up to `max_terms` terms, each exponent ≤ `max_exp`.
 pub fn poly_over(vars: Vec<Var>, max_exp: u32, max_terms: usize) -> impl Strategy<Value = MPoly> {
     let n = vars.len();
-    prop::collection::vec((prop::collection::vec(0..=max_exp, n), small_q()), 0..=max_terms).prop_map(move |ts| {
+    prop::collection::vec(
+        (prop::collection::vec(0..=max_exp, n), small_q()),
+        0..=max_terms,
+    )
+    .prop_map(move |ts| {
         MPoly::from_terms(
             ts.into_iter()
                 .map(|(es, c)| (Monomial::new(vars.iter().cloned().zip(es)), c)),
@@ -79,7 +83,9 @@ pub fn point() -> impl Strategy<Value = BTreeMap<Var, Q>> {
 
 /// Unit normal form: coprime integer coefficients, positive leading coefficient.
 pub fn is_normal(p: &MPoly) -> bool {
-    let Some((_, lc)) = p.leading_term() else { return true };
+    let Some((_, lc)) = p.leading_term() else {
+        return true;
+    };
     let integral = p.terms().all(|(_, c)| c.is_integer());
     integral && p.content().is_one() && *lc > Q::zero()
 }
