@@ -5,15 +5,15 @@ use crate::cli::ProveArgs;
 use crate::{Exit, print_out};
 use rotorproof_airframe::{Airframe, DegreeRange};
 use rotorproof_failures::default_max_failures;
-use rotorproof_field::Q;
-use rotorproof_proof::certificate::{FamilyEntry, to_json};
-use rotorproof_proof::climb::{climb_range, vertical_climb};
-use rotorproof_proof::compensated::compensated;
-use rotorproof_proof::failure::{exact_outcome, failure_families_with_psi};
-use rotorproof_proof::families::{
+use rotorproof_families::certificate::{FamilyEntry, to_json};
+use rotorproof_families::climb::{climb_range, vertical_climb};
+use rotorproof_families::compensated::compensated;
+use rotorproof_families::failure::{exact_outcome, failure_families_with_psi};
+use rotorproof_families::{
     Family, cruise_x, done_when_params, fixed_attitude_box, hover, open_quarter,
 };
-use rotorproof_proof::families::{cruise_y, interval_text as range_text};
+use rotorproof_families::{cruise_y, interval_text as range_text};
+use rotorproof_field::Q;
 use rotorproof_proof::{
     Counterexample, Interval, Limits, MinorOutcome, PatternProof, RootInterval, SignOutcome,
     degrees_of_half_tan, prove_pattern,
@@ -346,7 +346,8 @@ fn prove_all(args: &ProveArgs) -> Result<Exit, String> {
         match to_json(&a.name, &entries).filter(|_| ok) {
             Some(mut cert) => {
                 if fams.iter().any(|f| f.failed.is_some()) {
-                    cert["failure_geometry"] = rotorproof_proof::certificate::failure_geometry(&a);
+                    cert["failure_geometry"] =
+                        rotorproof_families::certificate::failure_geometry(&a);
                 }
                 let body = serde_json::to_string_pretty(&cert).map_err(|e| e.to_string())? + "\n";
                 std::fs::write(out, &body)

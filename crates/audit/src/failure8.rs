@@ -244,7 +244,8 @@ fn signs_with_distributor(
     k: usize,
     deg: (Q, Q),
 ) -> Result<(Vec<String>, bool), String> {
-    use rotorproof_proof::{Limits, failure::failure_families, prove_pattern};
+    use rotorproof_families::failure::failure_families;
+    use rotorproof_proof::{Limits, prove_pattern};
     let fams = failure_families(a, k, (deg.0, false, deg.1, false)).map_err(|e| e.to_string())?;
     let (mut seen, mut open) = (
         std::collections::BTreeMap::<String, Vec<String>>::new(),

@@ -20,7 +20,8 @@
 //! nothing of how the derivations are made: it asks the airframe, failure and
 //! design crates for them (the interactor claims of Ch. 4 and §7.2 are
 //! compared with the symbolic derivation of [`rotorproof_design`]) and asks
-//! the prover ([`rotorproof_proof`]) for sign proofs over ranges.
+//! the prover ([`rotorproof_proof`]) for sign proofs over ranges and the
+//! condition families ([`rotorproof_families`]) for the failure minors.
 
 mod allocations;
 mod claims;

@@ -2,8 +2,8 @@
 
 use rotorproof_airframe::parse_model;
 use rotorproof_certcheck::check;
-use rotorproof_proof::certificate::{FamilyEntry, failure_geometry, to_json};
-use rotorproof_proof::families::{hover, open_quarter};
+use rotorproof_families::certificate::{FamilyEntry, failure_geometry, to_json};
+use rotorproof_families::{hover, open_quarter};
 use rotorproof_proof::{Limits, prove_pattern};
 use serde_json::{Value, json};
 
@@ -127,16 +127,16 @@ fn split_cert() -> Value {
     let p = prove_pattern(&[f], &bx, &Limits::default()).expect("proof");
     let deg = (Q::from(-90), false, Q::from(90), false);
     let condition = "fixed_attitude(phi, theta, psi symbolic, t_* = tan(*/2); )";
-    let e = FamilyEntry {
+    let e = rotorproof_proof::certificate::FamilyEntry {
         name: "fixed_attitude",
         condition,
         angle: "phi, theta, psi",
         degrees: &deg,
         proof: &p,
-        failed: None,
         radicals: &[],
     };
-    to_json("test", &[e]).expect("proved")
+    let cert = rotorproof_proof::certificate::certificate("test", &[e]).expect("proved");
+    serde_json::to_value(cert).expect("JSON")
 }
 
 fn tree(c: &mut Value) -> &mut Value {
@@ -224,7 +224,7 @@ fn failure_cert() -> Value {
         rotorproof_proof::Q::from(30),
         false,
     );
-    let fams = rotorproof_proof::failure::failure_families(&a, 1, deg).expect("families");
+    let fams = rotorproof_families::failure::failure_families(&a, 1, deg).expect("families");
     let proofs: Vec<_> = fams
         .iter()
         .map(|f| prove_pattern(&f.minors, &f.vars, &Limits::default()).expect("proof"))

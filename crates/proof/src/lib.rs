@@ -14,32 +14,29 @@
 //! inside its interval is turned into a counterexample on a line of the box.
 //! [`prove_pattern`] proves a whole sign pattern ("+---") of a list of minors.
 //! Angle bounds in degrees become half-angle-tangent bounds ([`angle`]):
-//! exact at 0° and ±90°, else a sound rational outer bound. [`families`]
-//! builds the symbolic K_p minors of the CLI's condition families (hover,
-//! cruise x and y, the fixed attitude over any parameter intervals),
-//! [`climb`] the vertical climb over a ż range with its infeasible rates,
-//! [`compensated`] the K_pc of G·W_c (7.11),
-//! [`failure`] the minors of K_p·C_a(I−σ)·C_d for every compensable failure
-//! pattern (√2, √3 as variables r2, r3 over rational enclosures; a minor the
-//! enclosure does not prove is decided at √2, √3 exactly), and
-//! [`certificate`] writes the JSON certificate the independent checker
-//! (`rotorproof-certcheck`) re-verifies.
+//! exact at 0° and ±90°, else a sound rational outer bound. [`certificate`]
+//! owns the certificate document (`rotorproof-certificate/1`) of proved
+//! patterns over boxes: typed values serialized with serde and described by
+//! a JSON Schema (schemars), with extension points for fields a caller adds.
 //!
 //! Invariants: every decision is exact; a proof is returned only when the
 //! claimed sign holds on the whole box (open bounds included as stated); a
-//! witness lies in the box and is checked by exact evaluation.
+//! witness lies in the box and is checked by exact evaluation; a certificate
+//! is only built from complete proofs.
 //!
-//! This crate knows nothing of printing or of command lines; it does not
-//! check certificates (that is the checker's job, deliberately separate).
+//! Depends only on rotorproof-field, -poly and -multipoly (and serde,
+//! schemars for the certificate). It knows nothing of airframes, conditions,
+//! designs or rotor failures: which minors to prove over which box is the
+//! caller's business (`rotorproof-families` builds the K_p minors of the
+//! condition families and adds the failure fields of the certificate). It
+//! knows nothing of printing, files or command lines, and it does not check
+//! certificates (that is the checker's job, `rotorproof-certcheck`,
+//! deliberately separate and sharing no code with this crate).
 
 pub mod angle;
 mod bernstein;
 pub mod certificate;
-pub mod climb;
-pub mod compensated;
 pub mod factored;
-pub mod failure;
-pub mod families;
 mod pattern;
 mod tensor;
 mod univariate;
@@ -50,7 +47,7 @@ pub use pattern::{MinorOutcome, PatternProof, prove_pattern};
 pub use rotorproof_field::{Q, Sign};
 pub use rotorproof_multipoly::RatFunc;
 pub use rotorproof_poly::{Bound, Interval, RootInterval};
-pub use univariate::{PolySturm, SturmProof};
+pub use univariate::{PolySturm, SturmProof, snap as snap_roots, to_univariate};
 
 /// One variable of a box and its rational bounds.
 #[derive(Clone, Debug, PartialEq)]

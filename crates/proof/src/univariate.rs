@@ -122,7 +122,7 @@ fn simplest(a: &Q, b: Option<&Q>) -> Q {
 
 /// An isolating interval whose simplest rational is a root of the
 /// square-free `p` becomes that exact root (the interval holds one root).
-pub(crate) fn snap(p: &Poly<Q>, roots: Vec<RootInterval>) -> Vec<RootInterval> {
+pub fn snap(p: &Poly<Q>, roots: Vec<RootInterval>) -> Vec<RootInterval> {
     let sq = p.square_free_part();
     roots
         .into_iter()

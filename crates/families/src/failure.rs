@@ -15,8 +15,7 @@
 //! claimed: a failure on the box is reported as a failure (sound, possibly
 //! pessimistic), never as a counterexample of the true minor.
 
-use crate::families::Family;
-use crate::{ProofError, VarBound, angle};
+use crate::Family;
 use rotorproof_airframe::Airframe;
 use rotorproof_design::{airframe_model, symbolic_interactor};
 use rotorproof_dynamics::{Angle, Condition};
@@ -25,6 +24,7 @@ use rotorproof_field::{Field, Q, Q23};
 use rotorproof_matrix::Matrix;
 use rotorproof_multipoly::RatFunc;
 use rotorproof_poly::Interval;
+use rotorproof_proof::{ProofError, VarBound, angle};
 
 /// The variables standing for √2 and √3, with their squares and their
 /// enclosures (10⁻⁶ wide: 1.414213² < 2 < 1.414214², 1.732050² < 3 < 1.732051²).
@@ -225,7 +225,11 @@ pub fn at_radicals(f: &RatFunc, radicals: &[(String, Q)]) -> Option<RatFunc> {
 /// denominator) the sign is constant, and at a rational probe it is decided
 /// exactly (a + b√s against 0 by comparing a² with s·b²). A counterexample
 /// here is one of the true minor, its sign changes isolated exactly.
-pub fn exact_outcome(fam: &Family, k: usize, limits: &crate::Limits) -> Option<crate::SignOutcome> {
+pub fn exact_outcome(
+    fam: &Family,
+    k: usize,
+    limits: &rotorproof_proof::Limits,
+) -> Option<rotorproof_proof::SignOutcome> {
     let minor = fam.minors.get(k)?;
     let bx: Vec<VarBound> = fam
         .vars
@@ -234,7 +238,7 @@ pub fn exact_outcome(fam: &Family, k: usize, limits: &crate::Limits) -> Option<c
         .cloned()
         .collect();
     if let Some(f) = at_radicals(minor, &fam.radicals) {
-        return crate::prove_sign(&f, &bx, limits).ok();
+        return rotorproof_proof::prove_sign(&f, &bx, limits).ok();
     }
     let (n, d) = (
         reduce(minor.numer(), &fam.radicals),
@@ -252,7 +256,7 @@ pub fn exact_outcome(fam: &Family, k: usize, limits: &crate::Limits) -> Option<c
         rotorproof_multipoly::Var::new(r),
         rotorproof_multipoly::Var::new(&t.name),
     );
-    let uni = |p: &rotorproof_multipoly::MPoly| crate::univariate::to_univariate(p, &tv);
+    let uni = |p: &rotorproof_multipoly::MPoly| rotorproof_proof::to_univariate(p, &tv);
     let c = n.coeffs_in(&rv);
     let zero = rotorproof_multipoly::MPoly::zero();
     let (a, b, den) = (
@@ -295,7 +299,7 @@ fn norm_counterexample(
     t: &VarBound,
     sign: impl Fn(&Q) -> rotorproof_field::Sign,
     width: &Q,
-) -> Option<crate::SignOutcome> {
+) -> Option<rotorproof_proof::SignOutcome> {
     use rotorproof_poly::Bound;
     let end = |b: &Bound| match b {
         Bound::Open(x) | Bound::Closed(x) => Some(x.clone()),
@@ -305,7 +309,7 @@ fn norm_counterexample(
     let roots = if p.is_constant() {
         vec![]
     } else {
-        crate::univariate::snap(
+        rotorproof_proof::snap_roots(
             p,
             rotorproof_poly::isolate_real_roots(p, &t.interval, width)?,
         )
@@ -325,9 +329,9 @@ fn norm_counterexample(
         .iter()
         .map(|x| t.interval.contains(x).then(|| sign(x)))
         .collect();
-    let reference = crate::interior_point(&t.interval);
+    let reference = rotorproof_proof::interior_point(&t.interval);
     let reference_sign = sign(&reference);
-    let changes: Vec<crate::RootInterval> = roots
+    let changes: Vec<rotorproof_proof::RootInterval> = roots
         .iter()
         .enumerate()
         .filter(|(i, _)| matches!((signs[*i], signs[i + 1]), (Some(a), Some(b)) if a != b))
@@ -338,8 +342,8 @@ fn norm_counterexample(
         .zip(&signs)
         .find_map(|(x, s)| s.filter(|s| *s != reference_sign).map(|s| (x, s)))?;
     let at = |x: &Q| vec![(t.name.clone(), x.clone())];
-    Some(crate::SignOutcome::Counterexample(Box::new(
-        crate::Counterexample {
+    Some(rotorproof_proof::SignOutcome::Counterexample(Box::new(
+        rotorproof_proof::Counterexample {
             reference: at(&reference),
             reference_sign,
             witness: Some((at(x), s)),

@@ -3,11 +3,11 @@
 //! and its exact sign-change locations.
 
 use rotorproof_airframe::{Airframe, parse_model};
-use rotorproof_proof::certificate::{FamilyEntry, failure_geometry, to_json};
-use rotorproof_proof::climb::{climb_range, vertical_climb};
-use rotorproof_proof::compensated::compensated;
-use rotorproof_proof::failure::failure_families_with_psi;
-use rotorproof_proof::families::{
+use rotorproof_families::certificate::{FamilyEntry, failure_geometry, to_json};
+use rotorproof_families::climb::{climb_range, vertical_climb};
+use rotorproof_families::compensated::compensated;
+use rotorproof_families::failure::failure_families_with_psi;
+use rotorproof_families::{
     Family, cruise_y, done_when_params, fixed_attitude, fixed_attitude_box, open_quarter,
 };
 use rotorproof_proof::{
@@ -287,8 +287,8 @@ fn at_roots(f: &rotorproof_multipoly::RatFunc, t: &Q) -> rotorproof_field::Q23 {
 
 #[test]
 fn failures_over_psi_change_sign_before_90_degrees() {
+    use rotorproof_families::failure::exact_outcome;
     use rotorproof_field::OrderedField;
-    use rotorproof_proof::failure::exact_outcome;
     // Octo NPNPNPNP, rotor 2 failed: Δ2 of K_p(ψ)·C_a(I−σ)·C_d changes sign inside (−90°, 90°).
     let a = model("octo-npnpnpnp");
     let fams = failure_families_with_psi(

@@ -5,8 +5,7 @@
 //! recomputed from the compensated (A, B, C), as the design stage does at
 //! numeric conditions.
 
-use crate::families::Family;
-use crate::{ProofError, VarBound, angle};
+use crate::Family;
 use rotorproof_airframe::Airframe;
 use rotorproof_design::{airframe_model, default_shift, symbolic_plant, thrust_lag_compensator};
 use rotorproof_dynamics::{Angle, Condition};
@@ -14,6 +13,7 @@ use rotorproof_field::Q;
 use rotorproof_interactor::{compensate, leading_minors};
 use rotorproof_multipoly::RatFunc;
 use rotorproof_poly::RatFn;
+use rotorproof_proof::{ProofError, VarBound, angle};
 
 fn err(e: impl std::fmt::Display) -> ProofError {
     ProofError(e.to_string())

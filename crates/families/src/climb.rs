@@ -11,8 +11,7 @@
 //! of the pattern, which [`vertical_climb`] alone (without the exclusion)
 //! shows.
 
-use crate::families::{Family, interval_text};
-use crate::{ProofError, VarBound, interior_point};
+use crate::{Family, interval_text};
 use rotorproof_airframe::Airframe;
 use rotorproof_design::{airframe_model, symbolic_interactor};
 use rotorproof_dynamics::{Condition, trim};
@@ -20,6 +19,7 @@ use rotorproof_field::{Field, OrderedField, Q};
 use rotorproof_interactor::leading_minors;
 use rotorproof_multipoly::{RatFunc, Var};
 use rotorproof_poly::{Bound, Interval};
+use rotorproof_proof::{ProofError, VarBound, interior_point};
 
 /// The climb-rate variable (m/s, along the model's z_E).
 pub const ZDOT: &str = "zdot";

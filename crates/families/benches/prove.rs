@@ -2,9 +2,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use rotorproof_airframe::parse_model;
-use rotorproof_proof::families::{
-    cruise_x, done_when_params, fixed_attitude_box, hover, open_quarter,
-};
+use rotorproof_families::{cruise_x, done_when_params, fixed_attitude_box, hover, open_quarter};
 use rotorproof_proof::{Limits, Q, prove_pattern};
 
 fn quad() -> rotorproof_airframe::Airframe {

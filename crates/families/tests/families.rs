@@ -1,9 +1,7 @@
 //! The Done-when families on the shipped quadrotor, against the mathematics.
 
 use rotorproof_airframe::parse_model;
-use rotorproof_proof::families::{
-    cruise_x, done_when_params, fixed_attitude_box, hover, open_quarter,
-};
+use rotorproof_families::{cruise_x, done_when_params, fixed_attitude_box, hover, open_quarter};
 use rotorproof_proof::{Limits, MinorOutcome, Q, RootInterval, degrees_of_half_tan, prove_pattern};
 
 fn quad() -> rotorproof_airframe::Airframe {
@@ -95,7 +93,7 @@ fn model(name: &str) -> rotorproof_airframe::Airframe {
 
 #[test]
 fn radical_boxes_enclose_the_roots() {
-    for (b, sq) in rotorproof_proof::failure::radical_box() {
+    for (b, sq) in rotorproof_families::failure::radical_box() {
         let (rotorproof_proof::Bound::Closed(lo), rotorproof_proof::Bound::Closed(hi)) =
             (&b.interval.lo, &b.interval.hi)
         else {
@@ -108,7 +106,7 @@ fn radical_boxes_enclose_the_roots() {
 #[test]
 fn hexa_failure_families_are_proved_plus_minus_minus_minus() {
     let deg = (Q::from(-30), false, Q::from(30), false);
-    let fams = rotorproof_proof::failure::failure_families(&model("hexa-nnppnp"), 2, deg)
+    let fams = rotorproof_families::failure::failure_families(&model("hexa-nnppnp"), 2, deg)
         .expect("families");
     // 1 + 4 + 3 compensable patterns, at hover and in cruise.
     assert_eq!(fams.len(), 16);
@@ -134,7 +132,7 @@ fn failure_signs_at_hover_match_the_exact_q23_minors() {
         .expect("distributor")
         .rows;
     let deg = (Q::from(-30), false, Q::from(30), false);
-    let fams = rotorproof_proof::failure::failure_families(&a, 2, deg).expect("families");
+    let fams = rotorproof_families::failure::failure_families(&a, 2, deg).expect("families");
     let hover: Vec<_> = fams.iter().filter(|f| f.name == "hover").collect();
     assert_eq!(hover.len(), rows.len());
     for (f, r) in hover.iter().zip(&rows) {

@@ -1,14 +1,15 @@
-//! The condition families `prove` handles: the airframe's model with its
-//! numeric parameters, one attitude angle symbolic (its half-angle tangent a
-//! variable), and the leading principal minors of the symbolic K_p.
+//! The attitude families: the airframe's model with its numeric
+//! parameters, one attitude angle symbolic (its half-angle tangent a
+//! variable), or the general fixed attitude with parameters over intervals,
+//! and the leading principal minors of the symbolic K_p.
 
-use crate::{ProofError, VarBound, angle};
 use rotorproof_airframe::Airframe;
 use rotorproof_design::{airframe_model, symbolic_interactor};
 use rotorproof_dynamics::{Angle, Condition};
 use rotorproof_field::Q;
 use rotorproof_interactor::leading_minors;
 use rotorproof_multipoly::RatFunc;
+use rotorproof_proof::{ProofError, VarBound, angle};
 
 /// A family: its name, the condition text, the angle(s) and their bounds
 /// in degrees, the box (half-angle tangents, parameters), and the minors
