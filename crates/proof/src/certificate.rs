@@ -7,16 +7,14 @@
 //! ```text
 //! { "format": "rotorproof-certificate/1",
 //!   "model": string,
-//!   "failure_geometry"?: { "columns": [[q23; 4]] (C_a, one column per rotor),
-//!                          "weight": q (m·g), "f_max": q | null }
-//!                        (present exactly when some family has "failed"),
+//!   ...H (the caller's top-level fields; rotorproof-families: "failure_geometry"),
 //!   "families": [ {
-//!       "name": "hover" | "cruise_x",
+//!       "name": string (the family kind, e.g. "hover"),
 //!       "condition": string (e.g. "hover(psi symbolic, t_psi = tan(psi/2))"),
-//!       "angle": "psi" | "theta",
+//!       "angle": string (e.g. "psi"),
 //!       "degrees": { "lo": q, "lo_open": bool, "hi": q, "hi_open": bool },
 //!       "variables": [ { "name": "t_psi", "lo": bound, "hi": bound } ],
-//!       "minors": [string] (Δ_1 … Δ_k of K_p, as the multipoly crate prints them),
+//!       "minors": [string] (Δ_1 … Δ_k, as the multipoly crate prints them),
 //!       "pattern": "+---",
 //!       "proofs": [ one per minor, in order:
 //!           { "minor": k, "sign": "+"|"-", "method": "constant", "value": q }
@@ -26,10 +24,9 @@
 //!             "numerator": bern, "denominator": bern }
 //!         | { "minor": k, "sign": "+"|"-", "method": "factored", "vars": [name],
 //!             "numerator": fside, "denominator": fside } ],
-//!       "failed"?: [int] (failure families: the failed rotors, from 1; [] for none),
+//!       ...C (the caller's family fields; rotorproof-families: "failed"),
 //!       "radicals"?: [ { "var": name, "square": q } ] } ] }
 //! bound: { "open": q } | { "closed": q } | "-inf" | "+inf"
-//! q23:   [q, q, q, q] (a + b√2 + c√3 + d√6)
 //! sturm: { "coeffs": [q], "square_free": [q], "sturm": [[q]], "roots": 0, "sign": "+"|"-" }
 //! bern:  { "terms": [ { "c": q, "e": [int] (exponent of each of "vars") } ], "sign": "+"|"-",
 //!          "tree": node }
