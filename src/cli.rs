@@ -1,67 +1,19 @@
-//! Command-line arguments → a [`Command`]; every mistake is a one-line [`UsageError`].
+//! Command-line arguments → a [`Command`], through clap (derive). The options, their help
+//! and their defaults come from one set of definitions (the `*Cli` structs below), so
+//! `--help` cannot drift from the parser; README's subcommand table is tied to `--help` by
+//! tests/cli_help.rs. Every mistake is a one-line [`UsageError`] (exit 2), a non-UTF-8
+//! argument included. Help, `--version` and `completions` print here and end the run.
 
+use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
+use clap::error::{ContextKind, ContextValue, ErrorKind};
+use clap::{Args, CommandFactory, Parser, Subcommand, ValueEnum};
+use clap_complete::Shell;
+use rotorproof_codegen::{SCHEMES, Scheme};
 use rotorproof_field::{NumberLimits, OrderedField, Q, quote};
+use std::ffi::OsString;
 use std::fmt;
 use std::path::PathBuf;
-
-pub const USAGE: &str = "\
-usage:
-  rotorproof verify <FRAME> <ARRANGEMENT> [options]   built-in frame: quad, hexa, octo, dodeca
-  rotorproof verify <MODEL.json> [options]            a model file (see models/)
-  rotorproof prove <MODEL.json | FRAME ARRANGEMENT> [prove options]
-                                                      prove the K_p minor signs over condition families
-  rotorproof check-cert <CERT.json> [--model MODEL.json]
-                                                      re-verify a certificate independently; with --model
-                                                      also rebuild its minors from the model and compare
-  rotorproof generate <MODEL.json> --scheme SCHEME --out <DIR> [generate options]
-                                                      write a no_std controller crate; SCHEME: mrac (Ch. 6-7),
-                                                      failure (Ch. 8), distributed (Ch. 9)
-  rotorproof simulate <MODEL.json> <SCENARIO.json> --out <DIR> [--horizon T] [--allow-noncompensable]
-                                                      nonlinear closed loop with a generated controller and its baseline
-  rotorproof audit                                    where the dissertation's matrices differ from the derivation
-  rotorproof help
-
-verify options:
-  --max-failures K   analyse patterns of up to K failed rotors (default n - 4)
-  --f-max F          per-rotor thrust limit in N, overriding the model's (exact decimal or fraction)
-  --json             print one JSON object instead of tables
-  --dot FILE         write the failure lattice as Graphviz DOT to FILE
-  --allocations      also print the allocation matrix of every compensable pattern
-  --kf-convention C  k_f* of (6.18): moving (default; offset from the nominal motion, 0 at a trim)
-                     or text (the dissertation's f_o = f(x_o, u_o), position rows = velocity)
-
-prove (families: hover with psi in (-90, 90) deg; cruise along x_E with theta in (-90, 90) deg;
-       every range: a flag, else the model's \"proof\" object, else the default shown):
-  --out FILE         write the certificate (only when every family is proved)
-  --theta-deg LO,HI  cruise theta over the closed [LO, HI] degrees instead (-180 < LO <= HI < 180)
-  --attitude-box     also: fixed attitude, phi, theta, psi in [-60, 60] deg, m in [1.5, 3],
-                     J_x, J_y in [0.004, 0.008], J_z in [0.007, 0.012] (Bernstein)
-  --failures         also: K_p*C_a(I-sigma)*C_d for every compensable failure pattern with the
-                     distributor, at hover (psi = 0) and cruise x over theta in [-30, 30] deg
-                     (or --theta-deg), sqrt 2 and sqrt 3 as variables in enclosing intervals (Bernstein)
-  --max-failures K   failure patterns of up to K failed rotors (default n - 4; implies --failures)
-  --failures-psi R   failure families at hover with psi symbolic over R instead of psi = 0 (implies
-                     --failures; factored proofs, exact sign-change locations at sqrt 2, sqrt 3)
-  --cruise-y         also: cruise along y_E, phi in (-90, 90) deg (Sturm)
-  --phi-deg R        cruise y over R instead (implies --cruise-y)
-  --climb LO,HI      also: vertical climb, zdot in [LO, HI] m/s; the rates where the trim thrust would
-                     be <= 0 or above n*f_max are reported and excluded (Sturm)
-  --compensated      also: K_pc of G*W_c, W_c = diag(1/(s+2)^2, 1, 1, 1) (7.11), at hover and cruise x
-                     over the hover and cruise ranges (Sturm)
-  --attitude-box over an open range (the model's \"proof\" \"attitude_deg\": {\"open\": [-90, 90]}) is
-  proved by factors (one-signed cosines and parameters, Sturm each)
-  R: LO,HI closed or (LO,HI) open, degrees, -180 < LO <= HI < 180
-
-generate options:
-  --condition NAME   the envelope condition to design at (default hover)
-  --sample-time T    seconds in [1e-6, 1] (default 0.001; the filters are discretised exactly by ZOH at T)
-  --patterns P       failure: the patterns to compensate, e.g. \"{},{1},{1,4}\" (default: every
-                     compensable one); a non-compensable pattern is refused
-  --basis W1,W2      failure-signal basis sin(W t), cos(W t) in the regressor (default 1 rad/s for
-                     failure and distributed, none for mrac); at most 8, each in [1e-3, 1e4] rad/s
-  --pole A           reference model W_m = diag(1/(s + A)^k) (exact in [1/1000, 1000], default 1)
-  --compensator      mrac, distributed: design for G(s) W_c(s), W_c = diag(1/(s + 2)^2, 1, 1, 1) (7.11)
-  --gamma G          the default adaptation gains in [0, 1e6] (default 1)";
+use std::sync::OnceLock;
 
 /// A bad command line: printed as one line, exit code 2.
 #[derive(Debug)]
@@ -71,6 +23,33 @@ impl fmt::Display for UsageError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{}", self.0)
     }
+}
+
+impl UsageError {
+    /// `error: …` on stderr, "error:" in bold red only on a terminal without NO_COLOR.
+    pub fn print(&self) {
+        let style = anstyle::AnsiColor::Red.on_default().bold();
+        anstream::eprintln!("{style}error:{style:#} {self}");
+    }
+}
+
+/// Options every subcommand takes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Globals {
+    /// `--quiet`: no notes or progress on stderr (results on stdout and errors still print).
+    pub quiet: bool,
+}
+
+static GLOBALS: OnceLock<Globals> = OnceLock::new();
+
+/// Records the run's [`Globals`] (once, from `main`).
+pub fn set_globals(g: Globals) {
+    let _ = GLOBALS.set(g);
+}
+
+/// The run's [`Globals`]; the defaults before [`set_globals`].
+pub fn globals() -> Globals {
+    GLOBALS.get().copied().unwrap_or_default()
 }
 
 /// Where the airframe comes from.
@@ -86,18 +65,21 @@ pub struct VerifyArgs {
     pub max_failures: Option<usize>,
     pub f_max: Option<Q>,
     pub json: bool,
+    /// `--exact`: tables show long exact values (K_p, trims) exactly, not as decimals.
+    pub exact: bool,
     pub dot: Option<PathBuf>,
     pub allocations: bool,
     pub kf_convention: KfConvention,
 }
 
 /// Which offset k_f* of (6.18) rejects (README, "Definitions used").
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
 pub enum KfConvention {
-    /// f(x_o, u_o) − (ξ̇_o, 0, …, 0): deviations from the nominal motion.
+    /// f(x_o, u_o) − (ξ̇_o, 0, …, 0): deviations from the nominal motion (0 at a trim)
     #[default]
     Moving,
-    /// The text's f_o = f(x_o, u_o): deviations from the fixed point x_o.
+    /// The text's f_o = f(x_o, u_o): deviations from the fixed point x_o (position rows =
+    /// velocity)
     Text,
 }
 
@@ -178,406 +160,771 @@ pub enum Command {
     /// The certificate and the model to bind it to (`--model`).
     CheckCert(PathBuf, Option<PathBuf>),
     Audit,
-    Help,
 }
 
-pub fn parse(args: &[String]) -> Result<Command, UsageError> {
-    match args.first().map(String::as_str) {
-        None | Some("help" | "--help" | "-h") => Ok(Command::Help),
-        Some("verify") => parse_verify(&args[1..]).map(Command::Verify),
-        Some("prove") => parse_prove(&args[1..]).map(Command::Prove),
-        Some("generate") => parse_generate(&args[1..]).map(Command::Generate),
-        Some("simulate") => parse_simulate(&args[1..]).map(Command::Simulate),
-        Some("check-cert") => match &args[1..] {
-            [file] if !file.starts_with("--") => Ok(Command::CheckCert(PathBuf::from(file), None)),
-            [file, flag, model] | [flag, model, file]
-                if flag == "--model" && !file.starts_with("--") =>
-            {
-                Ok(Command::CheckCert(
-                    PathBuf::from(file),
-                    Some(PathBuf::from(model)),
-                ))
-            }
-            _ => Err(UsageError(
-                "check-cert: give one certificate file, optionally with --model MODEL.json".into(),
-            )),
-        },
-        Some("audit") if args.len() == 1 => Ok(Command::Audit),
-        Some("audit") => Err(UsageError(format!(
-            "audit takes no arguments (got {})",
-            quote(&args[1])
-        ))),
-        Some(other) => Err(UsageError(format!(
-            "unknown command {} (commands: verify, prove, check-cert, generate, simulate, audit, help)",
-            quote(other)
-        ))),
+/// What the command line asks for.
+#[derive(Debug)]
+pub enum Parsed {
+    /// Do the work.
+    Run(Globals, Command),
+    /// Help, the version or a completion script was printed (or, without any argument, the
+    /// usage on stderr): end with this exit code.
+    Printed(u8),
+}
+
+// ---------------------------------------------------------------------------------------
+// The definitions: parser, help and defaults in one place.
+
+/// Exact design verification and code generation for adaptive multirotor control
+/// (after Yu Sheng, 2019).
+#[derive(Parser, Debug)]
+#[command(
+    name = "rotorproof",
+    version,
+    propagate_version = true,
+    arg_required_else_help = true,
+    help_expected = true,
+    after_help = "Exit codes: 0 verified (proved, valid, written, accepted); 1 a stated \
+                  expectation, a proof or an acceptance failed; 2 bad input or usage.\n\
+                  'rotorproof help COMMAND' or 'rotorproof COMMAND --help': that command's \
+                  options and defaults. Colour only on a terminal and never with NO_COLOR."
+)]
+struct Cli {
+    /// No notes or progress on stderr (results on stdout and errors still print)
+    #[arg(short, long, global = true, display_order = 900)]
+    quiet: bool,
+    #[command(subcommand)]
+    command: Sub,
+}
+
+#[derive(Subcommand, Debug)]
+enum Sub {
+    /// Which rotor failures the aircraft compensates, and the MRAC conditions (A1)–(A4) at
+    /// every operating condition of the envelope
+    Verify(VerifyCli),
+    /// Prove the K_p minor signs over condition families (Sturm, Bernstein); write a
+    /// certificate
+    Prove(ProveCli),
+    /// Re-verify a certificate independently; with --model also rebuild its minors from the
+    /// model and compare
+    CheckCert(CheckCertCli),
+    /// Write a no_std controller crate: mrac (Ch. 6–7), failure (Ch. 8), distributed (Ch. 9)
+    Generate(GenerateCli),
+    /// Fly a scenario on the nonlinear plant with a generated controller and its baseline
+    Simulate(SimulateCli),
+    /// Where the dissertation's matrices differ from the derivation
+    Audit,
+    /// Print a shell completion script to stdout, e.g. `rotorproof completions bash >
+    /// ~/.local/share/bash-completion/completions/rotorproof`
+    Completions {
+        /// The shell
+        #[arg(value_enum)]
+        shell: Shell,
+    },
+}
+
+#[derive(Args, Debug)]
+#[command(args_override_self = true)]
+struct VerifyCli {
+    /// A model file (see models/), or a built-in frame: quad, hexa, octo, dodeca
+    #[arg(value_name = "MODEL.json|FRAME", value_parser = text)]
+    source: String,
+    /// With a built-in frame: the spins N/P from rotor 1 (e.g. NNPPNNPP; quad also X or +)
+    #[arg(value_parser = text)]
+    arrangement: Option<String>,
+    /// Analyse the patterns of up to K failed rotors [default: n - 4]
+    #[arg(long, value_name = "K", value_parser = whole)]
+    max_failures: Option<usize>,
+    /// Per-rotor thrust limit in N, exact decimal or fraction [default: the model's]
+    #[arg(long, value_name = "F", value_parser = positive_exact, allow_hyphen_values = true)]
+    f_max: Option<Q>,
+    /// Print one JSON object instead of tables
+    #[arg(long)]
+    json: bool,
+    /// Tables show long exact values (K_p, trims, thresholds) exactly instead of as decimals
+    #[arg(long)]
+    exact: bool,
+    /// Write the failure lattice as Graphviz DOT to FILE
+    #[arg(long, value_name = "FILE", value_parser = path)]
+    dot: Option<PathBuf>,
+    /// Also print the allocation matrix of every compensable pattern
+    #[arg(long)]
+    allocations: bool,
+    /// The offset k_f* of (6.18)
+    #[arg(long, value_name = "C", value_enum, default_value_t)]
+    kf_convention: KfConvention,
+}
+
+#[derive(Args, Debug)]
+#[command(
+    args_override_self = true,
+    after_help = "Families: hover with psi in (-90, 90) deg, cruise along x_E with theta in \
+                  (-90, 90) deg, and those the options add. Every range: the option, else the \
+                  model's \"proof\" object, else the default shown. R: LO,HI closed or \
+                  (LO,HI) open, degrees, -180 < LO <= HI < 180. An open \"attitude_deg\" \
+                  ({\"open\": [-90, 90]}) is proved by factors."
+)]
+struct ProveCli {
+    /// A model file (see models/), or a built-in frame: quad, hexa, octo, dodeca
+    #[arg(value_name = "MODEL.json|FRAME", value_parser = text)]
+    source: String,
+    /// With a built-in frame: the spins N/P from rotor 1
+    #[arg(value_parser = text)]
+    arrangement: Option<String>,
+    /// Write the certificate to FILE (only when every family is proved)
+    #[arg(long, value_name = "FILE", value_parser = path)]
+    out: Option<PathBuf>,
+    /// Cruise x over theta in the closed [LO, HI] degrees [default: (-90, 90)]
+    #[arg(long, value_name = "LO,HI", value_parser = theta, allow_hyphen_values = true)]
+    theta_deg: Option<(Q, Q)>,
+    /// Also the fixed attitude phi, theta, psi in [-60, 60] deg, m in [1.5, 3], J_x, J_y in
+    /// [0.004, 0.008], J_z in [0.007, 0.012] (Bernstein)
+    #[arg(long)]
+    attitude_box: bool,
+    /// Also K_p*C_a(I-sigma)*C_d for every compensable failure pattern, at hover (psi = 0) and
+    /// cruise x over theta in [-30, 30] deg (or --theta-deg); sqrt 2, sqrt 3 in enclosing
+    /// intervals (Bernstein)
+    #[arg(long)]
+    failures: bool,
+    /// Failure patterns of up to K failed rotors; implies --failures [default: n - 4]
+    #[arg(long, value_name = "K", value_parser = whole)]
+    max_failures: Option<usize>,
+    /// The failure families at hover with psi symbolic over R; implies --failures [default:
+    /// psi = 0]
+    #[arg(long, value_name = "R", value_parser = deg_range, allow_hyphen_values = true)]
+    failures_psi: Option<DegRange>,
+    /// Also cruise along y_E over phi in (-90, 90) deg (Sturm)
+    #[arg(long)]
+    cruise_y: bool,
+    /// Cruise y over R; implies --cruise-y [default: (-90, 90)]
+    #[arg(long, value_name = "R", value_parser = deg_range, allow_hyphen_values = true)]
+    phi_deg: Option<DegRange>,
+    /// Also vertical climb over zdot in [LO, HI] m/s; rates where the trim thrust would be <= 0
+    /// or above n*f_max are reported and excluded (Sturm)
+    #[arg(long, value_name = "LO,HI", value_parser = pair, allow_hyphen_values = true)]
+    climb: Option<(Q, Q)>,
+    /// Also K_pc of G*W_c, W_c = diag(1/(s+2)^2, 1, 1, 1) (7.11), at hover and cruise x (Sturm)
+    #[arg(long)]
+    compensated: bool,
+}
+
+#[derive(Args, Debug)]
+#[command(args_override_self = true)]
+struct CheckCertCli {
+    /// The certificate (written by `prove --out`)
+    #[arg(value_name = "CERT.json", value_parser = path)]
+    cert: PathBuf,
+    /// Also rebuild every family's minors from this model and compare them exactly
+    #[arg(long, value_name = "MODEL.json", value_parser = path)]
+    model: Option<PathBuf>,
+}
+
+/// `--patterns`: a list of rotor sets (a newtype, so clap takes it as one value).
+#[derive(Debug, Clone)]
+struct Patterns(Vec<Vec<usize>>);
+
+/// `--basis`: a list of frequencies (one value).
+#[derive(Debug, Clone)]
+struct Basis(Vec<f64>);
+
+#[derive(Args, Debug)]
+#[command(args_override_self = true)]
+struct GenerateCli {
+    /// The model file
+    #[arg(value_name = "MODEL.json", value_parser = path)]
+    model: PathBuf,
+    /// The adaptive scheme
+    #[arg(long, value_name = "SCHEME", value_parser = scheme_parser())]
+    scheme: Scheme,
+    /// The crate directory to write; its last component is the crate name
+    #[arg(long, value_name = "DIR", value_parser = path)]
+    out: PathBuf,
+    /// The envelope condition to design at
+    #[arg(long, value_name = "NAME", value_parser = text, default_value = "hover")]
+    condition: String,
+    /// Sample time in seconds, in [1e-6, 1]; the filters are discretised exactly by ZOH at T
+    #[arg(
+        long,
+        value_name = "T",
+        value_parser = positive_real,
+        allow_hyphen_values = true,
+        default_value = "0.001"
+    )]
+    sample_time: f64,
+    /// failure: the patterns to compensate, e.g. "{},{1},{1,4}"; a non-compensable one is
+    /// refused [default: every compensable one]
+    #[arg(long, value_name = "P", value_parser = patterns)]
+    patterns: Option<Patterns>,
+    /// Failure-signal basis sin(W t), cos(W t) in the regressor, at most 8, each in [1e-3, 1e4]
+    /// rad/s [default: 1 for failure and distributed, none for mrac]
+    #[arg(long, value_name = "W1,W2", value_parser = basis, allow_hyphen_values = true)]
+    basis: Option<Basis>,
+    /// Reference model W_m = diag(1/(s + A)^k), exact in [1/1000, 1000]
+    #[arg(
+        long,
+        value_name = "A",
+        value_parser = pole,
+        allow_hyphen_values = true,
+        default_value = "1"
+    )]
+    pole: Q,
+    /// mrac, distributed: design for G(s) W_c(s), W_c = diag(1/(s + 2)^2, 1, 1, 1) (7.11)
+    #[arg(long)]
+    compensator: bool,
+    /// The default adaptation gains, in [0, 1e6]
+    #[arg(
+        long,
+        value_name = "G",
+        value_parser = gain,
+        allow_hyphen_values = true,
+        default_value = "1"
+    )]
+    gamma: f64,
+}
+
+#[derive(Args, Debug)]
+#[command(args_override_self = true)]
+struct SimulateCli {
+    /// The model file
+    #[arg(value_name = "MODEL.json", value_parser = path)]
+    model: PathBuf,
+    /// The scenario (see models/scenarios/)
+    #[arg(value_name = "SCENARIO.json", value_parser = path)]
+    scenario: PathBuf,
+    /// The directory for plot.svg, plot.png, adaptive.csv, baseline.csv, summary.json
+    #[arg(long, value_name = "DIR", value_parser = path)]
+    out: PathBuf,
+    /// Seconds, in (0, 1000]: shortens (or lengthens) the run [default: the scenario's]
+    #[arg(long, value_name = "T", value_parser = positive_real, allow_hyphen_values = true)]
+    horizon: Option<f64>,
+    /// Simulate even when a failed set is not compensable
+    #[arg(long)]
+    allow_noncompensable: bool,
+}
+
+// ---------------------------------------------------------------------------------------
+// Value parsers: each message names the problem; the one-line renderer puts the option first.
+
+/// Any UTF-8 text (clap refuses a non-UTF-8 argument before this runs).
+fn text(s: &str) -> Result<String, String> {
+    Ok(s.to_string())
+}
+
+/// A path, as UTF-8 text: a non-UTF-8 argument is a usage error everywhere.
+fn path(s: &str) -> Result<PathBuf, String> {
+    Ok(PathBuf::from(s))
+}
+
+/// A number's exact value, its text within [`NumberLimits::INPUT`].
+fn exact(s: &str) -> Result<Q, String> {
+    Q::parse_within(s, &NumberLimits::INPUT).map_err(|e| e.to_string())
+}
+
+/// A number as a double (exact text first, so "1e400" is refused, not infinite).
+fn real(s: &str) -> Result<f64, String> {
+    Ok(exact(s)?.to_f64())
+}
+
+fn positive_exact(s: &str) -> Result<Q, String> {
+    let q = exact(s)?;
+    if q.is_positive() {
+        Ok(q)
+    } else {
+        Err(format!("must be positive (got {q})"))
     }
 }
 
-/// A number flag's exact value, its text within [`NumberLimits::INPUT`].
-fn exact(flag: &str, s: &str) -> Result<Q, UsageError> {
-    Q::parse_within(s, &NumberLimits::INPUT).map_err(|e| UsageError(format!("{flag}: {e}")))
+fn positive_real(s: &str) -> Result<f64, String> {
+    let t = real(s)?;
+    if t > 0.0 {
+        Ok(t)
+    } else {
+        Err(format!("must be positive (got {})", quote(s)))
+    }
 }
 
-/// A number flag as a double (exact text first, so "1e400" is refused, not infinite).
-fn real(flag: &str, s: &str) -> Result<f64, UsageError> {
-    Ok(exact(flag, s)?.to_f64())
+fn pole(s: &str) -> Result<Q, String> {
+    let q = exact(s)?;
+    if q.is_positive() {
+        Ok(q)
+    } else {
+        Err(format!(
+            "{} is not a positive exact number (e.g. 3 or 5/2)",
+            quote(s)
+        ))
+    }
 }
 
-/// A whole-number flag (`--max-failures`).
-fn whole(flag: &str, s: &str) -> Result<usize, UsageError> {
+fn gain(s: &str) -> Result<f64, String> {
+    let g = real(s)?;
+    if g >= 0.0 {
+        Ok(g)
+    } else {
+        Err(format!("{} is not a non-negative number", quote(s)))
+    }
+}
+
+/// A whole number (`--max-failures`).
+fn whole(s: &str) -> Result<usize, String> {
     s.trim()
         .parse()
-        .map_err(|_| UsageError(format!("{flag}: {} is not a whole number", quote(s))))
-}
-
-fn value<'a>(
-    flag: &str,
-    it: &mut impl Iterator<Item = &'a String>,
-) -> Result<&'a String, UsageError> {
-    it.next()
-        .ok_or_else(|| UsageError(format!("{flag} needs a value")))
-}
-
-fn parse_verify(args: &[String]) -> Result<VerifyArgs, UsageError> {
-    let mut positional = Vec::new();
-    let mut v = VerifyArgs {
-        source: Source::File(PathBuf::new()),
-        max_failures: None,
-        f_max: None,
-        json: false,
-        dot: None,
-        allocations: false,
-        kf_convention: KfConvention::Moving,
-    };
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        match a.as_str() {
-            "--json" => v.json = true,
-            "--kf-convention" => {
-                v.kf_convention = match value(a, &mut it)?.as_str() {
-                    "moving" => KfConvention::Moving,
-                    "text" => KfConvention::Text,
-                    other => {
-                        let shown: String = other.chars().take(40).collect();
-                        return Err(UsageError(format!(
-                            "--kf-convention: '{shown}' is not 'moving' or 'text'"
-                        )));
-                    }
-                };
-            }
-            "--allocations" => v.allocations = true,
-            "--dot" => v.dot = Some(PathBuf::from(value(a, &mut it)?)),
-            "--max-failures" => {
-                let s = value(a, &mut it)?;
-                v.max_failures = Some(whole(a, s)?);
-            }
-            "--f-max" => {
-                let s = value(a, &mut it)?;
-                let q = exact(a, s)?;
-                if !q.is_positive() {
-                    return Err(UsageError(format!("--f-max: must be positive (got {q})")));
-                }
-                v.f_max = Some(q);
-            }
-            flag if flag.starts_with("--") => {
-                return Err(UsageError(format!(
-                    "verify: unknown option {}",
-                    quote(flag)
-                )));
-            }
-            _ => positional.push(a.clone()),
-        }
-    }
-    v.source = match positional.as_slice() {
-        [file] => Source::File(PathBuf::from(file)),
-        [frame, arrangement] => Source::Builtin {
-            frame: frame.clone(),
-            arrangement: arrangement.clone(),
-        },
-        [] => {
-            return Err(UsageError(
-                "verify: give a frame and an arrangement (e.g. octo NNPPNNPP) or a model file"
-                    .into(),
-            ));
-        }
-        more => {
-            return Err(UsageError(format!(
-                "verify: too many arguments ({})",
-                quote(&more.join(" "))
-            )));
-        }
-    };
-    Ok(v)
+        .map_err(|_| format!("{} is not a whole number", quote(s)))
 }
 
 /// "LO,HI" with LO ≤ HI, exact decimals or fractions.
-fn parse_pair(flag: &str, s: &str) -> Result<(Q, Q), UsageError> {
-    let bad = || UsageError(format!("{flag}: {} is not LO,HI", quote(s)));
-    let (lo, hi) = s.split_once(',').ok_or_else(bad)?;
-    let (lo, hi) = (exact(flag, lo.trim())?, exact(flag, hi.trim())?);
+fn pair(s: &str) -> Result<(Q, Q), String> {
+    let (lo, hi) = s
+        .split_once(',')
+        .ok_or_else(|| format!("{} is not LO,HI", quote(s)))?;
+    let (lo, hi) = (exact(lo.trim())?, exact(hi.trim())?);
     if lo > hi {
-        return Err(UsageError(format!(
-            "{flag}: need LO <= HI (got {})",
-            quote(s)
-        )));
+        return Err(format!("need LO <= HI (got {})", quote(s)));
     }
     Ok((lo, hi))
 }
 
 /// "LO,HI" (closed) or "(LO,HI)" (open, LO < HI), degrees in (−180, 180).
-fn parse_range(flag: &str, s: &str) -> Result<DegRange, UsageError> {
+fn deg_range(s: &str) -> Result<DegRange, String> {
     let t = s.trim();
     let inner = t.strip_prefix('(').and_then(|x| x.strip_suffix(')'));
-    let (lo, hi) = parse_pair(flag, inner.unwrap_or(t))?;
+    let (lo, hi) = pair(inner.unwrap_or(t))?;
     let open = inner.is_some();
     if lo <= Q::from(-180) || hi >= Q::from(180) || (open && lo == hi) {
-        return Err(UsageError(format!(
-            "{flag}: need -180 < LO <= HI < 180, LO < HI when open (got {})",
+        return Err(format!(
+            "need -180 < LO <= HI < 180, LO < HI when open (got {})",
             quote(s)
-        )));
+        ));
     }
     Ok((lo, open, hi, open))
 }
 
-fn parse_theta(s: &str) -> Result<(Q, Q), UsageError> {
-    let bad = || UsageError(format!("--theta-deg: {} is not LO,HI in degrees", quote(s)));
-    let (lo, hi) = s.split_once(',').ok_or_else(bad)?;
-    let (lo, hi) = (
-        exact("--theta-deg", lo.trim())?,
-        exact("--theta-deg", hi.trim())?,
-    );
+fn theta(s: &str) -> Result<(Q, Q), String> {
+    let (lo, hi) = s
+        .split_once(',')
+        .ok_or_else(|| format!("{} is not LO,HI in degrees", quote(s)))?;
+    let (lo, hi) = (exact(lo.trim())?, exact(hi.trim())?);
     if lo > hi || lo <= Q::from(-180) || hi >= Q::from(180) {
-        return Err(UsageError(format!(
-            "--theta-deg: need -180 < LO <= HI < 180 (got {})",
-            quote(s)
-        )));
+        return Err(format!("need -180 < LO <= HI < 180 (got {})", quote(s)));
     }
     Ok((lo, hi))
 }
 
-fn parse_prove(args: &[String]) -> Result<ProveArgs, UsageError> {
-    let mut positional = Vec::new();
-    let mut p = ProveArgs {
-        source: Source::File(PathBuf::new()),
-        out: None,
-        theta_deg: None,
-        attitude_box: false,
-        failures: false,
-        max_failures: None,
-        failures_psi: None,
-        cruise_y: false,
-        phi_deg: None,
-        climb: None,
-        compensated: false,
-    };
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        match a.as_str() {
-            "--out" => p.out = Some(PathBuf::from(value(a, &mut it)?)),
-            "--attitude-box" => p.attitude_box = true,
-            "--failures" => p.failures = true,
-            "--max-failures" => {
-                let s = value(a, &mut it)?;
-                (p.failures, p.max_failures) = (true, Some(whole(a, s)?));
-            }
-            "--theta-deg" => p.theta_deg = Some(parse_theta(value(a, &mut it)?)?),
-            "--failures-psi" => {
-                (p.failures, p.failures_psi) = (true, Some(parse_range(a, value(a, &mut it)?)?))
-            }
-            "--cruise-y" => p.cruise_y = true,
-            "--phi-deg" => {
-                (p.cruise_y, p.phi_deg) = (true, Some(parse_range(a, value(a, &mut it)?)?))
-            }
-            "--climb" => p.climb = Some(parse_pair(a, value(a, &mut it)?)?),
-            "--compensated" => p.compensated = true,
-            flag if flag.starts_with("--") => {
-                return Err(UsageError(format!("prove: unknown option {}", quote(flag))));
-            }
-            _ => positional.push(a.clone()),
-        }
-    }
-    p.source = match positional.as_slice() {
-        [file] => Source::File(PathBuf::from(file)),
-        [frame, arrangement] => Source::Builtin {
-            frame: frame.clone(),
-            arrangement: arrangement.clone(),
-        },
-        [] => {
-            return Err(UsageError(
-                "prove: give a model file or a frame and an arrangement".into(),
-            ));
-        }
-        more => {
-            return Err(UsageError(format!(
-                "prove: too many arguments ({})",
-                quote(&more.join(" "))
-            )));
-        }
-    };
-    Ok(p)
-}
-
-fn parse_generate(args: &[String]) -> Result<GenerateArgs, UsageError> {
-    let (mut positional, mut scheme, mut out, mut condition, mut sample_time) =
-        (Vec::new(), None, None, None, None);
-    let (mut patterns, mut basis, mut pole, mut compensator, mut gamma) =
-        (None, None, None, false, None);
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        match a.as_str() {
-            "--scheme" => {
-                let s = value(a, &mut it)?;
-                scheme = Some(
-                    rotorproof_codegen::Scheme::parse(s)
-                        .map_err(|e| UsageError(format!("--scheme: {e}")))?,
-                );
-            }
-            "--out" => out = Some(PathBuf::from(value(a, &mut it)?)),
-            "--condition" => condition = Some(value(a, &mut it)?.clone()),
-            "--sample-time" => {
-                let s = value(a, &mut it)?;
-                let t = real(a, s)?;
-                if t <= 0.0 {
-                    return Err(UsageError(format!(
-                        "--sample-time: must be positive (got {})",
-                        quote(s)
-                    )));
-                }
-                sample_time = Some(t);
-            }
-            "--patterns" => {
-                let p = rotorproof_codegen::parse_patterns(value(a, &mut it)?)
-                    .map_err(|e| UsageError(format!("--patterns: {e}")))?;
-                patterns = Some(p);
-            }
-            "--basis" => basis = Some(parse_basis(value(a, &mut it)?)?),
-            "--compensator" => compensator = true,
-            "--gamma" => {
-                let s = value(a, &mut it)?;
-                let g = real(a, s)?;
-                if g < 0.0 {
-                    return Err(UsageError(format!(
-                        "--gamma: {} is not a non-negative number",
-                        quote(s)
-                    )));
-                }
-                gamma = Some(g);
-            }
-            "--pole" => {
-                let s = value(a, &mut it)?;
-                let q = exact(a, s)?;
-                if !q.is_positive() {
-                    return Err(UsageError(format!(
-                        "--pole: {} is not a positive exact number (e.g. 3 or 5/2)",
-                        quote(s)
-                    )));
-                }
-                pole = Some(q);
-            }
-            flag if flag.starts_with("--") => {
-                return Err(UsageError(format!(
-                    "generate: unknown option {}",
-                    quote(flag)
-                )));
-            }
-            _ => positional.push(a.clone()),
-        }
-    }
-    let model = match positional.as_slice() {
-        [file] => PathBuf::from(file),
-        [] => return Err(UsageError("generate: give a model file".into())),
-        more => {
-            return Err(UsageError(format!(
-                "generate: too many arguments ({})",
-                quote(&more.join(" "))
-            )));
-        }
-    };
-    let scheme = scheme.ok_or_else(|| {
-        UsageError("generate: --scheme is required (schemes: mrac, failure, distributed)".into())
-    })?;
-    let out = out.ok_or_else(|| UsageError("generate: --out DIR is required".into()))?;
-    Ok(GenerateArgs {
-        model,
-        scheme,
-        out,
-        condition,
-        sample_time,
-        patterns,
-        basis,
-        pole,
-        compensator,
-        gamma,
-    })
+fn patterns(s: &str) -> Result<Patterns, String> {
+    rotorproof_codegen::parse_patterns(s).map(Patterns)
 }
 
 /// "1,2.5" → [1.0, 2.5]; each a positive finite rad/s (empty: no basis).
-fn parse_basis(s: &str) -> Result<Vec<f64>, UsageError> {
+fn basis(s: &str) -> Result<Basis, String> {
     s.split(',')
         .map(str::trim)
         .filter(|t| !t.is_empty())
         .map(|t| {
-            let w = real("--basis", t)?;
+            let w = real(t)?;
             if w > 0.0 {
                 Ok(w)
             } else {
-                Err(UsageError(format!(
-                    "--basis: {} is not a positive frequency in rad/s",
-                    quote(t)
-                )))
+                Err(format!("{} is not a positive frequency in rad/s", quote(t)))
             }
         })
-        .collect()
+        .collect::<Result<_, _>>()
+        .map(Basis)
 }
 
-fn parse_simulate(args: &[String]) -> Result<SimulateArgs, UsageError> {
-    let (mut positional, mut out, mut horizon, mut allow) = (Vec::new(), None, None, false);
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        match a.as_str() {
-            "--out" => out = Some(PathBuf::from(value(a, &mut it)?)),
-            "--allow-noncompensable" => allow = true,
-            "--horizon" => {
-                let s = value(a, &mut it)?;
-                let t = real(a, s)?;
-                if t <= 0.0 {
-                    return Err(UsageError(format!(
-                        "--horizon: must be positive (got {})",
-                        quote(s)
-                    )));
-                }
-                horizon = Some(t);
-            }
-            flag if flag.starts_with("--") => {
-                return Err(UsageError(format!(
-                    "simulate: unknown option {}",
-                    quote(flag)
-                )));
-            }
-            _ => positional.push(a.clone()),
-        }
+/// What each scheme is, for `--help`.
+fn scheme_help(s: Scheme) -> &'static str {
+    match s {
+        Scheme::Mrac => "the MRAC (6.20), (7.48)-(7.58), Ch. 6-7",
+        Scheme::Failure => "failure compensation with Lambda_i per pattern, Ch. 8",
+        Scheme::Distributed => "the MRAC behind the distributor C_d with the basis, Ch. 9",
     }
-    let (model, scenario) = match positional.as_slice() {
-        [m, s] => (PathBuf::from(m), PathBuf::from(s)),
-        [] | [_] => {
-            return Err(UsageError(
-                "simulate: give a model file and a scenario file".into(),
-            ));
-        }
-        more => {
-            return Err(UsageError(format!(
-                "simulate: too many arguments ({})",
-                quote(&more.join(" "))
-            )));
+}
+
+/// The schemes codegen knows, as possible values (so `--help` lists them).
+fn scheme_parser() -> impl TypedValueParser<Value = Scheme> {
+    let values = SCHEMES.map(|s| PossibleValue::new(s.name()).help(scheme_help(s)));
+    PossibleValuesParser::new(values).try_map(|s| Scheme::parse(&s).map_err(|e| e.to_string()))
+}
+
+// ---------------------------------------------------------------------------------------
+// Parsed definitions → the public types.
+
+fn source(first: String, arrangement: Option<String>) -> Source {
+    match arrangement {
+        None => Source::File(PathBuf::from(first)),
+        Some(arrangement) => Source::Builtin {
+            frame: first,
+            arrangement,
+        },
+    }
+}
+
+/// The work a subcommand asks for; `completions` asks for its shell's script instead.
+fn into_command(sub: Sub) -> Result<Command, Shell> {
+    Ok(match sub {
+        Sub::Verify(v) => Command::Verify(VerifyArgs {
+            source: source(v.source, v.arrangement),
+            max_failures: v.max_failures,
+            f_max: v.f_max,
+            json: v.json,
+            exact: v.exact,
+            dot: v.dot,
+            allocations: v.allocations,
+            kf_convention: v.kf_convention,
+        }),
+        Sub::Prove(p) => Command::Prove(ProveArgs {
+            source: source(p.source, p.arrangement),
+            out: p.out,
+            theta_deg: p.theta_deg,
+            attitude_box: p.attitude_box,
+            failures: p.failures || p.max_failures.is_some() || p.failures_psi.is_some(),
+            max_failures: p.max_failures,
+            failures_psi: p.failures_psi,
+            cruise_y: p.cruise_y || p.phi_deg.is_some(),
+            phi_deg: p.phi_deg,
+            climb: p.climb,
+            compensated: p.compensated,
+        }),
+        Sub::CheckCert(c) => Command::CheckCert(c.cert, c.model),
+        Sub::Generate(g) => Command::Generate(GenerateArgs {
+            model: g.model,
+            scheme: g.scheme,
+            out: g.out,
+            condition: Some(g.condition),
+            sample_time: Some(g.sample_time),
+            patterns: g.patterns.map(|p| p.0),
+            basis: g.basis.map(|b| b.0),
+            pole: Some(g.pole),
+            compensator: g.compensator,
+            gamma: Some(g.gamma),
+        }),
+        Sub::Simulate(s) => Command::Simulate(SimulateArgs {
+            model: s.model,
+            scenario: s.scenario,
+            out: s.out,
+            horizon: s.horizon,
+            allow_noncompensable: s.allow_noncompensable,
+        }),
+        Sub::Audit => Command::Audit,
+        Sub::Completions { shell } => return Err(shell),
+    })
+}
+
+/// The whole command line, program name first (`std::env::args_os()`).
+///
+/// Help (`-h`, `--help`, `help [COMMAND]`), `--version` and `completions SHELL` print to
+/// stdout and give [`Parsed::Printed`]`(0)`; no argument at all prints the usage on stderr
+/// and gives `Printed(2)`.
+pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Parsed, UsageError> {
+    let args: Vec<OsString> = args.into_iter().collect();
+    match Cli::try_parse_from(&args) {
+        Ok(cli) => match into_command(cli.command) {
+            Ok(command) => Ok(Parsed::Run(Globals { quiet: cli.quiet }, command)),
+            Err(shell) => {
+                let mut out = Vec::new();
+                clap_complete::generate(shell, &mut Cli::command(), "rotorproof", &mut out);
+                crate::print_out(&String::from_utf8_lossy(&out));
+                Ok(Parsed::Printed(0))
+            }
+        },
+        Err(e) => match e.kind() {
+            ErrorKind::DisplayHelp
+            | ErrorKind::DisplayVersion
+            | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+                let _ = e.print();
+                Ok(Parsed::Printed(if e.use_stderr() { 2 } else { 0 }))
+            }
+            _ => Err(one_line(&e, &args)),
+        },
+    }
+}
+
+/// The subcommand a command line names (its first word that is one), if any.
+fn subcommand_of(args: &[OsString]) -> Option<String> {
+    let cmd = Cli::command();
+    args.iter()
+        .skip(1)
+        .filter_map(|a| a.to_str())
+        .find(|a| !a.starts_with('-'))
+        .filter(|a| cmd.find_subcommand(a).is_some())
+        .map(str::to_string)
+}
+
+fn context(e: &clap::Error, kind: ContextKind) -> Vec<String> {
+    match e.get(kind) {
+        Some(ContextValue::String(s)) => vec![s.clone()],
+        Some(ContextValue::Strings(v)) => v.clone(),
+        Some(ContextValue::StyledStr(s)) => vec![s.to_string()],
+        Some(ContextValue::StyledStrs(v)) => v.iter().map(ToString::to_string).collect(),
+        _ => Vec::new(),
+    }
+}
+
+/// "'a'", "'a' or 'b'", "'a', 'b' or 'c'".
+fn alternatives(values: &[String]) -> String {
+    let quoted: Vec<String> = values.iter().map(|v| quote(v)).collect();
+    match quoted.split_last() {
+        None => String::new(),
+        Some((last, [])) => last.clone(),
+        Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
+    }
+}
+
+/// What to give a subcommand whose positional arguments are missing.
+fn missing_hint(sub: &str) -> Option<&'static str> {
+    Some(match sub {
+        "verify" => "give a frame and an arrangement (e.g. octo NNPPNNPP) or a model file",
+        "prove" => "give a model file or a frame and an arrangement",
+        "check-cert" => "give one certificate file, optionally with --model MODEL.json",
+        "generate" => "give a model file",
+        "simulate" => "give a model file and a scenario file",
+        "completions" => "give a shell: bash, zsh, fish, elvish or powershell",
+        _ => return None,
+    })
+}
+
+/// A clap error as one line, with a pointer to the help that explains it.
+fn one_line(e: &clap::Error, args: &[OsString]) -> UsageError {
+    let sub = subcommand_of(args);
+    let prefix = sub.as_ref().map(|s| format!("{s}: ")).unwrap_or_default();
+    let arg = context(e, ContextKind::InvalidArg);
+    let first_arg = arg.first().cloned().unwrap_or_default();
+    // "--f-max <F>" → "--f-max"
+    let flag = first_arg.split(' ').next().unwrap_or_default().to_string();
+    let suggestion = || {
+        let s = context(e, ContextKind::SuggestedArg);
+        let s = if s.is_empty() {
+            context(e, ContextKind::SuggestedSubcommand)
+        } else {
+            s
+        };
+        match s.first() {
+            Some(s) => format!(" (did you mean {}?)", quote(s.trim_matches('\''))),
+            None => String::new(),
         }
     };
-    let out = out.ok_or_else(|| UsageError("simulate: --out DIR is required".into()))?;
-    Ok(SimulateArgs {
-        model,
-        scenario,
-        out,
-        horizon,
-        allow_noncompensable: allow,
-    })
+    let message = match e.kind() {
+        ErrorKind::InvalidUtf8 => {
+            let bad = args
+                .iter()
+                .find(|a| a.to_str().is_none())
+                .map(|a| a.to_string_lossy().into_owned())
+                .unwrap_or_default();
+            format!("{prefix}argument {} is not valid UTF-8", quote(&bad))
+        }
+        ErrorKind::InvalidSubcommand => {
+            let names: Vec<String> = Cli::command()
+                .get_subcommands()
+                .map(|c| c.get_name().to_string())
+                .chain(["help".to_string()])
+                .collect();
+            let got = context(e, ContextKind::InvalidSubcommand);
+            format!(
+                "unknown command {} (commands: {}){}",
+                quote(got.first().map_or("", String::as_str)),
+                names.join(", "),
+                suggestion()
+            )
+        }
+        ErrorKind::UnknownArgument if first_arg.starts_with('-') => {
+            format!(
+                "{prefix}unknown option {}{}",
+                quote(&first_arg),
+                suggestion()
+            )
+        }
+        ErrorKind::UnknownArgument => {
+            format!("{prefix}unexpected argument {}", quote(&first_arg))
+        }
+        ErrorKind::MissingSubcommand => {
+            let names: Vec<String> = Cli::command()
+                .get_subcommands()
+                .map(|c| c.get_name().to_string())
+                .collect();
+            format!("give a command ({})", names.join(", "))
+        }
+        ErrorKind::MissingRequiredArgument => {
+            let positional = arg.iter().any(|a| a.starts_with('<'));
+            match sub.as_deref().and_then(missing_hint) {
+                Some(hint) if positional => format!("{prefix}{hint}"),
+                // "--out <DIR>" → "--out DIR"
+                _ => format!(
+                    "{prefix}{} is required",
+                    arg.join(", ").replace(['<', '>'], "")
+                ),
+            }
+        }
+        ErrorKind::InvalidValue => {
+            let value = context(e, ContextKind::InvalidValue);
+            let value = value.first().map_or("", String::as_str);
+            let valid = context(e, ContextKind::ValidValue);
+            let flag = if flag.starts_with('-') {
+                flag
+            } else {
+                format!("{prefix}{flag}")
+            };
+            if value.is_empty() {
+                format!("{flag} needs a value")
+            } else if valid.is_empty() {
+                format!("{flag}: {} is not a valid value", quote(value))
+            } else {
+                format!(
+                    "{flag}: {} is not {}{}",
+                    quote(value),
+                    alternatives(&valid),
+                    suggestion()
+                )
+            }
+        }
+        ErrorKind::ValueValidation => {
+            let why = std::error::Error::source(e)
+                .map(ToString::to_string)
+                .unwrap_or_else(|| "invalid value".to_string());
+            if flag.starts_with('-') {
+                format!("{flag}: {why}")
+            } else {
+                format!("{prefix}{flag}: {why}")
+            }
+        }
+        _ => {
+            let text = e.render().to_string();
+            let line = text.lines().next().unwrap_or_default();
+            format!("{prefix}{}", line.strip_prefix("error: ").unwrap_or(line))
+        }
+    };
+    let help = match &sub {
+        Some(s) => format!("rotorproof {s} --help"),
+        None => "rotorproof --help".to_string(),
+    };
+    UsageError(format!("{message} (see '{help}')"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn run(line: &str) -> Result<Parsed, UsageError> {
+        parse(
+            std::iter::once("rotorproof")
+                .chain(line.split_whitespace())
+                .map(OsString::from),
+        )
+    }
+
+    fn command(line: &str) -> Command {
+        match run(line) {
+            Ok(Parsed::Run(_, c)) => c,
+            other => panic!("{line}: {other:?}"),
+        }
+    }
+
+    fn error(line: &str) -> String {
+        match run(line) {
+            Err(e) => e.0,
+            other => panic!("{line}: {other:?}"),
+        }
+    }
+
+    #[test]
+    fn the_definitions_are_consistent() {
+        Cli::command().debug_assert();
+    }
+
+    #[test]
+    fn equals_and_space_forms_agree() {
+        assert_eq!(
+            command("verify hexa NNPPNP --max-failures=1 --f-max=5/2"),
+            command("verify hexa NNPPNP --max-failures 1 --f-max 5/2")
+        );
+        // A value may start with '-': it is refused by its validation, not taken as a flag.
+        assert!(error("verify q.json --f-max=-1").contains("--f-max: must be positive"));
+    }
+
+    #[test]
+    fn prove_implications_hold() {
+        let Command::Prove(p) = command("prove quad X --max-failures 1 --phi-deg (-10,10)") else {
+            panic!("not prove")
+        };
+        assert!(p.failures && p.cruise_y);
+        assert_eq!(
+            p.source,
+            Source::Builtin {
+                frame: "quad".into(),
+                arrangement: "X".into()
+            }
+        );
+        assert_eq!(p.phi_deg.map(|r| (r.1, r.3)), Some((true, true)));
+    }
+
+    #[test]
+    fn usage_errors_are_one_line_and_point_to_help() {
+        for (line, wanted) in [
+            (
+                "verify hexa NPNPNP --fast",
+                "verify: unknown option '--fast'",
+            ),
+            (
+                "verify hexa NPNPNP --max-failures",
+                "--max-failures needs a value",
+            ),
+            (
+                "verify hexa NPNPNP --f-max -3",
+                "--f-max: must be positive (got -3)",
+            ),
+            (
+                "verify q.json --kf-convention fixed",
+                "--kf-convention: 'fixed' is not 'moving' or 'text'",
+            ),
+            ("fly", "unknown command 'fly'"),
+            ("verify", "verify: give a frame and an arrangement"),
+            ("verify a b c", "verify: unexpected argument 'c'"),
+            (
+                "generate m.json --out x",
+                "generate: --scheme SCHEME is required",
+            ),
+            (
+                "generate m.json --out x --scheme fast",
+                "--scheme: 'fast' is not 'mrac', 'failure' or 'distributed'",
+            ),
+            (
+                "prove m.json --theta-deg -190,10",
+                "--theta-deg: need -180 < LO",
+            ),
+            ("audit x", "audit: unexpected argument 'x'"),
+            ("verify q.json --json=yes", "verify: "),
+        ] {
+            let e = error(line);
+            assert!(e.contains(wanted), "{line}: {e}");
+            assert!(!e.contains('\n'), "{line}: {e}");
+            assert!(e.ends_with("--help')"), "{line}: {e}");
+        }
+        assert!(error("verify q.json --max-failures two").ends_with(
+            "--max-failures: 'two' is not a whole number (see 'rotorproof verify --help')"
+        ));
+    }
+
+    #[test]
+    fn quiet_is_global() {
+        for line in ["--quiet audit", "audit --quiet", "audit -q"] {
+            match run(line) {
+                Ok(Parsed::Run(g, Command::Audit)) => assert!(g.quiet, "{line}"),
+                other => panic!("{line}: {other:?}"),
+            }
+        }
+        match run("audit") {
+            Ok(Parsed::Run(g, _)) => assert!(!g.quiet),
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn generate_defaults_come_from_the_definitions() {
+        let Command::Generate(g) = command("generate m.json --scheme mrac --out x") else {
+            panic!("not generate")
+        };
+        assert_eq!(g.condition.as_deref(), Some("hover"));
+        assert_eq!(g.sample_time, Some(0.001));
+        assert_eq!(g.pole, Some(Q::from(1)));
+        assert_eq!(g.gamma, Some(1.0));
+        assert_eq!((g.patterns, g.basis), (None, None));
+    }
 }

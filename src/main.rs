@@ -20,29 +20,19 @@ pub enum Exit {
 }
 
 fn main() -> ExitCode {
-    // A non-UTF-8 argument is a usage error, not a panic (std::env::args panics).
-    let args: Result<Vec<String>, _> = std::env::args_os()
-        .skip(1)
-        .map(|a| a.into_string())
-        .collect();
-    let args = match args {
-        Ok(a) => a,
-        Err(bad) => {
-            let shown = rotorproof_field::quote(&bad.to_string_lossy());
-            eprintln!(
-                "error: argument {shown} is not valid UTF-8 (run 'rotorproof help' for usage)"
-            );
-            return ExitCode::from(Exit::BadInput as u8);
-        }
-    };
-    let code = match cli::parse(&args) {
+    // From args_os: a non-UTF-8 argument is a usage error, not a panic.
+    let code = match cli::parse(std::env::args_os()) {
         Err(e) => {
-            eprintln!("error: {e} (run 'rotorproof help' for usage)");
-            Exit::BadInput
+            e.print();
+            Exit::BadInput as u8
         }
-        Ok(cmd) => run(cmd),
+        Ok(cli::Parsed::Printed(code)) => code,
+        Ok(cli::Parsed::Run(globals, cmd)) => {
+            cli::set_globals(globals);
+            run(cmd) as u8
+        }
     };
-    ExitCode::from(code as u8)
+    ExitCode::from(code)
 }
 
 /// Writes to stdout; a closed pipe (`| head`) is not an error worth a panic.
@@ -53,10 +43,6 @@ fn print_out(text: &str) {
 
 fn run(cmd: cli::Command) -> Exit {
     match cmd {
-        cli::Command::Help => {
-            print_out(&format!("{}\n", cli::USAGE));
-            Exit::Ok
-        }
         cli::Command::Prove(args) => prove::run(&args),
         cli::Command::CheckCert(path, model) => prove::check_cert(&path, model.as_deref()),
         cli::Command::Simulate(args) => simulate::run(&args),
@@ -113,9 +99,11 @@ fn run(cmd: cli::Command) -> Exit {
                     let json = serde_json::to_string_pretty(&report::to_json(&v, args.allocations));
                     json.expect("JSON values serialize") + "\n"
                 } else {
-                    report::to_tables(&v, args.allocations)
+                    report::to_tables(&v, args.allocations, args.exact)
                 };
                 print_out(&text);
+                // Diagnostics on stderr, after the results.
+                eprint!("{}", report::expectation_lines(&v));
                 exit
             }
         },

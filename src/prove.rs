@@ -23,7 +23,7 @@ use std::path::Path;
 use std::time::Instant;
 
 fn progress(msg: &str) {
-    if std::io::stderr().is_terminal() {
+    if std::io::stderr().is_terminal() && !crate::cli::globals().quiet {
         eprintln!("… {msg}");
     }
 }

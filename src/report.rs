@@ -4,7 +4,7 @@ use crate::cli::KfConvention;
 use crate::verify::Verification;
 use rotorproof_design::{Compensation, ConditionReport, ResolvedAngle};
 use rotorproof_failures::{Pattern, PatternVerdict, allocation, sign_pattern};
-use rotorproof_field::{OrderedField, Q, Q23};
+use rotorproof_field::{OrderedField, Q, Q23, quote};
 use rotorproof_matrix::Matrix;
 use serde_json::{Value, json};
 use std::fmt::Write;
@@ -113,10 +113,91 @@ pub fn to_json(v: &Verification, allocations: bool) -> Value {
     })
 }
 
-fn ttw(v: &PatternVerdict) -> String {
-    v.min_thrust_to_weight
-        .as_ref()
-        .map_or("-".into(), |t| format!("{:.4}  ({t})", t.to_f64()))
+/// Tables wrap prose at this many columns (README: output fits 100 columns).
+const WIDTH: usize = 100;
+
+/// An exact value's text in a table column: up to this long, else a decimal (`--exact`: always).
+const SHORT_EXACT: usize = 40;
+
+fn ttw(v: &PatternVerdict, exact: bool) -> String {
+    v.min_thrust_to_weight.as_ref().map_or("-".into(), |t| {
+        let text = t.to_string();
+        if exact || text.chars().count() <= SHORT_EXACT {
+            format!("{:.4}  ({text})", t.to_f64())
+        } else {
+            format!("{:.4}", t.to_f64())
+        }
+    })
+}
+
+/// The ACAI with enough digits that a positive value never reads as zero.
+fn acai_text(x: f64) -> String {
+    if x == 0.0 {
+        "0".into()
+    } else if x.abs() >= 1e-3 {
+        format!("{x:.4}")
+    } else {
+        format!("{x:.3e}")
+    }
+}
+
+/// A double to 6 significant digits ("0.490544", "-1697.24", "1772.00", "1.20000e-7").
+fn decimal(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return if x == 0.0 { "0".into() } else { x.to_string() };
+    }
+    let magnitude = x.abs().log10().floor() as i32;
+    if !(-4..9).contains(&magnitude) {
+        return format!("{x:.5e}");
+    }
+    // Trailing zeros stay: "1772.00" is a rounded value, "1772" would read as exact.
+    let places = (5 - magnitude).max(0) as usize;
+    format!("{x:.places$}")
+}
+
+/// An exact value's text as it is when it is an integer or a short decimal, else (without
+/// `--exact`) its value to 6 significant digits.
+fn shown(exact_text: &str, value: f64, exact: bool) -> String {
+    let plain = exact_text.len() <= 10
+        && exact_text
+            .chars()
+            .all(|c| c.is_ascii_digit() || c == '-' || c == '.');
+    if exact || plain {
+        exact_text.to_string()
+    } else {
+        decimal(value)
+    }
+}
+
+/// A rational: its decimal text when it terminates and is short; else as [`shown`].
+fn shown_q(x: &Q, exact: bool) -> String {
+    shown(&x.to_decimal_string(), x.to_f64(), exact)
+}
+
+/// An exact rational given as text (k_f*): as [`shown_q`], the text itself if unreadable.
+fn shown_text(text: &str, exact: bool) -> String {
+    Q::parse(text).map_or_else(|_| text.to_string(), |q| shown_q(&q, exact))
+}
+
+/// Where the rotors are: their arm angles from x_B, counter-clockwise, rotor 1 first.
+fn arms_text(a: &rotorproof_airframe::Airframe) -> String {
+    let degrees: Vec<String> = a
+        .rotors
+        .iter()
+        .map(|r| {
+            let d =
+                r.y.to_f64()
+                    .atan2(r.x.to_f64())
+                    .to_degrees()
+                    .rem_euclid(360.0);
+            if (d - d.round()).abs() < 1e-9 {
+                format!("{}°", d.round() as i64 % 360)
+            } else {
+                format!("{d:.2}°")
+            }
+        })
+        .collect();
+    format!("arms at {} from x_B, rotor 1 first", degrees.join(", "))
 }
 
 /// "cannot hover: …" for an aircraft that cannot hover with every rotor working.
@@ -131,14 +212,27 @@ fn hover_line(v: &Verification) -> Option<String> {
     Some(format!("cannot hover: {why}; no failure analysis applies"))
 }
 
-pub fn to_tables(v: &Verification, allocations: bool) -> String {
+/// The stated expectations the mathematics contradicts, one `EXPECTATION FAILED: …` line
+/// each, unwrapped (for stderr: diagnostics, one per line, as errors are).
+pub fn expectation_lines(v: &Verification) -> String {
+    v.broken_expectations
+        .iter()
+        .map(|b| format!("EXPECTATION FAILED: {b}\n"))
+        .collect()
+}
+
+/// The report as tables within 100 columns; `exact`: long exact values (K_p, trims,
+/// thresholds) exactly instead of as decimals.
+pub fn to_tables(v: &Verification, allocations: bool, exact: bool) -> String {
     let a = &v.airframe;
     let mut s = String::new();
+    // Verdict lines ("cannot hover", "INFEASIBLE: condition …") stay one line each, as
+    // diagnostics do, so that they can be matched whole; shipped models print none.
     if let Some(line) = hover_line(v) {
         let _ = writeln!(s, "{line}");
     }
     for n in &v.notes {
-        let _ = writeln!(s, "{n}");
+        wrap_into(&mut s, n, "", "  ");
     }
     let limit = a
         .f_max
@@ -146,14 +240,22 @@ pub fn to_tables(v: &Verification, allocations: bool) -> String {
         .map_or("none (thrusts in [0, ∞))".into(), |f| {
             format!("{} N per rotor", f.to_decimal_string())
         });
-    let _ = writeln!(
-        s,
-        "airframe  {} ({}), {} rotors, spins {} from rotor 1",
-        a.name,
-        v.source,
-        a.rotor_count(),
-        a.arrangement()
+    let written = a.resolved_from.as_ref().map_or(String::new(), |r| {
+        format!(", written {}", quote(&r.written))
+    });
+    wrap_into(
+        &mut s,
+        &format!(
+            "airframe  {} ({}{written}), {} rotors, spins {} from rotor 1",
+            a.name,
+            v.source,
+            a.rotor_count(),
+            a.arrangement()
+        ),
+        "",
+        "          ",
     );
+    wrap_into(&mut s, &arms_text(a), "          ", "            ");
     let _ = writeln!(
         s,
         "          m = {} kg, g = {} m/s², thrust limit {limit}\n",
@@ -184,11 +286,11 @@ pub fn to_tables(v: &Verification, allocations: bool) -> String {
     for p in v.analysis.compensable() {
         let _ = writeln!(
             s,
-            "{:<14} {:>4} {:>10.4}  {}",
+            "{:<14} {:>4} {:>10}  {}",
             p.pattern.to_string(),
             p.rank,
-            p.acai,
-            ttw(p)
+            acai_text(p.acai),
+            ttw(p, exact)
         );
     }
     let minimal: Vec<Vec<usize>> = v
@@ -197,7 +299,13 @@ pub fn to_tables(v: &Verification, allocations: bool) -> String {
         .iter()
         .map(|p| p.failed())
         .collect();
-    let _ = writeln!(s, "\nminimal non-compensable sets: {}", sets(&minimal));
+    let _ = writeln!(s);
+    wrap_into(
+        &mut s,
+        &format!("minimal non-compensable sets: {}", sets(&minimal)),
+        "",
+        "  ",
+    );
     match (
         v.lattice.closed_under_subsets,
         v.lattice.tolerates_any,
@@ -206,19 +314,20 @@ pub fn to_tables(v: &Verification, allocations: bool) -> String {
         (Some(closed), Some(any), Some(seq)) => {
             let _ = writeln!(
                 s,
-                "compensability closed under subsets: {}; any {any} failure(s) tolerated; longest safe failure sequence: {seq}",
+                "compensability closed under subsets: {}; any {any} failure(s) tolerated",
                 if closed { "yes" } else { "no" },
             );
+            let _ = writeln!(s, "longest safe failure sequence: {seq}");
         }
         _ => {
             let _ = writeln!(
                 s,
-                "no failure is tolerated: without failures the aircraft cannot hover (see the first line)"
+                "no failure is tolerated: without failures the aircraft cannot hover (see line 1)"
             );
         }
     }
     if let Some(d) = &v.distributor {
-        distributor_table(&mut s, d, a.distributor.is_some());
+        distributor_table(&mut s, d, a.distributor.is_some(), exact);
     }
     if allocations {
         allocation_tables(&mut s, v);
@@ -227,6 +336,7 @@ pub fn to_tables(v: &Verification, allocations: bool) -> String {
         let view = CondView {
             f_max: a.f_max.clone().map(Q23::from),
             kf: v.kf_convention,
+            exact,
         };
         conditions_section(&mut s, &v.conditions, v.compensation.as_ref(), &view);
     }
@@ -241,13 +351,15 @@ pub fn to_tables(v: &Verification, allocations: bool) -> String {
     if let Some(line) = hover_line(v) {
         let _ = writeln!(s, "{}", line.replacen("cannot hover", "CANNOT HOVER", 1));
     }
-    for b in &v.broken_expectations {
-        let _ = writeln!(s, "EXPECTATION FAILED: {b}");
-    }
     s
 }
 
-fn distributor_table(s: &mut String, d: &rotorproof_failures::DistributorCheck, from_model: bool) {
+fn distributor_table(
+    s: &mut String,
+    d: &rotorproof_failures::DistributorCheck,
+    from_model: bool,
+    exact: bool,
+) {
     let src = if from_model {
         "the model's C_d"
     } else {
@@ -260,7 +372,7 @@ fn distributor_table(s: &mut String, d: &rotorproof_failures::DistributorCheck, 
     );
     let _ = writeln!(
         s,
-        "(det = det(C_a(I-σ)C_d); signs = leading principal minors of K_p·C_a(I-σ)·C_d at hover, ψ = 0)"
+        "(det = det(C_a(I-σ)C_d); signs: leading principal minors of K_p·C_a(I-σ)·C_d at hover, ψ = 0)"
     );
     let _ = writeln!(
         s,
@@ -268,13 +380,18 @@ fn distributor_table(s: &mut String, d: &rotorproof_failures::DistributorCheck, 
         "pattern", "det", "signs"
     );
     for r in &d.rows {
+        let text = r.det.to_string();
+        let shown = if exact || text.chars().count() <= SHORT_EXACT {
+            text
+        } else {
+            "(--exact)".into()
+        };
         let _ = writeln!(
             s,
-            "{:<14} {:>10.5}  {:<6} {}",
+            "{:<14} {:>10.5}  {:<6} {shown}",
             r.pattern.to_string(),
             r.det.to_f64(),
             sign_pattern(&r.minor_signs),
-            r.det
         );
     }
     if d.rows.is_empty() {
@@ -441,7 +558,16 @@ MRAC design conditions at the envelope's operating conditions"
     );
     let _ = writeln!(
         s,
-        "(model (3.1)-(3.9), drag -c_t·v; inputs F_z, T_x, T_y, T_z; outputs z_E, y_E, x_E, ψ; d_i(s) = (s+1)^k)"
+        "(model (3.1)-(3.9), drag -c_t·v; inputs F_z, T_x, T_y, T_z; outputs z_E, y_E, x_E, ψ;"
+    );
+    let _ = writeln!(
+        s,
+        " d_i(s) = (s+1)^k{})",
+        if view.exact {
+            ""
+        } else {
+            "; long exact values to 6 significant digits, exactly with --exact"
+        }
     );
     for (i, c) in conds.iter().enumerate() {
         condition_block(s, i + 1, c, view);
@@ -478,16 +604,24 @@ K_p minor signs at every condition: {}",
             .conditions
             .first()
             .map_or(String::new(), |c| diagonal_text(&c.interactor_strings));
+        let _ = writeln!(s, "with W_c(s) = diag({}):", k.compensator.join(", "));
+        wrap_into(
+            s,
+            &format!(
+                "one diagonal ξ_m at every condition: {}{}",
+                yes(k.uniform_diagonal),
+                if k.uniform_diagonal {
+                    format!(" ({xi})")
+                } else {
+                    String::new()
+                }
+            ),
+            "  ",
+            "    ",
+        );
         let _ = writeln!(
             s,
-            "with W_c(s) = diag({}): one diagonal ξ_m at every condition: {}{}; K_pc minor signs: {}",
-            k.compensator.join(", "),
-            yes(k.uniform_diagonal),
-            if k.uniform_diagonal {
-                format!(" ({xi})")
-            } else {
-                String::new()
-            },
+            "  K_pc minor signs: {}",
             signs.into_iter().collect::<Vec<_>>().join(", ")
         );
     }
@@ -497,6 +631,8 @@ K_p minor signs at every condition: {}",
 struct CondView {
     f_max: Option<Q23>,
     kf: KfConvention,
+    /// `--exact`: long exact values as they are, not as decimals.
+    exact: bool,
 }
 
 /// A note when the distributor puts a rotor outside [0, f_max] at the trim.
@@ -532,23 +668,28 @@ fn condition_block(s: &mut String, n: usize, c: &ConditionReport, view: &CondVie
         ang(theta),
         ang(psi)
     );
-    let v: Vec<String> = c.velocity.iter().map(Q::to_string).collect();
+    let v: Vec<String> = c.velocity.iter().map(|x| shown_q(x, view.exact)).collect();
     let u: Vec<String> = c
         .input_names
         .iter()
         .zip(&c.trim_inputs)
-        .map(|(n, x)| format!("{n} = {x}"))
+        .map(|(n, x)| format!("{n} = {}", shown_q(x, view.exact)))
         .collect();
-    let _ = writeln!(
-        s,
-        "    trim: velocity ({}) m/s; {}",
-        v.join(", "),
-        u.join(", ")
-    );
+    let mut items = vec![format!("trim: velocity ({}) m/s;", v.join(", "))];
+    items.extend(u.iter().enumerate().map(|(i, x)| {
+        let sep = if i + 1 < u.len() { "," } else { "" };
+        format!("{x}{sep}")
+    }));
+    wrap_items(s, &items, "    ", "      ");
     if let Some(why) = &c.infeasible {
-        let _ = writeln!(
+        wrap_into(
             s,
-            "    INFEASIBLE: {why}; the verdicts below describe the linearization only, (A1)-(A4) do not hold here"
+            &format!(
+                "INFEASIBLE: {why}; the verdicts below describe the linearization only, \
+                 (A1)-(A4) do not hold here"
+            ),
+            "    ",
+            "      ",
         );
     }
     for note in c
@@ -557,7 +698,7 @@ fn condition_block(s: &mut String, n: usize, c: &ConditionReport, view: &CondVie
         .cloned()
         .chain(thrust_note(c, view.f_max.as_ref()))
     {
-        let _ = writeln!(s, "    note: {note}");
+        wrap_into(s, &note, "    note: ", "          ");
     }
     match &c.interactor_error {
         Some(e) => {
@@ -576,13 +717,12 @@ fn condition_block(s: &mut String, n: usize, c: &ConditionReport, view: &CondVie
         }
     }
     if !c.kp_exact.is_empty() {
-        let _ = writeln!(s, "    K_p =");
-        grid(s, "      ", &c.kp_exact);
+        kp_block(s, c, view.exact);
     }
     let a = &c.assumptions;
     let _ = writeln!(
         s,
-        "    minor signs {}; (A1) minimum phase {}; (A2) stabilizable {}, detectable {}; (A3) full rank {}; (A4) minors nonzero {}",
+        "    minor signs {}; (A1) minimum phase {}; (A2) stabilizable {}, detectable {};",
         if c.minor_signs.is_empty() {
             "-"
         } else {
@@ -591,6 +731,10 @@ fn condition_block(s: &mut String, n: usize, c: &ConditionReport, view: &CondVie
         yes(a.minimum_phase),
         yes(a.stabilizable),
         yes(a.detectable),
+    );
+    let _ = writeln!(
+        s,
+        "    (A3) full rank {}; (A4) minors nonzero {}",
         yes(a.full_rank),
         yes(a.minors_nonzero)
     );
@@ -600,16 +744,21 @@ fn condition_block(s: &mut String, n: usize, c: &ConditionReport, view: &CondVie
         } else {
             format!("a different plant, K_p minor signs {}", d.kp_minor_signs)
         };
-        let _ = writeln!(
+        wrap_into(
             s,
-            "    through C_a·C_d (C_a·C_d = I: {}): {same}",
-            yes(d.right_inverse)
+            &format!(
+                "through C_a·C_d (C_a·C_d = I: {}): {same}",
+                yes(d.right_inverse)
+            ),
+            "    ",
+            "      ",
         );
     }
     if let Some(n) = &c.nominal {
         let kf = kf_of(n, view.kf)
             .as_ref()
             .map_or("none (pole at 0)".to_string(), |k| {
+                let k: Vec<String> = k.iter().map(|x| shown_text(x, view.exact)).collect();
                 format!("({})", k.join(", "))
             });
         let kf = match view.kf {
@@ -618,10 +767,50 @@ fn condition_block(s: &mut String, n: usize, c: &ConditionReport, view: &CondVie
         };
         let _ = writeln!(
             s,
-            "    nominal controller: K_r* = K_p⁻¹, K_x* from ξ_m; closed loop = ξ_m⁻¹: {}; k_f* = {kf}; D_s signs {}",
+            "    nominal controller: K_r* = K_p⁻¹, K_x* from ξ_m; closed loop = ξ_m⁻¹: {}; D_s signs {}",
             yes(n.closed_loop_is_reference_model),
             n.ds_signs
         );
+        wrap_into(s, &format!("k_f* = {kf}"), "      ", "        ");
+    }
+}
+
+/// K_p as an aligned matrix: exact when every entry is short (or with `--exact`, when the
+/// matrix fits), else to 6 significant digits; with `--exact` and too wide, one entry a line.
+fn kp_block(s: &mut String, c: &ConditionReport, exact: bool) {
+    let value = |i: usize, j: usize| c.kp_value.get(i).and_then(|r| r.get(j)).copied();
+    let rows: Vec<Vec<String>> = c
+        .kp_exact
+        .iter()
+        .enumerate()
+        .map(|(i, r)| {
+            r.iter()
+                .enumerate()
+                .map(|(j, x)| match value(i, j) {
+                    Some(v) => shown(x, v, exact),
+                    None => x.clone(),
+                })
+                .collect()
+        })
+        .collect();
+    let mut block = String::new();
+    grid(&mut block, "      ", &rows);
+    let fits = block.lines().all(|l| l.chars().count() <= WIDTH);
+    if fits {
+        let _ = writeln!(s, "    K_p =");
+        s.push_str(&block);
+    } else {
+        let _ = writeln!(s, "    K_p (rows i, columns j; entries not listed are 0):");
+        for (i, r) in c.kp_exact.iter().enumerate() {
+            for (j, x) in r.iter().enumerate().filter(|(_, x)| x.as_str() != "0") {
+                wrap_into(
+                    s,
+                    &format!("K_p[{},{}] = {x}", i + 1, j + 1),
+                    "      ",
+                    "        ",
+                );
+            }
+        }
     }
 }
 
@@ -667,7 +856,7 @@ fn wrap_into(s: &mut String, text: &str, first: &str, rest: &str) {
     let mut fresh = true;
     for word in text.split(' ') {
         let width = line.chars().count() + usize::from(!fresh) + word.chars().count();
-        if !fresh && width > 100 {
+        if !fresh && width > WIDTH {
             let _ = writeln!(s, "{line}");
             line = rest.to_string();
             fresh = true;
@@ -677,12 +866,32 @@ fn wrap_into(s: &mut String, text: &str, first: &str, rest: &str) {
         }
         // A word longer than a line (a long expression) is cut at the margin.
         for c in word.chars() {
-            if line.chars().count() >= 100 {
+            if line.chars().count() >= WIDTH {
                 let _ = writeln!(s, "{line}");
                 line = rest.to_string();
             }
             line.push(c);
         }
+        fresh = false;
+    }
+    let _ = writeln!(s, "{line}");
+}
+
+/// `items` joined by spaces after `first`, broken between items (never inside one) into
+/// lines of at most 100 columns, continuation lines after `rest`.
+fn wrap_items(s: &mut String, items: &[String], first: &str, rest: &str) {
+    let mut line = first.to_string();
+    let mut fresh = true;
+    for item in items {
+        if !fresh && line.chars().count() + 1 + item.chars().count() > WIDTH {
+            let _ = writeln!(s, "{line}");
+            line = rest.to_string();
+            fresh = true;
+        }
+        if !fresh {
+            line.push(' ');
+        }
+        line.push_str(item);
         fresh = false;
     }
     let _ = writeln!(s, "{line}");

@@ -151,7 +151,7 @@ fn execute(args: &SimulateArgs) -> Result<Exit, String> {
 
 /// A progress line on stderr, only when stderr is a terminal.
 fn progress(label: &'static str) -> impl FnMut(f64) {
-    let tty = std::io::stderr().is_terminal();
+    let tty = std::io::stderr().is_terminal() && !crate::cli::globals().quiet;
     let mut last = -1i64;
     move |f| {
         let pct = (f * 100.0) as i64;

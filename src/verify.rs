@@ -112,6 +112,13 @@ pub fn run(args: &VerifyArgs) -> Result<(Verification, Exit), String> {
     if let Some(path) = &args.dot {
         std::fs::write(path, v.lattice.to_dot())
             .map_err(|e| format!("--dot {}: cannot write: {e}", path.display()))?;
+        if !crate::cli::globals().quiet {
+            eprintln!(
+                "wrote {} (Graphviz DOT, the failure lattice: {} nodes)",
+                path.display(),
+                v.analysis.verdicts.len()
+            );
+        }
     }
     Ok((v, exit))
 }
