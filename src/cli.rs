@@ -163,6 +163,8 @@ pub enum Command {
 }
 
 /// What the command line asks for.
+// Parsed once per run: the size of the largest variant does not matter.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug)]
 pub enum Parsed {
     /// Do the work.
@@ -197,6 +199,8 @@ struct Cli {
     command: Sub,
 }
 
+// Parsed once per run: the size of the largest variant does not matter.
+#[allow(clippy::large_enum_variant)]
 #[derive(Subcommand, Debug)]
 enum Sub {
     /// Which rotor failures the aircraft compensates, and the MRAC conditions (A1)–(A4) at
