@@ -184,6 +184,9 @@ fn every_subcommand_has_help_with_its_defaults() {
             "{sub}: {long}"
         );
         assert!(short.lines().count() <= long.lines().count(), "{sub}");
+        for line in long.lines().chain(short.lines()) {
+            assert!(line.chars().count() <= 100, "{sub} --help: {line}");
+        }
         assert_eq!(help(&["help", &sub]), long, "help {sub}");
     }
     // Defaults come from the parser's definitions, not from prose elsewhere.
