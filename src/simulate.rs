@@ -46,7 +46,7 @@ fn load(args: &SimulateArgs) -> Result<(rotorproof_airframe::Airframe, Scenario)
             .set_horizon(t, "--horizon")
             .map_err(|e| e.to_string())?;
     }
-    let in_scenario = |e: rotorproof_sim::SimError| format!("{}: {e}", args.scenario.display());
+    let in_scenario = |e: rotorproof_json::PathError| format!("{}: {e}", args.scenario.display());
     scenario
         .check_against(airframe.rotor_count())
         .map_err(in_scenario)?;
@@ -75,7 +75,7 @@ fn refuse_noncompensable(
     a: &rotorproof_airframe::Airframe,
     s: &Scenario,
 ) -> Result<(), String> {
-    let in_scenario = |e: rotorproof_sim::SimError| format!("{}: {e}", args.scenario.display());
+    let in_scenario = |e: rotorproof_json::PathError| format!("{}: {e}", args.scenario.display());
     let Some((set, t)) = first_noncompensable(a, &s.failures).map_err(in_scenario)? else {
         return Ok(());
     };
@@ -120,7 +120,7 @@ fn execute(args: &SimulateArgs) -> Result<Exit, String> {
     let mut baseline = registry::controller(&scenario.controller, false).ok_or_else(unlinked)?;
     let plant = Plant::new(&airframe, &scenario.overrides)
         .map_err(|e| format!("{}: {e}", args.model.display()))?;
-    let in_scenario = |e: rotorproof_sim::SimError| format!("{}: {e}", args.scenario.display());
+    let in_scenario = |e: rotorproof_json::PathError| format!("{}: {e}", args.scenario.display());
     let a = simulate(
         &plant,
         &scenario,

@@ -1,9 +1,9 @@
 //! Built-in frame families and the dissertation's arrangement names.
 
 use crate::model::{Airframe, Alias, Envelope, Expectations, Rotor, Spin};
-use crate::parse::ModelError;
 use rotorproof_field::trig::{cos_15, sin_15};
 use rotorproof_field::{Field, Q, Q23};
+use rotorproof_json::PathError;
 
 /// Family name → rotor count.
 pub const FAMILIES: [(&str, usize); 4] = [("quad", 4), ("hexa", 6), ("octo", 8), ("dodeca", 12)];
@@ -79,10 +79,10 @@ fn first_arm_15(family: &str, written: &str) -> i64 {
 pub fn resolve_arrangement(
     family: &str,
     written: &str,
-) -> Result<(Vec<Spin>, Option<Alias>), ModelError> {
+) -> Result<(Vec<Spin>, Option<Alias>), PathError> {
     let n = family_rotor_count(family).ok_or_else(|| {
         let known: Vec<&str> = FAMILIES.iter().map(|(f, _)| *f).collect();
-        ModelError::new(
+        PathError::new(
             "frame",
             format!(
                 "unknown frame {} (known: {})",
@@ -112,7 +112,7 @@ pub fn resolve_arrangement(
     let letters: Option<Vec<Spin>> = spins.chars().map(Spin::from_letter).collect();
     match letters {
         Some(s) if s.len() == n => Ok((s, note)),
-        _ => Err(ModelError::new(
+        _ => Err(PathError::new(
             "arrangement",
             format!(
                 "{} is not an arrangement of {family}: expected {n} letters, each N or P{}",
@@ -170,7 +170,7 @@ pub(crate) fn table_6_1() -> [(&'static str, Q); 8] {
 
 /// A built-in airframe: `family` with `arrangement`, Table 6.1's parameters
 /// (m = 2 kg), no thrust limit.
-pub fn builtin(family: &str, arrangement: &str) -> Result<Airframe, ModelError> {
+pub fn builtin(family: &str, arrangement: &str) -> Result<Airframe, PathError> {
     let (spins, resolved_from) = resolve_arrangement(family, arrangement)?;
     let p: std::collections::BTreeMap<&str, Q> = table_6_1().into_iter().collect();
     let rotors = regular_rotors(&spins, &p["d"], first_arm_15(family, arrangement), true)

@@ -10,7 +10,7 @@
 //! directions are exact in Q(√2,√3); a constructed [`Airframe`] has been
 //! validated (4..=16 rotors, distinct positions, positive mass, inertia, c_m,
 //! g and thrust limit), so later stages never re-check it. A bad model yields a
-//! [`ModelError`] naming the JSON path and the problem. Names the dissertation
+//! [`rotorproof_json::PathError`] naming the JSON path and the problem. Names the dissertation
 //! uses for arrangements resolve to the real arrangement with a visible
 //! [`Alias`] note; nothing the user wrote is changed silently. Envelope
 //! conditions are kept exactly as written (degrees, half-angle tangents,
@@ -31,4 +31,4 @@ pub use model::{
     Envelope, EnvelopeExpectations, Expectations, MAX_DENOMINATOR_LIMIT, MAX_ROTORS, MIN_ROTORS,
     OperatingCondition, ProofEnvelope, Rotor, Spin,
 };
-pub use parse::{ModelError, parse_model};
+pub use parse::parse_model;

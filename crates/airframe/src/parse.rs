@@ -2,7 +2,11 @@
 //!
 //! Numbers may be JSON numbers or strings ("0.225", "9/40"); either way their
 //! text is read exactly (serde_json keeps number text: `arbitrary_precision`).
-//! Unknown keys are errors, so a misspelt field is never silently ignored.
+//! Distributor entries may also be written as `verify` prints elements of
+//! Q(√2, √3) ("5√2/8", "3/16 + √2/32"). Unknown keys are errors, so a misspelt
+//! field is never silently ignored. The walking ([`Node`], [`Obj`]) and the
+//! error type ([`PathError`]) are rotorproof-json's; this module knows the
+//! model format.
 
 use crate::family::{known_alias_note, regular_rotors};
 use crate::model::{
@@ -11,202 +15,17 @@ use crate::model::{
     OperatingCondition, ProofEnvelope, Rotor, Spin,
 };
 use rotorproof_field::trig::{cos_15, multiple_of_15, sin_15};
-use rotorproof_field::{Field, NumberLimits, OrderedField, Q, Q23, quote, shorten_key};
-use rotorproof_json::Limits;
+use rotorproof_field::{Field, OrderedField, Q, Q23, quote};
+use rotorproof_json::{Limits, Node, Obj, PathError, join};
 use rotorproof_matrix::Matrix;
-use serde_json::{Map, Value};
-use std::cell::RefCell;
-use std::collections::BTreeSet;
-use std::fmt;
+use serde_json::Value;
 
-/// A problem with a model, at a JSON path such as `frame.regular.arm_length`.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct ModelError {
-    pub path: String,
-    pub problem: String,
-}
-
-impl ModelError {
-    pub fn new(path: impl Into<String>, problem: impl Into<String>) -> ModelError {
-        ModelError {
-            path: path.into(),
-            problem: problem.into(),
-        }
-    }
-}
-
-impl fmt::Display for ModelError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if self.path.is_empty() {
-            write!(f, "{}", self.problem)
-        } else {
-            write!(f, "{}: {}", self.path, self.problem)
-        }
-    }
-}
-
-impl std::error::Error for ModelError {}
-
-type Res<T> = Result<T, ModelError>;
-
-/// A JSON value and where it sits.
-#[derive(Clone, Copy)]
-struct Node<'a> {
-    path: &'a str,
-    v: &'a Value,
-}
-
-fn join(path: &str, key: &str) -> String {
-    if path.is_empty() {
-        key.to_string()
-    } else {
-        format!("{path}.{key}")
-    }
-}
-
-fn kind(v: &Value) -> &'static str {
-    match v {
-        Value::Null => "null",
-        Value::Bool(_) => "a boolean",
-        Value::Number(_) => "a number",
-        Value::String(_) => "a string",
-        Value::Array(_) => "an array",
-        Value::Object(_) => "an object",
-    }
-}
-
-impl<'a> Node<'a> {
-    fn err<T>(&self, problem: impl Into<String>) -> Res<T> {
-        Err(ModelError::new(self.path, problem))
-    }
-
-    fn number(&self) -> Res<Q> {
-        let text = match self.v {
-            Value::Number(n) => n.to_string(),
-            Value::String(s) => s.clone(),
-            other => return self.err(format!("expected a number, found {}", kind(other))),
-        };
-        Q::parse_within(&text, &NumberLimits::INPUT).or_else(|e| self.err(e.to_string()))
-    }
-
-    fn positive(&self) -> Res<Q> {
-        let q = self.number()?;
-        if q.is_positive() {
-            Ok(q)
-        } else {
-            self.err(format!("must be positive (got {q})"))
-        }
-    }
-
-    fn nonnegative(&self) -> Res<Q> {
-        let q = self.number()?;
-        if q.is_negative() {
-            self.err(format!("must not be negative (got {q})"))
-        } else {
-            Ok(q)
-        }
-    }
-
-    fn count(&self) -> Res<usize> {
-        let q = self.number()?;
-        match q
-            .is_integer()
-            .then(|| usize::try_from(q.floor()))
-            .and_then(Result::ok)
-        {
-            Some(n) => Ok(n),
-            None => self.err(format!("expected a whole number, got {q}")),
-        }
-    }
-
-    fn string(&self) -> Res<&'a str> {
-        match self.v {
-            Value::String(s) => Ok(s),
-            other => self.err(format!("expected a string, found {}", kind(other))),
-        }
-    }
-
-    fn array(&self) -> Res<&'a Vec<Value>> {
-        match self.v {
-            Value::Array(a) => Ok(a),
-            other => self.err(format!("expected an array, found {}", kind(other))),
-        }
-    }
-
-    fn object(&self) -> Res<&'a Map<String, Value>> {
-        match self.v {
-            Value::Object(m) => Ok(m),
-            other => self.err(format!("expected an object, found {}", kind(other))),
-        }
-    }
-
-    /// An angle in degrees that must be a multiple of 15° (exact in Q(√2,√3)).
-    fn angle_15(&self) -> Res<i64> {
-        let deg = self.number()?;
-        multiple_of_15(&deg).map_or_else(
-            || {
-                self.err(format!(
-                    "{deg}° is not a multiple of 15°, so its sine is not exact in Q(√2,√3)"
-                ))
-            },
-            Ok,
-        )
-    }
-}
-
-/// An object whose keys are checked off as they are read; leftovers are errors.
-struct Obj<'a> {
-    path: String,
-    map: &'a Map<String, Value>,
-    used: RefCell<BTreeSet<&'a str>>,
-}
-
-impl<'a> Obj<'a> {
-    fn new(node: Node<'a>) -> Res<Obj<'a>> {
-        Ok(Obj {
-            path: node.path.to_string(),
-            map: node.object()?,
-            used: RefCell::new(BTreeSet::new()),
-        })
-    }
-
-    fn opt<T>(&self, key: &'a str, f: impl FnOnce(Node<'_>) -> Res<T>) -> Res<Option<T>> {
-        self.used.borrow_mut().insert(key);
-        let path = join(&self.path, key);
-        match self.map.get(key) {
-            None | Some(Value::Null) => Ok(None),
-            Some(v) => f(Node { path: &path, v }).map(Some),
-        }
-    }
-
-    fn req<T>(&self, key: &'a str, f: impl FnOnce(Node<'_>) -> Res<T>) -> Res<T> {
-        self.opt(key, f)?
-            .ok_or_else(|| ModelError::new(join(&self.path, key), "missing"))
-    }
-
-    fn finish(self) -> Res<()> {
-        let used = self.used.borrow();
-        match self.map.keys().find(|k| !used.contains(k.as_str())) {
-            None => Ok(()),
-            Some(k) => {
-                let known: Vec<&str> = used.iter().copied().collect();
-                Err(ModelError::new(
-                    join(&self.path, &shorten_key(k)),
-                    format!("unknown field (known here: {})", known.join(", ")),
-                ))
-            }
-        }
-    }
-}
+type Res<T> = Result<T, PathError>;
 
 /// Parses and validates a model file's text.
 pub fn parse_model(text: &str) -> Res<Airframe> {
-    let value = rotorproof_json::parse(text, &Limits::INPUT)
-        .map_err(|e| ModelError::new(e.path, e.problem))?;
-    let top = Obj::new(Node {
-        path: "",
-        v: &value,
-    })?;
+    let value = rotorproof_json::parse(text, &Limits::INPUT)?;
+    let top = Node::root(&value).object()?;
     let name = top.req("name", |n| n.string().map(str::to_string))?;
     let description = top
         .opt("description", |n| n.string().map(str::to_string))?
@@ -291,7 +110,7 @@ struct Position {
 }
 
 fn parse_frame(n: Node, count: usize) -> Res<(Vec<Position>, Option<Q>)> {
-    let frame = Obj::new(n)?;
+    let frame = n.object()?;
     let regular = frame.opt("regular", |n| parse_regular(n, count))?;
     let explicit = frame.opt("explicit", |n| parse_explicit(n, count))?;
     frame.finish()?;
@@ -303,10 +122,10 @@ fn parse_frame(n: Node, count: usize) -> Res<(Vec<Position>, Option<Q>)> {
 }
 
 fn parse_regular(n: Node, count: usize) -> Res<(Vec<Position>, Option<Q>)> {
-    let o = Obj::new(n)?;
+    let o = n.object()?;
     let rotors = o.req("rotors", |n| n.count())?;
     let arm = o.req("arm_length", |n| n.positive())?;
-    let first = o.opt("first_arm_deg", |n| n.angle_15())?.unwrap_or(0);
+    let first = o.opt("first_arm_deg", angle_15)?.unwrap_or(0);
     let ccw = o
         .opt("numbering", |n| match n.string()? {
             "ccw" => Ok(true),
@@ -318,9 +137,9 @@ fn parse_regular(n: Node, count: usize) -> Res<(Vec<Position>, Option<Q>)> {
         })?
         .unwrap_or(true);
     o.finish()?;
-    let path = join(n.path, "rotors");
+    let path = join(n.path(), "rotors");
     if rotors != count {
-        return Err(ModelError::new(
+        return Err(PathError::new(
             path,
             format!("{rotors} rotors but 'spins' has {count} letters"),
         ));
@@ -328,7 +147,7 @@ fn parse_regular(n: Node, count: usize) -> Res<(Vec<Position>, Option<Q>)> {
     let placeholder = vec![Spin::P; count];
     let step = if ccw { 1 } else { -1 } * 24 / count as i64;
     let rotors = regular_rotors(&placeholder, &arm, first, ccw).ok_or_else(|| {
-        ModelError::new(
+        PathError::new(
             &path,
             format!("a regular {count}-gon is not exact in Q(√2,√3); give explicit coordinates"),
         )
@@ -346,29 +165,20 @@ fn parse_regular(n: Node, count: usize) -> Res<(Vec<Position>, Option<Q>)> {
 }
 
 fn parse_explicit(n: Node, count: usize) -> Res<Vec<Position>> {
-    let items = n.array()?;
-    if items.len() != count {
-        return n.err(format!(
-            "{} positions but 'spins' has {count} letters",
-            items.len()
-        ));
-    }
+    let items = n.items_exactly(count, |len| {
+        format!("{len} positions but 'spins' has {count} letters")
+    })?;
     items
-        .iter()
-        .enumerate()
-        .map(|(i, v)| {
-            let path = format!("{}[{i}]", n.path);
-            let o = Obj::new(Node { path: &path, v })?;
-            let cart = (o.opt("x", |n| n.number())?, o.opt("y", |n| n.number())?);
-            let polar = (
-                o.opt("r", |n| n.positive())?,
-                o.opt("deg", |n| n.angle_15())?,
-            );
+        .into_iter()
+        .map(|n| {
+            let o = n.object()?;
+            let cart = (o.opt("x", |n| n.q23())?, o.opt("y", |n| n.q23())?);
+            let polar = (o.opt("r", |n| n.positive())?, o.opt("deg", angle_15)?);
             o.finish()?;
             match (cart, polar) {
                 ((Some(x), Some(y)), (None, None)) => Ok(Position {
-                    x: x.into(),
-                    y: y.into(),
+                    x,
+                    y,
                     angle_15: None,
                 }),
                 ((None, None), (Some(r), Some(k))) => {
@@ -379,31 +189,32 @@ fn parse_explicit(n: Node, count: usize) -> Res<Vec<Position>> {
                         angle_15: Some(k),
                     })
                 }
-                _ => Err(ModelError::new(path, "give either x and y, or r and deg")),
+                _ => n.err("give either x and y, or r and deg"),
             }
         })
         .collect()
 }
 
 fn parse_tilts(n: Node, count: usize) -> Res<Vec<i64>> {
-    let items = n.array()?;
-    if items.len() != count {
-        return n.err(format!(
-            "{} tilts but 'spins' has {count} letters",
-            items.len()
-        ));
-    }
-    items
-        .iter()
-        .enumerate()
-        .map(|(i, v)| {
-            Node {
-                path: &format!("{}[{i}]", n.path),
-                v,
-            }
-            .angle_15()
-        })
-        .collect()
+    n.items_exactly(count, |len| {
+        format!("{len} tilts but 'spins' has {count} letters")
+    })?
+    .into_iter()
+    .map(angle_15)
+    .collect()
+}
+
+/// An angle in degrees that must be a multiple of 15° (exact in Q(√2,√3)).
+fn angle_15(n: Node) -> Res<i64> {
+    let deg = n.number()?;
+    multiple_of_15(&deg).map_or_else(
+        || {
+            n.err(format!(
+                "{deg}° is not a multiple of 15°, so its sine is not exact in Q(√2,√3)"
+            ))
+        },
+        Ok,
+    )
 }
 
 /// Tilt β about the arm axis e_r turns e_z into cos β·e_z − sin β·e_t, with
@@ -411,7 +222,7 @@ fn parse_tilts(n: Node, count: usize) -> Res<Vec<i64>> {
 fn build_rotors(spins: &[Spin], pos: Vec<Position>, tilts: Option<&[i64]>) -> Res<Vec<Rotor>> {
     for i in 0..pos.len() {
         if let Some(j) = (0..i).find(|&j| pos[j].x == pos[i].x && pos[j].y == pos[i].y) {
-            return Err(ModelError::new(
+            return Err(PathError::new(
                 "frame",
                 format!("rotors {} and {} share a position", j + 1, i + 1),
             ));
@@ -429,7 +240,7 @@ fn build_rotors(spins: &[Spin], pos: Vec<Position>, tilts: Option<&[i64]>) -> Re
                     [s.clone() * sin_15(a), -(s * cos_15(a)), cos_15(b)]
                 }
                 (_, None) => {
-                    return Err(ModelError::new(
+                    return Err(PathError::new(
                         format!("tilt_deg[{i}]"),
                         "a tilted rotor needs an exact arm angle: use a regular frame or r/deg positions",
                     ));
@@ -441,7 +252,7 @@ fn build_rotors(spins: &[Spin], pos: Vec<Position>, tilts: Option<&[i64]>) -> Re
 }
 
 fn parse_inertia(n: Node) -> Res<[Q; 3]> {
-    let o = Obj::new(n)?;
+    let o = n.object()?;
     let j = [
         o.req("J_x", |n| n.positive())?,
         o.req("J_y", |n| n.positive())?,
@@ -452,7 +263,7 @@ fn parse_inertia(n: Node) -> Res<[Q; 3]> {
 }
 
 fn parse_drag(n: Node) -> Res<(Q, Q, bool)> {
-    let o = Obj::new(n)?;
+    let o = n.object()?;
     let (c_t, c_r) = (
         o.req("c_t", |n| n.nonnegative())?,
         o.req("c_r", |n| n.nonnegative())?,
@@ -472,73 +283,40 @@ fn parse_drag(n: Node) -> Res<(Q, Q, bool)> {
 }
 
 fn parse_distributor(n: Node, count: usize) -> Res<Matrix<Q23>> {
-    let rows = n.array()?;
-    if rows.len() != count {
-        return n.err(format!(
-            "{} rows but the airframe has {count} rotors (C_d is n × 4)",
-            rows.len()
-        ));
-    }
+    let rows = n.items_exactly(count, |len| {
+        format!("{len} rows but the airframe has {count} rotors (C_d is n × 4)")
+    })?;
     let parsed: Res<Vec<Vec<Q23>>> = rows
-        .iter()
-        .enumerate()
-        .map(|(i, v)| {
-            let path = format!("{}[{i}]", n.path);
-            let node = Node { path: &path, v };
-            let cells = node.array()?;
-            if cells.len() != 4 {
-                return node.err(format!(
-                    "{} entries, expected 4 (F_z, T_x, T_y, T_z)",
-                    cells.len()
-                ));
-            }
-            cells
-                .iter()
-                .enumerate()
-                .map(|(j, c)| {
-                    Node {
-                        path: &format!("{path}[{j}]"),
-                        v: c,
-                    }
-                    .number()
-                    .map(Q23::from)
-                })
-                .collect()
+        .into_iter()
+        .map(|row| {
+            row.items_exactly(4, |len| {
+                format!("{len} entries, expected 4 (F_z, T_x, T_y, T_z)")
+            })?
+            .iter()
+            .map(Node::q23)
+            .collect()
         })
         .collect();
-    Matrix::from_rows(parsed?).map_err(|e| ModelError::new(n.path, e.to_string()))
+    Matrix::from_rows(parsed?).map_err(|e| n.error(e.to_string()))
 }
 
 fn parse_expect(n: Node, count: usize) -> Res<Expectations> {
-    let o = Obj::new(n)?;
+    let o = n.object()?;
     let counts = o.opt("compensable_counts", |n| {
-        let m = n.object()?;
-        m.iter()
-            .map(|(k, v)| {
-                let path = join(n.path, &shorten_key(k));
+        n.entries()?
+            .into_iter()
+            .map(|(k, n)| {
                 let failed: usize = k.parse().ok().filter(|&f| f <= count).ok_or_else(|| {
-                    ModelError::new(
-                        &path,
-                        format!("key must be a number of failed rotors 0..={count}"),
-                    )
+                    n.error(format!("key must be a number of failed rotors 0..={count}"))
                 })?;
-                Ok((failed, Node { path: &path, v }.count()?))
+                Ok((failed, n.count()?))
             })
             .collect()
     })?;
     let minimal = o.opt("minimal_uncompensable", |n| {
-        n.array()?
-            .iter()
-            .enumerate()
-            .map(|(i, v)| {
-                parse_rotor_set(
-                    Node {
-                        path: &format!("{}[{i}]", n.path),
-                        v,
-                    },
-                    count,
-                )
-            })
+        n.items()?
+            .into_iter()
+            .map(|n| parse_rotor_set(n, count))
             .collect()
     })?;
     o.finish()?;
@@ -551,14 +329,10 @@ fn parse_expect(n: Node, count: usize) -> Res<Expectations> {
 /// A set of rotor numbers (from 1), sorted.
 fn parse_rotor_set(n: Node, count: usize) -> Res<Vec<usize>> {
     let mut set = Vec::new();
-    for (i, v) in n.array()?.iter().enumerate() {
-        let path = format!("{}[{i}]", n.path);
-        let r = Node { path: &path, v }.count()?;
+    for n in n.items()? {
+        let r = n.count()?;
         if r == 0 || r > count {
-            return Err(ModelError::new(
-                path,
-                format!("rotor {r} does not exist (rotors are 1..={count})"),
-            ));
+            return n.err(format!("rotor {r} does not exist (rotors are 1..={count})"));
         }
         set.push(r);
     }
@@ -569,7 +343,7 @@ fn parse_rotor_set(n: Node, count: usize) -> Res<Vec<usize>> {
 
 /// `envelope`: {`max_denominator`?, `conditions`: [...]}.
 fn parse_envelope(n: Node, c_t: &Q) -> Res<Envelope> {
-    let o = Obj::new(n)?;
+    let o = n.object()?;
     let max_denominator = o
         .opt("max_denominator", |n| {
             let k = n.count()?;
@@ -583,26 +357,17 @@ fn parse_envelope(n: Node, c_t: &Q) -> Res<Envelope> {
         })?
         .unwrap_or(DEFAULT_MAX_DENOMINATOR);
     let conditions = o.req("conditions", |n| {
-        n.array()?
-            .iter()
-            .enumerate()
-            .map(|(i, v)| {
-                parse_condition(
-                    Node {
-                        path: &format!("{}[{i}]", n.path),
-                        v,
-                    },
-                    c_t,
-                )
-            })
+        n.items()?
+            .into_iter()
+            .map(|n| parse_condition(n, c_t))
             .collect::<Res<Vec<_>>>()
     })?;
     let expect = o.opt("expect", parse_envelope_expect)?.unwrap_or_default();
+    let path = o.key_path("conditions");
     o.finish()?;
-    let path = join(n.path, "conditions");
     for (i, c) in conditions.iter().enumerate() {
         if let Some(j) = conditions[..i].iter().position(|d| d.name == c.name) {
-            return Err(ModelError::new(
+            return Err(PathError::new(
                 format!("{path}[{i}].name"),
                 format!(
                     "duplicate condition name {} (also {path}[{j}])",
@@ -622,7 +387,7 @@ fn parse_envelope(n: Node, c_t: &Q) -> Res<Envelope> {
 /// `proof`: {`hover_psi_deg`, `cruise_theta_deg`, `failure_theta_deg`,
 /// `attitude_deg`: range; `box`: {`m`, `J_x`, `J_y`, `J_z`: [lo, hi]}}, all optional.
 fn parse_proof(n: Node) -> Res<ProofEnvelope> {
-    let o = Obj::new(n)?;
+    let o = n.object()?;
     let p = ProofEnvelope {
         hover_psi_deg: o.opt("hover_psi_deg", parse_degree_range)?,
         cruise_theta_deg: o.opt("cruise_theta_deg", parse_degree_range)?,
@@ -635,34 +400,24 @@ fn parse_proof(n: Node) -> Res<ProofEnvelope> {
 }
 
 /// Two numbers [lo, hi].
-fn pair(n: Node) -> Res<(Q, Q)> {
-    let a = n.array()?;
-    if a.len() != 2 {
-        return n.err(format!("expected [lo, hi], found {} entries", a.len()));
-    }
-    let at = |i: usize| {
-        Node {
-            path: &format!("{}[{i}]", n.path),
-            v: &a[i],
-        }
-        .number()
-    };
-    Ok((at(0)?, at(1)?))
+fn pair(n: &Node) -> Res<(Q, Q)> {
+    let a = n.items_exactly(2, |len| format!("expected [lo, hi], found {len} entries"))?;
+    Ok((a[0].number()?, a[1].number()?))
 }
 
 /// A range of degrees: [lo, hi] is closed, {"open": [lo, hi]} open at both
 /// ends; −180 < lo, hi < 180 (half-angle tangents exist), lo ≤ hi (lo < hi
 /// when open).
 fn parse_degree_range(n: Node) -> Res<DegreeRange> {
-    let (lo, hi, open) = match n.v {
+    let (lo, hi, open) = match n.value() {
         Value::Object(_) => {
-            let o = Obj::new(n)?;
-            let (lo, hi) = o.req("open", pair)?;
+            let o = n.object()?;
+            let (lo, hi) = o.req("open", |n| pair(&n))?;
             o.finish()?;
             (lo, hi, true)
         }
         _ => {
-            let (lo, hi) = pair(n)?;
+            let (lo, hi) = pair(&n)?;
             (lo, hi, false)
         }
     };
@@ -683,11 +438,11 @@ fn parse_degree_range(n: Node) -> Res<DegreeRange> {
 
 /// `box`: closed positive ranges for any of m, J_x, J_y, J_z.
 fn parse_param_box(n: Node) -> Res<Vec<(String, Q, Q)>> {
-    let o = Obj::new(n)?;
+    let o = n.object()?;
     let mut out = Vec::new();
     for key in ["m", "J_x", "J_y", "J_z"] {
         let range = o.opt(key, |n| {
-            let (lo, hi) = pair(n)?;
+            let (lo, hi) = pair(&n)?;
             if !lo.is_positive() || lo >= hi {
                 return n.err(format!("need 0 < lo < hi (got [{lo}, {hi}])"));
             }
@@ -706,7 +461,7 @@ fn parse_param_box(n: Node) -> Res<Vec<(String, Q, Q)>> {
 
 /// `envelope.expect`: {`kp_minor_signs`: "+---", `assumptions_hold`: true}.
 fn parse_envelope_expect(n: Node) -> Res<EnvelopeExpectations> {
-    let o = Obj::new(n)?;
+    let o = n.object()?;
     let kp_minor_signs = o.opt("kp_minor_signs", |n| {
         let s = n.string()?;
         if s.len() == 4 && s.chars().all(|c| "+-0".contains(c)) {
@@ -718,10 +473,7 @@ fn parse_envelope_expect(n: Node) -> Res<EnvelopeExpectations> {
             ))
         }
     })?;
-    let assumptions_hold = o.opt("assumptions_hold", |n| match n.v {
-        Value::Bool(b) => Ok(*b),
-        other => n.err(format!("expected a boolean, found {}", kind(other))),
-    })?;
+    let assumptions_hold = o.opt("assumptions_hold", |n| n.boolean())?;
     o.finish()?;
     Ok(EnvelopeExpectations {
         kp_minor_signs,
@@ -740,7 +492,7 @@ enum AngleRange {
 
 /// One condition: `kind`, optional `name`, and the keys of that kind.
 fn parse_condition(n: Node, c_t: &Q) -> Res<OperatingCondition> {
-    let o = Obj::new(n)?;
+    let o = n.object()?;
     let kind_name = o.req("kind", |n| n.string().map(str::to_string))?;
     let name = o.opt("name", |n| match n.string()? {
         "" => n.err("must not be empty"),
@@ -753,16 +505,16 @@ fn parse_condition(n: Node, c_t: &Q) -> Res<OperatingCondition> {
         "vertical_climb" => ConditionKind::VerticalClimb {
             zdot: o.req("zdot", |n| n.number())?,
         },
-        "cruise_x" => ConditionKind::CruiseX(cruise(&o, n.path, "theta")?),
-        "cruise_y" => ConditionKind::CruiseY(cruise(&o, n.path, "phi")?),
+        "cruise_x" => ConditionKind::CruiseX(cruise(&o, "theta")?),
+        "cruise_y" => ConditionKind::CruiseY(cruise(&o, "phi")?),
         "fixed_attitude" => ConditionKind::FixedAttitude {
             phi: angle(&o, "phi", AngleRange::Tilt)?.unwrap_or_else(AngleSpec::zero),
             theta: angle(&o, "theta", AngleRange::Tilt)?.unwrap_or_else(AngleSpec::zero),
             psi: angle(&o, "psi", AngleRange::Yaw)?.unwrap_or_else(AngleSpec::zero),
         },
         other => {
-            return Err(ModelError::new(
-                join(n.path, "kind"),
+            return Err(o.error_at(
+                "kind",
                 format!(
                     "{} is not a condition kind (hover, vertical_climb, cruise_x, cruise_y, fixed_attitude)",
                     quote(other)
@@ -812,10 +564,9 @@ fn angle(o: &Obj, axis: &'static str, range: AngleRange) -> Res<Option<AngleSpec
         }
     })?;
     match (deg, t) {
-        (Some(_), Some(_)) => Err(ModelError::new(
-            join(&o.path, t_key),
-            format!("give {deg_key} or {t_key}, not both"),
-        )),
+        (Some(_), Some(_)) => {
+            Err(o.error_at(t_key, format!("give {deg_key} or {t_key}, not both")))
+        }
         (Some(d), None) => Ok(Some(AngleSpec::Degrees(d))),
         (None, t) => Ok(t.map(AngleSpec::HalfTan)),
     }
@@ -830,19 +581,19 @@ fn angle_keys(axis: &'static str) -> (&'static str, &'static str) {
 }
 
 /// A cruise: exactly one of `speed`, `<axis>_deg`, `<axis>_half_tan`.
-fn cruise(o: &Obj, path: &str, axis: &'static str) -> Res<CruiseSpec> {
+fn cruise(o: &Obj, axis: &'static str) -> Res<CruiseSpec> {
     let speed = o.opt("speed", |n| n.number())?;
     let tilt = angle(o, axis, AngleRange::Tilt)?;
     let (deg_key, t_key) = angle_keys(axis);
     match (speed, tilt) {
         (Some(v), None) => Ok(CruiseSpec::Speed(v)),
         (None, Some(a)) => Ok(CruiseSpec::Angle(a)),
-        (Some(_), Some(_)) => Err(ModelError::new(
-            join(path, "speed"),
+        (Some(_), Some(_)) => Err(o.error_at(
+            "speed",
             format!("give speed or the angle ({deg_key}/{t_key}), not both"),
         )),
-        (None, None) => Err(ModelError::new(
-            path,
+        (None, None) => Err(PathError::new(
+            o.path(),
             format!("a cruise needs speed, {deg_key} or {t_key}"),
         )),
     }

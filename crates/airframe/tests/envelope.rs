@@ -1,17 +1,17 @@
 //! The optional `envelope` of a model file: every condition kind, defaults,
-//! generated names, exact numbers, and errors that name the JSON path.
+//! generated names, exact numbers, and errors that name the JSON path; and a
+//! distributor written as `verify` prints Q(√2, √3) reads back exactly.
 
 use rotorproof_airframe::{
-    AngleSpec, ConditionKind, CruiseSpec, DEFAULT_MAX_DENOMINATOR, Envelope, ModelError, builtin,
-    parse_model,
+    AngleSpec, ConditionKind, CruiseSpec, DEFAULT_MAX_DENOMINATOR, Envelope, builtin, parse_model,
 };
-use rotorproof_field::Q;
+use rotorproof_field::{Q, Q23};
 
 const BASE: &str = r#""name": "t", "frame": {"regular": {"rotors": 4, "arm_length": "0.2"}}, "spins": "PNPN",
   "c_m": "0.0025", "mass": "2", "inertia": {"J_x": "0.005", "J_y": "0.005", "J_z": "0.009"},
   "drag": {"c_t": "0.25", "c_r": "0.001"}, "g": "9.8""#;
 
-fn with_envelope(envelope: &str) -> Result<Envelope, ModelError> {
+fn with_envelope(envelope: &str) -> Result<Envelope, rotorproof_json::PathError> {
     parse_model(&format!("{{{BASE}, \"envelope\": {envelope}}}")).map(|a| a.envelope)
 }
 
@@ -179,4 +179,46 @@ fn built_in_frames_carry_the_standard_envelope() {
             "fixed_attitude"
         ]
     );
+}
+
+/// Every entry printed as `verify` prints it ("5√2/8", "3/16 + √2/32",
+/// "-√6/12") and pasted into `distributor` reads back to the same matrix.
+#[test]
+fn a_printed_distributor_reads_back_exactly() {
+    let entry = |i: i64, j: i64| {
+        Q23::new(
+            Q::new(i - 2, 7),
+            Q::new(if i % 2 == 0 { j + 1 } else { -j - 1 }, 8),
+            Q::new(j * i, 3),
+            Q::new(-j, 5 + i),
+        )
+    };
+    let rows: Vec<Vec<Q23>> = (0..4)
+        .map(|i| (0..4).map(|j| entry(i, j)).collect())
+        .collect();
+    let printed: Vec<Vec<String>> = rows
+        .iter()
+        .map(|r| r.iter().map(|x| format!("\"{x}\"")).collect())
+        .collect();
+    let text: Vec<String> = printed
+        .iter()
+        .map(|r| format!("[{}]", r.join(", ")))
+        .collect();
+    assert!(
+        text.iter()
+            .any(|r| r.contains("√2/8 + ") || r.contains("√2/8 - "))
+    );
+    let model = format!("{{{BASE}, \"distributor\": [{}]}}", text.join(", "));
+    let read = parse_model(&model).unwrap_or_else(|e| panic!("{e}\n{model}"));
+    let c_d = read.distributor.expect("a distributor");
+    for (i, row) in rows.iter().enumerate() {
+        assert_eq!(c_d.row(i), row.as_slice(), "row {i}: {:?}", printed[i]);
+    }
+    assert_eq!(c_d.row(3)[3].to_string(), "1/7 - √2/2 + 3√3 - 3√6/8");
+    // Still bounded and still naming the entry.
+    let bad = BASE.to_string()
+        + r#", "distributor": [[1, 0, 0, 0], [1, 0, 0, 0], [1, 0, 0, 0], [1, 0, "5√5", 0]]"#;
+    let e = parse_model(&format!("{{{bad}}}")).unwrap_err();
+    assert_eq!(e.path, "distributor[3][2]", "{e}");
+    assert!(e.problem.contains("'5√5' is not an exact number"), "{e}");
 }

@@ -1,9 +1,8 @@
 //! The design conditions of one airframe at every condition of its envelope.
 
-use crate::DesignError;
 use crate::display::{matrix_strings, poly_matrix_strings};
-use crate::error::condition_path;
 use crate::params::airframe_model;
+use crate::point::condition_path;
 use crate::point::{ResolvedAngle, ResolvedCondition, resolve};
 use rotorproof_airframe::{Airframe, WRENCH_ROWS_4};
 use rotorproof_dynamics::{Model, RatFunc, linearize, residual};
@@ -13,6 +12,7 @@ use rotorproof_interactor::{
     DesignReport, Interactor, StateSpace, closed_loop_matches, design_conditions, lds,
     left_interactor_with_shift, nominal_matching, sign_pattern,
 };
+use rotorproof_json::PathError;
 use rotorproof_matrix::Matrix;
 use rotorproof_poly::Poly;
 use std::collections::BTreeMap;
@@ -215,12 +215,12 @@ impl ConditionReport {
 }
 
 /// Analyses every condition of `a`'s envelope, in order.
-pub fn analyze_envelope(a: &Airframe) -> Result<Vec<ConditionReport>, DesignError> {
+pub fn analyze_envelope(a: &Airframe) -> Result<Vec<ConditionReport>, PathError> {
     if a.envelope.conditions.is_empty() {
         return Ok(Vec::new());
     }
     let model =
-        airframe_model(a).map_err(|e| DesignError::new("", format!("model parameters: {e}")))?;
+        airframe_model(a).map_err(|e| PathError::new("", format!("model parameters: {e}")))?;
     let rotors = Rotors::of(a);
     (0..a.envelope.conditions.len())
         .map(|i| analyze_condition(&model, a, i, &rotors))
@@ -250,14 +250,14 @@ impl Rotors {
     }
 
     /// The trim inputs as a wrench in C_a's row order (F_z, T_x, T_y, T_z).
-    fn wrench(names: &[String], u: &[Q], path: &str) -> Result<[Q23; 4], DesignError> {
+    fn wrench(names: &[String], u: &[Q], path: &str) -> Result<[Q23; 4], PathError> {
         let at = |row: &str| {
             names
                 .iter()
                 .position(|n| n == row)
                 .map(|i| Q23::from(u[i].clone()))
                 .ok_or_else(|| {
-                    DesignError::new(
+                    PathError::new(
                         path,
                         format!(
                             "internal: trim has no input {row} (has {})",
@@ -286,12 +286,12 @@ fn analyze_condition(
     a: &Airframe,
     index: usize,
     rotors: &Rotors,
-) -> Result<ConditionReport, DesignError> {
+) -> Result<ConditionReport, PathError> {
     let path = condition_path(index);
     let resolved = resolve(a, index)?;
     let trimmed = trimmed_plant(model, &resolved, &path)?;
     let report = design_conditions(&trimmed.plant, &default_shift())
-        .map_err(|e| DesignError::new(&path, e.to_string()))?;
+        .map_err(|e| PathError::new(&path, e.to_string()))?;
     let distributor = rotors
         .through
         .as_ref()
@@ -328,15 +328,15 @@ fn trimmed_plant(
     model: &Model,
     resolved: &ResolvedCondition,
     path: &str,
-) -> Result<Trimmed, DesignError> {
+) -> Result<Trimmed, PathError> {
     let lin =
-        linearize(model, &resolved.condition).map_err(|e| DesignError::new(path, e.to_string()))?;
+        linearize(model, &resolved.condition).map_err(|e| PathError::new(path, e.to_string()))?;
     let rational = |m: &Matrix<RatFunc>| to_q(m, path);
     let plant = StateSpace::new(rational(&lin.a)?, rational(&lin.b)?, rational(&lin.c)?)
-        .map_err(|e| DesignError::new(path, format!("internal: {e}")))?;
+        .map_err(|e| PathError::new(path, format!("internal: {e}")))?;
     let value = |r: &RatFunc| constant(r, path);
     let text =
-        residual(model, &lin.x_o, &lin.u_o).map_err(|e| DesignError::new(path, e.to_string()))?;
+        residual(model, &lin.x_o, &lin.u_o).map_err(|e| PathError::new(path, e.to_string()))?;
     let v = &lin.x_o.velocity;
     Ok(Trimmed {
         plant,
@@ -402,19 +402,19 @@ fn values(m: &Matrix<Q>) -> Vec<Vec<f64>> {
 }
 
 /// A numeric model evaluates to constants; anything else is a bug upstream.
-fn constant(r: &RatFunc, path: &str) -> Result<Q, DesignError> {
+fn constant(r: &RatFunc, path: &str) -> Result<Q, PathError> {
     r.as_constant()
-        .ok_or_else(|| DesignError::new(path, format!("internal: '{r}' is not a number")))
+        .ok_or_else(|| PathError::new(path, format!("internal: '{r}' is not a number")))
 }
 
-fn to_q(m: &Matrix<RatFunc>, path: &str) -> Result<Matrix<Q>, DesignError> {
+fn to_q(m: &Matrix<RatFunc>, path: &str) -> Result<Matrix<Q>, PathError> {
     let data = m
         .as_slice()
         .iter()
         .map(|r| constant(r, path))
         .collect::<Result<Vec<_>, _>>()?;
     Matrix::from_row_major(m.rows(), m.cols(), data)
-        .map_err(|e| DesignError::new(path, format!("internal: {e}")))
+        .map_err(|e| PathError::new(path, format!("internal: {e}")))
 }
 
 /// (A, B·P, C) with P = C_a·C_d, over Q(√2, √3), against the wrench plant.

@@ -1,11 +1,11 @@
 //! One input compensator W_c(s) (7.11) for the whole envelope: whether it
 //! makes every ξ_m the same diagonal matrix, and the compensated gains K_pc.
 
-use crate::DesignError;
 use crate::analysis::{ConditionReport, default_shift};
 use crate::display::{matrix_strings, poly_matrix_strings};
 use rotorproof_field::{Field, Q};
 use rotorproof_interactor::{compensate, lag, sign_pattern};
+use rotorproof_json::PathError;
 use rotorproof_poly::RatFn;
 
 /// W_c(s) = diag(1/(s+2)², 1, 1, 1) on (F_z, T_x, T_y, T_z): delays F_z to
@@ -45,10 +45,10 @@ pub struct Compensation {
 pub fn compensate_envelope(
     reports: &[ConditionReport],
     w: &[RatFn<Q>],
-) -> Result<Compensation, DesignError> {
+) -> Result<Compensation, PathError> {
     let plants: Vec<_> = reports.iter().map(|r| r.plant.clone()).collect();
     let c = compensate(&plants, w, &default_shift())
-        .map_err(|e| DesignError::new("compensator", e.to_string()))?;
+        .map_err(|e| PathError::new("compensator", e.to_string()))?;
     let conditions = reports
         .iter()
         .zip(&c.interactors)

@@ -43,6 +43,9 @@
 //! a symbolic minor under positivity by a sufficient certificate or answers
 //! "undecided".
 //!
+//! A condition that cannot be analysed is a [`rotorproof_json::PathError`]
+//! at its place in the model file (`envelope.conditions[3].speed`).
+//!
 //! This crate deliberately knows nothing of model-file syntax (the airframe
 //! crate parses the envelope), of failure patterns beyond asking for the
 //! distributor, of adaptive laws, or of printing: it returns values.
@@ -51,7 +54,6 @@ mod analysis;
 mod certificate;
 mod compensation;
 mod display;
-mod error;
 mod params;
 pub mod point;
 mod symbolic;
@@ -64,7 +66,6 @@ pub use compensation::{
     CompensatedCondition, Compensation, compensate_envelope, thrust_lag_compensator,
 };
 pub use display::{matrix_strings, poly_matrix_strings, poly_string};
-pub use error::DesignError;
 pub use params::{DRAG, airframe_drag, airframe_model, airframe_params, drag_coefficient};
 pub use point::{ResolvedAngle, ResolvedCondition, resolve, tan_of_half};
 pub use symbolic::{symbolic_interactor, symbolic_plant};

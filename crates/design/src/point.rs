@@ -14,11 +14,10 @@
 //! as above, and the trim speed actually analysed, g·tanθ/c_t with
 //! tan θ = 2t/(1 − t²), is exact and reported.
 
-use crate::DesignError;
-use crate::error::condition_path;
 use rotorproof_airframe::{Airframe, AngleSpec, ConditionKind, CruiseSpec, OperatingCondition};
 use rotorproof_dynamics::{Angle, Condition, RatFunc};
 use rotorproof_field::{Field, OrderedField, Q};
+use rotorproof_json::PathError;
 
 /// An operating angle as analysed.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -98,12 +97,12 @@ impl Axis {
 }
 
 /// Turns condition `index` of `a`'s envelope into an exact operating point.
-pub fn resolve(a: &Airframe, index: usize) -> Result<ResolvedCondition, DesignError> {
+pub fn resolve(a: &Airframe, index: usize) -> Result<ResolvedCondition, PathError> {
     let spec = a
         .envelope
         .conditions
         .get(index)
-        .ok_or_else(|| DesignError::new(condition_path(index), "no such condition"))?;
+        .ok_or_else(|| PathError::new(condition_path(index), "no such condition"))?;
     Resolver {
         a,
         path: condition_path(index),
@@ -121,7 +120,7 @@ struct Resolver<'a> {
 }
 
 impl Resolver<'_> {
-    fn run(mut self, spec: &OperatingCondition) -> Result<ResolvedCondition, DesignError> {
+    fn run(mut self, spec: &OperatingCondition) -> Result<ResolvedCondition, PathError> {
         let zero = ResolvedAngle::zero;
         let (attitude, condition) = match &spec.kind {
             ConditionKind::Hover { psi } => {
@@ -168,7 +167,7 @@ impl Resolver<'_> {
         format!("{}.{key}", self.path)
     }
 
-    fn angle(&mut self, spec: &AngleSpec, axis: Axis) -> Result<ResolvedAngle, DesignError> {
+    fn angle(&mut self, spec: &AngleSpec, axis: Axis) -> Result<ResolvedAngle, PathError> {
         match spec {
             AngleSpec::HalfTan(t) => Ok(ResolvedAngle {
                 half_tan: t.clone(),
@@ -179,7 +178,7 @@ impl Resolver<'_> {
     }
 
     /// Exact at 0° and ±90° (t = 0, ±1); elsewhere the nearest bounded t.
-    fn degrees(&mut self, d: &Q, axis: Axis) -> Result<ResolvedAngle, DesignError> {
+    fn degrees(&mut self, d: &Q, axis: Axis) -> Result<ResolvedAngle, PathError> {
         let path = self.key_path(&format!("{}_deg", axis.name()));
         let right = Q::from(90);
         for (deg, t) in [(Q::zero(), 0), (right.clone(), 1), (-right, -1)] {
@@ -207,15 +206,15 @@ impl Resolver<'_> {
         degrees: f64,
         axis: Axis,
         path: &str,
-    ) -> Result<ResolvedAngle, DesignError> {
+    ) -> Result<ResolvedAngle, PathError> {
         let angle = Angle::from_degrees_approx(degrees, self.bound)
-            .map_err(|e| DesignError::new(path, e.to_string()))?;
+            .map_err(|e| PathError::new(path, e.to_string()))?;
         let t = angle
             .half_tan()
             .as_constant()
-            .ok_or_else(|| DesignError::new(path, "internal: symbolic angle"))?;
+            .ok_or_else(|| PathError::new(path, "internal: symbolic angle"))?;
         if axis.tilt() && t.clone().abs() >= Q::one() {
-            return Err(DesignError::new(
+            return Err(PathError::new(
                 path,
                 format!(
                     "too close to ±90° for a half-angle tangent with denominator ≤ {}",
@@ -229,7 +228,7 @@ impl Resolver<'_> {
         })
     }
 
-    fn cruise(&mut self, spec: &CruiseSpec, axis: Axis) -> Result<ResolvedAngle, DesignError> {
+    fn cruise(&mut self, spec: &CruiseSpec, axis: Axis) -> Result<ResolvedAngle, PathError> {
         match spec {
             CruiseSpec::Angle(a) => self.angle(a, axis),
             CruiseSpec::Speed(v) => self.speed(v, axis),
@@ -237,11 +236,11 @@ impl Resolver<'_> {
     }
 
     /// The tilt whose trim speed is `v`: tan = ±c_t·v/g (see module docs).
-    fn speed(&mut self, v: &Q, axis: Axis) -> Result<ResolvedAngle, DesignError> {
+    fn speed(&mut self, v: &Q, axis: Axis) -> Result<ResolvedAngle, PathError> {
         let path = self.key_path("speed");
         let (c_t, g) = (&crate::params::drag_coefficient(self.a), &self.a.g);
         if !c_t.is_positive() {
-            return Err(DesignError::new(
+            return Err(PathError::new(
                 path,
                 "a cruise needs translational drag (drag.c_t > 0)",
             ));
@@ -270,4 +269,9 @@ impl Resolver<'_> {
         }
         Ok(r)
     }
+}
+
+/// The JSON path of condition `i` of the envelope.
+pub(crate) fn condition_path(i: usize) -> String {
+    format!("envelope.conditions[{i}]")
 }

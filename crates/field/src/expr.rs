@@ -1,21 +1,33 @@
-//! Exact expressions in Q(√2, √3): "(8 + sqrt3)/44", "-3*√3/26 - 1/13", "0.2*sqrt6".
+//! Exact expressions in Q(√2, √3): "(8 + sqrt3)/44", "-3*√3/26 - 1/13",
+//! "0.2*sqrt6", and every form [`Q23`]'s `Display` prints ("5√3/6",
+//! "3/16 + √2/32", "-√6"), so a printed value reads back to itself.
 //!
 //! Grammar: sum := term (('+'|'-') term)*; term := unary (('*'|'/') unary)*;
-//! unary := '-' unary | atom; atom := number | sqrt2 | sqrt3 | sqrt6 | √2 | √3 | √6 | '(' sum ')'.
-//! Numbers are exact decimals; every operation is exact.
+//! unary := '-'* atom; atom := number radical? | radical | '(' sum ')';
+//! radical := sqrt2 | sqrt3 | sqrt6 | √2 | √3 | √6 (a number directly
+//! followed by a radical multiplies it: "5√3" is 5·√3).
+//! Numbers are exact decimals; every operation is exact. The text is bounded
+//! ([`Q23::parse_within`]): its length, each number (as [`Q::parse_within`])
+//! and the nesting of parentheses, so no accepted text is costly to read.
 
-use crate::{Field, ParseRationalError, Q, Q23};
+use crate::{Field, NumberLimits, ParseRationalError, Q, Q23};
+
+/// Parentheses nested deeper than this are refused (recursion is bounded).
+const MAX_NESTING: usize = 16;
 
 struct Parser<'a> {
     s: &'a str,
     pos: usize,
+    depth: usize,
+    limits: &'a NumberLimits,
 }
 
 impl Parser<'_> {
     fn err(&self, why: &str) -> ParseRationalError {
         ParseRationalError(format!(
-            "'{}' is not an exact expression: {why} at position {}",
-            self.s, self.pos
+            "{} is not an exact number: {why} at position {}",
+            crate::quote(self.s),
+            self.pos
         ))
     }
 
@@ -65,48 +77,88 @@ impl Parser<'_> {
     }
 
     fn unary(&mut self) -> Result<Q23, ParseRationalError> {
-        if self.eat("-") {
-            return Ok(-self.unary()?);
+        let mut negate = false;
+        while self.eat("-") {
+            negate = !negate;
         }
-        self.atom()
+        let v = self.atom()?;
+        Ok(if negate { -v } else { v })
+    }
+
+    /// √2, √3 or √6 (also spelt sqrt2, …) right here, without white space.
+    fn radical(&mut self) -> Option<Q23> {
+        for (names, value) in [
+            (["sqrt2", "√2"], Q23::sqrt2()),
+            (["sqrt3", "√3"], Q23::sqrt3()),
+            (["sqrt6", "√6"], Q23::sqrt6()),
+        ] {
+            if let Some(n) = names.iter().find(|n| self.s[self.pos..].starts_with(**n)) {
+                self.pos += n.len();
+                return Some(value);
+            }
+        }
+        None
     }
 
     fn atom(&mut self) -> Result<Q23, ParseRationalError> {
         if self.eat("(") {
+            if self.depth == MAX_NESTING {
+                return Err(self.err(&format!("parentheses nested deeper than {MAX_NESTING}")));
+            }
+            self.depth += 1;
             let v = self.sum()?;
+            self.depth -= 1;
             return if self.eat(")") {
                 Ok(v)
             } else {
                 Err(self.err("missing ')'"))
             };
         }
-        for (names, value) in [
-            (["sqrt2", "√2"], Q23::sqrt2()),
-            (["sqrt3", "√3"], Q23::sqrt3()),
-            (["sqrt6", "√6"], Q23::sqrt6()),
-        ] {
-            if names.iter().any(|n| self.eat(n)) {
-                return Ok(value);
-            }
-        }
         self.skip_ws();
+        if let Some(r) = self.radical() {
+            return Ok(r);
+        }
         let rest = &self.s[self.pos..];
         let len = rest
             .find(|c: char| !(c.is_ascii_digit() || c == '.'))
             .unwrap_or(rest.len());
         if len == 0 {
-            return Err(self.err("expected a number, sqrt2, sqrt3, sqrt6 or '('"));
+            return Err(self.err("expected a number, √2, √3, √6 or '('"));
         }
-        let q = Q::parse(&rest[..len])?;
+        let q = Q23::from(Q::parse_within(&rest[..len], self.limits)?);
         self.pos += len;
-        Ok(Q23::from(q))
+        // "5√3": a coefficient written against its radical, as Display prints it.
+        Ok(match self.radical() {
+            Some(r) => q * r,
+            None => q,
+        })
     }
 }
 
 impl Q23 {
-    /// Parses an exact expression such as "(8 + sqrt3)/44" or "-3*√3/26".
+    /// Parses an exact expression such as "(8 + sqrt3)/44", "-3*√3/26" or
+    /// "5√3/6", within the generous [`NumberLimits::DEFAULT`].
     pub fn parse(s: &str) -> Result<Q23, ParseRationalError> {
-        let mut p = Parser { s, pos: 0 };
+        Q23::parse_within(s, &NumberLimits::DEFAULT)
+    }
+
+    /// [`Q23::parse`] with the text bounded: at most four numbers' worth of
+    /// characters (4 × `max_len`, one per coordinate of a printed value),
+    /// every number within `limits`, parentheses nested at most 16 deep.
+    pub fn parse_within(s: &str, limits: &NumberLimits) -> Result<Q23, ParseRationalError> {
+        let max_len = 4 * limits.max_len;
+        if s.len() > max_len {
+            return Err(ParseRationalError(format!(
+                "{} is not an exact number: longer than {max_len} characters",
+                crate::quote(s)
+            )));
+        }
+        let mut p = Parser {
+            s,
+            pos: 0,
+            depth: 0,
+            limits,
+        };
         let v = p.sum()?;
         p.skip_ws();
         if p.pos == s.len() {

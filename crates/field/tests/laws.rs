@@ -205,3 +205,42 @@ fn errors_quote_at_most_80_characters() {
     let cut = rotorproof_field::shorten(&"x".repeat(81));
     assert_eq!(cut, format!("{}… (81 bytes)", "x".repeat(80 - 12)));
 }
+
+/// Every form `Display` prints reads back to the same value (so a value
+/// `verify` prints can be pasted into a model file), and the text is bounded.
+#[test]
+fn printed_q23_values_parse_back() {
+    let q = |n: i64, d: i64| Q::new(n, d);
+    let values = [
+        Q23::new(q(0, 1), q(0, 1), q(5, 6), q(0, 1)),
+        Q23::new(q(3, 16), q(1, 32), q(0, 1), q(0, 1)),
+        Q23::new(q(-5, 8), q(-15, 16), q(0, 1), q(0, 1)),
+        Q23::new(q(75, 1), q(25, 2), q(0, 1), q(0, 1)),
+        Q23::new(q(1, 2), q(0, 1), q(-3, 4), q(1, 1)),
+        Q23::new(q(0, 1), q(0, 1), q(0, 1), q(-1, 12)),
+        Q23::new(q(-7, 3), q(2, 1), q(-1, 1), q(9, 5)),
+        Q23::from(q(-5, 4)),
+        Q23::zero(),
+    ];
+    for v in values {
+        let printed = v.to_string();
+        assert_eq!(Q23::parse(&printed), Ok(v.clone()), "{printed}");
+        let lim = rotorproof_field::NumberLimits::INPUT;
+        assert_eq!(Q23::parse_within(&printed, &lim), Ok(v), "{printed}");
+    }
+    assert_eq!(Q23::parse("5√3/6").unwrap().to_string(), "5√3/6");
+    let lim = rotorproof_field::NumberLimits::INPUT;
+    let err = |s: &str| Q23::parse_within(s, &lim).expect_err(s).to_string();
+    assert!(err(&"1".repeat(241)).contains("longer than 240 characters"));
+    assert!(err(&format!("{}√2", "9".repeat(41))).contains("more than 40 significant digits"));
+    assert!(
+        err(&format!("{}1{}", "(".repeat(17), ")".repeat(17))).contains("nested deeper than 16")
+    );
+    assert!(err("5 √3").contains("unexpected text"));
+    assert!(err("√5").contains("not an exact number"));
+    // 10,000 minus signs are read without recursion.
+    assert_eq!(
+        Q23::parse(&format!("{}1", "-".repeat(10_000))),
+        Ok(Q23::one())
+    );
+}

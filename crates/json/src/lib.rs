@@ -1,18 +1,32 @@
 //! The one strict JSON reader behind every rotorproof input file (models,
-//! scenarios, certificates, the audit claims).
+//! scenarios, certificates, the audit claims), the one error type of every
+//! input ([`PathError`]: a JSON path and the problem), and the one typed
+//! walker ([`Node`], [`Obj`]) that the model and scenario readers are written
+//! with.
 //!
-//! It builds a `serde_json::Value` (the workspace's `arbitrary_precision`
-//! keeps every number's text exactly as written) but, unlike
-//! `serde_json::from_str`, it rejects duplicate keys (which serde_json resolves
-//! last-wins, silently), bounds the total input size and the nesting depth
-//! before they cost memory or stack, and reports every problem as one line
-//! naming the JSON path (`frame.regular.arm_length`, `failures[1]`). Quoted
-//! input in errors is shortened by [`rotorproof_field::quote`].
+//! The reader builds a `serde_json::Value` (the workspace's
+//! `arbitrary_precision` keeps every number's text exactly as written) but,
+//! unlike `serde_json::from_str`, it rejects duplicate keys (which serde_json
+//! resolves last-wins, silently), bounds the total input size and the nesting
+//! depth before they cost memory or stack, and reports every problem as one
+//! line naming the JSON path (`frame.regular.arm_length`, `failures[1]`).
+//! Quoted input in errors is shortened by [`rotorproof_field::quote`].
+//!
+//! The walker reads a value as the type a format wants: exact numbers (JSON
+//! numbers or numeric strings, and the printed forms of Q(√2, √3)) within
+//! [`rotorproof_field::NumberLimits::INPUT`], strings, arrays, objects whose
+//! unread keys are "unknown field" errors. It knows no file format: which
+//! keys exist and what they mean is the model's and the scenario's business.
 
 use rotorproof_field::{quote, shorten, shorten_key};
 use serde_json::{Map, Number, Value};
-use std::fmt;
 use std::str::FromStr;
+
+mod error;
+mod walk;
+
+pub use error::PathError;
+pub use walk::{Node, Obj, join, kind};
 
 /// How much one input file may ask of the reader.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -36,37 +50,15 @@ impl Limits {
     };
 }
 
-/// A problem at a JSON path (empty for the whole document).
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct JsonError {
-    pub path: String,
-    pub problem: String,
-}
-
-impl fmt::Display for JsonError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if self.path.is_empty() {
-            write!(f, "{}", self.problem)
-        } else {
-            write!(f, "{}: {}", self.path, self.problem)
-        }
-    }
-}
-
-impl std::error::Error for JsonError {}
-
 /// Parses `text` strictly; see the crate documentation.
-pub fn parse(text: &str, limits: &Limits) -> Result<Value, JsonError> {
+pub fn parse(text: &str, limits: &Limits) -> Result<Value, PathError> {
     if text.len() > limits.max_bytes {
         let problem = format!(
             "the input is {} bytes; the limit is {} bytes",
             text.len(),
             limits.max_bytes
         );
-        return Err(JsonError {
-            path: String::new(),
-            problem,
-        });
+        return Err(PathError::new("", problem));
     }
     let mut p = Parser {
         s: text.as_bytes(),
@@ -124,7 +116,7 @@ impl Parser<'_> {
         }
     }
 
-    fn fail(&self, problem: &str) -> JsonError {
+    fn fail(&self, problem: &str) -> PathError {
         let line = 1 + self.s[..self.i.min(self.s.len())]
             .iter()
             .filter(|&&b| b == b'\n')
@@ -135,7 +127,7 @@ impl Parser<'_> {
                 .rposition(|&b| b == b'\n')
                 .map_or(0, |p| p + 1)
             + 1;
-        JsonError {
+        PathError {
             path: self.path(),
             problem: format!("not valid JSON: {problem} at line {line} column {col}"),
         }
@@ -160,7 +152,7 @@ impl Parser<'_> {
         hit
     }
 
-    fn value(&mut self) -> Result<Value, JsonError> {
+    fn value(&mut self) -> Result<Value, PathError> {
         self.ws();
         match self.peek() {
             None => Err(self.fail("unexpected end of input")),
@@ -173,9 +165,9 @@ impl Parser<'_> {
     }
 
     /// A container, one level deeper.
-    fn nested(&mut self, f: fn(&mut Self) -> Result<Value, JsonError>) -> Result<Value, JsonError> {
+    fn nested(&mut self, f: fn(&mut Self) -> Result<Value, PathError>) -> Result<Value, PathError> {
         if self.path.len() >= self.limits.max_depth {
-            return Err(JsonError {
+            return Err(PathError {
                 path: self.path(),
                 problem: format!("nested deeper than {} levels", self.limits.max_depth),
             });
@@ -184,7 +176,7 @@ impl Parser<'_> {
         f(self)
     }
 
-    fn object(&mut self) -> Result<Value, JsonError> {
+    fn object(&mut self) -> Result<Value, PathError> {
         let mut map = Map::new();
         if self.eat(b'}') {
             return Ok(Value::Object(map));
@@ -201,7 +193,7 @@ impl Parser<'_> {
                     "duplicate key {} (each key may appear once per object)",
                     quote(self.last_key())
                 );
-                return Err(JsonError {
+                return Err(PathError {
                     path: self.path(),
                     problem,
                 });
@@ -223,7 +215,7 @@ impl Parser<'_> {
         }
     }
 
-    fn array(&mut self) -> Result<Value, JsonError> {
+    fn array(&mut self) -> Result<Value, PathError> {
         let mut items = Vec::new();
         if self.eat(b']') {
             return Ok(Value::Array(items));
@@ -241,7 +233,7 @@ impl Parser<'_> {
         }
     }
 
-    fn literal(&mut self) -> Result<Value, JsonError> {
+    fn literal(&mut self) -> Result<Value, PathError> {
         for (word, v) in [
             ("true", Value::Bool(true)),
             ("false", Value::Bool(false)),
@@ -256,7 +248,7 @@ impl Parser<'_> {
     }
 
     /// A JSON number; its text is kept as written.
-    fn number(&mut self) -> Result<Value, JsonError> {
+    fn number(&mut self) -> Result<Value, PathError> {
         let start = self.i;
         self.skip(b"-");
         let int_start = self.i;
@@ -295,7 +287,7 @@ impl Parser<'_> {
     }
 
     /// A string starting at the opening quote; escapes decoded.
-    fn string(&mut self) -> Result<String, JsonError> {
+    fn string(&mut self) -> Result<String, PathError> {
         self.i += 1;
         let mut out = String::new();
         loop {
@@ -323,7 +315,7 @@ impl Parser<'_> {
         }
     }
 
-    fn escape(&mut self) -> Result<char, JsonError> {
+    fn escape(&mut self) -> Result<char, PathError> {
         let Some(b) = self.peek() else {
             return Err(self.fail("unterminated string"));
         };
@@ -343,7 +335,7 @@ impl Parser<'_> {
     }
 
     /// `\uXXXX`, a surrogate pair when the first is a high surrogate.
-    fn unicode(&mut self) -> Result<char, JsonError> {
+    fn unicode(&mut self) -> Result<char, PathError> {
         let hi = self.hex4()?;
         let code = if (0xD800..0xDC00).contains(&hi) {
             if !(self.skip(b"\\") && self.skip(b"u")) {
@@ -360,7 +352,7 @@ impl Parser<'_> {
         char::from_u32(code).ok_or_else(|| self.fail("lone surrogate in \\u escape"))
     }
 
-    fn hex4(&mut self) -> Result<u32, JsonError> {
+    fn hex4(&mut self) -> Result<u32, PathError> {
         let digits = self
             .s
             .get(self.i..self.i + 4)

@@ -4,21 +4,21 @@
 //! failed rotor (σ_j = 1 in (3.43)), since the design must cope with the rotor's
 //! column being lost whatever the failed rotor then does.
 
-use crate::SimError;
 use crate::failure::{Failure, FailureState};
 use rotorproof_airframe::Airframe;
 use rotorproof_failures::{Pattern, analyze};
+use rotorproof_json::PathError;
 
 /// The first failed set that is not compensable, as rotors from 1 and the time it is reached.
 pub fn first_noncompensable(
     a: &Airframe,
     failures: &[Failure],
-) -> Result<Option<(Vec<usize>, f64)>, SimError> {
+) -> Result<Option<(Vec<usize>, f64)>, PathError> {
     let mut times: Vec<f64> = failures.iter().map(|f| f.time).collect();
     times.sort_by(f64::total_cmp);
     let largest = FailureState::failed_by(failures, f64::INFINITY).len();
     let analysis = analyze(a, largest.min(a.rotor_count()))
-        .map_err(|e| SimError::new("failures", e.to_string()))?;
+        .map_err(|e| PathError::new("failures", e.to_string()))?;
     for t in times {
         let failed: Vec<usize> = FailureState::failed_by(failures, t)
             .iter()

@@ -3,8 +3,8 @@
 //! terms over a fixed variable slot table, so each evaluation is a few
 //! multiplications and never touches big rationals.
 
-use crate::SimError;
 use rotorproof_field::OrderedField;
+use rotorproof_json::PathError;
 use rotorproof_multipoly::{MPoly, RatFunc};
 
 /// One monomial: coefficient and (slot, exponent) factors.
@@ -20,7 +20,7 @@ struct Poly {
 }
 
 impl Poly {
-    fn compile(p: &MPoly, slots: &[String], what: &str) -> Result<Poly, SimError> {
+    fn compile(p: &MPoly, slots: &[String], what: &str) -> Result<Poly, PathError> {
         let terms = p
             .terms()
             .map(|(mono, c)| {
@@ -34,7 +34,7 @@ impl Poly {
                     powers,
                 })
             })
-            .collect::<Result<Vec<_>, SimError>>()?;
+            .collect::<Result<Vec<_>, PathError>>()?;
         Ok(Poly { terms })
     }
 
@@ -50,9 +50,9 @@ impl Poly {
     }
 }
 
-fn slot_of(slots: &[String], name: &str, what: &str) -> Result<usize, SimError> {
+fn slot_of(slots: &[String], name: &str, what: &str) -> Result<usize, PathError> {
     slots.iter().position(|s| s == name).ok_or_else(|| {
-        SimError::new(
+        PathError::new(
             "",
             format!(
                 "{what} mentions '{name}', which has no numeric value (a parameter left symbolic?)"
@@ -70,7 +70,7 @@ pub struct Compiled {
 
 impl Compiled {
     /// Every variable of `r` must be one of `slots`.
-    pub fn new(r: &RatFunc, slots: &[String], what: &str) -> Result<Compiled, SimError> {
+    pub fn new(r: &RatFunc, slots: &[String], what: &str) -> Result<Compiled, PathError> {
         Ok(Compiled {
             num: Poly::compile(r.numer(), slots, what)?,
             den: Poly::compile(r.denom(), slots, what)?,

@@ -7,12 +7,11 @@
 //! of a run (RMS and final tracking error, peak thrust, time in saturation,
 //! boundedness). Invariants: deterministic (fixed steps, no randomness); the
 //! controller's sample time is a whole number of plant steps; bad scenario input
-//! is a [`SimError`] naming the JSON path, never a panic. Does not know: any
+//! is a [`rotorproof_json::PathError`] naming the JSON path, never a panic. Does not know: any
 //! particular controller (it drives the [`Controller`] trait; the binary wires
 //! the generated crates in), files, plots, printing or command-line arguments.
 
 mod compensable;
-mod error;
 mod eval;
 pub mod failure;
 mod plant;
@@ -22,7 +21,6 @@ mod run;
 mod scenario;
 
 pub use compensable::{compensable_patterns, first_noncompensable};
-pub use error::SimError;
 pub use eval::Compiled;
 pub use failure::{Failure, FailureKind, FailureState, Sine};
 pub use plant::{INPUTS, Plant, PlantOverrides, STATES};

@@ -2,12 +2,12 @@
 //! with the airframe's numbers, compiled to f64, driven through the airframe's
 //! effectiveness matrix C_a (w = C_a·u, u the rotor thrusts).
 
-use crate::SimError;
 use crate::eval::Compiled;
 use rotorproof_airframe::Airframe;
 use rotorproof_design::{airframe_drag, airframe_params};
 use rotorproof_dynamics::{Model, Param};
 use rotorproof_field::{OrderedField, Q};
+use rotorproof_json::PathError;
 
 /// States of x_p (3.10), then inputs, then the sine/cosine variables of the angles.
 pub const STATES: usize = 12;
@@ -50,8 +50,8 @@ pub struct Plant {
 }
 
 impl Plant {
-    pub fn new(a: &Airframe, o: &PlantOverrides) -> Result<Plant, SimError> {
-        let model_err = |e: &dyn std::fmt::Display| SimError::new("", format!("model: {e}"));
+    pub fn new(a: &Airframe, o: &PlantOverrides) -> Result<Plant, PathError> {
+        let model_err = |e: &dyn std::fmt::Display| PathError::new("", format!("model: {e}"));
         let mass = a.mass.clone() * o.mass_scale.clone();
         let [jx, jy, jz] = a.inertia.clone().map(|j| j * o.inertia_scale.clone());
         let params = airframe_params(a)
@@ -71,7 +71,7 @@ impl Plant {
         };
         let ca = a.effectiveness();
         let cd = rotorproof_failures::distributor(a).ok_or_else(|| {
-            SimError::new(
+            PathError::new(
                 "",
                 "C_a has no right inverse: a wrench command cannot be distributed",
             )

@@ -3,11 +3,11 @@
 //! (zero-order hold), the failure model and saturation between command and
 //! plant, and the measurements of the run.
 
-use crate::SimError;
 use crate::failure::{FailureState, clip};
 use crate::plant::{Plant, STATES};
 use crate::rk4::rk4_step;
 use crate::scenario::Scenario;
+use rotorproof_json::PathError;
 
 /// What a controller asks for, in absolute units (trims already added).
 #[derive(Clone, Debug, PartialEq)]
@@ -96,10 +96,10 @@ impl Metrics {
 }
 
 /// Whole number of plant steps per `period`, or an error naming `field`.
-fn steps_per(period: f64, h: f64, field: &str, what: &str) -> Result<usize, SimError> {
+fn steps_per(period: f64, h: f64, field: &str, what: &str) -> Result<usize, PathError> {
     let n = (period / h).round();
     if n < 1.0 || (n * h - period).abs() > 1e-9 * period.max(1.0) {
-        return Err(SimError::new(
+        return Err(PathError::new(
             field,
             format!("{what} {period} s is not a whole multiple of the plant step {h} s"),
         ));
@@ -143,7 +143,7 @@ pub fn simulate(
     s: &Scenario,
     ctrl: &mut dyn Controller,
     progress: &mut dyn FnMut(f64),
-) -> Result<Run, SimError> {
+) -> Result<Run, PathError> {
     let h = s.plant_step;
     let per_sample = steps_per(
         ctrl.sample_time(),
@@ -229,18 +229,18 @@ fn within(x: &[f64; STATES], bound: f64) -> bool {
     x.iter().all(|v| v.is_finite() && v.abs() <= bound)
 }
 
-fn rotor_commands(plant: &Plant, c: Command) -> Result<Vec<f64>, SimError> {
+fn rotor_commands(plant: &Plant, c: Command) -> Result<Vec<f64>, PathError> {
     let v = match c {
         Command::Wrench(w) if w.len() == 4 => plant.distribute(&w),
         Command::Rotors(u) if u.len() == plant.rotors() => u,
         Command::Wrench(w) => {
-            return Err(SimError::new(
+            return Err(PathError::new(
                 "controller",
                 format!("returned a wrench of {} components, not 4", w.len()),
             ));
         }
         Command::Rotors(u) => {
-            return Err(SimError::new(
+            return Err(PathError::new(
                 "controller",
                 format!(
                     "commands {} rotors, the airframe has {}",

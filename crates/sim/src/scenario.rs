@@ -1,15 +1,16 @@
-//! Scenario files (JSON) → a validated [`Scenario`]; every error names its JSON
-//! path (`failures[1].k`) and the problem. Unknown keys are errors, so a misspelt
-//! field is never silently ignored. Checks that need the airframe (a rotor number
+//! Scenario files (JSON) → a validated [`Scenario`]; every error is a
+//! [`PathError`] naming its JSON path (`failures[1].k`) and the problem. Unknown
+//! keys are errors, so a misspelt field is never silently ignored. The walking
+//! ([`Node`], [`Obj`](rotorproof_json::Obj)) is rotorproof-json's, the same as
+//! for model files; this module knows the scenario format. Checks that need the airframe (a rotor number
 //! beyond the frame) are made by [`Scenario::check_against`].
 
-use crate::SimError;
 use crate::failure::{Failure, FailureKind, Sine};
 use crate::plant::PlantOverrides;
 use crate::reference::{Reference, Segment, Signal};
-use rotorproof_field::{NumberLimits, OrderedField, Q, quote, shorten_key};
-use rotorproof_json::Limits;
-use serde_json::{Map, Value};
+use rotorproof_field::{Q, quote};
+use rotorproof_json::{Limits, Node, PathError};
+use serde_json::Value;
 
 /// The longest horizon a scenario (or `--horizon`) may ask for, seconds.
 pub const MAX_HORIZON: f64 = 1000.0;
@@ -52,197 +53,88 @@ pub struct Scenario {
     pub acceptance: Acceptance,
 }
 
-type Res<T> = Result<T, SimError>;
+type Res<T> = Result<T, PathError>;
 
-fn join(path: &str, key: &str) -> String {
-    if path.is_empty() {
-        key.to_string()
-    } else {
-        format!("{path}.{key}")
-    }
-}
-
-fn object<'a>(v: &'a Value, path: &str) -> Res<&'a Map<String, Value>> {
-    v.as_object()
-        .ok_or_else(|| SimError::new(path, "expected an object"))
-}
-
-/// Rejects keys outside `allowed`.
-fn known_keys(m: &Map<String, Value>, path: &str, allowed: &[&str]) -> Res<()> {
-    match m.keys().find(|k| !allowed.contains(&k.as_str())) {
-        Some(k) => Err(SimError::new(
-            join(path, &shorten_key(k)),
-            format!("unknown field (known: {})", allowed.join(", ")),
-        )),
-        None => Ok(()),
-    }
-}
-
-/// A value as an error shows it: scalars quoted (shortened), containers by kind.
-fn shown(v: &Value) -> String {
-    match v {
-        Value::String(s) => quote(s),
-        Value::Array(_) => "an array".into(),
-        Value::Object(_) => "an object".into(),
-        other => quote(&other.to_string()),
-    }
-}
-
-/// The exact value of a number or numeric string, its text within [`NumberLimits::INPUT`].
-fn exact(v: &Value, path: &str) -> Res<Q> {
-    let text = match v {
-        Value::Number(n) => n.to_string(),
-        Value::String(s) => s.clone(),
-        _ => {
-            return Err(SimError::new(
-                path,
-                format!("expected a number, got {}", shown(v)),
-            ));
-        }
-    };
-    Q::parse_within(&text, &NumberLimits::INPUT).map_err(|e| SimError::new(path, e.to_string()))
-}
-
-fn number(v: &Value, path: &str) -> Res<f64> {
-    let x = exact(v, path)?.to_f64();
-    if x.is_finite() {
-        Ok(x)
-    } else {
-        Err(SimError::new(
-            path,
-            format!("{} is out of the floating-point range", shown(v)),
-        ))
-    }
-}
-
-fn opt_number(m: &Map<String, Value>, path: &str, key: &str) -> Res<Option<f64>> {
-    m.get(key).map(|v| number(v, &join(path, key))).transpose()
-}
-
-fn req<'a>(m: &'a Map<String, Value>, path: &str, key: &str) -> Res<&'a Value> {
-    m.get(key)
-        .ok_or_else(|| SimError::new(join(path, key), "missing"))
-}
-
-fn positive(x: f64, path: &str) -> Res<f64> {
+fn positive(n: &Node, x: f64) -> Res<f64> {
     if x > 0.0 {
         Ok(x)
     } else {
-        Err(SimError::new(path, format!("must be positive (got {x})")))
+        n.err(format!("must be positive (got {x})"))
     }
-}
-
-fn string(v: &Value, path: &str) -> Res<String> {
-    v.as_str()
-        .map(str::to_string)
-        .ok_or_else(|| SimError::new(path, format!("expected a string, got {}", shown(v))))
-}
-
-fn array<'a>(v: &'a Value, path: &str) -> Res<&'a Vec<Value>> {
-    v.as_array()
-        .ok_or_else(|| SimError::new(path, "expected an array"))
 }
 
 /// A scale factor read exactly (its text), positive.
-fn scale(m: &Map<String, Value>, path: &str, key: &str) -> Res<Q> {
-    let p = join(path, key);
-    let Some(v) = m.get(key) else {
-        return Ok(Q::from(1));
-    };
-    let q = exact(v, &p)?;
-    if q.is_positive() {
-        Ok(q)
-    } else {
-        Err(SimError::new(
-            p,
-            format!("must be positive (got {})", shown(v)),
-        ))
-    }
+fn scale(n: Node) -> Res<Q> {
+    n.positive()
 }
 
-fn parse_overrides(v: Option<&Value>, path: &str) -> Res<PlantOverrides> {
-    let Some(v) = v else {
-        return Ok(PlantOverrides::default());
-    };
-    let m = object(v, path)?;
-    known_keys(m, path, &["mass_scale", "inertia_scale"])?;
+fn parse_overrides(n: Node) -> Res<PlantOverrides> {
+    let o = n.object()?;
+    o.known(&["mass_scale", "inertia_scale"])?;
     Ok(PlantOverrides {
-        mass_scale: scale(m, path, "mass_scale")?,
-        inertia_scale: scale(m, path, "inertia_scale")?,
+        mass_scale: o.opt("mass_scale", scale)?.unwrap_or_else(|| Q::from(1)),
+        inertia_scale: o.opt("inertia_scale", scale)?.unwrap_or_else(|| Q::from(1)),
     })
 }
 
-fn parse_signal(v: &Value, path: &str) -> Res<Signal> {
-    if let Value::Number(_) | Value::String(_) = v {
-        return Ok(Signal::Const(number(v, path)?));
+fn parse_signal(n: Node) -> Res<Signal> {
+    if let Value::Number(_) | Value::String(_) = n.value() {
+        return Ok(Signal::Const(n.float()?));
     }
-    let m = object(v, path)?;
-    match (m.get("ramp"), m.get("sine"), m.len()) {
-        (Some(r), None, 1) => {
-            let p = join(path, "ramp");
-            let rm = object(r, &p)?;
-            known_keys(rm, &p, &["value", "slope"])?;
-            Ok(Signal::Ramp {
-                value: opt_number(rm, &p, "value")?.unwrap_or(0.0),
-                slope: number(req(rm, &p, "slope")?, &join(&p, "slope"))?,
-            })
-        }
-        (None, Some(s), 1) => {
-            let p = join(path, "sine");
-            let sm = object(s, &p)?;
-            known_keys(sm, &p, &["offset", "amplitude", "omega", "phase"])?;
-            Ok(Signal::Sine {
-                offset: opt_number(sm, &p, "offset")?.unwrap_or(0.0),
-                amplitude: number(req(sm, &p, "amplitude")?, &join(&p, "amplitude"))?,
-                omega: number(req(sm, &p, "omega")?, &join(&p, "omega"))?,
-                phase: opt_number(sm, &p, "phase")?.unwrap_or(0.0),
-            })
-        }
-        _ => Err(SimError::new(
-            path,
-            "expected a number, {\"ramp\": {...}} or {\"sine\": {...}}",
-        )),
-    }
+    let o = n.object()?;
+    let ramp = o.opt("ramp", |n| {
+        let r = n.object()?;
+        r.known(&["value", "slope"])?;
+        Ok(Signal::Ramp {
+            value: r.opt("value", |n| n.float())?.unwrap_or(0.0),
+            slope: r.req("slope", |n| n.float())?,
+        })
+    })?;
+    let sine = o.opt("sine", |n| {
+        let s = n.object()?;
+        s.known(&["offset", "amplitude", "omega", "phase"])?;
+        Ok(Signal::Sine {
+            offset: s.opt("offset", |n| n.float())?.unwrap_or(0.0),
+            amplitude: s.req("amplitude", |n| n.float())?,
+            omega: s.req("omega", |n| n.float())?,
+            phase: s.opt("phase", |n| n.float())?.unwrap_or(0.0),
+        })
+    })?;
+    let signal = match (ramp, sine) {
+        (Some(signal), None) | (None, Some(signal)) => signal,
+        _ => return n.err("expected a number, {\"ramp\": {...}} or {\"sine\": {...}}"),
+    };
+    o.finish()?;
+    Ok(signal)
 }
 
-fn parse_reference(v: &Value, path: &str, horizon: f64) -> Res<Reference> {
-    let items = array(v, path)?;
+fn parse_reference(n: Node, horizon: f64) -> Res<Reference> {
+    let items = n.items()?;
     if items.is_empty() {
-        return Err(SimError::new(path, "needs at least one segment"));
+        return n.err("needs at least one segment");
     }
     let mut segments: Vec<Segment> = Vec::new();
-    for (i, item) in items.iter().enumerate() {
-        let p = format!("{path}[{i}]");
-        let m = object(item, &p)?;
-        let mut allowed = vec!["from"];
-        allowed.extend(OUTPUT_NAMES);
-        known_keys(m, &p, &allowed)?;
-        let from = number(req(m, &p, "from")?, &join(&p, "from"))?;
-        let expected_first = i == 0 && from != 0.0;
-        if expected_first {
-            return Err(SimError::new(
-                join(&p, "from"),
-                format!("the first segment must start at 0 (got {from})"),
-            ));
-        }
-        if let Some(prev) = segments.last().filter(|s| from <= s.from) {
-            return Err(SimError::new(
-                join(&p, "from"),
-                format!(
+    for (i, item) in items.into_iter().enumerate() {
+        let o = item.object()?;
+        o.known(&["from", "z_E", "y_E", "x_E", "psi"])?;
+        let from = o.req("from", |n| {
+            let from = n.float()?;
+            if i == 0 && from != 0.0 {
+                return n.err(format!("the first segment must start at 0 (got {from})"));
+            }
+            if let Some(prev) = segments.last().filter(|s| from <= s.from) {
+                return n.err(format!(
                     "segments must start in increasing order ({from} after {})",
                     prev.from
-                ),
-            ));
-        }
-        if from >= horizon {
-            return Err(SimError::new(
-                join(&p, "from"),
-                format!("starts at or after the horizon {horizon}"),
-            ));
-        }
-        let signal = |k: &str| {
-            m.get(k)
-                .map_or(Ok(Signal::Const(0.0)), |s| parse_signal(s, &join(&p, k)))
+                ));
+            }
+            if from >= horizon {
+                return n.err(format!("starts at or after the horizon {horizon}"));
+            }
+            Ok(from)
+        })?;
+        let signal = |k: &'static str| -> Res<Signal> {
+            Ok(o.opt(k, parse_signal)?.unwrap_or(Signal::Const(0.0)))
         };
         let outputs = [
             signal("z_E")?,
@@ -255,34 +147,31 @@ fn parse_reference(v: &Value, path: &str, horizon: f64) -> Res<Reference> {
     Ok(Reference { segments })
 }
 
-fn parse_sines(v: Option<&Value>, path: &str) -> Res<Vec<Sine>> {
-    let Some(v) = v else { return Ok(Vec::new()) };
-    array(v, path)?
-        .iter()
-        .enumerate()
-        .map(|(i, t)| {
-            let p = format!("{path}[{i}]");
-            let m = object(t, &p)?;
-            known_keys(m, &p, &["amplitude", "omega", "phase"])?;
+fn parse_sines(n: Node) -> Res<Vec<Sine>> {
+    n.items()?
+        .into_iter()
+        .map(|t| {
+            let o = t.object()?;
+            o.known(&["amplitude", "omega", "phase"])?;
             Ok(Sine {
-                amplitude: number(req(m, &p, "amplitude")?, &join(&p, "amplitude"))?,
-                omega: opt_number(m, &p, "omega")?.unwrap_or(0.0),
-                phase: opt_number(m, &p, "phase")?.unwrap_or(0.0),
+                amplitude: o.req("amplitude", |n| n.float())?,
+                omega: o.opt("omega", |n| n.float())?.unwrap_or(0.0),
+                phase: o.opt("phase", |n| n.float())?.unwrap_or(0.0),
             })
         })
         .collect()
 }
 
-fn parse_failure(v: &Value, path: &str, horizon: f64) -> Res<Failure> {
-    let m = object(v, path)?;
-    let kind_name = string(req(m, path, "type")?, &join(path, "type"))?;
-    let extra: &[&str] = match kind_name.as_str() {
+fn parse_failure(n: Node, horizon: f64) -> Res<Failure> {
+    let o = n.object()?;
+    let kind_name = o.req("type", |n| n.string())?;
+    let extra: &[&str] = match kind_name {
         "loss_of_effectiveness" => &["k"],
         "lock_in_place" => &["value"],
         "loss_of_control" => &["u0", "terms"],
         other => {
-            return Err(SimError::new(
-                join(path, "type"),
+            return Err(o.error_at(
+                "type",
                 format!(
                     "unknown failure type {} (loss_of_effectiveness, lock_in_place, loss_of_control)",
                     quote(other)
@@ -290,90 +179,81 @@ fn parse_failure(v: &Value, path: &str, horizon: f64) -> Res<Failure> {
             ));
         }
     };
-    let mut allowed = vec!["rotor", "time", "type"];
-    allowed.extend(extra);
-    known_keys(m, path, &allowed)?;
-    let rp = join(path, "rotor");
-    let rotor = req(m, path, "rotor")?
-        .as_u64()
-        .filter(|r| *r >= 1)
-        .ok_or_else(|| SimError::new(&rp, "expected a rotor number from 1"))?;
-    let tp = join(path, "time");
-    let time = number(req(m, path, "time")?, &tp)?;
-    if !(0.0..=horizon).contains(&time) {
-        return Err(SimError::new(
-            tp,
-            format!("must lie in [0, horizon = {horizon}] (got {time})"),
-        ));
-    }
-    let kind = match kind_name.as_str() {
-        "loss_of_effectiveness" => {
-            let kp = join(path, "k");
-            let k = number(req(m, path, "k")?, &kp)?;
-            if !(k > 0.0 && k < 1.0) {
-                return Err(SimError::new(
-                    kp,
-                    format!("the delivered fraction k must lie in (0, 1) (got {k})"),
-                ));
-            }
-            FailureKind::LossOfEffectiveness { k }
+    o.known(&[&["rotor", "time", "type"], extra].concat())?;
+    let rotor = o.req("rotor", |n| match n.count()? {
+        0 => n.err("expected a rotor number from 1"),
+        r => Ok(r),
+    })?;
+    let time = o.req("time", |n| {
+        let time = n.float()?;
+        if (0.0..=horizon).contains(&time) {
+            Ok(time)
+        } else {
+            n.err(format!("must lie in [0, horizon = {horizon}] (got {time})"))
         }
-        "lock_in_place" => {
-            let value = opt_number(m, path, "value")?;
-            if let Some(x) = value.filter(|x| *x < 0.0) {
-                return Err(SimError::new(
-                    join(path, "value"),
-                    format!("a thrust cannot be negative (got {x})"),
-                ));
-            }
-            FailureKind::LockInPlace { value }
-        }
+    })?;
+    let kind = match kind_name {
+        "loss_of_effectiveness" => FailureKind::LossOfEffectiveness {
+            k: o.req("k", |n| match n.float()? {
+                k if k > 0.0 && k < 1.0 => Ok(k),
+                k => n.err(format!(
+                    "the delivered fraction k must lie in (0, 1) (got {k})"
+                )),
+            })?,
+        },
+        "lock_in_place" => FailureKind::LockInPlace {
+            value: o.opt("value", |n| match n.float()? {
+                x if x < 0.0 => n.err(format!("a thrust cannot be negative (got {x})")),
+                x => Ok(x),
+            })?,
+        },
         _ => FailureKind::LossOfControl {
-            u0: opt_number(m, path, "u0")?.unwrap_or(0.0),
-            terms: parse_sines(m.get("terms"), &join(path, "terms"))?,
+            u0: o.opt("u0", |n| n.float())?.unwrap_or(0.0),
+            terms: o.opt("terms", parse_sines)?.unwrap_or_default(),
         },
     };
     Ok(Failure {
-        rotor: rotor as usize - 1,
+        rotor: rotor - 1,
         time,
         kind,
     })
 }
 
-fn parse_acceptance(v: Option<&Value>, path: &str, horizon: f64) -> Res<Acceptance> {
-    let default = Acceptance {
+/// The acceptance when the scenario gives none (or leaves a key out).
+fn default_acceptance(horizon: f64) -> Acceptance {
+    Acceptance {
         window: horizon.min(5.0),
         final_error: None,
         bound: 1000.0,
-    };
-    let Some(v) = v else { return Ok(default) };
-    let m = object(v, path)?;
-    known_keys(m, path, &["window", "final_error", "bound"])?;
-    let wp = join(path, "window");
-    let window = opt_number(m, path, "window")?.map_or(Ok(default.window), |w| positive(w, &wp))?;
-    if window > horizon {
-        return Err(SimError::new(wp, format!("exceeds the horizon {horizon}")));
     }
-    let bound = opt_number(m, path, "bound")?
-        .map_or(Ok(default.bound), |b| positive(b, &join(path, "bound")))?;
-    let final_error = match m.get("final_error") {
-        None => None,
-        Some(v) => {
-            let p = join(path, "final_error");
-            let a = array(v, &p)?;
-            if a.len() != 4 {
-                return Err(SimError::new(
-                    p,
-                    format!("expected 4 bounds (z_E, y_E, x_E, psi), got {}", a.len()),
-                ));
+}
+
+fn parse_acceptance(n: Node, horizon: f64) -> Res<Acceptance> {
+    let default = default_acceptance(horizon);
+    let o = n.object()?;
+    o.known(&["window", "final_error", "bound"])?;
+    let window = o
+        .opt("window", |n| {
+            let w = positive(&n, n.float()?)?;
+            if w > horizon {
+                return n.err(format!("exceeds the horizon {horizon}"));
             }
-            let mut out = [0.0; 4];
-            for (i, (o, x)) in out.iter_mut().zip(a).enumerate() {
-                *o = positive(number(x, &format!("{p}[{i}]"))?, &format!("{p}[{i}]"))?;
-            }
-            Some(out)
+            Ok(w)
+        })?
+        .unwrap_or(default.window);
+    let bound = o
+        .opt("bound", |n| positive(&n, n.float()?))?
+        .unwrap_or(default.bound);
+    let final_error = o.opt("final_error", |n| {
+        let a = n.items_exactly(4, |len| {
+            format!("expected 4 bounds (z_E, y_E, x_E, psi), got {len}")
+        })?;
+        let mut out = [0.0; 4];
+        for (o, x) in out.iter_mut().zip(a) {
+            *o = positive(&x, x.float()?)?;
         }
-    };
+        Ok(out)
+    })?;
     Ok(Acceptance {
         window,
         final_error,
@@ -381,18 +261,13 @@ fn parse_acceptance(v: Option<&Value>, path: &str, horizon: f64) -> Res<Acceptan
     })
 }
 
-fn parse_initial(v: Option<&Value>, path: &str) -> Res<[f64; 12]> {
-    let Some(v) = v else { return Ok([0.0; 12]) };
-    let a = array(v, path)?;
-    if a.len() != 12 {
-        return Err(SimError::new(
-            path,
-            format!("expected the 12 states of x_p, got {}", a.len()),
-        ));
-    }
+fn parse_initial(n: Node) -> Res<[f64; 12]> {
+    let a = n.items_exactly(12, |len| {
+        format!("expected the 12 states of x_p, got {len}")
+    })?;
     let mut x = [0.0; 12];
-    for (i, (xi, e)) in x.iter_mut().zip(a).enumerate() {
-        *xi = number(e, &format!("{path}[{i}]"))?;
+    for (xi, e) in x.iter_mut().zip(a) {
+        *xi = e.float()?;
     }
     Ok(x)
 }
@@ -401,21 +276,19 @@ fn check_horizon(h: f64, path: &str) -> Res<f64> {
     if h > 0.0 && h <= MAX_HORIZON {
         return Ok(h);
     }
-    Err(SimError::new(
+    Err(PathError::new(
         path,
         format!("must lie in (0, {MAX_HORIZON}] seconds (got {h})"),
     ))
 }
 
-fn check_plant_step(h: f64) -> Res<f64> {
+fn check_plant_step(n: Node) -> Res<f64> {
+    let h = n.float()?;
     let (lo, hi) = PLANT_STEP_RANGE;
     if (lo..=hi).contains(&h) {
         return Ok(h);
     }
-    Err(SimError::new(
-        "plant_step",
-        format!("must lie in [{lo}, {hi}] seconds (got {h})"),
-    ))
+    n.err(format!("must lie in [{lo}, {hi}] seconds (got {h})"))
 }
 
 /// The run covers at least one plant step and stays within the step and record budgets.
@@ -429,9 +302,10 @@ fn check_run_length(horizon: f64, plant_step: f64, record_every: f64, path: &str
     } else {
         return Ok(());
     };
-    Err(SimError::new(path, problem))
+    Err(PathError::new(path, problem))
 }
 
+/// The keys of a scenario file (`$schema` is informational).
 const KEYS: [&str; 13] = [
     "name",
     "note",
@@ -450,35 +324,34 @@ const KEYS: [&str; 13] = [
 
 impl Scenario {
     pub fn parse(text: &str) -> Res<Scenario> {
-        let v = rotorproof_json::parse(text, &Limits::INPUT)
-            .map_err(|e| SimError::new(e.path, e.problem))?;
-        let m = object(&v, "")?;
-        known_keys(m, "", &KEYS)?;
-        let name = string(req(m, "", "name")?, "name")?;
-        let note = m
-            .get("note")
-            .map_or(Ok(String::new()), |n| string(n, "note"))?;
-        let model = m.get("model").map(|s| string(s, "model")).transpose()?;
-        let controller = string(req(m, "", "controller")?, "controller")?;
-        let horizon = check_horizon(number(req(m, "", "horizon")?, "horizon")?, "horizon")?;
-        let plant_step = opt_number(m, "", "plant_step")?.map_or(Ok(0.0005), check_plant_step)?;
-        let record_every =
-            opt_number(m, "", "record_every")?.map_or(Ok(0.01), |r| positive(r, "record_every"))?;
+        let v = rotorproof_json::parse(text, &Limits::INPUT)?;
+        let o = Node::root(&v).object()?;
+        o.known(&KEYS)?;
+        let string = |n: Node| n.string().map(str::to_string);
+        let name = o.req("name", string)?;
+        let note = o.opt("note", string)?.unwrap_or_default();
+        let model = o.opt("model", string)?;
+        let controller = o.req("controller", string)?;
+        let horizon = o.req("horizon", |n| check_horizon(n.float()?, n.path()))?;
+        let plant_step = o.opt("plant_step", check_plant_step)?.unwrap_or(0.0005);
+        let record_every = o
+            .opt("record_every", |n| positive(&n, n.float()?))?
+            .unwrap_or(0.01);
         if record_every < plant_step {
-            return Err(SimError::new(
+            return Err(o.error_at(
                 "record_every",
                 format!("must be at least plant_step = {plant_step}"),
             ));
         }
         check_run_length(horizon, plant_step, record_every, "horizon")?;
-        let failures = match m.get("failures") {
-            None => Vec::new(),
-            Some(v) => array(v, "failures")?
-                .iter()
-                .enumerate()
-                .map(|(i, f)| parse_failure(f, &format!("failures[{i}]"), horizon))
-                .collect::<Res<Vec<_>>>()?,
-        };
+        let failures = o
+            .opt("failures", |n| {
+                n.items()?
+                    .into_iter()
+                    .map(|f| parse_failure(f, horizon))
+                    .collect::<Res<Vec<_>>>()
+            })?
+            .unwrap_or_default();
         Ok(Scenario {
             name,
             note,
@@ -487,11 +360,15 @@ impl Scenario {
             horizon,
             plant_step,
             record_every,
-            overrides: parse_overrides(m.get("plant_overrides"), "plant_overrides")?,
-            initial_state: parse_initial(m.get("initial_state"), "initial_state")?,
-            reference: parse_reference(req(m, "", "reference")?, "reference", horizon)?,
+            overrides: o
+                .opt("plant_overrides", parse_overrides)?
+                .unwrap_or_default(),
+            initial_state: o.opt("initial_state", parse_initial)?.unwrap_or([0.0; 12]),
+            reference: o.req("reference", |n| parse_reference(n, horizon))?,
             failures,
-            acceptance: parse_acceptance(m.get("acceptance"), "acceptance", horizon)?,
+            acceptance: o
+                .opt("acceptance", |n| parse_acceptance(n, horizon))?
+                .unwrap_or_else(|| default_acceptance(horizon)),
         })
     }
 
@@ -509,7 +386,7 @@ impl Scenario {
     /// Checks that need the airframe: every failed rotor exists.
     pub fn check_against(&self, rotors: usize) -> Res<()> {
         match self.failures.iter().position(|f| f.rotor >= rotors) {
-            Some(i) => Err(SimError::new(
+            Some(i) => Err(PathError::new(
                 format!("failures[{i}].rotor"),
                 format!(
                     "rotor {} does not exist (the airframe has {rotors})",

@@ -84,7 +84,7 @@ fn not_json_is_an_error_not_a_panic() {
     let e = Scenario::parse("{ \"name\": ").unwrap_err();
     assert!(e.problem.starts_with("not valid JSON"), "{e}");
     let e = Scenario::parse("[1, 2]").unwrap_err();
-    assert_eq!(e.problem, "expected an object");
+    assert_eq!(e.problem, "expected an object, found an array");
 }
 
 #[test]
