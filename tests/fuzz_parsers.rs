@@ -259,7 +259,7 @@ fn certificate(text: &str) -> Result<(), String> {
         .map_err(|e| e.to_string())?;
     if let Err(reason) = rotorproof_certcheck::check(&v) {
         assert!(
-            !reason.is_empty() && !reason.contains('\n'),
+            !reason.problem.is_empty() && !reason.to_string().contains('\n'),
             "certcheck: not one line: {reason:.400}"
         );
     }

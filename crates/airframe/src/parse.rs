@@ -127,13 +127,11 @@ fn parse_regular(n: Node, count: usize) -> Res<(Vec<Position>, Option<Q>)> {
     let arm = o.req("arm_length", |n| n.positive())?;
     let first = o.opt("first_arm_deg", angle_15)?.unwrap_or(0);
     let ccw = o
-        .opt("numbering", |n| match n.string()? {
-            "ccw" => Ok(true),
-            "cw" => Ok(false),
-            other => n.err(format!(
-                "{} is not a numbering direction (ccw or cw)",
-                quote(other)
-            )),
+        .opt("numbering", |n| {
+            n.one_of(
+                &[("ccw", true), ("cw", false)],
+                "a numbering direction (ccw or cw)",
+            )
         })?
         .unwrap_or(true);
     o.finish()?;
@@ -269,13 +267,11 @@ fn parse_drag(n: Node) -> Res<(Q, Q, bool)> {
         o.req("c_r", |n| n.nonnegative())?,
     );
     let per_mass = o
-        .opt("law", |n| match n.string()? {
-            "absolute" => Ok(false),
-            "per_mass" => Ok(true),
-            other => n.err(format!(
-                "{} is not a drag law (absolute: −c_t·v, per_mass: −(c_t/m)·v)",
-                quote(other)
-            )),
+        .opt("law", |n| {
+            n.one_of(
+                &[("absolute", false), ("per_mass", true)],
+                "a drag law (absolute: −c_t·v, per_mass: −(c_t/m)·v)",
+            )
         })?
         .unwrap_or(false);
     o.finish()?;

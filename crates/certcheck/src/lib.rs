@@ -1,7 +1,8 @@
 //! The independent certificate checker (issues #5, #11): reads a
 //! `rotorproof-certificate/1` JSON value and re-verifies every claim from
 //! the stored data alone, recomputing with the exact arithmetic crates
-//! (field, poly, multipoly) and nothing else of rotorproof.
+//! (field, poly, multipoly) and nothing else of rotorproof (but the input
+//! error type, rotorproof-json's [`PathError`]).
 //!
 //! What `Ok` means (see [`VERIFIED`] and [`NOT_VERIFIED`]):
 //! - proofs: each Sturm proof's minor is the stored numerator/denominator,
@@ -25,8 +26,10 @@
 //! (the binary), which rebuilds them from the model.
 //!
 //! Invariants: `Ok` only when every claim re-verifies; any malformed or
-//! inconsistent field is a one-line reason naming where it is. It never
-//! panics on input.
+//! inconsistent field is a one-line reason naming where it is, a
+//! [`rotorproof_json::PathError`] like every input error of rotorproof (the
+//! certificate's text is read by rotorproof-json's strict reader; that crate
+//! knows no prover). It never panics on input.
 
 mod angle;
 mod bernstein;
@@ -43,6 +46,7 @@ pub use minor::Minor;
 pub use strict::Limits;
 
 use rotorproof_field::{OrderedField, Q, Sign};
+use rotorproof_json::PathError;
 use rotorproof_multipoly::{MPoly, Monomial, Var};
 use rotorproof_poly::{Bound, Interval, Poly, count_real_roots, sign_at, sturm_sequence};
 use serde_json::Value;
@@ -103,57 +107,70 @@ pub struct Summary {
     pub geometry: Option<Geometry>,
 }
 
-/// Re-verifies `cert`; `Err` carries the first reason it is invalid.
-pub fn check(cert: &Value) -> Check<Summary> {
+/// Re-verifies `cert`; `Err` carries the first reason it is invalid, at
+/// the JSON path it concerns: the key of the document (`format`,
+/// `failure_geometry`, `families`) or the family (`families[3]`), whose
+/// problem names the place inside it (`minor 2: numerator: …`).
+pub fn check(cert: &Value) -> Result<Summary, PathError> {
+    fn at(path: &str) -> impl FnOnce(String) -> PathError + '_ {
+        move |problem| PathError::new(path, problem)
+    }
     let top = object(
         cert,
         "certificate",
         &["format", "model", "families", "failure_geometry"],
-    )?;
-    let format = string(top, "format", "certificate")?;
+    )
+    .map_err(at(""))?;
+    let format = string(top, "format", "certificate").map_err(at(""))?;
     if format != FORMAT {
-        return Err(format!(
-            "unknown format '{}' (expected {FORMAT})",
-            strict::clip(format)
+        return Err(PathError::new(
+            "format",
+            format!("'{}' is not {FORMAT}", strict::clip(format)),
         ));
     }
-    let model = string(top, "model", "certificate")?;
+    let model = string(top, "model", "certificate").map_err(at(""))?;
     if model.len() > 200 {
-        return Err("model: name too long".into());
+        return Err(PathError::new("model", "name too long"));
     }
     let geometry = top
         .get("failure_geometry")
         .map(geometry::parse)
-        .transpose()?;
-    let fams = array(top, "families", "certificate")?;
+        .transpose()
+        .map_err(at(""))?;
+    let fams = array(top, "families", "certificate").map_err(at(""))?;
     if fams.is_empty() {
-        return Err("'families' is empty: nothing is certified".into());
+        return Err(PathError::new(
+            "families",
+            "nothing is certified (the list is empty)",
+        ));
     }
     if fams.len() > Limits::FAMILIES {
-        return Err(format!(
-            "families: too many ({}, limit {})",
-            fams.len(),
-            Limits::FAMILIES
+        return Err(PathError::new(
+            "families",
+            format!("too many ({}, limit {})", fams.len(), Limits::FAMILIES),
         ));
     }
     let budget = Cell::new(Limits::WORK);
     let mut families: Vec<Family> = Vec::new();
     for (i, f) in fams.iter().enumerate() {
-        let fam = check_family(f, geometry.as_ref(), &budget)
-            .map_err(|e| format!("families[{i}]: {e}"))?;
+        let path = format!("families[{i}]");
+        let fam = check_family(f, geometry.as_ref(), &budget).map_err(at(&path))?;
         if let Some(j) = families
             .iter()
             .position(|g| g.name == fam.name && g.failed == fam.failed)
         {
-            return Err(format!(
-                "families[{i}]: '{}' is listed twice (also families[{j}])",
-                fam.label()
+            return Err(PathError::new(
+                path,
+                format!("'{}' is listed twice (also families[{j}])", fam.label()),
             ));
         }
         families.push(fam);
     }
     if geometry.is_some() && families.iter().all(|f| f.failed.is_none()) {
-        return Err("failure_geometry: present but no family has 'failed'".into());
+        return Err(PathError::new(
+            "failure_geometry",
+            "present but no family has 'failed'",
+        ));
     }
     Ok(Summary {
         model: model.to_string(),

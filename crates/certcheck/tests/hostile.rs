@@ -16,7 +16,7 @@ fn committed(stem: &str) -> Value {
 }
 
 fn rejected(c: &Value, needle: &str) {
-    let e = check(c).expect_err("must be rejected");
+    let e = check(c).expect_err("must be rejected").to_string();
     assert!(e.contains(needle), "expected '{needle}' in: {e}");
 }
 

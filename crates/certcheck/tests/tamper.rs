@@ -55,7 +55,7 @@ fn flipped_sign_is_rejected() {
 fn flipped_pattern_is_rejected() {
     let mut c = hover_cert();
     c["families"][0]["pattern"] = json!("++--");
-    assert!(check(&c).unwrap_err().contains("pattern") || check(&c).is_err());
+    assert!(check(&c).unwrap_err().to_string().contains("pattern") || check(&c).is_err());
 }
 
 #[test]
@@ -63,7 +63,7 @@ fn changed_coefficient_is_rejected() {
     let mut c = hover_cert();
     let p = sturm_proof(&mut c);
     p["numerator"]["coeffs"][0] = json!("12345/7");
-    let e = check(&c).unwrap_err();
+    let e = check(&c).unwrap_err().to_string();
     assert!(e.contains("minor"), "{e}");
 }
 
@@ -73,7 +73,7 @@ fn changed_interval_with_a_root_is_rejected() {
     let mut c = hover_cert();
     c["families"][0]["variables"][0]["lo"] = json!({ "closed": "-2" });
     c["families"][0]["variables"][0]["hi"] = json!({ "closed": "2" });
-    let e = check(&c).unwrap_err();
+    let e = check(&c).unwrap_err().to_string();
     assert!(e.contains("real roots"), "{e}");
 }
 
@@ -174,7 +174,7 @@ fn dropped_leaf_is_rejected() {
     let mut c = split_cert();
     let split = first_split(tree(&mut c)).expect("the tree subdivides");
     split.as_object_mut().expect("object").remove("hi");
-    let e = check(&c).unwrap_err();
+    let e = check(&c).unwrap_err().to_string();
     assert!(e.contains("lacks 'hi'"), "{e}");
 }
 
@@ -199,7 +199,7 @@ fn merged_leaves_are_rejected() {
     let side = &mut c["families"][0]["proofs"][0]["numerator"];
     let s = side["sign"].clone();
     side["tree"] = json!({ "leaf": s });
-    let e = check(&c).unwrap_err();
+    let e = check(&c).unwrap_err().to_string();
     assert!(e.contains("Bernstein coefficients"), "{e}");
 }
 
@@ -260,7 +260,7 @@ fn radical_bounds_missing_the_root_are_rejected() {
     // [1.7321, 1.7322] lies above √3 ≈ 1.7320508.
     r3["lo"] = json!({ "closed": "17321/10000" });
     r3["hi"] = json!({ "closed": "17322/10000" });
-    let e = check(&c).unwrap_err();
+    let e = check(&c).unwrap_err().to_string();
     assert!(e.contains("r3") && e.contains("square root"), "{e}");
 }
 
@@ -272,12 +272,12 @@ fn open_radical_bounds_are_rejected() {
         .expect("variables");
     let r2 = vars.iter_mut().find(|v| v["name"] == "r2").expect("r2");
     r2["lo"] = json!({ "open": "1414213/1000000" });
-    assert!(check(&c).unwrap_err().contains("closed"));
+    assert!(check(&c).unwrap_err().to_string().contains("closed"));
 }
 
 #[test]
 fn bad_failed_rotors_are_rejected() {
     let mut c = failure_cert();
     c["families"][0]["failed"] = json!([0]);
-    assert!(check(&c).unwrap_err().contains("failed"));
+    assert!(check(&c).unwrap_err().to_string().contains("failed"));
 }

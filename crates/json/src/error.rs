@@ -18,18 +18,6 @@ impl PathError {
             problem: problem.into(),
         }
     }
-
-    /// The same problem one level further out: `families[3]` + `minors[0]: …`
-    /// gives `families[3].minors[0]: …` (an index joins without a dot).
-    pub fn within(self, outer: &str) -> PathError {
-        let path = match (outer.is_empty(), self.path.is_empty()) {
-            (true, _) => self.path,
-            (false, true) => outer.to_string(),
-            (false, false) if self.path.starts_with('[') => format!("{outer}{}", self.path),
-            (false, false) => format!("{outer}.{}", self.path),
-        };
-        PathError { path, ..self }
-    }
 }
 
 fn separator(path: &str) -> &'static str {

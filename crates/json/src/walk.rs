@@ -6,7 +6,7 @@
 //! error is a [`PathError`].
 
 use crate::PathError;
-use rotorproof_field::{NumberLimits, OrderedField, Q, Q23, shorten_key};
+use rotorproof_field::{NumberLimits, OrderedField, Q, Q23, quote, shorten_key};
 use serde_json::{Map, Value};
 use std::cell::RefCell;
 use std::collections::BTreeSet;
@@ -149,6 +149,16 @@ impl<'a> Node<'a> {
         match self.value {
             Value::String(s) => Ok(s),
             _ => self.expected("a string"),
+        }
+    }
+
+    /// The value of the word written here, one of `words`; otherwise
+    /// "'x' is not `what`" (say `what` with the choices: "a drag law (absolute, per_mass)").
+    pub fn one_of<T: Copy>(&self, words: &[(&str, T)], what: &str) -> Res<T> {
+        let s = self.string()?;
+        match words.iter().find(|(w, _)| *w == s) {
+            Some((_, v)) => Ok(*v),
+            None => self.err(format!("{} is not {what}", quote(s))),
         }
     }
 

@@ -1,7 +1,9 @@
 //! The strict reader agrees with serde_json on valid files and refuses what
-//! serde_json lets through (duplicate keys) or could choke on (size, depth).
+//! serde_json lets through (duplicate keys) or could choke on (size, depth);
+//! the walker names the path of every problem and leaves no key unread.
 
-use rotorproof_json::{Limits, parse};
+use rotorproof_field::{Q, Q23};
+use rotorproof_json::{Limits, Node, PathError, parse};
 use serde_json::Value;
 
 fn err(text: &str) -> String {
@@ -127,4 +129,67 @@ fn syntax_errors_are_one_short_line_with_a_path() {
     let long_key = format!("{{\"{}\": [x]}}", "k".repeat(1_000_000));
     let e = err(&long_key);
     assert!(e.len() < 200 && !e.contains('\n'), "{e}");
+}
+
+/// A small format read with the walker: every error is `path: problem`.
+fn walk(text: &str) -> Result<(Q, Vec<Q23>, Option<bool>), PathError> {
+    let v = parse(text, &Limits::INPUT)?;
+    let o = Node::root(&v).object()?;
+    let mass = o.req("mass", |n| n.positive())?;
+    let c_d = o.req("c_d", |n| n.items()?.iter().map(Node::q23).collect())?;
+    let flag = o.opt("inner", |n| {
+        let inner = n.object()?;
+        inner.known(&["flag", "count"])?;
+        inner.opt("count", |n| n.count())?;
+        inner.opt("flag", |n| n.boolean())
+    })?;
+    o.finish()?;
+    Ok((mass, c_d, flag.flatten()))
+}
+
+#[test]
+fn the_walker_names_the_path_of_every_problem() {
+    let (mass, c_d, flag) =
+        walk(r#"{"mass": 0.5, "c_d": ["5√3/6", 2, "-1/8 + √6"], "inner": null}"#).unwrap();
+    assert_eq!(mass, Q::new(1, 2));
+    assert_eq!(c_d[0], Q23::sqrt3() * Q23::from(Q::new(5, 6)));
+    assert_eq!(c_d[2].to_string(), "-1/8 + √6");
+    assert_eq!(flag, None);
+    let e = |text: &str| walk(text).expect_err(text).to_string();
+    assert_eq!(e(r#"{"c_d": []}"#), "mass: missing");
+    assert_eq!(
+        e(r#"{"mass": true, "c_d": []}"#),
+        "mass: expected a number, found a boolean"
+    );
+    assert_eq!(
+        e(r#"{"mass": "-1", "c_d": []}"#),
+        "mass: must be positive (got -1)"
+    );
+    assert_eq!(
+        e(r#"{"mass": 1, "c_d": {}}"#),
+        "c_d: expected an array, found an object"
+    );
+    assert!(
+        e(r#"{"mass": 1, "c_d": [1, "2√5"]}"#).starts_with("c_d[1]: '2√5' is not an exact number")
+    );
+    assert_eq!(
+        e(r#"{"mass": 1, "c_d": [], "mas": 1}"#),
+        "mas: unknown field (known here: c_d, inner, mass)"
+    );
+    // `known` rejects a misspelt key before a missing one is noticed.
+    assert_eq!(
+        e(r#"{"mass": 1, "c_d": [], "inner": {"flg": true}}"#),
+        "inner.flg: unknown field (known here: count, flag)"
+    );
+    assert_eq!(
+        e(r#"{"mass": 1, "c_d": [], "inner": {"count": 2.5}}"#),
+        "inner.count: expected a whole number, got 5/2"
+    );
+    let long = format!(r#"{{"mass": 1, "c_d": [], "{}": 1}}"#, "k".repeat(1000));
+    assert!(
+        e(&long).contains("… (1000 bytes): unknown field"),
+        "{}",
+        e(&long)
+    );
+    assert_eq!(PathError::new("", "whole").to_string(), "whole");
 }

@@ -245,14 +245,9 @@ fn parse_acceptance(n: Node, horizon: f64) -> Res<Acceptance> {
         .opt("bound", |n| positive(&n, n.float()?))?
         .unwrap_or(default.bound);
     let final_error = o.opt("final_error", |n| {
-        let a = n.items_exactly(4, |len| {
-            format!("expected 4 bounds (z_E, y_E, x_E, psi), got {len}")
-        })?;
-        let mut out = [0.0; 4];
-        for (o, x) in out.iter_mut().zip(a) {
-            *o = positive(&x, x.float()?)?;
-        }
-        Ok(out)
+        floats(&n, "4 bounds (z_E, y_E, x_E, psi)", |x| {
+            positive(x, x.float()?)
+        })
     })?;
     Ok(Acceptance {
         window,
@@ -261,15 +256,18 @@ fn parse_acceptance(n: Node, horizon: f64) -> Res<Acceptance> {
     })
 }
 
-fn parse_initial(n: Node) -> Res<[f64; 12]> {
-    let a = n.items_exactly(12, |len| {
-        format!("expected the 12 states of x_p, got {len}")
-    })?;
-    let mut x = [0.0; 12];
-    for (xi, e) in x.iter_mut().zip(a) {
-        *xi = e.float()?;
+/// Exactly `N` numbers, each read by `each`.
+fn floats<'a, const N: usize>(
+    n: &Node<'a>,
+    what: &str,
+    each: impl Fn(&Node<'a>) -> Res<f64>,
+) -> Res<[f64; N]> {
+    let items = n.items_exactly(N, |len| format!("expected {what}, got {len}"))?;
+    let mut out = [0.0; N];
+    for (o, x) in out.iter_mut().zip(&items) {
+        *o = each(x)?;
     }
-    Ok(x)
+    Ok(out)
 }
 
 fn check_horizon(h: f64, path: &str) -> Res<f64> {
@@ -363,7 +361,11 @@ impl Scenario {
             overrides: o
                 .opt("plant_overrides", parse_overrides)?
                 .unwrap_or_default(),
-            initial_state: o.opt("initial_state", parse_initial)?.unwrap_or([0.0; 12]),
+            initial_state: o
+                .opt("initial_state", |n| {
+                    floats(&n, "the 12 states of x_p", Node::float)
+                })?
+                .unwrap_or([0.0; 12]),
             reference: o.req("reference", |n| parse_reference(n, horizon))?,
             failures,
             acceptance: o
