@@ -126,14 +126,10 @@ fn parse_regular(n: Node, count: usize) -> Res<(Vec<Position>, Option<Q>)> {
     let rotors = o.req("rotors", |n| n.count())?;
     let arm = o.req("arm_length", |n| n.positive())?;
     let first = o.opt("first_arm_deg", angle_15)?.unwrap_or(0);
-    let ccw = o
-        .opt("numbering", |n| {
-            n.one_of(
-                &[("ccw", true), ("cw", false)],
-                "a numbering direction (ccw or cw)",
-            )
-        })?
-        .unwrap_or(true);
+    let numbering = [("ccw", true), ("cw", false)];
+    let what = "a numbering direction (ccw or cw)";
+    let ccw = o.opt("numbering", |n| n.one_of(&numbering, what))?;
+    let ccw = ccw.unwrap_or(true);
     o.finish()?;
     let path = join(n.path(), "rotors");
     if rotors != count {
@@ -266,14 +262,9 @@ fn parse_drag(n: Node) -> Res<(Q, Q, bool)> {
         o.req("c_t", |n| n.nonnegative())?,
         o.req("c_r", |n| n.nonnegative())?,
     );
-    let per_mass = o
-        .opt("law", |n| {
-            n.one_of(
-                &[("absolute", false), ("per_mass", true)],
-                "a drag law (absolute: −c_t·v, per_mass: −(c_t/m)·v)",
-            )
-        })?
-        .unwrap_or(false);
+    let laws = [("absolute", false), ("per_mass", true)];
+    let what = "a drag law (absolute: −c_t·v, per_mass: −(c_t/m)·v)";
+    let per_mass = o.opt("law", |n| n.one_of(&laws, what))?.unwrap_or(false);
     o.finish()?;
     Ok((c_t, c_r, per_mass))
 }
