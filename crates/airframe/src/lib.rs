@@ -7,10 +7,12 @@
 //!
 //! Invariants: every physical number is an exact rational (decimals in a model
 //! file are read exactly, never through a double); rotor positions and thrust
-//! directions are exact in Q(√2,√3); a constructed [`Airframe`] has been
-//! validated (4..=16 rotors, distinct positions, positive mass, inertia, c_m,
-//! g and thrust limit), so later stages never re-check it. A bad model yields a
-//! [`rotorproof_json::PathError`] naming the JSON path and the problem. Names the dissertation
+//! directions are exact in Q(√2,√3) (explicit positions and distributor
+//! entries may be written as `verify` prints such numbers, "5√2/8"); a
+//! constructed [`Airframe`] has been validated (4..=16 rotors, distinct
+//! positions, positive mass, inertia, c_m, g and thrust limit), so later
+//! stages never re-check it. A bad model yields a [`rotorproof_json::PathError`]
+//! naming the JSON path and the problem. Names the dissertation
 //! uses for arrangements resolve to the real arrangement with a visible
 //! [`Alias`] note; nothing the user wrote is changed silently. Envelope
 //! conditions are kept exactly as written (degrees, half-angle tangents,
