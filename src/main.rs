@@ -1,14 +1,18 @@
 //! rotorproof: exact design verification for adaptive multirotor control.
-//! The command line is the only place that parses arguments and prints.
+//! The command line is the only place that parses arguments and prints: it
+//! turns the arguments into an engine request (src/request.rs), calls
+//! rotorproof-engine, renders the report (text, or JSON by serde) and maps its
+//! [`Outcome`] to the exit code. It writes the DOT file and the plot; the
+//! engine writes the other outputs.
 
 mod cli;
-mod generate;
+mod progress;
 mod prove;
-mod rebind;
 mod report;
+mod request;
 mod simulate;
-mod verify;
 
+use rotorproof_engine::{self as engine, EngineError, Outcome};
 use std::process::ExitCode;
 
 /// Exit codes: 0 verified, 1 a stated expectation or proof failed, 2 bad input.
@@ -51,72 +55,107 @@ fn print_out(text: &str) {
     let _ = std::io::stdout().lock().write_all(text.as_bytes());
 }
 
+/// Writes to stderr, one diagnostic per line.
+fn print_err(text: &str) {
+    use std::io::Write;
+    let _ = std::io::stderr().lock().write_all(text.as_bytes());
+}
+
+impl From<Outcome> for Exit {
+    fn from(o: Outcome) -> Exit {
+        match o {
+            Outcome::Ok => Exit::Ok,
+            Outcome::Failed => Exit::Failed,
+            Outcome::BadInput => Exit::BadInput,
+        }
+    }
+}
+
+/// An engine error: one line on stderr, exit 2.
+fn bad(e: &EngineError) -> Exit {
+    eprintln!("error: {e}");
+    Exit::BadInput
+}
+
 fn run(cmd: cli::Command) -> Exit {
+    // The cli helper's `--quiet` feeds this.
+    let bar = progress::Bar::new(false);
     match cmd {
         cli::Command::Help => {
             print_out(&format!("{}\n", cli::USAGE));
             Exit::Ok
         }
-        cli::Command::Prove(args) => prove::run(&args),
-        cli::Command::CheckCert(path, model) => prove::check_cert(&path, model.as_deref()),
-        cli::Command::Simulate(args) => simulate::run(&args),
-        cli::Command::Generate(args) => match generate::run(&args) {
-            Ok(written) => {
-                print_out(
-                    &written
-                        .iter()
-                        .map(|p| format!("wrote {p}\n"))
-                        .collect::<String>(),
-                );
-                Exit::Ok
+        cli::Command::Prove(args) => match engine::prove(&request::prove(&args), &bar) {
+            Ok(r) => {
+                print_out(&prove::prove_text(&r));
+                r.outcome.into()
             }
-            Err(e) => {
-                eprintln!("error: {e}");
-                Exit::BadInput
-            }
+            Err(e) => bad(&e),
         },
-        cli::Command::Audit => match rotorproof_audit::audit() {
-            Ok(findings) => {
-                print_out(&report::audit_text(&findings));
-                Exit::Ok
+        cli::Command::CheckCert(path, model) => {
+            match engine::check_cert(&request::check_cert(&path, model.as_deref()), &bar) {
+                Ok(r) => {
+                    let (out, err) = prove::check_cert_text(&r);
+                    print_out(&out);
+                    print_err(&err);
+                    r.outcome.into()
+                }
+                Err(e) => bad(&e),
             }
-            Err(e) => {
-                eprintln!("error: {e}");
-                Exit::BadInput
+        }
+        cli::Command::Simulate(args) => match engine::simulate(&request::simulate(&args), &bar) {
+            Ok(r) => {
+                drop(bar);
+                for w in &r.warnings {
+                    eprintln!("warning: {w}");
+                }
+                if let Err(e) = simulate::plot(&args.out, &r) {
+                    eprintln!("error: {e}");
+                    return Exit::BadInput;
+                }
+                print_out(&simulate::table(&r, &args.out));
+                r.outcome.into()
             }
+            Err(e) => bad(&e),
         },
-        cli::Command::Verify(args) => match verify::run(&args) {
-            Err(e) => {
-                eprintln!("error: {e}");
-                Exit::BadInput
+        cli::Command::Generate(args) => match engine::generate(&request::generate(&args), &bar) {
+            Ok(r) => {
+                let lines: String = r.written.iter().map(|p| format!("wrote {p}\n")).collect();
+                print_out(&report::fit(&lines));
+                r.outcome.into()
             }
-            Ok((mut v, mut exit)) => {
-                // A stated sign pattern must also be proved over the families of `prove`
-                // (which are operating conditions only of an aircraft that hovers).
-                let proved = if v.lattice.hovers {
-                    prove::proof_expectations(&v.airframe)
-                } else {
-                    Ok(verify::unflyable_proof(&v.airframe))
-                };
-                match proved {
-                    Ok(broken) if broken.is_empty() => {}
-                    Ok(broken) => {
-                        v.broken_expectations.extend(broken);
-                        exit = Exit::Failed;
-                    }
-                    Err(e) => {
-                        eprintln!("error: {e}");
-                        return Exit::BadInput;
-                    }
+            Err(e) => bad(&e),
+        },
+        cli::Command::Audit => match engine::audit(&bar) {
+            Ok(r) => {
+                print_out(&report::audit_text(&r.findings));
+                r.outcome.into()
+            }
+            Err(e) => bad(&e),
+        },
+        cli::Command::Verify(args) => match engine::verify(&request::verify(&args), &bar) {
+            Err(e) => bad(&e),
+            Ok(v) => {
+                drop(bar);
+                if let Some(path) = &args.dot
+                    && let Err(e) = std::fs::write(path, v.lattice.to_dot())
+                {
+                    eprintln!("error: --dot {}: cannot write: {e}", path.display());
+                    return Exit::BadInput;
                 }
                 let text = if args.json {
-                    let json = serde_json::to_string_pretty(&report::to_json(&v, args.allocations));
-                    json.expect("JSON values serialize") + "\n"
+                    match serde_json::to_string_pretty(&v) {
+                        Ok(json) => json + "\n",
+                        Err(e) => return bad(&EngineError::input(e)),
+                    }
                 } else {
                     report::to_tables(&v, args.allocations)
                 };
                 print_out(&text);
-                exit
+                for b in &v.broken_expectations {
+                    eprintln!("EXPECTATION FAILED: {b}");
+                }
+                v.outcome.into()
             }
         },
     }

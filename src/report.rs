@@ -1,117 +1,14 @@
-//! Renders a [`Verification`] as tables for a terminal or as one JSON object.
+//! Renders a [`Verification`] (the engine's verify report) as tables for a
+//! terminal, and the seed audit as text. (`verify --json` is the report's
+//! serde serialization, in the engine.)
 
-use crate::cli::KfConvention;
-use crate::verify::Verification;
 use rotorproof_design::{Compensation, ConditionReport, ResolvedAngle};
-use rotorproof_failures::{Pattern, PatternVerdict, allocation, sign_pattern};
+use rotorproof_engine::{KfConvention, VerifyReport as Verification};
+use rotorproof_failures::{PatternVerdict, allocation, sign_pattern};
 use rotorproof_field::{OrderedField, Q, Q23};
-use rotorproof_matrix::Matrix;
-use serde_json::{Value, json};
 use std::fmt::Write;
 
-/// `{1,4} {2,5}`.
-pub fn sets(sets: &[Vec<usize>]) -> String {
-    let s: Vec<String> = sets
-        .iter()
-        .map(|r| Pattern::from_failed(r).to_string())
-        .collect();
-    if s.is_empty() {
-        "none".into()
-    } else {
-        s.join(" ")
-    }
-}
-
-fn exact(x: &Q23) -> Value {
-    json!({ "exact": x.to_string(), "value": x.to_f64() })
-}
-
-fn matrix_json(m: &Matrix<Q23>) -> Value {
-    Value::Array(
-        (0..m.rows())
-            .map(|i| {
-                Value::Array(
-                    (0..m.cols())
-                        .map(|j| json!(m[(i, j)].to_string()))
-                        .collect(),
-                )
-            })
-            .collect(),
-    )
-}
-
-fn pattern_json(v: &PatternVerdict, ca: &Matrix<Q23>, allocations: bool) -> Value {
-    let mut o = json!({
-        "failed": v.pattern.failed(),
-        "compensable": v.compensable,
-        "compensable_unlimited": v.compensable_unlimited,
-        "acai": v.acai,
-        "rank": v.rank,
-        "min_thrust_to_weight": v.min_thrust_to_weight.as_ref().map(exact),
-    });
-    if allocations && v.compensable {
-        o["allocation"] = allocation(ca, v.pattern).map_or(Value::Null, |m| matrix_json(&m));
-    }
-    o
-}
-
-pub fn to_json(v: &Verification, allocations: bool) -> Value {
-    let a = &v.airframe;
-    let ca = a.effectiveness();
-    let counts: serde_json::Map<String, Value> = v
-        .analysis
-        .counts()
-        .into_iter()
-        .map(|(k, c)| (k.to_string(), json!(c)))
-        .collect();
-    let minimal: Vec<Vec<usize>> = v
-        .lattice
-        .minimal_uncompensable
-        .iter()
-        .map(|p| p.failed())
-        .collect();
-    json!({
-        "airframe": {
-            "name": a.name,
-            "source": v.source,
-            "rotors": a.rotor_count(),
-            "arrangement": a.arrangement(),
-            "resolved_from": a.resolved_from.as_ref().map(|r| r.written.clone()),
-            "resolution_note": a.resolved_from.as_ref().map(|r| r.note.clone()),
-            "f_max": a.f_max.as_ref().map(|f| f.to_decimal_string()),
-            "mass": a.mass.to_decimal_string(),
-            "g": a.g.to_decimal_string(),
-        },
-        "effectiveness": { "rows": rotorproof_airframe::WRENCH_ROWS_4, "matrix": matrix_json(&ca) },
-        "failures": {
-            "max_failures": v.analysis.max_failures,
-            "counts": counts,
-            "patterns": v.analysis.verdicts.iter().map(|p| pattern_json(p, &ca, allocations)).collect::<Vec<_>>(),
-            "minimal_uncompensable": minimal,
-            "closed_under_subsets": v.lattice.closed_under_subsets,
-            "tolerates_any": v.lattice.tolerates_any,
-            "longest_safe_sequence": v.lattice.longest_safe_sequence.map(|p| p.failed()),
-        },
-        "hovers": v.lattice.hovers,
-        "hover_failure": hover_line(v),
-        "distributor": v.distributor.as_ref().map(|d| json!({
-            "source": if a.distributor.is_some() { "model" } else { "minimum-norm right inverse of C_a" },
-            "matrix": matrix_json(&d.distributor),
-            "right_inverse": d.right_inverse,
-            // Vacuous without a compensable pattern: null, not true.
-            "uniform_signs": (!d.rows.is_empty()).then_some(d.uniform_signs),
-            "rows": d.rows.iter().map(|r| json!({
-                "failed": r.pattern.failed(),
-                "det": exact(&r.det),
-                "minor_signs": sign_pattern(&r.minor_signs),
-            })).collect::<Vec<_>>(),
-        })),
-        "conditions": v.conditions.iter().map(|c| condition_json(c, v.kf_convention)).collect::<Vec<_>>(),
-        "compensation": v.compensation.as_ref().map(compensation_json),
-        "expectations": { "broken": v.broken_expectations },
-        "notes": v.notes,
-    })
-}
+pub use rotorproof_engine::sets;
 
 fn ttw(v: &PatternVerdict) -> String {
     v.min_thrust_to_weight
@@ -121,14 +18,7 @@ fn ttw(v: &PatternVerdict) -> String {
 
 /// "cannot hover: …" for an aircraft that cannot hover with every rotor working.
 fn hover_line(v: &Verification) -> Option<String> {
-    if v.lattice.hovers {
-        return None;
-    }
-    let why = v.hover_failure.as_ref().map_or(
-        "the hover wrench is not inside what the rotors can produce".into(),
-        ToString::to_string,
-    );
-    Some(format!("cannot hover: {why}; no failure analysis applies"))
+    v.hover_line()
 }
 
 pub fn to_tables(v: &Verification, allocations: bool) -> String {
@@ -241,9 +131,7 @@ pub fn to_tables(v: &Verification, allocations: bool) -> String {
     if let Some(line) = hover_line(v) {
         let _ = writeln!(s, "{}", line.replacen("cannot hover", "CANNOT HOVER", 1));
     }
-    for b in &v.broken_expectations {
-        let _ = writeln!(s, "EXPECTATION FAILED: {b}");
-    }
+    // The broken expectations are diagnostics: the binary prints them on stderr.
     s
 }
 
@@ -301,84 +189,12 @@ fn allocation_tables(s: &mut String, v: &Verification) {
     }
 }
 
-fn exact_list(xs: &[Q]) -> Value {
-    json!({ "exact": xs.iter().map(Q::to_string).collect::<Vec<_>>(), "value": xs.iter().map(Q::to_f64).collect::<Vec<_>>() })
-}
-
-fn angle_json(a: &ResolvedAngle) -> Value {
-    json!({ "radians": a.radians(), "degrees": a.degrees(), "half_tan": a.half_tan.to_string(), "exact": a.exact })
-}
-
 /// The k_f* of the chosen convention.
 fn kf_of(n: &rotorproof_design::NominalReport, convention: KfConvention) -> &Option<Vec<String>> {
     match convention {
         KfConvention::Moving => &n.kf_exact,
         KfConvention::Text => &n.kf_text_exact,
     }
-}
-
-fn condition_json(c: &ConditionReport, kf: KfConvention) -> Value {
-    let [phi, theta, psi] = &c.attitude;
-    let assumptions: serde_json::Map<String, Value> = c
-        .assumptions
-        .named()
-        .iter()
-        .map(|(k, b)| (k.to_string(), json!(b)))
-        .collect();
-    json!({
-        "name": c.name,
-        "kind": c.kind,
-        "operating_point": {
-            "angles": { "phi": angle_json(phi), "theta": angle_json(theta), "psi": angle_json(psi) },
-            "velocity": exact_list(&c.velocity),
-        },
-        "trim": {
-            "inputs": c.input_names,
-            "u": exact_list(&c.trim_inputs),
-            "rotor_thrusts": c.rotor_thrusts.as_ref().map(|f| f.iter().map(ToString::to_string).collect::<Vec<_>>()),
-        },
-        "feasible": c.feasible(),
-        "infeasible_reason": c.infeasible.as_ref().map(ToString::to_string),
-        "outputs": c.output_names,
-        "notes": c.notes,
-        "interactor_diagonal": c.diagonal(),
-        "interactor": c.interactor_strings,
-        "interactor_row_degrees": c.row_degrees(),
-        "interactor_error": c.interactor_error,
-        "kp": { "exact": c.kp_exact, "value": c.kp_value },
-        "kp_minors": exact_list(&c.minors),
-        "kp_minor_signs": c.minor_signs,
-        "zero_polynomial": c.zero_polynomial.to_string(),
-        "assumptions": assumptions,
-        "all_assumptions_hold": c.assumptions.all_hold(),
-        "distributor": c.distributor.as_ref().map(|d| json!({
-            "right_inverse": d.right_inverse,
-            "same_interactor": d.same_interactor,
-            "interactor_diagonal": d.diagonal,
-            "kp_minor_signs": d.kp_minor_signs,
-        })),
-        "nominal": c.nominal.as_ref().map(|n| json!({
-            "kr": n.kr_exact,
-            "kf": kf_of(n, kf),
-            "kf_convention": kf.name(),
-            "closed_loop_is_reference_model": n.closed_loop_is_reference_model,
-            "ds_signs": n.ds_signs,
-        })),
-    })
-}
-
-fn compensation_json(c: &Compensation) -> Value {
-    json!({
-        "compensator": c.compensator,
-        "uniform_diagonal": c.uniform_diagonal,
-        "conditions": c.conditions.iter().map(|k| json!({
-            "name": k.name,
-            "interactor_diagonal": k.diagonal,
-            "interactor": k.interactor_strings,
-            "kpc": { "exact": k.kpc_exact },
-            "kpc_minor_signs": k.kpc_minor_signs,
-        })).collect::<Vec<_>>(),
-    })
 }
 
 /// A sign pattern, or "none" where there is no interactor.
@@ -656,6 +472,18 @@ pub fn audit_text(findings: &[rotorproof_audit::Finding]) -> String {
         for d in &f.details {
             wrap_into(&mut s, d, "        ", "            ");
         }
+    }
+    s
+}
+
+/// Every line of `text` broken at spaces into lines of at most 100 columns;
+/// a continuation line is indented four columns past its line's indent.
+pub fn fit(text: &str) -> String {
+    let mut s = String::new();
+    for line in text.lines() {
+        let body = line.trim_start_matches(' ');
+        let indent = " ".repeat(line.len() - body.len());
+        wrap_into(&mut s, body, &indent, &format!("{indent}    "));
     }
     s
 }

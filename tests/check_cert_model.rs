@@ -2,6 +2,7 @@
 //! and a consistently forged minor (the checker alone accepts it, since the
 //! minors are taken as given) is caught by the rebuild from the model.
 
+use rotorproof_engine::{CertVerdict, CheckCertRequest, NoProgress, Outcome, check_cert};
 use serde_json::{Value, json};
 use std::process::{Command, Output};
 
@@ -15,6 +16,10 @@ fn run(args: &[&str]) -> Output {
 
 fn stdout(o: &Output) -> String {
     String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
 fn cert(stem: &str) -> Value {
@@ -73,44 +78,68 @@ fn a_consistently_forged_minor_is_caught_only_with_the_model() {
     );
     let o = run(&["check-cert", p, "--model", "models/quad-x.json"]);
     assert_eq!(o.status.code(), Some(1));
+    // INVALID is a diagnostic: on stderr, one line.
     assert!(
-        stdout(&o).contains("families[0] (hover): Δ3 differs from the model's"),
+        stderr(&o).contains("families[0] (hover): Δ3 differs from the model's")
+            && stderr(&o).lines().count() == 1
+            && stdout(&o).is_empty(),
         "{}",
-        stdout(&o)
+        stderr(&o)
     );
     let _ = std::fs::remove_file(&path);
 }
 
+/// The engine's verdict for `check-cert CERT --model MODEL`.
+fn bind(cert: &std::path::Path, model: &str) -> CertVerdict {
+    let req = CheckCertRequest {
+        certificate: cert.to_path_buf(),
+        model: Some(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(model)),
+    };
+    let r = check_cert(&req, &NoProgress).expect("readable");
+    assert_eq!(
+        r.outcome == Outcome::Ok,
+        matches!(r.verdict, CertVerdict::Valid { .. })
+    );
+    r.verdict
+}
+
 #[test]
 fn a_certificate_of_another_model_or_geometry_is_rejected() {
-    let o = run(&[
-        "check-cert",
-        "tests/data/certs/quad-x.json",
-        "--model",
-        "models/hexa-nnppnp.json",
-    ]);
-    assert_eq!(o.status.code(), Some(1));
-    assert!(
-        stdout(&o).contains("is not the model's name"),
-        "{}",
-        stdout(&o)
-    );
+    // The binding is mathematics, not CLI contract: asked of the engine directly.
+    let quad =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/certs/quad-x.json");
+    match bind(&quad, "models/hexa-nnppnp.json") {
+        CertVerdict::InvalidForModel { model, reason } => {
+            assert_eq!(model, "hexa NNPPNP");
+            assert!(reason.contains("is not the model's name"), "{reason}");
+        }
+        other => panic!("{other:?}"),
+    }
+    assert!(matches!(
+        bind(&quad, "models/quad-x.json"),
+        CertVerdict::Valid { bound: Some(_), .. }
+    ));
     let mut c = cert("hexa-nnppnp");
     c["failure_geometry"]["weight"] = json!("1");
     let path = write_temp("forged-geometry", &c);
-    let p = path.to_str().expect("utf-8");
-    assert_eq!(
-        run(&["check-cert", p]).status.code(),
-        Some(0),
+    let alone = check_cert(
+        &CheckCertRequest {
+            certificate: path.clone(),
+            model: None,
+        },
+        &NoProgress,
+    )
+    .expect("readable");
+    assert!(
+        matches!(alone.verdict, CertVerdict::Valid { bound: None, .. }),
         "still compensable for the lighter frame"
     );
-    let o = run(&["check-cert", p, "--model", "models/hexa-nnppnp.json"]);
-    assert_eq!(o.status.code(), Some(1));
-    assert!(
-        stdout(&o).contains("failure_geometry.weight"),
-        "{}",
-        stdout(&o)
-    );
+    match bind(&path, "models/hexa-nnppnp.json") {
+        CertVerdict::InvalidForModel { reason, .. } => {
+            assert!(reason.contains("failure_geometry.weight"), "{reason}")
+        }
+        other => panic!("{other:?}"),
+    }
     let _ = std::fs::remove_file(&path);
 }
 

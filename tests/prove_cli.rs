@@ -164,7 +164,10 @@ fn tampered_certificate_file_exits_1() {
     std::fs::write(&path, tampered).expect("writable");
     let o = run(&["check-cert", path.to_str().expect("utf-8 path")]);
     assert_eq!(o.status.code(), Some(1));
-    assert!(stdout(&o).contains("INVALID"));
+    // The verdict is a diagnostic: one line on stderr, nothing on stdout.
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("INVALID") && err.lines().count() == 1, "{err}");
+    assert!(stdout(&o).is_empty());
     let _ = std::fs::remove_file(&path);
 }
 
@@ -260,7 +263,7 @@ fn verify_exits_1_when_the_stated_pattern_is_not_proved_over_the_proof_range() {
     let p = path.to_str().expect("utf-8 path");
     let o = run(&["verify", p]);
     assert_eq!(o.status.code(), Some(1), "{}", stdout(&o));
-    let s = stdout(&o);
+    let s = String::from_utf8_lossy(&o.stderr);
     assert!(s.contains("EXPECTATION FAILED: expected K_p minor signs +--- proved over cruise_x (theta ∈ [-170°, 170°]), found Δ1 not proved: witness sign - at t_theta"), "{s}");
     let j = run(&["verify", p, "--json"]);
     assert_eq!(j.status.code(), Some(1));

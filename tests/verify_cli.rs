@@ -289,9 +289,11 @@ fn exit_codes_follow_stated_expectations() {
     let out = common::rotorproof(&["verify", path.to_str().unwrap()]);
     let _ = std::fs::remove_file(&path);
     assert_eq!(out.status.code(), Some(1));
-    assert!(common::stdout(&out).contains(
+    // A broken expectation is a diagnostic: on stderr, not among the tables.
+    assert!(common::stderr(&out).contains(
         "EXPECTATION FAILED: expected 28 compensable patterns with 2 failed rotors, found 24"
     ));
+    assert!(!common::stdout(&out).contains("EXPECTATION FAILED"));
 }
 
 #[test]
@@ -311,7 +313,7 @@ fn envelope_expectations_set_the_exit_code() {
     let out = common::rotorproof(&["verify", path.to_str().unwrap()]);
     let _ = std::fs::remove_file(&path);
     assert_eq!(out.status.code(), Some(1));
-    let text = common::stdout(&out);
+    let text = common::stderr(&out);
     assert!(
         text.contains(
             "EXPECTATION FAILED: expected K_p minor signs +--- at 'hover psi=90°', found +0--"
@@ -689,8 +691,9 @@ fn stated_signs_and_proofs_are_not_fooled_by_what_cannot_fly() {
         text.starts_with("cannot hover: thrust-to-weight n·f_max/(m·g) = 45/49"),
         "{text}"
     );
-    assert!(text.contains("EXPECTATION FAILED: expected K_p minor signs +--- not proved over the hover and cruise families: the aircraft cannot hover"), "{text}");
-    assert!(text.contains("EXPECTATION FAILED: expected (A1)-(A4) to hold at 'hover', found the trim infeasible (trim thrust F_z = 19.6 N exceeds the 18 N"), "{text}");
+    let err = common::stderr(&out);
+    assert!(err.contains("EXPECTATION FAILED: expected K_p minor signs +--- not proved over the hover and cruise families: the aircraft cannot hover"), "{err}");
+    assert!(err.contains("EXPECTATION FAILED: expected (A1)-(A4) to hold at 'hover', found the trim infeasible (trim thrust F_z = 19.6 N exceeds the 18 N"), "{err}");
     // Hovers, but f_max = 5 cannot hold the 12 m/s cruise: its K_p signs are +--- and the
     // family proof succeeds, yet the condition is infeasible and the run fails.
     let path2 = quad_x_with("cruise-limit", serde_json::json!({ "f_max": "5" }));

@@ -1,15 +1,52 @@
-//! `generate`: a controller crate from a model file, written under `--out`.
+//! `generate`: a controller crate from a model file, written under the
+//! request's `out` directory (the engine writes the files; the report lists them).
 
-use crate::cli::GenerateArgs;
-use rotorproof_codegen::{Options, generate};
-use rotorproof_field::quote;
+use crate::{EngineError, Outcome, Progress};
+use rotorproof_codegen::{Options, Scheme};
+use rotorproof_field::{Q, quote};
+use serde::Serialize;
 use std::io::{BufRead, BufReader, Read};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
-/// Renders the crate and writes its files; the error is one line for stderr.
-pub fn run(args: &GenerateArgs) -> Result<Vec<String>, String> {
-    let text = std::fs::read_to_string(&args.model)
-        .map_err(|e| format!("{}: {e}", args.model.display()))?;
+/// What `generate` is asked.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GenerateRequest {
+    pub model: PathBuf,
+    pub scheme: Scheme,
+    /// The crate directory; its last component is the package name.
+    pub out: PathBuf,
+    /// An envelope condition by name; default "hover".
+    pub condition: Option<String>,
+    /// Seconds; default 0.001.
+    pub sample_time: Option<f64>,
+    /// The failure scheme's patterns (rotors from 1); default every compensable one.
+    pub patterns: Option<Vec<Vec<usize>>>,
+    /// Angular frequencies of the failure-signal basis.
+    pub basis: Option<Vec<f64>>,
+    /// ξ_m = diag((s + A)^k), exact, positive.
+    pub pole: Option<Q>,
+    /// Design for G·W_c with the thrust lag of (7.11).
+    pub compensator: bool,
+    /// The default adaptation gains.
+    pub gamma: Option<f64>,
+}
+
+/// The files written.
+#[derive(Debug, Serialize, schemars::JsonSchema)]
+pub struct GenerateReport {
+    #[serde(skip)]
+    pub outcome: Outcome,
+    /// Every file written, as paths under `out`.
+    pub written: Vec<String>,
+}
+
+/// Renders the crate and writes its files.
+pub fn generate(
+    req: &GenerateRequest,
+    progress: &dyn Progress,
+) -> Result<GenerateReport, EngineError> {
+    let args = req;
+    let text = std::fs::read_to_string(&args.model).map_err(|e| EngineError::io(&args.model, e))?;
     let name = crate_name(&args.out)?;
     let model_path = banner_path(&args.model);
     let mut o = Options::new(&model_path, &text, args.scheme, &name);
@@ -30,16 +67,22 @@ pub fn run(args: &GenerateArgs) -> Result<Vec<String>, String> {
     if let Some(g) = args.gamma {
         o.gamma = g;
     }
-    let files = generate(&o).map_err(|e| e.to_string())?;
+    progress.begin("deriving the controller", 1);
+    let files = rotorproof_codegen::generate(&o).map_err(EngineError::input)?;
+    progress.finish();
     prepare_out(&args.out)?;
-    files
+    let written = files
         .iter()
         .map(|(rel, contents)| write(&args.out, rel, contents))
-        .collect()
+        .collect::<Result<_, _>>()?;
+    Ok(GenerateReport {
+        outcome: Outcome::Ok,
+        written,
+    })
 }
 
 /// The last component of `--out`, which must be a valid package name.
-fn crate_name(out: &Path) -> Result<String, String> {
+fn crate_name(out: &Path) -> Result<String, EngineError> {
     let name = out.file_name().and_then(|n| n.to_str()).unwrap_or_default();
     let valid = !name.is_empty()
         && name
@@ -49,10 +92,10 @@ fn crate_name(out: &Path) -> Result<String, String> {
     if valid {
         Ok(name.to_string())
     } else {
-        Err(format!(
+        Err(EngineError::Input(format!(
             "--out: {} does not end in a valid crate name",
             quote(&out.display().to_string())
-        ))
+        )))
     }
 }
 
@@ -60,10 +103,13 @@ fn crate_name(out: &Path) -> Result<String, String> {
 /// opens with the @generated banner and holds `[package.metadata.rotorproof]`.
 /// A previous output's generated files are removed first, so none goes stale;
 /// files without the banner (a Cargo.lock, a target/ of its own) are left alone.
-fn prepare_out(out: &Path) -> Result<(), String> {
+fn prepare_out(out: &Path) -> Result<(), EngineError> {
     let shown = || quote(&out.display().to_string());
     if out.exists() && !out.is_dir() {
-        return Err(format!("--out: {} is a file, not a directory", shown()));
+        return Err(EngineError::Input(format!(
+            "--out: {} is a file, not a directory",
+            shown()
+        )));
     }
     let Ok(mut entries) = std::fs::read_dir(out) else {
         return Ok(());
@@ -75,10 +121,10 @@ fn prepare_out(out: &Path) -> Result<(), String> {
     if !(opens_with_banner(&out.join("Cargo.toml"))
         && cargo.contains("[package.metadata.rotorproof]"))
     {
-        return Err(format!(
+        return Err(EngineError::Input(format!(
             "--out: {} is not empty and is not a previous output of generate (no [package.metadata.rotorproof] in its Cargo.toml); give a new or empty directory",
             shown()
-        ));
+        )));
     }
     remove_generated(out)
 }
@@ -96,8 +142,8 @@ fn opens_with_banner(path: &Path) -> bool {
 
 /// Removes the files under `dir` that open with the banner (not descending into
 /// target/), then the directories this leaves empty.
-fn remove_generated(dir: &Path) -> Result<(), String> {
-    let fail = |p: &Path, e: std::io::Error| format!("{}: {e}", p.display());
+fn remove_generated(dir: &Path) -> Result<(), EngineError> {
+    let fail = |p: &Path, e: std::io::Error| EngineError::io(p, e);
     for entry in std::fs::read_dir(dir).map_err(|e| fail(dir, e))? {
         let path = entry.map_err(|e| fail(dir, e))?.path();
         if path.is_dir() && !path.is_symlink() {
@@ -118,11 +164,11 @@ fn banner_path(model: &Path) -> String {
     s.strip_prefix("./").unwrap_or(&s).to_string()
 }
 
-fn write(out: &Path, rel: &str, contents: &str) -> Result<String, String> {
+fn write(out: &Path, rel: &str, contents: &str) -> Result<String, EngineError> {
     let path = out.join(rel);
     if let Some(dir) = path.parent() {
-        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        std::fs::create_dir_all(dir).map_err(|e| EngineError::io(dir, e))?;
     }
-    std::fs::write(&path, contents).map_err(|e| format!("{}: {e}", path.display()))?;
+    std::fs::write(&path, contents).map_err(|e| EngineError::io(&path, e))?;
     Ok(path.display().to_string())
 }

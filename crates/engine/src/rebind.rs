@@ -193,7 +193,7 @@ fn geometry_differs(a: &Airframe, s: &Summary) -> Option<String> {
     None
 }
 
-/// Ok: one line per outcome; Err: the first family (or field) that differs.
+/// Ok: one line per outcome (unindented); Err: the first family (or field) that differs.
 pub fn bind(a: &Airframe, s: &Summary) -> Result<Vec<String>, String> {
     if s.model != a.name {
         return Err(format!(
@@ -232,10 +232,21 @@ pub fn bind(a: &Airframe, s: &Summary) -> Result<Vec<String>, String> {
                 }
                 bound += 1;
             }
-            Err(e) => lines.push(format!("  {}: not rebound ({e})", fam.label())),
+            Err(e) => lines.push(format!("{}: not rebound ({e})", fam.label())),
         }
     }
-    lines.insert(0, format!("  bound to the model: name, {}minors of {bound} of {} families rebuilt from the model and equal", if s.geometry.is_some() { "failure geometry, " } else { "" }, s.families.len()));
+    lines.insert(
+        0,
+        format!(
+            "bound to the model: name, {}minors of {bound} of {} families rebuilt from the model and equal",
+            if s.geometry.is_some() {
+                "failure geometry, "
+            } else {
+                ""
+            },
+            s.families.len()
+        ),
+    );
     Ok(lines)
 }
 

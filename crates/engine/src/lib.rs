@@ -1,0 +1,122 @@
+//! The rotorproof engine: the library facade over the analysis crates. Each
+//! subcommand of the binary is one function from a typed request to a typed
+//! report — [`verify()`], [`prove()`], [`check_cert()`], [`generate()`],
+//! [`simulate()`], [`audit()`] — and this crate owns the policy between the
+//! crates below it: which analyses `verify` runs, its expectation checks and
+//! its proof of a stated K_p sign pattern over the `prove` families, the prove
+//! range policy (a request field, else the model's `proof` object, else the
+//! default), binding a certificate to a model, the generated controller crates
+//! linked for `simulate`, and the JSON documents: [`VerifyReport`] and
+//! [`SimulateSummary`] serialize (serde derive) to exactly the JSON of
+//! `verify --json` and of simulate's `summary.json`, and their JSON Schemas
+//! (schemars) are the shipped `docs/schema/*.json` (kept fresh by a test; run
+//! `ROTORPROOF_BLESS=1 cargo test --release -p rotorproof-engine --test schema`
+//! to regenerate them).
+//!
+//! Invariants: every report carries its verdict as an [`Outcome`] (the binary
+//! maps it to an exit code: 0, 1, 2); every error is an [`EngineError`], one
+//! line naming the file and field; every decision is exact, as in the crates
+//! below. Files: the engine reads the model, scenario and certificate files a
+//! request names and writes the outputs whose contents it owns — the
+//! certificate of `prove`, the crate of `generate`, the CSV files and
+//! `summary.json` of `simulate`; the binary writes the DOT file and the plot.
+//!
+//! This crate deliberately knows nothing of command lines, terminals or text
+//! layout: it never prints (the binary renders reports), and long work reports
+//! only through the [`Progress`] observer it is handed.
+//!
+//! ```
+//! use rotorproof_engine::{NoProgress, Outcome, Source, VerifyRequest, verify};
+//!
+//! let model = concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/hexa-nnppnp.json");
+//! let report = verify(&VerifyRequest::new(Source::File(model.into())), &NoProgress).unwrap();
+//! assert_eq!(report.outcome, Outcome::Ok);
+//! // Rotor 1 of the hexarotor of Fig. 3.2 may fail: {1} is a compensable pattern.
+//! let p = report
+//!     .document
+//!     .failures
+//!     .patterns
+//!     .iter()
+//!     .find(|p| p.failed == [1])
+//!     .unwrap();
+//! assert!(p.compensable && p.rank == 4);
+//! ```
+
+mod audit;
+mod error;
+mod generate;
+mod progress;
+mod prove;
+mod rebind;
+mod simulate;
+mod verify;
+
+pub use audit::{AuditClaim, AuditReport, audit};
+pub use error::EngineError;
+pub use generate::{GenerateReport, GenerateRequest, generate};
+pub use progress::{NoProgress, Progress};
+pub use prove::{
+    CertVerdict, CheckCertReport, CheckCertRequest, ClimbNote, FamilyResult, ProveReport,
+    ProveRequest, Written, check_cert, prove,
+};
+pub use simulate::{
+    Acceptance, LINKED, PerOutput, RunMetrics, SimulateReport, SimulateRequest, SimulateSummary,
+    simulate,
+};
+pub use verify::{
+    AirframeDoc, AngleDoc, AssumptionsDoc, CompensatedDoc, CompensationDoc,
+    ConditionDistributorDoc, ConditionDoc, DistributorDoc, DistributorRowDoc, EffectivenessDoc,
+    ExactList, ExactValue, ExpectationsDoc, FailuresDoc, KpDoc, KpcDoc, NominalDoc,
+    OperatingPointDoc, PatternDoc, TrimDoc, VerifyDocument, VerifyReport, VerifyRequest, load,
+    sets, verify,
+};
+
+use std::path::PathBuf;
+
+/// Where the airframe comes from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Source {
+    /// A regular frame of the family (`quad`, `hexa`, `octo`, `dodeca`, `quad X`, …)
+    /// with the spins from rotor 1 (`NNPPNNPP`).
+    Builtin { frame: String, arrangement: String },
+    /// A model file (JSON; models/ holds the shipped ones).
+    File(PathBuf),
+}
+
+/// Which offset k_f* of (6.18) rejects (README, "Definitions used").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum KfConvention {
+    /// f(x_o, u_o) − (ξ̇_o, 0, …, 0): deviations from the nominal motion.
+    #[default]
+    Moving,
+    /// The text's f_o = f(x_o, u_o): deviations from the fixed point x_o.
+    Text,
+}
+
+impl KfConvention {
+    /// `moving` or `text`, as the JSON's `kf_convention` says.
+    pub fn name(self) -> &'static str {
+        match self {
+            KfConvention::Moving => "moving",
+            KfConvention::Text => "text",
+        }
+    }
+}
+
+/// A report's verdict; the binary's exit code is `outcome as u8`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Outcome {
+    /// Verified, proved, valid, written, accepted.
+    Ok = 0,
+    /// A stated expectation, proof, certificate or acceptance failed.
+    Failed = 1,
+    /// Bad input (reported as an [`EngineError`] where nothing was done).
+    BadInput = 2,
+}
+
+impl Outcome {
+    /// `Ok` when `ok`, else `Failed`.
+    pub fn of(ok: bool) -> Outcome {
+        if ok { Outcome::Ok } else { Outcome::Failed }
+    }
+}
