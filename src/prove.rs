@@ -156,7 +156,13 @@ fn family_text(res: &FamilyResult, expected: &str) -> String {
     } else {
         format!("{} ∈ {l}{lo}°, {hi}°{r}", f.angle)
     };
-    let mut s = format!("{head}: {range}; {}\n", box_text.join(", "));
+    let one_line = format!("{head}: {range}; {}", box_text.join(", "));
+    // Too wide for one line: the box on the next lines, a variable never split.
+    let mut s = if one_line.chars().count() <= 100 {
+        one_line + "\n"
+    } else {
+        format!("{head}: {range}\n") + &items(&box_text, "  ")
+    };
     match p.pattern() {
         Some(pat) if pat == expected => s += &format!("  pattern {pat} PROVED\n"),
         Some(pat) => s += &format!("  pattern {pat} proved, but {expected} was expected\n"),
@@ -227,6 +233,33 @@ pub fn prove_text(r: &ProveReport) -> String {
     fit(&text)
 }
 
+/// `items` joined by ", ", broken between items into lines of at most 100
+/// columns after `indent`.
+fn items(items: &[String], indent: &str) -> String {
+    let mut s = String::new();
+    let mut line = String::new();
+    for (i, it) in items.iter().enumerate() {
+        let piece = if i + 1 < items.len() {
+            format!("{it},")
+        } else {
+            it.clone()
+        };
+        let width = indent.chars().count() + line.chars().count() + 1 + piece.chars().count();
+        if !line.is_empty() && width > 100 {
+            s += &format!("{indent}{line}\n");
+            line.clear();
+        }
+        if !line.is_empty() {
+            line.push(' ');
+        }
+        line += &piece;
+    }
+    if !line.is_empty() {
+        s += &format!("{indent}{line}\n");
+    }
+    s
+}
+
 /// The text of `check-cert`: (stdout, stderr); an INVALID verdict is a
 /// diagnostic, on stderr.
 pub fn check_cert_text(r: &CheckCertReport) -> (String, String) {
@@ -238,11 +271,9 @@ pub fn check_cert_text(r: &CheckCertReport) -> (String, String) {
             format!("{shown}: INVALID for model {model}: {reason}\n"),
         ),
         CertVerdict::Valid { families, bound } => {
-            let mut text = format!(
-                "{shown}: valid ({})\n  verified: {}\n",
-                families.join(", "),
-                rotorproof_certcheck::VERIFIED
-            );
+            let mut text = format!("{shown}: valid ({} families)\n", families.len());
+            text += &items(families, "    ");
+            text += &format!("  verified: {}\n", rotorproof_certcheck::VERIFIED);
             match bound {
                 None => {
                     text += &format!("  not verified: {}\n", rotorproof_certcheck::NOT_VERIFIED)

@@ -178,10 +178,10 @@ fn failure_patterns_are_proved_and_printed_per_pattern() {
     let s = stdout(&o);
     // 1 + 4 + 3 compensable patterns, at hover and over cruise θ ∈ [−30°, 30°].
     assert_eq!(s.matches("pattern +--- PROVED").count(), 2 + 2 * 8, "{s}");
-    assert!(s.contains("hover [failed 1,4]: psi = 0°; r2 ∈ [1414213/1000000, 707107/500000], r3 ∈ [34641/20000, 1732051/1000000]\n  pattern +--- PROVED"), "{s}");
+    assert!(s.contains("hover [failed 1,4]: psi = 0°\n  r2 ∈ [1414213/1000000, 707107/500000], r3 ∈ [34641/20000, 1732051/1000000]\n  pattern +--- PROVED"), "{s}");
     assert!(
         s.contains(
-            "cruise_x [failed 4,6]: theta ∈ [-30°, 30°]; t_theta ∈ [-5359/20000, 5359/20000]"
+            "cruise_x [failed 4,6]: theta ∈ [-30°, 30°]\n  t_theta ∈ [-5359/20000, 5359/20000]"
         ),
         "{s}"
     );
@@ -308,7 +308,7 @@ fn fixed_attitude_on_the_open_cube_is_proved_and_checked() {
         serde_json::json!({ "attitude_deg": { "open": ["-90", "90"] } }),
     );
     let (s, check) = prove_and_check("open-cube", &["prove", path.to_str().expect("utf-8 path")]);
-    assert!(s.contains("fixed_attitude: phi, theta, psi ∈ (-90°, 90°); t_phi ∈ (-1, 1), t_theta ∈ (-1, 1), t_psi ∈ (-1, 1), m ∈ [3/2, 3]"), "{s}");
+    assert!(s.contains("fixed_attitude: phi, theta, psi ∈ (-90°, 90°)\n  t_phi ∈ (-1, 1), t_theta ∈ (-1, 1), t_psi ∈ (-1, 1), m ∈ [3/2, 3]"), "{s}");
     assert_eq!(s.matches("pattern +--- PROVED").count(), 3, "{s}");
     assert!(check.contains("fixed_attitude +---"), "{check}");
     let _ = std::fs::remove_file(&path);

@@ -238,7 +238,7 @@ pub fn bind(a: &Airframe, s: &Summary) -> Result<Vec<String>, String> {
     lines.insert(
         0,
         format!(
-            "bound to the model: name, {}minors of {bound} of {} families rebuilt from the model and equal",
+            "bound: name, {}minors of {bound} of {} families rebuilt from the model and equal",
             if s.geometry.is_some() {
                 "failure geometry, "
             } else {
