@@ -1,0 +1,142 @@
+//! The JSON Schemas in docs/schema/ are generated from the report types
+//! (schemars) and must be fresh: this test fails when they are stale and
+//! rewrites them with `ROTORPROOF_BLESS=1`:
+//!
+//! ```sh
+//! ROTORPROOF_BLESS=1 cargo test --release -p rotorproof-engine --test schema
+//! ```
+//!
+//! Every shipped model's `verify --json` document (the report's serde
+//! serialization, which the binary prints as it is) and a simulate
+//! summary.json validate against them.
+
+use rotorproof_engine::{
+    NoProgress, SimulateRequest, SimulateSummary, Source, VerifyReport, VerifyRequest, simulate,
+    verify,
+};
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn schemas() -> [(&'static str, Value); 2] {
+    [
+        (
+            "verify.json",
+            serde_json::to_value(schemars::schema_for!(VerifyReport)).expect("schema"),
+        ),
+        (
+            "simulate-summary.json",
+            serde_json::to_value(schemars::schema_for!(SimulateSummary)).expect("schema"),
+        ),
+    ]
+}
+
+fn shipped(name: &str) -> Value {
+    let path = root().join("docs/schema").join(name);
+    let text = std::fs::read_to_string(&path)
+        .unwrap_or_else(|e| panic!("{}: {e} (run with ROTORPROOF_BLESS=1)", path.display()));
+    serde_json::from_str(&text).expect("schema JSON")
+}
+
+#[test]
+fn shipped_schemas_are_generated_from_the_types() {
+    let bless = std::env::var_os("ROTORPROOF_BLESS").is_some_and(|v| v == "1");
+    let mut stale = Vec::new();
+    for (name, schema) in schemas() {
+        let path = root().join("docs/schema").join(name);
+        let text = serde_json::to_string_pretty(&schema).expect("serializes") + "\n";
+        if std::fs::read_to_string(&path).ok().as_deref() == Some(text.as_str()) {
+            continue;
+        }
+        if bless {
+            std::fs::write(&path, text).expect("writable docs/schema");
+        } else {
+            stale.push(name);
+        }
+    }
+    assert!(
+        stale.is_empty(),
+        "docs/schema/{{{}}} stale: run ROTORPROOF_BLESS=1 cargo test --release -p rotorproof-engine --test schema",
+        stale.join(",")
+    );
+}
+
+fn validate(schema: &Value, doc: &Value, what: &str) {
+    let validator = jsonschema::validator_for(schema).expect("a valid schema");
+    let errors: Vec<String> = validator
+        .iter_errors(doc)
+        .map(|e| format!("{}: {e}", e.instance_path()))
+        .collect();
+    assert!(errors.is_empty(), "{what}: {}", errors.join("; "));
+}
+
+#[test]
+fn every_shipped_models_verify_json_validates() {
+    let schema = shipped("verify.json");
+    let mut models: Vec<PathBuf> = std::fs::read_dir(root().join("models"))
+        .expect("models/")
+        .map(|e| e.expect("entry").path())
+        .filter(|p| p.extension().is_some_and(|x| x == "json"))
+        .collect();
+    models.sort();
+    assert!(models.len() >= 6, "{models:?}");
+    for m in &models {
+        for allocations in [false, true] {
+            let mut req = VerifyRequest::new(Source::File(m.clone()));
+            req.allocations = allocations;
+            let report = verify(&req, &NoProgress).expect("a shipped model verifies");
+            let doc = serde_json::to_value(&report).expect("serializes");
+            validate(&schema, &doc, &m.display().to_string());
+        }
+    }
+    // A document with nulls where the shipped ones have values, and the reverse:
+    // an aircraft that cannot hover (no distributor rows, no lattice facts).
+    let weak = VerifyRequest {
+        f_max: Some(rotorproof_field::Q::from(1)),
+        ..VerifyRequest::new(Source::Builtin {
+            frame: "quad".into(),
+            arrangement: "PNPN".into(),
+        })
+    };
+    let report = verify(&weak, &NoProgress).expect("verifies");
+    let doc = serde_json::to_value(&report).expect("serializes");
+    assert!(doc["hover_failure"].is_string() && doc["failures"]["tolerates_any"].is_null());
+    validate(&schema, &doc, "quad PNPN, f_max 1");
+}
+
+#[test]
+fn the_schema_rejects_what_is_not_a_verify_document() {
+    let schema = shipped("verify.json");
+    let validator = jsonschema::validator_for(&schema).expect("a valid schema");
+    let req = VerifyRequest::new(Source::File(root().join("models/quad-x.json")));
+    let mut doc = serde_json::to_value(verify(&req, &NoProgress).expect("verifies")).expect("JSON");
+    assert!(validator.is_valid(&doc));
+    doc["failures"]["patterns"][0]["rank"] = Value::from("four");
+    assert!(!validator.is_valid(&doc), "a string rank is not a verify document");
+    doc.as_object_mut().expect("object").remove("failures");
+    assert!(!validator.is_valid(&doc), "nor is one without failures");
+}
+
+#[test]
+fn a_simulate_summary_validates() {
+    let schema = shipped("simulate-summary.json");
+    let out = std::env::temp_dir().join(format!("rotorproof-engine-schema-{}", std::process::id()));
+    let req = SimulateRequest {
+        model: root().join("models/quad-x.json"),
+        scenario: root().join("models/scenarios/quad-x-case1.json"),
+        out: out.clone(),
+        horizon: Some(0.5),
+        allow_noncompensable: false,
+    };
+    let report = simulate(&req, &NoProgress).expect("flies");
+    let written: Value = serde_json::from_str(
+        &std::fs::read_to_string(out.join("summary.json")).expect("summary.json written"),
+    )
+    .expect("JSON");
+    assert_eq!(written, serde_json::to_value(&report.summary).expect("JSON"));
+    validate(&schema, &written, "summary.json");
+    let _ = std::fs::remove_dir_all(&out);
+}
