@@ -8,6 +8,7 @@
 mod common;
 
 use rotorproof_airframe::builtin;
+use rotorproof_engine::{self as engine, NoProgress, Source, VerifyReport, VerifyRequest};
 use rotorproof_failures::{Pattern, analyze, masked_effectiveness};
 use rotorproof_matrix::Matrix;
 use serde_json::Value;
@@ -98,10 +99,29 @@ fn chapter_5_lists_against_the_mathematics() {
     println!("{disagreements} disagreement(s) between Ch. 5 and the mathematics");
 }
 
-/// The Done-when figures of `verify`, which the independent check above also backs.
+/// `verify` of a built-in frame, as the engine's typed report.
+fn verify(frame: &str, arrangement: &str) -> VerifyReport {
+    let source = Source::Builtin {
+        frame: frame.into(),
+        arrangement: arrangement.into(),
+    };
+    engine::verify(&VerifyRequest::new(source), &NoProgress).expect("a built-in frame verifies")
+}
+
+/// The compensable patterns of a report's document, in the order analysed.
+fn compensable(r: &VerifyReport) -> Vec<Vec<usize>> {
+    let doc = &r.document.failures.patterns;
+    doc.iter()
+        .filter(|p| p.compensable)
+        .map(|p| p.failed.clone())
+        .collect()
+}
+
+/// The Done-when figures of `verify`, which the independent check above also backs
+/// (asked of the engine: mathematics, not the CLI contract).
 #[test]
 fn hexa_nnppnp_and_octo_nnppnnpp_sets() {
-    let hexa = common::verify_json(&["hexa", "NNPPNP"]);
+    let hexa = verify("hexa", "NNPPNP");
     let expect: Vec<Vec<usize>> = vec![
         vec![],
         vec![1],
@@ -112,15 +132,25 @@ fn hexa_nnppnp_and_octo_nnppnnpp_sets() {
         vec![1, 5],
         vec![4, 6],
     ];
-    assert_eq!(common::compensable_sets(&hexa), expect);
+    assert_eq!(compensable(&hexa), expect);
+    // The typed document and the analysis it describes agree.
+    let analysed: Vec<Vec<usize>> = hexa
+        .analysis
+        .compensable()
+        .map(|v| v.pattern.failed())
+        .collect();
+    assert_eq!(analysed, expect);
     assert_eq!(
-        common::compensable_sets(&common::verify_json(&["hexa", "NPNPNP"])),
+        compensable(&verify("hexa", "NPNPNP")),
         vec![Vec::<usize>::new()]
     );
-    let octo = common::verify_json(&["octo", "NNPPNPP"]);
-    let counts: Vec<u64> = (0..=4)
-        .map(|k| octo["failures"]["counts"][k.to_string()].as_u64().unwrap())
+    let octo = verify("octo", "NNPPNPP");
+    let counts: Vec<usize> = (0..=4)
+        .map(|k| octo.document.failures.counts[&k.to_string()])
         .collect();
     assert_eq!(counts, [1, 8, 24, 32, 16]);
-    assert_eq!(octo["airframe"]["resolved_from"], "NNPPNPP");
+    assert_eq!(
+        octo.document.airframe.resolved_from.as_deref(),
+        Some("NNPPNPP")
+    );
 }

@@ -26,6 +26,16 @@ fn generate_writes_the_committed_crate() {
         out.to_str().expect("utf-8"),
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let printed = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        printed.lines().count() >= 5 && printed.starts_with("wrote "),
+        "{printed}"
+    );
+    let wide: Vec<&str> = printed
+        .lines()
+        .filter(|l| l.chars().count() > 100)
+        .collect();
+    assert!(wide.is_empty(), "wider than 100 columns: {wide:?}");
     let committed = Path::new(env!("CARGO_MANIFEST_DIR")).join("generated/quad-x-mrac");
     for rel in [
         "Cargo.toml",

@@ -473,3 +473,41 @@ fn bad_new_prove_options_exit_2_with_one_line() {
         );
     }
 }
+
+/// Lines of `text` wider than 100 columns.
+fn wide(text: &str) -> Vec<&str> {
+    text.lines().filter(|l| l.chars().count() > 100).collect()
+}
+
+#[test]
+fn prove_and_check_cert_text_fits_100_columns() {
+    // Failure families (wide boxes), an exact counterexample at √2, √3 (long
+    // rationals and minors), and a check-cert bound to its model.
+    for args in [
+        &[
+            "prove",
+            "models/hexa-nnppnp.json",
+            "--failures",
+            "--attitude-box",
+        ][..],
+        &[
+            "prove",
+            "models/octo-npnpnpnp.json",
+            "--failures-psi",
+            "(-90,90)",
+            "--max-failures",
+            "1",
+        ],
+        &[
+            "check-cert",
+            "tests/data/certs/hexa-nnppnp.json",
+            "--model",
+            "models/hexa-nnppnp.json",
+        ],
+    ] {
+        let o = run(args);
+        let s = stdout(&o);
+        assert!(s.lines().count() >= 4, "{args:?}: {s}");
+        assert!(wide(&s).is_empty(), "{args:?}: {:?}", wide(&s));
+    }
+}

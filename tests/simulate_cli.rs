@@ -68,6 +68,8 @@ fn case_one_short_tracks_within_its_bound_and_writes_every_file() {
         table.contains("acceptance (adaptive): passed") && table.contains("baseline final"),
         "{table}"
     );
+    let wide: Vec<&str> = table.lines().filter(|l| l.chars().count() > 100).collect();
+    assert!(wide.is_empty(), "wider than 100 columns: {wide:?}");
     let _ = std::fs::remove_dir_all(&out);
 }
 

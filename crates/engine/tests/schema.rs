@@ -115,7 +115,10 @@ fn the_schema_rejects_what_is_not_a_verify_document() {
     let mut doc = serde_json::to_value(verify(&req, &NoProgress).expect("verifies")).expect("JSON");
     assert!(validator.is_valid(&doc));
     doc["failures"]["patterns"][0]["rank"] = Value::from("four");
-    assert!(!validator.is_valid(&doc), "a string rank is not a verify document");
+    assert!(
+        !validator.is_valid(&doc),
+        "a string rank is not a verify document"
+    );
     doc.as_object_mut().expect("object").remove("failures");
     assert!(!validator.is_valid(&doc), "nor is one without failures");
 }
@@ -136,7 +139,10 @@ fn a_simulate_summary_validates() {
         &std::fs::read_to_string(out.join("summary.json")).expect("summary.json written"),
     )
     .expect("JSON");
-    assert_eq!(written, serde_json::to_value(&report.summary).expect("JSON"));
+    assert_eq!(
+        written,
+        serde_json::to_value(&report.summary).expect("JSON")
+    );
     validate(&schema, &written, "summary.json");
     let _ = std::fs::remove_dir_all(&out);
 }
