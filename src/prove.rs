@@ -3,7 +3,7 @@
 
 use crate::report::fit;
 use rotorproof_engine::{
-    CertVerdict, CheckCertReport, ClimbNote, FamilyResult, ProveReport, Written,
+    CertVerdict, CheckCertReport, ClimbNote, FamilyResult, ProveReport, Written, point_text,
 };
 use rotorproof_field::Q;
 use rotorproof_proof::families::interval_text as range_text;
@@ -29,15 +29,6 @@ fn root_text(var: &str, r: &RootInterval) -> String {
             rotorproof_field::OrderedField::to_f64(lo),
             rotorproof_field::OrderedField::to_f64(hi)
         ),
-    }
-}
-
-/// A coordinate of a point; half-angle tangents also in degrees.
-fn point_text(v: &str, x: &Q) -> String {
-    if v.starts_with("t_") {
-        format!("{v} = {x} ({})", deg(x))
-    } else {
-        format!("{v} = {x}")
     }
 }
 

@@ -57,7 +57,7 @@ pub use generate::{GenerateReport, GenerateRequest, generate};
 pub use progress::{NoProgress, Progress};
 pub use prove::{
     CertVerdict, CheckCertReport, CheckCertRequest, ClimbNote, FamilyResult, ProveReport,
-    ProveRequest, Written, check_cert, prove,
+    ProveRequest, Written, check_cert, point_text, prove,
 };
 pub use simulate::{
     Acceptance, LINKED, PerOutput, RunMetrics, SimulateReport, SimulateRequest, SimulateSummary,

@@ -308,8 +308,9 @@ fn write_certificate(
     })
 }
 
-/// A coordinate of a point; half-angle tangents also in degrees.
-fn point_text(v: &str, x: &Q) -> String {
+/// A coordinate of a point ("t_theta = 1/2 (53.1301°)"); half-angle
+/// tangents also in degrees. The text of witnesses in broken expectations.
+pub fn point_text(v: &str, x: &Q) -> String {
     if v.starts_with("t_") {
         format!("{v} = {x} ({:.4}°)", degrees_of_half_tan(x))
     } else {
