@@ -9,7 +9,7 @@
 //! linked for `simulate`, and the JSON documents: [`VerifyReport`] and
 //! [`SimulateSummary`] serialize (serde derive) to exactly the JSON of
 //! `verify --json` and of simulate's `summary.json`, and their JSON Schemas
-//! (schemars) are the shipped `docs/schema/*.json` (kept fresh by a test; run
+//! ([`schemas()`], schemars) are the shipped `docs/schema/*.json` (kept fresh by a test; run
 //! `ROTORPROOF_BLESS=1 cargo test --release -p rotorproof-engine --test schema`
 //! to regenerate them).
 //!
@@ -48,6 +48,7 @@ mod generate;
 mod progress;
 mod prove;
 mod rebind;
+mod schema;
 mod simulate;
 mod verify;
 
@@ -59,6 +60,7 @@ pub use prove::{
     CertVerdict, CheckCertReport, CheckCertRequest, ClimbNote, FamilyResult, ProveReport,
     ProveRequest, Written, check_cert, point_text, prove,
 };
+pub use schema::schemas;
 pub use simulate::{
     Acceptance, LINKED, PerOutput, RunMetrics, SimulateReport, SimulateRequest, SimulateSummary,
     simulate,

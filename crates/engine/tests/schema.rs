@@ -10,28 +10,12 @@
 //! serialization, which the binary prints as it is) and a simulate
 //! summary.json validate against them.
 
-use rotorproof_engine::{
-    NoProgress, SimulateRequest, SimulateSummary, Source, VerifyReport, VerifyRequest, simulate,
-    verify,
-};
+use rotorproof_engine::{NoProgress, SimulateRequest, Source, VerifyRequest, simulate, verify};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-fn schemas() -> [(&'static str, Value); 2] {
-    [
-        (
-            "verify.json",
-            serde_json::to_value(schemars::schema_for!(VerifyReport)).expect("schema"),
-        ),
-        (
-            "simulate-summary.json",
-            serde_json::to_value(schemars::schema_for!(SimulateSummary)).expect("schema"),
-        ),
-    ]
 }
 
 fn shipped(name: &str) -> Value {
@@ -45,7 +29,7 @@ fn shipped(name: &str) -> Value {
 fn shipped_schemas_are_generated_from_the_types() {
     let bless = std::env::var_os("ROTORPROOF_BLESS").is_some_and(|v| v == "1");
     let mut stale = Vec::new();
-    for (name, schema) in schemas() {
+    for (name, schema) in rotorproof_engine::schemas() {
         let path = root().join("docs/schema").join(name);
         let text = serde_json::to_string_pretty(&schema).expect("serializes") + "\n";
         if std::fs::read_to_string(&path).ok().as_deref() == Some(text.as_str()) {
@@ -118,6 +102,17 @@ fn the_schema_rejects_what_is_not_a_verify_document() {
     assert!(
         !validator.is_valid(&doc),
         "a string rank is not a verify document"
+    );
+    doc["failures"]["patterns"][0]["rank"] = Value::from(4);
+    assert!(validator.is_valid(&doc));
+    // Every key is required, the ones written as null too.
+    doc["airframe"]
+        .as_object_mut()
+        .expect("object")
+        .remove("f_max");
+    assert!(
+        !validator.is_valid(&doc),
+        "a document without airframe.f_max is not one"
     );
     doc.as_object_mut().expect("object").remove("failures");
     assert!(!validator.is_valid(&doc), "nor is one without failures");
