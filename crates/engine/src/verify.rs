@@ -115,7 +115,7 @@ pub struct VerifyDocument {
     pub effectiveness: EffectivenessDoc,
     pub expectations: ExpectationsDoc,
     pub failures: FailuresDoc,
-    /// "cannot hover: <why>; no failure analysis applies", or null.
+    /// "cannot hover: …; no failure analysis applies" (with why), or null.
     pub hover_failure: Option<String>,
     pub hovers: bool,
     pub notes: Vec<String>,
