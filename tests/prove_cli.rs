@@ -164,7 +164,10 @@ fn tampered_certificate_file_exits_1() {
     std::fs::write(&path, tampered).expect("writable");
     let o = run(&["check-cert", path.to_str().expect("utf-8 path")]);
     assert_eq!(o.status.code(), Some(1));
-    assert!(stdout(&o).contains("INVALID"));
+    // The verdict is a diagnostic: one line on stderr, nothing on stdout.
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("INVALID") && err.lines().count() == 1, "{err}");
+    assert!(stdout(&o).is_empty());
     let _ = std::fs::remove_file(&path);
 }
 
@@ -175,10 +178,10 @@ fn failure_patterns_are_proved_and_printed_per_pattern() {
     let s = stdout(&o);
     // 1 + 4 + 3 compensable patterns, at hover and over cruise θ ∈ [−30°, 30°].
     assert_eq!(s.matches("pattern +--- PROVED").count(), 2 + 2 * 8, "{s}");
-    assert!(s.contains("hover [failed 1,4]: psi = 0°; r2 ∈ [1414213/1000000, 707107/500000], r3 ∈ [34641/20000, 1732051/1000000]\n  pattern +--- PROVED"), "{s}");
+    assert!(s.contains("hover [failed 1,4]: psi = 0°\n  r2 ∈ [1414213/1000000, 707107/500000], r3 ∈ [34641/20000, 1732051/1000000]\n  pattern +--- PROVED"), "{s}");
     assert!(
         s.contains(
-            "cruise_x [failed 4,6]: theta ∈ [-30°, 30°]; t_theta ∈ [-5359/20000, 5359/20000]"
+            "cruise_x [failed 4,6]: theta ∈ [-30°, 30°]\n  t_theta ∈ [-5359/20000, 5359/20000]"
         ),
         "{s}"
     );
@@ -305,7 +308,7 @@ fn fixed_attitude_on_the_open_cube_is_proved_and_checked() {
         serde_json::json!({ "attitude_deg": { "open": ["-90", "90"] } }),
     );
     let (s, check) = prove_and_check("open-cube", &["prove", path.to_str().expect("utf-8 path")]);
-    assert!(s.contains("fixed_attitude: phi, theta, psi ∈ (-90°, 90°); t_phi ∈ (-1, 1), t_theta ∈ (-1, 1), t_psi ∈ (-1, 1), m ∈ [3/2, 3]"), "{s}");
+    assert!(s.contains("fixed_attitude: phi, theta, psi ∈ (-90°, 90°)\n  t_phi ∈ (-1, 1), t_theta ∈ (-1, 1), t_psi ∈ (-1, 1), m ∈ [3/2, 3]"), "{s}");
     assert_eq!(s.matches("pattern +--- PROVED").count(), 3, "{s}");
     assert!(check.contains("fixed_attitude +---"), "{check}");
     let _ = std::fs::remove_file(&path);
@@ -468,5 +471,43 @@ fn bad_new_prove_options_exit_2_with_one_line() {
             1,
             "{args:?}"
         );
+    }
+}
+
+/// Lines of `text` wider than 100 columns.
+fn wide(text: &str) -> Vec<&str> {
+    text.lines().filter(|l| l.chars().count() > 100).collect()
+}
+
+#[test]
+fn prove_and_check_cert_text_fits_100_columns() {
+    // Failure families (wide boxes), an exact counterexample at √2, √3 (long
+    // rationals and minors), and a check-cert bound to its model.
+    for args in [
+        &[
+            "prove",
+            "models/hexa-nnppnp.json",
+            "--failures",
+            "--attitude-box",
+        ][..],
+        &[
+            "prove",
+            "models/octo-npnpnpnp.json",
+            "--failures-psi",
+            "(-90,90)",
+            "--max-failures",
+            "1",
+        ],
+        &[
+            "check-cert",
+            "tests/data/certs/hexa-nnppnp.json",
+            "--model",
+            "models/hexa-nnppnp.json",
+        ],
+    ] {
+        let o = run(args);
+        let s = stdout(&o);
+        assert!(s.lines().count() >= 4, "{args:?}: {s}");
+        assert!(wide(&s).is_empty(), "{args:?}: {:?}", wide(&s));
     }
 }

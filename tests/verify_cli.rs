@@ -291,7 +291,7 @@ fn exit_codes_follow_stated_expectations() {
     let out = common::rotorproof(&["verify", path.to_str().unwrap()]);
     let _ = std::fs::remove_file(&path);
     assert_eq!(out.status.code(), Some(1));
-    // A diagnostic: on stderr, not among the results.
+    // A broken expectation is a diagnostic: on stderr, not among the tables.
     assert!(common::stderr(&out).contains(
         "EXPECTATION FAILED: expected 28 compensable patterns with 2 failed rotors, found 24"
     ));

@@ -1,6 +1,6 @@
 //! `check-cert --model`: binds a re-verified certificate to a model by
 //! rebuilding every family's minors from the model, independently of the
-//! prover's family code (crates/proof is not used): the symbolic K_p comes
+//! prover's family code (crates/families is not used): the symbolic K_p comes
 //! from the design crate's pipeline (dynamics → linearization → interactor,
 //! the path `verify` uses, here at a symbolic condition), the failure
 //! families' M_σ = C_a(I − σ)·C_d is formed here from the airframe's C_a and
@@ -193,7 +193,7 @@ fn geometry_differs(a: &Airframe, s: &Summary) -> Option<String> {
     None
 }
 
-/// Ok: one line per outcome; Err: the first family (or field) that differs.
+/// Ok: one line per outcome (unindented); Err: the first family (or field) that differs.
 pub fn bind(a: &Airframe, s: &Summary) -> Result<Vec<String>, String> {
     if s.model != a.name {
         return Err(format!(
@@ -232,10 +232,21 @@ pub fn bind(a: &Airframe, s: &Summary) -> Result<Vec<String>, String> {
                 }
                 bound += 1;
             }
-            Err(e) => lines.push(format!("  {}: not rebound ({e})", fam.label())),
+            Err(e) => lines.push(format!("{}: not rebound ({e})", fam.label())),
         }
     }
-    lines.insert(0, format!("  bound to the model: name, {}minors of {bound} of {} families rebuilt from the model and equal", if s.geometry.is_some() { "failure geometry, " } else { "" }, s.families.len()));
+    lines.insert(
+        0,
+        format!(
+            "bound: name, {}minors of {bound} of {} families rebuilt from the model and equal",
+            if s.geometry.is_some() {
+                "failure geometry, "
+            } else {
+                ""
+            },
+            s.families.len()
+        ),
+    );
     Ok(lines)
 }
 
