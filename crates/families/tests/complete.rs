@@ -80,6 +80,7 @@ fn fixed_attitude_on_the_open_cube_is_proved_by_factors() {
     assert!(
         rotorproof_certcheck::check(&bad)
             .unwrap_err()
+            .to_string()
             .contains("is not the stored polynomial")
     );
     // A Sturm factor claimed on an interval where it has a root is refused.
@@ -88,6 +89,7 @@ fn fixed_attitude_on_the_open_cube_is_proved_by_factors() {
     assert!(
         rotorproof_certcheck::check(&wide)
             .unwrap_err()
+            .to_string()
             .contains("real roots in the interval")
     );
     let side = |c: &mut serde_json::Value| c["families"][0]["proofs"][3]["denominator"].clone();
@@ -99,6 +101,7 @@ fn fixed_attitude_on_the_open_cube_is_proved_by_factors() {
     assert!(
         rotorproof_certcheck::check(&fewer)
             .unwrap_err()
+            .to_string()
             .contains("is not the stored polynomial")
     );
     let mut flipped = cert.clone();
@@ -108,6 +111,7 @@ fn fixed_attitude_on_the_open_cube_is_proved_by_factors() {
     assert!(
         rotorproof_certcheck::check(&flipped)
             .unwrap_err()
+            .to_string()
             .contains("stored sign differs")
     );
     let mut extra = cert.clone();
@@ -116,6 +120,7 @@ fn fixed_attitude_on_the_open_cube_is_proved_by_factors() {
     assert!(
         rotorproof_certcheck::check(&extra)
             .unwrap_err()
+            .to_string()
             .contains("unknown key 'trust_me'")
     );
 }
