@@ -11,8 +11,8 @@
 //! Plant (8.1): ẋ = A x + B w, w = C_a u, y = C x, u = (I − σ) v + σ ū (8.10).
 //! Per step, with ω = [x; r], θ(t) = (1, sin ω_1 t, cos ω_1 t, …) and T = `SAMPLE_TIME`:
 //! - v = Σ_i χ_i Λ_i Θ*ᵀ ω + Υ θ (8.31), with the estimates before this step's update;
-//! - y = C x, y_m = W_m[r] (8.3), e = y − y_m, ē = K_p⁻¹ ξ_m h[e] (8.40);
-//! - η = h[ω] (8.44), ζ = h[θ] (8.45), ξ = Σ_i χ_i Λ_i Θ*ᵀ η + Υ ζ − h[v] (8.43);
+//! - y = C x, y_m = W_m\[r] (8.3), e = y − y_m, ē = K_p⁻¹ ξ_m h\[e] (8.40);
+//! - η = h\[ω] (8.44), ζ = h\[θ] (8.45), ξ = Σ_i χ_i Λ_i Θ*ᵀ η + Υ ζ − h\[v] (8.43);
 //! - ε = ē + C_a λ ξ, λ = diag(λ_j) (8.41)–(8.42), m² = 1 + ξᵀξ + ηᵀη + ζᵀζ (8.51);
 //! - explicit Euler for (8.48)–(8.50): λ_j ← λ_j − T γ_λ (C_aᵀε)_j ξ_j / m²,
 //!   χ_i ← χ_i − T γ_χ (Λ_i Θ*ᵀ η)ᵀ C_aᵀ ε / m² (the text's (8.49) writes λ̇_i for χ̇_i),

@@ -24,8 +24,8 @@
 //! Ch. 7) and T = `SAMPLE_TIME`:
 //! - u = Θᵀω = K_xᵀx + K_r r + K_β β + k_f (6.20), (9.27), with the estimates before
 //!   this step's update;
-//! - y = C x, y_m = W_m[r] (6.11), e = y − y_m (7.41);
-//! - ē = ξ_m h[e] (7.48), ζ = h[ω] (7.53), ξ = Θᵀζ − h[Θᵀω] (7.52), η_i = (ē_1 … ē_{i−1}) (7.49);
+//! - y = C x, y_m = W_m\[r] (6.11), e = y − y_m (7.41);
+//! - ē = ξ_m h\[e] (7.48), ζ = h\[ω] (7.53), ξ = Θᵀζ − h\[Θᵀω] (7.52), η_i = (ē_1 … ē_{i−1}) (7.49);
 //! - ε = ē + [0, θ_iᵀη_i] + Ψξ (7.51), m² = 1 + ζᵀζ + ξᵀξ + Σ η_iᵀη_i (7.58);
 //! - explicit Euler for (7.55)–(7.57) = (9.45)–(9.47): θ_i ← θ_i − T·γ_l·ε_i·η_i/m²,
 //!   Θᵀ ← Θᵀ − T·γ_θ·D_s·ε·ζᵀ/m², Ψ ← Ψ − T·γ_ψ·ε·ξᵀ/m²;
@@ -38,7 +38,7 @@
 //! constant over a sample; Γ_θi = γ_l·I and Γ = γ_ψ·I are scalar.
 {%- if compensator %}
 //! The input compensator W_c(s) = diag(1/(s + 2)², 1, 1, 1) of (7.11) runs inside the
-//! controller on its own command, u = W_c[u_c]; its states x_c are in ω, and the
+//! controller on its own command, u = W_c\[u_c]; its states x_c are in ω, and the
 //! design is for G(s)·W_c(s), whose ξ_m is diagonal and the same at hover and cruise.
 {%- else %}
 //! No input compensator W_c (the design's ξ_m is diagonal without one).
@@ -287,7 +287,7 @@ fn regressor(x: &[f64; N], xc: &[f64; NC], r: &[f64; M], basis: &[[f64; 2]; NF])
 }
 
 {%- if compensator %}
-/// u = W_c[u_c] (7.11): y = C_c x_c + D_c u_c, then x_c ← Ad x_c + Bd u_c.
+/// u = W_c\[u_c] (7.11): y = C_c x_c + D_c u_c, then x_c ← Ad x_c + Bd u_c.
 fn compensate(z: &mut [f64; NC], u_c: &[f64; M]) -> [f64; M] {
     let y = add(&mat_vec(&COMP_C, z), &mat_vec(&COMP_D, u_c));
     *z = add(&mat_vec(&COMP_AD, z), &mat_vec(&COMP_BD, u_c));

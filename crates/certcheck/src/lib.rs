@@ -14,7 +14,7 @@
 //! - the claim: the family kind (name, "failed") fixes the angle, the
 //!   variables and the condition text, rebuilt and compared; the stated
 //!   degree range maps into the angle variables' bounds by the checker's own
-//!   exact angle map ([`angle`]); r2/r3 stand for √2/√3 with boxes that
+//!   exact angle map (module `angle`); r2/r3 stand for √2/√3 with boxes that
 //!   contain them; a failure family's pattern is compensable by the
 //!   checker's own exact test on the certificate's failure geometry
 //!   ([`geometry`]); no family is listed twice; no key outside the format;

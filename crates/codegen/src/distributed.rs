@@ -136,7 +136,7 @@ pub fn distributed_constants(
     c.push(Constant {
         name: "TRIM_ROTOR".into(),
         doc: vec![
-            "Rotor thrusts at the trim, C_d u_o (exact, rounded): thrust_j = TRIM_ROTOR[j] + v[j]."
+            "Rotor thrusts at the trim, C_d u_o (exact, rounded): thrust_j = TRIM_ROTOR\\[j] + v\\[j]."
                 .into(),
             src.line("eq. (9.8)"),
         ],

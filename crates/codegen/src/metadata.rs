@@ -1,6 +1,7 @@
 //! What a generated crate was generated from: the `[package.metadata.rotorproof]`
 //! table its Cargo.toml carries, read back into [`Options`]. The freshness test
-//! and the reference-law tests regenerate and rebuild from exactly this.
+//! and the reference-law tests regenerate and rebuild from exactly this. The
+//! manifest is read with the `toml` crate; this module only maps the table's keys.
 
 use crate::{CodegenError, Options, Scheme};
 use rotorproof_field::Q;
@@ -19,16 +20,7 @@ pub struct Recorded {
     pub gamma: f64,
 }
 
-/// `key = "value"` or `key = value` in the metadata table.
-fn field(cargo_toml: &str, key: &str) -> Option<String> {
-    let section = cargo_toml.split("[package.metadata.rotorproof]").nth(1)?;
-    let line = section
-        .lines()
-        .find(|l| l.split('=').next().map(str::trim) == Some(key))?;
-    Some(line.split_once('=')?.1.trim().trim_matches('"').to_string())
-}
-
-/// "{},{1},{1,4}" → [[], [1], [1, 4]]: rotor numbers from 1, as `verify` prints them.
+/// `"{},{1},{1,4}"` → `[[], [1], [1, 4]]`: rotor numbers from 1, as `verify` prints them.
 pub fn parse_patterns(s: &str) -> Result<Vec<Vec<usize>>, String> {
     let bad = |why: String| format!("{why} (expected e.g. \"{{}},{{1}},{{1,4}}\")");
     let mut out = Vec::new();
@@ -70,36 +62,71 @@ pub fn parse_patterns(s: &str) -> Result<Vec<Vec<usize>>, String> {
 impl Recorded {
     /// Reads the table; keys added after a crate was generated take their defaults.
     pub fn parse(cargo_toml: &str) -> Result<Recorded, CodegenError> {
-        let need = |k: &str| {
-            field(cargo_toml, k).ok_or_else(|| CodegenError(format!("metadata: no '{k}'")))
+        let doc: toml::Table = cargo_toml
+            .parse()
+            .map_err(|e: toml::de::Error| CodegenError(format!("metadata: {}", e.message())))?;
+        let empty = toml::Table::new();
+        let table = doc
+            .get("package")
+            .and_then(|p| p.get("metadata"))
+            .and_then(|m| m.get("rotorproof"))
+            .and_then(toml::Value::as_table)
+            .unwrap_or(&empty);
+        let field = |k: &str| table.get(k);
+        let need = |k: &str| field(k).ok_or_else(|| CodegenError(format!("metadata: no '{k}'")));
+        let text = |k: &str| {
+            need(k)?
+                .as_str()
+                .map(str::to_string)
+                .ok_or_else(|| CodegenError(format!("metadata: '{k}' is not a string")))
         };
-        let number = |k: &str, v: String| {
-            v.parse::<f64>()
-                .map_err(|_| CodegenError(format!("metadata: '{k}' is not a number")))
+        let number = |k: &str, v: &toml::Value| {
+            match v {
+                toml::Value::Float(x) => Some(*x),
+                toml::Value::Integer(i) => Some(*i as f64),
+                toml::Value::String(s) => s.trim().parse().ok(),
+                _ => None,
+            }
+            .ok_or_else(|| CodegenError(format!("metadata: '{k}' is not a number")))
         };
-        let basis = field(cargo_toml, "basis").unwrap_or_else(|| "[]".into());
-        let basis = basis
-            .trim_matches(|c| c == '[' || c == ']')
-            .split(',')
-            .map(str::trim)
-            .filter(|t| !t.is_empty());
-        Ok(Recorded {
-            model: need("model")?,
-            scheme: Scheme::parse(&need("scheme")?)?,
-            condition: need("condition")?,
-            sample_time: number("sample_time", need("sample_time")?)?,
-            basis: basis
-                .map(|t| number("basis", t.to_string()))
+        let basis = match field("basis") {
+            None => Vec::new(),
+            Some(v) => v
+                .as_array()
+                .ok_or_else(|| CodegenError("metadata: 'basis' is not an array".into()))?
+                .iter()
+                .map(|t| number("basis", t))
                 .collect::<Result<_, _>>()?,
-            patterns: field(cargo_toml, "patterns")
-                .map(|p| parse_patterns(&p))
-                .transpose()
-                .map_err(|e| CodegenError(format!("metadata: patterns: {e}")))?,
-            shift: field(cargo_toml, "pole")
-                .map_or(Ok(Q::from(1)), |p| Q::parse(&p))
-                .map_err(|_| CodegenError("metadata: 'pole' is not exact".into()))?,
-            compensator: field(cargo_toml, "compensator").as_deref() == Some("true"),
-            gamma: field(cargo_toml, "gamma").map_or(Ok(1.0), |g| number("gamma", g))?,
+        };
+        let shift = match field("pole") {
+            None => Some(Q::from(1)),
+            Some(toml::Value::String(s)) => Q::parse(s).ok(),
+            Some(toml::Value::Integer(i)) => Some(Q::from(*i)),
+            Some(_) => None,
+        }
+        .ok_or_else(|| CodegenError("metadata: 'pole' is not exact".into()))?;
+        Ok(Recorded {
+            model: text("model")?,
+            scheme: Scheme::parse(&text("scheme")?)?,
+            condition: text("condition")?,
+            sample_time: number("sample_time", need("sample_time")?)?,
+            basis,
+            patterns: match field("patterns") {
+                None => None,
+                Some(p) => Some(
+                    p.as_str()
+                        .ok_or_else(|| "is not a string".to_string())
+                        .and_then(parse_patterns)
+                        .map_err(|e| CodegenError(format!("metadata: patterns: {e}")))?,
+                ),
+            },
+            shift,
+            compensator: match field("compensator") {
+                Some(toml::Value::Boolean(b)) => *b,
+                Some(toml::Value::String(s)) => s == "true",
+                _ => false,
+            },
+            gamma: field("gamma").map_or(Ok(1.0), |g| number("gamma", g))?,
         })
     }
 
@@ -114,5 +141,72 @@ impl Recorded {
         o.compensator = self.compensator;
         o.gamma = self.gamma;
         o
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const HEAD: &str = "[package]\nname = \"x\"\n\n[package.metadata.rotorproof]\n";
+
+    fn parse(table: &str) -> Result<Recorded, String> {
+        Recorded::parse(&format!("{HEAD}{table}")).map_err(|e| e.0)
+    }
+
+    #[test]
+    fn reads_every_key_and_defaults_the_later_ones() {
+        let r = parse(
+            "model = \"m.json\"\nscheme = \"mrac\"\ncondition = \"hover\"\nsample_time = 0.001\n",
+        )
+        .unwrap();
+        assert_eq!(r.model, "m.json");
+        assert_eq!(r.scheme, Scheme::Mrac);
+        assert_eq!(r.condition, "hover");
+        assert_eq!(r.sample_time, 0.001);
+        assert!(r.basis.is_empty() && r.patterns.is_none() && !r.compensator);
+        assert_eq!((r.shift, r.gamma), (Q::from(1), 1.0));
+        let r = parse(
+            "model = \"m.json\"\nscheme = \"failure\"\ncondition = \"hover\"\nsample_time = 1\n\
+             patterns = \"{},{1},{1,4}\"\nbasis = [1.0, 2]\npole = \"5/2\"\ncompensator = true\ngamma = 0.5\n",
+        )
+        .unwrap();
+        assert_eq!(r.sample_time, 1.0);
+        assert_eq!(r.patterns, Some(vec![vec![], vec![1], vec![1, 4]]));
+        assert_eq!(r.basis, vec![1.0, 2.0]);
+        assert_eq!(r.shift, Q::new(5, 2));
+        assert!(r.compensator);
+        assert_eq!(r.gamma, 0.5);
+    }
+
+    #[test]
+    fn names_the_key_that_is_missing_or_wrong() {
+        let ok = "model = \"m\"\nscheme = \"mrac\"\ncondition = \"hover\"\n";
+        assert_eq!(parse(ok).unwrap_err(), "metadata: no 'sample_time'");
+        assert_eq!(
+            Recorded::parse("[package]\nname = \"x\"\n").unwrap_err().0,
+            "metadata: no 'model'"
+        );
+        let with = |extra: &str| parse(&format!("{ok}sample_time = 0.001\n{extra}")).unwrap_err();
+        assert_eq!(
+            parse(&format!("{ok}sample_time = \"fast\"\n")).unwrap_err(),
+            "metadata: 'sample_time' is not a number"
+        );
+        assert_eq!(with("gamma = true"), "metadata: 'gamma' is not a number");
+        assert_eq!(
+            with("basis = [1.0, \"x\"]"),
+            "metadata: 'basis' is not a number"
+        );
+        assert_eq!(with("pole = \"1.5.2\""), "metadata: 'pole' is not exact");
+        assert!(
+            with("patterns = \"{0}\"").starts_with("metadata: patterns: '0' is not a rotor number")
+        );
+        assert!(
+            Recorded::parse("[package\n")
+                .unwrap_err()
+                .0
+                .starts_with("metadata: "),
+            "a TOML syntax error is a metadata error"
+        );
     }
 }

@@ -579,7 +579,7 @@ pub(crate) fn compensator_constants(d: &MracDesign, src: &Source<'_>, t: f64) ->
     let doc = |what: &str| {
         vec![
             format!(
-                "{what} of the input compensator W_c(s) = diag(1/(s + 2)^2, 1, 1, 1), u = W_c[u_c]."
+                "{what} of the input compensator W_c(s) = diag(1/(s + 2)^2, 1, 1, 1), u = W_c\\[u_c]."
             ),
             src.line("eq. (7.11)"),
         ]

@@ -3,7 +3,7 @@
 //! x_E at about 4 and 12 m/s, with K_pc signs "+---"; symbolically for every
 //! pitch in (−90°, 90°) too.
 
-mod common;
+use crate::common;
 
 use common::*;
 use rotorproof_airframe::{ConditionKind, CruiseSpec, Envelope, OperatingCondition, parse_model};

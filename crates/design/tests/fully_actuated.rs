@@ -5,7 +5,7 @@
 //! rational angles with numeric parameters (over Q, where (A1)–(A4) are
 //! decided too) and symbolically with the signs certified.
 
-mod common;
+use crate::common;
 
 use common::*;
 use rotorproof_design::{certified_pattern, default_shift};

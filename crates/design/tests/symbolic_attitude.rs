@@ -2,7 +2,7 @@
 //! symbolic: ξ_m has the first-column entries of (4.66) and the minors have
 //! the signs of (4.12) for all angles in (−90°, 90°), certified.
 
-mod common;
+use crate::common;
 
 use common::*;
 use rotorproof_design::certified_pattern;

@@ -3,7 +3,7 @@
 //! derivation gives them, and the signs of the minors decided exactly by
 //! certificate under m, J_x, J_y, J_z, g > 0 and t ∈ (−1, 1).
 
-mod common;
+use crate::common;
 
 use common::*;
 use rotorproof_design::{certified_pattern, certify_sign};

@@ -152,7 +152,7 @@ impl Model {
     }
 
     /// ∂f/∂x_p at a general point, in the trigonometric variables (angle
-    /// columns by the chain-rule derivation, see [`state_derivative`]).
+    /// columns by the chain-rule derivation, see `state_derivative`).
     pub fn state_jacobian(&self) -> Matrix<RatFunc> {
         jacobian(&self.f, &STATE_NAMES)
     }

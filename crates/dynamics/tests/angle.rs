@@ -1,7 +1,7 @@
 //! Half-angle angles: exactness, the degree approximation, and the two ways
 //! to linearize at an angle whose t is irrational (ψ = 30°).
 
-mod common;
+use crate::common;
 
 use common::*;
 use rotorproof_dynamics::{Angle, Condition, Drag, DynamicsError, Model, linearize};

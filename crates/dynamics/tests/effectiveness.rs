@@ -1,6 +1,6 @@
 //! Linearization through an effectiveness matrix: B·C_a and the trim thrusts.
 
-mod common;
+use crate::common;
 
 use common::*;
 use rotorproof_dynamics::{

@@ -2,7 +2,7 @@
 //! transcription of the nonlinear equations, and the entries where the
 //! derivative disagrees with the dissertation's printed linear models.
 
-mod common;
+use crate::common;
 
 use common::*;
 use rotorproof_dynamics::{

@@ -3,7 +3,7 @@
 
 #![allow(clippy::needless_range_loop)]
 
-mod common;
+use crate::common;
 
 use common::*;
 use rotorproof_dynamics::{Drag, INPUT_NAMES, Model, STATE_NAMES};

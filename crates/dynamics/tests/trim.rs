@@ -1,7 +1,7 @@
 //! Trims: solved by the crate, checked here against f = 0 and against the
 //! trim relations the equations imply.
 
-mod common;
+use crate::common;
 
 use common::*;
 use rotorproof_dynamics::{

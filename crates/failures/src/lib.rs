@@ -4,7 +4,7 @@
 //! pattern, the fixed distributor C_d of Ch. 9 checked against all of them,
 //! and the failure lattice (minimal non-compensable sets, DOT export). The
 //! same exact test decides whether any wrench (a trim) is strictly inside what
-//! the rotors produce, with the reason when it is not ([`unreachable`]); an
+//! the rotors produce, with the reason when it is not ([`unreachable`](fn@unreachable)); an
 //! aircraft whose empty pattern is not compensable cannot hover
 //! ([`hover_failure`]), and its lattice then claims nothing ([`Lattice::hovers`]).
 //!

@@ -1,6 +1,6 @@
 //! (vi) Diagonal input compensation W_c = diag(1/(s+2)², 1, 1, 1).
 
-mod common;
+use crate::common;
 
 use common::*;
 use rotorproof_field::{Field, Q};

@@ -1,6 +1,6 @@
 //! (v) Zero polynomials and (A1)–(A4) on systems with known zeros and hidden modes.
 
-mod common;
+use crate::common;
 
 use common::*;
 use proptest::prelude::*;

@@ -1,6 +1,6 @@
 //! The modified left interactor on systems whose structure is known by hand.
 
-mod common;
+use crate::common;
 
 use common::*;
 use proptest::prelude::*;

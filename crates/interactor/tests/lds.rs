@@ -1,6 +1,6 @@
 //! (iv) The LDS decomposition K_p = L_s·D_s·S.
 
-mod common;
+use crate::common;
 
 use common::*;
 use proptest::prelude::*;

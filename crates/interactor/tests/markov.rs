@@ -1,6 +1,6 @@
 //! Markov parameters, relative degrees and the two transfer-matrix routes.
 
-mod common;
+use crate::common;
 
 use common::*;
 use proptest::prelude::*;

@@ -2,7 +2,7 @@
 //! exactly ξ_m(s)⁻¹, on the hover and pitch quadrotor and on random coupled
 //! systems; k_f* cancels a constant offset at steady state (6.17)–(6.19).
 
-mod common;
+use crate::common;
 
 use common::{QuadParams, half_angle, q, quad_hover, quad_pitch};
 use rotorproof_field::{Field, Q};

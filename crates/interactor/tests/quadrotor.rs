@@ -16,7 +16,7 @@
 //! and ψ̇ cancel in ÿ), and the compensated/raised gains below are what the
 //! Markov parameters give.
 
-mod common;
+use crate::common;
 
 use common::*;
 use rotorproof_field::{Field, Q, Q23};

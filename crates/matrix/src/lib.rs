@@ -3,8 +3,8 @@
 //! design checks rest on — Bareiss determinants and leading principal minors,
 //! rank, reduced row echelon form, nullspaces, linear solves, inverses, the
 //! LDU decomposition ([`Ldu`]), minimum-norm right inverses and Berkowitz
-//! characteristic polynomials — plus bridges to nalgebra/faer doubles for
-//! numeric cross-checks.
+//! characteristic polynomials — plus bridges to nalgebra doubles for
+//! numeric cross-checks (the tests also compare against faer, a dev-dependency).
 //!
 //! Invariants: every result is exact (entries are field elements, zero tests
 //! are exact, no tolerance anywhere); a matrix's shape is fixed at

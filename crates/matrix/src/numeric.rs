@@ -9,11 +9,6 @@ impl<F: OrderedField> Matrix<F> {
     pub fn to_nalgebra(&self) -> nalgebra::DMatrix<f64> {
         nalgebra::DMatrix::from_fn(self.rows(), self.cols(), |i, j| self[(i, j)].to_f64())
     }
-
-    /// The nearest doubles, as a faer matrix.
-    pub fn to_faer(&self) -> faer::Mat<f64> {
-        faer::Mat::from_fn(self.rows(), self.cols(), |i, j| self[(i, j)].to_f64())
-    }
 }
 
 impl Matrix<Q> {
@@ -30,11 +25,6 @@ impl Matrix<Q> {
 
     /// A nalgebra matrix read exactly (see [`Matrix::from_f64_exact`]).
     pub fn from_nalgebra_exact(m: &nalgebra::DMatrix<f64>) -> Result<Self, FromF64Error> {
-        exact(&Matrix::from_fn(m.nrows(), m.ncols(), |i, j| m[(i, j)]))
-    }
-
-    /// A faer matrix read exactly (see [`Matrix::from_f64_exact`]).
-    pub fn from_faer_exact(m: faer::MatRef<'_, f64>) -> Result<Self, FromF64Error> {
         exact(&Matrix::from_fn(m.nrows(), m.ncols(), |i, j| m[(i, j)]))
     }
 }

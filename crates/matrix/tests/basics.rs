@@ -1,6 +1,6 @@
 //! Construction, access, structure, predicates, Display and ring operations.
 
-mod common;
+use crate::common;
 
 use common::*;
 use proptest::prelude::*;

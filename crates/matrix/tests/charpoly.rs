@@ -1,7 +1,7 @@
 //! Berkowitz characteristic polynomials: Cayley–Hamilton, known coefficients,
 //! and agreement with det(x·I − A) evaluated at n + 1 points.
 
-mod common;
+use crate::common;
 
 use common::*;
 use proptest::prelude::*;

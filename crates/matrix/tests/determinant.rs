@@ -1,6 +1,6 @@
 //! Determinants, ranks and leading principal minors against independent oracles.
 
-mod common;
+use crate::common;
 
 use common::*;
 use proptest::prelude::*;

@@ -1,6 +1,6 @@
 //! rref, nullspace, solves, inverses and minimum-norm right inverses.
 
-mod common;
+use crate::common;
 
 use common::*;
 use proptest::prelude::*;

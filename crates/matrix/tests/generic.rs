@@ -2,7 +2,7 @@
 //! no hash, the Gaussian rationals Q(i), where the algebraic transpose also
 //! shows its limits (A·Aᵀ can vanish for a full-rank A).
 
-mod common;
+use crate::common;
 
 use common::leibniz_det;
 use proptest::prelude::*;

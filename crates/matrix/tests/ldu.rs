@@ -1,7 +1,7 @@
 //! K = L·D·U: reconstruction, triangular shapes, D_k = Δ_k / Δ_{k−1}, and
 //! existence exactly when Δ_1..Δ_{n−1} ≠ 0.
 
-mod common;
+use crate::common;
 
 use common::*;
 use proptest::prelude::*;

@@ -1,13 +1,26 @@
 //! The f64 bridges, and a numeric cross-check of exact results against faer
 //! and nalgebra.
 
-mod common;
+use crate::common;
 
 use common::*;
 use faer::linalg::solvers::DenseSolveCore;
 use proptest::prelude::*;
 use rotorproof_field::{Field, OrderedField, Q, Q23};
 use rotorproof_matrix::{FromF64Error, Matrix};
+
+/// The nearest doubles, as a faer matrix (the bridge lives here: only the tests use faer).
+fn to_faer<F: OrderedField>(a: &Matrix<F>) -> faer::Mat<f64> {
+    faer::Mat::from_fn(a.rows(), a.cols(), |i, j| a[(i, j)].to_f64())
+}
+
+/// A faer matrix read exactly, through the library's exact f64 reader.
+fn from_faer_exact(m: faer::MatRef<'_, f64>) -> Result<Matrix<Q>, FromF64Error> {
+    let row_major: Vec<f64> = (0..m.nrows())
+        .flat_map(|i| (0..m.ncols()).map(move |j| m[(i, j)]))
+        .collect();
+    Matrix::from_f64_exact(m.nrows(), m.ncols(), &row_major)
+}
 
 fn frobenius(m: &nalgebra::DMatrix<f64>) -> f64 {
     m.iter().map(|x| x * x).sum::<f64>().sqrt()
@@ -26,7 +39,7 @@ fn from_f64_is_exact_and_round_trips() {
         nalgebra::DMatrix::from_row_slice(2, 2, &[0.5, -3.0, 0.1, 1e-300])
     );
     assert_eq!(Matrix::from_nalgebra_exact(&a.to_nalgebra()).unwrap(), a);
-    assert_eq!(Matrix::from_faer_exact(a.to_faer().as_ref()).unwrap(), a);
+    assert_eq!(from_faer_exact(to_faer(&a).as_ref()).unwrap(), a);
 }
 
 #[test]
@@ -45,7 +58,7 @@ fn from_f64_rejects_non_finite_and_bad_lengths() {
 #[test]
 fn q23_converts_to_nearby_doubles() {
     let a = Matrix::from_rows(vec![vec![Q23::sqrt2(), Q23::sqrt6()]]).unwrap();
-    let f = a.to_faer();
+    let f = to_faer(&a);
     assert!((f[(0, 0)] - 2f64.sqrt()).abs() < 1e-15);
     assert!((f[(0, 1)] - 6f64.sqrt()).abs() < 1e-15);
 }
@@ -58,7 +71,7 @@ proptest! {
         let n = a.rows();
         let det = a.determinant().to_f64();
         let na = a.to_nalgebra();
-        let fa = a.to_faer();
+        let fa = to_faer(&a);
         // Hadamard's bound scales the absolute error of a floating determinant.
         let hadamard: f64 = na.row_iter().map(|r| r.norm()).product();
         let tol = 1e-12 * hadamard.max(1.0);

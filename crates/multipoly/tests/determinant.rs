@@ -4,7 +4,7 @@
 //! and the reduced denominator must divide the product of the entries'
 //! denominators (a non-canonical form would blow up or differ).
 
-mod common;
+use crate::common;
 
 use common::*;
 use proptest::prelude::*;

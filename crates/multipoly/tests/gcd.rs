@@ -1,7 +1,7 @@
 //! The multivariate gcd: divisibility, maximality, normalisation, and
 //! agreement of the individual strategies.
 
-mod common;
+use crate::common;
 
 use common::*;
 use proptest::prelude::*;

@@ -1,6 +1,6 @@
 //! Ring laws, evaluation, substitution, derivatives and normal forms of MPoly.
 
-mod common;
+use crate::common;
 
 use common::*;
 use proptest::prelude::*;

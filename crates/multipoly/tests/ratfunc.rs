@@ -1,6 +1,6 @@
 //! RatFunc: field laws, canonical forms, substitution, derivatives, evaluation.
 
-mod common;
+use crate::common;
 
 use common::*;
 use proptest::prelude::*;

@@ -1,7 +1,7 @@
 //! Ring laws, Euclidean division, gcd, derivatives, composition and square-free parts.
 #![allow(clippy::eq_op)] // a − a = 0 is one of the laws under test
 
-mod common;
+use crate::common;
 
 use common::*;
 use proptest::prelude::*;

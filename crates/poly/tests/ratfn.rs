@@ -2,7 +2,7 @@
 //! properness helpers, and polynomials over it.
 #![allow(clippy::eq_op)] // a − a = 0 is one of the laws under test
 
-mod common;
+use crate::common;
 
 use common::*;
 use proptest::prelude::*;

@@ -1,6 +1,6 @@
 //! Sturm counting and root isolation against polynomials with known roots.
 
-mod common;
+use crate::common;
 
 use common::*;
 use proptest::prelude::*;

@@ -1,7 +1,7 @@
 //! Routh–Hurwitz and the half-plane root split against polynomials built
 //! from known roots, plus independent low-degree criteria.
 
-mod common;
+use crate::common;
 
 use common::*;
 use proptest::prelude::*;

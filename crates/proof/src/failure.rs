@@ -7,7 +7,7 @@
 //! a + b·r2 + c·r3 + d·r2·r3 in two new variables, so every minor of
 //! K_p(t)·M_σ becomes a rational function F(t, r2, r3) over Q with
 //! F(t, √2, √3) the true minor (the substitution is a ring homomorphism
-//! Q[t, r2, r3] → Q(√2, √3)[t], and the reduced denominator divides a
+//! Q\[t, r2, r3] → Q(√2, √3)\[t], and the reduced denominator divides a
 //! product of K_p's denominators, which depend on t alone and do not vanish
 //! where K_p is defined). The box gives r2 and r3 closed rational intervals
 //! that contain √2 and √3 ([`radical_box`]); a sign proved constant on the

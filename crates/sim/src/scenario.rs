@@ -496,7 +496,7 @@ impl Scenario {
     }
 
     /// Replaces the horizon (`--horizon`), validated like the file's: in
-    /// (0, [`MAX_HORIZON`]], at least one plant step, within the step and
+    /// (0, `MAX_HORIZON`], at least one plant step, within the step and
     /// record budgets. The acceptance window shrinks to fit a shorter horizon.
     pub fn set_horizon(&mut self, horizon: f64, path: &str) -> Res<()> {
         let horizon = check_horizon(horizon, path)?;

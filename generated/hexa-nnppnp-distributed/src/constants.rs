@@ -392,7 +392,7 @@ pub const CD: [[f64; 4]; 6] = [
     [0.16666666666666666, 0.35714285714285715, -1.4433756729740643, -57.142857142857146],
 ];
 
-/// Rotor thrusts at the trim, C_d u_o (exact, rounded): thrust_j = TRIM_ROTOR[j] + v[j].
+/// Rotor thrusts at the trim, C_d u_o (exact, rounded): thrust_j = TRIM_ROTOR\[j] + v\[j].
 /// Source: models/hexa-nnppnp.json (fnv1a64 38f2f7ff4bf5fab4), condition "hover", eq. (9.8).
 #[rustfmt::skip]
 pub const TRIM_ROTOR: [f64; 6] = [3.2666666666666666, 3.2666666666666666, 3.2666666666666666, 3.2666666666666666, 3.2666666666666666, 3.2666666666666666];

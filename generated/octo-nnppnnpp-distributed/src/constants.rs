@@ -394,7 +394,7 @@ pub const CD: [[f64; 4]; 8] = [
     [0.125, -0.8838834764831844, -0.8838834764831844, -50.0],
 ];
 
-/// Rotor thrusts at the trim, C_d u_o (exact, rounded): thrust_j = TRIM_ROTOR[j] + v[j].
+/// Rotor thrusts at the trim, C_d u_o (exact, rounded): thrust_j = TRIM_ROTOR\[j] + v\[j].
 /// Source: models/octo-nnppnnpp.json (fnv1a64 bf45c5cf54bbb169), condition "hover", eq. (9.8).
 #[rustfmt::skip]
 pub const TRIM_ROTOR: [f64; 8] = [2.45, 2.45, 2.45, 2.45, 2.45, 2.45, 2.45, 2.45];

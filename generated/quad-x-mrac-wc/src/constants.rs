@@ -161,7 +161,7 @@ pub const PLANT_BD: [[f64; 4]; 12] = [
     [0.0, 0.0, 0.0, 0.1111049385002223],
 ];
 
-/// Ad (zero-order hold at SAMPLE_TIME, nalgebra f64) of the input compensator W_c(s) = diag(1/(s + 2)^2, 1, 1, 1), u = W_c[u_c].
+/// Ad (zero-order hold at SAMPLE_TIME, nalgebra f64) of the input compensator W_c(s) = diag(1/(s + 2)^2, 1, 1, 1), u = W_c\[u_c].
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", eq. (7.11).
 #[rustfmt::skip]
 pub const COMP_AD: [[f64; 2]; 2] = [
@@ -169,7 +169,7 @@ pub const COMP_AD: [[f64; 2]; 2] = [
     [-0.003992007994669333, 0.9960059946699984],
 ];
 
-/// Bd (zero-order hold at SAMPLE_TIME, nalgebra f64) of the input compensator W_c(s) = diag(1/(s + 2)^2, 1, 1, 1), u = W_c[u_c].
+/// Bd (zero-order hold at SAMPLE_TIME, nalgebra f64) of the input compensator W_c(s) = diag(1/(s + 2)^2, 1, 1, 1), u = W_c\[u_c].
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", eq. (7.11).
 #[rustfmt::skip]
 pub const COMP_BD: [[f64; 4]; 2] = [
@@ -177,7 +177,7 @@ pub const COMP_BD: [[f64; 4]; 2] = [
     [0.0009980019986673332, 0.0, 0.0, 0.0],
 ];
 
-/// C_c (exact) of the input compensator W_c(s) = diag(1/(s + 2)^2, 1, 1, 1), u = W_c[u_c].
+/// C_c (exact) of the input compensator W_c(s) = diag(1/(s + 2)^2, 1, 1, 1), u = W_c\[u_c].
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", eq. (7.11).
 #[rustfmt::skip]
 pub const COMP_C: [[f64; 2]; 4] = [
@@ -187,7 +187,7 @@ pub const COMP_C: [[f64; 2]; 4] = [
     [0.0, 0.0],
 ];
 
-/// D_c (exact) of the input compensator W_c(s) = diag(1/(s + 2)^2, 1, 1, 1), u = W_c[u_c].
+/// D_c (exact) of the input compensator W_c(s) = diag(1/(s + 2)^2, 1, 1, 1), u = W_c\[u_c].
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", eq. (7.11).
 #[rustfmt::skip]
 pub const COMP_D: [[f64; 4]; 4] = [

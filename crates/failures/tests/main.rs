@@ -1,0 +1,5 @@
+//! The integration tests of rotorproof-failures, one binary (one link instead of
+//! one per file): each module is one topic.
+
+mod allocation_and_lattice;
+mod attainable;

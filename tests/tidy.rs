@@ -1,0 +1,110 @@
+//! The absences ARCHITECTURE.md states, checked on the source tree: no crate below
+//! the engine prints, touches the file system or the environment, and the
+//! independent checker depends on no prover or analysis crate.
+
+use std::path::{Path, PathBuf};
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
+    for entry in std::fs::read_dir(dir)
+        .expect("readable directory")
+        .flatten()
+    {
+        let p = entry.path();
+        if p.is_dir() {
+            rust_files(&p, out);
+        } else if p.extension().is_some_and(|e| e == "rs") {
+            out.push(p);
+        }
+    }
+}
+
+/// The library crates under crates/ that sit below the engine.
+fn library_crates() -> Vec<PathBuf> {
+    let mut dirs: Vec<PathBuf> = std::fs::read_dir(root().join("crates"))
+        .expect("crates/")
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.join("Cargo.toml").is_file())
+        .filter(|p| p.file_name().is_some_and(|n| n != "engine"))
+        .collect();
+    dirs.sort();
+    dirs
+}
+
+/// Lines of code (not comments or doc comments) of a file.
+fn code_lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
+    text.lines()
+        .enumerate()
+        .map(|(i, l)| (i + 1, l.trim_start()))
+        .filter(|(_, l)| !l.starts_with("//"))
+}
+
+#[test]
+fn no_crate_below_the_engine_prints_or_touches_files_or_the_environment() {
+    const FORBIDDEN: [&str; 7] = [
+        "println!",
+        "eprintln!",
+        "print!(",
+        "eprint!(",
+        "std::fs",
+        "std::env",
+        "std::process",
+    ];
+    let crates = library_crates();
+    assert!(crates.len() >= 10, "found only {crates:?}");
+    let mut found = Vec::new();
+    for dir in crates {
+        let mut files = Vec::new();
+        rust_files(&dir.join("src"), &mut files);
+        for f in files {
+            let text = std::fs::read_to_string(&f).expect("utf-8 source");
+            for (n, line) in code_lines(&text) {
+                if let Some(what) = FORBIDDEN.iter().find(|w| line.contains(*w)) {
+                    let rel = f.strip_prefix(root()).unwrap_or(&f).display().to_string();
+                    found.push(format!("{rel}:{n}: {what}"));
+                }
+            }
+        }
+    }
+    assert!(
+        found.is_empty(),
+        "I/O below the engine:\n{}",
+        found.join("\n")
+    );
+}
+
+#[test]
+fn certcheck_depends_on_no_prover_or_analysis_crate() {
+    let manifest = std::fs::read_to_string(root().join("crates/certcheck/Cargo.toml"))
+        .expect("crates/certcheck/Cargo.toml");
+    let deps = manifest
+        .split("[dependencies]")
+        .nth(1)
+        .expect("a [dependencies] table")
+        .split("\n[")
+        .next()
+        .unwrap_or_default();
+    let allowed = [
+        "rotorproof-field",
+        "rotorproof-poly",
+        "rotorproof-multipoly",
+    ];
+    let ours: Vec<&str> = deps
+        .lines()
+        .filter_map(|l| l.split(['.', ' ', '=']).next())
+        .filter(|name| name.starts_with("rotorproof-"))
+        .collect();
+    assert!(
+        ours.contains(&"rotorproof-field"),
+        "the dependency list was not read: {ours:?}"
+    );
+    let extra: Vec<&&str> = ours.iter().filter(|n| !allowed.contains(n)).collect();
+    assert!(
+        extra.is_empty(),
+        "certcheck must stay independent of the prover, but depends on {extra:?}"
+    );
+}
