@@ -108,3 +108,42 @@ fn certcheck_depends_on_no_prover_or_analysis_crate() {
         "certcheck must stay independent of the prover, but depends on {extra:?}"
     );
 }
+
+/// A crate with one test binary (`autotests = false`) runs only the files its
+/// `tests/main.rs` names: a test file added beside it without a `mod` line would
+/// silently never compile or run.
+#[test]
+fn every_test_file_of_a_one_binary_crate_is_a_module_of_its_main() {
+    let mut missing = Vec::new();
+    let mut checked = 0;
+    for dir in library_crates() {
+        let manifest = std::fs::read_to_string(dir.join("Cargo.toml")).expect("Cargo.toml");
+        if !manifest.contains("autotests = false") {
+            continue;
+        }
+        checked += 1;
+        let main = std::fs::read_to_string(dir.join("tests/main.rs")).expect("tests/main.rs");
+        for entry in std::fs::read_dir(dir.join("tests"))
+            .expect("tests/")
+            .flatten()
+        {
+            let p = entry.path();
+            let Some(stem) = p.file_stem().and_then(|s| s.to_str()) else {
+                continue;
+            };
+            let is_module = if p.is_dir() {
+                p.join("mod.rs").is_file()
+            } else {
+                p.extension().is_some_and(|e| e == "rs") && stem != "main"
+            };
+            if is_module && !main.lines().any(|l| l.trim() == format!("mod {stem};")) {
+                missing.push(format!(
+                    "{}: no `mod {stem};`",
+                    dir.join("tests/main.rs").display()
+                ));
+            }
+        }
+    }
+    assert!(checked >= 5, "only {checked} one-binary crates found");
+    assert!(missing.is_empty(), "{}", missing.join("\n"));
+}
