@@ -120,7 +120,7 @@ fn certificate_schema_is_fresh() {
     let stored = std::fs::read_to_string(&path).unwrap_or_default();
     assert!(
         stored == fresh,
-        "{} is stale: run `ROTORPROOF_BLESS=1 cargo test --release -p rotorproof-families --test certificate`",
+        "{} is stale: run `ROTORPROOF_BLESS=1 cargo test --release -p rotorproof-families --test families certificate`",
         path.display()
     );
 }
