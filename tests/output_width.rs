@@ -96,7 +96,6 @@ fn prove_fits_100_columns_on_the_default_families() {
 }
 
 #[test]
-#[ignore = "enabled after engine merge (prove's failure-family lines are the engine branch's)"]
 fn prove_fits_100_columns_with_failures_and_the_box() {
     assert_fits(&[args(&[
         "prove",
@@ -107,7 +106,6 @@ fn prove_fits_100_columns_with_failures_and_the_box() {
 }
 
 #[test]
-#[ignore = "enabled after engine merge (check-cert's text is the engine branch's)"]
 fn check_cert_fits_100_columns_on_the_shipped_certificates() {
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/certs");
     let mut cases = Vec::new();
@@ -145,7 +143,6 @@ fn generate_fits_100_columns() {
 }
 
 #[test]
-#[ignore = "enabled after engine merge (simulate's summary text is the engine branch's)"]
 fn simulate_fits_100_columns() {
     let out = temp("simulate");
     assert_fits(&[args(&[

@@ -92,6 +92,8 @@ fn certcheck_depends_on_no_prover_or_analysis_crate() {
         "rotorproof-field",
         "rotorproof-poly",
         "rotorproof-multipoly",
+        // The strict input reader and the one path-error type: no prover code.
+        "rotorproof-json",
     ];
     let ours: Vec<&str> = deps
         .lines()
