@@ -52,12 +52,11 @@ pub fn globals() -> Globals {
     GLOBALS.get().copied().unwrap_or_default()
 }
 
-/// Where the airframe comes from.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Source {
-    Builtin { frame: String, arrangement: String },
-    File(PathBuf),
-}
+// The engine's requests are what the command line builds: one definition each.
+pub use rotorproof_engine::{
+    DegRange, GenerateRequest as GenerateArgs, ProveRequest as ProveArgs,
+    SimulateRequest as SimulateArgs, Source,
+};
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct VerifyArgs {
@@ -81,72 +80,6 @@ pub enum KfConvention {
     /// The text's f_o = f(x_o, u_o): deviations from the fixed point x_o (position rows =
     /// velocity)
     Text,
-}
-
-impl KfConvention {
-    pub fn name(self) -> &'static str {
-        match self {
-            KfConvention::Moving => "moving",
-            KfConvention::Text => "text",
-        }
-    }
-}
-
-#[derive(Debug, Clone, PartialEq)]
-pub struct ProveArgs {
-    pub source: Source,
-    pub out: Option<PathBuf>,
-    /// Closed cruise θ bounds in degrees; `None`: the open (−90°, 90°).
-    pub theta_deg: Option<(Q, Q)>,
-    pub attitude_box: bool,
-    /// Also every compensable failure pattern (K_p·C_a(I−σ)·C_d).
-    pub failures: bool,
-    /// Failure patterns of up to K failed rotors (default n − 4).
-    pub max_failures: Option<usize>,
-    /// `--failures-psi R`: the failure hover families over ψ ∈ R.
-    pub failures_psi: Option<DegRange>,
-    /// `--cruise-y`, `--phi-deg R`: cruise along y_E (default φ ∈ (−90°, 90°)).
-    pub cruise_y: bool,
-    pub phi_deg: Option<DegRange>,
-    /// `--climb LO,HI`: vertical climb over ż ∈ [LO, HI] m/s.
-    pub climb: Option<(Q, Q)>,
-    /// `--compensated`: K_pc of G·W_c (7.11) at hover and cruise x.
-    pub compensated: bool,
-}
-
-/// Degrees (lo, lo open, hi, hi open).
-pub type DegRange = (Q, bool, Q, bool);
-
-#[derive(Debug, Clone, PartialEq)]
-pub struct GenerateArgs {
-    pub model: PathBuf,
-    pub scheme: rotorproof_codegen::Scheme,
-    pub out: PathBuf,
-    /// An envelope condition by name; default "hover".
-    pub condition: Option<String>,
-    /// Seconds; default 0.001.
-    pub sample_time: Option<f64>,
-    /// `--patterns "{},{1},{1,4}"`: the failure scheme's patterns (rotors from 1).
-    pub patterns: Option<Vec<Vec<usize>>>,
-    /// `--basis 1,2.5`: angular frequencies of the failure-signal basis.
-    pub basis: Option<Vec<f64>>,
-    /// `--pole A`: ξ_m = diag((s + A)^k), exact, positive.
-    pub pole: Option<Q>,
-    /// `--compensator`: design for G·W_c with the thrust lag of (7.11).
-    pub compensator: bool,
-    /// `--gamma G`: the default adaptation gains.
-    pub gamma: Option<f64>,
-}
-
-#[derive(Debug, Clone, PartialEq)]
-pub struct SimulateArgs {
-    pub model: PathBuf,
-    pub scenario: PathBuf,
-    pub out: PathBuf,
-    /// Seconds; shortens (or lengthens) the scenario's horizon.
-    pub horizon: Option<f64>,
-    /// Simulate even when a failed set is not compensable.
-    pub allow_noncompensable: bool,
 }
 
 // Parsed once per run: the size of the largest variant does not matter.

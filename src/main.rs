@@ -71,7 +71,7 @@ fn run(cmd: cli::Command) -> Exit {
     let quiet = cli::globals().quiet;
     let bar = progress::Bar::new(quiet);
     match cmd {
-        cli::Command::Prove(args) => match engine::prove(&request::prove(&args), &bar) {
+        cli::Command::Prove(args) => match engine::prove(&args, &bar) {
             Ok(r) => {
                 print_out(&prove::prove_text(&r));
                 r.outcome.into()
@@ -89,7 +89,7 @@ fn run(cmd: cli::Command) -> Exit {
                 Err(e) => bad(&e),
             }
         }
-        cli::Command::Simulate(args) => match engine::simulate(&request::simulate(&args), &bar) {
+        cli::Command::Simulate(args) => match engine::simulate(&args, &bar) {
             Ok(r) => {
                 drop(bar);
                 for w in &r.warnings {
@@ -104,7 +104,7 @@ fn run(cmd: cli::Command) -> Exit {
             }
             Err(e) => bad(&e),
         },
-        cli::Command::Generate(args) => match engine::generate(&request::generate(&args), &bar) {
+        cli::Command::Generate(args) => match engine::generate(&args, &bar) {
             Ok(r) => {
                 let lines: String = r.written.iter().map(|p| format!("wrote {p}\n")).collect();
                 print_out(&report::fit(&lines));

@@ -57,7 +57,7 @@ pub use error::EngineError;
 pub use generate::{GenerateReport, GenerateRequest, generate};
 pub use progress::{NoProgress, Progress};
 pub use prove::{
-    CertVerdict, CheckCertReport, CheckCertRequest, ClimbNote, FamilyResult, ProveReport,
+    CertVerdict, CheckCertReport, CheckCertRequest, ClimbNote, DegRange, FamilyResult, ProveReport,
     ProveRequest, Written, check_cert, point_text, prove,
 };
 pub use schema::schemas;
