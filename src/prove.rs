@@ -100,19 +100,9 @@ fn exact_text(r: &FamilyResult, k: usize) -> String {
     }
 }
 
+/// The families' interval text ("(0, +inf)"), with ∞ for a reader.
 fn interval_text(iv: &rotorproof_proof::Interval) -> String {
-    use rotorproof_proof::Bound::*;
-    let lo = match &iv.lo {
-        Open(x) => format!("({x}"),
-        Closed(x) => format!("[{x}"),
-        _ => "(-∞".into(),
-    };
-    let hi = match &iv.hi {
-        Open(x) => format!("{x})"),
-        Closed(x) => format!("{x}]"),
-        _ => "∞)".into(),
-    };
-    format!("{lo}, {hi}")
+    range_text(iv).replace("-inf", "-∞").replace("+inf", "∞")
 }
 
 fn failed_text(r: &[usize]) -> String {
