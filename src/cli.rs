@@ -63,6 +63,7 @@ pub struct VerifyArgs {
     pub source: Source,
     pub max_failures: Option<usize>,
     pub f_max: Option<Q>,
+    pub reversible: Option<Q>,
     pub json: bool,
     /// `--exact`: tables show long exact values (K_p, trims) exactly, not as decimals.
     pub exact: bool,
@@ -175,6 +176,10 @@ struct VerifyCli {
     /// Per-rotor thrust limit in N, exact decimal or fraction [default: the model's]
     #[arg(long, value_name = "F", value_parser = positive_exact, allow_hyphen_values = true)]
     f_max: Option<Q>,
+    /// Reversible motors: f_min = -FRAC*f_max on every rotor, FRAC in [0, 1]
+    /// (PX4's CA_REV_THR_FRAC) [default: the model's f_min]
+    #[arg(long, value_name = "FRAC", value_parser = unit_fraction, allow_hyphen_values = true)]
+    reversible: Option<Q>,
     /// Print one JSON object instead of tables
     #[arg(long)]
     json: bool,
@@ -371,6 +376,15 @@ fn positive_exact(s: &str) -> Result<Q, String> {
     }
 }
 
+fn unit_fraction(s: &str) -> Result<Q, String> {
+    let q = exact(s)?;
+    if q.is_negative() || q > Q::from(1) {
+        Err(format!("must lie in [0, 1] (got {q})"))
+    } else {
+        Ok(q)
+    }
+}
+
 fn positive_real(s: &str) -> Result<f64, String> {
     let t = real(s)?;
     if t > 0.0 {
@@ -502,6 +516,7 @@ fn into_command(sub: Sub) -> Result<Command, Shell> {
             source: source(v.source, v.arrangement),
             max_failures: v.max_failures,
             f_max: v.f_max,
+            reversible: v.reversible,
             json: v.json,
             exact: v.exact,
             dot: v.dot,

@@ -97,6 +97,66 @@ fn arms_text(a: &rotorproof_airframe::Airframe) -> String {
     format!("arms at {} from x_B, rotor 1 first", degrees.join(", "))
 }
 
+/// The thrust limit line: one range for identical motors, else each rotor's.
+fn limit_text(a: &rotorproof_airframe::Airframe) -> String {
+    let range = |r: &rotorproof_airframe::Rotor| match &r.f_max {
+        None => "[0, ∞)".to_string(),
+        Some(f) if r.f_min == Q::from(0) => f.to_decimal_string(),
+        Some(f) => format!(
+            "[{}, {}]",
+            r.f_min.to_decimal_string(),
+            f.to_decimal_string()
+        ),
+    };
+    if !a.thrust_limited() {
+        return "none (thrusts in [0, ∞))".into();
+    }
+    let first = range(&a.rotors[0]);
+    if a.rotors.iter().all(|r| range(r) == first) {
+        return format!("{first} N per rotor");
+    }
+    let each: Vec<String> = a.rotors.iter().map(range).collect();
+    format!("per rotor {} N", each.join(", "))
+}
+
+/// What "thrust-to-weight" means: n·f_max/(m·g) for identical motors.
+fn ttw_definition(a: &rotorproof_airframe::Airframe) -> &'static str {
+    if a.has_per_rotor_limits() {
+        "n·max f_max/(m·g)"
+    } else {
+        "n·f_max/(m·g)"
+    }
+}
+
+/// The designer's summary: the thrust-to-weight that survives any k failures.
+fn survival_section(s: &mut String, v: &Verification, exact: bool) {
+    let survival = v.analysis.survival();
+    let _ = writeln!(
+        s,
+        "\nthrust-to-weight {} to survive any k failures (motor ranges scaled together):",
+        ttw_definition(&v.airframe)
+    );
+    for (k, t) in survival.thresholds.iter().enumerate() {
+        let need = t.as_ref().map_or("never".into(), |t| {
+            let text = t.to_string();
+            if exact || text.chars().count() <= SHORT_EXACT {
+                format!("> {:.4}  ({text})", t.to_f64())
+            } else {
+                format!("> {:.4}", t.to_f64())
+            }
+        });
+        let _ = writeln!(s, "  any {k} failed: {need}");
+    }
+    let own = rotorproof_engine::model_thrust_to_weight(&v.airframe)
+        .map_or("unlimited thrust".into(), |t| {
+            format!("thrust-to-weight {:.4}", t.to_f64())
+        });
+    let _ = match survival.survives {
+        Some(k) => writeln!(s, "the model's motors ({own}) survive any {k} failure(s)"),
+        None => writeln!(s, "the model's motors ({own}) cannot hover"),
+    };
+}
+
 /// "cannot hover: …" for an aircraft that cannot hover with every rotor working.
 fn hover_line(v: &Verification) -> Option<String> {
     v.hover_line()
@@ -124,12 +184,7 @@ pub fn to_tables(v: &Verification, allocations: bool, exact: bool) -> String {
     for n in &v.notes {
         wrap_into(&mut s, n, "", "  ");
     }
-    let limit = a
-        .f_max
-        .as_ref()
-        .map_or("none (thrusts in [0, ∞))".into(), |f| {
-            format!("{} N per rotor", f.to_decimal_string())
-        });
+    let limit = limit_text(a);
     let written = a.resolved_from.as_ref().map_or(String::new(), |r| {
         format!(", written {}", quote(&r.written))
     });
@@ -170,8 +225,11 @@ pub fn to_tables(v: &Verification, allocations: bool, exact: bool) -> String {
     }
     let _ = writeln!(
         s,
-        "\n{:<14} {:>4} {:>10}  min thrust-to-weight n·f_max/(m·g)",
-        "pattern", "rank", "ACAI"
+        "\n{:<14} {:>4} {:>10}  min thrust-to-weight {}",
+        "pattern",
+        "rank",
+        "ACAI",
+        ttw_definition(a)
     );
     for p in v.analysis.compensable() {
         let _ = writeln!(
@@ -216,6 +274,7 @@ pub fn to_tables(v: &Verification, allocations: bool, exact: bool) -> String {
             );
         }
     }
+    survival_section(&mut s, v, exact);
     if let Some(d) = &v.distributor {
         distributor_table(&mut s, d, a.distributor.is_some(), exact);
     }
@@ -224,7 +283,11 @@ pub fn to_tables(v: &Verification, allocations: bool, exact: bool) -> String {
     }
     if !v.conditions.is_empty() {
         let view = CondView {
-            f_max: a.f_max.clone().map(Q23::from),
+            ranges: a
+                .rotors
+                .iter()
+                .map(|r| (Q23::from(r.f_min.clone()), r.f_max.clone().map(Q23::from)))
+                .collect(),
             kf: v.kf_convention,
             exact,
         };
@@ -448,24 +511,27 @@ K_p minor signs at every condition: {}",
 
 /// What the condition blocks need beyond the report: the rotors' limit and the k_f* convention.
 struct CondView {
-    f_max: Option<Q23>,
+    /// Each rotor's [f_min, f_max] (f_max `None`: unlimited).
+    ranges: Vec<(Q23, Option<Q23>)>,
     kf: KfConvention,
     /// `--exact`: long exact values as they are, not as decimals.
     exact: bool,
 }
 
-/// A note when the distributor puts a rotor outside [0, f_max] at the trim.
-fn thrust_note(c: &ConditionReport, f_max: Option<&Q23>) -> Option<String> {
+/// A note when the distributor puts a rotor outside [f_min, f_max] at the trim.
+fn thrust_note(c: &ConditionReport, ranges: &[(Q23, Option<Q23>)]) -> Option<String> {
     let f = c.rotor_thrusts.as_ref()?;
     let out: Vec<String> = f
         .iter()
+        .zip(ranges)
         .enumerate()
-        .filter(|(_, x)| x.is_negative() || f_max.is_some_and(|t| *x > t))
+        .filter(|(_, (x, (lo, hi)))| *x < lo || hi.as_ref().is_some_and(|t| *x > t))
+        .map(|(j, (x, _))| (j, x))
         .map(|(j, x)| format!("rotor {} at {} N", j + 1, short(x)))
         .collect();
     (!out.is_empty()).then(|| {
         format!(
-            "the distributor's trim thrusts C_d·u_o put {} outside [0, f_max]",
+            "the distributor's trim thrusts C_d·u_o put {} outside [f_min, f_max]",
             out.join(", ")
         )
     })
@@ -511,12 +577,7 @@ fn condition_block(s: &mut String, n: usize, c: &ConditionReport, view: &CondVie
             "      ",
         );
     }
-    for note in c
-        .notes
-        .iter()
-        .cloned()
-        .chain(thrust_note(c, view.f_max.as_ref()))
-    {
+    for note in c.notes.iter().cloned().chain(thrust_note(c, &view.ranges)) {
         wrap_into(s, &note, "    note: ", "          ");
     }
     match &c.interactor_error {

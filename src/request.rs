@@ -17,6 +17,7 @@ pub fn verify(a: &cli::VerifyArgs) -> engine::VerifyRequest {
         source: a.source.clone(),
         max_failures: a.max_failures,
         f_max: a.f_max.clone(),
+        reversible: a.reversible.clone(),
         allocations: a.allocations,
         kf_convention: kf_convention(a.kf_convention),
     }

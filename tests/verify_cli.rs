@@ -441,7 +441,8 @@ fn verdict_case(case: &Value, dir: &std::path::Path, i: usize) -> VerdictCase {
         }
     };
     if let Some(k) = flags.iter().position(|f| f == "--f-max") {
-        airframe.f_max = Some(Q::parse(&flags[k + 1]).unwrap());
+        let f = Q::parse(&flags[k + 1]).unwrap();
+        airframe.set_thrust_range(Some(&f), None).unwrap();
     }
     args.extend(flags);
     VerdictCase { args, airframe }
@@ -469,7 +470,8 @@ fn reachable(a: &rotorproof_airframe::Airframe, w: &[Q; 4]) -> bool {
         a.name
     );
     w[0].is_positive()
-        && a.f_max
+        && a.rotors[0]
+            .f_max
             .as_ref()
             .is_none_or(|t| w[0] < Q::from(n as i64) * t.clone())
 }

@@ -2,7 +2,7 @@
 
 use crate::model::{Airframe, Alias, Envelope, Expectations, Rotor, Spin};
 use rotorproof_field::trig::{cos_15, sin_15};
-use rotorproof_field::{Field, Q, Q23};
+use rotorproof_field::{Q, Q23};
 use rotorproof_json::PathError;
 
 /// Family name → rotor count.
@@ -130,6 +130,7 @@ pub(crate) fn regular_rotors(
     arm: &Q,
     first_15: i64,
     ccw: bool,
+    c_m: &Q,
 ) -> Option<Vec<Rotor>> {
     let n = spins.len() as i64;
     if n == 0 || 24 % n != 0 {
@@ -142,12 +143,12 @@ pub(crate) fn regular_rotors(
         .enumerate()
         .map(|(i, &spin)| {
             let k = first_15 + step * i as i64;
-            Rotor {
-                x: d.clone() * cos_15(k),
-                y: d.clone() * sin_15(k),
-                thrust_dir: [Q23::zero(), Q23::zero(), Q23::one()],
+            Rotor::untilted(
+                d.clone() * cos_15(k),
+                d.clone() * sin_15(k),
                 spin,
-            }
+                c_m.clone(),
+            )
         })
         .collect();
     Some(rotors)
@@ -173,7 +174,8 @@ pub(crate) fn table_6_1() -> [(&'static str, Q); 8] {
 pub fn builtin(family: &str, arrangement: &str) -> Result<Airframe, PathError> {
     let (spins, resolved_from) = resolve_arrangement(family, arrangement)?;
     let p: std::collections::BTreeMap<&str, Q> = table_6_1().into_iter().collect();
-    let rotors = regular_rotors(&spins, &p["d"], first_arm_15(family, arrangement), true)
+    let first = first_arm_15(family, arrangement);
+    let rotors = regular_rotors(&spins, &p["d"], first, true, &p["c_m"])
         .expect("families have 360/n a multiple of 15");
     let letters: String = spins.iter().map(|s| s.letter()).collect();
     Ok(Airframe {
@@ -181,8 +183,6 @@ pub fn builtin(family: &str, arrangement: &str) -> Result<Airframe, PathError> {
         description: format!("built-in {family}, Table 6.1 parameters, no thrust limit"),
         rotors,
         arm_length: Some(p["d"].clone()),
-        c_m: p["c_m"].clone(),
-        f_max: None,
         mass: Q::from(2),
         inertia: [p["J_x"].clone(), p["J_y"].clone(), p["J_z"].clone()],
         c_t: p["c_t"].clone(),
@@ -193,5 +193,6 @@ pub fn builtin(family: &str, arrangement: &str) -> Result<Airframe, PathError> {
         expect: Expectations::default(),
         resolved_from,
         envelope: Envelope::standard(),
+        testing_order: None,
     })
 }

@@ -25,12 +25,14 @@ mod effectiveness;
 mod family;
 mod model;
 mod parse;
+mod write;
 
 pub use effectiveness::{WRENCH_ROWS_4, WRENCH_ROWS_6, wrench_rows};
 pub use family::{FAMILIES, builtin, family_rotor_count, resolve_arrangement};
 pub use model::{
     Airframe, Alias, AngleSpec, ConditionKind, CruiseSpec, DEFAULT_MAX_DENOMINATOR, DegreeRange,
     Envelope, EnvelopeExpectations, Expectations, MAX_DENOMINATOR_LIMIT, MAX_ROTORS, MIN_ROTORS,
-    OperatingCondition, ProofEnvelope, Rotor, Spin,
+    OperatingCondition, ProofEnvelope, Rotor, Spin, ThrustRangeError,
 };
 pub use parse::parse_model;
+pub use write::{Drag, Frame, Inertia, ModelFile, PerRotor, Position, exact_q, exact_q23};

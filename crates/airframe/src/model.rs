@@ -43,14 +43,40 @@ impl Spin {
     }
 }
 
-/// One rotor: hub position in the body frame and unit thrust direction.
+/// One rotor and its motor: hub position in the body frame, unit thrust
+/// direction, spin, drag-to-thrust ratio and thrust range.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Rotor {
     pub x: Q23,
     pub y: Q23,
+    /// Height of the hub above the body origin (z_B up). It enters the wrench
+    /// only through the moment arm of a tilted thrust; coaxial pairs differ in it.
+    pub z: Q23,
     /// Unit thrust direction (n_x, n_y, n_z); (0, 0, 1) for an untilted rotor.
     pub thrust_dir: [Q23; 3],
     pub spin: Spin,
+    /// Drag-to-thrust ratio c_m of this rotor (> 0).
+    pub c_m: Q,
+    /// Thrust range [f_min, f_max]: `None` means [0, ∞) (then `f_min` is 0).
+    pub f_max: Option<Q>,
+    /// The least thrust (≤ 0; negative for a reversible motor).
+    pub f_min: Q,
+}
+
+impl Rotor {
+    /// An untilted rotor at (x, y, 0) with unlimited thrust [0, ∞).
+    pub fn untilted(x: Q23, y: Q23, spin: Spin, c_m: Q) -> Rotor {
+        Rotor {
+            x,
+            y,
+            z: Q23::from(0),
+            thrust_dir: [Q23::from(0), Q23::from(0), Q23::from(1)],
+            spin,
+            c_m,
+            f_max: None,
+            f_min: Q::from(0),
+        }
+    }
 }
 
 /// A name the dissertation uses that is not the literal arrangement.
@@ -80,10 +106,6 @@ pub struct Airframe {
     pub rotors: Vec<Rotor>,
     /// Arm length of a regular frame (the d of (3.34)); `None` for explicit geometry.
     pub arm_length: Option<Q>,
-    /// Drag-to-thrust ratio of a rotor (c_m).
-    pub c_m: Q,
-    /// Per-rotor thrust limit; `None` means thrusts in [0, ∞).
-    pub f_max: Option<Q>,
     pub mass: Q,
     /// (J_x, J_y, J_z).
     pub inertia: [Q; 3],
@@ -101,7 +123,14 @@ pub struct Airframe {
     pub resolved_from: Option<Alias>,
     /// The operating conditions the MRAC design conditions are checked at.
     pub envelope: Envelope,
+    /// The flight stack's motor testing order (ArduPilot), rotor numbers from 1;
+    /// kept for export, never used by the analysis.
+    pub testing_order: Option<Vec<usize>>,
 }
+
+/// Why a thrust range cannot be set (see [`Airframe::set_thrust_range`]).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ThrustRangeError(pub String);
 
 impl Airframe {
     pub fn rotor_count(&self) -> usize {
@@ -117,6 +146,83 @@ impl Airframe {
     pub fn hover_wrench(&self) -> [Q23; 4] {
         let w = Q23::from(self.mass.clone() * self.g.clone());
         [w, Q23::from(0), Q23::from(0), Q23::from(0)]
+    }
+
+    /// The common c_m when every rotor has the same one.
+    pub fn uniform_c_m(&self) -> Option<&Q> {
+        let first = &self.rotors[0].c_m;
+        self.rotors.iter().all(|r| r.c_m == *first).then_some(first)
+    }
+
+    /// Whether thrusts are bounded above (every rotor has an f_max, or none has).
+    pub fn thrust_limited(&self) -> bool {
+        self.rotors[0].f_max.is_some()
+    }
+
+    /// The common f_max when every rotor has the same one and none reverses:
+    /// the case the dissertation, the certificates and the generated crates know.
+    pub fn uniform_f_max(&self) -> Option<&Q> {
+        let first = self.rotors[0].f_max.as_ref()?;
+        self.rotors
+            .iter()
+            .all(|r| r.f_max.as_ref() == Some(first) && r.f_min == Q::from(0))
+            .then_some(first)
+    }
+
+    /// Whether the motors differ in thrust range or some motor reverses, so a
+    /// consumer that knows only one f_max must refuse the model by name.
+    pub fn has_per_rotor_limits(&self) -> bool {
+        self.thrust_limited() && self.uniform_f_max().is_none()
+    }
+
+    /// max_j f_max_j: the motor size in the thrust-to-weight n·max f_max/(m·g).
+    pub fn largest_f_max(&self) -> Option<Q> {
+        self.rotors
+            .iter()
+            .map(|r| r.f_max.clone())
+            .collect::<Option<Vec<Q>>>()?
+            .into_iter()
+            .reduce(|a, b| if b > a { b } else { a })
+    }
+
+    /// Sets every rotor's thrust range to [−reverse·f_max_j, f_max_j], with
+    /// f_max_j = `f_max` when given (else each rotor keeps its own). `reverse`
+    /// is PX4's CA_REV_THR_FRAC: the reverse thrust as a fraction of f_max.
+    pub fn set_thrust_range(
+        &mut self,
+        f_max: Option<&Q>,
+        reverse: Option<&Q>,
+    ) -> Result<(), ThrustRangeError> {
+        let zero = Q::from(0);
+        if let Some(f) = f_max
+            && *f <= zero
+        {
+            return Err(ThrustRangeError(format!(
+                "f_max must be positive (got {f})"
+            )));
+        }
+        if let Some(r) = reverse
+            && (*r < zero || *r > Q::from(1))
+        {
+            return Err(ThrustRangeError(format!(
+                "the reverse fraction must lie in [0, 1] (got {r})"
+            )));
+        }
+        for (j, rotor) in self.rotors.iter_mut().enumerate() {
+            if let Some(f) = f_max {
+                rotor.f_max = Some(f.clone());
+            }
+            if let Some(r) = reverse {
+                let Some(top) = &rotor.f_max else {
+                    return Err(ThrustRangeError(format!(
+                        "rotor {} has no f_max, so a reverse fraction of it means nothing",
+                        j + 1
+                    )));
+                };
+                rotor.f_min = -(r.clone() * top.clone());
+            }
+        }
+        Ok(())
     }
 
     /// Whether any rotor is tilted (thrust not along z_B).

@@ -49,9 +49,13 @@ pub fn parse_model(text: &str) -> Res<Airframe> {
             note,
         })
     })?;
-    let rotors = build_rotors(&spins, positions, tilts.as_deref())?;
-    let c_m = top.req("c_m", |n| n.positive())?;
-    let f_max = top.opt("f_max", |n| n.positive())?;
+    let count = spins.len();
+    let c_m = top.req("c_m", |n| per_rotor(n, count, |n| n.positive()))?;
+    let f_max = top.opt("f_max", |n| per_rotor(n, count, |n| n.positive()))?;
+    let f_min = top.opt("f_min", |n| per_rotor(n, count, nonpositive))?;
+    let motors = motors(&top, c_m, f_max, f_min)?;
+    let rotors = build_rotors(&spins, positions, tilts.as_deref(), motors)?;
+    let testing_order = top.opt("testing_order", |n| parse_testing_order(n, count))?;
     let mass = top.req("mass", |n| n.positive())?;
     let inertia = top.req("inertia", parse_inertia)?;
     let (c_t, c_r, drag_per_mass) = top.req("drag", parse_drag)?;
@@ -71,8 +75,6 @@ pub fn parse_model(text: &str) -> Res<Airframe> {
         description,
         rotors,
         arm_length,
-        c_m,
-        f_max,
         mass,
         inertia,
         c_t,
@@ -83,7 +85,80 @@ pub fn parse_model(text: &str) -> Res<Airframe> {
         expect,
         resolved_from,
         envelope,
+        testing_order,
     })
+}
+
+/// One value for every rotor, or an array of exactly `count` values.
+fn per_rotor(n: Node, count: usize, read: impl Fn(&Node) -> Res<Q>) -> Res<Vec<Q>> {
+    match n.value() {
+        Value::Array(_) => n
+            .items_exactly(count, |len| {
+                format!("{len} values but 'spins' has {count} letters")
+            })?
+            .iter()
+            .map(&read)
+            .collect(),
+        _ => Ok(vec![read(&n)?; count]),
+    }
+}
+
+fn nonpositive(n: &Node) -> Res<Q> {
+    let q = n.number()?;
+    if q.is_positive() {
+        return n.err(format!(
+            "{} > 0: a motor's least thrust is 0, or negative when it reverses (idle thrust above 0 is not modelled)",
+            q.to_decimal_string()
+        ));
+    }
+    Ok(q)
+}
+
+/// Each rotor's (c_m, f_max, f_min); f_min < 0 needs an f_max to bound the reverse thrust.
+type Motor = (Q, Option<Q>, Q);
+
+fn motors(top: &Obj, c_m: Vec<Q>, f_max: Option<Vec<Q>>, f_min: Option<Vec<Q>>) -> Res<Vec<Motor>> {
+    let count = c_m.len();
+    let f_min = f_min.unwrap_or_else(|| vec![Q::from(0); count]);
+    if f_max.is_none()
+        && let Some(j) = f_min.iter().position(Q::is_negative)
+    {
+        return Err(top.error_at(
+            "f_min",
+            format!(
+                "rotor {} reverses (f_min < 0) but the model has no f_max",
+                j + 1
+            ),
+        ));
+    }
+    let f_max = f_max.map_or_else(|| vec![None; count], |v| v.into_iter().map(Some).collect());
+    Ok(c_m
+        .into_iter()
+        .zip(f_max)
+        .zip(f_min)
+        .map(|((c, hi), lo)| (c, hi, lo))
+        .collect())
+}
+
+/// A permutation of 1..=count: the flight stack's motor testing order.
+fn parse_testing_order(n: Node, count: usize) -> Res<Vec<usize>> {
+    let items = n.items_exactly(count, |len| {
+        format!("{len} entries but 'spins' has {count} letters")
+    })?;
+    let mut seen = vec![false; count];
+    items
+        .iter()
+        .map(|n| {
+            let k = n.count()?;
+            if k == 0 || k > count {
+                return n.err(format!("{k} is not in 1..={count}"));
+            }
+            if std::mem::replace(&mut seen[k - 1], true) {
+                return n.err(format!("{k} appears twice"));
+            }
+            Ok(k)
+        })
+        .collect()
 }
 
 fn parse_spins(n: Node) -> Res<Vec<Spin>> {
@@ -106,6 +181,7 @@ fn parse_spins(n: Node) -> Res<Vec<Spin>> {
 struct Position {
     x: Q23,
     y: Q23,
+    z: Q23,
     angle_15: Option<i64>,
 }
 
@@ -140,7 +216,7 @@ fn parse_regular(n: Node, count: usize) -> Res<(Vec<Position>, Option<Q>)> {
     }
     let placeholder = vec![Spin::P; count];
     let step = if ccw { 1 } else { -1 } * 24 / count as i64;
-    let rotors = regular_rotors(&placeholder, &arm, first, ccw).ok_or_else(|| {
+    let rotors = regular_rotors(&placeholder, &arm, first, ccw, &Q::from(1)).ok_or_else(|| {
         PathError::new(
             &path,
             format!("a regular {count}-gon is not exact in Q(√2,√3); give explicit coordinates"),
@@ -152,6 +228,7 @@ fn parse_regular(n: Node, count: usize) -> Res<(Vec<Position>, Option<Q>)> {
         .map(|(i, r)| Position {
             x: r.x,
             y: r.y,
+            z: Q23::zero(),
             angle_15: Some(first + step * i as i64),
         })
         .collect();
@@ -168,11 +245,13 @@ fn parse_explicit(n: Node, count: usize) -> Res<Vec<Position>> {
             let o = n.object()?;
             let cart = (o.opt("x", |n| n.q23())?, o.opt("y", |n| n.q23())?);
             let polar = (o.opt("r", |n| n.positive())?, o.opt("deg", angle_15)?);
+            let z = o.opt("z", |n| n.q23())?.unwrap_or_else(Q23::zero);
             o.finish()?;
             match (cart, polar) {
                 ((Some(x), Some(y)), (None, None)) => Ok(Position {
                     x,
                     y,
+                    z,
                     angle_15: None,
                 }),
                 ((None, None), (Some(r), Some(k))) => {
@@ -180,6 +259,7 @@ fn parse_explicit(n: Node, count: usize) -> Res<Vec<Position>> {
                     Ok(Position {
                         x: r.clone() * cos_15(k),
                         y: r * sin_15(k),
+                        z,
                         angle_15: Some(k),
                     })
                 }
@@ -213,19 +293,19 @@ fn angle_15(n: Node) -> Res<i64> {
 
 /// Tilt β about the arm axis e_r turns e_z into cos β·e_z − sin β·e_t, with
 /// e_t = (−sin α, cos α, 0) the tangential direction of arm angle α.
-fn build_rotors(spins: &[Spin], pos: Vec<Position>, tilts: Option<&[i64]>) -> Res<Vec<Rotor>> {
-    for i in 0..pos.len() {
-        if let Some(j) = (0..i).find(|&j| pos[j].x == pos[i].x && pos[j].y == pos[i].y) {
-            return Err(PathError::new(
-                "frame",
-                format!("rotors {} and {} share a position", j + 1, i + 1),
-            ));
-        }
-    }
+/// Coincident hubs are allowed: a coaxial pair is two columns of C_a that
+/// differ only in the yaw entry (or not at all, which the analysis handles).
+fn build_rotors(
+    spins: &[Spin],
+    pos: Vec<Position>,
+    tilts: Option<&[i64]>,
+    motors: Vec<Motor>,
+) -> Res<Vec<Rotor>> {
     pos.into_iter()
         .zip(spins)
+        .zip(motors)
         .enumerate()
-        .map(|(i, (p, &spin))| {
+        .map(|(i, ((p, &spin), (c_m, f_max, f_min)))| {
             let beta = tilts.map_or(0, |t| t[i]);
             let thrust_dir = match (beta, p.angle_15) {
                 (0, _) => [Q23::zero(), Q23::zero(), Q23::one()],
@@ -240,7 +320,16 @@ fn build_rotors(spins: &[Spin], pos: Vec<Position>, tilts: Option<&[i64]>) -> Re
                     ));
                 }
             };
-            Ok(Rotor { x: p.x, y: p.y, thrust_dir, spin })
+            Ok(Rotor {
+                x: p.x,
+                y: p.y,
+                z: p.z,
+                thrust_dir,
+                spin,
+                c_m,
+                f_max,
+                f_min,
+            })
         })
         .collect()
 }

@@ -6,7 +6,7 @@ use crate::point::condition_path;
 use crate::point::{ResolvedAngle, ResolvedCondition, resolve};
 use rotorproof_airframe::{Airframe, WRENCH_ROWS_4};
 use rotorproof_dynamics::{Model, RatFunc, linearize, residual};
-use rotorproof_failures::{Pattern, Unreachable, unreachable};
+use rotorproof_failures::{Pattern, Ranges, Unreachable, thrust_ranges, unreachable};
 use rotorproof_field::{Field, OrderedField, Q, Q23};
 use rotorproof_interactor::{
     DesignReport, Interactor, StateSpace, closed_loop_matches, design_conditions, lds,
@@ -101,12 +101,12 @@ pub struct ConditionReport {
     pub input_names: Vec<String>,
     pub trim_inputs: Vec<Q>,
     /// Why the trim wrench is not strictly inside the set the rotors can
-    /// produce with thrusts in [0, f_max] (negative total thrust, more than
+    /// produce with thrusts in [f_min, f_max] (negative total thrust, more than
     /// the rotors give, …); `None`: the condition is feasible.
     pub infeasible: Option<Unreachable>,
     /// Rotor thrusts C_d·u_o the distributor assigns to the trim (rotor 1
     /// first); `None` without a distributor. A feasible trim may still put a
-    /// rotor outside [0, f_max] through a fixed C_d.
+    /// rotor outside [f_min, f_max] through a fixed C_d.
     pub rotor_thrusts: Option<Vec<Q23>>,
     pub output_names: Vec<String>,
     /// Approximations made to reach an exact point.
@@ -230,7 +230,7 @@ pub fn analyze_envelope(a: &Airframe) -> Result<Vec<ConditionReport>, PathError>
 /// What the rotors can do, shared by every condition: C_a, the limit, C_d.
 struct Rotors {
     ca: Matrix<Q23>,
-    f_max: Option<Q23>,
+    ranges: Option<Ranges>,
     distributor: Option<Matrix<Q23>>,
     /// C_a·C_d.
     through: Option<Matrix<Q23>>,
@@ -243,7 +243,7 @@ impl Rotors {
         let through = distributor.as_ref().and_then(|cd| ca.checked_mul(cd).ok());
         Rotors {
             ca,
-            f_max: a.f_max.clone().map(Q23::from),
+            ranges: thrust_ranges(a),
             distributor,
             through,
         }
@@ -297,9 +297,9 @@ fn analyze_condition(
         .as_ref()
         .map(|p| through_distributor(&trimmed.plant, report.interactor.as_ref().ok(), p));
     let w = Rotors::wrench(&trimmed.input_names, &trimmed.trim_inputs, &path)?;
-    // The rotors (C_a, [0, f_max]) decide whether the aircraft can be at the point at all.
+    // The rotors (C_a, [f_min, f_max]) decide whether the aircraft can be at the point at all.
     let reach = Reach {
-        infeasible: unreachable(&rotors.ca, Pattern(0), &w, rotors.f_max.as_ref()),
+        infeasible: unreachable(&rotors.ca, Pattern(0), &w, rotors.ranges.as_ref()),
         thrusts: rotors.thrusts(&w),
     };
     Ok(assemble(resolved, trimmed, report, distributor, reach))

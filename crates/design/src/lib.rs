@@ -20,7 +20,7 @@
 //! ([`compensate_envelope`], [`thrust_lag_compensator`]).
 //!
 //! A condition is feasible when its trim wrench (F_z, T_x, T_y, T_z) lies
-//! strictly inside what the rotors produce with thrusts in [0, f_max]
+//! strictly inside what the rotors produce with thrusts in [f_min, f_max]
 //! (decided exactly by [`rotorproof_failures::unreachable`], the test that
 //! decides compensability); otherwise the report carries the reason
 //! (`ConditionReport::infeasible`: negative trim thrust, more than the

@@ -25,7 +25,10 @@ fn quad_x(kinds: Vec<ConditionKind>, f_max: Option<&str>) -> Airframe {
         conditions,
         ..Envelope::default()
     };
-    a.f_max = f_max.map(|f| Q::parse(f).unwrap());
+    if let Some(f) = f_max {
+        a.set_thrust_range(Some(&Q::parse(f).unwrap()), None)
+            .unwrap();
+    }
     a
 }
 
@@ -59,7 +62,8 @@ fn a_descent_faster_than_g_over_c_t_needs_negative_thrust_and_is_infeasible() {
             assert_eq!(
                 r.infeasible,
                 Some(Unreachable::CannotPull {
-                    thrust: Q23::from(fz.clone())
+                    thrust: Q23::from(fz.clone()),
+                    least: Q23::from(0),
                 })
             );
             let text = r.infeasible.as_ref().unwrap().to_string();

@@ -69,8 +69,8 @@ pub use verify::{
     AirframeDoc, AngleDoc, AssumptionsDoc, CompensatedDoc, CompensationDoc,
     ConditionDistributorDoc, ConditionDoc, DistributorDoc, DistributorRowDoc, EffectivenessDoc,
     ExactList, ExactValue, ExpectationsDoc, FailuresDoc, KpDoc, KpcDoc, NominalDoc,
-    OperatingPointDoc, PatternDoc, TrimDoc, VerifyDocument, VerifyReport, VerifyRequest, load,
-    sets, verify,
+    OperatingPointDoc, PatternDoc, SurvivalDoc, SurvivalRow, ThrustRangeDoc, TrimDoc,
+    VerifyDocument, VerifyReport, VerifyRequest, load, model_thrust_to_weight, sets, verify,
 };
 
 use std::path::PathBuf;

@@ -208,6 +208,12 @@ fn families(
         climb = Some(note);
         fams.extend(f);
     }
+    if req.failures && a.has_per_rotor_limits() {
+        return Err(format!(
+            "--failures: the rotors of {} differ in thrust range or reverse (f_min < 0); failure certificates carry one f_max for every rotor",
+            a.name
+        ));
+    }
     if req.failures {
         progress.begin("deriving K_p·C_a(I−σ)·C_d for every compensable pattern", 1);
         let k = req.max_failures.unwrap_or_else(|| default_max_failures(a));

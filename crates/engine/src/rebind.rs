@@ -187,7 +187,7 @@ fn geometry_differs(a: &Airframe, s: &Summary) -> Option<String> {
             g.weight
         ));
     }
-    if g.f_max != a.f_max {
+    if a.has_per_rotor_limits() || g.f_max.as_ref() != a.uniform_f_max() {
         return Some("failure_geometry.f_max differs from the model's thrust limit".into());
     }
     None

@@ -31,6 +31,9 @@ pub struct VerifyRequest {
     pub max_failures: Option<usize>,
     /// Per-rotor thrust limit in N overriding the model's (announced in the notes).
     pub f_max: Option<Q>,
+    /// Reversible motors: f_min = −FRAC·f_max on every rotor (PX4's
+    /// CA_REV_THR_FRAC), applied after `f_max`.
+    pub reversible: Option<Q>,
     /// Include Λ_σ of every compensable pattern in the document.
     pub allocations: bool,
     pub kf_convention: KfConvention,
@@ -43,6 +46,7 @@ impl VerifyRequest {
             source,
             max_failures: None,
             f_max: None,
+            reversible: None,
             allocations: false,
             kf_convention: KfConvention::Moving,
         }
@@ -119,13 +123,45 @@ pub struct VerifyDocument {
     pub hover_failure: Option<String>,
     pub hovers: bool,
     pub notes: Vec<String>,
+    /// What thrust-to-weight survives k failures, and what the model's motors survive.
+    pub survival: SurvivalDoc,
+}
+
+/// The designer's summary: the exact least thrust-to-weight n·max f_max/(m·g)
+/// (motor ranges scaled together) at which every pattern of at most k failed
+/// rotors is compensable, and the depth the model's own motors survive.
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+pub struct SurvivalDoc {
+    /// k = 0 ..= max_failures.
+    pub any: Vec<SurvivalRow>,
+    /// The model's own n·max f_max/(m·g); null without a thrust limit.
+    pub model_thrust_to_weight: Option<ExactValue>,
+    /// The most failures k such that every pattern of at most k failed rotors
+    /// is compensable with the model's motors; null when it cannot hover.
+    pub survives: Option<usize>,
+}
+
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+pub struct SurvivalRow {
+    pub failures: usize,
+    /// Compensable for every pattern of at most `failures` failed rotors iff the
+    /// thrust-to-weight exceeds this; null: never (at no motor size).
+    pub min_thrust_to_weight: Option<ExactValue>,
+}
+
+/// A rotor's thrust range in N (exact decimal text).
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+pub struct ThrustRangeDoc {
+    pub f_max: String,
+    pub f_min: String,
 }
 
 #[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct AirframeDoc {
     /// Spins from rotor 1 (`P`, `N`).
     pub arrangement: String,
-    /// Per-rotor thrust limit in N (exact decimal text), or null.
+    /// The thrust limit in N common to every rotor (exact decimal text), or
+    /// null (none, or rotors differ: see `thrust_ranges`).
     pub f_max: Option<String>,
     pub g: String,
     pub mass: String,
@@ -136,6 +172,10 @@ pub struct AirframeDoc {
     pub rotors: usize,
     /// "built-in", or the model file.
     pub source: String,
+    /// Each rotor's [f_min, f_max], present when they differ between rotors
+    /// or some motor reverses.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub thrust_ranges: Option<Vec<ThrustRangeDoc>>,
 }
 
 /// An element of Q(√2, √3): exact text and the nearest double.
@@ -385,8 +425,23 @@ pub fn verify(req: &VerifyRequest, progress: &dyn Progress) -> Result<VerifyRepo
         notes.push(format!(
             "note: thrust limit f_max = {f} N per rotor from --f-max"
         ));
-        airframe.f_max = Some(f.clone());
     }
+    if let Some(r) = &req.reversible {
+        notes.push(format!(
+            "note: reversible motors from --reversible: f_min = -{} * f_max on every rotor",
+            r.to_decimal_string()
+        ));
+    }
+    airframe
+        .set_thrust_range(req.f_max.as_ref(), req.reversible.as_ref())
+        .map_err(|e| {
+            let flag = if req.reversible.is_some() {
+                "--reversible"
+            } else {
+                "--f-max"
+            };
+            EngineError::Input(format!("{flag}: {}", e.0))
+        })?;
     let max_failures = req
         .max_failures
         .unwrap_or_else(|| default_max_failures(&airframe));
@@ -690,7 +745,7 @@ fn document(
     VerifyDocument {
         airframe: AirframeDoc {
             arrangement: a.arrangement(),
-            f_max: a.f_max.as_ref().map(|f| f.to_decimal_string()),
+            f_max: a.uniform_f_max().map(Q::to_decimal_string),
             g: a.g.to_decimal_string(),
             mass: a.mass.to_decimal_string(),
             name: a.name.clone(),
@@ -698,6 +753,18 @@ fn document(
             resolved_from: a.resolved_from.as_ref().map(|r| r.written.clone()),
             rotors: a.rotor_count(),
             source: source.to_string(),
+            thrust_ranges: a.has_per_rotor_limits().then(|| {
+                a.rotors
+                    .iter()
+                    .map(|r| ThrustRangeDoc {
+                        f_max: r
+                            .f_max
+                            .as_ref()
+                            .map_or_else(String::new, Q::to_decimal_string),
+                        f_min: r.f_min.to_decimal_string(),
+                    })
+                    .collect()
+            }),
         },
         compensation: compensation.map(compensation_doc),
         conditions: conditions
@@ -758,5 +825,31 @@ fn document(
         hover_failure: hover_line,
         hovers: lattice.hovers,
         notes: notes.to_vec(),
+        survival: survival_doc(a, analysis),
     }
+}
+
+fn survival_doc(a: &Airframe, analysis: &FailureAnalysis) -> SurvivalDoc {
+    let s = analysis.survival();
+    SurvivalDoc {
+        any: s
+            .thresholds
+            .iter()
+            .enumerate()
+            .map(|(k, t)| SurvivalRow {
+                failures: k,
+                min_thrust_to_weight: t.as_ref().map(ExactValue::of),
+            })
+            .collect(),
+        model_thrust_to_weight: model_thrust_to_weight(a).as_ref().map(ExactValue::of),
+        survives: s.survives,
+    }
+}
+
+/// The model's n·max f_max/(m·g), or `None` without a thrust limit.
+pub fn model_thrust_to_weight(a: &Airframe) -> Option<Q23> {
+    let top = a.largest_f_max()?;
+    Some(Q23::from(
+        top * Q::from(a.rotor_count() as i64) / (a.mass.clone() * a.g.clone()),
+    ))
 }

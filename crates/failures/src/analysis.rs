@@ -1,8 +1,8 @@
 //! Failure patterns σ and their exact compensability.
 
-use crate::wrench_set::{FacetTable, acai, cone_interior, min_thrust_limit};
+use crate::wrench_set::{FacetTable, Ranges, acai, cone_interior, min_scale};
 use rotorproof_airframe::Airframe;
-use rotorproof_field::{Q23, Sign};
+use rotorproof_field::{Field, Q23, Sign};
 use rotorproof_matrix::Matrix;
 use std::fmt;
 
@@ -50,14 +50,15 @@ pub struct PatternVerdict {
     /// rank of C_a(I − σ).
     pub rank: usize,
     /// Hover wrench strictly inside the working rotors' attainable set, with the
-    /// model's thrust limit (or none).
+    /// model's thrust ranges (or [0, ∞)).
     pub compensable: bool,
-    /// The same with thrusts in [0, ∞).
+    /// The same with the ranges scaled up without bound (for f_min = 0: thrusts in [0, ∞)).
     pub compensable_unlimited: bool,
     /// Signed distance to the boundary of the attainable set (N and N·m mixed, as
     /// in Du et al.); exactly 0.0 when the exact distance is zero.
     pub acai: f64,
-    /// Infimum of n·f_max/(m·g) above which the pattern is compensable.
+    /// Infimum of n·max_j f_max_j/(m·g) above which the pattern is compensable,
+    /// the motors' ranges scaled together (see [`thrust_ranges`]).
     pub min_thrust_to_weight: Option<Q23>,
 }
 
@@ -114,14 +115,38 @@ pub fn analyze(a: &Airframe, max_failures: usize) -> Result<FailureAnalysis, Ana
     }
     let ca = a.effectiveness();
     let table = FacetTable::new(&ca, &a.hover_wrench());
+    let ranges = thrust_ranges(a);
     let verdicts = (0..=max_failures)
         .flat_map(|k| patterns_of_size(n, k))
-        .map(|p| verdict(a, &ca, &table, p))
+        .map(|p| verdict(a, &ca, &table, ranges.as_ref(), p))
         .collect();
     Ok(FailureAnalysis {
         rotors: n,
         max_failures,
         verdicts,
+    })
+}
+
+/// The rotors' thrust ranges [f_min_j, f_max_j]; `None` when thrust is
+/// unlimited ([0, ∞) for every rotor).
+///
+/// Thresholds scale these ranges together: the minimal thrust-to-weight of a
+/// pattern is s*·n·max_j f_max_j/(m·g) for the least scale s* that makes it
+/// compensable, so for identical motors it is n·T*/(m·g) with T* the least
+/// common f_max, and for reversible motors the reverse fraction is kept.
+pub fn thrust_ranges(a: &Airframe) -> Option<Ranges> {
+    let hi: Option<Vec<Q23>> = a
+        .rotors
+        .iter()
+        .map(|r| r.f_max.clone().map(Q23::from))
+        .collect();
+    Some(Ranges {
+        lo: a
+            .rotors
+            .iter()
+            .map(|r| Q23::from(r.f_min.clone()))
+            .collect(),
+        hi: hi?,
     })
 }
 
@@ -145,18 +170,29 @@ pub(crate) fn rank(ca: &Matrix<Q23>, table: &FacetTable, p: Pattern, working: &[
     }
 }
 
-fn verdict(a: &Airframe, ca: &Matrix<Q23>, table: &FacetTable, p: Pattern) -> PatternVerdict {
+fn verdict(
+    a: &Airframe,
+    ca: &Matrix<Q23>,
+    table: &FacetTable,
+    ranges: Option<&Ranges>,
+    p: Pattern,
+) -> PatternVerdict {
     let n = a.rotor_count();
     let working = p.working(n);
     let rank = rank(ca, table, p, &working);
-    let unlimited = rank == 4 && cone_interior(table, &working);
-    let f_max = a.f_max.clone().map(Q23::from);
-    let threshold = unlimited.then(|| min_thrust_limit(table, &working));
-    let compensable = match (&threshold, &f_max) {
-        (Some(t), Some(limit)) => limit > t,
+    let unit = Ranges::unit(n);
+    let shape = ranges.unwrap_or(&unit);
+    let unlimited = rank == 4 && cone_interior(table, &working, shape);
+    let scale = unlimited.then(|| min_scale(table, &working, shape));
+    let compensable = match (&scale, ranges) {
+        (Some(s), Some(_)) => *s < Q23::one(),
         (Some(_), None) => true,
         (None, _) => false,
     };
+    let size = shape
+        .hi
+        .iter()
+        .fold(Q23::zero(), |m, h| if *h > m { h.clone() } else { m });
     let weight = Q23::from(a.mass.clone() * a.g.clone());
     PatternVerdict {
         pattern: p,
@@ -164,11 +200,11 @@ fn verdict(a: &Airframe, ca: &Matrix<Q23>, table: &FacetTable, p: Pattern) -> Pa
         compensable,
         compensable_unlimited: unlimited,
         acai: if rank == 4 {
-            acai(table, &working, f_max.as_ref())
+            acai(table, &working, ranges)
         } else {
             0.0
         },
-        min_thrust_to_weight: threshold.map(|t| t * Q23::from(n as i64) / weight.clone()),
+        min_thrust_to_weight: scale.map(|s| s * size.clone() * Q23::from(n as i64) / weight),
     }
 }
 
@@ -191,5 +227,48 @@ impl FailureAnalysis {
 
     pub fn get(&self, p: Pattern) -> Option<&PatternVerdict> {
         self.verdicts.iter().find(|v| v.pattern == p)
+    }
+}
+
+/// The designer's question "what thrust-to-weight survives k motor losses?",
+/// answered exactly from the verdicts.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Survival {
+    /// Entry k (0..=max_failures): the least n·max f_max/(m·g) above which
+    /// every pattern of at most k failed rotors is compensable; `None`: no
+    /// thrust-to-weight does (some pattern is not compensable at any size).
+    pub thresholds: Vec<Option<Q23>>,
+    /// The most failures k such that every pattern of at most k failed rotors
+    /// is compensable with the model's own motors; `None`: it cannot hover.
+    pub survives: Option<usize>,
+}
+
+impl FailureAnalysis {
+    /// The survival thresholds and the depth survived at the model's motors.
+    /// Monotone in k: a superset of a non-compensable pattern is non-compensable,
+    /// and every threshold is a maximum over more patterns.
+    pub fn survival(&self) -> Survival {
+        let mut thresholds: Vec<Option<Q23>> = Vec::new();
+        let mut worst = Some(Q23::zero());
+        let mut survives = None;
+        let mut all_so_far = true;
+        for k in 0..=self.max_failures {
+            let of_k = || self.verdicts.iter().filter(move |v| v.pattern.len() == k);
+            worst = of_k().fold(worst, |acc, v| match (acc, &v.min_thrust_to_weight) {
+                (Some(a), Some(t)) if v.compensable_unlimited => {
+                    Some(if *t > a { t.clone() } else { a })
+                }
+                _ => None,
+            });
+            thresholds.push(worst.clone());
+            all_so_far &= of_k().all(|v| v.compensable);
+            if all_so_far {
+                survives = Some(k);
+            }
+        }
+        Survival {
+            thresholds,
+            survives,
+        }
     }
 }

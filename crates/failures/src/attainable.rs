@@ -2,14 +2,14 @@
 //! strictly inside the set the working rotors can produce, and if not, why.
 //!
 //! The decision is the one compensability uses (module [`crate::wrench_set`]):
-//! with rank 4, w is interior to the zonotope Z_T iff −T·N < ξ·w < T·P along
-//! every facet normal ξ spanned by three working columns, and interior to the
-//! cone iff no such ξ separates w from the working columns. Strictly inside,
+//! with rank 4, w is interior to the zonotope Z iff −L < ξ·w < U along every
+//! facet normal ξ spanned by three working columns, and interior to the cone
+//! iff no such ξ separates w from the working columns. Strictly inside,
 //! because a point on the boundary leaves the controller no authority in some
 //! direction: at F_z = 0 every rotor is off and none can pull.
 
-use crate::analysis::{FailureAnalysis, Pattern, rank};
-use crate::wrench_set::{FacetTable, cone_side_ok, extents};
+use crate::analysis::{FailureAnalysis, Pattern, rank, thrust_ranges};
+use crate::wrench_set::{FacetTable, Ranges, cone_side_ok, extents};
 use rotorproof_airframe::Airframe;
 use rotorproof_field::{Field, OrderedField, Q23, Sign};
 use rotorproof_matrix::Matrix;
@@ -21,9 +21,10 @@ pub enum Unreachable {
     /// The working rotors span only `rank` < 4 wrench directions; `in_span`
     /// says whether the wrench is among them at all.
     RankDeficient { rank: usize, in_span: bool },
-    /// F_z ≤ 0 while no working rotor has a negative F_z component.
-    CannotPull { thrust: Q23 },
-    /// F_z at or above T·Σ max(0, a_Fz,j), the most the rotors give along F_z.
+    /// F_z at or below `least`, the least F_z the working rotors give: 0 when
+    /// none can push downwards (no reversible motor, no downward component).
+    CannotPull { thrust: Q23, least: Q23 },
+    /// F_z at or above Σ max(a_Fz,j·f_min,j, a_Fz,j·f_max,j), the most the rotors give along F_z.
     ThrustExceeds { thrust: Q23, most: Q23 },
     /// The facet normal spanned by these rotors separates the wrench from
     /// the set (`boundary`: the wrench lies on that facet's plane).
@@ -31,7 +32,7 @@ pub enum Unreachable {
         spanned_by: [usize; 3],
         boundary: bool,
     },
-    /// For the hover wrench with a thrust limit: n·f_max/(m·g) = `have` does
+    /// For the hover wrench with a thrust limit: n·max f_max/(m·g) = `have` does
     /// not exceed the least ratio `need` for the pattern.
     ThrustToWeight { have: Q23, need: Q23 },
 }
@@ -62,13 +63,24 @@ impl fmt::Display for Unreachable {
                 f,
                 "the rotors span only {rank} of the 4 wrench directions (rank of C_a {rank} < 4): no control authority in the others"
             ),
-            Unreachable::CannotPull { thrust } if thrust.is_zero() => {
+            Unreachable::CannotPull { thrust, least } if !least.is_zero() => write!(
+                f,
+                "trim thrust F_z = {} N {} the {} N the rotors give at full reverse",
+                shown(thrust),
+                if thrust == least {
+                    "equals"
+                } else {
+                    "is below"
+                },
+                shown(least)
+            ),
+            Unreachable::CannotPull { thrust, .. } if thrust.is_zero() => {
                 write!(
                     f,
                     "trim thrust F_z = 0 N: every rotor off, none can pull to control it"
                 )
             }
-            Unreachable::CannotPull { thrust } => write!(
+            Unreachable::CannotPull { thrust, .. } => write!(
                 f,
                 "trim thrust F_z = {} N < 0: rotors cannot pull",
                 shown(thrust)
@@ -98,7 +110,7 @@ impl fmt::Display for Unreachable {
             }
             Unreachable::ThrustToWeight { have, need } => write!(
                 f,
-                "thrust-to-weight n·f_max/(m·g) = {} does not exceed {}, the least that can hover",
+                "thrust-to-weight n·max f_max/(m·g) = {} does not exceed {}, the least that can hover",
                 shown(have),
                 shown(need)
             ),
@@ -107,12 +119,12 @@ impl fmt::Display for Unreachable {
 }
 
 /// `None` when `w` is strictly inside the wrenches the rotors working in `p`
-/// produce with thrusts in [0, f_max] (or [0, ∞)); otherwise the reason.
+/// produce with thrusts in their `ranges` (or [0, ∞)); otherwise the reason.
 pub fn unreachable(
     ca: &Matrix<Q23>,
     p: Pattern,
     w: &[Q23; 4],
-    f_max: Option<&Q23>,
+    ranges: Option<&Ranges>,
 ) -> Option<Unreachable> {
     let working: Vec<bool> = (0..ca.cols()).map(|j| p.0 >> j & 1 == 0).collect();
     // The table's `at_hover` is ξ·w for this w.
@@ -129,20 +141,21 @@ pub fn unreachable(
             in_span: with_w == r,
         });
     }
-    if let Some(reason) = thrust_reason(ca, &working, &w[0], f_max) {
+    if let Some(reason) = thrust_reason(ca, &working, &w[0], ranges) {
         return Some(reason);
     }
-    let separating = table.spanned_by(&working).find(|facet| match f_max {
-        Some(t) => {
-            let (pos, neg) = extents(facet, &working);
-            facet.at_hover >= t.mul_ref(&pos) || facet.at_hover <= -t.mul_ref(&neg)
+    let unit = Ranges::unit(ca.cols());
+    let separating = table.spanned_by(&working).find(|facet| match ranges {
+        Some(r) => {
+            let (up, down) = extents(facet, &working, r);
+            facet.at_hover >= up || facet.at_hover <= -down
         }
-        None => !cone_side_ok(facet, &working),
+        None => !cone_side_ok(facet, &working, &unit),
     })?;
-    let boundary = match f_max {
-        Some(t) => {
-            let (pos, neg) = extents(separating, &working);
-            separating.at_hover == t.mul_ref(&pos) || separating.at_hover == -t.mul_ref(&neg)
+    let boundary = match ranges {
+        Some(r) => {
+            let (up, down) = extents(separating, &working, r);
+            separating.at_hover == up || separating.at_hover == -down
         }
         None => separating.at_hover.is_zero(),
     };
@@ -157,20 +170,25 @@ fn thrust_reason(
     ca: &Matrix<Q23>,
     working: &[bool],
     fz: &Q23,
-    f_max: Option<&Q23>,
+    ranges: Option<&Ranges>,
 ) -> Option<Unreachable> {
-    let lifts: Vec<&Q23> = (0..ca.cols())
-        .filter(|&j| working[j])
-        .map(|j| &ca[(0, j)])
-        .collect();
-    if fz.sign() != Sign::Positive && lifts.iter().all(|x| !x.is_negative()) {
-        return Some(Unreachable::CannotPull { thrust: fz.clone() });
+    let lifts: Vec<Q23> = (0..ca.cols()).map(|j| ca[(0, j)].clone()).collect();
+    let signs: Vec<Sign> = lifts.iter().map(Q23::sign).collect();
+    let Some(r) = ranges else {
+        let none_push = (0..lifts.len()).all(|j| !working[j] || signs[j] != Sign::Negative);
+        return (fz.sign() != Sign::Positive && none_push).then(|| Unreachable::CannotPull {
+            thrust: fz.clone(),
+            least: Q23::zero(),
+        });
+    };
+    let (most, down) = r.extents(&lifts, &signs, working);
+    let least = -down;
+    if *fz <= least {
+        return Some(Unreachable::CannotPull {
+            thrust: fz.clone(),
+            least,
+        });
     }
-    let t = f_max?;
-    let most = lifts
-        .iter()
-        .filter(|x| x.is_positive())
-        .fold(Q23::zero(), |acc, x| acc + t.mul_ref(x));
     (*fz >= most).then(|| Unreachable::ThrustExceeds {
         thrust: fz.clone(),
         most,
@@ -185,18 +203,26 @@ pub fn hover_failure(a: &Airframe, analysis: &FailureAnalysis) -> Option<Unreach
     if v.compensable {
         return None;
     }
-    if let (true, Some(need), Some(t)) =
-        (v.compensable_unlimited, &v.min_thrust_to_weight, &a.f_max)
-    {
+    if let (true, Some(need), Some(t)) = (
+        v.compensable_unlimited,
+        &v.min_thrust_to_weight,
+        a.largest_f_max(),
+    ) {
         let have = Q23::from(
-            t.clone() * rotorproof_field::Q::from(a.rotor_count() as i64)
-                / (a.mass.clone() * a.g.clone()),
+            t * rotorproof_field::Q::from(a.rotor_count() as i64) / (a.mass.clone() * a.g.clone()),
         );
         return Some(Unreachable::ThrustToWeight {
             have,
             need: need.clone(),
         });
     }
-    // Not compensable even without a limit: the cone (or the rank) says why.
-    unreachable(&a.effectiveness(), Pattern(0), &a.hover_wrench(), None)
+    // Not compensable even with the motors scaled up: the cone (or the rank)
+    // says why; reversible motors keep their ranges, which then say it.
+    let ranges = thrust_ranges(a).filter(|_| a.rotors.iter().any(|r| r.f_min.is_negative()));
+    unreachable(
+        &a.effectiveness(),
+        Pattern(0),
+        &a.hover_wrench(),
+        ranges.as_ref(),
+    )
 }

@@ -11,7 +11,7 @@
 //! Invariants: every decision (rank, compensable or not, a threshold, a sign)
 //! is made exactly in Q(√2,√3); "compensable" means the hover wrench
 //! (m·g, 0, 0, 0) lies strictly inside the set of wrenches the working rotors
-//! can produce with thrusts in [0, f_max] (or [0, ∞)). The ACAI is the only
+//! can produce with thrusts in their ranges [f_min_j, f_max_j] (or [0, ∞)). The ACAI is the only
 //! floating-point output, and it is exactly 0.0 when the exact distance is zero.
 //! Patterns number rotors from 1, as the dissertation does.
 //!
@@ -30,8 +30,9 @@ pub use allocation::{
     hover_high_frequency_gain, masked_effectiveness, sign_pattern,
 };
 pub use analysis::{
-    AnalysisError, FailureAnalysis, Pattern, PatternVerdict, analyze, default_max_failures,
-    patterns_of_size,
+    AnalysisError, FailureAnalysis, Pattern, PatternVerdict, Survival, analyze,
+    default_max_failures, patterns_of_size, thrust_ranges,
 };
 pub use attainable::{Unreachable, hover_failure, unreachable};
 pub use lattice::Lattice;
+pub use wrench_set::Ranges;

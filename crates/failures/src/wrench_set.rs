@@ -1,18 +1,71 @@
 //! The attainable wrench set of a set of working rotors, and whether the hover
 //! wrench lies strictly inside it.
 //!
-//! With thrusts u_j ∈ [0, T] the set is the zonotope Z_T = {A·u}; without a
-//! limit it is the cone {A·u : u ≥ 0}. When A (4 × k) has rank 4, every facet of
-//! Z_T is parallel to a hyperplane spanned by three independent columns, with
-//! normal ξ (the generalised cross product, ξ·v = det[v a_i a_j a_l]). Along ξ,
-//! Z_T spans [−T·N, T·P] with P = Σ max(0, ξ·a_j), N = Σ max(0, −ξ·a_j), so
-//! w is interior iff −T·N < ξ·w < T·P for every such ξ (Du, Quan & Cai 2015,
-//! the ACAI construction). All of this is exact: ξ, P, N and ξ·w lie in
-//! Q(√2,√3); only the Euclidean norm of ξ, used for the ACAI distance, is not,
-//! and it never enters a decision.
+//! With thrusts u_j ∈ [l_j, h_j] (l_j ≤ 0 < h_j; l_j < 0 for a reversible
+//! motor) the set is the zonotope Z = {A·u}; without a limit it is the cone
+//! {A·u : u ≥ 0}. When A (4 × k) has rank 4, every facet of Z is parallel to a
+//! hyperplane spanned by three independent columns, with normal ξ (the
+//! generalised cross product, ξ·v = det[v a_i a_j a_l]). Along ξ, Z spans
+//! [−L, U] with U = Σ max(d_j·l_j, d_j·h_j) and L = −Σ min(d_j·l_j, d_j·h_j),
+//! d_j = ξ·a_j, so w is interior iff −L < ξ·w < U for every such ξ (Du, Quan &
+//! Cai 2015, the ACAI construction, with per-rotor ranges).
+//!
+//! Motor size is a scale s on every range, [s·l_j, s·h_j] ("bigger motors of
+//! the same kind": a reversible motor keeps its reverse fraction). Because
+//! 0 ∈ [l_j, h_j], the sets s·Z grow with s, and w is interior to s·Z iff
+//! s·(−L) < ξ·w < s·U for every ξ, so the least s is a maximum of ratios. The
+//! cone is the unit range [0, 1] scaled without bound. All of this is exact: ξ,
+//! U, L and ξ·w lie in Q(√2,√3); only the Euclidean norm of ξ, used for the ACAI
+//! distance, is not, and it never enters a decision.
 
 use rotorproof_field::{Field, OrderedField, Q23, Sign};
 use rotorproof_matrix::Matrix;
+
+/// The thrust range [lo_j, hi_j] of every rotor (0-based, all rotors of the
+/// airframe), lo_j ≤ 0 < hi_j.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Ranges {
+    pub lo: Vec<Q23>,
+    pub hi: Vec<Q23>,
+}
+
+impl Ranges {
+    /// [0, 1] for each of `n` rotors: the shape of the cone, and the unit in
+    /// which a threshold of uniform motors is a thrust in newtons.
+    pub fn unit(n: usize) -> Ranges {
+        Ranges::uniform(n, &Q23::one())
+    }
+
+    /// [0, f_max] for each of `n` rotors.
+    pub fn uniform(n: usize, f_max: &Q23) -> Ranges {
+        Ranges {
+            lo: vec![Q23::zero(); n],
+            hi: vec![f_max.clone(); n],
+        }
+    }
+
+    /// The most and the least of Σ d_j·u_j over the working rotors' ranges:
+    /// (U, L) with the set spanning [−L, U] along the direction with products d.
+    pub fn extents(&self, dots: &[Q23], signs: &[Sign], working: &[bool]) -> (Q23, Q23) {
+        let mut up = Q23::zero();
+        let mut down = Q23::zero();
+        for j in (0..dots.len()).filter(|&j| working[j]) {
+            let d = &dots[j];
+            match signs[j] {
+                Sign::Positive => {
+                    up = up + d.mul_ref(&self.hi[j]);
+                    down = down - d.mul_ref(&self.lo[j]);
+                }
+                Sign::Negative => {
+                    up = up + d.mul_ref(&self.lo[j]);
+                    down = down - d.mul_ref(&self.hi[j]);
+                }
+                Sign::Zero => {}
+            }
+        }
+        (up, down)
+    }
+}
 
 /// One candidate facet direction: the normal of the hyperplane spanned by
 /// three rotors' columns, with its products against every rotor's column.
@@ -94,46 +147,31 @@ impl FacetTable {
     }
 }
 
-/// How the working rotors' products with ξ split: any positive, any negative.
-pub(crate) fn sides(f: &Facet, working: &[bool]) -> (bool, bool) {
-    let mut pos = false;
-    let mut neg = false;
-    for (s, _) in f.dot_signs.iter().zip(working).filter(|(_, w)| **w) {
-        pos |= *s == Sign::Positive;
-        neg |= *s == Sign::Negative;
-    }
-    (pos, neg)
+/// (U, L) of the facet over the working rotors' ranges, exactly: the set
+/// spans [−L, U] along ξ.
+pub(crate) fn extents(f: &Facet, working: &[bool], ranges: &Ranges) -> (Q23, Q23) {
+    ranges.extents(&f.dots, &f.dot_signs, working)
 }
 
-/// P and N of the facet over the working rotors, exactly.
-pub(crate) fn extents(f: &Facet, working: &[bool]) -> (Q23, Q23) {
-    let mut p = Q23::zero();
-    let mut n = Q23::zero();
-    for ((d, s), _) in f
-        .dots
-        .iter()
-        .zip(&f.dot_signs)
-        .zip(working)
-        .filter(|(_, w)| **w)
-    {
-        match s {
-            Sign::Positive => p = p + d.clone(),
-            Sign::Negative => n = n - d.clone(),
-            Sign::Zero => {}
-        }
-    }
-    (p, n)
+/// Whether the ranges, scaled up without bound, reach past both sides of the
+/// facet: (U > 0, L > 0). For the unit range: some product positive, some negative.
+pub(crate) fn sides(f: &Facet, working: &[bool], shape: &Ranges) -> (bool, bool) {
+    let (up, down) = extents(f, working, shape);
+    (up.is_positive(), down.is_positive())
 }
 
-/// The hover wrench is interior to the cone of the working rotors (no thrust limit).
-/// Requires rank 4, which the caller establishes.
-pub fn cone_interior(table: &FacetTable, working: &[bool]) -> bool {
-    table.spanned_by(working).all(|f| cone_side_ok(f, working))
+/// The hover wrench is interior to s·Z for some scale s (for f_min = 0: to
+/// the cone of the working rotors, thrusts in [0, ∞)). Requires rank 4, which
+/// the caller establishes.
+pub fn cone_interior(table: &FacetTable, working: &[bool], shape: &Ranges) -> bool {
+    table
+        .spanned_by(working)
+        .all(|f| cone_side_ok(f, working, shape))
 }
 
-/// The plane of `f` does not separate the wrench from the working columns.
-pub(crate) fn cone_side_ok(f: &Facet, working: &[bool]) -> bool {
-    let (pos, neg) = sides(f, working);
+/// The plane of `f` does not separate the wrench from every scaled set.
+pub(crate) fn cone_side_ok(f: &Facet, working: &[bool], shape: &Ranges) -> bool {
+    let (pos, neg) = sides(f, working, shape);
     match f.at_hover.sign() {
         Sign::Positive => pos,
         Sign::Negative => neg,
@@ -154,22 +192,24 @@ impl Ratio {
     }
 }
 
-/// The infimum T* of per-rotor thrust limits T for which the hover wrench is
-/// interior to Z_T (compensable iff T > T*). Requires `cone_interior`.
-/// Along ξ the constraints are T·P > ξ·w (when ξ·w > 0) and T·N > −ξ·w (when < 0).
-pub fn min_thrust_limit(table: &FacetTable, working: &[bool]) -> Q23 {
+/// The infimum s* of scales s for which the hover wrench is interior to
+/// s·Z(`shape`) (compensable iff s > s*). Requires `cone_interior`. Along ξ
+/// the constraints are s·U > ξ·w (when ξ·w > 0) and s·L > −ξ·w (when < 0).
+/// For the unit shape s* is the least uniform thrust limit T*, in newtons.
+pub fn min_scale(table: &FacetTable, working: &[bool], shape: &Ranges) -> Q23 {
     let mut best: Option<Ratio> = None;
     for f in table.spanned_by(working) {
         let b = &f.at_hover;
+        let (up, down) = extents(f, working, shape);
         let r = match b.sign() {
             Sign::Zero => continue,
             Sign::Positive => Ratio {
                 num: b.clone(),
-                den: extents(f, working).0,
+                den: up,
             },
             Sign::Negative => Ratio {
                 num: -b.clone(),
-                den: extents(f, working).1,
+                den: down,
             },
         };
         if best.as_ref().is_none_or(|cur| r.exceeds(cur)) {
@@ -182,10 +222,11 @@ pub fn min_thrust_limit(table: &FacetTable, working: &[bool]) -> Q23 {
 /// Signed distance from the hover wrench to the boundary of the attainable set:
 /// its sign exact, its magnitude in f64 (ACAI of Du, Quan & Cai; the cone's own
 /// supporting facets when there is no thrust limit). Requires rank 4.
-pub fn acai(table: &FacetTable, working: &[bool], f_max: Option<&Q23>) -> f64 {
+pub fn acai(table: &FacetTable, working: &[bool], ranges: Option<&Ranges>) -> f64 {
+    let unit = Ranges::unit(working.len());
     let mut worst: Option<f64> = None;
     for f in table.spanned_by(working) {
-        for (margin, valid) in facet_margins(f, working, f_max) {
+        for (margin, valid) in facet_margins(f, working, ranges, &unit) {
             if valid {
                 let v = signed_f64(&margin) / f.norm_f64;
                 worst = Some(worst.map_or(v, |w| w.min(v)));
@@ -205,17 +246,22 @@ fn signed_f64(x: &Q23) -> f64 {
     }
 }
 
-/// The unnormalised distances to the two sides of Z_T along ξ (T·P − ξ·w and
-/// ξ·w + T·N), or, without a limit, to the cone's supporting facet when ξ is one.
-fn facet_margins(f: &Facet, working: &[bool], f_max: Option<&Q23>) -> [(Q23, bool); 2] {
+/// The unnormalised distances to the two sides of Z along ξ (U − ξ·w and
+/// ξ·w + L), or, without a limit, to the cone's supporting facet when ξ is one.
+fn facet_margins(
+    f: &Facet,
+    working: &[bool],
+    ranges: Option<&Ranges>,
+    unit: &Ranges,
+) -> [(Q23, bool); 2] {
     let b = f.at_hover.clone();
-    match f_max {
-        Some(t) => {
-            let (p, n) = extents(f, working);
-            [(t.mul_ref(&p) - b.clone(), true), (b + t.mul_ref(&n), true)]
+    match ranges {
+        Some(r) => {
+            let (up, down) = extents(f, working, r);
+            [(up - b.clone(), true), (b + down, true)]
         }
         None => {
-            let (pos, neg) = sides(f, working);
+            let (pos, neg) = sides(f, working, unit);
             [(b.clone(), !neg && pos), (-b, !pos && neg)]
         }
     }

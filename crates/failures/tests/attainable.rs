@@ -3,7 +3,9 @@
 //! the reasons the ones the geometry forces.
 
 use rotorproof_airframe::{Airframe, builtin};
-use rotorproof_failures::{Lattice, Pattern, Unreachable, analyze, hover_failure, unreachable};
+use rotorproof_failures::{
+    Lattice, Pattern, Ranges, Unreachable, analyze, hover_failure, thrust_ranges, unreachable,
+};
 use rotorproof_field::{Field, OrderedField, Q, Q23};
 
 const AIRFRAMES: [(&str, &str, usize); 5] = [
@@ -16,7 +18,9 @@ const AIRFRAMES: [(&str, &str, usize); 5] = [
 
 fn with_limit(a: &Airframe, f_max: Option<Q>) -> Airframe {
     let mut a = a.clone();
-    a.f_max = f_max;
+    for r in &mut a.rotors {
+        r.f_max = f_max.clone();
+    }
     a
 }
 
@@ -36,7 +40,7 @@ fn the_hover_wrench_is_reachable_exactly_when_the_pattern_is_compensable() {
         let base = builtin(frame, arr).unwrap();
         for f_max in limits(&base) {
             let a = with_limit(&base, f_max.clone());
-            let limit = a.f_max.clone().map(Q23::from);
+            let limit = thrust_ranges(&a);
             let analysis = analyze(&a, k).unwrap();
             for v in &analysis.verdicts {
                 let why = unreachable(
@@ -66,7 +70,9 @@ fn level_wrenches_scale_with_the_hover_threshold() {
     let weight = a.mass.clone() * a.g.clone();
     let n = Q::from(a.rotor_count() as i64);
     for f_max in limits(&a) {
-        let limit = f_max.clone().map(Q23::from);
+        let limit = f_max
+            .clone()
+            .map(|f| Ranges::uniform(a.rotor_count(), &Q23::from(f)));
         for lambda in [
             Q::new(-1, 5),
             Q::zero(),
@@ -93,7 +99,8 @@ fn level_wrenches_scale_with_the_hover_threshold() {
                 assert_eq!(
                     why,
                     Some(Unreachable::CannotPull {
-                        thrust: Q23::from(fz.clone())
+                        thrust: Q23::from(fz.clone()),
+                        least: Q23::zero(),
                     })
                 );
             } else if !want {

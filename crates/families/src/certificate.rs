@@ -45,7 +45,8 @@ impl FailureGeometry {
             columns: (0..ca.cols())
                 .map(|j| std::array::from_fn(|i| q23(&ca[(i, j)])))
                 .collect(),
-            f_max: a.f_max.as_ref().map(Rational::from),
+            // Models with per-rotor ranges are refused before a certificate is written.
+            f_max: a.uniform_f_max().map(Rational::from),
             weight: Rational::from(&(a.mass.clone() * a.g.clone())),
         }
     }

@@ -134,8 +134,17 @@ pub fn climb_range(a: &Airframe, requested: &Interval) -> Result<ClimbRange, Pro
             interval_text(requested)
         )));
     }
+    if a.rotors.iter().any(|r| r.f_min.is_negative()) {
+        return Err(ProofError(
+            "the climb family does not handle reversible motors (f_min < 0) yet".into(),
+        ));
+    }
     let (alpha, beta) = trim_thrust(a)?;
-    let limit = a.f_max.clone().map(|f| f * Q::from(a.rotor_count() as i64));
+    // Untilted rotors: the total thrust reaches Σ f_max_j.
+    let limit = a
+        .rotors
+        .iter()
+        .try_fold(Q::from(0), |sum, r| Some(sum + r.f_max.clone()?));
     let fset = feasible_set(&alpha, &beta, limit.as_ref());
     let inside = intersect(requested, &fset);
     let mut parts = Vec::new();

@@ -190,7 +190,7 @@ fn climb_excludes_the_infeasible_rates_and_proves_the_rest() {
     assert_eq!(p.pattern().as_deref(), Some("+---"));
     certificate(&[f], &[p]);
     // With a thrust limit, rates above (n·f_max − m·g)/c_t are excluded too.
-    a.f_max = Some(Q::from(10));
+    a.set_thrust_range(Some(&Q::from(10)), None).unwrap();
     // m·(g + k·ż) ≤ 4·10.
     let top =
         (Q::from(40) / a.mass.clone() - a.g.clone()) / rotorproof_design::drag_coefficient(&a);

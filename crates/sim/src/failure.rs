@@ -11,7 +11,7 @@
 //!   simulation time (β_k known sinusoids; a constant is ω = 0, φ = π/2);
 //!   "stops working" is ū_j0 = 0 with no terms.
 //!
-//! Saturation: the command v is clipped to the actuator range [0, f_max] before
+//! Saturation: the command v is clipped to the actuator range [f_min, f_max] before
 //! the failure acts, and the delivered u is clipped again (a stuck or runaway
 //! rotor still produces a physical thrust, never negative, never above f_max).
 
@@ -56,13 +56,12 @@ pub struct FailureState {
     active: Vec<bool>,
 }
 
-/// Clips a thrust to [0, f_max] (or [0, ∞)).
-pub fn clip(v: f64, f_max: Option<f64>) -> f64 {
-    let lo = v.max(0.0);
-    match f_max {
-        Some(m) => lo.min(m),
-        None => lo,
-    }
+/// A rotor's thrust range [f_min, f_max] in floating point (f_max = ∞ when unlimited).
+pub type Range = (f64, f64);
+
+/// Clips a thrust to its range.
+pub fn clip(v: f64, (lo, hi): Range) -> f64 {
+    v.max(lo).min(hi)
 }
 
 impl FailureState {
@@ -77,9 +76,9 @@ impl FailureState {
     /// Activates the failures due at `t` (a later failure of the same rotor
     /// replaces an earlier one) and returns the delivered thrusts u for the
     /// commands v, each clipped to the actuator range.
-    pub fn apply(&mut self, t: f64, v: &[f64], f_max: Option<f64>) -> Vec<f64> {
-        let v: Vec<f64> = v.iter().map(|x| clip(*x, f_max)).collect();
-        let before = self.delivered(t, &v, f_max);
+    pub fn apply(&mut self, t: f64, v: &[f64], ranges: &[Range]) -> Vec<f64> {
+        let v: Vec<f64> = v.iter().zip(ranges).map(|(x, r)| clip(*x, *r)).collect();
+        let before = self.delivered(t, &v, ranges);
         for i in 0..self.failures.len() {
             if !self.active[i] && t >= self.failures[i].time {
                 self.active[i] = true;
@@ -89,11 +88,11 @@ impl FailureState {
                 }
             }
         }
-        self.delivered(t, &v, f_max)
+        self.delivered(t, &v, ranges)
     }
 
     /// u with the failures active now (the last active one per rotor wins).
-    fn delivered(&self, t: f64, v: &[f64], f_max: Option<f64>) -> Vec<f64> {
+    fn delivered(&self, t: f64, v: &[f64], ranges: &[Range]) -> Vec<f64> {
         let mut u = v.to_vec();
         for (i, f) in self.failures.iter().enumerate() {
             if !self.active[i] || f.rotor >= u.len() {
@@ -106,7 +105,7 @@ impl FailureState {
                     u0 + terms.iter().map(|s| s.at(t)).sum::<f64>()
                 }
             };
-            u[f.rotor] = clip(u[f.rotor], f_max);
+            u[f.rotor] = clip(u[f.rotor], ranges[f.rotor]);
         }
         u
     }
@@ -141,7 +140,7 @@ mod tests {
             (2.0, [3.0, 9.0, 5.0]),
         ]
         .iter()
-        .map(|(t, v)| s.apply(*t, v, f_max))
+        .map(|(t, v)| s.apply(*t, v, &[(0.0, f_max.unwrap_or(f64::INFINITY)); 3]))
         .collect()
     }
 
@@ -189,8 +188,11 @@ mod tests {
         let u = run(FailureKind::LossOfEffectiveness { k: 0.5 }, Some(5.0));
         // Command 9 is clipped to 5 before the failure halves it.
         assert_eq!(u[2], vec![3.0, 2.5, 5.0]);
-        assert_eq!(clip(-1.0, None), 0.0);
-        assert_eq!(clip(1e9, None), 1e9);
+        assert_eq!(clip(-1.0, (0.0, f64::INFINITY)), 0.0);
+        assert_eq!(clip(1e9, (0.0, f64::INFINITY)), 1e9);
+        // A reversible motor delivers negative thrust down to its f_min.
+        assert_eq!(clip(-3.0, (-2.0, 5.0)), -2.0);
+        assert_eq!(clip(-1.5, (-2.0, 5.0)), -1.5);
         let u = run(
             FailureKind::LossOfControl {
                 u0: 7.0,

@@ -2,7 +2,7 @@
 //! f64 evaluator of the project's symbolic under-actuated model (3.1)–(3.9)
 //! (crates/dynamics, with the airframe's numbers from crates/design; nothing is
 //! re-transcribed), rotor-level actuation w = C_a·u with thrust saturation
-//! u_j ∈ [0, f_max], the failure model (3.43)–(3.51), fixed-step RK4, the
+//! u_j ∈ [f_min,j, f_max,j], the failure model (3.43)–(3.51), fixed-step RK4, the
 //! zero-order hold of a sampled controller, scenario files and the measurements
 //! of a run (RMS and final tracking error, peak thrust, time in saturation,
 //! boundedness). Invariants: deterministic (fixed steps, no randomness); the

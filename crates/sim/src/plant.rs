@@ -43,8 +43,8 @@ pub struct Plant {
     /// A right inverse of C_a (n × 4): the airframe's distributor or the
     /// minimum-norm one; maps a wrench command to rotor thrusts.
     pub cd: Vec<Vec<f64>>,
-    /// Per-rotor thrust limit; `None`: [0, ∞).
-    pub f_max: Option<f64>,
+    /// Each rotor's thrust range [f_min, f_max] ([0, ∞) when unlimited).
+    pub ranges: Vec<crate::failure::Range>,
     pub mass: f64,
     pub g: f64,
 }
@@ -81,7 +81,14 @@ impl Plant {
             h: compile(model.h(), "h")?,
             ca: to_rows(&ca),
             cd: to_rows(&cd),
-            f_max: a.f_max.as_ref().map(OrderedField::to_f64),
+            ranges: a
+                .rotors
+                .iter()
+                .map(|r| {
+                    let hi = r.f_max.as_ref().map_or(f64::INFINITY, OrderedField::to_f64);
+                    (r.f_min.to_f64(), hi)
+                })
+                .collect(),
             mass: mass.to_f64(),
             g: a.g.to_f64(),
         })

@@ -60,7 +60,7 @@ pub struct Metrics {
     /// max |e_i| over the acceptance window at the end.
     pub final_error: [f64; 4],
     pub peak_thrust: f64,
-    /// Seconds during which some rotor command lay outside [0, f_max].
+    /// Seconds during which some rotor command lay outside [f_min, f_max].
     pub saturation_time: f64,
     /// Every state stayed finite and within ± the acceptance bound.
     pub bounded: bool,
@@ -174,10 +174,10 @@ pub fn simulate(
             v = rotor_commands(plant, ctrl.step(&x, &r))?;
             y_m = ctrl.model_output();
         }
-        if v.iter().any(|c| clip(*c, plant.f_max) != *c) {
+        if v.iter().zip(&plant.ranges).any(|(c, r)| clip(*c, *r) != *c) {
             m.saturated += h;
         }
-        let u = failures.apply(t, &v, plant.f_max);
+        let u = failures.apply(t, &v, &plant.ranges);
         m.add(t, &y, &y_m, &r, &u);
         if k % per_record == 0 || k == steps {
             samples.push(Sample {
