@@ -172,9 +172,8 @@ pub struct AirframeDoc {
     pub rotors: usize,
     /// "built-in", or the model file.
     pub source: String,
-    /// Each rotor's [f_min, f_max], present when they differ between rotors
-    /// or some motor reverses.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    /// Each rotor's [f_min, f_max] when they differ between rotors or some
+    /// motor reverses; else null.
     pub thrust_ranges: Option<Vec<ThrustRangeDoc>>,
 }
 

@@ -32,7 +32,8 @@ pub enum Unreachable {
         spanned_by: [usize; 3],
         boundary: bool,
     },
-    /// For the hover wrench with a thrust limit: n·max f_max/(m·g) = `have` does
+    /// For the hover wrench with a thrust limit: n·f_max/(m·g) = `have` (f_max
+    /// the largest rotor's when they differ) does
     /// not exceed the least ratio `need` for the pattern.
     ThrustToWeight { have: Q23, need: Q23 },
 }
@@ -110,7 +111,7 @@ impl fmt::Display for Unreachable {
             }
             Unreachable::ThrustToWeight { have, need } => write!(
                 f,
-                "thrust-to-weight n·max f_max/(m·g) = {} does not exceed {}, the least that can hover",
+                "thrust-to-weight n·f_max/(m·g) = {} does not exceed {}, the least that can hover",
                 shown(have),
                 shown(need)
             ),

@@ -3,3 +3,4 @@
 
 mod allocation_and_lattice;
 mod attainable;
+mod ranges;

@@ -277,11 +277,51 @@ impl<'a> Obj<'a> {
             None => Ok(()),
             Some(k) => {
                 let known: Vec<&str> = used.iter().copied().collect();
-                Err(self.error_at(
-                    &shorten_key(k),
-                    format!("unknown field (known here: {})", known.join(", ")),
-                ))
+                Err(self.error_at(&shorten_key(k), unknown_field(k, &known)))
             }
         }
     }
+}
+
+/// "unknown field (did you mean 'mass'?)" for a near miss, else the known
+/// keys, shortened so that the error stays one readable line.
+fn unknown_field(key: &str, known: &[&str]) -> String {
+    let near = known
+        .iter()
+        .map(|k| (edit_distance(key, k), *k))
+        .filter(|(d, k)| *d <= 2 && *d < k.chars().count())
+        .min();
+    if let Some((_, k)) = near {
+        return format!("unknown field (did you mean '{k}'?)");
+    }
+    let mut list = String::new();
+    for (i, k) in known.iter().enumerate() {
+        if list.len() + k.len() > 90 {
+            list.push_str(&format!(", … {} more", known.len() - i));
+            break;
+        }
+        if i > 0 {
+            list.push_str(", ");
+        }
+        list.push_str(k);
+    }
+    format!("unknown field (known here: {list})")
+}
+
+/// Levenshtein distance over characters (keys are short).
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut prev = row[0];
+        row[0] = i + 1;
+        for j in 0..b.len() {
+            let cur = row[j + 1];
+            row[j + 1] = (prev + usize::from(ca != b[j]))
+                .min(row[j] + 1)
+                .min(cur + 1);
+            prev = cur;
+        }
+    }
+    row[b.len()]
 }

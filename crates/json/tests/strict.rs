@@ -174,12 +174,16 @@ fn the_walker_names_the_path_of_every_problem() {
     );
     assert_eq!(
         e(r#"{"mass": 1, "c_d": [], "mas": 1}"#),
-        "mas: unknown field (known here: c_d, inner, mass)"
+        "mas: unknown field (did you mean 'mass'?)"
+    );
+    assert_eq!(
+        e(r#"{"mass": 1, "c_d": [], "weight": 1}"#),
+        "weight: unknown field (known here: c_d, inner, mass)"
     );
     // `known` rejects a misspelt key before a missing one is noticed.
     assert_eq!(
         e(r#"{"mass": 1, "c_d": [], "inner": {"flg": true}}"#),
-        "inner.flg: unknown field (known here: count, flag)"
+        "inner.flg: unknown field (did you mean 'flag'?)"
     );
     assert_eq!(
         e(r#"{"mass": 1, "c_d": [], "inner": {"count": 2.5}}"#),
