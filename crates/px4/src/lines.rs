@@ -1,0 +1,271 @@
+//! Bytes → parameters: the two file formats, their detection, comments and annotations.
+
+use crate::{MAX_FILE_BYTES, MAX_LINE_BYTES, Px4Error};
+use rotorproof_field::{NumberLimits, Q23, quote};
+use std::collections::BTreeMap;
+
+/// Which kind of PX4 file was read.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    /// An airframe script: `param set-default NAME VALUE` lines.
+    AirframeScript,
+    /// A QGroundControl parameter file: `VEHICLE<TAB>COMPONENT<TAB>NAME<TAB>VALUE<TAB>TYPE`.
+    QgcParams,
+}
+
+impl Format {
+    pub fn describe(self) -> &'static str {
+        match self {
+            Format::AirframeScript => "a PX4 airframe script (param set-default lines)",
+            Format::QgcParams => "a QGroundControl parameter file (.params)",
+        }
+    }
+}
+
+/// One parameter as written.
+#[derive(Clone, Debug)]
+pub(crate) struct Param {
+    pub value: String,
+    pub line: usize,
+}
+
+/// A `# rotorproof-exact NAME = VALUE` annotation.
+#[derive(Clone, Debug)]
+pub(crate) struct Exact {
+    pub value: Q23,
+    pub line: usize,
+}
+
+/// A file's parameters, by name.
+#[derive(Debug)]
+pub(crate) struct Lines {
+    pub format: Format,
+    pub name: Option<String>,
+    pub params: BTreeMap<String, Param>,
+    pub exact: BTreeMap<String, Exact>,
+    /// Non-blank lines that are neither comments nor parameter assignments.
+    pub other: usize,
+}
+
+enum Kind {
+    Blank,
+    Comment,
+    Script(String, String),
+    Qgc(String, String),
+    Other,
+}
+
+/// PX4's parameter names: at most 16 characters of A–Z, a–z, 0–9 and '_'.
+fn valid_name(s: &str) -> bool {
+    (1..=16).contains(&s.len()) && s.bytes().all(|b| b.is_ascii_alphanumeric() || b == b'_')
+}
+
+fn classify(line: &str) -> Kind {
+    let t = line.trim();
+    if t.is_empty() {
+        return Kind::Blank;
+    }
+    if t.starts_with('#') {
+        return Kind::Comment;
+    }
+    let tabs: Vec<&str> = t.split('\t').collect();
+    if tabs.len() == 5 && tabs[..2].iter().all(|f| f.trim().parse::<u32>().is_ok()) {
+        return Kind::Qgc(tabs[2].trim().to_string(), tabs[3].trim().to_string());
+    }
+    let words: Vec<&str> = t.split_whitespace().collect();
+    if words.len() >= 2 && words[0] == "param" && matches!(words[1], "set-default" | "set") {
+        // A trailing shell comment is allowed; anything else is an error for the caller.
+        let value = match words.get(4) {
+            Some(w) if !w.starts_with('#') => String::new(),
+            _ => words.get(3).map_or_else(String::new, |v| v.to_string()),
+        };
+        return Kind::Script(words.get(2).unwrap_or(&"").to_string(), value);
+    }
+    Kind::Other
+}
+
+pub(crate) fn split(bytes: &[u8], source: &str) -> Result<Lines, Px4Error> {
+    let err = |line: Option<usize>, param: Option<&str>, problem: String| Px4Error {
+        source: source.to_string(),
+        line,
+        param: param.map(str::to_string),
+        problem,
+    };
+    if bytes.len() > MAX_FILE_BYTES {
+        return Err(err(
+            None,
+            None,
+            format!(
+                "{} bytes: a PX4 file is at most {MAX_FILE_BYTES} bytes (1 MiB)",
+                bytes.len()
+            ),
+        ));
+    }
+    let mut text_lines = Vec::new();
+    for (i, raw) in bytes.split(|&b| b == b'\n').enumerate() {
+        let n = i + 1;
+        let raw = raw.strip_suffix(b"\r").unwrap_or(raw);
+        if raw.len() > MAX_LINE_BYTES {
+            return Err(err(
+                Some(n),
+                None,
+                format!(
+                    "line of {} bytes: at most {MAX_LINE_BYTES} bytes a line",
+                    raw.len()
+                ),
+            ));
+        }
+        if raw.contains(&0) {
+            return Err(err(
+                Some(n),
+                None,
+                "binary data (a NUL byte): not a PX4 text file".into(),
+            ));
+        }
+        let line =
+            std::str::from_utf8(raw).map_err(|_| err(Some(n), None, "not UTF-8 text".into()))?;
+        text_lines.push((n, line));
+    }
+    let kinds: Vec<(usize, &str, Kind)> = text_lines
+        .iter()
+        .map(|&(n, l)| (n, l, classify(l)))
+        .collect();
+    let first_script = kinds
+        .iter()
+        .find(|k| matches!(k.2, Kind::Script(..)))
+        .map(|k| k.0);
+    let first_qgc = kinds
+        .iter()
+        .find(|k| matches!(k.2, Kind::Qgc(..)))
+        .map(|k| k.0);
+    let format = match (first_script, first_qgc) {
+        (Some(a), Some(b)) => {
+            return Err(err(
+                Some(a.max(b)),
+                None,
+                format!(
+                    "mixes airframe-script lines (first at line {a}) and QGroundControl lines \
+                     (first at line {b})"
+                ),
+            ));
+        }
+        (Some(_), None) => Format::AirframeScript,
+        (None, Some(_)) => Format::QgcParams,
+        (None, None) => {
+            return Err(err(
+                None,
+                None,
+                "no PX4 parameters: expected 'param set-default NAME VALUE' lines (an airframe \
+                 script) or tab-separated 'VEHICLE COMPONENT NAME VALUE TYPE' lines (a \
+                 QGroundControl .params file)"
+                    .into(),
+            ));
+        }
+    };
+    let mut out = Lines {
+        format,
+        name: None,
+        params: BTreeMap::new(),
+        exact: BTreeMap::new(),
+        other: 0,
+    };
+    for (n, line, kind) in kinds {
+        match kind {
+            Kind::Blank => {}
+            Kind::Comment => comment(line.trim(), n, &mut out, &err)?,
+            Kind::Other if format == Format::QgcParams => {
+                return Err(err(
+                    Some(n),
+                    None,
+                    format!(
+                        "{} is not a QGroundControl parameter line \
+                         (VEHICLE<TAB>COMPONENT<TAB>NAME<TAB>VALUE<TAB>TYPE)",
+                        quote(line.trim())
+                    ),
+                ));
+            }
+            Kind::Other => out.other += 1,
+            Kind::Script(name, value) | Kind::Qgc(name, value) => {
+                if !valid_name(&name) {
+                    return Err(err(
+                        Some(n),
+                        None,
+                        format!(
+                            "{} is not a PX4 parameter name (1 to 16 of A-Z, 0-9, _)",
+                            quote(&name)
+                        ),
+                    ));
+                }
+                if value.is_empty() {
+                    return Err(err(
+                        Some(n),
+                        Some(&name),
+                        "expected 'param set-default NAME VALUE' (one value)".into(),
+                    ));
+                }
+                if let Some(first) = out.params.get(&name) {
+                    return Err(err(
+                        Some(n),
+                        Some(&name),
+                        format!("set twice, on lines {} and {n}", first.line),
+                    ));
+                }
+                out.params.insert(name, Param { value, line: n });
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// `# @name …` (the first one names the airframe) and `# rotorproof-exact NAME = VALUE`.
+fn comment(
+    t: &str,
+    n: usize,
+    out: &mut Lines,
+    err: &impl Fn(Option<usize>, Option<&str>, String) -> Px4Error,
+) -> Result<(), Px4Error> {
+    let body = t.trim_start_matches('#').trim();
+    if let Some(name) = body.strip_prefix("@name")
+        && (name.is_empty() || name.starts_with(char::is_whitespace))
+    {
+        if out.name.is_none() && !name.trim().is_empty() {
+            out.name = Some(name.trim().to_string());
+        }
+        return Ok(());
+    }
+    let Some(rest) = body.strip_prefix("rotorproof-exact") else {
+        return Ok(());
+    };
+    let Some((name, value)) = rest.split_once('=') else {
+        return Err(err(
+            Some(n),
+            None,
+            "expected '# rotorproof-exact NAME = VALUE'".into(),
+        ));
+    };
+    let name = name.trim();
+    if !valid_name(name) {
+        return Err(err(
+            Some(n),
+            None,
+            format!(
+                "rotorproof-exact: {} is not a PX4 parameter name",
+                quote(name)
+            ),
+        ));
+    }
+    let value = Q23::parse_within(value.trim(), &NumberLimits::INPUT)
+        .map_err(|e| err(Some(n), Some(name), format!("rotorproof-exact: {e}")))?;
+    if let Some(first) = out.exact.get(name) {
+        return Err(err(
+            Some(n),
+            Some(name),
+            format!(
+                "rotorproof-exact given twice, on lines {} and {n}",
+                first.line
+            ),
+        ));
+    }
+    out.exact.insert(name.to_string(), Exact { value, line: n });
+    Ok(())
+}
