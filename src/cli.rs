@@ -53,6 +53,7 @@ pub fn globals() -> Globals {
 }
 
 // The engine's requests are what the command line builds: one definition each.
+pub use crate::flightstack_px4::ImportPx4Args;
 pub use rotorproof_engine::{
     DegRange, GenerateRequest as GenerateArgs, ProveRequest as ProveArgs,
     SimulateRequest as SimulateArgs, Source,
@@ -93,6 +94,9 @@ pub enum Command {
     /// The certificate and the model to bind it to (`--model`).
     CheckCert(PathBuf, Option<PathBuf>),
     Audit,
+    ImportPx4(ImportPx4Args),
+    /// The model file to export.
+    ExportPx4(PathBuf),
 }
 
 /// What the command line asks for.
@@ -151,6 +155,10 @@ enum Sub {
     Simulate(SimulateCli),
     /// Where the dissertation's matrices differ from the derivation
     Audit,
+    /// Read a flight stack's airframe into a model file: px4 (airframe script or .params)
+    Import(ImportArgs),
+    /// Write a model file's airframe for a flight stack: px4 (airframe script)
+    Export(ExportArgs),
     /// Print a shell completion script to stdout, e.g. `rotorproof completions bash >
     /// ~/.local/share/bash-completion/completions/rotorproof`
     Completions {
@@ -254,6 +262,74 @@ struct CheckCertCli {
     /// Also rebuild every family's minors from this model and compare them exactly
     #[arg(long, value_name = "MODEL.json", value_parser = path)]
     model: Option<PathBuf>,
+}
+
+#[derive(Args, Debug)]
+struct ImportArgs {
+    #[command(subcommand)]
+    cmd: ImportCmd,
+}
+
+#[derive(Subcommand, Debug)]
+enum ImportCmd {
+    /// A PX4 airframe script (init.d/airframes/NNNN_name) or QGroundControl .params file
+    Px4(ImportPx4Cli),
+}
+
+#[derive(Args, Debug)]
+struct ExportArgs {
+    #[command(subcommand)]
+    cmd: ExportCmd,
+}
+
+#[derive(Subcommand, Debug)]
+enum ExportCmd {
+    /// A PX4 airframe script (param set-default CA_ROTOR... lines) on stdout
+    Px4(ExportPx4Cli),
+}
+
+/// `--inertia`: three numbers (a newtype, so clap takes it as one value).
+#[derive(Debug, Clone)]
+struct Inertia([Q; 3]);
+
+#[derive(Args, Debug)]
+#[command(
+    args_override_self = true,
+    after_help = "PX4's FRD positions become FLU (x = PX, y = -PY, z = -PZ); KM > 0 is \
+                  counter-clockwise (P), KM < 0 clockwise (N), c_m = |KM|. Mass, inertia, drag \
+                  and g are not in PX4 files: the options or the defaults shown, each announced \
+                  on stderr and written into the model's description."
+)]
+struct ImportPx4Cli {
+    /// The PX4 file (at most 1 MiB, lines of at most 4096 bytes, 4 to 16 rotors)
+    #[arg(value_name = "FILE", value_parser = path)]
+    file: PathBuf,
+    /// Write the model to this file (an existing file only with --force) [default: stdout]
+    #[arg(long, value_name = "MODEL.json", value_parser = path)]
+    out: Option<PathBuf>,
+    /// Overwrite the --out file if it exists
+    #[arg(long)]
+    force: bool,
+    /// Mass in kg, exact [default: 1.5]
+    #[arg(long, value_name = "KG", value_parser = positive_exact, allow_hyphen_values = true)]
+    mass: Option<Q>,
+    /// Inertia J_x,J_y,J_z in kg m^2, exact [default: 0.029125,0.029125,0.055225]
+    #[arg(long, value_name = "JX,JY,JZ", value_parser = inertia, allow_hyphen_values = true)]
+    inertia: Option<Inertia>,
+    /// Every rotor's thrust limit in N, exact [default: each rotor's CA_ROTORi_CT, else 6.5]
+    #[arg(long, value_name = "N", value_parser = positive_exact, allow_hyphen_values = true)]
+    f_max: Option<Q>,
+    /// The model's name, at most 100 characters [default: the file's @name, else its name]
+    #[arg(long, value_name = "S", value_parser = text)]
+    name: Option<String>,
+}
+
+#[derive(Args, Debug)]
+#[command(args_override_self = true)]
+struct ExportPx4Cli {
+    /// The model file
+    #[arg(value_name = "MODEL.json", value_parser = path)]
+    model: PathBuf,
 }
 
 /// `--patterns`: a list of rotor sets (a newtype, so clap takes it as one value).
@@ -446,6 +522,19 @@ fn theta(s: &str) -> Result<(Q, Q), String> {
     Ok((lo, hi))
 }
 
+/// "JX,JY,JZ": three positive exact numbers.
+fn inertia(s: &str) -> Result<Inertia, String> {
+    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
+    let [a, b, c] = parts[..] else {
+        return Err(format!("{} is not JX,JY,JZ (three numbers)", quote(s)));
+    };
+    Ok(Inertia([
+        positive_exact(a)?,
+        positive_exact(b)?,
+        positive_exact(c)?,
+    ]))
+}
+
 fn patterns(s: &str) -> Result<Patterns, String> {
     rotorproof_codegen::parse_patterns(s).map(Patterns)
 }
@@ -542,6 +631,22 @@ fn into_command(sub: Sub) -> Result<Command, Shell> {
             allow_noncompensable: s.allow_noncompensable,
         }),
         Sub::Audit => Command::Audit,
+        Sub::Import(ImportArgs {
+            cmd: ImportCmd::Px4(i),
+        }) => Command::ImportPx4(ImportPx4Args {
+            request: rotorproof_engine::import::ImportPx4Request {
+                input: rotorproof_engine::import::Px4Input::File(i.file),
+                mass: i.mass,
+                inertia: i.inertia.map(|j| j.0),
+                f_max: i.f_max,
+                name: i.name,
+            },
+            out: i.out,
+            force: i.force,
+        }),
+        Sub::Export(ExportArgs {
+            cmd: ExportCmd::Px4(e),
+        }) => Command::ExportPx4(e.model),
         Sub::Completions { shell } => return Err(shell),
     })
 }
@@ -615,6 +720,8 @@ fn missing_hint(sub: &str) -> Option<&'static str> {
         "generate" => "give a model file",
         "simulate" => "give a model file and a scenario file",
         "completions" => "give a shell: bash, zsh, fish, elvish or powershell",
+        "import" => "give the flight stack and its file, e.g. 'import px4 FILE'",
+        "export" => "give the flight stack and a model file, e.g. 'export px4 MODEL.json'",
         _ => return None,
     })
 }
@@ -673,11 +780,15 @@ fn one_line(e: &clap::Error, args: &[OsString]) -> UsageError {
             format!("{prefix}unexpected argument {}", quote(&first_arg))
         }
         ErrorKind::MissingSubcommand => {
-            let names: Vec<String> = Cli::command()
+            let cmd = Cli::command();
+            // `import` / `export` without a flight stack: name theirs.
+            let within = sub.as_deref().and_then(|s| cmd.find_subcommand(s));
+            let names: Vec<String> = within
+                .unwrap_or(&cmd)
                 .get_subcommands()
                 .map(|c| c.get_name().to_string())
                 .collect();
-            format!("give a command ({})", names.join(", "))
+            format!("{prefix}give a command ({})", names.join(", "))
         }
         ErrorKind::MissingRequiredArgument => {
             let positional = arg.iter().any(|a| a.starts_with('<'));

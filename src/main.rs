@@ -6,6 +6,7 @@
 //! engine writes the other outputs.
 
 mod cli;
+mod flightstack_px4;
 mod progress;
 mod prove;
 mod report;
@@ -112,6 +113,8 @@ fn run(cmd: cli::Command) -> Exit {
             }
             Err(e) => bad(&e),
         },
+        cli::Command::ImportPx4(args) => flightstack_px4::import(&args, quiet),
+        cli::Command::ExportPx4(model) => flightstack_px4::export(&model),
         cli::Command::Audit => match engine::audit(&bar) {
             Ok(r) => {
                 print_out(&report::audit_text(&r.findings));

@@ -1,0 +1,353 @@
+//! `import px4` and `export px4`: PX4 airframe scripts and QGroundControl `.params` files to
+//! model files and back (the formats are rotorproof-px4's; this module adds what PX4 files do
+//! not hold — mass, inertia, drag, g, thrust limits — and writes the model file).
+
+use super::ImportReport;
+use crate::EngineError;
+use rotorproof_airframe::{Airframe, Spin, parse_model};
+use rotorproof_field::{Field, OrderedField, Q, Q23, quote};
+use rotorproof_px4::{DEFAULT_CT, MAX_FILE_BYTES, Px4Rotor, Rotation};
+use serde::Serialize;
+use std::io::Read;
+use std::path::{Path, PathBuf};
+
+/// The mass when `--mass` is not given (kg): PX4's Gazebo Iris, a typical 450 mm quadrotor.
+pub const DEFAULT_MASS: &str = "1.5";
+/// The inertia when `--inertia` is not given (kg·m²): the same Iris model.
+pub const DEFAULT_INERTIA: [&str; 3] = ["0.029125", "0.029125", "0.055225"];
+/// Translational and rotational drag (Table 6.1 of the dissertation, as the shipped models).
+pub const DEFAULT_DRAG: [&str; 2] = ["0.25", "0.001"];
+/// Standard gravity as PX4 uses it (m/s²).
+pub const DEFAULT_G: &str = "9.81";
+/// The longest `--name` (characters).
+pub const MAX_NAME_CHARS: usize = 100;
+
+/// Where the PX4 file comes from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Px4Input {
+    /// A file; its name (without directories) is what errors and the description cite.
+    File(PathBuf),
+    /// Bytes already read, with the name to cite.
+    Text { name: String, bytes: Vec<u8> },
+}
+
+/// `rotorproof import px4 FILE [--mass KG] [--inertia JX,JY,JZ] [--f-max N] [--name S]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ImportPx4Request {
+    pub input: Px4Input,
+    /// kg, > 0 [default: [`DEFAULT_MASS`]].
+    pub mass: Option<Q>,
+    /// (J_x, J_y, J_z) in kg·m², each > 0 [default: [`DEFAULT_INERTIA`]].
+    pub inertia: Option<[Q; 3]>,
+    /// Every rotor's thrust limit in N, > 0 [default: each rotor's `CA_ROTORi_CT`].
+    pub f_max: Option<Q>,
+    /// The model's name [default: the file's `# @name`, else the file name].
+    pub name: Option<String>,
+}
+
+impl ImportPx4Request {
+    /// A request with every option at its default.
+    pub fn new(input: Px4Input) -> ImportPx4Request {
+        ImportPx4Request {
+            input,
+            mass: None,
+            inertia: None,
+            f_max: None,
+            name: None,
+        }
+    }
+}
+
+// The model file as the importer writes it (the subset of the model schema it needs).
+#[derive(Serialize)]
+struct ModelOut {
+    name: String,
+    description: String,
+    frame: FrameOut,
+    spins: String,
+    c_m: OneOrMany,
+    f_max: OneOrMany,
+    mass: String,
+    inertia: InertiaOut,
+    drag: DragOut,
+    g: String,
+}
+
+#[derive(Serialize)]
+struct FrameOut {
+    explicit: Vec<PositionOut>,
+}
+
+#[derive(Serialize)]
+struct PositionOut {
+    x: String,
+    y: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    z: Option<String>,
+}
+
+#[derive(Serialize)]
+#[serde(untagged)]
+enum OneOrMany {
+    One(String),
+    Many(Vec<String>),
+}
+
+#[derive(Serialize)]
+struct InertiaOut {
+    #[serde(rename = "J_x")]
+    j_x: String,
+    #[serde(rename = "J_y")]
+    j_y: String,
+    #[serde(rename = "J_z")]
+    j_z: String,
+}
+
+#[derive(Serialize)]
+struct DragOut {
+    c_t: String,
+    c_r: String,
+}
+
+/// Exact text the model reader reads back: a decimal where there is one, else Q23's form.
+fn exact_text(v: &Q23) -> String {
+    v.to_q()
+        .map_or_else(|| v.to_string(), |q| q.to_decimal_string())
+}
+
+fn one_or_many(values: Vec<Q>) -> OneOrMany {
+    if values.iter().all(|v| *v == values[0]) {
+        OneOrMany::One(values[0].to_decimal_string())
+    } else {
+        OneOrMany::Many(values.iter().map(Q::to_decimal_string).collect())
+    }
+}
+
+fn q(s: &str) -> Q {
+    Q::parse(s).expect("a constant decimal")
+}
+
+fn read_input(input: &Px4Input) -> Result<(String, Vec<u8>), EngineError> {
+    match input {
+        Px4Input::Text { name, bytes } => Ok((name.clone(), bytes.clone())),
+        Px4Input::File(path) => {
+            let name = path.file_name().map_or_else(
+                || path.display().to_string(),
+                |n| n.to_string_lossy().into_owned(),
+            );
+            let file = std::fs::File::open(path).map_err(|e| EngineError::read(path, e))?;
+            // One byte more than the limit, so the reader can say the file is too large.
+            let mut bytes = Vec::new();
+            file.take(MAX_FILE_BYTES as u64 + 1)
+                .read_to_end(&mut bytes)
+                .map_err(|e| EngineError::read(path, e))?;
+            Ok((name, bytes))
+        }
+    }
+}
+
+/// Checks a request's own values (flags), naming the option.
+fn check(req: &ImportPx4Request) -> Result<(), EngineError> {
+    let positive = |what: &str, v: &Q| {
+        if v.is_positive() {
+            Ok(())
+        } else {
+            Err(EngineError::Input(format!(
+                "{what}: must be positive (got {v})"
+            )))
+        }
+    };
+    if let Some(m) = &req.mass {
+        positive("--mass", m)?;
+    }
+    if let Some(j) = &req.inertia {
+        for v in j {
+            positive("--inertia", v)?;
+        }
+    }
+    if let Some(f) = &req.f_max {
+        positive("--f-max", f)?;
+    }
+    if let Some(n) = &req.name
+        && (n.trim().is_empty()
+            || n.chars().count() > MAX_NAME_CHARS
+            || n.chars().any(char::is_control))
+    {
+        return Err(EngineError::Input(format!(
+            "--name: {} must be 1 to {MAX_NAME_CHARS} characters without control characters",
+            quote(n)
+        )));
+    }
+    Ok(())
+}
+
+/// Reads a PX4 airframe script or QGroundControl `.params` file into a model file: positions
+/// converted exactly to rotorproof's FLU frame, spins from the sign of KM, c_m = |KM|,
+/// f_max = `--f-max` or each rotor's CT; mass, inertia, drag and g from the request or the
+/// stated defaults, each announced in a note and in the model's description.
+pub fn import_px4(req: &ImportPx4Request) -> Result<ImportReport, EngineError> {
+    check(req)?;
+    let (source, bytes) = read_input(&req.input)?;
+    let frame = rotorproof_px4::read(&bytes, &source).map_err(EngineError::input)?;
+    let mut notes = frame.notes.clone();
+    let mut described = Vec::new();
+
+    let name = match (&req.name, &frame.name) {
+        (Some(n), _) => n.trim().to_string(),
+        (None, Some(n)) => n.clone(),
+        (None, None) => source.clone(),
+    };
+    let f_max: Vec<Q> = match &req.f_max {
+        Some(f) => {
+            notes.push(format!(
+                "f_max {f} N for every rotor (--f-max; CA_ROTORi_CT not used)"
+            ));
+            described.push(format!("f_max {f} N (--f-max)"));
+            vec![f.clone(); frame.rotors.len()]
+        }
+        None => {
+            notes.push(format!(
+                "f_max per rotor = CA_ROTORi_CT (PX4's default {DEFAULT_CT} where absent): PX4 \
+                 models thrust = CT·u² with the command u ≤ 1, so CT is the thrust at full \
+                 command (N); give --f-max to set another limit"
+            ));
+            described.push(format!(
+                "f_max = CA_ROTORi_CT, the thrust at full command (PX4's default {DEFAULT_CT} where absent)"
+            ));
+            frame
+                .rotors
+                .iter()
+                .map(|r| r.ct.clone().unwrap_or_else(|| q(DEFAULT_CT)))
+                .collect()
+        }
+    };
+    let mass = match &req.mass {
+        Some(m) => {
+            described.push(format!("mass {m} kg (--mass)"));
+            m.to_decimal_string()
+        }
+        None => {
+            let m =
+                format!("mass {DEFAULT_MASS} kg (default: PX4 files hold no mass; give --mass KG)");
+            notes.push(m.clone());
+            described.push(m);
+            DEFAULT_MASS.to_string()
+        }
+    };
+    let inertia = match &req.inertia {
+        Some(j) => {
+            let j: Vec<String> = j.iter().map(Q::to_decimal_string).collect();
+            described.push(format!("inertia {} kg·m² (--inertia)", j.join(", ")));
+            j
+        }
+        None => {
+            let i = format!(
+                "inertia J_x, J_y, J_z = {} kg·m² (default: PX4's Gazebo Iris; PX4 files hold no \
+                 inertia; give --inertia JX,JY,JZ)",
+                DEFAULT_INERTIA.join(", ")
+            );
+            notes.push(i.clone());
+            described.push(i);
+            DEFAULT_INERTIA.map(str::to_string).to_vec()
+        }
+    };
+    let drag = format!(
+        "drag c_t = {}, c_r = {} (default: the dissertation's Table 6.1) and g = {DEFAULT_G} m/s² \
+         (default)",
+        DEFAULT_DRAG[0], DEFAULT_DRAG[1]
+    );
+    notes.push(drag.clone());
+    described.push(drag);
+
+    let at_name = frame
+        .name
+        .as_ref()
+        .map_or_else(String::new, |n| format!(" (@name {})", quote(n)));
+    let description = format!(
+        "Imported from PX4 file {source}{at_name}, {}, by rotorproof import px4. {}.",
+        frame.format.describe(),
+        described.join("; ")
+    );
+    let rotors = &frame.rotors;
+    let model = ModelOut {
+        name,
+        description,
+        frame: FrameOut {
+            explicit: rotors
+                .iter()
+                .map(|r| PositionOut {
+                    x: exact_text(&r.x),
+                    y: exact_text(&r.y),
+                    z: (!r.z.is_zero()).then(|| exact_text(&r.z)),
+                })
+                .collect(),
+        },
+        spins: rotors
+            .iter()
+            .map(|r| match r.rotation {
+                Rotation::CounterClockwise => 'P',
+                Rotation::Clockwise => 'N',
+            })
+            .collect(),
+        c_m: one_or_many(rotors.iter().map(|r| r.c_m.clone()).collect()),
+        f_max: one_or_many(f_max),
+        mass,
+        inertia: InertiaOut {
+            j_x: inertia[0].clone(),
+            j_y: inertia[1].clone(),
+            j_z: inertia[2].clone(),
+        },
+        drag: DragOut {
+            c_t: DEFAULT_DRAG[0].to_string(),
+            c_r: DEFAULT_DRAG[1].to_string(),
+        },
+        g: DEFAULT_G.to_string(),
+    };
+    let text = serde_json::to_string_pretty(&model).map_err(EngineError::input)? + "\n";
+    // The importer never hands out a model the model reader refuses.
+    parse_model(&text).map_err(|e| {
+        EngineError::Input(format!(
+            "{source}: the imported model does not validate: {e}"
+        ))
+    })?;
+    Ok(ImportReport {
+        model: text,
+        notes,
+        ignored: frame.ignored,
+    })
+}
+
+/// The PX4 airframe script of an airframe: `# @name`, `CA_AIRFRAME 0`, `CA_ROTOR_COUNT` and
+/// each rotor's `CA_ROTORi_PX/PY/PZ/KM` (and CT = f_max when the model has a thrust limit),
+/// in PX4's FRD frame; values that are not short decimals carry a `# rotorproof-exact`
+/// annotation, so `import px4` of the output gives the same geometry, spins and c_m exactly.
+pub fn export_px4(airframe: &Airframe) -> Result<String, EngineError> {
+    let up = [Q23::zero(), Q23::zero(), Q23::one()];
+    let mut rotors = Vec::with_capacity(airframe.rotors.len());
+    for (i, r) in airframe.rotors.iter().enumerate() {
+        if r.thrust_dir != up {
+            return Err(EngineError::Input(format!(
+                "rotor {}: tilted thrust axes are not exported (PX4's CA_AIRFRAME 0 rotors \
+                 thrust along -z of FRD)",
+                i + 1
+            )));
+        }
+        rotors.push(Px4Rotor {
+            x: r.x.clone(),
+            y: r.y.clone(),
+            z: Q23::zero(),
+            rotation: match r.spin {
+                Spin::P => Rotation::CounterClockwise,
+                Spin::N => Rotation::Clockwise,
+            },
+            c_m: airframe.c_m.clone(),
+            ct: airframe.f_max.clone(),
+        });
+    }
+    Ok(rotorproof_px4::export(&airframe.name, &rotors))
+}
+
+/// [`export_px4`] of a model file.
+pub fn export_px4_file(path: &Path) -> Result<String, EngineError> {
+    export_px4(&crate::verify::load_file(path)?)
+}

@@ -1,0 +1,64 @@
+//! `import px4` and `export px4`: the engine does the work; this prints the model or the
+//! script, the notes (stderr) and writes `--out`.
+
+use crate::{Exit, bad, print_err, print_out};
+use rotorproof_engine::import::{ImportPx4Request, export_px4_file, import_px4};
+use std::path::{Path, PathBuf};
+
+/// `import px4`: the engine's request and where the model goes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ImportPx4Args {
+    pub request: ImportPx4Request,
+    /// The model file to write [default: stdout].
+    pub out: Option<PathBuf>,
+    /// Overwrite `out` when it exists.
+    pub force: bool,
+}
+
+pub fn import(args: &ImportPx4Args, quiet: bool) -> Exit {
+    if let Some(out) = &args.out
+        && out.exists()
+        && !args.force
+    {
+        eprintln!(
+            "error: --out {}: the file exists (give --force to overwrite it)",
+            out.display()
+        );
+        return Exit::BadInput;
+    }
+    let report = match import_px4(&args.request) {
+        Ok(r) => r,
+        Err(e) => return bad(&e),
+    };
+    if !quiet {
+        let notes: String = report
+            .notes
+            .iter()
+            .map(|n| format!("note: {n}\n"))
+            .collect();
+        print_err(&notes);
+    }
+    match &args.out {
+        None => print_out(&report.model),
+        Some(out) => {
+            if let Err(e) = std::fs::write(out, &report.model) {
+                eprintln!("error: --out {}: cannot write: {e}", out.display());
+                return Exit::BadInput;
+            }
+            if !quiet {
+                eprintln!("wrote {}", out.display());
+            }
+        }
+    }
+    Exit::Ok
+}
+
+pub fn export(model: &Path) -> Exit {
+    match export_px4_file(model) {
+        Ok(script) => {
+            print_out(&script);
+            Exit::Ok
+        }
+        Err(e) => bad(&e),
+    }
+}
