@@ -38,16 +38,12 @@ fn reimport(script: &str) -> Airframe {
 }
 
 /// The analysed geometry: positions, spins and c_m, compared exactly.
-fn geometry(a: &Airframe) -> Vec<(String, String, char, String)> {
+fn geometry(a: &Airframe) -> Vec<(String, String, String, char, String)> {
     a.rotors
         .iter()
         .map(|r| {
-            (
-                r.x.to_string(),
-                r.y.to_string(),
-                r.spin.letter(),
-                a.c_m.to_string(),
-            )
+            let (x, y, z) = (r.x.to_string(), r.y.to_string(), r.z.to_string());
+            (x, y, z, r.spin.letter(), r.c_m.to_string())
         })
         .collect()
 }
@@ -61,26 +57,21 @@ fn import_of_export_gives_every_shipped_model_back_exactly() {
         let a = load(&m);
         let script = export_px4(&a).unwrap();
         let b = reimport(&script);
-        let same_positions = a
-            .rotors
-            .iter()
-            .zip(&b.rotors)
-            .all(|(p, q)| p.x == q.x && p.y == q.y && p.spin == q.spin);
+        let same = a.rotors.len() == b.rotors.len()
+            && a.rotors.iter().zip(&b.rotors).all(|(p, q)| {
+                (&p.x, &p.y, &p.z, p.spin, &p.c_m) == (&q.x, &q.y, &q.z, q.spin, &q.c_m)
+            });
         assert!(
-            same_positions && a.rotors.len() == b.rotors.len() && a.c_m == b.c_m,
+            same,
             "{}: {:?} became {:?}\n{script}",
             m.display(),
             geometry(&a),
             geometry(&b)
         );
         assert_eq!(b.name, a.name, "{}", m.display());
-        if let Some(f) = &a.f_max {
-            assert_eq!(
-                b.f_max.as_ref(),
-                Some(f),
-                "{}: CT carries f_max",
-                m.display()
-            );
+        if a.thrust_limited() {
+            let f_max = |x: &Airframe| x.rotors.iter().map(|r| r.f_max.clone()).collect::<Vec<_>>();
+            assert_eq!(f_max(&b), f_max(&a), "{}: CT carries f_max", m.display());
         }
     }
 }
@@ -122,19 +113,14 @@ fn regeneration_lines() -> Vec<Vec<String>> {
 #[test]
 fn the_shipped_px4_models_are_what_the_documented_commands_make() {
     let lines = regeneration_lines();
-    assert!(lines.len() >= 3, "{lines:?}");
+    assert!(lines.len() >= 5, "{lines:?}");
     let dir = std::env::temp_dir().join(format!("rotorproof-px4-fresh-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let mut checked = 0;
     for (i, mut args) in lines.into_iter().enumerate() {
         let at = args.iter().position(|a| a == "--out").expect("--out");
         let shipped = root().join(&args[at + 1]);
         let fresh = dir.join(format!("{i}.json"));
         args[at + 1] = fresh.display().to_string();
-        if !shipped.exists() {
-            // Coaxial frames need the schema with rotor heights (the lead's airframe change).
-            continue;
-        }
         let argv: Vec<&str> = args.iter().map(String::as_str).collect();
         let out = common::rotorproof(&argv);
         assert_eq!(
@@ -143,7 +129,6 @@ fn the_shipped_px4_models_are_what_the_documented_commands_make() {
             "{argv:?}: {}",
             common::stderr(&out)
         );
-        checked += 1;
         assert_eq!(
             std::fs::read_to_string(&fresh).unwrap(),
             std::fs::read_to_string(&shipped).unwrap(),
@@ -152,7 +137,6 @@ fn the_shipped_px4_models_are_what_the_documented_commands_make() {
         );
     }
     let _ = std::fs::remove_dir_all(&dir);
-    assert!(checked >= 3, "only {checked} shipped PX4 models checked");
 }
 
 /// `verify --max-failures 2` of an imported PX4 frame: compensable patterns by failed rotors.
@@ -169,6 +153,8 @@ fn counts(model: &str) -> Vec<usize> {
 fn px4_frames_survive_the_failures_the_issue_states() {
     for (model, want) in [
         ("models/real/px4-hexa-x.json", [1, 0, 0]),
+        ("models/real/px4-hexa-cox.json", [1, 6, 6]),
+        ("models/real/px4-octo-cox.json", [1, 8, 16]),
         ("models/real/px4-quad-x.json", [1, 0, 0]),
         ("models/real/px4-typhoon-h480.json", [1, 0, 0]),
     ] {

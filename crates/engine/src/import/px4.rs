@@ -4,10 +4,12 @@
 
 use super::ImportReport;
 use crate::EngineError;
-use rotorproof_airframe::{Airframe, Spin, parse_model};
+use rotorproof_airframe::{
+    Airframe, Drag, Frame, Inertia, ModelFile, PerRotor, Position, Spin, exact_q, exact_q23,
+    parse_model,
+};
 use rotorproof_field::{Field, OrderedField, Q, Q23, quote};
 use rotorproof_px4::{DEFAULT_CT, MAX_FILE_BYTES, Px4Rotor, Rotation};
-use serde::Serialize;
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
@@ -55,71 +57,6 @@ impl ImportPx4Request {
             f_max: None,
             name: None,
         }
-    }
-}
-
-// The model file as the importer writes it (the subset of the model schema it needs).
-#[derive(Serialize)]
-struct ModelOut {
-    name: String,
-    description: String,
-    frame: FrameOut,
-    spins: String,
-    c_m: OneOrMany,
-    f_max: OneOrMany,
-    mass: String,
-    inertia: InertiaOut,
-    drag: DragOut,
-    g: String,
-}
-
-#[derive(Serialize)]
-struct FrameOut {
-    explicit: Vec<PositionOut>,
-}
-
-#[derive(Serialize)]
-struct PositionOut {
-    x: String,
-    y: String,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    z: Option<String>,
-}
-
-#[derive(Serialize)]
-#[serde(untagged)]
-enum OneOrMany {
-    One(String),
-    Many(Vec<String>),
-}
-
-#[derive(Serialize)]
-struct InertiaOut {
-    #[serde(rename = "J_x")]
-    j_x: String,
-    #[serde(rename = "J_y")]
-    j_y: String,
-    #[serde(rename = "J_z")]
-    j_z: String,
-}
-
-#[derive(Serialize)]
-struct DragOut {
-    c_t: String,
-    c_r: String,
-}
-
-/// Exact text the model reader reads back: a decimal where there is one, else Q23's form.
-fn exact_text(v: &Q23) -> String {
-    v.to_q()
-        .map_or_else(|| v.to_string(), |q| q.to_decimal_string())
-}
-
-fn one_or_many(values: Vec<Q>) -> OneOrMany {
-    if values.iter().all(|v| *v == values[0]) {
-        OneOrMany::One(values[0].to_decimal_string())
-    } else {
-        OneOrMany::Many(values.iter().map(Q::to_decimal_string).collect())
     }
 }
 
@@ -224,7 +161,7 @@ pub fn import_px4(req: &ImportPx4Request) -> Result<ImportReport, EngineError> {
     let mass = match &req.mass {
         Some(m) => {
             described.push(format!("mass {m} kg (--mass)"));
-            m.to_decimal_string()
+            exact_q(m)
         }
         None => {
             let m =
@@ -236,7 +173,7 @@ pub fn import_px4(req: &ImportPx4Request) -> Result<ImportReport, EngineError> {
     };
     let inertia = match &req.inertia {
         Some(j) => {
-            let j: Vec<String> = j.iter().map(Q::to_decimal_string).collect();
+            let j: Vec<String> = j.iter().map(exact_q).collect();
             described.push(format!("inertia {} kg·m² (--inertia)", j.join(", ")));
             j
         }
@@ -269,16 +206,16 @@ pub fn import_px4(req: &ImportPx4Request) -> Result<ImportReport, EngineError> {
         described.join("; ")
     );
     let rotors = &frame.rotors;
-    let model = ModelOut {
+    let model = ModelFile {
         name,
         description,
-        frame: FrameOut {
+        frame: Frame {
             explicit: rotors
                 .iter()
-                .map(|r| PositionOut {
-                    x: exact_text(&r.x),
-                    y: exact_text(&r.y),
-                    z: (!r.z.is_zero()).then(|| exact_text(&r.z)),
+                .map(|r| Position::Cartesian {
+                    x: exact_q23(&r.x),
+                    y: exact_q23(&r.y),
+                    z: (!r.z.is_zero()).then(|| exact_q23(&r.z)),
                 })
                 .collect(),
         },
@@ -289,21 +226,23 @@ pub fn import_px4(req: &ImportPx4Request) -> Result<ImportReport, EngineError> {
                 Rotation::Clockwise => 'N',
             })
             .collect(),
-        c_m: one_or_many(rotors.iter().map(|r| r.c_m.clone()).collect()),
-        f_max: one_or_many(f_max),
+        c_m: PerRotor::of(&rotors.iter().map(|r| r.c_m.clone()).collect::<Vec<Q>>()),
+        f_max: Some(PerRotor::of(&f_max)),
+        f_min: None,
+        testing_order: None,
         mass,
-        inertia: InertiaOut {
+        inertia: Inertia {
             j_x: inertia[0].clone(),
             j_y: inertia[1].clone(),
             j_z: inertia[2].clone(),
         },
-        drag: DragOut {
+        drag: Drag {
             c_t: DEFAULT_DRAG[0].to_string(),
             c_r: DEFAULT_DRAG[1].to_string(),
         },
         g: DEFAULT_G.to_string(),
     };
-    let text = serde_json::to_string_pretty(&model).map_err(EngineError::input)? + "\n";
+    let text = model.to_json();
     // The importer never hands out a model the model reader refuses.
     parse_model(&text).map_err(|e| {
         EngineError::Input(format!(
@@ -335,13 +274,13 @@ pub fn export_px4(airframe: &Airframe) -> Result<String, EngineError> {
         rotors.push(Px4Rotor {
             x: r.x.clone(),
             y: r.y.clone(),
-            z: Q23::zero(),
+            z: r.z.clone(),
             rotation: match r.spin {
                 Spin::P => Rotation::CounterClockwise,
                 Spin::N => Rotation::Clockwise,
             },
-            c_m: airframe.c_m.clone(),
-            ct: airframe.f_max.clone(),
+            c_m: r.c_m.clone(),
+            ct: r.f_max.clone(),
         });
     }
     Ok(rotorproof_px4::export(&airframe.name, &rotors))
