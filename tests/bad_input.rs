@@ -101,7 +101,13 @@ fn args_for(case: &Value, dir: &std::path::Path, i: usize) -> Vec<String> {
     }
     let file = dir.join(format!("case{i}.json"));
     std::fs::write(&file, text).unwrap();
-    vec!["verify".into(), file.display().to_string()]
+    // 'command' runs another subcommand on the file (["import", "px4"]); default verify.
+    let mut args: Vec<String> = match case["command"].as_array() {
+        Some(c) => c.iter().map(|a| a.as_str().unwrap().to_string()).collect(),
+        None => vec!["verify".into()],
+    };
+    args.push(file.display().to_string());
+    args
 }
 
 #[test]

@@ -105,14 +105,41 @@ fn readme_rows() -> Vec<(String, String)> {
         .collect()
 }
 
-/// The subcommand a row's first `rotorproof …` names; `None` for the global row.
-fn row_subcommand(cell: &str, known: &BTreeSet<String>) -> Option<String> {
-    cell.trim_matches('`')
+/// The subcommand a row's first `rotorproof …` names ("import px4" for a nested one, as
+/// `keys` lists them); `None` for the global row.
+fn row_subcommand(cell: &str, keys: &BTreeSet<String>) -> Option<String> {
+    let words: Vec<&str> = cell
+        .trim_matches('`')
         .split_whitespace()
         .skip(1)
-        .find(|w| !w.starts_with('[') && !w.starts_with('-'))
-        .filter(|w| known.contains(*w))
-        .map(str::to_string)
+        .filter(|w| !w.starts_with('[') && !w.starts_with('-'))
+        .collect();
+    let first = words.first()?;
+    let nested = words.get(1).map(|second| format!("{first} {second}"));
+    nested
+        .filter(|n| keys.contains(n))
+        .or_else(|| keys.contains(*first).then(|| first.to_string()))
+}
+
+/// The subcommands with their own options: a top-level one, or "import px4" for a command
+/// whose help lists subcommands of its own.
+fn command_keys(commands: &BTreeSet<String>) -> BTreeSet<String> {
+    let mut keys = BTreeSet::new();
+    for c in commands {
+        if c == "help" {
+            keys.insert(c.clone());
+            continue;
+        }
+        let nested: BTreeSet<String> = subcommands(&help(&[c, "--help"]))
+            .into_iter()
+            .filter(|n| n != "help")
+            .collect();
+        if nested.is_empty() {
+            keys.insert(c.clone());
+        }
+        keys.extend(nested.into_iter().map(|n| format!("{c} {n}")));
+    }
+    keys
 }
 
 #[test]
@@ -121,14 +148,15 @@ fn readme_table_and_help_agree() {
     let commands = subcommands(&top);
     assert!(commands.contains("verify") && commands.contains("completions"));
     let rows = readme_rows();
+    let keys = command_keys(&commands);
     let mut readme_commands = BTreeSet::new();
     let mut in_synopsis: BTreeMap<Option<String>, BTreeSet<String>> = BTreeMap::new();
     let mut in_row: BTreeMap<Option<String>, BTreeSet<String>> = BTreeMap::new();
     for (cell, row) in &rows {
         assert!(cell.starts_with("`rotorproof"), "{row}");
-        let sub = row_subcommand(cell, &commands);
+        let sub = row_subcommand(cell, &keys);
         if let Some(s) = &sub {
-            readme_commands.insert(s.clone());
+            readme_commands.insert(s.split(' ').next().unwrap_or_default().to_string());
         }
         in_synopsis
             .entry(sub.clone())
@@ -151,8 +179,10 @@ fn readme_table_and_help_agree() {
         Some(&global),
         "README's global row vs the global options"
     );
-    for sub in commands.iter().filter(|c| *c != "help") {
-        let listed: BTreeSet<String> = long_options(&help(&[sub, "--help"]))
+    for sub in keys.iter().filter(|k| *k != "help") {
+        let mut args: Vec<&str> = sub.split(' ').collect();
+        args.push("--help");
+        let listed: BTreeSet<String> = long_options(&help(&args))
             .into_iter()
             .filter(|o| !GLOBAL.contains(&o.as_str()))
             .collect();
