@@ -266,3 +266,20 @@ fn bad_flags_and_files_exit_2_with_one_line() {
         common::stderr(&out)
     );
 }
+
+#[test]
+fn reversible_ranges_are_said_in_a_comment_not_dropped_silently() {
+    let mut a = load(&root().join("models/hexa-nnppnp.json"));
+    for r in &mut a.rotors[..2] {
+        r.f_min = rotorproof_field::Q::from(-2);
+    }
+    let script = export_px4(&a).unwrap();
+    assert!(
+        script.ends_with(
+            "# rotorproof: reversible rotors 1 (f_min -2), 2 (f_min -2) are not written: PX4 \
+             marks reversible motors in CA_R_REV\n"
+        ),
+        "{script}"
+    );
+    assert_eq!(geometry(&reimport(&script)), geometry(&a));
+}

@@ -63,6 +63,15 @@ struct Reader<'a> {
     source: &'a str,
     lines: Lines,
     used: BTreeSet<String>,
+    /// Parameters read whose text has more significant digits than a float32 holds.
+    long: Vec<String>,
+}
+
+/// Significant digits of a decimal's mantissa.
+fn significant_digits(text: &str) -> usize {
+    let mantissa = text.split(['e', 'E']).next().unwrap_or("");
+    let digits: String = mantissa.chars().filter(char::is_ascii_digit).collect();
+    digits.trim_start_matches('0').trim_end_matches('0').len()
 }
 
 impl Reader<'_> {
@@ -90,7 +99,12 @@ impl Reader<'_> {
         let text = p.value.clone();
         let q = decimal(&text).map_err(|e| self.err(name, e))?;
         match self.lines.exact.get(name) {
-            None => Ok(Some(Q23::from(q))),
+            None => {
+                if significant_digits(&text) > 9 {
+                    self.long.push(name.to_string());
+                }
+                Ok(Some(Q23::from(q)))
+            }
             Some(e) if within_precision(&e.value, &q, &text) => Ok(Some(e.value.clone())),
             Some(e) => Err(self.err(
                 name,
@@ -151,6 +165,7 @@ pub fn read(bytes: &[u8], source: &str) -> Result<Px4Frame, Px4Error> {
         source,
         lines,
         used: BTreeSet::new(),
+        long: Vec::new(),
     };
     let mut notes = vec![format!("{} is {}", source, r.lines.format.describe())];
 
@@ -317,6 +332,14 @@ pub fn read(bytes: &[u8], source: &str) -> Result<Px4Frame, Px4Error> {
             "CT absent for PX4 rotor(s) {} (PX4's default is {})",
             list(&no_ct),
             crate::DEFAULT_CT
+        ));
+    }
+    if let Some(first) = r.long.first() {
+        notes.push(format!(
+            "{} value(s) ({first}, …) have more significant digits than PX4's float32 holds \
+             and are read exactly as written (QGroundControl writes 0.15 as \
+             0.15000000596046448): round them in the file to analyse the intended decimals",
+            r.long.len()
         ));
     }
     if ignored > 0 {

@@ -23,6 +23,23 @@
 //!
 //! This crate deliberately knows nothing of model files, mass, inertia or drag (PX4 files do
 //! not hold them), failures or printing; it reads no files (the engine hands it bytes).
+//!
+//! ```
+//! use rotorproof_px4::{Q23, Rotation, export, read};
+//!
+//! let script = "param set-default CA_ROTOR_COUNT 4\n\
+//!     param set-default CA_ROTOR0_PX 0.15\nparam set-default CA_ROTOR0_PY 0.15\n\
+//!     param set-default CA_ROTOR1_PX -0.15\nparam set-default CA_ROTOR1_PY -0.15\n\
+//!     param set-default CA_ROTOR2_PX 0.15\nparam set-default CA_ROTOR2_PY -0.15\n\
+//!     param set-default CA_ROTOR2_KM -0.05\n\
+//!     param set-default CA_ROTOR3_PX -0.15\nparam set-default CA_ROTOR3_PY 0.15\n\
+//!     param set-default CA_ROTOR3_KM -0.05\n";
+//! let frame = read(script.as_bytes(), "4001_quad_x").unwrap();
+//! // FRD → FLU: PX4's rotor 0 at PY = 0.15 (right) is at y = −0.15 (left is positive).
+//! assert_eq!(frame.rotors[0].y, Q23::parse("-3/20").unwrap());
+//! assert_eq!(frame.rotors[2].rotation, Rotation::Clockwise);
+//! assert_eq!(read(export("quad", &frame.rotors).as_bytes(), "x").unwrap().rotors, frame.rotors);
+//! ```
 
 mod export;
 mod frame;

@@ -152,3 +152,19 @@ fn more_rotors_than_px4_allocates_is_said_in_a_note() {
         f.notes
     );
 }
+
+#[test]
+fn float32_expansions_are_read_as_written_with_a_note() {
+    let text = "1\t1\tCA_ROTOR_COUNT\t4\t6\n\
+        1\t1\tCA_ROTOR0_PX\t0.15000000596046448\t9\n1\t1\tCA_ROTOR1_PX\t-0.15\t9\n\
+        1\t1\tCA_ROTOR2_PY\t0.15\t9\n1\t1\tCA_ROTOR3_PY\t-0.15\t9\n";
+    let f = read(text.as_bytes(), "qgc.params").unwrap();
+    assert_eq!(f.rotors[0].x, q("0.15000000596046448"));
+    assert!(
+        f.notes
+            .iter()
+            .any(|n| n.starts_with("1 value(s) (CA_ROTOR0_PX, …) have more")),
+        "{:?}",
+        f.notes
+    );
+}

@@ -73,6 +73,15 @@ fn read_input(input: &Px4Input) -> Result<(String, Vec<u8>), EngineError> {
                 |n| n.to_string_lossy().into_owned(),
             );
             let file = std::fs::File::open(path).map_err(|e| EngineError::read(path, e))?;
+            let len = file
+                .metadata()
+                .map_err(|e| EngineError::read(path, e))?
+                .len();
+            if len > MAX_FILE_BYTES as u64 {
+                return Err(EngineError::Input(format!(
+                    "{name}: {len} bytes: a PX4 file is at most {MAX_FILE_BYTES} bytes (1 MiB)"
+                )));
+            }
             // One byte more than the limit, so the reader can say the file is too large.
             let mut bytes = Vec::new();
             file.take(MAX_FILE_BYTES as u64 + 1)
@@ -283,7 +292,22 @@ pub fn export_px4(airframe: &Airframe) -> Result<String, EngineError> {
             ct: r.f_max.clone(),
         });
     }
-    Ok(rotorproof_px4::export(&airframe.name, &rotors))
+    let mut script = rotorproof_px4::export(&airframe.name, &rotors);
+    let reversible: Vec<String> = airframe
+        .rotors
+        .iter()
+        .enumerate()
+        .filter(|(_, r)| r.f_min.is_negative())
+        .map(|(i, r)| format!("{} (f_min {})", i + 1, exact_q(&r.f_min)))
+        .collect();
+    if !reversible.is_empty() {
+        script += &format!(
+            "# rotorproof: reversible rotors {} are not written: PX4 marks reversible motors \
+             in CA_R_REV\n",
+            reversible.join(", ")
+        );
+    }
+    Ok(script)
 }
 
 /// [`export_px4`] of a model file.
