@@ -3,7 +3,10 @@
 
 mod px4;
 
-pub use px4::{ImportPx4Request, Px4Input, export_px4, export_px4_file, import_px4};
+pub use px4::{
+    DEFAULT_DRAG, DEFAULT_G, DEFAULT_INERTIA, DEFAULT_MASS, ImportPx4Request, MAX_NAME_CHARS,
+    Px4Input, export_px4, export_px4_file, import_px4,
+};
 
 /// What an importer produced: the model file's text, what it assumed (each default it used,
 /// each convention it applied), and how many input lines set nothing it reads.
