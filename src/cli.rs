@@ -771,14 +771,18 @@ fn one_line(e: &clap::Error, args: &[OsString]) -> UsageError {
             format!("{prefix}argument {} is not valid UTF-8", quote(&bad))
         }
         ErrorKind::InvalidSubcommand => {
-            let names: Vec<String> = Cli::command()
+            let cmd = Cli::command();
+            // Within `import` / `export`: their flight stacks.
+            let within = sub.as_deref().and_then(|s| cmd.find_subcommand(s));
+            let names: Vec<String> = within
+                .unwrap_or(&cmd)
                 .get_subcommands()
                 .map(|c| c.get_name().to_string())
                 .chain(["help".to_string()])
                 .collect();
             let got = context(e, ContextKind::InvalidSubcommand);
             format!(
-                "unknown command {} (commands: {}){}",
+                "{prefix}unknown command {} (commands: {}){}",
                 quote(got.first().map_or("", String::as_str)),
                 names.join(", "),
                 suggestion()
@@ -916,6 +920,46 @@ mod tests {
             }
         );
         assert_eq!(p.phi_deg.map(|r| (r.1, r.3)), Some((true, true)));
+    }
+
+    #[test]
+    fn import_px4_builds_the_engine_request_exactly() {
+        let Command::ImportPx4(i) = command(
+            "import px4 f --inertia 0.011,0.015,0.021 --mass=2.02 --f-max 19.234305 --force",
+        ) else {
+            panic!("not import px4")
+        };
+        let q = |s: &str| Q::parse(s).unwrap();
+        assert_eq!(i.request.mass, Some(q("101/50")));
+        assert_eq!(
+            i.request.inertia,
+            Some([q("0.011"), q("0.015"), q("0.021")])
+        );
+        assert_eq!(i.request.f_max, Some(q("19.234305")));
+        assert!(i.force && i.out.is_none() && i.request.name.is_none());
+        assert_eq!(
+            command("export px4 m.json"),
+            Command::ExportPx4("m.json".into())
+        );
+        for (line, wanted) in [
+            (
+                "import px4 f --inertia 1,2",
+                "--inertia: '1,2' is not JX,JY,JZ",
+            ),
+            (
+                "import px4 f --inertia 1,-2,3",
+                "--inertia: must be positive (got -2)",
+            ),
+            ("import px4 f --mass 0", "--mass: must be positive (got 0)"),
+            ("import px4", "import: give the flight stack and its file"),
+            (
+                "import dji f",
+                "import: unknown command 'dji' (commands: px4, help)",
+            ),
+        ] {
+            let e = error(line);
+            assert!(e.contains(wanted), "{line}: {e}");
+        }
     }
 
     #[test]
