@@ -3,7 +3,7 @@
 use crate::lines::{Format, Lines, split};
 use crate::number::{decimal, within_precision};
 use crate::{DEFAULT_KM, MAX_ROTORS, MIN_ROTORS, PX4_ROTORS_MAX, Px4Error};
-use rotorproof_field::{Field, OrderedField, Q, Q23, quote};
+use rotorproof_field::{Field, OrderedField, Q, Q23, quote, shorten};
 use std::collections::BTreeSet;
 
 /// Which way a rotor turns, seen from above.
@@ -112,7 +112,7 @@ impl Reader<'_> {
                     "{} is not within its printed precision of the rotorproof-exact value {} \
                      (line {}): the value was edited; fix or delete the annotation",
                     quote(&text),
-                    e.value,
+                    shorten(&e.value.to_string()),
                     e.line
                 ),
             )),
@@ -122,24 +122,22 @@ impl Reader<'_> {
     fn rational(&mut self, name: &str) -> Result<Option<Q>, Px4Error> {
         match self.value(name)? {
             None => Ok(None),
-            Some(v) => v
-                .to_q()
-                .map(Some)
-                .ok_or_else(|| self.err(name, format!("{v} is not rational"))),
+            Some(v) => v.to_q().map(Some).ok_or_else(|| {
+                self.err(name, format!("{} is not rational", shorten(&v.to_string())))
+            }),
         }
     }
 
     fn integer(&mut self, name: &str) -> Result<Option<i64>, Px4Error> {
         match self.rational(name)? {
             None => Ok(None),
-            Some(q) => {
-                let n = q
-                    .is_integer()
-                    .then(|| q.floor())
-                    .and_then(|n| i64::try_from(n).ok());
-                n.map(Some)
-                    .ok_or_else(|| self.err(name, format!("{q} is not a whole number")))
-            }
+            Some(q) if !q.is_integer() => Err(self.err(
+                name,
+                format!("{} is not a whole number", shorten(&q.to_string())),
+            )),
+            Some(q) => i64::try_from(q.floor()).map(Some).map_err(|_| {
+                self.err(name, format!("{} is out of range", shorten(&q.to_string())))
+            }),
         }
     }
 }
@@ -263,8 +261,9 @@ pub fn read(bytes: &[u8], source: &str) -> Result<Px4Frame, Px4Error> {
             return Err(r.err(
                 &p("AZ"),
                 format!(
-                    "{az}: the thrust axis must point up (AZ < 0 in PX4's FRD frame); tilted \
-                     thrust axes are not imported"
+                    "{}: the thrust axis must point up (AZ < 0 in PX4's FRD frame); tilted \
+                     thrust axes are not imported",
+                    shorten(&az.to_string())
                 ),
             ));
         }
@@ -291,7 +290,10 @@ pub fn read(bytes: &[u8], source: &str) -> Result<Px4Frame, Px4Error> {
         {
             return Err(r.err(
                 &p("CT"),
-                format!("{c}: the thrust coefficient must be positive"),
+                format!(
+                    "{}: the thrust coefficient must be positive",
+                    shorten(&c.to_string())
+                ),
             ));
         }
         if ct.is_none() {

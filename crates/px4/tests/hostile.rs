@@ -239,3 +239,31 @@ fn arbitrary_bytes_never_panic() {
         let _ = read(&input, "fuzz").map(|f| f.rotors.len());
     }
 }
+
+#[test]
+fn long_values_are_quoted_short() {
+    let huge = format!("{}e30", "9".repeat(40));
+    let cases = [
+        (
+            "COUNT 4",
+            format!("COUNT {huge}"),
+            "f:1: CA_ROTOR_COUNT: 9999",
+        ),
+        (
+            "PX 0.15",
+            format!("PX 0.15\nparam set-default CA_ROTOR0_CT -{huge}"),
+            "f:3: CA_ROTOR0_CT: -9999",
+        ),
+        (
+            "PX 0.15",
+            format!("PX 0.15\n# rotorproof-exact CA_ROTOR0_PX = {huge} + {huge}√2"),
+            "f:3: CA_ROTOR0_PX: ",
+        ),
+    ];
+    for (from, to, want) in cases {
+        let e = read(&replaced(from, &to), "f").unwrap_err().to_string();
+        assert!(e.len() < 200 && e.starts_with(want), "{e}");
+    }
+    let e = read(&replaced("COUNT 4", &format!("COUNT {huge}")), "f").unwrap_err();
+    assert!(e.problem.ends_with("is out of range"), "{e}");
+}
