@@ -95,6 +95,7 @@ pub enum Command {
     /// The certificate and the model to bind it to (`--model`).
     CheckCert(PathBuf, Option<PathBuf>),
     Audit,
+    Survey(SurveyArgs),
     ImportPx4(ImportPx4Args),
     /// The model file to export.
     ExportPx4(PathBuf),
@@ -144,6 +145,9 @@ enum Sub {
     /// Which rotor failures the aircraft compensates, and the MRAC conditions (A1)–(A4) at
     /// every operating condition of the envelope
     Verify(VerifyCli),
+    /// Several frames side by side: compensable patterns by failures and the thrust-to-weight
+    /// that survives any k failures
+    Survey(SurveyCli),
     /// Prove the K_p minor signs over condition families (Sturm, Bernstein); write a
     /// certificate
     Prove(ProveCli),
@@ -167,6 +171,27 @@ enum Sub {
         #[arg(value_enum)]
         shell: Shell,
     },
+}
+
+/// `survey`'s arguments: the engine's request and how to render it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SurveyArgs {
+    pub request: rotorproof_engine::SurveyRequest,
+    pub json: bool,
+}
+
+#[derive(Args, Debug)]
+#[command(args_override_self = true)]
+struct SurveyCli {
+    /// Model files, in the order of the table's rows
+    #[arg(value_name = "MODEL.json", required = true, value_parser = path)]
+    models: Vec<PathBuf>,
+    /// Patterns of up to K failed rotors, the same for every frame
+    #[arg(long, value_name = "K", value_parser = whole, default_value_t = 2)]
+    max_failures: usize,
+    /// Print one JSON object instead of the Markdown table
+    #[arg(long)]
+    json: bool,
 }
 
 #[derive(Args, Debug)]
@@ -626,6 +651,13 @@ fn into_command(sub: Sub) -> Result<Command, Shell> {
             compensated: p.compensated,
         }),
         Sub::CheckCert(c) => Command::CheckCert(c.cert, c.model),
+        Sub::Survey(v) => Command::Survey(SurveyArgs {
+            request: rotorproof_engine::SurveyRequest {
+                models: v.models,
+                max_failures: v.max_failures,
+            },
+            json: v.json,
+        }),
         Sub::Generate(g) => Command::Generate(GenerateArgs {
             model: g.model,
             scheme: g.scheme,

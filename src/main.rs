@@ -12,6 +12,7 @@ mod prove;
 mod report;
 mod request;
 mod simulate;
+mod survey;
 
 use rotorproof_engine::{self as engine, EngineError, Outcome};
 use std::process::ExitCode;
@@ -109,6 +110,22 @@ fn run(cmd: cli::Command) -> Exit {
             Ok(r) => {
                 let lines: String = r.written.iter().map(|p| format!("wrote {p}\n")).collect();
                 print_out(&report::fit(&lines));
+                r.outcome.into()
+            }
+            Err(e) => bad(&e),
+        },
+        cli::Command::Survey(args) => match engine::survey(&args.request, &bar) {
+            Ok(r) => {
+                drop(bar);
+                let text = if args.json {
+                    match serde_json::to_string_pretty(&r) {
+                        Ok(json) => json + "\n",
+                        Err(e) => return bad(&EngineError::input(e)),
+                    }
+                } else {
+                    survey::markdown(&r)
+                };
+                print_out(&text);
                 r.outcome.into()
             }
             Err(e) => bad(&e),

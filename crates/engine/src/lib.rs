@@ -1,7 +1,7 @@
 //! The rotorproof engine: the library facade over the analysis crates. Each
 //! subcommand of the binary is one function from a typed request to a typed
-//! report — [`verify()`], [`prove()`], [`check_cert()`], [`generate()`],
-//! [`simulate()`], [`audit()`] — and this crate owns the policy between the
+//! report — [`verify()`], [`survey()`], [`prove()`], [`check_cert()`], [`generate()`],
+//! [`simulate()`], [`audit()`], the flight-stack [`import`]s and exports — and this crate owns the policy between the
 //! crates below it: which analyses `verify` runs, its expectation checks and
 //! its proof of a stated K_p sign pattern over the `prove` families, the prove
 //! range policy (a request field, else the model's `proof` object, else the
@@ -51,6 +51,7 @@ mod prove;
 mod rebind;
 mod schema;
 mod simulate;
+mod survey;
 mod verify;
 
 pub use audit::{AuditClaim, AuditReport, audit};
@@ -66,6 +67,7 @@ pub use simulate::{
     Acceptance, LINKED, PerOutput, RunMetrics, SimulateReport, SimulateRequest, SimulateSummary,
     simulate,
 };
+pub use survey::{MAX_SURVEY_MODELS, SurveyReport, SurveyRequest, SurveyRow, survey};
 pub use verify::{
     AirframeDoc, AngleDoc, AssumptionsDoc, CompensatedDoc, CompensationDoc,
     ConditionDistributorDoc, ConditionDoc, DistributorDoc, DistributorRowDoc, EffectivenessDoc,

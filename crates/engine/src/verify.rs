@@ -185,7 +185,7 @@ pub struct ExactValue {
 }
 
 impl ExactValue {
-    fn of(x: &Q23) -> ExactValue {
+    pub fn of(x: &Q23) -> ExactValue {
         ExactValue {
             exact: x.to_string(),
             value: x.to_f64(),
