@@ -86,6 +86,9 @@ pub struct Inertia {
 pub struct Drag {
     pub c_t: String,
     pub c_r: String,
+    /// `per_mass` for −(c_t/m)·ξ̇; absent: the default −c_t·ξ̇.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub law: Option<String>,
 }
 
 /// Exact text of a rational: a decimal when it terminates, else "p/q".
@@ -144,6 +147,7 @@ impl ModelFile {
             drag: Drag {
                 c_t: exact_q(&a.c_t),
                 c_r: exact_q(&a.c_r),
+                law: a.drag_per_mass.then(|| "per_mass".to_string()),
             },
             g: exact_q(&a.g),
         })

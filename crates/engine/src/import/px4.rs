@@ -248,6 +248,7 @@ pub fn import_px4(req: &ImportPx4Request) -> Result<ImportReport, EngineError> {
         drag: Drag {
             c_t: DEFAULT_DRAG[0].to_string(),
             c_r: DEFAULT_DRAG[1].to_string(),
+            law: None,
         },
         g: DEFAULT_G.to_string(),
     };
