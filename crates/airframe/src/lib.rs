@@ -1,7 +1,8 @@
-//! Airframe models: what a multirotor is (rotor geometry and spins, mass,
-//! inertia, drag, thrust limit, the operating envelope its controller must
-//! cover, the designer's stated expectations), read from
-//! model files (JSON) or built from a named family (`quad`, `hexa`, `octo`,
+//! Airframe models: what a multirotor is (rotor geometry and spins, each
+//! rotor's motor — c_m and thrust range [f_min, f_max] —, mass, inertia, drag,
+//! the operating envelope its controller must cover, the designer's stated
+//! expectations), read from model files (JSON) or built from a named family
+//! (`quad`, `hexa`, `octo`,
 //! `dodeca` and an arrangement string), and the exact effectiveness matrix C_a
 //! derived from that geometry.
 //!
@@ -9,11 +10,14 @@
 //! file are read exactly, never through a double); rotor positions and thrust
 //! directions are exact in Q(√2,√3) (explicit positions and distributor
 //! entries may be written as `verify` prints such numbers, "5√2/8"); a
-//! constructed [`Airframe`] has been validated (4..=16 rotors, distinct
-//! positions, positive mass, inertia, c_m, g and thrust limit), so later
-//! stages never re-check it. A bad model yields a [`rotorproof_json::PathError`]
-//! naming the JSON path and the problem. Names the dissertation
-//! uses for arrangements resolve to the real arrangement with a visible
+//! constructed [`Airframe`] has been validated (4..=16 rotors; positive mass,
+//! inertia, c_m, g and thrust limits; a thrust limit on every rotor or on none;
+//! f_min ≤ 0, and negative only with an f_max), so later stages never re-check
+//! it. Coincident hubs are allowed: a coaxial pair is two columns of C_a that
+//! differ only in the yaw entry. [`ModelFile`] writes an airframe with explicit
+//! geometry back as a model file that [`parse_model`] reads to the same
+//! rotors. A bad model yields a [`rotorproof_json::PathError`] naming the JSON
+//! path and the problem. Names the dissertation uses for arrangements resolve to the real arrangement with a visible
 //! [`Alias`] note; nothing the user wrote is changed silently. Envelope
 //! conditions are kept exactly as written (degrees, half-angle tangents,
 //! speeds); turning them into exact operating points is the design stage's job.
