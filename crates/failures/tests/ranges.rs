@@ -95,7 +95,7 @@ fn frames() -> Vec<(String, Airframe)> {
 fn verdicts_with_ranges_agree_with_the_line_oracle() {
     for (name, a) in frames() {
         let analysis = analyze(&a, 2).unwrap();
-        for v in analysis.verdicts.iter().filter(|v| v.pattern.len() >= 1) {
+        for v in analysis.verdicts.iter().filter(|v| !v.pattern.is_empty()) {
             assert_eq!(v.compensable, oracle(&a, v.pattern), "{name} {}", v.pattern);
         }
     }
@@ -108,7 +108,7 @@ fn thresholds_are_exact_from_both_sides() {
     for (name, a) in frames() {
         let analysis = analyze(&a, 2).unwrap();
         let own = ttw(&a);
-        for v in analysis.verdicts.iter().filter(|v| v.pattern.len() >= 1) {
+        for v in analysis.verdicts.iter().filter(|v| !v.pattern.is_empty()) {
             let Some(t) = &v.min_thrust_to_weight else {
                 // Never compensable: not even with motors a thousand times larger.
                 assert!(
