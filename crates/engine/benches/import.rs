@@ -18,7 +18,10 @@ fn decide(a: &rotorproof_airframe::Airframe) -> usize {
 }
 
 fn px4(file: &str) -> usize {
-    let path = format!("{}/../../models/real/px4/{file}", env!("CARGO_MANIFEST_DIR"));
+    let path = format!(
+        "{}/../../models/real/px4/{file}",
+        env!("CARGO_MANIFEST_DIR")
+    );
     let report = import_px4(&ImportPx4Request::new(Px4Input::File(path.into()))).expect("imports");
     decide(&parse_model(&report.model).expect("an imported model parses"))
 }
