@@ -73,38 +73,15 @@ fn the_printed_reversible_threshold_separates_the_verdicts() {
 
 #[test]
 fn reversible_needs_a_thrust_limit_and_a_fraction_in_range() {
-    let cases: [(&[&str], &str); 3] = [
-        (
-            &["verify", "hexa", "NPNPNP", "--reversible", "1/2"],
-            "--reversible: rotor 1 has no f_max",
-        ),
-        (
-            &[
-                "verify",
-                "hexa",
-                "NPNPNP",
-                "--f-max",
-                "10",
-                "--reversible",
-                "3/2",
-            ],
-            "must lie in [0, 1]",
-        ),
-        (
-            &[
-                "verify",
-                "hexa",
-                "NPNPNP",
-                "--f-max",
-                "10",
-                "--reversible",
-                "-1",
-            ],
-            "must lie in [0, 1]",
-        ),
+    let cases = [
+        ("--reversible 1/2", "--reversible: rotor 1 has no f_max"),
+        ("--f-max 10 --reversible 3/2", "must lie in [0, 1]"),
+        ("--f-max 10 --reversible -1", "must lie in [0, 1]"),
     ];
-    for (args, want) in cases {
-        let o = common::rotorproof(args);
+    for (flags, want) in cases {
+        let mut args = vec!["verify", "hexa", "NPNPNP"];
+        args.extend(flags.split(' '));
+        let o = common::rotorproof(&args);
         let err = common::stderr(&o);
         assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
         assert!(

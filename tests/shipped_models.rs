@@ -5,21 +5,13 @@
 
 mod common;
 
-fn model_files(dir: &str) -> Vec<String> {
-    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/");
-    let mut v: Vec<String> = std::fs::read_dir(format!("{root}{dir}"))
-        .unwrap()
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "json"))
-        .map(|p| format!("{dir}/{}", p.file_name().unwrap().to_string_lossy()))
-        .collect();
-    v.sort();
-    v
-}
-
 #[test]
 fn every_shipped_model_verifies() {
-    let all: Vec<String> = [model_files("models"), model_files("models/real")].concat();
+    let all: Vec<String> = [
+        common::model_files("models"),
+        common::model_files("models/real"),
+    ]
+    .concat();
     assert!(all.len() >= 10, "{all:?}");
     for m in &all {
         let o = common::rotorproof(&["verify", m]);

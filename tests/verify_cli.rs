@@ -6,15 +6,7 @@ use rotorproof_field::{Field, OrderedField, Q, Q23};
 use serde_json::Value;
 
 fn models() -> Vec<String> {
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/models");
-    let mut v: Vec<String> = std::fs::read_dir(dir)
-        .unwrap()
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "json"))
-        .map(|p| format!("models/{}", p.file_name().unwrap().to_string_lossy()))
-        .collect();
-    v.sort();
-    v
+    common::model_files("models")
 }
 
 fn is_pattern(p: &Value, n: u64) -> bool {

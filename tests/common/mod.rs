@@ -22,6 +22,19 @@ pub fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
+/// The `*.json` files of a directory of the checkout, as relative paths, sorted.
+pub fn model_files(dir: &str) -> Vec<String> {
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/");
+    let mut v: Vec<String> = std::fs::read_dir(format!("{root}{dir}"))
+        .unwrap()
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "json"))
+        .map(|p| format!("{dir}/{}", p.file_name().unwrap().to_string_lossy()))
+        .collect();
+    v.sort();
+    v
+}
+
 /// `verify … --json`, parsed.
 pub fn verify_json(args: &[&str]) -> serde_json::Value {
     let mut all = vec!["verify"];
