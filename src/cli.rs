@@ -93,6 +93,8 @@ pub enum Command {
     /// The certificate and the model to bind it to (`--model`).
     CheckCert(PathBuf, Option<PathBuf>),
     Audit,
+    ImportArdupilot(crate::flightstack_ardupilot::ImportArgs),
+    ExportArdupilot(crate::flightstack_ardupilot::ExportArgs),
 }
 
 /// What the command line asks for.
@@ -151,6 +153,10 @@ enum Sub {
     Simulate(SimulateCli),
     /// Where the dissertation's matrices differ from the derivation
     Audit,
+    /// Write a model file from a flight stack's airframe
+    Import(ImportCli),
+    /// Write a flight stack's airframe from a model file
+    Export(ExportCli),
     /// Print a shell completion script to stdout, e.g. `rotorproof completions bash >
     /// ~/.local/share/bash-completion/completions/rotorproof`
     Completions {
@@ -158,6 +164,30 @@ enum Sub {
         #[arg(value_enum)]
         shell: Shell,
     },
+}
+
+#[derive(Args, Debug)]
+struct ImportCli {
+    #[command(subcommand)]
+    cmd: ImportCmd,
+}
+
+#[derive(Subcommand, Debug)]
+enum ImportCmd {
+    /// An ArduPilot frame: CLASS/TYPE from AP_MotorsMatrix's table, or a FRAME_CLASS 15 script
+    Ardupilot(crate::flightstack_ardupilot::ImportCli),
+}
+
+#[derive(Args, Debug)]
+struct ExportCli {
+    #[command(subcommand)]
+    cmd: ExportCmd,
+}
+
+#[derive(Subcommand, Debug)]
+enum ExportCmd {
+    /// A Lua script for ArduPilot's FRAME_CLASS 15 (MotorsMatrix:add_motor_raw per rotor)
+    Ardupilot(crate::flightstack_ardupilot::ExportCli),
 }
 
 #[derive(Args, Debug)]
@@ -343,17 +373,17 @@ struct SimulateCli {
 // Value parsers: each message names the problem; the one-line renderer puts the option first.
 
 /// Any UTF-8 text (clap refuses a non-UTF-8 argument before this runs).
-fn text(s: &str) -> Result<String, String> {
+pub(crate) fn text(s: &str) -> Result<String, String> {
     Ok(s.to_string())
 }
 
 /// A path, as UTF-8 text: a non-UTF-8 argument is a usage error everywhere.
-fn path(s: &str) -> Result<PathBuf, String> {
+pub(crate) fn path(s: &str) -> Result<PathBuf, String> {
     Ok(PathBuf::from(s))
 }
 
 /// A number's exact value, its text within [`NumberLimits::INPUT`].
-fn exact(s: &str) -> Result<Q, String> {
+pub(crate) fn exact(s: &str) -> Result<Q, String> {
     Q::parse_within(s, &NumberLimits::INPUT).map_err(|e| e.to_string())
 }
 
@@ -362,7 +392,7 @@ fn real(s: &str) -> Result<f64, String> {
     Ok(exact(s)?.to_f64())
 }
 
-fn positive_exact(s: &str) -> Result<Q, String> {
+pub(crate) fn positive_exact(s: &str) -> Result<Q, String> {
     let q = exact(s)?;
     if q.is_positive() {
         Ok(q)
@@ -542,6 +572,12 @@ fn into_command(sub: Sub) -> Result<Command, Shell> {
             allow_noncompensable: s.allow_noncompensable,
         }),
         Sub::Audit => Command::Audit,
+        Sub::Import(i) => match i.cmd {
+            ImportCmd::Ardupilot(a) => Command::ImportArdupilot(a.into()),
+        },
+        Sub::Export(e) => match e.cmd {
+            ExportCmd::Ardupilot(a) => Command::ExportArdupilot(a.into()),
+        },
         Sub::Completions { shell } => return Err(shell),
     })
 }
@@ -615,6 +651,8 @@ fn missing_hint(sub: &str) -> Option<&'static str> {
         "generate" => "give a model file",
         "simulate" => "give a model file and a scenario file",
         "completions" => "give a shell: bash, zsh, fish, elvish or powershell",
+        "import" => "give a flight stack (ardupilot) and its frame, e.g. import ardupilot OCTA/X",
+        "export" => "give a flight stack (ardupilot) and a model file",
         _ => return None,
     })
 }

@@ -6,6 +6,7 @@
 //! engine writes the other outputs.
 
 mod cli;
+mod flightstack_ardupilot;
 mod progress;
 mod prove;
 mod report;
@@ -62,7 +63,7 @@ impl From<Outcome> for Exit {
 }
 
 /// An engine error: one line on stderr, exit 2.
-fn bad(e: &EngineError) -> Exit {
+pub(crate) fn bad(e: &EngineError) -> Exit {
     eprintln!("error: {e}");
     Exit::BadInput
 }
@@ -112,6 +113,8 @@ fn run(cmd: cli::Command) -> Exit {
             }
             Err(e) => bad(&e),
         },
+        cli::Command::ImportArdupilot(args) => flightstack_ardupilot::run_import(&args, quiet),
+        cli::Command::ExportArdupilot(args) => flightstack_ardupilot::run_export(&args, quiet),
         cli::Command::Audit => match engine::audit(&bar) {
             Ok(r) => {
                 print_out(&report::audit_text(&r.findings));

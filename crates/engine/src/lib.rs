@@ -45,6 +45,7 @@
 mod audit;
 mod error;
 mod generate;
+pub mod import;
 mod progress;
 mod prove;
 mod rebind;

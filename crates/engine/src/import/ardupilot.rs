@@ -1,0 +1,455 @@
+//! `import ardupilot` (a CLASS/TYPE of ArduPilot's frame table, or a FRAME_CLASS 15
+//! script) and `export ardupilot` (a FRAME_CLASS 15 script from a model file).
+
+use super::ImportReport;
+use crate::EngineError;
+use rotorproof_airframe::Spin;
+use rotorproof_ardupilot::frame::{self, Position};
+use rotorproof_ardupilot::lua::{self, ExportRotor};
+use rotorproof_field::{Field, OrderedField, Q, Q23, quote};
+use serde::Serialize;
+use std::path::PathBuf;
+
+/// Where the frame comes from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ArdupilotSource {
+    /// `CLASS/TYPE` by name or number (`OCTAQUAD/X`, `4/1`).
+    Table(String),
+    /// A FRAME_CLASS 15 script (`MotorsMatrix:add_motor_raw` calls).
+    Script(PathBuf),
+}
+
+/// What `import ardupilot` is asked. `None` values take the stated defaults (announced
+/// in the notes and written into the model's description).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ArdupilotImportRequest {
+    pub source: ArdupilotSource,
+    /// Arm length in m (> 0): required for a table frame; for a script the length of a
+    /// factor 1 (default: the script's `-- rotorproof-scale:` line).
+    pub arm_length: Option<Q>,
+    pub mass: Option<Q>,
+    pub inertia: Option<[Q; 3]>,
+    pub f_max: Option<Q>,
+    pub c_m: Option<Q>,
+    pub name: Option<String>,
+}
+
+impl ArdupilotImportRequest {
+    pub fn new(source: ArdupilotSource) -> ArdupilotImportRequest {
+        ArdupilotImportRequest {
+            source,
+            arm_length: None,
+            mass: None,
+            inertia: None,
+            f_max: None,
+            c_m: None,
+            name: None,
+        }
+    }
+}
+
+/// What `export ardupilot` is asked.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ArdupilotExportRequest {
+    pub model: PathBuf,
+}
+
+/// The script and what the export decided.
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+pub struct ArdupilotExportReport {
+    /// The Lua script (FRAME_CLASS 15).
+    pub script: String,
+    pub notes: Vec<String>,
+}
+
+/// The source file and commit the table was transcribed from.
+const TABLE_SOURCE: &str = "ArduPilot/ardupilot libraries/AP_Motors/AP_MotorsMatrix.cpp at \
+                            0189a4b1937118d69c43b8d171f93d28b6681e8f";
+
+/// Table 6.1 of the dissertation: the defaults of values ArduPilot does not store.
+const DEFAULT_MASS: &str = "2";
+const DEFAULT_INERTIA: [&str; 3] = ["0.005", "0.005", "0.009"];
+const DEFAULT_C_M: &str = "0.0025";
+const DRAG_C_T: &str = "0.25";
+const DRAG_C_R: &str = "0.001";
+const G: &str = "9.8";
+
+// The model file as written (serde, field order = file order). MERGE: the lead's
+// `rotorproof_airframe::ModelFile` replaces these types once it is on main.
+#[derive(Serialize)]
+struct ModelOut {
+    name: String,
+    description: String,
+    frame: FrameOut,
+    spins: String,
+    testing_order: Vec<usize>,
+    c_m: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    f_max: Option<String>,
+    mass: String,
+    inertia: InertiaOut,
+    drag: DragOut,
+    g: String,
+}
+
+#[derive(Serialize)]
+struct FrameOut {
+    explicit: Vec<PosOut>,
+}
+
+#[derive(Serialize)]
+#[serde(untagged)]
+enum PosOut {
+    Polar { r: String, deg: i64 },
+    Cartesian { x: String, y: String },
+}
+
+#[derive(Serialize)]
+#[allow(non_snake_case)]
+struct InertiaOut {
+    J_x: String,
+    J_y: String,
+    J_z: String,
+}
+
+#[derive(Serialize)]
+struct DragOut {
+    c_t: String,
+    c_r: String,
+}
+
+fn positive(q: &Q, flag: &str) -> Result<(), EngineError> {
+    if q.is_positive() {
+        Ok(())
+    } else {
+        Err(EngineError::Input(format!(
+            "{flag}: must be positive (got {q})"
+        )))
+    }
+}
+
+fn q(text: &str) -> Q {
+    Q::parse(text).unwrap_or_else(|_| Q::from(0))
+}
+
+/// The physical values: flags, else the defaults (each default a note).
+struct Physical {
+    mass: Q,
+    inertia: [Q; 3],
+    c_m: Q,
+    f_max: Option<Q>,
+    defaults: Vec<String>,
+}
+
+fn physical(req: &ArdupilotImportRequest) -> Result<Physical, EngineError> {
+    let mut defaults = Vec::new();
+    let mass = match &req.mass {
+        Some(m) => {
+            positive(m, "--mass")?;
+            m.clone()
+        }
+        None => {
+            defaults.push(format!("mass {DEFAULT_MASS} kg"));
+            q(DEFAULT_MASS)
+        }
+    };
+    let inertia = match &req.inertia {
+        Some(j) => {
+            for (v, n) in j.iter().zip(["J_x", "J_y", "J_z"]) {
+                positive(v, &format!("--inertia {n}"))?;
+            }
+            j.clone()
+        }
+        None => {
+            defaults.push(format!(
+                "inertia J_x, J_y, J_z = {} kg·m²",
+                DEFAULT_INERTIA.join(", ")
+            ));
+            DEFAULT_INERTIA.map(q)
+        }
+    };
+    let c_m = match &req.c_m {
+        Some(c) => {
+            positive(c, "--c-m")?;
+            c.clone()
+        }
+        None => {
+            defaults.push(format!("c_m {DEFAULT_C_M}"));
+            q(DEFAULT_C_M)
+        }
+    };
+    if let Some(f) = &req.f_max {
+        positive(f, "--f-max")?;
+    } else {
+        defaults.push("no thrust limit (thrusts in [0, ∞); give --f-max N)".to_string());
+    }
+    defaults.push(format!("drag c_t {DRAG_C_T}, c_r {DRAG_C_R}, g {G}"));
+    Ok(Physical {
+        mass,
+        inertia,
+        c_m,
+        f_max: req.f_max.clone(),
+        defaults,
+    })
+}
+
+fn read_limited(path: &std::path::Path) -> Result<String, EngineError> {
+    let meta = std::fs::metadata(path).map_err(|e| EngineError::read(path, e))?;
+    if meta.len() > lua::MAX_SCRIPT_BYTES as u64 {
+        return Err(EngineError::Input(format!(
+            "{}: {} bytes; the limit is {} bytes",
+            path.display(),
+            meta.len(),
+            lua::MAX_SCRIPT_BYTES
+        )));
+    }
+    let bytes = std::fs::read(path).map_err(|e| EngineError::read(path, e))?;
+    String::from_utf8(bytes)
+        .map_err(|_| EngineError::Input(format!("{}: not UTF-8 text", path.display())))
+}
+
+/// Runs `import ardupilot`.
+pub fn import_ardupilot(req: &ArdupilotImportRequest) -> Result<ImportReport, EngineError> {
+    if let Some(a) = &req.arm_length {
+        positive(a, "--arm-length")?;
+    }
+    let phys = physical(req)?;
+    let mut notes = Vec::new();
+    let (default_name, source_text, positions, spins, orders, ignored) = match &req.source {
+        ArdupilotSource::Table(spec) => {
+            let found = frame::lookup(spec).map_err(EngineError::input)?;
+            let arm = req.arm_length.clone().ok_or_else(|| {
+                EngineError::Input(format!(
+                    "{}: --arm-length is required (ArduPilot's table has angles, no lengths)",
+                    found.label()
+                ))
+            })?;
+            let g = frame::geometry(&found, &arm).map_err(EngineError::input)?;
+            let type_number = rotorproof_ardupilot::table::TYPE_NUMBERS
+                .iter()
+                .find(|(n, _)| *n == found.type_name)
+                .map_or(0, |&(_, k)| k);
+            if found.frame.types.is_empty() {
+                notes.push(format!(
+                    "{}: ArduPilot uses its default {} layout for this FRAME_TYPE",
+                    found.label(),
+                    found.class.name
+                ));
+            }
+            notes.extend(g.notes.iter().cloned());
+            let positions = g
+                .motors
+                .iter()
+                .map(|m| match &m.position {
+                    Position::Polar { r, deg } => PosOut::Polar {
+                        r: r.to_decimal_string(),
+                        deg: *deg,
+                    },
+                    Position::Cartesian { x, y } => PosOut::Cartesian {
+                        x: x.to_decimal_string(),
+                        y: y.to_decimal_string(),
+                    },
+                })
+                .collect();
+            let spins: String = g
+                .motors
+                .iter()
+                .map(|m| if m.ccw { 'P' } else { 'N' })
+                .collect();
+            let orders = g.motors.iter().map(|m| m.testing_order).collect();
+            let text = format!(
+                "{} (FRAME_CLASS {}, FRAME_TYPE {type_number}) from {TABLE_SOURCE}, arm {} m",
+                found.label(),
+                found.class.number,
+                arm.to_decimal_string()
+            );
+            (
+                format!("ArduPilot {}", found.label()),
+                text,
+                positions,
+                spins,
+                orders,
+                0,
+            )
+        }
+        ArdupilotSource::Script(path) => {
+            let shown = path.display().to_string();
+            let text = read_limited(path)?;
+            let script =
+                lua::read_script(&text).map_err(|e| EngineError::Input(format!("{shown}: {e}")))?;
+            let scale: Q23 = match (&req.arm_length, &script.scale) {
+                (Some(a), _) => Q23::from(a.clone()),
+                (None, Some(s)) => s.clone(),
+                (None, None) => {
+                    return Err(EngineError::Input(format!(
+                        "{shown}: --arm-length is required (the script's factors carry no length \
+                         and it has no '-- rotorproof-scale:' line)"
+                    )));
+                }
+            };
+            let mag = script.motors[0].yaw.abs();
+            if let Some(m) = script.motors.iter().find(|m| m.yaw.abs() != mag) {
+                return Err(EngineError::Input(format!(
+                    "{shown}: line {}: yaw factor {} differs in size from motor 0's {}: a \
+                     per-rotor c_m is needed, which this importer does not write",
+                    m.line, m.yaw, mag
+                )));
+            }
+            if let Some(r) = &script.rotation_deg {
+                notes.push(frame::rotation_note(&shown, r));
+            }
+            if script.inexact > 0 {
+                notes.push(format!(
+                    "{shown}: {} factor(s) without an exact comment were read as the decimals they \
+                     spell (0.7071067811865476 is not √2/2): the geometry is that rational \
+                     approximation",
+                    script.inexact
+                ));
+            }
+            if script.ignored > 0 {
+                notes.push(format!(
+                    "{shown}: {} statement(s) that set up no motor were ignored",
+                    script.ignored
+                ));
+            }
+            let positions = script
+                .motors
+                .iter()
+                .map(|m| PosOut::Cartesian {
+                    x: (scale.clone() * m.pitch.clone()).to_string(),
+                    y: (scale.clone() * m.roll.clone()).to_string(),
+                })
+                .collect();
+            let spins = script
+                .motors
+                .iter()
+                .map(|m| if m.yaw.is_positive() { 'P' } else { 'N' })
+                .collect();
+            let orders = script.motors.iter().map(|m| m.testing_order).collect();
+            let label = script.frame_string.clone().unwrap_or_else(|| {
+                path.file_name()
+                    .map_or(shown.clone(), |f| f.to_string_lossy().into_owned())
+            });
+            (
+                format!("ArduPilot script {label}"),
+                format!(
+                    "the FRAME_CLASS 15 script {} (frame string {}), a factor of 1 = {scale} m",
+                    path.file_name()
+                        .map_or(shown.clone(), |f| f.to_string_lossy().into_owned()),
+                    quote(&label)
+                ),
+                positions,
+                spins,
+                orders,
+                script.ignored,
+            )
+        }
+    };
+    let defaults = if phys.defaults.is_empty() {
+        String::new()
+    } else {
+        format!(
+            " Defaults (not in ArduPilot's data): {}.",
+            phys.defaults.join("; ")
+        )
+    };
+    for d in &phys.defaults {
+        notes.push(format!("default: {d}"));
+    }
+    notes.push(
+        "conversion: angle a clockwise from the nose → deg = −a counter-clockwise from x_B \
+         (x forward, y left); yaw factor +1 (CCW) → P, −1 (CW) → N; rotor j = ArduPilot motor j"
+            .to_string(),
+    );
+    let decisions: Vec<&String> = notes
+        .iter()
+        .filter(|n| !n.starts_with("default:") && !n.starts_with("conversion:"))
+        .collect();
+    let description = format!(
+        "Imported by rotorproof import ardupilot: {source_text}. Rotor j = ArduPilot motor j; \
+         ArduPilot's angle a clockwise from the nose is deg = -a here (x forward, y left); \
+         yaw factor +1 (CCW) is P, -1 (CW) is N; testing_order is ArduPilot's.{}{defaults}",
+        decisions
+            .iter()
+            .map(|n| format!(" {n}."))
+            .collect::<String>()
+    );
+    let model = ModelOut {
+        name: req.name.clone().unwrap_or(default_name),
+        description,
+        frame: FrameOut {
+            explicit: positions,
+        },
+        spins,
+        testing_order: orders,
+        c_m: phys.c_m.to_decimal_string(),
+        f_max: phys.f_max.as_ref().map(Q::to_decimal_string),
+        mass: phys.mass.to_decimal_string(),
+        inertia: InertiaOut {
+            J_x: phys.inertia[0].to_decimal_string(),
+            J_y: phys.inertia[1].to_decimal_string(),
+            J_z: phys.inertia[2].to_decimal_string(),
+        },
+        drag: DragOut {
+            c_t: DRAG_C_T.into(),
+            c_r: DRAG_C_R.into(),
+        },
+        g: G.into(),
+    };
+    let text = serde_json::to_string_pretty(&model).map_err(EngineError::input)? + "\n";
+    Ok(ImportReport {
+        model: text,
+        notes,
+        ignored,
+    })
+}
+
+/// Runs `export ardupilot`.
+pub fn export_ardupilot(
+    req: &ArdupilotExportRequest,
+) -> Result<ArdupilotExportReport, EngineError> {
+    let airframe = crate::verify::load_file(&req.model)?;
+    let shown = req.model.display().to_string();
+    if let Some(i) = airframe
+        .rotors
+        .iter()
+        .position(|r| !(r.thrust_dir[0].is_zero() && r.thrust_dir[1].is_zero()))
+    {
+        return Err(EngineError::Input(format!(
+            "{shown}: rotor {} is tilted: ArduPilot's motor matrix has no thrust direction",
+            i + 1
+        )));
+    }
+    // MERGE: the model's testing_order (Airframe.testing_order) once the lead's airframe
+    // change is on main; until then the rotor numbers.
+    let orders: Vec<usize> = (1..=airframe.rotors.len()).collect();
+    let rotors: Vec<ExportRotor> = airframe
+        .rotors
+        .iter()
+        .zip(&orders)
+        .map(|(r, &o)| ExportRotor {
+            x: r.x.clone(),
+            y: r.y.clone(),
+            ccw: r.spin == Spin::P,
+            testing_order: o,
+        })
+        .collect();
+    let mut notes = vec![format!(
+        "{shown}: {} rotors; one c_m ({}) for all, so every yaw factor is ±1",
+        rotors.len(),
+        airframe.c_m
+    )];
+    let (s, radius) = lua::scale(&rotors);
+    notes.push(format!(
+        "factors are positions divided by s = {s} m ({}); ArduPilot normalises each axis",
+        if radius {
+            "the largest rotor distance"
+        } else {
+            "the largest |x| or |y|"
+        }
+    ));
+    Ok(ArdupilotExportReport {
+        script: lua::write_script(&airframe.name, &rotors),
+        notes,
+    })
+}

@@ -1,0 +1,219 @@
+//! `import ardupilot` and `export ardupilot`: their clap definitions, the request they
+//! build and the printing (model or script on stdout or in `--out`, notes on stderr).
+
+use crate::Exit;
+use crate::cli::{exact, path, positive_exact, text};
+use clap::Args;
+use rotorproof_engine::import::{
+    ArdupilotExportRequest, ArdupilotImportRequest, ArdupilotSource, export_ardupilot,
+    import_ardupilot,
+};
+use rotorproof_field::{OrderedField, Q, quote};
+use std::path::PathBuf;
+
+/// `import ardupilot` as parsed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ImportArgs {
+    pub request: ArdupilotImportRequest,
+    pub out: Option<PathBuf>,
+    pub force: bool,
+}
+
+/// `export ardupilot` as parsed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExportArgs {
+    pub model: PathBuf,
+    pub out: Option<PathBuf>,
+    pub force: bool,
+}
+
+#[derive(Args, Debug)]
+#[command(
+    args_override_self = true,
+    after_help = "Conversion: ArduPilot's angle a clockwise from the nose becomes deg = -a \
+                  counter-clockwise from x_B (x forward, y left); yaw factor +1 (CCW) is spin P, \
+                  -1 (CW) is N; rotor j is motor j; the testing order is kept. OCTA's 22.5 deg \
+                  arms are rotated by motor 1's angle (stated in the notes and the model); \
+                  DECA needs sqrt 5 and is refused. Defaults for what ArduPilot does not store \
+                  (mass, inertia, c_m, drag) are announced on stderr and written into the \
+                  model's description."
+)]
+pub struct ImportCli {
+    /// CLASS/TYPE by name or number, as FRAME_CLASS/FRAME_TYPE (OCTAQUAD/X, 4/1)
+    #[arg(value_name = "CLASS/TYPE", value_parser = text, required_unless_present = "script")]
+    frame: Option<String>,
+    /// Read a FRAME_CLASS 15 script (MotorsMatrix:add_motor_raw calls) instead of the table
+    #[arg(long, value_name = "FILE.lua", value_parser = path, conflicts_with = "frame")]
+    script: Option<PathBuf>,
+    /// Arm length in m (required for CLASS/TYPE; for --script the length of a factor 1
+    /// [default: the script's rotorproof-scale line])
+    #[arg(long, value_name = "M", value_parser = positive_exact, allow_hyphen_values = true)]
+    arm_length: Option<Q>,
+    /// Write the model here (refuses an existing file unless --force) [default: stdout]
+    #[arg(long, value_name = "MODEL.json", value_parser = path)]
+    out: Option<PathBuf>,
+    /// Overwrite --out if it exists
+    #[arg(long)]
+    force: bool,
+    /// Mass in kg [default: 2]
+    #[arg(long, value_name = "KG", value_parser = positive_exact, allow_hyphen_values = true)]
+    mass: Option<Q>,
+    /// Inertia J_x,J_y,J_z in kg*m^2 [default: 0.005,0.005,0.009]
+    #[arg(long, value_name = "JX,JY,JZ", value_parser = inertia, allow_hyphen_values = true)]
+    inertia: Option<Inertia>,
+    /// Per-rotor thrust limit in N [default: none, thrusts in [0, inf)]
+    #[arg(long, value_name = "N", value_parser = positive_exact, allow_hyphen_values = true)]
+    f_max: Option<Q>,
+    /// Drag-to-thrust ratio of every rotor [default: 0.0025]
+    #[arg(long, value_name = "C", value_parser = positive_exact, allow_hyphen_values = true)]
+    c_m: Option<Q>,
+    /// The model's name [default: "ArduPilot CLASS/TYPE"]
+    #[arg(long, value_name = "S", value_parser = name)]
+    name: Option<String>,
+}
+
+#[derive(Args, Debug)]
+#[command(args_override_self = true)]
+pub struct ExportCli {
+    /// The model file
+    #[arg(value_name = "MODEL.json", value_parser = path)]
+    model: PathBuf,
+    /// Write the script here (refuses an existing file unless --force) [default: stdout]
+    #[arg(long, value_name = "FILE.lua", value_parser = path)]
+    out: Option<PathBuf>,
+    /// Overwrite --out if it exists
+    #[arg(long)]
+    force: bool,
+}
+
+/// `--inertia` (a newtype: one value).
+#[derive(Debug, Clone)]
+pub struct Inertia([Q; 3]);
+
+fn inertia(s: &str) -> Result<Inertia, String> {
+    let parts: Vec<&str> = s.split(',').collect();
+    if parts.len() != 3 {
+        return Err(format!("{} is not JX,JY,JZ", quote(s)));
+    }
+    let mut out = Vec::new();
+    for (p, n) in parts.iter().zip(["J_x", "J_y", "J_z"]) {
+        let q = exact(p.trim())?;
+        if !q.is_positive() {
+            return Err(format!("{n} must be positive (got {q})"));
+        }
+        out.push(q);
+    }
+    let [a, b, c]: [Q; 3] = out.try_into().map_err(|_| "three values".to_string())?;
+    Ok(Inertia([a, b, c]))
+}
+
+/// A model name: one line, at most 200 characters.
+fn name(s: &str) -> Result<String, String> {
+    if s.trim().is_empty() || s.contains(['\n', '\r']) || s.chars().count() > 200 {
+        return Err(format!(
+            "{} must be one non-empty line of at most 200 characters",
+            quote(s)
+        ));
+    }
+    Ok(s.to_string())
+}
+
+impl From<ImportCli> for ImportArgs {
+    fn from(c: ImportCli) -> ImportArgs {
+        let source = match (c.script, c.frame) {
+            (Some(p), _) => ArdupilotSource::Script(p),
+            (None, f) => ArdupilotSource::Table(f.unwrap_or_default()),
+        };
+        ImportArgs {
+            request: ArdupilotImportRequest {
+                source,
+                arm_length: c.arm_length,
+                mass: c.mass,
+                inertia: c.inertia.map(|i| i.0),
+                f_max: c.f_max,
+                c_m: c.c_m,
+                name: c.name,
+            },
+            out: c.out,
+            force: c.force,
+        }
+    }
+}
+
+impl From<ExportCli> for ExportArgs {
+    fn from(c: ExportCli) -> ExportArgs {
+        ExportArgs {
+            model: c.model,
+            out: c.out,
+            force: c.force,
+        }
+    }
+}
+
+/// Writes `text` to `out` (new file unless `force`) or stdout.
+fn emit(text: &str, out: Option<&PathBuf>, force: bool, quiet: bool) -> Exit {
+    let Some(path) = out else {
+        crate::print_out(text);
+        return Exit::Ok;
+    };
+    use std::io::Write;
+    let file = if force {
+        std::fs::File::create(path)
+    } else {
+        std::fs::OpenOptions::new()
+            .write(true)
+            .create_new(true)
+            .open(path)
+    };
+    let result = file.and_then(|mut f| f.write_all(text.as_bytes()));
+    match result {
+        Ok(()) => {
+            if !quiet {
+                eprintln!("wrote {}", path.display());
+            }
+            Exit::Ok
+        }
+        Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
+            eprintln!(
+                "error: --out {}: exists (give --force to overwrite)",
+                path.display()
+            );
+            Exit::BadInput
+        }
+        Err(e) => {
+            eprintln!("error: --out {}: cannot write: {e}", path.display());
+            Exit::BadInput
+        }
+    }
+}
+
+pub fn run_import(args: &ImportArgs, quiet: bool) -> Exit {
+    match import_ardupilot(&args.request) {
+        Err(e) => crate::bad(&e),
+        Ok(r) => {
+            if !quiet {
+                for n in &r.notes {
+                    eprintln!("note: {n}");
+                }
+            }
+            emit(&r.model, args.out.as_ref(), args.force, quiet)
+        }
+    }
+}
+
+pub fn run_export(args: &ExportArgs, quiet: bool) -> Exit {
+    let req = ArdupilotExportRequest {
+        model: args.model.clone(),
+    };
+    match export_ardupilot(&req) {
+        Err(e) => crate::bad(&e),
+        Ok(r) => {
+            if !quiet {
+                for n in &r.notes {
+                    eprintln!("note: {n}");
+                }
+            }
+            emit(&r.script, args.out.as_ref(), args.force, quiet)
+        }
+    }
+}
