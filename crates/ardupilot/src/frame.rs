@@ -192,6 +192,13 @@ pub fn geometry(found: &Found, arm: &Q) -> Result<Geometry, Error> {
     let label = found.label();
     let defs = found.frame.motors;
     let mut notes = Vec::new();
+    if defs.iter().any(|d| matches!(d, MotorDef::RollPitch { .. })) {
+        return Err(Error(format!(
+            "{label}: roll and pitch angles differ per motor (a V-tail: tilted rear motors, no \
+             yaw torque on the front ones); rotorproof cannot import it from the table: write \
+             the tilted rotors in a model file"
+        )));
+    }
     let spins: Vec<bool> = defs
         .iter()
         .enumerate()
@@ -222,14 +229,7 @@ pub fn geometry(found: &Found, arm: &Q) -> Result<Geometry, Error> {
                     })
                     .collect::<Result<_, _>>()?,
             ),
-            MotorDef::RollPitch { .. } => {
-                return Err(Error(format!(
-                    "{label}: roll and pitch angles differ per motor (a V-tail: tilted rear \
-                     motors, no yaw torque on the front ones); rotorproof cannot import it from \
-                     the table: write the tilted rotors in a model file"
-                )));
-            }
-            MotorDef::Raw { .. } => None,
+            MotorDef::RollPitch { .. } | MotorDef::Raw { .. } => None,
         },
     };
     let motors = match angles {
