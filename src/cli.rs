@@ -175,7 +175,7 @@ struct ImportCli {
 
 #[derive(Subcommand, Debug)]
 enum ImportCmd {
-    /// An ArduPilot frame: CLASS/TYPE from AP_MotorsMatrix's table, or a FRAME_CLASS 15 script
+    /// An ArduPilot frame: CLASS/TYPE of AP_MotorsMatrix's table or a FRAME_CLASS 15 script
     Ardupilot(crate::flightstack_ardupilot::ImportCli),
 }
 

@@ -191,12 +191,13 @@ pub fn run_import(args: &ImportArgs, quiet: bool) -> Exit {
     match import_ardupilot(&args.request) {
         Err(e) => crate::bad(&e),
         Ok(r) => {
-            if !quiet {
+            let exit = emit(&r.model, args.out.as_ref(), args.force, quiet);
+            if !quiet && exit == Exit::Ok {
                 for n in &r.notes {
                     eprintln!("note: {n}");
                 }
             }
-            emit(&r.model, args.out.as_ref(), args.force, quiet)
+            exit
         }
     }
 }
@@ -208,12 +209,13 @@ pub fn run_export(args: &ExportArgs, quiet: bool) -> Exit {
     match export_ardupilot(&req) {
         Err(e) => crate::bad(&e),
         Ok(r) => {
-            if !quiet {
+            let exit = emit(&r.script, args.out.as_ref(), args.force, quiet);
+            if !quiet && exit == Exit::Ok {
                 for n in &r.notes {
                     eprintln!("note: {n}");
                 }
             }
-            emit(&r.script, args.out.as_ref(), args.force, quiet)
+            exit
         }
     }
 }

@@ -152,10 +152,13 @@ fn readme_table_and_help_agree() {
         "README's global row vs the global options"
     );
     for sub in commands.iter().filter(|c| *c != "help") {
-        let listed: BTreeSet<String> = long_options(&help(&[sub, "--help"]))
-            .into_iter()
-            .filter(|o| !GLOBAL.contains(&o.as_str()))
-            .collect();
+        // A command with subcommands (`import ardupilot`): its own options and theirs.
+        let own = help(&[sub, "--help"]);
+        let mut listed: BTreeSet<String> = long_options(&own);
+        for nested in subcommands(&own).iter().filter(|c| *c != "help") {
+            listed.extend(long_options(&help(&[sub, nested, "--help"])));
+        }
+        listed.retain(|o| !GLOBAL.contains(&o.as_str()));
         let synopsis = in_synopsis
             .get(&Some(sub.clone()))
             .cloned()

@@ -3,7 +3,7 @@
 use crate::Error;
 use crate::table::{CLASS_NUMBERS, CLASSES, FrameClass, FrameDef, MotorDef, TYPE_NUMBERS, Yaw};
 use rotorproof_field::trig::multiple_of_15;
-use rotorproof_field::{Field, NumberLimits, Q, quote};
+use rotorproof_field::{Field, NumberLimits, OrderedField, Q, quote};
 
 /// A table entry found by [`lookup`].
 #[derive(Clone, Copy, Debug)]
@@ -42,7 +42,7 @@ fn names(types: &[&str]) -> String {
                 .iter()
                 .find(|(name, _)| name == t)
                 .map_or(0, |&(_, n)| n);
-            format!("{t} ({n})")
+            format!("{t}={n}")
         })
         .collect::<Vec<_>>()
         .join(", ")
@@ -72,7 +72,7 @@ pub fn lookup(spec: &str) -> Result<Found, Error> {
     let classes = || {
         CLASSES
             .iter()
-            .map(|c| format!("{} ({})", c.name, c.number))
+            .map(|c| format!("{}={}", c.name, c.number))
             .collect::<Vec<_>>()
             .join(", ")
     };
@@ -141,6 +141,9 @@ pub struct Motor {
     pub position: Position,
     /// Counter-clockwise seen from above (rotorproof's P); else clockwise (N).
     pub ccw: bool,
+    /// |yaw factor| (> 0): 1 but for the V frames' 0.7981; the importer scales the
+    /// rotor's c_m by it relative to the largest.
+    pub yaw: Q,
     pub testing_order: usize,
 }
 
@@ -159,30 +162,20 @@ fn exact(text: &str, what: &str) -> Result<Q, Error> {
     Q::parse_within(text, &NumberLimits::INPUT).map_err(|e| Error(format!("{what}: {e}")))
 }
 
-/// ±1 for CW/CCW; other factors are refused by name (rotorproof has one drag ratio
-/// sign per rotor, and a zero factor means no yaw torque at all).
-fn spin(label: &str, number: usize, yaw: Yaw) -> Result<bool, Error> {
+/// (counter-clockwise, |yaw factor|); a zero factor (no yaw torque) is refused by name.
+fn spin(label: &str, number: usize, yaw: Yaw) -> Result<(bool, Q), Error> {
     match yaw {
-        Yaw::Ccw => Ok(true),
-        Yaw::Cw => Ok(false),
+        Yaw::Ccw => Ok((true, Q::from(1))),
+        Yaw::Cw => Ok((false, Q::from(1))),
         Yaw::Factor(t) => {
             let q = exact(t, "yaw factor")?;
-            if q == Q::from(1) {
-                return Ok(true);
-            }
-            if q == Q::from(-1) {
-                return Ok(false);
-            }
             if q.is_zero() {
                 return Err(Error(format!(
                     "{label}: motor {number} has yaw factor 0 (no differential torque for yaw): \
                      rotorproof's rotors all produce drag torque (c_m > 0)"
                 )));
             }
-            Err(Error(format!(
-                "{label}: motor {number} has yaw factor {t}, not ±1: a smaller drag torque on \
-                 some rotors needs a per-rotor c_m, which this importer does not write"
-            )))
+            Ok((q.is_positive(), q.abs()))
         }
     }
 }
@@ -194,12 +187,11 @@ pub fn geometry(found: &Found, arm: &Q) -> Result<Geometry, Error> {
     let mut notes = Vec::new();
     if defs.iter().any(|d| matches!(d, MotorDef::RollPitch { .. })) {
         return Err(Error(format!(
-            "{label}: roll and pitch angles differ per motor (a V-tail: tilted rear motors, no \
-             yaw torque on the front ones); rotorproof cannot import it from the table: write \
-             the tilted rotors in a model file"
+            "{label}: roll and pitch angles differ per motor (a V-tail with tilted rear \
+             motors): write its tilted rotors in a model file"
         )));
     }
-    let spins: Vec<bool> = defs
+    let spins: Vec<(bool, Q)> = defs
         .iter()
         .enumerate()
         .map(|(i, d)| spin(&label, i + 1, d.yaw()))
@@ -245,7 +237,8 @@ pub fn geometry(found: &Found, arm: &Q) -> Result<Geometry, Error> {
                         r: arm.clone(),
                         deg: degs[i],
                     },
-                    ccw: spins[i],
+                    ccw: spins[i].0,
+                    yaw: spins[i].1.clone(),
                     testing_order: order(i),
                 })
                 .collect();
@@ -270,7 +263,8 @@ pub fn geometry(found: &Found, arm: &Q) -> Result<Geometry, Error> {
                             x: arm.clone() * exact(pitch, "pitch factor")?,
                             y: arm.clone() * exact(roll, "roll factor")?,
                         },
-                        ccw: spins[i],
+                        ccw: spins[i].0,
+                        yaw: spins[i].1.clone(),
                         testing_order: order(i),
                     })
                 })

@@ -31,13 +31,17 @@ const MAX_DEPTH: usize = 16;
 // ---------------------------------------------------------------------------------------
 // Writer.
 
-/// One rotor to export: position (m, x forward, y left), spin, yaw magnitude, order.
+/// One rotor to export: position (m, x forward, y left, z up), spin, yaw magnitude, order.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ExportRotor {
     pub x: Q23,
     pub y: Q23,
-    /// Counter-clockwise seen from above (yaw factor +1).
+    /// Height (m); ArduPilot ignores it, the exact comment carries it when it is not 0.
+    pub z: Q23,
+    /// Counter-clockwise seen from above (yaw factor > 0).
     pub ccw: bool,
+    /// |yaw factor| in (0, 1]: the rotor's c_m over the largest c_m.
+    pub yaw: Q,
     pub testing_order: usize,
 }
 
@@ -138,9 +142,10 @@ pub fn write_script(name: &str, rotors: &[ExportRotor]) -> String {
         let pitch = r.x.checked_div(&s).unwrap_or_else(Q23::zero);
         let (rl, re) = literal(&roll);
         let (pl, pe) = literal(&pitch);
-        let yaw = if r.ccw { "1" } else { "-1" };
+        let yaw = Q23::from(if r.ccw { r.yaw.clone() } else { -r.yaw.clone() });
+        let (yl, ye) = literal(&yaw);
         out.push_str(&format!(
-            "MotorsMatrix:add_motor_raw({j}, {rl}, {pl}, {yaw}, {})",
+            "MotorsMatrix:add_motor_raw({j}, {rl}, {pl}, {yl}, {})",
             r.testing_order
         ));
         let mut exact = Vec::new();
@@ -149,6 +154,12 @@ pub fn write_script(name: &str, rotors: &[ExportRotor]) -> String {
         }
         if !pe {
             exact.push(format!("pitch={pitch}"));
+        }
+        if !ye {
+            exact.push(format!("yaw={yaw}"));
+        }
+        if !r.z.is_zero() {
+            exact.push(format!("z={}", r.z));
         }
         if !exact.is_empty() {
             out.push_str(&format!(" -- exact: {}", exact.join(" ")));
@@ -177,6 +188,8 @@ pub struct ScriptMotor {
     pub roll: Q23,
     pub pitch: Q23,
     pub yaw: Q23,
+    /// Height (m) from the exact comment's `z=` (ArduPilot has none): 0 without it.
+    pub z: Q23,
     pub testing_order: usize,
     /// The line of the call.
     pub line: usize,
@@ -699,7 +712,7 @@ fn exact_comment(comments: &[(usize, String)], line: usize) -> Result<Vec<(Strin
                     format!("exact comment: {} is not key=value", quote(kv)),
                 )
             })?;
-            if !["roll", "pitch", "yaw"].contains(&k) {
+            if !["roll", "pitch", "yaw", "z"].contains(&k) {
                 return Err(err(
                     line,
                     format!("exact comment: unknown key {}", quote(k)),
@@ -799,6 +812,7 @@ struct Call {
     pitch: Q23,
     yaw: Q23,
     order: Q23,
+    z: Q23,
     /// `add_motor(…)`: the angle (clockwise from the nose), factors still to compute.
     angle: Option<Q>,
     exact: bool,
@@ -1010,6 +1024,10 @@ pub fn read_script(text: &str) -> Result<Script, Error> {
                 }
             }
             let [roll, pitch, yaw] = vals;
+            let z = comment
+                .iter()
+                .find(|(k, _)| k == "z")
+                .map_or_else(Q23::zero, |(_, z)| z.clone());
             calls.push(Call {
                 line,
                 number: ev(0)?,
@@ -1017,6 +1035,7 @@ pub fn read_script(text: &str) -> Result<Script, Error> {
                 pitch,
                 yaw,
                 order: ev(4)?,
+                z,
                 angle: None,
                 exact,
             });
@@ -1048,6 +1067,7 @@ pub fn read_script(text: &str) -> Result<Script, Error> {
                 pitch: Q23::zero(),
                 yaw: ev(2)?,
                 order: ev(3)?,
+                z: Q23::zero(),
                 angle: Some(angle),
                 exact: true,
             });
@@ -1193,6 +1213,7 @@ fn finish(
             roll: c.roll.clone(),
             pitch: c.pitch.clone(),
             yaw: c.yaw.clone(),
+            z: c.z.clone(),
             testing_order: whole(&c.order, c.line, "the testing order")?,
             line: c.line,
             exact: c.exact,

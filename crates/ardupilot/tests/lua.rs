@@ -69,7 +69,9 @@ fn rotor(x: Q23, y: Q23, ccw: bool, order: usize) -> ExportRotor {
     ExportRotor {
         x,
         y,
+        z: Q23::zero(),
         ccw,
+        yaw: Q::from(1),
         testing_order: order,
     }
 }
@@ -102,6 +104,21 @@ fn our_scripts_read_back_exactly() {
                 )
             })
             .collect(),
+        // Coaxial pairs with heights and drag ratios 1 : 1/3 (yaw factors ±1, ±1/3).
+        [(1, 1), (1, 1), (-1, -1), (-1, -1)]
+            .iter()
+            .enumerate()
+            .map(|(j, &(a, b))| ExportRotor {
+                z: Q23::from(Q::new(if j % 2 == 0 { 1 } else { -1 }, 20)),
+                yaw: if j < 2 { Q::from(1) } else { Q::new(1, 3) },
+                ..rotor(
+                    Q23::from(Q::from(a)),
+                    Q23::from(Q::from(b)),
+                    j % 2 == 0,
+                    j + 1,
+                )
+            })
+            .collect(),
         // Radii with no root in Q(√2,√3): the scale is the largest |x| or |y|.
         vec![
             rotor(Q23::from(Q::new(1, 3)), Q23::from(Q::new(1, 7)), true, 1),
@@ -119,6 +136,8 @@ fn our_scripts_read_back_exactly() {
             assert_eq!(scale.clone() * m.pitch.clone(), r.x, "{text}");
             assert_eq!(scale.clone() * m.roll.clone(), r.y, "{text}");
             assert_eq!(m.yaw.is_positive_q(), r.ccw);
+            assert_eq!(m.yaw.abs_q(), Q23::from(r.yaw.clone()));
+            assert_eq!(m.z, r.z);
             assert_eq!(m.testing_order, r.testing_order);
             assert!(m.exact, "{text}");
         }
@@ -129,12 +148,17 @@ fn our_scripts_read_back_exactly() {
 
 trait Positive {
     fn is_positive_q(&self) -> bool;
+    fn abs_q(&self) -> Q23;
 }
 
 impl Positive for Q23 {
     fn is_positive_q(&self) -> bool {
         use rotorproof_field::OrderedField;
         self.is_positive()
+    }
+    fn abs_q(&self) -> Q23 {
+        use rotorproof_field::OrderedField;
+        self.abs()
     }
 }
 

@@ -243,11 +243,11 @@ fn lookup_errors_name_the_problem_and_the_choices() {
         ("15/1", "SCRIPTING_MATRIX has no motor matrix"),
         (
             "HEXA/Y6B",
-            "HEXA/Y6B is not a frame ArduPilot supports (HEXA supports PLUS (0), X (1), H (3), DJI_X (13), CW_X (14))",
+            "HEXA/Y6B is not a frame ArduPilot supports (HEXA supports PLUS=0, X=1, H=3, DJI_X=13, CW_X=14)",
         ),
         (
             "OCTA/SQUARE",
-            "is not an ArduPilot FRAME_TYPE (OCTA supports PLUS (0), X (1), V (2), H (3), DJI_X (13), CW_X (14), I (15))",
+            "is not an ArduPilot FRAME_TYPE (OCTA supports PLUS=0, X=1, V=2, H=3, DJI_X=13, CW_X=14, I=15)",
         ),
         ("QUAD/300", "is not an ArduPilot FRAME_TYPE"),
     ] {
@@ -323,8 +323,6 @@ fn frames_that_cannot_be_exact_or_expressed_are_refused_by_name() {
         ),
         ("DECA/PLUS", "DECA/PLUS: arm angles of 36° need √5"),
         ("DECA/CW_X", "need √5"),
-        ("QUAD/V", "yaw factor 0.7981, not ±1"),
-        ("OCTAQUAD/V", "yaw factor 0.7981"),
         ("QUAD/VTAIL", "roll and pitch angles differ"),
         ("QUAD/ATAIL", "roll and pitch angles differ"),
         ("QUAD/NYT_X", "yaw factor 0"),
@@ -333,6 +331,22 @@ fn frames_that_cannot_be_exact_or_expressed_are_refused_by_name() {
         let e = geometry(&lookup(spec).unwrap(), &q("1")).unwrap_err().0;
         assert!(e.contains(wanted), "{spec}: {e}");
     }
+}
+
+#[test]
+fn v_frames_keep_their_yaw_factor_sizes() {
+    let g = geometry(&lookup("QUAD/V").unwrap(), &q("1")).unwrap();
+    let yaws: Vec<(bool, Q)> = g.motors.iter().map(|m| (m.ccw, m.yaw.clone())).collect();
+    let (big, small) = (Q::from(1), q("0.7981"));
+    assert_eq!(
+        yaws,
+        [
+            (true, small.clone()),
+            (true, big.clone()),
+            (false, small),
+            (false, big)
+        ]
+    );
 }
 
 #[test]

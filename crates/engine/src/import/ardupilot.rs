@@ -3,7 +3,7 @@
 
 use super::ImportReport;
 use crate::EngineError;
-use rotorproof_airframe::Spin;
+use rotorproof_airframe::{Drag, Frame, Inertia, ModelFile, PerRotor, Spin, exact_q, exact_q23};
 use rotorproof_ardupilot::frame::{self, Position};
 use rotorproof_ardupilot::lua::{self, ExportRotor};
 use rotorproof_field::{Field, OrderedField, Q, Q23, quote};
@@ -73,50 +73,6 @@ const DEFAULT_C_M: &str = "0.0025";
 const DRAG_C_T: &str = "0.25";
 const DRAG_C_R: &str = "0.001";
 const G: &str = "9.8";
-
-// The model file as written (serde, field order = file order). MERGE: the lead's
-// `rotorproof_airframe::ModelFile` replaces these types once it is on main.
-#[derive(Serialize)]
-struct ModelOut {
-    name: String,
-    description: String,
-    frame: FrameOut,
-    spins: String,
-    testing_order: Vec<usize>,
-    c_m: String,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    f_max: Option<String>,
-    mass: String,
-    inertia: InertiaOut,
-    drag: DragOut,
-    g: String,
-}
-
-#[derive(Serialize)]
-struct FrameOut {
-    explicit: Vec<PosOut>,
-}
-
-#[derive(Serialize)]
-#[serde(untagged)]
-enum PosOut {
-    Polar { r: String, deg: i64 },
-    Cartesian { x: String, y: String },
-}
-
-#[derive(Serialize)]
-#[allow(non_snake_case)]
-struct InertiaOut {
-    J_x: String,
-    J_y: String,
-    J_z: String,
-}
-
-#[derive(Serialize)]
-struct DragOut {
-    c_t: String,
-    c_r: String,
-}
 
 fn positive(q: &Q, flag: &str) -> Result<(), EngineError> {
     if q.is_positive() {
@@ -193,6 +149,17 @@ fn physical(req: &ArdupilotImportRequest) -> Result<Physical, EngineError> {
     })
 }
 
+/// Distinct values as exact text, in first-seen order.
+fn dedup_q(v: &[Q]) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    for t in v.iter().map(exact_q) {
+        if !out.contains(&t) {
+            out.push(t);
+        }
+    }
+    out
+}
+
 fn read_limited(path: &std::path::Path) -> Result<String, EngineError> {
     let meta = std::fs::metadata(path).map_err(|e| EngineError::read(path, e))?;
     if meta.len() > lua::MAX_SCRIPT_BYTES as u64 {
@@ -215,7 +182,7 @@ pub fn import_ardupilot(req: &ArdupilotImportRequest) -> Result<ImportReport, En
     }
     let phys = physical(req)?;
     let mut notes = Vec::new();
-    let (default_name, source_text, positions, spins, orders, ignored) = match &req.source {
+    let (default_name, source_text, positions, spins, orders, yaws, ignored) = match &req.source {
         ArdupilotSource::Table(spec) => {
             let found = frame::lookup(spec).map_err(EngineError::input)?;
             let arm = req.arm_length.clone().ok_or_else(|| {
@@ -241,16 +208,19 @@ pub fn import_ardupilot(req: &ArdupilotImportRequest) -> Result<ImportReport, En
                 .motors
                 .iter()
                 .map(|m| match &m.position {
-                    Position::Polar { r, deg } => PosOut::Polar {
-                        r: r.to_decimal_string(),
+                    Position::Polar { r, deg } => rotorproof_airframe::Position::Polar {
+                        r: exact_q(r),
                         deg: *deg,
+                        z: None,
                     },
-                    Position::Cartesian { x, y } => PosOut::Cartesian {
-                        x: x.to_decimal_string(),
-                        y: y.to_decimal_string(),
+                    Position::Cartesian { x, y } => rotorproof_airframe::Position::Cartesian {
+                        x: exact_q(x),
+                        y: exact_q(y),
+                        z: None,
                     },
                 })
                 .collect();
+            let yaws: Vec<Q> = g.motors.iter().map(|m| m.yaw.clone()).collect();
             let spins: String = g
                 .motors
                 .iter()
@@ -269,6 +239,7 @@ pub fn import_ardupilot(req: &ArdupilotImportRequest) -> Result<ImportReport, En
                 positions,
                 spins,
                 orders,
+                yaws,
                 0,
             )
         }
@@ -287,13 +258,14 @@ pub fn import_ardupilot(req: &ArdupilotImportRequest) -> Result<ImportReport, En
                     )));
                 }
             };
-            let mag = script.motors[0].yaw.abs();
-            if let Some(m) = script.motors.iter().find(|m| m.yaw.abs() != mag) {
-                return Err(EngineError::Input(format!(
-                    "{shown}: line {}: yaw factor {} differs in size from motor 0's {}: a \
-                     per-rotor c_m is needed, which this importer does not write",
-                    m.line, m.yaw, mag
-                )));
+            let mut yaws = Vec::new();
+            for m in &script.motors {
+                yaws.push(m.yaw.abs().to_q().ok_or_else(|| {
+                    EngineError::Input(format!(
+                        "{shown}: line {}: yaw factor {} is irrational: c_m must be rational",
+                        m.line, m.yaw
+                    ))
+                })?);
             }
             if let Some(r) = &script.rotation_deg {
                 notes.push(frame::rotation_note(&shown, r));
@@ -315,9 +287,10 @@ pub fn import_ardupilot(req: &ArdupilotImportRequest) -> Result<ImportReport, En
             let positions = script
                 .motors
                 .iter()
-                .map(|m| PosOut::Cartesian {
-                    x: (scale.clone() * m.pitch.clone()).to_string(),
-                    y: (scale.clone() * m.roll.clone()).to_string(),
+                .map(|m| rotorproof_airframe::Position::Cartesian {
+                    x: exact_q23(&(scale.clone() * m.pitch.clone())),
+                    y: exact_q23(&(scale.clone() * m.roll.clone())),
+                    z: (!m.z.is_zero()).then(|| exact_q23(&m.z)),
                 })
                 .collect();
             let spins = script
@@ -341,10 +314,25 @@ pub fn import_ardupilot(req: &ArdupilotImportRequest) -> Result<ImportReport, En
                 positions,
                 spins,
                 orders,
+                yaws,
                 script.ignored,
             )
         }
     };
+    // c_m per rotor: the given (or default) c_m scaled by |yaw factor| over the largest.
+    let largest = yaws.iter().max().cloned().unwrap_or_else(|| Q::from(1));
+    let c_ms: Vec<Q> = yaws
+        .iter()
+        .map(|y| phys.c_m.clone() * y.clone() / largest.clone())
+        .collect();
+    if yaws.iter().any(|y| *y != largest) {
+        notes.push(format!(
+            "yaw factors differ in size ({}): rotor j's c_m is c_m·|yaw_j|/{} (the drag torque \
+             per unit thrust ArduPilot's mixer assumes)",
+            dedup_q(&yaws).join(", "),
+            exact_q(&largest)
+        ));
+    }
     let defaults = if phys.defaults.is_empty() {
         String::new()
     } else {
@@ -374,29 +362,33 @@ pub fn import_ardupilot(req: &ArdupilotImportRequest) -> Result<ImportReport, En
             .map(|n| format!(" {n}."))
             .collect::<String>()
     );
-    let model = ModelOut {
+    let model = ModelFile {
         name: req.name.clone().unwrap_or(default_name),
         description,
-        frame: FrameOut {
+        frame: Frame {
             explicit: positions,
         },
         spins,
-        testing_order: orders,
-        c_m: phys.c_m.to_decimal_string(),
-        f_max: phys.f_max.as_ref().map(Q::to_decimal_string),
-        mass: phys.mass.to_decimal_string(),
-        inertia: InertiaOut {
-            J_x: phys.inertia[0].to_decimal_string(),
-            J_y: phys.inertia[1].to_decimal_string(),
-            J_z: phys.inertia[2].to_decimal_string(),
+        c_m: PerRotor::of(&c_ms),
+        f_max: phys.f_max.as_ref().map(|f| PerRotor::All(exact_q(f))),
+        f_min: None,
+        testing_order: Some(orders),
+        mass: exact_q(&phys.mass),
+        inertia: Inertia {
+            j_x: exact_q(&phys.inertia[0]),
+            j_y: exact_q(&phys.inertia[1]),
+            j_z: exact_q(&phys.inertia[2]),
         },
-        drag: DragOut {
+        drag: Drag {
             c_t: DRAG_C_T.into(),
             c_r: DRAG_C_R.into(),
         },
         g: G.into(),
     };
-    let text = serde_json::to_string_pretty(&model).map_err(EngineError::input)? + "\n";
+    let text = model.to_json();
+    // Self-check: the model reads back (names the field if a conversion went wrong).
+    rotorproof_airframe::parse_model(&text)
+        .map_err(|e| EngineError::Input(format!("the imported model does not read back: {e}")))?;
     Ok(ImportReport {
         model: text,
         notes,
@@ -415,14 +407,29 @@ pub fn export_ardupilot(
         .iter()
         .position(|r| !(r.thrust_dir[0].is_zero() && r.thrust_dir[1].is_zero()))
     {
+        // A tilted rotor's thrust has a horizontal part the matrix cannot hold.
         return Err(EngineError::Input(format!(
             "{shown}: rotor {} is tilted: ArduPilot's motor matrix has no thrust direction",
             i + 1
         )));
     }
-    // MERGE: the model's testing_order (Airframe.testing_order) once the lead's airframe
-    // change is on main; until then the rotor numbers.
-    let orders: Vec<usize> = (1..=airframe.rotors.len()).collect();
+    let n = airframe.rotors.len();
+    let mut notes = Vec::new();
+    let orders: Vec<usize> = match &airframe.testing_order {
+        Some(o) => o.clone(),
+        None => {
+            notes.push(format!(
+                "{shown}: no testing_order: the motor test follows the rotor numbers"
+            ));
+            (1..=n).collect()
+        }
+    };
+    let largest = airframe
+        .rotors
+        .iter()
+        .map(|r| r.c_m.clone())
+        .max()
+        .unwrap_or_else(|| Q::from(1));
     let rotors: Vec<ExportRotor> = airframe
         .rotors
         .iter()
@@ -430,15 +437,38 @@ pub fn export_ardupilot(
         .map(|(r, &o)| ExportRotor {
             x: r.x.clone(),
             y: r.y.clone(),
+            z: r.z.clone(),
             ccw: r.spin == Spin::P,
+            yaw: r.c_m.clone() / largest.clone(),
             testing_order: o,
         })
         .collect();
-    let mut notes = vec![format!(
-        "{shown}: {} rotors; one c_m ({}) for all, so every yaw factor is ±1",
-        rotors.len(),
-        airframe.c_m
-    )];
+    if airframe.rotors.iter().all(|r| r.c_m == largest) {
+        notes.push(format!(
+            "{shown}: {n} rotors, one c_m ({}): every yaw factor is ±1",
+            exact_q(&largest)
+        ));
+    } else {
+        notes.push(format!(
+            "{shown}: c_m differs per rotor: yaw factor = ±c_m_j/{} (ArduPilot normalises it)",
+            exact_q(&largest)
+        ));
+    }
+    if airframe
+        .rotors
+        .iter()
+        .any(|r| r.f_max.is_some() || !r.f_min.is_zero())
+    {
+        notes.push(format!(
+            "{shown}: thrust limits (f_max, f_min) are not part of ArduPilot's motor matrix and \
+             are not exported"
+        ));
+    }
+    if airframe.rotors.iter().any(|r| !r.z.is_zero()) {
+        notes.push(format!(
+            "{shown}: rotor heights z are not used by ArduPilot; they are kept in the exact comments"
+        ));
+    }
     let (s, radius) = lua::scale(&rotors);
     notes.push(format!(
         "factors are positions divided by s = {s} m ({}); ArduPilot normalises each axis",

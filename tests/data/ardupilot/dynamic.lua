@@ -1,0 +1,1 @@
+Motors_dynamic:add_motor(0, 1)
