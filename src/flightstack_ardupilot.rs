@@ -23,6 +23,7 @@ pub struct ImportArgs {
 #[derive(Debug, Clone, PartialEq)]
 pub struct ExportArgs {
     pub model: PathBuf,
+    pub rotate_deg: Option<Q>,
     pub out: Option<PathBuf>,
     pub force: bool,
 }
@@ -78,6 +79,10 @@ pub struct ExportCli {
     /// The model file
     #[arg(value_name = "MODEL.json", value_parser = path)]
     model: PathBuf,
+    /// The model's x_B is A degrees clockwise of the nose: turn the factors into ArduPilot's
+    /// axes [default: the rotation the model's description states (OCTA/X: 22.5), else 0]
+    #[arg(long, value_name = "A", value_parser = exact, allow_hyphen_values = true)]
+    rotate_deg: Option<Q>,
     /// Write the script here (refuses an existing file unless --force) [default: stdout]
     #[arg(long, value_name = "FILE.lua", value_parser = path)]
     out: Option<PathBuf>,
@@ -144,6 +149,7 @@ impl From<ExportCli> for ExportArgs {
     fn from(c: ExportCli) -> ExportArgs {
         ExportArgs {
             model: c.model,
+            rotate_deg: c.rotate_deg,
             out: c.out,
             force: c.force,
         }
@@ -205,6 +211,7 @@ pub fn run_import(args: &ImportArgs, quiet: bool) -> Exit {
 pub fn run_export(args: &ExportArgs, quiet: bool) -> Exit {
     let req = ArdupilotExportRequest {
         model: args.model.clone(),
+        rotate_deg: args.rotate_deg.clone(),
     };
     match export_ardupilot(&req) {
         Err(e) => crate::bad(&e),

@@ -328,3 +328,90 @@ fn v_frames_get_per_rotor_drag_ratios() {
     let c: Vec<String> = a.rotors.iter().map(|r| r.c_m.to_decimal_string()).collect();
     assert_eq!(c, ["0.00199525", "0.0025", "0.00199525", "0.0025"]);
 }
+
+/// The (roll, pitch) literals of a script's add_motor_raw lines, motor order.
+fn factors(script: &str) -> Vec<(f64, f64)> {
+    script
+        .lines()
+        .filter_map(|l| l.strip_prefix("MotorsMatrix:add_motor_raw("))
+        .map(|l| {
+            let a: Vec<f64> = l
+                .split(')')
+                .next()
+                .unwrap()
+                .split(',')
+                .map(|t| t.trim().parse().unwrap())
+                .collect();
+            (a[1], a[2])
+        })
+        .collect()
+}
+
+/// The signs and axes of the export are ArduPilot's: importing a table frame and exporting
+/// it gives add_motor's own factors cos(a + 90°), cos(a) for every motor's angle a (OCTA/X
+/// through its 22.5° rotation and back).
+#[test]
+fn exported_factors_are_ardupilots_add_motor_factors() {
+    use rotorproof_ardupilot::frame::lookup;
+    use rotorproof_ardupilot::table::MotorDef;
+    for spec in [
+        "HEXA/X",
+        "HEXA/PLUS",
+        "QUAD/X",
+        "OCTA/X",
+        "OCTA/CW_X",
+        "DODECAHEXA/X",
+    ] {
+        let model = tmp("table.json");
+        std::fs::write(&model, import(spec, "0.4")).unwrap();
+        let out = common::rotorproof(&["export", "ardupilot", model.to_str().unwrap(), "-q"]);
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{spec}: {}",
+            common::stderr(&out)
+        );
+        let got = factors(&common::stdout(&out));
+        let found = lookup(spec).unwrap();
+        for (i, (m, (roll, pitch))) in found.frame.motors.iter().zip(got).enumerate() {
+            let MotorDef::Angle { deg, .. } = m else {
+                panic!()
+            };
+            let a: f64 = deg.parse::<f64>().unwrap().to_radians();
+            let (want_roll, want_pitch) = ((a + std::f64::consts::FRAC_PI_2).cos(), a.cos());
+            assert!(
+                (roll - want_roll).abs() < 1e-12 && (pitch - want_pitch).abs() < 1e-12,
+                "{spec} motor {}: ({roll}, {pitch}) vs add_motor's ({want_roll}, {want_pitch})",
+                i + 1
+            );
+        }
+    }
+}
+
+/// ArduPilot's own 16-motor example (coaxial octa, `add_motor` helper) reads exactly.
+#[test]
+fn ardupilots_hexadeca_octa_example_imports() {
+    let out = common::rotorproof(&[
+        "import",
+        "ardupilot",
+        "--script",
+        "tests/data/ardupilot/MotorMatrix_hexadeca_octa.lua",
+        "--arm-length",
+        "0.5",
+        "-q",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", common::stderr(&out));
+    let a = parse_model(&common::stdout(&out)).unwrap();
+    assert_eq!(a.rotors.len(), 16);
+    assert_eq!(a.arrangement(), "NPPNNPPNNPPNNPPN");
+    assert_eq!(a.testing_order, Some((1..=16).collect()));
+    // Motor 3 at 45° clockwise: x = 0.5·√2/2, y = −0.5·√2/2, exactly.
+    assert_eq!(a.rotors[2].x.to_string(), "√2/4");
+    assert_eq!(a.rotors[2].y.to_string(), "-√2/4");
+    let path = tmp("h16.json");
+    std::fs::write(&path, common::stdout(&out)).unwrap();
+    let mut req = VerifyRequest::new(Source::File(path));
+    req.max_failures = Some(1);
+    let r = verify(&req, &NoProgress).unwrap();
+    assert_eq!(r.document.failures.counts["1"], 16);
+}

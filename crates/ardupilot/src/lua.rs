@@ -114,8 +114,28 @@ fn lua_string(s: &str) -> String {
     out
 }
 
+/// (pitch, roll) in ArduPilot's axes for exact model-axis factors, when the model's x_B
+/// is `deg` degrees clockwise of the nose: x' = x·cos A + y·sin A, y' = −x·sin A + y·cos A.
+/// Floats: a rotation by 22.5° has no exact value in Q(√2,√3); these are the literals.
+fn nose_axes(pitch: &Q23, roll: &Q23, deg: &Q) -> (f64, f64) {
+    let a = deg.to_f64().to_radians();
+    let (p, r) = (pitch.to_f64(), roll.to_f64());
+    (p * a.cos() + r * a.sin(), -p * a.sin() + r * a.cos())
+}
+
+/// The shortest f64 text.
+fn float_text(f: f64) -> String {
+    if f == 0.0 || f.abs() < 1e-15 {
+        "0".to_string()
+    } else {
+        format!("{f}")
+    }
+}
+
 /// The script for FRAME_CLASS 15, in the style of AP_Scripting/examples/MotorMatrix_setup.lua.
-pub fn write_script(name: &str, rotors: &[ExportRotor]) -> String {
+/// `rotation`: the model's x_B is that many degrees clockwise of the nose (an OCTA/X import:
+/// 22.5); the literals are then in ArduPilot's axes and the exact comments in the model's.
+pub fn write_script(name: &str, rotors: &[ExportRotor], rotation: Option<&Q>) -> String {
     let (s, is_radius) = scale(rotors);
     let one_line = |t: &str| t.replace(['\n', '\r'], " ");
     let mut out = String::new();
@@ -137,11 +157,23 @@ pub fn write_script(name: &str, rotors: &[ExportRotor]) -> String {
             "the largest |x| or |y|"
         }
     ));
+    if let Some(a) = rotation {
+        let a = a.to_decimal_string();
+        out.push_str(&format!(
+            "-- rotorproof-rotation: {a} (the model's x_B is {a}° clockwise of the nose: the factors\n\
+             -- are in ArduPilot's axes, nose forward; the exact comments in the model's axes)\n\n"
+        ));
+    }
     for (j, r) in rotors.iter().enumerate() {
         let roll = r.y.checked_div(&s).unwrap_or_else(Q23::zero);
         let pitch = r.x.checked_div(&s).unwrap_or_else(Q23::zero);
-        let (rl, re) = literal(&roll);
-        let (pl, pe) = literal(&pitch);
+        let ((rl, re), (pl, pe)) = match rotation {
+            None => (literal(&roll), literal(&pitch)),
+            Some(a) => {
+                let (p, r) = nose_axes(&pitch, &roll, a);
+                ((float_text(r), false), (float_text(p), false))
+            }
+        };
         let yaw = Q23::from(if r.ccw { r.yaw.clone() } else { -r.yaw.clone() });
         let (yl, ye) = literal(&yaw);
         out.push_str(&format!(
@@ -828,7 +860,14 @@ pub fn read_script(text: &str) -> Result<Script, Error> {
     }
     let (toks, comments) = tokenize(text)?;
     let mut scale = None;
+    let mut rotation: Option<Q> = None;
     for (line, c) in &comments {
+        if let Some(s) = c.trim().strip_prefix("rotorproof-rotation:") {
+            let s = s.split_whitespace().next().unwrap_or("");
+            let q = Q::parse_within(s, &NumberLimits::INPUT)
+                .map_err(|e| err(*line, format!("rotorproof-rotation: {e}")))?;
+            rotation = Some(q);
+        }
         if let Some(s) = c.trim().strip_prefix("rotorproof-scale:") {
             let s = s.split_whitespace().next().unwrap_or("");
             let q = Q23::parse_within(s, &NumberLimits::INPUT)
@@ -998,8 +1037,38 @@ pub fn read_script(text: &str) -> Result<Script, Error> {
             let last_line = stmt.last().map_or(line, |t| t.line);
             let comment = exact_comment(&comments, last_line)?;
             let mut vals = [ev(1)?, ev(2)?, ev(3)?];
+            if let Some(a) = &rotation {
+                let find = |key: &str| {
+                    comment
+                        .iter()
+                        .find(|(k, _)| k == key)
+                        .map(|(_, v)| v.clone())
+                };
+                let (Some(r), Some(p)) = (find("roll"), find("pitch")) else {
+                    return Err(err(
+                        last_line,
+                        "a script with a rotorproof-rotation line needs exact roll= and pitch= comments",
+                    ));
+                };
+                // The literals are the exact values turned by the rotation, to float precision.
+                let (wp, wr) = nose_axes(&p, &r, a);
+                if (vals[0].to_f64() - wr).abs() > 1e-9 || (vals[1].to_f64() - wp).abs() > 1e-9 {
+                    return Err(err(
+                        last_line,
+                        format!(
+                            "the exact comment (model axes, turned by {}°) does not match the factors",
+                            a.to_decimal_string()
+                        ),
+                    ));
+                }
+                vals[0] = r;
+                vals[1] = p;
+            }
             let mut exact = true;
             for (i, key) in ["roll", "pitch", "yaw"].into_iter().enumerate() {
+                if rotation.is_some() && i < 2 {
+                    continue;
+                }
                 if let Some((_, q)) = comment.iter().find(|(k, _)| k == key) {
                     if !close(&vals[i], q) {
                         return Err(err(
@@ -1133,7 +1202,17 @@ pub fn read_script(text: &str) -> Result<Script, Error> {
         }
         k = end.max(k + 1);
     }
-    finish(calls, init, frame_string, scale, ignored, inexact)
+    let mut script = finish(calls, init, frame_string, scale, ignored, inexact)?;
+    if let Some(a) = rotation {
+        if script.rotation_deg.is_some() {
+            return Err(Error(
+                "a rotorproof-rotation line and add_motor angles that need a rotation: only one"
+                    .into(),
+            ));
+        }
+        script.rotation_deg = Some(a);
+    }
+    Ok(script)
 }
 
 fn finish(

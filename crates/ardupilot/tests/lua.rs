@@ -127,12 +127,17 @@ fn our_scripts_read_back_exactly() {
             rotor(Q23::from(Q::new(1, 9)), Q23::from(Q::new(2, 7)), false, 4),
         ],
     ];
-    for rotors in frames {
-        let text = write_script("test \"frame\"\nname", &rotors);
+    let turns = [None, Some(Q::parse("22.5").unwrap()), Some(Q::from(-30))];
+    for (rotors, turn) in frames
+        .iter()
+        .flat_map(|f| turns.iter().map(move |t| (f, t)))
+    {
+        let text = write_script("test \"frame\"\nname", rotors, turn.as_ref());
         let s = read_script(&text).unwrap_or_else(|e| panic!("{e}\n{text}"));
+        assert_eq!(&s.rotation_deg, turn);
         let scale = s.scale.clone().unwrap();
         assert_eq!(s.motors.len(), rotors.len());
-        for (m, r) in s.motors.iter().zip(&rotors) {
+        for (m, r) in s.motors.iter().zip(rotors) {
             assert_eq!(scale.clone() * m.pitch.clone(), r.x, "{text}");
             assert_eq!(scale.clone() * m.roll.clone(), r.y, "{text}");
             assert_eq!(m.yaw.is_positive_q(), r.ccw);
@@ -282,6 +287,9 @@ fn hostile_scripts_are_one_line_errors() {
         ("MotorsMatrix:add_motor_raw(0, 1, 0, 1, 1) extra(\n".into(), "unbalanced"),
         ("= 3\n".into(), "line 1: unexpected '='"),
         ("x".repeat(MAX_SCRIPT_BYTES + 1), "the limit is 1048576"),
+        ("-- rotorproof-rotation: 22.5\nMotorsMatrix:add_motor_raw(0, 1, 0, 1, 1)\n".into(), "needs exact roll= and pitch= comments"),
+        ("-- rotorproof-rotation: 22.5\nMotorsMatrix:add_motor_raw(0, 1, 0, 1, 1) -- exact: roll=1 pitch=0\n".into(), "does not match the factors"),
+        ("-- rotorproof-rotation: 1/0\nMotorsMatrix:add_motor_raw(0, 1, 0, 1, 1)\n".into(), "rotorproof-rotation"),
     ];
     for (text, wanted) in cases {
         let e = match read_script(&text) {
@@ -303,6 +311,7 @@ fn mutated_scripts_never_panic() {
             rotor(Q23::one(), Q23::zero(), true, 1),
             rotor(Q23::zero(), Q23::sqrt2(), false, 2),
         ],
+        Some(&Q::parse("22.5").unwrap()),
     );
     for base in [
         root("models/real/ardupilot/MotorMatrix_fault_tolerant_hex.lua"),

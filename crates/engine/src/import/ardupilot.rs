@@ -52,6 +52,17 @@ impl ArdupilotImportRequest {
 #[derive(Debug, Clone, PartialEq)]
 pub struct ArdupilotExportRequest {
     pub model: PathBuf,
+    /// The model's x_B is this many degrees clockwise of the nose (an OCTA/X import: 22.5);
+    /// the factors are then turned into ArduPilot's axes. `None`: the rotation the model's
+    /// description states (written by `import ardupilot`), else 0.
+    pub rotate_deg: Option<Q>,
+}
+
+/// The rotation an imported model's description states ("rotated about z_B by 22.5°").
+fn stated_rotation(description: &str) -> Option<Q> {
+    let rest = description.split("rotated about z_B by ").nth(1)?;
+    let deg = rest.split('°').next()?;
+    Q::parse_within(deg, &rotorproof_field::NumberLimits::INPUT).ok()
 }
 
 /// The script and what the export decided.
@@ -478,8 +489,27 @@ pub fn export_ardupilot(
             "the largest |x| or |y|"
         }
     ));
+    if let Some(r) = &req.rotate_deg
+        && r.clone().abs() >= Q::from(360)
+    {
+        return Err(EngineError::Input(format!(
+            "--rotate-deg: {r} is not in (-360, 360) degrees"
+        )));
+    }
+    let rotation = match &req.rotate_deg {
+        Some(r) => Some(r.clone()),
+        None => stated_rotation(&airframe.description).inspect(|r| {
+            notes.push(format!(
+                "{shown}: its description says the frame was rotated about z_B by {}° at import: \
+                 the factors are turned back into ArduPilot's axes (nose forward; --rotate-deg 0 \
+                 writes the model's axes)",
+                exact_q(r)
+            ));
+        }),
+    }
+    .filter(|r| !r.is_zero());
     Ok(ArdupilotExportReport {
-        script: lua::write_script(&airframe.name, &rotors),
+        script: lua::write_script(&airframe.name, &rotors, rotation.as_ref()),
         notes,
     })
 }
