@@ -714,6 +714,14 @@ fn single_literal(toks: &[Token]) -> bool {
     }
 }
 
+/// A rational with at most 6 digits after the decimal point: taken as meant exactly.
+fn short_decimal(v: &Q23) -> bool {
+    v.to_q().is_some_and(|q| {
+        let d = q.to_decimal_string();
+        !d.contains('/') && d.split_once('.').is_none_or(|(_, f)| f.len() <= 6)
+    })
+}
+
 /// A small whole number (motor number, testing order, init count).
 fn whole(v: &Q23, line: usize, what: &str) -> Result<usize, Error> {
     v.to_q()
@@ -1080,14 +1088,8 @@ pub fn read_script(text: &str) -> Result<Script, Error> {
                         ));
                     }
                     vals[i] = q.clone();
-                } else if single_literal(&args[i + 1])
-                    && vals[i].to_q().is_some_and(|q| {
-                        // a literal is "exact" when it is a short decimal (at most 6 digits after the point)
-                        let d = q.to_decimal_string();
-                        d.split_once('.').is_none_or(|(_, f)| f.len() <= 6)
-                    })
-                {
-                } else if single_literal(&args[i + 1]) {
+                } else if single_literal(&args[i + 1]) && !short_decimal(&vals[i]) {
+                    // A long literal (0.7071067811865476) is most likely a rounded irrational.
                     exact = false;
                     inexact += 1;
                 }
