@@ -140,7 +140,7 @@ pub fn write_script(name: &str, rotors: &[ExportRotor], rotation: Option<&Q>) ->
     let one_line = |t: &str| t.replace(['\n', '\r'], " ");
     let mut out = String::new();
     out.push_str(&format!(
-        "-- {}: motor matrix for ArduPilot FRAME_CLASS 15 (scripting matrix),\n",
+        "-- Motor matrix for ArduPilot FRAME_CLASS 15 (scripting matrix): {}\n",
         one_line(&shorten(name))
     ));
     out.push_str(

@@ -132,7 +132,11 @@ fn our_scripts_read_back_exactly() {
         .iter()
         .flat_map(|f| turns.iter().map(move |t| (f, t)))
     {
-        let text = write_script("test \"frame\"\nname", rotors, turn.as_ref());
+        let text = write_script(
+            "test \"frame\"\nname -- exact: roll=2\n-- rotorproof-scale: 9 ]]",
+            rotors,
+            turn.as_ref(),
+        );
         let s = read_script(&text).unwrap_or_else(|e| panic!("{e}\n{text}"));
         assert_eq!(&s.rotation_deg, turn);
         let scale = s.scale.clone().unwrap();
@@ -146,7 +150,10 @@ fn our_scripts_read_back_exactly() {
             assert_eq!(m.testing_order, r.testing_order);
             assert!(m.exact, "{text}");
         }
-        assert_eq!(s.frame_string.as_deref(), Some("test \"frame\" name"));
+        assert_eq!(
+            s.frame_string.as_deref(),
+            Some("test \"frame\" name -- exact: roll=2 -- rotorproof-scale: 9 ]]")
+        );
         assert_eq!(s.ignored, 0);
     }
 }
