@@ -7,6 +7,7 @@
 
 mod cli;
 mod flightstack_ardupilot;
+mod flightstack_px4;
 mod progress;
 mod prove;
 mod report;
@@ -115,6 +116,8 @@ fn run(cmd: cli::Command) -> Exit {
         },
         cli::Command::ImportArdupilot(args) => flightstack_ardupilot::run_import(&args, quiet),
         cli::Command::ExportArdupilot(args) => flightstack_ardupilot::run_export(&args, quiet),
+        cli::Command::ImportPx4(args) => flightstack_px4::import(&args, quiet),
+        cli::Command::ExportPx4(model) => flightstack_px4::export(&model),
         cli::Command::Audit => match engine::audit(&bar) {
             Ok(r) => {
                 print_out(&report::audit_text(&r.findings));
