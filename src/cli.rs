@@ -968,7 +968,7 @@ mod tests {
             ("import px4", "import: give the flight stack and its file"),
             (
                 "import dji f",
-                "import: unknown command 'dji' (commands: px4, help)",
+                "import: unknown command 'dji' (commands: px4, ardupilot, help)",
             ),
         ] {
             let e = error(line);
