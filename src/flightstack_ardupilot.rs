@@ -69,7 +69,7 @@ pub struct ImportCli {
     #[arg(long, value_name = "C", value_parser = positive_exact, allow_hyphen_values = true)]
     c_m: Option<Q>,
     /// The model's name [default: "ArduPilot CLASS/TYPE"]
-    #[arg(long, value_name = "S", value_parser = name)]
+    #[arg(long, value_name = "S", value_parser = text)]
     name: Option<String>,
 }
 
@@ -110,17 +110,6 @@ fn inertia(s: &str) -> Result<Inertia, String> {
     }
     let [a, b, c]: [Q; 3] = out.try_into().map_err(|_| "three values".to_string())?;
     Ok(Inertia([a, b, c]))
-}
-
-/// A model name: one line, at most 200 characters.
-fn name(s: &str) -> Result<String, String> {
-    if s.trim().is_empty() || s.contains(['\n', '\r']) || s.chars().count() > 200 {
-        return Err(format!(
-            "{} must be one non-empty line of at most 200 characters",
-            quote(s)
-        ));
-    }
-    Ok(s.to_string())
 }
 
 impl From<ImportCli> for ImportArgs {

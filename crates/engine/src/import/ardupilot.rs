@@ -191,6 +191,17 @@ pub fn import_ardupilot(req: &ArdupilotImportRequest) -> Result<ImportReport, En
     if let Some(a) = &req.arm_length {
         positive(a, "--arm-length")?;
     }
+    if let Some(n) = &req.name
+        && (n.trim().is_empty()
+            || n.chars().count() > super::MAX_NAME_CHARS
+            || n.chars().any(char::is_control))
+    {
+        return Err(EngineError::Input(format!(
+            "--name: {} must be 1 to {} characters without control characters",
+            quote(n),
+            super::MAX_NAME_CHARS
+        )));
+    }
     let phys = physical(req)?;
     let mut notes = Vec::new();
     let (default_name, source_text, positions, spins, orders, yaws, ignored) = match &req.source {
