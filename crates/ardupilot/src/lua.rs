@@ -15,8 +15,8 @@
 //! is not the exact value; the reader uses those comments (after checking that they
 //! agree with the literal to 1e-9), so our scripts read back exactly. Without them a
 //! literal such as 0.7071067811865476 is read as the rational it spells, not √2/2.
-//! Limits: a script of at most [`MAX_SCRIPT_BYTES`], at most [`MAX_MOTORS`] motors,
-//! expressions nested at most 16 deep.
+//! Limits: a script of at most [`MAX_SCRIPT_BYTES`], at most [`MAX_MOTORS`] motors, 1000
+//! local constants, expressions nested at most 16 deep; the work is linear in the script.
 
 use crate::Error;
 use rotorproof_field::trig::{cos_15, multiple_of_15, sin_15};
@@ -27,6 +27,8 @@ pub const MAX_SCRIPT_BYTES: usize = 1 << 20;
 /// ArduPilot's AP_MOTORS_MAX_NUM_MOTORS (32 in current code).
 pub const MAX_MOTORS: usize = 32;
 const MAX_DEPTH: usize = 16;
+/// Local numeric constants a script may define (ArduPilot's examples use about 20).
+const MAX_CONSTANTS: usize = 1000;
 
 // ---------------------------------------------------------------------------------------
 // Writer.
@@ -330,38 +332,38 @@ fn tokenize(text: &str) -> Result<(Vec<Token>, Comments), Error> {
             continue;
         }
         if c == '"' || c == '\'' {
+            // Lazily: a script of many strings stays linear.
             let mut s = String::new();
-            let mut j = 1;
-            let chars: Vec<char> = rest.chars().take(MAX_SCRIPT_BYTES).collect();
-            let mut closed = false;
-            let mut bytes = 1;
-            while j < chars.len() {
-                let d = chars[j];
-                bytes += d.len_utf8();
-                if d == '\n' {
-                    return Err(err(line, "unterminated string"));
+            let mut chars = rest.char_indices().skip(1);
+            let mut end = None;
+            let start_line = line;
+            while let Some((at, d)) = chars.next() {
+                match d {
+                    '\n' => return Err(err(start_line, "unterminated string")),
+                    '\\' => match chars.next() {
+                        Some((_, e)) => {
+                            if e == '\n' {
+                                line += 1;
+                            }
+                            s.push(e);
+                        }
+                        None => break,
+                    },
+                    d if d == c => {
+                        end = Some(at + 1);
+                        break;
+                    }
+                    d => s.push(d),
                 }
-                if d == '\\' && j + 1 < chars.len() {
-                    s.push(chars[j + 1]);
-                    bytes += chars[j + 1].len_utf8();
-                    j += 2;
-                    continue;
-                }
-                if d == c {
-                    closed = true;
-                    break;
-                }
-                s.push(d);
-                j += 1;
             }
-            if !closed {
-                return Err(err(line, "unterminated string"));
-            }
+            let Some(end) = end else {
+                return Err(err(start_line, "unterminated string"));
+            };
             toks.push(Token {
                 tok: Tok::Str(s),
-                line,
+                line: start_line,
             });
-            i += bytes;
+            i += end;
             continue;
         }
         if c.is_ascii_digit() || (c == '.' && rest[1..].starts_with(|d: char| d.is_ascii_digit())) {
@@ -812,13 +814,19 @@ fn statement_end(toks: &[Token], k: usize) -> Result<usize, Error> {
                 tok: Tok::Str(_), ..
             }) => p += 1,
             Some(t) if is_punct(t, "=") || is_punct(t, ",") => {
-                // An assignment: the right side runs to the next token that starts a
-                // statement on a later line (a heuristic good enough to skip it).
-                let line = t.line;
+                // An assignment: the right side runs to the first name that cannot continue
+                // an expression (one after an operand); a `function … end` inside is skipped
+                // whole, so the motors of a function value are never read as top-level calls.
                 p += 1;
                 while let Some(t) = toks.get(p) {
-                    if t.line > line && matches!(t.tok, Tok::Name(_)) && !is_prev_operator(toks, p)
-                    {
+                    if is_name(t, "function") {
+                        p = block_end(toks, p)?;
+                        continue;
+                    }
+                    let keyword = ["and", "or", "not", "nil", "true", "false"]
+                        .iter()
+                        .any(|w| is_name(t, w));
+                    if matches!(t.tok, Tok::Name(_)) && !keyword && !is_prev_operator(toks, p) {
                         break;
                     }
                     if is_punct(t, "(") || is_punct(t, "{") || is_punct(t, "[") {
@@ -835,8 +843,9 @@ fn statement_end(toks: &[Token], k: usize) -> Result<usize, Error> {
 }
 
 fn is_prev_operator(toks: &[Token], p: usize) -> bool {
-    const OPS: [&str; 16] = [
-        "+", "-", "*", "/", "..", "=", ",", "(", "{", "[", "==", "~=", "<", ">", "<=", ">=",
+    const OPS: [&str; 21] = [
+        "+", "-", "*", "/", "%", "^", "#", "..", "=", ",", "(", "{", "[", "==", "~=", "<", ">",
+        "<=", ">=", ".", ":",
     ];
     let Some(prev) = p.checked_sub(1).map(|q| &toks[q]) else {
         return false;
@@ -995,6 +1004,12 @@ pub fn read_script(text: &str) -> Result<Script, Error> {
                 && is_punct(eq, "=")
                 && let Ok(v) = eval(value, &consts, line)
             {
+                if consts.len() >= MAX_CONSTANTS {
+                    return Err(err(
+                        line,
+                        format!("more than {MAX_CONSTANTS} local constants"),
+                    ));
+                }
                 consts.push((c.clone(), v));
             } else {
                 ignored += 1;
@@ -1094,6 +1109,9 @@ pub fn read_script(text: &str) -> Result<Script, Error> {
                     inexact += 1;
                 }
             }
+            if calls.len() >= MAX_MOTORS {
+                return Err(err(line, format!("more than {MAX_MOTORS} motors")));
+            }
             let [roll, pitch, yaw] = vals;
             let z = comment
                 .iter()
@@ -1128,6 +1146,9 @@ pub fn read_script(text: &str) -> Result<Script, Error> {
                 ));
             }
             let ev = |i: usize| eval(&args[i], &consts, line);
+            if calls.len() >= MAX_MOTORS {
+                return Err(err(line, format!("more than {MAX_MOTORS} motors")));
+            }
             let angle = ev(1)?
                 .to_q()
                 .ok_or_else(|| err(line, "the angle must be a rational number of degrees"))?;

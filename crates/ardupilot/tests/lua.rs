@@ -213,6 +213,18 @@ fn exact_expressions_and_other_statements() {
 }
 
 #[test]
+fn statements_share_lines_and_values_span_lines() {
+    let s = read_script(
+        "local a = 1 local b = -1 x = a.b y = {1,\n 2} MotorsMatrix:add_motor_raw(0, a, 0, a, 1)\n\
+         MotorsMatrix:add_motor_raw(1,\n b,\n 0,\n b, 2) z = 1 + \n 2\n",
+    )
+    .unwrap();
+    assert_eq!(s.motors.len(), 2);
+    assert_eq!(s.motors[1].roll, -Q23::one());
+    assert_eq!(s.ignored, 3);
+}
+
+#[test]
 fn octa_angles_in_add_motor_are_rotated() {
     let text = root("models/real/ardupilot/MotorMatrix_fault_tolerant_hex.lua");
     let text = text
@@ -285,6 +297,8 @@ fn hostile_scripts_are_one_line_errors() {
         ("Motors_dynamic:add_motor(0, 1)\n".into(), "FRAME_CLASS 17"),
         ("MotorsMatrix:set_throttle_factor(0, 0.5)\n".into(), "set_throttle_factor is not read"),
         ("local m = MotorsMatrix\n".into(), "local assignment"),
+        ("local f = function() MotorsMatrix:add_motor_raw(0, 1, 0, 1, 1) end\n".into(), "local assignment"),
+        ("f = function() MotorsMatrix:add_motor_raw(0, 1, 0, 1, 1) end\n".into(), "is not a statement rotorproof reads"),
         ("MotorsMatrix:add_motor_raw(0, 1, 0, 1, 1) -- exact: roll=1/2\n".into(), "the exact comment says roll=1/2 but the argument is 1"),
         ("MotorsMatrix:add_motor_raw(0, 1, 0, 1, 1) -- exact: roll=two\n".into(), "exact comment roll"),
         ("MotorsMatrix:add_motor_raw(0, 1, 0, 1, 1) -- exact: spin=1\n".into(), "unknown key 'spin'"),
@@ -339,6 +353,35 @@ fn mutated_scripts_never_panic() {
                     assert!(!e.0.contains('\n'), "{e:?}");
                 }
             }
+        }
+    }
+}
+
+/// Scripts of the largest size built to be slow (many strings, comments, calls, constants,
+/// brackets) are answered quickly.
+#[test]
+fn large_hostile_scripts_are_answered_quickly() {
+    let fill = |unit: &str| unit.repeat((MAX_SCRIPT_BYTES - 100) / unit.len());
+    for text in [
+        fill("print(\"a\")\n"),
+        fill("-- exact: roll=1\n"),
+        fill("MotorsMatrix:add_motor_raw(0, 1, 0, 1, 1)\n"),
+        fill("local a = 1\n"),
+        fill("(((("),
+        fill("x = {1, 2, 3}\n"),
+        format!(
+            "{}MotorsMatrix:add_motor_raw(0, a, 0, 1, 1)\n",
+            fill("local a = 1 ")
+        ),
+    ] {
+        let start = std::time::Instant::now();
+        let r = read_script(&text);
+        let took = start.elapsed().as_secs_f64();
+        assert!(took < 3.0, "{took:.1} s for {:?}…: {r:?}", &text[..30]);
+        match r {
+            Err(e) => assert!(!e.0.contains('\n')),
+            // The one script that is valid: many statements on one line, each read.
+            Ok(s) => assert_eq!(s.motors.len(), 1),
         }
     }
 }
