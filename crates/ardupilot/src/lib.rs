@@ -18,6 +18,22 @@
 //! This crate deliberately knows nothing of model files, failures or the command line: the
 //! engine turns a [`frame::Geometry`] or a [`lua::Script`] into a model file and a model's
 //! rotors into [`lua::ExportRotor`]s.
+//!
+//! ```
+//! use rotorproof_ardupilot::frame::{Position, geometry, lookup};
+//! use rotorproof_field::Q;
+//!
+//! // FRAME_CLASS 3 / FRAME_TYPE 1: motor 1's arm is 22.5° clockwise of the nose.
+//! let octa = lookup("3/1").unwrap();
+//! assert_eq!(octa.label(), "OCTA/X");
+//! let g = geometry(&octa, &Q::new(1, 2)).unwrap();
+//! // Not exact as it stands: rotated by motor 1's angle, motor 1 lies on x_B.
+//! assert_eq!(g.rotation_deg, Some(Q::new(45, 2)));
+//! assert_eq!(g.motors[0].position, Position::Polar { r: Q::new(1, 2), deg: 0 });
+//! assert!(!g.motors[0].ccw && g.motors[0].testing_order == 1);
+//! // DECA needs √5.
+//! assert!(geometry(&lookup("DECA/X").unwrap(), &Q::from(1)).is_err());
+//! ```
 
 pub mod frame;
 pub mod lua;
