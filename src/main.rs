@@ -13,6 +13,7 @@ mod prove;
 mod report;
 mod request;
 mod simulate;
+mod survey;
 
 use rotorproof_engine::{self as engine, EngineError, Outcome};
 use std::process::ExitCode;
@@ -116,6 +117,22 @@ fn run(cmd: cli::Command) -> Exit {
         },
         cli::Command::ImportArdupilot(args) => flightstack_ardupilot::run_import(&args, quiet),
         cli::Command::ExportArdupilot(args) => flightstack_ardupilot::run_export(&args, quiet),
+        cli::Command::Survey(args) => match engine::survey(&args.request, &bar) {
+            Ok(r) => {
+                drop(bar);
+                let text = if args.json {
+                    match serde_json::to_string_pretty(&r) {
+                        Ok(json) => json + "\n",
+                        Err(e) => return bad(&EngineError::input(e)),
+                    }
+                } else {
+                    survey::markdown(&r)
+                };
+                print_out(&text);
+                r.outcome.into()
+            }
+            Err(e) => bad(&e),
+        },
         cli::Command::ImportPx4(args) => flightstack_px4::import(&args, quiet),
         cli::Command::ExportPx4(model) => flightstack_px4::export(&model),
         cli::Command::Audit => match engine::audit(&bar) {

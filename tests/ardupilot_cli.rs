@@ -1,5 +1,5 @@
 //! `import ardupilot` / `export ardupilot`: the shipped frames regenerate byte for byte from
-//! the commands of models/real/README.md, the Done-when counts through the engine's verify,
+//! the commands of models/real/ardupilot/README.md, the Done-when counts through the engine's verify,
 //! invariance of the verdicts under a rotation about z_B, the export → import round trip on
 //! every model, and the command line's file handling.
 
@@ -43,9 +43,9 @@ fn words(line: &str) -> Vec<String> {
     out
 }
 
-/// The `rotorproof import ardupilot …` lines of models/real/README.md.
+/// The `rotorproof import ardupilot …` lines of models/real/ardupilot/README.md.
 fn shipped_commands() -> Vec<Vec<String>> {
-    let readme = std::fs::read_to_string(root().join("models/real/README.md")).unwrap();
+    let readme = std::fs::read_to_string(root().join("models/real/ardupilot/README.md")).unwrap();
     readme
         .lines()
         .filter(|l| l.starts_with("rotorproof import ardupilot"))
