@@ -271,6 +271,13 @@ pub fn import_ardupilot(req: &ArdupilotImportRequest) -> Result<ImportReport, En
             let script =
                 lua::read_script(&text).map_err(|e| EngineError::Input(format!("{shown}: {e}")))?;
             let scale: Q23 = match (&req.arm_length, &script.scale) {
+                (Some(a), Some(s)) if Q23::from(a.clone()) != *s => {
+                    notes.push(format!(
+                        "{shown}: --arm-length {} replaces the script's rotorproof-scale {s}",
+                        exact_q(a)
+                    ));
+                    Q23::from(a.clone())
+                }
                 (Some(a), _) => Q23::from(a.clone()),
                 (None, Some(s)) => s.clone(),
                 (None, None) => {
