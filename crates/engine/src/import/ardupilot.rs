@@ -411,6 +411,7 @@ pub fn import_ardupilot(req: &ArdupilotImportRequest) -> Result<ImportReport, En
         drag: Drag {
             c_t: DRAG_C_T.into(),
             c_r: DRAG_C_R.into(),
+            law: None,
         },
         g: G.into(),
     };
