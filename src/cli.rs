@@ -95,6 +95,8 @@ pub enum Command {
     /// The certificate and the model to bind it to (`--model`).
     CheckCert(PathBuf, Option<PathBuf>),
     Audit,
+    ImportArdupilot(crate::flightstack_ardupilot::ImportArgs),
+    ExportArdupilot(crate::flightstack_ardupilot::ExportArgs),
     Survey(SurveyArgs),
     ImportPx4(ImportPx4Args),
     /// The model file to export.
@@ -160,9 +162,9 @@ enum Sub {
     Simulate(SimulateCli),
     /// Where the dissertation's matrices differ from the derivation
     Audit,
-    /// Read a flight stack's airframe into a model file: px4 (airframe script or .params)
+    /// Read a flight stack's airframe into a model file: px4 (airframe script or .params), ardupilot (frame table or FRAME_CLASS 15 script)
     Import(ImportArgs),
-    /// Write a model file's airframe for a flight stack: px4 (airframe script)
+    /// Write a model file's airframe for a flight stack: px4 (airframe script), ardupilot (FRAME_CLASS 15 Lua script)
     Export(ExportArgs),
     /// Print a shell completion script to stdout, e.g. `rotorproof completions bash >
     /// ~/.local/share/bash-completion/completions/rotorproof`
@@ -304,6 +306,8 @@ struct ImportArgs {
 enum ImportCmd {
     /// A PX4 airframe script (init.d/airframes/NNNN_name) or QGroundControl .params file
     Px4(ImportPx4Cli),
+    /// An ArduPilot frame: CLASS/TYPE of AP_MotorsMatrix's table or a FRAME_CLASS 15 script
+    Ardupilot(crate::flightstack_ardupilot::ImportCli),
 }
 
 #[derive(Args, Debug)]
@@ -316,6 +320,8 @@ struct ExportArgs {
 enum ExportCmd {
     /// A PX4 airframe script (param set-default CA_ROTOR... lines) on stdout
     Px4(ExportPx4Cli),
+    /// A Lua script for ArduPilot's FRAME_CLASS 15 (MotorsMatrix:add_motor_raw per rotor)
+    Ardupilot(crate::flightstack_ardupilot::ExportCli),
 }
 
 /// `--inertia`: three numbers (a newtype, so clap takes it as one value).
@@ -449,17 +455,17 @@ struct SimulateCli {
 // Value parsers: each message names the problem; the one-line renderer puts the option first.
 
 /// Any UTF-8 text (clap refuses a non-UTF-8 argument before this runs).
-fn text(s: &str) -> Result<String, String> {
+pub(crate) fn text(s: &str) -> Result<String, String> {
     Ok(s.to_string())
 }
 
 /// A path, as UTF-8 text: a non-UTF-8 argument is a usage error everywhere.
-fn path(s: &str) -> Result<PathBuf, String> {
+pub(crate) fn path(s: &str) -> Result<PathBuf, String> {
     Ok(PathBuf::from(s))
 }
 
 /// A number's exact value, its text within [`NumberLimits::INPUT`].
-fn exact(s: &str) -> Result<Q, String> {
+pub(crate) fn exact(s: &str) -> Result<Q, String> {
     Q::parse_within(s, &NumberLimits::INPUT).map_err(|e| e.to_string())
 }
 
@@ -468,7 +474,7 @@ fn real(s: &str) -> Result<f64, String> {
     Ok(exact(s)?.to_f64())
 }
 
-fn positive_exact(s: &str) -> Result<Q, String> {
+pub(crate) fn positive_exact(s: &str) -> Result<Q, String> {
     let q = exact(s)?;
     if q.is_positive() {
         Ok(q)
@@ -694,6 +700,12 @@ fn into_command(sub: Sub) -> Result<Command, Shell> {
         Sub::Export(ExportArgs {
             cmd: ExportCmd::Px4(e),
         }) => Command::ExportPx4(e.model),
+        Sub::Import(ImportArgs {
+            cmd: ImportCmd::Ardupilot(a),
+        }) => Command::ImportArdupilot(a.into()),
+        Sub::Export(ExportArgs {
+            cmd: ExportCmd::Ardupilot(a),
+        }) => Command::ExportArdupilot(a.into()),
         Sub::Completions { shell } => return Err(shell),
     })
 }
@@ -767,7 +779,9 @@ fn missing_hint(sub: &str) -> Option<&'static str> {
         "generate" => "give a model file",
         "simulate" => "give a model file and a scenario file",
         "completions" => "give a shell: bash, zsh, fish, elvish or powershell",
-        "import" => "give the flight stack and its file, e.g. 'import px4 FILE'",
+        "import" => {
+            "give the flight stack and its file, e.g. 'import px4 FILE' or 'import ardupilot OCTA/X'"
+        }
         "export" => "give the flight stack and a model file, e.g. 'export px4 MODEL.json'",
         _ => return None,
     })
@@ -986,7 +1000,7 @@ mod tests {
             ("import px4", "import: give the flight stack and its file"),
             (
                 "import dji f",
-                "import: unknown command 'dji' (commands: px4, help)",
+                "import: unknown command 'dji' (commands: px4, ardupilot, help)",
             ),
         ] {
             let e = error(line);

@@ -6,6 +6,7 @@
 //! engine writes the other outputs.
 
 mod cli;
+mod flightstack_ardupilot;
 mod flightstack_px4;
 mod progress;
 mod prove;
@@ -64,7 +65,7 @@ impl From<Outcome> for Exit {
 }
 
 /// An engine error: one line on stderr, exit 2.
-fn bad(e: &EngineError) -> Exit {
+pub(crate) fn bad(e: &EngineError) -> Exit {
     eprintln!("error: {e}");
     Exit::BadInput
 }
@@ -114,6 +115,8 @@ fn run(cmd: cli::Command) -> Exit {
             }
             Err(e) => bad(&e),
         },
+        cli::Command::ImportArdupilot(args) => flightstack_ardupilot::run_import(&args, quiet),
+        cli::Command::ExportArdupilot(args) => flightstack_ardupilot::run_export(&args, quiet),
         cli::Command::Survey(args) => match engine::survey(&args.request, &bar) {
             Ok(r) => {
                 drop(bar);

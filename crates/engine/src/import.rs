@@ -1,8 +1,13 @@
 //! Importing and exporting flight-stack airframes: each stack's entry points live in their own
 //! module; the report type is shared.
 
+mod ardupilot;
 mod px4;
 
+pub use ardupilot::{
+    ArdupilotExportReport, ArdupilotExportRequest, ArdupilotImportRequest, ArdupilotSource,
+    export_ardupilot, import_ardupilot,
+};
 pub use px4::{
     DEFAULT_DRAG, DEFAULT_G, DEFAULT_INERTIA, DEFAULT_MASS, ImportPx4Request, MAX_NAME_CHARS,
     Px4Input, export_px4, export_px4_file, import_px4,
