@@ -270,7 +270,7 @@ fn out_refuses_to_overwrite_without_force_and_notes_go_to_stderr() {
     assert_eq!(common::stdout(&first), "");
     let err = common::stderr(&first);
     assert!(
-        err.contains("note: default: mass 2 kg") && err.contains(&format!("wrote {p}")),
+        err.contains("note: default: mass 1.5 kg") && err.contains(&format!("wrote {p}")),
         "{err}"
     );
     let again = common::rotorproof(&args);
@@ -316,7 +316,7 @@ fn out_refuses_to_overwrite_without_force_and_notes_go_to_stderr() {
     // Only what no flag sets is a default.
     assert!(
         a.description
-            .ends_with("Defaults (not in ArduPilot's data): drag c_t 0.25, c_r 0.001, g 9.8."),
+            .ends_with("Defaults (not in ArduPilot's data): drag c_t 0.25, c_r 0.001, g 9.81."),
         "{}",
         a.description
     );

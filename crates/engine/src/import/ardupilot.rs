@@ -77,13 +77,14 @@ pub struct ArdupilotExportReport {
 const TABLE_SOURCE: &str = "ArduPilot/ardupilot libraries/AP_Motors/AP_MotorsMatrix.cpp at \
                             0189a4b1937118d69c43b8d171f93d28b6681e8f";
 
-/// Table 6.1 of the dissertation: the defaults of values ArduPilot does not store.
-const DEFAULT_MASS: &str = "2";
-const DEFAULT_INERTIA: [&str; 3] = ["0.005", "0.005", "0.009"];
+use super::{DEFAULT_DRAG, DEFAULT_G, DEFAULT_INERTIA, DEFAULT_MASS};
+
+/// The drag-to-thrust ratio when `--c-m` is not given (ArduPilot stores none; Table 6.1 of
+/// the dissertation). The other defaults are every importer's (`super`).
 const DEFAULT_C_M: &str = "0.0025";
-const DRAG_C_T: &str = "0.25";
-const DRAG_C_R: &str = "0.001";
-const G: &str = "9.8";
+const DRAG_C_T: &str = DEFAULT_DRAG[0];
+const DRAG_C_R: &str = DEFAULT_DRAG[1];
+const G: &str = DEFAULT_G;
 
 fn positive(q: &Q, flag: &str) -> Result<(), EngineError> {
     if q.is_positive() {

@@ -13,16 +13,7 @@ use rotorproof_px4::{DEFAULT_CT, MAX_FILE_BYTES, Px4Rotor, Rotation};
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
-/// The mass when `--mass` is not given (kg): PX4's Gazebo Iris, a typical 450 mm quadrotor.
-pub const DEFAULT_MASS: &str = "1.5";
-/// The inertia when `--inertia` is not given (kg·m²): the same Iris model.
-pub const DEFAULT_INERTIA: [&str; 3] = ["0.029125", "0.029125", "0.055225"];
-/// Translational and rotational drag (Table 6.1 of the dissertation, as the shipped models).
-pub const DEFAULT_DRAG: [&str; 2] = ["0.25", "0.001"];
-/// Standard gravity as PX4 uses it (m/s²).
-pub const DEFAULT_G: &str = "9.81";
-/// The longest `--name` (characters).
-pub const MAX_NAME_CHARS: usize = 100;
+use super::{DEFAULT_DRAG, DEFAULT_G, DEFAULT_INERTIA, DEFAULT_MASS, MAX_NAME_CHARS};
 
 /// Where the PX4 file comes from.
 #[derive(Debug, Clone, PartialEq)]
