@@ -6,7 +6,10 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use rotorproof_airframe::{builtin, parse_model};
-use rotorproof_engine::import::{ImportPx4Request, Px4Input, import_px4};
+use rotorproof_engine::import::{
+    ArdupilotImportRequest, ArdupilotSource, ImportPx4Request, Px4Input, import_ardupilot,
+    import_px4,
+};
 use rotorproof_failures::{Lattice, analyze};
 use std::hint::black_box;
 
@@ -26,6 +29,13 @@ fn px4(file: &str) -> usize {
     decide(&parse_model(&report.model).expect("an imported model parses"))
 }
 
+fn ardupilot(frame: &str) -> usize {
+    let mut req = ArdupilotImportRequest::new(ArdupilotSource::Table(frame.into()));
+    req.arm_length = Some(rotorproof_field::Q::new(1, 2));
+    let report = import_ardupilot(&req).expect("imports");
+    decide(&parse_model(&report.model).expect("an imported model parses"))
+}
+
 fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("import");
     g.sample_size(20);
@@ -34,6 +44,12 @@ fn bench(c: &mut Criterion) {
     });
     g.bench_function("baseline: built-in octo NNPPNNPP, 2 failures", |b| {
         b.iter(|| decide(&builtin(black_box("octo"), "NNPPNNPP").unwrap()))
+    });
+    g.bench_function("ardupilot DODECAHEXA/X: import + 2 failures", |b| {
+        b.iter(|| ardupilot(black_box("DODECAHEXA/X")))
+    });
+    g.bench_function("baseline: built-in dodeca (12 arms), 2 failures", |b| {
+        b.iter(|| decide(&builtin(black_box("dodeca"), "NPNPNPNPNPNP").unwrap()))
     });
     g.finish();
 }
