@@ -98,6 +98,7 @@ pub enum Command {
     ImportArdupilot(crate::flightstack_ardupilot::ImportArgs),
     ExportArdupilot(crate::flightstack_ardupilot::ExportArgs),
     Survey(SurveyArgs),
+    Search(SearchArgs),
     ImportPx4(ImportPx4Args),
     /// The model file to export.
     ExportPx4(PathBuf),
@@ -150,6 +151,9 @@ enum Sub {
     /// Several frames side by side: compensable patterns by failures and the thrust-to-weight
     /// that survives any k failures
     Survey(SurveyCli),
+    /// Every spin arrangement of a frame up to its symmetries, decided to K failures: the
+    /// Pareto front of compensable counts and survival thresholds
+    Search(SearchCli),
     /// Prove the K_p minor signs over condition families (Sturm, Bernstein); write a
     /// certificate
     Prove(ProveCli),
@@ -191,6 +195,43 @@ struct SurveyCli {
     /// Patterns of up to K failed rotors, the same for every frame
     #[arg(long, value_name = "K", value_parser = whole, default_value_t = 2)]
     max_failures: usize,
+    /// Print one JSON object instead of the Markdown table
+    #[arg(long)]
+    json: bool,
+}
+
+/// `search`'s arguments: the engine's request and how to render it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SearchArgs {
+    pub request: rotorproof_engine::SearchRequest,
+    pub json: bool,
+}
+
+#[derive(Args, Debug)]
+#[command(args_override_self = true)]
+struct SearchCli {
+    /// A built-in frame (quad, hexa, octo, dodeca: regular, Table 6.1, symmetries D_n and
+    /// the spin flip) or a model file (its geometry and motors; symmetry: the spin flip when
+    /// untilted)
+    #[arg(value_name = "FRAME|MODEL.json", value_parser = text)]
+    frame: String,
+    /// The frame's rotor count (checked against the frame)
+    #[arg(long, value_name = "N", value_parser = whole)]
+    rotors: Option<usize>,
+    /// Decide the patterns of up to K failed rotors
+    #[arg(long, value_name = "K", value_parser = whole, default_value_t = 2)]
+    max_failures: usize,
+    /// Every rotor's thrust limit in N, exact decimal or fraction [default: the model's;
+    /// unlimited for a built-in frame]
+    #[arg(long, value_name = "F", value_parser = positive_exact, allow_hyphen_values = true,
+          conflicts_with = "thrust_to_weight")]
+    f_max: Option<Q>,
+    /// Thrust-to-weight R: every rotor's f_max = R*m*g/n
+    #[arg(long, value_name = "R", value_parser = positive_exact, allow_hyphen_values = true)]
+    thrust_to_weight: Option<Q>,
+    /// List every symmetry class, not only the Pareto front
+    #[arg(long)]
+    all: bool,
     /// Print one JSON object instead of the Markdown table
     #[arg(long)]
     json: bool,
@@ -661,6 +702,21 @@ fn into_command(sub: Sub) -> Result<Command, Shell> {
             request: rotorproof_engine::SurveyRequest {
                 models: v.models,
                 max_failures: v.max_failures,
+            },
+            json: v.json,
+        }),
+        Sub::Search(v) => Command::Search(SearchArgs {
+            request: rotorproof_engine::SearchRequest {
+                frame: if rotorproof_airframe::family_rotor_count(&v.frame).is_some() {
+                    rotorproof_engine::SearchFrame::Family(v.frame)
+                } else {
+                    rotorproof_engine::SearchFrame::File(PathBuf::from(v.frame))
+                },
+                rotors: v.rotors,
+                max_failures: v.max_failures,
+                f_max: v.f_max,
+                thrust_to_weight: v.thrust_to_weight,
+                all: v.all,
             },
             json: v.json,
         }),

@@ -12,6 +12,7 @@ mod progress;
 mod prove;
 mod report;
 mod request;
+mod search;
 mod simulate;
 mod survey;
 
@@ -127,6 +128,22 @@ fn run(cmd: cli::Command) -> Exit {
                     }
                 } else {
                     survey::markdown(&r)
+                };
+                print_out(&text);
+                r.outcome.into()
+            }
+            Err(e) => bad(&e),
+        },
+        cli::Command::Search(args) => match engine::search(&args.request, &bar) {
+            Ok(r) => {
+                drop(bar);
+                let text = if args.json {
+                    match serde_json::to_string_pretty(&r) {
+                        Ok(json) => json + "\n",
+                        Err(e) => return bad(&EngineError::input(e)),
+                    }
+                } else {
+                    search::markdown(&r)
                 };
                 print_out(&text);
                 r.outcome.into()

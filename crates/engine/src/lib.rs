@@ -1,6 +1,6 @@
 //! The rotorproof engine: the library facade over the analysis crates. Each
 //! subcommand of the binary is one function from a typed request to a typed
-//! report — [`verify()`], [`survey()`], [`prove()`], [`check_cert()`], [`generate()`],
+//! report — [`verify()`], [`survey()`], [`search()`], [`prove()`], [`check_cert()`], [`generate()`],
 //! [`simulate()`], [`audit()`], the flight-stack [`import`]s and exports — and this crate owns the policy between the
 //! crates below it: which analyses `verify` runs, its expectation checks and
 //! its proof of a stated K_p sign pattern over the `prove` families, the prove
@@ -50,6 +50,7 @@ mod progress;
 mod prove;
 mod rebind;
 mod schema;
+mod search;
 mod simulate;
 mod survey;
 mod verify;
@@ -63,6 +64,7 @@ pub use prove::{
     ProveRequest, Written, check_cert, point_text, prove,
 };
 pub use schema::schemas;
+pub use search::{SearchFrame, SearchReport, SearchRequest, SearchRow, search};
 pub use simulate::{
     Acceptance, LINKED, PerOutput, RunMetrics, SimulateReport, SimulateRequest, SimulateSummary,
     simulate,

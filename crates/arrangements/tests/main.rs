@@ -1,0 +1,4 @@
+//! The integration tests of rotorproof-arrangements, one binary: each module is one topic.
+
+mod ch5;
+mod symmetry;

@@ -1,0 +1,215 @@
+//! `search`: every spin arrangement of a frame up to its symmetries, decided
+//! exactly to K failures, ranked, with the Pareto front (rotorproof-arrangements).
+
+use crate::verify::{ExactValue, load_file};
+use crate::{EngineError, Outcome, Progress};
+use rotorproof_airframe::{FAMILIES, builtin, family_rotor_count};
+use rotorproof_arrangements::{Class, Group, MAX_SEARCH_ROTORS, classes, decide};
+use rotorproof_field::{OrderedField, Q, quote};
+use serde::Serialize;
+use std::path::PathBuf;
+
+/// Which frame's arrangements.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SearchFrame {
+    /// A built-in regular family (`quad`, `hexa`, `octo`, `dodeca`): Table 6.1
+    /// parameters, group D_n × spin flip.
+    Family(String),
+    /// A model file: its geometry and motors with every spin assignment; group:
+    /// the spin flip when untilted, else none.
+    File(PathBuf),
+}
+
+/// What to search.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SearchRequest {
+    pub frame: SearchFrame,
+    /// `--rotors`: must equal the frame's rotor count when given.
+    pub rotors: Option<usize>,
+    /// Patterns of up to K failed rotors (at most n).
+    pub max_failures: usize,
+    /// Every rotor's f_max (N), replacing the model's.
+    pub f_max: Option<Q>,
+    /// Sets f_max = R·m·g/n (exclusive with `f_max`).
+    pub thrust_to_weight: Option<Q>,
+    /// Report every class, not only the Pareto front.
+    pub all: bool,
+}
+
+/// One symmetry class.
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+pub struct SearchRow {
+    /// The least spin string of the class, rotor 1 first.
+    pub spins: String,
+    /// How many of the 2^n strings the class holds.
+    pub orbit: usize,
+    /// On the Pareto front (no class has every c_k ≥ and every t_k ≤, one strictly).
+    pub front: bool,
+    /// Entry k (0..=K): [compensable, total] patterns of k failed rotors at the
+    /// motors (unlimited thrust without a limit).
+    pub counts: Vec<[usize; 2]>,
+    /// Entry k: the least thrust-to-weight n·max f_max/(m·g) above which every
+    /// pattern of at most k failed rotors is compensable; null: never.
+    pub survive_any: Vec<Option<ExactValue>>,
+    /// The most k survived at the motors (every pattern of at most k); null: cannot hover.
+    pub survives: Option<usize>,
+    /// The least ACAI over single failures (display only); null when K = 0.
+    pub min_acai_single: Option<f64>,
+}
+
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+pub struct SearchReport {
+    #[serde(skip)]
+    pub outcome: Outcome,
+    /// The frame: the family name or the model file as given.
+    pub frame: String,
+    pub rotors: usize,
+    pub max_failures: usize,
+    /// Every rotor's f_max when one was set or the model has a uniform one; null: unlimited or per-rotor.
+    pub f_max: Option<ExactValue>,
+    /// What generates the symmetry group ("spin flip", "rotation", "reversal").
+    pub symmetries: Vec<String>,
+    pub group_order: usize,
+    /// 2^n.
+    pub strings: u64,
+    /// The classes decided (every one, always).
+    pub classes: usize,
+    /// How many classes are on the front.
+    pub front_size: usize,
+    /// The front in rank order (best survival depth, then thresholds from the
+    /// deepest k, then counts, then the string); with `all`, every class ranked.
+    pub rows: Vec<SearchRow>,
+}
+
+/// Runs the search; `Failed` when no arrangement hovers.
+pub fn search(req: &SearchRequest, progress: &dyn Progress) -> Result<SearchReport, EngineError> {
+    if req.f_max.is_some() && req.thrust_to_weight.is_some() {
+        return Err("search: give --f-max or --thrust-to-weight, not both".into());
+    }
+    for (flag, v) in [
+        ("--f-max", &req.f_max),
+        ("--thrust-to-weight", &req.thrust_to_weight),
+    ] {
+        if let Some(v) = v
+            && !v.is_positive()
+        {
+            return Err(EngineError::Input(format!(
+                "search: {flag} must be positive (got {v})"
+            )));
+        }
+    }
+    let (mut template, shown, regular) = match &req.frame {
+        SearchFrame::Family(f) => {
+            let Some(n) = family_rotor_count(f) else {
+                let known: Vec<&str> = FAMILIES.iter().map(|(f, _)| *f).collect();
+                return Err(EngineError::Input(format!(
+                    "search: unknown frame {} (known: {})",
+                    quote(f),
+                    known.join(", ")
+                )));
+            };
+            let a = builtin(f, &"N".repeat(n)).map_err(EngineError::input)?;
+            (a, f.clone(), true)
+        }
+        SearchFrame::File(p) if !p.exists() => {
+            let known: Vec<&str> = FAMILIES.iter().map(|(f, _)| *f).collect();
+            return Err(EngineError::Input(format!(
+                "search: {} is neither a frame ({}) nor an existing model file",
+                quote(&p.display().to_string()),
+                known.join(", ")
+            )));
+        }
+        SearchFrame::File(p) => (load_file(p)?, p.display().to_string(), false),
+    };
+    let n = template.rotor_count();
+    if let Some(r) = req.rotors
+        && r != n
+    {
+        return Err(EngineError::Input(format!(
+            "search: --rotors {r} disagrees with {shown}, which has {n} rotors"
+        )));
+    }
+    if n > MAX_SEARCH_ROTORS {
+        return Err(EngineError::Input(format!(
+            "search: {shown} has {n} rotors; at most {MAX_SEARCH_ROTORS} are searched"
+        )));
+    }
+    if req.max_failures > n {
+        return Err(EngineError::Input(format!(
+            "search: --max-failures {} exceeds the {n} rotors of {shown}",
+            req.max_failures
+        )));
+    }
+    let weight = template.mass.clone() * template.g.clone();
+    let f_max = req.f_max.clone().or_else(|| {
+        req.thrust_to_weight
+            .as_ref()
+            .map(|r| r.clone() * weight.clone() / Q::from(n as i64))
+    });
+    if let Some(f) = &f_max {
+        template
+            .set_thrust_range(Some(f), None)
+            .map_err(|e| EngineError::Input(format!("search: --f-max: {}", e.0)))?;
+    }
+    let group = if regular {
+        Group::regular(n)
+    } else if template.is_tilted() {
+        Group::trivial(n)
+    } else {
+        Group::flip_only(n)
+    };
+    let orbits = classes(&group);
+    progress.begin(
+        &format!(
+            "deciding {} symmetry classes of the {} spin strings (group of order {})",
+            orbits.len(),
+            1u64 << n,
+            group.order()
+        ),
+        orbits.len() as u64,
+    );
+    let ranked = decide(&template, &orbits, req.max_failures, &mut || {
+        progress.advance(1)
+    })
+    .map_err(|e| EngineError::Input(format!("search: {e}")))?;
+    progress.finish();
+    let hovers = ranked.iter().any(|c| c.metrics.survives.is_some());
+    let front_size = ranked.iter().filter(|c| c.front).count();
+    let rows = ranked
+        .iter()
+        .filter(|c| req.all || c.front)
+        .map(row)
+        .collect();
+    Ok(SearchReport {
+        outcome: Outcome::of(hovers),
+        frame: shown,
+        rotors: n,
+        max_failures: req.max_failures,
+        f_max: template
+            .uniform_f_max()
+            .map(|f| ExactValue::of(&f.clone().into())),
+        symmetries: group.generators.iter().map(|s| s.to_string()).collect(),
+        group_order: group.order(),
+        strings: 1u64 << n,
+        classes: ranked.len(),
+        front_size,
+        rows,
+    })
+}
+
+fn row(c: &Class) -> SearchRow {
+    SearchRow {
+        spins: c.spins.clone(),
+        orbit: c.orbit.size,
+        front: c.front,
+        counts: c.metrics.counts.clone(),
+        survive_any: c
+            .metrics
+            .thresholds
+            .iter()
+            .map(|t| t.as_ref().map(ExactValue::of))
+            .collect(),
+        survives: c.metrics.survives,
+        min_acai_single: c.metrics.min_acai_single,
+    }
+}

@@ -1,0 +1,76 @@
+//! `search` as Markdown: one summary line and a table of the Pareto front (or
+//! of every class with `--all`), thresholds exact.
+
+use rotorproof_engine::{ExactValue, SearchReport};
+use std::fmt::Write;
+
+/// The threshold with its exact value ("> 1.547 (8/7 + 2√2/7)"), "never" for ∞.
+fn threshold(t: Option<&ExactValue>) -> String {
+    t.map_or_else(
+        || "never".into(),
+        |t| format!("> {:.3} ({})", t.value, t.exact),
+    )
+}
+
+/// The summary line and the table, rows in the report's rank order.
+pub fn markdown(r: &SearchReport) -> String {
+    let k = r.max_failures;
+    let mut s = String::new();
+    let motors = r.f_max.as_ref().map_or_else(
+        || "the frame's motors (unlimited thrust when it has none)".to_string(),
+        |f| format!("f_max = {} N on every rotor", f.exact),
+    );
+    let _ = writeln!(
+        s,
+        "{}: {} spin strings, group of order {} ({}), {} classes decided to {k} failures at {motors}; {} on the Pareto front.\n",
+        r.frame,
+        r.strings,
+        r.group_order,
+        if r.symmetries.is_empty() {
+            "no symmetry".to_string()
+        } else {
+            r.symmetries.join(", ")
+        },
+        r.classes,
+        r.front_size,
+    );
+    let counts: Vec<String> = (0..=k).map(|i| i.to_string()).collect();
+    let any: Vec<String> = std::iter::once("T/W to hover".to_string())
+        .chain((1..=k).map(|i| format!("T/W for any {i}")))
+        .collect();
+    let mut head = format!(
+        "| spins | orbit | compensable, {} failed |",
+        counts.join("/")
+    );
+    for a in &any {
+        let _ = write!(head, " {a} |");
+    }
+    head.push_str(" survives | min ACAI, 1 failed | front |");
+    let _ = writeln!(s, "{head}");
+    let _ = writeln!(s, "|{}", " --- |".repeat(7 + k));
+    for row in &r.rows {
+        let counts: Vec<String> = row.counts.iter().map(|[c, n]| format!("{c}/{n}")).collect();
+        let any: Vec<String> = row
+            .survive_any
+            .iter()
+            .map(|t| threshold(t.as_ref()))
+            .collect();
+        let survives = row
+            .survives
+            .map_or_else(|| "cannot hover".into(), |k| format!("any {k}"));
+        let acai = row
+            .min_acai_single
+            .map_or_else(|| "-".into(), |a| format!("{a:.4}"));
+        let mut line = format!("| {} | {} | {} |", row.spins, row.orbit, counts.join(", "));
+        for a in &any {
+            let _ = write!(line, " {a} |");
+        }
+        let _ = writeln!(
+            line,
+            " {survives} | {acai} | {} |",
+            if row.front { "yes" } else { "no" }
+        );
+        s.push_str(&line);
+    }
+    s
+}
