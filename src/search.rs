@@ -20,19 +20,21 @@ pub fn markdown(r: &SearchReport) -> String {
         || "the frame's motors (unlimited thrust when it has none)".to_string(),
         |f| format!("f_max = {} N on every rotor", f.exact),
     );
+    let symmetries = if r.symmetries.is_empty() {
+        "no symmetry".to_string()
+    } else {
+        r.symmetries.join(", ")
+    };
+    // Two lines of prose, each well under 100 columns, then the table.
     let _ = writeln!(
         s,
-        "{}: {} spin strings, group of order {} ({}), {} classes decided to {k} failures at {motors}; {} on the Pareto front.\n",
-        r.frame,
-        r.strings,
-        r.group_order,
-        if r.symmetries.is_empty() {
-            "no symmetry".to_string()
-        } else {
-            r.symmetries.join(", ")
-        },
-        r.classes,
-        r.front_size,
+        "{}: {} spin strings, group of order {} ({symmetries}), {} classes.",
+        r.frame, r.strings, r.group_order, r.classes,
+    );
+    let _ = writeln!(
+        s,
+        "Decided to {k} failures at {motors}; {} on the Pareto front.\n",
+        r.front_size
     );
     let counts: Vec<String> = (0..=k).map(|i| i.to_string()).collect();
     let any: Vec<String> = std::iter::once("T/W to hover".to_string())

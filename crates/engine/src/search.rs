@@ -159,13 +159,9 @@ pub fn search(req: &SearchRequest, progress: &dyn Progress) -> Result<SearchRepo
         Group::flip_only(n)
     };
     let orbits = classes(&group);
+    // The number of classes is known (and shown) before any is decided.
     progress.begin(
-        &format!(
-            "deciding {} symmetry classes of the {} spin strings (group of order {})",
-            orbits.len(),
-            1u64 << n,
-            group.order()
-        ),
+        &format!("deciding {} classes ({} strings)", orbits.len(), 1u64 << n),
         orbits.len() as u64,
     );
     let ranked = decide(&template, &orbits, req.max_failures, &mut || {
