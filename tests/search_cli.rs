@@ -109,3 +109,30 @@ fn hostile_flags_are_one_line_exit_2() {
         assert_eq!(common::stdout(&o), "", "{args:?}");
     }
 }
+
+#[test]
+fn a_tilted_model_gets_no_symmetry() {
+    // The spin flip keeps a tilted rotor's (r × n)_z in T_z, so it is not a symmetry.
+    let model = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/ardupilot/tilted.json"
+    );
+    let r = json(&[model, "--all"]);
+    assert_eq!(r["group_order"], 1);
+    assert_eq!(r["classes"], 16);
+    assert_eq!(r["symmetries"].as_array().unwrap().len(), 0);
+    assert!(
+        r["rows"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|c| c["orbit"] == 1)
+    );
+}
+
+#[test]
+fn no_arrangement_hovering_exits_1() {
+    let o = common::rotorproof(&["search", "quad", "--thrust-to-weight", "1/2"]);
+    assert_eq!(o.status.code(), Some(1), "{}", common::stderr(&o));
+    assert!(common::stdout(&o).contains("cannot hover"));
+}

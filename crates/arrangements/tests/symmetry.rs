@@ -150,3 +150,28 @@ fn hexa_orbits_share_exact_metrics_with_a_thrust_limit() {
         }
     }
 }
+
+/// On explicit geometry with the model's own motors (PX4's hexa X and coaxial
+/// hexa: thrust limits, coaxial hubs at different heights) the spin flip keeps
+/// every count and threshold.
+#[test]
+fn the_spin_flip_keeps_the_metrics_of_explicit_geometry() {
+    for file in ["px4-hexa-x.json", "px4-hexa-cox.json"] {
+        let path = format!("{}/../../models/real/{file}", env!("CARGO_MANIFEST_DIR"));
+        let a = rotorproof_airframe::parse_model(&std::fs::read_to_string(path).unwrap()).unwrap();
+        assert!(!a.is_tilted() && a.thrust_limited(), "{file}");
+        let group = Group::flip_only(6);
+        for c in classes(&group) {
+            let orbit = group.orbit(c.representative);
+            assert_eq!(orbit.len(), 2);
+            let m: Vec<_> = orbit
+                .iter()
+                .map(|&k| evaluate(&with_spins(&a, k), 2).unwrap())
+                .collect();
+            assert_eq!(
+                (&m[0].counts, &m[0].thresholds),
+                (&m[1].counts, &m[1].thresholds)
+            );
+        }
+    }
+}
