@@ -355,7 +355,7 @@ struct ImportPx4Cli {
     /// Every rotor's thrust limit in N, exact [default: each rotor's CA_ROTORi_CT, else 6.5]
     #[arg(long, value_name = "N", value_parser = positive_exact, allow_hyphen_values = true)]
     f_max: Option<Q>,
-    /// The model's name, at most 100 characters [default: the file's @name, else its name]
+    /// The model's name, at most 100 characters [default: the file's # @name, else its file name]
     #[arg(long, value_name = "S", value_parser = text)]
     name: Option<String>,
 }

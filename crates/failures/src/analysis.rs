@@ -116,9 +116,11 @@ pub fn analyze(a: &Airframe, max_failures: usize) -> Result<FailureAnalysis, Ana
     let ca = a.effectiveness();
     let table = FacetTable::new(&ca, &a.hover_wrench());
     let ranges = thrust_ranges(a);
+    let unit = Ranges::unit(n);
+    let limits = Limits::new(a, ranges.as_ref(), &unit);
     let verdicts = (0..=max_failures)
         .flat_map(|k| patterns_of_size(n, k))
-        .map(|p| verdict(a, &ca, &table, ranges.as_ref(), p))
+        .map(|p| verdict(&ca, &table, &limits, p))
         .collect();
     Ok(FailureAnalysis {
         rotors: n,
@@ -140,14 +142,12 @@ pub fn thrust_ranges(a: &Airframe) -> Option<Ranges> {
         .iter()
         .map(|r| r.f_max.clone().map(Q23::from))
         .collect();
-    Some(Ranges {
-        lo: a
-            .rotors
-            .iter()
-            .map(|r| Q23::from(r.f_min.clone()))
-            .collect(),
-        hi: hi?,
-    })
+    let lo = a
+        .rotors
+        .iter()
+        .map(|r| Q23::from(r.f_min.clone()))
+        .collect();
+    Some(Ranges::new(lo, hi?))
 }
 
 /// Rank 4 iff some facet spanned by working rotors is not orthogonal to every
@@ -170,41 +170,52 @@ pub(crate) fn rank(ca: &Matrix<Q23>, table: &FacetTable, p: Pattern, working: &[
     }
 }
 
-fn verdict(
-    a: &Airframe,
-    ca: &Matrix<Q23>,
-    table: &FacetTable,
-    ranges: Option<&Ranges>,
-    p: Pattern,
-) -> PatternVerdict {
-    let n = a.rotor_count();
-    let working = p.working(n);
+/// What every pattern's verdict shares: the ranges (or none), the shape the
+/// thresholds scale (the ranges, or the unit range of the cone), and the factor
+/// n·max_j hi_j/(m·g) that turns a scale into a thrust-to-weight.
+struct Limits<'a> {
+    ranges: Option<&'a Ranges>,
+    shape: &'a Ranges,
+    per_scale: Q23,
+}
+
+impl<'a> Limits<'a> {
+    fn new(a: &Airframe, ranges: Option<&'a Ranges>, unit: &'a Ranges) -> Limits<'a> {
+        let shape = ranges.unwrap_or(unit);
+        let size = shape
+            .hi()
+            .iter()
+            .fold(Q23::zero(), |m, h| if *h > m { h.clone() } else { m });
+        let weight = Q23::from(a.mass.clone() * a.g.clone());
+        Limits {
+            ranges,
+            shape,
+            per_scale: size * Q23::from(a.rotor_count() as i64) / weight,
+        }
+    }
+}
+
+fn verdict(ca: &Matrix<Q23>, table: &FacetTable, limits: &Limits, p: Pattern) -> PatternVerdict {
+    let working = p.working(ca.cols());
     let rank = rank(ca, table, p, &working);
-    let unit = Ranges::unit(n);
-    let shape = ranges.unwrap_or(&unit);
-    let unlimited = rank == 4 && cone_interior(table, &working, shape);
-    let scale = unlimited.then(|| min_scale(table, &working, shape));
-    let compensable = match (&scale, ranges) {
+    let unlimited = rank == 4 && cone_interior(table, &working, limits.shape);
+    let scale = unlimited.then(|| min_scale(table, &working, limits.shape));
+    let compensable = match (&scale, limits.ranges) {
         (Some(s), Some(_)) => *s < Q23::one(),
         (Some(_), None) => true,
         (None, _) => false,
     };
-    let size = shape
-        .hi
-        .iter()
-        .fold(Q23::zero(), |m, h| if *h > m { h.clone() } else { m });
-    let weight = Q23::from(a.mass.clone() * a.g.clone());
     PatternVerdict {
         pattern: p,
         rank,
         compensable,
         compensable_unlimited: unlimited,
         acai: if rank == 4 {
-            acai(table, &working, ranges)
+            acai(table, &working, limits.ranges, limits.shape)
         } else {
             0.0
         },
-        min_thrust_to_weight: scale.map(|s| s * size.clone() * Q23::from(n as i64) / weight),
+        min_thrust_to_weight: scale.map(|s| s * limits.per_scale.clone()),
     }
 }
 

@@ -25,11 +25,37 @@ use rotorproof_matrix::Matrix;
 /// airframe), lo_j ≤ 0 < hi_j.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Ranges {
-    pub lo: Vec<Q23>,
-    pub hi: Vec<Q23>,
+    lo: Vec<Q23>,
+    hi: Vec<Q23>,
+    /// lo_j < 0, kept so that sign-only decisions need no arithmetic.
+    reverses: Vec<bool>,
+    /// The hi_j common to every rotor when none reverses (identical motors):
+    /// the extents are then that factor times sums of products, one
+    /// multiplication instead of one per rotor.
+    common: Option<Q23>,
 }
 
 impl Ranges {
+    /// The ranges [lo_j, hi_j]; the caller guarantees lo_j ≤ 0 < hi_j (a
+    /// validated airframe does).
+    pub fn new(lo: Vec<Q23>, hi: Vec<Q23>) -> Ranges {
+        let reverses: Vec<bool> = lo.iter().map(Q23::is_negative).collect();
+        let common = (!reverses.iter().any(|r| *r) && hi.windows(2).all(|w| w[0] == w[1]))
+            .then(|| hi.first().cloned())
+            .flatten();
+        Ranges {
+            lo,
+            hi,
+            reverses,
+            common,
+        }
+    }
+
+    /// The upper ends hi_j.
+    pub fn hi(&self) -> &[Q23] {
+        &self.hi
+    }
+
     /// [0, 1] for each of `n` rotors: the shape of the cone, and the unit in
     /// which a threshold of uniform motors is a thrust in newtons.
     pub fn unit(n: usize) -> Ranges {
@@ -38,10 +64,30 @@ impl Ranges {
 
     /// [0, f_max] for each of `n` rotors.
     pub fn uniform(n: usize, f_max: &Q23) -> Ranges {
-        Ranges {
-            lo: vec![Q23::zero(); n],
-            hi: vec![f_max.clone(); n],
+        Ranges::new(vec![Q23::zero(); n], vec![f_max.clone(); n])
+    }
+
+    /// Whether (U > 0, L > 0) for products with these signs, from signs
+    /// alone (every hi_j > 0): U gains from d_j > 0, and from d_j < 0 on a
+    /// reversible rotor (lo_j < 0); L the other way round.
+    pub fn sides(&self, signs: &[Sign], working: &[bool]) -> (bool, bool) {
+        let mut pos = false;
+        let mut neg = false;
+        for j in (0..signs.len()).filter(|&j| working[j]) {
+            let reverses = self.reverses[j];
+            match signs[j] {
+                Sign::Positive => {
+                    pos = true;
+                    neg |= reverses;
+                }
+                Sign::Negative => {
+                    neg = true;
+                    pos |= reverses;
+                }
+                Sign::Zero => {}
+            }
         }
+        (pos, neg)
     }
 
     /// The most and the least of Σ d_j·u_j over the working rotors' ranges:
@@ -49,18 +95,32 @@ impl Ranges {
     pub fn extents(&self, dots: &[Q23], signs: &[Sign], working: &[bool]) -> (Q23, Q23) {
         let mut up = Q23::zero();
         let mut down = Q23::zero();
-        for j in (0..dots.len()).filter(|&j| working[j]) {
+        let rotors = (0..dots.len()).filter(|&j| working[j] && signs[j] != Sign::Zero);
+        if let Some(c) = &self.common {
+            for j in rotors {
+                match signs[j] {
+                    Sign::Positive => up = up + dots[j].clone(),
+                    _ => down = down - dots[j].clone(),
+                }
+            }
+            return if c.is_one() {
+                (up, down)
+            } else {
+                (c.mul_ref(&up), c.mul_ref(&down))
+            };
+        }
+        for j in rotors {
             let d = &dots[j];
-            match signs[j] {
-                Sign::Positive => {
-                    up = up + d.mul_ref(&self.hi[j]);
-                    down = down - d.mul_ref(&self.lo[j]);
-                }
-                Sign::Negative => {
-                    up = up + d.mul_ref(&self.lo[j]);
-                    down = down - d.mul_ref(&self.hi[j]);
-                }
-                Sign::Zero => {}
+            let (far, near) = match signs[j] {
+                Sign::Positive => (&self.hi[j], &self.lo[j]),
+                _ => (&self.lo[j], &self.hi[j]),
+            };
+            // d > 0: U gains d·hi, L gains −d·lo; d < 0 the other way round.
+            if !far.is_zero() {
+                up = up + d.mul_ref(far);
+            }
+            if !near.is_zero() {
+                down = down - d.mul_ref(near);
             }
         }
         (up, down)
@@ -156,8 +216,7 @@ pub(crate) fn extents(f: &Facet, working: &[bool], ranges: &Ranges) -> (Q23, Q23
 /// Whether the ranges, scaled up without bound, reach past both sides of the
 /// facet: (U > 0, L > 0). For the unit range: some product positive, some negative.
 pub(crate) fn sides(f: &Facet, working: &[bool], shape: &Ranges) -> (bool, bool) {
-    let (up, down) = extents(f, working, shape);
-    (up.is_positive(), down.is_positive())
+    shape.sides(&f.dot_signs, working)
 }
 
 /// The hover wrench is interior to s·Z for some scale s (for f_min = 0: to
@@ -222,11 +281,11 @@ pub fn min_scale(table: &FacetTable, working: &[bool], shape: &Ranges) -> Q23 {
 /// Signed distance from the hover wrench to the boundary of the attainable set:
 /// its sign exact, its magnitude in f64 (ACAI of Du, Quan & Cai; the cone's own
 /// supporting facets when there is no thrust limit). Requires rank 4.
-pub fn acai(table: &FacetTable, working: &[bool], ranges: Option<&Ranges>) -> f64 {
-    let unit = Ranges::unit(working.len());
+/// `shape`: the ranges, or the unit range when there is no limit.
+pub fn acai(table: &FacetTable, working: &[bool], ranges: Option<&Ranges>, shape: &Ranges) -> f64 {
     let mut worst: Option<f64> = None;
     for f in table.spanned_by(working) {
-        for (margin, valid) in facet_margins(f, working, ranges, &unit) {
+        for (margin, valid) in facet_margins(f, working, ranges, shape) {
             if valid {
                 let v = signed_f64(&margin) / f.norm_f64;
                 worst = Some(worst.map_or(v, |w| w.min(v)));
@@ -252,7 +311,7 @@ fn facet_margins(
     f: &Facet,
     working: &[bool],
     ranges: Option<&Ranges>,
-    unit: &Ranges,
+    shape: &Ranges,
 ) -> [(Q23, bool); 2] {
     let b = f.at_hover.clone();
     match ranges {
@@ -261,7 +320,7 @@ fn facet_margins(
             [(up - b.clone(), true), (b + down, true)]
         }
         None => {
-            let (pos, neg) = sides(f, working, unit);
+            let (pos, neg) = sides(f, working, shape);
             [(b.clone(), !neg && pos), (-b, !pos && neg)]
         }
     }
