@@ -84,3 +84,34 @@ fn octo_nnppnnpp_against_npnpnpnp() {
     assert_eq!(t(&paired, 2), None);
     assert_eq!(t(&alternating, 2).as_deref(), Some("2√2"));
 }
+
+/// The ranking puts a dominating class first, the front is exactly the
+/// undominated classes, and the orbits cover the 2^n strings.
+#[test]
+fn ranking_respects_dominance() {
+    for (family, n, k) in [("hexa", 6, 2), ("octo", 8, 2), ("quad", 4, 2)] {
+        let s = search(
+            &builtin(family, &"N".repeat(n)).unwrap(),
+            &Group::regular(n),
+            k,
+        )
+        .unwrap();
+        let total: usize = s.classes.iter().map(|c| c.orbit.size).sum();
+        assert_eq!(total as u64, s.strings);
+        for (i, a) in s.classes.iter().enumerate() {
+            let dominated = s.classes.iter().any(|b| dominates(&b.metrics, &a.metrics));
+            assert_eq!(a.front, !dominated, "{family} {}", a.spins);
+            for (j, b) in s.classes.iter().enumerate() {
+                if dominates(&a.metrics, &b.metrics) {
+                    assert!(
+                        i < j,
+                        "{family}: {} dominates {} but ranks after",
+                        a.spins,
+                        b.spins
+                    );
+                }
+            }
+        }
+        assert!(s.front().count() >= 1);
+    }
+}
