@@ -17,7 +17,7 @@ pub fn markdown(r: &SearchReport) -> String {
     let k = r.max_failures;
     let mut s = String::new();
     let motors = r.f_max.as_ref().map_or_else(
-        || "the frame's motors (unlimited thrust when it has none)".to_string(),
+        || "the frame's motors (unlimited if none)".to_string(),
         |f| format!("f_max = {} N on every rotor", f.exact),
     );
     let symmetries = if r.symmetries.is_empty() {
