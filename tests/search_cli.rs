@@ -79,7 +79,7 @@ fn a_model_file_uses_the_spin_flip_only() {
 
 #[test]
 fn hostile_flags_are_one_line_exit_2() {
-    let cases: [(&[&str], &str); 8] = [
+    let cases: [(&[&str], &str); 9] = [
         (
             &["hexa", "--rotors", "8"],
             "--rotors 8 disagrees with hexa, which has 6 rotors",
@@ -97,6 +97,11 @@ fn hostile_flags_are_one_line_exit_2() {
         (&["hexa", "--thrust-to-weight", "-2"], "must be positive"),
         (&["hexa", "--max-failures", "-1"], "'-1'"),
         (&["hex"], "neither a frame (quad, hexa, octo, dodeca)"),
+        // 12 rotors of explicit geometry: 2048 classes under the flip alone.
+        (
+            &["models/real/ardupilot-dodecahexa-x.json"],
+            "2048 classes × 79 patterns = 161792 pattern decisions exceed the limit of 100000",
+        ),
     ];
     for (args, wanted) in cases {
         let mut all = vec!["search"];

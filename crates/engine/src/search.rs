@@ -159,6 +159,16 @@ pub fn search(req: &SearchRequest, progress: &dyn Progress) -> Result<SearchRepo
         Group::flip_only(n)
     };
     let orbits = classes(&group);
+    let work = orbits.len() as u64 * patterns_up_to(n, req.max_failures);
+    if work > MAX_SEARCH_WORK {
+        return Err(EngineError::Input(format!(
+            "search: {} classes × {} patterns = {work} pattern decisions exceed the limit of \
+             {MAX_SEARCH_WORK}; lower --max-failures, or search a regular frame (its symmetries \
+             leave fewer classes)",
+            orbits.len(),
+            patterns_up_to(n, req.max_failures)
+        )));
+    }
     // The number of classes is known (and shown) before any is decided.
     progress.begin(
         &format!("deciding {} classes ({} strings)", orbits.len(), 1u64 << n),
@@ -191,6 +201,21 @@ pub fn search(req: &SearchRequest, progress: &dyn Progress) -> Result<SearchRepo
         front_size,
         rows,
     })
+}
+
+/// The most pattern decisions (classes × patterns of up to K failures) one search
+/// makes: about 2–3 minutes at the 1.6 ms a 12-rotor pattern takes on 2 cores.
+pub const MAX_SEARCH_WORK: u64 = 100_000;
+
+/// Σ_{k ≤ K} C(n, k): the patterns each class is decided on.
+fn patterns_up_to(n: usize, k: usize) -> u64 {
+    let mut c = 1u64;
+    let mut sum = 1u64;
+    for i in 1..=k as u64 {
+        c = c * (n as u64 + 1 - i) / i;
+        sum += c;
+    }
+    sum
 }
 
 fn row(c: &Class) -> SearchRow {
