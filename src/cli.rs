@@ -367,7 +367,38 @@ enum ExportCmd {
 
 /// `--inertia`: three numbers (a newtype, so clap takes it as one value).
 #[derive(Debug, Clone)]
-struct Inertia([Q; 3]);
+pub(crate) struct Inertia(pub(crate) [Q; 3]);
+
+/// The options every importer shares: where the model goes, and the mass and
+/// inertia that no flight-stack file holds (defaults: the engine's, shown).
+#[derive(Args, Debug)]
+pub(crate) struct ImportCommon {
+    /// Write the model to this file (an existing file only with --force) [default: stdout]
+    #[arg(long, value_name = "MODEL.json", value_parser = path)]
+    pub(crate) out: Option<PathBuf>,
+    /// Overwrite the --out file if it exists
+    #[arg(long)]
+    pub(crate) force: bool,
+    #[arg(
+        long,
+        value_name = "KG",
+        value_parser = positive_exact,
+        allow_hyphen_values = true,
+        help = format!("Mass in kg, exact [default: {}]", rotorproof_engine::import::DEFAULT_MASS)
+    )]
+    pub(crate) mass: Option<Q>,
+    #[arg(
+        long,
+        value_name = "JX,JY,JZ",
+        value_parser = inertia,
+        allow_hyphen_values = true,
+        help = format!(
+            "Inertia J_x,J_y,J_z in kg m^2, exact [default: {}]",
+            rotorproof_engine::import::DEFAULT_INERTIA.join(",")
+        )
+    )]
+    pub(crate) inertia: Option<Inertia>,
+}
 
 #[derive(Args, Debug)]
 #[command(
@@ -381,18 +412,8 @@ struct ImportPx4Cli {
     /// The PX4 file (at most 1 MiB, lines of at most 4096 bytes, 4 to 16 rotors)
     #[arg(value_name = "FILE", value_parser = path)]
     file: PathBuf,
-    /// Write the model to this file (an existing file only with --force) [default: stdout]
-    #[arg(long, value_name = "MODEL.json", value_parser = path)]
-    out: Option<PathBuf>,
-    /// Overwrite the --out file if it exists
-    #[arg(long)]
-    force: bool,
-    /// Mass in kg, exact [default: 1.5]
-    #[arg(long, value_name = "KG", value_parser = positive_exact, allow_hyphen_values = true)]
-    mass: Option<Q>,
-    /// Inertia J_x,J_y,J_z in kg m^2, exact [default: 0.029125,0.029125,0.055225]
-    #[arg(long, value_name = "JX,JY,JZ", value_parser = inertia, allow_hyphen_values = true)]
-    inertia: Option<Inertia>,
+    #[command(flatten)]
+    common: ImportCommon,
     /// Every rotor's thrust limit in N, exact [default: each rotor's CA_ROTORi_CT, else 6.5]
     #[arg(long, value_name = "N", value_parser = positive_exact, allow_hyphen_values = true)]
     f_max: Option<Q>,
@@ -609,15 +630,16 @@ fn theta(s: &str) -> Result<(Q, Q), String> {
 }
 
 /// "JX,JY,JZ": three positive exact numbers.
-fn inertia(s: &str) -> Result<Inertia, String> {
+pub(crate) fn inertia(s: &str) -> Result<Inertia, String> {
     let parts: Vec<&str> = s.split(',').map(str::trim).collect();
     let [a, b, c] = parts[..] else {
         return Err(format!("{} is not JX,JY,JZ (three numbers)", quote(s)));
     };
+    let entry = |t: &str, name: &str| positive_exact(t).map_err(|e| format!("{name} {e}"));
     Ok(Inertia([
-        positive_exact(a)?,
-        positive_exact(b)?,
-        positive_exact(c)?,
+        entry(a, "J_x")?,
+        entry(b, "J_y")?,
+        entry(c, "J_z")?,
     ]))
 }
 
@@ -745,13 +767,13 @@ fn into_command(sub: Sub) -> Result<Command, Shell> {
         }) => Command::ImportPx4(ImportPx4Args {
             request: rotorproof_engine::import::ImportPx4Request {
                 input: rotorproof_engine::import::Px4Input::File(i.file),
-                mass: i.mass,
-                inertia: i.inertia.map(|j| j.0),
+                mass: i.common.mass,
+                inertia: i.common.inertia.map(|j| j.0),
                 f_max: i.f_max,
                 name: i.name,
             },
-            out: i.out,
-            force: i.force,
+            out: i.common.out,
+            force: i.common.force,
         }),
         Sub::Export(ExportArgs {
             cmd: ExportCmd::Px4(e),
@@ -1050,7 +1072,7 @@ mod tests {
             ),
             (
                 "import px4 f --inertia 1,-2,3",
-                "--inertia: must be positive (got -2)",
+                "--inertia: J_y must be positive (got -2)",
             ),
             ("import px4 f --mass 0", "--mass: must be positive (got 0)"),
             ("import px4", "import: give the flight stack and its file"),

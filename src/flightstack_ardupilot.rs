@@ -2,13 +2,13 @@
 //! build and the printing (model or script on stdout or in `--out`, notes on stderr).
 
 use crate::Exit;
-use crate::cli::{exact, path, positive_exact, text};
+use crate::cli::{ImportCommon, exact, path, positive_exact, text};
 use clap::Args;
 use rotorproof_engine::import::{
     ArdupilotExportRequest, ArdupilotImportRequest, ArdupilotSource, export_ardupilot,
     import_ardupilot,
 };
-use rotorproof_field::{OrderedField, Q, quote};
+use rotorproof_field::Q;
 use std::path::PathBuf;
 
 /// `import ardupilot` as parsed.
@@ -50,18 +50,8 @@ pub struct ImportCli {
     /// [default: the script's rotorproof-scale line])
     #[arg(long, value_name = "M", value_parser = positive_exact, allow_hyphen_values = true)]
     arm_length: Option<Q>,
-    /// Write the model here (refuses an existing file unless --force) [default: stdout]
-    #[arg(long, value_name = "MODEL.json", value_parser = path)]
-    out: Option<PathBuf>,
-    /// Overwrite --out if it exists
-    #[arg(long)]
-    force: bool,
-    /// Mass in kg [default: 2]
-    #[arg(long, value_name = "KG", value_parser = positive_exact, allow_hyphen_values = true)]
-    mass: Option<Q>,
-    /// Inertia J_x,J_y,J_z in kg*m^2 [default: 0.005,0.005,0.009]
-    #[arg(long, value_name = "JX,JY,JZ", value_parser = inertia, allow_hyphen_values = true)]
-    inertia: Option<Inertia>,
+    #[command(flatten)]
+    common: ImportCommon,
     /// Per-rotor thrust limit in N [default: none, thrusts in [0, inf)]
     #[arg(long, value_name = "N", value_parser = positive_exact, allow_hyphen_values = true)]
     f_max: Option<Q>,
@@ -91,27 +81,6 @@ pub struct ExportCli {
     force: bool,
 }
 
-/// `--inertia` (a newtype: one value).
-#[derive(Debug, Clone)]
-pub struct Inertia([Q; 3]);
-
-fn inertia(s: &str) -> Result<Inertia, String> {
-    let parts: Vec<&str> = s.split(',').collect();
-    if parts.len() != 3 {
-        return Err(format!("{} is not JX,JY,JZ", quote(s)));
-    }
-    let mut out = Vec::new();
-    for (p, n) in parts.iter().zip(["J_x", "J_y", "J_z"]) {
-        let q = exact(p.trim())?;
-        if !q.is_positive() {
-            return Err(format!("{n} must be positive (got {q})"));
-        }
-        out.push(q);
-    }
-    let [a, b, c]: [Q; 3] = out.try_into().map_err(|_| "three values".to_string())?;
-    Ok(Inertia([a, b, c]))
-}
-
 impl From<ImportCli> for ImportArgs {
     fn from(c: ImportCli) -> ImportArgs {
         let source = match (c.script, c.frame) {
@@ -122,14 +91,14 @@ impl From<ImportCli> for ImportArgs {
             request: ArdupilotImportRequest {
                 source,
                 arm_length: c.arm_length,
-                mass: c.mass,
-                inertia: c.inertia.map(|i| i.0),
+                mass: c.common.mass,
+                inertia: c.common.inertia.map(|i| i.0),
                 f_max: c.f_max,
                 c_m: c.c_m,
                 name: c.name,
             },
-            out: c.out,
-            force: c.force,
+            out: c.common.out,
+            force: c.common.force,
         }
     }
 }

@@ -121,32 +121,22 @@ fn run(cmd: cli::Command) -> Exit {
         cli::Command::Survey(args) => match engine::survey(&args.request, &bar) {
             Ok(r) => {
                 drop(bar);
-                let text = if args.json {
-                    match serde_json::to_string_pretty(&r) {
-                        Ok(json) => json + "\n",
-                        Err(e) => return bad(&EngineError::input(e)),
-                    }
-                } else {
-                    survey::markdown(&r)
-                };
-                print_out(&text);
-                r.outcome.into()
+                print_report(
+                    args.json.then(|| serde_json::to_string_pretty(&r)),
+                    || survey::markdown(&r),
+                    r.outcome,
+                )
             }
             Err(e) => bad(&e),
         },
         cli::Command::Search(args) => match engine::search(&args.request, &bar) {
             Ok(r) => {
                 drop(bar);
-                let text = if args.json {
-                    match serde_json::to_string_pretty(&r) {
-                        Ok(json) => json + "\n",
-                        Err(e) => return bad(&EngineError::input(e)),
-                    }
-                } else {
-                    search::markdown(&r)
-                };
-                print_out(&text);
-                r.outcome.into()
+                print_report(
+                    args.json.then(|| serde_json::to_string_pretty(&r)),
+                    || search::markdown(&r),
+                    r.outcome,
+                )
             }
             Err(e) => bad(&e),
         },
@@ -193,4 +183,20 @@ fn run(cmd: cli::Command) -> Exit {
             }
         },
     }
+}
+
+/// Prints a report: its JSON (`--json`, serialized by the caller) or its text; `outcome`
+/// is the exit.
+fn print_report(
+    json: Option<serde_json::Result<String>>,
+    text: impl FnOnce() -> String,
+    outcome: Outcome,
+) -> Exit {
+    let text = match json {
+        Some(Ok(json)) => json + "\n",
+        Some(Err(e)) => return bad(&EngineError::input(e)),
+        None => text(),
+    };
+    print_out(&text);
+    outcome.into()
 }

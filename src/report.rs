@@ -208,20 +208,8 @@ pub fn to_tables(v: &Verification, allocations: bool, exact: bool) -> String {
         a.g.to_decimal_string()
     );
     let _ = writeln!(s, "compensable patterns by number of failed rotors:");
-    let total: std::collections::BTreeMap<usize, usize> =
-        v.analysis
-            .verdicts
-            .iter()
-            .fold(Default::default(), |mut m, p| {
-                *m.entry(p.pattern.len()).or_default() += 1;
-                m
-            });
-    for (k, c) in v.analysis.counts() {
-        let _ = writeln!(
-            s,
-            "  {k} failed: {c:>3} of {:>3}",
-            total.get(&k).copied().unwrap_or(0)
-        );
+    for (k, [c, total]) in v.analysis.tallies().into_iter().enumerate() {
+        let _ = writeln!(s, "  {k} failed: {c:>3} of {total:>3}");
     }
     let _ = writeln!(
         s,

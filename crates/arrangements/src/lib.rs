@@ -227,12 +227,7 @@ pub struct Metrics {
 pub fn evaluate(a: &Airframe, max_failures: usize) -> Result<Metrics, AnalysisError> {
     let analysis = analyze(a, max_failures)?;
     let survival = analysis.survival();
-    let counts = (0..=max_failures)
-        .map(|k| {
-            let of_k = analysis.verdicts.iter().filter(|v| v.pattern.len() == k);
-            [of_k.clone().filter(|v| v.compensable).count(), of_k.count()]
-        })
-        .collect();
+    let counts = analysis.tallies();
     let min_acai_single = analysis
         .verdicts
         .iter()

@@ -111,12 +111,7 @@ fn row(path: &std::path::Path, max_failures: usize) -> Result<SurveyRow, EngineE
     let analysis =
         analyze(&a, max_failures).map_err(|e| EngineError::Input(format!("{shown}: {e}")))?;
     let survival = analysis.survival();
-    let counts = (0..=max_failures)
-        .map(|k| {
-            let of_k = analysis.verdicts.iter().filter(|v| v.pattern.len() == k);
-            [of_k.clone().filter(|v| v.compensable).count(), of_k.count()]
-        })
-        .collect();
+    let counts = analysis.tallies();
     Ok(SurveyRow {
         source: shown,
         name: a.name.clone(),

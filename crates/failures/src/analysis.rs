@@ -226,14 +226,21 @@ impl FailureAnalysis {
 
     /// Number of failed rotors → number of compensable patterns.
     pub fn counts(&self) -> Vec<(usize, usize)> {
-        (0..=self.max_failures)
-            .map(|k| {
-                (
-                    k,
-                    self.compensable().filter(|v| v.pattern.len() == k).count(),
-                )
-            })
+        self.tallies()
+            .into_iter()
+            .enumerate()
+            .map(|(k, [c, _])| (k, c))
             .collect()
+    }
+
+    /// Entry k: [compensable, analysed] patterns of k failed rotors.
+    pub fn tallies(&self) -> Vec<[usize; 2]> {
+        let mut t = vec![[0, 0]; self.max_failures + 1];
+        for v in &self.verdicts {
+            t[v.pattern.len()][0] += usize::from(v.compensable);
+            t[v.pattern.len()][1] += 1;
+        }
+        t
     }
 
     pub fn get(&self, p: Pattern) -> Option<&PatternVerdict> {
