@@ -228,7 +228,7 @@ fn bad_flags_and_files_exit_2_with_one_line() {
         ),
         (
             &["import", "px4", file, "--inertia", "1,0,2"],
-            "--inertia: must be positive",
+            "--inertia: J_y must be positive",
         ),
         (
             &["import", "px4", file, "--f-max", "0"],
