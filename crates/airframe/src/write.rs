@@ -82,6 +82,17 @@ pub struct Inertia {
     pub j_z: String,
 }
 
+impl Inertia {
+    /// (J_x, J_y, J_z) as exact text.
+    pub fn of(j: &[Q; 3]) -> Inertia {
+        Inertia {
+            j_x: exact_q(&j[0]),
+            j_y: exact_q(&j[1]),
+            j_z: exact_q(&j[2]),
+        }
+    }
+}
+
 #[derive(Clone, Debug, Serialize)]
 pub struct Drag {
     pub c_t: String,
@@ -139,11 +150,7 @@ impl ModelFile {
             f_min: reverses.then(|| PerRotor::of(&f_min)),
             testing_order: a.testing_order.clone(),
             mass: exact_q(&a.mass),
-            inertia: Inertia {
-                j_x: exact_q(&a.inertia[0]),
-                j_y: exact_q(&a.inertia[1]),
-                j_z: exact_q(&a.inertia[2]),
-            },
+            inertia: Inertia::of(&a.inertia),
             drag: Drag {
                 c_t: exact_q(&a.c_t),
                 c_r: exact_q(&a.c_r),

@@ -404,11 +404,7 @@ pub fn import_ardupilot(req: &ArdupilotImportRequest) -> Result<ImportReport, En
         f_min: None,
         testing_order: Some(orders),
         mass: exact_q(&phys.mass),
-        inertia: Inertia {
-            j_x: exact_q(&phys.inertia[0]),
-            j_y: exact_q(&phys.inertia[1]),
-            j_z: exact_q(&phys.inertia[2]),
-        },
+        inertia: Inertia::of(&phys.inertia),
         drag: Drag {
             c_t: DRAG_C_T.into(),
             c_r: DRAG_C_R.into(),
