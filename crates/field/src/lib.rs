@@ -12,6 +12,7 @@
 //! This crate deliberately knows nothing of polynomials, matrices or aircraft.
 
 mod expr;
+mod interval;
 mod q23;
 mod quote;
 mod rational;
@@ -20,6 +21,7 @@ pub mod trig;
 #[cfg(feature = "testing")]
 pub mod testing;
 
+pub use interval::Interval;
 pub use q23::Q23;
 pub use quote::{KEY_CHARS, QUOTE_CHARS, quote, shorten, shorten_key};
 pub use rational::{NumberLimits, ParseRationalError, Q};

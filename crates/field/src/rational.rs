@@ -195,6 +195,25 @@ impl Q {
         }
     }
 
+    /// An interval enclosing the rational: exact for 0 and for integers
+    /// below 2^53; otherwise the nearest double two ulps outwards (a small
+    /// value divides two exact doubles, rounding once; a big one converts
+    /// through num-rational, whose error is below an ulp).
+    pub fn to_interval(&self) -> crate::Interval {
+        use crate::Interval;
+        match &self.0 {
+            Repr::Small(n, 1) if n.unsigned_abs() < 1 << 53 => Interval::point(*n as f64),
+            _ => {
+                let x = OrderedField::to_f64(self);
+                if x.is_finite() {
+                    Interval::around(x, 2)
+                } else {
+                    Interval::ENTIRE
+                }
+            }
+        }
+    }
+
     pub fn is_integer(&self) -> bool {
         match &self.0 {
             Repr::Small(_, d) => *d == 1,
