@@ -20,6 +20,10 @@ fn bench(c: &mut Criterion) {
     g.bench_function("octo NNPPNNPP, up to 4 failures", |b| {
         b.iter(|| verify(black_box("octo"), "NNPPNNPP"))
     });
+    let octo = builtin("octo", "NNPPNNPP").expect("built-in airframe");
+    g.bench_function("analyze alone: octo NNPPNNPP, up to 4 failures", |b| {
+        b.iter(|| analyze(black_box(&octo), 4).expect("valid").verdicts.len())
+    });
     g.bench_function("hexa NNPPNP, up to 2 failures", |b| {
         b.iter(|| verify(black_box("hexa"), "NNPPNP"))
     });

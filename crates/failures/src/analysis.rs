@@ -1,6 +1,8 @@
 //! Failure patterns σ and their exact compensability.
 
-use crate::wrench_set::{FacetTable, Ranges, acai, cone_interior, min_scale};
+use crate::filter::{self, FilterStats};
+use crate::wrench_set::{FacetTable, Ranges, cone_interior};
+use rayon::prelude::*;
 use rotorproof_airframe::Airframe;
 use rotorproof_field::{Field, Q23, Sign};
 use rotorproof_matrix::Matrix;
@@ -60,6 +62,10 @@ pub struct PatternVerdict {
     /// Infimum of n·max_j f_max_j/(m·g) above which the pattern is compensable,
     /// the motors' ranges scaled together (see [`thrust_ranges`]).
     pub min_thrust_to_weight: Option<Q23>,
+    /// Set when the pattern was decided "not compensable at any motor size"
+    /// by monotonicity: this one-smaller pattern already is not, and removing
+    /// a rotor only shrinks the attainable set.
+    pub by_subset: Option<Pattern>,
 }
 
 /// Every pattern with up to `max_failures` failed rotors.
@@ -68,6 +74,8 @@ pub struct FailureAnalysis {
     pub rotors: usize,
     pub max_failures: usize,
     pub verdicts: Vec<PatternVerdict>,
+    /// How the interval filter fared over all patterns.
+    pub stats: FilterStats,
 }
 
 /// Bad analysis parameters (the model itself was validated when it was read).
@@ -118,14 +126,33 @@ pub fn analyze(a: &Airframe, max_failures: usize) -> Result<FailureAnalysis, Ana
     let ranges = thrust_ranges(a);
     let unit = Ranges::unit(n);
     let limits = Limits::new(a, ranges.as_ref(), &unit);
-    let verdicts = (0..=max_failures)
-        .flat_map(|k| patterns_of_size(n, k))
-        .map(|p| verdict(&ca, &table, &limits, p))
-        .collect();
+    let mut verdicts = Vec::new();
+    let mut stats = FilterStats::default();
+    // hopeless[σ]: σ is not compensable at any motor size (n ≤ 16, so 2^n flags).
+    let mut hopeless = vec![false; 1 << n];
+    for k in 0..=max_failures {
+        let level: Vec<(PatternVerdict, FilterStats)> = patterns_of_size(n, k)
+            .into_par_iter()
+            .map(|p| {
+                let by_subset = p
+                    .failed()
+                    .into_iter()
+                    .map(|r| Pattern(p.0 & !(1 << (r - 1))))
+                    .find(|sub| hopeless[sub.0 as usize]);
+                verdict(&ca, &table, &limits, p, by_subset)
+            })
+            .collect();
+        for (v, s) in level {
+            hopeless[v.pattern.0 as usize] = !v.compensable_unlimited;
+            stats += s;
+            verdicts.push(v);
+        }
+    }
     Ok(FailureAnalysis {
         rotors: n,
         max_failures,
         verdicts,
+        stats,
     })
 }
 
@@ -195,28 +222,40 @@ impl<'a> Limits<'a> {
     }
 }
 
-fn verdict(ca: &Matrix<Q23>, table: &FacetTable, limits: &Limits, p: Pattern) -> PatternVerdict {
+fn verdict(
+    ca: &Matrix<Q23>,
+    table: &FacetTable,
+    limits: &Limits,
+    p: Pattern,
+    by_subset: Option<Pattern>,
+) -> (PatternVerdict, FilterStats) {
+    let mut stats = FilterStats::default();
     let working = p.working(ca.cols());
     let rank = rank(ca, table, p, &working);
-    let unlimited = rank == 4 && cone_interior(table, &working, limits.shape);
-    let scale = unlimited.then(|| min_scale(table, &working, limits.shape));
+    stats.by_subset = u64::from(by_subset.is_some() && rank == 4);
+    let unlimited =
+        rank == 4 && by_subset.is_none() && cone_interior(table, &working, limits.shape);
+    let scale = unlimited.then(|| filter::min_scale(table, &working, limits.shape, &mut stats));
     let compensable = match (&scale, limits.ranges) {
         (Some(s), Some(_)) => *s < Q23::one(),
         (Some(_), None) => true,
         (None, _) => false,
     };
-    PatternVerdict {
+    let acai = if rank == 4 {
+        filter::acai(table, &working, limits.ranges, limits.shape, &mut stats)
+    } else {
+        0.0
+    };
+    let v = PatternVerdict {
         pattern: p,
         rank,
         compensable,
         compensable_unlimited: unlimited,
-        acai: if rank == 4 {
-            acai(table, &working, limits.ranges, limits.shape)
-        } else {
-            0.0
-        },
+        acai,
         min_thrust_to_weight: scale.map(|s| s * limits.per_scale.clone()),
-    }
+        by_subset: by_subset.filter(|_| rank == 4),
+    };
+    (v, stats)
 }
 
 impl FailureAnalysis {

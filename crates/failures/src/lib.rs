@@ -22,6 +22,7 @@
 mod allocation;
 mod analysis;
 mod attainable;
+mod filter;
 mod lattice;
 pub mod wrench_set;
 
@@ -34,5 +35,6 @@ pub use analysis::{
     default_max_failures, patterns_of_size, thrust_ranges,
 };
 pub use attainable::{Unreachable, hover_failure, unreachable};
+pub use filter::FilterStats;
 pub use lattice::Lattice;
 pub use wrench_set::Ranges;

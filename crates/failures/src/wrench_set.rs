@@ -18,7 +18,9 @@
 //! U, L and ξ·w lie in Q(√2,√3); only the Euclidean norm of ξ, used for the ACAI
 //! distance, is not, and it never enters a decision.
 
-use rotorproof_field::{Field, OrderedField, Q23, Sign};
+use crate::filter::{Ratio, exact_ratio, signed_f64};
+use rayon::prelude::*;
+use rotorproof_field::{Field, Interval, OrderedField, Q23, Sign};
 use rotorproof_matrix::Matrix;
 
 /// The thrust range [lo_j, hi_j] of every rotor (0-based, all rotors of the
@@ -33,6 +35,10 @@ pub struct Ranges {
     /// the extents are then that factor times sums of products, one
     /// multiplication instead of one per rotor.
     common: Option<Q23>,
+    /// Enclosures of lo, hi and common, for the filter.
+    lo_iv: Vec<Interval>,
+    hi_iv: Vec<Interval>,
+    common_iv: Option<Interval>,
 }
 
 impl Ranges {
@@ -44,6 +50,9 @@ impl Ranges {
             .then(|| hi.first().cloned())
             .flatten();
         Ranges {
+            lo_iv: lo.iter().map(Q23::to_interval).collect(),
+            hi_iv: hi.iter().map(Q23::to_interval).collect(),
+            common_iv: common.as_ref().map(Q23::to_interval),
             lo,
             hi,
             reverses,
@@ -125,6 +134,37 @@ impl Ranges {
         }
         (up, down)
     }
+
+    /// Enclosures of (U, L) from enclosures of the products: [`Ranges::extents`]
+    /// in interval arithmetic, the same sums in the same order.
+    pub fn extents_iv(
+        &self,
+        dots: &[Interval],
+        signs: &[Sign],
+        working: &[bool],
+    ) -> (Interval, Interval) {
+        let mut up = Interval::ZERO;
+        let mut down = Interval::ZERO;
+        let rotors = (0..dots.len()).filter(|&j| working[j] && signs[j] != Sign::Zero);
+        if let Some(c) = self.common_iv {
+            for j in rotors {
+                match signs[j] {
+                    Sign::Positive => up = up + dots[j],
+                    _ => down = down - dots[j],
+                }
+            }
+            return (c * up, c * down);
+        }
+        for j in rotors {
+            let (far, near) = match signs[j] {
+                Sign::Positive => (self.hi_iv[j], self.lo_iv[j]),
+                _ => (self.lo_iv[j], self.hi_iv[j]),
+            };
+            up = up + dots[j] * far;
+            down = down - dots[j] * near;
+        }
+        (up, down)
+    }
 }
 
 /// One candidate facet direction: the normal of the hyperplane spanned by
@@ -132,11 +172,17 @@ impl Ranges {
 #[derive(Clone, Debug)]
 pub struct Facet {
     pub spanned_by: [usize; 3],
+    /// Bit j set for each spanning rotor j.
+    pub mask: u32,
     /// ξ·a_j for every rotor j (0-based, all rotors of the airframe).
     pub dots: Vec<Q23>,
     pub dot_signs: Vec<Sign>,
+    /// Enclosures of `dots`, for the filter.
+    pub dots_iv: Vec<Interval>,
     /// ξ·w for the hover wrench w.
     pub at_hover: Q23,
+    pub at_hover_sign: Sign,
+    pub at_hover_iv: Interval,
     /// ‖ξ‖ in floating point, for the ACAI distance only.
     pub norm_f64: f64,
 }
@@ -148,19 +194,28 @@ pub struct FacetTable {
     pub facets: Vec<Facet>,
 }
 
-fn det3(m: [[&Q23; 3]; 3]) -> Q23 {
-    let minor = |a: &Q23, b: &Q23, c: &Q23, d: &Q23| a.mul_ref(d) - b.mul_ref(c);
-    m[0][0].mul_ref(&minor(m[1][1], m[1][2], m[2][1], m[2][2]))
-        - m[0][1].mul_ref(&minor(m[1][0], m[1][2], m[2][0], m[2][2]))
-        + m[0][2].mul_ref(&minor(m[1][0], m[1][1], m[2][0], m[2][1]))
+/// The 2 × 2 minors a[p]·b[q] − a[q]·b[p] of two columns, rows p < q, shared
+/// by every normal through those two columns.
+fn minors2(a: &[Q23; 4], b: &[Q23; 4]) -> [[Q23; 4]; 4] {
+    std::array::from_fn(|p| {
+        std::array::from_fn(|q| {
+            if p < q {
+                a[p].mul_ref(&b[q]) - a[q].mul_ref(&b[p])
+            } else {
+                Q23::zero()
+            }
+        })
+    })
 }
 
-/// ξ_r = (−1)^r · det of the 3 × 3 minor without row r, so that ξ·v = det[v a b c].
-fn normal(a: &[Q23; 4], b: &[Q23; 4], c: &[Q23; 4]) -> [Q23; 4] {
+/// ξ_r = (−1)^r · det of the 3 × 3 minor of [a b c] without row r, so that
+/// ξ·v = det[v a b c]; each 3 × 3 determinant expanded along c, over the
+/// shared minors `m` of (a, b).
+fn normal(m: &[[Q23; 4]; 4], c: &[Q23; 4]) -> [Q23; 4] {
     std::array::from_fn(|r| {
-        let rows: Vec<usize> = (0..4).filter(|&i| i != r).collect();
-        let m = [0, 1, 2].map(|k| [&a[rows[k]], &b[rows[k]], &c[rows[k]]]);
-        let d = det3(m);
+        let s: Vec<usize> = (0..4).filter(|&i| i != r).collect();
+        let d = c[s[0]].mul_ref(&m[s[1]][s[2]]) - c[s[1]].mul_ref(&m[s[0]][s[2]])
+            + c[s[2]].mul_ref(&m[s[0]][s[1]]);
         if r % 2 == 0 { d } else { -d }
     })
 }
@@ -169,41 +224,79 @@ fn dot(x: &[Q23; 4], y: &[Q23; 4]) -> Q23 {
     (0..4).fold(Q23::zero(), |acc, i| acc + x[i].mul_ref(&y[i]))
 }
 
+/// The facet spanned by rotors i < j < k, `None` when their columns are dependent.
+fn facet(
+    cols: &[[Q23; 4]],
+    m: &[[Q23; 4]; 4],
+    [i, j, k]: [usize; 3],
+    hover: &[Q23; 4],
+) -> Option<Facet> {
+    let xi = normal(m, &cols[k]);
+    if xi.iter().all(Q23::is_zero) {
+        return None;
+    }
+    // ξ·a = det[a a_i a_j a_k] vanishes for the three spanning columns.
+    let dots: Vec<Q23> = (0..cols.len())
+        .map(|l| {
+            if l == i || l == j || l == k {
+                Q23::zero()
+            } else {
+                dot(&xi, &cols[l])
+            }
+        })
+        .collect();
+    let dots_iv: Vec<Interval> = dots.iter().map(Q23::to_interval).collect();
+    let norm2: f64 = xi.iter().map(|x| x.to_f64().powi(2)).sum();
+    let at_hover = dot(&xi, hover);
+    let at_hover_iv = at_hover.to_interval();
+    let sign = |x: &Q23, iv: Interval| iv.sign().unwrap_or_else(|| x.sign());
+    Some(Facet {
+        spanned_by: [i, j, k],
+        mask: 1 << i | 1 << j | 1 << k,
+        dot_signs: dots
+            .iter()
+            .zip(&dots_iv)
+            .map(|(d, iv)| sign(d, *iv))
+            .collect(),
+        dots_iv,
+        dots,
+        at_hover_sign: sign(&at_hover, at_hover_iv),
+        at_hover_iv,
+        at_hover,
+        norm_f64: norm2.sqrt(),
+    })
+}
+
 impl FacetTable {
-    /// All triples of rotors with independent columns of `ca` (4 × n).
+    /// All triples of rotors with independent columns of `ca` (4 × n), in
+    /// lexicographic order of the triples (pairs in parallel, order kept).
     pub fn new(ca: &Matrix<Q23>, hover: &[Q23; 4]) -> FacetTable {
         let n = ca.cols();
         let cols: Vec<[Q23; 4]> = (0..n)
             .map(|j| std::array::from_fn(|i| ca[(i, j)].clone()))
             .collect();
-        let mut facets = Vec::new();
-        for i in 0..n {
-            for j in i + 1..n {
-                for k in j + 1..n {
-                    let xi = normal(&cols[i], &cols[j], &cols[k]);
-                    if xi.iter().all(Q23::is_zero) {
-                        continue;
-                    }
-                    let dots: Vec<Q23> = cols.iter().map(|c| dot(&xi, c)).collect();
-                    let norm2: f64 = xi.iter().map(|x| x.to_f64().powi(2)).sum();
-                    facets.push(Facet {
-                        spanned_by: [i, j, k],
-                        dot_signs: dots.iter().map(Q23::sign).collect(),
-                        dots,
-                        at_hover: dot(&xi, hover),
-                        norm_f64: norm2.sqrt(),
-                    });
-                }
-            }
-        }
+        let pairs: Vec<(usize, usize)> = (0..n)
+            .flat_map(|i| (i + 1..n).map(move |j| (i, j)))
+            .collect();
+        let facets = pairs
+            .into_par_iter()
+            .flat_map_iter(|(i, j)| {
+                let m = minors2(&cols[i], &cols[j]);
+                let cols = &cols;
+                (j + 1..n).filter_map(move |k| facet(cols, &m, [i, j, k], hover))
+            })
+            .collect();
         FacetTable { facets }
     }
 
     /// The facets whose spanning rotors all work (`working[j]` for rotor j).
     pub fn spanned_by<'a>(&'a self, working: &'a [bool]) -> impl Iterator<Item = &'a Facet> + 'a {
-        self.facets
+        let failed = working
             .iter()
-            .filter(move |f| f.spanned_by.iter().all(|&r| working[r]))
+            .enumerate()
+            .filter(|(_, w)| !**w)
+            .fold(0u32, |m, (j, _)| m | 1 << j);
+        self.facets.iter().filter(move |f| f.mask & failed == 0)
     }
 }
 
@@ -231,23 +324,10 @@ pub fn cone_interior(table: &FacetTable, working: &[bool], shape: &Ranges) -> bo
 /// The plane of `f` does not separate the wrench from every scaled set.
 pub(crate) fn cone_side_ok(f: &Facet, working: &[bool], shape: &Ranges) -> bool {
     let (pos, neg) = sides(f, working, shape);
-    match f.at_hover.sign() {
+    match f.at_hover_sign {
         Sign::Positive => pos,
         Sign::Negative => neg,
         Sign::Zero => pos && neg,
-    }
-}
-
-/// A positive fraction num/den with both parts positive, compared exactly.
-#[derive(Clone, Debug)]
-struct Ratio {
-    num: Q23,
-    den: Q23,
-}
-
-impl Ratio {
-    fn exceeds(&self, other: &Ratio) -> bool {
-        self.num.mul_ref(&other.den) > other.num.mul_ref(&self.den)
     }
 }
 
@@ -257,20 +337,10 @@ impl Ratio {
 /// For the unit shape s* is the least uniform thrust limit T*, in newtons.
 pub fn min_scale(table: &FacetTable, working: &[bool], shape: &Ranges) -> Q23 {
     let mut best: Option<Ratio> = None;
-    for f in table.spanned_by(working) {
-        let b = &f.at_hover;
-        let (up, down) = extents(f, working, shape);
-        let r = match b.sign() {
-            Sign::Zero => continue,
-            Sign::Positive => Ratio {
-                num: b.clone(),
-                den: up,
-            },
-            Sign::Negative => Ratio {
-                num: -b.clone(),
-                den: down,
-            },
-        };
+    for r in table
+        .spanned_by(working)
+        .filter_map(|f| exact_ratio(f, working, shape))
+    {
         if best.as_ref().is_none_or(|cur| r.exceeds(cur)) {
             best = Some(r);
         }
@@ -293,16 +363,6 @@ pub fn acai(table: &FacetTable, working: &[bool], ranges: Option<&Ranges>, shape
         }
     }
     worst.unwrap_or(0.0)
-}
-
-/// The double nearest an exact value, with its exact sign (0 stays exactly 0).
-fn signed_f64(x: &Q23) -> f64 {
-    let m = x.to_f64().abs();
-    match x.sign() {
-        Sign::Negative => -m,
-        Sign::Zero => 0.0,
-        Sign::Positive => m,
-    }
 }
 
 /// The unnormalised distances to the two sides of Z along ξ (U − ξ·w and

@@ -3,4 +3,5 @@
 
 mod allocation_and_lattice;
 mod attainable;
+mod filtered;
 mod ranges;

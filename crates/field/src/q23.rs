@@ -14,6 +14,14 @@ pub struct Q23 {
     c: [Q; 4],
 }
 
+/// e_i·e_j = k·e_m for the basis e = (1, √2, √3, √6), as (k, m).
+const BASIS_PRODUCT: [[(i64, usize); 4]; 4] = [
+    [(1, 0), (1, 1), (1, 2), (1, 3)],
+    [(1, 1), (2, 0), (1, 3), (2, 2)],
+    [(1, 2), (1, 3), (3, 0), (3, 1)],
+    [(1, 3), (2, 2), (3, 1), (6, 0)],
+];
+
 /// `u + v√2`, the subfield Q(√2) used to decide signs and inverses.
 type Q2 = (Q, Q);
 
@@ -155,16 +163,20 @@ impl Field for Q23 {
     fn from_q(q: &Q) -> Q23 {
         Q23::from(q.clone())
     }
+    /// Coordinate by coordinate, skipping zeros: geometry is mostly sparse
+    /// (r·cos θ has one or two terms), and each skipped product saves a gcd.
     fn mul_ref(&self, rhs: &Q23) -> Q23 {
-        let [a1, b1, c1, d1] = &self.c;
-        let [a2, b2, c2, d2] = &rhs.c;
-        let (two, three, six) = (Q::from(2), Q::from(3), Q::from(6));
-        Q23::new(
-            a1 * a2 + &two * &(b1 * b2) + &three * &(c1 * c2) + &six * &(d1 * d2),
-            a1 * b2 + b1 * a2 + &three * &(c1 * d2 + d1 * c2),
-            a1 * c2 + c1 * a2 + &two * &(b1 * d2 + d1 * b2),
-            a1 * d2 + d1 * a2 + b1 * c2 + c1 * b2,
-        )
+        let mut out: [Q; 4] = std::array::from_fn(|_| Q::zero());
+        for (i, x) in self.c.iter().enumerate().filter(|(_, x)| !x.is_zero()) {
+            for (j, y) in rhs.c.iter().enumerate().filter(|(_, y)| !y.is_zero()) {
+                let (k, m) = BASIS_PRODUCT[i][j];
+                let p = x * y;
+                let p = if k == 1 { p } else { Q::from(k) * p };
+                out[m] = &out[m] + &p;
+            }
+        }
+        let [a, b, c, d] = out;
+        Q23::new(a, b, c, d)
     }
     /// (P + Q√3)⁻¹ = (P − Q√3) / (P² − 3Q²), then the same step in Q(√2).
     fn inv(&self) -> Option<Q23> {

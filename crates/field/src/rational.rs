@@ -145,19 +145,67 @@ fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
     }
 }
 
+/// Binary gcd in 64 bits: most reductions of the small fast path fit, and
+/// 64-bit shifts and subtractions are several times cheaper than 128-bit ones.
+fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
+    if a == 0 {
+        return b;
+    }
+    if b == 0 {
+        return a;
+    }
+    let shift = (a | b).trailing_zeros();
+    a >>= a.trailing_zeros();
+    loop {
+        b >>= b.trailing_zeros();
+        if a > b {
+            std::mem::swap(&mut a, &mut b);
+        }
+        b -= a;
+        if b == 0 {
+            return a << shift;
+        }
+    }
+}
+
+/// |n|/|d| reduced, in 64-bit arithmetic when both fit (no 128-bit division).
+fn reduce_u128(n: u128, d: u128) -> (u128, u128) {
+    if n <= u64::MAX as u128 && d <= u64::MAX as u128 {
+        let (n, d) = (n as u64, d as u64);
+        let g = gcd_u64(n, d);
+        return if g == 1 {
+            (n as u128, d as u128)
+        } else {
+            ((n / g) as u128, (d / g) as u128)
+        };
+    }
+    let g = gcd_u128(n, d);
+    if g == 1 { (n, d) } else { (n / g, d / g) }
+}
+
 impl Q {
     /// n/d from i128 parts (d ≠ 0), reduced, small when it fits.
     fn from_i128(n: i128, d: i128) -> Q {
         debug_assert!(d != 0);
-        let g = gcd_u128(n.unsigned_abs(), d.unsigned_abs()) as i128;
-        let (mut n, mut d) = (n / g, d / g);
-        if d < 0 {
-            (n, d) = (-n, -d);
+        let negative = (n < 0) != (d < 0);
+        let (n, d) = reduce_u128(n.unsigned_abs(), d.unsigned_abs());
+        // i64 holds −2^63 but not 2^63: the canonical Small range, exactly.
+        let fits = if negative {
+            n <= 1 << 63
+        } else {
+            n <= i64::MAX as u128
+        };
+        if fits && d <= i64::MAX as u128 {
+            let n = if negative {
+                (n as i128).wrapping_neg() as i64
+            } else {
+                n as i64
+            };
+            return Q(Repr::Small(n, d as i64));
         }
-        match (i64::try_from(n), i64::try_from(d)) {
-            (Ok(n), Ok(d)) => Q(Repr::Small(n, d)),
-            _ => Q(Repr::Big(BigRational::new_raw(n.into(), d.into()))),
-        }
+        let n = BigInt::from(n);
+        let n = if negative { -n } else { n };
+        Q(Repr::Big(BigRational::new_raw(n, BigInt::from(d))))
     }
 
     /// The canonical form of a reduced big rational.
@@ -298,6 +346,8 @@ impl Q {
 
     fn add_impl(&self, rhs: &Q) -> Q {
         match (&self.0, &rhs.0) {
+            (Repr::Small(0, _), _) => rhs.clone(),
+            (_, Repr::Small(0, _)) => self.clone(),
             (Repr::Small(a, b), Repr::Small(c, d)) => {
                 if b == d {
                     Q::from_i128(*a as i128 + *c as i128, *b as i128)
@@ -314,6 +364,9 @@ impl Q {
 
     fn mul_impl(&self, rhs: &Q) -> Q {
         match (&self.0, &rhs.0) {
+            (Repr::Small(0, _), _) | (_, Repr::Small(0, _)) => Q(Repr::Small(0, 1)),
+            (Repr::Small(1, 1), _) => rhs.clone(),
+            (_, Repr::Small(1, 1)) => self.clone(),
             (Repr::Small(a, b), Repr::Small(c, d)) => {
                 Q::from_i128(*a as i128 * *c as i128, *b as i128 * *d as i128)
             }
@@ -542,6 +595,35 @@ impl OrderedField for Q {
                 *n as f64 / *d as f64
             }
             _ => self.to_big().to_f64().unwrap_or(f64::NAN),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The small fast path and the big path agree on the canonical form at
+    /// the edges of i64, so `==` stays mathematical equality.
+    #[test]
+    fn canonical_at_the_i64_edges() {
+        let big = |n: i128, d: i128| Q::from_big(BigRational::new(n.into(), d.into()));
+        let min = i64::MIN as i128;
+        let cases = [
+            (min, 1),
+            (-min, 1),
+            (min, -1),
+            (min * 2, 2),
+            (i64::MAX as i128, 1),
+            (3, min),
+            (1, -min),
+            (-(1 << 70), 1 << 70),
+            ((1 << 64) * 3, (1 << 64) * 6),
+            (0, -7),
+            (u64::MAX as i128, (u64::MAX as i128) * 2),
+        ];
+        for (n, d) in cases {
+            assert_eq!(Q::from_i128(n, d), big(n, d), "{n}/{d}");
         }
     }
 }
