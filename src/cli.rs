@@ -38,6 +38,8 @@ impl UsageError {
 pub struct Globals {
     /// `--quiet`: no notes or progress on stderr (results on stdout and errors still print).
     pub quiet: bool,
+    /// `--jobs N`: worker threads; `None`: one per core.
+    pub jobs: Option<usize>,
 }
 
 static GLOBALS: OnceLock<Globals> = OnceLock::new();
@@ -137,6 +139,11 @@ struct Cli {
     /// No notes or progress on stderr (results on stdout and errors still print)
     #[arg(short, long, global = true, display_order = 900)]
     quiet: bool,
+    /// Worker threads for the parallel loops (failure patterns, facets, spin classes);
+    /// results do not depend on it [default: one per core]
+    #[arg(short, long, global = true, value_name = "N", display_order = 901,
+          value_parser = clap::value_parser!(u16).range(1..=1024))]
+    jobs: Option<u16>,
     #[command(subcommand)]
     command: Sub,
 }
@@ -797,7 +804,13 @@ pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Parsed, UsageEr
     let args: Vec<OsString> = args.into_iter().collect();
     match Cli::try_parse_from(&args) {
         Ok(cli) => match into_command(cli.command) {
-            Ok(command) => Ok(Parsed::Run(Globals { quiet: cli.quiet }, command)),
+            Ok(command) => Ok(Parsed::Run(
+                Globals {
+                    quiet: cli.quiet,
+                    jobs: cli.jobs.map(usize::from),
+                },
+                command,
+            )),
             Err(shell) => {
                 let mut out = Vec::new();
                 clap_complete::generate(shell, &mut Cli::command(), "rotorproof", &mut out);

@@ -37,7 +37,10 @@ fn main() -> ExitCode {
         Ok(cli::Parsed::Printed(code)) => code,
         Ok(cli::Parsed::Run(globals, cmd)) => {
             cli::set_globals(globals);
-            run(cmd) as u8
+            match engine::in_pool(globals.jobs, || run(cmd)) {
+                Ok(exit) => exit as u8,
+                Err(e) => bad(&e) as u8,
+            }
         }
     };
     ExitCode::from(code)

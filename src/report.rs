@@ -16,13 +16,20 @@ const WIDTH: usize = 100;
 /// An exact value's text in a table column: up to this long, else a decimal (`--exact`: always).
 const SHORT_EXACT: usize = 40;
 
+/// The threshold as a decimal, and exactly when short (`--exact`: always).
+/// Long parts make a long value, so only short parts are divided out here.
 fn ttw(v: &PatternVerdict, exact: bool) -> String {
     v.min_thrust_to_weight.as_ref().map_or("-".into(), |t| {
-        let text = t.to_string();
-        if exact || text.chars().count() <= SHORT_EXACT {
-            format!("{:.4}  ({text})", t.to_f64())
+        let value = if exact {
+            Some(t.value())
         } else {
-            format!("{:.4}", t.to_f64())
+            t.value_if_short()
+        };
+        match value.map(|x| x.to_string()) {
+            Some(text) if exact || text.chars().count() <= SHORT_EXACT => {
+                format!("{:.4}  ({text})", t.to_f64())
+            }
+            _ => format!("{:.4}", t.to_f64()),
         }
     })
 }
@@ -210,6 +217,14 @@ pub fn to_tables(v: &Verification, allocations: bool, exact: bool) -> String {
     let _ = writeln!(s, "compensable patterns by number of failed rotors:");
     for (k, [c, total]) in v.analysis.tallies().into_iter().enumerate() {
         let _ = writeln!(s, "  {k} failed: {c:>3} of {total:>3}");
+    }
+    let st = &v.analysis.stats;
+    if st.by_subset > 0 {
+        let _ = writeln!(
+            s,
+            "  ({} not compensable at any motor size because a subset of their failed rotors is not)",
+            st.by_subset
+        );
     }
     let _ = writeln!(
         s,

@@ -46,6 +46,7 @@ mod audit;
 mod error;
 mod generate;
 pub mod import;
+mod jobs;
 mod progress;
 mod prove;
 mod rebind;
@@ -58,6 +59,7 @@ mod verify;
 pub use audit::{AuditClaim, AuditReport, audit};
 pub use error::EngineError;
 pub use generate::{GenerateReport, GenerateRequest, generate};
+pub use jobs::in_pool;
 pub use progress::{NoProgress, Progress};
 pub use prove::{
     CertVerdict, CheckCertReport, CheckCertRequest, ClimbNote, DegRange, FamilyResult, ProveReport,

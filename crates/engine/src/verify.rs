@@ -8,6 +8,7 @@
 //! (whose maps were sorted), so consumers diffing outputs see no change.
 
 use crate::{EngineError, KfConvention, Outcome, Progress, Source};
+use rayon::prelude::*;
 use rotorproof_airframe::{Airframe, builtin, parse_model};
 use rotorproof_design::{
     Compensation, ConditionReport, ResolvedAngle, analyze_envelope, compensate_envelope,
@@ -123,8 +124,25 @@ pub struct VerifyDocument {
     pub hover_failure: Option<String>,
     pub hovers: bool,
     pub notes: Vec<String>,
+    /// How the decisions were made: the interval filter and its exact fallbacks.
+    pub stats: StatsDoc,
     /// What thrust-to-weight survives k failures, and what the model's motors survive.
     pub survival: SurvivalDoc,
+}
+
+/// Counters of the filtered failure analysis (the same on every machine and
+/// for every `--jobs`: they count decisions, not time).
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+pub struct StatsDoc {
+    /// Decisions (the facet attaining a threshold, an ACAI's sign) settled by
+    /// interval arithmetic alone.
+    pub filtered: u64,
+    /// Decisions the intervals could not settle, made in exact arithmetic
+    /// (exact ties between facets; distances exactly 0 or too close to 0).
+    pub exact_fallbacks: u64,
+    /// Patterns decided "not compensable at any motor size" because a subset
+    /// of their failed rotors already is (each pattern's `by_subset`).
+    pub by_subset: u64,
 }
 
 /// The designer's summary: the exact least thrust-to-weight n·max f_max/(m·g)
@@ -244,6 +262,9 @@ pub struct PatternDoc {
     /// The least n·f_max/(m·g) above which the pattern is compensable.
     pub min_thrust_to_weight: Option<ExactValue>,
     pub rank: usize,
+    /// Set when the pattern was decided not compensable at any motor size by
+    /// monotonicity: these failed rotors (a subset) already are not.
+    pub by_subset: Option<Vec<usize>>,
 }
 
 #[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
@@ -621,8 +642,12 @@ fn pattern_doc(v: &PatternVerdict, ca: &Matrix<Q23>, allocations: bool) -> Patte
         compensable: v.compensable,
         compensable_unlimited: v.compensable_unlimited,
         failed: v.pattern.failed(),
-        min_thrust_to_weight: v.min_thrust_to_weight.as_ref().map(ExactValue::of),
+        min_thrust_to_weight: v
+            .min_thrust_to_weight
+            .as_ref()
+            .map(|t| ExactValue::of(&t.value())),
         rank: v.rank,
+        by_subset: v.by_subset.map(|p| p.failed()),
     }
 }
 
@@ -814,9 +839,10 @@ fn document(
                 .iter()
                 .map(|p| p.failed())
                 .collect(),
+            // Each exact threshold is one inverse in Q(√2,√3): in parallel.
             patterns: analysis
                 .verdicts
-                .iter()
+                .par_iter()
                 .map(|p| pattern_doc(p, &ca, req.allocations))
                 .collect(),
             tolerates_any: lattice.tolerates_any,
@@ -824,6 +850,11 @@ fn document(
         hover_failure: hover_line,
         hovers: lattice.hovers,
         notes: notes.to_vec(),
+        stats: StatsDoc {
+            filtered: analysis.stats.filtered,
+            exact_fallbacks: analysis.stats.exact_fallbacks,
+            by_subset: analysis.stats.by_subset,
+        },
         survival: survival_doc(a, analysis),
     }
 }

@@ -24,6 +24,29 @@ fn bench(c: &mut Criterion) {
     g.bench_function("analyze alone: octo NNPPNNPP, up to 4 failures", |b| {
         b.iter(|| analyze(black_box(&octo), 4).expect("valid").verdicts.len())
     });
+    let model = |path: &str| {
+        let text = std::fs::read_to_string(format!("{}/../../{path}", env!("CARGO_MANIFEST_DIR")))
+            .expect("benchmark model");
+        rotorproof_airframe::parse_model(&text).expect("valid model")
+    };
+    let irregular_10 = model("models/bench/irregular-10.json");
+    g.bench_function("analyze alone: irregular-10, up to 3 failures", |b| {
+        b.iter(|| {
+            analyze(black_box(&irregular_10), 3)
+                .expect("valid")
+                .verdicts
+                .len()
+        })
+    });
+    let irregular_16 = model("models/bench/irregular-16.json");
+    g.bench_function("analyze alone: irregular-16, up to 12 failures", |b| {
+        b.iter(|| {
+            analyze(black_box(&irregular_16), 12)
+                .expect("valid")
+                .verdicts
+                .len()
+        })
+    });
     g.bench_function("hexa NNPPNP, up to 2 failures", |b| {
         b.iter(|| verify(black_box("hexa"), "NNPPNP"))
     });

@@ -1,11 +1,12 @@
 //! Failure patterns σ and their exact compensability.
 
-use crate::filter::{self, FilterStats};
+use crate::filter::{self, FilterStats, Threshold};
 use crate::wrench_set::{FacetTable, Ranges, cone_interior};
 use rayon::prelude::*;
 use rotorproof_airframe::Airframe;
 use rotorproof_field::{Field, Q23, Sign};
 use rotorproof_matrix::Matrix;
+use std::cmp::Ordering;
 use std::fmt;
 
 /// A failure pattern as the set of failed rotors; bit j is rotor j + 1.
@@ -60,8 +61,9 @@ pub struct PatternVerdict {
     /// in Du et al.); exactly 0.0 when the exact distance is zero.
     pub acai: f64,
     /// Infimum of n·max_j f_max_j/(m·g) above which the pattern is compensable,
-    /// the motors' ranges scaled together (see [`thrust_ranges`]).
-    pub min_thrust_to_weight: Option<Q23>,
+    /// the motors' ranges scaled together (see [`thrust_ranges`]); exact, its
+    /// canonical value computed on demand ([`Threshold::value`]).
+    pub min_thrust_to_weight: Option<Threshold>,
     /// Set when the pattern was decided "not compensable at any motor size"
     /// by monotonicity: this one-smaller pattern already is not, and removing
     /// a rotor only shrinks the attainable set.
@@ -237,7 +239,7 @@ fn verdict(
         rank == 4 && by_subset.is_none() && cone_interior(table, &working, limits.shape);
     let scale = unlimited.then(|| filter::min_scale(table, &working, limits.shape, &mut stats));
     let compensable = match (&scale, limits.ranges) {
-        (Some(s), Some(_)) => *s < Q23::one(),
+        (Some(s), Some(_)) => s.cmp_value(&Q23::one()) == Ordering::Less,
         (Some(_), None) => true,
         (None, _) => false,
     };
@@ -252,7 +254,7 @@ fn verdict(
         compensable,
         compensable_unlimited: unlimited,
         acai,
-        min_thrust_to_weight: scale.map(|s| s * limits.per_scale.clone()),
+        min_thrust_to_weight: scale.map(|s| s.times(&limits.per_scale)),
         by_subset: by_subset.filter(|_| rank == 4),
     };
     (v, stats)
@@ -306,18 +308,20 @@ impl FailureAnalysis {
     /// and every threshold is a maximum over more patterns.
     pub fn survival(&self) -> Survival {
         let mut thresholds: Vec<Option<Q23>> = Vec::new();
-        let mut worst = Some(Q23::zero());
+        let mut worst: Option<Option<&Threshold>> = Some(None);
         let mut survives = None;
         let mut all_so_far = true;
         for k in 0..=self.max_failures {
             let of_k = || self.verdicts.iter().filter(move |v| v.pattern.len() == k);
+            // Outer None: some pattern never; inner None: no constraint yet (0).
             worst = of_k().fold(worst, |acc, v| match (acc, &v.min_thrust_to_weight) {
-                (Some(a), Some(t)) if v.compensable_unlimited => {
-                    Some(if *t > a { t.clone() } else { a })
-                }
+                (Some(a), Some(t)) if v.compensable_unlimited => Some(match a {
+                    Some(a) if a.cmp_exact(t) != Ordering::Less => Some(a),
+                    _ => Some(t),
+                }),
                 _ => None,
             });
-            thresholds.push(worst.clone());
+            thresholds.push(worst.map(|t| t.map_or_else(Q23::zero, Threshold::value)));
             all_so_far &= of_k().all(|v| v.compensable);
             if all_so_far {
                 survives = Some(k);

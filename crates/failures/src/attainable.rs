@@ -161,7 +161,9 @@ pub fn unreachable(
         None => separating.at_hover.is_zero(),
     };
     Some(Unreachable::Facet {
-        spanned_by: separating.spanned_by,
+        spanned_by: separating
+            .spanning(&working)
+            .expect("a facet of the pattern has a working spanning triple"),
         boundary,
     })
 }
@@ -214,7 +216,7 @@ pub fn hover_failure(a: &Airframe, analysis: &FailureAnalysis) -> Option<Unreach
         );
         return Some(Unreachable::ThrustToWeight {
             have,
-            need: need.clone(),
+            need: need.value(),
         });
     }
     // Not compensable even with the motors scaled up: the cone (or the rank)

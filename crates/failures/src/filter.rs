@@ -12,6 +12,7 @@
 
 use crate::wrench_set::{Facet, FacetTable, Ranges, extents};
 use rotorproof_field::{Field, Interval, OrderedField, Q23, Sign};
+use std::cmp::Ordering;
 use std::ops::AddAssign;
 
 /// How the interval filter fared: decisions it settled, decisions it left to
@@ -37,6 +38,86 @@ impl AddAssign for FilterStats {
         self.filtered += o.filtered;
         self.exact_fallbacks += o.exact_fallbacks;
         self.by_subset += o.by_subset;
+    }
+}
+
+/// A positive number kept as the fraction num/den (both parts positive) with
+/// an enclosure: deciding and comparing it needs no division, and its
+/// canonical value in Q(√2,√3) — one inverse, costly when the parts are long
+/// — is computed only when asked for, to print it. A pattern's threshold.
+#[derive(Clone, Debug)]
+pub struct Threshold {
+    num: Q23,
+    den: Q23,
+    iv: Interval,
+}
+
+impl Threshold {
+    fn new(num: Q23, den: Q23) -> Threshold {
+        let iv = num.to_interval().div_positive(den.to_interval());
+        Threshold { num, den, iv }
+    }
+
+    /// The exact value.
+    pub fn value(&self) -> Q23 {
+        self.num.clone() / self.den.clone()
+    }
+
+    /// The exact value when its parts are short (every coordinate of both
+    /// fits 64 bits), so that computing it is cheap; for tables.
+    pub fn value_if_short(&self) -> Option<Q23> {
+        let short = |x: &Q23| x.coords().iter().all(|c| c.is_small());
+        (short(&self.num) && short(&self.den)).then(|| self.value())
+    }
+
+    /// A double within a few ulps of the value (display only).
+    pub fn to_f64(&self) -> f64 {
+        self.iv.mid()
+    }
+
+    /// An enclosure of the value.
+    pub fn enclosure(&self) -> Interval {
+        self.iv
+    }
+
+    /// Exact order: the enclosures when they are apart, else num·den' against num'·den.
+    pub fn cmp_exact(&self, other: &Threshold) -> Ordering {
+        if self.iv.certainly_above(other.iv) {
+            return Ordering::Greater;
+        }
+        if other.iv.certainly_above(self.iv) {
+            return Ordering::Less;
+        }
+        self.num
+            .mul_ref(&other.den)
+            .cmp(&other.num.mul_ref(&self.den))
+    }
+
+    /// Exact order against a value.
+    pub fn cmp_value(&self, x: &Q23) -> Ordering {
+        let xi = x.to_interval();
+        if self.iv.certainly_above(xi) {
+            return Ordering::Greater;
+        }
+        if xi.certainly_above(self.iv) {
+            return Ordering::Less;
+        }
+        self.num.cmp(&x.mul_ref(&self.den))
+    }
+
+    /// This number times a positive factor.
+    pub(crate) fn times(&self, k: &Q23) -> Threshold {
+        Threshold {
+            num: self.num.mul_ref(k),
+            den: self.den.clone(),
+            iv: self.iv * k.to_interval(),
+        }
+    }
+}
+
+impl PartialEq for Threshold {
+    fn eq(&self, other: &Threshold) -> bool {
+        self.cmp_exact(other) == Ordering::Equal
     }
 }
 
@@ -87,7 +168,7 @@ pub(crate) fn min_scale(
     working: &[bool],
     shape: &Ranges,
     stats: &mut FilterStats,
-) -> Q23 {
+) -> Threshold {
     let mut contenders: Vec<(&Facet, Interval)> = table
         .spanned_by(working)
         .filter_map(|f| ratio_iv(f, working, shape).map(|r| (f, r)))
@@ -99,7 +180,7 @@ pub(crate) fn min_scale(
     // A facet whose ratio is certainly below another's cannot attain the maximum.
     contenders.retain(|(_, r)| r.hi() >= best_lo);
     match contenders.len() {
-        0 => return Q23::zero(),
+        0 => return Threshold::new(Q23::zero(), Q23::one()),
         1 => stats.filtered += 1,
         k => stats.exact_fallbacks += k as u64 - 1,
     }
@@ -110,7 +191,10 @@ pub(crate) fn min_scale(
             best = Some(r);
         }
     }
-    best.map_or_else(Q23::zero, |r| r.num / r.den)
+    best.map_or_else(
+        || Threshold::new(Q23::zero(), Q23::one()),
+        |r| Threshold::new(r.num, r.den),
+    )
 }
 
 /// Which margin of a facet counts for the ACAI, and how to get it.

@@ -35,6 +35,6 @@ pub use analysis::{
     default_max_failures, patterns_of_size, thrust_ranges,
 };
 pub use attainable::{Unreachable, hover_failure, unreachable};
-pub use filter::FilterStats;
+pub use filter::{FilterStats, Threshold};
 pub use lattice::Lattice;
 pub use wrench_set::Ranges;

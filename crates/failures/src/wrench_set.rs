@@ -19,9 +19,9 @@
 //! distance, is not, and it never enters a decision.
 
 use crate::filter::{Ratio, exact_ratio, signed_f64};
-use rayon::prelude::*;
 use rotorproof_field::{Field, Interval, OrderedField, Q23, Sign};
 use rotorproof_matrix::Matrix;
+use std::ops::{Add, Mul, Neg, Sub};
 
 /// The thrust range [lo_j, hi_j] of every rotor (0-based, all rotors of the
 /// airframe), lo_j ≤ 0 < hi_j.
@@ -167,13 +167,20 @@ impl Ranges {
     }
 }
 
-/// One candidate facet direction: the normal of the hyperplane spanned by
-/// three rotors' columns, with its products against every rotor's column.
+/// One candidate facet direction: a hyperplane spanned by rotors' columns,
+/// with its normal's products against every rotor's column. Triples spanning
+/// the same hyperplane share one facet (the columns of all rotors with one
+/// spin lie in T_z = ±c_m·F_z, so every frame has such hyperplanes, and a
+/// symmetric frame many more), which removes exact ties between facets.
 #[derive(Clone, Debug)]
 pub struct Facet {
+    /// The first triple (rotors from 0) that spans the hyperplane.
     pub spanned_by: [usize; 3],
-    /// Bit j set for each spanning rotor j.
-    pub mask: u32,
+    /// Every independent triple of rotors spanning it, as bit masks: the facet
+    /// counts for a pattern when one of them works.
+    pub spans: Vec<u32>,
+    /// Bit j set when rotor j's column lies on the hyperplane (ξ·a_j = 0).
+    pub zero_mask: u32,
     /// ξ·a_j for every rotor j (0-based, all rotors of the airframe).
     pub dots: Vec<Q23>,
     pub dot_signs: Vec<Sign>,
@@ -187,6 +194,16 @@ pub struct Facet {
     pub norm_f64: f64,
 }
 
+impl Facet {
+    /// A triple of working rotors spanning the hyperplane (rotors from 0).
+    pub fn spanning(&self, working: &[bool]) -> Option<[usize; 3]> {
+        self.spans.iter().find_map(|&t| {
+            let r: Vec<usize> = (0..working.len()).filter(|&j| t >> j & 1 == 1).collect();
+            r.iter().all(|&j| working[j]).then(|| [r[0], r[1], r[2]])
+        })
+    }
+}
+
 /// Every facet direction of the full rotor set, computed once per airframe and
 /// shared by all failure patterns (a pattern uses the facets its working rotors span).
 #[derive(Clone, Debug)]
@@ -194,15 +211,34 @@ pub struct FacetTable {
     pub facets: Vec<Facet>,
 }
 
+/// What the normal's formula needs: exact values and enclosures alike.
+trait Ring:
+    Clone + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self>
+{
+    fn nought() -> Self;
+}
+
+impl Ring for Q23 {
+    fn nought() -> Q23 {
+        Field::zero()
+    }
+}
+
+impl Ring for Interval {
+    fn nought() -> Interval {
+        Interval::ZERO
+    }
+}
+
 /// The 2 × 2 minors a[p]·b[q] − a[q]·b[p] of two columns, rows p < q, shared
 /// by every normal through those two columns.
-fn minors2(a: &[Q23; 4], b: &[Q23; 4]) -> [[Q23; 4]; 4] {
+fn minors2<T: Ring>(a: &[T; 4], b: &[T; 4]) -> [[T; 4]; 4] {
     std::array::from_fn(|p| {
         std::array::from_fn(|q| {
             if p < q {
-                a[p].mul_ref(&b[q]) - a[q].mul_ref(&b[p])
+                a[p].clone() * b[q].clone() - a[q].clone() * b[p].clone()
             } else {
-                Q23::zero()
+                T::nought()
             }
         })
     })
@@ -211,11 +247,11 @@ fn minors2(a: &[Q23; 4], b: &[Q23; 4]) -> [[Q23; 4]; 4] {
 /// ξ_r = (−1)^r · det of the 3 × 3 minor of [a b c] without row r, so that
 /// ξ·v = det[v a b c]; each 3 × 3 determinant expanded along c, over the
 /// shared minors `m` of (a, b).
-fn normal(m: &[[Q23; 4]; 4], c: &[Q23; 4]) -> [Q23; 4] {
+fn normal<T: Ring>(m: &[[T; 4]; 4], c: &[T; 4]) -> [T; 4] {
     std::array::from_fn(|r| {
         let s: Vec<usize> = (0..4).filter(|&i| i != r).collect();
-        let d = c[s[0]].mul_ref(&m[s[1]][s[2]]) - c[s[1]].mul_ref(&m[s[0]][s[2]])
-            + c[s[2]].mul_ref(&m[s[0]][s[1]]);
+        let term = |x: usize, p: usize, q: usize| c[x].clone() * m[p][q].clone();
+        let d = term(s[0], s[1], s[2]) - term(s[1], s[0], s[2]) + term(s[2], s[0], s[1]);
         if r % 2 == 0 { d } else { -d }
     })
 }
@@ -250,14 +286,18 @@ fn facet(
     let at_hover = dot(&xi, hover);
     let at_hover_iv = at_hover.to_interval();
     let sign = |x: &Q23, iv: Interval| iv.sign().unwrap_or_else(|| x.sign());
+    let dot_signs: Vec<Sign> = dots
+        .iter()
+        .zip(&dots_iv)
+        .map(|(d, iv)| sign(d, *iv))
+        .collect();
     Some(Facet {
         spanned_by: [i, j, k],
-        mask: 1 << i | 1 << j | 1 << k,
-        dot_signs: dots
-            .iter()
-            .zip(&dots_iv)
-            .map(|(d, iv)| sign(d, *iv))
-            .collect(),
+        spans: vec![1 << i | 1 << j | 1 << k],
+        zero_mask: (0..dot_signs.len())
+            .filter(|&l| dot_signs[l] == Sign::Zero)
+            .fold(0, |m, l| m | 1 << l),
+        dot_signs,
         dots_iv,
         dots,
         at_hover_sign: sign(&at_hover, at_hover_iv),
@@ -268,24 +308,45 @@ fn facet(
 }
 
 impl FacetTable {
-    /// All triples of rotors with independent columns of `ca` (4 × n), in
-    /// lexicographic order of the triples (pairs in parallel, order kept).
+    /// One facet per hyperplane spanned by three independent columns of `ca`
+    /// (4 × n), in the order of the first triple spanning it. A triple whose
+    /// rotors all lie on a known facet's hyperplane spans that hyperplane when
+    /// independent, which its normal's enclosure shows without exact work.
     pub fn new(ca: &Matrix<Q23>, hover: &[Q23; 4]) -> FacetTable {
         let n = ca.cols();
         let cols: Vec<[Q23; 4]> = (0..n)
             .map(|j| std::array::from_fn(|i| ca[(i, j)].clone()))
             .collect();
-        let pairs: Vec<(usize, usize)> = (0..n)
-            .flat_map(|i| (i + 1..n).map(move |j| (i, j)))
+        let cols_iv: Vec<[Interval; 4]> = cols
+            .iter()
+            .map(|c| c.each_ref().map(Q23::to_interval))
             .collect();
-        let facets = pairs
-            .into_par_iter()
-            .flat_map_iter(|(i, j)| {
-                let m = minors2(&cols[i], &cols[j]);
-                let cols = &cols;
-                (j + 1..n).filter_map(move |k| facet(cols, &m, [i, j, k], hover))
-            })
-            .collect();
+        let mut facets: Vec<Facet> = Vec::new();
+        for i in 0..n {
+            for j in i + 1..n {
+                let m_iv = minors2(&cols_iv[i], &cols_iv[j]);
+                let mut m: Option<[[Q23; 4]; 4]> = None;
+                for k in j + 1..n {
+                    let t: u32 = 1 << i | 1 << j | 1 << k;
+                    let known = facets.iter().position(|f| f.zero_mask & t == t);
+                    let Some(h) = known else {
+                        let m = m.get_or_insert_with(|| minors2(&cols[i], &cols[j]));
+                        facets.extend(facet(&cols, m, [i, j, k], hover));
+                        continue;
+                    };
+                    let certain = normal(&m_iv, &cols_iv[k])
+                        .iter()
+                        .any(|x| x.sign().is_some_and(|s| s != Sign::Zero));
+                    let independent = certain || {
+                        let m = m.get_or_insert_with(|| minors2(&cols[i], &cols[j]));
+                        !normal(m, &cols[k]).iter().all(Q23::is_zero)
+                    };
+                    if independent {
+                        facets[h].spans.push(t);
+                    }
+                }
+            }
+        }
         FacetTable { facets }
     }
 
@@ -296,7 +357,9 @@ impl FacetTable {
             .enumerate()
             .filter(|(_, w)| !**w)
             .fold(0u32, |m, (j, _)| m | 1 << j);
-        self.facets.iter().filter(move |f| f.mask & failed == 0)
+        self.facets
+            .iter()
+            .filter(move |f| f.spans.iter().any(|t| t & failed == 0))
     }
 }
 

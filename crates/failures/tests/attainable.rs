@@ -161,8 +161,9 @@ fn too_weak_motors_cannot_hover_and_say_by_how_much() {
                 .get(Pattern(0))
                 .unwrap()
                 .min_thrust_to_weight
-                .clone()
-                .unwrap();
+                .as_ref()
+                .unwrap()
+                .value();
             let have =
                 Q23::from(f_max * Q::from(a.rotor_count() as i64) / (a.mass.clone() * a.g.clone()));
             let l = Lattice::new(&analysis);

@@ -118,7 +118,7 @@ fn thresholds_are_exact_from_both_sides() {
                 );
                 continue;
             };
-            let t = t.to_q().expect("hexa thresholds here are rational");
+            let t = t.value().to_q().expect("hexa thresholds here are rational");
             for (factor, want) in [
                 (Q::one() - step.clone(), false),
                 (Q::one(), false),
@@ -168,7 +168,7 @@ fn survival_is_the_worst_threshold_of_every_pattern_up_to_k() {
                 .collect();
             let want = if upto.iter().all(|v| v.compensable_unlimited) {
                 upto.iter()
-                    .filter_map(|v| v.min_thrust_to_weight.clone())
+                    .filter_map(|v| v.min_thrust_to_weight.as_ref().map(|t| t.value()))
                     .reduce(|x, y| if y > x { y } else { x })
             } else {
                 None

@@ -262,6 +262,11 @@ impl Q {
         }
     }
 
+    /// Numerator and denominator both fit 64 bits (the fast path's values).
+    pub fn is_small(&self) -> bool {
+        matches!(self.0, Repr::Small(..))
+    }
+
     pub fn is_integer(&self) -> bool {
         match &self.0 {
             Repr::Small(_, d) => *d == 1,
