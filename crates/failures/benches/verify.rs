@@ -1,9 +1,12 @@
 //! `verify octo NNPPNNPP`: every pattern up to 4 failed rotors, exact, with the
-//! lattice and the distributor table (what the CLI computes, without printing).
+//! lattice and the distributor table (what the CLI computes, without printing);
+//! and `check_distributor` alone on the irregular benchmark frames.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use rotorproof_airframe::builtin;
-use rotorproof_failures::{Lattice, analyze, check_distributor, default_max_failures};
+use rotorproof_airframe::{Airframe, builtin, parse_model};
+use rotorproof_failures::{
+    FailureAnalysis, Lattice, analyze, check_distributor, default_max_failures,
+};
 use std::hint::black_box;
 
 fn verify(frame: &str, arrangement: &str) -> usize {
@@ -12,6 +15,14 @@ fn verify(frame: &str, arrangement: &str) -> usize {
     let lattice = Lattice::new(&analysis);
     let dist = check_distributor(&a, &analysis).map_or(0, |d| d.rows.len());
     analysis.compensable().count() + lattice.minimal_uncompensable.len() + dist
+}
+
+/// A benchmark model and its failure analysis to `max_failures` (computed once,
+/// outside the timed loop).
+fn irregular(text: &str, max_failures: usize) -> (Airframe, FailureAnalysis) {
+    let a = parse_model(text).expect("benchmark model");
+    let analysis = analyze(&a, max_failures).expect("valid max failures");
+    (a, analysis)
 }
 
 fn bench(c: &mut Criterion) {
@@ -23,6 +34,24 @@ fn bench(c: &mut Criterion) {
     g.bench_function("hexa NNPPNP, up to 2 failures", |b| {
         b.iter(|| verify(black_box("hexa"), "NNPPNP"))
     });
+    g.finish();
+
+    let mut g = c.benchmark_group("check_distributor");
+    g.sample_size(10);
+    let (a, analysis) = irregular(include_str!("../../../models/bench/irregular-10.json"), 3);
+    g.bench_function("irregular-10, up to 3 failures", |b| {
+        b.iter(|| check_distributor(black_box(&a), &analysis).map(|d| d.rows.len()))
+    });
+    // The 16-rotor frame at the default depth (12 failures): the analysis
+    // itself takes a while; set ROTORPROOF_BENCH_16=1 to include it.
+    if std::env::var_os("ROTORPROOF_BENCH_16").is_some() {
+        let text = include_str!("../../../models/bench/irregular-16.json");
+        let a16 = parse_model(text).expect("benchmark model");
+        let (a16, analysis16) = irregular(text, default_max_failures(&a16));
+        g.bench_function("irregular-16, default depth", |b| {
+            b.iter(|| check_distributor(black_box(&a16), &analysis16).map(|d| d.rows.len()))
+        });
+    }
     g.finish();
 }
 
