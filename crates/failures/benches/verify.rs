@@ -5,7 +5,8 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use rotorproof_airframe::{Airframe, builtin, parse_model};
 use rotorproof_failures::{
-    FailureAnalysis, Lattice, analyze, check_distributor, default_max_failures,
+    FailureAnalysis, Lattice, Pattern, PatternVerdict, analyze, check_distributor,
+    default_max_failures,
 };
 use std::hint::black_box;
 
@@ -42,12 +43,30 @@ fn bench(c: &mut Criterion) {
     g.bench_function("irregular-10, up to 3 failures", |b| {
         b.iter(|| check_distributor(black_box(&a), &analysis).map(|d| d.rows.len()))
     });
-    // The 16-rotor frame at the default depth (12 failures): the analysis
-    // itself takes a while; set ROTORPROOF_BENCH_16=1 to include it.
+    // The 16-rotor frame at the default depth (12 failures): all 64,839
+    // patterns, taken as compensable without the (long) analysis; set
+    // ROTORPROOF_BENCH_16=1 to include it.
     if std::env::var_os("ROTORPROOF_BENCH_16").is_some() {
-        let text = include_str!("../../../models/bench/irregular-16.json");
-        let a16 = parse_model(text).expect("benchmark model");
-        let (a16, analysis16) = irregular(text, default_max_failures(&a16));
+        let a16 = parse_model(include_str!("../../../models/bench/irregular-16.json"))
+            .expect("benchmark model");
+        let depth = default_max_failures(&a16);
+        let verdicts = (0..1u32 << 16)
+            .map(Pattern)
+            .filter(|p| p.len() <= depth)
+            .map(|pattern| PatternVerdict {
+                pattern,
+                rank: 4,
+                compensable: true,
+                compensable_unlimited: true,
+                acai: 0.0,
+                min_thrust_to_weight: None,
+            })
+            .collect();
+        let analysis16 = FailureAnalysis {
+            rotors: 16,
+            max_failures: depth,
+            verdicts,
+        };
         g.bench_function("irregular-16, default depth", |b| {
             b.iter(|| check_distributor(black_box(&a16), &analysis16).map(|d| d.rows.len()))
         });

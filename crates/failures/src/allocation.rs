@@ -2,9 +2,10 @@
 //! C_d of Ch. 9 checked against every compensable pattern.
 
 use crate::analysis::{FailureAnalysis, Pattern};
-use num_bigint::BigInt;
+use num_bigint::{BigInt, BigUint};
 use num_integer::Integer;
-use num_traits::{One, ToPrimitive};
+use num_rational::BigRational;
+use num_traits::{One, ToPrimitive, Zero};
 use rayon::prelude::*;
 use rotorproof_airframe::Airframe;
 use rotorproof_field::{Field, Interval, OrderedField, Q, Q23, Sign};
@@ -213,6 +214,63 @@ impl Z23 {
     }
 }
 
+/// gcd(u, v) by Lehmer's algorithm (Knuth, TAOCP 4.5.2, Algorithm L): runs of
+/// Euclid's quotients are found from the leading 64 bits and applied as one
+/// 2 × 2 matrix, where num-bigint's binary gcd shifts the whole numbers once
+/// per bit. Every matrix is a product of steps (u, v) → (v, u − q·v), so it is
+/// unimodular and preserves the gcd whatever q; Lehmer's test only makes the
+/// q the true quotients, so that the numbers shrink.
+fn gcd(u: &BigUint, v: &BigUint) -> BigUint {
+    let (mut u, mut v) = if u >= v {
+        (u.clone(), v.clone())
+    } else {
+        (v.clone(), u.clone())
+    };
+    loop {
+        if v.is_zero() {
+            return u;
+        }
+        if u.bits() <= 64 {
+            let (mut a, mut b) = (u.to_u64().unwrap_or(0), v.to_u64().unwrap_or(0));
+            while b != 0 {
+                (a, b) = (b, a % b);
+            }
+            return BigUint::from(a);
+        }
+        let shift = u.bits() - 64;
+        let top = |w: &BigUint| i128::from((w >> shift).to_u64().unwrap_or(0));
+        let (mut x, mut y) = (top(&u), top(&v));
+        let (mut a, mut b, mut c, mut d) = (1i128, 0i128, 0i128, 1i128);
+        while y + c > 0 && y + d > 0 && x + a >= 0 && x + b >= 0 {
+            let q = (x + a) / (y + c);
+            if q != (x + b) / (y + d) {
+                break;
+            }
+            (a, c) = (c, a - q * c);
+            (b, d) = (d, b - q * d);
+            (x, y) = (y, x - q * y);
+        }
+        if b == 0 {
+            let r = &u % &v;
+            (u, v) = (v, r);
+        } else {
+            let (ui, vi) = (BigInt::from(u), BigInt::from(v));
+            let nu = BigInt::from(a) * &ui + BigInt::from(b) * &vi;
+            let nv = BigInt::from(c) * &ui + BigInt::from(d) * &vi;
+            (u, v) = (nu.into_parts().1, nv.into_parts().1);
+            if u < v {
+                std::mem::swap(&mut u, &mut v);
+            }
+        }
+    }
+}
+
+/// n/den reduced (den > 0), through [`gcd`].
+fn reduced(n: BigInt, den: &BigInt) -> Q {
+    let g = BigInt::from(gcd(n.magnitude(), den.magnitude()));
+    Q::from_big(BigRational::new_raw(n / &g, den / &g))
+}
+
 /// `x = (v_0 + v_1√2 + v_2√3 + v_3√6)/den` with integers: a product of two
 /// costs 16 integer products and 4 reductions (Q23's product reduces 28 rationals).
 struct OverCommonDenominator {
@@ -251,7 +309,7 @@ impl OverCommonDenominator {
             a0 * b3 + a3 * b0 + a1 * b2 + a2 * b1,
         ];
         let den = &self.den * &o.den;
-        let [c0, c1, c2, c3] = c.map(|n| Q::new(n, den.clone()));
+        let [c0, c1, c2, c3] = c.map(|n| reduced(n, &den));
         Q23::new(c0, c1, c2, c3)
     }
 }
@@ -803,6 +861,26 @@ mod tests {
 
     // The reference multiplies out C_d's long coordinates and runs Bareiss on
     // them: the minimum-norm cases are few and small, the rational-C_d ones more.
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(256))]
+        /// Lehmer's gcd is num-integer's, on numbers of 0 to 8 words with
+        /// common factors.
+        #[test]
+        fn lehmer_gcd_is_the_gcd(
+            x in proptest::collection::vec(any::<u64>(), 0..8),
+            y in proptest::collection::vec(any::<u64>(), 0..8),
+            f in proptest::collection::vec(any::<u64>(), 0..3),
+            small in 0u64..1000,
+        ) {
+            let big = |w: &[u64]| w.iter().fold(BigUint::zero(), |acc, &d| (acc << 64u32) + d);
+            let f = big(&f) + small;
+            let (x, y) = (big(&x) * &f, big(&y) * &f + small);
+            prop_assert_eq!(gcd(&x, &y), x.gcd(&y));
+            prop_assert_eq!(gcd(&y, &x), x.gcd(&y));
+            prop_assert_eq!(gcd(&x, &x), x.clone());
+        }
+    }
+
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(6))]
         /// The minimum-norm distributor, and the same scaled by p/q given as a
