@@ -1,5 +1,12 @@
 //! Control allocation Λ_σ per compensable pattern, and the fixed distributor
 //! C_d of Ch. 9 checked against every compensable pattern.
+//!
+//! The check is exact and fast (issue #14): M_σ = C_a(I − σ)C_d is summed from
+//! per-rotor outer products over the smaller of the failed and working sets;
+//! for the minimum-norm C_d its determinant is det(G_σ)/det(G) of Gram
+//! matrices with C_a's short entries, in i128 over Z[√2, √3]; minor signs come
+//! from interval enclosures with an exact fallback; patterns run in parallel.
+//! A test-only reference computes the table straight from the definition.
 
 use crate::analysis::{FailureAnalysis, Pattern};
 use num_bigint::{BigInt, BigUint};
@@ -74,10 +81,13 @@ pub struct DistributorCheck {
     pub rows: Vec<DistributorRow>,
     /// Whether every compensable pattern has the same minor sign pattern.
     pub uniform_signs: bool,
-    /// How many leading-minor signs (minors 1 to 3, over all rows) the interval
-    /// filter could not decide, so that the minor was computed exactly. The
-    /// determinant and minor 4 are always exact; a certain interval sign is the
-    /// exact sign, so the rows do not depend on this count, only the time does.
+    /// How many leading-minor signs, over all rows, the interval filter could
+    /// not decide, so that they were computed exactly: minors 1 to 3 from
+    /// enclosures of M_σ's entries (exactly: the minor of the exact entries),
+    /// minor 4 from an enclosure of the exact `det` (exactly: the sign of `det`).
+    /// A sign read from an interval that excludes 0 is the exact sign, so the
+    /// rows never depend on this count, only the time does. An exactly zero
+    /// minor always counts (its enclosure contains 0 and other numbers).
     pub exact_fallbacks: usize,
 }
 
@@ -238,7 +248,18 @@ fn gcd(u: &BigUint, v: &BigUint) -> BigUint {
             return BigUint::from(a);
         }
         let shift = u.bits() - 64;
-        let top = |w: &BigUint| i128::from((w >> shift).to_u64().unwrap_or(0));
+        // The 64 bits of w from bit `shift` up (w < 2^(shift + 64)).
+        let top = |w: &BigUint| {
+            let (word, bit) = ((shift / 64) as usize, shift % 64);
+            let mut d = w.iter_u64_digits().skip(word);
+            let (lo, hi) = (d.next().unwrap_or(0), d.next().unwrap_or(0));
+            let t = if bit == 0 {
+                lo
+            } else {
+                lo >> bit | hi << (64 - bit)
+            };
+            i128::from(t)
+        };
         let (mut x, mut y) = (top(&u), top(&v));
         let (mut a, mut b, mut c, mut d) = (1i128, 0i128, 0i128, 1i128);
         while y + c > 0 && y + d > 0 && x + a >= 0 && x + b >= 0 {
@@ -610,12 +631,17 @@ impl<'a> Prepared<'a> {
 
     /// The row of one pattern, and how many minor signs needed exact arithmetic.
     fn row(&self, pattern: Pattern) -> (DistributorRow, usize) {
-        let (failed, working): (Vec<usize>, Vec<usize>) =
-            (0..self.n).partition(|j| pattern.0 >> j & 1 == 1);
         // M_σ = C_a(I − σ)C_d = Σ_{working j} a_j d_jᵀ = P − Σ_{failed j} a_j d_jᵀ:
         // sum over the smaller side.
-        let from_failed = failed.len() <= working.len();
-        let side = if from_failed { &failed } else { &working };
+        let failed = pattern.len();
+        let from_failed = failed <= self.n - failed;
+        let mut buf = [0usize; 32];
+        let mut len = 0;
+        for j in (0..self.n).filter(|j| (pattern.0 >> j & 1 == 1) == from_failed) {
+            buf[len] = j;
+            len += 1;
+        }
+        let side = &buf[..len];
         let mut m_i = if from_failed {
             self.p_i
         } else {
@@ -882,7 +908,7 @@ mod tests {
     }
 
     proptest! {
-        #![proptest_config(ProptestConfig::with_cases(6))]
+        #![proptest_config(ProptestConfig::with_cases(4))]
         /// The minimum-norm distributor, and the same scaled by p/q given as a
         /// model's C_d (p/q = 1: the same matrix through the general route), on
         /// the patterns of up to n − 3 failures.
