@@ -5,8 +5,7 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use rotorproof_airframe::{Airframe, builtin, parse_model};
 use rotorproof_failures::{
-    FailureAnalysis, Lattice, Pattern, PatternVerdict, analyze, check_distributor,
-    default_max_failures,
+    FailureAnalysis, Lattice, Pattern, analyze, check_distributor, default_max_failures,
 };
 use std::hint::black_box;
 
@@ -50,23 +49,19 @@ fn bench(c: &mut Criterion) {
         let a16 = parse_model(include_str!("../../../models/bench/irregular-16.json"))
             .expect("benchmark model");
         let depth = default_max_failures(&a16);
-        let verdicts = (0..1u32 << 16)
+        let mut analysis16 = analyze(&a16, 0).expect("no failures");
+        let template = analysis16.verdicts[0].clone();
+        analysis16.verdicts = (0..1u32 << 16)
             .map(Pattern)
             .filter(|p| p.len() <= depth)
-            .map(|pattern| PatternVerdict {
-                pattern,
-                rank: 4,
-                compensable: true,
-                compensable_unlimited: true,
-                acai: 0.0,
-                min_thrust_to_weight: None,
+            .map(|pattern| {
+                let mut v = template.clone();
+                v.pattern = pattern;
+                v
             })
             .collect();
-        let analysis16 = FailureAnalysis {
-            rotors: 16,
-            max_failures: depth,
-            verdicts,
-        };
+        analysis16.max_failures = depth;
+        assert!(analysis16.verdicts.iter().all(|v| v.compensable));
         g.bench_function("irregular-16, default depth", |b| {
             b.iter(|| check_distributor(black_box(&a16), &analysis16).map(|d| d.rows.len()))
         });

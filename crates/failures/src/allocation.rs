@@ -728,7 +728,7 @@ pub fn check_distributor(a: &Airframe, analysis: &FailureAnalysis) -> Option<Dis
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::analysis::{PatternVerdict, analyze, default_max_failures};
+    use crate::analysis::{analyze, default_max_failures};
     use proptest::prelude::*;
     use rotorproof_airframe::{Rotor, Spin, builtin, parse_model};
     use rotorproof_field::Q;
@@ -768,24 +768,24 @@ mod tests {
         })
     }
 
-    /// Every one of the 2^n patterns, each marked compensable (rank-deficient
-    /// ones too: their determinants and some minors are exactly 0).
-    fn every_pattern(n: usize) -> FailureAnalysis {
-        let verdicts = (0..1u32 << n)
-            .map(|m| PatternVerdict {
-                pattern: Pattern(m),
-                rank: 0,
-                compensable: true,
-                compensable_unlimited: true,
-                acai: 0.0,
-                min_thrust_to_weight: None,
+    /// Every one of the 2^n patterns of `a`, each marked compensable
+    /// (rank-deficient ones too: their determinants and some minors are
+    /// exactly 0). Built from the analysis without failures, so that only the
+    /// pattern and the verdict are set here.
+    fn every_pattern(a: &Airframe) -> FailureAnalysis {
+        let n = a.rotor_count();
+        let mut analysis = analyze(a, 0).unwrap();
+        let template = analysis.verdicts[0].clone();
+        analysis.verdicts = (0..1u32 << n)
+            .map(|m| {
+                let mut v = template.clone();
+                v.pattern = Pattern(m);
+                v.compensable = true;
+                v
             })
             .collect();
-        FailureAnalysis {
-            rotors: n,
-            max_failures: n,
-            verdicts,
-        }
+        analysis.max_failures = n;
+        analysis
     }
 
     /// Fast and reference agree on everything but the fallback count.
@@ -845,7 +845,7 @@ mod tests {
         // The quadrotor with every pattern: one failure leaves rank 3, so det
         // is 0, and whole columns of M_σ vanish with two failures.
         let a = builtin("quad", "X").unwrap();
-        let f = assert_same(&a, &every_pattern(4), "quad X").unwrap();
+        let f = assert_same(&a, &every_pattern(&a), "quad X").unwrap();
         let zero_minor = |r: &DistributorRow| r.minor_signs[..3].contains(&Sign::Zero);
         assert!(
             f.rows.iter().any(zero_minor),
@@ -923,7 +923,7 @@ mod tests {
                 a.distributor = distributor(&a).map(|d| d.map(|x| x.scale(&Q::new(p, q))));
             }
             // Up to n − 3 failed rotors: some with rank 3 (det exactly 0).
-            let mut analysis = every_pattern(n);
+            let mut analysis = every_pattern(&a);
             analysis.verdicts.retain(|v| v.pattern.len() + 3 <= n);
             assert_same(&a, &analysis, "random frame, minimum norm");
         }
@@ -944,7 +944,7 @@ mod tests {
                 let (p, q) = entries[4 * i + j];
                 Q23::from(Q::new(p, q))
             }));
-            assert_same(&a, &every_pattern(n), "random frame, rational C_d");
+            assert_same(&a, &every_pattern(&a), "random frame, rational C_d");
         }
     }
 }
