@@ -262,14 +262,21 @@ fn gcd(u: &BigUint, v: &BigUint) -> BigUint {
         };
         let (mut x, mut y) = (top(&u), top(&v));
         let (mut a, mut b, mut c, mut d) = (1i128, 0i128, 0i128, 1i128);
+        // Knuth bounds every quantity by 2^65; checked all the same (a stop
+        // only ends the run of quotients early).
+        let step = |a: i128, q: i128, c: i128| q.checked_mul(c).and_then(|qc| a.checked_sub(qc));
         while y + c > 0 && y + d > 0 && x + a >= 0 && x + b >= 0 {
             let q = (x + a) / (y + c);
             if q != (x + b) / (y + d) {
                 break;
             }
-            (a, c) = (c, a - q * c);
-            (b, d) = (d, b - q * d);
-            (x, y) = (y, x - q * y);
+            let (Some(nc), Some(nd), Some(ny)) = (step(a, q, c), step(b, q, d), step(x, q, y))
+            else {
+                break;
+            };
+            (a, c) = (c, nc);
+            (b, d) = (d, nd);
+            (x, y) = (y, ny);
         }
         if b == 0 {
             let r = &u % &v;
