@@ -211,8 +211,8 @@ pub struct SearchArgs {
 #[command(args_override_self = true)]
 struct SearchCli {
     /// A built-in frame (quad, hexa, octo, dodeca: regular, Table 6.1, symmetries D_n and
-    /// the spin flip) or a model file (its geometry and motors; symmetry: the spin flip when
-    /// untilted)
+    /// the spin flip) or a model file (its geometry and motors; symmetries found exactly
+    /// when untilted: the spin flip, rotations, reflections, swaps of coincident rotors)
     #[arg(value_name = "FRAME|MODEL.json", value_parser = text)]
     frame: String,
     /// The frame's rotor count (checked against the frame)
@@ -229,7 +229,14 @@ struct SearchCli {
     /// Thrust-to-weight R: every rotor's f_max = R*m*g/n
     #[arg(long, value_name = "R", value_parser = positive_exact, allow_hyphen_values = true)]
     thrust_to_weight: Option<Q>,
-    /// List every symmetry class, not only the Pareto front
+    /// What the ranking optimises: front (the Pareto front of every count and threshold),
+    /// survive (the most failures survived, then the thresholds from the deepest k),
+    /// threshold:K (the least T/W for any K failures), count:K (the most compensable
+    /// patterns of K failures); ties all shown
+    #[arg(long, value_name = "OBJECTIVE", default_value = "front",
+          value_parser = rotorproof_engine::Objective::parse)]
+    objective: rotorproof_engine::Objective,
+    /// List every symmetry class, not only the best ones
     #[arg(long)]
     all: bool,
     /// Print one JSON object instead of the Markdown table
@@ -739,6 +746,7 @@ fn into_command(sub: Sub) -> Result<Command, Shell> {
                 f_max: v.f_max,
                 thrust_to_weight: v.thrust_to_weight,
                 all: v.all,
+                objective: v.objective,
             },
             json: v.json,
         }),

@@ -1,5 +1,5 @@
-//! `search` as Markdown: one summary line and a table of the Pareto front (or
-//! of every class with `--all`), thresholds exact.
+//! `search` as Markdown: the summary lines and a table of the best classes
+//! (the Pareto front by default; every class with `--all`), thresholds exact.
 
 use rotorproof_engine::{ExactValue, SearchReport};
 use std::fmt::Write;
@@ -33,9 +33,19 @@ pub fn markdown(r: &SearchReport) -> String {
     );
     let _ = writeln!(
         s,
-        "Decided to {k} failures at {motors}; {} on the Pareto front.\n",
+        "Decided to {k} failures at {motors}; {} on the Pareto front.",
         r.front_size
     );
+    let ranked = r.objective != "front";
+    if ranked {
+        // Each line under 100 columns: the objective's name, then how many tie.
+        let _ = writeln!(
+            s,
+            "Objective {}: {} best (tied), listed first.",
+            r.objective, r.best_size
+        );
+    }
+    s.push('\n');
     let counts: Vec<String> = (0..=k).map(|i| i.to_string()).collect();
     let any: Vec<String> = std::iter::once("T/W to hover".to_string())
         .chain((1..=k).map(|i| format!("T/W for any {i}")))
@@ -48,8 +58,11 @@ pub fn markdown(r: &SearchReport) -> String {
         let _ = write!(head, " {a} |");
     }
     head.push_str(" survives | min ACAI, 1 failed | front |");
+    if ranked {
+        head.push_str(" best |");
+    }
     let _ = writeln!(s, "{head}");
-    let _ = writeln!(s, "|{}", " --- |".repeat(7 + k));
+    let _ = writeln!(s, "|{}", " --- |".repeat(7 + k + usize::from(ranked)));
     for row in &r.rows {
         let counts: Vec<String> = row.counts.iter().map(|[c, n]| format!("{c}/{n}")).collect();
         let any: Vec<String> = row
@@ -67,11 +80,12 @@ pub fn markdown(r: &SearchReport) -> String {
         for a in &any {
             let _ = write!(line, " {a} |");
         }
-        let _ = writeln!(
-            line,
-            " {survives} | {acai} | {} |",
-            if row.front { "yes" } else { "no" }
-        );
+        let yes = |b: bool| if b { "yes" } else { "no" };
+        let _ = write!(line, " {survives} | {acai} | {} |", yes(row.front));
+        if ranked {
+            let _ = write!(line, " {} |", yes(row.best));
+        }
+        line.push('\n');
         s.push_str(&line);
     }
     s

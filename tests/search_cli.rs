@@ -68,18 +68,82 @@ fn markdown_table_names_the_group_and_the_classes() {
     assert!(out.contains("| NNPNPP | 12 | 1/1, 4/6, 3/15 |"), "{out}");
 }
 
+/// A model file gets the symmetries of its geometry and motors, found exactly:
+/// the regular hexa of hexa-nnppnp.json has the built-in hexa's D_6 × flip and
+/// the same front; the coaxial X8 adds the swaps of its four coaxial pairs.
 #[test]
-fn a_model_file_uses_the_spin_flip_only() {
+fn a_model_file_gets_the_symmetries_of_its_geometry() {
     let model = concat!(env!("CARGO_MANIFEST_DIR"), "/models/hexa-nnppnp.json");
     let r = json(&[model, "--all"]);
-    assert_eq!(r["group_order"], 2);
-    assert_eq!(r["classes"], 32);
-    assert_eq!(r["symmetries"][0], "spin flip");
+    assert_eq!(r["group_order"], 24);
+    assert_eq!(r["classes"], 8);
+    assert_eq!(
+        r["symmetries"],
+        serde_json::json!(["spin flip", "rotation by 60°", "reflection across 0°"])
+    );
+    let x8 = json(&["models/coaxial-x8.json"]);
+    assert_eq!(x8["group_order"], 256);
+    assert_eq!(x8["classes"], 13);
+    assert_eq!(x8["symmetries"][3], "swap of coincident rotors");
+    // the alternating tops (NPNP… with each pair opposite) and the paired tops
+    assert_eq!(spins(&x8), ["NPNPNPNP", "NNPPNNPP"]);
+    let orbits: u64 = json(&["models/coaxial-x8.json", "--all"])["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["orbit"].as_u64().unwrap())
+        .sum();
+    assert_eq!(orbits, 256);
+}
+
+/// `--objective`: the best classes under it, every tie, listed first.
+#[test]
+fn objectives_pick_the_best_classes_with_their_ties() {
+    // threshold:2 on the octo to K = 4: only NPNPNPNP survives any 2 failures (above 2√2)
+    let t = json(&["octo", "--max-failures", "4", "--objective", "threshold:2"]);
+    assert_eq!(t["objective"], "threshold:2");
+    assert_eq!(spins(&t), ["NPNPNPNP"]);
+    assert_eq!(t["best_size"], 1);
+    assert_eq!(t["front_size"], 3);
+    // count:1 on the octo: every class compensating all 8 single failures ties
+    let c = json(&["octo", "--objective", "count:1"]);
+    let rows = c["rows"].as_array().unwrap();
+    assert!(
+        rows.len() >= 3
+            && rows
+                .iter()
+                .all(|r| r["counts"][1][0] == 8 && r["best"] == true)
+    );
+    // survive on the hexa: depth 0 at best, then the least T/W to hover (1)
+    let s = json(&["hexa", "--objective", "survive", "--all"]);
+    let rows = s["rows"].as_array().unwrap();
+    let best: Vec<&str> = rows
+        .iter()
+        .filter(|r| r["best"] == true)
+        .map(|r| r["spins"].as_str().unwrap())
+        .collect();
+    assert_eq!(best, ["NNPNPP"]);
+    assert_eq!(rows[0]["spins"], "NNPNPP");
+    // the Markdown says which objective and adds a best column
+    let o = common::rotorproof(&[
+        "search",
+        "octo",
+        "--max-failures",
+        "4",
+        "--objective",
+        "threshold:2",
+    ]);
+    let out = common::stdout(&o);
+    assert!(
+        out.contains("Objective threshold:2: 1 best (tied), listed first."),
+        "{out}"
+    );
+    assert!(out.contains("| front | best |"), "{out}");
 }
 
 #[test]
 fn hostile_flags_are_one_line_exit_2() {
-    let cases: [(&[&str], &str); 9] = [
+    let cases: [(&[&str], &str); 12] = [
         (
             &["hexa", "--rotors", "8"],
             "--rotors 8 disagrees with hexa, which has 6 rotors",
@@ -97,10 +161,19 @@ fn hostile_flags_are_one_line_exit_2() {
         (&["hexa", "--thrust-to-weight", "-2"], "must be positive"),
         (&["hexa", "--max-failures", "-1"], "'-1'"),
         (&["hex"], "neither a frame (quad, hexa, octo, dodeca)"),
-        // 12 rotors of explicit geometry: 2048 classes under the flip alone.
+        // 16 rotors with no symmetry but the flip: 2^15 classes.
         (
-            &["models/real/ardupilot-dodecahexa-x.json"],
-            "2048 classes × 79 patterns = 161792 pattern decisions exceed the limit of 100000",
+            &["models/bench/irregular-16.json"],
+            "32768 classes × 137 patterns = 4489216 pattern decisions exceed the limit of 100000",
+        ),
+        (
+            &["hexa", "--objective", "acai"],
+            "'acai' is not one of front, survive",
+        ),
+        (&["hexa", "--objective", "count:x"], "--objective"),
+        (
+            &["hexa", "--objective", "threshold:3"],
+            "--objective threshold:3 reads 3 failures; --max-failures is 2",
         ),
     ];
     for (args, wanted) in cases {

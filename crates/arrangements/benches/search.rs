@@ -5,7 +5,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use rotorproof_airframe::builtin;
-use rotorproof_arrangements::{Group, evaluate, search, spins_key, with_spins};
+use rotorproof_arrangements::{Group, Objective, evaluate, search, spins_key, with_spins};
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {
@@ -16,7 +16,7 @@ fn bench(c: &mut Criterion) {
         let group = Group::regular(n);
         g.bench_function(format!("search {family} K={k}"), |b| {
             b.iter(|| {
-                search(black_box(&template), &group, k)
+                search(black_box(&template), &group, k, Objective::Front)
                     .unwrap()
                     .classes
                     .len()

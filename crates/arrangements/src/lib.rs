@@ -28,25 +28,46 @@
 //!   changes sign) and keeps the spins' yaw entries, fixing w. Composed with
 //!   the flip it is the physical mirror image of the aircraft.
 //!
+//! - a map of the plane (explicit untilted geometry, [`symmetry_group`]): let M
+//!   be a rotation by k·15° or a reflection across a line at angle α with 2α a
+//!   multiple of 15° (matrix entries in Q(√2,√3)), and π a permutation of the
+//!   rotors with p_π(i) = M·p_i exactly and rotor π(i) having rotor i's c_m,
+//!   f_max, f_min and thrust direction. The image string gives rotor i the
+//!   spin of rotor π(i). An untilted rotor's column is (1, y, −x, κ·c_m):
+//!   (y, −x) = J·p with J the rotation by −90°, so the column of rotor π(i) in
+//!   the original is L = diag(1, J·M·J⁻¹, 1) applied to the column of rotor i
+//!   in the image; J·M·J⁻¹ is orthogonal, L fixes w, and a pattern σ of the
+//!   image corresponds to π(σ) of the original with the same motors. The
+//!   height z does not enter an untilted column, so M = 1 with π swapping
+//!   rotors at one (x, y) with equal motors (coaxial pairs) is one too.
+//!
 //! So a regular frame has the group D_n × {1, flip} of order 4n; a model file
-//! with explicit geometry gets only the flip (untilted) or nothing (tilted):
-//! no symmetry of explicit positions is detected. Metrics per class at depth K:
+//! with explicit geometry gets the group [`symmetry_group`] finds exactly: the
+//! flip, the maps of the plane above that carry the rotor set onto itself
+//! with equal motors, and the swaps of coincident rotors (a tilted frame:
+//! nothing). A group is given by generators and acts on strings; orbits are
+//! found by walking along the generators, so an order of thousands (a coaxial
+//! octo: 2·16·2^8 = 8192) costs no more than its generators. Metrics per class at depth K:
 //! compensable counts c_0..c_K at the frame's motors (unlimited thrust when it
 //! has none), the survival thresholds t_0..t_K of
 //! [`FailureAnalysis::survival`](rotorproof_failures::FailureAnalysis::survival)
 //! (`None` = ∞, never), the depth survived, and the least ACAI over single
 //! failures (display only). The Pareto front maximises every c_k and minimises
-//! every t_k, compared exactly in Q(√2,√3).
+//! every t_k, compared exactly in Q(√2,√3); an [`Objective`] picks what the
+//! ranking optimises (the front, the depth survived, one t_K or one c_K), ties
+//! all kept.
 //!
 //! Invariants: every verdict, count and threshold is the exact analysis of the
 //! representative's own airframe; the order of the ranked classes is
-//! deterministic ([`rank`]). This crate deliberately knows nothing of model
-//! files, the command line or printing, and it does not detect symmetries of
-//! explicit geometry.
+//! deterministic ([`rank`]), whatever the number of threads deciding them
+//! (rayon, over the classes). This crate deliberately knows nothing of model
+//! files, the command line or printing. Symmetries outside D_24 (a pentagon's
+//! 72°, whose cosine is not in Q(√2,√3)) are not detected: the group found is
+//! then smaller than the frame's, never wrong.
 
 use rotorproof_airframe::{Airframe, Spin};
 use rotorproof_failures::{AnalysisError, analyze};
-use rotorproof_field::Q23;
+use rotorproof_field::{Q, Q23, trig};
 use std::cmp::Ordering;
 
 /// The most rotors a search enumerates (2^16 strings).
@@ -78,96 +99,284 @@ pub fn spins_key(letters: &str) -> Option<u32> {
     })
 }
 
-/// One element: rotor i of the image has the spin of rotor σ(i) of the
-/// original, σ(i) = (±i + shift) mod n (− when `reverse`), then every spin
-/// flipped when `flip`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// One element: rotor i of the image has the spin of rotor `perm[i]` of the
+/// original, then every spin flipped when `flip`.
+#[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct Element {
-    pub shift: usize,
-    pub reverse: bool,
+    pub perm: Vec<usize>,
     pub flip: bool,
 }
 
-/// A group of maps on the spin strings of `n` rotors.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Group {
-    pub n: usize,
-    pub elements: Vec<Element>,
-    /// What generates it, for the report ("spin flip", "rotation", "reversal").
-    pub generators: Vec<&'static str>,
-}
-
-impl Group {
-    fn build(n: usize, rotations: bool, reversal: bool, flip: bool) -> Group {
-        let mut elements = Vec::new();
-        for shift in 0..if rotations { n } else { 1 } {
-            for reverse in [false, true] {
-                for f in [false, true] {
-                    if (reverse && !reversal) || (f && !flip) {
-                        continue;
-                    }
-                    elements.push(Element {
-                        shift,
-                        reverse,
-                        flip: f,
-                    });
-                }
-            }
-        }
-        let generators = [
-            (flip, "spin flip"),
-            (rotations, "rotation"),
-            (reversal, "reversal"),
-        ]
-        .into_iter()
-        .filter_map(|(on, name)| on.then_some(name))
-        .collect();
-        Group {
-            n,
-            elements,
-            generators,
+impl Element {
+    /// The identity of `n` rotors.
+    pub fn identity(n: usize) -> Element {
+        Element {
+            perm: (0..n).collect(),
+            flip: false,
         }
     }
 
-    /// Only the identity.
-    pub fn trivial(n: usize) -> Group {
-        Group::build(n, false, false, false)
+    /// `self` after `other`: the image under `other` of the image under `self`.
+    pub fn then(&self, other: &Element) -> Element {
+        Element {
+            perm: other.perm.iter().map(|&j| self.perm[j]).collect(),
+            flip: self.flip ^ other.flip,
+        }
     }
 
-    /// The global spin flip (any untilted frame).
-    pub fn flip_only(n: usize) -> Group {
-        Group::build(n, false, false, true)
-    }
-
-    /// D_n × {1, flip}: a regular n-gon numbered around the circle.
-    pub fn regular(n: usize) -> Group {
-        Group::build(n, true, true, true)
-    }
-
-    /// The group's order (its elements act faithfully for n ≥ 3).
-    pub fn order(&self) -> usize {
-        self.elements.len()
-    }
-
-    /// The image of `key` under `g`.
-    pub fn apply(&self, g: Element, key: u32) -> u32 {
-        let n = self.n;
-        let bit = |i: usize| key >> (n - 1 - i) & 1;
+    /// The image of `key` (`n` = the permutation's length).
+    pub fn apply(&self, key: u32) -> u32 {
+        let n = self.perm.len();
         let mut out = 0u32;
-        for i in 0..n {
-            let from = if g.reverse { (n - i) % n } else { i };
-            let b = bit((from + g.shift) % n) ^ u32::from(g.flip);
+        for (i, &from) in self.perm.iter().enumerate() {
+            let b = (key >> (n - 1 - from) & 1) ^ u32::from(self.flip);
             out |= b << (n - 1 - i);
         }
         out
     }
+}
+
+/// A group of maps on the spin strings of `n` rotors, given by generators.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Group {
+    pub n: usize,
+    /// The group is what these generate.
+    pub generators: Vec<Element>,
+    /// What generates it, for the report ("spin flip", "rotation", "reversal";
+    /// for detected geometry "rotation by 90°", "reflection across 45°",
+    /// "swap of coincident rotors").
+    pub names: Vec<String>,
+    /// The number of elements (each acts differently on the strings).
+    pub order: u64,
+}
+
+impl Group {
+    /// Only the identity.
+    pub fn trivial(n: usize) -> Group {
+        Group {
+            n,
+            generators: Vec::new(),
+            names: Vec::new(),
+            order: 1,
+        }
+    }
+
+    fn flip(n: usize) -> Element {
+        Element {
+            perm: (0..n).collect(),
+            flip: true,
+        }
+    }
+
+    /// The global spin flip (any untilted frame).
+    pub fn flip_only(n: usize) -> Group {
+        Group {
+            n,
+            generators: vec![Group::flip(n)],
+            names: vec!["spin flip".into()],
+            order: 2,
+        }
+    }
+
+    /// D_n × {1, flip}: a regular n-gon (n ≥ 3) numbered around the circle.
+    /// Generators: the flip, the shift by one rotor (σ(i) = i + 1 mod n) and
+    /// the reversal of the numbering (σ(i) = −i mod n).
+    pub fn regular(n: usize) -> Group {
+        let shift = Element {
+            perm: (0..n).map(|i| (i + 1) % n).collect(),
+            flip: false,
+        };
+        let reverse = Element {
+            perm: (0..n).map(|i| (n - i) % n).collect(),
+            flip: false,
+        };
+        Group {
+            n,
+            generators: vec![Group::flip(n), shift, reverse],
+            names: vec!["spin flip".into(), "rotation".into(), "reversal".into()],
+            order: 4 * n as u64,
+        }
+    }
+
+    /// The group's order.
+    pub fn order(&self) -> u64 {
+        self.order
+    }
+
+    /// Every element (closure of the generators), sorted; `None` when the
+    /// order exceeds `limit`.
+    pub fn elements(&self, limit: u64) -> Option<Vec<Element>> {
+        if self.order > limit {
+            return None;
+        }
+        let mut seen = std::collections::BTreeSet::new();
+        let mut todo = vec![Element::identity(self.n)];
+        seen.insert(Element::identity(self.n));
+        while let Some(e) = todo.pop() {
+            for g in &self.generators {
+                let h = e.then(g);
+                if seen.insert(h.clone()) {
+                    todo.push(h);
+                }
+            }
+        }
+        Some(seen.into_iter().collect())
+    }
 
     /// The distinct images of `key`, sorted (the least is the representative).
     pub fn orbit(&self, key: u32) -> Vec<u32> {
-        let mut o: Vec<u32> = self.elements.iter().map(|&g| self.apply(g, key)).collect();
-        o.sort_unstable();
-        o.dedup();
-        o
+        let mut seen = std::collections::BTreeSet::from([key]);
+        let mut todo = vec![key];
+        while let Some(k) = todo.pop() {
+            for g in &self.generators {
+                let h = g.apply(k);
+                if seen.insert(h) {
+                    todo.push(h);
+                }
+            }
+        }
+        seen.into_iter().collect()
+    }
+}
+
+/// A rotor's motor and thrust direction, which a symmetry must keep.
+fn motor_key(r: &rotorproof_airframe::Rotor) -> (Q, Option<Q>, Q, [Q23; 3]) {
+    (
+        r.c_m.clone(),
+        r.f_max.clone(),
+        r.f_min.clone(),
+        r.thrust_dir.clone(),
+    )
+}
+
+/// The symmetry group of an explicit frame, found exactly.
+///
+/// A tilted frame (some thrust direction off z_B) gets the trivial group.
+/// Otherwise the group holds the global spin flip and every permutation π of
+/// the rotors for which some map M of the plane — a rotation by k·15° or a
+/// reflection across a line at angle α with 2α a multiple of 15°, matrices in
+/// Q(√2,√3) — carries rotor i's position (x, y) exactly onto rotor π(i)'s,
+/// with the same c_m, f_max, f_min and thrust direction (heights z do not
+/// enter an untilted rotor's column (1, y, −x, ±c_m), so coincident rotors
+/// with equal motors may be swapped). Generators: the flip, the smallest
+/// rotation and one reflection that map the frame onto itself (each as one
+/// compatible permutation), and the transpositions of coincident rotors.
+pub fn symmetry_group(a: &Airframe) -> Group {
+    let n = a.rotor_count();
+    if a.is_tilted() {
+        return Group::trivial(n);
+    }
+    // Clusters: rotors with the same (x, y) and motor, members in numbering order.
+    let mut clusters: Vec<Vec<usize>> = Vec::new();
+    let mut cluster_of = vec![0; n];
+    for (i, r) in a.rotors.iter().enumerate() {
+        let same = clusters.iter().position(|c| {
+            let s = &a.rotors[c[0]];
+            s.x == r.x && s.y == r.y && motor_key(s) == motor_key(r)
+        });
+        match same {
+            Some(c) => {
+                clusters[c].push(i);
+                cluster_of[i] = c;
+            }
+            None => {
+                cluster_of[i] = clusters.len();
+                clusters.push(vec![i]);
+            }
+        }
+    }
+    // The cluster permutation a map induces, when it maps the frame onto itself.
+    let induced = |m: [[Q23; 2]; 2]| -> Option<Vec<usize>> {
+        clusters
+            .iter()
+            .map(|c| {
+                let r = &a.rotors[c[0]];
+                let x = m[0][0].clone() * r.x.clone() + m[0][1].clone() * r.y.clone();
+                let y = m[1][0].clone() * r.x.clone() + m[1][1].clone() * r.y.clone();
+                clusters.iter().position(|d| {
+                    let s = &a.rotors[d[0]];
+                    d.len() == c.len() && s.x == x && s.y == y && motor_key(s) == motor_key(r)
+                })
+            })
+            .collect()
+    };
+    let as_element = |to: &[usize]| -> Element {
+        let mut perm = vec![0; n];
+        for (c, members) in clusters.iter().enumerate() {
+            for (k, &i) in members.iter().enumerate() {
+                perm[i] = clusters[to[c]][k];
+            }
+        }
+        Element { perm, flip: false }
+    };
+    let mut generators = vec![Group::flip(n)];
+    let mut names = vec!["spin flip".to_string()];
+    let mut images = std::collections::BTreeSet::new();
+    let mut rotation = None;
+    for k in 1..24 {
+        let (c, s) = (trig::cos_15(k), trig::sin_15(k));
+        if let Some(to) = induced([[c.clone(), -s.clone()], [s, c]]) {
+            images.insert(to.clone());
+            if rotation.is_none() {
+                rotation = Some((k, to));
+            }
+        }
+    }
+    images.insert((0..clusters.len()).collect());
+    let mut reflection = None;
+    for j in 0..24 {
+        // Across the line at angle α = j·7.5°: [[cos 2α, sin 2α], [sin 2α, −cos 2α]].
+        let (c, s) = (trig::cos_15(j), trig::sin_15(j));
+        if let Some(to) = induced([[c.clone(), s.clone()], [s, -c]]) {
+            images.insert(to.clone());
+            if reflection.is_none() {
+                reflection = Some((j, to));
+            }
+        }
+    }
+    let degrees = |half_steps: i64| {
+        let tenths = half_steps * 75;
+        if tenths % 10 == 0 {
+            format!("{}°", tenths / 10)
+        } else {
+            format!("{}.{}°", tenths / 10, tenths % 10)
+        }
+    };
+    if let Some((k, to)) = &rotation {
+        let e = as_element(to);
+        if e != Element::identity(n) {
+            generators.push(e);
+            names.push(format!("rotation by {}", degrees(2 * k)));
+        }
+    }
+    if let Some((j, to)) = &reflection {
+        let e = as_element(to);
+        if e != Element::identity(n) {
+            generators.push(e);
+            names.push(format!("reflection across {}", degrees(*j)));
+        }
+    }
+    let mut swaps = false;
+    let mut kernel = 1u64;
+    for c in &clusters {
+        for w in c.windows(2) {
+            let mut perm: Vec<usize> = (0..n).collect();
+            perm.swap(w[0], w[1]);
+            generators.push(Element { perm, flip: false });
+            swaps = true;
+        }
+        kernel = (1..=c.len() as u64).fold(kernel, |f, k| f.saturating_mul(k));
+    }
+    if swaps {
+        names.push("swap of coincident rotors".into());
+    }
+    Group {
+        n,
+        generators,
+        names,
+        order: 2u64
+            .saturating_mul(images.len() as u64)
+            .saturating_mul(kernel),
     }
 }
 
@@ -178,19 +387,38 @@ pub struct Orbit {
     pub size: usize,
 }
 
-/// Every class of the 2^n strings, in increasing order of representatives.
+/// Every class of the 2^n strings, in increasing order of representatives
+/// (each orbit found once, by a walk along the generators).
 pub fn classes(group: &Group) -> Vec<Orbit> {
     let n = group.n;
     assert!(n <= MAX_SEARCH_ROTORS, "search over at most 16 rotors");
-    (0..1u32 << n)
-        .filter_map(|key| {
-            let orbit = group.orbit(key);
-            (orbit[0] == key).then_some(Orbit {
-                representative: key,
-                size: orbit.len(),
-            })
-        })
-        .collect()
+    let mut seen = vec![false; 1 << n];
+    let mut out = Vec::new();
+    let mut todo = Vec::new();
+    for key in 0..1u32 << n {
+        if seen[key as usize] {
+            continue;
+        }
+        // Every smaller string is in an orbit already found: key is the least.
+        seen[key as usize] = true;
+        todo.push(key);
+        let mut size = 0;
+        while let Some(k) = todo.pop() {
+            size += 1;
+            for g in &group.generators {
+                let h = g.apply(k);
+                if !seen[h as usize] {
+                    seen[h as usize] = true;
+                    todo.push(h);
+                }
+            }
+        }
+        out.push(Orbit {
+            representative: key,
+            size,
+        });
+    }
+    out
 }
 
 /// `template` with the spins of `key` (rotor 1 first); everything else kept.
@@ -273,6 +501,94 @@ pub fn dominates(a: &Metrics, b: &Metrics) -> bool {
     strictly
 }
 
+/// What the ranking optimises (`search --objective`); every comparison exact.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Objective {
+    /// The Pareto front of every c_k and t_k (the default): the best classes
+    /// are the undominated ones, in [`rank`] order.
+    #[default]
+    Front,
+    /// The most failures survived at the motors, then the thresholds from the
+    /// deepest k down (smaller first, ∞ last).
+    Survive,
+    /// The least thrust-to-weight t_K for any K failures.
+    Threshold(usize),
+    /// The most compensable patterns of exactly K failed rotors, c_K.
+    Count(usize),
+}
+
+impl Objective {
+    /// The accepted spellings, for messages.
+    pub const SYNTAX: &'static str = "front, survive, threshold:K or count:K";
+
+    /// `front`, `survive`, `threshold:K`, `count:K` (K a whole number).
+    pub fn parse(text: &str) -> Result<Objective, String> {
+        let whole = |k: &str| {
+            k.parse::<usize>()
+                .ok()
+                .filter(|_| k.bytes().all(|b| b.is_ascii_digit()))
+        };
+        match text.split_once(':') {
+            None if text == "front" => Ok(Objective::Front),
+            None if text == "survive" => Ok(Objective::Survive),
+            Some(("threshold", k)) if whole(k).is_some() => {
+                Ok(Objective::Threshold(whole(k).unwrap_or(0)))
+            }
+            Some(("count", k)) if whole(k).is_some() => Ok(Objective::Count(whole(k).unwrap_or(0))),
+            _ => Err(format!(
+                "{} is not one of {}",
+                rotorproof_field::quote(text),
+                Objective::SYNTAX
+            )),
+        }
+    }
+
+    /// The depth K the objective reads (`threshold:K`, `count:K`).
+    pub fn depth(&self) -> Option<usize> {
+        match self {
+            Objective::Threshold(k) | Objective::Count(k) => Some(*k),
+            _ => None,
+        }
+    }
+
+    /// What it optimises, in words.
+    pub fn describe(&self) -> String {
+        match self {
+            Objective::Front => "the Pareto front of the counts and thresholds".into(),
+            Objective::Survive => {
+                "the most failures survived, then the thresholds from the deepest k".into()
+            }
+            Objective::Threshold(k) => format!("the least T/W for any {k} failures"),
+            Objective::Count(k) => format!("the most compensable patterns of {k} failures"),
+        }
+    }
+
+    /// `a` against `b`: `Less` when `a` is better, `Equal` when they tie (for
+    /// [`Objective::Front`] the order of [`rank`] without the string).
+    pub fn compare(&self, a: &Metrics, b: &Metrics) -> Ordering {
+        match self {
+            Objective::Front => rank_metrics(a, b),
+            Objective::Survive => {
+                let depth = |m: &Metrics| m.survives.map_or(0, |k| k + 1);
+                depth(b).cmp(&depth(a)).then_with(|| deepest_first(a, b))
+            }
+            Objective::Threshold(k) => cmp_threshold(&a.thresholds[*k], &b.thresholds[*k]),
+            Objective::Count(k) => b.counts[*k][0].cmp(&a.counts[*k][0]),
+        }
+    }
+}
+
+impl std::fmt::Display for Objective {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Objective::Front => write!(f, "front"),
+            Objective::Survive => write!(f, "survive"),
+            Objective::Threshold(k) => write!(f, "threshold:{k}"),
+            Objective::Count(k) => write!(f, "count:{k}"),
+        }
+    }
+}
+
 /// A decided class.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Class {
@@ -281,6 +597,32 @@ pub struct Class {
     pub metrics: Metrics,
     /// No other class dominates it.
     pub front: bool,
+    /// Best under the search's objective (ties all best); for
+    /// [`Objective::Front`] the same as `front`.
+    pub best: bool,
+}
+
+/// Thresholds from the deepest k down, smaller first (∞ last).
+fn deepest_first(a: &Metrics, b: &Metrics) -> Ordering {
+    a.thresholds
+        .iter()
+        .rev()
+        .zip(b.thresholds.iter().rev())
+        .map(|(x, y)| cmp_threshold(x, y))
+        .find(|o| o.is_ne())
+        .unwrap_or(Ordering::Equal)
+}
+
+/// [`rank`] without the string.
+fn rank_metrics(a: &Metrics, b: &Metrics) -> Ordering {
+    let depth = |m: &Metrics| m.survives.map_or(0, |k| k + 1);
+    depth(b)
+        .cmp(&depth(a))
+        .then_with(|| deepest_first(a, b))
+        .then_with(|| {
+            let rev = |m: &Metrics| -> Vec<usize> { m.counts.iter().rev().map(|x| x[0]).collect() };
+            rev(b).cmp(&rev(a))
+        })
 }
 
 /// The ranking: deeper survival first (`None` last); then the thresholds from
@@ -288,55 +630,84 @@ pub struct Class {
 /// deepest k down, larger first; then the string. A class that dominates
 /// another ranks before it.
 pub fn rank(a: &Class, b: &Class) -> Ordering {
-    let depth = |c: &Class| c.metrics.survives.map_or(0, |k| k + 1);
-    depth(b)
-        .cmp(&depth(a))
-        .then_with(|| {
-            a.metrics
-                .thresholds
-                .iter()
-                .rev()
-                .zip(b.metrics.thresholds.iter().rev())
-                .map(|(x, y)| cmp_threshold(x, y))
-                .find(|o| o.is_ne())
-                .unwrap_or(Ordering::Equal)
-        })
-        .then_with(|| {
-            let rev =
-                |c: &Class| -> Vec<usize> { c.metrics.counts.iter().rev().map(|x| x[0]).collect() };
-            rev(b).cmp(&rev(a))
-        })
-        .then_with(|| a.spins.cmp(&b.spins))
+    rank_metrics(&a.metrics, &b.metrics).then_with(|| a.spins.cmp(&b.spins))
 }
 
-/// Decides every class (calling `tick` after each), marks the front, and
-/// returns the classes ranked by [`rank`].
+/// Marks the Pareto front of classes sorted by [`rank`]: a dominated class has
+/// an undominated dominator (dominance is a strict order), which ranks before
+/// it, so each class is compared with the front found so far only.
+fn mark_front(ranked: &mut [Class]) {
+    let mut front: Vec<usize> = Vec::new();
+    for i in 0..ranked.len() {
+        let dominated = front
+            .iter()
+            .any(|&j| dominates(&ranked[j].metrics, &ranked[i].metrics));
+        ranked[i].front = !dominated;
+        if !dominated {
+            front.push(i);
+        }
+    }
+}
+
+/// How many classes one parallel step decides between two calls of `tick`.
+const CHUNK: usize = 16;
+
+/// Decides every class (in parallel over the classes with rayon, in the
+/// current pool; `tick(m)` after every m more are done), marks the front and
+/// the best classes under `objective`, and returns the classes ranked: by
+/// `objective` (ties by [`rank`]). The order does not depend on the threads.
 pub fn decide(
     template: &Airframe,
     orbits: &[Orbit],
     max_failures: usize,
-    tick: &mut dyn FnMut(),
+    objective: Objective,
+    tick: &mut dyn FnMut(usize),
 ) -> Result<Vec<Class>, AnalysisError> {
+    use rayon::prelude::*;
+    if let Some(k) = objective.depth()
+        && k > max_failures
+    {
+        return Err(AnalysisError(format!(
+            "objective {objective} reads {k} failures, beyond the {max_failures} decided"
+        )));
+    }
     let n = template.rotor_count();
     let mut out = Vec::with_capacity(orbits.len());
-    for &orbit in orbits {
-        let a = with_spins(template, orbit.representative);
-        out.push(Class {
-            spins: spins_text(n, orbit.representative),
-            orbit,
-            metrics: evaluate(&a, max_failures)?,
-            front: false,
-        });
-        tick();
-    }
-    let front: Vec<bool> = out
-        .iter()
-        .map(|c| !out.iter().any(|d| dominates(&d.metrics, &c.metrics)))
-        .collect();
-    for (c, f) in out.iter_mut().zip(front) {
-        c.front = f;
+    for chunk in orbits.chunks(CHUNK) {
+        let decided: Vec<Class> = chunk
+            .par_iter()
+            .map(|&orbit| {
+                let a = with_spins(template, orbit.representative);
+                Ok(Class {
+                    spins: spins_text(n, orbit.representative),
+                    orbit,
+                    metrics: evaluate(&a, max_failures)?,
+                    front: false,
+                    best: false,
+                })
+            })
+            .collect::<Result<_, AnalysisError>>()?;
+        out.extend(decided);
+        tick(chunk.len());
     }
     out.sort_by(rank);
+    mark_front(&mut out);
+    if objective == Objective::Front {
+        for c in &mut out {
+            c.best = c.front;
+        }
+    } else {
+        out.sort_by(|a, b| {
+            objective
+                .compare(&a.metrics, &b.metrics)
+                .then_with(|| rank(a, b))
+        });
+        if let Some(first) = out.first().map(|c| c.metrics.clone()) {
+            for c in &mut out {
+                c.best = objective.compare(&c.metrics, &first).is_eq();
+            }
+        }
+    }
     Ok(out)
 }
 
@@ -344,9 +715,10 @@ pub fn decide(
 #[derive(Clone, Debug, PartialEq)]
 pub struct Search {
     pub group: Group,
+    pub objective: Objective,
     /// 2^n.
     pub strings: u64,
-    /// Every class, ranked.
+    /// Every class, ranked by the objective.
     pub classes: Vec<Class>,
 }
 
@@ -355,14 +727,20 @@ impl Search {
     pub fn front(&self) -> impl Iterator<Item = &Class> {
         self.classes.iter().filter(|c| c.front)
     }
+
+    /// The best classes under the objective (every tie).
+    pub fn best(&self) -> impl Iterator<Item = &Class> {
+        self.classes.iter().filter(|c| c.best)
+    }
 }
 
 /// Every spin arrangement of `template`'s geometry and motors up to `group`,
-/// decided to depth `max_failures` and ranked.
+/// decided to depth `max_failures` and ranked by `objective`.
 pub fn search(
     template: &Airframe,
     group: &Group,
     max_failures: usize,
+    objective: Objective,
 ) -> Result<Search, AnalysisError> {
     let n = template.rotor_count();
     if n > MAX_SEARCH_ROTORS || group.n != n {
@@ -374,7 +752,8 @@ pub fn search(
     let orbits = classes(group);
     Ok(Search {
         group: group.clone(),
+        objective,
         strings: 1u64 << n,
-        classes: decide(template, &orbits, max_failures, &mut || {})?,
+        classes: decide(template, &orbits, max_failures, objective, &mut |_| {})?,
     })
 }

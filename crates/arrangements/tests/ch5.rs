@@ -1,7 +1,9 @@
 //! The dissertation's Ch. 5 comparisons, as the mathematics gives them.
 
 use rotorproof_airframe::{builtin, resolve_arrangement};
-use rotorproof_arrangements::{Group, Metrics, dominates, evaluate, search, spins_key, with_spins};
+use rotorproof_arrangements::{
+    Group, Metrics, Objective, dominates, evaluate, search, spins_key, with_spins,
+};
 
 fn metrics(family: &str, written: &str, k: usize) -> Metrics {
     let (spins, _) = resolve_arrangement(family, written).unwrap();
@@ -26,7 +28,13 @@ fn hexa_nnppnp_beats_npnpnp() {
     assert!(good.counts[2][0] > alternating.counts[2][0]);
     assert!(dominates(&good, &alternating));
     // and the search puts the class of PNPNNP on the front, NPNPNP off it
-    let s = search(&builtin("hexa", "NNNNNN").unwrap(), &Group::regular(6), 2).unwrap();
+    let s = search(
+        &builtin("hexa", "NNNNNN").unwrap(),
+        &Group::regular(6),
+        2,
+        Objective::Front,
+    )
+    .unwrap();
     let class_of = |text: &str| {
         let key = spins_key(text).unwrap();
         let least = Group::regular(6).orbit(key)[0];
@@ -94,6 +102,7 @@ fn ranking_respects_dominance() {
             &builtin(family, &"N".repeat(n)).unwrap(),
             &Group::regular(n),
             k,
+            Objective::Front,
         )
         .unwrap();
         let total: usize = s.classes.iter().map(|c| c.orbit.size).sum();

@@ -1,16 +1,18 @@
 //! The symmetry reduction against brute force: orbits partition the strings,
-//! every string of an orbit has its representative's exact metrics, and the
-//! number of classes is Burnside's count.
+//! every string of an orbit has its representative's exact metrics, the number
+//! of classes is Burnside's, and the groups found in explicit geometry
+//! (coaxial X8 and Y6, real frames) are exactly the frames' symmetries.
 
-use rotorproof_airframe::builtin;
+use rotorproof_airframe::{Airframe, builtin, parse_model};
 use rotorproof_arrangements::{
-    Element, Group, classes, evaluate, spins_key, spins_text, with_spins,
+    Element, Group, classes, evaluate, spins_key, spins_text, symmetry_group, with_spins,
 };
+use rotorproof_field::Q23;
 
-/// The cycles of the rotor permutation of `g`, or `None` when `g` flips and
-/// some cycle is odd (then no string is fixed).
-fn fixed_strings(n: usize, g: Element) -> u64 {
-    let sigma = |i: usize| (if g.reverse { (n - i) % n } else { i } + g.shift) % n;
+/// The strings `g` fixes: 2^(cycles of its permutation), or 0 when `g` flips
+/// and some cycle is odd.
+fn fixed_strings(g: &Element) -> u64 {
+    let n = g.perm.len();
     let mut seen = vec![false; n];
     let mut cycles = 0;
     for start in 0..n {
@@ -20,7 +22,7 @@ fn fixed_strings(n: usize, g: Element) -> u64 {
         let (mut i, mut len) = (start, 0);
         while !seen[i] {
             seen[i] = true;
-            i = sigma(i);
+            i = g.perm[i];
             len += 1;
         }
         if g.flip && len % 2 == 1 {
@@ -31,15 +33,36 @@ fn fixed_strings(n: usize, g: Element) -> u64 {
     1 << cycles
 }
 
-/// Burnside: the number of orbits is the mean number of fixed strings.
+/// Burnside: the number of orbits is the mean number of fixed strings (the
+/// elements by closure of the generators, their number the stated order).
 fn burnside(group: &Group) -> u64 {
-    let total: u64 = group
-        .elements
-        .iter()
-        .map(|&g| fixed_strings(group.n, g))
-        .sum();
-    assert_eq!(total % group.order() as u64, 0);
-    total / group.order() as u64
+    let elements = group.elements(1 << 20).expect("a small group");
+    assert_eq!(elements.len() as u64, group.order(), "stated order");
+    let total: u64 = elements.iter().map(fixed_strings).sum();
+    assert_eq!(total % group.order(), 0);
+    total / group.order()
+}
+
+/// Orbits partition the strings, each headed by its least string, each of a
+/// size dividing the order, as many as Burnside counts.
+fn check_orbits(group: &Group) -> usize {
+    let cls = classes(group);
+    assert_eq!(cls.len() as u64, burnside(group));
+    let mut members: Vec<u32> = Vec::new();
+    for c in &cls {
+        let orbit = group.orbit(c.representative);
+        assert_eq!(orbit[0], c.representative, "representative is the least");
+        assert_eq!(orbit.len(), c.size);
+        assert_eq!(
+            group.order() % c.size as u64,
+            0,
+            "orbit size divides the order"
+        );
+        members.extend(orbit);
+    }
+    members.sort_unstable();
+    assert_eq!(members, (0..1u32 << group.n).collect::<Vec<_>>());
+    cls.len()
 }
 
 #[test]
@@ -63,6 +86,15 @@ fn keys_are_strings_in_lexicographic_order() {
     all.dedup();
     assert_eq!(all.len(), 64);
     assert_eq!(spins_key("NPX"), None);
+    // rotor i of the image has rotor perm[i]'s spin: the shift by one of NNNP
+    let shift = Element {
+        perm: vec![1, 2, 3, 0],
+        flip: false,
+    };
+    assert_eq!(
+        spins_text(4, shift.apply(spins_key("NNNP").unwrap())),
+        "NNPN"
+    );
 }
 
 #[test]
@@ -71,23 +103,16 @@ fn class_counts_are_burnsides_and_orbits_partition_the_strings() {
     let known = [(4, 4), (5, 4), (6, 8), (8, 18), (12, 122)];
     for n in 4..=16 {
         let group = Group::regular(n);
-        assert_eq!(group.order(), 4 * n);
-        let cls = classes(&group);
-        assert_eq!(cls.len() as u64, burnside(&group), "n = {n}");
-        if let Some(&(_, count)) = known.iter().find(|(m, _)| *m == n) {
-            assert_eq!(cls.len(), count, "n = {n}");
-        }
-        if n <= 12 {
-            let mut members: Vec<u32> = Vec::new();
-            for c in &cls {
-                let orbit = group.orbit(c.representative);
-                assert_eq!(orbit[0], c.representative, "representative is the least");
-                assert_eq!(orbit.len(), c.size);
-                assert_eq!(group.order() % c.size, 0, "orbit size divides the order");
-                members.extend(orbit);
-            }
-            members.sort_unstable();
-            assert_eq!(members, (0..1u32 << n).collect::<Vec<_>>(), "n = {n}");
+        assert_eq!(group.order(), 4 * n as u64);
+        let count = if n <= 12 {
+            check_orbits(&group)
+        } else {
+            let cls = classes(&group);
+            assert_eq!(cls.len() as u64, burnside(&group), "n = {n}");
+            cls.len()
+        };
+        if let Some(&(_, c)) = known.iter().find(|(m, _)| *m == n) {
+            assert_eq!(count, c, "n = {n}");
         }
         let flip = Group::flip_only(n);
         assert_eq!(classes(&flip).len(), 1 << (n - 1));
@@ -96,82 +121,212 @@ fn class_counts_are_burnsides_and_orbits_partition_the_strings() {
 }
 
 /// Every string of every orbit, decided on its own, has the representative's
-/// compensable counts, survival thresholds and depth.
-fn brute_force(family: &str, n: usize, k: usize) {
-    let template = builtin(family, &"N".repeat(n)).unwrap();
-    let group = Group::regular(n);
+/// compensable counts, survival thresholds and depth (and its ACAI to
+/// rounding). Returns the number of classes.
+fn brute_force(template: &Airframe, group: &Group, k: usize) -> usize {
+    let n = template.rotor_count();
     let mut decided = 0;
-    for c in classes(&group) {
-        let rep = evaluate(&with_spins(&template, c.representative), k).unwrap();
+    let cls = classes(group);
+    for c in &cls {
+        let rep = evaluate(&with_spins(template, c.representative), k).unwrap();
         for key in group.orbit(c.representative) {
-            let m = evaluate(&with_spins(&template, key), k).unwrap();
+            let m = evaluate(&with_spins(template, key), k).unwrap();
             let s = spins_text(n, key);
             assert_eq!(m.counts, rep.counts, "{s}");
             assert_eq!(m.thresholds, rep.thresholds, "{s}");
             assert_eq!(m.survives, rep.survives, "{s}");
-            let (a, b) = (m.min_acai_single.unwrap(), rep.min_acai_single.unwrap());
-            assert!(
-                (a - b).abs() <= 1e-9 * (1.0 + b.abs()),
-                "{s}: ACAI {a} vs {b}"
-            );
+            if let (Some(a), Some(b)) = (m.min_acai_single, rep.min_acai_single) {
+                assert!(
+                    (a - b).abs() <= 1e-9 * (1.0 + b.abs()),
+                    "{s}: ACAI {a} vs {b}"
+                );
+            }
             decided += 1;
         }
     }
     assert_eq!(decided, 1 << n);
+    cls.len()
+}
+
+fn family(name: &str, n: usize) -> Airframe {
+    builtin(name, &"N".repeat(n)).unwrap()
 }
 
 #[test]
 fn quad_orbits_share_exact_metrics() {
-    brute_force("quad", 4, 2);
+    brute_force(&family("quad", 4), &Group::regular(4), 2);
 }
 
 #[test]
 fn hexa_orbits_share_exact_metrics() {
-    brute_force("hexa", 6, 2);
+    brute_force(&family("hexa", 6), &Group::regular(6), 2);
 }
 
 #[test]
 fn octo_orbits_share_exact_metrics() {
-    brute_force("octo", 8, 2);
+    brute_force(&family("octo", 8), &Group::regular(8), 2);
 }
 
 /// With a thrust limit the thresholds and the counts at the motors both matter.
 #[test]
 fn hexa_orbits_share_exact_metrics_with_a_thrust_limit() {
-    let mut template = builtin("hexa", "NNNNNN").unwrap();
+    let mut template = family("hexa", 6);
     let f = rotorproof_field::Q::parse("6").unwrap();
     template.set_thrust_range(Some(&f), None).unwrap();
-    let group = Group::regular(6);
-    for c in classes(&group) {
-        let rep = evaluate(&with_spins(&template, c.representative), 2).unwrap();
-        for key in group.orbit(c.representative) {
-            let m = evaluate(&with_spins(&template, key), 2).unwrap();
-            assert_eq!((&m.counts, &m.thresholds), (&rep.counts, &rep.thresholds));
-        }
+    brute_force(&template, &Group::regular(6), 2);
+}
+
+fn model(path: &str) -> Airframe {
+    let path = format!("{}/../../models/{path}", env!("CARGO_MANIFEST_DIR"));
+    parse_model(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+/// The groups found in explicit geometry: (model, order, generator names,
+/// classes). Orders: 2 (flip) · |maps of the plane| · Π (coincident rotors)!.
+#[test]
+fn groups_found_in_explicit_geometry() {
+    let table: [(&str, u64, &[&str], usize); 6] = [
+        (
+            "coaxial-x8.json",
+            2 * 8 * 16,
+            &[
+                "spin flip",
+                "rotation by 90°",
+                "reflection across 0°",
+                "swap of coincident rotors",
+            ],
+            13,
+        ),
+        (
+            "coaxial-y6.json",
+            2 * 6 * 8,
+            &[
+                "spin flip",
+                "rotation by 120°",
+                "reflection across 0°",
+                "swap of coincident rotors",
+            ],
+            6,
+        ),
+        // the regular hexa of a model file: D_6, as the built-in family
+        (
+            "hexa-nnppnp.json",
+            24,
+            &["spin flip", "rotation by 60°", "reflection across 0°"],
+            8,
+        ),
+        // PX4's coaxial octo: four coaxial pairs on a square
+        (
+            "real/px4-octo-cox.json",
+            2 * 8 * 16,
+            &[
+                "spin flip",
+                "rotation by 90°",
+                "reflection across 0°",
+                "swap of coincident rotors",
+            ],
+            13,
+        ),
+        // the Typhoon H480's hexa is stretched along one axis: D_2 only
+        (
+            "real/px4-typhoon-h480.json",
+            2 * 4,
+            &["spin flip", "rotation by 180°", "reflection across 0°"],
+            14,
+        ),
+        // ArduPilot's dodecahexa: six coaxial pairs on a hexagon
+        (
+            "real/ardupilot-dodecahexa-x.json",
+            2 * 12 * 64,
+            &[
+                "spin flip",
+                "rotation by 60°",
+                "reflection across 0°",
+                "swap of coincident rotors",
+            ],
+            52,
+        ),
+    ];
+    for (file, order, names, count) in table {
+        let g = symmetry_group(&model(file));
+        assert_eq!(g.order(), order, "{file}");
+        assert_eq!(g.names, names, "{file}");
+        assert_eq!(check_orbits(&g), count, "{file}");
     }
 }
 
-/// On explicit geometry with the model's own motors (PX4's hexa X and coaxial
-/// hexa: thrust limits, coaxial hubs at different heights) the spin flip keeps
-/// every count and threshold.
+/// Brute force on the groups found: coaxial X8 (256 strings) and Y6 (64), and
+/// the real Typhoon H480 (its own motors: a thrust limit).
 #[test]
-fn the_spin_flip_keeps_the_metrics_of_explicit_geometry() {
-    for file in ["px4-hexa-x.json", "px4-hexa-cox.json"] {
-        let path = format!("{}/../../models/real/{file}", env!("CARGO_MANIFEST_DIR"));
-        let a = rotorproof_airframe::parse_model(&std::fs::read_to_string(path).unwrap()).unwrap();
-        assert!(!a.is_tilted() && a.thrust_limited(), "{file}");
-        let group = Group::flip_only(6);
-        for c in classes(&group) {
-            let orbit = group.orbit(c.representative);
-            assert_eq!(orbit.len(), 2);
-            let m: Vec<_> = orbit
-                .iter()
-                .map(|&k| evaluate(&with_spins(&a, k), 2).unwrap())
-                .collect();
-            assert_eq!(
-                (&m[0].counts, &m[0].thresholds),
-                (&m[1].counts, &m[1].thresholds)
-            );
-        }
+fn orbits_found_in_explicit_geometry_share_exact_metrics() {
+    for (file, classes) in [
+        ("coaxial-x8.json", 13),
+        ("coaxial-y6.json", 6),
+        ("real/px4-typhoon-h480.json", 14),
+    ] {
+        let a = model(file);
+        assert_eq!(brute_force(&a, &symmetry_group(&a), 2), classes, "{file}");
     }
+}
+
+/// A frame with no symmetry but the flip: the regular hexa with rotor 1 moved
+/// out and sideways. The group found is the flip alone, its orbits share the exact
+/// metrics, and the hexa's D_6 would not be a symmetry here (some string and
+/// its rotation differ), so the detection is what makes the reduction sound.
+#[test]
+fn a_frame_without_symmetry_gets_the_flip_only() {
+    let mut a = family("hexa", 6);
+    let stretch = Q23::from(rotorproof_field::Q::parse("11/10").unwrap());
+    a.rotors[0].x = a.rotors[0].x.clone() * stretch.clone() + Q23::from(1) / Q23::from(10);
+    a.rotors[0].y = a.rotors[0].y.clone() * stretch;
+    let g = symmetry_group(&a);
+    assert_eq!(
+        (g.order(), g.names.clone()),
+        (2, vec!["spin flip".to_string()])
+    );
+    assert_eq!(brute_force(&a, &g, 2), 32);
+    let regular = Group::regular(6);
+    let differs = classes(&regular).iter().any(|c| {
+        let orbit = regular.orbit(c.representative);
+        let m: Vec<_> = orbit
+            .iter()
+            .map(|&k| evaluate(&with_spins(&a, k), 2).unwrap().thresholds)
+            .collect();
+        m.iter().any(|t| *t != m[0])
+    });
+    assert!(differs, "D_6 is no symmetry of the stretched hexa");
+}
+
+/// A motor that differs breaks the symmetry that would move it: coaxial X8
+/// with rotor 1's c_m changed keeps only the maps fixing rotor 1's position
+/// (the reflection across 45°) and the swaps of the other three pairs.
+#[test]
+fn a_different_motor_breaks_the_symmetry() {
+    let mut a = model("coaxial-x8.json");
+    a.rotors[0].c_m = rotorproof_field::Q::parse("0.003").unwrap();
+    let g = symmetry_group(&a);
+    assert_eq!(
+        g.names,
+        [
+            "spin flip",
+            "reflection across 45°",
+            "swap of coincident rotors"
+        ]
+    );
+    assert_eq!(g.order(), 2 * 2 * 8);
+    check_orbits(&g);
+    brute_force(&a, &g, 1);
+}
+
+/// A tilted frame gets nothing (the flip keeps a tilted rotor's (r × n)_z).
+#[test]
+fn a_tilted_frame_gets_the_trivial_group() {
+    let path = format!(
+        "{}/../../tests/data/ardupilot/tilted.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let a = parse_model(&std::fs::read_to_string(path).unwrap()).unwrap();
+    assert!(a.is_tilted());
+    let g = symmetry_group(&a);
+    assert_eq!((g.order(), g.generators.len()), (1, 0));
 }

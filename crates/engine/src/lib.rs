@@ -64,7 +64,9 @@ pub use prove::{
     ProveRequest, Written, check_cert, point_text, prove,
 };
 pub use schema::schemas;
-pub use search::{MAX_SEARCH_WORK, SearchFrame, SearchReport, SearchRequest, SearchRow, search};
+pub use search::{
+    MAX_SEARCH_WORK, Objective, SearchFrame, SearchReport, SearchRequest, SearchRow, search,
+};
 pub use simulate::{
     Acceptance, LINKED, PerOutput, RunMetrics, SimulateReport, SimulateRequest, SimulateSummary,
     simulate,

@@ -4,7 +4,8 @@
 use crate::verify::{ExactValue, load_file};
 use crate::{EngineError, Outcome, Progress};
 use rotorproof_airframe::{FAMILIES, builtin, family_rotor_count};
-use rotorproof_arrangements::{Class, Group, MAX_SEARCH_ROTORS, classes, decide};
+pub use rotorproof_arrangements::Objective;
+use rotorproof_arrangements::{Class, Group, MAX_SEARCH_ROTORS, classes, decide, symmetry_group};
 use rotorproof_field::{OrderedField, Q, quote};
 use serde::Serialize;
 use std::path::PathBuf;
@@ -16,7 +17,9 @@ pub enum SearchFrame {
     /// parameters, group D_n × spin flip.
     Family(String),
     /// A model file: its geometry and motors with every spin assignment; group:
-    /// the spin flip when untilted, else none.
+    /// the symmetries found exactly in its geometry and motors
+    /// ([`rotorproof_arrangements::symmetry_group`]: the spin flip, rotations,
+    /// reflections, swaps of coincident rotors) when untilted, else none.
     File(PathBuf),
 }
 
@@ -32,8 +35,10 @@ pub struct SearchRequest {
     pub f_max: Option<Q>,
     /// Sets f_max = R·m·g/n (exclusive with `f_max`).
     pub thrust_to_weight: Option<Q>,
-    /// Report every class, not only the Pareto front.
+    /// Report every class, not only the best ones.
     pub all: bool,
+    /// What the ranking optimises (default: the Pareto front).
+    pub objective: Objective,
 }
 
 /// One symmetry class.
@@ -45,6 +50,8 @@ pub struct SearchRow {
     pub orbit: usize,
     /// On the Pareto front (no class has every c_k ≥ and every t_k ≤, one strictly).
     pub front: bool,
+    /// Best under the objective (every tie is); for `front` the same as `front`.
+    pub best: bool,
     /// Entry k (0..=K): [compensable, total] patterns of k failed rotors at the
     /// motors (unlimited thrust without a limit).
     pub counts: Vec<[usize; 2]>,
@@ -57,27 +64,38 @@ pub struct SearchRow {
     pub min_acai_single: Option<f64>,
 }
 
+/// The document of `search --json` (docs/schema/search.json).
 #[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct SearchReport {
     #[serde(skip)]
     pub outcome: Outcome,
     /// The frame: the family name or the model file as given.
     pub frame: String,
+    /// n.
     pub rotors: usize,
+    /// K: patterns of up to K failed rotors were decided.
     pub max_failures: usize,
     /// Every rotor's f_max when one was set or the model has a uniform one; null: unlimited or per-rotor.
     pub f_max: Option<ExactValue>,
-    /// What generates the symmetry group ("spin flip", "rotation", "reversal").
+    /// What generates the symmetry group: "spin flip", "rotation", "reversal"
+    /// (a built-in frame), or "rotation by A°", "reflection across A°", "swap
+    /// of coincident rotors" (found in a model file's geometry).
     pub symmetries: Vec<String>,
-    pub group_order: usize,
+    /// The number of elements of the symmetry group.
+    pub group_order: u64,
     /// 2^n.
     pub strings: u64,
     /// The classes decided (every one, always).
     pub classes: usize,
     /// How many classes are on the front.
     pub front_size: usize,
-    /// The front in rank order (best survival depth, then thresholds from the
-    /// deepest k, then counts, then the string); with `all`, every class ranked.
+    /// What the ranking optimises: "front", "survive", "threshold:K" or "count:K".
+    pub objective: String,
+    /// How many classes are best under the objective (they tie).
+    pub best_size: usize,
+    /// The best classes, ranked by the objective and then in rank order (best
+    /// survival depth, then thresholds from the deepest k, then counts, then
+    /// the string); with `all`, every class so ranked.
     pub rows: Vec<SearchRow>,
 }
 
@@ -140,6 +158,14 @@ pub fn search(req: &SearchRequest, progress: &dyn Progress) -> Result<SearchRepo
             req.max_failures
         )));
     }
+    if let Some(k) = req.objective.depth()
+        && k > req.max_failures
+    {
+        return Err(EngineError::Input(format!(
+            "search: --objective {} reads {k} failures; --max-failures is {} (raise it to {k})",
+            req.objective, req.max_failures
+        )));
+    }
     let weight = template.mass.clone() * template.g.clone();
     let f_max = req.f_max.clone().or_else(|| {
         req.thrust_to_weight
@@ -153,18 +179,16 @@ pub fn search(req: &SearchRequest, progress: &dyn Progress) -> Result<SearchRepo
     }
     let group = if regular {
         Group::regular(n)
-    } else if template.is_tilted() {
-        Group::trivial(n)
     } else {
-        Group::flip_only(n)
+        symmetry_group(&template)
     };
     let orbits = classes(&group);
     let work = orbits.len() as u64 * patterns_up_to(n, req.max_failures);
     if work > MAX_SEARCH_WORK {
         return Err(EngineError::Input(format!(
             "search: {} classes × {} patterns = {work} pattern decisions exceed the limit of \
-             {MAX_SEARCH_WORK}; lower --max-failures, or search a regular frame (its symmetries \
-             leave fewer classes)",
+             {MAX_SEARCH_WORK}; lower --max-failures, or search a frame with more symmetry \
+             (fewer classes)",
             orbits.len(),
             patterns_up_to(n, req.max_failures)
         )));
@@ -174,16 +198,21 @@ pub fn search(req: &SearchRequest, progress: &dyn Progress) -> Result<SearchRepo
         &format!("deciding {} classes ({} strings)", orbits.len(), 1u64 << n),
         orbits.len() as u64,
     );
-    let ranked = decide(&template, &orbits, req.max_failures, &mut || {
-        progress.advance(1)
-    })
+    let ranked = decide(
+        &template,
+        &orbits,
+        req.max_failures,
+        req.objective,
+        &mut |m| progress.advance(m as u64),
+    )
     .map_err(|e| EngineError::Input(format!("search: {e}")))?;
     progress.finish();
     let hovers = ranked.iter().any(|c| c.metrics.survives.is_some());
     let front_size = ranked.iter().filter(|c| c.front).count();
+    let best_size = ranked.iter().filter(|c| c.best).count();
     let rows = ranked
         .iter()
-        .filter(|c| req.all || c.front)
+        .filter(|c| req.all || c.best)
         .map(row)
         .collect();
     Ok(SearchReport {
@@ -194,17 +223,20 @@ pub fn search(req: &SearchRequest, progress: &dyn Progress) -> Result<SearchRepo
         f_max: template
             .uniform_f_max()
             .map(|f| ExactValue::of(&f.clone().into())),
-        symmetries: group.generators.iter().map(|s| s.to_string()).collect(),
+        symmetries: group.names.clone(),
         group_order: group.order(),
         strings: 1u64 << n,
         classes: ranked.len(),
         front_size,
+        objective: req.objective.to_string(),
+        best_size,
         rows,
     })
 }
 
 /// The most pattern decisions (classes × patterns of up to K failures) one search
-/// makes: about 2–3 minutes at the 1.6 ms a 12-rotor pattern takes on 2 cores.
+/// makes: about 2–3 minutes at the 1.6 ms a 12-rotor pattern took on 2 cores
+/// before the filtered signs and the parallel classes.
 pub const MAX_SEARCH_WORK: u64 = 100_000;
 
 /// Σ_{k ≤ K} C(n, k): the patterns each class is decided on.
@@ -223,6 +255,7 @@ fn row(c: &Class) -> SearchRow {
         spins: c.spins.clone(),
         orbit: c.orbit.size,
         front: c.front,
+        best: c.best,
         counts: c.metrics.counts.clone(),
         survive_any: c
             .metrics

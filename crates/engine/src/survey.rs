@@ -28,7 +28,9 @@ pub struct SurveyRequest {
 pub struct SurveyRow {
     /// The model file as given.
     pub source: String,
+    /// The model's name.
     pub name: String,
+    /// n.
     pub rotors: usize,
     /// Spins from rotor 1.
     pub arrangement: String,
@@ -43,11 +45,14 @@ pub struct SurveyRow {
     pub survives: Option<usize>,
 }
 
+/// The document of `survey --json` (docs/schema/survey.json).
 #[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct SurveyReport {
     #[serde(skip)]
     pub outcome: Outcome,
+    /// K: patterns of up to K failed rotors, the same for every frame.
     pub max_failures: usize,
+    /// One row per model file, in the order given (a directory's files by name).
     pub rows: Vec<SurveyRow>,
 }
 

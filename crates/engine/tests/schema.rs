@@ -10,7 +10,10 @@
 //! serialization, which the binary prints as it is) and a simulate
 //! summary.json validate against them.
 
-use rotorproof_engine::{NoProgress, SimulateRequest, Source, VerifyRequest, simulate, verify};
+use rotorproof_engine::{
+    NoProgress, Objective, SearchFrame, SearchRequest, SimulateRequest, Source, SurveyRequest,
+    VerifyRequest, search, simulate, survey, verify,
+};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 
@@ -140,4 +143,63 @@ fn a_simulate_summary_validates() {
     );
     validate(&schema, &written, "summary.json");
     let _ = std::fs::remove_dir_all(&out);
+}
+
+/// `search --json` and `survey --json` documents (the reports' serde
+/// serialization, as the binary prints them) validate; nulls (a class that
+/// cannot hover, a frame without a thrust limit) and values both occur.
+#[test]
+fn search_and_survey_documents_validate() {
+    let schema = shipped("search.json");
+    for (frame, objective) in [
+        (SearchFrame::Family("hexa".into()), Objective::Front),
+        (
+            SearchFrame::File(root().join("models/coaxial-y6.json")),
+            Objective::Threshold(1),
+        ),
+    ] {
+        let req = SearchRequest {
+            frame,
+            rotors: None,
+            max_failures: 1,
+            f_max: None,
+            thrust_to_weight: None,
+            all: true,
+            objective,
+        };
+        let report = search(&req, &NoProgress).expect("searches");
+        let mut doc = serde_json::to_value(&report).expect("serializes");
+        assert!(
+            doc["rows"]
+                .as_array()
+                .is_some_and(|r| r.iter().any(|r| r["survives"].is_null()))
+        );
+        validate(&schema, &doc, "search");
+        doc["rows"][0]["orbit"] = Value::from("six");
+        assert!(
+            !jsonschema::validator_for(&schema)
+                .expect("valid")
+                .is_valid(&doc)
+        );
+    }
+    let schema = shipped("survey.json");
+    let req = SurveyRequest {
+        models: vec![
+            root().join("models/quad-x.json"),
+            root().join("models/real/px4-hexa-x.json"),
+        ],
+        max_failures: 1,
+    };
+    let doc = serde_json::to_value(survey(&req, &NoProgress).expect("surveys")).expect("JSON");
+    validate(&schema, &doc, "survey");
+    let mut broken = doc.clone();
+    broken["rows"][0]
+        .as_object_mut()
+        .expect("row")
+        .remove("survives");
+    assert!(
+        !jsonschema::validator_for(&schema)
+            .expect("valid")
+            .is_valid(&broken)
+    );
 }
