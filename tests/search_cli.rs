@@ -114,7 +114,8 @@ fn objectives_pick_the_best_classes_with_their_ties() {
                 .iter()
                 .all(|r| r["counts"][1][0] == 8 && r["best"] == true)
     );
-    // survive on the hexa: depth 0 at best, then the least T/W to hover (1)
+    // survive on the hexa: depth 0 at best, then the least T/W to hover (1), which three
+    // classes share (the counts do not enter), ranked as the front ranks them
     let s = json(&["hexa", "--objective", "survive", "--all"]);
     let rows = s["rows"].as_array().unwrap();
     let best: Vec<&str> = rows
@@ -122,8 +123,9 @@ fn objectives_pick_the_best_classes_with_their_ties() {
         .filter(|r| r["best"] == true)
         .map(|r| r["spins"].as_str().unwrap())
         .collect();
-    assert_eq!(best, ["NNPNPP"]);
-    assert_eq!(rows[0]["spins"], "NNPNPP");
+    assert_eq!(best, ["NNPNPP", "NNNPPP", "NPNPNP"]);
+    assert_eq!(s["best_size"], 3);
+    assert_eq!(rows[3]["spins"], "NNPNNP");
     // the Markdown says which objective and adds a best column
     let o = common::rotorproof(&[
         "search",

@@ -113,3 +113,18 @@ fn an_objective_beyond_the_depth_is_refused() {
     let e = search(&hexa, &Group::regular(6), 1, Objective::Count(2)).unwrap_err();
     assert!(e.0.contains("count:2 reads 2 failures"), "{}", e.0);
 }
+
+/// The classes are decided in parallel; the ranked result is the same with 1
+/// thread and with 3 (a pool of each).
+#[test]
+fn the_order_does_not_depend_on_the_threads() {
+    let octo = builtin("octo", "NNNNNNNN").unwrap();
+    let run = |threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| search(&octo, &Group::regular(8), 2, Objective::Survive).unwrap())
+    };
+    assert_eq!(run(1), run(3));
+}
