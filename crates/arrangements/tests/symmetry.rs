@@ -185,7 +185,7 @@ fn model(path: &str) -> Airframe {
 /// classes). Orders: 2 (flip) · |maps of the plane| · Π (coincident rotors)!.
 #[test]
 fn groups_found_in_explicit_geometry() {
-    let table: [(&str, u64, &[&str], usize); 6] = [
+    let table: [(&str, u64, &[&str], usize); 7] = [
         (
             "coaxial-x8.json",
             2 * 8 * 16,
@@ -245,6 +245,18 @@ fn groups_found_in_explicit_geometry() {
                 "swap of coincident rotors",
             ],
             52,
+        ),
+        // ArduPilot's 16-motor example: eight coaxial pairs at 45° steps
+        (
+            "search/ardupilot-hexadeca-octa.json",
+            2 * 16 * 256,
+            &[
+                "spin flip",
+                "rotation by 45°",
+                "reflection across 0°",
+                "swap of coincident rotors",
+            ],
+            266,
         ),
     ];
     for (file, order, names, count) in table {
@@ -329,4 +341,28 @@ fn a_tilted_frame_gets_the_trivial_group() {
     assert!(a.is_tilted());
     let g = symmetry_group(&a);
     assert_eq!((g.order(), g.generators.len()), (1, 0));
+}
+
+/// Sixteen rotors: a string of ArduPilot's hexadeca octa and its image under
+/// each generator found (the flip, the 45° rotation, the reflection, the eight
+/// pair swaps), each decided to one failure at the model's motors, have the
+/// same exact metrics (the whole 32-string orbit would take seconds in CI).
+#[test]
+fn sixteen_rotor_generators_keep_the_exact_metrics() {
+    let a = model("search/ardupilot-hexadeca-octa.json");
+    let g = symmetry_group(&a);
+    let rep = spins_key("NNNPPPNNPPNPNNPP").unwrap();
+    assert_eq!(g.orbit(rep).len(), 32);
+    assert_eq!(g.generators.len(), 11);
+    let first = evaluate(&with_spins(&a, rep), 1).unwrap();
+    for e in &g.generators {
+        let key = e.apply(rep);
+        let m = evaluate(&with_spins(&a, key), 1).unwrap();
+        assert_eq!(
+            (&m.counts, &m.thresholds, m.survives),
+            (&first.counts, &first.thresholds, first.survives),
+            "{}",
+            spins_text(16, key)
+        );
+    }
 }
