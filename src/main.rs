@@ -172,6 +172,7 @@ fn run(cmd: cli::Command) -> Exit {
                     );
                 }
                 let text = if args.json {
+                    v.resolve_exact();
                     match serde_json::to_string_pretty(&v) {
                         Ok(json) => json + "\n",
                         Err(e) => return bad(&EngineError::input(e)),

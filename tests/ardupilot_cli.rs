@@ -100,7 +100,9 @@ fn verdicts(model: &str, name: &str) -> (Vec<usize>, Vec<PatternVerdict>) {
         .map(|p| {
             (
                 p.failed.clone(),
-                p.min_thrust_to_weight.as_ref().map(|t| t.exact.clone()),
+                p.min_thrust_to_weight
+                    .as_ref()
+                    .map(|t| t.get().exact.clone()),
                 p.acai,
             )
         })

@@ -15,8 +15,8 @@ use rotorproof_design::{
     thrust_lag_compensator,
 };
 use rotorproof_failures::{
-    DistributorCheck, FailureAnalysis, Lattice, Pattern, PatternVerdict, Unreachable, allocation,
-    analyze, check_distributor, default_max_failures, hover_failure, sign_pattern,
+    DistributorCheck, FailureAnalysis, Lattice, Pattern, PatternVerdict, Threshold, Unreachable,
+    allocation, analyze, check_distributor, default_max_failures, hover_failure, sign_pattern,
 };
 use rotorproof_field::{OrderedField, Q, Q23};
 use rotorproof_matrix::Matrix;
@@ -96,6 +96,16 @@ pub struct VerifyReport {
 }
 
 impl VerifyReport {
+    /// Computes every pattern's exact threshold text, in parallel (serializing
+    /// would compute them one by one).
+    pub fn resolve_exact(&self) {
+        self.document.failures.patterns.par_iter().for_each(|p| {
+            if let Some(t) = &p.min_thrust_to_weight {
+                t.get();
+            }
+        });
+    }
+
     /// The verdict is honest only for an aircraft that hovers and can be at
     /// every envelope condition; otherwise `verify` fails.
     pub fn flyable(&self) -> bool {
@@ -143,6 +153,9 @@ pub struct StatsDoc {
     /// Patterns decided "not compensable at any motor size" because a subset
     /// of their failed rotors already is (each pattern's `by_subset`).
     pub by_subset: u64,
+    /// Signs of the distributor table's minors the intervals could not
+    /// settle, computed exactly (0 without a distributor).
+    pub distributor_exact_fallbacks: u64,
 }
 
 /// The designer's summary: the exact least thrust-to-weight n·max f_max/(m·g)
@@ -211,6 +224,38 @@ impl ExactValue {
     }
 }
 
+/// A pattern's threshold in the document: serialized as an [`ExactValue`],
+/// whose canonical text (one inverse in Q(√2,√3), long for irregular frames)
+/// is computed when first asked for, so that a report rendered as tables does
+/// not pay for 65,000 of them. [`VerifyReport::resolve_exact`] computes them
+/// all in parallel before serializing.
+#[derive(Debug, Clone)]
+pub struct LazyExact {
+    threshold: Threshold,
+    value: std::sync::OnceLock<ExactValue>,
+}
+
+impl LazyExact {
+    fn new(threshold: &Threshold) -> LazyExact {
+        LazyExact {
+            threshold: threshold.clone(),
+            value: std::sync::OnceLock::new(),
+        }
+    }
+
+    /// The exact text and the nearest double.
+    pub fn get(&self) -> &ExactValue {
+        self.value
+            .get_or_init(|| ExactValue::of(&self.threshold.value()))
+    }
+}
+
+impl Serialize for LazyExact {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        self.get().serialize(s)
+    }
+}
+
 /// Rationals: exact texts and the nearest doubles.
 #[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct ExactList {
@@ -260,7 +305,8 @@ pub struct PatternDoc {
     /// The failed rotors, from 1.
     pub failed: Vec<usize>,
     /// The least n·f_max/(m·g) above which the pattern is compensable.
-    pub min_thrust_to_weight: Option<ExactValue>,
+    #[schemars(with = "Option<ExactValue>")]
+    pub min_thrust_to_weight: Option<LazyExact>,
     pub rank: usize,
     /// Set when the pattern was decided not compensable at any motor size by
     /// monotonicity: these failed rotors (a subset) already are not.
@@ -642,10 +688,7 @@ fn pattern_doc(v: &PatternVerdict, ca: &Matrix<Q23>, allocations: bool) -> Patte
         compensable: v.compensable,
         compensable_unlimited: v.compensable_unlimited,
         failed: v.pattern.failed(),
-        min_thrust_to_weight: v
-            .min_thrust_to_weight
-            .as_ref()
-            .map(|t| ExactValue::of(&t.value())),
+        min_thrust_to_weight: v.min_thrust_to_weight.as_ref().map(LazyExact::new),
         rank: v.rank,
         by_subset: v.by_subset.map(|p| p.failed()),
     }
@@ -839,10 +882,9 @@ fn document(
                 .iter()
                 .map(|p| p.failed())
                 .collect(),
-            // Each exact threshold is one inverse in Q(√2,√3): in parallel.
             patterns: analysis
                 .verdicts
-                .par_iter()
+                .iter()
                 .map(|p| pattern_doc(p, &ca, req.allocations))
                 .collect(),
             tolerates_any: lattice.tolerates_any,
@@ -854,6 +896,7 @@ fn document(
             filtered: analysis.stats.filtered,
             exact_fallbacks: analysis.stats.exact_fallbacks,
             by_subset: analysis.stats.by_subset,
+            distributor_exact_fallbacks: distributor.map_or(0, |d| d.exact_fallbacks as u64),
         },
         survival: survival_doc(a, analysis),
     }

@@ -11,7 +11,7 @@
 //! s* itself is always the exact ratio of the facet that attains it.
 
 use crate::wrench_set::{Facet, FacetTable, Ranges, extents};
-use rotorproof_field::{Field, Interval, OrderedField, Q23, Sign};
+use rotorproof_field::{Field, Interval, OrderedField, Q, Q23, Sign};
 use std::cmp::Ordering;
 use std::ops::AddAssign;
 
@@ -41,6 +41,9 @@ impl AddAssign for FilterStats {
     }
 }
 
+/// What [`Threshold::value_if_short`] divides out: ≈ 40 decimal digits.
+const SHORT_BITS: u64 = 160;
+
 /// A positive number kept as the fraction num/den (both parts positive) with
 /// an enclosure: deciding and comparing it needs no division, and its
 /// canonical value in Q(√2,√3) — one inverse, costly when the parts are long
@@ -63,11 +66,14 @@ impl Threshold {
         self.num.clone() / self.den.clone()
     }
 
-    /// The exact value when its parts are short (every coordinate of both
-    /// fits 64 bits), so that computing it is cheap; for tables.
+    /// The exact value when it can be short, for tables: the quotient's
+    /// coordinates have about as many bits as the fraction's parts together
+    /// (an irrational denominator is inverted through its norm, four times
+    /// its size), so only parts of a few dozen bits are divided out.
     pub fn value_if_short(&self) -> Option<Q23> {
-        let short = |x: &Q23| x.coords().iter().all(|c| c.is_small());
-        (short(&self.num) && short(&self.den)).then(|| self.value())
+        let bits = |x: &Q23| x.coords().iter().map(Q::size_bits).sum::<u64>();
+        let den_factor = if self.den.to_q().is_some() { 1 } else { 4 };
+        (bits(&self.num) + den_factor * bits(&self.den) <= SHORT_BITS).then(|| self.value())
     }
 
     /// A double within a few ulps of the value (display only).

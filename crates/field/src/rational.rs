@@ -267,6 +267,17 @@ impl Q {
         matches!(self.0, Repr::Small(..))
     }
 
+    /// Bits of the numerator's magnitude plus bits of the denominator: how
+    /// long the value's text is, within a factor (0 is 1 bit).
+    pub fn size_bits(&self) -> u64 {
+        match &self.0 {
+            Repr::Small(n, d) => {
+                u64::from(64 - n.unsigned_abs().leading_zeros()) + u64::from(64 - d.leading_zeros())
+            }
+            Repr::Big(r) => r.numer().bits() + r.denom().bits(),
+        }
+    }
+
     pub fn is_integer(&self) -> bool {
         match &self.0 {
             Repr::Small(_, d) => *d == 1,
