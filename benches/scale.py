@@ -19,8 +19,9 @@ agree once rotorproof's orbits are counted).
 
 Growth: `verify models/bench/ring-N.json` (benches/ring_frames.py) for N = 4…16
 and K = 1, 2, 3 and the default n − 4, once each (`--growth-repeat`), with a
-`--timeout`; a cell whose smaller neighbour (K − 1, or N − 1) timed out is
-not run. The exponent a of time ≈ c·(patterns·C(n,3))^a, the work of deciding
+`--timeout`; a cell is not run when the same frame timed out at a smaller K
+(its patterns are a superset). Cost is not monotone in N across these frames
+(ring-12's 30° steps are cheaper than ring-11's), so N is not used to skip. The exponent a of time ≈ c·(patterns·C(n,3))^a, the work of deciding
 every pattern against the table of C(n,3) facets, is fitted by least squares
 on log–log over the cells that took at least 0.5 s.
 
@@ -149,7 +150,7 @@ def measure_growth(repeat, timeout, log, max_n):
                 cells.append(dict(done[k], K=ks))
                 continue
             cell = {"n": n, "K": ks, "k": k, "patterns": patterns(n, k), "work": patterns(n, k) * math.comb(n, 3)}
-            if any((m, j) in timed_out for m in range(n + 1) for j in range(k + 1) if (m, j) != (n, k) and m <= n and j <= k):
+            if any((n, j) in timed_out for j in range(k)):
                 cell["status"] = "skipped"
                 timed_out.add((n, k))
             else:
@@ -242,7 +243,7 @@ def render(saved):
         for label in labels:
             c = saved[label]["cases"][i] if i < len(saved[label]["cases"]) else {"status": "missing"}
             if c["status"] != "ok":
-                row += [f"> {c.get('timeout', '?')} s" if c["status"] == "timeout" else "—", "—", "—"]
+                row += [f"> {c.get('timeout', 0):.0f} s" if c["status"] == "timeout" else "—", "—", "—"]
                 continue
             rp, npy = c["rotorproof"], c["numpy"]
             row += [f"{secs(rp['time'])}, {mb(rp['rss_kib'])}", f"{secs(npy['time'])}, {mb(npy['rss_kib'])}",
@@ -256,7 +257,8 @@ def render(saved):
             continue
         out.append("")
         out.append(f"Growth ({label}): `verify models/bench/ring-N.json --max-failures K --json`, time and peak RSS "
-                   f"(patterns; — not run, K > n; > T: timed out or skipped after a smaller case timed out).")
+                   f"(patterns in parentheses; > T: timed out after T s; not run: the same frame timed out at a smaller K, or, in "
+                   f"the before run, a frame with fewer rotors at no larger K did).")
         out.append("")
         out.append("| n | " + " | ".join(f"K = {k}" if k != "default" else "K = n − 4" for k in GROWTH_K) + " |")
         out.append("| --- |" + " --- |" * len(GROWTH_K))
@@ -269,8 +271,10 @@ def render(saved):
                     row.append("—")
                 elif c["status"] == "ok":
                     row.append(f"{secs(c['time'])}, {mb(c['rss_kib'])} ({c['patterns']})")
+                elif c["status"] == "timeout":
+                    row.append(f"> {c['timeout']:.0f} s ({c['patterns']})")
                 else:
-                    row.append(f"> {c['timeout']} s ({c['patterns']})")
+                    row.append(f"not run ({c['patterns']})")
             out.append("| " + " | ".join(row) + " |")
         f, m = r.get("fit"), r.get("fit_rss")
         if f:

@@ -14,9 +14,10 @@
 //! rotorproof's (for the searches: every class representative's counts).
 //! `cargo bench --bench scale [-- FILTER]`; the ratio is printed when both
 //! sides of a pair ran (it is the mean time per iteration criterion measured,
-//! warm-up included). Whole-process figures and the growth table: benches/scale.py.
+//! warm-up included). The 16-rotor case takes 11 exact runs (flat sampling);
+//! `cargo bench --bench scale -- --test irregular-16` runs each side once. Whole-process figures and the growth table: benches/scale.py.
 
-use criterion::{Bencher, Criterion, criterion_group, criterion_main};
+use criterion::{Bencher, Criterion, SamplingMode, criterion_group, criterion_main};
 use rotorproof_airframe::{Airframe, Spin, builtin, parse_model};
 use rotorproof_arrangements::{Group, search, spins_key};
 use rotorproof_failures::analyze;
@@ -330,6 +331,10 @@ fn verify_cases(c: &mut Criterion) {
         let ca = frame.effectiveness(&spins(&a));
         let mut g = c.benchmark_group(case);
         g.sample_size(samples);
+        if k > 4 {
+            // Seconds per iteration: 10 samples of one iteration each, not 1 + 2 + … + 10.
+            g.sampling_mode(SamplingMode::Flat);
+        }
         let (exact, float) = (Tally::default(), Tally::default());
         let mut checked = false;
         g.bench_function("f64 ACAI", timed(&float, || frame.analyze(&ca, k).len()));
