@@ -53,8 +53,8 @@ LABELS = ["before", "after"]
 
 # (name, rotorproof arguments, acai_numpy arguments, kind)
 CASES = [
-    ("octo NNPPNNPP, K = 4", ["verify", "models/octo-nnppnnpp.json", "--max-failures", "4"],
-     ["models/octo-nnppnnpp.json", "--max-failures", "4"], "verify"),
+    ("octo NNPPNNPP, K = 4", ["verify", "models/bench/octo-nnppnnpp.json", "--max-failures", "4"],
+     ["models/bench/octo-nnppnnpp.json", "--max-failures", "4"], "verify"),
     ("irregular-10, K = 3", ["verify", "models/bench/irregular-10.json", "--max-failures", "3"],
      ["models/bench/irregular-10.json", "--max-failures", "3"], "verify"),
     ("irregular-16, K = n − 4 = 12", ["verify", "models/bench/irregular-16.json"],

@@ -19,7 +19,7 @@
 
 use criterion::{Bencher, Criterion, SamplingMode, criterion_group, criterion_main};
 use rotorproof_airframe::{Airframe, Spin, builtin, parse_model};
-use rotorproof_arrangements::{Group, search, spins_key};
+use rotorproof_arrangements::{Group, Objective, search, spins_key};
 use rotorproof_failures::analyze;
 use rotorproof_field::OrderedField;
 use std::cell::Cell;
@@ -398,7 +398,7 @@ fn search_cases(c: &mut Criterion) {
         g.bench_function(
             "rotorproof search (classes)",
             timed(&exact, || {
-                let s = search(&template, &group, k).expect("valid search");
+                let s = search(&template, &group, k, Objective::Front).expect("valid search");
                 if !checked {
                     let all = float::search(&frame, k);
                     for class in &s.classes {

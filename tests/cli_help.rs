@@ -8,7 +8,7 @@ mod common;
 use std::collections::{BTreeMap, BTreeSet};
 
 /// The options every subcommand inherits (reported in README's global row, not per command).
-const GLOBAL: [&str; 3] = ["--help", "--quiet", "--version"];
+const GLOBAL: [&str; 4] = ["--help", "--jobs", "--quiet", "--version"];
 
 fn help(args: &[&str]) -> String {
     let out = common::rotorproof(args);

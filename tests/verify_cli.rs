@@ -796,3 +796,56 @@ fn a_non_utf8_argument_is_a_usage_error_not_a_panic() {
         "{err}"
     );
 }
+
+/// `--jobs` changes the threads, never the output: the parallel loops collect
+/// in their sequential order and the filter's counters count decisions.
+#[test]
+fn output_does_not_depend_on_jobs() {
+    let run = |args: &[&str]| {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_rotorproof"))
+            .args(args)
+            .output()
+            .expect("runs");
+        (out.status.code(), out.stdout)
+    };
+    let model = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/models/bench/irregular-10.json"
+    );
+    for args in [
+        vec!["verify", model, "--max-failures", "3", "--json"],
+        vec!["verify", "octo", "NNPPNNPP"],
+        vec!["search", "hexa", "--max-failures", "2", "--json"],
+    ] {
+        let one = run(&[&["--jobs", "1"], &args[..]].concat());
+        let two = run(&[&["-j", "3"], &args[..]].concat());
+        assert_eq!(one.0, Some(0), "{args:?}");
+        assert!(
+            one == two,
+            "{args:?}: output differs between --jobs 1 and 3"
+        );
+    }
+    let (code, _) = run(&["--jobs", "0", "verify", "quad", "X"]);
+    assert_eq!(code, Some(2));
+}
+
+/// The JSON says how the decisions were made, and they add up.
+#[test]
+fn stats_count_the_filter_and_monotonicity() {
+    let r = common::verify_json(&["octo", "NNPPNNPP", "--max-failures", "4"]);
+    let s = &r["stats"];
+    let patterns = r["failures"]["patterns"].as_array().unwrap();
+    let by_subset = patterns
+        .iter()
+        .filter(|p| !p["by_subset"].is_null())
+        .count();
+    assert_eq!(s["by_subset"].as_u64().unwrap() as usize, by_subset);
+    assert!(by_subset > 0 && s["filtered"].as_u64().unwrap() > 0);
+    for p in patterns.iter().filter(|p| !p["by_subset"].is_null()) {
+        assert_eq!(p["compensable"], false);
+        assert_eq!(p["compensable_unlimited"], false);
+        let sub = &p["by_subset"];
+        let sub_p = patterns.iter().find(|q| q["failed"] == *sub).unwrap();
+        assert_eq!(sub_p["compensable_unlimited"], false, "{sub}");
+    }
+}

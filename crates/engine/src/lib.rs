@@ -23,7 +23,9 @@
 //!
 //! This crate deliberately knows nothing of command lines, terminals or text
 //! layout: it never prints (the binary renders reports), and long work reports
-//! only through the [`Progress`] observer it is handed.
+//! only through the [`Progress`] observer it is handed. Parallel work runs on
+//! the rayon pool the caller installs with [`in_pool`] (`--jobs`); reports do
+//! not depend on its size.
 //!
 //! ```
 //! use rotorproof_engine::{NoProgress, Outcome, Source, VerifyRequest, verify};

@@ -14,6 +14,7 @@ use crate::wrench_set::{Facet, FacetTable, Ranges, extents};
 use rotorproof_field::{Field, Interval, OrderedField, Q, Q23, Sign};
 use std::cmp::Ordering;
 use std::ops::AddAssign;
+use std::sync::Arc;
 
 /// How the interval filter fared: decisions it settled, decisions it left to
 /// exact arithmetic, and patterns decided by monotonicity. Summed over patterns.
@@ -48,8 +49,13 @@ const SHORT_BITS: u64 = 160;
 /// an enclosure: deciding and comparing it needs no division, and its
 /// canonical value in Q(√2,√3) — one inverse, costly when the parts are long
 /// — is computed only when asked for, to print it. A pattern's threshold.
+/// Shared, so that reports holding a pattern's threshold twice (the verdict
+/// and its document) hold one copy.
 #[derive(Clone, Debug)]
-pub struct Threshold {
+pub struct Threshold(Arc<Fraction>);
+
+#[derive(Debug)]
+struct Fraction {
     num: Q23,
     den: Q23,
     iv: Interval,
@@ -58,12 +64,12 @@ pub struct Threshold {
 impl Threshold {
     fn new(num: Q23, den: Q23) -> Threshold {
         let iv = num.to_interval().div_positive(den.to_interval());
-        Threshold { num, den, iv }
+        Threshold(Arc::new(Fraction { num, den, iv }))
     }
 
     /// The exact value.
     pub fn value(&self) -> Q23 {
-        self.num.clone() / self.den.clone()
+        self.0.num.clone() / self.0.den.clone()
     }
 
     /// The exact value when it can be short, for tables: the quotient's
@@ -72,52 +78,53 @@ impl Threshold {
     /// its size), so only parts of a few dozen bits are divided out.
     pub fn value_if_short(&self) -> Option<Q23> {
         let bits = |x: &Q23| x.coords().iter().map(Q::size_bits).sum::<u64>();
-        let den_factor = if self.den.to_q().is_some() { 1 } else { 4 };
-        (bits(&self.num) + den_factor * bits(&self.den) <= SHORT_BITS).then(|| self.value())
+        let den_factor = if self.0.den.to_q().is_some() { 1 } else { 4 };
+        (bits(&self.0.num) + den_factor * bits(&self.0.den) <= SHORT_BITS).then(|| self.value())
     }
 
     /// A double within a few ulps of the value (display only).
     pub fn to_f64(&self) -> f64 {
-        self.iv.mid()
+        self.0.iv.mid()
     }
 
     /// An enclosure of the value.
     pub fn enclosure(&self) -> Interval {
-        self.iv
+        self.0.iv
     }
 
     /// Exact order: the enclosures when they are apart, else num·den' against num'·den.
     pub fn cmp_exact(&self, other: &Threshold) -> Ordering {
-        if self.iv.certainly_above(other.iv) {
+        if self.0.iv.certainly_above(other.0.iv) {
             return Ordering::Greater;
         }
-        if other.iv.certainly_above(self.iv) {
+        if other.0.iv.certainly_above(self.0.iv) {
             return Ordering::Less;
         }
-        self.num
-            .mul_ref(&other.den)
-            .cmp(&other.num.mul_ref(&self.den))
+        self.0
+            .num
+            .mul_ref(&other.0.den)
+            .cmp(&other.0.num.mul_ref(&self.0.den))
     }
 
     /// Exact order against a value.
     pub fn cmp_value(&self, x: &Q23) -> Ordering {
         let xi = x.to_interval();
-        if self.iv.certainly_above(xi) {
+        if self.0.iv.certainly_above(xi) {
             return Ordering::Greater;
         }
-        if xi.certainly_above(self.iv) {
+        if xi.certainly_above(self.0.iv) {
             return Ordering::Less;
         }
-        self.num.cmp(&x.mul_ref(&self.den))
+        self.0.num.cmp(&x.mul_ref(&self.0.den))
     }
 
     /// This number times a positive factor.
     pub(crate) fn times(&self, k: &Q23) -> Threshold {
-        Threshold {
-            num: self.num.mul_ref(k),
-            den: self.den.clone(),
-            iv: self.iv * k.to_interval(),
-        }
+        Threshold(Arc::new(Fraction {
+            num: self.0.num.mul_ref(k),
+            den: self.0.den.clone(),
+            iv: self.0.iv * k.to_interval(),
+        }))
     }
 }
 

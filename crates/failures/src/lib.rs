@@ -9,7 +9,12 @@
 //! ([`hover_failure`]), and its lattice then claims nothing ([`Lattice::hovers`]).
 //!
 //! Invariants: every decision (rank, compensable or not, a threshold, a sign)
-//! is made exactly in Q(√2,√3); "compensable" means the hover wrench
+//! is exact: read from an outward-rounded interval enclosure when it excludes
+//! the alternative (module `filter`, counted in [`FilterStats`]), otherwise
+//! made in Q(√2,√3); thresholds are exact fractions ([`Threshold`]); results
+//! do not depend on the number of rayon threads (parallel loops collect in
+//! order); a pattern with a one-smaller subset not compensable at any size is
+//! not either (`by_subset`); "compensable" means the hover wrench
 //! (m·g, 0, 0, 0) lies strictly inside the set of wrenches the working rotors
 //! can produce with thrusts in their ranges [f_min_j, f_max_j] (or [0, ∞)). The ACAI is the only
 //! floating-point output, and it is exactly 0.0 when the exact distance is zero.

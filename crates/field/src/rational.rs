@@ -21,8 +21,9 @@ use std::str::FromStr;
 enum Repr {
     /// numerator, denominator > 0, coprime.
     Small(i64, i64),
-    /// Never a value that fits `Small`.
-    Big(BigRational),
+    /// Never a value that fits `Small`. Boxed so that a `Q` is 24 bytes:
+    /// exact values are mostly small, and tables of them are large.
+    Big(Box<BigRational>),
 }
 
 /// A rational number, always reduced with a positive denominator.
@@ -205,14 +206,17 @@ impl Q {
         }
         let n = BigInt::from(n);
         let n = if negative { -n } else { n };
-        Q(Repr::Big(BigRational::new_raw(n, BigInt::from(d))))
+        Q(Repr::Big(Box::new(BigRational::new_raw(
+            n,
+            BigInt::from(d),
+        ))))
     }
 
     /// The canonical form of a reduced big rational.
     pub fn from_big(r: BigRational) -> Q {
         match (r.numer().to_i64(), r.denom().to_i64()) {
             (Some(n), Some(d)) => Q(Repr::Small(n, d)),
-            _ => Q(Repr::Big(r)),
+            _ => Q(Repr::Big(Box::new(r))),
         }
     }
 
@@ -225,7 +229,7 @@ impl Q {
     pub fn to_big(&self) -> BigRational {
         match &self.0 {
             Repr::Small(n, d) => BigRational::new_raw((*n).into(), (*d).into()),
-            Repr::Big(r) => r.clone(),
+            Repr::Big(r) => (**r).clone(),
         }
     }
 
@@ -561,7 +565,7 @@ impl Neg for Q {
                 Some(m) => Q(Repr::Small(m, d)),
                 None => Q::from_big(-BigRational::new_raw(n.into(), d.into())),
             },
-            Repr::Big(r) => Q::from_big(-r),
+            Repr::Big(r) => Q::from_big(-*r),
         }
     }
 }
