@@ -52,6 +52,20 @@ fn print_out(text: &str) {
     let _ = std::io::stdout().lock().write_all(text.as_bytes());
 }
 
+/// Writes the report as pretty JSON and a newline to stdout without building the
+/// text first; a closed pipe is not an error (as in [`print_out`]).
+fn write_json(value: &rotorproof_engine::VerifyReport) -> Result<(), serde_json::Error> {
+    use std::io::Write;
+    let mut out = std::io::BufWriter::new(std::io::stdout().lock());
+    let written = serde_json::to_writer_pretty(&mut out, value)
+        .and_then(|()| out.write_all(b"\n").map_err(serde_json::Error::io))
+        .and_then(|()| out.flush().map_err(serde_json::Error::io));
+    match written {
+        Err(e) if !e.is_io() => Err(e),
+        _ => Ok(()),
+    }
+}
+
 /// Writes to stderr, one diagnostic per line.
 fn print_err(text: &str) {
     use std::io::Write;
@@ -171,16 +185,15 @@ fn run(cmd: cli::Command) -> Exit {
                         v.analysis.verdicts.len()
                     );
                 }
-                let text = if args.json {
+                if args.json {
                     v.resolve_exact();
-                    match serde_json::to_string_pretty(&v) {
-                        Ok(json) => json + "\n",
-                        Err(e) => return bad(&EngineError::input(e)),
+                    // Streamed: a 16-rotor document is tens of megabytes of text.
+                    if let Err(e) = write_json(&v) {
+                        return bad(&EngineError::input(e));
                     }
                 } else {
-                    report::to_tables(&v, args.allocations, args.exact)
-                };
-                print_out(&text);
+                    print_out(&report::to_tables(&v, args.allocations, args.exact));
+                }
                 // Diagnostics on stderr, after the results.
                 print_err(&report::expectation_lines(&v));
                 v.outcome.into()

@@ -1,6 +1,9 @@
 //! The real field Q(√2, √3) in the basis 1, √2, √3, √6.
 
 use crate::{Field, OrderedField, Q, Sign};
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_traits::Zero;
 use std::cmp::Ordering;
 use std::fmt;
 use std::ops::{Add, Div, Mul, Neg, Sub};
@@ -145,9 +148,52 @@ impl Mul for Q23 {
 
 impl Div for Q23 {
     type Output = Q23;
+    /// x/y = x·σ₃(y)·σ₂(y·σ₃(y)) / N(y), with σ₃: √3 → −√3, σ₂: √2 → −√2 and
+    /// the rational norm N(y) = y·σ₃(y)·σ₂(y·σ₃(y)). Both operands are first
+    /// scaled by one common denominator, so the products run over integers
+    /// without a gcd, and each coordinate is reduced once at the end.
     fn div(self, rhs: Q23) -> Q23 {
-        self.mul_ref(&rhs.inv().expect("Q23: division by zero"))
+        assert!(!rhs.is_zero(), "Q23: division by zero");
+        if let Some(q) = rhs.to_q() {
+            return self.scale(&q.inv().expect("nonzero"));
+        }
+        let common = self
+            .c
+            .iter()
+            .chain(&rhs.c)
+            .fold(BigInt::from(1), |l, c| l.lcm(&c.denom()));
+        let int = |x: &Q23| x.c.each_ref().map(|c| c.numer() * (&common / c.denom()));
+        let (x, y) = (int(&self), int(&rhs));
+        let m = z_mul(&y, &conj(&y, 3));
+        let norm = z_mul(&m, &conj(&m, 2));
+        let num = z_mul(&z_mul(&x, &conj(&y, 3)), &conj(&m, 2));
+        let [a, b, c, d] = num.map(|n| Q::new(n, norm[0].clone()));
+        Q23::new(a, b, c, d)
     }
+}
+
+/// Products in Z[√2, √3] (coordinates on 1, √2, √3, √6).
+fn z_mul(a: &[BigInt; 4], b: &[BigInt; 4]) -> [BigInt; 4] {
+    let mut out: [BigInt; 4] = std::array::from_fn(|_| BigInt::zero());
+    for (i, x) in a.iter().enumerate().filter(|(_, x)| !x.is_zero()) {
+        for (j, y) in b.iter().enumerate().filter(|(_, y)| !y.is_zero()) {
+            let (k, m) = BASIS_PRODUCT[i][j];
+            out[m] += x * y * k;
+        }
+    }
+    out
+}
+
+/// σ₂ (√2 → −√2, so √6 → −√6) for `root` 2, σ₃ (√3 → −√3, √6 → −√6) for 3.
+fn conj(a: &[BigInt; 4], root: u32) -> [BigInt; 4] {
+    let flip = if root == 2 { [1, 3] } else { [2, 3] };
+    std::array::from_fn(|i| {
+        if flip.contains(&i) {
+            -&a[i]
+        } else {
+            a[i].clone()
+        }
+    })
 }
 
 impl Field for Q23 {

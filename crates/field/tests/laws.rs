@@ -24,7 +24,13 @@ fn check_field_laws<F: Field>(a: F, b: F, c: F) {
     assert_eq!(a.clone() * F::one(), a);
     assert!((a.clone() - a.clone()).is_zero());
     match a.inv() {
-        Some(ai) => assert!((a.clone() * ai).is_one()),
+        Some(ai) => {
+            assert!((a.clone() * ai.clone()).is_one());
+            // Division has its own algorithm in Q(√2,√3) (integer norms): it
+            // must agree with multiplying by the inverse.
+            assert_eq!(b.clone() / a.clone(), b.clone() * ai);
+            assert_eq!((b.clone() * a.clone()) / a.clone(), b);
+        }
         None => assert!(a.is_zero()),
     }
 }
