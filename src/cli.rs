@@ -505,6 +505,31 @@ struct GenerateCli {
         default_value = "1"
     )]
     gamma: f64,
+    /// mrac, distributed: the adaptive law's defaults: robust (dead zone, switching sigma,
+    /// projection keeping the signs of D_s, balanced channels, saturation-aware estimation
+    /// error) or dissertation ((7.55)-(7.57) unmodified)
+    #[arg(long, value_name = "LAW", value_enum, default_value = "robust")]
+    law: LawArg,
+    /// d_0 of the dead zone on |epsilon|/m, in [0, 1] [default: 0.001 robust, 0 dissertation]
+    #[arg(long, value_name = "D", value_parser = gain, allow_hyphen_values = true)]
+    dead_zone: Option<f64>,
+    /// sigma_0 of the switching sigma-modification, in [0, 100] [default: 0.1 robust, 0
+    /// dissertation]
+    #[arg(long, value_name = "S", value_parser = gain, allow_hyphen_values = true)]
+    sigma: Option<f64>,
+    /// Projection radius relative to the nominal estimates, in [0, 1e6], 0 none [default: 4
+    /// robust, 0 dissertation]
+    #[arg(long, value_name = "R", value_parser = gain, allow_hyphen_values = true)]
+    radius: Option<f64>,
+}
+
+/// `generate --law`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum LawArg {
+    /// Dead zone, switching sigma, projection, balanced channels, saturation-aware error
+    Robust,
+    /// The dissertation's gradient laws (7.55)-(7.57), unmodified
+    Dissertation,
 }
 
 #[derive(Args, Debug)]
@@ -768,6 +793,13 @@ fn into_command(sub: Sub) -> Result<Command, Shell> {
             pole: Some(g.pole),
             compensator: g.compensator,
             gamma: Some(g.gamma),
+            law: match g.law {
+                LawArg::Robust => rotorproof_codegen::robust::Law::Robust,
+                LawArg::Dissertation => rotorproof_codegen::robust::Law::Dissertation,
+            },
+            dead_zone: g.dead_zone,
+            sigma: g.sigma,
+            radius: g.radius,
         }),
         Sub::Simulate(s) => Command::Simulate(SimulateArgs {
             model: s.model,

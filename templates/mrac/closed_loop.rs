@@ -7,13 +7,14 @@
 #![allow(clippy::needless_range_loop)]
 
 use {{ lib }}::constants::*;
-use {{ lib }}::{Controller, Gains, OUT};
+use {{ lib }}::{Controller, Gains, OUT, sqrt};
 
 {% include "common/test_support.rs" %}
 
 {%- if rotors %}
 /// The wrench the rotors produce: C_a (I − σ) v (3.43) with a healthy set `working`,
-/// plus C_a σ ū for the failed rotors' values `stuck`.
+/// plus C_a σ ū for the failed rotors' values `stuck`. No thrust limits: the linear
+/// plant of the tracking tests.
 fn wrench(v: &[f64; OUT], working: &[bool; OUT], stuck: &[f64; OUT]) -> [f64; M] {
     let mut w = [0.0; M];
     for i in 0..M {
@@ -22,6 +23,13 @@ fn wrench(v: &[f64; OUT], working: &[bool; OUT], stuck: &[f64; OUT]) -> [f64; M]
             .sum();
     }
     w
+}
+
+/// The same with every thrust TRIM_ROTOR + v clipped to [F_MIN, F_MAX]: real motors.
+fn wrench_clipped(v: &[f64; OUT]) -> [f64; M] {
+    let sat: [f64; OUT] =
+        core::array::from_fn(|j| (TRIM_ROTOR[j] + v[j]).clamp(F_MIN[j], F_MAX[j]) - TRIM_ROTOR[j]);
+    wrench(&sat, &[true; OUT], &[0.0; OUT])
 }
 {%- else %}
 /// The wrench is the command itself.
@@ -176,6 +184,13 @@ fn nominal_loop_tracks_the_reference_model() {
 /// 5·a·T (see above).
 const TRACKING_BOUND: f64 = 5.0 * SHIFT * SAMPLE_TIME;
 
+/// The defaults for the linear plant, which has no motors: the saturation-aware error
+/// would model clipping that this plant does not do.
+const LINEAR: Gains = Gains {
+    saturation_aware: false,
+    ..Gains::DEFAULT
+};
+
 /// With adaptation on and Θ(0) = Θ*, the law reacts to the sampling mismatch but
 /// tracking stays within the same 5·a·T: at 1 kHz, gains 1, the mismatch does not
 /// destabilise it. Measured: under 2·T at a = 1 (quad); 0.3–0.5·a·T at a = 8 (hexa,
@@ -183,7 +198,7 @@ const TRACKING_BOUND: f64 = 5.0 * SHIFT * SAMPLE_TIME;
 #[test]
 fn adaptive_loop_tracks_the_reference_model() {
     for seed in 1..=3 {
-        let worst = tracking_error(Gains::DEFAULT, seed, 30.0);
+        let worst = tracking_error(LINEAR, seed, 30.0);
         assert!(
             worst < TRACKING_BOUND,
             "seed {seed}: |y - y_m| reached {worst}"
@@ -335,7 +350,7 @@ fn step_equals_the_reference_law() {
             theta: g,
             l: g * (rng.unit() + 1.0),
             psi: g * (rng.unit() + 1.0),
-            bound: f64::INFINITY,
+            ..Gains::UNMODIFIED
         };
         let mut c = Controller::with_gains(gains);
         let mut reference = ReferenceLaw::new(gains);
@@ -372,26 +387,98 @@ fn step_equals_the_reference_law() {
     }
 }
 
-/// Projection keeps every estimate within `bound` of its initial value, however
-/// hard the law is driven.
+/// Projection keeps θ_l and Ψ in their boxes (Ψ's diagonal on the side of D_s) and Θᵀ in
+/// its S-ball, however hard the law is driven (radii 0: the estimates stay at Θ(0)).
 #[test]
-fn projection_bounds_the_estimates() {
+fn projection_holds_the_convex_set() {
     let mut rng = Rng(99);
-    let bound = 0.05;
     let mut c = Controller::with_gains(Gains {
-        bound,
-        ..Gains::DEFAULT
+        theta: 50.0,
+        l: 50.0,
+        psi: 50.0,
+        projection: true,
+        ..Gains::UNMODIFIED
     });
     for _ in 0..2000 {
         let x: [f64; N] = core::array::from_fn(|_| 5.0 * rng.unit());
         let r: [f64; M] = core::array::from_fn(|_| 5.0 * rng.unit());
         c.step(&x, &r);
     }
-    let moved = c.theta_t().iter().flatten().zip(THETA_T0.iter().flatten());
-    let worst = moved.map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
-    assert!(worst <= bound, "an estimate left the box: {worst}");
-    assert!(worst > 0.0, "the law must still adapt");
+    let gap = |a: &[f64], b: &[f64]| {
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max)
+    };
+    let tol = 1e-9 * (1.0 + RADII[2]);
+    assert!(gap(c.theta_l().as_flattened(), THETA_L0.as_flattened()) <= RADII[0] + tol);
+    assert!(gap(c.psi().as_flattened(), PSI0.as_flattened()) <= RADII[1] + tol);
+    for i in 0..M {
+        assert!(
+            c.psi()[i][i] * DS[i] >= 0.0,
+            "Psi[{i}][{i}] crossed the sign of D_s"
+        );
+    }
+    let mut n2 = 0.0;
+    for j in 0..P {
+        let x: Vec<f64> = (0..M).map(|i| c.theta_t()[i][j] - THETA_T0[i][j]).collect();
+        n2 += (0..M)
+            .map(|i| x[i] * (0..M).map(|k| S_LDS[i][k] * x[k]).sum::<f64>())
+            .sum::<f64>();
+    }
+    assert!(
+        n2.sqrt() <= RADII[2] + tol,
+        "Theta left its S-ball: {} > {}",
+        n2.sqrt(),
+        RADII[2]
+    );
+    let moved = gap(c.theta_t().as_flattened(), THETA_T0.as_flattened());
+    assert_eq!(
+        moved > 0.0,
+        RADII[2] > 0.0,
+        "the law adapts exactly when the ball is not a point"
+    );
 }
+
+/// The `no_std` square root of the projection agrees with std's.
+#[test]
+fn sqrt_matches_std() {
+    let mut rng = Rng(5);
+    for _ in 0..10_000 {
+        let x = 10f64.powf(300.0 * rng.unit()) * (1.5 + rng.unit());
+        let (got, want) = (sqrt(x), x.sqrt());
+        assert!(
+            (got - want).abs() <= 4.0 * f64::EPSILON * want,
+            "sqrt({x}) = {got}, not {want}"
+        );
+    }
+    assert_eq!(sqrt(0.0), 0.0);
+    assert!(sqrt(-1.0).is_nan() && sqrt(f64::NAN).is_nan());
+}
+{%- if modified %}
+
+/// The random-reference test that makes the unmodified law diverge at gains 3 and 10
+/// (measured on hexa NNPPNP at a = 8: |y − y_m| of metres, then non-finite): with the
+/// robust defaults gains up to 10 stay within the nominal loop's 5·a·T.
+#[test]
+fn robust_defaults_stay_bounded_at_high_gain() {
+    for g in [1.0, 3.0, 10.0] {
+        for seed in 1..=3 {
+            let gains = Gains {
+                theta: g,
+                l: g,
+                psi: g,
+                ..LINEAR
+            };
+            let worst = tracking_error(gains, seed, 30.0);
+            assert!(
+                worst < TRACKING_BOUND,
+                "gain {g}, seed {seed}: |y - y_m| reached {worst}"
+            );
+        }
+    }
+}
+{%- endif %}
 {%- if rotors %}
 
 /// C_a (I − σ) C_d is invertible for every baked pattern (Prop. 4, (9.14)), here
@@ -485,8 +572,9 @@ fn adaptive_loop_recovers_from_a_compensable_failure() {
     for seed in 1..=4 {
         let adaptive = error_after_failure(Gains::DEFAULT, 1, seed, 1000.0, 20.0);
         let frozen = error_after_failure(Gains::ZERO, 1, seed, 1000.0, 20.0);
+        // The dead zone stops adaptation once |ε|/m ≤ d₀: below that the law does not act.
         assert!(
-            adaptive < 0.5 * frozen,
+            adaptive < 0.5 * frozen || adaptive < 2.0 * DEAD_ZONE,
             "seed {seed}: adaptive {adaptive} vs frozen {frozen}"
         );
     }
@@ -494,4 +582,59 @@ fn adaptive_loop_recovers_from_a_compensable_failure() {
 
 /// Lock-in-place values: up to STUCK newtons from the rotor's trim thrust.
 const STUCK: f64 = 0.05;
+
+/// Largest |y − y_m| over random reference steps of `amp` on the plant with the motors'
+/// limits (None when the state leaves |x| < 1e3).
+fn clipped_tracking(gains: Gains, seed: u64, seconds: f64, amp: f64) -> Option<f64> {
+    let mut rng = Rng(seed);
+    let steps = (seconds / SAMPLE_TIME) as usize;
+    let hold = (5.0 / SAMPLE_TIME) as usize;
+    let mut c = Controller::with_gains(gains);
+    let mut model = Reference([[0.0; K]; M]);
+    let mut x = [0.0; N];
+    let mut worst: f64 = 0.0;
+    for r in references(&mut rng, steps, hold) {
+        let r = r.map(|v| amp * v);
+        let (y, y_m) = (output(&x), model.step(&r));
+        let v = c.step(&x, &r);
+        worst = (0..M).map(|i| (y[i] - y_m[i]).abs()).fold(worst, f64::max);
+        x = plant_step(&x, &wrench_clipped(&v));
+        if c.fault() || !x.iter().all(|v| v.abs() < 1e3) {
+            return None;
+        }
+    }
+    Some(worst)
+}
+
+/// Reference steps of 0.3 saturate these motors (thrust limits of the model) several
+/// per cent of the time. The saturation-aware robust law at gain 10 stays bounded and
+/// within the frozen controller's error (the clipped part of the command is no parameter
+/// error, so it does not adapt on it); the unmodified law at gain 10 winds up: measured,
+/// it diverges or doubles the frozen error for some seed (hexa NNPPNP at T/W 2).
+#[test]
+fn saturation_aware_law_does_not_wind_up() {
+    let high = |g: Gains| Gains {
+        theta: 10.0,
+        l: 10.0,
+        psi: 10.0,
+        ..g
+    };
+    let mut wound_up = false;
+    for seed in 1..=3 {
+        let frozen =
+            clipped_tracking(Gains::ZERO, seed, 30.0, 0.3).expect("the frozen loop stays bounded");
+        let robust = clipped_tracking(high(Gains::DEFAULT), seed, 30.0, 0.3);
+        assert!(
+            robust.is_some_and(|e| e <= 1.5 * frozen + TRACKING_BOUND),
+            "seed {seed}: robust {robust:?} vs frozen {frozen}"
+        );
+        let plain = clipped_tracking(high(Gains::UNMODIFIED), seed, 30.0, 0.3);
+        wound_up |= plain.is_none_or(|e| e > 2.0 * frozen);
+    }
+    assert!(
+        wound_up,
+        "the unmodified law never wound up: the test has no teeth here"
+    );
+}
 {%- endif %}
+

@@ -46,11 +46,7 @@ fn reference(name: &str) -> MracReference {
         std::fs::read_to_string(format!("{root}/generated/{name}/Cargo.toml")).expect("Cargo.toml");
     let recorded = Recorded::parse(&cargo).expect("metadata");
     let text = std::fs::read_to_string(format!("{root}/{}", recorded.model)).expect("model file");
-    let g = ReferenceGains {
-        theta: recorded.gamma,
-        l: recorded.gamma,
-        psi: recorded.gamma,
-    };
+    let g = ReferenceGains::defaults(recorded.gamma, &recorded.robust, false);
     MracReference::for_options(&recorded.options(&text, name), g).expect("reference law")
 }
 

@@ -30,6 +30,9 @@ pub struct MracDesign {
     pub shift: Q,
     pub row_degrees: Vec<usize>,
     pub kp: Matrix<Q>,
+    /// c_i of ē = diag(c_i)·ξ_m·h[e] (1, or a^(K − k_i) balanced; [`ebar_scale`]); the
+    /// LDS below is of diag(c_i)·K_p, the gain of that error equation.
+    pub ebar_scale: Vec<Q>,
     /// K_x*ᵀ (M × N), K_r* = K_p⁻¹, k_f* (6.12)–(6.18).
     pub kx_t: Matrix<Q>,
     pub kr: Matrix<Q>,
@@ -88,16 +91,18 @@ impl MracDesign {
 
 /// The design at the envelope condition `condition` (by name).
 pub fn mrac_design(a: &Airframe, condition: &str) -> Result<MracDesign, CodegenError> {
-    mrac_design_with(a, condition, None, &default_shift())
+    mrac_design_with(a, condition, None, &default_shift(), false)
 }
 
 /// The design for G(s)·W_c(s) with W_c = diag(`w`) (7.11), or for G(s) alone,
 /// with ξ_m = diag((s + `shift`)^k_i): the reference model's poles are at −shift.
+/// `balance`: ē scaled by a^(K − k_i) per row (see [`ebar_scale`]).
 pub fn mrac_design_with(
     a: &Airframe,
     condition: &str,
     w: Option<&[RatFn<Q>]>,
     shift: &Q,
+    balance: bool,
 ) -> Result<MracDesign, CodegenError> {
     let reports = analyze_envelope(a).map_err(|e| CodegenError(format!("design: {e}")))?;
     let names: Vec<&str> = reports.iter().map(|r| r.name.as_str()).collect();
@@ -127,7 +132,7 @@ pub fn mrac_design_with(
         let x = left_interactor_with_shift(p.a(), p.b(), p.c(), shift)
             .map_err(|e| CodegenError(format!("condition '{condition}': {e}")))?;
         check_conditions(r, &x, condition)?;
-        return design_from(r, &r.plant, &x, None, condition);
+        return design_from(r, &r.plant, &x, None, condition, balance);
     };
     let fail = |what: String| {
         CodegenError(format!(
@@ -146,7 +151,7 @@ pub fn mrac_design_with(
     if !x.diagonal {
         return Err(fail("xi_m of G(s) W_c(s) is not diagonal".into()));
     }
-    design_from(r, &compensated, &x, Some(realization), condition)
+    design_from(r, &compensated, &x, Some(realization), condition, balance)
 }
 
 /// The MRAC of Ch. 6 needs (A1)–(A4) and, in this first slice, a diagonal ξ_m.
@@ -175,6 +180,7 @@ fn design_from(
     x: &Interactor<Q>,
     compensator: Option<Realization<Q>>,
     condition: &str,
+    balance: bool,
 ) -> Result<MracDesign, CodegenError> {
     let n = sys.states();
     let fail = |what: &str| CodegenError(format!("condition '{condition}': {what}"));
@@ -186,8 +192,12 @@ fn design_from(
     let kf =
         m.kf.clone()
             .ok_or_else(|| fail("k_f* of (6.18) does not exist"))?;
+    let scale = ebar_scale(&x.shift, &x.row_degrees, balance);
+    let scaled = Matrix::from_fn(x.kp.rows(), x.kp.cols(), |i, j| {
+        scale[i].clone() * x.kp[(i, j)].clone()
+    });
     let ones = vec![Q::one(); x.kp.rows()];
-    let l = lds(&x.kp, &ones).map_err(|e| fail(&format!("LDS decomposition: {e}")))?;
+    let l = lds(&scaled, &ones).map_err(|e| fail(&format!("LDS decomposition: {e}")))?;
     let monic = (0..x.kp.rows())
         .all(|i| x.xi[(i, i)] == crate::discrete::chain_denominator(&x.shift, x.row_degrees[i]));
     if !monic {
@@ -207,6 +217,7 @@ fn design_from(
         shift: x.shift.clone(),
         row_degrees: x.row_degrees.clone(),
         kp: x.kp.clone(),
+        ebar_scale: scale,
         kx_t: m.kx_t,
         kr: m.kr,
         kf,
@@ -216,6 +227,25 @@ fn design_from(
         trim_inputs: r.trim_inputs.clone(),
         trim_state: trim_state(r),
     })
+}
+
+/// The scale c_i of each row of the filtered error ē = diag(c_i)·ξ_m(s)h(s)[e]: 1, or
+/// with `balance` a^(K − k_i). ξ_m,ii·h = (s + a)^(k_i − K) has DC gain a^(k_i − K), so
+/// unscaled a row of low relative degree (z, ψ: k_i = 2 < K = 4, a = 8) carries its
+/// tracking error 64 times smaller into ε than the lateral rows: it adapts that much
+/// slower and a dead zone on |ε|/m lets it keep 64 times the error. Scaling row i by
+/// c_i > 0 multiplies (7.44) by diag(c_i) on the left: the same error model with the
+/// gain diag(c_i)·K_p, whose leading principal minors have K_p's signs (D_s unchanged);
+/// its LDS gives Ψ* and θ_i*. Exact.
+pub fn ebar_scale(shift: &Q, row_degrees: &[usize], balance: bool) -> Vec<Q> {
+    let k = row_degrees.iter().copied().max().unwrap_or(0);
+    row_degrees
+        .iter()
+        .map(|&ki| {
+            let power = if balance { k - ki } else { 0 };
+            (0..power).fold(Q::one(), |p, _| p * shift.clone())
+        })
+        .collect()
 }
 
 /// x_o = (position 0, trim velocity, attitude, rates 0) in the state order of (3.10).

@@ -5,10 +5,11 @@
 use crate::design::MracDesign;
 use crate::literal::{float, fnv1a64, nearest_f64};
 use crate::render::{Constant, LibRs, Source, Value, mrac_constants, render_scheme, usize_const};
+use crate::robust::Robust;
 use crate::{CodegenError, Options};
 use rotorproof_airframe::Airframe;
 use rotorproof_failures::{Pattern, analyze, default_max_failures, distributor};
-use rotorproof_field::{Field, Q23};
+use rotorproof_field::{Field, OrderedField, Q, Q23};
 use rotorproof_matrix::Matrix;
 
 /// What the distributed crate bakes in beyond the MRAC design, exact.
@@ -22,11 +23,20 @@ pub struct DistributedDesign {
     pub covered: Vec<Pattern>,
     /// Compensable patterns for which it is singular: the distributor cannot serve them.
     pub uncovered: Vec<Pattern>,
+    /// Each rotor's thrust range from the model (`None`: no upper limit).
+    pub f_min: Vec<Q>,
+    pub f_max: Vec<Option<Q>>,
 }
 
 impl DistributedDesign {
     pub fn rotors(&self) -> usize {
         self.ca.cols()
+    }
+
+    /// Whether the crate's estimation error uses the clipped thrusts: asked for, and no
+    /// W_c sits between the command and the rotors.
+    pub fn saturation_aware(&self, r: &Robust) -> bool {
+        r.saturation_aware && self.mrac.compensator.is_none()
     }
 
     /// TRIM_ROTOR = C_d·u_o: the rotor thrusts that produce the trim wrench.
@@ -81,6 +91,8 @@ pub fn distributed_design(
         cd,
         covered,
         uncovered,
+        f_min: a.rotors.iter().map(|r| r.f_min.clone()).collect(),
+        f_max: a.rotors.iter().map(|r| r.f_max.clone()).collect(),
     })
 }
 
@@ -108,9 +120,18 @@ pub fn distributed_constants(
     t: f64,
     basis: &[f64],
     gamma: f64,
+    robust: &Robust,
 ) -> Vec<Constant> {
     let nr = d.rotors();
-    let mut c = mrac_constants(&d.mrac, src, t, basis, gamma);
+    let mut c = mrac_constants(
+        &d.mrac,
+        src,
+        t,
+        basis,
+        gamma,
+        robust,
+        d.saturation_aware(robust),
+    );
     c.push(usize_const(
         "NR",
         "Rotors: the length of the command v = C_d u_c.",
@@ -149,7 +170,42 @@ pub fn distributed_constants(
         exact: None,
     });
     c.push(patterns_constant(d, src));
+    c.extend(range_constants(d, src));
     c
+}
+
+/// F_MIN, F_MAX: each rotor's thrust range from the model (f64::MAX: no limit).
+fn range_constants(d: &DistributedDesign, src: &Source<'_>) -> Vec<Constant> {
+    let nr = d.rotors();
+    let list = |v: Vec<f64>| Value::List(v.into_iter().map(|x| Value::Leaf(float(x))).collect());
+    let lo = d.f_min.iter().map(Q::to_f64).collect();
+    let hi = d
+        .f_max
+        .iter()
+        .map(|f| f.as_ref().map_or(f64::MAX, Q::to_f64))
+        .collect();
+    let doc = |what: &str| {
+        vec![
+            format!("{what} thrust of each rotor in N (exact, rounded; f64::MAX: no limit)."),
+            src.line("the model's rotors"),
+        ]
+    };
+    vec![
+        Constant {
+            name: "F_MIN".into(),
+            doc: doc("Least"),
+            ty: format!("[f64; {nr}]"),
+            value: list(lo),
+            exact: None,
+        },
+        Constant {
+            name: "F_MAX".into(),
+            doc: doc("Largest"),
+            ty: format!("[f64; {nr}]"),
+            value: list(hi),
+            exact: None,
+        },
+    ]
 }
 
 /// The compensable patterns C_d serves, as rotor masks: what the tests fail.
@@ -197,7 +253,14 @@ pub(crate) fn generate(
         hash: fnv1a64(o.model_text),
         condition: o.condition,
     };
-    let constants = distributed_constants(&d, &source, o.sample_time, o.basis_frequencies, o.gamma);
+    let constants = distributed_constants(
+        &d,
+        &source,
+        o.sample_time,
+        o.basis_frequencies,
+        o.gamma,
+        &o.robust,
+    );
     let lib = LibRs {
         banner: "",
         model: o.model_path,

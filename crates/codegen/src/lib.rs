@@ -21,6 +21,7 @@ mod literal;
 mod metadata;
 mod reference;
 mod render;
+pub mod robust;
 
 pub use design::{MracDesign, mrac_design};
 pub use discrete::{Realization, lag_chain, zoh};
@@ -32,12 +33,13 @@ pub use failure::{
 pub use literal::{fnv1a64, nearest_f64, rust_f64};
 pub use metadata::{Recorded, parse_patterns};
 pub use reference::{
-    LawRates, LawSignals, MracReference, ReferenceGains, ReferenceStep, law_rates,
+    Deviations, LawRates, LawSignals, MracReference, ReferenceGains, ReferenceStep, law_rates,
 };
 pub use render::{
-    BASIS_MAX_LEN, BASIS_RANGE, Constant, GAMMA_MAX, Options, POLE_LIMIT, SAMPLE_TIME_RANGE,
-    Source, Value, generate, generated_banner, mrac_constants,
+    BASIS_MAX_LEN, BASIS_RANGE, Constant, GAMMA_MAX, Options, POLE_LIMIT, ROBUST_MAX,
+    SAMPLE_TIME_RANGE, Source, Value, generate, generated_banner, mrac_constants,
 };
+pub use robust::Robust;
 
 use std::fmt;
 

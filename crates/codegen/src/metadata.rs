@@ -3,6 +3,7 @@
 //! and the reference-law tests regenerate and rebuild from exactly this. The
 //! manifest is read with the `toml` crate; this module only maps the table's keys.
 
+use crate::robust::Robust;
 use crate::{CodegenError, Options, Scheme};
 use rotorproof_field::Q;
 
@@ -18,6 +19,8 @@ pub struct Recorded {
     pub shift: Q,
     pub compensator: bool,
     pub gamma: f64,
+    /// The robust modifications; a crate without the key predates them: the dissertation's law.
+    pub robust: Robust,
 }
 
 /// `"{},{1},{1,4}"` → `[[], [1], [1, 4]]`: rotor numbers from 1, as `verify` prints them.
@@ -57,6 +60,30 @@ pub fn parse_patterns(s: &str) -> Result<Vec<Vec<usize>>, String> {
         return Err(bad("no pattern given".into()));
     }
     Ok(out)
+}
+
+/// The `robust` table: every key required (a generated crate writes them all).
+fn robust(v: &toml::Value) -> Result<Robust, CodegenError> {
+    let bad = |k: &str, why: &str| CodegenError(format!("metadata: robust.{k} {why}"));
+    let t = v.as_table().ok_or_else(|| bad("", "is not a table"))?;
+    let num = |k: &str| match t.get(k) {
+        Some(toml::Value::Float(x)) => Ok(*x),
+        Some(toml::Value::Integer(i)) => Ok(*i as f64),
+        Some(_) => Err(bad(k, "is not a number")),
+        None => Err(bad(k, "is missing")),
+    };
+    let flag = |k: &str| match t.get(k) {
+        Some(toml::Value::Boolean(b)) => Ok(*b),
+        Some(_) => Err(bad(k, "is not a boolean")),
+        None => Err(bad(k, "is missing")),
+    };
+    Ok(Robust {
+        dead_zone: num("dead_zone")?,
+        sigma: num("sigma")?,
+        radius: num("radius")?,
+        balance: flag("balance")?,
+        saturation_aware: flag("saturation_aware")?,
+    })
 }
 
 impl Recorded {
@@ -127,6 +154,10 @@ impl Recorded {
                 _ => false,
             },
             gamma: field("gamma").map_or(Ok(1.0), |g| number("gamma", g))?,
+            robust: match field("robust") {
+                None => Robust::DISSERTATION,
+                Some(v) => robust(v)?,
+            },
         })
     }
 
@@ -140,6 +171,7 @@ impl Recorded {
         o.shift = self.shift.clone();
         o.compensator = self.compensator;
         o.gamma = self.gamma;
+        o.robust = self.robust;
         o
     }
 }

@@ -8,6 +8,7 @@
 use crate::design::MracDesign;
 use crate::distributed::distributed_design;
 use crate::render::{Bank, bank};
+use crate::robust::Robust;
 use crate::{CodegenError, Options, Scheme};
 use nalgebra::{DMatrix, DVector};
 use rotorproof_airframe::parse_model;
@@ -49,12 +50,58 @@ pub(crate) fn dense(m: &Matrix<Q>) -> DMatrix<f64> {
 /// A discrete MIMO system (Ad, Bd, C, D): W_c after the zero-order hold.
 type Discrete = (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>, DMatrix<f64>);
 
-/// Adaptation gains γ_θ, γ_l, γ_ψ (the generated crate's `Gains`, without projection).
+/// Adaptation gains γ_θ, γ_l, γ_ψ and the robust modifications: the generated crate's
+/// `Gains`, field for field.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ReferenceGains {
     pub theta: f64,
     pub l: f64,
     pub psi: f64,
+    pub dead_zone: f64,
+    pub sigma: f64,
+    pub projection: bool,
+    pub saturation_aware: bool,
+}
+
+impl ReferenceGains {
+    /// The gradient law with one gain γ for all three laws, unmodified (`Gains::UNMODIFIED`).
+    pub fn uniform(g: f64) -> ReferenceGains {
+        ReferenceGains {
+            theta: g,
+            l: g,
+            psi: g,
+            dead_zone: 0.0,
+            sigma: 0.0,
+            projection: false,
+            saturation_aware: false,
+        }
+    }
+
+    /// A crate's `Gains::DEFAULT`: γ and the modifications of its options (`aware`: its
+    /// `SATURATION_AWARE`).
+    pub fn defaults(gamma: f64, r: &Robust, aware: bool) -> ReferenceGains {
+        ReferenceGains {
+            dead_zone: r.dead_zone,
+            sigma: r.sigma,
+            projection: r.radius > 0.0,
+            saturation_aware: aware,
+            ..ReferenceGains::uniform(gamma)
+        }
+    }
+
+    /// `Gains::ZERO`: nothing adapts.
+    pub fn zero() -> ReferenceGains {
+        ReferenceGains::uniform(0.0)
+    }
+}
+
+/// The rotors' trim thrusts, ranges and C_a, for the saturation-aware estimation error.
+#[derive(Clone, Debug)]
+struct Ranges {
+    trim: Vec<f64>,
+    lo: Vec<f64>,
+    hi: Vec<f64>,
+    ca: DMatrix<f64>,
 }
 
 /// The law with its state, in dynamic matrices.
@@ -82,6 +129,13 @@ pub struct MracReference {
     /// W_c and its state, when the design has one.
     compensator: Option<Discrete>,
     comp_z: DVector<f64>,
+    /// The initial estimates, S and the projection radii of the robust modifications.
+    theta_t0: DMatrix<f64>,
+    theta_l0: DMatrix<f64>,
+    psi0: DMatrix<f64>,
+    s: DMatrix<f64>,
+    radii: [f64; 3],
+    ranges: Option<Ranges>,
 }
 
 /// What one step produced: the command the crate returns and the virtual u.
@@ -100,6 +154,7 @@ impl MracReference {
         basis: &[f64],
         distributor: Option<DMatrix<f64>>,
         gains: ReferenceGains,
+        radius: f64,
     ) -> MracReference {
         let (k, m) = (d.kmax(), d.outputs());
         let p = d.regressor_states() + m + 2 * basis.len() + 1;
@@ -107,8 +162,14 @@ impl MracReference {
             let (ad, bd) = crate::discrete::zoh(&r.a, &r.b, t);
             (ad, bd, dense(&r.c), dense(&r.d))
         });
-        let ebar_orders: Vec<usize> = d.row_degrees.iter().map(|ki| k - ki).collect();
         let zeros = |count: usize| vec![DVector::zeros(k); count];
+        let (theta_t0, theta_l0, psi0, s) = (
+            dense(&d.theta_t0(2 * basis.len())),
+            dense(&d.theta0()),
+            dense(&d.psi0()),
+            dense(&d.s),
+        );
+        let radii = crate::robust::radii(radius, &theta_l0, &psi0, &theta_t0, &s);
         MracReference {
             gains,
             c: dense(d.plant.c()),
@@ -122,11 +183,17 @@ impl MracReference {
             basis: basis.to_vec(),
             t,
             steps: 0,
-            theta_t: dense(&d.theta_t0(2 * basis.len())),
-            theta_l: dense(&d.theta0()),
-            psi: dense(&d.psi0()),
+            theta_t: theta_t0.clone(),
+            theta_l: theta_l0.clone(),
+            psi: psi0.clone(),
+            theta_t0,
+            theta_l0,
+            psi0,
+            s,
+            radii,
+            ranges: None,
             reference: filters(&bank(&d.shift, &d.row_degrees, k, t)),
-            ebar: filters(&bank(&d.shift, &ebar_orders, k, t)),
+            ebar: filters(&crate::render::ebar_bank(d, t)),
             h: filters(&bank(&d.shift, &[k], k, t)).remove(0),
             ref_z: zeros(m),
             ebar_z: zeros(m),
@@ -152,17 +219,38 @@ impl MracReference {
                 o.basis_frequencies,
                 None,
                 gains,
+                o.robust.radius,
             )),
             Scheme::Distributed => {
                 let d = distributed_design(&a, o)?;
-                let cd = DMatrix::from_fn(d.cd.rows(), d.cd.cols(), |i, j| d.cd[(i, j)].to_f64());
-                Ok(MracReference::new(
+                let cd = DMatrix::from_fn(d.cd.rows(), d.cd.cols(), |i, j| {
+                    crate::literal::nearest_f64(&d.cd[(i, j)])
+                });
+                let mut law = MracReference::new(
                     &d.mrac,
                     o.sample_time,
                     o.basis_frequencies,
                     Some(cd),
                     gains,
-                ))
+                    o.robust.radius,
+                );
+                law.ranges = d.mrac.compensator.is_none().then(|| Ranges {
+                    trim: d
+                        .trim_rotor()
+                        .iter()
+                        .map(crate::literal::nearest_f64)
+                        .collect(),
+                    lo: d.f_min.iter().map(Q::to_f64).collect(),
+                    hi: d
+                        .f_max
+                        .iter()
+                        .map(|f| f.as_ref().map_or(f64::MAX, Q::to_f64))
+                        .collect(),
+                    ca: DMatrix::from_fn(d.ca.rows(), d.ca.cols(), |i, j| {
+                        crate::literal::nearest_f64(&d.ca[(i, j)])
+                    }),
+                });
+                Ok(law)
             }
             Scheme::Failure => Err(CodegenError(
                 "the reference law covers the mrac and distributed schemes".into(),
@@ -218,14 +306,6 @@ impl MracReference {
             (0..omega.len()).map(|j| self.h.step(&mut self.zeta_z[j], omega[j])),
         );
         let u = &self.theta_t * &omega;
-        let h_u = DVector::from_iterator(m, (0..m).map(|i| self.h.step(&mut self.hu_z[i], u[i])));
-        let xi = &self.theta_t * &zeta - h_u;
-        let eps = &e_bar + &self.theta_l * &e_bar + &self.psi * &xi;
-        let eta2: f64 = (1..m)
-            .map(|i| (0..i).map(|j| e_bar[j] * e_bar[j]).sum::<f64>())
-            .sum();
-        let m2 = 1.0 + zeta.norm_squared() + xi.norm_squared() + eta2;
-        self.adapt(&eps, &e_bar, &zeta, &xi, m2);
         let applied = match &self.compensator {
             Some((ad, bd, c, d)) => {
                 let y = c * &self.comp_z + d * &u;
@@ -238,13 +318,38 @@ impl MracReference {
             Some(cd) => (cd * &applied).as_slice().to_vec(),
             None => applied.as_slice().to_vec(),
         };
+        let delivered = self.delivered(&u, &command);
+        let h_u = DVector::from_iterator(
+            m,
+            (0..m).map(|i| self.h.step(&mut self.hu_z[i], delivered[i])),
+        );
+        let xi = &self.theta_t * &zeta - h_u;
+        let eps = &e_bar + &self.theta_l * &e_bar + &self.psi * &xi;
+        let eta2: f64 = (1..m)
+            .map(|i| (0..i).map(|j| e_bar[j] * e_bar[j]).sum::<f64>())
+            .sum();
+        let m2 = 1.0 + zeta.norm_squared() + xi.norm_squared() + eta2;
+        self.adapt(&eps, &e_bar, &zeta, &xi, m2);
         ReferenceStep {
             command,
             u: u.as_slice().to_vec(),
         }
     }
 
-    /// One explicit Euler step of the continuous-time law [`law_rates`].
+    /// The virtual command the rotors deliver: u + C_a·(v_sat − v), v_sat the rotor
+    /// command clipped to the thrust ranges (u itself unless saturation-aware).
+    fn delivered(&self, u: &DVector<f64>, v: &[f64]) -> DVector<f64> {
+        let Some(r) = self.ranges.as_ref().filter(|_| self.gains.saturation_aware) else {
+            return u.clone();
+        };
+        let cut = DVector::from_iterator(
+            v.len(),
+            (0..v.len()).map(|j| (r.trim[j] + v[j]).clamp(r.lo[j], r.hi[j]) - r.trim[j] - v[j]),
+        );
+        u + &r.ca * cut
+    }
+
+    /// One explicit Euler step of the continuous-time law [`law_rates`], then the projection.
     fn adapt(
         &mut self,
         eps: &DVector<f64>,
@@ -253,21 +358,45 @@ impl MracReference {
         xi: &DVector<f64>,
         m2: f64,
     ) {
-        let r = law_rates(
-            &self.ds,
-            self.gains,
-            &LawSignals {
-                eps,
-                e_bar,
-                zeta,
-                xi,
-                m2,
-            },
-        );
+        let dev = Deviations {
+            theta_l: &self.theta_l - &self.theta_l0,
+            psi: &self.psi - &self.psi0,
+            theta_t: &self.theta_t - &self.theta_t0,
+        };
+        let dist2 = [
+            dev.theta_l.norm_squared(),
+            dev.psi.norm_squared(),
+            crate::robust::s_norm(&dev.theta_t, &self.s).powi(2),
+        ];
+        let sigma = std::array::from_fn(|b| {
+            crate::robust::switching_sigma(self.gains.sigma, dist2[b], self.radii[b] / 2.0)
+        });
+        let signals = LawSignals {
+            eps,
+            e_bar,
+            zeta,
+            xi,
+            m2,
+        };
+        let r = law_rates(&self.ds, self.gains, &signals, Some((&dev, sigma)));
         self.theta_l += r.theta_l * self.t;
         self.theta_t += r.theta_t * self.t;
         self.psi += r.psi * self.t;
+        if self.gains.projection {
+            let [rl, rp, rt] = self.radii;
+            crate::robust::project_box(&mut self.theta_l, &self.theta_l0, rl, None);
+            crate::robust::project_box(&mut self.psi, &self.psi0, rp, Some(&self.ds));
+            crate::robust::project_s_ball(&mut self.theta_t, &self.theta_t0, &self.s, rt);
+        }
     }
+}
+
+/// Estimates minus their initial values: θ_l − θ_l(0), Ψ − Ψ(0), Θᵀ − Θᵀ(0).
+#[derive(Clone, Debug)]
+pub struct Deviations {
+    pub theta_l: DMatrix<f64>,
+    pub psi: DMatrix<f64>,
+    pub theta_t: DMatrix<f64>,
 }
 
 /// The signals the adaptive law reads at one instant.
@@ -282,7 +411,9 @@ pub struct LawSignals<'a> {
 
 /// d/dt of the estimates, the continuous-time law the crates integrate:
 /// (7.55) θ̇_i = −γ_l ε_i η_i / m² (the strictly lower triangle, η_i = (ē_1 … ē_{i−1}));
-/// (7.56) Θ̇ᵀ = −γ_θ D_s ε ζᵀ / m²; (7.57) Ψ̇ = −γ_ψ ε ξᵀ / m² (= (9.45)–(9.47)).
+/// (7.56) Θ̇ᵀ = −γ_θ D_s ε ζᵀ / m²; (7.57) Ψ̇ = −γ_ψ ε ξᵀ / m² (= (9.45)–(9.47)); the
+/// gradient terms scaled by the dead-zone factor, and with `leak` = (x − x(0), σ_s per
+/// block θ_l, Ψ, Θᵀ) each block also −γ·σ_s·(x − x(0)) (crates/codegen/src/robust.rs).
 #[derive(Clone, Debug, PartialEq)]
 pub struct LawRates {
     pub theta_l: DMatrix<f64>,
@@ -290,14 +421,26 @@ pub struct LawRates {
     pub psi: DMatrix<f64>,
 }
 
-pub fn law_rates(ds: &DVector<f64>, g: ReferenceGains, s: &LawSignals<'_>) -> LawRates {
+pub fn law_rates(
+    ds: &DVector<f64>,
+    g: ReferenceGains,
+    s: &LawSignals<'_>,
+    leak: Option<(&Deviations, [f64; 3])>,
+) -> LawRates {
+    let f = crate::robust::dead_zone_factor(s.eps.norm_squared(), s.m2, g.dead_zone) / s.m2;
     let mut lower = s.eps * s.e_bar.transpose();
     lower.fill_upper_triangle(0.0, 0);
     let ds_eps =
         DVector::from_iterator(s.eps.len(), s.eps.iter().zip(ds.iter()).map(|(e, d)| e * d));
-    LawRates {
-        theta_l: lower * (-g.l / s.m2),
-        theta_t: ds_eps * s.zeta.transpose() * (-g.theta / s.m2),
-        psi: s.eps * s.xi.transpose() * (-g.psi / s.m2),
+    let mut r = LawRates {
+        theta_l: lower * (-g.l * f),
+        theta_t: ds_eps * s.zeta.transpose() * (-g.theta * f),
+        psi: s.eps * s.xi.transpose() * (-g.psi * f),
+    };
+    if let Some((dev, [sl, sp, st])) = leak {
+        r.theta_l -= &dev.theta_l * (g.l * sl);
+        r.psi -= &dev.psi * (g.psi * sp);
+        r.theta_t -= &dev.theta_t * (g.theta * st);
     }
+    r
 }

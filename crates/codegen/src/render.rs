@@ -3,6 +3,7 @@
 use crate::design::MracDesign;
 use crate::discrete::{lag_chain, zoh};
 use crate::literal::{float, fnv1a64, rust_f64};
+use crate::robust::Robust;
 use crate::{CodegenError, Scheme};
 use askama::Template;
 use nalgebra::DMatrix;
@@ -42,6 +43,8 @@ pub struct Options<'a> {
     /// The default adaptation gains γ baked into `Gains::DEFAULT` (the text leaves
     /// them free; 1 unless `--gamma`).
     pub gamma: f64,
+    /// The robust modifications baked as the defaults (`--law`, `--dead-zone`, …).
+    pub robust: Robust,
 }
 
 impl<'a> Options<'a> {
@@ -53,7 +56,13 @@ impl<'a> Options<'a> {
         let w = self
             .compensator
             .then(rotorproof_design::thrust_lag_compensator);
-        crate::design::mrac_design_with(a, self.condition, w.as_deref(), &self.shift)
+        crate::design::mrac_design_with(
+            a,
+            self.condition,
+            w.as_deref(),
+            &self.shift,
+            self.robust.balance && self.scheme != Scheme::Failure,
+        )
     }
 
     /// The defaults of `rotorproof generate`: condition "hover", 1 kHz.
@@ -75,6 +84,7 @@ impl<'a> Options<'a> {
             shift: Q::from(1),
             compensator: false,
             gamma: 1.0,
+            robust: Robust::DEFAULT,
         }
     }
 }
@@ -86,6 +96,8 @@ pub const SAMPLE_TIME_RANGE: (f64, f64) = (1e-6, 1.0);
 pub const POLE_LIMIT: i64 = 1000;
 /// `--gamma` lies in [0, GAMMA_MAX].
 pub const GAMMA_MAX: f64 = 1e6;
+/// `--dead-zone`, `--sigma`, `--radius` lie in [0, these].
+pub const ROBUST_MAX: (f64, f64, f64) = (1.0, 100.0, 1e6);
 /// Each `--basis` frequency lies in this range, rad/s.
 pub const BASIS_RANGE: (f64, f64) = (1e-3, 1e4);
 /// At most this many `--basis` frequencies.
@@ -116,6 +128,16 @@ fn check_options(o: &Options<'_>) -> Result<(), CodegenError> {
     }
     if !(0.0..=GAMMA_MAX).contains(&o.gamma) {
         return bad("--gamma", format!("[0, {GAMMA_MAX:e}]"), float(o.gamma));
+    }
+    let r = &o.robust;
+    for (flag, v, hi) in [
+        ("--dead-zone", r.dead_zone, ROBUST_MAX.0),
+        ("--sigma", r.sigma, ROBUST_MAX.1),
+        ("--radius", r.radius, ROBUST_MAX.2),
+    ] {
+        if !(0.0..=hi).contains(&v) {
+            return bad(flag, format!("[0, {hi}]"), float(v));
+        }
     }
     let (w_lo, w_hi) = BASIS_RANGE;
     if let Some(w) = o
@@ -296,6 +318,8 @@ pub fn generate(o: &Options<'_>) -> Result<Vec<(String, String)>, CodegenError> 
         o.sample_time,
         o.basis_frequencies,
         o.gamma,
+        &o.robust,
+        false,
     );
     let lib = LibRs {
         banner: "",
@@ -305,6 +329,18 @@ pub fn generate(o: &Options<'_>) -> Result<Vec<(String, String)>, CodegenError> 
         compensator: design.compensator.is_some(),
     };
     render_scheme(o, &constants, &source, lib)
+}
+
+/// The `robust` metadata key: an inline TOML table.
+fn robust_table(r: &Robust) -> String {
+    format!(
+        "{{ dead_zone = {}, sigma = {}, radius = {}, balance = {}, saturation_aware = {} }}",
+        float(r.dead_zone),
+        float(r.sigma),
+        float(r.radius),
+        r.balance,
+        r.saturation_aware
+    )
 }
 
 /// What every doc comment names.
@@ -331,6 +367,8 @@ pub fn mrac_constants(
     t: f64,
     basis: &[f64],
     gamma: f64,
+    robust: &Robust,
+    aware: bool,
 ) -> Vec<Constant> {
     let (n, m, k, nb, nc) = (
         d.states(),
@@ -407,6 +445,7 @@ pub fn mrac_constants(
     c.extend(filter_constants(d, src, t));
     c.extend(estimate_constants(d, src, nb));
     c.extend(gain_constants(src, gamma));
+    c.extend(robust_constants(d, src, nb, robust, aware));
     c
 }
 
@@ -643,6 +682,20 @@ pub(crate) fn bank(shift: &Q, orders: &[usize], kmax: usize, t: f64) -> Bank {
     b
 }
 
+/// ē's bank: diag(c_i)·ξ_m·h = diag(c_i/(s + a)^(K − k_i)), the output rows scaled by the
+/// design's exact c_i.
+pub(crate) fn ebar_bank(d: &MracDesign, t: f64) -> Bank {
+    let k = d.kmax();
+    let orders: Vec<usize> = d.row_degrees.iter().map(|ki| k - ki).collect();
+    let mut b = bank(&d.shift, &orders, k, t);
+    for (i, c) in d.ebar_scale.iter().enumerate() {
+        let f = c.to_f64();
+        b.cd[i].iter_mut().for_each(|v| *v *= f);
+        b.dd[i] = b.dd[i].clone() * c.clone();
+    }
+    b
+}
+
 pub(crate) fn bank_constants(
     prefix: &str,
     what: &str,
@@ -700,8 +753,7 @@ pub(crate) fn bank_constants(
 pub(crate) fn filter_constants(d: &MracDesign, src: &Source<'_>, t: f64) -> Vec<Constant> {
     let k = d.kmax();
     let refm = bank(&d.shift, &d.row_degrees, k, t);
-    let ebar_orders: Vec<usize> = d.row_degrees.iter().map(|ki| k - ki).collect();
-    let ebar = bank(&d.shift, &ebar_orders, k, t);
+    let ebar = ebar_bank(d, t);
     let h = bank(&d.shift, &[k], k, t);
     let mut c = bank_constants(
         "REF",
@@ -712,7 +764,7 @@ pub(crate) fn filter_constants(d: &MracDesign, src: &Source<'_>, t: f64) -> Vec<
     );
     c.extend(bank_constants(
         "EBAR",
-        "xi_m(s) h(s) = diag(1/(s + a)^(K - k_i)), f_h = (s + a)^K",
+        "diag(c_i) xi_m(s) h(s) = diag(c_i/(s + a)^(K - k_i)), f_h = (s + a)^K, c_i = 1 or balanced a^(K - k_i)",
         "eqs. (7.47)-(7.48)",
         &ebar,
         src,
@@ -748,7 +800,7 @@ pub(crate) fn unbank(mut c: Constant) -> Constant {
 
 pub(crate) fn estimate_constants(d: &MracDesign, src: &Source<'_>, nb: usize) -> Vec<Constant> {
     let ds_doc = vec![
-        "D_s of K_p = L_s D_s S with gamma_k = 1: sign(Delta_k / Delta_(k-1)).".into(),
+        "D_s of K_p = L_s D_s S: sign(Delta_k / Delta_(k-1)) gamma_k, gamma_k = 1 or, balanced, a^(K - k_i).".into(),
         src.line("eq. (7.43)"),
     ];
     vec![
@@ -765,6 +817,58 @@ pub(crate) fn estimate_constants(d: &MracDesign, src: &Source<'_>, nb: usize) ->
         exact_matrix("THETA_L0", vec!["theta_i(0): Theta_0* = L_s^-1 - I (strictly lower triangular), exact, rounded.".into(), src.line("eq. (7.45)")], &d.theta0()),
         exact_matrix("PSI0", vec!["Psi(0) = Psi* = D_s S, exact, rounded.".into(), src.line("eqs. (7.51), (7.57)")], &d.psi0()),
         Constant { name: "DS".into(), doc: ds_doc, ty: format!("[f64; {}]", d.ds.len()), value: row_value(&d.ds), exact: Some(d.ds.clone()) },
+    ]
+}
+
+/// DEAD_ZONE, SIGMA, RADII, S_LDS and SATURATION_AWARE: the robust modifications of the
+/// crate doc (crates/codegen/src/robust.rs states the arguments).
+pub(crate) fn robust_constants(
+    d: &MracDesign,
+    src: &Source<'_>,
+    nb: usize,
+    r: &Robust,
+    aware: bool,
+) -> Vec<Constant> {
+    let dense = crate::reference::dense;
+    let s = dense(&d.s);
+    let radii = crate::robust::radii(
+        r.radius,
+        &dense(&d.theta0()),
+        &dense(&d.psi0()),
+        &dense(&d.theta_t0(nb)),
+        &s,
+    );
+    let line = |what: &str| {
+        vec![
+            what.to_string(),
+            src.line("Ioannou & Sun, Robust Adaptive Control, 8.5"),
+        ]
+    };
+    vec![
+        scalar("DEAD_ZONE", line("d_0 of the dead zone on |epsilon|/m (generator option `--dead-zone`; 0: none)."), float(r.dead_zone), None),
+        scalar("SIGMA", line("sigma_0 of the switching sigma-modification (generator option `--sigma`; 0: none)."), float(r.sigma), None),
+        Constant {
+            name: "RADII".into(),
+            doc: vec![
+                "Projection radii R of theta_l, Psi (boxes, half-widths) and Theta^T (S-ball): `--radius` times".into(),
+                "max(1, largest |entry| of theta_l(0), Psi(0) / ||Theta^T(0)||_S); all 0: no projection; M_0 = R/2.".into(),
+                src.line("Ioannou & Sun, Robust Adaptive Control, 8.5"),
+            ],
+            ty: "[f64; 3]".into(),
+            value: Value::List(radii.iter().map(|v| Value::Leaf(float(*v))).collect()),
+            exact: None,
+        },
+        exact_matrix("S_LDS", vec!["S of K_p = L_s D_s S (symmetric positive definite): the metric of Theta in V (7.59), exact, rounded.".into(), src.line("eqs. (7.42), (7.59)")], &d.s),
+        Constant {
+            name: "SATURATION_AWARE".into(),
+            doc: vec![
+                "The estimation error uses the delivered thrusts clip(TRIM_ROTOR + v, F_MIN, F_MAX) (rotor".into(),
+                "commands with a thrust limit and no W_c only): xi = Theta^T zeta - h[C_a v_sat].".into(),
+            ],
+            ty: "bool".into(),
+            value: Value::Leaf(aware.to_string()),
+            exact: None,
+        },
     ]
 }
 
@@ -823,6 +927,8 @@ struct ClosedLoopRs<'a> {
     lib: &'a str,
     rotors: bool,
     compensator: bool,
+    /// The crate's defaults modify the dissertation's law.
+    modified: bool,
 }
 
 #[derive(Template)]
@@ -830,6 +936,7 @@ struct ClosedLoopRs<'a> {
 struct CargoToml<'a> {
     banner: &'a str,
     gamma: String,
+    robust: String,
     pole: String,
     compensator: bool,
     scheme: &'a str,
@@ -943,11 +1050,11 @@ pub(crate) fn render_scheme(
     let (rs, hashline, lib, hash, basis) = (&c.rs, &c.hashline, &c.lib, &c.hash, &c.basis);
     let err = template_error;
     let files = vec![
-        ("Cargo.toml", CargoToml { banner: hashline, gamma: float(o.gamma), pole: o.shift.to_string(), compensator: o.compensator, scheme: o.scheme.name(), description: description(o.scheme), basis, crate_name: o.crate_name, model: o.model_path, condition: o.condition, sample_time: &float(o.sample_time) }.render().map_err(err)?),
+        ("Cargo.toml", CargoToml { banner: hashline, gamma: float(o.gamma), robust: robust_table(&o.robust), pole: o.shift.to_string(), compensator: o.compensator, scheme: o.scheme.name(), description: description(o.scheme), basis, crate_name: o.crate_name, model: o.model_path, condition: o.condition, sample_time: &float(o.sample_time) }.render().map_err(err)?),
         ("README.md", Readme { banner: hashline, what: if lib_rs.rotors { "The MRAC of Ch. 9 behind the control distributor C_d, with the failure-signal basis in the regressor," } else { "The state-feedback output-tracking MRAC of Ch. 6–7" }, crate_name: o.crate_name, model: o.model_path, condition: o.condition, hash }.render().map_err(err)?),
         ("src/constants.rs", c.constants_rs.clone()),
         ("src/lib.rs", LibRs { banner: rs, ..lib_rs }.render().map_err(err)?),
-        ("tests/closed_loop.rs", ClosedLoopRs { banner: rs, lib, rotors: lib_rs.rotors, compensator: lib_rs.compensator }.render().map_err(err)?),
+        ("tests/closed_loop.rs", ClosedLoopRs { banner: rs, lib, rotors: lib_rs.rotors, compensator: lib_rs.compensator, modified: o.robust.dead_zone > 0.0 || o.robust.sigma > 0.0 || o.robust.radius > 0.0 }.render().map_err(err)?),
     ];
     Ok(finish(files))
 }

@@ -36,7 +36,15 @@ fn constants() -> &'static [Constant] {
             hash: fnv1a64(model_text()),
             condition: "hover",
         };
-        mrac_constants(&d, &src, 0.001, &[], 1.0)
+        mrac_constants(
+            &d,
+            &src,
+            0.001,
+            &[],
+            1.0,
+            &rotorproof_codegen::Robust::DEFAULT,
+            false,
+        )
     })
 }
 

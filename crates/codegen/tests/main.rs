@@ -6,3 +6,4 @@ mod failure_lyapunov;
 mod generate;
 mod mrac_lyapunov;
 mod reference_law;
+mod robust_lyapunov;

@@ -15,7 +15,7 @@ use rotorproof_field::{OrderedField, Q};
 use rotorproof_matrix::Matrix;
 use std::sync::OnceLock;
 
-fn design(model: &str, pole: i64) -> MracDesign {
+pub(crate) fn design(model: &str, pole: i64) -> MracDesign {
     let text = std::fs::read_to_string(format!("{}/../../{model}", env!("CARGO_MANIFEST_DIR")))
         .expect("model");
     let mut o = Options::new(model, &text, Scheme::Mrac, "x");
@@ -46,7 +46,7 @@ fn positive_definite(s: &Matrix<Q>) -> bool {
         })
 }
 
-fn dense(m: &Matrix<Q>) -> DMatrix<f64> {
+pub(crate) fn dense(m: &Matrix<Q>) -> DMatrix<f64> {
     DMatrix::from_fn(m.rows(), m.cols(), |i, j| m[(i, j)].to_f64())
 }
 
@@ -89,6 +89,7 @@ fn v_dot(
             xi: &xi,
             m2,
         },
+        None,
     );
     // The true parameters are constant, so d/dt of an error is the estimate's rate.
     let v = (lower.component_mul(&r.theta_l)).sum() / g.l
@@ -123,7 +124,7 @@ proptest! {
         hexa in any::<bool>(),
     ) {
         let d = if hexa { hexa_design() } else { quad_design() };
-        let gains = ReferenceGains { theta: g.0, l: g.1, psi: g.2 };
+        let gains = ReferenceGains { theta: g.0, l: g.1, psi: g.2, ..ReferenceGains::uniform(1.0) };
         let (v, want) = v_dot(d, gains, &errs, &sig, 1.0);
         prop_assert!(v <= 1e-12, "V̇ = {v} > 0");
         prop_assert!((v - want).abs() <= 1e-9 * (1.0 + want.abs()), "V̇ = {v}, −εᵀε/m² = {want}");
@@ -134,11 +135,7 @@ proptest! {
 #[test]
 fn a_wrong_sign_of_ds_is_caught() {
     let d = design("models/quad-x.json", 1);
-    let g = ReferenceGains {
-        theta: 1.0,
-        l: 1.0,
-        psi: 1.0,
-    };
+    let g = ReferenceGains::uniform(1.0);
     let errs: Vec<f64> = (0..4 * 4 * 2 + 4 * 17)
         .map(|k| {
             if k >= 32 {

@@ -39,6 +39,16 @@ fn all_close<'a>(
 /// Gains (γ_θ, γ_l, γ_ψ), then per step a state and a reference.
 type Run = ((f64, f64, f64), Vec<(Vec<f64>, Vec<f64>)>);
 
+/// The robust modifications: dead zone, σ, projection, saturation-aware error.
+fn modifications() -> impl Strategy<Value = (f64, f64, bool, bool)> {
+    (
+        prop_oneof![Just(0.0), 0.0..0.01f64],
+        prop_oneof![Just(0.0), 0.0..2.0f64],
+        any::<bool>(),
+        any::<bool>(),
+    )
+}
+
 /// Inputs for one run: gains, then per step a state and a reference in [-1, 1].
 fn runs(n: usize, m: usize) -> impl Strategy<Value = Run> {
     let gains = (0.0..50.0f64, 0.0..50.0f64, 0.0..50.0f64);
@@ -54,11 +64,11 @@ macro_rules! agrees_with_reference {
         proptest! {
             #![proptest_config(ProptestConfig::with_cases(24))]
             #[test]
-            fn $test(((gt, gl, gp), steps) in runs($krate::constants::N, $krate::constants::M)) {
+            fn $test(((gt, gl, gp), steps) in runs($krate::constants::N, $krate::constants::M), (dz, sigma, projection, freeze) in modifications()) {
                 use $krate::constants::{M, N};
-                let gains = $krate::Gains { theta: gt, l: gl, psi: gp, bound: f64::INFINITY };
+                let gains = $krate::Gains { theta: gt, l: gl, psi: gp, dead_zone: dz, sigma, projection, saturation_aware: freeze };
                 let mut c = $krate::Controller::with_gains(gains);
-                let mut r = reference($name, ReferenceGains { theta: gt, l: gl, psi: gp });
+                let mut r = reference($name, ReferenceGains { theta: gt, l: gl, psi: gp, dead_zone: dz, sigma, projection, saturation_aware: freeze });
                 for (k, (x, y)) in steps.iter().enumerate() {
                     let (x, y): ([f64; N], [f64; M]) = (x.clone().try_into().unwrap(), y.clone().try_into().unwrap());
                     let got = c.step(&x, &y);
@@ -91,12 +101,7 @@ agrees_with_reference!(
 /// The reference is not trivially equal: a different gain gives different estimates.
 #[test]
 fn reference_adapts() {
-    let g = ReferenceGains {
-        theta: 10.0,
-        l: 10.0,
-        psi: 10.0,
-    };
-    let mut r = reference("quad-x-mrac", g);
+    let mut r = reference("quad-x-mrac", ReferenceGains::uniform(10.0));
     let before = r.theta_t().clone();
     for _ in 0..50 {
         r.step(&[0.3; 12], &[0.5; 4]);

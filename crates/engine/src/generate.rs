@@ -2,6 +2,7 @@
 //! request's `out` directory (the engine writes the files; the report lists them).
 
 use crate::{EngineError, Outcome, Progress};
+use rotorproof_codegen::robust::Law;
 use rotorproof_codegen::{Options, Scheme};
 use rotorproof_field::{Q, quote};
 use serde::Serialize;
@@ -29,6 +30,11 @@ pub struct GenerateRequest {
     pub compensator: bool,
     /// The default adaptation gains.
     pub gamma: Option<f64>,
+    /// mrac, distributed: the preset of the robust modifications, and overrides of it.
+    pub law: Law,
+    pub dead_zone: Option<f64>,
+    pub sigma: Option<f64>,
+    pub radius: Option<f64>,
 }
 
 /// The files written.
@@ -66,6 +72,16 @@ pub fn generate(
     o.compensator = args.compensator;
     if let Some(g) = args.gamma {
         o.gamma = g;
+    }
+    o.robust = args.law.preset();
+    if let Some(v) = args.dead_zone {
+        o.robust.dead_zone = v;
+    }
+    if let Some(v) = args.sigma {
+        o.robust.sigma = v;
+    }
+    if let Some(v) = args.radius {
+        o.robust.radius = v;
     }
     progress.begin("deriving the controller", 1);
     let files = rotorproof_codegen::generate(&o).map_err(EngineError::input)?;

@@ -220,7 +220,7 @@ pub const REF_CD: [[f64; 4]; 4] = [
 #[rustfmt::skip]
 pub const REF_DD: [f64; 4] = [0.0, 0.0, 0.0, 0.0];
 
-/// Ad of xi_m(s) h(s) = diag(1/(s + a)^(K - k_i)), f_h = (s + a)^K, one chain of first-order lags per channel, padded to order K,
+/// Ad of diag(c_i) xi_m(s) h(s) = diag(c_i/(s + a)^(K - k_i)), f_h = (s + a)^K, c_i = 1 or balanced a^(K - k_i), one chain of first-order lags per channel, padded to order K,
 /// discretised by zero-order hold at SAMPLE_TIME (nalgebra's f64 exponential of the exact realisation).
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", eqs. (7.47)-(7.48).
 #[rustfmt::skip]
@@ -251,7 +251,7 @@ pub const EBAR_AD: [[[f64; 4]; 4]; 4] = [
     ],
 ];
 
-/// Bd of xi_m(s) h(s) = diag(1/(s + a)^(K - k_i)), f_h = (s + a)^K, one chain of first-order lags per channel, padded to order K,
+/// Bd of diag(c_i) xi_m(s) h(s) = diag(c_i/(s + a)^(K - k_i)), f_h = (s + a)^K, c_i = 1 or balanced a^(K - k_i), one chain of first-order lags per channel, padded to order K,
 /// discretised by zero-order hold at SAMPLE_TIME (nalgebra's f64 exponential of the exact realisation).
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", eqs. (7.47)-(7.48).
 #[rustfmt::skip]
@@ -262,7 +262,7 @@ pub const EBAR_BD: [[f64; 4]; 4] = [
     [0.0009995001666250082, 4.996667916333403e-7, 0.0, 0.0],
 ];
 
-/// C (exact) of xi_m(s) h(s) = diag(1/(s + a)^(K - k_i)), f_h = (s + a)^K, one chain of first-order lags per channel, padded to order K,
+/// C (exact) of diag(c_i) xi_m(s) h(s) = diag(c_i/(s + a)^(K - k_i)), f_h = (s + a)^K, c_i = 1 or balanced a^(K - k_i), one chain of first-order lags per channel, padded to order K,
 /// discretised by zero-order hold at SAMPLE_TIME (nalgebra's f64 exponential of the exact realisation).
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", eqs. (7.47)-(7.48).
 #[rustfmt::skip]
@@ -273,7 +273,7 @@ pub const EBAR_CD: [[f64; 4]; 4] = [
     [0.0, 1.0, 0.0, 0.0],
 ];
 
-/// D (exact) of xi_m(s) h(s) = diag(1/(s + a)^(K - k_i)), f_h = (s + a)^K, one chain of first-order lags per channel, padded to order K,
+/// D (exact) of diag(c_i) xi_m(s) h(s) = diag(c_i/(s + a)^(K - k_i)), f_h = (s + a)^K, c_i = 1 or balanced a^(K - k_i), one chain of first-order lags per channel, padded to order K,
 /// discretised by zero-order hold at SAMPLE_TIME (nalgebra's f64 exponential of the exact realisation).
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", eqs. (7.47)-(7.48).
 #[rustfmt::skip]
@@ -348,7 +348,7 @@ pub const PSI0: [[f64; 4]; 4] = [
     [0.0, 0.0, 0.0, 111.11111111111111],
 ];
 
-/// D_s of K_p = L_s D_s S with gamma_k = 1: sign(Delta_k / Delta_(k-1)).
+/// D_s of K_p = L_s D_s S: sign(Delta_k / Delta_(k-1)) gamma_k, gamma_k = 1 or, balanced, a^(K - k_i).
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", eq. (7.43).
 #[rustfmt::skip]
 pub const DS: [f64; 4] = [1.0, -1.0, 1.0, 1.0];
@@ -364,3 +364,31 @@ pub const GAMMA_L: f64 = 1.0;
 /// Gamma = GAMMA_PSI I, gain of the Psi law: the text leaves it free; generator option `--gamma` (default 1).
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", eq. (7.57).
 pub const GAMMA_PSI: f64 = 1.0;
+
+/// d_0 of the dead zone on |epsilon|/m (generator option `--dead-zone`; 0: none).
+/// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", Ioannou & Sun, Robust Adaptive Control, 8.5.
+pub const DEAD_ZONE: f64 = 0.001;
+
+/// sigma_0 of the switching sigma-modification (generator option `--sigma`; 0: none).
+/// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", Ioannou & Sun, Robust Adaptive Control, 8.5.
+pub const SIGMA: f64 = 0.1;
+
+/// Projection radii R of theta_l, Psi (boxes, half-widths) and Theta^T (S-ball): `--radius` times
+/// max(1, largest |entry| of theta_l(0), Psi(0) / ||Theta^T(0)||_S); all 0: no projection; M_0 = R/2.
+/// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", Ioannou & Sun, Robust Adaptive Control, 8.5.
+#[rustfmt::skip]
+pub const RADII: [f64; 3] = [4.0, 7840.0, 14.929947962116353];
+
+/// S of K_p = L_s D_s S (symmetric positive definite): the metric of Theta in V (7.59), exact, rounded.
+/// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", eqs. (7.42), (7.59).
+#[rustfmt::skip]
+pub const S_LDS: [[f64; 4]; 4] = [
+    [0.5, 0.0, 0.0, 0.0],
+    [0.0, 1960.0, 0.0, 0.0],
+    [0.0, 0.0, 1960.0, 0.0],
+    [0.0, 0.0, 0.0, 111.11111111111111],
+];
+
+/// The estimation error uses the delivered thrusts clip(TRIM_ROTOR + v, F_MIN, F_MAX) (rotor
+/// commands with a thrust limit and no W_c only): xi = Theta^T zeta - h[C_a v_sat].
+pub const SATURATION_AWARE: bool = false;

@@ -16,8 +16,31 @@
 //! - ε = ē + [0, θ_iᵀη_i] + Ψξ (7.51), m² = 1 + ζᵀζ + ξᵀξ + Σ η_iᵀη_i (7.58);
 //! - explicit Euler for (7.55)–(7.57) = (9.45)–(9.47): θ_i ← θ_i − T·γ_l·ε_i·η_i/m²,
 //!   Θᵀ ← Θᵀ − T·γ_θ·D_s·ε·ζᵀ/m², Ψ ← Ψ − T·γ_ψ·ε·ξᵀ/m²;
-//! - projection (off by default, `Gains::bound` = ∞, which reproduces the laws above):
-//!   every estimate is clamped to within `bound` of its initial value.
+//! - the robust modifications (each a field of `Gains`; `Gains::UNMODIFIED` is the
+//!   dissertation's gradient law above; this crate's defaults are in `Gains::DEFAULT`):
+//!   - dead zone: the three gradient terms are scaled by f = max(0, 1 − d₀²m²/|ε|²), so
+//!     nothing adapts while |ε|/m ≤ d₀ (`DEAD_ZONE`). With ε = ε* + d, d a bounded
+//!     modelling error (sampling, the nonlinear plant, noise), V̇ = −f·εᵀ(ε − d)/m² ≤ 0
+//!     whenever |d|/m ≤ d₀: V of (7.59) never increases;
+//!   - switching σ-modification: each block x ∈ {θ_l, Ψ, Θᵀ} also moves by
+//!     −T·γ·σ_s·(x − x₀), σ_s = σ₀·clamp(‖x − x₀‖²/M₀² − 1, 0, 1) (`SIGMA`, M₀ = R/2 of
+//!     the block, Θᵀ in the S-norm of V). For M₀ ≥ ‖x* − x₀‖ the leakage never increases V,
+//!     and outside √2·M₀ it makes V decrease against any bounded d: the estimates are
+//!     ultimately bounded;
+//!   - projection: after the step, θ_l and Ψ are clamped to boxes of half-width R around
+//!     their initial values, Ψ's diagonal kept on the side of D_s (Ψ* = D_s·S with S ≻ 0
+//!     has sign(ψ*_ii) = sign(d_i): the sign the law relies on), and Θᵀ is scaled back
+//!     onto the S-ball ‖Θᵀ − Θᵀ(0)‖_S ≤ R (`RADII`). Each is the orthogonal projection,
+//!     in V's metric, onto a convex set; if the set holds the true parameters, it never
+//!     increases V;
+//!   - saturation-aware estimation error: ξ = Θᵀζ − h[u_d] with the virtual command the
+//!     rotors deliver, u_d = u + C_a·(v_sat − v), v_sat the rotor command clipped to
+//!     [`F_MIN`, `F_MAX`] (rotor-commanding crates without W_c). The plant is driven by
+//!     u_d, so (7.54) holds exactly while saturated: the clipped part of the command is
+//!     not read as a parameter error and the law does not wind up.
+//!
+//! The arguments for Θᵀ use the design's S; under a failure S* differs and the margins
+//! M₀, R must cover √κ(S*S⁻¹)·‖Θ* − Θ₀‖_S (stated, not checked at run time).
 //!
 //! Simplified (documented): f_h(s) = (s + a)^K with the interactor's own a, so
 //! ξ_m(s)h(s) = diag(1/(s + a)^(K − k_i)); every filter (W_m, ξ_m h, h) is a chain
@@ -31,39 +54,57 @@
 pub mod constants;
 
 use constants::{
-    BASIS_COS_T, BASIS_SIN_T, DS, EBAR_AD, EBAR_BD, EBAR_CD, EBAR_DD, GAMMA_L, GAMMA_PSI,
-    GAMMA_THETA, H_AD, H_BD, H_CD, H_DD, K, M, N, NC, NF, P, PLANT_C, PSI0, R_SCALE, REF_AD,
-    REF_BD, REF_CD, REF_DD, SAMPLE_TIME, THETA_L0, THETA_T0,
+    BASIS_COS_T, BASIS_SIN_T, DEAD_ZONE, DS, EBAR_AD, EBAR_BD, EBAR_CD, EBAR_DD, GAMMA_L,
+    GAMMA_PSI, GAMMA_THETA, H_AD, H_BD, H_CD, H_DD, K, M, N, NC, NF, P, PLANT_C, PSI0, R_SCALE,
+    RADII, REF_AD, REF_BD, REF_CD, REF_DD, S_LDS, SAMPLE_TIME, SATURATION_AWARE, SIGMA, THETA_L0,
+    THETA_T0,
 };
 
 /// Commands `step` returns: the wrench deviation (F_z, T_x, T_y, T_z).
 pub const OUT: usize = M;
 
-/// Adaptation gains γ_θ, γ_l, γ_ψ of (7.55)–(7.57); all zero freezes the estimates.
-/// `bound` is the projection: every estimate stays within `bound` of its initial
-/// value (∞, the default, is the dissertation's law without projection).
+/// Adaptation gains γ_θ, γ_l, γ_ψ of (7.55)–(7.57) (all zero freezes the estimates)
+/// and the robust modifications (see the crate doc).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Gains {
     pub theta: f64,
     pub l: f64,
     pub psi: f64,
-    pub bound: f64,
+    /// d₀ of the dead zone on |ε|/m (0: none).
+    pub dead_zone: f64,
+    /// σ₀ of the switching σ-modification (0: none).
+    pub sigma: f64,
+    /// Project onto the convex set of radii `RADII` (which keeps the signs of D_s).
+    pub projection: bool,
+    /// The estimation error uses the delivered (clipped) rotor thrusts.
+    pub saturation_aware: bool,
 }
 
 impl Gains {
-    /// The generated defaults `GAMMA_THETA`, `GAMMA_L`, `GAMMA_PSI`.
+    /// The generated defaults: `GAMMA_*` and the modifications the crate was generated with.
     pub const DEFAULT: Gains = Gains {
         theta: GAMMA_THETA,
         l: GAMMA_L,
         psi: GAMMA_PSI,
-        bound: f64::INFINITY,
+        dead_zone: DEAD_ZONE,
+        sigma: SIGMA,
+        projection: RADII[0] > 0.0,
+        saturation_aware: SATURATION_AWARE,
+    };
+    /// The dissertation's gradient law (7.55)–(7.57) with the generated gains, unmodified.
+    pub const UNMODIFIED: Gains = Gains {
+        dead_zone: 0.0,
+        sigma: 0.0,
+        projection: false,
+        saturation_aware: false,
+        ..Gains::DEFAULT
     };
     /// No adaptation: the nominal controller (6.12) with Θ(0).
     pub const ZERO: Gains = Gains {
         theta: 0.0,
         l: 0.0,
         psi: 0.0,
-        bound: f64::INFINITY,
+        ..Gains::UNMODIFIED
     };
 }
 
@@ -223,7 +264,14 @@ impl Controller {
         let e_bar = bank_step(&EBAR_AD, &EBAR_BD, &EBAR_CD, &EBAR_DD, &mut self.ebar_z, &e);
         let zeta = h_step(&mut self.zeta_z, &omega);
         let u = mat_vec(&self.theta_t, &omega);
-        let h_u = h_step(&mut self.hu_z, &u);
+        let applied = compensate(&mut self.comp_z, &u);
+        let out = command(&applied);
+        let delivered = if self.gains.saturation_aware {
+            delivered(&u, &out)
+        } else {
+            u
+        };
+        let h_u = h_step(&mut self.hu_z, &delivered);
         let xi = sub(&mat_vec(&self.theta_t, &zeta), &h_u);
         let epsilon = add(
             &add(&e_bar, &mat_vec(&self.theta_l, &e_bar)),
@@ -231,7 +279,6 @@ impl Controller {
         );
         let m2 = 1.0 + dot(&zeta, &zeta) + dot(&xi, &xi) + eta_norm2(&e_bar);
         self.adapt(&epsilon, &e_bar, &zeta, &xi, m2);
-        let applied = compensate(&mut self.comp_z, &u);
         self.signals = Signals {
             omega,
             u,
@@ -244,10 +291,11 @@ impl Controller {
             zeta,
             m2,
         };
-        command(&applied)
+        out
     }
 
-    /// Explicit Euler steps of (7.55)–(7.57).
+    /// Explicit Euler steps of (7.55)–(7.57) with the dead zone and the σ leakage, then
+    /// the projection.
     fn adapt(
         &mut self,
         epsilon: &[f64; M],
@@ -256,7 +304,9 @@ impl Controller {
         xi: &[f64; M],
         m2: f64,
     ) {
-        let (step, g) = (SAMPLE_TIME / m2, self.gains);
+        let g = self.gains;
+        let step = SAMPLE_TIME * dead_zone_factor(dot(epsilon, epsilon), m2, g.dead_zone) / m2;
+        let [s_l, s_p, s_t] = self.leakage().map(|s| SAMPLE_TIME * s);
         let rows = (self.theta_l.iter_mut().zip(&THETA_L0))
             .zip(self.theta_t.iter_mut().zip(&THETA_T0))
             .zip(self.psi.iter_mut().zip(&PSI0));
@@ -265,13 +315,55 @@ impl Controller {
         {
             // η_i holds ē_j for j < i only: θ_i stays strictly lower triangular.
             for ((l, l0), eb) in l_row.iter_mut().zip(l0).zip(e_bar).take(i) {
-                *l = project(*l - step * g.l * eps * eb, *l0, g.bound);
+                *l -= g.l * (step * eps * eb + s_l * (*l - l0));
             }
             for ((t, t0), z) in t_row.iter_mut().zip(t0).zip(zeta) {
-                *t = project(*t - step * g.theta * ds * eps * z, *t0, g.bound);
+                *t -= g.theta * (step * ds * eps * z + s_t * (*t - t0));
             }
             for ((p, p0), x) in p_row.iter_mut().zip(p0).zip(xi) {
-                *p = project(*p - step * g.psi * eps * x, *p0, g.bound);
+                *p -= g.psi * (step * eps * x + s_p * (*p - p0));
+            }
+        }
+        if g.projection {
+            self.project();
+        }
+    }
+
+    /// σ_s of θ_l, Ψ and Θᵀ at the current estimates (M₀ = R/2; fixed σ without radii).
+    fn leakage(&self) -> [f64; 3] {
+        let d = [
+            dist2(&self.theta_l, &THETA_L0),
+            dist2(&self.psi, &PSI0),
+            s_dist2(&self.theta_t),
+        ];
+        core::array::from_fn(|b| switching_sigma(self.gains.sigma, d[b], RADII[b] / 2.0))
+    }
+
+    /// Onto the convex set: θ_l and Ψ boxes (Ψ's diagonal on the side of D_s), Θᵀ the S-ball.
+    fn project(&mut self) {
+        for (row, row0) in self.theta_l.iter_mut().zip(&THETA_L0) {
+            for (v, v0) in row.iter_mut().zip(row0) {
+                *v = v.clamp(v0 - RADII[0], v0 + RADII[0]);
+            }
+        }
+        for (i, (row, row0)) in self.psi.iter_mut().zip(&PSI0).enumerate() {
+            for (j, (v, v0)) in row.iter_mut().zip(row0).enumerate() {
+                let (mut lo, mut hi) = (v0 - RADII[1], v0 + RADII[1]);
+                if i == j && DS[i] > 0.0 {
+                    lo = lo.max(0.0);
+                } else if i == j {
+                    hi = hi.min(0.0);
+                }
+                *v = v.clamp(lo, hi);
+            }
+        }
+        let n2 = s_dist2(&self.theta_t);
+        if n2 > RADII[2] * RADII[2] {
+            let k = RADII[2] / sqrt(n2);
+            for (row, row0) in self.theta_t.iter_mut().zip(&THETA_T0) {
+                for (v, v0) in row.iter_mut().zip(row0) {
+                    *v = v0 + (*v - v0) * k;
+                }
             }
         }
     }
@@ -306,18 +398,70 @@ fn regressor(x: &[f64; N], xc: &[f64; NC], r: &[f64; M], basis: &[[f64; 2]; NF])
 fn compensate(_z: &mut [f64; NC], u_c: &[f64; M]) -> [f64; M] {
     *u_c
 }
+/// A wrench crate does not know the rotors (the plant clips): u is what it knows.
+fn delivered(u: &[f64; M], _v: &[f64; OUT]) -> [f64; M] {
+    *u
+}
+
 /// The virtual command is the wrench deviation itself.
 fn command(u: &[f64; M]) -> [f64; OUT] {
     *u
 }
 
-/// Projection: `v` clamped to [v0 − bound, v0 + bound] (`bound` = ∞: unchanged).
-fn project(v: f64, v0: f64, bound: f64) -> f64 {
-    if bound.is_finite() {
-        v.clamp(v0 - bound, v0 + bound)
+/// The dead-zone factor max(0, 1 − d₀²m²/|ε|²) (1 without a dead zone).
+fn dead_zone_factor(eps2: f64, m2: f64, d0: f64) -> f64 {
+    let inside = d0 * d0 * m2;
+    if d0 <= 0.0 {
+        1.0
+    } else if eps2 > inside {
+        1.0 - inside / eps2
     } else {
-        v
+        0.0
     }
+}
+
+/// σ₀·clamp(‖x − x₀‖²/M₀² − 1, 0, 1); M₀ = 0: the fixed σ₀.
+fn switching_sigma(sigma: f64, dist2: f64, m0: f64) -> f64 {
+    if sigma <= 0.0 {
+        0.0
+    } else if m0 <= 0.0 {
+        sigma
+    } else {
+        sigma * (dist2 / (m0 * m0) - 1.0).clamp(0.0, 1.0)
+    }
+}
+
+/// ‖x − x₀‖² (Frobenius).
+fn dist2<const R: usize, const C: usize>(x: &[[f64; C]; R], x0: &[[f64; C]; R]) -> f64 {
+    let d = x.iter().flatten().zip(x0.iter().flatten());
+    d.map(|(a, b)| (a - b) * (a - b)).sum()
+}
+
+/// ‖Θᵀ − Θᵀ(0)‖²_S = tr(Xᵀ S X), X = Θᵀ − Θᵀ(0): the metric of Θ in V (7.59).
+fn s_dist2(theta_t: &[[f64; P]; M]) -> f64 {
+    let mut sum = 0.0;
+    for j in 0..P {
+        let x: [f64; M] = core::array::from_fn(|i| theta_t[i][j] - THETA_T0[i][j]);
+        sum += dot(&x, &mat_vec(&S_LDS, &x));
+    }
+    sum
+}
+
+/// √x by Newton's method from a power-of-two guess (`no_std` has no `f64::sqrt`):
+/// within an ulp or two for positive finite x, which is all the projection's scale needs.
+pub fn sqrt(x: f64) -> f64 {
+    if x.is_nan() || x < 0.0 {
+        return f64::NAN;
+    }
+    if x == 0.0 || x.is_infinite() {
+        return x;
+    }
+    // Halving the exponent gives a guess within a factor of 2.
+    let mut y = f64::from_bits(((x.to_bits() >> 1) + (1023u64 << 51)) & !(1u64 << 63));
+    for _ in 0..6 {
+        y = 0.5 * (y + x / y);
+    }
+    y
 }
 
 /// Σ_{i=2..M} η_iᵀη_i: ē_j (0-based) appears in η_i for the M − 1 − j rows below it.

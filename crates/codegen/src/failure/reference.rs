@@ -50,7 +50,6 @@ impl FailureReference {
         let m = &d.mrac;
         let (k, mo, nr) = (m.kmax(), m.outputs(), d.rotors());
         let (p, q) = (m.states() + mo, 1 + 2 * basis.len());
-        let ebar_orders: Vec<usize> = m.row_degrees.iter().map(|ki| k - ki).collect();
         let zeros = |count: usize| vec![DVector::zeros(k); count];
         let mut chi = DVector::zeros(d.patterns.len());
         chi[0] = 1.0;
@@ -73,7 +72,7 @@ impl FailureReference {
             lambda: DVector::from_element(nr, 1.0),
             upsilon: DMatrix::zeros(nr, q),
             reference: filters(&bank(&m.shift, &m.row_degrees, k, t)),
-            ebar: filters(&bank(&m.shift, &ebar_orders, k, t)),
+            ebar: filters(&crate::render::ebar_bank(m, t)),
             h: filters(&bank(&m.shift, &[k], k, t)).remove(0),
             // W_m, ξ_m h (per output), then h of ω, θ and v.
             states: vec![zeros(mo), zeros(mo), zeros(p), zeros(q), zeros(nr)],
