@@ -525,6 +525,14 @@ struct SimulateCli {
     /// Simulate even when a failed set is not compensable
     #[arg(long)]
     allow_noncompensable: bool,
+    /// The controller: a linked crate's package name or a generated crate's directory
+    /// [default: the scenario's `controller`]
+    #[arg(long, value_name = "CRATE", value_parser = text)]
+    controller: Option<String>,
+    /// Fly the engine's reference law rebuilt from the crate's recorded options, even when
+    /// the crate is linked
+    #[arg(long)]
+    reference_law: bool,
 }
 
 // ---------------------------------------------------------------------------------------
@@ -775,6 +783,8 @@ fn into_command(sub: Sub) -> Result<Command, Shell> {
             out: s.out,
             horizon: s.horizon,
             allow_noncompensable: s.allow_noncompensable,
+            controller: s.controller,
+            reference_law: s.reference_law,
         }),
         Sub::Audit => Command::Audit,
         Sub::Import(ImportArgs {

@@ -4,7 +4,7 @@
 mod plot;
 
 use crate::report::fit;
-use rotorproof_engine::SimulateReport;
+use rotorproof_engine::{SimulateReport, SimulateSummary};
 use rotorproof_sim::{Metrics, Scenario};
 use std::path::Path;
 
@@ -17,18 +17,24 @@ pub fn plot(out: &Path, r: &SimulateReport) -> Result<(), String> {
 pub fn table(r: &SimulateReport, out: &Path) -> String {
     fit(&metrics_table(
         &r.scenario,
+        &r.summary,
         &r.adaptive.metrics,
         &r.baseline.metrics,
-        r.summary.accepted,
         out,
     ))
 }
 
-fn metrics_table(s: &Scenario, a: &Metrics, b: &Metrics, accepted: bool, out: &Path) -> String {
+fn metrics_table(
+    s: &Scenario,
+    summary: &SimulateSummary,
+    a: &Metrics,
+    b: &Metrics,
+    out: &Path,
+) -> String {
     let fmt4 = |v: &[f64; 4]| v.iter().map(|x| format!("{x:>10.4}")).collect::<String>();
     let mut t = format!(
-        "scenario: {}\n  controller {}, {} s, plant step {} s\n",
-        s.name, s.controller, s.horizon, s.plant_step
+        "scenario: {}\n  controller {}, {} s, plant step {} s\n  flown: {}\n",
+        s.name, summary.controller, s.horizon, s.plant_step, summary.flown
     );
     t += &format!(
         "{:<26}{:>10}{:>10}{:>10}{:>10}\n",
@@ -65,7 +71,7 @@ fn metrics_table(s: &Scenario, a: &Metrics, b: &Metrics, accepted: bool, out: &P
     );
     t += &format!(
         "acceptance (adaptive): {}\n",
-        if accepted { "passed" } else { "FAILED" }
+        if summary.accepted { "passed" } else { "FAILED" }
     );
     t += &format!(
         "wrote in {}: summary.json, adaptive.csv, baseline.csv, plot.svg, plot.png\n",

@@ -10,6 +10,9 @@ use rotorproof_field::Q;
 #[derive(Clone, Debug, PartialEq)]
 pub struct Recorded {
     pub model: String,
+    /// FNV-1a of the model text ([`crate::fnv1a64`]); `None` in crates generated
+    /// before the key was written.
+    pub model_hash: Option<u64>,
     pub scheme: Scheme,
     pub condition: String,
     pub sample_time: f64,
@@ -105,8 +108,19 @@ impl Recorded {
             Some(_) => None,
         }
         .ok_or_else(|| CodegenError("metadata: 'pole' is not exact".into()))?;
+        let model_hash = match field("model_hash") {
+            None => None,
+            Some(v) => Some(
+                v.as_str()
+                    .and_then(|h| u64::from_str_radix(h, 16).ok())
+                    .ok_or_else(|| {
+                        CodegenError("metadata: 'model_hash' is not hexadecimal".into())
+                    })?,
+            ),
+        };
         Ok(Recorded {
             model: text("model")?,
+            model_hash,
             scheme: Scheme::parse(&text("scheme")?)?,
             condition: text("condition")?,
             sample_time: number("sample_time", need("sample_time")?)?,
@@ -165,10 +179,11 @@ mod tests {
         assert_eq!(r.condition, "hover");
         assert_eq!(r.sample_time, 0.001);
         assert!(r.basis.is_empty() && r.patterns.is_none() && !r.compensator);
+        assert_eq!(r.model_hash, None);
         assert_eq!((r.shift, r.gamma), (Q::from(1), 1.0));
         let r = parse(
             "model = \"m.json\"\nscheme = \"failure\"\ncondition = \"hover\"\nsample_time = 1\n\
-             patterns = \"{},{1},{1,4}\"\nbasis = [1.0, 2]\npole = \"5/2\"\ncompensator = true\ngamma = 0.5\n",
+             model_hash = \"38f2f7ff4bf5fab4\"\npatterns = \"{},{1},{1,4}\"\nbasis = [1.0, 2]\npole = \"5/2\"\ncompensator = true\ngamma = 0.5\n",
         )
         .unwrap();
         assert_eq!(r.sample_time, 1.0);
@@ -177,6 +192,7 @@ mod tests {
         assert_eq!(r.shift, Q::new(5, 2));
         assert!(r.compensator);
         assert_eq!(r.gamma, 0.5);
+        assert_eq!(r.model_hash, Some(0x38f2_f7ff_4bf5_fab4));
     }
 
     #[test]
@@ -198,6 +214,10 @@ mod tests {
             "metadata: 'basis' is not a number"
         );
         assert_eq!(with("pole = \"1.5.2\""), "metadata: 'pole' is not exact");
+        assert_eq!(
+            with("model_hash = \"0xfg\""),
+            "metadata: 'model_hash' is not hexadecimal"
+        );
         assert!(
             with("patterns = \"{0}\"").starts_with("metadata: patterns: '0' is not a rotor number")
         );

@@ -82,6 +82,8 @@ pub struct MracReference {
     /// W_c and its state, when the design has one.
     compensator: Option<Discrete>,
     comp_z: DVector<f64>,
+    /// y_m of the last step (zero before the first), for the simulator's error.
+    y_m: Vec<f64>,
 }
 
 /// What one step produced: the command the crate returns and the virtual u.
@@ -134,6 +136,7 @@ impl MracReference {
             hu_z: zeros(m),
             compensator,
             comp_z: DVector::zeros(d.compensator_states()),
+            y_m: vec![0.0; m],
         }
     }
 
@@ -179,6 +182,14 @@ impl MracReference {
     pub fn psi(&self) -> &DMatrix<f64> {
         &self.psi
     }
+    /// The reference model's output y_m = W_m[r] of the last step.
+    pub fn y_m(&self) -> &[f64] {
+        &self.y_m
+    }
+    /// The same law and state with other adaptation gains (the baseline: zero).
+    pub fn with_gains(self, gains: ReferenceGains) -> MracReference {
+        MracReference { gains, ..self }
+    }
 
     /// ω = [x; r; β(kT); 1] (6.20), (9.28).
     fn regressor(&mut self, x: &[f64], r: &[f64]) -> DVector<f64> {
@@ -212,6 +223,7 @@ impl MracReference {
         for i in 0..m {
             let y_m = self.reference[i].step(&mut self.ref_z[i], r[i]);
             e_bar[i] = self.ebar[i].step(&mut self.ebar_z[i], y[i] - y_m);
+            self.y_m[i] = y_m;
         }
         let zeta = DVector::from_iterator(
             omega.len(),

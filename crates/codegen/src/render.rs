@@ -837,6 +837,7 @@ struct CargoToml<'a> {
     basis: &'a str,
     crate_name: &'a str,
     model: &'a str,
+    model_hash: &'a str,
     condition: &'a str,
     sample_time: &'a str,
 }
@@ -943,7 +944,7 @@ pub(crate) fn render_scheme(
     let (rs, hashline, lib, hash, basis) = (&c.rs, &c.hashline, &c.lib, &c.hash, &c.basis);
     let err = template_error;
     let files = vec![
-        ("Cargo.toml", CargoToml { banner: hashline, gamma: float(o.gamma), pole: o.shift.to_string(), compensator: o.compensator, scheme: o.scheme.name(), description: description(o.scheme), basis, crate_name: o.crate_name, model: o.model_path, condition: o.condition, sample_time: &float(o.sample_time) }.render().map_err(err)?),
+        ("Cargo.toml", CargoToml { banner: hashline, gamma: float(o.gamma), pole: o.shift.to_string(), compensator: o.compensator, scheme: o.scheme.name(), description: description(o.scheme), basis, crate_name: o.crate_name, model: o.model_path, model_hash: hash, condition: o.condition, sample_time: &float(o.sample_time) }.render().map_err(err)?),
         ("README.md", Readme { banner: hashline, what: if lib_rs.rotors { "The MRAC of Ch. 9 behind the control distributor C_d, with the failure-signal basis in the regressor," } else { "The state-feedback output-tracking MRAC of Ch. 6–7" }, crate_name: o.crate_name, model: o.model_path, condition: o.condition, hash }.render().map_err(err)?),
         ("src/constants.rs", c.constants_rs.clone()),
         ("src/lib.rs", LibRs { banner: rs, ..lib_rs }.render().map_err(err)?),

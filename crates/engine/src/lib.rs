@@ -72,8 +72,8 @@ pub use search::{
     MAX_SEARCH_WORK, Objective, SearchFrame, SearchReport, SearchRequest, SearchRow, search,
 };
 pub use simulate::{
-    Acceptance, LINKED, PerOutput, RunMetrics, SimulateReport, SimulateRequest, SimulateSummary,
-    simulate,
+    Acceptance, ControllerSource, LINKED, PerOutput, RunMetrics, SimulateReport, SimulateRequest,
+    SimulateSummary, simulate,
 };
 pub use survey::{MAX_SURVEY_MODELS, SurveyReport, SurveyRequest, SurveyRow, survey};
 pub use verify::{

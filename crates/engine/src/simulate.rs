@@ -1,11 +1,13 @@
 //! `simulate`: a scenario file run on the nonlinear plant (crates/sim) with a
 //! generated controller crate in the loop — its adaptive law and, on the same
 //! scenario, its non-adaptive baseline (`Gains::ZERO`: the nominal controller
-//! with Θ(0)). The engine writes `adaptive.csv`, `baseline.csv` and
-//! `summary.json` under the request's `out`; the report keeps both runs for
-//! the binary's plot.
+//! with Θ(0)). The crate is the scenario's `controller` or the request's
+//! (`--controller`), linked or rebuilt as the reference law ([`ControllerSource`]).
+//! The engine writes `adaptive.csv`, `baseline.csv` and `summary.json` under the
+//! request's `out`; the report keeps both runs for the binary's plot.
 
 mod registry;
+mod source;
 
 use crate::progress::Fraction;
 use crate::{EngineError, Outcome, Progress};
@@ -17,6 +19,7 @@ use std::path::{Path, PathBuf};
 
 /// Package names of the controller crates linked for `simulate`.
 pub use registry::LINKED;
+pub use source::ControllerSource;
 
 /// CSV names of x_p (3.10).
 const STATE_NAMES: [&str; 12] = [
@@ -34,6 +37,11 @@ pub struct SimulateRequest {
     pub horizon: Option<f64>,
     /// Simulate even when a failed set is not compensable (with a warning).
     pub allow_noncompensable: bool,
+    /// A linked package name or a generated crate's directory, in place of the
+    /// scenario's `controller` (see [`ControllerSource::resolve`]).
+    pub controller: Option<String>,
+    /// Fly the reference law rebuilt from the crate's metadata even when it is linked.
+    pub reference_law: bool,
 }
 
 /// The outcome of `simulate`: the summary (summary.json) and both runs.
@@ -62,6 +70,8 @@ pub struct SimulateSummary {
     /// The controller crate's package name.
     pub controller: String,
     pub error_definition: String,
+    /// What flew: the linked crate, or the reference law rebuilt from the crate's metadata.
+    pub flown: String,
     pub horizon: f64,
     pub model_file: String,
     pub note: String,
@@ -223,16 +233,9 @@ pub fn simulate(
     let mut warnings: Vec<String> = refuse_noncompensable(req, &airframe, &scenario)?
         .into_iter()
         .collect();
-    let unlinked = || {
-        EngineError::Input(format!(
-            "{}: controller: controller crate {} is not linked into this build (linked: {})",
-            req.scenario.display(),
-            scenario.controller,
-            registry::LINKED.join(", ")
-        ))
-    };
-    let mut adaptive = registry::controller(&scenario.controller, true).ok_or_else(unlinked)?;
-    let mut baseline = registry::controller(&scenario.controller, false).ok_or_else(unlinked)?;
+    let source = controller_source(req, &scenario)?;
+    let mut adaptive = source.build(true)?;
+    let mut baseline = source.build(false)?;
     let plant = Plant::new(&airframe, &scenario.overrides)
         .map_err(|e| EngineError::Input(format!("{}: {e}", req.model.display())))?;
     let run = |task: &str, ctrl: &mut dyn rotorproof_sim::Controller| {
@@ -250,7 +253,7 @@ pub fn simulate(
             "acceptance: the adaptive run simulated {ran} s, less than the acceptance window of {window} s: not accepted"
         ));
     }
-    let summary = summary(req, &scenario, &a.metrics, &b.metrics);
+    let summary = summary(req, &scenario, &source, &a.metrics, &b.metrics);
     write_outputs(&req.out, &summary, &a, &b)?;
     Ok(SimulateReport {
         outcome: Outcome::of(accepted),
@@ -261,6 +264,19 @@ pub fn simulate(
         rotors: plant.rotors(),
         warnings,
     })
+}
+
+/// `--controller`, else the scenario's `controller` (errors then name that field).
+fn controller_source(req: &SimulateRequest, s: &Scenario) -> Result<ControllerSource, EngineError> {
+    match &req.controller {
+        Some(spec) => ControllerSource::resolve(spec, &req.model, req.reference_law),
+        None => ControllerSource::resolve_as(
+            &format!("{}: controller", req.scenario.display()),
+            &s.controller,
+            &req.model,
+            req.reference_law,
+        ),
+    }
 }
 
 fn write_outputs(
@@ -305,7 +321,13 @@ fn csv(run: &Run) -> String {
     out
 }
 
-fn summary(req: &SimulateRequest, s: &Scenario, a: &Metrics, b: &Metrics) -> SimulateSummary {
+fn summary(
+    req: &SimulateRequest,
+    s: &Scenario,
+    c: &ControllerSource,
+    a: &Metrics,
+    b: &Metrics,
+) -> SimulateSummary {
     SimulateSummary {
         acceptance: Acceptance {
             bound: s.acceptance.bound,
@@ -315,8 +337,9 @@ fn summary(req: &SimulateRequest, s: &Scenario, a: &Metrics, b: &Metrics) -> Sim
         accepted: a.accepts(s),
         adaptive: RunMetrics::of(a),
         baseline: RunMetrics::of(b),
-        controller: s.controller.clone(),
+        controller: c.package().to_string(),
         error_definition: "e = y - y_m (reference model output); final_error = max |e| over the last acceptance.window seconds".into(),
+        flown: c.flown(),
         horizon: s.horizon,
         model_file: req.model.display().to_string(),
         note: s.note.clone(),

@@ -131,6 +131,8 @@ fn a_simulate_summary_validates() {
         out: out.clone(),
         horizon: Some(0.5),
         allow_noncompensable: false,
+        controller: None,
+        reference_law: false,
     };
     let report = simulate(&req, &NoProgress).expect("flies");
     let written: Value = serde_json::from_str(

@@ -43,6 +43,8 @@ pub struct FailureReference {
     ebar: Vec<Filter>,
     h: Filter,
     states: Vec<Vec<DVector<f64>>>,
+    /// y_m of the last step (zero before the first), for the simulator's error.
+    y_m: Vec<f64>,
 }
 
 impl FailureReference {
@@ -77,6 +79,7 @@ impl FailureReference {
             h: filters(&bank(&m.shift, &[k], k, t)).remove(0),
             // W_m, ξ_m h (per output), then h of ω, θ and v.
             states: vec![zeros(mo), zeros(mo), zeros(p), zeros(q), zeros(nr)],
+            y_m: vec![0.0; mo],
         }
     }
 
@@ -104,6 +107,14 @@ impl FailureReference {
     }
     pub fn upsilon(&self) -> &DMatrix<f64> {
         &self.upsilon
+    }
+    /// The reference model's output y_m = W_m[r] of the last step.
+    pub fn y_m(&self) -> &[f64] {
+        &self.y_m
+    }
+    /// The same law and state with other adaptation gains (the baseline: zero).
+    pub fn with_gains(self, gains: FailureGains) -> FailureReference {
+        FailureReference { gains, ..self }
     }
 
     /// Σ_i χ_i Λ_i Θ*ᵀ s.
@@ -147,6 +158,7 @@ impl FailureReference {
         for i in 0..mo {
             let y_m = self.reference[i].step(&mut self.states[0][i], r[i]);
             filtered[i] = self.ebar[i].step(&mut self.states[1][i], y[i] - y_m);
+            self.y_m[i] = y_m;
         }
         let e_bar = &self.kp_inv * filtered;
         let eta = self.h_all(2, &omega);

@@ -62,12 +62,12 @@ macro_rules! adapter {
         Command::Wrench($u.iter().zip($c::TRIM_INPUT.iter()).map(|(a, b)| a + b).collect())
     };
     // k_f (the last column of Θᵀ, the trim-offset estimate) and the diagonal of K_r
-    // (the columns after the N state columns).
+    // (the columns after the N state and NC compensator columns).
     (@estimates theta, $krate:ident, $s:ident) => {{
         use $krate::constants as c;
         let th = $s.inner.theta_t();
         let kf = th.iter().map(|row| row[row.len() - 1]);
-        kf.chain((0..c::M).map(|i| th[i][c::N + i])).collect()
+        kf.chain((0..c::M).map(|i| th[i][c::N + c::NC + i])).collect()
     }};
     (@names theta, $krate:ident) => {{
         let o = rotorproof_sim::OUTPUT_NAMES;
@@ -93,6 +93,16 @@ macro_rules! registry {
 
         /// Package names of the linked controller crates.
         pub const LINKED: &[&str] = &[$($name),*];
+
+        /// The Cargo.toml each linked crate was compiled from (its recorded options).
+        pub fn manifest(name: &str) -> Option<&'static str> {
+            match name {
+                $( $name => Some(include_str!(concat!(
+                    env!("CARGO_MANIFEST_DIR"), "/../../generated/", $name, "/Cargo.toml"
+                ))), )*
+                _ => None,
+            }
+        }
 
         /// The adaptive controller, or its baseline (adaptation gains zero: Θ(0) frozen).
         pub fn controller(name: &str, adaptive: bool) -> Option<Box<dyn Controller>> {
