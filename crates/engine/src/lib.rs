@@ -6,7 +6,9 @@
 //! its proof of a stated K_p sign pattern over the `prove` families, the prove
 //! range policy (a request field, else the model's `proof` object, else the
 //! default), binding a certificate to a model, the generated controller crates
-//! linked for `simulate`, and the JSON documents: [`VerifyReport`] and
+//! linked for `simulate` and which controller flies ([`ControllerSource`]: a
+//! linked crate, or the reference law rebuilt from any generated crate's
+//! recorded options), and the JSON documents: [`VerifyReport`] and
 //! [`SimulateSummary`] serialize (serde derive) to exactly the JSON of
 //! `verify --json` and of simulate's `summary.json`, and their JSON Schemas
 //! ([`schemas()`], schemars) are the shipped `docs/schema/*.json` (kept fresh by a test; run

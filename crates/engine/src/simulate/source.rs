@@ -247,6 +247,10 @@ fn in_directory(spec: &str, dir: &Path) -> Result<Located, String> {
 }
 
 fn read_manifest(path: &Path) -> Option<String> {
+    // A regular file only: opening a FIFO named Cargo.toml would block.
+    if !path.is_file() {
+        return None;
+    }
     let mut text = String::new();
     std::fs::File::open(path)
         .ok()?
