@@ -126,8 +126,9 @@ fn numbers(v: &Value, path: String, out: &mut Vec<(String, f64)>) {
 /// The reference law equals the crate's step within 1e-9 relative (property test,
 /// crates/codegen/tests/reference_law.rs): it forms the same sums in another order,
 /// so the runs differ by rounding only, and the closed loop amplifies that little
-/// in a few seconds. Measured worst over 40 s: 2e-10 relative (hexa failure), far
-/// inside 1e-6 (+ 1e-9 absolute, for errors that are themselves rounding noise).
+/// in a few seconds. Measured worst over 40 s of four shipped scenarios: 1.7e-10
+/// relative, far inside 1e-6 (+ 1e-9 absolute, for errors that are themselves
+/// rounding noise, ~1e-13).
 #[test]
 fn a_linked_crate_flies_the_same_compiled_and_as_its_reference_law() {
     let cases = [
@@ -190,8 +191,23 @@ fn a_linked_crate_flies_the_same_compiled_and_as_its_reference_law() {
                 "{krate} {path}: {x} compiled, {y} reference law"
             );
         }
-        // Not trivially equal: the scenario's failure moved the estimates.
-        assert!(compiled["adaptive"]["rms_error"]["z_E"].as_f64().unwrap() > 0.0);
+        // Not vacuous: adaptation changes the run far beyond that tolerance, so a
+        // reference law with the wrong gains (or none) would be caught above.
+        let rms = |run: &str| -> Vec<f64> {
+            let e = &compiled[run]["rms_error"];
+            ["z_E", "y_E", "x_E", "psi"]
+                .map(|o| e[o].as_f64().unwrap())
+                .to_vec()
+        };
+        let moved = rms("adaptive")
+            .iter()
+            .zip(rms("baseline"))
+            .map(|(a, b)| (a - b).abs() / b.abs().max(1e-12))
+            .fold(0.0, f64::max);
+        assert!(
+            moved > 1e-3,
+            "{krate}: adaptive and baseline differ by {moved}"
+        );
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
