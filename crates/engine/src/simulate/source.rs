@@ -370,7 +370,9 @@ impl Law {
         }
     }
 
-    /// Every estimate and y_m finite: the crate's guard, on what the law shows.
+    /// Every estimate and y_m finite: the crate's guard, judged on what the law shows
+    /// (its m² and filter states are private; they overflow only for states far
+    /// beyond any scenario's `bound`, where the run has stopped).
     fn is_finite(&self) -> bool {
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
         finite(self.y_m())
@@ -468,5 +470,69 @@ impl Controller for Reference {
 
     fn faults(&self) -> u32 {
         self.faults
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn root() -> &'static Path {
+        Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
+    }
+
+    fn command(c: Command) -> Vec<f64> {
+        match c {
+            Command::Wrench(v) | Command::Rotors(v) => v,
+        }
+    }
+
+    /// Every linked crate and its rebuilt reference law, through ordinary and
+    /// non-finite samples: the same commands (the held one on a fault), y_m,
+    /// estimates and fault counts — the guard and the adapter are the crate's.
+    #[test]
+    fn the_reference_adapter_matches_the_linked_one_sample_by_sample() {
+        let nan = [f64::NAN; STATES];
+        let mut x = [0.0; STATES];
+        x[2] = 0.3;
+        x[7] = 0.02;
+        let r = [0.5, 0.1, -0.2, 0.05];
+        let samples = [(x, r), (nan, r), (x, [f64::INFINITY; 4]), (x, r)];
+        for name in registry::LINKED {
+            let recorded = Recorded::parse(registry::manifest(name).unwrap()).unwrap();
+            let model = root().join(&recorded.model);
+            for adaptive in [true, false] {
+                let linked = ControllerSource::resolve(name, &model, false).unwrap();
+                let rebuilt = ControllerSource::resolve(name, &model, true).unwrap();
+                assert!(linked.flown().starts_with("linked crate"));
+                assert!(rebuilt.flown().starts_with("reference law rebuilt from"));
+                let (mut a, mut b) = (
+                    linked.build(adaptive).unwrap(),
+                    rebuilt.build(adaptive).unwrap(),
+                );
+                assert_eq!(a.sample_time(), b.sample_time());
+                assert_eq!(a.estimate_names(), b.estimate_names(), "{name}");
+                for (k, (x, r)) in samples.iter().enumerate() {
+                    let (u, v) = (command(a.step(x, r)), command(b.step(x, r)));
+                    let close = |p: &[f64], q: &[f64]| {
+                        p.len() == q.len()
+                            && p.iter()
+                                .zip(q)
+                                .all(|(s, t)| (s - t).abs() <= 1e-9 * (1.0 + s.abs()))
+                    };
+                    assert!(close(&u, &v), "{name} sample {k}: {u:?} vs {v:?}");
+                    assert!(
+                        close(&a.model_output(), &b.model_output()),
+                        "{name} {k}: y_m"
+                    );
+                    assert!(
+                        close(&a.estimates(), &b.estimates()),
+                        "{name} {k}: estimates"
+                    );
+                    assert_eq!(a.faults(), b.faults(), "{name} sample {k}");
+                }
+                assert_eq!(a.faults(), 2, "{name}: the two non-finite samples");
+            }
+        }
     }
 }
