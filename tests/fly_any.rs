@@ -134,12 +134,12 @@ fn a_linked_crate_flies_the_same_compiled_and_as_its_reference_law() {
     let cases = [
         (
             "models/quad-x.json",
-            "models/scenarios/quad-x-case1.json",
+            "models/scenarios/quad-x-mass-mismatch.json",
             "quad-x-mrac",
             "8",
         ),
         (
-            "models/hexa-nnppnp.json",
+            "models/flight/hexa-nnppnp-tw25.json",
             "models/scenarios/hexa-ch8-loc.json",
             "hexa-nnppnp-failure",
             "12",
@@ -221,7 +221,7 @@ fn a_bad_controller_is_one_line_naming_it() {
     let plain = plain.to_str().unwrap();
     let quad = ("models/quad-x.json", "models/scenarios/quad-x-case1.json");
     let hexa = (
-        "models/hexa-nnppnp.json",
+        "models/flight/hexa-nnppnp-tw25.json",
         "models/scenarios/hexa-ch9-case1.json",
     );
     let cases = [
@@ -246,7 +246,7 @@ fn a_bad_controller_is_one_line_naming_it() {
         (
             hexa,
             "generated/quad-x-mrac",
-            "MODEL 'models/hexa-nnppnp.json' has fnv1a64",
+            "MODEL 'models/flight/hexa-nnppnp-tw25.json' has fnv1a64",
         ),
     ];
     let out = dir.join("sim");

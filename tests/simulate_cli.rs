@@ -104,7 +104,7 @@ fn adaptation_removes_the_mass_mismatch_offset_the_baseline_keeps() {
 fn after_a_rotor_failure_adaptation_beats_the_baseline() {
     let out = out_dir("case1-hexa");
     let o = simulate(
-        "models/hexa-nnppnp.json",
+        "models/flight/hexa-nnppnp-tw25.json",
         "models/scenarios/hexa-ch9-case1.json",
         &out,
         &[],

@@ -4,8 +4,11 @@
 //! λ, Υ) and the `distributed` scheme of Ch. 9 (C_d and β(t)) — every constant
 //! computed exactly first and only then rounded to the nearest f64 (the matrix
 //! exponentials of the zero-order hold, computed in f64 by nalgebra, are the one
-//! documented exception), and the same laws once more with dynamic matrices
-//! ([`MracReference`]) for the property tests and benchmarks.
+//! documented exception), the robust modifications of the MRAC-family laws baked as
+//! the crate's defaults ([`robust`]: dead zone, switching σ, projection keeping the
+//! signs of D_s, balanced channels, saturation-aware error, each with its Lyapunov
+//! argument), and the same laws once more with dynamic matrices ([`MracReference`])
+//! for the property tests, the benchmarks and `simulate --controller`.
 //! Invariants: output is a pure function of the [`Options`] (model text and file
 //! name, scheme, condition, sample time, patterns, basis): deterministic, byte for
 //! byte; every file opens with the `@generated` banner; a pattern the failure
