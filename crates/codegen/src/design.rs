@@ -30,7 +30,7 @@ pub struct MracDesign {
     pub shift: Q,
     pub row_degrees: Vec<usize>,
     pub kp: Matrix<Q>,
-    /// c_i of ē = diag(c_i)·ξ_m·h[e] (1, or a^(K − k_i) balanced; [`ebar_scale`]); the
+    /// c_i of ē = diag(c_i)·ξ_m·h\[e\] (1, or a^(K − k_i) balanced; `ebar_scale`); the
     /// LDS below is of diag(c_i)·K_p, the gain of that error equation.
     pub ebar_scale: Vec<Q>,
     /// K_x*ᵀ (M × N), K_r* = K_p⁻¹, k_f* (6.12)–(6.18).

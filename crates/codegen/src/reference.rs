@@ -270,7 +270,7 @@ impl MracReference {
     pub fn psi(&self) -> &DMatrix<f64> {
         &self.psi
     }
-    /// The reference model's output y_m = W_m[r] of the last step.
+    /// The reference model's output y_m = W_m\[r\] of the last step.
     pub fn y_m(&self) -> &[f64] {
         &self.y_m
     }

@@ -107,7 +107,7 @@ impl FailureReference {
     pub fn upsilon(&self) -> &DMatrix<f64> {
         &self.upsilon
     }
-    /// The reference model's output y_m = W_m[r] of the last step.
+    /// The reference model's output y_m = W_m\[r\] of the last step.
     pub fn y_m(&self) -> &[f64] {
         &self.y_m
     }
