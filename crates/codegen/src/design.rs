@@ -229,7 +229,7 @@ fn design_from(
     })
 }
 
-/// The scale c_i of each row of the filtered error ē = diag(c_i)·ξ_m(s)h(s)[e]: 1, or
+/// The scale c_i of each row of the filtered error ē = diag(c_i)·ξ_m(s)h(s)\[e\]: 1, or
 /// with `balance` a^(K − k_i). ξ_m,ii·h = (s + a)^(k_i − K) has DC gain a^(k_i − K), so
 /// unscaled a row of low relative degree (z, ψ: k_i = 2 < K = 4, a = 8) carries its
 /// tracking error 64 times smaller into ε than the lateral rows: it adapts that much

@@ -59,7 +59,7 @@ pub struct Robust {
     /// the same DC gain from its tracking error.
     pub balance: bool,
     /// The estimation error uses the thrusts the rotors deliver, clipped to
-    /// [f_min, f_max], instead of the command: ξ = Θᵀζ − h[C_a·v_sat]. The error model
+    /// \[f_min, f_max\], instead of the command: ξ = Θᵀζ − h\[C_a·v_sat\]. The error model
     /// (7.54) then holds exactly while saturated (the clipped part of the command is
     /// not a parameter error), so the law does not wind up. Rotor-commanding crates
     /// without W_c only.

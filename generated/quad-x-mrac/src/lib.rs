@@ -33,7 +33,7 @@
 //!     onto the S-ball ‖Θᵀ − Θᵀ(0)‖_S ≤ R (`RADII`). Each is the orthogonal projection,
 //!     in V's metric, onto a convex set; if the set holds the true parameters, it never
 //!     increases V;
-//!   - saturation-aware estimation error: ξ = Θᵀζ − h[u_d] with the virtual command the
+//!   - saturation-aware estimation error: ξ = Θᵀζ − h\[u_d\] with the virtual command the
 //!     rotors deliver, u_d = u + C_a·(v_sat − v), v_sat the rotor command clipped to
 //!     [`F_MIN`, `F_MAX`] (rotor-commanding crates without W_c). The plant is driven by
 //!     u_d, so (7.54) holds exactly while saturated: the clipped part of the command is
