@@ -5,7 +5,9 @@
 //! u_j ∈ [f_min,j, f_max,j], the failure model (3.43)–(3.51), fixed-step RK4, the
 //! zero-order hold of a sampled controller, scenario files and the measurements
 //! of a run (RMS and final tracking error, peak thrust, time in saturation,
-//! boundedness). Invariants: deterministic (fixed steps, no randomness); the
+//! boundedness), optional sensor noise on the state the controller sees, from a
+//! seeded generator of its own ([`SplitMix64`]). Invariants: deterministic (fixed
+//! steps; the only pseudo-randomness is the scenario's seeded noise); the
 //! controller's sample time is a whole number of plant steps; bad scenario input
 //! is a [`rotorproof_json::PathError`] naming the JSON path, never a panic. Does not know: any
 //! particular controller (it drives the [`Controller`] trait; the binary wires
@@ -14,6 +16,7 @@
 mod compensable;
 mod eval;
 pub mod failure;
+pub mod noise;
 mod plant;
 pub mod reference;
 mod rk4;
@@ -23,8 +26,9 @@ mod scenario;
 pub use compensable::{compensable_patterns, first_noncompensable};
 pub use eval::Compiled;
 pub use failure::{Failure, FailureKind, FailureState, Sine};
+pub use noise::{Distribution, SensorNoise, SplitMix64, mix64};
 pub use plant::{INPUTS, Plant, PlantOverrides, STATES};
 pub use reference::{Reference, Segment, Signal};
 pub use rk4::rk4_step;
 pub use run::{Command, Controller, Metrics, Run, Sample, simulate};
-pub use scenario::{Acceptance, OUTPUT_NAMES, Scenario};
+pub use scenario::{Acceptance, MAX_HORIZON, MAX_NOISE_STD, OUTPUT_NAMES, Scenario};

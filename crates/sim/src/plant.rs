@@ -22,6 +22,9 @@ const ATTITUDE: usize = 6;
 pub struct PlantOverrides {
     pub mass_scale: Q,
     pub inertia_scale: Q,
+    /// Scales every rotor's drag-to-thrust ratio c_m in the plant's C_a (the yaw
+    /// row); the distributor C_d a wrench command goes through keeps the design's.
+    pub cm_scale: Q,
 }
 
 impl Default for PlantOverrides {
@@ -29,6 +32,7 @@ impl Default for PlantOverrides {
         PlantOverrides {
             mass_scale: Q::from(1),
             inertia_scale: Q::from(1),
+            cm_scale: Q::from(1),
         }
     }
 }
@@ -69,7 +73,7 @@ impl Plant {
                 .map(|(i, r)| Compiled::new(r, &slots, &format!("{name}[{i}]")))
                 .collect::<Result<Vec<_>, _>>()
         };
-        let ca = a.effectiveness();
+        let ca = scaled_c_m(a, &o.cm_scale).effectiveness();
         let cd = rotorproof_failures::distributor(a).ok_or_else(|| {
             PathError::new(
                 "",
@@ -134,6 +138,15 @@ impl Plant {
         }
         y
     }
+}
+
+/// `a` with every rotor's c_m multiplied by `scale`.
+fn scaled_c_m(a: &Airframe, scale: &Q) -> Airframe {
+    let mut a = a.clone();
+    for r in &mut a.rotors {
+        r.c_m = r.c_m.clone() * scale.clone();
+    }
+    a
 }
 
 fn slot_names(model: &Model) -> Vec<String> {
@@ -203,5 +216,23 @@ mod tests {
         let p = Plant::new(&quad(), &o).unwrap();
         let dx = p.derivative(&[0.0; STATES], &[19.6, 0.0, 0.0, 0.0]);
         assert!((dx[5] - (19.6 / 2.4 - 9.8)).abs() < 1e-12, "{dx:?}");
+    }
+
+    #[test]
+    fn cm_override_scales_the_yaw_row_only() {
+        let a = quad();
+        let o = PlantOverrides {
+            cm_scale: Q::parse("1.1").unwrap(),
+            ..PlantOverrides::default()
+        };
+        let (p, nominal) = (
+            Plant::new(&a, &o).unwrap(),
+            Plant::new(&a, &PlantOverrides::default()).unwrap(),
+        );
+        for j in 0..4 {
+            assert!((p.ca[3][j] - 1.1 * nominal.ca[3][j]).abs() < 1e-12);
+            assert!(p.ca[3][j] != 0.0 && (0..3).all(|i| p.ca[i][j] == nominal.ca[i][j]));
+        }
+        assert_eq!(p.cd, nominal.cd);
     }
 }

@@ -4,6 +4,7 @@
 //! plant, and the measurements of the run.
 
 use crate::failure::{FailureState, clip};
+use crate::noise::NoiseState;
 use crate::plant::{Plant, STATES};
 use crate::rk4::rk4_step;
 use crate::scenario::Scenario;
@@ -154,6 +155,7 @@ pub fn simulate(
     let per_record = steps_per(s.record_every, h, "record_every", "record_every")?;
     let steps = (s.horizon / h).round() as usize;
     let mut failures = FailureState::new(&s.failures);
+    let mut noise = s.sensor_noise.as_ref().map(NoiseState::new);
     let mut x = s.initial_state;
     let mut m = Meter {
         sum_e2: [0.0; 4],
@@ -171,7 +173,9 @@ pub fn simulate(
         let t = k as f64 * h;
         let (y, r) = (plant.output(&x), s.reference.at(t));
         if k % per_sample == 0 {
-            v = rotor_commands(plant, ctrl.step(&x, &r))?;
+            // The controller sees the noisy state; the plant and the errors stay true.
+            let seen = noise.as_mut().map_or(x, |n| n.seen(&x));
+            v = rotor_commands(plant, ctrl.step(&seen, &r))?;
             y_m = ctrl.model_output();
         }
         if v.iter().zip(&plant.ranges).any(|(c, r)| clip(*c, *r) != *c) {

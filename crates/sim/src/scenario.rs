@@ -6,6 +6,7 @@
 //! beyond the frame) are made by [`Scenario::check_against`].
 
 use crate::failure::{Failure, FailureKind, Sine};
+use crate::noise::{Distribution, SensorNoise};
 use crate::plant::PlantOverrides;
 use crate::reference::{Reference, Segment, Signal};
 use rotorproof_field::{Q, quote};
@@ -20,6 +21,9 @@ pub const PLANT_STEP_RANGE: (f64, f64) = (1e-6, 0.1);
 pub const MAX_STEPS: f64 = 2_000_000.0;
 /// At most this many recorded samples per run (horizon / record_every): bounds its memory.
 pub const MAX_RECORDS: f64 = 100_000.0;
+
+/// The largest standard deviation `sensor_noise` accepts per state group (m, m/s, rad, rad/s).
+pub const MAX_NOISE_STD: f64 = 10.0;
 
 /// Names of the reference outputs, in the order of y = (z_E, y_E, x_E, ψ).
 pub const OUTPUT_NAMES: [&str; 4] = ["z_E", "y_E", "x_E", "psi"];
@@ -51,6 +55,8 @@ pub struct Scenario {
     pub reference: Reference,
     pub failures: Vec<Failure>,
     pub acceptance: Acceptance,
+    /// Noise on the state the controller sees (`None`: it sees the true state).
+    pub sensor_noise: Option<SensorNoise>,
 }
 
 type Res<T> = Result<T, PathError>;
@@ -70,10 +76,57 @@ fn scale(n: Node) -> Res<Q> {
 
 fn parse_overrides(n: Node) -> Res<PlantOverrides> {
     let o = n.object()?;
-    o.known(&["mass_scale", "inertia_scale"])?;
+    o.known(&["mass_scale", "inertia_scale", "cm_scale"])?;
     Ok(PlantOverrides {
         mass_scale: o.opt("mass_scale", scale)?.unwrap_or_else(|| Q::from(1)),
         inertia_scale: o.opt("inertia_scale", scale)?.unwrap_or_else(|| Q::from(1)),
+        cm_scale: o.opt("cm_scale", scale)?.unwrap_or_else(|| Q::from(1)),
+    })
+}
+
+/// A whole number in [0, 2^64).
+fn seed(n: Node) -> Res<u64> {
+    let q = n.number()?;
+    match q.is_integer().then(|| q.to_string().parse::<u64>()) {
+        Some(Ok(s)) => Ok(s),
+        _ => n.err(format!("expected a whole number in [0, 2^64), got {q}")),
+    }
+}
+
+/// A standard deviation in [0, `MAX_NOISE_STD`].
+fn noise_std(n: Node) -> Res<f64> {
+    match n.float()? {
+        x if (0.0..=MAX_NOISE_STD).contains(&x) => Ok(x),
+        x => n.err(format!(
+            "a standard deviation must lie in [0, {MAX_NOISE_STD}] (got {x})"
+        )),
+    }
+}
+
+const NOISE_GROUPS: [&str; 4] = ["position", "velocity", "attitude", "rate"];
+
+fn parse_noise(n: Node) -> Res<SensorNoise> {
+    let o = n.object()?;
+    o.known(&[&["noise_seed", "distribution"], &NOISE_GROUPS[..]].concat())?;
+    let distribution = o
+        .opt("distribution", |n| {
+            n.one_of(
+                &[
+                    ("gaussian", Distribution::Gaussian),
+                    ("uniform", Distribution::Uniform),
+                ],
+                "'gaussian' or 'uniform'",
+            )
+        })?
+        .unwrap_or(Distribution::Gaussian);
+    let std = |k: &'static str| Ok(o.opt(k, noise_std)?.unwrap_or(0.0));
+    Ok(SensorNoise {
+        seed: o.req("noise_seed", seed)?,
+        distribution,
+        position: std("position")?,
+        velocity: std("velocity")?,
+        attitude: std("attitude")?,
+        rate: std("rate")?,
     })
 }
 
@@ -304,7 +357,7 @@ fn check_run_length(horizon: f64, plant_step: f64, record_every: f64, path: &str
 }
 
 /// The keys of a scenario file (`$schema` is informational).
-const KEYS: [&str; 13] = [
+const KEYS: [&str; 14] = [
     "name",
     "note",
     "model",
@@ -317,6 +370,7 @@ const KEYS: [&str; 13] = [
     "reference",
     "failures",
     "acceptance",
+    "sensor_noise",
     "$schema",
 ];
 
@@ -371,7 +425,62 @@ impl Scenario {
             acceptance: o
                 .opt("acceptance", |n| parse_acceptance(n, horizon))?
                 .unwrap_or_else(|| default_acceptance(horizon)),
+            sensor_noise: o.opt("sensor_noise", parse_noise)?,
         })
+    }
+
+    /// The scenario as a scenario file: `Scenario::parse` of its text gives
+    /// back an equal scenario (doubles are written in their shortest
+    /// round-trip form, scale factors exactly).
+    pub fn to_json(&self) -> Value {
+        let mut m = serde_json::Map::new();
+        let mut put = |k: &str, v: Value| {
+            m.insert(k.to_string(), v);
+        };
+        put("name", self.name.clone().into());
+        put("note", self.note.clone().into());
+        if let Some(model) = &self.model {
+            put("model", model.clone().into());
+        }
+        put("controller", self.controller.clone().into());
+        put("horizon", self.horizon.into());
+        put("plant_step", self.plant_step.into());
+        put("record_every", self.record_every.into());
+        let o = &self.overrides;
+        put(
+            "plant_overrides",
+            serde_json::json!({
+                "mass_scale": o.mass_scale.to_string(),
+                "inertia_scale": o.inertia_scale.to_string(),
+                "cm_scale": o.cm_scale.to_string(),
+            }),
+        );
+        put("initial_state", self.initial_state.to_vec().into());
+        put(
+            "reference",
+            self.reference.segments.iter().map(segment_json).collect(),
+        );
+        put("failures", self.failures.iter().map(failure_json).collect());
+        let a = &self.acceptance;
+        let mut acc = serde_json::json!({ "window": a.window, "bound": a.bound });
+        if let Some(b) = a.final_error {
+            acc["final_error"] = b.to_vec().into();
+        }
+        put("acceptance", acc);
+        if let Some(n) = &self.sensor_noise {
+            put(
+                "sensor_noise",
+                serde_json::json!({
+                    "noise_seed": n.seed,
+                    "distribution": n.distribution.name(),
+                    "position": n.position,
+                    "velocity": n.velocity,
+                    "attitude": n.attitude,
+                    "rate": n.rate,
+                }),
+            );
+        }
+        Value::Object(m)
     }
 
     /// Replaces the horizon (`--horizon`), validated like the file's: in
@@ -398,4 +507,57 @@ impl Scenario {
             None => Ok(()),
         }
     }
+}
+
+fn signal_json(s: &Signal) -> Value {
+    match s {
+        Signal::Const(c) => (*c).into(),
+        Signal::Ramp { value, slope } => {
+            serde_json::json!({ "ramp": { "value": value, "slope": slope } })
+        }
+        Signal::Sine {
+            offset,
+            amplitude,
+            omega,
+            phase,
+        } => serde_json::json!({ "sine": {
+            "offset": offset, "amplitude": amplitude, "omega": omega, "phase": phase
+        } }),
+    }
+}
+
+fn segment_json(s: &Segment) -> Value {
+    let mut m = serde_json::Map::new();
+    m.insert("from".into(), s.from.into());
+    for (name, sig) in OUTPUT_NAMES.iter().zip(&s.outputs) {
+        m.insert(name.to_string(), signal_json(sig));
+    }
+    Value::Object(m)
+}
+
+fn failure_json(f: &Failure) -> Value {
+    let mut v = serde_json::json!({ "rotor": f.rotor + 1, "time": f.time });
+    match &f.kind {
+        FailureKind::LossOfEffectiveness { k } => {
+            v["type"] = "loss_of_effectiveness".into();
+            v["k"] = (*k).into();
+        }
+        FailureKind::LockInPlace { value } => {
+            v["type"] = "lock_in_place".into();
+            if let Some(x) = value {
+                v["value"] = (*x).into();
+            }
+        }
+        FailureKind::LossOfControl { u0, terms } => {
+            v["type"] = "loss_of_control".into();
+            v["u0"] = (*u0).into();
+            v["terms"] = terms
+                .iter()
+                .map(|t| {
+                    serde_json::json!({ "amplitude": t.amplitude, "omega": t.omega, "phase": t.phase })
+                })
+                .collect();
+        }
+    }
+    v
 }

@@ -177,3 +177,76 @@ fn compensability_gate_follows_the_exact_analysis() {
         Some((vec![2], 1.0))
     );
 }
+
+/// Commands the hover wrench whatever it sees, and records what it sees.
+struct Spy {
+    seen: Vec<[f64; STATES]>,
+}
+
+impl Controller for Spy {
+    fn sample_time(&self) -> f64 {
+        0.001
+    }
+    fn step(&mut self, x: &[f64; STATES], _r: &[f64; 4]) -> Command {
+        self.seen.push(*x);
+        Command::Wrench(vec![2.0 * 9.8, 0.0, 0.0, 0.0])
+    }
+    fn model_output(&self) -> [f64; 4] {
+        [0.0; 4]
+    }
+    fn estimates(&self) -> Vec<f64> {
+        vec![]
+    }
+    fn estimate_names(&self) -> Vec<String> {
+        vec![]
+    }
+    fn faults(&self) -> u32 {
+        0
+    }
+}
+
+#[test]
+fn sensor_noise_reaches_the_controller_only_and_follows_its_seed() {
+    let plant = Plant::new(&airframe("quad-x.json"), &PlantOverrides::default()).unwrap();
+    let fly = |noise: &str| {
+        let s = scenario(&format!(r#", "horizon": 4, "sensor_noise": {noise}"#));
+        let mut c = Spy { seen: vec![] };
+        let run = simulate(&plant, &s, &mut c, &mut |_| {}).unwrap();
+        (run, c.seen)
+    };
+    let sigma = [0.01, 0.02, 0.003, 0.05];
+    let noise = |seed: u64, dist: &str| {
+        format!(
+            r#"{{"noise_seed": {seed}, "distribution": "{dist}", "position": {}, "velocity": {}, "attitude": {}, "rate": {}}}"#,
+            sigma[0], sigma[1], sigma[2], sigma[3]
+        )
+    };
+    let (a, seen_a) = fly(&noise(5, "gaussian"));
+    let (b, seen_b) = fly(&noise(5, "gaussian"));
+    let (c, seen_c) = fly(&noise(6, "gaussian"));
+    let (u, seen_u) = fly(&noise(5, "uniform"));
+    assert_eq!((&a, &seen_a), (&b, &seen_b), "same seed, same run");
+    assert_ne!(seen_a, seen_c, "another seed, other noise");
+    // The command ignores what it sees, so the plant (and its measurements) never change.
+    assert_eq!(
+        (a.samples.clone(), a.metrics.clone()),
+        (c.samples, c.metrics)
+    );
+    assert_eq!(a.samples, u.samples);
+    for (seen, bounded) in [(&seen_a, None), (&seen_u, Some(3f64.sqrt()))] {
+        let mut s2 = [0.0; 4];
+        for (x, smp) in seen.iter().zip(&a.samples) {
+            for i in 0..STATES {
+                let d = x[i] - smp.x[i];
+                s2[i / 3] += d * d / 3.0;
+                if let Some(k) = bounded {
+                    assert!(d.abs() <= k * sigma[i / 3] * (1.0 + 1e-12), "{d}");
+                }
+            }
+        }
+        for g in 0..4 {
+            let sd = (s2[g] / seen.len() as f64).sqrt();
+            assert!((sd / sigma[g] - 1.0).abs() < 0.05, "group {g}: {sd}");
+        }
+    }
+}

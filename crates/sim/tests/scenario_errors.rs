@@ -104,3 +104,37 @@ fn shipped_scenarios_parse() {
     }
     assert!(n >= 9, "{n} scenarios");
 }
+
+/// `to_json` writes a file `parse` reads back equal: every shipped scenario, and one
+/// with every optional field (sensor noise, all three overrides, a lock value, sines).
+#[test]
+fn scenarios_round_trip_through_their_file() {
+    let dir = root().join("models/scenarios");
+    let mut texts: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| std::fs::read_to_string(e.unwrap().path()).unwrap())
+        .collect();
+    texts.push(
+        r#"{"name": "all", "controller": "c", "horizon": 7.25, "model": "m.json",
+        "plant_overrides": {"mass_scale": "1.0342", "inertia_scale": "9/10", "cm_scale": 1.1},
+        "sensor_noise": {"noise_seed": 18446744073709551615, "distribution": "uniform",
+                         "position": 0.001, "rate": 0.123456789},
+        "initial_state": [0, 0, 0.1, 0, 0, 0, 0.01, 0, 0, 0, 0, 0],
+        "reference": [{"from": 0},
+                      {"from": 1.5, "z_E": {"ramp": {"value": 2, "slope": -0.5}},
+                       "psi": {"sine": {"offset": 0.1, "amplitude": 0.2, "omega": 0.7, "phase": -1.05}}}],
+        "failures": [{"rotor": 2, "time": 3.125, "type": "lock_in_place", "value": 4.2},
+                     {"rotor": 1, "time": 2, "type": "lock_in_place"},
+                     {"rotor": 3, "time": 4, "type": "loss_of_control", "u0": 1.5,
+                      "terms": [{"amplitude": 0.3, "omega": 1.7, "phase": 0.25}]},
+                     {"rotor": 4, "time": 5, "type": "loss_of_effectiveness", "k": 0.6180339887498949}],
+        "acceptance": {"window": 2, "final_error": [0.1, 0.2, 0.3, 0.04], "bound": 50}}"#
+            .into(),
+    );
+    for text in texts {
+        let s = Scenario::parse(&text).unwrap();
+        let again =
+            Scenario::parse(&s.to_json().to_string()).unwrap_or_else(|e| panic!("{}: {e}", s.name));
+        assert_eq!(again, s, "{}", s.name);
+    }
+}
