@@ -57,8 +57,8 @@ pub fn globals() -> Globals {
 // The engine's requests are what the command line builds: one definition each.
 pub use crate::flightstack_px4::ImportPx4Args;
 pub use rotorproof_engine::{
-    DegRange, GenerateRequest as GenerateArgs, ProveRequest as ProveArgs,
-    SimulateRequest as SimulateArgs, Source,
+    CampaignRequest as CampaignArgs, DegRange, GenerateRequest as GenerateArgs,
+    ProveRequest as ProveArgs, SimulateRequest as SimulateArgs, Source,
 };
 
 #[derive(Debug, Clone, PartialEq)]
@@ -92,6 +92,7 @@ pub enum KfConvention {
 pub enum Command {
     Generate(GenerateArgs),
     Simulate(SimulateArgs),
+    Campaign(CampaignArgs),
     Verify(VerifyArgs),
     Prove(ProveArgs),
     /// The certificate and the model to bind it to (`--model`).
@@ -171,6 +172,9 @@ enum Sub {
     Generate(GenerateCli),
     /// Fly a scenario on the nonlinear plant with a generated controller and its baseline
     Simulate(SimulateCli),
+    /// Many randomised failure scenarios on the nonlinear plant, adaptive against the baseline:
+    /// bounded and accepted fractions, error ratios, the worst runs with replay files
+    Campaign(CampaignCli),
     /// Where the dissertation's matrices differ from the derivation
     Audit,
     /// Read a flight stack's airframe into a model file: px4 (airframe script or .params), ardupilot (frame table or FRAME_CLASS 15 script)
@@ -527,6 +531,42 @@ struct SimulateCli {
     allow_noncompensable: bool,
 }
 
+#[derive(Args, Debug)]
+#[command(
+    args_override_self = true,
+    after_help = "Run i's seed is output i of SplitMix64 seeded with S; every run is drawn from its \
+                  own seed, so the output is the same for every --jobs. Every 10th run (i mod 10 \
+                  = 9) flies a non-compensable pattern as a control, reported apart. README, \
+                  \"Campaigns\", states every sampled range."
+)]
+struct CampaignCli {
+    /// The model file
+    #[arg(value_name = "MODEL.json", value_parser = path)]
+    model: PathBuf,
+    /// The controller: a linked generated crate by package name
+    #[arg(long, value_name = "CRATE", value_parser = text)]
+    controller: String,
+    /// Number of runs, 1 to 100000
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    runs: u32,
+    /// The campaign seed, a whole number in [0, 2^64)
+    #[arg(long, value_name = "S", value_parser = clap::value_parser!(u64))]
+    seed: u64,
+    /// The directory for campaign.json, histogram.svg/png, worst/plot.svg/png and replay/
+    /// [default: target/campaign/CRATE-seed-S]
+    #[arg(long, value_name = "DIR", value_parser = path)]
+    out: Option<PathBuf>,
+    /// Seconds per run, in (0, 1000]
+    #[arg(
+        long,
+        value_name = "T",
+        value_parser = positive_real,
+        allow_hyphen_values = true,
+        default_value = "30"
+    )]
+    horizon: f64,
+}
+
 // ---------------------------------------------------------------------------------------
 // Value parsers: each message names the problem; the one-line renderer puts the option first.
 
@@ -776,6 +816,28 @@ fn into_command(sub: Sub) -> Result<Command, Shell> {
             horizon: s.horizon,
             allow_noncompensable: s.allow_noncompensable,
         }),
+        Sub::Campaign(c) => Command::Campaign(CampaignArgs {
+            out: c.out.unwrap_or_else(|| {
+                // Only the name's plain characters: a controller is never a path here.
+                let name: String = c
+                    .controller
+                    .chars()
+                    .map(|ch| {
+                        if ch.is_ascii_alphanumeric() || ch == '-' || ch == '_' {
+                            ch
+                        } else {
+                            '_'
+                        }
+                    })
+                    .collect();
+                PathBuf::from(format!("target/campaign/{name}-seed-{}", c.seed))
+            }),
+            model: c.model,
+            controller: c.controller,
+            runs: c.runs as usize,
+            seed: c.seed,
+            horizon: c.horizon,
+        }),
         Sub::Audit => Command::Audit,
         Sub::Import(ImportArgs {
             cmd: ImportCmd::Px4(i),
@@ -877,6 +939,7 @@ fn missing_hint(sub: &str) -> Option<&'static str> {
         "check-cert" => "give one certificate file, optionally with --model MODEL.json",
         "generate" => "give a model file",
         "simulate" => "give a model file and a scenario file",
+        "campaign" => "give a model file",
         "completions" => "give a shell: bash, zsh, fish, elvish or powershell",
         "import" => {
             "give the flight stack and its file, e.g. 'import px4 FILE' or 'import ardupilot OCTA/X'"

@@ -5,6 +5,7 @@
 //! [`Outcome`] to the exit code. It writes the DOT file and the plot; the
 //! engine writes the other outputs.
 
+mod campaign;
 mod cli;
 mod flightstack_ardupilot;
 mod flightstack_px4;
@@ -121,6 +122,18 @@ fn run(cmd: cli::Command) -> Exit {
                     return Exit::BadInput;
                 }
                 print_out(&simulate::table(&r, &args.out));
+                r.outcome.into()
+            }
+            Err(e) => bad(&e),
+        },
+        cli::Command::Campaign(args) => match engine::campaign(&args, &bar) {
+            Ok(r) => {
+                drop(bar);
+                if let Err(e) = campaign::figures(&args.out, &r) {
+                    eprintln!("error: {e}");
+                    return Exit::BadInput;
+                }
+                print_out(&campaign::table(&r, &args.out));
                 r.outcome.into()
             }
             Err(e) => bad(&e),

@@ -1,7 +1,7 @@
 //! The text of `simulate` (the engine flies the scenario and writes the CSV
 //! files and summary.json) and its figure (plot.svg, plot.png, drawn here).
 
-mod plot;
+pub(crate) mod plot;
 
 use crate::report::fit;
 use rotorproof_engine::SimulateReport;

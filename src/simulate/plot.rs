@@ -20,7 +20,7 @@ const FONTS: [&str; 3] = [
 ];
 
 /// Registers a system font once; whether text can be drawn.
-fn fonts() -> bool {
+pub(crate) fn fonts() -> bool {
     static OK: OnceLock<bool> = OnceLock::new();
     *OK.get_or_init(|| {
         FONTS.iter().any(|p| match std::fs::read(p) {
@@ -38,7 +38,7 @@ fn fonts() -> bool {
 /// The unit of each output of [`OUTPUT_NAMES`]: positions in metres, the yaw in radians.
 const OUTPUT_UNITS: [&str; 4] = ["m", "m", "m", "rad"];
 
-const PALETTE: [RGBColor; 8] = [
+pub(crate) const PALETTE: [RGBColor; 8] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
     RGBColor(44, 160, 44),
@@ -92,7 +92,7 @@ fn range(curves: &[Curve]) -> (f64, f64, f64, f64) {
 
 /// Tick text with as many decimals as the axis span needs (trailing zeros
 /// dropped), and never "-0": a tick at zero reads "0" whatever its rounding sign.
-fn tick(v: f64, span: f64) -> String {
+pub(crate) fn tick(v: f64, span: f64) -> String {
     let step = span / 5.0;
     let decimals = if step > 0.0 && step.is_finite() {
         (-step.log10().floor()).max(0.0) as usize + 2

@@ -1,7 +1,7 @@
 //! The rotorproof engine: the library facade over the analysis crates. Each
 //! subcommand of the binary is one function from a typed request to a typed
 //! report — [`verify()`], [`survey()`], [`search()`], [`prove()`], [`check_cert()`], [`generate()`],
-//! [`simulate()`], [`audit()`], the flight-stack [`import`]s and exports — and this crate owns the policy between the
+//! [`simulate()`], [`campaign()`], [`audit()`], the flight-stack [`import`]s and exports — and this crate owns the policy between the
 //! crates below it: which analyses `verify` runs, its expectation checks and
 //! its proof of a stated K_p sign pattern over the `prove` families, the prove
 //! range policy (a request field, else the model's `proof` object, else the
@@ -19,7 +19,8 @@
 //! below. Files: the engine reads the model, scenario and certificate files a
 //! request names and writes the outputs whose contents it owns — the
 //! certificate of `prove`, the crate of `generate`, the CSV files and
-//! `summary.json` of `simulate`; the binary writes the DOT file and the plot.
+//! `summary.json` of `simulate`, `campaign.json` and the replay files of
+//! `campaign`; the binary writes the DOT file and the plots.
 //!
 //! This crate deliberately knows nothing of command lines, terminals or text
 //! layout: it never prints (the binary renders reports), and long work reports
@@ -45,6 +46,7 @@
 //! ```
 
 mod audit;
+mod campaign;
 mod error;
 mod generate;
 pub mod import;
@@ -59,6 +61,10 @@ mod survey;
 mod verify;
 
 pub use audit::{AuditClaim, AuditReport, audit};
+pub use campaign::{
+    CampaignReport, CampaignRequest, CampaignRun, CampaignSettings, DEFAULT_HORIZON, FailureDoc,
+    MAX_RUNS, ManoeuvreDoc, NoiseDoc, OverridesDoc, SignalDoc, WorstFlight, WorstRun, campaign,
+};
 pub use error::EngineError;
 pub use generate::{GenerateReport, GenerateRequest, generate};
 pub use jobs::in_pool;

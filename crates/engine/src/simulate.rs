@@ -6,6 +6,7 @@
 //! the binary's plot.
 
 mod registry;
+pub(crate) mod source;
 
 use crate::progress::Fraction;
 use crate::{EngineError, Outcome, Progress};
@@ -93,7 +94,7 @@ pub struct PerOutput {
 
 impl PerOutput {
     /// From values in the order of `OUTPUT_NAMES` (z_E, y_E, x_E, ψ).
-    fn of(v: &[f64; 4]) -> PerOutput {
+    pub(crate) fn of(v: &[f64; 4]) -> PerOutput {
         const { assert!(OUTPUT_NAMES.len() == 4) };
         let finite = |x: f64| x.is_finite().then_some(x);
         PerOutput {
@@ -120,7 +121,7 @@ pub struct RunMetrics {
 }
 
 impl RunMetrics {
-    fn of(m: &Metrics) -> RunMetrics {
+    pub(crate) fn of(m: &Metrics) -> RunMetrics {
         RunMetrics {
             bounded: m.bounded,
             controller_faults: m.controller_faults,

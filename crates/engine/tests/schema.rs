@@ -11,8 +11,8 @@
 //! summary.json validate against them.
 
 use rotorproof_engine::{
-    NoProgress, Objective, SearchFrame, SearchRequest, SimulateRequest, Source, SurveyRequest,
-    VerifyRequest, search, simulate, survey, verify,
+    CampaignRequest, NoProgress, Objective, SearchFrame, SearchRequest, SimulateRequest, Source,
+    SurveyRequest, VerifyRequest, campaign, search, simulate, survey, verify,
 };
 use serde_json::Value;
 use std::path::{Path, PathBuf};
@@ -142,6 +142,40 @@ fn a_simulate_summary_validates() {
         serde_json::to_value(&report.summary).expect("JSON")
     );
     validate(&schema, &written, "summary.json");
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+/// campaign.json, as written, is the report's serialization and validates; a
+/// 10-run campaign of 1 s runs has a control run (run 9) and nulls and values both.
+#[test]
+fn a_campaign_document_validates() {
+    let schema = shipped("campaign.json");
+    let out =
+        std::env::temp_dir().join(format!("rotorproof-engine-campaign-{}", std::process::id()));
+    let req = CampaignRequest {
+        model: root().join("models/hexa-nnppnp.json"),
+        controller: "hexa-nnppnp-distributed".into(),
+        runs: 10,
+        seed: 3,
+        out: out.clone(),
+        horizon: 1.0,
+    };
+    let report = campaign(&req, &NoProgress).expect("flies");
+    let written: Value = serde_json::from_str(
+        &std::fs::read_to_string(out.join("campaign.json")).expect("campaign.json written"),
+    )
+    .expect("JSON");
+    assert_eq!(written, serde_json::to_value(&report).expect("JSON"));
+    assert_eq!(written["runs"].as_array().map(Vec::len), Some(10));
+    assert_eq!(written["statistics"]["control"]["runs"], 1);
+    validate(&schema, &written, "campaign.json");
+    let mut broken = written.clone();
+    broken["runs"][0]["seed"] = Value::from("one");
+    assert!(
+        !jsonschema::validator_for(&schema)
+            .expect("valid")
+            .is_valid(&broken)
+    );
     let _ = std::fs::remove_dir_all(&out);
 }
 

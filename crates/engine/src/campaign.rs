@@ -1,0 +1,546 @@
+//! `campaign`: many randomised scenarios (rotorproof-campaign's sampler) flown
+//! on the nonlinear plant, each adaptive and as the frozen baseline, in parallel
+//! on the caller's pool and collected in run order, so the report does not
+//! depend on the thread count. Each run flies the scenario its replay file
+//! holds (the sampled scenario written as a scenario file and read back), so
+//! `simulate MODEL replay/run-IDX.json` measures exactly what the campaign
+//! recorded. The engine writes `campaign.json` and the worst runs' replay
+//! files under the request's `out`; the binary draws the figures.
+
+use crate::simulate::source::ControllerSource;
+use crate::simulate::{Acceptance, PerOutput, RunMetrics};
+use crate::{EngineError, Outcome, Progress};
+use rayon::prelude::*;
+use rotorproof_airframe::Airframe;
+use rotorproof_campaign::{
+    Draw, Errors, Patterns, Ranges, RunResult, Sampler, Statistics, WorstReason, run_seed,
+    statistics,
+};
+use rotorproof_failures::{analyze, default_max_failures};
+use rotorproof_sim::{
+    FailureKind, MAX_HORIZON, Metrics, OUTPUT_NAMES, Plant, Run, Scenario, Signal,
+};
+use serde::Serialize;
+use std::path::{Path, PathBuf};
+
+/// The most runs a campaign may ask for.
+pub const MAX_RUNS: usize = 100_000;
+/// The default horizon of a campaign run, seconds.
+pub const DEFAULT_HORIZON: f64 = 30.0;
+
+/// What `campaign` is asked.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CampaignRequest {
+    pub model: PathBuf,
+    /// The controller (a linked crate's package name).
+    pub controller: String,
+    /// 1..=`MAX_RUNS`.
+    pub runs: usize,
+    pub seed: u64,
+    /// The directory for campaign.json and replay/ (created).
+    pub out: PathBuf,
+    /// Seconds per run, in (0, `MAX_HORIZON`].
+    pub horizon: f64,
+}
+
+/// The campaign: campaign.json (serialized), and what the binary draws.
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+pub struct CampaignReport {
+    pub settings: CampaignSettings,
+    /// Every run, in run order.
+    pub runs: Vec<CampaignRun>,
+    pub statistics: Statistics,
+    /// The worst runs of both groups, each with its replay file and command.
+    pub worst: Vec<WorstRun>,
+    /// Every compensable run's adaptive run stayed bounded (exit 0, else 1).
+    pub all_compensable_bounded: bool,
+    #[serde(skip)]
+    pub outcome: Outcome,
+    /// The worst compensable run flown again with its samples (the figure), if any.
+    #[serde(skip)]
+    pub worst_flight: Option<WorstFlight>,
+}
+
+/// A run flown again for its figure.
+#[derive(Debug, Clone)]
+pub struct WorstFlight {
+    pub index: usize,
+    pub title: String,
+    pub rotors: usize,
+    pub adaptive: Run,
+    pub baseline: Run,
+}
+
+/// What was asked and the fixed rules of the campaign.
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+pub struct CampaignSettings {
+    pub model_file: String,
+    pub controller: String,
+    /// How the controller was resolved.
+    pub flown: String,
+    pub runs: usize,
+    pub seed: u64,
+    pub seed_rule: String,
+    pub horizon: f64,
+    pub plant_step: f64,
+    pub record_every: f64,
+    pub acceptance: Acceptance,
+    pub error_definition: String,
+    pub ratio_definition: String,
+    /// The hover thrust per rotor h = m·g/n of the design (N), the unit of the failure thrusts.
+    pub hover_thrust: f64,
+    /// The analysis depth K: patterns of 1..=K failed rotors.
+    pub max_failures: usize,
+    pub compensable_patterns: Vec<Vec<usize>>,
+    pub noncompensable_patterns: Vec<Vec<usize>>,
+    pub ranges: Ranges,
+}
+
+/// One run: what was sampled and what was measured.
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+pub struct CampaignRun {
+    pub index: usize,
+    pub seed: u64,
+    /// A control run (its failed set is not compensable).
+    pub control: bool,
+    /// The failed rotors (from 1), in failure order.
+    pub failed: Vec<usize>,
+    pub failures: Vec<FailureDoc>,
+    pub plant_overrides: OverridesDoc,
+    pub manoeuvre: ManoeuvreDoc,
+    pub sensor_noise: NoiseDoc,
+    /// The adaptive run met the acceptance.
+    pub accepted: bool,
+    pub adaptive: RunMetrics,
+    pub baseline: RunMetrics,
+    pub adaptive_error: Errors,
+    pub baseline_error: Errors,
+    /// adaptive/baseline of the final and RMS scalar errors (null: undefined).
+    pub final_ratio: Option<f64>,
+    pub rms_ratio: Option<f64>,
+}
+
+/// One failure as flown.
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+pub struct FailureDoc {
+    pub rotor: usize,
+    pub time: f64,
+    /// loss_of_effectiveness, lock_in_place or loss_of_control.
+    #[serde(rename = "type")]
+    pub kind: String,
+    /// loss_of_effectiveness: the delivered fraction.
+    pub k: Option<f64>,
+    /// lock_in_place: the held thrust (null: the thrust at the failure instant).
+    pub value: Option<f64>,
+    /// loss_of_control: u0 + amplitude·sin(omega·t + phase) (amplitude null: u0 alone).
+    pub u0: Option<f64>,
+    pub amplitude: Option<f64>,
+    pub omega: Option<f64>,
+    pub phase: Option<f64>,
+}
+
+/// The plant's parameter mismatch (the controller keeps its design).
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+pub struct OverridesDoc {
+    pub mass_scale: f64,
+    pub inertia_scale: f64,
+    pub cm_scale: f64,
+}
+
+/// The reference: 0 until `from`, then one signal per output.
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+pub struct ManoeuvreDoc {
+    pub from: f64,
+    pub outputs: Vec<SignalDoc>,
+}
+
+/// One output's reference after `from`.
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+pub struct SignalDoc {
+    pub output: String,
+    /// constant (`value`, 0 for none) or sine (`amplitude`·sin(`omega`·(t − from))).
+    pub kind: String,
+    pub value: Option<f64>,
+    pub amplitude: Option<f64>,
+    pub omega: Option<f64>,
+}
+
+/// The sensor noise of the run (Gaussian, σ per state group).
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+pub struct NoiseDoc {
+    pub noise_seed: u64,
+    /// s: every σ is s times the range's largest.
+    pub scale: f64,
+    pub position: f64,
+    pub velocity: f64,
+    pub attitude: f64,
+    pub rate: f64,
+}
+
+/// A worst run with its replay.
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+pub struct WorstRun {
+    /// compensable or control.
+    pub group: String,
+    pub index: usize,
+    pub seed: u64,
+    pub reason: WorstReason,
+    pub final_ratio: Option<f64>,
+    /// The scenario file that flies this run again.
+    pub replay: String,
+    /// The command that flies it and writes its summary.json (same metrics as here).
+    pub command: String,
+}
+
+/// One run flown: its draw, its replay text and both runs' metrics.
+struct Flown {
+    draw: Draw,
+    text: String,
+    accepted: bool,
+    adaptive: Metrics,
+    baseline: Metrics,
+}
+
+/// Everything the runs share.
+struct Setup {
+    airframe: Airframe,
+    sampler: Sampler,
+    source: ControllerSource,
+    seed: u64,
+}
+
+fn input(e: impl std::fmt::Display) -> EngineError {
+    EngineError::Input(e.to_string())
+}
+
+fn check(req: &CampaignRequest) -> Result<(), EngineError> {
+    if !(1..=MAX_RUNS).contains(&req.runs) {
+        return Err(input(format!(
+            "--runs: must lie in 1..={MAX_RUNS} (got {})",
+            req.runs
+        )));
+    }
+    if !(req.horizon > 0.0 && req.horizon <= MAX_HORIZON) {
+        return Err(input(format!(
+            "--horizon: must lie in (0, {MAX_HORIZON}] seconds (got {})",
+            req.horizon
+        )));
+    }
+    Ok(())
+}
+
+fn setup(req: &CampaignRequest) -> Result<Setup, EngineError> {
+    check(req)?;
+    let text = std::fs::read_to_string(&req.model).map_err(|e| EngineError::read(&req.model, e))?;
+    let airframe = rotorproof_airframe::parse_model(&text)
+        .map_err(|e| input(format!("{}: {e}", req.model.display())))?;
+    let analysis = analyze(&airframe, default_max_failures(&airframe))
+        .map_err(|e| input(format!("{}: {e}", req.model.display())))?;
+    let patterns = Patterns::of(&analysis);
+    if !patterns.hovers {
+        return Err(input(format!(
+            "{}: the intact airframe cannot hover (its empty failure pattern is not compensable)",
+            req.model.display()
+        )));
+    }
+    let source = ControllerSource::resolve(&req.controller, &req.model, false)?;
+    let sampler = Sampler::new(
+        &airframe,
+        patterns,
+        Ranges::DEFAULT,
+        req.horizon,
+        source.package(),
+        Some(req.model.display().to_string()),
+    );
+    Ok(Setup {
+        airframe,
+        sampler,
+        source,
+        seed: req.seed,
+    })
+}
+
+/// The draw of run `index` as its scenario file's text and the scenario read back from it.
+fn replayable(s: &Setup, index: usize) -> Result<(Draw, String, Scenario), EngineError> {
+    let draw = s.sampler.draw(index, run_seed(s.seed, index));
+    let text = serde_json::to_string_pretty(&draw.scenario.to_json()).map_err(input)? + "\n";
+    let scenario = Scenario::parse(&text)
+        .map_err(|e| input(format!("--horizon: run {index}'s scenario: {e}")))?;
+    Ok((draw, text, scenario))
+}
+
+/// Flies `scenario` adaptive and as the baseline.
+fn fly_pair(s: &Setup, scenario: &Scenario) -> Result<(Run, Run), EngineError> {
+    let plant = Plant::new(&s.airframe, &scenario.overrides).map_err(input)?;
+    let fly = |adaptive: bool| -> Result<Run, EngineError> {
+        let mut c = s.source.build(adaptive)?;
+        rotorproof_sim::simulate(&plant, scenario, c.as_mut(), &mut |_| {})
+            .map_err(|e| input(format!("{}: {e}", scenario.name)))
+    };
+    Ok((fly(true)?, fly(false)?))
+}
+
+fn fly_one(s: &Setup, index: usize) -> Result<Flown, EngineError> {
+    let (draw, text, scenario) = replayable(s, index)?;
+    let (a, b) = fly_pair(s, &scenario)?;
+    Ok(Flown {
+        accepted: a.metrics.accepts(&scenario),
+        draw,
+        text,
+        adaptive: a.metrics,
+        baseline: b.metrics,
+    })
+}
+
+/// Every run, in parallel chunks (the progress advances between chunks), in run order.
+fn fly_all(s: &Setup, runs: usize, progress: &dyn Progress) -> Result<Vec<Flown>, EngineError> {
+    progress.begin("campaign runs", runs as u64);
+    let chunk = 8 * rayon::current_num_threads().max(1);
+    let mut out = Vec::with_capacity(runs);
+    for start in (0..runs).step_by(chunk) {
+        let end = (start + chunk).min(runs);
+        let flown: Vec<Flown> = (start..end)
+            .into_par_iter()
+            .map(|i| fly_one(s, i))
+            .collect::<Result<_, _>>()?;
+        out.extend(flown);
+        progress.advance((end - start) as u64);
+    }
+    progress.finish();
+    Ok(out)
+}
+
+fn result(f: &Flown) -> RunResult {
+    RunResult {
+        index: f.draw.index,
+        seed: f.draw.seed,
+        control: f.draw.control,
+        accepted: f.accepted,
+        adaptive: Errors::of(&f.adaptive),
+        baseline: Errors::of(&f.baseline),
+    }
+}
+
+fn failure_doc(f: &rotorproof_sim::Failure) -> FailureDoc {
+    let mut d = FailureDoc {
+        rotor: f.rotor + 1,
+        time: f.time,
+        kind: String::new(),
+        k: None,
+        value: None,
+        u0: None,
+        amplitude: None,
+        omega: None,
+        phase: None,
+    };
+    match &f.kind {
+        FailureKind::LossOfEffectiveness { k } => {
+            d.kind = "loss_of_effectiveness".into();
+            d.k = Some(*k);
+        }
+        FailureKind::LockInPlace { value } => {
+            d.kind = "lock_in_place".into();
+            d.value = *value;
+        }
+        FailureKind::LossOfControl { u0, terms } => {
+            d.kind = "loss_of_control".into();
+            d.u0 = Some(*u0);
+            if let Some(t) = terms.first() {
+                (d.amplitude, d.omega, d.phase) = (Some(t.amplitude), Some(t.omega), Some(t.phase));
+            }
+        }
+    }
+    d
+}
+
+fn manoeuvre_doc(s: &Scenario) -> ManoeuvreDoc {
+    let seg = s
+        .reference
+        .segments
+        .last()
+        .expect("a reference has a segment");
+    let outputs = OUTPUT_NAMES
+        .iter()
+        .zip(&seg.outputs)
+        .map(|(name, sig)| {
+            let (kind, value, amplitude, omega) = match sig {
+                Signal::Const(c) => ("constant", Some(*c), None, None),
+                Signal::Sine {
+                    amplitude, omega, ..
+                } => ("sine", None, Some(*amplitude), Some(*omega)),
+                Signal::Ramp { value, .. } => ("ramp", Some(*value), None, None),
+            };
+            SignalDoc {
+                output: name.to_string(),
+                kind: kind.into(),
+                value,
+                amplitude,
+                omega,
+            }
+        })
+        .collect();
+    ManoeuvreDoc {
+        from: seg.from,
+        outputs,
+    }
+}
+
+fn run_doc(f: &Flown) -> CampaignRun {
+    use rotorproof_field::OrderedField;
+    let s = &f.draw.scenario;
+    let r = result(f);
+    let n = s.sensor_noise.as_ref().expect("sampled runs have noise");
+    let o = &s.overrides;
+    CampaignRun {
+        index: r.index,
+        seed: r.seed,
+        control: r.control,
+        failed: f.draw.failed.clone(),
+        failures: s.failures.iter().map(failure_doc).collect(),
+        plant_overrides: OverridesDoc {
+            mass_scale: o.mass_scale.to_f64(),
+            inertia_scale: o.inertia_scale.to_f64(),
+            cm_scale: o.cm_scale.to_f64(),
+        },
+        manoeuvre: manoeuvre_doc(s),
+        sensor_noise: NoiseDoc {
+            noise_seed: n.seed,
+            scale: f.draw.noise_scale,
+            position: n.position,
+            velocity: n.velocity,
+            attitude: n.attitude,
+            rate: n.rate,
+        },
+        accepted: r.accepted,
+        adaptive: RunMetrics::of(&f.adaptive),
+        baseline: RunMetrics::of(&f.baseline),
+        final_ratio: r.final_ratio(),
+        rms_ratio: r.rms_ratio(),
+        adaptive_error: r.adaptive,
+        baseline_error: r.baseline,
+    }
+}
+
+fn settings(req: &CampaignRequest, s: &Setup) -> CampaignSettings {
+    let p = s.sampler.patterns();
+    let r = s.sampler.ranges();
+    let acc = Acceptance {
+        bound: r.bound,
+        final_error: Some(PerOutput::of(&r.final_error)),
+        window: r.window.min(req.horizon),
+    };
+    CampaignSettings {
+        model_file: req.model.display().to_string(),
+        controller: s.source.package().to_string(),
+        flown: s.source.flown(),
+        runs: req.runs,
+        seed: req.seed,
+        seed_rule:
+            "run i's seed is output i (from 0) of SplitMix64 seeded with the campaign seed; \
+                    the run's scenario is drawn from a SplitMix64 stream seeded with its run seed"
+                .into(),
+        horizon: req.horizon,
+        plant_step: 0.0005,
+        record_every: 0.01,
+        acceptance: acc,
+        error_definition:
+            "scalar error = max over outputs of |e_i|, e = y - y_m; final = over the \
+                           last acceptance.window seconds (null when unbounded), rms = max over \
+                           outputs of RMS(e_i) over the run"
+                .into(),
+        ratio_definition: "adaptive / baseline of a scalar error; 1 when both are 0; null when \
+                           either run is unbounded or only the baseline's is 0"
+            .into(),
+        hover_thrust: s.sampler.hover_thrust(),
+        max_failures: p.depth,
+        compensable_patterns: p.compensable().map(|q| q.failed()).collect(),
+        noncompensable_patterns: p.noncompensable().map(|q| q.failed()).collect(),
+        ranges: r.clone(),
+    }
+}
+
+fn write(path: &Path, text: &str) -> Result<(), EngineError> {
+    std::fs::write(path, text).map_err(|e| EngineError::io(path, e))
+}
+
+/// Writes each worst run's replay file and names its command.
+fn replays(
+    req: &CampaignRequest,
+    stats: &Statistics,
+    flown: &[Flown],
+) -> Result<Vec<WorstRun>, EngineError> {
+    let dir = req.out.join("replay");
+    let mut out = Vec::new();
+    for (group, g) in [
+        ("compensable", &stats.compensable),
+        ("control", &stats.control),
+    ] {
+        for w in &g.worst {
+            std::fs::create_dir_all(&dir).map_err(|e| EngineError::io(&dir, e))?;
+            let file = dir.join(format!("run-{}.json", w.index));
+            write(&file, &flown[w.index].text)?;
+            let allow = if group == "control" {
+                " --allow-noncompensable"
+            } else {
+                ""
+            };
+            out.push(WorstRun {
+                group: group.into(),
+                index: w.index,
+                seed: w.seed,
+                reason: w.reason,
+                final_ratio: w.final_ratio,
+                replay: file.display().to_string(),
+                command: format!(
+                    "rotorproof simulate {} {} --out {}{allow}",
+                    req.model.display(),
+                    file.display(),
+                    dir.join(format!("run-{}", w.index)).display()
+                ),
+            });
+        }
+    }
+    Ok(out)
+}
+
+/// The worst compensable run flown again, recording its samples.
+fn worst_flight(s: &Setup, stats: &Statistics) -> Result<Option<WorstFlight>, EngineError> {
+    let Some(w) = stats.compensable.worst.first() else {
+        return Ok(None);
+    };
+    let (_, _, scenario) = replayable(s, w.index)?;
+    let (adaptive, baseline) = fly_pair(s, &scenario)?;
+    Ok(Some(WorstFlight {
+        index: w.index,
+        title: scenario.name.clone(),
+        rotors: s.airframe.rotor_count(),
+        adaptive,
+        baseline,
+    }))
+}
+
+/// Samples, flies and summarises the campaign; writes campaign.json and the replays.
+pub fn campaign(
+    req: &CampaignRequest,
+    progress: &dyn Progress,
+) -> Result<CampaignReport, EngineError> {
+    let s = setup(req)?;
+    let flown = fly_all(&s, req.runs, progress)?;
+    let results: Vec<RunResult> = flown.iter().map(result).collect();
+    let stats = statistics(&results);
+    std::fs::create_dir_all(&req.out).map_err(|e| EngineError::io(&req.out, e))?;
+    let worst = replays(req, &stats, &flown)?;
+    let bounded = stats.compensable.bounded == stats.compensable.runs;
+    let report = CampaignReport {
+        settings: settings(req, &s),
+        runs: flown.iter().map(run_doc).collect(),
+        worst_flight: worst_flight(&s, &stats)?,
+        statistics: stats,
+        worst,
+        all_compensable_bounded: bounded,
+        outcome: Outcome::of(bounded),
+    };
+    let json = serde_json::to_string_pretty(&report).map_err(input)? + "\n";
+    write(&req.out.join("campaign.json"), &json)?;
+    Ok(report)
+}
