@@ -550,7 +550,7 @@ struct CampaignCli {
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=100_000))]
     runs: u32,
     /// The campaign seed, a whole number in [0, 2^64)
-    #[arg(long, value_name = "S", value_parser = clap::value_parser!(u64))]
+    #[arg(long, value_name = "S", value_parser = seed, allow_hyphen_values = true)]
     seed: u64,
     /// The directory for campaign.json, histogram.svg/png, worst/plot.svg/png and replay/
     /// [default: target/campaign/CRATE-seed-S]
@@ -606,6 +606,12 @@ fn unit_fraction(s: &str) -> Result<Q, String> {
     } else {
         Ok(q)
     }
+}
+
+/// A campaign seed: a whole number in [0, 2^64), decimal.
+fn seed(s: &str) -> Result<u64, String> {
+    s.parse::<u64>()
+        .map_err(|_| format!("expected a whole number in [0, 2^64), got {}", quote(s)))
 }
 
 fn positive_real(s: &str) -> Result<f64, String> {
