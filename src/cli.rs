@@ -556,7 +556,7 @@ struct CampaignCli {
     /// [default: target/campaign/CRATE-seed-S]
     #[arg(long, value_name = "DIR", value_parser = path)]
     out: Option<PathBuf>,
-    /// Seconds per run, in (0, 1000]
+    /// Seconds per run, in [0.01, 1000]
     #[arg(
         long,
         value_name = "T",
@@ -1235,6 +1235,34 @@ mod tests {
             Ok(Parsed::Run(g, _)) => assert!(!g.quiet),
             other => panic!("{other:?}"),
         }
+    }
+
+    #[test]
+    fn campaign_defaults_and_a_safe_default_directory() {
+        let Command::Campaign(c) =
+            command("campaign m.json --controller hexa-nnppnp-distributed --runs 3 --seed 1")
+        else {
+            panic!("not campaign")
+        };
+        assert_eq!(c.horizon, rotorproof_engine::DEFAULT_HORIZON);
+        assert_eq!((c.runs, c.seed), (3, 1));
+        assert_eq!(
+            c.out,
+            PathBuf::from("target/campaign/hexa-nnppnp-distributed-seed-1")
+        );
+        let Command::Campaign(c) =
+            command("campaign m.json --controller ../x/y --runs 3 --seed 18446744073709551615")
+        else {
+            panic!("not campaign")
+        };
+        assert_eq!(
+            c.out,
+            PathBuf::from("target/campaign/___x_y-seed-18446744073709551615")
+        );
+        assert!(
+            error("campaign m.json --controller c --runs 3 --seed 1.5")
+                .contains("--seed: expected a whole number in [0, 2^64), got '1.5'")
+        );
     }
 
     #[test]

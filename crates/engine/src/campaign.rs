@@ -27,6 +27,8 @@ use std::path::{Path, PathBuf};
 pub const MAX_RUNS: usize = 100_000;
 /// The default horizon of a campaign run, seconds.
 pub const DEFAULT_HORIZON: f64 = 30.0;
+/// The shortest horizon of a campaign run, seconds (room for its failures and manoeuvre at 1 ms).
+pub const MIN_HORIZON: f64 = 0.01;
 
 /// What `campaign` is asked.
 #[derive(Debug, Clone, PartialEq)]
@@ -39,7 +41,7 @@ pub struct CampaignRequest {
     pub seed: u64,
     /// The directory for campaign.json and replay/ (created).
     pub out: PathBuf,
-    /// Seconds per run, in (0, `MAX_HORIZON`].
+    /// Seconds per run, in [`MIN_HORIZON`, `MAX_HORIZON`].
     pub horizon: f64,
 }
 
@@ -220,9 +222,9 @@ fn check(req: &CampaignRequest) -> Result<(), EngineError> {
             req.runs
         )));
     }
-    if !(req.horizon > 0.0 && req.horizon <= MAX_HORIZON) {
+    if !(MIN_HORIZON..=MAX_HORIZON).contains(&req.horizon) {
         return Err(input(format!(
-            "--horizon: must lie in (0, {MAX_HORIZON}] seconds (got {})",
+            "--horizon: must lie in [{MIN_HORIZON}, {MAX_HORIZON}] seconds (got {})",
             req.horizon
         )));
     }

@@ -63,7 +63,8 @@ mod verify;
 pub use audit::{AuditClaim, AuditReport, audit};
 pub use campaign::{
     CampaignReport, CampaignRequest, CampaignRun, CampaignSettings, DEFAULT_HORIZON, FailureDoc,
-    MAX_RUNS, ManoeuvreDoc, NoiseDoc, OverridesDoc, SignalDoc, WorstFlight, WorstRun, campaign,
+    MAX_RUNS, MIN_HORIZON, ManoeuvreDoc, NoiseDoc, OverridesDoc, SignalDoc, WorstFlight, WorstRun,
+    campaign,
 };
 pub use error::EngineError;
 pub use generate::{GenerateReport, GenerateRequest, generate};
