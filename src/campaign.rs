@@ -28,6 +28,9 @@ pub fn figures(out: &Path, r: &CampaignReport) -> Result<(), String> {
     Ok(())
 }
 
+/// At most this many unbounded runs per group are printed (campaign.json lists them all).
+const PRINTED_UNBOUNDED: usize = 10;
+
 /// "< 0.01", "0.01–0.03", …, "≥ 10".
 fn bin_label(b: &Bin) -> String {
     match (b.lo, b.hi) {
@@ -209,7 +212,15 @@ pub fn table(r: &CampaignReport, out: &Path) -> String {
         t += &row("RMS ratio min/p10/median/p90/max", quantiles(&g.rms_ratio));
     }
     t += "worst runs (replay: rotorproof simulate MODEL FILE, campaign.json has each command):\n";
+    let mut unbounded_shown = [0usize; 2];
     for w in &r.worst {
+        let k = usize::from(w.group == "control");
+        if w.reason == WorstReason::Unbounded {
+            unbounded_shown[k] += 1;
+            if unbounded_shown[k] > PRINTED_UNBOUNDED {
+                continue;
+            }
+        }
         let why = match w.reason {
             WorstReason::Unbounded => "unbounded".to_string(),
             WorstReason::Ratio => format!("ratio {}", number(w.final_ratio)),
@@ -221,6 +232,14 @@ pub fn table(r: &CampaignReport, out: &Path) -> String {
             "  {:<12}run {:<6} seed {:<21}{:<17}{file}\n",
             w.group, w.index, w.seed, why
         );
+    }
+    for (k, group) in ["compensable", "control"].iter().enumerate() {
+        if let Some(more) = unbounded_shown[k]
+            .checked_sub(PRINTED_UNBOUNDED)
+            .filter(|m| *m > 0)
+        {
+            t += &format!("  … and {more} more unbounded {group} runs in campaign.json\n");
+        }
     }
     let worst = if r.worst_flight.is_some() {
         ", worst/plot.svg, worst/plot.png"

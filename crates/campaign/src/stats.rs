@@ -11,7 +11,7 @@ use serde::Serialize;
 /// At most this many runs are listed as worst by final-error ratio, per group.
 pub const WORST_BY_RATIO: usize = 3;
 /// At most this many runs whose adaptive run was unbounded are listed, per group.
-pub const MAX_UNBOUNDED_LISTED: usize = 10;
+pub const MAX_UNBOUNDED_LISTED: usize = 100;
 
 /// The scalar errors of one flown run (null where not finite).
 #[derive(Clone, Debug, PartialEq, Serialize, JsonSchema)]
