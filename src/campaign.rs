@@ -233,12 +233,14 @@ pub fn table(r: &CampaignReport, out: &Path) -> String {
             w.group, w.index, w.seed, why
         );
     }
-    for (k, group) in ["compensable", "control"].iter().enumerate() {
-        if let Some(more) = unbounded_shown[k]
-            .checked_sub(PRINTED_UNBOUNDED)
-            .filter(|m| *m > 0)
-        {
-            t += &format!("  … and {more} more unbounded {group} runs in campaign.json\n");
+    let groups = [&r.statistics.compensable, &r.statistics.control];
+    for (k, (name, g)) in ["compensable", "control"].iter().zip(groups).enumerate() {
+        let unbounded = g.runs - g.bounded;
+        if unbounded > PRINTED_UNBOUNDED {
+            t += &format!(
+                "  … {unbounded} unbounded {name} runs in all; campaign.json lists {} with replays\n",
+                unbounded_shown[k]
+            );
         }
     }
     let worst = if r.worst_flight.is_some() {
