@@ -166,7 +166,7 @@ proptest! {
         prop_assert_ne!(&d.scenario, &other.scenario);
         check_patterns(s, &d);
         check_ranges(s, &d);
-        let text = d.scenario.to_json().to_string();
+        let text = d.scenario.to_json();
         prop_assert_eq!(Scenario::parse(&text).unwrap(), d.scenario.clone());
     }
 }

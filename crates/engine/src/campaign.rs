@@ -265,7 +265,7 @@ fn setup(req: &CampaignRequest) -> Result<Setup, EngineError> {
 /// The draw of run `index` as its scenario file's text and the scenario read back from it.
 fn replayable(s: &Setup, index: usize) -> Result<(Draw, String, Scenario), EngineError> {
     let draw = s.sampler.draw(index, run_seed(s.seed, index));
-    let text = serde_json::to_string_pretty(&draw.scenario.to_json()).map_err(input)? + "\n";
+    let text = draw.scenario.to_json();
     let scenario = Scenario::parse(&text)
         .map_err(|e| input(format!("--horizon: run {index}'s scenario: {e}")))?;
     Ok((draw, text, scenario))

@@ -22,6 +22,7 @@ pub mod reference;
 mod rk4;
 mod run;
 mod scenario;
+mod write;
 
 pub use compensable::{compensable_patterns, first_noncompensable};
 pub use eval::Compiled;

@@ -429,58 +429,12 @@ impl Scenario {
         })
     }
 
-    /// The scenario as a scenario file: `Scenario::parse` of its text gives
-    /// back an equal scenario (doubles are written in their shortest
-    /// round-trip form, scale factors exactly).
-    pub fn to_json(&self) -> Value {
-        let mut m = serde_json::Map::new();
-        let mut put = |k: &str, v: Value| {
-            m.insert(k.to_string(), v);
-        };
-        put("name", self.name.clone().into());
-        put("note", self.note.clone().into());
-        if let Some(model) = &self.model {
-            put("model", model.clone().into());
-        }
-        put("controller", self.controller.clone().into());
-        put("horizon", self.horizon.into());
-        put("plant_step", self.plant_step.into());
-        put("record_every", self.record_every.into());
-        let o = &self.overrides;
-        put(
-            "plant_overrides",
-            serde_json::json!({
-                "mass_scale": o.mass_scale.to_string(),
-                "inertia_scale": o.inertia_scale.to_string(),
-                "cm_scale": o.cm_scale.to_string(),
-            }),
-        );
-        put("initial_state", self.initial_state.to_vec().into());
-        put(
-            "reference",
-            self.reference.segments.iter().map(segment_json).collect(),
-        );
-        put("failures", self.failures.iter().map(failure_json).collect());
-        let a = &self.acceptance;
-        let mut acc = serde_json::json!({ "window": a.window, "bound": a.bound });
-        if let Some(b) = a.final_error {
-            acc["final_error"] = b.to_vec().into();
-        }
-        put("acceptance", acc);
-        if let Some(n) = &self.sensor_noise {
-            put(
-                "sensor_noise",
-                serde_json::json!({
-                    "noise_seed": n.seed,
-                    "distribution": n.distribution.name(),
-                    "position": n.position,
-                    "velocity": n.velocity,
-                    "attitude": n.attitude,
-                    "rate": n.rate,
-                }),
-            );
-        }
-        Value::Object(m)
+    /// The scenario as a scenario file's text (pretty JSON, keys in README's
+    /// order, a final newline): `Scenario::parse` of it gives back an equal scenario.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(&crate::write::ScenarioFile::of(self))
+            .expect("a scenario file serializes")
+            + "\n"
     }
 
     /// Replaces the horizon (`--horizon`), validated like the file's: in
@@ -507,57 +461,4 @@ impl Scenario {
             None => Ok(()),
         }
     }
-}
-
-fn signal_json(s: &Signal) -> Value {
-    match s {
-        Signal::Const(c) => (*c).into(),
-        Signal::Ramp { value, slope } => {
-            serde_json::json!({ "ramp": { "value": value, "slope": slope } })
-        }
-        Signal::Sine {
-            offset,
-            amplitude,
-            omega,
-            phase,
-        } => serde_json::json!({ "sine": {
-            "offset": offset, "amplitude": amplitude, "omega": omega, "phase": phase
-        } }),
-    }
-}
-
-fn segment_json(s: &Segment) -> Value {
-    let mut m = serde_json::Map::new();
-    m.insert("from".into(), s.from.into());
-    for (name, sig) in OUTPUT_NAMES.iter().zip(&s.outputs) {
-        m.insert(name.to_string(), signal_json(sig));
-    }
-    Value::Object(m)
-}
-
-fn failure_json(f: &Failure) -> Value {
-    let mut v = serde_json::json!({ "rotor": f.rotor + 1, "time": f.time });
-    match &f.kind {
-        FailureKind::LossOfEffectiveness { k } => {
-            v["type"] = "loss_of_effectiveness".into();
-            v["k"] = (*k).into();
-        }
-        FailureKind::LockInPlace { value } => {
-            v["type"] = "lock_in_place".into();
-            if let Some(x) = value {
-                v["value"] = (*x).into();
-            }
-        }
-        FailureKind::LossOfControl { u0, terms } => {
-            v["type"] = "loss_of_control".into();
-            v["u0"] = (*u0).into();
-            v["terms"] = terms
-                .iter()
-                .map(|t| {
-                    serde_json::json!({ "amplitude": t.amplitude, "omega": t.omega, "phase": t.phase })
-                })
-                .collect();
-        }
-    }
-    v
 }

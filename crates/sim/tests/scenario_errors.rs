@@ -133,8 +133,7 @@ fn scenarios_round_trip_through_their_file() {
     );
     for text in texts {
         let s = Scenario::parse(&text).unwrap();
-        let again =
-            Scenario::parse(&s.to_json().to_string()).unwrap_or_else(|e| panic!("{}: {e}", s.name));
+        let again = Scenario::parse(&s.to_json()).unwrap_or_else(|e| panic!("{}: {e}", s.name));
         assert_eq!(again, s, "{}", s.name);
     }
 }
