@@ -9,7 +9,7 @@ mod common;
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 
-const MODEL: &str = "models/hexa-nnppnp.json";
+const MODEL: &str = "models/flight/hexa-nnppnp-tw25.json";
 const CONTROLLER: &str = "hexa-nnppnp-distributed";
 
 fn tmp(name: &str) -> PathBuf {
@@ -229,7 +229,7 @@ fn bad_campaign_input_is_one_line_with_exit_2() {
                 "--out",
                 out,
             ][..],
-            "--controller: controller crate 'nope' is not linked",
+            "--controller: controller crate nope is not linked",
         ),
         (
             &[
