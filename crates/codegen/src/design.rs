@@ -196,8 +196,12 @@ fn design_from(
     let scaled = Matrix::from_fn(x.kp.rows(), x.kp.cols(), |i, j| {
         scale[i].clone() * x.kp[(i, j)].clone()
     });
-    let ones = vec![Q::one(); x.kp.rows()];
-    let l = lds(&scaled, &ones).map_err(|e| fail(&format!("LDS decomposition: {e}")))?;
+    let gammas = if balance {
+        equal_rate_gammas(&scaled)
+    } else {
+        vec![Q::one(); x.kp.rows()]
+    };
+    let l = lds(&scaled, &gammas).map_err(|e| fail(&format!("LDS decomposition: {e}")))?;
     let monic = (0..x.kp.rows())
         .all(|i| x.xi[(i, i)] == crate::discrete::chain_denominator(&x.shift, x.row_degrees[i]));
     if !monic {
@@ -256,4 +260,28 @@ fn trim_state(r: &ConditionReport) -> Vec<f64> {
         x[6 + k] = r.attitude[k].radians();
     }
     x
+}
+
+/// The γ_i of D_s (7.43), which the text leaves free (γ_i > 0): min_j |d_j| / |d_i| with
+/// d_k = Δ_k/Δ_(k−1) the LDU pivots of the (scaled) K_p. Row i of the error model is
+/// ε_i ≈ |d_i|·(Θ̃ᵀζ)_i and (7.56) moves row i of Θ with gain γ_i, so its parameter error
+/// decays at a rate ∝ γ_i·|d_i|: these γ_i give every row the rate of the slowest one
+/// (at hover the lateral rows were 60 and ψ 220 times faster than z, and the lateral
+/// rows drove the slow oscillations of the campaign's adaptive failures). Exact.
+fn equal_rate_gammas(kp: &Matrix<Q>) -> Vec<Q> {
+    let n = kp.rows();
+    let minor = |k: usize| Matrix::from_fn(k, k, |i, j| kp[(i, j)].clone()).determinant();
+    let mut d = Vec::new();
+    let mut prev = Q::one();
+    for k in 1..=n {
+        let m = minor(k);
+        let p = m.clone() / prev.clone();
+        d.push(if p.is_negative() { -p } else { p });
+        prev = m;
+    }
+    let min = d
+        .iter()
+        .cloned()
+        .fold(d[0].clone(), |a, b| if b < a { b } else { a });
+    d.iter().map(|di| min.clone() / di.clone()).collect()
 }

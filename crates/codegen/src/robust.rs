@@ -55,8 +55,9 @@ pub struct Robust {
     /// R: the projection radius, relative to each block's nominal size (at least 1);
     /// 0: no projection (and σ then leaks with M₀ = 0, the fixed σ-modification).
     pub radius: f64,
-    /// ē scaled per row by a^(K − k_i) (crate::design::ebar_scale): every row of ε has
-    /// the same DC gain from its tracking error.
+    /// Balanced channels: ē scaled per row by a^(K − k_i) (crate::design::ebar_scale),
+    /// so every row of ε has the same DC gain from its tracking error, and the γ_i of D_s
+    /// (7.43) chosen so that every row of Θ adapts at the same rate (the slowest row's).
     pub balance: bool,
     /// The estimation error uses the thrusts the rotors deliver, clipped to
     /// \[f_min, f_max\], instead of the command: ξ = Θᵀζ − h\[C_a·v_sat\]. The error model

@@ -4,7 +4,7 @@
 use proptest::prelude::*;
 use rotorproof_airframe::parse_model;
 use rotorproof_codegen::{
-    Constant, Options, Scheme, Source, fnv1a64, generate, mrac_constants, mrac_design, rust_f64,
+    Constant, Options, Scheme, Source, fnv1a64, generate, mrac_constants, rust_f64,
 };
 use rotorproof_field::Q;
 use rotorproof_matrix::Matrix;
@@ -30,7 +30,8 @@ fn constants() -> &'static [Constant] {
     static C: OnceLock<Vec<Constant>> = OnceLock::new();
     C.get_or_init(|| {
         let a = parse_model(model_text()).expect("model parses");
-        let d = mrac_design(&a, "hover").expect("hover design");
+        let o = Options::new(MODEL, model_text(), Scheme::Mrac, "quad-x-mrac");
+        let d = o.mrac_design(&a).expect("hover design");
         let src = Source {
             path: MODEL,
             hash: fnv1a64(model_text()),

@@ -656,16 +656,18 @@ fn clipped_tracking(gains: Gains, seed: u64, seconds: f64, amp: f64) -> Option<f
 }
 
 /// Reference steps of 0.3 saturate these motors (thrust limits of the model) several
-/// per cent of the time. The saturation-aware robust law at gain 10 stays bounded and
+/// per cent of the time. The saturation-aware robust law at gain 1000 stays bounded and
 /// within the frozen controller's error (the clipped part of the command is no parameter
-/// error, so it does not adapt on it); the unmodified law at gain 10 winds up: measured,
-/// it diverges or doubles the frozen error for some seed (hexa NNPPNP at T/W 2).
+/// error, so it does not adapt on it); the unmodified law at gain 1000 winds up: measured,
+/// it doubles the frozen error for some seed, and at 10000 diverges for every seed (hexa
+/// NNPPNP at T/W 5/2; the balanced rows all adapt at the slowest row's rate, so below
+/// gain 100 neither law winds up here).
 #[test]
 fn saturation_aware_law_does_not_wind_up() {
     let high = |g: Gains| Gains {
-        theta: 10.0,
-        l: 10.0,
-        psi: 10.0,
+        theta: 1000.0,
+        l: 1000.0,
+        psi: 1000.0,
         ..g
     };
     let mut wound_up = false;

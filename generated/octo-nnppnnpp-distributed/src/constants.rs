@@ -351,7 +351,7 @@ pub const PSI0: [[f64; 4]; 4] = [
 /// D_s of K_p = L_s D_s S: sign(Delta_k / Delta_(k-1)) gamma_k, gamma_k = 1 or, balanced, a^(K - k_i).
 /// Source: models/flight/octo-nnppnnpp-tw26.json (fnv1a64 8a17ad5f40d1497d), condition "hover", eq. (7.43).
 #[rustfmt::skip]
-pub const DS: [f64; 4] = [1.0, -1.0, 1.0, 1.0];
+pub const DS: [f64; 4] = [1.0, -0.0163265306122449, 0.0163265306122449, 0.0045];
 
 /// Scalar gain multiplying D_s in the Theta law: the text leaves it free; generator option `--gamma` (default 1).
 /// Source: models/flight/octo-nnppnnpp-tw26.json (fnv1a64 8a17ad5f40d1497d), condition "hover", eq. (7.56).
@@ -377,16 +377,16 @@ pub const SIGMA: f64 = 0.1;
 /// max(1, largest |entry| of theta_l(0), Psi(0) / ||Theta^T(0)||_S); all 0: no projection; M_0 = R/2.
 /// Source: models/flight/octo-nnppnnpp-tw26.json (fnv1a64 8a17ad5f40d1497d), condition "hover", Ioannou & Sun, Robust Adaptive Control, 8.5.
 #[rustfmt::skip]
-pub const RADII: [f64; 3] = [4.0, 28444.444444444445, 3081.9367275760005];
+pub const RADII: [f64; 3] = [4.0, 28444.444444444445, 7216.613554512479];
 
 /// S of K_p = L_s D_s S (symmetric positive definite): the metric of Theta in V (7.59), exact, rounded.
 /// Source: models/flight/octo-nnppnnpp-tw26.json (fnv1a64 8a17ad5f40d1497d), condition "hover", eqs. (7.42), (7.59).
 #[rustfmt::skip]
 pub const S_LDS: [[f64; 4]; 4] = [
     [32.0, 0.0, 0.0, 0.0],
-    [0.0, 1960.0, 0.0, 0.0],
-    [0.0, 0.0, 1960.0, 0.0],
-    [0.0, 0.0, 0.0, 7111.111111111111],
+    [0.0, 120050.0, 0.0, 0.0],
+    [0.0, 0.0, 120050.0, 0.0],
+    [0.0, 0.0, 0.0, 1580246.913580247],
 ];
 
 /// The estimation error uses the delivered thrusts clip(TRIM_ROTOR + v, F_MIN, F_MAX) (rotor

@@ -387,7 +387,7 @@ pub const PSI0: [[f64; 4]; 4] = [
 /// D_s of K_p = L_s D_s S: sign(Delta_k / Delta_(k-1)) gamma_k, gamma_k = 1 or, balanced, a^(K - k_i).
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", eq. (7.43).
 #[rustfmt::skip]
-pub const DS: [f64; 4] = [1.0, -1.0, 1.0, 1.0];
+pub const DS: [f64; 4] = [1.0, -0.00025510204081632655, 0.00025510204081632655, 0.0045];
 
 /// Scalar gain multiplying D_s in the Theta law: the text leaves it free; generator option `--gamma` (default 1).
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", eq. (7.56).
@@ -413,16 +413,16 @@ pub const SIGMA: f64 = 0.1;
 /// max(1, largest |entry| of theta_l(0), Psi(0) / ||Theta^T(0)||_S); all 0: no projection; M_0 = R/2.
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", Ioannou & Sun, Robust Adaptive Control, 8.5.
 #[rustfmt::skip]
-pub const RADII: [f64; 3] = [4.0, 7840.0, 19.331125385023558];
+pub const RADII: [f64; 3] = [4.0, 7840.0, 485.8900183446931];
 
 /// S of K_p = L_s D_s S (symmetric positive definite): the metric of Theta in V (7.59), exact, rounded.
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", eqs. (7.42), (7.59).
 #[rustfmt::skip]
 pub const S_LDS: [[f64; 4]; 4] = [
     [0.5, 0.0, 0.0, 0.0],
-    [0.0, 1960.0, 0.0, 0.0],
-    [0.0, 0.0, 1960.0, 0.0],
-    [0.0, 0.0, 0.0, 111.11111111111111],
+    [0.0, 7683200.0, 0.0, 0.0],
+    [0.0, 0.0, 7683200.0, 0.0],
+    [0.0, 0.0, 0.0, 24691.35802469136],
 ];
 
 /// The estimation error uses the delivered thrusts clip(TRIM_ROTOR + v, F_MIN, F_MAX) (rotor
