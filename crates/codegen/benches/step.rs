@@ -3,9 +3,7 @@
 //! allocates nothing; the reference's allocations per step are printed beside it.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use rotorproof_codegen::{
-    FAILURE_DEFAULT_GAINS, FailureReference, MracReference, Recorded, ReferenceGains,
-};
+use rotorproof_codegen::{FAILURE_DEFAULT_GAINS, FailureReference, MracReference, Recorded};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::hint::black_box;
 use std::sync::atomic::{AtomicUsize, Ordering};
