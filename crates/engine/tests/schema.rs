@@ -155,7 +155,7 @@ fn a_campaign_document_validates() {
     let out =
         std::env::temp_dir().join(format!("rotorproof-engine-campaign-{}", std::process::id()));
     let req = CampaignRequest {
-        model: root().join("models/hexa-nnppnp.json"),
+        model: root().join("models/flight/hexa-nnppnp-tw25.json"),
         controller: "hexa-nnppnp-distributed".into(),
         runs: 10,
         seed: 3,
