@@ -219,6 +219,12 @@ fn a_bad_controller_is_one_line_naming_it() {
     std::fs::create_dir_all(&plain).unwrap();
     std::fs::write(plain.join("Cargo.toml"), "[package]\nname = \"plain\"\n").unwrap();
     let plain = plain.to_str().unwrap();
+    // A generated crate's manifest with a key given twice.
+    let dup = dir.join("dup");
+    std::fs::create_dir_all(&dup).unwrap();
+    let manifest = std::fs::read_to_string("generated/quad-x-mrac/Cargo.toml").unwrap();
+    std::fs::write(dup.join("Cargo.toml"), manifest + "scheme = \"mrac\"\n").unwrap();
+    let dup = dup.to_str().unwrap();
     let quad = ("models/quad-x.json", "models/scenarios/quad-x-case1.json");
     let hexa = (
         "models/flight/hexa-nnppnp-tw25.json",
@@ -232,6 +238,7 @@ fn a_bad_controller_is_one_line_naming_it() {
         ),
         (quad, "tests", "'tests' is not a generated controller crate"),
         (quad, plain, "is not a generated controller crate"),
+        (quad, dup, "Cargo.toml': duplicate key"),
         (quad, "README.md", "'README.md' is not a directory"),
         (
             quad,

@@ -80,10 +80,19 @@ fn robust(v: &toml::Value) -> Result<Robust, CodegenError> {
         Some(_) => Err(bad(k, "is not a boolean")),
         None => Err(bad(k, "is missing")),
     };
+    let (dz_max, sigma_max, radius_max) = crate::ROBUST_MAX;
+    let within = |k: &str, hi: f64| {
+        let v = num(k)?;
+        if (0.0..=hi).contains(&v) {
+            Ok(v)
+        } else {
+            Err(bad(k, &format!("must lie in [0, {hi}]")))
+        }
+    };
     Ok(Robust {
-        dead_zone: num("dead_zone")?,
-        sigma: num("sigma")?,
-        radius: num("radius")?,
+        dead_zone: within("dead_zone", dz_max)?,
+        sigma: within("sigma", sigma_max)?,
+        radius: within("radius", radius_max)?,
         balance: flag("balance")?,
         saturation_aware: flag("saturation_aware")?,
     })
@@ -260,6 +269,32 @@ mod tests {
         );
         assert!(
             with("patterns = \"{0}\"").starts_with("metadata: patterns: '0' is not a rotor number")
+        );
+        let robust = |t: &str| with(&format!("robust = {{ {t} }}"));
+        let all = "sigma = 0.1, radius = 4.0, balance = true, saturation_aware = true";
+        assert_eq!(
+            robust(&format!("dead_zone = nan, {all}")),
+            "metadata: robust.dead_zone must lie in [0, 1]"
+        );
+        assert_eq!(
+            robust(&format!("dead_zone = -1.0, {all}")),
+            "metadata: robust.dead_zone must lie in [0, 1]"
+        );
+        assert_eq!(
+            robust(
+                "dead_zone = 0.001, sigma = 0.1, radius = inf, balance = true, saturation_aware = true"
+            ),
+            "metadata: robust.radius must lie in [0, 1000000]"
+        );
+        assert_eq!(
+            robust(
+                "dead_zone = 0.001, sigma = \"x\", radius = 4.0, balance = true, saturation_aware = true"
+            ),
+            "metadata: robust.sigma is not a number"
+        );
+        assert_eq!(
+            robust("dead_zone = 0.001, sigma = 0.1, radius = 4.0, saturation_aware = true"),
+            "metadata: robust.balance is missing"
         );
         assert!(
             Recorded::parse("[package\n")

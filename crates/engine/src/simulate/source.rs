@@ -232,8 +232,7 @@ fn in_directory(spec: &str, dir: &Path) -> Result<Located, String> {
         return Err(not_generated());
     }
     let origin = cargo.display().to_string();
-    let package =
-        package_name(&manifest).ok_or_else(|| format!("{}: no [package] name", quote(&origin)))?;
+    let package = package_name(&manifest).map_err(|why| format!("{}: {why}", quote(&origin)))?;
     // The compiled crate flies only when the directory holds what was compiled.
     let linked = registry::manifest(&package)
         .is_some_and(|m| Recorded::parse(m).ok() == Recorded::parse(&manifest).ok());
@@ -259,10 +258,15 @@ fn read_manifest(path: &Path) -> Option<String> {
     Some(text)
 }
 
-fn package_name(manifest: &str) -> Option<String> {
-    let doc: toml::Table = manifest.parse().ok()?;
-    let name = doc.get("package")?.get("name")?.as_str()?;
-    Some(name.to_string())
+/// The `[package] name`, or why there is none (a TOML error, e.g. a key given twice).
+fn package_name(manifest: &str) -> Result<String, String> {
+    let doc: toml::Table = manifest
+        .parse()
+        .map_err(|e: toml::de::Error| e.message().trim().to_string())?;
+    let name = doc.get("package").and_then(|p| p.get("name"));
+    name.and_then(toml::Value::as_str)
+        .map(str::to_string)
+        .ok_or_else(|| "no [package] name".to_string())
 }
 
 /// The crate's recorded model hash must be that of the MODEL file's text.
