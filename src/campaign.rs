@@ -7,7 +7,7 @@ use crate::report::fit;
 use crate::simulate::plot::{self, PALETTE};
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use rotorproof_campaign::{Bin, Distribution, Group, WorstReason};
+use rotorproof_campaign::{Bin, Distribution, Group, MarginBin, WorstReason};
 use rotorproof_engine::CampaignReport;
 use std::path::Path;
 
@@ -51,7 +51,7 @@ fn histogram_on<DB: DrawingBackend>(
     let s = &r.statistics;
     let groups = [
         ("compensable", &s.compensable, PALETTE[0]),
-        ("control", &s.control, PALETTE[1]),
+        ("not compensable", &s.not_compensable, PALETTE[1]),
     ];
     let bins = &s.compensable.final_ratio.histogram;
     let top = groups
@@ -95,7 +95,7 @@ fn histogram_on<DB: DrawingBackend>(
     }
     mesh.draw().map_err(err)?;
     for (k, (name, g, color)) in groups.iter().enumerate() {
-        // Compensable runs filled, control runs outlined over the same bins.
+        // Compensable runs filled, the others outlined over the same bins.
         let style = if k == 0 {
             color.mix(0.7).filled()
         } else {
@@ -159,6 +159,37 @@ fn quantiles(d: &Distribution) -> String {
     )
 }
 
+/// "[0.9, 0.95)", "≥ 1.2", "none".
+fn margin_label(b: &MarginBin) -> String {
+    match (b.lo, b.hi) {
+        (Some(lo), Some(hi)) => format!("[{lo}, {hi})"),
+        (Some(lo), None) => format!("≥ {lo}"),
+        _ => "none".into(),
+    }
+}
+
+/// Bounded and accepted fractions by the verdict's margin s* (compensable iff s* < 1).
+fn margins(bins: &[MarginBin]) -> String {
+    let mut t = "by margin s* (compensable iff s* < 1; none: no scale of the ranges suffices):\n"
+        .to_string();
+    t += &format!(
+        "  {:<14}{:>6}  {:<22}{:<22}{}\n",
+        "s*", "runs", "bounded (adaptive)", "bounded (baseline)", "accepted"
+    );
+    for b in bins.iter().filter(|b| b.runs > 0) {
+        let f = |k: usize| format!("{:.3} ({k})", k as f64 / b.runs as f64);
+        t += &format!(
+            "  {:<14}{:>6}  {:<22}{:<22}{}\n",
+            margin_label(b),
+            b.runs,
+            f(b.bounded),
+            f(b.baseline_bounded),
+            f(b.accepted)
+        );
+    }
+    t
+}
+
 /// The printed summary, 100 columns wide.
 pub fn table(r: &CampaignReport, out: &Path) -> String {
     let st = &r.settings;
@@ -176,11 +207,15 @@ pub fn table(r: &CampaignReport, out: &Path) -> String {
         number(b.final_error.as_ref().and_then(|f| f.psi)),
         b.window
     );
+    t += "  runs grouped by the exact verdict for the plant each flew (campaign.json: verdict_rule)\n";
     for (name, g) in [
         ("compensable", &r.statistics.compensable),
-        ("control (not compensable)", &r.statistics.control),
+        ("not compensable", &r.statistics.not_compensable),
     ] {
-        t += &format!("{name}: {} runs\n", g.runs);
+        t += &format!(
+            "{name}: {} runs ({} drawn as controls)\n",
+            g.runs, g.sampled_as_control
+        );
         if g.runs == 0 {
             continue;
         }
@@ -206,15 +241,26 @@ pub fn table(r: &CampaignReport, out: &Path) -> String {
             fraction(g.adaptive_better, g, g.adaptive_better_fraction),
         );
         t += &row(
+            "  among runs with a failure",
+            match g.adaptive_better_with_failure_fraction {
+                Some(f) => format!(
+                    "{f:.3} ({}/{})",
+                    g.adaptive_better_with_failure, g.with_failure
+                ),
+                None => "-".into(),
+            },
+        );
+        t += &row(
             "final ratio min/p10/median/p90/max",
             quantiles(&g.final_ratio),
         );
         t += &row("RMS ratio min/p10/median/p90/max", quantiles(&g.rms_ratio));
     }
+    t += &margins(&r.statistics.by_margin);
     t += "worst runs (replay: rotorproof simulate MODEL FILE, campaign.json has each command):\n";
     let mut unbounded_shown = [0usize; 2];
     for w in &r.worst {
-        let k = usize::from(w.group == "control");
+        let k = usize::from(w.group != "compensable");
         if w.reason == WorstReason::Unbounded {
             unbounded_shown[k] += 1;
             if unbounded_shown[k] > PRINTED_UNBOUNDED {
@@ -233,8 +279,12 @@ pub fn table(r: &CampaignReport, out: &Path) -> String {
             w.group, w.index, w.seed, why
         );
     }
-    let groups = [&r.statistics.compensable, &r.statistics.control];
-    for (k, (name, g)) in ["compensable", "control"].iter().zip(groups).enumerate() {
+    let groups = [&r.statistics.compensable, &r.statistics.not_compensable];
+    for (k, (name, g)) in ["compensable", "not compensable"]
+        .iter()
+        .zip(groups)
+        .enumerate()
+    {
         let unbounded = g.runs - g.bounded;
         if unbounded > PRINTED_UNBOUNDED {
             t += &format!(

@@ -72,6 +72,7 @@ pub struct VerifyArgs {
     pub exact: bool,
     pub dot: Option<PathBuf>,
     pub allocations: bool,
+    pub lock_in_place: bool,
     pub kf_convention: KfConvention,
 }
 
@@ -286,6 +287,10 @@ struct VerifyCli {
     /// Also print the allocation matrix of every compensable pattern
     #[arg(long)]
     allocations: bool,
+    /// Also decide failed rotors locked at a thrust instead of stopped: each rotor's exact
+    /// interval of lock thrusts, and each compensable set locked anywhere in its ranges
+    #[arg(long)]
+    lock_in_place: bool,
     /// The offset k_f* of (6.18)
     #[arg(long, value_name = "C", value_enum, default_value_t)]
     kf_convention: KfConvention,
@@ -797,6 +802,7 @@ fn into_command(sub: Sub) -> Result<Command, Shell> {
             exact: v.exact,
             dot: v.dot,
             allocations: v.allocations,
+            lock_in_place: v.lock_in_place,
             kf_convention: v.kf_convention,
         }),
         Sub::Prove(p) => Command::Prove(ProveArgs {

@@ -9,6 +9,7 @@ mod campaign;
 mod cli;
 mod flightstack_ardupilot;
 mod flightstack_px4;
+mod lock_in_place;
 mod progress;
 mod prove;
 mod report;

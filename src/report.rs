@@ -61,7 +61,7 @@ fn decimal(x: f64) -> String {
 
 /// An exact value's text as it is when it is an integer or a short decimal, else (without
 /// `--exact`) its value to 6 significant digits.
-fn shown(exact_text: &str, value: f64, exact: bool) -> String {
+pub(crate) fn shown(exact_text: &str, value: f64, exact: bool) -> String {
     let plain = exact_text.len() <= 10
         && exact_text
             .chars()
@@ -283,6 +283,9 @@ pub fn to_tables(v: &Verification, allocations: bool, exact: bool) -> String {
     }
     if allocations {
         allocation_tables(&mut s, v);
+    }
+    if let Some(d) = &v.document.lock_in_place {
+        crate::lock_in_place::section(&mut s, d, exact);
     }
     if !v.conditions.is_empty() {
         let view = CondView {
@@ -774,7 +777,7 @@ fn wrap_into(s: &mut String, text: &str, first: &str, rest: &str) {
 
 /// `items` joined by spaces after `first`, broken between items (never inside one) into
 /// lines of at most 100 columns, continuation lines after `rest`.
-fn wrap_items(s: &mut String, items: &[String], first: &str, rest: &str) {
+pub(crate) fn wrap_items(s: &mut String, items: &[String], first: &str, rest: &str) {
     let mut line = first.to_string();
     let mut fresh = true;
     for item in items {

@@ -19,6 +19,7 @@ pub fn verify(a: &cli::VerifyArgs) -> engine::VerifyRequest {
         f_max: a.f_max.clone(),
         reversible: a.reversible.clone(),
         allocations: a.allocations,
+        lock_in_place: a.lock_in_place,
         kf_convention: kf_convention(a.kf_convention),
     }
 }

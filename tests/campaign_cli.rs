@@ -61,12 +61,12 @@ fn f(v: &Value) -> f64 {
 }
 
 /// The group statistics recomputed from the runs.
-fn check_group(doc: &Value, name: &str, control: bool) {
+fn check_group(doc: &Value, name: &str, compensable: bool) {
     let runs: Vec<&Value> = doc["runs"]
         .as_array()
         .unwrap()
         .iter()
-        .filter(|r| r["control"] == control)
+        .filter(|r| r["verdict"]["compensable"] == compensable)
         .collect();
     let g = &doc["statistics"][name];
     let n = runs.len();
@@ -146,11 +146,25 @@ fn a_tiny_campaign_is_consistent_deterministic_and_replayable() {
         assert_eq!(r["control"] == true, i == 9, "run 9 is the control");
         assert!(text1.contains("seed") && r["seed"].is_u64());
     }
-    check_group(&doc, "compensable", false);
-    check_group(&doc, "control", true);
+    check_group(&doc, "compensable", true);
+    check_group(&doc, "not_compensable", false);
+    for r in runs {
+        // The exact verdict's margin agrees with it: compensable iff s* < 1.
+        let v = &r["verdict"];
+        // (s* is exact; its double may round to 1 from below, never cross it.)
+        let s = v["min_scale"].as_f64();
+        if v["compensable"] == true {
+            assert!(s.is_some_and(|s| s <= 1.0), "{v}");
+        } else {
+            assert!(s.is_none_or(|s| s >= 1.0), "{v}");
+        }
+    }
+    let margins = doc["statistics"]["by_margin"].as_array().unwrap();
+    let binned: u64 = margins.iter().map(|b| b["runs"].as_u64().unwrap()).sum();
+    assert_eq!(binned, 10, "every run in one margin bin");
     let all_bounded = runs
         .iter()
-        .filter(|r| r["control"] == false)
+        .filter(|r| r["verdict"]["compensable"] == true)
         .all(|r| r["adaptive"]["bounded"] == true);
     assert_eq!(doc["all_compensable_bounded"], all_bounded);
     assert_eq!(code1, Some(if all_bounded { 0 } else { 1 }));
@@ -164,9 +178,16 @@ fn a_tiny_campaign_is_consistent_deterministic_and_replayable() {
     }
     // Every worst run (both groups) flies again to the metrics the campaign recorded.
     let worst = doc["worst"].as_array().unwrap();
-    assert!(worst.iter().any(|w| w["group"] == "control"));
+    assert!(!worst.is_empty());
     for w in worst {
         let command = w["command"].as_str().unwrap();
+        // simulate's gate judges the failed set as stopped rotors, as the sampler did.
+        let control = runs[w["index"].as_u64().unwrap() as usize]["control"] == true;
+        assert_eq!(
+            command.contains("--allow-noncompensable"),
+            control,
+            "{command}"
+        );
         let args: Vec<&str> = command.split(' ').skip(1).collect();
         assert_eq!(args[..2], ["simulate", MODEL]);
         let o = common::rotorproof(&args);
@@ -256,4 +277,76 @@ fn bad_campaign_input_is_one_line_with_exit_2() {
         );
     }
     assert!(!Path::new(out).exists(), "nothing written for bad input");
+}
+
+/// The scenario text of a 3 s hover in which rotor `rotor` fails at 1 s as `failure`.
+fn hover_with(rotor: u64, failure: &str) -> String {
+    format!(
+        r#"{{"name": "rotor {rotor} fails", "model": "{MODEL}", "controller": "{CONTROLLER}",
+  "horizon": 3, "plant_step": 0.0005, "record_every": 0.01,
+  "reference": [{{"from": 0, "z_E": 0, "y_E": 0, "x_E": 0, "psi": 0}}],
+  "failures": [{{"rotor": {rotor}, "time": 1, {failure}}}],
+  "acceptance": {{"window": 1, "bound": 100}}}}"#
+    )
+}
+
+fn flown_verdict(name: &str, scenario: &str) -> Value {
+    let dir = tmp(name);
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("scenario.json");
+    std::fs::write(&file, scenario).unwrap();
+    let out = dir.join("out");
+    let o = common::rotorproof(&[
+        "simulate",
+        MODEL,
+        file.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        o.status.code().is_some_and(|c| c <= 1),
+        "{}",
+        common::stderr(&o)
+    );
+    let summary: Value =
+        serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
+    summary["verdict"].clone()
+}
+
+/// A rotor whose loss is compensable as a stop but not when it locks at
+/// f_max (found by verify's exact lock-in-place intervals): the run's label,
+/// the function campaign labels every run with, follows the plant flown.
+#[test]
+fn a_rotor_locked_at_full_thrust_is_labelled_as_flown() {
+    let doc = common::verify_json(&[MODEL, "--lock-in-place"]);
+    let rotors = doc["lock_in_place"]["rotors"].as_array().unwrap();
+    let stuck_high = rotors
+        .iter()
+        .find(|r| {
+            let hi = &r["interval"][1];
+            let f_max = r["f_max"]["value"].as_f64().unwrap();
+            r["stopped"] == true && hi["thrust"]["value"].as_f64().is_some_and(|h| h < f_max)
+        })
+        .expect("some rotor may stop but not lock at f_max");
+    let rotor = stuck_high["rotor"].as_u64().unwrap();
+    let f_max = stuck_high["f_max"]["value"].as_f64().unwrap();
+    let stopped = flown_verdict(
+        "stopped",
+        &hover_with(rotor, r#""type": "loss_of_control", "u0": 0"#),
+    );
+    assert_eq!(stopped["compensable"], true, "{stopped}");
+    let locked = flown_verdict(
+        "locked",
+        &hover_with(
+            rotor,
+            &format!(r#""type": "lock_in_place", "value": {f_max}"#),
+        ),
+    );
+    assert_eq!(locked["compensable"], false, "{locked}");
+    assert_eq!(locked["worst_failed"], serde_json::json!([rotor]));
+    assert!(
+        locked["min_scale"].as_f64().is_none_or(|s| s >= 1.0),
+        "{locked}"
+    );
 }

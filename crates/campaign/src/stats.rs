@@ -1,4 +1,6 @@
-//! The statistics of a campaign's flown runs, compensable and control runs apart.
+//! The statistics of a campaign's flown runs, grouped by the exact verdict for
+//! the plant each run flew (not by how the sampler drew it), and binned by that
+//! verdict's margin s*.
 //!
 //! The scalar error of a run is the largest output error, as in summary.json:
 //! final = max_i max |e_i| over the acceptance window, RMS = max_i RMS(e_i),
@@ -48,7 +50,15 @@ impl Errors {
 pub struct RunResult {
     pub index: usize,
     pub seed: u64,
+    /// The sampler drew it as a control (a non-compensable failed set).
     pub control: bool,
+    /// The exact verdict for the plant the adaptive run flew.
+    pub compensable: bool,
+    /// That verdict's s*, the least scale of the working rotors' ranges at
+    /// which it is compensable (compensable iff s* < 1); `None`: no scale suffices.
+    pub min_scale: Option<f64>,
+    /// Some rotor failed during the run.
+    pub failed: bool,
     /// The adaptive run met the acceptance (bounded, final |e_i| within the bounds).
     pub accepted: bool,
     pub adaptive: Errors,
@@ -190,6 +200,13 @@ pub struct Group {
     /// Runs where the adaptive final error is below the baseline's, and their fraction.
     pub adaptive_better: usize,
     pub adaptive_better_fraction: Option<f64>,
+    /// Runs in which a rotor failed, and among them those where the adaptive
+    /// final error is below the baseline's.
+    pub with_failure: usize,
+    pub adaptive_better_with_failure: usize,
+    pub adaptive_better_with_failure_fraction: Option<f64>,
+    /// Runs the sampler drew as controls (its label from the failed set alone).
+    pub sampled_as_control: usize,
     /// adaptive/baseline of the final and of the RMS scalar error.
     pub final_ratio: Distribution,
     pub rms_ratio: Distribution,
@@ -238,6 +255,8 @@ fn group(runs: &[&RunResult]) -> Group {
     let bounded = count(&|r| r.adaptive.bounded);
     let accepted = count(&|r| r.accepted);
     let better = count(&|r| r.adaptive_better());
+    let with_failure = count(&|r| r.failed);
+    let better_failed = count(&|r| r.failed && r.adaptive_better());
     Group {
         runs: n,
         bounded,
@@ -247,27 +266,86 @@ fn group(runs: &[&RunResult]) -> Group {
         accepted_fraction: fraction(accepted, n),
         adaptive_better: better,
         adaptive_better_fraction: fraction(better, n),
+        with_failure,
+        adaptive_better_with_failure: better_failed,
+        adaptive_better_with_failure_fraction: fraction(better_failed, with_failure),
+        sampled_as_control: count(&|r| r.control),
         final_ratio: Distribution::of(runs.iter().map(|r| r.final_ratio())),
         rms_ratio: Distribution::of(runs.iter().map(|r| r.rms_ratio())),
         worst: worst(runs),
     }
 }
 
-/// The compensable runs' statistics and the control runs'.
+/// The inner edges of the margin bins on s*: [0, e_0), …, [e_last, ∞), then
+/// the runs with no s* at all.
+pub fn margin_edges() -> &'static [f64] {
+    &[0.5, 0.7, 0.8, 0.9, 0.95, 1.0, 1.05, 1.2]
+}
+
+/// The runs whose verdict has s* in [lo, hi) (both null: no s*, no scale suffices).
+#[derive(Clone, Debug, PartialEq, Serialize, JsonSchema)]
+pub struct MarginBin {
+    pub lo: Option<f64>,
+    pub hi: Option<f64>,
+    pub runs: usize,
+    pub bounded: usize,
+    pub bounded_fraction: Option<f64>,
+    pub baseline_bounded: usize,
+    pub accepted: usize,
+    pub accepted_fraction: Option<f64>,
+}
+
+fn margin_bins(runs: &[RunResult]) -> Vec<MarginBin> {
+    let edges = margin_edges();
+    let bin_of = |r: &RunResult| r.min_scale.map(|s| edges.partition_point(|e| *e <= s));
+    let mut bins: Vec<(Option<usize>, Vec<&RunResult>)> =
+        (0..=edges.len()).map(|i| (Some(i), Vec::new())).collect();
+    bins.push((None, Vec::new()));
+    for r in runs {
+        let k = bin_of(r).unwrap_or(edges.len() + 1);
+        bins[k].1.push(r);
+    }
+    bins.into_iter()
+        .map(|(i, rs)| {
+            let n = rs.len();
+            let count = |f: &dyn Fn(&RunResult) -> bool| rs.iter().filter(|r| f(r)).count();
+            let (bounded, accepted) = (count(&|r| r.adaptive.bounded), count(&|r| r.accepted));
+            MarginBin {
+                lo: i
+                    .and_then(|i| i.checked_sub(1).map(|j| edges[j]))
+                    .or(i.map(|_| 0.0)),
+                hi: i.and_then(|i| edges.get(i).copied()),
+                runs: n,
+                bounded,
+                bounded_fraction: fraction(bounded, n),
+                baseline_bounded: count(&|r| r.baseline.bounded),
+                accepted,
+                accepted_fraction: fraction(accepted, n),
+            }
+        })
+        .collect()
+}
+
+/// The statistics of the runs the exact per-run verdict calls compensable and
+/// of the others, and every run binned by its margin.
 #[derive(Clone, Debug, PartialEq, Serialize, JsonSchema)]
 pub struct Statistics {
     pub compensable: Group,
-    pub control: Group,
+    pub not_compensable: Group,
+    pub by_margin: Vec<MarginBin>,
 }
 
 /// The statistics of `runs` (in run order).
 pub fn statistics(runs: &[RunResult]) -> Statistics {
-    let of = |control: bool| -> Vec<&RunResult> {
-        runs.iter().filter(|r| r.control == control).collect()
+    let of = |compensable: bool| -> Vec<&RunResult> {
+        runs.iter()
+            .filter(|r| r.compensable == compensable)
+            .collect()
     };
     Statistics {
-        compensable: group(&of(false)),
-        control: group(&of(true)),
+        compensable: group(&of(true)),
+        not_compensable: group(&of(false)),
+        by_margin: margin_bins(runs),
     }
 }
 
@@ -285,6 +363,9 @@ mod tests {
             index,
             seed: index as u64 * 7,
             control: false,
+            compensable: true,
+            min_scale: Some(0.1 * index as f64),
+            failed: index % 2 == 1,
             accepted: a.is_some_and(|a| a < 0.2),
             adaptive: e(a),
             baseline: e(b),
@@ -318,8 +399,19 @@ mod tests {
         assert_eq!((g.runs, g.bounded, g.baseline_bounded), (6, 5, 5));
         assert_eq!((g.accepted, g.adaptive_better), (3, 2));
         assert_eq!(g.bounded_fraction, Some(5.0 / 6.0));
-        assert_eq!(s.control.runs, 0);
-        assert_eq!(s.control.bounded_fraction, None);
+        assert_eq!(s.not_compensable.runs, 0);
+        assert_eq!(s.not_compensable.bounded_fraction, None);
+        // Runs 1, 3, 5 failed a rotor; of them run 1 (0.4 > 0.2) and run 3 (0 = 0) are not better.
+        assert_eq!((g.with_failure, g.adaptive_better_with_failure), (3, 0));
+        // s* = 0, 0.1, …, 0.5: five runs below 0.5, run 5 in [0.5, 0.7).
+        let m = &s.by_margin;
+        assert_eq!(m.len(), margin_edges().len() + 2);
+        assert_eq!(
+            (m[0].lo, m[0].hi, m[0].runs, m[0].bounded),
+            (Some(0.0), Some(0.5), 5, 4)
+        );
+        assert_eq!((m[1].lo, m[1].hi, m[1].runs), (Some(0.5), Some(0.7), 1));
+        assert_eq!(m.iter().map(|b| b.runs).sum::<usize>(), 6);
         let f = &g.final_ratio;
         // Defined: 0.5 (run 0), 2 (run 1), 1 (run 3); undefined: runs 2, 4, 5.
         assert_eq!((f.count, f.excluded), (3, 3));

@@ -4,11 +4,15 @@
 //! depend on the thread count. Each run flies the scenario its replay file
 //! holds (the sampled scenario written as a scenario file and read back), so
 //! `simulate MODEL replay/run-IDX.json` measures exactly what the campaign
-//! recorded. The engine writes `campaign.json` and the worst runs' replay
+//! recorded. Each run is labelled by the exact verdict for the plant it flew
+//! (`rotorproof_sim::flown_verdict`: the mismatch, the failure types, the
+//! thrusts its locked rotors held), and the statistics group runs by that label.
+//! The engine writes `campaign.json` and the worst runs' replay
 //! files under the request's `out`; the binary draws the figures.
 
 use crate::simulate::source::ControllerSource;
 use crate::simulate::{Acceptance, PerOutput, RunMetrics};
+use crate::verdict::{VerdictDoc, label};
 use crate::{EngineError, Outcome, Progress};
 use rayon::prelude::*;
 use rotorproof_airframe::Airframe;
@@ -88,6 +92,8 @@ pub struct CampaignSettings {
     pub record_every: f64,
     pub acceptance: Acceptance,
     pub error_definition: String,
+    /// How each run's exact verdict is decided.
+    pub verdict_rule: String,
     pub ratio_definition: String,
     /// The hover thrust per rotor h = m·g/n of the design (N), the unit of the failure thrusts.
     pub hover_thrust: f64,
@@ -108,6 +114,8 @@ pub struct CampaignRun {
     /// The failed rotors (from 1), in failure order.
     pub failed: Vec<usize>,
     pub failures: Vec<FailureDoc>,
+    /// The exact verdict for the plant the adaptive run flew.
+    pub verdict: VerdictDoc,
     pub plant_overrides: OverridesDoc,
     pub manoeuvre: ManoeuvreDoc,
     pub sensor_noise: NoiseDoc,
@@ -198,6 +206,7 @@ pub struct WorstRun {
 struct Flown {
     draw: Draw,
     text: String,
+    verdict: VerdictDoc,
     accepted: bool,
     adaptive: Metrics,
     baseline: Metrics,
@@ -285,7 +294,12 @@ fn fly_pair(s: &Setup, scenario: &Scenario) -> Result<(Run, Run), EngineError> {
 fn fly_one(s: &Setup, index: usize) -> Result<Flown, EngineError> {
     let (draw, text, scenario) = replayable(s, index)?;
     let (a, b) = fly_pair(s, &scenario)?;
+    let verdict = VerdictDoc::of(
+        &label(&s.airframe, &scenario, &a)?,
+        &label(&s.airframe, &scenario, &b)?,
+    );
     Ok(Flown {
+        verdict,
         accepted: a.metrics.accepts(&scenario),
         draw,
         text,
@@ -317,6 +331,9 @@ fn result(f: &Flown) -> RunResult {
         index: f.draw.index,
         seed: f.draw.seed,
         control: f.draw.control,
+        compensable: f.verdict.compensable,
+        min_scale: f.verdict.min_scale,
+        failed: !f.draw.failed.is_empty(),
         accepted: f.accepted,
         adaptive: Errors::of(&f.adaptive),
         baseline: Errors::of(&f.baseline),
@@ -399,6 +416,7 @@ fn run_doc(f: &Flown) -> CampaignRun {
         control: r.control,
         failed: f.draw.failed.clone(),
         failures: s.failures.iter().map(failure_doc).collect(),
+        verdict: f.verdict.clone(),
         plant_overrides: OverridesDoc {
             mass_scale: o.mass_scale.to_f64(),
             inertia_scale: o.inertia_scale.to_f64(),
@@ -450,6 +468,12 @@ fn settings(req: &CampaignRequest, s: &Setup) -> CampaignSettings {
                            last acceptance.window seconds (null when unbounded), rms = max over \
                            outputs of RMS(e_i) over the run"
                 .into(),
+        verdict_rule: "a run is compensable when the plant it flew is: the intact plant and \
+                       every failed set as reached hold the mismatched hover wrench strictly \
+                       inside what the working rotors give (a loss of effectiveness scales its \
+                       rotor's range, a locked rotor adds its held thrust, a loss of control its \
+                       signal's range, decided at both ends); exact in Q(sqrt2, sqrt3)"
+            .into(),
         ratio_definition: "adaptive / baseline of a scalar error; 1 when both are 0; null when \
                            either run is unbounded or only the baseline's is 0"
             .into(),
@@ -475,13 +499,14 @@ fn replays(
     let mut out = Vec::new();
     for (group, g) in [
         ("compensable", &stats.compensable),
-        ("control", &stats.control),
+        ("not_compensable", &stats.not_compensable),
     ] {
         for w in &g.worst {
             std::fs::create_dir_all(&dir).map_err(|e| EngineError::io(&dir, e))?;
             let file = dir.join(format!("run-{}.json", w.index));
             write(&file, &flown[w.index].text)?;
-            let allow = if group == "control" {
+            // simulate's gate judges the failed set as stopped rotors, as the sampler did.
+            let allow = if flown[w.index].draw.control {
                 " --allow-noncompensable"
             } else {
                 ""

@@ -53,6 +53,7 @@ mod error;
 mod generate;
 pub mod import;
 mod jobs;
+mod lock_in_place;
 mod progress;
 mod prove;
 mod rebind;
@@ -60,6 +61,7 @@ mod schema;
 mod search;
 mod simulate;
 mod survey;
+mod verdict;
 mod verify;
 
 pub use audit::{AuditClaim, AuditReport, audit};
@@ -71,6 +73,7 @@ pub use campaign::{
 pub use error::EngineError;
 pub use generate::{GenerateReport, GenerateRequest, generate};
 pub use jobs::in_pool;
+pub use lock_in_place::{EndDoc, LockBoxDoc, LockInPlaceDoc, LockRotorDoc};
 pub use progress::{NoProgress, Progress};
 pub use prove::{
     CertVerdict, CheckCertReport, CheckCertRequest, ClimbNote, DegRange, FamilyResult, ProveReport,
@@ -85,6 +88,7 @@ pub use simulate::{
     SimulateSummary, simulate,
 };
 pub use survey::{MAX_SURVEY_MODELS, SurveyReport, SurveyRequest, SurveyRow, survey};
+pub use verdict::{VerdictDoc, label};
 pub use verify::{
     AirframeDoc, AngleDoc, AssumptionsDoc, CompensatedDoc, CompensationDoc,
     ConditionDistributorDoc, ConditionDoc, DistributorDoc, DistributorRowDoc, EffectivenessDoc,

@@ -79,6 +79,8 @@ pub struct SimulateSummary {
     /// The scenario's name.
     pub scenario: String,
     pub scenario_file: String,
+    /// The exact verdict for the plant the adaptive run flew.
+    pub verdict: crate::VerdictDoc,
 }
 
 /// The scenario's acceptance.
@@ -253,7 +255,11 @@ pub fn simulate(
             "acceptance: the adaptive run simulated {ran} s, less than the acceptance window of {window} s: not accepted"
         ));
     }
-    let summary = summary(req, &scenario, &source, &a.metrics, &b.metrics);
+    let verdict = crate::VerdictDoc::of(
+        &crate::label(&airframe, &scenario, &a)?,
+        &crate::label(&airframe, &scenario, &b)?,
+    );
+    let summary = summary(req, &scenario, &source, (&a.metrics, &b.metrics), verdict);
     write_outputs(&req.out, &summary, &a, &b)?;
     Ok(SimulateReport {
         outcome: Outcome::of(accepted),
@@ -325,8 +331,8 @@ fn summary(
     req: &SimulateRequest,
     s: &Scenario,
     c: &ControllerSource,
-    a: &Metrics,
-    b: &Metrics,
+    (a, b): (&Metrics, &Metrics),
+    verdict: crate::VerdictDoc,
 ) -> SimulateSummary {
     SimulateSummary {
         acceptance: Acceptance {
@@ -346,5 +352,6 @@ fn summary(
         plant_step: s.plant_step,
         scenario: s.name.clone(),
         scenario_file: req.scenario.display().to_string(),
+        verdict,
     }
 }

@@ -37,6 +37,8 @@ pub struct VerifyRequest {
     pub reversible: Option<Q>,
     /// Include Λ_σ of every compensable pattern in the document.
     pub allocations: bool,
+    /// Include the lock-in-place intervals and boxes.
+    pub lock_in_place: bool,
     pub kf_convention: KfConvention,
 }
 
@@ -49,6 +51,7 @@ impl VerifyRequest {
             f_max: None,
             reversible: None,
             allocations: false,
+            lock_in_place: false,
             kf_convention: KfConvention::Moving,
         }
     }
@@ -133,6 +136,9 @@ pub struct VerifyDocument {
     /// "cannot hover: …; no failure analysis applies" (with why), or null.
     pub hover_failure: Option<String>,
     pub hovers: bool,
+    /// Failed rotors locked at a thrust rather than stopped (only when asked for).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lock_in_place: Option<crate::lock_in_place::LockInPlaceDoc>,
     pub notes: Vec<String>,
     /// How the decisions were made: the interval filter and its exact fallbacks.
     pub stats: StatsDoc,
@@ -891,6 +897,8 @@ fn document(
         },
         hover_failure: hover_line,
         hovers: lattice.hovers,
+        lock_in_place: (req.lock_in_place && lattice.hovers)
+            .then(|| crate::lock_in_place::lock_in_place_doc(a, analysis)),
         notes: notes.to_vec(),
         stats: StatsDoc {
             filtered: analysis.stats.filtered,

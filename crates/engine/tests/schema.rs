@@ -169,7 +169,9 @@ fn a_campaign_document_validates() {
     .expect("JSON");
     assert_eq!(written, serde_json::to_value(&report).expect("JSON"));
     assert_eq!(written["runs"].as_array().map(Vec::len), Some(10));
-    assert_eq!(written["statistics"]["control"]["runs"], 1);
+    let st = &written["statistics"];
+    let drawn = |g: &str| st[g]["sampled_as_control"].as_u64().expect("a count");
+    assert_eq!(drawn("compensable") + drawn("not_compensable"), 1);
     validate(&schema, &written, "campaign.json");
     let mut broken = written.clone();
     broken["runs"][0]["seed"] = Value::from("one");

@@ -29,6 +29,7 @@ mod analysis;
 mod attainable;
 mod filter;
 mod lattice;
+mod locked;
 pub mod wrench_set;
 
 pub use allocation::{
@@ -42,4 +43,7 @@ pub use analysis::{
 pub use attainable::{Unreachable, hover_failure, unreachable};
 pub use filter::{FilterStats, Threshold};
 pub use lattice::Lattice;
+pub use locked::{
+    End, Fixed, LockInterval, LockedPlant, LockedVerdict, decide_locked, lock_interval,
+};
 pub use wrench_set::Ranges;

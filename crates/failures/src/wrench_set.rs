@@ -65,6 +65,11 @@ impl Ranges {
         &self.hi
     }
 
+    /// The lower ends lo_j.
+    pub fn lo(&self) -> &[Q23] {
+        &self.lo
+    }
+
     /// [0, 1] for each of `n` rotors: the shape of the cone, and the unit in
     /// which a threshold of uniform motors is a thrust in newtons.
     pub fn unit(n: usize) -> Ranges {

@@ -4,4 +4,5 @@
 mod allocation_and_lattice;
 mod attainable;
 mod filtered;
+mod locked;
 mod ranges;

@@ -91,6 +91,12 @@ impl FailureState {
         self.delivered(t, &v, ranges)
     }
 
+    /// The thrust each lock-in-place failure holds (in scenario order; `None`
+    /// for other kinds and for locks not yet active).
+    pub fn lock_values(&self) -> &[Option<f64>] {
+        &self.locked
+    }
+
     /// u with the failures active now (the last active one per rotor wins).
     fn delivered(&self, t: f64, v: &[f64], ranges: &[Range]) -> Vec<f64> {
         let mut u = v.to_vec();

@@ -16,6 +16,7 @@
 mod compensable;
 mod eval;
 pub mod failure;
+mod flown;
 pub mod noise;
 mod plant;
 pub mod reference;
@@ -27,6 +28,7 @@ mod write;
 pub use compensable::{compensable_patterns, first_noncompensable};
 pub use eval::Compiled;
 pub use failure::{Failure, FailureKind, FailureState, Sine};
+pub use flown::{FlownVerdict, Stretch, flown_verdict};
 pub use noise::{Distribution, SensorNoise, SplitMix64, mix64};
 pub use plant::{INPUTS, Plant, PlantOverrides, STATES};
 pub use reference::{Reference, Segment, Signal};

@@ -141,7 +141,7 @@ impl Plant {
 }
 
 /// `a` with every rotor's c_m multiplied by `scale`.
-fn scaled_c_m(a: &Airframe, scale: &Q) -> Airframe {
+pub(crate) fn scaled_c_m(a: &Airframe, scale: &Q) -> Airframe {
     let mut a = a.clone();
     for r in &mut a.rotors {
         r.c_m = r.c_m.clone() * scale.clone();

@@ -77,6 +77,9 @@ pub struct Run {
     pub samples: Vec<Sample>,
     pub metrics: Metrics,
     pub estimate_names: Vec<String>,
+    /// The thrust each lock-in-place failure held, in the scenario's order
+    /// (`None` for other kinds, or a lock not reached): the plant that was flown.
+    pub lock_values: Vec<Option<f64>>,
 }
 
 impl Metrics {
@@ -226,6 +229,7 @@ pub fn simulate(
         samples,
         metrics,
         estimate_names: ctrl.estimate_names(),
+        lock_values: failures.lock_values().to_vec(),
     })
 }
 
