@@ -16,8 +16,9 @@
 //! it. Coincident hubs are allowed: a coaxial pair is two columns of C_a that
 //! differ only in the yaw entry. [`ModelFile`] writes an airframe with explicit
 //! geometry back as a model file that [`parse_model`] reads to the same
-//! rotors. A bad model yields a [`rotorproof_json::PathError`] naming the JSON
-//! path and the problem. Names the dissertation uses for arrangements resolve to the real arrangement with a visible
+//! rotors (and, through [`EnvelopeFile`], the same operating conditions). A
+//! bad model yields a [`rotorproof_json::PathError`] naming the JSON path and
+//! the problem. Names the dissertation uses for arrangements resolve to the real arrangement with a visible
 //! [`Alias`] note; nothing the user wrote is changed silently. Envelope
 //! conditions are kept exactly as written (degrees, half-angle tangents,
 //! speeds); turning them into exact operating points is the design stage's job.
@@ -39,4 +40,7 @@ pub use model::{
     OperatingCondition, ProofEnvelope, Rotor, Spin, ThrustRangeError,
 };
 pub use parse::parse_model;
-pub use write::{Drag, Frame, Inertia, ModelFile, PerRotor, Position, exact_q, exact_q23};
+pub use write::{
+    ConditionFile, Drag, EnvelopeFile, Frame, Inertia, ModelFile, PerRotor, Position, exact_q,
+    exact_q23,
+};

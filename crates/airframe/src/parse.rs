@@ -648,7 +648,7 @@ fn angle(o: &Obj, axis: &'static str, range: AngleRange) -> Res<Option<AngleSpec
     }
 }
 
-fn angle_keys(axis: &'static str) -> (&'static str, &'static str) {
+pub(crate) fn angle_keys(axis: &'static str) -> (&'static str, &'static str) {
     match axis {
         "phi" => ("phi_deg", "phi_half_tan"),
         "theta" => ("theta_deg", "theta_half_tan"),
@@ -676,7 +676,7 @@ fn cruise(o: &Obj, axis: &'static str) -> Res<CruiseSpec> {
 }
 
 /// "hover psi=30°", "cruise_x speed=4", ...: the kind and what was written.
-fn default_name(kind: &ConditionKind) -> String {
+pub(crate) fn default_name(kind: &ConditionKind) -> String {
     let ang = |axis: &str, a: &AngleSpec| match a {
         AngleSpec::Degrees(d) => format!(" {axis}={}°", d.to_decimal_string()),
         AngleSpec::HalfTan(t) => format!(" tan({axis}/2)={t}"),

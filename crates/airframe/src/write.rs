@@ -4,11 +4,16 @@
 //! Every number is written as exact text (a short decimal, a fraction, or
 //! Q(√2,√3) as `Q23` prints it), so [`crate::parse_model`] of
 //! [`ModelFile::to_json`] gives back exactly the values that went in. Keys
-//! keep the order of the schema: name and description, geometry, motors, body.
+//! keep the order of the schema: name and description, geometry, motors, body,
+//! envelope.
 
-use crate::model::{Airframe, Rotor};
+use crate::model::{
+    Airframe, AngleSpec, ConditionKind, CruiseSpec, DEFAULT_MAX_DENOMINATOR, Envelope,
+    OperatingCondition, Rotor,
+};
 use rotorproof_field::{Q, Q23};
-use serde::Serialize;
+use serde::ser::SerializeMap;
+use serde::{Serialize, Serializer};
 
 /// A model file with explicit rotor positions.
 #[derive(Clone, Debug, Serialize)]
@@ -28,6 +33,8 @@ pub struct ModelFile {
     pub inertia: Inertia,
     pub drag: Drag,
     pub g: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub envelope: Option<EnvelopeFile>,
 }
 
 #[derive(Clone, Debug, Serialize)]
@@ -102,6 +109,98 @@ pub struct Drag {
     pub law: Option<String>,
 }
 
+/// The `envelope` object: its operating conditions as the model file spells
+/// them (and `max_denominator` when it is not the default). The envelope's
+/// expectations and proof ranges are the model author's statements and are
+/// not written.
+#[derive(Clone, Debug, Serialize)]
+pub struct EnvelopeFile {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max_denominator: Option<u64>,
+    pub conditions: Vec<ConditionFile>,
+}
+
+impl EnvelopeFile {
+    /// The conditions of `e`, read back by [`crate::parse_model`] as the same
+    /// conditions (kinds, values as written, names).
+    pub fn of(e: &Envelope) -> EnvelopeFile {
+        EnvelopeFile {
+            max_denominator: (e.max_denominator != DEFAULT_MAX_DENOMINATOR)
+                .then_some(e.max_denominator),
+            conditions: e.conditions.iter().map(ConditionFile::of).collect(),
+        }
+    }
+}
+
+/// One condition: `kind`, `name` only when it is not the one the reader
+/// derives, then the values of that kind in the schema's order.
+#[derive(Clone, Debug)]
+pub struct ConditionFile {
+    pub kind: &'static str,
+    pub name: Option<String>,
+    pub values: Vec<(&'static str, String)>,
+}
+
+impl ConditionFile {
+    pub fn of(c: &OperatingCondition) -> ConditionFile {
+        let mut values = Vec::new();
+        match &c.kind {
+            ConditionKind::Hover { psi } => nonzero_angle(&mut values, "psi", psi),
+            ConditionKind::VerticalClimb { zdot } => values.push(("zdot", exact_q(zdot))),
+            ConditionKind::CruiseX(spec) => cruise(&mut values, "theta", spec),
+            ConditionKind::CruiseY(spec) => cruise(&mut values, "phi", spec),
+            ConditionKind::FixedAttitude { phi, theta, psi } => {
+                nonzero_angle(&mut values, "phi", phi);
+                nonzero_angle(&mut values, "theta", theta);
+                nonzero_angle(&mut values, "psi", psi);
+            }
+        }
+        ConditionFile {
+            kind: c.kind.name(),
+            name: (c.name != crate::parse::default_name(&c.kind)).then(|| c.name.clone()),
+            values,
+        }
+    }
+}
+
+/// `<axis>_deg` or `<axis>_half_tan`, as the condition holds it.
+fn angle(values: &mut Vec<(&'static str, String)>, axis: &'static str, a: &AngleSpec) {
+    let (deg_key, t_key) = crate::parse::angle_keys(axis);
+    values.push(match a {
+        AngleSpec::Degrees(d) => (deg_key, exact_q(d)),
+        AngleSpec::HalfTan(t) => (t_key, exact_q(t)),
+    });
+}
+
+/// An optional angle: absent reads back as [`AngleSpec::zero`] (so "0°" is written).
+fn nonzero_angle(values: &mut Vec<(&'static str, String)>, axis: &'static str, a: &AngleSpec) {
+    if *a != AngleSpec::zero() {
+        angle(values, axis, a);
+    }
+}
+
+/// A cruise needs its speed or its angle, even a zero one.
+fn cruise(values: &mut Vec<(&'static str, String)>, axis: &'static str, spec: &CruiseSpec) {
+    match spec {
+        CruiseSpec::Speed(v) => values.push(("speed", exact_q(v))),
+        CruiseSpec::Angle(a) => angle(values, axis, a),
+    }
+}
+
+impl Serialize for ConditionFile {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut m = s.serialize_map(None)?;
+        m.serialize_entry("kind", self.kind)?;
+        if let Some(name) = &self.name {
+            m.serialize_entry("name", name)?;
+        }
+        for (key, value) in &self.values {
+            m.serialize_entry(key, value)?;
+        }
+        m.end()
+    }
+}
+
 /// Exact text of a rational: a decimal when it terminates, else "p/q".
 pub fn exact_q(x: &Q) -> String {
     x.to_decimal_string()
@@ -157,6 +256,7 @@ impl ModelFile {
                 law: a.drag_per_mass.then(|| "per_mass".to_string()),
             },
             g: exact_q(&a.g),
+            envelope: None,
         })
     }
 

@@ -1,9 +1,11 @@
 //! The optional `envelope` of a model file: every condition kind, defaults,
 //! generated names, exact numbers, and errors that name the JSON path; and a
-//! distributor written as `verify` prints Q(√2, √3) reads back exactly.
+//! distributor written as `verify` prints Q(√2, √3) reads back exactly; an
+//! envelope written by `EnvelopeFile` reads back as the same conditions.
 
 use rotorproof_airframe::{
-    AngleSpec, ConditionKind, CruiseSpec, DEFAULT_MAX_DENOMINATOR, Envelope, builtin, parse_model,
+    AngleSpec, ConditionKind, CruiseSpec, DEFAULT_MAX_DENOMINATOR, Envelope, EnvelopeFile,
+    ModelFile, builtin, parse_model,
 };
 use rotorproof_field::{Q, Q23};
 
@@ -221,4 +223,46 @@ fn a_printed_distributor_reads_back_exactly() {
     let e = parse_model(&format!("{{{bad}}}")).unwrap_err();
     assert_eq!(e.path, "distributor[3][2]", "{e}");
     assert!(e.problem.contains("'5√5' is not an exact number"), "{e}");
+}
+
+/// The model file of a built-in quadrotor with `e` written by [`EnvelopeFile`], read back.
+fn written_and_read(e: &Envelope) -> Envelope {
+    let mut file = ModelFile::of(&builtin("quad", "PNPN").unwrap()).unwrap();
+    file.envelope = Some(EnvelopeFile::of(e));
+    parse_model(&file.to_json()).unwrap().envelope
+}
+
+#[test]
+fn a_written_envelope_reads_back_as_the_same_conditions() {
+    let standard = Envelope::standard();
+    assert_eq!(written_and_read(&standard), standard);
+    // Every spelling: half-angle tangents, a cruise at angle zero, a chosen name, a bound.
+    let odd = with_envelope(
+        r#"{"max_denominator": 1000, "conditions": [
+            {"kind": "hover", "psi_half_tan": "1/3", "name": "yawed"},
+            {"kind": "hover", "psi_deg": "0"},
+            {"kind": "cruise_x", "theta_deg": "0"},
+            {"kind": "cruise_y", "phi_half_tan": "-1/7"},
+            {"kind": "vertical_climb", "zdot": "-0.5"},
+            {"kind": "fixed_attitude", "theta_half_tan": "1/10"}
+        ]}"#,
+    )
+    .unwrap();
+    assert_eq!(odd.conditions.len(), 6);
+    assert_eq!(written_and_read(&odd), odd);
+}
+
+#[test]
+fn a_written_condition_names_itself_only_when_the_reader_would_not() {
+    let json = |e: &Envelope| serde_json::to_string(&EnvelopeFile::of(e)).unwrap();
+    let hover = with_envelope(r#"{"conditions": [{"kind": "hover"}]}"#).unwrap();
+    assert_eq!(json(&hover), r#"{"conditions":[{"kind":"hover"}]}"#);
+    let named = with_envelope(
+        r#"{"conditions": [{"kind": "fixed_attitude", "name": "bank", "phi_deg": "5", "psi_deg": "30"}]}"#,
+    )
+    .unwrap();
+    assert_eq!(
+        json(&named),
+        r#"{"conditions":[{"kind":"fixed_attitude","name":"bank","phi_deg":"5","psi_deg":"30"}]}"#
+    );
 }
