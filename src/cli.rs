@@ -9,6 +9,7 @@ use clap::error::{ContextKind, ContextValue, ErrorKind};
 use clap::{Args, CommandFactory, Parser, Subcommand, ValueEnum};
 use clap_complete::Shell;
 use rotorproof_codegen::{SCHEMES, Scheme};
+use rotorproof_engine::import::{IMPORT_ENVELOPES, ImportEnvelope};
 use rotorproof_field::{NumberLimits, OrderedField, Q, quote};
 use std::ffi::OsString;
 use std::fmt;
@@ -416,6 +417,33 @@ pub(crate) struct ImportCommon {
         )
     )]
     pub(crate) inertia: Option<Inertia>,
+    /// The operating envelope written into the model (verify's design conditions, generate's
+    /// hover) [default: hover]
+    #[arg(long, value_name = "ENVELOPE", value_parser = envelope_parser())]
+    pub(crate) envelope: Option<ImportEnvelope>,
+}
+
+/// What each importable envelope holds, for `--help` (the conditions from the engine).
+fn envelope_help(e: ImportEnvelope) -> String {
+    let names = |e: ImportEnvelope| {
+        e.envelope().map_or_else(Vec::new, |env| {
+            env.conditions.into_iter().map(|c| c.name).collect()
+        })
+    };
+    match e {
+        ImportEnvelope::Hover => "hover at psi = 0, the condition generate designs at".to_string(),
+        ImportEnvelope::Standard => {
+            format!("the built-in frames' envelope: {}", names(e).join(", "))
+        }
+        ImportEnvelope::None => "no conditions: verify analyses failures only".to_string(),
+    }
+}
+
+/// The envelopes an importer writes, as possible values (so `--help` lists them).
+fn envelope_parser() -> impl TypedValueParser<Value = ImportEnvelope> {
+    let values = IMPORT_ENVELOPES.map(|e| PossibleValue::new(e.name()).help(envelope_help(e)));
+    PossibleValuesParser::new(values)
+        .try_map(|s| ImportEnvelope::parse(&s).map_err(|e| e.to_string()))
 }
 
 #[derive(Args, Debug)]
@@ -423,8 +451,9 @@ pub(crate) struct ImportCommon {
     args_override_self = true,
     after_help = "PX4's FRD positions become FLU (x = PX, y = -PY, z = -PZ); KM > 0 is \
                   counter-clockwise (P), KM < 0 clockwise (N), c_m = |KM|. Mass, inertia, drag \
-                  and g are not in PX4 files: the options or the defaults shown, each announced \
-                  on stderr and written into the model's description."
+                  and g are not in PX4 files, nor is an operating envelope: the options or the \
+                  defaults shown, each announced on stderr and written into the model's \
+                  description."
 )]
 struct ImportPx4Cli {
     /// The PX4 file (at most 1 MiB, lines of at most 4096 bytes, 4 to 16 rotors)
@@ -896,6 +925,7 @@ fn into_command(sub: Sub) -> Result<Command, Shell> {
                 inertia: i.common.inertia.map(|j| j.0),
                 f_max: i.f_max,
                 name: i.name,
+                envelope: i.common.envelope,
             },
             out: i.common.out,
             force: i.common.force,

@@ -36,8 +36,8 @@ pub struct ExportArgs {
                   -1 (CW) is N; rotor j is motor j; the testing order is kept. OCTA's 22.5 deg \
                   arms are rotated by motor 1's angle (stated in the notes and the model); \
                   DECA needs sqrt 5 and is refused. Defaults for what ArduPilot does not store \
-                  (mass, inertia, c_m, drag) are announced on stderr and written into the \
-                  model's description."
+                  (mass, inertia, c_m, drag, the envelope) are announced on stderr and written \
+                  into the model's description."
 )]
 pub struct ImportCli {
     /// CLASS/TYPE by name or number, as FRAME_CLASS/FRAME_TYPE (OCTAQUAD/X, 4/1)
@@ -96,6 +96,7 @@ impl From<ImportCli> for ImportArgs {
                 f_max: c.f_max,
                 c_m: c.c_m,
                 name: c.name,
+                envelope: c.common.envelope,
             },
             out: c.common.out,
             force: c.common.force,

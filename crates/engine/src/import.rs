@@ -10,6 +10,10 @@ pub use ardupilot::{
 };
 pub use px4::{ImportPx4Request, Px4Input, export_px4, export_px4_file, import_px4};
 
+use crate::EngineError;
+use rotorproof_airframe::{Envelope, EnvelopeFile};
+use rotorproof_field::quote;
+
 // The values flight-stack files do not hold: one set of stated defaults for every importer
 // (each used default is announced and written into the model's description).
 /// The mass when `--mass` is not given (kg): PX4's Gazebo Iris, a typical 450 mm quadrotor.
@@ -22,6 +26,92 @@ pub const DEFAULT_DRAG: [&str; 2] = ["0.25", "0.001"];
 pub const DEFAULT_G: &str = "9.81";
 /// The longest `--name` (characters).
 pub const MAX_NAME_CHARS: usize = 100;
+
+/// The operating envelope an importer writes into the model: flight-stack files hold none,
+/// and `verify`'s design conditions and `generate` need at least the hover `generate`
+/// designs at.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ImportEnvelope {
+    /// Hover at ψ = 0, the one condition `generate` designs for.
+    #[default]
+    Hover,
+    /// The built-in families' envelope ([`Envelope::standard`]): hover, hover at ψ = 30°,
+    /// climb at 1 m/s, cruise along x_E at 4 and 12 m/s, along y_E at 4 m/s, one fixed
+    /// attitude — the conditions of the shipped models.
+    Standard,
+    /// No envelope: only the failure analysis applies.
+    None,
+}
+
+/// Every envelope an importer can write, in the order help lists them.
+pub const IMPORT_ENVELOPES: [ImportEnvelope; 3] = [
+    ImportEnvelope::Hover,
+    ImportEnvelope::Standard,
+    ImportEnvelope::None,
+];
+
+impl ImportEnvelope {
+    pub fn name(self) -> &'static str {
+        match self {
+            ImportEnvelope::Hover => "hover",
+            ImportEnvelope::Standard => "standard",
+            ImportEnvelope::None => "none",
+        }
+    }
+
+    pub fn parse(s: &str) -> Result<ImportEnvelope, EngineError> {
+        IMPORT_ENVELOPES
+            .into_iter()
+            .find(|e| e.name() == s)
+            .ok_or_else(|| {
+                let names: Vec<&str> = IMPORT_ENVELOPES.iter().map(|e| e.name()).collect();
+                EngineError::Input(format!(
+                    "envelope: {} is not an envelope ({})",
+                    quote(s),
+                    names.join(", ")
+                ))
+            })
+    }
+
+    /// The conditions written, `None` for no envelope.
+    pub fn envelope(self) -> Option<Envelope> {
+        let mut standard = Envelope::standard();
+        match self {
+            ImportEnvelope::Hover => {
+                standard.conditions.truncate(1);
+                Some(standard)
+            }
+            ImportEnvelope::Standard => Some(standard),
+            ImportEnvelope::None => None,
+        }
+    }
+}
+
+/// The envelope of a request (`None`: the default, hover), its model-file object and the
+/// note that says what was written and whether it was the default.
+fn envelope_of(chosen: Option<ImportEnvelope>) -> (Option<EnvelopeFile>, String) {
+    let e = chosen.unwrap_or_default();
+    let origin = if chosen.is_some() {
+        "as requested"
+    } else {
+        "default"
+    };
+    let written = e.envelope();
+    let note = match &written {
+        Some(env) => {
+            let names: Vec<&str> = env.conditions.iter().map(|c| c.name.as_str()).collect();
+            format!(
+                "envelope {} ({origin}): operating conditions {}",
+                e.name(),
+                names.join(", ")
+            )
+        }
+        None => format!(
+            "envelope none ({origin}): no operating conditions (verify analyses failures only;              generate needs hover)"
+        ),
+    };
+    (written.as_ref().map(EnvelopeFile::of), note)
+}
 
 /// What an importer produced: the model file's text, what it assumed (each default it used,
 /// each convention it applied), and how many input lines set nothing it reads.

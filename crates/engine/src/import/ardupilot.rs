@@ -1,7 +1,7 @@
 //! `import ardupilot` (a CLASS/TYPE of ArduPilot's frame table, or a FRAME_CLASS 15
 //! script) and `export ardupilot` (a FRAME_CLASS 15 script from a model file).
 
-use super::ImportReport;
+use super::{ImportEnvelope, ImportReport, envelope_of};
 use crate::EngineError;
 use rotorproof_airframe::{Drag, Frame, Inertia, ModelFile, PerRotor, Spin, exact_q, exact_q23};
 use rotorproof_ardupilot::frame::{self, Position};
@@ -32,6 +32,8 @@ pub struct ArdupilotImportRequest {
     pub f_max: Option<Q>,
     pub c_m: Option<Q>,
     pub name: Option<String>,
+    /// The operating envelope written [default: [`ImportEnvelope::Hover`]].
+    pub envelope: Option<ImportEnvelope>,
 }
 
 impl ArdupilotImportRequest {
@@ -44,6 +46,7 @@ impl ArdupilotImportRequest {
             f_max: None,
             c_m: None,
             name: None,
+            envelope: None,
         }
     }
 }
@@ -379,6 +382,8 @@ pub fn import_ardupilot(req: &ArdupilotImportRequest) -> Result<ImportReport, En
          (x forward, y left); yaw factor +1 (CCW) → P, −1 (CW) → N; rotor j = ArduPilot motor j"
             .to_string(),
     );
+    let (envelope, envelope_note) = envelope_of(req.envelope);
+    notes.push(envelope_note);
     let decisions: Vec<&String> = notes
         .iter()
         .filter(|n| !n.starts_with("default:") && !n.starts_with("conversion:"))
@@ -411,6 +416,7 @@ pub fn import_ardupilot(req: &ArdupilotImportRequest) -> Result<ImportReport, En
             law: None,
         },
         g: G.into(),
+        envelope,
     };
     let text = model.to_json();
     // Self-check: the model reads back (names the field if a conversion went wrong).

@@ -2,7 +2,7 @@
 //! model files and back (the formats are rotorproof-px4's; this module adds what PX4 files do
 //! not hold — mass, inertia, drag, g, thrust limits — and writes the model file).
 
-use super::ImportReport;
+use super::{ImportEnvelope, ImportReport, envelope_of};
 use crate::EngineError;
 use rotorproof_airframe::{
     Airframe, Drag, Frame, Inertia, ModelFile, PerRotor, Position, Spin, exact_q, exact_q23,
@@ -36,6 +36,8 @@ pub struct ImportPx4Request {
     pub f_max: Option<Q>,
     /// The model's name [default: the file's `# @name`, else the file name].
     pub name: Option<String>,
+    /// The operating envelope written [default: [`ImportEnvelope::Hover`]].
+    pub envelope: Option<ImportEnvelope>,
 }
 
 impl ImportPx4Request {
@@ -47,6 +49,7 @@ impl ImportPx4Request {
             inertia: None,
             f_max: None,
             name: None,
+            envelope: None,
         }
     }
 }
@@ -120,8 +123,9 @@ fn check(req: &ImportPx4Request) -> Result<(), EngineError> {
 
 /// Reads a PX4 airframe script or QGroundControl `.params` file into a model file: positions
 /// converted exactly to rotorproof's FLU frame, spins from the sign of KM, c_m = |KM|,
-/// f_max = `--f-max` or each rotor's CT; mass, inertia, drag and g from the request or the
-/// stated defaults, each announced in a note and in the model's description.
+/// f_max = `--f-max` or each rotor's CT; mass, inertia, drag, g and the operating envelope
+/// from the request or the stated defaults, each announced in a note and in the model's
+/// description.
 pub fn import_px4(req: &ImportPx4Request) -> Result<ImportReport, EngineError> {
     check(req)?;
     let (source, bytes) = read_input(&req.input)?;
@@ -136,10 +140,11 @@ pub fn import_px4(req: &ImportPx4Request) -> Result<ImportReport, EngineError> {
     };
     let f_max: Vec<Q> = match &req.f_max {
         Some(f) => {
+            let f_text = exact_q(f);
             notes.push(format!(
-                "f_max {f} N for every rotor (--f-max; CA_ROTORi_CT not used)"
+                "f_max {f_text} N for every rotor (--f-max; CA_ROTORi_CT not used)"
             ));
-            described.push(format!("f_max {f} N (--f-max)"));
+            described.push(format!("f_max {f_text} N (--f-max)"));
             vec![f.clone(); frame.rotors.len()]
         }
         None => {
@@ -160,7 +165,7 @@ pub fn import_px4(req: &ImportPx4Request) -> Result<ImportReport, EngineError> {
     };
     let mass = match &req.mass {
         Some(m) => {
-            described.push(format!("mass {m} kg (--mass)"));
+            described.push(format!("mass {} kg (--mass)", exact_q(m)));
             exact_q(m)
         }
         None => {
@@ -195,6 +200,9 @@ pub fn import_px4(req: &ImportPx4Request) -> Result<ImportReport, EngineError> {
     );
     notes.push(drag.clone());
     described.push(drag);
+    let (envelope, envelope_note) = envelope_of(req.envelope);
+    notes.push(envelope_note.clone());
+    described.push(envelope_note);
 
     let at_name = frame
         .name
@@ -242,6 +250,7 @@ pub fn import_px4(req: &ImportPx4Request) -> Result<ImportReport, EngineError> {
             law: None,
         },
         g: DEFAULT_G.to_string(),
+        envelope,
     };
     let text = model.to_json();
     // The importer never hands out a model the model reader refuses.
