@@ -12,6 +12,23 @@ use {{ lib }}::{Controller, Gains};
 
 {% include "common/test_support.rs" %}
 
+/// The allocation's directions: Λ_0, the no-failure allocation.
+const ALLOC: [[f64; 4]; NR] = LAMBDAS[0];
+
+/// The linear plant of these tests has no thrust ranges: its laws do not allocate.
+const LINEAR: Gains = Gains {
+    allocate: false,
+    ..Gains::DEFAULT
+};
+
+/// The nominal law (8.8) for the linear plant: nothing adapts, nothing allocated.
+const FROZEN: Gains = Gains {
+    allocate: false,
+    ..Gains::ZERO
+};
+
+{% include "common/allocate_test.rs" %}
+
 /// The wrench deviation C_a u of rotor thrust deviations u (8.1).
 fn wrench(u: &[f64; NR]) -> [f64; M] {
     let mut w = [0.0; M];
@@ -111,7 +128,7 @@ fn trim_rotor_thrusts_give_the_trim_wrench() {
 /// The basis recurrence against std's sin and cos over 100 s.
 #[test]
 fn basis_follows_sin_and_cos() {
-    let mut c = Controller::with_gains(Gains::ZERO);
+    let mut c = Controller::with_gains(FROZEN);
     let steps = (100.0 / SAMPLE_TIME) as usize;
     let mut worst: f64 = 0.0;
     for k in 0..steps {
@@ -132,7 +149,7 @@ fn basis_follows_sin_and_cos() {
 #[test]
 fn frozen_controller_is_the_nominal_law() {
     let mut rng = Rng(7);
-    let mut c = Controller::with_gains(Gains::ZERO);
+    let mut c = Controller::with_gains(FROZEN);
     for _ in 0..100 {
         let x: [f64; N] = core::array::from_fn(|_| rng.unit());
         let r: [f64; M] = core::array::from_fn(|_| rng.unit());
@@ -287,7 +304,7 @@ fn run_with(
 #[test]
 fn nominal_loop_tracks_the_reference_model() {
     for seed in 1..=5 {
-        let r = run(Gains::ZERO, seed, 30.0, 30.0, None);
+        let r = run(FROZEN, seed, 30.0, 30.0, None);
         assert!(
             r.worst < TRACKING_BOUND,
             "seed {seed}: |y - y_m| reached {}",
@@ -301,7 +318,7 @@ fn nominal_loop_tracks_the_reference_model() {
 #[test]
 fn adaptive_loop_without_failure_tracks_the_reference_model() {
     for seed in 1..=3 {
-        let r = run(Gains::DEFAULT, seed, 30.0, 30.0, None);
+        let r = run(LINEAR, seed, 30.0, 30.0, None);
         assert!(
             r.worst < TRACKING_BOUND,
             "seed {seed}: |y - y_m| reached {}",
@@ -319,7 +336,7 @@ fn ideal_estimates_compensate_a_stuck_rotor() {
     for pattern in 1..NPAT {
         let mut f = random_failure(&mut rng);
         f.pattern = pattern;
-        let r = run_with(Gains::ZERO, pattern as u64, 40.0, 40.0, Some(f), true);
+        let r = run_with(FROZEN, pattern as u64, 40.0, 40.0, Some(f), true);
         assert!(
             r.worst < TRACKING_BOUND,
             "pattern {pattern}: |y - y_m| reached {}",
@@ -346,8 +363,8 @@ fn adaptive_loop_with_a_stuck_rotor_stays_bounded() {
     for seed in 1..=8 {
         let mut rng = Rng(0xfa11 + seed);
         let f = random_failure(&mut rng);
-        let frozen = run(Gains::ZERO, seed, 100.0, 20.0, Some(f));
-        let adaptive = run(Gains::DEFAULT, seed, 100.0, 20.0, Some(f));
+        let frozen = run(FROZEN, seed, 100.0, 20.0, Some(f));
+        let adaptive = run(LINEAR, seed, 100.0, 20.0, Some(f));
         let ctx = format!(
             "seed {seed}, pattern {} from {:.1} s: frozen final {:.3e}, adaptive final {:.3e}, |x| {:.3e}, |v| {:.3e}",
             f.pattern,
@@ -527,6 +544,9 @@ fn step_equals_the_reference_law() {
             lambda: g * (rng.unit() + 1.0),
             chi: g * (rng.unit() + 1.0),
             upsilon: g * (rng.unit() + 1.0),
+            // This reference law is the unallocated one; rotorproof-codegen's reference
+            // law, which allocates, is checked against the crate there.
+            allocate: false,
         };
         let mut c = Controller::with_gains(gains);
         let mut reference = ReferenceLaw::new(gains);

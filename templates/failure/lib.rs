@@ -29,6 +29,16 @@
 //! `new`/`reset`; equal gains γ_λj = γ_λ, γ_χi = γ_χ; no projection. The Lyapunov
 //! argument (8.52)–(8.54) covers these laws only without failure (σ = 0, and with the
 //! χ weight 1/γ_χ in place of tr(I − σ)/γ_χ): see the generator's audit test.
+//!
+//! Priority allocation (`Gains::allocate`, on in `Gains::DEFAULT` and `Gains::ZERO`): when
+//! TRIM_ROTOR + v leaves [`F_MIN`, `F_MAX`], the command is split into its wrench
+//! w = C_a v and its null-space part v − Λ_0 w (the part a compensated pattern lives
+//! in, since C_a Λ_i = I for every pattern), the base TRIM_ROTOR + v − Λ_0 w is clipped
+//! into the ranges, and w is allocated about it along the columns of Λ_0 by
+//! [`desaturate`]: yaw given up first, then the total thrust shifted, roll and pitch
+//! scaled only when no thrust attains them; the command is v itself whenever it fits.
+//! The law's h\[v\] in ξ (8.43) filters the command returned, the one the rotors get:
+//! the plant is driven by it, so the error model (8.46) holds with it while v is cut.
 
 #![no_std]
 #![forbid(unsafe_code)]
@@ -40,6 +50,10 @@ use constants::{
     GAMMA_UPSILON, H_AD, H_BD, H_CD, H_DD, K, KP_INV, LAMBDAS, M, N, NF, NPAT, NR, P, PLANT_C, Q,
     R_SCALE, REF_AD, REF_BD, REF_CD, REF_DD, SAMPLE_TIME, THETA_STAR_T,
 };
+use constants::{F_MAX, F_MIN, TRIM_ROTOR};
+
+/// The allocation's directions: Λ_0, column k moves wrench axis k alone (C_a Λ_0 = I).
+const ALLOC_D: [[f64; M]; NR] = LAMBDAS[0];
 
 /// Commands `step` returns: one thrust deviation per rotor (from `TRIM_ROTOR`).
 pub const OUT: usize = NR;
@@ -50,20 +64,24 @@ pub struct Gains {
     pub lambda: f64,
     pub chi: f64,
     pub upsilon: f64,
+    /// The priority allocation into [F_MIN, F_MAX] (false: v as it is, the plant clips).
+    pub allocate: bool,
 }
 
 impl Gains {
-    /// The generated defaults `GAMMA_LAMBDA`, `GAMMA_CHI`, `GAMMA_UPSILON`.
+    /// The generated defaults `GAMMA_LAMBDA`, `GAMMA_CHI`, `GAMMA_UPSILON`, allocated.
     pub const DEFAULT: Gains = Gains {
         lambda: GAMMA_LAMBDA,
         chi: GAMMA_CHI,
         upsilon: GAMMA_UPSILON,
+        allocate: true,
     };
-    /// No adaptation: the nominal no-failure controller v = Λ_0 Θ*ᵀ ω (8.8).
+    /// No adaptation: the nominal no-failure controller v = Λ_0 Θ*ᵀ ω (8.8), allocated.
     pub const ZERO: Gains = Gains {
         lambda: 0.0,
         chi: 0.0,
         upsilon: 0.0,
+        allocate: true,
     };
 }
 
@@ -232,6 +250,7 @@ impl Controller {
         let e_bar = mat_vec(&KP_INV, &xi_m_h_e);
         let eta = h_step(&mut self.eta_z, &omega);
         let zeta = h_step(&mut self.zeta_z, &theta);
+        let v = if self.gains.allocate { allocate(&v) } else { v };
         let h_v = h_step(&mut self.hv_z, &v);
         let theta_eta = mat_vec(&THETA_STAR_T, &eta);
         let xi = sub(
@@ -317,5 +336,20 @@ fn regressor(x: &[f64; N], r: &[f64; M]) -> [f64; P] {
     }
     omega
 }
+
+/// The priority allocation of the command v (crate doc): v itself when TRIM_ROTOR + v
+/// is inside the ranges; else w = C_a v allocated about the clipped base
+/// TRIM_ROTOR + v − Λ_0 w, minus TRIM_ROTOR.
+fn allocate(v: &[f64; NR]) -> [f64; NR] {
+    let thrust = add(&TRIM_ROTOR, v);
+    if inside(&thrust) {
+        return *v;
+    }
+    let w = mat_vec(&CA, v);
+    let base = sub(&thrust, &mat_vec(&ALLOC_D, &w));
+    sub(&desaturate(&base, &w), &TRIM_ROTOR)
+}
+
+{% include "common/allocate.rs" %}
 
 {% include "common/filters.rs" %}

@@ -51,6 +51,16 @@
 //!     [`F_MIN`, `F_MAX`] (rotor-commanding crates without W_c). The plant is driven by
 //!     u_d, so (7.54) holds exactly while saturated: the clipped part of the command is
 //!     not read as a parameter error and the law does not wind up.
+{%- if rotors %}
+//!
+//! Priority allocation (`Gains::allocate`, on in `Gains::DEFAULT`): the rotor thrusts are
+//! [`desaturate`]\(`TRIM_ROTOR`, u_c\) − `TRIM_ROTOR` instead of C_d·u_c: equal to it whenever
+//! TRIM_ROTOR + C_d·u_c lies in [`F_MIN`, `F_MAX`]; otherwise always inside, with yaw given
+//! up first, then the total thrust shifted, and roll and pitch scaled only when no
+//! thrust attains them (PX4's sequential desaturation, each step solved exactly; a fixed
+//! number of passes, no iteration). The saturation-aware error then reads the allocated
+//! thrusts as v_sat: the law sees the command the rotors deliver.
+{%- endif %}
 //!
 //! The arguments for Θᵀ use the design's S; under a failure S* differs and the margins
 //! M₀, R must cover √κ(S*S⁻¹)·‖Θ* − Θ₀‖_S (stated, not checked at run time).
@@ -84,6 +94,9 @@ use constants::{COMP_AD, COMP_BD, COMP_C, COMP_D};
 {%- if rotors %}
 use constants::{CA, CD, F_MAX, F_MIN, NR, TRIM_ROTOR};
 
+/// The allocation's directions: column k of C_d moves wrench axis k alone (C_a·C_d = I).
+const ALLOC_D: [[f64; M]; NR] = CD;
+
 /// Commands `step` returns: one thrust deviation per rotor, v = C_d·u_c (9.8).
 pub const OUT: usize = NR;
 {%- else %}
@@ -107,6 +120,9 @@ pub struct Gains {
     pub projection: bool,
     /// The estimation error uses the delivered (clipped) rotor thrusts.
     pub saturation_aware: bool,
+    /// Rotor crates: the priority allocation into [F_MIN, F_MAX] (false: the command is
+    /// C_d·u_c as it is and the plant clips); no effect on a wrench crate.
+    pub allocate: bool,
 }
 
 impl Gains {
@@ -119,20 +135,24 @@ impl Gains {
         sigma: SIGMA,
         projection: RADII[0] > 0.0,
         saturation_aware: SATURATION_AWARE,
+        allocate: true,
     };
-    /// The dissertation's gradient law (7.55)–(7.57) with the generated gains, unmodified.
+    /// The dissertation's gradient law (7.55)–(7.57) with the generated gains, unmodified,
+    /// and its command unallocated.
     pub const UNMODIFIED: Gains = Gains {
         dead_zone: 0.0,
         sigma: 0.0,
         projection: false,
         saturation_aware: false,
+        allocate: false,
         ..Gains::DEFAULT
     };
-    /// No adaptation: the nominal controller (6.12) with Θ(0).
+    /// No adaptation: the nominal controller (6.12) with Θ(0), its command allocated.
     pub const ZERO: Gains = Gains {
         theta: 0.0,
         l: 0.0,
         psi: 0.0,
+        allocate: true,
         ..Gains::UNMODIFIED
     };
 }
@@ -248,9 +268,14 @@ impl Controller {
         let zeta = h_step(&mut self.zeta_z, &omega);
         let u = mat_vec(&self.theta_t, &omega);
         let applied = compensate(&mut self.comp_z, &u);
-        let out = command(&applied);
+        let v = command(&applied);
+        let out = if self.gains.allocate {
+            allocate(&v, &applied)
+        } else {
+            v
+        };
         let delivered = if self.gains.saturation_aware {
-            delivered(&u, &out)
+            delivered(&u, &v, &out)
         } else {
             u
         };
@@ -395,15 +420,16 @@ fn compensate(_z: &mut [f64; NC], u_c: &[f64; M]) -> [f64; M] {
 {%- if compensator %}
 /// With W_c between u and the rotors the clipped thrusts are not a virtual command:
 /// the estimation error keeps u.
-fn delivered(u: &[f64; M], _v: &[f64; OUT]) -> [f64; M] {
+fn delivered(u: &[f64; M], _v: &[f64; OUT], _out: &[f64; OUT]) -> [f64; M] {
     *u
 }
 {%- else %}
-/// u + C_a·(v_sat − v): the virtual command the rotors deliver, v_sat the thrusts
-/// TRIM_ROTOR + v clipped to [F_MIN, F_MAX] (u itself when nothing is clipped).
-fn delivered(u: &[f64; M], v: &[f64; OUT]) -> [f64; M] {
+/// u + C_a·(v_sat − v): the virtual command the rotors deliver, v the distributed
+/// command C_d·u, v_sat the thrusts TRIM_ROTOR + `out` clipped to [F_MIN, F_MAX] (`out`
+/// the allocated command, or v itself without allocation; u when nothing is cut).
+fn delivered(u: &[f64; M], v: &[f64; OUT], out: &[f64; OUT]) -> [f64; M] {
     let cut: [f64; OUT] = core::array::from_fn(|j| {
-        (TRIM_ROTOR[j] + v[j]).clamp(F_MIN[j], F_MAX[j]) - TRIM_ROTOR[j] - v[j]
+        (TRIM_ROTOR[j] + out[j]).clamp(F_MIN[j], F_MAX[j]) - TRIM_ROTOR[j] - v[j]
     });
     add(u, &mat_vec(&CA, &cut))
 }
@@ -413,10 +439,26 @@ fn delivered(u: &[f64; M], v: &[f64; OUT]) -> [f64; M] {
 fn command(u: &[f64; M]) -> [f64; OUT] {
     mat_vec(&CD, u)
 }
+
+/// The priority allocation of the command v = C_d·u_c: v itself when TRIM_ROTOR + v is
+/// inside the ranges, else [`desaturate`]\(TRIM_ROTOR, u_c\) − TRIM_ROTOR.
+fn allocate(v: &[f64; OUT], u_c: &[f64; M]) -> [f64; OUT] {
+    if inside(&add(&TRIM_ROTOR, v)) {
+        return *v;
+    }
+    sub(&desaturate(&TRIM_ROTOR, u_c), &TRIM_ROTOR)
+}
+
+{% include "common/allocate.rs" %}
 {%- else %}
 /// A wrench crate does not know the rotors (the plant clips): u is what it knows.
-fn delivered(u: &[f64; M], _v: &[f64; OUT]) -> [f64; M] {
+fn delivered(u: &[f64; M], _v: &[f64; OUT], _out: &[f64; OUT]) -> [f64; M] {
     *u
+}
+
+/// A wrench crate has no rotors to allocate among.
+fn allocate(v: &[f64; OUT], _u_c: &[f64; M]) -> [f64; OUT] {
+    *v
 }
 
 /// The virtual command is the wrench deviation itself.

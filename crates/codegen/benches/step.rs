@@ -1,6 +1,8 @@
 //! `step` of every generated controller against the engine's reference law
 //! (dynamic matrices: `MracReference`, `FailureReference`). A counting allocator asserts that the generated `step`
-//! allocates nothing; the reference's allocations per step are printed beside it.
+//! allocates nothing; the reference's allocations per step are printed beside it. The
+//! rotor crates' saturated step with the priority allocation is timed against the
+//! clip-only step (the ratio printed).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use rotorproof_codegen::{FAILURE_DEFAULT_GAINS, FailureReference, MracReference, Recorded};
@@ -75,7 +77,74 @@ macro_rules! bench_crate {
     }};
 }
 
+/// Median nanoseconds per `step` of `a` and of `b`, from fresh copies (so a step never
+/// meets the state a previous one left), in 41 interleaved rounds of 256 steps each: the
+/// machine's load falls on both alike.
+fn ns_per_step<C: Copy>(a: C, b: C, mut step: impl FnMut(&mut C)) -> (f64, f64) {
+    let mut round = |ctl: C| {
+        let mut copies = [ctl; 256];
+        let t = std::time::Instant::now();
+        for c in &mut copies {
+            step(black_box(c));
+        }
+        t.elapsed().as_nanos() as f64 / 256.0
+    };
+    let (mut ta, mut tb): (Vec<f64>, Vec<f64>) = (0..41).map(|_| (round(a), round(b))).unzip();
+    ta.sort_by(f64::total_cmp);
+    tb.sort_by(f64::total_cmp);
+    (ta[20], tb[20])
+}
+
+/// The step with the priority allocation against the clip-only step (`allocate: false`:
+/// the command C_d·u as it is, the plant clips), from the same state and a saturating
+/// demand, in the same run; the ratio is printed. Also asserts the demand saturates.
+macro_rules! bench_allocation {
+    ($c:expr, $krate:ident, $name:expr) => {{
+        use $krate::constants::{M, N};
+        use $krate::{Controller, Gains};
+        // Far from the trim and a large reference: the demanded thrusts leave the ranges.
+        let (x, r) = ([0.5; N], [4.0; M]);
+        let on = Controller::with_gains(Gains::DEFAULT);
+        let off = Controller::with_gains(Gains {
+            allocate: false,
+            ..Gains::DEFAULT
+        });
+        let (mut a, mut b) = (on, off);
+        assert_ne!(
+            a.step(&x, &r),
+            b.step(&x, &r),
+            "{}: the demand does not saturate",
+            $name
+        );
+        let mut a = on;
+        let n = allocations(1000, || {
+            black_box(a.step(black_box(&x), black_box(&r)));
+        });
+        assert_eq!(n, 0, "{}: the allocating step allocated", $name);
+        for (label, ctl) in [("allocated", on), ("clip-only", off)] {
+            $c.bench_function(&format!("{} saturated step, {label}", $name), |bench| {
+                bench.iter_batched(
+                    || ctl,
+                    |mut c| c.step(black_box(&x), black_box(&r)),
+                    criterion::BatchSize::SmallInput,
+                )
+            });
+        }
+        let (t_on, t_off) = ns_per_step(on, off, |c| {
+            black_box(c.step(black_box(&x), black_box(&r)));
+        });
+        eprintln!(
+            "{}: saturated step {t_on:.0} ns allocated, {t_off:.0} ns clip-only: ratio {:.3}",
+            $name,
+            t_on / t_off
+        );
+    }};
+}
+
 fn bench(c: &mut Criterion) {
+    bench_allocation!(c, hexa_nnppnp_distributed, "hexa-nnppnp-distributed");
+    bench_allocation!(c, octo_nnppnnpp_distributed, "octo-nnppnnpp-distributed");
+    bench_allocation!(c, hexa_nnppnp_failure, "hexa-nnppnp-failure");
     bench_crate!(c, quad_x_mrac, "quad-x-mrac");
     bench_crate!(c, quad_x_mrac_wc, "quad-x-mrac-wc");
     bench_crate!(c, hexa_nnppnp_distributed, "hexa-nnppnp-distributed");

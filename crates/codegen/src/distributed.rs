@@ -170,17 +170,16 @@ pub fn distributed_constants(
         exact: None,
     });
     c.push(patterns_constant(d, src));
-    c.extend(range_constants(d, src));
+    c.extend(range_constants(&d.f_min, &d.f_max, src));
     c
 }
 
 /// F_MIN, F_MAX: each rotor's thrust range from the model (f64::MAX: no limit).
-fn range_constants(d: &DistributedDesign, src: &Source<'_>) -> Vec<Constant> {
-    let nr = d.rotors();
+pub(crate) fn range_constants(f_min: &[Q], f_max: &[Option<Q>], src: &Source<'_>) -> Vec<Constant> {
+    let nr = f_min.len();
     let list = |v: Vec<f64>| Value::List(v.into_iter().map(|x| Value::Leaf(float(x))).collect());
-    let lo = d.f_min.iter().map(Q::to_f64).collect();
-    let hi = d
-        .f_max
+    let lo = f_min.iter().map(Q::to_f64).collect();
+    let hi = f_max
         .iter()
         .map(|f| f.as_ref().map_or(f64::MAX, Q::to_f64))
         .collect();

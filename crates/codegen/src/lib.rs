@@ -7,8 +7,10 @@
 //! documented exception), the robust modifications of the MRAC-family laws baked as
 //! the crate's defaults ([`robust`]: dead zone, switching σ, projection keeping the
 //! signs of D_s, balanced channels, saturation-aware error, each with its Lyapunov
-//! argument), and the same laws once more with dynamic matrices ([`MracReference`])
-//! for the property tests, the benchmarks and `simulate --controller`.
+//! argument), the priority allocation of the rotor-commanding crates' output
+//! ([`allocate`]: inside the thrust ranges, yaw given up first), and the same laws once
+//! more with dynamic matrices ([`MracReference`]) for the property tests, the
+//! benchmarks and `simulate --controller`.
 //! Invariants: output is a pure function of the [`Options`] (model text and file
 //! name, scheme, condition, sample time, patterns, basis): deterministic, byte for
 //! byte; every file opens with the `@generated` banner; a pattern the failure
@@ -16,6 +18,7 @@
 //! Does not know: the file system or the command line (the CLI writes the files),
 //! the nonlinear plant and the simulator.
 
+pub mod allocate;
 mod design;
 mod discrete;
 mod distributed;

@@ -61,10 +61,13 @@ pub struct ReferenceGains {
     pub sigma: f64,
     pub projection: bool,
     pub saturation_aware: bool,
+    /// The priority allocation of a rotor crate's command ([`crate::allocate`]).
+    pub allocate: bool,
 }
 
 impl ReferenceGains {
-    /// The gradient law with one gain γ for all three laws, unmodified (`Gains::UNMODIFIED`).
+    /// The gradient law with one gain γ for all three laws, unmodified and unallocated
+    /// (`Gains::UNMODIFIED`).
     pub fn uniform(g: f64) -> ReferenceGains {
         ReferenceGains {
             theta: g,
@@ -74,6 +77,7 @@ impl ReferenceGains {
             sigma: 0.0,
             projection: false,
             saturation_aware: false,
+            allocate: false,
         }
     }
 
@@ -85,23 +89,29 @@ impl ReferenceGains {
             sigma: r.sigma,
             projection: r.radius > 0.0,
             saturation_aware: aware,
+            allocate: true,
             ..ReferenceGains::uniform(gamma)
         }
     }
 
-    /// `Gains::ZERO`: nothing adapts.
+    /// `Gains::ZERO`: nothing adapts; the command allocated.
     pub fn zero() -> ReferenceGains {
-        ReferenceGains::uniform(0.0)
+        ReferenceGains {
+            allocate: true,
+            ..ReferenceGains::uniform(0.0)
+        }
     }
 }
 
-/// The rotors' trim thrusts, ranges and C_a, for the saturation-aware estimation error.
+/// The rotors' trim thrusts, ranges, C_a and C_d (row by row), for the allocation and
+/// the saturation-aware estimation error.
 #[derive(Clone, Debug)]
 struct Ranges {
     trim: Vec<f64>,
     lo: Vec<f64>,
     hi: Vec<f64>,
     ca: DMatrix<f64>,
+    cd: Vec<[f64; 4]>,
 }
 
 /// The law with its state, in dynamic matrices.
@@ -237,7 +247,7 @@ impl MracReference {
                     gains,
                     o.robust.radius,
                 );
-                law.ranges = d.mrac.compensator.is_none().then(|| Ranges {
+                law.ranges = Some(Ranges {
                     trim: d
                         .trim_rotor()
                         .iter()
@@ -252,6 +262,11 @@ impl MracReference {
                     ca: DMatrix::from_fn(d.ca.rows(), d.ca.cols(), |i, j| {
                         crate::literal::nearest_f64(&d.ca[(i, j)])
                     }),
+                    cd: (0..d.cd.rows())
+                        .map(|j| {
+                            std::array::from_fn(|k| crate::literal::nearest_f64(&d.cd[(j, k)]))
+                        })
+                        .collect(),
                 });
                 Ok(law)
             }
@@ -326,11 +341,12 @@ impl MracReference {
             }
             None => u.clone(),
         };
-        let command = match &self.distributor {
+        let v = match &self.distributor {
             Some(cd) => (cd * &applied).as_slice().to_vec(),
             None => applied.as_slice().to_vec(),
         };
-        let delivered = self.delivered(&u, &command);
+        let command = self.allocated(&v, &applied);
+        let delivered = self.delivered(&u, &v, &command);
         let h_u = DVector::from_iterator(
             m,
             (0..m).map(|i| self.h.step(&mut self.hu_z[i], delivered[i])),
@@ -348,15 +364,34 @@ impl MracReference {
         }
     }
 
+    /// The rotor command: v = C_d·u_c, or with the allocation on, v when trim + v is
+    /// inside the ranges and else [`crate::allocate::desaturate`] about the trim, minus it.
+    fn allocated(&self, v: &[f64], u_c: &DVector<f64>) -> Vec<f64> {
+        let Some(r) = self.ranges.as_ref().filter(|_| self.gains.allocate) else {
+            return v.to_vec();
+        };
+        let thrust: Vec<f64> = v.iter().zip(&r.trim).map(|(v, t)| t + v).collect();
+        if (0..v.len()).all(|j| r.lo[j] <= thrust[j] && thrust[j] <= r.hi[j]) {
+            return v.to_vec();
+        }
+        let Ok(w) = <[f64; 4]>::try_from(u_c.as_slice()) else {
+            return v.to_vec();
+        };
+        let f = crate::allocate::desaturate(&r.cd, &r.lo, &r.hi, &r.trim, &w);
+        f.iter().zip(&r.trim).map(|(f, t)| f - t).collect()
+    }
+
     /// The virtual command the rotors deliver: u + C_a·(v_sat − v), v_sat the rotor
-    /// command clipped to the thrust ranges (u itself unless saturation-aware).
-    fn delivered(&self, u: &DVector<f64>, v: &[f64]) -> DVector<f64> {
-        let Some(r) = self.ranges.as_ref().filter(|_| self.gains.saturation_aware) else {
+    /// command `out` clipped to the thrust ranges (u itself unless saturation-aware, or
+    /// with W_c between u and the rotors).
+    fn delivered(&self, u: &DVector<f64>, v: &[f64], out: &[f64]) -> DVector<f64> {
+        let aware = self.gains.saturation_aware && self.compensator.is_none();
+        let Some(r) = self.ranges.as_ref().filter(|_| aware) else {
             return u.clone();
         };
         let cut = DVector::from_iterator(
             v.len(),
-            (0..v.len()).map(|j| (r.trim[j] + v[j]).clamp(r.lo[j], r.hi[j]) - r.trim[j] - v[j]),
+            (0..v.len()).map(|j| (r.trim[j] + out[j]).clamp(r.lo[j], r.hi[j]) - r.trim[j] - v[j]),
         );
         u + &r.ca * cut
     }

@@ -1,6 +1,7 @@
 //! The integration tests of rotorproof-codegen, one binary (one link instead of
 //! one per file): each module is one topic.
 
+mod allocate;
 mod failure_generate;
 mod failure_lyapunov;
 mod generate;

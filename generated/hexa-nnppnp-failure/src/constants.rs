@@ -82,6 +82,16 @@ pub const TRIM_INPUT: [f64; 4] = [19.6, 0.0, 0.0, 0.0];
 #[rustfmt::skip]
 pub const TRIM_ROTOR: [f64; 6] = [3.2666666666666666, 3.2666666666666666, 3.2666666666666666, 3.2666666666666666, 3.2666666666666666, 3.2666666666666666];
 
+/// Least thrust of each rotor in N (exact, rounded; f64::MAX: no limit).
+/// Source: models/flight/hexa-nnppnp-tw25.json (fnv1a64 08326e2d94ad8c1a), condition "hover", the model's rotors.
+#[rustfmt::skip]
+pub const F_MIN: [f64; 6] = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+
+/// Largest thrust of each rotor in N (exact, rounded; f64::MAX: no limit).
+/// Source: models/flight/hexa-nnppnp-tw25.json (fnv1a64 08326e2d94ad8c1a), condition "hover", the model's rotors.
+#[rustfmt::skip]
+pub const F_MAX: [f64; 6] = [8.166666666666666, 8.166666666666666, 8.166666666666666, 8.166666666666666, 8.166666666666666, 8.166666666666666];
+
 /// A of the linearized plant (6.9), exact, rounded.
 /// Source: models/flight/hexa-nnppnp-tw25.json (fnv1a64 08326e2d94ad8c1a), condition "hover", eq. (6.9).
 #[rustfmt::skip]

@@ -29,6 +29,16 @@
 //! `new`/`reset`; equal gains γ_λj = γ_λ, γ_χi = γ_χ; no projection. The Lyapunov
 //! argument (8.52)–(8.54) covers these laws only without failure (σ = 0, and with the
 //! χ weight 1/γ_χ in place of tr(I − σ)/γ_χ): see the generator's audit test.
+//!
+//! Priority allocation (`Gains::allocate`, on in `Gains::DEFAULT` and `Gains::ZERO`): when
+//! TRIM_ROTOR + v leaves [`F_MIN`, `F_MAX`], the command is split into its wrench
+//! w = C_a v and its null-space part v − Λ_0 w (the part a compensated pattern lives
+//! in, since C_a Λ_i = I for every pattern), the base TRIM_ROTOR + v − Λ_0 w is clipped
+//! into the ranges, and w is allocated about it along the columns of Λ_0 by
+//! [`desaturate`]: yaw given up first, then the total thrust shifted, roll and pitch
+//! scaled only when no thrust attains them; the command is v itself whenever it fits.
+//! The law's h\[v\] in ξ (8.43) filters the command returned, the one the rotors get:
+//! the plant is driven by it, so the error model (8.46) holds with it while v is cut.
 
 #![no_std]
 #![forbid(unsafe_code)]
@@ -40,6 +50,10 @@ use constants::{
     GAMMA_UPSILON, H_AD, H_BD, H_CD, H_DD, K, KP_INV, LAMBDAS, M, N, NF, NPAT, NR, P, PLANT_C, Q,
     R_SCALE, REF_AD, REF_BD, REF_CD, REF_DD, SAMPLE_TIME, THETA_STAR_T,
 };
+use constants::{F_MAX, F_MIN, TRIM_ROTOR};
+
+/// The allocation's directions: Λ_0, column k moves wrench axis k alone (C_a Λ_0 = I).
+const ALLOC_D: [[f64; M]; NR] = LAMBDAS[0];
 
 /// Commands `step` returns: one thrust deviation per rotor (from `TRIM_ROTOR`).
 pub const OUT: usize = NR;
@@ -50,20 +64,24 @@ pub struct Gains {
     pub lambda: f64,
     pub chi: f64,
     pub upsilon: f64,
+    /// The priority allocation into [F_MIN, F_MAX] (false: v as it is, the plant clips).
+    pub allocate: bool,
 }
 
 impl Gains {
-    /// The generated defaults `GAMMA_LAMBDA`, `GAMMA_CHI`, `GAMMA_UPSILON`.
+    /// The generated defaults `GAMMA_LAMBDA`, `GAMMA_CHI`, `GAMMA_UPSILON`, allocated.
     pub const DEFAULT: Gains = Gains {
         lambda: GAMMA_LAMBDA,
         chi: GAMMA_CHI,
         upsilon: GAMMA_UPSILON,
+        allocate: true,
     };
-    /// No adaptation: the nominal no-failure controller v = Λ_0 Θ*ᵀ ω (8.8).
+    /// No adaptation: the nominal no-failure controller v = Λ_0 Θ*ᵀ ω (8.8), allocated.
     pub const ZERO: Gains = Gains {
         lambda: 0.0,
         chi: 0.0,
         upsilon: 0.0,
+        allocate: true,
     };
 }
 
@@ -278,6 +296,7 @@ impl Controller {
         let e_bar = mat_vec(&KP_INV, &xi_m_h_e);
         let eta = h_step(&mut self.eta_z, &omega);
         let zeta = h_step(&mut self.zeta_z, &theta);
+        let v = if self.gains.allocate { allocate(&v) } else { v };
         let h_v = h_step(&mut self.hv_z, &v);
         let theta_eta = mat_vec(&THETA_STAR_T, &eta);
         let xi = sub(
@@ -362,6 +381,134 @@ fn regressor(x: &[f64; N], r: &[f64; M]) -> [f64; P] {
         *o = *v;
     }
     omega
+}
+
+/// The priority allocation of the command v (crate doc): v itself when TRIM_ROTOR + v
+/// is inside the ranges; else w = C_a v allocated about the clipped base
+/// TRIM_ROTOR + v − Λ_0 w, minus TRIM_ROTOR.
+fn allocate(v: &[f64; NR]) -> [f64; NR] {
+    let thrust = add(&TRIM_ROTOR, v);
+    if inside(&thrust) {
+        return *v;
+    }
+    let w = mat_vec(&CA, v);
+    let base = sub(&thrust, &mat_vec(&ALLOC_D, &w));
+    sub(&desaturate(&base, &w), &TRIM_ROTOR)
+}
+
+/// The priority allocation (crate doc): the rotor thrusts for the wrench deviation
+/// `w` = (F_z, T_x, T_y, T_z) about the thrusts `base`, always inside [`F_MIN`, `F_MAX`].
+/// base + D·w itself when that is attainable (D = `ALLOC_D`, C_a·D = I); otherwise yaw
+/// is scaled down first, then the thrust shifted to the nearest value that keeps roll and
+/// pitch, and roll and pitch are scaled only when no thrust attains them. A fixed number
+/// of passes over the rotors, no iteration, no panic; the same steps as
+/// `rotorproof_codegen::allocate::desaturate` (crates/codegen/src/allocate.rs).
+pub fn desaturate(base: &[f64; NR], w: &[f64; 4]) -> [f64; NR] {
+    let wanted = thrusts(base, w, [true; 4]);
+    if inside(&wanted) {
+        return wanted;
+    }
+    let base: [f64; NR] = core::array::from_fn(|j| clamp(base[j], F_MIN[j], F_MAX[j]));
+    let rest = thrusts(&base, w, [true, true, true, false]);
+    let placed = if inside(&rest) {
+        rest
+    } else {
+        let roll_pitch = [false, true, true, false];
+        let last = thrusts(&base, w, roll_pitch);
+        let dir: [f64; NR] = core::array::from_fn(|j| ALLOC_D[j][0]);
+        let (s_lo, s_hi) = span(&last, &dir);
+        if s_lo <= s_hi {
+            along(&last, &dir, clamp(w[0], s_lo, s_hi))
+        } else {
+            let c = thrusts(&[0.0; NR], w, roll_pitch);
+            let s = largest_scale(&base, &c, &dir);
+            let scaled = along(&base, &c, s);
+            let (t_lo, t_hi) = span(&scaled, &dir);
+            along(&scaled, &dir, clamp(w[0], t_lo, t_hi))
+        }
+    };
+    let first = thrusts(&[0.0; NR], w, [false, false, false, true]);
+    let (s_lo, s_hi) = span(&placed, &first);
+    let s = if s_lo <= s_hi {
+        clamp(s_hi, 0.0, 1.0)
+    } else {
+        0.0
+    };
+    let f = along(&placed, &first, s);
+    core::array::from_fn(|j| clamp(f[j], F_MIN[j], F_MAX[j]))
+}
+
+/// max(lo, min(hi, x)): no panic when rounding leaves lo > hi (unlike `f64::clamp`).
+fn clamp(x: f64, lo: f64, hi: f64) -> f64 {
+    x.max(lo).min(hi)
+}
+
+/// base + Σ_{k in axes} D_k·w_k.
+fn thrusts(base: &[f64; NR], w: &[f64; 4], axes: [bool; 4]) -> [f64; NR] {
+    core::array::from_fn(|j| {
+        let mut sum = 0.0;
+        for k in 0..4 {
+            sum += if axes[k] { ALLOC_D[j][k] * w[k] } else { 0.0 };
+        }
+        base[j] + sum
+    })
+}
+
+/// a + s·d.
+fn along(a: &[f64; NR], d: &[f64; NR], s: f64) -> [f64; NR] {
+    core::array::from_fn(|j| a[j] + s * d[j])
+}
+
+fn inside(f: &[f64; NR]) -> bool {
+    (0..NR).all(|j| F_MIN[j] <= f[j] && f[j] <= F_MAX[j])
+}
+
+/// The s with F_MIN ≤ a + s·d ≤ F_MAX, as [s_lo, s_hi] (empty: s_lo > s_hi).
+fn span(a: &[f64; NR], d: &[f64; NR]) -> (f64, f64) {
+    let (mut s_lo, mut s_hi) = (f64::NEG_INFINITY, f64::INFINITY);
+    for j in 0..NR {
+        let (lo, hi) = (F_MIN[j], F_MAX[j]);
+        if d[j] == 0.0 {
+            if !(lo <= a[j] && a[j] <= hi) {
+                return (f64::INFINITY, f64::NEG_INFINITY);
+            }
+        } else {
+            let (p, q) = ((lo - a[j]) / d[j], (hi - a[j]) / d[j]);
+            s_lo = s_lo.max(p.min(q));
+            s_hi = s_hi.min(p.max(q));
+        }
+    }
+    (s_lo, s_hi)
+}
+
+/// The largest s in [0, 1] for which some t puts b + s·c + t·d inside: rotor j bounds t
+/// to [L_j − s·g_j, U_j − s·g_j] (g_j = c_j/d_j), and these meet iff L_j − s·g_j ≤
+/// U_k − s·g_k for every pair j, k; a rotor without d bounds s alone.
+fn largest_scale(b: &[f64; NR], c: &[f64; NR], d: &[f64; NR]) -> f64 {
+    let mut s: f64 = 1.0;
+    let mut bounds = [(0.0, 0.0, 0.0); NR];
+    for j in 0..NR {
+        let (lo, hi) = (F_MIN[j] - b[j], F_MAX[j] - b[j]);
+        if d[j] == 0.0 {
+            if c[j] > 0.0 {
+                s = s.min(hi / c[j]);
+            } else if c[j] < 0.0 {
+                s = s.min(lo / c[j]);
+            }
+            bounds[j] = (f64::NEG_INFINITY, f64::INFINITY, 0.0);
+        } else {
+            let (p, q) = (lo / d[j], hi / d[j]);
+            bounds[j] = (p.min(q), p.max(q), c[j] / d[j]);
+        }
+    }
+    for &(l, _, gj) in &bounds {
+        for &(_, u, gk) in &bounds {
+            if gk > gj {
+                s = s.min((u - l) / (gk - gj));
+            }
+        }
+    }
+    s.max(0.0)
 }
 
 /// diag(a^k_i)·r (`R_SCALE`): W_m = ξ_m⁻¹ has DC gain a^−k_i, so y_m → r at steady

@@ -83,6 +83,81 @@ fn references(rng: &mut Rng, steps: usize, hold: usize) -> Vec<[f64; M]> {
         .collect()
 }
 
+/// The allocation's directions: Λ_0, the no-failure allocation.
+const ALLOC: [[f64; 4]; NR] = LAMBDAS[0];
+
+/// The linear plant of these tests has no thrust ranges: its laws do not allocate.
+const LINEAR: Gains = Gains {
+    allocate: false,
+    ..Gains::DEFAULT
+};
+
+/// The nominal law (8.8) for the linear plant: nothing adapts, nothing allocated.
+const FROZEN: Gains = Gains {
+    allocate: false,
+    ..Gains::ZERO
+};
+
+use hexa_nnppnp_failure::desaturate;
+
+/// TRIM_ROTOR + D·w with the allocation's directions D = `ALLOC`.
+fn alloc_thrusts(w: &[f64; 4]) -> [f64; NR] {
+    core::array::from_fn(|j| TRIM_ROTOR[j] + (0..4).map(|k| ALLOC[j][k] * w[k]).sum::<f64>())
+}
+
+/// Inside [F_MIN + margin, F_MAX − margin].
+fn alloc_inside(f: &[f64; NR], margin: f64) -> bool {
+    (0..NR).all(|j| F_MIN[j] + margin <= f[j] && f[j] <= F_MAX[j] - margin)
+}
+
+/// The largest |w_k| the trim reaches along axis k alone.
+fn alloc_reach(k: usize) -> f64 {
+    (0..NR)
+        .filter(|&j| ALLOC[j][k] != 0.0)
+        .map(|j| (F_MAX[j] - TRIM_ROTOR[j]).min(TRIM_ROTOR[j] - F_MIN[j]) / ALLOC[j][k].abs())
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The priority allocation on random demands about the trim, up to 8 times each axis'
+/// reach: always inside [F_MIN, F_MAX]; the demand itself when attainable; and yaw given
+/// up first: whenever the demand without yaw is attainable, F_z, T_x and T_y are
+/// delivered as demanded (C_a times the thrust deviation) and yaw only scaled down.
+#[test]
+fn allocation_gives_up_yaw_first() {
+    let mut rng = Rng(7);
+    let (mut attainable, mut yaw_cut) = (0, 0);
+    for i in 0..20000 {
+        let size = [0.5, 2.0, 8.0][i % 3];
+        let w: [f64; 4] = core::array::from_fn(|k| size * rng.unit() * alloc_reach(k));
+        let f = desaturate(&TRIM_ROTOR, &w);
+        assert!(alloc_inside(&f, 0.0), "{w:?}: {f:?} outside the ranges");
+        let wanted = alloc_thrusts(&w);
+        if alloc_inside(&wanted, 0.0) {
+            assert_eq!(f, wanted, "an attainable demand changed");
+            attainable += 1;
+            continue;
+        }
+        if !alloc_inside(&alloc_thrusts(&[w[0], w[1], w[2], 0.0]), 1e-9) {
+            continue;
+        }
+        let got: [f64; 4] =
+            core::array::from_fn(|i| (0..NR).map(|j| CA[i][j] * (f[j] - TRIM_ROTOR[j])).sum());
+        let scale = 1.0 + w.iter().fold(0.0, |m: f64, v| m.max(v.abs()));
+        for k in 0..3 {
+            assert!(
+                (got[k] - w[k]).abs() <= 1e-9 * scale,
+                "{w:?} delivered as {got:?}"
+            );
+        }
+        assert!(got[3] * w[3] >= -1e-9 && got[3].abs() <= w[3].abs() + 1e-9 * scale);
+        yaw_cut += 1;
+    }
+    assert!(
+        attainable >= 100 && yaw_cut >= 100,
+        "{attainable} attainable, {yaw_cut} yaw cut"
+    );
+}
+
 /// The wrench deviation C_a u of rotor thrust deviations u (8.1).
 fn wrench(u: &[f64; NR]) -> [f64; M] {
     let mut w = [0.0; M];
@@ -182,7 +257,7 @@ fn trim_rotor_thrusts_give_the_trim_wrench() {
 /// The basis recurrence against std's sin and cos over 100 s.
 #[test]
 fn basis_follows_sin_and_cos() {
-    let mut c = Controller::with_gains(Gains::ZERO);
+    let mut c = Controller::with_gains(FROZEN);
     let steps = (100.0 / SAMPLE_TIME) as usize;
     let mut worst: f64 = 0.0;
     for k in 0..steps {
@@ -203,7 +278,7 @@ fn basis_follows_sin_and_cos() {
 #[test]
 fn frozen_controller_is_the_nominal_law() {
     let mut rng = Rng(7);
-    let mut c = Controller::with_gains(Gains::ZERO);
+    let mut c = Controller::with_gains(FROZEN);
     for _ in 0..100 {
         let x: [f64; N] = core::array::from_fn(|_| rng.unit());
         let r: [f64; M] = core::array::from_fn(|_| rng.unit());
@@ -358,7 +433,7 @@ fn run_with(
 #[test]
 fn nominal_loop_tracks_the_reference_model() {
     for seed in 1..=5 {
-        let r = run(Gains::ZERO, seed, 30.0, 30.0, None);
+        let r = run(FROZEN, seed, 30.0, 30.0, None);
         assert!(
             r.worst < TRACKING_BOUND,
             "seed {seed}: |y - y_m| reached {}",
@@ -372,7 +447,7 @@ fn nominal_loop_tracks_the_reference_model() {
 #[test]
 fn adaptive_loop_without_failure_tracks_the_reference_model() {
     for seed in 1..=3 {
-        let r = run(Gains::DEFAULT, seed, 30.0, 30.0, None);
+        let r = run(LINEAR, seed, 30.0, 30.0, None);
         assert!(
             r.worst < TRACKING_BOUND,
             "seed {seed}: |y - y_m| reached {}",
@@ -390,7 +465,7 @@ fn ideal_estimates_compensate_a_stuck_rotor() {
     for pattern in 1..NPAT {
         let mut f = random_failure(&mut rng);
         f.pattern = pattern;
-        let r = run_with(Gains::ZERO, pattern as u64, 40.0, 40.0, Some(f), true);
+        let r = run_with(FROZEN, pattern as u64, 40.0, 40.0, Some(f), true);
         assert!(
             r.worst < TRACKING_BOUND,
             "pattern {pattern}: |y - y_m| reached {}",
@@ -417,8 +492,8 @@ fn adaptive_loop_with_a_stuck_rotor_stays_bounded() {
     for seed in 1..=8 {
         let mut rng = Rng(0xfa11 + seed);
         let f = random_failure(&mut rng);
-        let frozen = run(Gains::ZERO, seed, 100.0, 20.0, Some(f));
-        let adaptive = run(Gains::DEFAULT, seed, 100.0, 20.0, Some(f));
+        let frozen = run(FROZEN, seed, 100.0, 20.0, Some(f));
+        let adaptive = run(LINEAR, seed, 100.0, 20.0, Some(f));
         let ctx = format!(
             "seed {seed}, pattern {} from {:.1} s: frozen final {:.3e}, adaptive final {:.3e}, |x| {:.3e}, |v| {:.3e}",
             f.pattern,
@@ -598,6 +673,9 @@ fn step_equals_the_reference_law() {
             lambda: g * (rng.unit() + 1.0),
             chi: g * (rng.unit() + 1.0),
             upsilon: g * (rng.unit() + 1.0),
+            // This reference law is the unallocated one; rotorproof-codegen's reference
+            // law, which allocates, is checked against the crate there.
+            allocate: false,
         };
         let mut c = Controller::with_gains(gains);
         let mut reference = ReferenceLaw::new(gains);

@@ -42,6 +42,14 @@
 //!     u_d, so (7.54) holds exactly while saturated: the clipped part of the command is
 //!     not read as a parameter error and the law does not wind up.
 //!
+//! Priority allocation (`Gains::allocate`, on in `Gains::DEFAULT`): the rotor thrusts are
+//! [`desaturate`]\(`TRIM_ROTOR`, u_c\) − `TRIM_ROTOR` instead of C_d·u_c: equal to it whenever
+//! TRIM_ROTOR + C_d·u_c lies in [`F_MIN`, `F_MAX`]; otherwise always inside, with yaw given
+//! up first, then the total thrust shifted, and roll and pitch scaled only when no
+//! thrust attains them (PX4's sequential desaturation, each step solved exactly; a fixed
+//! number of passes, no iteration). The saturation-aware error then reads the allocated
+//! thrusts as v_sat: the law sees the command the rotors deliver.
+//!
 //! The arguments for Θᵀ use the design's S; under a failure S* differs and the margins
 //! M₀, R must cover √κ(S*S⁻¹)·‖Θ* − Θ₀‖_S (stated, not checked at run time).
 //!
@@ -64,6 +72,9 @@ use constants::{
 };
 use constants::{CA, CD, F_MAX, F_MIN, NR, TRIM_ROTOR};
 
+/// The allocation's directions: column k of C_d moves wrench axis k alone (C_a·C_d = I).
+const ALLOC_D: [[f64; M]; NR] = CD;
+
 /// Commands `step` returns: one thrust deviation per rotor, v = C_d·u_c (9.8).
 pub const OUT: usize = NR;
 
@@ -82,6 +93,9 @@ pub struct Gains {
     pub projection: bool,
     /// The estimation error uses the delivered (clipped) rotor thrusts.
     pub saturation_aware: bool,
+    /// Rotor crates: the priority allocation into [F_MIN, F_MAX] (false: the command is
+    /// C_d·u_c as it is and the plant clips); no effect on a wrench crate.
+    pub allocate: bool,
 }
 
 impl Gains {
@@ -94,20 +108,24 @@ impl Gains {
         sigma: SIGMA,
         projection: RADII[0] > 0.0,
         saturation_aware: SATURATION_AWARE,
+        allocate: true,
     };
-    /// The dissertation's gradient law (7.55)–(7.57) with the generated gains, unmodified.
+    /// The dissertation's gradient law (7.55)–(7.57) with the generated gains, unmodified,
+    /// and its command unallocated.
     pub const UNMODIFIED: Gains = Gains {
         dead_zone: 0.0,
         sigma: 0.0,
         projection: false,
         saturation_aware: false,
+        allocate: false,
         ..Gains::DEFAULT
     };
-    /// No adaptation: the nominal controller (6.12) with Θ(0).
+    /// No adaptation: the nominal controller (6.12) with Θ(0), its command allocated.
     pub const ZERO: Gains = Gains {
         theta: 0.0,
         l: 0.0,
         psi: 0.0,
+        allocate: true,
         ..Gains::UNMODIFIED
     };
 }
@@ -269,9 +287,14 @@ impl Controller {
         let zeta = h_step(&mut self.zeta_z, &omega);
         let u = mat_vec(&self.theta_t, &omega);
         let applied = compensate(&mut self.comp_z, &u);
-        let out = command(&applied);
+        let v = command(&applied);
+        let out = if self.gains.allocate {
+            allocate(&v, &applied)
+        } else {
+            v
+        };
         let delivered = if self.gains.saturation_aware {
-            delivered(&u, &out)
+            delivered(&u, &v, &out)
         } else {
             u
         };
@@ -402,11 +425,12 @@ fn regressor(x: &[f64; N], xc: &[f64; NC], r: &[f64; M], basis: &[[f64; 2]; NF])
 fn compensate(_z: &mut [f64; NC], u_c: &[f64; M]) -> [f64; M] {
     *u_c
 }
-/// u + C_a·(v_sat − v): the virtual command the rotors deliver, v_sat the thrusts
-/// TRIM_ROTOR + v clipped to [F_MIN, F_MAX] (u itself when nothing is clipped).
-fn delivered(u: &[f64; M], v: &[f64; OUT]) -> [f64; M] {
+/// u + C_a·(v_sat − v): the virtual command the rotors deliver, v the distributed
+/// command C_d·u, v_sat the thrusts TRIM_ROTOR + `out` clipped to [F_MIN, F_MAX] (`out`
+/// the allocated command, or v itself without allocation; u when nothing is cut).
+fn delivered(u: &[f64; M], v: &[f64; OUT], out: &[f64; OUT]) -> [f64; M] {
     let cut: [f64; OUT] = core::array::from_fn(|j| {
-        (TRIM_ROTOR[j] + v[j]).clamp(F_MIN[j], F_MAX[j]) - TRIM_ROTOR[j] - v[j]
+        (TRIM_ROTOR[j] + out[j]).clamp(F_MIN[j], F_MAX[j]) - TRIM_ROTOR[j] - v[j]
     });
     add(u, &mat_vec(&CA, &cut))
 }
@@ -414,6 +438,130 @@ fn delivered(u: &[f64; M], v: &[f64; OUT]) -> [f64; M] {
 /// v = C_d·u_c (9.8): the distributor shares the virtual command among the rotors.
 fn command(u: &[f64; M]) -> [f64; OUT] {
     mat_vec(&CD, u)
+}
+
+/// The priority allocation of the command v = C_d·u_c: v itself when TRIM_ROTOR + v is
+/// inside the ranges, else [`desaturate`]\(TRIM_ROTOR, u_c\) − TRIM_ROTOR.
+fn allocate(v: &[f64; OUT], u_c: &[f64; M]) -> [f64; OUT] {
+    if inside(&add(&TRIM_ROTOR, v)) {
+        return *v;
+    }
+    sub(&desaturate(&TRIM_ROTOR, u_c), &TRIM_ROTOR)
+}
+
+/// The priority allocation (crate doc): the rotor thrusts for the wrench deviation
+/// `w` = (F_z, T_x, T_y, T_z) about the thrusts `base`, always inside [`F_MIN`, `F_MAX`].
+/// base + D·w itself when that is attainable (D = `ALLOC_D`, C_a·D = I); otherwise yaw
+/// is scaled down first, then the thrust shifted to the nearest value that keeps roll and
+/// pitch, and roll and pitch are scaled only when no thrust attains them. A fixed number
+/// of passes over the rotors, no iteration, no panic; the same steps as
+/// `rotorproof_codegen::allocate::desaturate` (crates/codegen/src/allocate.rs).
+pub fn desaturate(base: &[f64; NR], w: &[f64; 4]) -> [f64; NR] {
+    let wanted = thrusts(base, w, [true; 4]);
+    if inside(&wanted) {
+        return wanted;
+    }
+    let base: [f64; NR] = core::array::from_fn(|j| clamp(base[j], F_MIN[j], F_MAX[j]));
+    let rest = thrusts(&base, w, [true, true, true, false]);
+    let placed = if inside(&rest) {
+        rest
+    } else {
+        let roll_pitch = [false, true, true, false];
+        let last = thrusts(&base, w, roll_pitch);
+        let dir: [f64; NR] = core::array::from_fn(|j| ALLOC_D[j][0]);
+        let (s_lo, s_hi) = span(&last, &dir);
+        if s_lo <= s_hi {
+            along(&last, &dir, clamp(w[0], s_lo, s_hi))
+        } else {
+            let c = thrusts(&[0.0; NR], w, roll_pitch);
+            let s = largest_scale(&base, &c, &dir);
+            let scaled = along(&base, &c, s);
+            let (t_lo, t_hi) = span(&scaled, &dir);
+            along(&scaled, &dir, clamp(w[0], t_lo, t_hi))
+        }
+    };
+    let first = thrusts(&[0.0; NR], w, [false, false, false, true]);
+    let (s_lo, s_hi) = span(&placed, &first);
+    let s = if s_lo <= s_hi {
+        clamp(s_hi, 0.0, 1.0)
+    } else {
+        0.0
+    };
+    let f = along(&placed, &first, s);
+    core::array::from_fn(|j| clamp(f[j], F_MIN[j], F_MAX[j]))
+}
+
+/// max(lo, min(hi, x)): no panic when rounding leaves lo > hi (unlike `f64::clamp`).
+fn clamp(x: f64, lo: f64, hi: f64) -> f64 {
+    x.max(lo).min(hi)
+}
+
+/// base + Σ_{k in axes} D_k·w_k.
+fn thrusts(base: &[f64; NR], w: &[f64; 4], axes: [bool; 4]) -> [f64; NR] {
+    core::array::from_fn(|j| {
+        let mut sum = 0.0;
+        for k in 0..4 {
+            sum += if axes[k] { ALLOC_D[j][k] * w[k] } else { 0.0 };
+        }
+        base[j] + sum
+    })
+}
+
+/// a + s·d.
+fn along(a: &[f64; NR], d: &[f64; NR], s: f64) -> [f64; NR] {
+    core::array::from_fn(|j| a[j] + s * d[j])
+}
+
+fn inside(f: &[f64; NR]) -> bool {
+    (0..NR).all(|j| F_MIN[j] <= f[j] && f[j] <= F_MAX[j])
+}
+
+/// The s with F_MIN ≤ a + s·d ≤ F_MAX, as [s_lo, s_hi] (empty: s_lo > s_hi).
+fn span(a: &[f64; NR], d: &[f64; NR]) -> (f64, f64) {
+    let (mut s_lo, mut s_hi) = (f64::NEG_INFINITY, f64::INFINITY);
+    for j in 0..NR {
+        let (lo, hi) = (F_MIN[j], F_MAX[j]);
+        if d[j] == 0.0 {
+            if !(lo <= a[j] && a[j] <= hi) {
+                return (f64::INFINITY, f64::NEG_INFINITY);
+            }
+        } else {
+            let (p, q) = ((lo - a[j]) / d[j], (hi - a[j]) / d[j]);
+            s_lo = s_lo.max(p.min(q));
+            s_hi = s_hi.min(p.max(q));
+        }
+    }
+    (s_lo, s_hi)
+}
+
+/// The largest s in [0, 1] for which some t puts b + s·c + t·d inside: rotor j bounds t
+/// to [L_j − s·g_j, U_j − s·g_j] (g_j = c_j/d_j), and these meet iff L_j − s·g_j ≤
+/// U_k − s·g_k for every pair j, k; a rotor without d bounds s alone.
+fn largest_scale(b: &[f64; NR], c: &[f64; NR], d: &[f64; NR]) -> f64 {
+    let mut s: f64 = 1.0;
+    let mut bounds = [(0.0, 0.0, 0.0); NR];
+    for j in 0..NR {
+        let (lo, hi) = (F_MIN[j] - b[j], F_MAX[j] - b[j]);
+        if d[j] == 0.0 {
+            if c[j] > 0.0 {
+                s = s.min(hi / c[j]);
+            } else if c[j] < 0.0 {
+                s = s.min(lo / c[j]);
+            }
+            bounds[j] = (f64::NEG_INFINITY, f64::INFINITY, 0.0);
+        } else {
+            let (p, q) = (lo / d[j], hi / d[j]);
+            bounds[j] = (p.min(q), p.max(q), c[j] / d[j]);
+        }
+    }
+    for &(l, _, gj) in &bounds {
+        for &(_, u, gk) in &bounds {
+            if gk > gj {
+                s = s.min((u - l) / (gk - gj));
+            }
+        }
+    }
+    s.max(0.0)
 }
 
 /// The dead-zone factor max(0, 1 − d₀²m²/|ε|²) (1 without a dead zone).

@@ -81,6 +81,9 @@ pub struct Gains {
     pub projection: bool,
     /// The estimation error uses the delivered (clipped) rotor thrusts.
     pub saturation_aware: bool,
+    /// Rotor crates: the priority allocation into [F_MIN, F_MAX] (false: the command is
+    /// C_d·u_c as it is and the plant clips); no effect on a wrench crate.
+    pub allocate: bool,
 }
 
 impl Gains {
@@ -93,20 +96,24 @@ impl Gains {
         sigma: SIGMA,
         projection: RADII[0] > 0.0,
         saturation_aware: SATURATION_AWARE,
+        allocate: true,
     };
-    /// The dissertation's gradient law (7.55)–(7.57) with the generated gains, unmodified.
+    /// The dissertation's gradient law (7.55)–(7.57) with the generated gains, unmodified,
+    /// and its command unallocated.
     pub const UNMODIFIED: Gains = Gains {
         dead_zone: 0.0,
         sigma: 0.0,
         projection: false,
         saturation_aware: false,
+        allocate: false,
         ..Gains::DEFAULT
     };
-    /// No adaptation: the nominal controller (6.12) with Θ(0).
+    /// No adaptation: the nominal controller (6.12) with Θ(0), its command allocated.
     pub const ZERO: Gains = Gains {
         theta: 0.0,
         l: 0.0,
         psi: 0.0,
+        allocate: true,
         ..Gains::UNMODIFIED
     };
 }
@@ -268,9 +275,14 @@ impl Controller {
         let zeta = h_step(&mut self.zeta_z, &omega);
         let u = mat_vec(&self.theta_t, &omega);
         let applied = compensate(&mut self.comp_z, &u);
-        let out = command(&applied);
+        let v = command(&applied);
+        let out = if self.gains.allocate {
+            allocate(&v, &applied)
+        } else {
+            v
+        };
         let delivered = if self.gains.saturation_aware {
-            delivered(&u, &out)
+            delivered(&u, &v, &out)
         } else {
             u
         };
@@ -404,8 +416,13 @@ fn compensate(z: &mut [f64; NC], u_c: &[f64; M]) -> [f64; M] {
     y
 }
 /// A wrench crate does not know the rotors (the plant clips): u is what it knows.
-fn delivered(u: &[f64; M], _v: &[f64; OUT]) -> [f64; M] {
+fn delivered(u: &[f64; M], _v: &[f64; OUT], _out: &[f64; OUT]) -> [f64; M] {
     *u
+}
+
+/// A wrench crate has no rotors to allocate among.
+fn allocate(v: &[f64; OUT], _u_c: &[f64; M]) -> [f64; OUT] {
+    *v
 }
 
 /// The virtual command is the wrench deviation itself.

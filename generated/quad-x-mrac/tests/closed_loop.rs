@@ -142,7 +142,7 @@ fn reset_restores_the_initial_state() {
 #[test]
 fn frozen_controller_is_the_nominal_law() {
     let mut rng = Rng(7);
-    let mut c = Controller::with_gains(Gains::ZERO);
+    let mut c = Controller::with_gains(FROZEN);
     let mut reference_compensator = Compensator::new();
     for _ in 0..100 {
         let x: [f64; N] = core::array::from_fn(|_| rng.unit());
@@ -210,7 +210,7 @@ fn tracking_error(gains: Gains, seed: u64, seconds: f64) -> f64 {
 #[test]
 fn nominal_loop_tracks_the_reference_model() {
     for seed in 1..=5 {
-        let worst = tracking_error(Gains::ZERO, seed, 30.0);
+        let worst = tracking_error(FROZEN, seed, 30.0);
         assert!(
             worst < TRACKING_BOUND,
             "seed {seed}: |y - y_m| reached {worst}"
@@ -222,10 +222,18 @@ fn nominal_loop_tracks_the_reference_model() {
 const TRACKING_BOUND: f64 = 5.0 * SHIFT * SAMPLE_TIME;
 
 /// The defaults for the linear plant, which has no motors: the saturation-aware error
-/// would model clipping that this plant does not do.
+/// would model clipping that this plant does not do, and the allocation would keep
+/// thrust ranges it does not have.
 const LINEAR: Gains = Gains {
     saturation_aware: false,
+    allocate: false,
     ..Gains::DEFAULT
+};
+
+/// The nominal law (6.12) for the linear plant: nothing adapts, nothing allocated.
+const FROZEN: Gains = Gains {
+    allocate: false,
+    ..Gains::ZERO
 };
 
 /// With adaptation on and Θ(0) = Θ*, the law reacts to the sampling mismatch but

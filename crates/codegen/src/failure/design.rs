@@ -23,6 +23,9 @@ pub struct FailureDesign {
     pub patterns: Vec<Pattern>,
     /// Λ_i (n_r × 4) with C_a(I − σ_i)Λ_i = I, the minimum-norm choice.
     pub lambdas: Vec<Matrix<Q23>>,
+    /// Each rotor's thrust range from the model (`None`: no upper limit).
+    pub f_min: Vec<Q>,
+    pub f_max: Vec<Option<Q>>,
 }
 
 impl FailureDesign {
@@ -148,5 +151,7 @@ pub fn failure_design(a: &Airframe, o: &Options<'_>) -> Result<FailureDesign, Co
         ca,
         patterns: wanted,
         lambdas,
+        f_min: a.rotors.iter().map(|r| r.f_min.clone()).collect(),
+        f_max: a.rotors.iter().map(|r| r.f_max.clone()).collect(),
     })
 }

@@ -156,6 +156,7 @@ pub fn failure_constants(
         value: Value::List(trim.iter().map(leaf23).collect()),
         exact: trim.iter().map(Q23::to_q).collect(),
     });
+    c.extend(crate::distributed::range_constants(&d.f_min, &d.f_max, src));
     c.extend(plant_constants(m, src, t));
     c.push(Constant {
         name: "CA".into(),
@@ -287,6 +288,7 @@ pub const DEFAULT_GAINS: FailureGains = FailureGains {
     lambda: GAMMA_LAMBDA,
     chi: GAMMA_CHI,
     upsilon: GAMMA_UPSILON,
+    allocate: true,
 };
 
 const GAMMA_LAMBDA: f64 = 100.0;

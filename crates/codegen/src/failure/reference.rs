@@ -17,6 +17,8 @@ pub struct FailureGains {
     pub lambda: f64,
     pub chi: f64,
     pub upsilon: f64,
+    /// The priority allocation of the command ([`crate::allocate`]).
+    pub allocate: bool,
 }
 
 fn dense23(m: &Matrix<Q23>) -> DMatrix<f64> {
@@ -36,6 +38,11 @@ pub struct FailureReference {
     kp_inv: DMatrix<f64>,
     theta_star_t: DMatrix<f64>,
     lambdas: Vec<DMatrix<f64>>,
+    /// Λ_0 row by row (the allocation's directions), trim thrusts and ranges.
+    alloc_d: Vec<[f64; 4]>,
+    trim: Vec<f64>,
+    lo: Vec<f64>,
+    hi: Vec<f64>,
     chi: DVector<f64>,
     lambda: DVector<f64>,
     upsilon: DMatrix<f64>,
@@ -70,6 +77,16 @@ impl FailureReference {
             kp_inv: dense(&m.kr),
             theta_star_t: dense(&d.theta_star_t()),
             lambdas: d.lambdas.iter().map(dense23).collect(),
+            alloc_d: (0..nr)
+                .map(|j| std::array::from_fn(|k| nearest_f64(&d.lambdas[0][(j, k)])))
+                .collect(),
+            trim: d.trim_rotor().iter().map(nearest_f64).collect(),
+            lo: d.f_min.iter().map(rotorproof_field::Q::to_f64).collect(),
+            hi: d
+                .f_max
+                .iter()
+                .map(|f| f.as_ref().map_or(f64::MAX, rotorproof_field::Q::to_f64))
+                .collect(),
             chi,
             lambda: DVector::from_element(nr, 1.0),
             upsilon: DMatrix::zeros(nr, q),
@@ -162,12 +179,36 @@ impl FailureReference {
         let e_bar = &self.kp_inv * filtered;
         let eta = self.h_all(2, &omega);
         let zeta = self.h_all(3, &theta);
+        let v = if self.gains.allocate {
+            self.prioritized(&v)
+        } else {
+            v
+        };
         let h_v = self.h_all(4, &v);
         let xi = self.allocated(&eta) + &self.upsilon * &zeta - h_v;
         let eps = &e_bar + &self.ca * self.lambda.component_mul(&xi);
         let m2 = 1.0 + xi.norm_squared() + eta.norm_squared() + zeta.norm_squared();
         self.adapt(&eps, &eta, &zeta, &xi, m2);
         v.as_slice().to_vec()
+    }
+
+    /// The allocated command: v when trim + v is inside the ranges, else w = C_a v
+    /// allocated by [`crate::allocate::desaturate`] about the clipped base trim + v − Λ_0 w.
+    fn prioritized(&self, v: &DVector<f64>) -> DVector<f64> {
+        let n = v.len();
+        let thrust: Vec<f64> = (0..n).map(|j| self.trim[j] + v[j]).collect();
+        if (0..n).all(|j| self.lo[j] <= thrust[j] && thrust[j] <= self.hi[j]) {
+            return v.clone();
+        }
+        let wv = &self.ca * v;
+        let Ok(w) = <[f64; 4]>::try_from(wv.as_slice()) else {
+            return v.clone();
+        };
+        let base: Vec<f64> = (0..n)
+            .map(|j| thrust[j] - (0..4).map(|k| self.alloc_d[j][k] * w[k]).sum::<f64>())
+            .collect();
+        let f = crate::allocate::desaturate(&self.alloc_d, &self.lo, &self.hi, &base, &w);
+        DVector::from_iterator(n, (0..n).map(|j| f[j] - self.trim[j]))
     }
 
     /// (8.48) λ̇_j = −γ_λ C_ajᵀε ξ_j/m²; (8.49) χ̇_i = −γ_χ ηᵀΘ*Λ_iᵀC_aᵀε/m²;

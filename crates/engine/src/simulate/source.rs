@@ -177,6 +177,7 @@ fn failure_gains(adaptive: bool) -> FailureGains {
             lambda: 0.0,
             chi: 0.0,
             upsilon: 0.0,
+            ..FAILURE_DEFAULT_GAINS
         }
     }
 }
