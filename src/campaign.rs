@@ -173,17 +173,18 @@ fn margins(bins: &[MarginBin]) -> String {
     let mut t = "by margin s* (compensable iff s* < 1; none: no scale of the ranges suffices):\n"
         .to_string();
     t += &format!(
-        "  {:<14}{:>6}  {:<22}{:<22}{}\n",
-        "s*", "runs", "bounded (adaptive)", "bounded (baseline)", "accepted"
+        "  {:<14}{:>6}  {:<18}{:<18}{:<18}{}\n",
+        "s*", "runs", "bounded: adaptive", "baseline", "flight stack", "accepted"
     );
     for b in bins.iter().filter(|b| b.runs > 0) {
         let f = |k: usize| format!("{:.3} ({k})", k as f64 / b.runs as f64);
         t += &format!(
-            "  {:<14}{:>6}  {:<22}{:<22}{}\n",
+            "  {:<14}{:>6}  {:<18}{:<18}{:<18}{}\n",
             margin_label(b),
             b.runs,
             f(b.bounded),
             f(b.baseline_bounded),
+            f(b.flight_stack_bounded),
             f(b.accepted)
         );
     }
@@ -233,6 +234,10 @@ pub fn table(r: &CampaignReport, out: &Path) -> String {
             ),
         );
         t += &row(
+            &format!("bounded (flight stack, {} s)", r.settings.detection_delay),
+            fraction(g.flight_stack_bounded, g, g.flight_stack_bounded_fraction),
+        );
+        t += &row(
             "accepted (adaptive)",
             fraction(g.accepted, g, g.accepted_fraction),
         );
@@ -275,7 +280,7 @@ pub fn table(r: &CampaignReport, out: &Path) -> String {
             .strip_prefix(out)
             .map_or_else(|_| w.replay.clone(), |p| p.display().to_string());
         t += &format!(
-            "  {:<12}run {:<6} seed {:<21}{:<17}{file}\n",
+            "  {:<16}run {:<6} seed {:<21}{:<17}{file}\n",
             w.group, w.index, w.seed, why
         );
     }

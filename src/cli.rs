@@ -603,7 +603,10 @@ struct SimulateCli {
     args_override_self = true,
     after_help = "Run i's seed is output i of SplitMix64 seeded with S; every run is drawn from its \
                   own seed, so the output is the same for every --jobs. Every 10th run (i mod 10 \
-                  = 9) flies a non-compensable pattern as a control, reported apart. README, \
+                  = 9) flies a pattern not compensable as stopped rotors as a control. Each run \
+                  flies three arms: adaptive, the frozen baseline, and the baseline re-allocated \
+                  as PX4 does after a detected motor failure; runs are grouped by the exact \
+                  verdict for the plant each flew. README, \
                   \"Campaigns\", states every sampled range."
 )]
 struct CampaignCli {
@@ -632,6 +635,15 @@ struct CampaignCli {
         default_value = "30"
     )]
     horizon: f64,
+    /// The flight-stack arm learns of a failure this many seconds after it, in [0, 10]
+    #[arg(
+        long,
+        value_name = "S",
+        value_parser = gain,
+        allow_hyphen_values = true,
+        default_value_t = rotorproof_engine::DEFAULT_DETECTION_DELAY
+    )]
+    detection_delay: f64,
 }
 
 // ---------------------------------------------------------------------------------------
@@ -920,6 +932,7 @@ fn into_command(sub: Sub) -> Result<Command, Shell> {
             runs: c.runs as usize,
             seed: c.seed,
             horizon: c.horizon,
+            detection_delay: c.detection_delay,
         }),
         Sub::Audit => Command::Audit,
         Sub::Import(ImportArgs {

@@ -73,6 +73,17 @@ fn check_group(doc: &Value, name: &str, compensable: bool) {
     assert_eq!(g["runs"], n, "{name}");
     let count = |p: &dyn Fn(&Value) -> bool| runs.iter().filter(|r| p(r)).count();
     let bounded = count(&|r| r["adaptive"]["bounded"] == true);
+    let stack = count(&|r| r["flight_stack"]["bounded"] == true);
+    assert_eq!(
+        g["flight_stack_bounded"], stack,
+        "{name}.flight_stack_bounded"
+    );
+    for r in &runs {
+        // Before any failure is detected the flight stack flies the baseline unchanged.
+        if r["failed"].as_array().unwrap().is_empty() {
+            assert_eq!(r["flight_stack"], r["baseline"], "run {}", r["index"]);
+        }
+    }
     let accepted = count(&|r| r["accepted"] == true);
     let better =
         count(&|r| f(&r["adaptive_error"]["final_error"]) < f(&r["baseline_error"]["final_error"]));

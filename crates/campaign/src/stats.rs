@@ -63,6 +63,8 @@ pub struct RunResult {
     pub accepted: bool,
     pub adaptive: Errors,
     pub baseline: Errors,
+    /// The frozen baseline re-allocated after a detected failure (PX4's way).
+    pub flight_stack: Errors,
 }
 
 /// a/b for finite a, b with b > 0; 1 when both are 0; else none (undefined).
@@ -194,6 +196,9 @@ pub struct Group {
     pub bounded_fraction: Option<f64>,
     /// Runs whose baseline run stayed bounded.
     pub baseline_bounded: usize,
+    /// Runs whose flight-stack run stayed bounded, and their fraction.
+    pub flight_stack_bounded: usize,
+    pub flight_stack_bounded_fraction: Option<f64>,
     /// Runs whose adaptive run met the acceptance, and their fraction.
     pub accepted: usize,
     pub accepted_fraction: Option<f64>,
@@ -262,6 +267,8 @@ fn group(runs: &[&RunResult]) -> Group {
         bounded,
         bounded_fraction: fraction(bounded, n),
         baseline_bounded: count(&|r| r.baseline.bounded),
+        flight_stack_bounded: count(&|r| r.flight_stack.bounded),
+        flight_stack_bounded_fraction: fraction(count(&|r| r.flight_stack.bounded), n),
         accepted,
         accepted_fraction: fraction(accepted, n),
         adaptive_better: better,
@@ -291,6 +298,7 @@ pub struct MarginBin {
     pub bounded: usize,
     pub bounded_fraction: Option<f64>,
     pub baseline_bounded: usize,
+    pub flight_stack_bounded: usize,
     pub accepted: usize,
     pub accepted_fraction: Option<f64>,
 }
@@ -319,6 +327,7 @@ fn margin_bins(runs: &[RunResult]) -> Vec<MarginBin> {
                 bounded,
                 bounded_fraction: fraction(bounded, n),
                 baseline_bounded: count(&|r| r.baseline.bounded),
+                flight_stack_bounded: count(&|r| r.flight_stack.bounded),
                 accepted,
                 accepted_fraction: fraction(accepted, n),
             }
@@ -369,6 +378,7 @@ mod tests {
             accepted: a.is_some_and(|a| a < 0.2),
             adaptive: e(a),
             baseline: e(b),
+            flight_stack: e(b),
         }
     }
 

@@ -10,6 +10,7 @@
 //! The engine writes `campaign.json` and the worst runs' replay
 //! files under the request's `out`; the binary draws the figures.
 
+use crate::simulate::flight_stack::FlightStack;
 use crate::simulate::source::ControllerSource;
 use crate::simulate::{Acceptance, PerOutput, RunMetrics};
 use crate::verdict::{VerdictDoc, label};
@@ -33,6 +34,10 @@ pub const MAX_RUNS: usize = 100_000;
 pub const DEFAULT_HORIZON: f64 = 30.0;
 /// The shortest horizon of a campaign run, seconds (room for its failures and manoeuvre at 1 ms).
 pub const MIN_HORIZON: f64 = 0.01;
+/// The flight-stack arm's default failure-detection delay, seconds.
+pub const DEFAULT_DETECTION_DELAY: f64 = 0.1;
+/// The longest detection delay, seconds.
+pub const MAX_DETECTION_DELAY: f64 = 10.0;
 
 /// What `campaign` is asked.
 #[derive(Debug, Clone, PartialEq)]
@@ -47,6 +52,8 @@ pub struct CampaignRequest {
     pub out: PathBuf,
     /// Seconds per run, in [`MIN_HORIZON`, `MAX_HORIZON`].
     pub horizon: f64,
+    /// The flight-stack arm knows of a failure this long after it, in [0, `MAX_DETECTION_DELAY`].
+    pub detection_delay: f64,
 }
 
 /// The campaign: campaign.json (serialized), and what the binary draws.
@@ -77,6 +84,13 @@ pub struct WorstFlight {
     pub baseline: Run,
 }
 
+/// The three arms of one run.
+struct Arms {
+    adaptive: Run,
+    baseline: Run,
+    flight_stack: Run,
+}
+
 /// What was asked and the fixed rules of the campaign.
 #[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct CampaignSettings {
@@ -88,6 +102,9 @@ pub struct CampaignSettings {
     pub seed: u64,
     pub seed_rule: String,
     pub horizon: f64,
+    /// The flight-stack arm's detection delay (s) and what that arm is.
+    pub detection_delay: f64,
+    pub flight_stack_rule: String,
     pub plant_step: f64,
     pub record_every: f64,
     pub acceptance: Acceptance,
@@ -123,8 +140,10 @@ pub struct CampaignRun {
     pub accepted: bool,
     pub adaptive: RunMetrics,
     pub baseline: RunMetrics,
+    pub flight_stack: RunMetrics,
     pub adaptive_error: Errors,
     pub baseline_error: Errors,
+    pub flight_stack_error: Errors,
     /// adaptive/baseline of the final and RMS scalar errors (null: undefined).
     pub final_ratio: Option<f64>,
     pub rms_ratio: Option<f64>,
@@ -210,6 +229,7 @@ struct Flown {
     accepted: bool,
     adaptive: Metrics,
     baseline: Metrics,
+    flight_stack: Metrics,
 }
 
 /// Everything the runs share.
@@ -218,6 +238,7 @@ struct Setup {
     sampler: Sampler,
     source: ControllerSource,
     seed: u64,
+    detection_delay: f64,
 }
 
 fn input(e: impl std::fmt::Display) -> EngineError {
@@ -229,6 +250,12 @@ fn check(req: &CampaignRequest) -> Result<(), EngineError> {
         return Err(input(format!(
             "--runs: must lie in 1..={MAX_RUNS} (got {})",
             req.runs
+        )));
+    }
+    if !(0.0..=MAX_DETECTION_DELAY).contains(&req.detection_delay) {
+        return Err(input(format!(
+            "detection_delay: must lie in [0, {MAX_DETECTION_DELAY}] seconds (got {})",
+            req.detection_delay
         )));
     }
     if !(MIN_HORIZON..=MAX_HORIZON).contains(&req.horizon) {
@@ -268,6 +295,7 @@ fn setup(req: &CampaignRequest) -> Result<Setup, EngineError> {
         sampler,
         source,
         seed: req.seed,
+        detection_delay: req.detection_delay,
     })
 }
 
@@ -280,31 +308,41 @@ fn replayable(s: &Setup, index: usize) -> Result<(Draw, String, Scenario), Engin
     Ok((draw, text, scenario))
 }
 
-/// Flies `scenario` adaptive and as the baseline.
-fn fly_pair(s: &Setup, scenario: &Scenario) -> Result<(Run, Run), EngineError> {
+/// Flies `scenario` adaptive, as the baseline and as the flight stack flies the baseline.
+fn fly_arms(s: &Setup, scenario: &Scenario) -> Result<Arms, EngineError> {
     let plant = Plant::new(&s.airframe, &scenario.overrides).map_err(input)?;
-    let fly = |adaptive: bool| -> Result<Run, EngineError> {
-        let mut c = s.source.build(adaptive)?;
+    let fly = |mut c: Box<dyn rotorproof_sim::Controller>| -> Result<Run, EngineError> {
         rotorproof_sim::simulate(&plant, scenario, c.as_mut(), &mut |_| {})
             .map_err(|e| input(format!("{}: {e}", scenario.name)))
     };
-    Ok((fly(true)?, fly(false)?))
+    let stack = FlightStack::new(
+        s.source.build(false)?,
+        &s.airframe,
+        &scenario.failures,
+        s.detection_delay,
+    );
+    Ok(Arms {
+        adaptive: fly(s.source.build(true)?)?,
+        baseline: fly(s.source.build(false)?)?,
+        flight_stack: fly(Box::new(stack))?,
+    })
 }
 
 fn fly_one(s: &Setup, index: usize) -> Result<Flown, EngineError> {
     let (draw, text, scenario) = replayable(s, index)?;
-    let (a, b) = fly_pair(s, &scenario)?;
+    let arms = fly_arms(s, &scenario)?;
     let verdict = VerdictDoc::of(
-        &label(&s.airframe, &scenario, &a)?,
-        &label(&s.airframe, &scenario, &b)?,
+        &label(&s.airframe, &scenario, &arms.adaptive)?,
+        &label(&s.airframe, &scenario, &arms.baseline)?,
     );
     Ok(Flown {
         verdict,
-        accepted: a.metrics.accepts(&scenario),
+        accepted: arms.adaptive.metrics.accepts(&scenario),
         draw,
         text,
-        adaptive: a.metrics,
-        baseline: b.metrics,
+        adaptive: arms.adaptive.metrics,
+        baseline: arms.baseline.metrics,
+        flight_stack: arms.flight_stack.metrics,
     })
 }
 
@@ -337,6 +375,7 @@ fn result(f: &Flown) -> RunResult {
         accepted: f.accepted,
         adaptive: Errors::of(&f.adaptive),
         baseline: Errors::of(&f.baseline),
+        flight_stack: Errors::of(&f.flight_stack),
     }
 }
 
@@ -434,10 +473,12 @@ fn run_doc(f: &Flown) -> CampaignRun {
         accepted: r.accepted,
         adaptive: RunMetrics::of(&f.adaptive),
         baseline: RunMetrics::of(&f.baseline),
+        flight_stack: RunMetrics::of(&f.flight_stack),
         final_ratio: r.final_ratio(),
         rms_ratio: r.rms_ratio(),
         adaptive_error: r.adaptive,
         baseline_error: r.baseline,
+        flight_stack_error: r.flight_stack,
     }
 }
 
@@ -460,6 +501,13 @@ fn settings(req: &CampaignRequest, s: &Setup) -> CampaignSettings {
                     the run's scenario is drawn from a SplitMix64 stream seeded with its run seed"
                 .into(),
         horizon: req.horizon,
+        detection_delay: req.detection_delay,
+        flight_stack_rule: "the frozen baseline; from each failure's time plus the detection \
+                            delay on, its command read back as a wrench (C_a·u) and re-allocated \
+                            as PX4's allocator does on a detected motor failure: the failed \
+                            rotors' columns removed, the minimum-norm pseudo-inverse of the \
+                            rest, desaturated with yaw first, thrust shifted, roll/pitch last"
+            .into(),
         plant_step: 0.0005,
         record_every: 0.01,
         acceptance: acc,
@@ -536,13 +584,13 @@ fn worst_flight(s: &Setup, stats: &Statistics) -> Result<Option<WorstFlight>, En
         return Ok(None);
     };
     let (_, _, scenario) = replayable(s, w.index)?;
-    let (adaptive, baseline) = fly_pair(s, &scenario)?;
+    let arms = fly_arms(s, &scenario)?;
     Ok(Some(WorstFlight {
         index: w.index,
         title: scenario.name.clone(),
         rotors: s.airframe.rotor_count(),
-        adaptive,
-        baseline,
+        adaptive: arms.adaptive,
+        baseline: arms.baseline,
     }))
 }
 

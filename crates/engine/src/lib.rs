@@ -66,9 +66,9 @@ mod verify;
 
 pub use audit::{AuditClaim, AuditReport, audit};
 pub use campaign::{
-    CampaignReport, CampaignRequest, CampaignRun, CampaignSettings, DEFAULT_HORIZON, FailureDoc,
-    MAX_RUNS, MIN_HORIZON, ManoeuvreDoc, NoiseDoc, OverridesDoc, SignalDoc, WorstFlight, WorstRun,
-    campaign,
+    CampaignReport, CampaignRequest, CampaignRun, CampaignSettings, DEFAULT_DETECTION_DELAY,
+    DEFAULT_HORIZON, FailureDoc, MAX_RUNS, MIN_HORIZON, ManoeuvreDoc, NoiseDoc, OverridesDoc,
+    SignalDoc, WorstFlight, WorstRun, campaign,
 };
 pub use error::EngineError;
 pub use generate::{GenerateReport, GenerateRequest, generate};

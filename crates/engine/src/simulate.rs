@@ -6,6 +6,7 @@
 //! The engine writes `adaptive.csv`, `baseline.csv` and `summary.json` under the
 //! request's `out`; the report keeps both runs for the binary's plot.
 
+pub(crate) mod flight_stack;
 mod registry;
 pub(crate) mod source;
 

@@ -161,6 +161,7 @@ fn a_campaign_document_validates() {
         seed: 3,
         out: out.clone(),
         horizon: 1.0,
+        detection_delay: 0.1,
     };
     let report = campaign(&req, &NoProgress).expect("flies");
     let written: Value = serde_json::from_str(
