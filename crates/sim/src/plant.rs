@@ -13,6 +13,8 @@ use rotorproof_json::PathError;
 pub const STATES: usize = 12;
 pub const INPUTS: usize = 4;
 const TRIG: [&str; 6] = ["S_phi", "C_phi", "S_theta", "C_theta", "S_psi", "C_psi"];
+/// The evaluator's slot table: states, inputs, trigonometric variables.
+const SLOTS: usize = STATES + INPUTS + TRIG.len();
 /// Index of φ in x_p; θ and ψ follow.
 const ATTITUDE: usize = 6;
 
@@ -42,6 +44,9 @@ impl Default for PlantOverrides {
 pub struct Plant {
     f: Vec<Compiled>,
     h: Vec<Compiled>,
+    /// Whether h mentions an angle's sine or cosine (the model's output map does
+    /// not: then `output` skips the six calls).
+    h_trig: bool,
     /// C_a in f64, 4 rows (F_z, T_x, T_y, T_z) × n rotors.
     pub ca: Vec<Vec<f64>>,
     /// A right inverse of C_a (n × 4): the airframe's distributor or the
@@ -67,6 +72,12 @@ impl Plant {
             .with_params(&params)
             .map_err(|e| model_err(&e))?;
         let slots = slot_names(&model);
+        if slots.len() != SLOTS {
+            return Err(model_err(&format!(
+                "{} variables, the simulator expects {SLOTS}",
+                slots.len()
+            )));
+        }
         let compile = |rs: &[rotorproof_multipoly::RatFunc], name: &str| {
             rs.iter()
                 .enumerate()
@@ -80,9 +91,12 @@ impl Plant {
                 "C_a has no right inverse: a wrench command cannot be distributed",
             )
         })?;
+        let h = compile(model.h(), "h")?;
+        let trig = STATES + INPUTS..SLOTS;
         Ok(Plant {
             f: compile(model.f(), "f")?,
-            h: compile(model.h(), "h")?,
+            h_trig: h.iter().any(|c| trig.clone().any(|s| c.uses(s))),
+            h,
             ca: to_rows(&ca),
             cd: to_rows(&cd),
             ranges: a
@@ -121,7 +135,7 @@ impl Plant {
 
     /// f(x_p, w).
     pub fn derivative(&self, x: &[f64; STATES], w: &[f64; INPUTS]) -> [f64; STATES] {
-        let values = slot_values(x, w);
+        let values = slot_values(x, w, true);
         let mut dx = [0.0; STATES];
         for (d, f) in dx.iter_mut().zip(&self.f) {
             *d = f.eval(&values);
@@ -131,7 +145,7 @@ impl Plant {
 
     /// y = h(x_p) = (z_E, y_E, x_E, ψ).
     pub fn output(&self, x: &[f64; STATES]) -> [f64; INPUTS] {
-        let values = slot_values(x, &[0.0; INPUTS]);
+        let values = slot_values(x, &[0.0; INPUTS], self.h_trig);
         let mut y = [0.0; INPUTS];
         for (yi, h) in y.iter_mut().zip(&self.h) {
             *yi = h.eval(&values);
@@ -156,12 +170,18 @@ fn slot_names(model: &Model) -> Vec<String> {
     s
 }
 
-fn slot_values(x: &[f64; STATES], w: &[f64; INPUTS]) -> Vec<f64> {
-    let mut v = Vec::with_capacity(STATES + INPUTS + TRIG.len());
-    v.extend_from_slice(x);
-    v.extend_from_slice(w);
-    for a in &x[ATTITUDE..ATTITUDE + 3] {
-        v.extend([a.sin(), a.cos()]);
+/// The slot values at (x, w); the trigonometric slots stay 0 unless `trig`
+/// (for a function that does not mention them, so they cannot change its value).
+#[inline]
+fn slot_values(x: &[f64; STATES], w: &[f64; INPUTS], trig: bool) -> [f64; SLOTS] {
+    let mut v = [0.0; SLOTS];
+    v[..STATES].copy_from_slice(x);
+    v[STATES..STATES + INPUTS].copy_from_slice(w);
+    if trig {
+        for (i, a) in x[ATTITUDE..ATTITUDE + 3].iter().enumerate() {
+            let j = STATES + INPUTS + 2 * i;
+            (v[j], v[j + 1]) = (a.sin(), a.cos());
+        }
     }
     v
 }
