@@ -1,83 +1,208 @@
 //! A compiled f64 evaluator of the model's rational functions: the exact
-//! numerator and denominator are flattened once into (coefficient, powers)
-//! terms over a fixed variable slot table, stored in flat arrays (one
-//! coefficient and one factor range per term), so each evaluation is a few
-//! multiplications, allocates nothing and never touches big rationals. The
-//! arithmetic is the same sequence for every input: each term is its coefficient
-//! times its factors' powers left to right, the terms are summed in order, and
-//! the numerator is divided by the denominator unless that is the constant 1
-//! (x / 1 = x exactly, so skipping it changes no bit).
+//! numerators and denominators are flattened once into (coefficient, factors)
+//! terms over a fixed variable slot table, so each evaluation is a few
+//! multiplications, allocates nothing and never touches big rationals.
+//!
+//! Layout: every factor is an index into a table of at most [`TABLE`] values (the
+//! caller's slots, the constant 1, then each power above the first that some term
+//! uses, computed once per evaluation), and every term has a fixed-width head of
+//! [`WIDTH`] factors padded with the constant 1, so the inner loop has no branch.
+//! The arithmetic is the same sequence for every input and is that of the plain
+//! reading: each term is its coefficient times its factors' powers left to right
+//! (v¹ is v and a power is `powi`, as before tabling; v·1 = v exactly), the terms
+//! are summed in order, and the numerator is divided by the denominator unless
+//! that is the constant 1 (x / 1 = x exactly).
 
 use rotorproof_field::OrderedField;
 use rotorproof_json::PathError;
 use rotorproof_multipoly::{MPoly, RatFunc};
+use std::ops::Range;
 
-/// One factor of a monomial: a slot and its exponent.
-#[derive(Clone, Copy, Debug)]
-struct Factor {
-    slot: u32,
-    exp: i32,
+/// Entries of the value table: slots, the constant 1 and the powers.
+const TABLE: usize = 64;
+/// Factors in a term's head; longer terms continue in further chunks.
+const WIDTH: usize = 4;
+
+type Chunk = [u8; WIDTH];
+
+/// Table index → always in bounds of a `[f64; TABLE]` (indices are checked at compile time).
+#[inline]
+fn at(table: &[f64; TABLE], i: u8) -> f64 {
+    table[i as usize % TABLE]
 }
 
-impl Factor {
+#[derive(Clone, Copy, Debug)]
+struct Term {
+    coeff: f64,
+    head: Chunk,
+    /// Further factors: `chunks[more]`, each padded like the head.
+    more: (u32, u32),
+}
+
+impl Term {
     #[inline]
-    fn value(self, values: &[f64]) -> f64 {
-        let v = values[self.slot as usize];
-        // powi(1) is v itself; the call is kept for higher powers so their rounding is powi's.
-        if self.exp == 1 { v } else { v.powi(self.exp) }
+    fn value(&self, table: &[f64; TABLE], chunks: &[Chunk]) -> f64 {
+        let mut acc = self.head.iter().fold(self.coeff, |a, &i| a * at(table, i));
+        for chunk in &chunks[self.more.0 as usize..self.more.1 as usize] {
+            acc = chunk.iter().fold(acc, |a, &i| a * at(table, i));
+        }
+        acc
     }
 }
 
-/// Term i has coefficient `coeffs[i]` and factors `factors[ends[i − 1]..ends[i]]`.
-#[derive(Clone, Debug)]
-struct Poly {
-    coeffs: Vec<f64>,
-    ends: Vec<u32>,
-    factors: Vec<Factor>,
+/// A power v^e (e ≥ 2) of slot `base`, stored at table index `at`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Power {
+    base: u8,
+    exp: i32,
+    at: u8,
 }
 
-impl Poly {
-    fn compile(p: &MPoly, slots: &[String], what: &str) -> Result<Poly, PathError> {
-        let mut out = Poly {
-            coeffs: Vec::new(),
-            ends: Vec::new(),
-            factors: Vec::new(),
+/// One function: its numerator's terms, its denominator's (`None`: the constant 1).
+#[derive(Clone, Debug)]
+struct Function {
+    num: Range<u32>,
+    den: Option<Range<u32>>,
+}
+
+/// A vector of rational functions compiled against one slot table.
+#[derive(Clone, Debug)]
+pub(crate) struct Tape {
+    slots: usize,
+    powers: Vec<Power>,
+    terms: Vec<Term>,
+    chunks: Vec<Chunk>,
+    functions: Vec<Function>,
+    /// Slots some function mentions.
+    used: Vec<bool>,
+}
+
+impl Tape {
+    /// Every variable of every function must be one of `slots`; `what` names
+    /// function i as `what[i]` in errors.
+    pub(crate) fn new(rs: &[RatFunc], slots: &[String], what: &str) -> Result<Tape, PathError> {
+        if slots.len() >= TABLE {
+            return Err(PathError::new(
+                "",
+                format!(
+                    "{what}: {} variables, the evaluator holds {}",
+                    slots.len(),
+                    TABLE - 1
+                ),
+            ));
+        }
+        let mut t = Tape {
+            slots: slots.len(),
+            powers: Vec::new(),
+            terms: Vec::new(),
+            chunks: Vec::new(),
+            functions: Vec::new(),
+            used: vec![false; slots.len()],
         };
+        for (i, r) in rs.iter().enumerate() {
+            let name = format!("{what}[{i}]");
+            let num = t.poly(r.numer(), slots, &name)?;
+            let den = if r.denom().is_one() {
+                None
+            } else {
+                Some(t.poly(r.denom(), slots, &name)?)
+            };
+            t.functions.push(Function { num, den });
+        }
+        Ok(t)
+    }
+
+    /// The table index of the constant 1.
+    fn one(&self) -> u8 {
+        self.slots as u8
+    }
+
+    /// The table index holding slot `base` to the power `exp`.
+    fn factor(&mut self, base: usize, exp: u32, what: &str) -> Result<u8, PathError> {
+        self.used[base] = true;
+        if exp == 1 {
+            return Ok(base as u8);
+        }
+        let (base, exp) = (base as u8, exp as i32);
+        if let Some(p) = self.powers.iter().find(|p| (p.base, p.exp) == (base, exp)) {
+            return Ok(p.at);
+        }
+        let at = self.slots + 1 + self.powers.len();
+        if at >= TABLE {
+            return Err(PathError::new(
+                "",
+                format!("{what}: more distinct powers than the evaluator's table of {TABLE} holds"),
+            ));
+        }
+        self.powers.push(Power {
+            base,
+            exp,
+            at: at as u8,
+        });
+        Ok(at as u8)
+    }
+
+    /// Appends the terms of `p`; returns their range.
+    fn poly(&mut self, p: &MPoly, slots: &[String], what: &str) -> Result<Range<u32>, PathError> {
+        let start = self.terms.len() as u32;
         for (mono, c) in p.terms() {
+            let mut factors = Vec::new();
             for (v, e) in mono.factors() {
                 let slot = slot_of(slots, v.name(), what)?;
-                out.factors.push(Factor {
-                    slot: slot as u32,
-                    exp: *e as i32,
-                });
+                factors.push(self.factor(slot, *e, what)?);
             }
-            out.coeffs.push(c.to_f64());
-            out.ends.push(out.factors.len() as u32);
+            let one = self.one();
+            let mut chunks = factors.chunks(WIDTH).map(|c| {
+                let mut out = [one; WIDTH];
+                out[..c.len()].copy_from_slice(c);
+                out
+            });
+            let head = chunks.next().unwrap_or([one; WIDTH]);
+            let first = self.chunks.len() as u32;
+            self.chunks.extend(chunks);
+            self.terms.push(Term {
+                coeff: c.to_f64(),
+                head,
+                more: (first, self.chunks.len() as u32),
+            });
         }
-        Ok(out)
+        Ok(start..self.terms.len() as u32)
     }
 
-    #[inline]
-    fn eval(&self, values: &[f64]) -> f64 {
-        let mut start = 0;
-        self.coeffs
+    pub(crate) fn len(&self) -> usize {
+        self.functions.len()
+    }
+
+    /// Whether some function mentions slot `slot`.
+    pub(crate) fn uses(&self, slot: usize) -> bool {
+        self.used.get(slot).copied().unwrap_or(false)
+    }
+
+    fn sum(&self, terms: &Range<u32>, table: &[f64; TABLE]) -> f64 {
+        self.terms[terms.start as usize..terms.end as usize]
             .iter()
-            .zip(&self.ends)
-            .map(|(&c, &end)| {
-                let factors = &self.factors[start..end as usize];
-                start = end as usize;
-                factors.iter().fold(c, |acc, f| acc * f.value(values))
-            })
+            .map(|t| t.value(table, &self.chunks))
             .sum()
     }
 
-    /// Exactly the constant 1.
-    fn is_one(&self) -> bool {
-        self.coeffs == [1.0] && self.factors.is_empty()
-    }
-
-    fn uses(&self, slot: usize) -> bool {
-        self.factors.iter().any(|f| f.slot as usize == slot)
+    /// The functions at `values` (indexed by slot; at least as many as the
+    /// slot table) into `out`; a zero denominator gives ±inf or NaN, which the
+    /// simulation reports as divergence rather than hiding.
+    #[inline]
+    pub(crate) fn eval(&self, values: &[f64], out: &mut [f64]) {
+        let mut table = [0.0; TABLE];
+        table[..self.slots].copy_from_slice(&values[..self.slots]);
+        table[self.slots] = 1.0;
+        for p in &self.powers {
+            table[p.at as usize % TABLE] = at(&table, p.base).powi(p.exp);
+        }
+        for (o, f) in out.iter_mut().zip(&self.functions) {
+            let n = self.sum(&f.num, &table);
+            *o = match &f.den {
+                None => n,
+                Some(d) => n / self.sum(d, &table),
+            };
+        }
     }
 }
 
@@ -95,38 +220,27 @@ fn slot_of(slots: &[String], name: &str, what: &str) -> Result<usize, PathError>
 /// A rational function compiled against a slot table.
 #[derive(Clone, Debug)]
 pub struct Compiled {
-    num: Poly,
-    den: Poly,
-    /// The denominator is the constant 1: no division.
-    polynomial: bool,
+    tape: Tape,
 }
 
 impl Compiled {
     /// Every variable of `r` must be one of `slots`.
     pub fn new(r: &RatFunc, slots: &[String], what: &str) -> Result<Compiled, PathError> {
-        let den = Poly::compile(r.denom(), slots, what)?;
-        Ok(Compiled {
-            num: Poly::compile(r.numer(), slots, what)?,
-            polynomial: den.is_one(),
-            den,
-        })
+        let tape = Tape::new(std::slice::from_ref(r), slots, what)?;
+        Ok(Compiled { tape })
     }
 
     /// The value at `values` (indexed by slot); a zero denominator gives ±inf or NaN,
     /// which the simulation reports as divergence rather than hiding.
-    #[inline]
     pub fn eval(&self, values: &[f64]) -> f64 {
-        let n = self.num.eval(values);
-        if self.polynomial {
-            n
-        } else {
-            n / self.den.eval(values)
-        }
+        let mut out = [0.0];
+        self.tape.eval(values, &mut out);
+        out[0]
     }
 
     /// Whether the function mentions slot `slot`.
     pub fn uses(&self, slot: usize) -> bool {
-        self.num.uses(slot) || self.den.uses(slot)
+        self.tape.uses(slot)
     }
 }
 
@@ -155,6 +269,30 @@ mod tests {
         assert!(!c.uses(2));
         let d = Compiled::new(&(r / (&x * &x)), &slots, "test").unwrap();
         assert!((d.eval(&[a, b, 0.0]) - (2.0 * a * b - b / (a * a) + 1.0 / (a * a))).abs() < 1e-14);
+    }
+
+    #[test]
+    fn long_terms_and_shared_powers() {
+        // x³·y·z²·u·v·w has six factors (a head and one more chunk); x³ and z² are tabled once.
+        let names = ["x", "y", "z", "u", "v", "w"];
+        let v: Vec<RatFunc> = names.iter().map(|n| RatFunc::var(*n)).collect();
+        let long = &v[0] * &v[0] * &v[0] * &v[1] * &v[2] * &v[2] * &v[3] * &v[4] * &v[5];
+        let other = RatFunc::from(3) * &v[0] * &v[0] * &v[0] - &v[2] * &v[2];
+        let slots: Vec<String> = names.iter().map(|n| n.to_string()).collect();
+        let t = Tape::new(&[long, other.clone(), other / &long_den(&v)], &slots, "f").unwrap();
+        assert_eq!(t.powers.len(), 2, "{:?}", t.powers);
+        // Dyadic values: every product and sum below is exact.
+        let x = [2.0, -3.0, 0.5, 1.5, -4.0, 0.25];
+        let mut out = [0.0; 3];
+        t.eval(&x, &mut out);
+        let long = 8.0 * -3.0 * 0.25 * 1.5 * -4.0 * 0.25;
+        let other = 3.0 * 8.0 - 0.25;
+        assert_eq!(out, [long, other, other / (2.0 * 0.5 + 1.0)]);
+        assert!((0..6).all(|s| t.uses(s)) && !t.uses(6));
+    }
+
+    fn long_den(v: &[RatFunc]) -> RatFunc {
+        &v[0] * &v[2] + RatFunc::from(1)
     }
 
     #[test]

@@ -2,7 +2,7 @@
 //! with the airframe's numbers, compiled to f64, driven through the airframe's
 //! effectiveness matrix C_a (w = C_a·u, u the rotor thrusts).
 
-use crate::eval::Compiled;
+use crate::eval::Tape;
 use rotorproof_airframe::Airframe;
 use rotorproof_design::{airframe_drag, airframe_params};
 use rotorproof_dynamics::{Model, Param};
@@ -42,8 +42,8 @@ impl Default for PlantOverrides {
 /// ẋ_p = f(x_p, w) compiled, with the rotor-level actuation of the airframe.
 #[derive(Clone, Debug)]
 pub struct Plant {
-    f: Vec<Compiled>,
-    h: Vec<Compiled>,
+    f: Tape,
+    h: Tape,
     /// Whether h mentions an angle's sine or cosine (the model's output map does
     /// not: then `output` skips the six calls).
     h_trig: bool,
@@ -78,12 +78,6 @@ impl Plant {
                 slots.len()
             )));
         }
-        let compile = |rs: &[rotorproof_multipoly::RatFunc], name: &str| {
-            rs.iter()
-                .enumerate()
-                .map(|(i, r)| Compiled::new(r, &slots, &format!("{name}[{i}]")))
-                .collect::<Result<Vec<_>, _>>()
-        };
         let ca = scaled_c_m(a, &o.cm_scale).effectiveness();
         let cd = rotorproof_failures::distributor(a).ok_or_else(|| {
             PathError::new(
@@ -91,11 +85,20 @@ impl Plant {
                 "C_a has no right inverse: a wrench command cannot be distributed",
             )
         })?;
-        let h = compile(model.h(), "h")?;
-        let trig = STATES + INPUTS..SLOTS;
+        let (f, h) = (
+            Tape::new(model.f(), &slots, "f")?,
+            Tape::new(model.h(), &slots, "h")?,
+        );
+        if (f.len(), h.len()) != (STATES, INPUTS) {
+            return Err(model_err(&format!(
+                "{} state equations and {} outputs, the simulator expects {STATES} and {INPUTS}",
+                f.len(),
+                h.len()
+            )));
+        }
         Ok(Plant {
-            f: compile(model.f(), "f")?,
-            h_trig: h.iter().any(|c| trig.clone().any(|s| c.uses(s))),
+            f,
+            h_trig: (STATES + INPUTS..SLOTS).any(|s| h.uses(s)),
             h,
             ca: to_rows(&ca),
             cd: to_rows(&cd),
@@ -135,21 +138,16 @@ impl Plant {
 
     /// f(x_p, w).
     pub fn derivative(&self, x: &[f64; STATES], w: &[f64; INPUTS]) -> [f64; STATES] {
-        let values = slot_values(x, w, true);
         let mut dx = [0.0; STATES];
-        for (d, f) in dx.iter_mut().zip(&self.f) {
-            *d = f.eval(&values);
-        }
+        self.f.eval(&slot_values(x, w, true), &mut dx);
         dx
     }
 
     /// y = h(x_p) = (z_E, y_E, x_E, ψ).
     pub fn output(&self, x: &[f64; STATES]) -> [f64; INPUTS] {
-        let values = slot_values(x, &[0.0; INPUTS], self.h_trig);
         let mut y = [0.0; INPUTS];
-        for (yi, h) in y.iter_mut().zip(&self.h) {
-            *yi = h.eval(&values);
-        }
+        self.h
+            .eval(&slot_values(x, &[0.0; INPUTS], self.h_trig), &mut y);
         y
     }
 }
