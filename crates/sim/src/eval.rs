@@ -5,21 +5,25 @@
 //!
 //! Layout: every factor is an index into a table of at most [`TABLE`] values (the
 //! caller's slots, the constant 1, then each power above the first that some term
-//! uses, computed once per evaluation), and every term has a fixed-width head of
-//! [`WIDTH`] factors padded with the constant 1, so the inner loop has no branch.
-//! The arithmetic is the same sequence for every input and is that of the plain
-//! reading: each term is its coefficient times its factors' powers left to right
-//! (v¹ is v and a power is `powi`, as before tabling; v·1 = v exactly), the terms
-//! are summed in order, and the numerator is divided by the denominator unless
-//! that is the constant 1 (x / 1 = x exactly).
+//! uses, computed once per evaluation), a term holds up to [`WIDTH`] factors inline
+//! (longer ones continue in chunks padded with the constant 1), and the terms of
+//! every function lie in one array, so an evaluation allocates nothing and chases
+//! no pointer. The arithmetic is the same sequence for every input and is that of
+//! the plain reading: each term is its coefficient times its factors' powers left
+//! to right (v¹ is v, a higher power is `powi`; v·1 = v exactly), the terms are
+//! summed in order as `Iterator::sum` does, and the numerator is divided by the
+//! denominator unless that is the constant 1 (x / 1 = x exactly).
 
 use rotorproof_field::OrderedField;
 use rotorproof_json::PathError;
 use rotorproof_multipoly::{MPoly, RatFunc};
 use std::ops::Range;
 
-/// Entries of the value table: slots, the constant 1 and the powers.
-const TABLE: usize = 64;
+/// Entries of the value table: slots, the constant 1 and the powers (the
+/// plant uses 23: small enough to build on the stack at every evaluation).
+pub(crate) const TABLE: usize = 32;
+/// The values a tape reads: the caller writes the slots, the tape the rest.
+pub(crate) type Table = [f64; TABLE];
 /// Factors in a term's head; longer terms continue in further chunks.
 const WIDTH: usize = 4;
 
@@ -27,26 +31,48 @@ type Chunk = [u8; WIDTH];
 
 /// Table index → always in bounds of a `[f64; TABLE]` (indices are checked at compile time).
 #[inline]
-fn at(table: &[f64; TABLE], i: u8) -> f64 {
+fn at(table: &Table, i: u8) -> f64 {
     table[i as usize % TABLE]
 }
 
 #[derive(Clone, Copy, Debug)]
 struct Term {
     coeff: f64,
+    /// The first `width` entries are the factors (the rest the constant 1).
     head: Chunk,
-    /// Further factors: `chunks[more]`, each padded like the head.
+    /// Factors in the head, or `LONG`: the head is full and the term goes on in
+    /// `chunks[more]`, each chunk padded with the constant 1.
+    width: u8,
     more: (u32, u32),
 }
 
+/// `Term::width` of a term with more than `WIDTH` factors.
+const LONG: u8 = u8::MAX;
+
 impl Term {
-    #[inline]
-    fn value(&self, table: &[f64; TABLE], chunks: &[Chunk]) -> f64 {
-        let mut acc = self.head.iter().fold(self.coeff, |a, &i| a * at(table, i));
-        for chunk in &chunks[self.more.0 as usize..self.more.1 as usize] {
-            acc = chunk.iter().fold(acc, |a, &i| a * at(table, i));
+    /// coeff·f₁·f₂·… left to right; the branch on the width follows the same
+    /// pattern at every evaluation, so it is predicted.
+    #[inline(always)]
+    fn value(&self, table: &Table, chunks: &[Chunk]) -> f64 {
+        let (c, f) = (self.coeff, |k: usize| at(table, self.head[k]));
+        match self.width {
+            0 => c,
+            1 => c * f(0),
+            2 => c * f(0) * f(1),
+            3 => c * f(0) * f(1) * f(2),
+            4 => c * f(0) * f(1) * f(2) * f(3),
+            _ => self.long(table, chunks),
         }
-        acc
+    }
+
+    #[cold]
+    fn long(&self, table: &Table, chunks: &[Chunk]) -> f64 {
+        let head = self.head.iter().fold(self.coeff, |a, &i| a * at(table, i));
+        chunks[self.more.0 as usize..self.more.1 as usize]
+            .iter()
+            .fold(head, |acc, chunk| {
+                chunk.iter().fold(acc, |a, &i| a * at(table, i))
+            })
     }
 }
 
@@ -75,6 +101,8 @@ pub(crate) struct Tape {
     functions: Vec<Function>,
     /// Slots some function mentions.
     used: Vec<bool>,
+    /// The empty sum of `Iterator::sum` (−0 or +0), where every sum starts.
+    zero: f64,
 }
 
 impl Tape {
@@ -98,6 +126,7 @@ impl Tape {
             chunks: Vec::new(),
             functions: Vec::new(),
             used: vec![false; slots.len()],
+            zero: std::iter::empty::<f64>().sum(),
         };
         for (i, r) in rs.iter().enumerate() {
             let name = format!("{what}[{i}]");
@@ -163,6 +192,11 @@ impl Tape {
             self.terms.push(Term {
                 coeff: c.to_f64(),
                 head,
+                width: if factors.len() > WIDTH {
+                    LONG
+                } else {
+                    factors.len() as u8
+                },
                 more: (first, self.chunks.len() as u32),
             });
         }
@@ -178,29 +212,39 @@ impl Tape {
         self.used.get(slot).copied().unwrap_or(false)
     }
 
-    fn sum(&self, terms: &Range<u32>, table: &[f64; TABLE]) -> f64 {
-        self.terms[terms.start as usize..terms.end as usize]
-            .iter()
-            .map(|t| t.value(table, &self.chunks))
-            .sum()
+    /// Σ terms in order, exactly as `Iterator::sum` adds (from its own empty sum).
+    #[inline(always)]
+    fn sum(&self, terms: &Range<u32>, table: &Table) -> f64 {
+        let mut acc = self.zero;
+        for t in &self.terms[terms.start as usize..terms.end as usize] {
+            acc += t.value(table, &self.chunks);
+        }
+        acc
     }
 
     /// The functions at `values` (indexed by slot; at least as many as the
-    /// slot table) into `out`; a zero denominator gives ±inf or NaN, which the
-    /// simulation reports as divergence rather than hiding.
-    #[inline]
+    /// slot table) into `out`.
     pub(crate) fn eval(&self, values: &[f64], out: &mut [f64]) {
         let mut table = [0.0; TABLE];
         table[..self.slots].copy_from_slice(&values[..self.slots]);
-        table[self.slots] = 1.0;
+        self.eval_in(&mut table, out);
+    }
+
+    /// The functions at the slot values in `table[..slots]` into `out` (the
+    /// rest of the table is overwritten); a zero denominator gives ±inf or NaN,
+    /// which the simulation reports as divergence rather than hiding.
+    #[inline(always)]
+    pub(crate) fn eval_in(&self, table: &mut Table, out: &mut [f64]) {
+        table[self.slots % TABLE] = 1.0;
         for p in &self.powers {
-            table[p.at as usize % TABLE] = at(&table, p.base).powi(p.exp);
+            table[p.at as usize % TABLE] = at(table, p.base).powi(p.exp);
         }
+        let table = &*table;
         for (o, f) in out.iter_mut().zip(&self.functions) {
-            let n = self.sum(&f.num, &table);
+            let n = self.sum(&f.num, table);
             *o = match &f.den {
                 None => n,
-                Some(d) => n / self.sum(d, &table),
+                Some(d) => n / self.sum(d, table),
             };
         }
     }

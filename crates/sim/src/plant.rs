@@ -2,7 +2,7 @@
 //! with the airframe's numbers, compiled to f64, driven through the airframe's
 //! effectiveness matrix C_a (w = C_a·u, u the rotor thrusts).
 
-use crate::eval::Tape;
+use crate::eval::{TABLE, Table, Tape};
 use rotorproof_airframe::Airframe;
 use rotorproof_design::{airframe_drag, airframe_params};
 use rotorproof_dynamics::{Model, Param};
@@ -72,7 +72,7 @@ impl Plant {
             .with_params(&params)
             .map_err(|e| model_err(&e))?;
         let slots = slot_names(&model);
-        if slots.len() != SLOTS {
+        if slots.len() != SLOTS || SLOTS >= TABLE {
             return Err(model_err(&format!(
                 "{} variables, the simulator expects {SLOTS}",
                 slots.len()
@@ -139,7 +139,7 @@ impl Plant {
     /// f(x_p, w).
     pub fn derivative(&self, x: &[f64; STATES], w: &[f64; INPUTS]) -> [f64; STATES] {
         let mut dx = [0.0; STATES];
-        self.f.eval(&slot_values(x, w, true), &mut dx);
+        self.f.eval_in(&mut slot_values(x, w, true), &mut dx);
         dx
     }
 
@@ -171,8 +171,8 @@ fn slot_names(model: &Model) -> Vec<String> {
 /// The slot values at (x, w); the trigonometric slots stay 0 unless `trig`
 /// (for a function that does not mention them, so they cannot change its value).
 #[inline]
-fn slot_values(x: &[f64; STATES], w: &[f64; INPUTS], trig: bool) -> [f64; SLOTS] {
-    let mut v = [0.0; SLOTS];
+fn slot_values(x: &[f64; STATES], w: &[f64; INPUTS], trig: bool) -> Table {
+    let mut v = [0.0; TABLE];
     v[..STATES].copy_from_slice(x);
     v[STATES..STATES + INPUTS].copy_from_slice(w);
     if trig {
