@@ -1,12 +1,13 @@
 //! One plant step (RK4 of the nonlinear model, four evaluations of f) and one
 //! step of the generated hexa-nnppnp-distributed controller, alone and together,
-//! and one simulated second of the closed loop through `simulate`: where the
-//! time of a campaign run goes.
+//! and one simulated second of the closed loop (2000 plant steps, 1000
+//! controller steps) with and without samples: where the time of a campaign run goes.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use hexa_nnppnp_distributed::constants as c;
 use rotorproof_sim::{
-    Command, Controller, INPUTS, Plant, PlantOverrides, STATES, Scenario, rk4_step, simulate,
+    Command, Controller, INPUTS, Plant, PlantOverrides, Recording, STATES, Scenario, rk4_step,
+    simulate_with,
 };
 use std::hint::black_box;
 

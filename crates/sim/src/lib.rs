@@ -31,5 +31,5 @@ pub use noise::{Distribution, SensorNoise, SplitMix64, mix64};
 pub use plant::{INPUTS, Plant, PlantOverrides, STATES};
 pub use reference::{Reference, Segment, Signal};
 pub use rk4::rk4_step;
-pub use run::{Command, Controller, Metrics, Run, Sample, simulate};
+pub use run::{Command, Controller, Metrics, Recording, Run, Sample, simulate, simulate_with};
 pub use scenario::{Acceptance, MAX_HORIZON, MAX_NOISE_STD, OUTPUT_NAMES, Scenario};

@@ -138,12 +138,53 @@ impl Meter {
     }
 }
 
+/// What a run keeps besides its metrics.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Recording {
+    /// A [`Sample`] every `record_every` seconds and at the end (what `simulate` does).
+    Samples,
+    /// No samples (`Run::samples` empty): the metrics are the same, bit for bit.
+    MetricsOnly,
+}
+
+/// `k % n == 0` for k = 0, 1, 2, … (one call per k), without a division per step.
+struct Every {
+    n: usize,
+    left: usize,
+}
+
+impl Every {
+    fn new(n: usize) -> Every {
+        Every {
+            n: n.max(1),
+            left: 0,
+        }
+    }
+
+    fn tick(&mut self) -> bool {
+        let now = self.left == 0;
+        self.left = if now { self.n - 1 } else { self.left - 1 };
+        now
+    }
+}
+
 /// Runs `scenario` on `plant` with `ctrl`; `progress` gets the fraction done now and then.
 pub fn simulate(
     plant: &Plant,
     s: &Scenario,
     ctrl: &mut dyn Controller,
     progress: &mut dyn FnMut(f64),
+) -> Result<Run, PathError> {
+    simulate_with(plant, s, ctrl, progress, Recording::Samples)
+}
+
+/// [`simulate`], keeping samples or not.
+pub fn simulate_with(
+    plant: &Plant,
+    s: &Scenario,
+    ctrl: &mut dyn Controller,
+    progress: &mut dyn FnMut(f64),
+    recording: Recording,
 ) -> Result<Run, PathError> {
     let h = s.plant_step;
     let per_sample = steps_per(
@@ -154,6 +195,8 @@ pub fn simulate(
     )?;
     let per_record = steps_per(s.record_every, h, "record_every", "record_every")?;
     let steps = (s.horizon / h).round() as usize;
+    let (mut sample_now, mut record_now) = (Every::new(per_sample), Every::new(per_record));
+    let mut report_now = Every::new(steps / 100);
     let mut failures = FailureState::new(&s.failures);
     let mut noise = s.sensor_noise.as_ref().map(NoiseState::new);
     let mut x = s.initial_state;
@@ -167,32 +210,39 @@ pub fn simulate(
         window_start: s.horizon - s.acceptance.window,
     };
     let (mut v, mut y_m) = (vec![0.0; plant.rotors()], [0.0; 4]);
+    let mut saturating = false;
     let mut samples = Vec::new();
+    // The time of the last sample, recorded or not: what the run covered.
+    let mut last_sample = None;
     let mut diverged_at = None;
     for k in 0..=steps {
         let t = k as f64 * h;
         let (y, r) = (plant.output(&x), s.reference.at(t));
-        if k % per_sample == 0 {
+        if sample_now.tick() {
             // The controller sees the noisy state; the plant and the errors stay true.
             let seen = noise.as_mut().map_or(x, |n| n.seen(&x));
             v = rotor_commands(plant, ctrl.step(&seen, &r))?;
             y_m = ctrl.model_output();
+            saturating = v.iter().zip(&plant.ranges).any(|(c, r)| clip(*c, *r) != *c);
         }
-        if v.iter().zip(&plant.ranges).any(|(c, r)| clip(*c, *r) != *c) {
+        if saturating {
             m.saturated += h;
         }
         let u = failures.apply(t, &v, &plant.ranges);
         m.add(t, &y, &y_m, &r, &u);
-        if k % per_record == 0 || k == steps {
-            samples.push(Sample {
-                t,
-                x,
-                y,
-                y_m,
-                r,
-                u: u.clone(),
-                estimates: ctrl.estimates(),
-            });
+        if record_now.tick() || k == steps {
+            last_sample = Some(t);
+            if recording == Recording::Samples {
+                samples.push(Sample {
+                    t,
+                    x,
+                    y,
+                    y_m,
+                    r,
+                    u: u.clone(),
+                    estimates: ctrl.estimates(),
+                });
+            }
         }
         if !within(&x, s.acceptance.bound) {
             diverged_at = Some(t);
@@ -203,7 +253,7 @@ pub fn simulate(
         }
         let w = plant.wrench(&u);
         x = rk4_step(&|_t, x: &[f64; STATES]| plant.derivative(x, &w), t, &x, h);
-        if k % (steps / 100).max(1) == 0 {
+        if report_now.tick() {
             progress(k as f64 / steps as f64);
         }
     }
@@ -220,7 +270,7 @@ pub fn simulate(
         bounded: diverged_at.is_none(),
         diverged_at,
         controller_faults: ctrl.faults(),
-        simulated: samples.last().map_or(0.0, |s| s.t),
+        simulated: last_sample.unwrap_or(0.0),
     };
     Ok(Run {
         samples,
@@ -255,4 +305,86 @@ fn rotor_commands(plant: &Plant, c: Command) -> Result<Vec<f64>, PathError> {
         }
     };
     Ok(v)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::plant::PlantOverrides;
+
+    /// Altitude and attitude hold, its estimate the sample count.
+    struct Hold(u32);
+
+    impl Controller for Hold {
+        fn sample_time(&self) -> f64 {
+            0.002
+        }
+        fn step(&mut self, x: &[f64; STATES], r: &[f64; 4]) -> Command {
+            self.0 += 1;
+            let att = |a: f64, rate: f64| -0.05 * a - 0.01 * rate;
+            let fz = 2.0 * (9.8 + 4.0 * (r[0] - x[2]) - 4.0 * x[5]);
+            Command::Wrench(vec![fz, att(x[6], x[9]), att(x[7], x[10]), 1e-3])
+        }
+        fn model_output(&self) -> [f64; 4] {
+            [1.0, 0.0, 0.0, 0.0]
+        }
+        fn estimates(&self) -> Vec<f64> {
+            vec![self.0 as f64]
+        }
+        fn estimate_names(&self) -> Vec<String> {
+            vec!["samples".into()]
+        }
+        fn faults(&self) -> u32 {
+            0
+        }
+    }
+
+    fn both(extra: &str) -> (Run, Run) {
+        let model = include_str!("../../../models/quad-x.json");
+        let plant = Plant::new(
+            &rotorproof_airframe::parse_model(model).unwrap(),
+            &PlantOverrides::default(),
+        )
+        .unwrap();
+        let s = Scenario::parse(&format!(
+            r#"{{"name": "t", "controller": "test", "horizon": 3, "plant_step": 0.001,
+            "record_every": 0.01, "reference": [{{"from": 0, "z_E": 1}}],
+            "sensor_noise": {{"noise_seed": 3, "attitude": 0.01, "rate": 0.05}},
+            "failures": [{{"rotor": 2, "time": 1, "type": "loss_of_effectiveness", "k": 0.5}}]
+            {extra}}}"#
+        ))
+        .unwrap();
+        let fly = |r| simulate_with(&plant, &s, &mut Hold(0), &mut |_| {}, r).unwrap();
+        (fly(Recording::Samples), fly(Recording::MetricsOnly))
+    }
+
+    #[test]
+    fn metrics_do_not_depend_on_recording() {
+        let (with, without) = both("");
+        assert_eq!(with.metrics, without.metrics);
+        assert!(with.metrics.bounded && with.metrics.simulated == 3.0);
+        assert_eq!((with.samples.len(), without.samples.len()), (301, 0));
+        // t = 1: samples at 0, 0.002, …, 1.
+        assert_eq!(with.samples[100].estimates, vec![501.0]);
+    }
+
+    #[test]
+    fn a_divergence_between_samples_covers_up_to_the_last_sample() {
+        // A bound of 0.5 on every state: left between two recorded instants.
+        let (with, without) = both(r#", "acceptance": {"bound": 0.5, "window": 1}"#);
+        let at = with.metrics.diverged_at.expect("leaves the bound");
+        let last = with.samples.last().unwrap().t;
+        assert!(last < at && with.metrics.simulated == last, "{at} {last}");
+        assert_eq!(with.metrics, without.metrics);
+    }
+
+    #[test]
+    fn every_n_is_k_mod_n() {
+        for n in [1, 2, 7] {
+            let mut e = Every::new(n);
+            assert!((0..50).all(|k| e.tick() == (k % n == 0)));
+        }
+        let mut e = Every::new(0);
+        assert!((0..5).all(|_| e.tick()));
+    }
 }
