@@ -98,15 +98,17 @@ fn bench(cr: &mut Criterion) {
     let s = one_second();
     let mut g = cr.benchmark_group("closed loop");
     g.sample_size(20);
-    g.bench_function(
-        "simulate 1 s (2000 plant steps, 1000 controller steps)",
-        |b| {
+    for (name, r) in [
+        ("simulate 1 s, samples", Recording::Samples),
+        ("simulate 1 s, metrics only", Recording::MetricsOnly),
+    ] {
+        g.bench_function(name, |b| {
             b.iter(|| {
                 let mut ctl = Hexa(hexa_nnppnp_distributed::Controller::new());
-                simulate(&p, &s, &mut ctl, &mut |_| {}).expect("run")
+                simulate_with(&p, &s, &mut ctl, &mut |_| {}, r).expect("run")
             })
-        },
-    );
+        });
+    }
     g.finish();
 }
 

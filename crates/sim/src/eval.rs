@@ -1,36 +1,41 @@
 //! A compiled f64 evaluator of the model's rational functions: the exact
 //! numerators and denominators are flattened once into (coefficient, factors)
 //! terms over a fixed variable slot table, so each evaluation is a few
-//! multiplications, allocates nothing and never touches big rationals.
+//! multiplications and never touches big rationals.
 //!
-//! Layout: every factor is an index into a table of at most [`TABLE`] values (the
+//! Layout: every factor is an index into a table of [`TABLE`] values (the
 //! caller's slots, the constant 1, then each power above the first that some term
-//! uses, computed once per evaluation), a term holds up to [`WIDTH`] factors inline
-//! (longer ones continue in chunks padded with the constant 1), and the terms of
-//! every function lie in one array, so an evaluation allocates nothing and chases
-//! no pointer. The arithmetic is the same sequence for every input and is that of
-//! the plain reading: each term is its coefficient times its factors' powers left
-//! to right (v¹ is v, a higher power is `powi`; v·1 = v exactly), the terms are
-//! summed in order as `Iterator::sum` does, and the numerator is divided by the
-//! denominator unless that is the constant 1 (x / 1 = x exactly).
+//! uses, computed once per evaluation); a term holds up to [`WIDTH`] factors inline
+//! (longer ones continue in chunks padded with the constant 1) and names the sum
+//! it belongs to (function i's numerator or denominator); the terms of all
+//! functions lie in one array walked once. An evaluation allocates nothing, chases
+//! no pointer and has no per-function loop. The arithmetic is the same sequence
+//! for every input and is that of the plain reading: each term is its coefficient
+//! times its factors' powers left to right (v¹ is v, a higher power is `powi`;
+//! v·1 = v exactly), each sum adds its terms in order from the empty sum of
+//! `Iterator::sum`, and the numerator is divided by the denominator unless that is
+//! the constant 1 (x / 1 = x exactly).
 
 use rotorproof_field::OrderedField;
 use rotorproof_json::PathError;
 use rotorproof_multipoly::{MPoly, RatFunc};
-use std::ops::Range;
 
 /// Entries of the value table: slots, the constant 1 and the powers (the
 /// plant uses 23: small enough to build on the stack at every evaluation).
 pub(crate) const TABLE: usize = 32;
 /// The values a tape reads: the caller writes the slots, the tape the rest.
 pub(crate) type Table = [f64; TABLE];
+/// Functions of one tape (the plant's f has 12).
+const FUNCTIONS: usize = 16;
+/// Sums of one tape: numerator i at i, denominator i at FUNCTIONS + i.
+const SUMS: usize = 2 * FUNCTIONS;
 /// Factors in a term's head; longer terms continue in further chunks.
 const WIDTH: usize = 4;
 
 type Chunk = [u8; WIDTH];
 
-/// Table index → always in bounds of a `[f64; TABLE]` (indices are checked at compile time).
-#[inline]
+/// Table index → always in bounds (indices are checked when compiled).
+#[inline(always)]
 fn at(table: &Table, i: u8) -> f64 {
     table[i as usize % TABLE]
 }
@@ -43,6 +48,8 @@ struct Term {
     /// Factors in the head, or `LONG`: the head is full and the term goes on in
     /// `chunks[more]`, each chunk padded with the constant 1.
     width: u8,
+    /// The sum it is added to.
+    sum: u8,
     more: (u32, u32),
 }
 
@@ -84,37 +91,37 @@ struct Power {
     at: u8,
 }
 
-/// One function: its numerator's terms, its denominator's (`None`: the constant 1).
-#[derive(Clone, Debug)]
-struct Function {
-    num: Range<u32>,
-    den: Option<Range<u32>>,
-}
-
-/// A vector of rational functions compiled against one slot table.
+/// A vector of at most 16 rational functions compiled against one slot table.
 #[derive(Clone, Debug)]
 pub(crate) struct Tape {
     slots: usize,
     powers: Vec<Power>,
+    /// Every function's numerator and denominator terms, each sum's in order.
     terms: Vec<Term>,
     chunks: Vec<Chunk>,
-    functions: Vec<Function>,
+    /// Per function: whether it has a denominator other than the constant 1.
+    divides: Vec<bool>,
     /// Slots some function mentions.
     used: Vec<bool>,
     /// The empty sum of `Iterator::sum` (−0 or +0), where every sum starts.
     zero: f64,
 }
 
+fn too_big(what: &str, problem: String) -> PathError {
+    PathError::new("", format!("{what}: {problem}"))
+}
+
 impl Tape {
     /// Every variable of every function must be one of `slots`; `what` names
     /// function i as `what[i]` in errors.
     pub(crate) fn new(rs: &[RatFunc], slots: &[String], what: &str) -> Result<Tape, PathError> {
-        if slots.len() >= TABLE {
-            return Err(PathError::new(
-                "",
+        if slots.len() >= TABLE || rs.len() > FUNCTIONS {
+            return Err(too_big(
+                what,
                 format!(
-                    "{what}: {} variables, the evaluator holds {}",
+                    "{} variables and {} functions, the evaluator holds {} and {FUNCTIONS}",
                     slots.len(),
+                    rs.len(),
                     TABLE - 1
                 ),
             ));
@@ -124,19 +131,18 @@ impl Tape {
             powers: Vec::new(),
             terms: Vec::new(),
             chunks: Vec::new(),
-            functions: Vec::new(),
+            divides: Vec::new(),
             used: vec![false; slots.len()],
             zero: std::iter::empty::<f64>().sum(),
         };
         for (i, r) in rs.iter().enumerate() {
             let name = format!("{what}[{i}]");
-            let num = t.poly(r.numer(), slots, &name)?;
-            let den = if r.denom().is_one() {
-                None
-            } else {
-                Some(t.poly(r.denom(), slots, &name)?)
-            };
-            t.functions.push(Function { num, den });
+            t.poly(r.numer(), i, slots, &name)?;
+            let divides = !r.denom().is_one();
+            if divides {
+                t.poly(r.denom(), FUNCTIONS + i, slots, &name)?;
+            }
+            t.divides.push(divides);
         }
         Ok(t)
     }
@@ -158,9 +164,9 @@ impl Tape {
         }
         let at = self.slots + 1 + self.powers.len();
         if at >= TABLE {
-            return Err(PathError::new(
-                "",
-                format!("{what}: more distinct powers than the evaluator's table of {TABLE} holds"),
+            return Err(too_big(
+                what,
+                format!("more distinct powers than the evaluator's table of {TABLE} holds"),
             ));
         }
         self.powers.push(Power {
@@ -171,9 +177,14 @@ impl Tape {
         Ok(at as u8)
     }
 
-    /// Appends the terms of `p`; returns their range.
-    fn poly(&mut self, p: &MPoly, slots: &[String], what: &str) -> Result<Range<u32>, PathError> {
-        let start = self.terms.len() as u32;
+    /// Appends the terms of `p`, added to sum `sum`.
+    fn poly(
+        &mut self,
+        p: &MPoly,
+        sum: usize,
+        slots: &[String],
+        what: &str,
+    ) -> Result<(), PathError> {
         for (mono, c) in p.terms() {
             let mut factors = Vec::new();
             for (v, e) in mono.factors() {
@@ -197,29 +208,20 @@ impl Tape {
                 } else {
                     factors.len() as u8
                 },
+                sum: sum as u8,
                 more: (first, self.chunks.len() as u32),
             });
         }
-        Ok(start..self.terms.len() as u32)
+        Ok(())
     }
 
     pub(crate) fn len(&self) -> usize {
-        self.functions.len()
+        self.divides.len()
     }
 
     /// Whether some function mentions slot `slot`.
     pub(crate) fn uses(&self, slot: usize) -> bool {
         self.used.get(slot).copied().unwrap_or(false)
-    }
-
-    /// Σ terms in order, exactly as `Iterator::sum` adds (from its own empty sum).
-    #[inline(always)]
-    fn sum(&self, terms: &Range<u32>, table: &Table) -> f64 {
-        let mut acc = self.zero;
-        for t in &self.terms[terms.start as usize..terms.end as usize] {
-            acc += t.value(table, &self.chunks);
-        }
-        acc
     }
 
     /// The functions at `values` (indexed by slot; at least as many as the
@@ -240,11 +242,15 @@ impl Tape {
             table[p.at as usize % TABLE] = at(table, p.base).powi(p.exp);
         }
         let table = &*table;
-        for (o, f) in out.iter_mut().zip(&self.functions) {
-            let n = self.sum(&f.num, table);
-            *o = match &f.den {
-                None => n,
-                Some(d) => n / self.sum(d, table),
+        let mut sums = [self.zero; SUMS];
+        for t in &self.terms {
+            sums[t.sum as usize % SUMS] += t.value(table, &self.chunks);
+        }
+        for (i, (o, &divides)) in out.iter_mut().zip(&self.divides).enumerate() {
+            *o = if divides {
+                sums[i] / sums[FUNCTIONS + i]
+            } else {
+                sums[i]
             };
         }
     }

@@ -138,16 +138,17 @@ impl Plant {
 
     /// f(x_p, w).
     pub fn derivative(&self, x: &[f64; STATES], w: &[f64; INPUTS]) -> [f64; STATES] {
-        let mut dx = [0.0; STATES];
-        self.f.eval_in(&mut slot_values(x, w, true), &mut dx);
+        let (mut table, mut dx) = ([0.0; TABLE], [0.0; STATES]);
+        slot_values(&mut table, x, w, true);
+        self.f.eval_in(&mut table, &mut dx);
         dx
     }
 
     /// y = h(x_p) = (z_E, y_E, x_E, ψ).
     pub fn output(&self, x: &[f64; STATES]) -> [f64; INPUTS] {
-        let mut y = [0.0; INPUTS];
-        self.h
-            .eval(&slot_values(x, &[0.0; INPUTS], self.h_trig), &mut y);
+        let (mut table, mut y) = ([0.0; TABLE], [0.0; INPUTS]);
+        slot_values(&mut table, x, &[0.0; INPUTS], self.h_trig);
+        self.h.eval_in(&mut table, &mut y);
         y
     }
 }
@@ -168,11 +169,10 @@ fn slot_names(model: &Model) -> Vec<String> {
     s
 }
 
-/// The slot values at (x, w); the trigonometric slots stay 0 unless `trig`
-/// (for a function that does not mention them, so they cannot change its value).
-#[inline]
-fn slot_values(x: &[f64; STATES], w: &[f64; INPUTS], trig: bool) -> Table {
-    let mut v = [0.0; TABLE];
+/// Writes the slot values at (x, w) into `v`; the trigonometric slots are
+/// left alone unless `trig` (for a function that does not mention them).
+#[inline(always)]
+fn slot_values(v: &mut Table, x: &[f64; STATES], w: &[f64; INPUTS], trig: bool) {
     v[..STATES].copy_from_slice(x);
     v[STATES..STATES + INPUTS].copy_from_slice(w);
     if trig {
@@ -181,7 +181,6 @@ fn slot_values(x: &[f64; STATES], w: &[f64; INPUTS], trig: bool) -> Table {
             (v[j], v[j + 1]) = (a.sin(), a.cos());
         }
     }
-    v
 }
 
 fn to_rows<F: OrderedField>(m: &rotorproof_matrix::Matrix<F>) -> Vec<Vec<f64>> {
