@@ -346,6 +346,24 @@ mod tests {
     }
 
     #[test]
+    fn a_tape_holds_at_most_sixteen_functions() {
+        let x = RatFunc::var("x");
+        let slots = ["x".to_string()];
+        let rs: Vec<RatFunc> = (1..=16).map(|k| RatFunc::from(k) * &x).collect();
+        let t = Tape::new(&rs, &slots, "f").unwrap();
+        let mut out = [0.0; 16];
+        t.eval(&[0.5], &mut out);
+        assert!(
+            out.iter()
+                .enumerate()
+                .all(|(k, v)| *v == (k + 1) as f64 * 0.5)
+        );
+        let more: Vec<RatFunc> = (1..=17).map(RatFunc::from).collect();
+        let e = Tape::new(&more, &slots, "f").unwrap_err();
+        assert!(e.to_string().contains("17 functions"), "{e}");
+    }
+
+    #[test]
     fn unknown_variable_is_an_error() {
         let r = RatFunc::var("m");
         let e = Compiled::new(&r, &["x".to_string()], "f[0]").unwrap_err();
