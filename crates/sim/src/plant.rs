@@ -2,7 +2,7 @@
 //! with the airframe's numbers, compiled to f64, driven through the airframe's
 //! effectiveness matrix C_a (w = C_a·u, u the rotor thrusts).
 
-use crate::eval::Compiled;
+use crate::eval::{TABLE, Table, Tape};
 use rotorproof_airframe::Airframe;
 use rotorproof_design::{airframe_drag, airframe_params};
 use rotorproof_dynamics::{Model, Param};
@@ -13,6 +13,8 @@ use rotorproof_json::PathError;
 pub const STATES: usize = 12;
 pub const INPUTS: usize = 4;
 const TRIG: [&str; 6] = ["S_phi", "C_phi", "S_theta", "C_theta", "S_psi", "C_psi"];
+/// The evaluator's slot table: states, inputs, trigonometric variables.
+const SLOTS: usize = STATES + INPUTS + TRIG.len();
 /// Index of φ in x_p; θ and ψ follow.
 const ATTITUDE: usize = 6;
 
@@ -40,8 +42,11 @@ impl Default for PlantOverrides {
 /// ẋ_p = f(x_p, w) compiled, with the rotor-level actuation of the airframe.
 #[derive(Clone, Debug)]
 pub struct Plant {
-    f: Vec<Compiled>,
-    h: Vec<Compiled>,
+    f: Tape,
+    h: Tape,
+    /// Whether h mentions an angle's sine or cosine (the model's output map does
+    /// not: then `output` skips the six calls).
+    h_trig: bool,
     /// C_a in f64, 4 rows (F_z, T_x, T_y, T_z) × n rotors.
     pub ca: Vec<Vec<f64>>,
     /// A right inverse of C_a (n × 4): the airframe's distributor or the
@@ -67,12 +72,12 @@ impl Plant {
             .with_params(&params)
             .map_err(|e| model_err(&e))?;
         let slots = slot_names(&model);
-        let compile = |rs: &[rotorproof_multipoly::RatFunc], name: &str| {
-            rs.iter()
-                .enumerate()
-                .map(|(i, r)| Compiled::new(r, &slots, &format!("{name}[{i}]")))
-                .collect::<Result<Vec<_>, _>>()
-        };
+        if slots.len() != SLOTS || SLOTS >= TABLE {
+            return Err(model_err(&format!(
+                "{} variables, the simulator expects {SLOTS}",
+                slots.len()
+            )));
+        }
         let ca = scaled_c_m(a, &o.cm_scale).effectiveness();
         let cd = rotorproof_failures::distributor(a).ok_or_else(|| {
             PathError::new(
@@ -80,9 +85,21 @@ impl Plant {
                 "C_a has no right inverse: a wrench command cannot be distributed",
             )
         })?;
+        let (f, h) = (
+            Tape::new(model.f(), &slots, "f")?,
+            Tape::new(model.h(), &slots, "h")?,
+        );
+        if (f.len(), h.len()) != (STATES, INPUTS) {
+            return Err(model_err(&format!(
+                "{} state equations and {} outputs, the simulator expects {STATES} and {INPUTS}",
+                f.len(),
+                h.len()
+            )));
+        }
         Ok(Plant {
-            f: compile(model.f(), "f")?,
-            h: compile(model.h(), "h")?,
+            f,
+            h_trig: (STATES + INPUTS..SLOTS).any(|s| h.uses(s)),
+            h,
             ca: to_rows(&ca),
             cd: to_rows(&cd),
             ranges: a
@@ -121,21 +138,17 @@ impl Plant {
 
     /// f(x_p, w).
     pub fn derivative(&self, x: &[f64; STATES], w: &[f64; INPUTS]) -> [f64; STATES] {
-        let values = slot_values(x, w);
-        let mut dx = [0.0; STATES];
-        for (d, f) in dx.iter_mut().zip(&self.f) {
-            *d = f.eval(&values);
-        }
+        let (mut table, mut dx) = ([0.0; TABLE], [0.0; STATES]);
+        slot_values(&mut table, x, w, true);
+        self.f.eval_in(&mut table, &mut dx);
         dx
     }
 
     /// y = h(x_p) = (z_E, y_E, x_E, ψ).
     pub fn output(&self, x: &[f64; STATES]) -> [f64; INPUTS] {
-        let values = slot_values(x, &[0.0; INPUTS]);
-        let mut y = [0.0; INPUTS];
-        for (yi, h) in y.iter_mut().zip(&self.h) {
-            *yi = h.eval(&values);
-        }
+        let (mut table, mut y) = ([0.0; TABLE], [0.0; INPUTS]);
+        slot_values(&mut table, x, &[0.0; INPUTS], self.h_trig);
+        self.h.eval_in(&mut table, &mut y);
         y
     }
 }
@@ -156,14 +169,18 @@ fn slot_names(model: &Model) -> Vec<String> {
     s
 }
 
-fn slot_values(x: &[f64; STATES], w: &[f64; INPUTS]) -> Vec<f64> {
-    let mut v = Vec::with_capacity(STATES + INPUTS + TRIG.len());
-    v.extend_from_slice(x);
-    v.extend_from_slice(w);
-    for a in &x[ATTITUDE..ATTITUDE + 3] {
-        v.extend([a.sin(), a.cos()]);
+/// Writes the slot values at (x, w) into `v`; the trigonometric slots are
+/// left alone unless `trig` (for a function that does not mention them).
+#[inline(always)]
+fn slot_values(v: &mut Table, x: &[f64; STATES], w: &[f64; INPUTS], trig: bool) {
+    v[..STATES].copy_from_slice(x);
+    v[STATES..STATES + INPUTS].copy_from_slice(w);
+    if trig {
+        for (i, a) in x[ATTITUDE..ATTITUDE + 3].iter().enumerate() {
+            let j = STATES + INPUTS + 2 * i;
+            (v[j], v[j + 1]) = (a.sin(), a.cos());
+        }
     }
-    v
 }
 
 fn to_rows<F: OrderedField>(m: &rotorproof_matrix::Matrix<F>) -> Vec<Vec<f64>> {
