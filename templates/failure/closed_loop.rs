@@ -18,12 +18,14 @@ const ALLOC: [[f64; 4]; NR] = LAMBDAS[0];
 /// The linear plant of these tests has no thrust ranges: its laws do not allocate.
 const LINEAR: Gains = Gains {
     allocate: false,
+    shape: false,
     ..Gains::DEFAULT
 };
 
 /// The nominal law (8.8) for the linear plant: nothing adapts, nothing allocated.
 const FROZEN: Gains = Gains {
     allocate: false,
+    shape: false,
     ..Gains::ZERO
 };
 
@@ -547,6 +549,7 @@ fn step_equals_the_reference_law() {
             // This reference law is the unallocated one; rotorproof-codegen's reference
             // law, which allocates, is checked against the crate there.
             allocate: false,
+            shape: false,
         };
         let mut c = Controller::with_gains(gains);
         let mut reference = ReferenceLaw::new(gains);

@@ -26,6 +26,8 @@ pub struct DistributedDesign {
     /// Each rotor's thrust range from the model (`None`: no upper limit).
     pub f_min: Vec<Q>,
     pub f_max: Vec<Option<Q>>,
+    /// The reference channels' rate limits ([`crate::shaping`]).
+    pub rate_limit: Vec<Q23>,
 }
 
 impl DistributedDesign {
@@ -85,7 +87,7 @@ pub fn distributed_design(
             covered.push(v.pattern)
         }
     }
-    Ok(DistributedDesign {
+    let mut d = DistributedDesign {
         mrac,
         ca,
         cd,
@@ -93,7 +95,11 @@ pub fn distributed_design(
         uncovered,
         f_min: a.rotors.iter().map(|r| r.f_min.clone()).collect(),
         f_max: a.rotors.iter().map(|r| r.f_max.clone()).collect(),
-    })
+        rate_limit: Vec::new(),
+    };
+    d.rate_limit =
+        crate::shaping::rate_limits(&d.mrac, &d.cd, &d.trim_rotor(), &d.f_min, &d.f_max)?;
+    Ok(d)
 }
 
 fn q23_matrix(name: &str, doc: Vec<String>, m: &Matrix<Q23>) -> Constant {
@@ -171,6 +177,7 @@ pub fn distributed_constants(
     });
     c.push(patterns_constant(d, src));
     c.extend(range_constants(&d.f_min, &d.f_max, src));
+    c.push(crate::shaping::rate_limit_constant(&d.rate_limit, src));
     c
 }
 

@@ -28,6 +28,7 @@ mod metadata;
 mod reference;
 mod render;
 pub mod robust;
+pub mod shaping;
 
 pub use design::{MracDesign, mrac_design};
 pub use discrete::{Realization, lag_chain, zoh};

@@ -63,6 +63,8 @@ pub struct ReferenceGains {
     pub saturation_aware: bool,
     /// The priority allocation of a rotor crate's command ([`crate::allocate`]).
     pub allocate: bool,
+    /// The rate limit of a rotor crate's reference ([`crate::shaping`]).
+    pub shape: bool,
 }
 
 impl ReferenceGains {
@@ -78,6 +80,7 @@ impl ReferenceGains {
             projection: false,
             saturation_aware: false,
             allocate: false,
+            shape: false,
         }
     }
 
@@ -90,14 +93,16 @@ impl ReferenceGains {
             projection: r.radius > 0.0,
             saturation_aware: aware,
             allocate: true,
+            shape: true,
             ..ReferenceGains::uniform(gamma)
         }
     }
 
-    /// `Gains::ZERO`: nothing adapts; the command allocated.
+    /// `Gains::ZERO`: nothing adapts; the reference shaped, the command allocated.
     pub fn zero() -> ReferenceGains {
         ReferenceGains {
             allocate: true,
+            shape: true,
             ..ReferenceGains::uniform(0.0)
         }
     }
@@ -146,6 +151,9 @@ pub struct MracReference {
     s: DMatrix<f64>,
     radii: [f64; 3],
     ranges: Option<Ranges>,
+    /// The reference channels' rate limits (rotor crates) and the shaped reference.
+    rate_limit: Option<Vec<f64>>,
+    r_shaped: Vec<f64>,
     /// y_m of the last step (zero before the first), for the simulator's error.
     y_m: Vec<f64>,
 }
@@ -204,6 +212,8 @@ impl MracReference {
             s,
             radii,
             ranges: None,
+            rate_limit: None,
+            r_shaped: vec![0.0; m],
             reference: filters(&bank(&d.shift, &d.row_degrees, k, t)),
             ebar: filters(&crate::render::ebar_bank(d, t)),
             h: filters(&bank(&d.shift, &[k], k, t)).remove(0),
@@ -246,6 +256,12 @@ impl MracReference {
                     Some(cd),
                     gains,
                     o.robust.radius,
+                );
+                law.rate_limit = Some(
+                    d.rate_limit
+                        .iter()
+                        .map(crate::literal::nearest_f64)
+                        .collect(),
                 );
                 law.ranges = Some(Ranges {
                     trim: d
@@ -318,6 +334,7 @@ impl MracReference {
     /// One sample of (7.48)–(7.58), explicit Euler for the laws.
     pub fn step(&mut self, x: &[f64], r: &[f64]) -> ReferenceStep {
         let m = self.ds.len();
+        let r = self.shaped(r);
         let r: Vec<f64> = r.iter().zip(&self.r_scale).map(|(v, k)| v * k).collect();
         let r = &r[..];
         let omega = self.regressor(x, r);
@@ -362,6 +379,19 @@ impl MracReference {
             command,
             u: u.as_slice().to_vec(),
         }
+    }
+
+    /// The reference after command shaping: each channel moves toward r by at most
+    /// RATE_LIMIT·T per step (r itself unless shaping a rotor crate's reference).
+    fn shaped(&mut self, r: &[f64]) -> Vec<f64> {
+        let Some(limit) = self.rate_limit.as_ref().filter(|_| self.gains.shape) else {
+            return r.to_vec();
+        };
+        for ((s, r), rho) in self.r_shaped.iter_mut().zip(r).zip(limit) {
+            let most = rho * self.t;
+            *s += (r - *s).max(-most).min(most);
+        }
+        self.r_shaped.clone()
     }
 
     /// The rotor command: v = C_d·u_c, or with the allocation on, v when trim + v is

@@ -958,6 +958,7 @@ struct Readme<'a> {
     model: &'a str,
     condition: &'a str,
     hash: &'a str,
+    rotors: bool,
 }
 
 fn description(s: Scheme) -> &'static str {
@@ -1052,7 +1053,7 @@ pub(crate) fn render_scheme(
     let err = template_error;
     let files = vec![
         ("Cargo.toml", CargoToml { banner: hashline, gamma: float(o.gamma), robust: robust_table(&o.robust), pole: o.shift.to_string(), compensator: o.compensator, scheme: o.scheme.name(), description: description(o.scheme), basis, crate_name: o.crate_name, model: o.model_path, model_hash: hash, condition: o.condition, sample_time: &float(o.sample_time) }.render().map_err(err)?),
-        ("README.md", Readme { banner: hashline, what: if lib_rs.rotors { "The MRAC of Ch. 9 behind the control distributor C_d, with the failure-signal basis in the regressor," } else { "The state-feedback output-tracking MRAC of Ch. 6–7" }, crate_name: o.crate_name, model: o.model_path, condition: o.condition, hash }.render().map_err(err)?),
+        ("README.md", Readme { banner: hashline, what: if lib_rs.rotors { "The MRAC of Ch. 9 behind the control distributor C_d, with the failure-signal basis in the regressor," } else { "The state-feedback output-tracking MRAC of Ch. 6–7" }, crate_name: o.crate_name, model: o.model_path, condition: o.condition, hash, rotors: lib_rs.rotors }.render().map_err(err)?),
         ("src/constants.rs", c.constants_rs.clone()),
         ("src/lib.rs", LibRs { banner: rs, ..lib_rs }.render().map_err(err)?),
         ("tests/closed_loop.rs", ClosedLoopRs { banner: rs, lib, rotors: lib_rs.rotors, compensator: lib_rs.compensator, modified: o.robust.dead_zone > 0.0 || o.robust.sigma > 0.0 || o.robust.radius > 0.0 }.render().map_err(err)?),

@@ -40,14 +40,14 @@ fn all_close<'a>(
 type Run = ((f64, f64, f64), Vec<(Vec<f64>, Vec<f64>)>);
 
 /// The robust modifications: dead zone, σ, projection, saturation-aware error, and the
-/// priority allocation.
-fn modifications() -> impl Strategy<Value = (f64, f64, bool, bool, bool)> {
+/// priority allocation and command shaping.
+fn modifications() -> impl Strategy<Value = (f64, f64, bool, bool, (bool, bool))> {
     (
         prop_oneof![Just(0.0), 0.0..0.01f64],
         prop_oneof![Just(0.0), 0.0..2.0f64],
         any::<bool>(),
         any::<bool>(),
-        any::<bool>(),
+        (any::<bool>(), any::<bool>()),
     )
 }
 
@@ -66,11 +66,11 @@ macro_rules! agrees_with_reference {
         proptest! {
             #![proptest_config(ProptestConfig::with_cases(24))]
             #[test]
-            fn $test(((gt, gl, gp), steps) in runs($krate::constants::N, $krate::constants::M), (dz, sigma, projection, freeze, allocate) in modifications()) {
+            fn $test(((gt, gl, gp), steps) in runs($krate::constants::N, $krate::constants::M), (dz, sigma, projection, freeze, (allocate, shape)) in modifications()) {
                 use $krate::constants::{M, N};
-                let gains = $krate::Gains { theta: gt, l: gl, psi: gp, dead_zone: dz, sigma, projection, saturation_aware: freeze, allocate };
+                let gains = $krate::Gains { theta: gt, l: gl, psi: gp, dead_zone: dz, sigma, projection, saturation_aware: freeze, allocate, shape };
                 let mut c = $krate::Controller::with_gains(gains);
-                let mut r = reference($name, ReferenceGains { theta: gt, l: gl, psi: gp, dead_zone: dz, sigma, projection, saturation_aware: freeze, allocate });
+                let mut r = reference($name, ReferenceGains { theta: gt, l: gl, psi: gp, dead_zone: dz, sigma, projection, saturation_aware: freeze, allocate, shape });
                 for (k, (x, y)) in steps.iter().enumerate() {
                     let (x, y): ([f64; N], [f64; M]) = (x.clone().try_into().unwrap(), y.clone().try_into().unwrap());
                     let got = c.step(&x, &y);
@@ -130,11 +130,11 @@ mod failure {
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(24))]
         #[test]
-        fn hexa_failure_agrees(((gl, gc, gu), steps) in runs(hexa_nnppnp_failure::constants::N, hexa_nnppnp_failure::constants::M), allocate in any::<bool>()) {
+        fn hexa_failure_agrees(((gl, gc, gu), steps) in runs(hexa_nnppnp_failure::constants::N, hexa_nnppnp_failure::constants::M), (allocate, shape) in (any::<bool>(), any::<bool>())) {
             use hexa_nnppnp_failure::constants::{M, N};
             let (gl, gc, gu) = (gl * 4.0, gc * 4.0, gu * 40.0);
-            let mut c = hexa_nnppnp_failure::Controller::with_gains(hexa_nnppnp_failure::Gains { lambda: gl, chi: gc, upsilon: gu, allocate });
-            let mut r = reference(FailureGains { lambda: gl, chi: gc, upsilon: gu, allocate });
+            let mut c = hexa_nnppnp_failure::Controller::with_gains(hexa_nnppnp_failure::Gains { lambda: gl, chi: gc, upsilon: gu, allocate, shape });
+            let mut r = reference(FailureGains { lambda: gl, chi: gc, upsilon: gu, allocate, shape });
             for (k, (x, y)) in steps.iter().enumerate() {
                 let (x, y): ([f64; N], [f64; M]) = (x.clone().try_into().unwrap(), y.clone().try_into().unwrap());
                 let got = c.step(&x, &y);

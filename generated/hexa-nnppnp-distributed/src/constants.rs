@@ -449,3 +449,13 @@ pub const F_MIN: [f64; 6] = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
 /// Source: models/flight/hexa-nnppnp-tw25.json (fnv1a64 08326e2d94ad8c1a), condition "hover", the model's rotors.
 #[rustfmt::skip]
 pub const F_MAX: [f64; 6] = [8.166666666666666, 8.166666666666666, 8.166666666666666, 8.166666666666666, 8.166666666666666, 8.166666666666666];
+
+/// Command shaping: the largest rate (output units per second: m/s for z_E, y_E, x_E, rad/s for
+/// psi) at which each reference channel moves; the controller follows r at most this fast.
+/// Derived exactly (crates/codegen/src/shaping.rs) from the intact airframe at the design trim:
+/// rho_i = lambda |K_p,ii| m_i / a^(k_i - 1), m_i = 1/4 min_j h_j / |D_ji| (h_j the thrust headroom
+/// min(f_max - t_j, t_j - f_min) of rotor j, D the distributor), so |y_m^(k_i)| <= a^(k_i - 1) rho_i
+/// and the wrench K_p^-1 y_m^(k) the reference asks for stays within a quarter of each axis' margin.
+/// Source: models/flight/hexa-nnppnp-tw25.json (fnv1a64 08326e2d94ad8c1a), condition "hover", eqs. (6.11)-(6.12), the model's thrust ranges.
+#[rustfmt::skip]
+pub const RATE_LIMIT: [f64; 4] = [0.30625, 1.7507291666666667, 2.1659656192567054, 0.09924768518518519];

@@ -39,6 +39,13 @@
 //! scaled only when no thrust attains them; the command is v itself whenever it fits.
 //! The law's h\[v\] in ξ (8.43) filters the command returned, the one the rotors get:
 //! the plant is driven by it, so the error model (8.46) holds with it while v is cut.
+//!
+//! Command shaping (`Gains::shape`, on in `Gains::DEFAULT` and `Gains::ZERO`): the
+//! reference r reaches the law through a rate limiter, each channel moving toward the
+//! requested value by at most `RATE_LIMIT`·T per sample (from 0 at `new`/`reset`), so
+//! the wrench the reference model asks for, K_p⁻¹·y_m^(k), stays within a quarter of the
+//! intact airframe's margin at the trim (the constant's doc and
+//! crates/codegen/src/shaping.rs give the derivation). y_m, e and ω all use the shaped r.
 
 #![no_std]
 #![forbid(unsafe_code)]
@@ -50,7 +57,7 @@ use constants::{
     GAMMA_UPSILON, H_AD, H_BD, H_CD, H_DD, K, KP_INV, LAMBDAS, M, N, NF, NPAT, NR, P, PLANT_C, Q,
     R_SCALE, REF_AD, REF_BD, REF_CD, REF_DD, SAMPLE_TIME, THETA_STAR_T,
 };
-use constants::{F_MAX, F_MIN, TRIM_ROTOR};
+use constants::{F_MAX, F_MIN, RATE_LIMIT, TRIM_ROTOR};
 
 /// The allocation's directions: Λ_0, column k moves wrench axis k alone (C_a Λ_0 = I).
 const ALLOC_D: [[f64; M]; NR] = LAMBDAS[0];
@@ -66,22 +73,27 @@ pub struct Gains {
     pub upsilon: f64,
     /// The priority allocation into [F_MIN, F_MAX] (false: v as it is, the plant clips).
     pub allocate: bool,
+    /// The reference rate-limited to `RATE_LIMIT` (command shaping).
+    pub shape: bool,
 }
 
 impl Gains {
-    /// The generated defaults `GAMMA_LAMBDA`, `GAMMA_CHI`, `GAMMA_UPSILON`, allocated.
+    /// The generated defaults `GAMMA_LAMBDA`, `GAMMA_CHI`, `GAMMA_UPSILON`, shaped and allocated.
     pub const DEFAULT: Gains = Gains {
         lambda: GAMMA_LAMBDA,
         chi: GAMMA_CHI,
         upsilon: GAMMA_UPSILON,
         allocate: true,
+        shape: true,
     };
-    /// No adaptation: the nominal no-failure controller v = Λ_0 Θ*ᵀ ω (8.8), allocated.
+    /// No adaptation: the nominal no-failure controller v = Λ_0 Θ*ᵀ ω (8.8), shaped and
+    /// allocated.
     pub const ZERO: Gains = Gains {
         lambda: 0.0,
         chi: 0.0,
         upsilon: 0.0,
         allocate: true,
+        shape: true,
     };
 }
 
@@ -132,6 +144,8 @@ pub struct Controller {
     zeta_z: [[f64; K]; Q],
     hv_z: [[f64; K]; NR],
     signals: Signals,
+    /// The shaped reference of the last sample (command shaping).
+    r_shaped: [f64; M],
     u_last: [f64; NR],
     fault: bool,
     faults: u32,
@@ -169,6 +183,7 @@ impl Controller {
             zeta_z: [[0.0; K]; Q],
             hv_z: [[0.0; K]; NR],
             signals: Signals::ZERO,
+            r_shaped: [0.0; M],
             u_last: [0.0; NR],
             fault: false,
             faults: 0,
@@ -282,7 +297,7 @@ impl Controller {
     }
 
     fn advance(&mut self, x: &[f64; N], r: &[f64; M]) -> [f64; NR] {
-        let r = &scale_reference(r);
+        let r = &scale_reference(&self.shape(r));
         let omega = regressor(x, r);
         let theta = self.theta();
         let v = add(
@@ -324,6 +339,19 @@ impl Controller {
             m2,
         };
         v
+    }
+
+    /// Command shaping: each channel of the shaped reference moves toward r by at most
+    /// RATE_LIMIT·T (r itself when `Gains::shape` is off).
+    fn shape(&mut self, r: &[f64; M]) -> [f64; M] {
+        if !self.gains.shape {
+            return *r;
+        }
+        for ((s, r), rho) in self.r_shaped.iter_mut().zip(r).zip(&RATE_LIMIT) {
+            let most = rho * SAMPLE_TIME;
+            *s += (r - *s).max(-most).min(most);
+        }
+        self.r_shaped
     }
 
     /// Explicit Euler steps of (8.48)–(8.50).

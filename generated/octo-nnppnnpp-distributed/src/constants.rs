@@ -504,3 +504,13 @@ pub const F_MIN: [f64; 8] = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
 /// Source: models/flight/octo-nnppnnpp-tw26.json (fnv1a64 8a17ad5f40d1497d), condition "hover", the model's rotors.
 #[rustfmt::skip]
 pub const F_MAX: [f64; 8] = [6.37, 6.37, 6.37, 6.37, 6.37, 6.37, 6.37, 6.37];
+
+/// Command shaping: the largest rate (output units per second: m/s for z_E, y_E, x_E, rad/s for
+/// psi) at which each reference channel moves; the controller follows r at most this fast.
+/// Derived exactly (crates/codegen/src/shaping.rs) from the intact airframe at the design trim:
+/// rho_i = lambda |K_p,ii| m_i / a^(k_i - 1), m_i = 1/4 min_j h_j / |D_ji| (h_j the thrust headroom
+/// min(f_max - t_j, t_j - f_min) of rotor j, D the distributor), so |y_m^(k_i)| <= a^(k_i - 1) rho_i
+/// and the wrench K_p^-1 y_m^(k) the reference asks for stays within a quarter of each axis' margin.
+/// Source: models/flight/octo-nnppnnpp-tw26.json (fnv1a64 8a17ad5f40d1497d), condition "hover", eqs. (6.11)-(6.12), the model's thrust ranges.
+#[rustfmt::skip]
+pub const RATE_LIMIT: [f64; 4] = [0.30625, 1.87578125, 1.87578125, 0.1701388888888889];

@@ -50,6 +50,13 @@
 //! number of passes, no iteration). The saturation-aware error then reads the allocated
 //! thrusts as v_sat: the law sees the command the rotors deliver.
 //!
+//! Command shaping (`Gains::shape`, on in `Gains::DEFAULT` and `Gains::ZERO`): the
+//! reference r reaches the law through a rate limiter, each channel moving toward the
+//! requested value by at most `RATE_LIMIT`·T per sample (from 0 at `new`/`reset`), so
+//! the wrench the reference model asks for, K_p⁻¹·y_m^(k), stays within a quarter of the
+//! intact airframe's margin at the trim (the constant's doc and
+//! crates/codegen/src/shaping.rs give the derivation). y_m, e and ω all use the shaped r.
+//!
 //! The arguments for Θᵀ use the design's S; under a failure S* differs and the margins
 //! M₀, R must cover √κ(S*S⁻¹)·‖Θ* − Θ₀‖_S (stated, not checked at run time).
 //!
@@ -70,7 +77,7 @@ use constants::{
     RADII, REF_AD, REF_BD, REF_CD, REF_DD, S_LDS, SAMPLE_TIME, SATURATION_AWARE, SIGMA, THETA_L0,
     THETA_T0,
 };
-use constants::{CA, CD, F_MAX, F_MIN, NR, TRIM_ROTOR};
+use constants::{CA, CD, F_MAX, F_MIN, NR, RATE_LIMIT, TRIM_ROTOR};
 
 /// The allocation's directions: column k of C_d moves wrench axis k alone (C_a·C_d = I).
 const ALLOC_D: [[f64; M]; NR] = CD;
@@ -96,6 +103,9 @@ pub struct Gains {
     /// Rotor crates: the priority allocation into [F_MIN, F_MAX] (false: the command is
     /// C_d·u_c as it is and the plant clips); no effect on a wrench crate.
     pub allocate: bool,
+    /// Rotor crates: the reference rate-limited to `RATE_LIMIT` (command shaping); no
+    /// effect on a wrench crate.
+    pub shape: bool,
 }
 
 impl Gains {
@@ -109,23 +119,27 @@ impl Gains {
         projection: RADII[0] > 0.0,
         saturation_aware: SATURATION_AWARE,
         allocate: true,
+        shape: true,
     };
     /// The dissertation's gradient law (7.55)–(7.57) with the generated gains, unmodified,
-    /// and its command unallocated.
+    /// its reference unshaped and its command unallocated.
     pub const UNMODIFIED: Gains = Gains {
         dead_zone: 0.0,
         sigma: 0.0,
         projection: false,
         saturation_aware: false,
         allocate: false,
+        shape: false,
         ..Gains::DEFAULT
     };
-    /// No adaptation: the nominal controller (6.12) with Θ(0), its command allocated.
+    /// No adaptation: the nominal controller (6.12) with Θ(0), its reference shaped and
+    /// its command allocated.
     pub const ZERO: Gains = Gains {
         theta: 0.0,
         l: 0.0,
         psi: 0.0,
         allocate: true,
+        shape: true,
         ..Gains::UNMODIFIED
     };
 }
@@ -178,6 +192,8 @@ pub struct Controller {
     /// The compensator's state x_c (empty without W_c).
     comp_z: [f64; NC],
     signals: Signals,
+    /// The shaped reference of the last sample (command shaping).
+    r_shaped: [f64; M],
     u_last: [f64; OUT],
     fault: bool,
     faults: u32,
@@ -208,6 +224,7 @@ impl Controller {
             basis: [[0.0, 1.0]; NF],
             comp_z: [0.0; NC],
             signals: Signals::ZERO,
+            r_shaped: [0.0; M],
             u_last: [0.0; OUT],
             fault: false,
             faults: 0,
@@ -277,7 +294,7 @@ impl Controller {
     }
 
     fn advance(&mut self, x: &[f64; N], r: &[f64; M]) -> [f64; OUT] {
-        let r = &scale_reference(r);
+        let r = &scale_reference(&self.shape(r));
         let omega = regressor(x, &self.comp_z, r, &self.basis);
         self.basis = rotate(&self.basis);
         let y = mat_vec(&PLANT_C, x);
@@ -319,6 +336,18 @@ impl Controller {
             m2,
         };
         out
+    }
+    /// Command shaping: each channel of the shaped reference moves toward r by at most
+    /// RATE_LIMIT·T (r itself when `Gains::shape` is off).
+    fn shape(&mut self, r: &[f64; M]) -> [f64; M] {
+        if !self.gains.shape {
+            return *r;
+        }
+        for ((s, r), rho) in self.r_shaped.iter_mut().zip(r).zip(&RATE_LIMIT) {
+            let most = rho * SAMPLE_TIME;
+            *s += (r - *s).max(-most).min(most);
+        }
+        self.r_shaped
     }
 
     /// Explicit Euler steps of (7.55)–(7.57) with the dead zone and the σ leakage, then

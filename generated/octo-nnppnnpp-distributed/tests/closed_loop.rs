@@ -104,6 +104,53 @@ fn wrench_clipped(v: &[f64; OUT]) -> [f64; M] {
 /// The allocation's directions: the distributor.
 const ALLOC: [[f64; 4]; NR] = CD;
 
+/// How far the rotor thrusts TRIM_ROTOR + v leave [F_MIN, F_MAX] (N; 0 or less: never)
+/// on the linear plant without limits, over random reference steps of `amp` (m, rad)
+/// held 5 s.
+fn thrust_excursion(gains: Gains, seed: u64, seconds: f64, amp: f64) -> f64 {
+    let mut rng = Rng(seed);
+    let steps = (seconds / SAMPLE_TIME) as usize;
+    let hold = (5.0 / SAMPLE_TIME) as usize;
+    let mut c = Controller::with_gains(gains);
+    let mut x = [0.0; N];
+    let mut worst = f64::NEG_INFINITY;
+    for r in references(&mut rng, steps, hold) {
+        let v = c.step(&x, &r.map(|v| amp * v));
+        for j in 0..OUT {
+            let f = TRIM_ROTOR[j] + v[j];
+            worst = worst.max(F_MIN[j] - f).max(f - F_MAX[j]);
+        }
+        x = plant_step(&x, &wrench(&v, &[true; OUT], &[0.0; OUT]));
+    }
+    worst
+}
+
+/// Command shaping keeps what the reference asks for inside the thrust ranges: the
+/// frozen controller with its reference rate-limited to RATE_LIMIT never leaves
+/// [F_MIN, F_MAX] on reference steps of up to 1 (m, rad) in every channel, on the linear
+/// plant without limits and without the allocation; unshaped, the same steps leave them.
+#[test]
+fn shaped_reference_stays_within_the_thrust_ranges() {
+    let frozen = Gains {
+        allocate: false,
+        ..Gains::ZERO
+    };
+    for seed in 1..=3 {
+        let shaped = thrust_excursion(frozen, seed, 30.0, 1.0);
+        assert!(shaped <= 0.0, "seed {seed}: shaped, {shaped} N outside");
+        let raw = thrust_excursion(
+            Gains {
+                shape: false,
+                ..frozen
+            },
+            seed,
+            30.0,
+            1.0,
+        );
+        assert!(raw > 1.0, "seed {seed}: unshaped only {raw} N outside");
+    }
+}
+
 use octo_nnppnnpp_distributed::desaturate;
 
 /// TRIM_ROTOR + D·w with the allocation's directions D = `ALLOC`.
@@ -305,12 +352,14 @@ const TRACKING_BOUND: f64 = 5.0 * SHIFT * SAMPLE_TIME;
 const LINEAR: Gains = Gains {
     saturation_aware: false,
     allocate: false,
+    shape: false,
     ..Gains::DEFAULT
 };
 
 /// The nominal law (6.12) for the linear plant: nothing adapts, nothing allocated.
 const FROZEN: Gains = Gains {
     allocate: false,
+    shape: false,
     ..Gains::ZERO
 };
 

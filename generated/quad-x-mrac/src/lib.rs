@@ -81,6 +81,9 @@ pub struct Gains {
     /// Rotor crates: the priority allocation into [F_MIN, F_MAX] (false: the command is
     /// C_d·u_c as it is and the plant clips); no effect on a wrench crate.
     pub allocate: bool,
+    /// Rotor crates: the reference rate-limited to `RATE_LIMIT` (command shaping); no
+    /// effect on a wrench crate.
+    pub shape: bool,
 }
 
 impl Gains {
@@ -94,23 +97,27 @@ impl Gains {
         projection: RADII[0] > 0.0,
         saturation_aware: SATURATION_AWARE,
         allocate: true,
+        shape: true,
     };
     /// The dissertation's gradient law (7.55)–(7.57) with the generated gains, unmodified,
-    /// and its command unallocated.
+    /// its reference unshaped and its command unallocated.
     pub const UNMODIFIED: Gains = Gains {
         dead_zone: 0.0,
         sigma: 0.0,
         projection: false,
         saturation_aware: false,
         allocate: false,
+        shape: false,
         ..Gains::DEFAULT
     };
-    /// No adaptation: the nominal controller (6.12) with Θ(0), its command allocated.
+    /// No adaptation: the nominal controller (6.12) with Θ(0), its reference shaped and
+    /// its command allocated.
     pub const ZERO: Gains = Gains {
         theta: 0.0,
         l: 0.0,
         psi: 0.0,
         allocate: true,
+        shape: true,
         ..Gains::UNMODIFIED
     };
 }
@@ -163,6 +170,8 @@ pub struct Controller {
     /// The compensator's state x_c (empty without W_c).
     comp_z: [f64; NC],
     signals: Signals,
+    /// The shaped reference of the last sample (command shaping).
+    r_shaped: [f64; M],
     u_last: [f64; OUT],
     fault: bool,
     faults: u32,
@@ -193,6 +202,7 @@ impl Controller {
             basis: [[0.0, 1.0]; NF],
             comp_z: [0.0; NC],
             signals: Signals::ZERO,
+            r_shaped: [0.0; M],
             u_last: [0.0; OUT],
             fault: false,
             faults: 0,
@@ -262,7 +272,7 @@ impl Controller {
     }
 
     fn advance(&mut self, x: &[f64; N], r: &[f64; M]) -> [f64; OUT] {
-        let r = &scale_reference(r);
+        let r = &scale_reference(&self.shape(r));
         let omega = regressor(x, &self.comp_z, r, &self.basis);
         self.basis = rotate(&self.basis);
         let y = mat_vec(&PLANT_C, x);
@@ -304,6 +314,11 @@ impl Controller {
             m2,
         };
         out
+    }
+    /// A wrench crate does not shape its reference.
+    fn shape(&mut self, r: &[f64; M]) -> [f64; M] {
+        self.r_shaped = *r;
+        *r
     }
 
     /// Explicit Euler steps of (7.55)–(7.57) with the dead zone and the σ leakage, then

@@ -227,12 +227,14 @@ const TRACKING_BOUND: f64 = 5.0 * SHIFT * SAMPLE_TIME;
 const LINEAR: Gains = Gains {
     saturation_aware: false,
     allocate: false,
+    shape: false,
     ..Gains::DEFAULT
 };
 
 /// The nominal law (6.12) for the linear plant: nothing adapts, nothing allocated.
 const FROZEN: Gains = Gains {
     allocate: false,
+    shape: false,
     ..Gains::ZERO
 };
 

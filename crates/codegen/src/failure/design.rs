@@ -26,6 +26,8 @@ pub struct FailureDesign {
     /// Each rotor's thrust range from the model (`None`: no upper limit).
     pub f_min: Vec<Q>,
     pub f_max: Vec<Option<Q>>,
+    /// The reference channels' rate limits ([`crate::shaping`]), with Λ_0 as distributor.
+    pub rate_limit: Vec<Q23>,
 }
 
 impl FailureDesign {
@@ -146,12 +148,16 @@ pub fn failure_design(a: &Airframe, o: &Options<'_>) -> Result<FailureDesign, Co
         }
         lambdas.push(l);
     }
-    Ok(FailureDesign {
+    let mut d = FailureDesign {
         mrac,
         ca,
         patterns: wanted,
         lambdas,
         f_min: a.rotors.iter().map(|r| r.f_min.clone()).collect(),
         f_max: a.rotors.iter().map(|r| r.f_max.clone()).collect(),
-    })
+        rate_limit: Vec::new(),
+    };
+    d.rate_limit =
+        crate::shaping::rate_limits(&d.mrac, &d.lambdas[0], &d.trim_rotor(), &d.f_min, &d.f_max)?;
+    Ok(d)
 }

@@ -157,6 +157,7 @@ pub fn failure_constants(
         exact: trim.iter().map(Q23::to_q).collect(),
     });
     c.extend(crate::distributed::range_constants(&d.f_min, &d.f_max, src));
+    c.push(crate::shaping::rate_limit_constant(&d.rate_limit, src));
     c.extend(plant_constants(m, src, t));
     c.push(Constant {
         name: "CA".into(),
@@ -289,6 +290,7 @@ pub const DEFAULT_GAINS: FailureGains = FailureGains {
     chi: GAMMA_CHI,
     upsilon: GAMMA_UPSILON,
     allocate: true,
+    shape: true,
 };
 
 const GAMMA_LAMBDA: f64 = 100.0;

@@ -19,6 +19,8 @@ pub struct FailureGains {
     pub upsilon: f64,
     /// The priority allocation of the command ([`crate::allocate`]).
     pub allocate: bool,
+    /// The rate limit of the reference ([`crate::shaping`]).
+    pub shape: bool,
 }
 
 fn dense23(m: &Matrix<Q23>) -> DMatrix<f64> {
@@ -43,6 +45,9 @@ pub struct FailureReference {
     trim: Vec<f64>,
     lo: Vec<f64>,
     hi: Vec<f64>,
+    /// The reference channels' rate limits and the shaped reference.
+    rate_limit: Vec<f64>,
+    r_shaped: Vec<f64>,
     chi: DVector<f64>,
     lambda: DVector<f64>,
     upsilon: DMatrix<f64>,
@@ -87,6 +92,8 @@ impl FailureReference {
                 .iter()
                 .map(|f| f.as_ref().map_or(f64::MAX, rotorproof_field::Q::to_f64))
                 .collect(),
+            rate_limit: d.rate_limit.iter().map(nearest_f64).collect(),
+            r_shaped: vec![0.0; mo],
             chi,
             lambda: DVector::from_element(nr, 1.0),
             upsilon: DMatrix::zeros(nr, q),
@@ -155,6 +162,7 @@ impl FailureReference {
 
     /// One sample of (8.31)–(8.51), explicit Euler for the laws; the rotor commands v.
     pub fn step(&mut self, x: &[f64], r: &[f64]) -> Vec<f64> {
+        let r = self.shaped(r);
         let r: Vec<f64> = r.iter().zip(&self.r_scale).map(|(v, k)| v * k).collect();
         let omega = DVector::from_iterator(x.len() + r.len(), x.iter().chain(&r).copied());
         let time = self.steps as f64 * self.t;
@@ -190,6 +198,19 @@ impl FailureReference {
         let m2 = 1.0 + xi.norm_squared() + eta.norm_squared() + zeta.norm_squared();
         self.adapt(&eps, &eta, &zeta, &xi, m2);
         v.as_slice().to_vec()
+    }
+
+    /// The reference after command shaping: each channel moves toward r by at most
+    /// RATE_LIMIT·T per step (r itself with shaping off).
+    fn shaped(&mut self, r: &[f64]) -> Vec<f64> {
+        if !self.gains.shape {
+            return r.to_vec();
+        }
+        for ((s, r), rho) in self.r_shaped.iter_mut().zip(r).zip(&self.rate_limit) {
+            let most = rho * self.t;
+            *s += (r - *s).max(-most).min(most);
+        }
+        self.r_shaped.clone()
     }
 
     /// The allocated command: v when trim + v is inside the ranges, else w = C_a v
