@@ -781,7 +781,9 @@ fn clipped_tracking(gains: Gains, seed: u64, seconds: f64, amp: f64) -> Option<f
 /// error, so it does not adapt on it); the unmodified law at gain 1000 winds up: measured,
 /// it doubles the frozen error for some seed, and at 10000 diverges for every seed (hexa
 /// NNPPNP at T/W 5/2; the balanced rows all adapt at the slowest row's rate, so below
-/// gain 100 neither law winds up here).
+/// gain 100 neither law winds up here). The robust and frozen loops allocate (the error
+/// reads the allocated thrusts) but do not shape the reference: shaped, these steps
+/// would hardly saturate.
 #[test]
 fn saturation_aware_law_does_not_wind_up() {
     let high = |g: Gains| Gains {
@@ -790,11 +792,12 @@ fn saturation_aware_law_does_not_wind_up() {
         psi: 1000.0,
         ..g
     };
+    let unshaped = |g: Gains| Gains { shape: false, ..g };
     let mut wound_up = false;
     for seed in 1..=3 {
-        let frozen =
-            clipped_tracking(Gains::ZERO, seed, 30.0, 0.3).expect("the frozen loop stays bounded");
-        let robust = clipped_tracking(high(Gains::DEFAULT), seed, 30.0, 0.3);
+        let frozen = clipped_tracking(unshaped(Gains::ZERO), seed, 30.0, 0.3)
+            .expect("the frozen loop stays bounded");
+        let robust = clipped_tracking(high(unshaped(Gains::DEFAULT)), seed, 30.0, 0.3);
         assert!(
             robust.is_some_and(|e| e <= 1.5 * frozen + TRACKING_BOUND),
             "seed {seed}: robust {robust:?} vs frozen {frozen}"
