@@ -21,27 +21,6 @@ fn tmp(name: &str) -> PathBuf {
     dir.join(name)
 }
 
-/// A command line's words; double quotes group words (the README's `--name "…"`).
-fn words(line: &str) -> Vec<String> {
-    let mut out = Vec::new();
-    let mut cur = String::new();
-    let mut quoted = false;
-    for c in line.chars() {
-        match c {
-            '"' => quoted = !quoted,
-            ' ' if !quoted => {
-                if !cur.is_empty() {
-                    out.push(std::mem::take(&mut cur));
-                }
-            }
-            c => cur.push(c),
-        }
-    }
-    if !cur.is_empty() {
-        out.push(cur);
-    }
-    out
-}
 
 /// The `rotorproof import ardupilot …` lines of models/real/ardupilot/README.md.
 fn shipped_commands() -> Vec<Vec<String>> {
@@ -49,7 +28,7 @@ fn shipped_commands() -> Vec<Vec<String>> {
     readme
         .lines()
         .filter(|l| l.starts_with("rotorproof import ardupilot"))
-        .map(|l| words(l).into_iter().skip(1).collect())
+        .map(|l| common::words(l).into_iter().skip(1).collect())
         .collect()
 }
 

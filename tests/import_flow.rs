@@ -21,27 +21,6 @@ fn temp(name: &str) -> PathBuf {
     d
 }
 
-/// A command line's words; double quotes group words (the README's `--name "…"`).
-fn words(line: &str) -> Vec<String> {
-    let mut out = Vec::new();
-    let mut cur = String::new();
-    let mut quoted = false;
-    for c in line.chars() {
-        match c {
-            '"' => quoted = !quoted,
-            ' ' if !quoted => {
-                if !cur.is_empty() {
-                    out.push(std::mem::take(&mut cur));
-                }
-            }
-            c => cur.push(c),
-        }
-    }
-    if !cur.is_empty() {
-        out.push(cur);
-    }
-    out
-}
 
 /// The one `rotorproof import px4 …` line of models/flight/README.md, without `rotorproof`.
 fn import_line() -> Vec<String> {
@@ -49,7 +28,7 @@ fn import_line() -> Vec<String> {
     let lines: Vec<Vec<String>> = readme
         .lines()
         .filter(|l| l.starts_with("rotorproof import px4 "))
-        .map(|l| words(l).into_iter().skip(1).collect())
+        .map(|l| common::words(l).into_iter().skip(1).collect())
         .collect();
     assert_eq!(lines.len(), 1, "{lines:?}");
     lines.into_iter().next().unwrap()

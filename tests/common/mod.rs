@@ -66,3 +66,25 @@ pub fn compensable_sets(report: &serde_json::Value) -> Vec<Vec<usize>> {
         })
         .collect()
 }
+
+/// A command line's words; double quotes group words (the README's `--name "…"`).
+pub fn words(line: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut cur = String::new();
+    let mut quoted = false;
+    for c in line.chars() {
+        match c {
+            '"' => quoted = !quoted,
+            ' ' if !quoted => {
+                if !cur.is_empty() {
+                    out.push(std::mem::take(&mut cur));
+                }
+            }
+            c => cur.push(c),
+        }
+    }
+    if !cur.is_empty() {
+        out.push(cur);
+    }
+    out
+}
