@@ -131,7 +131,6 @@ pub enum Parsed {
     name = "rotorproof",
     version,
     propagate_version = true,
-    arg_required_else_help = true,
     help_expected = true,
     after_help = "Exit codes: 0 verified (proved, valid, written, accepted); 1 a stated \
                   expectation, a proof or an acceptance failed; 2 bad input or usage.\n\
@@ -142,11 +141,11 @@ struct Cli {
     /// No notes or progress on stderr (results on stdout and errors still print)
     #[arg(short, long, global = true, display_order = 900)]
     quiet: bool,
-    /// Worker threads for the parallel loops (failure patterns, facets, spin classes);
-    /// results do not depend on it [default: one per core]
-    #[arg(short, long, global = true, value_name = "N", display_order = 901,
-          value_parser = clap::value_parser!(u16).range(1..=1024))]
-    jobs: Option<u16>,
+    /// Worker threads for the parallel loops (failure patterns, facets, spin classes), 1 to
+    /// 256; results do not depend on it [default: one per core]
+    #[arg(short, long, global = true, value_name = "N", display_order = 901, value_parser = jobs,
+          allow_hyphen_values = true)]
+    jobs: Option<usize>,
     #[command(subcommand)]
     command: Sub,
 }
@@ -614,8 +613,8 @@ struct CampaignCli {
     #[arg(long, value_name = "CRATE", value_parser = text)]
     controller: String,
     /// Number of runs, 1 to 100000
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=100_000))]
-    runs: u32,
+    #[arg(long, value_name = "N", value_parser = runs, allow_hyphen_values = true)]
+    runs: usize,
     /// The campaign seed, a whole number in [0, 2^64)
     #[arg(long, value_name = "S", value_parser = seed, allow_hyphen_values = true)]
     seed: u64,
@@ -673,6 +672,29 @@ fn unit_fraction(s: &str) -> Result<Q, String> {
     } else {
         Ok(q)
     }
+}
+
+/// A count within `1..=max`, decimal: "expected a whole number of {what} in 1..=max".
+fn count(s: &str, what: &str, max: usize) -> Result<usize, String> {
+    let wanted = || format!("expected a whole number of {what} in 1..={max}");
+    if s.trim().is_empty() {
+        return Err(format!("{}, got nothing", wanted()));
+    }
+    match s.trim().parse::<u128>() {
+        Ok(n) if (1..=max as u128).contains(&n) => Ok(n as usize),
+        Ok(n) => Err(format!("{}, got {n}", wanted())),
+        Err(_) => Err(format!("{}, got {}", wanted(), quote(s))),
+    }
+}
+
+/// `--jobs`: worker threads.
+fn jobs(s: &str) -> Result<usize, String> {
+    count(s, "threads", rotorproof_engine::MAX_JOBS)
+}
+
+/// `--runs`: campaign runs.
+fn runs(s: &str) -> Result<usize, String> {
+    count(s, "runs", rotorproof_engine::MAX_RUNS)
 }
 
 /// A campaign seed: a whole number in [0, 2^64), decimal.
@@ -917,7 +939,7 @@ fn into_command(sub: Sub) -> Result<Command, Shell> {
             }),
             model: c.model,
             controller: c.controller,
-            runs: c.runs as usize,
+            runs: c.runs,
             seed: c.seed,
             horizon: c.horizon,
         }),
@@ -949,19 +971,27 @@ fn into_command(sub: Sub) -> Result<Command, Shell> {
     })
 }
 
+/// What a run without arguments prints: the usage and where the commands are described.
+const USAGE: &str =
+    "Usage: rotorproof [OPTIONS] <COMMAND> (see 'rotorproof --help' for the commands)";
+
 /// The whole command line, program name first (`std::env::args_os()`).
 ///
 /// Help (`-h`, `--help`, `help [COMMAND]`), `--version` and `completions SHELL` print to
-/// stdout and give [`Parsed::Printed`]`(0)`; no argument at all prints the usage on stderr
-/// and gives `Printed(2)`.
+/// stdout and give [`Parsed::Printed`]`(0)`; no argument at all prints the one-line usage on
+/// stderr and gives `Printed(2)`.
 pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Parsed, UsageError> {
     let args: Vec<OsString> = args.into_iter().collect();
+    if args.len() <= 1 {
+        eprintln!("{USAGE}");
+        return Ok(Parsed::Printed(2));
+    }
     match Cli::try_parse_from(&args) {
         Ok(cli) => match into_command(cli.command) {
             Ok(command) => Ok(Parsed::Run(
                 Globals {
                     quiet: cli.quiet,
-                    jobs: cli.jobs.map(usize::from),
+                    jobs: cli.jobs,
                 },
                 command,
             )),

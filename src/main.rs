@@ -41,7 +41,10 @@ fn main() -> ExitCode {
             cli::set_globals(globals);
             match engine::in_pool(globals.jobs, || run(cmd)) {
                 Ok(exit) => exit as u8,
-                Err(e) => bad(&e) as u8,
+                Err(e) => {
+                    eprintln!("error: --jobs: {}", e.problem);
+                    Exit::BadInput as u8
+                }
             }
         }
     };

@@ -242,7 +242,7 @@ fn check(req: &CampaignRequest) -> Result<(), EngineError> {
 
 fn setup(req: &CampaignRequest) -> Result<Setup, EngineError> {
     check(req)?;
-    let text = std::fs::read_to_string(&req.model).map_err(|e| EngineError::read(&req.model, e))?;
+    let text = crate::input::read_text(&req.model, crate::input::Format::Model)?;
     let airframe = rotorproof_airframe::parse_model(&text)
         .map_err(|e| input(format!("{}: {e}", req.model.display())))?;
     let analysis = analyze(&airframe, default_max_failures(&airframe))

@@ -1,6 +1,7 @@
 //! `generate`: a controller crate from a model file, written under the
 //! request's `out` directory (the engine writes the files; the report lists them).
 
+use crate::input::{Format, read_text};
 use crate::{EngineError, Outcome, Progress};
 use rotorproof_codegen::robust::Law;
 use rotorproof_codegen::{Options, Scheme};
@@ -52,7 +53,7 @@ pub fn generate(
     progress: &dyn Progress,
 ) -> Result<GenerateReport, EngineError> {
     let args = req;
-    let text = std::fs::read_to_string(&args.model).map_err(|e| EngineError::io(&args.model, e))?;
+    let text = read_text(&args.model, Format::Model)?;
     let name = crate_name(&args.out)?;
     let model_path = banner_path(&args.model);
     let mut o = Options::new(&model_path, &text, args.scheme, &name);
@@ -133,10 +134,14 @@ fn prepare_out(out: &Path) -> Result<(), EngineError> {
     if entries.next().is_none() {
         return Ok(());
     }
-    let cargo = std::fs::read_to_string(out.join("Cargo.toml")).unwrap_or_default();
-    if !(opens_with_banner(&out.join("Cargo.toml"))
-        && cargo.contains("[package.metadata.rotorproof]"))
-    {
+    let manifest = out.join("Cargo.toml");
+    // A regular file only: opening a FIFO would block.
+    let cargo = manifest
+        .is_file()
+        .then(|| read_text(&manifest, Format::Manifest).ok())
+        .flatten()
+        .unwrap_or_default();
+    if !(opens_with_banner(&manifest) && cargo.contains("[package.metadata.rotorproof]")) {
         return Err(EngineError::Input(format!(
             "--out: {} is not empty and is not a previous output of generate (no [package.metadata.rotorproof] in its Cargo.toml); give a new or empty directory",
             shown()

@@ -1,21 +1,56 @@
 //! The engine's worker threads: every parallel loop below (patterns, facets,
 //! symmetry classes) runs on the pool a request is run in.
 
-use crate::EngineError;
+/// The most worker threads a pool may have: more only costs memory and
+/// scheduling on any machine this runs on (docs/limits.md).
+pub const MAX_JOBS: usize = 256;
 
-/// Runs `f` on a pool of `jobs` threads (`None`: one per core, or
-/// RAYON_NUM_THREADS). Results do not depend on the count: parallel loops
+/// Each worker's stack (std's default for spawned threads): the request itself
+/// runs on a worker, and no reader recurses deeper than its input limits allow.
+pub const WORKER_STACK_BYTES: usize = 2 << 20;
+
+/// Address space asked for per thread beyond its stack (guard pages, the
+/// signal stack, rayon's deque), and once for the work itself.
+const PER_THREAD_SLACK: usize = 256 << 10;
+const WORK_SLACK: usize = 64 << 20;
+
+/// Why a pool does not start: a thread count out of range, or the system
+/// refusing the threads. `problem` does not name the field (the caller does).
+#[derive(Debug, thiserror::Error)]
+#[error("jobs: {problem}")]
+pub struct PoolError {
+    pub problem: String,
+}
+
+/// Runs `f` on a pool of `jobs` threads (`None`: one per core, at most
+/// [`MAX_JOBS`]). Results do not depend on the count: parallel loops
 /// collect in their sequential order.
-pub fn in_pool<T: Send>(
-    jobs: Option<usize>,
-    f: impl FnOnce() -> T + Send,
-) -> Result<T, EngineError> {
-    if jobs == Some(0) {
-        return Err(EngineError::Input("--jobs: must be at least 1".into()));
+pub fn in_pool<T: Send>(jobs: Option<usize>, f: impl FnOnce() -> T + Send) -> Result<T, PoolError> {
+    let fail = |problem: String| PoolError { problem };
+    if let Some(n) = jobs.filter(|n| !(1..=MAX_JOBS).contains(n)) {
+        return Err(fail(format!("must lie in 1..={MAX_JOBS} (got {n})")));
     }
+    let cores = || std::thread::available_parallelism().map_or(1, usize::from);
+    let threads = jobs.unwrap_or_else(|| cores().min(MAX_JOBS));
+    reserve_stacks(threads).map_err(fail)?;
     let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(jobs.unwrap_or(0))
+        .num_threads(threads)
+        .stack_size(WORKER_STACK_BYTES)
         .build()
-        .map_err(|e| EngineError::Input(format!("--jobs: cannot start the threads: {e}")))?;
+        .map_err(|e| fail(format!("cannot start {threads} worker threads: {e}")))?;
     Ok(pool.install(f))
+}
+
+/// Asks for (and gives back) the address space the threads will take, so that
+/// a refusal (`ulimit -v`) is this error rather than an abort inside a thread
+/// that could not get its signal stack.
+fn reserve_stacks(threads: usize) -> Result<(), String> {
+    let bytes = threads * (WORKER_STACK_BYTES + PER_THREAD_SLACK) + WORK_SLACK;
+    let mut probe: Vec<u8> = Vec::new();
+    probe.try_reserve_exact(bytes).map_err(|_| {
+        format!(
+            "{threads} worker threads need {} MiB of address space, which the system refuses",
+            bytes >> 20
+        )
+    })
 }

@@ -52,6 +52,7 @@ mod campaign;
 mod error;
 mod generate;
 pub mod import;
+mod input;
 mod jobs;
 mod lock_in_place;
 mod progress;
@@ -72,7 +73,11 @@ pub use campaign::{
 };
 pub use error::EngineError;
 pub use generate::{GenerateReport, GenerateRequest, generate};
-pub use jobs::in_pool;
+pub use input::{
+    CERTIFICATE_MAX_BYTES, LUA_SCRIPT_MAX_BYTES, MANIFEST_MAX_BYTES, MODEL_MAX_BYTES,
+    PX4_MAX_BYTES, SCENARIO_MAX_BYTES,
+};
+pub use jobs::{MAX_JOBS, PoolError, WORKER_STACK_BYTES, in_pool};
 pub use lock_in_place::{EndDoc, LockBoxDoc, LockInPlaceDoc, LockRotorDoc};
 pub use progress::{NoProgress, Progress};
 pub use prove::{

@@ -3,6 +3,7 @@
 //! the prover over every family, the certificate, `verify`'s proof of a
 //! stated pattern, and re-checking a certificate (bound to a model on request).
 
+use crate::input::{Format, read_text};
 use crate::verify::{load, load_file};
 use crate::{EngineError, Outcome, Progress, Source};
 use rotorproof_airframe::{Airframe, DegreeRange};
@@ -416,7 +417,7 @@ pub struct CheckCertReport {
 
 /// One line and bad input for an unreadable certificate.
 fn read_json(path: &Path) -> Result<serde_json::Value, EngineError> {
-    let text = std::fs::read_to_string(path).map_err(|e| EngineError::read(path, e))?;
+    let text = read_text(path, Format::Certificate)?;
     rotorproof_json::parse(&text, &rotorproof_json::Limits::CERTIFICATE)
         .map_err(|e| EngineError::Input(format!("{}: {e}", path.display())))
 }

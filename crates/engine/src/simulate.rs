@@ -9,6 +9,7 @@
 mod registry;
 pub(crate) mod source;
 
+use crate::input::Format;
 use crate::progress::Fraction;
 use crate::{EngineError, Outcome, Progress};
 use rotorproof_sim::{
@@ -147,14 +148,14 @@ impl RunMetrics {
     }
 }
 
-fn read(path: &Path) -> Result<String, EngineError> {
-    std::fs::read_to_string(path).map_err(|e| EngineError::io(path, e))
+fn read(path: &Path, format: Format) -> Result<String, EngineError> {
+    crate::input::read_text(path, format)
 }
 
 fn load(req: &SimulateRequest) -> Result<(rotorproof_airframe::Airframe, Scenario), EngineError> {
-    let airframe = rotorproof_airframe::parse_model(&read(&req.model)?)
+    let airframe = rotorproof_airframe::parse_model(&read(&req.model, Format::Model)?)
         .map_err(|e| EngineError::Input(format!("{}: {e}", req.model.display())))?;
-    let mut scenario = Scenario::parse(&read(&req.scenario)?)
+    let mut scenario = Scenario::parse(&read(&req.scenario, Format::Scenario)?)
         .map_err(|e| EngineError::Input(format!("{}: {e}", req.scenario.display())))?;
     if let Some(t) = req.horizon {
         scenario

@@ -7,6 +7,7 @@
 //! is byte-identical to the one the binary used to assemble with `json!`
 //! (whose maps were sorted), so consumers diffing outputs see no change.
 
+use crate::input::{Format, read_text};
 use crate::{EngineError, KfConvention, Outcome, Progress, Source};
 use rayon::prelude::*;
 use rotorproof_airframe::{Airframe, builtin, parse_model};
@@ -468,7 +469,7 @@ pub fn load(source: &Source) -> Result<(Airframe, String), EngineError> {
             .map_err(EngineError::input),
         Source::File(path) => {
             let shown = path.display().to_string();
-            let text = std::fs::read_to_string(path).map_err(|e| EngineError::read(path, e))?;
+            let text = read_text(path, Format::Model)?;
             parse_model(&text)
                 .map(|a| (a, shown.clone()))
                 .map_err(|e| EngineError::Input(format!("{shown}: {e}")))

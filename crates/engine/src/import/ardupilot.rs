@@ -175,21 +175,6 @@ fn dedup_q(v: &[Q]) -> Vec<String> {
     out
 }
 
-fn read_limited(path: &std::path::Path) -> Result<String, EngineError> {
-    let meta = std::fs::metadata(path).map_err(|e| EngineError::read(path, e))?;
-    if meta.len() > lua::MAX_SCRIPT_BYTES as u64 {
-        return Err(EngineError::Input(format!(
-            "{}: {} bytes; the limit is {} bytes",
-            path.display(),
-            meta.len(),
-            lua::MAX_SCRIPT_BYTES
-        )));
-    }
-    let bytes = std::fs::read(path).map_err(|e| EngineError::read(path, e))?;
-    String::from_utf8(bytes)
-        .map_err(|_| EngineError::Input(format!("{}: not UTF-8 text", path.display())))
-}
-
 /// Runs `import ardupilot`.
 pub fn import_ardupilot(req: &ArdupilotImportRequest) -> Result<ImportReport, EngineError> {
     if let Some(a) = &req.arm_length {
@@ -271,7 +256,7 @@ pub fn import_ardupilot(req: &ArdupilotImportRequest) -> Result<ImportReport, En
         }
         ArdupilotSource::Script(path) => {
             let shown = path.display().to_string();
-            let text = read_limited(path)?;
+            let text = crate::input::read_text(path, crate::input::Format::LuaScript)?;
             let script =
                 lua::read_script(&text).map_err(|e| EngineError::Input(format!("{shown}: {e}")))?;
             let scale: Q23 = match (&req.arm_length, &script.scale) {

@@ -9,8 +9,7 @@ use rotorproof_airframe::{
     parse_model,
 };
 use rotorproof_field::{Field, OrderedField, Q, Q23, quote};
-use rotorproof_px4::{DEFAULT_CT, MAX_FILE_BYTES, Px4Rotor, Rotation};
-use std::io::Read;
+use rotorproof_px4::{DEFAULT_CT, Px4Rotor, Rotation};
 use std::path::{Path, PathBuf};
 
 use super::{DEFAULT_DRAG, DEFAULT_G, DEFAULT_INERTIA, DEFAULT_MASS, MAX_NAME_CHARS};
@@ -66,21 +65,7 @@ fn read_input(input: &Px4Input) -> Result<(String, Vec<u8>), EngineError> {
                 || path.display().to_string(),
                 |n| n.to_string_lossy().into_owned(),
             );
-            let file = std::fs::File::open(path).map_err(|e| EngineError::read(path, e))?;
-            let len = file
-                .metadata()
-                .map_err(|e| EngineError::read(path, e))?
-                .len();
-            if len > MAX_FILE_BYTES as u64 {
-                return Err(EngineError::Input(format!(
-                    "{name}: {len} bytes: a PX4 file is at most {MAX_FILE_BYTES} bytes (1 MiB)"
-                )));
-            }
-            // One byte more than the limit, so the reader can say the file is too large.
-            let mut bytes = Vec::new();
-            file.take(MAX_FILE_BYTES as u64 + 1)
-                .read_to_end(&mut bytes)
-                .map_err(|e| EngineError::read(path, e))?;
+            let bytes = crate::input::read_bytes(path, crate::input::Format::Px4)?;
             Ok((name, bytes))
         }
     }

@@ -105,7 +105,7 @@ impl ControllerSource {
         let shown = quote(&found.origin);
         let recorded =
             Recorded::parse(&found.manifest).map_err(|e| bad(format!("{shown}: {e}")))?;
-        let text = std::fs::read_to_string(model).map_err(|e| EngineError::read(model, e))?;
+        let text = crate::input::read_text(model, crate::input::Format::Model)?;
         check_model(&recorded, &text, model, &shown).map_err(bad)?;
         if found.linked && !force_reference {
             return Ok(ControllerSource {

@@ -1,0 +1,135 @@
+//! Reading the files a request names. Every reader stops at its format's limit
+//! while it reads (`Read::take(limit + 1)`), so a device (`/dev/zero`), a FIFO or
+//! an endless stream costs at most the limit in memory and time, and text is
+//! checked for UTF-8 as it arrives, so binary input is refused after its first
+//! chunk. docs/limits.md lists these limits with the others.
+
+use crate::EngineError;
+use std::io::{ErrorKind, Read};
+use std::path::Path;
+
+/// A model file (JSON): the strict reader's input limit.
+pub const MODEL_MAX_BYTES: usize = rotorproof_json::Limits::INPUT.max_bytes;
+/// A scenario file (JSON).
+pub const SCENARIO_MAX_BYTES: usize = rotorproof_json::Limits::INPUT.max_bytes;
+/// A certificate (JSON): the octocopter ones are about 1 MB.
+pub const CERTIFICATE_MAX_BYTES: usize = rotorproof_json::Limits::CERTIFICATE.max_bytes;
+/// A PX4 airframe script or QGroundControl `.params` file.
+pub const PX4_MAX_BYTES: usize = rotorproof_px4::MAX_FILE_BYTES;
+/// An ArduPilot FRAME_CLASS 15 Lua script.
+pub const LUA_SCRIPT_MAX_BYTES: usize = rotorproof_ardupilot::lua::MAX_SCRIPT_BYTES;
+/// The Cargo.toml of a previous `generate` output (a generated one is about 1 kB).
+pub const MANIFEST_MAX_BYTES: usize = 1 << 16;
+
+/// The formats read from files, each with its size limit.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Format {
+    Model,
+    Scenario,
+    Certificate,
+    Px4,
+    LuaScript,
+    Manifest,
+}
+
+impl Format {
+    fn max_bytes(self) -> usize {
+        match self {
+            Format::Model => MODEL_MAX_BYTES,
+            Format::Scenario => SCENARIO_MAX_BYTES,
+            Format::Certificate => CERTIFICATE_MAX_BYTES,
+            Format::Px4 => PX4_MAX_BYTES,
+            Format::LuaScript => LUA_SCRIPT_MAX_BYTES,
+            Format::Manifest => MANIFEST_MAX_BYTES,
+        }
+    }
+
+    fn name(self) -> &'static str {
+        match self {
+            Format::Model => "a model file",
+            Format::Scenario => "a scenario",
+            Format::Certificate => "a certificate",
+            Format::Px4 => "a PX4 file",
+            Format::LuaScript => "an ArduPilot script",
+            Format::Manifest => "a generated Cargo.toml",
+        }
+    }
+
+    fn too_large(self, path: &Path) -> EngineError {
+        let max = self.max_bytes();
+        EngineError::Input(format!(
+            "{}: exceeds {max} bytes, the limit of {} ({})",
+            path.display(),
+            self.name(),
+            binary_size(max)
+        ))
+    }
+}
+
+/// "4 MiB", "64 KiB".
+fn binary_size(bytes: usize) -> String {
+    match bytes {
+        b if b >= 1 << 20 => format!("{} MiB", b >> 20),
+        b => format!("{} KiB", b >> 10),
+    }
+}
+
+/// Reads at most the format's limit of bytes (an error beyond it).
+pub(crate) fn read_bytes(path: &Path, format: Format) -> Result<Vec<u8>, EngineError> {
+    let mut bytes = Vec::new();
+    read_chunks(path, format, |_| Ok(()), &mut bytes)?;
+    Ok(bytes)
+}
+
+/// Reads UTF-8 text within the format's limit; invalid UTF-8 is refused as soon as
+/// it is read.
+pub(crate) fn read_text(path: &Path, format: Format) -> Result<String, EngineError> {
+    let mut bytes = Vec::new();
+    let mut valid = 0;
+    let not_utf8 = || EngineError::Input(format!("{}: not UTF-8 text", path.display()));
+    read_chunks(
+        path,
+        format,
+        |buf| {
+            // A code point split across two reads is checked with the next one.
+            match std::str::from_utf8(&buf[valid..]) {
+                Ok(_) => valid = buf.len(),
+                Err(e) if e.error_len().is_none() => valid += e.valid_up_to(),
+                Err(_) => return Err(not_utf8()),
+            }
+            Ok(())
+        },
+        &mut bytes,
+    )?;
+    String::from_utf8(bytes).map_err(|_| not_utf8())
+}
+
+/// Reads `path` chunk by chunk into `out`, calling `check` on what is read so far
+/// after each chunk, and stops one byte past the limit.
+fn read_chunks(
+    path: &Path,
+    format: Format,
+    mut check: impl FnMut(&[u8]) -> Result<(), EngineError>,
+    out: &mut Vec<u8>,
+) -> Result<(), EngineError> {
+    let max = format.max_bytes();
+    let file = std::fs::File::open(path).map_err(|e| EngineError::read(path, e))?;
+    // A regular file's length sizes the buffer once; a stream grows it.
+    let hint = file.metadata().map_or(0, |m| m.len());
+    out.reserve(usize::try_from(hint).unwrap_or(max).min(max + 1));
+    let mut reader = file.take(max as u64 + 1);
+    let mut chunk = vec![0u8; 64 << 10];
+    loop {
+        let n = match reader.read(&mut chunk) {
+            Ok(0) => return Ok(()),
+            Ok(n) => n,
+            Err(e) if e.kind() == ErrorKind::Interrupted => continue,
+            Err(e) => return Err(EngineError::read(path, e)),
+        };
+        out.extend_from_slice(&chunk[..n]);
+        if out.len() > max {
+            return Err(format.too_large(path));
+        }
+        check(out)?;
+    }
+}
