@@ -13,6 +13,10 @@ pub const WORKER_STACK_BYTES: usize = 2 << 20;
 /// signal stack, rayon's deque), and once for the work itself.
 const PER_THREAD_SLACK: usize = 256 << 10;
 const WORK_SLACK: usize = 64 << 20;
+/// glibc's malloc reserves this much address space for each arena it adds, one per
+/// thread that allocates while the others hold theirs, up to 8 per core.
+const ARENA_BYTES: usize = 64 << 20;
+const ARENAS_PER_CORE: usize = 8;
 
 /// Why a pool does not start: a thread count out of range, or the system
 /// refusing the threads. `problem` does not name the field (the caller does).
@@ -32,7 +36,8 @@ pub fn in_pool<T: Send>(jobs: Option<usize>, f: impl FnOnce() -> T + Send) -> Re
     }
     let cores = || std::thread::available_parallelism().map_or(1, usize::from);
     let threads = jobs.unwrap_or_else(|| cores().min(MAX_JOBS));
-    reserve_stacks(threads).map_err(fail)?;
+    let arenas = threads.min(ARENAS_PER_CORE * cores());
+    reserve(threads, arenas).map_err(fail)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .stack_size(WORKER_STACK_BYTES)
@@ -43,9 +48,10 @@ pub fn in_pool<T: Send>(jobs: Option<usize>, f: impl FnOnce() -> T + Send) -> Re
 
 /// Asks for (and gives back) the address space the threads will take, so that
 /// a refusal (`ulimit -v`) is this error rather than an abort inside a thread
-/// that could not get its signal stack.
-fn reserve_stacks(threads: usize) -> Result<(), String> {
-    let bytes = threads * (WORKER_STACK_BYTES + PER_THREAD_SLACK) + WORK_SLACK;
+/// that could not get its signal stack or its first allocation.
+fn reserve(threads: usize, arenas: usize) -> Result<(), String> {
+    let bytes =
+        threads * (WORKER_STACK_BYTES + PER_THREAD_SLACK) + arenas * ARENA_BYTES + WORK_SLACK;
     let mut probe: Vec<u8> = Vec::new();
     probe.try_reserve_exact(bytes).map_err(|_| {
         format!(
