@@ -249,7 +249,72 @@ fn version_and_help_exit_0_and_no_arguments_exit_2() {
     let none = common::rotorproof(&[]);
     assert_eq!(none.status.code(), Some(2));
     assert_eq!(common::stdout(&none), "");
-    assert!(common::stderr(&none).contains("Usage: rotorproof"));
+    // The usage in one line and where the commands are described, not the whole help.
+    let usage = common::stderr(&none);
+    assert_eq!(usage.lines().count(), 1, "{usage}");
+    assert!(usage.trim_end().chars().count() <= 100, "{usage}");
+    assert!(usage.starts_with("Usage: rotorproof "), "{usage}");
+    assert!(usage.contains("'rotorproof --help'"), "{usage}");
+}
+
+/// `--jobs` and `--runs` say in words what they take, whatever is wrong with the value.
+#[test]
+fn count_options_name_the_flag_and_the_range() {
+    let threads = "--jobs: expected a whole number of threads in 1..=256, got";
+    let runs = "--runs: expected a whole number of runs in 1..=100000, got";
+    let campaign = [
+        "campaign",
+        "m.json",
+        "--controller",
+        "c",
+        "--seed",
+        "1",
+        "--runs",
+    ];
+    for (args, wanted) in [
+        (
+            vec!["-j", "0", "verify", "quad", "X"],
+            format!("{threads} 0"),
+        ),
+        (
+            vec!["-j", "257", "verify", "quad", "X"],
+            format!("{threads} 257"),
+        ),
+        (
+            vec!["verify", "quad", "X", "--jobs", "1000"],
+            format!("{threads} 1000"),
+        ),
+        (
+            vec!["--jobs", "", "verify", "quad", "X"],
+            format!("{threads} nothing"),
+        ),
+        (
+            vec!["-j", "-2", "verify", "quad", "X"],
+            format!("{threads} '-2'"),
+        ),
+        (
+            vec!["-j", "two", "verify", "quad", "X"],
+            format!("{threads} 'two'"),
+        ),
+        (
+            vec!["-j", "99999999999999999999", "verify", "quad", "X"],
+            format!("{threads} 99999999999999999999"),
+        ),
+        ([&campaign[..], &["0"]].concat(), format!("{runs} 0")),
+        ([&campaign[..], &[""]].concat(), format!("{runs} nothing")),
+        ([&campaign[..], &["-5"]].concat(), format!("{runs} '-5'")),
+        (
+            [&campaign[..], &["99999999999999999999"]].concat(),
+            format!("{runs} 99999999999999999999"),
+        ),
+    ] {
+        let out = common::rotorproof(&args);
+        let err = common::stderr(&out);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(&wanted), "{args:?}: {err}");
+        assert!(!err.contains("integer"), "{args:?}: {err}");
+    }
 }
 
 #[test]

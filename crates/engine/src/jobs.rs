@@ -34,10 +34,8 @@ pub fn in_pool<T: Send>(jobs: Option<usize>, f: impl FnOnce() -> T + Send) -> Re
     if let Some(n) = jobs.filter(|n| !(1..=MAX_JOBS).contains(n)) {
         return Err(fail(format!("must lie in 1..={MAX_JOBS} (got {n})")));
     }
-    let cores = || std::thread::available_parallelism().map_or(1, usize::from);
     let threads = jobs.unwrap_or_else(|| cores().min(MAX_JOBS));
-    let arenas = threads.min(ARENAS_PER_CORE * cores());
-    reserve(threads, arenas).map_err(fail)?;
+    reserve(threads).map_err(fail)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .stack_size(WORKER_STACK_BYTES)
@@ -46,17 +44,41 @@ pub fn in_pool<T: Send>(jobs: Option<usize>, f: impl FnOnce() -> T + Send) -> Re
     Ok(pool.install(f))
 }
 
-/// Asks for (and gives back) the address space the threads will take, so that
-/// a refusal (`ulimit -v`) is this error rather than an abort inside a thread
-/// that could not get its signal stack or its first allocation.
-fn reserve(threads: usize, arenas: usize) -> Result<(), String> {
-    let bytes =
-        threads * (WORKER_STACK_BYTES + PER_THREAD_SLACK) + arenas * ARENA_BYTES + WORK_SLACK;
-    let mut probe: Vec<u8> = Vec::new();
-    probe.try_reserve_exact(bytes).map_err(|_| {
-        format!(
-            "{threads} worker threads need {} MiB of address space, which the system refuses",
-            bytes >> 20
-        )
-    })
+fn cores() -> usize {
+    std::thread::available_parallelism().map_or(1, usize::from)
+}
+
+/// The pieces of address space a pool of `threads` takes: a stack each, a malloc
+/// arena for each (at most [`ARENAS_PER_CORE`] per core), and the work's slack.
+fn pool_pieces(threads: usize) -> impl Iterator<Item = usize> {
+    let arenas = threads.min(ARENAS_PER_CORE * cores());
+    let stack = WORKER_STACK_BYTES + PER_THREAD_SLACK;
+    std::iter::repeat_n(stack, threads)
+        .chain(std::iter::repeat_n(ARENA_BYTES, arenas))
+        .chain(std::iter::once(WORK_SLACK))
+}
+
+/// The address space [`in_pool`] asks for before it starts `threads` workers
+/// (what a `ulimit -v` must leave free).
+pub fn pool_address_space(threads: usize) -> usize {
+    pool_pieces(threads).sum()
+}
+
+/// Asks for (and gives back) the address space the threads will take, piece by
+/// piece as they will, so that a refusal (`ulimit -v`) is this error rather than
+/// an abort inside a thread that could not get its signal stack or its first
+/// allocation.
+fn reserve(threads: usize) -> Result<(), String> {
+    let mut held: Vec<Vec<u8>> = Vec::new();
+    for bytes in pool_pieces(threads) {
+        let mut piece = Vec::new();
+        piece.try_reserve_exact(bytes).map_err(|_| {
+            format!(
+                "{threads} worker threads need {} MiB of address space, which the system refuses",
+                pool_address_space(threads) >> 20
+            )
+        })?;
+        held.push(piece);
+    }
+    Ok(())
 }
