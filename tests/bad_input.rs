@@ -269,13 +269,21 @@ fn endless_inputs_stop_at_the_documented_limit() {
     ))
     .unwrap();
     let table: Value = serde_json::from_str(&text).unwrap();
+    let limits_doc =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/limits.md")).unwrap();
     let dir = std::env::temp_dir().join(format!("rotorproof-endless-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let fifo_path = dir.join("endless-fifo");
     let (mut failures, mut slowest) = (Vec::new(), (0.0, String::new()));
     for (i, case) in table["cases"].as_array().unwrap().iter().enumerate() {
         let name = case["name"].as_str().unwrap();
-        let limit = limit_named(case["limit"].as_str().unwrap());
+        let limit_name = case["limit"].as_str().unwrap();
+        let limit = limit_named(limit_name);
+        let documented = format!("rotorproof_engine::{limit_name}");
+        assert!(
+            limits_doc.contains(&documented),
+            "docs/limits.md: {documented}"
+        );
         let exceeds = format!("exceeds {limit} bytes");
         let bytes = case["bytes"].as_bool().unwrap_or(false);
         for source in ["/dev/zero", "/dev/urandom", "fifo"] {
