@@ -133,3 +133,52 @@ fn read_chunks(
         check(out)?;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn file(name: &str, bytes: &[u8]) -> std::path::PathBuf {
+        let dir = std::env::temp_dir().join(format!("rotorproof-input-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join(name);
+        std::fs::write(&path, bytes).unwrap();
+        path
+    }
+
+    #[test]
+    fn a_code_point_split_between_reads_is_text() {
+        // 'é' is two bytes; the first chunk ends between them.
+        let text = format!("{}é{}", "a".repeat((64 << 10) - 1), "b".repeat(10));
+        let path = file("split.txt", text.as_bytes());
+        assert_eq!(read_text(&path, Format::Model).unwrap(), text);
+    }
+
+    #[test]
+    fn the_limit_is_inclusive_and_one_byte_more_is_refused() {
+        let at = file("at.toml", &vec![b'#'; MANIFEST_MAX_BYTES]);
+        assert_eq!(
+            read_bytes(&at, Format::Manifest).unwrap().len(),
+            MANIFEST_MAX_BYTES
+        );
+        let over = file("over.toml", &vec![b'#'; MANIFEST_MAX_BYTES + 1]);
+        let e = read_text(&over, Format::Manifest).unwrap_err().to_string();
+        assert!(
+            e.ends_with(": exceeds 65536 bytes, the limit of a generated Cargo.toml (64 KiB)"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn invalid_or_truncated_utf8_is_refused() {
+        for (name, bytes) in [
+            ("bad.txt", &b"ok \xff ok"[..]),
+            ("cut.txt", &b"ok \xc3"[..]),
+        ] {
+            let e = read_text(&file(name, bytes), Format::Model)
+                .unwrap_err()
+                .to_string();
+            assert!(e.ends_with(&format!("{name}: not UTF-8 text")), "{e}");
+        }
+    }
+}
