@@ -21,7 +21,6 @@ fn tmp(name: &str) -> PathBuf {
     dir.join(name)
 }
 
-
 /// The `rotorproof import ardupilot …` lines of models/real/ardupilot/README.md.
 fn shipped_commands() -> Vec<Vec<String>> {
     let readme = std::fs::read_to_string(root().join("models/real/ardupilot/README.md")).unwrap();

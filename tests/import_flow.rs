@@ -21,7 +21,6 @@ fn temp(name: &str) -> PathBuf {
     d
 }
 
-
 /// The one `rotorproof import px4 …` line of models/flight/README.md, without `rotorproof`.
 fn import_line() -> Vec<String> {
     let readme = std::fs::read_to_string(root().join("models/flight/README.md")).unwrap();
