@@ -8,7 +8,7 @@ use crate::simulate::plot::{self, PALETTE};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use rotorproof_campaign::{Bin, Distribution, Group, MarginBin, WorstReason};
-use rotorproof_engine::CampaignReport;
+use rotorproof_engine::{CampaignReport, ShardReport};
 use std::path::Path;
 
 /// Draws the histogram and, when there is one, the worst compensable run into `out`.
@@ -26,6 +26,20 @@ pub fn figures(out: &Path, r: &CampaignReport) -> Result<(), String> {
         plot::draw(&dir, &w.title, w.rotors, &w.adaptive, &w.baseline)?;
     }
     Ok(())
+}
+
+/// What a shard wrote, one line.
+pub fn shard_line(r: &ShardReport) -> String {
+    let s = &r.shard;
+    fit(&format!(
+        "campaign shard {} of {}: runs {} to {} of {}, wrote {} (merge: rotorproof campaign-merge)\n",
+        s.index,
+        s.count,
+        s.first,
+        s.end - 1,
+        r.runs,
+        r.file.display()
+    ))
 }
 
 /// At most this many unbounded runs per group are printed (campaign.json lists them all).

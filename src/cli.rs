@@ -59,7 +59,8 @@ pub fn globals() -> Globals {
 pub use crate::flightstack_px4::ImportPx4Args;
 pub use rotorproof_engine::{
     CampaignRequest as CampaignArgs, DegRange, GenerateRequest as GenerateArgs,
-    ProveRequest as ProveArgs, SimulateRequest as SimulateArgs, Source,
+    MergeRequest as CampaignMergeArgs, ProveRequest as ProveArgs,
+    ShardRequest as CampaignShardArgs, SimulateRequest as SimulateArgs, Source,
 };
 
 #[derive(Debug, Clone, PartialEq)]
@@ -95,6 +96,9 @@ pub enum Command {
     Generate(GenerateArgs),
     Simulate(SimulateArgs),
     Campaign(CampaignArgs),
+    /// `campaign --shard I/K`: one shard's runs into a shard file.
+    CampaignShard(CampaignShardArgs),
+    CampaignMerge(CampaignMergeArgs),
     Verify(VerifyArgs),
     Prove(ProveArgs),
     /// The certificate and the model to bind it to (`--model`).
@@ -177,6 +181,9 @@ enum Sub {
     /// Many randomised failure scenarios on the nonlinear plant, adaptive against the baseline:
     /// bounded and accepted fractions, error ratios, the worst runs with replay files
     Campaign(CampaignCli),
+    /// Put a campaign's shard files (campaign --shard I/K) together: campaign.json as one
+    /// machine writes it, the replays and the figures
+    CampaignMerge(CampaignMergeCli),
     /// Where the dissertation's matrices differ from the derivation
     Audit,
     /// Read a flight stack's airframe into a model file: px4 (airframe script or .params), ardupilot (frame table or FRAME_CLASS 15 script)
@@ -644,6 +651,27 @@ struct CampaignCli {
         default_value_t = rotorproof_engine::DEFAULT_DETECTION_DELAY
     )]
     detection_delay: f64,
+    /// Fly only shard I of K: the runs ⌊(I−1)·N/K⌋ to ⌊I·N/K⌋ − 1, written to
+    /// DIR/shard-I-of-K.json for campaign-merge (docs/campaigns-at-scale.md)
+    #[arg(long, value_name = "I/K", value_parser = shard)]
+    shard: Option<(usize, usize)>,
+}
+
+#[derive(Args, Debug)]
+#[command(
+    args_override_self = true,
+    after_help = "The shards must be those of one campaign (same model, controller, runs, seed, \
+                  horizon, detection delay and rotorproof version), each of 1..=K once. \
+                  campaign.json is byte for byte the one 'campaign' writes with the same --out; \
+                  the model is read from the path the shards record."
+)]
+struct CampaignMergeCli {
+    /// Shard files, or directories whose shard-I-of-K.json files are read
+    #[arg(value_name = "SHARD", value_parser = path, required = true)]
+    inputs: Vec<PathBuf>,
+    /// The directory for campaign.json, histogram.svg/png, worst/plot.svg/png and replay/
+    #[arg(long, value_name = "DIR", value_parser = path)]
+    out: PathBuf,
 }
 
 // ---------------------------------------------------------------------------------------
@@ -691,6 +719,22 @@ fn unit_fraction(s: &str) -> Result<Q, String> {
 fn seed(s: &str) -> Result<u64, String> {
     s.parse::<u64>()
         .map_err(|_| format!("expected a whole number in [0, 2^64), got {}", quote(s)))
+}
+
+/// A shard "I/K": shard I (from 1) of K.
+fn shard(s: &str) -> Result<(usize, usize), String> {
+    let bad = || format!("expected I/K with 1 <= I <= K (e.g. 2/8), got {}", quote(s));
+    let (i, k) = s.split_once('/').ok_or_else(bad)?;
+    let whole = |t: &str| {
+        t.bytes()
+            .all(|b| b.is_ascii_digit())
+            .then(|| t.parse::<usize>().ok())
+            .flatten()
+    };
+    match (whole(i), whole(k)) {
+        (Some(i), Some(k)) if 1 <= i && i <= k => Ok((i, k)),
+        _ => Err(bad()),
+    }
 }
 
 fn positive_real(s: &str) -> Result<f64, String> {
@@ -911,29 +955,36 @@ fn into_command(sub: Sub) -> Result<Command, Shell> {
             controller: s.controller,
             reference_law: s.reference_law,
         }),
-        Sub::Campaign(c) => Command::Campaign(CampaignArgs {
-            out: c.out.unwrap_or_else(|| {
-                // Only the name's plain characters: a controller is never a path here.
-                let name: String = c
-                    .controller
-                    .chars()
-                    .map(|ch| {
-                        if ch.is_ascii_alphanumeric() || ch == '-' || ch == '_' {
-                            ch
-                        } else {
-                            '_'
-                        }
-                    })
-                    .collect();
-                PathBuf::from(format!("target/campaign/{name}-seed-{}", c.seed))
-            }),
-            model: c.model,
-            controller: c.controller,
-            runs: c.runs as usize,
-            seed: c.seed,
-            horizon: c.horizon,
-            detection_delay: c.detection_delay,
+        Sub::CampaignMerge(m) => Command::CampaignMerge(CampaignMergeArgs {
+            inputs: m.inputs,
+            out: m.out,
         }),
+        Sub::Campaign(c) => campaign_command(
+            CampaignArgs {
+                out: c.out.unwrap_or_else(|| {
+                    // Only the name's plain characters: a controller is never a path here.
+                    let name: String = c
+                        .controller
+                        .chars()
+                        .map(|ch| {
+                            if ch.is_ascii_alphanumeric() || ch == '-' || ch == '_' {
+                                ch
+                            } else {
+                                '_'
+                            }
+                        })
+                        .collect();
+                    PathBuf::from(format!("target/campaign/{name}-seed-{}", c.seed))
+                }),
+                model: c.model,
+                controller: c.controller,
+                runs: c.runs as usize,
+                seed: c.seed,
+                horizon: c.horizon,
+                detection_delay: c.detection_delay,
+            },
+            c.shard,
+        ),
         Sub::Audit => Command::Audit,
         Sub::Import(ImportArgs {
             cmd: ImportCmd::Px4(i),
@@ -1028,6 +1079,18 @@ fn alternatives(values: &[String]) -> String {
     }
 }
 
+/// A whole campaign, or one shard of it.
+fn campaign_command(args: CampaignArgs, shard: Option<(usize, usize)>) -> Command {
+    match shard {
+        None => Command::Campaign(args),
+        Some((index, count)) => Command::CampaignShard(CampaignShardArgs {
+            campaign: args,
+            index,
+            count,
+        }),
+    }
+}
+
 /// What to give a subcommand whose positional arguments are missing.
 fn missing_hint(sub: &str) -> Option<&'static str> {
     Some(match sub {
@@ -1037,6 +1100,7 @@ fn missing_hint(sub: &str) -> Option<&'static str> {
         "generate" => "give a model file",
         "simulate" => "give a model file and a scenario file",
         "campaign" => "give a model file",
+        "campaign-merge" => "give the shard files or the directories that hold them",
         "completions" => "give a shell: bash, zsh, fish, elvish or powershell",
         "import" => {
             "give the flight stack and its file, e.g. 'import px4 FILE' or 'import ardupilot OCTA/X'"

@@ -127,14 +127,16 @@ fn run(cmd: cli::Command) -> Exit {
             }
             Err(e) => bad(&e),
         },
-        cli::Command::Campaign(args) => match engine::campaign(&args, &bar) {
+        cli::Command::Campaign(args) => {
+            campaign_done(&args.out, engine::campaign(&args, &bar), bar)
+        }
+        cli::Command::CampaignMerge(args) => {
+            campaign_done(&args.out, engine::campaign_merge(&args, &bar), bar)
+        }
+        cli::Command::CampaignShard(args) => match engine::campaign_shard(&args, &bar) {
             Ok(r) => {
                 drop(bar);
-                if let Err(e) = campaign::figures(&args.out, &r) {
-                    eprintln!("error: {e}");
-                    return Exit::BadInput;
-                }
-                print_out(&campaign::table(&r, &args.out));
+                print_out(&campaign::shard_line(&r));
                 r.outcome.into()
             }
             Err(e) => bad(&e),
@@ -213,6 +215,26 @@ fn run(cmd: cli::Command) -> Exit {
                 v.outcome.into()
             }
         },
+    }
+}
+
+/// A whole campaign flown or merged: its figures and its table.
+fn campaign_done(
+    out: &std::path::Path,
+    report: Result<engine::CampaignReport, EngineError>,
+    bar: progress::Bar,
+) -> Exit {
+    drop(bar);
+    match report {
+        Ok(r) => {
+            if let Err(e) = campaign::figures(out, &r) {
+                eprintln!("error: {e}");
+                return Exit::BadInput;
+            }
+            print_out(&campaign::table(&r, out));
+            r.outcome.into()
+        }
+        Err(e) => bad(&e),
     }
 }
 

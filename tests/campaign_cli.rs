@@ -361,3 +361,293 @@ fn a_rotor_locked_at_full_thrust_is_labelled_as_flown() {
         "{locked}"
     );
 }
+
+// ---------------------------------------------------------------------------------------
+// Shards: one campaign flown as 3 shards and merged is the one-machine campaign, byte for
+// byte. The outputs name --out and the model, so every run uses the model's absolute path
+// and the relative --out "out", each from its own working directory.
+
+const SHARDED_RUNS: &str = "12";
+
+fn model_abs() -> String {
+    format!("{}/{MODEL}", env!("CARGO_MANIFEST_DIR"))
+}
+
+/// rotorproof `args` run in `dir` (created).
+fn rotorproof_in(dir: &Path, args: &[&str]) -> std::process::Output {
+    std::fs::create_dir_all(dir).unwrap();
+    std::process::Command::new(env!("CARGO_BIN_EXE_rotorproof"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .expect("the rotorproof binary runs")
+}
+
+/// The small campaign's arguments, seed `seed`.
+fn sharded_campaign(seed: &str) -> Vec<String> {
+    [
+        "campaign",
+        &model_abs(),
+        "--controller",
+        CONTROLLER,
+        "--runs",
+        SHARDED_RUNS,
+        "--seed",
+        seed,
+        "--horizon",
+        "1",
+    ]
+    .map(str::to_string)
+    .to_vec()
+}
+
+struct Reference {
+    /// The working directory the one-machine campaign ran in (its output: `out/`).
+    dir: PathBuf,
+    code: Option<i32>,
+    stdout: String,
+}
+
+/// The campaign flown on one machine, once for every test here.
+fn reference() -> &'static Reference {
+    static R: std::sync::OnceLock<Reference> = std::sync::OnceLock::new();
+    R.get_or_init(|| {
+        let dir = tmp("shard-reference");
+        let _ = std::fs::remove_dir_all(&dir);
+        let mut args = sharded_campaign("5");
+        args.extend(["--out", "out"].map(String::from));
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let o = rotorproof_in(&dir, &args);
+        assert!(
+            o.status.code().is_some_and(|c| c <= 1),
+            "{}",
+            common::stderr(&o)
+        );
+        Reference {
+            dir,
+            code: o.status.code(),
+            stdout: common::stdout(&o),
+        }
+    })
+}
+
+/// Flies shard `i` of `k` of the campaign seeded `seed` into `shards`.
+fn fly_shard(seed: &str, i: usize, k: usize, shards: &Path) -> String {
+    let mut args = sharded_campaign(seed);
+    let spec = format!("{i}/{k}");
+    args.extend(["--shard", &spec, "--out", shards.to_str().unwrap()].map(String::from));
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let o = common::rotorproof(&args);
+    assert_eq!(o.status.code(), Some(0), "{}", common::stderr(&o));
+    assert_eq!(common::stderr(&o), "");
+    common::stdout(&o)
+}
+
+/// `campaign-merge SHARD… --out out` in `dir`.
+fn merge_in(dir: &Path, shards: &[&Path]) -> std::process::Output {
+    let mut args = vec!["campaign-merge"];
+    args.extend(shards.iter().map(|p| p.to_str().unwrap()));
+    args.extend(["--out", "out"]);
+    rotorproof_in(dir, &args)
+}
+
+/// The three shards of the reference campaign, flown once.
+fn shards() -> &'static PathBuf {
+    static S: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    S.get_or_init(|| {
+        let dir = tmp("shards");
+        let _ = std::fs::remove_dir_all(&dir);
+        for i in 1..=3 {
+            let line = fly_shard("5", i, 3, &dir);
+            assert!(line.contains(&format!("shard {i} of 3")), "{line}");
+        }
+        dir
+    })
+}
+
+#[test]
+fn three_shards_merge_to_the_one_machine_campaign_byte_for_byte() {
+    let r = reference();
+    let shards = shards();
+    let dir = tmp("merged");
+    let _ = std::fs::remove_dir_all(&dir);
+    let o = merge_in(&dir, &[shards]);
+    assert_eq!(common::stderr(&o), "");
+    assert_eq!(o.status.code(), r.code);
+    assert_eq!(common::stdout(&o), r.stdout, "the same table");
+    let (merged, single) = (files(&dir.join("out")), files(&r.dir.join("out")));
+    let names = |v: &[(String, Vec<u8>)]| v.iter().map(|f| f.0.clone()).collect::<Vec<_>>();
+    assert_eq!(names(&merged), names(&single));
+    assert!(names(&single).iter().any(|n| n.starts_with("replay/")));
+    for ((name, a), (_, b)) in merged.iter().zip(&single) {
+        assert!(a == b, "{name} differs between the merge and one machine");
+    }
+    // Each shard holds its contiguous block: 12 runs over 3 shards are 0–3, 4–7, 8–11.
+    for (i, first) in [(1, 0), (2, 4), (3, 8)] {
+        let text = std::fs::read_to_string(shards.join(format!("shard-{i}-of-3.json"))).unwrap();
+        let doc: Value = serde_json::from_str(&text).unwrap();
+        assert_eq!(doc["shard"]["first"], first);
+        let idx: Vec<u64> = doc["runs"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|r| r["index"].as_u64().unwrap())
+            .collect();
+        assert_eq!(idx, (first..first + 4).collect::<Vec<u64>>());
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `text` with the first `"key":` replaced by `with` (the shard files are compact JSON).
+fn edited(text: &str, key: &str, with: &str) -> String {
+    let at = text.find(&format!("\"{key}\":")).expect("the key is there");
+    format!("{}{with}{}", &text[..at], &text[at..])
+}
+
+#[test]
+fn bad_merges_are_one_line_with_exit_2() {
+    let shards = shards();
+    let shard = |i: usize| shards.join(format!("shard-{i}-of-3.json"));
+    let work = tmp("bad-merges");
+    let _ = std::fs::remove_dir_all(&work);
+    let variant = |name: &str, text: String| {
+        let d = work.join(name);
+        std::fs::create_dir_all(&d).unwrap();
+        std::fs::write(d.join("shard-2-of-3.json"), text).unwrap();
+        d.join("shard-2-of-3.json")
+    };
+    let second = std::fs::read_to_string(shard(2)).unwrap();
+    let other = work.join("other");
+    fly_shard("6", 2, 3, &other);
+    let copy = variant("copy", second.clone());
+    let unknown = variant("unknown", edited(&second, "runs", r#""extra":1,"#));
+    let twice = variant("twice", edited(&second, "runs", r#""runs":[],"#));
+    let mut doc: Value = serde_json::from_str(&second).unwrap();
+    doc["runs"].as_array_mut().unwrap().pop();
+    let short = variant("short", serde_json::to_string(&doc).unwrap());
+    let empty = work.join("empty");
+    std::fs::create_dir_all(&empty).unwrap();
+    let cases: Vec<(Vec<PathBuf>, &str)> = vec![
+        (vec![shard(1), shard(3)], "shards missing: 2 of 3"),
+        (
+            vec![shard(1), shard(2), copy.clone(), shard(3)],
+            "shard 2 of 3 given twice",
+        ),
+        (
+            vec![shard(1), other.join("shard-2-of-3.json"), shard(3)],
+            "settings.seed differs: 5 in",
+        ),
+        (vec![shard(1), unknown, shard(3)], "unknown field `extra`"),
+        (vec![shard(1), twice, shard(3)], "duplicate key"),
+        (
+            vec![shard(1), short, shard(3)],
+            "runs: expected runs 4..8 once each in order",
+        ),
+        (vec![empty.clone()], "no shard files"),
+        (vec![work.join("none.json")], "none.json: cannot read"),
+    ];
+    for (inputs, wanted) in cases {
+        let dir = work.join("out-dir");
+        let paths: Vec<&Path> = inputs.iter().map(PathBuf::as_path).collect();
+        let o = merge_in(&dir, &paths);
+        let err = common::stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{inputs:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{inputs:?}: {err}");
+        assert!(
+            err.contains(wanted),
+            "{inputs:?}: wanted {wanted:?}, got {err}"
+        );
+        assert!(!dir.join("out").exists(), "nothing written for {inputs:?}");
+    }
+    // A shard outside 1..=K, or more shards than runs, is refused before anything flies.
+    for (spec, wanted) in [
+        ("0/3", "--shard"),
+        ("4/3", "--shard"),
+        ("3", "--shard"),
+        ("1/13", "shard.count: 13 shards for 12 runs"),
+    ] {
+        let mut args = sharded_campaign("5");
+        let out = work.join("never");
+        args.extend(["--shard", spec, "--out", out.to_str().unwrap()].map(String::from));
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let o = common::rotorproof(&args);
+        let err = common::stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{spec}: {err}");
+        assert!(
+            err.lines().count() == 1 && err.contains(wanted),
+            "{spec}: {err}"
+        );
+        assert!(!out.exists(), "{spec}");
+    }
+    let _ = std::fs::remove_dir_all(&work);
+}
+
+/// tools/dask_campaign.py flies the shards as Dask tasks on a LocalCluster of two worker
+/// processes on 127.0.0.1 and merges them: the one-machine campaign, byte for byte. Under
+/// CI (which installs dask) a missing dask fails the test.
+#[test]
+fn dask_flies_the_shards_on_two_local_workers() {
+    let probe = std::process::Command::new("python3")
+        .args(["-c", "import dask, distributed"])
+        .output();
+    if !probe.as_ref().is_ok_and(|o| o.status.success()) {
+        let why = match &probe {
+            Ok(o) => common::stderr(o),
+            Err(e) => e.to_string(),
+        };
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "CI must have python3 with dask[distributed] (.ci/run installs it): {why}"
+        );
+        eprintln!("skipped: python3 with dask[distributed] is not installed: {why}");
+        return;
+    }
+    let r = reference();
+    let dir = tmp("dask");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let script = format!("{}/tools/dask_campaign.py", env!("CARGO_MANIFEST_DIR"));
+    let mut args: Vec<String> = [
+        script.as_str(),
+        "--binary",
+        env!("CARGO_BIN_EXE_rotorproof"),
+        "--shards",
+        "3",
+        "--workers",
+        "2",
+        "--jobs-per-shard",
+        "1",
+        "--out",
+        "out",
+        "--shard-dir",
+        "shards",
+        "--",
+    ]
+    .map(str::to_string)
+    .to_vec();
+    args.extend(sharded_campaign("5").into_iter().skip(1));
+    let o = std::process::Command::new("python3")
+        .args(&args)
+        .current_dir(&dir)
+        .output()
+        .expect("python3 runs");
+    let (stdout, stderr) = (common::stdout(&o), common::stderr(&o));
+    assert_eq!(o.status.code(), r.code, "{stdout}\n{stderr}");
+    for i in 1..=3 {
+        assert!(
+            stdout.contains(&format!("shard {i}/3 on tcp://127.0.0.1:")),
+            "{stdout}"
+        );
+    }
+    assert!(
+        stdout.ends_with(&r.stdout),
+        "the merge prints the campaign's table: {stdout}"
+    );
+    let single = files(&r.dir.join("out"));
+    let merged = files(&dir.join("out"));
+    assert!(
+        merged == single,
+        "the Dask campaign's files are the one-machine campaign's"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -12,7 +12,8 @@ use std::collections::BTreeSet;
 /// The stated ranges of a campaign (README, "Campaigns"). Intervals are
 /// `[lo, hi]`, drawn uniformly; "h" is the hover thrust per rotor m·g/n of the
 /// design airframe.
-#[derive(Clone, Debug, PartialEq, serde::Serialize, schemars::JsonSchema)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
 pub struct Ranges {
     /// Probability that a compensable run fails no rotor at all.
     pub empty_probability: f64,

@@ -16,7 +16,8 @@ pub const WORST_BY_RATIO: usize = 3;
 pub const MAX_UNBOUNDED_LISTED: usize = 100;
 
 /// The scalar errors of one flown run (null where not finite).
-#[derive(Clone, Debug, PartialEq, Serialize, JsonSchema)]
+#[derive(Clone, Debug, PartialEq, Serialize, serde::Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
 pub struct Errors {
     pub bounded: bool,
     /// max over outputs of the final |e_i| (m or rad); null when unbounded.

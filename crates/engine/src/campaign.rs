@@ -18,7 +18,7 @@ use crate::{EngineError, Outcome, Progress};
 use rayon::prelude::*;
 use rotorproof_airframe::Airframe;
 use rotorproof_campaign::{
-    Draw, Errors, Patterns, Ranges, RunResult, Sampler, Statistics, WorstReason, run_seed,
+    Draw, Errors, Patterns, Ranges, RunResult, Sampler, Statistics, WorstReason, ratio, run_seed,
     statistics,
 };
 use rotorproof_failures::{analyze, default_max_failures};
@@ -26,6 +26,7 @@ use rotorproof_sim::{
     FailureKind, MAX_HORIZON, Metrics, OUTPUT_NAMES, Plant, Run, Scenario, Signal,
 };
 use serde::Serialize;
+use std::ops::Range;
 use std::path::{Path, PathBuf};
 
 /// The most runs a campaign may ask for.
@@ -92,7 +93,8 @@ struct Arms {
 }
 
 /// What was asked and the fixed rules of the campaign.
-#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+#[derive(Debug, Clone, Serialize, serde::Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
 pub struct CampaignSettings {
     pub model_file: String,
     pub controller: String,
@@ -122,7 +124,8 @@ pub struct CampaignSettings {
 }
 
 /// One run: what was sampled and what was measured.
-#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+#[derive(Debug, Clone, Serialize, serde::Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
 pub struct CampaignRun {
     pub index: usize,
     pub seed: u64,
@@ -150,7 +153,8 @@ pub struct CampaignRun {
 }
 
 /// One failure as flown.
-#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+#[derive(Debug, Clone, Serialize, serde::Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
 pub struct FailureDoc {
     pub rotor: usize,
     pub time: f64,
@@ -169,7 +173,8 @@ pub struct FailureDoc {
 }
 
 /// The plant's parameter mismatch (the controller keeps its design).
-#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+#[derive(Debug, Clone, Serialize, serde::Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
 pub struct OverridesDoc {
     pub mass_scale: f64,
     pub inertia_scale: f64,
@@ -177,14 +182,16 @@ pub struct OverridesDoc {
 }
 
 /// The reference: 0 until `from`, then one signal per output.
-#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+#[derive(Debug, Clone, Serialize, serde::Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
 pub struct ManoeuvreDoc {
     pub from: f64,
     pub outputs: Vec<SignalDoc>,
 }
 
 /// One output's reference after `from`.
-#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+#[derive(Debug, Clone, Serialize, serde::Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
 pub struct SignalDoc {
     pub output: String,
     /// constant (`value`, 0 for none) or sine (`amplitude`·sin(`omega`·(t − from))).
@@ -195,7 +202,8 @@ pub struct SignalDoc {
 }
 
 /// The sensor noise of the run (Gaussian, σ per state group).
-#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+#[derive(Debug, Clone, Serialize, serde::Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
 pub struct NoiseDoc {
     pub noise_seed: u64,
     /// s: every σ is s times the range's largest.
@@ -221,10 +229,9 @@ pub struct WorstRun {
     pub command: String,
 }
 
-/// One run flown: its draw, its replay text and both runs' metrics.
+/// One run flown: its draw and its arms' metrics.
 struct Flown {
     draw: Draw,
-    text: String,
     verdict: VerdictDoc,
     accepted: bool,
     adaptive: Metrics,
@@ -233,7 +240,7 @@ struct Flown {
 }
 
 /// Everything the runs share.
-struct Setup {
+pub(crate) struct Setup {
     airframe: Airframe,
     sampler: Sampler,
     source: ControllerSource,
@@ -267,7 +274,7 @@ fn check(req: &CampaignRequest) -> Result<(), EngineError> {
     Ok(())
 }
 
-fn setup(req: &CampaignRequest) -> Result<Setup, EngineError> {
+pub(crate) fn setup(req: &CampaignRequest) -> Result<Setup, EngineError> {
     check(req)?;
     let text = std::fs::read_to_string(&req.model).map_err(|e| EngineError::read(&req.model, e))?;
     let airframe = rotorproof_airframe::parse_model(&text)
@@ -329,7 +336,7 @@ fn fly_arms(s: &Setup, scenario: &Scenario) -> Result<Arms, EngineError> {
 }
 
 fn fly_one(s: &Setup, index: usize) -> Result<Flown, EngineError> {
-    let (draw, text, scenario) = replayable(s, index)?;
+    let (draw, _, scenario) = replayable(s, index)?;
     let arms = fly_arms(s, &scenario)?;
     let verdict = VerdictDoc::of(
         &label(&s.airframe, &scenario, &arms.adaptive)?,
@@ -339,43 +346,48 @@ fn fly_one(s: &Setup, index: usize) -> Result<Flown, EngineError> {
         verdict,
         accepted: arms.adaptive.metrics.accepts(&scenario),
         draw,
-        text,
         adaptive: arms.adaptive.metrics,
         baseline: arms.baseline.metrics,
         flight_stack: arms.flight_stack.metrics,
     })
 }
 
-/// Every run, in parallel chunks (the progress advances between chunks), in run order.
-fn fly_all(s: &Setup, runs: usize, progress: &dyn Progress) -> Result<Vec<Flown>, EngineError> {
-    progress.begin("campaign runs", runs as u64);
+/// The runs `range` of the campaign, in parallel chunks (the progress advances between
+/// chunks), as their documents in run order.
+pub(crate) fn fly_all(
+    s: &Setup,
+    range: Range<usize>,
+    progress: &dyn Progress,
+) -> Result<Vec<CampaignRun>, EngineError> {
+    progress.begin("campaign runs", range.len() as u64);
     let chunk = 8 * rayon::current_num_threads().max(1);
-    let mut out = Vec::with_capacity(runs);
-    for start in (0..runs).step_by(chunk) {
-        let end = (start + chunk).min(runs);
+    let mut out = Vec::with_capacity(range.len());
+    for start in range.clone().step_by(chunk) {
+        let end = (start + chunk).min(range.end);
         let flown: Vec<Flown> = (start..end)
             .into_par_iter()
             .map(|i| fly_one(s, i))
             .collect::<Result<_, _>>()?;
-        out.extend(flown);
+        out.extend(flown.iter().map(run_doc));
         progress.advance((end - start) as u64);
     }
     progress.finish();
     Ok(out)
 }
 
-fn result(f: &Flown) -> RunResult {
+/// What the statistics see of a run: all of it is in its document.
+fn result(r: &CampaignRun) -> RunResult {
     RunResult {
-        index: f.draw.index,
-        seed: f.draw.seed,
-        control: f.draw.control,
-        compensable: f.verdict.compensable,
-        min_scale: f.verdict.min_scale,
-        failed: !f.draw.failed.is_empty(),
-        accepted: f.accepted,
-        adaptive: Errors::of(&f.adaptive),
-        baseline: Errors::of(&f.baseline),
-        flight_stack: Errors::of(&f.flight_stack),
+        index: r.index,
+        seed: r.seed,
+        control: r.control,
+        compensable: r.verdict.compensable,
+        min_scale: r.verdict.min_scale,
+        failed: !r.failed.is_empty(),
+        accepted: r.accepted,
+        adaptive: r.adaptive_error.clone(),
+        baseline: r.baseline_error.clone(),
+        flight_stack: r.flight_stack_error.clone(),
     }
 }
 
@@ -446,13 +458,13 @@ fn manoeuvre_doc(s: &Scenario) -> ManoeuvreDoc {
 fn run_doc(f: &Flown) -> CampaignRun {
     use rotorproof_field::OrderedField;
     let s = &f.draw.scenario;
-    let r = result(f);
+    let (adaptive, baseline) = (Errors::of(&f.adaptive), Errors::of(&f.baseline));
     let n = s.sensor_noise.as_ref().expect("sampled runs have noise");
     let o = &s.overrides;
     CampaignRun {
-        index: r.index,
-        seed: r.seed,
-        control: r.control,
+        index: f.draw.index,
+        seed: f.draw.seed,
+        control: f.draw.control,
         failed: f.draw.failed.clone(),
         failures: s.failures.iter().map(failure_doc).collect(),
         verdict: f.verdict.clone(),
@@ -470,19 +482,19 @@ fn run_doc(f: &Flown) -> CampaignRun {
             attitude: n.attitude,
             rate: n.rate,
         },
-        accepted: r.accepted,
+        accepted: f.accepted,
         adaptive: RunMetrics::of(&f.adaptive),
         baseline: RunMetrics::of(&f.baseline),
         flight_stack: RunMetrics::of(&f.flight_stack),
-        final_ratio: r.final_ratio(),
-        rms_ratio: r.rms_ratio(),
-        adaptive_error: r.adaptive,
-        baseline_error: r.baseline,
-        flight_stack_error: r.flight_stack,
+        final_ratio: ratio(adaptive.final_error, baseline.final_error),
+        rms_ratio: ratio(adaptive.rms_error, baseline.rms_error),
+        adaptive_error: adaptive,
+        baseline_error: baseline,
+        flight_stack_error: Errors::of(&f.flight_stack),
     }
 }
 
-fn settings(req: &CampaignRequest, s: &Setup) -> CampaignSettings {
+pub(crate) fn settings(req: &CampaignRequest, s: &Setup) -> CampaignSettings {
     let p = s.sampler.patterns();
     let r = s.sampler.ranges();
     let acc = Acceptance {
@@ -533,15 +545,15 @@ fn settings(req: &CampaignRequest, s: &Setup) -> CampaignSettings {
     }
 }
 
-fn write(path: &Path, text: &str) -> Result<(), EngineError> {
+pub(crate) fn write(path: &Path, text: &str) -> Result<(), EngineError> {
     std::fs::write(path, text).map_err(|e| EngineError::io(path, e))
 }
 
-/// Writes each worst run's replay file and names its command.
+/// Writes each worst run's replay file (drawn again from its seed) and names its command.
 fn replays(
     req: &CampaignRequest,
+    s: &Setup,
     stats: &Statistics,
-    flown: &[Flown],
 ) -> Result<Vec<WorstRun>, EngineError> {
     let dir = req.out.join("replay");
     let mut out = Vec::new();
@@ -552,9 +564,10 @@ fn replays(
         for w in &g.worst {
             std::fs::create_dir_all(&dir).map_err(|e| EngineError::io(&dir, e))?;
             let file = dir.join(format!("run-{}.json", w.index));
-            write(&file, &flown[w.index].text)?;
+            let (draw, text, _) = replayable(s, w.index)?;
+            write(&file, &text)?;
             // simulate's gate judges the failed set as stopped rotors, as the sampler did.
-            let allow = if flown[w.index].draw.control {
+            let allow = if draw.control {
                 " --allow-noncompensable"
             } else {
                 ""
@@ -600,16 +613,26 @@ pub fn campaign(
     progress: &dyn Progress,
 ) -> Result<CampaignReport, EngineError> {
     let s = setup(req)?;
-    let flown = fly_all(&s, req.runs, progress)?;
-    let results: Vec<RunResult> = flown.iter().map(result).collect();
+    let runs = fly_all(&s, 0..req.runs, progress)?;
+    summarise(req, &s, runs)
+}
+
+/// The campaign of every run's document, in run order: statistics, replays, the worst
+/// flight flown again; writes campaign.json and the replays.
+pub(crate) fn summarise(
+    req: &CampaignRequest,
+    s: &Setup,
+    runs: Vec<CampaignRun>,
+) -> Result<CampaignReport, EngineError> {
+    let results: Vec<RunResult> = runs.iter().map(result).collect();
     let stats = statistics(&results);
     std::fs::create_dir_all(&req.out).map_err(|e| EngineError::io(&req.out, e))?;
-    let worst = replays(req, &stats, &flown)?;
+    let worst = replays(req, s, &stats)?;
     let bounded = stats.compensable.bounded == stats.compensable.runs;
     let report = CampaignReport {
-        settings: settings(req, &s),
-        runs: flown.iter().map(run_doc).collect(),
-        worst_flight: worst_flight(&s, &stats)?,
+        settings: settings(req, s),
+        runs,
+        worst_flight: worst_flight(s, &stats)?,
         statistics: stats,
         worst,
         all_compensable_bounded: bounded,

@@ -49,6 +49,8 @@
 
 mod audit;
 mod campaign;
+mod campaign_merge;
+mod campaign_shard;
 mod error;
 mod generate;
 pub mod import;
@@ -69,6 +71,11 @@ pub use campaign::{
     CampaignReport, CampaignRequest, CampaignRun, CampaignSettings, DEFAULT_DETECTION_DELAY,
     DEFAULT_HORIZON, FailureDoc, MAX_RUNS, MIN_HORIZON, ManoeuvreDoc, NoiseDoc, OverridesDoc,
     SignalDoc, WorstFlight, WorstRun, campaign,
+};
+pub use campaign_merge::{MergeRequest, campaign_merge};
+pub use campaign_shard::{
+    MAX_SHARD_BYTES, SHARD_FORMAT, SHARD_VERSION, ShardDoc, ShardFile, ShardReport, ShardRequest,
+    campaign_shard, shard_block, shard_file_name,
 };
 pub use error::EngineError;
 pub use generate::{GenerateReport, GenerateRequest, generate};

@@ -85,7 +85,8 @@ pub struct SimulateSummary {
 }
 
 /// The scenario's acceptance.
-#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+#[derive(Debug, Clone, Serialize, serde::Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
 pub struct Acceptance {
     pub bound: f64,
     pub final_error: Option<PerOutput>,
@@ -93,7 +94,8 @@ pub struct Acceptance {
 }
 
 /// One value per output (null where not finite).
-#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+#[derive(Debug, Clone, Serialize, serde::Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
 pub struct PerOutput {
     pub psi: Option<f64>,
     #[serde(rename = "x_E")]
@@ -119,12 +121,14 @@ impl PerOutput {
 }
 
 /// One run's metrics.
-#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+#[derive(Debug, Clone, Serialize, serde::Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
 pub struct RunMetrics {
     pub bounded: bool,
     pub controller_faults: u32,
     pub diverged_at: Option<f64>,
     pub final_error: PerOutput,
+    #[serde(deserialize_with = "crate::campaign_shard::f64_or_null")]
     pub peak_thrust: f64,
     pub rms_error: PerOutput,
     pub rms_reference_error: PerOutput,

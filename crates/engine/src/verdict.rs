@@ -9,7 +9,8 @@ use serde::Serialize;
 
 /// The exact verdict for the plant a run flew (decided in Q(√2,√3); the
 /// margins shown in f64).
-#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+#[derive(Debug, Clone, Serialize, serde::Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
 pub struct VerdictDoc {
     /// Every stretch of the run (the intact plant, then each failed set as it
     /// was reached) holds its hover wrench strictly inside what its working rotors give.
@@ -17,7 +18,8 @@ pub struct VerdictDoc {
     /// s*: the least scale of the working rotors' ranges at which every stretch
     /// is compensable (compensable iff s* < 1); null when no scale suffices.
     pub min_scale: Option<f64>,
-    /// The least ACAI over the stretches (signed).
+    /// The least ACAI over the stretches (signed; null when infinite).
+    #[serde(deserialize_with = "crate::campaign_shard::f64_or_null")]
     pub acai: f64,
     /// The deciding stretch: the first that is not compensable, else the one of largest s*.
     pub worst_from: f64,
