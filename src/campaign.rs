@@ -32,7 +32,7 @@ pub fn figures(out: &Path, r: &CampaignReport) -> Result<(), String> {
 pub fn shard_line(r: &ShardReport) -> String {
     let s = &r.shard;
     fit(&format!(
-        "campaign shard {} of {}: runs {} to {} of {}, wrote {} (merge: rotorproof campaign-merge)\n",
+        "campaign shard {} of {}: runs {} to {} of {}, wrote {}\n",
         s.index,
         s.count,
         s.first,

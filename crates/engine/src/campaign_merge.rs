@@ -235,8 +235,12 @@ pub fn campaign_merge(
     }
     let first = &shards[0].1;
     let campaign = request(first, &req.out);
-    let model = std::fs::read_to_string(&campaign.model)
-        .map_err(|e| EngineError::read(&campaign.model, e))?;
+    let model = std::fs::read_to_string(&campaign.model).map_err(|e| {
+        input(format!(
+            "settings.model_file {}: cannot read: {e} (the model is read where the shards name it)",
+            campaign.model.display()
+        ))
+    })?;
     if model_hash(&model) != first.model_fnv1a64 {
         return Err(input(format!(
             "settings.model_file {}: its fnv1a64 is {}, the shards were flown on {}: the model changed",
