@@ -401,6 +401,11 @@ fn sharded_campaign(seed: &str) -> Vec<String> {
     .to_vec()
 }
 
+/// A directory that tests share (none knows it is the last to use it): under target/.
+fn kept(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("campaign-{name}-{}", std::process::id()))
+}
+
 struct Reference {
     /// The working directory the one-machine campaign ran in (its output: `out/`).
     dir: PathBuf,
@@ -412,7 +417,7 @@ struct Reference {
 fn reference() -> &'static Reference {
     static R: std::sync::OnceLock<Reference> = std::sync::OnceLock::new();
     R.get_or_init(|| {
-        let dir = tmp("shard-reference");
+        let dir = kept("reference");
         let _ = std::fs::remove_dir_all(&dir);
         let mut args = sharded_campaign("5");
         args.extend(["--out", "out"].map(String::from));
@@ -455,7 +460,7 @@ fn merge_in(dir: &Path, shards: &[&Path]) -> std::process::Output {
 fn shards() -> &'static PathBuf {
     static S: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
     S.get_or_init(|| {
-        let dir = tmp("shards");
+        let dir = kept("shards");
         let _ = std::fs::remove_dir_all(&dir);
         for i in 1..=3 {
             let line = fly_shard("5", i, 3, &dir);
@@ -592,7 +597,7 @@ fn dask_flies_the_shards_on_two_local_workers() {
         .output();
     if !probe.as_ref().is_ok_and(|o| o.status.success()) {
         let why = match &probe {
-            Ok(o) => common::stderr(o),
+            Ok(o) => common::stderr(o).lines().last().unwrap_or("").to_string(),
             Err(e) => e.to_string(),
         };
         assert!(
