@@ -22,7 +22,7 @@
 //! request names and writes the outputs whose contents it owns — the
 //! certificate of `prove`, the crate of `generate`, the CSV files and
 //! `summary.json` of `simulate`, `campaign.json` and the replay files of
-//! `campaign`; the binary writes the DOT file and the plots.
+//! `campaign` (and of [`campaign_merge()`]), the shard files of [`campaign_shard()`]; the binary writes the DOT file and the plots.
 //!
 //! This crate deliberately knows nothing of command lines, terminals or text
 //! layout: it never prints (the binary renders reports), and long work reports
