@@ -22,7 +22,7 @@
 //! request names and writes the outputs whose contents it owns — the
 //! certificate of `prove`, the crate of `generate`, the CSV files and
 //! `summary.json` of `simulate`, `campaign.json` and the replay files of
-//! `campaign`; the binary writes the DOT file and the plots.
+//! `campaign` (and of [`campaign_merge()`]), the shard files of [`campaign_shard()`]; the binary writes the DOT file and the plots.
 //!
 //! This crate deliberately knows nothing of command lines, terminals or text
 //! layout: it never prints (the binary renders reports), and long work reports
@@ -49,6 +49,8 @@
 
 mod audit;
 mod campaign;
+mod campaign_merge;
+mod campaign_shard;
 mod error;
 mod generate;
 pub mod import;
@@ -70,6 +72,11 @@ pub use campaign::{
     CampaignReport, CampaignRequest, CampaignRun, CampaignSettings, DEFAULT_DETECTION_DELAY,
     DEFAULT_HORIZON, FailureDoc, MAX_RUNS, MIN_HORIZON, ManoeuvreDoc, NoiseDoc, OverridesDoc,
     SignalDoc, WorstFlight, WorstRun, campaign,
+};
+pub use campaign_merge::{MergeRequest, campaign_merge};
+pub use campaign_shard::{
+    MAX_SHARD_BYTES, SHARD_FORMAT, SHARD_VERSION, ShardDoc, ShardFile, ShardReport, ShardRequest,
+    campaign_shard, shard_block, shard_file_name,
 };
 pub use error::EngineError;
 pub use generate::{GenerateReport, GenerateRequest, generate};
