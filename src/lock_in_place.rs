@@ -37,10 +37,13 @@ pub fn section(s: &mut String, d: &LockInPlaceDoc, exact: bool) {
         .rotors
         .iter()
         .map(|r| {
-            let f_max = r.f_max.as_ref().map_or("∞".into(), |v| value(v, exact));
+            let f_max = r
+                .f_max
+                .as_ref()
+                .map_or("∞)".into(), |v| format!("{}]", value(v, exact)));
             [
                 r.rotor.to_string(),
-                format!("[{}, {f_max}]", value(&r.f_min, exact)),
+                format!("[{}, {f_max}", value(&r.f_min, exact)),
                 interval(r, exact),
                 yes(r.stopped).to_string(),
                 format!("{:<9}{}", yes(r.at_trim), yes(r.anywhere)),
