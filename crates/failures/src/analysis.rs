@@ -70,9 +70,46 @@ pub struct PatternVerdict {
     pub by_subset: Option<Pattern>,
 }
 
+/// Which outputs a pattern must still hold at hover.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Outputs {
+    /// F_z, T_x, T_y and T_z: full compensation.
+    All,
+    /// F_z, T_x and T_y, with T_z free: the vehicle gives up yaw and spins.
+    YawFree,
+}
+
+impl Outputs {
+    /// The number of wrench rows held: the rank a compensable pattern needs.
+    pub fn dim(self) -> usize {
+        match self {
+            Outputs::All => 4,
+            Outputs::YawFree => 3,
+        }
+    }
+
+    /// The rows of C_a that must be held.
+    fn rows(self, ca: &Matrix<Q23>) -> Matrix<Q23> {
+        match self {
+            Outputs::All => ca.clone(),
+            Outputs::YawFree => ca.select_rows(&[0, 1, 2]),
+        }
+    }
+
+    /// The facet directions of the set those rows span.
+    fn table(self, ca: &Matrix<Q23>, w: &[Q23; 4]) -> FacetTable {
+        match self {
+            Outputs::All => FacetTable::new(ca, w),
+            Outputs::YawFree => FacetTable::yaw_free(ca, w),
+        }
+    }
+}
+
 /// Every pattern with up to `max_failures` failed rotors.
 #[derive(Clone, Debug)]
 pub struct FailureAnalysis {
+    /// What "compensable" holds in this analysis.
+    pub outputs: Outputs,
     pub rotors: usize,
     pub max_failures: usize,
     pub verdicts: Vec<PatternVerdict>,
@@ -116,15 +153,30 @@ pub fn patterns_of_size(n: usize, k: usize) -> Vec<Pattern> {
 
 /// Decides every pattern with at most `max_failures` failed rotors.
 pub fn analyze(a: &Airframe, max_failures: usize) -> Result<FailureAnalysis, AnalysisError> {
+    analyze_outputs(a, max_failures, Outputs::All)
+}
+
+/// The same decisions for the outputs given: with [`Outputs::YawFree`], a
+/// pattern is "compensable" when (m·g, 0, 0) is strictly inside the
+/// projection of the attainable set onto (F_z, T_x, T_y).
+pub fn analyze_outputs(
+    a: &Airframe,
+    max_failures: usize,
+    outputs: Outputs,
+) -> Result<FailureAnalysis, AnalysisError> {
     let n = a.rotor_count();
     if max_failures > n {
         return Err(AnalysisError(format!(
-            "--max-failures {max_failures} exceeds the {n} rotors of {}",
+            "max_failures {max_failures} exceeds the {n} rotors of {}",
             a.name
         )));
     }
-    let ca = a.effectiveness();
-    let table = FacetTable::new(&ca, &a.hover_wrench());
+    let full = a.effectiveness();
+    let table = outputs.table(&full, &a.hover_wrench());
+    let ca = Space {
+        rows: outputs.rows(&full),
+        dim: outputs.dim(),
+    };
     let ranges = thrust_ranges(a);
     let unit = Ranges::unit(n);
     let limits = Limits::new(a, ranges.as_ref(), &unit);
@@ -151,6 +203,7 @@ pub fn analyze(a: &Airframe, max_failures: usize) -> Result<FailureAnalysis, Ana
         }
     }
     Ok(FailureAnalysis {
+        outputs,
         rotors: n,
         max_failures,
         verdicts,
@@ -179,9 +232,16 @@ pub fn thrust_ranges(a: &Airframe) -> Option<Ranges> {
     Some(Ranges::new(lo, hi?))
 }
 
-/// Rank 4 iff some facet spanned by working rotors is not orthogonal to every
-/// working column; otherwise the rank is computed by elimination.
-pub(crate) fn rank(ca: &Matrix<Q23>, table: &FacetTable, p: Pattern, working: &[bool]) -> usize {
+/// The rows held (C_a, or its first three rows) and their number.
+pub(crate) struct Space {
+    pub rows: Matrix<Q23>,
+    pub dim: usize,
+}
+
+/// Full rank (`dim`) iff some facet spanned by working rotors is not
+/// orthogonal to every working column; otherwise the rank is computed by
+/// elimination.
+pub(crate) fn rank(ca: &Space, table: &FacetTable, p: Pattern, working: &[bool]) -> usize {
     let full = table.spanned_by(working).any(|f| {
         f.dot_signs
             .iter()
@@ -189,13 +249,13 @@ pub(crate) fn rank(ca: &Matrix<Q23>, table: &FacetTable, p: Pattern, working: &[
             .any(|(s, w)| *w && *s != Sign::Zero)
     });
     if full {
-        return 4;
+        return ca.dim;
     }
-    let cols: Vec<usize> = (0..ca.cols()).filter(|&j| p.0 >> j & 1 == 0).collect();
+    let cols: Vec<usize> = (0..ca.rows.cols()).filter(|&j| p.0 >> j & 1 == 0).collect();
     if cols.is_empty() {
         0
     } else {
-        ca.select_columns(&cols).rank()
+        ca.rows.select_columns(&cols).rank()
     }
 }
 
@@ -225,25 +285,25 @@ impl<'a> Limits<'a> {
 }
 
 fn verdict(
-    ca: &Matrix<Q23>,
+    ca: &Space,
     table: &FacetTable,
     limits: &Limits,
     p: Pattern,
     by_subset: Option<Pattern>,
 ) -> (PatternVerdict, FilterStats) {
     let mut stats = FilterStats::default();
-    let working = p.working(ca.cols());
+    let working = p.working(ca.rows.cols());
     let rank = rank(ca, table, p, &working);
-    stats.by_subset = u64::from(by_subset.is_some() && rank == 4);
-    let unlimited =
-        rank == 4 && by_subset.is_none() && cone_interior(table, &working, limits.shape);
+    let full = rank == ca.dim;
+    stats.by_subset = u64::from(by_subset.is_some() && full);
+    let unlimited = full && by_subset.is_none() && cone_interior(table, &working, limits.shape);
     let scale = unlimited.then(|| filter::min_scale(table, &working, limits.shape, &mut stats));
     let compensable = match (&scale, limits.ranges) {
         (Some(s), Some(_)) => s.cmp_value(&Q23::one()) == Ordering::Less,
         (Some(_), None) => true,
         (None, _) => false,
     };
-    let acai = if rank == 4 {
+    let acai = if full {
         filter::acai(table, &working, limits.ranges, limits.shape, &mut stats)
     } else {
         0.0
@@ -255,7 +315,7 @@ fn verdict(
         compensable_unlimited: unlimited,
         acai,
         min_thrust_to_weight: scale.map(|s| s.times(&limits.per_scale)),
-        by_subset: by_subset.filter(|_| rank == 4),
+        by_subset: by_subset.filter(|_| full),
     };
     (v, stats)
 }

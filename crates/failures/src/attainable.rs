@@ -8,7 +8,7 @@
 //! because a point on the boundary leaves the controller no authority in some
 //! direction: at F_z = 0 every rotor is off and none can pull.
 
-use crate::analysis::{FailureAnalysis, Pattern, rank, thrust_ranges};
+use crate::analysis::{FailureAnalysis, Pattern, Space, rank, thrust_ranges};
 use crate::wrench_set::{FacetTable, Ranges, cone_side_ok, extents};
 use rotorproof_airframe::Airframe;
 use rotorproof_field::{Field, OrderedField, Q23, Sign};
@@ -29,7 +29,7 @@ pub enum Unreachable {
     /// The facet normal spanned by these rotors separates the wrench from
     /// the set (`boundary`: the wrench lies on that facet's plane).
     Facet {
-        spanned_by: [usize; 3],
+        spanned_by: Vec<usize>,
         boundary: bool,
     },
     /// For the hover wrench with a thrust limit: n·f_max/(m·g) = `have` (f_max
@@ -130,7 +130,11 @@ pub fn unreachable(
     let working: Vec<bool> = (0..ca.cols()).map(|j| p.0 >> j & 1 == 0).collect();
     // The table's `at_hover` is ξ·w for this w.
     let table = FacetTable::new(ca, w);
-    let r = rank(ca, &table, p, &working);
+    let space = Space {
+        rows: ca.clone(),
+        dim: 4,
+    };
+    let r = rank(&space, &table, p, &working);
     if r < 4 {
         let cols: Vec<usize> = (0..ca.cols()).filter(|&j| working[j]).collect();
         let with_w = ca

@@ -31,14 +31,15 @@ mod filter;
 mod lattice;
 mod locked;
 pub mod wrench_set;
+mod yaw_free;
 
 pub use allocation::{
     DistributorCheck, DistributorRow, allocation, check_distributor, distributor,
     hover_high_frequency_gain, masked_effectiveness, sign_pattern,
 };
 pub use analysis::{
-    AnalysisError, FailureAnalysis, Pattern, PatternVerdict, Survival, analyze,
-    default_max_failures, patterns_of_size, thrust_ranges,
+    AnalysisError, FailureAnalysis, Outputs, Pattern, PatternVerdict, Survival, analyze,
+    analyze_outputs, default_max_failures, patterns_of_size, thrust_ranges,
 };
 pub use attainable::{Unreachable, hover_failure, unreachable};
 pub use filter::{FilterStats, Threshold};
@@ -46,4 +47,5 @@ pub use lattice::Lattice;
 pub use locked::{
     End, Fixed, LockInterval, LockedPlant, LockedVerdict, decide_locked, lock_interval,
 };
-pub use wrench_set::Ranges;
+pub use wrench_set::{FacetTable, Ranges};
+pub use yaw_free::{YawTorque, yaw_torque};

@@ -179,13 +179,16 @@ impl Ranges {
 /// symmetric frame many more), which removes exact ties between facets.
 #[derive(Clone, Debug)]
 pub struct Facet {
-    /// The first triple (rotors from 0) that spans the hyperplane.
-    pub spanned_by: [usize; 3],
-    /// Every independent triple of rotors spanning it, as bit masks: the facet
-    /// counts for a pattern when one of them works.
+    /// The first triple (rotors from 0) that spans the hyperplane; a pair in
+    /// a [`FacetTable::yaw_free`] table.
+    pub spanned_by: Vec<usize>,
+    /// Every independent triple (pair) of rotors spanning it, as bit masks:
+    /// the facet counts for a pattern when one of them works.
     pub spans: Vec<u32>,
     /// Bit j set when rotor j's column lies on the hyperplane (ξ·a_j = 0).
     pub zero_mask: u32,
+    /// The normal ξ (yaw entry 0 in a yaw-free table).
+    pub normal: [Q23; 4],
     /// ξ·a_j for every rotor j (0-based, all rotors of the airframe).
     pub dots: Vec<Q23>,
     pub dot_signs: Vec<Sign>,
@@ -200,11 +203,11 @@ pub struct Facet {
 }
 
 impl Facet {
-    /// A triple of working rotors spanning the hyperplane (rotors from 0).
-    pub fn spanning(&self, working: &[bool]) -> Option<[usize; 3]> {
+    /// Working rotors spanning the hyperplane (rotors from 0).
+    pub fn spanning(&self, working: &[bool]) -> Option<Vec<usize>> {
         self.spans.iter().find_map(|&t| {
             let r: Vec<usize> = (0..working.len()).filter(|&j| t >> j & 1 == 1).collect();
-            r.iter().all(|&j| working[j]).then(|| [r[0], r[1], r[2]])
+            r.iter().all(|&j| working[j]).then_some(r)
         })
     }
 }
@@ -261,6 +264,13 @@ fn normal<T: Ring>(m: &[[T; 4]; 4], c: &[T; 4]) -> [T; 4] {
     })
 }
 
+/// a × b in the first three rows (the yaw entry 0), so that ξ·c = det[c a b]
+/// there.
+fn cross(a: &[Q23; 4], b: &[Q23; 4]) -> [Q23; 4] {
+    let m = |p: usize, q: usize| a[p].mul_ref(&b[q]) - a[q].mul_ref(&b[p]);
+    [m(1, 2), m(2, 0), m(0, 1), Q23::zero()]
+}
+
 fn dot(x: &[Q23; 4], y: &[Q23; 4]) -> Q23 {
     (0..4).fold(Q23::zero(), |acc, i| acc + x[i].mul_ref(&y[i]))
 }
@@ -273,13 +283,24 @@ fn facet(
     hover: &[Q23; 4],
 ) -> Option<Facet> {
     let xi = normal(m, &cols[k]);
+    facet_of_normal(cols, xi, &[i, j, k], hover)
+}
+
+/// The facet with normal `xi` through the columns `spanned_by`, `None` when
+/// `xi` is zero (the columns are dependent).
+fn facet_of_normal(
+    cols: &[[Q23; 4]],
+    xi: [Q23; 4],
+    spanned_by: &[usize],
+    hover: &[Q23; 4],
+) -> Option<Facet> {
     if xi.iter().all(Q23::is_zero) {
         return None;
     }
-    // ξ·a = det[a a_i a_j a_k] vanishes for the three spanning columns.
+    // ξ·a vanishes for the spanning columns.
     let dots: Vec<Q23> = (0..cols.len())
         .map(|l| {
-            if l == i || l == j || l == k {
+            if spanned_by.contains(&l) {
                 Q23::zero()
             } else {
                 dot(&xi, &cols[l])
@@ -297,8 +318,8 @@ fn facet(
         .map(|(d, iv)| sign(d, *iv))
         .collect();
     Some(Facet {
-        spanned_by: [i, j, k],
-        spans: vec![1 << i | 1 << j | 1 << k],
+        spanned_by: spanned_by.to_vec(),
+        spans: vec![spanned_by.iter().fold(0, |m, l| m | 1 << l)],
         zero_mask: (0..dot_signs.len())
             .filter(|&l| dot_signs[l] == Sign::Zero)
             .fold(0, |m, l| m | 1 << l),
@@ -309,6 +330,7 @@ fn facet(
         at_hover_iv,
         at_hover,
         norm_f64: norm2.sqrt(),
+        normal: xi,
     })
 }
 
@@ -349,6 +371,41 @@ impl FacetTable {
                     if independent {
                         facets[h].spans.push(t);
                     }
+                }
+            }
+        }
+        FacetTable { facets }
+    }
+
+    /// The facets of the yaw-free question: the projection of the attainable
+    /// set onto (F_z, T_x, T_y), T_z left free. Its facets are planes spanned
+    /// by two independent projected columns, with normal ξ = a_i × a_j
+    /// (ξ·v = det[v a_i a_j] in those rows), stored with a zero yaw entry so
+    /// that every product and extent is the one of the full table's code.
+    pub fn yaw_free(ca: &Matrix<Q23>, hover: &[Q23; 4]) -> FacetTable {
+        let n = ca.cols();
+        let cols: Vec<[Q23; 4]> = (0..n)
+            .map(|j| {
+                std::array::from_fn(|i| {
+                    if i < 3 {
+                        ca[(i, j)].clone()
+                    } else {
+                        Q23::zero()
+                    }
+                })
+            })
+            .collect();
+        let mut facets: Vec<Facet> = Vec::new();
+        for i in 0..n {
+            for j in i + 1..n {
+                let xi = cross(&cols[i], &cols[j]);
+                if xi.iter().all(Q23::is_zero) {
+                    continue;
+                }
+                let t: u32 = 1 << i | 1 << j;
+                match facets.iter().position(|f| f.zero_mask & t == t) {
+                    Some(h) => facets[h].spans.push(t),
+                    None => facets.extend(facet_of_normal(&cols, xi, &[i, j], hover)),
                 }
             }
         }

@@ -65,7 +65,13 @@ fn agrees(a: &Airframe, t: &FacetTable, v: &PatternVerdict) -> Result<(), TestCa
 }
 
 /// An untilted frame of n rotors at the given 15° steps and radii.
-fn frame(n: usize, steps: &[i64], radii: &[Q], spins: &[bool], f_max: Option<Q>) -> Airframe {
+pub(crate) fn frame(
+    n: usize,
+    steps: &[i64],
+    radii: &[Q],
+    spins: &[bool],
+    f_max: Option<Q>,
+) -> Airframe {
     let family = match n {
         4 => "quad",
         6 => "hexa",

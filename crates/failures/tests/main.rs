@@ -6,3 +6,4 @@ mod attainable;
 mod filtered;
 mod locked;
 mod ranges;
+mod yaw_free;
