@@ -10,6 +10,7 @@ use clap::{Args, CommandFactory, Parser, Subcommand, ValueEnum};
 use clap_complete::Shell;
 use rotorproof_codegen::{SCHEMES, Scheme};
 use rotorproof_engine::import::{IMPORT_ENVELOPES, ImportEnvelope};
+use rotorproof_engine::{POLICIES, Policy, PolicyRequest, default_reverse_fraction};
 use rotorproof_field::{NumberLimits, OrderedField, Q, quote};
 use std::ffi::OsString;
 use std::fmt;
@@ -75,6 +76,7 @@ pub struct VerifyArgs {
     pub dot: Option<PathBuf>,
     pub allocations: bool,
     pub lock_in_place: bool,
+    pub policy: Option<PolicyRequest>,
     pub kf_convention: KfConvention,
 }
 
@@ -298,6 +300,10 @@ struct VerifyCli {
     /// interval of lock thrusts, and each compensable set locked anywhere in its ranges
     #[arg(long)]
     lock_in_place: bool,
+    /// Also decide every single failure under a flight-stack policy: px4-stop-opposite
+    /// (CA_FAILURE_MODE 1) or px4-reverse-opposite[:FRAC] (2; FRAC default 0.4)
+    #[arg(long, value_name = "POLICY", value_parser = policy)]
+    policy: Option<PolicyRequest>,
     /// The offset k_f* of (6.18)
     #[arg(long, value_name = "C", value_enum, default_value_t)]
     kf_convention: KfConvention,
@@ -705,6 +711,38 @@ pub(crate) fn positive_exact(s: &str) -> Result<Q, String> {
     }
 }
 
+/// `px4-stop-opposite`, or `px4-reverse-opposite` with an optional `:FRAC` in (0, 1].
+fn policy(s: &str) -> Result<PolicyRequest, String> {
+    let (name, fraction) = s.split_once(':').map_or((s, None), |(n, f)| (n, Some(f)));
+    let wanted = || {
+        format!(
+            "expected {}[:FRAC] (got {})",
+            POLICIES.join(" or "),
+            quote(s)
+        )
+    };
+    match (name, fraction) {
+        ("px4-stop-opposite", None) => Ok(PolicyRequest {
+            policy: Policy::StopOpposite,
+            default_fraction: false,
+        }),
+        ("px4-reverse-opposite", f) => {
+            let fraction = match f {
+                Some(f) => exact(f)?,
+                None => default_reverse_fraction(),
+            };
+            if !fraction.is_positive() || fraction > Q::from(1) {
+                return Err(format!("FRAC must lie in (0, 1] (got {fraction})"));
+            }
+            Ok(PolicyRequest {
+                policy: Policy::ReverseOpposite { fraction },
+                default_fraction: f.is_none(),
+            })
+        }
+        _ => Err(wanted()),
+    }
+}
+
 fn unit_fraction(s: &str) -> Result<Q, String> {
     let q = exact(s)?;
     if q.is_negative() || q > Q::from(1) {
@@ -910,6 +948,7 @@ fn into_command(sub: Sub) -> Result<Command, Shell> {
             dot: v.dot,
             allocations: v.allocations,
             lock_in_place: v.lock_in_place,
+            policy: v.policy,
             kf_convention: v.kf_convention,
         }),
         Sub::Prove(p) => Command::Prove(ProveArgs {

@@ -10,6 +10,7 @@ mod cli;
 mod flightstack_ardupilot;
 mod flightstack_px4;
 mod lock_in_place;
+mod policy;
 mod progress;
 mod prove;
 mod report;
@@ -17,6 +18,8 @@ mod request;
 mod search;
 mod simulate;
 mod survey;
+mod survival;
+mod yaw_free;
 
 use rotorproof_engine::{self as engine, EngineError, Outcome};
 use std::process::ExitCode;

@@ -13,8 +13,7 @@ pub use rotorproof_engine::sets;
 /// Tables wrap prose at this many columns (README: output fits 100 columns).
 const WIDTH: usize = 100;
 
-/// An exact value's text in a table column: up to this long, else a decimal (`--exact`: always).
-const SHORT_EXACT: usize = 40;
+use crate::survival::SHORT_EXACT;
 
 /// The threshold as a decimal, and exactly when short (`--exact`: always).
 /// Long parts make a long value, so only short parts are divided out here.
@@ -35,7 +34,7 @@ fn ttw(v: &PatternVerdict, exact: bool) -> String {
 }
 
 /// The ACAI with enough digits that a positive value never reads as zero.
-fn acai_text(x: f64) -> String {
+pub(crate) fn acai_text(x: f64) -> String {
     if x == 0.0 {
         "0".into()
     } else if x.abs() >= 1e-3 {
@@ -137,31 +136,11 @@ fn ttw_definition(a: &rotorproof_airframe::Airframe) -> &'static str {
 
 /// The designer's summary: the thrust-to-weight that survives any k failures.
 fn survival_section(s: &mut String, v: &Verification, exact: bool) {
-    let survival = v.analysis.survival();
-    let _ = writeln!(
-        s,
-        "\nthrust-to-weight {} to survive any k failures (motor ranges scaled together):",
+    let heading = format!(
+        "thrust-to-weight {} to survive any k failures (motor ranges scaled together):",
         ttw_definition(&v.airframe)
     );
-    for (k, t) in survival.thresholds.iter().enumerate() {
-        let need = t.as_ref().map_or("never".into(), |t| {
-            let text = t.to_string();
-            if exact || text.chars().count() <= SHORT_EXACT {
-                format!("> {:.4}  ({text})", t.to_f64())
-            } else {
-                format!("> {:.4}", t.to_f64())
-            }
-        });
-        let _ = writeln!(s, "  any {k} failed: {need}");
-    }
-    let own = rotorproof_engine::model_thrust_to_weight(&v.airframe)
-        .map_or("unlimited thrust".into(), |t| {
-            format!("thrust-to-weight {:.4}", t.to_f64())
-        });
-    let _ = match survival.survives {
-        Some(k) => writeln!(s, "the model's motors ({own}) survive any {k} failure(s)"),
-        None => writeln!(s, "the model's motors ({own}) cannot hover"),
-    };
+    crate::survival::section(s, &heading, &v.document.survival, "", exact);
 }
 
 /// "cannot hover: …" for an aircraft that cannot hover with every rotor working.
@@ -278,6 +257,10 @@ pub fn to_tables(v: &Verification, allocations: bool, exact: bool) -> String {
         }
     }
     survival_section(&mut s, v, exact);
+    crate::yaw_free::section(&mut s, &v.document.yaw_free, ttw_definition(a), exact);
+    if let Some(d) = &v.document.policy {
+        crate::policy::section(&mut s, d, exact);
+    }
     if let Some(d) = &v.distributor {
         distributor_table(&mut s, d, a.distributor.is_some(), exact);
     }
@@ -749,7 +732,7 @@ pub fn fit(text: &str) -> String {
 
 /// `text` after `first`, broken at spaces into lines of at most 100 columns,
 /// continuation lines after `rest`.
-fn wrap_into(s: &mut String, text: &str, first: &str, rest: &str) {
+pub(crate) fn wrap_into(s: &mut String, text: &str, first: &str, rest: &str) {
     let mut line = first.to_string();
     let mut fresh = true;
     for word in text.split(' ') {

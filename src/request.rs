@@ -20,6 +20,7 @@ pub fn verify(a: &cli::VerifyArgs) -> engine::VerifyRequest {
         reversible: a.reversible.clone(),
         allocations: a.allocations,
         lock_in_place: a.lock_in_place,
+        policy: a.policy.clone(),
         kf_convention: kf_convention(a.kf_convention),
     }
 }

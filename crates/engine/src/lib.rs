@@ -57,6 +57,7 @@ pub mod import;
 mod input;
 mod jobs;
 mod lock_in_place;
+mod policy;
 mod progress;
 mod prove;
 mod rebind;
@@ -66,6 +67,7 @@ mod simulate;
 mod survey;
 mod verdict;
 mod verify;
+mod yaw_free;
 
 pub use audit::{AuditClaim, AuditReport, audit};
 pub use campaign::{
@@ -86,11 +88,15 @@ pub use input::{
 };
 pub use jobs::{MAX_JOBS, PoolError, WORKER_STACK_BYTES, in_pool, pool_address_space};
 pub use lock_in_place::{EndDoc, LockBoxDoc, LockInPlaceDoc, LockRotorDoc};
+pub use policy::{
+    POLICIES, PolicyCaseDoc, PolicyDoc, PolicyRequest, PolicyVerdictDoc, default_reverse_fraction,
+};
 pub use progress::{NoProgress, Progress};
 pub use prove::{
     CertVerdict, CheckCertReport, CheckCertRequest, ClimbNote, DegRange, FamilyResult, ProveReport,
     ProveRequest, Written, check_cert, point_text, prove,
 };
+pub use rotorproof_failures::Policy;
 pub use schema::schemas;
 pub use search::{
     MAX_SEARCH_WORK, Objective, SearchFrame, SearchReport, SearchRequest, SearchRow, search,
@@ -108,6 +114,7 @@ pub use verify::{
     OperatingPointDoc, PatternDoc, SurvivalDoc, SurvivalRow, ThrustRangeDoc, TrimDoc,
     VerifyDocument, VerifyReport, VerifyRequest, load, model_thrust_to_weight, sets, verify,
 };
+pub use yaw_free::{YawDoc, YawFreeDoc, YawFreePatternDoc};
 
 use std::path::PathBuf;
 

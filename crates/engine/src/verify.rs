@@ -16,8 +16,9 @@ use rotorproof_design::{
     thrust_lag_compensator,
 };
 use rotorproof_failures::{
-    DistributorCheck, FailureAnalysis, Lattice, Pattern, PatternVerdict, Threshold, Unreachable,
-    allocation, analyze, check_distributor, default_max_failures, hover_failure, sign_pattern,
+    DistributorCheck, FailureAnalysis, Lattice, Outputs, Pattern, PatternVerdict, Policy,
+    Threshold, Unreachable, allocation, analyze, analyze_outputs, check_distributor,
+    default_max_failures, hover_failure, is_valid_fraction, sign_pattern,
 };
 use rotorproof_field::{OrderedField, Q, Q23};
 use rotorproof_matrix::Matrix;
@@ -40,6 +41,8 @@ pub struct VerifyRequest {
     pub allocations: bool,
     /// Include the lock-in-place intervals and boxes.
     pub lock_in_place: bool,
+    /// Decide every single failure under this flight-stack failure policy.
+    pub policy: Option<crate::policy::PolicyRequest>,
     pub kf_convention: KfConvention,
 }
 
@@ -53,6 +56,7 @@ impl VerifyRequest {
             reversible: None,
             allocations: false,
             lock_in_place: false,
+            policy: None,
             kf_convention: KfConvention::Moving,
         }
     }
@@ -141,10 +145,16 @@ pub struct VerifyDocument {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub lock_in_place: Option<crate::lock_in_place::LockInPlaceDoc>,
     pub notes: Vec<String>,
+    /// Every single failure under a flight-stack policy (only when asked for).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub policy: Option<crate::policy::PolicyDoc>,
     /// How the decisions were made: the interval filter and its exact fallbacks.
     pub stats: StatsDoc,
     /// What thrust-to-weight survives k failures, and what the model's motors survive.
     pub survival: SurvivalDoc,
+    /// The same patterns with yaw given up (decided also when all four
+    /// outputs cannot be held without failures).
+    pub yaw_free: crate::yaw_free::YawFreeDoc,
 }
 
 /// Counters of the filtered failure analysis (the same on every machine and
@@ -521,7 +531,17 @@ pub fn verify(req: &VerifyRequest, progress: &dyn Progress) -> Result<VerifyRepo
     // The failures crate decides the patterns in one call: the task is one step.
     progress.begin("deciding the failure patterns", 1);
     let analysis = analyze(&airframe, max_failures).map_err(EngineError::input)?;
+    let yaw_free =
+        analyze_outputs(&airframe, max_failures, Outputs::YawFree).map_err(EngineError::input)?;
     progress.advance(1);
+    if let Some(Policy::ReverseOpposite { fraction }) = req.policy.as_ref().map(|p| &p.policy)
+        && !is_valid_fraction(fraction)
+    {
+        return Err(EngineError::Input(format!(
+            "policy: the reverse fraction must lie in (0, 1] (got {})",
+            fraction.to_decimal_string()
+        )));
+    }
     let lattice = Lattice::new(&analysis);
     let hover_failure = hover_failure(&airframe, &analysis);
     let distributor = check_distributor(&airframe, &analysis);
@@ -554,6 +574,7 @@ pub fn verify(req: &VerifyRequest, progress: &dyn Progress) -> Result<VerifyRepo
             &airframe,
             &source,
             &analysis,
+            &yaw_free,
             &lattice,
             hover_failure.as_ref(),
             distributor.as_ref(),
@@ -687,7 +708,7 @@ fn matrix_doc(m: &Matrix<Q23>) -> Vec<Vec<String>> {
         .collect()
 }
 
-fn pattern_doc(v: &PatternVerdict, ca: &Matrix<Q23>, allocations: bool) -> PatternDoc {
+pub(crate) fn pattern_doc(v: &PatternVerdict, ca: &Matrix<Q23>, allocations: bool) -> PatternDoc {
     PatternDoc {
         acai: v.acai,
         allocation: (allocations && v.compensable)
@@ -799,6 +820,7 @@ fn document(
     a: &Airframe,
     source: &str,
     analysis: &FailureAnalysis,
+    yaw_free: &FailureAnalysis,
     lattice: &Lattice,
     hover_failure: Option<&Unreachable>,
     distributor: Option<&DistributorCheck>,
@@ -901,6 +923,7 @@ fn document(
         lock_in_place: (req.lock_in_place && lattice.hovers)
             .then(|| crate::lock_in_place::lock_in_place_doc(a, analysis)),
         notes: notes.to_vec(),
+        policy: req.policy.as_ref().map(|p| crate::policy::policy_doc(a, p)),
         stats: StatsDoc {
             filtered: analysis.stats.filtered,
             exact_fallbacks: analysis.stats.exact_fallbacks,
@@ -908,10 +931,11 @@ fn document(
             distributor_exact_fallbacks: distributor.map_or(0, |d| d.exact_fallbacks as u64),
         },
         survival: survival_doc(a, analysis),
+        yaw_free: crate::yaw_free::yaw_free_doc(a, analysis, yaw_free),
     }
 }
 
-fn survival_doc(a: &Airframe, analysis: &FailureAnalysis) -> SurvivalDoc {
+pub(crate) fn survival_doc(a: &Airframe, analysis: &FailureAnalysis) -> SurvivalDoc {
     let s = analysis.survival();
     SurvivalDoc {
         any: s

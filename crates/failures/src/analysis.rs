@@ -211,6 +211,21 @@ pub fn analyze_outputs(
     })
 }
 
+/// The verdict of one pattern alone (no subset is consulted), for the
+/// outputs given.
+pub fn decide_pattern(a: &Airframe, p: Pattern, outputs: Outputs) -> PatternVerdict {
+    let full = a.effectiveness();
+    let table = outputs.table(&full, &a.hover_wrench());
+    let ca = Space {
+        rows: outputs.rows(&full),
+        dim: outputs.dim(),
+    };
+    let ranges = thrust_ranges(a);
+    let unit = Ranges::unit(a.rotor_count());
+    let limits = Limits::new(a, ranges.as_ref(), &unit);
+    verdict(&ca, &table, &limits, p, None).0
+}
+
 /// The rotors' thrust ranges [f_min_j, f_max_j]; `None` when thrust is
 /// unlimited ([0, ∞) for every rotor).
 ///

@@ -30,6 +30,7 @@ mod attainable;
 mod filter;
 mod lattice;
 mod locked;
+mod policy;
 pub mod wrench_set;
 mod yaw_free;
 
@@ -39,13 +40,16 @@ pub use allocation::{
 };
 pub use analysis::{
     AnalysisError, FailureAnalysis, Outputs, Pattern, PatternVerdict, Survival, analyze,
-    analyze_outputs, default_max_failures, patterns_of_size, thrust_ranges,
+    analyze_outputs, decide_pattern, default_max_failures, patterns_of_size, thrust_ranges,
 };
 pub use attainable::{Unreachable, hover_failure, unreachable};
 pub use filter::{FilterStats, Threshold};
 pub use lattice::Lattice;
 pub use locked::{
     End, Fixed, LockInterval, LockedPlant, LockedVerdict, decide_locked, lock_interval,
+};
+pub use policy::{
+    NoOpposite, Policy, PolicyCase, apply_policy, configuration, is_valid_fraction, opposite,
 };
 pub use wrench_set::{FacetTable, Ranges};
 pub use yaw_free::{YawTorque, yaw_torque};
