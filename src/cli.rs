@@ -59,7 +59,7 @@ pub fn globals() -> Globals {
 pub use crate::flightstack_px4::ImportPx4Args;
 pub use rotorproof_engine::{
     CampaignRequest as CampaignArgs, DegRange, GenerateRequest as GenerateArgs,
-    MergeRequest as CampaignMergeArgs, ProveRequest as ProveArgs,
+    MergeRequest as CampaignMergeArgs, ProveRequest as ProveArgs, ReportRequest as ReportArgs,
     ShardRequest as CampaignShardArgs, SimulateRequest as SimulateArgs, Source,
 };
 
@@ -100,6 +100,7 @@ pub enum Command {
     CampaignShard(CampaignShardArgs),
     CampaignMerge(CampaignMergeArgs),
     Verify(VerifyArgs),
+    Report(ReportArgs),
     Prove(ProveArgs),
     /// The certificate and the model to bind it to (`--model`).
     CheckCert(PathBuf, Option<PathBuf>),
@@ -161,6 +162,9 @@ enum Sub {
     /// Which rotor failures the aircraft compensates, and the MRAC conditions (A1)–(A4) at
     /// every operating condition of the envelope
     Verify(VerifyCli),
+    /// One HTML page per frame: the frame drawn to scale, survival by failures, fatal
+    /// single failures, the failure lattice; with the verify JSON it is drawn from
+    Report(ReportCli),
     /// Several frames side by side: compensable patterns by failures and the thrust-to-weight
     /// that survives any k failures
     Survey(SurveyCli),
@@ -263,9 +267,9 @@ struct SearchCli {
     json: bool,
 }
 
+/// What `verify` and `report` analyse: the frame and the analysis' options.
 #[derive(Args, Debug)]
-#[command(args_override_self = true)]
-struct VerifyCli {
+struct VerifyCommon {
     /// A model file (see models/), or a built-in frame: quad, hexa, octo, dodeca
     #[arg(value_name = "MODEL.json|FRAME", value_parser = text)]
     source: String,
@@ -282,6 +286,13 @@ struct VerifyCli {
     /// (PX4's CA_REV_THR_FRAC) [default: the model's f_min]
     #[arg(long, value_name = "FRAC", value_parser = unit_fraction, allow_hyphen_values = true)]
     reversible: Option<Q>,
+}
+
+#[derive(Args, Debug)]
+#[command(args_override_self = true)]
+struct VerifyCli {
+    #[command(flatten)]
+    common: VerifyCommon,
     /// Print one JSON object instead of tables
     #[arg(long)]
     json: bool,
@@ -301,6 +312,21 @@ struct VerifyCli {
     /// The offset k_f* of (6.18)
     #[arg(long, value_name = "C", value_enum, default_value_t)]
     kf_convention: KfConvention,
+}
+
+#[derive(Args, Debug)]
+#[command(
+    args_override_self = true,
+    after_help = "Writes DIR/index.html (one self-contained page: inline CSS and SVG, no \
+                  script, no network) and DIR/verify.json (verify --json, which the page \
+                  links and is drawn from); DIR is created if absent, the two files replaced."
+)]
+struct ReportCli {
+    #[command(flatten)]
+    common: VerifyCommon,
+    /// The directory to write the page and the verify JSON into
+    #[arg(long, value_name = "DIR", value_parser = path)]
+    out: PathBuf,
 }
 
 #[derive(Args, Debug)]
@@ -901,16 +927,28 @@ fn source(first: String, arrangement: Option<String>) -> Source {
 fn into_command(sub: Sub) -> Result<Command, Shell> {
     Ok(match sub {
         Sub::Verify(v) => Command::Verify(VerifyArgs {
-            source: source(v.source, v.arrangement),
-            max_failures: v.max_failures,
-            f_max: v.f_max,
-            reversible: v.reversible,
+            source: source(v.common.source, v.common.arrangement),
+            max_failures: v.common.max_failures,
+            f_max: v.common.f_max,
+            reversible: v.common.reversible,
             json: v.json,
             exact: v.exact,
             dot: v.dot,
             allocations: v.allocations,
             lock_in_place: v.lock_in_place,
             kf_convention: v.kf_convention,
+        }),
+        Sub::Report(r) => Command::Report(ReportArgs {
+            verify: rotorproof_engine::VerifyRequest {
+                max_failures: r.common.max_failures,
+                f_max: r.common.f_max,
+                reversible: r.common.reversible,
+                ..rotorproof_engine::VerifyRequest::new(source(
+                    r.common.source,
+                    r.common.arrangement,
+                ))
+            },
+            out: r.out,
         }),
         Sub::Prove(p) => Command::Prove(ProveArgs {
             source: source(p.source, p.arrangement),

@@ -185,6 +185,26 @@ fn run(cmd: cli::Command) -> Exit {
             }
             Err(e) => bad(&e),
         },
+        cli::Command::Report(args) => match engine::report(&args, &bar) {
+            Ok(r) => {
+                drop(bar);
+                print_err(&report_notes(&r, quiet));
+                let lines: String = r
+                    .written
+                    .iter()
+                    .map(|p| format!("wrote {}\n", p.display()))
+                    .collect();
+                print_out(&lines);
+                print_err(
+                    &r.broken_expectations
+                        .iter()
+                        .map(|b| format!("EXPECTATION FAILED: {b}\n"))
+                        .collect::<String>(),
+                );
+                r.outcome.into()
+            }
+            Err(e) => bad(&e),
+        },
         cli::Command::Verify(args) => match engine::verify(&request::verify(&args), &bar) {
             Err(e) => bad(&e),
             Ok(v) => {
@@ -219,6 +239,15 @@ fn run(cmd: cli::Command) -> Exit {
             }
         },
     }
+}
+
+/// The notes of a report's verify (unless quiet) and its "cannot hover" line, for stderr.
+fn report_notes(r: &engine::ReportReport, quiet: bool) -> String {
+    let notes = r.notes.iter().filter(|_| !quiet);
+    notes
+        .chain(r.hover_failure.iter())
+        .map(|n| format!("{n}\n"))
+        .collect()
 }
 
 /// A whole campaign flown or merged: its figures and its table.

@@ -1,7 +1,7 @@
 //! The rotorproof engine: the library facade over the analysis crates. Each
 //! subcommand of the binary is one function from a typed request to a typed
 //! report — [`verify()`], [`survey()`], [`search()`], [`prove()`], [`check_cert()`], [`generate()`],
-//! [`simulate()`], [`campaign()`], [`audit()`], the flight-stack [`import`]s and exports — and this crate owns the policy between the
+//! [`simulate()`], [`campaign()`], [`audit()`], [`report()`], the flight-stack [`import`]s and exports — and this crate owns the policy between the
 //! crates below it: which analyses `verify` runs, its expectation checks and
 //! its proof of a stated K_p sign pattern over the `prove` families, the prove
 //! range policy (a request field, else the model's `proof` object, else the
@@ -22,7 +22,8 @@
 //! request names and writes the outputs whose contents it owns — the
 //! certificate of `prove`, the crate of `generate`, the CSV files and
 //! `summary.json` of `simulate`, `campaign.json` and the replay files of
-//! `campaign` (and of [`campaign_merge()`]), the shard files of [`campaign_shard()`]; the binary writes the DOT file and the plots.
+//! `campaign` (and of [`campaign_merge()`]), the shard files of [`campaign_shard()`], the page and
+//! `verify.json` of [`report()`]; the binary writes the DOT file and the plots.
 //!
 //! This crate deliberately knows nothing of command lines, terminals or text
 //! layout: it never prints (the binary renders reports), and long work reports
@@ -60,6 +61,7 @@ mod lock_in_place;
 mod progress;
 mod prove;
 mod rebind;
+mod report;
 mod schema;
 mod search;
 mod simulate;
@@ -91,6 +93,7 @@ pub use prove::{
     CertVerdict, CheckCertReport, CheckCertRequest, ClimbNote, DegRange, FamilyResult, ProveReport,
     ProveRequest, Written, check_cert, point_text, prove,
 };
+pub use report::{PAGE_FILE, ReportReport, ReportRequest, VERIFY_FILE, report};
 pub use schema::schemas;
 pub use search::{
     MAX_SEARCH_WORK, Objective, SearchFrame, SearchReport, SearchRequest, SearchRow, search,

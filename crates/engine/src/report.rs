@@ -1,0 +1,93 @@
+//! `report`: verify a frame, write its document as `verify.json` and the page drawn
+//! from that JSON text (and the model's rotor geometry) as `index.html`, both under the
+//! request's `out` directory.
+
+use crate::{EngineError, Outcome, Progress, VerifyRequest, verify};
+use rotorproof_airframe::{Airframe, Spin};
+use rotorproof_field::{Field, OrderedField};
+use rotorproof_report::{Frame, Page, RotorMark, VerifyView};
+use std::path::{Path, PathBuf};
+
+/// The page's file name under `out`.
+pub const PAGE_FILE: &str = "index.html";
+/// The verify document's file name under `out` (the page links it).
+pub const VERIFY_FILE: &str = "verify.json";
+
+/// What `report` is asked: the verify request and the directory to write.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReportRequest {
+    pub verify: VerifyRequest,
+    /// Created if absent; the two files in it are replaced.
+    pub out: PathBuf,
+}
+
+/// The files written, and what verify found that the binary says on stderr.
+#[derive(Debug)]
+pub struct ReportReport {
+    /// Verify's outcome (the page is written either way).
+    pub outcome: Outcome,
+    /// The page, then the verify JSON, as paths under `out`.
+    pub written: Vec<PathBuf>,
+    pub notes: Vec<String>,
+    pub broken_expectations: Vec<String>,
+    /// "cannot hover: …", or `None`.
+    pub hover_failure: Option<String>,
+}
+
+/// Runs verify and writes the page and its document.
+pub fn report(req: &ReportRequest, progress: &dyn Progress) -> Result<ReportReport, EngineError> {
+    // A directory that cannot be made is refused before the analysis runs.
+    std::fs::create_dir_all(&req.out).map_err(|e| out_error(&req.out, "cannot create", e))?;
+    let v = verify(&req.verify, progress)?;
+    v.resolve_exact();
+    let json = serde_json::to_string_pretty(&v).map_err(EngineError::input)? + "\n";
+    let html = page(&v.airframe, &json)?;
+    let page_path = req.out.join(PAGE_FILE);
+    let json_path = req.out.join(VERIFY_FILE);
+    std::fs::write(&json_path, &json).map_err(|e| out_error(&json_path, "cannot write", e))?;
+    std::fs::write(&page_path, &html).map_err(|e| out_error(&page_path, "cannot write", e))?;
+    Ok(ReportReport {
+        outcome: v.outcome,
+        written: vec![page_path, json_path],
+        notes: v.notes.clone(),
+        broken_expectations: v.broken_expectations.clone(),
+        hover_failure: v.hover_line(),
+    })
+}
+
+/// The page of a verify JSON text: what the reader of `verify.json` sees is what is drawn.
+pub fn page(airframe: &Airframe, verify_json: &str) -> Result<String, EngineError> {
+    let doc = VerifyView::from_json(verify_json)
+        .map_err(|e| EngineError::Input(format!("the verify document: {e}")))?;
+    let frame = frame(airframe);
+    Ok(rotorproof_report::render(&Page {
+        doc: &doc,
+        frame: &frame,
+        json_href: VERIFY_FILE,
+    }))
+}
+
+/// The rotors as drawn (doubles: display only).
+pub fn frame(a: &Airframe) -> Frame {
+    Frame {
+        rotors: a
+            .rotors
+            .iter()
+            .map(|r| RotorMark {
+                x: r.x.to_f64(),
+                y: r.y.to_f64(),
+                z: r.z.to_f64(),
+                spin: match r.spin {
+                    Spin::P => rotorproof_report::Spin::P,
+                    Spin::N => rotorproof_report::Spin::N,
+                },
+                tilted: !(r.thrust_dir[0].is_zero() && r.thrust_dir[1].is_zero()),
+            })
+            .collect(),
+    }
+}
+
+/// `out DIR: cannot write: …` (the request field, the path, the system's reason).
+fn out_error(path: &Path, what: &str, e: std::io::Error) -> EngineError {
+    EngineError::Input(format!("out {}: {what}: {e}", path.display()))
+}
