@@ -262,3 +262,65 @@ fn not_blank(model: &str, png: &Path, doc: &serde_json::Value) {
         );
     }
 }
+
+/// Bad input: one line naming the problem, exit 2, and no directory left behind for a
+/// source that does not load.
+#[test]
+fn bad_input_is_one_line_and_exit_2() {
+    let dir = scratch("bad");
+    let file = dir.join("a-file");
+    std::fs::write(&file, "").unwrap();
+    let fresh = dir.join("fresh");
+    let cases: [(Vec<String>, &str); 4] = [
+        (
+            vec![
+                "models/no-such-model.json".into(),
+                "--out".into(),
+                fresh.display().to_string(),
+            ],
+            "models/no-such-model.json: cannot read",
+        ),
+        (
+            vec![
+                "octo".into(),
+                "NNPPXX".into(),
+                "--out".into(),
+                fresh.display().to_string(),
+            ],
+            "arrangement:",
+        ),
+        (
+            vec![
+                "quad".into(),
+                "X".into(),
+                "--out".into(),
+                file.join("sub").display().to_string(),
+            ],
+            "cannot create",
+        ),
+        (
+            vec![
+                "quad".into(),
+                "X".into(),
+                "--out".into(),
+                file.display().to_string(),
+            ],
+            "cannot create",
+        ),
+    ];
+    for (args, want) in &cases {
+        let mut all = vec!["report"];
+        all.extend(args.iter().map(String::as_str));
+        let run = common::rotorproof(&all);
+        let err = common::stderr(&run);
+        assert_eq!(run.status.code(), Some(2), "{all:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{all:?}: {err}");
+        assert!(
+            err.starts_with("error: ") && err.contains(want),
+            "{all:?}: {err}"
+        );
+        assert_eq!(common::stdout(&run), "", "{all:?}");
+        assert!(!fresh.exists(), "{all:?} left {}", fresh.display());
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -36,9 +36,15 @@ pub struct ReportReport {
 
 /// Runs verify and writes the page and its document.
 pub fn report(req: &ReportRequest, progress: &dyn Progress) -> Result<ReportReport, EngineError> {
-    // A directory that cannot be made is refused before the analysis runs.
+    // A directory that cannot be made is refused before the analysis runs; one made for
+    // a source that then fails is removed again (only if still empty).
+    let existed = req.out.exists();
     std::fs::create_dir_all(&req.out).map_err(|e| out_error(&req.out, "cannot create", e))?;
-    let v = verify(&req.verify, progress)?;
+    let v = verify(&req.verify, progress).inspect_err(|_| {
+        if !existed {
+            let _ = std::fs::remove_dir(&req.out);
+        }
+    })?;
     v.resolve_exact();
     let json = serde_json::to_string_pretty(&v).map_err(EngineError::input)? + "\n";
     let html = page(&v.airframe, &json)?;
