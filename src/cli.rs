@@ -1209,13 +1209,13 @@ fn one_line(e: &clap::Error, args: &[OsString]) -> UsageError {
         }
         ErrorKind::InvalidSubcommand => {
             let cmd = Cli::command();
-            // Within `import` / `export`: their flight stacks.
+            // Within `import` / `export`: their flight stacks. (`help` is left out: the
+            // line ends pointing to it.)
             let within = sub.as_deref().and_then(|s| cmd.find_subcommand(s));
             let names: Vec<String> = within
                 .unwrap_or(&cmd)
                 .get_subcommands()
                 .map(|c| c.get_name().to_string())
-                .chain(["help".to_string()])
                 .collect();
             let got = context(e, ContextKind::InvalidSubcommand);
             format!(
@@ -1391,7 +1391,7 @@ mod tests {
             ("import px4", "import: give the flight stack and its file"),
             (
                 "import dji f",
-                "import: unknown command 'dji' (commands: px4, ardupilot, help)",
+                "import: unknown command 'dji' (commands: px4, ardupilot)",
             ),
         ] {
             let e = error(line);
