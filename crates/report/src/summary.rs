@@ -41,10 +41,11 @@ pub fn body(page: &Page) -> String {
         row("longest safe failure sequence", esc(&set(seq)));
     }
     s.push_str("</table>\n");
-    s.push_str(&lines("notes", "note", &doc.notes));
+    // verify's notes say "note: …" themselves.
+    s.push_str(&lines("notes", "", &doc.notes));
     s.push_str(&lines(
         "broken",
-        "expectation failed",
+        "<b>expectation failed:</b> ",
         &doc.expectations.broken,
     ));
     s
@@ -105,13 +106,14 @@ fn limit(a: &AirframeView) -> String {
         })
 }
 
+/// A list of document texts after a fixed (markup) label.
 fn lines(class: &str, label: &str, items: &[String]) -> String {
     if items.is_empty() {
         return String::new();
     }
     let mut s = format!("<ul class=\"{class}\">\n");
     for i in items {
-        s.push_str(&format!("<li><b>{label}:</b> {}</li>\n", esc(i)));
+        s.push_str(&format!("<li>{label}{}</li>\n", esc(i)));
     }
     s.push_str("</ul>\n");
     s
