@@ -181,9 +181,15 @@ fn every_real_frame_has_a_page_that_renders() {
         );
         let page = out.join("index.html");
         let json = out.join("verify.json");
+        let policies = out.join("policies.json");
         assert_eq!(
             common::stdout(&run),
-            format!("wrote {}\nwrote {}\n", page.display(), json.display()),
+            format!(
+                "wrote {}\nwrote {}\nwrote {}\n",
+                page.display(),
+                json.display(),
+                policies.display()
+            ),
             "{model}"
         );
         let html = std::fs::read_to_string(&page).unwrap();
@@ -197,7 +203,9 @@ fn every_real_frame_has_a_page_that_renders() {
         let loaded = load(&page, &png, &dir.join(format!("profile-{stem}")));
         let console = console_lines(&loaded.log);
         assert!(console.is_empty(), "{model}: console: {console:?}");
-        for id in ["summary", "frame", "survival", "single", "lattice", "files"] {
+        for id in [
+            "summary", "frame", "survival", "single", "yaw", "policies", "lattice", "files",
+        ] {
             assert!(
                 loaded.dom.contains(&format!("<section id=\"{id}\">")),
                 "{model}: the loaded page has no section {id}"

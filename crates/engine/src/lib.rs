@@ -98,7 +98,7 @@ pub use prove::{
     CertVerdict, CheckCertReport, CheckCertRequest, ClimbNote, DegRange, FamilyResult, ProveReport,
     ProveRequest, Written, check_cert, point_text, prove,
 };
-pub use report::{PAGE_FILE, ReportReport, ReportRequest, VERIFY_FILE, report};
+pub use report::{PAGE_FILE, POLICIES_FILE, ReportReport, ReportRequest, VERIFY_FILE, report};
 pub use rotorproof_failures::Policy;
 pub use schema::schemas;
 pub use search::{

@@ -2,16 +2,21 @@
 //! from that JSON text (and the model's rotor geometry) as `index.html`, both under the
 //! request's `out` directory.
 
+use crate::policy::{PolicyDoc, PolicyRequest, default_reverse_fraction, policy_doc};
 use crate::{EngineError, Outcome, Progress, VerifyRequest, verify};
 use rotorproof_airframe::{Airframe, Spin};
+use rotorproof_failures::Policy;
 use rotorproof_field::{Field, OrderedField};
-use rotorproof_report::{Frame, Page, RotorMark, VerifyView};
+use rotorproof_report::{Frame, Page, PolicyView, RotorMark, VerifyView};
 use std::path::{Path, PathBuf};
 
 /// The page's file name under `out`.
 pub const PAGE_FILE: &str = "index.html";
 /// The verify document's file name under `out` (the page links it).
 pub const VERIFY_FILE: &str = "verify.json";
+/// The policy sections' file name under `out`: verify's `policy` for each of
+/// PX4's failure modes (the page links it).
+pub const POLICIES_FILE: &str = "policies.json";
 
 /// What `report` is asked: the verify request and the directory to write.
 #[derive(Debug, Clone, PartialEq)]
@@ -47,29 +52,61 @@ pub fn report(req: &ReportRequest, progress: &dyn Progress) -> Result<ReportRepo
     })?;
     v.resolve_exact();
     let json = serde_json::to_string_pretty(&v).map_err(EngineError::input)? + "\n";
-    let html = page(&v.airframe, &json)?;
+    let policies = serde_json::to_string_pretty(&px4_policies(&v.airframe))
+        .map_err(EngineError::input)?
+        + "\n";
+    let html = page(&v.airframe, &json, &policies)?;
     let page_path = req.out.join(PAGE_FILE);
     let json_path = req.out.join(VERIFY_FILE);
+    let policies_path = req.out.join(POLICIES_FILE);
     std::fs::write(&json_path, &json).map_err(|e| out_error(&json_path, "cannot write", e))?;
+    std::fs::write(&policies_path, &policies)
+        .map_err(|e| out_error(&policies_path, "cannot write", e))?;
     std::fs::write(&page_path, &html).map_err(|e| out_error(&page_path, "cannot write", e))?;
     Ok(ReportReport {
         outcome: v.outcome,
-        written: vec![page_path, json_path],
+        written: vec![page_path, json_path, policies_path],
         notes: v.notes.clone(),
         broken_expectations: v.broken_expectations.clone(),
         hover_failure: v.hover_line(),
     })
 }
 
-/// The page of a verify JSON text: what the reader of `verify.json` sees is what is drawn.
-pub fn page(airframe: &Airframe, verify_json: &str) -> Result<String, EngineError> {
+/// PX4's two failure modes, the reverse fraction at PX4's default.
+fn px4_policies(a: &Airframe) -> Vec<PolicyDoc> {
+    [
+        Policy::StopOpposite,
+        Policy::ReverseOpposite {
+            fraction: default_reverse_fraction(),
+        },
+    ]
+    .into_iter()
+    .map(|policy| {
+        let default_fraction = matches!(policy, Policy::ReverseOpposite { .. });
+        policy_doc(
+            a,
+            &PolicyRequest {
+                policy,
+                default_fraction,
+            },
+        )
+    })
+    .collect()
+}
+
+/// The page of the JSON texts: what the reader of the files sees is what is drawn.
+pub fn page(airframe: &Airframe, verify_json: &str, policies: &str) -> Result<String, EngineError> {
     let doc = VerifyView::from_json(verify_json)
         .map_err(|e| EngineError::Input(format!("the verify document: {e}")))?;
+    let policies: Vec<PolicyView> = serde_json::from_str(policies)
+        .map_err(|e| EngineError::Input(format!("the policy documents: {e}")))?;
     let frame = frame(airframe);
     Ok(rotorproof_report::render(&Page {
         doc: &doc,
         frame: &frame,
         json_href: VERIFY_FILE,
+        policies: &policies,
+        policies_href: POLICIES_FILE,
     }))
 }
 

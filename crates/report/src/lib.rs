@@ -1,8 +1,9 @@
 //! The HTML page of a verify document: one self-contained file (inline CSS and SVG, no
 //! script, no network) showing the frame to scale with its spins and numbering, survival
 //! by number of failures, which single failures are fatal and why, the failure lattice
-//! with every pattern's least thrust-to-weight on hover, and a link to the verify JSON
-//! it was drawn from.
+//! with every pattern's least thrust-to-weight on hover, which failures still hover
+//! with yaw given up, what PX4's failure policies recover, and links to the JSON it
+//! was drawn from.
 //!
 //! The page is a list of [`SECTIONS`], each rendered from the [`Page`] by its own
 //! function; a new part of the verify document gets its own section. The output is
@@ -12,17 +13,20 @@
 mod frame;
 mod html;
 mod lattice;
+mod policies;
 mod single;
 mod summary;
 mod survival;
 mod verdict;
 mod view;
+mod yaw;
 
 pub use html::esc;
 pub use verdict::{Class, why_not};
 pub use view::{
-    AirframeView, ExactView, ExpectationsView, FailuresView, Frame, Page, PatternView, RotorMark,
-    Spin, SurvivalRowView, SurvivalView, ThrustRangeView, VerifyView,
+    AirframeView, ExactView, ExpectationsView, FailuresView, Frame, Page, PatternView,
+    PolicyCaseView, PolicyVerdictView, PolicyView, RotorMark, Spin, SurvivalRowView, SurvivalView,
+    ThrustRangeView, VerifyView, YawFreeView, YawPatternView, YawView,
 };
 
 /// One part of the page: its anchor, its heading and its body.
@@ -53,6 +57,16 @@ pub const SECTIONS: &[Section] = &[
         id: "single",
         title: "Single failures",
         body: single::body,
+    },
+    Section {
+        id: "yaw",
+        title: "Yaw given up",
+        body: yaw::body,
+    },
+    Section {
+        id: "policies",
+        title: "Flight-stack failure policies",
+        body: policies::body,
     },
     Section {
         id: "lattice",

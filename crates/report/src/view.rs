@@ -13,6 +13,10 @@ pub struct Page<'a> {
     pub frame: &'a Frame,
     /// Where the page links the verify JSON (relative to the page).
     pub json_href: &'a str,
+    /// The flight stacks' failure policies, each a verify policy section.
+    pub policies: &'a [PolicyView],
+    /// Where the page links them (relative to the page).
+    pub policies_href: &'a str,
 }
 
 /// The verify document, as much of it as the page shows.
@@ -25,6 +29,61 @@ pub struct VerifyView {
     pub hovers: bool,
     pub notes: Vec<String>,
     pub survival: SurvivalView,
+    pub yaw_free: YawFreeView,
+}
+
+/// verify's yaw-free section.
+#[derive(Debug, Clone, Deserialize)]
+pub struct YawFreeView {
+    pub definition: String,
+    pub patterns: Vec<YawPatternView>,
+    pub survival: SurvivalView,
+}
+
+/// A pattern with yaw given up (the fields of [`PatternView`] the page shows;
+/// not flattened: serde_json's exact numbers do not pass through `flatten`).
+#[derive(Debug, Clone, Deserialize)]
+pub struct YawPatternView {
+    pub failed: Vec<usize>,
+    pub compensable: bool,
+    pub min_thrust_to_weight: Option<ExactView>,
+    pub yaw: Option<YawView>,
+}
+
+/// The yaw torques a pattern holds at hover with yaw given up.
+#[derive(Debug, Clone, Deserialize)]
+pub struct YawView {
+    pub torque_min: Option<ExactView>,
+    pub torque_max: Option<ExactView>,
+    pub least_torque: ExactView,
+    pub steady_yaw_rate: Option<ExactView>,
+}
+
+/// verify's policy section.
+#[derive(Debug, Clone, Deserialize)]
+pub struct PolicyView {
+    pub name: String,
+    pub action: String,
+    pub scope: String,
+    pub cases: Vec<PolicyCaseView>,
+    pub recovered: usize,
+    pub recovered_yaw_free: usize,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+pub struct PolicyCaseView {
+    pub failed: usize,
+    pub opposite: Option<usize>,
+    pub reason: Option<String>,
+    pub full: Option<PolicyVerdictView>,
+    pub yaw_free: Option<PolicyVerdictView>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+pub struct PolicyVerdictView {
+    pub compensable: bool,
+    pub min_thrust_to_weight: Option<ExactView>,
+    pub acai: f64,
 }
 
 impl VerifyView {

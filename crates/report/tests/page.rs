@@ -41,6 +41,8 @@ fn page_of(json: &str) -> (VerifyView, String) {
         doc: &doc,
         frame: &frame,
         json_href: "verify.json",
+        policies: &[],
+        policies_href: "policies.json",
     });
     (doc, html)
 }
