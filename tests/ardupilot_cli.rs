@@ -150,7 +150,7 @@ fn airframe(path: &Path) -> Airframe {
 
 fn models() -> Vec<PathBuf> {
     let mut out = Vec::new();
-    for dir in ["models", "models/real"] {
+    for dir in ["models", "models/real", "models/flight"] {
         for e in std::fs::read_dir(root().join(dir)).unwrap().flatten() {
             let p = e.path();
             if p.extension().is_some_and(|x| x == "json") {
@@ -163,16 +163,21 @@ fn models() -> Vec<PathBuf> {
 }
 
 /// export ardupilot, then import ardupilot --script: the same positions (x, y, z), spins,
-/// c_m ratios and testing order, exactly, for every model that has untilted rotors.
+/// c_m ratios and testing order, exactly, for every shipped model (models/, models/real/,
+/// models/flight/) whose rotors are untilted; a tilted one is refused by name.
 #[test]
 fn export_then_import_gives_the_same_frame_exactly() {
     let mut checked = 0;
     for model in models() {
         let a = airframe(&model);
+        let lua = tmp("frame.lua");
         if a.is_tilted() {
+            // ArduPilot's matrix has no thrust direction: refused, by name.
+            let out = common::rotorproof(&["export", "ardupilot", model.to_str().unwrap()]);
+            assert_eq!(out.status.code(), Some(2), "{}", model.display());
+            assert!(common::stderr(&out).contains("is tilted"), "{}", model.display());
             continue;
         }
-        let lua = tmp("frame.lua");
         let out = common::rotorproof(&[
             "export",
             "ardupilot",

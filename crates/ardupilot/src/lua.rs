@@ -746,23 +746,36 @@ fn exact_comment(comments: &[(usize, String)], line: usize) -> Result<Vec<(Strin
     let Some(rest) = c.trim().strip_prefix("exact:") else {
         return Ok(Vec::new());
     };
-    rest.split_whitespace()
-        .map(|kv| {
-            let (k, v) = kv.split_once('=').ok_or_else(|| {
-                err(
-                    line,
-                    format!("exact comment: {} is not key=value", quote(kv)),
-                )
-            })?;
-            if !["roll", "pitch", "yaw", "z"].contains(&k) {
+    // A value may itself hold spaces ("roll=-√2/4 + √6/4"): a word with '=' starts a pair,
+    // the words after it continue its value.
+    let mut pairs: Vec<(String, String)> = Vec::new();
+    for word in rest.split_whitespace() {
+        match (word.split_once('='), pairs.last_mut()) {
+            (Some((k, v)), _) => pairs.push((k.to_string(), v.to_string())),
+            (None, Some((_, v))) => {
+                v.push(' ');
+                v.push_str(word);
+            }
+            (None, None) => {
                 return Err(err(
                     line,
-                    format!("exact comment: unknown key {}", quote(k)),
+                    format!("exact comment: {} is not key=value", quote(word)),
                 ));
             }
-            let q = Q23::parse_within(v, &NumberLimits::INPUT)
+        }
+    }
+    pairs
+        .into_iter()
+        .map(|(k, v)| {
+            if !["roll", "pitch", "yaw", "z"].contains(&k.as_str()) {
+                return Err(err(
+                    line,
+                    format!("exact comment: unknown key {}", quote(&k)),
+                ));
+            }
+            let q = Q23::parse_within(&v, &NumberLimits::INPUT)
                 .map_err(|e| err(line, format!("exact comment {k}: {e}")))?;
-            Ok((k.to_string(), q))
+            Ok((k, q))
         })
         .collect()
 }

@@ -91,6 +91,18 @@ fn our_scripts_read_back_exactly() {
                 )
             })
             .collect(),
+        // Arms at 15°, 105°, 195°, 285°: factors such as -√2/4 + √6/4, whose exact comments
+        // hold spaces.
+        (0..4)
+            .map(|j| {
+                rotor(
+                    h.clone() * cos_15(1 + 6 * j),
+                    h.clone() * sin_15(1 + 6 * j),
+                    j % 2 == 0,
+                    j as usize + 1,
+                )
+            })
+            .collect(),
         // A square X of half-diagonal 0.3·√2: the radius is irrational, the factors ±1/2·√2.
         [(1, 1), (-1, 1), (-1, -1), (1, -1)]
             .iter()
@@ -139,6 +151,9 @@ fn our_scripts_read_back_exactly() {
         );
         let s = read_script(&text).unwrap_or_else(|e| panic!("{e}\n{text}"));
         assert_eq!(&s.rotation_deg, turn);
+        if rotors[0].x == h.clone() * cos_15(1) && turn.is_none() {
+            assert!(text.contains(" + √6/4"), "{text}");
+        }
         let scale = s.scale.clone().unwrap();
         assert_eq!(s.motors.len(), rotors.len());
         for (m, r) in s.motors.iter().zip(rotors) {
