@@ -276,10 +276,55 @@ fn reversible_ranges_are_said_in_a_comment_not_dropped_silently() {
     let script = export_px4(&a).unwrap();
     assert!(
         script.ends_with(
-            "# rotorproof: reversible rotors 1 (f_min -2), 2 (f_min -2) are not written: PX4 \
-             marks reversible motors in CA_R_REV\n"
+            "# rotorproof: reversible rotors 1 (f_min -2), 2 (f_min -2) are not written: PX4's \
+             CA_R_REV gives a motor the full range f_min = -f_max only\n"
         ),
         "{script}"
     );
     assert_eq!(geometry(&reimport(&script)), geometry(&a));
+}
+
+/// Each rotor's thrust range and geometry, exactly.
+fn ranges(a: &Airframe) -> Vec<(String, String, String, char, String, String)> {
+    a.rotors
+        .iter()
+        .map(|r| {
+            let f_max = r
+                .f_max
+                .as_ref()
+                .map_or_else(String::new, ToString::to_string);
+            let (x, y, c_m) = (r.x.to_string(), r.y.to_string(), r.c_m.to_string());
+            (x, y, c_m, r.spin.letter(), f_max, r.f_min.to_string())
+        })
+        .collect()
+}
+
+#[test]
+fn ca_r_rev_becomes_f_min_and_round_trips_through_export() {
+    let script = std::fs::read_to_string(root().join("models/real/px4/4001_quad_x")).unwrap()
+        + "param set-default CA_R_REV 6\nparam set-default CA_ROTOR2_CT 8\n";
+    let report = import_px4(&ImportPx4Request::new(Px4Input::Text {
+        name: "rev".into(),
+        bytes: script.into_bytes(),
+    }))
+    .unwrap();
+    let a = parse_model(&report.model).unwrap();
+    let f_min: Vec<String> = a.rotors.iter().map(|r| r.f_min.to_string()).collect();
+    // PX4 rotors 1 and 2 (bits 1, 2) are rotors 2 and 3 here: f_min = -CT.
+    assert_eq!(f_min, ["0", "-13/2", "-8", "0"]);
+    assert!(
+        report
+            .notes
+            .iter()
+            .any(|n| n.contains("CA_REV_THR_FRAC 0.4 (default)")),
+        "{:?}",
+        report.notes
+    );
+    let exported = export_px4(&a).unwrap();
+    assert!(
+        exported.contains("param set-default CA_R_REV 6\n"),
+        "{exported}"
+    );
+    assert!(!exported.contains("are not written"), "{exported}");
+    assert_eq!(ranges(&reimport(&exported)), ranges(&a));
 }

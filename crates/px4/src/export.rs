@@ -22,7 +22,8 @@ fn param(out: &mut String, name: &str, v: &Q23) {
 
 /// The airframe script of `rotors` (rotorproof's body frame FLU, rotor 1 first) named
 /// `name`: `# @name`, `CA_AIRFRAME 0`, `CA_ROTOR_COUNT`, and per rotor
-/// `CA_ROTORi_PX/PY/PZ/KM` (PZ only when not 0) and `CA_ROTORi_CT` when `ct` is set.
+/// `CA_ROTORi_PX/PY/PZ/KM` (PZ only when not 0), `CA_ROTORi_CT` when `ct` is set, and
+/// `CA_R_REV` when a rotor is reversible.
 pub fn export(name: &str, rotors: &[Px4Rotor]) -> String {
     // One line of metadata: control characters would end the comment.
     let name: String = name
@@ -70,6 +71,14 @@ pub fn export(name: &str, rotors: &[Px4Rotor]) -> String {
         if let Some(ct) = &r.ct {
             param(&mut out, &p("CT"), &Q23::from(ct.clone()));
         }
+    }
+    let rev = rotors
+        .iter()
+        .enumerate()
+        .filter(|(_, r)| r.reversible)
+        .fold(0u64, |m, (i, _)| m | 1 << i);
+    if rev != 0 {
+        let _ = writeln!(out, "param set-default CA_R_REV {rev}");
     }
     out
 }

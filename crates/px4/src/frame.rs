@@ -2,7 +2,7 @@
 
 use crate::lines::{Format, Lines, split};
 use crate::number::{decimal, within_precision};
-use crate::{DEFAULT_KM, MAX_ROTORS, MIN_ROTORS, PX4_ROTORS_MAX, Px4Error};
+use crate::{DEFAULT_KM, DEFAULT_REV_THR_FRAC, MAX_ROTORS, MIN_ROTORS, PX4_ROTORS_MAX, Px4Error};
 use rotorproof_field::{Field, OrderedField, Q, Q23, quote, shorten};
 use std::collections::BTreeSet;
 
@@ -27,6 +27,9 @@ pub struct Px4Rotor {
     /// `CA_ROTORi_CT` (> 0) when the file sets it: the thrust at full command (N), since PX4
     /// models thrust = CT·u² with u ≤ 1. `None`: absent (PX4's default is 6.5).
     pub ct: Option<Q>,
+    /// Its bit is set in `CA_R_REV`: PX4's allocator gives it the command range [−1, 1], so
+    /// it thrusts down as far as up (f_min = −f_max).
+    pub reversible: bool,
 }
 
 /// What a PX4 file says about a multirotor.
@@ -65,6 +68,9 @@ struct Reader<'a> {
     used: BTreeSet<String>,
     /// Parameters read whose text has more significant digits than a float32 holds.
     long: Vec<String>,
+    /// Float32 values printed with float64 digits, read as their shortest decimal
+    /// (name, text, shortest).
+    float32: Vec<(String, String, String)>,
 }
 
 /// Significant digits of a decimal's mantissa.
@@ -72,6 +78,20 @@ fn significant_digits(text: &str) -> usize {
     let mantissa = text.split(['e', 'E']).next().unwrap_or("");
     let digits: String = mantissa.chars().filter(char::is_ascii_digit).collect();
     digits.trim_start_matches('0').trim_end_matches('0').len()
+}
+
+/// The shortest decimal that reads back as the same float32, when `text` is a float32 value
+/// printed with a float64's digits (QGroundControl writes PX4's 0.05f as
+/// 0.05000000074505806): the text's nearest double is exactly a float32. Parsing only
+/// recognises the pattern; the value returned is read exactly like any other decimal.
+fn float32_shortest(text: &str) -> Option<String> {
+    let single: f32 = text.parse().ok()?;
+    let double: f64 = text.parse().ok()?;
+    if !single.is_finite() || f64::from(single) != double {
+        return None;
+    }
+    let short = format!("{single}");
+    (significant_digits(&short) < significant_digits(text)).then_some(short)
 }
 
 impl Reader<'_> {
@@ -99,12 +119,18 @@ impl Reader<'_> {
         let text = p.value.clone();
         let q = decimal(&text).map_err(|e| self.err(name, e))?;
         match self.lines.exact.get(name) {
-            None => {
-                if significant_digits(&text) > 9 {
-                    self.long.push(name.to_string());
+            None if significant_digits(&text) > 9 => match float32_shortest(&text) {
+                Some(short) => {
+                    let v = decimal(&short).map_err(|e| self.err(name, e))?;
+                    self.float32.push((name.to_string(), text, short));
+                    Ok(Some(Q23::from(v)))
                 }
-                Ok(Some(Q23::from(q)))
-            }
+                None => {
+                    self.long.push(name.to_string());
+                    Ok(Some(Q23::from(q)))
+                }
+            },
+            None => Ok(Some(Q23::from(q))),
             Some(e) if within_precision(&e.value, &q, &text) => Ok(Some(e.value.clone())),
             Some(e) => Err(self.err(
                 name,
@@ -142,7 +168,8 @@ impl Reader<'_> {
     }
 }
 
-const AIRFRAMES: [&str; 10] = [
+/// `CA_AIRFRAME`'s values (src/modules/control_allocator/module.yaml, PX4 v1.15).
+const AIRFRAMES: [&str; 13] = [
     "Multirotor",
     "Fixed-wing",
     "Standard VTOL",
@@ -153,7 +180,79 @@ const AIRFRAMES: [&str; 10] = [
     "Motors (6DOF)",
     "Multirotor with Tilt",
     "Custom",
+    "Helicopter (tail ESC)",
+    "Helicopter (tail Servo)",
+    "Helicopter (Coaxial)",
 ];
+
+/// What the reader makes of a `CA_AIRFRAME`.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Kind {
+    /// Every rotor lifts: its axis must point up.
+    Multirotor,
+    /// A VTOL: the rotors whose axis points up are the hover (multicopter) set; the others
+    /// (pushers, pullers) are left out.
+    Vtol,
+}
+
+fn airframe_name(a: i64) -> String {
+    usize::try_from(a)
+        .ok()
+        .and_then(|i| AIRFRAMES.get(i))
+        .map_or_else(|| "not a value PX4 defines".to_string(), |s| s.to_string())
+}
+
+/// The airframe type, with the note that says how it is read.
+fn airframe_kind(r: &mut Reader, notes: &mut Vec<String>) -> Result<Kind, Px4Error> {
+    let a = r.integer("CA_AIRFRAME")?.unwrap_or(0);
+    let what = airframe_name(a);
+    match a {
+        0 => Ok(Kind::Multirotor),
+        8 => {
+            notes.push(
+                "CA_AIRFRAME 8 (Multirotor with Tilt): the rotors are analysed at their static \
+                 axes (CA_ROTORi_AX/AY/AZ); the tilt servos (CA_ROTORi_TILT, CA_SV_TL*) that \
+                 turn them in flight are not modelled"
+                    .into(),
+            );
+            Ok(Kind::Multirotor)
+        }
+        2..=4 => {
+            notes.push(format!(
+                "CA_AIRFRAME {a} ({what}): the multicopter lift rotors (thrust axis up) are \
+                 analysed, as in hover; rotors thrusting along another axis, control surfaces \
+                 and tilt servos are left out"
+            ));
+            Ok(Kind::Vtol)
+        }
+        _ => Err(r.err(
+            "CA_AIRFRAME",
+            format!(
+                "{a} ({what}) has no multicopter rotor set: rotorproof imports CA_AIRFRAME 0 \
+                 (Multirotor), 2 to 4 (the lift rotors of a VTOL) and 8 (Multirotor with Tilt)"
+            ),
+        )),
+    }
+}
+
+/// Whether a rotor's thrust axis points straight up; `Err` for a tilted axis, which the
+/// reader cannot give exactly in rotorproof's model.
+fn axis_up(r: &mut Reader, i: usize) -> Result<Result<(), String>, Px4Error> {
+    let p = |s: &str| format!("CA_ROTOR{i}_{s}");
+    let ax = r.value(&p("AX"))?.unwrap_or_else(|| Q23::from(0));
+    let ay = r.value(&p("AY"))?.unwrap_or_else(|| Q23::from(0));
+    let az = r.value(&p("AZ"))?.unwrap_or_else(|| Q23::from(-1));
+    if ax.is_zero() && ay.is_zero() && az.is_negative() {
+        return Ok(Ok(()));
+    }
+    let text = |v: &Q23| shorten(&v.to_string());
+    Ok(Err(format!(
+        "axis ({}, {}, {}) in PX4's FRD frame",
+        text(&ax),
+        text(&ay),
+        text(&az)
+    )))
+}
 
 /// Reads a PX4 airframe script or QGroundControl `.params` file (detected from its lines);
 /// `source` names it in errors (`octo.params:14: CA_ROTOR3_PX: …`).
@@ -164,61 +263,45 @@ pub fn read(bytes: &[u8], source: &str) -> Result<Px4Frame, Px4Error> {
         lines,
         used: BTreeSet::new(),
         long: Vec::new(),
+        float32: Vec::new(),
     };
     let mut notes = vec![format!("{} is {}", source, r.lines.format.describe())];
-
-    if let Some(a) = r.integer("CA_AIRFRAME")?
-        && a != 0
-    {
-        let what = usize::try_from(a)
-            .ok()
-            .and_then(|i| AIRFRAMES.get(i))
-            .map_or_else(|| "unknown".to_string(), |s| s.to_string());
-        return Err(r.err(
-            "CA_AIRFRAME",
-            format!("{a} ({what}) is not a multirotor: only CA_AIRFRAME 0 is imported"),
-        ));
-    }
+    let kind = airframe_kind(&mut r, &mut notes)?;
     let Some(count) = r.integer("CA_ROTOR_COUNT")? else {
         return Err(Px4Error {
             source: source.to_string(),
             line: None,
             param: Some("CA_ROTOR_COUNT".into()),
-            problem: "missing: the file does not say how many rotors the airframe has".into(),
+            problem: "missing: the file does not say how many rotors the airframe has (PX4's \
+                      default is 0)"
+                .into(),
         });
     };
     let n = usize::try_from(count)
         .ok()
-        .filter(|n| (MIN_ROTORS..=MAX_ROTORS).contains(n))
+        .filter(|&n| n <= MAX_ROTORS.max(PX4_ROTORS_MAX))
         .ok_or_else(|| {
             r.err(
                 "CA_ROTOR_COUNT",
-                format!("{count} rotors: rotorproof handles {MIN_ROTORS} to {MAX_ROTORS}"),
+                format!(
+                    "{count} rotors: rotorproof handles {MIN_ROTORS} to {MAX_ROTORS} (PX4 \
+                     itself at most {PX4_ROTORS_MAX})"
+                ),
             )
         })?;
+    if kind == Kind::Multirotor && n < MIN_ROTORS {
+        return Err(r.err(
+            "CA_ROTOR_COUNT",
+            format!("{n} rotors: rotorproof analyses {MIN_ROTORS} to {MAX_ROTORS}"),
+        ));
+    }
     if n > PX4_ROTORS_MAX {
         notes.push(format!(
             "CA_ROTOR_COUNT {n}: PX4 itself allocates at most {PX4_ROTORS_MAX} rotors \
              (NUM_ROTORS_MAX; 8 in releases before v1.14)"
         ));
     }
-    // Parameters of rotors beyond the count (PX4 ignores them; here they are a mismatch).
-    let names: Vec<String> = r.lines.params.keys().cloned().collect();
-    for name in &names {
-        if let Some((i, suffix)) = rotor_param(name)
-            && i >= n
-            && READ.contains(&suffix)
-        {
-            return Err(r.err(
-                name,
-                format!(
-                    "rotor {i} is beyond CA_ROTOR_COUNT {n} (rotors 0 to {}): count and \
-                     rotors disagree",
-                    n - 1
-                ),
-            ));
-        }
-    }
+    beyond_count(&mut r, n, &mut notes)?;
     for name in r.lines.exact.keys() {
         if !r.lines.params.contains_key(name) {
             return Err(r.err(
@@ -227,9 +310,17 @@ pub fn read(bytes: &[u8], source: &str) -> Result<Px4Frame, Px4Error> {
             ));
         }
     }
+    let rev = r.integer("CA_R_REV")?.unwrap_or(0);
+    if rev < 0 {
+        return Err(r.err(
+            "CA_R_REV",
+            format!("{rev}: a bitmask of rotors is not negative"),
+        ));
+    }
 
     let mut rotors = Vec::with_capacity(n);
-    let (mut default_km, mut no_ct) = (Vec::new(), Vec::new());
+    let (mut default_km, mut no_ct, mut left_out, mut indices) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     for i in 0..n {
         let p = |s: &str| format!("CA_ROTOR{i}_{s}");
         let px = r.value(&p("PX"))?;
@@ -248,24 +339,27 @@ pub fn read(bytes: &[u8], source: &str) -> Result<Px4Frame, Px4Error> {
             });
         }
         let pz = r.value(&p("PZ"))?;
-        for axis in ["AX", "AY"] {
-            if let Some(a) = r.value(&p(axis))?
-                && !a.is_zero()
-            {
-                return Err(r.err(&p(axis), "tilted thrust axes are not imported".into()));
+        match (axis_up(&mut r, i)?, kind) {
+            (Ok(()), _) => {}
+            (Err(axis), Kind::Vtol) => {
+                left_out.push(format!("{i} ({axis})"));
+                continue;
             }
-        }
-        if let Some(az) = r.value(&p("AZ"))?
-            && !az.is_negative()
-        {
-            return Err(r.err(
-                &p("AZ"),
-                format!(
-                    "{}: the thrust axis must point up (AZ < 0 in PX4's FRD frame); tilted \
-                     thrust axes are not imported",
-                    shorten(&az.to_string())
-                ),
-            ));
+            (Err(axis), Kind::Multirotor) => {
+                let name = ["AX", "AY", "AZ"]
+                    .into_iter()
+                    .map(|s| p(s))
+                    .find(|s| r.lines.params.contains_key(s))
+                    .unwrap_or_else(|| p("AZ"));
+                return Err(r.err(
+                    &name,
+                    format!(
+                        "{axis}: only rotors thrusting straight up (AX = AY = 0, AZ < 0) are \
+                         imported; a model file holds a tilted rotor only as a tilt about its \
+                         arm by a multiple of 15°, which PX4's axes do not state"
+                    ),
+                ));
+            }
         }
         let km = match r.rational(&p("KM"))? {
             Some(k) => k,
@@ -300,6 +394,7 @@ pub fn read(bytes: &[u8], source: &str) -> Result<Px4Frame, Px4Error> {
             no_ct.push(i);
         }
         let zero = || Q23::from(0);
+        indices.push(i);
         rotors.push(Px4Rotor {
             x: px.unwrap_or_else(zero),
             y: -py.unwrap_or_else(zero),
@@ -307,22 +402,49 @@ pub fn read(bytes: &[u8], source: &str) -> Result<Px4Frame, Px4Error> {
             rotation,
             c_m: km.abs(),
             ct,
+            reversible: i < 63 && rev & (1 << i) != 0,
         });
+    }
+    if !(MIN_ROTORS..=MAX_ROTORS).contains(&rotors.len()) {
+        let lift = if kind == Kind::Vtol { " lift" } else { "" };
+        return Err(r.err(
+            "CA_ROTOR_COUNT",
+            format!(
+                "{}{lift} rotors: rotorproof analyses {MIN_ROTORS} to {MAX_ROTORS}",
+                rotors.len()
+            ),
+        ));
     }
     for name in ["CA_AIRFRAME", "CA_ROTOR_COUNT"] {
         r.used.insert(name.to_string());
     }
+    let numbering = if indices.iter().enumerate().all(|(k, &i)| k == i) {
+        "PX4 rotor i (from 0) is rotor i + 1 here".to_string()
+    } else {
+        let pairs: Vec<String> = indices
+            .iter()
+            .enumerate()
+            .map(|(k, i)| format!("{i} → {}", k + 1))
+            .collect();
+        format!("PX4 rotors are numbered here {}", pairs.join(", "))
+    };
+    notes.push(format!(
+        "PX4's body frame is FRD: x = PX, y = -PY, z = -PZ; {numbering}; KM > 0 is \
+         counter-clockwise (P), KM < 0 clockwise (N), c_m = |KM|"
+    ));
+    if !left_out.is_empty() {
+        notes.push(format!(
+            "PX4 rotor(s) {} left out: not lift rotors (their thrust axis is not straight up)",
+            left_out.join(", ")
+        ));
+    }
+    reversible_notes(&mut r, rev, &indices, &mut notes)?;
     let ignored = r.lines.other
         + r.lines
             .params
             .keys()
             .filter(|k| !r.used.contains(*k))
             .count();
-    notes.push(
-        "PX4's body frame is FRD: x = PX, y = -PY, z = -PZ; PX4 rotor i (from 0) is rotor i + 1 \
-         here; KM > 0 is counter-clockwise (P), KM < 0 clockwise (N), c_m = |KM|"
-            .to_string(),
-    );
     if !default_km.is_empty() {
         notes.push(format!(
             "KM absent for PX4 rotor(s) {}: PX4's default {DEFAULT_KM} (counter-clockwise)",
@@ -336,11 +458,18 @@ pub fn read(bytes: &[u8], source: &str) -> Result<Px4Frame, Px4Error> {
             crate::DEFAULT_CT
         ));
     }
+    if let Some((first, text, short)) = r.float32.first() {
+        notes.push(format!(
+            "{} value(s) ({first} {text}, …) are float32 values printed with float64 digits \
+             and are read as the shortest decimal giving the same float32 ({text} → {short})",
+            r.float32.len()
+        ));
+    }
     if let Some(first) = r.long.first() {
         notes.push(format!(
             "{} value(s) ({first}, …) have more significant digits than PX4's float32 holds \
-             and are read exactly as written (QGroundControl writes 0.15 as \
-             0.15000000596046448): round them in the file to analyse the intended decimals",
+             and are read exactly as written: round them in the file to analyse the intended \
+             decimals",
             r.long.len()
         ));
     }
@@ -357,6 +486,87 @@ pub fn read(bytes: &[u8], source: &str) -> Result<Px4Frame, Px4Error> {
         notes,
         ignored,
     })
+}
+
+/// Rotor parameters beyond `CA_ROTOR_COUNT`: a QGroundControl dump lists every slot PX4
+/// registers, which PX4 ignores and so does the reader (noted); an airframe script that sets
+/// one disagrees with its own count.
+fn beyond_count(r: &mut Reader, n: usize, notes: &mut Vec<String>) -> Result<(), Px4Error> {
+    let beyond: Vec<(usize, String)> = r
+        .lines
+        .params
+        .keys()
+        .filter_map(|name| match rotor_param(name) {
+            Some((i, suffix)) if i >= n && READ.contains(&suffix) => Some((i, name.clone())),
+            _ => None,
+        })
+        .collect();
+    let Some((first, name)) = beyond.first() else {
+        return Ok(());
+    };
+    if r.lines.format == Format::AirframeScript {
+        let rotors = match n {
+            0 => "none".to_string(),
+            _ => format!("0 to {}", n - 1),
+        };
+        return Err(r.err(
+            name,
+            format!(
+                "rotor {first} is beyond CA_ROTOR_COUNT {n} (rotors {rotors}): PX4 would ignore \
+                 it, but a script that sets it disagrees with its own count"
+            ),
+        ));
+    }
+    let mut slots: Vec<usize> = beyond.iter().map(|(i, _)| *i).collect();
+    slots.sort_unstable();
+    slots.dedup();
+    notes.push(format!(
+        "rotor slot(s) {} beyond CA_ROTOR_COUNT {n} ignored, as PX4 ignores them \
+         (QGroundControl lists every slot PX4 registers)",
+        slots
+            .iter()
+            .map(|i| format!("CA_ROTOR{i}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    ));
+    for (_, name) in beyond {
+        r.used.insert(name);
+    }
+    Ok(())
+}
+
+/// Notes on `CA_R_REV` and `CA_REV_THR_FRAC` (both marked used).
+fn reversible_notes(
+    r: &mut Reader,
+    rev: i64,
+    indices: &[usize],
+    notes: &mut Vec<String>,
+) -> Result<(), Px4Error> {
+    let frac = r.value("CA_REV_THR_FRAC")?;
+    let set: Vec<usize> = indices
+        .iter()
+        .copied()
+        .filter(|&i| i < 63 && rev & (1 << i) != 0)
+        .collect();
+    if !set.is_empty() {
+        notes.push(format!(
+            "CA_R_REV {rev}: PX4 rotor(s) {} reversible; PX4's allocator gives a CA_R_REV motor \
+             the command range [-1, 1] (ControlAllocator.cpp), so f_min = -f_max",
+            list(&set)
+        ));
+    }
+    let frac_text = frac.map_or_else(
+        || format!("{DEFAULT_REV_THR_FRAC} (default)"),
+        |f| shorten(&f.to_string()),
+    );
+    if !set.is_empty() || r.lines.params.contains_key("CA_REV_THR_FRAC") {
+        notes.push(format!(
+            "CA_REV_THR_FRAC {frac_text}: the reverse thrust fraction PX4 applies only to the \
+             motor its failure policy (CA_FAILURE_MODE 2) reverses at run time, not to CA_R_REV \
+             motors; not applied to f_min"
+        ));
+    }
+    Ok(())
 }
 
 fn list(v: &[usize]) -> String {

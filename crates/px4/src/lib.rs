@@ -16,7 +16,11 @@
 //! x = PX, y = −PY, z = −PZ; KM > 0 is a counter-clockwise rotor (P), KM < 0 clockwise (N),
 //! c_m = |KM|. Absent parameters take module.yaml's defaults (AX = AY = 0, AZ = −1,
 //! KM = 0.05, PZ = 0; CT is reported absent, its default being 6.5); a rotor with neither PX
-//! nor PY is refused as missing. Input is bounded before it is read ([`MAX_FILE_BYTES`],
+//! nor PY is refused as missing. `CA_R_REV` marks rotors reversible (PX4's command range
+//! [−1, 1]). A VTOL's (`CA_AIRFRAME` 2 to 4) lift rotors are those whose axis points up, the
+//! others are left out with a note; `CA_AIRFRAME` 8 is read at its static axes; a float32
+//! printed with float64 digits (0.05000000074505806) is read as its shortest decimal; every
+//! such reading is stated in [`Px4Frame::notes`]. Input is bounded before it is read ([`MAX_FILE_BYTES`],
 //! [`MAX_LINE_BYTES`], 4..=16 rotors) and every error is one line naming the file, the line
 //! and the parameter ([`Px4Error`]); duplicate parameters are errors naming both lines; no
 //! input panics.
@@ -64,6 +68,9 @@ pub const MAX_ROTORS: usize = 16;
 pub const PX4_ROTORS_MAX: usize = 12;
 /// PX4's default thrust coefficient `CA_ROTORi_CT` (module.yaml).
 pub const DEFAULT_CT: &str = "6.5";
+/// PX4's default `CA_REV_THR_FRAC` (module.yaml): the reverse thrust fraction of the motor
+/// the failure policy reverses at run time.
+pub const DEFAULT_REV_THR_FRAC: &str = "0.4";
 /// PX4's default moment ratio `CA_ROTORi_KM` (module.yaml): counter-clockwise.
 pub const DEFAULT_KM: &str = "0.05";
 

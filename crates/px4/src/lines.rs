@@ -47,7 +47,11 @@ pub(crate) struct Lines {
     pub other: usize,
 }
 
+/// The option flags of PX4's `param set`/`param set-default` this reader accepts.
+const FLAGS: [&str; 2] = ["-s", "-c"];
+
 enum Kind {
+    BadFlag(String),
     Blank,
     Comment,
     Script(String, String),
@@ -74,12 +78,20 @@ fn classify(line: &str) -> Kind {
     }
     let words: Vec<&str> = t.split_whitespace().collect();
     if words.len() >= 2 && words[0] == "param" && matches!(words[1], "set-default" | "set") {
-        // A trailing shell comment is allowed; anything else is an error for the caller.
-        let value = match words.get(4) {
-            Some(w) if !w.starts_with('#') => String::new(),
-            _ => words.get(3).map_or_else(String::new, |v| v.to_string()),
+        // PX4's `param` takes option flags before the name (`-s`: no error when the
+        // parameter does not exist); they change nothing of the value.
+        let flags = words[2..].iter().take_while(|w| w.starts_with('-')).count();
+        if let Some(bad) = words[2..2 + flags].iter().find(|w| !FLAGS.contains(w)) {
+            return Kind::BadFlag(bad.to_string());
+        }
+        let words = &words[2 + flags..];
+        // After NAME VALUE: PX4's optional `fail`, or a shell comment; anything else is an
+        // error for the caller.
+        let value = match words.get(2) {
+            Some(w) if !w.starts_with('#') && *w != "fail" => String::new(),
+            _ => words.get(1).map_or_else(String::new, |v| v.to_string()),
         };
-        return Kind::Script(words.get(2).unwrap_or(&"").to_string(), value);
+        return Kind::Script(words.first().unwrap_or(&"").to_string(), value);
     }
     Kind::Other
 }
@@ -132,7 +144,7 @@ pub(crate) fn split(bytes: &[u8], source: &str) -> Result<Lines, Px4Error> {
         .collect();
     let first_script = kinds
         .iter()
-        .find(|k| matches!(k.2, Kind::Script(..)))
+        .find(|k| matches!(k.2, Kind::Script(..) | Kind::BadFlag(_)))
         .map(|k| k.0);
     let first_qgc = kinds
         .iter()
@@ -172,6 +184,17 @@ pub(crate) fn split(bytes: &[u8], source: &str) -> Result<Lines, Px4Error> {
     for (n, line, kind) in kinds {
         match kind {
             Kind::Blank => {}
+            Kind::BadFlag(flag) => {
+                return Err(err(
+                    Some(n),
+                    None,
+                    format!(
+                        "{} is not an option of PX4's param command this reader knows ({})",
+                        quote(&flag),
+                        FLAGS.join(", ")
+                    ),
+                ));
+            }
             Kind::Comment => comment(line.trim(), n, &mut out, &err)?,
             Kind::Other if format == Format::QgcParams => {
                 return Err(err(

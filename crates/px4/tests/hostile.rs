@@ -79,27 +79,49 @@ fn every_bad_input_is_one_line_naming_what_is_wrong() {
         (
             "tilted AX",
             with("param set-default CA_ROTOR2_AX 0.1\n"),
-            "f:10: CA_ROTOR2_AX: tilted thrust axes are not imported",
+            "f:10: CA_ROTOR2_AX: axis (1/10, 0, -1) in PX4's FRD frame: only rotors thrusting straight up",
         ),
         (
             "tilted AY",
             with("param set-default CA_ROTOR2_AY -1\n"),
-            "f:10: CA_ROTOR2_AY: tilted thrust axes are not imported",
+            "f:10: CA_ROTOR2_AY: axis (0, -1, -1) in PX4's FRD frame: only rotors thrusting straight up",
         ),
         (
             "downward AZ",
             with("param set-default CA_ROTOR0_AZ 1\n"),
-            "f:10: CA_ROTOR0_AZ: 1: the thrust axis must point up",
+            "f:10: CA_ROTOR0_AZ: axis (0, 0, 1) in PX4's FRD frame: only rotors thrusting straight up",
         ),
         (
-            "CA_AIRFRAME 2",
-            with("param set-default CA_AIRFRAME 2\n"),
-            "f:10: CA_AIRFRAME: 2 (Standard VTOL) is not a multirotor",
+            "CA_AIRFRAME 1",
+            with("param set-default CA_AIRFRAME 1\n"),
+            "f:10: CA_AIRFRAME: 1 (Fixed-wing) has no multicopter rotor set",
         ),
         (
             "CA_AIRFRAME 99",
             with("param set-default CA_AIRFRAME 99\n"),
-            "f:10: CA_AIRFRAME: 99 (unknown) is not a multirotor",
+            "f:10: CA_AIRFRAME: 99 (not a value PX4 defines) has no multicopter rotor set",
+        ),
+        (
+            "unknown param flag",
+            with("param set-default -x MAV_TYPE 13\n"),
+            "f:10: '-x' is not an option of PX4's param command this reader knows (-s, -c)",
+        ),
+        (
+            "negative CA_R_REV",
+            with("param set-default CA_R_REV -1\n"),
+            "f:10: CA_R_REV: -1: a bitmask of rotors is not negative",
+        ),
+        (
+            "VTOL with three lift rotors",
+            with("param set-default CA_AIRFRAME 2\nparam set-default CA_ROTOR3_AX 1\n"),
+            "f:1: CA_ROTOR_COUNT: 3 lift rotors: rotorproof analyses 4 to 16",
+        ),
+        (
+            "tilted rotor of a multirotor with tilt",
+            with("param set-default CA_AIRFRAME 8\nparam set-default CA_ROTOR1_AY 0.5\n"),
+            "f:11: CA_ROTOR1_AY: axis (0, 1/2, -1) in PX4's FRD frame: only rotors thrusting \
+             straight up (AX = AY = 0, AZ < 0) are imported; a model file holds a tilted rotor \
+             only as a tilt about its arm by a multiple of 15°",
         ),
         (
             "rotor beyond count",

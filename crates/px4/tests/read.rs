@@ -154,16 +154,157 @@ fn more_rotors_than_px4_allocates_is_said_in_a_note() {
 }
 
 #[test]
-fn float32_expansions_are_read_as_written_with_a_note() {
+fn float32_expansions_are_read_as_their_shortest_decimal_with_a_note() {
+    // QGroundControl prints PX4's float32 0.15 with float64 digits; 0.1234567891 is no
+    // float32's expansion and stays as written.
     let text = "1\t1\tCA_ROTOR_COUNT\t4\t6\n\
         1\t1\tCA_ROTOR0_PX\t0.15000000596046448\t9\n1\t1\tCA_ROTOR1_PX\t-0.15\t9\n\
-        1\t1\tCA_ROTOR2_PY\t0.15\t9\n1\t1\tCA_ROTOR3_PY\t-0.15\t9\n";
+        1\t1\tCA_ROTOR2_PY\t0.05000000074505806\t9\n1\t1\tCA_ROTOR3_PY\t0.1234567891\t9\n";
     let f = read(text.as_bytes(), "qgc.params").unwrap();
-    assert_eq!(f.rotors[0].x, q("0.15000000596046448"));
+    assert_eq!(f.rotors[0].x, q("3/20"));
+    assert_eq!(f.rotors[2].y, q("-1/20"));
+    assert_eq!(f.rotors[3].y, q("-0.1234567891"));
+    let notes = f.notes.join("\n");
     assert!(
-        f.notes
+        notes.contains(
+            "2 value(s) (CA_ROTOR0_PX 0.15000000596046448, …) are float32 values printed with \
+             float64 digits and are read as the shortest decimal giving the same float32 \
+             (0.15000000596046448 → 0.15)"
+        ),
+        "{notes}"
+    );
+    assert!(
+        notes.contains("1 value(s) (CA_ROTOR3_PY, …) have more significant digits"),
+        "{notes}"
+    );
+}
+
+const QUAD: &str = "param set-default CA_ROTOR_COUNT 4\n\
+    param set-default CA_ROTOR0_PX 0.15\nparam set-default CA_ROTOR0_PY 0.15\n\
+    param set-default CA_ROTOR1_PX -0.15\nparam set-default CA_ROTOR1_PY -0.15\n\
+    param set-default CA_ROTOR2_PX 0.15\nparam set-default CA_ROTOR2_PY -0.15\n\
+    param set-default CA_ROTOR2_KM -0.05\n\
+    param set-default CA_ROTOR3_PX -0.15\nparam set-default CA_ROTOR3_PY 0.15\n\
+    param set-default CA_ROTOR3_KM -0.05\n";
+
+fn geometry(f: &Px4Frame) -> Vec<(Q23, Q23, Q23, Rotation)> {
+    f.rotors
+        .iter()
+        .map(|r| (r.x.clone(), r.y.clone(), r.z.clone(), r.rotation))
+        .collect()
+}
+
+#[test]
+fn param_flags_before_the_name_and_a_trailing_fail_are_accepted() {
+    let plain = read(QUAD.as_bytes(), "t").unwrap();
+    let flagged = QUAD
+        .replace("set-default CA_ROTOR0_PX", "set-default -s CA_ROTOR0_PX")
+        .replace("set-default CA_ROTOR1_PY", "set-default -c CA_ROTOR1_PY")
+        .replace("CA_ROTOR3_KM -0.05", "CA_ROTOR3_KM -0.05 fail");
+    assert_ne!(flagged, QUAD);
+    let f = read(flagged.as_bytes(), "t").unwrap();
+    assert_eq!(geometry(&f), geometry(&plain));
+    assert_eq!(f.ignored, 0);
+}
+
+#[test]
+fn ca_r_rev_marks_reversible_rotors_with_notes_on_the_range() {
+    let f = read(
+        format!("{QUAD}param set-default CA_R_REV 5\n").as_bytes(),
+        "t",
+    )
+    .unwrap();
+    let rev: Vec<bool> = f.rotors.iter().map(|r| r.reversible).collect();
+    assert_eq!(rev, [true, false, true, false]);
+    let notes = f.notes.join("\n");
+    assert!(
+        notes.contains("CA_R_REV 5: PX4 rotor(s) 0, 2 reversible"),
+        "{notes}"
+    );
+    assert!(notes.contains("CA_REV_THR_FRAC 0.4 (default)"), "{notes}");
+    let g = read(
+        format!("{QUAD}param set-default CA_REV_THR_FRAC 0.3\n").as_bytes(),
+        "t",
+    )
+    .unwrap();
+    assert!(g.rotors.iter().all(|r| !r.reversible));
+    assert!(
+        g.notes
             .iter()
-            .any(|n| n.starts_with("1 value(s) (CA_ROTOR0_PX, …) have more")),
+            .any(|n| n.starts_with("CA_REV_THR_FRAC 3/10: ")),
+        "{:?}",
+        g.notes
+    );
+    assert_eq!(g.ignored, 0, "CA_REV_THR_FRAC is read");
+}
+
+#[test]
+fn a_qgroundcontrol_dump_s_unused_rotor_slots_are_ignored_with_a_note() {
+    let mut text = String::from("1\t1\tCA_ROTOR_COUNT\t4\t6\n");
+    for i in 0..12 {
+        let x = if i % 2 == 0 { "0.15" } else { "-0.15" };
+        let y = if i % 4 < 2 { "0.15" } else { "-0.15" };
+        text += &format!("1\t1\tCA_ROTOR{i}_PX\t{x}\t9\n1\t1\tCA_ROTOR{i}_PY\t{y}\t9\n");
+    }
+    let f = read(text.as_bytes(), "dump.params").unwrap();
+    assert_eq!(f.rotors.len(), 4);
+    assert_eq!(f.ignored, 0);
+    let notes = f.notes.join("\n");
+    assert!(
+        notes.contains(
+            "rotor slot(s) CA_ROTOR4, CA_ROTOR5, CA_ROTOR6, CA_ROTOR7, CA_ROTOR8, CA_ROTOR9, \
+             CA_ROTOR10, CA_ROTOR11 beyond CA_ROTOR_COUNT 4 ignored"
+        ),
+        "{notes}"
+    );
+}
+
+#[test]
+fn a_vtol_s_lift_rotors_are_read_and_its_pusher_left_out() {
+    // PX4's 1103 standard VTOL: rotor 4 is a pusher (AX 1, AZ 0); here it is moved to slot 1.
+    let text = "param set-default CA_AIRFRAME 2\nparam set-default CA_ROTOR_COUNT 5\n\
+        param set-default CA_ROTOR0_PX 0.2\nparam set-default CA_ROTOR0_PY 0.2\n\
+        param set-default CA_ROTOR1_PX -0.3\nparam set-default CA_ROTOR1_AX 1\n\
+        param set-default CA_ROTOR1_AZ 0\n\
+        param set-default CA_ROTOR2_PX -0.2\nparam set-default CA_ROTOR2_PY -0.2\n\
+        param set-default CA_ROTOR3_PX 0.2\nparam set-default CA_ROTOR3_PY -0.2\n\
+        param set-default CA_ROTOR3_KM -0.05\n\
+        param set-default CA_ROTOR4_PX -0.2\nparam set-default CA_ROTOR4_PY 0.2\n\
+        param set-default CA_ROTOR4_KM -0.05\nparam set-default CA_R_REV 16\n";
+    let f = read(text.as_bytes(), "vtol").unwrap();
+    assert_eq!(f.rotors.len(), 4);
+    assert_eq!(f.rotors[1].x, q("-1/5"));
+    assert_eq!(f.rotors[3].y, q("-1/5"));
+    assert!(
+        f.rotors[3].reversible,
+        "CA_R_REV bit 4 is PX4 rotor 4, here rotor 4"
+    );
+    assert_eq!(f.ignored, 0);
+    let notes = f.notes.join("\n");
+    assert!(
+        notes.contains("CA_AIRFRAME 2 (Standard VTOL): the multicopter lift rotors"),
+        "{notes}"
+    );
+    assert!(
+        notes.contains("PX4 rotors are numbered here 0 → 1, 2 → 2, 3 → 3, 4 → 4"),
+        "{notes}"
+    );
+    assert!(
+        notes.contains("PX4 rotor(s) 1 (axis (1, 0, 0) in PX4's FRD frame) left out"),
+        "{notes}"
+    );
+}
+
+#[test]
+fn a_multirotor_with_tilt_is_read_at_its_static_axes() {
+    let text =
+        format!("{QUAD}param set-default CA_AIRFRAME 8\nparam set-default CA_ROTOR0_TILT 1\n");
+    let f = read(text.as_bytes(), "t").unwrap();
+    assert_eq!(geometry(&f), geometry(&read(QUAD.as_bytes(), "t").unwrap()));
+    assert!(
+        f.notes.iter().any(|n| n.starts_with(
+            "CA_AIRFRAME 8 (Multirotor with Tilt): the rotors are analysed at their static axes"
+        )),
         "{:?}",
         f.notes
     );

@@ -10,6 +10,14 @@ fn rotor(x: &str, y: &str, z: &str, rotation: Rotation, c_m: &str, ct: Option<&s
         rotation,
         c_m: Q::parse(c_m).unwrap(),
         ct: ct.map(|c| Q::parse(c).unwrap()),
+        reversible: false,
+    }
+}
+
+fn reversible(r: Px4Rotor) -> Px4Rotor {
+    Px4Rotor {
+        reversible: true,
+        ..r
     }
 }
 
@@ -31,10 +39,10 @@ fn frames() -> Vec<(&'static str, Vec<Px4Rotor>)> {
             "coaxial quad, per-rotor motors",
             vec![
                 rotor("√2/10", "√2/10", "1/20", P, "1/3", Some("8")),
-                rotor("√2/10", "√2/10", "-1/20", N, "0.05", Some("10.25")),
+                reversible(rotor("√2/10", "√2/10", "-1/20", N, "0.05", Some("10.25"))),
                 rotor("-√2/10", "√2/10", "0.05", P, "0.05", Some("1/7")),
                 rotor("-√2/10", "√2/10", "-0.05", N, "0.05", Some("8")),
-                rotor("1/4 + √3/8", "-5√2/8", "0", P, "0.05", Some("8")),
+                reversible(rotor("1/4 + √3/8", "-5√2/8", "0", P, "0.05", Some("8"))),
                 rotor(
                     "-12345.678",
                     "0.000000001",

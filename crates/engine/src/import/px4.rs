@@ -148,6 +148,18 @@ pub fn import_px4(req: &ImportPx4Request) -> Result<ImportReport, EngineError> {
                 .collect()
         }
     };
+    // A CA_R_REV rotor thrusts down as far as up (PX4's command range [-1, 1]).
+    let f_min = frame.rotors.iter().any(|r| r.reversible).then(|| {
+        frame
+            .rotors
+            .iter()
+            .zip(&f_max)
+            .map(|(r, f)| if r.reversible { -f.clone() } else { Q::from(0) })
+            .collect::<Vec<Q>>()
+    });
+    if f_min.is_some() {
+        described.push("f_min = -f_max for the CA_R_REV rotors".to_string());
+    }
     let mass = match &req.mass {
         Some(m) => {
             described.push(format!("mass {} kg (--mass)", exact_q(m)));
@@ -221,7 +233,7 @@ pub fn import_px4(req: &ImportPx4Request) -> Result<ImportReport, EngineError> {
             .collect(),
         c_m: PerRotor::of(&rotors.iter().map(|r| r.c_m.clone()).collect::<Vec<Q>>()),
         f_max: Some(PerRotor::of(&f_max)),
-        f_min: None,
+        f_min: f_min.map(|f| PerRotor::of(&f)),
         testing_order: None,
         mass,
         inertia: Inertia {
@@ -276,24 +288,31 @@ pub fn export_px4(airframe: &Airframe) -> Result<String, EngineError> {
             },
             c_m: r.c_m.clone(),
             ct: r.f_max.clone(),
+            reversible: full_reverse(r),
         });
     }
     let mut script = rotorproof_px4::export(&airframe.name, &rotors);
+    // PX4 has a parameter for the full range [-f_max, f_max] only (CA_R_REV).
     let reversible: Vec<String> = airframe
         .rotors
         .iter()
         .enumerate()
-        .filter(|(_, r)| r.f_min.is_negative())
+        .filter(|(_, r)| r.f_min.is_negative() && !full_reverse(r))
         .map(|(i, r)| format!("{} (f_min {})", i + 1, exact_q(&r.f_min)))
         .collect();
     if !reversible.is_empty() {
         script += &format!(
-            "# rotorproof: reversible rotors {} are not written: PX4 marks reversible motors \
-             in CA_R_REV\n",
+            "# rotorproof: reversible rotors {} are not written: PX4's CA_R_REV gives a motor \
+             the full range f_min = -f_max only\n",
             reversible.join(", ")
         );
     }
     Ok(script)
+}
+
+/// Whether a rotor's range is [-f_max, f_max], which PX4 writes as a `CA_R_REV` bit.
+fn full_reverse(r: &rotorproof_airframe::Rotor) -> bool {
+    r.f_min.is_negative() && r.f_max.as_ref() == Some(&-r.f_min.clone())
 }
 
 /// [`export_px4`] of a model file.
