@@ -106,14 +106,14 @@ fn regeneration_lines() -> Vec<Vec<String>> {
     readme
         .lines()
         .filter(|l| l.starts_with("rotorproof import px4 "))
-        .map(|l| l.split_whitespace().skip(1).map(str::to_string).collect())
+        .map(|l| common::words(l).into_iter().skip(1).collect())
         .collect()
 }
 
 #[test]
 fn the_shipped_px4_models_are_what_the_documented_commands_make() {
     let lines = regeneration_lines();
-    assert!(lines.len() >= 5, "{lines:?}");
+    assert!(lines.len() >= 11, "{lines:?}");
     let dir = std::env::temp_dir().join(format!("rotorproof-px4-fresh-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     for (i, mut args) in lines.into_iter().enumerate() {

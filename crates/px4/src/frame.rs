@@ -418,6 +418,7 @@ pub fn read(bytes: &[u8], source: &str) -> Result<Px4Frame, Px4Error> {
     for name in ["CA_AIRFRAME", "CA_ROTOR_COUNT"] {
         r.used.insert(name.to_string());
     }
+    duplicates(&r, &mut notes)?;
     let numbering = if indices.iter().enumerate().all(|(k, &i)| k == i) {
         "PX4 rotor i (from 0) is rotor i + 1 here".to_string()
     } else {
@@ -531,6 +532,27 @@ fn beyond_count(r: &mut Reader, n: usize, notes: &mut Vec<String>) -> Result<(),
     ));
     for (_, name) in beyond {
         r.used.insert(name);
+    }
+    Ok(())
+}
+
+/// A parameter set twice: an error when the reader uses it (the file contradicts itself on
+/// the geometry), else a note (PX4 keeps the later value of a parameter nothing here reads).
+fn duplicates(r: &Reader, notes: &mut Vec<String>) -> Result<(), Px4Error> {
+    let mut unused = Vec::new();
+    for (name, first) in &r.lines.duplicates {
+        let last = r.lines.params[name].line;
+        if r.used.contains(name) {
+            return Err(r.err(name, format!("set twice, on lines {first} and {last}")));
+        }
+        unused.push(format!("{name} (lines {first} and {last})"));
+    }
+    if !unused.is_empty() {
+        notes.push(format!(
+            "set twice, the later value kept as PX4's shell does: {}; they set nothing of the \
+             rotor geometry",
+            unused.join(", ")
+        ));
     }
     Ok(())
 }

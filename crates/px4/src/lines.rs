@@ -43,6 +43,9 @@ pub(crate) struct Lines {
     pub name: Option<String>,
     pub params: BTreeMap<String, Param>,
     pub exact: BTreeMap<String, Exact>,
+    /// Parameters set more than once, with the first line that set them (`params` holds the
+    /// last, as the shell leaves it).
+    pub duplicates: BTreeMap<String, usize>,
     /// Non-blank lines that are neither comments nor parameter assignments.
     pub other: usize,
 }
@@ -179,6 +182,7 @@ pub(crate) fn split(bytes: &[u8], source: &str) -> Result<Lines, Px4Error> {
         name: None,
         params: BTreeMap::new(),
         exact: BTreeMap::new(),
+        duplicates: BTreeMap::new(),
         other: 0,
     };
     for (n, line, kind) in kinds {
@@ -226,12 +230,9 @@ pub(crate) fn split(bytes: &[u8], source: &str) -> Result<Lines, Px4Error> {
                         "expected 'param set-default NAME VALUE' (one value)".into(),
                     ));
                 }
+                // The shell runs every line: a parameter set again takes the later value.
                 if let Some(first) = out.params.get(&name) {
-                    return Err(err(
-                        Some(n),
-                        Some(&name),
-                        format!("set twice, on lines {} and {n}", first.line),
-                    ));
+                    out.duplicates.entry(name.clone()).or_insert(first.line);
                 }
                 out.params.insert(name, Param { value, line: n });
             }

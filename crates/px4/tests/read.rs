@@ -309,3 +309,22 @@ fn a_multirotor_with_tilt_is_read_at_its_static_axes() {
         f.notes
     );
 }
+
+#[test]
+fn a_parameter_set_twice_that_sets_no_geometry_keeps_its_later_value_with_a_note() {
+    let text = format!(
+        "{QUAD}param set-default MPC_TILTMAX_LND 35\nparam set-default MPC_TILTMAX_LND 25\n"
+    );
+    let f = read(text.as_bytes(), "t").unwrap();
+    assert_eq!(f.ignored, 1);
+    assert!(
+        f.notes
+            .iter()
+            .any(|n| n.contains("MPC_TILTMAX_LND (lines 12 and 13)")),
+        "{:?}",
+        f.notes
+    );
+    let twice = format!("{QUAD}param set-default CA_ROTOR1_PX 0.2\n");
+    let e = read(twice.as_bytes(), "t").unwrap_err().to_string();
+    assert_eq!(e, "t:12: CA_ROTOR1_PX: set twice, on lines 4 and 12");
+}
