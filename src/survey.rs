@@ -17,6 +17,15 @@ fn threshold(t: Option<&ExactValue>) -> String {
     )
 }
 
+/// " (default mass, f_max)" when the value rests on an importer's defaults.
+pub fn defaults(inputs: &[String]) -> String {
+    if inputs.is_empty() {
+        String::new()
+    } else {
+        format!(" (default {})", inputs.join(", "))
+    }
+}
+
 /// The Markdown table of a survey (rows in the order given).
 pub fn markdown(r: &SurveyReport) -> String {
     let k = r.max_failures;
@@ -36,10 +45,16 @@ pub fn markdown(r: &SurveyReport) -> String {
             .iter()
             .map(|t| threshold(t.as_ref()))
             .collect();
-        let own = row
-            .model_thrust_to_weight
-            .as_ref()
-            .map_or_else(|| "unlimited".into(), |t| format!("{:.3}", t.value));
+        let own = row.model_thrust_to_weight.as_ref().map_or_else(
+            || "unlimited".into(),
+            |t| {
+                format!(
+                    "{:.3}{}",
+                    t.value,
+                    defaults(&row.model_thrust_to_weight_defaults)
+                )
+            },
+        );
         let survives = row
             .survives
             .map_or_else(|| "cannot hover".into(), |k| format!("any {k}"));

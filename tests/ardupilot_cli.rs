@@ -175,7 +175,11 @@ fn export_then_import_gives_the_same_frame_exactly() {
             // ArduPilot's matrix has no thrust direction: refused, by name.
             let out = common::rotorproof(&["export", "ardupilot", model.to_str().unwrap()]);
             assert_eq!(out.status.code(), Some(2), "{}", model.display());
-            assert!(common::stderr(&out).contains("is tilted"), "{}", model.display());
+            assert!(
+                common::stderr(&out).contains("is tilted"),
+                "{}",
+                model.display()
+            );
             continue;
         }
         let out = common::rotorproof(&[

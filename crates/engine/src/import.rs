@@ -124,3 +124,32 @@ pub struct ImportReport {
     /// Input lines ignored (parameters and commands that set nothing of the airframe).
     pub ignored: usize,
 }
+
+/// The inputs of a model's thrust-to-weight n·max f_max/(m·g) that an importer took from its
+/// stated defaults rather than from the flight stack's file or the user: `"mass"`, `"f_max"`.
+/// Read from the description the importers write (a clause naming the value, then
+/// "(default"), so a hand-written model has none.
+pub fn defaulted_inputs(description: &str) -> Vec<&'static str> {
+    let clauses: Vec<&str> = description
+        .split("; ")
+        .flat_map(|c| c.split(". "))
+        .map(str::trim)
+        .collect();
+    // `import ardupilot` lists its defaults in one sentence instead.
+    let listed: Vec<&str> = description
+        .split("Defaults (not in ArduPilot's data): ")
+        .nth(1)
+        .map_or_else(Vec::new, |rest| {
+            rest.split(". ").next().unwrap_or("").split("; ").collect()
+        });
+    let defaulted = |key: &str| {
+        clauses
+            .iter()
+            .any(|c| c.starts_with(key) && c.contains("(default"))
+            || listed.iter().any(|c| c.starts_with(key))
+    };
+    ["mass", "f_max"]
+        .into_iter()
+        .filter(|k| defaulted(&format!("{k} ")))
+        .collect()
+}

@@ -41,6 +41,9 @@ pub struct SurveyRow {
     pub survive_any: Vec<Option<ExactValue>>,
     /// The model's own n·max f_max/(m·g); null without a thrust limit.
     pub model_thrust_to_weight: Option<ExactValue>,
+    /// Which inputs of `model_thrust_to_weight` ("mass", "f_max") an importer took from its
+    /// defaults (empty: all from the model's source).
+    pub model_thrust_to_weight_defaults: Vec<String>,
     /// The most k the model's motors survive (every pattern of at most k); null: cannot hover.
     pub survives: Option<usize>,
 }
@@ -129,6 +132,10 @@ fn row(path: &std::path::Path, max_failures: usize) -> Result<SurveyRow, EngineE
             .map(|t| t.as_ref().map(ExactValue::of))
             .collect(),
         model_thrust_to_weight: model_thrust_to_weight(&a).as_ref().map(ExactValue::of),
+        model_thrust_to_weight_defaults: crate::import::defaulted_inputs(&a.description)
+            .into_iter()
+            .map(str::to_string)
+            .collect(),
         survives: survival.survives,
     })
 }

@@ -247,7 +247,7 @@ fn axis_up(r: &mut Reader, i: usize) -> Result<Result<(), String>, Px4Error> {
     }
     let text = |v: &Q23| shorten(&v.to_string());
     Ok(Err(format!(
-        "axis ({}, {}, {}) in PX4's FRD frame",
+        "axis ({}, {}, {}) (FRD)",
         text(&ax),
         text(&ay),
         text(&az)
@@ -354,8 +354,7 @@ pub fn read(bytes: &[u8], source: &str) -> Result<Px4Frame, Px4Error> {
                 return Err(r.err(
                     &name,
                     format!(
-                        "{axis}: only rotors thrusting straight up (AX = AY = 0, AZ < 0) are \
-                         imported; a model file holds a tilted rotor only as a tilt about its \
+                        "{axis} is not straight up: a model file tilts a rotor only about its \
                          arm by a multiple of 15°, which PX4's axes do not state"
                     ),
                 ));

@@ -79,17 +79,17 @@ fn every_bad_input_is_one_line_naming_what_is_wrong() {
         (
             "tilted AX",
             with("param set-default CA_ROTOR2_AX 0.1\n"),
-            "f:10: CA_ROTOR2_AX: axis (1/10, 0, -1) in PX4's FRD frame: only rotors thrusting straight up",
+            "f:10: CA_ROTOR2_AX: axis (1/10, 0, -1) (FRD) is not straight up",
         ),
         (
             "tilted AY",
             with("param set-default CA_ROTOR2_AY -1\n"),
-            "f:10: CA_ROTOR2_AY: axis (0, -1, -1) in PX4's FRD frame: only rotors thrusting straight up",
+            "f:10: CA_ROTOR2_AY: axis (0, -1, -1) (FRD) is not straight up",
         ),
         (
             "downward AZ",
             with("param set-default CA_ROTOR0_AZ 1\n"),
-            "f:10: CA_ROTOR0_AZ: axis (0, 0, 1) in PX4's FRD frame: only rotors thrusting straight up",
+            "f:10: CA_ROTOR0_AZ: axis (0, 0, 1) (FRD) is not straight up",
         ),
         (
             "CA_AIRFRAME 1",
@@ -119,9 +119,8 @@ fn every_bad_input_is_one_line_naming_what_is_wrong() {
         (
             "tilted rotor of a multirotor with tilt",
             with("param set-default CA_AIRFRAME 8\nparam set-default CA_ROTOR1_AY 0.5\n"),
-            "f:11: CA_ROTOR1_AY: axis (0, 1/2, -1) in PX4's FRD frame: only rotors thrusting \
-             straight up (AX = AY = 0, AZ < 0) are imported; a model file holds a tilted rotor \
-             only as a tilt about its arm by a multiple of 15°",
+            "f:11: CA_ROTOR1_AY: axis (0, 1/2, -1) (FRD) is not straight up: a model file \
+             tilts a rotor only about its arm by a multiple of 15°, which PX4's axes do not state",
         ),
         (
             "rotor beyond count",

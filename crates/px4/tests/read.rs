@@ -290,7 +290,7 @@ fn a_vtol_s_lift_rotors_are_read_and_its_pusher_left_out() {
         "{notes}"
     );
     assert!(
-        notes.contains("PX4 rotor(s) 1 (axis (1, 0, 0) in PX4's FRD frame) left out"),
+        notes.contains("PX4 rotor(s) 1 (axis (1, 0, 0) (FRD)) left out"),
         "{notes}"
     );
 }

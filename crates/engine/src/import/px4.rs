@@ -71,6 +71,28 @@ fn read_input(input: &Px4Input) -> Result<(String, Vec<u8>), EngineError> {
     }
 }
 
+/// How f_max was found, for the description; a default is marked "(default" so tables can
+/// flag it ([`super::defaulted_inputs`]).
+fn ct_description(rotors: &[Px4Rotor]) -> String {
+    let absent: Vec<String> = rotors
+        .iter()
+        .enumerate()
+        .filter(|(_, r)| r.ct.is_none())
+        .map(|(i, _)| (i + 1).to_string())
+        .collect();
+    let full = "the thrust at full command";
+    if absent.is_empty() {
+        format!("f_max = CA_ROTORi_CT, {full}")
+    } else if absent.len() == rotors.len() {
+        format!("f_max {DEFAULT_CT} N (default: PX4's CA_ROTORi_CT, {full}; the file sets no CT)")
+    } else {
+        format!(
+            "f_max = CA_ROTORi_CT, {full}; rotor(s) {} {DEFAULT_CT} N (default: PX4's CT)",
+            absent.join(", ")
+        )
+    }
+}
+
 /// Checks a request's own values (flags), naming the option.
 fn check(req: &ImportPx4Request) -> Result<(), EngineError> {
     let positive = |what: &str, v: &Q| {
@@ -138,9 +160,7 @@ pub fn import_px4(req: &ImportPx4Request) -> Result<ImportReport, EngineError> {
                  models thrust = CT·u² with the command u ≤ 1, so CT is the thrust at full \
                  command (N); give --f-max to set another limit"
             ));
-            described.push(format!(
-                "f_max = CA_ROTORi_CT, the thrust at full command (PX4's default {DEFAULT_CT} where absent)"
-            ));
+            described.push(ct_description(&frame.rotors));
             frame
                 .rotors
                 .iter()
