@@ -5,6 +5,8 @@
 //! The table is a list of [`Column`]s, each a header and a function of one model's
 //! [`Row`]: a new column (yaw-free, per policy) is one more entry in [`COLUMNS`].
 
+mod common;
+
 use rotorproof_engine::import::defaulted_inputs;
 use rotorproof_engine::{ExactValue, NoProgress, Source, VerifyDocument, VerifyRequest, verify};
 use std::path::{Path, PathBuf};
@@ -177,4 +179,21 @@ fn the_table_flags_defaults_and_only_them() {
     let given = row(&root().join("models/real/px4-typhoon-h480.json"));
     assert!(given.defaults.is_empty(), "{:?}", given.defaults);
     assert!(!thrust_to_weight(&given).contains("default"));
+}
+
+#[test]
+fn survey_flags_a_thrust_to_weight_from_defaults() {
+    let out = common::rotorproof(&[
+        "survey",
+        "models/real/px4-quad-x.json",
+        "models/real/px4-typhoon-h480.json",
+    ]);
+    let table = common::stdout(&out);
+    let rows: Vec<&str> = table.lines().skip(2).collect();
+    assert_eq!(rows.len(), 2, "{table}");
+    assert!(
+        rows[0].contains(" | 1.767 (default mass, f_max) | "),
+        "{table}"
+    );
+    assert!(rows[1].contains(" | 5.824 | "), "{table}");
 }

@@ -348,7 +348,7 @@ pub fn read(bytes: &[u8], source: &str) -> Result<Px4Frame, Px4Error> {
             (Err(axis), Kind::Multirotor) => {
                 let name = ["AX", "AY", "AZ"]
                     .into_iter()
-                    .map(|s| p(s))
+                    .map(p)
                     .find(|s| r.lines.params.contains_key(s))
                     .unwrap_or_else(|| p("AZ"));
                 return Err(r.err(
