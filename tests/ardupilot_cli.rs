@@ -34,7 +34,7 @@ fn shipped_commands() -> Vec<Vec<String>> {
 #[test]
 fn shipped_ardupilot_frames_regenerate_byte_for_byte() {
     let commands = shipped_commands();
-    assert_eq!(commands.len(), 6, "{commands:?}");
+    assert_eq!(commands.len(), 35, "{commands:?}");
     for args in commands {
         let at = args.iter().position(|a| a == "--out").unwrap();
         let shipped = root().join(&args[at + 1]);
