@@ -71,6 +71,28 @@ fn read_input(input: &Px4Input) -> Result<(String, Vec<u8>), EngineError> {
     }
 }
 
+/// How f_max was found, for the description; a default is marked "(default" so tables can
+/// flag it ([`super::defaulted_inputs`]).
+fn ct_description(rotors: &[Px4Rotor]) -> String {
+    let absent: Vec<String> = rotors
+        .iter()
+        .enumerate()
+        .filter(|(_, r)| r.ct.is_none())
+        .map(|(i, _)| (i + 1).to_string())
+        .collect();
+    let full = "the thrust at full command";
+    if absent.is_empty() {
+        format!("f_max = CA_ROTORi_CT, {full}")
+    } else if absent.len() == rotors.len() {
+        format!("f_max {DEFAULT_CT} N (default: PX4's CA_ROTORi_CT, {full}; the file sets no CT)")
+    } else {
+        format!(
+            "f_max = CA_ROTORi_CT, {full}; rotor(s) {} {DEFAULT_CT} N (default: PX4's CT)",
+            absent.join(", ")
+        )
+    }
+}
+
 /// Checks a request's own values (flags), naming the option.
 fn check(req: &ImportPx4Request) -> Result<(), EngineError> {
     let positive = |what: &str, v: &Q| {
@@ -138,9 +160,7 @@ pub fn import_px4(req: &ImportPx4Request) -> Result<ImportReport, EngineError> {
                  models thrust = CT·u² with the command u ≤ 1, so CT is the thrust at full \
                  command (N); give --f-max to set another limit"
             ));
-            described.push(format!(
-                "f_max = CA_ROTORi_CT, the thrust at full command (PX4's default {DEFAULT_CT} where absent)"
-            ));
+            described.push(ct_description(&frame.rotors));
             frame
                 .rotors
                 .iter()
@@ -148,6 +168,18 @@ pub fn import_px4(req: &ImportPx4Request) -> Result<ImportReport, EngineError> {
                 .collect()
         }
     };
+    // A CA_R_REV rotor thrusts down as far as up (PX4's command range [-1, 1]).
+    let f_min = frame.rotors.iter().any(|r| r.reversible).then(|| {
+        frame
+            .rotors
+            .iter()
+            .zip(&f_max)
+            .map(|(r, f)| if r.reversible { -f.clone() } else { Q::from(0) })
+            .collect::<Vec<Q>>()
+    });
+    if f_min.is_some() {
+        described.push("f_min = -f_max for the CA_R_REV rotors".to_string());
+    }
     let mass = match &req.mass {
         Some(m) => {
             described.push(format!("mass {} kg (--mass)", exact_q(m)));
@@ -221,7 +253,7 @@ pub fn import_px4(req: &ImportPx4Request) -> Result<ImportReport, EngineError> {
             .collect(),
         c_m: PerRotor::of(&rotors.iter().map(|r| r.c_m.clone()).collect::<Vec<Q>>()),
         f_max: Some(PerRotor::of(&f_max)),
-        f_min: None,
+        f_min: f_min.map(|f| PerRotor::of(&f)),
         testing_order: None,
         mass,
         inertia: Inertia {
@@ -276,24 +308,31 @@ pub fn export_px4(airframe: &Airframe) -> Result<String, EngineError> {
             },
             c_m: r.c_m.clone(),
             ct: r.f_max.clone(),
+            reversible: full_reverse(r),
         });
     }
     let mut script = rotorproof_px4::export(&airframe.name, &rotors);
+    // PX4 has a parameter for the full range [-f_max, f_max] only (CA_R_REV).
     let reversible: Vec<String> = airframe
         .rotors
         .iter()
         .enumerate()
-        .filter(|(_, r)| r.f_min.is_negative())
+        .filter(|(_, r)| r.f_min.is_negative() && !full_reverse(r))
         .map(|(i, r)| format!("{} (f_min {})", i + 1, exact_q(&r.f_min)))
         .collect();
     if !reversible.is_empty() {
         script += &format!(
-            "# rotorproof: reversible rotors {} are not written: PX4 marks reversible motors \
-             in CA_R_REV\n",
+            "# rotorproof: reversible rotors {} are not written: PX4's CA_R_REV gives a motor \
+             the full range f_min = -f_max only\n",
             reversible.join(", ")
         );
     }
     Ok(script)
+}
+
+/// Whether a rotor's range is [-f_max, f_max], which PX4 writes as a `CA_R_REV` bit.
+fn full_reverse(r: &rotorproof_airframe::Rotor) -> bool {
+    r.f_min.is_negative() && r.f_max.as_ref() == Some(&-r.f_min.clone())
 }
 
 /// [`export_px4`] of a model file.
