@@ -47,8 +47,15 @@ pub fn markdown(r: &SearchReport) -> String {
     }
     s.push('\n');
     let counts: Vec<String> = (0..=k).map(|i| i.to_string()).collect();
+    let yaw_free = r.rows.iter().any(|r| r.yaw_free_survive_any.is_some());
     let any: Vec<String> = std::iter::once("T/W to hover".to_string())
         .chain((1..=k).map(|i| format!("T/W for any {i}")))
+        .chain(
+            (1..=k)
+                .filter(|_| yaw_free)
+                .map(|i| format!("yaw free, any {i}")),
+        )
+        .chain(yaw_free.then(|| format!("worst least yaw torque (N·m), any {k}")))
         .collect();
     let mut head = format!(
         "| spins | orbit | compensable, {} failed |",
@@ -62,13 +69,23 @@ pub fn markdown(r: &SearchReport) -> String {
         head.push_str(" best |");
     }
     let _ = writeln!(s, "{head}");
-    let _ = writeln!(s, "|{}", " --- |".repeat(7 + k + usize::from(ranked)));
+    let _ = writeln!(
+        s,
+        "|{}",
+        " --- |".repeat(6 + any.len() + usize::from(ranked))
+    );
     for row in &r.rows {
         let counts: Vec<String> = row.counts.iter().map(|[c, n]| format!("{c}/{n}")).collect();
+        let free = row.yaw_free_survive_any.as_deref().unwrap_or(&[]);
         let any: Vec<String> = row
             .survive_any
             .iter()
+            .chain(free.iter().skip(1))
             .map(|t| threshold(t.as_ref()))
+            .chain(row.yaw_free_worst_torque.as_ref().map(|t| {
+                t.as_ref()
+                    .map_or_else(|| "-".into(), |t| format!("{:.4} ({})", t.value, t.exact))
+            }))
             .collect();
         let survives = row
             .survives

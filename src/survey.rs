@@ -31,18 +31,22 @@ pub fn markdown(r: &SurveyReport) -> String {
     let k = r.max_failures;
     let mut s = String::new();
     let counts: Vec<String> = (0..=k).map(|i| i.to_string()).collect();
-    let any: Vec<String> = (1..=k).map(|i| format!("T/W for any {i}")).collect();
+    let any: Vec<String> = (1..=k)
+        .map(|i| format!("T/W for any {i}"))
+        .chain((1..=k).map(|i| format!("any {i}, yaw free")))
+        .collect();
     let _ = writeln!(
         s,
         "| frame | model | n | spins | compensable, {} failed | {} | T/W of the model | survives |",
         counts.join("/"),
         any.join(" | ")
     );
-    let _ = writeln!(s, "|{}", " --- |".repeat(7 + k));
+    let _ = writeln!(s, "|{}", " --- |".repeat(7 + 2 * k));
     for row in &r.rows {
         let counts: Vec<String> = row.counts.iter().map(|[c, n]| format!("{c}/{n}")).collect();
         let any: Vec<String> = row.survive_any[1..]
             .iter()
+            .chain(&row.yaw_free_survive_any[1..])
             .map(|t| threshold(t.as_ref()))
             .collect();
         let own = row.model_thrust_to_weight.as_ref().map_or_else(

@@ -66,8 +66,10 @@
 //! then smaller than the frame's, never wrong.
 
 use rotorproof_airframe::{Airframe, Spin};
-use rotorproof_failures::{AnalysisError, analyze};
-use rotorproof_field::{Q, Q23, trig};
+use rotorproof_failures::{
+    AnalysisError, FacetTable, Outputs, analyze, analyze_outputs, thrust_ranges, yaw_torque,
+};
+use rotorproof_field::{OrderedField, Q, Q23, trig};
 use std::cmp::Ordering;
 
 /// The most rotors a search enumerates (2^16 strings).
@@ -449,6 +451,37 @@ pub struct Metrics {
     pub survives: Option<usize>,
     /// The least ACAI over single failures (display only); `None` when K = 0.
     pub min_acai_single: Option<f64>,
+    /// `thresholds` with yaw given up, when asked for ([`evaluate_yaw_free`]).
+    pub yaw_free_thresholds: Option<Vec<Option<Q23>>>,
+    /// The largest least |T_z| at hover over the patterns of at most K failed
+    /// rotors that hover yaw free at the frame's motors (0 when each holds
+    /// T_z = 0), when asked for; `None` inside: no pattern hovers so.
+    pub yaw_free_worst_torque: Option<Option<Q23>>,
+}
+
+/// The exact metrics of one airframe at depth `max_failures`, and with yaw
+/// given up too. Untilted, the rows (F_z, T_x, T_y) do not depend on the
+/// spins, so neither do those thresholds; the yaw torques held do.
+pub fn evaluate_yaw_free(a: &Airframe, max_failures: usize) -> Result<Metrics, AnalysisError> {
+    let mut m = evaluate(a, max_failures)?;
+    let free = analyze_outputs(a, max_failures, Outputs::YawFree)?;
+    let ca = a.effectiveness();
+    let w = a.hover_wrench();
+    let table = FacetTable::new(&ca, &w);
+    let ranges = thrust_ranges(a);
+    let worst = free
+        .verdicts
+        .iter()
+        .filter(|v| v.compensable)
+        .filter_map(|v| yaw_torque(&ca, &table, &w, ranges.as_ref(), v.pattern))
+        .map(|t| {
+            let l = t.least();
+            if l.is_negative() { -l } else { l }
+        })
+        .max();
+    m.yaw_free_thresholds = Some(free.survival().thresholds);
+    m.yaw_free_worst_torque = Some(worst);
+    Ok(m)
 }
 
 /// The exact metrics of one airframe at depth `max_failures`.
@@ -467,6 +500,8 @@ pub fn evaluate(a: &Airframe, max_failures: usize) -> Result<Metrics, AnalysisEr
         thresholds: survival.thresholds,
         survives: survival.survives,
         min_acai_single,
+        yaw_free_thresholds: None,
+        yaw_free_worst_torque: None,
     })
 }
 
@@ -515,11 +550,15 @@ pub enum Objective {
     Threshold(usize),
     /// The most compensable patterns of exactly K failed rotors, c_K.
     Count(usize),
+    /// The least thrust-to-weight for any K failures with yaw given up
+    /// ((F_z, T_x, T_y) held, T_z free; the group's maps fix those rows and
+    /// |T_z|), then the least spin: the smallest worst least |T_z| at hover.
+    YawFree(usize),
 }
 
 impl Objective {
     /// The accepted spellings, for messages.
-    pub const SYNTAX: &'static str = "front, survive, threshold:K or count:K";
+    pub const SYNTAX: &'static str = "front, survive, threshold:K, count:K or yaw-free:K";
 
     /// `front`, `survive`, `threshold:K`, `count:K` (K a whole number).
     pub fn parse(text: &str) -> Result<Objective, String> {
@@ -535,6 +574,9 @@ impl Objective {
                 Ok(Objective::Threshold(whole(k).unwrap_or(0)))
             }
             Some(("count", k)) if whole(k).is_some() => Ok(Objective::Count(whole(k).unwrap_or(0))),
+            Some(("yaw-free", k)) if whole(k).is_some() => {
+                Ok(Objective::YawFree(whole(k).unwrap_or(0)))
+            }
             _ => Err(format!(
                 "{} is not one of {}",
                 rotorproof_field::quote(text),
@@ -546,7 +588,7 @@ impl Objective {
     /// The depth K the objective reads (`threshold:K`, `count:K`).
     pub fn depth(&self) -> Option<usize> {
         match self {
-            Objective::Threshold(k) | Objective::Count(k) => Some(*k),
+            Objective::Threshold(k) | Objective::Count(k) | Objective::YawFree(k) => Some(*k),
             _ => None,
         }
     }
@@ -560,6 +602,9 @@ impl Objective {
             }
             Objective::Threshold(k) => format!("the least T/W for any {k} failures"),
             Objective::Count(k) => format!("the most compensable patterns of {k} failures"),
+            Objective::YawFree(k) => {
+                format!("the least T/W for any {k} failures with yaw given up, then the least spin")
+            }
         }
     }
 
@@ -574,6 +619,11 @@ impl Objective {
             }
             Objective::Threshold(k) => cmp_threshold(&a.thresholds[*k], &b.thresholds[*k]),
             Objective::Count(k) => b.counts[*k][0].cmp(&a.counts[*k][0]),
+            Objective::YawFree(k) => {
+                let t = |m: &Metrics| m.yaw_free_thresholds.as_ref().and_then(|t| t[*k].clone());
+                let spin = |m: &Metrics| m.yaw_free_worst_torque.clone().flatten();
+                cmp_threshold(&t(a), &t(b)).then_with(|| cmp_threshold(&spin(a), &spin(b)))
+            }
         }
     }
 }
@@ -585,6 +635,7 @@ impl std::fmt::Display for Objective {
             Objective::Survive => write!(f, "survive"),
             Objective::Threshold(k) => write!(f, "threshold:{k}"),
             Objective::Count(k) => write!(f, "count:{k}"),
+            Objective::YawFree(k) => write!(f, "yaw-free:{k}"),
         }
     }
 }
@@ -681,7 +732,11 @@ pub fn decide(
                 Ok(Class {
                     spins: spins_text(n, orbit.representative),
                     orbit,
-                    metrics: evaluate(&a, max_failures)?,
+                    metrics: if matches!(objective, Objective::YawFree(_)) {
+                        evaluate_yaw_free(&a, max_failures)?
+                    } else {
+                        evaluate(&a, max_failures)?
+                    },
                     front: false,
                     best: false,
                 })

@@ -53,7 +53,14 @@ fn to_value(s: schemars::Schema) -> Value {
 /// Marks every property of every object schema required (schemars leaves
 /// `Option` fields optional; the documents always write them).
 /// The properties written only when the request asks for them.
-const OPTIONAL: [&str; 4] = ["allocation", "lock_in_place", "policy", "yaw"];
+const OPTIONAL: [&str; 6] = [
+    "allocation",
+    "lock_in_place",
+    "policy",
+    "yaw",
+    "yaw_free_survive_any",
+    "yaw_free_worst_torque",
+];
 
 fn require_all(v: &mut Value) {
     match v {

@@ -62,6 +62,13 @@ pub struct SearchRow {
     pub survives: Option<usize>,
     /// The least ACAI over single failures (display only); null when K = 0.
     pub min_acai_single: Option<f64>,
+    /// `survive_any` with yaw given up (with the objective yaw-free:K only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub yaw_free_survive_any: Option<Vec<Option<ExactValue>>>,
+    /// The largest least |T_z| (N·m) at hover over the patterns that hover yaw
+    /// free (with yaw-free:K only; null inside: none does).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub yaw_free_worst_torque: Option<Option<ExactValue>>,
 }
 
 /// The document of `search --json` (docs/schema/search.json).
@@ -89,7 +96,7 @@ pub struct SearchReport {
     pub classes: usize,
     /// How many classes are on the front.
     pub front_size: usize,
-    /// What the ranking optimises: "front", "survive", "threshold:K" or "count:K".
+    /// What the ranking optimises: "front", "survive", "threshold:K", "count:K" or "yaw-free:K".
     pub objective: String,
     /// How many classes are best under the objective (they tie).
     pub best_size: usize,
@@ -265,5 +272,15 @@ fn row(c: &Class) -> SearchRow {
             .collect(),
         survives: c.metrics.survives,
         min_acai_single: c.metrics.min_acai_single,
+        yaw_free_survive_any: c
+            .metrics
+            .yaw_free_thresholds
+            .as_ref()
+            .map(|t| t.iter().map(|t| t.as_ref().map(ExactValue::of)).collect()),
+        yaw_free_worst_torque: c
+            .metrics
+            .yaw_free_worst_torque
+            .as_ref()
+            .map(|t| t.as_ref().map(ExactValue::of)),
     }
 }

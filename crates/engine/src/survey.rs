@@ -5,7 +5,7 @@
 
 use crate::verify::{ExactValue, load_file, model_thrust_to_weight};
 use crate::{EngineError, Outcome, Progress};
-use rotorproof_failures::analyze;
+use rotorproof_failures::{Outputs, analyze, analyze_outputs};
 use serde::Serialize;
 use std::path::PathBuf;
 
@@ -46,6 +46,10 @@ pub struct SurveyRow {
     pub model_thrust_to_weight_defaults: Vec<String>,
     /// The most k the model's motors survive (every pattern of at most k); null: cannot hover.
     pub survives: Option<usize>,
+    /// `survive_any` with yaw given up ((F_z, T_x, T_y) held, T_z free).
+    pub yaw_free_survive_any: Vec<Option<ExactValue>>,
+    /// `survives` with yaw given up; null: cannot hover even so.
+    pub yaw_free_survives: Option<usize>,
 }
 
 /// The document of `survey --json` (docs/schema/survey.json).
@@ -119,6 +123,9 @@ fn row(path: &std::path::Path, max_failures: usize) -> Result<SurveyRow, EngineE
     let analysis =
         analyze(&a, max_failures).map_err(|e| EngineError::Input(format!("{shown}: {e}")))?;
     let survival = analysis.survival();
+    let free = analyze_outputs(&a, max_failures, Outputs::YawFree)
+        .map_err(|e| EngineError::Input(format!("{shown}: {e}")))?
+        .survival();
     let counts = analysis.tallies();
     Ok(SurveyRow {
         source: shown,
@@ -132,6 +139,12 @@ fn row(path: &std::path::Path, max_failures: usize) -> Result<SurveyRow, EngineE
             .map(|t| t.as_ref().map(ExactValue::of))
             .collect(),
         model_thrust_to_weight: model_thrust_to_weight(&a).as_ref().map(ExactValue::of),
+        yaw_free_survive_any: free
+            .thresholds
+            .iter()
+            .map(|t| t.as_ref().map(ExactValue::of))
+            .collect(),
+        yaw_free_survives: free.survives,
         model_thrust_to_weight_defaults: crate::import::defaulted_inputs(&a.description)
             .into_iter()
             .map(str::to_string)
