@@ -8,7 +8,10 @@
 mod common;
 
 use rotorproof_engine::import::defaulted_inputs;
-use rotorproof_engine::{ExactValue, NoProgress, Source, VerifyDocument, VerifyRequest, verify};
+use rotorproof_engine::{
+    ExactValue, NoProgress, Policy, PolicyDoc, PolicyRequest, Source, SurvivalDoc, VerifyDocument,
+    VerifyRequest, default_reverse_fraction, verify,
+};
 use std::path::{Path, PathBuf};
 
 /// Patterns of up to this many failed rotors are analysed.
@@ -25,6 +28,9 @@ struct Row {
     /// What an importer took from its defaults for the thrust-to-weight ("mass", "f_max").
     defaults: Vec<&'static str>,
     doc: VerifyDocument,
+    /// PX4's CA_FAILURE_MODE 1 and 2 (reverse fraction 0.4).
+    stop: PolicyDoc,
+    reverse: PolicyDoc,
 }
 
 struct Column {
@@ -73,7 +79,48 @@ const COLUMNS: &[Column] = &[
                 .map_or_else(|| "cannot hover".into(), |k| format!("any {k}"))
         },
     },
+    Column {
+        header: "single failures, yaw given up",
+        cell: |r| {
+            let singles = r
+                .doc
+                .yaw_free
+                .patterns
+                .iter()
+                .filter(|p| p.verdict.failed.len() == 1);
+            let hover = singles.clone().filter(|p| p.verdict.compensable).count();
+            format!("{hover} of {}", singles.count())
+        },
+    },
+    Column {
+        header: "T/W for any 1, yaw given up",
+        cell: |r| threshold_in(&r.doc.yaw_free.survival, 1),
+    },
+    Column {
+        header: "PX4 mode 1 (stop opposite): full, yaw free",
+        cell: |r| recovered(&r.stop),
+    },
+    Column {
+        header: "PX4 mode 2 (reverse opposite, 0.4): full, yaw free",
+        cell: |r| recovered(&r.reverse),
+    },
 ];
+
+/// Single failures a policy's configuration compensates with the model's motors.
+fn recovered(p: &PolicyDoc) -> String {
+    let n = p.cases.len();
+    if p.cases.iter().all(|c| c.full.is_none()) {
+        // No opposite anywhere, or a reversal without the f_max it is a fraction of.
+        let opposite = p.cases.iter().any(|c| c.opposite.is_some());
+        return if opposite {
+            "no thrust limit"
+        } else {
+            "no opposite"
+        }
+        .into();
+    }
+    format!("{} / {} of {n}", p.recovered, p.recovered_yaw_free)
+}
 
 fn exact(v: &ExactValue) -> String {
     if v.exact.chars().count() <= 12 {
@@ -96,7 +143,11 @@ fn thrust_to_weight(r: &Row) -> String {
 
 /// The least thrust-to-weight above which every pattern of at most k failures is compensable.
 fn threshold(r: &Row, k: usize) -> String {
-    match r.doc.survival.any.iter().find(|row| row.failures == k) {
+    threshold_in(&r.doc.survival, k)
+}
+
+fn threshold_in(survival: &SurvivalDoc, k: usize) -> String {
+    match survival.any.iter().find(|row| row.failures == k) {
         None => "—".into(),
         Some(row) => row
             .min_thrust_to_weight
@@ -115,16 +166,33 @@ fn models() -> Vec<PathBuf> {
     v
 }
 
-fn row(path: &Path) -> Row {
+/// The verify document with `policy`.
+fn document(path: &Path, policy: Option<Policy>) -> VerifyDocument {
     let mut req = VerifyRequest::new(Source::File(path.to_path_buf()));
     req.max_failures = Some(MAX_FAILURES);
-    let report = verify(&req, &NoProgress).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    req.policy = policy.map(|policy| PolicyRequest {
+        policy,
+        default_fraction: false,
+    });
+    verify(&req, &NoProgress)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+        .document
+}
+
+fn row(path: &Path) -> Row {
+    let policy = |p| document(path, Some(p)).policy.expect("asked for");
+    let stop = policy(Policy::StopOpposite);
+    let reverse = policy(Policy::ReverseOpposite {
+        fraction: default_reverse_fraction(),
+    });
     let text = std::fs::read_to_string(path).unwrap();
     let description = rotorproof_airframe::parse_model(&text).unwrap().description;
     Row {
         file: path.file_name().unwrap().to_string_lossy().into_owned(),
         defaults: defaulted_inputs(&description),
-        doc: report.document,
+        doc: document(path, None),
+        stop,
+        reverse,
     }
 }
 
@@ -140,7 +208,11 @@ fn table(rows: &[Row]) -> String {
          \"(default …)\" marks a value that rests on an importer's default (mass 1.5 kg, \
          PX4's CT 6.5 N) rather than on the flight stack's file or a given value. \"T/W for \
          any k\" is the least thrust-to-weight above which every pattern of at most k failed \
-         rotors is compensable (never: at no motor size).\n\n"
+         rotors is compensable (never: at no motor size); \"yaw given up\": (F_z, T_x, T_y) held with T_z \
+         free (docs/yaw-free.md); PX4's failure modes: single failures whose configuration is \
+         compensable with the model's motors, in full / with yaw given up (\"no opposite\": \
+         the policy applies to no rotor of this frame; \"no thrust limit\": a reversal to \
+         −0.4·f_max needs an f_max).\n\n"
     );
     let headers: Vec<&str> = COLUMNS.iter().map(|c| c.header).collect();
     s += &format!("| {} |\n", headers.join(" | "));
@@ -160,6 +232,10 @@ fn survival_md_is_fresh() {
     let fresh = table(&rows);
     let path = root().join("models/real/SURVIVAL.md");
     if std::env::var_os("ROTORPROOF_BLESS").is_some_and(|v| v == "1") {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "ROTORPROOF_BLESS is refused under CI"
+        );
         std::fs::write(&path, &fresh).unwrap();
     }
     let shipped = std::fs::read_to_string(&path).unwrap_or_default();
