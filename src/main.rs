@@ -90,9 +90,24 @@ impl From<Outcome> for Exit {
     }
 }
 
+/// Request fields an engine error may start with, and the flag that sets each.
+const FIELD_FLAGS: [(&str, &str); 1] = [("max_failures ", "--max-failures ")];
+
+/// An engine error names a request field; the user typed its flag.
+fn in_flags(message: &str) -> String {
+    FIELD_FLAGS
+        .iter()
+        .find_map(|(field, flag)| {
+            message
+                .strip_prefix(field)
+                .map(|rest| format!("{flag}{rest}"))
+        })
+        .unwrap_or_else(|| message.to_string())
+}
+
 /// An engine error: one line on stderr, exit 2.
 pub(crate) fn bad(e: &EngineError) -> Exit {
-    eprintln!("error: {e}");
+    eprintln!("error: {}", in_flags(&e.to_string()));
     Exit::BadInput
 }
 

@@ -1,6 +1,6 @@
 //! The text of verify's yaw-free section, rendered from its document alone.
 
-use crate::report::{shown, wrap_into};
+use crate::report::{shown, wrap_into, wrap_items};
 use crate::survival::threshold;
 use rotorproof_engine::{ExactValue, YawFreeDoc, YawFreePatternDoc};
 use std::fmt::Write;
@@ -23,7 +23,8 @@ fn tallies(d: &YawFreeDoc) -> Vec<[usize; 2]> {
     t
 }
 
-fn row(p: &YawFreePatternDoc, exact: bool) -> Option<String> {
+/// The cells of one pattern that hovers only with yaw given up.
+fn row(p: &YawFreePatternDoc, exact: bool) -> Option<[String; 6]> {
     let yaw = p.yaw.as_ref()?;
     let r: Vec<String> = p.verdict.failed.iter().map(usize::to_string).collect();
     let ttw = p
@@ -37,32 +38,65 @@ fn row(p: &YawFreePatternDoc, exact: bool) -> Option<String> {
         .map_or("none (c_r = 0)".into(), |r| value(r, exact));
     let end =
         |e: &Option<ExactValue>, inf: &str| e.as_ref().map_or(inf.into(), |v| value(v, exact));
-    let held = format!(
-        "[{}, {}]",
-        end(&yaw.torque_min, "-∞"),
-        end(&yaw.torque_max, "∞")
-    );
-    Some(format!(
-        "{:<14} {:>4} {:>10}  {:<24} {:<22} {:>10}  {rate}",
+    Some([
         format!("{{{}}}", r.join(",")),
-        p.verdict.rank,
         crate::report::acai_text(p.verdict.acai),
         ttw,
-        held,
+        format!(
+            "[{}, {}]",
+            end(&yaw.torque_min, "-∞"),
+            end(&yaw.torque_max, "∞")
+        ),
         value(&yaw.least_torque, exact),
-    ))
+        rate,
+    ])
+}
+
+/// One line per pattern (wrapped within 100 columns): the first three
+/// columns aligned, then the yaw torques held, the least and the rate.
+fn table(s: &mut String, rows: &[[String; 6]]) {
+    let head = ["pattern", "ACAI", "min thrust-to-weight"].map(String::from);
+    let width = |k: usize| {
+        rows.iter()
+            .map(|r| r[k].chars().count())
+            .chain([head[k].chars().count()])
+            .max()
+            .unwrap_or(0)
+    };
+    let w: Vec<usize> = (0..3).map(width).collect();
+    let lead = |r: &[String]| {
+        format!(
+            "{:<a$} {:>b$}  {:<c$}  ",
+            r[0],
+            r[1],
+            r[2],
+            a = w[0],
+            b = w[1],
+            c = w[2]
+        )
+    };
+    let _ = writeln!(s, "{}T_z held, least T_z, yaw rate", lead(&head));
+    let indent = " ".repeat(w[0] + 1);
+    for r in rows {
+        let text = format!("{}{}, least {}, rate {}", lead(r), r[3], r[4], r[5]);
+        wrap_into(s, &text, "", &indent);
+    }
 }
 
 pub fn section(s: &mut String, d: &YawFreeDoc, ttw_definition: &str, exact: bool) {
     let _ = writeln!(s);
     wrap_into(s, &format!("yaw given up: {}", d.definition), "", "  ");
-    let counts: Vec<String> = tallies(d)
+    let t = tallies(d);
+    let counts: Vec<String> = t
         .iter()
         .enumerate()
-        .map(|(k, [c, n])| format!("{k} failed: {c} of {n}"))
+        .map(|(k, [c, n])| {
+            let end = if k + 1 == t.len() { "" } else { ";" };
+            format!("{k} failed: {c} of {n}{end}")
+        })
         .collect();
-    let _ = writeln!(s, "  hover yaw free: {}", counts.join("; "));
-    let rows: Vec<String> = d.patterns.iter().filter_map(|p| row(p, exact)).collect();
+    wrap_items(s, &counts, "  hover yaw free: ", "    ");
+    let rows: Vec<[String; 6]> = d.patterns.iter().filter_map(|p| row(p, exact)).collect();
     if rows.is_empty() {
         let _ = writeln!(
             s,
@@ -77,14 +111,7 @@ pub fn section(s: &mut String, d: &YawFreeDoc, ttw_definition: &str, exact: bool
             s,
             "  the least |T_z| of them, and the steady yaw rate T_z/c_r it gives (rad/s):"
         );
-        let _ = writeln!(
-            s,
-            "{:<14} {:>4} {:>10}  {:<24} {:<22} {:>10}  yaw rate",
-            "pattern", "rank", "ACAI", "min thrust-to-weight", "T_z held", "least T_z"
-        );
-        for r in rows {
-            let _ = writeln!(s, "{r}");
-        }
+        table(s, &rows);
     }
     let heading =
         format!("thrust-to-weight {ttw_definition} to survive any k failures with yaw given up:");
