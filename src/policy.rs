@@ -27,8 +27,8 @@ pub fn section(s: &mut String, d: &PolicyDoc, exact: bool) {
     wrap_into(s, &format!("({})", d.scope), "  ", "   ");
     let _ = writeln!(
         s,
-        "{:<7} {:>8}  {:<36} {}",
-        "failed", "opposite", "full: compensable, thrust-to-weight", "yaw given up"
+        "{:<7} {:>8}  {:<36} yaw given up",
+        "failed", "opposite", "full: compensable, thrust-to-weight"
     );
     for c in &d.cases {
         let opposite = c.opposite.map_or("-".into(), |o| o.to_string());

@@ -31,7 +31,11 @@ pub fn section(s: &mut String, heading: &str, d: &SurvivalDoc, what: &str, exact
         .model_thrust_to_weight
         .as_ref()
         .map_or("unlimited thrust".into(), |t| {
-            format!("thrust-to-weight {:.4}", t.value)
+            format!(
+                "thrust-to-weight {:.4}{}",
+                t.value,
+                crate::survey::defaults(&d.model_thrust_to_weight_defaults)
+            )
         });
     let _ = match d.survives {
         Some(k) => writeln!(

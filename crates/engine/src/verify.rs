@@ -184,6 +184,8 @@ pub struct SurvivalDoc {
     pub any: Vec<SurvivalRow>,
     /// The model's own n·max f_max/(m·g); null without a thrust limit.
     pub model_thrust_to_weight: Option<ExactValue>,
+    /// Which of its inputs ("mass", "f_max") an importer took from its defaults.
+    pub model_thrust_to_weight_defaults: Vec<String>,
     /// The most failures k such that every pattern of at most k failed rotors
     /// is compensable with the model's motors; null when it cannot hover.
     pub survives: Option<usize>,
@@ -948,6 +950,10 @@ pub(crate) fn survival_doc(a: &Airframe, analysis: &FailureAnalysis) -> Survival
             })
             .collect(),
         model_thrust_to_weight: model_thrust_to_weight(a).as_ref().map(ExactValue::of),
+        model_thrust_to_weight_defaults: crate::import::defaulted_inputs(&a.description)
+            .into_iter()
+            .map(String::from)
+            .collect(),
         survives: s.survives,
     }
 }
