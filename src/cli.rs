@@ -257,7 +257,8 @@ struct SearchCli {
     /// What the ranking optimises: front (the Pareto front of every count and threshold),
     /// survive (the most failures survived, then the thresholds from the deepest k),
     /// threshold:K (the least T/W for any K failures), count:K (the most compensable
-    /// patterns of K failures); ties all shown
+    /// patterns of K failures), yaw-free:K (the least T/W for any K failures with yaw
+    /// given up, then the least spin); ties all shown
     #[arg(long, value_name = "OBJECTIVE", default_value = "front",
           value_parser = rotorproof_engine::Objective::parse)]
     objective: rotorproof_engine::Objective,
