@@ -234,6 +234,33 @@ fn yaw_free_verdicts_thresholds_and_torques_match_an_lp() {
     );
 }
 
+/// Hexa X (PNPNPN, the built-in frame and PX4's 6001_hexa_x): no single
+/// failure holds all four outputs at any size, every one hovers yaw free,
+/// and the LP agrees on each verdict, threshold and yaw torque.
+#[test]
+fn hexa_x_single_failures_land_yaw_free() {
+    let px4 =
+        rotorproof_airframe::parse_model(include_str!("../../../models/real/px4-hexa-x.json"))
+            .expect("a shipped model");
+    for a in [
+        rotorproof_airframe::builtin("hexa", "PNPNPN").expect("built-in"),
+        px4,
+    ] {
+        let full = analyze(&a, 1).expect("analysis");
+        let free = analyze_outputs(&a, 1, Outputs::YawFree).expect("analysis");
+        let table = FacetTable::new(&a.effectiveness(), &a.hover_wrench());
+        for (v, f) in free.verdicts.iter().zip(&full.verdicts).skip(1) {
+            assert!(!f.compensable_unlimited, "{}: {}", a.name, v.pattern);
+            assert!(
+                check(&a, v, &table),
+                "{}: {} does not land",
+                a.name,
+                v.pattern
+            );
+        }
+    }
+}
+
 /// Least |T_z| is the end nearer 0, or 0 inside.
 #[test]
 fn least_torque_is_the_nearer_end() {
