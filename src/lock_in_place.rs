@@ -58,14 +58,7 @@ pub fn section(s: &mut String, d: &LockInPlaceDoc, exact: bool) {
         "at trim  anywhere",
     ]
     .map(String::from);
-    let width = |k: usize| {
-        rows.iter()
-            .map(|r| r[k].chars().count())
-            .chain([head[k].chars().count()])
-            .max()
-            .unwrap_or(0)
-    };
-    let w: Vec<usize> = (0..4).map(width).collect();
+    let w = crate::report::column_widths(&head, &rows, 4);
     for r in std::iter::once(&head).chain(&rows) {
         let _ = writeln!(
             s,

@@ -760,6 +760,23 @@ pub(crate) fn wrap_into(s: &mut String, text: &str, first: &str, rest: &str) {
 
 /// `items` joined by spaces after `first`, broken between items (never inside one) into
 /// lines of at most 100 columns, continuation lines after `rest`.
+/// The width of each of the first `count` columns: its widest cell, the header's included.
+pub(crate) fn column_widths<const N: usize>(
+    head: &[String; N],
+    rows: &[[String; N]],
+    count: usize,
+) -> Vec<usize> {
+    (0..count)
+        .map(|k| {
+            rows.iter()
+                .chain([head])
+                .map(|r| r[k].chars().count())
+                .max()
+                .unwrap_or(0)
+        })
+        .collect()
+}
+
 pub(crate) fn wrap_items(s: &mut String, items: &[String], first: &str, rest: &str) {
     let mut line = first.to_string();
     let mut fresh = true;

@@ -55,15 +55,8 @@ fn row(p: &YawFreePatternDoc, exact: bool) -> Option<[String; 6]> {
 /// One line per pattern (wrapped within 100 columns): the first three
 /// columns aligned, then the yaw torques held, the least and the rate.
 fn table(s: &mut String, rows: &[[String; 6]]) {
-    let head = ["pattern", "ACAI", "min thrust-to-weight"].map(String::from);
-    let width = |k: usize| {
-        rows.iter()
-            .map(|r| r[k].chars().count())
-            .chain([head[k].chars().count()])
-            .max()
-            .unwrap_or(0)
-    };
-    let w: Vec<usize> = (0..3).map(width).collect();
+    let head = ["pattern", "ACAI", "min thrust-to-weight", "", "", ""].map(String::from);
+    let w = crate::report::column_widths(&head, rows, 3);
     let lead = |r: &[String]| {
         format!(
             "{:<a$} {:>b$}  {:<c$}  ",

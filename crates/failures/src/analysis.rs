@@ -171,12 +171,7 @@ pub fn analyze_outputs(
             a.name
         )));
     }
-    let full = a.effectiveness();
-    let table = outputs.table(&full, &a.hover_wrench());
-    let ca = Space {
-        rows: outputs.rows(&full),
-        dim: outputs.dim(),
-    };
+    let (ca, table) = space(a, outputs);
     let ranges = thrust_ranges(a);
     let unit = Ranges::unit(n);
     let limits = Limits::new(a, ranges.as_ref(), &unit);
@@ -211,15 +206,21 @@ pub fn analyze_outputs(
     })
 }
 
-/// The verdict of one pattern alone (no subset is consulted), for the
-/// outputs given.
-pub fn decide_pattern(a: &Airframe, p: Pattern, outputs: Outputs) -> PatternVerdict {
+/// The rows held and the facet directions of the set they span.
+fn space(a: &Airframe, outputs: Outputs) -> (Space, FacetTable) {
     let full = a.effectiveness();
     let table = outputs.table(&full, &a.hover_wrench());
-    let ca = Space {
+    let space = Space {
         rows: outputs.rows(&full),
         dim: outputs.dim(),
     };
+    (space, table)
+}
+
+/// The verdict of one pattern alone (no subset is consulted), for the
+/// outputs given.
+pub fn decide_pattern(a: &Airframe, p: Pattern, outputs: Outputs) -> PatternVerdict {
+    let (ca, table) = space(a, outputs);
     let ranges = thrust_ranges(a);
     let unit = Ranges::unit(a.rotor_count());
     let limits = Limits::new(a, ranges.as_ref(), &unit);
