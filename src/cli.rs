@@ -313,7 +313,7 @@ struct VerifyCli {
     #[arg(long)]
     lock_in_place: bool,
     /// Also decide every single failure under a flight-stack policy: px4-stop-opposite
-    /// (CA_FAILURE_MODE 1) or px4-reverse-opposite[:FRAC] (2; FRAC default 0.4)
+    /// (CA_FAILURE_MODE 1), px4-reverse-opposite or px4-reverse-opposite:FRAC (2; FRAC default 0.4)
     #[arg(long, value_name = "POLICY", value_parser = policy)]
     policy: Option<PolicyRequest>,
     /// The offset k_f* of (6.18)
