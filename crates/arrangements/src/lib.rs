@@ -67,7 +67,7 @@
 
 use rotorproof_airframe::{Airframe, Spin};
 use rotorproof_failures::{
-    AnalysisError, FacetTable, Outputs, analyze, analyze_outputs, thrust_ranges, yaw_torque,
+    AnalysisError, FailureAnalysis, Outputs, analyze, analyze_outputs, thrust_ranges, yaw_torque,
 };
 use rotorproof_field::{OrderedField, Q, Q23, trig};
 use std::cmp::Ordering;
@@ -463,17 +463,17 @@ pub struct Metrics {
 /// given up too. Untilted, the rows (F_z, T_x, T_y) do not depend on the
 /// spins, so neither do those thresholds; the yaw torques held do.
 pub fn evaluate_yaw_free(a: &Airframe, max_failures: usize) -> Result<Metrics, AnalysisError> {
-    let mut m = evaluate(a, max_failures)?;
+    let analysis = analyze(a, max_failures)?;
+    let mut m = metrics(&analysis);
     let free = analyze_outputs(a, max_failures, Outputs::YawFree)?;
     let ca = a.effectiveness();
     let w = a.hover_wrench();
-    let table = FacetTable::new(&ca, &w);
     let ranges = thrust_ranges(a);
     let worst = free
         .verdicts
         .iter()
         .filter(|v| v.compensable)
-        .filter_map(|v| yaw_torque(&ca, &table, &w, ranges.as_ref(), v.pattern))
+        .filter_map(|v| yaw_torque(&ca, &analysis.table, &w, ranges.as_ref(), v.pattern))
         .map(|t| {
             let l = t.least();
             if l.is_negative() { -l } else { l }
@@ -486,23 +486,26 @@ pub fn evaluate_yaw_free(a: &Airframe, max_failures: usize) -> Result<Metrics, A
 
 /// The exact metrics of one airframe at depth `max_failures`.
 pub fn evaluate(a: &Airframe, max_failures: usize) -> Result<Metrics, AnalysisError> {
-    let analysis = analyze(a, max_failures)?;
+    Ok(metrics(&analyze(a, max_failures)?))
+}
+
+/// The metrics of a four-output analysis.
+fn metrics(analysis: &FailureAnalysis) -> Metrics {
     let survival = analysis.survival();
-    let counts = analysis.tallies();
     let min_acai_single = analysis
         .verdicts
         .iter()
         .filter(|v| v.pattern.len() == 1)
         .map(|v| v.acai)
         .reduce(f64::min);
-    Ok(Metrics {
-        counts,
+    Metrics {
+        counts: analysis.tallies(),
         thresholds: survival.thresholds,
         survives: survival.survives,
         min_acai_single,
         yaw_free_thresholds: None,
         yaw_free_worst_torque: None,
-    })
+    }
 }
 
 /// Threshold order: a smaller threshold is better, `None` (∞) worst.

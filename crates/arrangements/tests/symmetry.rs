@@ -5,7 +5,8 @@
 
 use rotorproof_airframe::{Airframe, builtin, parse_model};
 use rotorproof_arrangements::{
-    Element, Group, classes, evaluate, spins_key, spins_text, symmetry_group, with_spins,
+    Element, Group, classes, evaluate, evaluate_yaw_free, spins_key, spins_text, symmetry_group,
+    with_spins,
 };
 use rotorproof_field::Q23;
 
@@ -165,6 +166,28 @@ fn hexa_orbits_share_exact_metrics() {
 #[test]
 fn octo_orbits_share_exact_metrics() {
     brute_force(&family("octo", 8), &Group::regular(8), 2);
+}
+
+/// The yaw-free metrics (thresholds, worst least |T_z|) are the same on
+/// every string of an orbit, with and without a thrust limit.
+#[test]
+fn yaw_free_metrics_are_shared_by_orbits() {
+    let mut limited = family("hexa", 6);
+    let f = rotorproof_field::Q::parse("6").unwrap();
+    limited.set_thrust_range(Some(&f), None).unwrap();
+    for template in [family("hexa", 6), limited] {
+        let group = Group::regular(6);
+        for c in classes(&group) {
+            let rep = evaluate_yaw_free(&with_spins(&template, c.representative), 2).unwrap();
+            assert!(rep.yaw_free_worst_torque.is_some());
+            for key in group.orbit(c.representative) {
+                let m = evaluate_yaw_free(&with_spins(&template, key), 2).unwrap();
+                let s = spins_text(6, key);
+                assert_eq!(m.yaw_free_thresholds, rep.yaw_free_thresholds, "{s}");
+                assert_eq!(m.yaw_free_worst_torque, rep.yaw_free_worst_torque, "{s}");
+            }
+        }
+    }
 }
 
 /// With a thrust limit the thresholds and the counts at the motors both matter.

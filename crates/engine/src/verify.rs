@@ -107,7 +107,14 @@ impl VerifyReport {
     /// Computes every pattern's exact threshold text, in parallel (serializing
     /// would compute them one by one).
     pub fn resolve_exact(&self) {
-        self.document.failures.patterns.par_iter().for_each(|p| {
+        let full = self.document.failures.patterns.par_iter();
+        let free = self
+            .document
+            .yaw_free
+            .patterns
+            .par_iter()
+            .map(|p| &p.verdict);
+        full.chain(free).for_each(|p| {
             if let Some(t) = &p.min_thrust_to_weight {
                 t.get();
             }

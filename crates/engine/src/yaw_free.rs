@@ -7,7 +7,7 @@
 use crate::verify::{ExactValue, PatternDoc, SurvivalDoc, pattern_doc, survival_doc};
 use rayon::prelude::*;
 use rotorproof_airframe::Airframe;
-use rotorproof_failures::{FacetTable, FailureAnalysis, thrust_ranges, yaw_torque};
+use rotorproof_failures::{FailureAnalysis, thrust_ranges, yaw_torque};
 use rotorproof_field::{Field, Q23};
 use serde::Serialize;
 
@@ -54,7 +54,8 @@ const DEFINITION: &str = "(F_z, T_x, T_y) = (m·g, 0, 0) strictly inside what th
 pub fn yaw_free_doc(a: &Airframe, full: &FailureAnalysis, free: &FailureAnalysis) -> YawFreeDoc {
     let ca = a.effectiveness();
     let w = a.hover_wrench();
-    let table = FacetTable::new(&ca, &w);
+    // The four-output analysis's facets: built once per airframe.
+    let table = &full.table;
     let ranges = thrust_ranges(a);
     let c_r = Q23::from(a.c_r.clone());
     let yaw: Vec<Option<YawDoc>> = free
@@ -65,7 +66,7 @@ pub fn yaw_free_doc(a: &Airframe, full: &FailureAnalysis, free: &FailureAnalysis
             if !v.compensable || f.compensable {
                 return None;
             }
-            let t = yaw_torque(&ca, &table, &w, ranges.as_ref(), v.pattern)?;
+            let t = yaw_torque(&ca, table, &w, ranges.as_ref(), v.pattern)?;
             let least = t.least();
             Some(YawDoc {
                 torque_min: t.lo.as_ref().map(ExactValue::of),

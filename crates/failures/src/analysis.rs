@@ -115,6 +115,9 @@ pub struct FailureAnalysis {
     pub verdicts: Vec<PatternVerdict>,
     /// How the interval filter fared over all patterns.
     pub stats: FilterStats,
+    /// The facet directions the patterns were decided with (of C_a, or of its
+    /// first three rows), shared with what else needs them.
+    pub table: std::sync::Arc<FacetTable>,
 }
 
 /// Bad analysis parameters (the model itself was validated when it was read).
@@ -203,6 +206,7 @@ pub fn analyze_outputs(
         max_failures,
         verdicts,
         stats,
+        table: std::sync::Arc::new(table),
     })
 }
 
