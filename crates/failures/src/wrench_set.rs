@@ -189,6 +189,9 @@ pub struct Facet {
     pub zero_mask: u32,
     /// The normal ξ (yaw entry 0 in a yaw-free table).
     pub normal: [Q23; 4],
+    /// ξ's yaw entry ξ_3 enclosed, and its exact sign.
+    pub yaw_iv: Interval,
+    pub yaw_sign: Sign,
     /// ξ·a_j for every rotor j (0-based, all rotors of the airframe).
     pub dots: Vec<Q23>,
     pub dot_signs: Vec<Sign>,
@@ -311,6 +314,7 @@ fn facet_of_normal(
     let norm2: f64 = xi.iter().map(|x| x.to_f64().powi(2)).sum();
     let at_hover = dot(&xi, hover);
     let at_hover_iv = at_hover.to_interval();
+    let yaw_iv = xi[3].to_interval();
     let sign = |x: &Q23, iv: Interval| iv.sign().unwrap_or_else(|| x.sign());
     let dot_signs: Vec<Sign> = dots
         .iter()
@@ -330,6 +334,8 @@ fn facet_of_normal(
         at_hover_iv,
         at_hover,
         norm_f64: norm2.sqrt(),
+        yaw_iv,
+        yaw_sign: sign(&xi[3], yaw_iv),
         normal: xi,
     })
 }

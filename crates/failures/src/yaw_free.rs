@@ -10,8 +10,8 @@
 //! span of the working columns, and the interval is one point.
 
 use crate::analysis::Pattern;
-use crate::wrench_set::{FacetTable, Ranges, extents, sides};
-use rotorproof_field::{Field, OrderedField, Q23, Sign};
+use crate::wrench_set::{Facet, FacetTable, Ranges, extents, sides};
+use rotorproof_field::{Field, Interval, OrderedField, Q23, Sign};
 use rotorproof_matrix::Matrix;
 
 /// The closed interval of yaw torques held at hover; an end `None` is
@@ -59,62 +59,165 @@ pub fn yaw_torque(
         });
     }
     let unit = Ranges::unit(ca.cols());
-    let mut lo: Option<Q23> = None;
-    let mut hi: Option<Q23> = None;
+    let mut lower = Vec::new();
+    let mut upper = Vec::new();
     for f in table.spanned_by(&working) {
-        // ξ·(w_0, w_1, w_2, 0) + t·ξ_3 within the facet's bounds.
-        let b = f.at_hover.clone() - f.normal[3].mul_ref(&w[3]);
-        let c = &f.normal[3];
-        for (c0, c1) in bounds(f, &working, ranges, &unit, b, c) {
-            // c0 + c1·t ≥ 0.
-            match c1.sign() {
-                Sign::Zero if c0.is_negative() => return None,
+        for side in sides_of(f, &working, ranges, &unit) {
+            let c = Cut {
+                f,
+                side,
+                working: &working,
+                ranges,
+                w,
+            };
+            match c.c1_sign() {
+                Sign::Zero if c.violated() => return None,
                 Sign::Zero => {}
-                Sign::Positive => raise(&mut lo, -c0 / c1),
-                Sign::Negative => lower(&mut hi, -c0 / c1),
+                Sign::Positive => lower.push(c),
+                Sign::Negative => upper.push(c),
             }
         }
     }
+    let lo = extreme(&lower, true);
+    let hi = extreme(&upper, false);
     match (&lo, &hi) {
         (Some(l), Some(h)) if l > h => None,
         _ => Some(YawTorque { lo, hi }),
     }
 }
 
-/// The inequalities c0 + c1·t ≥ 0 one facet imposes on t.
-fn bounds(
-    f: &crate::wrench_set::Facet,
-    working: &[bool],
-    ranges: Option<&Ranges>,
-    unit: &Ranges,
-    b: Q23,
-    c: &Q23,
-) -> Vec<(Q23, Q23)> {
+/// Which inequality of a facet: below U, above −L, or the inner side of a
+/// supporting facet of the cone (`true`: ξ·x ≥ 0, `false`: ξ·x ≤ 0).
+#[derive(Clone, Copy)]
+enum Side {
+    Up,
+    Down,
+    Inner(bool),
+}
+
+fn sides_of(f: &Facet, working: &[bool], ranges: Option<&Ranges>, unit: &Ranges) -> Vec<Side> {
     match ranges {
-        // b + c·t ≤ U and b + c·t ≥ −L.
-        Some(r) => {
-            let (up, down) = extents(f, working, r);
-            vec![(up - b.clone(), -c.clone()), (b + down, c.clone())]
-        }
-        // A supporting facet of the cone: the point on its inner side.
+        Some(_) => vec![Side::Up, Side::Down],
         None => match sides(f, working, unit) {
-            (true, false) => vec![(b, c.clone())],
-            (false, true) => vec![(-b, -c.clone())],
+            (true, false) => vec![Side::Inner(true)],
+            (false, true) => vec![Side::Inner(false)],
             _ => Vec::new(),
         },
     }
 }
 
-fn raise(lo: &mut Option<Q23>, x: Q23) {
-    if lo.as_ref().is_none_or(|cur| x > *cur) {
-        *lo = Some(x);
+/// One inequality c0 + c1·t ≥ 0 on the line (w_0, w_1, w_2, t).
+struct Cut<'a> {
+    f: &'a Facet,
+    side: Side,
+    working: &'a [bool],
+    ranges: Option<&'a Ranges>,
+    w: &'a [Q23; 4],
+}
+
+impl Cut<'_> {
+    /// c1 is ±ξ_3, so its sign is exact without arithmetic.
+    fn c1_sign(&self) -> Sign {
+        let s = self.f.yaw_sign;
+        let flip = |s: Sign| match s {
+            Sign::Positive => Sign::Negative,
+            Sign::Negative => Sign::Positive,
+            Sign::Zero => Sign::Zero,
+        };
+        match self.side {
+            Side::Down | Side::Inner(true) => s,
+            Side::Up | Side::Inner(false) => flip(s),
+        }
+    }
+
+    /// (c0, c1) exactly: b + c·t ≤ U, b + c·t ≥ −L, or ±(b + c·t) ≥ 0, with
+    /// b = ξ·(w_0, w_1, w_2, 0) and c = ξ_3.
+    fn exact(&self) -> (Q23, Q23) {
+        let f = self.f;
+        let b = f.at_hover.clone() - f.normal[3].mul_ref(&self.w[3]);
+        let c = f.normal[3].clone();
+        let extent = || extents(f, self.working, self.ranges.expect("a limited side"));
+        match self.side {
+            Side::Up => (extent().0 - b, -c),
+            Side::Down => (b + extent().1, c),
+            Side::Inner(true) => (b, c),
+            Side::Inner(false) => (-b, -c),
+        }
+    }
+
+    /// (c0, c1) enclosed; `None` when the wrench holds a yaw torque (the
+    /// tables' ξ·w then includes it: exact only).
+    fn enclosed(&self) -> Option<(Interval, Interval)> {
+        if !self.w[3].is_zero() {
+            return None;
+        }
+        let f = self.f;
+        let (b, c) = (f.at_hover_iv, f.yaw_iv);
+        let extent = || {
+            let r = self.ranges.expect("a limited side");
+            r.extents_iv(&f.dots_iv, &f.dot_signs, self.working)
+        };
+        Some(match self.side {
+            Side::Up => (extent().0 - b, -c),
+            Side::Down => (b + extent().1, c),
+            Side::Inner(true) => (b, c),
+            Side::Inner(false) => (-b, -c),
+        })
+    }
+
+    /// With c1 = 0: whether c0 ≥ 0 fails.
+    fn violated(&self) -> bool {
+        match self.enclosed().map(|(c0, _)| c0.sign()) {
+            Some(Some(Sign::Positive)) => false,
+            Some(Some(Sign::Negative)) => true,
+            _ => self.exact().0.is_negative(),
+        }
+    }
+
+    /// The bound −c0/c1 on t, enclosed; `None` when the enclosures cannot
+    /// divide (c1's enclosure touches 0).
+    fn bound_iv(&self) -> Option<Interval> {
+        let (c0, c1) = self.enclosed()?;
+        if c1.lo() > 0.0 {
+            Some((-c0).div_positive(c1))
+        } else if c1.hi() < 0.0 {
+            Some(c0.div_positive(-c1))
+        } else {
+            None
+        }
+    }
+
+    fn bound(&self) -> Q23 {
+        let (c0, c1) = self.exact();
+        -c0 / c1
     }
 }
 
-fn lower(hi: &mut Option<Q23>, x: Q23) {
-    if hi.as_ref().is_none_or(|cur| x < *cur) {
-        *hi = Some(x);
-    }
+/// The greatest lower bound (`greatest`) or the least upper bound of the
+/// cuts, exactly: only the cuts whose enclosure may attain it are divided
+/// exactly (the filter of the thresholds, for the yaw torques).
+fn extreme(cuts: &[Cut], greatest: bool) -> Option<Q23> {
+    let bounds: Vec<Option<Interval>> = cuts.iter().map(Cut::bound_iv).collect();
+    let known = bounds.iter().flatten();
+    let best = if greatest {
+        known.map(|b| b.lo()).fold(f64::NEG_INFINITY, f64::max)
+    } else {
+        known.map(|b| b.hi()).fold(f64::INFINITY, f64::min)
+    };
+    let may_attain = |b: &Option<Interval>| {
+        b.is_none_or(|b| {
+            if greatest {
+                b.hi() >= best
+            } else {
+                b.lo() <= best
+            }
+        })
+    };
+    cuts.iter()
+        .zip(&bounds)
+        .filter(|(_, b)| may_attain(b))
+        .map(|(c, _)| c.bound())
+        .reduce(|a, b| if (b > a) == greatest { b } else { a })
 }
 
 /// Rank 3: the yaw row of the working columns is λ·(the first three rows);
