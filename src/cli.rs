@@ -91,6 +91,12 @@ pub enum KfConvention {
     Text,
 }
 
+/// The clap definition of the whole command line (docs/cli.md is rendered from it).
+#[cfg(test)]
+pub(crate) fn definition() -> clap::Command {
+    Cli::command()
+}
+
 // Parsed once per run: the size of the largest variant does not matter.
 #[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, PartialEq)]
@@ -165,7 +171,8 @@ enum Sub {
     /// every operating condition of the envelope
     Verify(VerifyCli),
     /// One HTML page per frame: the frame drawn to scale, survival by failures, fatal
-    /// single failures, the failure lattice; with the verify JSON it is drawn from
+    /// single failures, yaw given up, PX4's failure policies, the failure lattice; with the
+    /// JSON it is drawn from
     Report(ReportCli),
     /// Several frames side by side: compensable patterns by failures and the thrust-to-weight
     /// that survives any k failures
@@ -325,8 +332,9 @@ struct VerifyCli {
 #[command(
     args_override_self = true,
     after_help = "Writes DIR/index.html (one self-contained page: inline CSS and SVG, no \
-                  script, no network) and DIR/verify.json (verify --json, which the page \
-                  links and is drawn from); DIR is created if absent, the two files replaced."
+                  script, no network), DIR/verify.json (verify --json) and DIR/policies.json \
+                  (verify's policy section for PX4's two failure modes), which the page links \
+                  and is drawn from; DIR is created if absent, the three files replaced."
 )]
 struct ReportCli {
     #[command(flatten)]

@@ -7,6 +7,8 @@
 
 mod campaign;
 mod cli;
+#[cfg(test)]
+mod cli_doc;
 mod flightstack_ardupilot;
 mod flightstack_px4;
 mod lock_in_place;
