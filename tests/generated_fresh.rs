@@ -2,7 +2,8 @@
 //! today from its model: a template, model or generator edit that is not
 //! regenerated fails here, naming the file.
 
-use rotorproof_codegen::{Recorded, generate};
+use rotorproof_codegen::Recorded;
+use rotorproof_engine::crate_files;
 use std::path::{Path, PathBuf};
 
 fn generated_crates(root: &Path) -> Vec<PathBuf> {
@@ -15,13 +16,18 @@ fn generated_crates(root: &Path) -> Vec<PathBuf> {
     dirs
 }
 
-/// Files on disk (relative, '/'-separated) that `generate` would not write.
+/// Files on disk (relative, '/'-separated) that `generate` would not write, build
+/// products aside.
 fn stray_files(dir: &Path, expected: &[String]) -> Vec<String> {
     let mut stack = vec![dir.to_path_buf()];
     let mut stray = Vec::new();
     while let Some(d) = stack.pop() {
         for entry in std::fs::read_dir(&d).expect("readable").flatten() {
             let p = entry.path();
+            // Build products of the crate or its c-api/ package, not sources.
+            if entry.file_name() == "target" || entry.file_name() == "Cargo.lock" {
+                continue;
+            }
             if p.is_dir() {
                 stack.push(p);
                 continue;
@@ -50,7 +56,7 @@ fn check_crate(root: &Path, dir: &Path) -> Vec<String> {
     let text = std::fs::read_to_string(root.join(&recorded.model))
         .unwrap_or_else(|e| panic!("{name}: {}: {e}", recorded.model));
     let o = recorded.options(&text, &name);
-    let files = generate(&o).unwrap_or_else(|e| panic!("{name}: generate failed: {e}"));
+    let files = crate_files(&o).unwrap_or_else(|e| panic!("{name}: generate failed: {e}"));
     let mut stale: Vec<String> = files
         .iter()
         .filter(|(rel, contents)| {

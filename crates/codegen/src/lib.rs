@@ -19,6 +19,7 @@
 //! the nonlinear plant and the simulator.
 
 pub mod allocate;
+mod c_api;
 mod design;
 mod discrete;
 mod distributed;
@@ -30,6 +31,7 @@ mod render;
 pub mod robust;
 pub mod shaping;
 
+pub use c_api::{C_API_SOURCE, c_api_header};
 pub use design::{MracDesign, mrac_design};
 pub use discrete::{Realization, lag_chain, zoh};
 pub use distributed::{DistributedDesign, distributed_constants, distributed_design};

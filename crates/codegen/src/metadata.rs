@@ -24,6 +24,8 @@ pub struct Recorded {
     pub gamma: f64,
     /// The robust modifications; a crate without the key predates them: the dissertation's law.
     pub robust: Robust,
+    /// The crate carries the C API package (`c-api/`).
+    pub c_api: bool,
 }
 
 /// `"{},{1},{1,4}"` → `[[], [1], [1, 4]]`: rotor numbers from 1, as `verify` prints them.
@@ -181,6 +183,11 @@ impl Recorded {
                 None => Robust::DISSERTATION,
                 Some(v) => robust(v)?,
             },
+            c_api: match field("c_api") {
+                None => false,
+                Some(toml::Value::Boolean(b)) => *b,
+                Some(_) => return Err(CodegenError("metadata: 'c_api' is not a boolean".into())),
+            },
         })
     }
 
@@ -203,6 +210,7 @@ impl Recorded {
         o.compensator = self.compensator;
         o.gamma = self.gamma;
         o.robust = self.robust;
+        o.c_api = self.c_api;
         o
     }
 }

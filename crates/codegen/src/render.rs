@@ -45,6 +45,8 @@ pub struct Options<'a> {
     pub gamma: f64,
     /// The robust modifications baked as the defaults (`--law`, `--dead-zone`, …).
     pub robust: Robust,
+    /// Also the C API: the `c-api/` package (a static library) and its header.
+    pub c_api: bool,
 }
 
 impl<'a> Options<'a> {
@@ -85,6 +87,7 @@ impl<'a> Options<'a> {
             compensator: false,
             gamma: 1.0,
             robust: Robust::DEFAULT,
+            c_api: false,
         }
     }
 }
@@ -290,8 +293,18 @@ pub(crate) fn exact_matrix(name: &str, doc: Vec<String>, m: &Matrix<Q>) -> Const
     }
 }
 
-/// The generated crate's files, in a fixed order.
+/// The generated crate's files, in a fixed order: the scheme's, then the C API's.
 pub fn generate(o: &Options<'_>) -> Result<Vec<(String, String)>, CodegenError> {
+    let mut files = scheme_files(o)?;
+    if o.c_api {
+        let c = crate::c_api::files(o, &files)?;
+        files.extend(c);
+    }
+    Ok(files)
+}
+
+/// The files of the crate itself.
+fn scheme_files(o: &Options<'_>) -> Result<Vec<(String, String)>, CodegenError> {
     let airframe =
         parse_model(o.model_text).map_err(|e| CodegenError(format!("{}: {e}", o.model_path)))?;
     check_options(o)?;
@@ -947,6 +960,7 @@ struct CargoToml<'a> {
     model_hash: &'a str,
     condition: &'a str,
     sample_time: &'a str,
+    c_api: bool,
 }
 
 #[derive(Template)]
@@ -959,6 +973,8 @@ struct Readme<'a> {
     condition: &'a str,
     hash: &'a str,
     rotors: bool,
+    c_api: bool,
+    lib: &'a str,
 }
 
 fn description(s: Scheme) -> &'static str {
@@ -1052,8 +1068,8 @@ pub(crate) fn render_scheme(
     let (rs, hashline, lib, hash, basis) = (&c.rs, &c.hashline, &c.lib, &c.hash, &c.basis);
     let err = template_error;
     let files = vec![
-        ("Cargo.toml", CargoToml { banner: hashline, gamma: float(o.gamma), robust: robust_table(&o.robust), pole: o.shift.to_string(), compensator: o.compensator, scheme: o.scheme.name(), description: description(o.scheme), basis, crate_name: o.crate_name, model: o.model_path, model_hash: hash, condition: o.condition, sample_time: &float(o.sample_time) }.render().map_err(err)?),
-        ("README.md", Readme { banner: hashline, what: if lib_rs.rotors { "The MRAC of Ch. 9 behind the control distributor C_d, with the failure-signal basis in the regressor," } else { "The state-feedback output-tracking MRAC of Ch. 6–7" }, crate_name: o.crate_name, model: o.model_path, condition: o.condition, hash, rotors: lib_rs.rotors }.render().map_err(err)?),
+        ("Cargo.toml", CargoToml { banner: hashline, gamma: float(o.gamma), robust: robust_table(&o.robust), pole: o.shift.to_string(), compensator: o.compensator, scheme: o.scheme.name(), description: description(o.scheme), basis, crate_name: o.crate_name, model: o.model_path, model_hash: hash, condition: o.condition, sample_time: &float(o.sample_time), c_api: o.c_api }.render().map_err(err)?),
+        ("README.md", Readme { banner: hashline, what: if lib_rs.rotors { "The MRAC of Ch. 9 behind the control distributor C_d, with the failure-signal basis in the regressor," } else { "The state-feedback output-tracking MRAC of Ch. 6–7" }, crate_name: o.crate_name, model: o.model_path, condition: o.condition, hash, rotors: lib_rs.rotors, c_api: o.c_api, lib }.render().map_err(err)?),
         ("src/constants.rs", c.constants_rs.clone()),
         ("src/lib.rs", LibRs { banner: rs, ..lib_rs }.render().map_err(err)?),
         ("tests/closed_loop.rs", ClosedLoopRs { banner: rs, lib, rotors: lib_rs.rotors, compensator: lib_rs.compensator, modified: o.robust.dead_zone > 0.0 || o.robust.sigma > 0.0 || o.robust.radius > 0.0 }.render().map_err(err)?),

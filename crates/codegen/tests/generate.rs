@@ -124,11 +124,18 @@ fn scheme_outputs() -> Vec<Vec<(String, String)>> {
     let mut compensated = Options::new(MODEL, model_text(), Scheme::Mrac, "c");
     compensated.condition = "cruise_x speed=12";
     compensated.compensator = true;
+    // The C API's layout depends on the crate name's length: a short and a long one.
+    let mut short = Options::new(MODEL, model_text(), Scheme::Mrac, "a");
+    short.c_api = true;
+    let long_name = "a-failure-compensation-controller-with-a-long-name";
+    let mut long = Options::new("models/hexa-nnppnp.json", &hexa, Scheme::Failure, long_name);
+    long.c_api = true;
     let runs = [
-        Options::new(MODEL, model_text(), Scheme::Mrac, "a"),
+        short,
         compensated,
         Options::new("models/hexa-nnppnp.json", &hexa, Scheme::Distributed, "d"),
         Options::new("models/hexa-nnppnp.json", &hexa, Scheme::Failure, "f"),
+        long,
     ];
     runs.iter()
         .map(|o| generate(o).unwrap_or_else(|e| panic!("{:?}: {e}", o.scheme)))
@@ -157,14 +164,17 @@ fn cruise_needs_the_compensator() {
 
 #[test]
 fn output_is_rustfmt_clean() {
-    // Skipped when rustfmt is not installed (it is part of the usual toolchain).
-    let Ok(v) = std::process::Command::new("rustfmt")
+    // rustfmt is part of the usual toolchain; without it the check is skipped, except
+    // under CI, where a missing rustfmt fails.
+    let found = std::process::Command::new("rustfmt")
         .arg("--version")
         .output()
-    else {
-        return;
-    };
-    if !v.status.success() {
+        .is_ok_and(|v| v.status.success());
+    if !found {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "rustfmt is missing under CI"
+        );
         return;
     }
     let dir = std::env::temp_dir().join(format!("rotorproof-codegen-fmt-{}", std::process::id()));

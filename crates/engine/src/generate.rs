@@ -36,6 +36,8 @@ pub struct GenerateRequest {
     pub dead_zone: Option<f64>,
     pub sigma: Option<f64>,
     pub radius: Option<f64>,
+    /// Also the C API package (`c-api/`: a static library and its header).
+    pub c_api: bool,
 }
 
 /// The files written.
@@ -71,6 +73,7 @@ pub fn generate(
         o.shift = a.clone();
     }
     o.compensator = args.compensator;
+    o.c_api = args.c_api;
     if let Some(g) = args.gamma {
         o.gamma = g;
     }
@@ -85,7 +88,7 @@ pub fn generate(
         o.robust.radius = v;
     }
     progress.begin("deriving the controller", 1);
-    let files = rotorproof_codegen::generate(&o).map_err(EngineError::input)?;
+    let files = crate::crate_files(&o)?;
     progress.finish();
     prepare_out(&args.out)?;
     let written = files

@@ -49,6 +49,7 @@
 //! ```
 
 mod audit;
+mod c_header;
 mod campaign;
 mod campaign_merge;
 mod campaign_shard;
@@ -72,6 +73,7 @@ mod verify;
 mod yaw_free;
 
 pub use audit::{AuditClaim, AuditReport, audit};
+pub use c_header::crate_files;
 pub use campaign::{
     CampaignReport, CampaignRequest, CampaignRun, CampaignSettings, DEFAULT_DETECTION_DELAY,
     DEFAULT_HORIZON, FailureDoc, MAX_RUNS, MIN_HORIZON, ManoeuvreDoc, NoiseDoc, OverridesDoc,

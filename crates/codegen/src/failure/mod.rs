@@ -324,6 +324,7 @@ struct CargoToml<'a> {
     patterns: &'a str,
     basis: &'a str,
     pole: String,
+    c_api: bool,
 }
 
 #[derive(Template)]
@@ -335,6 +336,8 @@ struct Readme<'a> {
     condition: &'a str,
     hash: &'a str,
     patterns: &'a str,
+    c_api: bool,
+    lib: &'a str,
 }
 
 fn render(
@@ -379,6 +382,7 @@ fn render(
                 patterns: &patterns,
                 basis,
                 pole: o.shift.to_string(),
+                c_api: o.c_api,
             }
             .render()
             .map_err(err)?,
@@ -392,6 +396,8 @@ fn render(
                 condition: o.condition,
                 hash,
                 patterns: &shown,
+                c_api: o.c_api,
+                lib,
             }
             .render()
             .map_err(err)?,
