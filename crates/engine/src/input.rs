@@ -20,6 +20,8 @@ pub const PX4_MAX_BYTES: usize = rotorproof_px4::MAX_FILE_BYTES;
 pub const LUA_SCRIPT_MAX_BYTES: usize = rotorproof_ardupilot::lua::MAX_SCRIPT_BYTES;
 /// The Cargo.toml of a previous `generate` output (a generated one is about 1 kB).
 pub const MANIFEST_MAX_BYTES: usize = 1 << 16;
+/// A `rotorproof.toml` of `check` (a few lines per model).
+pub const CHECK_MANIFEST_MAX_BYTES: usize = 1 << 20;
 
 /// The formats read from files, each with its size limit.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -30,6 +32,7 @@ pub(crate) enum Format {
     Px4,
     LuaScript,
     Manifest,
+    CheckManifest,
 }
 
 impl Format {
@@ -41,6 +44,7 @@ impl Format {
             Format::Px4 => PX4_MAX_BYTES,
             Format::LuaScript => LUA_SCRIPT_MAX_BYTES,
             Format::Manifest => MANIFEST_MAX_BYTES,
+            Format::CheckManifest => CHECK_MANIFEST_MAX_BYTES,
         }
     }
 
@@ -52,6 +56,7 @@ impl Format {
             Format::Px4 => "a PX4 file",
             Format::LuaScript => "an ArduPilot script",
             Format::Manifest => "a generated Cargo.toml",
+            Format::CheckManifest => "a rotorproof.toml",
         }
     }
 

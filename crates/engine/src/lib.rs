@@ -1,6 +1,6 @@
 //! The rotorproof engine: the library facade over the analysis crates. Each
 //! subcommand of the binary is one function from a typed request to a typed
-//! report — [`verify()`], [`survey()`], [`search()`], [`prove()`], [`check_cert()`], [`generate()`],
+//! report — [`verify()`], [`survey()`], [`search()`], [`prove()`], [`check_cert()`], [`check()`], [`generate()`],
 //! [`simulate()`], [`campaign()`], [`audit()`], [`report()`], the flight-stack [`import`]s and exports — and this crate owns the policy between the
 //! crates below it: which analyses `verify` runs, its expectation checks and
 //! its proof of a stated K_p sign pattern over the `prove` families, the prove
@@ -52,6 +52,8 @@ mod audit;
 mod campaign;
 mod campaign_merge;
 mod campaign_shard;
+mod check;
+mod check_manifest;
 mod error;
 mod generate;
 pub mod import;
@@ -66,6 +68,7 @@ mod report;
 mod schema;
 mod search;
 mod simulate;
+mod stored_cert;
 mod survey;
 mod verdict;
 mod verify;
@@ -82,10 +85,14 @@ pub use campaign_shard::{
     MAX_SHARD_BYTES, SHARD_FORMAT, SHARD_VERSION, ShardDoc, ShardFile, ShardReport, ShardRequest,
     campaign_shard, shard_block, shard_file_name,
 };
+pub use check::{
+    CheckCase, CheckDocument, CheckRequest, CheckStatus, MAX_CHECK_MODELS, ModelChecks, check,
+};
+pub use check_manifest::MANIFEST_NAME;
 pub use error::EngineError;
 pub use generate::{GenerateReport, GenerateRequest, generate};
 pub use input::{
-    CERTIFICATE_MAX_BYTES, LUA_SCRIPT_MAX_BYTES, MANIFEST_MAX_BYTES, MODEL_MAX_BYTES,
+    CERTIFICATE_MAX_BYTES, CHECK_MANIFEST_MAX_BYTES, LUA_SCRIPT_MAX_BYTES, MANIFEST_MAX_BYTES, MODEL_MAX_BYTES,
     PX4_MAX_BYTES, SCENARIO_MAX_BYTES,
 };
 pub use jobs::{MAX_JOBS, PoolError, WORKER_STACK_BYTES, in_pool, pool_address_space};

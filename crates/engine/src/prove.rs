@@ -234,6 +234,38 @@ fn families(
 pub fn prove(req: &ProveRequest, progress: &dyn Progress) -> Result<ProveReport, EngineError> {
     let start = Instant::now();
     let (a, _) = load(&req.source)?;
+    let proved = prove_airframe(req, &a, progress)?;
+    let certificate = match &req.out {
+        None => None,
+        Some(out) => Some(write_certificate(&a, &proved, out)?),
+    };
+    Ok(ProveReport {
+        outcome: Outcome::of(proved.ok),
+        model: a.name.clone(),
+        expected: proved.expected,
+        families: proved.families,
+        climb: proved.climb,
+        certificate,
+        elapsed_ms: start.elapsed().as_secs_f64() * 1e3,
+    })
+}
+
+/// The families of a request proved for an airframe already read.
+pub(crate) struct Proved {
+    /// The model's `envelope.expect.kp_minor_signs`, else "+---".
+    pub expected: String,
+    pub families: Vec<FamilyResult>,
+    pub climb: Option<ClimbNote>,
+    /// Every family proves the expected pattern (and a requested climb is feasible).
+    pub ok: bool,
+}
+
+/// Proves the families of `req` (its `source` and `out` unused) for `a`.
+pub(crate) fn prove_airframe(
+    req: &ProveRequest,
+    a: &Airframe,
+    progress: &dyn Progress,
+) -> Result<Proved, EngineError> {
     let expected = a
         .envelope
         .expect
@@ -241,7 +273,7 @@ pub fn prove(req: &ProveRequest, progress: &dyn Progress) -> Result<ProveReport,
         .clone()
         .unwrap_or_else(|| "+---".into());
     progress.begin("deriving the symbolic K_p of each family", 1);
-    let (fams, climb) = families(req, &a, progress)?;
+    let (fams, climb) = families(req, a, progress)?;
     progress.begin("proving the families", fams.len() as u64);
     let mut ok = climb.as_ref().is_none_or(|c| c.feasible);
     let mut results = Vec::new();
@@ -271,36 +303,33 @@ pub fn prove(req: &ProveRequest, progress: &dyn Progress) -> Result<ProveReport,
         });
     }
     progress.finish();
-    let certificate = match &req.out {
-        None => None,
-        Some(out) => Some(write_certificate(&a, &results, ok, out)?),
-    };
-    Ok(ProveReport {
-        outcome: Outcome::of(ok),
-        model: a.name.clone(),
+    Ok(Proved {
         expected,
         families: results,
         climb,
-        certificate,
-        elapsed_ms: start.elapsed().as_secs_f64() * 1e3,
+        ok,
     })
 }
 
-/// The certificate of a proved run (the proof crate builds its JSON).
-fn write_certificate(
-    a: &Airframe,
-    results: &[FamilyResult],
-    ok: bool,
-    out: &Path,
-) -> Result<Written, EngineError> {
-    let entries: Vec<FamilyEntry> = results
+/// The text `prove --out` writes for a proved run (the proof crate builds its JSON);
+/// `None` when not every family was proved.
+pub(crate) fn certificate_text(a: &Airframe, proved: &Proved) -> Result<Option<String>, EngineError> {
+    let entries: Vec<FamilyEntry> = proved
+        .families
         .iter()
         .map(|r| FamilyEntry::of(&r.family, &r.proof))
         .collect();
-    let Some(cert) = certificate(&a.name, a, &entries).filter(|_| ok) else {
+    match certificate(&a.name, a, &entries).filter(|_| proved.ok) {
+        None => Ok(None),
+        Some(cert) => to_text(&cert).map(Some).map_err(EngineError::input),
+    }
+}
+
+/// Writes the certificate of a proved run.
+fn write_certificate(a: &Airframe, proved: &Proved, out: &Path) -> Result<Written, EngineError> {
+    let Some(body) = certificate_text(a, proved)? else {
         return Ok(Written::NotProved);
     };
-    let body = to_text(&cert).map_err(EngineError::input)?;
     std::fs::write(out, &body).map_err(|e| EngineError::Io {
         path: out.display().to_string(),
         what: "cannot write: ",
@@ -361,7 +390,7 @@ pub(crate) fn proof_expectations(
 }
 
 /// ": witness sign - at t = …" for a counterexample, "" otherwise.
-fn witness_text(o: &MinorOutcome) -> String {
+pub(crate) fn witness_text(o: &MinorOutcome) -> String {
     match o {
         MinorOutcome::Counterexample(c) => match &c.witness {
             Some((p, sign)) => {
@@ -416,7 +445,7 @@ pub struct CheckCertReport {
 }
 
 /// One line and bad input for an unreadable certificate.
-fn read_json(path: &Path) -> Result<serde_json::Value, EngineError> {
+pub(crate) fn read_json(path: &Path) -> Result<serde_json::Value, EngineError> {
     let text = read_text(path, Format::Certificate)?;
     rotorproof_json::parse(&text, &rotorproof_json::Limits::CERTIFICATE)
         .map_err(|e| EngineError::Input(format!("{}: {e}", path.display())))

@@ -23,9 +23,11 @@ use serde_json::{Map, Number, Value};
 use std::str::FromStr;
 
 mod error;
+mod position;
 mod walk;
 
 pub use error::PathError;
+pub use position::key_line;
 pub use walk::{Node, Obj, join, kind};
 
 /// How much one input file may ask of the reader.
