@@ -112,6 +112,7 @@ pub enum Command {
     Prove(ProveArgs),
     /// The certificate and the model to bind it to (`--model`).
     CheckCert(PathBuf, Option<PathBuf>),
+    Check(CheckArgs),
     Audit,
     ImportArdupilot(crate::flightstack_ardupilot::ImportArgs),
     ExportArdupilot(crate::flightstack_ardupilot::ExportArgs),
@@ -186,6 +187,9 @@ enum Sub {
     /// Re-verify a certificate independently; with --model also rebuild its minors from the
     /// model and compare
     CheckCert(CheckCertCli),
+    /// Re-prove a repository's models for CI: verify each, prove its K_p sign pattern,
+    /// compare its stored certificate with a fresh proof; JUnit XML, GitHub annotations
+    Check(CheckCli),
     /// Write a no_std controller crate: mrac (Ch. 6–7), failure (Ch. 8), distributed (Ch. 9)
     Generate(GenerateCli),
     /// Fly a scenario on the nonlinear plant with a generated controller and its baseline
@@ -406,6 +410,49 @@ struct CheckCertCli {
     /// Also rebuild every family's minors from this model and compare them exactly
     #[arg(long, value_name = "MODEL.json", value_parser = path)]
     model: Option<PathBuf>,
+}
+
+/// `check`'s arguments: the engine's request and how to render it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CheckArgs {
+    pub request: rotorproof_engine::CheckRequest,
+    pub junit: Option<PathBuf>,
+    pub github: bool,
+    pub json: bool,
+}
+
+#[derive(Args, Debug)]
+#[command(
+    args_override_self = true,
+    after_help = "Checks per model: verify (the model's own expectations, as verify does), \
+                  prove (the K_p sign pattern over the prove options: rotorproof.toml's, else \
+                  the model's \"proof\" object, else prove's defaults) and certificate (X.json's \
+                  is X.cert.json beside it, or rotorproof.toml's: re-checked independently with \
+                  the model, as check-cert --model does, and equal to the certificate a fresh \
+                  proof writes with the options it was made with). Exit codes: 0 every check \
+                  holds (certificates written by --update included); 1 a check failed \
+                  (a minor changed sign, a certificate missing, invalid or stale); 2 bad input \
+                  (one line: a path that does not exist, a model or certificate that cannot be \
+                  read, a malformed rotorproof.toml). See docs/ci.md."
+)]
+struct CheckCli {
+    /// Model files, or directories: the models their rotorproof.toml lists, else their
+    /// *.json files in name order but *.cert.json [default: .]
+    #[arg(value_name = "PATH", value_parser = path)]
+    paths: Vec<PathBuf>,
+    /// Also write JUnit XML to FILE: one testsuite per model, one testcase per check
+    #[arg(long, value_name = "FILE", value_parser = path)]
+    junit: Option<PathBuf>,
+    /// Also print a GitHub workflow annotation (::error file=...,line=...) per failed check
+    #[arg(long, conflicts_with = "json")]
+    github: bool,
+    /// Write the certificate of each model that proves but whose stored certificate is
+    /// missing, invalid or stale (one line each: which, and why)
+    #[arg(long)]
+    update: bool,
+    /// Print one JSON object instead of the text
+    #[arg(long)]
+    json: bool,
 }
 
 #[derive(Args, Debug)]
@@ -1012,6 +1059,15 @@ fn into_command(sub: Sub) -> Result<Command, Shell> {
             compensated: p.compensated,
         }),
         Sub::CheckCert(c) => Command::CheckCert(c.cert, c.model),
+        Sub::Check(c) => Command::Check(CheckArgs {
+            request: rotorproof_engine::CheckRequest {
+                paths: c.paths,
+                update: c.update,
+            },
+            junit: c.junit,
+            github: c.github,
+            json: c.json,
+        }),
         Sub::Survey(v) => Command::Survey(SurveyArgs {
             request: rotorproof_engine::SurveyRequest {
                 models: v.models,

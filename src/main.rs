@@ -6,6 +6,7 @@
 //! engine writes the other outputs.
 
 mod campaign;
+mod check;
 mod cli;
 #[cfg(test)]
 mod cli_doc;
@@ -135,6 +136,13 @@ fn run(cmd: cli::Command) -> Exit {
                 Err(e) => bad(&e),
             }
         }
+        cli::Command::Check(args) => match engine::check(&args.request, &bar) {
+            Ok(doc) => {
+                drop(bar);
+                check_done(&args, &doc)
+            }
+            Err(e) => bad(&e),
+        },
         cli::Command::Simulate(args) => match engine::simulate(&args, &bar) {
             Ok(r) => {
                 drop(bar);
@@ -259,6 +267,32 @@ fn run(cmd: cli::Command) -> Exit {
             }
         },
     }
+}
+
+/// `check`'s outputs: the JUnit file, then the text or JSON, then the annotations.
+fn check_done(args: &cli::CheckArgs, doc: &engine::CheckDocument) -> Exit {
+    if let Some(path) = &args.junit {
+        let written = check::junit(doc)
+            .to_string()
+            .map_err(|e| e.to_string())
+            .and_then(|xml| std::fs::write(path, xml).map_err(|e| e.to_string()));
+        if let Err(e) = written {
+            eprintln!("error: --junit {}: cannot write: {e}", path.display());
+            return Exit::BadInput;
+        }
+    }
+    let github = if args.github {
+        check::github(doc)
+    } else {
+        String::new()
+    };
+    let exit = print_report(
+        args.json.then(|| serde_json::to_string_pretty(doc)),
+        || check::text(doc),
+        doc.outcome,
+    );
+    print_out(&github);
+    exit
 }
 
 /// The notes of a report's verify (unless quiet) and its "cannot hover" line, for stderr.

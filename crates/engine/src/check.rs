@@ -7,12 +7,14 @@
 
 use crate::check_manifest::{Entry, MANIFEST_NAME, certificate_beside, read_manifest};
 use crate::input::{Format, read_text};
+use crate::point_text;
 use crate::prove::{Proved, certificate_text, prove_airframe, read_json, witness_text};
 use crate::stored_cert::{difference, family_label, implied_request};
 use crate::{
     CertVerdict, CheckCertRequest, EngineError, NoProgress, Outcome, Progress, ProveRequest,
     Source, VerifyRequest, check_cert, load, verify,
 };
+use rotorproof_proof::MinorOutcome;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -126,8 +128,8 @@ fn expand(paths: &[PathBuf]) -> Result<Vec<Entry>, EngineError> {
     for p in paths {
         let meta = std::fs::metadata(p).map_err(|e| EngineError::read(p, e))?;
         let manifest = p.join(MANIFEST_NAME);
-        if meta.is_dir() && manifest.is_file() {
-            out.extend(read_manifest(&manifest)?);
+        if meta.is_dir() && manifest.exists() {
+            out.extend(read_manifest(&tidy(&manifest))?);
         } else if meta.is_dir() {
             let models = directory_models(p)?;
             if models.is_empty() {
@@ -151,7 +153,20 @@ fn expand(paths: &[PathBuf]) -> Result<Vec<Entry>, EngineError> {
     Ok(out)
 }
 
+/// `./x.json` as `x.json`: paths as a repository names them (CI annotations).
+fn tidy(p: &Path) -> PathBuf {
+    let mut p = p;
+    while let Ok(rest) = p.strip_prefix(".") {
+        if rest.as_os_str().is_empty() {
+            break;
+        }
+        p = rest;
+    }
+    p.to_path_buf()
+}
+
 fn plain_entry(model: PathBuf) -> Entry {
+    let model = tidy(&model);
     Entry {
         certificate: certificate_beside(&model),
         model,
@@ -295,13 +310,29 @@ fn prove_findings(name: &str, p: &Proved) -> Vec<String> {
                     }
                 }
             }
-            (None, Some((k, o))) => {
-                out.push(format!("{head}: minor {k} is not proved{}", witness_text(o)))
-            }
+            (None, Some((k, o))) => out.push(format!("{head}: {}", unproved(k, o, &p.expected))),
             (None, None) => out.push(format!("{head}: no pattern")),
         }
     }
     out
+}
+
+/// "minor 2 is + at t_psi = … where - is expected" for a witness of the other sign,
+/// else "minor 2 is not proved: …".
+fn unproved(k: usize, o: &MinorOutcome, expected: &str) -> String {
+    let want = expected.chars().nth(k - 1).unwrap_or('?');
+    match o {
+        MinorOutcome::Counterexample(c) if c.witness.is_some() => {
+            let (at, sign) = c.witness.as_ref().expect("a witness");
+            let at: Vec<String> = at.iter().map(|(v, x)| point_text(v, x)).collect();
+            format!(
+                "minor {k} is {} at {} where {want} is expected",
+                sign.symbol(),
+                at.join(", ")
+            )
+        }
+        _ => format!("minor {k} is not proved{}", witness_text(o)),
+    }
 }
 
 /// The stored certificate: present, valid for the model, equal to a fresh proof's (with
@@ -356,13 +387,14 @@ fn certificate_check(
         let fresh_value =
             rotorproof_json::parse(&fresh_text, &rotorproof_json::Limits::CERTIFICATE)
                 .map_err(EngineError::input)?;
+        // A certificate of another version of the model is stale: say how it differs.
         match (verdict, difference(&stored, &fresh_value)) {
             (CertVerdict::Valid { .. }, None) => return Ok(finding),
             (CertVerdict::Invalid { reason }, _) => format!("{shown} is INVALID: {reason}"),
-            (CertVerdict::InvalidForModel { model, reason }, _) => {
+            (CertVerdict::InvalidForModel { model, reason }, None) => {
                 format!("{shown} is INVALID for model {model}: {reason}")
             }
-            (CertVerdict::Valid { .. }, Some(d)) => format!("{shown} is stale: {d}"),
+            (_, Some(d)) => format!("{shown} is stale: {d}"),
         }
     };
     if !update {

@@ -60,11 +60,7 @@ pub(crate) fn read_manifest(path: &Path) -> Result<Vec<Entry>, EngineError> {
     let manifest: Manifest =
         toml::from_str(&text).map_err(|e| EngineError::Input(one_line(path, &text, &e)))?;
     let dir = path.parent().unwrap_or(Path::new(""));
-    Ok(manifest
-        .model
-        .into_iter()
-        .map(|m| entry(dir, m))
-        .collect())
+    Ok(manifest.model.into_iter().map(|m| entry(dir, m)).collect())
 }
 
 fn entry(dir: &Path, m: ModelEntry) -> Entry {
@@ -102,9 +98,12 @@ pub(crate) fn certificate_beside(model: &Path) -> PathBuf {
 
 /// `FILE: line N: problem`, toml's multi-line message condensed to its first line.
 fn one_line(path: &Path, text: &str, e: &toml::de::Error) -> String {
-    let line = e
-        .span()
-        .map(|s| 1 + text.as_bytes()[..s.start.min(text.len())].iter().filter(|&&b| b == b'\n').count());
+    let line = e.span().map(|s| {
+        1 + text.as_bytes()[..s.start.min(text.len())]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count()
+    });
     let problem: Vec<&str> = e
         .message()
         .lines()
@@ -211,16 +210,43 @@ mod tests {
     #[test]
     fn every_mistake_is_one_line_with_its_line_number() {
         for (text, line, says) in [
-            ("[[model]]\npath = \"a.json\"\nfailure = true\n", 3, "unknown field `failure`"),
-            ("[[model]]\npath = \"a.json\"\npath = \"b.json\"\n", 3, "duplicate key"),
-            ("[[model]]\npath = \"a.json\"\nfailures = 1\n", 3, "expected a boolean"),
-            ("[[model]]\npath = \"a.json\"\n\nclimb = \"3,1\"\n", 4, "need LO <= HI"),
-            ("[[model]]\npath = \"a.json\"\ntheta_deg = \"-190,3\"\n", 3, "-180 < LO"),
+            (
+                "[[model]]\npath = \"a.json\"\nfailure = true\n",
+                3,
+                "unknown field `failure`",
+            ),
+            (
+                "[[model]]\npath = \"a.json\"\npath = \"b.json\"\n",
+                3,
+                "duplicate key",
+            ),
+            (
+                "[[model]]\npath = \"a.json\"\nfailures = 1\n",
+                3,
+                "expected a boolean",
+            ),
+            (
+                "[[model]]\npath = \"a.json\"\n\nclimb = \"3,1\"\n",
+                4,
+                "need LO <= HI",
+            ),
+            (
+                "[[model]]\npath = \"a.json\"\ntheta_deg = \"-190,3\"\n",
+                3,
+                "-180 < LO",
+            ),
             ("[[model]\npath = \"a.json\"\n", 1, ""),
-            ("[[model]]\ncertificate = \"a.json\"\n", 1, "missing field `path`"),
+            (
+                "[[model]]\ncertificate = \"a.json\"\n",
+                1,
+                "missing field `path`",
+            ),
         ] {
             let e = read(text).unwrap_err();
-            assert!(e.starts_with(&format!("{MANIFEST_NAME}: line {line}: ")), "{e}");
+            assert!(
+                e.starts_with(&format!("{MANIFEST_NAME}: line {line}: ")),
+                "{e}"
+            );
             assert!(e.contains(says) && !e.contains('\n'), "{e}");
         }
     }

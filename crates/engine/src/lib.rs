@@ -92,8 +92,8 @@ pub use check_manifest::MANIFEST_NAME;
 pub use error::EngineError;
 pub use generate::{GenerateReport, GenerateRequest, generate};
 pub use input::{
-    CERTIFICATE_MAX_BYTES, CHECK_MANIFEST_MAX_BYTES, LUA_SCRIPT_MAX_BYTES, MANIFEST_MAX_BYTES, MODEL_MAX_BYTES,
-    PX4_MAX_BYTES, SCENARIO_MAX_BYTES,
+    CERTIFICATE_MAX_BYTES, CHECK_MANIFEST_MAX_BYTES, LUA_SCRIPT_MAX_BYTES, MANIFEST_MAX_BYTES,
+    MODEL_MAX_BYTES, PX4_MAX_BYTES, SCENARIO_MAX_BYTES,
 };
 pub use jobs::{MAX_JOBS, PoolError, WORKER_STACK_BYTES, in_pool, pool_address_space};
 pub use lock_in_place::{EndDoc, LockBoxDoc, LockInPlaceDoc, LockRotorDoc};

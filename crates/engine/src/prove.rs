@@ -313,7 +313,10 @@ pub(crate) fn prove_airframe(
 
 /// The text `prove --out` writes for a proved run (the proof crate builds its JSON);
 /// `None` when not every family was proved.
-pub(crate) fn certificate_text(a: &Airframe, proved: &Proved) -> Result<Option<String>, EngineError> {
+pub(crate) fn certificate_text(
+    a: &Airframe,
+    proved: &Proved,
+) -> Result<Option<String>, EngineError> {
     let entries: Vec<FamilyEntry> = proved
         .families
         .iter()

@@ -124,13 +124,15 @@ pub(crate) fn difference(stored: &Value, fresh: &Value) -> Option<String> {
     all.extend(keys(fresh));
     all.sort();
     all.dedup();
-    if let Some(k) = all
-        .iter()
-        .find(|k| *k != "families" && stored.get(k) != fresh.get(k))
-    {
-        return Some(format!("its \"{k}\" differs from a fresh proof's"));
+    // The families first: a header (the failure geometry) follows from them.
+    if families(stored) != families(fresh) {
+        return Some(families_difference(families(stored), families(fresh)));
     }
-    Some(families_difference(families(stored), families(fresh)))
+    let k = all.iter().find(|k| stored.get(k) != fresh.get(k));
+    Some(format!(
+        "its \"{}\" differs from a fresh proof's",
+        k.map_or("?", String::as_str)
+    ))
 }
 
 fn families_difference(stored: &[Value], fresh: &[Value]) -> String {
@@ -177,14 +179,23 @@ fn family_difference(stored: &Value, fresh: &Value) -> String {
             None => format!("pattern {ps} where a fresh proof gives {pf}"),
         };
     }
-    let list = |v: &Value, k: &str| v.get(k).and_then(Value::as_array).cloned().unwrap_or_default();
+    let list = |v: &Value, k: &str| {
+        v.get(k)
+            .and_then(Value::as_array)
+            .cloned()
+            .unwrap_or_default()
+    };
     let (ms, mf) = (list(stored, "minors"), list(fresh, "minors"));
     if let Some(k) = (0..ms.len().max(mf.len())).find(|&k| ms.get(k) != mf.get(k)) {
         return format!("minor {} differs from a fresh proof's", k + 1);
     }
     let (ps, pf) = (list(stored, "proofs"), list(fresh, "proofs"));
     if let Some(k) = (0..ps.len().max(pf.len())).find(|&k| ps.get(k) != pf.get(k)) {
-        let minor = pf.get(k).or(ps.get(k)).and_then(|p| p.get("minor")).cloned();
+        let minor = pf
+            .get(k)
+            .or(ps.get(k))
+            .and_then(|p| p.get("minor"))
+            .cloned();
         return match minor {
             Some(m) => format!("the proof of minor {m} differs from a fresh proof's"),
             None => "a proof differs from a fresh proof's".into(),
@@ -245,7 +256,8 @@ mod tests {
 
     #[test]
     fn the_options_come_from_the_families_held() {
-        let closed = |lo: &str, hi: &str| json!({"lo": lo, "lo_open": false, "hi": hi, "hi_open": false});
+        let closed =
+            |lo: &str, hi: &str| json!({"lo": lo, "lo_open": false, "hi": hi, "hi_open": false});
         let c = cert(json!([
             {"name": "cruise_x", "degrees": closed("-20", "20")},
             {"name": "cruise_y", "degrees": closed("-10", "10")},

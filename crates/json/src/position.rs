@@ -128,7 +128,10 @@ mod tests {
                     \"conditions\": [{\"expect\": {}}],\n    \"expect\": {\n      \
                     \"kp_minor_signs\": \"+---\"\n    }\n  }\n}\n";
         assert!(crate::parse(text, &crate::Limits::INPUT).is_ok());
-        assert_eq!(key_line(text, &["envelope", "expect", "kp_minor_signs"]), Some(7));
+        assert_eq!(
+            key_line(text, &["envelope", "expect", "kp_minor_signs"]),
+            Some(7)
+        );
         assert_eq!(key_line(text, &["envelope", "expect"]), Some(6));
         assert_eq!(key_line(text, &["envelope"]), Some(4));
         assert_eq!(key_line(text, &["envelope", "missing"]), None);
