@@ -7,8 +7,9 @@ use serde_json::Value;
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
-/// Longest acceptable error line (the value it quotes is at most ~80 characters).
-const MAX_LINE: usize = 200;
+/// Longest acceptable error line (the value it quotes is at most ~80 characters; an
+/// unknown command's line lists the 15 commands, about 210).
+const MAX_LINE: usize = 240;
 /// Every case must finish within this (generous: a hang guard, not a speed target).
 const MAX_SECONDS: f64 = 5.0;
 

@@ -91,6 +91,12 @@ fn audit_fits_100_columns() {
 }
 
 #[test]
+fn check_fits_100_columns_on_the_shipped_models() {
+    // No certificates beside them: every model's certificate check fails with its finding.
+    assert_fits(&[args(&["check", "models"])]);
+}
+
+#[test]
 fn prove_fits_100_columns_on_the_default_families() {
     assert_fits(&[args(&["prove", "models/quad-x.json"])]);
 }

@@ -11,8 +11,9 @@
 //! summary.json validate against them.
 
 use rotorproof_engine::{
-    CampaignRequest, NoProgress, Objective, SearchFrame, SearchRequest, SimulateRequest, Source,
-    SurveyRequest, VerifyRequest, campaign, search, simulate, survey, verify,
+    CampaignRequest, CheckRequest, CheckStatus, NoProgress, Objective, SearchFrame, SearchRequest,
+    SimulateRequest, Source, SurveyRequest, VerifyRequest, campaign, check, search, simulate,
+    survey, verify,
 };
 use serde_json::Value;
 use std::path::{Path, PathBuf};
@@ -241,4 +242,38 @@ fn search_and_survey_documents_validate() {
             .expect("valid")
             .is_valid(&broken)
     );
+}
+
+#[test]
+fn a_check_document_with_passed_and_failed_checks_validates() {
+    let schema = shipped("check.json");
+    let dir = std::env::temp_dir().join(format!("rotorproof-schema-check-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a temporary directory");
+    let model = dir.join("quad-x.json");
+    std::fs::copy(root().join("models/quad-x.json"), &model).expect("copied");
+    let _ = std::fs::remove_file(dir.join("quad-x.cert.json"));
+    let req = CheckRequest {
+        paths: vec![model],
+        update: false,
+    };
+    let report = check(&req, &NoProgress).expect("checks");
+    let statuses: Vec<CheckStatus> = report.models[0].checks.iter().map(|c| c.status).collect();
+    // verify and prove hold; the certificate is missing.
+    assert_eq!(
+        statuses,
+        [
+            CheckStatus::Passed,
+            CheckStatus::Passed,
+            CheckStatus::Failed
+        ]
+    );
+    let mut doc = serde_json::to_value(&report).expect("serializes");
+    validate(&schema, &doc, "check");
+    doc["models"][0]["checks"][0]["status"] = Value::from("fine");
+    assert!(
+        !jsonschema::validator_for(&schema)
+            .expect("valid")
+            .is_valid(&doc)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
 }
