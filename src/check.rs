@@ -8,6 +8,19 @@ use quick_junit::{NonSuccessKind, Report, TestCase, TestCaseStatus, TestSuite};
 use rotorproof_engine::{CheckCase, CheckDocument, CheckStatus};
 use std::time::Duration;
 
+/// A check's findings, the first with how to fix it (the remedy's flag).
+fn findings(c: &CheckCase) -> Vec<String> {
+    let mut out = c.details.clone();
+    if let (Some(first), Some(field)) = (out.first_mut(), c.remedy.as_deref()) {
+        let flag = match field {
+            "update" => "--update",
+            other => other,
+        };
+        *first += &format!("; `rotorproof check {flag}` writes it");
+    }
+    out
+}
+
 fn verdict(c: &CheckCase) -> &'static str {
     match c.status {
         CheckStatus::Passed => "ok",
@@ -28,7 +41,7 @@ pub fn text(doc: &CheckDocument) -> String {
             .collect();
         s += &format!("{}: {}\n", m.model, checks.join(", "));
         for c in m.checks.iter().filter(|c| c.status == CheckStatus::Failed) {
-            for d in &c.details {
+            for d in &findings(c) {
                 s += &format!("  {}: {d}\n", c.name);
             }
         }
@@ -59,9 +72,10 @@ pub fn junit(doc: &CheckDocument) -> Report {
         for c in &m.checks {
             let status = match c.status {
                 CheckStatus::Failed => {
+                    let found = findings(c);
                     let mut s = TestCaseStatus::non_success(NonSuccessKind::Failure);
-                    s.set_message(c.message.clone().unwrap_or_default());
-                    s.set_description(location(c) + "\n" + &c.details.join("\n"));
+                    s.set_message(found.first().cloned().unwrap_or_default());
+                    s.set_description(location(c) + "\n" + &found.join("\n"));
                     s
                 }
                 _ => TestCaseStatus::success(),
@@ -110,7 +124,7 @@ pub fn github(doc: &CheckDocument) -> String {
                 "::error file={}{line},title={}::{}\n",
                 escape_property(&c.file),
                 escape_property(&title),
-                escape_data(&c.details.join("\n"))
+                escape_data(&findings(c).join("\n"))
             );
         }
     }

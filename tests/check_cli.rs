@@ -221,13 +221,7 @@ fn update_writes_missing_and_stale_certificates_only_for_models_that_prove() {
     std::fs::write(&hexa, text.replace("\"mass\": \"2\"", "\"mass\": \"5/2\"")).unwrap();
     let (code, found) = messages(&[s(&dir)]);
     assert_eq!(code, Some(1), "{found:?}");
-    assert!(
-        has(
-            &found,
-            "quad-x.cert.json is missing; `rotorproof check --update` writes it"
-        ),
-        "{found:?}"
-    );
+    assert!(has(&found, "quad-x.cert.json is missing"), "{found:?}");
     assert!(
         has(
             &found,
@@ -299,7 +293,28 @@ fn hostile_input_is_one_line_with_its_exit_code() {
     assert_eq!(code, Some(1));
     assert_eq!(found.len(), 1, "{found:?}");
     assert!(
-        found[0].ends_with("quad-x.cert.json is missing; `rotorproof check --update` writes it")
+        found[0].ends_with("quad-x.cert.json is missing"),
+        "{found:?}"
+    );
+    // The text, the JUnit message and the annotation say how to write it.
+    let xml = dir.join("junit.xml");
+    let o = run(&[
+        "check",
+        s(&dir.join("quad-x.json")),
+        "--junit",
+        s(&xml),
+        "--github",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    let hint = "quad-x.cert.json is missing; `rotorproof check --update` writes it";
+    assert_eq!(
+        failure(&junit(&xml), "quad-x.json", "certificate").map(|m| m.ends_with(hint)),
+        Some(true)
+    );
+    assert!(
+        common::stdout(&o)
+            .lines()
+            .any(|l| l.starts_with("::error") && l.ends_with(hint))
     );
     // A stale one too (another mass changes the minors).
     std::fs::copy(

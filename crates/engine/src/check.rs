@@ -57,6 +57,8 @@ pub struct CheckCase {
     pub file: String,
     /// The line in `file` (from 1) the finding points at; null: the whole file.
     pub line: Option<usize>,
+    /// The request field that would fix it (`update`: write the certificate); null: none.
+    pub remedy: Option<String>,
     /// Wall time of the check, ms.
     pub elapsed_ms: f64,
 }
@@ -195,6 +197,7 @@ struct Finding {
     details: Vec<String>,
     file: String,
     line: Option<usize>,
+    remedy: Option<&'static str>,
 }
 
 impl Finding {
@@ -204,6 +207,7 @@ impl Finding {
             details: Vec::new(),
             file,
             line: None,
+            remedy: None,
         }
     }
 
@@ -215,6 +219,7 @@ impl Finding {
             details: self.details,
             file: self.file,
             line: self.line,
+            remedy: self.remedy.map(str::to_string),
             elapsed_ms: start.elapsed().as_secs_f64() * 1e3,
         }
     }
@@ -399,7 +404,8 @@ fn certificate_check(
     };
     if !update {
         finding.status = CheckStatus::Failed;
-        finding.details = vec![format!("{stale}; `rotorproof check --update` writes it")];
+        finding.details = vec![stale];
+        finding.remedy = Some("update");
         return Ok(finding);
     }
     write_fresh(e, a, request, proved, stale)
