@@ -20,7 +20,7 @@
 //! line naming the file and field; every decision is exact, as in the crates
 //! below. Files: the engine reads the model, scenario and certificate files a
 //! request names and writes the outputs whose contents it owns — the
-//! certificate of `prove`, the crate of `generate`, the CSV files and
+//! certificate of `prove` (and those [`check()`] writes on `update`), the crate of `generate`, the CSV files and
 //! `summary.json` of `simulate`, `campaign.json` and the replay files of
 //! `campaign` (and of [`campaign_merge()`]), the shard files of [`campaign_shard()`], the page and
 //! `verify.json` of [`report()`]; the binary writes the DOT file and the plots.
