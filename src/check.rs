@@ -54,11 +54,13 @@ pub fn text(doc: &CheckDocument) -> String {
         .iter()
         .filter(|c| c.status == CheckStatus::Failed)
         .count();
+    let (models, checks) = (doc.models.len(), cases.len());
+    let plural = |n: usize, one: &str| format!("{n} {one}{}", if n == 1 { "" } else { "s" });
     s += &format!(
-        "{} models, {} checks: {} hold, {failed} failed\n",
-        doc.models.len(),
-        cases.len(),
-        cases.len() - failed
+        "{}, {}: {} hold, {failed} failed\n",
+        plural(models, "model"),
+        plural(checks, "check"),
+        checks - failed
     );
     fit(&s)
 }

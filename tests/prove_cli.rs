@@ -1,6 +1,7 @@
-//! `prove` and `check-cert`: exit codes, the Done-when outputs, and every
-//! committed certificate under tests/data/certs/ re-checked (and re-proved
-//! from its model, so a model edit that changes a minor fails here).
+//! `prove` and `check-cert`: exit codes, the Done-when outputs, and every shipped
+//! model re-proved and its committed certificate under tests/data/certs/ re-checked by
+//! `rotorproof check` through the repository's rotorproof.toml (so a model edit that
+//! changes a minor fails here).
 
 use std::path::PathBuf;
 use std::process::{Command, Output};
@@ -15,41 +16,6 @@ fn run(args: &[&str]) -> Output {
 
 fn stdout(o: &Output) -> String {
     String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn certs() -> Vec<PathBuf> {
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/certs");
-    let mut v: Vec<PathBuf> = std::fs::read_dir(dir)
-        .expect("tests/data/certs exists")
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "json"))
-        .collect();
-    v.sort();
-    v
-}
-
-/// The `prove` options a committed certificate was made with, read from its
-/// families (the defaults otherwise): `--attitude-box` when it holds the
-/// fixed-attitude box, `--failures` when it holds failure families.
-fn flags_of(cert: &serde_json::Value) -> Vec<&'static str> {
-    let fams = cert["families"].as_array().expect("families");
-    let mut flags = Vec::new();
-    if fams.iter().any(|f| f["name"] == "fixed_attitude") {
-        flags.push("--attitude-box");
-    }
-    if fams.iter().any(|f| f.get("failed").is_some()) {
-        flags.push("--failures");
-    }
-    if fams.iter().any(|f| f["name"] == "cruise_y") {
-        flags.push("--cruise-y");
-    }
-    if fams.iter().any(|f| f["name"] == "vertical_climb") {
-        flags.extend(["--climb", "-30,10"]);
-    }
-    if fams.iter().any(|f| f["name"] == "hover_compensated") {
-        flags.push("--compensated");
-    }
-    flags
 }
 
 #[test]
@@ -91,41 +57,34 @@ fn cruise_over_170_degrees_fails_with_sign_changes_at_90() {
     assert_eq!(s.matches("sign change at").count(), 4, "{s}");
 }
 
+/// The repository's own `rotorproof.toml` lists every shipped model with its committed
+/// certificate under tests/data/certs/: `rotorproof check` from the root re-proves each,
+/// re-checks its certificate bound to the model and compares it with a fresh proof (so a
+/// model edit that changes a minor fails here), and its JUnit file reads back.
 #[test]
-fn committed_certificates_recheck_and_match_a_fresh_proof() {
-    let certs = certs();
-    assert!(!certs.is_empty());
-    for cert in certs {
-        let c = run(&["check-cert", cert.to_str().expect("utf-8 path")]);
-        assert_eq!(
-            c.status.code(),
-            Some(0),
-            "{}: {}",
-            cert.display(),
-            stdout(&c)
-        );
-        let stem = cert.file_stem().and_then(|s| s.to_str()).expect("name");
-        let fresh =
-            std::env::temp_dir().join(format!("rotorproof-{stem}-{}.json", std::process::id()));
-        let model = format!("models/{stem}.json");
-        let read = |p: &PathBuf| -> serde_json::Value {
-            serde_json::from_str(&std::fs::read_to_string(p).expect("readable")).expect("JSON")
-        };
-        let flags = flags_of(&read(&cert));
-        let mut args = vec!["prove", model.as_str()];
-        args.extend(flags.iter().copied());
-        args.extend(["--out", fresh.to_str().expect("utf-8 path")]);
-        let o = run(&args);
-        assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
-        assert_eq!(
-            read(&cert),
-            read(&fresh),
-            "{} is stale: regenerate it with `rotorproof prove {model} {} --out …`",
-            cert.display(),
-            flags.join(" ")
-        );
-        let _ = std::fs::remove_file(&fresh);
-    }
+fn every_shipped_model_passes_check_with_its_committed_certificate() {
+    let xml = std::env::temp_dir().join(format!("rotorproof-junit-{}.xml", std::process::id()));
+    let o = run(&["check", "--junit", xml.to_str().expect("utf-8 path")]);
+    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+    let text = std::fs::read_to_string(&xml).expect("the JUnit file");
+    let _ = std::fs::remove_file(&xml);
+    let report = quick_junit::Report::deserialize_from_str(&text).expect("JUnit XML");
+    let suites: Vec<&str> = report.test_suites.iter().map(|t| t.name.as_str()).collect();
+    let mut shipped: Vec<String> =
+        std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/models"))
+            .expect("models/")
+            .filter_map(|e| e.ok()?.file_name().into_string().ok())
+            .filter(|n| n.ends_with(".json"))
+            .map(|n| format!("models/{n}"))
+            .collect();
+    shipped.sort();
+    let mut listed: Vec<String> = suites.iter().map(|s| s.to_string()).collect();
+    listed.sort();
+    assert_eq!(listed, shipped, "rotorproof.toml lists every shipped model");
+    assert_eq!(
+        (report.tests, report.failures, report.errors),
+        (3 * shipped.len(), 0, 0)
+    );
 }
 
 #[test]
