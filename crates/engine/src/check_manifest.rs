@@ -111,7 +111,13 @@ fn one_line(path: &Path, text: &str, e: &toml::de::Error) -> String {
         .filter(|l| !l.is_empty())
         .collect();
     let at = line.map_or(String::new(), |l| format!("line {l}: "));
-    format!("{}: {at}{}", path.display(), problem.join("; "))
+    let problem = problem.join("; ");
+    // toml lists every key of the table; the line stays short and points at the list.
+    let problem = match problem.split_once(", expected one of ") {
+        Some((head, _)) => format!("{head} (the keys are in docs/ci.md)"),
+        None => problem,
+    };
+    format!("{}: {at}{problem}", path.display())
 }
 
 fn exact(s: &str) -> Result<Q, String> {
@@ -248,6 +254,7 @@ mod tests {
                 "{e}"
             );
             assert!(e.contains(says) && !e.contains('\n'), "{e}");
+            assert!(e.chars().count() <= 92, "{e}: longer than an error line may be");
         }
     }
 }
