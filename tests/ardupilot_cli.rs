@@ -3,7 +3,7 @@
 //! invariance of the verdicts under a rotation about z_B, the export → import round trip on
 //! every model, and the command line's file handling.
 
-mod common;
+use crate::common;
 
 use rotorproof_airframe::{Airframe, parse_model};
 use rotorproof_engine::import::{ArdupilotImportRequest, ArdupilotSource, import_ardupilot};

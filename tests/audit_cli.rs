@@ -1,7 +1,7 @@
 //! `rotorproof audit` in the test suite: it runs, and reports the seed
 //! findings of Ch. 3, 5, 4 and 7 with their equation numbers.
 
-mod common;
+use crate::common;
 
 #[test]
 fn audit_runs_and_reports_each_claim() {

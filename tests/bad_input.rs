@@ -1,7 +1,7 @@
 //! Every bad input of tests/data/bad_input.json: exit code 2, one line naming
 //! the field and the problem, never a panic, never a hang.
 
-mod common;
+use crate::common;
 
 use serde_json::Value;
 use std::process::{Command, Output, Stdio};

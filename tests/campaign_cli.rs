@@ -4,7 +4,7 @@
 //! and 2, every worst run's replay command flies it to exactly the recorded
 //! metrics, and bad input is one line with exit 2.
 
-mod common;
+use crate::common;
 
 use serde_json::Value;
 use std::path::{Path, PathBuf};

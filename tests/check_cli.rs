@@ -5,7 +5,7 @@
 //! `--update` writes missing and stale certificates and never one of a model that does
 //! not prove; hostile input is one line with its documented exit code.
 
-mod common;
+use crate::common;
 
 use quick_junit::{Report, TestCaseStatus};
 use std::path::{Path, PathBuf};

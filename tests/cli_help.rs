@@ -3,7 +3,7 @@
 //! when piped or with NO_COLOR, and README's subcommand table tied to `--help` in both
 //! directions (a subcommand or a long option missing on either side fails).
 
-mod common;
+use crate::common;
 
 use std::collections::{BTreeMap, BTreeSet};
 

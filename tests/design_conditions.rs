@@ -1,7 +1,7 @@
 //! Every case of tests/data/conditions.json: one operating condition in a
 //! shipped model's envelope, and what `verify --json` derives there.
 
-mod common;
+use crate::common;
 
 use serde_json::Value;
 

@@ -5,7 +5,7 @@
 //! are then compared with the proved sets: each disagreement is printed, and the
 //! test asserts the mathematics, never the text.
 
-mod common;
+use crate::common;
 
 use rotorproof_airframe::builtin;
 use rotorproof_engine::{self as engine, NoProgress, Source, VerifyReport, VerifyRequest};

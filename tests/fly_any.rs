@@ -4,7 +4,7 @@
 //! rebuilt from the crate's metadata; a linked crate flown compiled and as its
 //! reference law gives the same run; bad `--controller` values are one line, exit 2.
 
-mod common;
+use crate::common;
 
 use serde_json::Value;
 use std::path::{Path, PathBuf};

@@ -12,6 +12,19 @@ fn run(args: &[&str]) -> Output {
         .expect("runs")
 }
 
+/// Every file of generated/quad-x-mrac (generated with `--c-api`).
+const COMMITTED_FILES: [&str; 9] = [
+    "Cargo.toml",
+    "README.md",
+    "src/constants.rs",
+    "src/lib.rs",
+    "tests/closed_loop.rs",
+    "c-api/.gitignore",
+    "c-api/Cargo.toml",
+    "c-api/src/lib.rs",
+    "c-api/include/quad_x_mrac.h",
+];
+
 #[test]
 fn generate_writes_the_committed_crate() {
     let out = std::env::temp_dir()
@@ -22,6 +35,7 @@ fn generate_writes_the_committed_crate() {
         "models/quad-x.json",
         "--scheme",
         "mrac",
+        "--c-api",
         "--out",
         out.to_str().expect("utf-8"),
     ]);
@@ -37,13 +51,7 @@ fn generate_writes_the_committed_crate() {
         .collect();
     assert!(wide.is_empty(), "wider than 100 columns: {wide:?}");
     let committed = Path::new(env!("CARGO_MANIFEST_DIR")).join("generated/quad-x-mrac");
-    for rel in [
-        "Cargo.toml",
-        "README.md",
-        "src/constants.rs",
-        "src/lib.rs",
-        "tests/closed_loop.rs",
-    ] {
+    for rel in COMMITTED_FILES {
         let a = std::fs::read(out.join(rel)).expect("written");
         let b = std::fs::read(committed.join(rel)).expect("committed");
         assert!(a == b, "{rel} differs from generated/quad-x-mrac");
@@ -364,6 +372,7 @@ fn out_dir_must_be_new_empty_or_a_previous_output() {
             model,
             "--scheme",
             scheme,
+            "--c-api",
             "--out",
             out.to_str().unwrap(),
         ])
@@ -388,13 +397,7 @@ fn out_dir_must_be_new_empty_or_a_previous_output() {
         "a file without the banner was removed"
     );
     let committed = Path::new(env!("CARGO_MANIFEST_DIR")).join("generated/quad-x-mrac");
-    for rel in [
-        "Cargo.toml",
-        "README.md",
-        "src/constants.rs",
-        "src/lib.rs",
-        "tests/closed_loop.rs",
-    ] {
+    for rel in COMMITTED_FILES {
         assert!(
             std::fs::read(out.join(rel)).unwrap() == std::fs::read(committed.join(rel)).unwrap(),
             "{rel}"

@@ -4,7 +4,7 @@
 //! directory; and the envelope an import writes when none is asked for (hover, said to be the
 //! default), without which no imported frame gets a controller.
 
-mod common;
+use crate::common;
 
 use serde_json::Value;
 use std::path::{Path, PathBuf};

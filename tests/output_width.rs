@@ -3,7 +3,7 @@
 //! Also the readable-number points of the output: a positive ACAI never reads 0.0000,
 //! long exact values are decimals unless `--exact`, the quad geometries are named.
 
-mod common;
+use crate::common;
 
 use std::path::PathBuf;
 

@@ -8,7 +8,7 @@
 //! with the rotor count n of n·f_max/(m·g), so a model with fewer rotors
 //! states them ×(its n)/(the frame's n).
 
-mod common;
+use crate::common;
 
 use serde_json::{Value, json};
 
@@ -177,7 +177,7 @@ fn readme_policy_table_is_computed() {
     assert_eq!(
         readme[start..end],
         want,
-        "README's policy table is stale: run ROTORPROOF_BLESS=1 cargo test --release --test policies"
+        "README's policy table is stale: run ROTORPROOF_BLESS=1 cargo test --release --test main policies"
     );
 }
 

@@ -2,7 +2,7 @@
 //! shipped PX4 models regenerate byte-identically from models/real/px4/README.md, the
 //! failure counts of PX4's own frames, and the command line (stdout, --out, --force, exit 2).
 
-mod common;
+use crate::common;
 
 use rotorproof_airframe::{Airframe, parse_model};
 use rotorproof_engine::import::{ImportPx4Request, Px4Input, export_px4, import_px4};

@@ -3,7 +3,7 @@
 //! such command and fails when the README block differs (ROTORPROOF_BLESS=1
 //! rewrites the blocks).
 
-mod common;
+use crate::common;
 
 const BEGIN: &str = "<!-- table: rotorproof ";
 const END: &str = "<!-- /table -->";
@@ -47,6 +47,6 @@ fn readme_frame_tables_are_the_commands_output() {
     }
     assert!(
         fresh == readme,
-        "README's frame table is stale: run ROTORPROOF_BLESS=1 cargo test --release --test readme_frames"
+        "README's frame table is stale: run ROTORPROOF_BLESS=1 cargo test --release --test main readme_frames"
     );
 }

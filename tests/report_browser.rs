@@ -5,7 +5,7 @@
 //! console check sees errors. Without Chromium the test fails under CI and is skipped
 //! (with a message) elsewhere.
 
-mod common;
+use crate::common;
 
 use std::collections::HashMap;
 use std::io::Read;

@@ -5,7 +5,7 @@
 //! thousandth above it. (crates/failures/tests/ranges.rs checks the same
 //! thresholds against an independent line oracle.)
 
-mod common;
+use crate::common;
 
 use rotorproof_field::Q;
 

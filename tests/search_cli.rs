@@ -2,7 +2,7 @@
 //! comparison's frames), `--json`, `--all`, thrust limits, and hostile flags
 //! (one line, exit 2).
 
-mod common;
+use crate::common;
 
 fn json(args: &[&str]) -> serde_json::Value {
     let mut all = vec!["search"];

@@ -3,7 +3,7 @@
 //! X8 (1/8/16 compensable patterns for 0/1/2 failures) and Y6 (1/6/6) state
 //! their counts, so a wrong verdict on coincident rotors fails here.
 
-mod common;
+use crate::common;
 
 #[test]
 fn every_shipped_model_verifies() {

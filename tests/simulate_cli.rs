@@ -2,7 +2,7 @@
 //! nonlinear plant, the baseline measured on the same scenario, the refusal of
 //! non-compensable failures, and bad input as exit 2 with a one-line error.
 
-mod common;
+use crate::common;
 
 use serde_json::Value;
 use std::path::{Path, PathBuf};

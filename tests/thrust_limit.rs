@@ -2,7 +2,7 @@
 //! the thresholds `verify` reports: at the threshold the hover wrench is on the
 //! boundary (ACAI exactly 0, not compensable), just above it inside, just below outside.
 
-mod common;
+use crate::common;
 
 use rotorproof_field::Q;
 use serde_json::Value;

@@ -1,6 +1,6 @@
 //! `verify`: the JSON schema documented in README, exit codes and expectations.
 
-mod common;
+use crate::common;
 
 use rotorproof_field::{Field, OrderedField, Q, Q23};
 use serde_json::Value;

@@ -254,7 +254,10 @@ mod tests {
                 "{e}"
             );
             assert!(e.contains(says) && !e.contains('\n'), "{e}");
-            assert!(e.chars().count() <= 92, "{e}: longer than an error line may be");
+            assert!(
+                e.chars().count() <= 92,
+                "{e}: longer than an error line may be"
+            );
         }
     }
 }
