@@ -186,8 +186,14 @@ fn rates<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<(Q, Q)>, D::Er
 mod tests {
     use super::*;
 
+    /// Reads `text` from a directory of its own (the tests run in parallel threads).
     fn read(text: &str) -> Result<Vec<Entry>, String> {
-        let dir = std::env::temp_dir().join(format!("rotorproof-manifest-{}", std::process::id()));
+        static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+        let call = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let dir = std::env::temp_dir().join(format!(
+            "rotorproof-manifest-{}-{call}",
+            std::process::id()
+        ));
         std::fs::create_dir_all(&dir).unwrap();
         let path = dir.join(MANIFEST_NAME);
         std::fs::write(&path, text).unwrap();
