@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Models whose every number has the longest text the input limits accept
-(40 significant digits with an exponent: NumberLimits::INPUT, README "Model
+(40 significant digits with an exponent: NumberLimits::INPUT, docs/model-format.md "Model
 files"), for timing `verify` on the worst accepted inputs.
 
     python3 benches/longest_numbers.py quad  > /tmp/quad-long.json   # quad-x geometry, 7 conditions

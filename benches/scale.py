@@ -5,7 +5,7 @@ rotorproof's cost grows with the rotor count n and the depth K.
 
     cargo build --release && pip install numpy
     python3 benches/scale.py --label before            # measure, save, print the tables
-    python3 benches/scale.py --label after --readme    # … and rewrite README's tables
+    python3 benches/scale.py --label after --readme    # … and rewrite docs/benchmarks.md's tables
     python3 benches/scale.py --render --readme         # only re-render the saved results
 
 Each measurement is a whole process under `/usr/bin/time -f "%e %M"` (wall
@@ -28,7 +28,7 @@ on log–log over the cells that took at least 0.5 s.
 Results are saved to benches/results/scale-LABEL.json; the tables show one
 column per saved label ("before" = main's code before issue #14's filtered
 analysis, "after" once it lands), so a rerun with a new label adds a column.
-`--readme` replaces README.md's text between the markers
+`--readme` replaces docs/benchmarks.md's text between the markers
 <!-- scale:begin --> and <!-- scale:end -->.
 """
 import argparse
@@ -287,10 +287,10 @@ def render(saved):
 
 
 def splice_readme(text):
-    p = ROOT / "README.md"
+    p = ROOT / "docs" / "benchmarks.md"
     s = p.read_text()
     if BEGIN not in s or END not in s:
-        raise SystemExit(f"error: README.md has no {BEGIN} … {END} markers")
+        raise SystemExit(f"error: docs/benchmarks.md has no {BEGIN} … {END} markers")
     head, rest = s.split(BEGIN, 1)
     _, tail = rest.split(END, 1)
     p.write_text(head + BEGIN + "\n" + text + END + tail)
@@ -307,7 +307,7 @@ def main():
     ap.add_argument("--cases", help="only the cases whose name contains this text")
     ap.add_argument("--note", default="", help="conditions of the run, printed with the label")
     ap.add_argument("--render", action="store_true", help="measure nothing, render the saved results")
-    ap.add_argument("--readme", action="store_true", help="rewrite README.md between the markers")
+    ap.add_argument("--readme", action="store_true", help="rewrite docs/benchmarks.md between the markers")
     args = ap.parse_args()
     log = lambda s: print(s, file=sys.stderr, flush=True)
     if not args.render:

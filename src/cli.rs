@@ -1,7 +1,7 @@
 //! Command-line arguments → a [`Command`], through clap (derive). The options, their help
 //! and their defaults come from one set of definitions (the `*Cli` structs below), so
-//! `--help` cannot drift from the parser; README's subcommand table is tied to `--help` by
-//! tests/cli_help.rs. Every mistake is a one-line [`UsageError`] (exit 2), a non-UTF-8
+//! `--help` cannot drift from the parser; the subcommand table of docs/commands.md is tied to
+//! `--help` by tests/cli_help.rs. Every mistake is a one-line [`UsageError`] (exit 2), a non-UTF-8
 //! argument included. Help, `--version` and `completions` print here and end the run.
 
 use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
@@ -80,7 +80,7 @@ pub struct VerifyArgs {
     pub kf_convention: KfConvention,
 }
 
-/// Which offset k_f* of (6.18) rejects (README, "Definitions used").
+/// Which offset k_f* of (6.18) rejects (docs/verify-output.md, "Definitions used").
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
 pub enum KfConvention {
     /// f(x_o, u_o) − (ξ̇_o, 0, …, 0): deviations from the nominal motion (0 at a trim)
@@ -704,7 +704,7 @@ struct SimulateCli {
                   = 9) flies a pattern not compensable as stopped rotors as a control. Each run \
                   flies three arms: adaptive, the frozen baseline, and the baseline re-allocated \
                   as PX4 does after a detected motor failure; runs are grouped by the exact \
-                  verdict for the plant each flew. README, \
+                  verdict for the plant each flew. docs/simulation.md, \
                   \"Campaigns\", states every sampled range."
 )]
 struct CampaignCli {

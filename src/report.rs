@@ -10,7 +10,7 @@ use std::fmt::Write;
 
 pub use rotorproof_engine::sets;
 
-/// Tables wrap prose at this many columns (README: output fits 100 columns).
+/// Tables wrap prose at this many columns (docs/commands.md: output fits 100 columns).
 const WIDTH: usize = 100;
 
 use crate::survival::SHORT_EXACT;

@@ -1,4 +1,4 @@
-//! `survey` as a Markdown table: one row per frame, what README's frame table is.
+//! `survey` as a Markdown table: one row per frame, what the frame table of docs/flight-stacks.md is.
 
 use rotorproof_engine::{ExactValue, SurveyReport};
 use std::fmt::Write;

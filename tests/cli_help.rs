@@ -1,13 +1,13 @@
 //! The command-line contract: `--help` on every subcommand (exit 0, every option with its
 //! default), `--version`, usage errors as one line with exit 2, completions, no colour
-//! when piped or with NO_COLOR, and README's subcommand table tied to `--help` in both
-//! directions (a subcommand or a long option missing on either side fails).
+//! when piped or with NO_COLOR, and the subcommand table of docs/commands.md tied to `--help`
+//! in both directions (a subcommand or a long option missing on either side fails).
 
 use crate::common;
 
 use std::collections::{BTreeMap, BTreeSet};
 
-/// The options every subcommand inherits (reported in README's global row, not per command).
+/// The options every subcommand inherits (reported in the table's global row, not per command).
 const GLOBAL: [&str; 4] = ["--help", "--jobs", "--quiet", "--version"];
 
 fn help(args: &[&str]) -> String {
@@ -77,18 +77,18 @@ fn mentioned(text: &str) -> BTreeSet<String> {
     found
 }
 
-/// README's subcommand table: (the command cell, the whole row) per row.
-fn readme_rows() -> Vec<(String, String)> {
-    let readme =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
-    let table: Vec<&str> = readme
+/// The subcommand table of docs/commands.md: (the command cell, the whole row) per row.
+fn table_rows() -> Vec<(String, String)> {
+    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/commands.md"))
+        .unwrap();
+    let table: Vec<&str> = doc
         .lines()
-        .skip_while(|l| *l != "## Subcommands")
+        .skip_while(|l| *l != "# Commands")
         .skip_while(|l| !l.starts_with('|'))
         .take_while(|l| l.starts_with('|'))
         .skip(2)
         .collect();
-    assert!(table.len() >= 9, "README's subcommand table: {table:?}");
+    assert!(table.len() >= 9, "docs/commands.md's subcommand table: {table:?}");
     table
         .iter()
         .map(|row| {
@@ -143,20 +143,20 @@ fn command_keys(commands: &BTreeSet<String>) -> BTreeSet<String> {
 }
 
 #[test]
-fn readme_table_and_help_agree() {
+fn command_table_and_help_agree() {
     let top = help(&["--help"]);
     let commands = subcommands(&top);
     assert!(commands.contains("verify") && commands.contains("completions"));
-    let rows = readme_rows();
+    let rows = table_rows();
     let keys = command_keys(&commands);
-    let mut readme_commands = BTreeSet::new();
+    let mut table_commands = BTreeSet::new();
     let mut in_synopsis: BTreeMap<Option<String>, BTreeSet<String>> = BTreeMap::new();
     let mut in_row: BTreeMap<Option<String>, BTreeSet<String>> = BTreeMap::new();
     for (cell, row) in &rows {
         assert!(cell.starts_with("`rotorproof"), "{row}");
         let sub = row_subcommand(cell, &keys);
         if let Some(s) = &sub {
-            readme_commands.insert(s.split(' ').next().unwrap_or_default().to_string());
+            table_commands.insert(s.split(' ').next().unwrap_or_default().to_string());
         }
         in_synopsis
             .entry(sub.clone())
@@ -165,8 +165,8 @@ fn readme_table_and_help_agree() {
         in_row.entry(sub).or_default().extend(mentioned(row));
     }
     assert_eq!(
-        readme_commands, commands,
-        "README's subcommand table vs 'rotorproof --help'"
+        table_commands, commands,
+        "docs/commands.md's table vs 'rotorproof --help'"
     );
     let global = long_options(&top);
     assert_eq!(
@@ -177,7 +177,7 @@ fn readme_table_and_help_agree() {
     assert_eq!(
         in_synopsis.get(&None),
         Some(&global),
-        "README's global row vs the global options"
+        "docs/commands.md's global row vs the global options"
     );
     for sub in keys.iter().filter(|k| *k != "help") {
         let mut args: Vec<&str> = sub.split(' ').collect();
@@ -192,13 +192,13 @@ fn readme_table_and_help_agree() {
             .unwrap_or_default();
         assert_eq!(
             synopsis, listed,
-            "README's synopsis of '{sub}' vs 'rotorproof {sub} --help'"
+            "docs/commands.md's synopsis of '{sub}' vs 'rotorproof {sub} --help'"
         );
         let named = in_row.get(&Some(sub.clone())).cloned().unwrap_or_default();
         let unknown: Vec<&String> = named.difference(&listed).collect();
         assert!(
             unknown.is_empty(),
-            "README's '{sub}' row names options '{sub} --help' does not have: {unknown:?}"
+            "docs/commands.md's '{sub}' row names options '{sub} --help' does not have: {unknown:?}"
         );
     }
 }

@@ -15,6 +15,7 @@ mod check_cli;
 mod cli_help;
 mod design_conditions;
 mod dissertation_ch5;
+mod doc_links;
 mod fly_any;
 mod fuzz_parsers;
 mod generate_cli;

@@ -1,17 +1,17 @@
-//! README's table of real frames is the output of the command written above it:
-//! `<!-- table: rotorproof ARGS -->` … `<!-- /table -->`. The test runs every
-//! such command and fails when the README block differs (ROTORPROOF_BLESS=1
-//! rewrites the blocks).
+//! The generated tables of the docs (real frames in docs/flight-stacks.md, spin searches in
+//! docs/search.md) are the output of the command written above each:
+//! `<!-- table: rotorproof ARGS -->` … `<!-- /table -->`. The test runs every such command
+//! and fails when a block differs (ROTORPROOF_BLESS=1 rewrites the blocks).
 
 use crate::common;
 
 const BEGIN: &str = "<!-- table: rotorproof ";
 const END: &str = "<!-- /table -->";
 
-/// The README with every table block replaced by its command's output.
-fn regenerated(readme: &str) -> (String, usize) {
+/// The page with every table block replaced by its command's output.
+fn regenerated(page: &str) -> (String, usize) {
     let mut out = String::new();
-    let mut rest = readme;
+    let mut rest = page;
     let mut blocks = 0;
     while let Some(start) = rest.find(BEGIN) {
         let line_end = start + rest[start..].find("-->").expect("marker closes") + 3;
@@ -35,18 +35,23 @@ fn regenerated(readme: &str) -> (String, usize) {
     (out, blocks)
 }
 
+/// The pages that hold generated tables, with how many blocks each holds.
+const PAGES: [(&str, usize); 2] = [("docs/flight-stacks.md", 1), ("docs/search.md", 2)];
+
 #[test]
-fn readme_frame_tables_are_the_commands_output() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/README.md");
-    let readme = std::fs::read_to_string(path).unwrap();
-    let (fresh, blocks) = regenerated(&readme);
-    assert!(blocks >= 1, "README has no generated table");
-    if std::env::var_os("ROTORPROOF_BLESS").is_some() {
-        std::fs::write(path, &fresh).unwrap();
-        return;
+fn doc_frame_tables_are_the_commands_output() {
+    for (page, want) in PAGES {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(page);
+        let text = std::fs::read_to_string(&path).unwrap();
+        let (fresh, blocks) = regenerated(&text);
+        assert_eq!(blocks, want, "{page}: generated table blocks");
+        if std::env::var_os("ROTORPROOF_BLESS").is_some() {
+            std::fs::write(&path, &fresh).unwrap();
+            continue;
+        }
+        assert!(
+            fresh == text,
+            "{page}'s frame table is stale: run ROTORPROOF_BLESS=1 cargo test --release --test main readme_frames"
+        );
     }
-    assert!(
-        fresh == readme,
-        "README's frame table is stale: run ROTORPROOF_BLESS=1 cargo test --release --test main readme_frames"
-    );
 }

@@ -1,4 +1,4 @@
-//! `verify`: the JSON schema documented in README, exit codes and expectations.
+//! `verify`: the JSON schema documented in docs/verify-output.md, exit codes and expectations.
 
 use crate::common;
 
@@ -50,7 +50,7 @@ fn is_angle(a: &Value) -> bool {
         && a["exact"].is_boolean()
 }
 
-/// One entry of the `conditions` array (README schema).
+/// One entry of the `conditions` array (docs/verify-output.md's schema).
 fn is_condition(c: &Value) -> bool {
     let names = [
         "A1_minimum_phase",

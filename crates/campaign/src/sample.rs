@@ -9,7 +9,7 @@ use rotorproof_sim::{
 };
 use std::collections::BTreeSet;
 
-/// The stated ranges of a campaign (README, "Campaigns"). Intervals are
+/// The stated ranges of a campaign (docs/simulation.md, "Campaigns"). Intervals are
 /// `[lo, hi]`, drawn uniformly; "h" is the hover thrust per rotor m·g/n of the
 /// design airframe.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize, schemars::JsonSchema)]

@@ -8,7 +8,7 @@ use crate::Check;
 use rotorproof_field::Q;
 use serde_json::{Map, Value};
 
-/// The documented limits (README, certificate format). A certificate beyond
+/// The documented limits (docs/certificates.md). A certificate beyond
 /// them is invalid ("… too large"), never a crash or a hang.
 pub struct Limits;
 

@@ -76,7 +76,7 @@ impl Robust {
         balance: false,
         saturation_aware: false,
     };
-    /// The defaults of `generate --law robust` (README, "Robust adaptation": the
+    /// The defaults of `generate --law robust` (docs/controllers.md, "Robust adaptation": the
     /// measurements that chose them).
     pub const DEFAULT: Robust = Robust {
         dead_zone: 1e-3,

@@ -140,7 +140,7 @@ pub enum Source {
     File(PathBuf),
 }
 
-/// Which offset k_f* of (6.18) rejects (README, "Definitions used").
+/// Which offset k_f* of (6.18) rejects (docs/verify-output.md, "Definitions used").
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum KfConvention {
     /// f(x_o, u_o) − (ξ̇_o, 0, …, 0): deviations from the nominal motion.

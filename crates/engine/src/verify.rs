@@ -133,7 +133,7 @@ impl VerifyReport {
     }
 }
 
-/// The output of `verify --json` (README: "What verify reports").
+/// The output of `verify --json` (docs/verify-output.md: "What `verify` reports").
 #[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct VerifyDocument {
     pub airframe: AirframeDoc,

@@ -51,7 +51,7 @@
 //! terms and the leaf box and checks they all have the leaf's sign.
 //!
 //! What the checker (crates/certcheck) re-verifies, and its limits, are in
-//! the README's certificate section: the proofs, and that the stated claim
+//! docs/certificates.md: the proofs, and that the stated claim
 //! (family kind, condition, angle, variables, degrees → t-bounds, radicals,
 //! compensable failure pattern from "failure_geometry") is what they prove.
 //! The t-interval is an exact or outer image of the degree bounds

@@ -429,8 +429,8 @@ impl Scenario {
         })
     }
 
-    /// The scenario as a scenario file's text (pretty JSON, keys in README's
-    /// order, a final newline): `Scenario::parse` of it gives back an equal scenario.
+    /// The scenario as a scenario file's text (pretty JSON, keys in the order of
+    /// docs/simulation.md, a final newline): `Scenario::parse` of it gives back an equal scenario.
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(&crate::write::ScenarioFile::of(self))
             .expect("a scenario file serializes")

@@ -1,5 +1,5 @@
 //! The scenario file of a [`Scenario`] (serde-derived, keys in the order of
-//! README's table): what [`Scenario::to_json`] writes. Doubles are written in
+//! the table in docs/simulation.md): what [`Scenario::to_json`] writes. Doubles are written in
 //! their shortest round-trip form and scale factors exactly, so
 //! `Scenario::parse` reads back an equal scenario (tested on every shipped one).
 
