@@ -79,8 +79,8 @@ fn mentioned(text: &str) -> BTreeSet<String> {
 
 /// The subcommand table of docs/commands.md: (the command cell, the whole row) per row.
 fn table_rows() -> Vec<(String, String)> {
-    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/commands.md"))
-        .unwrap();
+    let doc =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/commands.md")).unwrap();
     let table: Vec<&str> = doc
         .lines()
         .skip_while(|l| *l != "# Commands")
@@ -88,7 +88,10 @@ fn table_rows() -> Vec<(String, String)> {
         .take_while(|l| l.starts_with('|'))
         .skip(2)
         .collect();
-    assert!(table.len() >= 9, "docs/commands.md's subcommand table: {table:?}");
+    assert!(
+        table.len() >= 9,
+        "docs/commands.md's subcommand table: {table:?}"
+    );
     table
         .iter()
         .map(|row| {

@@ -127,7 +127,11 @@ fn every_relative_link_names_an_existing_file_and_heading() {
         problems.extend(broken(page, &text));
     }
     assert!(links > 50, "only {links} links found");
-    assert!(problems.is_empty(), "broken links:\n{}", problems.join("\n"));
+    assert!(
+        problems.is_empty(),
+        "broken links:\n{}",
+        problems.join("\n")
+    );
 }
 
 #[test]

@@ -167,11 +167,7 @@ fn policy_table_is_computed() {
             std::env::var_os("CI").is_none(),
             "ROTORPROOF_BLESS is refused under CI"
         );
-        std::fs::write(
-            path,
-            format!("{}{want}{}", &page[..start], &page[end..]),
-        )
-        .unwrap();
+        std::fs::write(path, format!("{}{want}{}", &page[..start], &page[end..])).unwrap();
         return;
     }
     assert_eq!(
