@@ -190,10 +190,8 @@ mod tests {
     fn read(text: &str) -> Result<Vec<Entry>, String> {
         static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
         let call = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-        let dir = std::env::temp_dir().join(format!(
-            "rotorproof-manifest-{}-{call}",
-            std::process::id()
-        ));
+        let dir =
+            std::env::temp_dir().join(format!("rotorproof-manifest-{}-{call}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         let path = dir.join(MANIFEST_NAME);
         std::fs::write(&path, text).unwrap();
