@@ -46,6 +46,22 @@ pub struct Globals {
 
 static GLOBALS: OnceLock<Globals> = OnceLock::new();
 
+/// The subcommand of the run, for [`flag_of`].
+static SUBCOMMAND: OnceLock<String> = OnceLock::new();
+
+/// The flag of the run's subcommand (or of one nested in it) that sets the request field
+/// `field`: `sample_time` is `--sample-time` where the subcommand has that option.
+pub fn flag_of(field: &str) -> Option<String> {
+    fn has_long(cmd: &clap::Command, long: &str) -> bool {
+        cmd.get_arguments().any(|a| a.get_long() == Some(long))
+            || cmd.get_subcommands().any(|s| has_long(s, long))
+    }
+    let long = field.replace('_', "-");
+    let cli = Cli::command();
+    let sub = cli.find_subcommand(SUBCOMMAND.get()?)?;
+    has_long(sub, &long).then(|| format!("--{long}"))
+}
+
 /// Records the run's [`Globals`] (once, from `main`).
 pub fn set_globals(g: Globals) {
     let _ = GLOBALS.set(g);
@@ -1196,6 +1212,9 @@ pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Parsed, UsageEr
     if args.len() <= 1 {
         eprintln!("{USAGE}");
         return Ok(Parsed::Printed(2));
+    }
+    if let Some(sub) = subcommand_of(&args) {
+        let _ = SUBCOMMAND.set(sub);
     }
     match Cli::try_parse_from(&args) {
         Ok(cli) => match into_command(cli.command) {

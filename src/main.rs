@@ -94,18 +94,28 @@ impl From<Outcome> for Exit {
 }
 
 /// Request fields an engine error may start with, and the flag that sets each.
-const FIELD_FLAGS: [(&str, &str); 1] = [("max_failures ", "--max-failures ")];
-
-/// An engine error names a request field; the user typed its flag.
+/// An engine message names request fields where its `; `-separated clauses open
+/// (`sample_time: …`); the user typed their flags (`--sample-time: …`), as the command's
+/// clap definition spells them.
 fn in_flags(message: &str) -> String {
-    FIELD_FLAGS
-        .iter()
-        .find_map(|(field, flag)| {
-            message
-                .strip_prefix(field)
-                .map(|rest| format!("{flag}{rest}"))
-        })
-        .unwrap_or_else(|| message.to_string())
+    message
+        .split("; ")
+        .map(clause_in_flags)
+        .collect::<Vec<_>>()
+        .join("; ")
+}
+
+fn clause_in_flags(message: &str) -> String {
+    let end = message.find([':', ' ']).unwrap_or(message.len());
+    let (field, rest) = message.split_at(end);
+    let is_field = !field.is_empty()
+        && field
+            .bytes()
+            .all(|b| b.is_ascii_lowercase() || b.is_ascii_digit() || b == b'_');
+    match is_field.then(|| cli::flag_of(field)).flatten() {
+        Some(flag) => format!("{flag}{rest}"),
+        None => message.to_string(),
+    }
 }
 
 /// An engine error: one line on stderr, exit 2.
@@ -147,7 +157,7 @@ fn run(cmd: cli::Command) -> Exit {
             Ok(r) => {
                 drop(bar);
                 for w in &r.warnings {
-                    eprintln!("warning: {w}");
+                    eprintln!("warning: {}", in_flags(w));
                 }
                 if let Err(e) = simulate::plot(&args.out, &r) {
                     eprintln!("error: {e}");

@@ -257,7 +257,10 @@ pub fn check_cert_text(r: &CheckCertReport) -> (String, String) {
             text += &format!("  verified: {}\n", rotorproof_certcheck::VERIFIED);
             match bound {
                 None => {
-                    text += &format!("  not verified: {}\n", rotorproof_certcheck::NOT_VERIFIED)
+                    text += &format!(
+                        "  not verified: {} with `check-cert CERT.json --model MODEL.json`\n",
+                        rotorproof_certcheck::NOT_VERIFIED
+                    )
                 }
                 Some(lines) => {
                     for l in lines {

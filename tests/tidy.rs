@@ -118,7 +118,8 @@ fn certcheck_depends_on_no_prover_or_analysis_crate() {
 fn every_test_file_of_a_one_binary_crate_is_a_module_of_its_main() {
     let mut missing = Vec::new();
     let mut checked = 0;
-    for dir in library_crates() {
+    let root_package = root().to_path_buf();
+    for dir in library_crates().into_iter().chain([root_package]) {
         let manifest = std::fs::read_to_string(dir.join("Cargo.toml")).expect("Cargo.toml");
         if !manifest.contains("autotests = false") {
             continue;
@@ -146,6 +147,49 @@ fn every_test_file_of_a_one_binary_crate_is_a_module_of_its_main() {
             }
         }
     }
-    assert!(checked >= 5, "only {checked} one-binary crates found");
+    assert!(checked >= 6, "only {checked} one-binary packages found");
     assert!(missing.is_empty(), "{}", missing.join("\n"));
+}
+
+/// Only src/ spells command-line flags: below it, messages name request fields and the
+/// binary turns them into the flags its clap definition spells. What remains is text
+/// written into files the user keeps (generated crates' constant docs, an imported model's
+/// description, a campaign's replay command), counted per file: the list may only shrink.
+#[test]
+fn no_flag_is_spelled_below_the_binary_but_in_written_files() {
+    const WRITTEN_TEXT: [(&str, usize); 5] = [
+        ("crates/codegen/src/failure/mod.rs", 1),
+        ("crates/codegen/src/render.rs", 6),
+        ("crates/engine/src/campaign.rs", 2),
+        ("crates/engine/src/import/ardupilot.rs", 1),
+        ("crates/engine/src/import/px4.rs", 7),
+    ];
+    let mut dirs = library_crates();
+    dirs.push(root().join("crates/engine"));
+    let mut found: Vec<(String, usize)> = Vec::new();
+    for dir in dirs {
+        let mut files = Vec::new();
+        rust_files(&dir.join("src"), &mut files);
+        for f in files {
+            let text = std::fs::read_to_string(&f).expect("utf-8 source");
+            let flags = code_lines(&text)
+                .filter(|(_, l)| l.contains('"'))
+                .map(|(_, l)| {
+                    l.match_indices("--")
+                        .filter(|(i, _)| l[i + 2..].starts_with(|c: char| c.is_ascii_lowercase()))
+                        .count()
+                })
+                .sum::<usize>();
+            if flags > 0 {
+                let rel = f.strip_prefix(root()).unwrap_or(&f).display().to_string();
+                found.push((rel, flags));
+            }
+        }
+    }
+    found.sort();
+    let allowed: Vec<(String, usize)> = WRITTEN_TEXT
+        .iter()
+        .map(|(f, n)| (f.to_string(), *n))
+        .collect();
+    assert_eq!(found, allowed, "flags spelled below src/ (file, count)");
 }

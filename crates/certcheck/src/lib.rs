@@ -65,9 +65,9 @@ r2, r3 boxes contain √2, √3; every failed pattern is compensable for the cer
 pub const NOT_CLAIMED: &str = "that the certificate lists every family or failure pattern a model would call for \
 (each listed family is checked on its own)";
 
-/// What it does not establish without `--model`.
-pub const NOT_VERIFIED: &str = "minors, model name and failure geometry are taken as given; bind them to a model \
-with `check-cert CERT.json --model MODEL.json`";
+/// What it does not establish without a model to bind the certificate to.
+pub const NOT_VERIFIED: &str =
+    "minors, model name and failure geometry are taken as given; bind them to a model";
 
 type Check<T> = Result<T, String>;
 

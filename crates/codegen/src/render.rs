@@ -106,17 +106,17 @@ pub const BASIS_RANGE: (f64, f64) = (1e-3, 1e4);
 /// At most this many `--basis` frequencies.
 pub const BASIS_MAX_LEN: usize = 8;
 
-/// The options within their documented ranges; the error names the option.
+/// The options within their documented ranges; the error names the request field.
 fn check_options(o: &Options<'_>) -> Result<(), CodegenError> {
-    let bad = |flag: &str, range: String, got: String| {
+    let bad = |field: &str, range: String, got: String| {
         Err(CodegenError(format!(
-            "{flag}: must lie in {range} (got {got})"
+            "{field}: must lie in {range} (got {got})"
         )))
     };
     let (t_lo, t_hi) = SAMPLE_TIME_RANGE;
     if !(t_lo..=t_hi).contains(&o.sample_time) {
         return bad(
-            "--sample-time",
+            "sample_time",
             format!("[{t_lo:e}, {t_hi}] s"),
             float(o.sample_time),
         );
@@ -124,22 +124,22 @@ fn check_options(o: &Options<'_>) -> Result<(), CodegenError> {
     let a_hi = Q::from(POLE_LIMIT);
     if o.shift > a_hi || o.shift < Q::from(1) / a_hi.clone() {
         return bad(
-            "--pole",
+            "pole",
             format!("[1/{POLE_LIMIT}, {POLE_LIMIT}]"),
             rotorproof_field::quote(&o.shift.to_string()),
         );
     }
     if !(0.0..=GAMMA_MAX).contains(&o.gamma) {
-        return bad("--gamma", format!("[0, {GAMMA_MAX:e}]"), float(o.gamma));
+        return bad("gamma", format!("[0, {GAMMA_MAX:e}]"), float(o.gamma));
     }
     let r = &o.robust;
-    for (flag, v, hi) in [
-        ("--dead-zone", r.dead_zone, ROBUST_MAX.0),
-        ("--sigma", r.sigma, ROBUST_MAX.1),
-        ("--radius", r.radius, ROBUST_MAX.2),
+    for (field, v, hi) in [
+        ("dead_zone", r.dead_zone, ROBUST_MAX.0),
+        ("sigma", r.sigma, ROBUST_MAX.1),
+        ("radius", r.radius, ROBUST_MAX.2),
     ] {
         if !(0.0..=hi).contains(&v) {
-            return bad(flag, format!("[0, {hi}]"), float(v));
+            return bad(field, format!("[0, {hi}]"), float(v));
         }
     }
     let (w_lo, w_hi) = BASIS_RANGE;
@@ -148,11 +148,11 @@ fn check_options(o: &Options<'_>) -> Result<(), CodegenError> {
         .iter()
         .find(|w| !(w_lo..=w_hi).contains(*w))
     {
-        return bad("--basis", format!("[{w_lo:e}, {w_hi:e}] rad/s"), float(*w));
+        return bad("basis", format!("[{w_lo:e}, {w_hi:e}] rad/s"), float(*w));
     }
     if o.basis_frequencies.len() > BASIS_MAX_LEN {
         return Err(CodegenError(format!(
-            "--basis: at most {BASIS_MAX_LEN} frequencies (got {})",
+            "basis: at most {BASIS_MAX_LEN} frequencies (got {})",
             o.basis_frequencies.len()
         )));
     }
@@ -310,7 +310,7 @@ fn scheme_files(o: &Options<'_>) -> Result<Vec<(String, String)>, CodegenError> 
     check_options(o)?;
     if o.patterns.is_some() && o.scheme != Scheme::Failure {
         return Err(CodegenError(format!(
-            "--patterns: only the failure scheme takes patterns (the {} scheme serves every compensable one)",
+            "patterns: only the failure scheme takes patterns (the {} scheme serves every compensable one)",
             o.scheme.name()
         )));
     }

@@ -45,7 +45,7 @@ fn non_compensable_patterns_are_refused_by_name() {
     let e = gen_with(Some(&[vec![1], vec![1]]), &[1.0]).expect_err("twice");
     assert!(e.contains("{1} is listed twice"), "{e}");
     let e = gen_with(None, &[-1.0]).expect_err("bad frequency");
-    assert!(e.contains("--basis: must lie in"), "{e}");
+    assert!(e.contains("basis: must lie in"), "{e}");
 }
 
 #[test]

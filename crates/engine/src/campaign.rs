@@ -255,7 +255,7 @@ fn input(e: impl std::fmt::Display) -> EngineError {
 fn check(req: &CampaignRequest) -> Result<(), EngineError> {
     if !(1..=MAX_RUNS).contains(&req.runs) {
         return Err(input(format!(
-            "--runs: must lie in 1..={MAX_RUNS} (got {})",
+            "runs: must lie in 1..={MAX_RUNS} (got {})",
             req.runs
         )));
     }
@@ -267,7 +267,7 @@ fn check(req: &CampaignRequest) -> Result<(), EngineError> {
     }
     if !(MIN_HORIZON..=MAX_HORIZON).contains(&req.horizon) {
         return Err(input(format!(
-            "--horizon: must lie in [{MIN_HORIZON}, {MAX_HORIZON}] seconds (got {})",
+            "horizon: must lie in [{MIN_HORIZON}, {MAX_HORIZON}] seconds (got {})",
             req.horizon
         )));
     }
@@ -311,7 +311,7 @@ fn replayable(s: &Setup, index: usize) -> Result<(Draw, String, Scenario), Engin
     let draw = s.sampler.draw(index, run_seed(s.seed, index));
     let text = draw.scenario.to_json();
     let scenario = Scenario::parse(&text)
-        .map_err(|e| input(format!("--horizon: run {index}'s scenario: {e}")))?;
+        .map_err(|e| input(format!("horizon: run {index}'s scenario: {e}")))?;
     Ok((draw, text, scenario))
 }
 

@@ -101,7 +101,7 @@ pub fn generate(
     })
 }
 
-/// The last component of `--out`, which must be a valid package name.
+/// The last component of `out`, which must be a valid package name.
 fn crate_name(out: &Path) -> Result<String, EngineError> {
     let name = out.file_name().and_then(|n| n.to_str()).unwrap_or_default();
     let valid = !name.is_empty()
@@ -113,13 +113,13 @@ fn crate_name(out: &Path) -> Result<String, EngineError> {
         Ok(name.to_string())
     } else {
         Err(EngineError::Input(format!(
-            "--out: {} does not end in a valid crate name",
+            "out: {} does not end in a valid crate name",
             quote(&out.display().to_string())
         )))
     }
 }
 
-/// `--out` must be new, empty, or a previous output of `generate`: its Cargo.toml
+/// `out` must be new, empty, or a previous output of `generate`: its Cargo.toml
 /// opens with the @generated banner and holds `[package.metadata.rotorproof]`.
 /// A previous output's generated files are removed first, so none goes stale;
 /// files without the banner (a Cargo.lock, a target/ of its own) are left alone.
@@ -127,7 +127,7 @@ fn prepare_out(out: &Path) -> Result<(), EngineError> {
     let shown = || quote(&out.display().to_string());
     if out.exists() && !out.is_dir() {
         return Err(EngineError::Input(format!(
-            "--out: {} is a file, not a directory",
+            "out: {} is a file, not a directory",
             shown()
         )));
     }
@@ -146,7 +146,7 @@ fn prepare_out(out: &Path) -> Result<(), EngineError> {
         .unwrap_or_default();
     if !(opens_with_banner(&manifest) && cargo.contains("[package.metadata.rotorproof]")) {
         return Err(EngineError::Input(format!(
-            "--out: {} is not empty and is not a previous output of generate (no [package.metadata.rotorproof] in its Cargo.toml); give a new or empty directory",
+            "out: {} is not empty and is not a previous output of generate (no [package.metadata.rotorproof] in its Cargo.toml); give a new or empty directory",
             shown()
         )));
     }

@@ -211,7 +211,7 @@ fn families(
     }
     if req.failures && a.has_per_rotor_limits() {
         return Err(format!(
-            "--failures: the rotors of {} differ in thrust range or reverse (f_min < 0); failure certificates carry one f_max for every rotor",
+            "failures: the rotors of {} differ in thrust range or reverse (f_min < 0); failure certificates carry one f_max for every rotor",
             a.name
         ));
     }

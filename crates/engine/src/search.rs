@@ -109,17 +109,17 @@ pub struct SearchReport {
 /// Runs the search; `Failed` when no arrangement hovers.
 pub fn search(req: &SearchRequest, progress: &dyn Progress) -> Result<SearchReport, EngineError> {
     if req.f_max.is_some() && req.thrust_to_weight.is_some() {
-        return Err("search: give --f-max or --thrust-to-weight, not both".into());
+        return Err("thrust_to_weight: not with f_max (give one)".into());
     }
-    for (flag, v) in [
-        ("--f-max", &req.f_max),
-        ("--thrust-to-weight", &req.thrust_to_weight),
+    for (field, v) in [
+        ("f_max", &req.f_max),
+        ("thrust_to_weight", &req.thrust_to_weight),
     ] {
         if let Some(v) = v
             && !v.is_positive()
         {
             return Err(EngineError::Input(format!(
-                "search: {flag} must be positive (got {v})"
+                "{field}: must be positive (got {v})"
             )));
         }
     }
@@ -151,7 +151,7 @@ pub fn search(req: &SearchRequest, progress: &dyn Progress) -> Result<SearchRepo
         && r != n
     {
         return Err(EngineError::Input(format!(
-            "search: --rotors {r} disagrees with {shown}, which has {n} rotors"
+            "rotors {r} disagrees with {shown}, which has {n} rotors"
         )));
     }
     if n > MAX_SEARCH_ROTORS {
@@ -161,7 +161,7 @@ pub fn search(req: &SearchRequest, progress: &dyn Progress) -> Result<SearchRepo
     }
     if req.max_failures > n {
         return Err(EngineError::Input(format!(
-            "search: --max-failures {} exceeds the {n} rotors of {shown}",
+            "max_failures {} exceeds the {n} rotors of {shown}",
             req.max_failures
         )));
     }
@@ -169,7 +169,7 @@ pub fn search(req: &SearchRequest, progress: &dyn Progress) -> Result<SearchRepo
         && k > req.max_failures
     {
         return Err(EngineError::Input(format!(
-            "search: --objective {} reads {k} failures; --max-failures is {} (raise it to {k})",
+            "objective {} reads {k} failures; max_failures is {} (raise it to {k})",
             req.objective, req.max_failures
         )));
     }
@@ -182,7 +182,7 @@ pub fn search(req: &SearchRequest, progress: &dyn Progress) -> Result<SearchRepo
     if let Some(f) = &f_max {
         template
             .set_thrust_range(Some(f), None)
-            .map_err(|e| EngineError::Input(format!("search: --f-max: {}", e.0)))?;
+            .map_err(|e| EngineError::Input(format!("f_max: {}", e.0)))?;
     }
     let group = if regular {
         Group::regular(n)

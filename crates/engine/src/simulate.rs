@@ -164,7 +164,7 @@ fn load(req: &SimulateRequest) -> Result<(rotorproof_airframe::Airframe, Scenari
         .map_err(|e| EngineError::Input(format!("{}: {e}", req.scenario.display())))?;
     if let Some(t) = req.horizon {
         scenario
-            .set_horizon(t, "--horizon")
+            .set_horizon(t, "horizon")
             .map_err(EngineError::input)?;
     }
     scenario
@@ -223,11 +223,11 @@ fn refuse_noncompensable(
     );
     if req.allow_noncompensable {
         return Ok(Some(format!(
-            "{msg}; simulating anyway (--allow-noncompensable)"
+            "{msg}; allow_noncompensable is set: simulating anyway"
         )));
     }
     Err(EngineError::Input(format!(
-        "{msg}; pass --allow-noncompensable to simulate anyway"
+        "{msg}; allow_noncompensable would simulate anyway"
     )))
 }
 

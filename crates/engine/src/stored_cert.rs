@@ -115,6 +115,15 @@ pub(crate) fn difference(stored: &Value, fresh: &Value) -> Option<String> {
     if stored == fresh {
         return None;
     }
+    // The families first: a header (the failure geometry) follows from them.
+    if families(stored) != families(fresh) {
+        return Some(families_difference(families(stored), families(fresh)));
+    }
+    Some(key_difference(stored, fresh))
+}
+
+/// `its "KEY" differs …` for the first key, in name order, whose values differ.
+fn key_difference(stored: &Value, fresh: &Value) -> String {
     let keys = |v: &Value| -> Vec<String> {
         v.as_object()
             .map(|o| o.keys().cloned().collect())
@@ -124,15 +133,11 @@ pub(crate) fn difference(stored: &Value, fresh: &Value) -> Option<String> {
     all.extend(keys(fresh));
     all.sort();
     all.dedup();
-    // The families first: a header (the failure geometry) follows from them.
-    if families(stored) != families(fresh) {
-        return Some(families_difference(families(stored), families(fresh)));
-    }
     let k = all.iter().find(|k| stored.get(k) != fresh.get(k));
-    Some(format!(
+    format!(
         "its \"{}\" differs from a fresh proof's",
         k.map_or("?", String::as_str)
-    ))
+    )
 }
 
 fn families_difference(stored: &[Value], fresh: &[Value]) -> String {
@@ -201,20 +206,7 @@ fn family_difference(stored: &Value, fresh: &Value) -> String {
             None => "a proof differs from a fresh proof's".into(),
         };
     }
-    let keys = |v: &Value| -> Vec<String> {
-        v.as_object()
-            .map(|o| o.keys().cloned().collect())
-            .unwrap_or_default()
-    };
-    let mut all = keys(stored);
-    all.extend(keys(fresh));
-    all.sort();
-    all.dedup();
-    let k = all.iter().find(|k| stored.get(k) != fresh.get(k));
-    format!(
-        "its \"{}\" differs from a fresh proof's",
-        k.map_or("?", String::as_str)
-    )
+    key_difference(stored, fresh)
 }
 
 #[cfg(test)]

@@ -515,24 +515,24 @@ pub fn verify(req: &VerifyRequest, progress: &dyn Progress) -> Result<VerifyRepo
     }
     if let Some(f) = &req.f_max {
         notes.push(format!(
-            "note: thrust limit f_max = {f} N per rotor from --f-max"
+            "note: thrust limit f_max = {f} N per rotor on every rotor (requested)"
         ));
     }
     if let Some(r) = &req.reversible {
         notes.push(format!(
-            "note: reversible motors from --reversible: f_min = -{} * f_max on every rotor",
+            "note: reversible motors (requested): f_min = -{} * f_max on every rotor",
             r.to_decimal_string()
         ));
     }
     airframe
         .set_thrust_range(req.f_max.as_ref(), req.reversible.as_ref())
         .map_err(|e| {
-            let flag = if req.reversible.is_some() {
-                "--reversible"
+            let field = if req.reversible.is_some() {
+                "reversible"
             } else {
-                "--f-max"
+                "f_max"
             };
-            EngineError::Input(format!("{flag}: {}", e.0))
+            EngineError::Input(format!("{field}: {}", e.0))
         })?;
     let max_failures = req
         .max_failures

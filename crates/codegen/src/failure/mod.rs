@@ -35,12 +35,11 @@ pub(crate) fn generate(
     }
     if o.compensator {
         return Err(CodegenError(
-            "--compensator: the failure scheme is designed for the plant without W_c (Ch. 8)"
-                .into(),
+            "compensator: the failure scheme is designed for the plant without W_c (Ch. 8)".into(),
         ));
     }
     if o.gamma != 1.0 {
-        return Err(CodegenError("--gamma: the failure scheme bakes its own measured gains (GAMMA_LAMBDA, GAMMA_CHI, GAMMA_UPSILON)".into()));
+        return Err(CodegenError("gamma: the failure scheme bakes its own measured gains (GAMMA_LAMBDA, GAMMA_CHI, GAMMA_UPSILON)".into()));
     }
     let d = failure_design(a, o)?;
     let src = Source {

@@ -116,7 +116,7 @@ fn physical(req: &ArdupilotImportRequest) -> Result<Physical, EngineError> {
     let mut defaults = Vec::new();
     let mass = match &req.mass {
         Some(m) => {
-            positive(m, "--mass")?;
+            positive(m, "mass")?;
             m.clone()
         }
         None => {
@@ -127,7 +127,7 @@ fn physical(req: &ArdupilotImportRequest) -> Result<Physical, EngineError> {
     let inertia = match &req.inertia {
         Some(j) => {
             for (v, n) in j.iter().zip(["J_x", "J_y", "J_z"]) {
-                positive(v, &format!("--inertia {n}"))?;
+                positive(v, &format!("inertia {n}"))?;
             }
             j.clone()
         }
@@ -141,7 +141,7 @@ fn physical(req: &ArdupilotImportRequest) -> Result<Physical, EngineError> {
     };
     let c_m = match &req.c_m {
         Some(c) => {
-            positive(c, "--c-m")?;
+            positive(c, "c_m")?;
             c.clone()
         }
         None => {
@@ -150,7 +150,7 @@ fn physical(req: &ArdupilotImportRequest) -> Result<Physical, EngineError> {
         }
     };
     if let Some(f) = &req.f_max {
-        positive(f, "--f-max")?;
+        positive(f, "f_max")?;
     } else {
         defaults.push("no thrust limit (thrusts in [0, ∞); give --f-max N)".to_string());
     }
@@ -178,7 +178,7 @@ fn dedup_q(v: &[Q]) -> Vec<String> {
 /// Runs `import ardupilot`.
 pub fn import_ardupilot(req: &ArdupilotImportRequest) -> Result<ImportReport, EngineError> {
     if let Some(a) = &req.arm_length {
-        positive(a, "--arm-length")?;
+        positive(a, "arm_length")?;
     }
     if let Some(n) = &req.name
         && (n.trim().is_empty()
@@ -186,7 +186,7 @@ pub fn import_ardupilot(req: &ArdupilotImportRequest) -> Result<ImportReport, En
             || n.chars().any(char::is_control))
     {
         return Err(EngineError::Input(format!(
-            "--name: {} must be 1 to {} characters without control characters",
+            "name: {} must be 1 to {} characters without control characters",
             quote(n),
             super::MAX_NAME_CHARS
         )));
@@ -198,7 +198,7 @@ pub fn import_ardupilot(req: &ArdupilotImportRequest) -> Result<ImportReport, En
             let found = frame::lookup(spec).map_err(EngineError::input)?;
             let arm = req.arm_length.clone().ok_or_else(|| {
                 EngineError::Input(format!(
-                    "{}: --arm-length is required (ArduPilot's table has angles, no lengths)",
+                    "arm_length: required for {} (ArduPilot's table has angles, no lengths)",
                     found.label()
                 ))
             })?;
@@ -262,7 +262,7 @@ pub fn import_ardupilot(req: &ArdupilotImportRequest) -> Result<ImportReport, En
             let scale: Q23 = match (&req.arm_length, &script.scale) {
                 (Some(a), Some(s)) if Q23::from(a.clone()) != *s => {
                     notes.push(format!(
-                        "{shown}: --arm-length {} replaces the script's rotorproof-scale {s}",
+                        "the arm length {} replaces the rotorproof-scale {s} of {shown}",
                         exact_q(a)
                     ));
                     Q23::from(a.clone())
@@ -271,7 +271,7 @@ pub fn import_ardupilot(req: &ArdupilotImportRequest) -> Result<ImportReport, En
                 (None, Some(s)) => s.clone(),
                 (None, None) => {
                     return Err(EngineError::Input(format!(
-                        "{shown}: --arm-length is required (the script's factors carry no length \
+                        "arm_length: required for {shown} (the script's factors carry no length \
                          and it has no '-- rotorproof-scale:' line)"
                     )));
                 }
@@ -500,7 +500,7 @@ pub fn export_ardupilot(
         && r.clone().abs() >= Q::from(360)
     {
         return Err(EngineError::Input(format!(
-            "--rotate-deg: {r} is not in (-360, 360) degrees"
+            "rotate_deg: {r} is not in (-360, 360) degrees"
         )));
     }
     let rotation = match &req.rotate_deg {

@@ -105,15 +105,15 @@ fn check(req: &ImportPx4Request) -> Result<(), EngineError> {
         }
     };
     if let Some(m) = &req.mass {
-        positive("--mass", m)?;
+        positive("mass", m)?;
     }
     if let Some(j) = &req.inertia {
         for v in j {
-            positive("--inertia", v)?;
+            positive("inertia", v)?;
         }
     }
     if let Some(f) = &req.f_max {
-        positive("--f-max", f)?;
+        positive("f_max", f)?;
     }
     if let Some(n) = &req.name
         && (n.trim().is_empty()
@@ -121,7 +121,7 @@ fn check(req: &ImportPx4Request) -> Result<(), EngineError> {
             || n.chars().any(char::is_control))
     {
         return Err(EngineError::Input(format!(
-            "--name: {} must be 1 to {MAX_NAME_CHARS} characters without control characters",
+            "name: {} must be 1 to {MAX_NAME_CHARS} characters without control characters",
             quote(n)
         )));
     }

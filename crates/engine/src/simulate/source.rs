@@ -89,7 +89,7 @@ impl ControllerSource {
         model: &Path,
         force_reference: bool,
     ) -> Result<ControllerSource, EngineError> {
-        Self::resolve_as("--controller", spec, model, force_reference)
+        Self::resolve_as("controller", spec, model, force_reference)
     }
 
     /// [`ControllerSource::resolve`], with errors naming `field` (the scenario's
@@ -134,7 +134,7 @@ impl ControllerSource {
     pub fn build(&self, adaptive: bool) -> Result<Box<dyn Controller>, EngineError> {
         match &self.kind {
             Kind::Linked => registry::controller(&self.package, adaptive).ok_or_else(|| {
-                EngineError::Input(format!("--controller: {} is not linked", self.package))
+                EngineError::Input(format!("controller: {} is not linked", self.package))
             }),
             Kind::Reference(r) => {
                 let law = match r.law.clone() {
