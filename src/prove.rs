@@ -190,7 +190,12 @@ fn climb_text(c: &ClimbNote) -> String {
 /// The text of `prove`: one block per family, the certificate, the time.
 pub fn prove_text(r: &ProveReport) -> String {
     let mut notes = r.climb.as_ref().map(climb_text).unwrap_or_default();
-    let mut text = format!("prove {}: expected pattern {}\n", r.model, r.expected);
+    let mut text = r
+        .hover_failure
+        .as_ref()
+        .map(|why| format!("{why}\n"))
+        .unwrap_or_default();
+    text += &format!("prove {}: expected pattern {}\n", r.model, r.expected);
     for f in &r.families {
         if f.family.name == "vertical_climb" {
             text += &std::mem::take(&mut notes);
@@ -204,6 +209,7 @@ pub fn prove_text(r: &ProveReport) -> String {
             text += &format!("certificate: {path} ({bytes} bytes)\n")
         }
         Some(Written::NotProved) => text += "no certificate written: not every family was proved\n",
+        Some(Written::CannotHover) => text += "no certificate written: the aircraft cannot hover\n",
     }
     text += &format!(
         "time: {:.1} ms, {} families, {} minors\n",

@@ -87,6 +87,36 @@ fn every_shipped_model_passes_check_with_its_committed_certificate() {
     );
 }
 
+/// A frame that cannot hover fails as verify fails it (its first line), even though its
+/// K_p signs hold, and gets no certificate.
+#[test]
+fn a_frame_that_cannot_hover_exits_1_without_a_certificate() {
+    let out = std::env::temp_dir().join(format!("rotorproof-nohover-{}.json", std::process::id()));
+    let o = run(&[
+        "prove",
+        "hexa",
+        "PPPPPP",
+        "--out",
+        out.to_str().expect("utf-8 path"),
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stdout(&o));
+    let s = stdout(&o);
+    let verify = run(&["verify", "hexa", "PPPPPP"]);
+    let first = |t: &str| t.lines().next().unwrap_or_default().to_string();
+    assert!(s.starts_with("cannot hover: "), "{s}");
+    // prove wraps at 100 columns; verify's line goes on with "; no failure analysis applies".
+    assert!(first(&stdout(&verify)).starts_with(&first(&s)), "verify's first line");
+    assert!(
+        s.contains("pattern +--- PROVED"),
+        "the signs still hold: {s}"
+    );
+    assert!(
+        s.contains("no certificate written: the aircraft cannot hover"),
+        "{s}"
+    );
+    assert!(!out.exists(), "a certificate was written");
+}
+
 #[test]
 fn bad_input_exits_2_with_one_line() {
     for args in [

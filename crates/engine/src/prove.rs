@@ -109,6 +109,8 @@ pub enum Written {
     Certificate { path: String, bytes: usize },
     /// Not written: not every family was proved.
     NotProved,
+    /// Not written: the aircraft cannot hover with every rotor working.
+    CannotHover,
 }
 
 /// The outcome of `prove`.
@@ -118,6 +120,9 @@ pub struct ProveReport {
     #[serde(skip)]
     pub outcome: Outcome,
     pub model: String,
+    /// "cannot hover: …" (as verify's first line) when the intact aircraft cannot hover:
+    /// the signs below still hold, the run fails and no certificate is written.
+    pub hover_failure: Option<String>,
     /// The model's `envelope.expect.kp_minor_signs`, else "+---".
     pub expected: String,
     pub families: Vec<FamilyResult>,
@@ -234,20 +239,33 @@ fn families(
 pub fn prove(req: &ProveRequest, progress: &dyn Progress) -> Result<ProveReport, EngineError> {
     let start = Instant::now();
     let (a, _) = load(&req.source)?;
+    let hover_failure = hover_failure(&a)?;
     let proved = prove_airframe(req, &a, progress)?;
     let certificate = match &req.out {
         None => None,
+        Some(_) if hover_failure.is_some() => Some(Written::CannotHover),
         Some(out) => Some(write_certificate(&a, &proved, out)?),
     };
     Ok(ProveReport {
-        outcome: Outcome::of(proved.ok),
+        outcome: Outcome::of(proved.ok && hover_failure.is_none()),
         model: a.name.clone(),
+        hover_failure,
         expected: proved.expected,
         families: proved.families,
         climb: proved.climb,
         certificate,
         elapsed_ms: start.elapsed().as_secs_f64() * 1e3,
     })
+}
+
+/// verify's "cannot hover: …" when the intact pattern is not compensable.
+fn hover_failure(a: &Airframe) -> Result<Option<String>, EngineError> {
+    let analysis = rotorproof_failures::analyze(a, 0).map_err(EngineError::input)?;
+    let hovers = analysis
+        .get(rotorproof_failures::Pattern(0))
+        .is_some_and(|v| v.compensable);
+    let why = || rotorproof_failures::hover_failure(a, &analysis);
+    Ok((!hovers).then(|| crate::verify::cannot_hover(why().as_ref())))
 }
 
 /// The families of a request proved for an airframe already read.

@@ -164,6 +164,15 @@ pub struct VerifyDocument {
     pub yaw_free: crate::yaw_free::YawFreeDoc,
 }
 
+/// "cannot hover: WHY", for an aircraft whose intact pattern is not compensable.
+pub(crate) fn cannot_hover(hover_failure: Option<&Unreachable>) -> String {
+    let why = hover_failure.map_or(
+        "the hover wrench is not inside what the rotors can produce".into(),
+        ToString::to_string,
+    );
+    format!("cannot hover: {why}")
+}
+
 /// Counters of the filtered failure analysis (the same on every machine and
 /// for every `--jobs`: they count decisions, not time).
 #[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
@@ -841,11 +850,10 @@ fn document(
 ) -> VerifyDocument {
     let ca = a.effectiveness();
     let hover_line = (!lattice.hovers).then(|| {
-        let why = hover_failure.map_or(
-            "the hover wrench is not inside what the rotors can produce".into(),
-            ToString::to_string,
-        );
-        format!("cannot hover: {why}; no failure analysis applies")
+        format!(
+            "{}; no failure analysis applies",
+            cannot_hover(hover_failure)
+        )
     });
     VerifyDocument {
         airframe: AirframeDoc {
