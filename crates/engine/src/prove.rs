@@ -479,6 +479,13 @@ pub fn check_cert(
 ) -> Result<CheckCertReport, EngineError> {
     let certificate = req.certificate.display().to_string();
     let value = read_json(&req.certificate)?;
+    // A file that says it is no certificate is bad input; a certificate that fails is invalid.
+    let format = rotorproof_certcheck::FORMAT;
+    if value.get("format").and_then(serde_json::Value::as_str) != Some(format) {
+        return Err(EngineError::Input(format!(
+            "{certificate}: not a rotorproof certificate (no \"format\": \"{format}\")"
+        )));
+    }
     let airframe = req.model.as_deref().map(load_file).transpose()?;
     progress.begin("re-verifying the certificate", 1);
     let verdict = match rotorproof_certcheck::check(&value) {
