@@ -105,7 +105,10 @@ fn a_frame_that_cannot_hover_exits_1_without_a_certificate() {
     let first = |t: &str| t.lines().next().unwrap_or_default().to_string();
     assert!(s.starts_with("cannot hover: "), "{s}");
     // prove wraps at 100 columns; verify's line goes on with "; no failure analysis applies".
-    assert!(first(&stdout(&verify)).starts_with(&first(&s)), "verify's first line");
+    assert!(
+        first(&stdout(&verify)).starts_with(&first(&s)),
+        "verify's first line"
+    );
     assert!(
         s.contains("pattern +--- PROVED"),
         "the signs still hold: {s}"

@@ -381,11 +381,8 @@ fn check_family(f: &Value, geometry: Option<&Geometry>, budget: &Cell<u64>) -> C
     let condition = string(m, "condition", "family")?;
     let want = claim::condition(name, &vars, failed.as_deref());
     if condition != want {
-        return Err(format!(
-            "condition '{}' is not '{}'",
-            strict::clip(condition),
-            strict::clip(&want)
-        ));
+        let (condition, want) = rotorproof_field::quote_difference(condition, &want);
+        return Err(format!("condition {condition} is not {want}"));
     }
     check_radicals(m, &vars)?;
     let minors = array(m, "minors", "family")?;

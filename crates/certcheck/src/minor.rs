@@ -194,10 +194,9 @@ pub(crate) fn check_is(minor: &str, n: &MPoly, d: &MPoly) -> Check<()> {
     }
     let rebuilt =
         RatFunc::new(n.clone(), d.clone()).map_or_else(|| "?".to_string(), |r| r.to_string());
+    let (rebuilt, minor) = rotorproof_field::quote_difference(&rebuilt, minor);
     Err(format!(
-        "the stored polynomials give '{}', not the minor '{}'",
-        crate::strict::clip(&rebuilt),
-        crate::strict::clip(minor)
+        "the stored polynomials give {rebuilt}, not the minor {minor}"
     ))
 }
 

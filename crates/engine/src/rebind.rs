@@ -223,11 +223,15 @@ pub fn bind(a: &Airframe, s: &Summary) -> Result<Vec<String>, String> {
                     .zip(&fam.minors)
                     .position(|(r, m)| !m.equals_ratfunc(r))
                 {
+                    let m = &fam.minors[k];
+                    let stored = RatFunc::new(m.numer.clone(), m.denom.clone())
+                        .map_or_else(|| "?".to_string(), |r| r.to_string());
+                    let (model, stored) =
+                        rotorproof_field::quote_difference(&rebuilt[k].to_string(), &stored);
                     return Err(format!(
-                        "families[{i}] ({}): Δ{} differs from the model's {}",
+                        "families[{i}] ({}): Δ{} differs from the model's {model} (certificate {stored})",
                         fam.label(),
                         k + 1,
-                        clip(&rebuilt[k].to_string())
                     ));
                 }
                 bound += 1;
@@ -248,12 +252,4 @@ pub fn bind(a: &Airframe, s: &Summary) -> Result<Vec<String>, String> {
         ),
     );
     Ok(lines)
-}
-
-fn clip(s: &str) -> String {
-    if s.chars().count() <= 80 {
-        s.to_string()
-    } else {
-        format!("{}…", s.chars().take(80).collect::<String>())
-    }
 }

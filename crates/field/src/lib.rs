@@ -23,7 +23,7 @@ pub mod testing;
 
 pub use interval::Interval;
 pub use q23::Q23;
-pub use quote::{KEY_CHARS, QUOTE_CHARS, quote, shorten, shorten_key};
+pub use quote::{KEY_CHARS, QUOTE_CHARS, quote, quote_difference, shorten, shorten_key};
 pub use rational::{NumberLimits, ParseRationalError, Q};
 
 use std::fmt;

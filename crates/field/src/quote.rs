@@ -43,7 +43,47 @@ fn cut(s: &str, max: usize) -> String {
     head + &tail
 }
 
+/// Two texts that differ, each quoted around their first difference: whole when both
+/// are short, else a window that opens a few characters before the first character
+/// where they differ, so that two long values with a common start still read apart.
+pub fn quote_difference(a: &str, b: &str) -> (String, String) {
+    const WIDTH: usize = QUOTE_CHARS / 2;
+    let (ca, cb): (Vec<char>, Vec<char>) = (a.chars().collect(), b.chars().collect());
+    if ca.len() <= WIDTH && cb.len() <= WIDTH {
+        return (quote(a), quote(b));
+    }
+    let first = ca
+        .iter()
+        .zip(&cb)
+        .position(|(x, y)| x != y)
+        .unwrap_or(ca.len().min(cb.len()));
+    let start = first.saturating_sub(8);
+    let window = |c: &[char]| {
+        let (from, to) = (start.min(c.len()), (start + WIDTH).min(c.len()));
+        let body: String = c[from..to].iter().collect();
+        let open = if from > 0 { "…" } else { "" };
+        let close = if to < c.len() { "…" } else { "" };
+        format!("'{open}{}{close}'", cut(&body, QUOTE_CHARS))
+    };
+    (window(&ca), window(&cb))
+}
+
 /// `'s'` shortened as by [`shorten`]; every error that quotes user input uses this.
 pub fn quote(s: &str) -> String {
     format!("'{}'", shorten(s))
+}
+
+#[cfg(test)]
+mod difference_tests {
+    use super::quote_difference;
+
+    #[test]
+    fn long_texts_with_a_common_start_are_quoted_where_they_differ() {
+        let common = "x".repeat(200);
+        let (a, b) = quote_difference(&format!("{common}+1"), &format!("{common}-1"));
+        assert_ne!(a, b);
+        assert!(a.contains("+1") && b.contains("-1"), "{a} {b}");
+        assert!(a.starts_with("'…") && a.chars().count() < 60, "{a}");
+        assert_eq!(quote_difference("ab", "ac"), ("'ab'".into(), "'ac'".into()));
+    }
 }
