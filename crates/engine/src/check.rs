@@ -326,9 +326,12 @@ fn prove_findings(name: &str, p: &Proved) -> Vec<String> {
 /// else "minor 2 is not proved: …".
 fn unproved(k: usize, o: &MinorOutcome, expected: &str) -> String {
     let want = expected.chars().nth(k - 1).unwrap_or('?');
-    match o {
-        MinorOutcome::Counterexample(c) if c.witness.is_some() => {
-            let (at, sign) = c.witness.as_ref().expect("a witness");
+    let witness = match o {
+        MinorOutcome::Counterexample(c) => c.witness.as_ref(),
+        _ => None,
+    };
+    match witness {
+        Some((at, sign)) => {
             let at: Vec<String> = at.iter().map(|(v, x)| point_text(v, x)).collect();
             format!(
                 "minor {k} is {} at {} where {want} is expected",
@@ -336,7 +339,7 @@ fn unproved(k: usize, o: &MinorOutcome, expected: &str) -> String {
                 at.join(", ")
             )
         }
-        _ => format!("minor {k} is not proved{}", witness_text(o)),
+        None => format!("minor {k} is not proved{}", witness_text(o)),
     }
 }
 
