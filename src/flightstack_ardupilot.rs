@@ -158,9 +158,7 @@ pub fn run_import(args: &ImportArgs, quiet: bool) -> Exit {
         Ok(r) => {
             let exit = emit(&r.model, args.out.as_ref(), args.force, quiet);
             if !quiet && exit == Exit::Ok {
-                for n in &r.notes {
-                    eprintln!("note: {n}");
-                }
+                eprint!("{}", crate::notes_text(&r.notes));
             }
             exit
         }
@@ -177,9 +175,7 @@ pub fn run_export(args: &ExportArgs, quiet: bool) -> Exit {
         Ok(r) => {
             let exit = emit(&r.script, args.out.as_ref(), args.force, quiet);
             if !quiet && exit == Exit::Ok {
-                for n in &r.notes {
-                    eprintln!("note: {n}");
-                }
+                eprint!("{}", crate::notes_text(&r.notes));
             }
             exit
         }

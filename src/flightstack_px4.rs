@@ -31,12 +31,7 @@ pub fn import(args: &ImportPx4Args, quiet: bool) -> Exit {
         Err(e) => return bad(&e),
     };
     if !quiet {
-        let notes: String = report
-            .notes
-            .iter()
-            .map(|n| format!("note: {n}\n"))
-            .collect();
-        print_err(&notes);
+        print_err(&crate::notes_text(&report.notes));
     }
     match &args.out {
         None => print_out(&report.model),

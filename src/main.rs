@@ -78,6 +78,12 @@ fn write_json(value: &rotorproof_engine::VerifyReport) -> Result<(), serde_json:
 }
 
 /// Writes to stderr, one diagnostic per line.
+/// Notes for stderr, one `note: …` each, wrapped at 100 columns.
+pub(crate) fn notes_text(notes: &[String]) -> String {
+    let text: String = notes.iter().map(|n| format!("note: {n}\n")).collect();
+    report::fit(&text)
+}
+
 fn print_err(text: &str) {
     use std::io::Write;
     let _ = std::io::stderr().lock().write_all(text.as_bytes());

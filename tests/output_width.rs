@@ -134,6 +134,41 @@ fn temp(tag: &str) -> PathBuf {
         .join("width_crate")
 }
 
+/// The flight-stack imports' notes on stderr (the model goes to a file: its JSON is data):
+/// a PX4 airframe file and ArduPilot frame classes (the OCTA/X note is the longest).
+#[test]
+fn import_notes_fit_100_columns() {
+    let dir = temp("import");
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let out = dir.join("model.json");
+    let out = out.to_str().expect("utf-8 path");
+    let mut cases = vec![vec!["import", "px4", "models/real/px4/12001_octo_cox"]];
+    for frame in [
+        "QUAD/X",
+        "HEXA/X",
+        "OCTA/X",
+        "OCTAQUAD/X",
+        "Y6/Y6B",
+        "DODECAHEXA/X",
+    ] {
+        cases.push(vec!["import", "ardupilot", frame, "--arm-length", "0.3"]);
+    }
+    let mut wide = Vec::new();
+    for mut case in cases {
+        case.extend(["--out", out, "--force"]);
+        let o = common::rotorproof(&case);
+        assert_eq!(o.status.code(), Some(0), "{case:?}: {}", common::stderr(&o));
+        let err = common::stderr(&o);
+        assert!(err.contains("note: "), "{case:?} printed no notes");
+        wide.extend(
+            err.lines()
+                .filter(|l| l.chars().count() > WIDTH)
+                .map(|l| format!("{case:?}: {l}")),
+        );
+    }
+    assert!(wide.is_empty(), "{}", wide.join("\n"));
+}
+
 #[test]
 fn generate_fits_100_columns() {
     let out = temp("generate");
