@@ -153,13 +153,11 @@ fn every_test_file_of_a_one_binary_crate_is_a_module_of_its_main() {
 
 /// Only src/ spells command-line flags: below it, messages name request fields and the
 /// binary turns them into the flags its clap definition spells. What remains is text
-/// written into files the user keeps (generated crates' constant docs, an imported model's
-/// description, a campaign's replay command), counted per file: the list may only shrink.
+/// written into files the user keeps (an imported model's description, a campaign's replay
+/// command), counted per file: the list may only shrink.
 #[test]
 fn no_flag_is_spelled_below_the_binary_but_in_written_files() {
-    const WRITTEN_TEXT: [(&str, usize); 5] = [
-        ("crates/codegen/src/failure/mod.rs", 1),
-        ("crates/codegen/src/render.rs", 6),
+    const WRITTEN_TEXT: [(&str, usize); 3] = [
         ("crates/engine/src/campaign.rs", 2),
         ("crates/engine/src/import/ardupilot.rs", 1),
         ("crates/engine/src/import/px4.rs", 7),

@@ -419,9 +419,7 @@ pub fn mrac_constants(
         ),
         scalar(
             "SAMPLE_TIME",
-            vec![
-                "Sample time in seconds (generator option `--sample-time`; default 1 kHz).".into(),
-            ],
+            vec!["Sample time in seconds (generator option `sample_time`; default 1 kHz).".into()],
             float(t),
             None,
         ),
@@ -522,7 +520,7 @@ pub(crate) fn basis_constants(basis: &[f64], t: f64, src: &Source<'_>) -> Vec<Co
         ),
         Constant {
             name: "BASIS_FREQ".into(),
-            doc: doc("w_k in rad/s (generator option `--basis`)."),
+            doc: doc("w_k in rad/s (generator option `basis`)."),
             ty: format!("[f64; {nf}]"),
             value: list(&|w| w),
             exact: None,
@@ -858,12 +856,12 @@ pub(crate) fn robust_constants(
         ]
     };
     vec![
-        scalar("DEAD_ZONE", line("d_0 of the dead zone on |epsilon|/m (generator option `--dead-zone`; 0: none)."), float(r.dead_zone), None),
-        scalar("SIGMA", line("sigma_0 of the switching sigma-modification (generator option `--sigma`; 0: none)."), float(r.sigma), None),
+        scalar("DEAD_ZONE", line("d_0 of the dead zone on |epsilon|/m (generator option `dead_zone`; 0: none)."), float(r.dead_zone), None),
+        scalar("SIGMA", line("sigma_0 of the switching sigma-modification (generator option `sigma`; 0: none)."), float(r.sigma), None),
         Constant {
             name: "RADII".into(),
             doc: vec![
-                "Projection radii R of theta_l, Psi (boxes, half-widths) and Theta^T (S-ball): `--radius` times".into(),
+                "Projection radii R of theta_l, Psi (boxes, half-widths) and Theta^T (S-ball): `radius` times".into(),
                 "max(1, largest |entry| of theta_l(0), Psi(0) / ||Theta^T(0)||_S); all 0: no projection; M_0 = R/2.".into(),
                 src.line("Ioannou & Sun, Robust Adaptive Control, 8.5"),
             ],
@@ -888,7 +886,7 @@ pub(crate) fn robust_constants(
 pub(crate) fn gain_constants(src: &Source<'_>, gamma: f64) -> Vec<Constant> {
     let g = |name: &str, what: &str, eq: &str| {
         let doc = vec![
-            format!("{what}: the text leaves it free; generator option `--gamma` (default 1)."),
+            format!("{what}: the text leaves it free; generator option `gamma` (default 1)."),
             src.line(eq),
         ];
         scalar(name, doc, float(gamma), None)

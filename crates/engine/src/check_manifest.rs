@@ -59,6 +59,13 @@ pub(crate) fn read_manifest(path: &Path) -> Result<Vec<Entry>, EngineError> {
     let text = read_text(path, Format::CheckManifest)?;
     let manifest: Manifest =
         toml::from_str(&text).map_err(|e| EngineError::Input(one_line(path, &text, &e)))?;
+    // A manifest that lists nothing would pass every CI run while checking nothing.
+    if manifest.model.is_empty() {
+        return Err(EngineError::Input(format!(
+            "{}: lists no [[model]]",
+            path.display()
+        )));
+    }
     let dir = path.parent().unwrap_or(Path::new(""));
     Ok(manifest.model.into_iter().map(|m| entry(dir, m)).collect())
 }
@@ -215,6 +222,14 @@ mod tests {
         assert_eq!(o.phi_deg, Some((Q::from(-60), true, Q::from(60), true)));
         assert!(e[1].certificate.ends_with("c/q.json"));
         assert_eq!(e[1].options.as_ref().unwrap().theta_deg, None);
+    }
+
+    #[test]
+    fn a_manifest_that_lists_no_model_is_refused() {
+        for text in ["", "# nothing\n"] {
+            let e = read(text).unwrap_err();
+            assert!(e.ends_with("lists no [[model]]"), "{e}");
+        }
     }
 
     #[test]

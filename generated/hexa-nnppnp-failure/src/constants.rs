@@ -33,7 +33,7 @@ pub const Q: usize = 3;
 /// Source: models/flight/hexa-nnppnp-tw25.json (fnv1a64 08326e2d94ad8c1a), condition "hover", derived dimension.
 pub const K: usize = 4;
 
-/// Sample time in seconds (generator option `--sample-time`; default 1 kHz).
+/// Sample time in seconds (generator option `sample_time`; default 1 kHz).
 pub const SAMPLE_TIME: f64 = 0.001;
 
 /// The a of xi_m,ii(s) = (s + a)^k_i (exact, rounded).
@@ -50,7 +50,7 @@ pub const R_SCALE: [f64; 4] = [64.0, 4096.0, 4096.0, 64.0];
 /// Source: models/flight/hexa-nnppnp-tw25.json (fnv1a64 08326e2d94ad8c1a), condition "hover", derived dimension.
 pub const NF: usize = 1;
 
-/// w_k in rad/s (generator option `--basis`).
+/// w_k in rad/s (generator option `basis`).
 /// Source: models/flight/hexa-nnppnp-tw25.json (fnv1a64 08326e2d94ad8c1a), condition "hover", eq. (3.51).
 #[rustfmt::skip]
 pub const BASIS_FREQ: [f64; 1] = [1.0];

@@ -29,7 +29,7 @@ pub const P: usize = 19;
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", derived dimension.
 pub const K: usize = 4;
 
-/// Sample time in seconds (generator option `--sample-time`; default 1 kHz).
+/// Sample time in seconds (generator option `sample_time`; default 1 kHz).
 pub const SAMPLE_TIME: f64 = 0.001;
 
 /// The a of xi_m,ii(s) = (s + a)^k_i (exact, rounded).
@@ -51,7 +51,7 @@ pub const R_SCALE: [f64; 4] = [1.0, 1.0, 1.0, 1.0];
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", derived dimension.
 pub const NF: usize = 0;
 
-/// w_k in rad/s (generator option `--basis`).
+/// w_k in rad/s (generator option `basis`).
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", eq. (3.51).
 #[rustfmt::skip]
 pub const BASIS_FREQ: [f64; 0] = [];
@@ -389,27 +389,27 @@ pub const PSI0: [[f64; 4]; 4] = [
 #[rustfmt::skip]
 pub const DS: [f64; 4] = [1.0, -0.00025510204081632655, 0.00025510204081632655, 0.0045];
 
-/// Scalar gain multiplying D_s in the Theta law: the text leaves it free; generator option `--gamma` (default 1).
+/// Scalar gain multiplying D_s in the Theta law: the text leaves it free; generator option `gamma` (default 1).
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", eq. (7.56).
 pub const GAMMA_THETA: f64 = 1.0;
 
-/// Gamma_theta_i = GAMMA_L I, gain of the theta_i laws: the text leaves it free; generator option `--gamma` (default 1).
+/// Gamma_theta_i = GAMMA_L I, gain of the theta_i laws: the text leaves it free; generator option `gamma` (default 1).
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", eq. (7.55).
 pub const GAMMA_L: f64 = 1.0;
 
-/// Gamma = GAMMA_PSI I, gain of the Psi law: the text leaves it free; generator option `--gamma` (default 1).
+/// Gamma = GAMMA_PSI I, gain of the Psi law: the text leaves it free; generator option `gamma` (default 1).
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", eq. (7.57).
 pub const GAMMA_PSI: f64 = 1.0;
 
-/// d_0 of the dead zone on |epsilon|/m (generator option `--dead-zone`; 0: none).
+/// d_0 of the dead zone on |epsilon|/m (generator option `dead_zone`; 0: none).
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", Ioannou & Sun, Robust Adaptive Control, 8.5.
 pub const DEAD_ZONE: f64 = 0.001;
 
-/// sigma_0 of the switching sigma-modification (generator option `--sigma`; 0: none).
+/// sigma_0 of the switching sigma-modification (generator option `sigma`; 0: none).
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", Ioannou & Sun, Robust Adaptive Control, 8.5.
 pub const SIGMA: f64 = 0.1;
 
-/// Projection radii R of theta_l, Psi (boxes, half-widths) and Theta^T (S-ball): `--radius` times
+/// Projection radii R of theta_l, Psi (boxes, half-widths) and Theta^T (S-ball): `radius` times
 /// max(1, largest |entry| of theta_l(0), Psi(0) / ||Theta^T(0)||_S); all 0: no projection; M_0 = R/2.
 /// Source: models/quad-x.json (fnv1a64 3a57d371e129428f), condition "hover", Ioannou & Sun, Robust Adaptive Control, 8.5.
 #[rustfmt::skip]

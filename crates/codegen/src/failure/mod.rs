@@ -124,9 +124,7 @@ pub fn failure_constants(
         ),
         scalar(
             "SAMPLE_TIME",
-            vec![
-                "Sample time in seconds (generator option `--sample-time`; default 1 kHz).".into(),
-            ],
+            vec!["Sample time in seconds (generator option `sample_time`; default 1 kHz).".into()],
             float(t),
             None,
         ),
