@@ -31,6 +31,7 @@ mod report_browser;
 mod reversible;
 mod search_cli;
 mod shipped_models;
+mod structure;
 mod simulate_cli;
 mod thrust_limit;
 mod tidy;
