@@ -191,3 +191,128 @@ fn no_flag_is_spelled_below_the_binary_but_in_written_files() {
         .collect();
     assert_eq!(found, allowed, "flags spelled below src/ (file, count)");
 }
+
+/// The crates in the order of ARCHITECTURE.md's crate table (its first column).
+fn architecture_table() -> Vec<String> {
+    let doc = std::fs::read_to_string(root().join("ARCHITECTURE.md")).expect("ARCHITECTURE.md");
+    let table = doc
+        .split_once("## Crates")
+        .map_or("", |(_, s)| s.split("\n## ").next().unwrap_or(""));
+    table
+        .lines()
+        .filter_map(|l| l.strip_prefix("| `"))
+        .filter_map(|l| l.split_once('`').map(|(name, _)| name.to_string()))
+        .filter(|name| !name.contains('/'))
+        .collect()
+}
+
+/// A crate's normal (not dev) dependencies among the workspace's crates.
+fn workspace_dependencies(dir: &Path) -> Vec<String> {
+    let text = std::fs::read_to_string(dir.join("Cargo.toml")).expect("Cargo.toml");
+    let manifest: toml::Table = toml::from_str(&text).expect("a valid Cargo.toml");
+    manifest
+        .get("dependencies")
+        .and_then(toml::Value::as_table)
+        .map(|deps| {
+            deps.keys()
+                .filter_map(|k| k.strip_prefix("rotorproof-"))
+                .map(str::to_string)
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
+/// ARCHITECTURE.md's crate table is the layering: every crate has a row, and each
+/// depends only on crates of earlier rows ("no crate depends on a crate above it").
+#[test]
+fn every_crate_depends_only_on_crates_listed_before_it_in_architecture_md() {
+    let table = architecture_table();
+    let mut crates: Vec<String> = library_crates()
+        .into_iter()
+        .chain([root().join("crates/engine")])
+        .map(|d| d.file_name().unwrap().to_string_lossy().into_owned())
+        .collect();
+    crates.sort();
+    let mut listed = table.clone();
+    listed.sort();
+    assert_eq!(listed, crates, "ARCHITECTURE.md's crate table against crates/");
+    let mut wrong = Vec::new();
+    for (i, name) in table.iter().enumerate() {
+        for dep in workspace_dependencies(&root().join("crates").join(name)) {
+            if !table[..i].contains(&dep) {
+                wrong.push(format!("{name} depends on {dep}, listed after it"));
+            }
+        }
+    }
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+}
+
+/// No JSON object is assembled by hand: documents are serde-derived types.
+#[test]
+fn no_json_is_assembled_by_hand_outside_tests() {
+    let mut found = Vec::new();
+    for dir in library_crates()
+        .into_iter()
+        .chain([root().join("crates/engine"), root().to_path_buf()])
+    {
+        let mut files = Vec::new();
+        rust_files(&dir.join("src"), &mut files);
+        for f in files {
+            let text = std::fs::read_to_string(&f).expect("utf-8 source");
+            let code = text.split("#[cfg(test)]").next().unwrap_or("");
+            for (n, line) in code_lines(code) {
+                if line.contains("json!(") {
+                    found.push(format!("{}:{n}", f.display()));
+                }
+            }
+        }
+    }
+    assert!(found.is_empty(), "json! outside tests: {}", found.join(", "));
+}
+
+/// No `unsafe` in the workspace's own sources: the lint denies it and nothing allows it
+/// (the counting allocator of a bench is outside `src/`).
+#[test]
+fn no_unsafe_code_in_any_source_of_the_workspace() {
+    let mut found = Vec::new();
+    for dir in library_crates()
+        .into_iter()
+        .chain([root().join("crates/engine"), root().to_path_buf()])
+    {
+        let mut files = Vec::new();
+        rust_files(&dir.join("src"), &mut files);
+        for f in files {
+            let text = std::fs::read_to_string(&f).expect("utf-8 source");
+            for (n, line) in code_lines(&text) {
+                let code = without_strings(line);
+                if code.contains("unsafe ") || code.contains("allow(unsafe_code)") {
+                    found.push(format!("{}:{n}", f.display()));
+                }
+            }
+        }
+    }
+    assert!(found.is_empty(), "unsafe in: {}", found.join(", "));
+}
+
+/// A line of code with its string literals' contents and its comment removed.
+fn without_strings(line: &str) -> String {
+    let mut out = String::new();
+    let (mut in_str, mut escaped) = (false, false);
+    let mut chars = line.chars().peekable();
+    while let Some(c) = chars.next() {
+        match (in_str, c) {
+            (true, '\\') if !escaped => escaped = true,
+            (true, '"') if !escaped => in_str = false,
+            (true, _) => escaped = false,
+            (false, '"') => in_str = true,
+            (false, '/') if chars.peek() == Some(&'/') => break,
+            (false, _) => out.push(c),
+        }
+    }
+    out
+}
+
+#[test]
+fn code_without_strings_keeps_code_and_drops_literals() {
+    assert_eq!(without_strings(r#"let a = "unsafe \" {"; b // unsafe"#), "let a = ; b ");
+}
