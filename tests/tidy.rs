@@ -316,3 +316,34 @@ fn without_strings(line: &str) -> String {
 fn code_without_strings_keeps_code_and_drops_literals() {
     assert_eq!(without_strings(r#"let a = "unsafe \" {"; b // unsafe"#), "let a = ; b ");
 }
+
+/// A crate whose library is built without its unit-test harness (`test = false`)
+/// has no unit tests that would then never run.
+#[test]
+fn no_unit_test_hides_in_a_library_built_without_its_test_harness() {
+    let mut hidden = Vec::new();
+    let mut without = 0;
+    for dir in library_crates() {
+        let text = std::fs::read_to_string(dir.join("Cargo.toml")).expect("Cargo.toml");
+        let manifest: toml::Table = toml::from_str(&text).expect("a valid Cargo.toml");
+        let harness = manifest
+            .get("lib")
+            .and_then(|l| l.get("test"))
+            .and_then(toml::Value::as_bool)
+            .unwrap_or(true);
+        if harness {
+            continue;
+        }
+        without += 1;
+        let mut files = Vec::new();
+        rust_files(&dir.join("src"), &mut files);
+        for f in files {
+            let text = std::fs::read_to_string(&f).expect("utf-8 source");
+            if text.contains("#[test]") || text.contains("proptest!") || text.contains("#[cfg(test)]") {
+                hidden.push(f.display().to_string());
+            }
+        }
+    }
+    assert!(without >= 1, "no library without its harness: the check checks nothing");
+    assert!(hidden.is_empty(), "unit tests in a `test = false` library: {hidden:?}");
+}
