@@ -5,6 +5,7 @@
 //! [`Outcome`] to the exit code. It writes the DOT file and the plot; the
 //! engine writes the other outputs.
 
+mod audit;
 mod campaign;
 mod check;
 mod cli;
@@ -224,7 +225,7 @@ fn run(cmd: cli::Command) -> Exit {
         cli::Command::ExportPx4(model) => flightstack_px4::export(&model),
         cli::Command::Audit => match engine::audit(&bar) {
             Ok(r) => {
-                print_out(&report::audit_text(&r.findings));
+                print_out(&audit::audit_text(&r));
                 r.outcome.into()
             }
             Err(e) => bad(&e),

@@ -3,62 +3,64 @@
 
 use crate::report::fit;
 use rotorproof_engine::{
-    CertVerdict, CheckCertReport, ClimbNote, FamilyResult, ProveReport, Written, point_text,
-};
-use rotorproof_families::interval_text as range_text;
-use rotorproof_field::Q;
-use rotorproof_proof::{
-    Counterexample, MinorOutcome, RootInterval, SignOutcome, degrees_of_half_tan,
+    CertVerdict, CheckCertReport, ClimbNote, CoordDoc, CounterexampleDoc, FamilyResult,
+    IntervalDoc, OutcomeDoc, ProveReport, RootDoc, ValueDoc, Written,
 };
 
-fn deg(x: &Q) -> String {
-    format!("{:.4}°", degrees_of_half_tan(x))
+/// "x (53.1301°)" for a half-angle tangent, "x" otherwise.
+fn value_text(v: &ValueDoc) -> String {
+    match v.degrees {
+        Some(d) => format!("{} ({d:.4}°)", v.exact),
+        None => v.exact.clone(),
+    }
+}
+
+fn deg(v: &ValueDoc) -> String {
+    format!("{:.4}°", v.degrees.unwrap_or_default())
 }
 
 /// A sign-change location in `var`; half-angle tangents also in degrees.
-fn root_text(var: &str, r: &RootInterval) -> String {
-    let angle = var.is_empty() || var.starts_with("t_");
+fn root_text(var: &str, r: &RootDoc) -> String {
     match r {
-        RootInterval::Exact(x) if angle => format!("t = {x} ({})", deg(x)),
-        RootInterval::Open { lo, hi } if angle => {
-            format!("t ∈ ({lo}, {hi}) ({} … {})", deg(lo), deg(hi))
+        RootDoc::Exact { at } if at.degrees.is_some() => format!("t = {}", value_text(at)),
+        RootDoc::Open { lo, hi } if lo.degrees.is_some() => {
+            format!("t ∈ ({}, {}) ({} … {})", lo.exact, hi.exact, deg(lo), deg(hi))
         }
-        RootInterval::Exact(x) => format!("{var} = {x}"),
-        RootInterval::Open { lo, hi } => format!(
-            "{var} ∈ ({lo}, {hi}) ({:.6} … {:.6})",
-            rotorproof_field::OrderedField::to_f64(lo),
-            rotorproof_field::OrderedField::to_f64(hi)
+        RootDoc::Exact { at } => format!("{var} = {}", at.exact),
+        RootDoc::Open { lo, hi } => format!(
+            "{var} ∈ ({}, {}) ({:.6} … {:.6})",
+            lo.exact, hi.exact, lo.value, hi.value
         ),
     }
 }
 
 /// The lines describing a minor that was not proved.
-fn failure_text(k: usize, minor: &str, o: &MinorOutcome) -> String {
+fn failure_text(k: usize, minor: &str, o: &OutcomeDoc) -> String {
     let mut s = format!("  Δ{k} = {minor}: NOT proved\n");
     match o {
-        MinorOutcome::Undecided { subdivisions } => {
+        OutcomeDoc::Undecided { subdivisions } => {
             s += &format!("    undecided after {subdivisions} subdivisions\n")
         }
-        MinorOutcome::Counterexample(c) => s += &counterexample_text(c, "    "),
-        MinorOutcome::Proved { .. } => {}
+        OutcomeDoc::Counterexample(c) => s += &counterexample_text(c, "    "),
+        OutcomeDoc::Proved { .. } => {}
     }
     s
 }
 
-fn counterexample_text(c: &Counterexample, indent: &str) -> String {
-    let at = |p: &[(String, Q)]| {
+fn counterexample_text(c: &CounterexampleDoc, indent: &str) -> String {
+    let at = |p: &[CoordDoc]| {
         p.iter()
-            .map(|(v, x)| point_text(v, x))
+            .map(|c| format!("{} = {}", c.var, value_text(&c.value)))
             .collect::<Vec<_>>()
             .join(", ")
     };
     let mut s = format!(
         "{indent}sign {} at {}\n",
-        c.reference_sign.symbol(),
+        c.reference_sign,
         at(&c.reference)
     );
     match &c.witness {
-        Some((p, sign)) => s += &format!("{indent}witness: sign {} at {}\n", sign.symbol(), at(p)),
+        Some(w) => s += &format!("{indent}witness: sign {} at {}\n", w.sign, at(&w.point)),
         None => {
             s += &format!(
                 "{indent}no rational point with another sign: it vanishes or is undefined at the points below\n"
@@ -74,7 +76,7 @@ fn counterexample_text(c: &Counterexample, indent: &str) -> String {
     for r in &c.sign_changes {
         s += &format!("{indent}sign change at {}{along}\n", root_text(&c.var, r));
     }
-    for r in c.zeros.iter().filter(|r| !c.sign_changes.contains(r)) {
+    for r in &c.zeros {
         s += &format!(
             "{indent}zero or pole (no sign change) at {}\n",
             root_text(&c.var, r)
@@ -84,25 +86,35 @@ fn counterexample_text(c: &Counterexample, indent: &str) -> String {
 }
 
 /// A failure minor not proved on the radical box, decided at √2, √3 exactly.
-fn exact_text(r: &FamilyResult, k: usize) -> String {
-    match r.exact.get(k).and_then(Option::as_ref) {
-        Some(SignOutcome::Counterexample(c)) => {
+fn exact_text(exact: Option<&OutcomeDoc>) -> String {
+    match exact {
+        Some(OutcomeDoc::Counterexample(c)) => {
             "    at r2 = √2, r3 = √3 exactly (a counterexample of the true minor):\n".to_string()
                 + &counterexample_text(c, "      ")
         }
-        Some(SignOutcome::Proved { sign, .. }) => {
+        Some(OutcomeDoc::Proved { sign }) => {
             format!(
-                "    at r2 = √2, r3 = √3 exactly the sign is {} throughout (not certified: the enclosure is too wide)\n",
-                sign.symbol()
+                "    at r2 = √2, r3 = √3 exactly the sign is {sign} throughout (not certified: the enclosure is too wide)\n"
             )
         }
         _ => String::new(),
     }
 }
 
-/// The families' interval text ("(0, +inf)"), with ∞ for a reader.
-fn interval_text(iv: &rotorproof_proof::Interval) -> String {
-    range_text(iv).replace("-inf", "-∞").replace("+inf", "∞")
+/// "(0, +inf)", an infinite end spelt `neg_inf` or `pos_inf`.
+fn interval_text(iv: &IntervalDoc, neg_inf: &str, pos_inf: &str) -> String {
+    let lo = iv.lo.as_ref().map_or(format!("({neg_inf}"), |b| {
+        format!("{}{}", if b.open { "(" } else { "[" }, b.exact)
+    });
+    let hi = iv.hi.as_ref().map_or(format!("{pos_inf})"), |b| {
+        format!("{}{}", b.exact, if b.open { ")" } else { "]" })
+    });
+    format!("{lo}, {hi}")
+}
+
+/// The box's interval text, with ∞ for a reader.
+fn box_interval_text(iv: &IntervalDoc) -> String {
+    interval_text(iv, "-∞", "∞")
 }
 
 fn failed_text(r: &[usize]) -> String {
@@ -116,23 +128,23 @@ fn failed_text(r: &[usize]) -> String {
     }
 }
 
-fn family_text(res: &FamilyResult, expected: &str) -> String {
-    let (f, p) = (&res.family, &res.proof);
-    let (lo, lo_open, hi, hi_open) = &f.degrees;
+fn family_text(f: &FamilyResult, expected: &str) -> String {
+    let d = &f.degrees;
     let (l, r) = (
-        if *lo_open { "(" } else { "[" },
-        if *hi_open { ")" } else { "]" },
+        if d.lo_open { "(" } else { "[" },
+        if d.hi_open { ")" } else { "]" },
     );
+    let (lo, hi) = (&d.lo, &d.hi);
     let box_text: Vec<String> = f
         .vars
         .iter()
-        .map(|v| format!("{} ∈ {}", v.name, interval_text(&v.interval)))
+        .map(|v| format!("{} ∈ {}", v.name, box_interval_text(&v.interval)))
         .collect();
     let head = match &f.failed {
         Some(r) => format!("{} {}", f.name, failed_text(r)),
         None => f.name.clone(),
     };
-    let range = if lo == hi && !lo_open && !hi_open {
+    let range = if d.point {
         format!("{} = {lo}°", f.angle)
     } else {
         format!("{} ∈ {l}{lo}°, {hi}°{r}", f.angle)
@@ -144,15 +156,15 @@ fn family_text(res: &FamilyResult, expected: &str) -> String {
     } else {
         format!("{head}: {range}\n") + &items(&box_text, "  ")
     };
-    match p.pattern() {
+    match &f.pattern {
         Some(pat) if pat == expected => s += &format!("  pattern {pat} PROVED\n"),
         Some(pat) => s += &format!("  pattern {pat} proved, but {expected} was expected\n"),
         None => {
-            for (k, (m, o)) in p.minors.iter().zip(&p.outcomes).enumerate() {
-                if !matches!(o, MinorOutcome::Proved { .. }) {
-                    s += &failure_text(k + 1, &m.to_string(), o);
+            for (k, m) in f.minors.iter().enumerate() {
+                if !matches!(m.outcome, OutcomeDoc::Proved { .. }) {
+                    s += &failure_text(k + 1, &m.minor, &m.outcome);
                     if !f.radicals.is_empty() {
-                        s += &exact_text(res, k);
+                        s += &exact_text(m.exact.as_ref());
                     }
                 }
             }
@@ -167,21 +179,21 @@ fn family_text(res: &FamilyResult, expected: &str) -> String {
 
 /// The climb family's trim thrust and the rates it excludes.
 fn climb_text(c: &ClimbNote) -> String {
-    let r = &c.range;
-    let (alpha, beta) = &r.thrust;
-    let limit = r
+    let (alpha, beta) = (&c.thrust_slope, &c.thrust_offset);
+    let limit = c
         .thrust_limit
         .as_ref()
         .map_or(String::new(), |u| format!(", n·f_max = {u} N"));
     let mut text = format!("vertical_climb: trim thrust F_z = {alpha}·zdot + {beta} N{limit}\n");
-    for (iv, why) in &r.excluded {
+    for e in &c.excluded {
         text += &format!(
-            "  zdot ∈ {} excluded: {why} (no physical trim)\n",
-            range_text(iv)
+            "  zdot ∈ {} excluded: {} (no physical trim)\n",
+            interval_text(&e.interval, "-inf", "+inf"),
+            e.why
         );
     }
     if !c.feasible {
-        let (lo, hi) = &c.requested;
+        let [lo, hi] = &c.requested;
         text += &format!("  no feasible climb rate in [{lo}, {hi}] m/s: NOT proved\n");
     }
     text
@@ -197,7 +209,7 @@ pub fn prove_text(r: &ProveReport) -> String {
         .unwrap_or_default();
     text += &format!("prove {}: expected pattern {}\n", r.model, r.expected);
     for f in &r.families {
-        if f.family.name == "vertical_climb" {
+        if f.name == "vertical_climb" {
             text += &std::mem::take(&mut notes);
         }
         text += &family_text(f, &r.expected);
@@ -215,7 +227,7 @@ pub fn prove_text(r: &ProveReport) -> String {
         "time: {:.1} ms, {} families, {} minors\n",
         r.elapsed_ms,
         r.families.len(),
-        r.minors()
+        r.families.iter().map(|f| f.minors.len()).sum::<usize>()
     );
     fit(&text)
 }
@@ -257,24 +269,25 @@ pub fn check_cert_text(r: &CheckCertReport) -> (String, String) {
             String::new(),
             format!("{shown}: INVALID for model {model}: {reason}\n"),
         ),
-        CertVerdict::Valid { families, bound } => {
+        CertVerdict::Valid {
+            families,
+            verified,
+            not_verified,
+            bound,
+            not_claimed,
+        } => {
             let mut text = format!("{shown}: valid ({} families)\n", families.len());
             text += &items(families, "    ");
-            text += &format!("  verified: {}\n", rotorproof_certcheck::VERIFIED);
-            match bound {
-                None => {
-                    text += &format!(
-                        "  not verified: {} with `check-cert CERT.json --model MODEL.json`\n",
-                        rotorproof_certcheck::NOT_VERIFIED
-                    )
-                }
-                Some(lines) => {
-                    for l in lines {
-                        text += &format!("  {l}\n");
-                    }
-                }
+            text += &format!("  verified: {verified}\n");
+            if let Some(given) = not_verified {
+                text += &format!(
+                    "  not verified: {given} with `check-cert CERT.json --model MODEL.json`\n"
+                );
             }
-            text += &format!("  not claimed: {}\n", rotorproof_certcheck::NOT_CLAIMED);
+            for l in bound.iter().flatten() {
+                text += &format!("  {l}\n");
+            }
+            text += &format!("  not claimed: {not_claimed}\n");
             (fit(&text), String::new())
         }
     }

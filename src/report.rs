@@ -683,41 +683,6 @@ fn kp_block(s: &mut String, c: &ConditionReport, exact: bool) {
     }
 }
 
-fn verdict_word(v: rotorproof_audit::Verdict) -> &'static str {
-    match v {
-        rotorproof_audit::Verdict::Agrees => "agrees ",
-        rotorproof_audit::Verdict::Differs => "DIFFERS",
-        rotorproof_audit::Verdict::NotCheckable => "NOT YET",
-    }
-}
-
-/// The seed audit, one block per claim.
-pub fn audit_text(findings: &[rotorproof_audit::Finding]) -> String {
-    let mut s = String::new();
-    let count = |v| findings.iter().filter(|f| f.verdict == v).count();
-    let (differ, open) = (
-        count(rotorproof_audit::Verdict::Differs),
-        count(rotorproof_audit::Verdict::NotCheckable),
-    );
-    let _ = writeln!(
-        s,
-        "seed audit: {} claims, {differ} differ from the derivation, {open} not checkable yet\n",
-        findings.len()
-    );
-    for f in findings {
-        wrap_into(
-            &mut s,
-            &format!("{} {} — {}", verdict_word(f.verdict), f.equation, f.what),
-            "",
-            "          ",
-        );
-        for d in &f.details {
-            wrap_into(&mut s, d, "        ", "            ");
-        }
-    }
-    s
-}
-
 /// Every line of `text` broken at spaces into lines of at most 100 columns;
 /// a continuation line is indented four columns past its line's indent.
 pub fn fit(text: &str) -> String {

@@ -1,19 +1,16 @@
 //! `audit`: the seed audit of the dissertation's transcribed claims.
 
 use crate::{EngineError, Outcome, Progress};
-use rotorproof_audit::{Finding, Verdict};
+use rotorproof_audit::Verdict;
 use serde::Serialize;
 
 /// Every claim of `models/dissertation/claims.json` against the derivation.
 #[derive(Debug, Serialize, schemars::JsonSchema)]
 pub struct AuditReport {
-    /// Always `Ok`: a claim that differs is a finding, not a failure.
+    /// Always `Ok`: a claim that differs is a finding, not a failure (the exit code only).
     #[serde(skip)]
     pub outcome: Outcome,
     /// The findings, in the order of the claims file.
-    #[serde(skip)]
-    pub findings: Vec<Finding>,
-    /// The same, as data.
     pub claims: Vec<AuditClaim>,
 }
 
@@ -22,9 +19,18 @@ pub struct AuditReport {
 pub struct AuditClaim {
     pub equation: String,
     pub what: String,
-    /// `agrees`, `differs` or `not_checkable`.
-    pub verdict: &'static str,
+    pub verdict: AuditVerdict,
     pub details: Vec<String>,
+}
+
+/// Whether a transcribed claim agrees with the derivation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, schemars::JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum AuditVerdict {
+    Agrees,
+    Differs,
+    /// Not checkable yet.
+    NotCheckable,
 }
 
 /// Runs the seed audit.
@@ -33,21 +39,20 @@ pub fn audit(progress: &dyn Progress) -> Result<AuditReport, EngineError> {
     let findings = rotorproof_audit::audit().map_err(EngineError::Input)?;
     progress.finish();
     let claims = findings
-        .iter()
+        .into_iter()
         .map(|f| AuditClaim {
-            equation: f.equation.clone(),
-            what: f.what.clone(),
+            equation: f.equation,
+            what: f.what,
             verdict: match f.verdict {
-                Verdict::Agrees => "agrees",
-                Verdict::Differs => "differs",
-                Verdict::NotCheckable => "not_checkable",
+                Verdict::Agrees => AuditVerdict::Agrees,
+                Verdict::Differs => AuditVerdict::Differs,
+                Verdict::NotCheckable => AuditVerdict::NotCheckable,
             },
-            details: f.details.clone(),
+            details: f.details,
         })
         .collect();
     Ok(AuditReport {
         outcome: Outcome::Ok,
-        findings,
         claims,
     })
 }

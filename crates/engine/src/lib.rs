@@ -64,6 +64,7 @@ mod lock_in_place;
 mod policy;
 mod progress;
 mod prove;
+mod prove_doc;
 mod rebind;
 mod report;
 mod schema;
@@ -75,7 +76,7 @@ mod verdict;
 mod verify;
 mod yaw_free;
 
-pub use audit::{AuditClaim, AuditReport, audit};
+pub use audit::{AuditClaim, AuditReport, AuditVerdict, audit};
 pub use c_header::crate_files;
 pub use campaign::{
     CampaignReport, CampaignRequest, CampaignRun, CampaignSettings, DEFAULT_DETECTION_DELAY,
@@ -104,8 +105,12 @@ pub use policy::{
 };
 pub use progress::{NoProgress, Progress};
 pub use prove::{
-    CertVerdict, CheckCertReport, CheckCertRequest, ClimbNote, DegRange, FamilyResult, ProveReport,
-    ProveRequest, Written, check_cert, point_text, prove,
+    CertVerdict, CheckCertReport, CheckCertRequest, DegRange, ProveReport, ProveRequest, Written,
+    check_cert, point_text, prove,
+};
+pub use prove_doc::{
+    BoundDoc, ClimbNote, CoordDoc, CounterexampleDoc, DegreesDoc, ExcludedDoc, FamilyResult,
+    IntervalDoc, MinorDoc, OutcomeDoc, RootDoc, ValueDoc, VarDoc, WitnessDoc,
 };
 pub use report::{PAGE_FILE, POLICIES_FILE, ReportReport, ReportRequest, VERIFY_FILE, report};
 pub use rotorproof_failures::Policy;

@@ -19,6 +19,7 @@ use rotorproof_field::Q;
 use rotorproof_proof::{
     Interval, Limits, MinorOutcome, PatternProof, SignOutcome, degrees_of_half_tan, prove_pattern,
 };
+use crate::prove_doc::{ClimbNote, FamilyResult, climb_note, family_result};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -70,32 +71,20 @@ impl ProveRequest {
     }
 }
 
-/// One family and its proof.
-#[derive(Debug, Serialize, schemars::JsonSchema)]
-pub struct FamilyResult {
-    #[serde(skip)]
-    pub family: Family,
-    #[serde(skip)]
-    pub proof: PatternProof,
-    /// For a family with radicals (r2, r3), each minor not proved on the
-    /// enclosure decided at √2, √3 exactly (index = minor − 1; `None` where
-    /// proved or not decidable).
-    #[serde(skip)]
-    pub exact: Vec<Option<SignOutcome>>,
+/// A family proved, with the exact decisions of its radical minors (index = minor − 1).
+pub(crate) struct ProvedFamily {
     pub name: String,
-    /// The failed rotors of a failure family (from 1).
     pub failed: Option<Vec<usize>>,
-    /// The proved pattern ("+---"), or null when a minor is not proved.
     pub pattern: Option<String>,
+    pub family: Family,
+    pub proof: PatternProof,
+    pub exact: Vec<Option<SignOutcome>>,
 }
 
-/// The climb family's trim thrust and the rates excluded from it.
-#[derive(Debug, Serialize, schemars::JsonSchema)]
-pub struct ClimbNote {
-    #[serde(skip)]
+/// The climb family's range over the requested rates.
+pub(crate) struct Climb {
     pub range: ClimbRange,
     /// The requested [LO, HI] m/s.
-    #[serde(skip)]
     pub requested: (Q, Q),
     /// Whether some rate is feasible (else the family is not proved).
     pub feasible: bool,
@@ -116,7 +105,7 @@ pub enum Written {
 /// The outcome of `prove`.
 #[derive(Debug, Serialize, schemars::JsonSchema)]
 pub struct ProveReport {
-    /// `Ok` when every family proves the expected pattern.
+    /// `Ok` when every family proves the expected pattern (the exit code only).
     #[serde(skip)]
     pub outcome: Outcome,
     pub model: String,
@@ -133,13 +122,6 @@ pub struct ProveReport {
     pub elapsed_ms: f64,
 }
 
-impl ProveReport {
-    /// The number of minors over all families.
-    pub fn minors(&self) -> usize {
-        self.families.iter().map(|f| f.family.minors.len()).sum()
-    }
-}
-
 fn degrees(r: &DegreeRange) -> DegRange {
     (r.lo.clone(), r.lo_open, r.hi.clone(), r.hi_open)
 }
@@ -150,13 +132,13 @@ fn closed(lo: i64, hi: i64) -> DegRange {
 
 /// The climb family over the feasible part of `[lo, hi]` (`None` when no
 /// rate is feasible: nothing to prove).
-fn climb_family(a: &Airframe, (lo, hi): &(Q, Q)) -> Result<(Option<Family>, ClimbNote), String> {
+fn climb_family(a: &Airframe, (lo, hi): &(Q, Q)) -> Result<(Option<Family>, Climb), String> {
     let r = climb_range(a, &Interval::closed(lo.clone(), hi.clone())).map_err(|e| e.to_string())?;
     let family = match &r.feasible {
         None => None,
         Some(feasible) => Some(vertical_climb(a, feasible.clone()).map_err(|e| e.to_string())?),
     };
-    let note = ClimbNote {
+    let note = Climb {
         feasible: family.is_some(),
         range: r,
         requested: (lo.clone(), hi.clone()),
@@ -170,7 +152,7 @@ fn families(
     req: &ProveRequest,
     a: &Airframe,
     progress: &dyn Progress,
-) -> Result<(Vec<Family>, Option<ClimbNote>), String> {
+) -> Result<(Vec<Family>, Option<Climb>), String> {
     let pe = a.envelope.proof.clone().unwrap_or_default();
     let req_theta = req.theta_deg.clone().map(|(lo, hi)| (lo, false, hi, false));
     let psi = pe.hover_psi_deg.as_ref().map_or_else(open_quarter, degrees);
@@ -250,9 +232,16 @@ pub fn prove(req: &ProveRequest, progress: &dyn Progress) -> Result<ProveReport,
         outcome: Outcome::of(proved.ok && hover_failure.is_none()),
         model: a.name.clone(),
         hover_failure,
+        families: proved
+            .families
+            .iter()
+            .map(|r| family_result(&r.family, &r.proof, &r.exact))
+            .collect(),
+        climb: proved
+            .climb
+            .as_ref()
+            .map(|c| climb_note(&c.range, &c.requested, c.feasible)),
         expected: proved.expected,
-        families: proved.families,
-        climb: proved.climb,
         certificate,
         elapsed_ms: start.elapsed().as_secs_f64() * 1e3,
     })
@@ -272,8 +261,8 @@ fn hover_failure(a: &Airframe) -> Result<Option<String>, EngineError> {
 pub(crate) struct Proved {
     /// The model's `envelope.expect.kp_minor_signs`, else "+---".
     pub expected: String,
-    pub families: Vec<FamilyResult>,
-    pub climb: Option<ClimbNote>,
+    pub families: Vec<ProvedFamily>,
+    pub climb: Option<Climb>,
     /// Every family proves the expected pattern (and a requested climb is feasible).
     pub ok: bool,
 }
@@ -311,7 +300,7 @@ pub(crate) fn prove_airframe(
             Vec::new()
         };
         progress.advance(1);
-        results.push(FamilyResult {
+        results.push(ProvedFamily {
             name: f.name.clone(),
             failed: f.failed.clone(),
             pattern,
@@ -443,9 +432,15 @@ pub enum CertVerdict {
     Valid {
         /// "hover +---", … one per family.
         families: Vec<String>,
+        /// What a valid certificate establishes.
+        verified: String,
+        /// Without a model: what is taken as given (null with one).
+        not_verified: Option<String>,
         /// With a model: what was bound to it (the first line) and the
         /// families not rebound, with why.
         bound: Option<Vec<String>>,
+        /// What the certificate does not claim.
+        not_claimed: String,
     },
     /// A proof or claim does not check.
     Invalid { reason: String },
@@ -499,15 +494,9 @@ pub fn check_cert(
                 .map(|f| format!("{} {}", f.label(), f.pattern))
                 .collect();
             match &airframe {
-                None => CertVerdict::Valid {
-                    families,
-                    bound: None,
-                },
+                None => valid(families, None),
                 Some(a) => match crate::rebind::bind(a, &s) {
-                    Ok(lines) => CertVerdict::Valid {
-                        families,
-                        bound: Some(lines),
-                    },
+                    Ok(lines) => valid(families, Some(lines)),
                     Err(reason) => CertVerdict::InvalidForModel {
                         model: a.name.clone(),
                         reason,
@@ -522,4 +511,17 @@ pub fn check_cert(
         certificate,
         verdict,
     })
+}
+
+/// A valid verdict, with what it establishes (bound to a model when `bound`).
+fn valid(families: Vec<String>, bound: Option<Vec<String>>) -> CertVerdict {
+    CertVerdict::Valid {
+        families,
+        verified: rotorproof_certcheck::VERIFIED.into(),
+        not_verified: bound
+            .is_none()
+            .then(|| rotorproof_certcheck::NOT_VERIFIED.into()),
+        bound,
+        not_claimed: rotorproof_certcheck::NOT_CLAIMED.into(),
+    }
 }
