@@ -8,10 +8,13 @@ use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 use clap::error::{ContextKind, ContextValue, ErrorKind};
 use clap::{Args, CommandFactory, Parser, Subcommand, ValueEnum};
 use clap_complete::Shell;
-use rotorproof_codegen::{SCHEMES, Scheme};
+use rotorproof_engine::PolicyRequest;
 use rotorproof_engine::import::{IMPORT_ENVELOPES, ImportEnvelope};
-use rotorproof_engine::{POLICIES, Policy, PolicyRequest, default_reverse_fraction};
-use rotorproof_field::{NumberLimits, OrderedField, Q, quote};
+use rotorproof_engine::values::{
+    Law, Q, SCHEMES, Scheme, deg_range, gain, pair, pole, policy, positive_real, quote, theta,
+    unit_fraction,
+};
+pub(crate) use rotorproof_engine::values::{exact, positive_exact};
 use std::ffi::OsString;
 use std::fmt;
 use std::path::PathBuf;
@@ -794,66 +797,6 @@ pub(crate) fn path(s: &str) -> Result<PathBuf, String> {
     Ok(PathBuf::from(s))
 }
 
-/// A number's exact value, its text within [`NumberLimits::INPUT`].
-pub(crate) fn exact(s: &str) -> Result<Q, String> {
-    Q::parse_within(s, &NumberLimits::INPUT).map_err(|e| e.to_string())
-}
-
-/// A number as a double (exact text first, so "1e400" is refused, not infinite).
-fn real(s: &str) -> Result<f64, String> {
-    Ok(exact(s)?.to_f64())
-}
-
-pub(crate) fn positive_exact(s: &str) -> Result<Q, String> {
-    let q = exact(s)?;
-    if q.is_positive() {
-        Ok(q)
-    } else {
-        Err(format!("must be positive (got {q})"))
-    }
-}
-
-/// `px4-stop-opposite`, or `px4-reverse-opposite` with an optional `:FRAC` in (0, 1].
-fn policy(s: &str) -> Result<PolicyRequest, String> {
-    let (name, fraction) = s.split_once(':').map_or((s, None), |(n, f)| (n, Some(f)));
-    let wanted = || {
-        format!(
-            "expected {}[:FRAC] (got {})",
-            POLICIES.join(" or "),
-            quote(s)
-        )
-    };
-    match (name, fraction) {
-        ("px4-stop-opposite", None) => Ok(PolicyRequest {
-            policy: Policy::StopOpposite,
-            default_fraction: false,
-        }),
-        ("px4-reverse-opposite", f) => {
-            let fraction = match f {
-                Some(f) => exact(f)?,
-                None => default_reverse_fraction(),
-            };
-            if !fraction.is_positive() || fraction > Q::from(1) {
-                return Err(format!("FRAC must lie in (0, 1] (got {fraction})"));
-            }
-            Ok(PolicyRequest {
-                policy: Policy::ReverseOpposite { fraction },
-                default_fraction: f.is_none(),
-            })
-        }
-        _ => Err(wanted()),
-    }
-}
-
-fn unit_fraction(s: &str) -> Result<Q, String> {
-    let q = exact(s)?;
-    if q.is_negative() || q > Q::from(1) {
-        Err(format!("must lie in [0, 1] (got {q})"))
-    } else {
-        Ok(q)
-    }
-}
-
 /// A count within `1..=max`, decimal: "expected a whole number of {what} in 1..=max".
 fn count(s: &str, what: &str, max: usize) -> Result<usize, String> {
     let wanted = || format!("expected a whole number of {what} in 1..={max}");
@@ -899,36 +842,6 @@ fn shard(s: &str) -> Result<(usize, usize), String> {
     }
 }
 
-fn positive_real(s: &str) -> Result<f64, String> {
-    let t = real(s)?;
-    if t > 0.0 {
-        Ok(t)
-    } else {
-        Err(format!("must be positive (got {})", quote(s)))
-    }
-}
-
-fn pole(s: &str) -> Result<Q, String> {
-    let q = exact(s)?;
-    if q.is_positive() {
-        Ok(q)
-    } else {
-        Err(format!(
-            "{} is not a positive exact number (e.g. 3 or 5/2)",
-            quote(s)
-        ))
-    }
-}
-
-fn gain(s: &str) -> Result<f64, String> {
-    let g = real(s)?;
-    if g >= 0.0 {
-        Ok(g)
-    } else {
-        Err(format!("{} is not a non-negative number", quote(s)))
-    }
-}
-
 /// A whole number (`--max-failures`).
 fn whole(s: &str) -> Result<usize, String> {
     s.trim()
@@ -936,77 +849,18 @@ fn whole(s: &str) -> Result<usize, String> {
         .map_err(|_| format!("{} is not a whole number", quote(s)))
 }
 
-/// "LO,HI" with LO ≤ HI, exact decimals or fractions.
-fn pair(s: &str) -> Result<(Q, Q), String> {
-    let (lo, hi) = s
-        .split_once(',')
-        .ok_or_else(|| format!("{} is not LO,HI", quote(s)))?;
-    let (lo, hi) = (exact(lo.trim())?, exact(hi.trim())?);
-    if lo > hi {
-        return Err(format!("need LO <= HI (got {})", quote(s)));
-    }
-    Ok((lo, hi))
-}
-
-/// "LO,HI" (closed) or "(LO,HI)" (open, LO < HI), degrees in (−180, 180).
-fn deg_range(s: &str) -> Result<DegRange, String> {
-    let t = s.trim();
-    let inner = t.strip_prefix('(').and_then(|x| x.strip_suffix(')'));
-    let (lo, hi) = pair(inner.unwrap_or(t))?;
-    let open = inner.is_some();
-    if lo <= Q::from(-180) || hi >= Q::from(180) || (open && lo == hi) {
-        return Err(format!(
-            "need -180 < LO <= HI < 180, LO < HI when open (got {})",
-            quote(s)
-        ));
-    }
-    Ok((lo, open, hi, open))
-}
-
-fn theta(s: &str) -> Result<(Q, Q), String> {
-    let (lo, hi) = s
-        .split_once(',')
-        .ok_or_else(|| format!("{} is not LO,HI in degrees", quote(s)))?;
-    let (lo, hi) = (exact(lo.trim())?, exact(hi.trim())?);
-    if lo > hi || lo <= Q::from(-180) || hi >= Q::from(180) {
-        return Err(format!("need -180 < LO <= HI < 180 (got {})", quote(s)));
-    }
-    Ok((lo, hi))
-}
-
 /// "JX,JY,JZ": three positive exact numbers.
 pub(crate) fn inertia(s: &str) -> Result<Inertia, String> {
-    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
-    let [a, b, c] = parts[..] else {
-        return Err(format!("{} is not JX,JY,JZ (three numbers)", quote(s)));
-    };
-    let entry = |t: &str, name: &str| positive_exact(t).map_err(|e| format!("{name} {e}"));
-    Ok(Inertia([
-        entry(a, "J_x")?,
-        entry(b, "J_y")?,
-        entry(c, "J_z")?,
-    ]))
+    rotorproof_engine::values::inertia(s).map(Inertia)
 }
 
 fn patterns(s: &str) -> Result<Patterns, String> {
-    rotorproof_codegen::parse_patterns(s).map(Patterns)
+    rotorproof_engine::values::patterns(s).map(Patterns)
 }
 
-/// "1,2.5" → [1.0, 2.5]; each a positive finite rad/s (empty: no basis).
+/// "1,2.5" → [1.0, 2.5] rad/s (empty: no basis).
 fn basis(s: &str) -> Result<Basis, String> {
-    s.split(',')
-        .map(str::trim)
-        .filter(|t| !t.is_empty())
-        .map(|t| {
-            let w = real(t)?;
-            if w > 0.0 {
-                Ok(w)
-            } else {
-                Err(format!("{} is not a positive frequency in rad/s", quote(t)))
-            }
-        })
-        .collect::<Result<_, _>>()
-        .map(Basis)
+    rotorproof_engine::values::basis(s).map(Basis)
 }
 
 /// What each scheme is, for `--help`.
@@ -1097,11 +951,7 @@ fn into_command(sub: Sub) -> Result<Command, Shell> {
         }),
         Sub::Search(v) => Command::Search(SearchArgs {
             request: rotorproof_engine::SearchRequest {
-                frame: if rotorproof_airframe::family_rotor_count(&v.frame).is_some() {
-                    rotorproof_engine::SearchFrame::Family(v.frame)
-                } else {
-                    rotorproof_engine::SearchFrame::File(PathBuf::from(v.frame))
-                },
+                frame: rotorproof_engine::SearchFrame::parse(v.frame),
                 rotors: v.rotors,
                 max_failures: v.max_failures,
                 f_max: v.f_max,
@@ -1123,8 +973,8 @@ fn into_command(sub: Sub) -> Result<Command, Shell> {
             compensator: g.compensator,
             gamma: Some(g.gamma),
             law: match g.law {
-                LawArg::Robust => rotorproof_codegen::robust::Law::Robust,
-                LawArg::Dissertation => rotorproof_codegen::robust::Law::Dissertation,
+                LawArg::Robust => Law::Robust,
+                LawArg::Dissertation => Law::Dissertation,
             },
             dead_zone: g.dead_zone,
             sigma: g.sigma,

@@ -24,7 +24,13 @@ fn root_text(var: &str, r: &RootDoc) -> String {
     match r {
         RootDoc::Exact { at } if at.degrees.is_some() => format!("t = {}", value_text(at)),
         RootDoc::Open { lo, hi } if lo.degrees.is_some() => {
-            format!("t ∈ ({}, {}) ({} … {})", lo.exact, hi.exact, deg(lo), deg(hi))
+            format!(
+                "t ∈ ({}, {}) ({} … {})",
+                lo.exact,
+                hi.exact,
+                deg(lo),
+                deg(hi)
+            )
         }
         RootDoc::Exact { at } => format!("{var} = {}", at.exact),
         RootDoc::Open { lo, hi } => format!(

@@ -72,6 +72,7 @@ mod search;
 mod simulate;
 mod stored_cert;
 mod survey;
+pub mod values;
 mod verdict;
 mod verify;
 mod yaw_free;

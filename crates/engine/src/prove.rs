@@ -4,6 +4,7 @@
 //! stated pattern, and re-checking a certificate (bound to a model on request).
 
 use crate::input::{Format, read_text};
+use crate::prove_doc::{ClimbNote, FamilyResult, climb_note, family_result};
 use crate::verify::{load, load_file};
 use crate::{EngineError, Outcome, Progress, Source};
 use rotorproof_airframe::{Airframe, DegreeRange};
@@ -19,7 +20,6 @@ use rotorproof_field::Q;
 use rotorproof_proof::{
     Interval, Limits, MinorOutcome, PatternProof, SignOutcome, degrees_of_half_tan, prove_pattern,
 };
-use crate::prove_doc::{ClimbNote, FamilyResult, climb_note, family_result};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 use std::time::Instant;

@@ -319,3 +319,47 @@ pub(crate) fn climb_note(r: &ClimbRange, (lo, hi): &(Q, Q), feasible: bool) -> C
         feasible,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::{NoProgress, ProveRequest, Source, prove};
+    use rotorproof_field::Q;
+
+    /// Cruise over ±170°: the serialized document carries the counterexamples the text
+    /// shows, the sign changes at t = ±1 with their angles, ±90°.
+    #[test]
+    fn a_counterexample_serializes_with_its_locations_in_degrees() {
+        let model = concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/quad-x.json");
+        let mut req = ProveRequest::new(Source::File(model.into()));
+        req.theta_deg = Some((Q::from(-170), Q::from(170)));
+        let r = prove(&req, &NoProgress).unwrap();
+        let doc = serde_json::to_value(&r).unwrap();
+        let cruise = doc["families"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|f| f["name"] == "cruise_x")
+            .unwrap();
+        assert!(cruise["pattern"].is_null());
+        assert_eq!(cruise["degrees"]["lo"], "-170");
+        let changes: Vec<(String, f64)> = cruise["minors"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|m| m["outcome"]["result"] == "counterexample")
+            .flat_map(|m| m["outcome"]["sign_changes"].as_array().unwrap().clone())
+            .map(|c| {
+                (
+                    c["at"]["exact"].as_str().unwrap().to_string(),
+                    c["at"]["degrees"].as_f64().unwrap(),
+                )
+            })
+            .collect();
+        assert_eq!(changes.len(), 4, "{changes:?}");
+        // t = tan(α/2) = ±1 is α = ±90°.
+        for (t, d) in &changes {
+            let (want_t, want_d) = if *d < 0.0 { ("-1", -90.0) } else { ("1", 90.0) };
+            assert!(t == want_t && (d - want_d).abs() < 1e-9, "{t} {d}");
+        }
+    }
+}

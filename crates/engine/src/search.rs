@@ -23,6 +23,17 @@ pub enum SearchFrame {
     File(PathBuf),
 }
 
+impl SearchFrame {
+    /// A family's name as the family, any other text as a model file.
+    pub fn parse(frame: String) -> SearchFrame {
+        if family_rotor_count(&frame).is_some() {
+            SearchFrame::Family(frame)
+        } else {
+            SearchFrame::File(PathBuf::from(frame))
+        }
+    }
+}
+
 /// What to search.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SearchRequest {
