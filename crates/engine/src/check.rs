@@ -7,7 +7,7 @@
 
 use crate::check_manifest::{Entry, MANIFEST_NAME, certificate_beside, read_manifest};
 use crate::input::{Format, read_text};
-use crate::point_text;
+use crate::prove::point_text;
 use crate::prove::{Proved, certificate_text, prove_airframe, read_json, witness_text};
 use crate::stored_cert::{difference, family_label, implied_request};
 use crate::{

@@ -107,7 +107,7 @@ pub use policy::{
 pub use progress::{NoProgress, Progress};
 pub use prove::{
     CertVerdict, CheckCertReport, CheckCertRequest, DegRange, ProveReport, ProveRequest, Written,
-    check_cert, point_text, prove,
+    check_cert, prove,
 };
 pub use prove_doc::{
     BoundDoc, ClimbNote, CoordDoc, CounterexampleDoc, DegreesDoc, ExcludedDoc, FamilyResult,

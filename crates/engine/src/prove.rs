@@ -353,7 +353,7 @@ fn write_certificate(a: &Airframe, proved: &Proved, out: &Path) -> Result<Writte
 
 /// A coordinate of a point ("t_theta = 1/2 (53.1301°)"); half-angle
 /// tangents also in degrees. The text of witnesses in broken expectations.
-pub fn point_text(v: &str, x: &Q) -> String {
+pub(crate) fn point_text(v: &str, x: &Q) -> String {
     if v.starts_with("t_") {
         format!("{v} = {x} ({:.4}°)", degrees_of_half_tan(x))
     } else {
