@@ -251,7 +251,7 @@ fn solve_affine(
 
 /// The invariant of every trim: f − (ξ̇_o, 0, …) vanishes identically at it.
 fn verify(model: &Model, trim: &Trim, name: &str) -> Result<(), DynamicsError> {
-    let offset = crate::linearize::steady_residual(model, &trim.x_o, &trim.u_o)?;
+    let offset = crate::residual::steady_residual(model, &trim.x_o, &trim.u_o)?;
     if offset.iter().all(Field::is_zero) {
         Ok(())
     } else {

@@ -50,16 +50,16 @@ mod linearize;
 mod model;
 mod params;
 mod point;
+mod residual;
 mod vars;
 
 pub use angle::Angle;
 pub use condition::{Condition, Trim, Velocity, trim};
 pub use error::DynamicsError;
-pub use linearize::{
-    Linearization, linearize, linearize_at, residual, steady_residual, with_effectiveness,
-};
+pub use linearize::{Linearization, linearize, linearize_at, with_effectiveness};
 pub use model::{Actuation, Drag, Model};
 pub use params::{Param, Params};
 pub use point::State;
+pub use residual::{residual, steady_residual};
 pub use rotorproof_multipoly::RatFunc;
 pub use vars::{INPUT_NAMES, STATE_NAMES};

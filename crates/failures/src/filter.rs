@@ -10,8 +10,8 @@
 //! Q(√2,√3). So which facet attains s* and the sign of the ACAI are exact, and
 //! s* itself is always the exact ratio of the facet that attains it.
 
-use crate::wrench_set::{Facet, FacetTable, Ranges, extents};
-use rotorproof_field::{Field, Interval, OrderedField, Q, Q23, Sign};
+use crate::wrench_set::{Facet, FacetTable, Ranges, Ratio, exact_ratio, extents, signed_f64};
+use rotorproof_field::{Field, Interval, Q, Q23, Sign};
 use std::cmp::Ordering;
 use std::ops::AddAssign;
 use std::sync::Arc;
@@ -134,35 +134,6 @@ impl PartialEq for Threshold {
     }
 }
 
-/// A positive fraction num/den with both parts positive, compared exactly.
-pub(crate) struct Ratio {
-    pub(crate) num: Q23,
-    pub(crate) den: Q23,
-}
-
-impl Ratio {
-    pub(crate) fn exceeds(&self, other: &Ratio) -> bool {
-        self.num.mul_ref(&other.den) > other.num.mul_ref(&self.den)
-    }
-}
-
-/// The constraint facet `f` puts on the scale: s > ratio, with the ratio's
-/// exact parts (None when ξ·w = 0 constrains nothing).
-pub(crate) fn exact_ratio(f: &Facet, working: &[bool], shape: &Ranges) -> Option<Ratio> {
-    let (up, down) = extents(f, working, shape);
-    match f.at_hover_sign {
-        Sign::Zero => None,
-        Sign::Positive => Some(Ratio {
-            num: f.at_hover.clone(),
-            den: up,
-        }),
-        Sign::Negative => Some(Ratio {
-            num: -f.at_hover.clone(),
-            den: down,
-        }),
-    }
-}
-
 /// An enclosure of the same ratio.
 fn ratio_iv(f: &Facet, working: &[bool], shape: &Ranges) -> Option<Interval> {
     let (up, down) = shape.extents_iv(&f.dots_iv, &f.dot_signs, working);
@@ -252,16 +223,6 @@ fn margin_exact(f: &Facet, working: &[bool], ranges: Option<&Ranges>, side: Side
         (Side::Lower, Some(r)) => b + extents(f, working, r).1,
         (Side::Cone(true), _) => b,
         _ => -b,
-    }
-}
-
-/// The double nearest an exact value, with its exact sign (0 stays exactly 0).
-pub(crate) fn signed_f64(x: &Q23) -> f64 {
-    let m = x.to_f64().abs();
-    match x.sign() {
-        Sign::Negative => -m,
-        Sign::Zero => 0.0,
-        Sign::Positive => m,
     }
 }
 

@@ -18,7 +18,6 @@
 //! U, L and ξ·w lie in Q(√2,√3); only the Euclidean norm of ξ, used for the ACAI
 //! distance, is not, and it never enters a decision.
 
-use crate::filter::{Ratio, exact_ratio, signed_f64};
 use rotorproof_field::{Field, Interval, OrderedField, Q23, Sign};
 use rotorproof_matrix::Matrix;
 use std::ops::{Add, Mul, Neg, Sub};
@@ -462,6 +461,35 @@ pub(crate) fn cone_side_ok(f: &Facet, working: &[bool], shape: &Ranges) -> bool 
     }
 }
 
+/// A positive fraction num/den with both parts positive, compared exactly.
+pub(crate) struct Ratio {
+    pub(crate) num: Q23,
+    pub(crate) den: Q23,
+}
+
+impl Ratio {
+    pub(crate) fn exceeds(&self, other: &Ratio) -> bool {
+        self.num.mul_ref(&other.den) > other.num.mul_ref(&self.den)
+    }
+}
+
+/// The constraint facet `f` puts on the scale: s > ratio, with the ratio's
+/// exact parts (None when ξ·w = 0 constrains nothing).
+pub(crate) fn exact_ratio(f: &Facet, working: &[bool], shape: &Ranges) -> Option<Ratio> {
+    let (up, down) = extents(f, working, shape);
+    match f.at_hover_sign {
+        Sign::Zero => None,
+        Sign::Positive => Some(Ratio {
+            num: f.at_hover.clone(),
+            den: up,
+        }),
+        Sign::Negative => Some(Ratio {
+            num: -f.at_hover.clone(),
+            den: down,
+        }),
+    }
+}
+
 /// The infimum s* of scales s for which the hover wrench is interior to
 /// s·Z(`shape`) (compensable iff s > s*). Requires `cone_interior`. Along ξ
 /// the constraints are s·U > ξ·w (when ξ·w > 0) and s·L > −ξ·w (when < 0).
@@ -477,6 +505,16 @@ pub fn min_scale(table: &FacetTable, working: &[bool], shape: &Ranges) -> Q23 {
         }
     }
     best.map_or_else(Q23::zero, |r| r.num / r.den)
+}
+
+/// The double nearest an exact value, with its exact sign (0 stays exactly 0).
+pub(crate) fn signed_f64(x: &Q23) -> f64 {
+    let m = x.to_f64().abs();
+    match x.sign() {
+        Sign::Negative => -m,
+        Sign::Zero => 0.0,
+        Sign::Positive => m,
+    }
 }
 
 /// Signed distance from the hover wrench to the boundary of the attainable set:

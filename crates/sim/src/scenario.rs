@@ -429,14 +429,6 @@ impl Scenario {
         })
     }
 
-    /// The scenario as a scenario file's text (pretty JSON, keys in the order of
-    /// docs/simulation.md, a final newline): `Scenario::parse` of it gives back an equal scenario.
-    pub fn to_json(&self) -> String {
-        serde_json::to_string_pretty(&crate::write::ScenarioFile::of(self))
-            .expect("a scenario file serializes")
-            + "\n"
-    }
-
     /// Replaces the horizon (`--horizon`), validated like the file's: in
     /// (0, `MAX_HORIZON`], at least one plant step, within the step and
     /// record budgets. The acceptance window shrinks to fit a shorter horizon.

@@ -9,7 +9,7 @@ use crate::scenario::Scenario;
 use serde::Serialize;
 
 #[derive(Serialize)]
-pub struct ScenarioFile<'a> {
+struct ScenarioFile<'a> {
     name: &'a str,
     note: &'a str,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -173,8 +173,17 @@ fn failure(f: &crate::failure::Failure) -> Failure {
     out
 }
 
+impl Scenario {
+    /// The scenario as a scenario file's text (pretty JSON, keys in the order of
+    /// docs/simulation.md, a final newline): `Scenario::parse` of it gives back an equal scenario.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(&ScenarioFile::of(self)).expect("a scenario file serializes")
+            + "\n"
+    }
+}
+
 impl<'a> ScenarioFile<'a> {
-    pub fn of(s: &'a Scenario) -> ScenarioFile<'a> {
+    fn of(s: &'a Scenario) -> ScenarioFile<'a> {
         let o = &s.overrides;
         ScenarioFile {
             name: &s.name,
