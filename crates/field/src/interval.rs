@@ -10,7 +10,7 @@
 //! ([`Interval::sign`] returns `None`). Overflow gives infinite endpoints and
 //! NaN gives [`Interval::ENTIRE`], so the filter can only fail safe.
 
-use crate::{Q23, Sign};
+use crate::Sign;
 use std::ops::{Add, Mul, Neg, Sub};
 
 /// [lo, hi], lo ≤ hi, possibly infinite; never NaN.
@@ -171,31 +171,10 @@ impl Mul for Interval {
     }
 }
 
-impl Q23 {
-    /// An interval enclosing a + b√2 + c√3 + d√6, from the coordinates'
-    /// intervals and enclosures of the square roots.
-    pub fn to_interval(&self) -> Interval {
-        let roots = root_intervals();
-        let c = self.coords();
-        let mut acc = c[0].to_interval();
-        for i in 1..4 {
-            if !crate::Field::is_zero(&c[i]) {
-                acc = acc + c[i].to_interval() * roots[i - 1];
-            }
-        }
-        acc
-    }
-}
-
-/// √2, √3, √6, each one ulp outwards from the nearest double.
-fn root_intervals() -> [Interval; 3] {
-    [2f64, 3.0, 6.0].map(|v| Interval::around(v.sqrt(), 1))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{Field, OrderedField, Q};
+    use crate::{Field, OrderedField, Q, Q23};
     use proptest::prelude::*;
 
     fn q(s: &str) -> Q {

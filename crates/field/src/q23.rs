@@ -1,6 +1,6 @@
 //! The real field Q(√2, √3) in the basis 1, √2, √3, √6.
 
-use crate::{Field, OrderedField, Q, Sign};
+use crate::{Field, Interval, OrderedField, Q, Sign};
 use num_bigint::BigInt;
 use num_integer::Integer;
 use num_traits::Zero;
@@ -293,6 +293,27 @@ impl Q23 {
         let err = self.c[1..].iter().fold(Q::zero(), |acc, x| acc + x.abs()) / denom;
         (approx, err)
     }
+}
+
+impl Q23 {
+    /// An interval enclosing a + b√2 + c√3 + d√6, from the coordinates'
+    /// intervals and enclosures of the square roots.
+    pub fn to_interval(&self) -> Interval {
+        let roots = root_intervals();
+        let c = self.coords();
+        let mut acc = c[0].to_interval();
+        for i in 1..4 {
+            if !Field::is_zero(&c[i]) {
+                acc = acc + c[i].to_interval() * roots[i - 1];
+            }
+        }
+        acc
+    }
+}
+
+/// √2, √3, √6, each one ulp outwards from the nearest double.
+fn root_intervals() -> [Interval; 3] {
+    [2f64, 3.0, 6.0].map(|v| Interval::around(v.sqrt(), 1))
 }
 
 impl Ord for Q23 {

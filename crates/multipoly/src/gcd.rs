@@ -18,14 +18,12 @@
 //!    but prone to coefficient growth.
 
 use crate::modgcd::{inv_mod, modular_gcd};
-use crate::sparse::Sparse;
+use crate::sparse::{Sparse, Z};
 use crate::var::{Monomial, Var};
 use num_bigint::BigInt;
 use num_integer::Integer;
 use num_traits::{One, Signed, ToPrimitive, Zero};
 use std::collections::BTreeSet;
-
-pub(crate) type Z = Sparse<BigInt>;
 
 fn one() -> Z {
     Z::constant(BigInt::one())

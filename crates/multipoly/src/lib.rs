@@ -17,6 +17,7 @@
 //! This crate deliberately knows nothing of univariate polynomials in `s`
 //! (rotorproof-poly), matrices (rotorproof-matrix) or aircraft.
 
+mod coef;
 mod gcd;
 mod modgcd;
 mod mpoly;

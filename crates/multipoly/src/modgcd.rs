@@ -13,8 +13,7 @@
 //! rejected), so a candidate with that leading monomial which divides both
 //! operands is the gcd.
 
-use crate::gcd::Z;
-use crate::sparse::Sparse;
+use crate::sparse::{Sparse, Z};
 use crate::var::{Monomial, Var};
 use num_bigint::BigInt;
 use num_integer::Integer;

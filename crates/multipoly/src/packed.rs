@@ -7,12 +7,15 @@
 //! sorted in the crate's graded-lex order, so they are identical to what the
 //! general code produces.
 
-use crate::sparse::{Coef, Sparse};
+use crate::coef::{Coef, subtract_term};
 use crate::var::{Monomial, Var};
 use std::collections::{BTreeMap, HashMap};
 use std::hash::{BuildHasherDefault, Hasher};
 
 type Key = u128;
+
+/// The terms of a sparse polynomial, in its canonical order.
+type Terms<C> = [(Monomial, C)];
 
 const MAX_VARS: usize = 16;
 
@@ -29,10 +32,10 @@ pub(crate) enum DivPlan {
 }
 
 /// Largest exponent of each variable over all terms.
-fn degree_table<C>(ps: &[&Sparse<C>]) -> BTreeMap<Var, [u32; 2]> {
+fn degree_table<C>(ps: &[&Terms<C>]) -> BTreeMap<Var, [u32; 2]> {
     let mut t: BTreeMap<Var, [u32; 2]> = BTreeMap::new();
     for (slot, p) in ps.iter().enumerate() {
-        for (m, _) in &p.terms {
+        for (m, _) in p.iter() {
             for (v, e) in m.factors() {
                 let entry = t.entry(v.clone()).or_insert([0, 0]);
                 entry[slot] = entry[slot].max(*e);
@@ -44,7 +47,7 @@ fn degree_table<C>(ps: &[&Sparse<C>]) -> BTreeMap<Var, [u32; 2]> {
 
 impl Packing {
     /// Packing for `a * b`: exponent sums must fit in a byte.
-    pub fn for_product<C>(a: &Sparse<C>, b: &Sparse<C>) -> Option<Packing> {
+    pub fn for_product<C>(a: &Terms<C>, b: &Terms<C>) -> Option<Packing> {
         let t = degree_table(&[a, b]);
         let fits = t.len() <= MAX_VARS && t.values().all(|[x, y]| x + y <= 255);
         fits.then(|| Packing {
@@ -54,7 +57,7 @@ impl Packing {
 
     /// Plan for `a / d`: the quotient is capped by `deg a - deg d`, so
     /// exponents of `a` fitting in a byte suffice.
-    pub fn for_division<C>(a: &Sparse<C>, d: &Sparse<C>) -> DivPlan {
+    pub fn for_division<C>(a: &Terms<C>, d: &Terms<C>) -> DivPlan {
         let t = degree_table(&[a, d]);
         if t.values().any(|[x, y]| y > x) {
             return DivPlan::NotDivisible;
@@ -97,26 +100,21 @@ impl Packing {
         Monomial::from_sorted(factors)
     }
 
-    fn pack<C: Coef>(&self, p: &Sparse<C>) -> Vec<(Key, C)> {
-        p.terms
-            .iter()
-            .map(|(m, c)| (self.key(m), c.clone()))
-            .collect()
+    fn pack<C: Coef>(&self, p: &Terms<C>) -> Vec<(Key, C)> {
+        p.iter().map(|(m, c)| (self.key(m), c.clone())).collect()
     }
 
     /// Back to canonical graded-lex order: total degree, then the key.
-    fn unpack<C: Coef>(&self, mut terms: Vec<(Key, C)>) -> Sparse<C> {
+    fn unpack<C: Coef>(&self, mut terms: Vec<(Key, C)>) -> Vec<(Monomial, C)> {
         let mut keyed: Vec<(u32, Key, C)> = terms
             .drain(..)
             .map(|(k, c)| (key_degree(k), k, c))
             .collect();
         keyed.sort_unstable_by_key(|t| std::cmp::Reverse((t.0, t.1)));
-        Sparse {
-            terms: keyed
-                .into_iter()
-                .map(|(_, k, c)| (self.monomial(k), c))
-                .collect(),
-        }
+        keyed
+            .into_iter()
+            .map(|(_, k, c)| (self.monomial(k), c))
+            .collect()
     }
 }
 
@@ -154,7 +152,7 @@ impl Hasher for KeyHasher {
     }
 }
 
-pub(crate) fn mul<C: Coef>(a: &Sparse<C>, b: &Sparse<C>, pk: &Packing) -> Sparse<C> {
+pub(crate) fn mul<C: Coef>(a: &Terms<C>, b: &Terms<C>, pk: &Packing) -> Vec<(Monomial, C)> {
     let (pa, pb) = (pk.pack(a), pk.pack(b));
     let mut acc: HashMap<Key, C, BuildHasherDefault<KeyHasher>> =
         HashMap::with_capacity_and_hasher(pa.len() * pb.len() / 2 + 1, Default::default());
@@ -170,13 +168,13 @@ pub(crate) fn mul<C: Coef>(a: &Sparse<C>, b: &Sparse<C>, pk: &Packing) -> Sparse
 }
 
 /// Exact division by lex-leading terms on packed keys; see
-/// [`Sparse::div_exact`] for why the first failure proves non-divisibility.
+/// `Sparse::div_exact` for why the first failure proves non-divisibility.
 pub(crate) fn div_exact<C: Coef>(
-    a: &Sparse<C>,
-    d: &Sparse<C>,
+    a: &Terms<C>,
+    d: &Terms<C>,
     pk: &Packing,
     cap: Key,
-) -> Option<Sparse<C>> {
+) -> Option<Vec<(Monomial, C)>> {
     let pd = {
         let mut t = pk.pack(d);
         t.sort_unstable_by_key(|t| std::cmp::Reverse(t.0));
@@ -197,7 +195,7 @@ pub(crate) fn div_exact<C: Coef>(
         let qc = c.div_exact(dc)?;
         for (kd, cd) in rest {
             let sub = cd.mul(&qc);
-            crate::sparse::subtract_term(&mut rem, qk + kd, &sub);
+            subtract_term(&mut rem, qk + kd, &sub);
         }
         quot.push((qk, qc));
     }

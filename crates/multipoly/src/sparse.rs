@@ -2,6 +2,7 @@
 //! the public [`crate::MPoly`] (coefficients in Q) and the integer polynomials
 //! the gcd works with (BigInt coefficients avoid rational normalisation costs).
 
+use crate::coef::{Coef, subtract_term};
 use crate::packed::{self, DivPlan, Packing};
 use crate::var::{Monomial, Var};
 use num_bigint::BigInt;
@@ -10,79 +11,6 @@ use num_traits::{One, Signed, Zero};
 use rotorproof_field::{Field, Q};
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Debug;
-
-/// The operations a coefficient ring must offer.
-pub(crate) trait Coef: Clone + PartialEq + Debug {
-    fn zero() -> Self;
-    fn one() -> Self;
-    fn is_zero(&self) -> bool;
-    fn add(&self, o: &Self) -> Self;
-    fn sub(&self, o: &Self) -> Self;
-    fn mul(&self, o: &Self) -> Self;
-    fn neg(&self) -> Self;
-    /// `self / o` when it lies in the ring.
-    fn div_exact(&self, o: &Self) -> Option<Self>;
-}
-
-impl Coef for Q {
-    fn zero() -> Q {
-        <Q as Field>::zero()
-    }
-    fn one() -> Q {
-        <Q as Field>::one()
-    }
-    fn is_zero(&self) -> bool {
-        Field::is_zero(self)
-    }
-    fn add(&self, o: &Q) -> Q {
-        self + o
-    }
-    fn sub(&self, o: &Q) -> Q {
-        self - o
-    }
-    fn mul(&self, o: &Q) -> Q {
-        self * o
-    }
-    fn neg(&self) -> Q {
-        -self.clone()
-    }
-    /// Over Q every nonzero coefficient divides; Q's small-integer fast path
-    /// keeps this cheap.
-    fn div_exact(&self, o: &Q) -> Option<Q> {
-        self.checked_div(o)
-    }
-}
-
-impl Coef for BigInt {
-    fn zero() -> BigInt {
-        Zero::zero()
-    }
-    fn one() -> BigInt {
-        One::one()
-    }
-    fn is_zero(&self) -> bool {
-        Zero::is_zero(self)
-    }
-    fn add(&self, o: &BigInt) -> BigInt {
-        self + o
-    }
-    fn sub(&self, o: &BigInt) -> BigInt {
-        self - o
-    }
-    fn mul(&self, o: &BigInt) -> BigInt {
-        self * o
-    }
-    fn neg(&self) -> BigInt {
-        -self
-    }
-    fn div_exact(&self, o: &BigInt) -> Option<BigInt> {
-        if Zero::is_zero(o) {
-            return None;
-        }
-        let (q, r) = self.div_rem(o);
-        Zero::is_zero(&r).then_some(q)
-    }
-}
 
 /// Below this many term products the packing set-up costs more than it saves.
 const PACKED_MIN_PRODUCTS: usize = 24;
@@ -250,9 +178,11 @@ impl<C: Coef> Sparse<C> {
             0 => Self::zero(),
             1 => big.mul_term(&small.terms[0].0, &small.terms[0].1),
             n if n * big.terms.len() >= PACKED_MIN_PRODUCTS
-                && let Some(pk) = Packing::for_product(small, big) =>
+                && let Some(pk) = Packing::for_product(&small.terms, &big.terms) =>
             {
-                packed::mul(small, big, &pk)
+                Sparse {
+                    terms: packed::mul(&small.terms, &big.terms, &pk),
+                }
             }
             _ => {
                 let mut prods = Vec::with_capacity(small.terms.len() * big.terms.len());
@@ -395,8 +325,11 @@ impl<C: Coef> Sparse<C> {
         if d.total_degree() > self.total_degree() {
             return None;
         }
-        match Packing::for_division(self, d) {
-            DivPlan::Packed(pk, cap) => return packed::div_exact(self, d, &pk, cap),
+        match Packing::for_division(&self.terms, &d.terms) {
+            DivPlan::Packed(pk, cap) => {
+                return packed::div_exact(&self.terms, &d.terms, &pk, cap)
+                    .map(|terms| Sparse { terms });
+            }
             DivPlan::NotDivisible => return None,
             DivPlan::General => {}
         }
@@ -415,6 +348,9 @@ impl<C: Coef> Sparse<C> {
         Some(Sparse { terms: quot })
     }
 }
+
+/// The integer polynomials the gcd works with.
+pub(crate) type Z = Sparse<BigInt>;
 
 impl Sparse<BigInt> {
     /// The gcd of the coefficients (positive; zero for the zero polynomial).
@@ -527,27 +463,4 @@ fn content_parts(p: &Sparse<Q>) -> (BigInt, BigInt) {
         }
     }
     (num, den)
-}
-
-/// `rem[key] -= sub`, dropping the term when it cancels (the remainder of a
-/// division stays free of zero coefficients).
-pub(crate) fn subtract_term<K: Ord, C: Coef>(
-    rem: &mut std::collections::BTreeMap<K, C>,
-    key: K,
-    sub: &C,
-) {
-    use std::collections::btree_map::Entry;
-    match rem.entry(key) {
-        Entry::Occupied(mut e) => {
-            let nc = e.get().sub(sub);
-            if nc.is_zero() {
-                e.remove();
-            } else {
-                *e.get_mut() = nc;
-            }
-        }
-        Entry::Vacant(e) => {
-            e.insert(sub.neg());
-        }
-    }
 }
