@@ -7,8 +7,9 @@
 //! leaf, depth and leaves are limited ([`Limits`]), and every leaf draws
 //! (coefficients × terms) from the certificate's work budget.
 
-use crate::strict::{Limits, object, small_uint};
-use crate::{Check, rational, sign_of, str_at};
+use crate::minor;
+use crate::read::{closed_box, proof_vars, sign_of, str_at};
+use crate::strict::{Check, Limits, object, rational, small_uint};
 use rotorproof_field::{OrderedField, Q, Sign};
 use rotorproof_multipoly::{MPoly, Monomial, Var};
 use serde_json::Value;
@@ -223,4 +224,31 @@ pub(crate) fn check_side(
     };
     check_tree(&walk, tree, 0, lo.to_vec(), hi.to_vec()).map_err(|e| format!("{what}: {e}"))?;
     Ok((p, want))
+}
+
+pub(crate) fn check_bernstein(
+    minor: &str,
+    p: &Value,
+    vars: &[Value],
+    budget: &Cell<u64>,
+) -> Check<Sign> {
+    object(
+        p,
+        "proof",
+        &[
+            "minor",
+            "sign",
+            "method",
+            "vars",
+            "numerator",
+            "denominator",
+        ],
+    )?;
+    let names = proof_vars(p)?;
+    let (lo, hi) = closed_box(vars, &names)?;
+    let vs: Vec<Var> = names.iter().map(|n| Var::new(n)).collect();
+    let (n, sn) = check_side(p.get("numerator"), "numerator", &vs, &lo, &hi, budget)?;
+    let (d, sd) = check_side(p.get("denominator"), "denominator", &vs, &lo, &hi, budget)?;
+    minor::check_is(minor, &n, &d)?;
+    Ok(sn.times(sd))
 }

@@ -7,8 +7,8 @@
 //!
 //! A new condition family is a new arm in [`kinds`] and in [`condition`].
 
-use crate::Check;
 use crate::angle::{Degrees, covers};
+use crate::strict::Check;
 use rotorproof_field::{OrderedField, Q};
 use rotorproof_poly::{Bound, Interval};
 

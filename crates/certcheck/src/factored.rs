@@ -8,11 +8,10 @@
 //! charged to the certificate's work budget, so a hostile list of factors
 //! ends as "too large", not as a long multiplication.
 
-use crate::strict::{Limits, clip, object};
-use crate::{
-    Check, bernstein, check_side, closed_box, lift, minor, proof_vars, rational, sign_of, str_at,
-    variable,
-};
+use crate::read::{closed_box, proof_vars, sign_of, str_at, variable};
+use crate::strict::{Check, Limits, clip, object, rational};
+use crate::sturm::{check_side, lift};
+use crate::{bernstein, minor};
 use rotorproof_field::{OrderedField, Sign};
 use rotorproof_multipoly::{MPoly, Var};
 use serde_json::Value;

@@ -13,7 +13,7 @@
 //! such ξ; for T = ∞ this reads: ξ·w > 0 needs P > 0, ξ·w < 0 needs N > 0,
 //! ξ·w = 0 needs both. Every decision is a sign in Q(√2, √3).
 
-use crate::Check;
+use crate::strict::Check;
 use crate::strict::{Limits, array, field, object, rational};
 use rotorproof_field::{Field, OrderedField, Q, Q23, Sign};
 use serde_json::Value;

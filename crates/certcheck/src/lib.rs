@@ -37,7 +37,9 @@ mod claim;
 mod factored;
 pub mod geometry;
 mod minor;
+mod read;
 mod strict;
+mod sturm;
 
 pub use angle::Degrees;
 pub use claim::Variable;
@@ -45,13 +47,14 @@ pub use geometry::Geometry;
 pub use minor::Minor;
 pub use strict::Limits;
 
-use rotorproof_field::{OrderedField, Q, Sign};
+use read::{bound, sign_of, str_at};
+use rotorproof_field::{OrderedField, Sign};
 use rotorproof_json::PathError;
-use rotorproof_multipoly::{MPoly, Monomial, Var};
-use rotorproof_poly::{Bound, Interval, Poly, count_real_roots, sign_at, sturm_sequence};
+use rotorproof_multipoly::MPoly;
+use rotorproof_poly::{Bound, Interval};
 use serde_json::Value;
 use std::cell::Cell;
-use strict::{array, boolean, field, object, small_uint, string};
+use strict::{Check, array, boolean, field, object, rational, string};
 
 /// The only format this checker knows.
 pub const FORMAT: &str = "rotorproof-certificate/1";
@@ -68,8 +71,6 @@ pub const NOT_CLAIMED: &str = "that the certificate lists every family or failur
 /// What it does not establish without a model to bind the certificate to.
 pub const NOT_VERIFIED: &str =
     "minors, model name and failure geometry are taken as given; bind them to a model";
-
-type Check<T> = Result<T, String>;
 
 /// One family that re-verified.
 #[derive(Debug, Clone)]
@@ -179,59 +180,6 @@ pub fn check(cert: &Value) -> Result<Summary, PathError> {
     })
 }
 
-fn str_at(v: &Value, key: &str) -> Check<String> {
-    v.get(key)
-        .and_then(Value::as_str)
-        .map(str::to_string)
-        .ok_or_else(|| format!("missing string '{key}'"))
-}
-
-fn rational(v: &Value, what: &str) -> Check<Q> {
-    strict::rational(v, what)
-}
-
-fn poly(v: Option<&Value>, what: &str) -> Check<Poly<Q>> {
-    let arr = v
-        .and_then(Value::as_array)
-        .ok_or_else(|| format!("{what}: not an array"))?;
-    if arr.len() as u64 > Limits::DEGREE + 1 {
-        return Err(format!(
-            "{what}: degree too large ({}, limit {})",
-            arr.len() - 1,
-            Limits::DEGREE
-        ));
-    }
-    let cs: Check<Vec<Q>> = arr.iter().map(|c| rational(c, what)).collect();
-    Ok(Poly::from_coeffs(cs?))
-}
-
-fn bound(v: Option<&Value>, what: &str) -> Check<Bound> {
-    let v = v.ok_or_else(|| format!("{what}: missing"))?;
-    match v.as_str() {
-        Some("-inf") => return Ok(Bound::NegInf),
-        Some("+inf") => return Ok(Bound::PosInf),
-        _ => {}
-    }
-    let m = object(v, what, &["open", "closed"])?;
-    match (m.get("open"), m.get("closed")) {
-        (Some(x), None) => Ok(Bound::Open(rational(x, what)?)),
-        (None, Some(x)) => Ok(Bound::Closed(rational(x, what)?)),
-        _ => Err(format!("{what}: not a bound")),
-    }
-}
-
-/// The bounds of the family variable `name` (the raw "variables" array).
-fn variable(vars: &[Value], name: &str) -> Check<Interval> {
-    let v = vars
-        .iter()
-        .find(|v| v.get("name").and_then(Value::as_str) == Some(name));
-    let v = v.ok_or_else(|| format!("variable '{}' has no bounds", strict::clip(name)))?;
-    Ok(Interval::new(
-        bound(v.get("lo"), "lo")?,
-        bound(v.get("hi"), "hi")?,
-    ))
-}
-
 fn variables(raw: &[Value]) -> Check<Vec<Variable>> {
     if raw.len() > Limits::VARS {
         return Err(format!(
@@ -273,14 +221,6 @@ fn degrees(v: &Value) -> Check<Degrees> {
         hi: rational(field(m, "hi", "degrees")?, "degrees.hi")?,
         hi_open: boolean(m, "hi_open", "degrees")?,
     })
-}
-
-fn sign_of(s: &str) -> Check<Sign> {
-    match s {
-        "+" => Ok(Sign::Positive),
-        "-" => Ok(Sign::Negative),
-        other => Err(format!("sign '{}' is not + or -", strict::clip(other))),
-    }
 }
 
 /// "failed" (optional): the failed rotors, from 1, increasing.
@@ -436,8 +376,8 @@ fn check_proof(minor: &str, p: &Value, vars: &[Value], budget: &Cell<u64>) -> Ch
     let claimed = sign_of(&str_at(p, "sign")?)?;
     let got = match str_at(p, "method")?.as_str() {
         "constant" => check_constant(minor, p)?,
-        "sturm" => check_sturm(minor, p, vars, budget)?,
-        "bernstein" => check_bernstein(minor, p, vars, budget)?,
+        "sturm" => sturm::check_sturm(minor, p, vars, budget)?,
+        "bernstein" => bernstein::check_bernstein(minor, p, vars, budget)?,
         "factored" => factored::check_factored(minor, p, vars, budget)?,
         other => return Err(format!("unknown method '{}'", strict::clip(other))),
     };
@@ -461,170 +401,4 @@ fn check_constant(minor: &str, p: &Value) -> Check<Sign> {
         ));
     }
     Ok(c.sign())
-}
-
-/// `Σ c_i v^i` as a multivariate polynomial.
-fn lift(p: &Poly<Q>, v: &str) -> MPoly {
-    MPoly::from_terms(
-        p.coeffs()
-            .iter()
-            .enumerate()
-            .map(|(i, c)| (Monomial::power(Var::new(v), i as u32), c.clone())),
-    )
-}
-
-fn check_sturm(minor: &str, p: &Value, vars: &[Value], budget: &Cell<u64>) -> Check<Sign> {
-    object(
-        p,
-        "proof",
-        &[
-            "minor",
-            "sign",
-            "method",
-            "var",
-            "sample",
-            "numerator",
-            "denominator",
-        ],
-    )?;
-    let var = str_at(p, "var")?;
-    let iv = variable(vars, &var)?;
-    let sample = rational(p.get("sample").ok_or("missing 'sample'")?, "sample")?;
-    if !iv.contains(&sample) {
-        return Err(format!("sample {sample} is outside the interval"));
-    }
-    let n = check_side(p.get("numerator"), "numerator", &iv, &sample, budget)?;
-    let d = check_side(p.get("denominator"), "denominator", &iv, &sample, budget)?;
-    minor::check_is(minor, &lift(&n.0, &var), &lift(&d.0, &var))?;
-    Ok(n.1.times(d.1))
-}
-
-/// One side's polynomial and its verified sign on the interval.
-fn check_side(
-    v: Option<&Value>,
-    what: &str,
-    iv: &Interval,
-    sample: &Q,
-    budget: &Cell<u64>,
-) -> Check<(Poly<Q>, Sign)> {
-    let v = v.ok_or_else(|| format!("missing '{what}'"))?;
-    object(
-        v,
-        what,
-        &["coeffs", "square_free", "sturm", "roots", "sign"],
-    )?;
-    let p = poly(v.get("coeffs"), what)?;
-    if p.is_zero() {
-        return Err(format!("{what} is zero"));
-    }
-    let cost = (p.coeffs().len() as u64).pow(2);
-    budget.set(
-        budget
-            .get()
-            .checked_sub(cost)
-            .ok_or("certificate too large: the work limit is exhausted")?,
-    );
-    let sq = p.square_free_part();
-    if poly(v.get("square_free"), what)? != sq {
-        return Err(format!(
-            "{what}: stored square-free part is not the square-free part of the polynomial"
-        ));
-    }
-    let arr = v
-        .get("sturm")
-        .and_then(Value::as_array)
-        .ok_or_else(|| format!("{what}: missing 'sturm'"))?;
-    if arr.len() as u64 > Limits::DEGREE + 1 {
-        return Err(format!("{what}: Sturm sequence too long"));
-    }
-    let stored: Check<Vec<Poly<Q>>> = arr.iter().map(|x| poly(Some(x), what)).collect();
-    if stored? != sturm_sequence(&sq) {
-        return Err(format!(
-            "{what}: stored Sturm sequence is not the Sturm sequence of the square-free part"
-        ));
-    }
-    let roots = count_real_roots(&p, iv).ok_or_else(|| format!("{what} is zero"))?;
-    let stored_roots = small_uint(
-        v.get("roots")
-            .ok_or_else(|| format!("{what}: missing 'roots'"))?,
-        Limits::DEGREE,
-        what,
-    )?;
-    if roots != 0 || stored_roots != 0 {
-        return Err(format!(
-            "{what}: {roots} real roots in the interval (certificate says {stored_roots})"
-        ));
-    }
-    let s = sign_at(&p, sample);
-    if sign_of(&str_at(v, "sign")?)? != s {
-        return Err(format!(
-            "{what}: stored sign differs from the sign at the sample"
-        ));
-    }
-    Ok((p, s))
-}
-
-/// The closed box of the named variables (finite bounds only).
-fn closed_box(vars: &[Value], names: &[String]) -> Check<(Vec<Q>, Vec<Q>)> {
-    let (mut lo, mut hi) = (Vec::new(), Vec::new());
-    for n in names {
-        let iv = variable(vars, n)?;
-        match (iv.lo, iv.hi) {
-            (Bound::Open(a) | Bound::Closed(a), Bound::Open(b) | Bound::Closed(b)) if a < b => {
-                lo.push(a);
-                hi.push(b);
-            }
-            _ => return Err(format!("variable '{n}' needs finite bounds lo < hi")),
-        }
-    }
-    Ok((lo, hi))
-}
-
-/// The proof's variables: distinct names of family variables.
-fn proof_vars(p: &Value) -> Check<Vec<String>> {
-    let names = p
-        .get("vars")
-        .and_then(Value::as_array)
-        .ok_or("missing 'vars'")?;
-    if names.is_empty() || names.len() > Limits::VARS {
-        return Err(format!(
-            "'vars': {} variables (need 1 to {})",
-            names.len(),
-            Limits::VARS
-        ));
-    }
-    let names: Option<Vec<String>> = names
-        .iter()
-        .map(|n| n.as_str().map(str::to_string))
-        .collect();
-    let names = names.ok_or("'vars' must be strings")?;
-    for (i, n) in names.iter().enumerate() {
-        if names[..i].contains(n) {
-            return Err(format!("'vars' lists '{}' twice", strict::clip(n)));
-        }
-    }
-    Ok(names)
-}
-
-fn check_bernstein(minor: &str, p: &Value, vars: &[Value], budget: &Cell<u64>) -> Check<Sign> {
-    object(
-        p,
-        "proof",
-        &[
-            "minor",
-            "sign",
-            "method",
-            "vars",
-            "numerator",
-            "denominator",
-        ],
-    )?;
-    let names = proof_vars(p)?;
-    let (lo, hi) = closed_box(vars, &names)?;
-    let vs: Vec<Var> = names.iter().map(|n| Var::new(n)).collect();
-    let (n, sn) = bernstein::check_side(p.get("numerator"), "numerator", &vs, &lo, &hi, budget)?;
-    let (d, sd) =
-        bernstein::check_side(p.get("denominator"), "denominator", &vs, &lo, &hi, budget)?;
-    minor::check_is(minor, &n, &d)?;
-    Ok(sn.times(sd))
 }

@@ -8,7 +8,7 @@
 //! mono := var ("^" int)? ("*" var ("^" int)?)*. A "/" after digits that is
 //! followed by a digit belongs to the rational.
 
-use crate::Check;
+use crate::strict::Check;
 use crate::strict::Limits;
 use rotorproof_field::Q;
 use rotorproof_multipoly::{MPoly, Monomial, RatFunc, Var};

@@ -4,9 +4,11 @@
 //! are bounded ([`Limits`]), so a hostile certificate is rejected in bounded
 //! time instead of exhausting memory or time.
 
-use crate::Check;
 use rotorproof_field::Q;
 use serde_json::{Map, Value};
+
+/// A check's result: the reason it failed, naming where.
+pub(crate) type Check<T> = Result<T, String>;
 
 /// The documented limits (docs/certificates.md). A certificate beyond
 /// them is invalid ("… too large"), never a crash or a hang.
