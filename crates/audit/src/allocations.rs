@@ -5,7 +5,7 @@
 //! C_a(I − σ)Λ − I may be off by at most ½·10⁻ᵏ·Σ_j |C_a(i, j)| over the
 //! working rotors j (an exact bound, compared exactly).
 
-use crate::claims::{Finding, finding, str_of};
+use crate::finding::{Finding, finding, str_of};
 use rotorproof_airframe::builtin;
 use rotorproof_failures::{Pattern, allocation, masked_effectiveness};
 use rotorproof_field::{Field, OrderedField, Q, Q23};
@@ -57,9 +57,9 @@ pub(crate) fn allocation_claim(
     let derived = a
         .normalized_effectiveness()
         .ok_or("claims: regular airframe")?;
-    let failed = crate::claims::rotors(&c["failed"]);
+    let failed = crate::finding::rotors(&c["failed"]);
     let p = Pattern::from_failed(&failed);
-    let lambda = crate::claims::matrix_of(&c["matrix"])?;
+    let lambda = crate::finding::matrix_of(&c["matrix"])?;
     let places = c["decimal_places"].as_u64().map(|k| k as u32);
     let own_eq = str_of(c, "text_effectiveness")?;
     let own = text_matrices

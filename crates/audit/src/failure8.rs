@@ -15,7 +15,7 @@
 //!   with χ̃_i in place of λ̃_i and λ* = I − σ.
 //! - `patterns`: patterns the chapter uses (its simulation) must be compensable.
 
-use crate::claims::{Finding, Verdict, str_of};
+use crate::finding::{Finding, Verdict, str_of};
 use rotorproof_airframe::{Airframe, builtin};
 use rotorproof_failures::{Pattern, allocation, analyze};
 use rotorproof_field::{Field, OrderedField, Q, Q23};
@@ -218,7 +218,7 @@ fn patterns(c: &Value, a: &Airframe) -> Result<Vec<String>, String> {
     let analysis = analyze(a, 3).map_err(|e| e.to_string())?;
     let mut d = Vec::new();
     for s in c["patterns"].as_array().into_iter().flatten() {
-        let set = crate::claims::rotors(s);
+        let set = crate::finding::rotors(s);
         let p = Pattern::from_failed(&set);
         let ok = analysis
             .verdicts

@@ -4,8 +4,8 @@
 //! interactor from its Markov parameters, and the minors' signs by exact
 //! certificate under m, J_x, J_y, J_z, g > 0 (and the stated angle range).
 
-use crate::claims::{Finding, finding, str_of};
 use crate::expr::parse_expr;
+use crate::finding::{Finding, finding, str_of};
 use rotorproof_design::{DRAG, certify_sign, default_shift, symbolic_plant};
 use rotorproof_dynamics::{Angle, Condition, Model, RatFunc};
 use rotorproof_field::Field;

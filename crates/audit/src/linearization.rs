@@ -3,7 +3,7 @@
 //! matrices G(s) = C_p(sI − A_p)⁻¹B_p, against the exact linearization of the
 //! nonlinear model with every parameter and angle symbolic.
 
-use crate::claims::{Finding, finding, str_of};
+use crate::finding::{Finding, finding, str_of};
 use crate::interactors::{compare_matrix, setup, text_matrix};
 use rotorproof_dynamics::{Linearization, RatFunc, linearize};
 use rotorproof_field::Field;

@@ -9,7 +9,7 @@
 //! prover on the whole enclosure. The printed matrix's own minors are also
 //! computed, exactly from the printed decimals.
 
-use crate::claims::{Finding, Verdict, str_of};
+use crate::finding::{Finding, Verdict, str_of};
 use crate::ranges::{Piece, interactor_at, quad_model};
 use rotorproof_dynamics::Angle;
 use rotorproof_field::{Field, OrderedField, Q};

@@ -7,7 +7,7 @@
 //! prover decides it for the built-in quadrotor over the stated range (or over
 //! the whole real line for an unrestricted ż_o).
 
-use crate::claims::{Finding, Verdict, str_of};
+use crate::finding::{Finding, Verdict, str_of};
 use crate::interactors::{POSITIVE, compare_matrix, compensated, model_of, text_matrix, xi_in_s};
 use crate::ranges::{Piece, greek, interactor_at, minors_at, piece, prove_piece, quad_model};
 use rotorproof_design::certify_sign;

@@ -7,7 +7,7 @@
 //! (0°, 360°) around 180° uses u = cot(α/2), i.e. t = 1/u, and u ∈ (−1, 1) is
 //! exactly α ∈ (90°, 270°).
 
-use crate::claims::{Finding, Verdict, str_of};
+use crate::finding::{Finding, Verdict, str_of};
 use crate::interactors::{POSITIVE, Setup, condition, derive, model_of};
 use rotorproof_airframe::builtin;
 use rotorproof_design::{airframe_model, certified_pattern};

@@ -1,171 +1,14 @@
-//! Each kind of claim and its check.
+//! The claims about the effectiveness matrix C_a and what is computed from it:
+//! printed C_a against the geometry, determinants, right inverses, the
+//! compensable lists and the determinant tables.
 
+use crate::finding::{Finding, Verdict, finding, matrix_of, rotors, str_of};
 use rotorproof_airframe::{Airframe, WRENCH_ROWS_4, builtin};
 use rotorproof_failures::{Pattern, allocation, analyze};
 use rotorproof_field::{OrderedField, Q23};
 use rotorproof_matrix::Matrix;
 use serde_json::Value;
 use std::collections::BTreeSet;
-
-/// The transcribed claims, built into the binary.
-pub const CLAIMS: &str = include_str!("../../../models/dissertation/claims.json");
-
-/// What the computation says about a claim.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Verdict {
-    Agrees,
-    Differs,
-    /// No computation decides it yet; the details say what is missing.
-    NotCheckable,
-}
-
-/// One checked claim.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Finding {
-    pub equation: String,
-    pub what: String,
-    pub verdict: Verdict,
-    /// One line per disagreement (or a one-line confirmation).
-    pub details: Vec<String>,
-}
-
-impl Finding {
-    pub fn agrees(&self) -> bool {
-        self.verdict == Verdict::Agrees
-    }
-}
-
-/// Audits the built-in claims.
-pub fn audit() -> Result<Vec<Finding>, String> {
-    audit_claims(CLAIMS)
-}
-
-/// Audits claims given as JSON text.
-pub fn audit_claims(text: &str) -> Result<Vec<Finding>, String> {
-    let v: Value = rotorproof_json::parse(text, &rotorproof_json::Limits::INPUT)
-        .map_err(|e| format!("claims: {e}"))?;
-    let list = |key: &str| v[key].as_array().cloned().unwrap_or_default();
-    let text_matrices: Vec<(String, Matrix<Q23>)> = list("effectiveness")
-        .iter()
-        .map(|c| Ok((str_of(c, "equation")?, matrix_of(&c["matrix"])?)))
-        .collect::<Result<_, String>>()?;
-    let mut out = Vec::new();
-    for c in list("effectiveness") {
-        out.push(effectiveness(&c)?);
-    }
-    out.extend(consistency(&text_matrices));
-    for c in list("determinants") {
-        out.push(determinant(&c)?);
-    }
-    for c in list("right_inverses") {
-        out.push(right_inverse(&c, &text_matrices)?);
-    }
-    let distributors: Vec<(String, Matrix<Q23>)> = list("right_inverses")
-        .iter()
-        .map(|c| Ok((str_of(c, "equation")?, matrix_of(&c["matrix"])?)))
-        .collect::<Result<_, String>>()?;
-    for c in list("allocations") {
-        out.push(crate::allocations::allocation_claim(&c, &text_matrices)?);
-    }
-    for c in list("determinant_tables") {
-        out.push(determinant_table(&c, &text_matrices, &distributors)?);
-    }
-    for c in list("compensable_lists") {
-        out.push(compensable_list(&c)?);
-    }
-    for c in list("interactors") {
-        out.push(crate::interactors::interactor_claim(&c)?);
-    }
-    for c in list("linearizations") {
-        out.push(crate::linearization::linearization_claim(&c)?);
-    }
-    for c in list("layouts") {
-        out.push(crate::linearization::layout_claim(&c)?);
-    }
-    for c in list("sign_ranges") {
-        out.push(crate::ranges::sign_range_claim(&c)?);
-    }
-    for c in list("numeric_gains") {
-        out.push(crate::numeric::numeric_gain_claim(&c)?);
-    }
-    for c in list("failure_compensation") {
-        out.push(crate::failure8::failure_claim(&c)?);
-    }
-    for c in list("numeric_states") {
-        out.push(crate::numeric::numeric_state_claim(&c)?);
-    }
-    for c in list("propositions") {
-        out.push(crate::propositions::proposition_claim(&c)?);
-    }
-    for c in list("pending") {
-        let details = vec![format!("not checkable yet: {}", str_of(&c, "reason")?)];
-        out.push(Finding {
-            equation: str_of(&c, "equation")?,
-            what: str_of(&c, "what")?,
-            verdict: Verdict::NotCheckable,
-            details,
-        });
-    }
-    Ok(out)
-}
-
-impl Verdict {
-    /// Differs when any check differs, else not checkable when any was
-    /// undecided, else agrees.
-    pub fn of(differ: bool, undecided: bool) -> Verdict {
-        match (differ, undecided) {
-            (true, _) => Verdict::Differs,
-            (false, true) => Verdict::NotCheckable,
-            (false, false) => Verdict::Agrees,
-        }
-    }
-}
-
-impl Finding {
-    /// The finding of claim `c` (its "equation" and "what").
-    pub(crate) fn of(c: &Value, verdict: Verdict, details: Vec<String>) -> Result<Finding, String> {
-        Ok(Finding {
-            equation: str_of(c, "equation")?,
-            what: str_of(c, "what")?,
-            verdict,
-            details,
-        })
-    }
-}
-
-/// Rotor numbers of a JSON array of numbers.
-pub(crate) fn rotors(v: &Value) -> Vec<usize> {
-    v.as_array()
-        .into_iter()
-        .flatten()
-        .filter_map(Value::as_u64)
-        .map(|r| r as usize)
-        .collect()
-}
-
-pub(crate) fn str_of(c: &Value, key: &str) -> Result<String, String> {
-    c[key]
-        .as_str()
-        .map(str::to_string)
-        .ok_or_else(|| format!("claims: '{key}' missing in {c}"))
-}
-
-pub(crate) fn matrix_of(v: &Value) -> Result<Matrix<Q23>, String> {
-    let rows = v
-        .as_array()
-        .ok_or("claims: matrix must be an array of rows")?;
-    let parsed: Result<Vec<Vec<Q23>>, String> = rows
-        .iter()
-        .map(|r| {
-            r.as_array()
-                .ok_or("claims: a matrix row must be an array")?
-                .iter()
-                .map(|x| Q23::parse(x.as_str().unwrap_or("?")).map_err(|e| e.to_string()))
-                .collect()
-        })
-        .collect();
-    Matrix::from_rows(parsed?).map_err(|e| format!("claims: {e}"))
-}
 
 fn airframe(c: &Value) -> Result<Airframe, String> {
     builtin(&str_of(c, "frame")?, &str_of(c, "arrangement")?).map_err(|e| e.to_string())
@@ -197,26 +40,8 @@ fn differences(text: &Matrix<Q23>, derived: &Matrix<Q23>) -> Vec<String> {
     d
 }
 
-pub(crate) fn finding(c: &Value, details: Vec<String>, ok_line: &str) -> Result<Finding, String> {
-    let agrees = details.is_empty();
-    Ok(Finding {
-        equation: str_of(c, "equation")?,
-        what: str_of(c, "what")?,
-        verdict: if agrees {
-            Verdict::Agrees
-        } else {
-            Verdict::Differs
-        },
-        details: if agrees {
-            vec![ok_line.to_string()]
-        } else {
-            details
-        },
-    })
-}
-
 /// A printed C_a against the one derived from the geometry (d = c_m = 1).
-fn effectiveness(c: &Value) -> Result<Finding, String> {
+pub(crate) fn effectiveness(c: &Value) -> Result<Finding, String> {
     let a = airframe(c)?;
     let derived = a
         .normalized_effectiveness()
@@ -237,7 +62,7 @@ fn effectiveness(c: &Value) -> Result<Finding, String> {
 }
 
 /// Printed matrices of the same airframe that disagree with each other.
-fn consistency(ms: &[(String, Matrix<Q23>)]) -> Vec<Finding> {
+pub(crate) fn consistency(ms: &[(String, Matrix<Q23>)]) -> Vec<Finding> {
     let mut out = Vec::new();
     for (i, (ei, mi)) in ms.iter().enumerate() {
         for (ej, mj) in &ms[i + 1..] {
@@ -264,7 +89,7 @@ fn consistency(ms: &[(String, Matrix<Q23>)]) -> Vec<Finding> {
     out
 }
 
-fn determinant(c: &Value) -> Result<Finding, String> {
+pub(crate) fn determinant(c: &Value) -> Result<Finding, String> {
     let a = airframe(c)?;
     let det = a
         .normalized_effectiveness()
@@ -280,7 +105,10 @@ fn determinant(c: &Value) -> Result<Finding, String> {
 }
 
 /// A printed right inverse: is it one, for the text's own C_a and for the derived C_a?
-fn right_inverse(c: &Value, text_matrices: &[(String, Matrix<Q23>)]) -> Result<Finding, String> {
+pub(crate) fn right_inverse(
+    c: &Value,
+    text_matrices: &[(String, Matrix<Q23>)],
+) -> Result<Finding, String> {
     let a = airframe(c)?;
     let lambda = matrix_of(&c["matrix"])?;
     let derived = a
@@ -336,7 +164,7 @@ fn sets_of(v: &Value) -> BTreeSet<Vec<usize>> {
 }
 
 /// A Ch. 5 list of compensable patterns against the exact analysis.
-fn compensable_list(c: &Value) -> Result<Finding, String> {
+pub(crate) fn compensable_list(c: &Value) -> Result<Finding, String> {
     let a = airframe(c)?;
     let k = c["max_failures"].as_u64().ok_or("claims: max_failures")? as usize;
     let analysis = analyze(&a, k).map_err(|e| e.to_string())?;
@@ -392,7 +220,7 @@ fn compensable_list(c: &Value) -> Result<Finding, String> {
 /// A printed table of det(C_a(I − σ)C_d): recomputed exactly from the text's
 /// own matrices (to the printed digits) and from the derived C_a with its
 /// minimum-norm distributor.
-fn determinant_table(
+pub(crate) fn determinant_table(
     c: &Value,
     effectiveness: &[(String, Matrix<Q23>)],
     distributors: &[(String, Matrix<Q23>)],
