@@ -8,8 +8,9 @@
 //! `#[panic_handler]` and `panic = "abort"`, which the rlib linked into Rust programs
 //! (the engine, the tests) must not carry.
 
+use crate::files::{finish, generated_banner, template_error};
 use crate::literal::fnv1a64;
-use crate::render::{Options, finish, generated_banner, template_error};
+use crate::options::Options;
 use crate::{CodegenError, Scheme};
 use askama::Template;
 use std::collections::BTreeMap;

@@ -2,9 +2,10 @@
 //! distributor C_d, with the failure-signal basis β(t) in the regressor. The
 //! controller never learns which rotor failed: (9.45)–(9.47) adapt Θ, θ_i, Ψ.
 
+use crate::constant::{Constant, Source, Value, usize_const};
 use crate::design::MracDesign;
 use crate::literal::{float, fnv1a64, nearest_f64};
-use crate::render::{Constant, LibRs, Source, Value, mrac_constants, render_scheme, usize_const};
+use crate::mrac::{LibRs, mrac_constants, render_scheme};
 use crate::robust::Robust;
 use crate::{CodegenError, Options};
 use rotorproof_airframe::Airframe;

@@ -19,19 +19,25 @@
 //! the nonlinear plant and the simulator.
 
 pub mod allocate;
+mod bank;
 mod c_api;
+mod constant;
 mod design;
 mod discrete;
 mod distributed;
 mod failure;
+mod files;
+mod generate;
 mod literal;
 mod metadata;
+mod mrac;
+mod options;
 mod reference;
-mod render;
 pub mod robust;
 pub mod shaping;
 
 pub use c_api::{C_API_SOURCE, c_api_header};
+pub use constant::{Constant, Source, Value};
 pub use design::{MracDesign, mrac_design};
 pub use discrete::{Realization, lag_chain, zoh};
 pub use distributed::{DistributedDesign, distributed_constants, distributed_design};
@@ -39,14 +45,16 @@ pub use failure::{
     DEFAULT_GAINS as FAILURE_DEFAULT_GAINS, FailureDesign, FailureGains, FailureReference,
     failure_design,
 };
+pub use files::generated_banner;
+pub use generate::generate;
 pub use literal::{fnv1a64, nearest_f64, rust_f64};
 pub use metadata::{Recorded, parse_patterns};
+pub use mrac::mrac_constants;
+pub use options::{
+    BASIS_MAX_LEN, BASIS_RANGE, GAMMA_MAX, Options, POLE_LIMIT, ROBUST_MAX, SAMPLE_TIME_RANGE,
+};
 pub use reference::{
     Deviations, LawRates, LawSignals, MracReference, ReferenceGains, ReferenceStep, law_rates,
-};
-pub use render::{
-    BASIS_MAX_LEN, BASIS_RANGE, Constant, GAMMA_MAX, Options, POLE_LIMIT, ROBUST_MAX,
-    SAMPLE_TIME_RANGE, Source, Value, generate, generated_banner, mrac_constants,
 };
 pub use robust::Robust;
 

@@ -1,5 +1,6 @@
-//! f64 literals and the model-text hash.
+//! f64 literals, f64 matrices of exact ones, and the model-text hash.
 
+use nalgebra::DMatrix;
 use rotorproof_field::{OrderedField, Q, Q23};
 use rotorproof_matrix::Matrix;
 
@@ -45,4 +46,9 @@ pub fn nearest_f64(q: &Q23) -> f64 {
         }
     }
     x
+}
+
+/// The f64 matrix of an exact one, entry by entry.
+pub(crate) fn dense(m: &Matrix<Q>) -> DMatrix<f64> {
+    DMatrix::from_fn(m.rows(), m.cols(), |i, j| m[(i, j)].to_f64())
 }

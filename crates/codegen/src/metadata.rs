@@ -30,30 +30,10 @@ pub struct Recorded {
 
 /// `"{},{1},{1,4}"` → `[[], [1], [1, 4]]`: rotor numbers from 1, as `verify` prints them.
 pub fn parse_patterns(s: &str) -> Result<Vec<Vec<usize>>, String> {
-    let bad = |why: String| format!("{why} (expected e.g. \"{{}},{{1}},{{1,4}}\")");
     let mut out = Vec::new();
     let mut rest = s.trim();
     while !rest.is_empty() {
-        let body = rest.strip_prefix('{').ok_or_else(|| {
-            bad(format!(
-                "{} does not start with '{{'",
-                rotorproof_field::quote(rest)
-            ))
-        })?;
-        let (inner, after) = body
-            .split_once('}')
-            .ok_or_else(|| bad("a '{' is not closed".into()))?;
-        let rotors = inner.split(',').map(str::trim).filter(|t| !t.is_empty());
-        let pattern = rotors
-            .map(|t| {
-                t.parse::<usize>().ok().filter(|&r| r >= 1).ok_or_else(|| {
-                    bad(format!(
-                        "{} is not a rotor number (from 1)",
-                        rotorproof_field::quote(t)
-                    ))
-                })
-            })
-            .collect::<Result<Vec<_>, _>>()?;
+        let (pattern, after) = first_pattern(rest)?;
         out.push(pattern);
         rest = after
             .trim_start()
@@ -62,9 +42,44 @@ pub fn parse_patterns(s: &str) -> Result<Vec<Vec<usize>>, String> {
             .trim_start();
     }
     if out.is_empty() {
-        return Err(bad("no pattern given".into()));
+        return Err(bad_patterns("no pattern given".into()));
     }
     Ok(out)
+}
+
+/// A problem of a patterns text, with an example of the expected form.
+fn bad_patterns(why: String) -> String {
+    format!("{why} (expected e.g. \"{{}},{{1}},{{1,4}}\")")
+}
+
+/// The pattern `{…}` that `rest` starts with, and the text after it.
+fn first_pattern(rest: &str) -> Result<(Vec<usize>, &str), String> {
+    let body = rest.strip_prefix('{').ok_or_else(|| {
+        bad_patterns(format!(
+            "{} does not start with '{{'",
+            rotorproof_field::quote(rest)
+        ))
+    })?;
+    let (inner, after) = body
+        .split_once('}')
+        .ok_or_else(|| bad_patterns("a '{' is not closed".into()))?;
+    let pattern = inner
+        .split(',')
+        .map(str::trim)
+        .filter(|t| !t.is_empty())
+        .map(rotor_number)
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok((pattern, after))
+}
+
+/// One rotor number of a pattern, from 1.
+fn rotor_number(t: &str) -> Result<usize, String> {
+    t.parse::<usize>().ok().filter(|&r| r >= 1).ok_or_else(|| {
+        bad_patterns(format!(
+            "{} is not a rotor number (from 1)",
+            rotorproof_field::quote(t)
+        ))
+    })
 }
 
 /// The `robust` table: every key required (a generated crate writes them all).
@@ -121,41 +136,9 @@ impl Recorded {
                 .map(str::to_string)
                 .ok_or_else(|| CodegenError(format!("metadata: '{k}' is not a string")))
         };
-        let number = |k: &str, v: &toml::Value| {
-            match v {
-                toml::Value::Float(x) => Some(*x),
-                toml::Value::Integer(i) => Some(*i as f64),
-                toml::Value::String(s) => s.trim().parse().ok(),
-                _ => None,
-            }
-            .ok_or_else(|| CodegenError(format!("metadata: '{k}' is not a number")))
-        };
-        let basis = match field("basis") {
-            None => Vec::new(),
-            Some(v) => v
-                .as_array()
-                .ok_or_else(|| CodegenError("metadata: 'basis' is not an array".into()))?
-                .iter()
-                .map(|t| number("basis", t))
-                .collect::<Result<_, _>>()?,
-        };
-        let shift = match field("pole") {
-            None => Some(Q::from(1)),
-            Some(toml::Value::String(s)) => Q::parse(s).ok(),
-            Some(toml::Value::Integer(i)) => Some(Q::from(*i)),
-            Some(_) => None,
-        }
-        .ok_or_else(|| CodegenError("metadata: 'pole' is not exact".into()))?;
-        let model_hash = match field("model_hash") {
-            None => None,
-            Some(v) => Some(
-                v.as_str()
-                    .and_then(|h| u64::from_str_radix(h, 16).ok())
-                    .ok_or_else(|| {
-                        CodegenError("metadata: 'model_hash' is not hexadecimal".into())
-                    })?,
-            ),
-        };
+        let basis = basis(field("basis"))?;
+        let shift = pole(field("pole"))?;
+        let model_hash = model_hash(field("model_hash"))?;
         Ok(Recorded {
             model: text("model")?,
             model_hash,
@@ -163,15 +146,7 @@ impl Recorded {
             condition: text("condition")?,
             sample_time: number("sample_time", need("sample_time")?)?,
             basis,
-            patterns: match field("patterns") {
-                None => None,
-                Some(p) => Some(
-                    p.as_str()
-                        .ok_or_else(|| "is not a string".to_string())
-                        .and_then(parse_patterns)
-                        .map_err(|e| CodegenError(format!("metadata: patterns: {e}")))?,
-                ),
-            },
+            patterns: patterns(field("patterns"))?,
             shift,
             compensator: match field("compensator") {
                 Some(toml::Value::Boolean(b)) => *b,
@@ -213,6 +188,62 @@ impl Recorded {
         o.c_api = self.c_api;
         o
     }
+}
+
+/// A number key: a float, an integer or a numeric string.
+fn number(k: &str, v: &toml::Value) -> Result<f64, CodegenError> {
+    match v {
+        toml::Value::Float(x) => Some(*x),
+        toml::Value::Integer(i) => Some(*i as f64),
+        toml::Value::String(s) => s.trim().parse().ok(),
+        _ => None,
+    }
+    .ok_or_else(|| CodegenError(format!("metadata: '{k}' is not a number")))
+}
+
+/// `basis`: an array of numbers, none when absent.
+fn basis(v: Option<&toml::Value>) -> Result<Vec<f64>, CodegenError> {
+    match v {
+        None => Ok(Vec::new()),
+        Some(v) => v
+            .as_array()
+            .ok_or_else(|| CodegenError("metadata: 'basis' is not an array".into()))?
+            .iter()
+            .map(|t| number("basis", t))
+            .collect(),
+    }
+}
+
+/// `pole`: an exact rational (text or integer), 1 when absent.
+fn pole(v: Option<&toml::Value>) -> Result<Q, CodegenError> {
+    match v {
+        None => Some(Q::from(1)),
+        Some(toml::Value::String(s)) => Q::parse(s).ok(),
+        Some(toml::Value::Integer(i)) => Some(Q::from(*i)),
+        Some(_) => None,
+    }
+    .ok_or_else(|| CodegenError("metadata: 'pole' is not exact".into()))
+}
+
+/// `model_hash`: hexadecimal text, `None` when absent.
+fn model_hash(v: Option<&toml::Value>) -> Result<Option<u64>, CodegenError> {
+    v.map(|v| {
+        v.as_str()
+            .and_then(|h| u64::from_str_radix(h, 16).ok())
+            .ok_or_else(|| CodegenError("metadata: 'model_hash' is not hexadecimal".into()))
+    })
+    .transpose()
+}
+
+/// `patterns`: the text [`parse_patterns`] reads, `None` when absent.
+fn patterns(v: Option<&toml::Value>) -> Result<Option<Vec<Vec<usize>>>, CodegenError> {
+    v.map(|p| {
+        p.as_str()
+            .ok_or_else(|| "is not a string".to_string())
+            .and_then(parse_patterns)
+            .map_err(|e| CodegenError(format!("metadata: patterns: {e}")))
+    })
+    .transpose()
 }
 
 #[cfg(test)]

@@ -5,15 +5,15 @@
 //! with the generator and nothing else: no fixed-size arrays, no iterator code,
 //! β(t) from sin and cos of ω·k·T instead of the crate's rotation recurrence.
 
+use crate::bank::{Bank, bank, ebar_bank};
 use crate::design::MracDesign;
 use crate::distributed::distributed_design;
-use crate::render::{Bank, bank};
+use crate::literal::dense;
 use crate::robust::Robust;
 use crate::{CodegenError, Options, Scheme};
 use nalgebra::{DMatrix, DVector};
 use rotorproof_airframe::parse_model;
 use rotorproof_field::{OrderedField, Q};
-use rotorproof_matrix::Matrix;
 
 /// One SISO filter y = c·z + d·u, z ← A z + b u.
 #[derive(Clone, Debug)]
@@ -41,10 +41,6 @@ pub(crate) fn filters(b: &Bank) -> Vec<Filter> {
             d: b.dd[i].to_f64(),
         })
         .collect()
-}
-
-pub(crate) fn dense(m: &Matrix<Q>) -> DMatrix<f64> {
-    DMatrix::from_fn(m.rows(), m.cols(), |i, j| m[(i, j)].to_f64())
 }
 
 /// A discrete MIMO system (Ad, Bd, C, D): W_c after the zero-order hold.
@@ -215,7 +211,7 @@ impl MracReference {
             rate_limit: None,
             r_shaped: vec![0.0; m],
             reference: filters(&bank(&d.shift, &d.row_degrees, k, t)),
-            ebar: filters(&crate::render::ebar_bank(d, t)),
+            ebar: filters(&ebar_bank(d, t)),
             h: filters(&bank(&d.shift, &[k], k, t)).remove(0),
             ref_z: zeros(m),
             ebar_z: zeros(m),

@@ -9,11 +9,10 @@ mod reference;
 pub use design::{FailureDesign, failure_design};
 pub use reference::{FailureGains, FailureReference};
 
+use crate::constant::{Constant, Source, Value, exact_matrix, scalar, usize_const};
+use crate::files::{Common, finish, template_error};
 use crate::literal::{float, fnv1a64};
-use crate::render::{
-    Common, Constant, Source, Value, basis_constants, exact_matrix, filter_constants, finish,
-    plant_constants, scalar, template_error, trim_constants, usize_const,
-};
+use crate::mrac::{basis_constants, filter_constants, plant_constants, trim_constants};
 use crate::{CodegenError, Options};
 use askama::Template;
 use rotorproof_airframe::Airframe;
@@ -71,6 +70,31 @@ pub fn failure_constants(
     basis: &[f64],
 ) -> Vec<Constant> {
     let m = &d.mrac;
+    let mut c = dimension_constants(d, src, t, basis);
+    c.push(crate::mrac::reference_scale(m, src));
+    c.extend(basis_constants(basis, t, src));
+    c.extend(trim_constants(m, src));
+    c.push(trim_rotor_constant(d, src));
+    c.extend(crate::distributed::range_constants(&d.f_min, &d.f_max, src));
+    c.push(crate::shaping::rate_limit_constant(&d.rate_limit, src));
+    c.extend(plant_constants(m, src, t));
+    c.push(ca_constant(d, src));
+    c.push(patterns_constant(d, src));
+    c.push(lambdas_constant(d, src));
+    c.extend(matching_constants(d, src));
+    c.extend(filter_constants(m, src, t));
+    c.extend(gain_constants(src));
+    c
+}
+
+/// The dimensions, the sample time and the reference model's a.
+fn dimension_constants(
+    d: &FailureDesign,
+    src: &Source<'_>,
+    t: f64,
+    basis: &[f64],
+) -> Vec<Constant> {
+    let m = &d.mrac;
     let (n, mo, nr, npat, k) = (
         m.states(),
         m.outputs(),
@@ -79,7 +103,7 @@ pub fn failure_constants(
         m.kmax(),
     );
     let q = 1 + 2 * basis.len();
-    let mut c = vec![
+    vec![
         usize_const(
             "N",
             "Plant states (deviations from the trim), x of (8.1).",
@@ -137,12 +161,14 @@ pub fn failure_constants(
             crate::literal::rust_f64(&m.shift),
             Some(vec![m.shift.clone()]),
         ),
-    ];
-    c.push(crate::render::reference_scale(m, src));
-    c.extend(basis_constants(basis, t, src));
-    c.extend(trim_constants(m, src));
+    ]
+}
+
+/// TRIM_ROTOR: the rotor thrusts at trim.
+fn trim_rotor_constant(d: &FailureDesign, src: &Source<'_>) -> Constant {
+    let nr = d.rotors();
     let trim = d.trim_rotor();
-    c.push(Constant {
+    Constant {
         name: "TRIM_ROTOR".into(),
         doc: vec![
             "Rotor thrusts at trim, Lambda_0 w_o (exact in Q(sqrt2, sqrt3), rounded): C_a TRIM_ROTOR = TRIM_INPUT.".into(),
@@ -152,11 +178,13 @@ pub fn failure_constants(
         ty: format!("[f64; {nr}]"),
         value: Value::List(trim.iter().map(leaf23).collect()),
         exact: trim.iter().map(Q23::to_q).collect(),
-    });
-    c.extend(crate::distributed::range_constants(&d.f_min, &d.f_max, src));
-    c.push(crate::shaping::rate_limit_constant(&d.rate_limit, src));
-    c.extend(plant_constants(m, src, t));
-    c.push(Constant {
+    }
+}
+
+/// CA: the effectiveness matrix.
+fn ca_constant(d: &FailureDesign, src: &Source<'_>) -> Constant {
+    let (mo, nr) = (d.mrac.outputs(), d.rotors());
+    Constant {
         name: "CA".into(),
         doc: vec![
             "C_a (M x NR): wrench (F_z, T_x, T_y, T_z) per unit rotor thrust, exact, rounded."
@@ -166,7 +194,12 @@ pub fn failure_constants(
         ty: format!("[[f64; {nr}]; {mo}]"),
         value: matrix23(&d.ca),
         exact: d.ca.as_slice().iter().map(Q23::to_q).collect(),
-    });
+    }
+}
+
+/// PATTERNS: the failed rotors of each compensated pattern.
+fn patterns_constant(d: &FailureDesign, src: &Source<'_>) -> Constant {
+    let (nr, npat) = (d.rotors(), d.patterns.len());
     let pat_doc = d
         .patterns
         .iter()
@@ -179,7 +212,7 @@ pub fn failure_constants(
     ];
     doc.extend(pat_doc);
     doc.push(src.line("the exact compensability analysis of Ch. 5, eq. (8.10)"));
-    c.push(Constant {
+    Constant {
         name: "PATTERNS".into(),
         doc,
         ty: format!("[[bool; {nr}]; {npat}]"),
@@ -196,13 +229,18 @@ pub fn failure_constants(
                 .collect(),
         ),
         exact: None,
-    });
+    }
+}
+
+/// LAMBDAS: Λ_i per pattern.
+fn lambdas_constant(d: &FailureDesign, src: &Source<'_>) -> Constant {
+    let (mo, nr, npat) = (d.mrac.outputs(), d.rotors(), d.patterns.len());
     let all: Option<Vec<Q>> = d
         .lambdas
         .iter()
         .flat_map(|l| l.as_slice().iter().map(Q23::to_q))
         .collect();
-    c.push(Constant {
+    Constant {
         name: "LAMBDAS".into(),
         doc: vec![
             "Lambda_i (NR x M) per pattern: the minimum-norm solution of C_a (I - sigma_i) Lambda_i = I, checked".into(),
@@ -212,36 +250,40 @@ pub fn failure_constants(
         ty: format!("[[[f64; {mo}]; {nr}]; {npat}]"),
         value: Value::List(d.lambdas.iter().map(matrix23).collect()),
         exact: all,
-    });
+    }
+}
+
+/// KP, KP_INV and THETA_STAR_T: the high-frequency gain and the known matching gains.
+fn matching_constants(d: &FailureDesign, src: &Source<'_>) -> Vec<Constant> {
+    let m = &d.mrac;
     let kp_inv = m.kr.clone();
-    c.push(exact_matrix(
-        "KP",
-        vec![
-            "K_p, the high-frequency gain of xi_m(s) C (sI - A)^-1 B, exact, rounded.".into(),
-            src.line("eq. (8.6)"),
-        ],
-        &m.kp,
-    ));
-    c.push(exact_matrix(
-        "KP_INV",
-        vec![
-            "K_p^-1 = K_r*: scales the filtered error e_bar.".into(),
-            src.line("eqs. (8.5), (8.40)"),
-        ],
-        &kp_inv,
-    ));
-    c.push(exact_matrix(
-        "THETA_STAR_T",
-        vec![
-            "Theta*^T = [K_x*^T | K_r*] (M x P), known: C (sI - A - B K_x*^T)^-1 B K_r* = W_m, K_r* = K_p^-1,".into(),
-            "checked exactly by the generator; rounded.".into(),
-            src.line("eqs. (8.4)-(8.5), (8.31)"),
-        ],
-        &d.theta_star_t(),
-    ));
-    c.extend(filter_constants(m, src, t));
-    c.extend(gain_constants(src));
-    c
+    vec![
+        exact_matrix(
+            "KP",
+            vec![
+                "K_p, the high-frequency gain of xi_m(s) C (sI - A)^-1 B, exact, rounded.".into(),
+                src.line("eq. (8.6)"),
+            ],
+            &m.kp,
+        ),
+        exact_matrix(
+            "KP_INV",
+            vec![
+                "K_p^-1 = K_r*: scales the filtered error e_bar.".into(),
+                src.line("eqs. (8.5), (8.40)"),
+            ],
+            &kp_inv,
+        ),
+        exact_matrix(
+            "THETA_STAR_T",
+            vec![
+                "Theta*^T = [K_x*^T | K_r*] (M x P), known: C (sI - A - B K_x*^T)^-1 B K_r* = W_m, K_r* = K_p^-1,".into(),
+                "checked exactly by the generator; rounded.".into(),
+                src.line("eqs. (8.4)-(8.5), (8.31)"),
+            ],
+            &d.theta_star_t(),
+        ),
+    ]
 }
 
 fn gain_constants(src: &Source<'_>) -> Vec<Constant> {

@@ -4,9 +4,10 @@
 //! generator and nothing else; θ(t) comes from sin and cos of ω·k·T.
 
 use super::design::FailureDesign;
+use crate::bank::bank;
+use crate::literal::dense;
 use crate::literal::nearest_f64;
-use crate::reference::{Filter, dense, filters};
-use crate::render::bank;
+use crate::reference::{Filter, filters};
 use nalgebra::{DMatrix, DVector};
 use rotorproof_field::{OrderedField, Q23};
 use rotorproof_matrix::Matrix;
@@ -98,7 +99,7 @@ impl FailureReference {
             lambda: DVector::from_element(nr, 1.0),
             upsilon: DMatrix::zeros(nr, q),
             reference: filters(&bank(&m.shift, &m.row_degrees, k, t)),
-            ebar: filters(&crate::render::ebar_bank(m, t)),
+            ebar: filters(&crate::bank::ebar_bank(m, t)),
             h: filters(&bank(&m.shift, &[k], k, t)).remove(0),
             // W_m, ξ_m h (per output), then h of ω, θ and v.
             states: vec![zeros(mo), zeros(mo), zeros(p), zeros(q), zeros(nr)],

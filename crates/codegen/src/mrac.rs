@@ -1,325 +1,28 @@
-//! Constants → Rust text, and the askama templates of the generated crate.
+//! The `mrac` scheme (Ch. 6–7): every constant of an MRAC-family crate, computed
+//! from the exact design, and the files of templates/mrac/ (also the `distributed`
+//! scheme's).
 
+use crate::bank::{Bank, bank, ebar_bank};
+use crate::constant::{
+    Constant, Source, Value, exact_matrix, f64_matrix_value, row_value, scalar, usize_const,
+};
 use crate::design::MracDesign;
-use crate::discrete::{lag_chain, zoh};
+use crate::discrete::zoh;
+use crate::files::{Common, finish, template_error};
 use crate::literal::{float, fnv1a64, rust_f64};
 use crate::robust::Robust;
-use crate::{CodegenError, Scheme};
+use crate::{CodegenError, Options, Scheme};
 use askama::Template;
 use nalgebra::DMatrix;
-use rotorproof_airframe::parse_model;
-use rotorproof_field::{OrderedField, Q};
-use rotorproof_matrix::Matrix;
+use rotorproof_airframe::Airframe;
+use rotorproof_field::Q;
 
-/// What to generate: the model (its file name as shown in the banner, and its
-/// text), the scheme, the operating condition and the sample time.
-#[derive(Clone, Debug)]
-pub struct Options<'a> {
-    /// As written in the banner, e.g. "models/quad-x.json".
-    pub model_path: &'a str,
-    pub model_text: &'a str,
-    pub scheme: Scheme,
-    /// The crate's package name, e.g. "quad-x-mrac".
-    pub crate_name: &'a str,
-    pub condition: &'a str,
-    /// Seconds; the default 0.001 (1 kHz) is what generated/ is built with: at
-    /// 100 Hz the sampling mismatch feeds the Θ law (7.56) enough to destabilise
-    /// the quadrotor loop (its W_m has fourfold poles), at 1 kHz it does not.
-    pub sample_time: f64,
-    /// Failure patterns (rotor numbers from 1) the `failure` scheme compensates;
-    /// `None`: every compensable pattern the analysis finds. A listed pattern the
-    /// analysis calls non-compensable is refused.
-    pub patterns: Option<&'a [Vec<usize>]>,
-    /// Angular frequencies (rad/s) of the known failure-signal basis: each ω adds
-    /// sin(ω t) and cos(ω t) to θ(t) of (3.48) / β(t) of (3.51); constants are in
-    /// the regressor already. Default: none for `mrac` (Ch. 7's ω = [x; r; 1]),
-    /// 1 rad/s for the failure schemes.
-    pub basis_frequencies: &'a [f64],
-    /// The reference model's poles: ξ_m = diag((s + a)^k_i), W_m = ξ_m⁻¹ (default 1,
-    /// the dissertation's (s + 1)^k).
-    pub shift: Q,
-    /// Design for G(s)·W_c(s) with the thrust-lag compensator W_c of (7.11).
-    pub compensator: bool,
-    /// The default adaptation gains γ baked into `Gains::DEFAULT` (the text leaves
-    /// them free; 1 unless `--gamma`).
-    pub gamma: f64,
-    /// The robust modifications baked as the defaults (`--law`, `--dead-zone`, …).
-    pub robust: Robust,
-    /// Also the C API: the `c-api/` package (a static library) and its header.
-    pub c_api: bool,
-}
-
-impl<'a> Options<'a> {
-    /// The MRAC design these options ask for: condition, shift, compensator.
-    pub fn mrac_design(
-        &self,
-        a: &rotorproof_airframe::Airframe,
-    ) -> Result<MracDesign, CodegenError> {
-        let w = self
-            .compensator
-            .then(rotorproof_design::thrust_lag_compensator);
-        crate::design::mrac_design_with(
-            a,
-            self.condition,
-            w.as_deref(),
-            &self.shift,
-            self.robust.balance && self.scheme != Scheme::Failure,
-        )
-    }
-
-    /// The defaults of `rotorproof generate`: condition "hover", 1 kHz.
-    pub fn new(
-        model_path: &'a str,
-        model_text: &'a str,
-        scheme: Scheme,
-        crate_name: &'a str,
-    ) -> Self {
-        Options {
-            model_path,
-            model_text,
-            scheme,
-            crate_name,
-            condition: "hover",
-            sample_time: 0.001,
-            patterns: None,
-            basis_frequencies: if scheme == Scheme::Mrac { &[] } else { &[1.0] },
-            shift: Q::from(1),
-            compensator: false,
-            gamma: 1.0,
-            robust: Robust::DEFAULT,
-            c_api: false,
-        }
-    }
-}
-
-/// `--sample-time` range, seconds.
-pub const SAMPLE_TIME_RANGE: (f64, f64) = (1e-6, 1.0);
-/// `--pole` lies in [1/POLE_LIMIT, POLE_LIMIT] (exact): a^k, e^(-aT) and the
-/// filter banks stay well inside f64 for every k ≤ 4 and sample time.
-pub const POLE_LIMIT: i64 = 1000;
-/// `--gamma` lies in [0, GAMMA_MAX].
-pub const GAMMA_MAX: f64 = 1e6;
-/// `--dead-zone`, `--sigma`, `--radius` lie in [0, these].
-pub const ROBUST_MAX: (f64, f64, f64) = (1.0, 100.0, 1e6);
-/// Each `--basis` frequency lies in this range, rad/s.
-pub const BASIS_RANGE: (f64, f64) = (1e-3, 1e4);
-/// At most this many `--basis` frequencies.
-pub const BASIS_MAX_LEN: usize = 8;
-
-/// The options within their documented ranges; the error names the request field.
-fn check_options(o: &Options<'_>) -> Result<(), CodegenError> {
-    let bad = |field: &str, range: String, got: String| {
-        Err(CodegenError(format!(
-            "{field}: must lie in {range} (got {got})"
-        )))
-    };
-    let (t_lo, t_hi) = SAMPLE_TIME_RANGE;
-    if !(t_lo..=t_hi).contains(&o.sample_time) {
-        return bad(
-            "sample_time",
-            format!("[{t_lo:e}, {t_hi}] s"),
-            float(o.sample_time),
-        );
-    }
-    let a_hi = Q::from(POLE_LIMIT);
-    if o.shift > a_hi || o.shift < Q::from(1) / a_hi.clone() {
-        return bad(
-            "pole",
-            format!("[1/{POLE_LIMIT}, {POLE_LIMIT}]"),
-            rotorproof_field::quote(&o.shift.to_string()),
-        );
-    }
-    if !(0.0..=GAMMA_MAX).contains(&o.gamma) {
-        return bad("gamma", format!("[0, {GAMMA_MAX:e}]"), float(o.gamma));
-    }
-    let r = &o.robust;
-    for (field, v, hi) in [
-        ("dead_zone", r.dead_zone, ROBUST_MAX.0),
-        ("sigma", r.sigma, ROBUST_MAX.1),
-        ("radius", r.radius, ROBUST_MAX.2),
-    ] {
-        if !(0.0..=hi).contains(&v) {
-            return bad(field, format!("[0, {hi}]"), float(v));
-        }
-    }
-    let (w_lo, w_hi) = BASIS_RANGE;
-    if let Some(w) = o
-        .basis_frequencies
-        .iter()
-        .find(|w| !(w_lo..=w_hi).contains(*w))
-    {
-        return bad("basis", format!("[{w_lo:e}, {w_hi:e}] rad/s"), float(*w));
-    }
-    if o.basis_frequencies.len() > BASIS_MAX_LEN {
-        return Err(CodegenError(format!(
-            "basis: at most {BASIS_MAX_LEN} frequencies (got {})",
-            o.basis_frequencies.len()
-        )));
-    }
-    Ok(())
-}
-
-/// The last line of defence: `inf` or `NaN` in a constant would not compile
-/// (and a controller with one would be meaningless), so refuse to write it.
-fn check_finite(constants: &[Constant]) -> Result<(), CodegenError> {
-    for c in constants.iter().filter(|c| c.ty.contains("f64")) {
-        if let Some(l) = c
-            .literals()
-            .into_iter()
-            .find(|l| !l.parse::<f64>().is_ok_and(f64::is_finite))
-        {
-            return Err(CodegenError(format!(
-                "constant {} would be {l}, not a finite f64: the options are beyond what the design can represent",
-                c.name
-            )));
-        }
-    }
-    Ok(())
-}
-
-/// The first line of every generated Rust file (`//`) or TOML/Markdown file (`#`).
-pub fn generated_banner(model_path: &str, comment: &str) -> String {
-    format!("{comment} @generated by rotorproof from {model_path} — do not edit")
-}
-
-/// A nested array of f64 literals.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Value {
-    Leaf(String),
-    List(Vec<Value>),
-}
-
-/// One baked-in constant: its doc lines, type and value; `exact` holds the
-/// exact values (row-major) it rounds, when it is exact (not a ZOH result).
-#[derive(Clone, Debug)]
-pub struct Constant {
-    pub name: String,
-    pub doc: Vec<String>,
-    pub ty: String,
-    pub value: Value,
-    pub exact: Option<Vec<Q>>,
-}
-
-impl Constant {
-    /// `pub const NAME: TY = VALUE;`. Arrays carry `#[rustfmt::skip]` and one
-    /// innermost row a line: matrices stay readable as matrices, and rustfmt
-    /// (whose array heuristics are not a stable spec) leaves them as written.
-    pub fn code(&self) -> String {
-        let head = format!("pub const {}: {} = ", self.name, self.ty);
-        match &self.value {
-            Value::Leaf(s) => format!("{head}{s};"),
-            list => format!("#[rustfmt::skip]\n{head}{};", layout(list, 0)),
-        }
-    }
-
-    /// Every literal, row-major.
-    pub fn literals(&self) -> Vec<String> {
-        fn walk(v: &Value, out: &mut Vec<String>) {
-            match v {
-                Value::Leaf(s) => out.push(s.clone()),
-                Value::List(items) => items.iter().for_each(|i| walk(i, out)),
-            }
-        }
-        let mut out = Vec::new();
-        walk(&self.value, &mut out);
-        out
-    }
-}
-
-fn one_line(v: &Value) -> String {
-    match v {
-        Value::Leaf(s) => s.clone(),
-        Value::List(items) => format!(
-            "[{}]",
-            items.iter().map(one_line).collect::<Vec<_>>().join(", ")
-        ),
-    }
-}
-
-/// A list of leaves on one line; a list of lists one element a line.
-fn layout(v: &Value, indent: usize) -> String {
-    let Value::List(items) = v else {
-        return one_line(v);
-    };
-    if items.iter().all(|i| matches!(i, Value::Leaf(_))) {
-        return one_line(v);
-    }
-    let pad = " ".repeat(indent + 4);
-    let body: String = items
-        .iter()
-        .map(|i| format!("{pad}{},\n", layout(i, indent + 4)))
-        .collect();
-    format!("[\n{body}{}]", " ".repeat(indent))
-}
-
-pub(crate) fn leaf_q(q: &Q) -> Value {
-    Value::Leaf(rust_f64(q))
-}
-
-pub(crate) fn matrix_value(m: &Matrix<Q>) -> Value {
-    Value::List(
-        (0..m.rows())
-            .map(|i| Value::List((0..m.cols()).map(|j| leaf_q(&m[(i, j)])).collect()))
-            .collect(),
-    )
-}
-
-pub(crate) fn row_value(v: &[Q]) -> Value {
-    Value::List(v.iter().map(leaf_q).collect())
-}
-
-pub(crate) fn f64_matrix_value(m: &DMatrix<f64>) -> Value {
-    Value::List(
-        (0..m.nrows())
-            .map(|i| {
-                Value::List(
-                    (0..m.ncols())
-                        .map(|j| Value::Leaf(float(m[(i, j)])))
-                        .collect(),
-                )
-            })
-            .collect(),
-    )
-}
-
-pub(crate) fn exact_matrix(name: &str, doc: Vec<String>, m: &Matrix<Q>) -> Constant {
-    let ty = format!("[[f64; {}]; {}]", m.cols(), m.rows());
-    Constant {
-        name: name.into(),
-        doc,
-        ty,
-        value: matrix_value(m),
-        exact: Some(m.as_slice().to_vec()),
-    }
-}
-
-/// The generated crate's files, in a fixed order: the scheme's, then the C API's.
-pub fn generate(o: &Options<'_>) -> Result<Vec<(String, String)>, CodegenError> {
-    let mut files = scheme_files(o)?;
-    if o.c_api {
-        let c = crate::c_api::files(o, &files)?;
-        files.extend(c);
-    }
-    Ok(files)
-}
-
-/// The files of the crate itself.
-fn scheme_files(o: &Options<'_>) -> Result<Vec<(String, String)>, CodegenError> {
-    let airframe =
-        parse_model(o.model_text).map_err(|e| CodegenError(format!("{}: {e}", o.model_path)))?;
-    check_options(o)?;
-    if o.patterns.is_some() && o.scheme != Scheme::Failure {
-        return Err(CodegenError(format!(
-            "patterns: only the failure scheme takes patterns (the {} scheme serves every compensable one)",
-            o.scheme.name()
-        )));
-    }
-    match o.scheme {
-        Scheme::Mrac => {}
-        Scheme::Failure => return crate::failure::generate(o, &airframe),
-        Scheme::Distributed => return crate::distributed::generate(o, &airframe),
-    }
-    let design = o.mrac_design(&airframe)?;
+/// The files of an `mrac` crate.
+pub(crate) fn generate(
+    o: &Options<'_>,
+    airframe: &Airframe,
+) -> Result<Vec<(String, String)>, CodegenError> {
+    let design = o.mrac_design(airframe)?;
     let source = Source {
         path: o.model_path,
         hash: fnv1a64(o.model_text),
@@ -342,35 +45,6 @@ fn scheme_files(o: &Options<'_>) -> Result<Vec<(String, String)>, CodegenError> 
         compensator: design.compensator.is_some(),
     };
     render_scheme(o, &constants, &source, lib)
-}
-
-/// The `robust` metadata key: an inline TOML table.
-fn robust_table(r: &Robust) -> String {
-    format!(
-        "{{ dead_zone = {}, sigma = {}, radius = {}, balance = {}, saturation_aware = {} }}",
-        float(r.dead_zone),
-        float(r.sigma),
-        float(r.radius),
-        r.balance,
-        r.saturation_aware
-    )
-}
-
-/// What every doc comment names.
-#[derive(Clone, Copy, Debug)]
-pub struct Source<'a> {
-    pub path: &'a str,
-    pub hash: u64,
-    pub condition: &'a str,
-}
-
-impl Source<'_> {
-    pub(crate) fn line(&self, eq: &str) -> String {
-        format!(
-            "Source: {} (fnv1a64 {:016x}), condition \"{}\", {eq}.",
-            self.path, self.hash, self.condition
-        )
-    }
 }
 
 /// Every constant of the `mrac` crate, computed from the exact design.
@@ -458,27 +132,6 @@ pub fn mrac_constants(
     c.extend(gain_constants(src, gamma));
     c.extend(robust_constants(d, src, nb, robust, aware));
     c
-}
-
-pub(crate) fn usize_const(name: &str, doc: &str, v: usize, src: &Source<'_>) -> Constant {
-    let doc = vec![doc.to_string(), src.line("derived dimension")];
-    Constant {
-        name: name.into(),
-        doc,
-        ty: "usize".into(),
-        value: Value::Leaf(v.to_string()),
-        exact: None,
-    }
-}
-
-pub(crate) fn scalar(name: &str, doc: Vec<String>, lit: String, exact: Option<Vec<Q>>) -> Constant {
-    Constant {
-        name: name.into(),
-        doc,
-        ty: "f64".into(),
-        value: Value::Leaf(lit),
-        exact,
-    }
 }
 
 /// R_SCALE_i = a^k_i: W_m = ξ_m⁻¹ = diag(1/(s + a)^k_i) has DC gain a^−k_i, so the
@@ -655,58 +308,6 @@ pub(crate) fn compensator_constants(d: &MracDesign, src: &Source<'_>, t: f64) ->
     ]
 }
 
-/// A bank of SISO filters 1/(s + a)^{k_i}, each padded to order K (padding
-/// states have zero rows and columns, so they stay at zero).
-pub(crate) struct Bank {
-    pub(crate) ad: Vec<DMatrix<f64>>,
-    pub(crate) bd: Vec<Vec<f64>>,
-    pub(crate) cd: Vec<Vec<f64>>,
-    pub(crate) dd: Vec<Q>,
-}
-
-pub(crate) fn bank(shift: &Q, orders: &[usize], kmax: usize, t: f64) -> Bank {
-    let mut b = Bank {
-        ad: Vec::new(),
-        bd: Vec::new(),
-        cd: Vec::new(),
-        dd: Vec::new(),
-    };
-    for &k in orders {
-        let r = lag_chain(shift, k);
-        let (ad, bd) = zoh(&r.a, &r.b, t);
-        let mut pad = DMatrix::zeros(kmax, kmax);
-        pad.view_mut((0, 0), (k, k)).copy_from(&ad);
-        b.ad.push(pad);
-        b.bd.push(
-            (0..kmax)
-                .map(|i| if i < k { bd[(i, 0)] } else { 0.0 })
-                .collect(),
-        );
-        // C of the chain is exact (0 or 1): rounding is the identity.
-        b.cd.push(
-            (0..kmax)
-                .map(|i| if i < k { r.c[(0, i)].to_f64() } else { 0.0 })
-                .collect(),
-        );
-        b.dd.push(r.d);
-    }
-    b
-}
-
-/// ē's bank: diag(c_i)·ξ_m·h = diag(c_i/(s + a)^(K − k_i)), the output rows scaled by the
-/// design's exact c_i.
-pub(crate) fn ebar_bank(d: &MracDesign, t: f64) -> Bank {
-    let k = d.kmax();
-    let orders: Vec<usize> = d.row_degrees.iter().map(|ki| k - ki).collect();
-    let mut b = bank(&d.shift, &orders, k, t);
-    for (i, c) in d.ebar_scale.iter().enumerate() {
-        let f = c.to_f64();
-        b.cd[i].iter_mut().for_each(|v| *v *= f);
-        b.dd[i] = b.dd[i].clone() * c.clone();
-    }
-    b
-}
-
 pub(crate) fn bank_constants(
     prefix: &str,
     what: &str,
@@ -840,7 +441,7 @@ pub(crate) fn robust_constants(
     r: &Robust,
     aware: bool,
 ) -> Vec<Constant> {
-    let dense = crate::reference::dense;
+    let dense = crate::literal::dense;
     let s = dense(&d.s);
     let radii = crate::robust::radii(
         r.radius,
@@ -908,15 +509,6 @@ pub(crate) fn gain_constants(src: &Source<'_>, gamma: f64) -> Vec<Constant> {
             "eq. (7.57)",
         ),
     ]
-}
-
-/// src/constants.rs of every scheme.
-#[derive(Template)]
-#[template(path = "common/constants.rs", escape = "none")]
-pub(crate) struct ConstantsRs<'a> {
-    pub(crate) banner: &'a str,
-    pub(crate) crate_name: &'a str,
-    pub(crate) codes: Vec<(Vec<String>, String)>,
 }
 
 #[derive(Template)]
@@ -989,70 +581,16 @@ fn description(s: Scheme) -> &'static str {
     }
 }
 
-/// What every scheme's files share: banners, the library name, the model hash,
-/// the constants file, the basis as TOML.
-pub(crate) struct Common {
-    /// `// @generated …` and `# @generated …`.
-    pub(crate) rs: String,
-    pub(crate) hashline: String,
-    pub(crate) lib: String,
-    pub(crate) hash: String,
-    pub(crate) basis: String,
-    pub(crate) constants_rs: String,
-}
-
-pub(crate) fn template_error(e: askama::Error) -> CodegenError {
-    CodegenError(format!("template: {e}"))
-}
-
-impl Common {
-    pub(crate) fn new(
-        o: &Options<'_>,
-        constants: &[Constant],
-        src: &Source<'_>,
-    ) -> Result<Common, CodegenError> {
-        check_finite(constants)?;
-        let rs = generated_banner(o.model_path, "//");
-        let codes = constants
-            .iter()
-            .map(|c| (c.doc.clone(), c.code()))
-            .collect();
-        let constants_rs = ConstantsRs {
-            banner: &rs,
-            crate_name: o.crate_name,
-            codes,
-        }
-        .render()
-        .map_err(template_error)?;
-        Ok(Common {
-            hashline: generated_banner(o.model_path, "#"),
-            lib: o.crate_name.replace('-', "_"),
-            hash: format!("{:016x}", src.hash),
-            basis: format!(
-                "[{}]",
-                o.basis_frequencies
-                    .iter()
-                    .map(|w| float(*w))
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            ),
-            constants_rs,
-            rs,
-        })
-    }
-}
-
-/// Every file ends in exactly one newline as written (askama trims the last).
-pub(crate) fn finish(files: Vec<(&str, String)>) -> Vec<(String, String)> {
-    files
-        .into_iter()
-        .map(|(p, mut text)| {
-            if !text.ends_with('\n') {
-                text.push('\n');
-            }
-            (p.to_string(), text)
-        })
-        .collect()
+/// The `robust` metadata key: an inline TOML table.
+fn robust_table(r: &Robust) -> String {
+    format!(
+        "{{ dead_zone = {}, sigma = {}, radius = {}, balance = {}, saturation_aware = {} }}",
+        float(r.dead_zone),
+        float(r.sigma),
+        float(r.radius),
+        r.balance,
+        r.saturation_aware
+    )
 }
 
 /// The files of an MRAC-family crate (`mrac`, `distributed`: templates/mrac/).
@@ -1073,36 +611,4 @@ pub(crate) fn render_scheme(
         ("tests/closed_loop.rs", ClosedLoopRs { banner: rs, lib, rotors: lib_rs.rotors, compensator: lib_rs.compensator, modified: o.robust.dead_zone > 0.0 || o.robust.sigma > 0.0 || o.robust.radius > 0.0 }.render().map_err(err)?),
     ];
     Ok(finish(files))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn a_non_finite_literal_is_refused_by_constant_name() {
-        let ok = scalar("A", vec![], "1e300".into(), None);
-        let flags = Constant {
-            name: "F".into(),
-            doc: vec![],
-            ty: "[bool; 1]".into(),
-            value: Value::List(vec![Value::Leaf("false".into())]),
-            exact: None,
-        };
-        assert!(check_finite(&[ok.clone(), flags]).is_ok());
-        for lit in ["inf", "-inf", "NaN"] {
-            let c = Constant {
-                name: "B".into(),
-                doc: vec![],
-                ty: "[f64; 2]".into(),
-                value: Value::List(vec![Value::Leaf("1.0".into()), Value::Leaf(lit.into())]),
-                exact: None,
-            };
-            let e = check_finite(&[ok.clone(), c]).expect_err(lit);
-            assert!(
-                e.0.starts_with(&format!("constant B would be {lit}, not a finite f64")),
-                "{e}"
-            );
-        }
-    }
 }
