@@ -268,110 +268,38 @@ pub fn symmetry_group(a: &Airframe) -> Group {
     if a.is_tilted() {
         return Group::trivial(n);
     }
-    // Clusters: rotors with the same (x, y) and motor, members in numbering order.
-    let mut clusters: Vec<Vec<usize>> = Vec::new();
-    let mut cluster_of = vec![0; n];
-    for (i, r) in a.rotors.iter().enumerate() {
-        let same = clusters.iter().position(|c| {
-            let s = &a.rotors[c[0]];
-            s.x == r.x && s.y == r.y && motor_key(s) == motor_key(r)
-        });
-        match same {
-            Some(c) => {
-                clusters[c].push(i);
-                cluster_of[i] = c;
-            }
-            None => {
-                cluster_of[i] = clusters.len();
-                clusters.push(vec![i]);
-            }
-        }
-    }
-    // The cluster permutation a map induces, when it maps the frame onto itself.
-    let induced = |m: [[Q23; 2]; 2]| -> Option<Vec<usize>> {
-        clusters
-            .iter()
-            .map(|c| {
-                let r = &a.rotors[c[0]];
-                let x = m[0][0].clone() * r.x.clone() + m[0][1].clone() * r.y.clone();
-                let y = m[1][0].clone() * r.x.clone() + m[1][1].clone() * r.y.clone();
-                clusters.iter().position(|d| {
-                    let s = &a.rotors[d[0]];
-                    d.len() == c.len() && s.x == x && s.y == y && motor_key(s) == motor_key(r)
-                })
-            })
-            .collect()
-    };
-    let as_element = |to: &[usize]| -> Element {
-        let mut perm = vec![0; n];
-        for (c, members) in clusters.iter().enumerate() {
-            for (k, &i) in members.iter().enumerate() {
-                perm[i] = clusters[to[c]][k];
-            }
-        }
-        Element { perm, flip: false }
-    };
+    let clusters = Clusters::of(a);
     let mut generators = vec![Group::flip(n)];
     let mut names = vec!["spin flip".to_string()];
     let mut images = std::collections::BTreeSet::new();
-    let mut rotation = None;
-    for k in 1..24 {
+    let rotation = clusters.first_map(1..24, &mut images, |k| {
         let (c, s) = (trig::cos_15(k), trig::sin_15(k));
-        if let Some(to) = induced([[c.clone(), -s.clone()], [s, c]]) {
-            images.insert(to.clone());
-            if rotation.is_none() {
-                rotation = Some((k, to));
-            }
-        }
-    }
-    images.insert((0..clusters.len()).collect());
-    let mut reflection = None;
-    for j in 0..24 {
-        // Across the line at angle α = j·7.5°: [[cos 2α, sin 2α], [sin 2α, −cos 2α]].
+        [[c.clone(), -s.clone()], [s, c]]
+    });
+    images.insert((0..clusters.members.len()).collect());
+    // Across the line at angle α = j·7.5°: [[cos 2α, sin 2α], [sin 2α, −cos 2α]].
+    let reflection = clusters.first_map(0..24, &mut images, |j| {
         let (c, s) = (trig::cos_15(j), trig::sin_15(j));
-        if let Some(to) = induced([[c.clone(), s.clone()], [s, -c]]) {
-            images.insert(to.clone());
-            if reflection.is_none() {
-                reflection = Some((j, to));
-            }
-        }
-    }
-    let degrees = |half_steps: i64| {
-        let tenths = half_steps * 75;
-        if tenths % 10 == 0 {
-            format!("{}°", tenths / 10)
-        } else {
-            format!("{}.{}°", tenths / 10, tenths % 10)
+        [[c.clone(), s.clone()], [s, -c]]
+    });
+    let mut add = |to: &[usize], name: String| {
+        let e = clusters.element(to);
+        if e != Element::identity(n) {
+            generators.push(e);
+            names.push(name);
         }
     };
     if let Some((k, to)) = &rotation {
-        let e = as_element(to);
-        if e != Element::identity(n) {
-            generators.push(e);
-            names.push(format!("rotation by {}", degrees(2 * k)));
-        }
+        add(to, format!("rotation by {}", degrees(2 * k)));
     }
     if let Some((j, to)) = &reflection {
-        let e = as_element(to);
-        if e != Element::identity(n) {
-            generators.push(e);
-            names.push(format!("reflection across {}", degrees(*j)));
-        }
+        add(to, format!("reflection across {}", degrees(*j)));
     }
-    let mut swaps = false;
-    let mut kernel = 1u64;
-    for c in &clusters {
-        for w in c.windows(2) {
-            let mut perm: Vec<usize> = (0..n).collect();
-            perm.swap(w[0], w[1]);
-            generators.push(Element { perm, flip: false });
-            swaps = true;
-        }
-        kernel = (1..=c.len() as u64).fold(kernel, |f, k| f.saturating_mul(k));
-    }
-    if swaps {
+    let (swaps, kernel) = clusters.swaps();
+    if !swaps.is_empty() {
         names.push("swap of coincident rotors".into());
     }
+    generators.extend(swaps);
     Group {
         n,
         generators,
@@ -379,6 +307,105 @@ pub fn symmetry_group(a: &Airframe) -> Group {
         order: 2u64
             .saturating_mul(images.len() as u64)
             .saturating_mul(kernel),
+    }
+}
+
+/// An angle of `half_steps` × 7.5° in degrees, one decimal when needed.
+fn degrees(half_steps: i64) -> String {
+    let tenths = half_steps * 75;
+    if tenths % 10 == 0 {
+        format!("{}°", tenths / 10)
+    } else {
+        format!("{}.{}°", tenths / 10, tenths % 10)
+    }
+}
+
+/// The rotors of an untilted frame grouped by (x, y) and motor, members in
+/// numbering order: what a map of the plane permutes.
+struct Clusters<'a> {
+    a: &'a Airframe,
+    members: Vec<Vec<usize>>,
+}
+
+impl<'a> Clusters<'a> {
+    fn of(a: &'a Airframe) -> Clusters<'a> {
+        let mut members: Vec<Vec<usize>> = Vec::new();
+        for (i, r) in a.rotors.iter().enumerate() {
+            let same = members.iter().position(|c| {
+                let s = &a.rotors[c[0]];
+                s.x == r.x && s.y == r.y && motor_key(s) == motor_key(r)
+            });
+            match same {
+                Some(c) => members[c].push(i),
+                None => members.push(vec![i]),
+            }
+        }
+        Clusters { a, members }
+    }
+
+    /// The cluster permutation a map induces, when it maps the frame onto itself.
+    fn induced(&self, m: [[Q23; 2]; 2]) -> Option<Vec<usize>> {
+        let rotors = &self.a.rotors;
+        self.members
+            .iter()
+            .map(|c| {
+                let r = &rotors[c[0]];
+                let x = m[0][0].clone() * r.x.clone() + m[0][1].clone() * r.y.clone();
+                let y = m[1][0].clone() * r.x.clone() + m[1][1].clone() * r.y.clone();
+                self.members.iter().position(|d| {
+                    let s = &rotors[d[0]];
+                    d.len() == c.len() && s.x == x && s.y == y && motor_key(s) == motor_key(r)
+                })
+            })
+            .collect()
+    }
+
+    /// Every cluster permutation the maps of `steps` induce goes into `images`;
+    /// the first step that induces one, with it.
+    fn first_map(
+        &self,
+        steps: std::ops::Range<i64>,
+        images: &mut std::collections::BTreeSet<Vec<usize>>,
+        map: impl Fn(i64) -> [[Q23; 2]; 2],
+    ) -> Option<(i64, Vec<usize>)> {
+        let mut first = None;
+        for k in steps {
+            if let Some(to) = self.induced(map(k)) {
+                images.insert(to.clone());
+                if first.is_none() {
+                    first = Some((k, to));
+                }
+            }
+        }
+        first
+    }
+
+    /// The rotor permutation of a cluster permutation (members in order).
+    fn element(&self, to: &[usize]) -> Element {
+        let mut perm = vec![0; self.a.rotor_count()];
+        for (c, members) in self.members.iter().enumerate() {
+            for (k, &i) in members.iter().enumerate() {
+                perm[i] = self.members[to[c]][k];
+            }
+        }
+        Element { perm, flip: false }
+    }
+
+    /// The transpositions of neighbouring coincident rotors, and the order of
+    /// the group they generate (Π |cluster|!).
+    fn swaps(&self) -> (Vec<Element>, u64) {
+        let n = self.a.rotor_count();
+        let mut swaps = Vec::new();
+        let mut kernel = 1u64;
+        for c in &self.members {
+            for w in c.windows(2) {
+                let mut perm: Vec<usize> = (0..n).collect();
+                perm.swap(w[0], w[1]);
+                swaps.push(Element { perm, flip: false });
+            }
+            kernel = (1..=c.len() as u64).fold(kernel, |f, k| f.saturating_mul(k));
+        }
+        (swaps, kernel)
     }
 }
 
