@@ -254,7 +254,7 @@ fn run(cmd: cli::Command) -> Exit {
             Ok(v) => {
                 drop(bar);
                 if let Some(path) = &args.dot
-                    && let Err(e) = std::fs::write(path, v.lattice.to_dot())
+                    && let Err(e) = std::fs::write(path, engine::lattice_dot(&v.document))
                 {
                     eprintln!("error: --dot {}: cannot write: {e}", path.display());
                     return Exit::BadInput;
@@ -265,7 +265,7 @@ fn run(cmd: cli::Command) -> Exit {
                     eprintln!(
                         "wrote {} (Graphviz DOT, the failure lattice: {} nodes)",
                         path.display(),
-                        v.analysis.verdicts.len()
+                        v.document.failures.patterns.len()
                     );
                 }
                 if args.json {
@@ -275,10 +275,10 @@ fn run(cmd: cli::Command) -> Exit {
                         return bad(&EngineError::input(e));
                     }
                 } else {
-                    print_out(&report::to_tables(&v, args.allocations, args.exact));
+                    print_out(&report::to_tables(&v.document, args.exact));
                 }
                 // Diagnostics on stderr, after the results.
-                print_err(&report::expectation_lines(&v));
+                print_err(&report::expectation_lines(&v.document));
                 v.outcome.into()
             }
         },

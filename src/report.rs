@@ -1,11 +1,10 @@
-//! Renders a [`Verification`] (the engine's verify report) as tables for a
-//! terminal, and the seed audit as text. (`verify --json` is the report's
-//! serde serialization, in the engine.)
+//! Renders a [`VerifyDocument`] (`verify --json`'s document) as tables for a
+//! terminal, from the document alone, and the seed audit as text.
 
-use rotorproof_design::{Compensation, ConditionReport, ResolvedAngle};
-use rotorproof_engine::{KfConvention, VerifyReport as Verification};
-use rotorproof_failures::{PatternVerdict, allocation, sign_pattern};
-use rotorproof_field::{OrderedField, Q, Q23, quote};
+use rotorproof_engine::{
+    AirframeDoc, CompensationDoc, ConditionDoc, DistributorDoc, ExactList, FailuresDoc, PatternDoc,
+    VerifyDocument, quote,
+};
 use std::fmt::Write;
 
 pub use rotorproof_engine::sets;
@@ -17,18 +16,14 @@ use crate::survival::SHORT_EXACT;
 
 /// The threshold as a decimal, and exactly when short (`--exact`: always).
 /// Long parts make a long value, so only short parts are divided out here.
-fn ttw(v: &PatternVerdict, exact: bool) -> String {
-    v.min_thrust_to_weight.as_ref().map_or("-".into(), |t| {
-        let value = if exact {
-            Some(t.value())
-        } else {
-            t.value_if_short()
-        };
-        match value.map(|x| x.to_string()) {
+fn ttw(p: &PatternDoc, exact: bool) -> String {
+    p.min_thrust_to_weight.as_ref().map_or("-".into(), |t| {
+        let value = if exact { Some(t.get()) } else { t.if_short() };
+        match value.map(|x| &x.exact) {
             Some(text) if exact || text.chars().count() <= SHORT_EXACT => {
-                format!("{:.4}  ({text})", t.to_f64())
+                format!("{:.4}  ({text})", t.approx())
             }
-            _ => format!("{:.4}", t.to_f64()),
+            _ => format!("{:.4}", t.approx()),
         }
     })
 }
@@ -72,27 +67,21 @@ pub(crate) fn shown(exact_text: &str, value: f64, exact: bool) -> String {
     }
 }
 
-/// A rational: its decimal text when it terminates and is short; else as [`shown`].
-fn shown_q(x: &Q, exact: bool) -> String {
-    shown(&x.to_decimal_string(), x.to_f64(), exact)
-}
-
-/// An exact rational given as text (k_f*): as [`shown_q`], the text itself if unreadable.
-fn shown_text(text: &str, exact: bool) -> String {
-    Q::parse(text).map_or_else(|_| text.to_string(), |q| shown_q(&q, exact))
+/// Every rational of a list as [`shown`], from its decimal text.
+fn shown_list(x: &ExactList, exact: bool) -> Vec<String> {
+    x.decimal
+        .iter()
+        .zip(&x.value)
+        .map(|(d, v)| shown(d, *v, exact))
+        .collect()
 }
 
 /// Where the rotors are: their arm angles from x_B, counter-clockwise, rotor 1 first.
-fn arms_text(a: &rotorproof_airframe::Airframe) -> String {
+fn arms_text(a: &AirframeDoc) -> String {
     let degrees: Vec<String> = a
-        .rotors
+        .arm_degrees
         .iter()
-        .map(|r| {
-            let d =
-                r.y.to_f64()
-                    .atan2(r.x.to_f64())
-                    .to_degrees()
-                    .rem_euclid(360.0);
+        .map(|&d| {
             if (d - d.round()).abs() < 1e-9 {
                 format!("{}°", d.round() as i64 % 360)
             } else {
@@ -104,30 +93,30 @@ fn arms_text(a: &rotorproof_airframe::Airframe) -> String {
 }
 
 /// The thrust limit line: one range for identical motors, else each rotor's.
-fn limit_text(a: &rotorproof_airframe::Airframe) -> String {
-    let range = |r: &rotorproof_airframe::Rotor| match &r.f_max {
-        None => "[0, ∞)".to_string(),
-        Some(f) if r.f_min == Q::from(0) => f.to_decimal_string(),
-        Some(f) => format!(
-            "[{}, {}]",
-            r.f_min.to_decimal_string(),
-            f.to_decimal_string()
-        ),
+fn limit_text(a: &AirframeDoc) -> String {
+    let Some(ranges) = &a.thrust_ranges else {
+        return a.f_max.as_ref().map_or_else(
+            || "none (thrusts in [0, ∞))".into(),
+            |f| format!("{f} N per rotor"),
+        );
     };
-    if !a.thrust_limited() {
-        return "none (thrusts in [0, ∞))".into();
+    let each: Vec<String> = ranges
+        .iter()
+        .map(|r| match (r.f_max.as_str(), r.f_min.as_str()) {
+            ("", _) => "[0, ∞)".to_string(),
+            (f, "0") => f.to_string(),
+            (f, lo) => format!("[{lo}, {f}]"),
+        })
+        .collect();
+    if each.iter().all(|r| *r == each[0]) {
+        return format!("{} N per rotor", each[0]);
     }
-    let first = range(&a.rotors[0]);
-    if a.rotors.iter().all(|r| range(r) == first) {
-        return format!("{first} N per rotor");
-    }
-    let each: Vec<String> = a.rotors.iter().map(range).collect();
     format!("per rotor {} N", each.join(", "))
 }
 
 /// What "thrust-to-weight" means: n·f_max/(m·g) for identical motors.
-fn ttw_definition(a: &rotorproof_airframe::Airframe) -> &'static str {
-    if a.has_per_rotor_limits() {
+fn ttw_definition(a: &AirframeDoc) -> &'static str {
+    if a.thrust_ranges.is_some() {
         "n·max f_max/(m·g)"
     } else {
         "n·f_max/(m·g)"
@@ -135,23 +124,19 @@ fn ttw_definition(a: &rotorproof_airframe::Airframe) -> &'static str {
 }
 
 /// The designer's summary: the thrust-to-weight that survives any k failures.
-fn survival_section(s: &mut String, v: &Verification, exact: bool) {
+fn survival_section(s: &mut String, d: &VerifyDocument, exact: bool) {
     let heading = format!(
         "thrust-to-weight {} to survive any k failures (motor ranges scaled together):",
-        ttw_definition(&v.airframe)
+        ttw_definition(&d.airframe)
     );
-    crate::survival::section(s, &heading, &v.document.survival, "", exact);
-}
-
-/// "cannot hover: …" for an aircraft that cannot hover with every rotor working.
-fn hover_line(v: &Verification) -> Option<String> {
-    v.hover_line()
+    crate::survival::section(s, &heading, &d.survival, "", exact);
 }
 
 /// The stated expectations the mathematics contradicts, one `EXPECTATION FAILED: …` line
 /// each, unwrapped (for stderr: diagnostics, one per line, as errors are).
-pub fn expectation_lines(v: &Verification) -> String {
-    v.broken_expectations
+pub fn expectation_lines(d: &VerifyDocument) -> String {
+    d.expectations
+        .broken
         .iter()
         .map(|b| format!("EXPECTATION FAILED: {b}\n"))
         .collect()
@@ -159,50 +144,85 @@ pub fn expectation_lines(v: &Verification) -> String {
 
 /// The report as tables within 100 columns; `exact`: long exact values (K_p, trims,
 /// thresholds) exactly instead of as decimals.
-pub fn to_tables(v: &Verification, allocations: bool, exact: bool) -> String {
-    let a = &v.airframe;
+pub fn to_tables(d: &VerifyDocument, exact: bool) -> String {
     let mut s = String::new();
     // Verdict lines ("cannot hover", "INFEASIBLE: condition …") stay one line each, as
     // diagnostics do, so that they can be matched whole; shipped models print none.
-    if let Some(line) = hover_line(v) {
+    if let Some(line) = &d.hover_failure {
         let _ = writeln!(s, "{line}");
     }
-    for n in &v.notes {
+    for n in &d.notes {
         wrap_into(&mut s, n, "", "  ");
     }
-    let limit = limit_text(a);
-    let written = a.resolved_from.as_ref().map_or(String::new(), |r| {
-        format!(", written {}", quote(&r.written))
-    });
+    airframe_lines(&mut s, &d.airframe);
+    failures_section(&mut s, d, exact);
+    survival_section(&mut s, d, exact);
+    crate::yaw_free::section(&mut s, &d.yaw_free, ttw_definition(&d.airframe), exact);
+    if let Some(p) = &d.policy {
+        crate::policy::section(&mut s, p, exact);
+    }
+    if let Some(c) = &d.distributor {
+        distributor_table(&mut s, c, exact);
+    }
+    allocation_tables(&mut s, &d.failures);
+    if let Some(l) = &d.lock_in_place {
+        crate::lock_in_place::section(&mut s, l, exact);
+    }
+    if !d.conditions.is_empty() {
+        conditions_section(&mut s, &d.conditions, d.compensation.as_ref(), exact);
+    }
+    for c in d.conditions.iter().filter(|c| !c.feasible) {
+        let why = c.infeasible_reason.clone().unwrap_or_default();
+        let _ = writeln!(s, "INFEASIBLE: condition '{}': {why}", c.name);
+    }
+    if let Some(line) = &d.hover_failure {
+        let _ = writeln!(s, "{}", line.replacen("cannot hover", "CANNOT HOVER", 1));
+    }
+    // The broken expectations are diagnostics: the binary prints them on stderr.
+    s
+}
+
+/// The airframe, its rotors' arms, mass, gravity and thrust limit.
+fn airframe_lines(s: &mut String, a: &AirframeDoc) {
+    let written = a
+        .resolved_from
+        .as_ref()
+        .map_or(String::new(), |w| format!(", written {}", quote(w)));
     wrap_into(
-        &mut s,
+        s,
         &format!(
             "airframe  {} ({}{written}), {} rotors, spins {} from rotor 1",
-            a.name,
-            v.source,
-            a.rotor_count(),
-            a.arrangement()
+            a.name, a.source, a.rotors, a.arrangement
         ),
         "",
         "          ",
     );
-    wrap_into(&mut s, &arms_text(a), "          ", "            ");
+    wrap_into(s, &arms_text(a), "          ", "            ");
     let _ = writeln!(
         s,
-        "          m = {} kg, g = {} m/s², thrust limit {limit}\n",
-        a.mass.to_decimal_string(),
-        a.g.to_decimal_string()
+        "          m = {} kg, g = {} m/s², thrust limit {}\n",
+        a.mass,
+        a.g,
+        limit_text(a)
     );
+}
+
+/// The patterns: the tallies, the compensable ones and what the lattice tells.
+fn failures_section(s: &mut String, d: &VerifyDocument, exact: bool) {
+    let (f, a) = (&d.failures, &d.airframe);
     let _ = writeln!(s, "compensable patterns by number of failed rotors:");
-    for (k, [c, total]) in v.analysis.tallies().into_iter().enumerate() {
-        let _ = writeln!(s, "  {k} failed: {c:>3} of {total:>3}");
-    }
-    let st = &v.analysis.stats;
-    if st.by_subset > 0 {
+    for t in &f.tallies {
         let _ = writeln!(
             s,
-            "  ({} not compensable at any motor size because a subset of their failed rotors is not)",
-            st.by_subset
+            "  {} failed: {:>3} of {:>3}",
+            t.failed, t.compensable, t.analysed
+        );
+    }
+    let by_subset = d.stats.by_subset;
+    if by_subset > 0 {
+        let _ = writeln!(
+            s,
+            "  ({by_subset} not compensable at any motor size because a subset of their failed rotors is not)"
         );
     }
     let _ = writeln!(
@@ -213,33 +233,30 @@ pub fn to_tables(v: &Verification, allocations: bool, exact: bool) -> String {
         "ACAI",
         ttw_definition(a)
     );
-    for p in v.analysis.compensable() {
+    for p in f.patterns.iter().filter(|p| p.compensable) {
         let _ = writeln!(
             s,
             "{:<14} {:>4} {:>10}  {}",
-            p.pattern.to_string(),
+            sets(std::slice::from_ref(&p.failed)),
             p.rank,
             acai_text(p.acai),
             ttw(p, exact)
         );
     }
-    let minimal: Vec<Vec<usize>> = v
-        .lattice
-        .minimal_uncompensable
-        .iter()
-        .map(|p| p.failed())
-        .collect();
     let _ = writeln!(s);
     wrap_into(
-        &mut s,
-        &format!("minimal non-compensable sets: {}", sets(&minimal)),
+        s,
+        &format!(
+            "minimal non-compensable sets: {}",
+            sets(&f.minimal_uncompensable)
+        ),
         "",
         "  ",
     );
     match (
-        v.lattice.closed_under_subsets,
-        v.lattice.tolerates_any,
-        v.lattice.longest_safe_sequence,
+        f.closed_under_subsets,
+        f.tolerates_any,
+        &f.longest_safe_sequence,
     ) {
         (Some(closed), Some(any), Some(seq)) => {
             let _ = writeln!(
@@ -247,7 +264,7 @@ pub fn to_tables(v: &Verification, allocations: bool, exact: bool) -> String {
                 "compensability closed under subsets: {}; any {any} failure(s) tolerated",
                 if closed { "yes" } else { "no" },
             );
-            let _ = writeln!(s, "longest safe failure sequence: {seq}");
+            let _ = writeln!(s, "longest safe failure sequence: {}", pattern_text(seq));
         }
         _ => {
             let _ = writeln!(
@@ -256,54 +273,16 @@ pub fn to_tables(v: &Verification, allocations: bool, exact: bool) -> String {
             );
         }
     }
-    survival_section(&mut s, v, exact);
-    crate::yaw_free::section(&mut s, &v.document.yaw_free, ttw_definition(a), exact);
-    if let Some(d) = &v.document.policy {
-        crate::policy::section(&mut s, d, exact);
-    }
-    if let Some(d) = &v.distributor {
-        distributor_table(&mut s, d, a.distributor.is_some(), exact);
-    }
-    if allocations {
-        allocation_tables(&mut s, v);
-    }
-    if let Some(d) = &v.document.lock_in_place {
-        crate::lock_in_place::section(&mut s, d, exact);
-    }
-    if !v.conditions.is_empty() {
-        let view = CondView {
-            ranges: a
-                .rotors
-                .iter()
-                .map(|r| (Q23::from(r.f_min.clone()), r.f_max.clone().map(Q23::from)))
-                .collect(),
-            kf: v.kf_convention,
-            exact,
-        };
-        conditions_section(&mut s, &v.conditions, v.compensation.as_ref(), &view);
-    }
-    for c in v.conditions.iter().filter(|c| !c.feasible()) {
-        let why = c
-            .infeasible
-            .as_ref()
-            .map(ToString::to_string)
-            .unwrap_or_default();
-        let _ = writeln!(s, "INFEASIBLE: condition '{}': {why}", c.name);
-    }
-    if let Some(line) = hover_line(v) {
-        let _ = writeln!(s, "{}", line.replacen("cannot hover", "CANNOT HOVER", 1));
-    }
-    // The broken expectations are diagnostics: the binary prints them on stderr.
-    s
 }
 
-fn distributor_table(
-    s: &mut String,
-    d: &rotorproof_failures::DistributorCheck,
-    from_model: bool,
-    exact: bool,
-) {
-    let src = if from_model {
+/// `{1,4}`; `{}` for no failed rotor.
+fn pattern_text(failed: &[usize]) -> String {
+    let r: Vec<String> = failed.iter().map(usize::to_string).collect();
+    format!("{{{}}}", r.join(","))
+}
+
+fn distributor_table(s: &mut String, d: &DistributorDoc, exact: bool) {
+    let src = if d.source == "model" {
         "the model's C_d"
     } else {
         "C_d = minimum-norm right inverse of C_a"
@@ -323,61 +302,70 @@ fn distributor_table(
         "pattern", "det", "signs"
     );
     for r in &d.rows {
-        let text = r.det.to_string();
-        let shown = if exact || text.chars().count() <= SHORT_EXACT {
-            text
+        let shown = if exact || r.det.exact.chars().count() <= SHORT_EXACT {
+            r.det.exact.clone()
         } else {
             "(--exact)".into()
         };
         let _ = writeln!(
             s,
             "{:<14} {:>10.5}  {:<6} {shown}",
-            r.pattern.to_string(),
-            r.det.to_f64(),
-            sign_pattern(&r.minor_signs),
+            pattern_text(&r.failed),
+            r.det.value,
+            r.minor_signs,
         );
     }
-    if d.rows.is_empty() {
-        let _ = writeln!(s, "no compensable pattern to check the distributor against");
-    } else {
-        let _ = writeln!(
-            s,
-            "leading principal minor signs equal for every compensable pattern: {}",
-            if d.uniform_signs { "yes" } else { "no" }
-        );
-    }
-}
-
-fn allocation_tables(s: &mut String, v: &Verification) {
-    let ca = v.airframe.effectiveness();
-    for p in v.analysis.compensable() {
-        if let Some(l) = allocation(&ca, p.pattern) {
+    match d.uniform_signs {
+        None => {
+            let _ = writeln!(s, "no compensable pattern to check the distributor against");
+        }
+        Some(uniform) => {
             let _ = writeln!(
                 s,
-                "\nΛ for {} (columns F_z, T_x, T_y, T_z):\n{l}",
-                p.pattern
+                "leading principal minor signs equal for every compensable pattern: {}",
+                if uniform { "yes" } else { "no" }
             );
         }
     }
 }
 
-/// The k_f* of the chosen convention.
-fn kf_of(n: &rotorproof_design::NominalReport, convention: KfConvention) -> &Option<Vec<String>> {
-    match convention {
-        KfConvention::Moving => &n.kf_exact,
-        KfConvention::Text => &n.kf_text_exact,
+/// Λ_σ of every compensable pattern the document carries one for (`--allocations`).
+fn allocation_tables(s: &mut String, f: &FailuresDoc) {
+    for p in &f.patterns {
+        if let Some(Some(l)) = &p.allocation {
+            let _ = writeln!(
+                s,
+                "\nΛ for {} (columns F_z, T_x, T_y, T_z):\n{}",
+                pattern_text(&p.failed),
+                matrix_text(l)
+            );
+        }
     }
+}
+
+/// A matrix of exact texts, columns right-aligned: `[ a b ]` a row, no newline after the last.
+fn matrix_text(rows: &[Vec<String>]) -> String {
+    let cols = rows.first().map_or(0, Vec::len);
+    let width: Vec<usize> = (0..cols)
+        .map(|j| rows.iter().map(|r| r[j].chars().count()).max().unwrap_or(0))
+        .collect();
+    let lines: Vec<String> = rows
+        .iter()
+        .map(|r| {
+            let cells: String = r
+                .iter()
+                .zip(&width)
+                .map(|(x, w)| format!(" {x:>w$}"))
+                .collect();
+            format!("[{cells} ]")
+        })
+        .collect();
+    lines.join("\n")
 }
 
 /// A sign pattern, or "none" where there is no interactor.
 fn none_if_empty(p: &str) -> &str {
     if p.is_empty() { "none" } else { p }
-}
-
-/// An exact value as a short decimal when it is one ("-0.1"), else exact.
-fn short(x: &Q23) -> String {
-    x.to_q()
-        .map_or_else(|| x.to_string(), |q| q.to_decimal_string())
 }
 
 fn yes(b: bool) -> &'static str {
@@ -418,9 +406,9 @@ fn diagonal_text(rows: &[Vec<String>]) -> String {
 
 fn conditions_section(
     s: &mut String,
-    conds: &[ConditionReport],
-    comp: Option<&Compensation>,
-    view: &CondView,
+    conds: &[ConditionDoc],
+    comp: Option<&CompensationDoc>,
+    exact: bool,
 ) {
     let _ = writeln!(
         s,
@@ -434,18 +422,18 @@ MRAC design conditions at the envelope's operating conditions"
     let _ = writeln!(
         s,
         " d_i(s) = (s+1)^k{})",
-        if view.exact {
+        if exact {
             ""
         } else {
             "; long exact values to 6 significant digits, exactly with --exact"
         }
     );
     for (i, c) in conds.iter().enumerate() {
-        condition_block(s, i + 1, c, view);
+        condition_block(s, i + 1, c, exact);
     }
     let patterns: std::collections::BTreeSet<&str> = conds
         .iter()
-        .map(|c| none_if_empty(&c.minor_signs))
+        .map(|c| none_if_empty(&c.kp_minor_signs))
         .collect();
     let all: Vec<&str> = patterns.into_iter().collect();
     let _ = writeln!(
@@ -454,11 +442,11 @@ MRAC design conditions at the envelope's operating conditions"
 K_p minor signs at every condition: {}",
         all.join(", ")
     );
-    let infeasible = conds.iter().filter(|c| !c.feasible()).count();
+    let infeasible = conds.iter().filter(|c| !c.feasible).count();
     let _ = writeln!(
         s,
         "(A1)-(A4) hold at every condition: {}{}",
-        yes(conds.iter().all(|c| c.assumptions.all_hold())),
+        yes(conds.iter().all(|c| c.all_assumptions_hold)),
         if infeasible > 0 {
             format!(" ({infeasible} condition(s) infeasible: the rotors cannot hold the trim)")
         } else {
@@ -466,57 +454,50 @@ K_p minor signs at every condition: {}",
         }
     );
     if let Some(k) = comp {
-        let signs: std::collections::BTreeSet<&str> = k
-            .conditions
-            .iter()
-            .map(|c| none_if_empty(&c.kpc_minor_signs))
-            .collect();
-        let xi = k
-            .conditions
-            .first()
-            .map_or(String::new(), |c| diagonal_text(&c.interactor_strings));
-        let _ = writeln!(s, "with W_c(s) = diag({}):", k.compensator.join(", "));
-        wrap_into(
-            s,
-            &format!(
-                "one diagonal ξ_m at every condition: {}{}",
-                yes(k.uniform_diagonal),
-                if k.uniform_diagonal {
-                    format!(" ({xi})")
-                } else {
-                    String::new()
-                }
-            ),
-            "  ",
-            "    ",
-        );
-        let _ = writeln!(
-            s,
-            "  K_pc minor signs: {}",
-            signs.into_iter().collect::<Vec<_>>().join(", ")
-        );
+        compensation_lines(s, k);
     }
 }
 
-/// What the condition blocks need beyond the report: the rotors' limit and the k_f* convention.
-struct CondView {
-    /// Each rotor's [f_min, f_max] (f_max `None`: unlimited).
-    ranges: Vec<(Q23, Option<Q23>)>,
-    kf: KfConvention,
-    /// `--exact`: long exact values as they are, not as decimals.
-    exact: bool,
+/// The envelope with W_c: one diagonal ξ_m or not, and the K_pc minor signs.
+fn compensation_lines(s: &mut String, k: &CompensationDoc) {
+    let signs: std::collections::BTreeSet<&str> = k
+        .conditions
+        .iter()
+        .map(|c| none_if_empty(&c.kpc_minor_signs))
+        .collect();
+    let xi = k
+        .conditions
+        .first()
+        .map_or(String::new(), |c| diagonal_text(&c.interactor));
+    let _ = writeln!(s, "with W_c(s) = diag({}):", k.compensator.join(", "));
+    wrap_into(
+        s,
+        &format!(
+            "one diagonal ξ_m at every condition: {}{}",
+            yes(k.uniform_diagonal),
+            if k.uniform_diagonal {
+                format!(" ({xi})")
+            } else {
+                String::new()
+            }
+        ),
+        "  ",
+        "    ",
+    );
+    let _ = writeln!(
+        s,
+        "  K_pc minor signs: {}",
+        signs.into_iter().collect::<Vec<_>>().join(", ")
+    );
 }
 
 /// A note when the distributor puts a rotor outside [f_min, f_max] at the trim.
-fn thrust_note(c: &ConditionReport, ranges: &[(Q23, Option<Q23>)]) -> Option<String> {
-    let f = c.rotor_thrusts.as_ref()?;
-    let out: Vec<String> = f
+fn thrust_note(c: &ConditionDoc) -> Option<String> {
+    let out: Vec<String> = c
+        .trim
+        .outside_range
         .iter()
-        .zip(ranges)
-        .enumerate()
-        .filter(|(_, (x, (lo, hi)))| *x < lo || hi.as_ref().is_some_and(|t| *x > t))
-        .map(|(j, (x, _))| (j, x))
-        .map(|(j, x)| format!("rotor {} at {} N", j + 1, short(x)))
+        .map(|r| format!("rotor {} at {} N", r.rotor, r.thrust))
         .collect();
     (!out.is_empty()).then(|| {
         format!(
@@ -526,28 +507,29 @@ fn thrust_note(c: &ConditionReport, ranges: &[(Q23, Option<Q23>)]) -> Option<Str
     })
 }
 
-fn condition_block(s: &mut String, n: usize, c: &ConditionReport, view: &CondView) {
+fn condition_block(s: &mut String, n: usize, c: &ConditionDoc, exact: bool) {
     let _ = writeln!(
         s,
         "
 [{n}] {} ({})",
         c.name, c.kind
     );
-    let [phi, theta, psi] = &c.attitude;
-    let ang = |a: &ResolvedAngle| format!("{:.4}° (t = {})", a.degrees(), a.half_tan);
+    let angles = &c.operating_point.angles;
+    let ang = |a: &rotorproof_engine::AngleDoc| format!("{:.4}° (t = {})", a.degrees, a.half_tan);
     let _ = writeln!(
         s,
         "    φ = {}, θ = {}, ψ = {}",
-        ang(phi),
-        ang(theta),
-        ang(psi)
+        ang(&angles.phi),
+        ang(&angles.theta),
+        ang(&angles.psi)
     );
-    let v: Vec<String> = c.velocity.iter().map(|x| shown_q(x, view.exact)).collect();
+    let v = shown_list(&c.operating_point.velocity, exact);
     let u: Vec<String> = c
-        .input_names
+        .trim
+        .inputs
         .iter()
-        .zip(&c.trim_inputs)
-        .map(|(n, x)| format!("{n} = {}", shown_q(x, view.exact)))
+        .zip(shown_list(&c.trim.u, exact))
+        .map(|(n, x)| format!("{n} = {x}"))
         .collect();
     let mut items = vec![format!("trim: velocity ({}) m/s;", v.join(", "))];
     items.extend(u.iter().enumerate().map(|(i, x)| {
@@ -555,7 +537,7 @@ fn condition_block(s: &mut String, n: usize, c: &ConditionReport, view: &CondVie
         format!("{x}{sep}")
     }));
     wrap_items(s, &items, "    ", "      ");
-    if let Some(why) = &c.infeasible {
+    if let Some(why) = &c.infeasible_reason {
         wrap_into(
             s,
             &format!(
@@ -566,46 +548,48 @@ fn condition_block(s: &mut String, n: usize, c: &ConditionReport, view: &CondVie
             "      ",
         );
     }
-    for note in c.notes.iter().cloned().chain(thrust_note(c, &view.ranges)) {
+    for note in c.notes.iter().cloned().chain(thrust_note(c)) {
         wrap_into(s, &note, "    note: ", "          ");
     }
     match &c.interactor_error {
         Some(e) => {
             let _ = writeln!(s, "    no interactor: {e}");
         }
-        None if c.diagonal() => {
-            let _ = writeln!(
-                s,
-                "    ξ_m = {} (diagonal)",
-                diagonal_text(&c.interactor_strings)
-            );
+        None if c.interactor_diagonal => {
+            let _ = writeln!(s, "    ξ_m = {} (diagonal)", diagonal_text(&c.interactor));
         }
         None => {
             let _ = writeln!(s, "    ξ_m (not diagonal) =");
-            grid(s, "      ", &c.interactor_strings);
+            grid(s, "      ", &c.interactor);
         }
     }
-    if !c.kp_exact.is_empty() {
-        kp_block(s, c, view.exact);
+    if !c.kp.exact.is_empty() {
+        kp_block(s, c, exact);
     }
+    verdict_lines(s, c, exact);
+}
+
+/// The condition's minor signs, (A1)-(A4), the plant through C_a·C_d and the
+/// nominal controller.
+fn verdict_lines(s: &mut String, c: &ConditionDoc, exact: bool) {
     let a = &c.assumptions;
     let _ = writeln!(
         s,
         "    minor signs {}; (A1) minimum phase {}; (A2) stabilizable {}, detectable {};",
-        if c.minor_signs.is_empty() {
+        if c.kp_minor_signs.is_empty() {
             "-"
         } else {
-            &c.minor_signs
+            &c.kp_minor_signs
         },
-        yes(a.minimum_phase),
-        yes(a.stabilizable),
-        yes(a.detectable),
+        yes(a.a1_minimum_phase),
+        yes(a.a2_stabilizable),
+        yes(a.a2_detectable),
     );
     let _ = writeln!(
         s,
         "    (A3) full rank {}; (A4) minors nonzero {}",
-        yes(a.full_rank),
-        yes(a.minors_nonzero)
+        yes(a.a3_full_rank),
+        yes(a.a4_minors_nonzero)
     );
     if let Some(d) = &c.distributor {
         let same = if d.same_interactor {
@@ -624,44 +608,49 @@ fn condition_block(s: &mut String, n: usize, c: &ConditionReport, view: &CondVie
         );
     }
     if let Some(n) = &c.nominal {
-        let kf = kf_of(n, view.kf)
-            .as_ref()
-            .map_or("none (pole at 0)".to_string(), |k| {
-                let k: Vec<String> = k.iter().map(|x| shown_text(x, view.exact)).collect();
-                format!("({})", k.join(", "))
-            });
-        let kf = match view.kf {
-            KfConvention::Moving => kf,
-            KfConvention::Text => format!("{kf} for the text's f_o = f(x_o, u_o)"),
-        };
-        let _ = writeln!(
-            s,
-            "    nominal controller: K_r* = K_p⁻¹, K_x* from ξ_m; closed loop = ξ_m⁻¹: {}; D_s signs {}",
-            yes(n.closed_loop_is_reference_model),
-            n.ds_signs
-        );
-        wrap_into(s, &format!("k_f* = {kf}"), "      ", "        ");
+        nominal_lines(s, n, exact);
     }
+}
+
+/// K_r*, D_s and k_f* of the nominal controller, k_f* in the document's convention.
+fn nominal_lines(s: &mut String, n: &rotorproof_engine::NominalDoc, exact: bool) {
+    let kf = match (&n.kf_values, &n.kf) {
+        (Some(k), _) => format!("({})", shown_list(k, exact).join(", ")),
+        (None, Some(k)) => format!("({})", k.join(", ")),
+        (None, None) => "none (pole at 0)".to_string(),
+    };
+    let kf = if n.kf_convention == "text" {
+        format!("{kf} for the text's f_o = f(x_o, u_o)")
+    } else {
+        kf
+    };
+    let _ = writeln!(
+        s,
+        "    nominal controller: K_r* = K_p⁻¹, K_x* from ξ_m; closed loop = ξ_m⁻¹: {}; D_s signs {}",
+        yes(n.closed_loop_is_reference_model),
+        n.ds_signs
+    );
+    wrap_into(s, &format!("k_f* = {kf}"), "      ", "        ");
 }
 
 /// K_p as an aligned matrix: exact when every entry is short (or with `--exact`, when the
 /// matrix fits), else to 6 significant digits; with `--exact` and too wide, one entry a line.
-fn kp_block(s: &mut String, c: &ConditionReport, exact: bool) {
-    let value = |i: usize, j: usize| c.kp_value.get(i).and_then(|r| r.get(j)).copied();
-    let rows: Vec<Vec<String>> = c
-        .kp_exact
-        .iter()
-        .enumerate()
-        .map(|(i, r)| {
-            r.iter()
-                .enumerate()
-                .map(|(j, x)| match value(i, j) {
-                    Some(v) => shown(x, v, exact),
-                    None => x.clone(),
-                })
-                .collect()
-        })
-        .collect();
+fn kp_block(s: &mut String, c: &ConditionDoc, exact: bool) {
+    let value = |i: usize, j: usize| c.kp.value.get(i).and_then(|r| r.get(j)).copied();
+    let rows: Vec<Vec<String>> =
+        c.kp.exact
+            .iter()
+            .enumerate()
+            .map(|(i, r)| {
+                r.iter()
+                    .enumerate()
+                    .map(|(j, x)| match value(i, j) {
+                        Some(v) => shown(x, v, exact),
+                        None => x.clone(),
+                    })
+                    .collect()
+            })
+            .collect();
     let mut block = String::new();
     grid(&mut block, "      ", &rows);
     let fits = block.lines().all(|l| l.chars().count() <= WIDTH);
@@ -670,7 +659,7 @@ fn kp_block(s: &mut String, c: &ConditionReport, exact: bool) {
         s.push_str(&block);
     } else {
         let _ = writeln!(s, "    K_p (rows i, columns j; entries not listed are 0):");
-        for (i, r) in c.kp_exact.iter().enumerate() {
+        for (i, r) in c.kp.exact.iter().enumerate() {
             for (j, x) in r.iter().enumerate().filter(|(_, x)| x.as_str() != "0") {
                 wrap_into(
                     s,

@@ -9,20 +9,6 @@ fn value(v: &ExactValue, exact: bool) -> String {
     shown(&v.exact, v.value, exact)
 }
 
-/// Hovering yaw free out of analysed, by number of failed rotors.
-fn tallies(d: &YawFreeDoc) -> Vec<[usize; 2]> {
-    let mut t: Vec<[usize; 2]> = Vec::new();
-    for p in &d.patterns {
-        let k = p.verdict.failed.len();
-        if t.len() <= k {
-            t.resize(k + 1, [0, 0]);
-        }
-        t[k][0] += usize::from(p.verdict.compensable);
-        t[k][1] += 1;
-    }
-    t
-}
-
 /// The cells of one pattern that hovers only with yaw given up.
 fn row(p: &YawFreePatternDoc, exact: bool) -> Option<[String; 6]> {
     let yaw = p.yaw.as_ref()?;
@@ -79,13 +65,16 @@ fn table(s: &mut String, rows: &[[String; 6]]) {
 pub fn section(s: &mut String, d: &YawFreeDoc, ttw_definition: &str, exact: bool) {
     let _ = writeln!(s);
     wrap_into(s, &format!("yaw given up: {}", d.definition), "", "  ");
-    let t = tallies(d);
+    let t = &d.tallies;
     let counts: Vec<String> = t
         .iter()
         .enumerate()
-        .map(|(k, [c, n])| {
-            let end = if k + 1 == t.len() { "" } else { ";" };
-            format!("{k} failed: {c} of {n}{end}")
+        .map(|(i, k)| {
+            let end = if i + 1 == t.len() { "" } else { ";" };
+            format!(
+                "{} failed: {} of {}{end}",
+                k.failed, k.compensable, k.analysed
+            )
         })
         .collect();
     wrap_items(s, &counts, "  hover yaw free: ", "    ");

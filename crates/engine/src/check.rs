@@ -273,17 +273,18 @@ fn check_model(e: &Entry, update: bool) -> Result<ModelChecks, EngineError> {
 
 /// Why verify fails: cannot hover, an infeasible condition, each broken expectation.
 fn verify_findings(v: &crate::VerifyReport) -> Vec<String> {
-    let mut out: Vec<String> = v.hover_line().into_iter().collect();
-    for c in v.conditions.iter().filter(|c| !c.feasible()) {
-        let why = c.infeasible.as_ref().map(ToString::to_string);
+    let doc = &v.document;
+    let mut out: Vec<String> = doc.hover_failure.iter().cloned().collect();
+    for c in doc.conditions.iter().filter(|c| !c.feasible) {
         out.push(format!(
             "INFEASIBLE: condition '{}': {}",
             c.name,
-            why.unwrap_or_default()
+            c.infeasible_reason.clone().unwrap_or_default()
         ));
     }
     out.extend(
-        v.broken_expectations
+        doc.expectations
+            .broken
             .iter()
             .map(|b| format!("EXPECTATION FAILED: {b}")),
     );

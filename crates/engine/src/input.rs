@@ -5,6 +5,7 @@
 //! chunk. docs/limits.md lists these limits with the others.
 
 use crate::EngineError;
+use rotorproof_airframe::{Airframe, builtin, parse_model};
 use std::io::{ErrorKind, Read};
 use std::path::Path;
 
@@ -137,6 +138,27 @@ fn read_chunks(
         }
         check(out)?;
     }
+}
+
+/// The airframe and where it came from ("built-in", or the file as given).
+pub fn load(source: &crate::Source) -> Result<(Airframe, String), EngineError> {
+    match source {
+        crate::Source::Builtin { frame, arrangement } => builtin(frame, arrangement)
+            .map(|a| (a, "built-in".to_string()))
+            .map_err(EngineError::input),
+        crate::Source::File(path) => {
+            let shown = path.display().to_string();
+            let text = read_text(path, Format::Model)?;
+            parse_model(&text)
+                .map(|a| (a, shown.clone()))
+                .map_err(|e| EngineError::Input(format!("{shown}: {e}")))
+        }
+    }
+}
+
+/// A model file's airframe.
+pub(crate) fn load_file(path: &Path) -> Result<Airframe, EngineError> {
+    load(&crate::Source::File(path.to_path_buf())).map(|(a, _)| a)
 }
 
 #[cfg(test)]

@@ -56,11 +56,14 @@ mod campaign_shard;
 mod check;
 mod check_manifest;
 mod error;
+mod exact;
 mod generate;
 pub mod import;
 mod input;
 mod jobs;
+mod lattice_dot;
 mod lock_in_place;
+mod patterns;
 mod policy;
 mod progress;
 mod prove;
@@ -92,13 +95,17 @@ pub use check::{
 };
 pub use check_manifest::MANIFEST_NAME;
 pub use error::EngineError;
+pub use exact::{ExactList, ExactValue, LazyExact};
 pub use generate::{GenerateReport, GenerateRequest, generate};
+pub use input::load;
 pub use input::{
     CERTIFICATE_MAX_BYTES, CHECK_MANIFEST_MAX_BYTES, LUA_SCRIPT_MAX_BYTES, MANIFEST_MAX_BYTES,
     MODEL_MAX_BYTES, PX4_MAX_BYTES, SCENARIO_MAX_BYTES,
 };
 pub use jobs::{MAX_JOBS, PoolError, WORKER_STACK_BYTES, in_pool, pool_address_space};
+pub use lattice_dot::lattice_dot;
 pub use lock_in_place::{EndDoc, LockBoxDoc, LockInPlaceDoc, LockRotorDoc};
+pub use patterns::{PatternDoc, SurvivalDoc, SurvivalRow, TallyDoc, model_thrust_to_weight, sets};
 pub use policy::{
     POLICIES, PolicyCaseDoc, PolicyDoc, PolicyRequest, PolicyVerdictDoc, default_reverse_fraction,
 };
@@ -109,6 +116,7 @@ pub use prove::{
 };
 pub use report::{PAGE_FILE, POLICIES_FILE, ReportReport, ReportRequest, VERIFY_FILE, report};
 pub use rotorproof_failures::Policy;
+pub use rotorproof_field::quote;
 pub use schema::schemas;
 pub use search::{
     MAX_SEARCH_WORK, Objective, SearchFrame, SearchReport, SearchRequest, SearchRow, search,
@@ -122,9 +130,8 @@ pub use verdict::{VerdictDoc, label};
 pub use verify::{
     AirframeDoc, AngleDoc, AssumptionsDoc, CompensatedDoc, CompensationDoc,
     ConditionDistributorDoc, ConditionDoc, DistributorDoc, DistributorRowDoc, EffectivenessDoc,
-    ExactList, ExactValue, ExpectationsDoc, FailuresDoc, KpDoc, KpcDoc, NominalDoc,
-    OperatingPointDoc, PatternDoc, SurvivalDoc, SurvivalRow, ThrustRangeDoc, TrimDoc,
-    VerifyDocument, VerifyReport, VerifyRequest, load, model_thrust_to_weight, sets, verify,
+    ExpectationsDoc, FailuresDoc, KpDoc, KpcDoc, NominalDoc, OperatingPointDoc, RotorThrustDoc,
+    ThrustRangeDoc, TrimDoc, VerifyDocument, VerifyReport, VerifyRequest, verify,
 };
 pub use yaw_free::{YawDoc, YawFreeDoc, YawFreePatternDoc};
 

@@ -5,7 +5,7 @@
 //! within the depth), whether it stays compensable locked anywhere in the
 //! rotors' whole ranges (decided at the box's corners by convexity).
 
-use crate::verify::ExactValue;
+use crate::exact::ExactValue;
 use rayon::prelude::*;
 use rotorproof_airframe::Airframe;
 use rotorproof_failures::{

@@ -2,7 +2,7 @@
 //! failure policy — the rotor the policy also stops or reverses, and the
 //! exact verdicts of the configuration it leaves, in full and yaw free.
 
-use crate::verify::ExactValue;
+use crate::exact::ExactValue;
 use rotorproof_airframe::Airframe;
 use rotorproof_failures::{PatternVerdict, Policy, PolicyCase, apply_policy};
 use rotorproof_field::Q;

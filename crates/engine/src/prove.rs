@@ -3,8 +3,7 @@
 //! the prover over every family, the certificate, `verify`'s proof of a
 //! stated pattern, and re-checking a certificate (bound to a model on request).
 
-use crate::input::{Format, read_text};
-use crate::verify::{load, load_file};
+use crate::input::{Format, load, load_file, read_text};
 use crate::{EngineError, Outcome, Progress, Source};
 use rotorproof_airframe::{Airframe, DegreeRange};
 use rotorproof_failures::default_max_failures;
@@ -265,7 +264,7 @@ fn hover_failure(a: &Airframe) -> Result<Option<String>, EngineError> {
         .get(rotorproof_failures::Pattern(0))
         .is_some_and(|v| v.compensable);
     let why = || rotorproof_failures::hover_failure(a, &analysis);
-    Ok((!hovers).then(|| crate::verify::cannot_hover(why().as_ref())))
+    Ok((!hovers).then(|| crate::patterns::cannot_hover(why().as_ref())))
 }
 
 /// The families of a request proved for an airframe already read.

@@ -3,7 +3,7 @@
 //! request's `out` directory.
 
 use crate::policy::{PolicyDoc, PolicyRequest, default_reverse_fraction, policy_doc};
-use crate::{EngineError, Outcome, Progress, VerifyRequest, verify};
+use crate::{EngineError, Outcome, Progress, VerifyRequest};
 use rotorproof_airframe::{Airframe, Spin};
 use rotorproof_failures::Policy;
 use rotorproof_field::{Field, OrderedField};
@@ -45,17 +45,18 @@ pub fn report(req: &ReportRequest, progress: &dyn Progress) -> Result<ReportRepo
     // a source that then fails is removed again (only if still empty).
     let existed = req.out.exists();
     std::fs::create_dir_all(&req.out).map_err(|e| out_error(&req.out, "cannot create", e))?;
-    let v = verify(&req.verify, progress).inspect_err(|_| {
+    let found = crate::verify::find(&req.verify, progress).inspect_err(|_| {
         if !existed {
             let _ = std::fs::remove_dir(&req.out);
         }
     })?;
+    let v = crate::verify::report_of(&found, &req.verify);
     v.resolve_exact();
     let json = serde_json::to_string_pretty(&v).map_err(EngineError::input)? + "\n";
-    let policies = serde_json::to_string_pretty(&px4_policies(&v.airframe))
+    let policies = serde_json::to_string_pretty(&px4_policies(&found.airframe))
         .map_err(EngineError::input)?
         + "\n";
-    let html = page(&v.airframe, &json, &policies)?;
+    let html = page(&found.airframe, &json, &policies)?;
     let page_path = req.out.join(PAGE_FILE);
     let json_path = req.out.join(VERIFY_FILE);
     let policies_path = req.out.join(POLICIES_FILE);
@@ -66,9 +67,9 @@ pub fn report(req: &ReportRequest, progress: &dyn Progress) -> Result<ReportRepo
     Ok(ReportReport {
         outcome: v.outcome,
         written: vec![page_path, json_path, policies_path],
-        notes: v.notes.clone(),
-        broken_expectations: v.broken_expectations.clone(),
-        hover_failure: v.hover_line(),
+        notes: v.document.notes.clone(),
+        broken_expectations: v.document.expectations.broken.clone(),
+        hover_failure: v.document.hover_failure.clone(),
     })
 }
 

@@ -1,7 +1,8 @@
 //! `search`: every spin arrangement of a frame up to its symmetries, decided
 //! exactly to K failures, ranked, with the Pareto front (rotorproof-arrangements).
 
-use crate::verify::{ExactValue, load_file};
+use crate::exact::ExactValue;
+use crate::input::load_file;
 use crate::{EngineError, Outcome, Progress};
 use rotorproof_airframe::{FAMILIES, builtin, family_rotor_count};
 pub use rotorproof_arrangements::Objective;

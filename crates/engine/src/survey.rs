@@ -3,7 +3,9 @@
 //! that survives any k failures — from the same failure analysis `verify` runs
 //! (no envelope, no proofs).
 
-use crate::verify::{ExactValue, load_file, model_thrust_to_weight};
+use crate::exact::ExactValue;
+use crate::input::load_file;
+use crate::patterns::model_thrust_to_weight;
 use crate::{EngineError, Outcome, Progress};
 use rotorproof_failures::{Outputs, analyze, analyze_outputs};
 use serde::Serialize;

@@ -7,24 +7,26 @@
 //! is byte-identical to the one the binary used to assemble with `json!`
 //! (whose maps were sorted), so consumers diffing outputs see no change.
 
-use crate::input::{Format, read_text};
+use crate::exact::{ExactList, ExactValue};
+use crate::input::load;
+use crate::patterns::{
+    PatternDoc, SurvivalDoc, TallyDoc, cannot_hover, matrix_doc, pattern_doc, sets, survival_doc,
+};
 use crate::{EngineError, KfConvention, Outcome, Progress, Source};
 use rayon::prelude::*;
-use rotorproof_airframe::{Airframe, builtin, parse_model};
+use rotorproof_airframe::Airframe;
 use rotorproof_design::{
     Compensation, ConditionReport, ResolvedAngle, analyze_envelope, compensate_envelope,
     thrust_lag_compensator,
 };
 use rotorproof_failures::{
-    DistributorCheck, FailureAnalysis, Lattice, Outputs, Pattern, PatternVerdict, Policy,
-    Threshold, Unreachable, allocation, analyze, analyze_outputs, check_distributor,
-    default_max_failures, hover_failure, is_valid_fraction, sign_pattern,
+    DistributorCheck, FailureAnalysis, Lattice, Outputs, Policy, Unreachable, analyze,
+    analyze_outputs, check_distributor, default_max_failures, hover_failure, is_valid_fraction,
+    sign_pattern,
 };
 use rotorproof_field::{OrderedField, Q, Q23};
-use rotorproof_matrix::Matrix;
 use serde::Serialize;
 use std::collections::BTreeMap;
-use std::path::PathBuf;
 
 /// What `verify` is asked.
 #[derive(Debug, Clone, PartialEq)]
@@ -62,42 +64,14 @@ impl VerifyRequest {
     }
 }
 
-/// Everything `verify` found: the analyses (for renderers that need exact
-/// values) and the [`VerifyDocument`] they serialize to (`verify --json`).
+/// What `verify` found: the [`VerifyDocument`] (`verify --json`, and all the
+/// text tables show) and the verdict drawn from it.
 #[derive(Serialize, schemars::JsonSchema)]
 pub struct VerifyReport {
     /// `Ok` when the aircraft hovers, every envelope condition is feasible and
-    /// every stated expectation holds; else `Failed`.
+    /// every stated expectation holds; else `Failed` ([`VerifyDocument::outcome`]).
     #[serde(skip)]
     pub outcome: Outcome,
-    #[serde(skip)]
-    pub airframe: Airframe,
-    /// "built-in", or the model file as given.
-    #[serde(skip)]
-    pub source: String,
-    #[serde(skip)]
-    pub analysis: FailureAnalysis,
-    #[serde(skip)]
-    pub lattice: Lattice,
-    /// Why the aircraft cannot hover with every rotor working (`lattice.hovers`
-    /// false); `None` when it hovers.
-    #[serde(skip)]
-    pub hover_failure: Option<Unreachable>,
-    #[serde(skip)]
-    pub distributor: Option<DistributorCheck>,
-    /// The MRAC design conditions at every condition of the envelope.
-    #[serde(skip)]
-    pub conditions: Vec<ConditionReport>,
-    /// W_c = diag(1/(s+2)², 1, 1, 1) across the envelope; `None` without conditions.
-    #[serde(skip)]
-    pub compensation: Option<Compensation>,
-    /// Stated expectations the mathematics contradicts (with the proof's).
-    #[serde(skip)]
-    pub broken_expectations: Vec<String>,
-    #[serde(skip)]
-    pub notes: Vec<String>,
-    #[serde(skip)]
-    pub kf_convention: KfConvention,
     /// The JSON of `verify --json`.
     #[serde(flatten)]
     pub document: VerifyDocument,
@@ -120,16 +94,14 @@ impl VerifyReport {
             }
         });
     }
+}
 
+impl VerifyDocument {
     /// The verdict is honest only for an aircraft that hovers and can be at
-    /// every envelope condition; otherwise `verify` fails.
-    pub fn flyable(&self) -> bool {
-        self.lattice.hovers && self.conditions.iter().all(ConditionReport::feasible)
-    }
-
-    /// "cannot hover: …" for an aircraft that cannot hover with every rotor working.
-    pub fn hover_line(&self) -> Option<String> {
-        self.document.hover_failure.clone()
+    /// every envelope condition, and `verify` holds a model to what it states.
+    pub fn outcome(&self) -> Outcome {
+        let flyable = self.hovers && self.conditions.iter().all(|c| c.feasible);
+        Outcome::of(flyable && self.expectations.broken.is_empty())
     }
 }
 
@@ -164,15 +136,6 @@ pub struct VerifyDocument {
     pub yaw_free: crate::yaw_free::YawFreeDoc,
 }
 
-/// "cannot hover: WHY", for an aircraft whose intact pattern is not compensable.
-pub(crate) fn cannot_hover(hover_failure: Option<&Unreachable>) -> String {
-    let why = hover_failure.map_or(
-        "the hover wrench is not inside what the rotors can produce".into(),
-        ToString::to_string,
-    );
-    format!("cannot hover: {why}")
-}
-
 /// Counters of the filtered failure analysis (the same on every machine and
 /// for every `--jobs`: they count decisions, not time).
 #[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
@@ -191,30 +154,6 @@ pub struct StatsDoc {
     pub distributor_exact_fallbacks: u64,
 }
 
-/// The designer's summary: the exact least thrust-to-weight n·max f_max/(m·g)
-/// (motor ranges scaled together) at which every pattern of at most k failed
-/// rotors is compensable, and the depth the model's own motors survive.
-#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
-pub struct SurvivalDoc {
-    /// k = 0 ..= max_failures.
-    pub any: Vec<SurvivalRow>,
-    /// The model's own n·max f_max/(m·g); null without a thrust limit.
-    pub model_thrust_to_weight: Option<ExactValue>,
-    /// Which of its inputs ("mass", "f_max") an importer took from its defaults.
-    pub model_thrust_to_weight_defaults: Vec<String>,
-    /// The most failures k such that every pattern of at most k failed rotors
-    /// is compensable with the model's motors; null when it cannot hover.
-    pub survives: Option<usize>,
-}
-
-#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
-pub struct SurvivalRow {
-    pub failures: usize,
-    /// Compensable for every pattern of at most `failures` failed rotors iff the
-    /// thrust-to-weight exceeds this; null: never (at no motor size).
-    pub min_thrust_to_weight: Option<ExactValue>,
-}
-
 /// A rotor's thrust range in N (exact decimal text).
 #[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct ThrustRangeDoc {
@@ -224,6 +163,9 @@ pub struct ThrustRangeDoc {
 
 #[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct AirframeDoc {
+    /// Each rotor's arm angle from x_B, counter-clockwise, in degrees in
+    /// [0, 360), rotor 1 first (doubles: display only).
+    pub arm_degrees: Vec<f64>,
     /// Spins from rotor 1 (`P`, `N`).
     pub arrangement: String,
     /// The thrust limit in N common to every rotor (exact decimal text), or
@@ -243,70 +185,6 @@ pub struct AirframeDoc {
     pub thrust_ranges: Option<Vec<ThrustRangeDoc>>,
 }
 
-/// An element of Q(√2, √3): exact text and the nearest double.
-#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
-pub struct ExactValue {
-    pub exact: String,
-    pub value: f64,
-}
-
-impl ExactValue {
-    pub fn of(x: &Q23) -> ExactValue {
-        ExactValue {
-            exact: x.to_string(),
-            value: x.to_f64(),
-        }
-    }
-}
-
-/// A pattern's threshold in the document: serialized as an [`ExactValue`],
-/// whose canonical text (one inverse in Q(√2,√3), long for irregular frames)
-/// is computed when first asked for, so that a report rendered as tables does
-/// not pay for 65,000 of them. [`VerifyReport::resolve_exact`] computes them
-/// all in parallel before serializing.
-#[derive(Debug, Clone)]
-pub struct LazyExact {
-    threshold: Threshold,
-    value: std::sync::OnceLock<ExactValue>,
-}
-
-impl LazyExact {
-    fn new(threshold: &Threshold) -> LazyExact {
-        LazyExact {
-            threshold: threshold.clone(),
-            value: std::sync::OnceLock::new(),
-        }
-    }
-
-    /// The exact text and the nearest double.
-    pub fn get(&self) -> &ExactValue {
-        self.value
-            .get_or_init(|| ExactValue::of(&self.threshold.value()))
-    }
-}
-
-impl Serialize for LazyExact {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        self.get().serialize(s)
-    }
-}
-
-/// Rationals: exact texts and the nearest doubles.
-#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
-pub struct ExactList {
-    pub exact: Vec<String>,
-    pub value: Vec<f64>,
-}
-
-impl ExactList {
-    fn of(xs: &[Q]) -> ExactList {
-        ExactList {
-            exact: xs.iter().map(Q::to_string).collect(),
-            value: xs.iter().map(Q::to_f64).collect(),
-        }
-    }
-}
-
 #[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct EffectivenessDoc {
     /// C_a, exact, rows as named in `rows`, a column per rotor.
@@ -324,28 +202,9 @@ pub struct FailuresDoc {
     pub max_failures: usize,
     pub minimal_uncompensable: Vec<Vec<usize>>,
     pub patterns: Vec<PatternDoc>,
+    /// Analysed and compensable patterns by number of failed rotors, k = 0 ..= max_failures.
+    pub tallies: Vec<TallyDoc>,
     pub tolerates_any: Option<usize>,
-}
-
-/// One failure pattern's verdict.
-#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
-pub struct PatternDoc {
-    pub acai: f64,
-    /// Λ_σ (with `--allocations`, compensable patterns only; null when it
-    /// does not exist).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub allocation: Option<Option<Vec<Vec<String>>>>,
-    pub compensable: bool,
-    pub compensable_unlimited: bool,
-    /// The failed rotors, from 1.
-    pub failed: Vec<usize>,
-    /// The least n·f_max/(m·g) above which the pattern is compensable.
-    #[schemars(with = "Option<ExactValue>")]
-    pub min_thrust_to_weight: Option<LazyExact>,
-    pub rank: usize,
-    /// Set when the pattern was decided not compensable at any motor size by
-    /// monotonicity: these failed rotors (a subset) already are not.
-    pub by_subset: Option<Vec<usize>>,
 }
 
 #[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
@@ -434,6 +293,8 @@ pub struct NominalDoc {
     /// k_f* of the convention `kf_convention`; null with a pole at 0.
     pub kf: Option<Vec<String>>,
     pub kf_convention: String,
+    /// `kf` with its decimal texts and doubles; null where `kf` is.
+    pub kf_values: Option<ExactList>,
     pub kr: Vec<Vec<String>>,
 }
 
@@ -463,9 +324,19 @@ pub struct AngleDoc {
 #[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct TrimDoc {
     pub inputs: Vec<String>,
+    /// The rotors whose thrust in `rotor_thrusts` lies outside their [f_min, f_max].
+    pub outside_range: Vec<RotorThrustDoc>,
     /// C_d·u_o, or null without a distributor.
     pub rotor_thrusts: Option<Vec<String>>,
     pub u: ExactList,
+}
+
+/// A rotor's thrust in N: its exact decimal text when it is rational and
+/// terminates, else exact.
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+pub struct RotorThrustDoc {
+    pub rotor: usize,
+    pub thrust: String,
 }
 
 #[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
@@ -489,30 +360,45 @@ pub struct KpcDoc {
     pub exact: Vec<Vec<String>>,
 }
 
-/// The airframe and where it came from ("built-in", or the file as given).
-pub fn load(source: &Source) -> Result<(Airframe, String), EngineError> {
-    match source {
-        Source::Builtin { frame, arrangement } => builtin(frame, arrangement)
-            .map(|a| (a, "built-in".to_string()))
-            .map_err(EngineError::input),
-        Source::File(path) => {
-            let shown = path.display().to_string();
-            let text = read_text(path, Format::Model)?;
-            parse_model(&text)
-                .map(|a| (a, shown.clone()))
-                .map_err(|e| EngineError::Input(format!("{shown}: {e}")))
-        }
-    }
-}
-
-/// A model file's airframe.
-pub(crate) fn load_file(path: &std::path::Path) -> Result<Airframe, EngineError> {
-    load(&Source::File(PathBuf::from(path))).map(|(a, _)| a)
+/// What `verify` computed, in the analyses' own types: for the engine's
+/// consumers that need more than the document (the page draws the rotors).
+pub(crate) struct Findings {
+    /// With the request's thrust range applied.
+    pub airframe: Airframe,
+    /// "built-in", or the model file as given.
+    pub source: String,
+    pub analysis: FailureAnalysis,
+    /// The same patterns with yaw given up.
+    pub yaw_free: FailureAnalysis,
+    pub lattice: Lattice,
+    /// Why the aircraft cannot hover with every rotor working; `None` when it hovers.
+    pub hover_failure: Option<Unreachable>,
+    pub distributor: Option<DistributorCheck>,
+    /// The MRAC design conditions at every condition of the envelope.
+    pub conditions: Vec<ConditionReport>,
+    /// W_c = diag(1/(s+2)², 1, 1, 1) across the envelope; `None` without conditions.
+    pub compensation: Option<Compensation>,
+    /// Stated expectations the mathematics contradicts (with the proof's).
+    pub broken_expectations: Vec<String>,
+    pub notes: Vec<String>,
 }
 
 /// Runs `verify`.
 pub fn verify(req: &VerifyRequest, progress: &dyn Progress) -> Result<VerifyReport, EngineError> {
-    let (mut airframe, source) = load(&req.source)?;
+    find(req, progress).map(|f| report_of(&f, req))
+}
+
+/// The report of what `verify` found.
+pub(crate) fn report_of(f: &Findings, req: &VerifyRequest) -> VerifyReport {
+    let document = document(f, req);
+    VerifyReport {
+        outcome: document.outcome(),
+        document,
+    }
+}
+
+/// The notes on what the request changed in the model, or how it was read.
+fn request_notes(airframe: &Airframe, req: &VerifyRequest) -> Vec<String> {
     let mut notes = Vec::new();
     if let Some(alias) = &airframe.resolved_from {
         notes.push(format!(
@@ -533,6 +419,13 @@ pub fn verify(req: &VerifyRequest, progress: &dyn Progress) -> Result<VerifyRepo
             r.to_decimal_string()
         ));
     }
+    notes
+}
+
+/// The model with the request's thrust range.
+fn requested_airframe(req: &VerifyRequest) -> Result<(Airframe, String, Vec<String>), EngineError> {
+    let (mut airframe, source) = load(&req.source)?;
+    let notes = request_notes(&airframe, req);
     airframe
         .set_thrust_range(req.f_max.as_ref(), req.reversible.as_ref())
         .map_err(|e| {
@@ -543,6 +436,12 @@ pub fn verify(req: &VerifyRequest, progress: &dyn Progress) -> Result<VerifyRepo
             };
             EngineError::Input(format!("{field}: {}", e.0))
         })?;
+    Ok((airframe, source, notes))
+}
+
+/// Decides every pattern, analyses the envelope and checks the model's expectations.
+pub(crate) fn find(req: &VerifyRequest, progress: &dyn Progress) -> Result<Findings, EngineError> {
+    let (airframe, source, notes) = requested_airframe(req)?;
     let max_failures = req
         .max_failures
         .unwrap_or_else(|| default_max_failures(&airframe));
@@ -586,25 +485,11 @@ pub fn verify(req: &VerifyRequest, progress: &dyn Progress) -> Result<VerifyRepo
         broken_expectations.extend(unflyable_proof(&airframe));
     }
     progress.finish();
-    let mut report = VerifyReport {
-        outcome: Outcome::Ok,
-        document: document(
-            &airframe,
-            &source,
-            &analysis,
-            &yaw_free,
-            &lattice,
-            hover_failure.as_ref(),
-            distributor.as_ref(),
-            &conditions,
-            compensation.as_ref(),
-            &broken_expectations,
-            &notes,
-            req,
-        ),
+    Ok(Findings {
         airframe,
         source,
         analysis,
+        yaw_free,
         lattice,
         hover_failure,
         distributor,
@@ -612,23 +497,7 @@ pub fn verify(req: &VerifyRequest, progress: &dyn Progress) -> Result<VerifyRepo
         compensation,
         broken_expectations,
         notes,
-        kf_convention: req.kf_convention,
-    };
-    report.outcome = Outcome::of(report.broken_expectations.is_empty() && report.flyable());
-    Ok(report)
-}
-
-/// `{1,4} {2,5}`, or "none".
-pub fn sets(sets: &[Vec<usize>]) -> String {
-    let s: Vec<String> = sets
-        .iter()
-        .map(|r| Pattern::from_failed(r).to_string())
-        .collect();
-    if s.is_empty() {
-        "none".into()
-    } else {
-        s.join(" ")
-    }
+    })
 }
 
 /// The envelope's stated signs and verdicts against every condition.
@@ -720,26 +589,6 @@ fn unflyable_proof(a: &Airframe) -> Vec<String> {
     }).collect()
 }
 
-fn matrix_doc(m: &Matrix<Q23>) -> Vec<Vec<String>> {
-    (0..m.rows())
-        .map(|i| (0..m.cols()).map(|j| m[(i, j)].to_string()).collect())
-        .collect()
-}
-
-pub(crate) fn pattern_doc(v: &PatternVerdict, ca: &Matrix<Q23>, allocations: bool) -> PatternDoc {
-    PatternDoc {
-        acai: v.acai,
-        allocation: (allocations && v.compensable)
-            .then(|| allocation(ca, v.pattern).map(|m| matrix_doc(&m))),
-        compensable: v.compensable,
-        compensable_unlimited: v.compensable_unlimited,
-        failed: v.pattern.failed(),
-        min_thrust_to_weight: v.min_thrust_to_weight.as_ref().map(LazyExact::new),
-        rank: v.rank,
-        by_subset: v.by_subset.map(|p| p.failed()),
-    }
-}
-
 fn angle_doc(a: &ResolvedAngle) -> AngleDoc {
     AngleDoc {
         degrees: a.degrees(),
@@ -749,7 +598,34 @@ fn angle_doc(a: &ResolvedAngle) -> AngleDoc {
     }
 }
 
-fn condition_doc(c: &ConditionReport, kf: KfConvention) -> ConditionDoc {
+/// The rotors whose trim thrust C_d·u_o lies outside their [f_min, f_max].
+fn outside_range(a: &Airframe, c: &ConditionReport) -> Vec<RotorThrustDoc> {
+    let Some(f) = &c.rotor_thrusts else {
+        return Vec::new();
+    };
+    f.iter()
+        .zip(&a.rotors)
+        .enumerate()
+        .filter(|(_, (x, r))| {
+            **x < Q23::from(r.f_min.clone())
+                || r.f_max.as_ref().is_some_and(|t| **x > Q23::from(t.clone()))
+        })
+        .map(|(j, (x, _))| RotorThrustDoc {
+            rotor: j + 1,
+            thrust: x
+                .to_q()
+                .map_or_else(|| x.to_string(), |q| q.to_decimal_string()),
+        })
+        .collect()
+}
+
+/// k_f* with decimals and doubles, from its exact texts; `None` if one is not a rational.
+fn kf_values(kf: Option<&Vec<String>>) -> Option<ExactList> {
+    let q: Result<Vec<Q>, _> = kf?.iter().map(|x| Q::parse(x)).collect();
+    q.ok().map(|q| ExactList::of(&q))
+}
+
+fn condition_doc(airframe: &Airframe, c: &ConditionReport, kf: KfConvention) -> ConditionDoc {
     let [phi, theta, psi] = &c.attitude;
     let a = &c.assumptions;
     ConditionDoc {
@@ -781,15 +657,19 @@ fn condition_doc(c: &ConditionReport, kf: KfConvention) -> ConditionDoc {
         kp_minor_signs: c.minor_signs.clone(),
         kp_minors: ExactList::of(&c.minors),
         name: c.name.clone(),
-        nominal: c.nominal.as_ref().map(|n| NominalDoc {
-            closed_loop_is_reference_model: n.closed_loop_is_reference_model,
-            ds_signs: n.ds_signs.clone(),
-            kf: match kf {
-                KfConvention::Moving => n.kf_exact.clone(),
-                KfConvention::Text => n.kf_text_exact.clone(),
-            },
-            kf_convention: kf.name().to_string(),
-            kr: n.kr_exact.clone(),
+        nominal: c.nominal.as_ref().map(|n| {
+            let chosen = match kf {
+                KfConvention::Moving => &n.kf_exact,
+                KfConvention::Text => &n.kf_text_exact,
+            };
+            NominalDoc {
+                closed_loop_is_reference_model: n.closed_loop_is_reference_model,
+                ds_signs: n.ds_signs.clone(),
+                kf: chosen.clone(),
+                kf_convention: kf.name().to_string(),
+                kf_values: kf_values(chosen.as_ref()),
+                kr: n.kr_exact.clone(),
+            }
         }),
         notes: c.notes.clone(),
         operating_point: OperatingPointDoc {
@@ -803,6 +683,7 @@ fn condition_doc(c: &ConditionReport, kf: KfConvention) -> ConditionDoc {
         outputs: c.output_names.clone(),
         trim: TrimDoc {
             inputs: c.input_names.clone(),
+            outside_range: outside_range(airframe, c),
             rotor_thrusts: c
                 .rotor_thrusts
                 .as_ref()
@@ -833,30 +714,32 @@ fn compensation_doc(c: &Compensation) -> CompensationDoc {
     }
 }
 
-#[allow(clippy::too_many_arguments)]
-fn document(
-    a: &Airframe,
-    source: &str,
-    analysis: &FailureAnalysis,
-    yaw_free: &FailureAnalysis,
-    lattice: &Lattice,
-    hover_failure: Option<&Unreachable>,
-    distributor: Option<&DistributorCheck>,
-    conditions: &[ConditionReport],
-    compensation: Option<&Compensation>,
-    broken: &[String],
-    notes: &[String],
-    req: &VerifyRequest,
-) -> VerifyDocument {
+/// Each rotor's arm angle from x_B in degrees, counter-clockwise (display only).
+fn arm_degrees(a: &Airframe) -> Vec<f64> {
+    a.rotors
+        .iter()
+        .map(|r| {
+            r.y.to_f64()
+                .atan2(r.x.to_f64())
+                .to_degrees()
+                .rem_euclid(360.0)
+        })
+        .collect()
+}
+
+fn document(f: &Findings, req: &VerifyRequest) -> VerifyDocument {
+    let a = &f.airframe;
+    let (analysis, lattice, distributor) = (&f.analysis, &f.lattice, f.distributor.as_ref());
     let ca = a.effectiveness();
     let hover_line = (!lattice.hovers).then(|| {
         format!(
             "{}; no failure analysis applies",
-            cannot_hover(hover_failure)
+            cannot_hover(f.hover_failure.as_ref())
         )
     });
     VerifyDocument {
         airframe: AirframeDoc {
+            arm_degrees: arm_degrees(a),
             arrangement: a.arrangement(),
             f_max: a.uniform_f_max().map(Q::to_decimal_string),
             g: a.g.to_decimal_string(),
@@ -865,7 +748,7 @@ fn document(
             resolution_note: a.resolved_from.as_ref().map(|r| r.note.clone()),
             resolved_from: a.resolved_from.as_ref().map(|r| r.written.clone()),
             rotors: a.rotor_count(),
-            source: source.to_string(),
+            source: f.source.clone(),
             thrust_ranges: a.has_per_rotor_limits().then(|| {
                 a.rotors
                     .iter()
@@ -879,10 +762,11 @@ fn document(
                     .collect()
             }),
         },
-        compensation: compensation.map(compensation_doc),
-        conditions: conditions
+        compensation: f.compensation.as_ref().map(compensation_doc),
+        conditions: f
+            .conditions
             .iter()
-            .map(|c| condition_doc(c, req.kf_convention))
+            .map(|c| condition_doc(a, c, req.kf_convention))
             .collect(),
         distributor: distributor.map(|d| DistributorDoc {
             matrix: matrix_doc(&d.distributor),
@@ -912,7 +796,7 @@ fn document(
                 .collect(),
         },
         expectations: ExpectationsDoc {
-            broken: broken.to_vec(),
+            broken: f.broken_expectations.clone(),
         },
         failures: FailuresDoc {
             closed_under_subsets: lattice.closed_under_subsets,
@@ -933,13 +817,23 @@ fn document(
                 .iter()
                 .map(|p| pattern_doc(p, &ca, req.allocations))
                 .collect(),
+            tallies: analysis
+                .tallies()
+                .into_iter()
+                .enumerate()
+                .map(|(k, [compensable, analysed])| TallyDoc {
+                    analysed,
+                    compensable,
+                    failed: k,
+                })
+                .collect(),
             tolerates_any: lattice.tolerates_any,
         },
         hover_failure: hover_line,
         hovers: lattice.hovers,
         lock_in_place: (req.lock_in_place && lattice.hovers)
             .then(|| crate::lock_in_place::lock_in_place_doc(a, analysis)),
-        notes: notes.to_vec(),
+        notes: f.notes.clone(),
         policy: req.policy.as_ref().map(|p| crate::policy::policy_doc(a, p)),
         stats: StatsDoc {
             filtered: analysis.stats.filtered,
@@ -948,35 +842,6 @@ fn document(
             distributor_exact_fallbacks: distributor.map_or(0, |d| d.exact_fallbacks as u64),
         },
         survival: survival_doc(a, analysis),
-        yaw_free: crate::yaw_free::yaw_free_doc(a, analysis, yaw_free),
+        yaw_free: crate::yaw_free::yaw_free_doc(a, analysis, &f.yaw_free),
     }
-}
-
-pub(crate) fn survival_doc(a: &Airframe, analysis: &FailureAnalysis) -> SurvivalDoc {
-    let s = analysis.survival();
-    SurvivalDoc {
-        any: s
-            .thresholds
-            .iter()
-            .enumerate()
-            .map(|(k, t)| SurvivalRow {
-                failures: k,
-                min_thrust_to_weight: t.as_ref().map(ExactValue::of),
-            })
-            .collect(),
-        model_thrust_to_weight: model_thrust_to_weight(a).as_ref().map(ExactValue::of),
-        model_thrust_to_weight_defaults: crate::import::defaulted_inputs(&a.description)
-            .into_iter()
-            .map(String::from)
-            .collect(),
-        survives: s.survives,
-    }
-}
-
-/// The model's n·max f_max/(m·g), or `None` without a thrust limit.
-pub fn model_thrust_to_weight(a: &Airframe) -> Option<Q23> {
-    let top = a.largest_f_max()?;
-    Some(Q23::from(
-        top * Q::from(a.rotor_count() as i64) / (a.mass.clone() * a.g.clone()),
-    ))
 }

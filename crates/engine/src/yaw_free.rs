@@ -4,7 +4,8 @@
 //! the yaw torques it holds, the least of them, and the steady yaw rate the
 //! rotational drag gives for it (J·ν̇ = T − c_r·ν: r = T_z/c_r).
 
-use crate::verify::{ExactValue, PatternDoc, SurvivalDoc, pattern_doc, survival_doc};
+use crate::exact::ExactValue;
+use crate::patterns::{PatternDoc, SurvivalDoc, TallyDoc, pattern_doc, survival_doc, tallies};
 use rayon::prelude::*;
 use rotorproof_airframe::Airframe;
 use rotorproof_failures::{FailureAnalysis, thrust_ranges, yaw_torque};
@@ -44,6 +45,8 @@ pub struct YawFreeDoc {
     pub yaw_only: Vec<Vec<usize>>,
     /// Survival thresholds with yaw given up.
     pub survival: SurvivalDoc,
+    /// Analysed patterns and those that hover yaw free, by number of failed rotors.
+    pub tallies: Vec<TallyDoc>,
 }
 
 const DEFINITION: &str = "(F_z, T_x, T_y) = (m·g, 0, 0) strictly inside what the working rotors \
@@ -77,8 +80,18 @@ pub fn yaw_free_doc(a: &Airframe, full: &FailureAnalysis, free: &FailureAnalysis
             })
         })
         .collect();
+    let patterns: Vec<YawFreePatternDoc> = free
+        .verdicts
+        .iter()
+        .zip(&yaw)
+        .map(|(v, yaw)| YawFreePatternDoc {
+            verdict: pattern_doc(v, &ca, false),
+            yaw: yaw.clone(),
+        })
+        .collect();
     YawFreeDoc {
         definition: DEFINITION.to_string(),
+        tallies: tallies(patterns.iter().map(|p| &p.verdict)),
         yaw_only: free
             .verdicts
             .iter()
@@ -86,15 +99,7 @@ pub fn yaw_free_doc(a: &Airframe, full: &FailureAnalysis, free: &FailureAnalysis
             .filter(|(_, y)| y.is_some())
             .map(|(v, _)| v.pattern.failed())
             .collect(),
-        patterns: free
-            .verdicts
-            .iter()
-            .zip(yaw)
-            .map(|(v, yaw)| YawFreePatternDoc {
-                verdict: pattern_doc(v, &ca, false),
-                yaw,
-            })
-            .collect(),
+        patterns,
         survival: survival_doc(a, free),
     }
 }

@@ -418,7 +418,7 @@ pub fn import_ardupilot(req: &ArdupilotImportRequest) -> Result<ImportReport, En
 pub fn export_ardupilot(
     req: &ArdupilotExportRequest,
 ) -> Result<ArdupilotExportReport, EngineError> {
-    let airframe = crate::verify::load_file(&req.model)?;
+    let airframe = crate::input::load_file(&req.model)?;
     let shown = req.model.display().to_string();
     if let Some(i) = airframe
         .rotors

@@ -337,5 +337,5 @@ fn full_reverse(r: &rotorproof_airframe::Rotor) -> bool {
 
 /// [`export_px4`] of a model file.
 pub fn export_px4_file(path: &Path) -> Result<String, EngineError> {
-    export_px4(&crate::verify::load_file(path)?)
+    export_px4(&crate::input::load_file(path)?)
 }
