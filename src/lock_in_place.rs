@@ -74,7 +74,7 @@ pub fn section(s: &mut String, d: &LockInPlaceDoc, exact: bool) {
             d = w[3]
         );
     }
-    let Some(boxes) = &d.boxes else {
+    let (Some(boxes), Some(counts)) = (&d.boxes, &d.box_counts) else {
         let _ = writeln!(
             s,
             "  (no thrust limit: sets locked anywhere are not decided)"
@@ -95,8 +95,7 @@ pub fn section(s: &mut String, d: &LockInPlaceDoc, exact: bool) {
     let _ = writeln!(
         s,
         "  sets of 2+ rotors compensable as stopped: {} of {} also locked anywhere in their ranges",
-        good.len(),
-        boxes.len()
+        counts.anywhere, counts.sets
     );
     if !good.is_empty() {
         wrap_items(s, &good, "    ", "    ");

@@ -169,7 +169,7 @@ pub fn to_tables(d: &VerifyDocument, exact: bool) -> String {
         crate::lock_in_place::section(&mut s, l, exact);
     }
     if !d.conditions.is_empty() {
-        conditions_section(&mut s, &d.conditions, d.compensation.as_ref(), exact);
+        conditions_section(&mut s, d, exact);
     }
     for c in d.conditions.iter().filter(|c| !c.feasible) {
         let why = c.infeasible_reason.clone().unwrap_or_default();
@@ -404,12 +404,8 @@ fn diagonal_text(rows: &[Vec<String>]) -> String {
     format!("diag({})", d.join(", "))
 }
 
-fn conditions_section(
-    s: &mut String,
-    conds: &[ConditionDoc],
-    comp: Option<&CompensationDoc>,
-    exact: bool,
-) {
+fn conditions_section(s: &mut String, d: &VerifyDocument, exact: bool) {
+    let conds = &d.conditions;
     let _ = writeln!(
         s,
         "
@@ -442,7 +438,7 @@ MRAC design conditions at the envelope's operating conditions"
 K_p minor signs at every condition: {}",
         all.join(", ")
     );
-    let infeasible = conds.iter().filter(|c| !c.feasible).count();
+    let infeasible = d.infeasible_conditions;
     let _ = writeln!(
         s,
         "(A1)-(A4) hold at every condition: {}{}",
@@ -453,7 +449,7 @@ K_p minor signs at every condition: {}",
             String::new()
         }
     );
-    if let Some(k) = comp {
+    if let Some(k) = &d.compensation {
         compensation_lines(s, k);
     }
 }

@@ -133,13 +133,6 @@ fn hexa_nnppnp_and_octo_nnppnnpp_sets() {
         vec![4, 6],
     ];
     assert_eq!(compensable(&hexa), expect);
-    // The typed document and the analysis it describes agree.
-    let analysed: Vec<Vec<usize>> = hexa
-        .analysis
-        .compensable()
-        .map(|v| v.pattern.failed())
-        .collect();
-    assert_eq!(analysed, expect);
     assert_eq!(
         compensable(&verify("hexa", "NPNPNP")),
         vec![Vec::<usize>::new()]

@@ -4,6 +4,7 @@
 
 mod common;
 
+mod agreement;
 mod ardupilot_cli;
 mod audit_cli;
 mod bad_input;

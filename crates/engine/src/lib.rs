@@ -104,7 +104,7 @@ pub use input::{
 };
 pub use jobs::{MAX_JOBS, PoolError, WORKER_STACK_BYTES, in_pool, pool_address_space};
 pub use lattice_dot::lattice_dot;
-pub use lock_in_place::{EndDoc, LockBoxDoc, LockInPlaceDoc, LockRotorDoc};
+pub use lock_in_place::{EndDoc, LockBoxCounts, LockBoxDoc, LockInPlaceDoc, LockRotorDoc};
 pub use patterns::{PatternDoc, SurvivalDoc, SurvivalRow, TallyDoc, model_thrust_to_weight, sets};
 pub use policy::{
     POLICIES, PolicyCaseDoc, PolicyDoc, PolicyRequest, PolicyVerdictDoc, default_reverse_fraction,

@@ -59,6 +59,15 @@ pub struct LockInPlaceDoc {
     /// Patterns of two or more rotors compensable as stopped (null without
     /// thrust limits: an unlimited range has no corners).
     pub boxes: Option<Vec<LockBoxDoc>>,
+    /// How many `boxes` there are and how many of them are compensable locked
+    /// anywhere; null where `boxes` is.
+    pub box_counts: Option<LockBoxCounts>,
+}
+
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+pub struct LockBoxCounts {
+    pub anywhere: usize,
+    pub sets: usize,
 }
 
 fn end_doc(e: &End) -> EndDoc {
@@ -125,7 +134,7 @@ pub fn lock_in_place_doc(a: &Airframe, analysis: &FailureAnalysis) -> LockInPlac
         .into_par_iter()
         .map(|i| rotor_doc(a, &lock_interval(&ca, &w, ranges.as_ref(), &[], i), &trim))
         .collect();
-    let boxes = ranges.as_ref().map(|_| {
+    let boxes: Option<Vec<LockBoxDoc>> = ranges.as_ref().map(|_| {
         let sets: Vec<Vec<usize>> = analysis
             .verdicts
             .iter()
@@ -133,6 +142,10 @@ pub fn lock_in_place_doc(a: &Airframe, analysis: &FailureAnalysis) -> LockInPlac
             .map(|v| v.pattern.failed())
             .collect();
         sets.into_par_iter().map(|f| box_doc(a, f)).collect()
+    });
+    let box_counts = boxes.as_ref().map(|b| LockBoxCounts {
+        anywhere: b.iter().filter(|b| b.anywhere).count(),
+        sets: b.len(),
     });
     LockInPlaceDoc {
         definition: "a failed rotor locked at thrust t keeps delivering t; compensable iff the \
@@ -142,5 +155,6 @@ pub fn lock_in_place_doc(a: &Airframe, analysis: &FailureAnalysis) -> LockInPlac
         trim: ExactValue::of(&trim),
         rotors,
         boxes,
+        box_counts,
     }
 }

@@ -120,6 +120,8 @@ pub struct VerifyDocument {
     /// "cannot hover: …; no failure analysis applies" (with why), or null.
     pub hover_failure: Option<String>,
     pub hovers: bool,
+    /// How many of `conditions` the rotors cannot hold (not `feasible`).
+    pub infeasible_conditions: usize,
     /// Failed rotors locked at a thrust rather than stopped (only when asked for).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub lock_in_place: Option<crate::lock_in_place::LockInPlaceDoc>,
@@ -831,6 +833,7 @@ fn document(f: &Findings, req: &VerifyRequest) -> VerifyDocument {
         },
         hover_failure: hover_line,
         hovers: lattice.hovers,
+        infeasible_conditions: f.conditions.iter().filter(|c| !c.feasible()).count(),
         lock_in_place: (req.lock_in_place && lattice.hovers)
             .then(|| crate::lock_in_place::lock_in_place_doc(a, analysis)),
         notes: f.notes.clone(),
