@@ -25,7 +25,7 @@ impl ExactValue {
 /// A pattern's threshold in the document: serialized as an [`ExactValue`],
 /// whose canonical text (one inverse in Q(√2,√3), long for irregular frames)
 /// is computed when first asked for, so that a report rendered as tables does
-/// not pay for 65,000 of them. [`crate::VerifyReport::resolve_exact`] computes
+/// not pay for 65,000 of them. `VerifyReport::resolve_exact` computes
 /// them all in parallel before serializing.
 #[derive(Debug, Clone)]
 pub struct LazyExact {

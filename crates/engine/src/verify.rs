@@ -3,9 +3,10 @@
 //! sign pattern over the `prove` families), and describe it all as one
 //! serde document.
 //!
-//! The document's structs list their fields in alphabetical order: the JSON
-//! is byte-identical to the one the binary used to assemble with `json!`
-//! (whose maps were sorted), so consumers diffing outputs see no change.
+//! The document holds everything the text tables show (the binary renders
+//! them from it alone); its structs list their fields in alphabetical order,
+//! so the JSON's keys are sorted. What the analyses found in their own types
+//! stays inside the engine ([`Findings`], for the page of `report`).
 
 use crate::exact::{ExactList, ExactValue};
 use crate::input::load;
@@ -25,6 +26,7 @@ use rotorproof_failures::{
     sign_pattern,
 };
 use rotorproof_field::{OrderedField, Q, Q23};
+use rotorproof_matrix::Matrix;
 use serde::Serialize;
 use std::collections::BTreeMap;
 
@@ -729,6 +731,91 @@ fn arm_degrees(a: &Airframe) -> Vec<f64> {
         .collect()
 }
 
+fn airframe_doc(a: &Airframe, source: &str) -> AirframeDoc {
+    AirframeDoc {
+        arm_degrees: arm_degrees(a),
+        arrangement: a.arrangement(),
+        f_max: a.uniform_f_max().map(Q::to_decimal_string),
+        g: a.g.to_decimal_string(),
+        mass: a.mass.to_decimal_string(),
+        name: a.name.clone(),
+        resolution_note: a.resolved_from.as_ref().map(|r| r.note.clone()),
+        resolved_from: a.resolved_from.as_ref().map(|r| r.written.clone()),
+        rotors: a.rotor_count(),
+        source: source.to_string(),
+        thrust_ranges: a.has_per_rotor_limits().then(|| {
+            a.rotors
+                .iter()
+                .map(|r| ThrustRangeDoc {
+                    f_max: r
+                        .f_max
+                        .as_ref()
+                        .map_or_else(String::new, Q::to_decimal_string),
+                    f_min: r.f_min.to_decimal_string(),
+                })
+                .collect()
+        }),
+    }
+}
+
+fn distributor_doc(d: &DistributorCheck, from_model: bool) -> DistributorDoc {
+    DistributorDoc {
+        matrix: matrix_doc(&d.distributor),
+        right_inverse: d.right_inverse,
+        rows: d
+            .rows
+            .iter()
+            .map(|r| DistributorRowDoc {
+                det: ExactValue::of(&r.det),
+                failed: r.pattern.failed(),
+                minor_signs: sign_pattern(&r.minor_signs),
+            })
+            .collect(),
+        source: if from_model {
+            "model"
+        } else {
+            "minimum-norm right inverse of C_a"
+        }
+        .to_string(),
+        uniform_signs: (!d.rows.is_empty()).then_some(d.uniform_signs),
+    }
+}
+
+fn failures_doc(f: &Findings, ca: &Matrix<Q23>, allocations: bool) -> FailuresDoc {
+    let (analysis, lattice) = (&f.analysis, &f.lattice);
+    FailuresDoc {
+        closed_under_subsets: lattice.closed_under_subsets,
+        counts: analysis
+            .counts()
+            .into_iter()
+            .map(|(k, c)| (k.to_string(), c))
+            .collect(),
+        longest_safe_sequence: lattice.longest_safe_sequence.map(|p| p.failed()),
+        max_failures: analysis.max_failures,
+        minimal_uncompensable: lattice
+            .minimal_uncompensable
+            .iter()
+            .map(|p| p.failed())
+            .collect(),
+        patterns: analysis
+            .verdicts
+            .iter()
+            .map(|p| pattern_doc(p, ca, allocations))
+            .collect(),
+        tallies: analysis
+            .tallies()
+            .into_iter()
+            .enumerate()
+            .map(|(k, [compensable, analysed])| TallyDoc {
+                analysed,
+                compensable,
+                failed: k,
+            })
+            .collect(),
+        tolerates_any: lattice.tolerates_any,
+    }
+}
+
 fn document(f: &Findings, req: &VerifyRequest) -> VerifyDocument {
     let a = &f.airframe;
     let (analysis, lattice, distributor) = (&f.analysis, &f.lattice, f.distributor.as_ref());
@@ -740,56 +827,14 @@ fn document(f: &Findings, req: &VerifyRequest) -> VerifyDocument {
         )
     });
     VerifyDocument {
-        airframe: AirframeDoc {
-            arm_degrees: arm_degrees(a),
-            arrangement: a.arrangement(),
-            f_max: a.uniform_f_max().map(Q::to_decimal_string),
-            g: a.g.to_decimal_string(),
-            mass: a.mass.to_decimal_string(),
-            name: a.name.clone(),
-            resolution_note: a.resolved_from.as_ref().map(|r| r.note.clone()),
-            resolved_from: a.resolved_from.as_ref().map(|r| r.written.clone()),
-            rotors: a.rotor_count(),
-            source: f.source.clone(),
-            thrust_ranges: a.has_per_rotor_limits().then(|| {
-                a.rotors
-                    .iter()
-                    .map(|r| ThrustRangeDoc {
-                        f_max: r
-                            .f_max
-                            .as_ref()
-                            .map_or_else(String::new, Q::to_decimal_string),
-                        f_min: r.f_min.to_decimal_string(),
-                    })
-                    .collect()
-            }),
-        },
+        airframe: airframe_doc(a, &f.source),
         compensation: f.compensation.as_ref().map(compensation_doc),
         conditions: f
             .conditions
             .iter()
             .map(|c| condition_doc(a, c, req.kf_convention))
             .collect(),
-        distributor: distributor.map(|d| DistributorDoc {
-            matrix: matrix_doc(&d.distributor),
-            right_inverse: d.right_inverse,
-            rows: d
-                .rows
-                .iter()
-                .map(|r| DistributorRowDoc {
-                    det: ExactValue::of(&r.det),
-                    failed: r.pattern.failed(),
-                    minor_signs: sign_pattern(&r.minor_signs),
-                })
-                .collect(),
-            source: if a.distributor.is_some() {
-                "model"
-            } else {
-                "minimum-norm right inverse of C_a"
-            }
-            .to_string(),
-            uniform_signs: (!d.rows.is_empty()).then_some(d.uniform_signs),
-        }),
+        distributor: distributor.map(|d| distributor_doc(d, a.distributor.is_some())),
         effectiveness: EffectivenessDoc {
             matrix: matrix_doc(&ca),
             rows: rotorproof_airframe::WRENCH_ROWS_4
@@ -800,37 +845,7 @@ fn document(f: &Findings, req: &VerifyRequest) -> VerifyDocument {
         expectations: ExpectationsDoc {
             broken: f.broken_expectations.clone(),
         },
-        failures: FailuresDoc {
-            closed_under_subsets: lattice.closed_under_subsets,
-            counts: analysis
-                .counts()
-                .into_iter()
-                .map(|(k, c)| (k.to_string(), c))
-                .collect(),
-            longest_safe_sequence: lattice.longest_safe_sequence.map(|p| p.failed()),
-            max_failures: analysis.max_failures,
-            minimal_uncompensable: lattice
-                .minimal_uncompensable
-                .iter()
-                .map(|p| p.failed())
-                .collect(),
-            patterns: analysis
-                .verdicts
-                .iter()
-                .map(|p| pattern_doc(p, &ca, req.allocations))
-                .collect(),
-            tallies: analysis
-                .tallies()
-                .into_iter()
-                .enumerate()
-                .map(|(k, [compensable, analysed])| TallyDoc {
-                    analysed,
-                    compensable,
-                    failed: k,
-                })
-                .collect(),
-            tolerates_any: lattice.tolerates_any,
-        },
+        failures: failures_doc(f, &ca, req.allocations),
         hover_failure: hover_line,
         hovers: lattice.hovers,
         infeasible_conditions: f.conditions.iter().filter(|c| !c.feasible()).count(),
