@@ -24,6 +24,7 @@ mod survey;
 mod survival;
 mod yaw_free;
 
+use rotorproof_controllers::LINKED;
 use rotorproof_engine::{self as engine, EngineError, Outcome};
 use std::process::ExitCode;
 
@@ -159,7 +160,7 @@ fn run(cmd: cli::Command) -> Exit {
             }
             Err(e) => bad(&e),
         },
-        cli::Command::Simulate(args) => match engine::simulate(&args, &bar) {
+        cli::Command::Simulate(args) => match engine::simulate(&args, &LINKED, &bar) {
             Ok(r) => {
                 drop(bar);
                 for w in &r.warnings {
@@ -175,12 +176,12 @@ fn run(cmd: cli::Command) -> Exit {
             Err(e) => bad(&e),
         },
         cli::Command::Campaign(args) => {
-            campaign_done(&args.out, engine::campaign(&args, &bar), bar)
+            campaign_done(&args.out, engine::campaign(&args, &LINKED, &bar), bar)
         }
         cli::Command::CampaignMerge(args) => {
-            campaign_done(&args.out, engine::campaign_merge(&args, &bar), bar)
+            campaign_done(&args.out, engine::campaign_merge(&args, &LINKED, &bar), bar)
         }
-        cli::Command::CampaignShard(args) => match engine::campaign_shard(&args, &bar) {
+        cli::Command::CampaignShard(args) => match engine::campaign_shard(&args, &LINKED, &bar) {
             Ok(r) => {
                 drop(bar);
                 print_out(&campaign::shard_line(&r));

@@ -23,7 +23,7 @@ use rotorproof_campaign::{
 };
 use rotorproof_failures::{analyze, default_max_failures};
 use rotorproof_sim::{
-    FailureKind, MAX_HORIZON, Metrics, OUTPUT_NAMES, Plant, Run, Scenario, Signal,
+    FailureKind, MAX_HORIZON, Metrics, OUTPUT_NAMES, Plant, Registry, Run, Scenario, Signal,
 };
 use serde::Serialize;
 use std::ops::Range;
@@ -240,10 +240,10 @@ struct Flown {
 }
 
 /// Everything the runs share.
-pub(crate) struct Setup {
+pub(crate) struct Setup<'r> {
     airframe: Airframe,
     sampler: Sampler,
-    source: ControllerSource,
+    source: ControllerSource<'r>,
     seed: u64,
     detection_delay: f64,
 }
@@ -274,7 +274,10 @@ fn check(req: &CampaignRequest) -> Result<(), EngineError> {
     Ok(())
 }
 
-pub(crate) fn setup(req: &CampaignRequest) -> Result<Setup, EngineError> {
+pub(crate) fn setup<'r>(
+    req: &CampaignRequest,
+    registry: &'r dyn Registry,
+) -> Result<Setup<'r>, EngineError> {
     check(req)?;
     let text = crate::input::read_text(&req.model, crate::input::Format::Model)?;
     let airframe = rotorproof_airframe::parse_model(&text)
@@ -288,7 +291,7 @@ pub(crate) fn setup(req: &CampaignRequest) -> Result<Setup, EngineError> {
             req.model.display()
         )));
     }
-    let source = ControllerSource::resolve(&req.controller, &req.model, false)?;
+    let source = ControllerSource::resolve(registry, &req.controller, &req.model, false)?;
     let sampler = Sampler::new(
         &airframe,
         patterns,
@@ -607,12 +610,14 @@ fn worst_flight(s: &Setup, stats: &Statistics) -> Result<Option<WorstFlight>, En
     }))
 }
 
-/// Samples, flies and summarises the campaign; writes campaign.json and the replays.
+/// Samples, flies and summarises the campaign (the controller looked up in `registry`);
+/// writes campaign.json and the replays.
 pub fn campaign(
     req: &CampaignRequest,
+    registry: &dyn Registry,
     progress: &dyn Progress,
 ) -> Result<CampaignReport, EngineError> {
-    let s = setup(req)?;
+    let s = setup(req, registry)?;
     let runs = fly_all(&s, 0..req.runs, progress)?;
     summarise(req, &s, runs)
 }

@@ -219,6 +219,7 @@ fn request(f: &ShardFile, out: &Path) -> CampaignRequest {
 /// Merges the shards into campaign.json (and the replays) under `req.out`.
 pub fn campaign_merge(
     req: &MergeRequest,
+    registry: &dyn rotorproof_sim::Registry,
     _progress: &dyn Progress,
 ) -> Result<CampaignReport, EngineError> {
     let mut shards = Vec::new();
@@ -249,7 +250,7 @@ pub fn campaign_merge(
             first.model_fnv1a64
         )));
     }
-    let s = setup(&campaign)?;
+    let s = setup(&campaign, registry)?;
     let here = serde_json::to_value(settings(&campaign, &s)).map_err(EngineError::input)?;
     let recorded = serde_json::to_value(&first.settings).map_err(EngineError::input)?;
     if let Some((key, was, now)) = first_difference(&recorded, &here, "settings") {

@@ -130,11 +130,12 @@ fn shard_text(file: &ShardFile, name: &str) -> Result<String, EngineError> {
 /// Flies shard `index` of `count` and writes `out/shard-I-of-K.json`.
 pub fn campaign_shard(
     req: &ShardRequest,
+    registry: &dyn rotorproof_sim::Registry,
     progress: &dyn Progress,
 ) -> Result<ShardReport, EngineError> {
     check(req)?;
     let c = &req.campaign;
-    let s = setup(c)?;
+    let s = setup(c, registry)?;
     let model = std::fs::read_to_string(&c.model).map_err(|e| EngineError::read(&c.model, e))?;
     let block = shard_block(req.index, req.count, c.runs);
     let shard = ShardDoc {

@@ -5,10 +5,9 @@
 //! crates below it: which analyses `verify` runs, its expectation checks and
 //! its proof of a stated K_p sign pattern over the `prove` families, the prove
 //! range policy (a request field, else the model's `proof` object, else the
-//! default), binding a certificate to a model, the generated controller crates
-//! linked for `simulate` and which controller flies ([`ControllerSource`]: a
-//! linked crate, or the reference law rebuilt from any generated crate's
-//! recorded options), and the JSON documents: [`VerifyReport`] and
+//! default), binding a certificate to a model, which controller flies
+//! ([`ControllerSource`]: a crate the caller's [`Registry`] links, or the reference
+//! law rebuilt from any generated crate's recorded options), and the JSON documents: [`VerifyReport`] and
 //! [`SimulateSummary`] serialize (serde derive) to exactly the JSON of
 //! `verify --json` and of simulate's `summary.json`, and their JSON Schemas
 //! ([`schemas()`], schemars) are the shipped `docs/schema/*.json` (kept fresh by a test; run
@@ -109,12 +108,13 @@ pub use prove::{
 };
 pub use report::{PAGE_FILE, POLICIES_FILE, ReportReport, ReportRequest, VERIFY_FILE, report};
 pub use rotorproof_failures::Policy;
+pub use rotorproof_sim::{Metrics, NoneLinked, OUTPUT_NAMES, Registry, Run, Sample};
 pub use schema::schemas;
 pub use search::{
     MAX_SEARCH_WORK, Objective, SearchFrame, SearchReport, SearchRequest, SearchRow, search,
 };
 pub use simulate::{
-    Acceptance, ControllerSource, LINKED, PerOutput, RunMetrics, SimulateReport, SimulateRequest,
+    Acceptance, ControllerSource, PerOutput, RunMetrics, SimulateReport, SimulateRequest,
     SimulateSummary, simulate,
 };
 pub use survey::{MAX_SURVEY_MODELS, SurveyReport, SurveyRequest, SurveyRow, survey};

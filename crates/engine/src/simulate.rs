@@ -7,20 +7,18 @@
 //! request's `out`; the report keeps both runs for the binary's plot.
 
 pub(crate) mod flight_stack;
-mod registry;
 pub(crate) mod source;
 
 use crate::input::Format;
 use crate::progress::Fraction;
 use crate::{EngineError, Outcome, Progress};
 use rotorproof_sim::{
-    Metrics, OUTPUT_NAMES, Plant, Run, Scenario, compensable_patterns, first_noncompensable,
+    Metrics, OUTPUT_NAMES, Plant, Registry, Run, Scenario, compensable_patterns,
+    first_noncompensable,
 };
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 
-/// Package names of the controller crates linked for `simulate`.
-pub use registry::LINKED;
 pub use source::ControllerSource;
 
 /// CSV names of x_p (3.10).
@@ -232,16 +230,17 @@ fn refuse_noncompensable(
 }
 
 /// Flies the scenario adaptive and as its baseline, and writes the CSV files
-/// and summary.json.
+/// and summary.json; a linked controller is looked up in `registry`.
 pub fn simulate(
     req: &SimulateRequest,
+    registry: &dyn Registry,
     progress: &dyn Progress,
 ) -> Result<SimulateReport, EngineError> {
     let (airframe, scenario) = load(req)?;
     let mut warnings: Vec<String> = refuse_noncompensable(req, &airframe, &scenario)?
         .into_iter()
         .collect();
-    let source = controller_source(req, &scenario)?;
+    let source = controller_source(req, registry, &scenario)?;
     let mut adaptive = source.build(true)?;
     let mut baseline = source.build(false)?;
     let plant = Plant::new(&airframe, &scenario.overrides)
@@ -279,10 +278,15 @@ pub fn simulate(
 }
 
 /// `--controller`, else the scenario's `controller` (errors then name that field).
-fn controller_source(req: &SimulateRequest, s: &Scenario) -> Result<ControllerSource, EngineError> {
+fn controller_source<'r>(
+    req: &SimulateRequest,
+    registry: &'r dyn Registry,
+    s: &Scenario,
+) -> Result<ControllerSource<'r>, EngineError> {
     match &req.controller {
-        Some(spec) => ControllerSource::resolve(spec, &req.model, req.reference_law),
+        Some(spec) => ControllerSource::resolve(registry, spec, &req.model, req.reference_law),
         None => ControllerSource::resolve_as(
+            registry,
             &format!("{}: controller", req.scenario.display()),
             &s.controller,
             &req.model,

@@ -11,9 +11,9 @@
 //! summary.json validate against them.
 
 use rotorproof_engine::{
-    CampaignRequest, CheckRequest, CheckStatus, NoProgress, Objective, SearchFrame, SearchRequest,
-    SimulateRequest, Source, SurveyRequest, VerifyRequest, campaign, check, search, simulate,
-    survey, verify,
+    CampaignRequest, CheckRequest, CheckStatus, NoProgress, NoneLinked, Objective, SearchFrame,
+    SearchRequest, SimulateRequest, Source, SurveyRequest, VerifyRequest, campaign, check, search,
+    simulate, survey, verify,
 };
 use serde_json::Value;
 use std::path::{Path, PathBuf};
@@ -132,10 +132,11 @@ fn a_simulate_summary_validates() {
         out: out.clone(),
         horizon: Some(0.5),
         allow_noncompensable: false,
-        controller: None,
+        // The engine links no controller: the crate's directory flies its reference law.
+        controller: Some(root().join("generated/quad-x-mrac").display().to_string()),
         reference_law: false,
     };
-    let report = simulate(&req, &NoProgress).expect("flies");
+    let report = simulate(&req, &NoneLinked, &NoProgress).expect("flies");
     let written: Value = serde_json::from_str(
         &std::fs::read_to_string(out.join("summary.json")).expect("summary.json written"),
     )
@@ -157,14 +158,17 @@ fn a_campaign_document_validates() {
         std::env::temp_dir().join(format!("rotorproof-engine-campaign-{}", std::process::id()));
     let req = CampaignRequest {
         model: root().join("models/flight/hexa-nnppnp-tw25.json"),
-        controller: "hexa-nnppnp-distributed".into(),
+        controller: root()
+            .join("generated/hexa-nnppnp-distributed")
+            .display()
+            .to_string(),
         runs: 10,
         seed: 3,
         out: out.clone(),
         horizon: 1.0,
         detection_delay: 0.1,
     };
-    let report = campaign(&req, &NoProgress).expect("flies");
+    let report = campaign(&req, &NoneLinked, &NoProgress).expect("flies");
     let written: Value = serde_json::from_str(
         &std::fs::read_to_string(out.join("campaign.json")).expect("campaign.json written"),
     )

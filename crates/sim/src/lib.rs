@@ -10,8 +10,9 @@
 //! steps; the only pseudo-randomness is the scenario's seeded noise); the
 //! controller's sample time is a whole number of plant steps; bad scenario input
 //! is a [`rotorproof_json::PathError`] naming the JSON path, never a panic. Does not know: any
-//! particular controller (it drives the [`Controller`] trait; the binary wires
-//! the generated crates in), files, plots, printing or command-line arguments.
+//! particular controller (it drives the [`Controller`] trait and looks linked ones up
+//! through the [`Registry`] trait; the binary's registry crate wires the generated
+//! crates in), files, plots, printing or command-line arguments.
 
 mod compensable;
 mod eval;
@@ -20,6 +21,7 @@ mod flown;
 pub mod noise;
 mod plant;
 pub mod reference;
+mod registry;
 mod rk4;
 mod run;
 mod scenario;
@@ -32,6 +34,7 @@ pub use flown::{FlownVerdict, Stretch, flown_verdict};
 pub use noise::{Distribution, SensorNoise, SplitMix64, mix64};
 pub use plant::{INPUTS, Plant, PlantOverrides, STATES};
 pub use reference::{Reference, Segment, Signal};
+pub use registry::{NoneLinked, Registry};
 pub use rk4::rk4_step;
 pub use run::{Command, Controller, Metrics, Recording, Run, Sample, simulate, simulate_with};
 pub use scenario::{Acceptance, MAX_HORIZON, MAX_NOISE_STD, OUTPUT_NAMES, Scenario};

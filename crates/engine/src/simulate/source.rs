@@ -1,10 +1,10 @@
 //! Which controller flies, decided in one place for `simulate` and the campaign:
-//! a generated crate linked into this binary (by package name, or a directory
+//! a generated crate the caller's [`Registry`] links (by package name, or a directory
 //! holding that very crate), or the engine's reference law ([`MracReference`] for
 //! the mrac and distributed schemes, [`FailureReference`] for failure) rebuilt
 //! from a crate directory's `[package.metadata.rotorproof]` — so a crate generated
 //! for a new model flies without editing rotorproof. The reference law sits
-//! behind the same adapter contract as the linked crates (registry.rs): trims
+//! behind the same adapter contract as the linked crates (rotorproof-controllers): trims
 //! removed and added, wrench or rotor commands, the same estimates and names,
 //! and the crate's fault guard (a step with a non-finite input or result changes
 //! nothing, counts a fault and holds the last command).
@@ -13,20 +13,20 @@
 //! recorded `model_hash` (FNV-1a) must equal the hash of that text, and the
 //! design is rebuilt from that text.
 
-use super::registry;
 use crate::EngineError;
 use rotorproof_codegen::{
     FAILURE_DEFAULT_GAINS, FailureGains, FailureReference, MracReference, Options, Recorded,
     ReferenceGains, Scheme, distributed_design, failure_design, fnv1a64, nearest_f64,
 };
 use rotorproof_field::{OrderedField, quote, shorten};
-use rotorproof_sim::{Command, Controller, OUTPUT_NAMES, STATES};
+use rotorproof_sim::{Command, Controller, OUTPUT_NAMES, Registry, STATES};
 use std::io::Read;
 use std::path::Path;
 
-/// A controller choice, resolved and checked: owned data only (Send + Sync),
-/// the reference law's design computed once.
-pub struct ControllerSource {
+/// A controller choice, resolved and checked: owned data and the registry it was
+/// found in (Send + Sync), the reference law's design computed once.
+pub struct ControllerSource<'r> {
+    registry: &'r dyn Registry,
     package: String,
     flown: String,
     kind: Kind,
@@ -69,7 +69,7 @@ struct Trims {
 
 const _: () = {
     const fn owned<T: Send + Sync>() {}
-    owned::<ControllerSource>();
+    owned::<ControllerSource<'static>>();
 };
 
 /// A crate found by `spec`: its package name, manifest text, and where the text is from.
@@ -82,26 +82,28 @@ struct Located {
     linked: bool,
 }
 
-impl ControllerSource {
-    /// `spec`: a linked package name or a crate directory; `model`: the MODEL path.
+impl<'r> ControllerSource<'r> {
+    /// `spec`: a package name `registry` links or a crate directory; `model`: the MODEL path.
     pub fn resolve(
+        registry: &'r dyn Registry,
         spec: &str,
         model: &Path,
         force_reference: bool,
-    ) -> Result<ControllerSource, EngineError> {
-        Self::resolve_as("controller", spec, model, force_reference)
+    ) -> Result<ControllerSource<'r>, EngineError> {
+        Self::resolve_as(registry, "controller", spec, model, force_reference)
     }
 
     /// [`ControllerSource::resolve`], with errors naming `field` (the scenario's
     /// `controller` when no `--controller` is given).
     pub(crate) fn resolve_as(
+        registry: &'r dyn Registry,
         field: &str,
         spec: &str,
         model: &Path,
         force_reference: bool,
-    ) -> Result<ControllerSource, EngineError> {
+    ) -> Result<ControllerSource<'r>, EngineError> {
         let bad = |why: String| EngineError::Input(format!("{field}: {why}"));
-        let found = locate(spec).map_err(bad)?;
+        let found = locate(registry, spec).map_err(bad)?;
         let shown = quote(&found.origin);
         let recorded =
             Recorded::parse(&found.manifest).map_err(|e| bad(format!("{shown}: {e}")))?;
@@ -109,6 +111,7 @@ impl ControllerSource {
         check_model(&recorded, &text, model, &shown).map_err(bad)?;
         if found.linked && !force_reference {
             return Ok(ControllerSource {
+                registry,
                 flown: format!("linked crate {} (compiled into this binary)", found.package),
                 package: found.package,
                 kind: Kind::Linked,
@@ -117,6 +120,7 @@ impl ControllerSource {
         let rebuilt =
             rebuild(recorded, &text, &found.package).map_err(|e| bad(format!("{shown}: {e}")))?;
         Ok(ControllerSource {
+            registry,
             flown: format!(
                 "reference law rebuilt from {} [package.metadata.rotorproof] (equal to the crate's step within 1e-9 by property test)",
                 found.origin
@@ -133,7 +137,7 @@ impl ControllerSource {
     /// A fresh controller: adaptive (default gains) or the frozen baseline (adaptation off).
     pub fn build(&self, adaptive: bool) -> Result<Box<dyn Controller>, EngineError> {
         match &self.kind {
-            Kind::Linked => registry::controller(&self.package, adaptive).ok_or_else(|| {
+            Kind::Linked => (self.registry.controller(&self.package, adaptive)).ok_or_else(|| {
                 EngineError::Input(format!("controller: {} is not linked", self.package))
             }),
             Kind::Reference(r) => {
@@ -186,12 +190,12 @@ fn failure_gains(adaptive: bool) -> FailureGains {
 const MANIFEST_MAX: u64 = 1 << 16;
 
 /// A directory holding a generated crate, else a linked package name.
-fn locate(spec: &str) -> Result<Located, String> {
+fn locate(registry: &dyn Registry, spec: &str) -> Result<Located, String> {
     let path = Path::new(spec);
     if path.is_dir() {
-        return in_directory(spec, path);
+        return in_directory(registry, spec, path);
     }
-    if let Some(manifest) = registry::manifest(spec) {
+    if let Some(manifest) = registry.manifest(spec) {
         return Ok(Located {
             package: spec.to_string(),
             manifest: manifest.to_string(),
@@ -199,7 +203,7 @@ fn locate(spec: &str) -> Result<Located, String> {
             linked: true,
         });
     }
-    let linked = registry::LINKED.join(", ");
+    let linked = registry.linked().join(", ");
     if path.exists() {
         return Err(format!(
             "{} is not a directory (give a generated crate's directory or a linked crate: {linked})",
@@ -215,7 +219,7 @@ fn locate(spec: &str) -> Result<Located, String> {
     ))
 }
 
-fn in_directory(spec: &str, dir: &Path) -> Result<Located, String> {
+fn in_directory(registry: &dyn Registry, spec: &str, dir: &Path) -> Result<Located, String> {
     let cargo = dir.join("Cargo.toml");
     let not_generated = || {
         format!(
@@ -235,7 +239,8 @@ fn in_directory(spec: &str, dir: &Path) -> Result<Located, String> {
     let origin = cargo.display().to_string();
     let package = package_name(&manifest).map_err(|why| format!("{}: {why}", quote(&origin)))?;
     // The compiled crate flies only when the directory holds what was compiled.
-    let linked = registry::manifest(&package)
+    let linked = registry
+        .manifest(&package)
         .is_some_and(|m| Recorded::parse(m).ok() == Recorded::parse(&manifest).ok());
     Ok(Located {
         package,
@@ -350,7 +355,7 @@ fn trims(
     })
 }
 
-/// The reference law behind the simulator's `Controller`, as registry.rs's adapter.
+/// The reference law behind the simulator's `Controller`, as rotorproof-controllers' adapter.
 struct Reference {
     law: Law,
     trims: Trims,
@@ -394,7 +399,7 @@ impl Law {
             }
     }
 
-    /// registry.rs's: k_f and diag K_r (theta), or λ then χ (failure).
+    /// The linked adapter's: k_f and diag K_r (theta), or λ then χ (failure).
     fn estimates(&self, kr_column: usize) -> Vec<f64> {
         match self {
             Law::Mrac(m) => {
@@ -474,69 +479,5 @@ impl Controller for Reference {
 
     fn faults(&self) -> u32 {
         self.faults
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn root() -> &'static Path {
-        Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
-    }
-
-    fn command(c: Command) -> Vec<f64> {
-        match c {
-            Command::Wrench(v) | Command::Rotors(v) => v,
-        }
-    }
-
-    /// Every linked crate and its rebuilt reference law, through ordinary and
-    /// non-finite samples: the same commands (the held one on a fault), y_m,
-    /// estimates and fault counts — the guard and the adapter are the crate's.
-    #[test]
-    fn the_reference_adapter_matches_the_linked_one_sample_by_sample() {
-        let nan = [f64::NAN; STATES];
-        let mut x = [0.0; STATES];
-        x[2] = 0.3;
-        x[7] = 0.02;
-        let r = [0.5, 0.1, -0.2, 0.05];
-        let samples = [(x, r), (nan, r), (x, [f64::INFINITY; 4]), (x, r)];
-        for name in registry::LINKED {
-            let recorded = Recorded::parse(registry::manifest(name).unwrap()).unwrap();
-            let model = root().join(&recorded.model);
-            for adaptive in [true, false] {
-                let linked = ControllerSource::resolve(name, &model, false).unwrap();
-                let rebuilt = ControllerSource::resolve(name, &model, true).unwrap();
-                assert!(linked.flown().starts_with("linked crate"));
-                assert!(rebuilt.flown().starts_with("reference law rebuilt from"));
-                let (mut a, mut b) = (
-                    linked.build(adaptive).unwrap(),
-                    rebuilt.build(adaptive).unwrap(),
-                );
-                assert_eq!(a.sample_time(), b.sample_time());
-                assert_eq!(a.estimate_names(), b.estimate_names(), "{name}");
-                for (k, (x, r)) in samples.iter().enumerate() {
-                    let (u, v) = (command(a.step(x, r)), command(b.step(x, r)));
-                    let close = |p: &[f64], q: &[f64]| {
-                        p.len() == q.len()
-                            && p.iter()
-                                .zip(q)
-                                .all(|(s, t)| (s - t).abs() <= 1e-9 * (1.0 + s.abs()))
-                    };
-                    assert!(close(&u, &v), "{name} sample {k}: {u:?} vs {v:?}");
-                    assert!(
-                        close(&a.model_output(), &b.model_output()),
-                        "{name} {k}: y_m"
-                    );
-                    assert!(
-                        close(&a.estimates(), &b.estimates()),
-                        "{name} {k}: estimates"
-                    );
-                    assert_eq!(a.faults(), b.faults(), "{name} sample {k}");
-                }
-                assert_eq!(a.faults(), 2, "{name}: the two non-finite samples");
-            }
-        }
     }
 }

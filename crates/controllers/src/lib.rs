@@ -1,15 +1,19 @@
-//! The generated controller crates linked into this binary, by package name,
-//! each behind the simulator's `Controller` trait. A generated crate works in
+//! The generated controller crates linked into the rotorproof binary, by package name,
+//! each behind the simulator's `Controller` trait, and [`LINKED`], the
+//! [`rotorproof_sim::Registry`] the binary hands the engine. Only this crate and the binary
+//! depend on generated/*: regenerating a crate recompiles these two, not the engine.
+//!
+//! A generated crate works in
 //! deviations from its trim (x − TRIM_STATE, r − C·TRIM_STATE, command −
 //! TRIM_INPUT or − TRIM_ROTOR); the adapter adds and removes the trims so the
 //! simulator sees absolute values. A wrench controller's command (F_z, T_x, T_y,
 //! T_z) is distributed to the rotors by the plant (the airframe's C_d: for the
 //! square quad C_a, exactly C_a⁻¹; otherwise the minimum-norm right inverse).
 
-use rotorproof_sim::{Command, Controller, STATES};
+use rotorproof_sim::{Command, Controller, Registry, STATES};
 
 /// Wraps one generated crate's `Controller`.
-pub struct Adapter<C> {
+struct Adapter<C> {
     inner: C,
 }
 
@@ -86,35 +90,46 @@ macro_rules! adapter {
 }
 
 /// One line per linked crate: "package-name" => lib_name kind estimates. Each also needs
-/// a root `[dependencies]` entry (`lib-name = { path = "generated/NAME" }`).
+/// a `[dependencies]` entry in this crate's Cargo.toml (`lib-name.workspace = true`).
 macro_rules! registry {
     ($($name:literal => $krate:ident $kind:ident $est:ident),* $(,)?) => {
         $( adapter!($krate, $kind, $est); )*
 
         /// Package names of the linked controller crates.
-        pub const LINKED: &[&str] = &[$($name),*];
+        const NAMES: &[&str] = &[$($name),*];
 
-        /// The Cargo.toml each linked crate was compiled from (its recorded options).
-        pub fn manifest(name: &str) -> Option<&'static str> {
-            match name {
-                $( $name => Some(include_str!(concat!(
-                    env!("CARGO_MANIFEST_DIR"), "/../../generated/", $name, "/Cargo.toml"
-                ))), )*
-                _ => None,
+        impl Registry for Linked {
+            fn linked(&self) -> &[&'static str] {
+                NAMES
             }
-        }
 
-        /// The adaptive controller, or its baseline (adaptation gains zero: Θ(0) frozen).
-        pub fn controller(name: &str, adaptive: bool) -> Option<Box<dyn Controller>> {
-            match name {
-                $( $name => Some(Box::new(Adapter {
-                    inner: if adaptive { $krate::Controller::new() } else { $krate::Controller::with_gains($krate::Gains::ZERO) },
-                })), )*
-                _ => None,
+            fn manifest(&self, name: &str) -> Option<&'static str> {
+                match name {
+                    $( $name => Some(include_str!(concat!(
+                        env!("CARGO_MANIFEST_DIR"), "/../../generated/", $name, "/Cargo.toml"
+                    ))), )*
+                    _ => None,
+                }
+            }
+
+            fn controller(&self, name: &str, adaptive: bool) -> Option<Box<dyn Controller>> {
+                match name {
+                    $( $name => Some(Box::new(Adapter {
+                        inner: if adaptive { $krate::Controller::new() } else { $krate::Controller::with_gains($krate::Gains::ZERO) },
+                    })), )*
+                    _ => None,
+                }
             }
         }
     };
 }
+
+/// The controller crates compiled into this build.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Linked;
+
+/// The registry of this build's controllers.
+pub static LINKED: Linked = Linked;
 
 registry! {
     "quad-x-mrac" => quad_x_mrac wrench theta,
