@@ -5,10 +5,9 @@ use crate::Exit;
 use crate::cli::{ImportCommon, exact, path, positive_exact, text};
 use clap::Args;
 use rotorproof_engine::import::{
-    ArdupilotExportRequest, ArdupilotImportRequest, ArdupilotSource, export_ardupilot,
-    import_ardupilot,
+    ArdupilotExportRequest, ArdupilotImportRequest, ArdupilotSource, OptionNames, Q,
+    export_ardupilot, import_ardupilot,
 };
-use rotorproof_field::Q;
 use std::path::PathBuf;
 
 /// `import ardupilot` as parsed.
@@ -97,6 +96,7 @@ impl From<ImportCli> for ImportArgs {
                 c_m: c.c_m,
                 name: c.name,
                 envelope: c.common.envelope,
+                names: OptionNames::new(crate::cli::flag_of),
             },
             out: c.common.out,
             force: c.common.force,
@@ -169,6 +169,7 @@ pub fn run_export(args: &ExportArgs, quiet: bool) -> Exit {
     let req = ArdupilotExportRequest {
         model: args.model.clone(),
         rotate_deg: args.rotate_deg.clone(),
+        names: OptionNames::new(crate::cli::flag_of),
     };
     match export_ardupilot(&req) {
         Err(e) => crate::bad(&e),

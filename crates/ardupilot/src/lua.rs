@@ -889,9 +889,41 @@ pub fn read_script(text: &str) -> Result<Script, Error> {
         )));
     }
     let (toks, comments) = tokenize(text)?;
+    let (scale, rotation) = annotations(&comments)?;
+    let mut r = ScriptReader {
+        toks: &toks,
+        comments: &comments,
+        rotation: rotation.clone(),
+        consts: Vec::new(),
+        helper: None,
+        calls: Vec::new(),
+        init: None,
+        frame_string: None,
+        ignored: 0,
+        inexact: 0,
+    };
+    let mut k = 0;
+    while k < toks.len() {
+        k = r.statement_at(k)?;
+    }
+    let mut script = finish(r.calls, r.init, r.frame_string, scale, r.ignored, r.inexact)?;
+    if let Some(a) = rotation {
+        if script.rotation_deg.is_some() {
+            return Err(Error(
+                "a rotorproof-rotation line and add_motor angles that need a rotation: only one"
+                    .into(),
+            ));
+        }
+        script.rotation_deg = Some(a);
+    }
+    Ok(script)
+}
+
+/// The `-- rotorproof-scale:` and `-- rotorproof-rotation:` lines (the last of each).
+fn annotations(comments: &Comments) -> Result<(Option<Q23>, Option<Q>), Error> {
     let mut scale = None;
     let mut rotation: Option<Q> = None;
-    for (line, c) in &comments {
+    for (line, c) in comments {
         if let Some(s) = c.trim().strip_prefix("rotorproof-rotation:") {
             let s = s.split_whitespace().next().unwrap_or("");
             let q = Q::parse_within(s, &NumberLimits::INPUT)
@@ -908,78 +940,73 @@ pub fn read_script(text: &str) -> Result<Script, Error> {
             scale = Some(q);
         }
     }
-    let mut consts: Vec<(String, Q23)> = Vec::new();
-    let mut helper: Option<Vec<String>> = None;
-    let mut calls: Vec<Call> = Vec::new();
-    let mut init = None;
-    let mut frame_string = None;
-    let mut ignored = 0;
-    let mut inexact = 0;
-    let mut k = 0;
-    while k < toks.len() {
-        let t = &toks[k];
+    Ok((scale, rotation))
+}
+
+/// The arguments of the call whose `(` is at `open`, which must end the statement `s`.
+fn call_args(s: &[Token], open: usize) -> Result<Vec<Vec<Token>>, Error> {
+    let close = group_end(s, open)?;
+    if close != s.len() {
+        return Err(err(
+            s[close.min(s.len() - 1)].line,
+            "unexpected text after the call",
+        ));
+    }
+    Ok(split_args(&s[open + 1..close - 1])
+        .into_iter()
+        .map(<[Token]>::to_vec)
+        .collect())
+}
+
+/// `obj:m(` opens `s`.
+fn is_method(s: &[Token], obj: &str, m: &str) -> bool {
+    s.len() >= 4
+        && is_name(&s[0], obj)
+        && is_punct(&s[1], ":")
+        && is_name(&s[2], m)
+        && is_punct(&s[3], "(")
+}
+
+/// A script read statement by statement: what the statements so far set up.
+struct ScriptReader<'a> {
+    toks: &'a [Token],
+    comments: &'a Comments,
+    /// The `rotorproof-rotation:` line's angle.
+    rotation: Option<Q>,
+    consts: Vec<(String, Q23)>,
+    /// The parameters of ArduPilot's `add_motor` helper, once defined.
+    helper: Option<Vec<String>>,
+    calls: Vec<Call>,
+    init: Option<usize>,
+    frame_string: Option<String>,
+    ignored: usize,
+    inexact: usize,
+}
+
+impl ScriptReader<'_> {
+    /// Reads the statement at token `k`; the index after it.
+    fn statement_at(&mut self, k: usize) -> Result<usize, Error> {
+        let t = &self.toks[k];
         let line = t.line;
         let name = match &t.tok {
             Tok::Name(n) => n.as_str(),
-            Tok::Punct(";") => {
-                k += 1;
-                continue;
-            }
+            Tok::Punct(";") => return Ok(k + 1),
             _ => return Err(err(line, format!("unexpected {}", quote(&text_of(t))))),
         };
         // local function NAME(params) … end / function NAME(…) … end
         let func_at = if name == "function" {
             Some(k)
-        } else if name == "local" && toks.get(k + 1).is_some_and(|t| is_name(t, "function")) {
+        } else if name == "local" && self.toks.get(k + 1).is_some_and(|t| is_name(t, "function")) {
             Some(k + 1)
         } else {
             None
         };
         if let Some(f) = func_at {
-            let end = block_end(&toks, f)?;
-            let fname = toks.get(f + 1).map(text_of).unwrap_or_default();
-            let open = (f + 2..end)
-                .find(|&p| is_punct(&toks[p], "("))
-                .unwrap_or(end);
-            let close = (open..end)
-                .find(|&p| is_punct(&toks[p], ")"))
-                .unwrap_or(end);
-            let params: Vec<String> = toks[open.min(end)..close]
-                .iter()
-                .filter(|t| matches!(t.tok, Tok::Name(_)))
-                .map(text_of)
-                .collect();
-            let body: Vec<String> = toks[(close + 1).min(end)..end.saturating_sub(1)]
-                .iter()
-                .map(text_of)
-                .collect();
-            if fname == "add_motor" {
-                if params.len() != 4 || body != helper_body(&params) {
-                    return Err(err(
-                        line,
-                        "function add_motor is not AP_MotorsMatrix's add_motor helper \
-                         (add_motor_raw(num, cos(rad(angle + 90)), cos(rad(angle)), yaw, order)); \
-                         rotorproof does not execute other functions",
-                    ));
-                }
-                helper = Some(params);
-            } else if mentions_motors(&toks[f..end]) {
-                return Err(err(
-                    line,
-                    format!(
-                        "function {} sets up motors: rotorproof reads straight-line scripts only",
-                        quote(&fname)
-                    ),
-                ));
-            } else {
-                ignored += 1;
-            }
-            k = end;
-            continue;
+            return self.function(f, line);
         }
         if ["if", "for", "while", "repeat", "do"].contains(&name) {
-            let end = block_end(&toks, k)?;
-            if mentions_motors(&toks[k..end]) {
+            let end = block_end(self.toks, k)?;
+            if mentions_motors(&self.toks[k..end]) {
                 return Err(err(
                     line,
                     format!(
@@ -987,216 +1014,117 @@ pub fn read_script(text: &str) -> Result<Script, Error> {
                     ),
                 ));
             }
-            ignored += 1;
-            k = end;
-            continue;
+            self.ignored += 1;
+            return Ok(end);
         }
         if name == "return" {
-            ignored += 1;
-            k = toks.len();
-            continue;
+            self.ignored += 1;
+            return Ok(self.toks.len());
         }
-        // local NAME = NUMBER-EXPRESSION (a constant), or another local.
         if name == "local" {
-            let end = statement_end(&toks, k + 1)?;
-            let stmt = &toks[k..end];
-            if mentions_motors(stmt) {
-                return Err(err(
-                    line,
-                    "motors set up in a local assignment are not read",
-                ));
-            }
-            if let [
-                _,
-                Token {
-                    tok: Tok::Name(c), ..
-                },
-                eq,
-                value @ ..,
-            ] = stmt
-                && is_punct(eq, "=")
-                && let Ok(v) = eval(value, &consts, line)
-            {
-                if consts.len() >= MAX_CONSTANTS {
-                    return Err(err(
-                        line,
-                        format!("more than {MAX_CONSTANTS} local constants"),
-                    ));
-                }
-                consts.push((c.clone(), v));
-            } else {
-                ignored += 1;
-            }
-            k = end;
-            continue;
+            return self.local(k, line);
         }
-        let end = statement_end(&toks, k)?;
-        let stmt = &toks[k..end];
-        let args_of = |s: &[Token], open: usize| -> Result<Vec<Vec<Token>>, Error> {
-            let close = group_end(s, open)?;
-            if close != s.len() {
-                return Err(err(
-                    s[close.min(s.len() - 1)].line,
-                    "unexpected text after the call",
-                ));
-            }
-            Ok(split_args(&s[open + 1..close - 1])
-                .into_iter()
-                .map(<[Token]>::to_vec)
-                .collect())
-        };
-        let method = |s: &[Token], obj: &str, m: &str| {
-            s.len() >= 4
-                && is_name(&s[0], obj)
-                && is_punct(&s[1], ":")
-                && is_name(&s[2], m)
-                && is_punct(&s[3], "(")
-        };
-        if method(stmt, "MotorsMatrix", "add_motor_raw") {
-            let args = args_of(stmt, 3)?;
-            if !(5..=6).contains(&args.len()) {
+        let end = statement_end(self.toks, k)?;
+        self.call(&self.toks[k..end], line)?;
+        Ok(end.max(k + 1))
+    }
+
+    /// A function definition at `f`: ArduPilot's `add_motor` helper, or one that sets up no
+    /// motor (ignored).
+    fn function(&mut self, f: usize, line: usize) -> Result<usize, Error> {
+        let toks = self.toks;
+        let end = block_end(toks, f)?;
+        let fname = toks.get(f + 1).map(text_of).unwrap_or_default();
+        let open = (f + 2..end)
+            .find(|&p| is_punct(&toks[p], "("))
+            .unwrap_or(end);
+        let close = (open..end)
+            .find(|&p| is_punct(&toks[p], ")"))
+            .unwrap_or(end);
+        let params: Vec<String> = toks[open.min(end)..close]
+            .iter()
+            .filter(|t| matches!(t.tok, Tok::Name(_)))
+            .map(text_of)
+            .collect();
+        let body: Vec<String> = toks[(close + 1).min(end)..end.saturating_sub(1)]
+            .iter()
+            .map(text_of)
+            .collect();
+        if fname == "add_motor" {
+            if params.len() != 4 || body != helper_body(&params) {
                 return Err(err(
                     line,
-                    format!(
-                        "add_motor_raw takes 5 arguments (motor, roll, pitch, yaw, testing_order), got {}",
-                        args.len()
-                    ),
+                    "function add_motor is not AP_MotorsMatrix's add_motor helper \
+                     (add_motor_raw(num, cos(rad(angle + 90)), cos(rad(angle)), yaw, order)); \
+                     rotorproof does not execute other functions",
                 ));
             }
-            if args.len() == 6 {
-                let f = eval(&args[5], &consts, line)?;
-                if f != Q23::one() {
-                    return Err(err(line, "a throttle factor other than 1 is not read"));
-                }
-            }
-            let ev = |i: usize| eval(&args[i], &consts, line);
-            let last_line = stmt.last().map_or(line, |t| t.line);
-            let comment = exact_comment(&comments, last_line)?;
-            let mut vals = [ev(1)?, ev(2)?, ev(3)?];
-            if let Some(a) = &rotation {
-                let find = |key: &str| {
-                    comment
-                        .iter()
-                        .find(|(k, _)| k == key)
-                        .map(|(_, v)| v.clone())
-                };
-                let (Some(r), Some(p)) = (find("roll"), find("pitch")) else {
-                    return Err(err(
-                        last_line,
-                        "a script with a rotorproof-rotation line needs exact roll= and pitch= comments",
-                    ));
-                };
-                // The literals are the exact values turned by the rotation, to float precision.
-                let (wp, wr) = nose_axes(&p, &r, a);
-                if (vals[0].to_f64() - wr).abs() > 1e-9 || (vals[1].to_f64() - wp).abs() > 1e-9 {
-                    return Err(err(
-                        last_line,
-                        format!(
-                            "the exact comment (model axes, turned by {}°) does not match the factors",
-                            a.to_decimal_string()
-                        ),
-                    ));
-                }
-                vals[0] = r;
-                vals[1] = p;
-            }
-            let mut exact = true;
-            for (i, key) in ["roll", "pitch", "yaw"].into_iter().enumerate() {
-                if rotation.is_some() && i < 2 {
-                    continue;
-                }
-                if let Some((_, q)) = comment.iter().find(|(k, _)| k == key) {
-                    if !close(&vals[i], q) {
-                        return Err(err(
-                            last_line,
-                            format!(
-                                "the exact comment says {key}={q} but the argument is {}",
-                                shorten(&vals[i].to_string())
-                            ),
-                        ));
-                    }
-                    vals[i] = q.clone();
-                } else if single_literal(&args[i + 1]) && !short_decimal(&vals[i]) {
-                    // A long literal (0.7071067811865476) is most likely a rounded irrational.
-                    exact = false;
-                    inexact += 1;
-                }
-            }
-            if calls.len() >= MAX_MOTORS {
-                return Err(err(line, format!("more than {MAX_MOTORS} motors")));
-            }
-            let [roll, pitch, yaw] = vals;
-            let z = comment
-                .iter()
-                .find(|(k, _)| k == "z")
-                .map_or_else(Q23::zero, |(_, z)| z.clone());
-            calls.push(Call {
+            self.helper = Some(params);
+        } else if mentions_motors(&toks[f..end]) {
+            return Err(err(
                 line,
-                number: ev(0)?,
-                roll,
-                pitch,
-                yaw,
-                order: ev(4)?,
-                z,
-                angle: None,
-                exact,
-            });
+                format!(
+                    "function {} sets up motors: rotorproof reads straight-line scripts only",
+                    quote(&fname)
+                ),
+            ));
+        } else {
+            self.ignored += 1;
+        }
+        Ok(end)
+    }
+
+    /// `local NAME = NUMBER-EXPRESSION` (a constant), or another local (ignored).
+    fn local(&mut self, k: usize, line: usize) -> Result<usize, Error> {
+        let end = statement_end(self.toks, k + 1)?;
+        let stmt = &self.toks[k..end];
+        if mentions_motors(stmt) {
+            return Err(err(
+                line,
+                "motors set up in a local assignment are not read",
+            ));
+        }
+        if let [
+            _,
+            Token {
+                tok: Tok::Name(c), ..
+            },
+            eq,
+            value @ ..,
+        ] = stmt
+            && is_punct(eq, "=")
+            && let Ok(v) = eval(value, &self.consts, line)
+        {
+            if self.consts.len() >= MAX_CONSTANTS {
+                return Err(err(
+                    line,
+                    format!("more than {MAX_CONSTANTS} local constants"),
+                ));
+            }
+            self.consts.push((c.clone(), v));
+        } else {
+            self.ignored += 1;
+        }
+        Ok(end)
+    }
+
+    /// A call statement: a motor, `init`, the frame string, or one that sets up no motor.
+    fn call(&mut self, stmt: &[Token], line: usize) -> Result<(), Error> {
+        if is_method(stmt, "MotorsMatrix", "add_motor_raw") {
+            self.add_motor_raw(stmt, line)
         } else if stmt.len() >= 2 && is_name(&stmt[0], "add_motor") && is_punct(&stmt[1], "(") {
-            if helper.is_none() {
-                return Err(err(
-                    line,
-                    "add_motor(...) without ArduPilot's add_motor helper defined before it",
-                ));
-            }
-            let args = args_of(stmt, 1)?;
-            if args.len() != 4 {
-                return Err(err(
-                    line,
-                    format!(
-                        "add_motor takes 4 arguments (motor, angle, yaw, testing_order), got {}",
-                        args.len()
-                    ),
-                ));
-            }
-            let ev = |i: usize| eval(&args[i], &consts, line);
-            if calls.len() >= MAX_MOTORS {
-                return Err(err(line, format!("more than {MAX_MOTORS} motors")));
-            }
-            let angle = ev(1)?
-                .to_q()
-                .ok_or_else(|| err(line, "the angle must be a rational number of degrees"))?;
-            calls.push(Call {
-                line,
-                number: ev(0)?,
-                roll: Q23::zero(),
-                pitch: Q23::zero(),
-                yaw: ev(2)?,
-                order: ev(3)?,
-                z: Q23::zero(),
-                angle: Some(angle),
-                exact: true,
-            });
-        } else if method(stmt, "MotorsMatrix", "init") {
-            let args = args_of(stmt, 3)?;
-            init = Some(whole(
-                &eval(args.first().map_or(&[][..], |a| a), &consts, line)?,
-                line,
-                "init",
-            )?);
+            self.add_motor(stmt, line)
+        } else if is_method(stmt, "MotorsMatrix", "init") {
+            self.init(stmt, line)
         } else if stmt.len() >= 6
             && is_name(&stmt[0], "assert")
             && is_punct(&stmt[1], "(")
-            && method(&stmt[2..], "MotorsMatrix", "init")
+            && is_method(&stmt[2..], "MotorsMatrix", "init")
         {
             let close = group_end(stmt, 5)?;
-            let args = args_of(&stmt[2..close], 3)?;
-            init = Some(whole(
-                &eval(args.first().map_or(&[][..], |a| a), &consts, line)?,
-                line,
-                "init",
-            )?);
-        } else if method(stmt, "motors", "set_frame_string") {
-            let args = args_of(stmt, 3)?;
+            self.init(&stmt[2..close], line)
+        } else if is_method(stmt, "motors", "set_frame_string") {
+            let args = call_args(stmt, 3)?;
             match args.as_slice() {
                 [a] if matches!(
                     a.as_slice(),
@@ -1207,48 +1135,215 @@ pub fn read_script(text: &str) -> Result<Script, Error> {
                 ) =>
                 {
                     if let Tok::Str(s) = &a[0].tok {
-                        frame_string = Some(shorten(s));
+                        self.frame_string = Some(shorten(s));
                     }
                 }
-                _ => ignored += 1,
+                _ => self.ignored += 1,
             }
-        } else if method(stmt, "MotorsMatrix", "set_throttle_factor") {
-            return Err(err(
+            Ok(())
+        } else if is_method(stmt, "MotorsMatrix", "set_throttle_factor") {
+            Err(err(
                 line,
                 "set_throttle_factor is not read: rotorproof's motors have one thrust scale",
-            ));
+            ))
         } else if mentions_motors(stmt) {
-            let what = stmt
-                .iter()
-                .take(8)
-                .map(text_of)
-                .collect::<Vec<_>>()
-                .join("");
-            let dynamic = stmt.iter().any(|t| is_name(t, "Motors_dynamic"));
+            Err(unread(stmt, line))
+        } else {
+            self.ignored += 1;
+            Ok(())
+        }
+    }
+
+    /// `MotorsMatrix:init(N)`, its `(` at 3.
+    fn init(&mut self, stmt: &[Token], line: usize) -> Result<(), Error> {
+        let args = call_args(stmt, 3)?;
+        self.init = Some(whole(
+            &eval(args.first().map_or(&[][..], |a| a), &self.consts, line)?,
+            line,
+            "init",
+        )?);
+        Ok(())
+    }
+
+    /// `add_motor(motor, angle, yaw, testing_order)`, through ArduPilot's helper.
+    fn add_motor(&mut self, stmt: &[Token], line: usize) -> Result<(), Error> {
+        if self.helper.is_none() {
             return Err(err(
                 line,
-                if dynamic {
-                    "Motors_dynamic is FRAME_CLASS 17 (a dynamic matrix): only MotorsMatrix:add_motor_raw scripts are read".to_string()
-                } else {
-                    format!("{} is not a statement rotorproof reads", quote(&what))
-                },
+                "add_motor(...) without ArduPilot's add_motor helper defined before it",
             ));
+        }
+        let args = call_args(stmt, 1)?;
+        if args.len() != 4 {
+            return Err(err(
+                line,
+                format!(
+                    "add_motor takes 4 arguments (motor, angle, yaw, testing_order), got {}",
+                    args.len()
+                ),
+            ));
+        }
+        let ev = |i: usize| eval(&args[i], &self.consts, line);
+        if self.calls.len() >= MAX_MOTORS {
+            return Err(err(line, format!("more than {MAX_MOTORS} motors")));
+        }
+        let angle = ev(1)?
+            .to_q()
+            .ok_or_else(|| err(line, "the angle must be a rational number of degrees"))?;
+        let call = Call {
+            line,
+            number: ev(0)?,
+            roll: Q23::zero(),
+            pitch: Q23::zero(),
+            yaw: ev(2)?,
+            order: ev(3)?,
+            z: Q23::zero(),
+            angle: Some(angle),
+            exact: true,
+        };
+        self.calls.push(call);
+        Ok(())
+    }
+
+    /// `MotorsMatrix:add_motor_raw(motor, roll, pitch, yaw, testing_order[, 1])`, its
+    /// factors made exact by the line's exact comment where there is one.
+    fn add_motor_raw(&mut self, stmt: &[Token], line: usize) -> Result<(), Error> {
+        let args = call_args(stmt, 3)?;
+        if !(5..=6).contains(&args.len()) {
+            return Err(err(
+                line,
+                format!(
+                    "add_motor_raw takes 5 arguments (motor, roll, pitch, yaw, testing_order), got {}",
+                    args.len()
+                ),
+            ));
+        }
+        if args.len() == 6 {
+            let f = eval(&args[5], &self.consts, line)?;
+            if f != Q23::one() {
+                return Err(err(line, "a throttle factor other than 1 is not read"));
+            }
+        }
+        let ev = |i: usize| eval(&args[i], &self.consts, line);
+        let last_line = stmt.last().map_or(line, |t| t.line);
+        let comment = exact_comment(self.comments, last_line)?;
+        let mut vals = [ev(1)?, ev(2)?, ev(3)?];
+        if let Some(a) = &self.rotation {
+            unrotate(&mut vals, &comment, a, last_line)?;
+        }
+        let rotated = self.rotation.is_some();
+        let inexact = exact_factors(&mut vals, &args, &comment, rotated, last_line)?;
+        self.inexact += inexact;
+        if self.calls.len() >= MAX_MOTORS {
+            return Err(err(line, format!("more than {MAX_MOTORS} motors")));
+        }
+        let [roll, pitch, yaw] = vals;
+        let z = comment
+            .iter()
+            .find(|(k, _)| k == "z")
+            .map_or_else(Q23::zero, |(_, z)| z.clone());
+        let call = Call {
+            line,
+            number: ev(0)?,
+            roll,
+            pitch,
+            yaw,
+            order: ev(4)?,
+            z,
+            angle: None,
+            exact: inexact == 0,
+        };
+        self.calls.push(call);
+        Ok(())
+    }
+}
+
+/// Replaces each factor by its exact comment (which it must match; roll and pitch are
+/// already the comment's when `rotated`); the number of long literals without one.
+fn exact_factors(
+    vals: &mut [Q23; 3],
+    args: &[Vec<Token>],
+    comment: &[(String, Q23)],
+    rotated: bool,
+    last_line: usize,
+) -> Result<usize, Error> {
+    let mut inexact = 0;
+    for (i, key) in ["roll", "pitch", "yaw"].into_iter().enumerate() {
+        if rotated && i < 2 {
+            continue;
+        }
+        if let Some((_, q)) = comment.iter().find(|(k, _)| k == key) {
+            if !close(&vals[i], q) {
+                return Err(err(
+                    last_line,
+                    format!(
+                        "the exact comment says {key}={q} but the argument is {}",
+                        shorten(&vals[i].to_string())
+                    ),
+                ));
+            }
+            vals[i] = q.clone();
+        } else if single_literal(&args[i + 1]) && !short_decimal(&vals[i]) {
+            // A long literal (0.7071067811865476) is most likely a rounded irrational.
+            inexact += 1;
+        }
+    }
+    Ok(inexact)
+}
+
+/// Roll and pitch from the exact comment (model axes), which the factors must be turned
+/// by the rotation `a`, to float precision.
+fn unrotate(
+    vals: &mut [Q23; 3],
+    comment: &[(String, Q23)],
+    a: &Q,
+    last_line: usize,
+) -> Result<(), Error> {
+    let find = |key: &str| {
+        comment
+            .iter()
+            .find(|(k, _)| k == key)
+            .map(|(_, v)| v.clone())
+    };
+    let (Some(r), Some(p)) = (find("roll"), find("pitch")) else {
+        return Err(err(
+            last_line,
+            "a script with a rotorproof-rotation line needs exact roll= and pitch= comments",
+        ));
+    };
+    // The literals are the exact values turned by the rotation, to float precision.
+    let (wp, wr) = nose_axes(&p, &r, a);
+    if (vals[0].to_f64() - wr).abs() > 1e-9 || (vals[1].to_f64() - wp).abs() > 1e-9 {
+        return Err(err(
+            last_line,
+            format!(
+                "the exact comment (model axes, turned by {}°) does not match the factors",
+                a.to_decimal_string()
+            ),
+        ));
+    }
+    vals[0] = r;
+    vals[1] = p;
+    Ok(())
+}
+
+/// A statement that mentions the motors in a way the reader does not read.
+fn unread(stmt: &[Token], line: usize) -> Error {
+    let what = stmt
+        .iter()
+        .take(8)
+        .map(text_of)
+        .collect::<Vec<_>>()
+        .join("");
+    let dynamic = stmt.iter().any(|t| is_name(t, "Motors_dynamic"));
+    err(
+        line,
+        if dynamic {
+            "Motors_dynamic is FRAME_CLASS 17 (a dynamic matrix): only MotorsMatrix:add_motor_raw scripts are read".to_string()
         } else {
-            ignored += 1;
-        }
-        k = end.max(k + 1);
-    }
-    let mut script = finish(calls, init, frame_string, scale, ignored, inexact)?;
-    if let Some(a) = rotation {
-        if script.rotation_deg.is_some() {
-            return Err(Error(
-                "a rotorproof-rotation line and add_motor angles that need a rotation: only one"
-                    .into(),
-            ));
-        }
-        script.rotation_deg = Some(a);
-    }
-    Ok(script)
+            format!("{} is not a statement rotorproof reads", quote(&what))
+        },
+    )
 }
 
 fn finish(

@@ -1,155 +1,89 @@
-//! Importing and exporting flight-stack airframes: each stack's entry points live in their own
-//! module; the report type is shared.
+//! Importing and exporting flight-stack airframes: the policy around rotorproof-flightstack's
+//! converters — the request checked, then the files read (with their size limits), then
+//! converted; the converters' errors become [`EngineError`]s.
 
-mod ardupilot;
-mod px4;
-
-pub use ardupilot::{
-    ArdupilotExportReport, ArdupilotExportRequest, ArdupilotImportRequest, ArdupilotSource,
-    export_ardupilot, import_ardupilot,
+pub use rotorproof_field::Q;
+pub use rotorproof_flightstack::ardupilot::{
+    ArdupilotExportReport, ArdupilotImportRequest, ArdupilotSource,
 };
-pub use px4::{ImportPx4Request, Px4Input, export_px4, export_px4_file, import_px4};
+pub use rotorproof_flightstack::px4::{ImportPx4Request, Px4Input};
+pub use rotorproof_flightstack::{
+    DEFAULT_DRAG, DEFAULT_G, DEFAULT_INERTIA, DEFAULT_MASS, IMPORT_ENVELOPES, ImportEnvelope,
+    ImportReport, MAX_NAME_CHARS, NAMED_OPTIONS, OptionNames, defaulted_inputs,
+};
 
 use crate::EngineError;
-use rotorproof_airframe::{Envelope, EnvelopeFile};
-use rotorproof_field::quote;
+use crate::input::{Format, read_bytes, read_text};
+use rotorproof_airframe::Airframe;
+use rotorproof_flightstack::{ardupilot, px4};
+use std::path::{Path, PathBuf};
 
-// The values flight-stack files do not hold: one set of stated defaults for every importer
-// (each used default is announced and written into the model's description).
-/// The mass when `--mass` is not given (kg): PX4's Gazebo Iris, a typical 450 mm quadrotor.
-pub const DEFAULT_MASS: &str = "1.5";
-/// The inertia when `--inertia` is not given (kg·m²): the same Iris model.
-pub const DEFAULT_INERTIA: [&str; 3] = ["0.029125", "0.029125", "0.055225"];
-/// Translational and rotational drag (Table 6.1 of the dissertation, as the shipped models).
-pub const DEFAULT_DRAG: [&str; 2] = ["0.25", "0.001"];
-/// Standard gravity (m/s²).
-pub const DEFAULT_G: &str = "9.81";
-/// The longest `--name` (characters).
-pub const MAX_NAME_CHARS: usize = 100;
-
-/// The operating envelope an importer writes into the model: flight-stack files hold none,
-/// and `verify`'s design conditions and `generate` need at least the hover `generate`
-/// designs at.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum ImportEnvelope {
-    /// Hover at ψ = 0, the one condition `generate` designs for.
-    #[default]
-    Hover,
-    /// The built-in families' envelope ([`Envelope::standard`]): hover, hover at ψ = 30°,
-    /// climb at 1 m/s, cruise along x_E at 4 and 12 m/s, along y_E at 4 m/s, one fixed
-    /// attitude — the conditions of the shipped models.
-    Standard,
-    /// No envelope: only the failure analysis applies.
-    None,
+/// What `export ardupilot` is asked.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ArdupilotExportRequest {
+    pub model: PathBuf,
+    /// The model's x_B is this many degrees clockwise of the nose (an OCTA/X import: 22.5);
+    /// the factors are then turned into ArduPilot's axes. `None`: the rotation the model's
+    /// description states (written by `import ardupilot`), else 0.
+    pub rotate_deg: Option<Q>,
+    /// How the notes name the options.
+    pub names: OptionNames,
 }
 
-/// Every envelope an importer can write, in the order help lists them.
-pub const IMPORT_ENVELOPES: [ImportEnvelope; 3] = [
-    ImportEnvelope::Hover,
-    ImportEnvelope::Standard,
-    ImportEnvelope::None,
-];
-
-impl ImportEnvelope {
-    pub fn name(self) -> &'static str {
-        match self {
-            ImportEnvelope::Hover => "hover",
-            ImportEnvelope::Standard => "standard",
-            ImportEnvelope::None => "none",
-        }
-    }
-
-    pub fn parse(s: &str) -> Result<ImportEnvelope, EngineError> {
-        IMPORT_ENVELOPES
-            .into_iter()
-            .find(|e| e.name() == s)
-            .ok_or_else(|| {
-                let names: Vec<&str> = IMPORT_ENVELOPES.iter().map(|e| e.name()).collect();
-                EngineError::Input(format!(
-                    "envelope: {} is not an envelope ({})",
-                    quote(s),
-                    names.join(", ")
-                ))
-            })
-    }
-
-    /// The conditions written, `None` for no envelope.
-    pub fn envelope(self) -> Option<Envelope> {
-        let mut standard = Envelope::standard();
-        match self {
-            ImportEnvelope::Hover => {
-                standard.conditions.truncate(1);
-                Some(standard)
-            }
-            ImportEnvelope::Standard => Some(standard),
-            ImportEnvelope::None => None,
+/// The name the description cites and the bytes of a PX4 input.
+fn read_px4(input: &Px4Input) -> Result<(String, Vec<u8>), EngineError> {
+    match input {
+        Px4Input::Text { name, bytes } => Ok((name.clone(), bytes.clone())),
+        Px4Input::File(path) => {
+            let name = path.file_name().map_or_else(
+                || path.display().to_string(),
+                |n| n.to_string_lossy().into_owned(),
+            );
+            Ok((name, read_bytes(path, Format::Px4)?))
         }
     }
 }
 
-/// The envelope of a request (`None`: the default, hover), its model-file object and the
-/// note that says what was written and whether it was the default.
-fn envelope_of(chosen: Option<ImportEnvelope>) -> (Option<EnvelopeFile>, String) {
-    let e = chosen.unwrap_or_default();
-    let origin = if chosen.is_some() {
-        "as requested"
-    } else {
-        "default"
-    };
-    let written = e.envelope();
-    let note = match &written {
-        Some(env) => {
-            let names: Vec<&str> = env.conditions.iter().map(|c| c.name.as_str()).collect();
-            format!(
-                "envelope {} ({origin}): operating conditions {}",
-                e.name(),
-                names.join(", ")
-            )
-        }
-        None => format!(
-            "envelope none ({origin}): no operating conditions (verify analyses failures only;              generate needs hover)"
-        ),
-    };
-    (written.as_ref().map(EnvelopeFile::of), note)
+/// Reads a PX4 airframe script or QGroundControl `.params` file into a model file
+/// (rotorproof-flightstack's `px4::import`).
+pub fn import_px4(req: &ImportPx4Request) -> Result<ImportReport, EngineError> {
+    px4::check(req)?;
+    let (source, bytes) = read_px4(&req.input)?;
+    Ok(px4::import(req, &source, &bytes)?)
 }
 
-/// What an importer produced: the model file's text, what it assumed (each default it used,
-/// each convention it applied), and how many input lines set nothing it reads.
-#[derive(Debug, Clone, serde::Serialize, schemars::JsonSchema)]
-pub struct ImportReport {
-    /// The model-file JSON (validated by the model reader before it is returned).
-    pub model: String,
-    /// One line each: defaults used, conventions applied, limits of the flight stack.
-    pub notes: Vec<String>,
-    /// Input lines ignored (parameters and commands that set nothing of the airframe).
-    pub ignored: usize,
+/// The PX4 airframe script of an airframe (rotorproof-flightstack's `px4::export`).
+pub fn export_px4(airframe: &Airframe) -> Result<String, EngineError> {
+    Ok(px4::export(airframe)?)
 }
 
-/// The inputs of a model's thrust-to-weight n·max f_max/(m·g) that an importer took from its
-/// stated defaults rather than from the flight stack's file or the user: `"mass"`, `"f_max"`.
-/// Read from the description the importers write (a clause naming the value, then
-/// "(default"), so a hand-written model has none.
-pub fn defaulted_inputs(description: &str) -> Vec<&'static str> {
-    let clauses: Vec<&str> = description
-        .split("; ")
-        .flat_map(|c| c.split(". "))
-        .map(str::trim)
-        .collect();
-    // `import ardupilot` lists its defaults in one sentence instead.
-    let listed: Vec<&str> = description
-        .split("Defaults (not in ArduPilot's data): ")
-        .nth(1)
-        .map_or_else(Vec::new, |rest| {
-            rest.split(". ").next().unwrap_or("").split("; ").collect()
-        });
-    let defaulted = |key: &str| {
-        clauses
-            .iter()
-            .any(|c| c.starts_with(key) && c.contains("(default"))
-            || listed.iter().any(|c| c.starts_with(key))
+/// [`export_px4`] of a model file.
+pub fn export_px4_file(path: &Path) -> Result<String, EngineError> {
+    export_px4(&crate::verify::load_file(path)?)
+}
+
+/// Runs `import ardupilot`: a table frame, or the script the request names.
+pub fn import_ardupilot(req: &ArdupilotImportRequest) -> Result<ImportReport, EngineError> {
+    ardupilot::check(req)?;
+    let script = match &req.source {
+        ArdupilotSource::Table(_) => None,
+        ArdupilotSource::Script(path) => Some(read_text(path, Format::LuaScript)?),
     };
-    ["mass", "f_max"]
-        .into_iter()
-        .filter(|k| defaulted(&format!("{k} ")))
-        .collect()
+    Ok(ardupilot::import(req, script.as_deref())?)
+}
+
+/// Runs `export ardupilot`.
+pub fn export_ardupilot(
+    req: &ArdupilotExportRequest,
+) -> Result<ArdupilotExportReport, EngineError> {
+    let airframe = crate::verify::load_file(&req.model)?;
+    let options = ardupilot::ExportOptions {
+        rotate_deg: req.rotate_deg.clone(),
+        names: req.names.clone(),
+    };
+    Ok(ardupilot::export(
+        &airframe,
+        &req.model.display().to_string(),
+        &options,
+    )?)
 }

@@ -15,9 +15,9 @@ pub const SCENARIO_MAX_BYTES: usize = rotorproof_json::Limits::INPUT.max_bytes;
 /// A certificate (JSON): the octocopter ones are about 1 MB.
 pub const CERTIFICATE_MAX_BYTES: usize = rotorproof_json::Limits::CERTIFICATE.max_bytes;
 /// A PX4 airframe script or QGroundControl `.params` file.
-pub const PX4_MAX_BYTES: usize = rotorproof_px4::MAX_FILE_BYTES;
+pub const PX4_MAX_BYTES: usize = rotorproof_flightstack::PX4_MAX_BYTES;
 /// An ArduPilot FRAME_CLASS 15 Lua script.
-pub const LUA_SCRIPT_MAX_BYTES: usize = rotorproof_ardupilot::lua::MAX_SCRIPT_BYTES;
+pub const LUA_SCRIPT_MAX_BYTES: usize = rotorproof_flightstack::LUA_SCRIPT_MAX_BYTES;
 /// The Cargo.toml of a previous `generate` output (a generated one is about 1 kB).
 pub const MANIFEST_MAX_BYTES: usize = 1 << 16;
 /// A `rotorproof.toml` of `check` (a few lines per model).

@@ -267,9 +267,60 @@ pub fn read(bytes: &[u8], source: &str) -> Result<Px4Frame, Px4Error> {
     };
     let mut notes = vec![format!("{} is {}", source, r.lines.format.describe())];
     let kind = airframe_kind(&mut r, &mut notes)?;
+    let n = rotor_count(&mut r, kind, &mut notes)?;
+    beyond_count(&mut r, n, &mut notes)?;
+    let rev = checked_annotations(&mut r)?;
+    let mut seen = Seen::default();
+    let mut rotors = Vec::with_capacity(n);
+    for i in 0..n {
+        if let Some(rotor) = read_rotor(&mut r, i, n, kind, rev, &mut seen)? {
+            seen.indices.push(i);
+            rotors.push(rotor);
+        }
+    }
+    if !(MIN_ROTORS..=MAX_ROTORS).contains(&rotors.len()) {
+        let lift = if kind == Kind::Vtol { " lift" } else { "" };
+        return Err(r.err(
+            "CA_ROTOR_COUNT",
+            format!(
+                "{}{lift} rotors: rotorproof analyses {MIN_ROTORS} to {MAX_ROTORS}",
+                rotors.len()
+            ),
+        ));
+    }
+    for name in ["CA_AIRFRAME", "CA_ROTOR_COUNT"] {
+        r.used.insert(name.to_string());
+    }
+    duplicates(&r, &mut notes)?;
+    notes.push(frame_note(&seen.indices));
+    if !seen.left_out.is_empty() {
+        notes.push(format!(
+            "PX4 rotor(s) {} left out: not lift rotors (their thrust axis is not straight up)",
+            seen.left_out.join(", ")
+        ));
+    }
+    reversible_notes(&mut r, rev, &seen.indices, &mut notes)?;
+    let ignored = r.lines.other
+        + r.lines
+            .params
+            .keys()
+            .filter(|k| !r.used.contains(*k))
+            .count();
+    defaults_and_digits(&r, &seen, ignored, &mut notes);
+    Ok(Px4Frame {
+        format: r.lines.format,
+        name: r.lines.name.clone(),
+        rotors,
+        notes,
+        ignored,
+    })
+}
+
+/// `CA_ROTOR_COUNT`, within what rotorproof and PX4 handle.
+fn rotor_count(r: &mut Reader, kind: Kind, notes: &mut Vec<String>) -> Result<usize, Px4Error> {
     let Some(count) = r.integer("CA_ROTOR_COUNT")? else {
         return Err(Px4Error {
-            source: source.to_string(),
+            source: r.source.to_string(),
             line: None,
             param: Some("CA_ROTOR_COUNT".into()),
             problem: "missing: the file does not say how many rotors the airframe has (PX4's \
@@ -301,7 +352,12 @@ pub fn read(bytes: &[u8], source: &str) -> Result<Px4Frame, Px4Error> {
              (NUM_ROTORS_MAX; 8 in releases before v1.14)"
         ));
     }
-    beyond_count(&mut r, n, &mut notes)?;
+    Ok(n)
+}
+
+/// Every `rotorproof-exact` annotation names a parameter the file sets; `CA_R_REV` (0 when
+/// absent) is a bitmask.
+fn checked_annotations(r: &mut Reader) -> Result<i64, Px4Error> {
     for name in r.lines.exact.keys() {
         if !r.lines.params.contains_key(name) {
             return Err(r.err(
@@ -317,107 +373,129 @@ pub fn read(bytes: &[u8], source: &str) -> Result<Px4Frame, Px4Error> {
             format!("{rev}: a bitmask of rotors is not negative"),
         ));
     }
+    Ok(rev)
+}
 
-    let mut rotors = Vec::with_capacity(n);
-    let (mut default_km, mut no_ct, mut left_out, mut indices) =
-        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
-    for i in 0..n {
-        let p = |s: &str| format!("CA_ROTOR{i}_{s}");
-        let px = r.value(&p("PX"))?;
-        let py = r.value(&p("PY"))?;
-        if px.is_none() && py.is_none() {
-            return Err(Px4Error {
-                source: source.to_string(),
-                line: None,
-                param: Some(format!("CA_ROTOR{i}")),
-                problem: format!(
-                    "missing: neither {} nor {} is set (CA_ROTOR_COUNT is {n}, rotors 0 to {})",
-                    p("PX"),
-                    p("PY"),
-                    n - 1
-                ),
-            });
-        }
-        let pz = r.value(&p("PZ"))?;
-        match (axis_up(&mut r, i)?, kind) {
-            (Ok(()), _) => {}
-            (Err(axis), Kind::Vtol) => {
-                left_out.push(format!("{i} ({axis})"));
-                continue;
-            }
-            (Err(axis), Kind::Multirotor) => {
-                let name = ["AX", "AY", "AZ"]
-                    .into_iter()
-                    .map(p)
-                    .find(|s| r.lines.params.contains_key(s))
-                    .unwrap_or_else(|| p("AZ"));
-                return Err(r.err(
-                    &name,
-                    format!(
-                        "{axis} is not straight up: a model file tilts a rotor only about its \
-                         arm by a multiple of 15°, which PX4's axes do not state"
-                    ),
-                ));
-            }
-        }
-        let km = match r.rational(&p("KM"))? {
-            Some(k) => k,
-            None => {
-                default_km.push(i);
-                Q::parse(DEFAULT_KM).expect("a decimal")
-            }
-        };
-        let rotation = if km.is_positive() {
-            Rotation::CounterClockwise
-        } else if km.is_negative() {
-            Rotation::Clockwise
-        } else {
-            return Err(r.err(
-                &p("KM"),
-                "0 gives no spin direction (KM > 0: counter-clockwise, KM < 0: clockwise)".into(),
-            ));
-        };
-        let ct = r.rational(&p("CT"))?;
-        if let Some(c) = &ct
-            && !c.is_positive()
-        {
-            return Err(r.err(
-                &p("CT"),
-                format!(
-                    "{}: the thrust coefficient must be positive",
-                    shorten(&c.to_string())
-                ),
-            ));
-        }
-        if ct.is_none() {
-            no_ct.push(i);
-        }
-        let zero = || Q23::from(0);
-        indices.push(i);
-        rotors.push(Px4Rotor {
-            x: px.unwrap_or_else(zero),
-            y: -py.unwrap_or_else(zero),
-            z: -pz.unwrap_or_else(zero),
-            rotation,
-            c_m: km.abs(),
-            ct,
-            reversible: i < 63 && rev & (1 << i) != 0,
+/// What the rotors lacked or left out, for the notes.
+#[derive(Default)]
+struct Seen {
+    /// Rotors without KM (PX4's default used).
+    default_km: Vec<usize>,
+    /// Rotors without CT.
+    no_ct: Vec<usize>,
+    /// VTOL rotors that do not lift, with their axis.
+    left_out: Vec<String>,
+    /// PX4's index of each rotor read, in order.
+    indices: Vec<usize>,
+}
+
+/// PX4's rotor `i` of `n`, in rotorproof's frame; `None` for a VTOL rotor that does not lift.
+fn read_rotor(
+    r: &mut Reader,
+    i: usize,
+    n: usize,
+    kind: Kind,
+    rev: i64,
+    seen: &mut Seen,
+) -> Result<Option<Px4Rotor>, Px4Error> {
+    let p = |s: &str| format!("CA_ROTOR{i}_{s}");
+    let px = r.value(&p("PX"))?;
+    let py = r.value(&p("PY"))?;
+    if px.is_none() && py.is_none() {
+        return Err(Px4Error {
+            source: r.source.to_string(),
+            line: None,
+            param: Some(format!("CA_ROTOR{i}")),
+            problem: format!(
+                "missing: neither {} nor {} is set (CA_ROTOR_COUNT is {n}, rotors 0 to {})",
+                p("PX"),
+                p("PY"),
+                n - 1
+            ),
         });
     }
-    if !(MIN_ROTORS..=MAX_ROTORS).contains(&rotors.len()) {
-        let lift = if kind == Kind::Vtol { " lift" } else { "" };
+    let pz = r.value(&p("PZ"))?;
+    match (axis_up(r, i)?, kind) {
+        (Ok(()), _) => {}
+        (Err(axis), Kind::Vtol) => {
+            seen.left_out.push(format!("{i} ({axis})"));
+            return Ok(None);
+        }
+        (Err(axis), Kind::Multirotor) => {
+            let name = ["AX", "AY", "AZ"]
+                .into_iter()
+                .map(p)
+                .find(|s| r.lines.params.contains_key(s))
+                .unwrap_or_else(|| p("AZ"));
+            return Err(r.err(
+                &name,
+                format!(
+                    "{axis} is not straight up: a model file tilts a rotor only about its \
+                     arm by a multiple of 15°, which PX4's axes do not state"
+                ),
+            ));
+        }
+    }
+    let (rotation, c_m) = spin(r, i, seen)?;
+    let ct = thrust_coefficient(r, i, seen)?;
+    let zero = || Q23::from(0);
+    Ok(Some(Px4Rotor {
+        x: px.unwrap_or_else(zero),
+        y: -py.unwrap_or_else(zero),
+        z: -pz.unwrap_or_else(zero),
+        rotation,
+        c_m,
+        ct,
+        reversible: i < 63 && rev & (1 << i) != 0,
+    }))
+}
+
+/// The rotation and c_m = |KM| of rotor `i` (PX4's default KM when absent).
+fn spin(r: &mut Reader, i: usize, seen: &mut Seen) -> Result<(Rotation, Q), Px4Error> {
+    let name = format!("CA_ROTOR{i}_KM");
+    let km = match r.rational(&name)? {
+        Some(k) => k,
+        None => {
+            seen.default_km.push(i);
+            Q::parse(DEFAULT_KM).expect("a decimal")
+        }
+    };
+    let rotation = if km.is_positive() {
+        Rotation::CounterClockwise
+    } else if km.is_negative() {
+        Rotation::Clockwise
+    } else {
         return Err(r.err(
-            "CA_ROTOR_COUNT",
+            &name,
+            "0 gives no spin direction (KM > 0: counter-clockwise, KM < 0: clockwise)".into(),
+        ));
+    };
+    Ok((rotation, km.abs()))
+}
+
+/// `CA_ROTORi_CT` when set (positive).
+fn thrust_coefficient(r: &mut Reader, i: usize, seen: &mut Seen) -> Result<Option<Q>, Px4Error> {
+    let name = format!("CA_ROTOR{i}_CT");
+    let ct = r.rational(&name)?;
+    if let Some(c) = &ct
+        && !c.is_positive()
+    {
+        return Err(r.err(
+            &name,
             format!(
-                "{}{lift} rotors: rotorproof analyses {MIN_ROTORS} to {MAX_ROTORS}",
-                rotors.len()
+                "{}: the thrust coefficient must be positive",
+                shorten(&c.to_string())
             ),
         ));
     }
-    for name in ["CA_AIRFRAME", "CA_ROTOR_COUNT"] {
-        r.used.insert(name.to_string());
+    if ct.is_none() {
+        seen.no_ct.push(i);
     }
-    duplicates(&r, &mut notes)?;
+    Ok(ct)
+}
+
+/// The frame conversion and the rotor numbering (`indices`: PX4's index of each rotor read).
+fn frame_note(indices: &[usize]) -> String {
     let numbering = if indices.iter().enumerate().all(|(k, &i)| k == i) {
         "PX4 rotor i (from 0) is rotor i + 1 here".to_string()
     } else {
@@ -428,33 +506,24 @@ pub fn read(bytes: &[u8], source: &str) -> Result<Px4Frame, Px4Error> {
             .collect();
         format!("PX4 rotors are numbered here {}", pairs.join(", "))
     };
-    notes.push(format!(
+    format!(
         "PX4's body frame is FRD: x = PX, y = -PY, z = -PZ; {numbering}; KM > 0 is \
          counter-clockwise (P), KM < 0 clockwise (N), c_m = |KM|"
-    ));
-    if !left_out.is_empty() {
-        notes.push(format!(
-            "PX4 rotor(s) {} left out: not lift rotors (their thrust axis is not straight up)",
-            left_out.join(", ")
-        ));
-    }
-    reversible_notes(&mut r, rev, &indices, &mut notes)?;
-    let ignored = r.lines.other
-        + r.lines
-            .params
-            .keys()
-            .filter(|k| !r.used.contains(*k))
-            .count();
-    if !default_km.is_empty() {
+    )
+}
+
+/// The defaults PX4 supplied, the digits read and the lines ignored.
+fn defaults_and_digits(r: &Reader, seen: &Seen, ignored: usize, notes: &mut Vec<String>) {
+    if !seen.default_km.is_empty() {
         notes.push(format!(
             "KM absent for PX4 rotor(s) {}: PX4's default {DEFAULT_KM} (counter-clockwise)",
-            list(&default_km)
+            list(&seen.default_km)
         ));
     }
-    if !no_ct.is_empty() {
+    if !seen.no_ct.is_empty() {
         notes.push(format!(
             "CT absent for PX4 rotor(s) {} (PX4's default is {})",
-            list(&no_ct),
+            list(&seen.no_ct),
             crate::DEFAULT_CT
         ));
     }
@@ -479,13 +548,6 @@ pub fn read(bytes: &[u8], source: &str) -> Result<Px4Frame, Px4Error> {
              geometry"
         ));
     }
-    Ok(Px4Frame {
-        format: r.lines.format,
-        name: r.lines.name.clone(),
-        rotors,
-        notes,
-        ignored,
-    })
 }
 
 /// Rotor parameters beyond `CA_ROTOR_COUNT`: a QGroundControl dump lists every slot PX4

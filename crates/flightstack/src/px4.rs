@@ -1,18 +1,19 @@
-//! `import px4` and `export px4`: PX4 airframe scripts and QGroundControl `.params` files to
-//! model files and back (the formats are rotorproof-px4's; this module adds what PX4 files do
-//! not hold — mass, inertia, drag, g, thrust limits — and writes the model file).
+//! PX4 airframe scripts and QGroundControl `.params` files (rotorproof-px4's formats) to
+//! model files and back: positions converted exactly to rotorproof's FLU frame, spins from
+//! the sign of KM, c_m = |KM|, f_max from the request or each rotor's CT; mass, inertia,
+//! drag, g and the envelope from the request or the stated defaults.
 
-use super::{ImportEnvelope, ImportReport, envelope_of};
-use crate::EngineError;
+use crate::{
+    DEFAULT_DRAG, DEFAULT_G, DEFAULT_INERTIA, DEFAULT_MASS, ImportEnvelope, ImportReport,
+    OptionNames, check_name, envelope_of,
+};
 use rotorproof_airframe::{
     Airframe, Drag, Frame, Inertia, ModelFile, PerRotor, Position, Spin, exact_q, exact_q23,
     parse_model,
 };
 use rotorproof_field::{Field, OrderedField, Q, Q23, quote};
-use rotorproof_px4::{DEFAULT_CT, Px4Rotor, Rotation};
-use std::path::{Path, PathBuf};
-
-use super::{DEFAULT_DRAG, DEFAULT_G, DEFAULT_INERTIA, DEFAULT_MASS, MAX_NAME_CHARS};
+use rotorproof_px4::{DEFAULT_CT, Px4Frame, Px4Rotor, Rotation};
+use std::path::PathBuf;
 
 /// Where the PX4 file comes from.
 #[derive(Debug, Clone, PartialEq)]
@@ -23,7 +24,7 @@ pub enum Px4Input {
     Text { name: String, bytes: Vec<u8> },
 }
 
-/// `rotorproof import px4 FILE [--mass KG] [--inertia JX,JY,JZ] [--f-max N] [--name S]`.
+/// What `import px4` is asked.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ImportPx4Request {
     pub input: Px4Input,
@@ -37,6 +38,8 @@ pub struct ImportPx4Request {
     pub name: Option<String>,
     /// The operating envelope written [default: [`ImportEnvelope::Hover`]].
     pub envelope: Option<ImportEnvelope>,
+    /// How the notes and the description name the options.
+    pub names: OptionNames,
 }
 
 impl ImportPx4Request {
@@ -49,6 +52,7 @@ impl ImportPx4Request {
             f_max: None,
             name: None,
             envelope: None,
+            names: OptionNames::default(),
         }
     }
 }
@@ -57,22 +61,8 @@ fn q(s: &str) -> Q {
     Q::parse(s).expect("a constant decimal")
 }
 
-fn read_input(input: &Px4Input) -> Result<(String, Vec<u8>), EngineError> {
-    match input {
-        Px4Input::Text { name, bytes } => Ok((name.clone(), bytes.clone())),
-        Px4Input::File(path) => {
-            let name = path.file_name().map_or_else(
-                || path.display().to_string(),
-                |n| n.to_string_lossy().into_owned(),
-            );
-            let bytes = crate::input::read_bytes(path, crate::input::Format::Px4)?;
-            Ok((name, bytes))
-        }
-    }
-}
-
 /// How f_max was found, for the description; a default is marked "(default" so tables can
-/// flag it ([`super::defaulted_inputs`]).
+/// flag it ([`crate::defaulted_inputs`]).
 fn ct_description(rotors: &[Px4Rotor]) -> String {
     let absent: Vec<String> = rotors
         .iter()
@@ -93,15 +83,13 @@ fn ct_description(rotors: &[Px4Rotor]) -> String {
     }
 }
 
-/// Checks a request's own values (flags), naming the option.
-fn check(req: &ImportPx4Request) -> Result<(), EngineError> {
+/// Checks a request's own values, naming the field (before any file is read).
+pub fn check(req: &ImportPx4Request) -> Result<(), String> {
     let positive = |what: &str, v: &Q| {
         if v.is_positive() {
             Ok(())
         } else {
-            Err(EngineError::Input(format!(
-                "{what}: must be positive (got {v})"
-            )))
+            Err(format!("{what}: must be positive (got {v})"))
         }
     };
     if let Some(m) = &req.mass {
@@ -115,112 +103,154 @@ fn check(req: &ImportPx4Request) -> Result<(), EngineError> {
     if let Some(f) = &req.f_max {
         positive("f_max", f)?;
     }
-    if let Some(n) = &req.name
-        && (n.trim().is_empty()
-            || n.chars().count() > MAX_NAME_CHARS
-            || n.chars().any(char::is_control))
-    {
-        return Err(EngineError::Input(format!(
-            "name: {} must be 1 to {MAX_NAME_CHARS} characters without control characters",
-            quote(n)
-        )));
-    }
-    Ok(())
+    check_name(&req.name)
 }
 
-/// Reads a PX4 airframe script or QGroundControl `.params` file into a model file: positions
-/// converted exactly to rotorproof's FLU frame, spins from the sign of KM, c_m = |KM|,
-/// f_max = `--f-max` or each rotor's CT; mass, inertia, drag, g and the operating envelope
-/// from the request or the stated defaults, each announced in a note and in the model's
-/// description.
-pub fn import_px4(req: &ImportPx4Request) -> Result<ImportReport, EngineError> {
-    check(req)?;
-    let (source, bytes) = read_input(&req.input)?;
-    let frame = rotorproof_px4::read(&bytes, &source).map_err(EngineError::input)?;
-    let mut notes = frame.notes.clone();
-    let mut described = Vec::new();
+/// What the conversion adds to the file: notes for stderr, clauses for the description.
+#[derive(Default)]
+struct Said {
+    notes: Vec<String>,
+    described: Vec<String>,
+}
 
-    let name = match (&req.name, &frame.name) {
-        (Some(n), _) => n.trim().to_string(),
-        (None, Some(n)) => n.clone(),
-        (None, None) => source.clone(),
-    };
-    let f_max: Vec<Q> = match &req.f_max {
+impl Said {
+    /// A default: announced and described alike.
+    fn both(&mut self, text: String) {
+        self.notes.push(text.clone());
+        self.described.push(text);
+    }
+}
+
+/// f_max per rotor: the request's for all, else each rotor's CT (PX4's default where absent).
+fn f_max(req: &ImportPx4Request, frame: &Px4Frame, said: &mut Said) -> Vec<Q> {
+    let flag = req.names.of("f_max");
+    match &req.f_max {
         Some(f) => {
             let f_text = exact_q(f);
-            notes.push(format!(
-                "f_max {f_text} N for every rotor (--f-max; CA_ROTORi_CT not used)"
+            said.notes.push(format!(
+                "f_max {f_text} N for every rotor ({flag}; CA_ROTORi_CT not used)"
             ));
-            described.push(format!("f_max {f_text} N (--f-max)"));
+            said.described.push(format!("f_max {f_text} N ({flag})"));
             vec![f.clone(); frame.rotors.len()]
         }
         None => {
-            notes.push(format!(
+            said.notes.push(format!(
                 "f_max per rotor = CA_ROTORi_CT (PX4's default {DEFAULT_CT} where absent): PX4 \
                  models thrust = CT·u² with the command u ≤ 1, so CT is the thrust at full \
-                 command (N); give --f-max to set another limit"
+                 command (N); give {flag} to set another limit"
             ));
-            described.push(ct_description(&frame.rotors));
+            said.described.push(ct_description(&frame.rotors));
             frame
                 .rotors
                 .iter()
                 .map(|r| r.ct.clone().unwrap_or_else(|| q(DEFAULT_CT)))
                 .collect()
         }
-    };
-    // A CA_R_REV rotor thrusts down as far as up (PX4's command range [-1, 1]).
-    let f_min = frame.rotors.iter().any(|r| r.reversible).then(|| {
+    }
+}
+
+/// A CA_R_REV rotor thrusts down as far as up (PX4's command range [-1, 1]).
+fn f_min(frame: &Px4Frame, f_max: &[Q], said: &mut Said) -> Option<Vec<Q>> {
+    let reversed = frame.rotors.iter().any(|r| r.reversible);
+    if reversed {
+        said.described
+            .push("f_min = -f_max for the CA_R_REV rotors".to_string());
+    }
+    reversed.then(|| {
         frame
             .rotors
             .iter()
-            .zip(&f_max)
+            .zip(f_max)
             .map(|(r, f)| if r.reversible { -f.clone() } else { Q::from(0) })
-            .collect::<Vec<Q>>()
-    });
-    if f_min.is_some() {
-        described.push("f_min = -f_max for the CA_R_REV rotors".to_string());
-    }
-    let mass = match &req.mass {
+            .collect()
+    })
+}
+
+fn mass(req: &ImportPx4Request, said: &mut Said) -> String {
+    let flag = req.names.of("mass");
+    match &req.mass {
         Some(m) => {
-            described.push(format!("mass {} kg (--mass)", exact_q(m)));
+            said.described
+                .push(format!("mass {} kg ({flag})", exact_q(m)));
             exact_q(m)
         }
         None => {
-            let m =
-                format!("mass {DEFAULT_MASS} kg (default: PX4 files hold no mass; give --mass KG)");
-            notes.push(m.clone());
-            described.push(m);
+            said.both(format!(
+                "mass {DEFAULT_MASS} kg (default: PX4 files hold no mass; give {flag} KG)"
+            ));
             DEFAULT_MASS.to_string()
         }
-    };
-    let inertia = match &req.inertia {
+    }
+}
+
+fn inertia(req: &ImportPx4Request, said: &mut Said) -> Vec<String> {
+    let flag = req.names.of("inertia");
+    match &req.inertia {
         Some(j) => {
             let j: Vec<String> = j.iter().map(exact_q).collect();
-            described.push(format!("inertia {} kg·m² (--inertia)", j.join(", ")));
+            said.described
+                .push(format!("inertia {} kg·m² ({flag})", j.join(", ")));
             j
         }
         None => {
-            let i = format!(
+            said.both(format!(
                 "inertia J_x, J_y, J_z = {} kg·m² (default: PX4's Gazebo Iris; PX4 files hold no \
-                 inertia; give --inertia JX,JY,JZ)",
+                 inertia; give {flag} JX,JY,JZ)",
                 DEFAULT_INERTIA.join(", ")
-            );
-            notes.push(i.clone());
-            described.push(i);
+            ));
             DEFAULT_INERTIA.map(str::to_string).to_vec()
         }
+    }
+}
+
+/// The model's rotors as PX4 placed and turned them.
+fn geometry(rotors: &[Px4Rotor]) -> (Frame, String) {
+    let frame = Frame {
+        explicit: rotors
+            .iter()
+            .map(|r| Position::Cartesian {
+                x: exact_q23(&r.x),
+                y: exact_q23(&r.y),
+                z: (!r.z.is_zero()).then(|| exact_q23(&r.z)),
+            })
+            .collect(),
     };
-    let drag = format!(
+    let spins = rotors
+        .iter()
+        .map(|r| match r.rotation {
+            Rotation::CounterClockwise => 'P',
+            Rotation::Clockwise => 'N',
+        })
+        .collect();
+    (frame, spins)
+}
+
+/// Reads a PX4 airframe script or QGroundControl `.params` file (`bytes`, cited as
+/// `source`) into a model file; each default used is announced in a note and in the
+/// model's description.
+pub fn import(req: &ImportPx4Request, source: &str, bytes: &[u8]) -> Result<ImportReport, String> {
+    check(req)?;
+    let frame = rotorproof_px4::read(bytes, source).map_err(|e| e.to_string())?;
+    let mut said = Said {
+        notes: frame.notes.clone(),
+        described: Vec::new(),
+    };
+    let name = match (&req.name, &frame.name) {
+        (Some(n), _) => n.trim().to_string(),
+        (None, Some(n)) => n.clone(),
+        (None, None) => source.to_string(),
+    };
+    let f_max = f_max(req, &frame, &mut said);
+    let f_min = f_min(&frame, &f_max, &mut said);
+    let mass = mass(req, &mut said);
+    let inertia = inertia(req, &mut said);
+    said.both(format!(
         "drag c_t = {}, c_r = {} (default: the dissertation's Table 6.1) and g = {DEFAULT_G} m/s² \
          (default)",
         DEFAULT_DRAG[0], DEFAULT_DRAG[1]
-    );
-    notes.push(drag.clone());
-    described.push(drag);
+    ));
     let (envelope, envelope_note) = envelope_of(req.envelope);
-    notes.push(envelope_note.clone());
-    described.push(envelope_note);
-
+    said.both(envelope_note);
     let at_name = frame
         .name
         .as_ref()
@@ -228,30 +258,16 @@ pub fn import_px4(req: &ImportPx4Request) -> Result<ImportReport, EngineError> {
     let description = format!(
         "Imported from PX4 file {source}{at_name}, {}, by rotorproof import px4. {}.",
         frame.format.describe(),
-        described.join("; ")
+        said.described.join("; ")
     );
-    let rotors = &frame.rotors;
+    let (geometry, spins) = geometry(&frame.rotors);
+    let c_m: Vec<Q> = frame.rotors.iter().map(|r| r.c_m.clone()).collect();
     let model = ModelFile {
         name,
         description,
-        frame: Frame {
-            explicit: rotors
-                .iter()
-                .map(|r| Position::Cartesian {
-                    x: exact_q23(&r.x),
-                    y: exact_q23(&r.y),
-                    z: (!r.z.is_zero()).then(|| exact_q23(&r.z)),
-                })
-                .collect(),
-        },
-        spins: rotors
-            .iter()
-            .map(|r| match r.rotation {
-                Rotation::CounterClockwise => 'P',
-                Rotation::Clockwise => 'N',
-            })
-            .collect(),
-        c_m: PerRotor::of(&rotors.iter().map(|r| r.c_m.clone()).collect::<Vec<Q>>()),
+        frame: geometry,
+        spins,
+        c_m: PerRotor::of(&c_m),
         f_max: Some(PerRotor::of(&f_max)),
         f_min: f_min.map(|f| PerRotor::of(&f)),
         testing_order: None,
@@ -271,14 +287,11 @@ pub fn import_px4(req: &ImportPx4Request) -> Result<ImportReport, EngineError> {
     };
     let text = model.to_json();
     // The importer never hands out a model the model reader refuses.
-    parse_model(&text).map_err(|e| {
-        EngineError::Input(format!(
-            "{source}: the imported model does not validate: {e}"
-        ))
-    })?;
+    parse_model(&text)
+        .map_err(|e| format!("{source}: the imported model does not validate: {e}"))?;
     Ok(ImportReport {
         model: text,
-        notes,
+        notes: said.notes,
         ignored: frame.ignored,
     })
 }
@@ -286,17 +299,17 @@ pub fn import_px4(req: &ImportPx4Request) -> Result<ImportReport, EngineError> {
 /// The PX4 airframe script of an airframe: `# @name`, `CA_AIRFRAME 0`, `CA_ROTOR_COUNT` and
 /// each rotor's `CA_ROTORi_PX/PY/PZ/KM` (and CT = f_max when the model has a thrust limit),
 /// in PX4's FRD frame; values that are not short decimals carry a `# rotorproof-exact`
-/// annotation, so `import px4` of the output gives the same geometry, spins and c_m exactly.
-pub fn export_px4(airframe: &Airframe) -> Result<String, EngineError> {
+/// annotation, so importing the output gives the same geometry, spins and c_m exactly.
+pub fn export(airframe: &Airframe) -> Result<String, String> {
     let up = [Q23::zero(), Q23::zero(), Q23::one()];
     let mut rotors = Vec::with_capacity(airframe.rotors.len());
     for (i, r) in airframe.rotors.iter().enumerate() {
         if r.thrust_dir != up {
-            return Err(EngineError::Input(format!(
+            return Err(format!(
                 "rotor {}: tilted thrust axes are not exported (PX4's CA_AIRFRAME 0 rotors \
                  thrust along -z of FRD)",
                 i + 1
-            )));
+            ));
         }
         rotors.push(Px4Rotor {
             x: r.x.clone(),
@@ -333,9 +346,4 @@ pub fn export_px4(airframe: &Airframe) -> Result<String, EngineError> {
 /// Whether a rotor's range is [-f_max, f_max], which PX4 writes as a `CA_R_REV` bit.
 fn full_reverse(r: &rotorproof_airframe::Rotor) -> bool {
     r.f_min.is_negative() && r.f_max.as_ref() == Some(&-r.f_min.clone())
-}
-
-/// [`export_px4`] of a model file.
-pub fn export_px4_file(path: &Path) -> Result<String, EngineError> {
-    export_px4(&crate::verify::load_file(path)?)
 }
