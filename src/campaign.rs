@@ -7,19 +7,23 @@ use crate::report::fit;
 use crate::simulate::plot::{self, PALETTE};
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use rotorproof_campaign::{Bin, Distribution, Group, MarginBin, WorstReason};
-use rotorproof_engine::{CampaignReport, ShardReport};
+use rotorproof_engine::{
+    Bin, CampaignDocument, CampaignReport, Distribution, Group, MarginBin, ShardReport, WorstReason,
+};
 use std::path::Path;
 
 /// Draws the histogram and, when there is one, the worst compensable run into `out`.
 pub fn figures(out: &Path, r: &CampaignReport) -> Result<(), String> {
     let size = (1000, 520);
     let svg = out.join("histogram.svg");
-    histogram_on(SVGBackend::new(&svg, size).into_drawing_area(), r)
+    histogram_on(SVGBackend::new(&svg, size).into_drawing_area(), &r.document)
         .map_err(|e| format!("{}: {e}", svg.display()))?;
     let png = out.join("histogram.png");
-    histogram_on(BitMapBackend::new(&png, size).into_drawing_area(), r)
-        .map_err(|e| format!("{}: {e}", png.display()))?;
+    histogram_on(
+        BitMapBackend::new(&png, size).into_drawing_area(),
+        &r.document,
+    )
+    .map_err(|e| format!("{}: {e}", png.display()))?;
     if let Some(w) = &r.worst_flight {
         let dir = out.join("worst");
         std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
@@ -57,7 +61,7 @@ fn bin_label(b: &Bin) -> String {
 
 fn histogram_on<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
-    r: &CampaignReport,
+    r: &CampaignDocument,
 ) -> Result<(), String> {
     let err = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
     let text = plot::fonts();
@@ -206,7 +210,8 @@ fn margins(bins: &[MarginBin]) -> String {
 }
 
 /// The printed summary, 100 columns wide.
-pub fn table(r: &CampaignReport, out: &Path) -> String {
+pub fn table(report: &CampaignReport, out: &Path) -> String {
+    let r = &report.document;
     let st = &r.settings;
     let mut t = format!(
         "campaign: {} on {}, {} runs of {} s, seed {}\n",
@@ -312,7 +317,7 @@ pub fn table(r: &CampaignReport, out: &Path) -> String {
             );
         }
     }
-    let worst = if r.worst_flight.is_some() {
+    let worst = if report.worst_flight.is_some() {
         ", worst/plot.svg, worst/plot.png"
     } else {
         ""

@@ -62,6 +62,27 @@ pub fn flag_of(field: &str) -> Option<String> {
     has_long(sub, &long).then(|| format!("--{long}"))
 }
 
+/// How campaign.json spells the command that replays a run: the program, `simulate` and
+/// simulate's flags for the request fields `out` and `allow_noncompensable`.
+pub fn replay_words() -> rotorproof_engine::ReplayWords {
+    let cli = Cli::command();
+    let simulate = cli
+        .find_subcommand("simulate")
+        .expect("simulate is a subcommand");
+    let flag = |field: &str| {
+        let arg = simulate.get_arguments().find(|a| a.get_id() == field);
+        let long = arg
+            .and_then(clap::Arg::get_long)
+            .expect("simulate has the flag");
+        format!("--{long}")
+    };
+    rotorproof_engine::ReplayWords {
+        simulate: format!("{} {}", cli.get_name(), simulate.get_name()),
+        out: flag("out"),
+        allow_noncompensable: flag("allow_noncompensable"),
+    }
+}
+
 /// Records the run's [`Globals`] (once, from `main`).
 pub fn set_globals(g: Globals) {
     let _ = GLOBALS.set(g);
@@ -1143,6 +1164,7 @@ fn into_command(sub: Sub) -> Result<Command, Shell> {
         Sub::CampaignMerge(m) => Command::CampaignMerge(CampaignMergeArgs {
             inputs: m.inputs,
             out: m.out,
+            replay: replay_words(),
         }),
         Sub::Campaign(c) => campaign_command(
             CampaignArgs {
@@ -1167,6 +1189,7 @@ fn into_command(sub: Sub) -> Result<Command, Shell> {
                 seed: c.seed,
                 horizon: c.horizon,
                 detection_delay: c.detection_delay,
+                replay: replay_words(),
             },
             c.shard,
         ),
@@ -1181,6 +1204,7 @@ fn into_command(sub: Sub) -> Result<Command, Shell> {
                 f_max: i.f_max,
                 name: i.name,
                 envelope: i.common.envelope,
+                names: rotorproof_engine::import::OptionNames::new(flag_of),
             },
             out: i.common.out,
             force: i.common.force,

@@ -4,19 +4,17 @@
 pub(crate) mod plot;
 
 use crate::report::fit;
-use rotorproof_engine::{SimulateReport, SimulateSummary};
-use rotorproof_sim::{Metrics, Scenario};
+use rotorproof_engine::{Metrics, PerOutput, SimulateReport, SimulateSummary};
 use std::path::Path;
 
 /// Draws the figure of both runs into `out`.
 pub fn plot(out: &Path, r: &SimulateReport) -> Result<(), String> {
-    plot::draw(out, &r.scenario.name, r.rotors, &r.adaptive, &r.baseline)
+    plot::draw(out, &r.summary.scenario, r.rotors, &r.adaptive, &r.baseline)
 }
 
 /// The printed summary, 100 columns wide.
 pub fn table(r: &SimulateReport, out: &Path) -> String {
     fit(&metrics_table(
-        &r.scenario,
         &r.summary,
         &r.adaptive.metrics,
         &r.baseline.metrics,
@@ -24,17 +22,17 @@ pub fn table(r: &SimulateReport, out: &Path) -> String {
     ))
 }
 
-fn metrics_table(
-    s: &Scenario,
-    summary: &SimulateSummary,
-    a: &Metrics,
-    b: &Metrics,
-    out: &Path,
-) -> String {
+/// A bound per output in the order of the runs' metrics (z_E, y_E, x_E, ψ); the scenario
+/// reader admits finite bounds only.
+fn bounds(p: &PerOutput) -> [f64; 4] {
+    [p.z_e, p.y_e, p.x_e, p.psi].map(|v| v.unwrap_or(f64::NAN))
+}
+
+fn metrics_table(summary: &SimulateSummary, a: &Metrics, b: &Metrics, out: &Path) -> String {
     let fmt4 = |v: &[f64; 4]| v.iter().map(|x| format!("{x:>10.4}")).collect::<String>();
     let mut t = format!(
         "scenario: {}\n  controller {}, {} s, plant step {} s\n  flown: {}\n",
-        s.name, summary.controller, s.horizon, s.plant_step, summary.flown
+        summary.scenario, summary.controller, summary.horizon, summary.plant_step, summary.flown
     );
     t += &format!(
         "{:<26}{:>10}{:>10}{:>10}{:>10}\n",
@@ -44,12 +42,12 @@ fn metrics_table(
         t += &format!("{:<26}{}\n", format!("{label} RMS"), fmt4(&m.rms_error));
         t += &format!(
             "{:<26}{}\n",
-            format!("{label} final (last {} s)", s.acceptance.window),
+            format!("{label} final (last {} s)", summary.acceptance.window),
             fmt4(&m.final_error)
         );
     }
-    if let Some(bound) = &s.acceptance.final_error {
-        t += &format!("{:<26}{}\n", "acceptance bound", fmt4(bound));
+    if let Some(bound) = &summary.acceptance.final_error {
+        t += &format!("{:<26}{}\n", "acceptance bound", fmt4(&bounds(bound)));
     }
     t += &format!("{:<26}{:>14}{:>14}\n", "", "adaptive", "baseline");
     t += &format!(

@@ -152,16 +152,11 @@ fn every_test_file_of_a_one_binary_crate_is_a_module_of_its_main() {
 }
 
 /// Only src/ spells command-line flags: below it, messages name request fields and the
-/// binary turns them into the flags its clap definition spells. What remains is text
-/// written into files the user keeps (an imported model's description, a campaign's replay
-/// command), counted per file: the list may only shrink.
+/// binary turns them into the flags its clap definition spells; text written into files
+/// (an imported model's description, a campaign's replay command) takes its words from the
+/// request, which the binary fills from its clap definitions.
 #[test]
-fn no_flag_is_spelled_below_the_binary_but_in_written_files() {
-    const WRITTEN_TEXT: [(&str, usize); 3] = [
-        ("crates/engine/src/campaign.rs", 2),
-        ("crates/engine/src/import/ardupilot.rs", 1),
-        ("crates/engine/src/import/px4.rs", 7),
-    ];
+fn no_flag_is_spelled_below_the_binary() {
     let mut dirs = library_crates();
     dirs.push(root().join("crates/engine"));
     let mut found: Vec<(String, usize)> = Vec::new();
@@ -185,9 +180,8 @@ fn no_flag_is_spelled_below_the_binary_but_in_written_files() {
         }
     }
     found.sort();
-    let allowed: Vec<(String, usize)> = WRITTEN_TEXT
-        .iter()
-        .map(|(f, n)| (f.to_string(), *n))
-        .collect();
-    assert_eq!(found, allowed, "flags spelled below src/ (file, count)");
+    assert!(
+        found.is_empty(),
+        "flags spelled below src/ (file, count): {found:?}"
+    );
 }

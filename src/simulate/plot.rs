@@ -9,7 +9,7 @@
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use rotorproof_sim::{OUTPUT_NAMES, Run};
+use rotorproof_engine::{OUTPUT_NAMES, Run, Sample};
 use std::path::Path;
 use std::sync::OnceLock;
 
@@ -56,12 +56,7 @@ struct Curve {
     points: Vec<(f64, f64)>,
 }
 
-fn curve(
-    run: &Run,
-    name: String,
-    color: RGBColor,
-    f: impl Fn(&rotorproof_sim::Sample) -> f64,
-) -> Curve {
+fn curve(run: &Run, name: String, color: RGBColor, f: impl Fn(&Sample) -> f64) -> Curve {
     Curve {
         name,
         color,

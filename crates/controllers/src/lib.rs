@@ -3,12 +3,11 @@
 //! [`rotorproof_sim::Registry`] the binary hands the engine. Only this crate and the binary
 //! depend on generated/*: regenerating a crate recompiles these two, not the engine.
 //!
-//! A generated crate works in
-//! deviations from its trim (x − TRIM_STATE, r − C·TRIM_STATE, command −
-//! TRIM_INPUT or − TRIM_ROTOR); the adapter adds and removes the trims so the
-//! simulator sees absolute values. A wrench controller's command (F_z, T_x, T_y,
-//! T_z) is distributed to the rotors by the plant (the airframe's C_d: for the
-//! square quad C_a, exactly C_a⁻¹; otherwise the minimum-norm right inverse).
+//! A generated crate works in deviations from its trim (x − TRIM_STATE, r − C·TRIM_STATE,
+//! command − TRIM_INPUT or − TRIM_ROTOR); the adapter adds and removes the trims so the
+//! simulator sees absolute values. A wrench controller's command (F_z, T_x, T_y, T_z) is
+//! distributed to the rotors by the plant (the airframe's C_d: for the square quad C_a,
+//! exactly C_a⁻¹; otherwise the minimum-norm right inverse).
 
 use rotorproof_sim::{Command, Controller, Registry, STATES};
 

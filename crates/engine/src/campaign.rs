@@ -55,11 +55,45 @@ pub struct CampaignRequest {
     pub horizon: f64,
     /// The flight-stack arm knows of a failure this long after it, in [0, `MAX_DETECTION_DELAY`].
     pub detection_delay: f64,
+    /// How campaign.json spells the command that replays a worst run.
+    pub replay: ReplayWords,
 }
 
-/// The campaign: campaign.json (serialized), and what the binary draws.
-#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+/// The words of a replay command (the caller's: the binary gives its program, subcommand
+/// and flags); the default names the request fields.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ReplayWords {
+    /// The command before its arguments, which fly a model and a scenario file.
+    pub simulate: String,
+    /// The option of `SimulateRequest::out`.
+    pub out: String,
+    /// The option of `SimulateRequest::allow_noncompensable`.
+    pub allow_noncompensable: String,
+}
+
+impl Default for ReplayWords {
+    fn default() -> ReplayWords {
+        ReplayWords {
+            simulate: "simulate".into(),
+            out: "out".into(),
+            allow_noncompensable: "allow_noncompensable".into(),
+        }
+    }
+}
+
+/// What `campaign` returns: campaign.json's document, the verdict and the worst flight.
+#[derive(Debug, Clone)]
 pub struct CampaignReport {
+    pub document: CampaignDocument,
+    /// `Ok` when every compensable run's adaptive run stayed bounded.
+    pub outcome: Outcome,
+    /// The worst compensable run flown again with its samples (the figure), if any.
+    pub worst_flight: Option<WorstFlight>,
+}
+
+/// The campaign: campaign.json.
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+pub struct CampaignDocument {
     pub settings: CampaignSettings,
     /// Every run, in run order.
     pub runs: Vec<CampaignRun>,
@@ -68,14 +102,9 @@ pub struct CampaignReport {
     pub worst: Vec<WorstRun>,
     /// Every compensable run's adaptive run stayed bounded (exit 0, else 1).
     pub all_compensable_bounded: bool,
-    #[serde(skip)]
-    pub outcome: Outcome,
-    /// The worst compensable run flown again with its samples (the figure), if any.
-    #[serde(skip)]
-    pub worst_flight: Option<WorstFlight>,
 }
 
-/// A run flown again for its figure.
+/// A run flown again for its figure (plain data).
 #[derive(Debug, Clone)]
 pub struct WorstFlight {
     pub index: usize,
@@ -570,10 +599,11 @@ fn replays(
             let (draw, text, _) = replayable(s, w.index)?;
             write(&file, &text)?;
             // simulate's gate judges the failed set as stopped rotors, as the sampler did.
+            let words = &req.replay;
             let allow = if draw.control {
-                " --allow-noncompensable"
+                format!(" {}", words.allow_noncompensable)
             } else {
-                ""
+                String::new()
             };
             out.push(WorstRun {
                 group: group.into(),
@@ -583,9 +613,11 @@ fn replays(
                 final_ratio: w.final_ratio,
                 replay: file.display().to_string(),
                 command: format!(
-                    "rotorproof simulate {} {} --out {}{allow}",
+                    "{} {} {} {} {}{allow}",
+                    words.simulate,
                     req.model.display(),
                     file.display(),
+                    words.out,
                     dir.join(format!("run-{}", w.index)).display()
                 ),
             });
@@ -634,16 +666,19 @@ pub(crate) fn summarise(
     std::fs::create_dir_all(&req.out).map_err(|e| EngineError::io(&req.out, e))?;
     let worst = replays(req, s, &stats)?;
     let bounded = stats.compensable.bounded == stats.compensable.runs;
-    let report = CampaignReport {
+    let worst_flight = worst_flight(s, &stats)?;
+    let document = CampaignDocument {
         settings: settings(req, s),
         runs,
-        worst_flight: worst_flight(s, &stats)?,
         statistics: stats,
         worst,
         all_compensable_bounded: bounded,
-        outcome: Outcome::of(bounded),
     };
-    let json = serde_json::to_string_pretty(&report).map_err(input)? + "\n";
+    let json = serde_json::to_string_pretty(&document).map_err(input)? + "\n";
     write(&req.out.join("campaign.json"), &json)?;
-    Ok(report)
+    Ok(CampaignReport {
+        document,
+        outcome: Outcome::of(bounded),
+        worst_flight,
+    })
 }

@@ -7,7 +7,9 @@
 //! `campaign` with the same `out` writes. The model is read from the settings'
 //! `model_file` and must still hash to what the shards recorded.
 
-use crate::campaign::{CampaignReport, CampaignRequest, CampaignRun, settings, setup, summarise};
+use crate::campaign::{
+    CampaignReport, CampaignRequest, CampaignRun, ReplayWords, settings, setup, summarise,
+};
 use crate::campaign_shard::{ShardFile, model_hash, read_shard, shard_block};
 use crate::{EngineError, Progress};
 use rotorproof_campaign::run_seed;
@@ -21,6 +23,8 @@ pub struct MergeRequest {
     pub inputs: Vec<PathBuf>,
     /// The directory for campaign.json and replay/ (created).
     pub out: PathBuf,
+    /// How campaign.json spells the command that replays a worst run.
+    pub replay: ReplayWords,
 }
 
 fn input(text: String) -> EngineError {
@@ -203,7 +207,7 @@ fn check_runs(path: &Path, f: &ShardFile) -> Result<(), EngineError> {
 }
 
 /// The campaign the shards' settings describe, written to `out`.
-fn request(f: &ShardFile, out: &Path) -> CampaignRequest {
+fn request(f: &ShardFile, out: &Path, replay: &ReplayWords) -> CampaignRequest {
     let s = &f.settings;
     CampaignRequest {
         model: PathBuf::from(&s.model_file),
@@ -213,6 +217,7 @@ fn request(f: &ShardFile, out: &Path) -> CampaignRequest {
         out: out.to_path_buf(),
         horizon: s.horizon,
         detection_delay: s.detection_delay,
+        replay: replay.clone(),
     }
 }
 
@@ -235,7 +240,7 @@ pub fn campaign_merge(
         check_runs(path, f)?;
     }
     let first = &shards[0].1;
-    let campaign = request(first, &req.out);
+    let campaign = request(first, &req.out, &req.replay);
     let model = std::fs::read_to_string(&campaign.model).map_err(|e| {
         input(format!(
             "settings.model_file {}: cannot read: {e} (the model is read where the shards name it)",

@@ -77,9 +77,9 @@ mod yaw_free;
 pub use audit::{AuditClaim, AuditReport, audit};
 pub use c_header::crate_files;
 pub use campaign::{
-    CampaignReport, CampaignRequest, CampaignRun, CampaignSettings, DEFAULT_DETECTION_DELAY,
-    DEFAULT_HORIZON, FailureDoc, MAX_RUNS, MIN_HORIZON, ManoeuvreDoc, NoiseDoc, OverridesDoc,
-    SignalDoc, WorstFlight, WorstRun, campaign,
+    CampaignDocument, CampaignReport, CampaignRequest, CampaignRun, CampaignSettings,
+    DEFAULT_DETECTION_DELAY, DEFAULT_HORIZON, FailureDoc, MAX_RUNS, MIN_HORIZON, ManoeuvreDoc,
+    NoiseDoc, OverridesDoc, ReplayWords, SignalDoc, WorstFlight, WorstRun, campaign,
 };
 pub use campaign_merge::{MergeRequest, campaign_merge};
 pub use campaign_shard::{
@@ -107,6 +107,9 @@ pub use prove::{
     ProveRequest, Written, check_cert, point_text, prove,
 };
 pub use report::{PAGE_FILE, POLICIES_FILE, ReportReport, ReportRequest, VERIFY_FILE, report};
+pub use rotorproof_campaign::{
+    Bin, Distribution, Errors, Group, MarginBin, Ranges, Statistics, WorstReason,
+};
 pub use rotorproof_failures::Policy;
 pub use rotorproof_sim::{Metrics, NoneLinked, OUTPUT_NAMES, Registry, Run, Sample};
 pub use schema::schemas;

@@ -44,12 +44,11 @@ pub struct SimulateRequest {
     pub reference_law: bool,
 }
 
-/// The outcome of `simulate`: the summary (summary.json) and both runs.
+/// The outcome of `simulate`: the summary (summary.json) and both runs (plain data).
 pub struct SimulateReport {
     /// `Ok` when the adaptive run meets the scenario's acceptance.
     pub outcome: Outcome,
     pub summary: SimulateSummary,
-    pub scenario: Scenario,
     pub adaptive: Run,
     pub baseline: Run,
     /// The plant's rotor count (the plot's thrust panel).
@@ -269,7 +268,6 @@ pub fn simulate(
     Ok(SimulateReport {
         outcome: Outcome::of(accepted),
         summary,
-        scenario,
         adaptive: a,
         baseline: b,
         rotors: plant.rotors(),

@@ -167,13 +167,17 @@ fn a_campaign_document_validates() {
         out: out.clone(),
         horizon: 1.0,
         detection_delay: 0.1,
+        replay: Default::default(),
     };
     let report = campaign(&req, &NoneLinked, &NoProgress).expect("flies");
     let written: Value = serde_json::from_str(
         &std::fs::read_to_string(out.join("campaign.json")).expect("campaign.json written"),
     )
     .expect("JSON");
-    assert_eq!(written, serde_json::to_value(&report).expect("JSON"));
+    assert_eq!(
+        written,
+        serde_json::to_value(&report.document).expect("JSON")
+    );
     assert_eq!(written["runs"].as_array().map(Vec::len), Some(10));
     let st = &written["statistics"];
     let drawn = |g: &str| st[g]["sampled_as_control"].as_u64().expect("a count");

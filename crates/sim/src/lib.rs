@@ -10,9 +10,9 @@
 //! steps; the only pseudo-randomness is the scenario's seeded noise); the
 //! controller's sample time is a whole number of plant steps; bad scenario input
 //! is a [`rotorproof_json::PathError`] naming the JSON path, never a panic. Does not know: any
-//! particular controller (it drives the [`Controller`] trait and looks linked ones up
-//! through the [`Registry`] trait; the binary's registry crate wires the generated
-//! crates in), files, plots, printing or command-line arguments.
+//! particular controller (it drives the [`Controller`] trait and defines the [`Registry`]
+//! lookup that rotorproof-controllers implements for the generated crates), files, plots,
+//! printing or command-line arguments.
 
 mod compensable;
 mod eval;
