@@ -232,56 +232,86 @@ pub fn table(report: &CampaignReport, out: &Path) -> String {
         ("compensable", &r.statistics.compensable),
         ("not compensable", &r.statistics.not_compensable),
     ] {
-        t += &format!(
-            "{name}: {} runs ({} drawn as controls)\n",
-            g.runs, g.sampled_as_control
-        );
-        if g.runs == 0 {
-            continue;
-        }
-        let row = |label: &str, v: String| format!("  {label:<36}{v}\n");
-        t += &row(
-            "bounded (adaptive)",
-            fraction(g.bounded, g, g.bounded_fraction),
-        );
-        t += &row(
-            "bounded (baseline)",
-            fraction(
-                g.baseline_bounded,
-                g,
-                Some(g.baseline_bounded as f64 / g.runs as f64),
-            ),
-        );
-        t += &row(
-            &format!("bounded (flight stack, {} s)", r.settings.detection_delay),
-            fraction(g.flight_stack_bounded, g, g.flight_stack_bounded_fraction),
-        );
-        t += &row(
-            "accepted (adaptive)",
-            fraction(g.accepted, g, g.accepted_fraction),
-        );
-        t += &row(
-            "adaptive final < baseline final",
-            fraction(g.adaptive_better, g, g.adaptive_better_fraction),
-        );
-        t += &row(
-            "  among runs with a failure",
-            match g.adaptive_better_with_failure_fraction {
-                Some(f) => format!(
-                    "{f:.3} ({}/{})",
-                    g.adaptive_better_with_failure, g.with_failure
-                ),
-                None => "-".into(),
-            },
-        );
-        t += &row(
-            "final ratio min/p10/median/p90/max",
-            quantiles(&g.final_ratio),
-        );
-        t += &row("RMS ratio min/p10/median/p90/max", quantiles(&g.rms_ratio));
+        t += &group_rows(name, g, st.detection_delay);
     }
     t += &margins(&r.statistics.by_margin);
-    t += "worst runs (replay: rotorproof simulate MODEL FILE, campaign.json has each command):\n";
+    t += &worst_rows(r, out);
+    let worst = if report.worst_flight.is_some() {
+        ", worst/plot.svg, worst/plot.png"
+    } else {
+        ""
+    };
+    t += &format!(
+        "every compensable run bounded: {}\nwrote in {}: campaign.json, histogram.svg, histogram.png{worst}, replay/ ({} files)\n",
+        if r.all_compensable_bounded {
+            "yes"
+        } else {
+            "NO"
+        },
+        out.display(),
+        r.worst.len()
+    );
+    fit(&t)
+}
+
+/// One group's line and, when it has runs, its fractions and ratio quantiles.
+fn group_rows(name: &str, g: &Group, detection_delay: f64) -> String {
+    let mut t = format!(
+        "{name}: {} runs ({} drawn as controls)\n",
+        g.runs, g.sampled_as_control
+    );
+    if g.runs == 0 {
+        return t;
+    }
+    let row = |label: &str, v: String| format!("  {label:<36}{v}\n");
+    t += &row(
+        "bounded (adaptive)",
+        fraction(g.bounded, g, g.bounded_fraction),
+    );
+    t += &row(
+        "bounded (baseline)",
+        fraction(
+            g.baseline_bounded,
+            g,
+            Some(g.baseline_bounded as f64 / g.runs as f64),
+        ),
+    );
+    t += &row(
+        &format!("bounded (flight stack, {detection_delay} s)"),
+        fraction(g.flight_stack_bounded, g, g.flight_stack_bounded_fraction),
+    );
+    t += &row(
+        "accepted (adaptive)",
+        fraction(g.accepted, g, g.accepted_fraction),
+    );
+    t += &row(
+        "adaptive final < baseline final",
+        fraction(g.adaptive_better, g, g.adaptive_better_fraction),
+    );
+    t += &row(
+        "  among runs with a failure",
+        match g.adaptive_better_with_failure_fraction {
+            Some(f) => format!(
+                "{f:.3} ({}/{})",
+                g.adaptive_better_with_failure, g.with_failure
+            ),
+            None => "-".into(),
+        },
+    );
+    t += &row(
+        "final ratio min/p10/median/p90/max",
+        quantiles(&g.final_ratio),
+    );
+    t += &row("RMS ratio min/p10/median/p90/max", quantiles(&g.rms_ratio));
+    t
+}
+
+/// The worst runs with their replay files (at most [`PRINTED_UNBOUNDED`] unbounded ones
+/// per group, then a count).
+fn worst_rows(r: &CampaignDocument, out: &Path) -> String {
+    let mut t =
+        "worst runs (replay: rotorproof simulate MODEL FILE, campaign.json has each command):\n"
+            .to_string();
     let mut unbounded_shown = [0usize; 2];
     for w in &r.worst {
         let k = usize::from(w.group != "compensable");
@@ -317,20 +347,5 @@ pub fn table(report: &CampaignReport, out: &Path) -> String {
             );
         }
     }
-    let worst = if report.worst_flight.is_some() {
-        ", worst/plot.svg, worst/plot.png"
-    } else {
-        ""
-    };
-    t += &format!(
-        "every compensable run bounded: {}\nwrote in {}: campaign.json, histogram.svg, histogram.png{worst}, replay/ ({} files)\n",
-        if r.all_compensable_bounded {
-            "yes"
-        } else {
-            "NO"
-        },
-        out.display(),
-        r.worst.len()
-    );
-    fit(&t)
+    t
 }

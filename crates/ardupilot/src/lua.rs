@@ -301,122 +301,145 @@ fn tokenize(text: &str) -> Result<(Vec<Token>, Comments), Error> {
             i += c.len_utf8();
             continue;
         }
-        if let Some(body) = rest.strip_prefix("--") {
-            if let Some(level) = long_bracket(body) {
-                let close = format!("]{}]", "=".repeat(level));
-                let start = 2 + level + 2;
-                let Some(end) = rest[start..].find(&close) else {
-                    return Err(err(line, "unterminated long comment"));
-                };
-                line += rest[..start + end].matches('\n').count();
-                i += start + end + close.len();
-            } else {
-                let end = body.find('\n').unwrap_or(body.len());
-                comments.push((line, body[..end].to_string()));
-                i += 2 + end;
-            }
-            continue;
-        }
-        if let Some(level) = long_bracket(rest) {
-            let close = format!("]{}]", "=".repeat(level));
-            let start = level + 2;
-            let Some(end) = rest[start..].find(&close) else {
-                return Err(err(line, "unterminated long string"));
-            };
-            toks.push(Token {
-                tok: Tok::Str(rest[start..start + end].to_string()),
-                line,
-            });
-            line += rest[..start + end].matches('\n').count();
-            i += start + end + close.len();
-            continue;
-        }
-        if c == '"' || c == '\'' {
-            // Lazily: a script of many strings stays linear.
-            let mut s = String::new();
-            let mut chars = rest.char_indices().skip(1);
-            let mut end = None;
-            let start_line = line;
-            while let Some((at, d)) = chars.next() {
-                match d {
-                    '\n' => return Err(err(start_line, "unterminated string")),
-                    '\\' => match chars.next() {
-                        Some((_, e)) => {
-                            if e == '\n' {
-                                line += 1;
-                            }
-                            s.push(e);
-                        }
-                        None => break,
-                    },
-                    d if d == c => {
-                        end = Some(at + 1);
-                        break;
+        let (len, lines) = if let Some(body) = rest.strip_prefix("--") {
+            comment(body, line, &mut comments)?
+        } else if let Some(level) = long_bracket(rest) {
+            long_string(rest, level, line, &mut toks)?
+        } else if c == '"' || c == '\'' {
+            quoted(rest, c, line, &mut toks)?
+        } else {
+            (word(rest, c, line, &mut toks)?, 0)
+        };
+        i += len;
+        line += lines;
+    }
+    Ok((toks, comments))
+}
+
+/// A comment (`body` follows its `--`): a long one skipped, a line one kept. The bytes it
+/// spans from the `--` and the newlines inside it.
+fn comment(body: &str, line: usize, comments: &mut Comments) -> Result<(usize, usize), Error> {
+    if let Some(level) = long_bracket(body) {
+        let close = format!("]{}]", "=".repeat(level));
+        let start = level + 2;
+        let Some(end) = body[start..].find(&close) else {
+            return Err(err(line, "unterminated long comment"));
+        };
+        let lines = body[..start + end].matches('\n').count();
+        Ok((2 + start + end + close.len(), lines))
+    } else {
+        let end = body.find('\n').unwrap_or(body.len());
+        comments.push((line, body[..end].to_string()));
+        Ok((2 + end, 0))
+    }
+}
+
+/// A long string `[==[ … ]==]` at the start of `rest`: its bytes and newlines.
+fn long_string(
+    rest: &str,
+    level: usize,
+    line: usize,
+    toks: &mut Vec<Token>,
+) -> Result<(usize, usize), Error> {
+    let close = format!("]{}]", "=".repeat(level));
+    let start = level + 2;
+    let Some(end) = rest[start..].find(&close) else {
+        return Err(err(line, "unterminated long string"));
+    };
+    toks.push(Token {
+        tok: Tok::Str(rest[start..start + end].to_string()),
+        line,
+    });
+    let lines = rest[..start + end].matches('\n').count();
+    Ok((start + end + close.len(), lines))
+}
+
+/// A string quoted by `q` at the start of `rest`: its bytes and escaped newlines.
+fn quoted(
+    rest: &str,
+    q: char,
+    line: usize,
+    toks: &mut Vec<Token>,
+) -> Result<(usize, usize), Error> {
+    // Lazily: a script of many strings stays linear.
+    let mut s = String::new();
+    let mut chars = rest.char_indices().skip(1);
+    let mut end = None;
+    let mut lines = 0;
+    while let Some((at, d)) = chars.next() {
+        match d {
+            '\n' => return Err(err(line, "unterminated string")),
+            '\\' => match chars.next() {
+                Some((_, e)) => {
+                    if e == '\n' {
+                        lines += 1;
                     }
-                    d => s.push(d),
+                    s.push(e);
                 }
+                None => break,
+            },
+            d if d == q => {
+                end = Some(at + 1);
+                break;
             }
-            let Some(end) = end else {
-                return Err(err(start_line, "unterminated string"));
-            };
-            toks.push(Token {
-                tok: Tok::Str(s),
-                line: start_line,
-            });
-            i += end;
-            continue;
+            d => s.push(d),
         }
-        if c.is_ascii_digit() || (c == '.' && rest[1..].starts_with(|d: char| d.is_ascii_digit())) {
-            let mut j = 0;
-            let rb = rest.as_bytes();
-            while j < rb.len() {
-                let d = rb[j] as char;
-                let exp_sign = (d == '-' || d == '+')
-                    && j > 0
-                    && matches!(rb[j - 1], b'e' | b'E')
-                    && !rest.starts_with("0x");
-                if d.is_ascii_alphanumeric() || d == '.' || exp_sign {
-                    j += 1;
-                } else {
-                    break;
-                }
-            }
-            toks.push(Token {
-                tok: Tok::Num(rest[..j].to_string()),
-                line,
-            });
-            i += j;
-            continue;
-        }
-        if c.is_ascii_alphabetic() || c == '_' {
-            let j = rest
-                .find(|d: char| !(d.is_ascii_alphanumeric() || d == '_'))
-                .unwrap_or(rest.len());
-            toks.push(Token {
-                tok: Tok::Name(rest[..j].to_string()),
-                line,
-            });
-            i += j;
-            continue;
-        }
-        if let Some(p) = PUNCT
-            .iter()
-            .chain(PUNCT_MORE.iter())
-            .find(|p| rest.starts_with(**p))
-        {
-            toks.push(Token {
-                tok: Tok::Punct(p),
-                line,
-            });
-            i += p.len();
-            continue;
-        }
+    }
+    let Some(end) = end else {
+        return Err(err(line, "unterminated string"));
+    };
+    toks.push(Token {
+        tok: Tok::Str(s),
+        line,
+    });
+    Ok((end, lines))
+}
+
+/// A number, a name or a punctuation mark (`c` opens `rest`): its bytes.
+fn word(rest: &str, c: char, line: usize, toks: &mut Vec<Token>) -> Result<usize, Error> {
+    let (tok, len) = if c.is_ascii_digit()
+        || (c == '.' && rest[1..].starts_with(|d: char| d.is_ascii_digit()))
+    {
+        let j = number_len(rest);
+        (Tok::Num(rest[..j].to_string()), j)
+    } else if c.is_ascii_alphabetic() || c == '_' {
+        let j = rest
+            .find(|d: char| !(d.is_ascii_alphanumeric() || d == '_'))
+            .unwrap_or(rest.len());
+        (Tok::Name(rest[..j].to_string()), j)
+    } else if let Some(p) = PUNCT
+        .iter()
+        .chain(PUNCT_MORE.iter())
+        .find(|p| rest.starts_with(**p))
+    {
+        (Tok::Punct(p), p.len())
+    } else {
         return Err(err(
             line,
             format!("unexpected character {}", quote(&c.to_string())),
         ));
+    };
+    toks.push(Token { tok, line });
+    Ok(len)
+}
+
+/// The length of the numeral opening `rest` (digits, letters, dots, an exponent's sign).
+fn number_len(rest: &str) -> usize {
+    let rb = rest.as_bytes();
+    let mut j = 0;
+    while j < rb.len() {
+        let d = rb[j] as char;
+        let exp_sign = (d == '-' || d == '+')
+            && j > 0
+            && matches!(rb[j - 1], b'e' | b'E')
+            && !rest.starts_with("0x");
+        if d.is_ascii_alphanumeric() || d == '.' || exp_sign {
+            j += 1;
+        } else {
+            break;
+        }
     }
-    Ok((toks, comments))
+    j
 }
 
 fn is_name(t: &Token, n: &str) -> bool {
@@ -1365,69 +1388,11 @@ fn finish(
             format!("more than {MAX_MOTORS} motors"),
         ));
     }
-    // add_motor angles: exact as they are, or after rotating by the first motor's angle.
-    let angles: Vec<Q> = calls.iter().filter_map(|c| c.angle.clone()).collect();
-    let mut rotation_deg = None;
-    if !angles.is_empty() {
-        let exact = |a: &Q| multiple_of_15(a).is_some();
-        if !angles.iter().all(exact) {
-            let first = calls
-                .iter()
-                .filter(|c| c.angle.is_some())
-                .min_by(|a, b| a.number.cmp(&b.number))
-                .and_then(|c| c.angle.clone())
-                .unwrap_or_else(|| Q::from(0));
-            if angles.len() != calls.len()
-                || !angles.iter().all(|a| exact(&(a.clone() - first.clone())))
-            {
-                return Err(Error(format!(
-                    "add_motor angles that are not multiples of 15° (and do not all differ by multiples of 15° from motor {}'s) are not exact in Q(√2,√3)",
-                    1
-                )));
-            }
-            rotation_deg = Some(first);
-        }
-        for c in &mut calls {
-            if let Some(a) = &c.angle {
-                let a = a.clone() - rotation_deg.clone().unwrap_or_else(|| Q::from(0));
-                let k = multiple_of_15(&a).unwrap_or(0);
-                // roll = cos(a + 90°) = −sin a, pitch = cos a
-                c.roll = -sin_15(k);
-                c.pitch = cos_15(k);
-            }
-        }
-    }
+    let rotation_deg = angle_factors(&mut calls)?;
     let mut motors: Vec<ScriptMotor> = Vec::new();
     for c in &calls {
-        let number = whole(&c.number, c.line, "the motor number")?;
-        if number >= MAX_MOTORS {
-            return Err(err(
-                c.line,
-                format!("motor number {number} is not in 0..{MAX_MOTORS}"),
-            ));
-        }
-        if let Some(m) = motors.iter().find(|m| m.number == number + 1) {
-            return Err(err(
-                c.line,
-                format!("motor {number} is added twice (also line {})", m.line),
-            ));
-        }
-        if c.yaw.is_zero() {
-            return Err(err(
-                c.line,
-                "yaw factor 0: rotorproof's rotors all produce drag torque (c_m > 0)",
-            ));
-        }
-        motors.push(ScriptMotor {
-            number: number + 1,
-            roll: c.roll.clone(),
-            pitch: c.pitch.clone(),
-            yaw: c.yaw.clone(),
-            z: c.z.clone(),
-            testing_order: whole(&c.order, c.line, "the testing order")?,
-            line: c.line,
-            exact: c.exact,
-        });
+        let m = motor(c, &motors)?;
+        motors.push(m);
     }
     motors.sort_by_key(|m| m.number);
     if let Some(gap) = (1..=motors.len()).find(|&k| motors[k - 1].number != k) {
@@ -1445,31 +1410,7 @@ fn finish(
             motors.len()
         )));
     }
-    let mut orders: Vec<usize> = motors.iter().map(|m| m.testing_order).collect();
-    orders.sort_unstable();
-    if orders != (1..=motors.len()).collect::<Vec<_>>() {
-        let m = motors.iter().find(|m| {
-            m.testing_order == 0
-                || m.testing_order > motors.len()
-                || motors
-                    .iter()
-                    .filter(|o| o.testing_order == m.testing_order)
-                    .count()
-                    > 1
-        });
-        return Err(match m {
-            Some(m) => err(
-                m.line,
-                format!(
-                    "testing order {} of motor {}: the testing orders must be 1..={} each once",
-                    m.testing_order,
-                    m.number - 1,
-                    motors.len()
-                ),
-            ),
-            None => Error("the testing orders must be a permutation".into()),
-        });
-    }
+    testing_orders(&motors)?;
     Ok(Script {
         motors,
         init,
@@ -1478,5 +1419,106 @@ fn finish(
         rotation_deg,
         ignored,
         inexact,
+    })
+}
+
+/// The factors of the `add_motor` calls from their angles: exact as they are, or after
+/// rotating by the first motor's angle (returned).
+fn angle_factors(calls: &mut [Call]) -> Result<Option<Q>, Error> {
+    let angles: Vec<Q> = calls.iter().filter_map(|c| c.angle.clone()).collect();
+    if angles.is_empty() {
+        return Ok(None);
+    }
+    let mut rotation_deg = None;
+    let exact = |a: &Q| multiple_of_15(a).is_some();
+    if !angles.iter().all(exact) {
+        let first = calls
+            .iter()
+            .filter(|c| c.angle.is_some())
+            .min_by(|a, b| a.number.cmp(&b.number))
+            .and_then(|c| c.angle.clone())
+            .unwrap_or_else(|| Q::from(0));
+        if angles.len() != calls.len()
+            || !angles.iter().all(|a| exact(&(a.clone() - first.clone())))
+        {
+            return Err(Error(format!(
+                "add_motor angles that are not multiples of 15° (and do not all differ by multiples of 15° from motor {}'s) are not exact in Q(√2,√3)",
+                1
+            )));
+        }
+        rotation_deg = Some(first);
+    }
+    for c in calls.iter_mut() {
+        if let Some(a) = &c.angle {
+            let a = a.clone() - rotation_deg.clone().unwrap_or_else(|| Q::from(0));
+            let k = multiple_of_15(&a).unwrap_or(0);
+            // roll = cos(a + 90°) = −sin a, pitch = cos a
+            c.roll = -sin_15(k);
+            c.pitch = cos_15(k);
+        }
+    }
+    Ok(rotation_deg)
+}
+
+/// The motor of call `c`, numbered from 1, not one of `motors` already read.
+fn motor(c: &Call, motors: &[ScriptMotor]) -> Result<ScriptMotor, Error> {
+    let number = whole(&c.number, c.line, "the motor number")?;
+    if number >= MAX_MOTORS {
+        return Err(err(
+            c.line,
+            format!("motor number {number} is not in 0..{MAX_MOTORS}"),
+        ));
+    }
+    if let Some(m) = motors.iter().find(|m| m.number == number + 1) {
+        return Err(err(
+            c.line,
+            format!("motor {number} is added twice (also line {})", m.line),
+        ));
+    }
+    if c.yaw.is_zero() {
+        return Err(err(
+            c.line,
+            "yaw factor 0: rotorproof's rotors all produce drag torque (c_m > 0)",
+        ));
+    }
+    Ok(ScriptMotor {
+        number: number + 1,
+        roll: c.roll.clone(),
+        pitch: c.pitch.clone(),
+        yaw: c.yaw.clone(),
+        z: c.z.clone(),
+        testing_order: whole(&c.order, c.line, "the testing order")?,
+        line: c.line,
+        exact: c.exact,
+    })
+}
+
+/// The testing orders are 1..=n, each once.
+fn testing_orders(motors: &[ScriptMotor]) -> Result<(), Error> {
+    let mut orders: Vec<usize> = motors.iter().map(|m| m.testing_order).collect();
+    orders.sort_unstable();
+    if orders == (1..=motors.len()).collect::<Vec<_>>() {
+        return Ok(());
+    }
+    let m = motors.iter().find(|m| {
+        m.testing_order == 0
+            || m.testing_order > motors.len()
+            || motors
+                .iter()
+                .filter(|o| o.testing_order == m.testing_order)
+                .count()
+                > 1
+    });
+    Err(match m {
+        Some(m) => err(
+            m.line,
+            format!(
+                "testing order {} of motor {}: the testing orders must be 1..={} each once",
+                m.testing_order,
+                m.number - 1,
+                motors.len()
+            ),
+        ),
+        None => Error("the testing orders must be a permutation".into()),
     })
 }
