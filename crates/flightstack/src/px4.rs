@@ -347,3 +347,44 @@ pub fn export(airframe: &Airframe) -> Result<String, String> {
 fn full_reverse(r: &rotorproof_airframe::Rotor) -> bool {
     r.f_min.is_negative() && r.f_max.as_ref() == Some(&-r.f_min.clone())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const HEXA: &[u8] = include_bytes!("../../../models/real/px4/1105_rc_hexa_x_sih.hil");
+
+    fn request(names: OptionNames) -> ImportPx4Request {
+        ImportPx4Request {
+            mass: Some(Q::from(2)),
+            names,
+            ..ImportPx4Request::new(Px4Input::Text {
+                name: "hexa".into(),
+                bytes: HEXA.to_vec(),
+            })
+        }
+    }
+
+    /// The description and the notes name an option as the request spells it, and by its
+    /// field when it does not.
+    #[test]
+    fn written_text_names_options_as_the_request_spells_them() {
+        let flag = |f: &str| Some(format!("--{}", f.replace('_', "-")));
+        let spelled = request(OptionNames::new(flag));
+        let r = import(&spelled, "hexa", HEXA).unwrap();
+        assert!(r.model.contains("mass 2 kg (--mass)"), "{}", r.model);
+        assert!(
+            r.notes
+                .iter()
+                .any(|n| n.contains("give --inertia JX,JY,JZ"))
+        );
+        let plain = import(&request(OptionNames::default()), "hexa", HEXA).unwrap();
+        assert!(plain.model.contains("mass 2 kg (mass)"), "{}", plain.model);
+        assert!(
+            plain
+                .notes
+                .iter()
+                .any(|n| n.contains("give inertia JX,JY,JZ"))
+        );
+    }
+}
