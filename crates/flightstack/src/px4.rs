@@ -369,14 +369,13 @@ mod tests {
     /// field when it does not.
     #[test]
     fn written_text_names_options_as_the_request_spells_them() {
-        let flag = |f: &str| Some(format!("--{}", f.replace('_', "-")));
-        let spelled = request(OptionNames::new(flag));
+        let spelled = request(OptionNames::new(|f| Some(format!("<{f}>"))));
         let r = import(&spelled, "hexa", HEXA).unwrap();
-        assert!(r.model.contains("mass 2 kg (--mass)"), "{}", r.model);
+        assert!(r.model.contains("mass 2 kg (<mass>)"), "{}", r.model);
         assert!(
             r.notes
                 .iter()
-                .any(|n| n.contains("give --inertia JX,JY,JZ"))
+                .any(|n| n.contains("give <inertia> JX,JY,JZ"))
         );
         let plain = import(&request(OptionNames::default()), "hexa", HEXA).unwrap();
         assert!(plain.model.contains("mass 2 kg (mass)"), "{}", plain.model);
