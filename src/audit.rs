@@ -1,7 +1,7 @@
 //! The text of `rotorproof audit`: the seed audit's claims, one block each, from the
 //! engine's [`AuditReport`].
 
-use crate::report::wrap_into;
+use crate::text::wrap_into;
 use rotorproof_engine::{AuditReport, AuditVerdict};
 use std::fmt::Write;
 

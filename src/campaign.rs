@@ -3,8 +3,8 @@
 //! final-error ratio (histogram.svg, histogram.png) and the worst compensable
 //! run (worst/plot.svg, worst/plot.png, drawn as `simulate` draws a scenario).
 
-use crate::report::fit;
 use crate::simulate::plot::{self, PALETTE};
+use crate::text::fit;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use rotorproof_engine::{

@@ -3,7 +3,7 @@
 //! XML of `--junit` (one testsuite per model, one testcase per check) and the GitHub
 //! workflow annotations of `--github`. The engine decides; this only presents.
 
-use crate::report::fit;
+use crate::text::fit;
 use quick_junit::{NonSuccessKind, Report, TestCase, TestCaseStatus, TestSuite};
 use rotorproof_engine::{CheckCase, CheckDocument, CheckStatus};
 use std::time::Duration;

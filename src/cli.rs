@@ -86,6 +86,20 @@ pub fn replay_words() -> rotorproof_engine::ReplayWords {
     }
 }
 
+/// How the report page names the command that writes its verify JSON.
+fn verify_json_command() -> String {
+    let cli = Cli::command();
+    let verify = cli
+        .find_subcommand("verify")
+        .expect("verify is a subcommand");
+    let json = verify
+        .get_arguments()
+        .find(|a| a.get_id() == "json")
+        .and_then(clap::Arg::get_long)
+        .expect("verify has --json");
+    format!("{} {} --{json}", cli.get_name(), verify.get_name())
+}
+
 /// Records the run's [`Globals`] (once, from `main`).
 pub fn set_globals(g: Globals) {
     let _ = GLOBALS.set(g);
@@ -939,6 +953,7 @@ fn into_command(sub: Sub) -> Result<Command, Shell> {
                 ))
             },
             out: r.out,
+            json_command: verify_json_command(),
         }),
         Sub::Prove(p) => Command::Prove(ProveArgs {
             source: source(p.source, p.arrangement),

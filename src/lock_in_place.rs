@@ -1,6 +1,6 @@
 //! The text of verify's lock-in-place section, rendered from its document alone.
 
-use crate::report::{shown, wrap_items};
+use crate::text::{shown, wrap_items};
 use rotorproof_engine::{EndDoc, ExactValue, LockInPlaceDoc, LockRotorDoc};
 use std::fmt::Write;
 
@@ -58,7 +58,7 @@ pub fn section(s: &mut String, d: &LockInPlaceDoc, exact: bool) {
         "at trim  anywhere",
     ]
     .map(String::from);
-    let w = crate::report::column_widths(&head, &rows, 4);
+    let w = crate::text::column_widths(&head, &rows, 4);
     for r in std::iter::once(&head).chain(&rows) {
         let _ = writeln!(
             s,

@@ -23,6 +23,7 @@ mod search;
 mod simulate;
 mod survey;
 mod survival;
+mod text;
 mod yaw_free;
 
 use rotorproof_controllers::LINKED;
@@ -83,7 +84,7 @@ fn write_json(value: &rotorproof_engine::VerifyReport) -> Result<(), serde_json:
 /// Notes for stderr, one `note: …` each, wrapped at 100 columns.
 pub(crate) fn notes_text(notes: &[String]) -> String {
     let text: String = notes.iter().map(|n| format!("note: {n}\n")).collect();
-    report::fit(&text)
+    text::fit(&text)
 }
 
 fn print_err(text: &str) {
@@ -193,7 +194,7 @@ fn run(cmd: cli::Command) -> Exit {
         cli::Command::Generate(args) => match engine::generate(&args, &bar) {
             Ok(r) => {
                 let lines: String = r.written.iter().map(|p| format!("wrote {p}\n")).collect();
-                print_out(&report::fit(&lines));
+                print_out(&text::fit(&lines));
                 r.outcome.into()
             }
             Err(e) => bad(&e),

@@ -1,7 +1,7 @@
 //! The text of verify's policy section, rendered from its document alone.
 
-use crate::report::wrap_into;
 use crate::survival::threshold;
+use crate::text::wrap_into;
 use rotorproof_engine::{PolicyDoc, PolicyVerdictDoc};
 use std::fmt::Write;
 

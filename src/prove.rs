@@ -1,7 +1,7 @@
 //! The text of `rotorproof prove` and `rotorproof check-cert` (the engine
 //! proves, writes and re-checks; this renders its reports, 100 columns wide).
 
-use crate::report::fit;
+use crate::text::fit;
 use rotorproof_engine::{
     CertVerdict, CheckCertReport, ClimbNote, CoordDoc, CounterexampleDoc, FamilyResult,
     IntervalDoc, OutcomeDoc, ProveReport, RootDoc, ValueDoc, Written,

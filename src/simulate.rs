@@ -3,7 +3,7 @@
 
 pub(crate) mod plot;
 
-use crate::report::fit;
+use crate::text::fit;
 use rotorproof_engine::{Metrics, PerOutput, SimulateReport, SimulateSummary};
 use std::path::Path;
 

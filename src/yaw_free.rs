@@ -1,7 +1,7 @@
 //! The text of verify's yaw-free section, rendered from its document alone.
 
-use crate::report::{shown, wrap_into, wrap_items};
 use crate::survival::threshold;
+use crate::text::{shown, wrap_into, wrap_items};
 use rotorproof_engine::{ExactValue, YawFreeDoc, YawFreePatternDoc};
 use std::fmt::Write;
 
@@ -26,7 +26,7 @@ fn row(p: &YawFreePatternDoc, exact: bool) -> Option<[String; 6]> {
         |e: &Option<ExactValue>, inf: &str| e.as_ref().map_or(inf.into(), |v| value(v, exact));
     Some([
         format!("{{{}}}", r.join(",")),
-        crate::report::acai_text(p.verdict.acai),
+        crate::text::acai_text(p.verdict.acai),
         ttw,
         format!(
             "[{}, {}]",
@@ -42,7 +42,7 @@ fn row(p: &YawFreePatternDoc, exact: bool) -> Option<[String; 6]> {
 /// columns aligned, then the yaw torques held, the least and the rate.
 fn table(s: &mut String, rows: &[[String; 6]]) {
     let head = ["pattern", "ACAI", "min thrust-to-weight", "", "", ""].map(String::from);
-    let w = crate::report::column_widths(&head, rows, 3);
+    let w = crate::text::column_widths(&head, rows, 3);
     let lead = |r: &[String]| {
         format!(
             "{:<a$} {:>b$}  {:<c$}  ",

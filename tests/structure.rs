@@ -37,7 +37,10 @@ fn crate_sources() -> Vec<(String, PathBuf)> {
 }
 
 fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
-    for entry in std::fs::read_dir(dir).expect("readable directory").flatten() {
+    for entry in std::fs::read_dir(dir)
+        .expect("readable directory")
+        .flatten()
+    {
         let p = entry.path();
         if p.is_dir() {
             rust_files(&p, out);
@@ -49,7 +52,10 @@ fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
 
 /// The module path of a file under `src/` (`lib.rs`, `main.rs` → the root).
 fn module_of(src: &Path, file: &Path) -> ModPath {
-    let rel = file.strip_prefix(src).expect("under src/").with_extension("");
+    let rel = file
+        .strip_prefix(src)
+        .expect("under src/")
+        .with_extension("");
     let mut parts: ModPath = rel
         .components()
         .map(|c| c.as_os_str().to_string_lossy().into_owned())
@@ -71,14 +77,25 @@ fn display(m: &ModPath) -> String {
     }
 }
 
+/// The lines of a file before its test module (`#[cfg(test)]` then `mod NAME {`).
+fn before_tests(text: &str) -> Vec<&str> {
+    let lines: Vec<&str> = text.lines().collect();
+    let end = (0..lines.len())
+        .find(|&i| {
+            lines[i].trim() == "#[cfg(test)]"
+                && lines.get(i + 1).is_some_and(|next| {
+                    let t = next.trim();
+                    t.starts_with("mod ") && t.ends_with('{')
+                })
+        })
+        .unwrap_or(lines.len());
+    lines[..end].to_vec()
+}
+
 /// The code of a file: comments, the test module and `pub use` re-exports removed.
 fn code(text: &str) -> String {
     let mut out = String::new();
-    for line in text.lines() {
-        let t = line.trim_start();
-        if t == "#[cfg(test)]" {
-            break;
-        }
+    for line in before_tests(text) {
         let line = line.split("//").next().unwrap_or("");
         out.push_str(line);
         out.push('\n');
@@ -176,7 +193,11 @@ fn leaves(s: &str, prefix: &mut Vec<String>, out: &mut Vec<(Vec<String>, String)
     let Some((last, init)) = segs.split_last() else {
         return;
     };
-    let name = if alias.is_empty() { *last } else { alias.trim() };
+    let name = if alias.is_empty() {
+        *last
+    } else {
+        alias.trim()
+    };
     if name.is_empty() || name == "self" || name == "*" {
         return;
     }
@@ -267,7 +288,15 @@ fn named_paths(module: &ModPath, is_dir_module: bool, code: &str) -> Vec<ModPath
                 tail = t;
             }
             let end = tail
-                .find(|c: char| !(is_ident(c) || c == ':' || c == '{' || c == '}' || c == ',' || c == ' ' || c == '\n'))
+                .find(|c: char| {
+                    !(is_ident(c)
+                        || c == ':'
+                        || c == '{'
+                        || c == '}'
+                        || c == ','
+                        || c == ' '
+                        || c == '\n')
+                })
                 .unwrap_or(tail.len());
             let text = group_text(&tail[..end]);
             for (prefix, name) in use_tree(&text) {
@@ -353,8 +382,12 @@ fn circles() -> Vec<(String, Vec<String>)> {
                 .map(|(m, _, t)| (m.clone(), reexports(m, &strip_comments(t))))
                 .collect(),
         };
-        let index: BTreeMap<&ModPath, usize> =
-            krate.modules.iter().enumerate().map(|(i, m)| (m, i)).collect();
+        let index: BTreeMap<&ModPath, usize> = krate
+            .modules
+            .iter()
+            .enumerate()
+            .map(|(i, m)| (m, i))
+            .collect();
         let mut graph = DiGraph::<(), ()>::new();
         let nodes: Vec<NodeIndex> = krate.modules.iter().map(|_| graph.add_node(())).collect();
         for (m, is_dir, text) in &texts {
@@ -424,7 +457,9 @@ fn the_only_file_level_circles_are_the_justified_ones() {
 #[test]
 fn the_circle_finder_finds_a_circle_and_follows_reexports() {
     let krate = Crate {
-        modules: [vec![], vec!["a".into()], vec!["b".into()]].into_iter().collect(),
+        modules: [vec![], vec!["a".into()], vec!["b".into()]]
+            .into_iter()
+            .collect(),
         reexports: [(vec![], reexports(&vec![], "pub use b::Thing;"))]
             .into_iter()
             .collect(),
@@ -462,10 +497,10 @@ fn long_functions() -> Vec<String> {
     found
 }
 
-/// (name, lines) of each `fn` with a body, before any `#[cfg(test)]`, counting
+/// (name, lines) of each `fn` with a body, before the test module, counting
 /// braces outside strings, chars and comments.
 fn functions(text: &str) -> Vec<(String, usize)> {
-    let lines: Vec<&str> = text.lines().take_while(|l| l.trim() != "#[cfg(test)]").collect();
+    let lines = before_tests(text);
     let mut out = Vec::new();
     let mut i = 0;
     while i < lines.len() {
@@ -485,7 +520,15 @@ fn functions(text: &str) -> Vec<(String, usize)> {
 
 fn fn_name(line: &str) -> Option<String> {
     let mut t = line.trim_start();
-    for prefix in ["pub(crate) ", "pub(super) ", "pub ", "const ", "async ", "unsafe ", "extern \"C\" "] {
+    for prefix in [
+        "pub(crate) ",
+        "pub(super) ",
+        "pub ",
+        "const ",
+        "async ",
+        "unsafe ",
+        "extern \"C\" ",
+    ] {
         t = t.strip_prefix(prefix).unwrap_or(t);
     }
     let rest = t.strip_prefix("fn ")?;
@@ -498,8 +541,9 @@ fn fn_name(line: &str) -> Option<String> {
 fn body_end(lines: &[&str], start: usize) -> Option<usize> {
     let mut depth = 0i32;
     let mut opened = false;
+    let mut in_str = false;
     for (j, line) in lines.iter().enumerate().skip(start) {
-        for c in braces(line) {
+        for c in braces(line, &mut in_str) {
             depth += if c == '{' { 1 } else { -1 };
             opened = true;
             if depth == 0 {
@@ -513,19 +557,20 @@ fn body_end(lines: &[&str], start: usize) -> Option<usize> {
     None
 }
 
-/// The braces of a line that are code: not in a string, a char literal or a comment.
-fn braces(line: &str) -> Vec<char> {
+/// The braces of a line that are code: not in a string (which may have begun on an
+/// earlier line: `in_str` carries over), a char literal or a comment.
+fn braces(line: &str, in_str: &mut bool) -> Vec<char> {
     let mut out = Vec::new();
     let mut chars = line.chars().peekable();
-    let mut in_str = false;
     while let Some(c) = chars.next() {
+        let in_str_now = *in_str;
         match c {
-            '\\' if in_str => {
+            '\\' if in_str_now => {
                 chars.next();
             }
-            '"' => in_str = !in_str,
-            '/' if !in_str && chars.peek() == Some(&'/') => break,
-            '\'' if !in_str => {
+            '"' => *in_str = !in_str_now,
+            '/' if !in_str_now && chars.peek() == Some(&'/') => break,
+            '\'' if !in_str_now => {
                 // A char literal ('{', '\n') is skipped; a lifetime ('a) is not one.
                 let rest: String = chars.clone().take(3).collect();
                 if rest.starts_with('\\') {
@@ -534,7 +579,7 @@ fn braces(line: &str) -> Vec<char> {
                     chars.nth(1);
                 }
             }
-            '{' | '}' if !in_str => out.push(c),
+            '{' | '}' if !in_str_now => out.push(c),
             _ => {}
         }
     }
@@ -555,4 +600,6 @@ fn no_function_is_longer_than_the_limit_outside_tables_and_tests() {
 fn the_function_measure_skips_braces_in_literals() {
     let text = "fn a() {\n    let c = '{';\n    let s = \"}}\";\n    x // }\n}\nfn b();\n";
     assert_eq!(functions(text), vec![("a".to_string(), 5)]);
+    let spanning = "fn c() {\n    let s = \"a {\n    b\";\n}\n";
+    assert_eq!(functions(spanning), vec![("c".to_string(), 4)]);
 }

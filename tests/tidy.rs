@@ -166,7 +166,6 @@ fn no_flag_is_spelled_below_the_binary() {
         for f in files {
             let text = std::fs::read_to_string(&f).expect("utf-8 source");
             let flags = code_lines(&text)
-                .filter(|(_, l)| l.contains('"'))
                 .map(|(_, l)| {
                     l.match_indices("--")
                         .filter(|(i, _)| l[i + 2..].starts_with(|c: char| c.is_ascii_lowercase()))
@@ -229,7 +228,10 @@ fn every_crate_depends_only_on_crates_listed_before_it_in_architecture_md() {
     crates.sort();
     let mut listed = table.clone();
     listed.sort();
-    assert_eq!(listed, crates, "ARCHITECTURE.md's crate table against crates/");
+    assert_eq!(
+        listed, crates,
+        "ARCHITECTURE.md's crate table against crates/"
+    );
     let mut wrong = Vec::new();
     for (i, name) in table.iter().enumerate() {
         for dep in workspace_dependencies(&root().join("crates").join(name)) {
@@ -261,7 +263,11 @@ fn no_json_is_assembled_by_hand_outside_tests() {
             }
         }
     }
-    assert!(found.is_empty(), "json! outside tests: {}", found.join(", "));
+    assert!(
+        found.is_empty(),
+        "json! outside tests: {}",
+        found.join(", ")
+    );
 }
 
 /// No `unsafe` in the workspace's own sources: the lint denies it and nothing allows it
@@ -308,7 +314,10 @@ fn without_strings(line: &str) -> String {
 
 #[test]
 fn code_without_strings_keeps_code_and_drops_literals() {
-    assert_eq!(without_strings(r#"let a = "unsafe \" {"; b // unsafe"#), "let a = ; b ");
+    assert_eq!(
+        without_strings(r#"let a = "unsafe \" {"; b // unsafe"#),
+        "let a = ; b "
+    );
 }
 
 /// A crate whose library is built without its unit-test harness (`test = false`)
@@ -333,11 +342,71 @@ fn no_unit_test_hides_in_a_library_built_without_its_test_harness() {
         rust_files(&dir.join("src"), &mut files);
         for f in files {
             let text = std::fs::read_to_string(&f).expect("utf-8 source");
-            if text.contains("#[test]") || text.contains("proptest!") || text.contains("#[cfg(test)]") {
+            if text.contains("#[test]")
+                || text.contains("proptest!")
+                || text.contains("#[cfg(test)]")
+            {
                 hidden.push(f.display().to_string());
             }
         }
     }
-    assert!(without >= 1, "no library without its harness: the check checks nothing");
-    assert!(hidden.is_empty(), "unit tests in a `test = false` library: {hidden:?}");
+    assert!(
+        without >= 1,
+        "no library without its harness: the check checks nothing"
+    );
+    assert!(
+        hidden.is_empty(),
+        "unit tests in a `test = false` library: {hidden:?}"
+    );
+}
+
+/// The binary only parses, renders and prints: its sources name no workspace crate but
+/// the engine and the linked controllers, and its normal dependencies are those and the
+/// presentation crates.
+#[test]
+fn the_binary_uses_only_the_engine_and_presentation_crates() {
+    const ALLOWED: [&str; 10] = [
+        "rotorproof-engine",
+        "rotorproof-controllers",
+        "plotters",
+        "serde_json",
+        "clap",
+        "clap_complete",
+        "anstream",
+        "anstyle",
+        "indicatif",
+        "quick-junit",
+    ];
+    let text = std::fs::read_to_string(root().join("Cargo.toml")).expect("Cargo.toml");
+    let manifest: toml::Table = toml::from_str(&text).expect("a valid Cargo.toml");
+    let deps: Vec<&String> = manifest["dependencies"]
+        .as_table()
+        .expect("[dependencies]")
+        .keys()
+        .collect();
+    let extra: Vec<_> = deps
+        .iter()
+        .filter(|d| !ALLOWED.contains(&d.as_str()))
+        .collect();
+    assert!(extra.is_empty(), "the binary depends on {extra:?}");
+    let mut files = Vec::new();
+    rust_files(&root().join("src"), &mut files);
+    let mut named = Vec::new();
+    for f in files {
+        let text = std::fs::read_to_string(&f).expect("utf-8 source");
+        for (n, line) in code_lines(&text) {
+            let mut rest = line;
+            while let Some(i) = rest.find("rotorproof_") {
+                let name: String = rest[i..]
+                    .chars()
+                    .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
+                    .collect();
+                if name != "rotorproof_engine" && name != "rotorproof_controllers" {
+                    named.push(format!("{}:{n}: {name}", f.display()));
+                }
+                rest = &rest[i + name.len()..];
+            }
+        }
+    }
+    assert!(named.is_empty(), "src/ names {}", named.join(", "));
 }

@@ -13,7 +13,7 @@ use crate::campaign::{
     CampaignRequest, CampaignRun, CampaignSettings, fly_all, settings, setup, write,
 };
 use crate::{EngineError, Outcome, Progress};
-use serde::{Deserialize, Deserializer, Serialize};
+use serde::{Deserialize, Serialize};
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 
@@ -89,12 +89,6 @@ pub fn shard_file_name(index: usize, count: usize) -> String {
 /// The model's hash as the shard file records it.
 pub(crate) fn model_hash(text: &str) -> String {
     format!("{:016x}", rotorproof_codegen::fnv1a64(text))
-}
-
-/// A double written as null when it was not finite (serde_json writes ±∞ and NaN so);
-/// read back as NaN, it is written as null again.
-pub(crate) fn f64_or_null<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
-    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
 }
 
 fn check(req: &ShardRequest) -> Result<(), EngineError> {

@@ -62,6 +62,7 @@ mod input;
 mod jobs;
 mod lattice_dot;
 mod lock_in_place;
+mod non_finite;
 mod patterns;
 mod policy;
 mod progress;

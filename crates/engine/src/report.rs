@@ -24,6 +24,8 @@ pub struct ReportRequest {
     pub verify: VerifyRequest,
     /// Created if absent; the two files in it are replaced.
     pub out: PathBuf,
+    /// The command line that writes the verify JSON, as the page names it.
+    pub json_command: String,
 }
 
 /// The files written, and what verify found that the binary says on stderr.
@@ -56,7 +58,7 @@ pub fn report(req: &ReportRequest, progress: &dyn Progress) -> Result<ReportRepo
     let policies = serde_json::to_string_pretty(&px4_policies(&found.airframe))
         .map_err(EngineError::input)?
         + "\n";
-    let html = page(&found.airframe, &json, &policies)?;
+    let html = page(&found.airframe, &json, &policies, &req.json_command)?;
     let page_path = req.out.join(PAGE_FILE);
     let json_path = req.out.join(VERIFY_FILE);
     let policies_path = req.out.join(POLICIES_FILE);
@@ -96,7 +98,12 @@ fn px4_policies(a: &Airframe) -> Vec<PolicyDoc> {
 }
 
 /// The page of the JSON texts: what the reader of the files sees is what is drawn.
-pub fn page(airframe: &Airframe, verify_json: &str, policies: &str) -> Result<String, EngineError> {
+pub fn page(
+    airframe: &Airframe,
+    verify_json: &str,
+    policies: &str,
+    json_command: &str,
+) -> Result<String, EngineError> {
     let doc = VerifyView::from_json(verify_json)
         .map_err(|e| EngineError::Input(format!("the verify document: {e}")))?;
     let policies: Vec<PolicyView> = serde_json::from_str(policies)
@@ -106,6 +113,7 @@ pub fn page(airframe: &Airframe, verify_json: &str, policies: &str) -> Result<St
         doc: &doc,
         frame: &frame,
         json_href: VERIFY_FILE,
+        json_command,
         policies: &policies,
         policies_href: POLICIES_FILE,
     }))

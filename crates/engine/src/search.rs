@@ -206,7 +206,7 @@ pub fn search(req: &SearchRequest, progress: &dyn Progress) -> Result<SearchRepo
     if work > MAX_SEARCH_WORK {
         return Err(EngineError::Input(format!(
             "search: {} classes × {} patterns = {work} pattern decisions exceed the limit of \
-             {MAX_SEARCH_WORK}; lower --max-failures, or search a frame with more symmetry \
+             {MAX_SEARCH_WORK}; max_failures: lower it, or search a frame with more symmetry \
              (fewer classes)",
             orbits.len(),
             patterns_up_to(n, req.max_failures)

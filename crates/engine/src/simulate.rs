@@ -126,7 +126,7 @@ pub struct RunMetrics {
     pub controller_faults: u32,
     pub diverged_at: Option<f64>,
     pub final_error: PerOutput,
-    #[serde(deserialize_with = "crate::campaign_shard::f64_or_null")]
+    #[serde(deserialize_with = "crate::non_finite::f64_or_null")]
     pub peak_thrust: f64,
     pub rms_error: PerOutput,
     pub rms_reference_error: PerOutput,

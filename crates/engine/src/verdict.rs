@@ -19,7 +19,7 @@ pub struct VerdictDoc {
     /// is compensable (compensable iff s* < 1); null when no scale suffices.
     pub min_scale: Option<f64>,
     /// The least ACAI over the stretches (signed; null when infinite).
-    #[serde(deserialize_with = "crate::campaign_shard::f64_or_null")]
+    #[serde(deserialize_with = "crate::non_finite::f64_or_null")]
     pub acai: f64,
     /// The deciding stretch: the first that is not compensable, else the one of largest s*.
     pub worst_from: f64,

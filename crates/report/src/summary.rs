@@ -121,9 +121,10 @@ fn lines(class: &str, label: &str, items: &[String]) -> String {
 
 pub fn files(page: &Page) -> String {
     let href = esc(page.json_href);
+    let command = esc(page.json_command);
     format!(
         "<p>Everything on this page is drawn from <a href=\"{href}\">{href}</a>, the output of \
-         <code>rotorproof verify --json</code> for this frame (schema: docs/schema/verify.json \
+         <code>{command}</code> for this frame (schema: docs/schema/verify.json \
          of rotorproof), and from the model's rotor positions and spins. Thresholds are exact \
          there; the page rounds them to four decimals.</p>\n"
     )

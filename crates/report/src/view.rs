@@ -13,6 +13,8 @@ pub struct Page<'a> {
     pub frame: &'a Frame,
     /// Where the page links the verify JSON (relative to the page).
     pub json_href: &'a str,
+    /// The command line that writes that JSON, as the page names it.
+    pub json_command: &'a str,
     /// The flight stacks' failure policies, each a verify policy section.
     pub policies: &'a [PolicyView],
     /// Where the page links them (relative to the page).

@@ -41,6 +41,7 @@ fn page_of(json: &str) -> (VerifyView, String) {
         doc: &doc,
         frame: &frame,
         json_href: "verify.json",
+        json_command: "rotorproof verify MODEL --json",
         policies: &[],
         policies_href: "policies.json",
     });
