@@ -1,6 +1,7 @@
 //! Text and JSON agree: every number `verify` prints in its tables is in its
 //! `--json` document, for every shipped model and the built-in frames of the
-//! README, plain, with `--allocations` and with `--lock-in-place`.
+//! README, plain, with `--allocations` and with `--lock-in-place`; and so for
+//! `survey` of the shipped models and `search` of the built-in frames.
 //!
 //! The matching rule. A number token of a text is a maximal run
 //! `-?D(.D)?(e-?D)?(/D)?` (D: ASCII digits) not preceded by a letter, digit,
@@ -11,7 +12,8 @@
 //! - its text is one of the document's number texts ("4/3", "(s+1)^4", "19.6"
 //!   all reach the text verbatim from strings of the document), or
 //! - it is a rational `p/q` equal to a document number (a fraction or a
-//!   terminating decimal), or
+//!   terminating decimal), or whose `p` and `q` are both document numbers (a
+//!   count of a total: "16/28" compensable of 28 patterns), or
 //! - it is a decimal with k digits after the point ("1.3333", "0.0490000") and
 //!   a document number rounds to it at k digits, or it is in scientific form
 //!   ("1.20000e-7") and a document number prints so with as many digits, or
@@ -138,6 +140,10 @@ impl Numbers {
             let Some((n, d)) = rational(t) else {
                 return false;
             };
+            let (count, total) = t.split_once('/').unwrap_or_default();
+            if self.texts.contains(count) && self.texts.contains(total) {
+                return true;
+            }
             return self.rationals.iter().any(|&(m, e)| {
                 n.checked_mul(e)
                     .is_some_and(|l| Some(l) == m.checked_mul(d))
@@ -295,5 +301,40 @@ fn a_number_the_json_lacks_is_found() {
     assert_eq!(
         tokens("(A1) x_12 -3 a-4 (s+1)^2 2.5e-3 1/3."),
         ["-3", "4", "1", "2", "2.5e-3", "1/3"]
+    );
+}
+
+/// The other commands with a `--json` document: their text's numbers are in it too.
+#[test]
+fn every_number_of_the_survey_and_search_texts_is_in_their_json() {
+    let runs: [&[&str]; 5] = [
+        &["survey", "models"],
+        &["survey", "models", "--max-failures", "3"],
+        &["search", "hexa"],
+        &["search", "octo", "--all", "--max-failures", "1"],
+        &["search", "quad", "--objective", "yaw-free:1"],
+    ];
+    let mut failures = Vec::new();
+    for run in runs {
+        let text = rotorproof(run);
+        let mut args = run.to_vec();
+        args.push("--json");
+        let json = rotorproof(&args);
+        assert!(
+            text.status.code() == Some(0) && json.status == text.status,
+            "{args:?}: {}",
+            stderr(&text)
+        );
+        let doc: serde_json::Value =
+            serde_json::from_slice(&json.stdout).expect("--json prints JSON");
+        let lost = missing(&stdout(&text), &doc);
+        if !lost.is_empty() {
+            failures.push(format!("{args:?}: {lost:?}"));
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "numbers not in the JSON:\n{}",
+        failures.join("\n")
     );
 }
