@@ -410,3 +410,47 @@ fn the_binary_uses_only_the_engine_and_presentation_crates() {
     }
     assert!(named.is_empty(), "src/ names {}", named.join(", "));
 }
+
+/// Regenerating a controller crate recompiles only `controllers` and the binary (and
+/// tests): no other library depends on a generated crate, and the engine not even in its
+/// tests.
+#[test]
+fn only_the_controllers_crate_and_the_tests_depend_on_generated_crates() {
+    let mut generated = Vec::new();
+    for entry in std::fs::read_dir(root().join("generated"))
+        .expect("generated/")
+        .flatten()
+    {
+        let manifest = entry.path().join("Cargo.toml");
+        if let Ok(text) = std::fs::read_to_string(&manifest) {
+            let m: toml::Table = toml::from_str(&text).expect("a valid Cargo.toml");
+            generated.push(m["package"]["name"].as_str().expect("a name").to_string());
+        }
+    }
+    assert!(generated.len() >= 5, "found only {generated:?}");
+    let mut wrong = Vec::new();
+    for dir in library_crates()
+        .into_iter()
+        .chain([root().join("crates/engine")])
+    {
+        if dir.ends_with("controllers") {
+            continue;
+        }
+        let text = std::fs::read_to_string(dir.join("Cargo.toml")).expect("Cargo.toml");
+        let m: toml::Table = toml::from_str(&text).expect("a valid Cargo.toml");
+        let tables: &[&str] = if dir.ends_with("engine") {
+            &["dependencies", "dev-dependencies", "build-dependencies"]
+        } else {
+            &["dependencies", "build-dependencies"]
+        };
+        for &table in tables {
+            let Some(deps) = m.get(table).and_then(toml::Value::as_table) else {
+                continue;
+            };
+            for g in generated.iter().filter(|g| deps.contains_key(*g)) {
+                wrong.push(format!("{}: {table} {g}", dir.display()));
+            }
+        }
+    }
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+}
