@@ -4,17 +4,18 @@
 //! `--help` by tests/cli_help.rs. Every mistake is a one-line [`UsageError`] (exit 2), a non-UTF-8
 //! argument included. Help, `--version` and `completions` print here and end the run.
 
+use crate::cli_import::{ImportCommon, path, text};
 use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 use clap::error::{ContextKind, ContextValue, ErrorKind};
 use clap::{Args, CommandFactory, Parser, Subcommand, ValueEnum};
 use clap_complete::Shell;
 use rotorproof_engine::PolicyRequest;
-use rotorproof_engine::import::{IMPORT_ENVELOPES, ImportEnvelope};
+use rotorproof_engine::import::OptionNames;
+use rotorproof_engine::values::positive_exact;
 use rotorproof_engine::values::{
     Law, Q, SCHEMES, Scheme, deg_range, gain, pair, pole, policy, positive_real, quote, theta,
     unit_fraction,
 };
-pub(crate) use rotorproof_engine::values::{exact, positive_exact};
 use std::ffi::OsString;
 use std::fmt;
 use std::path::PathBuf;
@@ -111,12 +112,21 @@ pub fn globals() -> Globals {
 }
 
 // The engine's requests are what the command line builds: one definition each.
-pub use crate::flightstack_px4::ImportPx4Args;
 pub use rotorproof_engine::{
     CampaignRequest as CampaignArgs, DegRange, GenerateRequest as GenerateArgs,
     MergeRequest as CampaignMergeArgs, ProveRequest as ProveArgs, ReportRequest as ReportArgs,
     ShardRequest as CampaignShardArgs, SimulateRequest as SimulateArgs, Source,
 };
+
+/// `import px4`: the engine's request and where the model goes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ImportPx4Args {
+    pub request: rotorproof_engine::import::ImportPx4Request,
+    /// The model file to write [default: stdout].
+    pub out: Option<PathBuf>,
+    /// Overwrite `out` when it exists.
+    pub force: bool,
+}
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct VerifyArgs {
@@ -168,8 +178,8 @@ pub enum Command {
     CheckCert(PathBuf, Option<PathBuf>),
     Check(CheckArgs),
     Audit,
-    ImportArdupilot(crate::flightstack_ardupilot::ImportArgs),
-    ExportArdupilot(crate::flightstack_ardupilot::ExportArgs),
+    ImportArdupilot(crate::cli_ardupilot::ImportArgs),
+    ExportArdupilot(crate::cli_ardupilot::ExportArgs),
     Survey(SurveyArgs),
     Search(SearchArgs),
     ImportPx4(ImportPx4Args),
@@ -520,7 +530,7 @@ enum ImportCmd {
     /// A PX4 airframe script (init.d/airframes/NNNN_name) or QGroundControl .params file
     Px4(ImportPx4Cli),
     /// An ArduPilot frame: CLASS/TYPE of AP_MotorsMatrix's table or a FRAME_CLASS 15 script
-    Ardupilot(crate::flightstack_ardupilot::ImportCli),
+    Ardupilot(crate::cli_ardupilot::ImportCli),
 }
 
 #[derive(Args, Debug)]
@@ -534,69 +544,7 @@ enum ExportCmd {
     /// A PX4 airframe script (param set-default CA_ROTOR... lines) on stdout
     Px4(ExportPx4Cli),
     /// A Lua script for ArduPilot's FRAME_CLASS 15 (MotorsMatrix:add_motor_raw per rotor)
-    Ardupilot(crate::flightstack_ardupilot::ExportCli),
-}
-
-/// `--inertia`: three numbers (a newtype, so clap takes it as one value).
-#[derive(Debug, Clone)]
-pub(crate) struct Inertia(pub(crate) [Q; 3]);
-
-/// The options every importer shares: where the model goes, and the mass and
-/// inertia that no flight-stack file holds (defaults: the engine's, shown).
-#[derive(Args, Debug)]
-pub(crate) struct ImportCommon {
-    /// Write the model to this file (an existing file only with --force) [default: stdout]
-    #[arg(long, value_name = "MODEL.json", value_parser = path)]
-    pub(crate) out: Option<PathBuf>,
-    /// Overwrite the --out file if it exists
-    #[arg(long)]
-    pub(crate) force: bool,
-    #[arg(
-        long,
-        value_name = "KG",
-        value_parser = positive_exact,
-        allow_hyphen_values = true,
-        help = format!("Mass in kg, exact [default: {}]", rotorproof_engine::import::DEFAULT_MASS)
-    )]
-    pub(crate) mass: Option<Q>,
-    #[arg(
-        long,
-        value_name = "JX,JY,JZ",
-        value_parser = inertia,
-        allow_hyphen_values = true,
-        help = format!(
-            "Inertia J_x,J_y,J_z in kg m^2, exact [default: {}]",
-            rotorproof_engine::import::DEFAULT_INERTIA.join(",")
-        )
-    )]
-    pub(crate) inertia: Option<Inertia>,
-    /// The operating envelope written into the model (verify's design conditions, generate's
-    /// hover) [default: hover]
-    #[arg(long, value_name = "ENVELOPE", value_parser = envelope_parser())]
-    pub(crate) envelope: Option<ImportEnvelope>,
-}
-
-/// What each importable envelope holds, for `--help` (the conditions from the engine).
-fn envelope_help(e: ImportEnvelope) -> String {
-    let names = |e: ImportEnvelope| {
-        e.envelope().map_or_else(Vec::new, |env| {
-            env.conditions.into_iter().map(|c| c.name).collect()
-        })
-    };
-    match e {
-        ImportEnvelope::Hover => "hover at psi = 0, the condition generate designs at".to_string(),
-        ImportEnvelope::Standard => {
-            format!("the built-in frames' envelope: {}", names(e).join(", "))
-        }
-        ImportEnvelope::None => "no conditions: verify analyses failures only".to_string(),
-    }
-}
-
-/// The envelopes an importer writes, as possible values (so `--help` lists them).
-fn envelope_parser() -> impl TypedValueParser<Value = ImportEnvelope> {
-    let values = IMPORT_ENVELOPES.map(|e| PossibleValue::new(e.name()).help(envelope_help(e)));
-    PossibleValuesParser::new(values)
-        .try_map(|s| ImportEnvelope::parse(&s).map_err(|e| e.to_string()))
+    Ardupilot(crate::cli_ardupilot::ExportCli),
 }
 
 #[derive(Args, Debug)]
@@ -822,16 +770,6 @@ struct CampaignMergeCli {
 // ---------------------------------------------------------------------------------------
 // Value parsers: each message names the problem; the one-line renderer puts the option first.
 
-/// Any UTF-8 text (clap refuses a non-UTF-8 argument before this runs).
-pub(crate) fn text(s: &str) -> Result<String, String> {
-    Ok(s.to_string())
-}
-
-/// A path, as UTF-8 text: a non-UTF-8 argument is a usage error everywhere.
-pub(crate) fn path(s: &str) -> Result<PathBuf, String> {
-    Ok(PathBuf::from(s))
-}
-
 /// A count within `1..=max`, decimal: "expected a whole number of {what} in 1..=max".
 fn count(s: &str, what: &str, max: usize) -> Result<usize, String> {
     let wanted = || format!("expected a whole number of {what} in 1..={max}");
@@ -882,11 +820,6 @@ fn whole(s: &str) -> Result<usize, String> {
     s.trim()
         .parse()
         .map_err(|_| format!("{} is not a whole number", quote(s)))
-}
-
-/// "JX,JY,JZ": three positive exact numbers.
-pub(crate) fn inertia(s: &str) -> Result<Inertia, String> {
-    rotorproof_engine::values::inertia(s).map(Inertia)
 }
 
 fn patterns(s: &str) -> Result<Patterns, String> {
@@ -1079,7 +1012,7 @@ fn into_command(sub: Sub) -> Result<Command, Shell> {
         }) => Command::ExportPx4(e.model),
         Sub::Import(ImportArgs {
             cmd: ImportCmd::Ardupilot(a),
-        }) => Command::ImportArdupilot(a.into()),
+        }) => Command::ImportArdupilot(a.into_args(OptionNames::new(flag_of))),
         Sub::Export(ExportArgs {
             cmd: ExportCmd::Ardupilot(a),
         }) => Command::ExportArdupilot(a.into()),
@@ -1117,7 +1050,7 @@ pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Parsed, UsageEr
             Err(shell) => {
                 let mut out = Vec::new();
                 clap_complete::generate(shell, &mut Cli::command(), "rotorproof", &mut out);
-                crate::print_out(&String::from_utf8_lossy(&out));
+                crate::print::print_out(&String::from_utf8_lossy(&out));
                 Ok(Parsed::Printed(0))
             }
         },

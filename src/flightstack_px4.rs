@@ -1,19 +1,11 @@
 //! `import px4` and `export px4`: the engine does the work; this prints the model or the
 //! script, the notes (stderr) and writes `--out`.
 
-use crate::{Exit, bad, print_err, print_out};
-use rotorproof_engine::import::{ImportPx4Request, export_px4_file, import_px4};
-use std::path::{Path, PathBuf};
-
-/// `import px4`: the engine's request and where the model goes.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ImportPx4Args {
-    pub request: ImportPx4Request,
-    /// The model file to write [default: stdout].
-    pub out: Option<PathBuf>,
-    /// Overwrite `out` when it exists.
-    pub force: bool,
-}
+use crate::cli::ImportPx4Args;
+use crate::exit::{Exit, bad};
+use crate::print::{notes_text, print_err, print_out};
+use rotorproof_engine::import::{export_px4_file, import_px4};
+use std::path::Path;
 
 pub fn import(args: &ImportPx4Args, quiet: bool) -> Exit {
     if let Some(out) = &args.out
@@ -31,7 +23,7 @@ pub fn import(args: &ImportPx4Args, quiet: bool) -> Exit {
         Err(e) => return bad(&e),
     };
     if !quiet {
-        print_err(&crate::notes_text(&report.notes));
+        print_err(&notes_text(&report.notes));
     }
     match &args.out {
         None => print_out(&report.model),

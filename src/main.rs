@@ -9,12 +9,16 @@ mod audit;
 mod campaign;
 mod check;
 mod cli;
+mod cli_ardupilot;
 #[cfg(test)]
 mod cli_doc;
+mod cli_import;
+mod exit;
 mod flightstack_ardupilot;
 mod flightstack_px4;
 mod lock_in_place;
 mod policy;
+mod print;
 mod progress;
 mod prove;
 mod report;
@@ -26,17 +30,11 @@ mod survival;
 mod text;
 mod yaw_free;
 
+use exit::{Exit, bad, in_flags};
+use print::{print_err, print_out};
 use rotorproof_controllers::LINKED;
 use rotorproof_engine::{self as engine, EngineError, Outcome};
 use std::process::ExitCode;
-
-/// Exit codes: 0 verified, 1 a stated expectation or proof failed, 2 bad input.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Exit {
-    Ok = 0,
-    Failed = 1,
-    BadInput = 2,
-}
 
 fn main() -> ExitCode {
     // From args_os: a non-UTF-8 argument is a usage error, not a panic.
@@ -60,12 +58,6 @@ fn main() -> ExitCode {
     ExitCode::from(code)
 }
 
-/// Writes to stdout; a closed pipe (`| head`) is not an error worth a panic.
-fn print_out(text: &str) {
-    use std::io::Write;
-    let _ = std::io::stdout().lock().write_all(text.as_bytes());
-}
-
 /// Writes the report as pretty JSON and a newline to stdout without building the
 /// text first; a closed pipe is not an error (as in [`print_out`]).
 fn write_json(value: &rotorproof_engine::VerifyReport) -> Result<(), serde_json::Error> {
@@ -78,59 +70,6 @@ fn write_json(value: &rotorproof_engine::VerifyReport) -> Result<(), serde_json:
         Err(e) if !e.is_io() => Err(e),
         _ => Ok(()),
     }
-}
-
-/// Writes to stderr, one diagnostic per line.
-/// Notes for stderr, one `note: …` each, wrapped at 100 columns.
-pub(crate) fn notes_text(notes: &[String]) -> String {
-    let text: String = notes.iter().map(|n| format!("note: {n}\n")).collect();
-    text::fit(&text)
-}
-
-fn print_err(text: &str) {
-    use std::io::Write;
-    let _ = std::io::stderr().lock().write_all(text.as_bytes());
-}
-
-impl From<Outcome> for Exit {
-    fn from(o: Outcome) -> Exit {
-        match o {
-            Outcome::Ok => Exit::Ok,
-            Outcome::Failed => Exit::Failed,
-            Outcome::BadInput => Exit::BadInput,
-        }
-    }
-}
-
-/// Request fields an engine error may start with, and the flag that sets each.
-/// An engine message names request fields where its `; `-separated clauses open
-/// (`sample_time: …`); the user typed their flags (`--sample-time: …`), as the command's
-/// clap definition spells them.
-fn in_flags(message: &str) -> String {
-    message
-        .split("; ")
-        .map(clause_in_flags)
-        .collect::<Vec<_>>()
-        .join("; ")
-}
-
-fn clause_in_flags(message: &str) -> String {
-    let end = message.find([':', ' ']).unwrap_or(message.len());
-    let (field, rest) = message.split_at(end);
-    let is_field = !field.is_empty()
-        && field
-            .bytes()
-            .all(|b| b.is_ascii_lowercase() || b.is_ascii_digit() || b == b'_');
-    match is_field.then(|| cli::flag_of(field)).flatten() {
-        Some(flag) => format!("{flag}{rest}"),
-        None => message.to_string(),
-    }
-}
-
-/// An engine error: one line on stderr, exit 2.
-pub(crate) fn bad(e: &EngineError) -> Exit {
-    eprintln!("error: {}", in_flags(&e.to_string()));
-    Exit::BadInput
 }
 
 fn run(cmd: cli::Command) -> Exit {
