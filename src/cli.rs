@@ -862,162 +862,217 @@ fn source(first: String, arrangement: Option<String>) -> Source {
 /// The work a subcommand asks for; `completions` asks for its shell's script instead.
 fn into_command(sub: Sub) -> Result<Command, Shell> {
     Ok(match sub {
-        Sub::Verify(v) => Command::Verify(VerifyArgs {
-            source: source(v.common.source, v.common.arrangement),
-            max_failures: v.common.max_failures,
-            f_max: v.common.f_max,
-            reversible: v.common.reversible,
-            json: v.json,
-            exact: v.exact,
-            dot: v.dot,
-            allocations: v.allocations,
-            lock_in_place: v.lock_in_place,
-            policy: v.policy,
-            kf_convention: v.kf_convention,
-        }),
-        Sub::Report(r) => Command::Report(ReportArgs {
-            verify: rotorproof_engine::VerifyRequest {
-                max_failures: r.common.max_failures,
-                f_max: r.common.f_max,
-                reversible: r.common.reversible,
-                ..rotorproof_engine::VerifyRequest::new(source(
-                    r.common.source,
-                    r.common.arrangement,
-                ))
-            },
-            out: r.out,
-            json_command: verify_json_command(),
-        }),
-        Sub::Prove(p) => Command::Prove(ProveArgs {
-            source: source(p.source, p.arrangement),
-            out: p.out,
-            theta_deg: p.theta_deg,
-            attitude_box: p.attitude_box,
-            failures: p.failures || p.max_failures.is_some() || p.failures_psi.is_some(),
-            max_failures: p.max_failures,
-            failures_psi: p.failures_psi,
-            cruise_y: p.cruise_y || p.phi_deg.is_some(),
-            phi_deg: p.phi_deg,
-            climb: p.climb,
-            compensated: p.compensated,
-        }),
+        Sub::Verify(v) => Command::Verify(verify_args(v)),
+        Sub::Report(r) => Command::Report(report_args(r)),
+        Sub::Prove(p) => Command::Prove(prove_args(p)),
         Sub::CheckCert(c) => Command::CheckCert(c.cert, c.model),
-        Sub::Check(c) => Command::Check(CheckArgs {
-            request: rotorproof_engine::CheckRequest {
-                paths: c.paths,
-                update: c.update,
-            },
-            junit: c.junit,
-            github: c.github,
-            json: c.json,
-        }),
-        Sub::Survey(v) => Command::Survey(SurveyArgs {
-            request: rotorproof_engine::SurveyRequest {
-                models: v.models,
-                max_failures: v.max_failures,
-            },
-            json: v.json,
-        }),
-        Sub::Search(v) => Command::Search(SearchArgs {
-            request: rotorproof_engine::SearchRequest {
-                frame: rotorproof_engine::SearchFrame::parse(v.frame),
-                rotors: v.rotors,
-                max_failures: v.max_failures,
-                f_max: v.f_max,
-                thrust_to_weight: v.thrust_to_weight,
-                all: v.all,
-                objective: v.objective,
-            },
-            json: v.json,
-        }),
-        Sub::Generate(g) => Command::Generate(GenerateArgs {
-            model: g.model,
-            scheme: g.scheme,
-            out: g.out,
-            condition: Some(g.condition),
-            sample_time: Some(g.sample_time),
-            patterns: g.patterns.map(|p| p.0),
-            basis: g.basis.map(|b| b.0),
-            pole: Some(g.pole),
-            compensator: g.compensator,
-            gamma: Some(g.gamma),
-            law: match g.law {
-                LawArg::Robust => Law::Robust,
-                LawArg::Dissertation => Law::Dissertation,
-            },
-            dead_zone: g.dead_zone,
-            sigma: g.sigma,
-            radius: g.radius,
-            c_api: g.c_api,
-        }),
-        Sub::Simulate(s) => Command::Simulate(SimulateArgs {
-            model: s.model,
-            scenario: s.scenario,
-            out: s.out,
-            horizon: s.horizon,
-            allow_noncompensable: s.allow_noncompensable,
-            controller: s.controller,
-            reference_law: s.reference_law,
-        }),
-        Sub::CampaignMerge(m) => Command::CampaignMerge(CampaignMergeArgs {
-            inputs: m.inputs,
-            out: m.out,
-            replay: replay_words(),
-        }),
-        Sub::Campaign(c) => campaign_command(
-            CampaignArgs {
-                out: c.out.unwrap_or_else(|| {
-                    // Only the name's plain characters: a controller is never a path here.
-                    let name: String = c
-                        .controller
-                        .chars()
-                        .map(|ch| {
-                            if ch.is_ascii_alphanumeric() || ch == '-' || ch == '_' {
-                                ch
-                            } else {
-                                '_'
-                            }
-                        })
-                        .collect();
-                    PathBuf::from(format!("target/campaign/{name}-seed-{}", c.seed))
-                }),
-                model: c.model,
-                controller: c.controller,
-                runs: c.runs,
-                seed: c.seed,
-                horizon: c.horizon,
-                detection_delay: c.detection_delay,
-                replay: replay_words(),
-            },
-            c.shard,
-        ),
+        Sub::Check(c) => Command::Check(check_args(c)),
+        Sub::Survey(v) => Command::Survey(survey_args(v)),
+        Sub::Search(v) => Command::Search(search_args(v)),
+        Sub::Generate(g) => Command::Generate(generate_args(g)),
+        Sub::Simulate(s) => Command::Simulate(simulate_args(s)),
+        Sub::CampaignMerge(m) => Command::CampaignMerge(campaign_merge_args(m)),
+        Sub::Campaign(c) => campaign_command(c),
         Sub::Audit => Command::Audit,
-        Sub::Import(ImportArgs {
-            cmd: ImportCmd::Px4(i),
-        }) => Command::ImportPx4(ImportPx4Args {
-            request: rotorproof_engine::import::ImportPx4Request {
-                input: rotorproof_engine::import::Px4Input::File(i.file),
-                mass: i.common.mass,
-                inertia: i.common.inertia.map(|j| j.0),
-                f_max: i.f_max,
-                name: i.name,
-                envelope: i.common.envelope,
-                names: rotorproof_engine::import::OptionNames::new(flag_of),
-            },
-            out: i.common.out,
-            force: i.common.force,
-        }),
-        Sub::Export(ExportArgs {
-            cmd: ExportCmd::Px4(e),
-        }) => Command::ExportPx4(e.model),
-        Sub::Import(ImportArgs {
-            cmd: ImportCmd::Ardupilot(a),
-        }) => Command::ImportArdupilot(a.into_args(OptionNames::new(flag_of))),
-        Sub::Export(ExportArgs {
-            cmd: ExportCmd::Ardupilot(a),
-        }) => Command::ExportArdupilot(a.into()),
+        Sub::Import(i) => import_command(i.cmd),
+        Sub::Export(e) => export_command(e.cmd),
         Sub::Completions { shell } => return Err(shell),
     })
+}
+
+fn verify_args(v: VerifyCli) -> VerifyArgs {
+    VerifyArgs {
+        source: source(v.common.source, v.common.arrangement),
+        max_failures: v.common.max_failures,
+        f_max: v.common.f_max,
+        reversible: v.common.reversible,
+        json: v.json,
+        exact: v.exact,
+        dot: v.dot,
+        allocations: v.allocations,
+        lock_in_place: v.lock_in_place,
+        policy: v.policy,
+        kf_convention: v.kf_convention,
+    }
+}
+
+fn report_args(r: ReportCli) -> ReportArgs {
+    ReportArgs {
+        verify: rotorproof_engine::VerifyRequest {
+            max_failures: r.common.max_failures,
+            f_max: r.common.f_max,
+            reversible: r.common.reversible,
+            ..rotorproof_engine::VerifyRequest::new(source(r.common.source, r.common.arrangement))
+        },
+        out: r.out,
+        json_command: verify_json_command(),
+    }
+}
+
+fn prove_args(p: ProveCli) -> ProveArgs {
+    ProveArgs {
+        source: source(p.source, p.arrangement),
+        out: p.out,
+        theta_deg: p.theta_deg,
+        attitude_box: p.attitude_box,
+        failures: p.failures || p.max_failures.is_some() || p.failures_psi.is_some(),
+        max_failures: p.max_failures,
+        failures_psi: p.failures_psi,
+        cruise_y: p.cruise_y || p.phi_deg.is_some(),
+        phi_deg: p.phi_deg,
+        climb: p.climb,
+        compensated: p.compensated,
+    }
+}
+
+fn check_args(c: CheckCli) -> CheckArgs {
+    CheckArgs {
+        request: rotorproof_engine::CheckRequest {
+            paths: c.paths,
+            update: c.update,
+        },
+        junit: c.junit,
+        github: c.github,
+        json: c.json,
+    }
+}
+
+fn survey_args(v: SurveyCli) -> SurveyArgs {
+    SurveyArgs {
+        request: rotorproof_engine::SurveyRequest {
+            models: v.models,
+            max_failures: v.max_failures,
+        },
+        json: v.json,
+    }
+}
+
+fn search_args(v: SearchCli) -> SearchArgs {
+    SearchArgs {
+        request: rotorproof_engine::SearchRequest {
+            frame: rotorproof_engine::SearchFrame::parse(v.frame),
+            rotors: v.rotors,
+            max_failures: v.max_failures,
+            f_max: v.f_max,
+            thrust_to_weight: v.thrust_to_weight,
+            all: v.all,
+            objective: v.objective,
+        },
+        json: v.json,
+    }
+}
+
+fn generate_args(g: GenerateCli) -> GenerateArgs {
+    GenerateArgs {
+        model: g.model,
+        scheme: g.scheme,
+        out: g.out,
+        condition: Some(g.condition),
+        sample_time: Some(g.sample_time),
+        patterns: g.patterns.map(|p| p.0),
+        basis: g.basis.map(|b| b.0),
+        pole: Some(g.pole),
+        compensator: g.compensator,
+        gamma: Some(g.gamma),
+        law: match g.law {
+            LawArg::Robust => Law::Robust,
+            LawArg::Dissertation => Law::Dissertation,
+        },
+        dead_zone: g.dead_zone,
+        sigma: g.sigma,
+        radius: g.radius,
+        c_api: g.c_api,
+    }
+}
+
+fn simulate_args(s: SimulateCli) -> SimulateArgs {
+    SimulateArgs {
+        model: s.model,
+        scenario: s.scenario,
+        out: s.out,
+        horizon: s.horizon,
+        allow_noncompensable: s.allow_noncompensable,
+        controller: s.controller,
+        reference_law: s.reference_law,
+    }
+}
+
+fn campaign_merge_args(m: CampaignMergeCli) -> CampaignMergeArgs {
+    CampaignMergeArgs {
+        inputs: m.inputs,
+        out: m.out,
+        replay: replay_words(),
+    }
+}
+
+fn import_px4_args(i: ImportPx4Cli) -> ImportPx4Args {
+    ImportPx4Args {
+        request: rotorproof_engine::import::ImportPx4Request {
+            input: rotorproof_engine::import::Px4Input::File(i.file),
+            mass: i.common.mass,
+            inertia: i.common.inertia.map(|j| j.0),
+            f_max: i.f_max,
+            name: i.name,
+            envelope: i.common.envelope,
+            names: OptionNames::new(flag_of),
+        },
+        out: i.common.out,
+        force: i.common.force,
+    }
+}
+
+/// `campaign`: the whole campaign, or one shard of it (`--shard`).
+fn campaign_command(c: CampaignCli) -> Command {
+    let args = CampaignArgs {
+        out: c
+            .out
+            .unwrap_or_else(|| default_campaign_dir(&c.controller, c.seed)),
+        model: c.model,
+        controller: c.controller,
+        runs: c.runs,
+        seed: c.seed,
+        horizon: c.horizon,
+        detection_delay: c.detection_delay,
+        replay: replay_words(),
+    };
+    match c.shard {
+        None => Command::Campaign(args),
+        Some((index, count)) => Command::CampaignShard(CampaignShardArgs {
+            campaign: args,
+            index,
+            count,
+        }),
+    }
+}
+
+/// Where a campaign goes without `--out`: named by its controller and seed.
+fn default_campaign_dir(controller: &str, seed: u64) -> PathBuf {
+    // Only the name's plain characters: a controller is never a path here.
+    let name: String = controller
+        .chars()
+        .map(|ch| {
+            if ch.is_ascii_alphanumeric() || ch == '-' || ch == '_' {
+                ch
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    PathBuf::from(format!("target/campaign/{name}-seed-{seed}"))
+}
+
+fn import_command(cmd: ImportCmd) -> Command {
+    match cmd {
+        ImportCmd::Px4(i) => Command::ImportPx4(import_px4_args(i)),
+        ImportCmd::Ardupilot(a) => Command::ImportArdupilot(a.into_args(OptionNames::new(flag_of))),
+    }
+}
+
+fn export_command(cmd: ExportCmd) -> Command {
+    match cmd {
+        ExportCmd::Px4(e) => Command::ExportPx4(e.model),
+        ExportCmd::Ardupilot(a) => Command::ExportArdupilot(a.into()),
+    }
 }
 
 /// What a run without arguments prints: the usage and where the commands are described.
@@ -1094,18 +1149,6 @@ fn alternatives(values: &[String]) -> String {
         None => String::new(),
         Some((last, [])) => last.clone(),
         Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
-    }
-}
-
-/// A whole campaign, or one shard of it.
-fn campaign_command(args: CampaignArgs, shard: Option<(usize, usize)>) -> Command {
-    match shard {
-        None => Command::Campaign(args),
-        Some((index, count)) => Command::CampaignShard(CampaignShardArgs {
-            campaign: args,
-            index,
-            count,
-        }),
     }
 }
 
