@@ -1174,104 +1174,39 @@ fn missing_hint(sub: &str) -> Option<&'static str> {
 /// A clap error as one line, with a pointer to the help that explains it.
 fn one_line(e: &clap::Error, args: &[OsString]) -> UsageError {
     let sub = subcommand_of(args);
-    let prefix = sub.as_ref().map(|s| format!("{s}: ")).unwrap_or_default();
+    let message = usage_line(e, args, sub.as_deref());
+    let help = match &sub {
+        Some(s) => format!("rotorproof {s} --help"),
+        None => "rotorproof --help".to_string(),
+    };
+    UsageError(format!("{message} (see '{help}')"))
+}
+
+/// The error's line without the pointer to `--help`; `sub` is the run's subcommand.
+fn usage_line(e: &clap::Error, args: &[OsString], sub: Option<&str>) -> String {
+    let prefix = sub.map(|s| format!("{s}: ")).unwrap_or_default();
     let arg = context(e, ContextKind::InvalidArg);
     let first_arg = arg.first().cloned().unwrap_or_default();
     // "--f-max <F>" → "--f-max"
     let flag = first_arg.split(' ').next().unwrap_or_default().to_string();
-    let suggestion = || {
-        let s = context(e, ContextKind::SuggestedArg);
-        let s = if s.is_empty() {
-            context(e, ContextKind::SuggestedSubcommand)
-        } else {
-            s
-        };
-        match s.first() {
-            Some(s) => format!(" (did you mean {}?)", quote(s.trim_matches('\''))),
-            None => String::new(),
-        }
-    };
-    let message = match e.kind() {
-        ErrorKind::InvalidUtf8 => {
-            let bad = args
-                .iter()
-                .find(|a| a.to_str().is_none())
-                .map(|a| a.to_string_lossy().into_owned())
-                .unwrap_or_default();
-            format!("{prefix}argument {} is not valid UTF-8", quote(&bad))
-        }
-        ErrorKind::InvalidSubcommand => {
-            let cmd = Cli::command();
-            // Within `import` / `export`: their flight stacks. (`help` is left out: the
-            // line ends pointing to it.)
-            let within = sub.as_deref().and_then(|s| cmd.find_subcommand(s));
-            let names: Vec<String> = within
-                .unwrap_or(&cmd)
-                .get_subcommands()
-                .map(|c| c.get_name().to_string())
-                .collect();
-            let got = context(e, ContextKind::InvalidSubcommand);
-            format!(
-                "{prefix}unknown command {} (commands: {}){}",
-                quote(got.first().map_or("", String::as_str)),
-                names.join(", "),
-                suggestion()
-            )
-        }
+    match e.kind() {
+        ErrorKind::InvalidUtf8 => invalid_utf8(args, &prefix),
+        ErrorKind::InvalidSubcommand => invalid_subcommand(e, sub, &prefix),
         ErrorKind::UnknownArgument if first_arg.starts_with('-') => {
             format!(
                 "{prefix}unknown option {}{}",
                 quote(&first_arg),
-                suggestion()
+                suggestion(e)
             )
         }
         ErrorKind::UnknownArgument => {
             format!("{prefix}unexpected argument {}", quote(&first_arg))
         }
         ErrorKind::MissingSubcommand => {
-            let cmd = Cli::command();
-            // `import` / `export` without a flight stack: name theirs.
-            let within = sub.as_deref().and_then(|s| cmd.find_subcommand(s));
-            let names: Vec<String> = within
-                .unwrap_or(&cmd)
-                .get_subcommands()
-                .map(|c| c.get_name().to_string())
-                .collect();
-            format!("{prefix}give a command ({})", names.join(", "))
+            format!("{prefix}give a command ({})", subcommands(sub).join(", "))
         }
-        ErrorKind::MissingRequiredArgument => {
-            let positional = arg.iter().any(|a| a.starts_with('<'));
-            match sub.as_deref().and_then(missing_hint) {
-                Some(hint) if positional => format!("{prefix}{hint}"),
-                // "--out <DIR>" → "--out DIR"
-                _ => format!(
-                    "{prefix}{} is required",
-                    arg.join(", ").replace(['<', '>'], "")
-                ),
-            }
-        }
-        ErrorKind::InvalidValue => {
-            let value = context(e, ContextKind::InvalidValue);
-            let value = value.first().map_or("", String::as_str);
-            let valid = context(e, ContextKind::ValidValue);
-            let flag = if flag.starts_with('-') {
-                flag
-            } else {
-                format!("{prefix}{flag}")
-            };
-            if value.is_empty() {
-                format!("{flag} needs a value")
-            } else if valid.is_empty() {
-                format!("{flag}: {} is not a valid value", quote(value))
-            } else {
-                format!(
-                    "{flag}: {} is not {}{}",
-                    quote(value),
-                    alternatives(&valid),
-                    suggestion()
-                )
-            }
-        }
+        ErrorKind::MissingRequiredArgument => missing_argument(&arg, sub, &prefix),
+        ErrorKind::InvalidValue => invalid_value(e, flag, &prefix),
         ErrorKind::ValueValidation => {
             let why = std::error::Error::source(e)
                 .map(ToString::to_string)
@@ -1287,12 +1222,90 @@ fn one_line(e: &clap::Error, args: &[OsString]) -> UsageError {
             let line = text.lines().next().unwrap_or_default();
             format!("{prefix}{}", line.strip_prefix("error: ").unwrap_or(line))
         }
+    }
+}
+
+/// " (did you mean 'x'?)" when clap suggests an option or a subcommand, else nothing.
+fn suggestion(e: &clap::Error) -> String {
+    let s = context(e, ContextKind::SuggestedArg);
+    let s = if s.is_empty() {
+        context(e, ContextKind::SuggestedSubcommand)
+    } else {
+        s
     };
-    let help = match &sub {
-        Some(s) => format!("rotorproof {s} --help"),
-        None => "rotorproof --help".to_string(),
+    match s.first() {
+        Some(s) => format!(" (did you mean {}?)", quote(s.trim_matches('\''))),
+        None => String::new(),
+    }
+}
+
+/// The subcommands of `sub` (`import` / `export`: their flight stacks), else the top level's.
+fn subcommands(sub: Option<&str>) -> Vec<String> {
+    let cmd = Cli::command();
+    let within = sub.and_then(|s| cmd.find_subcommand(s));
+    within
+        .unwrap_or(&cmd)
+        .get_subcommands()
+        .map(|c| c.get_name().to_string())
+        .collect()
+}
+
+fn invalid_utf8(args: &[OsString], prefix: &str) -> String {
+    let bad = args
+        .iter()
+        .find(|a| a.to_str().is_none())
+        .map(|a| a.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    format!("{prefix}argument {} is not valid UTF-8", quote(&bad))
+}
+
+/// An unknown subcommand, with the ones there are. (`help` is left out: the line ends
+/// pointing to it.)
+fn invalid_subcommand(e: &clap::Error, sub: Option<&str>, prefix: &str) -> String {
+    let got = context(e, ContextKind::InvalidSubcommand);
+    format!(
+        "{prefix}unknown command {} (commands: {}){}",
+        quote(got.first().map_or("", String::as_str)),
+        subcommands(sub).join(", "),
+        suggestion(e)
+    )
+}
+
+/// A missing positional argument gets the subcommand's hint; a missing option is named.
+fn missing_argument(arg: &[String], sub: Option<&str>, prefix: &str) -> String {
+    let positional = arg.iter().any(|a| a.starts_with('<'));
+    match sub.and_then(missing_hint) {
+        Some(hint) if positional => format!("{prefix}{hint}"),
+        // "--out <DIR>" → "--out DIR"
+        _ => format!(
+            "{prefix}{} is required",
+            arg.join(", ").replace(['<', '>'], "")
+        ),
+    }
+}
+
+/// A value that is not one of the possible values (or is missing).
+fn invalid_value(e: &clap::Error, flag: String, prefix: &str) -> String {
+    let value = context(e, ContextKind::InvalidValue);
+    let value = value.first().map_or("", String::as_str);
+    let valid = context(e, ContextKind::ValidValue);
+    let flag = if flag.starts_with('-') {
+        flag
+    } else {
+        format!("{prefix}{flag}")
     };
-    UsageError(format!("{message} (see '{help}')"))
+    if value.is_empty() {
+        format!("{flag} needs a value")
+    } else if valid.is_empty() {
+        format!("{flag}: {} is not a valid value", quote(value))
+    } else {
+        format!(
+            "{flag}: {} is not {}{}",
+            quote(value),
+            alternatives(&valid),
+            suggestion(e)
+        )
+    }
 }
 
 #[cfg(test)]
