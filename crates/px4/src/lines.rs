@@ -106,6 +106,29 @@ pub(crate) fn split(bytes: &[u8], source: &str) -> Result<Lines, Px4Error> {
         param: param.map(str::to_string),
         problem,
     };
+    let kinds: Vec<(usize, &str, Kind)> = text_lines(bytes, &err)?
+        .into_iter()
+        .map(|(n, l)| (n, l, classify(l)))
+        .collect();
+    let mut out = Lines {
+        format: format_of(&kinds, &err)?,
+        name: None,
+        params: BTreeMap::new(),
+        exact: BTreeMap::new(),
+        duplicates: BTreeMap::new(),
+        other: 0,
+    };
+    for (n, line, kind) in kinds {
+        take(n, line, kind, &mut out, &err)?;
+    }
+    Ok(out)
+}
+
+/// The numbered lines of the file (`\r\n` or `\n`), within the size limits, NUL-free UTF-8.
+fn text_lines<'a>(
+    bytes: &'a [u8],
+    err: &impl Fn(Option<usize>, Option<&str>, String) -> Px4Error,
+) -> Result<Vec<(usize, &'a str)>, Px4Error> {
     if bytes.len() > MAX_FILE_BYTES {
         return Err(err(
             None,
@@ -141,10 +164,14 @@ pub(crate) fn split(bytes: &[u8], source: &str) -> Result<Lines, Px4Error> {
             std::str::from_utf8(raw).map_err(|_| err(Some(n), None, "not UTF-8 text".into()))?;
         text_lines.push((n, line));
     }
-    let kinds: Vec<(usize, &str, Kind)> = text_lines
-        .iter()
-        .map(|&(n, l)| (n, l, classify(l)))
-        .collect();
+    Ok(text_lines)
+}
+
+/// The file's format: airframe-script lines or QGroundControl lines, never both, never neither.
+fn format_of(
+    kinds: &[(usize, &str, Kind)],
+    err: &impl Fn(Option<usize>, Option<&str>, String) -> Px4Error,
+) -> Result<Format, Px4Error> {
     let first_script = kinds
         .iter()
         .find(|k| matches!(k.2, Kind::Script(..) | Kind::BadFlag(_)))
@@ -153,92 +180,96 @@ pub(crate) fn split(bytes: &[u8], source: &str) -> Result<Lines, Px4Error> {
         .iter()
         .find(|k| matches!(k.2, Kind::Qgc(..)))
         .map(|k| k.0);
-    let format = match (first_script, first_qgc) {
-        (Some(a), Some(b)) => {
-            return Err(err(
-                Some(a.max(b)),
-                None,
-                format!(
-                    "mixes airframe-script lines (first at line {a}) and QGroundControl lines \
-                     (first at line {b})"
-                ),
-            ));
-        }
-        (Some(_), None) => Format::AirframeScript,
-        (None, Some(_)) => Format::QgcParams,
-        (None, None) => {
-            return Err(err(
-                None,
-                None,
-                "no PX4 parameters: expected 'param set-default NAME VALUE' lines (an airframe \
-                 script) or tab-separated 'VEHICLE COMPONENT NAME VALUE TYPE' lines (a \
-                 QGroundControl .params file)"
-                    .into(),
-            ));
-        }
-    };
-    let mut out = Lines {
-        format,
-        name: None,
-        params: BTreeMap::new(),
-        exact: BTreeMap::new(),
-        duplicates: BTreeMap::new(),
-        other: 0,
-    };
-    for (n, line, kind) in kinds {
-        match kind {
-            Kind::Blank => {}
-            Kind::BadFlag(flag) => {
-                return Err(err(
-                    Some(n),
-                    None,
-                    format!(
-                        "{} is not an option of PX4's param command this reader knows ({})",
-                        quote(&flag),
-                        FLAGS.join(", ")
-                    ),
-                ));
-            }
-            Kind::Comment => comment(line.trim(), n, &mut out, &err)?,
-            Kind::Other if format == Format::QgcParams => {
-                return Err(err(
-                    Some(n),
-                    None,
-                    format!(
-                        "{} is not a QGroundControl parameter line \
-                         (VEHICLE<TAB>COMPONENT<TAB>NAME<TAB>VALUE<TAB>TYPE)",
-                        quote(line.trim())
-                    ),
-                ));
-            }
-            Kind::Other => out.other += 1,
-            Kind::Script(name, value) | Kind::Qgc(name, value) => {
-                if !valid_name(&name) {
-                    return Err(err(
-                        Some(n),
-                        None,
-                        format!(
-                            "{} is not a PX4 parameter name (1 to 16 of A-Z, 0-9, _)",
-                            quote(&name)
-                        ),
-                    ));
-                }
-                if value.is_empty() {
-                    return Err(err(
-                        Some(n),
-                        Some(&name),
-                        "expected 'param set-default NAME VALUE' (one value)".into(),
-                    ));
-                }
-                // The shell runs every line: a parameter set again takes the later value.
-                if let Some(first) = out.params.get(&name) {
-                    out.duplicates.entry(name.clone()).or_insert(first.line);
-                }
-                out.params.insert(name, Param { value, line: n });
-            }
-        }
+    match (first_script, first_qgc) {
+        (Some(a), Some(b)) => Err(err(
+            Some(a.max(b)),
+            None,
+            format!(
+                "mixes airframe-script lines (first at line {a}) and QGroundControl lines \
+                 (first at line {b})"
+            ),
+        )),
+        (Some(_), None) => Ok(Format::AirframeScript),
+        (None, Some(_)) => Ok(Format::QgcParams),
+        (None, None) => Err(err(
+            None,
+            None,
+            "no PX4 parameters: expected 'param set-default NAME VALUE' lines (an airframe \
+             script) or tab-separated 'VEHICLE COMPONENT NAME VALUE TYPE' lines (a \
+             QGroundControl .params file)"
+                .into(),
+        )),
     }
-    Ok(out)
+}
+
+/// Line `n` (of kind `kind`) into `out`, or why it cannot be read.
+fn take(
+    n: usize,
+    line: &str,
+    kind: Kind,
+    out: &mut Lines,
+    err: &impl Fn(Option<usize>, Option<&str>, String) -> Px4Error,
+) -> Result<(), Px4Error> {
+    match kind {
+        Kind::Blank => Ok(()),
+        Kind::BadFlag(flag) => Err(err(
+            Some(n),
+            None,
+            format!(
+                "{} is not an option of PX4's param command this reader knows ({})",
+                quote(&flag),
+                FLAGS.join(", ")
+            ),
+        )),
+        Kind::Comment => comment(line.trim(), n, out, err),
+        Kind::Other if out.format == Format::QgcParams => Err(err(
+            Some(n),
+            None,
+            format!(
+                "{} is not a QGroundControl parameter line \
+                 (VEHICLE<TAB>COMPONENT<TAB>NAME<TAB>VALUE<TAB>TYPE)",
+                quote(line.trim())
+            ),
+        )),
+        Kind::Other => {
+            out.other += 1;
+            Ok(())
+        }
+        Kind::Script(name, value) | Kind::Qgc(name, value) => param(n, name, value, out, err),
+    }
+}
+
+/// A parameter set on line `n`: a valid name with a value.
+fn param(
+    n: usize,
+    name: String,
+    value: String,
+    out: &mut Lines,
+    err: &impl Fn(Option<usize>, Option<&str>, String) -> Px4Error,
+) -> Result<(), Px4Error> {
+    if !valid_name(&name) {
+        return Err(err(
+            Some(n),
+            None,
+            format!(
+                "{} is not a PX4 parameter name (1 to 16 of A-Z, 0-9, _)",
+                quote(&name)
+            ),
+        ));
+    }
+    if value.is_empty() {
+        return Err(err(
+            Some(n),
+            Some(&name),
+            "expected 'param set-default NAME VALUE' (one value)".into(),
+        ));
+    }
+    // The shell runs every line: a parameter set again takes the later value.
+    if let Some(first) = out.params.get(&name) {
+        out.duplicates.entry(name.clone()).or_insert(first.line);
+    }
+    out.params.insert(name, Param { value, line: n });
+    Ok(())
 }
 
 /// `# @name …` (the first one names the airframe) and `# rotorproof-exact NAME = VALUE`.
