@@ -4,7 +4,7 @@
 use crate::exact::ExactValue;
 use crate::input::load_file;
 use crate::{EngineError, Outcome, Progress};
-use rotorproof_airframe::{FAMILIES, builtin, family_rotor_count};
+use rotorproof_airframe::{Airframe, FAMILIES, builtin, family_rotor_count};
 pub use rotorproof_arrangements::Objective;
 use rotorproof_arrangements::{Class, Group, MAX_SEARCH_ROTORS, classes, decide, symmetry_group};
 use rotorproof_field::{OrderedField, Q, quote};
@@ -120,6 +120,47 @@ pub struct SearchReport {
 
 /// Runs the search; `Failed` when no arrangement hovers.
 pub fn search(req: &SearchRequest, progress: &dyn Progress) -> Result<SearchReport, EngineError> {
+    check_thrust(req)?;
+    let (mut template, shown, regular) = frame(&req.frame)?;
+    let n = template.rotor_count();
+    check_size(req, n, &shown)?;
+    let weight = template.mass.clone() * template.g.clone();
+    let f_max = req.f_max.clone().or_else(|| {
+        req.thrust_to_weight
+            .as_ref()
+            .map(|r| r.clone() * weight.clone() / Q::from(n as i64))
+    });
+    if let Some(f) = &f_max {
+        template
+            .set_thrust_range(Some(f), None)
+            .map_err(|e| EngineError::Input(format!("f_max: {}", e.0)))?;
+    }
+    let group = if regular {
+        Group::regular(n)
+    } else {
+        symmetry_group(&template)
+    };
+    let orbits = classes(&group);
+    check_work(orbits.len(), n, req.max_failures)?;
+    // The number of classes is known (and shown) before any is decided.
+    progress.begin(
+        &format!("deciding {} classes ({} strings)", orbits.len(), 1u64 << n),
+        orbits.len() as u64,
+    );
+    let ranked = decide(
+        &template,
+        &orbits,
+        req.max_failures,
+        req.objective,
+        &mut |m| progress.advance(m as u64),
+    )
+    .map_err(|e| EngineError::Input(format!("search: {e}")))?;
+    progress.finish();
+    Ok(report(req, &template, shown, &group, &ranked))
+}
+
+/// At most one of `f_max` and `thrust_to_weight`, and positive.
+fn check_thrust(req: &SearchRequest) -> Result<(), EngineError> {
     if req.f_max.is_some() && req.thrust_to_weight.is_some() {
         return Err("thrust_to_weight: not with f_max (give one)".into());
     }
@@ -135,7 +176,13 @@ pub fn search(req: &SearchRequest, progress: &dyn Progress) -> Result<SearchRepo
             )));
         }
     }
-    let (mut template, shown, regular) = match &req.frame {
+    Ok(())
+}
+
+/// The frame searched, as it is shown, and whether it is a regular family (whose
+/// symmetry group is known without computing it).
+fn frame(frame: &SearchFrame) -> Result<(Airframe, String, bool), EngineError> {
+    match frame {
         SearchFrame::Family(f) => {
             let Some(n) = family_rotor_count(f) else {
                 let known: Vec<&str> = FAMILIES.iter().map(|(f, _)| *f).collect();
@@ -146,19 +193,22 @@ pub fn search(req: &SearchRequest, progress: &dyn Progress) -> Result<SearchRepo
                 )));
             };
             let a = builtin(f, &"N".repeat(n)).map_err(EngineError::input)?;
-            (a, f.clone(), true)
+            Ok((a, f.clone(), true))
         }
         SearchFrame::File(p) if !p.exists() => {
             let known: Vec<&str> = FAMILIES.iter().map(|(f, _)| *f).collect();
-            return Err(EngineError::Input(format!(
+            Err(EngineError::Input(format!(
                 "search: {} is neither a frame ({}) nor an existing model file",
                 quote(&p.display().to_string()),
                 known.join(", ")
-            )));
+            )))
         }
-        SearchFrame::File(p) => (load_file(p)?, p.display().to_string(), false),
-    };
-    let n = template.rotor_count();
+        SearchFrame::File(p) => Ok((load_file(p)?, p.display().to_string(), false)),
+    }
+}
+
+/// `rotors`, `max_failures` and the objective's depth agree with the frame's `n` rotors.
+fn check_size(req: &SearchRequest, n: usize, shown: &str) -> Result<(), EngineError> {
     if let Some(r) = req.rotors
         && r != n
     {
@@ -185,47 +235,32 @@ pub fn search(req: &SearchRequest, progress: &dyn Progress) -> Result<SearchRepo
             req.objective, req.max_failures
         )));
     }
-    let weight = template.mass.clone() * template.g.clone();
-    let f_max = req.f_max.clone().or_else(|| {
-        req.thrust_to_weight
-            .as_ref()
-            .map(|r| r.clone() * weight.clone() / Q::from(n as i64))
-    });
-    if let Some(f) = &f_max {
-        template
-            .set_thrust_range(Some(f), None)
-            .map_err(|e| EngineError::Input(format!("f_max: {}", e.0)))?;
-    }
-    let group = if regular {
-        Group::regular(n)
-    } else {
-        symmetry_group(&template)
-    };
-    let orbits = classes(&group);
-    let work = orbits.len() as u64 * patterns_up_to(n, req.max_failures);
+    Ok(())
+}
+
+/// The search's pattern decisions are within [`MAX_SEARCH_WORK`].
+fn check_work(classes: usize, n: usize, max_failures: usize) -> Result<(), EngineError> {
+    let work = classes as u64 * patterns_up_to(n, max_failures);
     if work > MAX_SEARCH_WORK {
         return Err(EngineError::Input(format!(
             "search: {} classes × {} patterns = {work} pattern decisions exceed the limit of \
              {MAX_SEARCH_WORK}; max_failures: lower it, or search a frame with more symmetry \
              (fewer classes)",
-            orbits.len(),
-            patterns_up_to(n, req.max_failures)
+            classes,
+            patterns_up_to(n, max_failures)
         )));
     }
-    // The number of classes is known (and shown) before any is decided.
-    progress.begin(
-        &format!("deciding {} classes ({} strings)", orbits.len(), 1u64 << n),
-        orbits.len() as u64,
-    );
-    let ranked = decide(
-        &template,
-        &orbits,
-        req.max_failures,
-        req.objective,
-        &mut |m| progress.advance(m as u64),
-    )
-    .map_err(|e| EngineError::Input(format!("search: {e}")))?;
-    progress.finish();
+    Ok(())
+}
+
+/// The report of the ranked classes.
+fn report(
+    req: &SearchRequest,
+    template: &Airframe,
+    shown: String,
+    group: &Group,
+    ranked: &[Class],
+) -> SearchReport {
     let hovers = ranked.iter().any(|c| c.metrics.survives.is_some());
     let front_size = ranked.iter().filter(|c| c.front).count();
     let best_size = ranked.iter().filter(|c| c.best).count();
@@ -234,23 +269,23 @@ pub fn search(req: &SearchRequest, progress: &dyn Progress) -> Result<SearchRepo
         .filter(|c| req.all || c.best)
         .map(row)
         .collect();
-    Ok(SearchReport {
+    SearchReport {
         outcome: Outcome::of(hovers),
         frame: shown,
-        rotors: n,
+        rotors: template.rotor_count(),
         max_failures: req.max_failures,
         f_max: template
             .uniform_f_max()
             .map(|f| ExactValue::of(&f.clone().into())),
         symmetries: group.names.clone(),
         group_order: group.order(),
-        strings: 1u64 << n,
+        strings: 1u64 << template.rotor_count(),
         classes: ranked.len(),
         front_size,
         objective: req.objective.to_string(),
         best_size,
         rows,
-    })
+    }
 }
 
 /// The most pattern decisions (classes × patterns of up to K failures) one search
