@@ -236,7 +236,7 @@ impl Crate {
     fn resolve(&self, path: &[String], depth: usize) -> Option<ModPath> {
         let k = (0..=path.len())
             .rev()
-            .find(|&k| self.modules.contains(&path[..k].to_vec()))?;
+            .find(|&k| self.modules.contains(&path[..k]))?;
         let module = path[..k].to_vec();
         let via = path
             .get(k)
@@ -262,11 +262,7 @@ fn named_paths(module: &ModPath, is_dir_module: bool, code: &str) -> Vec<ModPath
     } else {
         module[..module.len() - 1].to_vec()
     };
-    let own = if is_dir_module || module.is_empty() {
-        module.clone()
-    } else {
-        module.clone()
-    };
+    let own = module.clone();
     let mut out = Vec::new();
     let bytes = code.as_bytes();
     for head in ["crate::", "super::", "self::"] {
