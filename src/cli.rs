@@ -4,17 +4,18 @@
 //! `--help` by tests/cli_help.rs. Every mistake is a one-line [`UsageError`] (exit 2), a non-UTF-8
 //! argument included. Help, `--version` and `completions` print here and end the run.
 
+use crate::cli_import::{ImportCommon, path, text};
 use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 use clap::error::{ContextKind, ContextValue, ErrorKind};
 use clap::{Args, CommandFactory, Parser, Subcommand, ValueEnum};
 use clap_complete::Shell;
 use rotorproof_engine::PolicyRequest;
-use rotorproof_engine::import::{IMPORT_ENVELOPES, ImportEnvelope};
+use rotorproof_engine::import::OptionNames;
+use rotorproof_engine::values::positive_exact;
 use rotorproof_engine::values::{
     Law, Q, SCHEMES, Scheme, deg_range, gain, pair, pole, policy, positive_real, quote, theta,
     unit_fraction,
 };
-pub(crate) use rotorproof_engine::values::{exact, positive_exact};
 use std::ffi::OsString;
 use std::fmt;
 use std::path::PathBuf;
@@ -111,12 +112,21 @@ pub fn globals() -> Globals {
 }
 
 // The engine's requests are what the command line builds: one definition each.
-pub use crate::flightstack_px4::ImportPx4Args;
 pub use rotorproof_engine::{
     CampaignRequest as CampaignArgs, DegRange, GenerateRequest as GenerateArgs,
     MergeRequest as CampaignMergeArgs, ProveRequest as ProveArgs, ReportRequest as ReportArgs,
     ShardRequest as CampaignShardArgs, SimulateRequest as SimulateArgs, Source,
 };
+
+/// `import px4`: the engine's request and where the model goes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ImportPx4Args {
+    pub request: rotorproof_engine::import::ImportPx4Request,
+    /// The model file to write [default: stdout].
+    pub out: Option<PathBuf>,
+    /// Overwrite `out` when it exists.
+    pub force: bool,
+}
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct VerifyArgs {
@@ -168,8 +178,8 @@ pub enum Command {
     CheckCert(PathBuf, Option<PathBuf>),
     Check(CheckArgs),
     Audit,
-    ImportArdupilot(crate::flightstack_ardupilot::ImportArgs),
-    ExportArdupilot(crate::flightstack_ardupilot::ExportArgs),
+    ImportArdupilot(crate::cli_ardupilot::ImportArgs),
+    ExportArdupilot(crate::cli_ardupilot::ExportArgs),
     Survey(SurveyArgs),
     Search(SearchArgs),
     ImportPx4(ImportPx4Args),
@@ -520,7 +530,7 @@ enum ImportCmd {
     /// A PX4 airframe script (init.d/airframes/NNNN_name) or QGroundControl .params file
     Px4(ImportPx4Cli),
     /// An ArduPilot frame: CLASS/TYPE of AP_MotorsMatrix's table or a FRAME_CLASS 15 script
-    Ardupilot(crate::flightstack_ardupilot::ImportCli),
+    Ardupilot(crate::cli_ardupilot::ImportCli),
 }
 
 #[derive(Args, Debug)]
@@ -534,69 +544,7 @@ enum ExportCmd {
     /// A PX4 airframe script (param set-default CA_ROTOR... lines) on stdout
     Px4(ExportPx4Cli),
     /// A Lua script for ArduPilot's FRAME_CLASS 15 (MotorsMatrix:add_motor_raw per rotor)
-    Ardupilot(crate::flightstack_ardupilot::ExportCli),
-}
-
-/// `--inertia`: three numbers (a newtype, so clap takes it as one value).
-#[derive(Debug, Clone)]
-pub(crate) struct Inertia(pub(crate) [Q; 3]);
-
-/// The options every importer shares: where the model goes, and the mass and
-/// inertia that no flight-stack file holds (defaults: the engine's, shown).
-#[derive(Args, Debug)]
-pub(crate) struct ImportCommon {
-    /// Write the model to this file (an existing file only with --force) [default: stdout]
-    #[arg(long, value_name = "MODEL.json", value_parser = path)]
-    pub(crate) out: Option<PathBuf>,
-    /// Overwrite the --out file if it exists
-    #[arg(long)]
-    pub(crate) force: bool,
-    #[arg(
-        long,
-        value_name = "KG",
-        value_parser = positive_exact,
-        allow_hyphen_values = true,
-        help = format!("Mass in kg, exact [default: {}]", rotorproof_engine::import::DEFAULT_MASS)
-    )]
-    pub(crate) mass: Option<Q>,
-    #[arg(
-        long,
-        value_name = "JX,JY,JZ",
-        value_parser = inertia,
-        allow_hyphen_values = true,
-        help = format!(
-            "Inertia J_x,J_y,J_z in kg m^2, exact [default: {}]",
-            rotorproof_engine::import::DEFAULT_INERTIA.join(",")
-        )
-    )]
-    pub(crate) inertia: Option<Inertia>,
-    /// The operating envelope written into the model (verify's design conditions, generate's
-    /// hover) [default: hover]
-    #[arg(long, value_name = "ENVELOPE", value_parser = envelope_parser())]
-    pub(crate) envelope: Option<ImportEnvelope>,
-}
-
-/// What each importable envelope holds, for `--help` (the conditions from the engine).
-fn envelope_help(e: ImportEnvelope) -> String {
-    let names = |e: ImportEnvelope| {
-        e.envelope().map_or_else(Vec::new, |env| {
-            env.conditions.into_iter().map(|c| c.name).collect()
-        })
-    };
-    match e {
-        ImportEnvelope::Hover => "hover at psi = 0, the condition generate designs at".to_string(),
-        ImportEnvelope::Standard => {
-            format!("the built-in frames' envelope: {}", names(e).join(", "))
-        }
-        ImportEnvelope::None => "no conditions: verify analyses failures only".to_string(),
-    }
-}
-
-/// The envelopes an importer writes, as possible values (so `--help` lists them).
-fn envelope_parser() -> impl TypedValueParser<Value = ImportEnvelope> {
-    let values = IMPORT_ENVELOPES.map(|e| PossibleValue::new(e.name()).help(envelope_help(e)));
-    PossibleValuesParser::new(values)
-        .try_map(|s| ImportEnvelope::parse(&s).map_err(|e| e.to_string()))
+    Ardupilot(crate::cli_ardupilot::ExportCli),
 }
 
 #[derive(Args, Debug)]
@@ -822,16 +770,6 @@ struct CampaignMergeCli {
 // ---------------------------------------------------------------------------------------
 // Value parsers: each message names the problem; the one-line renderer puts the option first.
 
-/// Any UTF-8 text (clap refuses a non-UTF-8 argument before this runs).
-pub(crate) fn text(s: &str) -> Result<String, String> {
-    Ok(s.to_string())
-}
-
-/// A path, as UTF-8 text: a non-UTF-8 argument is a usage error everywhere.
-pub(crate) fn path(s: &str) -> Result<PathBuf, String> {
-    Ok(PathBuf::from(s))
-}
-
 /// A count within `1..=max`, decimal: "expected a whole number of {what} in 1..=max".
 fn count(s: &str, what: &str, max: usize) -> Result<usize, String> {
     let wanted = || format!("expected a whole number of {what} in 1..={max}");
@@ -884,11 +822,6 @@ fn whole(s: &str) -> Result<usize, String> {
         .map_err(|_| format!("{} is not a whole number", quote(s)))
 }
 
-/// "JX,JY,JZ": three positive exact numbers.
-pub(crate) fn inertia(s: &str) -> Result<Inertia, String> {
-    rotorproof_engine::values::inertia(s).map(Inertia)
-}
-
 fn patterns(s: &str) -> Result<Patterns, String> {
     rotorproof_engine::values::patterns(s).map(Patterns)
 }
@@ -929,162 +862,217 @@ fn source(first: String, arrangement: Option<String>) -> Source {
 /// The work a subcommand asks for; `completions` asks for its shell's script instead.
 fn into_command(sub: Sub) -> Result<Command, Shell> {
     Ok(match sub {
-        Sub::Verify(v) => Command::Verify(VerifyArgs {
-            source: source(v.common.source, v.common.arrangement),
-            max_failures: v.common.max_failures,
-            f_max: v.common.f_max,
-            reversible: v.common.reversible,
-            json: v.json,
-            exact: v.exact,
-            dot: v.dot,
-            allocations: v.allocations,
-            lock_in_place: v.lock_in_place,
-            policy: v.policy,
-            kf_convention: v.kf_convention,
-        }),
-        Sub::Report(r) => Command::Report(ReportArgs {
-            verify: rotorproof_engine::VerifyRequest {
-                max_failures: r.common.max_failures,
-                f_max: r.common.f_max,
-                reversible: r.common.reversible,
-                ..rotorproof_engine::VerifyRequest::new(source(
-                    r.common.source,
-                    r.common.arrangement,
-                ))
-            },
-            out: r.out,
-            json_command: verify_json_command(),
-        }),
-        Sub::Prove(p) => Command::Prove(ProveArgs {
-            source: source(p.source, p.arrangement),
-            out: p.out,
-            theta_deg: p.theta_deg,
-            attitude_box: p.attitude_box,
-            failures: p.failures || p.max_failures.is_some() || p.failures_psi.is_some(),
-            max_failures: p.max_failures,
-            failures_psi: p.failures_psi,
-            cruise_y: p.cruise_y || p.phi_deg.is_some(),
-            phi_deg: p.phi_deg,
-            climb: p.climb,
-            compensated: p.compensated,
-        }),
+        Sub::Verify(v) => Command::Verify(verify_args(v)),
+        Sub::Report(r) => Command::Report(report_args(r)),
+        Sub::Prove(p) => Command::Prove(prove_args(p)),
         Sub::CheckCert(c) => Command::CheckCert(c.cert, c.model),
-        Sub::Check(c) => Command::Check(CheckArgs {
-            request: rotorproof_engine::CheckRequest {
-                paths: c.paths,
-                update: c.update,
-            },
-            junit: c.junit,
-            github: c.github,
-            json: c.json,
-        }),
-        Sub::Survey(v) => Command::Survey(SurveyArgs {
-            request: rotorproof_engine::SurveyRequest {
-                models: v.models,
-                max_failures: v.max_failures,
-            },
-            json: v.json,
-        }),
-        Sub::Search(v) => Command::Search(SearchArgs {
-            request: rotorproof_engine::SearchRequest {
-                frame: rotorproof_engine::SearchFrame::parse(v.frame),
-                rotors: v.rotors,
-                max_failures: v.max_failures,
-                f_max: v.f_max,
-                thrust_to_weight: v.thrust_to_weight,
-                all: v.all,
-                objective: v.objective,
-            },
-            json: v.json,
-        }),
-        Sub::Generate(g) => Command::Generate(GenerateArgs {
-            model: g.model,
-            scheme: g.scheme,
-            out: g.out,
-            condition: Some(g.condition),
-            sample_time: Some(g.sample_time),
-            patterns: g.patterns.map(|p| p.0),
-            basis: g.basis.map(|b| b.0),
-            pole: Some(g.pole),
-            compensator: g.compensator,
-            gamma: Some(g.gamma),
-            law: match g.law {
-                LawArg::Robust => Law::Robust,
-                LawArg::Dissertation => Law::Dissertation,
-            },
-            dead_zone: g.dead_zone,
-            sigma: g.sigma,
-            radius: g.radius,
-            c_api: g.c_api,
-        }),
-        Sub::Simulate(s) => Command::Simulate(SimulateArgs {
-            model: s.model,
-            scenario: s.scenario,
-            out: s.out,
-            horizon: s.horizon,
-            allow_noncompensable: s.allow_noncompensable,
-            controller: s.controller,
-            reference_law: s.reference_law,
-        }),
-        Sub::CampaignMerge(m) => Command::CampaignMerge(CampaignMergeArgs {
-            inputs: m.inputs,
-            out: m.out,
-            replay: replay_words(),
-        }),
-        Sub::Campaign(c) => campaign_command(
-            CampaignArgs {
-                out: c.out.unwrap_or_else(|| {
-                    // Only the name's plain characters: a controller is never a path here.
-                    let name: String = c
-                        .controller
-                        .chars()
-                        .map(|ch| {
-                            if ch.is_ascii_alphanumeric() || ch == '-' || ch == '_' {
-                                ch
-                            } else {
-                                '_'
-                            }
-                        })
-                        .collect();
-                    PathBuf::from(format!("target/campaign/{name}-seed-{}", c.seed))
-                }),
-                model: c.model,
-                controller: c.controller,
-                runs: c.runs,
-                seed: c.seed,
-                horizon: c.horizon,
-                detection_delay: c.detection_delay,
-                replay: replay_words(),
-            },
-            c.shard,
-        ),
+        Sub::Check(c) => Command::Check(check_args(c)),
+        Sub::Survey(v) => Command::Survey(survey_args(v)),
+        Sub::Search(v) => Command::Search(search_args(v)),
+        Sub::Generate(g) => Command::Generate(generate_args(g)),
+        Sub::Simulate(s) => Command::Simulate(simulate_args(s)),
+        Sub::CampaignMerge(m) => Command::CampaignMerge(campaign_merge_args(m)),
+        Sub::Campaign(c) => campaign_command(c),
         Sub::Audit => Command::Audit,
-        Sub::Import(ImportArgs {
-            cmd: ImportCmd::Px4(i),
-        }) => Command::ImportPx4(ImportPx4Args {
-            request: rotorproof_engine::import::ImportPx4Request {
-                input: rotorproof_engine::import::Px4Input::File(i.file),
-                mass: i.common.mass,
-                inertia: i.common.inertia.map(|j| j.0),
-                f_max: i.f_max,
-                name: i.name,
-                envelope: i.common.envelope,
-                names: rotorproof_engine::import::OptionNames::new(flag_of),
-            },
-            out: i.common.out,
-            force: i.common.force,
-        }),
-        Sub::Export(ExportArgs {
-            cmd: ExportCmd::Px4(e),
-        }) => Command::ExportPx4(e.model),
-        Sub::Import(ImportArgs {
-            cmd: ImportCmd::Ardupilot(a),
-        }) => Command::ImportArdupilot(a.into()),
-        Sub::Export(ExportArgs {
-            cmd: ExportCmd::Ardupilot(a),
-        }) => Command::ExportArdupilot(a.into()),
+        Sub::Import(i) => import_command(i.cmd),
+        Sub::Export(e) => export_command(e.cmd),
         Sub::Completions { shell } => return Err(shell),
     })
+}
+
+fn verify_args(v: VerifyCli) -> VerifyArgs {
+    VerifyArgs {
+        source: source(v.common.source, v.common.arrangement),
+        max_failures: v.common.max_failures,
+        f_max: v.common.f_max,
+        reversible: v.common.reversible,
+        json: v.json,
+        exact: v.exact,
+        dot: v.dot,
+        allocations: v.allocations,
+        lock_in_place: v.lock_in_place,
+        policy: v.policy,
+        kf_convention: v.kf_convention,
+    }
+}
+
+fn report_args(r: ReportCli) -> ReportArgs {
+    ReportArgs {
+        verify: rotorproof_engine::VerifyRequest {
+            max_failures: r.common.max_failures,
+            f_max: r.common.f_max,
+            reversible: r.common.reversible,
+            ..rotorproof_engine::VerifyRequest::new(source(r.common.source, r.common.arrangement))
+        },
+        out: r.out,
+        json_command: verify_json_command(),
+    }
+}
+
+fn prove_args(p: ProveCli) -> ProveArgs {
+    ProveArgs {
+        source: source(p.source, p.arrangement),
+        out: p.out,
+        theta_deg: p.theta_deg,
+        attitude_box: p.attitude_box,
+        failures: p.failures || p.max_failures.is_some() || p.failures_psi.is_some(),
+        max_failures: p.max_failures,
+        failures_psi: p.failures_psi,
+        cruise_y: p.cruise_y || p.phi_deg.is_some(),
+        phi_deg: p.phi_deg,
+        climb: p.climb,
+        compensated: p.compensated,
+    }
+}
+
+fn check_args(c: CheckCli) -> CheckArgs {
+    CheckArgs {
+        request: rotorproof_engine::CheckRequest {
+            paths: c.paths,
+            update: c.update,
+        },
+        junit: c.junit,
+        github: c.github,
+        json: c.json,
+    }
+}
+
+fn survey_args(v: SurveyCli) -> SurveyArgs {
+    SurveyArgs {
+        request: rotorproof_engine::SurveyRequest {
+            models: v.models,
+            max_failures: v.max_failures,
+        },
+        json: v.json,
+    }
+}
+
+fn search_args(v: SearchCli) -> SearchArgs {
+    SearchArgs {
+        request: rotorproof_engine::SearchRequest {
+            frame: rotorproof_engine::SearchFrame::parse(v.frame),
+            rotors: v.rotors,
+            max_failures: v.max_failures,
+            f_max: v.f_max,
+            thrust_to_weight: v.thrust_to_weight,
+            all: v.all,
+            objective: v.objective,
+        },
+        json: v.json,
+    }
+}
+
+fn generate_args(g: GenerateCli) -> GenerateArgs {
+    GenerateArgs {
+        model: g.model,
+        scheme: g.scheme,
+        out: g.out,
+        condition: Some(g.condition),
+        sample_time: Some(g.sample_time),
+        patterns: g.patterns.map(|p| p.0),
+        basis: g.basis.map(|b| b.0),
+        pole: Some(g.pole),
+        compensator: g.compensator,
+        gamma: Some(g.gamma),
+        law: match g.law {
+            LawArg::Robust => Law::Robust,
+            LawArg::Dissertation => Law::Dissertation,
+        },
+        dead_zone: g.dead_zone,
+        sigma: g.sigma,
+        radius: g.radius,
+        c_api: g.c_api,
+    }
+}
+
+fn simulate_args(s: SimulateCli) -> SimulateArgs {
+    SimulateArgs {
+        model: s.model,
+        scenario: s.scenario,
+        out: s.out,
+        horizon: s.horizon,
+        allow_noncompensable: s.allow_noncompensable,
+        controller: s.controller,
+        reference_law: s.reference_law,
+    }
+}
+
+fn campaign_merge_args(m: CampaignMergeCli) -> CampaignMergeArgs {
+    CampaignMergeArgs {
+        inputs: m.inputs,
+        out: m.out,
+        replay: replay_words(),
+    }
+}
+
+fn import_px4_args(i: ImportPx4Cli) -> ImportPx4Args {
+    ImportPx4Args {
+        request: rotorproof_engine::import::ImportPx4Request {
+            input: rotorproof_engine::import::Px4Input::File(i.file),
+            mass: i.common.mass,
+            inertia: i.common.inertia.map(|j| j.0),
+            f_max: i.f_max,
+            name: i.name,
+            envelope: i.common.envelope,
+            names: OptionNames::new(flag_of),
+        },
+        out: i.common.out,
+        force: i.common.force,
+    }
+}
+
+/// `campaign`: the whole campaign, or one shard of it (`--shard`).
+fn campaign_command(c: CampaignCli) -> Command {
+    let args = CampaignArgs {
+        out: c
+            .out
+            .unwrap_or_else(|| default_campaign_dir(&c.controller, c.seed)),
+        model: c.model,
+        controller: c.controller,
+        runs: c.runs,
+        seed: c.seed,
+        horizon: c.horizon,
+        detection_delay: c.detection_delay,
+        replay: replay_words(),
+    };
+    match c.shard {
+        None => Command::Campaign(args),
+        Some((index, count)) => Command::CampaignShard(CampaignShardArgs {
+            campaign: args,
+            index,
+            count,
+        }),
+    }
+}
+
+/// Where a campaign goes without `--out`: named by its controller and seed.
+fn default_campaign_dir(controller: &str, seed: u64) -> PathBuf {
+    // Only the name's plain characters: a controller is never a path here.
+    let name: String = controller
+        .chars()
+        .map(|ch| {
+            if ch.is_ascii_alphanumeric() || ch == '-' || ch == '_' {
+                ch
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    PathBuf::from(format!("target/campaign/{name}-seed-{seed}"))
+}
+
+fn import_command(cmd: ImportCmd) -> Command {
+    match cmd {
+        ImportCmd::Px4(i) => Command::ImportPx4(import_px4_args(i)),
+        ImportCmd::Ardupilot(a) => Command::ImportArdupilot(a.into_args(OptionNames::new(flag_of))),
+    }
+}
+
+fn export_command(cmd: ExportCmd) -> Command {
+    match cmd {
+        ExportCmd::Px4(e) => Command::ExportPx4(e.model),
+        ExportCmd::Ardupilot(a) => Command::ExportArdupilot(a.into()),
+    }
 }
 
 /// What a run without arguments prints: the usage and where the commands are described.
@@ -1117,7 +1105,7 @@ pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Parsed, UsageEr
             Err(shell) => {
                 let mut out = Vec::new();
                 clap_complete::generate(shell, &mut Cli::command(), "rotorproof", &mut out);
-                crate::print_out(&String::from_utf8_lossy(&out));
+                crate::print::print_out(&String::from_utf8_lossy(&out));
                 Ok(Parsed::Printed(0))
             }
         },
@@ -1164,18 +1152,6 @@ fn alternatives(values: &[String]) -> String {
     }
 }
 
-/// A whole campaign, or one shard of it.
-fn campaign_command(args: CampaignArgs, shard: Option<(usize, usize)>) -> Command {
-    match shard {
-        None => Command::Campaign(args),
-        Some((index, count)) => Command::CampaignShard(CampaignShardArgs {
-            campaign: args,
-            index,
-            count,
-        }),
-    }
-}
-
 /// What to give a subcommand whose positional arguments are missing.
 fn missing_hint(sub: &str) -> Option<&'static str> {
     Some(match sub {
@@ -1198,104 +1174,39 @@ fn missing_hint(sub: &str) -> Option<&'static str> {
 /// A clap error as one line, with a pointer to the help that explains it.
 fn one_line(e: &clap::Error, args: &[OsString]) -> UsageError {
     let sub = subcommand_of(args);
-    let prefix = sub.as_ref().map(|s| format!("{s}: ")).unwrap_or_default();
+    let message = usage_line(e, args, sub.as_deref());
+    let help = match &sub {
+        Some(s) => format!("rotorproof {s} --help"),
+        None => "rotorproof --help".to_string(),
+    };
+    UsageError(format!("{message} (see '{help}')"))
+}
+
+/// The error's line without the pointer to `--help`; `sub` is the run's subcommand.
+fn usage_line(e: &clap::Error, args: &[OsString], sub: Option<&str>) -> String {
+    let prefix = sub.map(|s| format!("{s}: ")).unwrap_or_default();
     let arg = context(e, ContextKind::InvalidArg);
     let first_arg = arg.first().cloned().unwrap_or_default();
     // "--f-max <F>" → "--f-max"
     let flag = first_arg.split(' ').next().unwrap_or_default().to_string();
-    let suggestion = || {
-        let s = context(e, ContextKind::SuggestedArg);
-        let s = if s.is_empty() {
-            context(e, ContextKind::SuggestedSubcommand)
-        } else {
-            s
-        };
-        match s.first() {
-            Some(s) => format!(" (did you mean {}?)", quote(s.trim_matches('\''))),
-            None => String::new(),
-        }
-    };
-    let message = match e.kind() {
-        ErrorKind::InvalidUtf8 => {
-            let bad = args
-                .iter()
-                .find(|a| a.to_str().is_none())
-                .map(|a| a.to_string_lossy().into_owned())
-                .unwrap_or_default();
-            format!("{prefix}argument {} is not valid UTF-8", quote(&bad))
-        }
-        ErrorKind::InvalidSubcommand => {
-            let cmd = Cli::command();
-            // Within `import` / `export`: their flight stacks. (`help` is left out: the
-            // line ends pointing to it.)
-            let within = sub.as_deref().and_then(|s| cmd.find_subcommand(s));
-            let names: Vec<String> = within
-                .unwrap_or(&cmd)
-                .get_subcommands()
-                .map(|c| c.get_name().to_string())
-                .collect();
-            let got = context(e, ContextKind::InvalidSubcommand);
-            format!(
-                "{prefix}unknown command {} (commands: {}){}",
-                quote(got.first().map_or("", String::as_str)),
-                names.join(", "),
-                suggestion()
-            )
-        }
+    match e.kind() {
+        ErrorKind::InvalidUtf8 => invalid_utf8(args, &prefix),
+        ErrorKind::InvalidSubcommand => invalid_subcommand(e, sub, &prefix),
         ErrorKind::UnknownArgument if first_arg.starts_with('-') => {
             format!(
                 "{prefix}unknown option {}{}",
                 quote(&first_arg),
-                suggestion()
+                suggestion(e)
             )
         }
         ErrorKind::UnknownArgument => {
             format!("{prefix}unexpected argument {}", quote(&first_arg))
         }
         ErrorKind::MissingSubcommand => {
-            let cmd = Cli::command();
-            // `import` / `export` without a flight stack: name theirs.
-            let within = sub.as_deref().and_then(|s| cmd.find_subcommand(s));
-            let names: Vec<String> = within
-                .unwrap_or(&cmd)
-                .get_subcommands()
-                .map(|c| c.get_name().to_string())
-                .collect();
-            format!("{prefix}give a command ({})", names.join(", "))
+            format!("{prefix}give a command ({})", subcommands(sub).join(", "))
         }
-        ErrorKind::MissingRequiredArgument => {
-            let positional = arg.iter().any(|a| a.starts_with('<'));
-            match sub.as_deref().and_then(missing_hint) {
-                Some(hint) if positional => format!("{prefix}{hint}"),
-                // "--out <DIR>" → "--out DIR"
-                _ => format!(
-                    "{prefix}{} is required",
-                    arg.join(", ").replace(['<', '>'], "")
-                ),
-            }
-        }
-        ErrorKind::InvalidValue => {
-            let value = context(e, ContextKind::InvalidValue);
-            let value = value.first().map_or("", String::as_str);
-            let valid = context(e, ContextKind::ValidValue);
-            let flag = if flag.starts_with('-') {
-                flag
-            } else {
-                format!("{prefix}{flag}")
-            };
-            if value.is_empty() {
-                format!("{flag} needs a value")
-            } else if valid.is_empty() {
-                format!("{flag}: {} is not a valid value", quote(value))
-            } else {
-                format!(
-                    "{flag}: {} is not {}{}",
-                    quote(value),
-                    alternatives(&valid),
-                    suggestion()
-                )
-            }
-        }
+        ErrorKind::MissingRequiredArgument => missing_argument(&arg, sub, &prefix),
+        ErrorKind::InvalidValue => invalid_value(e, flag, &prefix),
         ErrorKind::ValueValidation => {
             let why = std::error::Error::source(e)
                 .map(ToString::to_string)
@@ -1311,12 +1222,90 @@ fn one_line(e: &clap::Error, args: &[OsString]) -> UsageError {
             let line = text.lines().next().unwrap_or_default();
             format!("{prefix}{}", line.strip_prefix("error: ").unwrap_or(line))
         }
+    }
+}
+
+/// " (did you mean 'x'?)" when clap suggests an option or a subcommand, else nothing.
+fn suggestion(e: &clap::Error) -> String {
+    let s = context(e, ContextKind::SuggestedArg);
+    let s = if s.is_empty() {
+        context(e, ContextKind::SuggestedSubcommand)
+    } else {
+        s
     };
-    let help = match &sub {
-        Some(s) => format!("rotorproof {s} --help"),
-        None => "rotorproof --help".to_string(),
+    match s.first() {
+        Some(s) => format!(" (did you mean {}?)", quote(s.trim_matches('\''))),
+        None => String::new(),
+    }
+}
+
+/// The subcommands of `sub` (`import` / `export`: their flight stacks), else the top level's.
+fn subcommands(sub: Option<&str>) -> Vec<String> {
+    let cmd = Cli::command();
+    let within = sub.and_then(|s| cmd.find_subcommand(s));
+    within
+        .unwrap_or(&cmd)
+        .get_subcommands()
+        .map(|c| c.get_name().to_string())
+        .collect()
+}
+
+fn invalid_utf8(args: &[OsString], prefix: &str) -> String {
+    let bad = args
+        .iter()
+        .find(|a| a.to_str().is_none())
+        .map(|a| a.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    format!("{prefix}argument {} is not valid UTF-8", quote(&bad))
+}
+
+/// An unknown subcommand, with the ones there are. (`help` is left out: the line ends
+/// pointing to it.)
+fn invalid_subcommand(e: &clap::Error, sub: Option<&str>, prefix: &str) -> String {
+    let got = context(e, ContextKind::InvalidSubcommand);
+    format!(
+        "{prefix}unknown command {} (commands: {}){}",
+        quote(got.first().map_or("", String::as_str)),
+        subcommands(sub).join(", "),
+        suggestion(e)
+    )
+}
+
+/// A missing positional argument gets the subcommand's hint; a missing option is named.
+fn missing_argument(arg: &[String], sub: Option<&str>, prefix: &str) -> String {
+    let positional = arg.iter().any(|a| a.starts_with('<'));
+    match sub.and_then(missing_hint) {
+        Some(hint) if positional => format!("{prefix}{hint}"),
+        // "--out <DIR>" → "--out DIR"
+        _ => format!(
+            "{prefix}{} is required",
+            arg.join(", ").replace(['<', '>'], "")
+        ),
+    }
+}
+
+/// A value that is not one of the possible values (or is missing).
+fn invalid_value(e: &clap::Error, flag: String, prefix: &str) -> String {
+    let value = context(e, ContextKind::InvalidValue);
+    let value = value.first().map_or("", String::as_str);
+    let valid = context(e, ContextKind::ValidValue);
+    let flag = if flag.starts_with('-') {
+        flag
+    } else {
+        format!("{prefix}{flag}")
     };
-    UsageError(format!("{message} (see '{help}')"))
+    if value.is_empty() {
+        format!("{flag} needs a value")
+    } else if valid.is_empty() {
+        format!("{flag}: {} is not a valid value", quote(value))
+    } else {
+        format!(
+            "{flag}: {} is not {}{}",
+            quote(value),
+            alternatives(&valid),
+            suggestion(e)
+        )
+    }
 }
 
 #[cfg(test)]

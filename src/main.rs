@@ -9,12 +9,16 @@ mod audit;
 mod campaign;
 mod check;
 mod cli;
+mod cli_ardupilot;
 #[cfg(test)]
 mod cli_doc;
+mod cli_import;
+mod exit;
 mod flightstack_ardupilot;
 mod flightstack_px4;
 mod lock_in_place;
 mod policy;
+mod print;
 mod progress;
 mod prove;
 mod report;
@@ -26,17 +30,11 @@ mod survival;
 mod text;
 mod yaw_free;
 
+use exit::{Exit, bad, in_flags};
+use print::{print_err, print_out};
 use rotorproof_controllers::LINKED;
 use rotorproof_engine::{self as engine, EngineError, Outcome};
 use std::process::ExitCode;
-
-/// Exit codes: 0 verified, 1 a stated expectation or proof failed, 2 bad input.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Exit {
-    Ok = 0,
-    Failed = 1,
-    BadInput = 2,
-}
 
 fn main() -> ExitCode {
     // From args_os: a non-UTF-8 argument is a usage error, not a panic.
@@ -60,12 +58,6 @@ fn main() -> ExitCode {
     ExitCode::from(code)
 }
 
-/// Writes to stdout; a closed pipe (`| head`) is not an error worth a panic.
-fn print_out(text: &str) {
-    use std::io::Write;
-    let _ = std::io::stdout().lock().write_all(text.as_bytes());
-}
-
 /// Writes the report as pretty JSON and a newline to stdout without building the
 /// text first; a closed pipe is not an error (as in [`print_out`]).
 fn write_json(value: &rotorproof_engine::VerifyReport) -> Result<(), serde_json::Error> {
@@ -80,212 +72,206 @@ fn write_json(value: &rotorproof_engine::VerifyReport) -> Result<(), serde_json:
     }
 }
 
-/// Writes to stderr, one diagnostic per line.
-/// Notes for stderr, one `note: …` each, wrapped at 100 columns.
-pub(crate) fn notes_text(notes: &[String]) -> String {
-    let text: String = notes.iter().map(|n| format!("note: {n}\n")).collect();
-    text::fit(&text)
-}
-
-fn print_err(text: &str) {
-    use std::io::Write;
-    let _ = std::io::stderr().lock().write_all(text.as_bytes());
-}
-
-impl From<Outcome> for Exit {
-    fn from(o: Outcome) -> Exit {
-        match o {
-            Outcome::Ok => Exit::Ok,
-            Outcome::Failed => Exit::Failed,
-            Outcome::BadInput => Exit::BadInput,
-        }
-    }
-}
-
-/// Request fields an engine error may start with, and the flag that sets each.
-/// An engine message names request fields where its `; `-separated clauses open
-/// (`sample_time: …`); the user typed their flags (`--sample-time: …`), as the command's
-/// clap definition spells them.
-fn in_flags(message: &str) -> String {
-    message
-        .split("; ")
-        .map(clause_in_flags)
-        .collect::<Vec<_>>()
-        .join("; ")
-}
-
-fn clause_in_flags(message: &str) -> String {
-    let end = message.find([':', ' ']).unwrap_or(message.len());
-    let (field, rest) = message.split_at(end);
-    let is_field = !field.is_empty()
-        && field
-            .bytes()
-            .all(|b| b.is_ascii_lowercase() || b.is_ascii_digit() || b == b'_');
-    match is_field.then(|| cli::flag_of(field)).flatten() {
-        Some(flag) => format!("{flag}{rest}"),
-        None => message.to_string(),
-    }
-}
-
-/// An engine error: one line on stderr, exit 2.
-pub(crate) fn bad(e: &EngineError) -> Exit {
-    eprintln!("error: {}", in_flags(&e.to_string()));
-    Exit::BadInput
-}
-
 fn run(cmd: cli::Command) -> Exit {
     let quiet = cli::globals().quiet;
     let bar = progress::Bar::new(quiet);
     match cmd {
-        cli::Command::Prove(args) => match engine::prove(&args, &bar) {
-            Ok(r) => {
-                print_out(&prove::prove_text(&r));
-                r.outcome.into()
-            }
-            Err(e) => bad(&e),
-        },
-        cli::Command::CheckCert(path, model) => {
-            match engine::check_cert(&request::check_cert(&path, model.as_deref()), &bar) {
-                Ok(r) => {
-                    let (out, err) = prove::check_cert_text(&r);
-                    print_out(&out);
-                    print_err(&err);
-                    r.outcome.into()
-                }
-                Err(e) => bad(&e),
-            }
-        }
-        cli::Command::Check(args) => match engine::check(&args.request, &bar) {
-            Ok(doc) => {
-                drop(bar);
-                check_done(&args, &doc)
-            }
-            Err(e) => bad(&e),
-        },
-        cli::Command::Simulate(args) => match engine::simulate(&args, &LINKED, &bar) {
-            Ok(r) => {
-                drop(bar);
-                for w in &r.warnings {
-                    eprintln!("warning: {}", in_flags(w));
-                }
-                if let Err(e) = simulate::plot(&args.out, &r) {
-                    eprintln!("error: {e}");
-                    return Exit::BadInput;
-                }
-                print_out(&simulate::table(&r, &args.out));
-                r.outcome.into()
-            }
-            Err(e) => bad(&e),
-        },
+        cli::Command::Prove(args) => run_prove(&args, &bar),
+        cli::Command::CheckCert(path, model) => run_check_cert(&path, model.as_deref(), &bar),
+        cli::Command::Check(args) => run_check(&args, bar),
+        cli::Command::Simulate(args) => run_simulate(&args, bar),
         cli::Command::Campaign(args) => {
             campaign_done(&args.out, engine::campaign(&args, &LINKED, &bar), bar)
         }
         cli::Command::CampaignMerge(args) => {
             campaign_done(&args.out, engine::campaign_merge(&args, &LINKED, &bar), bar)
         }
-        cli::Command::CampaignShard(args) => match engine::campaign_shard(&args, &LINKED, &bar) {
-            Ok(r) => {
-                drop(bar);
-                print_out(&campaign::shard_line(&r));
-                r.outcome.into()
-            }
-            Err(e) => bad(&e),
-        },
-        cli::Command::Generate(args) => match engine::generate(&args, &bar) {
-            Ok(r) => {
-                let lines: String = r.written.iter().map(|p| format!("wrote {p}\n")).collect();
-                print_out(&text::fit(&lines));
-                r.outcome.into()
-            }
-            Err(e) => bad(&e),
-        },
+        cli::Command::CampaignShard(args) => run_campaign_shard(&args, bar),
+        cli::Command::Generate(args) => run_generate(&args, &bar),
         cli::Command::ImportArdupilot(args) => flightstack_ardupilot::run_import(&args, quiet),
         cli::Command::ExportArdupilot(args) => flightstack_ardupilot::run_export(&args, quiet),
-        cli::Command::Survey(args) => match engine::survey(&args.request, &bar) {
-            Ok(r) => {
-                drop(bar);
-                print_report(
-                    args.json.then(|| serde_json::to_string_pretty(&r)),
-                    || survey::markdown(&r),
-                    r.outcome,
-                )
-            }
-            Err(e) => bad(&e),
-        },
-        cli::Command::Search(args) => match engine::search(&args.request, &bar) {
-            Ok(r) => {
-                drop(bar);
-                print_report(
-                    args.json.then(|| serde_json::to_string_pretty(&r)),
-                    || search::markdown(&r),
-                    r.outcome,
-                )
-            }
-            Err(e) => bad(&e),
-        },
+        cli::Command::Survey(args) => run_survey(&args, bar),
+        cli::Command::Search(args) => run_search(&args, bar),
         cli::Command::ImportPx4(args) => flightstack_px4::import(&args, quiet),
         cli::Command::ExportPx4(model) => flightstack_px4::export(&model),
-        cli::Command::Audit => match engine::audit(&bar) {
-            Ok(r) => {
-                print_out(&audit::audit_text(&r));
-                r.outcome.into()
-            }
-            Err(e) => bad(&e),
-        },
-        cli::Command::Report(args) => match engine::report(&args, &bar) {
-            Ok(r) => {
-                drop(bar);
-                print_err(&report_notes(&r, quiet));
-                let lines: String = r
-                    .written
-                    .iter()
-                    .map(|p| format!("wrote {}\n", p.display()))
-                    .collect();
-                print_out(&lines);
-                print_err(
-                    &r.broken_expectations
-                        .iter()
-                        .map(|b| format!("EXPECTATION FAILED: {b}\n"))
-                        .collect::<String>(),
-                );
-                r.outcome.into()
-            }
-            Err(e) => bad(&e),
-        },
-        cli::Command::Verify(args) => match engine::verify(&request::verify(&args), &bar) {
-            Err(e) => bad(&e),
-            Ok(v) => {
-                drop(bar);
-                if let Some(path) = &args.dot
-                    && let Err(e) = std::fs::write(path, engine::lattice_dot(&v.document))
-                {
-                    eprintln!("error: --dot {}: cannot write: {e}", path.display());
-                    return Exit::BadInput;
-                }
-                if let Some(path) = &args.dot
-                    && !quiet
-                {
-                    eprintln!(
-                        "wrote {} (Graphviz DOT, the failure lattice: {} nodes)",
-                        path.display(),
-                        v.document.failures.patterns.len()
-                    );
-                }
-                if args.json {
-                    v.resolve_exact();
-                    // Streamed: a 16-rotor document is tens of megabytes of text.
-                    if let Err(e) = write_json(&v) {
-                        return bad(&EngineError::input(e));
-                    }
-                } else {
-                    print_out(&report::to_tables(&v.document, args.exact));
-                }
-                // Diagnostics on stderr, after the results.
-                print_err(&report::expectation_lines(&v.document));
-                v.outcome.into()
-            }
-        },
+        cli::Command::Audit => run_audit(&bar),
+        cli::Command::Report(args) => run_report(&args, bar, quiet),
+        cli::Command::Verify(args) => run_verify(&args, bar, quiet),
     }
+}
+
+fn run_prove(args: &cli::ProveArgs, bar: &progress::Bar) -> Exit {
+    match engine::prove(args, bar) {
+        Ok(r) => {
+            print_out(&prove::prove_text(&r));
+            r.outcome.into()
+        }
+        Err(e) => bad(&e),
+    }
+}
+
+fn run_check_cert(
+    path: &std::path::Path,
+    model: Option<&std::path::Path>,
+    bar: &progress::Bar,
+) -> Exit {
+    match engine::check_cert(&request::check_cert(path, model), bar) {
+        Ok(r) => {
+            let (out, err) = prove::check_cert_text(&r);
+            print_out(&out);
+            print_err(&err);
+            r.outcome.into()
+        }
+        Err(e) => bad(&e),
+    }
+}
+
+fn run_check(args: &cli::CheckArgs, bar: progress::Bar) -> Exit {
+    match engine::check(&args.request, &bar) {
+        Ok(doc) => {
+            drop(bar);
+            check_done(args, &doc)
+        }
+        Err(e) => bad(&e),
+    }
+}
+
+fn run_simulate(args: &cli::SimulateArgs, bar: progress::Bar) -> Exit {
+    match engine::simulate(args, &LINKED, &bar) {
+        Ok(r) => {
+            drop(bar);
+            for w in &r.warnings {
+                eprintln!("warning: {}", in_flags(w));
+            }
+            if let Err(e) = simulate::plot(&args.out, &r) {
+                eprintln!("error: {e}");
+                return Exit::BadInput;
+            }
+            print_out(&simulate::table(&r, &args.out));
+            r.outcome.into()
+        }
+        Err(e) => bad(&e),
+    }
+}
+
+fn run_campaign_shard(args: &cli::CampaignShardArgs, bar: progress::Bar) -> Exit {
+    match engine::campaign_shard(args, &LINKED, &bar) {
+        Ok(r) => {
+            drop(bar);
+            print_out(&campaign::shard_line(&r));
+            r.outcome.into()
+        }
+        Err(e) => bad(&e),
+    }
+}
+
+fn run_generate(args: &cli::GenerateArgs, bar: &progress::Bar) -> Exit {
+    match engine::generate(args, bar) {
+        Ok(r) => {
+            let lines: String = r.written.iter().map(|p| format!("wrote {p}\n")).collect();
+            print_out(&text::fit(&lines));
+            r.outcome.into()
+        }
+        Err(e) => bad(&e),
+    }
+}
+
+fn run_survey(args: &cli::SurveyArgs, bar: progress::Bar) -> Exit {
+    match engine::survey(&args.request, &bar) {
+        Ok(r) => {
+            drop(bar);
+            print_report(
+                args.json.then(|| serde_json::to_string_pretty(&r)),
+                || survey::markdown(&r),
+                r.outcome,
+            )
+        }
+        Err(e) => bad(&e),
+    }
+}
+
+fn run_search(args: &cli::SearchArgs, bar: progress::Bar) -> Exit {
+    match engine::search(&args.request, &bar) {
+        Ok(r) => {
+            drop(bar);
+            print_report(
+                args.json.then(|| serde_json::to_string_pretty(&r)),
+                || search::markdown(&r),
+                r.outcome,
+            )
+        }
+        Err(e) => bad(&e),
+    }
+}
+
+fn run_audit(bar: &progress::Bar) -> Exit {
+    match engine::audit(bar) {
+        Ok(r) => {
+            print_out(&audit::audit_text(&r));
+            r.outcome.into()
+        }
+        Err(e) => bad(&e),
+    }
+}
+
+/// `report`: its notes, the files it wrote, then its broken expectations.
+fn run_report(args: &cli::ReportArgs, bar: progress::Bar, quiet: bool) -> Exit {
+    match engine::report(args, &bar) {
+        Ok(r) => {
+            drop(bar);
+            print_err(&report_notes(&r, quiet));
+            let lines: String = r
+                .written
+                .iter()
+                .map(|p| format!("wrote {}\n", p.display()))
+                .collect();
+            print_out(&lines);
+            print_err(
+                &r.broken_expectations
+                    .iter()
+                    .map(|b| format!("EXPECTATION FAILED: {b}\n"))
+                    .collect::<String>(),
+            );
+            r.outcome.into()
+        }
+        Err(e) => bad(&e),
+    }
+}
+
+/// `verify`: the DOT file, then the tables or JSON, then the expectation lines.
+fn run_verify(args: &cli::VerifyArgs, bar: progress::Bar, quiet: bool) -> Exit {
+    let v = match engine::verify(&request::verify(args), &bar) {
+        Err(e) => return bad(&e),
+        Ok(v) => v,
+    };
+    drop(bar);
+    if let Some(path) = &args.dot
+        && let Err(e) = std::fs::write(path, engine::lattice_dot(&v.document))
+    {
+        eprintln!("error: --dot {}: cannot write: {e}", path.display());
+        return Exit::BadInput;
+    }
+    if let Some(path) = &args.dot
+        && !quiet
+    {
+        eprintln!(
+            "wrote {} (Graphviz DOT, the failure lattice: {} nodes)",
+            path.display(),
+            v.document.failures.patterns.len()
+        );
+    }
+    if args.json {
+        v.resolve_exact();
+        // Streamed: a 16-rotor document is tens of megabytes of text.
+        if let Err(e) = write_json(&v) {
+            return bad(&EngineError::input(e));
+        }
+    } else {
+        print_out(&report::to_tables(&v.document, args.exact));
+    }
+    // Diagnostics on stderr, after the results.
+    print_err(&report::expectation_lines(&v.document));
+    v.outcome.into()
 }
 
 /// `check`'s outputs: the JUnit file, then the text or JSON, then the annotations.
