@@ -251,20 +251,28 @@ fn runs() -> Vec<Vec<String>> {
 
 #[test]
 fn every_number_of_the_verify_text_is_in_its_json() {
+    let runs: Vec<Vec<String>> = runs()
+        .into_iter()
+        .map(|run| [vec!["verify".to_string()], run].concat())
+        .collect();
+    assert_agree(&runs, 1);
+}
+
+/// Each run's text against its `--json` (exit codes up to `worst` and equal).
+fn assert_agree(runs: &[Vec<String>], worst: i32) {
     let mut failures = Vec::new();
-    for run in runs() {
-        let mut args: Vec<&str> = vec!["verify"];
-        args.extend(run.iter().map(String::as_str));
+    for run in runs {
+        let mut args: Vec<&str> = run.iter().map(String::as_str).collect();
         let text = rotorproof(&args);
         args.push("--json");
         let json = rotorproof(&args);
         assert!(
-            text.status.code().is_some_and(|c| c <= 1) && json.status == text.status,
+            text.status.code().is_some_and(|c| c <= worst) && json.status == text.status,
             "{args:?}: {}",
             stderr(&text)
         );
         let doc: serde_json::Value =
-            serde_json::from_slice(&json.stdout).expect("verify --json prints JSON");
+            serde_json::from_slice(&json.stdout).expect("--json prints JSON");
         let lost = missing(&stdout(&text), &doc);
         if !lost.is_empty() {
             failures.push(format!("{args:?}: {lost:?}"));
@@ -314,27 +322,9 @@ fn every_number_of_the_survey_and_search_texts_is_in_their_json() {
         &["search", "octo", "--all", "--max-failures", "1"],
         &["search", "quad", "--objective", "yaw-free:1"],
     ];
-    let mut failures = Vec::new();
-    for run in runs {
-        let text = rotorproof(run);
-        let mut args = run.to_vec();
-        args.push("--json");
-        let json = rotorproof(&args);
-        assert!(
-            text.status.code() == Some(0) && json.status == text.status,
-            "{args:?}: {}",
-            stderr(&text)
-        );
-        let doc: serde_json::Value =
-            serde_json::from_slice(&json.stdout).expect("--json prints JSON");
-        let lost = missing(&stdout(&text), &doc);
-        if !lost.is_empty() {
-            failures.push(format!("{args:?}: {lost:?}"));
-        }
-    }
-    assert!(
-        failures.is_empty(),
-        "numbers not in the JSON:\n{}",
-        failures.join("\n")
-    );
+    let runs: Vec<Vec<String>> = runs
+        .iter()
+        .map(|r| r.iter().map(|x| x.to_string()).collect())
+        .collect();
+    assert_agree(&runs, 0);
 }

@@ -13,6 +13,7 @@
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
+use crate::tidy::rust_files;
 use petgraph::algo::tarjan_scc;
 use petgraph::graph::{DiGraph, NodeIndex};
 
@@ -34,20 +35,6 @@ fn crate_sources() -> Vec<(String, PathBuf)> {
     out.push(("rotorproof".into(), root().to_path_buf()));
     out.sort();
     out.into_iter().map(|(n, p)| (n, p.join("src"))).collect()
-}
-
-fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
-    for entry in std::fs::read_dir(dir)
-        .expect("readable directory")
-        .flatten()
-    {
-        let p = entry.path();
-        if p.is_dir() {
-            rust_files(&p, out);
-        } else if p.extension().is_some_and(|e| e == "rs") {
-            out.push(p);
-        }
-    }
 }
 
 /// The module path of a file under `src/` (`lib.rs`, `main.rs` → the root).

@@ -8,7 +8,8 @@ fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
 }
 
-fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
+/// Every `.rs` file below `dir`.
+pub fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
     for entry in std::fs::read_dir(dir)
         .expect("readable directory")
         .flatten()
@@ -185,6 +186,12 @@ fn no_flag_is_spelled_below_the_binary() {
     );
 }
 
+/// A package's Cargo.toml, parsed.
+fn manifest(dir: &Path) -> toml::Table {
+    let text = std::fs::read_to_string(dir.join("Cargo.toml")).expect("Cargo.toml");
+    toml::from_str(&text).expect("a valid Cargo.toml")
+}
+
 /// The crates in the order of ARCHITECTURE.md's crate table (its first column).
 fn architecture_table() -> Vec<String> {
     let doc = std::fs::read_to_string(root().join("ARCHITECTURE.md")).expect("ARCHITECTURE.md");
@@ -201,8 +208,7 @@ fn architecture_table() -> Vec<String> {
 
 /// A crate's normal (not dev) dependencies among the workspace's crates.
 fn workspace_dependencies(dir: &Path) -> Vec<String> {
-    let text = std::fs::read_to_string(dir.join("Cargo.toml")).expect("Cargo.toml");
-    let manifest: toml::Table = toml::from_str(&text).expect("a valid Cargo.toml");
+    let manifest = manifest(dir);
     manifest
         .get("dependencies")
         .and_then(toml::Value::as_table)
@@ -243,26 +249,46 @@ fn every_crate_depends_only_on_crates_listed_before_it_in_architecture_md() {
     assert!(wrong.is_empty(), "{}", wrong.join("\n"));
 }
 
-/// No JSON object is assembled by hand: documents are serde-derived types.
-#[test]
-fn no_json_is_assembled_by_hand_outside_tests() {
-    let mut found = Vec::new();
+/// Each source file of the workspace's crates and the binary, with its text.
+fn workspace_sources() -> Vec<(PathBuf, String)> {
+    let mut files = Vec::new();
     for dir in library_crates()
         .into_iter()
         .chain([root().join("crates/engine"), root().to_path_buf()])
     {
-        let mut files = Vec::new();
         rust_files(&dir.join("src"), &mut files);
-        for f in files {
+    }
+    files
+        .into_iter()
+        .map(|f| {
             let text = std::fs::read_to_string(&f).expect("utf-8 source");
-            let code = text.split("#[cfg(test)]").next().unwrap_or("");
-            for (n, line) in code_lines(code) {
-                if line.contains("json!(") {
-                    found.push(format!("{}:{n}", f.display()));
-                }
+            (f, text)
+        })
+        .collect()
+}
+
+/// The `file:line` of each code line (before the test module) that `bad` accepts.
+fn lines_where(bad: impl Fn(&str) -> bool, before_tests: bool) -> Vec<String> {
+    let mut found = Vec::new();
+    for (f, text) in workspace_sources() {
+        let code = if before_tests {
+            text.split("#[cfg(test)]").next().unwrap_or("")
+        } else {
+            &text
+        };
+        for (n, line) in code_lines(code) {
+            if bad(line) {
+                found.push(format!("{}:{n}", f.display()));
             }
         }
     }
+    found
+}
+
+/// No JSON object is assembled by hand: documents are serde-derived types.
+#[test]
+fn no_json_is_assembled_by_hand_outside_tests() {
+    let found = lines_where(|line| line.contains("json!("), true);
     assert!(
         found.is_empty(),
         "json! outside tests: {}",
@@ -274,23 +300,13 @@ fn no_json_is_assembled_by_hand_outside_tests() {
 /// (the counting allocator of a bench is outside `src/`).
 #[test]
 fn no_unsafe_code_in_any_source_of_the_workspace() {
-    let mut found = Vec::new();
-    for dir in library_crates()
-        .into_iter()
-        .chain([root().join("crates/engine"), root().to_path_buf()])
-    {
-        let mut files = Vec::new();
-        rust_files(&dir.join("src"), &mut files);
-        for f in files {
-            let text = std::fs::read_to_string(&f).expect("utf-8 source");
-            for (n, line) in code_lines(&text) {
-                let code = without_strings(line);
-                if code.contains("unsafe ") || code.contains("allow(unsafe_code)") {
-                    found.push(format!("{}:{n}", f.display()));
-                }
-            }
-        }
-    }
+    let found = lines_where(
+        |line| {
+            let code = without_strings(line);
+            code.contains("unsafe ") || code.contains("allow(unsafe_code)")
+        },
+        false,
+    );
     assert!(found.is_empty(), "unsafe in: {}", found.join(", "));
 }
 
@@ -327,8 +343,7 @@ fn no_unit_test_hides_in_a_library_built_without_its_test_harness() {
     let mut hidden = Vec::new();
     let mut without = 0;
     for dir in library_crates() {
-        let text = std::fs::read_to_string(dir.join("Cargo.toml")).expect("Cargo.toml");
-        let manifest: toml::Table = toml::from_str(&text).expect("a valid Cargo.toml");
+        let manifest = manifest(&dir);
         let harness = manifest
             .get("lib")
             .and_then(|l| l.get("test"))
@@ -377,8 +392,7 @@ fn the_binary_uses_only_the_engine_and_presentation_crates() {
         "indicatif",
         "quick-junit",
     ];
-    let text = std::fs::read_to_string(root().join("Cargo.toml")).expect("Cargo.toml");
-    let manifest: toml::Table = toml::from_str(&text).expect("a valid Cargo.toml");
+    let manifest = manifest(root());
     let deps: Vec<&String> = manifest["dependencies"]
         .as_table()
         .expect("[dependencies]")
@@ -436,8 +450,7 @@ fn only_the_controllers_crate_and_the_tests_depend_on_generated_crates() {
         if dir.ends_with("controllers") {
             continue;
         }
-        let text = std::fs::read_to_string(dir.join("Cargo.toml")).expect("Cargo.toml");
-        let m: toml::Table = toml::from_str(&text).expect("a valid Cargo.toml");
+        let m = manifest(&dir);
         let tables: &[&str] = if dir.ends_with("engine") {
             &["dependencies", "dev-dependencies", "build-dependencies"]
         } else {
